@@ -1,0 +1,131 @@
+# airstart - build, test, bench, install.
+#
+#   make            build build/airstart and build/libairstart.a
+#   make run        build, then start airstart on the built-in scenario
+#   make test       build and run the whole test suite (unit + scripts)
+#   make bench      speed and accuracy of the engine (never part of test)
+#   make deps       check the Debian packages (installs them when root)
+#   make install    PREFIX=/usr/local DESTDIR=
+#   SAN=1           AddressSanitizer + UBSan build in build-san/
+#   WERROR=1        warnings are errors (CI)
+
+PREFIX ?= /usr/local
+DESTDIR ?=
+CC ?= cc
+PKG_CONFIG ?= pkg-config
+
+DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
+               libedit-dev libncurses-dev mandoc tmux
+PKGS_LIB = inih
+PKGS_TEST = cmocka
+
+ifeq ($(SAN),1)
+B = build-san
+SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+else
+B = build
+SANFLAGS =
+endif
+
+WARN = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
+       -Wmissing-prototypes -Wformat=2 -Wcast-qual -Wpointer-arith \
+       -Wundef -Wvla
+ifeq ($(WERROR),1)
+WARN += -Werror
+endif
+
+OPT ?= -O2
+CPPFLAGS += -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L
+CFLAGS ?= $(OPT) -g
+CFLAGS += -std=c11 $(WARN) $(SANFLAGS) -MMD -MP
+LIB_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_LIB) 2>/dev/null)
+LIB_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_LIB) 2>/dev/null) -lm
+TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_TEST) 2>/dev/null)
+TEST_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_TEST) 2>/dev/null)
+LDFLAGS += $(SANFLAGS)
+
+VERSION := 0.1.0
+
+LIB_SRC := $(wildcard src/model/*.c src/control/*.c src/sim/*.c)
+APP_SRC := $(wildcard src/cli/*.c src/tui/*.c) src/main.c
+UNIT_SRC := $(wildcard tests/unit/test_*.c)
+
+LIB_OBJ := $(LIB_SRC:%.c=$(B)/%.o) $(B)/gen/embedded.o
+APP_OBJ := $(APP_SRC:%.c=$(B)/%.o)
+UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
+
+EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
+
+.PHONY: all run test unit scripts bench deps install clean check-layering man lint-man
+
+all: $(B)/airstart $(B)/airstart.1
+
+$(B)/libairstart.a: $(LIB_OBJ)
+	@mkdir -p $(@D)
+	$(AR) rcs $@ $^
+
+$(B)/airstart: $(APP_OBJ) $(B)/libairstart.a
+	$(CC) $(LDFLAGS) -o $@ $(APP_OBJ) $(B)/libairstart.a $(LIB_LIBS)
+
+$(B)/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DAS_VERSION='"$(VERSION)"' $(CFLAGS) $(LIB_CFLAGS) -c -o $@ $<
+
+# The nominal scenario and its catalogue are compiled in so that `airstart'
+# with no arguments is ready to start; tools/embed.sh turns them into C.
+$(B)/gen/embedded.c: tools/embed.sh $(EMBED)
+	@mkdir -p $(@D)
+	sh tools/embed.sh $(EMBED) > $@
+
+$(B)/gen/embedded.o: $(B)/gen/embedded.c
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(B)/libairstart.a \
+		$(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
+# The man page's parameter list is generated from the parameter table.
+$(B)/gen-man-params: tools/gen-man-params.c $(B)/libairstart.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
+
+$(B)/airstart.1: man/airstart.1.in $(B)/gen-man-params
+	$(B)/gen-man-params man/airstart.1.in > $@.tmp && mv $@.tmp $@
+
+man: $(B)/airstart.1
+
+lint-man: $(B)/airstart.1
+	mandoc -Tlint -W warning $(B)/airstart.1
+
+run: deps all
+	./$(B)/airstart
+
+unit: $(UNIT_BIN)
+
+test: deps all unit check-layering
+	sh tests/run.sh $(B)
+
+bench: all $(B)/bench
+	./$(B)/bench
+
+$(B)/bench: tools/bench.c $(B)/libairstart.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
+
+deps:
+	@sh tools/deps.sh $(DEB_PACKAGES)
+
+# The engine library must stay free of terminal code and process exits.
+check-layering:
+	@sh tools/check-layering.sh
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
+		$(DESTDIR)$(PREFIX)/share/airstart/scenarios
+	install -m 755 $(B)/airstart $(DESTDIR)$(PREFIX)/bin/airstart
+	install -m 644 $(B)/airstart.1 $(DESTDIR)$(PREFIX)/share/man/man1/airstart.1
+	install -m 644 scenarios/* $(DESTDIR)$(PREFIX)/share/airstart/scenarios/
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

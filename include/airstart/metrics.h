@@ -1,0 +1,41 @@
+/*
+ * metrics.h - what every start is measured by (report, report --csv,
+ * expect, campaign tables).  Names carry their unit; they are part of the
+ * script interface and stay stable.
+ */
+#ifndef AIRSTART_METRICS_H
+#define AIRSTART_METRICS_H
+
+typedef struct as_metrics {
+	int started;            /* a start button press happened */
+	int ended;              /* an outcome was reached */
+	int success;            /* outcome: 1 success, 0 failure */
+	char reason[160];       /* why it ended ("running at 190 rpm", "stall") */
+	double t_fuel_on_s;     /* NAN until reached */
+	double t_ignition_s;
+	double t_disengage_s;
+	double t_end_s;         /* time of the outcome */
+	double air_used_kg;
+	double air_used_m3;     /* at atmospheric density */
+	double bottle_start_bar; /* gauge */
+	double bottle_end_bar;
+	double bottle_drop_bar;
+	double purge_volumes;   /* manifold volumes pumped before fuel-on */
+	double revs_to_fuel_on;
+	double max_purge_rpm;   /* highest speed between fuel-on speed and fuel-on */
+	double overshoot_rpm;   /* max purge speed above the speed reference */
+	double gas_peak_lel;    /* percent of LEL, manifold, whole start */
+	double t_fuel_on_speed_s; /* first time at the fuel-on speed */
+	double max_rpm;         /* highest speed of the start */
+} as_metrics;
+
+/* Metric names in table order, for report and completion. */
+int as_metric_count(void);
+const char *as_metric_name(int i);
+const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
+/* Look a metric up by name.  Returns 1 and *value for a number (NAN when not
+ * reached), 2 and *text for a word (outcome, reason), 0 for an unknown name. */
+int as_metric_get(const as_metrics *m, const char *name, double *value,
+                  const char **text);
+
+#endif

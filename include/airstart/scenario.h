@@ -1,0 +1,39 @@
+/*
+ * scenario.h - engine configurations: INI files with `base =' inheritance,
+ * the starter catalogue CSV beside them, and the compiled-in nominal
+ * C26:33L9 scenario.
+ *
+ * Every function that can fail returns NULL or -1 and writes one message to
+ * err ("FILE:LINE: what is wrong; what is allowed"), and changes nothing.
+ */
+#ifndef AIRSTART_SCENARIO_H
+#define AIRSTART_SCENARIO_H
+
+#include <stddef.h>
+
+typedef struct as_scenario as_scenario;
+
+/* The compiled-in nominal scenario (scenarios/c26-33l9.ini and its
+ * catalogue, embedded at build time). */
+as_scenario *as_scenario_new_default(char *err, size_t errlen);
+as_scenario *as_scenario_load(const char *path, char *err, size_t errlen);
+as_scenario *as_scenario_dup(const as_scenario *sc);
+void as_scenario_free(as_scenario *sc);
+
+/* Set one parameter from text with an optional unit ("30 bar").  Setting
+ * starter.catalogue loads that CSV (relative to the scenario's folder). */
+int as_scenario_set(as_scenario *sc, const char *name, const char *value,
+                    char *err, size_t errlen);
+/* Value in the display unit with the unit ("24.9 bar"). -1: unknown name. */
+int as_scenario_format(const as_scenario *sc, const char *name,
+                       char *buf, size_t len);
+/* Nonzero when the value differs from the table default. */
+int as_scenario_changed(const as_scenario *sc, const char *name);
+/* Write a complete, re-loadable INI (every parameter), atomically: a
+ * temporary file beside the target, then rename. */
+int as_scenario_save(const as_scenario *sc, const char *path,
+                     char *err, size_t errlen);
+/* Short name: file name without .ini, or "c26-33l9" for the default. */
+const char *as_scenario_name(const as_scenario *sc);
+
+#endif

@@ -1,0 +1,41 @@
+/*
+ * catalogue.h - the air starter's catalogue tables, Eqs. 4.17-4.18.
+ *
+ * Torque h1(omega, p) and air mass flow h2(omega, p) on the engine side of
+ * the pinion, given on a full grid of engine speeds and starter supply
+ * pressures and read by bilinear interpolation.  Outside the grid the value
+ * is held at the nearest edge (the catalogue says nothing beyond it), except
+ * that below the lowest pressure node the table is taken to fall linearly to
+ * zero torque and zero flow at zero gauge pressure.
+ */
+#ifndef AS_MODEL_CATALOGUE_H
+#define AS_MODEL_CATALOGUE_H
+
+#define AS_CAT_MAX_NODES 64
+
+typedef struct as_catalogue {
+	int n_speed;                 /* >= 2 */
+	int n_pressure;              /* >= 2 */
+	double speed[AS_CAT_MAX_NODES];    /* rad/s, engine side, ascending */
+	double pressure[AS_CAT_MAX_NODES]; /* Pa gauge, ascending, > 0 */
+	/* row-major: [ip * n_speed + is] */
+	double torque[AS_CAT_MAX_NODES * AS_CAT_MAX_NODES]; /* N m */
+	double flow[AS_CAT_MAX_NODES * AS_CAT_MAX_NODES];   /* kg/s */
+} as_catalogue;
+
+/* Starter torque on the crankshaft, N m, at engine speed omega (rad/s) and
+ * supply pressure p (Pa gauge).  Zero for p <= 0. */
+double cat_torque(const as_catalogue *c, double omega, double p);
+
+/* Starter air mass flow, kg/s; same arguments.  Zero for p <= 0. */
+double cat_flow(const as_catalogue *c, double omega, double p);
+
+/* Both at once (one cell search). */
+void cat_eval(const as_catalogue *c, double omega, double p,
+              double *torque, double *flow);
+
+/* Check a filled table: sizes, strictly ascending axes, finite values.
+ * Returns 0, or -1 with a message in err. */
+int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);
+
+#endif

@@ -1,0 +1,134 @@
+/*
+ * params.h - the model's parameter record, every value in SI units.
+ *
+ * This is the struct behind the one parameter table (src/sim/param_table.c):
+ * the table names each field, gives its unit, range, default and help; the
+ * model reads the fields directly.  Conventions that hold for every field:
+ *   - pressures are gauge (Pa above atmosphere) unless the name ends in _abs;
+ *     the thesis's bar figures (30, 24.9, 14.9, 14.2, 4.5 bar) are read as
+ *     gauge readings, as a control-room gauge and a starter catalogue give
+ *     them, and the model adds p_atm_abs where physics needs absolute values;
+ *   - angles are radians, crank angles measured from the firing top dead
+ *     centre of cylinder 1 over the 4*pi four-stroke cycle (see README,
+ *     "Model decisions");
+ *   - speeds are rad/s of the crankshaft unless the name says otherwise.
+ */
+#ifndef AS_MODEL_PARAMS_H
+#define AS_MODEL_PARAMS_H
+
+#define AS_PATH_MAX 512
+#define AS_MAX_CYLINDERS 20
+
+enum as_fuel_logic { AS_FUEL_TIME = 0, AS_FUEL_CRANK = 1 };
+
+/* Controller modes; this issue implements onoff and fixed, the others are
+ * reserved names the control issue fills in. */
+enum as_control_mode {
+	AS_MODE_ONOFF = 0,
+	AS_MODE_FIXED,
+	AS_MODE_DUAL,
+	AS_MODE_PID,
+	AS_MODE_PID_AW,
+	AS_MODE_SMC,
+	AS_MODE_COUNT
+};
+
+typedef struct as_params {
+	/* [engine] crank train and cylinders (Table B.3) */
+	int cylinders;            /* n, 1..AS_MAX_CYLINDERS */
+	double bore;              /* m */
+	double stroke;            /* m, 2r */
+	double compression_ratio; /* -, (Vc+Vd)/Vc */
+	double rod_ratio;         /* lambda = r/l, - */
+	double piston_mass;       /* kg, reciprocating mass per cylinder */
+	double inertia;           /* kg m^2, whole shaft line */
+	double crank_angle;       /* rad, initial angle of cylinder 1 */
+	double ivc;               /* rad, air (intake) valve closes */
+	double evo;               /* rad, exhaust valve opens */
+
+	/* [combustion] Wiebe heat release (Table B.4) */
+	double comb_start;        /* rad, start of combustion */
+	double comb_duration;     /* rad */
+	double wiebe_a;           /* - */
+	double wiebe_m;           /* - */
+	double comb_efficiency;   /* eta_c, - */
+
+	/* [fuel] admission and start logic (Table B.5, Eqs. 2.1, 6.2) */
+	double heating_value;     /* J/kg */
+	double fuel_k;            /* kg/s per unit of rack, Eq. 3.23 */
+	double rack_max;          /* rack units, upper stop of z */
+	double ignition_delay;    /* s, fuel-on to first ignition */
+	double on_speed;          /* rad/s, omega_fo */
+	double purge_time;        /* s, t_p of the time-based logic */
+	double purge_factor;      /* a of Eq. 6.2: manifold volumes to purge */
+	int fuel_logic;           /* enum as_fuel_logic */
+	double gas_density;       /* kg/m^3 of the fuel gas at manifold state */
+	double lel;               /* lower explosive limit, volume fraction */
+
+	/* [governor] engine speed governor driving the rack after fuel-on */
+	double gov_speed;         /* rad/s, start idle speed */
+	double gov_kp;            /* rack units per rad/s */
+	double gov_ki;            /* rack units per rad */
+
+	/* [friction] Bo & Pavelescu, Eq. 3.42 (Table B.1), scale per term */
+	double f_static;          /* tau_s, N m (break-away) */
+	double f_coulomb;         /* tau_c, N m */
+	double f_viscous;         /* f_v, N m s/rad */
+	double f_stribeck;        /* omega_s, rad/s */
+	double f_delta;           /* delta, - */
+	double f_scale;           /* multiplies the whole friction torque */
+	double f_static_scale;
+	double f_coulomb_scale;
+	double f_viscous_scale;
+	double f_stribeck_scale;
+
+	/* [load] water brake of the validation runs, Eq. 5.1 */
+	double load_torque;       /* N m, opposes motion while turning */
+
+	/* [tank] starting-air bottle (Eqs. 4.1-4.3, Table B.6) */
+	double tank_volume;       /* m^3 */
+	double tank_pressure;     /* Pa gauge, initial */
+	double tank_temperature;  /* K, initial */
+
+	/* [pipe] equivalent straight pipe (Eqs. 4.9, 4.12) */
+	double pipe_diameter;     /* m */
+	double pipe_length;       /* m, equivalent length L_e */
+	double pipe_roughness;    /* m, absolute roughness */
+
+	/* [valve] release valve and pressure-control valve (4.13, 4.16) */
+	double valve_delay;       /* s, command to motion */
+	double valve_open_time;   /* s, full stroke closed -> open */
+	double valve_close_time;  /* s, full stroke open -> closed */
+
+	/* [control] */
+	int control_mode;         /* enum as_control_mode */
+	double setpoint;          /* Pa gauge, fixed set point */
+	double setpoint_rate;     /* Pa/s, set-point slew limit of the PCV */
+
+	/* [starter] air starter on the flywheel (Eqs. 4.17-4.18) */
+	double gear_ratio;        /* -, flywheel teeth / pinion teeth */
+	double disengage_speed;   /* rad/s, omega_d */
+	char catalogue[AS_PATH_MAX]; /* CSV file, resolved against the scenario */
+
+	/* [exhaust] manifold between cylinders and turbocharger */
+	double exhaust_volume;    /* m^3, V_ex */
+	double exhaust_gas;       /* initial unburned gas, fraction of LEL */
+
+	/* [air] properties (Table B.7) */
+	double p_atm_abs;         /* Pa absolute */
+	double kappa;             /* - */
+	double gas_constant;      /* J/(kg K) */
+	double viscosity;         /* Pa s */
+	double density_atm;       /* kg/m^3, for air volumes in m^3 */
+
+	/* [sequence] outcome rules */
+	double time_limit;        /* s, a start that has not ended fails */
+	double fuel_on_timeout;   /* s, fuel-on must come within this */
+	double success_fraction;  /* success: speed >= this * gov_speed */
+
+	/* [solver] */
+	double rtol;              /* relative tolerance of the integrator */
+	double max_step_angle;    /* rad of crank travel per step, at most */
+} as_params;
+
+#endif

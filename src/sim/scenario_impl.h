@@ -1,0 +1,23 @@
+/*
+ * scenario_impl.h - the body of as_scenario, shared by the scenario loader
+ * and the simulation engine (which copies the parameters and catalogue out
+ * of it at as_sim_new).
+ */
+#ifndef AS_SIM_SCENARIO_IMPL_H
+#define AS_SIM_SCENARIO_IMPL_H
+
+#include "airstart/scenario.h"
+#include "model/params.h"
+#include "model/catalogue.h"
+
+struct as_scenario {
+	as_params p;                    /* every parameter, SI */
+	as_catalogue cat;               /* loaded from p.catalogue */
+	char name[64];                  /* short name, e.g. "c26-33l9" */
+	char dir[AS_PATH_MAX];          /* folder relative names resolve in;
+	                                   "" for the compiled-in scenario */
+	char catalogue_path[AS_PATH_MAX]; /* where cat came from, or
+	                                   "built-in:NAME" */
+};
+
+#endif
