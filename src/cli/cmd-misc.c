@@ -1,0 +1,122 @@
+/*
+ * cmd-misc.c - the commands about the session itself rather than the
+ * engine: echo, help from the command table, version, quit, and running
+ * another script with source.
+ */
+#include "cli/cmd.h"
+
+#include <string.h>
+
+#include "cli/script.h"
+
+#ifndef AS_VERSION
+#define AS_VERSION "unknown"
+#endif
+
+static int misc_echo(cmd_ctx *, int, char **);
+static int misc_help(cmd_ctx *, int, char **);
+static int misc_version(cmd_ctx *, int, char **);
+static int misc_quit(cmd_ctx *, int, char **);
+static int misc_source(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_echo_entry = {
+	"echo", NULL, "session", 0, -1, "[TEXT...]",
+	"print the words", misc_echo
+};
+const cmd_entry cmd_source_entry = {
+	"source", NULL, "session", 1, 1, "FILE",
+	"run the commands of a script file here", misc_source
+};
+const cmd_entry cmd_help_entry = {
+	"help", NULL, "session", 0, 1, "[COMMAND]",
+	"list the commands, or show one's usage", misc_help
+};
+const cmd_entry cmd_version_entry = {
+	"version", NULL, "session", 0, 0, "",
+	"print the version", misc_version
+};
+const cmd_entry cmd_quit_entry = {
+	"quit", "exit", "session", 0, 0, "",
+	"leave airstart", misc_quit
+};
+
+static int
+misc_echo(cmd_ctx *ctx, int argc, char **argv)
+{
+	int i;
+
+	for (i = 1; i < argc; i++)
+		ctx_printf(ctx, "%s%s", i > 1 ? " " : "", argv[i]);
+	ctx_printf(ctx, "\n");
+	return CMD_OK;
+}
+
+static void
+misc_help_all(cmd_ctx *ctx)
+{
+	const char *group = NULL;
+	char use[96];
+	int i, w = 0, n;
+
+	for (i = 0; i < cmd_count(); i++) {
+		n = (int)(strlen(cmd_at(i)->name) + 1 + strlen(cmd_at(i)->args));
+		w = n > w ? n : w;
+	}
+	for (i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+
+		if (group == NULL || strcmp(group, ce->group) != 0) {
+			group = ce->group;
+			ctx_printf(ctx, "%s%s:\n", i ? "\n" : "", group);
+		}
+		snprintf(use, sizeof use, "%s%s%s", ce->name,
+		         *ce->args ? " " : "", ce->args);
+		ctx_printf(ctx, "  %-*s  %s\n", w, use, ce->help);
+	}
+	ctx_printf(ctx, "\nA unique prefix of a command is enough.  'help COMMAND' "
+	           "shows one;\nman airstart describes them all.\n");
+}
+
+static int
+misc_help(cmd_ctx *ctx, int argc, char **argv)
+{
+	const cmd_entry *ce;
+
+	if (argc == 1) {
+		misc_help_all(ctx);
+		return CMD_OK;
+	}
+	ce = cmd_find(ctx, argv[1]);
+	if (ce == NULL)
+		return CMD_ERROR;
+	ctx_printf(ctx, "usage: %s%s%s\n%s\n", ce->name, *ce->args ? " " : "",
+	           ce->args, ce->help);
+	if (ce->alias != NULL)
+		ctx_printf(ctx, "alias: %s\n", ce->alias);
+	return CMD_OK;
+}
+
+static int
+misc_version(cmd_ctx *ctx, int argc, char **argv)
+{
+	(void)argc;
+	(void)argv;
+	ctx_printf(ctx, "airstart %s\n", AS_VERSION);
+	return CMD_OK;
+}
+
+static int
+misc_quit(cmd_ctx *ctx, int argc, char **argv)
+{
+	(void)argc;
+	(void)argv;
+	ctx->quit = 1;
+	return CMD_OK;
+}
+
+static int
+misc_source(cmd_ctx *ctx, int argc, char **argv)
+{
+	(void)argc;
+	return script_run_file(ctx, argv[1]);
+}

@@ -1,0 +1,233 @@
+/*
+ * cmd-report.c - the metrics of the current start: a table for people,
+ * CSV for machines, and `expect' checks that decide a script's exit status.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/params.h"
+
+static int rep_report(cmd_ctx *, int, char **);
+static int rep_expect(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_report_entry = {
+	"report", NULL, "report", 0, 1, "[--csv]",
+	"the metrics of the current start", rep_report
+};
+const cmd_entry cmd_expect_entry = {
+	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
+	"check a metric; a failure exits 1",
+	rep_expect
+};
+
+enum rep_op { OP_EQ, OP_NE, OP_LT, OP_LE, OP_GT, OP_GE };
+static const char *const rep_ops[] = { "==", "!=", "<", "<=", ">", ">=" };
+
+/* The quantity behind a metric's unit, so that `expect' can take the
+ * value in any unit of it; AS_QTY_NONE: only the unit itself. */
+static as_quantity
+rep_quantity(const char *unit)
+{
+	static const struct { const char *unit; as_quantity q; } map[] = {
+		{ "s", AS_QTY_TIME }, { "kg", AS_QTY_MASS },
+		{ "bar", AS_QTY_PRESSURE }, { "m3", AS_QTY_VOLUME },
+		{ "rpm", AS_QTY_SPEED }, { "rev", AS_QTY_ANGLE },
+		{ "%", AS_QTY_FRACTION },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof map / sizeof map[0]; i++)
+		if (strcmp(unit, map[i].unit) == 0)
+			return map[i].q;
+	return AS_QTY_NONE;
+}
+
+/* The nearest metric name, for "did you mean". */
+static const char *
+rep_suggest(const char *name)
+{
+	const char *best = as_metric_name(0);
+	int i, d, bd = 1 << 30;
+
+	for (i = 0; i < as_metric_count(); i++) {
+		d = cmd_edit_distance(name, as_metric_name(i));
+		if (d < bd) {
+			bd = d;
+			best = as_metric_name(i);
+		}
+	}
+	return best;
+}
+
+static int
+rep_need_start(cmd_ctx *ctx)
+{
+	if (ctx->sim != NULL)
+		return CMD_OK;
+	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
+}
+
+static void
+rep_csv_field(cmd_ctx *ctx, const char *s)
+{
+	if (strpbrk(s, ",\"\n") == NULL) {
+		ctx_printf(ctx, "%s", s);
+		return;
+	}
+	ctx_printf(ctx, "\"");
+	for (; *s != '\0'; s++) {
+		if (*s == '"')
+			ctx_printf(ctx, "\"");
+		ctx_printf(ctx, "%c", *s);
+	}
+	ctx_printf(ctx, "\"");
+}
+
+static int
+rep_report(cmd_ctx *ctx, int argc, char **argv)
+{
+	int csv = argc > 1, i, n = as_metric_count(), w = 0, st, kind;
+	const as_metrics *m;
+	const char *text;
+	char num[64];
+	double v;
+
+	if (csv && strcmp(argv[1], "--csv") != 0)
+		return cmd_usage(ctx, &cmd_report_entry);
+	if ((st = rep_need_start(ctx)) != CMD_OK)
+		return st;
+	m = as_sim_metrics(ctx->sim);
+	for (i = 0; i < n; i++) {
+		int l = (int)strlen(as_metric_name(i));
+
+		w = l > w ? l : w;
+		if (csv)
+			ctx_printf(ctx, "%s%s", i ? "," : "", as_metric_name(i));
+	}
+	if (csv)
+		ctx_printf(ctx, "\n");
+	for (i = 0; i < n; i++) {
+		text = NULL;
+		v = NAN;
+		kind = as_metric_get(m, as_metric_name(i), &v, &text);
+		if (kind == 2)
+			snprintf(num, sizeof num, "%s",
+			         text != NULL && *text ? text : "-");
+		else if (isnan(v))
+			snprintf(num, sizeof num, csv ? "" : "-");
+		else
+			snprintf(num, sizeof num, "%.6g", v);
+		if (csv) {
+			ctx_printf(ctx, "%s", i ? "," : "");
+			rep_csv_field(ctx, kind == 2 && text != NULL ? text : num);
+		} else {
+			ctx_printf(ctx, "%-*s  %s%s%s\n", w, as_metric_name(i), num,
+			           kind == 1 && !isnan(v) && *as_metric_unit(i) ?
+			           " " : "", kind == 1 && !isnan(v) ?
+			           as_metric_unit(i) : "");
+		}
+	}
+	if (csv)
+		ctx_printf(ctx, "\n");
+	return CMD_OK;
+}
+
+/*
+ * The expected value is brought to the metric's own unit: a bare number is
+ * already in it, and another unit of the same quantity goes through SI
+ * ("400 psi" for a bar metric).  Returns CMD_OK and *out, or reports.
+ */
+static int
+rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
+                    double *out)
+{
+	char text[256], err[256], *end;
+	const char *given;
+	as_quantity q = rep_quantity(unit);
+	double v = strtod(argv[3], &end), si;
+
+	if (end == argv[3])
+		return ctx_error(ctx, "expect: '%s' is not a number", argv[3]);
+	given = *end != '\0' ? end : argc > 4 ? argv[4] : "";
+	if (*end != '\0' && argc > 4)
+		return cmd_usage(ctx, &cmd_expect_entry);
+	if (*given == '\0' || strcmp(given, unit) == 0) {
+		*out = v;
+		return CMD_OK;
+	}
+	if (q == AS_QTY_NONE)
+		return ctx_error(ctx, "expect: %s is in '%s', not '%s'", argv[1],
+		                 *unit ? unit : "no unit", given);
+	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
+	    as_unit_parse(q, unit, text, &si, err, sizeof err) != 0)
+		return ctx_error(ctx, "expect: %s", err);
+	if (as_unit_from_si(q, unit, si, out) != 0)
+		return ctx_error(ctx, "expect: cannot convert to %s", unit);
+	return CMD_OK;
+}
+
+static int
+rep_compare(int op, double a, double b)
+{
+	switch (op) {
+	case OP_EQ: return a == b;
+	case OP_NE: return a != b;
+	case OP_LT: return a < b;
+	case OP_LE: return a <= b;
+	case OP_GT: return a > b;
+	default:    return a >= b;
+	}
+}
+
+static int
+rep_expect(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *name = argv[1], *text = NULL, *unit;
+	char said[512], want[256];
+	int op, i, kind, st;
+	double v = NAN, expected;
+
+	for (op = -1, i = 0; i < 6; i++)
+		if (strcmp(argv[2], rep_ops[i]) == 0)
+			op = i;
+	if (op < 0)
+		return ctx_error(ctx, "expect: unknown operator '%s'; use one "
+		                 "of == != < <= > >=", argv[2]);
+	for (unit = NULL, i = 0; i < as_metric_count(); i++)
+		if (strcmp(as_metric_name(i), name) == 0)
+			unit = as_metric_unit(i);
+	if (unit == NULL)
+		return ctx_error(ctx, "unknown metric '%s'; did you mean '%s'?",
+		                 name, rep_suggest(name));
+	if ((st = rep_need_start(ctx)) != CMD_OK)
+		return st;
+	kind = as_metric_get(as_sim_metrics(ctx->sim), name, &v, &text);
+	if (kind == 0)
+		return ctx_error(ctx, "unknown metric '%s'", name);
+	cmd_join(argc, argv, 1, said, sizeof said);
+	if (kind == 2) {
+		if (op != OP_EQ && op != OP_NE)
+			return ctx_error(ctx, "expect: %s is a word; compare "
+			                 "it with == or !=", name);
+		cmd_join(argc, argv, 3, want, sizeof want);
+		if (text == NULL)
+			text = "";
+		if ((strcmp(text, want) == 0) == (op == OP_EQ))
+			return CMD_OK;
+		return ctx_fail(ctx, "expect failed: %s (actual %s)", said,
+		                *text ? text : "-");
+	}
+	if ((st = rep_expected_number(ctx, argc, argv, unit, &expected)) !=
+	    CMD_OK)
+		return st;
+	if (isnan(v))
+		return ctx_fail(ctx, "expect failed: %s (%s not reached)", said,
+		                name);
+	if (rep_compare(op, v, expected))
+		return CMD_OK;
+	return ctx_fail(ctx, "expect failed: %s (actual %.6g%s%s)", said, v,
+	                *unit ? " " : "", unit);
+}

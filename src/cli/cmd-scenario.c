@@ -1,0 +1,209 @@
+/*
+ * cmd-scenario.c - the scenario commands: load a configuration, set one
+ * parameter with its unit, show values against their defaults and ranges,
+ * and list parameter names.  All of them read the one parameter table.
+ */
+#include "cli/cmd.h"
+
+#include <fnmatch.h>
+#include <math.h>
+#include <string.h>
+
+#include "airstart/params.h"
+
+static int scn_load(cmd_ctx *, int, char **);
+static int scn_set(cmd_ctx *, int, char **);
+static int scn_show(cmd_ctx *, int, char **);
+static int scn_params(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_load_entry = {
+	"load", NULL, "scenario", 1, 1, "FILE",
+	"load a scenario file (INI)", scn_load
+};
+const cmd_entry cmd_set_entry = {
+	"set", NULL, "scenario", 2, 3, "NAME VALUE [UNIT]",
+	"set a parameter: set tank.pressure 24.9 bar", scn_set
+};
+const cmd_entry cmd_show_entry = {
+	"show", NULL, "scenario", 0, 1, "[NAME|SECTION|changed]",
+	"values with their default, range and help", scn_show
+};
+const cmd_entry cmd_params_entry = {
+	"params", NULL, "scenario", 0, 1, "[PATTERN]",
+	"parameter names matching a text or glob",
+	scn_params
+};
+
+/* Widest parameter name, so columns line up the same in every listing. */
+static int
+scn_name_width(void)
+{
+	int i, w = 0, n;
+
+	for (i = 0; i < as_param_count(); i++) {
+		n = (int)strlen(as_param_at(i)->name);
+		if (n > w)
+			w = n;
+	}
+	return w;
+}
+
+/* An SI number of pi's quantity in its display unit, with the unit when
+ * with_unit is set. */
+static void
+scn_format_si(const as_param_info *pi, double si, int with_unit, char *buf,
+              size_t len)
+{
+	double v = si;
+	int u = with_unit && pi->unit != NULL && pi->unit[0] != '\0';
+
+	if (pi->qty == AS_QTY_CHOICE || pi->qty == AS_QTY_FILE) {
+		snprintf(buf, len, "%s", pi->def_text ? pi->def_text : "-");
+		return;
+	}
+	if (isinf(si)) {
+		snprintf(buf, len, "%s", si > 0 ? "inf" : "-inf");
+		return;
+	}
+	if (pi->unit != NULL && pi->unit[0] != '\0' &&
+	    as_unit_from_si(pi->qty, pi->unit, si, &v) != 0)
+		v = si;
+	snprintf(buf, len, "%.6g%s%s", v, u ? " " : "", u ? pi->unit : "");
+}
+
+static void
+scn_range(const as_param_info *pi, char *buf, size_t len)
+{
+	char lo[48], hi[48];
+	size_t used = 0;
+	int i;
+
+	if (pi->qty == AS_QTY_FILE) {
+		snprintf(buf, len, "a CSV file");
+		return;
+	}
+	if (pi->qty == AS_QTY_CHOICE && pi->choices != NULL) {
+		buf[0] = '\0';
+		for (i = 0; pi->choices[i] != NULL && used + 1 < len; i++)
+			used += (size_t)snprintf(buf + used, len - used, "%s%s",
+			                         i ? "|" : "", pi->choices[i]);
+		return;
+	}
+	scn_format_si(pi, pi->min, 0, lo, sizeof lo);
+	scn_format_si(pi, pi->max, 1, hi, sizeof hi);
+	snprintf(buf, len, "%s .. %s", lo, hi);
+}
+
+static void
+scn_show_one(cmd_ctx *ctx, const as_param_info *pi, int width)
+{
+	char val[640], def[640], range[160];
+
+	if (as_scenario_format(ctx->sc, pi->name, val, sizeof val) != 0)
+		snprintf(val, sizeof val, "?");
+	scn_format_si(pi, pi->def, 1, def, sizeof def);
+	scn_range(pi, range, sizeof range);
+	ctx_printf(ctx, "%-*s  %-14s default %-14s range %-26s %s\n", width,
+	           pi->name, val, def, range, pi->help);
+}
+
+static int
+scn_load(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[512];
+	as_scenario *sc;
+
+	(void)argc;
+	sc = as_scenario_load(argv[1], err, sizeof err);
+	if (sc == NULL)
+		return ctx_error(ctx, "%s", err);
+	ctx_set_scenario(ctx, sc);
+	ctx_info(ctx, "loaded scenario %s from %s\n", as_scenario_name(sc),
+	         argv[1]);
+	return CMD_OK;
+}
+
+/*
+ * The change is made on a copy that replaces the scenario only when it
+ * succeeded, so a failed set (bad unit, out of range, a catalogue file that
+ * does not load) leaves every value as it was.
+ */
+static int
+scn_set(cmd_ctx *ctx, int argc, char **argv)
+{
+	const as_param_info *pi = as_param_find(argv[1]);
+	char value[1024], err[512];
+	as_scenario *copy;
+
+	if (pi == NULL)
+		return ctx_error(ctx, "unknown parameter '%s'; did you mean "
+		                 "'%s'?", argv[1], as_param_suggest(argv[1]));
+	if (cmd_join(argc, argv, 2, value, sizeof value) != 0)
+		return ctx_error(ctx, "value too long");
+	copy = as_scenario_dup(ctx->sc);
+	if (copy == NULL)
+		return ctx_error(ctx, "out of memory");
+	if (as_scenario_set(copy, pi->name, value, err, sizeof err) != 0) {
+		as_scenario_free(copy);
+		return ctx_error(ctx, "%s", err);
+	}
+	ctx_set_scenario(ctx, copy);
+	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->ended)
+		ctx_info(ctx, "note: %s applies from the next start\n",
+		         pi->name);
+	return CMD_OK;
+}
+
+static int
+scn_show(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *what = argc > 1 ? argv[1] : NULL;
+	const as_param_info *pi;
+	int i, width = scn_name_width(), shown = 0;
+	size_t wl = what != NULL ? strlen(what) : 0;
+
+	if (what != NULL && strcmp(what, "changed") != 0 &&
+	    (pi = as_param_find(what)) != NULL) {
+		scn_show_one(ctx, pi, width);
+		return CMD_OK;
+	}
+	for (i = 0; i < as_param_count(); i++) {
+		pi = as_param_at(i);
+		if (what == NULL)
+			;
+		else if (strcmp(what, "changed") == 0) {
+			if (!as_scenario_changed(ctx->sc, pi->name))
+				continue;
+		} else if (strncmp(pi->name, what, wl) != 0 ||
+		           pi->name[wl] != '.')
+			continue;
+		scn_show_one(ctx, pi, width);
+		shown++;
+	}
+	if (shown == 0 && what != NULL && strcmp(what, "changed") != 0)
+		return ctx_error(ctx, "no parameter or section '%s'; did you "
+		                 "mean '%s'?", what, as_param_suggest(what));
+	return CMD_OK;
+}
+
+static int
+scn_params(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *pat = argc > 1 ? argv[1] : NULL;
+	int glob = pat != NULL && strpbrk(pat, "*?[") != NULL;
+	int i, width = scn_name_width(), shown = 0;
+
+	for (i = 0; i < as_param_count(); i++) {
+		const as_param_info *pi = as_param_at(i);
+
+		if (pat != NULL && (glob ? fnmatch(pat, pi->name, 0) != 0 :
+		                    strstr(pi->name, pat) == NULL))
+			continue;
+		ctx_printf(ctx, "%-*s  %-8s %s\n", width, pi->name,
+		           pi->unit != NULL ? pi->unit : "", pi->help);
+		shown++;
+	}
+	if (shown == 0)
+		return ctx_error(ctx, "no parameter matches '%s'", pat);
+	return CMD_OK;
+}

@@ -1,0 +1,228 @@
+/*
+ * cmd-sequence.c - the start sequence from the operator's side: press
+ * start, let the simulation run (by time, revolutions or to an event),
+ * stop, and read the gauges and the event log.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/params.h"
+
+static int seq_start(cmd_ctx *, int, char **);
+static int seq_run(cmd_ctx *, int, char **);
+static int seq_stop(cmd_ctx *, int, char **);
+static int seq_status(cmd_ctx *, int, char **);
+static int seq_events(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_start_entry = {
+	"start", NULL, "sequence", 0, 0, "",
+	"press the start button (a fresh start)", seq_start
+};
+const cmd_entry cmd_run_entry = {
+	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
+	"run to the outcome, for a time, to an event", seq_run
+};
+const cmd_entry cmd_stop_entry = {
+	"stop", "abort", "sequence", 0, 0, "",
+	"operator stop: valve closed, fuel cut", seq_stop
+};
+const cmd_entry cmd_status_entry = {
+	"status", NULL, "sequence", 0, 0, "",
+	"one line of gauges and the sequence state", seq_status
+};
+const cmd_entry cmd_events_entry = {
+	"events", NULL, "sequence", 0, 0, "",
+	"every event of the current start", seq_events
+};
+
+#define RPM_PER_RAD_S (30.0 / 3.14159265358979323846)
+
+static void
+seq_print_event(cmd_ctx *ctx, const as_event *ev)
+{
+	if (ev->text[0] != '\0')
+		ctx_printf(ctx, "%8.3f s  %-14s  %s\n", ev->t,
+		           as_event_name(ev->kind), ev->text);
+	else
+		ctx_printf(ctx, "%8.3f s  %s\n", ev->t, as_event_name(ev->kind));
+}
+
+/* The events since the last call, so the operator sees each one once. */
+static void
+seq_print_new_events(cmd_ctx *ctx)
+{
+	int n = as_sim_event_count(ctx->sim);
+
+	for (; ctx->events_shown < n; ctx->events_shown++)
+		if (!ctx->quiet)
+			seq_print_event(ctx, as_sim_event_at(ctx->sim,
+			                                     ctx->events_shown));
+}
+
+static int
+seq_ended(const as_sim *sim)
+{
+	as_seq_state st = as_sim_state(sim);
+
+	return as_sim_metrics(sim)->ended || st == AS_SEQ_FAILED ||
+	       st == AS_SEQ_STOPPED;
+}
+
+static int
+seq_need_start(cmd_ctx *ctx)
+{
+	if (ctx->sim != NULL)
+		return CMD_OK;
+	return ctx_error(ctx, "no start yet; use 'start' first");
+}
+
+/*
+ * Every press of the button after an ended start begins again from rest
+ * with the scenario as it is now; the trace is attached before the press
+ * so that it sees the very first instant.
+ */
+static int
+seq_start(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[256];
+	as_sim *sim;
+
+	(void)argc;
+	(void)argv;
+	if (ctx->sim != NULL && !seq_ended(ctx->sim))
+		return ctx_error(ctx, "a start is already under way (%s); "
+		                 "'stop' it or 'run' to its outcome",
+		                 as_seq_state_name(as_sim_state(ctx->sim)));
+	sim = as_sim_new(ctx->sc, err, sizeof err);
+	if (sim == NULL)
+		return ctx_error(ctx, "%s", err);
+	trace_attach(ctx, sim);
+	if (as_sim_start(sim, err, sizeof err) != 0) {
+		as_sim_free(sim);
+		return ctx_error(ctx, "%s", err);
+	}
+	ctx_set_sim(ctx, sim);
+	seq_print_new_events(ctx);
+	return CMD_OK;
+}
+
+/* "2.5 s", "300ms", "3 rev", "1.5" (seconds) into a run request. */
+static int
+seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
+                 double *amount)
+{
+	char text[256], err[256];
+	const char *unit;
+	char *end;
+	double v = strtod(argv[1], &end);
+
+	unit = *end != '\0' ? end : argc > 2 ? argv[2] : "";
+	if (end != argv[1] && (strcmp(unit, "rev") == 0 ||
+	    strcmp(unit, "revs") == 0 || strcmp(unit, "revolutions") == 0)) {
+		*kind = AS_RUN_REVS;
+	} else {
+		cmd_join(argc, argv, 1, text, sizeof text);
+		if (as_unit_parse(AS_QTY_TIME, "s", text, &v, err,
+		                  sizeof err) != 0)
+			return ctx_error(ctx, "run: '%s': expected a time "
+			                 "(2.5 s, 300 ms) or revolutions (3 rev)",
+			                 text);
+		*kind = AS_RUN_TIME;
+	}
+	if (!(v > 0) || !isfinite(v))
+		return ctx_error(ctx, "run: the amount must be positive");
+	*amount = v;
+	return CMD_OK;
+}
+
+static int
+seq_run(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_run_kind kind = AS_RUN_OUTCOME;
+	double amount = 0.0;
+	int until = AS_EV_SUCCESS, st;
+	char err[256] = "";
+	as_status rs;
+
+	if (argc > 1 && strcmp(argv[1], "until") == 0) {
+		if (argc != 3)
+			return cmd_usage(ctx, &cmd_run_entry);
+		until = as_event_parse(argv[2]);
+		if (until < 0)
+			return ctx_error(ctx, "unknown event '%s'; see 'help "
+			                 "run' or man airstart, EVENTS", argv[2]);
+		kind = AS_RUN_EVENT;
+	} else if (argc > 1) {
+		st = seq_parse_amount(ctx, argc, argv, &kind, &amount);
+		if (st != CMD_OK)
+			return st;
+	}
+	if ((st = seq_need_start(ctx)) != CMD_OK)
+		return st;
+	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
+	                sizeof err);
+	seq_print_new_events(ctx);
+	if (rs == AS_OK || rs == AS_STOPPED)
+		return CMD_OK;
+	return ctx_error(ctx, "%s", err[0] != '\0' ? err : "run failed");
+}
+
+static int
+seq_stop(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[256];
+	int st;
+
+	(void)argc;
+	(void)argv;
+	if ((st = seq_need_start(ctx)) != CMD_OK)
+		return st;
+	if (as_sim_stop(ctx->sim, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	seq_print_new_events(ctx);
+	return CMD_OK;
+}
+
+/* Before the first start the gauges read the scenario's initial state. */
+static int
+seq_status(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_sim *tmp = NULL;
+	as_sample s;
+	char err[256];
+
+	(void)argc;
+	(void)argv;
+	if (ctx->sim == NULL) {
+		tmp = as_sim_new(ctx->sc, err, sizeof err);
+		if (tmp == NULL)
+			return ctx_error(ctx, "%s", err);
+	}
+	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
+	as_sim_free(tmp);
+	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
+	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
+	           "purge %.0f %%  gas %.1f %%LEL  %s\n",
+	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
+	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
+	           s.gas_lel * 100.0, as_seq_state_name(s.state));
+	return CMD_OK;
+}
+
+static int
+seq_events(cmd_ctx *ctx, int argc, char **argv)
+{
+	int i, n, st;
+
+	(void)argc;
+	(void)argv;
+	if ((st = seq_need_start(ctx)) != CMD_OK)
+		return st;
+	n = as_sim_event_count(ctx->sim);
+	for (i = 0; i < n; i++)
+		seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
+	return CMD_OK;
+}

@@ -1,0 +1,125 @@
+/*
+ * cmd-trace.c - streaming the gauges of every start to a CSV file at a
+ * fixed interval of simulated time, in the units its header names.
+ */
+#include "cli/cmd.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+#include "airstart/params.h"
+
+static int trc_trace(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_trace_entry = {
+	"trace", NULL, "report", 1, 3, "FILE.csv [INTERVAL] | off",
+	"stream the gauges to CSV (every 10 ms)",
+	trc_trace
+};
+
+#define TRC_PI 3.14159265358979323846
+
+static const char trc_header[] =
+	"t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,"
+	"t_tank_K,valve,rack,tq_starter_Nm,tq_piston_Nm,tq_friction_Nm,"
+	"tq_load_Nm,air_flow_kg_s,air_used_kg,purge_pct,purge_revs,"
+	"gas_lel_pct,state\n";
+
+/*
+ * Called by the engine between integrator steps; it cannot report, so a
+ * failed write is remembered and reported when the file is closed.
+ */
+static void
+trc_row(void *ud, const as_sample *s)
+{
+	cmd_ctx *ctx = ud;
+	FILE *fp = ctx->trace.fp;
+
+	if (fp == NULL)
+		return;
+	if (fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+	            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n",
+	            s->t, s->crank_angle * 180.0 / TRC_PI,
+	            s->speed * 30.0 / TRC_PI, s->p_tank / 1e5, s->p_pipe / 1e5,
+	            s->p_starter / 1e5, s->t_tank, s->valve * 100.0, s->rack,
+	            s->tq_starter, s->tq_piston, s->tq_friction, s->tq_load,
+	            s->air_flow, s->air_used, s->purge * 100.0, s->purge_revs,
+	            s->gas_lel * 100.0, as_seq_state_name(s->state)) < 0)
+		ctx->trace.write_failed = 1;
+}
+
+void
+trace_attach(cmd_ctx *ctx, as_sim *sim)
+{
+	if (ctx->trace.fp != NULL)
+		as_sim_set_trace(sim, trc_row, ctx, ctx->trace.dt);
+	else
+		as_sim_set_trace(sim, NULL, NULL, 0.0);
+}
+
+int
+trace_close(cmd_ctx *ctx)
+{
+	ctx_trace *t = &ctx->trace;
+	int failed;
+
+	if (t->fp == NULL)
+		return CMD_OK;
+	if (ctx->sim != NULL)
+		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
+	failed = t->write_failed || ferror(t->fp);
+	if (fclose(t->fp) != 0)
+		failed = 1;
+	t->fp = NULL;
+	t->write_failed = 0;
+	if (failed)
+		return ctx_error(ctx, "trace %s: write failed; the file is "
+		                 "incomplete", t->path);
+	return CMD_OK;
+}
+
+/*
+ * The new file is opened before the old one is closed, so that a path that
+ * cannot be written leaves the running trace as it was.
+ */
+static int
+trc_trace(cmd_ctx *ctx, int argc, char **argv)
+{
+	char text[256], err[256];
+	double dt = 0.01;
+	FILE *fp;
+	int st;
+
+	if (strcmp(argv[1], "off") == 0) {
+		if (argc > 2)
+			return cmd_usage(ctx, &cmd_trace_entry);
+		return trace_close(ctx);
+	}
+	if (argc > 2) {
+		cmd_join(argc, argv, 2, text, sizeof text);
+		if (as_unit_parse(AS_QTY_TIME, "s", text, &dt, err,
+		                  sizeof err) != 0)
+			return ctx_error(ctx, "trace: interval '%s': expected a "
+			                 "time such as 10 ms", text);
+		if (!(dt > 0) || !isfinite(dt))
+			return ctx_error(ctx, "trace: the interval must be "
+			                 "positive");
+	}
+	if (strlen(argv[1]) >= sizeof ctx->trace.path)
+		return ctx_error(ctx, "trace: file name too long");
+	fp = fopen(argv[1], "w");
+	if (fp == NULL)
+		return ctx_error(ctx, "trace: cannot open %s: %s", argv[1],
+		                 strerror(errno));
+	/* A loss in the old file is reported; the new trace still starts. */
+	st = trace_close(ctx);
+	ctx->trace.fp = fp;
+	ctx->trace.dt = dt;
+	ctx->trace.write_failed = fputs(trc_header, fp) < 0;
+	snprintf(ctx->trace.path, sizeof ctx->trace.path, "%s", argv[1]);
+	if (ctx->sim != NULL)
+		trace_attach(ctx, ctx->sim);
+	ctx_info(ctx, "tracing to %s every %g s\n", argv[1], dt);
+	return st;
+}

@@ -1,0 +1,210 @@
+/*
+ * cmd.c - the command table, name resolution (alias, unique prefix, "did
+ * you mean") and the single arity check, so that no command counts its own
+ * arguments.
+ */
+#include "cli/cmd.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static int cmd_prefix_of(const char *prefix, const char *word);
+static const char *cmd_suggest(const char *name, int *dist);
+
+/* In `help' order: groups appear in the order of their first command. */
+static const cmd_entry *const cmd_table[] = {
+	&cmd_load_entry,
+	&cmd_set_entry,
+	&cmd_show_entry,
+	&cmd_params_entry,
+	&cmd_start_entry,
+	&cmd_run_entry,
+	&cmd_stop_entry,
+	&cmd_status_entry,
+	&cmd_events_entry,
+	&cmd_report_entry,
+	&cmd_expect_entry,
+	&cmd_trace_entry,
+	&cmd_echo_entry,
+	&cmd_source_entry,
+	&cmd_help_entry,
+	&cmd_version_entry,
+	&cmd_quit_entry,
+};
+
+#define CMD_N ((int)(sizeof cmd_table / sizeof cmd_table[0]))
+
+static int
+cmd_prefix_of(const char *prefix, const char *word)
+{
+	return word != NULL && strncmp(prefix, word, strlen(prefix)) == 0;
+}
+
+/* The nearest name or alias; *dist receives its edit distance. */
+static const char *
+cmd_suggest(const char *name, int *dist)
+{
+	const char *best = NULL;
+	int i, d;
+
+	*dist = 1 << 30;
+	for (i = 0; i < CMD_N; i++) {
+		d = cmd_edit_distance(name, cmd_table[i]->name);
+		if (d < *dist) {
+			*dist = d;
+			best = cmd_table[i]->name;
+		}
+		if (cmd_table[i]->alias == NULL)
+			continue;
+		d = cmd_edit_distance(name, cmd_table[i]->alias);
+		if (d < *dist) {
+			*dist = d;
+			best = cmd_table[i]->alias;
+		}
+	}
+	return best;
+}
+
+int
+cmd_count(void)
+{
+	return CMD_N;
+}
+
+const cmd_entry *
+cmd_at(int i)
+{
+	return i >= 0 && i < CMD_N ? cmd_table[i] : NULL;
+}
+
+int
+cmd_edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b), i, j;
+	int *d, r;
+
+	if (la > 256 || lb > 256)
+		return (int)(la > lb ? la : lb);
+	d = malloc((la + 1) * (lb + 1) * sizeof *d);
+	if (d == NULL)
+		return (int)(la > lb ? la : lb);
+#define D(x, y) d[(x) * (lb + 1) + (y)]
+	for (i = 0; i <= la; i++)
+		D(i, 0) = (int)i;
+	for (j = 0; j <= lb; j++)
+		D(0, j) = (int)j;
+	for (i = 1; i <= la; i++) {
+		for (j = 1; j <= lb; j++) {
+			int cost = a[i - 1] != b[j - 1];
+			int v = D(i - 1, j) + 1;
+
+			if (D(i, j - 1) + 1 < v)
+				v = D(i, j - 1) + 1;
+			if (D(i - 1, j - 1) + cost < v)
+				v = D(i - 1, j - 1) + cost;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
+			    a[i - 2] == b[j - 1] && D(i - 2, j - 2) + 1 < v)
+				v = D(i - 2, j - 2) + 1;
+			D(i, j) = v;
+		}
+	}
+	r = D(la, lb);
+#undef D
+	free(d);
+	return r;
+}
+
+int
+cmd_join(int argc, char **argv, int from, char *buf, size_t len)
+{
+	size_t used = 0, n;
+	int i;
+
+	if (len == 0)
+		return -1;
+	buf[0] = '\0';
+	for (i = from; i < argc; i++) {
+		n = strlen(argv[i]) + (i > from);
+		if (used + n >= len)
+			return -1;
+		if (i > from)
+			buf[used++] = ' ';
+		strcpy(buf + used, argv[i]);
+		used += strlen(argv[i]);
+	}
+	return 0;
+}
+
+/*
+ * An exact name or alias always wins, so that adding a command never
+ * breaks a script that spells a name out; otherwise a prefix must pick a
+ * single command.  A suggestion is offered only when it is close enough to
+ * be a likely typo rather than a different word.
+ */
+const cmd_entry *
+cmd_find(cmd_ctx *ctx, const char *name)
+{
+	const cmd_entry *hit = NULL;
+	char list[256] = "";
+	int i, nhit = 0, dist;
+	const char *sug;
+
+	for (i = 0; i < CMD_N; i++) {
+		const cmd_entry *ce = cmd_table[i];
+
+		if (strcmp(name, ce->name) == 0 ||
+		    (ce->alias != NULL && strcmp(name, ce->alias) == 0))
+			return ce;
+	}
+	for (i = 0; *name != '\0' && i < CMD_N; i++) {
+		const cmd_entry *ce = cmd_table[i];
+
+		if (!cmd_prefix_of(name, ce->name) &&
+		    !cmd_prefix_of(name, ce->alias))
+			continue;
+		hit = ce;
+		nhit++;
+		if (strlen(list) + strlen(ce->name) + 3 < sizeof list) {
+			if (list[0] != '\0')
+				strcat(list, ", ");
+			strcat(list, ce->name);
+		}
+	}
+	if (nhit == 1)
+		return hit;
+	if (nhit > 1) {
+		ctx_error(ctx, "ambiguous command '%s': %s", name, list);
+		return NULL;
+	}
+	sug = cmd_suggest(name, &dist);
+	if (sug != NULL && dist <= (strlen(name) <= 4 ? 1 : 2))
+		ctx_error(ctx, "unknown command '%s'; did you mean '%s'?",
+		          name, sug);
+	else
+		ctx_error(ctx, "unknown command '%s'; type 'help' for a list",
+		          name);
+	return NULL;
+}
+
+int
+cmd_usage(cmd_ctx *ctx, const cmd_entry *ce)
+{
+	return ctx_error(ctx, "usage: %s%s%s", ce->name,
+	                 ce->args[0] != '\0' ? " " : "", ce->args);
+}
+
+int
+cmd_execute(cmd_ctx *ctx, int argc, char **argv)
+{
+	const cmd_entry *ce;
+	int nargs = argc - 1;
+
+	if (argc < 1)
+		return CMD_OK;
+	ce = cmd_find(ctx, argv[0]);
+	if (ce == NULL)
+		return CMD_ERROR;
+	if (nargs < ce->min_args || (ce->max_args >= 0 && nargs > ce->max_args))
+		return cmd_usage(ctx, ce);
+	return ce->exec(ctx, argc, argv);
+}

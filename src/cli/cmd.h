@@ -1,0 +1,59 @@
+/*
+ * cmd.h - the command table: every command of the language with its name,
+ * alias, arity, usage and one-line help, and the one place that resolves a
+ * typed name and checks argument counts.
+ *
+ * Each command family lives in its own cmd-<family>.c and exports one const
+ * cmd_entry per command; cmd.c lists them.  Help, completion and the man
+ * page's command list all read this table.
+ */
+#ifndef AS_CLI_CMD_H
+#define AS_CLI_CMD_H
+
+#include "cli/ctx.h"
+
+/* argv[0] is the command name as typed; argc counts it.  Returns an
+ * enum cmd_status; on CMD_ERROR the command changed nothing. */
+typedef int (*cmd_exec_fn)(cmd_ctx *ctx, int argc, char **argv);
+
+typedef struct cmd_entry {
+	const char *name;
+	const char *alias;      /* NULL or a second name kept for scripts */
+	const char *group;      /* heading in `help' */
+	int min_args, max_args; /* not counting the name; max -1: no limit */
+	const char *args;       /* usage after the name: "FILE [INTERVAL]" */
+	const char *help;       /* one line, lower case, no full stop */
+	cmd_exec_fn exec;
+} cmd_entry;
+
+extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,
+	cmd_params_entry;
+extern const cmd_entry cmd_start_entry, cmd_run_entry, cmd_stop_entry,
+	cmd_status_entry, cmd_events_entry;
+extern const cmd_entry cmd_report_entry, cmd_expect_entry;
+extern const cmd_entry cmd_trace_entry;
+extern const cmd_entry cmd_echo_entry, cmd_help_entry, cmd_version_entry,
+	cmd_quit_entry, cmd_source_entry;
+
+int cmd_count(void);
+const cmd_entry *cmd_at(int i);
+
+/* Resolve a name: exact name or alias, else a unique prefix.  Reports an
+ * unknown (with a suggestion) or ambiguous name and returns NULL. */
+const cmd_entry *cmd_find(cmd_ctx *ctx, const char *name);
+
+/* Resolve argv[0], check the argument count and run the command. */
+int cmd_execute(cmd_ctx *ctx, int argc, char **argv);
+
+/* Report `usage: NAME ARGS' for ce; returns CMD_ERROR. */
+int cmd_usage(cmd_ctx *ctx, const cmd_entry *ce);
+
+/* Edit distance with transpositions (optimal string alignment), for
+ * "did you mean" suggestions; the C strings are compared bytewise. */
+int cmd_edit_distance(const char *a, const char *b);
+
+/* Join argv[from..argc-1] with single spaces into buf; -1 when it does not
+ * fit (buf then holds a truncated copy). */
+int cmd_join(int argc, char **argv, int from, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,93 @@
+/*
+ * ctx.h - the command context: everything one command needs to run, and the
+ * one place that decides where its output and errors go.
+ *
+ * A script, the REPL and (later) the dashboard or a socket each fill a
+ * cmd_ctx their way; commands only ever see the context, so the command
+ * language runs on any channel.  Nothing here is global: two contexts can
+ * live side by side.
+ */
+#ifndef AS_CLI_CTX_H
+#define AS_CLI_CTX_H
+
+#include <stdio.h>
+#include "airstart/scenario.h"
+#include "airstart/sim.h"
+
+#if defined(__GNUC__) || defined(__clang__)
+#define CTX_PRINTFLIKE(f, a) __attribute__((format(printf, f, a)))
+#else
+#define CTX_PRINTFLIKE(f, a)
+#endif
+
+/* Result of a command, and exit status of a script: the worst one wins. */
+enum cmd_status {
+	CMD_OK = 0,     /* done, every expectation held */
+	CMD_FAIL = 1,   /* an `expect' did not hold */
+	CMD_ERROR = 2   /* usage or input error, or the command failed */
+};
+
+/* What a script does after a command that did not return CMD_OK. */
+enum ctx_onerror {
+	CTX_ONERROR_STOP = 0,  /* stop at the first failure (default) */
+	CTX_ONERROR_CONTINUE   /* keep going (-k) */
+};
+
+/* An open trace file (cmd-trace.c); applies to the current and next starts. */
+typedef struct ctx_trace {
+	FILE *fp;               /* NULL: tracing off */
+	char path[512];
+	double dt;              /* s between rows */
+	int write_failed;       /* a row could not be written */
+} ctx_trace;
+
+typedef struct cmd_ctx {
+	as_scenario *sc;        /* current scenario, owned; never NULL */
+	as_sim *sim;            /* current start, owned; NULL before the first */
+	int events_shown;       /* events of sim already printed by `run' */
+
+	FILE *out;              /* command output */
+	FILE *err;              /* error messages */
+	const char *source;     /* script name for messages; NULL: typed at
+	                           the prompt, errors read `error: msg' */
+	long line;              /* line in source, 1-based */
+	int interactive;        /* a person at a terminal reads the output */
+	int quiet;              /* -q: no banner, no progress lines */
+	int onerror;            /* enum ctx_onerror */
+	int depth;              /* nesting of `source' */
+	int quit;               /* `quit' was run: stop reading everything */
+	int status;             /* worst enum cmd_status so far */
+
+	ctx_trace trace;
+} cmd_ctx;
+
+/* Take ownership of sc (not NULL). */
+void ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err);
+/* Free the scenario and simulation and close the trace file. */
+void ctx_free(cmd_ctx *ctx);
+
+/* Command output. */
+void ctx_printf(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
+/* Progress output, suppressed by -q. */
+void ctx_info(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
+/* An error: `FILE:LINE: msg' in a script, `error: msg' at a terminal.
+ * Returns CMD_ERROR so a command can `return ctx_error(...)'. */
+int ctx_error(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
+/* The same path for a failed expectation; returns CMD_FAIL. */
+int ctx_fail(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
+
+/* Make sim the current start (NULL allowed), freeing the previous one and
+ * attaching the trace file if one is open. */
+void ctx_set_sim(cmd_ctx *ctx, as_sim *sim);
+/* Replace the scenario (sc not NULL); the running start keeps its copy. */
+void ctx_set_scenario(cmd_ctx *ctx, as_scenario *sc);
+
+/* "c26-33l9 onoff READY 0.0s> " */
+void ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len);
+
+/* Trace file hooks, implemented in cmd-trace.c. */
+void trace_attach(cmd_ctx *ctx, as_sim *sim);
+/* Close the trace file; CMD_ERROR (reported) when rows were lost. */
+int trace_close(cmd_ctx *ctx);
+
+#endif

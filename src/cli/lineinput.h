@@ -1,0 +1,35 @@
+/*
+ * lineinput.h - the seam where command lines come in: a plain stream today
+ * (getc with a prompt on a terminal), libedit with history and completion
+ * in the REPL issue, behind the same three calls.
+ */
+#ifndef AS_CLI_LINEINPUT_H
+#define AS_CLI_LINEINPUT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* Longest line accepted, newline excluded; longer ones are refused whole. */
+#define LINEINPUT_MAX 65536
+
+enum lineinput_result {
+	LI_OK = 0,
+	LI_EOF = -1,      /* end of input, nothing read */
+	LI_TOOLONG = -2,  /* line longer than LINEINPUT_MAX, skipped */
+	LI_ERROR = -3     /* read error or out of memory */
+};
+
+typedef struct lineinput lineinput;
+
+/* Read from in (not closed by lineinput_free).  When prompt_out is not
+ * NULL each read first writes the prompt there.  NULL: out of memory. */
+lineinput *lineinput_new(FILE *in, FILE *prompt_out);
+void lineinput_free(lineinput *li);
+
+/* One line without its newline (or "\r\n") in *line, length *len (the line
+ * may hold NUL bytes: check *len); valid until the next call.  prompt may
+ * be NULL.  Returns an enum lineinput_result. */
+int lineinput_read(lineinput *li, const char *prompt, char **line,
+                   size_t *len);
+
+#endif

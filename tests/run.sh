@@ -1,0 +1,98 @@
+#!/bin/sh
+# The test suite: every unit-test binary in BUILD/tests, then every script
+# transcript in tests/scripts.  Usage: sh tests/run.sh BUILD
+#
+# A script test NAME.air comes with NAME.out (stdout, exact), optionally
+# NAME.err (stderr, exact; without it stderr must be empty), NAME.status
+# (exit status, default 0), NAME.args (extra options, shell words, placed
+# before -f) and NAME.stdin (fed to stdin; default /dev/null).  Each runs as
+#   airstart -q [ARGS] -f NAME.air
+# from inside tests/scripts with LC_ALL=C.  Prints one line per test and
+# ends with "N passed, N failed"; exits 1 when anything failed.
+
+build=${1:-build}
+top=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+case $build in
+/*) ;;
+*) build=$top/$build ;;
+esac
+airstart=$build/airstart
+passed=0
+failed=0
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-test.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT INT TERM
+
+# Unit tests: count cmocka's cases when it says how many, else the binary.
+for t in "$build"/tests/test_*; do
+	[ -x "$t" ] || continue
+	name=$(basename "$t")
+	"$t" >"$tmp/unit.out" 2>&1
+	rc=$?
+	p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
+	f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
+	p=${p:-0}
+	f=${f:-0}
+	if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
+		f=1
+	fi
+	if [ "$p" -eq 0 ] && [ "$f" -eq 0 ]; then
+		p=1
+	fi
+	passed=$((passed + p))
+	failed=$((failed + f))
+	if [ "$f" -eq 0 ]; then
+		echo "ok $name ($p)"
+	else
+		echo "FAIL $name ($f of $((p + f)) failed)"
+		sed 's/^/    /' "$tmp/unit.out"
+	fi
+done
+
+# Script tests.
+cd "$top/tests/scripts" || exit 2
+for air in *.air; do
+	[ -f "$air" ] || continue
+	name=${air%.air}
+	want_status=0
+	[ -f "$name.status" ] && want_status=$(cat "$name.status")
+	set --
+	[ -f "$name.args" ] && eval "set -- $(cat "$name.args")"
+	input=/dev/null
+	[ -f "$name.stdin" ] && input=$name.stdin
+	LC_ALL=C "$airstart" -q "$@" -f "$air" <"$input" \
+		>"$tmp/out" 2>"$tmp/err"
+	status=$?
+	ok=1
+	msg=""
+	if [ -f "$name.out" ]; then
+		diff -u "$name.out" "$tmp/out" >"$tmp/diff.out" || ok=0
+	else
+		ok=0
+		msg="$msg    missing $name.out
+"
+	fi
+	if [ -f "$name.err" ]; then
+		diff -u "$name.err" "$tmp/err" >"$tmp/diff.err" || ok=0
+	else
+		: >"$tmp/empty"
+		diff -u "$tmp/empty" "$tmp/err" >"$tmp/diff.err" || ok=0
+	fi
+	if [ "$status" != "$want_status" ]; then
+		ok=0
+		msg="$msg    exit status $status, expected $want_status
+"
+	fi
+	if [ $ok -eq 1 ]; then
+		echo "ok $name"
+		passed=$((passed + 1))
+	else
+		echo "FAIL $name"
+		printf '%s' "$msg"
+		cat "$tmp/diff.out" "$tmp/diff.err" 2>/dev/null | sed 's/^/    /'
+		failed=$((failed + 1))
+	fi
+	rm -f "$tmp/diff.out" "$tmp/diff.err"
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
