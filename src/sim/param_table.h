@@ -26,4 +26,11 @@ void param_format(const as_params *p, const as_param_info *pi,
 /* Format an SI number of pi's quantity in pi's display unit, no unit. */
 void param_format_si(const as_param_info *pi, double si, char *buf, size_t len);
 
+/* Text of the SI value si that param_set_text reads back as exactly si:
+ * the display unit's number when one converts back exactly ("499.3"),
+ * else the SI number with its unit ("2490001.123 Pa").  -1 for CHOICE and
+ * FILE parameters, which have no number. */
+int param_format_exact(const as_param_info *pi, double si, char *buf,
+                       size_t len);
+
 #endif

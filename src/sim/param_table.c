@@ -1,0 +1,502 @@
+/*
+ * param_table.c - the one parameter table: every model and controller
+ * parameter's name, quantity, display unit, range, default and help, and the
+ * helpers that read and write as_params fields through it.
+ *
+ * Defaults are SI and written with the factors of sim/units.h, so a value
+ * read from scenarios/c26-33l9.ini in its display unit gives the same double
+ * (a unit test loads the built-in scenario and compares every field).
+ */
+#include "sim/param_table.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sim/units.h"
+
+#define OFF(field) offsetof(as_params, field)
+#define NUM(name, q, unit, lo, hi, def, field, help) \
+	{ name, q, unit, lo, hi, def, NULL, NULL, help, OFF(field) }
+
+static const char *const fuel_logics[] = { "time", "crank", NULL };
+/* Order is enum as_control_mode. */
+static const char *const control_modes[] = {
+	"onoff", "fixed", "dual", "pid", "pid-aw", "smc", NULL
+};
+
+static const as_param_info table[] = {
+	/* [engine] Table B.3 */
+	NUM("engine.cylinders", AS_QTY_COUNT, "cylinders", 1, AS_MAX_CYLINDERS, 9,
+	    cylinders, "number of cylinders n, in line (Table B.3)"),
+	NUM("engine.bore", AS_QTY_LENGTH, "m", 0.05, 1.5, 0.26, bore,
+	    "cylinder bore B (Table B.3)"),
+	NUM("engine.stroke", AS_QTY_LENGTH, "m", 0.05, 2, 0.33, stroke,
+	    "piston stroke S = 2r (Table B.3)"),
+	NUM("engine.compression_ratio", AS_QTY_NONE, "-", 2, 40, 13,
+	    compression_ratio, "compression ratio cr = (Vc+Vd)/Vc (Table B.3)"),
+	NUM("engine.rod_ratio", AS_QTY_NONE, "-", 0.05, 0.5, 0.25, rod_ratio,
+	    "crank radius over rod length lambda = r/l (Eq. 3.3; not in the thesis)"),
+	NUM("engine.piston_mass", AS_QTY_MASS, "kg", 0, 2000, 70, piston_mass,
+	    "reciprocating mass per cylinder m_p (Table B.3, Eq. 3.25)"),
+	NUM("engine.inertia", AS_QTY_INERTIA, "kgm2", 1, 1e6, 390, inertia,
+	    "shaft-line moment of inertia I (Table B.2, Eq. 3.1)"),
+	NUM("engine.crank_angle", AS_QTY_ANGLE, "deg", 0, U_DEG(720.0),
+	    U_DEG(0.0), crank_angle,
+	    "initial crank angle of cylinder 1 from its firing TDC (Table B.3)"),
+	NUM("engine.ivc", AS_QTY_ANGLE, "deg", U_DEG(360.0), U_DEG(720.0),
+	    U_DEG(499.3), ivc, "air (intake) valve closes, phi_a (Table B.3)"),
+	NUM("engine.evo", AS_QTY_ANGLE, "deg", 0, U_DEG(360.0), U_DEG(151.0),
+	    evo, "exhaust valve opens, phi_e (Table B.3)"),
+
+	/* [combustion] Table B.4, Eq. 3.18 */
+	NUM("combustion.start", AS_QTY_ANGLE, "deg", 0, U_DEG(720.0),
+	    U_DEG(710.0), comb_start,
+	    "start of combustion phi_s, 10 deg before firing TDC (Eq. 3.18)"),
+	NUM("combustion.duration", AS_QTY_ANGLE, "deg", U_DEG(1.0),
+	    U_DEG(180.0), U_DEG(33.0), comb_duration,
+	    "duration of combustion (Table B.4, Eq. 3.18)"),
+	NUM("combustion.wiebe_a", AS_QTY_NONE, "-", 0.1, 20, 5, wiebe_a,
+	    "Wiebe coefficient a (Table B.4, Eq. 3.18)"),
+	NUM("combustion.wiebe_m", AS_QTY_NONE, "-", 0, 10, 3, wiebe_m,
+	    "Wiebe coefficient m (Table B.4, Eq. 3.18)"),
+	NUM("combustion.efficiency", AS_QTY_NONE, "-", 0, 1, 0.85,
+	    comb_efficiency, "combustion efficiency eta_c (Table B.3, Eq. 3.32)"),
+
+	/* [fuel] Table B.5 */
+	NUM("fuel.heating_value", AS_QTY_SPECIFIC_ENERGY, "MJ/kg", 1e6, 1e8,
+	    U_MJKG(47.5), heating_value,
+	    "lower heating value of the gas H_LV (Table B.5, Eq. 3.32)"),
+	NUM("fuel.k", AS_QTY_MASS_FLOW, "kg/s", 0, 1, 0.0034, fuel_k,
+	    "gas mass flow per unit of rack, m_f = k z (Table B.5, Eq. 3.23)"),
+	NUM("fuel.rack_max", AS_QTY_NONE, "-", 0, 100, 1.5, rack_max,
+	    "upper stop of the fuel rack z, rack units"),
+	NUM("fuel.ignition_delay", AS_QTY_TIME, "s", 0, 30, 1.6, ignition_delay,
+	    "delay from fuel-on to first ignition t_d,f (Table B.5)"),
+	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, 100, 8.38, on_speed,
+	    "fuel-on speed omega_fo (Table B.5, Eq. 2.1)"),
+	NUM("fuel.purge_time", AS_QTY_TIME, "s", 0, 600, 3, purge_time,
+	    "purge time t_p of the time-based fuel-on logic (Table B.5, Eq. 6.1)"),
+	NUM("fuel.purge_factor", AS_QTY_NONE, "-", 0, 100, 6, purge_factor,
+	    "manifold volumes to purge before fuel-on, a (Eq. 6.2)"),
+	{ "fuel.logic", AS_QTY_CHOICE, "", 0, 1, AS_FUEL_TIME, fuel_logics,
+	  "time", "fuel-on logic: time (purge time, Eq. 6.1) or crank (Eq. 6.2)",
+	  OFF(fuel_logic) },
+	NUM("fuel.gas_density", AS_QTY_DENSITY, "kg/m3", 0.1, 10, 0.68,
+	    gas_density, "density of the fuel gas in the exhaust manifold"),
+	NUM("fuel.lel", AS_QTY_FRACTION, "%", 0.001, 1, U_PCT(4.4), lel,
+	    "lower explosive limit of the gas in air, volume fraction"),
+
+	/* [governor] */
+	NUM("governor.speed", AS_QTY_SPEED, "rpm", 1, 200, U_RPM(200.0),
+	    gov_speed, "speed reference of the governor after fuel-on"),
+	NUM("governor.kp", AS_QTY_RACK_GAIN_SPEED, "s/rad", 0, 1000, 0.2, gov_kp,
+	    "governor proportional gain, rack units per rad/s"),
+	NUM("governor.ki", AS_QTY_RACK_GAIN_ANGLE, "1/rad", 0, 1000, 0.5, gov_ki,
+	    "governor integral gain, rack units per rad of speed error"),
+
+	/* [friction] Table B.1, Eq. 3.42 */
+	NUM("friction.static", AS_QTY_TORQUE, "Nm", 0, 1e6, 1400, f_static,
+	    "break-away (static) friction torque tau_s (Table B.1, Eq. 3.42)"),
+	NUM("friction.coulomb", AS_QTY_TORQUE, "Nm", 0, 1e6, 155, f_coulomb,
+	    "Coulomb friction torque tau_c (Table B.1, Eq. 3.42)"),
+	NUM("friction.viscous", AS_QTY_DAMPING, "Nms/rad", 0, 1e6, 116,
+	    f_viscous, "viscous friction coefficient f_v (Table B.1, Eq. 3.42)"),
+	NUM("friction.stribeck", AS_QTY_SPEED, "rad/s", 0.001, 100, 1,
+	    f_stribeck, "Stribeck speed omega_s (Table B.1, Eq. 3.42)"),
+	NUM("friction.delta", AS_QTY_NONE, "-", 0.1, 10, 2, f_delta,
+	    "Stribeck exponent delta (Eq. 3.39; 2 gives Eq. 3.42)"),
+	NUM("friction.scale", AS_QTY_NONE, "-", 0, 10, 1, f_scale,
+	    "multiplies the whole friction torque (tau_f of the test cases)"),
+	NUM("friction.static_scale", AS_QTY_NONE, "-", 0, 10, 1, f_static_scale,
+	    "multiplies the static friction tau_s"),
+	NUM("friction.coulomb_scale", AS_QTY_NONE, "-", 0, 10, 1,
+	    f_coulomb_scale, "multiplies the Coulomb friction tau_c"),
+	NUM("friction.viscous_scale", AS_QTY_NONE, "-", 0, 10, 1,
+	    f_viscous_scale, "multiplies the viscous coefficient f_v"),
+	NUM("friction.stribeck_scale", AS_QTY_NONE, "-", 0, 10, 1,
+	    f_stribeck_scale, "multiplies the Stribeck speed omega_s"),
+
+	/* [load] */
+	NUM("load.torque", AS_QTY_TORQUE, "Nm", 0, 1e6, 0, load_torque,
+	    "water-brake torque opposing motion (Eq. 5.1)"),
+
+	/* [tank] Table B.6, Eqs. 4.1-4.3 */
+	NUM("tank.volume", AS_QTY_VOLUME, "m3", 0.001, 100, 0.5, tank_volume,
+	    "starting-air bottle volume V_t (Table B.6)"),
+	NUM("tank.pressure", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(24.9), tank_pressure,
+	    "initial bottle pressure, gauge (Section 5.2, Figure 5.2)"),
+	NUM("tank.temperature", AS_QTY_TEMPERATURE, "K", 150, 500, 318,
+	    tank_temperature, "initial bottle temperature T_0,t (Table B.6)"),
+
+	/* [pipe] Table B.6, Eqs. 4.9-4.12 */
+	NUM("pipe.diameter", AS_QTY_LENGTH, "mm", 0.001, 1, U_MM(36.0),
+	    pipe_diameter, "pipe inner diameter D (Table B.6)"),
+	NUM("pipe.length", AS_QTY_LENGTH, "m", 0, 10000, 35, pipe_length,
+	    "equivalent pipe length L_e (Table B.6)"),
+	NUM("pipe.roughness", AS_QTY_LENGTH, "mm", 0, 0.01, U_MM(0.045),
+	    pipe_roughness, "absolute pipe roughness, steel (Table B.6, Eq. 4.12)"),
+
+	/* [valve] Eqs. 4.13, 4.16 */
+	NUM("valve.delay", AS_QTY_TIME, "s", 0, 10, 0.2, valve_delay,
+	    "starting-valve delay from command to motion t_d,v (Table B.6)"),
+	NUM("valve.open_time", AS_QTY_TIME, "s", 0.001, 60, 0.4,
+	    valve_open_time, "valve full stroke, closed to open"),
+	NUM("valve.close_time", AS_QTY_TIME, "s", 0.001, 60, 0.4,
+	    valve_close_time, "valve full stroke, open to closed"),
+
+	/* [control] Chapter 6 */
+	{ "control.mode", AS_QTY_CHOICE, "", 0, AS_MODE_COUNT - 1, AS_MODE_ONOFF,
+	  control_modes, "onoff",
+	  "starting-air control: onoff, fixed, dual, pid, pid-aw, smc (Ch. 6)",
+	  OFF(control_mode) },
+	NUM("control.setpoint", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(14.2), setpoint,
+	    "pressure set point of the control valve, gauge (Section 6.4)"),
+	NUM("control.setpoint_rate", AS_QTY_PRESSURE_RATE, "bar/s",
+	    U_BAR(0.01), U_BAR(1e4), U_BAR(50.0), setpoint_rate,
+	    "slew limit of the pressure set point"),
+
+	/* [starter] Table B.6, Eqs. 4.17-4.18 */
+	NUM("starter.gear_ratio", AS_QTY_NONE, "-", 1, 1000, 260.0 / 11.0,
+	    gear_ratio, "flywheel teeth over pinion teeth i (Table B.6)"),
+	NUM("starter.disengage_speed", AS_QTY_SPEED, "rpm", 0, 200, 15.7,
+	    disengage_speed, "starter disengagement speed omega_d (Table B.6)"),
+	{ "starter.catalogue", AS_QTY_FILE, "", 0, 0, 0, NULL,
+	  "starter-catalogue.csv",
+	  "CSV of starter torque and air flow (Eqs. 4.17-4.18)",
+	  OFF(catalogue) },
+
+	/* [exhaust] */
+	NUM("exhaust.volume", AS_QTY_VOLUME, "m3", 0.001, 100, 0.175,
+	    exhaust_volume, "exhaust manifold volume V_ex (Eq. 6.2)"),
+	NUM("exhaust.gas", AS_QTY_FRACTION, "%", 0, 10, 0, exhaust_gas,
+	    "initial unburned gas in the manifold, fraction of the LEL"),
+
+	/* [air] Table B.7 */
+	NUM("air.p_atm", AS_QTY_PRESSURE_ABS, "bar", 50000, 200000, 101325,
+	    p_atm_abs, "atmospheric pressure, absolute"),
+	NUM("air.kappa", AS_QTY_NONE, "-", 1.01, 2, 1.4, kappa,
+	    "heat capacity ratio kappa (Table B.7)"),
+	NUM("air.gas_constant", AS_QTY_GAS_CONSTANT, "J/(kg*K)", 1, 10000,
+	    287.058, gas_constant, "specific gas constant of air R (Table B.7)"),
+	NUM("air.viscosity", AS_QTY_VISCOSITY, "Pa*s", 1e-7, 1, 1.983e-5,
+	    viscosity, "dynamic viscosity of air mu_a (Table B.7, Eq. 4.4)"),
+	NUM("air.density", AS_QTY_DENSITY, "kg/m3", 0.1, 10, 1.2, density_atm,
+	    "atmospheric air density, for air used in m3 (Table B.7)"),
+
+	/* [sequence] */
+	NUM("sequence.time_limit", AS_QTY_TIME, "s", 0.1, 3600, 30, time_limit,
+	    "a start that has not ended by this time fails"),
+	NUM("sequence.fuel_on_timeout", AS_QTY_TIME, "s", 0.1, 3600, 20,
+	    fuel_on_timeout, "fuel-on must come within this time of the start"),
+	NUM("sequence.success_fraction", AS_QTY_NONE, "-", 0.1, 1, 0.9,
+	    success_fraction, "success: speed at least this times governor.speed"),
+
+	/* [solver] */
+	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,
+	    "relative tolerance of the integrator"),
+	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.01), U_DEG(90.0),
+	    U_DEG(5.0), max_step_angle, "largest crank travel per integrator step"),
+};
+
+#define N_PARAMS ((int)(sizeof table / sizeof table[0]))
+
+/* Other spellings scripts may use; each maps to a name in the table. */
+static const struct { const char *alias, *name; } aliases[] = {
+	{ "air.p_atm_abs", "air.p_atm" },
+	{ "engine.initial_angle", "engine.crank_angle" },
+	{ "exhaust.gas_lel", "exhaust.gas" },
+	{ "friction.breakaway", "friction.static" },
+	{ "starter.ratio", "starter.gear_ratio" },
+};
+
+#define N_ALIASES ((int)(sizeof aliases / sizeof aliases[0]))
+#define NAME_CAP 64
+
+/* Levenshtein distance over at most NAME_CAP characters of each name:
+ * enough for "did you mean", which only needs the nearest. */
+static int edit_distance(const char *a, const char *b)
+{
+	int row[NAME_CAP + 1];
+	size_t la = strlen(a), lb = strlen(b);
+
+	la = la > NAME_CAP ? NAME_CAP : la;
+	lb = lb > NAME_CAP ? NAME_CAP : lb;
+	for (size_t j = 0; j <= lb; j++)
+		row[j] = (int)j;
+	for (size_t i = 1; i <= la; i++) {
+		int diag = row[0];
+		row[0] = (int)i;
+		for (size_t j = 1; j <= lb; j++) {
+			int up = row[j];
+			int best = diag + (a[i - 1] != b[j - 1]);
+			if (up + 1 < best)
+				best = up + 1;
+			if (row[j - 1] + 1 < best)
+				best = row[j - 1] + 1;
+			row[j] = best;
+			diag = up;
+		}
+	}
+	return row[lb];
+}
+
+static double *dbl_field(as_params *p, const as_param_info *pi)
+{
+	return (double *)(void *)((char *)p + pi->offset);
+}
+
+static int *int_field(as_params *p, const as_param_info *pi)
+{
+	return (int *)(void *)((char *)p + pi->offset);
+}
+
+static int is_int_qty(as_quantity q)
+{
+	return q == AS_QTY_COUNT || q == AS_QTY_CHOICE;
+}
+
+/* Store without a range check: for defaults, which the tests keep in
+ * range. */
+static void store(as_params *p, const as_param_info *pi, double si)
+{
+	if (pi->qty == AS_QTY_FILE)
+		return;
+	if (is_int_qty(pi->qty))
+		*int_field(p, pi) = (int)si;
+	else
+		*dbl_field(p, pi) = si;
+}
+
+static void choices_list(const as_param_info *pi, char *buf, size_t len)
+{
+	size_t o = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; pi->choices[i]; i++) {
+		int n = snprintf(buf + o, len - o, "%s%s", i ? ", " : "",
+		                 pi->choices[i]);
+		if (n < 0 || (size_t)n >= len - o)
+			break;
+		o += (size_t)n;
+	}
+}
+
+int as_param_count(void)
+{
+	return N_PARAMS;
+}
+
+const as_param_info *as_param_at(int i)
+{
+	return i >= 0 && i < N_PARAMS ? &table[i] : NULL;
+}
+
+const as_param_info *as_param_find(const char *name)
+{
+	if (!name)
+		return NULL;
+	for (int i = 0; i < N_PARAMS; i++)
+		if (strcmp(table[i].name, name) == 0)
+			return &table[i];
+	for (int i = 0; i < N_ALIASES; i++)
+		if (strcmp(aliases[i].alias, name) == 0)
+			return as_param_find(aliases[i].name);
+	return NULL;
+}
+
+const char *as_param_suggest(const char *name)
+{
+	int best = 0, best_d = -1;
+
+	for (int i = 0; i < N_PARAMS; i++) {
+		int d = edit_distance(name ? name : "", table[i].name);
+		if (best_d < 0 || d < best_d) {
+			best = i;
+			best_d = d;
+		}
+	}
+	return table[best].name;
+}
+
+void params_defaults(as_params *p)
+{
+	memset(p, 0, sizeof *p);
+	for (int i = 0; i < N_PARAMS; i++)
+		store(p, &table[i], table[i].def);
+	snprintf(p->catalogue, sizeof p->catalogue, "%s",
+	         as_param_find("starter.catalogue")->def_text);
+}
+
+double param_get(const as_params *p, const as_param_info *pi)
+{
+	const char *base = (const char *)p + pi->offset;
+
+	if (pi->qty == AS_QTY_FILE)
+		return 0;
+	if (is_int_qty(pi->qty))
+		return *(const int *)(const void *)base;
+	return *(const double *)(const void *)base;
+}
+
+int param_set(as_params *p, const as_param_info *pi, double si,
+              char *err, size_t errlen)
+{
+	char v[40], lo[40], hi[40];
+
+	if (pi->qty == AS_QTY_FILE) {
+		snprintf(err, errlen, "%s takes a file name, not a number", pi->name);
+		return -1;
+	}
+	if (!isfinite(si) || si < pi->min || si > pi->max ||
+	    (is_int_qty(pi->qty) && si != floor(si))) {
+		/* 12 digits hide the round-off of "99 deg" -> rad -> deg */
+		double x = si, xlo = pi->min, xhi = pi->max;
+		if (pi->qty != AS_QTY_CHOICE) {
+			as_unit_from_si(pi->qty, pi->unit, si, &x);
+			as_unit_from_si(pi->qty, pi->unit, pi->min, &xlo);
+			as_unit_from_si(pi->qty, pi->unit, pi->max, &xhi);
+		}
+		unit_locale l;
+		unit_locale_push(&l);
+		snprintf(v, sizeof v, "%.12g", x);
+		snprintf(lo, sizeof lo, "%.6g", xlo);
+		snprintf(hi, sizeof hi, "%.6g", xhi);
+		unit_locale_pop(&l);
+		const char *sp = strcmp(pi->unit, "-") && pi->unit[0] ? " " : "";
+		const char *u = sp[0] ? pi->unit : "";
+		snprintf(err, errlen, "%s = %s%s%s is out of range; allowed %s .. %s%s%s",
+		         pi->name, v, sp, u, lo, hi, sp, u);
+		return -1;
+	}
+	store(p, pi, si);
+	return 0;
+}
+
+static void trim_copy(const char *text, char *out, size_t len)
+{
+	const char *s = text ? text : "";
+
+	while (*s == ' ' || *s == '\t')
+		s++;
+	size_t n = strlen(s);
+	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' ||
+	                 s[n - 1] == '\r' || s[n - 1] == '\n'))
+		n--;
+	if (n >= len)
+		n = len - 1;
+	memcpy(out, s, n);
+	out[n] = '\0';
+}
+
+static int set_choice(as_params *p, const as_param_info *pi, const char *text,
+                      char *err, size_t errlen)
+{
+	char want[64], list[160];
+
+	trim_copy(text, want, sizeof want);
+	for (int i = 0; pi->choices[i]; i++) {
+		const char *c = pi->choices[i];
+		size_t k = 0;
+		while (c[k] && want[k] && (c[k] | 0x20) == (want[k] | 0x20))
+			k++;
+		if (c[k] == '\0' && want[k] == '\0') {
+			*int_field(p, pi) = i;
+			return 0;
+		}
+	}
+	choices_list(pi, list, sizeof list);
+	snprintf(err, errlen, "%s: '%s' is not a choice; use %s", pi->name, want,
+	         list);
+	return -1;
+}
+
+static int set_file(as_params *p, const as_param_info *pi, const char *text,
+                    char *err, size_t errlen)
+{
+	char path[AS_PATH_MAX + 1];
+
+	trim_copy(text, path, sizeof path);
+	if (path[0] == '\0') {
+		snprintf(err, errlen, "%s: empty file name; give a path", pi->name);
+		return -1;
+	}
+	if (strlen(path) >= AS_PATH_MAX) {
+		snprintf(err, errlen, "%s: file name too long; at most %d characters",
+		         pi->name, AS_PATH_MAX - 1);
+		return -1;
+	}
+	memcpy((char *)p + pi->offset, path, strlen(path) + 1);
+	return 0;
+}
+
+int param_set_text(as_params *p, const as_param_info *pi, const char *text,
+                   char *err, size_t errlen)
+{
+	double si;
+
+	if (pi->qty == AS_QTY_CHOICE)
+		return set_choice(p, pi, text, err, errlen);
+	if (pi->qty == AS_QTY_FILE)
+		return set_file(p, pi, text, err, errlen);
+	if (unit_parse_named(pi->qty, pi->unit, pi->name, text, &si,
+	                     err, errlen) < 0)
+		return -1;
+	return param_set(p, pi, si, err, errlen);
+}
+
+void param_format_si(const as_param_info *pi, double si, char *buf, size_t len)
+{
+	double x;
+
+	if (pi->qty == AS_QTY_CHOICE) {
+		int n = 0;
+		while (pi->choices[n])
+			n++;
+		if (si >= 0 && si < n && si == floor(si))
+			snprintf(buf, len, "%s", pi->choices[(int)si]);
+		else
+			unit_shortest(si, buf, len);
+		return;
+	}
+	if (unit_display_exact(pi->qty, pi->unit, si, &x) == 0 ||
+	    as_unit_from_si(pi->qty, pi->unit, si, &x) == 0)
+		unit_shortest(x, buf, len);
+	else
+		unit_shortest(si, buf, len);
+}
+
+void param_format(const as_params *p, const as_param_info *pi,
+                  char *buf, size_t len)
+{
+	if (pi->qty == AS_QTY_FILE) {
+		snprintf(buf, len, "%s", (const char *)p + pi->offset);
+		return;
+	}
+	param_format_si(pi, param_get(p, pi), buf, len);
+	if (pi->unit[0] && strcmp(pi->unit, "-") != 0) {
+		size_t n = strlen(buf);
+		snprintf(buf + n, len - n, " %s", pi->unit);
+	}
+}
+
+int param_format_exact(const as_param_info *pi, double si, char *buf,
+                       size_t len)
+{
+	double x;
+	const char *si_unit = unit_si_name(pi->qty);
+
+	if (pi->qty == AS_QTY_CHOICE || pi->qty == AS_QTY_FILE || !si_unit)
+		return -1;
+	if (unit_display_exact(pi->qty, pi->unit, si, &x) == 0) {
+		unit_shortest(x, buf, len);
+		return 0;
+	}
+	unit_shortest(si, buf, len);
+	size_t n = strlen(buf);
+	snprintf(buf + n, len - n, " %s", si_unit);
+	return 0;
+}

@@ -1,0 +1,537 @@
+/*
+ * scenario.c - loading engine configurations: INI files read through the
+ * parameter table, `base =' inheritance, and the starter catalogue named by
+ * starter.catalogue.
+ *
+ * A load builds a whole new scenario (table defaults, then the base chain
+ * from the deepest base up, then the file) and hands it over only when
+ * every line was good, so a failed load or set changes nothing.  inih reads
+ * the lines through our own reader, which counts them (for FILE:LINE
+ * messages), strips ` # comments' and leading blanks (inih would take an
+ * indented line as a continuation of the previous value).
+ */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath */
+#endif
+#include "airstart/scenario.h"
+
+#include <ini.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/catalogue_csv.h"
+#include "sim/param_table.h"
+#include "sim/scenario_files.h"
+#include "sim/scenario_impl.h"
+
+#define BASE_DEPTH_MAX 16
+#define DEFAULT_INI "c26-33l9.ini"
+
+typedef struct chain_link {
+	const sc_source *src;
+	int base_line;
+} chain_link;
+
+/* One load: the scenario being built and what the files said so far. */
+typedef struct load_ctx {
+	as_scenario *sc;
+	chain_link chain[BASE_DEPTH_MAX];
+	int depth;
+	/* the file that set starter.catalogue last: its name resolves there */
+	char cat_file[AS_PATH_MAX];
+	char cat_dir[AS_PATH_MAX];
+	int cat_embedded;
+	int cat_line;
+	char *err;
+	size_t errlen;
+} load_ctx;
+
+/* One pass of inih over one file. */
+typedef struct ini_pass {
+	load_ctx *ctx;
+	const sc_source *src;
+	const char *pos;      /* reader position in src->text */
+	int line;             /* line last handed to inih */
+	int collect;          /* 1: only base and name; 2: apply values */
+	char base[AS_PATH_MAX];
+	int base_line;
+	int name_line;
+	unsigned char *seen;  /* per table entry: given in this file */
+	int err_line;         /* 0 while no error */
+	char msg[600];
+} ini_pass;
+
+static int pass_fail(ini_pass *ps, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+static int pass_fail(ini_pass *ps, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (ps->err_line)
+		return 0;
+	va_start(ap, fmt);
+	vsnprintf(ps->msg, sizeof ps->msg, fmt, ap);
+	va_end(ap);
+	ps->err_line = ps->line;
+	return 0;
+}
+
+/* fgets for inih over the file's text: one line per call, leading blanks
+ * and a ` # comment' removed; stops at the first error. */
+static char *pass_reader(char *str, int num, void *stream)
+{
+	ini_pass *ps = stream;
+	const char *s = ps->pos;
+
+	if (ps->err_line || !s || *s == '\0')
+		return NULL;
+	const char *nl = strchr(s, '\n');
+	size_t n = nl ? (size_t)(nl - s) : strlen(s);
+	ps->pos = nl ? nl + 1 : s + n;
+	ps->line++;
+	while (n > 0 && (*s == ' ' || *s == '\t')) {
+		s++;
+		n--;
+	}
+	for (size_t i = 1; i < n; i++)
+		if (s[i] == '#' && (s[i - 1] == ' ' || s[i - 1] == '\t')) {
+			n = i;
+			break;
+		}
+	if (n + 2 > (size_t)num) {
+		pass_fail(ps, "line too long; at most %d characters", num - 2);
+		return NULL;
+	}
+	memcpy(str, s, n);
+	str[n] = '\n';
+	str[n + 1] = '\0';
+	return str;
+}
+
+static int is_meta_section(const char *section)
+{
+	return section[0] == '\0' || strcmp(section, "scenario") == 0;
+}
+
+/* First pass: where is the base, and is there a name. */
+static int collect_meta(ini_pass *ps, const char *name, const char *value)
+{
+	if (strcmp(name, "base") == 0) {
+		if (ps->base_line)
+			return pass_fail(ps, "base given twice (first on line %d); "
+			                 "a scenario has one base", ps->base_line);
+		if (!value[0] || strlen(value) >= sizeof ps->base)
+			return pass_fail(ps, "base needs a file name (at most %d "
+			                 "characters)", AS_PATH_MAX - 1);
+		memcpy(ps->base, value, strlen(value) + 1);
+		ps->base_line = ps->line;
+	} else if (strcmp(name, "name") == 0) {
+		if (ps->name_line)
+			return pass_fail(ps, "name given twice (first on line %d)",
+			                 ps->name_line);
+		ps->name_line = ps->line;
+		if (ps->ctx->depth == 0)
+			snprintf(ps->ctx->sc->name, sizeof ps->ctx->sc->name, "%s",
+			         value);
+	}
+	return 1;
+}
+
+static void note_catalogue(load_ctx *ctx, const sc_source *src, int line)
+{
+	memcpy(ctx->cat_file, src->path, sizeof ctx->cat_file);
+	memcpy(ctx->cat_dir, src->dir, sizeof ctx->cat_dir);
+	ctx->cat_embedded = src->embedded;
+	ctx->cat_line = line;
+}
+
+static int section_known(const char *section)
+{
+	size_t n = strlen(section);
+
+	for (int i = 0; i < as_param_count(); i++) {
+		const char *pn = as_param_at(i)->name;
+		if (strncmp(pn, section, n) == 0 && pn[n] == '.')
+			return 1;
+	}
+	return 0;
+}
+
+static int unknown_name(ini_pass *ps, const char *section, const char *dotted)
+{
+	const char *near = as_param_suggest(dotted);
+
+	if (section[0] && !section_known(section))
+		return pass_fail(ps, "unknown section [%s] (key '%s'); did you "
+		                 "mean '%s'?", section, dotted, near);
+	return pass_fail(ps, "unknown key '%s'; did you mean '%s'?", dotted,
+	                 near);
+}
+
+/* Second pass: one `key = value' through the table. */
+static int apply_value(ini_pass *ps, const char *section, const char *name,
+                       const char *value)
+{
+	char dotted[128], msg[400];
+	int n;
+
+	if (is_meta_section(section) &&
+	    (strcmp(name, "base") == 0 || strcmp(name, "name") == 0))
+		return 1;
+	if (strcmp(section, "scenario") == 0)
+		return pass_fail(ps, "unknown key '%s' in [scenario]; it takes "
+		                 "base and name", name);
+	if (section[0] == '\0' && !strchr(name, '.'))
+		return pass_fail(ps, "key '%s' outside any section; put it under "
+		                 "[section] or write section.key", name);
+	n = section[0] ? snprintf(dotted, sizeof dotted, "%s.%s", section, name)
+	               : snprintf(dotted, sizeof dotted, "%s", name);
+	if (n < 0 || (size_t)n >= sizeof dotted)
+		return pass_fail(ps, "key '%.40s...' too long", name);
+	const as_param_info *pi = as_param_find(dotted);
+	if (!pi)
+		return unknown_name(ps, section, dotted);
+	int idx = (int)(pi - as_param_at(0));
+	if (ps->seen[idx])
+		return pass_fail(ps, "%s given twice in this file; give each key "
+		                 "once", pi->name);
+	ps->seen[idx] = 1;
+	if (param_set_text(&ps->ctx->sc->p, pi, value, msg, sizeof msg) < 0)
+		return pass_fail(ps, "%s", msg);
+	if (pi->qty == AS_QTY_FILE)
+		note_catalogue(ps->ctx, ps->src, ps->line);
+	return 1;
+}
+
+static int pass_handler(void *user, const char *section, const char *name,
+                        const char *value)
+{
+	ini_pass *ps = user;
+
+	if (ps->err_line)
+		return 0;
+	if (ps->collect == 1)
+		return is_meta_section(section) ? collect_meta(ps, name, value) : 1;
+	return apply_value(ps, section, name, value);
+}
+
+static int ctx_fail(load_ctx *ctx, const char *file, int line,
+                    const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+static int ctx_fail(load_ctx *ctx, const char *file, int line,
+                    const char *fmt, ...)
+{
+	char msg[700];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	if (line > 0)
+		snprintf(ctx->err, ctx->errlen, "%s:%d: %s", file, line, msg);
+	else
+		snprintf(ctx->err, ctx->errlen, "%s: %s", file, msg);
+	return -1;
+}
+
+/* Run inih over src once; collect == 1 fills ps->base. */
+static int run_pass(load_ctx *ctx, const sc_source *src, int collect,
+                    ini_pass *ps)
+{
+	memset(ps, 0, sizeof *ps);
+	ps->ctx = ctx;
+	ps->src = src;
+	ps->pos = src->text;
+	ps->collect = collect;
+	ps->seen = calloc((size_t)as_param_count(), 1);
+	if (!ps->seen)
+		return ctx_fail(ctx, src->path, 0, "out of memory");
+	int r = ini_parse_stream(pass_reader, ps, pass_handler, ps);
+	free(ps->seen);
+	ps->seen = NULL;
+	if (r > 0 && (!ps->err_line || r < ps->err_line))
+		return ctx_fail(ctx, src->path, r, "not an INI line; use [section], "
+		                "key = value or a # comment");
+	if (ps->err_line)
+		return ctx_fail(ctx, src->path, ps->err_line, "%s", ps->msg);
+	if (r != 0)
+		return ctx_fail(ctx, src->path, 0, "cannot parse (inih error %d)", r);
+	return 0;
+}
+
+static int cycle_error(load_ctx *ctx, int k, const sc_source *again)
+{
+	char names[800];
+	size_t o = 0;
+
+	names[0] = '\0';
+	for (int i = k; i < ctx->depth; i++) {
+		int n = snprintf(names + o, sizeof names - o, "%s -> ",
+		                 ctx->chain[i].src->path);
+		if (n < 0 || (size_t)n >= sizeof names - o)
+			break;
+		o += (size_t)n;
+	}
+	snprintf(names + o, sizeof names - o, "%s", again->path);
+	return ctx_fail(ctx, ctx->chain[k].src->path, ctx->chain[k].base_line,
+	                "base cycle: %s", names);
+}
+
+static int load_source(load_ctx *ctx, const sc_source *src);
+
+/* The base named on ps's file, loaded into ctx before the file itself. */
+static int load_base(load_ctx *ctx, const sc_source *src, const ini_pass *ps)
+{
+	char msg[600];
+	sc_source *b = malloc(sizeof *b);
+	int rc;
+
+	if (!b)
+		return ctx_fail(ctx, src->path, ps->base_line, "out of memory");
+	if (ctx->depth >= BASE_DEPTH_MAX) {
+		free(b);
+		return ctx_fail(ctx, src->path, ps->base_line, "base chain deeper "
+		                "than %d files; allowed at most %d", BASE_DEPTH_MAX,
+		                BASE_DEPTH_MAX);
+	}
+	if (sc_source_open(src->dir, src->embedded, ps->base, b, msg,
+	                   sizeof msg) < 0) {
+		free(b);
+		return ctx_fail(ctx, src->path, ps->base_line, "base '%s': %s; "
+		                "name an existing scenario file", ps->base, msg);
+	}
+	for (int k = 0; k < ctx->depth; k++)
+		if (strcmp(ctx->chain[k].src->id, b->id) == 0) {
+			rc = cycle_error(ctx, k, b);
+			sc_source_free(b);
+			free(b);
+			return rc;
+		}
+	rc = load_source(ctx, b);
+	sc_source_free(b);
+	free(b);
+	return rc;
+}
+
+/* Base first (recursively), then this file's values over it. */
+static int load_source(load_ctx *ctx, const sc_source *src)
+{
+	ini_pass ps;
+	int rc = 0;
+
+	if (run_pass(ctx, src, 1, &ps) < 0)
+		return -1;
+	ctx->chain[ctx->depth].src = src;
+	ctx->chain[ctx->depth].base_line = ps.base_line;
+	ctx->depth++;
+	if (ps.base_line)
+		rc = load_base(ctx, src, &ps);
+	if (rc == 0)
+		rc = run_pass(ctx, src, 2, &ps);
+	ctx->depth--;
+	return rc;
+}
+
+/* Read the catalogue `name' (relative to dir) into *cat and say where it
+ * came from in where[AS_PATH_MAX].  -1: not found (message without a
+ * location); -2: the CSV is wrong (message with its FILE:LINE). */
+static int catalogue_load(const char *dir, int embedded, const char *name,
+                          as_catalogue *cat, char *where,
+                          char *err, size_t errlen)
+{
+	sc_source src;
+
+	if (sc_source_open(dir, embedded, name, &src, err, errlen) < 0)
+		return -1;
+	int rc = cat_csv_parse(src.text, src.path, cat, err, errlen) < 0 ? -2 : 0;
+	if (rc == 0)
+		memcpy(where, src.id, AS_PATH_MAX);
+	sc_source_free(&src);
+	return rc;
+}
+
+static void default_name(as_scenario *sc, const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	const char *stem = slash ? slash + 1 : path;
+	size_t n = strlen(stem);
+
+	if (n > 4 && strcmp(stem + n - 4, ".ini") == 0)
+		n -= 4;
+	if (n >= sizeof sc->name)
+		n = sizeof sc->name - 1;
+	memcpy(sc->name, stem, n);
+	sc->name[n] = '\0';
+}
+
+static void scenario_dir(as_scenario *sc, const sc_source *top)
+{
+	char real[PATH_MAX];
+
+	sc->dir[0] = '\0';
+	if (top->embedded)
+		return;
+	if (realpath(top->dir[0] ? top->dir : ".", real) &&
+	    strlen(real) < sizeof sc->dir)
+		memcpy(sc->dir, real, strlen(real) + 1);
+	else
+		memcpy(sc->dir, top->dir, sizeof sc->dir);
+}
+
+static int build_catalogue(load_ctx *ctx, const sc_source *top)
+{
+	char msg[700];
+	as_scenario *sc = ctx->sc;
+
+	if (ctx->cat_line == 0)
+		note_catalogue(ctx, top, 0);
+	int rc = catalogue_load(ctx->cat_dir, ctx->cat_embedded, sc->p.catalogue,
+	                        &sc->cat, sc->catalogue_path, msg, sizeof msg);
+	if (rc == -1)
+		return ctx_fail(ctx, ctx->cat_file, ctx->cat_line,
+		                "starter.catalogue: %s; give a catalogue CSV file", msg);
+	if (rc < 0)
+		snprintf(ctx->err, ctx->errlen, "%s", msg);
+	return rc < 0 ? -1 : 0;
+}
+
+/* A whole scenario from one top file, or NULL with the message. */
+static as_scenario *build(const sc_source *top, char *err, size_t errlen)
+{
+	load_ctx *ctx = calloc(1, sizeof *ctx);
+	as_scenario *sc = calloc(1, sizeof *sc);
+
+	if (!ctx || !sc) {
+		snprintf(err, errlen, "%s: out of memory", top->path);
+		free(ctx);
+		free(sc);
+		return NULL;
+	}
+	ctx->sc = sc;
+	ctx->err = err;
+	ctx->errlen = errlen;
+	params_defaults(&sc->p);
+	default_name(sc, top->path);
+	scenario_dir(sc, top);
+	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0) {
+		free(sc);
+		sc = NULL;
+	}
+	free(ctx);
+	return sc;
+}
+
+as_scenario *as_scenario_new_default(char *err, size_t errlen)
+{
+	sc_source top;
+
+	if (sc_source_open("", 1, DEFAULT_INI, &top, err, errlen) < 0)
+		return NULL;
+	as_scenario *sc = build(&top, err, errlen);
+	sc_source_free(&top);
+	return sc;
+}
+
+as_scenario *as_scenario_load(const char *path, char *err, size_t errlen)
+{
+	sc_source top;
+
+	if (!path || !path[0]) {
+		snprintf(err, errlen, "no scenario file named; give a .ini file");
+		return NULL;
+	}
+	if (sc_source_open("", 0, path, &top, err, errlen) < 0)
+		return NULL;
+	as_scenario *sc = build(&top, err, errlen);
+	sc_source_free(&top);
+	return sc;
+}
+
+as_scenario *as_scenario_dup(const as_scenario *sc)
+{
+	as_scenario *d = sc ? malloc(sizeof *d) : NULL;
+
+	if (d)
+		*d = *sc;
+	return d;
+}
+
+void as_scenario_free(as_scenario *sc)
+{
+	free(sc);
+}
+
+static int set_catalogue(as_scenario *sc, as_params *np, char *err,
+                         size_t errlen)
+{
+	char where[AS_PATH_MAX], msg[700];
+	as_catalogue *cat = malloc(sizeof *cat);
+
+	if (!cat) {
+		snprintf(err, errlen, "starter.catalogue: out of memory");
+		return -1;
+	}
+	int rc = catalogue_load(sc->dir, 0, np->catalogue, cat, where, msg,
+	                        sizeof msg);
+	if (rc == -1)
+		snprintf(err, errlen, "starter.catalogue: %s", msg);
+	else if (rc < 0)
+		snprintf(err, errlen, "%s", msg);
+	else {
+		sc->cat = *cat;
+		memcpy(sc->catalogue_path, where, sizeof where);
+	}
+	free(cat);
+	return rc < 0 ? -1 : 0;
+}
+
+int as_scenario_set(as_scenario *sc, const char *name, const char *value,
+                    char *err, size_t errlen)
+{
+	const as_param_info *pi = as_param_find(name);
+	as_params np;
+
+	if (!pi) {
+		snprintf(err, errlen, "unknown parameter '%s'; did you mean '%s'?",
+		         name ? name : "", as_param_suggest(name));
+		return -1;
+	}
+	np = sc->p;
+	if (param_set_text(&np, pi, value, err, errlen) < 0)
+		return -1;
+	if (pi->qty == AS_QTY_FILE && set_catalogue(sc, &np, err, errlen) < 0)
+		return -1;
+	sc->p = np;
+	return 0;
+}
+
+int as_scenario_format(const as_scenario *sc, const char *name,
+                       char *buf, size_t len)
+{
+	const as_param_info *pi = as_param_find(name);
+
+	if (!pi)
+		return -1;
+	param_format(&sc->p, pi, buf, len);
+	return 0;
+}
+
+int as_scenario_changed(const as_scenario *sc, const char *name)
+{
+	const as_param_info *pi = as_param_find(name);
+
+	if (!pi)
+		return 0;
+	if (pi->qty == AS_QTY_FILE)
+		return strcmp(sc->p.catalogue, pi->def_text) != 0;
+	return param_get(&sc->p, pi) != pi->def;
+}
+
+const char *as_scenario_name(const as_scenario *sc)
+{
+	return sc->name;
+}

@@ -1,0 +1,155 @@
+/*
+ * scenario_files.c - locating and reading the files a scenario names: on
+ * disk relative to the naming file's folder, or, when not there, the
+ * compiled-in copy of the same file name (so `base = c26-33l9.ini' works in
+ * any folder).
+ */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath */
+#endif
+#include "sim/scenario_files.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/embedded.h"
+
+#define TEXT_MAX (4L * 1024 * 1024)
+
+static const char *file_name(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	return slash ? slash + 1 : path;
+}
+
+const char *sc_embedded_text(const char *name)
+{
+	for (const as_embedded_file *f = as_embedded_files; f->name; f++)
+		if (strcmp(f->name, file_name(name)) == 0)
+			return f->text;
+	return NULL;
+}
+
+void sc_dir_part(const char *path, char *out, size_t len)
+{
+	const char *slash = strrchr(path, '/');
+	size_t n = slash ? (size_t)(slash - path) : 0;
+
+	if (slash && n == 0)
+		n = 1; /* "/x.ini": the root */
+	if (n >= len)
+		n = len - 1;
+	memcpy(out, path, n);
+	out[n] = '\0';
+}
+
+static int join(const char *dir, const char *name, char *out, size_t len)
+{
+	int n;
+
+	if (name[0] == '/' || dir[0] == '\0')
+		n = snprintf(out, len, "%s", name);
+	else if (dir[strlen(dir) - 1] == '/')
+		n = snprintf(out, len, "%s%s", dir, name);
+	else
+		n = snprintf(out, len, "%s/%s", dir, name);
+	return n < 0 || (size_t)n >= len ? -1 : 0;
+}
+
+/* Whole file into a malloc'd string; NULL with errno set on failure. */
+static char *read_all(const char *path)
+{
+	FILE *fp = fopen(path, "rb");
+	char *buf = NULL;
+	long n = 0, cap = 0;
+	int c;
+
+	if (!fp)
+		return NULL;
+	while ((c = getc(fp)) != EOF) {
+		if (n + 1 >= cap) {
+			cap = cap ? cap * 2 : 4096;
+			char *nb = cap > TEXT_MAX + 1 ? NULL : realloc(buf, (size_t)cap);
+			if (!nb) {
+				free(buf);
+				fclose(fp);
+				errno = EFBIG;
+				return NULL;
+			}
+			buf = nb;
+		}
+		buf[n++] = (char)c;
+	}
+	int bad = ferror(fp);
+	fclose(fp);
+	if (bad) {
+		free(buf);
+		errno = EIO;
+		return NULL;
+	}
+	if (!buf && !(buf = malloc(1)))
+		return NULL;
+	buf[n] = '\0';
+	return buf;
+}
+
+static int open_embedded(const char *name, sc_source *src)
+{
+	const char *text = sc_embedded_text(name);
+
+	if (!text)
+		return -1;
+	snprintf(src->path, sizeof src->path, "%s", file_name(name));
+	snprintf(src->id, sizeof src->id, "%s%s", SC_BUILTIN_PREFIX,
+	         file_name(name));
+	src->dir[0] = '\0';
+	src->embedded = 1;
+	src->owned = NULL;
+	src->text = text;
+	return 0;
+}
+
+int sc_source_open(const char *dir, int parent_embedded, const char *name,
+                   sc_source *src, char *err, size_t errlen)
+{
+	char real[PATH_MAX];
+
+	memset(src, 0, sizeof *src);
+	if (parent_embedded && name[0] != '/') {
+		if (open_embedded(name, src) == 0)
+			return 0;
+		snprintf(err, errlen, "no compiled-in file '%s'", name);
+		return -1;
+	}
+	if (join(dir, name, src->path, sizeof src->path) < 0) {
+		snprintf(err, errlen, "path of '%s' too long", name);
+		return -1;
+	}
+	src->owned = read_all(src->path);
+	if (!src->owned) {
+		int e = errno;
+		if (e == ENOENT && open_embedded(name, src) == 0)
+			return 0;
+		snprintf(err, errlen, "cannot read '%s': %s", src->path,
+		         strerror(e));
+		return -1;
+	}
+	src->text = src->owned;
+	if (!realpath(src->path, real) || strlen(real) >= sizeof src->id)
+		memcpy(real, src->path, strlen(src->path) + 1);
+	memcpy(src->id, real, strlen(real) + 1);
+	sc_dir_part(src->path, src->dir, sizeof src->dir);
+	return 0;
+}
+
+void sc_source_free(sc_source *src)
+{
+	if (!src)
+		return;
+	free(src->owned);
+	src->owned = NULL;
+	src->text = NULL;
+}
