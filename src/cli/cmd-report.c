@@ -158,9 +158,12 @@ rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
 		*out = v;
 		return CMD_OK;
 	}
+	if (q == AS_QTY_NONE && *unit == '\0')
+		return ctx_error(ctx, "expect: %s has no unit, not '%s'",
+		                 argv[1], given);
 	if (q == AS_QTY_NONE)
 		return ctx_error(ctx, "expect: %s is in '%s', not '%s'", argv[1],
-		                 *unit ? unit : "no unit", given);
+		                 unit, given);
 	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
 	    as_unit_parse(q, unit, text, &si, err, sizeof err) != 0)
 		return ctx_error(ctx, "expect: %s", err);

@@ -107,6 +107,28 @@ scn_show_one(cmd_ctx *ctx, const as_param_info *pi, int width)
 	           pi->name, val, def, range, pi->help);
 }
 
+/* The nearest section or parameter name: `show tnak' means the section. */
+static const char *
+scn_suggest(const char *what, char *best, size_t len)
+{
+	const char *pname = as_param_suggest(what);
+	int i, d, bd = cmd_edit_distance(what, pname);
+	char sec[64];
+
+	snprintf(best, len, "%s", pname);
+	for (i = 0; i < as_param_count(); i++) {
+		const char *n = as_param_at(i)->name;
+
+		snprintf(sec, sizeof sec, "%.*s", (int)strcspn(n, "."), n);
+		d = cmd_edit_distance(what, sec);
+		if (d < bd) {
+			bd = d;
+			snprintf(best, len, "%s", sec);
+		}
+	}
+	return best;
+}
+
 static int
 scn_load(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -159,6 +181,7 @@ scn_show(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *what = argc > 1 ? argv[1] : NULL;
 	const as_param_info *pi;
+	char near[128];
 	int i, width = scn_name_width(), shown = 0;
 	size_t wl = what != NULL ? strlen(what) : 0;
 
@@ -182,7 +205,8 @@ scn_show(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (shown == 0 && what != NULL && strcmp(what, "changed") != 0)
 		return ctx_error(ctx, "no parameter or section '%s'; did you "
-		                 "mean '%s'?", what, as_param_suggest(what));
+		                 "mean '%s'?", what,
+		                 scn_suggest(what, near, sizeof near));
 	return CMD_OK;
 }
 

@@ -8,7 +8,8 @@
 #include <stdarg.h>
 #include <string.h>
 
-static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap);
+static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
+	CTX_PRINTFLIKE(2, 0);
 
 /*
  * Errors name the script line they come from, as a compiler does, so that

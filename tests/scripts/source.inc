@@ -1,0 +1,2 @@
+echo inner
+expect nosuch == 1
