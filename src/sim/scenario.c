@@ -22,7 +22,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sim/catalogue_csv.h"
 #include "sim/param_table.h"
 #include "sim/scenario_files.h"
 #include "sim/scenario_impl.h"
@@ -336,24 +335,6 @@ static int load_source(load_ctx *ctx, const sc_source *src)
 	return rc;
 }
 
-/* Read the catalogue `name' (relative to dir) into *cat and say where it
- * came from in where[AS_PATH_MAX].  -1: not found (message without a
- * location); -2: the CSV is wrong (message with its FILE:LINE). */
-static int catalogue_load(const char *dir, int embedded, const char *name,
-                          as_catalogue *cat, char *where,
-                          char *err, size_t errlen)
-{
-	sc_source src;
-
-	if (sc_source_open(dir, embedded, name, &src, err, errlen) < 0)
-		return -1;
-	int rc = cat_csv_parse(src.text, src.path, cat, err, errlen) < 0 ? -2 : 0;
-	if (rc == 0)
-		memcpy(where, src.id, AS_PATH_MAX);
-	sc_source_free(&src);
-	return rc;
-}
-
 static void default_name(as_scenario *sc, const char *path)
 {
 	const char *slash = strrchr(path, '/');
@@ -389,7 +370,7 @@ static int build_catalogue(load_ctx *ctx, const sc_source *top)
 
 	if (ctx->cat_line == 0)
 		note_catalogue(ctx, top, 0);
-	int rc = catalogue_load(ctx->cat_dir, ctx->cat_embedded, sc->p.catalogue,
+	int rc = sc_catalogue_load(ctx->cat_dir, ctx->cat_embedded, sc->p.catalogue,
 	                        &sc->cat, sc->catalogue_path, msg, sizeof msg);
 	if (rc == -1)
 		return ctx_fail(ctx, ctx->cat_file, ctx->cat_line,
@@ -449,89 +430,4 @@ as_scenario *as_scenario_load(const char *path, char *err, size_t errlen)
 	as_scenario *sc = build(&top, err, errlen);
 	sc_source_free(&top);
 	return sc;
-}
-
-as_scenario *as_scenario_dup(const as_scenario *sc)
-{
-	as_scenario *d = sc ? malloc(sizeof *d) : NULL;
-
-	if (d)
-		*d = *sc;
-	return d;
-}
-
-void as_scenario_free(as_scenario *sc)
-{
-	free(sc);
-}
-
-static int set_catalogue(as_scenario *sc, as_params *np, char *err,
-                         size_t errlen)
-{
-	char where[AS_PATH_MAX], msg[700];
-	as_catalogue *cat = malloc(sizeof *cat);
-
-	if (!cat) {
-		snprintf(err, errlen, "starter.catalogue: out of memory");
-		return -1;
-	}
-	int rc = catalogue_load(sc->dir, 0, np->catalogue, cat, where, msg,
-	                        sizeof msg);
-	if (rc == -1)
-		snprintf(err, errlen, "starter.catalogue: %s", msg);
-	else if (rc < 0)
-		snprintf(err, errlen, "%s", msg);
-	else {
-		sc->cat = *cat;
-		memcpy(sc->catalogue_path, where, sizeof where);
-	}
-	free(cat);
-	return rc < 0 ? -1 : 0;
-}
-
-int as_scenario_set(as_scenario *sc, const char *name, const char *value,
-                    char *err, size_t errlen)
-{
-	const as_param_info *pi = as_param_find(name);
-	as_params np;
-
-	if (!pi) {
-		snprintf(err, errlen, "unknown parameter '%s'; did you mean '%s'?",
-		         name ? name : "", as_param_suggest(name));
-		return -1;
-	}
-	np = sc->p;
-	if (param_set_text(&np, pi, value, err, errlen) < 0)
-		return -1;
-	if (pi->qty == AS_QTY_FILE && set_catalogue(sc, &np, err, errlen) < 0)
-		return -1;
-	sc->p = np;
-	return 0;
-}
-
-int as_scenario_format(const as_scenario *sc, const char *name,
-                       char *buf, size_t len)
-{
-	const as_param_info *pi = as_param_find(name);
-
-	if (!pi)
-		return -1;
-	param_format(&sc->p, pi, buf, len);
-	return 0;
-}
-
-int as_scenario_changed(const as_scenario *sc, const char *name)
-{
-	const as_param_info *pi = as_param_find(name);
-
-	if (!pi)
-		return 0;
-	if (pi->qty == AS_QTY_FILE)
-		return strcmp(sc->p.catalogue, pi->def_text) != 0;
-	return param_get(&sc->p, pi) != pi->def;
-}
-
-const char *as_scenario_name(const as_scenario *sc)
-{
-	return sc->name;
 }

@@ -2,7 +2,7 @@
  * scenario_files.c - locating and reading the files a scenario names: on
  * disk relative to the naming file's folder, or, when not there, the
  * compiled-in copy of the same file name (so `base = c26-33l9.ini' works in
- * any folder).
+ * any folder); and loading the starter catalogue found that way.
  */
 #ifndef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700 /* realpath */
@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/catalogue_csv.h"
 #include "sim/embedded.h"
 
 #define TEXT_MAX (4L * 1024 * 1024)
@@ -152,4 +153,19 @@ void sc_source_free(sc_source *src)
 	free(src->owned);
 	src->owned = NULL;
 	src->text = NULL;
+}
+
+int sc_catalogue_load(const char *dir, int embedded, const char *name,
+                      as_catalogue *cat, char *where,
+                      char *err, size_t errlen)
+{
+	sc_source src;
+
+	if (sc_source_open(dir, embedded, name, &src, err, errlen) < 0)
+		return -1;
+	int rc = cat_csv_parse(src.text, src.path, cat, err, errlen) < 0 ? -2 : 0;
+	if (rc == 0)
+		memcpy(where, src.id, AS_PATH_MAX);
+	sc_source_free(&src);
+	return rc;
 }

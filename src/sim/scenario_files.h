@@ -7,6 +7,7 @@
 #define AS_SIM_SCENARIO_FILES_H
 
 #include <stddef.h>
+#include "model/catalogue.h"
 #include "model/params.h"
 
 /* One text file, read whole. */
@@ -34,6 +35,13 @@ void sc_dir_part(const char *path, char *out, size_t len);
 
 /* The compiled-in file named `name' (file name only), or NULL. */
 const char *sc_embedded_text(const char *name);
+
+/* Read the catalogue CSV `name' (found as sc_source_open finds it) into
+ * *cat, and say where it came from in where[AS_PATH_MAX]: its real path or
+ * "built-in:NAME".  0; -1: not found (message without a location); -2: the
+ * CSV is wrong (message with its FILE:LINE).  *cat unchanged on failure. */
+int sc_catalogue_load(const char *dir, int embedded, const char *name,
+                      as_catalogue *cat, char *where, char *err, size_t errlen);
 
 #define SC_BUILTIN_PREFIX "built-in:"
 

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "airstart/params.h"
@@ -55,22 +56,30 @@ static int setup(void **state)
 	return 0;
 }
 
-static int teardown(void **state)
+/* Files of dir, and of its folders one level down. */
+static void remove_tree(const char *dir, int depth)
 {
-	fixture *f = *state;
-	DIR *d = opendir(f->dir);
+	DIR *d = opendir(dir);
 	struct dirent *e;
 
 	while (d && (e = readdir(d)) != NULL) {
 		char p[512];
 		if (e->d_name[0] == '.')
 			continue;
-		snprintf(p, sizeof p, "%s/%s", f->dir, e->d_name);
-		unlink(p);
+		snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+		if (unlink(p) != 0 && depth > 0)
+			remove_tree(p, depth - 1);
 	}
 	if (d)
 		closedir(d);
-	rmdir(f->dir);
+	rmdir(dir);
+}
+
+static int teardown(void **state)
+{
+	fixture *f = *state;
+
+	remove_tree(f->dir, 1);
 	free(f);
 	return 0;
 }
@@ -208,6 +217,19 @@ static void test_base_inheritance(void **state)
 	assert_string_equal(as_scenario_name(sc), "trial 1");
 	assert_int_equal(sc->p.cylinders, 6);
 	assert_string_equal(sc->catalogue_path, "built-in:starter-catalogue.csv");
+	as_scenario_free(sc);
+
+	/* A catalogue is found beside the file that named it, not beside the
+	 * file that inherits it. */
+	assert_int_equal(mkdir(path(f, "sub"), 0700), 0);
+	put(f, "sub/cat.csv", GOOD_CSV);
+	put(f, "sub/base.ini", "[starter]\ncatalogue = cat.csv\n");
+	put(f, "top.ini", "base = sub/base.ini\n[tank]\nvolume = 2\n");
+	sc = load_ok(path(f, "top.ini"));
+	size_t n = strlen(sc->catalogue_path);
+	assert_true(n > 12 && strcmp(sc->catalogue_path + n - 12, "/sub/cat.csv")
+	            == 0);
+	assert_true(sc->p.tank_volume == 2);
 	as_scenario_free(sc);
 }
 
