@@ -211,6 +211,11 @@ main(int argc, char **argv)
 		script_run_file(&ctx, o.file);
 	if (o.ncmds > 0 || o.file != NULL)
 		st = ctx.status;
+	/* A trace left open is closed here, where a lost row can still be
+	 * reported and change the exit status. */
+	ctx.source = NULL;
+	if (trace_close(&ctx) != 0 && st < 2)
+		st = 2;
 
 	ctx_free(&ctx);
 	if (fflush(stdout) != 0 || ferror(stdout)) {

@@ -39,6 +39,8 @@ const cmd_entry cmd_events_entry = {
 };
 
 #define RPM_PER_RAD_S (30.0 / 3.14159265358979323846)
+#define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
+#define SEQ_MAX_RUN_REVS 20000.0  /* about an hour at idle speed */
 
 static void
 seq_print_event(cmd_ctx *ctx, const as_event *ev)
@@ -134,6 +136,12 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 	}
 	if (!(v > 0) || !isfinite(v))
 		return ctx_error(ctx, "run: the amount must be positive");
+	/* Nothing can interrupt a run yet, so a typo must not hang. */
+	if (*kind == AS_RUN_TIME && v > SEQ_MAX_RUN_S)
+		return ctx_error(ctx, "run: at most %g s at a time", SEQ_MAX_RUN_S);
+	if (*kind == AS_RUN_REVS && v > SEQ_MAX_RUN_REVS)
+		return ctx_error(ctx, "run: at most %g rev at a time",
+		                 SEQ_MAX_RUN_REVS);
 	*amount = v;
 	return CMD_OK;
 }
