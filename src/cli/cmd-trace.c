@@ -49,36 +49,6 @@ trc_row(void *ud, const as_sample *s)
 		ctx->trace.write_failed = 1;
 }
 
-void
-trace_attach(cmd_ctx *ctx, as_sim *sim)
-{
-	if (ctx->trace.fp != NULL)
-		as_sim_set_trace(sim, trc_row, ctx, ctx->trace.dt);
-	else
-		as_sim_set_trace(sim, NULL, NULL, 0.0);
-}
-
-int
-trace_close(cmd_ctx *ctx)
-{
-	ctx_trace *t = &ctx->trace;
-	int failed;
-
-	if (t->fp == NULL)
-		return CMD_OK;
-	if (ctx->sim != NULL)
-		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
-	failed = t->write_failed || ferror(t->fp);
-	if (fclose(t->fp) != 0)
-		failed = 1;
-	t->fp = NULL;
-	t->write_failed = 0;
-	if (failed)
-		return ctx_error(ctx, "trace %s: write failed; the file is "
-		                 "incomplete", t->path);
-	return CMD_OK;
-}
-
 /*
  * The new file is opened before the old one is closed, so that a path that
  * cannot be written leaves the running trace as it was.
@@ -122,4 +92,34 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 		trace_attach(ctx, ctx->sim);
 	ctx_info(ctx, "tracing to %s every %g s\n", argv[1], dt);
 	return st;
+}
+
+void
+trace_attach(cmd_ctx *ctx, as_sim *sim)
+{
+	if (ctx->trace.fp != NULL)
+		as_sim_set_trace(sim, trc_row, ctx, ctx->trace.dt);
+	else
+		as_sim_set_trace(sim, NULL, NULL, 0.0);
+}
+
+int
+trace_close(cmd_ctx *ctx)
+{
+	ctx_trace *t = &ctx->trace;
+	int failed;
+
+	if (t->fp == NULL)
+		return CMD_OK;
+	if (ctx->sim != NULL)
+		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
+	failed = t->write_failed || ferror(t->fp);
+	if (fclose(t->fp) != 0)
+		failed = 1;
+	t->fp = NULL;
+	t->write_failed = 0;
+	if (failed)
+		return ctx_error(ctx, "trace %s: write failed; the file is "
+		                 "incomplete", t->path);
+	return CMD_OK;
 }

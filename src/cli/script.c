@@ -103,6 +103,24 @@ script_tokenize(cmd_ctx *ctx, const char *line, size_t len, char *buf,
 	return CMD_OK;
 }
 
+static int
+script_append(char **text, size_t *used, size_t *cap, const char *s, size_t n)
+{
+	if (*used + n + 1 > *cap) {
+		size_t nc = (*used + n + 1) * 2;
+		char *nt = realloc(*text, nc);
+
+		if (nt == NULL)
+			return -1;
+		*text = nt;
+		*cap = nc;
+	}
+	memcpy(*text + *used, s, n);
+	*used += n;
+	(*text)[*used] = '\0';
+	return 0;
+}
+
 int
 script_run_line(cmd_ctx *ctx, const char *line, size_t len)
 {
@@ -137,24 +155,6 @@ script_run_line(cmd_ctx *ctx, const char *line, size_t len)
 	free(buf);
 	free(tok);
 	return worst;
-}
-
-static int
-script_append(char **text, size_t *used, size_t *cap, const char *s, size_t n)
-{
-	if (*used + n + 1 > *cap) {
-		size_t nc = (*used + n + 1) * 2;
-		char *nt = realloc(*text, nc);
-
-		if (nt == NULL)
-			return -1;
-		*text = nt;
-		*cap = nc;
-	}
-	memcpy(*text + *used, s, n);
-	*used += n;
-	(*text)[*used] = '\0';
-	return 0;
 }
 
 /*
