@@ -35,7 +35,7 @@ WARN += -Werror
 endif
 
 OPT ?= -O2
-CPPFLAGS += -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L
+CPPFLAGS += -Iinclude -Isrc -D_XOPEN_SOURCE=700
 CFLAGS ?= $(OPT) -g
 CFLAGS += -std=c11 $(WARN) $(SANFLAGS) -MMD -MP
 LIB_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_LIB) 2>/dev/null)
@@ -77,8 +77,10 @@ $(B)/gen/embedded.c: tools/embed.sh $(EMBED)
 	@mkdir -p $(@D)
 	sh tools/embed.sh $(EMBED) > $@
 
+# the files are longer than the 4095 characters C11 promises for a literal;
+# gcc and clang take any length
 $(B)/gen/embedded.o: $(B)/gen/embedded.c
-	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Wno-overlength-strings -c -o $@ $<
 
 $(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
 	@mkdir -p $(@D)

@@ -121,6 +121,10 @@ const char *as_event_name(as_event_kind k);       /* "fuel-on" */
 /* Parse an event name ("fuel-on", "disengage", ...); -1 when unknown. */
 int as_event_parse(const char *name);
 
+/* Misfire: bit i set makes cylinder i+1 burn nothing (its gas goes to the
+ * exhaust manifold unburned).  Takes effect at the next combustion. */
+int as_sim_set_misfire(as_sim *s, unsigned mask);
+
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);
 

@@ -1,0 +1,127 @@
+/*
+ * sequence.c - the start sequence state machine (Sections 2.1.3, 6.1.2).
+ *
+ * Once disengaged the starter stays out (its pinion is withdrawn); once on,
+ * the fuel stays on until the start ends: the PLC latches both, so a speed
+ * ripple around a threshold cannot make them chatter.
+ */
+#include "control/sequence.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define RPM (60.0 / (2.0 * M_PI))
+
+void
+seq_init(seq *s)
+{
+	memset(s, 0, sizeof *s);
+	s->state = AS_SEQ_READY;
+	s->t_fo_speed = NAN;
+	s->t_fuel_on = NAN;
+	s->t_ignition = NAN;
+}
+
+static unsigned
+fail(seq *s, const char *reason)
+{
+	s->ended = 1;
+	s->success = 0;
+	s->state = AS_SEQ_FAILED;
+	snprintf(s->reason, sizeof s->reason, "%s", reason);
+	s->engaged = 0;
+	s->fuel_on = 0;
+	return SEQ_ACT_CLOSE_VALVE | SEQ_ACT_FUEL_OFF | SEQ_ACT_FAILURE;
+}
+
+static unsigned
+fuel_on(seq *s, double t)
+{
+	s->fuel_on = 1;
+	s->t_fuel_on = t;
+	s->state = AS_SEQ_FUEL_ON;
+	return SEQ_ACT_FUEL_ON;
+}
+
+unsigned
+seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
+         const char *why)
+{
+	char buf[160];
+
+	if (s->ended && in != SEQ_START)
+		return 0;
+	switch (in) {
+	case SEQ_START:
+		seq_init(s);
+		s->pressed = 1;
+		s->engaged = 1;
+		s->state = AS_SEQ_CRANKING;
+		return SEQ_ACT_OPEN_VALVE;
+	case SEQ_SPEED_FUEL_ON:
+		if (!s->fo_speed_seen) {
+			s->fo_speed_seen = 1;
+			s->t_fo_speed = t;
+			if (s->state == AS_SEQ_CRANKING)
+				s->state = AS_SEQ_PURGING;
+		}
+		if (s->purge_met && !s->fuel_on)
+			return fuel_on(s, t);
+		return 0;
+	case SEQ_PURGE_MET:
+		s->purge_met = 1;
+		if (!s->fuel_on && omega >= p->on_speed)
+			return fuel_on(s, t);
+		return 0;
+	case SEQ_IGNITION_DUE:
+		if (!s->fuel_on || s->ignition)
+			return 0;
+		s->ignition = 1;
+		s->t_ignition = t;
+		if (s->engaged)
+			s->state = AS_SEQ_FIRING;
+		return SEQ_ACT_IGNITION;
+	case SEQ_SPEED_DISENGAGE:
+		if (!s->engaged)
+			return 0;
+		s->engaged = 0;
+		if (s->ignition)
+			s->state = AS_SEQ_RUNNING;
+		return SEQ_ACT_DISENGAGE | SEQ_ACT_CLOSE_VALVE;
+	case SEQ_SPEED_SUCCESS:
+		if (s->engaged || !s->ignition)
+			return 0;
+		s->ended = 1;
+		s->success = 1;
+		s->state = AS_SEQ_RUNNING;
+		snprintf(s->reason, sizeof s->reason,
+		         "running on its own at %.0f rpm", omega * RPM);
+		return SEQ_ACT_SUCCESS;
+	case SEQ_SPEED_STALL:
+		if (s->engaged)
+			return 0;
+		snprintf(buf, sizeof buf, "stall: speed fell below %.0f rpm after "
+		         "disengagement", p->on_speed * RPM);
+		return fail(s, buf);
+	case SEQ_CANNOT_MOVE:
+		return fail(s, why ? why : "no break-away");
+	case SEQ_FUEL_TIMEOUT:
+		if (s->fuel_on)
+			return 0;
+		snprintf(buf, sizeof buf, "fuel-on not reached within %.3g s",
+		         p->fuel_on_timeout);
+		return fail(s, buf);
+	case SEQ_TIME_LIMIT:
+		snprintf(buf, sizeof buf, "%s not reached within %.3g s",
+		         s->engaged ? "disengagement" : "running speed",
+		         p->time_limit);
+		return fail(s, buf);
+	case SEQ_STOP: {
+		unsigned act = fail(s, "stopped by the operator");
+		s->state = AS_SEQ_STOPPED;
+		return act;
+	}
+	}
+	return 0;
+}

@@ -1,0 +1,67 @@
+/*
+ * sequence.h - the engine's start logic as its PLC runs it: starter on
+ * below the disengagement speed (Eq. 2.2), fuel on after the purge by time
+ * (Eq. 2.1) or by crank angle (Eq. 6.2), ignition after its delay, and the
+ * outcome of the start with its reason.
+ *
+ * The engine reports what happened (an input, at the instant it happened);
+ * the sequence answers with actions for the engine to carry out.
+ */
+#ifndef AS_CONTROL_SEQUENCE_H
+#define AS_CONTROL_SEQUENCE_H
+
+#include "airstart/sim.h"
+#include "model/params.h"
+
+typedef enum seq_input {
+	SEQ_START,          /* start button */
+	SEQ_SPEED_FUEL_ON,  /* speed rose through the fuel-on speed */
+	SEQ_PURGE_MET,      /* purge time elapsed / purge angle reached */
+	SEQ_IGNITION_DUE,   /* ignition delay after fuel-on elapsed */
+	SEQ_SPEED_DISENGAGE,/* speed rose through the disengagement speed */
+	SEQ_SPEED_SUCCESS,  /* speed rose through the success speed */
+	SEQ_SPEED_STALL,    /* speed fell through the fuel-on speed after
+	                       disengagement */
+	SEQ_CANNOT_MOVE,    /* at rest, valve fully open, torque below
+	                       break-away: it never will move */
+	SEQ_FUEL_TIMEOUT,   /* fuel-on not reached in sequence.fuel_on_timeout */
+	SEQ_TIME_LIMIT,     /* no outcome in sequence.time_limit */
+	SEQ_STOP            /* operator stop / abort */
+} seq_input;
+
+enum seq_action {
+	SEQ_ACT_OPEN_VALVE = 1 << 0,
+	SEQ_ACT_CLOSE_VALVE = 1 << 1,
+	SEQ_ACT_FUEL_ON = 1 << 2,
+	SEQ_ACT_FUEL_OFF = 1 << 3,
+	SEQ_ACT_IGNITION = 1 << 4,
+	SEQ_ACT_DISENGAGE = 1 << 5,
+	SEQ_ACT_SUCCESS = 1 << 6,
+	SEQ_ACT_FAILURE = 1 << 7
+};
+
+typedef struct seq {
+	as_seq_state state;
+	int pressed;         /* start button pressed */
+	int engaged;         /* starter pinion engaged */
+	int fo_speed_seen;   /* fuel-on speed reached once */
+	int purge_met;       /* the fuel logic's purge condition is met */
+	int fuel_on;         /* gas admission on */
+	int ignition;        /* ignition active */
+	int ended;           /* outcome reached */
+	int success;
+	double t_fo_speed;   /* s, NAN before */
+	double t_fuel_on;
+	double t_ignition;
+	char reason[160];
+} seq;
+
+void seq_init(seq *s);
+
+/* Feed one input at time t with the shaft at speed omega (rad/s); `why' is
+ * the failure detail for SEQ_CANNOT_MOVE (may be NULL).  Returns a mask of
+ * enum seq_action. */
+unsigned seq_feed(seq *s, const as_params *p, seq_input in, double t,
+                  double omega, const char *why);
+
+#endif

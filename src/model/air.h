@@ -1,0 +1,64 @@
+/*
+ * air.h - the starting-air system: bottle, pipe, valves and the starter's
+ * air demand, Eqs. 4.1-4.3, 4.9-4.13, 4.16-4.18.
+ *
+ * Pressures here are ABSOLUTE Pa unless a name ends in _g (gauge).
+ */
+#ifndef AS_MODEL_AIR_H
+#define AS_MODEL_AIR_H
+
+#include "model/params.h"
+#include "model/catalogue.h"
+
+/* Darcy friction factor by Haaland's formula, Eq. 4.12 in the published
+ * form (6.9/Re inside the logarithm; see README, "Model decisions"). */
+double pipe_haaland(double re, double rel_roughness);
+/* Colebrook's implicit formula (Eq. 4.11), solved by fixed-point iteration
+ * to machine precision: the reference Haaland is tested against. */
+double pipe_colebrook(double re, double rel_roughness);
+/* Friction factor for any Reynolds number: laminar 64/Re (Eq. 4.10) below
+ * 2300, Haaland above; finite for re -> 0 when multiplied by re. */
+double pipe_friction_factor(double re, double rel_roughness);
+/* Reynolds number of a mass flow mdot (kg/s) in a round pipe: 4 mdot /
+ * (pi D mu), Eq. 4.4 with w = mdot / (rho A). */
+double pipe_reynolds(const as_params *p, double mdot);
+/* Squared pressure loss of Eq. 4.9: P1^2 - P2^2 = 16 P1 V mdot^2 f L /
+ * (pi^2 m D^5) = 16 R T mdot^2 f L / (pi^2 D^5), Pa^2, for bottle
+ * temperature T (K). */
+double pipe_loss_sq(const as_params *p, double t_tank, double mdot);
+
+/* Inputs of one air-system evaluation. */
+typedef struct air_in {
+	double p_tank;      /* Pa abs, bottle, Eq. 4.1 */
+	double t_tank;      /* K */
+	double valve;       /* release valve opening u, 0..1 */
+	double setpoint_g;  /* Pa gauge, pressure-control valve set point;
+	                       +INFINITY when the valve is not in the line */
+	double omega;       /* rad/s, crankshaft */
+	int engaged;        /* starter pinion engaged: torque reaches shaft */
+} air_in;
+
+typedef struct air_out {
+	double p_pipe;      /* Pa abs, P2 */
+	double p_starter_g; /* Pa gauge, P3 */
+	double mdot;        /* kg/s out of the bottle */
+	double torque;      /* N m on the crankshaft */
+} air_out;
+
+/* Solve the algebraic loop bottle -> pipe -> valves -> starter: find P2
+ * with P1^2 - P2^2 = loss(mdot(P3(P2))).  The loss grows with P2 through
+ * the starter's demand, so the residual is monotonic and the root is
+ * bracketed in [p_atm, P1]; a safeguarded secant (Illinois) method finds it
+ * without ever taking the square root of a negative number.  Returns the
+ * iterations used. */
+int air_solve(const as_params *p, const as_catalogue *cat,
+              const air_in *in, air_out *out);
+
+/* Bottle: pressure from mass and temperature, Eq. 4.1, Pa abs. */
+double tank_pressure(const as_params *p, double mass, double temp);
+/* Initial mass for the parameters' gauge pressure and temperature, kg. */
+double tank_initial_mass(const as_params *p);
+/* Temperature derivative of adiabatic discharge, Eq. 4.3, K/s. */
+double tank_dtemp(const as_params *p, double mass, double temp, double mdot);
+
+#endif

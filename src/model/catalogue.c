@@ -1,0 +1,135 @@
+/*
+ * catalogue.c - bilinear interpolation in the starter catalogue tables.
+ *
+ * Between nodes the tables are bilinear; exact at nodes.  Speeds outside
+ * the grid are held at the edge value (the motor is not run backwards and
+ * its governor caps it above the last node).  Pressures above the grid are
+ * held; below the first node both torque and flow fall linearly to zero at
+ * zero gauge pressure, where an air motor delivers nothing.
+ */
+#include "model/catalogue.h"
+
+#include <math.h>
+#include <stdio.h>
+
+/* Index i of the cell [x[i], x[i+1]] holding v, and the weight of x[i+1];
+ * the weight is clamped to [0, 1] outside the axis. */
+static void
+locate(const double *x, int n, double v, int *i, double *w)
+{
+	int lo = 0, hi = n - 1;
+
+	if (v <= x[0]) {
+		*i = 0;
+		*w = 0.0;
+		return;
+	}
+	if (v >= x[n - 1]) {
+		*i = n - 2;
+		*w = 1.0;
+		return;
+	}
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (x[mid] <= v)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	*i = lo;
+	*w = (v - x[lo]) / (x[lo + 1] - x[lo]);
+}
+
+static double
+bilinear(const as_catalogue *c, const double *tab, int is, double ws,
+         int ip, double wp)
+{
+	int n = c->n_speed;
+	double a = tab[ip * n + is] * (1.0 - ws) + tab[ip * n + is + 1] * ws;
+	double b = tab[(ip + 1) * n + is] * (1.0 - ws)
+	           + tab[(ip + 1) * n + is + 1] * ws;
+	return a * (1.0 - wp) + b * wp;
+}
+
+void
+cat_eval(const as_catalogue *c, double omega, double p,
+         double *torque, double *flow)
+{
+	int is, ip;
+	double ws, wp, fade = 1.0;
+
+	if (!(p > 0.0)) {
+		*torque = 0.0;
+		*flow = 0.0;
+		return;
+	}
+	if (p < c->pressure[0]) {
+		fade = p / c->pressure[0];
+		p = c->pressure[0];
+	}
+	locate(c->speed, c->n_speed, omega, &is, &ws);
+	locate(c->pressure, c->n_pressure, p, &ip, &wp);
+	*torque = fade * bilinear(c, c->torque, is, ws, ip, wp);
+	*flow = fade * bilinear(c, c->flow, is, ws, ip, wp);
+}
+
+double
+cat_torque(const as_catalogue *c, double omega, double p)
+{
+	double t, f;
+
+	cat_eval(c, omega, p, &t, &f);
+	return t;
+}
+
+double
+cat_flow(const as_catalogue *c, double omega, double p)
+{
+	double t, f;
+
+	cat_eval(c, omega, p, &t, &f);
+	return f;
+}
+
+static int
+ascending(const double *x, int n)
+{
+	for (int i = 0; i < n; i++) {
+		if (!isfinite(x[i]) || (i > 0 && !(x[i] > x[i - 1])))
+			return 0;
+	}
+	return 1;
+}
+
+int
+cat_validate(const as_catalogue *c, char *err, unsigned long errlen)
+{
+	int cells = c->n_speed * c->n_pressure;
+
+	if (c->n_speed < 2 || c->n_pressure < 2 ||
+	    c->n_speed > AS_CAT_MAX_NODES || c->n_pressure > AS_CAT_MAX_NODES) {
+		snprintf(err, errlen, "catalogue grid is %d x %d; allowed 2 .. %d "
+		         "speeds by 2 .. %d pressures", c->n_speed, c->n_pressure,
+		         AS_CAT_MAX_NODES, AS_CAT_MAX_NODES);
+		return -1;
+	}
+	if (!ascending(c->speed, c->n_speed) || c->speed[0] < 0.0) {
+		snprintf(err, errlen, "catalogue speeds must be >= 0 and strictly "
+		         "ascending");
+		return -1;
+	}
+	if (!ascending(c->pressure, c->n_pressure) || !(c->pressure[0] > 0.0)) {
+		snprintf(err, errlen, "catalogue pressures must be > 0 bar (gauge) "
+		         "and strictly ascending");
+		return -1;
+	}
+	for (int k = 0; k < cells; k++) {
+		if (!isfinite(c->torque[k]) || !isfinite(c->flow[k]) ||
+		    c->torque[k] < 0.0 || c->flow[k] < 0.0) {
+			snprintf(err, errlen, "catalogue torque and air flow must be "
+			         "finite and >= 0 (node %d)", k + 1);
+			return -1;
+		}
+	}
+	return 0;
+}

@@ -1,0 +1,58 @@
+/*
+ * kinematics.c - crank and connecting-rod geometry of one cylinder.
+ *
+ * Written in sin/cos of the crank angle: with s = sin(phi), c = cos(phi),
+ * sin(2 phi) = 2 s c, cos(2 phi) = c^2 - s^2 and S = sqrt(1 - lambda^2 s^2),
+ *   x  = r [1 - c + (1 - S) / lambda]                        (Eq. 3.5)
+ *   f2 = r [s + lambda s c / S]                               (Eq. 3.6)
+ *   f3 = r [c + lambda (c^2 - s^2) / S + lambda^3 s^2 c^2 / S^3]  (Eq. 3.7)
+ *   V  = Vc + A_p x          (Eq. 3.16, since Vd / (2 r) = A_p)
+ */
+#include "model/kinematics.h"
+
+#include <math.h>
+
+void
+crank_geom_init(crank_geom *g, const as_params *p)
+{
+	g->r = p->stroke / 2.0;
+	g->lambda = p->rod_ratio;
+	g->area = M_PI / 4.0 * p->bore * p->bore;
+	g->vd = g->area * p->stroke;
+	g->vc = g->vd / (p->compression_ratio - 1.0);
+}
+
+void
+crank_eval(const crank_geom *g, double s, double c, crank_point *out)
+{
+	double l = g->lambda;
+	double S = sqrt(1.0 - l * l * s * s);
+
+	out->x = g->r * (1.0 - c + (1.0 - S) / l);
+	out->f2 = g->r * (s + l * s * c / S);
+	out->f3 = g->r * (c + l * (c * c - s * s) / S
+	                  + l * l * l * s * s * c * c / (S * S * S));
+	out->volume = g->vc + g->area * out->x;
+}
+
+void
+crank_eval_angle(const crank_geom *g, double phi, crank_point *out)
+{
+	crank_eval(g, sin(phi), cos(phi), out);
+}
+
+/* The trapezoidal rule over one period: f2^2 is smooth and periodic, for
+ * which it converges faster than any power of the panel width. */
+double
+crank_mean_f2_squared(const crank_geom *g)
+{
+	const int n = 720;
+	double sum = 0.0;
+	crank_point pt;
+
+	for (int i = 0; i < n; i++) {
+		crank_eval_angle(g, 2.0 * M_PI * i / n, &pt);
+		sum += pt.f2 * pt.f2;
+	}
+	return sum / n;
+}

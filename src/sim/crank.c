@@ -1,0 +1,180 @@
+/*
+ * crank.c - crank-angle events: valve closing and opening, start and end of
+ * heat release, for every cylinder, in the order the shaft meets them.
+ *
+ * Each cylinder's events sit at fixed angles of its own cycle; in
+ * cylinder-1 angles they form one sorted list per 4 pi, walked forward as
+ * the shaft turns.  A shaft turning backwards (a rock-back against a
+ * compression before it stops) does not walk the list: the valve states are
+ * re-derived from the valve timing when it comes to rest (crank_events_seek).
+ */
+#include "sim/engine_impl.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "model/exhaust.h"
+
+#define CYCLE (4.0 * M_PI)
+
+static int
+by_angle(const void *a, const void *b)
+{
+	const crank_event *x = a, *y = b;
+
+	if (x->angle != y->angle)
+		return x->angle < y->angle ? -1 : 1;
+	return x->cyl != y->cyl ? x->cyl - y->cyl : x->kind - y->kind;
+}
+
+static double
+wrap(double a)
+{
+	double w = fmod(a, CYCLE);
+
+	return w < 0.0 ? w + CYCLE : w;
+}
+
+void
+crank_events_init(as_sim *s)
+{
+	const engine_model *em = &s->em;
+	double at[4];
+
+	at[CK_IVC] = em->ivc;
+	at[CK_EVO] = em->evo;
+	at[CK_COMB_START] = em->comb_start;
+	at[CK_COMB_END] = em->comb_start + em->comb_dur;
+	s->n_crank = 0;
+	for (int i = 0; i < em->n; i++) {
+		for (int k = 0; k < 4; k++) {
+			crank_event *ce = &s->crank[s->n_crank++];
+			ce->angle = wrap(at[k] - em->offset[i]);
+			ce->cyl = i;
+			ce->kind = k;
+		}
+	}
+	qsort(s->crank, s->n_crank, sizeof s->crank[0], by_angle);
+}
+
+/* Valve states from the timing at angle phi; a cylinder found newly shut
+ * holds atmospheric air at its present volume. */
+static void
+resync_valves(as_sim *s, double phi)
+{
+	for (int i = 0; i < s->em.n; i++) {
+		double th = cyl_phase(&s->em, i, phi);
+		int closed = cyl_is_closed(&s->em, th);
+
+		if (closed && !s->cyl[i].closed)
+			s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, th);
+		if (!closed)
+			s->cyl[i].burning = 0;
+		s->cyl[i].closed = closed;
+	}
+}
+
+void
+crank_events_seek(as_sim *s, double phi)
+{
+	double base = floor(phi / CYCLE) * CYCLE;
+	int k = 0;
+
+	resync_valves(s, phi);
+	while (k < s->n_crank && base + s->crank[k].angle <= phi)
+		k++;
+	if (k == s->n_crank) {
+		k = 0;
+		base += CYCLE;
+	}
+	s->crank_next = k;
+	s->crank_base = base;
+}
+
+double
+crank_next_angle(const as_sim *s)
+{
+	return s->crank_base + s->crank[s->crank_next].angle;
+}
+
+static void
+close_charge(as_sim *s, int i, double theta)
+{
+	cyl_state *c = &s->cyl[i];
+	double omega = s->y[Y_OMEGA];
+
+	c->closed = 1;
+	c->burning = 0;
+	c->q_in = 0.0;
+	c->fuel = 0.0;
+	s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, theta);
+	if (s->seq.fuel_on) {
+		double rack = governor_sample(&s->gov, &s->p, s->t, omega);
+		c->fuel = fuel_charge(&s->p, rack, omega);
+	}
+}
+
+static void
+ignite(as_sim *s, int i)
+{
+	cyl_state *c = &s->cyl[i];
+
+	if (!c->closed || c->fuel <= 0.0 || !s->seq.ignition ||
+	    (s->misfire >> i & 1u))
+		return;
+	c->burning = 1;
+	c->q_in = s->p.comb_efficiency * s->p.heating_value * c->fuel;
+	c->fuel = 0.0;
+	if (!isfinite(s->m.t_ignition_s)) {
+		s->m.t_ignition_s = s->t;
+		sim_log(s, AS_EV_IGNITION, "first combustion, cylinder %d", i + 1);
+	}
+}
+
+/* Exhaust stroke: one swept volume of the cylinder's contents goes into
+ * the manifold, carrying any gas that did not burn. */
+static void
+exhaust(as_sim *s, int i)
+{
+	cyl_state *c = &s->cyl[i];
+	double vd = s->em.g.vd, y = 0.0;
+
+	if (c->fuel > 0.0) {
+		y = c->fuel / s->p.gas_density / vd;
+		if (y > 1.0)
+			y = 1.0;
+	}
+	s->gas = exhaust_mix(s->gas, y, vd, s->p.exhaust_volume);
+	if (s->gas / s->p.lel * 100.0 > s->m.gas_peak_lel)
+		s->m.gas_peak_lel = s->gas / s->p.lel * 100.0;
+	c->closed = 0;
+	c->burning = 0;
+	c->fuel = 0.0;
+}
+
+void
+crank_fire(as_sim *s)
+{
+	const crank_event *ce = &s->crank[s->crank_next];
+	double theta = cyl_phase(&s->em, ce->cyl, crank_next_angle(s));
+
+	switch (ce->kind) {
+	case CK_IVC:
+		close_charge(s, ce->cyl, theta);
+		break;
+	case CK_COMB_START:
+		ignite(s, ce->cyl);
+		break;
+	case CK_COMB_END:
+		s->cyl[ce->cyl].burning = 0;
+		break;
+	case CK_EVO:
+		if (s->cyl[ce->cyl].closed)
+			exhaust(s, ce->cyl);
+		break;
+	}
+	if (++s->crank_next == s->n_crank) {
+		s->crank_next = 0;
+		s->crank_base += CYCLE;
+	}
+}

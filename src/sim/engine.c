@@ -1,0 +1,329 @@
+/*
+ * engine.c - a simulation's life: creation from a scenario, the start
+ * button, the operator stop, the event log, the sequence's actions and the
+ * metrics of the start.
+ */
+#include "sim/engine_impl.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/scenario_impl.h"
+#include "model/friction.h"
+#include "model/exhaust.h"
+
+#define RPM (60.0 / (2.0 * M_PI))
+#define BAR 1e5
+
+static double
+gauge_bar(const as_sim *s, const double *y)
+{
+	return (tank_pressure(&s->p, y[Y_MASS], y[Y_TEMP]) - s->p.p_atm_abs) / BAR;
+}
+
+/* Least starter supply pressure (Pa gauge) whose torque at rest exceeds the
+ * break-away torque plus the brake, by bisection on the catalogue. */
+static double
+breakaway_pressure(const as_sim *s)
+{
+	double need = friction_breakaway(&s->p) + s->p.load_torque;
+	double lo = 0.0, hi = s->cat.pressure[s->cat.n_pressure - 1];
+
+	if (cat_torque(&s->cat, 0.0, hi) < need)
+		return INFINITY;
+	for (int i = 0; i < 60; i++) {
+		double mid = 0.5 * (lo + hi);
+		if (cat_torque(&s->cat, 0.0, mid) < need)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return hi;
+}
+
+static void
+set_tolerances(as_sim *s)
+{
+	double e0 = s->p.p_atm_abs * pow(s->em.g.vc + s->em.g.vd, s->p.kappa);
+
+	s->atol[Y_PHI] = 1e-8;
+	s->atol[Y_OMEGA] = 1e-6;
+	s->atol[Y_MASS] = 1e-8 * s->y[Y_MASS] + 1e-12;
+	s->atol[Y_TEMP] = 1e-6;
+	s->atol[Y_AIR] = 1e-8 * s->y[Y_MASS] + 1e-12;
+	for (int i = 0; i < s->em.n; i++)
+		s->atol[Y_E0 + i] = 1e-6 * e0;
+}
+
+/* The shaft at rest at its initial angle with the bottle full and every
+ * cylinder at atmospheric pressure: the state before the start button. */
+static void
+rest_state(as_sim *s)
+{
+	const as_params *p = &s->p;
+
+	memset(s->y, 0, sizeof s->y);
+	memset(s->cyl, 0, sizeof s->cyl);
+	s->t = 0.0;
+	s->ny = Y_E0 + s->em.n;
+	s->y[Y_PHI] = p->crank_angle;
+	s->y[Y_MASS] = tank_initial_mass(p);
+	s->y[Y_TEMP] = p->tank_temperature;
+	s->stuck = 1;
+	s->dir = 1;
+	s->gas = p->exhaust_gas * p->lel;
+	s->phi0 = p->crank_angle;
+	s->phi_purge = p->crank_angle + exhaust_purge_angle(p);
+	s->omega_success = p->success_fraction * p->gov_speed;
+	actuator_init(&s->valve, 0.0, 1.0 / p->valve_open_time,
+	              1.0 / p->valve_close_time, p->valve_delay);
+	seq_init(&s->seq);
+	governor_init(&s->gov);
+	crank_events_init(s);
+	crank_events_seek(s, s->y[Y_PHI]);
+	set_tolerances(s);
+	s->h = 1e-4;
+	s->steps = s->rejects = 0;
+	s->n_events = s->events_dropped = 0;
+	memset(&s->m, 0, sizeof s->m);
+	s->m.t_fuel_on_s = s->m.t_ignition_s = s->m.t_disengage_s = NAN;
+	s->m.t_end_s = s->m.t_fuel_on_speed_s = NAN;
+	s->m.purge_volumes = s->m.revs_to_fuel_on = NAN;
+	s->m.max_purge_rpm = s->m.overshoot_rpm = NAN;
+	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
+	s->m.bottle_start_bar = gauge_bar(s, s->y);
+	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	sim_refresh(s);
+}
+
+as_sim *
+as_sim_new(const as_scenario *sc, char *err, size_t errlen)
+{
+	as_sim *s;
+
+	if (sc->p.cylinders < 1 || sc->p.cylinders > AS_MAX_CYLINDERS ||
+	    Y_E0 + sc->p.cylinders > RK_MAX_DIM) {
+		snprintf(err, errlen, "engine.cylinders = %d; allowed 1 .. %d",
+		         sc->p.cylinders, AS_MAX_CYLINDERS);
+		return NULL;
+	}
+	s = calloc(1, sizeof *s);
+	if (!s) {
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
+	s->p = sc->p;
+	s->cat = sc->cat;
+	snprintf(s->scenario, sizeof s->scenario, "%s", sc->name);
+	engine_model_init(&s->em, &s->p);
+	rest_state(s);
+	s->p_break = breakaway_pressure(s);
+	return s;
+}
+
+as_sim *
+as_sim_dup(const as_sim *s)
+{
+	as_sim *d = malloc(sizeof *d);
+
+	if (d)
+		*d = *s;
+	return d;
+}
+
+void
+as_sim_free(as_sim *s)
+{
+	free(s);
+}
+
+void
+sim_refresh(as_sim *s)
+{
+	sim_rhs(s, s->t, s->y, s->f);
+}
+
+void
+sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
+{
+	as_event *e;
+	va_list ap;
+
+	if (s->n_events == SIM_MAX_EVENTS) {
+		s->events_dropped++;
+		return;
+	}
+	e = &s->events[s->n_events++];
+	e->t = s->t;
+	e->kind = k;
+	va_start(ap, fmt);
+	vsnprintf(e->text, sizeof e->text, fmt, ap);
+	va_end(ap);
+}
+
+static void
+record_end(as_sim *s)
+{
+	as_metrics *m = &s->m;
+
+	m->ended = 1;
+	m->success = s->seq.success;
+	m->t_end_s = s->t;
+	snprintf(m->reason, sizeof m->reason, "%s", s->seq.reason);
+}
+
+void
+sim_apply(as_sim *s, unsigned act)
+{
+	const as_params *p = &s->p;
+
+	if (act & SEQ_ACT_OPEN_VALVE)
+		actuator_command(&s->valve, s->t, 1.0);
+	if (act & SEQ_ACT_CLOSE_VALVE)
+		actuator_command(&s->valve, s->t, 0.0);
+	if (act & SEQ_ACT_FUEL_ON) {
+		double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+
+		governor_enable(&s->gov, s->t);
+		s->m.t_fuel_on_s = s->t;
+		s->m.revs_to_fuel_on = revs;
+		s->m.purge_volumes = exhaust_pumped(p, revs) / p->exhaust_volume;
+		sim_log(s, AS_EV_FUEL_ON, "gas on at %.1f rpm after %.2f rev "
+		        "(%.2f manifold volumes purged)", s->y[Y_OMEGA] * RPM,
+		        revs, s->m.purge_volumes);
+	}
+	/* SEQ_ACT_IGNITION: the first charge that burns logs the ignition */
+	if (act & SEQ_ACT_DISENGAGE) {
+		s->m.t_disengage_s = s->t;
+		sim_log(s, AS_EV_DISENGAGE, "starter disengaged at %.1f rpm",
+		        s->y[Y_OMEGA] * RPM);
+	}
+	if (act & SEQ_ACT_SUCCESS) {
+		record_end(s);
+		sim_log(s, AS_EV_SUCCESS, "%s", s->seq.reason);
+	}
+	if (act & SEQ_ACT_FAILURE) {
+		record_end(s);
+		sim_log(s, s->seq.state == AS_SEQ_STOPPED ? AS_EV_STOP :
+		        AS_EV_FAILURE, "%s", s->seq.reason);
+	}
+	sim_refresh(s);
+}
+
+int
+as_sim_start(as_sim *s, char *err, size_t errlen)
+{
+	if (s->seq.pressed) {
+		snprintf(err, errlen, "a start is already under way (%s); "
+		         "stop it or reset first", as_seq_state_name(s->seq.state));
+		return -1;
+	}
+	if (s->p.control_mode != AS_MODE_ONOFF &&
+	    s->p.control_mode != AS_MODE_FIXED) {
+		snprintf(err, errlen, "control.mode: only onoff and fixed are "
+		         "implemented so far");
+		return -1;
+	}
+	s->m.started = 1;
+	sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, %s valve",
+	        s->m.bottle_start_bar, s->p.tank_volume,
+	        s->p.control_mode == AS_MODE_FIXED ? "pressure-control" : "on/off");
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
+	return 0;
+}
+
+int
+as_sim_stop(as_sim *s, char *err, size_t errlen)
+{
+	if (!s->seq.pressed || s->seq.ended) {
+		snprintf(err, errlen, "no start under way");
+		return -1;
+	}
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t, s->y[Y_OMEGA],
+	                      NULL));
+	return 0;
+}
+
+void
+sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
+{
+	sim_obs o;
+	double revs = (y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+
+	sim_observe(s, t, y, &o);
+	out->t = t;
+	out->crank_angle = y[Y_PHI];
+	out->speed = y[Y_OMEGA];
+	out->p_tank = tank_pressure(&s->p, y[Y_MASS], y[Y_TEMP]) - s->p.p_atm_abs;
+	out->p_pipe = o.air.p_pipe - s->p.p_atm_abs;
+	out->p_starter = o.air.p_starter_g;
+	out->t_tank = y[Y_TEMP];
+	out->valve = o.valve;
+	out->rack = s->gov.rack;
+	out->tq_starter = o.air.torque;
+	out->tq_piston = o.tq_piston;
+	out->tq_friction = o.tq_friction;
+	out->tq_load = o.tq_load;
+	out->air_flow = o.air.mdot;
+	out->air_used = y[Y_AIR];
+	out->purge = exhaust_pumped(&s->p, revs) /
+	             (s->p.purge_factor * s->p.exhaust_volume);
+	out->purge_revs = revs;
+	out->gas_lel = s->gas / s->p.lel;
+	out->state = s->seq.state;
+}
+
+void
+as_sim_sample(const as_sim *s, as_sample *out)
+{
+	sim_sample_at(s, s->t, s->y, out);
+}
+
+const as_metrics *
+as_sim_metrics(const as_sim *s)
+{
+	return &s->m;
+}
+
+as_seq_state
+as_sim_state(const as_sim *s)
+{
+	return s->seq.state;
+}
+
+int
+as_sim_event_count(const as_sim *s)
+{
+	return s->n_events;
+}
+
+const as_event *
+as_sim_event_at(const as_sim *s, int i)
+{
+	return i >= 0 && i < s->n_events ? &s->events[i] : NULL;
+}
+
+void
+as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt)
+{
+	s->trace_fn = fn;
+	s->trace_ud = ud;
+	s->trace_dt = dt > 0.0 ? dt : 0.01;
+	s->trace_next = s->t;
+}
+
+long
+as_sim_steps(const as_sim *s)
+{
+	return s->steps;
+}
+
+int
+as_sim_set_misfire(as_sim *s, unsigned mask)
+{
+	s->misfire = mask;
+	return 0;
+}

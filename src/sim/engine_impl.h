@@ -1,0 +1,115 @@
+/*
+ * engine_impl.h - the body of as_sim: everything a running simulation is.
+ *
+ * One plain struct with no pointers into itself or to the heap, so that a
+ * struct copy is a whole-state copy (as_sim_dup) that continues bit for bit.
+ * The only pointer, the trace callback's user data, belongs to the front end.
+ */
+#ifndef AS_SIM_ENGINE_IMPL_H
+#define AS_SIM_ENGINE_IMPL_H
+
+#include "airstart/sim.h"
+#include "model/params.h"
+#include "model/catalogue.h"
+#include "model/cylinder.h"
+#include "model/air.h"
+#include "model/actuator.h"
+#include "control/sequence.h"
+#include "control/governor.h"
+#include "sim/integrator.h"
+
+/* Indices into the continuous state vector y. */
+enum {
+	Y_PHI = 0,   /* rad, crank angle of cylinder 1, unwrapped */
+	Y_OMEGA,     /* rad/s */
+	Y_MASS,      /* kg of air in the bottle */
+	Y_TEMP,      /* K, bottle */
+	Y_AIR,       /* kg of air used since the start */
+	Y_E0         /* first of n cylinder invariants P V^kappa */
+};
+
+#define SIM_MAX_EVENTS 256
+#define SIM_MAX_CRANK_EVENTS (4 * AS_MAX_CYLINDERS)
+
+enum crank_kind { CK_IVC, CK_EVO, CK_COMB_START, CK_COMB_END };
+
+typedef struct crank_event {
+	double angle;        /* cylinder-1 angle in [0, 4 pi) */
+	int cyl;
+	int kind;            /* enum crank_kind */
+} crank_event;
+
+/* Values of the air system and torques at one state (observation). */
+typedef struct sim_obs {
+	air_out air;
+	double valve;        /* release valve opening */
+	double tq_piston;
+	double tq_friction;  /* magnitude */
+	double tq_load;      /* magnitude */
+	double inertia;
+	double applied;      /* starter + piston torque, N m (stuck test) */
+} sim_obs;
+
+struct as_sim {
+	as_params p;
+	as_catalogue cat;
+	engine_model em;
+	char scenario[64];
+
+	/* continuous state, FSAL derivative, integrator */
+	int ny;
+	double t;
+	double y[RK_MAX_DIM];
+	double f[RK_MAX_DIM];
+	double atol[RK_MAX_DIM];
+	double h;            /* next step size to try, s */
+	long steps, rejects;
+
+	/* discrete state */
+	int stuck;           /* at rest, held by stiction */
+	int dir;             /* +1/-1: direction of motion while moving */
+	cyl_state cyl[AS_MAX_CYLINDERS];
+	unsigned misfire;    /* bit i: cylinder i+1 never ignites */
+	actuator valve;      /* release valve opening */
+	seq seq;
+	governor gov;
+	double gas;          /* unburned gas in the manifold, volume fraction */
+	double phi0;         /* crank angle at the start button */
+	double phi_purge;    /* absolute angle of the crank-based purge */
+	double omega_success;
+	double p_break;      /* Pa gauge: least supply that breaks away */
+
+	/* crank-angle events, sorted by angle within one 4 pi cycle */
+	int n_crank;
+	crank_event crank[SIM_MAX_CRANK_EVENTS];
+	int crank_next;      /* index of the next forward event */
+	double crank_base;   /* absolute angle of that event's cycle start */
+
+	as_metrics m;
+	int n_events, events_dropped;
+	as_event events[SIM_MAX_EVENTS];
+
+	as_trace_fn trace_fn;
+	void *trace_ud;
+	double trace_dt, trace_next;
+};
+
+/* rhs.c */
+int sim_rhs(void *ctx, double t, const double *y, double *f);
+void sim_observe(const as_sim *s, double t, const double *y, sim_obs *o);
+
+/* engine.c */
+void sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void sim_apply(as_sim *s, unsigned actions);
+void sim_refresh(as_sim *s);
+void sim_sample_at(const as_sim *s, double t, const double *y,
+                   as_sample *out);
+
+/* crank.c */
+void crank_events_init(as_sim *s);
+void crank_events_seek(as_sim *s, double phi);
+double crank_next_angle(const as_sim *s);
+void crank_fire(as_sim *s);
+
+#endif

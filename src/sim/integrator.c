@@ -1,0 +1,100 @@
+/*
+ * integrator.c - Dormand-Prince 5(4) step, step-size update, Hermite
+ * interpolation.  The tableau is the published one (Dormand & Prince,
+ * 1980); tests/unit/test_integrator.c checks its order of convergence.
+ */
+#include "sim/integrator.h"
+
+#include <math.h>
+
+static const double C2 = 1.0 / 5, C3 = 3.0 / 10, C4 = 4.0 / 5, C5 = 8.0 / 9;
+static const double A21 = 1.0 / 5;
+static const double A31 = 3.0 / 40, A32 = 9.0 / 40;
+static const double A41 = 44.0 / 45, A42 = -56.0 / 15, A43 = 32.0 / 9;
+static const double A51 = 19372.0 / 6561, A52 = -25360.0 / 2187,
+                    A53 = 64448.0 / 6561, A54 = -212.0 / 729;
+static const double A61 = 9017.0 / 3168, A62 = -355.0 / 33,
+                    A63 = 46732.0 / 5247, A64 = 49.0 / 176,
+                    A65 = -5103.0 / 18656;
+static const double B1 = 35.0 / 384, B3 = 500.0 / 1113, B4 = 125.0 / 192,
+                    B5 = -2187.0 / 6784, B6 = 11.0 / 84;
+/* 5th minus embedded 4th order weights */
+static const double E1 = 71.0 / 57600, E3 = -71.0 / 16695,
+                    E4 = 71.0 / 1920, E5 = -17253.0 / 339200,
+                    E6 = 22.0 / 525, E7 = -1.0 / 40;
+
+double
+rk_step(rk_rhs_fn f, void *ctx, int n, double t, const double *y,
+        const double *f0, double h, const rk_tol *tol,
+        double *y1, double *f1)
+{
+	double k2[RK_MAX_DIM], k3[RK_MAX_DIM], k4[RK_MAX_DIM], k5[RK_MAX_DIM],
+	       k6[RK_MAX_DIM], ys[RK_MAX_DIM] = { 0 };
+	double sum = 0.0;
+	int i;
+
+	for (i = 0; i < n; i++)
+		ys[i] = y[i] + h * A21 * f0[i];
+	if (f(ctx, t + C2 * h, ys, k2))
+		return -1.0;
+	for (i = 0; i < n; i++)
+		ys[i] = y[i] + h * (A31 * f0[i] + A32 * k2[i]);
+	if (f(ctx, t + C3 * h, ys, k3))
+		return -1.0;
+	for (i = 0; i < n; i++)
+		ys[i] = y[i] + h * (A41 * f0[i] + A42 * k2[i] + A43 * k3[i]);
+	if (f(ctx, t + C4 * h, ys, k4))
+		return -1.0;
+	for (i = 0; i < n; i++)
+		ys[i] = y[i] + h * (A51 * f0[i] + A52 * k2[i] + A53 * k3[i] +
+		                    A54 * k4[i]);
+	if (f(ctx, t + C5 * h, ys, k5))
+		return -1.0;
+	for (i = 0; i < n; i++)
+		ys[i] = y[i] + h * (A61 * f0[i] + A62 * k2[i] + A63 * k3[i] +
+		                    A64 * k4[i] + A65 * k5[i]);
+	if (f(ctx, t + h, ys, k6))
+		return -1.0;
+	for (i = 0; i < n; i++)
+		y1[i] = y[i] + h * (B1 * f0[i] + B3 * k3[i] + B4 * k4[i] +
+		                    B5 * k5[i] + B6 * k6[i]);
+	if (f(ctx, t + h, y1, f1))
+		return -1.0;
+	for (i = 0; i < n; i++) {
+		double e = h * (E1 * f0[i] + E3 * k3[i] + E4 * k4[i] +
+		                E5 * k5[i] + E6 * k6[i] + E7 * f1[i]);
+		double sc = tol->atol[i] +
+		            tol->rtol * fmax(fabs(y[i]), fabs(y1[i]));
+		sum += (e / sc) * (e / sc);
+	}
+	return sqrt(sum / n);
+}
+
+double
+rk_next_h(double h, double err)
+{
+	double fac;
+
+	if (err <= 0.0)
+		return 5.0 * h;
+	fac = 0.9 * pow(err, -0.2);
+	if (fac > 5.0)
+		fac = 5.0;
+	if (fac < 0.2)
+		fac = 0.2;
+	return h * fac;
+}
+
+void
+rk_hermite(int n, double h, double theta, const double *y0,
+           const double *f0, const double *y1, const double *f1,
+           double *out)
+{
+	double t2 = theta * theta, t3 = t2 * theta;
+	double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta;
+	double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+
+	for (int i = 0; i < n; i++)
+		out[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] +
+		         h11 * h * f1[i];
+}

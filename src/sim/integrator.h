@@ -1,0 +1,39 @@
+/*
+ * integrator.h - one explicit Runge-Kutta step of Dormand & Prince's 5(4)
+ * pair, with its embedded error estimate, and cubic Hermite interpolation
+ * between accepted steps (for locating events and for traces).
+ *
+ * The step is first-same-as-last: the derivative at the new point comes out
+ * of the step and is reused as the first stage of the next one.
+ */
+#ifndef AS_SIM_INTEGRATOR_H
+#define AS_SIM_INTEGRATOR_H
+
+#define RK_MAX_DIM 32
+
+/* dy/dt = f(t, y); ctx carries the model.  Returns 0, or -1 when the state
+ * is outside the model's domain (the step is then rejected). */
+typedef int (*rk_rhs_fn)(void *ctx, double t, const double *y, double *f);
+
+typedef struct rk_tol {
+	double rtol;
+	const double *atol;      /* per component */
+} rk_tol;
+
+/* Step from (t, y) with f0 = f(t, y) over h.  Writes the 5th-order
+ * solution to y1 and f(t+h, y1) to f1, and returns the weighted RMS error
+ * (accept when <= 1), or -1 when the right-hand side failed. */
+double rk_step(rk_rhs_fn f, void *ctx, int n, double t, const double *y,
+               const double *f0, double h, const rk_tol *tol,
+               double *y1, double *f1);
+
+/* Next step size after a step of size h with error err (> 0). */
+double rk_next_h(double h, double err);
+
+/* Cubic Hermite interpolation of y at t0 + theta h, 0 <= theta <= 1, from
+ * the values and derivatives at both ends. */
+void rk_hermite(int n, double h, double theta, const double *y0,
+                const double *f0, const double *y1, const double *f1,
+                double *out);
+
+#endif

@@ -1,0 +1,82 @@
+/*
+ * rhs.c - the model assembled: shaft (Eqs. 3.3, 5.1), pistons, friction,
+ * air system, as one right-hand side dy/dt = f(t, y) for the integrator.
+ */
+#include "sim/engine_impl.h"
+
+#include <math.h>
+
+#include "model/friction.h"
+
+static double
+setpoint_of(const as_sim *s)
+{
+	return s->p.control_mode == AS_MODE_FIXED ? s->p.setpoint : INFINITY;
+}
+
+void
+sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
+{
+	const as_params *p = &s->p;
+	double omega = y[Y_OMEGA];
+	air_in in;
+
+	o->valve = actuator_value(&s->valve, t);
+	in.p_tank = tank_pressure(p, y[Y_MASS], y[Y_TEMP]);
+	in.t_tank = y[Y_TEMP];
+	in.valve = o->valve;
+	in.setpoint_g = setpoint_of(s);
+	in.omega = omega;
+	in.engaged = s->seq.engaged;
+	air_solve(p, &s->cat, &in, &o->air);
+	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
+	            &o->tq_piston, &o->inertia);
+	o->applied = o->air.torque + o->tq_piston;
+	if (s->stuck) {
+		o->tq_friction = 0.0;
+		o->tq_load = 0.0;
+	} else {
+		o->tq_friction = friction_torque(p, omega);
+		o->tq_load = p->load_torque;
+	}
+}
+
+int
+sim_rhs(void *ctx, double t, const double *y, double *f)
+{
+	as_sim *s = ctx;
+	const as_params *p = &s->p;
+	double omega = y[Y_OMEGA], tq_p, inertia, p1;
+	air_in in;
+	air_out air;
+
+	if (!(y[Y_MASS] > 0.0) || !(y[Y_TEMP] > 0.0) || !isfinite(omega))
+		return -1;
+	p1 = tank_pressure(p, y[Y_MASS], y[Y_TEMP]);
+	in.p_tank = p1;
+	in.t_tank = y[Y_TEMP];
+	in.valve = actuator_value(&s->valve, t);
+	in.setpoint_g = setpoint_of(s);
+	in.omega = omega;
+	in.engaged = s->seq.engaged;
+	air_solve(p, &s->cat, &in, &air);
+	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
+	            &tq_p, &inertia);
+	if (s->stuck) {
+		f[Y_PHI] = 0.0;
+		f[Y_OMEGA] = 0.0;
+	} else {
+		/* friction and brake oppose the direction the shaft slides in;
+		 * speed crossing zero is an event (the shaft stops), so within a
+		 * step the direction is fixed and the right-hand side smooth */
+		double resist = friction_sliding(p, omega, s->dir) +
+		                s->dir * p->load_torque;
+
+		f[Y_PHI] = omega;
+		f[Y_OMEGA] = (tq_p + air.torque - resist) / inertia;
+	}
+	f[Y_MASS] = -air.mdot;
+	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot);
+	f[Y_AIR] = air.mdot;
+	return 0;
+}

@@ -1,0 +1,202 @@
+/*
+ * test_air.c - friction curve, pipe friction factors, the bottle, the
+ * catalogue interpolation and the pipe/starter loop, each against an
+ * independent number.
+ */
+#include "testutil.h"
+
+#include <string.h>
+
+#include "model/params.h"
+#include "model/friction.h"
+#include "model/air.h"
+#include "model/catalogue.h"
+#include "sim/param_table.h"
+
+static as_params P;
+
+static int
+setup(void **state)
+{
+	(void)state;
+	params_defaults(&P);
+	return 0;
+}
+
+/* Table B.1 by hand: ts 1400, tc 155, fv 116, ws 1 rad/s, delta 2. */
+static void
+test_friction_curve(void **state)
+{
+	(void)state;
+	assert_near(friction_torque(&P, 0.0), 1400.0, 1e-9);
+	assert_near(friction_breakaway(&P), 1400.0, 1e-9);
+	assert_near(friction_torque(&P, 1.0), 155 + 1245 * exp(-1.0) + 116, 1e-9);
+	assert_near(friction_torque(&P, -1.0), friction_torque(&P, 1.0), 0.0);
+	/* at high speed the Stribeck term has died: Coulomb plus viscous */
+	assert_near(friction_torque(&P, 15.7), 155 + 116 * 15.7, 1e-9);
+	/* the scale of each term acts on that term only */
+	P.f_viscous_scale = 2.0;
+	assert_near(friction_torque(&P, 10.0), 155 + 2 * 1160, 1e-9);
+	P.f_static_scale = 1.5;
+	assert_near(friction_breakaway(&P), 2100.0, 1e-9);
+	P.f_scale = 0.5;
+	assert_near(friction_breakaway(&P), 1050.0, 1e-9);
+	/* sliding friction opposes the direction and is continuous at zero */
+	params_defaults(&P);
+	assert_near(friction_sliding(&P, 2.0, 1), friction_torque(&P, 2.0), 1e-9);
+	assert_near(friction_sliding(&P, -2.0, -1), -friction_torque(&P, 2.0), 1e-9);
+	assert_near(friction_sliding(&P, 1e-9, 1), friction_sliding(&P, -1e-9, 1),
+	            1e-6);
+}
+
+/* Haaland (published form) stays within 2 % of Colebrook over the range
+ * of Reynolds numbers this pipe sees; the misprinted form does not. */
+static void
+test_haaland_against_colebrook(void **state)
+{
+	double eps = P.pipe_roughness / P.pipe_diameter;
+	double worst = 0.0, misprint_worst = 0.0;
+
+	(void)state;
+	for (double re = 4e3; re <= 1e8; re *= 1.2) {
+		double c = pipe_colebrook(re, eps);
+		double h = pipe_haaland(re, eps);
+		double bad = -1.8 * log10(pow(eps / 3.7, 1.11) + 2.51 / re);
+		double dev = fabs(h - c) / c;
+		double dev_bad = fabs(1.0 / (bad * bad) - c) / c;
+
+		/* Colebrook itself holds at its root */
+		assert_near(1 / sqrt(c), -2 * log10(eps / 3.7 + 2.51 / (re * sqrt(c))),
+		            1e-12);
+		worst = fmax(worst, dev);
+		misprint_worst = fmax(misprint_worst, dev_bad);
+	}
+	assert_true(worst < 0.02);
+	assert_true(misprint_worst > 0.02);
+	/* laminar: Poiseuille */
+	assert_near(pipe_friction_factor(1000.0, eps), 0.064, 1e-15);
+}
+
+/* Eq. 4.9 by hand for 0.6 kg/s at 318 K. */
+static void
+test_pipe_loss(void **state)
+{
+	double mdot = 0.6, d = 0.036;
+	double re = 4 * mdot / (M_PI * d * 1.983e-5);
+	double f = pipe_haaland(re, 45e-6 / d);
+	double by_hand = 16 * 287.058 * 318 * mdot * mdot * f * 35 /
+	                 (M_PI * M_PI * pow(d, 5));
+
+	(void)state;
+	assert_rel(pipe_reynolds(&P, mdot), re, 1e-12);
+	assert_true(re > 1e5);   /* turbulent, as Section 4.2.1 says */
+	assert_rel(pipe_loss_sq(&P, 318, mdot), by_hand, 1e-12);
+}
+
+static void
+fill_linear_catalogue(as_catalogue *c)
+{
+	memset(c, 0, sizeof *c);
+	c->n_speed = 3;
+	c->n_pressure = 2;
+	c->speed[0] = 0;
+	c->speed[1] = 5;
+	c->speed[2] = 10;
+	c->pressure[0] = 5e5;
+	c->pressure[1] = 10e5;
+	for (int ip = 0; ip < 2; ip++) {
+		for (int is = 0; is < 3; is++) {
+			double p = c->pressure[ip] / 1e5, w = c->speed[is];
+			c->torque[ip * 3 + is] = 100 * p * (1 - w / 20);
+			c->flow[ip * 3 + is] = 0.01 * p * (1 + w);
+		}
+	}
+}
+
+static void
+test_catalogue_interpolation(void **state)
+{
+	as_catalogue c;
+	char err[200];
+
+	(void)state;
+	fill_linear_catalogue(&c);
+	assert_int_equal(cat_validate(&c, err, sizeof err), 0);
+	/* exact at nodes */
+	assert_near(cat_torque(&c, 5, 10e5), 1000 * 0.75, 1e-12);
+	assert_near(cat_flow(&c, 10, 5e5), 0.05 * 11, 1e-12);
+	/* bilinear: the torque table is bilinear in (w, p), so exact inside */
+	assert_near(cat_torque(&c, 7.5, 7.5e5), 750 * (1 - 7.5 / 20), 1e-9);
+	/* below the first pressure node: linear to zero at zero gauge */
+	assert_near(cat_torque(&c, 0, 2.5e5), 0.5 * 500, 1e-12);
+	assert_near(cat_torque(&c, 0, 0), 0.0, 0.0);
+	/* held at the edges */
+	assert_near(cat_torque(&c, 50, 10e5), cat_torque(&c, 10, 10e5), 0.0);
+	/* a non-ascending axis is refused */
+	c.speed[2] = 4;
+	assert_int_equal(cat_validate(&c, err, sizeof err), -1);
+}
+
+/* The adiabatic bottle: P / rho^kappa stays constant as it empties. */
+static void
+test_bottle_isentropic(void **state)
+{
+	double m = tank_initial_mass(&P), t = P.tank_temperature;
+	double p0 = tank_pressure(&P, m, t), inv0 = p0 / pow(m, P.kappa);
+	const double mdot = 0.8, dt = 1e-4;
+
+	(void)state;
+	assert_rel(p0, P.tank_pressure + P.p_atm_abs, 1e-14);
+	for (int i = 0; i < 50000; i++) {
+		/* RK2 on (m, T); the invariant is checked, not integrated */
+		double tm = tank_dtemp(&P, m, t, mdot);
+		double mh = m - 0.5 * dt * mdot, th = t + 0.5 * dt * tm;
+		t += dt * tank_dtemp(&P, mh, th, mdot);
+		m -= dt * mdot;
+	}
+	assert_rel(tank_pressure(&P, m, t) / pow(m, P.kappa), inv0, 1e-7);
+}
+
+/* The algebraic loop's solution satisfies Eq. 4.9 with the starter's
+ * demand at the pressure found, and a closed valve passes nothing. */
+static void
+test_air_loop(void **state)
+{
+	as_catalogue c;
+	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1 };
+	air_out out;
+
+	(void)state;
+	fill_linear_catalogue(&c);
+	P.pipe_length = 500.0;  /* a long pipe, for a loss worth finding */
+	air_solve(&P, &c, &in, &out);
+	assert_true(out.p_pipe < in.p_tank && out.p_pipe > P.p_atm_abs);
+	assert_rel(out.p_pipe * out.p_pipe,
+	           in.p_tank * in.p_tank - pipe_loss_sq(&P, 318, out.mdot), 1e-9);
+	assert_rel(out.mdot, cat_flow(&c, 5.0, out.p_starter_g), 1e-12);
+	assert_near(out.p_starter_g, out.p_pipe - P.p_atm_abs, 1e-6);
+	/* a pressure-control valve holds the set point */
+	in.setpoint_g = 6e5;
+	air_solve(&P, &c, &in, &out);
+	assert_near(out.p_starter_g, 6e5, 1e-9);
+	/* closed: no flow, the starter at atmosphere */
+	in.valve = 0.0;
+	air_solve(&P, &c, &in, &out);
+	assert_near(out.mdot, 0.0, 0.0);
+	assert_near(out.p_starter_g, 0.0, 0.0);
+	assert_near(out.torque, 0.0, 0.0);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test_setup(test_friction_curve, setup),
+		cmocka_unit_test_setup(test_haaland_against_colebrook, setup),
+		cmocka_unit_test_setup(test_pipe_loss, setup),
+		cmocka_unit_test_setup(test_catalogue_interpolation, setup),
+		cmocka_unit_test_setup(test_bottle_isentropic, setup),
+		cmocka_unit_test_setup(test_air_loop, setup),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}

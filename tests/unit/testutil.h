@@ -1,0 +1,35 @@
+/*
+ * testutil.h - what the unit tests share: cmocka, a double-precision
+ * near-comparison, and a simulation set up from the built-in scenario.
+ */
+#ifndef AS_TESTUTIL_H
+#define AS_TESTUTIL_H
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+
+/* cmocka compares floats in single precision; doubles are compared here.
+ * tol is absolute. */
+#define assert_near(a, b, tol) \
+	testutil_near((a), (b), (tol), #a, __FILE__, __LINE__)
+
+static inline void
+testutil_near(double a, double b, double tol, const char *what,
+              const char *file, int line)
+{
+	if (!(fabs(a - b) <= tol))
+		fail_msg("%s:%d: %s = %.17g, expected %.17g +- %g", file, line,
+		         what, a, b, tol);
+}
+
+/* Relative comparison. */
+#define assert_rel(a, b, rel) \
+	testutil_near((a), (b), fabs(b) * (rel), #a, __FILE__, __LINE__)
+
+#endif
