@@ -66,77 +66,129 @@ pipe_loss_sq(const as_params *p, double t_tank, double mdot)
 	       p->pipe_length / (M_PI * M_PI * d * d * d * d * d);
 }
 
-/* Starter state for a pipe-outlet pressure p2 (abs). */
-static void
-demand(const as_params *p, const as_catalogue *cat, const air_in *in,
-       double p2, air_out *o)
+void
+air_consts_init(air_consts *k, const as_params *p)
 {
-	double p3 = in->valve * (p2 - p->p_atm_abs);
-	double torque, flow;
+	double d = p->pipe_diameter;
 
-	if (p3 > in->setpoint_g)
+	k->rel_roughness = p->pipe_roughness / d;
+	k->rough_term = pow(k->rel_roughness / 3.7, 1.11);
+	k->re_per_flow = 4.0 / (M_PI * d * p->viscosity);
+	k->loss_per_rt = 16.0 * p->gas_constant * p->pipe_length /
+	                 (M_PI * M_PI * d * d * d * d * d);
+}
+
+/* The squared loss of Eq. 4.9 and its slope in mdot, with the constants
+ * worked out once: the hot path of the loop. */
+static double
+loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
+{
+	double re = k->re_per_flow * mdot, g, dg;
+
+	if (mdot <= 0.0) {
+		*dloss = 0.0;
+		return 0.0;
+	}
+	if (re < LAMINAR_RE) {
+		/* mdot^2 f = 64 mdot / (re_per_flow) */
+		g = 64.0 * mdot / k->re_per_flow;
+		dg = 64.0 / k->re_per_flow;
+	} else {
+		/* f = 1/X^2, X = -1.8 log10(R + 6.9/Re) */
+		double q = k->rough_term + 6.9 / re;
+		double x = -1.8 * log10(q);
+		double dx = 1.8 / M_LN10 * 6.9 / (re * mdot * q);
+		double f = 1.0 / (x * x);
+		g = mdot * mdot * f;
+		dg = 2.0 * mdot * f - 2.0 * mdot * mdot * f / x * dx;
+	}
+	*dloss = k->loss_per_rt * t_tank * dg;
+	return k->loss_per_rt * t_tank * g;
+}
+
+/* Starter state for a pipe-outlet pressure p2 (abs); *dp3 receives
+ * dP3/dP2 (the valve opening, or 0 where the set point holds P3). */
+static double
+demand(const as_params *p, const as_catalogue *cat, const air_in *in,
+       double p2, air_out *o, double *dflow)
+{
+	double p3 = in->valve * (p2 - p->p_atm_abs), dp3 = in->valve;
+	double torque, flow, df;
+
+	if (p3 > in->setpoint_g) {
 		p3 = in->setpoint_g;
-	if (p3 < 0.0)
+		dp3 = 0.0;
+	}
+	if (p3 < 0.0) {
 		p3 = 0.0;
-	cat_eval(cat, in->omega, p3, &torque, &flow);
+		dp3 = 0.0;
+	}
+	cat_eval_dp(cat, in->omega, p3, &torque, &flow, &df);
 	o->p_pipe = p2;
 	o->p_starter_g = p3;
 	o->mdot = flow;
 	o->torque = in->engaged ? torque : 0.0;
+	*dflow = df * dp3;
+	return flow;
 }
 
+/* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F'. */
 static double
-residual(const as_params *p, const as_catalogue *cat, const air_in *in,
-         double p2, air_out *o)
+residual(const as_params *p, const as_catalogue *cat, const air_consts *k,
+         const air_in *in, double p2, air_out *o, double *dres)
 {
-	demand(p, cat, in, p2, o);
-	return p2 * p2 - in->p_tank * in->p_tank
-	       + pipe_loss_sq(p, in->t_tank, o->mdot);
+	double dflow, dloss;
+	double flow = demand(p, cat, in, p2, o, &dflow);
+	double loss = loss_sq(k, in->t_tank, flow, &dloss);
+
+	*dres = 2.0 * p2 + dloss * dflow;
+	return p2 * p2 - in->p_tank * in->p_tank + loss;
 }
 
 int
-air_solve(const as_params *p, const as_catalogue *cat, const air_in *in,
-          air_out *out)
+air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
+          const air_in *in, air_out *out)
 {
-	double a = p->p_atm_abs, b = in->p_tank;
-	double ra, rb, tol = 1e-10 * in->p_tank;
-	int side = 0, it;
+	double p1 = in->p_tank, a, b, x, r, dr, tol = 1e-10 * p1;
+	int it;
 
-	if (in->valve <= 0.0 || b <= a) {
-		demand(p, cat, in, b, out);
+	if (in->valve <= 0.0 || p1 <= p->p_atm_abs) {
+		residual(p, cat, k, in, p1, out, &dr);
 		out->mdot = 0.0;
 		out->torque = 0.0;
 		return 0;
 	}
-	ra = residual(p, cat, in, a, out);
-	rb = residual(p, cat, in, b, out);
-	if (rb <= 0.0)
-		return 1; /* no flow at full bottle pressure: P2 = P1 */
-	/* Illinois: regula falsi that halves the stale end's residual */
-	for (it = 2; it < 100 && b - a > tol; it++) {
-		double c = (a * rb - b * ra) / (rb - ra);
-		double rc;
+	/* b = P1 has the largest demand, so the residual there is >= 0; one
+	 * fixed-point step from it, P2 = sqrt(P1^2 - loss(mdot(P1))), charges
+	 * the loss at too high a flow and so lands at or below the root: a
+	 * tight bracket [a, b] from the start, refined by Newton steps that
+	 * fall back to bisection when they would leave it */
+	b = p1;
+	r = residual(p, cat, k, in, b, out, &dr);
+	if (r <= 0.0)
+		return 1;
+	a = p1 * p1 - r;
+	a = a > p->p_atm_abs * p->p_atm_abs ? sqrt(a) : p->p_atm_abs;
+	x = a;
+	for (it = 2; it < 100; it++) {
+		double next;
 
-		if (!(c > a && c < b))
-			c = 0.5 * (a + b);
-		rc = residual(p, cat, in, c, out);
-		if (rc == 0.0)
-			return it;
-		if ((rc < 0.0) == (ra < 0.0)) {
-			a = c;
-			ra = rc;
-			if (side == -1)
-				rb *= 0.5;
-			side = -1;
-		} else {
-			b = c;
-			rb = rc;
-			if (side == 1)
-				ra *= 0.5;
-			side = 1;
-		}
+		r = residual(p, cat, k, in, x, out, &dr);
+		if (r == 0.0)
+			break;
+		if (r < 0.0)
+			a = x;
+		else
+			b = x;
+		next = x - r / dr;
+		if (fabs(next - x) <= tol)
+			break;   /* x is the root to within tol; out holds it */
+		if (!(next > a && next < b))
+			next = 0.5 * (a + b);
+		if (b - a <= tol)
+			break;
+		x = next;
 	}
-	residual(p, cat, in, 0.5 * (a + b), out);
 	return it;
 }
 

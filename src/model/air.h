@@ -27,6 +27,16 @@ double pipe_reynolds(const as_params *p, double mdot);
  * temperature T (K). */
 double pipe_loss_sq(const as_params *p, double t_tank, double mdot);
 
+/* Pipe constants worked out once per parameter set. */
+typedef struct air_consts {
+	double rel_roughness;   /* eps / D */
+	double rough_term;      /* (eps / D / 3.7)^1.11 */
+	double re_per_flow;     /* Re per kg/s: 4 / (pi D mu) */
+	double loss_per_rt;     /* 16 R L / (pi^2 D^5): loss = this T mdot^2 f */
+} air_consts;
+
+void air_consts_init(air_consts *k, const as_params *p);
+
 /* Inputs of one air-system evaluation. */
 typedef struct air_in {
 	double p_tank;      /* Pa abs, bottle, Eq. 4.1 */
@@ -49,10 +59,10 @@ typedef struct air_out {
  * with P1^2 - P2^2 = loss(mdot(P3(P2))).  The loss grows with P2 through
  * the starter's demand, so the residual is monotonic and the root is
  * bracketed in [p_atm, P1]; a safeguarded secant (Illinois) method finds it
- * without ever taking the square root of a negative number.  Returns the
- * iterations used. */
+ * to 1e-11 of P1 without ever taking the square root of a negative number.
+ * k from air_consts_init(p).  Returns the residual evaluations used. */
 int air_solve(const as_params *p, const as_catalogue *cat,
-              const air_in *in, air_out *out);
+              const air_consts *k, const air_in *in, air_out *out);
 
 /* Bottle: pressure from mass and temperature, Eq. 4.1, Pa abs. */
 double tank_pressure(const as_params *p, double mass, double temp);

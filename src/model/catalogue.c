@@ -52,25 +52,44 @@ bilinear(const as_catalogue *c, const double *tab, int is, double ws,
 }
 
 void
-cat_eval(const as_catalogue *c, double omega, double p,
-         double *torque, double *flow)
+cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
+            double *flow, double *dflow_dp)
 {
-	int is, ip;
-	double ws, wp, fade = 1.0;
+	int is, ip, n = c->n_speed;
+	double ws, wp, fade = 1.0, lo, hi;
 
 	if (!(p > 0.0)) {
 		*torque = 0.0;
 		*flow = 0.0;
+		*dflow_dp = 0.0;
 		return;
 	}
 	if (p < c->pressure[0]) {
 		fade = p / c->pressure[0];
 		p = c->pressure[0];
 	}
-	locate(c->speed, c->n_speed, omega, &is, &ws);
+	locate(c->speed, n, omega, &is, &ws);
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
 	*torque = fade * bilinear(c, c->torque, is, ws, ip, wp);
-	*flow = fade * bilinear(c, c->flow, is, ws, ip, wp);
+	lo = c->flow[ip * n + is] * (1.0 - ws) + c->flow[ip * n + is + 1] * ws;
+	hi = c->flow[(ip + 1) * n + is] * (1.0 - ws) +
+	     c->flow[(ip + 1) * n + is + 1] * ws;
+	*flow = fade * (lo * (1.0 - wp) + hi * wp);
+	if (fade < 1.0)
+		*dflow_dp = lo / c->pressure[0];
+	else if (p >= c->pressure[c->n_pressure - 1])
+		*dflow_dp = 0.0;
+	else
+		*dflow_dp = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
+}
+
+void
+cat_eval(const as_catalogue *c, double omega, double p,
+         double *torque, double *flow)
+{
+	double d;
+
+	cat_eval_dp(c, omega, p, torque, flow, &d);
 }
 
 double

@@ -34,6 +34,11 @@ double cat_flow(const as_catalogue *c, double omega, double p);
 void cat_eval(const as_catalogue *c, double omega, double p,
               double *torque, double *flow);
 
+/* The same with the slope of the flow in pressure, kg/(s Pa), inside the
+ * cell (the one-sided slope on a node). */
+void cat_eval_dp(const as_catalogue *c, double omega, double p,
+                 double *torque, double *flow, double *dflow_dp);
+
 /* Check a filled table: sizes, strictly ascending axes, finite values.
  * Returns 0, or -1 with a message in err. */
 int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);

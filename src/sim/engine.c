@@ -119,6 +119,7 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	s->cat = sc->cat;
 	snprintf(s->scenario, sizeof s->scenario, "%s", sc->name);
 	engine_model_init(&s->em, &s->p);
+	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
 	s->p_break = breakaway_pressure(s);
 	return s;

@@ -54,6 +54,7 @@ struct as_sim {
 	as_params p;
 	as_catalogue cat;
 	engine_model em;
+	air_consts air_k;
 	char scenario[64];
 
 	/* continuous state, FSAL derivative, integrator */

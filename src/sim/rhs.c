@@ -28,7 +28,7 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	in.setpoint_g = setpoint_of(s);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
-	air_solve(p, &s->cat, &in, &o->air);
+	air_solve(p, &s->cat, &s->air_k, &in, &o->air);
 	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
 	            &o->tq_piston, &o->inertia);
 	o->applied = o->air.torque + o->tq_piston;
@@ -59,7 +59,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	in.setpoint_g = setpoint_of(s);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
-	air_solve(p, &s->cat, &in, &air);
+	air_solve(p, &s->cat, &s->air_k, &in, &air);
 	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
 	            &tq_p, &inertia);
 	if (s->stuck) {

@@ -165,11 +165,13 @@ test_air_loop(void **state)
 	as_catalogue c;
 	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1 };
 	air_out out;
+	air_consts k;
 
 	(void)state;
 	fill_linear_catalogue(&c);
 	P.pipe_length = 500.0;  /* a long pipe, for a loss worth finding */
-	air_solve(&P, &c, &in, &out);
+	air_consts_init(&k, &P);
+	air_solve(&P, &c, &k, &in, &out);
 	assert_true(out.p_pipe < in.p_tank && out.p_pipe > P.p_atm_abs);
 	assert_rel(out.p_pipe * out.p_pipe,
 	           in.p_tank * in.p_tank - pipe_loss_sq(&P, 318, out.mdot), 1e-9);
@@ -177,11 +179,11 @@ test_air_loop(void **state)
 	assert_near(out.p_starter_g, out.p_pipe - P.p_atm_abs, 1e-6);
 	/* a pressure-control valve holds the set point */
 	in.setpoint_g = 6e5;
-	air_solve(&P, &c, &in, &out);
+	air_solve(&P, &c, &k, &in, &out);
 	assert_near(out.p_starter_g, 6e5, 1e-9);
 	/* closed: no flow, the starter at atmosphere */
 	in.valve = 0.0;
-	air_solve(&P, &c, &in, &out);
+	air_solve(&P, &c, &k, &in, &out);
 	assert_near(out.mdot, 0.0, 0.0);
 	assert_near(out.p_starter_g, 0.0, 0.0);
 	assert_near(out.torque, 0.0, 0.0);

@@ -1,0 +1,157 @@
+/*
+ * bench.c - `make bench': how fast and how accurately the engine runs the
+ * nominal start (C26:33L9, 0.5 m3 at 24.9 bar, on/off valve, to success).
+ *
+ * Prints the wall time per start and the real-time factor (median of
+ * several batches), and the accuracy check: air used and the speed trace
+ * against a run with ten times tighter tolerance and ten times shorter
+ * steps.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "airstart/sim.h"
+#include "airstart/scenario.h"
+
+#define RPM (60.0 / (2.0 * M_PI))
+#define TRACE_DT 0.001
+#define MAX_SAMPLES 40000
+
+typedef struct trace_buf {
+	int n;
+	double speed[MAX_SAMPLES];
+} trace_buf;
+
+static void
+record(void *ud, const as_sample *smp)
+{
+	trace_buf *tb = ud;
+
+	if (tb->n < MAX_SAMPLES)
+		tb->speed[tb->n++] = smp->speed;
+}
+
+static double
+now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static as_sim *
+one_start(const as_scenario *sc, trace_buf *tb)
+{
+	char err[256];
+	as_sim *s = as_sim_new(sc, err, sizeof err);
+
+	if (!s || as_sim_start(s, err, sizeof err)) {
+		fprintf(stderr, "bench: %s\n", err);
+		exit(1);
+	}
+	if (tb)
+		as_sim_set_trace(s, record, tb, TRACE_DT);
+	if (as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err) >= AS_ERR_STATE) {
+		fprintf(stderr, "bench: %s\n", err);
+		exit(1);
+	}
+	return s;
+}
+
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+static void
+speed_bench(const as_scenario *sc)
+{
+	enum { BATCHES = 9, PER_BATCH = 40 };
+	double per_start[BATCHES], t_sim = 0;
+	long steps = 0;
+
+	for (int b = 0; b < BATCHES; b++) {
+		double t0 = now();
+		for (int i = 0; i < PER_BATCH; i++) {
+			as_sim *s = one_start(sc, NULL);
+			t_sim = as_sim_metrics(s)->t_end_s;
+			steps = as_sim_steps(s);
+			as_sim_free(s);
+		}
+		per_start[b] = (now() - t0) / PER_BATCH;
+	}
+	qsort(per_start, BATCHES, sizeof per_start[0], cmp_double);
+	printf("nominal start: %.3f s simulated, %ld steps\n", t_sim, steps);
+	printf("  wall time per start: median %.3f ms (min %.3f, max %.3f) "
+	       "over %d batches of %d\n", per_start[BATCHES / 2] * 1e3,
+	       per_start[0] * 1e3, per_start[BATCHES - 1] * 1e3, BATCHES,
+	       PER_BATCH);
+	printf("  real-time factor: %.0fx  (budget: 10 ms, 1000x)\n",
+	       t_sim / per_start[BATCHES / 2]);
+}
+
+static void
+accuracy_check(as_scenario *sc)
+{
+	static trace_buf base, fine;
+	char err[256], buf[64];
+	as_scenario *f = as_scenario_dup(sc);
+	as_sim *a, *b;
+	double air_a, air_b, dmax = 0.0;
+	int n;
+
+	as_scenario_format(sc, "solver.rtol", buf, sizeof buf);
+	printf("accuracy: default solver.rtol %s", buf);
+	as_scenario_format(sc, "solver.max_step", buf, sizeof buf);
+	printf(", solver.max_step %s; fine run 10x tighter and shorter\n", buf);
+	{
+		char v[64];
+		double rtol, step;
+		as_scenario_format(sc, "solver.rtol", v, sizeof v);
+		rtol = atof(v);
+		as_scenario_format(sc, "solver.max_step", v, sizeof v);
+		step = atof(v);
+		snprintf(v, sizeof v, "%.17g", rtol / 10);
+		as_scenario_set(f, "solver.rtol", v, err, sizeof err);
+		snprintf(v, sizeof v, "%.17g deg", step / 10);
+		as_scenario_set(f, "solver.max_step", v, err, sizeof err);
+	}
+	a = one_start(sc, &base);
+	b = one_start(f, &fine);
+	air_a = as_sim_metrics(a)->air_used_kg;
+	air_b = as_sim_metrics(b)->air_used_kg;
+	n = base.n < fine.n ? base.n : fine.n;
+	for (int i = 0; i < n; i++)
+		dmax = fmax(dmax, fabs(base.speed[i] - fine.speed[i]) * RPM);
+	printf("  air used %.6f kg vs %.6f kg: %.4f %% (limit 0.1 %%)\n", air_a,
+	       air_b, 100 * fabs(air_a - air_b) / air_b);
+	printf("  speed: largest difference %.4f rpm over %d samples at %g s "
+	       "(limit 0.2 rpm)\n", dmax, n, TRACE_DT);
+	printf("  steps %ld vs %ld\n", as_sim_steps(a), as_sim_steps(b));
+	as_sim_free(a);
+	as_sim_free(b);
+	as_scenario_free(f);
+}
+
+int
+main(void)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	if (!sc) {
+		fprintf(stderr, "bench: %s\n", err);
+		return 1;
+	}
+	speed_bench(sc);
+	accuracy_check(sc);
+	as_scenario_free(sc);
+	return 0;
+}
