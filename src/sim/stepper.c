@@ -329,6 +329,15 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 	return best;
 }
 
+/* At rest with nothing left to move it: no start under way (or it has
+ * ended) and the release valve still. */
+static int
+at_rest_for_good(const as_sim *s)
+{
+	return s->stuck && (!s->seq.pressed || s->seq.ended) &&
+	       !actuator_busy(&s->valve, s->t);
+}
+
 static int
 goal_met(const as_sim *s, const goal *g)
 {
@@ -340,7 +349,7 @@ goal_met(const as_sim *s, const goal *g)
 	case AS_RUN_TIME:
 		return ended_now || s->t >= g->t_stop - TIME_EPS;
 	case AS_RUN_REVS:
-		return ended_now || g->revs_hit || (s->stuck && s->seq.ended);
+		return ended_now || g->revs_hit || at_rest_for_good(s);
 	case AS_RUN_EVENT:
 		for (int i = g->first_event; i < s->n_events; i++) {
 			if (s->events[i].kind == g->until)
@@ -393,14 +402,16 @@ advance_once(as_sim *s, goal *g)
 		landed = 0;
 		if (hr > 0.0)
 			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, hr, &tol, y1, f1);
-		else
-			memcpy(y1, s->y, sizeof y1);
+		else {
+			memcpy(y1, s->y, s->ny * sizeof y1[0]);
+			memcpy(f1, s->f, s->ny * sizeof f1[0]);
+		}
 		h = hr;
 	}
 	emit_trace(s, s->t, s->y, s->f, h, y1, f1);
 	s->t = landed ? t_ev : s->t + h;
-	memcpy(s->y, y1, sizeof s->y);
-	memcpy(s->f, f1, sizeof s->f);
+	memcpy(s->y, y1, s->ny * sizeof s->y[0]);
+	memcpy(s->f, f1, s->ny * sizeof s->f[0]);
 	s->steps++;
 	update_metrics(s);
 	if (which >= 0)
@@ -427,7 +438,7 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 		snprintf(err, errlen, "run: the amount must be a positive number");
 		return AS_ERR_ARG;
 	}
-	if (kind != AS_RUN_TIME && !s->seq.pressed) {
+	if ((kind == AS_RUN_OUTCOME || kind == AS_RUN_EVENT) && !s->seq.pressed) {
 		snprintf(err, errlen, "no start under way; use start first");
 		return AS_ERR_STATE;
 	}
@@ -445,8 +456,6 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 			         "t = %.6f s", s->t);
 			return AS_ERR_NUMERIC;
 		}
-		if (kind == AS_RUN_REVS && s->stuck && s->seq.ended)
-			break;
 		if (advance_once(s, &g)) {
 			snprintf(err, errlen, "integrator failed at t = %.6f s "
 			         "(step size collapsed)", s->t);
