@@ -104,6 +104,8 @@ typedef struct as_params {
 	int control_mode;         /* enum as_control_mode */
 	double setpoint;          /* Pa gauge, fixed set point */
 	double setpoint_rate;     /* Pa/s, set-point slew limit of the PCV */
+	double ripple;            /* rad/s, A_w,max of Eq. 6.17: the speed
+	                             reference is on_speed + ripple */
 
 	/* [starter] air starter on the flywheel (Eqs. 4.17-4.18) */
 	double gear_ratio;        /* -, flywheel teeth / pinion teeth */

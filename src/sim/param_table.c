@@ -158,6 +158,9 @@ static const as_param_info table[] = {
 	NUM("control.setpoint_rate", AS_QTY_PRESSURE_RATE, "bar/s",
 	    U_BAR(0.01), U_BAR(1e4), U_BAR(50.0), setpoint_rate,
 	    "slew limit of the pressure set point"),
+	NUM("control.ripple", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0),
+	    U_RPM(5.0), ripple,
+	    "A_w,max of Eq. 6.17: speed ripple bound; reference = on_speed + this"),
 
 	/* [starter] Table B.6, Eqs. 4.17-4.18 */
 	NUM("starter.gear_ratio", AS_QTY_NONE, "-", 1, 1000, 260.0 / 11.0,

@@ -140,11 +140,15 @@ update_metrics(as_sim *s)
 
 	if (!s->seq.pressed)
 		return;
-	if (!(rpm <= m->max_rpm))
+	if (!s->seq.ended && !(rpm <= m->max_rpm))
 		m->max_rpm = rpm;
 	if (s->seq.fo_speed_seen && !s->seq.fuel_on && !s->seq.ended &&
-	    !(rpm <= m->max_purge_rpm))
+	    !(rpm <= m->max_purge_rpm)) {
+		/* overshoot of the speed reference of Eq. 6.17 while purging */
+		double ref = (s->p.on_speed + s->p.ripple) * RPM;
 		m->max_purge_rpm = rpm;
+		m->overshoot_rpm = rpm > ref ? rpm - ref : 0.0;
+	}
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;
 	m->bottle_end_bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
