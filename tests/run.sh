@@ -94,5 +94,20 @@ for air in *.air; do
 	rm -f "$tmp/diff.out" "$tmp/diff.err"
 done
 
+# Shipped scenario scripts (validation runs, thesis tests) check themselves
+# with expect: each must exit 0.
+cd "$top/scenarios" || exit 2
+for air in *.air; do
+	[ -f "$air" ] || continue
+	if LC_ALL=C "$airstart" -q -f "$air" >"$tmp/out" 2>"$tmp/err"; then
+		echo "ok scenarios/$air"
+		passed=$((passed + 1))
+	else
+		echo "FAIL scenarios/$air (exit status $?)"
+		sed 's/^/    /' "$tmp/err"
+		failed=$((failed + 1))
+	fi
+done
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
