@@ -27,6 +27,10 @@ typedef struct as_metrics {
 	double gas_peak_lel;    /* percent of LEL, manifold, whole start */
 	double t_fuel_on_speed_s; /* first time at the fuel-on speed */
 	double max_rpm;         /* highest speed of the start */
+	double effort_bar_s;    /* controller effort: integral of the set point
+	                           command, bar s (NAN for onoff, fixed) */
+	double setpoint_travel_bar; /* total change of the set point command,
+	                           bar: how much the controller chatters */
 } as_metrics;
 
 /* Metric names in table order, for report and completion. */

@@ -12,7 +12,7 @@
 #ifndef AS_MODEL_ACTUATOR_H
 #define AS_MODEL_ACTUATOR_H
 
-#define ACT_MAX_PENDING 16
+#define ACT_MAX_PENDING 64  /* a 0.2 s delay at a 10 ms controller sample holds 20 */
 
 typedef struct actuator {
 	double ts, xs;      /* current motion starts at time ts from value xs */

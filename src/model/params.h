@@ -33,6 +33,12 @@ enum as_control_mode {
 	AS_MODE_COUNT
 };
 
+/* Filter on the measured speed before a controller sees it (Section 6.5). */
+enum as_speed_filter { AS_FILTER_NONE = 0, AS_FILTER_NOTCH, AS_FILTER_KALMAN };
+
+/* The unit the PID's speed error is taken in (NOTES item 6). */
+enum as_pid_unit { AS_PID_RAD_S = 0, AS_PID_RPM };
+
 typedef struct as_params {
 	/* [engine] crank train and cylinders (Table B.3) */
 	int cylinders;            /* n, 1..AS_MAX_CYLINDERS */
@@ -106,6 +112,27 @@ typedef struct as_params {
 	double setpoint_rate;     /* Pa/s, set-point slew limit of the PCV */
 	double ripple;            /* rad/s, A_w,max of Eq. 6.17: the speed
 	                             reference is on_speed + ripple */
+	/* controllers of Chapter 6 (src/control, src/sim/control_hook.c) */
+	double sample_time;       /* s, controller and speed-sensor sample */
+	int speed_filter;         /* enum as_speed_filter */
+	double sensor_noise;      /* rad/s, standard deviation of the sensor */
+	int seed;                 /* seed of the sensor noise */
+	double kalman_bandwidth;  /* rad/s, speed Kalman filter bandwidth */
+	double allocation_q;      /* q of Eq. 7.1, allocation error factor */
+	double setpoint_high;     /* Pa gauge, dual: until the reference */
+	double setpoint_low;      /* Pa gauge, dual: after the reference */
+	int pid_error_unit;       /* enum as_pid_unit: unit of e in Eq. 6.31 */
+	double pid_kp;            /* N m per error unit, Eq. 6.31 */
+	double pid_kd;            /* N m s per error unit */
+	double pid_ki;            /* N m per error unit and second */
+	double pid_alpha;         /* s, derivative limit of Eq. 6.31 */
+	double smc_k;             /* rad/s^2, K of Eq. 6.35 */
+	double smc_l;             /* 1/s, L of Eq. 6.35 */
+	double smc_eps1;          /* -, eps1 of Eq. 6.45 */
+	double smc_eps2;          /* rad/s, eps2 of Eq. 6.45 */
+	double smc_inertia;       /* kg m^2, the controller's estimate I^ */
+	double smc_piston_amp;    /* N m, tau_p,a of Eq. 6.13 */
+	double smc_comb_amp;      /* N m, tau_c,a of Eq. 6.13 */
 
 	/* [starter] air starter on the flywheel (Eqs. 4.17-4.18) */
 	double gear_ratio;        /* -, flywheel teeth / pinion teeth */

@@ -96,6 +96,7 @@ rest_state(as_sim *s)
 	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	ctl_reset(s);
 	sim_refresh(s);
 }
 
@@ -222,16 +223,12 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 		         "stop it or reset first", as_seq_state_name(s->seq.state));
 		return -1;
 	}
-	if (s->p.control_mode != AS_MODE_ONOFF &&
-	    s->p.control_mode != AS_MODE_FIXED) {
-		snprintf(err, errlen, "control.mode: only onoff and fixed are "
-		         "implemented so far");
+	if (ctl_start(s, err, errlen))
 		return -1;
-	}
 	s->m.started = 1;
 	sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, %s valve",
 	        s->m.bottle_start_bar, s->p.tank_volume,
-	        s->p.control_mode == AS_MODE_FIXED ? "pressure-control" : "on/off");
+	        s->p.control_mode == AS_MODE_ONOFF ? "on/off" : "pressure-control");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	return 0;
 }

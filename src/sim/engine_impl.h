@@ -17,6 +17,7 @@
 #include "control/sequence.h"
 #include "control/governor.h"
 #include "sim/integrator.h"
+#include "sim/control_hook.h"
 
 /* Indices into the continuous state vector y. */
 enum {
@@ -74,6 +75,7 @@ struct as_sim {
 	actuator valve;      /* release valve opening */
 	seq seq;
 	governor gov;
+	ctl_state ctl;        /* speed controller of control.mode */
 	double gas;          /* unburned gas in the manifold, volume fraction */
 	double phi0;         /* crank angle at the start button */
 	double phi_purge;    /* absolute angle of the crank-based purge */

@@ -35,6 +35,8 @@ static const metric_def metric_defs[] = {
 	M(gas_peak_lel, "%"),
 	M(t_fuel_on_speed_s, "s"),
 	M(max_rpm, "rpm"),
+	M(effort_bar_s, "bar*s"),
+	M(setpoint_travel_bar, "bar"),
 };
 
 #define N_METRICS ((int)(sizeof metric_defs / sizeof metric_defs[0]))

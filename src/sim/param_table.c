@@ -25,6 +25,9 @@ static const char *const fuel_logics[] = { "time", "crank", NULL };
 static const char *const control_modes[] = {
 	"onoff", "fixed", "dual", "pid", "pid-aw", "smc", NULL
 };
+/* Order is enum as_speed_filter and enum as_pid_unit. */
+static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
+static const char *const pid_units[] = { "rad/s", "rpm", NULL };
 
 static const as_param_info table[] = {
 	/* [engine] Table B.3 */
@@ -161,6 +164,54 @@ static const as_param_info table[] = {
 	NUM("control.ripple", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0),
 	    U_RPM(5.0), ripple,
 	    "A_w,max of Eq. 6.17: speed ripple bound; reference = on_speed + this"),
+	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.0005, 1, 0.01,
+	    sample_time, "sample time of the speed sensor and the controller"),
+	{ "control.filter", AS_QTY_CHOICE, "", 0, 2, AS_FILTER_NOTCH,
+	  speed_filters, "notch",
+	  "speed feedback filter: none, notch (Eq. 6.15, 3 centres), kalman",
+	  OFF(speed_filter) },
+	NUM("control.sensor_noise", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0), 0,
+	    sensor_noise, "standard deviation of the speed sensor's noise"),
+	NUM("control.seed", AS_QTY_COUNT, "-", 0, 2147483647.0, 1, seed,
+	    "seed of the speed sensor's noise"),
+	NUM("control.kalman_bandwidth", AS_QTY_SPEED, "rad/s", 0.1, 100, 3,
+	    kalman_bandwidth, "bandwidth of the speed Kalman filter "
+	    "(sets its process noise)"),
+	NUM("control.allocation_q", AS_QTY_NONE, "-", 0.1, 10, 1, allocation_q,
+	    "allocation error factor q: set point = q P_d(tau, w) (Eq. 7.1)"),
+	NUM("control.setpoint_high", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(14.2), setpoint_high,
+	    "dual: set point until the speed reference is reached (Section 6.7)"),
+	NUM("control.setpoint_low", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(4.5), setpoint_low,
+	    "dual: set point after the reference, u1 of Eq. 6.20 (Section 6.7)"),
+	{ "control.pid_error_unit", AS_QTY_CHOICE, "", 0, 1, AS_PID_RPM,
+	  pid_units, "rpm",
+	  "unit of the PID error e = w_ref - w, output N m; rpm (NOTES 6: "
+	  "with rad/s the engine never reaches fuel-on)",
+	  OFF(pid_error_unit) },
+	NUM("control.pid_kp", AS_QTY_NONE, "-", -1e6, 1e6, -105, pid_kp,
+	    "Kp, N m per error unit; torque = -(Kp e + Kd de/dt + KI int e)"),
+	NUM("control.pid_kd", AS_QTY_NONE, "-", -1e6, 1e6, -20, pid_kd,
+	    "Kd, N m s per error unit, limited derivative (Eq. 6.31)"),
+	NUM("control.pid_ki", AS_QTY_NONE, "-", -1e6, 1e6, -16, pid_ki,
+	    "KI, N m per error unit and second (Eq. 6.31)"),
+	NUM("control.pid_alpha", AS_QTY_TIME, "s", 0.001, 10, 0.1, pid_alpha,
+	    "alpha, time constant limiting the derivative (Eq. 6.31)"),
+	NUM("control.smc_k", AS_QTY_NONE, "-", 0, 1000, 0.3, smc_k,
+	    "K of Eq. 6.35, rad/s^2"),
+	NUM("control.smc_l", AS_QTY_NONE, "-", 0, 1000, 0.2, smc_l,
+	    "L of Eq. 6.35, 1/s"),
+	NUM("control.smc_eps1", AS_QTY_NONE, "-", 0, 10, 0.1, smc_eps1,
+	    "eps1 of the smoothed switch (Eq. 6.45)"),
+	NUM("control.smc_eps2", AS_QTY_SPEED, "rad/s", 1e-6, 1000, 0.3,
+	    smc_eps2, "eps2 of the smoothed switch (Eq. 6.45)"),
+	NUM("control.smc_inertia", AS_QTY_INERTIA, "kgm2", 1, 1e6, 390,
+	    smc_inertia, "the controller's estimate of the inertia I^ (Eq. 6.35)"),
+	NUM("control.smc_piston_amp", AS_QTY_TORQUE, "Nm", 0, 1e7, 4900,
+	    smc_piston_amp, "piston torque amplitude tau_p,a (Eq. 6.13)"),
+	NUM("control.smc_comb_amp", AS_QTY_TORQUE, "Nm", 0, 1e7, 23000,
+	    smc_comb_amp, "combustion torque bound tau_c,a (Eq. 6.13)"),
 
 	/* [starter] Table B.6, Eqs. 4.17-4.18 */
 	NUM("starter.gear_ratio", AS_QTY_NONE, "-", 1, 1000, 260.0 / 11.0,

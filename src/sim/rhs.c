@@ -8,10 +8,11 @@
 
 #include "model/friction.h"
 
+/* The pressure-control valve's set point (control_hook.c). */
 static double
-setpoint_of(const as_sim *s)
+setpoint_of(const as_sim *s, double t)
 {
-	return s->p.control_mode == AS_MODE_FIXED ? s->p.setpoint : INFINITY;
+	return ctl_setpoint(s, t);
 }
 
 void
@@ -25,7 +26,7 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	in.p_tank = tank_pressure(p, y[Y_MASS], y[Y_TEMP]);
 	in.t_tank = y[Y_TEMP];
 	in.valve = o->valve;
-	in.setpoint_g = setpoint_of(s);
+	in.setpoint_g = setpoint_of(s, t);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
 	air_solve(p, &s->cat, &s->air_k, &in, &o->air);
@@ -56,7 +57,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	in.p_tank = p1;
 	in.t_tank = y[Y_TEMP];
 	in.valve = actuator_value(&s->valve, t);
-	in.setpoint_g = setpoint_of(s);
+	in.setpoint_g = setpoint_of(s, t);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
 	air_solve(p, &s->cat, &s->air_k, &in, &air);

@@ -100,6 +100,8 @@ next_time_event(const as_sim *s, const goal *g)
 	const as_params *p = &s->p;
 	double t = s->t, next = actuator_next_time(&s->valve, t);
 
+	next = fmin(next, ctl_next_time(s, t));   /* controller samples */
+
 #define CONSIDER(cond, when) \
 	do { if ((cond) && (when) > t + TIME_EPS && (when) < next) next = (when); } while (0)
 	CONSIDER(p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen &&
@@ -167,7 +169,8 @@ check_cannot_move(as_sim *s)
 	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
 
 	if (!s->stuck || !s->seq.pressed || s->seq.ended ||
-	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0)
+	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0 ||
+	    ctl_may_rise(s, s->t))
 		return;
 	sim_observe(s, s->t, s->y, &o);
 	if (fabs(o.applied) > breakaway_threshold(s))
@@ -268,6 +271,7 @@ fire_time_events(as_sim *s, const goal *g)
 		        "release valve %s", x > 0.5 ? "fully open" : "closed");
 		check_cannot_move(s);
 	}
+	ctl_fire(s, t);   /* set point motion and controller samples */
 	if (p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen && !q->purge_met &&
 	    !q->ended && t >= q->t_fo_speed + p->purge_time - TIME_EPS)
 		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, t, s->y[Y_OMEGA],
