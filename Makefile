@@ -44,6 +44,11 @@ TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_TEST) 2>/dev/null)
 TEST_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_TEST) 2>/dev/null)
 LDFLAGS += $(SANFLAGS)
 
+# the dashboard: ncursesw for the airstart binary (and the gauge test)
+# only; -I only, as its -D_XOPEN_SOURCE=600 would clash with ours
+TUI_CFLAGS := $(shell $(PKG_CONFIG) --cflags-only-I ncursesw 2>/dev/null)
+TUI_LIBS := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null)
+
 VERSION := 0.1.0
 
 LIB_SRC := $(wildcard src/model/*.c src/control/*.c src/sim/*.c)
@@ -65,7 +70,7 @@ $(B)/libairstart.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
 $(B)/airstart: $(APP_OBJ) $(B)/libairstart.a
-	$(CC) $(LDFLAGS) -o $@ $(APP_OBJ) $(B)/libairstart.a $(LIB_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $(APP_OBJ) $(B)/libairstart.a $(TUI_LIBS) $(LIB_LIBS)
 
 $(B)/%.o: %.c
 	@mkdir -p $(@D)
@@ -86,6 +91,16 @@ $(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(B)/libairstart.a \
 		$(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
+# The gauge test links the dashboard's widgets (not its loop, which needs
+# the command language).
+TUI_WIDGET_OBJ := $(filter-out $(B)/src/tui/dash%,$(filter $(B)/src/tui/%,$(APP_OBJ)))
+$(B)/src/tui/%.o $(B)/src/cli/cmd-watch.o: CFLAGS += $(TUI_CFLAGS)
+
+$(B)/tests/test_gauge: tests/unit/test_gauge.c $(TUI_WIDGET_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(TUI_WIDGET_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # The man page's parameter list is generated from the parameter table.
 $(B)/gen-man-params: tools/gen-man-params.c $(B)/libairstart.a

@@ -24,6 +24,7 @@ typedef struct opts {
 	const char **cmds;      /* every -c, in order */
 	int ncmds;
 	int keep_going, quiet;
+	int dashboard;          /* --dashboard: `watch' before the REPL */
 } opts;
 
 static void
@@ -44,6 +45,8 @@ usage(FILE *fp)
 	      "built-in c26-33l9\n"
 	      "  --help           show this help and exit\n"
 	      "  --version        show the version and exit\n"
+	      "  --dashboard      open the live dashboard ('watch') first;\n"
+	      "                   q leaves it for the prompt\n"
 	      "\n"
 	      "Without FILE and -c, commands are read from stdin, with a "
 	      "prompt on a terminal.\n"
@@ -83,6 +86,10 @@ parse_opts(int argc, char **argv, opts *o)
 		if (strcmp(a, "--help") == 0) {
 			usage(stdout);
 			return 0;
+		}
+		if (strcmp(a, "--dashboard") == 0) {
+			o->dashboard = 1;
+			continue;
 		}
 		if (strcmp(a, "--version") == 0) {
 			printf("airstart %s\n", AS_VERSION);
@@ -204,8 +211,10 @@ main(int argc, char **argv)
 		if (st != 0 && ctx.onerror == CTX_ONERROR_STOP)
 			break;
 	}
+	if (o.ncmds == 0 && o.file == NULL && o.dashboard)
+		script_run_string(&ctx, "watch", "--dashboard");
 	if (o.ncmds == 0 && o.file == NULL)
-		st = run_stdin(&ctx);
+		st = ctx.quit ? ctx.status : run_stdin(&ctx);
 	else if (o.file != NULL && !ctx.quit &&
 	         (ctx.status == 0 || ctx.onerror == CTX_ONERROR_CONTINUE))
 		script_run_file(&ctx, o.file);

@@ -22,6 +22,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_stop_entry,
 	&cmd_status_entry,
 	&cmd_events_entry,
+	&cmd_watch_entry,
 	&cmd_report_entry,
 	&cmd_expect_entry,
 	&cmd_trace_entry,

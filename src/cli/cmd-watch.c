@@ -1,0 +1,157 @@
+/*
+ * cmd-watch.c - `watch': the live dashboard on a terminal, or on a compare
+ * of controller modes side by side; anywhere else (a script, a pipe) a
+ * status line per simulated second, running to the outcome, so that the
+ * same command is useful and deterministic in a batch file.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "tui/dash.h"
+
+#define WATCH_MAX_S 3600.0
+#define WATCH_RPM (30.0 / 3.14159265358979323846)
+
+static int watch_exec(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_watch_entry = {
+	"watch", "dashboard", "sequence", 0, 5, "[compare MODE...]",
+	"the live dashboard (a status line per second when not a terminal)",
+	watch_exec
+};
+
+static int
+watch_done(const as_sim *s)
+{
+	as_sample smp;
+
+	as_sim_sample(s, &smp);
+	return as_sim_metrics(s)->ended || smp.state == AS_SEQ_FAILED ||
+	       (smp.state == AS_SEQ_STOPPED && fabs(smp.speed) < 1e-3) ||
+	       smp.t >= WATCH_MAX_S;
+}
+
+static void
+watch_line(cmd_ctx *ctx, const char *who, const as_sim *s)
+{
+	as_sample smp;
+
+	as_sim_sample(s, &smp);
+	ctx_printf(ctx, "%s%st %6.2f s  speed %6.1f rpm  bottle %5.2f bar  "
+	           "purge %3.0f %%  gas %5.1f %%LEL  %s\n", who,
+	           who[0] ? "  " : "", smp.t, smp.speed * WATCH_RPM,
+	           smp.p_tank * 1e-5, smp.purge * 100.0, smp.gas_lel * 100.0,
+	           as_seq_state_name(smp.state));
+}
+
+/* Advance to the next whole second (or the outcome); 0 or CMD_ERROR. */
+static int
+watch_second(cmd_ctx *ctx, as_sim *s)
+{
+	char err[256] = "";
+	as_sample smp;
+	double dt;
+
+	as_sim_sample(s, &smp);
+	dt = floor(smp.t + 1e-9) + 1.0 - smp.t;
+	if (as_sim_run(s, AS_RUN_TIME, dt, AS_EV_START, err, sizeof err) >=
+	    AS_ERR_STATE)
+		return ctx_error(ctx, "watch: %s", err);
+	return CMD_OK;
+}
+
+static void
+watch_outcome(cmd_ctx *ctx, const char *who, const as_sim *s)
+{
+	const as_metrics *m = as_sim_metrics(s);
+
+	ctx_printf(ctx, "%s%soutcome %s: %s\n", who, who[0] ? "  " : "",
+	           !m->ended ? "none" : m->success ? "success" : "failure",
+	           m->reason);
+}
+
+static int
+watch_batch(cmd_ctx *ctx)
+{
+	char *av[] = { "start", NULL };
+	int st;
+
+	if (ctx->sim == NULL || watch_done(ctx->sim)) {
+		st = cmd_execute(ctx, 1, av);
+		if (st != CMD_OK)
+			return st;
+	}
+	watch_line(ctx, "", ctx->sim);
+	while (!watch_done(ctx->sim)) {
+		if ((st = watch_second(ctx, ctx->sim)) != CMD_OK)
+			return st;
+		watch_line(ctx, "", ctx->sim);
+	}
+	watch_outcome(ctx, "", ctx->sim);
+	ctx->events_shown = as_sim_event_count(ctx->sim);
+	return CMD_OK;
+}
+
+static int
+watch_compare_batch(cmd_ctx *ctx, char **modes, int n)
+{
+	as_sim *sim[4] = { NULL, NULL, NULL, NULL };
+	char err[256];
+	int i, st = CMD_OK, busy = 1;
+
+	for (i = 0; i < n && st == CMD_OK; i++) {
+		as_scenario *sc = as_scenario_dup(ctx->sc);
+
+		if (sc == NULL ||
+		    as_scenario_set(sc, "control.mode", modes[i], err,
+		                    sizeof err) != 0 ||
+		    (sim[i] = as_sim_new(sc, err, sizeof err)) == NULL ||
+		    as_sim_start(sim[i], err, sizeof err) != 0)
+			st = ctx_error(ctx, "watch: %s: %s", modes[i],
+			               sc == NULL ? "out of memory" : err);
+		as_scenario_free(sc);
+	}
+	while (st == CMD_OK && busy) {
+		for (i = 0; i < n; i++)
+			watch_line(ctx, modes[i], sim[i]);
+		busy = 0;
+		for (i = 0; i < n && st == CMD_OK; i++)
+			if (!watch_done(sim[i])) {
+				busy = 1;
+				st = watch_second(ctx, sim[i]);
+			}
+	}
+	for (i = 0; i < n; i++) {
+		if (st == CMD_OK)
+			watch_outcome(ctx, modes[i], sim[i]);
+		as_sim_free(sim[i]);
+	}
+	return st;
+}
+
+static int
+watch_exec(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[256];
+	int nmodes = 0;
+	char **modes = NULL;
+	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
+
+	if (argc > 1) {
+		if (strcmp(argv[1], "compare") != 0 || argc < 4)
+			return cmd_usage(ctx, &cmd_watch_entry);
+		modes = argv + 2;
+		nmodes = argc - 2;
+	}
+	if (!tty)
+		return nmodes > 0 ? watch_compare_batch(ctx, modes, nmodes) :
+		       watch_batch(ctx);
+	fflush(ctx->out);
+	if (tui_dashboard(ctx, modes, nmodes, err, sizeof err) != 0)
+		return ctx_error(ctx, "watch: %s", err);
+	return CMD_OK;
+}

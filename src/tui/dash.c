@@ -1,0 +1,454 @@
+/*
+ * dash.c - the dashboard's loop: real-time pacing at the chosen
+ * multiplier, one snapshot of every simulation per frame, the alarm notes
+ * derived from the snapshots, and the actions the keys call (start, stop,
+ * step, reset).  Drawing is in dash_view.c and reads only the snapshots.
+ */
+#include "tui/dash_impl.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <curses.h>
+
+#include "tui/estimate.h"
+
+#define DASH_FRAME_S 0.040       /* 25 frames a second */
+#define DASH_CHUNK_S 0.02        /* simulated time between trend samples */
+#define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
+#define DASH_HOLD_S 2.0          /* keep running this long past the outcome */
+#define DASH_IDLE_MS 500
+
+const double dash_speeds[] = { 0.1, 0.2, 0.5, 1, 2, 5, 10, 0 };
+const int dash_nspeeds = (int)(sizeof dash_speeds / sizeof dash_speeds[0]);
+
+static double
+wall(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+as_sim *
+dash_sim(dash *d, int c)
+{
+	return d->ncols == 1 ? d->ctx->sim : d->col[c].own;
+}
+
+int
+dash_faults_active(const as_sim *s)
+{
+	int n = 0;
+#ifdef AS_MAX_FAULTS
+	as_fault_info fi;
+	int i;
+
+	for (i = 0; s != NULL && i < as_sim_fault_count(s); i++)
+		if (as_sim_fault_at(s, i, &fi) == 0 && fi.state == AS_FAULT_ACTIVE)
+			n++;
+#else
+	(void)s;
+#endif
+	return n;
+}
+
+void
+dash_note_add(dash_col *col, double t, const char *fmt, ...)
+{
+	va_list ap;
+	dash_note *n;
+
+	if (col->nnote == DASH_LOG) {
+		memmove(col->note, col->note + 1, (DASH_LOG - 1) * sizeof *n);
+		col->nnote--;
+	}
+	n = &col->note[col->nnote++];
+	n->t = t;
+	va_start(ap, fmt);
+	vsnprintf(n->text, sizeof n->text, fmt, ap);
+	va_end(ap);
+}
+
+void
+dash_message(dash *d, int alarm, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(d->msg, sizeof d->msg, fmt, ap);
+	va_end(ap);
+	d->msg_alarm = alarm;
+}
+
+static const as_scenario *
+dash_scenario(dash *d, int c)
+{
+	return d->ncols == 1 ? d->ctx->sc : d->col[c].sc;
+}
+
+/* Marks follow the scenario, which `:' commands may change; the estimates
+ * cost some tens of milliseconds per column, so only when asked. */
+void
+dash_refresh_marks(dash *d, int estimate)
+{
+	char err[256];
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		dash_col *col = &d->col[c];
+		tui_marks old = col->mk;
+
+		tui_marks_from(dash_scenario(d, c), &col->mk);
+		if (estimate) {
+			tui_estimate(dash_scenario(d, c), &col->mk);
+		} else {
+			col->mk.min_start_bar = old.min_start_bar;
+			col->mk.breakaway_bar = old.breakaway_bar;
+			col->mk.starts_left = old.starts_left;
+		}
+		as_sim_free(col->preview);
+		col->preview = as_sim_new(dash_scenario(d, c), err, sizeof err);
+	}
+}
+
+static void
+snap_of(const as_sim *s, int started, tui_snap *sn)
+{
+	int i, n = as_sim_event_count(s), first;
+
+	memset(sn, 0, sizeof *sn);
+	as_sim_sample(s, &sn->s);
+	sn->m = *as_sim_metrics(s);
+	sn->started = started;
+	sn->ev_total = n;
+	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
+	for (i = first; i < n; i++)
+		sn->ev[sn->nev++] = *as_sim_event_at(s, i);
+}
+
+/* Alarms are the panel's, not the engine's: they are derived from what
+ * the gauges show, and noted when they rise and clear. */
+static void
+dash_alarms(dash_col *col)
+{
+	const tui_snap *sn = &col->snap;
+	double lel = sn->s.gas_lel * 100.0;
+	int band = lel >= TUI_GAS_ALARM ? 2 : lel >= TUI_GAS_WARN ? 1 : 0;
+	int low = sn->started && isfinite(col->mk.min_start_bar) &&
+	          sn->s.p_tank * TUI_BAR < col->mk.min_start_bar;
+	static const char *const lvl[3] = { "normal", "warning", "ALARM" };
+
+	if (band != col->gas_band)
+		dash_note_add(col, sn->s.t, "gas %s: %.0f %%LEL in the manifold",
+		              band > col->gas_band ? lvl[band] : band ? lvl[band] :
+		              "cleared", lel);
+	if (low != col->low_air)
+		dash_note_add(col, sn->s.t, low ? "low air: bottle %.2f bar, "
+		              "below %.1f bar" : "low air cleared (%.2f bar, "
+		              "%.1f bar)", sn->s.p_tank * TUI_BAR,
+		              col->mk.min_start_bar);
+	col->gas_band = band;
+	col->low_air = low;
+}
+
+void
+dash_snapshot(dash *d)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		dash_col *col = &d->col[c];
+		as_sim *s = dash_sim(d, c);
+		const as_sim *src = s != NULL ? s : col->preview;
+		as_sample smp;
+
+		if (src == NULL)
+			continue;
+		as_sim_sample(src, &smp);
+		if (src != col->seen || smp.t < col->snap.s.t ||
+		    (s != NULL) != col->snap.started) {
+			/* a new start (or a reset): its own history */
+			col->seen = src;
+			col->nnote = 0;
+			col->gas_band = 0;
+			col->low_air = 0;
+			trend_clear(&col->trend);
+		}
+		snap_of(src, s != NULL, &col->snap);
+		if (s != NULL)
+			trend_push(&col->trend, &col->snap.s);
+		dash_alarms(col);
+		tui_state_of(&col->snap, &col->mk, dash_faults_active(s),
+		             &col->state);
+	}
+}
+
+/* Whether column c still has something to show happening. */
+static int
+dash_active(dash *d, int c)
+{
+	as_sim *s = dash_sim(d, c);
+	const as_metrics *m;
+	as_sample smp;
+
+	if (s == NULL)
+		return 0;
+	m = as_sim_metrics(s);
+	as_sim_sample(s, &smp);
+	if (!m->started || smp.state == AS_SEQ_READY)
+		return 0;
+	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S)
+		return 0;
+	if (smp.state == AS_SEQ_STOPPED && fabs(smp.speed) < 1e-3)
+		return 0;
+	return 1;
+}
+
+static int
+dash_any_active(dash *d)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++)
+		if (dash_active(d, c))
+			return 1;
+	return 0;
+}
+
+/* Advance every active column by dt simulated seconds in chunks (each
+ * chunk one trend sample); dt 0 means as far as the wall budget allows. */
+static void
+dash_advance(dash *d, double dt)
+{
+	double t0 = wall(), done = 0;
+	char err[256];
+	int c, any;
+
+	do {
+		double chunk = dt > 0 && dt - done < DASH_CHUNK_S ? dt - done :
+		               DASH_CHUNK_S;
+
+		any = 0;
+		for (c = 0; c < d->ncols; c++) {
+			as_sim *s = dash_sim(d, c);
+			as_sample smp;
+
+			if (!dash_active(d, c))
+				continue;
+			any = 1;
+			if (as_sim_run(s, AS_RUN_TIME, chunk, AS_EV_START, err,
+			               sizeof err) >= AS_ERR_STATE) {
+				dash_message(d, 1, "%s", err);
+				d->paused = 1;
+				return;
+			}
+			as_sim_sample(s, &smp);
+			trend_push(&d->col[c].trend, &smp);
+		}
+		done += chunk;
+	} while (any && (dt > 0 ? done < dt - 1e-12 :
+	                 wall() - t0 < DASH_MAX_BUDGET_S));
+}
+
+void
+dash_step_rev(dash *d)
+{
+	char err[256];
+	int c;
+
+	d->paused = 1;
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+
+		if (s == NULL || !as_sim_metrics(s)->started)
+			continue;
+		if (as_sim_run(s, AS_RUN_REVS, 1.0, AS_EV_START, err,
+		               sizeof err) >= AS_ERR_STATE)
+			dash_message(d, 1, "%s", err);
+	}
+	dash_message(d, 0, "one revolution; paused");
+}
+
+void
+dash_reset(dash *d)
+{
+	int c;
+
+	if (d->ncols == 1) {
+		ctx_set_sim(d->ctx, NULL);
+	} else {
+		for (c = 0; c < d->ncols; c++) {
+			as_sim_free(d->col[c].own);
+			d->col[c].own = NULL;
+		}
+	}
+	dash_refresh_marks(d, 0);
+	dash_message(d, 0, "reset: ready for a fresh start");
+}
+
+int
+dash_start(dash *d, int force)
+{
+	char err[256];
+	int c;
+
+	dash_snapshot(d);
+	for (c = 0; !force && c < d->ncols; c++)
+		if (d->col[c].state.blocked)
+			return dash_message(d, 1, "START BLOCKED: %s (':start' "
+			                    "overrides)", d->col[c].state.block), -1;
+	if (d->ncols == 1) {
+		dash_command(d, "start");
+		return 0;
+	}
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = as_sim_new(d->col[c].sc, err, sizeof err);
+
+		if (s == NULL || as_sim_start(s, err, sizeof err) != 0) {
+			as_sim_free(s);
+			return dash_message(d, 1, "%s", err), -1;
+		}
+		as_sim_free(d->col[c].own);
+		d->col[c].own = s;
+	}
+	dash_message(d, 0, "started %d modes on one clock", d->ncols);
+	return 0;
+}
+
+void
+dash_stop(dash *d)
+{
+	char err[256];
+	int c;
+
+	if (d->ncols == 1) {
+		dash_command(d, "stop");
+		return;
+	}
+	for (c = 0; c < d->ncols; c++)
+		if (d->col[c].own != NULL &&
+		    as_sim_stop(d->col[c].own, err, sizeof err) != 0)
+			dash_message(d, 1, "%s", err);
+}
+
+static int
+dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
+           size_t errlen)
+{
+	int c;
+
+	d->ctx = ctx;
+	d->ncols = nmodes > 0 ? nmodes : 1;
+	d->speed = 3;                /* 1x */
+	for (c = 0; c < nmodes; c++) {
+		d->col[c].sc = as_scenario_dup(ctx->sc);
+		if (d->col[c].sc == NULL) {
+			snprintf(err, errlen, "out of memory");
+			return -1;
+		}
+		if (as_scenario_set(d->col[c].sc, "control.mode", modes[c], err,
+		                    errlen) != 0)
+			return -1;
+	}
+	dash_refresh_marks(d, 0);
+	return 0;
+}
+
+static void
+dash_teardown(dash *d)
+{
+	int c;
+
+	for (c = 0; c < TUI_MAX_COLS; c++) {
+		as_sim_free(d->col[c].own);
+		as_sim_free(d->col[c].preview);
+		as_scenario_free(d->col[c].sc);
+	}
+	if (d->ctx->sim != NULL)  /* the panel showed them */
+		d->ctx->events_shown = as_sim_event_count(d->ctx->sim);
+}
+
+static void
+dash_stats(const dash *d, double t_open)
+{
+	const char *path = getenv("AIRSTART_DASH_STATS");
+	FILE *fp;
+
+	if (path == NULL || *path == '\0' || (fp = fopen(path, "w")) == NULL)
+		return;
+	fprintf(fp, "frames %ld wall %.3f busy %.3f\n", d->frames,
+	        wall() - t_open, d->busy);
+	fclose(fp);
+}
+
+static void
+dash_loop(dash *d)
+{
+	double t_open = wall();
+
+	d->wall_last = t_open;
+	while (!d->leave && !d->ctx->quit && term_signal() == 0) {
+		double now = wall(), dt = now - d->wall_last, t_busy;
+		int ch, active;
+
+		d->wall_last = now;
+		if (dt > 0.25)
+			dt = 0.25;           /* after a stall: never leap */
+		active = !d->paused && dash_any_active(d);
+		if (active)
+			dash_advance(d, dash_speeds[d->speed] * dt);
+		dash_snapshot(d);
+		dash_draw(d);
+		d->frames++;
+		t_busy = wall() - now;
+		d->busy += t_busy;
+		if (active || d->in_cmd)
+			term_timeout((int)fmax(1.0, (DASH_FRAME_S - t_busy) * 1000.0));
+		else
+			term_timeout(DASH_IDLE_MS);
+		ch = getch();
+		while (ch != ERR) {
+			dash_key(d, ch);
+			if (d->leave)
+				break;
+			term_timeout(0);
+			ch = getch();
+		}
+	}
+	dash_stats(d, t_open);
+}
+
+int
+tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
+              size_t errlen)
+{
+	dash *d = calloc(1, sizeof *d);
+	int r = -1;
+
+	if (d == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	if (nmodes < 0 || nmodes > TUI_MAX_COLS) {
+		snprintf(err, errlen, "compare shows 2 to %d modes", TUI_MAX_COLS);
+	} else if (dash_setup(d, ctx, modes, nmodes, err, errlen) == 0 &&
+	           term_open(&d->caps, err, errlen) == 0) {
+		/* the first frame before the estimates, which take a moment */
+		dash_message(d, 0, "estimating the bottle's starts...");
+		dash_snapshot(d);
+		dash_draw(d);
+		dash_refresh_marks(d, 1);
+		dash_message(d, 0, "s start  ? keys");
+		dash_loop(d);
+		term_close();
+		r = 0;
+	}
+	dash_teardown(d);
+	free(d);
+	return r;
+}

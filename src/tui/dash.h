@@ -1,0 +1,24 @@
+/*
+ * dash.h - the ncurses dashboard: the live panel of one start (the
+ * context's current simulation) or of a compare of controller modes side
+ * by side on one clock.
+ */
+#ifndef AS_TUI_DASH_H
+#define AS_TUI_DASH_H
+
+#include <stddef.h>
+
+#include "cli/ctx.h"
+
+/* Run the dashboard on ctx's simulation (nmodes 0) or on a compare of
+ * nmodes (2..4) controller modes, each a fresh start of ctx's scenario.
+ * Returns when the user presses q (or `:quit' sets ctx->quit, or SIGINT /
+ * SIGTERM); ctx->sim is left exactly where the simulation was.  Returns
+ * 0, or -1 with a message in err when the terminal cannot be used (the
+ * terminal is then as it was). */
+int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
+                  size_t errlen);
+
+/* With AIRSTART_DASH_STATS=FILE in the environment, tui_dashboard writes
+ * "frames N wall S busy S" to FILE when it returns, for `make bench'. */
+#endif

@@ -1,0 +1,89 @@
+/*
+ * dash_impl.h - the dashboard's own state, shared by its loop (dash.c),
+ * its keys (dash_keys.c) and its frame (dash_view.c).  One struct, on the
+ * heap, owned by tui_dashboard: no globals.
+ */
+#ifndef AS_TUI_DASH_IMPL_H
+#define AS_TUI_DASH_IMPL_H
+
+#include "tui/dash.h"
+#include "tui/term.h"
+#include "tui/trend.h"
+#include "tui/tui.h"
+
+#define DASH_LOG 32
+#define DASH_OUT_LINES 64
+#define DASH_HIST 32
+
+typedef struct dash_note {       /* an alarm or instructor action */
+	double t;
+	char text[100];
+} dash_note;
+
+/* One simulation on screen. */
+typedef struct dash_col {
+	as_scenario *sc;             /* compare: owned copy with the mode */
+	as_sim *own;                 /* compare: owned start; NULL before */
+	as_sim *preview;             /* the state before any start */
+	const as_sim *seen;          /* the sim the notes and trend are of */
+	tui_marks mk;
+	tui_snap snap;
+	tui_state state;
+	trend_buf trend;
+	int gas_band, low_air;       /* alarm states the notes track */
+	int nnote;
+	dash_note note[DASH_LOG];
+} dash_col;
+
+typedef struct dash {
+	cmd_ctx *ctx;
+	term_caps caps;
+	int ncols;                   /* 1: ctx->sim; 2..4: compare */
+	dash_col col[TUI_MAX_COLS];
+	int paused;
+	int speed;                   /* index into dash_speeds */
+	double wall_last;            /* s, monotonic */
+	int menu;                    /* fault menu open */
+	unsigned menu_cyl;           /* cylinders chosen in the menu */
+	int in_cmd;                  /* `:' line being typed */
+	char cmd[256];
+	int cmdlen;
+	char hist[DASH_HIST][256];
+	int nhist, hpos;
+	char msg[256];
+	int msg_alarm;
+	int nout;                    /* lines of the last command's output */
+	char out[DASH_OUT_LINES][160];
+	int leave;
+	int last_w, last_h;          /* screen size of the last frame */
+	long frames;
+	double busy;                 /* s spent outside getch */
+} dash;
+
+extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
+extern const int dash_nspeeds;
+
+/* dash.c */
+as_sim *dash_sim(dash *d, int c);    /* the start shown in column c */
+void dash_refresh_marks(dash *d, int estimate);
+void dash_note_add(dash_col *col, double t, const char *fmt, ...)
+	CTX_PRINTFLIKE(3, 4);
+void dash_message(dash *d, int alarm, const char *fmt, ...)
+	CTX_PRINTFLIKE(3, 4);
+void dash_snapshot(dash *d);
+void dash_step_rev(dash *d);
+void dash_reset(dash *d);
+int dash_start(dash *d, int force);
+void dash_stop(dash *d);
+int dash_faults_active(const as_sim *s);
+
+/* dash_keys.c: one key; returns nonzero when it changed anything. */
+int dash_key(dash *d, int ch);
+/* Run one command line through the REPL's parser and dispatcher, its
+ * output captured into the message area. */
+void dash_command(dash *d, const char *line);
+
+/* dash_view.c */
+void dash_draw(dash *d);
+
+#endif

@@ -1,0 +1,259 @@
+/*
+ * dash_keys.c - what the instructor's keys do: start, abort, pause, one
+ * revolution, speed of time, the fault menu, reset, the `:' command line
+ * (the REPL's own parser and dispatcher, output captured) and q.
+ */
+#include "tui/dash_impl.h"
+
+#include <curses.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/script.h"
+
+static void
+dash_capture(dash *d, char *text)
+{
+	char *line, *save = NULL;
+
+	d->nout = 0;
+	for (line = strtok_r(text, "\n", &save); line != NULL;
+	     line = strtok_r(NULL, "\n", &save)) {
+		if (d->nout == DASH_OUT_LINES) {
+			memmove(d->out[0], d->out[1],
+			        (DASH_OUT_LINES - 1) * sizeof d->out[0]);
+			d->nout--;
+		}
+		snprintf(d->out[d->nout++], sizeof d->out[0], "%s", line);
+	}
+}
+
+void
+dash_command(dash *d, const char *line)
+{
+	cmd_ctx *ctx = d->ctx;
+	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	const char *osrc = ctx->source;
+	char *buf = NULL;
+	size_t len = 0;
+	int st, oi = ctx->interactive;
+
+	mf = open_memstream(&buf, &len);
+	if (mf == NULL) {
+		dash_message(d, 1, "cannot capture the output");
+		return;
+	}
+	ctx->out = mf;
+	ctx->err = mf;
+	ctx->interactive = 0;
+	ctx->source = NULL;          /* typed: errors read `error: msg' */
+	st = script_run_line(ctx, line, strlen(line));
+	fclose(mf);
+	ctx->source = osrc;
+	ctx->out = oo;
+	ctx->err = oe;
+	ctx->interactive = oi;
+	if (buf == NULL)
+		return;
+	dash_capture(d, buf);
+	free(buf);
+	if (d->nout > 0)
+		dash_message(d, st != CMD_OK, "%s%s", d->out[d->nout - 1],
+		             d->nout > 1 ? "  [more in the event pane]" : "");
+	else
+		dash_message(d, st != CMD_OK, "%s: %s", line,
+		             st == CMD_OK ? "ok" : "failed");
+	if (d->nout <= 1)
+		d->nout = 0;
+	/* the command may have changed the scenario */
+	dash_refresh_marks(d, 1);
+}
+
+/* Misfire on the chosen cylinders, and the other faults with a value
+ * each; through the engine's fault table when the library has one. */
+static void
+dash_fault(dash *d, int kind)
+{
+	char err[256], text[96];
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+#ifdef AS_MAX_FAULTS
+		as_fault f;
+
+		memset(&f, 0, sizeof f);
+		f.trigger = AS_TRIG_NOW;
+		f.kind = (as_fault_kind)kind;
+		f.cylinders = d->menu_cyl;
+		f.term = AS_FT_ALL;
+		f.value = kind == AS_FAULT_FRICTION ? 1.5 :
+		          kind == AS_FAULT_STARTER_WEAR ? 0.7 :
+		          kind == AS_FAULT_LEAK ? 0.05 : 0;
+		if (s == NULL) {
+			dash_message(d, 1, "no start yet: press s first");
+			return;
+		}
+		if (as_sim_fault_add(s, &f, err, sizeof err) < 0) {
+			dash_message(d, 1, "%s", err);
+			return;
+		}
+		as_fault_describe(&f, text, sizeof text);
+#else
+		as_sample smp;
+
+		(void)err;
+		if (kind != 0) {
+			dash_message(d, 1, "only misfire: this build has no "
+			             "fault table");
+			return;
+		}
+		if (s == NULL) {
+			dash_message(d, 1, "no start yet: press s first");
+			return;
+		}
+		as_sim_set_misfire(s, d->menu_cyl);
+		as_sim_sample(s, &smp);
+		snprintf(text, sizeof text, "misfire mask 0x%x", d->menu_cyl);
+		dash_note_add(&d->col[c], smp.t, "fault: %s (instructor)", text);
+#endif
+		dash_message(d, 0, "fault injected: %s", text);
+	}
+}
+
+static void
+dash_clear_faults(dash *d)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+#ifdef AS_MAX_FAULTS
+		char err[256];
+
+		if (s != NULL && as_sim_fault_count(s) > 0)
+			as_sim_fault_clear(s, -1, err, sizeof err);
+#else
+		if (s != NULL)
+			as_sim_set_misfire(s, 0);
+#endif
+	}
+	dash_message(d, 0, "faults cleared");
+}
+
+static void
+dash_menu_key(dash *d, int ch)
+{
+	enum { MISFIRE = 0, FRICTION = 1, WEAR = 2, LEAK = 4 };
+
+	if (ch >= '1' && ch <= '9') {
+		d->menu_cyl ^= 1u << (ch - '1');
+		return;
+	}
+	d->menu = 0;
+	switch (ch) {
+	case 'm':
+		if (d->menu_cyl == 0)
+			dash_message(d, 1, "choose cylinders with 1-9 first");
+		else
+			dash_fault(d, MISFIRE);
+		d->menu = d->menu_cyl == 0;
+		break;
+	case 'f': dash_fault(d, FRICTION); break;
+	case 'w': dash_fault(d, WEAR); break;
+	case 'l': dash_fault(d, LEAK); break;
+	case 'c': dash_clear_faults(d); break;
+	default: dash_message(d, 0, "fault menu closed"); break;
+	}
+}
+
+static void
+dash_cmd_key(dash *d, int ch)
+{
+	if (ch == '\n' || ch == '\r' || ch == KEY_ENTER) {
+		d->in_cmd = 0;
+		d->cmd[d->cmdlen] = '\0';
+		if (d->cmdlen == 0)
+			return;
+		if (d->nhist < DASH_HIST)
+			d->nhist++;
+		memmove(d->hist[1], d->hist[0], (DASH_HIST - 1) * sizeof d->hist[0]);
+		snprintf(d->hist[0], sizeof d->hist[0], "%s", d->cmd);
+		d->hpos = -1;
+		dash_command(d, d->cmd);
+	} else if (ch == 27) {
+		d->in_cmd = 0;
+	} else if (ch == KEY_BACKSPACE || ch == 127 || ch == 8) {
+		if (d->cmdlen > 0)
+			d->cmdlen--;
+		else
+			d->in_cmd = 0;
+	} else if ((ch == KEY_UP || ch == KEY_DOWN) && d->nhist > 0) {
+		d->hpos += ch == KEY_UP ? 1 : -1;
+		if (d->hpos >= d->nhist)
+			d->hpos = d->nhist - 1;
+		if (d->hpos < 0) {
+			d->hpos = -1;
+			d->cmdlen = 0;
+			return;
+		}
+		snprintf(d->cmd, sizeof d->cmd, "%s", d->hist[d->hpos]);
+		d->cmdlen = (int)strlen(d->cmd);
+	} else if (ch >= 0x20 && ch < 0x7f &&
+	           d->cmdlen < (int)sizeof d->cmd - 1) {
+		d->cmd[d->cmdlen++] = (char)ch;
+	}
+}
+
+int
+dash_key(dash *d, int ch)
+{
+	if (ch == KEY_RESIZE)
+		return 1;            /* the next frame lays out anew */
+	if (d->in_cmd) {
+		dash_cmd_key(d, ch);
+		return 1;
+	}
+	if (d->menu) {
+		dash_menu_key(d, ch);
+		return 1;
+	}
+	d->nout = 0;
+	switch (ch) {
+	case 'q': d->leave = 1; break;
+	case 's': dash_start(d, 0); break;
+	case 'a': dash_stop(d); break;
+	case ' ':
+	case 'p':
+		d->paused = !d->paused;
+		dash_message(d, 0, d->paused ? "paused" : "running");
+		break;
+	case 'n': case '.': dash_step_rev(d); break;
+	case '+': case '=': case '>':
+		if (d->speed < dash_nspeeds - 1)
+			d->speed++;
+		break;
+	case '-': case '<':
+		if (d->speed > 0)
+			d->speed--;
+		break;
+	case 'f':
+		d->menu = 1;
+		d->menu_cyl = 0;
+		break;
+	case 'r': dash_reset(d); break;
+	case ':':
+		d->in_cmd = 1;
+		d->cmdlen = 0;
+		d->hpos = -1;
+		break;
+	case '?': case 'h':
+		dash_message(d, 0, "s start a abort p pause n 1 rev +/- speed "
+		             "f faults r reset : command q back to the REPL");
+		break;
+	default:
+		return 0;
+	}
+	return 1;
+}

@@ -1,0 +1,238 @@
+/*
+ * dash_view.c - one frame of the dashboard from the snapshots: title with
+ * the control-room state, the gauges, the trends, the event and alarm
+ * list, the message line and the footer.  Every part paints its whole
+ * rectangle, so a frame never needs clear(): curses sends only the cells
+ * that changed.
+ */
+#include "tui/dash_impl.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tui/draw.h"
+
+static const gauge_class *const gauges[] = {
+	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
+	&gauge_starter, &gauge_valve, &gauge_rack,
+};
+#define NGAUGES ((int)(sizeof gauges / sizeof gauges[0]))
+
+typedef struct view_line {
+	double t;
+	int alarm;
+	char text[160];
+} view_line;
+
+static int
+view_cmp(const void *a, const void *b)
+{
+	const view_line *x = a, *y = b;
+
+	return (x->t > y->t) - (x->t < y->t);
+}
+
+static void
+view_gauges(dash *d, int c, tui_rect r, int header, int gh)
+{
+	dash_col *col = &d->col[c];
+	int i, y = r.y;
+
+	draw_blank(r);
+	if (header) {
+		char buf[96];
+
+		snprintf(buf, sizeof buf, "%s  %s", col->mk.mode,
+		         col->state.label);
+		draw_text(y++, r.x, r.w, term_attr(&d->caps, col->state.alarm ?
+		          TR_ALARM : TR_TITLE), buf);
+	}
+	for (i = 0; i < NGAUGES && y + gh <= r.y + r.h; i++, y += gh) {
+		gauge_layout g;
+		tui_rect gr = { y, r.x, gh > 3 ? 3 : gh, r.w };
+
+		gauges[i]->layout(&col->snap, &col->mk, r.w, &g);
+		gauge_draw(&g, &d->caps, gr);
+	}
+}
+
+static void
+view_trends(dash *d, tui_rect r)
+{
+	const trend_buf *bufs[TUI_MAX_COLS];
+	double spd = gauge_nice(d->col[0].mk.gov_rpm * 1.2);
+	double bot = gauge_nice(d->col[0].mk.bottle_bar);
+	int c, n = d->ncols == 1 ? 3 : 2, h = r.h / n;
+	tui_rect a = { r.y, r.x, h, r.w };
+
+	for (c = 0; c < d->ncols; c++)
+		bufs[c] = &d->col[c].trend;
+	draw_blank(r);
+	trend_draw(bufs, d->ncols, TREND_SPEED, "SPEED rpm", 0, spd, &d->caps, a);
+	a.y += h;
+	if (n == 2)
+		a.h = r.h - h;
+	trend_draw(bufs, d->ncols, TREND_BOTTLE, "BOTTLE bar", 0, bot,
+	           &d->caps, a);
+	if (n == 3) {
+		a.y += h;
+		a.h = r.h - 2 * h;
+		trend_draw(bufs, 1, TREND_VALVE, "VALVE %", 0, 100, &d->caps, a);
+	}
+}
+
+static void
+view_events(dash *d, tui_rect r)
+{
+	view_line *v;
+	int n = 0, c, i, first;
+
+	draw_blank(r);
+	if (r.h < 2)
+		return;
+	if (d->nout > 0) {
+		draw_text(r.y, r.x, r.w, A_BOLD, "OUTPUT (any key closes)");
+		first = d->nout > r.h - 1 ? d->nout - (r.h - 1) : 0;
+		for (i = first; i < d->nout; i++)
+			draw_text(r.y + 1 + i - first, r.x, r.w, A_NORMAL, d->out[i]);
+		return;
+	}
+	draw_text(r.y, r.x, r.w, A_BOLD, "EVENTS AND ALARMS");
+	v = calloc(TUI_MAX_COLS * (TUI_EVENTS + DASH_LOG), sizeof *v);
+	if (v == NULL)
+		return;
+	for (c = 0; c < d->ncols; c++) {
+		dash_col *col = &d->col[c];
+		char who[40] = "";
+
+		if (d->ncols > 1)
+			snprintf(who, sizeof who, "%s: ", col->mk.mode);
+		for (i = 0; col->snap.started && i < col->snap.nev; i++, n++) {
+			const as_event *ev = &col->snap.ev[i];
+
+			v[n].t = ev->t;
+			v[n].alarm = ev->kind == AS_EV_FAILURE;
+			snprintf(v[n].text, sizeof v[n].text, "%8.3f s  %s%-13s %s",
+			         ev->t, who, as_event_name(ev->kind), ev->text);
+		}
+		for (i = 0; i < col->nnote; i++, n++) {
+			v[n].t = col->note[i].t;
+			v[n].alarm = 1;
+			snprintf(v[n].text, sizeof v[n].text, "%8.3f s  %s%s",
+			         col->note[i].t, who, col->note[i].text);
+		}
+	}
+	qsort(v, (size_t)n, sizeof *v, view_cmp);
+	first = n > r.h - 1 ? n - (r.h - 1) : 0;
+	for (i = first; i < n; i++)
+		draw_text(r.y + 1 + i - first, r.x, r.w, v[i].alarm ?
+		          term_attr(&d->caps, TR_WARN) : (int)A_NORMAL, v[i].text);
+	free(v);
+}
+
+static void
+view_title(dash *d, tui_rect r)
+{
+	const tui_state *st = &d->col[0].state;
+	char buf[320];
+	int c, a = term_attr(&d->caps, TR_TITLE);
+
+	if (d->ncols == 1) {
+		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s",
+		         as_scenario_name(d->ctx->sc), d->col[0].mk.mode,
+		         st->label, st->why[0] ? ": " : "", st->why);
+		if (st->alarm)
+			a = term_attr(&d->caps, TR_ALARM);
+	} else {
+		int n = snprintf(buf, sizeof buf, " AIRSTART %s  COMPARE",
+		                 as_scenario_name(d->ctx->sc));
+
+		for (c = 0; c < d->ncols && n < (int)sizeof buf; c++)
+			n += snprintf(buf + n, sizeof buf - (size_t)n, " %s",
+			              d->col[c].mk.mode);
+	}
+	mvhline(r.y, r.x, ' ', r.w);
+	attrset(a);
+	mvhline(r.y, r.x, ' ', r.w);
+	mvaddnstr(r.y, r.x, buf, r.w);
+	attrset(A_NORMAL);
+}
+
+static void
+view_bottom(dash *d, tui_rect m, tui_rect f)
+{
+	char buf[320], spd[16];
+	double t = 0;
+	int c;
+
+	mvhline(m.y, m.x, ' ', m.w);
+	if (d->in_cmd) {
+		snprintf(buf, sizeof buf, ":%.*s_", d->cmdlen, d->cmd);
+		draw_text(m.y, m.x, m.w, A_BOLD, buf);
+	} else if (d->menu) {
+		int n = snprintf(buf, sizeof buf, "FAULTS cyl [");
+
+		for (c = 0; c < 9; c++)
+			if (d->menu_cyl & (1u << c))
+				n += snprintf(buf + n, sizeof buf - (size_t)n, "%d", c + 1);
+		snprintf(buf + n, sizeof buf - (size_t)n, "] 1-9 choose  m misfire  "
+		         "f friction x1.5  w starter wear x0.7  l leak 0.05 kg/s  "
+		         "c clear");
+		draw_text(m.y, m.x, m.w, term_attr(&d->caps, TR_WARN), buf);
+	} else {
+		draw_text(m.y, m.x, m.w, d->msg_alarm ?
+		          term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL, d->msg);
+	}
+	for (c = 0; c < d->ncols; c++)
+		if (d->col[c].snap.s.t > t)
+			t = d->col[c].snap.s.t;
+	if (dash_speeds[d->speed] > 0)
+		snprintf(spd, sizeof spd, "%gx", dash_speeds[d->speed]);
+	else
+		snprintf(spd, sizeof spd, "max");
+	snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
+	         "a abort p pause n 1 rev +- speed f faults r reset : command",
+	         t, spd,
+	         d->paused ? " PAUSED" : "", d->ncols == 1 ? d->col[0].mk.mode :
+	         "compare");
+	attrset(term_attr(&d->caps, TR_TITLE));
+	mvhline(f.y, f.x, ' ', f.w);
+	mvaddnstr(f.y, f.x, buf, f.w);
+	attrset(A_NORMAL);
+}
+
+void
+dash_draw(dash *d)
+{
+	tui_panels p;
+	int c, w = COLS, h = LINES;
+
+	if (w != d->last_w || h != d->last_h) {
+		erase();             /* once per resize: the gaps between panels */
+		d->last_w = w;
+		d->last_h = h;
+	}
+	tui_panels_layout(w, h, d->ncols, NGAUGES, &p);
+	if (!p.ok) {
+		char buf[160];
+
+		erase();
+		snprintf(buf, sizeof buf, "The dashboard needs at least %dx%d; "
+		         "this terminal is %dx%d.", TUI_MIN_W, TUI_MIN_H, w, h);
+		mvaddnstr(h / 2, 0, buf, w);
+		mvaddnstr(h / 2 + 1, 0, "Enlarge it, or press q.", w);
+		d->last_w = -1;
+		refresh();
+		return;
+	}
+	view_title(d, p.title);
+	for (c = 0; c < d->ncols; c++)
+		view_gauges(d, c, p.gauges[c], d->ncols > 1, p.gauge_h);
+	view_trends(d, p.trend);
+	view_events(d, p.events);
+	view_bottom(d, p.msg, p.footer);
+	refresh();
+}

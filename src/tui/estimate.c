@@ -1,0 +1,143 @@
+/*
+ * estimate.c - gauge marks from the parameter table and the bottle
+ * estimates.  Each estimate is a documented model calculation, not a rule
+ * of thumb:
+ *  - least starting pressure: bisection (0.05 bar) on tank.pressure for a
+ *    start that ends in success, everything else as in the scenario;
+ *  - break-away pressure: the same bisection for a start that reaches the
+ *    break-away event;
+ *  - starts in the bottle: consecutive starts without recharging, each one
+ *    beginning at the bottle pressure the previous one ended with (at the
+ *    scenario's bottle temperature), counted until one fails (at most 50).
+ */
+#include "tui/estimate.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define EST_TOL_BAR 0.05
+#define EST_MAX_STARTS 50
+
+static double
+param(const as_scenario *sc, const char *name)
+{
+	char buf[96];
+
+	if (as_scenario_format(sc, name, buf, sizeof buf) != 0)
+		return NAN;
+	return strtod(buf, NULL);
+}
+
+void
+tui_marks_from(const as_scenario *sc, tui_marks *mk)
+{
+	double n = param(sc, "engine.cylinders"), b = param(sc, "engine.bore");
+	double swept = n * 0.25 * 3.14159265358979 * b * b *
+	               param(sc, "engine.stroke") / 2.0;
+
+	memset(mk, 0, sizeof *mk);
+	mk->on_rpm = param(sc, "fuel.on_speed");
+	mk->ref_rpm = mk->on_rpm + param(sc, "control.ripple");
+	mk->disengage_rpm = param(sc, "starter.disengage_speed");
+	mk->gov_rpm = param(sc, "governor.speed");
+	mk->running_rpm = param(sc, "sequence.success_fraction") * mk->gov_rpm;
+	mk->bottle_bar = param(sc, "tank.pressure");
+	mk->rack_max = param(sc, "fuel.rack_max");
+	/* a four-stroke engine pumps each cylinder's swept volume once per
+	 * two revolutions */
+	mk->purge_revs = swept > 0 ? param(sc, "fuel.purge_factor") *
+	                 param(sc, "exhaust.volume") / swept : NAN;
+	if (as_scenario_format(sc, "control.mode", mk->mode, sizeof mk->mode))
+		strcpy(mk->mode, "?");
+	mk->setpoint_bar = strcmp(mk->mode, "onoff") == 0 ? NAN :
+	                   param(sc, "control.setpoint");
+	mk->min_start_bar = NAN;
+	mk->breakaway_bar = NAN;
+	mk->starts_left = -1;
+}
+
+/* One start from bar; 1 success (or break-away when want_breakaway),
+ * 0 not, -1 error.  *end_bar gets the bottle pressure at the end. */
+static int
+try_start(const as_scenario *base, double bar, int want_breakaway,
+          double *end_bar)
+{
+	char v[64], err[256];
+	as_scenario *sc = as_scenario_dup(base);
+	as_sim *s;
+	int r = -1, i;
+
+	if (sc == NULL)
+		return -1;
+	snprintf(v, sizeof v, "%.6f bar", bar);
+	s = as_scenario_set(sc, "tank.pressure", v, err, sizeof err) == 0 ?
+	    as_sim_new(sc, err, sizeof err) : NULL;
+	if (s != NULL && as_sim_start(s, err, sizeof err) == 0 &&
+	    as_sim_run(s, want_breakaway ? AS_RUN_EVENT : AS_RUN_OUTCOME, 0,
+	               AS_EV_BREAKAWAY, err, sizeof err) < AS_ERR_STATE) {
+		const as_metrics *m = as_sim_metrics(s);
+
+		r = 0;
+		if (want_breakaway) {
+			for (i = 0; i < as_sim_event_count(s); i++)
+				if (as_sim_event_at(s, i)->kind == AS_EV_BREAKAWAY)
+					r = 1;
+		} else {
+			r = m->ended && m->success;
+		}
+		if (end_bar != NULL)
+			*end_bar = m->bottle_end_bar;
+	}
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return r;
+}
+
+/* Least pressure in [0, hi] for which try_start holds, hi the bottle's
+ * pressure or else alt; NAN if neither holds. */
+static double
+bisect(const as_scenario *sc, double hi, double alt, int want_breakaway)
+{
+	double lo = 0.0;
+
+	if (try_start(sc, hi, want_breakaway, NULL) != 1) {
+		hi = alt;
+		if (try_start(sc, hi, want_breakaway, NULL) != 1)
+			return NAN;
+	}
+	while (hi - lo > EST_TOL_BAR) {
+		double mid = 0.5 * (lo + hi);
+		int r = try_start(sc, mid, want_breakaway, NULL);
+
+		if (r < 0)
+			return NAN;
+		if (r)
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return hi;
+}
+
+void
+tui_estimate(const as_scenario *sc, tui_marks *mk)
+{
+	double p = mk->bottle_bar, top = p > 40 ? p : 40;
+	int n = 0;
+
+	mk->min_start_bar = bisect(sc, p, top, 0);
+	mk->breakaway_bar = bisect(sc, p, top, 1);
+	if (!isfinite(mk->min_start_bar))
+		return;
+	while (n < EST_MAX_STARTS && p >= mk->min_start_bar - EST_TOL_BAR) {
+		double end = p;
+
+		if (try_start(sc, p, 0, &end) != 1 || !(end < p))
+			break;
+		n++;
+		p = end;
+	}
+	mk->starts_left = n;
+}

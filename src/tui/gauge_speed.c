@@ -1,0 +1,28 @@
+/*
+ * gauge_speed.c - engine speed in rpm, with the marks the sequence acts
+ * on: fuel-on speed (F), speed reference = fuel-on speed + ripple bound
+ * (R), starter disengagement (D) and the running speed that counts as a
+ * successful start (N).
+ */
+#include "tui/tui.h"
+
+#include <stdio.h>
+
+static void
+speed_layout(const tui_snap *sn, const tui_marks *mk, int width,
+             gauge_layout *g)
+{
+	double rpm = sn->s.speed * TUI_RPM;
+	double hi = gauge_nice(mk->gov_rpm * 1.2);
+
+	gauge_begin(g, "SPEED", 0, hi, rpm, width);
+	gauge_mark(g, mk->on_rpm, 'F');
+	gauge_mark(g, mk->ref_rpm, 'R');
+	gauge_mark(g, mk->disengage_rpm, 'D');
+	gauge_mark(g, mk->running_rpm, 'N');
+	snprintf(g->value, sizeof g->value, "%.1f rpm", rpm);
+	snprintf(g->note, sizeof g->note, "F%.0f R%.0f D%.0f N%.0f",
+	         mk->on_rpm, mk->ref_rpm, mk->disengage_rpm, mk->running_rpm);
+}
+
+const gauge_class gauge_speed = { "speed", speed_layout };

@@ -1,0 +1,296 @@
+/*
+ * test_gauge.c - the dashboard's pure layout: where a value falls on a
+ * gauge (cells, eighths, marks, bands) checked against hand-computed
+ * cells; the marks from the built-in scenario against its parameters; the
+ * control-room state; the trend raster; and the screen layout at 80x24 and
+ * 200x60 without overlapping panels.
+ */
+#include "testutil.h"
+
+#include <string.h>
+
+#include "airstart/scenario.h"
+#include "tui/estimate.h"
+#include "tui/trend.h"
+#include "tui/tui.h"
+
+static void
+test_cells(void **state)
+{
+	(void)state;
+	/* 0..100 on 40 cells: 2.5 units a cell */
+	assert_int_equal(gauge_cell(0, 100, 0, 40), 0);
+	assert_int_equal(gauge_cell(0, 100, 2.49, 40), 0);
+	assert_int_equal(gauge_cell(0, 100, 2.5, 40), 1);
+	assert_int_equal(gauge_cell(0, 100, 50, 40), 20);
+	assert_int_equal(gauge_cell(0, 100, 100, 40), 39);   /* clamped */
+	assert_int_equal(gauge_cell(0, 100, -5, 40), 0);
+	assert_int_equal(gauge_cell(0, 100, 1e9, 40), 39);
+	assert_int_equal(gauge_cell(0, 100, NAN, 40), 0);
+	/* eighths: 50 % of 10 cells = 40 eighths; 1/16 of a cell rounds */
+	assert_int_equal(gauge_fill8(0, 100, 50, 10), 40);
+	assert_int_equal(gauge_fill8(0, 100, 100, 10), 80);
+	assert_int_equal(gauge_fill8(0, 100, 130, 10), 80);
+	assert_int_equal(gauge_fill8(0, 100, 0.6, 10), 0);
+	assert_int_equal(gauge_fill8(0, 100, 0.7, 10), 1);
+	assert_int_equal(gauge_fill8(0, 100, 10, 0), 0);
+}
+
+static void
+test_nice(void **state)
+{
+	(void)state;
+	assert_near(gauge_nice(24.9), 25, 1e-12);
+	assert_near(gauge_nice(240), 250, 1e-12);
+	assert_near(gauge_nice(251), 500, 1e-12);
+	assert_near(gauge_nice(7.3), 10, 1e-12);
+	assert_near(gauge_nice(1.5), 2, 1e-12);
+	assert_near(gauge_nice(100), 100, 1e-9);
+	assert_near(gauge_nice(0), 1, 1e-12);
+}
+
+static void
+marks_of_default(tui_marks *mk)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	assert_non_null(sc);
+	tui_marks_from(sc, mk);
+	as_scenario_free(sc);
+}
+
+static void
+test_marks(void **state)
+{
+	tui_marks mk;
+
+	(void)state;
+	marks_of_default(&mk);
+	/* Table B.5/B.6 of the thesis: 8.38 rad/s, 15.7 rad/s; governor
+	 * 200 rpm at 0.9; ripple 5 rpm */
+	assert_near(mk.on_rpm, 8.38 * 30 / M_PI, 1e-6);
+	assert_near(mk.ref_rpm, 8.38 * 30 / M_PI + 5, 1e-6);
+	assert_near(mk.disengage_rpm, 15.7 * 30 / M_PI, 1e-6);
+	assert_near(mk.running_rpm, 180, 1e-9);
+	assert_near(mk.bottle_bar, 24.9, 1e-9);
+	/* 6 manifold volumes of 0.175 m3 at 9 x 0.01752 m3 / 2 per rev */
+	assert_near(mk.purge_revs, 6 * 0.175 /
+	            (9 * M_PI / 4 * 0.26 * 0.26 * 0.33 / 2), 1e-9);
+	assert_true(isnan(mk.setpoint_bar));
+	assert_string_equal(mk.mode, "onoff");
+}
+
+static void
+test_speed_gauge(void **state)
+{
+	tui_marks mk;
+	tui_snap sn;
+	gauge_layout g;
+
+	(void)state;
+	marks_of_default(&mk);
+	memset(&sn, 0, sizeof sn);
+	sn.s.speed = 100.0 / TUI_RPM;          /* 100 rpm */
+	gauge_speed.layout(&sn, &mk, 50, &g);
+	/* scale 0..250 rpm (nice of 1.2 x 200) on 50 cells: 5 rpm a cell */
+	assert_near(g.hi, 250, 1e-9);
+	assert_int_equal(g.fill8, 160);
+	assert_string_equal(g.value, "100.0 rpm");
+	assert_int_equal(g.nmarks, 4);
+	assert_int_equal(g.mark_cell[0], 16);  /* 80.02 rpm */
+	assert_int_equal(g.mark_tag[0], 'F');
+	assert_int_equal(g.mark_cell[1], 17);  /* 85.02 rpm */
+	assert_int_equal(g.mark_cell[2], 29);  /* 149.9 rpm */
+	assert_int_equal(g.mark_cell[3], 36);  /* 180 rpm */
+}
+
+static void
+test_gas_and_bottle(void **state)
+{
+	tui_marks mk;
+	tui_snap sn;
+	gauge_layout g;
+
+	(void)state;
+	marks_of_default(&mk);
+	memset(&sn, 0, sizeof sn);
+	sn.s.gas_lel = 0.30;
+	gauge_gas.layout(&sn, &mk, 40, &g);
+	assert_int_equal(g.warn_cell, 10);     /* 25 % of 40 cells */
+	assert_int_equal(g.alarm_cell, 20);
+	assert_int_equal(g.band, GAUGE_WARN);
+	assert_string_equal(g.value, "30.0 %LEL");
+	sn.s.gas_lel = 0.5;
+	gauge_gas.layout(&sn, &mk, 40, &g);
+	assert_int_equal(g.band, GAUGE_ALARM);
+
+	mk.min_start_bar = 10.0;
+	mk.starts_left = 3;
+	sn.s.p_tank = 20e5;
+	gauge_bottle.layout(&sn, &mk, 50, &g);
+	assert_near(g.hi, 25, 1e-12);
+	assert_int_equal(g.fill8, 320);        /* 20/25 of 400 eighths */
+	assert_int_equal(g.mark_cell[0], 20);
+	assert_int_equal(g.band, GAUGE_NORMAL);
+	assert_string_equal(g.value, "20.00 bar");
+	assert_string_equal(g.note, "min 10.0 bar  3 starts");
+	sn.s.p_tank = 9e5;
+	gauge_bottle.layout(&sn, &mk, 50, &g);
+	assert_int_equal(g.band, GAUGE_ALARM);
+
+	sn.s.purge = 0.5;
+	sn.s.purge_revs = 6.65;
+	gauge_purge.layout(&sn, &mk, 30, &g);
+	assert_int_equal(g.mark_cell[0], 20);  /* 100 % of 0..150 on 30 */
+	assert_string_equal(g.value, "50 %");
+	assert_string_equal(g.note, "6.7/13.3 rev");
+}
+
+static void
+test_state(void **state)
+{
+	tui_marks mk;
+	tui_snap sn;
+	tui_state st;
+
+	(void)state;
+	marks_of_default(&mk);
+	memset(&sn, 0, sizeof sn);
+	tui_state_of(&sn, &mk, 0, &st);
+	assert_string_equal(st.label, "READY");
+	assert_false(st.blocked);
+	mk.breakaway_bar = 30;                  /* bottle 24.9 < 30 */
+	tui_state_of(&sn, &mk, 0, &st);
+	assert_string_equal(st.label, "START BLOCKED");
+	assert_non_null(strstr(st.why, "low air"));
+	mk.breakaway_bar = 2;
+	tui_state_of(&sn, &mk, 1, &st);
+	assert_non_null(strstr(st.why, "active fault"));
+	sn.started = 1;
+	sn.s.state = AS_SEQ_FAILED;
+	sn.m.ended = 1;
+	sn.m.t_fuel_on_s = 4.8;
+	strcpy(sn.m.reason, "stall");
+	tui_state_of(&sn, &mk, 0, &st);
+	assert_string_equal(st.label, "FAILED");
+	assert_string_equal(st.why, "stall");
+	assert_true(st.blocked);
+	assert_non_null(strstr(st.block, "purge needed"));
+	sn.s.state = AS_SEQ_PURGING;
+	sn.m.ended = 0;
+	tui_state_of(&sn, &mk, 0, &st);
+	assert_string_equal(st.label, "PURGING");
+	assert_false(st.blocked);
+}
+
+static void
+test_trend(void **state)
+{
+	static trend_buf tb;
+	const trend_buf *bufs[1] = { &tb };
+	unsigned char bits[10 * 4], who[10 * 4];
+	trend_raster r = { 10, 4, 2, 4, bits, who };
+	as_sample s;
+	int i, lit = 0;
+
+	(void)state;
+	memset(&s, 0, sizeof s);
+	trend_clear(&tb);
+	for (i = 0; i <= 10; i++) {
+		s.t = i * 0.5;
+		s.speed = (i * 10.0) / TUI_RPM;  /* 0..100 rpm */
+		trend_push(&tb, &s);
+	}
+	assert_int_equal(tb.n, 11);
+	assert_near(trend_span(bufs, 1), 5, 1e-12);
+	trend_rasterize(&r, bufs, 1, TREND_SPEED, 5, 0, 100);
+	/* t 0, 0 rpm: bottom-left dot (row 15 of 16 = cell row 3, sub 3) */
+	assert_true(bits[3 * 10 + 0] & (1u << 3));
+	/* t 5, 100 rpm: top-right dot, column 19 = cell 9 right half */
+	assert_true(bits[0 * 10 + 9] & (1u << 4));
+	for (i = 0; i < 40; i++)
+		lit += bits[i] != 0;
+	assert_true(lit >= 10);                 /* a joined line, not dots */
+	/* an earlier time is a new start */
+	s.t = 0.1;
+	trend_push(&tb, &s);
+	assert_int_equal(tb.n, 1);
+	/* a full buffer halves and goes on */
+	for (i = 0; i < TREND_CAP + 5; i++) {
+		s.t = 1.0 + i * 0.01;
+		trend_push(&tb, &s);
+	}
+	assert_true(tb.n <= TREND_CAP && tb.n > TREND_CAP / 2);
+	assert_near(tb.t[tb.n - 1], 1.0 + (TREND_CAP + 4) * 0.01, 1e-9);
+}
+
+static void
+check_panels(int w, int h, int ncols)
+{
+	tui_panels p;
+	tui_rect all[5 + TUI_MAX_COLS];
+	int n = 0, i, j;
+
+	tui_panels_layout(w, h, ncols, 7, &p);
+	assert_true(p.ok);
+	all[n++] = p.title;
+	for (i = 0; i < ncols; i++)
+		all[n++] = p.gauges[i];
+	all[n++] = p.trend;
+	all[n++] = p.events;
+	all[n++] = p.msg;
+	all[n++] = p.footer;
+	for (i = 0; i < n; i++) {
+		assert_true(all[i].y >= 0 && all[i].x >= 0);
+		assert_true(all[i].y + all[i].h <= h);
+		assert_true(all[i].x + all[i].w <= w);
+		for (j = i + 1; j < n; j++)
+			if (tui_rect_overlap(&all[i], &all[j]))
+				fail_msg("%dx%d/%d: panels %d and %d overlap", w, h,
+				         ncols, i, j);
+	}
+	/* every gauge fits in its column */
+	for (i = 0; i < ncols; i++)
+		assert_true(p.gauges[i].h >= 7 * p.gauge_h + (ncols > 1));
+	assert_true(p.trend.h >= 6);
+}
+
+static void
+test_panels(void **state)
+{
+	tui_panels p;
+	int c;
+
+	(void)state;
+	for (c = 1; c <= 4; c++) {
+		check_panels(80, 24, c);
+		check_panels(200, 60, c);
+		check_panels(120, 40, c);
+	}
+	tui_panels_layout(79, 24, 1, 7, &p);
+	assert_false(p.ok);
+	tui_panels_layout(80, 23, 1, 7, &p);
+	assert_false(p.ok);
+	/* more room, more rows per gauge */
+	tui_panels_layout(200, 60, 1, 7, &p);
+	assert_int_equal(p.gauge_h, 4);
+	assert_true(p.events.h >= 20);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_cells),
+		cmocka_unit_test(test_nice),
+		cmocka_unit_test(test_marks),
+		cmocka_unit_test(test_speed_gauge),
+		cmocka_unit_test(test_gas_and_bottle),
+		cmocka_unit_test(test_state),
+		cmocka_unit_test(test_trend),
+		cmocka_unit_test(test_panels),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
