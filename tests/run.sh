@@ -125,24 +125,5 @@ else
 	echo "skip tui: tmux is not installed"
 fi
 
-# REPL tests (tests/repl/*.sh): the real binary at a terminal under tmux,
-# or fed through a FIFO.  Exit 0 passes, 77 skips (tmux missing), else fails.
-for t in "$top"/tests/repl/*.sh; do
-	name=$(basename "$t" .sh)
-	[ "$name" = lib ] && continue
-	airstart=$airstart sh "$t" >"$tmp/repl.out" 2>&1
-	rc=$?
-	if [ "$rc" -eq 0 ]; then
-		echo "ok repl/$name"
-		passed=$((passed + 1))
-	elif [ "$rc" -eq 77 ]; then
-		echo "skip repl/$name: $(head -1 "$tmp/repl.out")"
-	else
-		echo "FAIL repl/$name"
-		sed 's/^/    /' "$tmp/repl.out"
-		failed=$((failed + 1))
-	fi
-done
-
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

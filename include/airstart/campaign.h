@@ -1,0 +1,198 @@
+/*
+ * campaign.h - the campaigns that measure the starting concepts: one start
+ * from rest, consecutive starts from one bottle, several control modes
+ * compared revolution by revolution, class-rule sizing of the bottle, and
+ * parameter sweeps run in parallel.
+ *
+ * Everything here runs real simulations (as_sim) on copies of the caller's
+ * scenario, which is never changed.  Nothing prints: results come back in
+ * structs and a front end formats them.  Pressures are gauge.  Units are SI
+ * unless a field's name or comment says otherwise (metrics keep the units
+ * their names carry).  Every function that can fail returns -1 and writes
+ * one message to err, and leaves its result empty (safe to free).
+ */
+#ifndef AIRSTART_CAMPAIGN_H
+#define AIRSTART_CAMPAIGN_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "airstart/scenario.h"
+#include "airstart/sim.h"
+#include "airstart/metrics.h"
+
+/* ---- one start ------------------------------------------------------ */
+
+typedef struct as_start_result {
+	as_metrics m;          /* final: the release valve has closed */
+	double p_start;        /* Pa gauge, bottle before the start button */
+	double temp_start;     /* K, bottle before the start */
+	double p_end;          /* Pa gauge, bottle when the run ended */
+	double temp_end;       /* K, bottle when the run ended */
+	double crank_angle;    /* rad, initial angle of cylinder 1 */
+	long steps;            /* integrator steps */
+} as_start_result;
+
+/* Start the engine from rest with scenario sc and run to the outcome and
+ * on until the release valve has closed, so the air used is complete.
+ * Returns 0 (the start may have failed: see out->m.success) or -1 when the
+ * simulation could not be made or run. */
+int as_start_once(const as_scenario *sc, as_start_result *out,
+                  char *err, size_t errlen);
+
+/* ---- consecutive starts (Sections 6.7.1, 6.8.3) --------------------- */
+
+typedef enum as_angle_mode {
+	AS_ANGLE_FIXED = 0,    /* every start at engine.crank_angle */
+	AS_ANGLE_RANDOM        /* drawn uniformly on [0, 720) deg per start */
+} as_angle_mode;
+
+typedef struct as_campaign_opts {
+	int keep_temperature;  /* 0: every start at the scenario's
+	                          tank.temperature (as the thesis did);
+	                          1: at the previous start's end temperature */
+	as_angle_mode angle;
+	uint64_t seed;         /* for AS_ANGLE_RANDOM; start k uses stream k */
+	int max_starts;        /* stop after this many starts, >= 1 */
+} as_campaign_opts;
+
+typedef struct as_campaign {
+	int n;                 /* starts run */
+	int starts_ok;         /* successful starts (all before the failure) */
+	int failed;            /* 1: the last start failed; 0: max_starts */
+	int sims;              /* simulations made: one per start */
+	long steps;            /* integrator steps of all starts */
+	as_start_result *starts; /* n entries, start k+1 at index k; owned */
+} as_campaign;
+
+/* Fixed angle, seed 1, end temperature reset, at most 100 starts. */
+void as_campaign_opts_default(as_campaign_opts *o);
+
+/* From the bottle of sc, start after start until one fails (or max_starts
+ * have run), each from rest at the previous start's end pressure.  out is
+ * overwritten; free it with as_campaign_free. */
+int as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
+                    as_campaign *out, char *err, size_t errlen);
+/* Free what a campaign holds and zero it; a zeroed struct is fine. */
+void as_campaign_free(as_campaign *c);
+
+/* ---- compare modes turn by turn ------------------------------------- */
+
+#define AS_COMPARE_MAX 8       /* modes side by side */
+
+typedef struct as_compare {
+	int nmodes;
+	char mode[AS_COMPARE_MAX][32];
+	int nrevs;             /* rows 0..nrevs; row 0 is the start button */
+	as_sample *rows;       /* (nrevs + 1) * nmodes samples; owned */
+	unsigned char *valid;  /* same shape: 0 once a mode had ended */
+	as_metrics metrics[AS_COMPARE_MAX]; /* final for each ended mode */
+} as_compare;
+
+/* Run sc once per control.mode value in modes[] (any names the parameter
+ * table accepts), each as its own as_sim, advanced one crankshaft
+ * revolution at a time until all have reached their outcome or max_revs
+ * revolutions (1..100000).  A mode that ends inside revolution k has its
+ * row k at the outcome and no rows after it.  Free with as_compare_free. */
+int as_compare_run(const as_scenario *sc, int nmodes,
+                   const char *const modes[], int max_revs, as_compare *out,
+                   char *err, size_t errlen);
+/* Sample of mode m after rev revolutions, NULL when that mode had ended. */
+const as_sample *as_compare_at(const as_compare *c, int rev, int m);
+void as_compare_free(as_compare *c);
+
+/* ---- class-rule sizing ---------------------------------------------- */
+
+typedef struct as_size_opts {
+	int starts;            /* N consecutive successful starts, >= 1 */
+	double p_from;         /* Pa gauge initial bottle; NAN: sc's */
+	double tol;            /* m3, bisection stops at this width, > 0 */
+	double v_max;          /* m3, bracket limit (100, the table's max) */
+	as_campaign_opts campaign; /* max_starts is set to starts */
+} as_size_opts;
+
+typedef struct as_size_result {
+	int found;             /* 0: even v_max gives fewer than N starts */
+	double volume;         /* m3, smallest volume found giving N starts */
+	double volume_fail;    /* m3, largest tried that does not; 0 if none
+	                          (volume - volume_fail <= tol when found) */
+	int starts_at_max;     /* when !found: starts that v_max gives */
+	int campaigns;         /* campaigns run (bracketing and bisection) */
+	long sims;             /* simulations run in all */
+} as_size_result;
+
+/* N = 1, scenario pressure, 1 litre, 100 m3, default campaign. */
+void as_size_opts_default(as_size_opts *o, int starts);
+
+/* Bisection on the real campaign for the smallest tank.volume that gives
+ * o->starts successful consecutive starts: bracket from the scenario's
+ * volume (halving down to 1 litre, or doubling up to v_max), then halve
+ * the bracket until it is at most tol wide.  Assumes more volume never
+ * gives fewer starts. */
+int as_size_run(const as_scenario *sc, const as_size_opts *o,
+                as_size_result *out, char *err, size_t errlen);
+
+/* ---- sweeps ----------------------------------------------------------- */
+
+typedef struct as_sweep as_sweep;
+
+/* Progress of a sweep: done of total runs finished.  Called in the thread
+ * that called as_sweep_run, never from a worker. */
+typedef void (*as_progress_fn)(void *ud, int done, int total);
+
+typedef struct as_sweep_summary {
+	int runs;              /* rows */
+	int starts;            /* starts run (runs, or all campaign starts) */
+	int ok;                /* successful starts */
+	double success_rate;   /* ok / starts */
+	double air_kg[3];      /* quantiles 5, 50, 95 % of air used per start */
+	int n_fuel_on;         /* starts that reached fuel-on */
+	double t_fuel_on_s[3]; /* quantiles over those; NAN when none */
+	double starts_ok[3];   /* campaign sweeps: quantiles of starts_ok */
+} as_sweep_summary;
+
+/* A sweep over copies of sc (copied now). NULL only when out of memory. */
+as_sweep *as_sweep_new(const as_scenario *sc);
+void as_sweep_free(as_sweep *sw);
+
+/* Add one varied parameter, "NAME=SPEC" with SPEC one of
+ *   A..B/N           N points from A to B inclusive (N >= 1)
+ *   A,B,C            a list (any values `set' takes, words included)
+ *   uniform(A,B)     drawn per run, uniform on [A, B)
+ *   normal(MU,SD)    drawn per run, clipped to the parameter's range
+ * Numbers may carry a unit ("15bar"); a unit after the spec, separated by
+ * a blank ("15..30/6 bar"), applies to bare numbers, which are otherwise
+ * in the parameter's display unit.  Whole-number parameters are rounded.
+ * Every grid and list value is checked against the parameter's range. */
+int as_sweep_add(as_sweep *sw, const char *spec, char *err, size_t errlen);
+/* N starts (or campaigns) per grid point, >= 1; default 1. */
+int as_sweep_set_repeat(as_sweep *sw, int n);
+/* Each run a consecutive-start campaign with o instead of one start. */
+void as_sweep_set_campaign(as_sweep *sw, const as_campaign_opts *o);
+/* Run r draws from a generator seeded with (seed, r); default seed 1. */
+void as_sweep_set_seed(as_sweep *sw, uint64_t seed);
+/* Worker threads; <= 0: one per online core.  Results do not depend on
+ * it. */
+void as_sweep_set_threads(as_sweep *sw, int threads);
+
+/* Rows the sweep will have: grid points times repeat; -1 when too many. */
+long as_sweep_count(const as_sweep *sw);
+/* Run every row.  progress may be NULL.  Returns 0, or -1 with the error
+ * of the lowest-numbered row that failed to run. */
+int as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud,
+                 char *err, size_t errlen);
+
+/* CSV of the results (after as_sweep_run): the header, then row i (0..),
+ * each with its newline, written like snprintf (returns the length the
+ * whole line needs).  Columns: each varied parameter as NAME_UNIT in its
+ * display unit (NAME for words and dimensionless ones), then the metrics
+ * (single starts) or starts_ok, starts, air_used_kg, air_used_m3,
+ * bottle_start_bar, bottle_end_bar (campaigns). */
+int as_sweep_csv_header(const as_sweep *sw, char *buf, size_t len);
+int as_sweep_csv_row(const as_sweep *sw, long i, char *buf, size_t len);
+/* Metrics of single-start row i (NULL for campaigns or out of range). */
+const as_metrics *as_sweep_metrics(const as_sweep *sw, long i);
+void as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out);
+/* Worker threads the last run used. */
+int as_sweep_threads_used(const as_sweep *sw);
+
+#endif

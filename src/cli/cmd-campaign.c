@@ -1,0 +1,291 @@
+/*
+ * cmd-campaign.c - consecutive starts from one bottle (`campaign') and the
+ * class-rule bottle sizing built on them (`size'): options in, the engine
+ * library's results out as a table for people or CSV for machines.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/campaign.h"
+#include "cli/cmd-opt.h"
+
+static int camp_campaign(cmd_ctx *, int, char **);
+static int camp_size(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_campaign_entry = {
+	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
+	"consecutive starts from the bottle until one fails", camp_campaign
+};
+const cmd_entry cmd_size_entry = {
+	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
+	"least bottle volume for N consecutive starts",
+	camp_size
+};
+
+#define CAMP_OPTIONS "--csv, --max N, --angle fixed|random, --seed N, " \
+	"--keep-temperature"
+
+/* The human table: the columns that tell a campaign's story, each as wide
+ * as its name (the metric names, so the table and the CSV agree). */
+static const struct {
+	const char *metric;
+	int decimals;
+} camp_cols[] = {
+	{ "bottle_start_bar", 3 }, { "bottle_drop_bar", 3 },
+	{ "air_used_m3", 3 }, { "air_used_kg", 3 }, { "t_fuel_on_s", 3 },
+	{ "purge_volumes", 2 }, { "max_purge_rpm", 1 },
+};
+#define CAMP_NCOLS ((int)(sizeof camp_cols / sizeof camp_cols[0]))
+
+static void
+camp_csv_field(cmd_ctx *ctx, const char *s)
+{
+	if (strpbrk(s, ",\"\n") == NULL) {
+		ctx_printf(ctx, "%s", s);
+		return;
+	}
+	ctx_printf(ctx, "\"");
+	for (; *s != '\0'; s++) {
+		if (*s == '"')
+			ctx_printf(ctx, "\"\"");
+		else
+			ctx_printf(ctx, "%c", *s);
+	}
+	ctx_printf(ctx, "\"");
+}
+
+/* One CSV row of every metric, as report --csv writes them. */
+static void
+camp_csv_metrics(cmd_ctx *ctx, const as_metrics *m)
+{
+	for (int i = 0; i < as_metric_count(); i++) {
+		const char *text = NULL;
+		double v = NAN;
+
+		if (i > 0)
+			ctx_printf(ctx, ",");
+		if (as_metric_get(m, as_metric_name(i), &v, &text) == 2)
+			camp_csv_field(ctx, text != NULL ? text : "");
+		else if (!isnan(v))
+			ctx_printf(ctx, "%.6g", v);
+	}
+	ctx_printf(ctx, "\n");
+}
+
+static void
+camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
+{
+	double kg = 0, m3 = 0;
+	int i, k;
+
+	ctx_printf(ctx, "start");
+	for (i = 0; i < as_metric_count(); i++)
+		ctx_printf(ctx, ",%s", as_metric_name(i));
+	ctx_printf(ctx, "\n");
+	for (k = 0; k < c->n; k++) {
+		ctx_printf(ctx, "%d,", k + 1);
+		camp_csv_metrics(ctx, &c->starts[k].m);
+		kg += c->starts[k].m.air_used_kg;
+		m3 += c->starts[k].m.air_used_m3;
+	}
+	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3\n"
+	           "%d,%d,%.6g,%.6g\n", c->starts_ok, c->n, kg, m3);
+}
+
+static void
+camp_print_table(cmd_ctx *ctx, const as_campaign *c)
+{
+	double kg = 0;
+	int i, k;
+
+	ctx_printf(ctx, "start");
+	for (i = 0; i < CAMP_NCOLS; i++)
+		ctx_printf(ctx, "  %s", camp_cols[i].metric);
+	ctx_printf(ctx, "  outcome  reason\n");
+	for (k = 0; k < c->n; k++) {
+		const as_metrics *m = &c->starts[k].m;
+
+		ctx_printf(ctx, "%5d", k + 1);
+		for (i = 0; i < CAMP_NCOLS; i++) {
+			int w = (int)strlen(camp_cols[i].metric);
+			const char *text;
+			double v = NAN;
+
+			as_metric_get(m, camp_cols[i].metric, &v, &text);
+			if (isnan(v))
+				ctx_printf(ctx, "  %*s", w, "-");
+			else
+				ctx_printf(ctx, "  %*.*f", w, camp_cols[i].decimals,
+				           v);
+		}
+		ctx_printf(ctx, "  %-7s  %s\n", m->success ? "success" :
+		           "failure", m->reason);
+		kg += m->air_used_kg;
+	}
+	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
+	           c->starts_ok, c->n, c->failed ? "" : " (--max reached)",
+	           kg);
+}
+
+/* The campaign options every campaign command shares; *i at an option.
+ * Returns CMD_OK (consumed), CMD_ERROR (reported) or -1 (not one). */
+static int
+camp_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int *i,
+            as_campaign_opts *o)
+{
+	const char *a = argv[*i];
+	long v;
+
+	if (strcmp(a, "--keep-temperature") == 0) {
+		o->keep_temperature = 1;
+		return CMD_OK;
+	}
+	if (strcmp(a, "--angle") == 0) {
+		if (*i + 1 < argc && strcmp(argv[*i + 1], "fixed") == 0)
+			o->angle = AS_ANGLE_FIXED;
+		else if (*i + 1 < argc && strcmp(argv[*i + 1], "random") == 0)
+			o->angle = AS_ANGLE_RANDOM;
+		else
+			return ctx_error(ctx, "%s: --angle takes fixed or random",
+			                 cmd);
+		*i += 1;
+		return CMD_OK;
+	}
+	if (strcmp(a, "--seed") == 0) {
+		if (cmd_opt_long(ctx, cmd, argc, argv, i, 0, 2147483647L, &v))
+			return CMD_ERROR;
+		o->seed = (uint64_t)v;
+		return CMD_OK;
+	}
+	return -1;
+}
+
+static int
+camp_campaign(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_campaign_opts o;
+	as_campaign c;
+	char err[256];
+	int i, csv = 0, st;
+	long v;
+
+	as_campaign_opts_default(&o);
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--csv") == 0) {
+			csv = 1;
+			continue;
+		}
+		if (strcmp(argv[i], "--max") == 0) {
+			if (cmd_opt_long(ctx, "campaign", argc, argv, &i, 1, 10000,
+			                 &v))
+				return CMD_ERROR;
+			o.max_starts = (int)v;
+			continue;
+		}
+		st = camp_option(ctx, "campaign", argc, argv, &i, &o);
+		if (st == CMD_ERROR)
+			return st;
+		if (st < 0)
+			return ctx_error(ctx, "campaign: unknown option '%s'; use "
+			                 CAMP_OPTIONS, argv[i]);
+	}
+	if (as_campaign_run(ctx->sc, &o, &c, err, sizeof err) != 0)
+		return ctx_error(ctx, "campaign: %s", err);
+	if (csv)
+		camp_print_csv(ctx, &c);
+	else
+		camp_print_table(ctx, &c);
+	as_campaign_free(&c);
+	return CMD_OK;
+}
+
+static void
+camp_size_line(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
+               const as_size_result *r)
+{
+	if (!r->found)
+		ctx_printf(ctx, "%-8s  not possible: even %g m3 gives %d of %d "
+		           "starts\n", mode, o->v_max, r->starts_at_max,
+		           o->starts);
+	else
+		ctx_printf(ctx, "%-8s  %9.4f  %11.4f  %9d  %6ld\n", mode,
+		           r->volume, r->volume_fail, r->campaigns, r->sims);
+}
+
+/* Size for one mode (NULL: the scenario's own).  0, or -1 reported. */
+static int
+camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
+               as_size_result *r)
+{
+	as_scenario *sc = as_scenario_dup(ctx->sc);
+	char err[256] = "out of memory";
+	int st = sc == NULL ? -1 : 0;
+
+	if (st == 0 && mode != NULL)
+		st = as_scenario_set(sc, "control.mode", mode, err, sizeof err);
+	if (st == 0)
+		st = as_size_run(sc, o, r, err, sizeof err);
+	as_scenario_free(sc);
+	if (st != 0)
+		ctx_error(ctx, "size: %s: %s", mode != NULL ? mode : "mode", err);
+	return st;
+}
+
+static int
+camp_size(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_size_opts o;
+	as_size_result res[32];
+	const char *modes[32];
+	char logic[64], mode0[64], p[64], *end;
+	int i, nmodes = 0, nres, st;
+	long n = strtol(argv[1], &end, 10);
+
+	if (end == argv[1] || *end != '\0' || n < 1 || n > 1000)
+		return ctx_error(ctx, "size: '%s': give the number of starts, "
+		                 "1 to 1000", argv[1]);
+	as_size_opts_default(&o, (int)n);
+	for (i = 2; i < argc; i++) {
+		if (strcmp(argv[i], "--from") == 0)
+			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
+			                      AS_QTY_PRESSURE, "bar", &o.p_from);
+		else if (strcmp(argv[i], "--tol") == 0)
+			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
+			                      AS_QTY_VOLUME, "l", &o.tol);
+		else if (strncmp(argv[i], "--", 2) == 0)
+			st = camp_option(ctx, "size", argc, argv, &i, &o.campaign);
+		else if (nmodes < 32)
+			modes[nmodes++] = argv[i], st = CMD_OK;
+		else
+			return ctx_error(ctx, "size: at most 32 modes");
+		if (st == CMD_ERROR)
+			return st;
+		if (st < 0)
+			return ctx_error(ctx, "size: unknown option '%s'; use --from "
+			                 "P, --tol L, --angle, --seed, "
+			                 "--keep-temperature", argv[i]);
+	}
+	if (!(o.tol > 0))
+		return ctx_error(ctx, "size: --tol must be more than 0");
+	if (isnan(o.p_from))
+		as_scenario_format(ctx->sc, "tank.pressure", p, sizeof p);
+	else
+		snprintf(p, sizeof p, "%g bar", o.p_from / 1e5);
+	nres = nmodes > 0 ? nmodes : 1;
+	for (i = 0; i < nres; i++)
+		if (camp_size_mode(ctx, nmodes > 0 ? modes[i] : NULL, &o,
+		                   &res[i]) != 0)
+			return CMD_ERROR;
+	as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic);
+	as_scenario_format(ctx->sc, "control.mode", mode0, sizeof mode0);
+	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "
+	           "from %s, fuel.logic %s; bisection to %g l\n", o.starts, p,
+	           logic, o.tol * 1e3);
+	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
+	for (i = 0; i < nres; i++)
+		camp_size_line(ctx, nmodes > 0 ? modes[i] : mode0, &o, &res[i]);
+	return CMD_OK;
+}

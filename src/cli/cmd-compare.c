@@ -1,0 +1,210 @@
+/*
+ * cmd-compare.c - `compare MODE...': the current scenario under several
+ * control modes side by side, a row per crankshaft revolution (time,
+ * speed, bottle pressure, air used, purge progress, valve opening for each
+ * mode), then the metrics of every mode.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/campaign.h"
+#include "cli/cmd-opt.h"
+
+static int cmp_compare(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_compare_entry = {
+	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
+	"control modes side by side, a row per revolution",
+	cmp_compare
+};
+
+#define CMP_RPM (30.0 / 3.14159265358979323846)
+#define CMP_DEFAULT_REVS 100
+
+/* The columns of one mode, in the units their names carry. */
+static const struct {
+	const char *name;
+	int width, decimals;
+} cmp_cols[] = {
+	{ "t_s", 7, 3 }, { "speed_rpm", 9, 1 }, { "bottle_bar", 10, 3 },
+	{ "air_used_kg", 11, 4 }, { "purge_pct", 9, 1 }, { "valve_pct", 9, 1 },
+};
+#define CMP_NCOLS ((int)(sizeof cmp_cols / sizeof cmp_cols[0]))
+
+static void
+cmp_values(const as_sample *s, double v[CMP_NCOLS])
+{
+	v[0] = s->t;
+	v[1] = s->speed * CMP_RPM;
+	v[2] = s->p_tank / 1e5;
+	v[3] = s->air_used;
+	v[4] = 100.0 * s->purge;
+	v[5] = 100.0 * s->valve;
+}
+
+static void
+cmp_header(cmd_ctx *ctx, const as_compare *c, int csv)
+{
+	int m, k, group = 0;
+
+	for (k = 0; k < CMP_NCOLS; k++)
+		group += 2 + cmp_cols[k].width;
+	if (!csv) {
+		ctx_printf(ctx, "%5s", "");
+		for (m = 0; m < c->nmodes; m++)
+			ctx_printf(ctx, "  %-*s", m + 1 < c->nmodes ? group - 2 : 0,
+			           c->mode[m]);
+		ctx_printf(ctx, "\n");
+	}
+	ctx_printf(ctx, "%*s", csv ? 0 : 5, "rev");
+	for (m = 0; m < c->nmodes; m++) {
+		for (k = 0; k < CMP_NCOLS; k++) {
+			if (csv)
+				ctx_printf(ctx, ",%s.%s", c->mode[m], cmp_cols[k].name);
+			else
+				ctx_printf(ctx, "  %*s", cmp_cols[k].width,
+				           cmp_cols[k].name);
+		}
+	}
+	ctx_printf(ctx, "\n");
+}
+
+static void
+cmp_rows(cmd_ctx *ctx, const as_compare *c, int csv)
+{
+	double v[CMP_NCOLS];
+
+	for (int r = 0; r <= c->nrevs; r++) {
+		ctx_printf(ctx, "%*d", csv ? 0 : 5, r);
+		for (int m = 0; m < c->nmodes; m++) {
+			const as_sample *s = as_compare_at(c, r, m);
+
+			if (s != NULL)
+				cmp_values(s, v);
+			for (int k = 0; k < CMP_NCOLS; k++) {
+				if (csv && s != NULL)
+					ctx_printf(ctx, ",%.6g", v[k]);
+				else if (csv)
+					ctx_printf(ctx, ",");
+				else if (s != NULL)
+					ctx_printf(ctx, "  %*.*f", cmp_cols[k].width,
+					           cmp_cols[k].decimals, v[k]);
+				else
+					ctx_printf(ctx, "  %*s", cmp_cols[k].width, "");
+			}
+		}
+		ctx_printf(ctx, "\n");
+	}
+}
+
+/* A metric of one mode as text: "-" (table) or "" (CSV) when not
+ * reached, words quoted for CSV when they need it. */
+static void
+cmp_metric(const as_metrics *m, const char *name, int csv, char *buf,
+           size_t len)
+{
+	const char *text = NULL;
+	double v = NAN;
+
+	if (as_metric_get(m, name, &v, &text) == 2) {
+		if (csv && text != NULL && strpbrk(text, ",\"") != NULL)
+			snprintf(buf, len, "\"%s\"", text);   /* no '"' in reasons */
+		else
+			snprintf(buf, len, "%s", text != NULL && *text ? text :
+			         csv ? "" : "-");
+	} else if (isnan(v)) {
+		snprintf(buf, len, "%s", csv ? "" : "-");
+	} else {
+		snprintf(buf, len, "%.6g", v);
+	}
+}
+
+/* Table: a metric per line, a column per mode (the reason last, as it
+ * is long).  CSV: a row per mode, `mode' first, as report --csv. */
+static void
+cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
+{
+	char buf[200];
+	int i, m, w = 0, n = as_metric_count();
+
+	ctx_printf(ctx, "\n");
+	if (csv) {
+		ctx_printf(ctx, "mode");
+		for (i = 0; i < n; i++)
+			ctx_printf(ctx, ",%s", as_metric_name(i));
+		ctx_printf(ctx, "\n");
+		for (m = 0; m < c->nmodes; m++) {
+			ctx_printf(ctx, "%s", c->mode[m]);
+			for (i = 0; i < n; i++) {
+				cmp_metric(&c->metrics[m], as_metric_name(i), 1, buf,
+				           sizeof buf);
+				ctx_printf(ctx, ",%s", buf);
+			}
+			ctx_printf(ctx, "\n");
+		}
+		return;
+	}
+	for (i = 0; i < n; i++)
+		if ((int)strlen(as_metric_name(i)) > w)
+			w = (int)strlen(as_metric_name(i));
+	ctx_printf(ctx, "%-*s", w, "metric");
+	for (m = 0; m < c->nmodes; m++)
+		ctx_printf(ctx, "  %12s", c->mode[m]);
+	ctx_printf(ctx, "\n");
+	for (i = 0; i < n; i++) {
+		const char *name = as_metric_name(i);
+
+		if (strcmp(name, "reason") == 0)
+			continue;
+		ctx_printf(ctx, "%-*s", w, name);
+		for (m = 0; m < c->nmodes; m++) {
+			cmp_metric(&c->metrics[m], name, 0, buf, sizeof buf);
+			ctx_printf(ctx, "  %12s", buf);
+		}
+		ctx_printf(ctx, "\n");
+	}
+	for (m = 0; m < c->nmodes; m++)
+		ctx_printf(ctx, "%-*s  %s: %s\n", w, m == 0 ? "reason" : "",
+		           c->mode[m], c->metrics[m].reason[0] ?
+		           c->metrics[m].reason : "-");
+}
+
+static int
+cmp_compare(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *modes[AS_COMPARE_MAX];
+	as_compare c;
+	char err[256];
+	int i, nmodes = 0, csv = 0;
+	long revs = CMP_DEFAULT_REVS;
+
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--csv") == 0)
+			csv = 1;
+		else if (strcmp(argv[i], "--revs") == 0) {
+			if (cmd_opt_long(ctx, "compare", argc, argv, &i, 1, 100000,
+			                 &revs))
+				return CMD_ERROR;
+		} else if (strncmp(argv[i], "--", 2) == 0)
+			return ctx_error(ctx, "compare: unknown option '%s'; use "
+			                 "--csv or --revs N", argv[i]);
+		else if (nmodes == AS_COMPARE_MAX)
+			return ctx_error(ctx, "compare: at most %d modes",
+			                 AS_COMPARE_MAX);
+		else
+			modes[nmodes++] = argv[i];
+	}
+	if (nmodes == 0)
+		return cmd_usage(ctx, &cmd_compare_entry);
+	if (as_compare_run(ctx->sc, nmodes, modes, (int)revs, &c, err,
+	                   sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	cmp_header(ctx, &c, csv);
+	cmp_rows(ctx, &c, csv);
+	cmp_summary(ctx, &c, csv);
+	as_compare_free(&c);
+	return CMD_OK;
+}

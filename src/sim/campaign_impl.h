@@ -1,0 +1,17 @@
+/*
+ * campaign_impl.h - what the campaign files (campaign.c, compare.c,
+ * sizing.c, sweep*.c) share and front ends do not see.
+ */
+#ifndef AS_SIM_CAMPAIGN_IMPL_H
+#define AS_SIM_CAMPAIGN_IMPL_H
+
+#include <stddef.h>
+#include "airstart/scenario.h"
+
+/* Set a numeric parameter to an SI value exactly (the text it goes
+ * through reads back as the same double).  0, or -1 with the scenario's
+ * message (out of range, not numeric). */
+int campaign_set_number(as_scenario *sc, const char *name, double si,
+                        char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,171 @@
+/*
+ * compare.c - the same scenario under several control modes side by side,
+ * one simulation per mode advanced one crankshaft revolution at a time, so
+ * that row k of every mode is the engine after k turns.
+ */
+#include "airstart/campaign.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void
+compare_free_sims(as_sim **sims, int n)
+{
+	for (int i = 0; i < n; i++)
+		as_sim_free(sims[i]);
+}
+
+/* A simulation of sc with control.mode = mode, start button pressed. */
+static as_sim *
+compare_new_sim(const as_scenario *sc, const char *mode, char *err,
+                size_t errlen)
+{
+	as_scenario *dup = as_scenario_dup(sc);
+	char why[256];
+	as_sim *s = NULL;
+
+	if (dup == NULL) {
+		snprintf(err, errlen, "compare: out of memory");
+		return NULL;
+	}
+	if (as_scenario_set(dup, "control.mode", mode, why, sizeof why) == 0)
+		s = as_sim_new(dup, why, sizeof why);
+	as_scenario_free(dup);
+	if (s != NULL && as_sim_start(s, why, sizeof why) != 0) {
+		as_sim_free(s);
+		s = NULL;
+	}
+	if (s == NULL)
+		snprintf(err, errlen, "compare: mode %s: %s", mode, why);
+	return s;
+}
+
+/*
+ * The outcome stops a revolution request early; the start then still runs
+ * on until the release valve has closed, which AS_RUN_OUTCOME finishes so
+ * that the mode's metrics (air used above all) are complete.  When the
+ * valve is already closed that request answers AS_ERR_STATE, which is fine.
+ */
+static int
+compare_finish(as_sim *s, char *err, size_t errlen)
+{
+	char why[256];
+	as_status st = as_sim_run(s, AS_RUN_OUTCOME, 0.0, AS_EV_START, why,
+	                          sizeof why);
+
+	if (st == AS_ERR_NUMERIC || st == AS_ERR_ARG) {
+		snprintf(err, errlen, "compare: %s", why);
+		return -1;
+	}
+	return 0;
+}
+
+static int
+compare_step_all(as_compare *c, as_sim **sims, unsigned char *live, int k,
+                 char *err, size_t errlen)
+{
+	char why[256];
+
+	for (int m = 0; m < c->nmodes; m++) {
+		size_t at = (size_t)k * c->nmodes + m;
+
+		if (!live[m])
+			continue;
+		if (as_sim_run(sims[m], AS_RUN_REVS, 1.0, AS_EV_START, why,
+		               sizeof why) >= AS_ERR_STATE) {
+			snprintf(err, errlen, "compare: mode %s: %s", c->mode[m],
+			         why);
+			return -1;
+		}
+		as_sim_sample(sims[m], &c->rows[at]);
+		c->valid[at] = 1;
+		if (as_sim_metrics(sims[m])->ended) {
+			live[m] = 0;
+			if (compare_finish(sims[m], err, errlen) != 0)
+				return -1;
+		}
+	}
+	return 0;
+}
+
+static int
+compare_any(const unsigned char *live, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (live[i])
+			return 1;
+	return 0;
+}
+
+int
+as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
+               int max_revs, as_compare *out, char *err, size_t errlen)
+{
+	as_sim *sims[AS_COMPARE_MAX] = { 0 };
+	unsigned char live[AS_COMPARE_MAX] = { 0 };
+	size_t cells;
+	int m, k;
+
+	memset(out, 0, sizeof *out);
+	if (nmodes < 1 || nmodes > AS_COMPARE_MAX) {
+		snprintf(err, errlen, "compare: give 1 to %d modes",
+		         AS_COMPARE_MAX);
+		return -1;
+	}
+	if (max_revs < 1 || max_revs > 100000) {
+		snprintf(err, errlen, "compare: revolutions must be 1 to 100000");
+		return -1;
+	}
+	cells = (size_t)(max_revs + 1) * nmodes;
+	out->rows = calloc(cells, sizeof out->rows[0]);
+	out->valid = calloc(cells, 1);
+	if (out->rows == NULL || out->valid == NULL) {
+		snprintf(err, errlen, "compare: out of memory");
+		goto fail;
+	}
+	out->nmodes = nmodes;
+	for (m = 0; m < nmodes; m++) {
+		snprintf(out->mode[m], sizeof out->mode[m], "%s", modes[m]);
+		sims[m] = compare_new_sim(sc, modes[m], err, errlen);
+		if (sims[m] == NULL)
+			goto fail;
+		as_sim_sample(sims[m], &out->rows[m]);
+		out->valid[m] = 1;
+		live[m] = 1;
+	}
+	for (k = 1; k <= max_revs && compare_any(live, nmodes); k++) {
+		if (compare_step_all(out, sims, live, k, err, errlen) != 0)
+			goto fail;
+		out->nrevs = k;
+	}
+	for (m = 0; m < nmodes; m++)
+		out->metrics[m] = *as_sim_metrics(sims[m]);
+	compare_free_sims(sims, nmodes);
+	return 0;
+fail:
+	compare_free_sims(sims, nmodes);
+	as_compare_free(out);
+	return -1;
+}
+
+const as_sample *
+as_compare_at(const as_compare *c, int rev, int m)
+{
+	size_t at;
+
+	if (rev < 0 || rev > c->nrevs || m < 0 || m >= c->nmodes)
+		return NULL;
+	at = (size_t)rev * c->nmodes + m;
+	return c->valid[at] ? &c->rows[at] : NULL;
+}
+
+void
+as_compare_free(as_compare *c)
+{
+	if (c == NULL)
+		return;
+	free(c->rows);
+	free(c->valid);
+	memset(c, 0, sizeof *c);
+}

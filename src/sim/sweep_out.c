@@ -1,0 +1,261 @@
+/*
+ * sweep_out.c - a sweep's results for machines and people: CSV lines (the
+ * varied parameters in their display units, then the metrics) and the
+ * summary (success rate, 5/50/95 % quantiles).  Numbers are written in the
+ * C locale whatever the front end set.
+ */
+#include "sim/sweep_impl.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/units.h"
+
+#if defined(__GNUC__) || defined(__clang__)
+#define OUT_PRINTFLIKE __attribute__((format(printf, 2, 3)))
+#else
+#define OUT_PRINTFLIKE
+#endif
+
+static const char *const campaign_cols[] = {
+	"starts_ok", "starts", "air_used_kg", "air_used_m3",
+	"bottle_start_bar", "bottle_end_bar"
+};
+#define N_CAMPAIGN_COLS ((int)(sizeof campaign_cols / sizeof campaign_cols[0]))
+
+/* snprintf that appends and keeps counting past the end of buf. */
+typedef struct out_buf {
+	char *buf;
+	size_t len, used;
+} out_buf;
+
+static void out_add(out_buf *o, const char *fmt, ...) OUT_PRINTFLIKE;
+
+static void
+out_add(out_buf *o, const char *fmt, ...)
+{
+	size_t room = o->used < o->len ? o->len - o->used : 0;
+	va_list ap;
+	int n;
+
+	va_start(ap, fmt);
+	n = vsnprintf(room ? o->buf + o->used : NULL, room, fmt, ap);
+	va_end(ap);
+	if (n > 0)
+		o->used += (size_t)n;
+}
+
+static void
+out_field(out_buf *o, const char *s)
+{
+	if (strpbrk(s, ",\"\n") == NULL) {
+		out_add(o, "%s", s);
+		return;
+	}
+	out_add(o, "\"");
+	for (; *s != '\0'; s++) {
+		if (*s == '"')
+			out_add(o, "\"\"");
+		else
+			out_add(o, "%c", *s);
+	}
+	out_add(o, "\"");
+}
+
+/* An empty field for a number not reached, as report --csv does. */
+static void
+out_number(out_buf *o, double v)
+{
+	if (!isnan(v))
+		out_add(o, "%.6g", v);
+}
+
+static int
+out_finish(out_buf *o)
+{
+	if (o->len > 0)
+		o->buf[o->used < o->len ? o->used : o->len - 1] = '\0';
+	return (int)o->used;
+}
+
+int
+as_sweep_csv_header(const as_sweep *sw, char *buf, size_t len)
+{
+	out_buf o = { buf, len, 0 };
+	int i, first = 1;
+
+	for (i = 0; i < sw->nparams; i++, first = 0)
+		out_add(&o, "%s%s", first ? "" : ",", sw->par[i].column);
+	if (sw->campaign) {
+		for (i = 0; i < N_CAMPAIGN_COLS; i++, first = 0)
+			out_add(&o, "%s%s", first ? "" : ",", campaign_cols[i]);
+	} else {
+		for (i = 0; i < as_metric_count(); i++, first = 0)
+			out_add(&o, "%s%s", first ? "" : ",", as_metric_name(i));
+	}
+	out_add(&o, "\n");
+	return out_finish(&o);
+}
+
+static void
+out_metrics(out_buf *o, const as_metrics *m)
+{
+	for (int i = 0; i < as_metric_count(); i++) {
+		const char *text = NULL;
+		double v = NAN;
+
+		if (i > 0)
+			out_add(o, ",");
+		if (as_metric_get(m, as_metric_name(i), &v, &text) == 2)
+			out_field(o, text != NULL ? text : "");
+		else
+			out_number(o, v);
+	}
+}
+
+static void
+out_campaign(out_buf *o, const as_campaign *c)
+{
+	double kg = 0, m3 = 0;
+
+	for (int k = 0; k < c->n; k++) {
+		kg += c->starts[k].m.air_used_kg;
+		m3 += c->starts[k].m.air_used_m3;
+	}
+	out_add(o, "%d,%d,", c->starts_ok, c->n);
+	out_number(o, kg);
+	out_add(o, ",");
+	out_number(o, m3);
+	out_add(o, ",");
+	out_number(o, c->n > 0 ? c->starts[0].m.bottle_start_bar : NAN);
+	out_add(o, ",");
+	out_number(o, c->n > 0 ? c->starts[c->n - 1].m.bottle_end_bar : NAN);
+}
+
+int
+as_sweep_csv_row(const as_sweep *sw, long i, char *buf, size_t len)
+{
+	out_buf o = { buf, len, 0 };
+	const sweep_row *row;
+	unit_locale loc;
+
+	if (i < 0 || i >= sw->nrows) {
+		if (len > 0)
+			buf[0] = '\0';
+		return 0;
+	}
+	row = &sw->rows[i];
+	unit_locale_push(&loc);
+	for (int k = 0; k < sw->nparams; k++) {
+		const sweep_param *p = &sw->par[k];
+		double x;
+
+		if (k > 0)
+			out_add(&o, ",");
+		if (!p->numeric)
+			out_field(&o, p->word[row->pick[k]]);
+		else if (as_unit_from_si(p->info->qty, p->info->unit,
+		                         row->value[k], &x) == 0)
+			out_number(&o, x);
+		else
+			out_number(&o, row->value[k]);
+	}
+	if (sw->nparams > 0)
+		out_add(&o, ",");
+	if (sw->campaign)
+		out_campaign(&o, &row->c);
+	else
+		out_metrics(&o, &row->m);
+	out_add(&o, "\n");
+	unit_locale_pop(&loc);
+	return out_finish(&o);
+}
+
+const as_metrics *
+as_sweep_metrics(const as_sweep *sw, long i)
+{
+	if (sw->campaign || i < 0 || i >= sw->nrows)
+		return NULL;
+	return &sw->rows[i].m;
+}
+
+static int
+out_cmp(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+/* Quantiles 5, 50, 95 % of v[0..n-1] (sorted here), by linear
+ * interpolation between order statistics (Hyndman and Fan type 7, the
+ * default of R and NumPy).  NAN when n is 0. */
+static void
+out_quantiles(double *v, int n, double q[3])
+{
+	static const double at[3] = { 0.05, 0.50, 0.95 };
+
+	qsort(v, (size_t)n, sizeof v[0], out_cmp);
+	for (int k = 0; k < 3; k++) {
+		double h = (n - 1) * at[k];
+		int lo = (int)floor(h);
+
+		if (n == 0)
+			q[k] = NAN;
+		else if (lo + 1 >= n)
+			q[k] = v[n - 1];
+		else
+			q[k] = v[lo] + (h - lo) * (v[lo + 1] - v[lo]);
+	}
+}
+
+/* Visit every start of the sweep: the row's start or its campaign's. */
+static const as_metrics *
+out_start_at(const as_sweep *sw, long i, int k)
+{
+	const sweep_row *row = &sw->rows[i];
+
+	if (!sw->campaign)
+		return k == 0 ? &row->m : NULL;
+	return k < row->c.n ? &row->c.starts[k].m : NULL;
+}
+
+void
+as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out)
+{
+	const as_metrics *m;
+	double *air, *tfo, *sok;
+	long total = 0, i;
+	int k;
+
+	memset(out, 0, sizeof *out);
+	out->runs = (int)sw->nrows;
+	for (i = 0; i < sw->nrows; i++)
+		total += sw->campaign ? sw->rows[i].c.n : 1;
+	air = calloc((size_t)total + 1, sizeof air[0]);
+	tfo = calloc((size_t)total + 1, sizeof tfo[0]);
+	sok = calloc((size_t)sw->nrows + 1, sizeof sok[0]);
+	if (air == NULL || tfo == NULL || sok == NULL)
+		total = 0;
+	for (i = 0; total > 0 && i < sw->nrows; i++) {
+		for (k = 0; (m = out_start_at(sw, i, k)) != NULL; k++) {
+			air[out->starts++] = m->air_used_kg;
+			out->ok += m->success;
+			if (!isnan(m->t_fuel_on_s))
+				tfo[out->n_fuel_on++] = m->t_fuel_on_s;
+		}
+		sok[i] = sw->rows[i].c.starts_ok;
+	}
+	out->success_rate = out->starts > 0 ? (double)out->ok / out->starts
+	                                    : NAN;
+	out_quantiles(air, out->starts, out->air_kg);
+	out_quantiles(tfo, out->n_fuel_on, out->t_fuel_on_s);
+	out_quantiles(sok, sw->campaign && total > 0 ? out->runs : 0,
+	              out->starts_ok);
+	free(air);
+	free(tfo);
+	free(sok);
+}

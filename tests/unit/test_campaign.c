@@ -1,0 +1,516 @@
+/*
+ * test_campaign.c - the campaigns: the bottle's mass balance over every
+ * start of a consecutive-start campaign, its cost (one simulation per
+ * start), drawn crank angles, compare, sweep specs and sweep determinism
+ * across thread counts, and the class-rule sizing bisection.
+ */
+#include "testutil.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/campaign.h"
+#include "sim/rng.h"
+#include "sim/scenario_impl.h"
+#include "sim/sweep_impl.h"
+
+static as_scenario *
+nominal(void)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	if (!sc)
+		fail_msg("built-in scenario: %s", err);
+	return sc;
+}
+
+static void
+set(as_scenario *sc, const char *name, const char *value)
+{
+	char err[256];
+
+	if (as_scenario_set(sc, name, value, err, sizeof err) != 0)
+		fail_msg("set %s %s: %s", name, value, err);
+}
+
+/* The thesis case of Sections 6.7.1 and 6.8.3: 1.5 m3 at 30 bar. */
+static as_scenario *
+thesis_case(void)
+{
+	as_scenario *sc = nominal();
+
+	set(sc, "tank.volume", "1.5 m3");
+	set(sc, "tank.pressure", "30 bar");
+	return sc;
+}
+
+static void
+run_campaign(const as_scenario *sc, const as_campaign_opts *o,
+             as_campaign *c)
+{
+	char err[256];
+
+	if (as_campaign_run(sc, o, c, err, sizeof err) != 0)
+		fail_msg("campaign: %s", err);
+}
+
+/* Bottle mass from its gauge pressure and temperature, p V = m R T. */
+static double
+bottle_mass(const as_params *p, double p_gauge, double temp)
+{
+	return (p_gauge + p->p_atm_abs) * p->tank_volume /
+	       (p->gas_constant * temp);
+}
+
+/* Every start takes out of the bottle exactly the air it reports used,
+ * and the next start begins at the pressure the last one ended with, at
+ * the initial temperature. */
+static void
+test_mass_balance(void **state)
+{
+	as_scenario *sc = thesis_case();
+	as_campaign_opts o;
+	as_campaign c;
+
+	(void)state;
+	as_campaign_opts_default(&o);
+	o.max_starts = 4;
+	run_campaign(sc, &o, &c);
+	assert_int_equal(c.n, 4);
+	for (int k = 0; k < c.n; k++) {
+		const as_start_result *r = &c.starts[k];
+		double m0 = bottle_mass(&sc->p, r->p_start, r->temp_start);
+		double m1 = bottle_mass(&sc->p, r->p_end, r->temp_end);
+
+		assert_true(r->m.success);
+		assert_rel(m0 - m1, r->m.air_used_kg, 1e-9);
+		assert_rel(r->m.air_used_m3, r->m.air_used_kg / 1.2, 1e-12);
+		assert_near(r->temp_start, sc->p.tank_temperature, 0.0);
+		assert_rel(r->m.bottle_start_bar, r->p_start / 1e5, 1e-12);
+		/* the engine recomputes the gauge pressure from the mass:
+		 * equal to round-off */
+		if (k > 0)
+			assert_rel(r->p_start, c.starts[k - 1].p_end, 1e-13);
+	}
+	assert_near(c.starts[0].p_start, 30e5, 1e-6);
+	as_campaign_free(&c);
+	as_scenario_free(sc);
+}
+
+/* With --keep-temperature the next start inherits the cooled bottle. */
+static void
+test_keep_temperature(void **state)
+{
+	as_scenario *sc = thesis_case();
+	as_campaign_opts o;
+	as_campaign c;
+
+	(void)state;
+	as_campaign_opts_default(&o);
+	o.max_starts = 2;
+	o.keep_temperature = 1;
+	run_campaign(sc, &o, &c);
+	assert_int_equal(c.n, 2);
+	assert_true(c.starts[0].temp_end < c.starts[0].temp_start);
+	assert_true(c.starts[1].temp_start == c.starts[0].temp_end);
+	as_campaign_free(&c);
+	as_scenario_free(sc);
+}
+
+/* A six-start campaign is six simulations, not more: no start is rerun,
+ * and the integrator work is the sum of the six starts'. */
+static void
+test_six_starts_cost_six(void **state)
+{
+	as_scenario *sc = thesis_case();
+	as_campaign_opts o;
+	as_campaign c;
+	long steps = 0;
+
+	(void)state;
+	as_campaign_opts_default(&o);
+	o.max_starts = 6;
+	run_campaign(sc, &o, &c);
+	assert_int_equal(c.n, 6);
+	assert_int_equal(c.sims, 6);
+	for (int k = 0; k < c.n; k++)
+		steps += c.starts[k].steps;
+	assert_int_equal(c.steps, steps);
+	as_campaign_free(&c);
+	as_scenario_free(sc);
+}
+
+/* Until the bottle gives out: the last start fails, the others succeed,
+ * and starts_ok counts them. */
+static void
+test_until_failure(void **state)
+{
+	as_scenario *sc = nominal();
+	as_campaign_opts o;
+	as_campaign c;
+
+	(void)state;
+	as_campaign_opts_default(&o);
+	run_campaign(sc, &o, &c);
+	assert_true(c.failed);
+	assert_true(c.n >= 2 && c.n < o.max_starts);
+	assert_int_equal(c.starts_ok, c.n - 1);
+	assert_false(c.starts[c.n - 1].m.success);
+	for (int k = 0; k < c.starts_ok; k++)
+		assert_true(c.starts[k].m.success);
+	as_campaign_free(&c);
+	as_scenario_free(sc);
+}
+
+/* Drawn angles: on [0, 720) deg, the same for the same seed, start k's
+ * angle from stream k whatever ran before. */
+static void
+test_random_angle(void **state)
+{
+	as_scenario *sc = thesis_case();
+	as_campaign_opts o;
+	as_campaign a, b, c;
+
+	(void)state;
+	as_campaign_opts_default(&o);
+	o.max_starts = 3;
+	o.angle = AS_ANGLE_RANDOM;
+	o.seed = 42;
+	run_campaign(sc, &o, &a);
+	run_campaign(sc, &o, &b);
+	o.seed = 43;
+	run_campaign(sc, &o, &c);
+	for (int k = 0; k < 3; k++) {
+		double phi = a.starts[k].crank_angle;
+
+		assert_true(phi >= 0.0 && phi < 4.0 * M_PI);
+		assert_true(phi == b.starts[k].crank_angle);
+		assert_true(phi != c.starts[k].crank_angle);
+		assert_true(a.starts[k].m.air_used_kg ==
+		            b.starts[k].m.air_used_kg);
+	}
+	assert_true(a.starts[0].crank_angle != a.starts[1].crank_angle);
+	as_campaign_free(&a);
+	as_campaign_free(&b);
+	as_campaign_free(&c);
+	as_scenario_free(sc);
+}
+
+/* The generator: reproducible, independent streams, sane moments. */
+static void
+test_rng(void **state)
+{
+	rng_state a, b, c;
+	double s = 0, s2 = 0, n1 = 0, n2 = 0;
+	enum { N = 20000 };
+
+	(void)state;
+	rng_seed(&a, 7, 0);
+	rng_seed(&b, 7, 0);
+	rng_seed(&c, 7, 1);
+	assert_true(rng_next(&a) == rng_next(&b));
+	assert_true(rng_next(&a) != rng_next(&c));
+	for (int i = 0; i < N; i++) {
+		double u = rng_uniform(&a), z = rng_normal(&b);
+
+		assert_true(u >= 0.0 && u < 1.0);
+		s += u;
+		s2 += u * u;
+		n1 += z;
+		n2 += z * z;
+	}
+	assert_near(s / N, 0.5, 0.01);
+	assert_near(s2 / N - 0.25, 1.0 / 12.0, 0.005);
+	assert_near(n1 / N, 0.0, 0.03);
+	assert_near(n2 / N, 1.0, 0.03);
+}
+
+/* Compare: row 0 is the start button, rows follow whole revolutions,
+ * each mode ends with a final row and its metrics are those of a start
+ * run straight to its outcome. */
+static void
+test_compare(void **state)
+{
+	static const char *const modes[] = { "onoff", "fixed" };
+	as_scenario *sc = nominal();
+	as_start_result once;
+	as_compare c;
+	char err[256];
+
+	(void)state;
+	if (as_compare_run(sc, 2, modes, 200, &c, err, sizeof err) != 0)
+		fail_msg("compare: %s", err);
+	assert_int_equal(c.nmodes, 2);
+	assert_true(c.nrevs > 5 && c.nrevs < 200);
+	for (int m = 0; m < 2; m++) {
+		int last = 0;
+
+		assert_near(as_compare_at(&c, 0, m)->t, 0.0, 0.0);
+		assert_true(c.metrics[m].ended);
+		for (int k = 1; k <= c.nrevs; k++)
+			if (as_compare_at(&c, k, m) != NULL)
+				last = k;
+		for (int k = 1; k < last; k++)
+			assert_near(as_compare_at(&c, k, m)->purge_revs, k, 1e-6);
+		assert_near(as_compare_at(&c, last, m)->t, c.metrics[m].t_end_s,
+		            1e-9);
+	}
+	if (as_start_once(sc, &once, err, sizeof err) != 0)
+		fail_msg("start: %s", err);
+	assert_true(c.metrics[0].success == once.m.success);
+	assert_rel(c.metrics[0].air_used_kg, once.m.air_used_kg, 1e-4);
+	assert_true(c.metrics[1].air_used_kg < c.metrics[0].air_used_kg);
+	as_compare_free(&c);
+	as_scenario_free(sc);
+}
+
+static void
+sweep_add(as_sweep *sw, const char *spec)
+{
+	char err[256];
+
+	if (as_sweep_add(sw, spec, err, sizeof err) != 0)
+		fail_msg("sweep_add %s: %s", spec, err);
+}
+
+static void
+sweep_add_fails(as_sweep *sw, const char *spec, const char *says)
+{
+	char err[256] = "";
+
+	assert_int_equal(as_sweep_add(sw, spec, err, sizeof err), -1);
+	if (strstr(err, says) == NULL)
+		fail_msg("sweep_add %s: '%s' does not say '%s'", spec, err, says);
+}
+
+/* Grids include both ends, lists keep their order, the last parameter
+ * runs fastest, units apply, and bad specs are refused with a reason. */
+static void
+test_sweep_specs(void **state)
+{
+	as_scenario *sc = nominal();
+	as_sweep *sw = as_sweep_new(sc);
+	sweep_row row;
+
+	(void)state;
+	sweep_add(sw, "control.mode=onoff,fixed");
+	sweep_add(sw, "tank.pressure=15..30/6");
+	sweep_add(sw, "tank.volume=500 l, 1.5m3");
+	as_sweep_set_repeat(sw, 2);
+	assert_int_equal(as_sweep_count(sw), 2 * 6 * 2 * 2);
+	memset(&row, 0, sizeof row);
+	sweep_row_values(sw, 0, &row);
+	assert_int_equal(row.pick[0], 0);
+	assert_near(row.value[1], 15e5, 1e-6);
+	assert_near(row.value[2], 0.5, 1e-12);
+	sweep_row_values(sw, 1, &row);       /* the repeat of row 0 */
+	assert_near(row.value[2], 0.5, 1e-12);
+	sweep_row_values(sw, 2, &row);
+	assert_near(row.value[2], 1.5, 1e-12);
+	sweep_row_values(sw, 4, &row);
+	assert_near(row.value[1], 18e5, 1e-6);
+	sweep_row_values(sw, 47, &row);
+	assert_int_equal(row.pick[0], 1);
+	assert_true(row.value[1] == 30e5);
+	assert_near(row.value[2], 1.5, 1e-12);
+	as_sweep_free(sw);
+
+	sw = as_sweep_new(sc);
+	sweep_add(sw, "tank.pressure=200..400/3 psi");
+	sweep_add(sw, "engine.crank_angle=uniform(0, 80deg)");
+	sweep_add(sw, "engine.cylinders=6,8,9");
+	sweep_add(sw, "tank.temperature=normal(20 degC,5)");
+	sweep_row_values(sw, 3, &row);      /* cylinders run fastest */
+	assert_near(row.value[0], 300 * 6894.757293168361, 1e-6);
+	assert_true(row.value[1] >= 0 && row.value[1] < 80 * M_PI / 180);
+	assert_near(row.value[2], 6, 0);
+	assert_near(row.value[3], 293.15, 30);
+	sweep_add_fails(sw, "tank.pressure=1,2", "varied twice");
+	sweep_add_fails(sw, "tank.presure=1,2", "did you mean 'tank.pressure'");
+	sweep_add_fails(sw, "tank.volume=1..2", "A..B/N");
+	sweep_add_fails(sw, "tank.volume=1..2/0", "point count");
+	sweep_add_fails(sw, "tank.volume=1,500", "tank.volume");
+	sweep_add_fails(sw, "tank.volume=2 bar", "volume");
+	sweep_add_fails(sw, "fuel.logic=uniform(1,2)", "list");
+	sweep_add_fails(sw, "fuel.logic=time,sometimes", "fuel.logic");
+	sweep_add_fails(sw, "control.setpoint=uniform(30,20)", "A <= B");
+	sweep_add_fails(sw, "nothing", "PARAM=SPEC");
+	as_sweep_free(sw);
+	as_scenario_free(sc);
+}
+
+/* The CSV text of a sweep run with the given thread count. */
+static char *
+sweep_csv(const as_scenario *sc, int threads, int campaign)
+{
+	as_sweep *sw = as_sweep_new(sc);
+	as_campaign_opts o;
+	char err[256], line[4096];
+	size_t used = 0, cap = 1 << 16;
+	char *text = malloc(cap);
+
+	sweep_add(sw, "tank.pressure=uniform(15,30)");
+	sweep_add(sw, "engine.crank_angle=uniform(0,80 deg)");
+	as_sweep_set_repeat(sw, campaign ? 2 : 6);
+	as_sweep_set_seed(sw, 2024);
+	as_sweep_set_threads(sw, threads);
+	if (campaign) {
+		as_campaign_opts_default(&o);
+		o.max_starts = 3;
+		o.angle = AS_ANGLE_RANDOM;
+		as_sweep_set_campaign(sw, &o);
+	}
+	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
+		fail_msg("sweep: %s", err);
+	assert_int_equal(as_sweep_threads_used(sw), threads);
+	used = (size_t)as_sweep_csv_header(sw, text, cap);
+	for (long i = 0; i < as_sweep_count(sw); i++) {
+		int n = as_sweep_csv_row(sw, i, line, sizeof line);
+
+		assert_true(n > 0 && (size_t)n < sizeof line);
+		assert_true(used + (size_t)n < cap);
+		memcpy(text + used, line, (size_t)n + 1);
+		used += (size_t)n;
+	}
+	as_sweep_free(sw);
+	return text;
+}
+
+/* The same seed gives the same bytes with one thread and with two. */
+static void
+test_sweep_threads(void **state)
+{
+	as_scenario *sc = nominal();
+	char *one = sweep_csv(sc, 1, 0), *two = sweep_csv(sc, 2, 0);
+
+	(void)state;
+	assert_string_equal(one, two);
+	assert_true(strncmp(one, "tank.pressure_bar,engine.crank_angle_deg,"
+	                    "outcome,", 41) == 0);
+	free(one);
+	free(two);
+	one = sweep_csv(sc, 1, 1);
+	two = sweep_csv(sc, 2, 1);
+	assert_string_equal(one, two);
+	assert_non_null(strstr(one, ",starts_ok,starts,air_used_kg,"));
+	free(one);
+	free(two);
+	as_scenario_free(sc);
+}
+
+/* Three runs: the median of air used is the middle one, the success rate
+ * counts successes. */
+static void
+test_sweep_summary(void **state)
+{
+	as_scenario *sc = nominal();
+	as_sweep *sw = as_sweep_new(sc);
+	as_sweep_summary s;
+	char err[256];
+	double air[3];
+
+	(void)state;
+	sweep_add(sw, "tank.pressure=5,20,30");
+	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
+		fail_msg("sweep: %s", err);
+	as_sweep_summarize(sw, &s);
+	for (int i = 0; i < 3; i++)
+		air[i] = as_sweep_metrics(sw, i)->air_used_kg;
+	assert_int_equal(s.runs, 3);
+	assert_int_equal(s.ok, 2);           /* 5 bar cannot turn it */
+	assert_near(s.success_rate, 2.0 / 3.0, 1e-12);
+	assert_near(s.air_kg[1], air[1], 0);
+	assert_true(s.air_kg[0] > air[0] && s.air_kg[0] < air[1]);
+	assert_int_equal(s.n_fuel_on, 2);
+	as_sweep_free(sw);
+	as_scenario_free(sc);
+}
+
+static int
+starts_at(const as_scenario *sc, double volume, double p, int n)
+{
+	as_scenario *s = as_scenario_dup(sc);
+	as_campaign_opts o;
+	as_campaign c;
+	char v[64];
+	int ok;
+
+	snprintf(v, sizeof v, "%.17g", volume);
+	set(s, "tank.volume", v);
+	snprintf(v, sizeof v, "%.17g Pa", p);
+	set(s, "tank.pressure", v);
+	as_campaign_opts_default(&o);
+	o.max_starts = n;
+	run_campaign(s, &o, &c);
+	ok = c.starts_ok;
+	as_campaign_free(&c);
+	as_scenario_free(s);
+	return ok;
+}
+
+/* Two starts from 24.9 bar: the thesis's 0.5 m3 bottle gives two, and
+ * the bisection lands within its tolerance of the least volume that
+ * does. */
+static void
+test_sizing(void **state)
+{
+	as_scenario *sc = nominal();
+	as_size_opts o;
+	as_size_result r;
+	char err[256];
+
+	(void)state;
+	as_size_opts_default(&o, 2);
+	o.p_from = 24.9e5;
+	if (as_size_run(sc, &o, &r, err, sizeof err) != 0)
+		fail_msg("size: %s", err);
+	assert_true(r.found);
+	assert_true(r.volume - r.volume_fail <= o.tol);
+	assert_true(r.volume > 0.3 && r.volume <= 0.6);
+	assert_int_equal(starts_at(sc, r.volume, o.p_from, 2), 2);
+	assert_true(starts_at(sc, r.volume - o.tol, o.p_from, 2) < 2);
+	assert_true(r.campaigns >= 3);
+	as_scenario_free(sc);
+}
+
+/* A rule no bottle meets says so instead of looping. */
+static void
+test_sizing_impossible(void **state)
+{
+	as_scenario *sc = nominal();
+	as_size_opts o;
+	as_size_result r;
+	char err[256];
+
+	(void)state;
+	as_size_opts_default(&o, 1);
+	o.p_from = 5e5;                     /* cannot break the engine away */
+	o.v_max = 2.0;
+	if (as_size_run(sc, &o, &r, err, sizeof err) != 0)
+		fail_msg("size: %s", err);
+	assert_false(r.found);
+	assert_int_equal(r.starts_at_max, 0);
+	as_scenario_free(sc);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_mass_balance),
+		cmocka_unit_test(test_keep_temperature),
+		cmocka_unit_test(test_six_starts_cost_six),
+		cmocka_unit_test(test_until_failure),
+		cmocka_unit_test(test_random_angle),
+		cmocka_unit_test(test_rng),
+		cmocka_unit_test(test_compare),
+		cmocka_unit_test(test_sweep_specs),
+		cmocka_unit_test(test_sweep_threads),
+		cmocka_unit_test(test_sweep_summary),
+		cmocka_unit_test(test_sizing),
+		cmocka_unit_test(test_sizing_impossible),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
