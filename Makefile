@@ -124,6 +124,7 @@ test: deps all unit check-layering
 
 bench: all $(B)/bench
 	./$(B)/bench
+	sh tools/bench-dash.sh $(B)/airstart
 
 $(B)/bench: tools/bench.c $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
