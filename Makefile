@@ -18,6 +18,8 @@ DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
                libedit-dev libncurses-dev mandoc tmux
 PKGS_LIB = inih
 PKGS_TEST = cmocka
+# the front end only: the engine library never links these
+PKGS_APP = libedit
 
 ifeq ($(SAN),1)
 B = build-san
@@ -42,6 +44,9 @@ LIB_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_LIB) 2>/dev/null)
 LIB_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_LIB) 2>/dev/null) -lm
 TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_TEST) 2>/dev/null)
 TEST_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_TEST) 2>/dev/null)
+# only -I: its -D_XOPEN_SOURCE=600 would clash with ours
+APP_CFLAGS := $(shell $(PKG_CONFIG) --cflags-only-I $(PKGS_APP) 2>/dev/null)
+APP_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_APP) 2>/dev/null)
 LDFLAGS += $(SANFLAGS)
 
 # the dashboard: ncursesw for the airstart binary (and the gauge test)
@@ -70,11 +75,14 @@ $(B)/libairstart.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
 $(B)/airstart: $(APP_OBJ) $(B)/libairstart.a
-	$(CC) $(LDFLAGS) -o $@ $(APP_OBJ) $(B)/libairstart.a $(TUI_LIBS) $(LIB_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $(APP_OBJ) $(B)/libairstart.a $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
 
 $(B)/%.o: %.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -DAS_VERSION='"$(VERSION)"' $(CFLAGS) $(LIB_CFLAGS) -c -o $@ $<
+
+# front-end objects see the libedit headers; the library's never do
+$(B)/src/cli/%.o $(B)/src/main.o: CFLAGS += $(APP_CFLAGS)
 
 # The nominal scenario and its catalogue are compiled in so that `airstart'
 # with no arguments is ready to start; tools/embed.sh turns them into C.
@@ -91,6 +99,14 @@ $(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(B)/libairstart.a \
 		$(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
+# Completion is tested through the function libedit calls, so this test
+# links the front end's objects (all but main.o) as well as the library.
+FRONT_OBJ = $(filter-out $(B)/src/main.o,$(APP_OBJ))
+$(B)/tests/test_complete: tests/unit/test_complete.c $(FRONT_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # The gauge test links the dashboard's widgets (not its loop, which needs
 # the command language).

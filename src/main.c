@@ -4,6 +4,7 @@
  * commands from (-c text, a script file, or stdin with a prompt on a
  * terminal).
  */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,7 @@
 
 #include "airstart/scenario.h"
 #include "cli/ctx.h"
+#include "cli/histfile.h"
 #include "cli/lineinput.h"
 #include "cli/script.h"
 
@@ -151,12 +153,56 @@ parse_opts(int argc, char **argv, opts *o)
 	return -1;
 }
 
+/* The one process-global: set by SIGINT, read by the engine between steps
+ * (as_sim_set_interrupt) and cleared before each command. */
+static volatile sig_atomic_t interrupted;
+
+static void
+on_sigint(int sig)
+{
+	(void)sig;
+	interrupted = 1;
+}
+
+/* Ctrl-C interrupts the command, not airstart, when commands come from
+ * stdin; a script file keeps the default (Ctrl-C ends it). */
+static void
+catch_sigint(cmd_ctx *ctx)
+{
+	struct sigaction sa;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_sigint;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	if (sigaction(SIGINT, &sa, NULL) == 0)
+		ctx->interrupt = &interrupted;
+}
+
+/* libedit with the history file, or the plain reader if it cannot start. */
+static lineinput *
+open_terminal(cmd_ctx *ctx)
+{
+	char path[1024], err[512];
+	const char *hp = path;
+	lineinput *li;
+
+	if (histfile_path(path, sizeof path, err, sizeof err) != 0) {
+		fprintf(stderr, "airstart: warning: no history: %s\n", err);
+		hp = NULL;
+	}
+	li = lineinput_new_editline(stdin, stdout, stderr, ctx, hp);
+	return li != NULL ? li : lineinput_new(stdin, stdout);
+}
+
 static int
 run_stdin(cmd_ctx *ctx)
 {
 	int tty = isatty(STDIN_FILENO);
-	lineinput *li = lineinput_new(stdin, tty ? stdout : NULL);
+	lineinput *li;
 
+	catch_sigint(ctx);
+	li = tty ? open_terminal(ctx) : lineinput_new(stdin, NULL);
 	if (li == NULL) {
 		fputs("airstart: out of memory\n", stderr);
 		return 2;

@@ -1,6 +1,6 @@
 #!/bin/sh
-# The test suite: every unit-test binary in BUILD/tests, then every script
-# transcript in tests/scripts.  Usage: sh tests/run.sh BUILD
+# The test suite: every unit-test binary in BUILD/tests, every script
+# transcript in tests/scripts, then the REPL tests in tests/repl.  Usage: sh tests/run.sh BUILD
 #
 # A script test NAME.air comes with NAME.out (stdout, exact), optionally
 # NAME.err (stderr, exact; without it stderr must be empty), NAME.status
@@ -124,6 +124,25 @@ if command -v tmux >/dev/null 2>&1; then
 else
 	echo "skip tui: tmux is not installed"
 fi
+
+# REPL tests (tests/repl/*.sh): the real binary at a terminal under tmux,
+# or fed through a FIFO.  Exit 0 passes, 77 skips (tmux missing), else fails.
+for t in "$top"/tests/repl/*.sh; do
+	name=$(basename "$t" .sh)
+	[ "$name" = lib ] && continue
+	airstart=$airstart sh "$t" >"$tmp/repl.out" 2>&1
+	rc=$?
+	if [ "$rc" -eq 0 ]; then
+		echo "ok repl/$name"
+		passed=$((passed + 1))
+	elif [ "$rc" -eq 77 ]; then
+		echo "skip repl/$name: $(head -1 "$tmp/repl.out")"
+	else
+		echo "FAIL repl/$name"
+		sed 's/^/    /' "$tmp/repl.out"
+		failed=$((failed + 1))
+	fi
+done
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -10,6 +10,7 @@
 #ifndef AIRSTART_SIM_H
 #define AIRSTART_SIM_H
 
+#include <signal.h>
 #include <stddef.h>
 #include "airstart/scenario.h"
 #include "airstart/metrics.h"
@@ -21,7 +22,9 @@ typedef enum as_status {
 	AS_STOPPED,       /* stopped early at the requested event or outcome */
 	AS_ERR_STATE,     /* request does not fit the state (e.g. no start) */
 	AS_ERR_ARG,       /* bad argument */
-	AS_ERR_NUMERIC    /* integrator failed; state is the last good step */
+	AS_ERR_NUMERIC,   /* integrator failed; state is the last good step */
+	AS_INTERRUPTED    /* the interrupt flag was set; state is the last
+	                     completed step, and the run can go on */
 } as_status;
 
 /* Sequence state, as the control room names it. */
@@ -50,6 +53,8 @@ typedef enum as_event_kind {
 	AS_EV_SUCCESS,        /* start succeeded */
 	AS_EV_FAILURE,        /* start failed */
 	AS_EV_STOP,           /* operator stop/abort */
+	AS_EV_FAULT,          /* an instructor's fault took effect */
+	AS_EV_FAULT_CLEARED,  /* a fault was removed (cleared or expired) */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -124,6 +129,92 @@ int as_event_parse(const char *name);
 /* Misfire: bit i set makes cylinder i+1 burn nothing (its gas goes to the
  * exhaust manifold unburned).  Takes effect at the next combustion. */
 int as_sim_set_misfire(as_sim *s, unsigned mask);
+
+/* Interrupt: while *flag is nonzero, as_sim_run returns AS_INTERRUPTED
+ * between two steps.  The flag belongs to the front end (a SIGINT handler
+ * sets it, the front end clears it); NULL: never interrupted. */
+void as_sim_set_interrupt(as_sim *s, const volatile sig_atomic_t *flag);
+
+/*
+ * Faults: the instructor's malfunctions, held in a fixed table inside the
+ * simulation (so as_sim_dup copies them).  A fault applies now, at a time
+ * since the start button, or when an event is logged (plus a delay), and
+ * stays until cleared or for a duration.  Every application and removal is
+ * an AS_EV_FAULT / AS_EV_FAULT_CLEARED event.
+ */
+#define AS_MAX_FAULTS 16
+
+typedef enum as_fault_kind {
+	AS_FAULT_MISFIRE = 0,    /* cylinders burn nothing */
+	AS_FAULT_FRICTION,       /* a friction term multiplied by value */
+	AS_FAULT_STARTER_WEAR,   /* starter torque multiplied by value, 0..1 */
+	AS_FAULT_VALVE_STUCK,    /* release valve held at value, 0..1 */
+	AS_FAULT_LEAK,           /* value kg/s escapes from the bottle */
+	AS_FAULT_IGNITION_DELAY, /* fuel-on to first ignition is value s */
+	AS_FAULT_KIND_COUNT
+} as_fault_kind;
+
+typedef enum as_friction_term {
+	AS_FT_ALL = 0,   /* friction.scale: the whole torque */
+	AS_FT_STATIC,    /* tau_s */
+	AS_FT_COULOMB,   /* tau_c */
+	AS_FT_VISCOUS,   /* f_v */
+	AS_FT_STRIBECK   /* omega_s */
+} as_friction_term;
+
+typedef enum as_fault_trigger {
+	AS_TRIG_NOW = 0, /* when added */
+	AS_TRIG_AT,      /* at time 'at' (s since the start button) */
+	AS_TRIG_ON       /* 'at' s after the next event 'on' is logged */
+} as_fault_trigger;
+
+typedef struct as_fault {
+	as_fault_kind kind;
+	unsigned cylinders;  /* misfire: bit i is cylinder i+1 */
+	int term;            /* friction: enum as_friction_term */
+	double value;        /* scale, opening, kg/s or s, by kind */
+	as_fault_trigger trigger;
+	double at;           /* AS_TRIG_AT: time, s; AS_TRIG_ON: delay, s */
+	as_event_kind on;    /* AS_TRIG_ON: the event (not a fault event) */
+	double duration;     /* s it lasts; 0: until cleared */
+} as_fault;
+
+typedef enum as_fault_state {
+	AS_FAULT_SCHEDULED = 0, /* waiting for its time or event */
+	AS_FAULT_ARMED,         /* its event happened; applies at t_due */
+	AS_FAULT_ACTIVE         /* in effect */
+} as_fault_state;
+
+typedef struct as_fault_info {
+	int id;              /* 1, 2, ... in order of adding */
+	as_fault f;
+	as_fault_state state;
+	double t_due;        /* SCHEDULED at / ARMED: s; NAN: awaits event */
+	double t_applied;    /* ACTIVE: s; NAN otherwise */
+	double t_clear;      /* ACTIVE: removal time; INFINITY: until cleared */
+} as_fault_info;
+
+/* Add a fault.  Returns its id (>= 1), or -1 with a message (a value out
+ * of range, a cylinder this engine does not have, a time in the past, a
+ * full table) and nothing changed. */
+int as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen);
+/* Remove fault id (-1: all), reverting its effect now.  Returns the number
+ * removed, or -1 with a message when there is no such id. */
+int as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen);
+int as_sim_fault_count(const as_sim *s);
+/* The i-th fault (0-based, in id order); -1 when out of range. */
+int as_sim_fault_at(const as_sim *s, int i, as_fault_info *out);
+/* Give a fresh start (to, at rest) the faults of an earlier one that are
+ * active or still to come, keeping their ids: active ones apply at once
+ * (for what is left of their duration), armed ones wait for their event
+ * again.  Returns 0, or -1 with a message. */
+int as_sim_faults_carry(as_sim *to, const as_sim *from, char *err,
+                        size_t errlen);
+/* "misfire 3,5", "friction static x1.5", "valve stuck open", ... */
+void as_fault_describe(const as_fault *f, char *buf, size_t len);
+const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */
+int as_fault_kind_parse(const char *name);         /* -1 when unknown */
+const char *as_friction_term_name(int term);       /* "static", "all" */
 
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);

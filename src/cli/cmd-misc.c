@@ -7,6 +7,7 @@
 
 #include <string.h>
 
+#include "airstart/params.h"
 #include "cli/script.h"
 
 #ifndef AS_VERSION
@@ -28,8 +29,8 @@ const cmd_entry cmd_source_entry = {
 	"run the commands of a script file here", misc_source
 };
 const cmd_entry cmd_help_entry = {
-	"help", NULL, "session", 0, 1, "[COMMAND]",
-	"list the commands, or show one's usage", misc_help
+	"help", NULL, "session", 0, 1, "[COMMAND | params | units]",
+	"the commands, one command, the parameters or the units", misc_help
 };
 const cmd_entry cmd_version_entry = {
 	"version", NULL, "session", 0, 0, "",
@@ -77,6 +78,46 @@ misc_help_all(cmd_ctx *ctx)
 	           "shows one;\nman airstart describes them all.\n");
 }
 
+/* Every parameter from the one table, with its unit and range. */
+static int
+misc_help_params(cmd_ctx *ctx)
+{
+	int i, w = 0, n;
+
+	for (i = 0; i < as_param_count(); i++) {
+		n = (int)strlen(as_param_at(i)->name);
+		w = n > w ? n : w;
+	}
+	for (i = 0; i < as_param_count(); i++) {
+		const as_param_info *pi = as_param_at(i);
+
+		ctx_printf(ctx, "%-*s  %-9s %s\n", w, pi->name,
+		           pi->unit != NULL && *pi->unit ? pi->unit : "-",
+		           pi->help);
+	}
+	ctx_printf(ctx, "\n'show NAME' gives the value, default and range.\n");
+	return CMD_OK;
+}
+
+/* The units each quantity accepts, the bare number's unit first. */
+static int
+misc_help_units(cmd_ctx *ctx)
+{
+	int q;
+
+	for (q = 0; q < AS_QTY_COUNT_; q++) {
+		const char *list = as_unit_list((as_quantity)q);
+
+		if (list == NULL || *list == '\0')
+			continue;
+		ctx_printf(ctx, "%-28s %s\n", as_quantity_name((as_quantity)q),
+		           list);
+	}
+	ctx_printf(ctx, "\nA value may carry a unit of its parameter's "
+	           "quantity: 30 bar, 435 psi, 80 rpm.\n");
+	return CMD_OK;
+}
+
 static int
 misc_help(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -86,6 +127,10 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 		misc_help_all(ctx);
 		return CMD_OK;
 	}
+	if (strcmp(argv[1], "params") == 0)
+		return misc_help_params(ctx);
+	if (strcmp(argv[1], "units") == 0)
+		return misc_help_units(ctx);
 	ce = cmd_find(ctx, argv[1]);
 	if (ce == NULL)
 		return CMD_ERROR;

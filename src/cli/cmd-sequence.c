@@ -10,12 +10,15 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/runs.h"
 
 static int seq_start(cmd_ctx *, int, char **);
+static int seq_step(cmd_ctx *, int, char **);
 static int seq_run(cmd_ctx *, int, char **);
 static int seq_stop(cmd_ctx *, int, char **);
 static int seq_status(cmd_ctx *, int, char **);
 static int seq_events(cmd_ctx *, int, char **);
+static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 
 const cmd_entry cmd_start_entry = {
 	"start", NULL, "sequence", 0, 0, "",
@@ -24,6 +27,10 @@ const cmd_entry cmd_start_entry = {
 const cmd_entry cmd_run_entry = {
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
 	"run to the outcome, for a time, to an event", seq_run
+};
+const cmd_entry cmd_step_entry = {
+	"step", NULL, "sequence", 0, 2, "[N s | N ms | N rev]",
+	"advance a little: one revolution by default", seq_step
 };
 const cmd_entry cmd_stop_entry = {
 	"stop", "abort", "sequence", 0, 0, "",
@@ -53,8 +60,8 @@ seq_print_event(cmd_ctx *ctx, const as_event *ev)
 }
 
 /* The events since the last call, so the operator sees each one once. */
-static void
-seq_print_new_events(cmd_ctx *ctx)
+void
+cmd_print_new_events(cmd_ctx *ctx)
 {
 	int n = as_sim_event_count(ctx->sim);
 
@@ -82,9 +89,10 @@ seq_need_start(cmd_ctx *ctx)
 }
 
 /*
- * Every press of the button after an ended start begins again from rest
- * with the scenario as it is now; the trace is attached before the press
- * so that it sees the very first instant.
+ * Every press of the button begins from rest with the scenario as it is
+ * now, taking over the faults of the engine as it was (injected before the
+ * press, or left from the last start); the trace is attached before the
+ * press so that it sees the very first instant.
  */
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
@@ -94,20 +102,27 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim != NULL && !seq_ended(ctx->sim))
+	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started &&
+	    !seq_ended(ctx->sim))
 		return ctx_error(ctx, "a start is already under way (%s); "
 		                 "'stop' it or 'run' to its outcome",
 		                 as_seq_state_name(as_sim_state(ctx->sim)));
 	sim = as_sim_new(ctx->sc, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
+	if (ctx->sim != NULL &&
+	    as_sim_faults_carry(sim, ctx->sim, err, sizeof err) != 0) {
+		as_sim_free(sim);
+		return ctx_error(ctx, "%s", err);
+	}
 	trace_attach(ctx, sim);
 	if (as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);
 		return ctx_error(ctx, "%s", err);
 	}
 	ctx_set_sim(ctx, sim);
-	seq_print_new_events(ctx);
+	runs_begin(ctx);
+	cmd_print_new_events(ctx);
 	return CMD_OK;
 }
 
@@ -116,6 +131,8 @@ static int
 seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
                  double *amount)
 {
+	const char *nm = cmd_find(ctx, argv[0]) == &cmd_step_entry ? "step" :
+	                 "run";
 	char text[256], err[256];
 	const char *unit;
 	char *end;
@@ -129,18 +146,19 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 		cmd_join(argc, argv, 1, text, sizeof text);
 		if (as_unit_parse(AS_QTY_TIME, "s", text, &v, err,
 		                  sizeof err) != 0)
-			return ctx_error(ctx, "run: '%s': expected a time "
+			return ctx_error(ctx, "%s: '%s': expected a time "
 			                 "(2.5 s, 300 ms) or revolutions (3 rev)",
-			                 text);
+			                 nm, text);
 		*kind = AS_RUN_TIME;
 	}
 	if (!(v > 0) || !isfinite(v))
-		return ctx_error(ctx, "run: the amount must be positive");
-	/* Nothing can interrupt a run yet, so a typo must not hang. */
+		return ctx_error(ctx, "%s: the amount must be positive", nm);
+	/* A typo must not keep the engine busy for hours (Ctrl-C aside). */
 	if (*kind == AS_RUN_TIME && v > SEQ_MAX_RUN_S)
-		return ctx_error(ctx, "run: at most %g s at a time", SEQ_MAX_RUN_S);
+		return ctx_error(ctx, "%s: at most %g s at a time", nm,
+		                 SEQ_MAX_RUN_S);
 	if (*kind == AS_RUN_REVS && v > SEQ_MAX_RUN_REVS)
-		return ctx_error(ctx, "run: at most %g rev at a time",
+		return ctx_error(ctx, "%s: at most %g rev at a time", nm,
 		                 SEQ_MAX_RUN_REVS);
 	*amount = v;
 	return CMD_OK;
@@ -172,10 +190,42 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 		return st;
 	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
-	seq_print_new_events(ctx);
+	return seq_after_run(ctx, rs, err);
+}
+
+/* Ctrl-C is the operator's wish, not a failure: the simulation stands at
+ * its last completed step and the session goes on. */
+static int
+seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
+{
+	cmd_print_new_events(ctx);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
+	if (rs == AS_INTERRUPTED) {
+		/* the terminal echoed ^C: start a fresh line */
+		ctx_printf(ctx, "%s%s (%s); the simulation stands there\n",
+		           ctx->interactive ? "\n" : "", err,
+		           as_seq_state_name(as_sim_state(ctx->sim)));
+		return CMD_OK;
+	}
 	return ctx_error(ctx, "%s", err[0] != '\0' ? err : "run failed");
+}
+
+static int
+seq_step(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_run_kind kind = AS_RUN_REVS;
+	double amount = 1.0;
+	char err[256] = "";
+	int st;
+
+	if (argc > 1 && (st = seq_parse_amount(ctx, argc, argv, &kind,
+	                                       &amount)) != CMD_OK)
+		return st;
+	if ((st = seq_need_start(ctx)) != CMD_OK)
+		return st;
+	return seq_after_run(ctx, as_sim_run(ctx->sim, kind, amount,
+	                                     AS_EV_COUNT, err, sizeof err), err);
 }
 
 static int
@@ -190,7 +240,7 @@ seq_stop(cmd_ctx *ctx, int argc, char **argv)
 		return st;
 	if (as_sim_stop(ctx->sim, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
-	seq_print_new_events(ctx);
+	cmd_print_new_events(ctx);
 	return CMD_OK;
 }
 

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/runs.h"
+
 static int cmd_prefix_of(const char *prefix, const char *word);
 static const char *cmd_suggest(const char *name, int *dist);
 
@@ -17,17 +19,31 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_set_entry,
 	&cmd_show_entry,
 	&cmd_params_entry,
+	&cmd_save_entry,
+	&cmd_reset_entry,
 	&cmd_start_entry,
 	&cmd_run_entry,
+	&cmd_step_entry,
 	&cmd_stop_entry,
 	&cmd_status_entry,
 	&cmd_events_entry,
 	&cmd_watch_entry,
+	&cmd_inject_entry,
+	&cmd_faults_entry,
+	&cmd_clear_entry,
+	&cmd_mode_entry,
+	&cmd_fuel_logic_entry,
 	&cmd_report_entry,
+	&cmd_runs_entry,
 	&cmd_expect_entry,
 	&cmd_trace_entry,
+	&cmd_campaign_entry,
+	&cmd_compare_entry,
+	&cmd_size_entry,
+	&cmd_sweep_entry,
 	&cmd_echo_entry,
 	&cmd_source_entry,
+	&cmd_onerror_entry,
 	&cmd_help_entry,
 	&cmd_version_entry,
 	&cmd_quit_entry,
@@ -198,7 +214,7 @@ int
 cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 {
 	const cmd_entry *ce;
-	int nargs = argc - 1;
+	int nargs = argc - 1, st;
 
 	if (argc < 1)
 		return CMD_OK;
@@ -207,5 +223,10 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_ERROR;
 	if (nargs < ce->min_args || (ce->max_args >= 0 && nargs > ce->max_args))
 		return cmd_usage(ctx, ce);
-	return ce->exec(ctx, argc, argv);
+	/* a Ctrl-C at the prompt must not cut short the next command */
+	if (ctx->interrupt != NULL)
+		*ctx->interrupt = 0;
+	st = ce->exec(ctx, argc, argv);
+	runs_check(ctx);
+	return st;
 }

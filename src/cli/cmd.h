@@ -32,9 +32,21 @@ extern const cmd_entry cmd_start_entry, cmd_run_entry, cmd_stop_entry,
 	cmd_status_entry, cmd_events_entry;
 extern const cmd_entry cmd_report_entry, cmd_expect_entry;
 extern const cmd_entry cmd_trace_entry;
+extern const cmd_entry cmd_campaign_entry, cmd_compare_entry,
+	cmd_size_entry, cmd_sweep_entry;
 extern const cmd_entry cmd_watch_entry;
 extern const cmd_entry cmd_echo_entry, cmd_help_entry, cmd_version_entry,
 	cmd_quit_entry, cmd_source_entry;
+extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_mode_entry,
+	cmd_fuel_logic_entry, cmd_onerror_entry, cmd_runs_entry,
+	cmd_step_entry;
+extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
+
+/* The words after `inject', NULL-terminated (cmd-fault.c). */
+extern const char *const cmd_fault_kinds[];
+
+/* Print the events of ctx->sim not yet shown (cmd-sequence.c). */
+void cmd_print_new_events(cmd_ctx *ctx);
 
 int cmd_count(void);
 const cmd_entry *cmd_at(int i);

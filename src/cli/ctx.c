@@ -8,6 +8,8 @@
 #include <stdarg.h>
 #include <string.h>
 
+#include "cli/runs.h"
+
 static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
 	CTX_PRINTFLIKE(2, 0);
 
@@ -39,6 +41,7 @@ ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
 	ctx->err = err;
 	ctx->onerror = CTX_ONERROR_STOP;
 	ctx->trace.dt = 0.01;
+	ctx_set_loaded(ctx);
 }
 
 void
@@ -50,6 +53,10 @@ ctx_free(cmd_ctx *ctx)
 	ctx->sim = NULL;
 	as_scenario_free(ctx->sc);
 	ctx->sc = NULL;
+	as_scenario_free(ctx->loaded);
+	ctx->loaded = NULL;
+	runs_free(ctx->runs);
+	ctx->runs = NULL;
 }
 
 void
@@ -104,8 +111,10 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 	as_sim_free(ctx->sim);
 	ctx->sim = sim;
 	ctx->events_shown = 0;
-	if (sim != NULL)
+	if (sim != NULL) {
 		trace_attach(ctx, sim);
+		as_sim_set_interrupt(sim, ctx->interrupt);
+	}
 }
 
 void
@@ -115,6 +124,13 @@ ctx_set_scenario(cmd_ctx *ctx, as_scenario *sc)
 		return;
 	as_scenario_free(ctx->sc);
 	ctx->sc = sc;
+}
+
+void
+ctx_set_loaded(cmd_ctx *ctx)
+{
+	as_scenario_free(ctx->loaded);
+	ctx->loaded = as_scenario_dup(ctx->sc);
 }
 
 void

@@ -10,6 +10,7 @@
 #ifndef AS_CLI_CTX_H
 #define AS_CLI_CTX_H
 
+#include <signal.h>
 #include <stdio.h>
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
@@ -59,6 +60,11 @@ typedef struct cmd_ctx {
 	int status;             /* worst enum cmd_status so far */
 
 	ctx_trace trace;
+
+	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
+	                           owned, may be NULL (out of memory) */
+	struct runs_list *runs; /* the starts of this session (runs.c) */
+	volatile sig_atomic_t *interrupt; /* set by SIGINT; NULL: none */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */
@@ -81,6 +87,8 @@ int ctx_fail(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
 void ctx_set_sim(cmd_ctx *ctx, as_sim *sim);
 /* Replace the scenario (sc not NULL); the running start keeps its copy. */
 void ctx_set_scenario(cmd_ctx *ctx, as_scenario *sc);
+/* Remember the current scenario as the loaded one `reset' returns to. */
+void ctx_set_loaded(cmd_ctx *ctx);
 
 /* "c26-33l9 onoff READY 0.0s> " */
 void ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len);

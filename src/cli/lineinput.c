@@ -1,17 +1,122 @@
 /*
- * lineinput.c - reading command lines from a stream with a bounded buffer,
- * so that a runaway or binary input cannot make airstart swallow memory.
+ * lineinput.c - reading command lines: from a stream with a bounded buffer,
+ * so that a runaway or binary input cannot make airstart swallow memory,
+ * or through libedit at a terminal, with history and Tab completion.
  */
 #include "cli/lineinput.h"
 
+#include <errno.h>
+#include <histedit.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli/complete.h"
+#include "cli/ctx.h"
 
 struct lineinput {
 	FILE *in;
 	FILE *prompt_out;
 	char *buf;
 	size_t cap;
+
+	/* libedit; el NULL for a plain stream */
+	EditLine *el;
+	History *hist;
+	FILE *out, *err;
+	const cmd_ctx *ctx;
+	char prompt[256];
+	char histpath[1024];
+	int hist_warned;
 };
+
+static int li_keep(lineinput *li, const char *s, size_t n);
+
+static char *
+li_prompt(EditLine *el)
+{
+	lineinput *li = NULL;
+
+	el_get(el, EL_CLIENTDATA, &li);
+	return li != NULL ? li->prompt : "> ";
+}
+
+static void
+li_warn(lineinput *li, const char *what)
+{
+	if (li->hist_warned++)
+		return;
+	fprintf(li->err, "airstart: warning: history %s %s: %s; going on "
+	        "without it\n", what, li->histpath,
+	        errno ? strerror(errno) : "failed");
+}
+
+/* Print the candidates in columns under the line, as a shell does. */
+static void
+li_list(lineinput *li, const complete_list *cl)
+{
+	size_t w = 0, l;
+	int i, cols;
+
+	for (i = 0; i < cl->n; i++) {
+		l = strlen(cl->item[i]);
+		w = l > w ? l : w;
+	}
+	cols = (int)(78 / (w + 2));
+	if (cols < 1)
+		cols = 1;
+	fputc('\n', li->out);
+	for (i = 0; i < cl->n; i++)
+		fprintf(li->out, "%-*s%s", (int)w + 2, cl->item[i],
+		        (i + 1) % cols == 0 || i + 1 == cl->n ? "\n" : "");
+	fflush(li->out);
+}
+
+/*
+ * Tab: one candidate is inserted whole with a space after it (not after a
+ * directory); several are extended to their common part, and when that
+ * adds nothing they are listed.
+ */
+static unsigned char
+li_complete(EditLine *el, int ch)
+{
+	lineinput *li = NULL;
+	const LineInfo *inf = el_line(el);
+	complete_list cl;
+	size_t have, common;
+	char *add;
+	unsigned char r = CC_REFRESH;
+
+	(void)ch;
+	el_get(el, EL_CLIENTDATA, &li);
+	if (li == NULL || inf == NULL)
+		return CC_ERROR;
+	complete_line(li->ctx, inf->buffer,
+	              (size_t)(inf->cursor - inf->buffer), &cl);
+	if (cl.n == 0)
+		return CC_ERROR;
+	have = (size_t)(inf->cursor - inf->buffer) - cl.word_start;
+	common = complete_common(&cl);
+	if (common > have || cl.n == 1) {
+		size_t n = common - have;
+		int space = cl.n == 1 && cl.item[0][common - 1] != '/';
+
+		add = malloc(n + 2);
+		if (add != NULL) {
+			memcpy(add, cl.item[0] + have, n);
+			add[n] = ' ';
+			add[n + space] = '\0';
+			if (add[0] != '\0' && el_insertstr(el, add) != 0)
+				r = CC_ERROR;
+			free(add);
+		}
+	} else {
+		li_list(li, &cl);
+		r = CC_REDISPLAY;
+	}
+	complete_free(&cl);
+	return r;
+}
 
 lineinput *
 lineinput_new(FILE *in, FILE *prompt_out)
@@ -25,13 +130,119 @@ lineinput_new(FILE *in, FILE *prompt_out)
 	return li;
 }
 
+lineinput *
+lineinput_new_editline(FILE *in, FILE *out, FILE *err, const cmd_ctx *ctx,
+                       const char *histpath)
+{
+	lineinput *li = lineinput_new(in, NULL);
+	HistEvent ev;
+
+	if (li == NULL)
+		return NULL;
+	li->out = out;
+	li->err = err;
+	li->ctx = ctx;
+	li->el = el_init("airstart", in, out, err);
+	li->hist = history_init();
+	if (li->el == NULL || li->hist == NULL) {
+		lineinput_free(li);
+		return NULL;
+	}
+	history(li->hist, &ev, H_SETSIZE, 1000);
+	history(li->hist, &ev, H_SETUNIQUE, 1);
+	el_set(li->el, EL_CLIENTDATA, li);
+	el_set(li->el, EL_PROMPT, li_prompt);
+	el_set(li->el, EL_EDITOR, "emacs");
+	el_set(li->el, EL_SIGNAL, 1);
+	el_set(li->el, EL_HIST, history, li->hist);
+	el_set(li->el, EL_ADDFN, "airstart-complete",
+	       "complete the word before the cursor", li_complete);
+	el_set(li->el, EL_BIND, "^I", "airstart-complete", NULL);
+	el_set(li->el, EL_BIND, "^R", "em-inc-search-prev", NULL);
+	/* ~/.editrc last, so that a user's own bindings win */
+	el_source(li->el, NULL);
+	if (histpath != NULL) {
+		snprintf(li->histpath, sizeof li->histpath, "%s", histpath);
+		errno = 0;
+		if (access(histpath, F_OK) == 0 &&
+		    history(li->hist, &ev, H_LOAD, histpath) < 0)
+			li_warn(li, "file");
+	}
+	return li;
+}
+
 void
 lineinput_free(lineinput *li)
 {
 	if (li == NULL)
 		return;
+	if (li->el != NULL)
+		el_end(li->el);
+	if (li->hist != NULL)
+		history_end(li->hist);
 	free(li->buf);
 	free(li);
+}
+
+static int
+li_keep(lineinput *li, const char *s, size_t n)
+{
+	if (n + 1 > li->cap) {
+		char *nb = realloc(li->buf, n + 1);
+
+		if (nb == NULL)
+			return LI_ERROR;
+		li->buf = nb;
+		li->cap = n + 1;
+	}
+	memcpy(li->buf, s, n);
+	li->buf[n] = '\0';
+	return LI_OK;
+}
+
+/* One line from libedit; a Ctrl-C abandons what was typed. */
+static int
+li_read_editline(lineinput *li, const char *prompt, char **line, size_t *len)
+{
+	volatile sig_atomic_t *intr = li->ctx != NULL ? li->ctx->interrupt :
+	                              NULL;
+	HistEvent ev;
+	const char *s;
+	int count = 0;
+	size_t n;
+
+	snprintf(li->prompt, sizeof li->prompt, "%s", prompt ? prompt : "");
+	if (intr != NULL)
+		*intr = 0;   /* a Ctrl-C that stopped the last command is spent */
+	for (;;) {
+		s = el_gets(li->el, &count);
+		if (intr != NULL && *intr) {
+			*intr = 0;
+			fputc('\n', li->out);
+			el_reset(li->el);
+			continue;
+		}
+		break;
+	}
+	if (s == NULL || count <= 0)
+		return LI_EOF;
+	n = (size_t)count;
+	if (n > 0 && s[n - 1] == '\n')
+		n--;
+	if (n > LINEINPUT_MAX)
+		return LI_TOOLONG;
+	if (n > 0) {
+		history(li->hist, &ev, H_ENTER, s);
+		errno = 0;
+		if (li->histpath[0] != '\0' && !li->hist_warned &&
+		    history(li->hist, &ev, H_SAVE, li->histpath) < 0)
+			li_warn(li, "file not saved:");
+	}
+	if (li_keep(li, s, n) != LI_OK)
+		return LI_ERROR;
+	*line = li->buf;
+	*len = n;
+	return LI_OK;
 }
 
 /*
@@ -45,6 +256,8 @@ lineinput_read(lineinput *li, const char *prompt, char **line, size_t *len)
 	size_t n = 0;
 	int c, toolong = 0;
 
+	if (li->el != NULL)
+		return li_read_editline(li, prompt, line, len);
 	if (li->prompt_out != NULL && prompt != NULL) {
 		fputs(prompt, li->prompt_out);
 		fflush(li->prompt_out);

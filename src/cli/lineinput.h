@@ -1,7 +1,7 @@
 /*
- * lineinput.h - the seam where command lines come in: a plain stream today
- * (getc with a prompt on a terminal), libedit with history and completion
- * in the REPL issue, behind the same three calls.
+ * lineinput.h - the seam where command lines come in: a plain stream (getc,
+ * for scripts and for stdin that is not a terminal) or libedit at a
+ * terminal, with history and completion, behind the same calls.
  */
 #ifndef AS_CLI_LINEINPUT_H
 #define AS_CLI_LINEINPUT_H
@@ -24,6 +24,18 @@ typedef struct lineinput lineinput;
 /* Read from in (not closed by lineinput_free).  When prompt_out is not
  * NULL each read first writes the prompt there.  NULL: out of memory. */
 lineinput *lineinput_new(FILE *in, FILE *prompt_out);
+
+struct cmd_ctx;
+
+/* libedit on the terminal in/out: emacs keys, ~/.editrc, Ctrl-R search,
+ * Tab completion against ctx (read at each Tab), and the history in
+ * histpath (NULL: none) loaded now and saved after every line.  Problems
+ * with the history file are warnings on err, once.  A Ctrl-C at the
+ * prompt (ctx->interrupt set) abandons the line and prompts again.  NULL:
+ * libedit could not start (the caller falls back to lineinput_new). */
+lineinput *lineinput_new_editline(FILE *in, FILE *out, FILE *err,
+                                  const struct cmd_ctx *ctx,
+                                  const char *histpath);
 void lineinput_free(lineinput *li);
 
 /* One line without its newline (or "\r\n") in *line, length *len (the line

@@ -214,6 +214,8 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 			               LINEINPUT_MAX);
 		else
 			st = script_run_line(ctx, text, used);
+		/* a front end driving us through a pipe sees each answer */
+		fflush(ctx->out);
 		worst = script_worse(worst, st);
 		if (ctx->quit || r == LI_EOF)
 			break;

@@ -122,6 +122,7 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	engine_model_init(&s->em, &s->p);
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
+	faults_init(s);
 	s->p_break = breakaway_pressure(s);
 	return s;
 }
@@ -154,6 +155,7 @@ sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	as_event *e;
 	va_list ap;
 
+	faults_on_event(s, k);
 	if (s->n_events == SIM_MAX_EVENTS) {
 		s->events_dropped++;
 		return;
@@ -183,9 +185,9 @@ sim_apply(as_sim *s, unsigned act)
 	const as_params *p = &s->p;
 
 	if (act & SEQ_ACT_OPEN_VALVE)
-		actuator_command(&s->valve, s->t, 1.0);
+		faults_valve_command(s, 1.0);   /* unless a fault holds it */
 	if (act & SEQ_ACT_CLOSE_VALVE)
-		actuator_command(&s->valve, s->t, 0.0);
+		faults_valve_command(s, 0.0);
 	if (act & SEQ_ACT_FUEL_ON) {
 		double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
 
@@ -322,6 +324,17 @@ as_sim_steps(const as_sim *s)
 int
 as_sim_set_misfire(as_sim *s, unsigned mask)
 {
+	s->faults.base_misfire = mask;
 	s->misfire = mask;
+	for (int i = 0; i < s->faults.n; i++)
+		if (s->faults.slot[i].state == AS_FAULT_ACTIVE &&
+		    s->faults.slot[i].f.kind == AS_FAULT_MISFIRE)
+			s->misfire |= s->faults.slot[i].f.cylinders;
 	return 0;
+}
+
+void
+as_sim_set_interrupt(as_sim *s, const volatile sig_atomic_t *flag)
+{
+	s->interrupt = flag;
 }

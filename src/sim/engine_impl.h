@@ -18,6 +18,7 @@
 #include "control/governor.h"
 #include "sim/integrator.h"
 #include "sim/control_hook.h"
+#include "sim/faults.h"
 
 /* Indices into the continuous state vector y. */
 enum {
@@ -95,6 +96,9 @@ struct as_sim {
 	as_trace_fn trace_fn;
 	void *trace_ud;
 	double trace_dt, trace_next;
+
+	faults_state faults;  /* instructor's faults (faults.c) */
+	const volatile sig_atomic_t *interrupt; /* front end's flag, or NULL */
 };
 
 /* rhs.c */

@@ -13,7 +13,7 @@ static const char *const state_names[] = {
 static const char *const event_names[AS_EV_COUNT] = {
 	"start", "valve-open", "valve-closed", "breakaway", "at-rest",
 	"fuel-on-speed", "purge-complete", "fuel-on", "ignition", "disengage",
-	"success", "failure", "stop",
+	"success", "failure", "stop", "fault", "fault-cleared",
 };
 
 const char *

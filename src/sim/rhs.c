@@ -30,6 +30,7 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
 	air_solve(p, &s->cat, &s->air_k, &in, &o->air);
+	o->air.torque *= s->faults.starter_scale;  /* starter-wear fault */
 	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
 	            &o->tq_piston, &o->inertia);
 	o->applied = o->air.torque + o->tq_piston;
@@ -47,7 +48,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 {
 	as_sim *s = ctx;
 	const as_params *p = &s->p;
-	double omega = y[Y_OMEGA], tq_p, inertia, p1;
+	double omega = y[Y_OMEGA], tq_p, inertia, p1, leak;
 	air_in in;
 	air_out air;
 
@@ -61,6 +62,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
 	air_solve(p, &s->cat, &s->air_k, &in, &air);
+	air.torque *= s->faults.starter_scale;  /* starter-wear fault */
 	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
 	            &tq_p, &inertia);
 	if (s->stuck) {
@@ -76,8 +78,10 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		f[Y_PHI] = omega;
 		f[Y_OMEGA] = (tq_p + air.torque - resist) / inertia;
 	}
-	f[Y_MASS] = -air.mdot;
-	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot);
+	/* a leak fault empties the bottle besides the starter's flow */
+	leak = s->faults.leak > 0.0 ? faults_leak(s, p1) : 0.0;
+	f[Y_MASS] = -air.mdot - leak;
+	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
 	f[Y_AIR] = air.mdot;
 	return 0;
 }

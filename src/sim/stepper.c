@@ -111,6 +111,7 @@ next_time_event(const as_sim *s, const goal *g)
 	CONSIDER(q->pressed && !q->ended && !q->fuel_on, p->fuel_on_timeout);
 	CONSIDER(q->pressed && !q->ended, p->time_limit);
 	CONSIDER(g->kind == AS_RUN_TIME, g->t_stop);
+	CONSIDER(s->faults.n > 0, faults_next_time(s));
 #undef CONSIDER
 	return next;
 }
@@ -337,6 +338,21 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 	return best;
 }
 
+/* Faults due now take effect between steps.  One that changes friction
+ * or the starter's torque can move the break-away threshold past the
+ * applied torque in a jump, which no sign change would find. */
+static void
+settle_faults(as_sim *s, goal *g)
+{
+	if (s->faults.n > 0)
+		faults_fire(s);
+	if (!s->faults.dirty)
+		return;
+	s->faults.dirty = 0;
+	if (root_active(s, R_BRK, g) && root_value(s, R_BRK, g, s->t, s->y) >= 0.0)
+		fire_root(s, R_BRK, g);
+}
+
 /* At rest with nothing left to move it: no start under way (or it has
  * ended) and the release valve still. */
 static int
@@ -426,6 +442,7 @@ advance_once(as_sim *s, goal *g)
 		fire_root(s, which, g);
 	if (landed)
 		fire_time_events(s, g);
+	settle_faults(s, g);
 	return 0;
 }
 
@@ -458,7 +475,12 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	}
 	g.t_stop = s->t + amount;
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
+	settle_faults(s, &g);
 	while (!goal_met(s, &g)) {
+		if (s->interrupt != NULL && *s->interrupt) {
+			snprintf(err, errlen, "interrupted at t = %.3f s", s->t);
+			return AS_INTERRUPTED;
+		}
 		if (s->steps - n0 > MAX_STEPS_PER_RUN) {
 			snprintf(err, errlen, "integrator step limit reached at "
 			         "t = %.6f s", s->t);

@@ -1,0 +1,502 @@
+/*
+ * faults.c - the instructor's malfunctions: a fixed table of faults inside
+ * the simulation, each applied now, at a time or on an event, for a while
+ * or until cleared, and the effects they have on the model.
+ *
+ * No heap: the table is part of struct as_sim, so a copy of the simulation
+ * carries its faults and continues bit for bit.
+ */
+#include "sim/engine_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define TIME_EPS 1e-12
+#define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out */
+
+static const char *const kind_names[AS_FAULT_KIND_COUNT] = {
+	"misfire", "friction", "starter-wear", "valve", "leak",
+	"ignition-delay",
+};
+
+static const char *const term_names[] = {
+	"all", "static", "coulomb", "viscous", "stribeck",
+};
+
+static double *
+scale_field(as_params *p, int term)
+{
+	switch (term) {
+	case AS_FT_STATIC: return &p->f_static_scale;
+	case AS_FT_COULOMB: return &p->f_coulomb_scale;
+	case AS_FT_VISCOUS: return &p->f_viscous_scale;
+	case AS_FT_STRIBECK: return &p->f_stribeck_scale;
+	default: return &p->f_scale;
+	}
+}
+
+static void
+valve_hold(as_sim *s, double x)
+{
+	actuator_init(&s->valve, x, 1.0 / s->p.valve_open_time,
+	              1.0 / s->p.valve_close_time, s->p.valve_delay);
+}
+
+/*
+ * Everything a fault changes is recomputed from the base values and the
+ * active faults in id order: scales multiply, leaks add, and for the valve
+ * and the ignition delay the latest fault wins.  A valve that comes unstuck
+ * starts from where it was held towards what the sequence last asked for.
+ */
+static void
+update_effects(as_sim *s)
+{
+	faults_state *fs = &s->faults;
+	int i, t, stuck = 0, was_stuck = fs->valve_stuck;
+	double valve_at = 0.0, x;
+
+	s->misfire = fs->base_misfire;
+	for (t = 0; t < 5; t++)
+		*scale_field(&s->p, t) = fs->base_scale[t];
+	s->p.ignition_delay = fs->base_ignition_delay;
+	fs->starter_scale = 1.0;
+	fs->leak = 0.0;
+	for (i = 0; i < fs->n; i++) {
+		const as_fault *f = &fs->slot[i].f;
+
+		if (fs->slot[i].state != AS_FAULT_ACTIVE)
+			continue;
+		switch (f->kind) {
+		case AS_FAULT_MISFIRE:
+			s->misfire |= f->cylinders;
+			break;
+		case AS_FAULT_FRICTION:
+			*scale_field(&s->p, f->term) *= f->value;
+			break;
+		case AS_FAULT_STARTER_WEAR:
+			fs->starter_scale *= f->value;
+			break;
+		case AS_FAULT_VALVE_STUCK:
+			stuck = 1;
+			valve_at = f->value;
+			break;
+		case AS_FAULT_LEAK:
+			fs->leak += f->value;
+			break;
+		case AS_FAULT_IGNITION_DELAY:
+			s->p.ignition_delay = f->value;
+			break;
+		default:
+			break;
+		}
+	}
+	fs->valve_stuck = stuck;
+	if (stuck) {
+		valve_hold(s, valve_at);
+	} else if (was_stuck) {
+		x = actuator_value(&s->valve, s->t);
+		valve_hold(s, x);
+		if (x != fs->valve_want)
+			actuator_command(&s->valve, s->t, fs->valve_want);
+	}
+	fs->dirty = 1;
+	sim_refresh(s);
+}
+
+static void
+log_change(as_sim *s, const fault_slot *sl, int cleared, const char *why)
+{
+	char d[96];
+
+	as_fault_describe(&sl->f, d, sizeof d);
+	if (cleared)
+		sim_log(s, AS_EV_FAULT_CLEARED, "#%d %s %s", sl->id, d, why);
+	else
+		sim_log(s, AS_EV_FAULT, "#%d %s", sl->id, d);
+}
+
+static void
+activate(as_sim *s, fault_slot *sl)
+{
+	sl->state = AS_FAULT_ACTIVE;
+	sl->t_applied = s->t;
+	sl->t_due = NAN;
+	sl->t_clear = sl->f.duration > 0.0 ? s->t + sl->f.duration : INFINITY;
+	log_change(s, sl, 0, "");
+}
+
+static void
+remove_slot(as_sim *s, int i)
+{
+	faults_state *fs = &s->faults;
+
+	memmove(&fs->slot[i], &fs->slot[i + 1],
+	        (size_t)(fs->n - i - 1) * sizeof fs->slot[0]);
+	fs->n--;
+}
+
+static int
+check_range(const char *what, double v, double lo, double hi, char *err,
+            size_t errlen)
+{
+	if (isfinite(v) && v >= lo && v <= hi)
+		return 0;
+	snprintf(err, errlen, "%s %g is out of range; allowed %g .. %g", what,
+	         v, lo, hi);
+	return -1;
+}
+
+static int
+check_fault(const as_sim *s, const as_fault *f, char *err, size_t errlen)
+{
+	unsigned all = s->p.cylinders >= 32 ? ~0u :
+	               (1u << s->p.cylinders) - 1u;
+
+	switch (f->kind) {
+	case AS_FAULT_MISFIRE:
+		if (f->cylinders == 0 || (f->cylinders & ~all) != 0) {
+			snprintf(err, errlen, "misfire: cylinders are 1 .. %d on "
+			         "this engine", s->p.cylinders);
+			return -1;
+		}
+		return 0;
+	case AS_FAULT_FRICTION:
+		if (f->term < AS_FT_ALL || f->term > AS_FT_STRIBECK) {
+			snprintf(err, errlen, "friction: unknown term");
+			return -1;
+		}
+		return check_range("friction scale", f->value, 0, 10, err,
+		                   errlen);
+	case AS_FAULT_STARTER_WEAR:
+		return check_range("starter-wear scale", f->value, 0, 1, err,
+		                   errlen);
+	case AS_FAULT_VALVE_STUCK:
+		return check_range("valve opening", f->value, 0, 1, err, errlen);
+	case AS_FAULT_LEAK:
+		return check_range("leak rate (kg/s)", f->value, 0, 10, err,
+		                   errlen);
+	case AS_FAULT_IGNITION_DELAY:
+		return check_range("ignition delay (s)", f->value, 0, 30, err,
+		                   errlen);
+	default:
+		snprintf(err, errlen, "unknown fault kind");
+		return -1;
+	}
+}
+
+static int
+check_trigger(const as_sim *s, const as_fault *f, char *err, size_t errlen)
+{
+	if (check_range("duration (s)", f->duration, 0, 1e6, err, errlen))
+		return -1;
+	switch (f->trigger) {
+	case AS_TRIG_NOW:
+		return 0;
+	case AS_TRIG_AT:
+		if (check_range("time (s)", f->at, 0, 1e6, err, errlen))
+			return -1;
+		if (f->at < s->t - TIME_EPS) {
+			snprintf(err, errlen, "at %g s is past: the simulation is "
+			         "at %.3f s", f->at, s->t);
+			return -1;
+		}
+		return 0;
+	case AS_TRIG_ON:
+		if ((int)f->on < 0 || f->on >= AS_EV_COUNT ||
+		    f->on == AS_EV_FAULT || f->on == AS_EV_FAULT_CLEARED) {
+			snprintf(err, errlen, "a fault cannot wait for that event");
+			return -1;
+		}
+		return check_range("delay (s)", f->at, 0, 1e6, err, errlen);
+	default:
+		snprintf(err, errlen, "unknown trigger");
+		return -1;
+	}
+}
+
+void
+faults_init(as_sim *s)
+{
+	faults_state *fs = &s->faults;
+	int t;
+
+	memset(fs, 0, sizeof *fs);
+	fs->next_id = 1;
+	fs->base_misfire = s->misfire;
+	for (t = 0; t < 5; t++)
+		fs->base_scale[t] = *scale_field(&s->p, t);
+	fs->base_ignition_delay = s->p.ignition_delay;
+	fs->starter_scale = 1.0;
+}
+
+int
+faults_fire(as_sim *s)
+{
+	faults_state *fs = &s->faults;
+	int i, changed = 0;
+
+	for (i = 0; i < fs->n; i++) {
+		fault_slot *sl = &fs->slot[i];
+
+		if (sl->state != AS_FAULT_ACTIVE && !isnan(sl->t_due) &&
+		    sl->t_due <= s->t + TIME_EPS) {
+			activate(s, sl);
+			changed = 1;
+		}
+	}
+	for (i = 0; i < fs->n; i++) {
+		fault_slot *sl = &fs->slot[i];
+
+		if (sl->state == AS_FAULT_ACTIVE &&
+		    sl->t_clear <= s->t + TIME_EPS) {
+			log_change(s, sl, 1, "expired");
+			remove_slot(s, i--);
+			changed = 1;
+		}
+	}
+	if (changed)
+		update_effects(s);
+	return changed;
+}
+
+double
+faults_next_time(const as_sim *s)
+{
+	const faults_state *fs = &s->faults;
+	double next = INFINITY, t;
+	int i;
+
+	for (i = 0; i < fs->n; i++) {
+		t = fs->slot[i].state == AS_FAULT_ACTIVE ? fs->slot[i].t_clear :
+		    fs->slot[i].t_due;
+		if (t > s->t + TIME_EPS && t < next)
+			next = t;
+	}
+	return next;
+}
+
+void
+faults_on_event(as_sim *s, as_event_kind k)
+{
+	faults_state *fs = &s->faults;
+	int i;
+
+	for (i = 0; i < fs->n; i++) {
+		fault_slot *sl = &fs->slot[i];
+
+		if (sl->state == AS_FAULT_SCHEDULED &&
+		    sl->f.trigger == AS_TRIG_ON && sl->f.on == k) {
+			sl->state = AS_FAULT_ARMED;
+			sl->t_due = s->t + sl->f.at;
+			fs->dirty = 1;
+		}
+	}
+}
+
+void
+faults_valve_command(as_sim *s, double target)
+{
+	s->faults.valve_want = target;
+	if (!s->faults.valve_stuck)
+		actuator_command(&s->valve, s->t, target);
+}
+
+double
+faults_leak(const as_sim *s, double p_tank)
+{
+	double g = (p_tank - s->p.p_atm_abs) / LEAK_FADE;
+
+	if (g <= 0.0)
+		return 0.0;
+	return s->faults.leak * (g < 1.0 ? g : 1.0);
+}
+
+int
+as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen)
+{
+	faults_state *fs = &s->faults;
+	fault_slot *sl;
+
+	if (check_fault(s, f, err, errlen) || check_trigger(s, f, err, errlen))
+		return -1;
+	if (fs->n == AS_MAX_FAULTS) {
+		snprintf(err, errlen, "at most %d faults at a time; 'clear' "
+		         "one first", AS_MAX_FAULTS);
+		return -1;
+	}
+	sl = &fs->slot[fs->n++];
+	memset(sl, 0, sizeof *sl);
+	sl->id = fs->next_id++;
+	sl->f = *f;
+	sl->state = AS_FAULT_SCHEDULED;
+	sl->t_due = f->trigger == AS_TRIG_NOW ? s->t :
+	            f->trigger == AS_TRIG_AT ? f->at : NAN;
+	sl->t_applied = NAN;
+	sl->t_clear = INFINITY;
+	faults_fire(s);
+	fs->dirty = 1;
+	return sl->id;
+}
+
+int
+as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen)
+{
+	faults_state *fs = &s->faults;
+	int i, n = 0, active = 0;
+
+	for (i = 0; i < fs->n; i++) {
+		fault_slot *sl = &fs->slot[i];
+
+		if (id != -1 && sl->id != id)
+			continue;
+		active |= sl->state == AS_FAULT_ACTIVE;
+		log_change(s, sl, 1, sl->state == AS_FAULT_ACTIVE ? "cleared" :
+		           "cancelled");
+		remove_slot(s, i--);
+		n++;
+	}
+	if (n == 0 && id != -1) {
+		snprintf(err, errlen, "no fault #%d; 'faults' lists them", id);
+		return -1;
+	}
+	if (active)
+		update_effects(s);
+	return n;
+}
+
+int
+as_sim_fault_count(const as_sim *s)
+{
+	return s->faults.n;
+}
+
+int
+as_sim_fault_at(const as_sim *s, int i, as_fault_info *out)
+{
+	const fault_slot *sl;
+
+	if (i < 0 || i >= s->faults.n)
+		return -1;
+	sl = &s->faults.slot[i];
+	out->id = sl->id;
+	out->f = sl->f;
+	out->state = sl->state;
+	out->t_due = sl->t_due;
+	out->t_applied = sl->t_applied;
+	out->t_clear = sl->t_clear;
+	return 0;
+}
+
+/*
+ * The new start's clock begins again at the start button, so what is left
+ * of an active fault's duration is carried, and an armed fault, whose event
+ * belonged to the old start, waits for that event again.
+ */
+int
+as_sim_faults_carry(as_sim *to, const as_sim *from, char *err,
+                    size_t errlen)
+{
+	faults_state *fs = &to->faults;
+	int i;
+
+	if (fs->n != 0) {
+		snprintf(err, errlen, "the new start has faults already");
+		return -1;
+	}
+	for (i = 0; i < from->faults.n; i++) {
+		const fault_slot *old = &from->faults.slot[i];
+		fault_slot *sl = &fs->slot[fs->n];
+
+		*sl = *old;
+		if (check_fault(to, &sl->f, err, errlen))
+			return -1;
+		fs->n++;
+		if (old->state == AS_FAULT_ACTIVE) {
+			sl->state = AS_FAULT_SCHEDULED;
+			sl->t_due = to->t;
+			if (isfinite(old->t_clear))
+				sl->f.duration = old->t_clear - from->t;
+		} else if (old->state == AS_FAULT_ARMED) {
+			sl->state = AS_FAULT_SCHEDULED;
+			sl->t_due = NAN;
+		}
+	}
+	fs->next_id = from->faults.next_id;
+	faults_fire(to);
+	fs->dirty = 1;
+	return 0;
+}
+
+void
+as_fault_describe(const as_fault *f, char *buf, size_t len)
+{
+	size_t used;
+	int i, first = 1;
+
+	switch (f->kind) {
+	case AS_FAULT_MISFIRE:
+		used = (size_t)snprintf(buf, len, "misfire ");
+		for (i = 0; i < 32 && used < len; i++) {
+			if (!(f->cylinders >> i & 1u))
+				continue;
+			used += (size_t)snprintf(buf + used, len - used, "%s%d",
+			                         first ? "" : ",", i + 1);
+			first = 0;
+		}
+		return;
+	case AS_FAULT_FRICTION:
+		snprintf(buf, len, "friction %s x%g",
+		         as_friction_term_name(f->term), f->value);
+		return;
+	case AS_FAULT_STARTER_WEAR:
+		snprintf(buf, len, "starter-wear x%g (%.0f %% torque lost)",
+		         f->value, (1.0 - f->value) * 100.0);
+		return;
+	case AS_FAULT_VALVE_STUCK:
+		if (f->value == 1.0)
+			snprintf(buf, len, "valve stuck open");
+		else if (f->value == 0.0)
+			snprintf(buf, len, "valve stuck closed");
+		else
+			snprintf(buf, len, "valve stuck at %g %%",
+			         f->value * 100.0);
+		return;
+	case AS_FAULT_LEAK:
+		snprintf(buf, len, "leak %g kg/s from the bottle", f->value);
+		return;
+	case AS_FAULT_IGNITION_DELAY:
+		snprintf(buf, len, "ignition-delay %g s", f->value);
+		return;
+	default:
+		snprintf(buf, len, "?");
+		return;
+	}
+}
+
+const char *
+as_fault_kind_name(as_fault_kind k)
+{
+	if ((int)k < 0 || k >= AS_FAULT_KIND_COUNT)
+		return "?";
+	return kind_names[k];
+}
+
+int
+as_fault_kind_parse(const char *name)
+{
+	int k;
+
+	for (k = 0; k < AS_FAULT_KIND_COUNT; k++)
+		if (strcmp(name, kind_names[k]) == 0)
+			return k;
+	return -1;
+}
+
+const char *
+as_friction_term_name(int term)
+{
+	if (term < AS_FT_ALL || term > AS_FT_STRIBECK)
+		return "?";
+	return term_names[term];
+}

@@ -1,0 +1,247 @@
+/*
+ * test_complete.c - Tab completion through the function libedit calls
+ * (complete_line), with no terminal: command names, sub-commands,
+ * parameters, units, modes, metrics, events, fault words, cylinder
+ * numbers, fault ids and file names.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli/complete.h"
+#include "cli/ctx.h"
+
+static cmd_ctx ctx;
+
+static int
+setup(void **state)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	(void)state;
+	if (sc == NULL)
+		return -1;
+	ctx_init(&ctx, sc, stdout, stderr);
+	return 0;
+}
+
+static int
+teardown(void **state)
+{
+	(void)state;
+	ctx_free(&ctx);
+	return 0;
+}
+
+/* Candidates for line with the cursor at its end, as one spaced string. */
+static int
+cands(const char *line, char *buf, size_t len, size_t *word_start)
+{
+	complete_list cl;
+	int i, n = complete_line(&ctx, line, strlen(line), &cl);
+
+	buf[0] = '\0';
+	for (i = 0; i < n; i++) {
+		if (i)
+			strncat(buf, " ", len - strlen(buf) - 1);
+		strncat(buf, cl.item[i], len - strlen(buf) - 1);
+	}
+	if (word_start != NULL)
+		*word_start = cl.word_start;
+	complete_free(&cl);
+	return n;
+}
+
+static void
+expect_exactly(const char *line, const char *want)
+{
+	char got[4096];
+
+	cands(line, got, sizeof got, NULL);
+	if (strcmp(got, want) != 0)
+		fail_msg("'%s': got '%s', want '%s'", line, got, want);
+}
+
+static void
+expect_has(const char *line, const char *word)
+{
+	char got[8192], pad[8300], w[128];
+
+	cands(line, got, sizeof got, NULL);
+	snprintf(pad, sizeof pad, " %s ", got);
+	snprintf(w, sizeof w, " %s ", word);
+	if (strstr(pad, w) == NULL)
+		fail_msg("'%s': '%s' not among '%s'", line, word, got);
+}
+
+static void
+test_commands(void **state)
+{
+	size_t ws = 99;
+
+	(void)state;
+	expect_exactly("inj", "inject");
+	expect_exactly("fu", "fuel-logic");
+	expect_exactly("sta", "start status");
+	expect_has("", "step");
+	expect_has("", "faults");
+	expect_has("", "exit");       /* aliases too */
+	expect_exactly("xyzzy", "");
+	/* only the command after the last ';' counts */
+	expect_exactly("echo hi; res", "reset");
+	cands("echo hi; res", (char[64]){ 0 }, 64, &ws);
+	assert_int_equal(ws, 9);
+}
+
+static void
+test_parameters_and_units(void **state)
+{
+	(void)state;
+	expect_exactly("set tank.pre", "tank.pressure");
+	expect_has("set tank.pressure 20 ", "psi");
+	expect_has("set tank.pressure 20 ", "bar");
+	expect_exactly("set fuel.logic ", "time crank");
+	expect_has("show ", "changed");
+	expect_has("show ", "tank");       /* sections */
+	expect_has("params fri", "friction.static");
+	expect_has("help ", "units");
+	expect_has("help ", "inject");
+}
+
+static void
+test_modes_metrics_events(void **state)
+{
+	(void)state;
+	expect_exactly("mode pid", "pid pid-aw");
+	expect_exactly("fuel-logic c", "crank");
+	expect_exactly("expect outc", "outcome");
+	expect_has("expect air_used_kg ", ">=");
+	expect_exactly("run until fuel-on", "fuel-on-speed fuel-on");
+	expect_exactly("run un", "until");
+	expect_has("step 2 ", "rev");
+	expect_exactly("onerror c", "continue");
+	expect_exactly("report -", "--csv");
+}
+
+static void
+test_faults(void **state)
+{
+	char err[256], buf[512];
+	as_fault f;
+
+	(void)state;
+	expect_exactly("inject st", "starter-wear");
+	expect_exactly("inject misfire ", "all 1 2 3 4 5 6 7 8 9");
+	expect_exactly("inject misfire 2,", "2,1 2,2 2,3 2,4 2,5 2,6 2,7 2,8 2,9");
+	expect_exactly("inject friction st", "static stribeck");
+	expect_exactly("inject valve ", "stuck");
+	expect_exactly("inject valve stuck ", "open closed");
+	expect_exactly("inject leak 0.1 kg/s ", "at after on for");
+	expect_exactly("inject leak 0.1 kg/s on purge", "purge-complete");
+	/* fault ids of the current engine */
+	expect_exactly("clear ", "all");
+	ctx.sim = as_sim_new(ctx.sc, err, sizeof err);
+	assert_non_null(ctx.sim);
+	memset(&f, 0, sizeof f);
+	f.kind = AS_FAULT_MISFIRE;
+	f.cylinders = 4;
+	assert_int_equal(as_sim_fault_add(ctx.sim, &f, err, sizeof err), 1);
+	expect_exactly("clear ", "all 1");
+	as_sim_free(ctx.sim);
+	ctx.sim = NULL;
+	cands("inject misfire 1", buf, sizeof buf, NULL);
+	assert_string_equal(buf, "1");
+}
+
+static void
+test_files(void **state)
+{
+	char dir[] = "/tmp/airstart-cpl.XXXXXX", path[256], line[512],
+	     want[512];
+	FILE *fp;
+
+	(void)state;
+	assert_non_null(mkdtemp(dir));
+	snprintf(path, sizeof path, "%s/scen.ini", dir);
+	fp = fopen(path, "w");
+	assert_non_null(fp);
+	fclose(fp);
+	snprintf(path, sizeof path, "%s/scripts", dir);
+	assert_int_equal(mkdir(path, 0700), 0);
+	snprintf(path, sizeof path, "%s/.hidden", dir);
+	fp = fopen(path, "w");
+	assert_non_null(fp);
+	fclose(fp);
+
+	snprintf(line, sizeof line, "load %s/sc", dir);
+	snprintf(want, sizeof want, "%s/scen.ini %s/scripts/", dir, dir);
+	{
+		/* readdir order is the file system's: accept either */
+		char got[1024], alt[512];
+
+		cands(line, got, sizeof got, NULL);
+		snprintf(alt, sizeof alt, "%s/scripts/ %s/scen.ini", dir, dir);
+		if (strcmp(got, want) != 0 && strcmp(got, alt) != 0)
+			fail_msg("got '%s'", got);
+	}
+	snprintf(line, sizeof line, "source %s/scr", dir);
+	snprintf(want, sizeof want, "%s/scripts/", dir);
+	expect_exactly(line, want);
+	snprintf(line, sizeof line, "save %s/.h", dir);
+	snprintf(want, sizeof want, "%s/.hidden", dir);
+	expect_exactly(line, want);
+	snprintf(line, sizeof line, "trace %s/scen", dir);
+	snprintf(want, sizeof want, "%s/scen.ini", dir);
+	expect_exactly(line, want);
+	expect_exactly("trace of", "off");
+
+	snprintf(path, sizeof path, "%s/scen.ini", dir);
+	unlink(path);
+	snprintf(path, sizeof path, "%s/.hidden", dir);
+	unlink(path);
+	snprintf(path, sizeof path, "%s/scripts", dir);
+	rmdir(path);
+	rmdir(dir);
+}
+
+static void
+test_common_prefix(void **state)
+{
+	complete_list cl;
+
+	(void)state;
+	complete_line(&ctx, "run until fuel-", 15, &cl);
+	assert_int_equal(cl.n, 2);
+	assert_int_equal(complete_common(&cl), strlen("fuel-on"));
+	complete_free(&cl);
+	/* the cursor, not the end of the line, marks the word */
+	complete_line(&ctx, "inj misfire 3", 3, &cl);
+	assert_int_equal(cl.n, 1);
+	assert_string_equal(cl.item[0], "inject");
+	assert_int_equal(cl.word_start, 0);
+	complete_free(&cl);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_commands),
+		cmocka_unit_test(test_parameters_and_units),
+		cmocka_unit_test(test_modes_metrics_events),
+		cmocka_unit_test(test_faults),
+		cmocka_unit_test(test_files),
+		cmocka_unit_test(test_common_prefix),
+	};
+
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
