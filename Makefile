@@ -39,7 +39,7 @@ endif
 OPT ?= -O2
 CPPFLAGS += -Iinclude -Isrc -D_XOPEN_SOURCE=700
 CFLAGS ?= $(OPT) -g
-CFLAGS += -std=c11 $(WARN) $(SANFLAGS) -MMD -MP
+CFLAGS += -std=c11 $(WARN) $(SANFLAGS) -pthread -MMD -MP
 LIB_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_LIB) 2>/dev/null)
 LIB_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_LIB) 2>/dev/null) -lm
 TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_TEST) 2>/dev/null)
@@ -47,7 +47,7 @@ TEST_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_TEST) 2>/dev/null)
 # only -I: its -D_XOPEN_SOURCE=600 would clash with ours
 APP_CFLAGS := $(shell $(PKG_CONFIG) --cflags-only-I $(PKGS_APP) 2>/dev/null)
 APP_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_APP) 2>/dev/null)
-LDFLAGS += $(SANFLAGS)
+LDFLAGS += $(SANFLAGS) -pthread
 
 # the dashboard: ncursesw for the airstart binary (and the gauge test)
 # only; -I only, as its -D_XOPEN_SOURCE=600 would clash with ours
@@ -106,7 +106,7 @@ FRONT_OBJ = $(filter-out $(B)/src/main.o,$(APP_OBJ))
 $(B)/tests/test_complete: tests/unit/test_complete.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
-		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # The gauge test links the dashboard's widgets (not its loop, which needs
 # the command language).
