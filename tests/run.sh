@@ -1,6 +1,7 @@
 #!/bin/sh
 # The test suite: every unit-test binary in BUILD/tests, every script
-# transcript in tests/scripts, then the REPL tests in tests/repl.  Usage: sh tests/run.sh BUILD
+# transcript in tests/scripts, then the REPL tests in tests/repl.
+# Usage: sh tests/run.sh BUILD
 #
 # A script test NAME.air comes with NAME.out (stdout, exact), optionally
 # NAME.err (stderr, exact; without it stderr must be empty), NAME.status

@@ -18,8 +18,8 @@ static int flt_clear(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_inject_entry = {
 	"inject", NULL, "faults", 1, -1,
-	"KIND ARGS [at T | after T | on EVENT [+ DELAY]] [for DURATION]",
-	"inject a fault: misfire, friction, starter-wear, valve, leak, ...",
+	"KIND ARGS [WHEN] [for T]",
+	"a fault now, at T, after T or on EVENT [+ DELAY]",
 	flt_inject
 };
 const cmd_entry cmd_faults_entry = {
