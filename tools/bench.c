@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "airstart/campaign.h"
 #include "airstart/sim.h"
 #include "airstart/scenario.h"
 
@@ -140,6 +141,65 @@ accuracy_check(as_scenario *sc)
 	as_scenario_free(f);
 }
 
+/* The campaigns: consecutive starts for each mode on the thesis case
+ * (1.5 m3 from 30 bar), and a 1000-start sweep on every core (budget:
+ * 10 s on a 2-core machine). */
+static void
+campaign_bench(const as_scenario *nominal)
+{
+	static const char *const modes[] = {
+		"onoff", "fixed", "dual", "pid", "pid-aw", "smc"
+	};
+	as_scenario *sc = as_scenario_dup(nominal);
+	as_campaign_opts o;
+	as_sweep_summary sum;
+	as_sweep *sw;
+	char err[256];
+
+	as_scenario_set(sc, "tank.volume", "1.5 m3", err, sizeof err);
+	as_scenario_set(sc, "tank.pressure", "30 bar", err, sizeof err);
+	as_campaign_opts_default(&o);
+	printf("campaigns: 1.5 m3 from 30 bar, until a start fails\n");
+	for (size_t i = 0; i < sizeof modes / sizeof modes[0]; i++) {
+		as_campaign c;
+		double t0 = now(), kg = 0;
+
+		if (as_scenario_set(sc, "control.mode", modes[i], err,
+		                    sizeof err) != 0 ||
+		    as_campaign_run(sc, &o, &c, err, sizeof err) != 0) {
+			printf("  %-7s %s\n", modes[i], err);
+			continue;
+		}
+		for (int k = 0; k < c.starts_ok; k++)
+			kg += c.starts[k].m.air_used_kg;
+		printf("  %-7s %2d starts ok of %2d, %.3f kg per start, "
+		       "wall %.3f s\n", modes[i], c.starts_ok, c.n,
+		       c.starts_ok ? kg / c.starts_ok : 0.0, now() - t0);
+		as_campaign_free(&c);
+	}
+	as_scenario_free(sc);
+
+	sw = as_sweep_new(nominal);
+	if (as_sweep_add(sw, "tank.pressure=uniform(15,30)", err, sizeof err) ||
+	    as_sweep_add(sw, "engine.crank_angle=uniform(0,720)", err,
+	                 sizeof err) || as_sweep_set_repeat(sw, 1000)) {
+		fprintf(stderr, "bench: %s\n", err);
+		exit(1);
+	}
+	double t0 = now();
+	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0) {
+		fprintf(stderr, "bench: %s\n", err);
+		exit(1);
+	}
+	as_sweep_summarize(sw, &sum);
+	printf("sweep: 1000 starts, tank.pressure uniform 15..30 bar, "
+	       "engine.crank_angle uniform 0..720 deg\n");
+	printf("  wall %.3f s on %d threads (budget: 10 s on 2 cores); "
+	       "%d ok, air q50 %.3f kg\n", now() - t0,
+	       as_sweep_threads_used(sw), sum.ok, sum.air_kg[1]);
+	as_sweep_free(sw);
+}
+
 int
 main(void)
 {
@@ -152,6 +212,7 @@ main(void)
 	}
 	speed_bench(sc);
 	accuracy_check(sc);
+	campaign_bench(sc);
 	as_scenario_free(sc);
 	return 0;
 }
