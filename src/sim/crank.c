@@ -108,7 +108,10 @@ close_charge(as_sim *s, int i, double theta)
 	c->q_in = 0.0;
 	c->fuel = 0.0;
 	s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, theta);
-	if (s->seq.fuel_on) {
+	/* Eq. 2.1: while the starter is in, gas is admitted only at or above
+	 * the fuel-on speed; a start that sags below it gets no gas until it
+	 * recovers, rather than filling the manifold at a crawl */
+	if (s->seq.fuel_on && (omega >= s->p.on_speed || !s->seq.engaged)) {
 		double rack = governor_sample(&s->gov, &s->p, s->t, omega);
 		c->fuel = fuel_charge(&s->p, rack, omega);
 	}

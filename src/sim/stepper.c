@@ -181,6 +181,11 @@ check_cannot_move(as_sim *s)
 		         "bar, break-away needs %.0f Nm (%.2f bar at the starter)",
 		         o.air.torque, o.air.p_starter_g / BAR,
 		         breakaway_threshold(s), s->p_break / BAR);
+	else if (o.air.p_pipe - s->p.p_atm_abs < s->p_break)
+		snprintf(why, sizeof why, "stall after %.2f rev: the bottle is down "
+		         "to %.2f bar, below the %.2f bar the starter needs to move "
+		         "the engine", revs, (o.air.p_pipe - s->p.p_atm_abs) / BAR,
+		         s->p_break / BAR);
 	else
 		snprintf(why, sizeof why, "stall after %.2f rev: starter %.0f Nm "
 		         "at %.2f bar cannot turn the engine past compression",
