@@ -202,7 +202,9 @@ run_stdin(cmd_ctx *ctx)
 	lineinput *li;
 
 	catch_sigint(ctx);
-	li = tty ? open_terminal(ctx) : lineinput_new(stdin, NULL);
+	li = ctx->input != NULL ? ctx->input :
+	     tty ? open_terminal(ctx) : lineinput_new(stdin, NULL);
+	ctx->input = NULL;
 	if (li == NULL) {
 		fputs("airstart: out of memory\n", stderr);
 		return 2;
@@ -212,6 +214,7 @@ run_stdin(cmd_ctx *ctx)
 		return script_run_file(ctx, "-");
 	}
 	ctx->interactive = 1;
+	ctx->input = li;   /* `watch' shares the prompt's history */
 	if (!ctx->quiet)
 		ctx_printf(ctx, "airstart %s - %s; 'help' lists the commands, "
 		           "'quit' leaves\n", AS_VERSION,
@@ -219,6 +222,7 @@ run_stdin(cmd_ctx *ctx)
 	script_run(ctx, li, NULL);
 	if (!ctx->quit)
 		ctx_printf(ctx, "\n");
+	ctx->input = NULL;
 	lineinput_free(li);
 	return 0;
 }
@@ -257,8 +261,13 @@ main(int argc, char **argv)
 		if (st != 0 && ctx.onerror == CTX_ONERROR_STOP)
 			break;
 	}
-	if (o.ncmds == 0 && o.file == NULL && o.dashboard)
+	if (o.ncmds == 0 && o.file == NULL && o.dashboard) {
+		/* the prompt's reader first: the dashboard's `:' line shares
+		 * its history, and the REPL after `q' goes on with it */
+		if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO))
+			ctx.input = open_terminal(&ctx);
 		script_run_string(&ctx, "watch", "--dashboard");
+	}
 	if (o.ncmds == 0 && o.file == NULL)
 		st = ctx.quit ? ctx.status : run_stdin(&ctx);
 	else if (o.file != NULL && !ctx.quit &&
@@ -272,6 +281,8 @@ main(int argc, char **argv)
 	if (trace_close(&ctx) != 0 && st < 2)
 		st = 2;
 
+	lineinput_free(ctx.input);   /* `:quit' in the dashboard: no REPL */
+	ctx.input = NULL;
 	ctx_free(&ctx);
 	if (fflush(stdout) != 0 || ferror(stdout)) {
 		fputs("airstart: error writing output\n", stderr);

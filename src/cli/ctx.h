@@ -65,6 +65,9 @@ typedef struct cmd_ctx {
 	                           owned, may be NULL (out of memory) */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
 	volatile sig_atomic_t *interrupt; /* set by SIGINT; NULL: none */
+	struct lineinput *input; /* the prompt's reader, whose history the
+	                            dashboard's `:' line shares; not owned;
+	                            NULL: no prompt */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

@@ -31,6 +31,7 @@ struct lineinput {
 };
 
 static int li_keep(lineinput *li, const char *s, size_t n);
+static void li_enter(lineinput *li, const char *s);
 
 static char *
 li_prompt(EditLine *el)
@@ -200,13 +201,67 @@ li_keep(lineinput *li, const char *s, size_t n)
 	return LI_OK;
 }
 
+/* A new newest entry, saved at once.  Entries keep the newline el_gets
+ * returns with a line, as every entry of an existing history file has. */
+static void
+li_enter(lineinput *li, const char *s)
+{
+	HistEvent ev;
+
+	history(li->hist, &ev, H_ENTER, s);
+	errno = 0;
+	if (li->histpath[0] != '\0' && !li->hist_warned &&
+	    history(li->hist, &ev, H_SAVE, li->histpath) < 0)
+		li_warn(li, "file not saved:");
+}
+
+int
+lineinput_history_add(lineinput *li, const char *line)
+{
+	size_t n = strlen(line);
+	char *s;
+
+	if (li == NULL || li->hist == NULL || n == 0)
+		return -1;
+	s = malloc(n + 2);
+	if (s == NULL)
+		return -1;
+	memcpy(s, line, n);
+	s[n] = '\n';
+	s[n + (line[n - 1] != '\n')] = '\0';
+	li_enter(li, s);
+	free(s);
+	return 0;
+}
+
+/* H_FIRST is the newest entry, H_NEXT steps to older ones.  Copied out
+ * (never into li->buf: the line being run may still live there). */
+int
+lineinput_history_get(lineinput *li, int n, char *buf, size_t len)
+{
+	HistEvent ev;
+	size_t k;
+
+	if (li == NULL || li->hist == NULL || n < 0 || len == 0 ||
+	    history(li->hist, &ev, H_FIRST) < 0)
+		return -1;
+	while (n-- > 0)
+		if (history(li->hist, &ev, H_NEXT) < 0)
+			return -1;
+	k = strcspn(ev.str, "\n");
+	if (k >= len)
+		k = len - 1;
+	memcpy(buf, ev.str, k);
+	buf[k] = '\0';
+	return 0;
+}
+
 /* One line from libedit; a Ctrl-C abandons what was typed. */
 static int
 li_read_editline(lineinput *li, const char *prompt, char **line, size_t *len)
 {
 	volatile sig_atomic_t *intr = li->ctx != NULL ? li->ctx->interrupt :
 	                              NULL;
-	HistEvent ev;
 	const char *s;
 	int count = 0;
 	size_t n;
@@ -231,13 +286,8 @@ li_read_editline(lineinput *li, const char *prompt, char **line, size_t *len)
 		n--;
 	if (n > LINEINPUT_MAX)
 		return LI_TOOLONG;
-	if (n > 0) {
-		history(li->hist, &ev, H_ENTER, s);
-		errno = 0;
-		if (li->histpath[0] != '\0' && !li->hist_warned &&
-		    history(li->hist, &ev, H_SAVE, li->histpath) < 0)
-			li_warn(li, "file not saved:");
-	}
+	if (n > 0)
+		li_enter(li, s);
 	if (li_keep(li, s, n) != LI_OK)
 		return LI_ERROR;
 	*line = li->buf;

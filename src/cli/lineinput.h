@@ -38,6 +38,15 @@ lineinput *lineinput_new_editline(FILE *in, FILE *out, FILE *err,
                                   const char *histpath);
 void lineinput_free(lineinput *li);
 
+/* The history the prompt's Up arrow and Ctrl-R recall, for another
+ * reader that shares it (the dashboard's `:' line).  Add: enter line
+ * (not empty) as the newest entry and save the history file, as a line
+ * typed at the prompt is; -1 when li has no history (a plain stream).
+ * Get: the n-th newest entry (0: the newest) into buf without its
+ * newline, cut to len - 1 bytes; -1 past the oldest or without a history. */
+int lineinput_history_add(lineinput *li, const char *line);
+int lineinput_history_get(lineinput *li, int n, char *buf, size_t len);
+
 /* One line without its newline (or "\r\n") in *line, length *len (the line
  * may hold NUL bytes: check *len); valid until the next call.  prompt may
  * be NULL.  Returns an enum lineinput_result. */

@@ -1,7 +1,9 @@
 /*
  * dash_keys.c - what the instructor's keys do: start, abort, pause, one
  * revolution, speed of time, the fault menu, reset, the `:' command line
- * (the REPL's own parser and dispatcher, output captured) and q.
+ * (the REPL's own parser and dispatcher, output captured, and the REPL's
+ * own history: what is typed here is recalled at the prompt afterwards
+ * and the other way round) and q.
  */
 #include "tui/dash_impl.h"
 
@@ -10,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/lineinput.h"
 #include "cli/script.h"
 
 static void
@@ -168,6 +171,32 @@ dash_menu_key(dash *d, int ch)
 	}
 }
 
+/* The history: the prompt's when there is one (ctx->input), else the
+ * dashboard's own, for `-c watch' and a dashboard with no REPL. */
+static void
+dash_hist_add(dash *d, const char *line)
+{
+	if (lineinput_history_add(d->ctx->input, line) == 0)
+		return;
+	if (d->nhist < DASH_HIST)
+		d->nhist++;
+	memmove(d->hist[1], d->hist[0], (DASH_HIST - 1) * sizeof d->hist[0]);
+	snprintf(d->hist[0], sizeof d->hist[0], "%s", line);
+}
+
+/* The n-th newest entry into d->cmd; -1 when there is none. */
+static int
+dash_hist_get(dash *d, int n)
+{
+	if (d->ctx->input != NULL)
+		return lineinput_history_get(d->ctx->input, n, d->cmd,
+		                             sizeof d->cmd);
+	if (n >= d->nhist)
+		return -1;
+	snprintf(d->cmd, sizeof d->cmd, "%s", d->hist[n]);
+	return 0;
+}
+
 static void
 dash_cmd_key(dash *d, int ch)
 {
@@ -176,10 +205,7 @@ dash_cmd_key(dash *d, int ch)
 		d->cmd[d->cmdlen] = '\0';
 		if (d->cmdlen == 0)
 			return;
-		if (d->nhist < DASH_HIST)
-			d->nhist++;
-		memmove(d->hist[1], d->hist[0], (DASH_HIST - 1) * sizeof d->hist[0]);
-		snprintf(d->hist[0], sizeof d->hist[0], "%s", d->cmd);
+		dash_hist_add(d, d->cmd);
 		d->hpos = -1;
 		dash_command(d, d->cmd);
 	} else if (ch == 27) {
@@ -189,16 +215,17 @@ dash_cmd_key(dash *d, int ch)
 			d->cmdlen--;
 		else
 			d->in_cmd = 0;
-	} else if ((ch == KEY_UP || ch == KEY_DOWN) && d->nhist > 0) {
-		d->hpos += ch == KEY_UP ? 1 : -1;
-		if (d->hpos >= d->nhist)
-			d->hpos = d->nhist - 1;
-		if (d->hpos < 0) {
+	} else if (ch == KEY_UP || ch == KEY_DOWN) {
+		int at = d->hpos + (ch == KEY_UP ? 1 : -1);
+
+		if (at < 0) {
 			d->hpos = -1;
 			d->cmdlen = 0;
 			return;
 		}
-		snprintf(d->cmd, sizeof d->cmd, "%s", d->hist[d->hpos]);
+		if (dash_hist_get(d, at) != 0)
+			return;          /* past the oldest: the line stays */
+		d->hpos = at;
 		d->cmdlen = (int)strlen(d->cmd);
 	} else if (ch >= 0x20 && ch < 0x7f &&
 	           d->cmdlen < (int)sizeof d->cmd - 1) {

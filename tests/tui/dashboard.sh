@@ -95,4 +95,31 @@ tui_wait $S "^t $t_dash s  speed $s_rpm rpm" || r=fail
 tmx send-keys -t $S 'quit' Enter
 tui_check $r "q gives back a usable prompt at t $t_dash s"
 
+# the `:' line and the prompt share one history: Up at `:' recalls what
+# was typed at the prompt, and the prompt recalls what was typed at `:'
+n=100
+while tmx has-session -t $S 2>/dev/null && [ $n -gt 0 ]; do
+	sleep 0.05       # the server leaves with its last session
+	n=$((n - 1))
+done
+sleep 0.2
+S=hist
+r=ok
+tui_open $S 100 30 "$airstart"
+tui_wait $S 'READY [0-9.]+s> *$' || r=fail
+tmx send-keys -t $S 'echo typed-at-the-prompt' Enter
+tui_wait $S '^typed-at-the-prompt' || r=fail
+tmx send-keys -t $S 'watch' Enter
+tui_wait $S 's start  \? keys' || r=fail
+tmx send-keys -t $S ':' Up Up
+tui_wait $S '^:echo typed-at-the-prompt_' || r=fail
+tmx send-keys -t $S Escape ':echo typed-at-the-colon' Enter
+tui_wait $S '^typed-at-the-colon' || r=fail
+tmx send-keys -t $S q
+tui_wait $S 'READY [0-9.]+s> *$' || r=fail
+tmx send-keys -t $S Up
+tui_wait $S 's> echo typed-at-the-colon *$' || r=fail
+tmx send-keys -t $S C-u 'quit' Enter
+tui_check $r "the : line shares the prompt's history, both ways"
+
 exit $tui_fail
