@@ -40,6 +40,14 @@ static const struct {
 	{ "t_fuel_on_speed_s", "time at which the fuel-on speed was first "
 	  "reached" },
 	{ "max_rpm", "highest speed of the start" },
+	{ "effort_bar_s", "controller effort: the set point command integrated "
+	  "over the start, bar s (not reached for onoff and fixed)" },
+	{ "setpoint_travel_bar", "total change of the set point command: how "
+	  "much the controller chatters" },
+	{ "decel_rpm", "largest fall of the speed from one intake-valve closing "
+	  "to the next (every 4 pi / n of crank angle, so the same phase of the "
+	  "piston-torque ripple) between the first combustion and the outcome; "
+	  "0 when the engine never decelerates, not reached without ignition" },
 };
 
 /* A text line for mdoc: backslashes escaped, and a leading dot or quote

@@ -10,15 +10,26 @@
  * unless a field's name or comment says otherwise (metrics keep the units
  * their names carry).  Every function that can fail returns -1 and writes
  * one message to err, and leaves its result empty (safe to free).
+ *
+ * Interrupting: a front end's flag (set by its SIGINT handler) given in the
+ * options is attached to every simulation a campaign makes.  Once it is
+ * set, the run in progress stops between two integrator steps, no new one
+ * begins, and the function returns AS_CAMPAIGN_INTERRUPTED with what had
+ * completed in its result (and a message in err saying how much that is);
+ * the result is freed as usual.
  */
 #ifndef AIRSTART_CAMPAIGN_H
 #define AIRSTART_CAMPAIGN_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
 #include "airstart/metrics.h"
+
+/* Returned besides 0 and -1 when the interrupt flag stopped the work. */
+#define AS_CAMPAIGN_INTERRUPTED 1
 
 /* ---- one start ------------------------------------------------------ */
 
@@ -53,6 +64,7 @@ typedef struct as_campaign_opts {
 	as_angle_mode angle;
 	uint64_t seed;         /* for AS_ANGLE_RANDOM; start k uses stream k */
 	int max_starts;        /* stop after this many starts, >= 1 */
+	const volatile sig_atomic_t *interrupt; /* NULL: never interrupted */
 } as_campaign_opts;
 
 typedef struct as_campaign {
@@ -62,14 +74,17 @@ typedef struct as_campaign {
 	int sims;              /* simulations made: one per start */
 	long steps;            /* integrator steps of all starts */
 	as_start_result *starts; /* n entries, start k+1 at index k; owned */
+	int interrupted;       /* 1: stopped by the flag; n starts completed */
 } as_campaign;
 
-/* Fixed angle, seed 1, end temperature reset, at most 100 starts. */
+/* Fixed angle, seed 1, end temperature reset, at most 100 starts, no
+ * interrupt flag. */
 void as_campaign_opts_default(as_campaign_opts *o);
 
 /* From the bottle of sc, start after start until one fails (or max_starts
  * have run), each from rest at the previous start's end pressure.  out is
- * overwritten; free it with as_campaign_free. */
+ * overwritten; free it with as_campaign_free.  Interrupted: the starts
+ * before the one in progress, out->interrupted set. */
 int as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
                     as_campaign *out, char *err, size_t errlen);
 /* Free what a campaign holds and zero it; a zeroed struct is fine. */
@@ -86,6 +101,8 @@ typedef struct as_compare {
 	as_sample *rows;       /* (nrevs + 1) * nmodes samples; owned */
 	unsigned char *valid;  /* same shape: 0 once a mode had ended */
 	as_metrics metrics[AS_COMPARE_MAX]; /* final for each ended mode */
+	int max_revs;          /* revolutions asked for */
+	int interrupted;       /* 1: stopped by the flag after nrevs rows */
 } as_compare;
 
 /* Run sc once per control.mode value in modes[] (any names the parameter
@@ -94,7 +111,8 @@ typedef struct as_compare {
  * revolutions (1..100000).  A mode that ends inside revolution k has its
  * row k at the outcome and no rows after it.  Free with as_compare_free. */
 int as_compare_run(const as_scenario *sc, int nmodes,
-                   const char *const modes[], int max_revs, as_compare *out,
+                   const char *const modes[], int max_revs,
+                   const volatile sig_atomic_t *interrupt, as_compare *out,
                    char *err, size_t errlen);
 /* Sample of mode m after rev revolutions, NULL when that mode had ended. */
 const as_sample *as_compare_at(const as_compare *c, int rev, int m);
@@ -118,6 +136,8 @@ typedef struct as_size_result {
 	int starts_at_max;     /* when !found: starts that v_max gives */
 	int campaigns;         /* campaigns run (bracketing and bisection) */
 	long sims;             /* simulations run in all */
+	int interrupted;       /* 1: stopped by the flag (campaign.interrupt);
+	                          found is 0, the counts are what completed */
 } as_size_result;
 
 /* N = 1, scenario pressure, 1 litre, 100 m3, default campaign. */
@@ -173,11 +193,16 @@ void as_sweep_set_seed(as_sweep *sw, uint64_t seed);
 /* Worker threads; <= 0: one per online core.  Results do not depend on
  * it. */
 void as_sweep_set_threads(as_sweep *sw, int threads);
+/* The front end's interrupt flag (NULL: none): once set, workers take no
+ * new row and the rows running stop. */
+void as_sweep_set_interrupt(as_sweep *sw, const volatile sig_atomic_t *flag);
 
 /* Rows the sweep will have: grid points times repeat; -1 when too many. */
 long as_sweep_count(const as_sweep *sw);
 /* Run every row.  progress may be NULL.  Returns 0, or -1 with the error
- * of the lowest-numbered row that failed to run. */
+ * of the lowest-numbered row that failed to run.  Interrupted: the rows
+ * are cut to the longest run of completed ones from row 0 (as_sweep_rows
+ * tells how many), so what follows reads as a shorter sweep. */
 int as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud,
                  char *err, size_t errlen);
 
@@ -194,5 +219,8 @@ const as_metrics *as_sweep_metrics(const as_sweep *sw, long i);
 void as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out);
 /* Worker threads the last run used. */
 int as_sweep_threads_used(const as_sweep *sw);
+/* Rows of the last run's results: as_sweep_count, or fewer when it was
+ * interrupted. */
+long as_sweep_rows(const as_sweep *sw);
 
 #endif

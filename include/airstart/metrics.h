@@ -31,6 +31,11 @@ typedef struct as_metrics {
 	                           command, bar s (NAN for onoff, fixed) */
 	double setpoint_travel_bar; /* total change of the set point command,
 	                           bar: how much the controller chatters */
+	double decel_rpm;       /* largest fall of the speed from one intake-
+	                           valve closing to the next (every 4 pi / n:
+	                           the same phase of the piston-torque ripple)
+	                           from the first combustion to the outcome;
+	                           0 when it only rises, NAN before ignition */
 } as_metrics;
 
 /* Metric names in table order, for report and completion. */

@@ -85,6 +85,8 @@ typedef struct as_sample {
 	double purge_revs;   /* revolutions since start */
 	double gas_lel;      /* unburned gas in the manifold, fraction of LEL */
 	as_seq_state state;
+	double setpoint;     /* Pa gauge the pressure-control valve holds;
+	                        INFINITY without one (onoff) */
 } as_sample;
 
 typedef enum as_run_kind {
@@ -151,8 +153,20 @@ typedef enum as_fault_kind {
 	AS_FAULT_VALVE_STUCK,    /* release valve held at value, 0..1 */
 	AS_FAULT_LEAK,           /* value kg/s escapes from the bottle */
 	AS_FAULT_IGNITION_DELAY, /* fuel-on to first ignition is value s */
+	AS_FAULT_SENSOR,         /* the speed sensor: term is as_sensor_fault */
+	AS_FAULT_ALLOCATION,     /* allocation error q (Eq. 7.1) is value */
 	AS_FAULT_KIND_COUNT
 } as_fault_kind;
+
+/* What a sensor fault does to the speed the controller reads.  Only the
+ * feedback modes read it (pid, pid-aw, smc, and dual's switch); the
+ * allocation fault matters to pid, pid-aw and smc only. */
+typedef enum as_sensor_fault {
+	AS_SENSOR_NOISE = 0, /* Gaussian noise of SD value rad/s, added in
+	                        quadrature to control.sensor_noise */
+	AS_SENSOR_DROPOUT,   /* no new reading: the last one is held */
+	AS_SENSOR_BIAS       /* value rad/s added to every reading */
+} as_sensor_fault;
 
 typedef enum as_friction_term {
 	AS_FT_ALL = 0,   /* friction.scale: the whole torque */
@@ -171,8 +185,9 @@ typedef enum as_fault_trigger {
 typedef struct as_fault {
 	as_fault_kind kind;
 	unsigned cylinders;  /* misfire: bit i is cylinder i+1 */
-	int term;            /* friction: enum as_friction_term */
-	double value;        /* scale, opening, kg/s or s, by kind */
+	int term;            /* friction: enum as_friction_term;
+	                        sensor: enum as_sensor_fault */
+	double value;        /* scale, opening, kg/s, s, rad/s or q, by kind */
 	as_fault_trigger trigger;
 	double at;           /* AS_TRIG_AT: time, s; AS_TRIG_ON: delay, s */
 	as_event_kind on;    /* AS_TRIG_ON: the event (not a fault event) */
@@ -215,6 +230,7 @@ void as_fault_describe(const as_fault *f, char *buf, size_t len);
 const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */
 int as_fault_kind_parse(const char *name);         /* -1 when unknown */
 const char *as_friction_term_name(int term);       /* "static", "all" */
+const char *as_sensor_fault_name(int what);       /* "noise", "bias" */
 
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);

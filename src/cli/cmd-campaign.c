@@ -126,8 +126,16 @@ camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 		kg += m->air_used_kg;
 	}
 	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
-	           c->starts_ok, c->n, c->failed ? "" : " (--max reached)",
-	           kg);
+	           c->starts_ok, c->n, c->failed ? "" : c->interrupted ?
+	           " (interrupted)" : " (--max reached)", kg);
+}
+
+/* Ctrl-C is the operator's wish, not a failure: say what completed (the
+ * terminal echoed ^C, so start a fresh line there). */
+static void
+camp_interrupted(cmd_ctx *ctx, const char *cmd, const char *what)
+{
+	ctx_printf(ctx, "%s%s: %s\n", ctx->interactive ? "\n" : "", cmd, what);
 }
 
 /* The campaign options every campaign command shares; *i at an option.
@@ -192,8 +200,13 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "campaign: unknown option '%s'; use "
 			                 CAMP_OPTIONS, argv[i]);
 	}
-	if (as_campaign_run(ctx->sc, &o, &c, err, sizeof err) != 0)
+	o.interrupt = ctx->interrupt;
+	st = as_campaign_run(ctx->sc, &o, &c, err, sizeof err);
+	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
 		return ctx_error(ctx, "campaign: %s", err);
+	/* Ctrl-C: the starts that completed, and the session goes on */
+	if (st != 0)
+		camp_interrupted(ctx, "campaign", err);
 	if (csv)
 		camp_print_csv(ctx, &c);
 	else
@@ -215,7 +228,8 @@ camp_size_line(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
 		           r->volume, r->volume_fail, r->campaigns, r->sims);
 }
 
-/* Size for one mode (NULL: the scenario's own).  0, or -1 reported. */
+/* Size for one mode (NULL: the scenario's own).  0, -1 reported, or
+ * AS_CAMPAIGN_INTERRUPTED (said). */
 static int
 camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
                as_size_result *r)
@@ -229,8 +243,15 @@ camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
 	if (st == 0)
 		st = as_size_run(sc, o, r, err, sizeof err);
 	as_scenario_free(sc);
-	if (st != 0)
+	if (st == AS_CAMPAIGN_INTERRUPTED) {
+		char what[320];
+
+		snprintf(what, sizeof what, "%s %s", mode != NULL ? mode :
+		         "the scenario's mode", err);
+		camp_interrupted(ctx, "size", what);
+	} else if (st != 0) {
 		ctx_error(ctx, "size: %s: %s", mode != NULL ? mode : "mode", err);
+	}
 	return st;
 }
 
@@ -275,10 +296,19 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	else
 		snprintf(p, sizeof p, "%g bar", o.p_from / 1e5);
 	nres = nmodes > 0 ? nmodes : 1;
-	for (i = 0; i < nres; i++)
-		if (camp_size_mode(ctx, nmodes > 0 ? modes[i] : NULL, &o,
-		                   &res[i]) != 0)
+	o.campaign.interrupt = ctx->interrupt;
+	for (i = 0; i < nres; i++) {
+		st = camp_size_mode(ctx, nmodes > 0 ? modes[i] : NULL, &o,
+		                    &res[i]);
+		if (st == AS_CAMPAIGN_INTERRUPTED) {
+			nres = i;   /* the modes sized before it */
+			break;
+		}
+		if (st != 0)
 			return CMD_ERROR;
+	}
+	if (nres == 0)
+		return CMD_OK;
 	as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic);
 	as_scenario_format(ctx->sc, "control.mode", mode0, sizeof mode0);
 	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "

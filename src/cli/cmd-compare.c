@@ -1,8 +1,9 @@
 /*
  * cmd-compare.c - `compare MODE...': the current scenario under several
  * control modes side by side, a row per crankshaft revolution (time,
- * speed, bottle pressure, air used, purge progress, valve opening for each
- * mode), then the metrics of every mode.
+ * speed, bottle pressure, air used, purge progress, valve opening and the
+ * pressure-control valve's set point for each mode), then the metrics of
+ * every mode.
  */
 #include "cli/cmd.h"
 
@@ -31,6 +32,7 @@ static const struct {
 } cmp_cols[] = {
 	{ "t_s", 7, 3 }, { "speed_rpm", 9, 1 }, { "bottle_bar", 10, 3 },
 	{ "air_used_kg", 11, 4 }, { "purge_pct", 9, 1 }, { "valve_pct", 9, 1 },
+	{ "setpoint_bar", 12, 3 },
 };
 #define CMP_NCOLS ((int)(sizeof cmp_cols / sizeof cmp_cols[0]))
 
@@ -43,6 +45,9 @@ cmp_values(const as_sample *s, double v[CMP_NCOLS])
 	v[3] = s->air_used;
 	v[4] = 100.0 * s->purge;
 	v[5] = 100.0 * s->valve;
+	/* for the pressure-control modes the set point is the number that
+	 * moves; onoff has none (INFINITY), a blank */
+	v[6] = isfinite(s->setpoint) ? s->setpoint / 1e5 : NAN;
 }
 
 static void
@@ -85,11 +90,11 @@ cmp_rows(cmd_ctx *ctx, const as_compare *c, int csv)
 			if (s != NULL)
 				cmp_values(s, v);
 			for (int k = 0; k < CMP_NCOLS; k++) {
-				if (csv && s != NULL)
+				if (csv && s != NULL && !isnan(v[k]))
 					ctx_printf(ctx, ",%.6g", v[k]);
 				else if (csv)
 					ctx_printf(ctx, ",");
-				else if (s != NULL)
+				else if (s != NULL && !isnan(v[k]))
 					ctx_printf(ctx, "  %*.*f", cmp_cols[k].width,
 					           cmp_cols[k].decimals, v[k]);
 				else
@@ -178,7 +183,7 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	const char *modes[AS_COMPARE_MAX];
 	as_compare c;
 	char err[256];
-	int i, nmodes = 0, csv = 0;
+	int i, nmodes = 0, csv = 0, st;
 	long revs = CMP_DEFAULT_REVS;
 
 	for (i = 1; i < argc; i++) {
@@ -199,9 +204,15 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (nmodes == 0)
 		return cmd_usage(ctx, &cmd_compare_entry);
-	if (as_compare_run(ctx->sc, nmodes, modes, (int)revs, &c, err,
-	                   sizeof err) != 0)
+	st = as_compare_run(ctx->sc, nmodes, modes, (int)revs, ctx->interrupt,
+	                    &c, err, sizeof err);
+	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
 		return ctx_error(ctx, "%s", err);
+	/* Ctrl-C: the revolutions that completed, and the session goes on */
+	if (st != 0)
+		ctx_printf(ctx, "%scompare: %s; the metrics are those of where "
+		           "each mode stood\n", ctx->interactive ? "\n" : "",
+		           err);
 	cmp_header(ctx, &c, csv);
 	cmp_rows(ctx, &c, csv);
 	cmp_summary(ctx, &c, csv);

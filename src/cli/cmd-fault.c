@@ -37,6 +37,27 @@ const char *const cmd_fault_kinds[] = {
 	"ignition-delay", "crank-angle", "sensor", "allocation", NULL
 };
 
+/* `help inject': every kind with its arguments, one line each. */
+const char *const cmd_fault_help[] = {
+	"  misfire CYL[,CYL..]|all          cylinders burn nothing",
+	"  friction [TERM] SCALE            static, coulomb, viscous, stribeck "
+	"or all",
+	"  starter-wear SCALE               starter torque times 0..1",
+	"  valve stuck open|closed|OPENING  release valve ignores commands",
+	"  leak RATE                        kg/s out of the bottle",
+	"  ignition-delay S                 fuel-on to first ignition",
+	"  sensor noise SD|dropout|bias B   speed sensor: SD and B in rpm; "
+	"dropout",
+	"                                   holds the last reading",
+	"  allocation Q                     allocation error q of Eq. 7.1",
+	"  crank-angle DEG                  initial angle of the next start",
+	"sensor faults act only in the feedback modes (pid, pid-aw, smc, and "
+	"dual's",
+	"switch); allocation only in pid, pid-aw and smc.",
+	"WHEN: at T | after T | on EVENT [+ DELAY]; 'for D' ends it after D.",
+	NULL
+};
+
 static const char *const flt_state_names[] = { "scheduled", "armed", "active" };
 
 static int
@@ -102,6 +123,30 @@ flt_cylinders(cmd_ctx *ctx, const char *list, unsigned *mask)
 	}
 }
 
+/* sensor noise SD | dropout | bias B, SD and B in rpm by default. */
+static int
+flt_sensor(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
+{
+	const char *w = *i < argc ? argv[*i] : "";
+
+	(*i)++;
+	if (strcmp(w, "dropout") == 0) {
+		f->term = AS_SENSOR_DROPOUT;
+		return CMD_OK;
+	}
+	if (strcmp(w, "noise") == 0) {
+		f->term = AS_SENSOR_NOISE;
+		return flt_value(ctx, argc, argv, i, AS_QTY_SPEED, "rpm",
+		                 "sensor noise SD", &f->value);
+	}
+	if (strcmp(w, "bias") == 0) {
+		f->term = AS_SENSOR_BIAS;
+		return flt_value(ctx, argc, argv, i, AS_QTY_SPEED, "rpm",
+		                 "sensor bias", &f->value);
+	}
+	return ctx_error(ctx, "usage: inject sensor noise SD|dropout|bias B");
+}
+
 /* The kind and its own arguments, argv[1] up to the first keyword. */
 static int
 flt_kind_args(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
@@ -152,13 +197,14 @@ flt_kind_args(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
 	case AS_FAULT_IGNITION_DELAY:
 		return flt_value(ctx, argc, argv, i, AS_QTY_TIME, "s",
 		                 "ignition delay", &f->value);
+	case AS_FAULT_SENSOR:
+		return flt_sensor(ctx, argc, argv, i, f);
+	case AS_FAULT_ALLOCATION:
+		return flt_value(ctx, argc, argv, i, AS_QTY_NONE, "-",
+		                 "allocation q", &f->value);
 	default:
 		break;
 	}
-	if (strcmp(kind, "sensor") == 0 || strcmp(kind, "allocation") == 0)
-		return ctx_error(ctx, "inject %s: not available in this build "
-		                 "(no speed sensor model or control allocation "
-		                 "yet)", kind);
 	{
 		const char *best = cmd_fault_kinds[0];
 		int j, d, bd = 1 << 30;
@@ -172,7 +218,8 @@ flt_kind_args(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
 		}
 		return ctx_error(ctx, "unknown fault '%s'; did you mean '%s'? "
 		                 "(misfire, friction, starter-wear, valve, "
-		                 "leak, ignition-delay, crank-angle)", kind, best);
+		                 "leak, ignition-delay, sensor, allocation, "
+		                 "crank-angle)", kind, best);
 	}
 }
 
@@ -261,6 +308,27 @@ flt_crank_angle(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
+/* Only the feedback modes read the speed sensor, and only the torque
+ * controllers go through the allocation: say so when the fault is moot. */
+static void
+flt_mode_note(cmd_ctx *ctx, const as_fault *f)
+{
+	char mode[32] = "";
+	int feedback, torque;
+
+	if (f->kind != AS_FAULT_SENSOR && f->kind != AS_FAULT_ALLOCATION)
+		return;
+	as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode);
+	torque = strcmp(mode, "pid") == 0 || strcmp(mode, "pid-aw") == 0 ||
+	         strcmp(mode, "smc") == 0;
+	feedback = torque || strcmp(mode, "dual") == 0;
+	if (f->kind == AS_FAULT_SENSOR ? !feedback : !torque)
+		ctx_info(ctx, "note: control.mode %s does not %s; the fault has "
+		         "no effect in it\n", mode,
+		         f->kind == AS_FAULT_SENSOR ? "read the speed sensor" :
+		         "allocate a torque");
+}
+
 /*
  * A fault goes to the engine as it stands.  Before any start, or after one
  * has ended, that is an engine at rest, ready for the next press of start
@@ -312,6 +380,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (f.trigger != AS_TRIG_NOW)
 		ctx_info(ctx, "fault #%d scheduled\n", id);
 	cmd_print_new_events(ctx);
+	flt_mode_note(ctx, &f);
 	return CMD_OK;
 }
 

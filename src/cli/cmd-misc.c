@@ -138,6 +138,8 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 	           ce->args, ce->help);
 	if (ce->alias != NULL)
 		ctx_printf(ctx, "alias: %s\n", ce->alias);
+	for (int i = 0; ce == &cmd_inject_entry && cmd_fault_help[i]; i++)
+		ctx_printf(ctx, "%s\n", cmd_fault_help[i]);
 	return CMD_OK;
 }
 

@@ -155,7 +155,7 @@ static int
 swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp)
 {
 	char line[8192];
-	long n = as_sweep_count(sw);
+	long n = as_sweep_rows(sw);
 
 	for (long i = -1; i < n; i++) {
 		if (i < 0)
@@ -232,11 +232,17 @@ swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_ERROR;
 	show = ctx->interactive && ctx->source == NULL && !ctx->quiet &&
 	       isatty(fileno(ctx->err));
-	if (as_sweep_run(sw, show ? swp_show_progress : NULL, &prog, err,
-	                 sizeof err) != 0) {
+	as_sweep_set_interrupt(sw, ctx->interrupt);
+	st = as_sweep_run(sw, show ? swp_show_progress : NULL, &prog, err,
+	                  sizeof err);
+	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED) {
 		as_sweep_free(sw);
 		return ctx_error(ctx, "%s", err);
 	}
+	/* Ctrl-C: the runs that completed, and the session goes on */
+	if (st != 0)
+		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->interactive ?
+		           "\n" : "", err);
 	st = a.csv != NULL ? swp_csv_file(ctx, sw, a.csv) : CMD_OK;
 	if (st == CMD_OK)
 		swp_summary(ctx, sw, &a);

@@ -24,7 +24,7 @@ static const char trc_header[] =
 	"t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,"
 	"t_tank_K,valve,rack,tq_starter_Nm,tq_piston_Nm,tq_friction_Nm,"
 	"tq_load_Nm,air_flow_kg_s,air_used_kg,purge_pct,purge_revs,"
-	"gas_lel_pct,state\n";
+	"gas_lel_pct,state,setpoint_bar\n";
 
 /*
  * Called by the engine between integrator steps; it cannot report, so a
@@ -35,17 +35,20 @@ trc_row(void *ud, const as_sample *s)
 {
 	cmd_ctx *ctx = ud;
 	FILE *fp = ctx->trace.fp;
+	char sp[32] = "";   /* empty: no pressure-control valve (onoff) */
 
 	if (fp == NULL)
 		return;
+	if (isfinite(s->setpoint))
+		snprintf(sp, sizeof sp, "%.6g", s->setpoint / 1e5);
 	if (fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-	            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n",
+	            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%s\n",
 	            s->t, s->crank_angle * 180.0 / TRC_PI,
 	            s->speed * 30.0 / TRC_PI, s->p_tank / 1e5, s->p_pipe / 1e5,
 	            s->p_starter / 1e5, s->t_tank, s->valve * 100.0, s->rack,
 	            s->tq_starter, s->tq_piston, s->tq_friction, s->tq_load,
 	            s->air_flow, s->air_used, s->purge * 100.0, s->purge_revs,
-	            s->gas_lel * 100.0, as_seq_state_name(s->state)) < 0)
+	            s->gas_lel * 100.0, as_seq_state_name(s->state), sp) < 0)
 		ctx->trace.write_failed = 1;
 }
 

@@ -44,6 +44,8 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 
 /* The words after `inject', NULL-terminated (cmd-fault.c). */
 extern const char *const cmd_fault_kinds[];
+/* `help inject': a line per fault kind, NULL-terminated (cmd-fault.c). */
+extern const char *const cmd_fault_help[];
 
 /* Print the events of ctx->sim not yet shown (cmd-sequence.c). */
 void cmd_print_new_events(cmd_ctx *ctx);

@@ -230,6 +230,7 @@ cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	};
 	static const char *const valve[] = { "open", "closed", NULL };
 	static const char *const stuck[] = { "stuck", NULL };
+	static const char *const sensor[] = { "noise", "dropout", "bias", NULL };
 	static const char *const kws[] = { "at", "after", "on", "for", NULL };
 	const char *kind;
 
@@ -250,6 +251,13 @@ cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		cpl_words(c, stuck);
 	else if (nw == 3 && strcmp(kind, "valve") == 0)
 		cpl_words(c, valve);
+	else if (nw == 2 && strcmp(kind, "sensor") == 0)
+		cpl_words(c, sensor);
+	else if (nw == 3 && strcmp(kind, "sensor") == 0) {
+		/* noise and bias want their value first */
+		if (strcmp(w[2], "dropout") == 0)
+			cpl_words(c, kws);
+	}
 	else if (nw >= 3 && !cpl_keyword(w[nw - 1]))
 		cpl_words(c, kws);
 }

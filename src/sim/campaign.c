@@ -35,8 +35,8 @@ campaign_set_number(as_scenario *sc, const char *name, double si,
 }
 
 int
-as_start_once(const as_scenario *sc, as_start_result *out, char *err,
-              size_t errlen)
+campaign_start(const as_scenario *sc, const volatile sig_atomic_t *interrupt,
+               as_start_result *out, char *err, size_t errlen)
 {
 	as_sim *s;
 	as_sample smp;
@@ -46,6 +46,7 @@ as_start_once(const as_scenario *sc, as_start_result *out, char *err,
 	s = as_sim_new(sc, err, errlen);
 	if (s == NULL)
 		return -1;
+	as_sim_set_interrupt(s, interrupt);
 	as_sim_sample(s, &smp);
 	out->p_start = smp.p_tank;
 	out->temp_start = smp.t_tank;
@@ -57,7 +58,8 @@ as_start_once(const as_scenario *sc, as_start_result *out, char *err,
 	st = as_sim_run(s, AS_RUN_OUTCOME, 0.0, AS_EV_START, err, errlen);
 	if (st >= AS_ERR_STATE) {
 		as_sim_free(s);
-		return -1;
+		memset(out, 0, sizeof *out);
+		return st == AS_INTERRUPTED ? AS_CAMPAIGN_INTERRUPTED : -1;
 	}
 	as_sim_sample(s, &smp);
 	out->p_end = smp.p_tank;
@@ -66,6 +68,13 @@ as_start_once(const as_scenario *sc, as_start_result *out, char *err,
 	out->steps = as_sim_steps(s);
 	as_sim_free(s);
 	return 0;
+}
+
+int
+as_start_once(const as_scenario *sc, as_start_result *out, char *err,
+              size_t errlen)
+{
+	return campaign_start(sc, NULL, out, err, errlen);
 }
 
 void
@@ -125,7 +134,7 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 	as_scenario *work;
 	as_start_result *prev = NULL;
 	double temp0 = NAN;
-	int k;
+	int k, st;
 
 	memset(out, 0, sizeof *out);
 	if (o->max_starts < 1) {
@@ -145,7 +154,16 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		if (campaign_prepare(work, o, k, prev, temp0, err, errlen) != 0)
 			goto fail;
 		out->sims++;
-		if (as_start_once(work, r, err, errlen) != 0)
+		st = campaign_start(work, o->interrupt, r, err, errlen);
+		if (st == AS_CAMPAIGN_INTERRUPTED) {
+			/* start k+1 did not finish: the table ends before it */
+			out->interrupted = 1;
+			snprintf(err, errlen, "interrupted after %d of at most %d "
+			         "starts", out->n, o->max_starts);
+			as_scenario_free(work);
+			return AS_CAMPAIGN_INTERRUPTED;
+		}
+		if (st != 0)
 			goto fail;
 		if (k == 0)
 			temp0 = r->temp_start;

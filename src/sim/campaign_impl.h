@@ -6,12 +6,19 @@
 #define AS_SIM_CAMPAIGN_IMPL_H
 
 #include <stddef.h>
-#include "airstart/scenario.h"
+#include "airstart/campaign.h"
 
 /* Set a numeric parameter to an SI value exactly (the text it goes
  * through reads back as the same double).  0, or -1 with the scenario's
  * message (out of range, not numeric). */
 int campaign_set_number(as_scenario *sc, const char *name, double si,
                         char *err, size_t errlen);
+
+/* as_start_once with the interrupt flag (NULL: none) attached to its
+ * simulation: 0, -1 with a message, or AS_CAMPAIGN_INTERRUPTED (out then
+ * holds no finished start). */
+int campaign_start(const as_scenario *sc,
+                   const volatile sig_atomic_t *interrupt,
+                   as_start_result *out, char *err, size_t errlen);
 
 #endif

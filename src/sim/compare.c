@@ -18,7 +18,8 @@ compare_free_sims(as_sim **sims, int n)
 
 /* A simulation of sc with control.mode = mode, start button pressed. */
 static as_sim *
-compare_new_sim(const as_scenario *sc, const char *mode, char *err,
+compare_new_sim(const as_scenario *sc, const char *mode,
+                const volatile sig_atomic_t *interrupt, char *err,
                 size_t errlen)
 {
 	as_scenario *dup = as_scenario_dup(sc);
@@ -36,6 +37,8 @@ compare_new_sim(const as_scenario *sc, const char *mode, char *err,
 		as_sim_free(s);
 		s = NULL;
 	}
+	if (s != NULL)
+		as_sim_set_interrupt(s, interrupt);
 	if (s == NULL)
 		snprintf(err, errlen, "compare: mode %s: %s", mode, why);
 	return s;
@@ -46,6 +49,7 @@ compare_new_sim(const as_scenario *sc, const char *mode, char *err,
  * on until the release valve has closed, which AS_RUN_OUTCOME finishes so
  * that the mode's metrics (air used above all) are complete.  When the
  * valve is already closed that request answers AS_ERR_STATE, which is fine.
+ * Returns 0, -1 with a message, or AS_CAMPAIGN_INTERRUPTED.
  */
 static int
 compare_finish(as_sim *s, char *err, size_t errlen)
@@ -54,6 +58,8 @@ compare_finish(as_sim *s, char *err, size_t errlen)
 	as_status st = as_sim_run(s, AS_RUN_OUTCOME, 0.0, AS_EV_START, why,
 	                          sizeof why);
 
+	if (st == AS_INTERRUPTED)
+		return AS_CAMPAIGN_INTERRUPTED;
 	if (st == AS_ERR_NUMERIC || st == AS_ERR_ARG) {
 		snprintf(err, errlen, "compare: %s", why);
 		return -1;
@@ -61,19 +67,25 @@ compare_finish(as_sim *s, char *err, size_t errlen)
 	return 0;
 }
 
+/* Row k of every live mode: 0, -1 with a message, or
+ * AS_CAMPAIGN_INTERRUPTED (row k then incomplete). */
 static int
 compare_step_all(as_compare *c, as_sim **sims, unsigned char *live, int k,
                  char *err, size_t errlen)
 {
 	char why[256];
+	as_status st;
 
 	for (int m = 0; m < c->nmodes; m++) {
 		size_t at = (size_t)k * c->nmodes + m;
 
 		if (!live[m])
 			continue;
-		if (as_sim_run(sims[m], AS_RUN_REVS, 1.0, AS_EV_START, why,
-		               sizeof why) >= AS_ERR_STATE) {
+		st = as_sim_run(sims[m], AS_RUN_REVS, 1.0, AS_EV_START, why,
+		                sizeof why);
+		if (st == AS_INTERRUPTED)
+			return AS_CAMPAIGN_INTERRUPTED;
+		if (st >= AS_ERR_STATE) {
 			snprintf(err, errlen, "compare: mode %s: %s", c->mode[m],
 			         why);
 			return -1;
@@ -81,9 +93,11 @@ compare_step_all(as_compare *c, as_sim **sims, unsigned char *live, int k,
 		as_sim_sample(sims[m], &c->rows[at]);
 		c->valid[at] = 1;
 		if (as_sim_metrics(sims[m])->ended) {
+			int fs = compare_finish(sims[m], err, errlen);
+
+			if (fs != 0)
+				return fs;
 			live[m] = 0;
-			if (compare_finish(sims[m], err, errlen) != 0)
-				return -1;
 		}
 	}
 	return 0;
@@ -100,12 +114,13 @@ compare_any(const unsigned char *live, int n)
 
 int
 as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
-               int max_revs, as_compare *out, char *err, size_t errlen)
+               int max_revs, const volatile sig_atomic_t *interrupt,
+               as_compare *out, char *err, size_t errlen)
 {
 	as_sim *sims[AS_COMPARE_MAX] = { 0 };
 	unsigned char live[AS_COMPARE_MAX] = { 0 };
 	size_t cells;
-	int m, k;
+	int m, k, st = 0;
 
 	memset(out, 0, sizeof *out);
 	if (nmodes < 1 || nmodes > AS_COMPARE_MAX) {
@@ -125,9 +140,10 @@ as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
 		goto fail;
 	}
 	out->nmodes = nmodes;
+	out->max_revs = max_revs;
 	for (m = 0; m < nmodes; m++) {
 		snprintf(out->mode[m], sizeof out->mode[m], "%s", modes[m]);
-		sims[m] = compare_new_sim(sc, modes[m], err, errlen);
+		sims[m] = compare_new_sim(sc, modes[m], interrupt, err, errlen);
 		if (sims[m] == NULL)
 			goto fail;
 		as_sim_sample(sims[m], &out->rows[m]);
@@ -135,14 +151,23 @@ as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
 		live[m] = 1;
 	}
 	for (k = 1; k <= max_revs && compare_any(live, nmodes); k++) {
-		if (compare_step_all(out, sims, live, k, err, errlen) != 0)
+		st = compare_step_all(out, sims, live, k, err, errlen);
+		if (st == AS_CAMPAIGN_INTERRUPTED)
+			break;   /* rows up to k - 1 are complete */
+		if (st != 0)
 			goto fail;
 		out->nrevs = k;
 	}
+	/* an interrupted mode's metrics are those of where it stands */
 	for (m = 0; m < nmodes; m++)
 		out->metrics[m] = *as_sim_metrics(sims[m]);
 	compare_free_sims(sims, nmodes);
-	return 0;
+	if (st == AS_CAMPAIGN_INTERRUPTED) {
+		out->interrupted = 1;
+		snprintf(err, errlen, "interrupted after %d of %d revolutions",
+		         out->nrevs, max_revs);
+	}
+	return st;
 fail:
 	compare_free_sims(sims, nmodes);
 	as_compare_free(out);

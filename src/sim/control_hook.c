@@ -2,7 +2,8 @@
  * control_hook.c - sensor, filter, controller and allocation at each
  * controller sample (see control_hook.h).
  *
- * One sample: read the speed (plus seeded Gaussian noise), filter it
+ * One sample: read the speed (plus seeded Gaussian noise, and the noise,
+ * bias or dropout of an instructor's sensor fault), filter it
  * (control.filter), compare with the reference w_ref = w_fo + A_w,max of
  * Eq. 6.17 (kept after fuel-on, Section 6.6.1), and command the
  * pressure-control valve's set point, which reaches the valve after
@@ -138,11 +139,21 @@ static double
 measure(as_sim *s)
 {
 	const as_params *p = &s->p;
+	const faults_state *fs = &s->faults;
 	ctl_state *c = &s->ctl;
-	double w = s->y[Y_OMEGA];
+	double w = s->y[Y_OMEGA], sd = p->sensor_noise;
 
-	if (p->sensor_noise > 0.0)
-		w += p->sensor_noise * noise_gauss(&c->rng);
+	/* an instructor's sensor fault: a dropped-out sensor gives no new
+	 * reading, so the filter sees the last one again (0 before any) */
+	if (fs->sensor_noise > 0.0)
+		sd = hypot(sd, fs->sensor_noise);
+	if (fs->sensor_dropout) {
+		w = c->w_meas;
+	} else {
+		if (sd > 0.0)
+			w += sd * noise_gauss(&c->rng);
+		w += fs->sensor_bias;
+	}
 	c->w_meas = w;
 	switch (p->speed_filter) {
 	case AS_FILTER_NOTCH: return notch_step(&c->nf, w);

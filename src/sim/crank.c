@@ -16,6 +16,7 @@
 #include "model/exhaust.h"
 
 #define CYCLE (4.0 * M_PI)
+#define RPM (60.0 / (2.0 * M_PI))
 
 static int
 by_angle(const void *a, const void *b)
@@ -97,12 +98,33 @@ crank_next_angle(const as_sim *s)
 	return s->crank_base + s->crank[s->crank_next].angle;
 }
 
+/*
+ * The speed sampled stroboscopically, at every intake-valve closing: one
+ * comes every 4 pi / n of crank angle, at the same phase of the piston-
+ * torque ripple, so the ripple drops out and what is left is the trend.
+ * From the first combustion to the outcome its largest fall from one
+ * sample to the next is decel_rpm (the "never decelerates" of Chapter 7).
+ */
+static void
+strobe_speed(as_sim *s, double omega)
+{
+	double fall;
+
+	if (!isfinite(s->m.t_ignition_s) || s->seq.ended)
+		return;
+	fall = isnan(s->strobe_w) ? 0.0 : (s->strobe_w - omega) * RPM;
+	if (fall > s->m.decel_rpm)
+		s->m.decel_rpm = fall;
+	s->strobe_w = omega;
+}
+
 static void
 close_charge(as_sim *s, int i, double theta)
 {
 	cyl_state *c = &s->cyl[i];
 	double omega = s->y[Y_OMEGA];
 
+	strobe_speed(s, omega);
 	c->closed = 1;
 	c->burning = 0;
 	c->q_in = 0.0;
@@ -130,6 +152,7 @@ ignite(as_sim *s, int i)
 	c->fuel = 0.0;
 	if (!isfinite(s->m.t_ignition_s)) {
 		s->m.t_ignition_s = s->t;
+		s->m.decel_rpm = 0.0;   /* sampled from the next valve closing */
 		sim_log(s, AS_EV_IGNITION, "first combustion, cylinder %d", i + 1);
 	}
 }

@@ -93,6 +93,8 @@ rest_state(as_sim *s)
 	s->m.t_end_s = s->m.t_fuel_on_speed_s = NAN;
 	s->m.purge_volumes = s->m.revs_to_fuel_on = NAN;
 	s->m.max_purge_rpm = s->m.overshoot_rpm = NAN;
+	s->m.decel_rpm = NAN;
+	s->strobe_w = NAN;
 	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
@@ -274,6 +276,7 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->purge_revs = revs;
 	out->gas_lel = s->gas / s->p.lel;
 	out->state = s->seq.state;
+	out->setpoint = ctl_setpoint(s, t);
 }
 
 void

@@ -82,6 +82,8 @@ struct as_sim {
 	double phi_purge;    /* absolute angle of the crank-based purge */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
+	double strobe_w;     /* rad/s at the last intake-valve closing since
+	                        the first combustion (decel_rpm); NAN: none */
 
 	/* crank-angle events, sorted by angle within one 4 pi cycle */
 	int n_crank;

@@ -17,12 +17,17 @@
 
 static const char *const kind_names[AS_FAULT_KIND_COUNT] = {
 	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay",
+	"ignition-delay", "sensor", "allocation",
 };
 
 static const char *const term_names[] = {
 	"all", "static", "coulomb", "viscous", "stribeck",
 };
+
+static const char *const sensor_names[] = { "noise", "dropout", "bias" };
+
+#define RPM (60.0 / (2.0 * M_PI))
+#define SENSOR_MAX_RPM 100.0   /* as control.sensor_noise allows */
 
 static double *
 scale_field(as_params *p, int term)
@@ -60,8 +65,12 @@ update_effects(as_sim *s)
 	for (t = 0; t < 5; t++)
 		*scale_field(&s->p, t) = fs->base_scale[t];
 	s->p.ignition_delay = fs->base_ignition_delay;
+	s->p.allocation_q = fs->base_allocation_q;
 	fs->starter_scale = 1.0;
 	fs->leak = 0.0;
+	fs->sensor_noise = 0.0;
+	fs->sensor_bias = 0.0;
+	fs->sensor_dropout = 0;
 	for (i = 0; i < fs->n; i++) {
 		const as_fault *f = &fs->slot[i].f;
 
@@ -86,6 +95,18 @@ update_effects(as_sim *s)
 			break;
 		case AS_FAULT_IGNITION_DELAY:
 			s->p.ignition_delay = f->value;
+			break;
+		case AS_FAULT_SENSOR:
+			/* independent noise sources add in quadrature */
+			if (f->term == AS_SENSOR_NOISE)
+				fs->sensor_noise = hypot(fs->sensor_noise, f->value);
+			else if (f->term == AS_SENSOR_BIAS)
+				fs->sensor_bias += f->value;
+			else
+				fs->sensor_dropout = 1;
+			break;
+		case AS_FAULT_ALLOCATION:
+			s->p.allocation_q = f->value;
 			break;
 		default:
 			break;
@@ -179,6 +200,23 @@ check_fault(const as_sim *s, const as_fault *f, char *err, size_t errlen)
 	case AS_FAULT_IGNITION_DELAY:
 		return check_range("ignition delay (s)", f->value, 0, 30, err,
 		                   errlen);
+	case AS_FAULT_SENSOR:
+		/* checked in rpm, the unit an operator gives them in */
+		if (f->term == AS_SENSOR_NOISE)
+			return check_range("sensor noise SD (rpm)", f->value * RPM,
+			                   0, SENSOR_MAX_RPM, err, errlen);
+		if (f->term == AS_SENSOR_BIAS)
+			return check_range("sensor bias (rpm)", f->value * RPM,
+			                   -SENSOR_MAX_RPM, SENSOR_MAX_RPM, err,
+			                   errlen);
+		if (f->term == AS_SENSOR_DROPOUT)
+			return 0;
+		snprintf(err, errlen, "sensor: unknown fault");
+		return -1;
+	case AS_FAULT_ALLOCATION:
+		/* the range of control.allocation_q */
+		return check_range("allocation q", f->value, 0.1, 10, err,
+		                   errlen);
 	default:
 		snprintf(err, errlen, "unknown fault kind");
 		return -1;
@@ -227,6 +265,7 @@ faults_init(as_sim *s)
 	for (t = 0; t < 5; t++)
 		fs->base_scale[t] = *scale_field(&s->p, t);
 	fs->base_ignition_delay = s->p.ignition_delay;
+	fs->base_allocation_q = s->p.allocation_q;
 	fs->starter_scale = 1.0;
 }
 
@@ -468,6 +507,18 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 	case AS_FAULT_IGNITION_DELAY:
 		snprintf(buf, len, "ignition-delay %g s", f->value);
 		return;
+	case AS_FAULT_SENSOR:
+		if (f->term == AS_SENSOR_DROPOUT)
+			snprintf(buf, len, "sensor dropout (reading held)");
+		else
+			snprintf(buf, len, "sensor %s %s%.4g rpm",
+			         as_sensor_fault_name(f->term),
+			         f->term == AS_SENSOR_BIAS && f->value >= 0 ? "+" :
+			         "", f->value * RPM);
+		return;
+	case AS_FAULT_ALLOCATION:
+		snprintf(buf, len, "allocation q %g", f->value);
+		return;
 	default:
 		snprintf(buf, len, "?");
 		return;
@@ -499,4 +550,12 @@ as_friction_term_name(int term)
 	if (term < AS_FT_ALL || term > AS_FT_STRIBECK)
 		return "?";
 	return term_names[term];
+}
+
+const char *
+as_sensor_fault_name(int what)
+{
+	if (what < AS_SENSOR_NOISE || what > AS_SENSOR_BIAS)
+		return "?";
+	return sensor_names[what];
 }

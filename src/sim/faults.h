@@ -27,12 +27,16 @@ typedef struct faults_state {
 	unsigned base_misfire;
 	double base_scale[5];    /* f_scale, static, coulomb, viscous, stribeck */
 	double base_ignition_delay;
+	double base_allocation_q;
 
 	/* effects read on every right-hand side */
 	double starter_scale;    /* multiplies the starter torque */
 	double leak;             /* kg/s out of the bottle at full pressure */
 	int valve_stuck;         /* the release valve ignores commands */
 	double valve_want;       /* the last opening the sequence commanded */
+	double sensor_noise;     /* rad/s SD on top of control.sensor_noise */
+	double sensor_bias;      /* rad/s added to every reading */
+	int sensor_dropout;      /* readings hold the last one */
 } faults_state;
 
 struct as_sim;

@@ -37,6 +37,7 @@ static const metric_def metric_defs[] = {
 	M(max_rpm, "rpm"),
 	M(effort_bar_s, "bar*s"),
 	M(setpoint_travel_bar, "bar"),
+	M(decel_rpm, "rpm"),
 };
 
 #define N_METRICS ((int)(sizeof metric_defs / sizeof metric_defs[0]))

@@ -22,16 +22,24 @@ typedef struct size_job {
 	as_size_result *res;
 } size_job;
 
-/* Starts that volume v gives (at most N), or -1 on an error. */
+/* Starts that volume v gives (at most N), or -1 on an error or when
+ * interrupted (res->interrupted then set). */
 static int
 size_starts(size_job *j, double v, char *err, size_t errlen)
 {
 	as_campaign c;
-	int n;
+	int n, st;
 
 	if (campaign_set_number(j->sc, "tank.volume", v, err, errlen) != 0)
 		return -1;
-	if (as_campaign_run(j->sc, &j->co, &c, err, errlen) != 0)
+	st = as_campaign_run(j->sc, &j->co, &c, err, errlen);
+	if (st == AS_CAMPAIGN_INTERRUPTED) {
+		j->res->sims += c.sims;
+		j->res->interrupted = 1;
+		as_campaign_free(&c);
+		return -1;
+	}
+	if (st != 0)
 		return -1;
 	j->res->campaigns++;
 	j->res->sims += c.sims;
@@ -155,6 +163,13 @@ as_size_run(const as_scenario *sc, const as_size_opts *o,
 	return 0;
 fail:
 	as_scenario_free(j.sc);
+	if (out->interrupted) {
+		/* what completed: the campaigns and their simulations */
+		snprintf(err, errlen, "interrupted after %d campaigns (%ld "
+		         "simulations)", out->campaigns, out->sims);
+		out->found = 0;
+		return AS_CAMPAIGN_INTERRUPTED;
+	}
 	memset(out, 0, sizeof *out);
 	return -1;
 }

@@ -3,7 +3,9 @@
  * take the next row number from a shared counter; every row's inputs
  * depend only on (seed, row number) and its result goes to its own slot,
  * so the results are the same whatever the thread count or the order the
- * rows finish in.  Progress is reported from the calling thread.
+ * rows finish in.  Progress is reported from the calling thread.  Once the
+ * interrupt flag is set no worker takes a new row, and the rows running
+ * stop (their simulations carry the flag).
  */
 #include "sim/sweep_impl.h"
 
@@ -21,9 +23,17 @@ typedef struct sweep_pool {
 	pthread_cond_t changed;
 	long next;          /* next row to take */
 	long done;          /* rows finished */
+	int workers;        /* still taking rows */
 } sweep_pool;
 
-/* Build row i's scenario and run its start or campaign. */
+static int
+sweep_interrupted(const as_sweep *sw)
+{
+	return sw->interrupt != NULL && *sw->interrupt;
+}
+
+/* Build row i's scenario and run its start or campaign; an interrupted
+ * row is left not done. */
 static void
 sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 {
@@ -52,13 +62,18 @@ sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 		as_campaign_opts o = sw->co;
 
 		o.seed = seed;
+		o.interrupt = sw->interrupt;
 		rc = as_campaign_run(sc, &o, &row->c, row->err, sizeof row->err);
 	} else if (rc == 0) {
-		rc = as_start_once(sc, &res, row->err, sizeof row->err);
+		rc = campaign_start(sc, sw->interrupt, &res, row->err,
+		                    sizeof row->err);
 		row->m = res.m;
 	}
-	row->failed = rc != 0;
 	as_scenario_free(sc);
+	if (rc == AS_CAMPAIGN_INTERRUPTED)
+		return;
+	row->failed = rc != 0;
+	row->done = 1;
 }
 
 static void *
@@ -71,7 +86,12 @@ sweep_worker(void *arg)
 		long i;
 
 		pthread_mutex_lock(&pool->lock);
-		i = pool->next < sw->nrows ? pool->next++ : -1;
+		i = pool->next < sw->nrows && !sweep_interrupted(sw) ?
+		    pool->next++ : -1;
+		if (i < 0) {
+			pool->workers--;
+			pthread_cond_signal(&pool->changed);
+		}
 		pthread_mutex_unlock(&pool->lock);
 		if (i < 0)
 			return NULL;
@@ -97,14 +117,15 @@ sweep_thread_count(const as_sweep *sw)
 	return (int)(n < sw->nrows ? n : sw->nrows);
 }
 
-/* Wait for the workers, reporting progress here, in the caller's thread. */
+/* Wait for the workers, reporting progress here, in the caller's thread,
+ * until every row is done or (interrupted) every worker has stopped. */
 static void
 sweep_wait(sweep_pool *pool, as_progress_fn progress, void *ud)
 {
 	long shown = -1, total = pool->sw->nrows;
 
 	pthread_mutex_lock(&pool->lock);
-	while (shown < total) {
+	for (;;) {
 		long done = pool->done;
 
 		if (done != shown && progress != NULL) {
@@ -113,10 +134,28 @@ sweep_wait(sweep_pool *pool, as_progress_fn progress, void *ud)
 			pthread_mutex_lock(&pool->lock);
 		}
 		shown = done;
-		if (shown < total && pool->done == shown)
-			pthread_cond_wait(&pool->changed, &pool->lock);
+		if (pool->done != shown)
+			continue;
+		if (shown >= total || pool->workers == 0)
+			break;
+		pthread_cond_wait(&pool->changed, &pool->lock);
 	}
 	pthread_mutex_unlock(&pool->lock);
+}
+
+/* Interrupted: keep rows 0 .. P-1, the longest run of done rows from the
+ * first, so the results read as a shorter sweep (the rows are numbered
+ * and drawn the same); the few finished past a gap are dropped. */
+static void
+sweep_cut(as_sweep *sw)
+{
+	long p = 0;
+
+	while (p < sw->nrows && sw->rows[p].done)
+		p++;
+	for (long i = p; i < sw->nrows; i++)
+		as_campaign_free(&sw->rows[i].c);
+	sw->nrows = p;
 }
 
 void
@@ -154,25 +193,37 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 	pthread_mutex_init(&pool.lock, NULL);
 	pthread_cond_init(&pool.changed, NULL);
 	sw->threads_used = sweep_thread_count(sw);
+	pool.workers = sw->threads_used;
 	for (t = 0; t < sw->threads_used; t++) {
 		if (pthread_create(&tid[t], NULL, sweep_worker, &pool) != 0)
 			break;
 		started++;
 	}
-	if (started == 0)
+	pthread_mutex_lock(&pool.lock);
+	pool.workers -= sw->threads_used - started;
+	pthread_mutex_unlock(&pool.lock);
+	if (started == 0) {
+		pool.workers = 1;
 		sweep_worker(&pool);   /* no thread to be had: run them here */
+	}
 	sweep_wait(&pool, progress, ud);
 	for (t = 0; t < started; t++)
 		pthread_join(tid[t], NULL);
 	sw->threads_used = started > 0 ? started : 1;
 	pthread_cond_destroy(&pool.changed);
 	pthread_mutex_destroy(&pool.lock);
-	for (i = 0; i < n; i++) {
+	sweep_cut(sw);
+	for (i = 0; i < sw->nrows; i++) {
 		if (sw->rows[i].failed) {
 			snprintf(err, errlen, "sweep: run %ld: %s", i + 1,
 			         sw->rows[i].err);
 			return -1;
 		}
+	}
+	if (sw->nrows < n) {
+		snprintf(err, errlen, "interrupted after %ld of %ld runs",
+		         sw->nrows, n);
+		return AS_CAMPAIGN_INTERRUPTED;
 	}
 	return 0;
 }
@@ -181,4 +232,10 @@ int
 as_sweep_threads_used(const as_sweep *sw)
 {
 	return sw->threads_used;
+}
+
+long
+as_sweep_rows(const as_sweep *sw)
+{
+	return sw->nrows;
 }

@@ -33,6 +33,7 @@ typedef struct sweep_param {
 } sweep_param;
 
 typedef struct sweep_row {
+	int done;                   /* finished (ran, or failed to) */
 	int failed;                 /* could not run: err says why */
 	char err[256];
 	double value[SWEEP_MAX_PARAMS]; /* SI value used, numeric params */
@@ -50,6 +51,7 @@ struct as_sweep {
 	as_campaign_opts co;
 	uint64_t seed;
 	int threads, threads_used;
+	const volatile sig_atomic_t *interrupt; /* front end's; or NULL */
 	long nrows;                 /* rows of the last run */
 	sweep_row *rows;
 };

@@ -411,6 +411,12 @@ as_sweep_set_threads(as_sweep *sw, int threads)
 	sw->threads = threads;
 }
 
+void
+as_sweep_set_interrupt(as_sweep *sw, const volatile sig_atomic_t *flag)
+{
+	sw->interrupt = flag;
+}
+
 long
 as_sweep_count(const as_sweep *sw)
 {

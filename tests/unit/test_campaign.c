@@ -239,7 +239,7 @@ test_compare(void **state)
 	char err[256];
 
 	(void)state;
-	if (as_compare_run(sc, 2, modes, 200, &c, err, sizeof err) != 0)
+	if (as_compare_run(sc, 2, modes, 200, NULL, &c, err, sizeof err) != 0)
 		fail_msg("compare: %s", err);
 	assert_int_equal(c.nmodes, 2);
 	assert_true(c.nrevs > 5 && c.nrevs < 200);

@@ -145,6 +145,14 @@ test_faults(void **state)
 	expect_exactly("inject friction st", "static stribeck");
 	expect_exactly("inject valve ", "stuck");
 	expect_exactly("inject valve stuck ", "open closed");
+	expect_exactly("inject se", "sensor");
+	expect_exactly("inject sensor ", "noise dropout bias");
+	expect_exactly("inject sensor d", "dropout");
+	expect_exactly("inject sensor dropout ", "at after on for");
+	expect_exactly("inject sensor noise ", "");
+	expect_exactly("inject sensor bias 5 rpm ", "at after on for");
+	expect_exactly("inject al", "allocation");
+	expect_exactly("inject allocation 0.7 ", "at after on for");
 	expect_exactly("inject leak 0.1 kg/s ", "at after on for");
 	expect_exactly("inject leak 0.1 kg/s on purge", "purge-complete");
 	/* fault ids of the current engine */

@@ -1,0 +1,62 @@
+#!/bin/sh
+# Ctrl-C (SIGINT) during a long sweep and a long campaign: each stops,
+# prints what completed, and the session answers the next commands.
+# airstart reads commands from a FIFO, as in interrupt.sh.
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-intr.XXXXXX") || exit 1
+trap 'exec 9>&-; kill "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
+mkfifo "$tmp/in" || exit 1
+
+"$airstart" -q <"$tmp/in" >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+exec 9>"$tmp/in"
+
+# wait_line REGEX: poll the output (never a fixed sleep as the test)
+wait_line() {
+	n=0
+	until grep -q "$1" "$tmp/out" 2>/dev/null; do
+		n=$((n + 1))
+		[ $n -gt 600 ] && { echo "timed out waiting for: $1"; cat "$tmp/out" "$tmp/err"; exit 1; }
+		sleep 0.05
+	done
+}
+
+# a sweep of 20000 starts: a minute or more of work on two cores
+printf 'echo sweeping\nsweep tank.pressure=15..30/100 engine.crank_angle=0..710/200 --threads 2\n' >&9
+wait_line '^sweeping$'
+sleep 0.5
+kill -INT "$pid"
+printf 'status\necho swept\n' >&9
+wait_line '^swept$'
+
+# a campaign from a 100 m3 bottle: hundreds of starts
+printf 'set tank.volume 100 m3\necho starting\ncampaign --max 10000\n' >&9
+wait_line '^starting$'
+sleep 0.5
+kill -INT "$pid"
+printf 'echo done\n' >&9
+exec 9>&-
+n=0
+while kill -0 "$pid" 2>/dev/null; do
+	n=$((n + 1))
+	[ $n -gt 600 ] && { echo "airstart did not finish"; cat "$tmp/out"; exit 1; }
+	sleep 0.05
+done
+wait "$pid"
+rc=$?
+
+runs=$(sed -n 's/^sweep: interrupted after \([0-9]*\) of 20000 runs$/\1/p' "$tmp/out")
+[ -n "$runs" ] || { echo "no sweep interruption message"; cat "$tmp/out" "$tmp/err"; exit 1; }
+[ "$runs" -lt 20000 ] || { echo "sweep was not cut short"; exit 1; }
+# the summary is of the runs that completed
+grep -q "^sweep: $runs runs, $runs starts, seed 1$" "$tmp/out" ||
+	{ echo "no summary of the $runs runs"; cat "$tmp/out"; exit 1; }
+grep -q '^swept$' "$tmp/out" || { echo "no answer after the sweep"; exit 1; }
+
+starts=$(sed -n 's/^campaign: interrupted after \([0-9]*\) of at most 10000 starts$/\1/p' "$tmp/out")
+[ -n "$starts" ] || { echo "no campaign interruption message"; cat "$tmp/out" "$tmp/err"; exit 1; }
+grep -q "^starts_ok $starts of $starts (interrupted); air used" "$tmp/out" ||
+	{ echo "no table of the $starts starts"; cat "$tmp/out"; exit 1; }
+grep -q '^done$' "$tmp/out" || { echo "later commands did not run"; exit 1; }
+[ "$rc" -eq 0 ] || { echo "exit status $rc"; cat "$tmp/err"; exit 1; }
+[ -s "$tmp/err" ] && { echo "unexpected stderr:"; cat "$tmp/err"; exit 1; }
+exit 0
