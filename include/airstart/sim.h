@@ -55,6 +55,8 @@ typedef enum as_event_kind {
 	AS_EV_STOP,           /* operator stop/abort */
 	AS_EV_FAULT,          /* an instructor's fault took effect */
 	AS_EV_FAULT_CLEARED,  /* a fault was removed (cleared or expired) */
+	AS_EV_ALARM,          /* an alarm was raised (as_sim_alarms) */
+	AS_EV_ALARM_CLEARED,  /* an alarm cleared */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -131,6 +133,33 @@ int as_event_parse(const char *name);
 /* Misfire: bit i set makes cylinder i+1 burn nothing (its gas goes to the
  * exhaust manifold unburned).  Takes effect at the next combustion. */
 int as_sim_set_misfire(as_sim *s, unsigned mask);
+
+/*
+ * Alarms: the engine's own, raised and cleared as AS_EV_ALARM and
+ * AS_EV_ALARM_CLEARED events and held in the simulation (so as_sim_dup
+ * copies them).  They only report: no alarm stops or blocks a start.
+ *  - gas warning / gas alarm: the unburned gas in the exhaust manifold at
+ *    or above exhaust.gas_warning / exhaust.gas_alarm (fractions of the
+ *    LEL), checked where the gas changes (each exhaust stroke); each clears
+ *    below 80 % of its level, so a value near a level does not chatter;
+ *  - low air: the bottle below the least starter supply that breaks the
+ *    shaft away from rest (catalogue torque at standstill against the
+ *    break-away friction and the brake): with less, no start can even turn
+ *    the engine.  Checked when the simulation is made and after every
+ *    step; clears 5 % above that pressure.
+ */
+enum as_alarm {
+	AS_ALARM_GAS_WARNING = 1u << 0,
+	AS_ALARM_GAS = 1u << 1,
+	AS_ALARM_LOW_AIR = 1u << 2
+};
+
+/* The active alarms: a mask of enum as_alarm. */
+unsigned as_sim_alarms(const as_sim *s);
+/* Pa gauge: the bottle pressure below which the low-air alarm stands;
+ * INFINITY when the starter cannot break the shaft away at any pressure
+ * (then there is no low-air alarm: more air would not help). */
+double as_sim_low_air_pressure(const as_sim *s);
 
 /* Interrupt: while *flag is nonzero, as_sim_run returns AS_INTERRUPTED
  * between two steps.  The flag belongs to the front end (a SIGINT handler

@@ -142,6 +142,8 @@ typedef struct as_params {
 	/* [exhaust] manifold between cylinders and turbocharger */
 	double exhaust_volume;    /* m^3, V_ex */
 	double exhaust_gas;       /* initial unburned gas, fraction of LEL */
+	double gas_warning;       /* gas warning level, fraction of LEL */
+	double gas_alarm;         /* gas alarm level, fraction of LEL */
 
 	/* [air] properties (Table B.7) */
 	double p_atm_abs;         /* Pa absolute */

@@ -173,6 +173,7 @@ exhaust(as_sim *s, int i)
 	s->gas = exhaust_mix(s->gas, y, vd, s->p.exhaust_volume);
 	if (s->gas / s->p.lel * 100.0 > s->m.gas_peak_lel)
 		s->m.gas_peak_lel = s->gas / s->p.lel * 100.0;
+	alarms_check_gas(s);
 	c->closed = 0;
 	c->burning = 0;
 	c->fuel = 0.0;

@@ -126,6 +126,8 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	rest_state(s);
 	faults_init(s);
 	s->p_break = breakaway_pressure(s);
+	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
+	alarms_check_air(s);
 	return s;
 }
 

@@ -84,6 +84,7 @@ struct as_sim {
 	double p_break;      /* Pa gauge: least supply that breaks away */
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
+	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
 
 	/* crank-angle events, sorted by angle within one 4 pi cycle */
 	int n_crank;
@@ -114,6 +115,10 @@ void sim_apply(as_sim *s, unsigned actions);
 void sim_refresh(as_sim *s);
 void sim_sample_at(const as_sim *s, double t, const double *y,
                    as_sample *out);
+
+/* alarms.c */
+void alarms_check_gas(as_sim *s);
+void alarms_check_air(as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

@@ -14,6 +14,7 @@ static const char *const event_names[AS_EV_COUNT] = {
 	"start", "valve-open", "valve-closed", "breakaway", "at-rest",
 	"fuel-on-speed", "purge-complete", "fuel-on", "ignition", "disengage",
 	"success", "failure", "stop", "fault", "fault-cleared",
+	"alarm", "alarm-cleared",
 };
 
 const char *

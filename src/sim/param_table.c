@@ -228,6 +228,10 @@ static const as_param_info table[] = {
 	    exhaust_volume, "exhaust manifold volume V_ex (Eq. 6.2)"),
 	NUM("exhaust.gas", AS_QTY_FRACTION, "%", 0, 10, 0, exhaust_gas,
 	    "initial unburned gas in the manifold, fraction of the LEL"),
+	NUM("exhaust.gas_warning", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(25),
+	    gas_warning, "gas warning level of the manifold's detector, of LEL"),
+	NUM("exhaust.gas_alarm", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(50),
+	    gas_alarm, "gas alarm level of the manifold's detector, of LEL"),
 
 	/* [air] Table B.7 */
 	NUM("air.p_atm", AS_QTY_PRESSURE_ABS, "bar", 50000, 200000, 101325,

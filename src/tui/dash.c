@@ -1,7 +1,7 @@
 /*
  * dash.c - the dashboard's loop: real-time pacing at the chosen
- * multiplier, one snapshot of every simulation per frame, the alarm notes
- * derived from the snapshots, and the actions the keys call (start, stop,
+ * multiplier, one snapshot of every simulation per frame (the engine's
+ * alarms with it: the panel keeps none of its own), and the actions the keys call (start, stop,
  * step, reset).  Drawing is in dash_view.c and reads only the snapshots.
  */
 #include "tui/dash_impl.h"
@@ -91,6 +91,26 @@ dash_scenario(dash *d, int c)
 	return d->ncols == 1 ? d->ctx->sc : d->col[c].sc;
 }
 
+/* A compare column's scenario is the session's with the column's mode:
+ * re-derived whenever the session's may have changed (a `:set' in the
+ * compare view reaches every column, not only the REPL's scenario).  Kept
+ * as it was when the mode no longer applies. */
+static void
+dash_column_scenario(dash *d, int c)
+{
+	dash_col *col = &d->col[c];
+	as_scenario *sc = as_scenario_dup(d->ctx->sc);
+	char err[256];
+
+	if (sc == NULL || as_scenario_set(sc, "control.mode", col->mode, err,
+	                                  sizeof err) != 0) {
+		as_scenario_free(sc);
+		return;
+	}
+	as_scenario_free(col->sc);
+	col->sc = sc;
+}
+
 /* Marks follow the scenario, which `:' commands may change; the estimates
  * cost some tens of milliseconds per column, so only when asked. */
 void
@@ -103,13 +123,15 @@ dash_refresh_marks(dash *d, int estimate)
 		dash_col *col = &d->col[c];
 		tui_marks old = col->mk;
 
+		if (d->ncols > 1)
+			dash_column_scenario(d, c);
 		tui_marks_from(dash_scenario(d, c), &col->mk);
 		if (estimate) {
 			tui_estimate(dash_scenario(d, c), &col->mk);
 		} else {
 			col->mk.min_start_bar = old.min_start_bar;
-			col->mk.breakaway_bar = old.breakaway_bar;
 			col->mk.starts_left = old.starts_left;
+			col->mk.left_bar = old.left_bar;
 		}
 		as_sim_free(col->preview);
 		col->preview = as_sim_new(dash_scenario(d, c), err, sizeof err);
@@ -125,35 +147,11 @@ snap_of(const as_sim *s, int started, tui_snap *sn)
 	as_sim_sample(s, &sn->s);
 	sn->m = *as_sim_metrics(s);
 	sn->started = started;
+	sn->alarms = as_sim_alarms(s);
 	sn->ev_total = n;
 	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
 	for (i = first; i < n; i++)
 		sn->ev[sn->nev++] = *as_sim_event_at(s, i);
-}
-
-/* Alarms are the panel's, not the engine's: they are derived from what
- * the gauges show, and noted when they rise and clear. */
-static void
-dash_alarms(dash_col *col)
-{
-	const tui_snap *sn = &col->snap;
-	double lel = sn->s.gas_lel * 100.0;
-	int band = lel >= TUI_GAS_ALARM ? 2 : lel >= TUI_GAS_WARN ? 1 : 0;
-	int low = sn->started && isfinite(col->mk.min_start_bar) &&
-	          sn->s.p_tank * TUI_BAR < col->mk.min_start_bar;
-	static const char *const lvl[3] = { "normal", "warning", "ALARM" };
-
-	if (band != col->gas_band)
-		dash_note_add(col, sn->s.t, "gas %s: %.0f %%LEL in the manifold",
-		              band > col->gas_band ? lvl[band] : band ? lvl[band] :
-		              "cleared", lel);
-	if (low != col->low_air)
-		dash_note_add(col, sn->s.t, low ? "low air: bottle %.2f bar, "
-		              "below %.1f bar" : "low air cleared (%.2f bar, "
-		              "%.1f bar)", sn->s.p_tank * TUI_BAR,
-		              col->mk.min_start_bar);
-	col->gas_band = band;
-	col->low_air = low;
 }
 
 void
@@ -175,14 +173,17 @@ dash_snapshot(dash *d)
 			/* a new start (or a reset): its own history */
 			col->seen = src;
 			col->nnote = 0;
-			col->gas_band = 0;
-			col->low_air = 0;
 			trend_clear(&col->trend);
 		}
 		snap_of(src, s != NULL, &col->snap);
+		if (col->preview != NULL) {
+			/* what a fresh start from the scenario begins with */
+			col->snap.next_alarms = as_sim_alarms(col->preview);
+			col->snap.low_air_bar = as_sim_low_air_pressure(col->preview) *
+			                        TUI_BAR;
+		}
 		if (s != NULL)
 			trend_push(&col->trend, &col->snap.s);
-		dash_alarms(col);
 		tui_state_of(&col->snap, &col->mk, dash_faults_active(s),
 		             &col->state);
 	}
@@ -354,6 +355,7 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 		if (as_scenario_set(d->col[c].sc, "control.mode", modes[c], err,
 		                    errlen) != 0)
 			return -1;
+		snprintf(d->col[c].mode, sizeof d->col[c].mode, "%s", modes[c]);
 	}
 	dash_refresh_marks(d, 0);
 	return 0;

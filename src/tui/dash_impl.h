@@ -15,7 +15,8 @@
 #define DASH_OUT_LINES 64
 #define DASH_HIST 32
 
-typedef struct dash_note {       /* an alarm or instructor action */
+typedef struct dash_note {       /* an instructor action the engine
+	                                    does not log */
 	double t;
 	char text[100];
 } dash_note;
@@ -23,6 +24,7 @@ typedef struct dash_note {       /* an alarm or instructor action */
 /* One simulation on screen. */
 typedef struct dash_col {
 	as_scenario *sc;             /* compare: owned copy with the mode */
+	char mode[32];               /* compare: the column's control.mode */
 	as_sim *own;                 /* compare: owned start; NULL before */
 	as_sim *preview;             /* the state before any start */
 	const as_sim *seen;          /* the sim the notes and trend are of */
@@ -30,7 +32,6 @@ typedef struct dash_col {
 	tui_snap snap;
 	tui_state state;
 	trend_buf trend;
-	int gas_band, low_air;       /* alarm states the notes track */
 	int nnote;
 	dash_note note[DASH_LOG];
 } dash_col;

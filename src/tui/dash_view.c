@@ -45,8 +45,9 @@ view_gauges(dash *d, int c, tui_rect r, int header, int gh)
 	if (header) {
 		char buf[96];
 
-		snprintf(buf, sizeof buf, "%s  %s", col->mk.mode,
-		         col->state.label);
+		snprintf(buf, sizeof buf, "%s  %s%s%s%s", col->mk.mode,
+		         col->state.label, col->state.alarms[0] ? "  [" : "",
+		         col->state.alarms, col->state.alarms[0] ? "]" : "");
 		draw_text(y++, r.x, r.w, term_attr(&d->caps, col->state.alarm ?
 		          TR_ALARM : TR_TITLE), buf);
 	}
@@ -114,7 +115,8 @@ view_events(dash *d, tui_rect r)
 			const as_event *ev = &col->snap.ev[i];
 
 			v[n].t = ev->t;
-			v[n].alarm = ev->kind == AS_EV_FAILURE;
+			v[n].alarm = ev->kind == AS_EV_FAILURE ||
+			             ev->kind == AS_EV_ALARM;
 			snprintf(v[n].text, sizeof v[n].text, "%8.3f s  %s%-13s %s",
 			         ev->t, who, as_event_name(ev->kind), ev->text);
 		}
@@ -141,9 +143,11 @@ view_title(dash *d, tui_rect r)
 	int c, a = term_attr(&d->caps, TR_TITLE);
 
 	if (d->ncols == 1) {
-		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s",
+		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s",
 		         as_scenario_name(d->ctx->sc), d->col[0].mk.mode,
-		         st->label, st->why[0] ? ": " : "", st->why);
+		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
+		         st->alarms[0] ? "]" : "", st->why[0] ? ": " : "",
+		         st->why);
 		if (st->alarm)
 			a = term_attr(&d->caps, TR_ALARM);
 	} else {

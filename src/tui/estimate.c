@@ -4,11 +4,14 @@
  * of thumb:
  *  - least starting pressure: bisection (0.05 bar) on tank.pressure for a
  *    start that ends in success, everything else as in the scenario;
- *  - break-away pressure: the same bisection for a start that reaches the
- *    break-away event;
  *  - starts in the bottle: consecutive starts without recharging, each one
  *    beginning at the bottle pressure the previous one ended with (at the
- *    scenario's bottle temperature), counted until one fails (at most 50).
+ *    scenario's bottle temperature), counted until one fails (at most 50),
+ *    and the pressure the last good one leaves: two modes may get as many
+ *    starts from a bottle (both 2 from the nominal 0.5 m3 at 24.9 bar)
+ *    while one leaves far more air in it (pid about 14 bar, onoff 8).
+ * The least pressure that breaks the shaft away is the engine's own
+ * low-air level (as_sim_low_air_pressure), no longer estimated here.
  */
 #include "tui/estimate.h"
 
@@ -45,6 +48,8 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 	mk->running_rpm = param(sc, "sequence.success_fraction") * mk->gov_rpm;
 	mk->bottle_bar = param(sc, "tank.pressure");
 	mk->rack_max = param(sc, "fuel.rack_max");
+	mk->gas_warn_pct = param(sc, "exhaust.gas_warning");   /* "25 %" */
+	mk->gas_alarm_pct = param(sc, "exhaust.gas_alarm");
 	/* a four-stroke engine pumps each cylinder's swept volume once per
 	 * two revolutions */
 	mk->purge_revs = swept > 0 ? param(sc, "fuel.purge_factor") *
@@ -54,20 +59,20 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 	mk->setpoint_bar = strcmp(mk->mode, "onoff") == 0 ? NAN :
 	                   param(sc, "control.setpoint");
 	mk->min_start_bar = NAN;
-	mk->breakaway_bar = NAN;
+	mk->left_bar = NAN;
 	mk->starts_left = -1;
 }
 
-/* One start from bar; 1 success (or break-away when want_breakaway),
- * 0 not, -1 error.  *end_bar gets the bottle pressure at the end. */
+/* One start from bar on a private copy of base (its own mode and every
+ * other parameter); 1 success, 0 not, -1 error.  *end_bar gets the bottle
+ * pressure at the end. */
 static int
-try_start(const as_scenario *base, double bar, int want_breakaway,
-          double *end_bar)
+try_start(const as_scenario *base, double bar, double *end_bar)
 {
 	char v[64], err[256];
 	as_scenario *sc = as_scenario_dup(base);
 	as_sim *s;
-	int r = -1, i;
+	int r = -1;
 
 	if (sc == NULL)
 		return -1;
@@ -75,18 +80,11 @@ try_start(const as_scenario *base, double bar, int want_breakaway,
 	s = as_scenario_set(sc, "tank.pressure", v, err, sizeof err) == 0 ?
 	    as_sim_new(sc, err, sizeof err) : NULL;
 	if (s != NULL && as_sim_start(s, err, sizeof err) == 0 &&
-	    as_sim_run(s, want_breakaway ? AS_RUN_EVENT : AS_RUN_OUTCOME, 0,
-	               AS_EV_BREAKAWAY, err, sizeof err) < AS_ERR_STATE) {
+	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) <
+	    AS_ERR_STATE) {
 		const as_metrics *m = as_sim_metrics(s);
 
-		r = 0;
-		if (want_breakaway) {
-			for (i = 0; i < as_sim_event_count(s); i++)
-				if (as_sim_event_at(s, i)->kind == AS_EV_BREAKAWAY)
-					r = 1;
-		} else {
-			r = m->ended && m->success;
-		}
+		r = m->ended && m->success;
 		if (end_bar != NULL)
 			*end_bar = m->bottle_end_bar;
 	}
@@ -95,21 +93,21 @@ try_start(const as_scenario *base, double bar, int want_breakaway,
 	return r;
 }
 
-/* Least pressure in [0, hi] for which try_start holds, hi the bottle's
- * pressure or else alt; NAN if neither holds. */
+/* Least pressure in [0, hi] from which a start succeeds, hi the bottle's
+ * pressure or else alt; NAN if neither succeeds. */
 static double
-bisect(const as_scenario *sc, double hi, double alt, int want_breakaway)
+bisect(const as_scenario *sc, double hi, double alt)
 {
 	double lo = 0.0;
 
-	if (try_start(sc, hi, want_breakaway, NULL) != 1) {
+	if (try_start(sc, hi, NULL) != 1) {
 		hi = alt;
-		if (try_start(sc, hi, want_breakaway, NULL) != 1)
+		if (try_start(sc, hi, NULL) != 1)
 			return NAN;
 	}
 	while (hi - lo > EST_TOL_BAR) {
 		double mid = 0.5 * (lo + hi);
-		int r = try_start(sc, mid, want_breakaway, NULL);
+		int r = try_start(sc, mid, NULL);
 
 		if (r < 0)
 			return NAN;
@@ -127,17 +125,17 @@ tui_estimate(const as_scenario *sc, tui_marks *mk)
 	double p = mk->bottle_bar, top = p > 40 ? p : 40;
 	int n = 0;
 
-	mk->min_start_bar = bisect(sc, p, top, 0);
-	mk->breakaway_bar = bisect(sc, p, top, 1);
+	mk->min_start_bar = bisect(sc, p, top);
 	if (!isfinite(mk->min_start_bar))
 		return;
 	while (n < EST_MAX_STARTS && p >= mk->min_start_bar - EST_TOL_BAR) {
 		double end = p;
 
-		if (try_start(sc, p, 0, &end) != 1 || !(end < p))
+		if (try_start(sc, p, &end) != 1 || !(end < p))
 			break;
 		n++;
 		p = end;
 	}
 	mk->starts_left = n;
+	mk->left_bar = p;
 }

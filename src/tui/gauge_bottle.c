@@ -1,14 +1,16 @@
 /*
  * gauge_bottle.c - starting-air bottle pressure in bar (gauge), with a
  * mark (M) at the least bottle pressure that still starts the engine in
- * the current mode, and how many starts the bottle holds from the
- * pressure of this start (both estimated in estimate.c; "?" until then).
+ * the current mode, how many starts the bottle holds from the pressure of
+ * this start and what they leave in it (estimated in estimate.c; "?"
+ * until then; the shorter note when the long one does not fit).
  * Below the least pressure the gauge is in alarm: low air.
  */
 #include "tui/tui.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 static void
 bottle_layout(const tui_snap *sn, const tui_marks *mk, int width,
@@ -32,10 +34,18 @@ bottle_layout(const tui_snap *sn, const tui_marks *mk, int width,
 	else if (mk->starts_left < 0)
 		snprintf(g->note, sizeof g->note, "min %.1f bar",
 		         mk->min_start_bar);
-	else
-		snprintf(g->note, sizeof g->note, "min %.1f bar  %d start%s",
-		         mk->min_start_bar, mk->starts_left,
-		         mk->starts_left == 1 ? "" : "s");
+	else {
+		int n = snprintf(g->note, sizeof g->note, "min %.1f bar  %d "
+		                 "start%s  %.1f bar left", mk->min_start_bar,
+		                 mk->starts_left, mk->starts_left == 1 ? "" : "s",
+		                 mk->left_bar);
+
+		/* as gauge_draw fits name, note and value on one line */
+		if ((int)strlen(g->name) + n + 3 + (int)strlen(g->value) > width)
+			snprintf(g->note, sizeof g->note, "min %.1f  %d st  %.1f "
+			         "left", mk->min_start_bar, mk->starts_left,
+			         mk->left_bar);
+	}
 }
 
 const gauge_class gauge_bottle = { "bottle", bottle_layout };

@@ -1,7 +1,7 @@
 /*
  * gauge_gas.c - unburned gas in the exhaust manifold in percent of the
- * lower explosive limit, with the warning and alarm levels of a fixed gas
- * detector (TUI_GAS_WARN, TUI_GAS_ALARM) as bands.
+ * lower explosive limit, with the warning and alarm levels of the
+ * engine's gas detector (exhaust.gas_warning, exhaust.gas_alarm) as bands.
  */
 #include "tui/tui.h"
 
@@ -13,14 +13,13 @@ gas_layout(const tui_snap *sn, const tui_marks *mk, int width,
 {
 	double lel = sn->s.gas_lel * 100.0;
 
-	(void)mk;
 	gauge_begin(g, "GAS", 0, 100, lel, width);
-	gauge_bands(g, TUI_GAS_WARN, TUI_GAS_ALARM, lel);
-	gauge_mark(g, TUI_GAS_WARN, 'W');
-	gauge_mark(g, TUI_GAS_ALARM, 'A');
+	gauge_bands(g, mk->gas_warn_pct, mk->gas_alarm_pct, lel);
+	gauge_mark(g, mk->gas_warn_pct, 'W');
+	gauge_mark(g, mk->gas_alarm_pct, 'A');
 	snprintf(g->value, sizeof g->value, "%.1f %%LEL", lel);
 	snprintf(g->note, sizeof g->note, "warn %.0f alarm %.0f",
-	         TUI_GAS_WARN, TUI_GAS_ALARM);
+	         mk->gas_warn_pct, mk->gas_alarm_pct);
 }
 
 const gauge_class gauge_gas = { "gas", gas_layout };

@@ -15,11 +15,6 @@
 #define TUI_BAR 1e-5
 #define TUI_EVENTS 64           /* newest events kept in a snapshot */
 
-/* Gas alarm levels in %LEL: typical fixed gas-detector set points
- * (warning at 25 %, alarm at 50 % of the lower explosive limit). */
-#define TUI_GAS_WARN 25.0
-#define TUI_GAS_ALARM 50.0
-
 /* Everything drawn in one frame, copied out of one as_sim. */
 typedef struct tui_snap {
 	as_sample s;
@@ -29,6 +24,9 @@ typedef struct tui_snap {
 	as_event ev[TUI_EVENTS];
 	unsigned misfire;            /* mask the dashboard set */
 	int started;                 /* a start exists (not the preview) */
+	unsigned alarms;             /* the engine's alarms (enum as_alarm) */
+	unsigned next_alarms;        /* those a fresh start would begin with */
+	double low_air_bar;          /* the engine's low-air level, bar */
 } tui_snap;
 
 /* Marks in display units, from the scenario and the estimates. */
@@ -41,11 +39,15 @@ typedef struct tui_marks {
 	double bottle_bar;           /* tank.pressure at the start */
 	double min_start_bar;        /* least bottle pressure that starts;
 	                                NAN while unknown */
-	double breakaway_bar;        /* least bottle pressure that breaks
-	                                away; NAN while unknown */
 	int starts_left;             /* starts the bottle holds; -1 unknown */
+	double left_bar;             /* bottle pressure after those starts:
+	                                what tells a thrifty mode from a
+	                                wasteful one with as many starts;
+	                                NAN while unknown */
 	double purge_revs;           /* revolutions for the required purge */
 	double rack_max;             /* fuel.rack_max */
+	double gas_warn_pct;         /* exhaust.gas_warning, %LEL */
+	double gas_alarm_pct;        /* exhaust.gas_alarm, %LEL */
 	double setpoint_bar;         /* control.setpoint; NAN for onoff */
 	char mode[32];               /* control.mode */
 } tui_marks;
@@ -98,6 +100,7 @@ typedef struct tui_state {
 	char label[16];              /* "PURGING", "START BLOCKED" */
 	char why[160];               /* reason of FAILED / START BLOCKED */
 	char block[96];              /* why the next start is blocked, or "" */
+	char alarms[48];             /* the engine's standing alarms, or "" */
 	int blocked;                 /* the start key is refused */
 	int alarm;                   /* show in the alarm colour */
 } tui_state;

@@ -127,6 +127,7 @@ test_gas_and_bottle(void **state)
 
 	mk.min_start_bar = 10.0;
 	mk.starts_left = 3;
+	mk.left_bar = 12.5;
 	sn.s.p_tank = 20e5;
 	gauge_bottle.layout(&sn, &mk, 50, &g);
 	assert_near(g.hi, 25, 1e-12);
@@ -134,7 +135,9 @@ test_gas_and_bottle(void **state)
 	assert_int_equal(g.mark_cell[0], 20);
 	assert_int_equal(g.band, GAUGE_NORMAL);
 	assert_string_equal(g.value, "20.00 bar");
-	assert_string_equal(g.note, "min 10.0 bar  3 starts");
+	assert_string_equal(g.note, "min 10.0  3 st  12.5 left");
+	gauge_bottle.layout(&sn, &mk, 60, &g);  /* room for the long note */
+	assert_string_equal(g.note, "min 10.0 bar  3 starts  12.5 bar left");
 	sn.s.p_tank = 9e5;
 	gauge_bottle.layout(&sn, &mk, 50, &g);
 	assert_int_equal(g.band, GAUGE_ALARM);
@@ -145,6 +148,60 @@ test_gas_and_bottle(void **state)
 	assert_int_equal(g.mark_cell[0], 20);  /* 100 % of 0..150 on 30 */
 	assert_string_equal(g.value, "50 %");
 	assert_string_equal(g.note, "6.7/13.3 rev");
+}
+
+/* The compare view's bottle estimate is each column's own: the session's
+ * scenario with the column's mode (as dash.c derives it).  From the
+ * nominal 0.5 m3 at 24.9 bar onoff and pid both get two starts (the
+ * second pid start leaves 14.1 bar, under the 14.9 bar a start needs), so
+ * what tells them apart is the air left: about 8.1 bar after onoff, 14.1
+ * after pid (`campaign' in each mode: bottle_start_bar of the third
+ * start).  From 1.5 m3 at 30 bar the counts differ too: 5 and 9, as
+ * `campaign' says (starts_ok). */
+static void
+estimate_of(const char *volume, const char *bar, const char *mode,
+            tui_marks *mk)
+{
+	char err[256];
+	as_scenario *session = as_scenario_new_default(err, sizeof err), *col;
+
+	assert_non_null(session);
+	if (volume != NULL) {
+		assert_int_equal(as_scenario_set(session, "tank.volume", volume,
+		                                 err, sizeof err), 0);
+		assert_int_equal(as_scenario_set(session, "tank.pressure", bar,
+		                                 err, sizeof err), 0);
+	}
+	col = as_scenario_dup(session);
+	assert_non_null(col);
+	assert_int_equal(as_scenario_set(col, "control.mode", mode, err,
+	                                 sizeof err), 0);
+	tui_marks_from(col, mk);
+	tui_estimate(col, mk);
+	assert_string_equal(mk->mode, mode);
+	as_scenario_free(col);
+	as_scenario_free(session);
+}
+
+static void
+test_compare_estimates(void **state)
+{
+	tui_marks on, pid;
+
+	(void)state;
+	estimate_of(NULL, NULL, "onoff", &on);
+	estimate_of(NULL, NULL, "pid", &pid);
+	assert_int_equal(on.starts_left, 2);
+	assert_int_equal(pid.starts_left, 2);
+	assert_near(on.min_start_bar, 14.9, 0.1);
+	assert_near(pid.min_start_bar, 14.9, 0.1);
+	assert_near(on.left_bar, 8.15, 0.05);
+	assert_near(pid.left_bar, 14.14, 0.05);
+
+	estimate_of("1.5 m3", "30 bar", "onoff", &on);
+	estimate_of("1.5 m3", "30 bar", "pid", &pid);
+	assert_int_equal(on.starts_left, 5);
+	assert_int_equal(pid.starts_left, 9);
 }
 
 static void
@@ -160,13 +217,29 @@ test_state(void **state)
 	tui_state_of(&sn, &mk, 0, &st);
 	assert_string_equal(st.label, "READY");
 	assert_false(st.blocked);
-	mk.breakaway_bar = 30;                  /* bottle 24.9 < 30 */
+	/* the engine's low-air alarm on a fresh start blocks the next one */
+	sn.next_alarms = AS_ALARM_LOW_AIR;
+	sn.low_air_bar = 30;
 	tui_state_of(&sn, &mk, 0, &st);
 	assert_string_equal(st.label, "START BLOCKED");
-	assert_non_null(strstr(st.why, "low air"));
-	mk.breakaway_bar = 2;
+	assert_string_equal(st.why, "low air: bottle 24.9 bar, break-away "
+	                    "needs 30.0 bar");
+	assert_string_equal(st.alarms, "LOW AIR");
+	sn.next_alarms = 0;
 	tui_state_of(&sn, &mk, 1, &st);
 	assert_non_null(strstr(st.why, "active fault"));
+	/* the engine's gas alarm of the start that ended */
+	sn.started = 1;
+	sn.s.state = AS_SEQ_STOPPED;
+	sn.s.gas_lel = 0.52;
+	sn.alarms = AS_ALARM_GAS | AS_ALARM_GAS_WARNING;
+	tui_state_of(&sn, &mk, 0, &st);
+	assert_string_equal(st.label, "START BLOCKED");
+	assert_string_equal(st.why, "gas alarm: 52 %LEL in the manifold, "
+	                    "purge first");
+	assert_string_equal(st.alarms, "GAS ALARM");
+	sn.alarms = 0;
+	sn.s.gas_lel = 0;
 	sn.started = 1;
 	sn.s.state = AS_SEQ_FAILED;
 	sn.m.ended = 1;
@@ -287,6 +360,7 @@ main(void)
 		cmocka_unit_test(test_marks),
 		cmocka_unit_test(test_speed_gauge),
 		cmocka_unit_test(test_gas_and_bottle),
+		cmocka_unit_test(test_compare_estimates),
 		cmocka_unit_test(test_state),
 		cmocka_unit_test(test_trend),
 		cmocka_unit_test(test_panels),

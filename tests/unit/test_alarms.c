@@ -1,0 +1,151 @@
+/*
+ * test_alarms.c - the engine's alarms through the public API: a start on
+ * which every cylinder misfires raises the gas warning and then the gas
+ * alarm, each once (the hysteresis keeps them from chattering), at the
+ * levels of the parameter table; pumping clean air through the manifold
+ * afterwards (the purge of a coasting shaft, no gas admitted) clears them.
+ * The low-air alarm stands from the start for a bottle below the least
+ * pressure that breaks the shaft away, and not for the nominal bottle.
+ */
+#include "testutil.h"
+
+#include <string.h>
+
+#include "airstart/scenario.h"
+#include "airstart/sim.h"
+
+static as_sim *
+sim_of(const char *name, const char *value)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	as_sim *s;
+
+	assert_non_null(sc);
+	if (name != NULL)
+		assert_int_equal(as_scenario_set(sc, name, value, err, sizeof err),
+		                 0);
+	s = as_sim_new(sc, err, sizeof err);
+	assert_non_null(s);
+	as_scenario_free(sc);
+	return s;
+}
+
+/* Events of kind k whose text starts with prefix. */
+static int
+count_events(const as_sim *s, as_event_kind k, const char *prefix)
+{
+	int n = 0;
+
+	for (int i = 0; i < as_sim_event_count(s); i++) {
+		const as_event *e = as_sim_event_at(s, i);
+
+		if (e->kind == k && strncmp(e->text, prefix, strlen(prefix)) == 0)
+			n++;
+	}
+	return n;
+}
+
+static void
+test_names(void **state)
+{
+	(void)state;
+	assert_string_equal(as_event_name(AS_EV_ALARM), "alarm");
+	assert_string_equal(as_event_name(AS_EV_ALARM_CLEARED), "alarm-cleared");
+	assert_int_equal(as_event_parse("alarm"), AS_EV_ALARM);
+	assert_int_equal(as_event_parse("alarm-cleared"), AS_EV_ALARM_CLEARED);
+}
+
+static void
+test_misfire_raises_and_purge_clears(void **state)
+{
+	as_sim *s = sim_of(NULL, NULL);
+	char err[256];
+	as_sample smp;
+	as_sim *copy;
+
+	(void)state;
+	assert_int_equal(as_sim_alarms(s), 0);
+	as_sim_set_misfire(s, 0x1ffu);           /* all nine cylinders */
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
+	                            sizeof err), AS_STOPPED);
+	/* the warning first, at 25 %LEL or just above (one exhaust stroke) */
+	as_sim_sample(s, &smp);
+	assert_int_equal(as_sim_alarms(s), AS_ALARM_GAS_WARNING);
+	assert_true(smp.gas_lel >= 0.25 && smp.gas_lel < 0.50);
+	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
+	                            sizeof err), AS_STOPPED);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel >= 0.50);
+	assert_int_equal(as_sim_alarms(s), AS_ALARM_GAS_WARNING | AS_ALARM_GAS);
+	/* a whole-state copy carries the alarms */
+	copy = as_sim_dup(s);
+	assert_non_null(copy);
+	assert_int_equal(as_sim_alarms(copy), as_sim_alarms(s));
+	as_sim_free(copy);
+
+	/* cut the gas: the coasting shaft pumps clean air through */
+	assert_int_equal(as_sim_stop(s, err, sizeof err), 0);
+	assert_true(as_sim_run(s, AS_RUN_TIME, 10.0, 0, err, sizeof err) <
+	            AS_ERR_STATE);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel < 0.8 * 0.25);
+	assert_int_equal(as_sim_alarms(s), 0);
+	/* each raised and cleared exactly once: no chatter */
+	assert_int_equal(count_events(s, AS_EV_ALARM, "gas warning"), 1);
+	assert_int_equal(count_events(s, AS_EV_ALARM, "gas alarm"), 1);
+	assert_int_equal(count_events(s, AS_EV_ALARM_CLEARED, "gas warning"), 1);
+	assert_int_equal(count_events(s, AS_EV_ALARM_CLEARED, "gas alarm"), 1);
+	as_sim_free(s);
+}
+
+/* The levels come from the parameter table. */
+static void
+test_levels_are_parameters(void **state)
+{
+	as_sim *s = sim_of("exhaust.gas_warning", "10 %");
+	char err[256];
+	as_sample smp;
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
+	                            sizeof err), AS_STOPPED);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel >= 0.10 && smp.gas_lel < 0.25);
+	as_sim_free(s);
+}
+
+static void
+test_low_air(void **state)
+{
+	as_sim *s = sim_of(NULL, NULL);
+	double p_low = as_sim_low_air_pressure(s);
+
+	(void)state;
+	/* Table B.1 break-away against the catalogue: 1.80 bar (the
+	 * failure message of a start from 1.5 bar says so) */
+	assert_near(p_low * 1e-5, 1.80, 0.01);
+	assert_int_equal(as_sim_alarms(s) & AS_ALARM_LOW_AIR, 0);
+	as_sim_free(s);
+	s = sim_of("tank.pressure", "1.5 bar");
+	assert_int_equal(as_sim_alarms(s), AS_ALARM_LOW_AIR);
+	assert_int_equal(as_sim_event_count(s), 1);
+	assert_int_equal(as_sim_event_at(s, 0)->kind, AS_EV_ALARM);
+	as_sim_free(s);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_names),
+		cmocka_unit_test(test_misfire_raises_and_purge_clears),
+		cmocka_unit_test(test_levels_are_parameters),
+		cmocka_unit_test(test_low_air),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
