@@ -38,7 +38,7 @@ screen | grep -q '^never$' && fail "the abandoned line ran"
 keys C-d
 wait_for '^c26-33l9 fixed PURGING 2\.0s> *$'
 n=0
-while tmux -S "$sock" list-panes -t t -F '#{pane_current_command}' 2>/dev/null |
+while tmux -S "$sock" list-panes -t "t$session" -F '#{pane_current_command}' 2>/dev/null |
 	grep -q airstart; do
 	n=$((n + 1))
 	[ $n -gt 100 ] && fail "airstart still running after Ctrl-D"

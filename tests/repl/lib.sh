@@ -8,15 +8,22 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-repl.XXXXXX") || exit 1
 sock=$tmp/tmux.sock
 trap 'tmux -S "$sock" kill-server 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
 
-# start_repl [ARGS]: airstart at a 100x30 terminal, HOME and state in $tmp
+# start_repl [ARGS]: airstart at a 100x30 terminal, HOME and state in $tmp.
+# Each start is a new session, and the previous one is killed only after
+# it: killing a server's last session makes the server exit, and a new
+# session started on its socket meanwhile fails ("server exited
+# unexpectedly"), which made these tests flaky on a loaded machine.
+session=0
 start_repl() {
-	tmux -S "$sock" kill-session -t t 2>/dev/null
-	tmux -S "$sock" new-session -d -s t -x 100 -y 30 \
+	old=t$session
+	session=$((session + 1))
+	tmux -S "$sock" new-session -d -s "t$session" -x 100 -y 30 \
 		"env HOME=$tmp XDG_STATE_HOME=${XDG_STATE:-$tmp/state} LANG=C.UTF-8 TERM=xterm $airstart $*; sleep 30"
+	tmux -S "$sock" kill-session -t "$old" 2>/dev/null
 }
 
-keys() { tmux -S "$sock" send-keys -t t "$@"; }
-screen() { tmux -S "$sock" capture-pane -p -t t; }
+keys() { tmux -S "$sock" send-keys -t "t$session" "$@"; }
+screen() { tmux -S "$sock" capture-pane -p -t "t$session"; }
 
 # wait_for REGEX [SECONDS]: poll the screen until a line matches
 wait_for() {
