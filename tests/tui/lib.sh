@@ -11,8 +11,16 @@ tmx() {
 
 # tui_open NAME W H CMD: a detached session running CMD in a UTF-8 locale
 tui_open() {
-	tmx new-session -d -s "$1" -x "$2" -y "$3" \
-		"env HOME=$tui_home LANG=C.UTF-8 LC_ALL= TERM=screen-256color $4"
+	# a server still leaving after its last session refuses new ones for a
+	# moment ("server exited unexpectedly"): try again rather than fail
+	n=0
+	until tmx new-session -d -s "$1" -x "$2" -y "$3" \
+		"env HOME=$tui_home LANG=C.UTF-8 LC_ALL= TERM=screen-256color $4" \
+		2>/dev/null; do
+		n=$((n + 1))
+		[ $n -ge 50 ] && { echo "tmux would not start a session" >&2; return 1; }
+		sleep 0.1
+	done
 }
 
 tui_cap() {
