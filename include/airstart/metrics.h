@@ -6,6 +6,8 @@
 #ifndef AIRSTART_METRICS_H
 #define AIRSTART_METRICS_H
 
+#include <stddef.h>
+
 typedef struct as_metrics {
 	int started;            /* a start button press happened */
 	int ended;              /* an outcome was reached */
@@ -46,5 +48,13 @@ const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
  * reached), 2 and *text for a word (outcome, reason), 0 for an unknown name. */
 int as_metric_get(const as_metrics *m, const char *name, double *value,
                   const char **text);
+
+/* The metric names as one CSV header line, and a start's metrics as one
+ * CSV row, in table order and without a newline: numbers as %.6g (never
+ * localized), a metric not reached as an empty field, words quoted when
+ * they hold a comma, quote or newline.  Like snprintf: returns the length
+ * needed, writes at most len bytes including the NUL. */
+int as_metrics_csv_header(char *buf, size_t len);
+int as_metrics_csv_row(const as_metrics *m, char *buf, size_t len);
 
 #endif

@@ -40,39 +40,14 @@ static const struct {
 };
 #define CAMP_NCOLS ((int)(sizeof camp_cols / sizeof camp_cols[0]))
 
-static void
-camp_csv_field(cmd_ctx *ctx, const char *s)
-{
-	if (strpbrk(s, ",\"\n") == NULL) {
-		ctx_printf(ctx, "%s", s);
-		return;
-	}
-	ctx_printf(ctx, "\"");
-	for (; *s != '\0'; s++) {
-		if (*s == '"')
-			ctx_printf(ctx, "\"\"");
-		else
-			ctx_printf(ctx, "%c", *s);
-	}
-	ctx_printf(ctx, "\"");
-}
-
 /* One CSV row of every metric, as report --csv writes them. */
 static void
 camp_csv_metrics(cmd_ctx *ctx, const as_metrics *m)
 {
-	for (int i = 0; i < as_metric_count(); i++) {
-		const char *text = NULL;
-		double v = NAN;
+	char row[2048];
 
-		if (i > 0)
-			ctx_printf(ctx, ",");
-		if (as_metric_get(m, as_metric_name(i), &v, &text) == 2)
-			camp_csv_field(ctx, text != NULL ? text : "");
-		else if (!isnan(v))
-			ctx_printf(ctx, "%.6g", v);
-	}
-	ctx_printf(ctx, "\n");
+	as_metrics_csv_row(m, row, sizeof row);
+	ctx_printf(ctx, "%s\n", row);
 }
 
 static void

@@ -70,22 +70,6 @@ rep_need_start(cmd_ctx *ctx)
 	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
 }
 
-static void
-rep_csv_field(cmd_ctx *ctx, const char *s)
-{
-	if (strpbrk(s, ",\"\n") == NULL) {
-		ctx_printf(ctx, "%s", s);
-		return;
-	}
-	ctx_printf(ctx, "\"");
-	for (; *s != '\0'; s++) {
-		if (*s == '"')
-			ctx_printf(ctx, "\"");
-		ctx_printf(ctx, "%c", *s);
-	}
-	ctx_printf(ctx, "\"");
-}
-
 static int
 rep_report(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -100,15 +84,20 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
 	m = as_sim_metrics(ctx->sim);
+	if (csv) {
+		char row[2048];
+
+		as_metrics_csv_header(row, sizeof row);
+		ctx_printf(ctx, "%s\n", row);
+		as_metrics_csv_row(m, row, sizeof row);
+		ctx_printf(ctx, "%s\n", row);
+		return CMD_OK;
+	}
 	for (i = 0; i < n; i++) {
 		int l = (int)strlen(as_metric_name(i));
 
 		w = l > w ? l : w;
-		if (csv)
-			ctx_printf(ctx, "%s%s", i ? "," : "", as_metric_name(i));
 	}
-	if (csv)
-		ctx_printf(ctx, "\n");
 	for (i = 0; i < n; i++) {
 		text = NULL;
 		v = NAN;
@@ -117,21 +106,14 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 			snprintf(num, sizeof num, "%s",
 			         text != NULL && *text ? text : "-");
 		else if (isnan(v))
-			snprintf(num, sizeof num, csv ? "" : "-");
+			snprintf(num, sizeof num, "-");
 		else
 			snprintf(num, sizeof num, "%.6g", v);
-		if (csv) {
-			ctx_printf(ctx, "%s", i ? "," : "");
-			rep_csv_field(ctx, kind == 2 && text != NULL ? text : num);
-		} else {
-			ctx_printf(ctx, "%-*s  %s%s%s\n", w, as_metric_name(i), num,
-			           kind == 1 && !isnan(v) && *as_metric_unit(i) ?
-			           " " : "", kind == 1 && !isnan(v) ?
-			           as_metric_unit(i) : "");
-		}
+		ctx_printf(ctx, "%-*s  %s%s%s\n", w, as_metric_name(i), num,
+		           kind == 1 && !isnan(v) && *as_metric_unit(i) ?
+		           " " : "", kind == 1 && !isnan(v) ?
+		           as_metric_unit(i) : "");
 	}
-	if (csv)
-		ctx_printf(ctx, "\n");
 	return CMD_OK;
 }
 

@@ -103,17 +103,10 @@ as_sweep_csv_header(const as_sweep *sw, char *buf, size_t len)
 static void
 out_metrics(out_buf *o, const as_metrics *m)
 {
-	for (int i = 0; i < as_metric_count(); i++) {
-		const char *text = NULL;
-		double v = NAN;
+	char row[2048];
 
-		if (i > 0)
-			out_add(o, ",");
-		if (as_metric_get(m, as_metric_name(i), &v, &text) == 2)
-			out_field(o, text != NULL ? text : "");
-		else
-			out_number(o, v);
-	}
+	as_metrics_csv_row(m, row, sizeof row);
+	out_add(o, "%s", row);
 }
 
 static void
