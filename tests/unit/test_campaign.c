@@ -14,17 +14,6 @@
 #include "sim/scenario_impl.h"
 #include "sim/sweep_impl.h"
 
-static as_scenario *
-nominal(void)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	return sc;
-}
-
 static void
 set(as_scenario *sc, const char *name, const char *value)
 {
@@ -38,7 +27,7 @@ set(as_scenario *sc, const char *name, const char *value)
 static as_scenario *
 thesis_case(void)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 
 	set(sc, "tank.volume", "1.5 m3");
 	set(sc, "tank.pressure", "30 bar");
@@ -146,7 +135,7 @@ test_six_starts_cost_six(void **state)
 static void
 test_until_failure(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_campaign_opts o;
 	as_campaign c;
 
@@ -233,7 +222,7 @@ static void
 test_compare(void **state)
 {
 	static const char *const modes[] = { "onoff", "fixed" };
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_start_result once;
 	as_compare c;
 	char err[256];
@@ -289,7 +278,7 @@ sweep_add_fails(as_sweep *sw, const char *spec, const char *says)
 static void
 test_sweep_specs(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sweep *sw = as_sweep_new(sc);
 	sweep_row row;
 
@@ -381,7 +370,7 @@ sweep_csv(const as_scenario *sc, int threads, int campaign)
 static void
 test_sweep_threads(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	char *one = sweep_csv(sc, 1, 0), *two = sweep_csv(sc, 2, 0);
 
 	(void)state;
@@ -404,7 +393,7 @@ test_sweep_threads(void **state)
 static void
 test_sweep_summary(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sweep *sw = as_sweep_new(sc);
 	as_sweep_summary s;
 	char err[256];
@@ -455,7 +444,7 @@ starts_at(const as_scenario *sc, double volume, double p, int n)
 static void
 test_sizing(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_size_opts o;
 	as_size_result r;
 	char err[256];
@@ -478,7 +467,7 @@ test_sizing(void **state)
 static void
 test_sizing_impossible(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_size_opts o;
 	as_size_result r;
 	char err[256];

@@ -10,17 +10,6 @@
 
 #include "airstart/sim.h"
 
-static as_scenario *
-nominal(void)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	return sc;
-}
-
 /* A start of sc; with mask != 0 those cylinders misfire from event on. */
 static as_sim *
 run_start(const as_scenario *sc, unsigned mask, as_event_kind on)
@@ -51,7 +40,7 @@ run_start(const as_scenario *sc, unsigned mask, as_event_kind on)
 static void
 test_nominal_never_decelerates(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = run_start(sc, 0, AS_EV_START);
 	const as_metrics *m = as_sim_metrics(s);
 
@@ -69,7 +58,7 @@ test_nominal_never_decelerates(void **state)
 static void
 test_misfire_after_ignition_decelerates(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = run_start(sc, 0x1ffu, AS_EV_DISENGAGE);
 	const as_metrics *m = as_sim_metrics(s);
 
@@ -86,7 +75,7 @@ test_misfire_after_ignition_decelerates(void **state)
 static void
 test_no_ignition_not_reached(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = run_start(sc, 0x1ffu, AS_EV_START);
 
 	(void)state;

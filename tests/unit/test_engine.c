@@ -16,17 +16,6 @@
 
 #define DEG (M_PI / 180.0)
 
-static as_scenario *
-nominal(void)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	return sc;
-}
-
 static as_sim *
 new_sim(const as_scenario *sc)
 {
@@ -91,7 +80,7 @@ cycle(as_sim *s)
 static void
 test_motored_conserves_energy(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s;
 	double k1;
 
@@ -117,7 +106,7 @@ test_motored_conserves_energy(void **state)
 static void
 test_motored_loss_per_cycle(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = motored(sc, 15.0);
 	crank_point ivc, evo;
 	double k = sc->p.kappa, p0 = sc->p.p_atm_abs, w, p_evo, k1, k2;
@@ -143,7 +132,7 @@ test_motored_loss_per_cycle(void **state)
 static void
 test_stiction(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s;
 	const as_metrics *m;
 
@@ -169,7 +158,7 @@ test_stiction(void **state)
 static void
 test_misfire(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = new_sim(sc);
 	char err[256];
 	int others_burned = 0;
@@ -208,7 +197,7 @@ test_misfire(void **state)
 static void
 test_bottle_balance(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *s = new_sim(sc);
 	char err[256];
 	double m0 = s->y[Y_MASS], t0 = s->y[Y_TEMP], inv0, inv1;
@@ -272,7 +261,7 @@ count_samples(void *ud, const as_sample *smp)
 static void
 test_repeatable(void **state)
 {
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sim *a = run_start(sc), *b, *c, *d;
 	char err[256];
 	int samples = 0;
@@ -311,7 +300,7 @@ test_repeatable(void **state)
 static void
 test_accuracy_against_fine_run(void **state)
 {
-	as_scenario *sc = nominal(), *fine = as_scenario_dup(sc);
+	as_scenario *sc = tu_nominal(), *fine = as_scenario_dup(sc);
 	as_sim *a, *b;
 
 	(void)state;

@@ -15,19 +15,6 @@
 
 #define RPM_SI (2.0 * M_PI / 60.0)   /* rad/s per rpm */
 
-static as_scenario *
-pid_scenario(void)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	if (as_scenario_set(sc, "control.mode", "pid", err, sizeof err) != 0)
-		fail_msg("control.mode: %s", err);
-	return sc;
-}
-
 static as_fault
 fault_now(as_fault_kind kind, int term, double value)
 {
@@ -69,7 +56,7 @@ start_with(const as_scenario *sc, int kind, int term, double value)
 static void
 test_fault_equals_parameter(void **state)
 {
-	as_scenario *sc = pid_scenario(), *set = as_scenario_dup(sc);
+	as_scenario *sc = tu_scenario_mode("pid"), *set = as_scenario_dup(sc);
 	as_sim *a, *b;
 
 	(void)state;
@@ -99,7 +86,7 @@ test_fault_equals_parameter(void **state)
 static void
 test_bias_shifts_held_speed(void **state)
 {
-	as_scenario *sc = pid_scenario();
+	as_scenario *sc = tu_scenario_mode("pid");
 	as_sim *n = start_with(sc, -1, 0, 0);
 	as_sim *lo = start_with(sc, AS_FAULT_SENSOR, AS_SENSOR_BIAS,
 	                        10.0 * RPM_SI);
@@ -124,7 +111,7 @@ test_bias_shifts_held_speed(void **state)
 static void
 test_dropout_holds_reading(void **state)
 {
-	as_scenario *sc = pid_scenario();
+	as_scenario *sc = tu_scenario_mode("pid");
 	as_sim *n = start_with(sc, -1, 0, 0);
 	as_sim *d = start_with(sc, AS_FAULT_SENSOR, AS_SENSOR_DROPOUT, 0);
 
@@ -144,7 +131,7 @@ test_dropout_holds_reading(void **state)
 static void
 test_clear_restores(void **state)
 {
-	as_scenario *sc = pid_scenario();
+	as_scenario *sc = tu_scenario_mode("pid");
 	char err[256];
 	as_sim *s = as_sim_new(sc, err, sizeof err);
 	as_fault f;

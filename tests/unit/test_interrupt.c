@@ -11,23 +11,12 @@
 
 #include "airstart/campaign.h"
 
-static as_scenario *
-nominal(void)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	return sc;
-}
-
 /* A flag already set: nothing completes, and each says so. */
 static void
 test_flag_set_before(void **state)
 {
 	static volatile sig_atomic_t flag = 1;
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	const char *const modes[] = { "onoff", "pid" };
 	as_campaign_opts o;
 	as_campaign c;
@@ -99,7 +88,7 @@ static void
 test_sweep_cut_short(void **state)
 {
 	static volatile sig_atomic_t flag;
-	as_scenario *sc = nominal();
+	as_scenario *sc = tu_nominal();
 	as_sweep *all = pressure_sweep(sc, 1), *cut;
 	stop_at st = { &flag, 3 };
 	char err[256], a[4096], b[4096];

@@ -10,24 +10,11 @@
 
 #include "airstart/campaign.h"
 
-static as_scenario *
-with_mode(const char *mode)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-
-	if (!sc)
-		fail_msg("built-in scenario: %s", err);
-	if (as_scenario_set(sc, "control.mode", mode, err, sizeof err) != 0)
-		fail_msg("control.mode: %s", err);
-	return sc;
-}
-
 /* The sample after t seconds of a start in mode. */
 static void
 sample_after(const char *mode, double t, as_sample *out)
 {
-	as_scenario *sc = with_mode(mode);
+	as_scenario *sc = tu_scenario_mode(mode);
 	char err[256];
 	as_sim *s = as_sim_new(sc, err, sizeof err);
 
@@ -60,7 +47,7 @@ test_setpoint_by_mode(void **state)
 static void
 test_compare_rows_carry_setpoint(void **state)
 {
-	as_scenario *sc = with_mode("onoff");
+	as_scenario *sc = tu_scenario_mode("onoff");
 	const char *const modes[] = { "onoff", "fixed" };
 	as_compare c;
 	char err[256];

@@ -14,6 +14,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "airstart/scenario.h"
+
 /* cmocka compares floats in single precision; doubles are compared here.
  * tol is absolute. */
 #define assert_near(a, b, tol) \
@@ -31,5 +33,29 @@ testutil_near(double a, double b, double tol, const char *what,
 /* Relative comparison. */
 #define assert_rel(a, b, rel) \
 	testutil_near((a), (b), fabs(b) * (rel), #a, __FILE__, __LINE__)
+
+/* The built-in nominal scenario, and the same under another control
+ * mode; a failure ends the test. */
+static inline as_scenario *
+tu_nominal(void)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	if (!sc)
+		fail_msg("built-in scenario: %s", err);
+	return sc;
+}
+
+static inline as_scenario *
+tu_scenario_mode(const char *mode)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+
+	if (as_scenario_set(sc, "control.mode", mode, err, sizeof err) != 0)
+		fail_msg("control.mode: %s", err);
+	return sc;
+}
 
 #endif
