@@ -5,10 +5,10 @@
 #include "airstart/metrics.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
-#include <stdio.h>
 #include <string.h>
+
+#include "sim/csvbuf.h"
 
 typedef struct metric_def {
 	const char *name;
@@ -84,72 +84,31 @@ as_metric_get(const as_metrics *m, const char *name, double *value,
 	return 0;
 }
 
-/* An snprintf that appends and keeps counting past the end of buf. */
-typedef struct csv_out {
-	char *buf;
-	size_t len, used;
-} csv_out;
-
-static void __attribute__((format(printf, 2, 3)))
-csv_add(csv_out *o, const char *fmt, ...)
-{
-	size_t room = o->used < o->len ? o->len - o->used : 0;
-	va_list ap;
-	int n;
-
-	va_start(ap, fmt);
-	n = vsnprintf(room ? o->buf + o->used : NULL, room, fmt, ap);
-	va_end(ap);
-	if (n > 0)
-		o->used += (size_t)n;
-}
-
-static void
-csv_word(csv_out *o, const char *s)
-{
-	if (strpbrk(s, ",\"\n") == NULL) {
-		csv_add(o, "%s", s);
-		return;
-	}
-	csv_add(o, "\"");
-	for (; *s != '\0'; s++) {
-		if (*s == '"')
-			csv_add(o, "\"\"");
-		else
-			csv_add(o, "%c", *s);
-	}
-	csv_add(o, "\"");
-}
-
 int
 as_metrics_csv_header(char *buf, size_t len)
 {
-	csv_out o = { buf, len, 0 };
+	csvbuf o = { buf, len, 0 };
 
-	if (len > 0)
-		buf[0] = '\0';
 	for (int i = 0; i < N_METRICS; i++)
-		csv_add(&o, "%s%s", i ? "," : "", metric_defs[i].name);
-	return (int)o.used;
+		csvbuf_add(&o, "%s%s", i ? "," : "", metric_defs[i].name);
+	return csvbuf_finish(&o);
 }
 
 int
 as_metrics_csv_row(const as_metrics *m, char *buf, size_t len)
 {
-	csv_out o = { buf, len, 0 };
+	csvbuf o = { buf, len, 0 };
 
-	if (len > 0)
-		buf[0] = '\0';
 	for (int i = 0; i < N_METRICS; i++) {
 		const char *text = NULL;
 		double v = NAN;
 
 		if (i > 0)
-			csv_add(&o, ",");
+			csvbuf_add(&o, ",");
 		if (as_metric_get(m, metric_defs[i].name, &v, &text) == 2)
-			csv_word(&o, text != NULL ? text : "");
-		else if (!isnan(v))
-			csv_add(&o, "%.6g", v);
+			csvbuf_word(&o, text != NULL ? text : "");
+		else
+			csvbuf_number(&o, v);
 	}
-	return (int)o.used;
+	return csvbuf_finish(&o);
 }

@@ -12,13 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/csvbuf.h"
 #include "sim/units.h"
-
-#if defined(__GNUC__) || defined(__clang__)
-#define OUT_PRINTFLIKE __attribute__((format(printf, 2, 3)))
-#else
-#define OUT_PRINTFLIKE
-#endif
 
 static const char *const campaign_cols[] = {
 	"starts_ok", "starts", "air_used_kg", "air_used_m3",
@@ -26,91 +21,37 @@ static const char *const campaign_cols[] = {
 };
 #define N_CAMPAIGN_COLS ((int)(sizeof campaign_cols / sizeof campaign_cols[0]))
 
-/* snprintf that appends and keeps counting past the end of buf. */
-typedef struct out_buf {
-	char *buf;
-	size_t len, used;
-} out_buf;
-
-static void out_add(out_buf *o, const char *fmt, ...) OUT_PRINTFLIKE;
-
-static void
-out_add(out_buf *o, const char *fmt, ...)
-{
-	size_t room = o->used < o->len ? o->len - o->used : 0;
-	va_list ap;
-	int n;
-
-	va_start(ap, fmt);
-	n = vsnprintf(room ? o->buf + o->used : NULL, room, fmt, ap);
-	va_end(ap);
-	if (n > 0)
-		o->used += (size_t)n;
-}
-
-static void
-out_field(out_buf *o, const char *s)
-{
-	if (strpbrk(s, ",\"\n") == NULL) {
-		out_add(o, "%s", s);
-		return;
-	}
-	out_add(o, "\"");
-	for (; *s != '\0'; s++) {
-		if (*s == '"')
-			out_add(o, "\"\"");
-		else
-			out_add(o, "%c", *s);
-	}
-	out_add(o, "\"");
-}
-
-/* An empty field for a number not reached, as report --csv does. */
-static void
-out_number(out_buf *o, double v)
-{
-	if (!isnan(v))
-		out_add(o, "%.6g", v);
-}
-
-static int
-out_finish(out_buf *o)
-{
-	if (o->len > 0)
-		o->buf[o->used < o->len ? o->used : o->len - 1] = '\0';
-	return (int)o->used;
-}
 
 int
 as_sweep_csv_header(const as_sweep *sw, char *buf, size_t len)
 {
-	out_buf o = { buf, len, 0 };
+	csvbuf o = { buf, len, 0 };
 	int i, first = 1;
 
 	for (i = 0; i < sw->nparams; i++, first = 0)
-		out_add(&o, "%s%s", first ? "" : ",", sw->par[i].column);
+		csvbuf_add(&o, "%s%s", first ? "" : ",", sw->par[i].column);
 	if (sw->campaign) {
 		for (i = 0; i < N_CAMPAIGN_COLS; i++, first = 0)
-			out_add(&o, "%s%s", first ? "" : ",", campaign_cols[i]);
+			csvbuf_add(&o, "%s%s", first ? "" : ",", campaign_cols[i]);
 	} else {
 		for (i = 0; i < as_metric_count(); i++, first = 0)
-			out_add(&o, "%s%s", first ? "" : ",", as_metric_name(i));
+			csvbuf_add(&o, "%s%s", first ? "" : ",", as_metric_name(i));
 	}
-	out_add(&o, "\n");
-	return out_finish(&o);
+	csvbuf_add(&o, "\n");
+	return csvbuf_finish(&o);
 }
 
 static void
-out_metrics(out_buf *o, const as_metrics *m)
+out_metrics(csvbuf *o, const as_metrics *m)
 {
 	char row[2048];
 
 	as_metrics_csv_row(m, row, sizeof row);
-	out_add(o, "%s", row);
+	csvbuf_add(o, "%s", row);
 }
 
 static void
-out_campaign(out_buf *o, const as_campaign *c)
+out_campaign(csvbuf *o, const as_campaign *c)
 {
 	double kg = 0, m3 = 0;
 
@@ -118,20 +59,20 @@ out_campaign(out_buf *o, const as_campaign *c)
 		kg += c->starts[k].m.air_used_kg;
 		m3 += c->starts[k].m.air_used_m3;
 	}
-	out_add(o, "%d,%d,", c->starts_ok, c->n);
-	out_number(o, kg);
-	out_add(o, ",");
-	out_number(o, m3);
-	out_add(o, ",");
-	out_number(o, c->n > 0 ? c->starts[0].m.bottle_start_bar : NAN);
-	out_add(o, ",");
-	out_number(o, c->n > 0 ? c->starts[c->n - 1].m.bottle_end_bar : NAN);
+	csvbuf_add(o, "%d,%d,", c->starts_ok, c->n);
+	csvbuf_number(o, kg);
+	csvbuf_add(o, ",");
+	csvbuf_number(o, m3);
+	csvbuf_add(o, ",");
+	csvbuf_number(o, c->n > 0 ? c->starts[0].m.bottle_start_bar : NAN);
+	csvbuf_add(o, ",");
+	csvbuf_number(o, c->n > 0 ? c->starts[c->n - 1].m.bottle_end_bar : NAN);
 }
 
 int
 as_sweep_csv_row(const as_sweep *sw, long i, char *buf, size_t len)
 {
-	out_buf o = { buf, len, 0 };
+	csvbuf o = { buf, len, 0 };
 	const sweep_row *row;
 	unit_locale loc;
 
@@ -147,24 +88,24 @@ as_sweep_csv_row(const as_sweep *sw, long i, char *buf, size_t len)
 		double x;
 
 		if (k > 0)
-			out_add(&o, ",");
+			csvbuf_add(&o, ",");
 		if (!p->numeric)
-			out_field(&o, p->word[row->pick[k]]);
+			csvbuf_word(&o, p->word[row->pick[k]]);
 		else if (as_unit_from_si(p->info->qty, p->info->unit,
 		                         row->value[k], &x) == 0)
-			out_number(&o, x);
+			csvbuf_number(&o, x);
 		else
-			out_number(&o, row->value[k]);
+			csvbuf_number(&o, row->value[k]);
 	}
 	if (sw->nparams > 0)
-		out_add(&o, ",");
+		csvbuf_add(&o, ",");
 	if (sw->campaign)
 		out_campaign(&o, &row->c);
 	else
 		out_metrics(&o, &row->m);
-	out_add(&o, "\n");
+	csvbuf_add(&o, "\n");
 	unit_locale_pop(&loc);
-	return out_finish(&o);
+	return csvbuf_finish(&o);
 }
 
 const as_metrics *
