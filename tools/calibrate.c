@@ -14,6 +14,7 @@
 #include "airstart/sim.h"
 #include "sim/scenario_impl.h"
 #include "model/friction.h"
+#include "sim/engine_impl.h"
 
 #define RPM (60.0 / (2.0 * M_PI))
 
@@ -99,9 +100,8 @@ report_start(const char *label, as_sim *s, const ripple *rp)
 	       "gas peak %.1f %%LEL\n", m->bottle_start_bar, m->bottle_end_bar,
 	       m->air_used_kg, m->max_purge_rpm, m->gas_peak_lel);
 	if (rp)
-		printf("  purge speed %.1f .. %.1f rpm (ripple +-%.1f rpm) over "
-		       "%.1f .. %.1f s\n", rp->lo * RPM, rp->hi * RPM,
-		       (rp->hi - rp->lo) * RPM / 2, rp->t0, rp->t1);
+		printf("  purge speed %.1f .. %.1f rpm over %.1f .. %.1f s\n",
+		       rp->lo * RPM, rp->hi * RPM, rp->t0, rp->t1);
 }
 
 int
@@ -129,6 +129,15 @@ main(int argc, char **argv)
 	}
 	fill_catalogue(&sc->cat, &mdl);
 
+	{
+		char e2[256];
+		as_sim *s = as_sim_new(sc, e2, sizeof e2);
+		printf("target 4: piston speed ripple +-%.2f rpm at 80 rpm, "
+		       "+-%.2f rpm at 110 rpm\n",
+		       piston_ripple(&s->em, 80 / RPM) * RPM,
+		       piston_ripple(&s->em, 110 / RPM) * RPM);
+		as_sim_free(s);
+	}
 	printf("target 5: torque at 85 rpm, 4.5 bar = %.0f Nm; 1.2 x friction "
 	       "= %.0f Nm\n", cat_torque(&sc->cat, 85 / RPM, 4.5e5),
 	       1.2 * friction_torque(&sc->p, 85 / RPM));

@@ -14,6 +14,7 @@
 #include "model/cylinder.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #define CYCLE (4.0 * M_PI)
 
@@ -138,4 +139,34 @@ cyl_pressure_g(const engine_model *em, int i, double phi,
 		return 0.0;
 	crank_eval_angle(&em->g, cyl_phase(em, i, phi), &pt);
 	return e[i] / pow(pt.volume, em->kappa) - em->p_atm;
+}
+
+double
+piston_ripple(const engine_model *em, double omega)
+{
+	enum { N = 2880 };   /* a quarter degree over the 4 pi cycle */
+	cyl_state cyl[AS_MAX_CYLINDERS];
+	double e[AS_MAX_CYLINDERS], tq[N], mean = 0.0, energy = 0.0;
+	double lo = 0.0, hi = 0.0, inertia = 0.0;
+	double e_ivc = cyl_charge_invariant(em, em->ivc);
+
+	for (int i = 0; i < em->n; i++) {
+		cyl[i] = (cyl_state){ 0 };
+		e[i] = e_ivc;
+	}
+	for (int k = 0; k < N; k++) {
+		double phi = k * CYCLE / N, in;
+
+		for (int i = 0; i < em->n; i++)
+			cyl[i].closed = cyl_is_closed(em, cyl_phase(em, i, phi));
+		piston_eval(em, phi, omega, cyl, e, NULL, &tq[k], &in);
+		mean += tq[k] / N;
+		inertia += in / N;
+	}
+	for (int k = 0; k < N; k++) {
+		energy += (tq[k] - mean) * CYCLE / N;
+		lo = energy < lo ? energy : lo;
+		hi = energy > hi ? energy : hi;
+	}
+	return (hi - lo) / (2.0 * inertia * omega);
 }

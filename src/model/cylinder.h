@@ -59,6 +59,14 @@ void piston_eval(const engine_model *em, double phi, double omega,
                  const cyl_state *cyl, const double *e, double *de,
                  double *torque, double *inertia);
 
+/* The speed ripple the pistons cause at a steady mean speed omega (rad/s)
+ * without combustion: half its peak-to-peak, rad/s.  Every charge is
+ * trapped at its intake-valve closing (the steady cycle), the kinetic
+ * energy swings by the running integral of the piston torque about its
+ * mean, and d(I w^2 / 2) = I w dw turns that into speed.  This is A_w,max
+ * of Eq. 6.17 when the thesis's "about +-5 rpm" is not taken as given. */
+double piston_ripple(const engine_model *em, double omega);
+
 /* Gauge pressure of cylinder i, Pa, for traces and tests. */
 double cyl_pressure_g(const engine_model *em, int i, double phi,
                       const cyl_state *cyl, const double *e);

@@ -122,6 +122,10 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	s->cat = sc->cat;
 	snprintf(s->scenario, sizeof s->scenario, "%s", sc->name);
 	engine_model_init(&s->em, &s->p);
+	/* control.ripple 0: A_w,max of Eq. 6.17 from the model's own piston
+	 * ripple at the fuel-on speed, the lowest speed it must clear */
+	if (s->p.ripple <= 0.0)
+		s->p.ripple = piston_ripple(&s->em, s->p.on_speed);
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
 	faults_init(s);

@@ -163,7 +163,7 @@ static const as_param_info table[] = {
 	    "slew limit of the pressure set point"),
 	NUM("control.ripple", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0),
 	    U_RPM(5.0), ripple,
-	    "A_w,max of Eq. 6.17: speed ripple bound; reference = on_speed + this"),
+	    "A_w,max of Eq. 6.17 (reference = on_speed + this); 0: the model's piston ripple at on_speed"),
 	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.0005, 1, 0.01,
 	    sample_time, "sample time of the speed sensor and the controller"),
 	{ "control.filter", AS_QTY_CHOICE, "", 0, 2, AS_FILTER_NOTCH,

@@ -128,6 +128,42 @@ test_motored_loss_per_cycle(void **state)
 	as_scenario_free(sc);
 }
 
+typedef struct span { double lo, hi; } span;
+
+static void
+track_speed(void *ud, const as_sample *smp)
+{
+	span *sp = ud;
+
+	sp->lo = fmin(sp->lo, smp->speed);
+	sp->hi = fmax(sp->hi, smp->speed);
+}
+
+/* The ripple estimate (A_w,max of Eq. 6.17) against the ripple of a
+ * motored engine simulated through a whole steady cycle. */
+static void
+test_ripple_estimate(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	as_sim *s = motored(sc, 11.5);
+	span sp = { INFINITY, -INFINITY };
+	double est;
+
+	(void)state;
+	/* the first cycle's charges are not the steady ones (and take the
+	 * shaft down to about 9.4 rad/s) */
+	cycle(s);
+	as_sim_set_trace(s, track_speed, &sp, 1e-4);
+	cycle(s);
+	est = piston_ripple(&s->em, 0.5 * (sp.hi + sp.lo));
+	assert_rel(0.5 * (sp.hi - sp.lo), est, 0.03);
+	/* a few rpm at the fuel-on speed, as the thesis's +-5 rpm says */
+	est = piston_ripple(&s->em, sc->p.on_speed) * 60 / (2 * M_PI);
+	assert_true(est > 2.0 && est < 6.0);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
 /* Below break-away the shaft does not move at all. */
 static void
 test_stiction(void **state)
@@ -324,6 +360,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_motored_conserves_energy),
 		cmocka_unit_test(test_motored_loss_per_cycle),
+		cmocka_unit_test(test_ripple_estimate),
 		cmocka_unit_test(test_stiction),
 		cmocka_unit_test(test_misfire),
 		cmocka_unit_test(test_bottle_balance),
