@@ -3,7 +3,8 @@
  *
  * Damping ratios: the thesis keeps the outer centres less damped than the
  * middle one for a steeper edge and less phase lag (Section 6.5).  The
- * notch depth of each section is zn/zd; 0.03 / 0.5 and 0.03 / 0.3 give
+ * notch depth of each section is zn/zd; the defaults (control.notch_*)
+ * 0.03 / 0.5 and 0.03 / 0.3 give
  * -24 dB and -20 dB at the centres on their own, deeper with the
  * neighbouring sections, and the low-frequency lag 2 (zd - zn) / w_i per
  * section stays near the thesis's 0.1 s in all.
@@ -13,10 +14,6 @@
 #include <complex.h>
 #include <math.h>
 #include <string.h>
-
-#define ZN 0.03
-#define ZD_MID 0.5
-#define ZD_OUT 0.3
 
 int
 notch_add(notch *f, double w0, double zn, double zd)
@@ -45,15 +42,17 @@ notch_add(notch *f, double w0, double zn, double zd)
 }
 
 void
-notch_design(notch *f, int cylinders, double w_ref, double a, double t)
+notch_design(notch *f, int cylinders, double w_ref, double a, double t,
+             const notch_damping *dmp)
 {
 	const double speed[NOTCH_SECTIONS] = { w_ref - a, w_ref, w_ref + a };
-	const double zd[NOTCH_SECTIONS] = { ZD_OUT, ZD_MID, ZD_OUT };
+	const double zd[NOTCH_SECTIONS] = { dmp->zd_outer, dmp->zd_mid,
+	                                    dmp->zd_outer };
 
 	memset(f, 0, sizeof *f);
 	f->t = t;
 	for (int i = 0; i < NOTCH_SECTIONS; i++)
-		notch_add(f, 0.5 * cylinders * speed[i], ZN, zd[i]);  /* Eq. 6.16 */
+		notch_add(f, 0.5 * cylinders * speed[i], dmp->zn, zd[i]);  /* Eq. 6.16 */
 }
 
 static double

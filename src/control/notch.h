@@ -32,7 +32,14 @@ typedef struct notch {
  * reference w_ref (rad/s) with ripple bound a (rad/s), sampled every t s.
  * A centre at or above the Nyquist frequency is left out (it could not be
  * seen in the samples anyway). */
-void notch_design(notch *f, int cylinders, double w_ref, double a, double t);
+typedef struct notch_damping {
+	double zn;        /* numerator damping of every section */
+	double zd_mid;    /* denominator damping of the middle centre */
+	double zd_outer;  /* ... of the two outer centres */
+} notch_damping;
+
+void notch_design(notch *f, int cylinders, double w_ref, double a, double t,
+                  const notch_damping *dmp);
 /* One section with centre w0 (rad/s) and damping ratios zn, zd; used by
  * notch_design and by tests.  Returns 0, or -1 when w0 is not below the
  * Nyquist frequency. */

@@ -118,6 +118,9 @@ typedef struct as_params {
 	double sensor_noise;      /* rad/s, standard deviation of the sensor */
 	int seed;                 /* seed of the sensor noise */
 	double kalman_bandwidth;  /* rad/s, speed Kalman filter bandwidth */
+	double notch_zn;          /* -, numerator damping of each notch */
+	double notch_zd_mid;      /* -, denominator damping, middle centre */
+	double notch_zd_outer;    /* -, denominator damping, outer centres */
 	double allocation_q;      /* q of Eq. 7.1, allocation error factor */
 	double setpoint_high;     /* Pa gauge, dual: until the reference */
 	double setpoint_low;      /* Pa gauge, dual: after the reference */

@@ -103,7 +103,12 @@ ctl_start(as_sim *s, char *err, size_t errlen)
 	c->k = 1;
 	c->t_next = s->t + p->sample_time;
 	c->rng = (uint64_t)p->seed * UINT64_C(0x2545F4914F6CDD1D) + 1;
-	notch_design(&c->nf, p->cylinders, w_ref, p->ripple, p->sample_time);
+	{
+		const notch_damping dmp = { p->notch_zn, p->notch_zd_mid,
+		                            p->notch_zd_outer };
+		notch_design(&c->nf, p->cylinders, w_ref, p->ripple,
+		             p->sample_time, &dmp);
+	}
 	/* the ripple at the reference is the Kalman filter's measurement
 	 * noise: zero-mean piston-torque oscillation of amplitude A_w,max */
 	kalman_init(&c->kf, p->sample_time, p->ripple, p->sensor_noise,

@@ -177,6 +177,13 @@ static const as_param_info table[] = {
 	NUM("control.kalman_bandwidth", AS_QTY_SPEED, "rad/s", 0.1, 100, 3,
 	    kalman_bandwidth, "bandwidth of the speed Kalman filter "
 	    "(sets its process noise)"),
+	NUM("control.notch_zn", AS_QTY_NONE, "-", 0, 1, 0.03, notch_zn,
+	    "notch numerator damping zeta_n of Eq. 6.15 (depth zeta_n/zeta_d)"),
+	NUM("control.notch_zd_mid", AS_QTY_NONE, "-", 0.01, 2, 0.5, notch_zd_mid,
+	    "notch denominator damping zeta_d, middle centre (Eq. 6.15)"),
+	NUM("control.notch_zd_outer", AS_QTY_NONE, "-", 0.01, 2, 0.3,
+	    notch_zd_outer, "notch denominator damping zeta_d, outer centres "
+	    "(lower: steeper edges, Section 6.5)"),
 	NUM("control.allocation_q", AS_QTY_NONE, "-", 0.1, 10, 1, allocation_q,
 	    "allocation error factor q: set point = q P_d(tau, w) (Eq. 7.1)"),
 	NUM("control.setpoint_high", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),

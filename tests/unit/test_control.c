@@ -20,6 +20,19 @@
 #include "control/smc.h"
 #include "control/noise.h"
 
+#include "sim/param_table.h"
+
+/* The shipped notch damping (control.notch_*), from the parameter table. */
+static notch_damping
+shipped_damping(void)
+{
+	as_params p;
+
+	params_defaults(&p);
+	return (notch_damping){ p.notch_zn, p.notch_zd_mid, p.notch_zd_outer };
+}
+#define DAMPING (*(const notch_damping[]){ shipped_damping() })
+
 #define T 0.01
 #define KP (-105.0)
 #define KD (-20.0)
@@ -129,8 +142,8 @@ notch_centres_and_pass_band(void **state)
 	const double rpm[3] = { 80.0, 85.0, 90.0 };
 
 	(void)state;
-	notch_design(&f, 9, w_ref, a, T);
-	notch_design(&fast, 9, w_ref, a, 0.001);
+	notch_design(&f, 9, w_ref, a, T, &DAMPING);
+	notch_design(&fast, 9, w_ref, a, 0.001, &DAMPING);
 	assert_int_equal(f.n, 3);
 	for (int i = 0; i < 3; i++) {
 		double wc = 9.0 * rpm[i] * RPM_TO_RAD / 2.0;
@@ -143,7 +156,7 @@ notch_centres_and_pass_band(void **state)
 		assert_true(fabs(20.0 * log10(notch_gain(&fast, 10.0 * wc))) <= 0.5);
 	}
 	/* six cylinders: the centres follow the count */
-	notch_design(&f, 6, w_ref, a, T);
+	notch_design(&f, 6, w_ref, a, T, &DAMPING);
 	assert_near(f.centre[1], 6.0 * w_ref / 2.0, 1e-12);
 }
 
@@ -158,7 +171,7 @@ notch_time_domain(void **state)
 	double wc = 9.0 * w_ref / 2.0, amp = 0.5, worst = 0.0;
 
 	(void)state;
-	notch_design(&f, 9, w_ref, a, T);
+	notch_design(&f, 9, w_ref, a, T, &DAMPING);
 	assert_near(notch_step(&f, w_ref), w_ref, 1e-12);
 	for (int k = 1; k < 1000; k++) {
 		double y = notch_step(&f, w_ref + amp * sin(wc * k * T));
