@@ -105,9 +105,14 @@ test_sweep_cut_short(void **state)
 		                              sizeof err),
 		                 AS_CAMPAIGN_INTERRUPTED);
 		n = as_sweep_rows(cut);
-		/* three done, but with two workers one row before them may
-		 * still have been running, and is cut with what follows it */
-		assert_true(n >= 3 - (threads - 1) && n < 40);
+		/* one worker stops right after its third row; with two, a row
+		 * before the three done may still have been running (however
+		 * long the scheduler kept it waiting) and is cut with what
+		 * follows it, so only the prefix property is certain */
+		if (threads == 1)
+			assert_int_equal(n, 3);
+		else
+			assert_true(n >= 0 && n < 40);
 		assert_non_null(strstr(err, "of 40 runs"));
 		for (long i = 0; i < n; i++) {
 			as_sweep_csv_row(all, i, a, sizeof a);
