@@ -155,7 +155,7 @@ parse_opts(int argc, char **argv, opts *o)
 
 /* The one process-global: set by SIGINT, read by the engine between steps
  * (as_sim_set_interrupt) and cleared before each command. */
-static volatile sig_atomic_t interrupted;
+static as_interrupt_flag interrupted;
 
 static void
 on_sigint(int sig)

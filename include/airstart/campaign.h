@@ -64,7 +64,7 @@ typedef struct as_campaign_opts {
 	as_angle_mode angle;
 	uint64_t seed;         /* for AS_ANGLE_RANDOM; start k uses stream k */
 	int max_starts;        /* stop after this many starts, >= 1 */
-	const volatile sig_atomic_t *interrupt; /* NULL: never interrupted */
+	const as_interrupt_flag *interrupt; /* NULL: never interrupted */
 } as_campaign_opts;
 
 typedef struct as_campaign {
@@ -112,7 +112,7 @@ typedef struct as_compare {
  * row k at the outcome and no rows after it.  Free with as_compare_free. */
 int as_compare_run(const as_scenario *sc, int nmodes,
                    const char *const modes[], int max_revs,
-                   const volatile sig_atomic_t *interrupt, as_compare *out,
+                   const as_interrupt_flag *interrupt, as_compare *out,
                    char *err, size_t errlen);
 /* Sample of mode m after rev revolutions, NULL when that mode had ended. */
 const as_sample *as_compare_at(const as_compare *c, int rev, int m);
@@ -195,7 +195,7 @@ void as_sweep_set_seed(as_sweep *sw, uint64_t seed);
 void as_sweep_set_threads(as_sweep *sw, int threads);
 /* The front end's interrupt flag (NULL: none): once set, workers take no
  * new row and the rows running stop. */
-void as_sweep_set_interrupt(as_sweep *sw, const volatile sig_atomic_t *flag);
+void as_sweep_set_interrupt(as_sweep *sw, const as_interrupt_flag *flag);
 
 /* Rows the sweep will have: grid points times repeat; -1 when too many. */
 long as_sweep_count(const as_sweep *sw);

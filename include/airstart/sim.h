@@ -11,11 +11,18 @@
 #define AIRSTART_SIM_H
 
 #include <signal.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include "airstart/scenario.h"
 #include "airstart/metrics.h"
 
 typedef struct as_sim as_sim;
+
+/* An interrupt flag a front end sets (from a SIGINT handler: a lock-free
+ * atomic is async-signal-safe) and the engine, campaigns and sweep
+ * threads read between steps.  An atomic, not a volatile sig_atomic_t,
+ * because sweep workers read it from other threads. */
+typedef atomic_int as_interrupt_flag;
 
 typedef enum as_status {
 	AS_OK = 0,        /* ran the whole request */
@@ -164,7 +171,7 @@ double as_sim_low_air_pressure(const as_sim *s);
 /* Interrupt: while *flag is nonzero, as_sim_run returns AS_INTERRUPTED
  * between two steps.  The flag belongs to the front end (a SIGINT handler
  * sets it, the front end clears it); NULL: never interrupted. */
-void as_sim_set_interrupt(as_sim *s, const volatile sig_atomic_t *flag);
+void as_sim_set_interrupt(as_sim *s, const as_interrupt_flag *flag);
 
 /*
  * Faults: the instructor's malfunctions, held in a fixed table inside the

@@ -64,7 +64,7 @@ typedef struct cmd_ctx {
 	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
 	                           owned, may be NULL (out of memory) */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
-	volatile sig_atomic_t *interrupt; /* set by SIGINT; NULL: none */
+	as_interrupt_flag *interrupt; /* set by SIGINT; NULL: none */
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */

@@ -260,7 +260,7 @@ lineinput_history_get(lineinput *li, int n, char *buf, size_t len)
 static int
 li_read_editline(lineinput *li, const char *prompt, char **line, size_t *len)
 {
-	volatile sig_atomic_t *intr = li->ctx != NULL ? li->ctx->interrupt :
+	as_interrupt_flag *intr = li->ctx != NULL ? li->ctx->interrupt :
 	                              NULL;
 	const char *s;
 	int count = 0;

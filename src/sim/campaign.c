@@ -35,7 +35,7 @@ campaign_set_number(as_scenario *sc, const char *name, double si,
 }
 
 int
-campaign_start(const as_scenario *sc, const volatile sig_atomic_t *interrupt,
+campaign_start(const as_scenario *sc, const as_interrupt_flag *interrupt,
                as_start_result *out, char *err, size_t errlen)
 {
 	as_sim *s;

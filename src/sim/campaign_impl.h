@@ -18,7 +18,7 @@ int campaign_set_number(as_scenario *sc, const char *name, double si,
  * simulation: 0, -1 with a message, or AS_CAMPAIGN_INTERRUPTED (out then
  * holds no finished start). */
 int campaign_start(const as_scenario *sc,
-                   const volatile sig_atomic_t *interrupt,
+                   const as_interrupt_flag *interrupt,
                    as_start_result *out, char *err, size_t errlen);
 
 #endif

@@ -19,7 +19,7 @@ compare_free_sims(as_sim **sims, int n)
 /* A simulation of sc with control.mode = mode, start button pressed. */
 static as_sim *
 compare_new_sim(const as_scenario *sc, const char *mode,
-                const volatile sig_atomic_t *interrupt, char *err,
+                const as_interrupt_flag *interrupt, char *err,
                 size_t errlen)
 {
 	as_scenario *dup = as_scenario_dup(sc);
@@ -114,7 +114,7 @@ compare_any(const unsigned char *live, int n)
 
 int
 as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
-               int max_revs, const volatile sig_atomic_t *interrupt,
+               int max_revs, const as_interrupt_flag *interrupt,
                as_compare *out, char *err, size_t errlen)
 {
 	as_sim *sims[AS_COMPARE_MAX] = { 0 };

@@ -343,7 +343,7 @@ as_sim_set_misfire(as_sim *s, unsigned mask)
 }
 
 void
-as_sim_set_interrupt(as_sim *s, const volatile sig_atomic_t *flag)
+as_sim_set_interrupt(as_sim *s, const as_interrupt_flag *flag)
 {
 	s->interrupt = flag;
 }

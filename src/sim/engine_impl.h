@@ -101,7 +101,7 @@ struct as_sim {
 	double trace_dt, trace_next;
 
 	faults_state faults;  /* instructor's faults (faults.c) */
-	const volatile sig_atomic_t *interrupt; /* front end's flag, or NULL */
+	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
 };
 
 /* rhs.c */

@@ -51,7 +51,7 @@ struct as_sweep {
 	as_campaign_opts co;
 	uint64_t seed;
 	int threads, threads_used;
-	const volatile sig_atomic_t *interrupt; /* front end's; or NULL */
+	const as_interrupt_flag *interrupt; /* front end's; or NULL */
 	long nrows;                 /* rows of the last run */
 	sweep_row *rows;
 };

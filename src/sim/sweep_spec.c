@@ -412,7 +412,7 @@ as_sweep_set_threads(as_sweep *sw, int threads)
 }
 
 void
-as_sweep_set_interrupt(as_sweep *sw, const volatile sig_atomic_t *flag)
+as_sweep_set_interrupt(as_sweep *sw, const as_interrupt_flag *flag)
 {
 	sw->interrupt = flag;
 }

@@ -15,7 +15,7 @@
 static void
 test_flag_set_before(void **state)
 {
-	static volatile sig_atomic_t flag = 1;
+	static as_interrupt_flag flag = 1;
 	as_scenario *sc = tu_nominal();
 	const char *const modes[] = { "onoff", "pid" };
 	as_campaign_opts o;
@@ -54,7 +54,7 @@ test_flag_set_before(void **state)
 }
 
 typedef struct stop_at {
-	volatile sig_atomic_t *flag;
+	as_interrupt_flag *flag;
 	int after;
 } stop_at;
 
@@ -87,7 +87,7 @@ pressure_sweep(const as_scenario *sc, int threads)
 static void
 test_sweep_cut_short(void **state)
 {
-	static volatile sig_atomic_t flag;
+	static as_interrupt_flag flag;
 	as_scenario *sc = tu_nominal();
 	as_sweep *all = pressure_sweep(sc, 1), *cut;
 	stop_at st = { &flag, 3 };
