@@ -73,6 +73,8 @@ typedef struct as_campaign {
 	int failed;            /* 1: the last start failed; 0: max_starts */
 	int sims;              /* simulations made: one per start */
 	long steps;            /* integrator steps of all starts */
+	double air_used_kg;    /* air of all starts, kg */
+	double air_used_m3;    /* the same at atmospheric density, m^3 */
 	as_start_result *starts; /* n entries, start k+1 at index k; owned */
 	int interrupted;       /* 1: stopped by the flag; n starts completed */
 } as_campaign;

@@ -53,7 +53,6 @@ camp_csv_metrics(cmd_ctx *ctx, const as_metrics *m)
 static void
 camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
 {
-	double kg = 0, m3 = 0;
 	int i, k;
 
 	ctx_printf(ctx, "start");
@@ -63,17 +62,15 @@ camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
 	for (k = 0; k < c->n; k++) {
 		ctx_printf(ctx, "%d,", k + 1);
 		camp_csv_metrics(ctx, &c->starts[k].m);
-		kg += c->starts[k].m.air_used_kg;
-		m3 += c->starts[k].m.air_used_m3;
 	}
 	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3\n"
-	           "%d,%d,%.6g,%.6g\n", c->starts_ok, c->n, kg, m3);
+	           "%d,%d,%.6g,%.6g\n", c->starts_ok, c->n, c->air_used_kg,
+	           c->air_used_m3);
 }
 
 static void
 camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 {
-	double kg = 0;
 	int i, k;
 
 	ctx_printf(ctx, "start");
@@ -98,11 +95,10 @@ camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 		}
 		ctx_printf(ctx, "  %-7s  %s\n", m->success ? "success" :
 		           "failure", m->reason);
-		kg += m->air_used_kg;
 	}
 	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
 	           c->starts_ok, c->n, c->failed ? "" : c->interrupted ?
-	           " (interrupted)" : " (--max reached)", kg);
+	           " (interrupted)" : " (--max reached)", c->air_used_kg);
 }
 
 /* Ctrl-C is the operator's wish, not a failure: say what completed (the

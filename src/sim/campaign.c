@@ -169,6 +169,8 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 			temp0 = r->temp_start;
 		out->n++;
 		out->steps += r->steps;
+		out->air_used_kg += r->m.air_used_kg;
+		out->air_used_m3 += r->m.air_used_m3;
 		prev = r;
 		if (!r->m.success) {
 			out->failed = 1;

@@ -53,16 +53,10 @@ out_metrics(csvbuf *o, const as_metrics *m)
 static void
 out_campaign(csvbuf *o, const as_campaign *c)
 {
-	double kg = 0, m3 = 0;
-
-	for (int k = 0; k < c->n; k++) {
-		kg += c->starts[k].m.air_used_kg;
-		m3 += c->starts[k].m.air_used_m3;
-	}
 	csvbuf_add(o, "%d,%d,", c->starts_ok, c->n);
-	csvbuf_number(o, kg);
+	csvbuf_number(o, c->air_used_kg);
 	csvbuf_add(o, ",");
-	csvbuf_number(o, m3);
+	csvbuf_number(o, c->air_used_m3);
 	csvbuf_add(o, ",");
 	csvbuf_number(o, c->n > 0 ? c->starts[0].m.bottle_start_bar : NAN);
 	csvbuf_add(o, ",");

@@ -83,6 +83,18 @@ test_mass_balance(void **state)
 			assert_rel(r->p_start, c.starts[k - 1].p_end, 1e-13);
 	}
 	assert_near(c.starts[0].p_start, 30e5, 1e-6);
+	/* the campaign's total is the sum of the bottle's losses per start
+	 * (the temperature is reset between starts, so not start-to-end) */
+	{
+		double lost = 0.0;
+		for (int k = 0; k < c.n; k++)
+			lost += bottle_mass(&sc->p, c.starts[k].p_start,
+			                    c.starts[k].temp_start) -
+			        bottle_mass(&sc->p, c.starts[k].p_end,
+			                    c.starts[k].temp_end);
+		assert_rel(c.air_used_kg, lost, 1e-9);
+		assert_rel(c.air_used_m3, c.air_used_kg / 1.2, 1e-12);
+	}
 	as_campaign_free(&c);
 	as_scenario_free(sc);
 }
