@@ -39,8 +39,9 @@ typedef enum as_seq_state {
 	AS_SEQ_READY = 0, /* at rest, start button not pressed */
 	AS_SEQ_CRANKING,  /* starter on, below the fuel-on speed */
 	AS_SEQ_PURGING,   /* above fuel-on speed, purge not complete */
-	AS_SEQ_FUEL_ON,   /* gas admitted, no ignition yet */
-	AS_SEQ_FIRING,    /* igniting, starter still engaged */
+	AS_SEQ_FUEL_ON,   /* fuel-on given (ignition live, gas on its way or
+	                     admitted), no combustion yet */
+	AS_SEQ_FIRING,    /* a charge has burned, starter still engaged */
 	AS_SEQ_RUNNING,   /* starter disengaged, running on its own */
 	AS_SEQ_FAILED,    /* start ended in failure (see reason) */
 	AS_SEQ_STOPPED    /* stopped by the operator; coasting or at rest */
@@ -54,7 +55,8 @@ typedef enum as_event_kind {
 	AS_EV_AT_REST,        /* shaft came to rest */
 	AS_EV_FUEL_ON_SPEED,  /* fuel-on speed first reached */
 	AS_EV_PURGE_COMPLETE, /* required purge volume pumped */
-	AS_EV_FUEL_ON,        /* gas admission started */
+	AS_EV_FUEL_ON,        /* fuel-on: ignition live, gas train open */
+	AS_EV_GAS_ADMITTED,   /* gas at the admission valves (rack delay) */
 	AS_EV_IGNITION,       /* first combustion */
 	AS_EV_DISENGAGE,      /* starter disengaged */
 	AS_EV_SUCCESS,        /* start succeeded */
@@ -188,7 +190,7 @@ typedef enum as_fault_kind {
 	AS_FAULT_STARTER_WEAR,   /* starter torque multiplied by value, 0..1 */
 	AS_FAULT_VALVE_STUCK,    /* release valve held at value, 0..1 */
 	AS_FAULT_LEAK,           /* value kg/s escapes from the bottle */
-	AS_FAULT_IGNITION_DELAY, /* fuel-on to first ignition is value s */
+	AS_FAULT_IGNITION_DELAY, /* ignition live only value s after fuel-on */
 	AS_FAULT_SENSOR,         /* the speed sensor: term is as_sensor_fault */
 	AS_FAULT_ALLOCATION,     /* allocation error q (Eq. 7.1) is value */
 	AS_FAULT_KIND_COUNT

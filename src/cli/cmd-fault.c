@@ -45,7 +45,7 @@ const char *const cmd_fault_help[] = {
 	"  starter-wear SCALE               starter torque times 0..1",
 	"  valve stuck open|closed|OPENING  release valve ignores commands",
 	"  leak RATE                        kg/s out of the bottle",
-	"  ignition-delay S                 fuel-on to first ignition",
+	"  ignition-delay S                 ignition live S after fuel-on",
 	"  sensor noise SD|dropout|bias B   speed sensor: SD and B in rpm; "
 	"dropout",
 	"                                   holds the last reading",

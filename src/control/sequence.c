@@ -20,6 +20,7 @@ seq_init(seq *s)
 	s->state = AS_SEQ_READY;
 	s->t_fo_speed = NAN;
 	s->t_fuel_on = NAN;
+	s->t_gas = NAN;
 	s->t_ignition = NAN;
 }
 
@@ -32,6 +33,7 @@ fail(seq *s, const char *reason)
 	snprintf(s->reason, sizeof s->reason, "%s", reason);
 	s->engaged = 0;
 	s->fuel_on = 0;
+	s->gas = 0;
 	return SEQ_ACT_CLOSE_VALVE | SEQ_ACT_FUEL_OFF | SEQ_ACT_FAILURE;
 }
 
@@ -74,23 +76,28 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		if (!s->fuel_on && omega >= p->on_speed)
 			return fuel_on(s, t);
 		return 0;
-	case SEQ_IGNITION_DUE:
-		if (!s->fuel_on || s->ignition)
+	case SEQ_GAS_DUE:
+		if (!s->fuel_on || s->gas)
 			return 0;
-		s->ignition = 1;
+		s->gas = 1;
+		s->t_gas = t;
+		return SEQ_ACT_GAS;
+	case SEQ_COMBUSTION:
+		if (!s->fuel_on || s->fired)
+			return 0;
+		s->fired = 1;
 		s->t_ignition = t;
-		if (s->engaged)
-			s->state = AS_SEQ_FIRING;
-		return SEQ_ACT_IGNITION;
+		s->state = s->engaged ? AS_SEQ_FIRING : AS_SEQ_RUNNING;
+		return 0;
 	case SEQ_SPEED_DISENGAGE:
 		if (!s->engaged)
 			return 0;
 		s->engaged = 0;
-		if (s->ignition)
+		if (s->fired)
 			s->state = AS_SEQ_RUNNING;
 		return SEQ_ACT_DISENGAGE | SEQ_ACT_CLOSE_VALVE;
 	case SEQ_SPEED_SUCCESS:
-		if (s->engaged || !s->ignition)
+		if (s->engaged || !s->fired)
 			return 0;
 		s->ended = 1;
 		s->success = 1;

@@ -1,8 +1,15 @@
 /*
  * sequence.h - the engine's start logic as its PLC runs it: starter on
  * below the disengagement speed (Eq. 2.2), fuel on after the purge by time
- * (Eq. 2.1) or by crank angle (Eq. 6.2), ignition after its delay, and the
- * outcome of the start with its reason.
+ * (Eq. 2.1) or by crank angle (Eq. 6.2), gas at the cylinders the rack
+ * delay after fuel-on, and the outcome of the start with its reason.
+ *
+ * Fuel-on is the PLC's signal: it makes the ignition live (pre-chamber or
+ * pilot ignition, Section 2.1.3) and opens the gas train, whose gas reaches
+ * the cylinders' admission valves t_d,f later (Table B.5's "time delay fuel
+ * rack", applied to the fuel-on signal as in Section 5.2).  So every charge
+ * that gets gas meets a live ignition, and a normal start sends no unburned
+ * gas to the exhaust manifold.
  *
  * The engine reports what happened (an input, at the instant it happened);
  * the sequence answers with actions for the engine to carry out.
@@ -17,7 +24,9 @@ typedef enum seq_input {
 	SEQ_START,          /* start button */
 	SEQ_SPEED_FUEL_ON,  /* speed rose through the fuel-on speed */
 	SEQ_PURGE_MET,      /* purge time elapsed / purge angle reached */
-	SEQ_IGNITION_DUE,   /* ignition delay after fuel-on elapsed */
+	SEQ_GAS_DUE,        /* rack delay after fuel-on elapsed: the gas is
+	                       at the admission valves */
+	SEQ_COMBUSTION,     /* the first charge burned */
 	SEQ_SPEED_DISENGAGE,/* speed rose through the disengagement speed */
 	SEQ_SPEED_SUCCESS,  /* speed rose through the success speed */
 	SEQ_SPEED_STALL,    /* speed fell through the fuel-on speed after
@@ -34,7 +43,7 @@ enum seq_action {
 	SEQ_ACT_CLOSE_VALVE = 1 << 1,
 	SEQ_ACT_FUEL_ON = 1 << 2,
 	SEQ_ACT_FUEL_OFF = 1 << 3,
-	SEQ_ACT_IGNITION = 1 << 4,
+	SEQ_ACT_GAS = 1 << 4,
 	SEQ_ACT_DISENGAGE = 1 << 5,
 	SEQ_ACT_SUCCESS = 1 << 6,
 	SEQ_ACT_FAILURE = 1 << 7
@@ -46,13 +55,15 @@ typedef struct seq {
 	int engaged;         /* starter pinion engaged */
 	int fo_speed_seen;   /* fuel-on speed reached once */
 	int purge_met;       /* the fuel logic's purge condition is met */
-	int fuel_on;         /* gas admission on */
-	int ignition;        /* ignition active */
+	int fuel_on;         /* fuel-on given: ignition live, gas train open */
+	int gas;             /* gas at the admission valves (rack delay past) */
+	int fired;           /* a charge has burned */
 	int ended;           /* outcome reached */
 	int success;
 	double t_fo_speed;   /* s, NAN before */
 	double t_fuel_on;
-	double t_ignition;
+	double t_gas;        /* s, gas reached the valves; NAN before */
+	double t_ignition;   /* s, first combustion; NAN before */
 	char reason[160];
 } seq;
 

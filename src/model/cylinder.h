@@ -18,7 +18,8 @@
 typedef struct cyl_state {
 	int closed;      /* both valves shut: E is the charge's invariant */
 	int burning;     /* inside its heat-release window with fuel alight */
-	double fuel;     /* kg of gas in this cycle's charge */
+	double fuel;     /* kg of gas in this cycle's charge, unburned */
+	double slip;     /* share of this charge's gas that will not burn */
 	double q_in;     /* J released over the whole window, Eq. 3.21 */
 } cyl_state;
 

@@ -58,12 +58,17 @@ typedef struct as_params {
 	double wiebe_a;           /* - */
 	double wiebe_m;           /* - */
 	double comb_efficiency;   /* eta_c, - */
+	double ignition_delay;    /* s, fuel-on to a live ignition (0: live
+	                             with fuel-on; the ignition-delay fault) */
+	double slip;              /* fraction of a charge's gas that leaves
+	                             unburned in the first cycles with gas */
+	double slip_cycles;       /* engine cycles (4 pi) slip lasts */
 
 	/* [fuel] admission and start logic (Table B.5, Eqs. 2.1, 6.2) */
 	double heating_value;     /* J/kg */
 	double fuel_k;            /* kg/s per unit of rack, Eq. 3.23 */
 	double rack_max;          /* rack units, upper stop of z */
-	double ignition_delay;    /* s, fuel-on to first ignition */
+	double rack_delay;        /* s, t_d,f: fuel-on to gas at the valves */
 	double on_speed;          /* rad/s, omega_fo */
 	double purge_time;        /* s, t_p of the time-based logic */
 	double purge_factor;      /* a of Eq. 6.2: manifold volumes to purge */

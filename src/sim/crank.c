@@ -129,30 +129,53 @@ close_charge(as_sim *s, int i, double theta)
 	c->burning = 0;
 	c->q_in = 0.0;
 	c->fuel = 0.0;
+	c->slip = 0.0;
 	s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, theta);
-	/* Eq. 2.1: while the starter is in, gas is admitted only at or above
-	 * the fuel-on speed; a start that sags below it gets no gas until it
-	 * recovers, rather than filling the manifold at a crawl */
-	if (s->seq.fuel_on && (omega >= s->p.on_speed || !s->seq.engaged)) {
+	/* Gas is in the charge only once it has reached the admission valves,
+	 * the rack delay after fuel-on.  Eq. 2.1: while the starter is in, gas
+	 * is admitted only at or above the fuel-on speed; a start that sags
+	 * below it gets no gas until it recovers, rather than filling the
+	 * manifold at a crawl. */
+	if (s->seq.gas && (omega >= s->p.on_speed || !s->seq.engaged)) {
 		double rack = governor_sample(&s->gov, &s->p, s->t, omega);
 		c->fuel = fuel_charge(&s->p, rack, omega);
+		if (s->y[Y_PHI] - s->phi_gas < s->p.slip_cycles * CYCLE)
+			c->slip = s->p.slip;
 	}
 }
 
+/* The ignition is live from fuel-on (after combustion.ignition_delay, 0
+ * unless a fault delays it) until the gas is cut. */
+static int
+ignition_live(const as_sim *s)
+{
+	return s->seq.fuel_on &&
+	       s->t >= s->seq.t_fuel_on + s->p.ignition_delay - 1e-12;
+}
+
+/* A charge with gas meets the ignition near top dead centre: what slips
+ * stays in the cylinder and leaves on the exhaust stroke, like the whole
+ * charge of a misfiring cylinder or one without a live ignition. */
 static void
 ignite(as_sim *s, int i)
 {
 	cyl_state *c = &s->cyl[i];
+	double burn;
 
-	if (!c->closed || c->fuel <= 0.0 || !s->seq.ignition ||
+	if (!c->closed || c->fuel <= 0.0 || !ignition_live(s) ||
 	    (s->misfire >> i & 1u))
 		return;
+	burn = c->fuel * (1.0 - c->slip);
+	c->fuel -= burn;
+	if (burn <= 0.0)
+		return;
 	c->burning = 1;
-	c->q_in = s->p.comb_efficiency * s->p.heating_value * c->fuel;
-	c->fuel = 0.0;
-	if (!isfinite(s->m.t_ignition_s)) {
+	c->q_in = s->p.comb_efficiency * s->p.heating_value * burn;
+	if (!s->seq.fired) {
 		s->m.t_ignition_s = s->t;
 		s->m.decel_rpm = 0.0;   /* sampled from the next valve closing */
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_COMBUSTION, s->t,
+		                      s->y[Y_OMEGA], NULL));
 		sim_log(s, AS_EV_IGNITION, "first combustion, cylinder %d", i + 1);
 	}
 }

@@ -77,6 +77,7 @@ rest_state(as_sim *s)
 	s->gas = p->exhaust_gas * p->lel;
 	s->phi0 = p->crank_angle;
 	s->phi_purge = p->crank_angle + exhaust_purge_angle(p);
+	s->phi_gas = NAN;
 	s->omega_success = p->success_fraction * p->gov_speed;
 	actuator_init(&s->valve, 0.0, 1.0 / p->valve_open_time,
 	              1.0 / p->valve_close_time, p->valve_delay);
@@ -203,11 +204,17 @@ sim_apply(as_sim *s, unsigned act)
 		s->m.t_fuel_on_s = s->t;
 		s->m.revs_to_fuel_on = revs;
 		s->m.purge_volumes = exhaust_pumped(p, revs) / p->exhaust_volume;
-		sim_log(s, AS_EV_FUEL_ON, "gas on at %.1f rpm after %.2f rev "
-		        "(%.2f manifold volumes purged)", s->y[Y_OMEGA] * RPM,
-		        revs, s->m.purge_volumes);
+		sim_log(s, AS_EV_FUEL_ON, "fuel-on at %.1f rpm after %.2f rev "
+		        "(%.2f manifold volumes purged); gas due in %.2f s",
+		        s->y[Y_OMEGA] * RPM, revs, s->m.purge_volumes,
+		        p->rack_delay);
 	}
-	/* SEQ_ACT_IGNITION: the first charge that burns logs the ignition */
+	if (act & SEQ_ACT_GAS) {
+		s->phi_gas = s->y[Y_PHI];
+		sim_log(s, AS_EV_GAS_ADMITTED, "gas at the admission valves, "
+		        "%.1f rpm", s->y[Y_OMEGA] * RPM);
+	}
+	/* the first charge that burns logs the ignition (crank.c) */
 	if (act & SEQ_ACT_DISENGAGE) {
 		s->m.t_disengage_s = s->t;
 		sim_log(s, AS_EV_DISENGAGE, "starter disengaged at %.1f rpm",

@@ -80,6 +80,7 @@ struct as_sim {
 	double gas;          /* unburned gas in the manifold, volume fraction */
 	double phi0;         /* crank angle at the start button */
 	double phi_purge;    /* absolute angle of the crank-based purge */
+	double phi_gas;      /* absolute angle when the gas reached the valves */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
 	double strobe_w;     /* rad/s at the last intake-valve closing since

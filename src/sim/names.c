@@ -12,7 +12,8 @@ static const char *const state_names[] = {
 
 static const char *const event_names[AS_EV_COUNT] = {
 	"start", "valve-open", "valve-closed", "breakaway", "at-rest",
-	"fuel-on-speed", "purge-complete", "fuel-on", "ignition", "disengage",
+	"fuel-on-speed", "purge-complete", "fuel-on", "gas-admitted",
+	"ignition", "disengage",
 	"success", "failure", "stop", "fault", "fault-cleared",
 	"alarm", "alarm-cleared",
 };

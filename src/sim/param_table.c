@@ -66,6 +66,12 @@ static const as_param_info table[] = {
 	    "Wiebe coefficient m (Table B.4, Eq. 3.18)"),
 	NUM("combustion.efficiency", AS_QTY_NONE, "-", 0, 1, 0.85,
 	    comb_efficiency, "combustion efficiency eta_c (Table B.3, Eq. 3.32)"),
+	NUM("combustion.ignition_delay", AS_QTY_TIME, "s", 0, 30, 0,
+	    ignition_delay, "fuel-on to a live ignition (0: live at fuel-on)"),
+	NUM("combustion.slip", AS_QTY_FRACTION, "%", 0, 1, 0, slip,
+	    "share of each charge's gas leaving unburned while slip lasts"),
+	NUM("combustion.slip_cycles", AS_QTY_NONE, "-", 0, 1000, 3, slip_cycles,
+	    "engine cycles from gas admission during which slip applies"),
 
 	/* [fuel] Table B.5 */
 	NUM("fuel.heating_value", AS_QTY_SPECIFIC_ENERGY, "MJ/kg", 1e6, 1e8,
@@ -75,8 +81,8 @@ static const as_param_info table[] = {
 	    "gas mass flow per unit of rack, m_f = k z (Table B.5, Eq. 3.23)"),
 	NUM("fuel.rack_max", AS_QTY_NONE, "-", 0, 100, 1.5, rack_max,
 	    "upper stop of the fuel rack z, rack units"),
-	NUM("fuel.ignition_delay", AS_QTY_TIME, "s", 0, 30, 1.6, ignition_delay,
-	    "delay from fuel-on to first ignition t_d,f (Table B.5)"),
+	NUM("fuel.rack_delay", AS_QTY_TIME, "s", 0, 30, 1.6, rack_delay,
+	    "fuel-on to gas at the admission valves t_d,f (Table B.5)"),
 	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, 100, 8.38, on_speed,
 	    "fuel-on speed omega_fo (Table B.5, Eq. 2.1)"),
 	NUM("fuel.purge_time", AS_QTY_TIME, "s", 0, 600, 3, purge_time,
@@ -233,11 +239,11 @@ static const as_param_info table[] = {
 	/* [exhaust] */
 	NUM("exhaust.volume", AS_QTY_VOLUME, "m3", 0.001, 100, 0.175,
 	    exhaust_volume, "exhaust manifold volume V_ex (Eq. 6.2)"),
-	NUM("exhaust.gas", AS_QTY_FRACTION, "%", 0, 10, 0, exhaust_gas,
-	    "initial unburned gas in the manifold, fraction of the LEL"),
-	NUM("exhaust.gas_warning", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(25),
+	NUM("exhaust.initial_lel", AS_QTY_FRACTION, "%", 0, 10, 0, exhaust_gas,
+	    "unburned gas in the manifold at the start, fraction of the LEL"),
+	NUM("exhaust.gas_warning", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(20),
 	    gas_warning, "gas warning level of the manifold's detector, of LEL"),
-	NUM("exhaust.gas_alarm", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(50),
+	NUM("exhaust.gas_alarm", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(40),
 	    gas_alarm, "gas alarm level of the manifold's detector, of LEL"),
 
 	/* [air] Table B.7 */
@@ -273,8 +279,11 @@ static const as_param_info table[] = {
 static const struct { const char *alias, *name; } aliases[] = {
 	{ "air.p_atm_abs", "air.p_atm" },
 	{ "engine.initial_angle", "engine.crank_angle" },
-	{ "exhaust.gas_lel", "exhaust.gas" },
+	{ "exhaust.gas", "exhaust.initial_lel" },
+	{ "exhaust.gas_lel", "exhaust.initial_lel" },
 	{ "friction.breakaway", "friction.static" },
+	/* the rack delay's name before the ignition became live at fuel-on */
+	{ "fuel.ignition_delay", "fuel.rack_delay" },
 	{ "starter.ratio", "starter.gear_ratio" },
 };
 

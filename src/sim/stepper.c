@@ -2,7 +2,7 @@
  * stepper.c - advancing a simulation: adaptive Dormand-Prince steps that
  * end exactly on every event.
  *
- * Time events (valve kinks, purge time, ignition delay, time limits, the
+ * Time events (valve kinks, purge time, rack delay, time limits, the
  * end of a requested interval) are known in advance: a step is shortened to
  * land on them.  State events (a crank angle, a speed threshold, the shaft
  * stopping or breaking away) are functions of the state that rise through
@@ -61,7 +61,7 @@ root_active(const as_sim *s, int r, const goal *g)
 	case R_FO: return q->pressed && !q->ended && !q->fuel_on &&
 		          (!q->fo_speed_seen || q->purge_met);
 	case R_DIS: return q->engaged && !q->ended;
-	case R_SUCC: return !q->engaged && q->ignition && !q->ended;
+	case R_SUCC: return !q->engaged && q->fired && !q->ended;
 	case R_STALL: return q->pressed && !q->engaged && !q->ended;
 	case R_REST: return !s->stuck;
 	case R_BRK: return s->stuck && s->seq.pressed;
@@ -106,8 +106,8 @@ next_time_event(const as_sim *s, const goal *g)
 	do { if ((cond) && (when) > t + TIME_EPS && (when) < next) next = (when); } while (0)
 	CONSIDER(p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen &&
 	         !q->purge_met && !q->ended, q->t_fo_speed + p->purge_time);
-	CONSIDER(q->fuel_on && !q->ignition && !q->ended,
-	         q->t_fuel_on + p->ignition_delay);
+	CONSIDER(q->fuel_on && !q->gas && !q->ended,
+	         q->t_fuel_on + p->rack_delay);
 	CONSIDER(q->pressed && !q->ended && !q->fuel_on, p->fuel_on_timeout);
 	CONSIDER(q->pressed && !q->ended, p->time_limit);
 	CONSIDER(g->kind == AS_RUN_TIME, g->t_stop);
@@ -282,9 +282,9 @@ fire_time_events(as_sim *s, const goal *g)
 	    !q->ended && t >= q->t_fo_speed + p->purge_time - TIME_EPS)
 		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, t, s->y[Y_OMEGA],
 		                      NULL));
-	if (q->fuel_on && !q->ignition && !q->ended &&
-	    t >= q->t_fuel_on + p->ignition_delay - TIME_EPS)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_IGNITION_DUE, t,
+	if (q->fuel_on && !q->gas && !q->ended &&
+	    t >= q->t_fuel_on + p->rack_delay - TIME_EPS)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_GAS_DUE, t,
 		                      s->y[Y_OMEGA], NULL));
 	if (q->pressed && !q->ended && !q->fuel_on &&
 	    t >= p->fuel_on_timeout - TIME_EPS)

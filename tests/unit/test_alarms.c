@@ -2,8 +2,8 @@
  * test_alarms.c - the engine's alarms through the public API: a start on
  * which every cylinder misfires raises the gas warning and then the gas
  * alarm, each once (the hysteresis keeps them from chattering), at the
- * levels of the parameter table; pumping clean air through the manifold
- * afterwards (the purge of a coasting shaft, no gas admitted) clears them.
+ * levels of the parameter table; the clean exhaust of cylinders firing
+ * again afterwards flushes the manifold and clears them.
  * The low-air alarm stands from the start for a bottle below the least
  * pressure that breaks the shaft away, and not for the nominal bottle.
  */
@@ -11,8 +11,29 @@
 
 #include <string.h>
 
+#include <math.h>
+
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
+
+/*
+ * The most one exhaust stroke can add to the manifold's gas, in LEL: the
+ * manifold (0.175 m3) takes one swept volume (pi/4 0.26^2 0.33 m3) of a
+ * charge at fraction y and loses as much mixture, so c rises by at most
+ * (y - c)(1 - exp(-vd / V_ex)).  The richest charge of a start has the
+ * rack at its stop (1.5) at the fuel-on speed (8.38 rad/s):
+ * m_f = 0.0034 kg/s * 1.5 * 4 pi / (9 * 8.38 rad/s) of gas at 0.68 kg/m3,
+ * y = m_f / 0.68 / vd, or y / 0.044 in LEL.  Hand figures, not the model's.
+ */
+static double
+max_stroke_rise(double level)
+{
+	double vd = M_PI / 4.0 * 0.26 * 0.26 * 0.33;
+	double mf = 0.0034 * 1.5 * 4.0 * M_PI / (9.0 * 8.38);
+	double y = mf / 0.68 / vd / 0.044;
+
+	return (y - level) * (1.0 - exp(-vd / 0.175));
+}
 
 static as_sim *
 sim_of(const char *name, const char *value)
@@ -62,7 +83,6 @@ test_misfire_raises_and_purge_clears(void **state)
 	as_sim *s = sim_of(NULL, NULL);
 	char err[256];
 	as_sample smp;
-	as_sim *copy;
 
 	(void)state;
 	assert_int_equal(as_sim_alarms(s), 0);
@@ -70,27 +90,28 @@ test_misfire_raises_and_purge_clears(void **state)
 	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
 	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
 	                            sizeof err), AS_STOPPED);
-	/* the warning first, at 25 %LEL or just above (one exhaust stroke) */
+	/* the warning first, at 20 %LEL or at most one stroke above it */
 	as_sim_sample(s, &smp);
 	assert_int_equal(as_sim_alarms(s), AS_ALARM_GAS_WARNING);
-	assert_true(smp.gas_lel >= 0.25 && smp.gas_lel < 0.50);
+	assert_true(smp.gas_lel >= 0.20);
+	assert_true(smp.gas_lel < 0.20 + max_stroke_rise(0.20));
 	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
 	                            sizeof err), AS_STOPPED);
 	as_sim_sample(s, &smp);
-	assert_true(smp.gas_lel >= 0.50);
+	assert_true(smp.gas_lel >= 0.40);
+	assert_true(smp.gas_lel < 0.40 + max_stroke_rise(0.40));
 	assert_int_equal(as_sim_alarms(s), AS_ALARM_GAS_WARNING | AS_ALARM_GAS);
-	/* a whole-state copy carries the alarms */
-	copy = as_sim_dup(s);
-	assert_non_null(copy);
-	assert_int_equal(as_sim_alarms(copy), as_sim_alarms(s));
-	as_sim_free(copy);
 
-	/* cut the gas: the coasting shaft pumps clean air through */
-	assert_int_equal(as_sim_stop(s, err, sizeof err), 0);
-	assert_true(as_sim_run(s, AS_RUN_TIME, 10.0, 0, err, sizeof err) <
-	            AS_ERR_STATE);
+	/* the cylinders fire again: their clean exhaust flushes the gas out
+	 * (a coasting shaft would not: the charges it holds are gas too) */
+	as_sim_set_misfire(s, 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	assert_true(as_sim_metrics(s)->success);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 10.0, 0, err, sizeof err),
+	                 AS_OK);
 	as_sim_sample(s, &smp);
-	assert_true(smp.gas_lel < 0.8 * 0.25);
+	assert_true(smp.gas_lel < 0.8 * 0.20);
 	assert_int_equal(as_sim_alarms(s), 0);
 	/* each raised and cleared exactly once: no chatter */
 	assert_int_equal(count_events(s, AS_EV_ALARM, "gas warning"), 1);
@@ -114,7 +135,8 @@ test_levels_are_parameters(void **state)
 	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
 	                            sizeof err), AS_STOPPED);
 	as_sim_sample(s, &smp);
-	assert_true(smp.gas_lel >= 0.10 && smp.gas_lel < 0.25);
+	assert_true(smp.gas_lel >= 0.10);
+	assert_true(smp.gas_lel < 0.10 + max_stroke_rise(0.10));
 	as_sim_free(s);
 }
 

@@ -117,8 +117,8 @@ test_gas_and_bottle(void **state)
 	memset(&sn, 0, sizeof sn);
 	sn.s.gas_lel = 0.30;
 	gauge_gas.layout(&sn, &mk, 40, &g);
-	assert_int_equal(g.warn_cell, 10);     /* 25 % of 40 cells */
-	assert_int_equal(g.alarm_cell, 20);
+	assert_int_equal(g.warn_cell, 8);      /* 20 % of 40 cells */
+	assert_int_equal(g.alarm_cell, 16);    /* 40 % */
 	assert_int_equal(g.band, GAUGE_WARN);
 	assert_string_equal(g.value, "30.0 %LEL");
 	sn.s.gas_lel = 0.5;
@@ -195,13 +195,13 @@ test_compare_estimates(void **state)
 	assert_int_equal(pid.starts_left, 2);
 	assert_near(on.min_start_bar, 14.9, 0.1);
 	assert_near(pid.min_start_bar, 14.9, 0.1);
-	assert_near(on.left_bar, 8.15, 0.05);
-	assert_near(pid.left_bar, 14.14, 0.05);
+	assert_near(on.left_bar, 7.63, 0.05);
+	assert_near(pid.left_bar, 13.71, 0.05);
 
 	estimate_of("1.5 m3", "30 bar", "onoff", &on);
 	estimate_of("1.5 m3", "30 bar", "pid", &pid);
 	assert_int_equal(on.starts_left, 5);
-	assert_int_equal(pid.starts_left, 9);
+	assert_int_equal(pid.starts_left, 8);
 }
 
 static void
