@@ -23,7 +23,10 @@ failed=0
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-test.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT INT TERM
 
-# Unit tests: count cmocka's cases when it says how many, else the binary.
+# Unit tests, all cmocka: count cmocka's cases.  A binary that ends
+# without cmocka's "[  PASSED  ]" summary line did not run its cases to the
+# end (it crashed, exited early or is not a cmocka test), so it fails even
+# with exit status 0.
 for t in "$build"/tests/test_*; do
 	[ -x "$t" ] || continue
 	name=$(basename "$t")
@@ -31,20 +34,21 @@ for t in "$build"/tests/test_*; do
 	rc=$?
 	p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
 	f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
-	p=${p:-0}
+	why=""
+	if [ -z "$p" ]; then
+		why="no cmocka summary, exit status $rc"
+		p=0
+	elif [ "$rc" -ne 0 ] && [ -z "$f" ]; then
+		why="exit status $rc"
+	fi
 	f=${f:-0}
-	if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
-		f=1
-	fi
-	if [ "$p" -eq 0 ] && [ "$f" -eq 0 ]; then
-		p=1
-	fi
+	[ -n "$why" ] && [ "$f" -eq 0 ] && f=1
 	passed=$((passed + p))
 	failed=$((failed + f))
 	if [ "$f" -eq 0 ]; then
 		echo "ok $name ($p)"
 	else
-		echo "FAIL $name ($f of $((p + f)) failed)"
+		echo "FAIL $name ($f of $((p + f)) failed${why:+; $why})"
 		sed 's/^/    /' "$tmp/unit.out"
 	fi
 done
@@ -110,16 +114,28 @@ for air in *.air; do
 	fi
 done
 
-# Dashboard tests: each tests/tui/*.sh drives the binary in tmux and prints
-# "ok tui ..." / "FAIL tui ..." lines.
+# Dashboard tests: each tests/tui/*.sh drives the binary in tmux, prints
+# "ok tui ..." / "FAIL tui ..." lines and exits 0 when all passed.  Each
+# line counts once; a script that fails without a FAIL line, or prints no
+# result at all, counts one failure more.
 if command -v tmux >/dev/null 2>&1; then
 	for t in "$top"/tests/tui/*.sh; do
-		[ "$(basename "$t")" = lib.sh ] && continue
+		[ -f "$t" ] || continue
+		name=$(basename "$t" .sh)
+		[ "$name" = lib ] && continue
 		sh "$t" "$airstart" >"$tmp/tui.out" 2>&1
+		rc=$?
 		cat "$tmp/tui.out"
-		passed=$((passed + $(grep -c '^ok ' "$tmp/tui.out")))
+		p=$(grep -c '^ok ' "$tmp/tui.out")
 		f=$(grep -c '^FAIL ' "$tmp/tui.out")
-		[ "$f" -eq 0 ] && [ -s "$tmp/tui.out" ] || f=$((f + 1))
+		if [ "$f" -eq 0 ] && [ "$rc" -ne 0 ]; then
+			echo "FAIL tui/$name: exit status $rc"
+			f=1
+		elif [ "$f" -eq 0 ] && [ "$p" -eq 0 ]; then
+			echo "FAIL tui/$name: no test result"
+			f=1
+		fi
+		passed=$((passed + p))
 		failed=$((failed + f))
 	done
 else
@@ -129,6 +145,7 @@ fi
 # REPL tests (tests/repl/*.sh): the real binary at a terminal under tmux,
 # or fed through a FIFO.  Exit 0 passes, 77 skips (tmux missing), else fails.
 for t in "$top"/tests/repl/*.sh; do
+	[ -f "$t" ] || continue
 	name=$(basename "$t" .sh)
 	[ "$name" = lib ] && continue
 	airstart=$airstart sh "$t" >"$tmp/repl.out" 2>&1
