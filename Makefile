@@ -16,10 +16,6 @@ PKG_CONFIG ?= pkg-config
 
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
                libedit-dev libncurses-dev mandoc tmux
-PKGS_LIB = inih
-PKGS_TEST = cmocka
-# the front end only: the engine library never links these
-PKGS_APP = libedit
 
 ifeq ($(SAN),1)
 B = build-san
@@ -40,19 +36,27 @@ OPT ?= -O2
 CPPFLAGS += -Iinclude -Isrc -D_XOPEN_SOURCE=700
 CFLAGS ?= $(OPT) -g
 CFLAGS += -std=c11 $(WARN) $(SANFLAGS) -pthread -MMD -MP
-LIB_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_LIB) 2>/dev/null)
-LIB_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_LIB) 2>/dev/null) -lm
-TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS_TEST) 2>/dev/null)
-TEST_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_TEST) 2>/dev/null)
-# only -I: its -D_XOPEN_SOURCE=600 would clash with ours
-APP_CFLAGS := $(shell $(PKG_CONFIG) --cflags-only-I $(PKGS_APP) 2>/dev/null)
-APP_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS_APP) 2>/dev/null)
 LDFLAGS += $(SANFLAGS) -pthread
 
-# the dashboard: ncursesw for the airstart binary (and the gauge test)
-# only; -I only, as its -D_XOPEN_SOURCE=600 would clash with ours
-TUI_CFLAGS := $(shell $(PKG_CONFIG) --cflags-only-I ncursesw 2>/dev/null)
-TUI_LIBS := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null)
+# The libraries' flags come from pkg-config through $(B)/config.mk, which
+# is written after `make deps' (an order-only prerequisite) and included:
+# make writes it, then reads the Makefile again.  Asking pkg-config while
+# the Makefile is first read would, on a fresh machine, ask it before deps
+# has installed anything and give empty flags.  It is `include', not
+# `-include': make ignores a failed attempt to write a `-include'd file, and
+# would go on to build with no flags after deps had failed.  Goals that
+# need no flags skip it, so that `make clean' or `make deps' alone work
+# before the packages are there.
+NO_CONFIG_GOALS = clean deps check-layering
+ifneq ($(or $(filter-out $(NO_CONFIG_GOALS),$(MAKECMDGOALS)),$(if $(MAKECMDGOALS),,all)),)
+include $(B)/config.mk
+ifneq ($(strip $(CONFIG_MISSING_DEB)),)
+# asked again on the next make, once the packages are in
+$(shell rm -f $(B)/config.mk)
+$(error pkg-config finds no $(strip $(CONFIG_MISSING_PC)); install with: sudo apt-get install -y $(strip $(CONFIG_MISSING_DEB)))
+endif
+endif
+LIB_LIBS += -lm
 
 VERSION := 0.1.0
 
@@ -69,6 +73,10 @@ EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 .PHONY: all run test unit scripts bench deps install clean check-layering man lint-man
 
 all: $(B)/airstart $(B)/airstart.1
+
+$(B)/config.mk: Makefile tools/config.sh | deps
+	@mkdir -p $(@D)
+	sh tools/config.sh "$(PKG_CONFIG)" > $@.tmp && mv $@.tmp $@
 
 $(B)/libairstart.a: $(LIB_OBJ)
 	@mkdir -p $(@D)
@@ -130,12 +138,14 @@ man: $(B)/airstart.1
 lint-man: $(B)/airstart.1
 	mandoc -Tlint -W warning $(B)/airstart.1
 
-run: deps all
+run: all
 	./$(B)/airstart
 
 unit: $(UNIT_BIN)
 
-test: deps all unit check-layering
+# deps has run already, to write $(B)/config.mk
+test: all unit check-layering
+	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
 
 bench: all $(B)/bench
