@@ -14,6 +14,8 @@ top=$(cd "$(dirname "$0")/.." && pwd) || exit 2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-fresh.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT INT TERM
 unset MAKEFLAGS MAKELEVEL MFLAGS PKG_CONFIG
+# the options for every make below (variable settings: no spaces in them)
+mkopts=$*
 state=$tmp/state
 bin=$tmp/bin
 mkdir -p "$state" "$bin"
@@ -66,7 +68,8 @@ check() {
 mk() {
 	d=$1
 	shift
-	(cd "$tmp/$d" && PATH=$bin:$PATH make "$@") >"$tmp/log" 2>&1
+	# shellcheck disable=SC2086
+	(cd "$tmp/$d" && PATH=$bin:$PATH make $mkopts "$@") >"$tmp/log" 2>&1
 }
 
 no_objects() {
@@ -84,7 +87,7 @@ echo 1000 >"$state/uid"
 fresh user
 check "make deps as a user fails" eval '! mk user deps'
 check "make deps as a user prints: $line" grep -qxF "deps: run: $line" "$tmp/log"
-check "make -j2 test as a user fails" eval '! mk user -j2 "$@" test'
+check "make -j2 test as a user fails" eval '! mk user -j2 test'
 check "make -j2 test as a user prints the same line" grep -qxF "deps: run: $line" "$tmp/log"
 check "make -j2 test as a user compiles nothing" no_objects user
 check "make clean works before the packages are there" mk user clean
@@ -94,12 +97,15 @@ check "make clean works before the packages are there" mk user clean
 : >"$state/installed"
 echo inih >"$state/refuse"
 fresh nopc
-check "make without inih's pkg-config file fails" eval '! mk nopc -j2 "$@"'
+check "make without inih's pkg-config file fails" eval '! mk nopc -j2'
 check "make without inih's pkg-config file names it and the apt-get line" \
 	grep -qF "pkg-config finds no inih; install with: sudo apt-get install -y libinih-dev" "$tmp/log"
 check "make without inih's pkg-config file compiles nothing" no_objects nopc
+# ... then, once it is there, the first `make run' writes the flags again,
+# builds and starts the program (which ends at the end of its input)
 rm -f "$state/refuse"
-check "once it is there, make writes build/config.mk again" mk nopc -n "$@"
+check "once it is there, the first make -j2 run works" eval 'mk nopc -j2 run </dev/null'
+check "make run started the program it built" grep -qx './build/airstart' "$tmp/log"
 check "build/config.mk links inih" grep -q '^LIB_LIBS := .*-linih' "$tmp/nopc/build/config.mk"
 
 # 3. Root, nothing installed: the first `make -j2 test' installs the
@@ -107,7 +113,7 @@ check "build/config.mk links inih" grep -q '^LIB_LIBS := .*-linih' "$tmp/nopc/bu
 rm -f "$state/installed" "$state/apt.log"
 echo 0 >"$state/uid"
 fresh root
-check "the first make -j2 test as root passes" mk root -j2 "$@" test
+check "the first make -j2 test as root passes" mk root -j2 test
 check "the first make -j2 test as root installed: $all_pkgs" \
 	grep -qx "install -y -qq $all_pkgs" "$state/apt.log"
 check "the suite ran and nothing failed" grep -qE '^[1-9][0-9]* passed, 0 failed$' "$tmp/log"
