@@ -12,6 +12,7 @@
 #include <stddef.h>
 
 typedef struct as_scenario as_scenario;
+typedef struct as_fault as_fault;   /* airstart/sim.h */
 
 /* The compiled-in nominal scenario (scenarios/c26-33l9.ini and its
  * catalogue, embedded at build time). */
@@ -35,5 +36,30 @@ int as_scenario_save(const as_scenario *sc, const char *path,
                      char *err, size_t errlen);
 /* Short name: file name without .ini, or "c26-33l9" for the default. */
 const char *as_scenario_name(const as_scenario *sc);
+
+/*
+ * Prepared faults: the lesson's faults, part of the scenario (saved in its
+ * [faults] section, copied with it).  Every simulation made from the
+ * scenario (as_sim_new: the live start, campaigns, compare, sweeps,
+ * sizing) arms each one at its trigger relative to its own start button:
+ * "now" from the button on, "at T" at T s after it, "on EVENT" at that
+ * event of that start.  Ids are 1, 2, ... in order of adding, never reused
+ * within the scenario.
+ */
+/* Add a fault (values checked against this engine).  Returns its id, or
+ * -1 with a message and nothing changed (bad value, table full). */
+int as_scenario_fault_add(as_scenario *sc, const as_fault *f, char *err,
+                          size_t errlen);
+/* Remove fault id (-1: all).  Returns the number removed, or -1 with a
+ * message when there is no such id. */
+int as_scenario_fault_clear(as_scenario *sc, int id, char *err,
+                            size_t errlen);
+int as_scenario_fault_count(const as_scenario *sc);
+/* The i-th prepared fault (0-based, in id order) into *f; returns its id,
+ * or -1 when i is out of range. */
+int as_scenario_fault_at(const as_scenario *sc, int i, as_fault *f);
+/* "#1 misfire 2, #2 friction all x1.8", or "none": the faults a command
+ * runs with, for its output.  Returns the length, like snprintf. */
+int as_scenario_faults_line(const as_scenario *sc, char *buf, size_t len);
 
 #endif

@@ -218,7 +218,7 @@ typedef enum as_fault_trigger {
 	AS_TRIG_ON       /* 'at' s after the next event 'on' is logged */
 } as_fault_trigger;
 
-typedef struct as_fault {
+struct as_fault {
 	as_fault_kind kind;
 	unsigned cylinders;  /* misfire: bit i is cylinder i+1 */
 	int term;            /* friction: enum as_friction_term;
@@ -228,7 +228,7 @@ typedef struct as_fault {
 	double at;           /* AS_TRIG_AT: time, s; AS_TRIG_ON: delay, s */
 	as_event_kind on;    /* AS_TRIG_ON: the event (not a fault event) */
 	double duration;     /* s it lasts; 0: until cleared */
-} as_fault;
+};
 
 typedef enum as_fault_state {
 	AS_FAULT_SCHEDULED = 0, /* waiting for its time or event */
@@ -245,22 +245,43 @@ typedef struct as_fault_info {
 	double t_clear;      /* ACTIVE: removal time; INFINITY: until cleared */
 } as_fault_info;
 
-/* Add a fault.  Returns its id (>= 1), or -1 with a message (a value out
- * of range, a cylinder this engine does not have, a time in the past, a
- * full table) and nothing changed. */
+/* Add a fault to this simulation only (not to a scenario: the next start
+ * will not have it).  Returns its id (>= 1), or -1 with a message (a value
+ * out of range, a cylinder this engine does not have, a time in the past,
+ * a full table) and nothing changed. */
 int as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen);
+/* The same with the id a scenario gave the fault (as_scenario_fault_add),
+ * so the live start and the lesson name it alike; -1 also when the id is
+ * taken. */
+int as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
+                        size_t errlen);
 /* Remove fault id (-1: all), reverting its effect now.  Returns the number
  * removed, or -1 with a message when there is no such id. */
 int as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen);
 int as_sim_fault_count(const as_sim *s);
 /* The i-th fault (0-based, in id order); -1 when out of range. */
 int as_sim_fault_at(const as_sim *s, int i, as_fault_info *out);
-/* Give a fresh start (to, at rest) the faults of an earlier one that are
- * active or still to come, keeping their ids: active ones apply at once
- * (for what is left of their duration), armed ones wait for their event
- * again.  Returns 0, or -1 with a message. */
-int as_sim_faults_carry(as_sim *to, const as_sim *from, char *err,
-                        size_t errlen);
+/* The fault with this id; -1 when the simulation has none (expired,
+ * cleared, or never in it). */
+int as_sim_fault_find(const as_sim *s, int id, as_fault_info *out);
+/* Check a fault's values against an engine of that many cylinders (not its
+ * trigger time): 0, or -1 with a message. */
+int as_fault_check(const as_fault *f, int cylinders, char *err,
+                   size_t errlen);
+/*
+ * A fault in the words `inject' takes, e.g. "misfire 1,3,5 on fuel-on for
+ * 6 s", "friction static 1.5 at 2 s", "sensor bias 5 rpm after 1 s":
+ *   KIND ARGS [at T | after T | on EVENT [+ DELAY]] [for D]
+ * (see man airstart, inject).  cylinders resolves "misfire all"; now (s)
+ * is the time "after T" counts from.  Returns 0, or -1 with a message that
+ * says what was wrong and what is allowed.  Values are checked.
+ */
+int as_fault_parse(const char *text, int cylinders, double now,
+                   as_fault *out, char *err, size_t errlen);
+/* The fault in those words again, every number in text that parses back
+ * to the same double ("after" is written as the "at" it became).  Returns
+ * the length, like snprintf. */
+int as_fault_format(const as_fault *f, char *buf, size_t len);
 /* "misfire 3,5", "friction static x1.5", "valve stuck open", ... */
 void as_fault_describe(const as_fault *f, char *buf, size_t len);
 const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */

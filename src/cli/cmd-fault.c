@@ -67,216 +67,52 @@ flt_is_keyword(const char *w)
 	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0;
 }
 
-/* A quantity from argv[*i..] up to the next keyword, e.g. "2.5 s". */
 static int
-flt_value(cmd_ctx *ctx, int argc, char **argv, int *i, as_quantity q,
-          const char *unit, const char *what, double *out)
+flt_cylinders(const cmd_ctx *ctx)
 {
-	char text[128] = "", err[256];
-	int j;
-
-	for (j = *i; j < argc && !flt_is_keyword(argv[j]); j++) {
-		if (strlen(text) + strlen(argv[j]) + 2 > sizeof text)
-			return ctx_error(ctx, "inject: %s too long", what);
-		if (j > *i)
-			strcat(text, " ");
-		strcat(text, argv[j]);
-	}
-	if (j == *i)
-		return ctx_error(ctx, "inject: %s missing", what);
-	*i = j;
-	if (as_unit_parse(q, unit, text, out, err, sizeof err) != 0)
-		return ctx_error(ctx, "inject: %s: %s", what, err);
-	return CMD_OK;
-}
-
-static int
-flt_cylinders(cmd_ctx *ctx, const char *list, unsigned *mask)
-{
-	char buf[32], *end;
-	const char *p = list;
-	long c, n = 0;
+	char buf[32];
 
 	if (as_scenario_format(ctx->sc, "engine.cylinders", buf,
-	                       sizeof buf) == 0)
-		n = strtol(buf, NULL, 10);
-	if (n < 1 || n > 32)
-		return ctx_error(ctx, "inject: cannot tell the cylinder count");
-	if (strcmp(list, "all") == 0) {
-		*mask = n == 32 ? ~0u : (1u << n) - 1u;
-		return CMD_OK;
-	}
-	*mask = 0;
-	for (;;) {
-		c = strtol(p, &end, 10);
-		if (end == p || (*end != ',' && *end != '\0'))
-			return ctx_error(ctx, "inject misfire: '%s': give "
-			                 "cylinder numbers 1..%ld as 3 or 2,5 or "
-			                 "all", list, n);
-		if (c < 1 || c > n)
-			return ctx_error(ctx, "inject misfire: no cylinder %ld; "
-			                 "this engine has cylinders 1..%ld", c, n);
-		*mask |= 1u << (c - 1);
-		if (*end == '\0')
-			return CMD_OK;
-		p = end + 1;
-	}
+	                       sizeof buf) != 0)
+		return 0;
+	return (int)strtol(buf, NULL, 10);
 }
 
-/* sensor noise SD | dropout | bias B, SD and B in rpm by default. */
+/* A start pressed and not yet over: what `inject' and `clear' also change
+ * now, besides the prepared faults. */
 static int
-flt_sensor(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
+flt_under_way(const as_sim *sim)
 {
-	const char *w = *i < argc ? argv[*i] : "";
-
-	(*i)++;
-	if (strcmp(w, "dropout") == 0) {
-		f->term = AS_SENSOR_DROPOUT;
-		return CMD_OK;
-	}
-	if (strcmp(w, "noise") == 0) {
-		f->term = AS_SENSOR_NOISE;
-		return flt_value(ctx, argc, argv, i, AS_QTY_SPEED, "rpm",
-		                 "sensor noise SD", &f->value);
-	}
-	if (strcmp(w, "bias") == 0) {
-		f->term = AS_SENSOR_BIAS;
-		return flt_value(ctx, argc, argv, i, AS_QTY_SPEED, "rpm",
-		                 "sensor bias", &f->value);
-	}
-	return ctx_error(ctx, "usage: inject sensor noise SD|dropout|bias B");
+	return sim != NULL && as_sim_metrics(sim)->started &&
+	       !as_sim_metrics(sim)->ended &&
+	       as_sim_state(sim) != AS_SEQ_STOPPED;
 }
 
-/* The kind and its own arguments, argv[1] up to the first keyword. */
+/* A start whose faults are those of the scenario as it stands: not yet
+ * pressed (at rest at 0 s), so a new fault goes to it as well. */
 static int
-flt_kind_args(cmd_ctx *ctx, int argc, char **argv, int *i, as_fault *f)
+flt_not_started(const as_sim *sim)
 {
-	const char *kind = argv[1];
-	int t, k = as_fault_kind_parse(kind);
-
-	*i = 2;
-	switch (k) {
-	case AS_FAULT_MISFIRE:
-		if (*i >= argc || flt_is_keyword(argv[*i]))
-			return ctx_error(ctx, "usage: inject misfire CYL[,CYL..]"
-			                 "|all");
-		return flt_cylinders(ctx, argv[(*i)++], &f->cylinders);
-	case AS_FAULT_FRICTION:
-		f->term = AS_FT_ALL;
-		for (t = AS_FT_ALL; *i < argc && t <= AS_FT_STRIBECK; t++)
-			if (strcmp(argv[*i], as_friction_term_name(t)) == 0) {
-				f->term = t;
-				(*i)++;
-				break;
-			}
-		return flt_value(ctx, argc, argv, i, AS_QTY_NONE, "-",
-		                 "friction scale", &f->value);
-	case AS_FAULT_STARTER_WEAR:
-		return flt_value(ctx, argc, argv, i, AS_QTY_NONE, "-",
-		                 "starter-wear scale", &f->value);
-	case AS_FAULT_VALVE_STUCK:
-		if (*i >= argc || strcmp(argv[*i], "stuck") != 0)
-			return ctx_error(ctx, "usage: inject valve stuck "
-			                 "open|closed|OPENING");
-		(*i)++;
-		if (*i < argc && strcmp(argv[*i], "open") == 0) {
-			f->value = 1.0;
-			(*i)++;
-			return CMD_OK;
-		}
-		if (*i < argc && strcmp(argv[*i], "closed") == 0) {
-			f->value = 0.0;
-			(*i)++;
-			return CMD_OK;
-		}
-		return flt_value(ctx, argc, argv, i, AS_QTY_FRACTION, "-",
-		                 "valve opening", &f->value);
-	case AS_FAULT_LEAK:
-		return flt_value(ctx, argc, argv, i, AS_QTY_MASS_FLOW, "kg/s",
-		                 "leak rate", &f->value);
-	case AS_FAULT_IGNITION_DELAY:
-		return flt_value(ctx, argc, argv, i, AS_QTY_TIME, "s",
-		                 "ignition delay", &f->value);
-	case AS_FAULT_SENSOR:
-		return flt_sensor(ctx, argc, argv, i, f);
-	case AS_FAULT_ALLOCATION:
-		return flt_value(ctx, argc, argv, i, AS_QTY_NONE, "-",
-		                 "allocation q", &f->value);
-	default:
-		break;
-	}
-	{
-		const char *best = cmd_fault_kinds[0];
-		int j, d, bd = 1 << 30;
-
-		for (j = 0; cmd_fault_kinds[j] != NULL; j++) {
-			d = cmd_edit_distance(kind, cmd_fault_kinds[j]);
-			if (d < bd) {
-				bd = d;
-				best = cmd_fault_kinds[j];
-			}
-		}
-		return ctx_error(ctx, "unknown fault '%s'; did you mean '%s'? "
-		                 "(misfire, friction, starter-wear, valve, "
-		                 "leak, ignition-delay, sensor, allocation, "
-		                 "crank-angle)", kind, best);
-	}
+	return sim != NULL && !as_sim_metrics(sim)->started;
 }
 
-/* at T | after T | on EVENT [+ DELAY], then for DURATION. */
-static int
-flt_trigger(cmd_ctx *ctx, int argc, char **argv, int i, as_fault *f,
-            double now)
+/* When a prepared fault applies, relative to each start's button. */
+static void
+flt_trigger_text(const as_fault *f, char *buf, size_t len)
 {
-	int st, seen = 0;
-	double v;
+	char dur[48] = "";
 
-	while (i < argc) {
-		const char *kw = argv[i++];
-
-		if (strcmp(kw, "for") == 0) {
-			if ((st = flt_value(ctx, argc, argv, &i, AS_QTY_TIME, "s",
-			                    "duration", &f->duration)) != CMD_OK)
-				return st;
-			if (!(f->duration > 0))
-				return ctx_error(ctx, "inject: the duration must "
-				                 "be positive");
-			continue;
-		}
-		if (seen++ || !flt_is_keyword(kw))
-			return cmd_usage(ctx, &cmd_inject_entry);
-		if (strcmp(kw, "on") == 0) {
-			int ev;
-
-			if (i >= argc)
-				return ctx_error(ctx, "inject: on which event?");
-			ev = as_event_parse(argv[i]);
-			if (ev < 0 || ev == AS_EV_FAULT || ev == AS_EV_FAULT_CLEARED)
-				return ctx_error(ctx, "inject: unknown event '%s'; "
-				                 "see man airstart, EVENTS", argv[i]);
-			f->trigger = AS_TRIG_ON;
-			f->on = (as_event_kind)ev;
-			f->at = 0.0;
-			i++;
-			if (i < argc && argv[i][0] == '+') {
-				if (argv[i][1] == '\0')
-					i++;
-				else
-					argv[i]++;
-				if ((st = flt_value(ctx, argc, argv, &i,
-				                    AS_QTY_TIME, "s", "delay",
-				                    &f->at)) != CMD_OK)
-					return st;
-			}
-			continue;
-		}
-		if ((st = flt_value(ctx, argc, argv, &i, AS_QTY_TIME, "s", "time",
-		                    &v)) != CMD_OK)
-			return st;
-		f->trigger = AS_TRIG_AT;
-		f->at = strcmp(kw, "after") == 0 ? now + v : v;
-	}
-	return CMD_OK;
+	if (f->duration > 0)
+		snprintf(dur, sizeof dur, " for %g s", f->duration);
+	if (f->trigger == AS_TRIG_AT)
+		snprintf(buf, len, "at %.3f s%s", f->at, dur);
+	else if (f->trigger == AS_TRIG_ON && f->at > 0)
+		snprintf(buf, len, "on %s + %g s%s", as_event_name(f->on), f->at,
+		         dur);
+	else if (f->trigger == AS_TRIG_ON)
+		snprintf(buf, len, "on %s%s", as_event_name(f->on), dur);
+	else
+		snprintf(buf, len, "from the start button%s", dur);
 }
 
 /* crank-angle is the initial position of the next start: a scenario
@@ -330,56 +166,59 @@ flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 }
 
 /*
- * A fault goes to the engine as it stands.  Before any start, or after one
- * has ended, that is an engine at rest, ready for the next press of start
- * (which takes the faults over); a refused fault leaves everything as it
- * was, so the fresh engine is made only when the fault is accepted.
+ * A fault joins the prepared faults of the scenario, which every start of
+ * every command arms at its trigger.  A start under way gets it too, now
+ * or at its trigger in that start; "after T" counts from this moment and
+ * is kept as the "at" time it became, and "now" means, for the following
+ * starts, from their start button on (a broken part stays broken).  An
+ * "at" time this start has passed waits for the next one.  A refused
+ * fault changes nothing.
  */
 static int
 flt_inject(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_fault f;
-	as_sim *target = ctx->sim, *fresh = NULL;
 	as_sample smp;
-	char err[256];
-	int i, st, id;
+	char text[512], err[512], what[96], when[96];
+	int id, live = flt_under_way(ctx->sim), late = 0;
+	double now = 0.0;
 
 	if (strcmp(argv[1], "crank-angle") == 0)
 		return flt_crank_angle(ctx, argc, argv);
-	memset(&f, 0, sizeof f);
-	f.kind = (as_fault_kind)as_fault_kind_parse(argv[1]);
-	if ((st = flt_kind_args(ctx, argc, argv, &i, &f)) != CMD_OK)
-		return st;
-	if (i < argc && !flt_is_keyword(argv[i]))
-		return ctx_error(ctx, "inject %s: unexpected '%s'", argv[1],
-		                 argv[i]);
-	if (target == NULL || as_sim_metrics(target)->ended ||
-	    as_sim_state(target) == AS_SEQ_STOPPED) {
-		fresh = as_sim_new(ctx->sc, err, sizeof err);
-		if (fresh == NULL)
-			return ctx_error(ctx, "%s", err);
-		if (target != NULL &&
-		    as_sim_faults_carry(fresh, target, err, sizeof err) != 0) {
-			as_sim_free(fresh);
-			return ctx_error(ctx, "%s", err);
-		}
-		target = fresh;
+	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
+		return ctx_error(ctx, "inject: the fault is too long");
+	if (live) {
+		as_sim_sample(ctx->sim, &smp);
+		now = smp.t;
 	}
-	as_sim_sample(target, &smp);
-	if ((st = flt_trigger(ctx, argc, argv, i, &f, smp.t)) != CMD_OK) {
-		as_sim_free(fresh);
-		return st;
-	}
-	id = as_sim_fault_add(target, &f, err, sizeof err);
-	if (id < 0) {
-		as_sim_free(fresh);
+	if (as_fault_parse(text, flt_cylinders(ctx), now, &f, err,
+	                   sizeof err) != 0) {
+		if (as_fault_kind_parse(argv[1]) < 0 ||
+		    strncmp(err, "usage: ", 7) == 0)
+			return ctx_error(ctx, "%s%s", strncmp(err, "usage: ", 7) ?
+			                 "" : "usage: inject ",
+			                 strncmp(err, "usage: ", 7) ? err : err + 7);
 		return ctx_error(ctx, "inject %s: %s", argv[1], err);
 	}
-	if (fresh != NULL)
-		ctx_set_sim(ctx, fresh);
-	if (f.trigger != AS_TRIG_NOW)
-		ctx_info(ctx, "fault #%d scheduled\n", id);
-	cmd_print_new_events(ctx);
+	id = as_scenario_fault_add(ctx->sc, &f, err, sizeof err);
+	if (id < 0)
+		return ctx_error(ctx, "inject %s: %s", argv[1], err);
+	late = live && f.trigger == AS_TRIG_AT && f.at < now;
+	if ((live && !late) || flt_not_started(ctx->sim)) {
+		if (as_sim_fault_add_id(ctx->sim, id, &f, err, sizeof err) < 0) {
+			as_scenario_fault_clear(ctx->sc, id, NULL, 0);
+			return ctx_error(ctx, "inject %s: %s", argv[1], err);
+		}
+	}
+	as_fault_describe(&f, what, sizeof what);
+	flt_trigger_text(&f, when, sizeof when);
+	ctx_info(ctx, "fault #%d prepared: %s, %s, in every start\n", id, what,
+	         when);
+	if (late)
+		ctx_info(ctx, "note: this start is at %.3f s, past %g s: the fault "
+		         "waits for the next start\n", now, f.at);
+	if (ctx->sim != NULL)
+		cmd_print_new_events(ctx);
 	flt_mode_note(ctx, &f);
 	return CMD_OK;
 }
@@ -407,52 +246,91 @@ flt_when(const as_fault_info *fi, char *buf, size_t len)
 		snprintf(buf, len, "at %.3f s%s", fi->t_due, dur);
 }
 
+/* One prepared fault: its state in the start (pressed) or "prepared". */
+static void
+flt_list_one(cmd_ctx *ctx, int id, const as_fault *f, int started)
+{
+	as_fault_info fi;
+	char what[96], when[96];
+	const char *state = "prepared";
+
+	as_fault_describe(f, what, sizeof what);
+	flt_trigger_text(f, when, sizeof when);
+	if (started && as_sim_fault_find(ctx->sim, id, &fi) == 0) {
+		state = flt_state_names[fi.state];
+		flt_when(&fi, when, sizeof when);
+	} else if (started) {
+		/* gone from this start, or added after its time had passed */
+		state = f->duration > 0 ? "expired" : "next";
+	}
+	ctx_printf(ctx, "#%-3d %-9s  %-36s  %s\n", id, state, what, when);
+}
+
 static int
 flt_faults(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_fault_info fi;
+	as_fault f;
 	char what[96], when[96];
-	int i, n = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
+	int i, id, n = as_scenario_fault_count(ctx->sc), shown = 0;
+	int started = ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
 
 	(void)argc;
 	(void)argv;
-	if (n == 0) {
-		ctx_printf(ctx, "no faults\n");
-		return CMD_OK;
-	}
 	for (i = 0; i < n; i++) {
+		id = as_scenario_fault_at(ctx->sc, i, &f);
+		flt_list_one(ctx, id, &f, started);
+		shown++;
+	}
+	/* a fault of this start alone (the dashboard's compare columns or
+	 * a library caller put it there): listed, marked as such */
+	for (i = 0; ctx->sim != NULL && i < as_sim_fault_count(ctx->sim); i++) {
+		int j, prepared = 0;
+
 		as_sim_fault_at(ctx->sim, i, &fi);
+		for (j = 0; j < n; j++)
+			prepared |= as_scenario_fault_at(ctx->sc, j, NULL) == fi.id;
+		if (prepared)
+			continue;
 		as_fault_describe(&fi.f, what, sizeof what);
 		flt_when(&fi, when, sizeof when);
-		ctx_printf(ctx, "#%-3d %-9s  %-36s  %s\n", fi.id,
-		           flt_state_names[fi.state], what, when);
+		ctx_printf(ctx, "#%-3d %-9s  %-36s  %s (this start only)\n",
+		           fi.id, flt_state_names[fi.state], what, when);
+		shown++;
 	}
+	if (shown == 0)
+		ctx_printf(ctx, "no faults\n");
 	return CMD_OK;
 }
 
+/* From the prepared faults and from the start (whose effect ends now). */
 static int
 flt_clear(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *a = argv[1];
 	char err[256], *end;
+	as_fault_info fi;
 	long id = -1;
-	int n;
+	int n = 0, in_sim;
 
 	(void)argc;
 	if (strcmp(a, "all") != 0) {
 		id = strtol(a[0] == '#' ? a + 1 : a, &end, 10);
-		if (end == a || *end != '\0' || id < 1)
+		if (end == a || *end != '\0' || id < 1 || id > 1000000)
 			return ctx_error(ctx, "clear: '%s' is not a fault id; "
 			                 "'faults' lists them", a);
 	}
-	if (ctx->sim == NULL) {
-		if (id == -1)
-			return CMD_OK;
+	in_sim = ctx->sim != NULL && (id == -1 ?
+	         as_sim_fault_count(ctx->sim) > 0 :
+	         as_sim_fault_find(ctx->sim, (int)id, &fi) == 0);
+	if (as_scenario_fault_clear(ctx->sc, (int)id, err, sizeof err) > 0)
+		n++;
+	if (in_sim && as_sim_fault_clear(ctx->sim, (int)id, err,
+	                                 sizeof err) > 0)
+		n++;
+	if (n == 0 && id != -1)
 		return ctx_error(ctx, "no fault #%ld; 'faults' lists them", id);
-	}
-	n = as_sim_fault_clear(ctx->sim, (int)id, err, sizeof err);
-	if (n < 0)
-		return ctx_error(ctx, "%s", err);
-	cmd_print_new_events(ctx);
+	if (ctx->sim != NULL)
+		cmd_print_new_events(ctx);
 	return CMD_OK;
 }

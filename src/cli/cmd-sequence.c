@@ -90,9 +90,8 @@ seq_need_start(cmd_ctx *ctx)
 
 /*
  * Every press of the button begins from rest with the scenario as it is
- * now, taking over the faults of the engine as it was (injected before the
- * press, or left from the last start); the trace is attached before the
- * press so that it sees the very first instant.
+ * now, its prepared faults armed at their triggers (as_sim_new); the trace
+ * is attached before the press so that it sees the very first instant.
  */
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
@@ -110,11 +109,6 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	sim = as_sim_new(ctx->sc, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
-	if (ctx->sim != NULL &&
-	    as_sim_faults_carry(sim, ctx->sim, err, sizeof err) != 0) {
-		as_sim_free(sim);
-		return ctx_error(ctx, "%s", err);
-	}
 	trace_attach(ctx, sim);
 	if (as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);

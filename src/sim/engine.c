@@ -102,6 +102,27 @@ rest_state(as_sim *s)
 	sim_refresh(s);
 }
 
+/* The scenario's prepared faults, each at its trigger relative to this
+ * start's button (the clock is at 0), under the scenario's ids. */
+static int
+arm_faults(as_sim *s, const as_scenario *sc, char *err, size_t errlen)
+{
+	char msg[256], what[96];
+
+	for (int i = 0; i < sc->nfaults; i++)
+		if (as_sim_fault_add_id(s, sc->fault_id[i], &sc->faults[i], msg,
+		                        sizeof msg) < 0) {
+			as_fault_describe(&sc->faults[i], what, sizeof what);
+			snprintf(err, errlen, "prepared fault #%d (%s): %s; 'clear "
+			         "%d' or change the scenario", sc->fault_id[i],
+			         what, msg, sc->fault_id[i]);
+			return -1;
+		}
+	if (sc->next_fault_id > s->faults.next_id)
+		s->faults.next_id = sc->next_fault_id;
+	return 0;
+}
+
 as_sim *
 as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 {
@@ -129,6 +150,10 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
 	faults_init(s);
+	if (arm_faults(s, sc, err, errlen) != 0) {
+		free(s);
+		return NULL;
+	}
 	s->p_break = breakaway_pressure(s);
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);

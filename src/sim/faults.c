@@ -168,17 +168,16 @@ check_range(const char *what, double v, double lo, double hi, char *err,
 	return -1;
 }
 
-static int
-check_fault(const as_sim *s, const as_fault *f, char *err, size_t errlen)
+int
+as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 {
-	unsigned all = s->p.cylinders >= 32 ? ~0u :
-	               (1u << s->p.cylinders) - 1u;
+	unsigned all = cylinders >= 32 ? ~0u : (1u << cylinders) - 1u;
 
 	switch (f->kind) {
 	case AS_FAULT_MISFIRE:
 		if (f->cylinders == 0 || (f->cylinders & ~all) != 0) {
 			snprintf(err, errlen, "misfire: cylinders are 1 .. %d on "
-			         "this engine", s->p.cylinders);
+			         "this engine", cylinders);
 			return -1;
 		}
 		return 0;
@@ -352,30 +351,55 @@ faults_leak(const as_sim *s, double p_tank)
 }
 
 int
-as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen)
+as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
+                    size_t errlen)
 {
 	faults_state *fs = &s->faults;
 	fault_slot *sl;
+	int i, at;
 
-	if (check_fault(s, f, err, errlen) || check_trigger(s, f, err, errlen))
+	if (as_fault_check(f, s->p.cylinders, err, errlen) ||
+	    check_trigger(s, f, err, errlen))
 		return -1;
 	if (fs->n == AS_MAX_FAULTS) {
 		snprintf(err, errlen, "at most %d faults at a time; 'clear' "
 		         "one first", AS_MAX_FAULTS);
 		return -1;
 	}
-	sl = &fs->slot[fs->n++];
+	if (id < 1) {
+		snprintf(err, errlen, "fault id %d; ids are 1 or more", id);
+		return -1;
+	}
+	/* the table stays in id order, whatever order ids come in */
+	for (at = 0; at < fs->n && fs->slot[at].id < id; at++)
+		;
+	if (at < fs->n && fs->slot[at].id == id) {
+		snprintf(err, errlen, "fault #%d exists already", id);
+		return -1;
+	}
+	for (i = fs->n; i > at; i--)
+		fs->slot[i] = fs->slot[i - 1];
+	fs->n++;
+	sl = &fs->slot[at];
 	memset(sl, 0, sizeof *sl);
-	sl->id = fs->next_id++;
+	sl->id = id;
 	sl->f = *f;
 	sl->state = AS_FAULT_SCHEDULED;
 	sl->t_due = f->trigger == AS_TRIG_NOW ? s->t :
 	            f->trigger == AS_TRIG_AT ? f->at : NAN;
 	sl->t_applied = NAN;
 	sl->t_clear = INFINITY;
+	if (id >= fs->next_id)
+		fs->next_id = id + 1;
 	faults_fire(s);
 	fs->dirty = 1;
-	return sl->id;
+	return id;
+}
+
+int
+as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen)
+{
+	return as_sim_fault_add_id(s, s->faults.next_id, f, err, errlen);
 }
 
 int
@@ -427,44 +451,15 @@ as_sim_fault_at(const as_sim *s, int i, as_fault_info *out)
 	return 0;
 }
 
-/*
- * The new start's clock begins again at the start button, so what is left
- * of an active fault's duration is carried, and an armed fault, whose event
- * belonged to the old start, waits for that event again.
- */
 int
-as_sim_faults_carry(as_sim *to, const as_sim *from, char *err,
-                    size_t errlen)
+as_sim_fault_find(const as_sim *s, int id, as_fault_info *out)
 {
-	faults_state *fs = &to->faults;
 	int i;
 
-	if (fs->n != 0) {
-		snprintf(err, errlen, "the new start has faults already");
-		return -1;
-	}
-	for (i = 0; i < from->faults.n; i++) {
-		const fault_slot *old = &from->faults.slot[i];
-		fault_slot *sl = &fs->slot[fs->n];
-
-		*sl = *old;
-		if (check_fault(to, &sl->f, err, errlen))
-			return -1;
-		fs->n++;
-		if (old->state == AS_FAULT_ACTIVE) {
-			sl->state = AS_FAULT_SCHEDULED;
-			sl->t_due = to->t;
-			if (isfinite(old->t_clear))
-				sl->f.duration = old->t_clear - from->t;
-		} else if (old->state == AS_FAULT_ARMED) {
-			sl->state = AS_FAULT_SCHEDULED;
-			sl->t_due = NAN;
-		}
-	}
-	fs->next_id = from->faults.next_id;
-	faults_fire(to);
-	fs->dirty = 1;
-	return 0;
+	for (i = 0; i < s->faults.n; i++)
+		if (s->faults.slot[i].id == id)
+			return as_sim_fault_at(s, i, out);
+	return -1;
 }
 
 void

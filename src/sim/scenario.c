@@ -29,6 +29,17 @@
 #define BASE_DEPTH_MAX 16
 #define DEFAULT_INI "c26-33l9.ini"
 
+#define FAULTS_SECTION "faults"
+
+/* A [faults] line, read once every parameter is known ("misfire all"
+ * needs the cylinder count, which a later line or file may set). */
+typedef struct fault_line {
+	int id;
+	int line;
+	char file[AS_PATH_MAX];
+	char text[512];
+} fault_line;
+
 typedef struct chain_link {
 	const sc_source *src;
 	int base_line;
@@ -44,6 +55,8 @@ typedef struct load_ctx {
 	char cat_dir[AS_PATH_MAX];
 	int cat_embedded;
 	int cat_line;
+	int nfault_lines;
+	fault_line fault_lines[AS_MAX_FAULTS];
 	char *err;
 	size_t errlen;
 } load_ctx;
@@ -171,6 +184,44 @@ static int unknown_name(ini_pass *ps, const char *section, const char *dotted)
 	                 near);
 }
 
+/* A `N = FAULT' line of [faults]: the id, kept with its text and place;
+ * a file's fault replaces its base's fault of the same id. */
+static int fault_value(ini_pass *ps, const char *name, const char *value)
+{
+	load_ctx *ctx = ps->ctx;
+	fault_line *fl = NULL;
+	char *end;
+	long id = strtol(name, &end, 10);
+	int i;
+
+	if (end == name || *end != '\0' || id < 1 || id > 1000000)
+		return pass_fail(ps, "[faults] key '%s': each fault is ID = FAULT "
+		                 "with ID a whole number >= 1, e.g. 1 = misfire "
+		                 "3 at 2 s", name);
+	for (i = 0; i < ctx->nfault_lines; i++)
+		if (ctx->fault_lines[i].id == id) {
+			if (strcmp(ctx->fault_lines[i].file, ps->src->path) == 0)
+				return pass_fail(ps, "fault %ld given twice in this "
+				                 "file (first on line %d); give each id "
+				                 "once", id, ctx->fault_lines[i].line);
+			fl = &ctx->fault_lines[i];
+		}
+	if (fl == NULL) {
+		if (ctx->nfault_lines == AS_MAX_FAULTS)
+			return pass_fail(ps, "at most %d faults in [faults]",
+			                 AS_MAX_FAULTS);
+		fl = &ctx->fault_lines[ctx->nfault_lines++];
+	}
+	if (strlen(value) >= sizeof fl->text)
+		return pass_fail(ps, "fault %ld: at most %d characters", id,
+		                 (int)sizeof fl->text - 1);
+	fl->id = (int)id;
+	fl->line = ps->line;
+	snprintf(fl->file, sizeof fl->file, "%s", ps->src->path);
+	snprintf(fl->text, sizeof fl->text, "%s", value);
+	return 1;
+}
+
 /* Second pass: one `key = value' through the table. */
 static int apply_value(ini_pass *ps, const char *section, const char *name,
                        const char *value)
@@ -181,6 +232,8 @@ static int apply_value(ini_pass *ps, const char *section, const char *name,
 	if (is_meta_section(section) &&
 	    (strcmp(name, "base") == 0 || strcmp(name, "name") == 0))
 		return 1;
+	if (strcmp(section, FAULTS_SECTION) == 0)
+		return fault_value(ps, name, value);
 	if (strcmp(section, "scenario") == 0)
 		return pass_fail(ps, "unknown key '%s' in [scenario]; it takes "
 		                 "base and name", name);
@@ -380,6 +433,38 @@ static int build_catalogue(load_ctx *ctx, const sc_source *top)
 	return rc < 0 ? -1 : 0;
 }
 
+static int fault_line_cmp(const void *a, const void *b)
+{
+	const fault_line *x = a, *y = b;
+
+	return (x->id > y->id) - (x->id < y->id);
+}
+
+/* The [faults] lines, in id order, through the parser `inject' uses. */
+static int build_faults(load_ctx *ctx)
+{
+	as_scenario *sc = ctx->sc;
+	char msg[400];
+	as_fault f;
+
+	qsort(ctx->fault_lines, (size_t)ctx->nfault_lines,
+	      sizeof ctx->fault_lines[0], fault_line_cmp);
+	for (int i = 0; i < ctx->nfault_lines; i++) {
+		const fault_line *fl = &ctx->fault_lines[i];
+
+		if (as_fault_parse(fl->text, sc->p.cylinders, 0.0, &f, msg,
+		                   sizeof msg) != 0)
+			return ctx_fail(ctx, fl->file, fl->line, "[faults] %d: %s; "
+			                "a fault reads as 'inject' takes it: KIND "
+			                "ARGS [at T | on EVENT [+ DELAY]] [for D]",
+			                fl->id, msg);
+		sc->fault_id[sc->nfaults] = fl->id;
+		sc->faults[sc->nfaults++] = f;
+		sc->next_fault_id = fl->id + 1;
+	}
+	return 0;
+}
+
 /* A whole scenario from one top file, or NULL with the message. */
 static as_scenario *build(const sc_source *top, char *err, size_t errlen)
 {
@@ -396,9 +481,11 @@ static as_scenario *build(const sc_source *top, char *err, size_t errlen)
 	ctx->err = err;
 	ctx->errlen = errlen;
 	params_defaults(&sc->p);
+	sc->next_fault_id = 1;
 	default_name(sc, top->path);
 	scenario_dir(sc, top);
-	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0) {
+	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0 ||
+	    build_faults(ctx) < 0) {
 		free(sc);
 		sc = NULL;
 	}

@@ -7,6 +7,7 @@
 #define AS_SIM_SCENARIO_IMPL_H
 
 #include "airstart/scenario.h"
+#include "airstart/sim.h"
 #include "model/params.h"
 #include "model/catalogue.h"
 
@@ -18,6 +19,11 @@ struct as_scenario {
 	                                   "" for the compiled-in scenario */
 	char catalogue_path[AS_PATH_MAX]; /* where cat came from, or
 	                                   "built-in:NAME" */
+	/* the prepared faults, in id order (scenario_faults.c) */
+	int nfaults;
+	int next_fault_id;              /* 0 reads as 1 */
+	int fault_id[AS_MAX_FAULTS];
+	as_fault faults[AS_MAX_FAULTS];
 };
 
 #endif

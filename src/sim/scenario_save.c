@@ -54,6 +54,20 @@ static void write_value(FILE *fp, const as_scenario *sc,
 	fprintf(fp, "%s = %s\n", key, v);
 }
 
+/* The prepared faults in the words `inject' takes, under their ids. */
+static void write_faults(FILE *fp, const as_scenario *sc)
+{
+	char text[512];
+
+	fprintf(fp, "\n[faults]\n# prepared faults, ID = the words 'inject' "
+	        "takes; each is re-armed at\n# its trigger in every start "
+	        "(none when empty)\n");
+	for (int i = 0; i < sc->nfaults; i++) {
+		as_fault_format(&sc->faults[i], text, sizeof text);
+		fprintf(fp, "%d = %s\n", sc->fault_id[i], text);
+	}
+}
+
 static void write_all(FILE *fp, const as_scenario *sc)
 {
 	const char *prev = "";
@@ -76,6 +90,7 @@ static void write_all(FILE *fp, const as_scenario *sc)
 			fprintf(fp, "# %s\n", pi->help);
 		write_value(fp, sc, pi);
 	}
+	write_faults(fp, sc);
 }
 
 int as_scenario_save(const as_scenario *sc, const char *path,

@@ -1,0 +1,432 @@
+/*
+ * fault_parse.c - a fault in the words an instructor types (`inject' at the
+ * prompt, a line of a scenario's [faults] section) and back: one parser
+ * for both, so a file says a fault exactly as the prompt does, and one
+ * writer whose text parses back to the same fault, bit for bit.
+ */
+#include "airstart/sim.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/params.h"
+
+#define FP_MAX_WORDS 32
+#define FP_TEXT_MAX 512
+
+/* The words of one fault, split at blanks, and where the reading is. */
+typedef struct fp_words {
+	char buf[FP_TEXT_MAX];
+	char *w[FP_MAX_WORDS];
+	int n, i;
+	int cylinders;
+	char *err;
+	size_t errlen;
+} fp_words;
+
+static const char *const fp_kinds[] = {
+	"misfire", "friction", "starter-wear", "valve", "leak",
+	"ignition-delay", "sensor", "allocation", "crank-angle", NULL
+};
+
+static int fp_fail(fp_words *p, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+static int
+fp_fail(fp_words *p, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(p->err, p->errlen, fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
+static int
+fp_is_keyword(const char *w)
+{
+	return strcmp(w, "at") == 0 || strcmp(w, "after") == 0 ||
+	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0;
+}
+
+/* Levenshtein distance, for "did you mean" on a mistyped kind. */
+static int
+fp_distance(const char *a, const char *b)
+{
+	int row[64], n = (int)strlen(b), i, j, prev, cur;
+
+	if (n > 63)
+		n = 63;
+	for (j = 0; j <= n; j++)
+		row[j] = j;
+	for (i = 1; a[i - 1] != '\0'; i++) {
+		prev = row[0];
+		row[0] = i;
+		for (j = 1; j <= n; j++) {
+			cur = row[j];
+			row[j] = a[i - 1] == b[j - 1] ? prev :
+			         1 + (prev < row[j - 1] ?
+			              (prev < row[j] ? prev : row[j]) :
+			              (row[j - 1] < row[j] ? row[j - 1] : row[j]));
+			prev = cur;
+		}
+	}
+	return row[n];
+}
+
+/* A quantity from the words up to the next keyword, e.g. "2.5 s". */
+static int
+fp_value(fp_words *p, as_quantity q, const char *unit, const char *what,
+         double *out)
+{
+	char text[160] = "", msg[256];
+	int j;
+
+	for (j = p->i; j < p->n && !fp_is_keyword(p->w[j]); j++) {
+		if (strlen(text) + strlen(p->w[j]) + 2 > sizeof text)
+			return fp_fail(p, "%s too long", what);
+		if (j > p->i)
+			strcat(text, " ");
+		strcat(text, p->w[j]);
+	}
+	if (j == p->i)
+		return fp_fail(p, "%s missing", what);
+	p->i = j;
+	if (as_unit_parse(q, unit, text, out, msg, sizeof msg) != 0) {
+		snprintf(p->err, p->errlen, "%s: %s", what, msg);
+		return -1;
+	}
+	return 0;
+}
+
+static int
+fp_cylinders(fp_words *p, const char *list, unsigned *mask)
+{
+	char *end, n_text[16];
+	const char *s = list;
+	long c, n = p->cylinders;
+
+	if (n < 1 || n > 32)
+		return fp_fail(p, "cannot tell the cylinder count");
+	if (strcmp(list, "all") == 0) {
+		*mask = n == 32 ? ~0u : (1u << n) - 1u;
+		return 0;
+	}
+	snprintf(n_text, sizeof n_text, "%ld", n);
+	*mask = 0;
+	for (;;) {
+		c = strtol(s, &end, 10);
+		if (end == s || (*end != ',' && *end != '\0'))
+			return fp_fail(p, "misfire: '%s': give cylinder numbers "
+			               "1..%s as 3 or 2,5 or all", list, n_text);
+		if (c < 1 || c > n) {
+			snprintf(p->err, p->errlen, "misfire: no cylinder %ld; this "
+			         "engine has cylinders 1..%ld", c, n);
+			return -1;
+		}
+		*mask |= 1u << (c - 1);
+		if (*end == '\0')
+			return 0;
+		s = end + 1;
+	}
+}
+
+/* sensor noise SD | dropout | bias B, SD and B in rpm by default. */
+static int
+fp_sensor(fp_words *p, as_fault *f)
+{
+	const char *w = p->i < p->n ? p->w[p->i] : "";
+
+	p->i++;
+	if (strcmp(w, "dropout") == 0) {
+		f->term = AS_SENSOR_DROPOUT;
+		return 0;
+	}
+	if (strcmp(w, "noise") == 0) {
+		f->term = AS_SENSOR_NOISE;
+		return fp_value(p, AS_QTY_SPEED, "rpm", "sensor noise SD",
+		                &f->value);
+	}
+	if (strcmp(w, "bias") == 0) {
+		f->term = AS_SENSOR_BIAS;
+		return fp_value(p, AS_QTY_SPEED, "rpm", "sensor bias", &f->value);
+	}
+	return fp_fail(p, "usage: sensor noise SD|dropout|bias B");
+}
+
+static int
+fp_valve(fp_words *p, as_fault *f)
+{
+	if (p->i >= p->n || strcmp(p->w[p->i], "stuck") != 0)
+		return fp_fail(p, "usage: valve stuck open|closed|OPENING");
+	p->i++;
+	if (p->i < p->n && strcmp(p->w[p->i], "open") == 0) {
+		f->value = 1.0;
+		p->i++;
+		return 0;
+	}
+	if (p->i < p->n && strcmp(p->w[p->i], "closed") == 0) {
+		f->value = 0.0;
+		p->i++;
+		return 0;
+	}
+	return fp_value(p, AS_QTY_FRACTION, "-", "valve opening", &f->value);
+}
+
+static int
+fp_unknown_kind(fp_words *p, const char *kind)
+{
+	const char *best = fp_kinds[0];
+	int j, d, bd = 1 << 30;
+
+	for (j = 0; fp_kinds[j] != NULL; j++) {
+		d = fp_distance(kind, fp_kinds[j]);
+		if (d < bd) {
+			bd = d;
+			best = fp_kinds[j];
+		}
+	}
+	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (misfire, "
+	               "friction, starter-wear, valve, leak, ignition-delay, "
+	               "sensor, allocation)", kind, best);
+}
+
+/* The kind and its own arguments, up to the first keyword. */
+static int
+fp_kind_args(fp_words *p, as_fault *f)
+{
+	const char *kind = p->w[0];
+	int t, k = as_fault_kind_parse(kind);
+
+	p->i = 1;
+	f->kind = (as_fault_kind)k;
+	switch (k) {
+	case AS_FAULT_MISFIRE:
+		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+			return fp_fail(p, "usage: misfire CYL[,CYL..]|all");
+		return fp_cylinders(p, p->w[p->i++], &f->cylinders);
+	case AS_FAULT_FRICTION:
+		f->term = AS_FT_ALL;
+		for (t = AS_FT_ALL; p->i < p->n && t <= AS_FT_STRIBECK; t++)
+			if (strcmp(p->w[p->i], as_friction_term_name(t)) == 0) {
+				f->term = t;
+				p->i++;
+				break;
+			}
+		return fp_value(p, AS_QTY_NONE, "-", "friction scale", &f->value);
+	case AS_FAULT_STARTER_WEAR:
+		return fp_value(p, AS_QTY_NONE, "-", "starter-wear scale",
+		                &f->value);
+	case AS_FAULT_VALVE_STUCK:
+		return fp_valve(p, f);
+	case AS_FAULT_LEAK:
+		return fp_value(p, AS_QTY_MASS_FLOW, "kg/s", "leak rate",
+		                &f->value);
+	case AS_FAULT_IGNITION_DELAY:
+		return fp_value(p, AS_QTY_TIME, "s", "ignition delay", &f->value);
+	case AS_FAULT_SENSOR:
+		return fp_sensor(p, f);
+	case AS_FAULT_ALLOCATION:
+		return fp_value(p, AS_QTY_NONE, "-", "allocation q", &f->value);
+	default:
+		return fp_unknown_kind(p, kind);
+	}
+}
+
+static int
+fp_on(fp_words *p, as_fault *f)
+{
+	int ev;
+
+	if (p->i >= p->n)
+		return fp_fail(p, "on which event?");
+	ev = as_event_parse(p->w[p->i]);
+	if (ev < 0 || ev == AS_EV_FAULT || ev == AS_EV_FAULT_CLEARED)
+		return fp_fail(p, "unknown event '%s'; see man airstart, EVENTS",
+		               p->w[p->i]);
+	f->trigger = AS_TRIG_ON;
+	f->on = (as_event_kind)ev;
+	f->at = 0.0;
+	p->i++;
+	if (p->i < p->n && p->w[p->i][0] == '+') {
+		if (p->w[p->i][1] == '\0')
+			p->i++;
+		else
+			p->w[p->i]++;
+		return fp_value(p, AS_QTY_TIME, "s", "delay", &f->at);
+	}
+	return 0;
+}
+
+/* at T | after T | on EVENT [+ DELAY], and for DURATION, in any order. */
+static int
+fp_trigger(fp_words *p, as_fault *f, double now)
+{
+	int seen = 0;
+	double v;
+
+	while (p->i < p->n) {
+		const char *kw = p->w[p->i++];
+
+		if (strcmp(kw, "for") == 0) {
+			if (fp_value(p, AS_QTY_TIME, "s", "duration",
+			             &f->duration) != 0)
+				return -1;
+			if (!(f->duration > 0))
+				return fp_fail(p, "the duration must be positive");
+			continue;
+		}
+		if (!fp_is_keyword(kw))
+			return fp_fail(p, "unexpected '%s'; after the fault come "
+			               "at T, after T, on EVENT [+ DELAY] and for D",
+			               kw);
+		if (seen++)
+			return fp_fail(p, "'%s': one trigger per fault (at, after "
+			               "or on)", kw);
+		if (strcmp(kw, "on") == 0) {
+			if (fp_on(p, f) != 0)
+				return -1;
+			continue;
+		}
+		if (fp_value(p, AS_QTY_TIME, "s", "time", &v) != 0)
+			return -1;
+		f->trigger = AS_TRIG_AT;
+		f->at = strcmp(kw, "after") == 0 ? now + v : v;
+	}
+	return 0;
+}
+
+int
+as_fault_parse(const char *text, int cylinders, double now, as_fault *out,
+               char *err, size_t errlen)
+{
+	fp_words p;
+	as_fault f;
+	char *s, *save = NULL;
+
+	memset(&p, 0, sizeof p);
+	p.cylinders = cylinders;
+	p.err = err;
+	p.errlen = errlen;
+	if (strlen(text) >= sizeof p.buf)
+		return fp_fail(&p, "a fault of at most %d characters", FP_TEXT_MAX - 1);
+	strcpy(p.buf, text);
+	for (s = strtok_r(p.buf, " \t\r\n", &save); s != NULL;
+	     s = strtok_r(NULL, " \t\r\n", &save)) {
+		if (p.n == FP_MAX_WORDS)
+			return fp_fail(&p, "too many words in a fault");
+		p.w[p.n++] = s;
+	}
+	if (p.n == 0)
+		return fp_fail(&p, "no fault given; write KIND ARGS [at T | "
+		               "after T | on EVENT [+ DELAY]] [for D]");
+	if (strcmp(p.w[0], "crank-angle") == 0)
+		return fp_fail(&p, "crank-angle is engine.crank_angle, a setting "
+		               "of the next start, not a prepared fault");
+	memset(&f, 0, sizeof f);
+	f.trigger = AS_TRIG_NOW;
+	if (fp_kind_args(&p, &f) != 0)
+		return -1;
+	if (p.i < p.n && !fp_is_keyword(p.w[p.i]))
+		return fp_fail(&p, "%s: unexpected '%s'", p.w[0], p.w[p.i]);
+	if (fp_trigger(&p, &f, now) != 0)
+		return -1;
+	if (as_fault_check(&f, cylinders, err, errlen) != 0)
+		return -1;
+	*out = f;
+	return 0;
+}
+
+/* The shortest of %.15g .. %.17g that reads back as exactly v. */
+static void
+fp_number(double v, char *buf, size_t len)
+{
+	for (int prec = 15; prec <= 17; prec++) {
+		snprintf(buf, len, "%.*g", prec, v);
+		if (strtod(buf, NULL) == v)
+			return;
+	}
+}
+
+/* A speed in rpm when that text reads back exactly, else in rad/s. */
+static void
+fp_speed(double si, char *buf, size_t len)
+{
+	char num[40];
+	double back;
+
+	fp_number(si * 30.0 / M_PI, num, sizeof num);
+	snprintf(buf, len, "%s rpm", num);
+	if (as_unit_parse(AS_QTY_SPEED, "rpm", buf, &back, NULL, 0) == 0 &&
+	    back == si)
+		return;
+	fp_number(si, num, sizeof num);
+	snprintf(buf, len, "%s rad/s", num);
+}
+
+static int
+fp_args(const as_fault *f, char *buf, size_t len)
+{
+	char v[48];
+	int i, used;
+
+	fp_number(f->value, v, sizeof v);
+	switch (f->kind) {
+	case AS_FAULT_MISFIRE:
+		used = snprintf(buf, len, "misfire ");
+		for (i = 0; i < 32; i++)
+			if (f->cylinders >> i & 1u)
+				used += snprintf(buf + ((size_t)used < len ? (size_t)used :
+				                 len), (size_t)used < len ?
+				                 len - (size_t)used : 0, "%s%d",
+				                 used > 8 ? "," : "", i + 1);
+		return used;
+	case AS_FAULT_FRICTION:
+		return snprintf(buf, len, "friction %s %s",
+		                as_friction_term_name(f->term), v);
+	case AS_FAULT_STARTER_WEAR:
+		return snprintf(buf, len, "starter-wear %s", v);
+	case AS_FAULT_VALVE_STUCK:
+		return snprintf(buf, len, "valve stuck %s", f->value == 1.0 ?
+		                "open" : f->value == 0.0 ? "closed" : v);
+	case AS_FAULT_LEAK:
+		return snprintf(buf, len, "leak %s kg/s", v);
+	case AS_FAULT_IGNITION_DELAY:
+		return snprintf(buf, len, "ignition-delay %s s", v);
+	case AS_FAULT_SENSOR:
+		if (f->term == AS_SENSOR_DROPOUT)
+			return snprintf(buf, len, "sensor dropout");
+		fp_speed(f->value, v, sizeof v);
+		return snprintf(buf, len, "sensor %s %s",
+		                as_sensor_fault_name(f->term), v);
+	case AS_FAULT_ALLOCATION:
+		return snprintf(buf, len, "allocation %s", v);
+	default:
+		return snprintf(buf, len, "?");
+	}
+}
+
+int
+as_fault_format(const as_fault *f, char *buf, size_t len)
+{
+	char args[256], when[96] = "", dur[48] = "", a[40], d[40];
+
+	fp_args(f, args, sizeof args);
+	fp_number(f->at, a, sizeof a);
+	if (f->trigger == AS_TRIG_AT)
+		snprintf(when, sizeof when, " at %s s", a);
+	else if (f->trigger == AS_TRIG_ON && f->at > 0)
+		snprintf(when, sizeof when, " on %s + %s s", as_event_name(f->on),
+		         a);
+	else if (f->trigger == AS_TRIG_ON)
+		snprintf(when, sizeof when, " on %s", as_event_name(f->on));
+	if (f->duration > 0) {
+		fp_number(f->duration, d, sizeof d);
+		snprintf(dur, sizeof dur, " for %s s", d);
+	}
+	return snprintf(buf, len, "%s%s%s", args, when, dur);
+}
