@@ -26,7 +26,7 @@ const cmd_entry cmd_size_entry = {
 };
 
 #define CAMP_OPTIONS "--csv, --max N, --angle fixed|random, --seed N, " \
-	"--keep-temperature"
+	"--keep-temperature, --no-faults"
 
 /* The human table: the columns that tell a campaign's story, each as wide
  * as its name (the metric names, so the table and the CSV agree). */
@@ -147,14 +147,20 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_campaign_opts o;
 	as_campaign c;
+	as_scenario *own;
+	const as_scenario *sc;
 	char err[256];
-	int i, csv = 0, st;
+	int i, csv = 0, st, no_faults = 0;
 	long v;
 
 	as_campaign_opts_default(&o);
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--csv") == 0) {
 			csv = 1;
+			continue;
+		}
+		if (strcmp(argv[i], "--no-faults") == 0) {
+			no_faults = 1;
 			continue;
 		}
 		if (strcmp(argv[i], "--max") == 0) {
@@ -172,7 +178,11 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 			                 CAMP_OPTIONS, argv[i]);
 	}
 	o.interrupt = ctx->interrupt;
-	st = as_campaign_run(ctx->sc, &o, &c, err, sizeof err);
+	if ((sc = cmd_fault_scenario(ctx, "campaign", no_faults, &own)) == NULL)
+		return CMD_ERROR;
+	st = as_campaign_run(sc, &o, &c, err, sizeof err);
+	cmd_faults_line(ctx, sc, no_faults, csv);
+	as_scenario_free(own);
 	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
 		return ctx_error(ctx, "campaign: %s", err);
 	/* Ctrl-C: the starts that completed, and the session goes on */
@@ -203,12 +213,14 @@ camp_size_line(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
  * AS_CAMPAIGN_INTERRUPTED (said). */
 static int
 camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
-               as_size_result *r)
+               int no_faults, as_size_result *r)
 {
 	as_scenario *sc = as_scenario_dup(ctx->sc);
 	char err[256] = "out of memory";
 	int st = sc == NULL ? -1 : 0;
 
+	if (st == 0 && no_faults)
+		as_scenario_fault_clear(sc, -1, NULL, 0);
 	if (st == 0 && mode != NULL)
 		st = as_scenario_set(sc, "control.mode", mode, err, sizeof err);
 	if (st == 0)
@@ -233,7 +245,9 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	as_size_result res[32];
 	const char *modes[32];
 	char logic[64], mode0[64], p[64], *end;
-	int i, nmodes = 0, nres, st;
+	int i, nmodes = 0, nres, st, no_faults = 0;
+	as_scenario *own;
+	const as_scenario *sc;
 	long n = strtol(argv[1], &end, 10);
 
 	if (end == argv[1] || *end != '\0' || n < 1 || n > 1000)
@@ -247,6 +261,8 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		else if (strcmp(argv[i], "--tol") == 0)
 			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
 			                      AS_QTY_VOLUME, "l", &o.tol);
+		else if (strcmp(argv[i], "--no-faults") == 0)
+			no_faults = 1, st = CMD_OK;
 		else if (strncmp(argv[i], "--", 2) == 0)
 			st = camp_option(ctx, "size", argc, argv, &i, &o.campaign);
 		else if (nmodes < 32)
@@ -258,7 +274,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		if (st < 0)
 			return ctx_error(ctx, "size: unknown option '%s'; use --from "
 			                 "P, --tol L, --angle, --seed, "
-			                 "--keep-temperature", argv[i]);
+			                 "--keep-temperature, --no-faults", argv[i]);
 	}
 	if (!(o.tol > 0))
 		return ctx_error(ctx, "size: --tol must be more than 0");
@@ -270,7 +286,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	o.campaign.interrupt = ctx->interrupt;
 	for (i = 0; i < nres; i++) {
 		st = camp_size_mode(ctx, nmodes > 0 ? modes[i] : NULL, &o,
-		                    &res[i]);
+		                    no_faults, &res[i]);
 		if (st == AS_CAMPAIGN_INTERRUPTED) {
 			nres = i;   /* the modes sized before it */
 			break;
@@ -285,6 +301,10 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "
 	           "from %s, fuel.logic %s; bisection to %g l\n", o.starts, p,
 	           logic, o.tol * 1e3);
+	if ((sc = cmd_fault_scenario(ctx, "size", no_faults, &own)) == NULL)
+		return CMD_ERROR;
+	cmd_faults_line(ctx, sc, no_faults, 0);
+	as_scenario_free(own);
 	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
 	for (i = 0; i < nres; i++)
 		camp_size_line(ctx, nmodes > 0 ? modes[i] : mode0, &o, &res[i]);

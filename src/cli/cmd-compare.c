@@ -182,20 +182,24 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *modes[AS_COMPARE_MAX];
 	as_compare c;
+	as_scenario *own;
+	const as_scenario *sc;
 	char err[256];
-	int i, nmodes = 0, csv = 0, st;
+	int i, nmodes = 0, csv = 0, st, no_faults = 0;
 	long revs = CMP_DEFAULT_REVS;
 
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--csv") == 0)
 			csv = 1;
+		else if (strcmp(argv[i], "--no-faults") == 0)
+			no_faults = 1;
 		else if (strcmp(argv[i], "--revs") == 0) {
 			if (cmd_opt_long(ctx, "compare", argc, argv, &i, 1, 100000,
 			                 &revs))
 				return CMD_ERROR;
 		} else if (strncmp(argv[i], "--", 2) == 0)
 			return ctx_error(ctx, "compare: unknown option '%s'; use "
-			                 "--csv or --revs N", argv[i]);
+			                 "--csv, --revs N or --no-faults", argv[i]);
 		else if (nmodes == AS_COMPARE_MAX)
 			return ctx_error(ctx, "compare: at most %d modes",
 			                 AS_COMPARE_MAX);
@@ -204,8 +208,12 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (nmodes == 0)
 		return cmd_usage(ctx, &cmd_compare_entry);
-	st = as_compare_run(ctx->sc, nmodes, modes, (int)revs, ctx->interrupt,
-	                    &c, err, sizeof err);
+	if ((sc = cmd_fault_scenario(ctx, "compare", no_faults, &own)) == NULL)
+		return CMD_ERROR;
+	st = as_compare_run(sc, nmodes, modes, (int)revs, ctx->interrupt, &c,
+	                    err, sizeof err);
+	cmd_faults_line(ctx, sc, no_faults, csv);
+	as_scenario_free(own);
 	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
 		return ctx_error(ctx, "%s", err);
 	/* Ctrl-C: the revolutions that completed, and the session goes on */

@@ -334,3 +334,38 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 		cmd_print_new_events(ctx);
 	return CMD_OK;
 }
+
+const as_scenario *
+cmd_fault_scenario(cmd_ctx *ctx, const char *cmd, int no_faults,
+                   as_scenario **own)
+{
+	*own = NULL;
+	if (!no_faults)
+		return ctx->sc;
+	*own = as_scenario_dup(ctx->sc);
+	if (*own == NULL) {
+		ctx_error(ctx, "%s: out of memory", cmd);
+		return NULL;
+	}
+	as_scenario_fault_clear(*own, -1, NULL, 0);
+	return *own;
+}
+
+void
+cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
+                int csv)
+{
+	char line[1600], left[64] = "";
+	int n = as_scenario_fault_count(ctx->sc);
+
+	as_scenario_faults_line(sc, line, sizeof line);
+	if (no_faults)
+		snprintf(left, sizeof left, " (--no-faults: %d prepared left out)",
+		         n);
+	if (csv) {
+		fprintf(ctx->err, "faults: %s%s\n", line, left);
+		fflush(ctx->err);
+	} else {
+		ctx_printf(ctx, "faults: %s%s\n", line, left);
+	}
+}

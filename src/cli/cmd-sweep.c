@@ -23,13 +23,14 @@ const cmd_entry cmd_sweep_entry = {
 };
 
 #define SWP_OPTIONS "--starts N, --campaign, --max N, --seed S, " \
-	"--threads T, --csv FILE"
+	"--threads T, --csv FILE, --no-faults"
 
 typedef struct swp_args {
 	char spec[8][512];      /* PARAM=SPEC, words after it joined */
 	int nspec;
 	long starts, threads, seed, max;
 	int campaign;
+	int no_faults;          /* --no-faults: run without the prepared */
 	const char *csv;        /* NULL, "-" (here) or a file */
 } swp_args;
 
@@ -101,6 +102,8 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 			                  &a->max);
 		else if (strcmp(w, "--campaign") == 0)
 			a->campaign = 1, st = CMD_OK;
+		else if (strcmp(w, "--no-faults") == 0)
+			a->no_faults = 1, st = CMD_OK;
 		else if (strcmp(w, "--csv") == 0 && i + 1 < argc)
 			a->csv = argv[++i], st = CMD_OK;
 		else if (strncmp(w, "--", 2) == 0)
@@ -119,10 +122,16 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 static as_sweep *
 swp_build(cmd_ctx *ctx, const swp_args *a)
 {
-	as_sweep *sw = as_sweep_new(ctx->sc);
+	as_scenario *own;
+	const as_scenario *sc = cmd_fault_scenario(ctx, "sweep", a->no_faults,
+	                                           &own);
+	as_sweep *sw = sc != NULL ? as_sweep_new(sc) : NULL;
 	as_campaign_opts o;
 	char err[256];
 
+	if (sc == NULL)
+		return NULL;
+	as_scenario_free(own);   /* the sweep took its own copy */
 	if (sw == NULL) {
 		ctx_error(ctx, "sweep: out of memory");
 		return NULL;
@@ -244,8 +253,17 @@ swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->interactive ?
 		           "\n" : "", err);
 	st = a.csv != NULL ? swp_csv_file(ctx, sw, a.csv) : CMD_OK;
-	if (st == CMD_OK)
+	if (st == CMD_OK) {
+		as_scenario *own;
+		const as_scenario *sc = cmd_fault_scenario(ctx, "sweep",
+		                                           a.no_faults, &own);
+
+		if (sc != NULL)
+			cmd_faults_line(ctx, sc, a.no_faults, a.csv != NULL &&
+			                strcmp(a.csv, "-") == 0);
+		as_scenario_free(own);
 		swp_summary(ctx, sw, &a);
+	}
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));
 	as_sweep_free(sw);

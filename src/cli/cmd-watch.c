@@ -19,7 +19,7 @@
 static int watch_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_watch_entry = {
-	"watch", "dashboard", "sequence", 0, 5, "[compare MODE...]",
+	"watch", "dashboard", "sequence", 0, 6, "[compare MODE... [--no-faults]]",
 	"the live dashboard (a status line per second when not a terminal)",
 	watch_exec
 };
@@ -97,7 +97,7 @@ watch_batch(cmd_ctx *ctx)
 }
 
 static int
-watch_compare_batch(cmd_ctx *ctx, char **modes, int n)
+watch_compare_batch(cmd_ctx *ctx, char **modes, int n, int no_faults)
 {
 	as_sim *sim[4] = { NULL, NULL, NULL, NULL };
 	char err[256];
@@ -106,6 +106,10 @@ watch_compare_batch(cmd_ctx *ctx, char **modes, int n)
 	for (i = 0; i < n && st == CMD_OK; i++) {
 		as_scenario *sc = as_scenario_dup(ctx->sc);
 
+		if (sc != NULL && no_faults)
+			as_scenario_fault_clear(sc, -1, NULL, 0);
+		if (i == 0 && sc != NULL)
+			cmd_faults_line(ctx, sc, no_faults, 0);
 		if (sc == NULL ||
 		    as_scenario_set(sc, "control.mode", modes[i], err,
 		                    sizeof err) != 0 ||
@@ -137,21 +141,37 @@ static int
 watch_exec(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
-	int nmodes = 0;
-	char **modes = NULL;
+	char *modes[5];
+	int i, nmodes = 0, no_faults = 0;
 	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
 
 	if (argc > 1) {
-		if (strcmp(argv[1], "compare") != 0 || argc < 4)
+		if (strcmp(argv[1], "compare") != 0)
 			return cmd_usage(ctx, &cmd_watch_entry);
-		modes = argv + 2;
-		nmodes = argc - 2;
+		for (i = 2; i < argc; i++) {
+			if (strcmp(argv[i], "--no-faults") == 0)
+				no_faults = 1;
+			else if (nmodes == 4)
+				return ctx_error(ctx, "watch compare: at most 4 modes");
+			else
+				modes[nmodes++] = argv[i];
+		}
+		if (nmodes < 2)
+			return cmd_usage(ctx, &cmd_watch_entry);
 	}
 	if (!tty)
-		return nmodes > 0 ? watch_compare_batch(ctx, modes, nmodes) :
+		return nmodes > 0 ? watch_compare_batch(ctx, modes, nmodes,
+		                                        no_faults) :
 		       watch_batch(ctx);
+	/* the dashboard's columns follow the session's scenario, faults and
+	 * all, as its `:' commands change it */
+	if (no_faults)
+		return ctx_error(ctx, "watch compare --no-faults: only without a "
+		                 "terminal; at one, 'clear all' first (the "
+		                 "dashboard runs the prepared faults)");
 	fflush(ctx->out);
-	if (tui_dashboard(ctx, modes, nmodes, err, sizeof err) != 0)
+	if (tui_dashboard(ctx, nmodes > 0 ? modes : NULL, nmodes, err,
+	                  sizeof err) != 0)
 		return ctx_error(ctx, "watch: %s", err);
 	return CMD_OK;
 }

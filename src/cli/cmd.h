@@ -47,6 +47,19 @@ extern const char *const cmd_fault_kinds[];
 /* `help inject': a line per fault kind, NULL-terminated (cmd-fault.c). */
 extern const char *const cmd_fault_help[];
 
+/* The scenario a command that runs its own starts (campaign, compare,
+ * size, sweep, watch compare) works on (cmd-fault.c): ctx->sc, or with
+ * no_faults a copy without the prepared faults, returned in *own too (the
+ * caller frees it; NULL when no copy was made).  NULL: out of memory,
+ * reported. */
+const as_scenario *cmd_fault_scenario(cmd_ctx *ctx, const char *cmd,
+                                      int no_faults, as_scenario **own);
+/* The line naming the faults sc runs with ("faults: #1 misfire 2" or
+ * "faults: none"), on the output, or on the error stream for CSV output so
+ * that the CSV stays as machines read it. */
+void cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
+                     int csv);
+
 /* Print the events of ctx->sim not yet shown (cmd-sequence.c). */
 void cmd_print_new_events(cmd_ctx *ctx);
 

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "sim/campaign_impl.h"
 #include "sim/rng.h"
 #include "sim/scenario_impl.h"
 #include "sim/sweep_impl.h"
@@ -119,8 +120,11 @@ test_keep_temperature(void **state)
 	as_scenario_free(sc);
 }
 
-/* A six-start campaign is six simulations, not more: no start is rerun,
- * and the integrator work is the sum of the six starts'. */
+/* A six-start campaign is six simulations, not more: each start, made
+ * again on its own from the bottle the campaign gave it, takes the very
+ * integrator steps and air the campaign reports for it, and the totals
+ * are the sums of those independent runs (a rerun or a lost start would
+ * show in them). */
 static void
 test_six_starts_cost_six(void **state)
 {
@@ -128,16 +132,33 @@ test_six_starts_cost_six(void **state)
 	as_campaign_opts o;
 	as_campaign c;
 	long steps = 0;
+	double air = 0.0;
+	char err[256];
 
 	(void)state;
 	as_campaign_opts_default(&o);
 	o.max_starts = 6;
 	run_campaign(sc, &o, &c);
 	assert_int_equal(c.n, 6);
+	for (int k = 0; k < c.n; k++) {
+		as_scenario *one = as_scenario_dup(sc);
+		as_start_result r;
+
+		/* the campaign sets the bottle to where the last start ended
+		 * (p_start is that, recomputed from the mass: round-off off) */
+		if (k > 0)
+			assert_int_equal(campaign_set_number(one, "tank.pressure",
+			                 c.starts[k - 1].p_end, err, sizeof err), 0);
+		assert_int_equal(as_start_once(one, &r, err, sizeof err), 0);
+		assert_int_equal(r.steps, c.starts[k].steps);
+		assert_true(r.m.air_used_kg == c.starts[k].m.air_used_kg);
+		steps += r.steps;
+		air += r.m.air_used_kg;
+		as_scenario_free(one);
+	}
 	assert_int_equal(c.sims, 6);
-	for (int k = 0; k < c.n; k++)
-		steps += c.starts[k].steps;
 	assert_int_equal(c.steps, steps);
+	assert_rel(c.air_used_kg, air, 1e-15);
 	as_campaign_free(&c);
 	as_scenario_free(sc);
 }
