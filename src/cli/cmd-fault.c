@@ -165,6 +165,22 @@ flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 		         "allocate a torque");
 }
 
+/* The parser's message as `inject' words it: "usage: inject ...", and
+ * "inject KIND: ..." without the kind said twice. */
+static int
+flt_parse_error(cmd_ctx *ctx, const char *kind, const char *err)
+{
+	size_t n = strlen(kind);
+
+	if (strncmp(err, "usage: ", 7) == 0)
+		return ctx_error(ctx, "usage: inject %s", err + 7);
+	if (as_fault_kind_parse(kind) < 0)
+		return ctx_error(ctx, "%s", err);
+	if (strncmp(err, kind, n) == 0 && err[n] == ':' && err[n + 1] == ' ')
+		err += n + 2;
+	return ctx_error(ctx, "inject %s: %s", kind, err);
+}
+
 /*
  * A fault joins the prepared faults of the scenario, which every start of
  * every command arms at its trigger.  A start under way gets it too, now
@@ -192,14 +208,8 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 		now = smp.t;
 	}
 	if (as_fault_parse(text, flt_cylinders(ctx), now, &f, err,
-	                   sizeof err) != 0) {
-		if (as_fault_kind_parse(argv[1]) < 0 ||
-		    strncmp(err, "usage: ", 7) == 0)
-			return ctx_error(ctx, "%s%s", strncmp(err, "usage: ", 7) ?
-			                 "" : "usage: inject ",
-			                 strncmp(err, "usage: ", 7) ? err : err + 7);
-		return ctx_error(ctx, "inject %s: %s", argv[1], err);
-	}
+	                   sizeof err) != 0)
+		return flt_parse_error(ctx, argv[1], err);
 	id = as_scenario_fault_add(ctx->sc, &f, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "inject %s: %s", argv[1], err);
@@ -215,7 +225,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	ctx_info(ctx, "fault #%d prepared: %s, %s, in every start\n", id, what,
 	         when);
 	if (late)
-		ctx_info(ctx, "note: this start is at %.3f s, past %g s: the fault "
+		ctx_printf(ctx, "note: this start is at %.3f s, past %g s: the fault "
 		         "waits for the next start\n", now, f.at);
 	if (ctx->sim != NULL)
 		cmd_print_new_events(ctx);

@@ -192,7 +192,7 @@ fp_unknown_kind(fp_words *p, const char *kind)
 	}
 	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (misfire, "
 	               "friction, starter-wear, valve, leak, ignition-delay, "
-	               "sensor, allocation)", kind, best);
+	               "sensor, allocation, crank-angle)", kind, best);
 }
 
 /* The kind and its own arguments, up to the first keyword. */
