@@ -19,16 +19,16 @@ static int flt_clear(cmd_ctx *, int, char **);
 const cmd_entry cmd_inject_entry = {
 	"inject", NULL, "faults", 1, -1,
 	"KIND ARGS [WHEN] [for T]",
-	"a fault now, at T, after T or on EVENT [+ DELAY]",
+	"prepare a fault for every start: now, at T, after T, on EVENT",
 	flt_inject
 };
 const cmd_entry cmd_faults_entry = {
 	"faults", NULL, "faults", 0, 0, "",
-	"the active and scheduled faults with their ids", flt_faults
+	"the prepared faults, and their state in the start", flt_faults
 };
 const cmd_entry cmd_clear_entry = {
 	"clear", NULL, "faults", 1, 1, "ID|all",
-	"remove a fault (or all), undoing its effect", flt_clear
+	"remove a prepared fault (or all), undoing its effect", flt_clear
 };
 
 /* Every word `inject' takes, for "did you mean" and completion. */
@@ -55,6 +55,9 @@ const char *const cmd_fault_help[] = {
 	"dual's",
 	"switch); allocation only in pid, pid-aw and smc.",
 	"WHEN: at T | after T | on EVENT [+ DELAY]; 'for D' ends it after D.",
+	"Every start of every command (start, campaign, compare, size, sweep,",
+	"watch) arms the prepared faults at their triggers, timed from its own",
+	"start button; --no-faults leaves them out; save and load keep them.",
 	NULL
 };
 
@@ -378,4 +381,34 @@ cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
 	} else {
 		ctx_printf(ctx, "faults: %s%s\n", line, left);
 	}
+}
+
+static void
+flt_warn(cmd_ctx *ctx, const char *what, int id, const char *text)
+{
+	if (ctx->source != NULL)
+		fprintf(ctx->err, "%s:%ld: ", ctx->source, ctx->line);
+	fprintf(ctx->err, "save: warning: fault #%d (%s) %s\n", id, text, what);
+}
+
+void
+cmd_faults_save_warnings(cmd_ctx *ctx)
+{
+	as_fault_info fi;
+	char what[96];
+	int i, j, prepared, live = flt_under_way(ctx->sim);
+
+	for (i = 0; ctx->sim != NULL && i < as_sim_fault_count(ctx->sim); i++) {
+		as_sim_fault_at(ctx->sim, i, &fi);
+		as_fault_describe(&fi.f, what, sizeof what);
+		for (j = prepared = 0; j < as_scenario_fault_count(ctx->sc); j++)
+			prepared |= as_scenario_fault_at(ctx->sc, j, NULL) == fi.id;
+		if (!prepared)
+			flt_warn(ctx, "belongs to this start alone; not saved", fi.id,
+			         what);
+		else if (live && fi.state != AS_FAULT_SCHEDULED)
+			flt_warn(ctx, "is saved at its trigger; its state in the "
+			         "start under way is not", fi.id, what);
+	}
+	fflush(ctx->err);
 }

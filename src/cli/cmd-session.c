@@ -88,6 +88,7 @@ ses_save(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_error(ctx, "%s", err);
 	ctx_info(ctx, "saved scenario %s to %s\n", as_scenario_name(ctx->sc),
 	         argv[1]);
+	cmd_faults_save_warnings(ctx);
 	return CMD_OK;
 }
 

@@ -60,6 +60,11 @@ const as_scenario *cmd_fault_scenario(cmd_ctx *ctx, const char *cmd,
 void cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
                      int csv);
 
+/* After `save': warn on the error stream about what the file does not
+ * hold (cmd-fault.c): faults of the start alone, and the state the
+ * prepared ones have in a start under way. */
+void cmd_faults_save_warnings(cmd_ctx *ctx);
+
 /* Print the events of ctx->sim not yet shown (cmd-sequence.c). */
 void cmd_print_new_events(cmd_ctx *ctx);
 

@@ -269,7 +269,13 @@ cpl_fault_ids(cpl *c, const cmd_ctx *ctx)
 	char id[16];
 	int i, n = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
 
+	/* the prepared faults, then any of this start alone */
 	cpl_add(c, "all");
+	for (i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
+		snprintf(id, sizeof id, "%d",
+		         as_scenario_fault_at(ctx->sc, i, NULL));
+		cpl_add(c, id);
+	}
 	for (i = 0; i < n; i++) {
 		as_sim_fault_at(ctx->sim, i, &fi);
 		snprintf(id, sizeof id, "%d", fi.id);

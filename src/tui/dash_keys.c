@@ -73,6 +73,29 @@ dash_command(dash *d, const char *line)
 	dash_refresh_marks(d, 1);
 }
 
+#ifdef AS_MAX_FAULTS
+/* One column: a prepared fault of the session, as `inject' makes it (the
+ * next starts have it too), and in this start under the same id.  The
+ * compare columns: in their own starts only. */
+static int
+dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
+               size_t errlen)
+{
+	int id;
+
+	if (d->ncols > 1)
+		return as_sim_fault_add(s, f, err, errlen);
+	id = as_scenario_fault_add(d->ctx->sc, f, err, errlen);
+	if (id < 0)
+		return -1;
+	if (as_sim_fault_add_id(s, id, f, err, errlen) < 0) {
+		as_scenario_fault_clear(d->ctx->sc, id, NULL, 0);
+		return -1;
+	}
+	return id;
+}
+#endif
+
 /* Misfire on the chosen cylinders, and the other faults with a value
  * each; through the engine's fault table when the library has one. */
 static void
@@ -98,7 +121,7 @@ dash_fault(dash *d, int kind)
 			dash_message(d, 1, "no start yet: press s first");
 			return;
 		}
-		if (as_sim_fault_add(s, &f, err, sizeof err) < 0) {
+		if (dash_fault_add(d, s, &f, err, sizeof err) < 0) {
 			dash_message(d, 1, "%s", err);
 			return;
 		}
@@ -137,6 +160,8 @@ dash_clear_faults(dash *d)
 
 		if (s != NULL && as_sim_fault_count(s) > 0)
 			as_sim_fault_clear(s, -1, err, sizeof err);
+		if (d->ncols == 1)
+			as_scenario_fault_clear(d->ctx->sc, -1, NULL, 0);
 #else
 		if (s != NULL)
 			as_sim_set_misfire(s, 0);
