@@ -235,7 +235,6 @@ test_save_load_round_trip(void **state)
 		"misfire 1,3,5 on fuel-on for 6 s",
 		"misfire all",
 		"friction static 1.5 at 1 s for 0.5 s",
-		"friction 1.8",
 		"friction coulomb 1.1 on breakaway",
 		"friction viscous 2 at 0.3 s",
 		"friction stribeck 0.7",
@@ -248,6 +247,10 @@ test_save_load_round_trip(void **state)
 		"sensor dropout on fuel-on-speed for 1 s",
 		"sensor bias -7.3 rpm",
 		"allocation 1.25 for 2 s",
+		/* numbers that need all 17 digits, and a speed whose rpm text
+		 * would not read back exactly */
+		"friction 1.2345678901234567 at 0.30000000000000004 s",
+		"sensor bias 0.33333333333333331 rpm",
 	};
 	enum { N = sizeof faults / sizeof faults[0] };
 	char path[] = "/tmp/airstart-faults-XXXXXX", err[512];
@@ -256,9 +259,11 @@ test_save_load_round_trip(void **state)
 	as_fault f, g;
 
 	(void)state;
-	for (i = 0; i < N; i++)
+	for (i = 0; i < N; i++) {
 		id[i] = prepare(sc, faults[i]);
-	as_scenario_fault_clear(sc, id[1], NULL, 0);   /* ids keep gaps */
+		if (i == 1)   /* ids keep their gaps */
+			as_scenario_fault_clear(sc, id[1], NULL, 0);
+	}
 	fd = mkstemp(path);
 	assert_true(fd >= 0);
 	close(fd);
@@ -279,11 +284,55 @@ test_save_load_round_trip(void **state)
 		assert_int_equal(g.on, f.on);
 		assert_true(g.duration == f.duration);
 	}
-	/* a fault added after the load takes the next id, not a gap */
+	/* a fault added after the load takes the next id, not a gap (the
+	 * table is full: one out first) */
+	assert_int_equal(as_scenario_fault_clear(back, id[0], NULL, 0), 1);
 	assert_int_equal(prepare(back, "misfire 2"), id[N - 1] + 1);
 	unlink(path);
 	as_scenario_free(back);
 	as_scenario_free(sc);
+}
+
+static void
+write_file(const char *path, const char *text)
+{
+	FILE *fp = fopen(path, "w");
+
+	assert_non_null(fp);
+	fputs(text, fp);
+	fclose(fp);
+}
+
+/* A file's fault replaces its base's fault of the same id; the base's
+ * others stay, and the list is in id order. */
+static void
+test_faults_over_base(void **state)
+{
+	char dir[] = "/tmp/airstart-base-XXXXXX", base[64], top[64], err[512];
+	as_scenario *sc;
+	as_fault f;
+
+	(void)state;
+	assert_non_null(mkdtemp(dir));
+	snprintf(base, sizeof base, "%s/base.ini", dir);
+	snprintf(top, sizeof top, "%s/top.ini", dir);
+	write_file(base, "[faults]\n2 = leak 0.1 kg/s\n1 = misfire 2\n");
+	write_file(top, "base = base.ini\n[faults]\n2 = misfire 3 at 1 s\n");
+	sc = as_scenario_load(top, err, sizeof err);
+	if (sc == NULL)
+		fail_msg("load: %s", err);
+	assert_int_equal(as_scenario_fault_count(sc), 2);
+	assert_int_equal(as_scenario_fault_at(sc, 0, &f), 1);
+	assert_int_equal(f.kind, AS_FAULT_MISFIRE);
+	assert_int_equal(f.cylinders, 2u);
+	assert_int_equal(as_scenario_fault_at(sc, 1, &f), 2);
+	assert_int_equal(f.kind, AS_FAULT_MISFIRE);
+	assert_int_equal(f.cylinders, 4u);
+	assert_near(f.at, 1.0, 0.0);
+	as_scenario_free(sc);
+	unlink(base);
+	unlink(top);
+	rmdir(dir);
 }
 
 /* What the words say, against numbers worked out by hand. */
@@ -378,6 +427,7 @@ main(void)
 		cmocka_unit_test(test_size_friction),
 		cmocka_unit_test(test_sweep_misfire),
 		cmocka_unit_test(test_save_load_round_trip),
+		cmocka_unit_test(test_faults_over_base),
 		cmocka_unit_test(test_parse_values),
 		cmocka_unit_test(test_bad_faults_line),
 		cmocka_unit_test(test_fault_misfits_engine),
