@@ -56,6 +56,9 @@ typedef struct cmd_ctx {
 	int quiet;              /* -q: no banner, no progress lines */
 	int onerror;            /* enum ctx_onerror */
 	int depth;              /* nesting of `source' */
+	const char *script_dir; /* folder of the script being run, which
+	                           its relative `source' paths start from;
+	                           NULL: the working directory */
 	int quit;               /* `quit' was run: stop reading everything */
 	int status;             /* worst enum cmd_status so far */
 

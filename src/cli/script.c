@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli/cmd.h"
 
@@ -230,32 +231,78 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 	return worst;
 }
 
+/*
+ * A relative path inside a script means the script's own folder, as a
+ * scenario's `base =' does, so that a lesson can be run from anywhere;
+ * at the prompt and in -c text it means the working directory.  out gets
+ * path itself when nothing is to be joined.  -1: too long.
+ */
+static int
+script_resolve(const cmd_ctx *ctx, const char *path, char *out, size_t len)
+{
+	const char *dir = ctx->script_dir;
+
+	if (path[0] == '/' || strcmp(path, "-") == 0 || dir == NULL ||
+	    dir[0] == '\0')
+		return snprintf(out, len, "%s", path) < (int)len ? 0 : -1;
+	return snprintf(out, len, "%s/%s", dir, path) < (int)len ? 0 : -1;
+}
+
+/* The folder part of path ("" for a bare name) into dir. */
+static void
+script_dirname(const char *path, char *dir, size_t len)
+{
+	const char *slash = strrchr(path, '/');
+
+	if (slash == NULL)
+		snprintf(dir, len, "%s", "");
+	else if (slash == path)
+		snprintf(dir, len, "%s", "/");
+	else
+		snprintf(dir, len, "%.*s", (int)(slash - path), path);
+}
+
 int
 script_run_file(cmd_ctx *ctx, const char *path)
 {
+	char full[4096], dir[4096];
+	const char *old_dir = ctx->script_dir;
+	struct stat sb;
 	FILE *fp;
 	lineinput *li;
 	int st;
 
 	if (ctx->depth >= SCRIPT_MAX_DEPTH)
-		return ctx_error(ctx, "%s: scripts nested more than %d deep",
-		                 path, SCRIPT_MAX_DEPTH);
-	fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
-	if (fp == NULL)
-		return ctx_error(ctx, "cannot open %s: %s", path,
-		                 strerror(errno));
-	li = lineinput_new(fp, NULL);
-	if (li == NULL) {
+		st = ctx_error(ctx, "%s: scripts nested more than %d deep",
+		               path, SCRIPT_MAX_DEPTH);
+	else if (script_resolve(ctx, path, full, sizeof full) != 0)
+		st = ctx_error(ctx, "%s: path too long", path);
+	else if ((fp = strcmp(full, "-") == 0 ? stdin : fopen(full, "r")) ==
+	         NULL)
+		st = ctx_error(ctx, "cannot open %s: %s", full,
+		               strerror(errno));
+	else if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) {
 		if (fp != stdin)
 			fclose(fp);
-		return ctx_error(ctx, "out of memory");
+		st = ctx_error(ctx, "cannot run %s: it is a directory, not a "
+		               "script", full);
+	} else if ((li = lineinput_new(fp, NULL)) == NULL) {
+		if (fp != stdin)
+			fclose(fp);
+		st = ctx_error(ctx, "out of memory");
+	} else {
+		script_dirname(full, dir, sizeof dir);
+		ctx->script_dir = fp == stdin ? NULL : dir;
+		ctx->depth++;
+		st = script_run(ctx, li, fp == stdin ? "stdin" : full);
+		ctx->depth--;
+		ctx->script_dir = old_dir;
+		lineinput_free(li);
+		if (fp != stdin)
+			fclose(fp);
 	}
-	ctx->depth++;
-	st = script_run(ctx, li, fp == stdin ? "stdin" : path);
-	ctx->depth--;
-	lineinput_free(li);
-	if (fp != stdin)
-		fclose(fp);
+	/* a script that could not be opened at all fails the run too */
+	ctx->status = script_worse(ctx->status, st);
 	return st;
 }
 

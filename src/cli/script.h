@@ -18,8 +18,11 @@
  * into ctx->status. */
 int script_run(cmd_ctx *ctx, lineinput *li, const char *name);
 
-/* Open and run a script file ("-" is stdin); a file that cannot be opened
- * or nests too deep is an error reported at the caller's line. */
+/* Open and run a script file ("-" is stdin).  A relative path is taken
+ * from the folder of the script running (ctx->script_dir), else from the
+ * working directory.  A file that cannot be opened, a directory, or one
+ * nested too deep is an error reported at the caller's line; like every
+ * failure it is folded into ctx->status. */
 int script_run_file(cmd_ctx *ctx, const char *path);
 
 /* Run text (one or more lines, as given to -c) under the name name. */
