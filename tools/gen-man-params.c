@@ -127,9 +127,9 @@ put_values(const as_param_info *pi)
 		       "none");
 		return;
 	}
-	param_format_si(pi, pi->def, def, sizeof def);
-	param_format_si(pi, pi->min, lo, sizeof lo);
-	param_format_si(pi, pi->max, hi, sizeof hi);
+	param_show_si(pi, pi->def, def, sizeof def);
+	param_show_si(pi, pi->min, lo, sizeof lo);
+	param_show_si(pi, pi->max, hi, sizeof hi);
 	printf("Default %s%s%s, range %s to %s%s%s.\n", def, *u ? " " : "", u,
 	       lo, hi, *u ? " " : "", u);
 	if (strchr(as_unit_list(pi->qty), ' ') != NULL) {

@@ -44,6 +44,9 @@ typedef struct as_metrics {
 int as_metric_count(void);
 const char *as_metric_name(int i);
 const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
+/* The words a word metric can take, NULL-terminated ("none", "success",
+ * "failure" for outcome); NULL for a number or for free text (reason). */
+const char *const *as_metric_choices(int i);
 /* Look a metric up by name.  Returns 1 and *value for a number (NAN when not
  * reached), 2 and *text for a word (outcome, reason), 0 for an unknown name. */
 int as_metric_get(const as_metrics *m, const char *name, double *value,

@@ -61,6 +61,12 @@ const as_param_info *as_param_find(const char *name);
 /* The nearest known name by edit distance, for "did you mean"; never NULL. */
 const char *as_param_suggest(const char *name);
 
+/* An SI number of pi's quantity as people read it: in pi's display unit,
+ * without the unit, to six significant digits (whole numbers in full);
+ * a choice parameter's index as its word.  What `show' prints. */
+void as_param_show_si(const as_param_info *pi, double si, char *buf,
+                      size_t len);
+
 /* Parse text such as "30 bar", "8.38 rad/s", "80rpm", "1.5" into SI for the
  * quantity q, the bare number taken in default_unit.  Returns 0, or -1 with
  * a message naming the allowed units.  Never touches anything on failure. */

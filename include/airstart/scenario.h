@@ -24,9 +24,14 @@ void as_scenario_free(as_scenario *sc);
  * starter.catalogue loads that CSV (relative to the scenario's folder). */
 int as_scenario_set(as_scenario *sc, const char *name, const char *value,
                     char *err, size_t errlen);
-/* Value in the display unit with the unit ("24.9 bar"). -1: unknown name. */
+/* Value in the display unit with the unit ("24.9 bar"), every digit that
+ * reads back as the same value.  -1: unknown name. */
 int as_scenario_format(const as_scenario *sc, const char *name,
                        char *buf, size_t len);
+/* The same for people: six significant digits, whole numbers in full
+ * ("80.0231 rpm" for 8.38 rad/s).  -1: unknown name. */
+int as_scenario_show(const as_scenario *sc, const char *name,
+                     char *buf, size_t len);
 /* Nonzero when the value differs from the table default. */
 int as_scenario_changed(const as_scenario *sc, const char *name);
 /* Write a complete, re-loadable INI (every parameter), atomically: a

@@ -76,7 +76,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	int csv = argc > 1, i, n = as_metric_count(), w = 0, st, kind;
 	const as_metrics *m;
 	const char *text;
-	char num[64];
+	char num[sizeof m->reason + 64];   /* the whole reason fits */
 	double v;
 
 	if (csv && strcmp(argv[1], "--csv") != 0)
@@ -126,13 +126,19 @@ static int
 rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
                     double *out)
 {
-	char text[256], err[256], *end;
+	char err[256] = "", *text, *end;
 	const char *given;
 	as_quantity q = rep_quantity(unit);
 	double v = strtod(argv[3], &end), si;
+	size_t len = 1;
+	int i, bad;
 
 	if (end == argv[3])
 		return ctx_error(ctx, "expect: '%s' is not a number", argv[3]);
+	/* strtod reads "nan" and "inf": no metric is compared with those */
+	if (!isfinite(v))
+		return ctx_error(ctx, "expect: '%s' is not a finite number",
+		                 argv[3]);
 	given = *end != '\0' ? end : argc > 4 ? argv[4] : "";
 	if (*end != '\0' && argc > 4)
 		return cmd_usage(ctx, &cmd_expect_entry);
@@ -146,12 +152,48 @@ rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
 	if (q == AS_QTY_NONE)
 		return ctx_error(ctx, "expect: %s is in '%s', not '%s'", argv[1],
 		                 unit, given);
-	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
-	    as_unit_parse(q, unit, text, &si, err, sizeof err) != 0)
-		return ctx_error(ctx, "expect: %s", err);
+	/* sized to the words: a line may be as long as LINEINPUT_MAX */
+	for (i = 3; i < argc; i++)
+		len += strlen(argv[i]) + 1;
+	if ((text = malloc(len)) == NULL)
+		return ctx_error(ctx, "out of memory");
+	bad = cmd_join(argc, argv, 3, text, len) != 0 ||
+	      as_unit_parse(q, unit, text, &si, err, sizeof err) != 0;
+	free(text);
+	if (bad)
+		return ctx_error(ctx, "expect: %s", err[0] ? err :
+		                 "the value does not fit");
 	if (as_unit_from_si(q, unit, si, out) != 0)
 		return ctx_error(ctx, "expect: cannot convert to %s", unit);
 	return CMD_OK;
+}
+
+/* A word that a choice metric cannot take is a typo, not a failed check:
+ * `expect outcome == sucess' would otherwise pass with != and fail with
+ * == whatever the start did. */
+static int
+rep_check_word(cmd_ctx *ctx, const char *name, const char *want)
+{
+	const char *const *ch = NULL;
+	char list[256] = "";
+	int i;
+
+	for (i = 0; i < as_metric_count(); i++)
+		if (strcmp(as_metric_name(i), name) == 0)
+			ch = as_metric_choices(i);
+	if (ch == NULL)
+		return CMD_OK;
+	for (i = 0; ch[i] != NULL; i++) {
+		if (strcmp(ch[i], want) == 0)
+			return CMD_OK;
+		if (strlen(list) + strlen(ch[i]) + 3 < sizeof list) {
+			if (i > 0)
+				strcat(list, ", ");
+			strcat(list, ch[i]);
+		}
+	}
+	return ctx_error(ctx, "expect: %s is never '%s'; use one of %s",
+	                 name, want, list);
 }
 
 static int
@@ -171,7 +213,7 @@ static int
 rep_expect(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *name = argv[1], *text = NULL, *unit;
-	char said[512], want[256];
+	char want[256];
 	int op, i, kind, st;
 	double v = NAN, expected;
 
@@ -192,27 +234,36 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 	kind = as_metric_get(as_sim_metrics(ctx->sim), name, &v, &text);
 	if (kind == 0)
 		return ctx_error(ctx, "unknown metric '%s'", name);
-	cmd_join(argc, argv, 1, said, sizeof said);
+	/* the check as written, for a failure: argv[4] is a unit or absent */
+#define REP_SAID "expect failed: %s %s %s%s%s"
+#define REP_SAID_ARGS name, argv[2], argv[3], argc > 4 ? " " : "", \
+	argc > 4 ? argv[4] : ""
 	if (kind == 2) {
 		if (op != OP_EQ && op != OP_NE)
 			return ctx_error(ctx, "expect: %s is a word; compare "
 			                 "it with == or !=", name);
-		cmd_join(argc, argv, 3, want, sizeof want);
+		if (cmd_join(argc, argv, 3, want, sizeof want) != 0)
+			return ctx_error(ctx, "expect: the value of %s is too "
+			                 "long", name);
+		if ((st = rep_check_word(ctx, name, want)) != CMD_OK)
+			return st;
 		if (text == NULL)
 			text = "";
 		if ((strcmp(text, want) == 0) == (op == OP_EQ))
 			return CMD_OK;
-		return ctx_fail(ctx, "expect failed: %s (actual %s)", said,
+		return ctx_fail(ctx, REP_SAID " (actual %s)", REP_SAID_ARGS,
 		                *text ? text : "-");
 	}
 	if ((st = rep_expected_number(ctx, argc, argv, unit, &expected)) !=
 	    CMD_OK)
 		return st;
 	if (isnan(v))
-		return ctx_fail(ctx, "expect failed: %s (%s not reached)", said,
-		                name);
+		return ctx_fail(ctx, REP_SAID " (%s not reached)",
+		                REP_SAID_ARGS, name);
 	if (rep_compare(op, v, expected))
 		return CMD_OK;
-	return ctx_fail(ctx, "expect failed: %s (actual %.6g%s%s)", said, v,
+	return ctx_fail(ctx, REP_SAID " (actual %.6g%s%s)", REP_SAID_ARGS, v,
 	                *unit ? " " : "", unit);
+#undef REP_SAID
+#undef REP_SAID_ARGS
 }

@@ -49,13 +49,14 @@ scn_name_width(void)
 }
 
 /* An SI number of pi's quantity in its display unit, with the unit when
- * with_unit is set. */
+ * with_unit is set (never the "-" of a dimensionless one). */
 static void
 scn_format_si(const as_param_info *pi, double si, int with_unit, char *buf,
               size_t len)
 {
-	double v = si;
-	int u = with_unit && pi->unit != NULL && pi->unit[0] != '\0';
+	int u = with_unit && pi->unit != NULL && pi->unit[0] != '\0' &&
+	        strcmp(pi->unit, "-") != 0;
+	size_t n;
 
 	if (pi->qty == AS_QTY_CHOICE || pi->qty == AS_QTY_FILE) {
 		snprintf(buf, len, "%s", pi->def_text ? pi->def_text : "-");
@@ -65,10 +66,10 @@ scn_format_si(const as_param_info *pi, double si, int with_unit, char *buf,
 		snprintf(buf, len, "%s", si > 0 ? "inf" : "-inf");
 		return;
 	}
-	if (pi->unit != NULL && pi->unit[0] != '\0' &&
-	    as_unit_from_si(pi->qty, pi->unit, si, &v) != 0)
-		v = si;
-	snprintf(buf, len, "%.6g%s%s", v, u ? " " : "", u ? pi->unit : "");
+	as_param_show_si(pi, si, buf, len);
+	n = strlen(buf);
+	if (u && n + 1 < len)
+		snprintf(buf + n, len - n, " %s", pi->unit);
 }
 
 static void
@@ -99,7 +100,7 @@ scn_show_one(cmd_ctx *ctx, const as_param_info *pi, int width)
 {
 	char val[640], def[640], range[160];
 
-	if (as_scenario_format(ctx->sc, pi->name, val, sizeof val) != 0)
+	if (as_scenario_show(ctx->sc, pi->name, val, sizeof val) != 0)
 		snprintf(val, sizeof val, "?");
 	scn_format_si(pi, pi->def, 1, def, sizeof def);
 	scn_range(pi, range, sizeof range);
@@ -154,7 +155,7 @@ static int
 scn_set(cmd_ctx *ctx, int argc, char **argv)
 {
 	const as_param_info *pi = as_param_find(argv[1]);
-	char value[1024], err[512];
+	char value[1024], err[512], was[640], now[640];
 	as_scenario *copy;
 
 	if (pi == NULL)
@@ -169,7 +170,15 @@ scn_set(cmd_ctx *ctx, int argc, char **argv)
 		as_scenario_free(copy);
 		return ctx_error(ctx, "%s", err);
 	}
+	if (as_scenario_show(ctx->sc, pi->name, was, sizeof was) != 0)
+		snprintf(was, sizeof was, "?");
 	ctx_set_scenario(ctx, copy);
+	/* a person at the prompt sees what the value became in the display
+	 * unit ("30 bar" typed as "435 psi"); scripts and -q stay silent, so
+	 * their transcripts do not change */
+	if (ctx->interactive && ctx->source == NULL && !ctx->quiet &&
+	    as_scenario_show(ctx->sc, pi->name, now, sizeof now) == 0)
+		ctx_printf(ctx, "%s = %s (was %s)\n", pi->name, now, was);
 	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->ended)
 		ctx_info(ctx, "note: %s applies from the next start\n",
 		         pi->name);

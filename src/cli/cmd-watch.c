@@ -80,7 +80,11 @@ watch_batch(cmd_ctx *ctx)
 	char *av[] = { "start", NULL };
 	int st;
 
-	if (ctx->sim == NULL || watch_done(ctx->sim)) {
+	/* `inject' before any start leaves an engine at rest that holds the
+	 * prepared faults but was never started: it is pressed here too, or
+	 * the loop would watch it stand still for an hour */
+	if (ctx->sim == NULL || !as_sim_metrics(ctx->sim)->started ||
+	    watch_done(ctx->sim)) {
 		st = cmd_execute(ctx, 1, av);
 		if (st != CMD_OK)
 			return st;

@@ -21,6 +21,7 @@ typedef struct cpl {
 	size_t wlen;
 	const char *prefix;   /* kept before each candidate ("2," in "2,5") */
 	char head[1024];      /* room for that prefix */
+	char wbuf[1024];      /* the word, NUL-terminated at the cursor */
 } cpl;
 
 static void
@@ -381,8 +382,14 @@ complete_line(const cmd_ctx *ctx, const char *line, size_t cursor,
 	for (p = strtok(buf, " \t"); p != NULL && nw < CPL_MAX_WORDS;
 	     p = strtok(NULL, " \t"))
 		w[nw++] = p;
+	/* libedit's buffer is not NUL-terminated at the cursor: what follows
+	 * it may be the rest of an older, longer line with its newline, which
+	 * strrchr and strlen in cpl_files and cpl_cylinders would read as part
+	 * of the word.  They get a copy that ends at the cursor. */
 	c.out = out;
-	c.word = line + i;
+	memcpy(c.wbuf, line + i, len - i);
+	c.wbuf[len - i] = '\0';
+	c.word = c.wbuf;
 	c.wlen = len - i;
 	c.prefix = "";
 	if (nw == 0)

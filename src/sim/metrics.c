@@ -62,6 +62,18 @@ as_metric_unit(int i)
 	return i >= 0 && i < N_METRICS ? metric_defs[i].unit : NULL;
 }
 
+const char *const *
+as_metric_choices(int i)
+{
+	/* the words as_metric_get gives for outcome, in its order */
+	static const char *const outcomes[] = {
+		"none", "success", "failure", NULL
+	};
+
+	return i >= 0 && i < N_METRICS &&
+	       strcmp(metric_defs[i].name, "outcome") == 0 ? outcomes : NULL;
+}
+
 int
 as_metric_get(const as_metrics *m, const char *name, double *value,
               const char **text)

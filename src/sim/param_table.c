@@ -513,6 +513,26 @@ int param_set_text(as_params *p, const as_param_info *pi, const char *text,
 	return param_set(p, pi, si, err, errlen);
 }
 
+/*
+ * A number for people: six significant digits in the display unit, so
+ * that 8.38 rad/s reads "80.0231" rpm rather than every digit of the
+ * double, while what was typed in that unit ("80", "24.9", "1.01325")
+ * comes back as typed; whole numbers keep all their digits (a seed of
+ * 2147483647).  Files and programs that read a value back use
+ * param_format (shortest exact text) or param_format_exact instead.
+ */
+static void param_display_number(double v, char *buf, size_t len)
+{
+	unit_locale l;
+
+	unit_locale_push(&l);
+	if (v == floor(v) && fabs(v) < 1e15)
+		snprintf(buf, len, "%.0f", v == 0 ? 0.0 : v);
+	else
+		snprintf(buf, len, "%.6g", v);
+	unit_locale_pop(&l);
+}
+
 void param_format_si(const as_param_info *pi, double si, char *buf, size_t len)
 {
 	double x;
@@ -534,6 +554,27 @@ void param_format_si(const as_param_info *pi, double si, char *buf, size_t len)
 		unit_shortest(si, buf, len);
 }
 
+void param_show_si(const as_param_info *pi, double si, char *buf, size_t len)
+{
+	double x;
+
+	if (pi->qty == AS_QTY_CHOICE || pi->qty == AS_QTY_FILE) {
+		param_format_si(pi, si, buf, len);
+		return;
+	}
+	if (unit_display_exact(pi->qty, pi->unit, si, &x) == 0 ||
+	    as_unit_from_si(pi->qty, pi->unit, si, &x) == 0)
+		param_display_number(x, buf, len);
+	else
+		param_display_number(si, buf, len);
+}
+
+void as_param_show_si(const as_param_info *pi, double si, char *buf,
+                      size_t len)
+{
+	param_show_si(pi, si, buf, len);
+}
+
 void param_format(const as_params *p, const as_param_info *pi,
                   char *buf, size_t len)
 {
@@ -542,6 +583,20 @@ void param_format(const as_params *p, const as_param_info *pi,
 		return;
 	}
 	param_format_si(pi, param_get(p, pi), buf, len);
+	if (pi->unit[0] && strcmp(pi->unit, "-") != 0) {
+		size_t n = strlen(buf);
+		snprintf(buf + n, len - n, " %s", pi->unit);
+	}
+}
+
+void param_show(const as_params *p, const as_param_info *pi, char *buf,
+                size_t len)
+{
+	if (pi->qty == AS_QTY_FILE) {
+		snprintf(buf, len, "%s", (const char *)p + pi->offset);
+		return;
+	}
+	param_show_si(pi, param_get(p, pi), buf, len);
 	if (pi->unit[0] && strcmp(pi->unit, "-") != 0) {
 		size_t n = strlen(buf);
 		snprintf(buf + n, len - n, " %s", pi->unit);

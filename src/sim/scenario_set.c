@@ -85,6 +85,17 @@ int as_scenario_format(const as_scenario *sc, const char *name,
 	return 0;
 }
 
+int as_scenario_show(const as_scenario *sc, const char *name,
+                     char *buf, size_t len)
+{
+	const as_param_info *pi = as_param_find(name);
+
+	if (!pi)
+		return -1;
+	param_show(&sc->p, pi, buf, len);
+	return 0;
+}
+
 int as_scenario_changed(const as_scenario *sc, const char *name)
 {
 	const as_param_info *pi = as_param_find(name);

@@ -211,6 +211,31 @@ test_files(void **state)
 	snprintf(want, sizeof want, "%s/scen.ini", dir);
 	expect_exactly(line, want);
 	expect_exactly("trace of", "off");
+	{
+		/* libedit hands over its buffer as it is: after a first line
+		 * "load DIR/scen.ini", typing "load DIR/scr" on the second
+		 * leaves the rest of the first line and its newline past the
+		 * cursor.  Only what is before the cursor is the word. */
+		char buf[1024];
+		complete_list cl;
+		size_t cur;
+
+		snprintf(buf, sizeof buf, "load %s/scen.ini\n", dir);
+		cur = strlen(dir) + strlen("load /scr");
+		memcpy(buf + cur - 3, "scr", 3);
+		complete_line(&ctx, buf, cur, &cl);
+		snprintf(want, sizeof want, "%s/scripts/", dir);
+		assert_int_equal(cl.n, 1);
+		assert_string_equal(cl.item[0], want);
+		complete_free(&cl);
+		/* and a cylinder list: "misfire 2" over an older "misfire 5,7" */
+		snprintf(buf, sizeof buf, "inject misfire 5,7\n");
+		buf[strlen("inject misfire ")] = '2';
+		complete_line(&ctx, buf, strlen("inject misfire 2"), &cl);
+		assert_int_equal(cl.n, 1);
+		assert_string_equal(cl.item[0], "2");
+		complete_free(&cl);
+	}
 
 	snprintf(path, sizeof path, "%s/scen.ini", dir);
 	unlink(path);

@@ -332,6 +332,23 @@ static void test_set_changes_nothing_on_error(void **state)
 	                                 sizeof err), 0);
 	assert_int_equal(as_scenario_format(sc, "tank.pressure", buf, sizeof buf), 0);
 	assert_string_equal(buf, "29.992194225282372 bar");
+	/* for people, 435 psi x 0.0689476 bar/psi = 29.99221 bar to six
+	 * significant digits, not every digit of the double */
+	assert_int_equal(as_scenario_show(sc, "tank.pressure", buf, sizeof buf), 0);
+	assert_string_equal(buf, "29.9922 bar");
+	assert_int_equal(as_scenario_set(sc, "fuel.on_speed", "8.38 rad/s", err,
+	                                 sizeof err), 0);
+	/* 8.38 x 30 / pi = 80.02311 rpm */
+	assert_int_equal(as_scenario_show(sc, "fuel.on_speed", buf, sizeof buf), 0);
+	assert_string_equal(buf, "80.0231 rpm");
+	assert_int_equal(as_scenario_set(sc, "fuel.on_speed", "80 rpm", err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_show(sc, "fuel.on_speed", buf, sizeof buf), 0);
+	assert_string_equal(buf, "80 rpm");
+	assert_int_equal(as_scenario_show(sc, "control.seed", buf, sizeof buf), 0);
+	assert_string_equal(buf, "1");
+	assert_int_equal(as_scenario_show(sc, "tank.nothing", buf, sizeof buf),
+	                 -1);
 
 	as_scenario *d = as_scenario_dup(sc);
 	assert_same_params(&d->p, &sc->p);
