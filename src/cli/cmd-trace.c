@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/runs.h"
 
 static int trc_trace(cmd_ctx *, int, char **);
 
@@ -20,11 +21,25 @@ const cmd_entry cmd_trace_entry = {
 
 #define TRC_PI 3.14159265358979323846
 
+/* Every column names its unit; `start' numbers the starts of the session
+ * (1, 2, ...) so that one file can hold several, and `state' is a word. */
 static const char trc_header[] =
-	"t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,"
-	"t_tank_K,valve,rack,tq_starter_Nm,tq_piston_Nm,tq_friction_Nm,"
-	"tq_load_Nm,air_flow_kg_s,air_used_kg,purge_pct,purge_revs,"
-	"gas_lel_pct,state,setpoint_bar\n";
+	"start,t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,"
+	"t_tank_K,valve_pct,rack_units,tq_starter_Nm,tq_piston_Nm,"
+	"tq_friction_Nm,tq_load_Nm,air_flow_kg_s,air_used_kg,purge_pct,"
+	"purge_revs,gas_lel_pct,state,setpoint_bar\n";
+
+/* The number of the start the rows come from: the session's record counts
+ * the starts that reached an outcome, and the one under way is pending
+ * until it does (runs.c).  1 when the record could not be kept. */
+static int
+trc_start_number(const cmd_ctx *ctx)
+{
+	const runs_list *rl = ctx->runs;
+	int n = rl != NULL ? rl->n + (rl->pending != 0) : 0;
+
+	return n > 0 ? n : 1;
+}
 
 /*
  * Called by the engine between integrator steps; it cannot report, so a
@@ -41,8 +56,9 @@ trc_row(void *ud, const as_sample *s)
 		return;
 	if (isfinite(s->setpoint))
 		snprintf(sp, sizeof sp, "%.6g", s->setpoint / 1e5);
-	if (fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+	if (fprintf(fp, "%d,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
 	            "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%s\n",
+	            trc_start_number(ctx),
 	            s->t, s->crank_angle * 180.0 / TRC_PI,
 	            s->speed * 30.0 / TRC_PI, s->p_tank / 1e5, s->p_pipe / 1e5,
 	            s->p_starter / 1e5, s->t_tank, s->valve * 100.0, s->rack,
