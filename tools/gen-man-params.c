@@ -71,6 +71,18 @@ put_text(const char *s, int full_stop)
 	putchar('\n');
 }
 
+/* `.It Cm NAME Pq UNIT': the unit after \& so that mandoc never reads it
+ * as a macro (Nm, the unit of torque, is the page's own name macro and
+ * printed "(airstart)"). */
+static void
+put_item(const char *name, const char *unit)
+{
+	if (unit != NULL && *unit != '\0')
+		printf(".It Cm %s Pq \\&%s\n", name, unit);
+	else
+		printf(".It Cm %s\n", name);
+}
+
 static const char *
 metric_text(const char *name)
 {
@@ -91,10 +103,7 @@ put_metrics(void)
 	for (i = 0; i < as_metric_count(); i++) {
 		const char *unit = as_metric_unit(i), *text;
 
-		if (*unit != '\0')
-			printf(".It Cm %s Pq %s\n", as_metric_name(i), unit);
-		else
-			printf(".It Cm %s\n", as_metric_name(i));
+		put_item(as_metric_name(i), unit);
 		text = metric_text(as_metric_name(i));
 		put_text(text != NULL ? text : "(no description yet)", 1);
 	}
@@ -155,10 +164,7 @@ put_params(void)
 			         pi->name);
 			printf(".Ss %s\n.Bl -tag -width Ds\n", section);
 		}
-		if (has_unit(pi))
-			printf(".It Cm %s Pq %s\n", pi->name, pi->unit);
-		else
-			printf(".It Cm %s\n", pi->name);
+		put_item(pi->name, has_unit(pi) ? pi->unit : NULL);
 		put_text(pi->help, 1);
 		put_values(pi);
 	}
