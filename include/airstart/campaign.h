@@ -219,6 +219,14 @@ int as_sweep_csv_row(const as_sweep *sw, long i, char *buf, size_t len);
 /* Metrics of single-start row i (NULL for campaigns or out of range). */
 const as_metrics *as_sweep_metrics(const as_sweep *sw, long i);
 void as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out);
+/* Grid points of the last run (every combination of the list and grid
+ * values, each run `repeat' times; drawn parameters vary inside a point),
+ * the summary of point g (0 ..) alone, and its values as
+ * "control.mode=pid tank.pressure=20 bar" (display units; empty when no
+ * parameter is on a list or grid), written like snprintf. */
+int as_sweep_points(const as_sweep *sw);
+void as_sweep_summarize_point(const as_sweep *sw, int g, as_sweep_summary *out);
+int as_sweep_point_label(const as_sweep *sw, int g, char *buf, size_t len);
 /* Worker threads the last run used. */
 int as_sweep_threads_used(const as_sweep *sw);
 /* Rows of the last run's results: as_sweep_count, or fewer when it was

@@ -217,6 +217,57 @@ swp_summary(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
 	           s.starts);
 }
 
+/* A median or "-" when nothing was measured. */
+static void
+swp_median(char *buf, size_t len, double q50, const char *unit)
+{
+	if (isnan(q50))
+		snprintf(buf, len, "-");
+	else
+		snprintf(buf, len, "%.4g%s%s", q50, *unit ? " " : "", unit);
+}
+
+/*
+ * What a sweep is for is comparing its points: a line per mode and grid
+ * point with its success rate and medians, after the pooled figures.  A
+ * long grid shows its first SWP_MAX_POINTS lines; the CSV has every run.
+ */
+#define SWP_MAX_POINTS 100
+
+static void
+swp_points(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
+{
+	int n = as_sweep_points(sw), g, w = 10;
+	char label[1024], air[32], tfo[32], sok[32];
+	as_sweep_summary s;
+
+	if (n < 2)
+		return;
+	for (g = 0; g < n && g < SWP_MAX_POINTS; g++) {
+		int l = as_sweep_point_label(sw, g, label, sizeof label);
+
+		w = l > w ? (l < 60 ? l : 60) : w;
+	}
+	ctx_printf(ctx, "\n%-*s  %6s  %7s  %15s  %15s%s\n", w, "grid point",
+	           "starts", "success", "air_used_kg q50", "t_fuel_on_s q50",
+	           a->campaign ? "  starts_ok q50" : "");
+	for (g = 0; g < n && g < SWP_MAX_POINTS; g++) {
+		as_sweep_point_label(sw, g, label, sizeof label);
+		as_sweep_summarize_point(sw, g, &s);
+		swp_median(air, sizeof air, s.air_kg[1], "kg");
+		swp_median(tfo, sizeof tfo, s.t_fuel_on_s[1], "s");
+		swp_median(sok, sizeof sok, s.starts_ok[1], "");
+		ctx_printf(ctx, "%-*s  %6d  %5.1f %%  %15s  %15s", w, label,
+		           s.starts, 100.0 * s.success_rate, air, tfo);
+		if (a->campaign)
+			ctx_printf(ctx, "  %14s", sok);
+		ctx_printf(ctx, "\n");
+	}
+	if (n > SWP_MAX_POINTS)
+		ctx_printf(ctx, "... and %d more grid points: every run is in "
+		           "--csv\n", n - SWP_MAX_POINTS);
+}
+
 static int
 swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -244,8 +295,10 @@ swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->interactive ?
 		           "\n" : "", err);
 	st = a.csv != NULL ? swp_csv_file(ctx, sw, a.csv) : CMD_OK;
-	if (st == CMD_OK)
+	if (st == CMD_OK) {
 		swp_summary(ctx, sw, &a);
+		swp_points(ctx, sw, &a);
+	}
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));
 	as_sweep_free(sw);

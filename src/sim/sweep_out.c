@@ -151,8 +151,10 @@ out_start_at(const as_sweep *sw, long i, int k)
 	return k < row->c.n ? &row->c.starts[k].m : NULL;
 }
 
-void
-as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out)
+/* The summary of rows [from, to). */
+static void
+out_summarize_rows(const as_sweep *sw, long from, long to,
+                   as_sweep_summary *out)
 {
 	const as_metrics *m;
 	double *air, *tfo, *sok;
@@ -160,22 +162,22 @@ as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out)
 	int k;
 
 	memset(out, 0, sizeof *out);
-	out->runs = (int)sw->nrows;
-	for (i = 0; i < sw->nrows; i++)
+	out->runs = (int)(to - from);
+	for (i = from; i < to; i++)
 		total += sw->campaign ? sw->rows[i].c.n : 1;
 	air = calloc((size_t)total + 1, sizeof air[0]);
 	tfo = calloc((size_t)total + 1, sizeof tfo[0]);
-	sok = calloc((size_t)sw->nrows + 1, sizeof sok[0]);
+	sok = calloc((size_t)(to - from) + 1, sizeof sok[0]);
 	if (air == NULL || tfo == NULL || sok == NULL)
 		total = 0;
-	for (i = 0; total > 0 && i < sw->nrows; i++) {
+	for (i = from; total > 0 && i < to; i++) {
 		for (k = 0; (m = out_start_at(sw, i, k)) != NULL; k++) {
 			air[out->starts++] = m->air_used_kg;
 			out->ok += m->success;
 			if (!isnan(m->t_fuel_on_s))
 				tfo[out->n_fuel_on++] = m->t_fuel_on_s;
 		}
-		sok[i] = sw->rows[i].c.starts_ok;
+		sok[i - from] = sw->rows[i].c.starts_ok;
 	}
 	out->success_rate = out->starts > 0 ? (double)out->ok / out->starts
 	                                    : NAN;
@@ -186,4 +188,68 @@ as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out)
 	free(air);
 	free(tfo);
 	free(sok);
+}
+
+void
+as_sweep_summarize(const as_sweep *sw, as_sweep_summary *out)
+{
+	out_summarize_rows(sw, 0, sw->nrows, out);
+}
+
+/* Rows are laid out point by point, repeat rows each (sweep_row_values);
+ * an interrupted sweep may end inside its last point. */
+int
+as_sweep_points(const as_sweep *sw)
+{
+	return (int)((sw->nrows + sw->repeat - 1) / sw->repeat);
+}
+
+void
+as_sweep_summarize_point(const as_sweep *sw, int g, as_sweep_summary *out)
+{
+	long from = (long)g * sw->repeat, to = from + sw->repeat;
+
+	if (g < 0 || from >= sw->nrows) {
+		out_summarize_rows(sw, 0, 0, out);
+		return;
+	}
+	out_summarize_rows(sw, from, to < sw->nrows ? to : sw->nrows, out);
+}
+
+int
+as_sweep_point_label(const as_sweep *sw, int g, char *buf, size_t len)
+{
+	csvbuf o = { buf, len, 0 };
+	const sweep_row *row;
+	unit_locale loc;
+	int first = 1;
+
+	if (g < 0 || (long)g * sw->repeat >= sw->nrows) {
+		if (len > 0)
+			buf[0] = '\0';
+		return 0;
+	}
+	row = &sw->rows[(long)g * sw->repeat];
+	unit_locale_push(&loc);
+	for (int k = 0; k < sw->nparams; k++) {
+		const sweep_param *p = &sw->par[k];
+		const char *u = p->info->unit;
+		double x;
+
+		if (p->kind > SWEEP_GRID)
+			continue;   /* drawn per run: no value of the point */
+		csvbuf_add(&o, "%s%s=", first ? "" : " ", p->info->name);
+		first = 0;
+		if (!p->numeric) {
+			csvbuf_add(&o, "%s", p->word[row->pick[k]]);
+			continue;
+		}
+		if (as_unit_from_si(p->info->qty, u, row->value[k], &x) != 0)
+			x = row->value[k];
+		csvbuf_add(&o, "%.6g", x);
+		if (u != NULL && *u != '\0' && strcmp(u, "-") != 0)
+			csvbuf_add(&o, " %s", u);
+	}
+	unit_locale_pop(&loc);
+	return csvbuf_finish(&o);
 }

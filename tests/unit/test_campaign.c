@@ -428,6 +428,66 @@ test_sweep_summary(void **state)
 	as_scenario_free(sc);
 }
 
+/* Per grid point: 2 modes x 2 pressures, 3 runs each with a drawn
+ * friction scale; a point's figures are those of its own three rows
+ * (row g*3 .. g*3+2, the last parameter fastest), its median the middle
+ * of their three air figures, and its label the values of that point. */
+static void
+test_sweep_points(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	as_sweep *sw = as_sweep_new(sc);
+	as_sweep_summary s;
+	char err[256], label[256];
+	static const char *const want[4] = {
+		"control.mode=onoff tank.pressure=20 bar",
+		"control.mode=onoff tank.pressure=28 bar",
+		"control.mode=pid tank.pressure=20 bar",
+		"control.mode=pid tank.pressure=28 bar",
+	};
+
+	(void)state;
+	sweep_add(sw, "control.mode=onoff,pid");
+	sweep_add(sw, "tank.pressure=20,28");
+	sweep_add(sw, "friction.static_scale=uniform(0.9,1.1)");
+	as_sweep_set_repeat(sw, 3);
+	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
+		fail_msg("sweep: %s", err);
+	assert_int_equal(as_sweep_points(sw), 4);
+	for (int g = 0; g < 4; g++) {
+		double a[3], lo, hi, mid;
+		int ok = 0;
+
+		for (int r = 0; r < 3; r++) {
+			const as_metrics *m = as_sweep_metrics(sw, g * 3 + r);
+
+			a[r] = m->air_used_kg;
+			ok += m->success;
+		}
+		lo = fmin(a[0], fmin(a[1], a[2]));
+		hi = fmax(a[0], fmax(a[1], a[2]));
+		/* the one that is neither (ties give the same value) */
+		mid = a[0] != lo && a[0] != hi ? a[0] :
+		      a[1] != lo && a[1] != hi ? a[1] :
+		      a[2] != lo && a[2] != hi ? a[2] :
+		      (a[0] == a[1] || a[0] == a[2]) ? a[0] : a[1];
+		as_sweep_summarize_point(sw, g, &s);
+		assert_int_equal(s.runs, 3);
+		assert_int_equal(s.starts, 3);
+		assert_int_equal(s.ok, ok);
+		assert_near(s.air_kg[1], mid, 0);
+		as_sweep_point_label(sw, g, label, sizeof label);
+		assert_string_equal(label, want[g]);
+	}
+	/* past the end: nothing */
+	as_sweep_summarize_point(sw, 4, &s);
+	assert_int_equal(s.runs, 0);
+	assert_int_equal(as_sweep_point_label(sw, 4, label, sizeof label), 0);
+	assert_string_equal(label, "");
+	as_sweep_free(sw);
+	as_scenario_free(sc);
+}
+
 static int
 starts_at(const as_scenario *sc, double volume, double p, int n)
 {
@@ -509,6 +569,7 @@ main(void)
 		cmocka_unit_test(test_sweep_specs),
 		cmocka_unit_test(test_sweep_threads),
 		cmocka_unit_test(test_sweep_summary),
+		cmocka_unit_test(test_sweep_points),
 		cmocka_unit_test(test_sizing),
 		cmocka_unit_test(test_sizing_impossible),
 	};
