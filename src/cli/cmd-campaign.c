@@ -142,6 +142,34 @@ camp_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int *i,
 	return -1;
 }
 
+/* Keep the count for `expect campaign.starts_ok' (the last campaign) and
+ * `expect campaign.MODE.LOGIC.starts_ok', so that a script can check how
+ * two modes compare without writing down numbers a recalibration moves. */
+static void
+camp_record(cmd_ctx *ctx, const as_campaign *c)
+{
+	char mode[24], logic[16];
+	ctx_campaign r;
+	int i;
+
+	if (as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode) ||
+	    as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic))
+		return;
+	snprintf(r.key, sizeof r.key, "%s.%s", mode, logic);
+	r.starts_ok = c->starts_ok;
+	r.starts = c->n;
+	r.air_used_kg = c->air_used_kg;
+	ctx->campaigns[0] = r;
+	for (i = 1; i < ctx->ncampaigns; i++)
+		if (strcmp(ctx->campaigns[i].key, r.key) == 0)
+			break;
+	if (i == CTX_CAMPAIGNS)
+		return;   /* more than 15 kinds: only the last is kept */
+	ctx->campaigns[i] = r;
+	if (i >= ctx->ncampaigns)
+		ctx->ncampaigns = i + 1;
+}
+
 static int
 camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -178,6 +206,8 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 	/* Ctrl-C: the starts that completed, and the session goes on */
 	if (st != 0)
 		camp_interrupted(ctx, "campaign", err);
+	else
+		camp_record(ctx, &c);
 	if (csv)
 		camp_print_csv(ctx, &c);
 	else

@@ -19,7 +19,7 @@ const cmd_entry cmd_report_entry = {
 };
 const cmd_entry cmd_expect_entry = {
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
-	"check a metric; a failure exits 1",
+	"check a metric or a campaign; a failure exits 1",
 	rep_expect
 };
 
@@ -209,6 +209,79 @@ rep_compare(int op, double a, double b)
 	}
 }
 
+/*
+ * `campaign.FIELD' is the last campaign's, `campaign.MODE.LOGIC.FIELD'
+ * the last one run in that mode and fuel logic, FIELD one of starts_ok,
+ * starts, air_used_kg.  Returns CMD_OK and *v, or reports.
+ */
+static int
+rep_campaign_value(cmd_ctx *ctx, const char *name, double *v)
+{
+	static const char *const fields[] = {
+		"starts_ok", "starts", "air_used_kg"
+	};
+	const char *field = strrchr(name, '.') + 1;
+	size_t klen = (size_t)(field - name) - 1 - strlen("campaign");
+	const ctx_campaign *c = NULL;
+	int f, i;
+
+	for (f = 0; f < 3 && strcmp(field, fields[f]) != 0; f++)
+		;
+	if (f == 3)
+		return ctx_error(ctx, "expect: unknown campaign figure '%s'; "
+		                 "use campaign.starts_ok, campaign.starts or "
+		                 "campaign.air_used_kg, or campaign.MODE.LOGIC."
+		                 "starts_ok (onoff.time)", name);
+	if (ctx->ncampaigns == 0)
+		return ctx_error(ctx, "expect: no campaign yet; run 'campaign' "
+		                 "first");
+	if (klen == 0)
+		c = &ctx->campaigns[0];
+	for (i = 1; c == NULL && i < ctx->ncampaigns; i++)
+		if (strlen(ctx->campaigns[i].key) == klen - 1 &&
+		    strncmp(ctx->campaigns[i].key, name + 9, klen - 1) == 0)
+			c = &ctx->campaigns[i];
+	if (c == NULL)
+		return ctx_error(ctx, "expect: no campaign '%.*s' in this "
+		                 "session (give MODE.LOGIC, such as onoff.time)",
+		                 (int)(klen > 0 ? klen - 1 : 0), name + 9);
+	*v = f == 0 ? c->starts_ok : f == 1 ? c->starts : c->air_used_kg;
+	return CMD_OK;
+}
+
+/* expect campaign.X OP VALUE, VALUE a number (kg for air_used_kg) or
+ * another campaign figure: a relation between two modes holds whatever
+ * a recalibration does to both counts. */
+static int
+rep_expect_campaign(cmd_ctx *ctx, int argc, char **argv, int op)
+{
+	const char *unit = strstr(argv[1], "air_used_kg") != NULL ? "kg" : "";
+	double v, want;
+	int st;
+
+	if ((st = rep_campaign_value(ctx, argv[1], &v)) != CMD_OK)
+		return st;
+	if (strncmp(argv[3], "campaign.", 9) == 0) {
+		if (argc > 4)
+			return cmd_usage(ctx, &cmd_expect_entry);
+		if ((st = rep_campaign_value(ctx, argv[3], &want)) != CMD_OK)
+			return st;
+		if (rep_compare(op, v, want))
+			return CMD_OK;
+		return ctx_fail(ctx, "expect failed: %s %s %s (actual %.6g%s%s "
+		                "against %.6g%s%s)", argv[1], argv[2], argv[3],
+		                v, *unit ? " " : "", unit, want, *unit ? " " : "",
+		                unit);
+	}
+	if ((st = rep_expected_number(ctx, argc, argv, unit, &want)) != CMD_OK)
+		return st;
+	if (rep_compare(op, v, want))
+		return CMD_OK;
+	return ctx_fail(ctx, "expect failed: %s %s %s%s%s (actual %.6g%s%s)",
+	                argv[1], argv[2], argv[3], argc > 4 ? " " : "",
+	                argc > 4 ? argv[4] : "", v, *unit ? " " : "", unit);
+}
+
 static int
 rep_expect(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -223,6 +296,8 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 	if (op < 0)
 		return ctx_error(ctx, "expect: unknown operator '%s'; use one "
 		                 "of == != < <= > >=", argv[2]);
+	if (strncmp(name, "campaign.", 9) == 0)
+		return rep_expect_campaign(ctx, argc, argv, op);
 	for (unit = NULL, i = 0; i < as_metric_count(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			unit = as_metric_unit(i);

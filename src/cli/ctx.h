@@ -42,6 +42,15 @@ typedef struct ctx_trace {
 	int write_failed;       /* a row could not be written */
 } ctx_trace;
 
+/* A campaign's count, kept for `expect campaign.NAME' (cmd-campaign.c
+ * records, cmd-report.c reads). */
+#define CTX_CAMPAIGNS 16
+typedef struct ctx_campaign {
+	char key[48];           /* "onoff.time": its mode and fuel logic */
+	int starts_ok, starts;
+	double air_used_kg;     /* all its starts */
+} ctx_campaign;
+
 typedef struct cmd_ctx {
 	as_scenario *sc;        /* current scenario, owned; never NULL */
 	as_sim *sim;            /* current start, owned; NULL before the first */
@@ -63,6 +72,11 @@ typedef struct cmd_ctx {
 	int status;             /* worst enum cmd_status so far */
 
 	ctx_trace trace;
+
+	/* the last campaign that ran to its end ([0]), then the last of each
+	 * mode and fuel logic; ncampaigns 0: none yet */
+	ctx_campaign campaigns[CTX_CAMPAIGNS];
+	int ncampaigns;
 
 	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
 	                           owned, may be NULL (out of memory) */
