@@ -85,8 +85,9 @@ actuator_update(actuator *a, double t)
 		a->xs = now;
 		a->ts = t;
 		a->target = a->pend_x[0];
-		memmove(a->pend_t, a->pend_t + 1, (ACT_MAX_PENDING - 1) * sizeof(double));
-		memmove(a->pend_x, a->pend_x + 1, (ACT_MAX_PENDING - 1) * sizeof(double));
+		/* only the commands still pending move up */
+		memmove(a->pend_t, a->pend_t + 1, (size_t)(a->npend - 1) * sizeof(double));
+		memmove(a->pend_x, a->pend_x + 1, (size_t)(a->npend - 1) * sizeof(double));
 		a->npend--;
 	}
 	return ended && a->xs == a->target;

@@ -12,7 +12,7 @@
 #ifndef AS_MODEL_ACTUATOR_H
 #define AS_MODEL_ACTUATOR_H
 
-#define ACT_MAX_PENDING 64  /* a 0.2 s delay at a 10 ms controller sample holds 20 */
+#define ACT_MAX_PENDING 256 /* a 0.2 s delay at a 1 ms controller sample holds 200 */
 
 typedef struct actuator {
 	double ts, xs;      /* current motion starts at time ts from value xs */

@@ -25,6 +25,14 @@ exhaust_purge_angle(const as_params *p)
 }
 
 double
+exhaust_purge_fraction(const as_params *p, double revs)
+{
+	double need = p->purge_factor * p->exhaust_volume;
+
+	return need > 0.0 ? exhaust_pumped(p, revs) / need : 1.0;
+}
+
+double
 exhaust_mix(double c, double y, double v_in, double v_ex)
 {
 	return y + (c - y) * exp(-v_in / v_ex);

@@ -16,6 +16,9 @@ double exhaust_pumped(const as_params *p, double revs);
 /* Crank travel from the start that pumps purge_factor manifold volumes,
  * rad: phi_p - phi_0 of Eq. 6.2. */
 double exhaust_purge_angle(const as_params *p);
+/* Fraction of the required purge done after `revs' revolutions (1 when
+ * done).  fuel.purge_factor 0 asks for no purge: done from the start. */
+double exhaust_purge_fraction(const as_params *p, double revs);
 /* Gas volume fraction after a well-mixed volume v_ex at fraction c takes in
  * v_in of contents at fraction y (and loses as much of its mixture):
  * dc/dv = (y - c)/v_ex integrated exactly. */

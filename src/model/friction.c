@@ -16,9 +16,15 @@ dry_part(const as_params *p, double omega)
 	double ts = p->f_static * p->f_static_scale;
 	double tc = p->f_coulomb * p->f_coulomb_scale;
 	double ws = p->f_stribeck * p->f_stribeck_scale;
-	double u = fabs(omega) / ws;
+	double u, stribeck;
+
+	/* friction.stribeck_scale 0 is the limit ws -> 0: the static torque
+	 * at rest only, Coulomb friction at any speed (0/0 would be nan) */
+	if (ws <= 0.0)
+		return omega == 0.0 ? ts : tc;
+	u = fabs(omega) / ws;
 	/* delta = 2 is the thesis's choice; spare pow() its cost there */
-	double stribeck = exp(p->f_delta == 2.0 ? -u * u : -pow(u, p->f_delta));
+	stribeck = exp(p->f_delta == 2.0 ? -u * u : -pow(u, p->f_delta));
 
 	return tc + (ts - tc) * stribeck;
 }

@@ -90,13 +90,10 @@ ctl_start(as_sim *s, char *err, size_t errlen)
 	ctl_reset(s);
 	if (!controlled(s))
 		return 0;
-	if (p->valve_delay / p->sample_time >= ACT_MAX_PENDING - 1) {
-		snprintf(err, errlen, "control.sample_time %.3g ms is too short "
-		         "for valve.delay %.3g s: at most %d commands can be on "
-		         "their way", p->sample_time * 1e3, p->valve_delay,
-		         ACT_MAX_PENDING - 2);
-		return -1;
-	}
+	/* valve.delay against control.sample_time (the valve's command
+	 * queue) was checked at as_sim_new, as at set: params_check */
+	(void)err;
+	(void)errlen;
 	/* samples at t0 + k T, k >= 1: the first one sample after the button */
 	c->active = 1;
 	c->t0 = s->t;

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/scenario_impl.h"
 #include "model/friction.h"
 #include "model/exhaust.h"
@@ -105,8 +106,13 @@ rest_state(as_sim *s)
 as_sim *
 as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 {
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_sim *s;
 
+	/* set and load refuse these already; a scenario built another way
+	 * (a program filling as_params) meets the same check */
+	if (params_check(&sc->p, names, err, errlen) < 0)
+		return NULL;
 	if (sc->p.cylinders < 1 || sc->p.cylinders > AS_MAX_CYLINDERS ||
 	    Y_E0 + sc->p.cylinders > RK_MAX_DIM) {
 		snprintf(err, errlen, "engine.cylinders = %d; allowed 1 .. %d",
@@ -240,6 +246,8 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	        s->m.bottle_start_bar, s->p.tank_volume,
 	        s->p.control_mode == AS_MODE_ONOFF ? "on/off" : "pressure-control");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
+	if (s->phi_purge <= s->phi0)   /* nothing to pump: no root to cross */
+		sim_purge_complete(s);
 	return 0;
 }
 
@@ -277,8 +285,7 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->tq_load = o.tq_load;
 	out->air_flow = o.air.mdot;
 	out->air_used = y[Y_AIR];
-	out->purge = exhaust_pumped(&s->p, revs) /
-	             (s->p.purge_factor * s->p.exhaust_volume);
+	out->purge = exhaust_purge_fraction(&s->p, revs);
 	out->purge_revs = revs;
 	out->gas_lel = s->gas / s->p.lel;
 	out->state = s->seq.state;

@@ -143,7 +143,9 @@ static const as_param_info table[] = {
 	    pipe_roughness, "absolute pipe roughness, steel (Table B.6, Eq. 4.12)"),
 
 	/* [valve] Eqs. 4.13, 4.16 */
-	NUM("valve.delay", AS_QTY_TIME, "s", 0, 10, 0.2, valve_delay,
+	/* at most 2 s: the controller's valve holds ACT_MAX_PENDING - 1
+	 * samples of delay (checked with control.sample_time) */
+	NUM("valve.delay", AS_QTY_TIME, "s", 0, 2, 0.2, valve_delay,
 	    "starting-valve delay from command to motion t_d,v (Table B.6)"),
 	NUM("valve.open_time", AS_QTY_TIME, "s", 0.001, 60, 0.4,
 	    valve_open_time, "valve full stroke, closed to open"),
@@ -164,7 +166,7 @@ static const as_param_info table[] = {
 	NUM("control.ripple", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0),
 	    U_RPM(5.0), ripple,
 	    "A_w,max of Eq. 6.17 (reference = on_speed + this); 0: the model's piston ripple at on_speed"),
-	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.0005, 1, 0.01,
+	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.001, 1, 0.01,
 	    sample_time, "sample time of the speed sensor and the controller"),
 	{ "control.filter", AS_QTY_CHOICE, "", 0, 2, AS_FILTER_NOTCH,
 	  speed_filters, "notch",

@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/param_table.h"
 #include "sim/scenario_files.h"
 #include "sim/scenario_impl.h"
@@ -35,8 +36,18 @@ typedef struct chain_link {
 } chain_link;
 
 /* One load: the scenario being built and what the files said so far. */
+/* Where a parameter got its value, for the cross-parameter checks'
+ * FILE:LINE; seq orders the assignments over the whole base chain. */
+typedef struct param_where {
+	char file[AS_PATH_MAX];
+	int line;
+	int seq;
+} param_where;
+
 typedef struct load_ctx {
 	as_scenario *sc;
+	param_where *where;   /* one per table entry */
+	int seq;
 	chain_link chain[BASE_DEPTH_MAX];
 	int depth;
 	/* the file that set starter.catalogue last: its name resolves there */
@@ -201,6 +212,10 @@ static int apply_value(ini_pass *ps, const char *section, const char *name,
 	ps->seen[idx] = 1;
 	if (param_set_text(&ps->ctx->sc->p, pi, value, msg, sizeof msg) < 0)
 		return pass_fail(ps, "%s", msg);
+	param_where *w = &ps->ctx->where[idx];
+	memcpy(w->file, ps->src->path, sizeof w->file);
+	w->line = ps->line;
+	w->seq = ++ps->ctx->seq;
 	if (pi->qty == AS_QTY_FILE)
 		note_catalogue(ps->ctx, ps->src, ps->line);
 	return 1;
@@ -380,28 +395,53 @@ static int build_catalogue(load_ctx *ctx, const sc_source *top)
 	return rc < 0 ? -1 : 0;
 }
 
+/* The checks between parameters, as `set' runs them, blamed on the line
+ * that set the last of the parameters the message names. */
+static int check_whole(load_ctx *ctx, const sc_source *top)
+{
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
+	const param_where *last = NULL;
+	char msg[600];
+
+	if (params_check(&ctx->sc->p, names, msg, sizeof msg) == 0)
+		return 0;
+	for (int i = 0; names[i]; i++) {
+		const param_where *w = &ctx->where[names[i] - as_param_at(0)];
+		if (w->seq > 0 && (!last || w->seq > last->seq))
+			last = w;
+	}
+	if (last)
+		return ctx_fail(ctx, last->file, last->line, "%s", msg);
+	return ctx_fail(ctx, top->path, 0, "%s", msg);
+}
+
 /* A whole scenario from one top file, or NULL with the message. */
 static as_scenario *build(const sc_source *top, char *err, size_t errlen)
 {
 	load_ctx *ctx = calloc(1, sizeof *ctx);
 	as_scenario *sc = calloc(1, sizeof *sc);
+	param_where *where = calloc((size_t)as_param_count(), sizeof *where);
 
-	if (!ctx || !sc) {
+	if (!ctx || !sc || !where) {
 		snprintf(err, errlen, "%s: out of memory", top->path);
 		free(ctx);
 		free(sc);
+		free(where);
 		return NULL;
 	}
 	ctx->sc = sc;
+	ctx->where = where;
 	ctx->err = err;
 	ctx->errlen = errlen;
 	params_defaults(&sc->p);
 	default_name(sc, top->path);
 	scenario_dir(sc, top);
-	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0) {
+	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0 ||
+	    check_whole(ctx, top) < 0) {
 		free(sc);
 		sc = NULL;
 	}
+	free(where);
 	free(ctx);
 	return sc;
 }

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/param_table.h"
 #include "sim/scenario_files.h"
 #include "sim/scenario_impl.h"
@@ -58,6 +59,7 @@ int as_scenario_set(as_scenario *sc, const char *name, const char *value,
                     char *err, size_t errlen)
 {
 	const as_param_info *pi = as_param_find(name);
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_params np;
 
 	if (!pi) {
@@ -67,6 +69,9 @@ int as_scenario_set(as_scenario *sc, const char *name, const char *value,
 	}
 	np = sc->p;
 	if (param_set_text(&np, pi, value, err, errlen) < 0)
+		return -1;
+	/* the whole scenario after the change: what start would refuse */
+	if (params_check(&np, names, err, errlen) < 0)
 		return -1;
 	if (pi->qty == AS_QTY_FILE && set_catalogue(sc, &np, err, errlen) < 0)
 		return -1;

@@ -166,8 +166,9 @@ static void
 check_cannot_move(as_sim *s)
 {
 	sim_obs o;
-	char why[160];
+	char why[200];
 	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+	double cat_top = s->cat.pressure[s->cat.n_pressure - 1];
 
 	if (!s->stuck || !s->seq.pressed || s->seq.ended ||
 	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0 ||
@@ -176,7 +177,15 @@ check_cannot_move(as_sim *s)
 	sim_observe(s, s->t, s->y, &o);
 	if (fabs(o.applied) > breakaway_threshold(s))
 		return;
-	if (revs < 1e-9)
+	if (!isfinite(s->p_break)) {
+		char what[40] = "no break-away";
+		if (revs >= 1e-9)
+			snprintf(what, sizeof what, "stall after %.2f rev", revs);
+		/* the event log keeps 119 characters: say it short */
+		snprintf(why, sizeof why, "%s: needs %.0f Nm, no supply pressure "
+		         "gives it (starter at most %.0f Nm at rest)", what,
+		         breakaway_threshold(s), cat_torque(&s->cat, 0.0, cat_top));
+	} else if (revs < 1e-9)
 		snprintf(why, sizeof why, "no break-away: starter %.0f Nm at %.2f "
 		         "bar, break-away needs %.0f Nm (%.2f bar at the starter)",
 		         o.air.torque, o.air.p_starter_g / BAR,
@@ -193,6 +202,23 @@ check_cannot_move(as_sim *s)
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t, 0.0, why));
 }
 
+void
+sim_purge_complete(as_sim *s)
+{
+	const as_params *p = &s->p;
+
+	if (p->purge_factor > 0.0)
+		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
+		        "in %.2f rev", p->purge_factor,
+		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
+	else
+		sim_log(s, AS_EV_PURGE_COMPLETE, "no purge asked for "
+		        "(fuel.purge_factor 0)");
+	if (p->fuel_logic == AS_FUEL_CRANK)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
+		                      s->y[Y_OMEGA], NULL));
+}
+
 static void
 fire_root(as_sim *s, int r, goal *g)
 {
@@ -204,12 +230,7 @@ fire_root(as_sim *s, int r, goal *g)
 		crank_fire(s);
 		break;
 	case R_PURGE:
-		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
-		        "in %.2f rev", p->purge_factor,
-		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
-		if (p->fuel_logic == AS_FUEL_CRANK)
-			sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
-			                      s->y[Y_OMEGA], NULL));
+		sim_purge_complete(s);
 		break;
 	case R_FO:
 		if (!s->seq.fo_speed_seen) {

@@ -1,0 +1,93 @@
+#!/bin/sh
+# Every numeric parameter at its minimum, its maximum and just inside both
+# (the range `show' states), in three control modes: `set' must take each
+# value, and the start it gives must print no nan or inf in status,
+# events, report or the trace CSV, and end without an integrator error.
+# Each start is bounded by 40 s of simulated time (run 40 s stops earlier
+# at the outcome).  One airstart process per mode reads a generated script.
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-ext.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+fail=0
+
+LC_ALL=C "$airstart" -q -c show >"$tmp/show" 2>&1 ||
+	{ echo "show failed"; cat "$tmp/show"; exit 1; }
+
+# NAME LO HI UNIT DEFAULT per numeric parameter (choices and files have no
+# "lo .. hi"); the unit is empty for "-".
+awk '{
+	r = 0; d = 0
+	for (i = 2; i <= NF; i++) {
+		if ($i == "default" && !d) d = i
+		if ($i == "range") { r = i; break }
+	}
+	if (!r || $(r + 2) != "..") next
+	unit = (r + 4 <= NF) ? $(r + 4) : "-"
+	if (unit == "-") unit = ""
+	def = $(d + 1)
+	print $1, $(r + 1), $(r + 3), (unit == "" ? "_" : unit), def
+}' "$tmp/show" >"$tmp/params"
+n=$(wc -l <"$tmp/params")
+[ "$n" -gt 100 ] || { echo "only $n numeric parameters in show"; exit 1; }
+
+# The values per parameter: integer ranges step inside by whole numbers
+# (counts must stay whole), others by a thousandth of the span.
+awk '{
+	lo = $2 + 0; hi = $3 + 0; span = hi - lo
+	if (lo == int(lo) && hi == int(hi) && $5 == int($5)) {
+		k = int(span / 1000); if (k < 1) k = 1
+		ilo = lo + k; ihi = hi - k
+	} else {
+		ilo = lo + span / 1000; ihi = hi - span / 1000
+	}
+	printf "%s %s %.9g %.9g %s %s %s\n", $1, $2, ilo, ihi, $3, $4, $5
+}' "$tmp/params" >"$tmp/values"
+
+for mode in onoff pid smc; do
+	{
+		echo "onerror continue"
+		echo "set control.mode $mode"
+		echo "trace $tmp/$mode.csv 100 ms"
+		while read -r name lo ilo ihi hi unit def; do
+			[ "$unit" = _ ] && unit=
+			[ "$name" = control.mode ] && continue
+			for v in "$lo" "$ilo" "$ihi" "$hi"; do
+				echo "echo CASE $name $v $unit"
+				echo "set $name $v $unit"
+				echo "start"
+				echo "run 40 s"
+				echo "status"
+				echo "events"
+				echo "report"
+				echo "set $name $def $unit"
+			done
+		done <"$tmp/values"
+	} >"$tmp/$mode.air"
+	LC_ALL=C "$airstart" -q -f "$tmp/$mode.air" >"$tmp/$mode.out" \
+		2>"$tmp/$mode.err"
+	# every error names its script line: show the case it belongs to
+	if [ -s "$tmp/$mode.err" ]; then
+		echo "$mode: errors:"
+		head -20 "$tmp/$mode.err"
+		fail=1
+	fi
+	bad=$(grep -Ein '(^|[^a-z])-?(nan|inf)([^a-z]|$)' "$tmp/$mode.out" |
+	      head -5)
+	if [ -n "$bad" ]; then
+		echo "$mode: nan or inf in the output:"
+		for l in $(echo "$bad" | cut -d: -f1); do
+			sed -n "1,${l}p" "$tmp/$mode.out" | grep '^CASE' | tail -1
+			sed -n "${l}p" "$tmp/$mode.out"
+		done
+		fail=1
+	fi
+	if grep -Eiq '(^|[^a-z])-?(nan|inf)([^a-z]|$)' "$tmp/$mode.csv"; then
+		echo "$mode: nan or inf in the trace:"
+		grep -Ein '(^|[^a-z])-?(nan|inf)([^a-z]|$)' "$tmp/$mode.csv" | head -3
+		fail=1
+	fi
+	cases=$(grep -c '^CASE' "$tmp/$mode.out")
+	[ "$cases" -eq $((4 * n - 4)) ] ||
+		{ echo "$mode: $cases cases ran, expected $((4 * n - 4))"; fail=1; }
+	rm -f "$tmp/$mode.csv"
+done
+exit $fail
