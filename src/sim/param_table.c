@@ -77,7 +77,7 @@ static const as_param_info table[] = {
 	    "upper stop of the fuel rack z, rack units"),
 	NUM("fuel.ignition_delay", AS_QTY_TIME, "s", 0, 30, 1.6, ignition_delay,
 	    "delay from fuel-on to first ignition t_d,f (Table B.5)"),
-	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, 100, 8.38, on_speed,
+	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, U_RPM(500.0), 8.38, on_speed,
 	    "fuel-on speed omega_fo (Table B.5, Eq. 2.1)"),
 	NUM("fuel.purge_time", AS_QTY_TIME, "s", 0, 600, 3, purge_time,
 	    "purge time t_p of the time-based fuel-on logic (Table B.5, Eq. 6.1)"),
@@ -92,7 +92,8 @@ static const as_param_info table[] = {
 	    "lower explosive limit of the gas in air, volume fraction"),
 
 	/* [governor] */
-	NUM("governor.speed", AS_QTY_SPEED, "rpm", 1, 200, U_RPM(200.0),
+	NUM("governor.speed", AS_QTY_SPEED, "rpm", U_RPM(10.0), U_RPM(1000.0),
+	    U_RPM(200.0),
 	    gov_speed, "speed reference of the governor after fuel-on"),
 	NUM("governor.kp", AS_QTY_RACK_GAIN_SPEED, "s/rad", 0, 1000, 0.2, gov_kp,
 	    "governor proportional gain, rack units per rad/s"),
@@ -225,7 +226,8 @@ static const as_param_info table[] = {
 	/* [starter] Table B.6, Eqs. 4.17-4.18 */
 	NUM("starter.gear_ratio", AS_QTY_NONE, "-", 1, 1000, 260.0 / 11.0,
 	    gear_ratio, "flywheel teeth over pinion teeth i (Table B.6)"),
-	NUM("starter.disengage_speed", AS_QTY_SPEED, "rpm", 0, 200, 15.7,
+	NUM("starter.disengage_speed", AS_QTY_SPEED, "rpm", 0, U_RPM(1000.0),
+	    15.7,
 	    disengage_speed, "starter disengagement speed omega_d (Table B.6)"),
 	{ "starter.catalogue", AS_QTY_FILE, "", 0, 0, 0, NULL,
 	  "starter-catalogue.csv",
@@ -265,7 +267,9 @@ static const as_param_info table[] = {
 	/* [solver] */
 	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,
 	    "relative tolerance of the integrator"),
-	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.01), U_DEG(90.0),
+	/* at least 0.5 deg (the bench's fine run): 0.01 deg made a start
+	 * take seconds of CPU for no accuracy the tolerance does not give */
+	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.5), U_DEG(90.0),
 	    U_DEG(5.0), max_step_angle, "largest crank travel per integrator step"),
 };
 

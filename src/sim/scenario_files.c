@@ -10,10 +10,13 @@
 #include "sim/scenario_files.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "sim/catalogue_csv.h"
 #include "sim/embedded.h"
@@ -60,16 +63,52 @@ static int join(const char *dir, const char *name, char *out, size_t len)
 	return n < 0 || (size_t)n >= len ? -1 : 0;
 }
 
-/* Whole file into a malloc'd string; NULL with errno set on failure. */
-static char *read_all(const char *path)
+/* What a path names when it is not a regular file, for the message. */
+static const char *node_kind(mode_t m)
 {
-	FILE *fp = fopen(path, "rb");
+	if (S_ISDIR(m))
+		return "a directory";
+	if (S_ISFIFO(m))
+		return "a FIFO";
+	if (S_ISCHR(m) || S_ISBLK(m))
+		return "a device";
+	if (S_ISSOCK(m))
+		return "a socket";
+	return "not a regular file";
+}
+
+/* Whole file into a malloc'd string; NULL with errno set on failure, or
+ * with *kind naming what the path is when it is not a regular file (a
+ * FIFO with no writer would block the load for ever, a directory reads
+ * as EISDIR half way). */
+static char *read_all(const char *path, const char **kind)
+{
+	struct stat st;
 	char *buf = NULL;
 	long n = 0, cap = 0;
-	int c;
+	int c, fd;
+	FILE *fp;
 
-	if (!fp)
+	*kind = NULL;
+	fd = open(path, O_RDONLY | O_NONBLOCK);
+	if (fd < 0)
 		return NULL;
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+		int e = errno;
+		if (fstat(fd, &st) == 0)
+			*kind = node_kind(st.st_mode);
+		close(fd);
+		errno = e;
+		return NULL;
+	}
+	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	fp = fdopen(fd, "rb");
+	if (!fp) {
+		int e = errno;
+		close(fd);
+		errno = e;
+		return NULL;
+	}
 	while ((c = getc(fp)) != EOF) {
 		if (n + 1 >= cap) {
 			cap = cap ? cap * 2 : 4096;
@@ -129,9 +168,15 @@ int sc_source_open(const char *dir, int parent_embedded, const char *name,
 		snprintf(err, errlen, "path of '%s' too long", name);
 		return -1;
 	}
-	src->owned = read_all(src->path);
+	const char *kind;
+	src->owned = read_all(src->path, &kind);
 	if (!src->owned) {
 		int e = errno;
+		if (kind) {
+			snprintf(err, errlen, "cannot read '%s': it is %s; give a "
+			         "file", src->path, kind);
+			return -1;
+		}
 		if (e == ENOENT && open_embedded(name, src) == 0)
 			return 0;
 		snprintf(err, errlen, "cannot read '%s': %s", src->path,

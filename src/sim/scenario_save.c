@@ -5,11 +5,13 @@
  *
  * The file is written beside the target under a temporary name and renamed
  * over it, so a reader never sees half a scenario and a failed save leaves
- * the old file as it was.
+ * the old file as it was.  A symbolic link is followed (the rename is beside
+ * its target); a FIFO or a device is written through, never replaced.
  */
 #include "airstart/scenario.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -78,13 +80,121 @@ static void write_all(FILE *fp, const as_scenario *sc)
 	}
 }
 
+/* The file a save writes: path itself, or the end of its chain of
+ * symbolic links (which may not exist yet), so that the rename replaces
+ * the target and never the link.  -1 with errno on a loop or a long path. */
+static int save_target(const char *path, char *out, size_t len)
+{
+	char cur[AS_PATH_MAX], link[AS_PATH_MAX], dir[AS_PATH_MAX];
+	struct stat st;
+
+	if (strlen(path) >= sizeof cur) {
+		errno = ENAMETOOLONG;
+		return -1;
+	}
+	memcpy(cur, path, strlen(path) + 1);
+	for (int hops = 0; hops < 32; hops++) {
+		if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
+			if (strlen(cur) >= len) {
+				errno = ENAMETOOLONG;
+				return -1;
+			}
+			memcpy(out, cur, strlen(cur) + 1);
+			return 0;
+		}
+		ssize_t n = readlink(cur, link, sizeof link - 1);
+		if (n < 0)
+			return -1;
+		link[n] = '\0';
+		sc_dir_part(cur, dir, sizeof dir);
+		int k = link[0] == '/' || !dir[0] ?
+		        snprintf(cur, sizeof cur, "%s", link) :
+		        snprintf(cur, sizeof cur, "%s/%s", dir, link);
+		if (k < 0 || (size_t)k >= sizeof cur) {
+			errno = ENAMETOOLONG;
+			return -1;
+		}
+	}
+	errno = ELOOP;
+	return -1;
+}
+
+/* Everything to fp, flushed; 0, or -1 with errno. */
+static int write_flushed(FILE *fp, const as_scenario *sc, int sync)
+{
+	write_all(fp, sc);
+	if (fflush(fp) != 0 || ferror(fp))
+		return -1;
+	return sync && fsync(fileno(fp)) != 0 ? -1 : 0;
+}
+
+/* A FIFO or a device is written through, never replaced by a file: the
+ * reader of the FIFO or the device gets the scenario.  A FIFO nobody reads
+ * is an error at once (O_NONBLOCK), not a hang. */
+static int save_through(const as_scenario *sc, const char *path,
+                        const char *target, char *err, size_t errlen)
+{
+	int fd = open(target, O_WRONLY | O_NONBLOCK);
+	FILE *fp;
+
+	if (fd < 0) {
+		if (errno == ENXIO)
+			snprintf(err, errlen, "%s: a FIFO that no process reads; "
+			         "start its reader first", path);
+		else
+			snprintf(err, errlen, "%s: %s", path, strerror(errno));
+		return -1;
+	}
+	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	fp = fdopen(fd, "w");
+	if (!fp) {
+		int e = errno;
+		close(fd);
+		snprintf(err, errlen, "%s: %s", path, strerror(e));
+		return -1;
+	}
+	int bad = write_flushed(fp, sc, 0);
+	int e = errno;
+	if (fclose(fp) != 0 && !bad) {
+		bad = 1;
+		e = errno;
+	}
+	if (bad) {
+		snprintf(err, errlen, "%s: cannot write: %s", path, strerror(e));
+		return -1;
+	}
+	return 0;
+}
+
 int as_scenario_save(const as_scenario *sc, const char *path,
                      char *err, size_t errlen)
 {
-	char tmp[AS_PATH_MAX + 16];
-	int n = snprintf(tmp, sizeof tmp, "%s.tmp.XXXXXX", path ? path : "");
+	char target[AS_PATH_MAX], tmp[AS_PATH_MAX + 16];
+	struct stat st;
+	mode_t mode = 0644;
+	int n;
 
-	if (!path || !path[0] || n < 0 || (size_t)n >= sizeof tmp) {
+	if (!path || !path[0] || strlen(path) >= AS_PATH_MAX) {
+		snprintf(err, errlen, "cannot save: no or too long a file name");
+		return -1;
+	}
+	if (save_target(path, target, sizeof target) < 0) {
+		snprintf(err, errlen, "%s: cannot follow the link: %s", path,
+		         strerror(errno));
+		return -1;
+	}
+	if (stat(target, &st) == 0) {
+		if (S_ISDIR(st.st_mode)) {
+			snprintf(err, errlen, "%s: is a directory; give a file "
+			         "name", path);
+			return -1;
+		}
+		if (!S_ISREG(st.st_mode))
+			return save_through(sc, path, target, err, errlen);
+		mode = st.st_mode & 07777;   /* a replaced file keeps its mode */
+	}
+	n = snprintf(tmp, sizeof tmp, "%s.tmp.XXXXXX", target);
+	if (n < 0 || (size_t)n >= sizeof tmp) {
 		snprintf(err, errlen, "cannot save: no or too long a file name");
 		return -1;
 	}
@@ -94,7 +204,7 @@ int as_scenario_save(const as_scenario *sc, const char *path,
 		         "it: %s", path, strerror(errno));
 		return -1;
 	}
-	fchmod(fd, 0644);
+	fchmod(fd, mode);
 	FILE *fp = fdopen(fd, "w");
 	if (!fp) {
 		int e = errno;
@@ -103,14 +213,13 @@ int as_scenario_save(const as_scenario *sc, const char *path,
 		snprintf(err, errlen, "%s: %s", path, strerror(e));
 		return -1;
 	}
-	write_all(fp, sc);
-	int bad = fflush(fp) != 0 || ferror(fp) || fsync(fd) != 0;
+	int bad = write_flushed(fp, sc, 1);
 	int e = errno;
 	if (fclose(fp) != 0 && !bad) {
 		bad = 1;
 		e = errno;
 	}
-	if (!bad && rename(tmp, path) != 0) {
+	if (!bad && rename(tmp, target) != 0) {
 		bad = 1;
 		e = errno;
 	}

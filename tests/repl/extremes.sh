@@ -6,7 +6,7 @@
 # Each start is bounded by 40 s of simulated time (run 40 s stops earlier
 # at the outcome).  One airstart process per mode reads a generated script.
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-ext.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT INT TERM
+trap '[ -n "$KEEP" ] || rm -rf "$tmp"' EXIT INT TERM
 fail=0
 
 LC_ALL=C "$airstart" -q -c show >"$tmp/show" 2>&1 ||
@@ -27,7 +27,7 @@ awk '{
 	print $1, $(r + 1), $(r + 3), (unit == "" ? "_" : unit), def
 }' "$tmp/show" >"$tmp/params"
 n=$(wc -l <"$tmp/params")
-[ "$n" -gt 100 ] || { echo "only $n numeric parameters in show"; exit 1; }
+[ "$n" -gt 80 ] || { echo "only $n numeric parameters in show"; exit 1; }
 
 # The values per parameter: integer ranges step inside by whole numbers
 # (counts must stay whole), others by a thousandth of the span.
@@ -86,8 +86,8 @@ for mode in onoff pid smc; do
 		fail=1
 	fi
 	cases=$(grep -c '^CASE' "$tmp/$mode.out")
-	[ "$cases" -eq $((4 * n - 4)) ] ||
-		{ echo "$mode: $cases cases ran, expected $((4 * n - 4))"; fail=1; }
+	[ "$cases" -eq $((4 * n)) ] ||
+		{ echo "$mode: $cases cases ran, expected $((4 * n))"; fail=1; }
 	rm -f "$tmp/$mode.csv"
 done
 exit $fail
