@@ -208,6 +208,8 @@ seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 		           as_seq_state_name(as_sim_state(ctx->sim)));
 		return CMD_OK;
 	}
+	if (rs == AS_TRACE_STOPPED)
+		return trace_failed(ctx);
 	return ctx_error(ctx, "%s", err[0] != '\0' ? err : "run failed");
 }
 

@@ -19,6 +19,7 @@ const cmd_entry cmd_trace_entry = {
 };
 
 #define TRC_PI 3.14159265358979323846
+#define TRC_DT_MIN 1e-4   /* s: the floor of the interval (man page) */
 
 static const char trc_header[] =
 	"t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,"
@@ -27,10 +28,11 @@ static const char trc_header[] =
 	"gas_lel_pct,state,setpoint_bar\n";
 
 /*
- * Called by the engine between integrator steps; it cannot report, so a
- * failed write is remembered and reported when the file is closed.
+ * Called by the engine between integrator steps.  A failed write stops the
+ * run at once (nonzero return); seq_after_run reports it with the script's
+ * FILE:LINE and turns the trace off.
  */
-static void
+static int
 trc_row(void *ud, const as_sample *s)
 {
 	cmd_ctx *ctx = ud;
@@ -38,7 +40,7 @@ trc_row(void *ud, const as_sample *s)
 	char sp[32] = "";   /* empty: no pressure-control valve (onoff) */
 
 	if (fp == NULL)
-		return;
+		return 0;
 	if (isfinite(s->setpoint))
 		snprintf(sp, sizeof sp, "%.6g", s->setpoint / 1e5);
 	if (fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
@@ -48,8 +50,12 @@ trc_row(void *ud, const as_sample *s)
 	            s->p_starter / 1e5, s->t_tank, s->valve * 100.0, s->rack,
 	            s->tq_starter, s->tq_piston, s->tq_friction, s->tq_load,
 	            s->air_flow, s->air_used, s->purge * 100.0, s->purge_revs,
-	            s->gas_lel * 100.0, as_seq_state_name(s->state), sp) < 0)
+	            s->gas_lel * 100.0, as_seq_state_name(s->state), sp) < 0) {
 		ctx->trace.write_failed = 1;
+		ctx->trace.write_errno = errno;
+		return -1;
+	}
+	return 0;
 }
 
 /*
@@ -75,9 +81,11 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 		                  sizeof err) != 0)
 			return ctx_error(ctx, "trace: interval '%s': expected a "
 			                 "time such as 10 ms", text);
-		if (!(dt > 0) || !isfinite(dt))
-			return ctx_error(ctx, "trace: the interval must be "
-			                 "positive");
+		if (!(dt >= TRC_DT_MIN) || !isfinite(dt))
+			return ctx_error(ctx, "trace: interval %s is below the "
+			                 "floor of 0.1 ms (a row per 0.1 ms is "
+			                 "already 300000 rows for a 30 s start)",
+			                 text);
 	}
 	if (strlen(argv[1]) >= sizeof ctx->trace.path)
 		return ctx_error(ctx, "trace: file name too long");
@@ -90,6 +98,7 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 	ctx->trace.fp = fp;
 	ctx->trace.dt = dt;
 	ctx->trace.write_failed = fputs(trc_header, fp) < 0;
+	ctx->trace.write_errno = errno;
 	snprintf(ctx->trace.path, sizeof ctx->trace.path, "%s", argv[1]);
 	if (ctx->sim != NULL)
 		trace_attach(ctx, ctx->sim);
@@ -117,12 +126,38 @@ trace_close(cmd_ctx *ctx)
 	if (ctx->sim != NULL)
 		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
 	failed = t->write_failed || ferror(t->fp);
-	if (fclose(t->fp) != 0)
+	if (fclose(t->fp) != 0 && !failed) {
 		failed = 1;
+		t->write_errno = errno;
+	}
 	t->fp = NULL;
 	t->write_failed = 0;
 	if (failed)
-		return ctx_error(ctx, "trace %s: write failed; the file is "
-		                 "incomplete", t->path);
+		return ctx_error(ctx, "trace %s: write failed (%s); the file is "
+		                 "incomplete", t->path, strerror(t->write_errno));
 	return CMD_OK;
+}
+
+/* The run stopped because a row could not be written: say where, at the
+ * script's FILE:LINE, and turn the trace off so that the session can go
+ * on (the next `trace' opens a file again). */
+int
+trace_failed(cmd_ctx *ctx)
+{
+	ctx_trace *t = &ctx->trace;
+	int e = t->write_errno;
+	as_sample now = { 0 };
+
+	if (ctx->sim != NULL)
+		as_sim_sample(ctx->sim, &now);
+	if (t->fp != NULL) {
+		if (ctx->sim != NULL)
+			as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
+		fclose(t->fp);
+		t->fp = NULL;
+		t->write_failed = 0;
+	}
+	return ctx_error(ctx, "trace %s: write failed (%s): the run stopped "
+	                 "at t = %.3f s; tracing is off", t->path, strerror(e),
+	                 now.t);
 }

@@ -40,6 +40,7 @@ typedef struct ctx_trace {
 	char path[512];
 	double dt;              /* s between rows */
 	int write_failed;       /* a row could not be written */
+	int write_errno;        /* why, for the message */
 } ctx_trace;
 
 typedef struct cmd_ctx {
@@ -100,5 +101,7 @@ void ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len);
 void trace_attach(cmd_ctx *ctx, as_sim *sim);
 /* Close the trace file; CMD_ERROR (reported) when rows were lost. */
 int trace_close(cmd_ctx *ctx);
+/* After AS_TRACE_STOPPED: the error with the trace path, trace off. */
+int trace_failed(cmd_ctx *ctx);
 
 #endif

@@ -49,6 +49,22 @@ test_friction_curve(void **state)
 	            1e-6);
 }
 
+/* friction.stribeck_scale 0: the limit ws -> 0 of Eq. 3.42, by hand:
+ * tau_s at rest, tau_c + f_v |w| at any speed however small, never nan. */
+static void
+test_friction_stribeck_limit(void **state)
+{
+	(void)state;
+	P.f_stribeck_scale = 0.0;
+	assert_near(friction_breakaway(&P), 1400.0, 0.0);
+	assert_near(friction_torque(&P, 1e-9), 155 + 116e-9, 1e-9);
+	assert_near(friction_torque(&P, -3.0), 155 + 348, 1e-9);
+	assert_near(friction_sliding(&P, -3.0, -1), -(155 + 348), 1e-9);
+	/* and the limit is approached: a tiny Stribeck speed gives the same */
+	P.f_stribeck_scale = 1e-12;
+	assert_near(friction_torque(&P, 1e-6), 155 + 116e-6, 1e-9);
+}
+
 /* Haaland (published form) stays within 2 % of Colebrook over the range
  * of Reynolds numbers this pipe sees; the misprinted form does not. */
 static void
@@ -194,6 +210,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup(test_friction_curve, setup),
+		cmocka_unit_test_setup(test_friction_stribeck_limit, setup),
 		cmocka_unit_test_setup(test_haaland_against_colebrook, setup),
 		cmocka_unit_test_setup(test_pipe_loss, setup),
 		cmocka_unit_test_setup(test_catalogue_interpolation, setup),

@@ -130,13 +130,14 @@ test_motored_loss_per_cycle(void **state)
 
 typedef struct span { double lo, hi; } span;
 
-static void
+static int
 track_speed(void *ud, const as_sample *smp)
 {
 	span *sp = ud;
 
 	sp->lo = fmin(sp->lo, smp->speed);
 	sp->hi = fmax(sp->hi, smp->speed);
+	return 0;
 }
 
 /* The ripple estimate (A_w,max of Eq. 6.17) against the ripple of a
@@ -285,11 +286,12 @@ test_integrator_order(void **state)
 	assert_true(errs[0] / errs[1] > 25 && errs[0] / errs[1] < 40);
 }
 
-static void
+static int
 count_samples(void *ud, const as_sample *smp)
 {
 	(void)smp;
 	++*(int *)ud;
+	return 0;
 }
 
 /* The same scenario and commands give the same numbers bit for bit; a
@@ -354,6 +356,113 @@ test_accuracy_against_fine_run(void **state)
 	as_scenario_free(fine);
 }
 
+/* fuel.purge_factor 0 asks for no purge: the purge reads 100 % at rest,
+ * purge-complete is the start's own instant, and the crank logic admits
+ * gas the moment the fuel-on speed is reached (the two events share t). */
+static void
+test_no_purge(void **state)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_sample smp;
+	double t_speed = NAN, t_purge = NAN;
+
+	(void)state;
+	sc->p.purge_factor = 0.0;
+	sc->p.fuel_logic = AS_FUEL_CRANK;
+	as_sim *s = new_sim(sc);
+	as_sim_sample(s, &smp);
+	assert_near(smp.purge, 1.0, 0.0);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
+	for (int i = 0; i < as_sim_event_count(s); i++) {
+		const as_event *e = as_sim_event_at(s, i);
+		if (e->kind == AS_EV_PURGE_COMPLETE)
+			t_purge = e->t;
+		if (e->kind == AS_EV_FUEL_ON_SPEED)
+			t_speed = e->t;
+	}
+	assert_near(t_purge, 0.0, 0.0);
+	assert_true(isfinite(t_speed));
+	assert_near(as_sim_metrics(s)->t_fuel_on_s, t_speed, 0.0);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
+/* A break-away that no catalogue pressure gives is said in words: the
+ * reason names the torque needed (1e6 N m) and no inf or nan. */
+static void
+test_breakaway_beyond_catalogue(void **state)
+{
+	as_scenario *sc = tu_nominal();
+
+	(void)state;
+	sc->p.f_static = 1e6;
+	as_sim *s = run_start(sc);
+	const char *why = as_sim_metrics(s)->reason;
+	assert_non_null(strstr(why, "needs 1000000 Nm, no supply pressure "
+	                       "gives it"));
+	assert_null(strstr(why, "inf"));
+	assert_null(strstr(why, "nan"));
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
+/* A parameter pair that set would refuse (a scenario filled by a
+ * program) is refused by as_sim_new with the same message. */
+static void
+test_new_refuses_bad_pair(void **state)
+{
+	char err[512] = "";
+	as_scenario *sc = tu_nominal();
+
+	(void)state;
+	sc->p.sample_time = 0.001;
+	sc->p.valve_delay = 0.3;
+	assert_null(as_sim_new(sc, err, sizeof err));
+	assert_non_null(strstr(err, "valve.delay 0.3 s is 300 samples"));
+	as_scenario_free(sc);
+}
+
+/* A trace callback that fails stops the run after the step it failed in:
+ * rows go at 0, dt, 2 dt, ...; the fifth (t = 4 dt) fails, the run ends
+ * there with AS_TRACE_STOPPED, and a later run goes on. */
+static int
+fail_fifth(void *ud, const as_sample *smp)
+{
+	int *n = ud;
+
+	(void)smp;
+	return ++*n == 5 ? -1 : 0;
+}
+
+static void
+test_trace_failure_stops(void **state)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_sim *s = new_sim(sc);
+	as_sample smp;
+	int rows = 0;
+
+	(void)state;
+	as_sim_set_trace(s, fail_fifth, &rows, 0.01);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_TRACE_STOPPED);
+	assert_int_equal(rows, 5);
+	as_sim_sample(s, &smp);
+	/* the step that holds t = 0.04 s ended the run: no step is longer
+	 * than 0.1 s */
+	assert_true(smp.t >= 0.04 - 1e-12 && smp.t < 0.04 + 0.1);
+	assert_non_null(strstr(err, "the trace stopped the run"));
+	as_sim_set_trace(s, NULL, NULL, 0.0);
+	assert_true(as_sim_run(s, AS_RUN_TIME, 0.5, 0, err, sizeof err) <
+	            AS_ERR_STATE);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
 int
 main(void)
 {
@@ -367,6 +476,10 @@ main(void)
 		cmocka_unit_test(test_integrator_order),
 		cmocka_unit_test(test_repeatable),
 		cmocka_unit_test(test_accuracy_against_fine_run),
+		cmocka_unit_test(test_no_purge),
+		cmocka_unit_test(test_breakaway_beyond_catalogue),
+		cmocka_unit_test(test_new_refuses_bad_pair),
+		cmocka_unit_test(test_trace_failure_stops),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

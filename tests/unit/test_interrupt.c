@@ -56,6 +56,7 @@ test_flag_set_before(void **state)
 typedef struct stop_at {
 	as_interrupt_flag *flag;
 	int after;
+	int last;       /* the last count of ended runs reported */
 } stop_at;
 
 /* Progress comes in the caller's thread: Ctrl-C once enough are done. */
@@ -65,6 +66,7 @@ stop_after(void *ud, int done, int total)
 	stop_at *st = ud;
 
 	(void)total;
+	st->last = done;
 	if (done >= st->after)
 		*st->flag = 1;
 }
@@ -90,7 +92,7 @@ test_sweep_cut_short(void **state)
 	static as_interrupt_flag flag;
 	as_scenario *sc = tu_nominal();
 	as_sweep *all = pressure_sweep(sc, 1), *cut;
-	stop_at st = { &flag, 3 };
+	stop_at st = { &flag, 3, -1 };
 	char err[256], a[4096], b[4096];
 	long n;
 
@@ -99,6 +101,7 @@ test_sweep_cut_short(void **state)
 	assert_int_equal(as_sweep_rows(all), 40);
 	for (int threads = 1; threads <= 2; threads++) {
 		flag = 0;
+		st.last = -1;
 		cut = pressure_sweep(sc, threads);
 		as_sweep_set_interrupt(cut, &flag);
 		assert_int_equal(as_sweep_run(cut, stop_after, &st, err,
@@ -108,11 +111,14 @@ test_sweep_cut_short(void **state)
 		/* one worker stops right after its third row; with two, a row
 		 * before the three done may still have been running (however
 		 * long the scheduler kept it waiting) and is cut with what
-		 * follows it, so only the prefix property is certain */
+		 * follows it.  The workers' own count of the runs they ended
+		 * (finished or cut), as the progress reports it last, is at
+		 * least the 3 that set the flag, and the kept prefix holds no
+		 * more rows than that count */
 		if (threads == 1)
 			assert_int_equal(n, 3);
-		else
-			assert_true(n >= 0 && n < 40);
+		assert_true(st.last >= 3);
+		assert_true(n <= st.last);
 		assert_non_null(strstr(err, "of 40 runs"));
 		for (long i = 0; i < n; i++) {
 			as_sweep_csv_row(all, i, a, sizeof a);
@@ -123,6 +129,15 @@ test_sweep_cut_short(void **state)
 		assert_string_equal(b, "");
 		as_sweep_free(cut);
 	}
+	/* two workers and a flag set before the sweep: not one row */
+	flag = 1;
+	cut = pressure_sweep(sc, 2);
+	as_sweep_set_interrupt(cut, &flag);
+	assert_int_equal(as_sweep_run(cut, NULL, NULL, err, sizeof err),
+	                 AS_CAMPAIGN_INTERRUPTED);
+	assert_int_equal(as_sweep_rows(cut), 0);
+	assert_non_null(strstr(err, "interrupted after 0 of 40 runs"));
+	as_sweep_free(cut);
 	as_sweep_free(all);
 	as_scenario_free(sc);
 }

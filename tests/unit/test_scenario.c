@@ -396,6 +396,88 @@ static void test_save_round_trip(void **state)
 	as_scenario_free(sc);
 }
 
+/* A value set accepts, a start accepts: valve.delay against the control
+ * sample time is checked at set, at load (FILE:LINE of the later of the
+ * two lines) and at as_sim_new.  The bound is ACT_MAX_PENDING - 1 = 255
+ * samples: 0.254 s fits 1 ms samples, 0.256 s does not. */
+static void test_cross_checks(void **state)
+{
+	fixture *f = *state;
+	char err[1024] = "";
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	assert_non_null(sc);
+	assert_int_equal(as_scenario_set(sc, "control.sample_time", "1 ms", err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_set(sc, "valve.delay", "0.254 s", err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_set(sc, "valve.delay", "0.256 s", err,
+	                                 sizeof err), -1);
+	assert_non_null(strstr(err, "valve.delay 0.256 s is 256 samples of "
+	                       "control.sample_time 1 ms"));
+	assert_non_null(strstr(err, "allowed valve.delay below 0.255 s"));
+	assert_non_null(strstr(err, "control.sample_time above 1.004 ms"));
+	assert_true(sc->p.valve_delay == 0.254);   /* unchanged */
+	/* the other parameter of the pair is refused the same way */
+	assert_int_equal(as_scenario_set(sc, "control.sample_time", "0.99 ms",
+	                                 err, sizeof err), -1);
+	assert_int_equal(as_scenario_set(sc, "control.sample_time", "2 ms",
+	                                 err, sizeof err), 0);
+	as_scenario_free(sc);
+
+	put(f, "pair.ini", "[valve]\ndelay = 1 s\n\n[control]\n"
+	    "sample_time = 2 ms\n");
+	load_fails(path(f, "pair.ini"), "pair.ini:5: valve.delay 1 s is 500 "
+	           "samples of control.sample_time 2 ms");
+	put(f, "base.ini", "[control]\nsample_time = 1 ms\n");
+	put(f, "top.ini", "base = base.ini\n[valve]\ndelay = 0.5 s\n");
+	load_fails(path(f, "top.ini"), "top.ini:3: valve.delay 0.5 s");
+	put(f, "fine.ini", "[valve]\ndelay = 0.5 s\n[control]\n"
+	    "sample_time = 2 ms\n");
+	sc = load_ok(path(f, "fine.ini"));
+	as_scenario_free(sc);
+}
+
+/* save never replaces what is not a regular file: a link is followed (the
+ * target is replaced, the link stays), a FIFO with no reader is an error at
+ * once (not a hang) and stays a FIFO, a directory is refused.  load says
+ * what a path is when it is not a file. */
+static void test_save_load_nodes(void **state)
+{
+	fixture *f = *state;
+	char err[1024] = "", target[256], link[256];
+	struct stat st;
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+
+	assert_non_null(sc);
+	snprintf(target, sizeof target, "%s", path(f, "target.ini"));
+	snprintf(link, sizeof link, "%s", path(f, "link.ini"));
+	assert_int_equal(symlink("target.ini", link), 0);
+	assert_int_equal(as_scenario_set(sc, "tank.volume", "2 m3", err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_save(sc, link, err, sizeof err), 0);
+	assert_int_equal(lstat(link, &st), 0);
+	assert_true(S_ISLNK(st.st_mode));
+	as_scenario *back = load_ok(target);
+	assert_true(back->p.tank_volume == 2);
+	as_scenario_free(back);
+
+	assert_int_equal(mkfifo(path(f, "fifo"), 0600), 0);
+	assert_int_equal(as_scenario_save(sc, path(f, "fifo"), err, sizeof err),
+	                 -1);
+	assert_non_null(strstr(err, "a FIFO that no process reads"));
+	assert_int_equal(lstat(path(f, "fifo"), &st), 0);
+	assert_true(S_ISFIFO(st.st_mode));
+	load_fails(path(f, "fifo"), "it is a FIFO");
+
+	assert_int_equal(mkdir(path(f, "dir.ini"), 0700), 0);
+	assert_int_equal(as_scenario_save(sc, path(f, "dir.ini"), err,
+	                                  sizeof err), -1);
+	assert_non_null(strstr(err, "is a directory"));
+	load_fails(path(f, "dir.ini"), "it is a directory");
+	as_scenario_free(sc);
+}
+
 static void csv_fails(const char *text, const char *expect)
 {
 	char err[512] = "";
@@ -475,6 +557,9 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_line_errors, setup, teardown),
 		cmocka_unit_test(test_set_changes_nothing_on_error),
 		cmocka_unit_test_setup_teardown(test_save_round_trip, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_cross_checks, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_save_load_nodes, setup,
+		                                teardown),
 		cmocka_unit_test(test_catalogue_csv),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
