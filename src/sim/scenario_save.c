@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "sim/param_table.h"
@@ -128,19 +129,28 @@ static int write_flushed(FILE *fp, const as_scenario *sc, int sync)
 	return sync && fsync(fileno(fp)) != 0 ? -1 : 0;
 }
 
+#define FIFO_WAIT_TRIES 100   /* of 10 ms */
+
 /* A FIFO or a device is written through, never replaced by a file: the
  * reader of the FIFO or the device gets the scenario.  A FIFO nobody reads
- * is an error at once (O_NONBLOCK), not a hang. */
+ * is an error after a second (O_NONBLOCK), not a hang. */
 static int save_through(const as_scenario *sc, const char *path,
                         const char *target, char *err, size_t errlen)
 {
 	int fd = open(target, O_WRONLY | O_NONBLOCK);
 	FILE *fp;
 
+	/* a reader started just before the save may not have opened its end
+	 * yet: give it a moment, never more */
+	for (int i = 0; fd < 0 && errno == ENXIO && i < FIFO_WAIT_TRIES; i++) {
+		struct timespec nap = { 0, 10 * 1000 * 1000 };
+		nanosleep(&nap, NULL);
+		fd = open(target, O_WRONLY | O_NONBLOCK);
+	}
 	if (fd < 0) {
 		if (errno == ENXIO)
-			snprintf(err, errlen, "%s: a FIFO that no process reads; "
-			         "start its reader first", path);
+			snprintf(err, errlen, "%s: a FIFO that no process reads "
+			         "(waited 1 s); start its reader first", path);
 		else
 			snprintf(err, errlen, "%s: %s", path, strerror(errno));
 		return -1;

@@ -9,6 +9,19 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-ext.XXXXXX") || exit 1
 trap '[ -n "$KEEP" ] || rm -rf "$tmp"' EXIT INT TERM
 fail=0
 
+# The three values the issue found first, as a user types them: set
+# refuses with a message, or the start prints no nan or inf.
+for s in 'fuel.purge_factor 0' 'friction.stribeck_scale 0' \
+    'friction.static 1000000'; do
+	LC_ALL=C "$airstart" -q -k -c "set $s; status; start; run; events; report" \
+		>"$tmp/one" 2>&1
+	if grep -Eiq '(^|[^a-z])-?(nan|inf)([^a-z]|$)' "$tmp/one"; then
+		echo "set $s:"
+		cat "$tmp/one"
+		fail=1
+	fi
+done
+
 LC_ALL=C "$airstart" -q -c show >"$tmp/show" 2>&1 ||
 	{ echo "show failed"; cat "$tmp/show"; exit 1; }
 
