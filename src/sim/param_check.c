@@ -13,7 +13,6 @@
 #include <math.h>
 #include <stdio.h>
 
-
 #include "model/actuator.h"
 #include "sim/param_table.h"
 #include "sim/units.h"
