@@ -30,10 +30,8 @@ typedef enum as_status {
 	AS_ERR_STATE,     /* request does not fit the state (e.g. no start) */
 	AS_ERR_ARG,       /* bad argument */
 	AS_ERR_NUMERIC,   /* integrator failed; state is the last good step */
-	AS_INTERRUPTED,   /* the interrupt flag was set; state is the last
+	AS_INTERRUPTED    /* the interrupt flag was set; state is the last
 	                     completed step, and the run can go on */
-	AS_TRACE_STOPPED  /* the trace callback asked to stop (its output
-	                     failed); state is the last completed step */
 } as_status;
 
 /* Sequence state, as the control room names it. */
@@ -131,10 +129,9 @@ const as_event *as_sim_event_at(const as_sim *s, int i);
 
 /* Sample callback every dt seconds of simulated time (interpolated between
  * integrator steps, so tracing never changes the numbers).  fn NULL: off.
- * A nonzero return (the trace cannot be written) ends as_sim_run with
- * AS_TRACE_STOPPED after the step in progress; no more samples are sent
- * in that step. */
-typedef int (*as_trace_fn)(void *ud, const as_sample *smp);
+ * A callback that cannot go on (its file is full) sets the interrupt flag
+ * (as_sim_set_interrupt): the run stops after the step in progress. */
+typedef void (*as_trace_fn)(void *ud, const as_sample *smp);
 void as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt);
 
 const char *as_seq_state_name(as_seq_state st);   /* "PURGING" */

@@ -199,6 +199,9 @@ static int
 seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 {
 	cmd_print_new_events(ctx);
+	/* a trace row that failed interrupted the run: that, not Ctrl-C */
+	if (ctx->trace.fp != NULL && ctx->trace.write_failed)
+		return trace_failed(ctx);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
 	if (rs == AS_INTERRUPTED) {
@@ -208,8 +211,6 @@ seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 		           as_seq_state_name(as_sim_state(ctx->sim)));
 		return CMD_OK;
 	}
-	if (rs == AS_TRACE_STOPPED)
-		return trace_failed(ctx);
 	return ctx_error(ctx, "%s", err[0] != '\0' ? err : "run failed");
 }
 

@@ -28,19 +28,19 @@ static const char trc_header[] =
 	"gas_lel_pct,state,setpoint_bar\n";
 
 /*
- * Called by the engine between integrator steps.  A failed write stops the
- * run at once (nonzero return); seq_after_run reports it with the script's
- * FILE:LINE and turns the trace off.
+ * Called by the engine between integrator steps.  A failed write raises
+ * the interrupt flag, so the run stops after this step; seq_after_run
+ * reports it with the script's FILE:LINE and turns the trace off.
  */
-static int
+static void
 trc_row(void *ud, const as_sample *s)
 {
 	cmd_ctx *ctx = ud;
 	FILE *fp = ctx->trace.fp;
 	char sp[32] = "";   /* empty: no pressure-control valve (onoff) */
 
-	if (fp == NULL)
-		return 0;
+	if (fp == NULL || ctx->trace.write_failed)
+		return;
 	if (isfinite(s->setpoint))
 		snprintf(sp, sizeof sp, "%.6g", s->setpoint / 1e5);
 	if (fprintf(fp, "%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
@@ -53,9 +53,9 @@ trc_row(void *ud, const as_sample *s)
 	            s->gas_lel * 100.0, as_seq_state_name(s->state), sp) < 0) {
 		ctx->trace.write_failed = 1;
 		ctx->trace.write_errno = errno;
-		return -1;
+		if (ctx->interrupt != NULL)
+			*ctx->interrupt = 1;
 	}
-	return 0;
 }
 
 /*
@@ -138,9 +138,9 @@ trace_close(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
-/* The run stopped because a row could not be written: say where, at the
- * script's FILE:LINE, and turn the trace off so that the session can go
- * on (the next `trace' opens a file again). */
+/* A row could not be written (the run stopped there): say so with the
+ * path, at the script's FILE:LINE, and turn the trace off so that the
+ * session can go on (the next `trace' opens a file again). */
 int
 trace_failed(cmd_ctx *ctx)
 {

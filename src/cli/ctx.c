@@ -41,6 +41,7 @@ ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
 	ctx->err = err;
 	ctx->onerror = CTX_ONERROR_STOP;
 	ctx->trace.dt = 0.01;
+	ctx->interrupt = &ctx->own_interrupt;
 	ctx_set_loaded(ctx);
 }
 

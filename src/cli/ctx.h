@@ -65,7 +65,10 @@ typedef struct cmd_ctx {
 	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
 	                           owned, may be NULL (out of memory) */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
-	as_interrupt_flag *interrupt; /* set by SIGINT; NULL: none */
+	as_interrupt_flag *interrupt; /* set by SIGINT, or own_interrupt */
+	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
+	                            script file): set only by a failed trace
+	                            row, which must stop the run too */
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */
@@ -101,7 +104,8 @@ void ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len);
 void trace_attach(cmd_ctx *ctx, as_sim *sim);
 /* Close the trace file; CMD_ERROR (reported) when rows were lost. */
 int trace_close(cmd_ctx *ctx);
-/* After AS_TRACE_STOPPED: the error with the trace path, trace off. */
+/* After a run in which a trace row failed: the error with the trace
+ * path and where the run stopped; the trace is off. */
 int trace_failed(cmd_ctx *ctx);
 
 #endif

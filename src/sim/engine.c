@@ -329,7 +329,6 @@ as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt)
 	s->trace_ud = ud;
 	s->trace_dt = dt > 0.0 ? dt : 0.01;
 	s->trace_next = s->t;
-	s->trace_stop = 0;
 }
 
 long

@@ -99,7 +99,6 @@ struct as_sim {
 	as_trace_fn trace_fn;
 	void *trace_ud;
 	double trace_dt, trace_next;
-	int trace_stop;       /* the callback asked to stop the run */
 
 	faults_state faults;  /* instructor's faults (faults.c) */
 	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */

@@ -130,11 +130,8 @@ emit_trace(as_sim *s, double t0, const double *y0, const double *f0,
 			th = 0.0;
 		rk_hermite(s->ny, h, th, y0, f0, y1, f1, yi);
 		sim_sample_at(s, s->trace_next, yi, &smp);
+		s->trace_fn(s->trace_ud, &smp);
 		s->trace_next += s->trace_dt;
-		if (s->trace_fn(s->trace_ud, &smp) != 0) {
-			s->trace_stop = 1;
-			break;
-		}
 	}
 }
 
@@ -520,12 +517,6 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 			snprintf(err, errlen, "integrator failed at t = %.6f s "
 			         "(step size collapsed)", s->t);
 			return AS_ERR_NUMERIC;
-		}
-		if (s->trace_stop) {
-			s->trace_stop = 0;
-			snprintf(err, errlen, "the trace stopped the run at "
-			         "t = %.3f s", s->t);
-			return AS_TRACE_STOPPED;
 		}
 	}
 	if (kind == AS_RUN_EVENT) {

@@ -130,14 +130,13 @@ test_motored_loss_per_cycle(void **state)
 
 typedef struct span { double lo, hi; } span;
 
-static int
+static void
 track_speed(void *ud, const as_sample *smp)
 {
 	span *sp = ud;
 
 	sp->lo = fmin(sp->lo, smp->speed);
 	sp->hi = fmax(sp->hi, smp->speed);
-	return 0;
 }
 
 /* The ripple estimate (A_w,max of Eq. 6.17) against the ripple of a
@@ -286,12 +285,11 @@ test_integrator_order(void **state)
 	assert_true(errs[0] / errs[1] > 25 && errs[0] / errs[1] < 40);
 }
 
-static int
+static void
 count_samples(void *ud, const as_sample *smp)
 {
 	(void)smp;
 	++*(int *)ud;
-	return 0;
 }
 
 /* The same scenario and commands give the same numbers bit for bit; a
@@ -424,16 +422,23 @@ test_new_refuses_bad_pair(void **state)
 	as_scenario_free(sc);
 }
 
-/* A trace callback that fails stops the run after the step it failed in:
- * rows go at 0, dt, 2 dt, ...; the fifth (t = 4 dt) fails, the run ends
- * there with AS_TRACE_STOPPED, and a later run goes on. */
-static int
+/* A trace callback that cannot write raises the interrupt flag: the run
+ * stops after the step in progress.  Rows go at 0, dt, 2 dt, ...; the
+ * fifth (t = 4 dt) fails; no step is longer than 0.1 s, so the run stands
+ * in [0.04, 0.14) s, and once the flag is down a later run goes on. */
+typedef struct failing_trace {
+	as_interrupt_flag flag;
+	int rows;
+} failing_trace;
+
+static void
 fail_fifth(void *ud, const as_sample *smp)
 {
-	int *n = ud;
+	failing_trace *ft = ud;
 
 	(void)smp;
-	return ++*n == 5 ? -1 : 0;
+	if (++ft->rows == 5)
+		ft->flag = 1;
 }
 
 static void
@@ -443,19 +448,18 @@ test_trace_failure_stops(void **state)
 	as_scenario *sc = tu_nominal();
 	as_sim *s = new_sim(sc);
 	as_sample smp;
-	int rows = 0;
+	static failing_trace ft;
 
 	(void)state;
-	as_sim_set_trace(s, fail_fifth, &rows, 0.01);
+	as_sim_set_trace(s, fail_fifth, &ft, 0.01);
+	as_sim_set_interrupt(s, &ft.flag);
 	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
 	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
-	                 AS_TRACE_STOPPED);
-	assert_int_equal(rows, 5);
+	                 AS_INTERRUPTED);
+	assert_true(ft.rows >= 5);
 	as_sim_sample(s, &smp);
-	/* the step that holds t = 0.04 s ended the run: no step is longer
-	 * than 0.1 s */
 	assert_true(smp.t >= 0.04 - 1e-12 && smp.t < 0.04 + 0.1);
-	assert_non_null(strstr(err, "the trace stopped the run"));
+	ft.flag = 0;
 	as_sim_set_trace(s, NULL, NULL, 0.0);
 	assert_true(as_sim_run(s, AS_RUN_TIME, 0.5, 0, err, sizeof err) <
 	            AS_ERR_STATE);
