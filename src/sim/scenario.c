@@ -35,7 +35,6 @@ typedef struct chain_link {
 	int base_line;
 } chain_link;
 
-/* One load: the scenario being built and what the files said so far. */
 /* Where a parameter got its value, for the cross-parameter checks'
  * FILE:LINE; seq orders the assignments over the whole base chain. */
 typedef struct param_where {
@@ -44,6 +43,7 @@ typedef struct param_where {
 	int seq;
 } param_where;
 
+/* One load: the scenario being built and what the files said so far. */
 typedef struct load_ctx {
 	as_scenario *sc;
 	param_where *where;   /* one per table entry */

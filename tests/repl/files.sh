@@ -72,7 +72,7 @@ if [ -c /dev/full ]; then
 		no "trace /dev/full: $(cat err)"
 	[ "$(wc -l <err)" -eq 1 ] || no "more than the one error: $(cat err)"
 	grep -q '^after$' out || no "-k did not go on after the trace failure"
-	[ $rc -eq 1 ] || [ $rc -eq 2 ] || no "trace /dev/full: exit $rc"
+	[ $rc -eq 2 ] || no "trace /dev/full: exit $rc, expected 2"
 fi
 
 # the interval's floor: 0.1 ms
