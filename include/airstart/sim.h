@@ -130,7 +130,9 @@ int as_sim_event_count(const as_sim *s);
 const as_event *as_sim_event_at(const as_sim *s, int i);
 
 /* Sample callback every dt seconds of simulated time (interpolated between
- * integrator steps, so tracing never changes the numbers).  fn NULL: off. */
+ * integrator steps, so tracing never changes the numbers).  fn NULL: off.
+ * A callback that cannot go on (its file is full) sets the interrupt flag
+ * (as_sim_set_interrupt): the run stops after the step in progress. */
 typedef void (*as_trace_fn)(void *ud, const as_sample *smp);
 void as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt);
 

@@ -193,6 +193,9 @@ static int
 seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 {
 	cmd_print_new_events(ctx);
+	/* a trace row that failed interrupted the run: that, not Ctrl-C */
+	if (ctx->trace.fp != NULL && ctx->trace.write_failed)
+		return trace_failed(ctx);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
 	if (rs == AS_INTERRUPTED) {

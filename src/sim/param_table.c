@@ -83,7 +83,7 @@ static const as_param_info table[] = {
 	    "upper stop of the fuel rack z, rack units"),
 	NUM("fuel.rack_delay", AS_QTY_TIME, "s", 0, 30, 1.6, rack_delay,
 	    "fuel-on to gas at the admission valves t_d,f (Table B.5)"),
-	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, 100, 8.38, on_speed,
+	NUM("fuel.on_speed", AS_QTY_SPEED, "rpm", 0, U_RPM(500.0), 8.38, on_speed,
 	    "fuel-on speed omega_fo (Table B.5, Eq. 2.1)"),
 	NUM("fuel.purge_time", AS_QTY_TIME, "s", 0, 600, 3, purge_time,
 	    "purge time t_p of the time-based fuel-on logic (Table B.5, Eq. 6.1)"),
@@ -98,7 +98,8 @@ static const as_param_info table[] = {
 	    "lower explosive limit of the gas in air, volume fraction"),
 
 	/* [governor] */
-	NUM("governor.speed", AS_QTY_SPEED, "rpm", 1, 200, U_RPM(200.0),
+	NUM("governor.speed", AS_QTY_SPEED, "rpm", U_RPM(10.0), U_RPM(1000.0),
+	    U_RPM(200.0),
 	    gov_speed, "speed reference of the governor after fuel-on"),
 	NUM("governor.kp", AS_QTY_RACK_GAIN_SPEED, "s/rad", 0, 1000, 0.2, gov_kp,
 	    "governor proportional gain, rack units per rad/s"),
@@ -149,7 +150,9 @@ static const as_param_info table[] = {
 	    pipe_roughness, "absolute pipe roughness, steel (Table B.6, Eq. 4.12)"),
 
 	/* [valve] Eqs. 4.13, 4.16 */
-	NUM("valve.delay", AS_QTY_TIME, "s", 0, 10, 0.2, valve_delay,
+	/* at most 2 s: the controller's valve holds ACT_MAX_PENDING - 1
+	 * samples of delay (checked with control.sample_time) */
+	NUM("valve.delay", AS_QTY_TIME, "s", 0, 2, 0.2, valve_delay,
 	    "starting-valve delay from command to motion t_d,v (Table B.6)"),
 	NUM("valve.open_time", AS_QTY_TIME, "s", 0.001, 60, 0.4,
 	    valve_open_time, "valve full stroke, closed to open"),
@@ -170,7 +173,7 @@ static const as_param_info table[] = {
 	NUM("control.ripple", AS_QTY_SPEED, "rpm", 0, U_RPM(100.0),
 	    U_RPM(5.0), ripple,
 	    "A_w,max of Eq. 6.17 (reference = on_speed + this); 0: the model's piston ripple at on_speed"),
-	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.0005, 1, 0.01,
+	NUM("control.sample_time", AS_QTY_TIME, "ms", 0.001, 1, 0.01,
 	    sample_time, "sample time of the speed sensor and the controller"),
 	{ "control.filter", AS_QTY_CHOICE, "", 0, 2, AS_FILTER_NOTCH,
 	  speed_filters, "notch",
@@ -229,7 +232,8 @@ static const as_param_info table[] = {
 	/* [starter] Table B.6, Eqs. 4.17-4.18 */
 	NUM("starter.gear_ratio", AS_QTY_NONE, "-", 1, 1000, 260.0 / 11.0,
 	    gear_ratio, "flywheel teeth over pinion teeth i (Table B.6)"),
-	NUM("starter.disengage_speed", AS_QTY_SPEED, "rpm", 0, 200, 15.7,
+	NUM("starter.disengage_speed", AS_QTY_SPEED, "rpm", 0, U_RPM(1000.0),
+	    15.7,
 	    disengage_speed, "starter disengagement speed omega_d (Table B.6)"),
 	{ "starter.catalogue", AS_QTY_FILE, "", 0, 0, 0, NULL,
 	  "starter-catalogue.csv",
@@ -269,7 +273,9 @@ static const as_param_info table[] = {
 	/* [solver] */
 	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,
 	    "relative tolerance of the integrator"),
-	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.01), U_DEG(90.0),
+	/* at least 0.5 deg (the bench's fine run): 0.01 deg made a start
+	 * take seconds of CPU for no accuracy the tolerance does not give */
+	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.5), U_DEG(90.0),
 	    U_DEG(5.0), max_step_angle, "largest crank travel per integrator step"),
 };
 
