@@ -26,4 +26,10 @@ struct as_scenario {
 	as_fault faults[AS_MAX_FAULTS];
 };
 
+/* as_scenario_set, with the checks between parameters (param_check.h)
+ * left to the caller when check is 0: a sweep row sets several parameters
+ * that may fit together only once all are set, then checks the whole. */
+int scenario_set_text(as_scenario *sc, const char *name, const char *value,
+                      int check, char *err, size_t errlen);
+
 #endif

@@ -58,6 +58,12 @@ void as_scenario_free(as_scenario *sc)
 int as_scenario_set(as_scenario *sc, const char *name, const char *value,
                     char *err, size_t errlen)
 {
+	return scenario_set_text(sc, name, value, 1, err, errlen);
+}
+
+int scenario_set_text(as_scenario *sc, const char *name, const char *value,
+                      int check, char *err, size_t errlen)
+{
 	const as_param_info *pi = as_param_find(name);
 	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_params np;
@@ -71,7 +77,7 @@ int as_scenario_set(as_scenario *sc, const char *name, const char *value,
 	if (param_set_text(&np, pi, value, err, errlen) < 0)
 		return -1;
 	/* the whole scenario after the change: what start would refuse */
-	if (params_check(&np, names, err, errlen) < 0)
+	if (check && params_check(&np, names, err, errlen) < 0)
 		return -1;
 	if (pi->qty == AS_QTY_FILE && set_catalogue(sc, &np, err, errlen) < 0)
 		return -1;

@@ -47,17 +47,11 @@ sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 		snprintf(row->err, sizeof row->err, "out of memory");
 		return;
 	}
-	for (k = 0; k < sw->nparams && rc == 0; k++) {
-		const sweep_param *p = &sw->par[k];
-
-		if (p->numeric)
-			rc = campaign_set_number(sc, p->info->name, row->value[k],
-			                         row->err, sizeof row->err);
-		else
-			rc = as_scenario_set(sc, p->info->name,
-			                     p->word[row->pick[k]], row->err,
-			                     sizeof row->err);
-	}
+	for (k = 0; k < sw->nparams && rc == 0; k++)
+		rc = sweep_set_param(sc, &sw->par[k], row->value[k],
+		                     row->pick[k], row->err, sizeof row->err);
+	if (rc == 0)
+		rc = sweep_check_row(sc, row->err, sizeof row->err);
 	if (rc == 0 && sw->campaign) {
 		as_campaign_opts o = sw->co;
 

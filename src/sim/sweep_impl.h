@@ -62,5 +62,11 @@ struct as_sweep {
 uint64_t sweep_row_values(const as_sweep *sw, long i, sweep_row *row);
 /* Free the results of the last run. */
 void sweep_rows_free(as_sweep *sw);
+/* Set one swept parameter on sc (si for a numeric one, word[pick] for a
+ * word) without the checks between parameters: a row's values may fit
+ * together only once all are set, and sweep_check_row then checks them. */
+int sweep_set_param(as_scenario *sc, const sweep_param *p, double si,
+                    int pick, char *err, size_t errlen);
+int sweep_check_row(const as_scenario *sc, char *err, size_t errlen);
 
 #endif

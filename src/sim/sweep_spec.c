@@ -12,7 +12,10 @@
 #include <string.h>
 
 #include "sim/campaign_impl.h"
+#include "sim/param_check.h"
+#include "sim/param_table.h"
 #include "sim/rng.h"
+#include "sim/scenario_impl.h"
 
 typedef struct spec_text {
 	char name[64];
@@ -119,7 +122,34 @@ spec_width(const sweep_param *p, const spec_text *t, const char *text,
 	return 0;
 }
 
-/* Every grid and list value must be one `set' takes: try it on a copy. */
+int
+sweep_set_param(as_scenario *sc, const sweep_param *p, double si,
+                int pick, char *err, size_t errlen)
+{
+	char text[64];
+
+	if (!p->numeric)
+		return scenario_set_text(sc, p->info->name, p->word[pick], 0, err,
+		                         errlen);
+	/* text that reads back as exactly si */
+	if (param_format_exact(p->info, si, text, sizeof text) != 0) {
+		snprintf(err, errlen, "%s: not a numeric parameter", p->info->name);
+		return -1;
+	}
+	return scenario_set_text(sc, p->info->name, text, 0, err, errlen);
+}
+
+int
+sweep_check_row(const as_scenario *sc, char *err, size_t errlen)
+{
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
+
+	return params_check(&sc->p, names, err, errlen);
+}
+
+/* Every grid and list value must be one `set' takes: try it on a copy.
+ * How values of several parameters fit together is each row's to check,
+ * once all of its values are set. */
 static int
 spec_check(const as_sweep *sw, const sweep_param *p, char *err,
            size_t errlen)
@@ -132,14 +162,9 @@ spec_check(const as_sweep *sw, const sweep_param *p, char *err,
 		snprintf(err, errlen, "sweep: out of memory");
 		return -1;
 	}
-	for (i = 0; i < p->n && rc == 0; i++) {
-		if (p->numeric)
-			rc = campaign_set_number(sc, p->info->name, p->si[i], why,
-			                         sizeof why);
-		else
-			rc = as_scenario_set(sc, p->info->name, p->word[i], why,
-			                     sizeof why);
-	}
+	for (i = 0; i < p->n && rc == 0; i++)
+		rc = sweep_set_param(sc, p, p->numeric ? p->si[i] : 0.0, i, why,
+		                     sizeof why);
 	if (rc != 0)
 		snprintf(err, errlen, "sweep: %s", why);
 	as_scenario_free(sc);
