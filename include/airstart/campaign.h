@@ -41,6 +41,7 @@ typedef struct as_start_result {
 	double temp_end;       /* K, bottle when the run ended */
 	double crank_angle;    /* rad, initial angle of cylinder 1 */
 	long steps;            /* integrator steps */
+	as_bottle left;        /* the bottle it leaves for the next start */
 } as_start_result;
 
 /* Start the engine from rest with scenario sc and run to the outcome and

@@ -102,21 +102,77 @@ typedef enum as_run_kind {
 	AS_RUN_OUTCOME = 0,  /* until success or failure (or the time limit) */
 	AS_RUN_TIME,         /* amount seconds */
 	AS_RUN_REVS,         /* amount crankshaft revolutions */
-	AS_RUN_EVENT         /* until the event 'until' happens */
+	AS_RUN_EVENT,        /* until the event 'until' happens */
+	AS_RUN_END           /* the start's end, for an operator (below) */
 } as_run_kind;
 
+/*
+ * The starting-air bottle between starts.  Consecutive starts, live or in
+ * a campaign, draw on one bottle: each begins from rest at the pressure the
+ * one before left.  Its temperature goes back to the scenario's
+ * tank.temperature in the pause between them (the bottle, cooled by the
+ * expansion, warms back to the engine room's temperature; the air mass is
+ * what the carried pressure holds at that temperature, as the thesis's
+ * campaigns do), unless the temperature is kept.
+ */
+typedef struct as_bottle {
+	double pressure;     /* Pa gauge */
+	double temperature;  /* K */
+	int starts;          /* starts it has given since it was filled */
+} as_bottle;
+
+/* A full bottle: the scenario's tank.pressure and tank.temperature. */
+void as_bottle_full(const as_scenario *sc, as_bottle *b);
+
+/* A simulation at rest before the start button, with a full bottle. */
 as_sim *as_sim_new(const as_scenario *sc, char *err, size_t errlen);
+/* The same drawing on bottle b (NULL: a full one).  Fails for a bottle
+ * below vacuum or at no temperature. */
+as_sim *as_sim_new_bottle(const as_scenario *sc, const as_bottle *b,
+                          char *err, size_t errlen);
+/* The bottle as s leaves it for the next start: its pressure now, its
+ * temperature now when keep_temperature, else back at the scenario's
+ * tank.temperature; the starts it has given, s's own included once its
+ * button was pressed. */
+void as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out);
+/* Fill the bottle to tank.pressure at tank.temperature, with no starts
+ * given.  Refused (-1, a message) while a start draws air. */
+int as_sim_refill(as_sim *s, char *err, size_t errlen);
+
+/* A whole-state copy, the event log included; NULL when out of memory. */
 as_sim *as_sim_dup(const as_sim *s);
 void as_sim_free(as_sim *s);
 
+/* Whether a fresh start can follow s: 0, or -1 with the reason (a start
+ * under way, or the shaft still turning: running on its own, or coasting
+ * after a stop or a failure). */
+int as_sim_can_start(const as_sim *s, char *err, size_t errlen);
 /* Press the start button.  Fails when a start is already under way. */
 int as_sim_start(as_sim *s, char *err, size_t errlen);
-/* Operator stop: close the release valve, cut the fuel; the shaft coasts. */
+/* Operator stop: close the release valve, cut the gas; the shaft coasts
+ * to rest.  During a start that ends it (outcome: failure); after a
+ * successful one it stops the engine running on its own (the outcome
+ * stays).  Fails when there is nothing to stop. */
 int as_sim_stop(as_sim *s, char *err, size_t errlen);
 
-/* Advance.  AS_RUN_OUTCOME and AS_RUN_EVENT stop at that point; time and
- * revolution requests stop early only at the start's outcome.  With a start
- * ended, time still advances (the shaft coasts). */
+/* Seconds AS_RUN_END runs on when the start has already ended (the
+ * engine running on its own, or at rest). */
+#define AS_RUN_ON_S 10.0
+
+/* Advance.
+ *  - AS_RUN_OUTCOME: to the outcome, then on until the release valve has
+ *    closed, so the start's air figures are whole; AS_ERR_STATE when the
+ *    start is already there.
+ *  - AS_RUN_END: as AS_RUN_OUTCOME and, unless the engine runs on its
+ *    own, on until the shaft is at rest (a failed or stopped start leaves
+ *    the engine ready for the next).  When the start has already ended
+ *    so: on in time, amount seconds (0: AS_RUN_ON_S).
+ *  - AS_RUN_TIME, AS_RUN_REVS: amount s or rev; when the outcome comes in
+ *    the request, it stops early once the release valve has closed.
+ *  - AS_RUN_EVENT: until the next event 'until'; refused (AS_ERR_STATE,
+ *    the reason) when it cannot come in this start (already happened and
+ *    comes once, the start has ended, not under this fuel logic, ...);
+ *    AS_STOPPED with a message in err when the start ended without it. */
 as_status as_sim_run(as_sim *s, as_run_kind kind, double amount,
                      as_event_kind until, char *err, size_t errlen);
 
@@ -124,8 +180,13 @@ void as_sim_sample(const as_sim *s, as_sample *out);
 const as_metrics *as_sim_metrics(const as_sim *s);
 as_seq_state as_sim_state(const as_sim *s);
 
+/* The event log of the start, unbounded (a few events a second). */
 int as_sim_event_count(const as_sim *s);
 const as_event *as_sim_event_at(const as_sim *s, int i);
+/* 0 when event k can still come in this start, else -1 with the reason
+ * ("purge-complete belongs to the crank fuel logic; ..."). */
+int as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
+                          size_t len);
 
 /* Sample callback every dt seconds of simulated time (interpolated between
  * integrator steps, so tracing never changes the numbers).  fn NULL: off. */

@@ -353,9 +353,19 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (i < argc && !flt_is_keyword(argv[i]))
 		return ctx_error(ctx, "inject %s: unexpected '%s'", argv[1],
 		                 argv[i]);
-	if (target == NULL || as_sim_metrics(target)->ended ||
-	    as_sim_state(target) == AS_SEQ_STOPPED) {
-		fresh = as_sim_new(ctx->sc, err, sizeof err);
+	/* an engine still turning after its start keeps turning: the fault
+	 * goes to it, and the next start takes it over */
+	if (target == NULL || ((as_sim_metrics(target)->ended ||
+	    as_sim_state(target) == AS_SEQ_STOPPED) &&
+	    as_sim_can_start(target, err, sizeof err) == 0)) {
+		as_bottle b;
+
+		/* the next start's engine, on the bottle the last one left */
+		if (target != NULL)
+			as_sim_bottle(target, 0, &b);
+		else
+			as_bottle_full(ctx->sc, &b);
+		fresh = as_sim_new_bottle(ctx->sc, &b, err, sizeof err);
 		if (fresh == NULL)
 			return ctx_error(ctx, "%s", err);
 		if (target != NULL &&

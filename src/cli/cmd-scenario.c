@@ -140,6 +140,7 @@ scn_load(cmd_ctx *ctx, int argc, char **argv)
 	if (sc == NULL)
 		return ctx_error(ctx, "%s", err);
 	ctx_set_scenario(ctx, sc);
+	ctx_set_loaded(ctx);   /* what `reset --scenario' returns to */
 	ctx_info(ctx, "loaded scenario %s from %s\n", as_scenario_name(sc),
 	         argv[1]);
 	return CMD_OK;

@@ -26,15 +26,15 @@ const cmd_entry cmd_start_entry = {
 };
 const cmd_entry cmd_run_entry = {
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
-	"run to the outcome, for a time, to an event", seq_run
+	"run to the start's end, for a time, to an event", seq_run
 };
 const cmd_entry cmd_step_entry = {
-	"step", NULL, "sequence", 0, 2, "[N s | N ms | N rev]",
-	"advance a little: one revolution by default", seq_step
+	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
+	"advance a little: N revolutions, one by default", seq_step
 };
 const cmd_entry cmd_stop_entry = {
 	"stop", "abort", "sequence", 0, 0, "",
-	"operator stop: valve closed, fuel cut", seq_stop
+	"operator stop: valve closed, gas off, the engine coasts", seq_stop
 };
 const cmd_entry cmd_status_entry = {
 	"status", NULL, "sequence", 0, 0, "",
@@ -72,15 +72,6 @@ cmd_print_new_events(cmd_ctx *ctx)
 }
 
 static int
-seq_ended(const as_sim *sim)
-{
-	as_seq_state st = as_sim_state(sim);
-
-	return as_sim_metrics(sim)->ended || st == AS_SEQ_FAILED ||
-	       st == AS_SEQ_STOPPED;
-}
-
-static int
 seq_need_start(cmd_ctx *ctx)
 {
 	if (ctx->sim != NULL)
@@ -90,24 +81,27 @@ seq_need_start(cmd_ctx *ctx)
 
 /*
  * Every press of the button begins from rest with the scenario as it is
- * now, taking over the faults of the engine as it was (injected before the
- * press, or left from the last start); the trace is attached before the
- * press so that it sees the very first instant.
+ * now, on the bottle the engine as it was left (the session's starts draw
+ * on one bottle, until `refill' or `reset'), taking over its faults
+ * (injected before the press, or left from the last start); the trace is
+ * attached before the press so that it sees the very first instant.
  */
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
+	as_bottle b;
 	as_sim *sim;
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started &&
-	    !seq_ended(ctx->sim))
-		return ctx_error(ctx, "a start is already under way (%s); "
-		                 "'stop' it or 'run' to its outcome",
-		                 as_seq_state_name(as_sim_state(ctx->sim)));
-	sim = as_sim_new(ctx->sc, err, sizeof err);
+	if (ctx->sim != NULL && as_sim_can_start(ctx->sim, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	if (ctx->sim != NULL)
+		as_sim_bottle(ctx->sim, 0, &b);
+	else
+		as_bottle_full(ctx->sc, &b);
+	sim = as_sim_new_bottle(ctx->sc, &b, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
 	if (ctx->sim != NULL &&
@@ -126,13 +120,14 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* "2.5 s", "300ms", "3 rev", "1.5" (seconds) into a run request. */
+/* "2.5 s", "300ms", "3 rev", "1.5" (seconds for run, revolutions for
+ * step, as the dashboard's step key counts) into a run request. */
 static int
 seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
                  double *amount)
 {
-	const char *nm = cmd_find(ctx, argv[0]) == &cmd_step_entry ? "step" :
-	                 "run";
+	int step = cmd_find(ctx, argv[0]) == &cmd_step_entry;
+	const char *nm = step ? "step" : "run";
 	char text[256], err[256];
 	const char *unit;
 	char *end;
@@ -140,7 +135,8 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 
 	unit = *end != '\0' ? end : argc > 2 ? argv[2] : "";
 	if (end != argv[1] && (strcmp(unit, "rev") == 0 ||
-	    strcmp(unit, "revs") == 0 || strcmp(unit, "revolutions") == 0)) {
+	    strcmp(unit, "revs") == 0 || strcmp(unit, "revolutions") == 0 ||
+	    (step && *unit == '\0'))) {
 		*kind = AS_RUN_REVS;
 	} else {
 		cmd_join(argc, argv, 1, text, sizeof text);
@@ -167,7 +163,7 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 static int
 seq_run(cmd_ctx *ctx, int argc, char **argv)
 {
-	as_run_kind kind = AS_RUN_OUTCOME;
+	as_run_kind kind = AS_RUN_END;
 	double amount = 0.0;
 	int until = AS_EV_SUCCESS, st;
 	char err[256] = "";
@@ -199,6 +195,9 @@ static int
 seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 {
 	cmd_print_new_events(ctx);
+	if (rs == AS_STOPPED && err[0] != '\0')
+		/* `run until EVENT' that the start's end overtook */
+		return ctx_error(ctx, "run: %s", err);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
 	if (rs == AS_INTERRUPTED) {

@@ -14,6 +14,7 @@
 
 static int ses_save(cmd_ctx *, int, char **);
 static int ses_reset(cmd_ctx *, int, char **);
+static int ses_refill(cmd_ctx *, int, char **);
 static int ses_mode(cmd_ctx *, int, char **);
 static int ses_fuel_logic(cmd_ctx *, int, char **);
 static int ses_onerror(cmd_ctx *, int, char **);
@@ -24,8 +25,13 @@ const cmd_entry cmd_save_entry = {
 	"write the scenario as a complete INI file (atomically)", ses_save
 };
 const cmd_entry cmd_reset_entry = {
-	"reset", NULL, "scenario", 0, 0, "",
-	"back to the loaded scenario, engine at rest, no faults", ses_reset
+	"reset", NULL, "scenario", 0, 1, "[--scenario]",
+	"engine at rest, bottle full; --scenario: back to the file too",
+	ses_reset
+};
+const cmd_entry cmd_refill_entry = {
+	"refill", NULL, "sequence", 0, 0, "",
+	"fill the bottle to tank.pressure between starts", ses_refill
 };
 const cmd_entry cmd_mode_entry = {
 	"mode", NULL, "control", 0, 1, "[MODE]",
@@ -91,24 +97,112 @@ ses_save(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
+/* The engine at rest on a full bottle, with the faults of the engine as it
+ * was when keep_faults; NULL (a full bottle, no faults) when there are none
+ * to keep.  0, or CMD_ERROR reported. */
+static int
+ses_rest(cmd_ctx *ctx, int keep_faults)
+{
+	char err[256];
+	as_sim *fresh = NULL;
+
+	if (keep_faults && ctx->sim != NULL && as_sim_fault_count(ctx->sim) > 0) {
+		fresh = as_sim_new(ctx->sc, err, sizeof err);
+		if (fresh == NULL)
+			return ctx_error(ctx, "%s", err);
+		if (as_sim_faults_carry(fresh, ctx->sim, err, sizeof err) != 0) {
+			as_sim_free(fresh);
+			return ctx_error(ctx, "%s", err);
+		}
+	}
+	runs_abandon(ctx);
+	ctx_set_sim(ctx, fresh);
+	if (fresh != NULL)   /* the kept faults' events are no news */
+		ctx->events_shown = as_sim_event_count(fresh);
+	return CMD_OK;
+}
+
+/* What `reset --scenario' throws away: every parameter that differs from
+ * the file, with both values, and the faults.  Returns how many. */
+static int
+ses_discards(cmd_ctx *ctx)
+{
+	char now[640], file[640], what[96];
+	as_fault_info fi;
+	int i, n = 0;
+
+	for (i = 0; i < as_param_count(); i++) {
+		const char *name = as_param_at(i)->name;
+
+		if (as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->loaded, name, file, sizeof file) != 0 ||
+		    strcmp(now, file) == 0)
+			continue;
+		ctx_printf(ctx, "reset: discarded %s %s (back to %s)\n", name,
+		           now, file);
+		n++;
+	}
+	for (i = 0; ctx->sim != NULL && i < as_sim_fault_count(ctx->sim); i++) {
+		as_sim_fault_at(ctx->sim, i, &fi);
+		as_fault_describe(&fi.f, what, sizeof what);
+		ctx_printf(ctx, "reset: discarded fault #%d %s\n", fi.id, what);
+		n++;
+	}
+	return n;
+}
+
 /*
- * The start under way (if any) and every fault go; the session's record of
- * starts stays, with an unfinished start noted as such.
+ * `reset' is the lesson's restart: the start under way (if any) goes, the
+ * engine stands at rest and the bottle is full again, and every `set', the
+ * mode and the prepared faults stay.  `reset --scenario' goes back to the
+ * file as last loaded and says what that discarded.  The session's record
+ * of starts stays either way, with an unfinished start noted as such.
  */
 static int
 ses_reset(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_scenario *copy;
+	char bar[64];
+	int st;
+
+	if (argc > 1 && strcmp(argv[1], "--scenario") != 0)
+		return cmd_usage(ctx, &cmd_reset_entry);
+	if (argc == 1) {
+		if ((st = ses_rest(ctx, 1)) != CMD_OK)
+			return st;
+		as_scenario_format(ctx->sc, "tank.pressure", bar, sizeof bar);
+		ctx_info(ctx, "reset: engine at rest, bottle full at %s; "
+		         "settings and %d fault%s kept ('reset --scenario' goes "
+		         "back to the file)\n", bar,
+		         ctx->sim ? as_sim_fault_count(ctx->sim) : 0,
+		         ctx->sim && as_sim_fault_count(ctx->sim) == 1 ? "" : "s");
+		return CMD_OK;
+	}
+	if (ctx->loaded == NULL || (copy = as_scenario_dup(ctx->loaded)) == NULL)
+		return ctx_error(ctx, "out of memory");
+	if (ses_discards(ctx) == 0)
+		ctx_printf(ctx, "reset: nothing discarded: the scenario is as "
+		           "loaded and no fault is prepared\n");
+	ctx_set_scenario(ctx, copy);
+	if ((st = ses_rest(ctx, 0)) != CMD_OK)
+		return st;
+	ctx_info(ctx, "reset: scenario %s as loaded, engine at rest, bottle "
+	         "full\n", as_scenario_name(ctx->sc));
+	return CMD_OK;
+}
+
+/* Between starts: the bottle back to tank.pressure, the engine as it is. */
+static int
+ses_refill(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[256], bar[64];
 
 	(void)argc;
 	(void)argv;
-	if (ctx->loaded == NULL || (copy = as_scenario_dup(ctx->loaded)) == NULL)
-		return ctx_error(ctx, "out of memory");
-	runs_abandon(ctx);
-	ctx_set_scenario(ctx, copy);
-	ctx_set_sim(ctx, NULL);
-	ctx_info(ctx, "reset: scenario %s as loaded, engine at rest\n",
-	         as_scenario_name(ctx->sc));
+	if (ctx->sim != NULL && as_sim_refill(ctx->sim, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	as_scenario_format(ctx->sc, "tank.pressure", bar, sizeof bar);
+	ctx_info(ctx, "refill: bottle full at %s\n", bar);
 	return CMD_OK;
 }
 

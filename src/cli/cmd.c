@@ -25,6 +25,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_run_entry,
 	&cmd_step_entry,
 	&cmd_stop_entry,
+	&cmd_refill_entry,
 	&cmd_status_entry,
 	&cmd_events_entry,
 	&cmd_watch_entry,

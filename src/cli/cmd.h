@@ -37,9 +37,9 @@ extern const cmd_entry cmd_campaign_entry, cmd_compare_entry,
 extern const cmd_entry cmd_watch_entry;
 extern const cmd_entry cmd_echo_entry, cmd_help_entry, cmd_version_entry,
 	cmd_quit_entry, cmd_source_entry;
-extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_mode_entry,
-	cmd_fuel_logic_entry, cmd_onerror_entry, cmd_runs_entry,
-	cmd_step_entry;
+extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_refill_entry,
+	cmd_mode_entry, cmd_fuel_logic_entry, cmd_onerror_entry,
+	cmd_runs_entry, cmd_step_entry;
 extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 
 /* The words after `inject', NULL-terminated (cmd-fault.c). */

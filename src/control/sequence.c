@@ -50,6 +50,13 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 {
 	char buf[160];
 
+	/* after a success the engine runs on its gas until the operator
+	 * stops it; the start's outcome stays what it was */
+	if (s->ended && in == SEQ_STOP && s->fuel_on) {
+		s->fuel_on = 0;
+		s->state = AS_SEQ_STOPPED;
+		return SEQ_ACT_FUEL_OFF | SEQ_ACT_STOP_RUNNING;
+	}
 	if (s->ended && in != SEQ_START)
 		return 0;
 	switch (in) {

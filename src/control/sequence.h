@@ -37,7 +37,9 @@ enum seq_action {
 	SEQ_ACT_IGNITION = 1 << 4,
 	SEQ_ACT_DISENGAGE = 1 << 5,
 	SEQ_ACT_SUCCESS = 1 << 6,
-	SEQ_ACT_FAILURE = 1 << 7
+	SEQ_ACT_FAILURE = 1 << 7,
+	SEQ_ACT_STOP_RUNNING = 1 << 8  /* stop after success: gas off, the
+	                                  outcome stays */
 };
 
 typedef struct seq {

@@ -1,8 +1,8 @@
 /*
  * campaign.c - one start from rest, and consecutive starts from one bottle
- * (Sections 6.7.1 and 6.8.3): each start from rest at the previous start's
- * end pressure, the bottle temperature back at its initial value (or kept),
- * until a start fails.
+ * (Sections 6.7.1 and 6.8.3): each start from rest on the bottle the
+ * previous one left (bottle.c: its end pressure, the temperature back at
+ * tank.temperature or kept), until a start fails.
  */
 #include "airstart/campaign.h"
 
@@ -35,7 +35,8 @@ campaign_set_number(as_scenario *sc, const char *name, double si,
 }
 
 int
-campaign_start(const as_scenario *sc, const as_interrupt_flag *interrupt,
+campaign_start(const as_scenario *sc, const as_bottle *b,
+               int keep_temperature, const as_interrupt_flag *interrupt,
                as_start_result *out, char *err, size_t errlen)
 {
 	as_sim *s;
@@ -43,7 +44,7 @@ campaign_start(const as_scenario *sc, const as_interrupt_flag *interrupt,
 	as_status st;
 
 	memset(out, 0, sizeof *out);
-	s = as_sim_new(sc, err, errlen);
+	s = as_sim_new_bottle(sc, b, err, errlen);
 	if (s == NULL)
 		return -1;
 	as_sim_set_interrupt(s, interrupt);
@@ -66,6 +67,7 @@ campaign_start(const as_scenario *sc, const as_interrupt_flag *interrupt,
 	out->temp_end = smp.t_tank;
 	out->m = *as_sim_metrics(s);
 	out->steps = as_sim_steps(s);
+	as_sim_bottle(s, keep_temperature, &out->left);
 	as_sim_free(s);
 	return 0;
 }
@@ -74,7 +76,7 @@ int
 as_start_once(const as_scenario *sc, as_start_result *out, char *err,
               size_t errlen)
 {
-	return campaign_start(sc, NULL, out, err, errlen);
+	return campaign_start(sc, NULL, 0, NULL, out, err, errlen);
 }
 
 void
@@ -96,25 +98,16 @@ as_campaign_free(as_campaign *c)
 }
 
 /*
- * Start k (0-based) sets the bottle to where start k-1 left it and, for a
- * drawn angle, the angle from stream k of the seed, so start k's angle
- * does not depend on how many starts ran before it.  The scenario copy is
- * reused: each as_sim_new takes its own copy of the parameters.
+ * Start k (0-based) draws on the bottle start k-1 left (as_sim_bottle, the
+ * rule a live session follows too) and, for a drawn angle, takes the angle
+ * from stream k of the seed, so start k's angle does not depend on how
+ * many starts ran before it.  The scenario copy is reused: each simulation
+ * takes its own copy of the parameters.
  */
 static int
 campaign_prepare(as_scenario *sc, const as_campaign_opts *o, int k,
-                 const as_start_result *prev, double temp0, char *err,
-                 size_t errlen)
+                 char *err, size_t errlen)
 {
-	if (prev != NULL) {
-		double temp = o->keep_temperature ? prev->temp_end : temp0;
-
-		if (campaign_set_number(sc, "tank.pressure", prev->p_end, err,
-		                        errlen) != 0 ||
-		    campaign_set_number(sc, "tank.temperature", temp, err,
-		                        errlen) != 0)
-			return -1;
-	}
 	if (o->angle == AS_ANGLE_RANDOM) {
 		rng_state r;
 
@@ -132,8 +125,7 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
                 as_campaign *out, char *err, size_t errlen)
 {
 	as_scenario *work;
-	as_start_result *prev = NULL;
-	double temp0 = NAN;
+	as_bottle bottle;
 	int k, st;
 
 	memset(out, 0, sizeof *out);
@@ -148,13 +140,15 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		snprintf(err, errlen, "campaign: out of memory");
 		goto fail;
 	}
+	as_bottle_full(sc, &bottle);
 	for (k = 0; k < o->max_starts; k++) {
 		as_start_result *r = &out->starts[k];
 
-		if (campaign_prepare(work, o, k, prev, temp0, err, errlen) != 0)
+		if (campaign_prepare(work, o, k, err, errlen) != 0)
 			goto fail;
 		out->sims++;
-		st = campaign_start(work, o->interrupt, r, err, errlen);
+		st = campaign_start(work, &bottle, o->keep_temperature,
+		                    o->interrupt, r, err, errlen);
 		if (st == AS_CAMPAIGN_INTERRUPTED) {
 			/* start k+1 did not finish: the table ends before it */
 			out->interrupted = 1;
@@ -165,13 +159,11 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		}
 		if (st != 0)
 			goto fail;
-		if (k == 0)
-			temp0 = r->temp_start;
 		out->n++;
 		out->steps += r->steps;
 		out->air_used_kg += r->m.air_used_kg;
 		out->air_used_m3 += r->m.air_used_m3;
-		prev = r;
+		bottle = r->left;
 		if (!r->m.success) {
 			out->failed = 1;
 			break;

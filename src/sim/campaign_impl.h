@@ -14,11 +14,12 @@
 int campaign_set_number(as_scenario *sc, const char *name, double si,
                         char *err, size_t errlen);
 
-/* as_start_once with the interrupt flag (NULL: none) attached to its
- * simulation: 0, -1 with a message, or AS_CAMPAIGN_INTERRUPTED (out then
- * holds no finished start). */
-int campaign_start(const as_scenario *sc,
-                   const as_interrupt_flag *interrupt,
+/* as_start_once drawing on bottle b (NULL: full), the interrupt flag
+ * (NULL: none) attached to its simulation, out->left the bottle it leaves
+ * (keep_temperature as in as_sim_bottle): 0, -1 with a message, or
+ * AS_CAMPAIGN_INTERRUPTED (out then holds no finished start). */
+int campaign_start(const as_scenario *sc, const as_bottle *b,
+                   int keep_temperature, const as_interrupt_flag *interrupt,
                    as_start_result *out, char *err, size_t errlen);
 
 #endif

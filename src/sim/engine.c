@@ -1,7 +1,7 @@
 /*
- * engine.c - a simulation's life: creation from a scenario, the start
- * button, the operator stop, the event log, the sequence's actions and the
- * metrics of the start.
+ * engine.c - a simulation's life: creation from a scenario and a bottle,
+ * the whole-state copy, the start button, the operator stop, the
+ * sequence's actions and the metrics of the start.
  */
 #include "sim/engine_impl.h"
 
@@ -58,20 +58,28 @@ set_tolerances(as_sim *s)
 		s->atol[Y_E0 + i] = 1e-6 * e0;
 }
 
-/* The shaft at rest at its initial angle with the bottle full and every
- * cylinder at atmospheric pressure: the state before the start button. */
+/* The shaft at rest at its initial angle with the bottle as b has it and
+ * every cylinder at atmospheric pressure: the state before the start
+ * button. */
 static void
-rest_state(as_sim *s)
+rest_state(as_sim *s, const as_bottle *b)
 {
 	const as_params *p = &s->p;
+	as_params fill = *p;
+
+	/* the bottle's mass by the same law a full one's is */
+	fill.tank_pressure = b->pressure;
+	fill.tank_temperature = b->temperature;
 
 	memset(s->y, 0, sizeof s->y);
 	memset(s->cyl, 0, sizeof s->cyl);
 	s->t = 0.0;
 	s->ny = Y_E0 + s->em.n;
 	s->y[Y_PHI] = p->crank_angle;
-	s->y[Y_MASS] = tank_initial_mass(p);
-	s->y[Y_TEMP] = p->tank_temperature;
+	s->y[Y_MASS] = tank_initial_mass(&fill);
+	s->y[Y_TEMP] = b->temperature;
+	s->bottle_starts = b->starts;
+	s->t_room = p->tank_temperature;
 	s->stuck = 1;
 	s->dir = 1;
 	s->gas = p->exhaust_gas * p->lel;
@@ -87,7 +95,10 @@ rest_state(as_sim *s)
 	set_tolerances(s);
 	s->h = 1e-4;
 	s->steps = s->rejects = 0;
-	s->n_events = s->events_dropped = 0;
+	s->n_events = 0;
+	s->log_full = 0;
+	s->air_final = 0;
+	memset(s->ev_seen, 0, sizeof s->ev_seen);
 	memset(&s->m, 0, sizeof s->m);
 	s->m.t_fuel_on_s = s->m.t_ignition_s = s->m.t_disengage_s = NAN;
 	s->m.t_end_s = s->m.t_fuel_on_speed_s = NAN;
@@ -102,11 +113,39 @@ rest_state(as_sim *s)
 	sim_refresh(s);
 }
 
+void
+as_bottle_full(const as_scenario *sc, as_bottle *b)
+{
+	b->pressure = sc->p.tank_pressure;
+	b->temperature = sc->p.tank_temperature;
+	b->starts = 0;
+}
+
 as_sim *
 as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 {
+	return as_sim_new_bottle(sc, NULL, err, errlen);
+}
+
+as_sim *
+as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
+                  size_t errlen)
+{
+	as_bottle full;
 	as_sim *s;
 
+	if (b == NULL) {
+		as_bottle_full(sc, &full);
+		b = &full;
+	}
+	if (!(b->pressure + sc->p.p_atm_abs > 0.0) || !isfinite(b->pressure) ||
+	    !(b->temperature > 0.0) || !isfinite(b->temperature) ||
+	    b->starts < 0) {
+		snprintf(err, errlen, "bottle at %g bar and %g K after %d "
+		         "starts: not a state a bottle can be in",
+		         b->pressure / BAR, b->temperature, b->starts);
+		return NULL;
+	}
 	if (sc->p.cylinders < 1 || sc->p.cylinders > AS_MAX_CYLINDERS ||
 	    Y_E0 + sc->p.cylinders > RK_MAX_DIM) {
 		snprintf(err, errlen, "engine.cylinders = %d; allowed 1 .. %d",
@@ -127,7 +166,7 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	if (s->p.ripple <= 0.0)
 		s->p.ripple = piston_ripple(&s->em, s->p.on_speed);
 	air_consts_init(&s->air_k, &s->p);
-	rest_state(s);
+	rest_state(s, b);
 	faults_init(s);
 	s->p_break = breakaway_pressure(s);
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
@@ -140,14 +179,27 @@ as_sim_dup(const as_sim *s)
 {
 	as_sim *d = malloc(sizeof *d);
 
-	if (d)
-		*d = *s;
+	if (d == NULL)
+		return NULL;
+	*d = *s;
+	d->events = NULL;
+	if (s->cap_events > 0) {
+		d->events = malloc((size_t)s->cap_events * sizeof d->events[0]);
+		if (d->events == NULL) {
+			free(d);
+			return NULL;
+		}
+		memcpy(d->events, s->events,
+		       (size_t)s->n_events * sizeof d->events[0]);
+	}
 	return d;
 }
 
 void
 as_sim_free(as_sim *s)
 {
+	if (s != NULL)
+		free(s->events);
 	free(s);
 }
 
@@ -155,25 +207,6 @@ void
 sim_refresh(as_sim *s)
 {
 	sim_rhs(s, s->t, s->y, s->f);
-}
-
-void
-sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
-{
-	as_event *e;
-	va_list ap;
-
-	faults_on_event(s, k);
-	if (s->n_events == SIM_MAX_EVENTS) {
-		s->events_dropped++;
-		return;
-	}
-	e = &s->events[s->n_events++];
-	e->t = s->t;
-	e->kind = k;
-	va_start(ap, fmt);
-	vsnprintf(e->text, sizeof e->text, fmt, ap);
-	va_end(ap);
 }
 
 static void
@@ -217,28 +250,50 @@ sim_apply(as_sim *s, unsigned act)
 		record_end(s);
 		sim_log(s, AS_EV_SUCCESS, "%s", s->seq.reason);
 	}
+	if (act & SEQ_ACT_FUEL_OFF) {
+		/* the gas valves shut: the rack command means nothing now */
+		s->gov.active = 0;
+		s->gov.rack = 0.0;
+	}
 	if (act & SEQ_ACT_FAILURE) {
 		record_end(s);
 		sim_log(s, s->seq.state == AS_SEQ_STOPPED ? AS_EV_STOP :
 		        AS_EV_FAILURE, "%s", s->seq.reason);
 	}
+	if (act & SEQ_ACT_STOP_RUNNING)
+		sim_log(s, AS_EV_STOP, "stopped by the operator at %.0f rpm: "
+		        "gas off, the engine coasts to rest", s->y[Y_OMEGA] * RPM);
 	sim_refresh(s);
 }
 
 int
 as_sim_start(as_sim *s, char *err, size_t errlen)
 {
+	char given[48];
+
 	if (s->seq.pressed) {
 		snprintf(err, errlen, "a start is already under way (%s); "
 		         "stop it or reset first", as_seq_state_name(s->seq.state));
 		return -1;
 	}
+	if (as_sim_can_start(s, err, errlen) != 0)
+		return -1;
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;
-	sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, %s valve",
-	        s->m.bottle_start_bar, s->p.tank_volume,
-	        s->p.control_mode == AS_MODE_ONOFF ? "on/off" : "pressure-control");
+	s->bottle_starts++;
+	/* the bottle as the button finds it (a leak may have run at rest) */
+	s->m.bottle_start_bar = gauge_bar(s, s->y);
+	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	if (s->bottle_starts == 1)
+		snprintf(given, sizeof given, "%s", "");
+	else
+		snprintf(given, sizeof given, " (%d start%s given since filled)",
+		         s->bottle_starts - 1, s->bottle_starts == 2 ? "" : "s");
+	sim_log(s, AS_EV_START, "start: bottle %.2f bar%s, %.3g m3, %s valve",
+	        s->m.bottle_start_bar, given, s->p.tank_volume,
+	        s->p.control_mode == AS_MODE_ONOFF ? "on/off" :
+	        "pressure-control");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	return 0;
 }
@@ -246,8 +301,15 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 int
 as_sim_stop(as_sim *s, char *err, size_t errlen)
 {
-	if (!s->seq.pressed || s->seq.ended) {
+	if (!s->seq.pressed) {
 		snprintf(err, errlen, "no start under way");
+		return -1;
+	}
+	if (s->seq.ended && !s->seq.fuel_on) {
+		snprintf(err, errlen, "nothing to stop: the start has ended "
+		         "(%s) and the gas is off; the engine %s",
+		         s->seq.success ? "success" : "failure",
+		         s->stuck ? "is at rest" : "coasts to rest ('run')");
 		return -1;
 	}
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t, s->y[Y_OMEGA],
@@ -301,18 +363,6 @@ as_seq_state
 as_sim_state(const as_sim *s)
 {
 	return s->seq.state;
-}
-
-int
-as_sim_event_count(const as_sim *s)
-{
-	return s->n_events;
-}
-
-const as_event *
-as_sim_event_at(const as_sim *s, int i)
-{
-	return i >= 0 && i < s->n_events ? &s->events[i] : NULL;
 }
 
 void

@@ -1,9 +1,12 @@
 /*
  * engine_impl.h - the body of as_sim: everything a running simulation is.
  *
- * One plain struct with no pointers into itself or to the heap, so that a
- * struct copy is a whole-state copy (as_sim_dup) that continues bit for bit.
- * The only pointer, the trace callback's user data, belongs to the front end.
+ * One plain struct with no pointers into itself, and one block on the heap,
+ * the event log (unbounded: a start logs a few events a second, so even an
+ * hour's run holds some thousands, well under a megabyte).  as_sim_dup
+ * copies the struct and the log, a whole-state copy that continues bit for
+ * bit.  The other pointers, the trace callback's user data and the
+ * interrupt flag, belong to the front end.
  */
 #ifndef AS_SIM_ENGINE_IMPL_H
 #define AS_SIM_ENGINE_IMPL_H
@@ -30,7 +33,6 @@ enum {
 	Y_E0         /* first of n cylinder invariants P V^kappa */
 };
 
-#define SIM_MAX_EVENTS 256
 #define SIM_MAX_CRANK_EVENTS (4 * AS_MAX_CYLINDERS)
 
 enum crank_kind { CK_IVC, CK_EVO, CK_COMB_START, CK_COMB_END };
@@ -93,8 +95,20 @@ struct as_sim {
 	double crank_base;   /* absolute angle of that event's cycle start */
 
 	as_metrics m;
-	int n_events, events_dropped;
-	as_event events[SIM_MAX_EVENTS];
+	/* the event log, on the heap (as_sim_dup copies it); ev_seen counts
+	 * every event of each kind ever logged, stored or not, so a run that
+	 * waits for one compares counts, not positions in the log */
+	int n_events, cap_events;
+	int log_full;        /* an event could not be stored (out of memory) */
+	as_event *events;
+	unsigned long long ev_seen[AS_EV_COUNT];
+
+	/* the bottle between starts: how many starts it had given before this
+	 * one, and the engine room temperature it returns to (bottle.c) */
+	int bottle_starts;
+	double t_room;       /* K */
+	int air_final;       /* the start's air figures are final: the
+	                        release valve has shut after the outcome */
 
 	as_trace_fn trace_fn;
 	void *trace_ud;

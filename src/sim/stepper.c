@@ -37,7 +37,7 @@ typedef struct goal {
 	double t_stop;       /* AS_RUN_TIME */
 	double phi_stop;     /* AS_RUN_REVS */
 	as_event_kind until; /* AS_RUN_EVENT */
-	int first_event;     /* log index at the call's start */
+	unsigned long long until_seen; /* its count at the call's start */
 	int was_ended;
 	int revs_hit;
 } goal;
@@ -152,6 +152,13 @@ update_metrics(as_sim *s)
 		m->max_purge_rpm = rpm;
 		m->overshoot_rpm = rpm > ref ? rpm - ref : 0.0;
 	}
+	/* the start's air and bottle figures run until the release valve has
+	 * shut after the outcome: a leak or a refill later is not the start's */
+	if (s->seq.ended && !actuator_busy(&s->valve, s->t) &&
+	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final)
+		s->air_final = 1;
+	else if (s->air_final)
+		return;
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;
 	m->bottle_end_bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
@@ -204,12 +211,15 @@ fire_root(as_sim *s, int r, goal *g)
 		crank_fire(s);
 		break;
 	case R_PURGE:
+		/* the crank logic's condition; the time logic does not count
+		 * the volume (the root stays, so both logics step alike) */
+		if (p->fuel_logic != AS_FUEL_CRANK)
+			break;
 		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
 		        "in %.2f rev", p->purge_factor,
 		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
-		if (p->fuel_logic == AS_FUEL_CRANK)
-			sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
-			                      s->y[Y_OMEGA], NULL));
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
+		                      s->y[Y_OMEGA], NULL));
 		break;
 	case R_FO:
 		if (!s->seq.fo_speed_seen) {
@@ -367,24 +377,35 @@ at_rest_for_good(const as_sim *s)
 	       !actuator_busy(&s->valve, s->t);
 }
 
+/* The end of a start: its outcome, the release valve still (the air it
+ * passed counted) and, unless the engine runs on its own gas, the shaft at
+ * rest (a failed or stopped start leaves the engine ready for the next). */
+static int
+start_settled(const as_sim *s)
+{
+	return s->seq.ended && !actuator_busy(&s->valve, s->t) &&
+	       (s->stuck || s->seq.fuel_on);
+}
+
 static int
 goal_met(const as_sim *s, const goal *g)
 {
-	int ended_now = s->seq.ended && !g->was_ended;
+	/* an outcome in this request, and the valve shut behind it */
+	int ended_now = s->seq.ended && !g->was_ended &&
+	                !actuator_busy(&s->valve, s->t);
 
 	switch (g->kind) {
 	case AS_RUN_OUTCOME:
-		return s->seq.ended && (!actuator_busy(&s->valve, s->t) || s->stuck);
+		return s->seq.ended && !actuator_busy(&s->valve, s->t);
+	case AS_RUN_END:
+		return start_settled(s);
 	case AS_RUN_TIME:
 		return ended_now || s->t >= g->t_stop - TIME_EPS;
 	case AS_RUN_REVS:
 		return ended_now || g->revs_hit || at_rest_for_good(s);
 	case AS_RUN_EVENT:
-		for (int i = g->first_event; i < s->n_events; i++) {
-			if (s->events[i].kind == g->until)
-				return 1;
-		}
-		return ended_now;
+		return s->ev_seen[g->until] > g->until_seen ||
+		       (s->seq.ended && !g->was_ended);
 	}
 	return 1;
 }
@@ -460,25 +481,39 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	long n0 = s->steps;
 
 	memset(&g, 0, sizeof g);
-	g.kind = kind;
-	g.until = until;
-	g.first_event = s->n_events;
-	g.was_ended = s->seq.ended;
+	if (kind == AS_RUN_EVENT && (until < 0 || until >= AS_EV_COUNT)) {
+		snprintf(err, errlen, "run: no such event");
+		return AS_ERR_ARG;
+	}
 	if ((kind == AS_RUN_TIME || kind == AS_RUN_REVS) &&
 	    !(amount > 0.0 && isfinite(amount))) {
 		snprintf(err, errlen, "run: the amount must be a positive number");
 		return AS_ERR_ARG;
 	}
-	if ((kind == AS_RUN_OUTCOME || kind == AS_RUN_EVENT) && !s->seq.pressed) {
+	if ((kind == AS_RUN_OUTCOME || kind == AS_RUN_END ||
+	     kind == AS_RUN_EVENT) && !s->seq.pressed) {
 		snprintf(err, errlen, "no start under way; use start first");
 		return AS_ERR_STATE;
 	}
-	if ((kind == AS_RUN_OUTCOME || kind == AS_RUN_EVENT) && s->seq.ended &&
+	if (kind == AS_RUN_EVENT &&
+	    as_sim_event_possible(s, until, err, errlen) != 0)
+		return AS_ERR_STATE;
+	if (kind == AS_RUN_OUTCOME && s->seq.ended &&
 	    !actuator_busy(&s->valve, s->t)) {
 		snprintf(err, errlen, "the start has ended (%s); start again",
 		         s->seq.success ? "success" : "failure");
 		return AS_ERR_STATE;
 	}
+	if (kind == AS_RUN_END && start_settled(s)) {
+		/* the start is over: run on in time */
+		kind = AS_RUN_TIME;
+		if (!(amount > 0.0 && isfinite(amount)))
+			amount = AS_RUN_ON_S;
+	}
+	g.kind = kind;
+	g.until = until;
+	g.until_seen = kind == AS_RUN_EVENT ? s->ev_seen[until] : 0;
+	g.was_ended = s->seq.ended;
 	g.t_stop = s->t + amount;
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
 	settle_faults(s, &g);
@@ -497,11 +532,15 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 			         "(step size collapsed)", s->t);
 			return AS_ERR_NUMERIC;
 		}
+		if (s->log_full) {
+			snprintf(err, errlen, "out of memory: the event log cannot "
+			         "grow (t = %.3f s)", s->t);
+			return AS_ERR_STATE;
+		}
 	}
 	if (kind == AS_RUN_EVENT) {
-		for (int i = g.first_event; i < s->n_events; i++)
-			if (s->events[i].kind == until)
-				return AS_STOPPED;
+		if (s->ev_seen[until] > g.until_seen)
+			return AS_STOPPED;
 		snprintf(err, errlen, "the start ended (%s) before %s",
 		         s->seq.success ? "success" : "failure", as_event_name(until));
 		return AS_STOPPED;

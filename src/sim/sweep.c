@@ -65,7 +65,7 @@ sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 		o.interrupt = sw->interrupt;
 		rc = as_campaign_run(sc, &o, &row->c, row->err, sizeof row->err);
 	} else if (rc == 0) {
-		rc = campaign_start(sc, sw->interrupt, &res, row->err,
+		rc = campaign_start(sc, NULL, 0, sw->interrupt, &res, row->err,
 		                    sizeof row->err);
 		row->m = res.m;
 	}

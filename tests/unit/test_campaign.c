@@ -254,8 +254,13 @@ test_compare(void **state)
 				last = k;
 		for (int k = 1; k < last; k++)
 			assert_near(as_compare_at(&c, k, m)->purge_revs, k, 1e-6);
-		assert_near(as_compare_at(&c, last, m)->t, c.metrics[m].t_end_s,
-		            1e-9);
+		/* the last row: the outcome, and the release valve shut
+		 * behind it (its delay plus at most a full closing) */
+		assert_true(as_compare_at(&c, last, m)->t >=
+		            c.metrics[m].t_end_s - 1e-9);
+		assert_true(as_compare_at(&c, last, m)->t <=
+		            c.metrics[m].t_end_s + sc->p.valve_delay +
+		            sc->p.valve_close_time + 1e-9);
 	}
 	if (as_start_once(sc, &once, err, sizeof err) != 0)
 		fail_msg("start: %s", err);
