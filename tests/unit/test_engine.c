@@ -239,11 +239,23 @@ test_bottle_balance(void **state)
 	double m0 = s->y[Y_MASS], t0 = s->y[Y_TEMP], inv0, inv1;
 
 	(void)state;
+	as_sample smp;
+	double gas_m0, gas_m1;
+
 	inv0 = tank_pressure(&s->p, m0, t0) / pow(m0, s->p.kappa);
 	as_sim_start(s, err, sizeof err);
 	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
 	assert_rel(m0 - s->y[Y_MASS], s->y[Y_AIR], 1e-9);
-	assert_rel(as_sim_metrics(s)->air_used_kg, s->y[Y_AIR], 1e-12);
+	/* the air the start reports against the bottle's own balance: the
+	 * ideal-gas mass m = P V / (R T) from the scenario's pressure and
+	 * temperature at the button and the gauges at the end */
+	as_sim_sample(s, &smp);
+	gas_m0 = (sc->p.tank_pressure + sc->p.p_atm_abs) * sc->p.tank_volume /
+	         (sc->p.gas_constant * sc->p.tank_temperature);
+	gas_m1 = (smp.p_tank + sc->p.p_atm_abs) * sc->p.tank_volume /
+	         (sc->p.gas_constant * smp.t_tank);
+	assert_true(gas_m0 - gas_m1 > 0.5);   /* a start draws kilograms */
+	assert_rel(as_sim_metrics(s)->air_used_kg, gas_m0 - gas_m1, 1e-9);
 	inv1 = tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) /
 	       pow(s->y[Y_MASS], s->p.kappa);
 	assert_rel(inv1, inv0, 1e-6);
