@@ -26,10 +26,12 @@ static const struct {
 	{ "t_ignition_s", "time to the first combustion" },
 	{ "t_disengage_s", "time at which the starter disengaged" },
 	{ "t_end_s", "time of the outcome" },
-	{ "air_used_kg", "starting air taken from the bottle" },
+	{ "air_used_kg", "starting air taken from the bottle, until the "
+	  "release valve had closed after the outcome" },
 	{ "air_used_m3", "the same as a volume at atmospheric density" },
 	{ "bottle_start_bar", "bottle pressure at the start button" },
-	{ "bottle_end_bar", "bottle pressure at the outcome" },
+	{ "bottle_end_bar", "bottle pressure once the release valve had "
+	  "closed after the outcome" },
 	{ "bottle_drop_bar", "bottle pressure drop over the start" },
 	{ "purge_volumes", "exhaust-manifold volumes pumped before fuel-on" },
 	{ "revs_to_fuel_on", "crankshaft revolutions before fuel-on" },

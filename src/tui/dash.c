@@ -203,7 +203,11 @@ dash_active(dash *d, int c)
 	as_sim_sample(s, &smp);
 	if (!m->started || smp.state == AS_SEQ_READY)
 		return 0;
-	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S)
+	/* after the outcome the panel holds a while; an engine stopped or
+	 * failed coasts on to rest on it (one running on its own does not
+	 * keep the clock going) */
+	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S &&
+	    (smp.state == AS_SEQ_RUNNING || fabs(smp.speed) < 1e-3))
 		return 0;
 	if (smp.state == AS_SEQ_STOPPED && fabs(smp.speed) < 1e-3)
 		return 0;
@@ -281,7 +285,10 @@ dash_reset(dash *d)
 	int c;
 
 	if (d->ncols == 1) {
-		ctx_set_sim(d->ctx, NULL);
+		/* the session's own reset: bottle full, settings and faults kept */
+		dash_command(d, "reset");
+		dash_refresh_marks(d, 0);
+		return;
 	} else {
 		for (c = 0; c < d->ncols; c++) {
 			as_sim_free(d->col[c].own);
