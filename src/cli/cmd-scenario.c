@@ -146,6 +146,23 @@ scn_load(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
+/* The bottle is filled to tank.pressure only by refill and reset: after a
+ * start it stands where that start left it, which `set' says. */
+static void
+scn_bottle_note(cmd_ctx *ctx, const char *name)
+{
+	as_bottle b;
+
+	if (ctx->sim == NULL || (strcmp(name, "tank.pressure") != 0 &&
+	    strcmp(name, "tank.temperature") != 0))
+		return;
+	as_sim_bottle(ctx->sim, 0, &b);
+	if (b.starts > 0)
+		ctx_info(ctx, "note: the bottle stands at %.2f bar after %d "
+		         "start%s; 'refill' or 'reset' fills it to tank.pressure\n",
+		         b.pressure / 1e5, b.starts, b.starts == 1 ? "" : "s");
+}
+
 /*
  * The change is made on a copy that replaces the scenario only when it
  * succeeded, so a failed set (bad unit, out of range, a catalogue file that
@@ -174,6 +191,7 @@ scn_set(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->ended)
 		ctx_info(ctx, "note: %s applies from the next start\n",
 		         pi->name);
+	scn_bottle_note(ctx, pi->name);
 	return CMD_OK;
 }
 
