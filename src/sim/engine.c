@@ -286,7 +286,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
 	if (s->bottle_starts == 1)
-		snprintf(given, sizeof given, "%s", "");
+		snprintf(given, sizeof given, " (full)");
 	else
 		snprintf(given, sizeof given, " (%d start%s given since filled)",
 		         s->bottle_starts - 1, s->bottle_starts == 2 ? "" : "s");
