@@ -172,7 +172,9 @@ int as_sim_stop(as_sim *s, char *err, size_t errlen);
  *  - AS_RUN_EVENT: until the next event 'until'; refused (AS_ERR_STATE,
  *    the reason) when it cannot come in this start (already happened and
  *    comes once, the start has ended, not under this fuel logic, ...);
- *    AS_STOPPED with a message in err when the start ended without it. */
+ *    AS_STOPPED with a message in err when the start ended without it;
+ *    amount > 0 bounds the wait to that many seconds (AS_OK with a
+ *    message in err when it ran out). */
 as_status as_sim_run(as_sim *s, as_run_kind kind, double amount,
                      as_event_kind until, char *err, size_t errlen);
 

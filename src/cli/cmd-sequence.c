@@ -184,6 +184,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
+	if (kind == AS_RUN_EVENT)
+		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
 	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
 	return seq_after_run(ctx, rs, err);
@@ -195,8 +197,8 @@ static int
 seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 {
 	cmd_print_new_events(ctx);
-	if (rs == AS_STOPPED && err[0] != '\0')
-		/* `run until EVENT' that the start's end overtook */
+	if ((rs == AS_STOPPED || rs == AS_OK) && err[0] != '\0')
+		/* `run until EVENT' that the start's end or the time overtook */
 		return ctx_error(ctx, "run: %s", err);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;

@@ -119,6 +119,14 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 		         "while the simulation runs", name, name);
 		return -1;
 	}
+	if (q->ended && s->stuck && !actuator_busy(&s->valve, s->t) &&
+	    !fault_pending(s, 0) && !fault_pending(s, 1) &&
+	    !(s->faults.leak > 0.0)) {
+		/* nothing moves any more, so nothing can be logged */
+		snprintf(why, len, "%s cannot come: the start has ended (%s) "
+		         "and the engine is at rest", name, outcome);
+		return -1;
+	}
 	if (k == AS_EV_PURGE_COMPLETE && s->p.fuel_logic == AS_FUEL_TIME) {
 		snprintf(why, len, "purge-complete belongs to the crank fuel "
 		         "logic; under fuel.logic time the purge ends after "

@@ -405,7 +405,8 @@ goal_met(const as_sim *s, const goal *g)
 		return ended_now || g->revs_hit || at_rest_for_good(s);
 	case AS_RUN_EVENT:
 		return s->ev_seen[g->until] > g->until_seen ||
-		       (s->seq.ended && !g->was_ended);
+		       (s->seq.ended && !g->was_ended) ||
+		       (g->t_stop > 0.0 && s->t >= g->t_stop - TIME_EPS);
 	}
 	return 1;
 }
@@ -515,6 +516,8 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	g.until_seen = kind == AS_RUN_EVENT ? s->ev_seen[until] : 0;
 	g.was_ended = s->seq.ended;
 	g.t_stop = s->t + amount;
+	if (kind == AS_RUN_EVENT)   /* amount > 0: at most that long */
+		g.t_stop = amount > 0.0 && isfinite(amount) ? s->t + amount : 0.0;
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
 	settle_faults(s, &g);
 	while (!goal_met(s, &g)) {
@@ -541,9 +544,15 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	if (kind == AS_RUN_EVENT) {
 		if (s->ev_seen[until] > g.until_seen)
 			return AS_STOPPED;
-		snprintf(err, errlen, "the start ended (%s) before %s",
-		         s->seq.success ? "success" : "failure", as_event_name(until));
-		return AS_STOPPED;
+		if (s->seq.ended && !g.was_ended) {
+			snprintf(err, errlen, "the start ended (%s) before %s",
+			         s->seq.success ? "success" : "failure",
+			         as_event_name(until));
+			return AS_STOPPED;
+		}
+		snprintf(err, errlen, "%s did not come within %g s",
+		         as_event_name(until), amount);
+		return AS_OK;
 	}
 	return (s->seq.ended && !g.was_ended) ? AS_STOPPED : AS_OK;
 }

@@ -202,6 +202,10 @@ test_failed_start_rests(void **state)
 	assert_false(as_sim_metrics(s)->success);
 	assert_true(s->stuck);
 	assert_int_equal(as_sim_can_start(s, err, sizeof err), 0);
+	/* at rest after the end, with nothing pending, nothing can come */
+	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,
+	                            sizeof err), AS_ERR_STATE);
+	assert_non_null(strstr(err, "at rest"));
 	t = s->t;
 	assert_int_equal(as_sim_run(s, AS_RUN_END, 0, AS_EV_START, err,
 	                            sizeof err), AS_OK);
