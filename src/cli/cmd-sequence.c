@@ -26,15 +26,15 @@ const cmd_entry cmd_start_entry = {
 };
 const cmd_entry cmd_run_entry = {
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
-	"run to the outcome, for a time, to an event", seq_run
+	"run to the start's end, for a time, to an event", seq_run
 };
 const cmd_entry cmd_step_entry = {
-	"step", NULL, "sequence", 0, 2, "[N s | N ms | N rev]",
-	"advance a little: one revolution by default", seq_step
+	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
+	"advance a little: N revolutions, one by default", seq_step
 };
 const cmd_entry cmd_stop_entry = {
 	"stop", "abort", "sequence", 0, 0, "",
-	"operator stop: valve closed, fuel cut", seq_stop
+	"operator stop: valve closed, gas off, the engine coasts", seq_stop
 };
 const cmd_entry cmd_status_entry = {
 	"status", NULL, "sequence", 0, 0, "",
@@ -72,15 +72,6 @@ cmd_print_new_events(cmd_ctx *ctx)
 }
 
 static int
-seq_ended(const as_sim *sim)
-{
-	as_seq_state st = as_sim_state(sim);
-
-	return as_sim_metrics(sim)->ended || st == AS_SEQ_FAILED ||
-	       st == AS_SEQ_STOPPED;
-}
-
-static int
 seq_need_start(cmd_ctx *ctx)
 {
 	if (ctx->sim != NULL)
@@ -90,23 +81,28 @@ seq_need_start(cmd_ctx *ctx)
 
 /*
  * Every press of the button begins from rest with the scenario as it is
- * now, its prepared faults armed at their triggers (as_sim_new); the trace
- * is attached before the press so that it sees the very first instant.
+ * now, on the bottle the engine was left with (the session's starts draw
+ * on one bottle, until `refill' or `reset'), its prepared faults armed at
+ * their triggers (as_sim_new_bottle); the trace is attached before the
+ * press so that it sees the very first instant.
  */
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
+	as_bottle b;
 	as_sim *sim;
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started &&
-	    !seq_ended(ctx->sim))
-		return ctx_error(ctx, "a start is already under way (%s); "
-		                 "'stop' it or 'run' to its outcome",
-		                 as_seq_state_name(as_sim_state(ctx->sim)));
-	sim = as_sim_new(ctx->sc, err, sizeof err);
+	if (ctx->sim != NULL && as_sim_can_start(ctx->sim, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	if (ctx->sim != NULL)
+		as_sim_bottle(ctx->sim, 0, &b);
+	/* a bottle no start has drawn on is full at tank.pressure as set now */
+	if (ctx->sim == NULL || b.starts == 0)
+		as_bottle_full(ctx->sc, &b);
+	sim = as_sim_new_bottle(ctx->sc, &b, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
 	trace_attach(ctx, sim);
@@ -120,13 +116,14 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* "2.5 s", "300ms", "3 rev", "1.5" (seconds) into a run request. */
+/* "2.5 s", "300ms", "3 rev", "1.5" (seconds for run, revolutions for
+ * step, as the dashboard's step key counts) into a run request. */
 static int
 seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
                  double *amount)
 {
-	const char *nm = cmd_find(ctx, argv[0]) == &cmd_step_entry ? "step" :
-	                 "run";
+	int step = cmd_find(ctx, argv[0]) == &cmd_step_entry;
+	const char *nm = step ? "step" : "run";
 	char text[256], err[256];
 	const char *unit;
 	char *end;
@@ -134,7 +131,8 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 
 	unit = *end != '\0' ? end : argc > 2 ? argv[2] : "";
 	if (end != argv[1] && (strcmp(unit, "rev") == 0 ||
-	    strcmp(unit, "revs") == 0 || strcmp(unit, "revolutions") == 0)) {
+	    strcmp(unit, "revs") == 0 || strcmp(unit, "revolutions") == 0 ||
+	    (step && *unit == '\0'))) {
 		*kind = AS_RUN_REVS;
 	} else {
 		cmd_join(argc, argv, 1, text, sizeof text);
@@ -161,7 +159,7 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 static int
 seq_run(cmd_ctx *ctx, int argc, char **argv)
 {
-	as_run_kind kind = AS_RUN_OUTCOME;
+	as_run_kind kind = AS_RUN_END;
 	double amount = 0.0;
 	int until = AS_EV_SUCCESS, st;
 	char err[256] = "";
@@ -182,6 +180,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
+	if (kind == AS_RUN_EVENT)
+		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
 	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
 	return seq_after_run(ctx, rs, err);
@@ -196,6 +196,9 @@ seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 	/* a trace row that failed interrupted the run: that, not Ctrl-C */
 	if (ctx->trace.fp != NULL && ctx->trace.write_failed)
 		return trace_failed(ctx);
+	if ((rs == AS_STOPPED || rs == AS_OK) && err[0] != '\0')
+		/* `run until EVENT' that the start's end or the time overtook */
+		return ctx_error(ctx, "run: %s", err);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
 	if (rs == AS_INTERRUPTED) {

@@ -67,6 +67,7 @@ for mode in onoff pid smc; do
 			for v in "$lo" "$ilo" "$ihi" "$hi"; do
 				echo "echo CASE $name $v $unit"
 				echo "set $name $v $unit"
+				echo "reset"
 				echo "start"
 				echo "run 40 s"
 				echo "status"

@@ -10,7 +10,7 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 
 "$airstart" -q -c "set tank.volume 1 m3; set tank.pressure 20 bar
 set engine.crank_angle 90 deg; set air.gas_constant 287.058
-trace $tmp/t.csv 50 ms; start; run; start; run 0.5 s; trace off" \
+trace $tmp/t.csv 50 ms; start; run; reset; start; run 0.5 s; trace off" \
 	</dev/null >"$tmp/out" 2>"$tmp/err" || { cat "$tmp/err"; exit 1; }
 
 want='start,t_s,crank_deg,speed_rpm,p_tank_bar,p_pipe_bar,p_starter_bar,t_tank_K,valve_pct,rack_units,tq_starter_Nm,tq_piston_Nm,tq_friction_Nm,tq_load_Nm,air_flow_kg_s,air_used_kg,purge_pct,purge_revs,gas_lel_pct,state,setpoint_bar'
