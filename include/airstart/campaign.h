@@ -50,6 +50,27 @@ typedef struct as_start_result {
 int as_start_once(const as_scenario *sc, as_start_result *out,
                   char *err, size_t errlen);
 
+/* ---- the least starting pressure ------------------------------------ */
+
+/* The least bottle pressure (Pa gauge) from which a start of sc succeeds,
+ * everything else as in sc (mode, bottle volume and temperature, crank
+ * angle; not the faults a front end injects into its simulations): found
+ * by bisection of whole starts to within 0.05 bar between 0 and the larger
+ * of tank.pressure and 40 bar, about 12 starts (some tens of milliseconds).
+ * *pa is INFINITY when no start succeeds even at the top.  Returns 0, or
+ * -1 with a message when a simulation could not be made or run. */
+#define AS_LEAST_START_TOL 5000.0   /* Pa: 0.05 bar */
+int as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
+                            size_t errlen);
+
+/* The same, kept in sc for its present parameters (the bottle pressure
+ * aside, which the search does not depend on): computed on the first call
+ * after any change, returned at once after that.  Simulations made from
+ * sc, or from a copy of it with the same parameters, take it as their
+ * low-air alarm level (see enum as_alarm in sim.h).  Returns as above. */
+int as_scenario_least_start(as_scenario *sc, double *pa, char *err,
+                            size_t errlen);
+
 /* ---- consecutive starts (Sections 6.7.1, 6.8.3) --------------------- */
 
 typedef enum as_angle_mode {

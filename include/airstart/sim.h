@@ -132,6 +132,18 @@ const as_event *as_sim_event_at(const as_sim *s, int i);
 typedef void (*as_trace_fn)(void *ud, const as_sample *smp);
 void as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt);
 
+/* Sample sinks: a simulation feeds up to AS_SIM_SINKS callbacks, each in
+ * its own slot at its own interval, independently (a trace file and a live
+ * display both see every sample of theirs).  as_sim_set_trace is slot
+ * AS_SINK_TRACE.  The first sample is at the current time; fn NULL turns
+ * the slot off; dt <= 0 means 10 ms.  Like the trace, a sink is an
+ * attachment of the front end: whoever sets it removes it before its ud
+ * goes away.  Returns 0, or -1 for a slot out of range. */
+#define AS_SIM_SINKS 2
+#define AS_SINK_TRACE 0
+int as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud,
+                    double dt);
+
 const char *as_seq_state_name(as_seq_state st);   /* "PURGING" */
 const char *as_event_name(as_event_kind k);       /* "fuel-on" */
 /* Parse an event name ("fuel-on", "disengage", ...); -1 when unknown. */
@@ -149,11 +161,18 @@ int as_sim_set_misfire(as_sim *s, unsigned mask);
  *    or above exhaust.gas_warning / exhaust.gas_alarm (fractions of the
  *    LEL), checked where the gas changes (each exhaust stroke); each clears
  *    below 80 % of its level, so a value near a level does not chatter;
- *  - low air: the bottle below the least starter supply that breaks the
- *    shaft away from rest (catalogue torque at standstill against the
- *    break-away friction and the brake): with less, no start can even turn
- *    the engine.  Checked when the simulation is made and after every
- *    step; clears 5 % above that pressure.
+ *  - low air: the bottle below the least pressure from which a start of
+ *    this scenario succeeds (as_least_start_pressure in campaign.h), when
+ *    the scenario knows it: a front end asks once per change of the
+ *    scenario (as_scenario_least_start), and every simulation made from it
+ *    (or from a copy with the same parameters, the bottle pressure aside)
+ *    uses it.  A simulation made from a scenario that has not been asked
+ *    (a sweep's grid points, a campaign run before any start) falls back
+ *    to the least starter supply that breaks the shaft away from rest
+ *    (catalogue torque at standstill against the break-away friction and
+ *    the brake): with less, no start can even turn the engine.  Checked
+ *    when the simulation is made and after every step; clears 5 % above
+ *    the level.
  */
 enum as_alarm {
 	AS_ALARM_GAS_WARNING = 1u << 0,
@@ -164,9 +183,12 @@ enum as_alarm {
 /* The active alarms: a mask of enum as_alarm. */
 unsigned as_sim_alarms(const as_sim *s);
 /* Pa gauge: the bottle pressure below which the low-air alarm stands;
- * INFINITY when the starter cannot break the shaft away at any pressure
- * (then there is no low-air alarm: more air would not help). */
+ * INFINITY when no pressure starts the engine (then there is no low-air
+ * alarm: more air would not help). */
 double as_sim_low_air_pressure(const as_sim *s);
+/* Nonzero when that level is the least starting pressure, zero when it
+ * is the break-away fallback. */
+int as_sim_low_air_is_least_start(const as_sim *s);
 
 /* Interrupt: while *flag is nonzero, as_sim_run returns AS_INTERRUPTED
  * between two steps.  The flag belongs to the front end (a SIGINT handler

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/campaign.h"
 #include "airstart/params.h"
 #include "cli/runs.h"
 
@@ -98,6 +99,7 @@ static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
+	double least;
 	as_sim *sim;
 
 	(void)argc;
@@ -107,6 +109,10 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_error(ctx, "a start is already under way (%s); "
 		                 "'stop' it or 'run' to its outcome",
 		                 as_seq_state_name(as_sim_state(ctx->sim)));
+	/* the low-air alarm's level, the least starting pressure: searched
+	 * once per change of the scenario (a failed search leaves the
+	 * break-away level, and as_sim_new says what is wrong) */
+	(void)as_scenario_least_start(ctx->sc, &least, err, sizeof err);
 	sim = as_sim_new(ctx->sc, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);

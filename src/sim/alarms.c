@@ -1,6 +1,8 @@
 /*
  * alarms.c - the engine's alarms: unburned gas in the exhaust manifold
- * (warning and alarm levels of a fixed gas detector) and low starting air.
+ * (warning and alarm levels of a fixed gas detector) and low starting air
+ * (below the least pressure a start needs, least_start.c, or the
+ * break-away supply when the scenario has not been asked for it).
  *
  * An alarm is a bit in s->alarms, raised and cleared with an event, so a
  * script, the session record and the dashboard all see the same thing.
@@ -61,10 +63,20 @@ alarms_check_gas(as_sim *s)
 		        pct);
 }
 
+/* When the simulation is made: the low-air level from the scenario's
+ * least starting pressure when it knows one, else the break-away supply
+ * (s->p_break must be set). */
+void
+alarms_init_air(as_sim *s, double least_pa)
+{
+	s->low_air_least = !isnan(least_pa);
+	s->p_low_air = s->low_air_least ? least_pa : s->p_break;
+}
+
 /* After each step (and when the simulation is made): the bottle against
- * the least supply that breaks the shaft away.  The bottle falls smoothly
- * and slowly, so the step end (a few degrees of crank travel at most)
- * places the event closely enough without a root function. */
+ * the low-air level.  The bottle falls smoothly and slowly, so the step
+ * end (a few degrees of crank travel at most) places the event closely
+ * enough without a root function. */
 void
 alarms_check_air(as_sim *s)
 {
@@ -72,14 +84,17 @@ alarms_check_air(as_sim *s)
 	              s->p.p_atm_abs);
 	int r;
 
-	if (!isfinite(s->p_break))
+	if (!isfinite(s->p_low_air))
 		return;
-	r = alarm_update(s, AS_ALARM_LOW_AIR, bar < s->p_break,
-	                 bar >= AIR_CLEAR * s->p_break);
-	if (r > 0)
+	r = alarm_update(s, AS_ALARM_LOW_AIR, bar < s->p_low_air,
+	                 bar >= AIR_CLEAR * s->p_low_air);
+	if (r > 0 && s->low_air_least)
+		sim_log(s, AS_EV_ALARM, "low air: bottle %.2f bar, below the "
+		        "%.2f bar a start needs", bar / BAR, s->p_low_air / BAR);
+	else if (r > 0)
 		sim_log(s, AS_EV_ALARM, "low air: bottle %.2f bar, below the "
 		        "%.2f bar the starter needs to break away", bar / BAR,
-		        s->p_break / BAR);
+		        s->p_low_air / BAR);
 	else if (r < 0)
 		sim_log(s, AS_EV_ALARM_CLEARED, "low air cleared: bottle %.2f bar",
 		        bar / BAR);
@@ -94,5 +109,11 @@ as_sim_alarms(const as_sim *s)
 double
 as_sim_low_air_pressure(const as_sim *s)
 {
-	return s->p_break;
+	return s->p_low_air;
+}
+
+int
+as_sim_low_air_is_least_start(const as_sim *s)
+{
+	return s->low_air_least;
 }

@@ -130,6 +130,7 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	rest_state(s);
 	faults_init(s);
 	s->p_break = breakaway_pressure(s);
+	alarms_init_air(s, sc_least_start_cached(sc));
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);
 	return s;
@@ -277,8 +278,13 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->tq_load = o.tq_load;
 	out->air_flow = o.air.mdot;
 	out->air_used = y[Y_AIR];
-	out->purge = exhaust_pumped(&s->p, revs) /
+	/* the purge is over when the gas goes on: what the shaft pumps after
+	 * that is no purge, and the required volume is the whole of it */
+	out->purge = exhaust_pumped(&s->p, s->seq.fuel_on ?
+	                            s->m.revs_to_fuel_on : revs) /
 	             (s->p.purge_factor * s->p.exhaust_volume);
+	if (out->purge > 1.0)
+		out->purge = 1.0;
 	out->purge_revs = revs;
 	out->gas_lel = s->gas / s->p.lel;
 	out->state = s->seq.state;
@@ -315,13 +321,25 @@ as_sim_event_at(const as_sim *s, int i)
 	return i >= 0 && i < s->n_events ? &s->events[i] : NULL;
 }
 
+int
+as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud, double dt)
+{
+	sim_sink *sk;
+
+	if (slot < 0 || slot >= AS_SIM_SINKS)
+		return -1;
+	sk = &s->sink[slot];
+	sk->fn = fn;
+	sk->ud = ud;
+	sk->dt = dt > 0.0 ? dt : 0.01;
+	sk->next = s->t;
+	return 0;
+}
+
 void
 as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt)
 {
-	s->trace_fn = fn;
-	s->trace_ud = ud;
-	s->trace_dt = dt > 0.0 ? dt : 0.01;
-	s->trace_next = s->t;
+	as_sim_set_sink(s, AS_SINK_TRACE, fn, ud, dt);
 }
 
 long

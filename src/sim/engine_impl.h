@@ -3,7 +3,7 @@
  *
  * One plain struct with no pointers into itself or to the heap, so that a
  * struct copy is a whole-state copy (as_sim_dup) that continues bit for bit.
- * The only pointer, the trace callback's user data, belongs to the front end.
+ * The only pointers, the sample sinks' user data, belong to the front end.
  */
 #ifndef AS_SIM_ENGINE_IMPL_H
 #define AS_SIM_ENGINE_IMPL_H
@@ -40,6 +40,13 @@ typedef struct crank_event {
 	int cyl;
 	int kind;            /* enum crank_kind */
 } crank_event;
+
+/* A sample callback and its own interval (as_sim_set_sink). */
+typedef struct sim_sink {
+	as_trace_fn fn;      /* NULL: off */
+	void *ud;            /* the front end's */
+	double dt, next;     /* s: interval, time of the next sample */
+} sim_sink;
 
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
@@ -82,6 +89,9 @@ struct as_sim {
 	double phi_purge;    /* absolute angle of the crank-based purge */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
+	double p_low_air;    /* Pa gauge: the low-air alarm's level */
+	int low_air_least;   /* p_low_air is the least starting pressure
+	                        (as_scenario_least_start), not p_break */
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
 	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
@@ -96,9 +106,7 @@ struct as_sim {
 	int n_events, events_dropped;
 	as_event events[SIM_MAX_EVENTS];
 
-	as_trace_fn trace_fn;
-	void *trace_ud;
-	double trace_dt, trace_next;
+	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
 
 	faults_state faults;  /* instructor's faults (faults.c) */
 	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
@@ -119,6 +127,7 @@ void sim_sample_at(const as_sim *s, double t, const double *y,
 /* alarms.c */
 void alarms_check_gas(as_sim *s);
 void alarms_check_air(as_sim *s);
+void alarms_init_air(as_sim *s, double least_pa);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

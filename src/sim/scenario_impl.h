@@ -18,6 +18,16 @@ struct as_scenario {
 	                                   "" for the compiled-in scenario */
 	char catalogue_path[AS_PATH_MAX]; /* where cat came from, or
 	                                   "built-in:NAME" */
+	/* as_scenario_least_start's answer and the parameters it is for
+	 * (least_start.c): valid while p matches least_for but for the bottle
+	 * pressure, so no setter has to remember to clear it */
+	int least_known;
+	double least_pa;                /* Pa gauge; INFINITY: none starts */
+	as_params least_for;
 };
+
+/* least_start.c: the cached least starting pressure for sc's present
+ * parameters, or NAN when it has not been computed for them. */
+double sc_least_start_cached(const as_scenario *sc);
 
 #endif

@@ -123,15 +123,19 @@ emit_trace(as_sim *s, double t0, const double *y0, const double *f0,
 	double yi[RK_MAX_DIM];
 	as_sample smp;
 
-	while (s->trace_fn && s->trace_next <= t0 + h + TIME_EPS) {
-		double th = h > 0.0 ? (s->trace_next - t0) / h : 1.0;
+	for (int k = 0; k < AS_SIM_SINKS; k++) {
+		sim_sink *sk = &s->sink[k];
 
-		if (th < 0.0)
-			th = 0.0;
-		rk_hermite(s->ny, h, th, y0, f0, y1, f1, yi);
-		sim_sample_at(s, s->trace_next, yi, &smp);
-		s->trace_fn(s->trace_ud, &smp);
-		s->trace_next += s->trace_dt;
+		while (sk->fn && sk->next <= t0 + h + TIME_EPS) {
+			double th = h > 0.0 ? (sk->next - t0) / h : 1.0;
+
+			if (th < 0.0)
+				th = 0.0;
+			rk_hermite(s->ny, h, th, y0, f0, y1, f1, yi);
+			sim_sample_at(s, sk->next, yi, &smp);
+			sk->fn(sk->ud, &smp);
+			sk->next += sk->dt;
+		}
 	}
 }
 

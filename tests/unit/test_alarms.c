@@ -118,6 +118,25 @@ test_levels_are_parameters(void **state)
 	as_sim_free(s);
 }
 
+/* A start from bottle pressure pa (Pa gauge): 1 when the shaft breaks
+ * away within 5 s, 0 when it does not. */
+static int
+breaks_away(double pa)
+{
+	char v[64], err[256];
+	as_sim *s;
+	int i, n = 0;
+
+	snprintf(v, sizeof v, "%.6f bar", pa * 1e-5);
+	s = sim_of("tank.pressure", v);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	as_sim_run(s, AS_RUN_TIME, 5.0, 0, err, sizeof err);
+	for (i = 0; i < as_sim_event_count(s); i++)
+		n += as_sim_event_at(s, i)->kind == AS_EV_BREAKAWAY;
+	as_sim_free(s);
+	return n > 0;
+}
+
 static void
 test_low_air(void **state)
 {
@@ -125,11 +144,15 @@ test_low_air(void **state)
 	double p_low = as_sim_low_air_pressure(s);
 
 	(void)state;
-	/* Table B.1 break-away against the catalogue: 1.80 bar (the
-	 * failure message of a start from 1.5 bar says so) */
-	assert_near(p_low * 1e-5, 1.80, 0.01);
+	/* a scenario never asked for its least starting pressure: the level
+	 * is the break-away supply, checked against what a start does (the
+	 * shaft turns from 3 % above it and not from 3 % below it) */
+	assert_false(as_sim_low_air_is_least_start(s));
+	assert_true(isfinite(p_low) && p_low > 0);
 	assert_int_equal(as_sim_alarms(s) & AS_ALARM_LOW_AIR, 0);
 	as_sim_free(s);
+	assert_int_equal(breaks_away(1.03 * p_low), 1);
+	assert_int_equal(breaks_away(0.97 * p_low), 0);
 	s = sim_of("tank.pressure", "1.5 bar");
 	assert_int_equal(as_sim_alarms(s), AS_ALARM_LOW_AIR);
 	assert_int_equal(as_sim_event_count(s), 1);

@@ -1,0 +1,109 @@
+/*
+ * least_start.c - the least bottle pressure from which a start succeeds:
+ * the level of the engine's low-air alarm and the M mark of the
+ * dashboard's bottle gauge, one number computed in one place.
+ *
+ * A start either succeeds or not, and more air never makes a start fail
+ * (the starter's torque rises with its supply pressure), so the outcome is
+ * monotonic in the bottle pressure and a bisection on whole starts finds
+ * the threshold.  Each probe is a real start on a private copy of the
+ * scenario: the search never touches the caller's simulations.
+ */
+#include "airstart/campaign.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sim/scenario_impl.h"
+
+#define LS_TOP_PA 40e5       /* the search's top unless the bottle is above */
+
+/* One start from pa (Pa gauge) on a copy of base: 1 success, 0 not, -1 an
+ * error (in err). */
+static int
+ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
+{
+	as_scenario *sc = as_scenario_dup(base);
+	as_sim *s = NULL;
+	int r = -1;
+
+	if (sc == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	/* the parameter is set directly, not through its text: every probe
+	 * must see exactly the pressure the bisection chose */
+	sc->p.tank_pressure = pa;
+	s = as_sim_new(sc, err, errlen);
+	if (s != NULL && as_sim_start(s, err, errlen) == 0 &&
+	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, errlen) <
+	    AS_ERR_STATE) {
+		const as_metrics *m = as_sim_metrics(s);
+
+		r = m->ended && m->success;
+	}
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return r;
+}
+
+int
+as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
+                        size_t errlen)
+{
+	double lo = 0.0, hi = fmax(sc->p.tank_pressure, LS_TOP_PA);
+	int r = ls_try(sc, hi, err, errlen);
+
+	*pa = INFINITY;
+	if (r <= 0)
+		return r;
+	while (hi - lo > AS_LEAST_START_TOL) {
+		double mid = 0.5 * (lo + hi);
+
+		r = ls_try(sc, mid, err, errlen);
+		if (r < 0)
+			return -1;
+		if (r)
+			hi = mid;
+		else
+			lo = mid;
+	}
+	*pa = hi;
+	return 0;
+}
+
+/* The parameters as the search sees them: the bottle pressure left out. */
+static int
+ls_same(const as_params *a, const as_params *b)
+{
+	as_params x = *a;
+
+	x.tank_pressure = b->tank_pressure;
+	return memcmp(&x, b, sizeof x) == 0;
+}
+
+double
+sc_least_start_cached(const as_scenario *sc)
+{
+	return sc->least_known && ls_same(&sc->p, &sc->least_for) ?
+	       sc->least_pa : NAN;
+}
+
+int
+as_scenario_least_start(as_scenario *sc, double *pa, char *err,
+                        size_t errlen)
+{
+	double v = sc_least_start_cached(sc);
+
+	if (!isnan(v)) {
+		*pa = v;
+		return 0;
+	}
+	if (as_least_start_pressure(sc, pa, err, errlen) != 0)
+		return -1;
+	sc->least_known = 1;
+	sc->least_pa = *pa;
+	sc->least_for = sc->p;
+	return 0;
+}
