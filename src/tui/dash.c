@@ -1,8 +1,11 @@
 /*
  * dash.c - the dashboard's loop: real-time pacing at the chosen
  * multiplier, one snapshot of every simulation per frame (the engine's
- * alarms with it: the panel keeps none of its own), and the actions the keys call (start, stop,
- * step, reset).  Drawing is in dash_view.c and reads only the snapshots.
+ * alarms with it: the panel keeps none of its own), and the actions the
+ * keys call (start, stop, step, reset).  The trends are fed by the
+ * engine itself, through a sample sink of the dashboard's on each start
+ * shown, so they hold every sample whatever the speed of time or the
+ * frame rate.  Drawing is in dash_view.c and reads only the snapshots.
  */
 #include "tui/dash_impl.h"
 
@@ -14,13 +17,22 @@
 #include <time.h>
 #include <curses.h>
 
+#include "airstart/campaign.h"
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
-#define DASH_CHUNK_S 0.02        /* simulated time between trend samples */
+#define DASH_CHUNK_S 0.02        /* simulated time between budget checks */
 #define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
-#define DASH_HOLD_S 2.0          /* keep running this long past the outcome */
+#define DASH_HOLD_S 2.0          /* keep running this long past a success */
 #define DASH_IDLE_MS 500
+#define DASH_SINK 1              /* the engine's sample slot the trend uses
+                                    (AS_SINK_TRACE is the trace file's) */
+#define DASH_TREND_DT TREND_BIN0 /* s between the trend's samples */
+#define DASH_MSG_S 5.0           /* a message stands this long */
+#define DASH_EST_BAR 0.1         /* re-count the starts left when the
+                                    bottle moved this much, bar */
+#define DASH_EST_WALL_S 1.0      /* ... but not more often than this while
+                                    a start runs */
 
 const double dash_speeds[] = { 0.1, 0.2, 0.5, 1, 2, 5, 10, 0 };
 const int dash_nspeeds = (int)(sizeof dash_speeds / sizeof dash_speeds[0]);
@@ -38,23 +50,6 @@ as_sim *
 dash_sim(dash *d, int c)
 {
 	return d->ncols == 1 ? d->ctx->sim : d->col[c].own;
-}
-
-int
-dash_faults_active(const as_sim *s)
-{
-	int n = 0;
-#ifdef AS_MAX_FAULTS
-	as_fault_info fi;
-	int i;
-
-	for (i = 0; s != NULL && i < as_sim_fault_count(s); i++)
-		if (as_sim_fault_at(s, i, &fi) == 0 && fi.state == AS_FAULT_ACTIVE)
-			n++;
-#else
-	(void)s;
-#endif
-	return n;
 }
 
 void
@@ -83,9 +78,46 @@ dash_message(dash *d, int alarm, const char *fmt, ...)
 	vsnprintf(d->msg, sizeof d->msg, fmt, ap);
 	va_end(ap);
 	d->msg_alarm = alarm;
+	d->msg_wall = wall();
 }
 
-static const as_scenario *
+/* The engine's samples of a start into its column's trend. */
+static void
+dash_sink(void *ud, const as_sample *smp)
+{
+	trend_push(&((dash_col *)ud)->trend, smp);
+}
+
+/* Attach the trend's sink to the start each column shows, before it runs
+ * (so its first instant is in the trend); a new start gets a new trend. */
+void
+dash_hook(dash *d)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		dash_col *col = &d->col[c];
+		as_sim *s = dash_sim(d, c);
+
+		if (s != col->hooked)
+			trend_clear(&col->trend);
+		col->hooked = s;
+		if (s != NULL)
+			as_sim_set_sink(s, DASH_SINK, dash_sink, col, DASH_TREND_DT);
+	}
+}
+
+static void
+dash_unhook(dash *d)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++)
+		if (dash_sim(d, c) != NULL)
+			as_sim_set_sink(dash_sim(d, c), DASH_SINK, NULL, NULL, 0);
+}
+
+static as_scenario *
 dash_scenario(dash *d, int c)
 {
 	return d->ncols == 1 ? d->ctx->sc : d->col[c].sc;
@@ -111,6 +143,46 @@ dash_column_scenario(dash *d, int c)
 	col->sc = sc;
 }
 
+/* The starts the bottle holds from its pressure now: the shown start's
+ * bottle, or the scenario's before any. */
+static void
+dash_estimate(dash *d, int c)
+{
+	dash_col *col = &d->col[c];
+	as_sim *s = dash_sim(d, c);
+	double bar = col->mk.bottle_bar;
+	as_sample smp;
+
+	if (s != NULL && as_sim_metrics(s)->started) {
+		as_sim_sample(s, &smp);
+		bar = smp.p_tank * TUI_BAR;
+	}
+	tui_estimate(dash_scenario(d, c), bar, &col->mk);
+	col->est_bar = bar;
+	col->est_wall = wall();
+}
+
+/* "Starts left" follows the bottle as it falls: counted again when it has
+ * moved by DASH_EST_BAR, at most once a DASH_EST_WALL_S while the engine
+ * runs (each count is a few whole starts), at once when it has stopped. */
+static void
+dash_follow_bottle(dash *d, int running)
+{
+	int c;
+
+	for (c = 0; c < d->ncols; c++) {
+		dash_col *col = &d->col[c];
+		double bar = col->snap.s.p_tank * TUI_BAR;
+
+		if (!isfinite(col->mk.min_start_bar) ||
+		    (isfinite(col->est_bar) &&
+		     fabs(bar - col->est_bar) <= DASH_EST_BAR) ||
+		    (running && wall() - col->est_wall < DASH_EST_WALL_S))
+			continue;
+		dash_estimate(d, c);
+	}
+}
+
 /* Marks follow the scenario, which `:' commands may change; the estimates
  * cost some tens of milliseconds per column, so only when asked. */
 void
@@ -127,7 +199,7 @@ dash_refresh_marks(dash *d, int estimate)
 			dash_column_scenario(d, c);
 		tui_marks_from(dash_scenario(d, c), &col->mk);
 		if (estimate) {
-			tui_estimate(dash_scenario(d, c), &col->mk);
+			dash_estimate(d, c);
 		} else {
 			col->mk.min_start_bar = old.min_start_bar;
 			col->mk.starts_left = old.starts_left;
@@ -170,10 +242,9 @@ dash_snapshot(dash *d)
 		as_sim_sample(src, &smp);
 		if (src != col->seen || smp.t < col->snap.s.t ||
 		    (s != NULL) != col->snap.started) {
-			/* a new start (or a reset): its own history */
+			/* a new start (or a reset): its own notes */
 			col->seen = src;
 			col->nnote = 0;
-			trend_clear(&col->trend);
 		}
 		snap_of(src, s != NULL, &col->snap);
 		if (col->preview != NULL) {
@@ -182,10 +253,7 @@ dash_snapshot(dash *d)
 			col->snap.low_air_bar = as_sim_low_air_pressure(col->preview) *
 			                        TUI_BAR;
 		}
-		if (s != NULL)
-			trend_push(&col->trend, &col->snap.s);
-		tui_state_of(&col->snap, &col->mk, dash_faults_active(s),
-		             &col->state);
+		tui_state_of(&col->snap, &col->state);
 	}
 }
 
@@ -203,9 +271,11 @@ dash_active(dash *d, int c)
 	as_sim_sample(s, &smp);
 	if (!m->started || smp.state == AS_SEQ_READY)
 		return 0;
+	/* a start that did not succeed (an abort, a failure) coasts on to
+	 * rest on the panel; a running engine is shown a little longer */
+	if (m->ended && !m->success)
+		return fabs(smp.speed) >= 1e-3;
 	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S)
-		return 0;
-	if (smp.state == AS_SEQ_STOPPED && fabs(smp.speed) < 1e-3)
 		return 0;
 	return 1;
 }
@@ -221,8 +291,8 @@ dash_any_active(dash *d)
 	return 0;
 }
 
-/* Advance every active column by dt simulated seconds in chunks (each
- * chunk one trend sample); dt 0 means as far as the wall budget allows. */
+/* Advance every active column by dt simulated seconds in chunks (the
+ * engine feeds the trends); dt 0 means as far as the wall budget allows. */
 static void
 dash_advance(dash *d, double dt)
 {
@@ -237,7 +307,6 @@ dash_advance(dash *d, double dt)
 		any = 0;
 		for (c = 0; c < d->ncols; c++) {
 			as_sim *s = dash_sim(d, c);
-			as_sample smp;
 
 			if (!dash_active(d, c))
 				continue;
@@ -248,8 +317,6 @@ dash_advance(dash *d, double dt)
 				d->paused = 1;
 				return;
 			}
-			as_sim_sample(s, &smp);
-			trend_push(&d->col[c].trend, &smp);
 		}
 		done += chunk;
 	} while (any && (dt > 0 ? done < dt - 1e-12 :
@@ -289,26 +356,30 @@ dash_reset(dash *d)
 		}
 	}
 	dash_refresh_marks(d, 0);
+	dash_hook(d);
 	dash_message(d, 0, "reset: ready for a fresh start");
 }
 
+/* The start key: whatever the engine accepts starts (the REPL's `start'
+ * in the single view); a refusal shows the engine's reason. */
 int
-dash_start(dash *d, int force)
+dash_start(dash *d)
 {
 	char err[256];
+	double least;
 	int c;
 
-	dash_snapshot(d);
-	for (c = 0; !force && c < d->ncols; c++)
-		if (d->col[c].state.blocked)
-			return dash_message(d, 1, "START BLOCKED: %s (':start' "
-			                    "overrides)", d->col[c].state.block), -1;
 	if (d->ncols == 1) {
 		dash_command(d, "start");
 		return 0;
 	}
 	for (c = 0; c < d->ncols; c++) {
-		as_sim *s = as_sim_new(d->col[c].sc, err, sizeof err);
+		as_sim *s;
+
+		/* the low-air level, as the REPL's start has it */
+		(void)as_scenario_least_start(d->col[c].sc, &least, err,
+		                              sizeof err);
+		s = as_sim_new(d->col[c].sc, err, sizeof err);
 
 		if (s == NULL || as_sim_start(s, err, sizeof err) != 0) {
 			as_sim_free(s);
@@ -317,6 +388,7 @@ dash_start(dash *d, int force)
 		as_sim_free(d->col[c].own);
 		d->col[c].own = s;
 	}
+	dash_hook(d);
 	dash_message(d, 0, "started %d modes on one clock", d->ncols);
 	return 0;
 }
@@ -346,6 +418,8 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 	d->ctx = ctx;
 	d->ncols = nmodes > 0 ? nmodes : 1;
 	d->speed = 3;                /* 1x */
+	for (c = 0; c < TUI_MAX_COLS; c++)
+		d->col[c].est_bar = NAN;
 	for (c = 0; c < nmodes; c++) {
 		d->col[c].sc = as_scenario_dup(ctx->sc);
 		if (d->col[c].sc == NULL) {
@@ -366,6 +440,7 @@ dash_teardown(dash *d)
 {
 	int c;
 
+	dash_unhook(d);              /* the REPL's start outlives the panel */
 	for (c = 0; c < TUI_MAX_COLS; c++) {
 		as_sim_free(d->col[c].own);
 		as_sim_free(d->col[c].preview);
@@ -380,11 +455,16 @@ dash_stats(const dash *d, double t_open)
 {
 	const char *path = getenv("AIRSTART_DASH_STATS");
 	FILE *fp;
+	const trend_buf *tb = &d->col[0].trend;
 
 	if (path == NULL || *path == '\0' || (fp = fopen(path, "w")) == NULL)
 		return;
 	fprintf(fp, "frames %ld wall %.3f busy %.3f\n", d->frames,
 	        wall() - t_open, d->busy);
+	/* what the first column's trend holds, for the tests */
+	fprintf(fp, "trend samples %ld first %.3f last %.3f bins %d bin %.3f\n",
+	        tb->samples, tb->n > 0 ? tb->t_first : NAN,
+	        tb->n > 0 ? tb->t[tb->n - 1] : NAN, tb->n, tb->bin);
 	fclose(fp);
 }
 
@@ -405,6 +485,9 @@ dash_loop(dash *d)
 		if (active)
 			dash_advance(d, dash_speeds[d->speed] * dt);
 		dash_snapshot(d);
+		dash_follow_bottle(d, active);
+		if (d->msg[0] != '\0' && now - d->msg_wall > DASH_MSG_S)
+			d->msg[0] = '\0';
 		dash_draw(d);
 		d->frames++;
 		t_busy = wall() - now;

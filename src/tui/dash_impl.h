@@ -27,7 +27,11 @@ typedef struct dash_col {
 	char mode[32];               /* compare: the column's control.mode */
 	as_sim *own;                 /* compare: owned start; NULL before */
 	as_sim *preview;             /* the state before any start */
-	const as_sim *seen;          /* the sim the notes and trend are of */
+	const as_sim *seen;          /* the sim the notes are of */
+	const as_sim *hooked;        /* the sim whose samples feed trend */
+	double est_bar;              /* bottle pressure the starts-left
+	                                estimate is from, bar; NAN: none */
+	double est_wall;             /* s, monotonic: when it was made */
 	tui_marks mk;
 	tui_snap snap;
 	tui_state state;
@@ -53,6 +57,7 @@ typedef struct dash {
 	int nhist, hpos;
 	char msg[256];
 	int msg_alarm;
+	double msg_wall;             /* s, monotonic: when msg was set */
 	int nout;                    /* lines of the last command's output */
 	char out[DASH_OUT_LINES][160];
 	int leave;
@@ -74,9 +79,9 @@ void dash_message(dash *d, int alarm, const char *fmt, ...)
 void dash_snapshot(dash *d);
 void dash_step_rev(dash *d);
 void dash_reset(dash *d);
-int dash_start(dash *d, int force);
+int dash_start(dash *d);
 void dash_stop(dash *d);
-int dash_faults_active(const as_sim *s);
+void dash_hook(dash *d);
 
 /* dash_keys.c: one key; returns nonzero when it changed anything. */
 int dash_key(dash *d, int ch);

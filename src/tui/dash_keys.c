@@ -69,8 +69,9 @@ dash_command(dash *d, const char *line)
 		             st == CMD_OK ? "ok" : "failed");
 	if (d->nout <= 1)
 		d->nout = 0;
-	/* the command may have changed the scenario */
+	/* the command may have changed the scenario, or made a new start */
 	dash_refresh_marks(d, 1);
+	dash_hook(d);
 }
 
 /* Misfire on the chosen cylinders, and the other faults with a value
@@ -247,9 +248,10 @@ dash_key(dash *d, int ch)
 		return 1;
 	}
 	d->nout = 0;
+	d->msg[0] = '\0';           /* the next key clears the message line */
 	switch (ch) {
 	case 'q': d->leave = 1; break;
-	case 's': dash_start(d, 0); break;
+	case 's': dash_start(d); break;
 	case 'a': dash_stop(d); break;
 	case ' ':
 	case 'p':

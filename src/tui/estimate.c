@@ -2,16 +2,16 @@
  * estimate.c - gauge marks from the parameter table and the bottle
  * estimates.  Each estimate is a documented model calculation, not a rule
  * of thumb:
- *  - least starting pressure: bisection (0.05 bar) on tank.pressure for a
- *    start that ends in success, everything else as in the scenario;
- *  - starts in the bottle: consecutive starts without recharging, each one
- *    beginning at the bottle pressure the previous one ended with (at the
- *    scenario's bottle temperature), counted until one fails (at most 50),
- *    and the pressure the last good one leaves: two modes may get as many
- *    starts from a bottle (both 2 from the nominal 0.5 m3 at 24.9 bar)
- *    while one leaves far more air in it (pid about 14 bar, onoff 8).
- * The least pressure that breaks the shaft away is the engine's own
- * low-air level (as_sim_low_air_pressure), no longer estimated here.
+ *  - least starting pressure: the engine library's (bisection of whole
+ *    starts, as_least_start_pressure), the level of the engine's low-air
+ *    alarm too, so the M mark and the alarm are one number;
+ *  - starts in the bottle: consecutive starts without recharging, from the
+ *    pressure given (the bottle as it is now), each one beginning at the
+ *    bottle pressure the previous one ended with (at the scenario's
+ *    bottle temperature), counted until one fails (at most 50), and the
+ *    pressure the last good one leaves: two modes may get as many starts
+ *    from a bottle (both 2 from the nominal 0.5 m3 at 24.9 bar) while one
+ *    leaves far more air in it.
  */
 #include "tui/estimate.h"
 
@@ -20,7 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define EST_TOL_BAR 0.05
+#include "airstart/campaign.h"
+
+#define EST_TOL_BAR (AS_LEAST_START_TOL * TUI_BAR)
 #define EST_MAX_STARTS 50
 
 static double
@@ -93,41 +95,20 @@ try_start(const as_scenario *base, double bar, double *end_bar)
 	return r;
 }
 
-/* Least pressure in [0, hi] from which a start succeeds, hi the bottle's
- * pressure or else alt; NAN if neither succeeds. */
-static double
-bisect(const as_scenario *sc, double hi, double alt)
-{
-	double lo = 0.0;
-
-	if (try_start(sc, hi, NULL) != 1) {
-		hi = alt;
-		if (try_start(sc, hi, NULL) != 1)
-			return NAN;
-	}
-	while (hi - lo > EST_TOL_BAR) {
-		double mid = 0.5 * (lo + hi);
-		int r = try_start(sc, mid, NULL);
-
-		if (r < 0)
-			return NAN;
-		if (r)
-			hi = mid;
-		else
-			lo = mid;
-	}
-	return hi;
-}
-
 void
-tui_estimate(const as_scenario *sc, tui_marks *mk)
+tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk)
 {
-	double p = mk->bottle_bar, top = p > 40 ? p : 40;
+	char err[256];
+	double p = from_bar, pa;
 	int n = 0;
 
-	mk->min_start_bar = bisect(sc, p, top);
-	if (!isfinite(mk->min_start_bar))
+	mk->min_start_bar = NAN;
+	mk->starts_left = -1;
+	mk->left_bar = NAN;
+	if (as_scenario_least_start(sc, &pa, err, sizeof err) != 0 ||
+	    !isfinite(pa))
 		return;
+	mk->min_start_bar = pa * TUI_BAR;
 	while (n < EST_MAX_STARTS && p >= mk->min_start_bar - EST_TOL_BAR) {
 		double end = p;
 

@@ -1,8 +1,9 @@
 /*
  * estimate.h - the marks the gauges need from the scenario, and the
  * model-based estimates behind the bottle gauge: the least bottle
- * pressure that still starts the engine in the current mode, and how many
- * starts the bottle holds.
+ * pressure that still starts the engine in the current mode (the engine
+ * library's, as_scenario_least_start, the level of its low-air alarm), and
+ * how many starts the bottle holds from a given pressure.
  * Runs whole starts on private simulations; never touches the caller's.
  */
 #ifndef AS_TUI_ESTIMATE_H
@@ -14,9 +15,10 @@
 /* Marks from the scenario's parameters; the estimates are set unknown. */
 void tui_marks_from(const as_scenario *sc, tui_marks *mk);
 
-/* Fill min_start_bar and starts_left (about 15 simulated starts: some
- * tens of milliseconds), from sc alone: its mode, bottle and the rest.
- * Left unknown on any error. */
-void tui_estimate(const as_scenario *sc, tui_marks *mk);
+/* Fill min_start_bar (searched once per change of sc, then kept in it)
+ * and starts_left and left_bar counted from a bottle at from_bar (a few
+ * simulated starts: some tens of milliseconds), everything else from sc:
+ * its mode, bottle and the rest.  Left unknown on any error. */
+void tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk);
 
 #endif

@@ -1,7 +1,8 @@
 /*
- * trend.c - trend history and its raster: each series is drawn as a line
- * of dots, consecutive points joined vertically so that a fast rise shows
- * as a line and not as scattered dots.
+ * trend.c - trend history in time bins and its raster: each series is
+ * drawn as a line of dots, each bin as the vertical run from its least to
+ * its greatest value, joined to the previous bin, so that a fast rise
+ * shows as a line and not as scattered dots.
  */
 #include "tui/trend.h"
 
@@ -14,37 +15,79 @@ clampi(int v, int lo, int hi)
 	return v < lo ? lo : v > hi ? hi : v;
 }
 
+/* The bin of time t at width w; the small offset keeps a sample at an
+ * exact multiple of w (10 ms steps in binary) in its own bin. */
+static long
+bin_of(double t, double w)
+{
+	return (long)floor(t / w + 1e-6);
+}
+
 void
 trend_clear(trend_buf *tb)
 {
 	tb->n = 0;
+	tb->bin = TREND_BIN0;
+	tb->samples = 0;
+	tb->t_first = NAN;
+}
+
+/* Twice the width: neighbours merge, keeping the extremes of both. */
+static void
+trend_merge(trend_buf *tb)
+{
+	int i, k = 0, v;
+
+	tb->bin *= 2.0;
+	for (i = 0; i < tb->n; i++) {
+		if (k > 0 && bin_of(tb->t[i], tb->bin) ==
+		    bin_of(tb->t[k - 1], tb->bin)) {
+			for (v = 0; v < TREND_VARS; v++) {
+				tb->lo[v][k - 1] = fminf(tb->lo[v][k - 1], tb->lo[v][i]);
+				tb->hi[v][k - 1] = fmaxf(tb->hi[v][k - 1], tb->hi[v][i]);
+			}
+			tb->t[k - 1] = tb->t[i];
+			continue;
+		}
+		tb->t[k] = tb->t[i];
+		for (v = 0; v < TREND_VARS; v++) {
+			tb->lo[v][k] = tb->lo[v][i];
+			tb->hi[v][k] = tb->hi[v][i];
+		}
+		k++;
+	}
+	tb->n = k;
 }
 
 void
 trend_push(trend_buf *tb, const as_sample *s)
 {
-	int i;
+	float val[TREND_VARS];
+	int i, v;
 
-	if (tb->n > 0 && s->t < tb->t[tb->n - 1])
-		tb->n = 0;
-	if (tb->n > 0 && s->t == tb->t[tb->n - 1])
-		tb->n--;              /* same instant: keep the newest */
-	if (tb->n == TREND_CAP) {
-		int k;
-
-		for (i = 0, k = 0; i < TREND_CAP; i += 2, k++) {
-			tb->t[k] = tb->t[i];
-			tb->v[TREND_SPEED][k] = tb->v[TREND_SPEED][i];
-			tb->v[TREND_BOTTLE][k] = tb->v[TREND_BOTTLE][i];
-			tb->v[TREND_VALVE][k] = tb->v[TREND_VALVE][i];
+	if (!(tb->bin > 0) || (tb->n > 0 && s->t < tb->t[tb->n - 1]))
+		trend_clear(tb);
+	val[TREND_SPEED] = (float)(s->speed * TUI_RPM);
+	val[TREND_BOTTLE] = (float)(s->p_tank * TUI_BAR);
+	val[TREND_VALVE] = (float)(s->valve * 100.0);
+	if (tb->samples++ == 0)
+		tb->t_first = s->t;
+	if (tb->n > 0 && bin_of(s->t, tb->bin) ==
+	    bin_of(tb->t[tb->n - 1], tb->bin)) {
+		i = tb->n - 1;
+		tb->t[i] = s->t;
+		for (v = 0; v < TREND_VARS; v++) {
+			tb->lo[v][i] = fminf(tb->lo[v][i], val[v]);
+			tb->hi[v][i] = fmaxf(tb->hi[v][i], val[v]);
 		}
-		tb->n = k;
+		return;
 	}
+	while (tb->n == TREND_CAP)
+		trend_merge(tb);
 	i = tb->n++;
 	tb->t[i] = s->t;
-	tb->v[TREND_SPEED][i] = (float)(s->speed * TUI_RPM);
-	tb->v[TREND_BOTTLE][i] = (float)(s->p_tank * TUI_BAR);
-	tb->v[TREND_VALVE][i] = (float)(s->valve * 100.0);
+	for (v = 0; v < TREND_VARS; v++)
+		tb->lo[v][i] = tb->hi[v][i] = val[v];
 }
 
 double
@@ -70,11 +113,22 @@ dot(trend_raster *r, int x, int y, int series)
 	r->who[i] = (unsigned char)series;
 }
 
+/* The dot row of value v on a chart of H rows (top 0); -1 if not finite. */
+static int
+row_of(double v, double lo, double hi, int H)
+{
+	double f = (v - lo) / (hi - lo);
+
+	if (!isfinite(f))
+		return -1;
+	return clampi(H - 1 - (int)floor(f * (H - 1) + 0.5), 0, H - 1);
+}
+
 void
 trend_rasterize(trend_raster *r, const trend_buf *const *bufs, int nbuf,
                 int var, double t1, double lo, double hi)
 {
-	int W = r->cols * r->dx, H = r->rows * r->dy, b, i, y, py;
+	int W = r->cols * r->dx, H = r->rows * r->dy, b, i;
 
 	memset(r->bits, 0, (size_t)(r->cols * r->rows));
 	memset(r->who, 0, (size_t)(r->cols * r->rows));
@@ -82,33 +136,24 @@ trend_rasterize(trend_raster *r, const trend_buf *const *bufs, int nbuf,
 		return;
 	for (b = 0; b < nbuf; b++) {
 		const trend_buf *tb = bufs[b];
-		int px = -1;
+		int pa = -1, pz = -1;
 
-		py = -1;
 		for (i = 0; i < tb->n; i++) {
-			double f = (tb->v[var][i] - lo) / (hi - lo);
 			int x = clampi((int)floor(tb->t[i] / t1 * W), 0, W - 1);
+			int ya = row_of(tb->hi[var][i], lo, hi, H);
+			int yz = row_of(tb->lo[var][i], lo, hi, H);
 
-			if (!isfinite(f))
+			if (ya < 0 || yz < 0)
 				continue;
-			y = clampi(H - 1 - (int)floor(f * (H - 1) + 0.5), 0, H - 1);
-			if (px == x && py >= 0) {
-				int a = py < y ? py : y, z = py < y ? y : py;
-
-				for (; a <= z; a++)
-					dot(r, x, a, b);
-			} else if (py >= 0) {
-				/* join the step from the last column */
-				int a = py < y ? py + 1 : y, z = py < y ? y : py - 1;
-
-				dot(r, x, y, b);
-				for (; a <= z; a++)
-					dot(r, x, a, b);
-			} else {
-				dot(r, x, y, b);
-			}
-			px = x;
-			py = y;
+			/* join the last bin's run: reach over the gap to it */
+			if (pa >= 0 && pz < ya)
+				ya = pz + 1 < ya ? pz + 1 : ya;
+			if (pa >= 0 && pa > yz)
+				yz = pa - 1 > yz ? pa - 1 : yz;
+			pa = row_of(tb->hi[var][i], lo, hi, H);
+			pz = row_of(tb->lo[var][i], lo, hi, H);
+			for (; ya <= yz; ya++)
+				dot(r, x, ya, b);
 		}
 	}
 }

@@ -1,8 +1,16 @@
 /*
- * trend.h - the history behind the trend charts: samples of speed, bottle
- * pressure and valve opening against simulated time, and their raster onto
- * a grid of character cells (braille 2x4 dots per cell, or 1x1 in ASCII).
+ * trend.h - the history behind the trend charts: speed, bottle pressure
+ * and valve opening against simulated time, fed with every sample the
+ * engine gives the dashboard's sink, and their raster onto a grid of
+ * character cells (braille 2x4 dots per cell, or 1x1 in ASCII).
  * Pure: no curses.
+ *
+ * The history is kept in time bins, each with the least and the greatest
+ * value of each series in it: bins of TREND_BIN0 at first, and when the
+ * buffer is full every two neighbours merge into one of twice the width.
+ * So the whole start stays, from its first instant, at a resolution of at
+ * least TREND_CAP / 2 bins over its length (more than the dots across the
+ * widest chart), and a peak narrower than a bin still shows.
  */
 #ifndef AS_TUI_TREND_H
 #define AS_TUI_TREND_H
@@ -10,18 +18,22 @@
 #include "tui/tui.h"
 
 #define TREND_CAP 2048
+#define TREND_BIN0 0.01                 /* s: the first bins' width */
 enum trend_var { TREND_SPEED = 0, TREND_BOTTLE, TREND_VALVE, TREND_VARS };
 
 typedef struct trend_buf {
-	int n;
-	double t[TREND_CAP];                /* s */
-	float v[TREND_VARS][TREND_CAP];     /* rpm, bar, % */
+	int n;                              /* bins in use */
+	double bin;                         /* s: width of a bin */
+	long samples;                       /* samples taken in */
+	double t_first;                     /* s: the oldest sample kept */
+	double t[TREND_CAP];                /* s: newest sample of each bin */
+	float lo[TREND_VARS][TREND_CAP];    /* rpm, bar, %: least in the bin */
+	float hi[TREND_VARS][TREND_CAP];    /* greatest in the bin */
 } trend_buf;
 
 void trend_clear(trend_buf *tb);
-/* Append the sample of a snapshot; a sample at an earlier time than the
- * last (a new start) clears the buffer first.  A full buffer keeps every
- * other point, so a long run stays whole at half the resolution. */
+/* Take in one sample; a sample at an earlier time than the last (a new
+ * start) clears the history first. */
 void trend_push(trend_buf *tb, const as_sample *s);
 
 /* One chart: cols x rows cells, dx x dy dots per cell.  bits[i] gets the

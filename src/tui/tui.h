@@ -97,16 +97,13 @@ double gauge_nice(double v);
 
 /* Sequence state as the control room names it (state.c). */
 typedef struct tui_state {
-	char label[16];              /* "PURGING", "START BLOCKED" */
-	char why[160];               /* reason of FAILED / START BLOCKED */
-	char block[96];              /* why the next start is blocked, or "" */
+	char label[16];              /* "PURGING": the engine's state */
+	char why[160];               /* reason of FAILED, RUNNING, STOPPED */
 	char alarms[48];             /* the engine's standing alarms, or "" */
-	int blocked;                 /* the start key is refused */
 	int alarm;                   /* show in the alarm colour */
 } tui_state;
 
-void tui_state_of(const tui_snap *sn, const tui_marks *mk, int faults,
-                  tui_state *out);
+void tui_state_of(const tui_snap *sn, tui_state *out);
 
 /* Screen layout (panel.c): rectangles for each part of the screen. */
 typedef struct tui_rect {

@@ -151,16 +151,10 @@ test_gas_and_bottle(void **state)
 }
 
 /* The compare view's bottle estimate is each column's own: the session's
- * scenario with the column's mode (as dash.c derives it).  From the
- * nominal 0.5 m3 at 24.9 bar onoff and pid both get two starts (the
- * second pid start leaves 14.1 bar, under the 14.9 bar a start needs), so
- * what tells them apart is the air left: about 8.1 bar after onoff, 14.1
- * after pid (`campaign' in each mode: bottle_start_bar of the third
- * start).  From 1.5 m3 at 30 bar the counts differ too: 5 and 9, as
- * `campaign' says (starts_ok). */
-static void
-estimate_of(const char *volume, const char *bar, const char *mode,
-            tui_marks *mk)
+ * scenario with the column's mode (as dash.c derives it), counted from
+ * the bottle pressure given. */
+static as_scenario *
+column_of(const char *volume, const char *bar, const char *mode)
 {
 	char err[256];
 	as_scenario *session = as_scenario_new_default(err, sizeof err), *col;
@@ -176,85 +170,135 @@ estimate_of(const char *volume, const char *bar, const char *mode,
 	assert_non_null(col);
 	assert_int_equal(as_scenario_set(col, "control.mode", mode, err,
 	                                 sizeof err), 0);
-	tui_marks_from(col, mk);
-	tui_estimate(col, mk);
-	assert_string_equal(mk->mode, mode);
-	as_scenario_free(col);
 	as_scenario_free(session);
+	return col;
 }
 
+static void
+estimate_of(const char *volume, const char *bar, const char *mode,
+            tui_marks *mk)
+{
+	as_scenario *col = column_of(volume, bar, mode);
+
+	tui_marks_from(col, mk);
+	tui_estimate(col, mk->bottle_bar, mk);
+	assert_string_equal(mk->mode, mode);
+	as_scenario_free(col);
+}
+
+/* A start of sc from bar: 1 when it succeeds. */
+static int
+succeeds_from(const as_scenario *base, double bar)
+{
+	char err[256], v[64];
+	as_scenario *sc = as_scenario_dup(base);
+	as_sim *s;
+	int ok;
+
+	snprintf(v, sizeof v, "%.6f bar", bar);
+	assert_int_equal(as_scenario_set(sc, "tank.pressure", v, err,
+	                                 sizeof err), 0);
+	s = as_sim_new(sc, err, sizeof err);
+	assert_non_null(s);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
+	ok = as_sim_metrics(s)->success;
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return ok;
+}
+
+/* Checked against what starts do and against limits, not against numbers
+ * the program printed:
+ *  - the M mark is the engine's low-air level of a start made from the
+ *    same scenario, and a start from it succeeds, 0.1 bar below fails;
+ *  - from just below the mark: no start, and the bottle keeps its air;
+ *  - after the counted starts what is left does not give another start;
+ *  - twice the bottle at the same pressure holds twice the starts, give or
+ *    take one (each start draws about the same air over the same range). */
 static void
 test_compare_estimates(void **state)
 {
-	tui_marks on, pid;
+	static const char *const modes[] = { "onoff", "pid" };
+	tui_marks mk, big, twice;
+	char err[256];
+	int i;
 
 	(void)state;
-	estimate_of(NULL, NULL, "onoff", &on);
-	estimate_of(NULL, NULL, "pid", &pid);
-	assert_int_equal(on.starts_left, 2);
-	assert_int_equal(pid.starts_left, 2);
-	assert_near(on.min_start_bar, 14.9, 0.1);
-	assert_near(pid.min_start_bar, 14.9, 0.1);
-	assert_near(on.left_bar, 8.15, 0.05);
-	assert_near(pid.left_bar, 14.14, 0.05);
+	for (i = 0; i < 2; i++) {
+		as_scenario *col = column_of(NULL, NULL, modes[i]);
+		as_sim *s;
 
-	estimate_of("1.5 m3", "30 bar", "onoff", &on);
-	estimate_of("1.5 m3", "30 bar", "pid", &pid);
-	assert_int_equal(on.starts_left, 5);
-	assert_int_equal(pid.starts_left, 9);
+		tui_marks_from(col, &mk);
+		tui_estimate(col, mk.bottle_bar, &mk);
+		s = as_sim_new(col, err, sizeof err);
+		assert_non_null(s);
+		assert_near(mk.min_start_bar, as_sim_low_air_pressure(s) * 1e-5, 0);
+		as_sim_free(s);
+		assert_true(succeeds_from(col, mk.min_start_bar));
+		assert_false(succeeds_from(col, mk.min_start_bar - 0.1));
+		assert_true(mk.starts_left >= 1);
+		assert_false(succeeds_from(col, mk.left_bar));
+		assert_true(mk.left_bar < mk.min_start_bar);
+
+		tui_estimate(col, mk.min_start_bar - 0.1, &mk);
+		assert_int_equal(mk.starts_left, 0);
+		assert_near(mk.left_bar, mk.min_start_bar - 0.1, 1e-12);
+		as_scenario_free(col);
+
+		estimate_of("1.5 m3", "30 bar", modes[i], &big);
+		estimate_of("3 m3", "30 bar", modes[i], &twice);
+		assert_true(big.starts_left >= 3);
+		assert_true(twice.starts_left >= 2 * big.starts_left - 1 &&
+		            twice.starts_left <= 2 * big.starts_left + 1);
+	}
 }
 
+/* The label is the engine's state, the alarms the engine's; nothing the
+ * panel judges on its own blocks a start. */
 static void
 test_state(void **state)
 {
-	tui_marks mk;
 	tui_snap sn;
 	tui_state st;
 
 	(void)state;
-	marks_of_default(&mk);
 	memset(&sn, 0, sizeof sn);
-	tui_state_of(&sn, &mk, 0, &st);
+	tui_state_of(&sn, &st);
 	assert_string_equal(st.label, "READY");
-	assert_false(st.blocked);
-	/* the engine's low-air alarm on a fresh start blocks the next one */
+	/* the engine's low-air alarm on a fresh start shows, and that is all */
 	sn.next_alarms = AS_ALARM_LOW_AIR;
-	sn.low_air_bar = 30;
-	tui_state_of(&sn, &mk, 0, &st);
-	assert_string_equal(st.label, "START BLOCKED");
-	assert_string_equal(st.why, "low air: bottle 24.9 bar, break-away "
-	                    "needs 30.0 bar");
+	tui_state_of(&sn, &st);
+	assert_string_equal(st.label, "READY");
 	assert_string_equal(st.alarms, "LOW AIR");
+	assert_true(st.alarm);
+	/* the engine's gas alarm of the start that was stopped */
 	sn.next_alarms = 0;
-	tui_state_of(&sn, &mk, 1, &st);
-	assert_non_null(strstr(st.why, "active fault"));
-	/* the engine's gas alarm of the start that ended */
 	sn.started = 1;
 	sn.s.state = AS_SEQ_STOPPED;
 	sn.s.gas_lel = 0.52;
 	sn.alarms = AS_ALARM_GAS | AS_ALARM_GAS_WARNING;
-	tui_state_of(&sn, &mk, 0, &st);
-	assert_string_equal(st.label, "START BLOCKED");
-	assert_string_equal(st.why, "gas alarm: 52 %LEL in the manifold, "
-	                    "purge first");
+	tui_state_of(&sn, &st);
+	assert_string_equal(st.label, "STOPPED");
+	assert_string_equal(st.why, "operator stop");
 	assert_string_equal(st.alarms, "GAS ALARM");
+	/* a failed start after gas: FAILED with the engine's reason */
 	sn.alarms = 0;
-	sn.s.gas_lel = 0;
-	sn.started = 1;
 	sn.s.state = AS_SEQ_FAILED;
 	sn.m.ended = 1;
 	sn.m.t_fuel_on_s = 4.8;
 	strcpy(sn.m.reason, "stall");
-	tui_state_of(&sn, &mk, 0, &st);
+	tui_state_of(&sn, &st);
 	assert_string_equal(st.label, "FAILED");
 	assert_string_equal(st.why, "stall");
-	assert_true(st.blocked);
-	assert_non_null(strstr(st.block, "purge needed"));
-	sn.s.state = AS_SEQ_PURGING;
+	/* FIRING exactly when the engine's state says so */
 	sn.m.ended = 0;
-	tui_state_of(&sn, &mk, 0, &st);
-	assert_string_equal(st.label, "PURGING");
-	assert_false(st.blocked);
+	sn.s.state = AS_SEQ_FUEL_ON;
+	tui_state_of(&sn, &st);
+	assert_string_equal(st.label, "FUEL ON");
+	sn.s.state = AS_SEQ_FIRING;
+	tui_state_of(&sn, &st);
+	assert_string_equal(st.label, "FIRING");
 }
 
 static void
@@ -289,13 +333,49 @@ test_trend(void **state)
 	s.t = 0.1;
 	trend_push(&tb, &s);
 	assert_int_equal(tb.n, 1);
-	/* a full buffer halves and goes on */
-	for (i = 0; i < TREND_CAP + 5; i++) {
-		s.t = 1.0 + i * 0.01;
+}
+
+/* An hour of samples every 10 ms (the dashboard's sink): the history
+ * still begins at the first sample, covers the last, holds every sample
+ * in some bin (counts and extremes), and stays within its size at more
+ * than half of it; a one-sample spike survives every merge. */
+static void
+test_trend_bins(void **state)
+{
+	static trend_buf tb;
+	as_sample s;
+	long i, n = 360000;
+	double top = 0, spike_t = 1234.56;
+	int k, seen = 0;
+
+	(void)state;
+	memset(&s, 0, sizeof s);
+	trend_clear(&tb);
+	for (i = 0; i < n; i++) {
+		s.t = i * 0.01;
+		s.speed = (fabs(s.t - spike_t) < 0.005 ? 500.0 :
+		           100.0 + 10.0 * sin(s.t)) / TUI_RPM;
+		s.p_tank = (30.0 - s.t / 360.0) * 1e5;
 		trend_push(&tb, &s);
 	}
-	assert_true(tb.n <= TREND_CAP && tb.n > TREND_CAP / 2);
-	assert_near(tb.t[tb.n - 1], 1.0 + (TREND_CAP + 4) * 0.01, 1e-9);
+	assert_int_equal(tb.samples, n);
+	assert_near(tb.t_first, 0, 0);
+	assert_near(tb.t[tb.n - 1], (n - 1) * 0.01, 1e-9);
+	assert_true(tb.n > TREND_CAP / 2 && tb.n <= TREND_CAP);
+	/* 3600 s in at most 2048 bins: 2048 bins of 1.28 s hold only 2621 s,
+	 * of 2.56 s = 10 ms x 2^8 they hold 5243 s: the first width that fits */
+	assert_near(tb.bin, 0.01 * 256, 1e-12);
+	for (k = 0; k < tb.n; k++) {
+		if (tb.hi[TREND_SPEED][k] > top)
+			top = tb.hi[TREND_SPEED][k];
+		seen += tb.hi[TREND_SPEED][k] > 400;
+	}
+	assert_near(top, 500, 1e-3);
+	assert_int_equal(seen, 1);
+	/* the bottle fell from 30 to 20 bar: first bin's high, last's low */
+	assert_near(tb.hi[TREND_BOTTLE][0], 30, 1e-5);
+	assert_near(tb.lo[TREND_BOTTLE][tb.n - 1], 30 - (n - 1) * 0.01 / 360,
+	            1e-4);
 }
 
 static void
@@ -363,6 +443,7 @@ main(void)
 		cmocka_unit_test(test_compare_estimates),
 		cmocka_unit_test(test_state),
 		cmocka_unit_test(test_trend),
+		cmocka_unit_test(test_trend_bins),
 		cmocka_unit_test(test_panels),
 	};
 
