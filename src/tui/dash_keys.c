@@ -278,8 +278,8 @@ dash_key(dash *d, int ch)
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
-		dash_message(d, 0, "s start a abort p pause n 1 rev +/- speed "
-		             "f faults r reset : command q back to the REPL");
+		dash_message(d, 0, "s start a abort p pause n 1 rev +- speed "
+		             "f faults r reset : command q REPL");
 		break;
 	default:
 		return 0;

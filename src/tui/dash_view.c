@@ -85,11 +85,48 @@ view_trends(dash *d, tui_rect r)
 	}
 }
 
+/* Lines that text takes in w columns, continuations indented under the
+ * event's text (after its time and name, or less on a narrow pane); and
+ * when caps is not NULL drawn from row y.  Breaks at spaces. */
+static int
+view_wrap(const char *text, int w, const term_caps *caps, int y, int x,
+          int alarm)
+{
+	int len = (int)strlen(text), at = 0, lines = 0;
+	int indent = w >= 60 ? 26 : 4;
+
+	while (at < len || lines == 0) {
+		int lead = lines == 0 ? 0 : indent, room = w - lead, n;
+		char buf[200];
+
+		if (room < 8)
+			room = w, lead = 0;
+		n = len - at;
+		if (n > room) {
+			n = room;
+			while (n > room / 2 && text[at + n] != ' ')
+				n--;
+			if (text[at + n] != ' ')
+				n = room;
+		}
+		if (caps != NULL) {
+			snprintf(buf, sizeof buf, "%*s%.*s", lead, "", n, text + at);
+			draw_text(y + lines, x, w, alarm ? term_attr(caps, TR_WARN) :
+			          (int)A_NORMAL, buf);
+		}
+		lines++;
+		at += n;
+		while (at < len && text[at] == ' ')
+			at++;
+	}
+	return lines;
+}
+
 static void
 view_events(dash *d, tui_rect r)
 {
 	view_line *v;
-	int n = 0, c, i, first;
+	int n = 0, c, i, first, rows, y;
 
 	draw_blank(r);
 	if (r.h < 2)
@@ -128,10 +165,18 @@ view_events(dash *d, tui_rect r)
 		}
 	}
 	qsort(v, (size_t)n, sizeof *v, view_cmp);
-	first = n > r.h - 1 ? n - (r.h - 1) : 0;
+	/* the newest at the bottom, each wrapped to the pane: as many as fit */
+	rows = r.h - 1;
+	for (first = n; first > 0; first--) {
+		int need = view_wrap(v[first - 1].text, r.w, NULL, 0, 0, 0);
+
+		if (need > rows)
+			break;
+		rows -= need;
+	}
+	y = r.y + 1;
 	for (i = first; i < n; i++)
-		draw_text(r.y + 1 + i - first, r.x, r.w, v[i].alarm ?
-		          term_attr(&d->caps, TR_WARN) : (int)A_NORMAL, v[i].text);
+		y += view_wrap(v[i].text, r.w, &d->caps, y, r.x, v[i].alarm);
 	free(v);
 }
 
@@ -170,21 +215,25 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 {
 	char buf[320], spd[16];
 	double t = 0;
-	int c;
+	int c, n;
 
 	mvhline(m.y, m.x, ' ', m.w);
 	if (d->in_cmd) {
 		snprintf(buf, sizeof buf, ":%.*s_", d->cmdlen, d->cmd);
 		draw_text(m.y, m.x, m.w, A_BOLD, buf);
 	} else if (d->menu) {
-		int n = snprintf(buf, sizeof buf, "FAULTS cyl [");
+		char cyl[16] = "";
+		int k = 0;
 
 		for (c = 0; c < 9; c++)
 			if (d->menu_cyl & (1u << c))
-				n += snprintf(buf + n, sizeof buf - (size_t)n, "%d", c + 1);
-		snprintf(buf + n, sizeof buf - (size_t)n, "] 1-9 choose  m misfire  "
-		         "f friction x1.5  w starter wear x0.7  l leak 0.05 kg/s  "
-		         "c clear");
+				cyl[k++] = (char)('1' + c);
+		cyl[k] = '\0';
+		if (snprintf(buf, sizeof buf, "FAULTS cyl [%s] 1-9 choose  m misfire"
+		             "  f friction x1.5  w starter wear x0.7  l leak 0.05 "
+		             "kg/s  c clear", cyl) > m.w)
+			snprintf(buf, sizeof buf, "cyl[%s] m misfire f friction x1.5 "
+			         "w wear x0.7 l leak .05 kg/s c clear", cyl);
 		draw_text(m.y, m.x, m.w, term_attr(&d->caps, TR_WARN), buf);
 	} else {
 		draw_text(m.y, m.x, m.w, d->msg_alarm ?
@@ -197,11 +246,14 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 		snprintf(spd, sizeof spd, "%gx", dash_speeds[d->speed]);
 	else
 		snprintf(spd, sizeof spd, "max");
-	snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
-	         "a abort p pause n 1 rev +- speed f faults r reset : command",
-	         t, spd,
-	         d->paused ? " PAUSED" : "", d->ncols == 1 ? d->col[0].mk.mode :
-	         "compare");
+	n = snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
+	             "a abort p pause n 1 rev +- speed f faults r reset : command",
+	             t, spd, d->paused ? " PAUSED" : "", d->ncols == 1 ?
+	             d->col[0].mk.mode : "compare");
+	if (n > f.w)             /* 80 columns: the keys that matter, ? the rest */
+		snprintf(buf, sizeof buf, " t %.2f s | %s%s | s start a abort "
+		         "p pause f faults ? keys q REPL", t, spd,
+		         d->paused ? " PAUSED" : "");
 	attrset(term_attr(&d->caps, TR_TITLE));
 	mvhline(f.y, f.x, ' ', f.w);
 	mvaddnstr(f.y, f.x, buf, f.w);

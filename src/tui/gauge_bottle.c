@@ -3,7 +3,8 @@
  * mark (M) at the least bottle pressure that still starts the engine in
  * the current mode, how many starts the bottle holds from the pressure of
  * this start and what they leave in it (estimated in estimate.c; "?"
- * until then; the shorter note when the long one does not fit).
+ * until then; a shorter note when the long one does not fit, down to
+ * "M 14.9 2 st 8.2 left" on a 40-cell gauge, M for the mark).
  * Below the least pressure the gauge is in alarm: low air.
  */
 #include "tui/tui.h"
@@ -35,16 +36,19 @@ bottle_layout(const tui_snap *sn, const tui_marks *mk, int width,
 		snprintf(g->note, sizeof g->note, "min %.1f bar",
 		         mk->min_start_bar);
 	else {
-		int n = snprintf(g->note, sizeof g->note, "min %.1f bar  %d "
-		                 "start%s  %.1f bar left", mk->min_start_bar,
-		                 mk->starts_left, mk->starts_left == 1 ? "" : "s",
-		                 mk->left_bar);
+		/* the longest form that fits, as gauge_draw fits name, note and
+		 * value on one line; the last one fits a 40-cell gauge */
+		int room = width - 3 - (int)strlen(g->name) -
+		           (int)strlen(g->value);
 
-		/* as gauge_draw fits name, note and value on one line */
-		if ((int)strlen(g->name) + n + 3 + (int)strlen(g->value) > width)
-			snprintf(g->note, sizeof g->note, "min %.1f  %d st  %.1f "
-			         "left", mk->min_start_bar, mk->starts_left,
-			         mk->left_bar);
+		if (snprintf(g->note, sizeof g->note, "min %.1f bar  %d start%s  "
+		             "%.1f bar left", mk->min_start_bar, mk->starts_left,
+		             mk->starts_left == 1 ? "" : "s", mk->left_bar) > room &&
+		    snprintf(g->note, sizeof g->note, "min %.1f  %d st  %.1f left",
+		             mk->min_start_bar, mk->starts_left, mk->left_bar) >
+		    room)
+			snprintf(g->note, sizeof g->note, "M %.1f %d st %.1f left",
+			         mk->min_start_bar, mk->starts_left, mk->left_bar);
 	}
 }
 

@@ -6,6 +6,7 @@
  */
 #include "tui/tui.h"
 
+#include <math.h>
 #include <stdio.h>
 
 static void
@@ -20,7 +21,9 @@ speed_layout(const tui_snap *sn, const tui_marks *mk, int width,
 	gauge_mark(g, mk->ref_rpm, 'R');
 	gauge_mark(g, mk->disengage_rpm, 'D');
 	gauge_mark(g, mk->running_rpm, 'N');
-	snprintf(g->value, sizeof g->value, "%.1f rpm", rpm);
+	/* a shaft at rest reads 0.0, not -0.0 from a last tiny swing back */
+	snprintf(g->value, sizeof g->value, "%.1f rpm", fabs(rpm) < 0.05 ? 0.0 :
+	         rpm);
 	snprintf(g->note, sizeof g->note, "F%.0f R%.0f D%.0f N%.0f",
 	         mk->on_rpm, mk->ref_rpm, mk->disengage_rpm, mk->running_rpm);
 }

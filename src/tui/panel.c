@@ -2,7 +2,7 @@
  * panel.c - where each part of the dashboard goes on a w x h screen.
  * Pure, so the unit tests can check that nothing overlaps at 80x24 and
  * 200x60.  Single view: gauges on the left, trend on the right, events
- * under whichever has room.  Compare: one column of gauges per mode across
+ * under the gauges, or under both on a small screen.  Compare: one column of gauges per mode across
  * the top, the shared trend and the events below.
  */
 #include "tui/tui.h"
@@ -39,7 +39,9 @@ layout_single(int w, int bh, int ngauges, tui_panels *p)
 		gw = 40;
 	if (gw > 90)
 		gw = 90;
-	p->gauge_h = bh >= ngauges * 4 + 10 ? 4 : bh >= ngauges * 3 ? 3 : 2;
+	/* a third row per gauge (its mark letters) only when the events keep
+	 * some rows besides: at 80x24 the events matter more */
+	p->gauge_h = bh >= ngauges * 4 + 10 ? 4 : bh >= ngauges * 3 + 6 ? 3 : 2;
 	gh = ngauges * p->gauge_h;
 	p->gauges[0] = rect(1, 0, gh, gw);
 	rest = bh - gh;
@@ -48,10 +50,10 @@ layout_single(int w, int bh, int ngauges, tui_panels *p)
 		p->trend = rect(1, gw + 1, bh, w - gw - 1);
 		p->events = rect(1 + gh, 0, rest, gw);
 	} else {
-		int th = bh * 3 / 5;
-
-		p->trend = rect(1, gw + 1, th, w - gw - 1);
-		p->events = rect(1 + th, gw + 1, bh - th, w - gw - 1);
+		/* a small screen: the trend beside the gauges, the events the
+		 * whole width under both, so that their text fits */
+		p->trend = rect(1, gw + 1, gh, w - gw - 1);
+		p->events = rect(1 + gh, 0, rest, w);
 	}
 }
 
