@@ -33,8 +33,20 @@ line() {          # line NAME ERE: the first pane line that matches
 }
 # the trend holds every sample since 0 s: samples = last / 10 ms + 1
 trend_whole() {
-	awk '/^trend/ { n = $3; f = $5; l = $7;
-		exit !(f == 0 && n == int(l / 0.01 + 0.5) + 1 && n > 1) }' "$stats"
+	awk '/^trend/ { n = $3; f = $5; l = $7; found = 1 }
+		END { exit !(found && f == 0 && n == int(l / 0.01 + 0.5) + 1 &&
+		             n > 1) }' "$stats"
+}
+
+# trend_from_zero NAME X: the speed chart's first cell at its bottom row
+# (0 rpm at 0 s; the chart starts at column X) has dots, not the bare axis
+trend_from_zero() {
+	pane=$(tui_cap "$1")
+	axis=$(printf '%s\n' "$pane" | grep -n -- '0---' | head -1 | cut -d: -f1)
+	[ -n "$axis" ] || return 1
+	c=$(printf '%s\n' "$pane" | sed -n "$((axis - 1))p" |
+		LC_ALL=C.UTF-8 sed "s/^.\{$2\}\(.\).*/\1/")
+	[ -n "$c" ] && [ "$c" != '|' ] && [ "$c" != ' ' ]
 }
 
 # 1. a fault does not block s: the engine accepts, so it starts
@@ -110,6 +122,8 @@ for speeds in '+ + +' '+ + + +'; do
 	tmx send-keys -t $S $speeds s
 	tui_wait $S 'RUNNING' 20 || r=fail
 	sleep 2.5
+	trend_from_zero $S 41 ||
+		{ r=fail; echo "    the chart does not begin at 0 s" >&2; tui_cap $S | sed 's/^/    | /' >&2; }
 	leave $S || r=fail
 	trend_whole || { r=fail; sed 's/^/    /' "$stats" >&2; }
 	name=10x
