@@ -87,6 +87,7 @@ struct as_sim {
 	double gas;          /* unburned gas in the manifold, volume fraction */
 	double phi0;         /* crank angle at the start button */
 	double phi_purge;    /* absolute angle of the crank-based purge */
+	double phi_gas;      /* absolute angle when the gas reached the valves */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
 	double p_low_air;    /* Pa gauge: the low-air alarm's level */

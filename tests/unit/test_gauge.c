@@ -117,8 +117,8 @@ test_gas_and_bottle(void **state)
 	memset(&sn, 0, sizeof sn);
 	sn.s.gas_lel = 0.30;
 	gauge_gas.layout(&sn, &mk, 40, &g);
-	assert_int_equal(g.warn_cell, 10);     /* 25 % of 40 cells */
-	assert_int_equal(g.alarm_cell, 20);
+	assert_int_equal(g.warn_cell, 8);      /* 20 % of 40 cells */
+	assert_int_equal(g.alarm_cell, 16);    /* 40 % */
 	assert_int_equal(g.band, GAUGE_WARN);
 	assert_string_equal(g.value, "30.0 %LEL");
 	sn.s.gas_lel = 0.5;
