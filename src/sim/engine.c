@@ -285,8 +285,8 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->tq_load = o.tq_load;
 	out->air_flow = o.air.mdot;
 	out->air_used = y[Y_AIR];
-	/* the purge is over when the gas goes on: what the shaft pumps after
-	 * that is no purge, and the required volume is the whole of it */
+	/* the purge is over at fuel-on: what the shaft pumps after that is no
+	 * purge, and the required volume is the whole of it (at most 100 %) */
 	out->purge = exhaust_pumped(&s->p, s->seq.fuel_on ?
 	                            s->m.revs_to_fuel_on : revs) /
 	             (s->p.purge_factor * s->p.exhaust_volume);

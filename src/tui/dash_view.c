@@ -95,6 +95,8 @@ view_wrap(const char *text, int w, const term_caps *caps, int y, int x,
 	int len = (int)strlen(text), at = 0, lines = 0;
 	int indent = w >= 60 ? 26 : 4;
 
+	if (w < 1)
+		return 1;
 	while (at < len || lines == 0) {
 		int lead = lines == 0 ? 0 : indent, room = w - lead, n;
 		char buf[200];
