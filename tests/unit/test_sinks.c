@@ -8,6 +8,7 @@
  *    when the required volume has been pumped), and under the time logic at
  *    the manifold volumes the fuel-on event reports over fuel.purge_factor;
  *    it stays there for an hour of running and never exceeds 100 %.
+ *  - FIRING, as the dashboard shows it, begins with the first combustion.
  */
 #include "testutil.h"
 
@@ -149,12 +150,69 @@ test_purge_stops_at_fuel_on(void **state)
 	assert_true(mx <= on + 1e-12);
 }
 
+typedef struct firing {
+	double t_first;      /* s: first sample in FIRING; INFINITY: none */
+} firing;
+
+static void
+firing_fn(void *ud, const as_sample *smp)
+{
+	firing *f = ud;
+
+	if (smp->state == AS_SEQ_FIRING && !(f->t_first <= smp->t))
+		f->t_first = smp->t;
+}
+
+/* The state the dashboard shows as FIRING, sampled every millisecond: on
+ * a nominal start first in the sample after the first combustion (the
+ * ignition event), never before; with every cylinder misfiring there is
+ * no combustion and no FIRING. */
+static void
+firing_of(unsigned misfire, double *t_state, double *t_event)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_sim *s = sim_of(sc);
+	firing f = { INFINITY };
+	int i;
+
+	as_sim_set_sink(s, 1, firing_fn, &f, 0.001);
+	as_sim_set_misfire(s, misfire);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	as_sim_run(s, AS_RUN_TIME, 12.0, 0, err, sizeof err);
+	*t_event = INFINITY;
+	for (i = 0; i < as_sim_event_count(s); i++)
+		if (as_sim_event_at(s, i)->kind == AS_EV_IGNITION) {
+			*t_event = as_sim_event_at(s, i)->t;
+			break;
+		}
+	*t_state = f.t_first;
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
+static void
+test_firing_after_first_combustion(void **state)
+{
+	double ts, te;
+
+	(void)state;
+	firing_of(0, &ts, &te);
+	assert_true(isfinite(te));
+	assert_true(ts >= te - 1e-9);
+	assert_true(ts <= te + 0.001 + 1e-9);
+	firing_of(0x1ffu, &ts, &te);
+	assert_true(isinf(te));
+	assert_true(isinf(ts));
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_two_sinks),
 		cmocka_unit_test(test_purge_stops_at_fuel_on),
+		cmocka_unit_test(test_firing_after_first_combustion),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
