@@ -29,7 +29,7 @@ phase() {
 	while tmx has-session -t b 2>/dev/null; do sleep 0.1; done
 	hz=$(getconf CLK_TCK)
 	awk -v n="$1" -v c0="$c0" -v c1="$c1" -v hz="$hz" -v s="$3" '
-		{ printf "dashboard %-8s %5.1f frames/s over the session, CPU %.1f %% of one core\n",
+		/^frames/ { printf "dashboard %-8s %5.1f frames/s over the session, CPU %.1f %% of one core\n",
 		  n, $2 / $4, 100 * (c1 - c0) / hz / s }' "$tmp/stats"
 }
 
