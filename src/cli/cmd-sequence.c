@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/campaign.h"
 #include "airstart/params.h"
 #include "cli/runs.h"
 
@@ -91,6 +92,7 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
 	as_bottle b;
+	double least;
 	as_sim *sim;
 
 	(void)argc;
@@ -102,6 +104,10 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	/* a bottle no start has drawn on is full at tank.pressure as set now */
 	if (ctx->sim == NULL || b.starts == 0)
 		as_bottle_full(ctx->sc, &b);
+	/* the low-air alarm's level, the least starting pressure: searched
+	 * once per change of the scenario (a failed search leaves the
+	 * break-away level, and as_sim_new says what is wrong) */
+	(void)as_scenario_least_start(ctx->sc, &least, err, sizeof err);
 	sim = as_sim_new_bottle(ctx->sc, &b, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);

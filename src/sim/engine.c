@@ -201,6 +201,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		return NULL;
 	}
 	s->p_break = breakaway_pressure(s);
+	alarms_init_air(s, sc_least_start_cached(sc));
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);
 	return s;
@@ -379,7 +380,13 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->tq_load = o.tq_load;
 	out->air_flow = o.air.mdot;
 	out->air_used = y[Y_AIR];
-	out->purge = exhaust_purge_fraction(&s->p, revs);
+	/* the purge is over at fuel-on: what the shaft pumps after that is no
+	 * purge, and the required volume is the whole of it (at most 100 %) */
+	out->purge = exhaust_purge_fraction(&s->p,
+	                                    isfinite(s->m.revs_to_fuel_on) ?
+	                                    s->m.revs_to_fuel_on : revs);
+	if (out->purge > 1.0)
+		out->purge = 1.0;
 	out->purge_revs = revs;
 	out->gas_lel = s->gas / s->p.lel;
 	out->state = s->seq.state;
@@ -404,13 +411,25 @@ as_sim_state(const as_sim *s)
 	return s->seq.state;
 }
 
+int
+as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud, double dt)
+{
+	sim_sink *sk;
+
+	if (slot < 0 || slot >= AS_SIM_SINKS)
+		return -1;
+	sk = &s->sink[slot];
+	sk->fn = fn;
+	sk->ud = ud;
+	sk->dt = dt > 0.0 ? dt : 0.01;
+	sk->next = s->t;
+	return 0;
+}
+
 void
 as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt)
 {
-	s->trace_fn = fn;
-	s->trace_ud = ud;
-	s->trace_dt = dt > 0.0 ? dt : 0.01;
-	s->trace_next = s->t;
+	as_sim_set_sink(s, AS_SINK_TRACE, fn, ud, dt);
 }
 
 long

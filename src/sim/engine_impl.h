@@ -5,7 +5,7 @@
  * the event log (unbounded: a start logs a few events a second, so even an
  * hour's run holds some thousands, well under a megabyte).  as_sim_dup
  * copies the struct and the log, a whole-state copy that continues bit for
- * bit.  The other pointers, the trace callback's user data and the
+ * bit.  The other pointers, the sample sinks' user data and the
  * interrupt flag, belong to the front end.
  */
 #ifndef AS_SIM_ENGINE_IMPL_H
@@ -42,6 +42,13 @@ typedef struct crank_event {
 	int cyl;
 	int kind;            /* enum crank_kind */
 } crank_event;
+
+/* A sample callback and its own interval (as_sim_set_sink). */
+typedef struct sim_sink {
+	as_trace_fn fn;      /* NULL: off */
+	void *ud;            /* the front end's */
+	double dt, next;     /* s: interval, time of the next sample */
+} sim_sink;
 
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
@@ -85,6 +92,9 @@ struct as_sim {
 	double phi_gas;      /* absolute angle when the gas reached the valves */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
+	double p_low_air;    /* Pa gauge: the low-air alarm's level */
+	int low_air_least;   /* p_low_air is the least starting pressure
+	                        (as_scenario_least_start), not p_break */
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
 	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
@@ -111,9 +121,7 @@ struct as_sim {
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
 
-	as_trace_fn trace_fn;
-	void *trace_ud;
-	double trace_dt, trace_next;
+	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
 
 	faults_state faults;  /* instructor's faults (faults.c) */
 	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
@@ -138,6 +146,7 @@ void sim_purge_complete(as_sim *s);
 /* alarms.c */
 void alarms_check_gas(as_sim *s);
 void alarms_check_air(as_sim *s);
+void alarms_init_air(as_sim *s, double least_pa);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

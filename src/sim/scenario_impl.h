@@ -24,6 +24,12 @@ struct as_scenario {
 	int next_fault_id;              /* 0 reads as 1 */
 	int fault_id[AS_MAX_FAULTS];
 	as_fault faults[AS_MAX_FAULTS];
+	/* as_scenario_least_start's answer and the parameters it is for
+	 * (least_start.c): valid while p matches least_for but for the bottle
+	 * pressure, so no setter has to remember to clear it */
+	int least_known;
+	double least_pa;                /* Pa gauge; INFINITY: none starts */
+	as_params least_for;
 };
 
 /* as_scenario_set, with the checks between parameters (param_check.h)
@@ -31,5 +37,9 @@ struct as_scenario {
  * that may fit together only once all are set, then checks the whole. */
 int scenario_set_text(as_scenario *sc, const char *name, const char *value,
                       int check, char *err, size_t errlen);
+
+/* least_start.c: the cached least starting pressure for sc's present
+ * parameters, or NAN when it has not been computed for them. */
+double sc_least_start_cached(const as_scenario *sc);
 
 #endif

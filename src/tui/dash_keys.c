@@ -69,8 +69,9 @@ dash_command(dash *d, const char *line)
 		             st == CMD_OK ? "ok" : "failed");
 	if (d->nout <= 1)
 		d->nout = 0;
-	/* the command may have changed the scenario */
+	/* the command may have changed the scenario, or made a new start */
 	dash_refresh_marks(d, 1);
+	dash_hook(d);
 }
 
 #ifdef AS_MAX_FAULTS
@@ -272,9 +273,10 @@ dash_key(dash *d, int ch)
 		return 1;
 	}
 	d->nout = 0;
+	d->msg[0] = '\0';           /* the next key clears the message line */
 	switch (ch) {
 	case 'q': d->leave = 1; break;
-	case 's': dash_start(d, 0); break;
+	case 's': dash_start(d); break;
 	case 'a': dash_stop(d); break;
 	case ' ':
 	case 'p':
@@ -301,8 +303,8 @@ dash_key(dash *d, int ch)
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
-		dash_message(d, 0, "s start a abort p pause n 1 rev +/- speed "
-		             "f faults r reset : command q back to the REPL");
+		dash_message(d, 0, "s start a abort p pause n 1 rev +- speed "
+		             "f faults r reset : command q REPL");
 		break;
 	default:
 		return 0;
