@@ -4,6 +4,7 @@
 #   make run        build, then start airstart on the built-in scenario
 #   make test       build and run the whole test suite (unit + scripts)
 #   make bench      speed and accuracy of the engine (never part of test)
+#   make calibrate  the starter catalogue against the thesis's targets
 #   make deps       check the Debian packages (installs them when root)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           AddressSanitizer + UBSan build in build-san/
@@ -66,7 +67,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench deps install clean check-layering man lint-man
+.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man
 
 all: $(B)/airstart $(B)/airstart.1
 
@@ -141,6 +142,15 @@ test: deps all unit check-layering
 bench: all $(B)/bench
 	./$(B)/bench
 	sh tools/bench-dash.sh $(B)/airstart
+
+# The starter catalogue's generator and calibration (README, "Calibration"):
+#   make calibrate ARGS='free_rpm=185 tank.volume=0.5'
+#   build/gen-catalogue > scenarios/starter-catalogue.csv
+calibrate: $(B)/calibrate
+	./$(B)/calibrate $(ARGS)
+
+$(B)/calibrate $(B)/gen-catalogue: $(B)/%: tools/%.c tools/starter_model.h $(B)/libairstart.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
 
 $(B)/bench: tools/bench.c $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)

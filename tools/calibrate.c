@@ -1,116 +1,159 @@
 /*
  * calibrate.c - measure the nominal scenario against the Chapter 5 targets
- * for a candidate starter model (tools/starter_model.h), so the shipped
- * catalogue's constants can be chosen and their fit reported.
+ * and the statements of Sections 2.1.2, 6.4 and 6.7 for a candidate
+ * air-motor law (src/model/airmotor.h, constants in tools/starter_model.h),
+ * so the shipped catalogue's constants can be chosen and their fit
+ * reported (README, "Calibration").
  *
- *   calibrate [model-key=value ...] [param.name=value ...]
- * Prints each target with the model's value.  Not part of the build.
+ *   make calibrate ARGS='[model-key=value ...] [param.name=value ...]'
+ * Prints each target with the thesis's figure and the model's value.
  */
-#define GEN_CATALOGUE_NO_MAIN
-#include "gen-catalogue.c"
-
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "starter_model.h"
 
 #include "airstart/sim.h"
 #include "sim/scenario_impl.h"
 #include "model/friction.h"
+#include "control/allocation.h"
 #include "sim/engine_impl.h"
 
 #define RPM (60.0 / (2.0 * M_PI))
 
-static void
-fill_catalogue(as_catalogue *c, const starter_model *m)
-{
-	c->n_speed = N(speeds_rpm);
-	c->n_pressure = N(pressures_bar);
-	for (int is = 0; is < c->n_speed; is++)
-		c->speed[is] = speeds_rpm[is] / RPM;
-	for (int ip = 0; ip < c->n_pressure; ip++) {
-		c->pressure[ip] = pressures_bar[ip] * 1e5;
-		for (int is = 0; is < c->n_speed; is++) {
-			double t, f;
-			starter_eval(m, speeds_rpm[is], pressures_bar[ip], &t, &f);
-			c->torque[ip * c->n_speed + is] = t;
-			c->flow[ip * c->n_speed + is] = f;
-		}
-	}
-}
-
-typedef struct ripple { double t0, t1, lo, hi; } ripple;
+typedef struct purge_window { double t0, t1, lo, hi, first, last; } purge_window;
 
 static void
 on_sample(void *ud, const as_sample *smp)
 {
-	ripple *r = ud;
+	purge_window *r = ud;
 
 	if (smp->t < r->t0 || smp->t > r->t1)
 		return;
+	if (isnan(r->first))
+		r->first = smp->speed;
+	r->last = smp->speed;
 	if (smp->speed < r->lo)
 		r->lo = smp->speed;
 	if (smp->speed > r->hi)
 		r->hi = smp->speed;
 }
 
+/* One start to its outcome, then on until the release valve has shut, so
+ * the bottle's end pressure includes the air the free-running starter
+ * drew.  *p_closed receives the bottle's gauge pressure then, Pa. */
 static as_sim *
-run_start(const as_scenario *sc, ripple *rp)
+run_start(const as_scenario *sc, purge_window *pw, double *p_closed)
 {
 	char err[256];
 	as_sim *s = as_sim_new(sc, err, sizeof err);
+	as_sample smp;
 
 	if (!s || as_sim_start(s, err, sizeof err)) {
 		fprintf(stderr, "calibrate: %s\n", err);
 		exit(1);
 	}
-	if (rp)
-		as_sim_set_trace(s, on_sample, rp, 0.001);
+	if (pw)
+		as_sim_set_trace(s, on_sample, pw, 0.001);
 	if (as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err) >= AS_ERR_STATE) {
 		fprintf(stderr, "calibrate: %s\n", err);
 		exit(1);
+	}
+	if (p_closed) {
+		for (int i = 0; i < 100; i++) {
+			as_sim_sample(s, &smp);
+			if (smp.valve <= 0.0)
+				break;
+			as_sim_run(s, AS_RUN_TIME, 0.05, 0, err, sizeof err);
+		}
+		as_sim_sample(s, &smp);
+		*p_closed = smp.p_tank;
 	}
 	return s;
 }
 
 static int
-reaches_fuel_on_speed(as_scenario *sc, double setpoint_bar)
+reaches_fuel_on_speed(const as_scenario *sc, double setpoint_bar)
 {
-	as_scenario t = *sc;
+	static as_scenario t;
 	as_sim *s;
 	int ok;
 
+	t = *sc;
 	t.p.control_mode = AS_MODE_FIXED;
 	t.p.setpoint = setpoint_bar * 1e5;
 	t.p.tank_volume = 10.0;
 	t.p.tank_pressure = 30e5;
-	s = run_start(&t, NULL);
+	s = run_start(&t, NULL, NULL);
 	ok = isfinite(as_sim_metrics(s)->t_fuel_on_speed_s);
 	as_sim_free(s);
 	return ok;
 }
 
 static void
-report_start(const char *label, as_sim *s, const ripple *rp)
+report_start(const char *label, as_sim *s, const purge_window *pw,
+             double p_closed)
 {
 	const as_metrics *m = as_sim_metrics(s);
 
-	printf("%s: %s (%s)\n", label, m->success ? "success" : "FAILURE", m->reason);
-	printf("  80 rpm at %.2f s, fuel-on %.2f s, first fire %.2f s, "
-	       "disengage %.2f s, end %.2f s\n", m->t_fuel_on_speed_s,
+	printf("%s: %s (%s)\n", label, m->success ? "success" : "FAILURE",
+	       m->reason);
+	printf("  80 rpm at %.2f s, fuel-on %.2f s, first combustion %.2f s, "
+	       "disengage %.2f s, outcome %.2f s\n", m->t_fuel_on_speed_s,
 	       m->t_fuel_on_s, m->t_ignition_s, m->t_disengage_s, m->t_end_s);
-	printf("  bottle %.2f -> %.2f bar, air %.3f kg, max purge %.1f rpm, "
-	       "gas peak %.1f %%LEL\n", m->bottle_start_bar, m->bottle_end_bar,
-	       m->air_used_kg, m->max_purge_rpm, m->gas_peak_lel);
-	if (rp)
-		printf("  purge speed %.1f .. %.1f rpm over %.1f .. %.1f s\n",
-		       rp->lo * RPM, rp->hi * RPM, rp->t0, rp->t1);
+	printf("  bottle %.2f -> %.2f bar at the outcome, %.2f bar with the "
+	       "valve shut; air %.3f kg to the outcome\n", m->bottle_start_bar,
+	       m->bottle_end_bar, p_closed / 1e5, m->air_used_kg);
+	if (pw)
+		printf("  purge speed %.1f .. %.1f rpm over %.1f .. %.1f s "
+		       "(%.1f rpm first, %.1f rpm last)\n", pw->lo * RPM,
+		       pw->hi * RPM, pw->t0, pw->t1, pw->first * RPM,
+		       pw->last * RPM);
+}
+
+/* Purge speeds of a start: the window from 1 s after the fuel-on speed
+ * to fuel-on, where the speed has flattened. */
+static as_sim *
+purge_run(const as_scenario *sc, purge_window *pw, double *p_closed)
+{
+	as_sim *s = run_start(sc, NULL, NULL);
+	const as_metrics *m = as_sim_metrics(s);
+	purge_window w = { m->t_fuel_on_speed_s + 1.0, m->t_fuel_on_s, 1e9, -1e9,
+	                   NAN, NAN };
+
+	as_sim_free(s);
+	*pw = w;
+	return run_start(sc, pw, p_closed);
+}
+
+static double
+crank_air(const as_scenario *sc, double bar, double *at_close)
+{
+	static as_scenario t;
+	as_sim *s;
+	double air, pc;
+
+	t = *sc;
+	t.p.tank_volume = 1.5;
+	t.p.tank_pressure = bar * 1e5;
+	t.p.control_mode = AS_MODE_ONOFF;
+	t.p.fuel_logic = AS_FUEL_CRANK;
+	s = run_start(&t, NULL, &pc);
+	air = as_sim_metrics(s)->air_used_kg;
+	*at_close = s->y[Y_AIR];
+	as_sim_free(s);
+	return air;
 }
 
 int
 main(int argc, char **argv)
 {
-	starter_model mdl = STARTER_MODEL_DEFAULT;
+	as_airmotor mdl = starter_model_default();
 	char err[256];
 	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	double lo = 5.0, hi = 30.0;
+	static as_scenario t;
+	double lo = 5.0, hi = 30.0, pc;
 
 	if (!sc) {
 		fprintf(stderr, "calibrate: %s\n", err);
@@ -127,20 +170,8 @@ main(int argc, char **argv)
 			return 2;
 		}
 	}
-	fill_catalogue(&sc->cat, &mdl);
+	starter_model_fill(&mdl, &sc->cat);
 
-	{
-		char e2[256];
-		as_sim *s = as_sim_new(sc, e2, sizeof e2);
-		printf("target 4: piston speed ripple +-%.2f rpm at 80 rpm, "
-		       "+-%.2f rpm at 110 rpm\n",
-		       piston_ripple(&s->em, 80 / RPM) * RPM,
-		       piston_ripple(&s->em, 110 / RPM) * RPM);
-		as_sim_free(s);
-	}
-	printf("target 5: torque at 85 rpm, 4.5 bar = %.0f Nm; 1.2 x friction "
-	       "= %.0f Nm\n", cat_torque(&sc->cat, 85 / RPM, 4.5e5),
-	       1.2 * friction_torque(&sc->p, 85 / RPM));
 	if (!reaches_fuel_on_speed(sc, hi))
 		printf("target 1: not even %.1f bar reaches 80 rpm\n", hi);
 	else {
@@ -151,42 +182,76 @@ main(int argc, char **argv)
 			else
 				lo = mid;
 		}
-		printf("target 1: least starter pressure to accelerate from rest "
-		       "%.2f bar (thesis 14.2)\n", hi);
+		printf("target 1: least constant supply that accelerates from rest "
+		       "to 80 rpm %.2f bar (thesis about 14.2)\n", hi);
 	}
-
 	{
-		as_sim *s = run_start(sc, NULL);
-		const as_metrics *m = as_sim_metrics(s);
-		ripple rp = { m->t_fuel_on_speed_s + 1.0, m->t_fuel_on_s, 1e9, -1e9 };
-		as_sim_free(s);
-		s = run_start(sc, &rp);
-		report_start("target 2: 24.9 bar", s, &rp);
+		purge_window pw;
+		as_sim *s = purge_run(sc, &pw, &pc);
+		report_start("target 2: 24.9 bar, 0.5 m3, onoff", s, &pw, pc);
 		as_sim_free(s);
 	}
 	{
-		as_scenario t = *sc;
+		purge_window pw;
+		as_sim *s;
+		t = *sc;
 		t.p.tank_pressure = 14.9e5;
-		as_sim *s = run_start(&t, NULL);
-		report_start("target 3: 14.9 bar", s, NULL);
+		s = purge_run(&t, &pw, &pc);
+		report_start("target 3: 14.9 bar", s, &pw, pc);
 		as_sim_free(s);
 	}
 	{
-		as_scenario t = *sc;
-		int n = 0;
-		printf("target 3: consecutive starts, 0.5 m3 from 24.9 bar:");
-		for (;;) {
-			as_sim *s = run_start(&t, NULL);
+		int n = 0, fail = 0;
+		t = *sc;
+		printf("target 4: consecutive starts, 0.5 m3 from 24.9 bar:");
+		while (!fail && n <= 10) {
+			as_sim *s = run_start(&t, NULL, &pc);
 			const as_metrics *m = as_sim_metrics(s);
 			printf(" %.1f%s", m->bottle_start_bar, m->success ? "ok" : "x");
-			t.p.tank_pressure = m->bottle_end_bar * 1e5;
+			t.p.tank_pressure = pc;
 			n += m->success;
-			int fail = !m->success;
+			fail = !m->success;
 			as_sim_free(s);
-			if (fail || n > 10)
-				break;
 		}
-		printf(" -> %d starts\n", n);
+		printf(" -> %d starts (thesis: two)\n", n);
+	}
+	{
+		purge_window pw;
+		as_sim *s;
+		t = *sc;
+		t.p.control_mode = AS_MODE_FIXED;
+		t.p.setpoint = 14.2e5;
+		s = purge_run(&t, &pw, &pc);
+		report_start("6.7: fixed 14.2 bar valve, 24.9 bar", s, &pw, pc);
+		as_sim_free(s);
+	}
+	{
+		double c30, c20, a30 = crank_air(sc, 30.0, &c30);
+		double a20 = crank_air(sc, 20.0, &c20);
+		printf("air: onoff, crank purge, 1.5 m3: %.3f kg from 30 bar, %.3f kg "
+		       "from 20 bar, ratio %.3f (to the outcome); %.3f with the valve "
+		       "shut\n", a30, a20, a30 / a20, c30 / c20);
+	}
+	{
+		char e2[256];
+		as_sim *s = as_sim_new(sc, e2, sizeof e2);
+		double w_ref = s->p.on_speed + s->p.ripple;
+		double need = 1.2 * friction_torque(&s->p, w_ref);
+		printf("Eq. 6.20: torque %.0f Nm (1.2 x friction) at %.1f rpm needs "
+		       "%.2f bar (thesis 4.5 bar; there %.0f Nm)\n", need,
+		       w_ref * RPM, alloc_pressure(&s->cat, need, w_ref) / 1e5,
+		       cat_torque(&s->cat, w_ref, 4.5e5));
+		printf("free-running starter: %.0f rpm at 5 bar, %.0f at 15, %.0f "
+		       "at 25, %.0f at 30 (engine side); over-speed governor "
+		       "%.0f..%.0f rpm\n", cat_free_speed(&s->cat, 5e5, NULL) * RPM,
+		       cat_free_speed(&s->cat, 15e5, NULL) * RPM,
+		       cat_free_speed(&s->cat, 25e5, NULL) * RPM,
+		       cat_free_speed(&s->cat, 30e5, NULL) * RPM,
+		       mdl.gov_start * RPM, mdl.gov_end * RPM);
+		printf("ripple: pistons +-%.2f rpm at 80 rpm, +-%.2f rpm at 110 rpm "
+		       "(thesis about +-5)\n", piston_ripple(&s->em, 80 / RPM) * RPM,
+		       piston_ripple(&s->em, 110 / RPM) * RPM);
+		as_sim_free(s);
 	}
 	as_scenario_free(sc);
 	return 0;

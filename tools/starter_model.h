@@ -1,66 +1,96 @@
 /*
- * starter_model.h - the analytic air-starter model the shipped catalogue
- * (scenarios/starter-catalogue.csv) was generated from.
- *
- * The thesis used the manufacturer's catalogue, which is not published.
- * This model has the catalogue's documented shape (Section 2.1.2, Figure
- * 2.3): at fixed supply pressure the torque falls linearly with speed to
- * the free speed, the air flow rises with speed and with pressure, and the
- * starter's own governor throttles the supply above its governed speed.
- * Its constants were calibrated against Chapter 5 (README, "Calibration").
- * Speeds are engine-side rpm, pressures bar gauge.
+ * starter_model.h - the constants of the air-motor law (src/model/
+ * airmotor.h) the shipped catalogue (scenarios/starter-catalogue.csv) is
+ * generated from, the grid it is tabulated on, and the key=value names
+ * tools/gen-catalogue and tools/calibrate accept for them, in the units a
+ * catalogue is read in (engine-side rpm, bar gauge).
+ * The constants were calibrated against Chapter 5 (README, "Calibration").
  */
 #ifndef AS_TOOLS_STARTER_MODEL_H
 #define AS_TOOLS_STARTER_MODEL_H
 
 #include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
 
-typedef struct starter_model {
-	double torque_ref;      /* Nm at standstill at the reference pressure */
-	double torque_exp;      /* standstill torque ~ (p / p_ref)^torque_exp */
-	double free_rpm;        /* free speed at the reference pressure */
-	double free_exp;        /* free speed ~ (p / p_ref)^free_exp */
-	double ref_bar;         /* reference pressure, bar */
-	double gov_start_rpm;   /* governor starts throttling */
-	double gov_end_rpm;     /* governor has shut the supply */
-	double flow_per_rpm;    /* kg/s per rpm at the reference pressure */
-	double flow_leak;       /* kg/s at standstill, reference pressure */
-} starter_model;
+#include "model/airmotor.h"
 
-#define STARTER_MODEL_DEFAULT { 3330.0, 0.5, 300.0, 0.30, 10.0, 95.0, \
-                                125.0, 0.0075, 0.0 }
+#define SM_RPM (2.0 * M_PI / 60.0)   /* rad/s per rpm */
+#define SM_BAR 1e5                   /* Pa per bar */
 
-/* Throttle factor of the governor at engine speed rpm, 0..1. */
-static inline double
-starter_governor(const starter_model *m, double rpm)
+static inline as_airmotor
+starter_model_default(void)
 {
-	if (rpm <= m->gov_start_rpm)
-		return 1.0;
-	if (rpm >= m->gov_end_rpm)
-		return 0.0;
-	return (m->gov_end_rpm - rpm) / (m->gov_end_rpm - m->gov_start_rpm);
+	as_airmotor m;
+
+	m.torque_ref = 4200.0;           /* N m at stall, 14.2 bar */
+	m.torque_exp = 0.6;              /* below the ideal 1 (README) */
+	m.free_ref = 180.0 * SM_RPM;
+	m.free_exp = 0.10;
+	m.p_ref = 14.2 * SM_BAR;
+	m.displacement = 2.3e-3;         /* m^3 per engine-side rad */
+	m.leak_ref = 0.05;               /* kg/s at 14.2 bar */
+	m.inlet_temp = 293.15;           /* K: a test bed's 20 C */
+	m.gov_start = 200.0 * SM_RPM;
+	m.gov_end = 230.0 * SM_RPM;
+	m.p_atm = 101325.0;
+	m.gas_constant = 287.058;
+	return m;
 }
 
-static inline double
-starter_free_rpm(const starter_model *m, double bar)
+/* The shipped grid: engine-side rpm and bar gauge. */
+static const double sm_speeds_rpm[] = {
+	0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150,
+	160, 170, 180, 190, 200, 210, 220, 230, 240, 250,
+};
+static const double sm_pressures_bar[] = {
+	1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
+	21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+};
+#define SM_N(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+/* Set one constant from "key=value" in catalogue units; -1 if the key is
+ * not one of them. */
+static inline int
+starter_model_set(as_airmotor *m, const char *kv)
 {
-	double x = bar / m->ref_bar;
-	return x > 0.0 ? m->free_rpm * pow(x, m->free_exp) : 0.0;
+	static const struct { const char *k; size_t off; double unit; } keys[] = {
+		{ "torque_ref", offsetof(as_airmotor, torque_ref), 1.0 },
+		{ "torque_exp", offsetof(as_airmotor, torque_exp), 1.0 },
+		{ "free_rpm", offsetof(as_airmotor, free_ref), SM_RPM },
+		{ "free_exp", offsetof(as_airmotor, free_exp), 1.0 },
+		{ "ref_bar", offsetof(as_airmotor, p_ref), SM_BAR },
+		{ "displacement", offsetof(as_airmotor, displacement), 1.0 },
+		{ "leak", offsetof(as_airmotor, leak_ref), 1.0 },
+		{ "inlet_temp", offsetof(as_airmotor, inlet_temp), 1.0 },
+		{ "gov_start_rpm", offsetof(as_airmotor, gov_start), SM_RPM },
+		{ "gov_end_rpm", offsetof(as_airmotor, gov_end), SM_RPM },
+	};
+	const char *eq = strchr(kv, '=');
+
+	for (int i = 0; eq && i < SM_N(keys); i++) {
+		if (strlen(keys[i].k) == (size_t)(eq - kv) &&
+		    strncmp(kv, keys[i].k, (size_t)(eq - kv)) == 0) {
+			*(double *)(void *)((char *)m + keys[i].off) =
+				atof(eq + 1) * keys[i].unit;
+			return 0;
+		}
+	}
+	return -1;
 }
 
+/* The model on the shipped grid, in SI, into a catalogue. */
 static inline void
-starter_eval(const starter_model *m, double rpm, double bar,
-             double *torque, double *flow)
+starter_model_fill(const as_airmotor *m, as_catalogue *c)
 {
-	double pe = bar * starter_governor(m, rpm);
-	double wf = starter_free_rpm(m, pe);
-	double t = 0.0;
+	double w[SM_N(sm_speeds_rpm)], p[SM_N(sm_pressures_bar)];
 
-	if (pe > 0.0 && rpm < wf)
-		t = m->torque_ref * pow(pe / m->ref_bar, m->torque_exp) *
-		    (1.0 - rpm / wf);
-	*torque = t;
-	*flow = pe / m->ref_bar * (m->flow_per_rpm * rpm + m->flow_leak);
+	for (int i = 0; i < SM_N(sm_speeds_rpm); i++)
+		w[i] = sm_speeds_rpm[i] * SM_RPM;
+	for (int i = 0; i < SM_N(sm_pressures_bar); i++)
+		p[i] = sm_pressures_bar[i] * SM_BAR;
+	airmotor_fill(m, w, SM_N(w), p, SM_N(p), c);
 }
 
 #endif

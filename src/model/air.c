@@ -5,6 +5,8 @@
  * P3 on the pipe-outlet pressure P2 through the valves (Eqs. 4.13, 4.16,
  * applied to gauge pressure, so a closed valve leaves the starter at
  * atmosphere), and P2 on the demand through the pipe loss (Eq. 4.9).
+ * Engaged, the starter turns at the engine's speed (through the gear);
+ * disengaged, it runs at the free speed its catalogue gives at P3.
  */
 #include "model/air.h"
 
@@ -123,11 +125,18 @@ demand(const as_params *p, const as_catalogue *cat, const air_in *in,
 		p3 = 0.0;
 		dp3 = 0.0;
 	}
-	cat_eval_dp(cat, in->omega, p3, &torque, &flow, &df);
+	if (in->engaged) {
+		cat_eval_dp(cat, in->omega, p3, &torque, &flow, &df);
+	} else {
+		/* pinion out: the starter runs free until the valve has shut,
+		 * at its own free speed, whatever the engine does */
+		torque = 0.0;
+		cat_eval_free(cat, p3, &flow, &df);
+	}
 	o->p_pipe = p2;
 	o->p_starter_g = p3;
 	o->mdot = flow;
-	o->torque = in->engaged ? torque : 0.0;
+	o->torque = torque;
 	*dflow = df * dp3;
 	return flow;
 }

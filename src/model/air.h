@@ -45,7 +45,9 @@ typedef struct air_in {
 	double setpoint_g;  /* Pa gauge, pressure-control valve set point;
 	                       +INFINITY when the valve is not in the line */
 	double omega;       /* rad/s, crankshaft */
-	int engaged;        /* starter pinion engaged: torque reaches shaft */
+	int engaged;        /* starter pinion engaged: torque reaches the
+	                       shaft; out, the starter runs at its own free
+	                       speed (cat_free_speed) and draws air there */
 } air_in;
 
 typedef struct air_out {

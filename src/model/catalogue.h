@@ -39,6 +39,18 @@ void cat_eval(const as_catalogue *c, double omega, double p,
 void cat_eval_dp(const as_catalogue *c, double omega, double p,
                  double *torque, double *flow, double *dflow_dp);
 
+/* The speed a disengaged (or overrun) starter runs at with supply p (Pa
+ * gauge): the least speed at which the table's torque at p falls to zero,
+ * linear between speed nodes, or the last speed node if it never does
+ * (the catalogue says nothing beyond it).  *dw_dp (may be NULL) receives
+ * its slope in pressure, rad/(s Pa). */
+double cat_free_speed(const as_catalogue *c, double p, double *dw_dp);
+
+/* Air flow (kg/s) of the starter running free at supply p, at its own
+ * free speed, and the flow's total slope in pressure, kg/(s Pa). */
+void cat_eval_free(const as_catalogue *c, double p, double *flow,
+                   double *dflow_dp);
+
 /* Check a filled table: sizes, strictly ascending axes, finite values.
  * Returns 0, or -1 with a message in err. */
 int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);
