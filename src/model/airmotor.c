@@ -23,6 +23,15 @@ airmotor_leak(const as_airmotor *m, double p)
 }
 
 double
+airmotor_stall_torque(const as_airmotor *m, double p)
+{
+	if (!(p > 0.0))
+		return 0.0;
+	return m->torque_ref * p / m->p_ref * (1.0 + m->p_ref / m->torque_sat) /
+	       (1.0 + p / m->torque_sat);
+}
+
+double
 airmotor_free_speed(const as_airmotor *m, double p)
 {
 	return p > 0.0 ? m->free_ref * pow(p / m->p_ref, m->free_exp) : 0.0;
@@ -72,8 +81,7 @@ airmotor_eval(const as_airmotor *m, double w, double p, double *torque,
 		wm = 0.0;
 	*torque = 0.0;
 	if (pe > 0.0 && wm < wf)
-		*torque = m->torque_ref * pow(pe / m->p_ref, m->torque_exp) *
-		          (1.0 - wm / wf);
+		*torque = airmotor_stall_torque(m, pe) * (1.0 - wm / wf);
 	*flow = pe > 0.0 ? airmotor_density(m, pe) * m->displacement * wm +
 	                   airmotor_leak(m, pe) : 0.0;
 }

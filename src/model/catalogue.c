@@ -110,53 +110,56 @@ cat_flow(const as_catalogue *c, double omega, double p)
 	return f;
 }
 
-/* At fixed pressure the bilinear table is piecewise linear in speed, so
- * its first zero of torque is found exactly by a scan of the speed cells;
- * below the first pressure node every torque carries the same fade, which
- * leaves the zero where it is. */
+/* Free speed of pressure row r: where the torque line, falling linearly
+ * in speed as Figure 2.3 draws it, reaches zero.  The line is the last
+ * cell with torque at both ends, extended; the table's zero node only
+ * bounds it (a bilinear cell that holds the zero mixes the line with the
+ * clamp at zero, and would put every free speed on a speed node). */
+static double
+row_free_speed(const as_catalogue *c, int r)
+{
+	const double *t = c->torque + r * c->n_speed, *w = c->speed;
+	int n = c->n_speed;
+
+	for (int i = 0; i < n; i++) {
+		double x;
+		if (t[i] > 0.0)
+			continue;
+		if (i == 0)
+			return w[0];
+		if (i == 1 || !(t[i - 2] > t[i - 1]))
+			return w[i];
+		x = w[i - 1] + t[i - 1] * (w[i - 1] - w[i - 2]) /
+		    (t[i - 2] - t[i - 1]);
+		return x < w[i] ? x : w[i];
+	}
+	return w[n - 1];
+}
+
+/* Linear in pressure between the rows' free speeds: continuous in p, so
+ * the pipe loop's root and the integrator's right-hand side stay smooth
+ * while the bottle empties. */
 double
 cat_free_speed(const as_catalogue *c, double p, double *dw_dp)
 {
-	int n = c->n_speed, ip;
-	double wp, span, t_prev = 0.0, d_prev = 0.0;
-	const double *lo, *hi;
+	int ip;
+	double wp, lo, hi;
 
 	if (dw_dp)
 		*dw_dp = 0.0;
-	if (p < c->pressure[0])
-		p = c->pressure[0];
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
-	lo = c->torque + ip * n;
-	hi = c->torque + (ip + 1) * n;
-	span = c->pressure[ip + 1] - c->pressure[ip];
-	if (p >= c->pressure[c->n_pressure - 1] || p <= c->pressure[0])
-		span = INFINITY;   /* held at the edge: no slope in pressure */
-	for (int i = 0; i < n; i++) {
-		double t = lo[i] * (1.0 - wp) + hi[i] * wp;
-		double d = (hi[i] - lo[i]) / span;
-
-		if (t <= 0.0) {
-			double dt, s, dw = 0.0;
-			if (i == 0)
-				return c->speed[0];
-			dt = t_prev - t;
-			s = t_prev / dt;
-			dw = c->speed[i] - c->speed[i - 1];
-			if (dw_dp)
-				*dw_dp = dw * (t_prev * d - t * d_prev) / (dt * dt);
-			return c->speed[i - 1] + s * dw;
-		}
-		t_prev = t;
-		d_prev = d;
-	}
-	return c->speed[n - 1];
+	lo = row_free_speed(c, ip);
+	hi = row_free_speed(c, ip + 1);
+	if (dw_dp && p > c->pressure[0] && p < c->pressure[c->n_pressure - 1])
+		*dw_dp = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
+	return lo * (1.0 - wp) + hi * wp;
 }
 
 void
 cat_eval_free(const as_catalogue *c, double p, double *flow,
               double *dflow_dp)
 {
-	double dw_dp, w, t, f_w, dw, df, eps;
+	double dw_dp, w, t, df, f_w = 0.0;
 
 	if (!(p > 0.0)) {
 		*flow = 0.0;
@@ -165,19 +168,11 @@ cat_eval_free(const as_catalogue *c, double p, double *flow,
 	}
 	w = cat_free_speed(c, p, &dw_dp);
 	cat_eval_dp(c, w, p, &t, flow, &df);
-	/* the flow's slope in speed, inside the speed cell holding w (the
-	 * cell below it on a node, where the zero was found) */
-	dw = 0.0;
-	for (int i = 1; i < c->n_speed; i++) {
-		if (c->speed[i] >= w) {
-			dw = c->speed[i] - c->speed[i - 1];
-			break;
-		}
-	}
-	f_w = 0.0;
-	if (dw > 0.0 && dw_dp != 0.0) {
-		eps = 1e-6 * dw;
-		f_w = (*flow - cat_flow(c, w - eps, p)) / eps;
+	/* the flow's slope in speed, from the cell below w (the table is
+	 * linear in speed inside a cell) */
+	if (dw_dp != 0.0 && w > c->speed[0]) {
+		double h = 1e-6 * (c->speed[1] - c->speed[0]);
+		f_w = (*flow - cat_flow(c, w - h, p)) / h;
 	}
 	*dflow_dp = df + f_w * dw_dp;
 }

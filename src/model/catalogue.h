@@ -40,10 +40,10 @@ void cat_eval_dp(const as_catalogue *c, double omega, double p,
                  double *torque, double *flow, double *dflow_dp);
 
 /* The speed a disengaged (or overrun) starter runs at with supply p (Pa
- * gauge): the least speed at which the table's torque at p falls to zero,
- * linear between speed nodes, or the last speed node if it never does
- * (the catalogue says nothing beyond it).  *dw_dp (may be NULL) receives
- * its slope in pressure, rad/(s Pa). */
+ * gauge): per pressure row, where the torque line of its last two nodes
+ * with torque reaches zero (bounded by the row's first zero node; the
+ * last node if the torque never falls to zero), linear in pressure
+ * between rows.  *dw_dp (may be NULL) receives its slope, rad/(s Pa). */
 double cat_free_speed(const as_catalogue *c, double p, double *dw_dp);
 
 /* Air flow (kg/s) of the starter running free at supply p, at its own

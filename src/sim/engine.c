@@ -14,6 +14,7 @@
 #include "sim/scenario_impl.h"
 #include "model/friction.h"
 #include "model/exhaust.h"
+#include "control/allocation.h"
 
 #define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
@@ -126,6 +127,15 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	 * ripple at the fuel-on speed, the lowest speed it must clear */
 	if (s->p.ripple <= 0.0)
 		s->p.ripple = piston_ripple(&s->em, s->p.on_speed);
+	/* control.setpoint_low 0: u1 of Eq. 6.20 on this catalogue, the
+	 * pressure whose torque at the reference speed is the friction bound
+	 * rho1 = 1.2 tau_f of Eq. 6.10 (Section 6.7) */
+	if (s->p.setpoint_low <= 0.0) {
+		double w_ref = s->p.on_speed + s->p.ripple;
+		double p_low = alloc_pressure(&s->cat, 1.2 * friction_torque(&s->p,
+		                              w_ref), w_ref);
+		s->p.setpoint_low = isfinite(p_low) ? p_low : s->p.setpoint_high;
+	}
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
 	faults_init(s);
@@ -236,9 +246,17 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;
-	sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, %s valve",
-	        s->m.bottle_start_bar, s->p.tank_volume,
-	        s->p.control_mode == AS_MODE_ONOFF ? "on/off" : "pressure-control");
+	if (s->p.control_mode == AS_MODE_DUAL)
+		sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, "
+		        "pressure-control valve at %.1f bar, then %.1f bar from "
+		        "%.0f rpm", s->m.bottle_start_bar, s->p.tank_volume,
+		        s->p.setpoint_high / BAR, s->p.setpoint_low / BAR,
+		        (s->p.on_speed + s->p.ripple) * RPM);
+	else
+		sim_log(s, AS_EV_START, "start: bottle %.2f bar, %.3g m3, %s valve",
+		        s->m.bottle_start_bar, s->p.tank_volume,
+		        s->p.control_mode == AS_MODE_ONOFF ? "on/off" :
+		        "pressure-control");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	return 0;
 }

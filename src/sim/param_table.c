@@ -190,8 +190,8 @@ static const as_param_info table[] = {
 	    U_BAR(14.2), setpoint_high,
 	    "dual: set point until the speed reference is reached (Section 6.7)"),
 	NUM("control.setpoint_low", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
-	    U_BAR(4.5), setpoint_low,
-	    "dual: set point after the reference, u1 of Eq. 6.20 (Section 6.7)"),
+	    U_BAR(0.0), setpoint_low,
+	    "dual: set point after the reference; 0: u1 of Eq. 6.20 on the catalogue (the pressure giving 1.2 x friction at the reference speed)"),
 	{ "control.pid_error_unit", AS_QTY_CHOICE, "", 0, 1, AS_PID_RPM,
 	  pid_units, "rpm",
 	  "unit of the PID error e = w_ref - w, output N m; rpm (NOTES 6: "
