@@ -40,15 +40,14 @@ on_sample(void *ud, const as_sample *smp)
 		r->hi = smp->speed;
 }
 
-/* One start to its outcome, then on until the release valve has shut, so
- * the bottle's end pressure includes the air the free-running starter
- * drew.  *p_closed receives the bottle's gauge pressure then, Pa. */
+/* One start to its outcome; the run goes on until the release valve has
+ * shut, so the bottle's end pressure includes the air the free-running
+ * starter drew after disengagement. */
 static as_sim *
-run_start(const as_scenario *sc, purge_window *pw, double *p_closed)
+run_start(const as_scenario *sc, purge_window *pw)
 {
 	char err[256];
 	as_sim *s = as_sim_new(sc, err, sizeof err);
-	as_sample smp;
 
 	if (!s || as_sim_start(s, err, sizeof err)) {
 		fprintf(stderr, "calibrate: %s\n", err);
@@ -59,16 +58,6 @@ run_start(const as_scenario *sc, purge_window *pw, double *p_closed)
 	if (as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err) >= AS_ERR_STATE) {
 		fprintf(stderr, "calibrate: %s\n", err);
 		exit(1);
-	}
-	if (p_closed) {
-		for (int i = 0; i < 100; i++) {
-			as_sim_sample(s, &smp);
-			if (smp.valve <= 0.0)
-				break;
-			as_sim_run(s, AS_RUN_TIME, 0.05, 0, err, sizeof err);
-		}
-		as_sim_sample(s, &smp);
-		*p_closed = smp.p_tank;
 	}
 	return s;
 }
@@ -85,15 +74,14 @@ reaches_fuel_on_speed(const as_scenario *sc, double setpoint_bar)
 	t.p.setpoint = setpoint_bar * 1e5;
 	t.p.tank_volume = 10.0;
 	t.p.tank_pressure = 30e5;
-	s = run_start(&t, NULL, NULL);
+	s = run_start(&t, NULL);
 	ok = isfinite(as_sim_metrics(s)->t_fuel_on_speed_s);
 	as_sim_free(s);
 	return ok;
 }
 
 static void
-report_start(const char *label, as_sim *s, const purge_window *pw,
-             double p_closed)
+report_start(const char *label, as_sim *s, const purge_window *pw)
 {
 	const as_metrics *m = as_sim_metrics(s);
 
@@ -102,9 +90,8 @@ report_start(const char *label, as_sim *s, const purge_window *pw,
 	printf("  80 rpm at %.2f s, fuel-on %.2f s, first combustion %.2f s, "
 	       "disengage %.2f s, outcome %.2f s\n", m->t_fuel_on_speed_s,
 	       m->t_fuel_on_s, m->t_ignition_s, m->t_disengage_s, m->t_end_s);
-	printf("  bottle %.2f -> %.2f bar at the outcome, %.2f bar with the "
-	       "valve shut; air %.3f kg to the outcome\n", m->bottle_start_bar,
-	       m->bottle_end_bar, p_closed / 1e5, m->air_used_kg);
+	printf("  bottle %.2f -> %.2f bar with the valve shut, air %.3f kg\n",
+	       m->bottle_start_bar, m->bottle_end_bar, m->air_used_kg);
 	if (pw)
 		printf("  purge speed %.1f .. %.1f rpm over %.1f .. %.1f s "
 		       "(%.1f rpm first, %.1f rpm last)\n", pw->lo * RPM,
@@ -115,33 +102,32 @@ report_start(const char *label, as_sim *s, const purge_window *pw,
 /* Purge speeds of a start: the window from 1 s after the fuel-on speed
  * to fuel-on, where the speed has flattened. */
 static as_sim *
-purge_run(const as_scenario *sc, purge_window *pw, double *p_closed)
+purge_run(const as_scenario *sc, purge_window *pw)
 {
-	as_sim *s = run_start(sc, NULL, NULL);
+	as_sim *s = run_start(sc, NULL);
 	const as_metrics *m = as_sim_metrics(s);
 	purge_window w = { m->t_fuel_on_speed_s + 1.0, m->t_fuel_on_s, 1e9, -1e9,
 	                   NAN, NAN };
 
 	as_sim_free(s);
 	*pw = w;
-	return run_start(sc, pw, p_closed);
+	return run_start(sc, pw);
 }
 
 static double
-crank_air(const as_scenario *sc, double bar, double *at_close)
+crank_air(const as_scenario *sc, double bar)
 {
 	static as_scenario t;
 	as_sim *s;
-	double air, pc;
+	double air;
 
 	t = *sc;
 	t.p.tank_volume = 1.5;
 	t.p.tank_pressure = bar * 1e5;
 	t.p.control_mode = AS_MODE_ONOFF;
 	t.p.fuel_logic = AS_FUEL_CRANK;
-	s = run_start(&t, NULL, &pc);
+	s = run_start(&t, NULL);
 	air = as_sim_metrics(s)->air_used_kg;
-	*at_close = s->y[Y_AIR];
 	as_sim_free(s);
 	return air;
 }
@@ -153,7 +139,7 @@ main(int argc, char **argv)
 	char err[256];
 	as_scenario *sc = as_scenario_new_default(err, sizeof err);
 	static as_scenario t;
-	double lo = 5.0, hi = 30.0, pc;
+	double lo = 5.0, hi = 30.0;
 
 	if (!sc) {
 		fprintf(stderr, "calibrate: %s\n", err);
@@ -187,8 +173,8 @@ main(int argc, char **argv)
 	}
 	{
 		purge_window pw;
-		as_sim *s = purge_run(sc, &pw, &pc);
-		report_start("target 2: 24.9 bar, 0.5 m3, onoff", s, &pw, pc);
+		as_sim *s = purge_run(sc, &pw);
+		report_start("target 2: 24.9 bar, 0.5 m3, onoff", s, &pw);
 		as_sim_free(s);
 	}
 	{
@@ -196,8 +182,8 @@ main(int argc, char **argv)
 		as_sim *s;
 		t = *sc;
 		t.p.tank_pressure = 14.9e5;
-		s = purge_run(&t, &pw, &pc);
-		report_start("target 3: 14.9 bar", s, &pw, pc);
+		s = purge_run(&t, &pw);
+		report_start("target 3: 14.9 bar", s, &pw);
 		as_sim_free(s);
 	}
 	{
@@ -205,10 +191,10 @@ main(int argc, char **argv)
 		t = *sc;
 		printf("target 4: consecutive starts, 0.5 m3 from 24.9 bar:");
 		while (!fail && n <= 10) {
-			as_sim *s = run_start(&t, NULL, &pc);
+			as_sim *s = run_start(&t, NULL);
 			const as_metrics *m = as_sim_metrics(s);
 			printf(" %.1f%s", m->bottle_start_bar, m->success ? "ok" : "x");
-			t.p.tank_pressure = pc;
+			t.p.tank_pressure = m->bottle_end_bar * 1e5;
 			n += m->success;
 			fail = !m->success;
 			as_sim_free(s);
@@ -221,16 +207,15 @@ main(int argc, char **argv)
 		t = *sc;
 		t.p.control_mode = AS_MODE_FIXED;
 		t.p.setpoint = 14.2e5;
-		s = purge_run(&t, &pw, &pc);
-		report_start("6.7: fixed 14.2 bar valve, 24.9 bar", s, &pw, pc);
+		s = purge_run(&t, &pw);
+		report_start("6.7: fixed 14.2 bar valve, 24.9 bar", s, &pw);
 		as_sim_free(s);
 	}
 	{
-		double c30, c20, a30 = crank_air(sc, 30.0, &c30);
-		double a20 = crank_air(sc, 20.0, &c20);
+		double a30 = crank_air(sc, 30.0), a20 = crank_air(sc, 20.0);
 		printf("air: onoff, crank purge, 1.5 m3: %.3f kg from 30 bar, %.3f kg "
-		       "from 20 bar, ratio %.3f (to the outcome); %.3f with the valve "
-		       "shut\n", a30, a20, a30 / a20, c30 / c20);
+		       "from 20 bar, ratio %.3f (an air motor: about the inlet "
+		       "density's 1.5)\n", a30, a20, a30 / a20);
 	}
 	{
 		char e2[256];

@@ -24,12 +24,11 @@ starter_model_default(void)
 {
 	as_airmotor m;
 
-	m.torque_ref = 4200.0;           /* N m at stall, 14.2 bar */
-	m.torque_sat = 40.0 * SM_BAR;    /* leakage: below proportion */
+	m.torque_ref = 4260.0;           /* N m at stall, 14.2 bar */
 	m.free_ref = 180.0 * SM_RPM;
 	m.free_exp = 0.10;
 	m.p_ref = 14.2 * SM_BAR;
-	m.displacement = 2.3e-3;         /* m^3 per engine-side rad */
+	m.displacement = 2.25e-3;        /* m^3 per engine-side rad */
 	m.leak_ref = 0.05;               /* kg/s at 14.2 bar */
 	m.inlet_temp = 293.15;           /* K: a test bed's 20 C */
 	m.gov_start = 185.0 * SM_RPM;
@@ -57,7 +56,6 @@ starter_model_set(as_airmotor *m, const char *kv)
 {
 	static const struct { const char *k; size_t off; double unit; } keys[] = {
 		{ "torque_ref", offsetof(as_airmotor, torque_ref), 1.0 },
-		{ "torque_sat_bar", offsetof(as_airmotor, torque_sat), SM_BAR },
 		{ "free_rpm", offsetof(as_airmotor, free_ref), SM_RPM },
 		{ "free_exp", offsetof(as_airmotor, free_exp), 1.0 },
 		{ "ref_bar", offsetof(as_airmotor, p_ref), SM_BAR },

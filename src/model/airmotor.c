@@ -27,8 +27,7 @@ airmotor_stall_torque(const as_airmotor *m, double p)
 {
 	if (!(p > 0.0))
 		return 0.0;
-	return m->torque_ref * p / m->p_ref * (1.0 + m->p_ref / m->torque_sat) /
-	       (1.0 + p / m->torque_sat);
+	return m->torque_ref * p / m->p_ref;
 }
 
 double

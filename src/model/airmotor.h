@@ -7,11 +7,8 @@
  * The thesis used the maker's catalogue, which is not published.  This
  * law has the shape Section 2.1.2 and Figure 2.3 give and the physics of
  * a gear motor that fills its chambers at inlet pressure:
- *   - stall torque rises with the inlet's gauge pressure (the pressure
- *     acting on the gear teeth): in proportion at low pressure, as an
- *     ideal gear motor's, and less than in proportion as the leakage past
- *     the gear tips grows, c p / (1 + p / p_sat), scaled so that it is
- *     torque_ref at p_ref (p_sat = infinity: the ideal motor);
+ *   - stall torque in proportion to the inlet's gauge pressure, the
+ *     pressure acting on the gear teeth: torque_ref p / p_ref;
  *   - at fixed pressure the torque falls linearly with speed to a free
  *     speed that rises with pressure, free_ref (p / p_ref)^free_exp;
  *   - the air drawn is the displaced volume filled at inlet density plus
@@ -34,7 +31,6 @@
 
 typedef struct as_airmotor {
 	double torque_ref;   /* N m at standstill at p_ref */
-	double torque_sat;   /* Pa, leakage's saturation pressure p_sat */
 	double free_ref;     /* rad/s, free speed at p_ref */
 	double free_exp;     /* free speed ~ p^free_exp, > 0: rises */
 	double p_ref;        /* Pa gauge, reference pressure */
