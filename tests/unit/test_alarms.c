@@ -147,9 +147,9 @@ test_low_air(void **state)
 	double p_low = as_sim_low_air_pressure(s);
 
 	(void)state;
-	/* Table B.1 break-away against the catalogue: 1.80 bar (the
-	 * failure message of a start from 1.5 bar says so) */
-	assert_near(p_low * 1e-5, 1.80, 0.01);
+	/* Table B.1's 1400 N m break-away against the catalogue's stall
+	 * torque, 4260 N m x p / 14.2 bar: 1400 x 14.2 / 4260 = 4.667 bar */
+	assert_near(p_low * 1e-5, 4.6667, 0.001);
 	assert_int_equal(as_sim_alarms(s) & AS_ALARM_LOW_AIR, 0);
 	as_sim_free(s);
 	s = sim_of("tank.pressure", "1.5 bar");

@@ -173,7 +173,7 @@ test_stiction(void **state)
 	const as_metrics *m;
 
 	(void)state;
-	sc->p.tank_pressure = 1.5e5;   /* starter 1290 Nm < 1400 Nm */
+	sc->p.tank_pressure = 4.0e5;   /* starter 4260 x 4 / 14.2 = 1200 Nm < 1400 Nm */
 	s = run_start(sc);
 	m = as_sim_metrics(s);
 	assert_true(m->ended && !m->success);
@@ -182,8 +182,9 @@ test_stiction(void **state)
 	assert_near(s->y[Y_OMEGA], 0.0, 0.0);
 	assert_true(s->stuck);
 	as_sim_free(s);
-	/* just above break-away it moves (and may stall on compression) */
-	sc->p.tank_pressure = 2.5e5;
+	/* above break-away (4260 x 5.5 / 14.2 = 1650 Nm) it moves (and may
+	 * stall on compression) */
+	sc->p.tank_pressure = 5.5e5;
 	s = run_start(sc);
 	assert_true(s->y[Y_PHI] > sc->p.crank_angle);
 	as_sim_free(s);

@@ -152,12 +152,11 @@ test_gas_and_bottle(void **state)
 
 /* The compare view's bottle estimate is each column's own: the session's
  * scenario with the column's mode (as dash.c derives it).  From the
- * nominal 0.5 m3 at 24.9 bar onoff and pid both get two starts (the
- * second pid start leaves 14.1 bar, under the 14.9 bar a start needs), so
- * what tells them apart is the air left: about 8.1 bar after onoff, 14.1
- * after pid (`campaign' in each mode: bottle_start_bar of the third
- * start).  From 1.5 m3 at 30 bar the counts differ too: 5 and 9, as
- * `campaign' says (starts_ok). */
+ * nominal 0.5 m3 at 24.9 bar onoff gives two starts and pid three (pid
+ * holds the purge at 85 rpm and draws less), leaving about 9.0 and 10.2
+ * bar, under the 14.4 bar a start needs (`campaign' in each mode:
+ * bottle_start_bar of the failing start).  From 1.5 m3 at 30 bar the
+ * counts are 5 and 10, as `campaign' says (starts_ok). */
 static void
 estimate_of(const char *volume, const char *bar, const char *mode,
             tui_marks *mk)
@@ -192,16 +191,16 @@ test_compare_estimates(void **state)
 	estimate_of(NULL, NULL, "onoff", &on);
 	estimate_of(NULL, NULL, "pid", &pid);
 	assert_int_equal(on.starts_left, 2);
-	assert_int_equal(pid.starts_left, 2);
-	assert_near(on.min_start_bar, 14.9, 0.1);
-	assert_near(pid.min_start_bar, 14.9, 0.1);
-	assert_near(on.left_bar, 7.63, 0.05);
-	assert_near(pid.left_bar, 13.71, 0.05);
+	assert_int_equal(pid.starts_left, 3);
+	assert_near(on.min_start_bar, 14.44, 0.1);
+	assert_near(pid.min_start_bar, 14.44, 0.1);
+	assert_near(on.left_bar, 8.96, 0.05);
+	assert_near(pid.left_bar, 10.23, 0.05);
 
 	estimate_of("1.5 m3", "30 bar", "onoff", &on);
 	estimate_of("1.5 m3", "30 bar", "pid", &pid);
 	assert_int_equal(on.starts_left, 5);
-	assert_int_equal(pid.starts_left, 8);
+	assert_int_equal(pid.starts_left, 10);
 }
 
 static void
