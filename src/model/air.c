@@ -111,8 +111,8 @@ loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
 /* Starter state for a pipe-outlet pressure p2 (abs); *dp3 receives
  * dP3/dP2 (the valve opening, or 0 where the set point holds P3). */
 static double
-demand(const as_params *p, const as_catalogue *cat, const air_in *in,
-       double p2, air_out *o, double *dflow)
+demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
+       const air_in *in, double p2, air_out *o, double *dflow)
 {
 	double p3 = in->valve * (p2 - p->p_atm_abs), dp3 = in->valve;
 	double torque, flow, df;
@@ -126,7 +126,7 @@ demand(const as_params *p, const as_catalogue *cat, const air_in *in,
 		dp3 = 0.0;
 	}
 	if (in->engaged) {
-		cat_eval_dp(cat, in->omega, p3, &torque, &flow, &df);
+		cat_eval_at(cat, cell, p3, &torque, &flow, &df);
 	} else {
 		/* pinion out: the starter runs free until the valve has shut,
 		 * at its own free speed, whatever the engine does */
@@ -143,11 +143,12 @@ demand(const as_params *p, const as_catalogue *cat, const air_in *in,
 
 /* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F'. */
 static double
-residual(const as_params *p, const as_catalogue *cat, const air_consts *k,
-         const air_in *in, double p2, air_out *o, double *dres)
+residual(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
+         const air_consts *k, const air_in *in, double p2, air_out *o,
+         double *dres)
 {
 	double dflow, dloss;
-	double flow = demand(p, cat, in, p2, o, &dflow);
+	double flow = demand(p, cat, cell, in, p2, o, &dflow);
 	double loss = loss_sq(k, in->t_tank, flow, &dloss);
 
 	*dres = 2.0 * p2 + dloss * dflow;
@@ -160,9 +161,12 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 {
 	double p1 = in->p_tank, a, b, x, r, dr, tol = 1e-10 * p1;
 	int it;
+	cat_cell cell;
+
+	cat_speed_cell(cat, in->omega, &cell);
 
 	if (in->valve <= 0.0 || p1 <= p->p_atm_abs) {
-		residual(p, cat, k, in, p1, out, &dr);
+		residual(p, cat, &cell, k, in, p1, out, &dr);
 		out->mdot = 0.0;
 		out->torque = 0.0;
 		return 0;
@@ -173,16 +177,21 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	 * tight bracket [a, b] from the start, refined by Newton steps that
 	 * fall back to bisection when they would leave it */
 	b = p1;
-	r = residual(p, cat, k, in, b, out, &dr);
+	r = residual(p, cat, &cell, k, in, b, out, &dr);
 	if (r <= 0.0)
 		return 1;
 	a = p1 * p1 - r;
 	a = a > p->p_atm_abs * p->p_atm_abs ? sqrt(a) : p->p_atm_abs;
-	x = a;
+	/* the residual is convex where the valve passes P2 (loss ~ mdot^2,
+	 * mdot rising with P2), so Newton from b approaches the root from
+	 * above without overshooting: start with its step, kept in (a, b) */
+	x = b - r / dr;
+	if (!(x > a && x < b))
+		x = 0.5 * (a + b);
 	for (it = 2; it < 100; it++) {
 		double next;
 
-		r = residual(p, cat, k, in, x, out, &dr);
+		r = residual(p, cat, &cell, k, in, x, out, &dr);
 		if (r == 0.0)
 			break;
 		if (r < 0.0)

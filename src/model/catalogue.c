@@ -29,13 +29,16 @@ locate(const double *x, int n, double v, int *i, double *w)
 		*w = 1.0;
 		return;
 	}
-	while (hi - lo > 1) {
-		int mid = (lo + hi) / 2;
-		if (x[mid] <= v)
-			lo = mid;
-		else
-			hi = mid;
-	}
+	/* catalogues are tabulated on (near) even steps: guess the cell from
+	 * the axis's span, then walk to it; exact for any ascending axis, one
+	 * step for an even one (the hot path of the pipe loop) */
+	lo = (int)((v - x[0]) / (x[n - 1] - x[0]) * (n - 1));
+	if (lo > n - 2)
+		lo = n - 2;
+	while (lo > 0 && x[lo] > v)
+		lo--;
+	while (lo < hi - 1 && x[lo + 1] <= v)
+		lo++;
 	*i = lo;
 	*w = (v - x[lo]) / (x[lo + 1] - x[lo]);
 }
@@ -52,11 +55,17 @@ bilinear(const as_catalogue *c, const double *tab, int is, double ws,
 }
 
 void
-cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
-            double *flow, double *dflow_dp)
+cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell)
 {
-	int is, ip, n = c->n_speed;
-	double ws, wp, fade = 1.0, lo, hi;
+	locate(c->speed, c->n_speed, omega, &cell->i, &cell->w);
+}
+
+void
+cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
+            double *torque, double *flow, double *dflow_dp)
+{
+	int is = cell->i, ip, n = c->n_speed;
+	double ws = cell->w, wp, fade = 1.0, lo, hi;
 
 	if (!(p > 0.0)) {
 		*torque = 0.0;
@@ -68,7 +77,6 @@ cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
 		fade = p / c->pressure[0];
 		p = c->pressure[0];
 	}
-	locate(c->speed, n, omega, &is, &ws);
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
 	*torque = fade * bilinear(c, c->torque, is, ws, ip, wp);
 	lo = c->flow[ip * n + is] * (1.0 - ws) + c->flow[ip * n + is + 1] * ws;
@@ -81,6 +89,16 @@ cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
 		*dflow_dp = 0.0;
 	else
 		*dflow_dp = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
+}
+
+void
+cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
+            double *flow, double *dflow_dp)
+{
+	cat_cell cell;
+
+	cat_speed_cell(c, omega, &cell);
+	cat_eval_at(c, &cell, p, torque, flow, dflow_dp);
 }
 
 void
@@ -155,26 +173,60 @@ cat_free_speed(const as_catalogue *c, double p, double *dw_dp)
 	return lo * (1.0 - wp) + hi * wp;
 }
 
+/* One pressure cell and one speed cell: the free speed from the two rows,
+ * the flow there, and the flow's total slope in pressure, the partial
+ * slope plus the slope in speed times the free speed's slope (the speed
+ * cell below a node, where the free speed's torque line lies). */
 void
 cat_eval_free(const as_catalogue *c, double p, double *flow,
               double *dflow_dp)
 {
-	double dw_dp, w, t, df, f_w = 0.0;
+	int ip, is, n = c->n_speed;
+	double wp, ws, fade = 1.0, w, w_lo, w_hi, dw_dp = 0.0, span, dfw;
+	const double *fa, *fb;
 
 	if (!(p > 0.0)) {
 		*flow = 0.0;
 		*dflow_dp = 0.0;
 		return;
 	}
-	w = cat_free_speed(c, p, &dw_dp);
-	cat_eval_dp(c, w, p, &t, flow, &df);
-	/* the flow's slope in speed, from the cell below w (the table is
-	 * linear in speed inside a cell) */
-	if (dw_dp != 0.0 && w > c->speed[0]) {
-		double h = 1e-6 * (c->speed[1] - c->speed[0]);
-		f_w = (*flow - cat_flow(c, w - h, p)) / h;
+	if (p < c->pressure[0]) {
+		fade = p / c->pressure[0];
+		p = c->pressure[0];
 	}
-	*dflow_dp = df + f_w * dw_dp;
+	locate(c->pressure, c->n_pressure, p, &ip, &wp);
+	w_lo = row_free_speed(c, ip);
+	w_hi = row_free_speed(c, ip + 1);
+	w = w_lo * (1.0 - wp) + w_hi * wp;
+	span = c->pressure[ip + 1] - c->pressure[ip];
+	if (fade == 1.0 && p > c->pressure[0] &&
+	    p < c->pressure[c->n_pressure - 1])
+		dw_dp = (w_hi - w_lo) / span;
+	locate(c->speed, n, w, &is, &ws);
+	if (ws == 0.0 && is > 0) {
+		is--;
+		ws = 1.0;
+	}
+	fa = c->flow + ip * n;
+	fb = c->flow + (ip + 1) * n;
+	{
+		double lo = fa[is] * (1.0 - ws) + fa[is + 1] * ws;
+		double hi = fb[is] * (1.0 - ws) + fb[is + 1] * ws;
+		double dpart;
+
+		*flow = fade * (lo * (1.0 - wp) + hi * wp);
+		if (fade < 1.0)
+			dpart = lo * (1.0 - wp) / c->pressure[0] +
+			        hi * wp / c->pressure[0];
+		else if (p >= c->pressure[c->n_pressure - 1])
+			dpart = 0.0;
+		else
+			dpart = (hi - lo) / span;
+		dfw = fade * ((1.0 - wp) * (fa[is + 1] - fa[is]) +
+		              wp * (fb[is + 1] - fb[is])) /
+		      (c->speed[is + 1] - c->speed[is]);
+		*dflow_dp = dpart + dfw * dw_dp;
+	}
 }
 
 static int

@@ -39,6 +39,17 @@ void cat_eval(const as_catalogue *c, double omega, double p,
 void cat_eval_dp(const as_catalogue *c, double omega, double p,
                  double *torque, double *flow, double *dflow_dp);
 
+/* The speed cell of omega, found once for evaluations at many pressures
+ * (the pipe loop varies only the pressure). */
+typedef struct cat_cell {
+	int i;        /* cell [speed[i], speed[i+1]] */
+	double w;     /* weight of speed[i+1], 0..1 */
+} cat_cell;
+void cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell);
+/* cat_eval_dp in a speed cell found by cat_speed_cell. */
+void cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
+                 double *torque, double *flow, double *dflow_dp);
+
 /* The speed a disengaged (or overrun) starter runs at with supply p (Pa
  * gauge): per pressure row, where the torque line of its last two nodes
  * with torque reaches zero (bounded by the row's first zero node; the
