@@ -182,10 +182,17 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 		return 1;
 	a = p1 * p1 - r;
 	a = a > p->p_atm_abs * p->p_atm_abs ? sqrt(a) : p->p_atm_abs;
-	/* the residual is convex where the valve passes P2 (loss ~ mdot^2,
-	 * mdot rising with P2), so Newton from b approaches the root from
-	 * above without overshooting: start with its step, kept in (a, b) */
-	x = b - r / dr;
+	/* start from the root of P2^2 - P1^2 + (the loss linearised at b):
+	 * the square taken exactly, only the loss's curvature left.  The loss
+	 * is convex in P2 where the valve passes it (~ mdot^2, mdot rising
+	 * with P2), so its tangent lies under it and this start, like the
+	 * Newton steps after it, sits at or above the root: no overshoot.
+	 * F(b) = loss(b) = r and F'(b) = 2 P1 + loss'(b) = dr. */
+	{
+		double sl = dr - 2.0 * p1;
+		double disc = sl * sl + 4.0 * (p1 * p1 - r + sl * p1);
+		x = disc > 0.0 ? 0.5 * (sqrt(disc) - sl) : 0.5 * (a + b);
+	}
 	if (!(x > a && x < b))
 		x = 0.5 * (a + b);
 	for (it = 2; it < 100; it++) {
