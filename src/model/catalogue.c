@@ -19,7 +19,7 @@ locate(const double *x, int n, double v, int *i, double *w)
 {
 	int lo = 0, hi = n - 1;
 
-	if (v <= x[0]) {
+	if (!(v > x[0])) {   /* NaN too: the guess below would be undefined */
 		*i = 0;
 		*w = 0.0;
 		return;
