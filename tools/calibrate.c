@@ -212,6 +212,22 @@ main(int argc, char **argv)
 		as_sim_free(s);
 	}
 	{
+		double pk[3];
+		const double bar[3] = { 20.0, 30.0, 30.0 }, vol[3] = { 0.5, 0.5, 1.5 };
+		for (int i = 0; i < 3; i++) {
+			as_sim *s;
+			t = *sc;
+			t.p.tank_pressure = bar[i] * 1e5;
+			t.p.tank_volume = vol[i];
+			s = run_start(&t, NULL);
+			pk[i] = as_sim_metrics(s)->max_purge_rpm;
+			as_sim_free(s);
+		}
+		printf("6.4: onoff purge peak %.1f rpm from 20 bar, %.1f rpm from 30 "
+		       "bar (0.5 m3), %.1f rpm from 30 bar (1.5 m3); disengagement "
+		       "150 rpm\n", pk[0], pk[1], pk[2]);
+	}
+	{
 		double a30 = crank_air(sc, 30.0), a20 = crank_air(sc, 20.0);
 		printf("air: onoff, crank purge, 1.5 m3: %.3f kg from 30 bar, %.3f kg "
 		       "from 20 bar, ratio %.3f (an air motor: about the inlet "
