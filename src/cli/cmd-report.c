@@ -19,7 +19,7 @@ const cmd_entry cmd_report_entry = {
 };
 const cmd_entry cmd_expect_entry = {
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
-	"check a metric; a failure exits 1",
+	"check a metric or a campaign; a failure exits 1",
 	rep_expect
 };
 
@@ -76,7 +76,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	int csv = argc > 1, i, n = as_metric_count(), w = 0, st, kind;
 	const as_metrics *m;
 	const char *text;
-	char num[64];
+	char num[sizeof m->reason + 64];   /* the whole reason fits */
 	double v;
 
 	if (csv && strcmp(argv[1], "--csv") != 0)
@@ -126,13 +126,19 @@ static int
 rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
                     double *out)
 {
-	char text[256], err[256], *end;
+	char err[256] = "", *text, *end;
 	const char *given;
 	as_quantity q = rep_quantity(unit);
 	double v = strtod(argv[3], &end), si;
+	size_t len = 1;
+	int i, bad;
 
 	if (end == argv[3])
 		return ctx_error(ctx, "expect: '%s' is not a number", argv[3]);
+	/* strtod reads "nan" and "inf": no metric is compared with those */
+	if (!isfinite(v))
+		return ctx_error(ctx, "expect: '%s' is not a finite number",
+		                 argv[3]);
 	given = *end != '\0' ? end : argc > 4 ? argv[4] : "";
 	if (*end != '\0' && argc > 4)
 		return cmd_usage(ctx, &cmd_expect_entry);
@@ -146,12 +152,48 @@ rep_expected_number(cmd_ctx *ctx, int argc, char **argv, const char *unit,
 	if (q == AS_QTY_NONE)
 		return ctx_error(ctx, "expect: %s is in '%s', not '%s'", argv[1],
 		                 unit, given);
-	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
-	    as_unit_parse(q, unit, text, &si, err, sizeof err) != 0)
-		return ctx_error(ctx, "expect: %s", err);
+	/* sized to the words: a line may be as long as LINEINPUT_MAX */
+	for (i = 3; i < argc; i++)
+		len += strlen(argv[i]) + 1;
+	if ((text = malloc(len)) == NULL)
+		return ctx_error(ctx, "out of memory");
+	bad = cmd_join(argc, argv, 3, text, len) != 0 ||
+	      as_unit_parse(q, unit, text, &si, err, sizeof err) != 0;
+	free(text);
+	if (bad)
+		return ctx_error(ctx, "expect: %s", err[0] ? err :
+		                 "the value does not fit");
 	if (as_unit_from_si(q, unit, si, out) != 0)
 		return ctx_error(ctx, "expect: cannot convert to %s", unit);
 	return CMD_OK;
+}
+
+/* A word that a choice metric cannot take is a typo, not a failed check:
+ * `expect outcome == sucess' would otherwise pass with != and fail with
+ * == whatever the start did. */
+static int
+rep_check_word(cmd_ctx *ctx, const char *name, const char *want)
+{
+	const char *const *ch = NULL;
+	char list[256] = "";
+	int i;
+
+	for (i = 0; i < as_metric_count(); i++)
+		if (strcmp(as_metric_name(i), name) == 0)
+			ch = as_metric_choices(i);
+	if (ch == NULL)
+		return CMD_OK;
+	for (i = 0; ch[i] != NULL; i++) {
+		if (strcmp(ch[i], want) == 0)
+			return CMD_OK;
+		if (strlen(list) + strlen(ch[i]) + 3 < sizeof list) {
+			if (i > 0)
+				strcat(list, ", ");
+			strcat(list, ch[i]);
+		}
+	}
+	return ctx_error(ctx, "expect: %s is never '%s'; use one of %s",
+	                 name, want, list);
 }
 
 static int
@@ -167,11 +209,84 @@ rep_compare(int op, double a, double b)
 	}
 }
 
+/*
+ * `campaign.FIELD' is the last campaign's, `campaign.MODE.LOGIC.FIELD'
+ * the last one run in that mode and fuel logic, FIELD one of starts_ok,
+ * starts, air_used_kg.  Returns CMD_OK and *v, or reports.
+ */
+static int
+rep_campaign_value(cmd_ctx *ctx, const char *name, double *v)
+{
+	static const char *const fields[] = {
+		"starts_ok", "starts", "air_used_kg"
+	};
+	const char *field = strrchr(name, '.') + 1;
+	size_t klen = (size_t)(field - name) - 1 - strlen("campaign");
+	const ctx_campaign *c = NULL;
+	int f, i;
+
+	for (f = 0; f < 3 && strcmp(field, fields[f]) != 0; f++)
+		;
+	if (f == 3)
+		return ctx_error(ctx, "expect: unknown campaign figure '%s'; "
+		                 "use campaign.starts_ok, campaign.starts or "
+		                 "campaign.air_used_kg, or campaign.MODE.LOGIC."
+		                 "starts_ok (onoff.time)", name);
+	if (ctx->ncampaigns == 0)
+		return ctx_error(ctx, "expect: no campaign yet; run 'campaign' "
+		                 "first");
+	if (klen == 0)
+		c = &ctx->campaigns[0];
+	for (i = 1; c == NULL && i < ctx->ncampaigns; i++)
+		if (strlen(ctx->campaigns[i].key) == klen - 1 &&
+		    strncmp(ctx->campaigns[i].key, name + 9, klen - 1) == 0)
+			c = &ctx->campaigns[i];
+	if (c == NULL)
+		return ctx_error(ctx, "expect: no campaign '%.*s' in this "
+		                 "session (give MODE.LOGIC, such as onoff.time)",
+		                 (int)(klen > 0 ? klen - 1 : 0), name + 9);
+	*v = f == 0 ? c->starts_ok : f == 1 ? c->starts : c->air_used_kg;
+	return CMD_OK;
+}
+
+/* expect campaign.X OP VALUE, VALUE a number (kg for air_used_kg) or
+ * another campaign figure: a relation between two modes holds whatever
+ * a recalibration does to both counts. */
+static int
+rep_expect_campaign(cmd_ctx *ctx, int argc, char **argv, int op)
+{
+	const char *unit = strstr(argv[1], "air_used_kg") != NULL ? "kg" : "";
+	double v, want;
+	int st;
+
+	if ((st = rep_campaign_value(ctx, argv[1], &v)) != CMD_OK)
+		return st;
+	if (strncmp(argv[3], "campaign.", 9) == 0) {
+		if (argc > 4)
+			return cmd_usage(ctx, &cmd_expect_entry);
+		if ((st = rep_campaign_value(ctx, argv[3], &want)) != CMD_OK)
+			return st;
+		if (rep_compare(op, v, want))
+			return CMD_OK;
+		return ctx_fail(ctx, "expect failed: %s %s %s (actual %.6g%s%s "
+		                "against %.6g%s%s)", argv[1], argv[2], argv[3],
+		                v, *unit ? " " : "", unit, want, *unit ? " " : "",
+		                unit);
+	}
+	if ((st = rep_expected_number(ctx, argc, argv, unit, &want)) != CMD_OK)
+		return st;
+	if (rep_compare(op, v, want))
+		return CMD_OK;
+	return ctx_fail(ctx, "expect failed: %s %s %s%s%s (actual %.6g%s%s)",
+	                argv[1], argv[2], argv[3], argc > 4 ? " " : "",
+	                argc > 4 ? argv[4] : "", v, *unit ? " " : "", unit);
+}
+
 static int
 rep_expect(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *name = argv[1], *text = NULL, *unit;
-	char said[512], want[256];
+	char want[256];
 	int op, i, kind, st;
 	double v = NAN, expected;
 
@@ -181,6 +296,8 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 	if (op < 0)
 		return ctx_error(ctx, "expect: unknown operator '%s'; use one "
 		                 "of == != < <= > >=", argv[2]);
+	if (strncmp(name, "campaign.", 9) == 0)
+		return rep_expect_campaign(ctx, argc, argv, op);
 	for (unit = NULL, i = 0; i < as_metric_count(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			unit = as_metric_unit(i);
@@ -192,27 +309,36 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 	kind = as_metric_get(as_sim_metrics(ctx->sim), name, &v, &text);
 	if (kind == 0)
 		return ctx_error(ctx, "unknown metric '%s'", name);
-	cmd_join(argc, argv, 1, said, sizeof said);
+	/* the check as written, for a failure: argv[4] is a unit or absent */
+#define REP_SAID "expect failed: %s %s %s%s%s"
+#define REP_SAID_ARGS name, argv[2], argv[3], argc > 4 ? " " : "", \
+	argc > 4 ? argv[4] : ""
 	if (kind == 2) {
 		if (op != OP_EQ && op != OP_NE)
 			return ctx_error(ctx, "expect: %s is a word; compare "
 			                 "it with == or !=", name);
-		cmd_join(argc, argv, 3, want, sizeof want);
+		if (cmd_join(argc, argv, 3, want, sizeof want) != 0)
+			return ctx_error(ctx, "expect: the value of %s is too "
+			                 "long", name);
+		if ((st = rep_check_word(ctx, name, want)) != CMD_OK)
+			return st;
 		if (text == NULL)
 			text = "";
 		if ((strcmp(text, want) == 0) == (op == OP_EQ))
 			return CMD_OK;
-		return ctx_fail(ctx, "expect failed: %s (actual %s)", said,
+		return ctx_fail(ctx, REP_SAID " (actual %s)", REP_SAID_ARGS,
 		                *text ? text : "-");
 	}
 	if ((st = rep_expected_number(ctx, argc, argv, unit, &expected)) !=
 	    CMD_OK)
 		return st;
 	if (isnan(v))
-		return ctx_fail(ctx, "expect failed: %s (%s not reached)", said,
-		                name);
+		return ctx_fail(ctx, REP_SAID " (%s not reached)",
+		                REP_SAID_ARGS, name);
 	if (rep_compare(op, v, expected))
 		return CMD_OK;
-	return ctx_fail(ctx, "expect failed: %s (actual %.6g%s%s)", said, v,
+	return ctx_fail(ctx, REP_SAID " (actual %.6g%s%s)", REP_SAID_ARGS, v,
 	                *unit ? " " : "", unit);
+#undef REP_SAID
+#undef REP_SAID_ARGS
 }

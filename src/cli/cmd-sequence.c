@@ -90,9 +90,8 @@ seq_need_start(cmd_ctx *ctx)
 
 /*
  * Every press of the button begins from rest with the scenario as it is
- * now, taking over the faults of the engine as it was (injected before the
- * press, or left from the last start); the trace is attached before the
- * press so that it sees the very first instant.
+ * now, its prepared faults armed at their triggers (as_sim_new); the trace
+ * is attached before the press so that it sees the very first instant.
  */
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
@@ -110,11 +109,6 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	sim = as_sim_new(ctx->sc, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
-	if (ctx->sim != NULL &&
-	    as_sim_faults_carry(sim, ctx->sim, err, sizeof err) != 0) {
-		as_sim_free(sim);
-		return ctx_error(ctx, "%s", err);
-	}
 	trace_attach(ctx, sim);
 	if (as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);
@@ -199,6 +193,9 @@ static int
 seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 {
 	cmd_print_new_events(ctx);
+	/* a trace row that failed interrupted the run: that, not Ctrl-C */
+	if (ctx->trace.fp != NULL && ctx->trace.write_failed)
+		return trace_failed(ctx);
 	if (rs == AS_OK || rs == AS_STOPPED)
 		return CMD_OK;
 	if (rs == AS_INTERRUPTED) {

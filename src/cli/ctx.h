@@ -40,7 +40,17 @@ typedef struct ctx_trace {
 	char path[512];
 	double dt;              /* s between rows */
 	int write_failed;       /* a row could not be written */
+	int write_errno;        /* why, for the message */
 } ctx_trace;
+
+/* A campaign's count, kept for `expect campaign.NAME' (cmd-campaign.c
+ * records, cmd-report.c reads). */
+#define CTX_CAMPAIGNS 16
+typedef struct ctx_campaign {
+	char key[48];           /* "onoff.time": its mode and fuel logic */
+	int starts_ok, starts;
+	double air_used_kg;     /* all its starts */
+} ctx_campaign;
 
 typedef struct cmd_ctx {
 	as_scenario *sc;        /* current scenario, owned; never NULL */
@@ -56,15 +66,26 @@ typedef struct cmd_ctx {
 	int quiet;              /* -q: no banner, no progress lines */
 	int onerror;            /* enum ctx_onerror */
 	int depth;              /* nesting of `source' */
+	const char *script_dir; /* folder of the script being run, which
+	                           its relative `source' paths start from;
+	                           NULL: the working directory */
 	int quit;               /* `quit' was run: stop reading everything */
 	int status;             /* worst enum cmd_status so far */
 
 	ctx_trace trace;
 
+	/* the last campaign that ran to its end ([0]), then the last of each
+	 * mode and fuel logic; ncampaigns 0: none yet */
+	ctx_campaign campaigns[CTX_CAMPAIGNS];
+	int ncampaigns;
+
 	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
 	                           owned, may be NULL (out of memory) */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
-	as_interrupt_flag *interrupt; /* set by SIGINT; NULL: none */
+	as_interrupt_flag *interrupt; /* set by SIGINT, or own_interrupt */
+	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
+	                            script file): set only by a failed trace
+	                            row, which must stop the run too */
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */
@@ -100,5 +121,8 @@ void ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len);
 void trace_attach(cmd_ctx *ctx, as_sim *sim);
 /* Close the trace file; CMD_ERROR (reported) when rows were lost. */
 int trace_close(cmd_ctx *ctx);
+/* After a run in which a trace row failed: the error with the trace
+ * path and where the run stopped; the trace is off. */
+int trace_failed(cmd_ctx *ctx);
 
 #endif

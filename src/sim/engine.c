@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/scenario_impl.h"
 #include "model/friction.h"
 #include "model/exhaust.h"
@@ -104,11 +105,37 @@ rest_state(as_sim *s)
 	sim_refresh(s);
 }
 
+/* The scenario's prepared faults, each at its trigger relative to this
+ * start's button (the clock is at 0), under the scenario's ids. */
+static int
+arm_faults(as_sim *s, const as_scenario *sc, char *err, size_t errlen)
+{
+	char msg[256], what[96];
+
+	for (int i = 0; i < sc->nfaults; i++)
+		if (as_sim_fault_add_id(s, sc->fault_id[i], &sc->faults[i], msg,
+		                        sizeof msg) < 0) {
+			as_fault_describe(&sc->faults[i], what, sizeof what);
+			snprintf(err, errlen, "prepared fault #%d (%s): %s; 'clear "
+			         "%d' or change the scenario", sc->fault_id[i],
+			         what, msg, sc->fault_id[i]);
+			return -1;
+		}
+	if (sc->next_fault_id > s->faults.next_id)
+		s->faults.next_id = sc->next_fault_id;
+	return 0;
+}
+
 as_sim *
 as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 {
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_sim *s;
 
+	/* set and load refuse these already; a scenario built another way
+	 * (a program filling as_params) meets the same check */
+	if (params_check(&sc->p, names, err, errlen) < 0)
+		return NULL;
 	if (sc->p.cylinders < 1 || sc->p.cylinders > AS_MAX_CYLINDERS ||
 	    Y_E0 + sc->p.cylinders > RK_MAX_DIM) {
 		snprintf(err, errlen, "engine.cylinders = %d; allowed 1 .. %d",
@@ -140,6 +167,10 @@ as_sim_new(const as_scenario *sc, char *err, size_t errlen)
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s);
 	faults_init(s);
+	if (arm_faults(s, sc, err, errlen) != 0) {
+		free(s);
+		return NULL;
+	}
 	s->p_break = breakaway_pressure(s);
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);
@@ -265,6 +296,8 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 		        s->p.control_mode == AS_MODE_ONOFF ? "on/off" :
 		        "pressure-control");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
+	if (s->phi_purge <= s->phi0)   /* nothing to pump: no root to cross */
+		sim_purge_complete(s);
 	return 0;
 }
 
@@ -302,8 +335,7 @@ sim_sample_at(const as_sim *s, double t, const double *y, as_sample *out)
 	out->tq_load = o.tq_load;
 	out->air_flow = o.air.mdot;
 	out->air_used = y[Y_AIR];
-	out->purge = exhaust_pumped(&s->p, revs) /
-	             (s->p.purge_factor * s->p.exhaust_volume);
+	out->purge = exhaust_purge_fraction(&s->p, revs);
 	out->purge_revs = revs;
 	out->gas_lel = s->gas / s->p.lel;
 	out->state = s->seq.state;

@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/param_table.h"
 #include "sim/scenario_files.h"
 #include "sim/scenario_impl.h"
@@ -29,14 +30,35 @@
 #define BASE_DEPTH_MAX 16
 #define DEFAULT_INI "c26-33l9.ini"
 
+#define FAULTS_SECTION "faults"
+
+/* A [faults] line, read once every parameter is known ("misfire all"
+ * needs the cylinder count, which a later line or file may set). */
+typedef struct fault_line {
+	int id;
+	int line;
+	char file[AS_PATH_MAX];
+	char text[512];
+} fault_line;
+
 typedef struct chain_link {
 	const sc_source *src;
 	int base_line;
 } chain_link;
 
+/* Where a parameter got its value, for the cross-parameter checks'
+ * FILE:LINE; seq orders the assignments over the whole base chain. */
+typedef struct param_where {
+	char file[AS_PATH_MAX];
+	int line;
+	int seq;
+} param_where;
+
 /* One load: the scenario being built and what the files said so far. */
 typedef struct load_ctx {
 	as_scenario *sc;
+	param_where *where;   /* one per table entry */
+	int seq;
 	chain_link chain[BASE_DEPTH_MAX];
 	int depth;
 	/* the file that set starter.catalogue last: its name resolves there */
@@ -44,6 +66,8 @@ typedef struct load_ctx {
 	char cat_dir[AS_PATH_MAX];
 	int cat_embedded;
 	int cat_line;
+	int nfault_lines;
+	fault_line fault_lines[AS_MAX_FAULTS];
 	char *err;
 	size_t errlen;
 } load_ctx;
@@ -171,6 +195,44 @@ static int unknown_name(ini_pass *ps, const char *section, const char *dotted)
 	                 near);
 }
 
+/* A `N = FAULT' line of [faults]: the id, kept with its text and place;
+ * a file's fault replaces its base's fault of the same id. */
+static int fault_value(ini_pass *ps, const char *name, const char *value)
+{
+	load_ctx *ctx = ps->ctx;
+	fault_line *fl = NULL;
+	char *end;
+	long id = strtol(name, &end, 10);
+	int i;
+
+	if (end == name || *end != '\0' || id < 1 || id > 1000000)
+		return pass_fail(ps, "[faults] key '%s': each fault is ID = FAULT "
+		                 "with ID a whole number >= 1, e.g. 1 = misfire "
+		                 "3 at 2 s", name);
+	for (i = 0; i < ctx->nfault_lines; i++)
+		if (ctx->fault_lines[i].id == id) {
+			if (strcmp(ctx->fault_lines[i].file, ps->src->path) == 0)
+				return pass_fail(ps, "fault %ld given twice in this "
+				                 "file (first on line %d); give each id "
+				                 "once", id, ctx->fault_lines[i].line);
+			fl = &ctx->fault_lines[i];
+		}
+	if (fl == NULL) {
+		if (ctx->nfault_lines == AS_MAX_FAULTS)
+			return pass_fail(ps, "at most %d faults in [faults]",
+			                 AS_MAX_FAULTS);
+		fl = &ctx->fault_lines[ctx->nfault_lines++];
+	}
+	if (strlen(value) >= sizeof fl->text)
+		return pass_fail(ps, "fault %ld: at most %d characters", id,
+		                 (int)sizeof fl->text - 1);
+	fl->id = (int)id;
+	fl->line = ps->line;
+	snprintf(fl->file, sizeof fl->file, "%s", ps->src->path);
+	snprintf(fl->text, sizeof fl->text, "%s", value);
+	return 1;
+}
+
 /* Second pass: one `key = value' through the table. */
 static int apply_value(ini_pass *ps, const char *section, const char *name,
                        const char *value)
@@ -181,6 +243,8 @@ static int apply_value(ini_pass *ps, const char *section, const char *name,
 	if (is_meta_section(section) &&
 	    (strcmp(name, "base") == 0 || strcmp(name, "name") == 0))
 		return 1;
+	if (strcmp(section, FAULTS_SECTION) == 0)
+		return fault_value(ps, name, value);
 	if (strcmp(section, "scenario") == 0)
 		return pass_fail(ps, "unknown key '%s' in [scenario]; it takes "
 		                 "base and name", name);
@@ -201,6 +265,10 @@ static int apply_value(ini_pass *ps, const char *section, const char *name,
 	ps->seen[idx] = 1;
 	if (param_set_text(&ps->ctx->sc->p, pi, value, msg, sizeof msg) < 0)
 		return pass_fail(ps, "%s", msg);
+	param_where *w = &ps->ctx->where[idx];
+	memcpy(w->file, ps->src->path, sizeof w->file);
+	w->line = ps->line;
+	w->seq = ++ps->ctx->seq;
 	if (pi->qty == AS_QTY_FILE)
 		note_catalogue(ps->ctx, ps->src, ps->line);
 	return 1;
@@ -380,28 +448,86 @@ static int build_catalogue(load_ctx *ctx, const sc_source *top)
 	return rc < 0 ? -1 : 0;
 }
 
+static int fault_line_cmp(const void *a, const void *b)
+{
+	const fault_line *x = a, *y = b;
+
+	return (x->id > y->id) - (x->id < y->id);
+}
+
+/* The [faults] lines, in id order, through the parser `inject' uses. */
+static int build_faults(load_ctx *ctx)
+{
+	as_scenario *sc = ctx->sc;
+	char msg[400];
+	as_fault f;
+
+	qsort(ctx->fault_lines, (size_t)ctx->nfault_lines,
+	      sizeof ctx->fault_lines[0], fault_line_cmp);
+	for (int i = 0; i < ctx->nfault_lines; i++) {
+		const fault_line *fl = &ctx->fault_lines[i];
+
+		if (as_fault_parse(fl->text, sc->p.cylinders, 0.0, &f, msg,
+		                   sizeof msg) != 0)
+			return ctx_fail(ctx, fl->file, fl->line, "[faults] %d: %s; "
+			                "a fault reads as 'inject' takes it: KIND "
+			                "ARGS [at T | on EVENT [+ DELAY]] [for D]",
+			                fl->id, msg);
+		sc->fault_id[sc->nfaults] = fl->id;
+		sc->faults[sc->nfaults++] = f;
+		sc->next_fault_id = fl->id + 1;
+	}
+	return 0;
+}
+
+/* The checks between parameters, as `set' runs them, blamed on the line
+ * that set the last of the parameters the message names. */
+static int check_whole(load_ctx *ctx, const sc_source *top)
+{
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
+	const param_where *last = NULL;
+	char msg[600];
+
+	if (params_check(&ctx->sc->p, names, msg, sizeof msg) == 0)
+		return 0;
+	for (int i = 0; names[i]; i++) {
+		const param_where *w = &ctx->where[names[i] - as_param_at(0)];
+		if (w->seq > 0 && (!last || w->seq > last->seq))
+			last = w;
+	}
+	if (last)
+		return ctx_fail(ctx, last->file, last->line, "%s", msg);
+	return ctx_fail(ctx, top->path, 0, "%s", msg);
+}
+
 /* A whole scenario from one top file, or NULL with the message. */
 static as_scenario *build(const sc_source *top, char *err, size_t errlen)
 {
 	load_ctx *ctx = calloc(1, sizeof *ctx);
 	as_scenario *sc = calloc(1, sizeof *sc);
+	param_where *where = calloc((size_t)as_param_count(), sizeof *where);
 
-	if (!ctx || !sc) {
+	if (!ctx || !sc || !where) {
 		snprintf(err, errlen, "%s: out of memory", top->path);
 		free(ctx);
 		free(sc);
+		free(where);
 		return NULL;
 	}
 	ctx->sc = sc;
+	ctx->where = where;
 	ctx->err = err;
 	ctx->errlen = errlen;
 	params_defaults(&sc->p);
+	sc->next_fault_id = 1;
 	default_name(sc, top->path);
 	scenario_dir(sc, top);
-	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0) {
+	if (load_source(ctx, top) < 0 || build_catalogue(ctx, top) < 0 ||
+	    build_faults(ctx) < 0 || check_whole(ctx, top) < 0) {
 		free(sc);
 		sc = NULL;
 	}
+	free(where);
 	free(ctx);
 	return sc;
 }
