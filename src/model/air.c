@@ -5,6 +5,8 @@
  * P3 on the pipe-outlet pressure P2 through the valves (Eqs. 4.13, 4.16,
  * applied to gauge pressure, so a closed valve leaves the starter at
  * atmosphere), and P2 on the demand through the pipe loss (Eq. 4.9).
+ * Engaged, the starter turns at the engine's speed (through the gear);
+ * disengaged, it runs at the free speed its catalogue gives at P3.
  */
 #include "model/air.h"
 
@@ -109,8 +111,8 @@ loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
 /* Starter state for a pipe-outlet pressure p2 (abs); *dp3 receives
  * dP3/dP2 (the valve opening, or 0 where the set point holds P3). */
 static double
-demand(const as_params *p, const as_catalogue *cat, const air_in *in,
-       double p2, air_out *o, double *dflow)
+demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
+       const air_in *in, double p2, air_out *o, double *dflow)
 {
 	double p3 = in->valve * (p2 - p->p_atm_abs), dp3 = in->valve;
 	double torque, flow, df;
@@ -123,22 +125,30 @@ demand(const as_params *p, const as_catalogue *cat, const air_in *in,
 		p3 = 0.0;
 		dp3 = 0.0;
 	}
-	cat_eval_dp(cat, in->omega, p3, &torque, &flow, &df);
+	if (in->engaged) {
+		cat_eval_at(cat, cell, p3, &torque, &flow, &df);
+	} else {
+		/* pinion out: the starter runs free until the valve has shut,
+		 * at its own free speed, whatever the engine does */
+		torque = 0.0;
+		cat_eval_free(cat, p3, &flow, &df);
+	}
 	o->p_pipe = p2;
 	o->p_starter_g = p3;
 	o->mdot = flow;
-	o->torque = in->engaged ? torque : 0.0;
+	o->torque = torque;
 	*dflow = df * dp3;
 	return flow;
 }
 
 /* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F'. */
 static double
-residual(const as_params *p, const as_catalogue *cat, const air_consts *k,
-         const air_in *in, double p2, air_out *o, double *dres)
+residual(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
+         const air_consts *k, const air_in *in, double p2, air_out *o,
+         double *dres)
 {
 	double dflow, dloss;
-	double flow = demand(p, cat, in, p2, o, &dflow);
+	double flow = demand(p, cat, cell, in, p2, o, &dflow);
 	double loss = loss_sq(k, in->t_tank, flow, &dloss);
 
 	*dres = 2.0 * p2 + dloss * dflow;
@@ -151,9 +161,12 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 {
 	double p1 = in->p_tank, a, b, x, r, dr, tol = 1e-10 * p1;
 	int it;
+	cat_cell cell;
+
+	cat_speed_cell(cat, in->omega, &cell);
 
 	if (in->valve <= 0.0 || p1 <= p->p_atm_abs) {
-		residual(p, cat, k, in, p1, out, &dr);
+		residual(p, cat, &cell, k, in, p1, out, &dr);
 		out->mdot = 0.0;
 		out->torque = 0.0;
 		return 0;
@@ -164,16 +177,28 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	 * tight bracket [a, b] from the start, refined by Newton steps that
 	 * fall back to bisection when they would leave it */
 	b = p1;
-	r = residual(p, cat, k, in, b, out, &dr);
+	r = residual(p, cat, &cell, k, in, b, out, &dr);
 	if (r <= 0.0)
 		return 1;
 	a = p1 * p1 - r;
 	a = a > p->p_atm_abs * p->p_atm_abs ? sqrt(a) : p->p_atm_abs;
-	x = a;
+	/* start from the root of P2^2 - P1^2 + (the loss linearised at b):
+	 * the square taken exactly, only the loss's curvature left.  The loss
+	 * is convex in P2 where the valve passes it (~ mdot^2, mdot rising
+	 * with P2), so its tangent lies under it and this start, like the
+	 * Newton steps after it, sits at or above the root: no overshoot.
+	 * F(b) = loss(b) = r and F'(b) = 2 P1 + loss'(b) = dr. */
+	{
+		double sl = dr - 2.0 * p1;
+		double disc = sl * sl + 4.0 * (p1 * p1 - r + sl * p1);
+		x = disc > 0.0 ? 0.5 * (sqrt(disc) - sl) : 0.5 * (a + b);
+	}
+	if (!(x > a && x < b))
+		x = 0.5 * (a + b);
 	for (it = 2; it < 100; it++) {
 		double next;
 
-		r = residual(p, cat, k, in, x, out, &dr);
+		r = residual(p, cat, &cell, k, in, x, out, &dr);
 		if (r == 0.0)
 			break;
 		if (r < 0.0)

@@ -39,6 +39,29 @@ void cat_eval(const as_catalogue *c, double omega, double p,
 void cat_eval_dp(const as_catalogue *c, double omega, double p,
                  double *torque, double *flow, double *dflow_dp);
 
+/* The speed cell of omega, found once for evaluations at many pressures
+ * (the pipe loop varies only the pressure). */
+typedef struct cat_cell {
+	int i;        /* cell [speed[i], speed[i+1]] */
+	double w;     /* weight of speed[i+1], 0..1 */
+} cat_cell;
+void cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell);
+/* cat_eval_dp in a speed cell found by cat_speed_cell. */
+void cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
+                 double *torque, double *flow, double *dflow_dp);
+
+/* The speed a disengaged (or overrun) starter runs at with supply p (Pa
+ * gauge): per pressure row, where the torque line of its last two nodes
+ * with torque reaches zero (bounded by the row's first zero node; the
+ * last node if the torque never falls to zero), linear in pressure
+ * between rows.  *dw_dp (may be NULL) receives its slope, rad/(s Pa). */
+double cat_free_speed(const as_catalogue *c, double p, double *dw_dp);
+
+/* Air flow (kg/s) of the starter running free at supply p, at its own
+ * free speed, and the flow's total slope in pressure, kg/(s Pa). */
+void cat_eval_free(const as_catalogue *c, double p, double *flow,
+                   double *dflow_dp);
+
 /* Check a filled table: sizes, strictly ascending axes, finite values.
  * Returns 0, or -1 with a message in err. */
 int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);

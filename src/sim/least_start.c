@@ -3,10 +3,10 @@
  * the level of the engine's low-air alarm and the M mark of the
  * dashboard's bottle gauge, one number computed in one place.
  *
- * A start either succeeds or not, and more air never makes a start fail
- * (the starter's torque rises with its supply pressure), so the outcome is
- * monotonic in the bottle pressure and a bisection on whole starts finds
- * the threshold.  Each probe is a real start on a private copy of the
+ * A start either succeeds or not, and below a pressure that starts the
+ * engine more air never makes a start fail (the starter's torque rises
+ * with its supply pressure), so a bisection on whole starts under such a
+ * pressure finds the threshold.  Each probe is a real start on a private copy of the
  * scenario: the search never touches the caller's simulations.
  *
  * The probes leave the prepared faults out: the alarm's level is a set
@@ -23,7 +23,8 @@
 
 #include "sim/scenario_impl.h"
 
-#define LS_TOP_PA 40e5       /* the search's top unless the bottle is above */
+#define LS_TOP_PA 40e5       /* the highest top tried past the bottle's */
+#define LS_STEP_PA 2.5e5     /* and the steps down from it */
 
 /* One start from pa (Pa gauge) on a copy of base: 1 success, 0 not, -1 an
  * error (in err). */
@@ -59,10 +60,20 @@ int
 as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
                         size_t errlen)
 {
-	double lo = 0.0, hi = fmax(sc->p.tank_pressure, LS_TOP_PA);
-	int r = ls_try(sc, hi, err, errlen);
+	double lo = 0.0, hi = sc->p.tank_pressure;
+	int r = hi > 0.0 ? ls_try(sc, hi, err, errlen) : 0;
 
 	*pa = INFINITY;
+	/* Too much air fails a start too: an on/off start from a large bottle
+	 * at 40 bar purges above the disengagement speed and stalls once the
+	 * pinion is out.  So the top is a pressure that does start: the
+	 * bottle's own, or the first from LS_TOP_PA down in LS_STEP_PA steps;
+	 * below it more air never makes a start fail (the starter's torque
+	 * rises with its supply). */
+	for (double top = LS_TOP_PA; r == 0 && top > 0.0; top -= LS_STEP_PA) {
+		hi = top;
+		r = ls_try(sc, hi, err, errlen);
+	}
 	if (r <= 0)
 		return r;
 	while (hi - lo > AS_LEAST_START_TOL) {

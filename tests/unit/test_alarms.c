@@ -171,6 +171,9 @@ test_low_air(void **state)
 	 * shaft turns from 3 % above it and not from 3 % below it) */
 	assert_false(as_sim_low_air_is_least_start(s));
 	assert_true(isfinite(p_low) && p_low > 0);
+	/* Table B.1's 1400 N m break-away against the catalogue's stall
+	 * torque, 4260 N m x p / 14.2 bar: 1400 x 14.2 / 4260 = 4.667 bar */
+	assert_near(p_low * 1e-5, 4.6667, 0.001);
 	assert_int_equal(as_sim_alarms(s) & AS_ALARM_LOW_AIR, 0);
 	as_sim_free(s);
 	assert_int_equal(breaks_away(1.03 * p_low), 1);

@@ -153,7 +153,10 @@ test_cleared_is_fault_free(void **state)
 	as_scenario_free(clean);
 }
 
-/* More friction needs more torque, so more air, in every mode compared. */
+/* More friction: the on/off valve already gives the starter all the
+ * pressure there is, so the purge runs slower (and, the air motor drawing
+ * with its speed, a time-based purge takes no more air); the PID holds the
+ * speed and pays for the friction with more air. */
 static void
 test_compare_friction(void **state)
 {
@@ -168,11 +171,11 @@ test_compare_friction(void **state)
 	                                sizeof err), 0);
 	assert_int_equal(as_compare_run(clean, 2, modes, 400, NULL, &c0, err,
 	                                sizeof err), 0);
-	for (int m = 0; m < 2; m++) {
+	for (int m = 0; m < 2; m++)
 		assert_true(c0.metrics[m].ended && c.metrics[m].ended);
-		assert_true(c.metrics[m].air_used_kg >
-		            c0.metrics[m].air_used_kg);
-	}
+	assert_true(c.metrics[0].max_purge_rpm <
+	            c0.metrics[0].max_purge_rpm - 5.0);
+	assert_true(c.metrics[1].air_used_kg > c0.metrics[1].air_used_kg);
 	as_compare_free(&c);
 	as_compare_free(&c0);
 	as_scenario_free(sc);
