@@ -88,7 +88,14 @@ alarms_check_air(as_sim *s)
 		return;
 	r = alarm_update(s, AS_ALARM_LOW_AIR, bar < s->p_low_air,
 	                 bar >= AIR_CLEAR * s->p_low_air);
-	if (r > 0 && s->low_air_least)
+	/* raised as the bottle falls through the level, the two would print
+	 * alike: "bottle 14.44 bar, below the 14.44 bar"; then the level is
+	 * said once */
+	if (r > 0 && fabs(bar - s->p_low_air) < 0.005 * BAR)
+		sim_log(s, AS_EV_ALARM, "low air: bottle down to %.2f bar, the "
+		        "least %s", s->p_low_air / BAR, s->low_air_least ?
+		        "a start needs" : "that breaks the shaft away");
+	else if (r > 0 && s->low_air_least)
 		sim_log(s, AS_EV_ALARM, "low air: bottle %.2f bar, below the "
 		        "%.2f bar a start needs", bar / BAR, s->p_low_air / BAR);
 	else if (r > 0)
