@@ -168,14 +168,10 @@ watch_exec(cmd_ctx *ctx, int argc, char **argv)
 		                                        no_faults) :
 		       watch_batch(ctx);
 	/* the dashboard's columns follow the session's scenario, faults and
-	 * all, as its `:' commands change it */
-	if (no_faults)
-		return ctx_error(ctx, "watch compare --no-faults: only without a "
-		                 "terminal; at one, 'clear all' first (the "
-		                 "dashboard runs the prepared faults)");
+	 * all (unless --no-faults), as its `:' commands change it */
 	fflush(ctx->out);
-	if (tui_dashboard(ctx, nmodes > 0 ? modes : NULL, nmodes, err,
-	                  sizeof err) != 0)
+	if (tui_dashboard(ctx, nmodes > 0 ? modes : NULL, nmodes, no_faults,
+	                  err, sizeof err) != 0)
 		return ctx_error(ctx, "watch: %s", err);
 	return CMD_OK;
 }

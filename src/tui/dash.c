@@ -139,6 +139,8 @@ dash_column_scenario(dash *d, int c)
 		as_scenario_free(sc);
 		return;
 	}
+	if (d->no_faults)
+		as_scenario_fault_clear(sc, -1, NULL, 0);
 	as_scenario_free(col->sc);
 	col->sc = sc;
 }
@@ -432,6 +434,8 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 		if (as_scenario_set(d->col[c].sc, "control.mode", modes[c], err,
 		                    errlen) != 0)
 			return -1;
+		if (d->no_faults)
+			as_scenario_fault_clear(d->col[c].sc, -1, NULL, 0);
 		snprintf(d->col[c].mode, sizeof d->col[c].mode, "%s", modes[c]);
 	}
 	dash_refresh_marks(d, 0);
@@ -512,8 +516,8 @@ dash_loop(dash *d)
 }
 
 int
-tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
-              size_t errlen)
+tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
+              char *err, size_t errlen)
 {
 	dash *d = calloc(1, sizeof *d);
 	int r = -1;
@@ -522,6 +526,7 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
+	d->no_faults = no_faults;
 	if (nmodes < 0 || nmodes > TUI_MAX_COLS) {
 		snprintf(err, errlen, "compare shows 2 to %d modes", TUI_MAX_COLS);
 	} else if (dash_setup(d, ctx, modes, nmodes, err, errlen) == 0 &&

@@ -11,13 +11,14 @@
 #include "cli/ctx.h"
 
 /* Run the dashboard on ctx's simulation (nmodes 0) or on a compare of
- * nmodes (2..4) controller modes, each a fresh start of ctx's scenario.
+ * nmodes (2..4) controller modes, each a fresh start of ctx's scenario
+ * (with its prepared faults, or without them when no_faults).
  * Returns when the user presses q (or `:quit' sets ctx->quit, or SIGINT /
  * SIGTERM); ctx->sim is left exactly where the simulation was.  Returns
  * 0, or -1 with a message in err when the terminal cannot be used (the
  * terminal is then as it was). */
-int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
-                  size_t errlen);
+int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
+                  int no_faults, char *err, size_t errlen);
 
 /* With AIRSTART_DASH_STATS=FILE in the environment, tui_dashboard writes
  * "frames N wall S busy S" to FILE when it returns, for `make bench'. */

@@ -44,6 +44,8 @@ typedef struct dash {
 	cmd_ctx *ctx;
 	term_caps caps;
 	int ncols;                   /* 1: ctx->sim; 2..4: compare */
+	int no_faults;               /* compare columns without the prepared
+	                                faults (watch compare --no-faults) */
 	dash_col col[TUI_MAX_COLS];
 	int paused;
 	int speed;                   /* index into dash_speeds */

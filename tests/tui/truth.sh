@@ -187,4 +187,28 @@ near=$(awk -v a="$lvl" -v b="$m" 'BEGIN { d = a - b; if (d < 0) d = -d; print (a
 leave $S || r=fail
 tui_check $r "low air stands at the least starting pressure (M $m bar, alarm at $lvl bar)"
 
+# 9. watch compare runs the prepared faults in every column, and
+# --no-faults leaves them out: with every cylinder misfiring both columns
+# fail; without the faults both succeed
+for nf in "" " --no-faults"; do
+	S=cmp$(echo "$nf" | tr -dc a-z)
+	r=ok
+	tui_open $S 120 40 "$airstart" || r=fail
+	tui_wait $S 's> *$' || r=fail
+	tmx send-keys -t $S "inject misfire all" Enter "watch compare onoff pid$nf" Enter
+	tui_wait $S 's start  \? keys' || r=fail
+	tmx send-keys -t $S + + + + + s
+	if [ -z "$nf" ]; then
+		tui_wait $S 'onoff: failure' 60 && tui_wait $S 'pid: failure' 60 ||
+			r=fail
+		what="with the prepared misfire both columns fail"
+	else
+		tui_wait $S 'onoff: success' 30 && tui_wait $S 'pid: success' 30 ||
+			r=fail
+		what="--no-faults: both columns start without the misfire"
+	fi
+	leave $S || r=fail
+	tui_check $r "watch compare: $what"
+done
+
 exit $tui_fail
