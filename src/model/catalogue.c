@@ -154,6 +154,20 @@ row_free_speed(const as_catalogue *c, int r)
 	return w[n - 1];
 }
 
+void
+cat_prepare(as_catalogue *c)
+{
+	for (int r = 0; r < c->n_pressure; r++)
+		c->free_speed[r] = row_free_speed(c, r);
+	c->prepared = 1;
+}
+
+static double
+free_speed_of(const as_catalogue *c, int r)
+{
+	return c->prepared ? c->free_speed[r] : row_free_speed(c, r);
+}
+
 /* Linear in pressure between the rows' free speeds: continuous in p, so
  * the pipe loop's root and the integrator's right-hand side stay smooth
  * while the bottle empties. */
@@ -166,8 +180,8 @@ cat_free_speed(const as_catalogue *c, double p, double *dw_dp)
 	if (dw_dp)
 		*dw_dp = 0.0;
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
-	lo = row_free_speed(c, ip);
-	hi = row_free_speed(c, ip + 1);
+	lo = free_speed_of(c, ip);
+	hi = free_speed_of(c, ip + 1);
 	if (dw_dp && p > c->pressure[0] && p < c->pressure[c->n_pressure - 1])
 		*dw_dp = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
 	return lo * (1.0 - wp) + hi * wp;
@@ -195,8 +209,8 @@ cat_eval_free(const as_catalogue *c, double p, double *flow,
 		p = c->pressure[0];
 	}
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
-	w_lo = row_free_speed(c, ip);
-	w_hi = row_free_speed(c, ip + 1);
+	w_lo = free_speed_of(c, ip);
+	w_hi = free_speed_of(c, ip + 1);
 	w = w_lo * (1.0 - wp) + w_hi * wp;
 	span = c->pressure[ip + 1] - c->pressure[ip];
 	if (fade == 1.0 && p > c->pressure[0] &&

@@ -21,7 +21,15 @@ typedef struct as_catalogue {
 	/* row-major: [ip * n_speed + is] */
 	double torque[AS_CAT_MAX_NODES * AS_CAT_MAX_NODES]; /* N m */
 	double flow[AS_CAT_MAX_NODES * AS_CAT_MAX_NODES];   /* kg/s */
+	/* each pressure row's free speed, rad/s, found once by cat_prepare
+	 * (the free-running starter asks for it at every evaluation) */
+	int prepared;
+	double free_speed[AS_CAT_MAX_NODES];
 } as_catalogue;
+
+/* Fill free_speed from the table; a table changed afterwards must be
+ * prepared again.  An unprepared table works, only slower. */
+void cat_prepare(as_catalogue *c);
 
 /* Starter torque on the crankshaft, N m, at engine speed omega (rad/s) and
  * supply pressure p (Pa gauge).  Zero for p <= 0. */

@@ -247,6 +247,7 @@ static int finish(csv_state *st)
 	pack(st->t);
 	if (cat_validate(st->t, msg, sizeof msg) < 0)
 		return fail(st, st->last_data_line, "%s", msg);
+	cat_prepare(st->t);
 	return 0;
 }
 

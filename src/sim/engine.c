@@ -188,6 +188,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	}
 	s->p = sc->p;
 	s->cat = sc->cat;
+	cat_prepare(&s->cat);   /* cheap, and sure for a table built by hand */
 	snprintf(s->scenario, sizeof s->scenario, "%s", sc->name);
 	engine_model_init(&s->em, &s->p);
 	/* control.ripple 0: A_w,max of Eq. 6.17 from the model's own piston
