@@ -186,28 +186,6 @@ estimate_of(const char *volume, const char *bar, const char *mode,
 	as_scenario_free(col);
 }
 
-/* A start of sc from bar: 1 when it succeeds. */
-static int
-succeeds_from(const as_scenario *base, double bar)
-{
-	char err[256], v[64];
-	as_scenario *sc = as_scenario_dup(base);
-	as_sim *s;
-	int ok;
-
-	snprintf(v, sizeof v, "%.6f bar", bar);
-	assert_int_equal(as_scenario_set(sc, "tank.pressure", v, err,
-	                                 sizeof err), 0);
-	s = as_sim_new(sc, err, sizeof err);
-	assert_non_null(s);
-	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
-	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
-	ok = as_sim_metrics(s)->success;
-	as_sim_free(s);
-	as_scenario_free(sc);
-	return ok;
-}
-
 /* Checked against what starts do and against limits, not against numbers
  * the program printed:
  *  - the M mark is the engine's low-air level of a start made from the
@@ -235,10 +213,10 @@ test_compare_estimates(void **state)
 		assert_non_null(s);
 		assert_near(mk.min_start_bar, as_sim_low_air_pressure(s) * 1e-5, 0);
 		as_sim_free(s);
-		assert_true(succeeds_from(col, mk.min_start_bar));
-		assert_false(succeeds_from(col, mk.min_start_bar - 0.1));
+		assert_true(tu_succeeds_from(col, mk.min_start_bar));
+		assert_false(tu_succeeds_from(col, mk.min_start_bar - 0.1));
 		assert_true(mk.starts_left >= 1);
-		assert_false(succeeds_from(col, mk.left_bar));
+		assert_false(tu_succeeds_from(col, mk.left_bar));
 		assert_true(mk.left_bar < mk.min_start_bar);
 
 		tui_estimate(col, mk.min_start_bar - 0.1, &mk);

@@ -21,28 +21,6 @@
 
 #define BAR 1e5
 
-/* A start of sc from bar: 1 success, 0 not. */
-static int
-start_from(const as_scenario *base, double bar)
-{
-	char err[256], v[64];
-	as_scenario *sc = as_scenario_dup(base);
-	as_sim *s;
-	int ok;
-
-	snprintf(v, sizeof v, "%.6f bar", bar);
-	assert_int_equal(as_scenario_set(sc, "tank.pressure", v, err,
-	                                 sizeof err), 0);
-	s = as_sim_new(sc, err, sizeof err);
-	assert_non_null(s);
-	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
-	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
-	ok = as_sim_metrics(s)->success;
-	as_sim_free(s);
-	as_scenario_free(sc);
-	return ok;
-}
-
 static void
 test_definition(void **state)
 {
@@ -53,11 +31,11 @@ test_definition(void **state)
 	(void)state;
 	assert_int_equal(as_least_start_pressure(sc, &pa, err, sizeof err), 0);
 	assert_true(pa > 2 * BAR && pa < 24.9 * BAR);
-	assert_int_equal(start_from(sc, pa / BAR), 1);
-	assert_int_equal(start_from(sc, (pa - 2 * AS_LEAST_START_TOL) / BAR), 0);
+	assert_int_equal(tu_succeeds_from(sc, pa / BAR), 1);
+	assert_int_equal(tu_succeeds_from(sc, (pa - 2 * AS_LEAST_START_TOL) / BAR), 0);
 	assert_int_equal(as_least_start_pressure(pid, &pb, err, sizeof err), 0);
-	assert_int_equal(start_from(pid, pb / BAR), 1);
-	assert_int_equal(start_from(pid, (pb - 2 * AS_LEAST_START_TOL) / BAR),
+	assert_int_equal(tu_succeeds_from(pid, pb / BAR), 1);
+	assert_int_equal(tu_succeeds_from(pid, (pb - 2 * AS_LEAST_START_TOL) / BAR),
 	                 0);
 	/* an engine no pressure turns: no level, no alarm */
 	assert_int_equal(as_scenario_set(sc, "friction.scale", "10", err,

@@ -15,6 +15,7 @@
 #include <stdio.h>
 
 #include "airstart/scenario.h"
+#include "airstart/sim.h"
 
 /* cmocka compares floats in single precision; doubles are compared here.
  * tol is absolute. */
@@ -56,6 +57,29 @@ tu_scenario_mode(const char *mode)
 	if (as_scenario_set(sc, "control.mode", mode, err, sizeof err) != 0)
 		fail_msg("control.mode: %s", err);
 	return sc;
+}
+
+/* A start of base from bar (gauge) to its outcome: 1 when it succeeds. */
+static inline int
+tu_succeeds_from(const as_scenario *base, double bar)
+{
+	char err[256], v[64];
+	as_scenario *sc = as_scenario_dup(base);
+	as_sim *s;
+	int ok;
+
+	snprintf(v, sizeof v, "%.6f bar", bar);
+	if (sc == NULL || as_scenario_set(sc, "tank.pressure", v, err,
+	                                  sizeof err) != 0)
+		fail_msg("tank.pressure %s: %s", v, sc ? err : "out of memory");
+	s = as_sim_new(sc, err, sizeof err);
+	if (s == NULL || as_sim_start(s, err, sizeof err) != 0)
+		fail_msg("start from %s: %s", v, err);
+	as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err);
+	ok = as_sim_metrics(s)->success;
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return ok;
 }
 
 #endif
