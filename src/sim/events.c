@@ -98,7 +98,7 @@ once_per_start(as_event_kind k)
 	switch (k) {
 	case AS_EV_BREAKAWAY:
 	case AS_EV_FUEL_ON_SPEED: case AS_EV_PURGE_COMPLETE: case AS_EV_FUEL_ON:
-	case AS_EV_IGNITION: case AS_EV_DISENGAGE: case AS_EV_SUCCESS:
+	case AS_EV_GAS_ADMITTED: case AS_EV_IGNITION: case AS_EV_DISENGAGE: case AS_EV_SUCCESS:
 	case AS_EV_FAILURE:
 		return 1;
 	default:
@@ -175,7 +175,8 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 		         "closed");
 		return -1;
 	case AS_EV_IGNITION:
-		/* a charge fed before the end can still burn after it */
+		/* a start that ended unfired has its gas and ignition off (one
+		 * that fired has logged it, above) */
 		if (q->ended && !q->fired)
 			break;
 		return 0;
