@@ -66,6 +66,7 @@ typedef enum as_event_kind {
 	AS_EV_FAULT_CLEARED,  /* a fault was removed (cleared or expired) */
 	AS_EV_ALARM,          /* an alarm was raised (as_sim_alarms) */
 	AS_EV_ALARM_CLEARED,  /* an alarm cleared */
+	AS_EV_ALARM_ACK,      /* an alarm was acknowledged (as_sim_alarm_ack) */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -223,7 +224,9 @@ int as_sim_set_misfire(as_sim *s, unsigned mask);
 /*
  * Alarms: the engine's own, raised and cleared as AS_EV_ALARM and
  * AS_EV_ALARM_CLEARED events and held in the simulation (so as_sim_dup
- * copies them).  They only report: no alarm stops or blocks a start.
+ * copies them).  One acts: the gas alarm while the gas is admitted to a
+ * start shuts the gas off and ends the start as a failure (the IGC rules'
+ * protective action) unless exhaust.gas_trip is off.  None blocks a start.
  *  - gas warning / gas alarm: the unburned gas in the exhaust manifold at
  *    or above exhaust.gas_warning / exhaust.gas_alarm (fractions of the
  *    LEL), checked where the gas changes (each exhaust stroke); each clears
@@ -256,6 +259,52 @@ double as_sim_low_air_pressure(const as_sim *s);
 /* Nonzero when that level is the least starting pressure, zero when it
  * is the break-away fallback. */
 int as_sim_low_air_is_least_start(const as_sim *s);
+
+/*
+ * Alarm records, as an alarm panel lists them: each raising of an alarm is
+ * a new record (a gas alarm that clears and comes back is two), with the
+ * simulated time (s since the start button) it was raised, acknowledged
+ * and cleared.  A cleared alarm stays listed, "cleared, unacknowledged",
+ * until it is acknowledged.  Held in a fixed table inside the simulation
+ * (as_sim_dup copies it); when the table is full the oldest cleared record
+ * makes room.
+ */
+#define AS_MAX_ALARMS 32
+
+typedef enum as_alarm_kind {
+	AS_AK_GAS_WARNING = 0,
+	AS_AK_GAS,
+	AS_AK_LOW_AIR,
+	AS_AK_COUNT
+} as_alarm_kind;
+
+typedef enum as_alarm_state {
+	AS_AL_ACTIVE = 0,    /* standing, not acknowledged */
+	AS_AL_ACKED,         /* standing, acknowledged */
+	AS_AL_CLEARED_UNACKED, /* gone, never acknowledged */
+	AS_AL_CLEARED        /* gone and acknowledged */
+} as_alarm_state;
+
+typedef struct as_alarm_info {
+	int id;              /* 1, 2, ... in order of raising */
+	as_alarm_kind kind;
+	as_alarm_state state;
+	double t_raised;     /* s */
+	double t_acked;      /* s; NAN: not acknowledged */
+	double t_cleared;    /* s; NAN: standing */
+	char text[120];      /* the raising event's text, with units */
+} as_alarm_info;
+
+int as_sim_alarm_count(const as_sim *s);
+/* The i-th record (0-based, oldest first); -1 when out of range. */
+int as_sim_alarm_at(const as_sim *s, int i, as_alarm_info *out);
+/* Acknowledge alarm id (-1: every unacknowledged one) now, logging an
+ * AS_EV_ALARM_ACK event for each.  Returns how many were acknowledged (0
+ * for -1 with nothing to acknowledge), or -1 with a message: no such id,
+ * or that one is already acknowledged. */
+int as_sim_alarm_ack(as_sim *s, int id, char *err, size_t errlen);
+const char *as_alarm_kind_name(as_alarm_kind k);   /* "gas-alarm" */
+const char *as_alarm_state_name(as_alarm_state st); /* "cleared, unacknowledged" */
 
 /* Interrupt: while *flag is nonzero, as_sim_run returns AS_INTERRUPTED
  * between two steps.  The flag belongs to the front end (a SIGINT handler

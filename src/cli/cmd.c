@@ -32,6 +32,8 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_inject_entry,
 	&cmd_faults_entry,
 	&cmd_clear_entry,
+	&cmd_alarms_entry,
+	&cmd_ack_entry,
 	&cmd_mode_entry,
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,

@@ -41,6 +41,7 @@ extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_refill_entry,
 	cmd_mode_entry, cmd_fuel_logic_entry, cmd_onerror_entry,
 	cmd_runs_entry, cmd_step_entry;
 extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
+extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 
 /* The words after `inject', NULL-terminated (cmd-fault.c). */
 extern const char *const cmd_fault_kinds[];

@@ -152,6 +152,8 @@ typedef struct as_params {
 	double exhaust_gas;       /* initial unburned gas, fraction of LEL */
 	double gas_warning;       /* gas warning level, fraction of LEL */
 	double gas_alarm;         /* gas alarm level, fraction of LEL */
+	int gas_trip;             /* 1: the gas alarm shuts the gas off and
+	                             aborts a start (exhaust.gas_trip) */
 
 	/* [air] properties (Table B.7) */
 	double p_atm_abs;         /* Pa absolute */

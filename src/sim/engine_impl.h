@@ -98,6 +98,10 @@ struct as_sim {
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
 	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
+	/* the alarm records (alarms.c), oldest first; next_alarm_id numbers
+	 * the next one raised */
+	int n_alarms, next_alarm_id;
+	as_alarm_info alarm_rec[AS_MAX_ALARMS];
 
 	/* crank-angle events, sorted by angle within one 4 pi cycle */
 	int n_crank;

@@ -150,6 +150,11 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 	case AS_EV_ALARM:
 	case AS_EV_ALARM_CLEARED:
 		return 0;
+	case AS_EV_ALARM_ACK:
+		/* the operator acknowledges between runs, never during one */
+		snprintf(why, len, "alarm-ack comes only from 'ack', not while "
+		         "the engine runs");
+		return -1;
 	case AS_EV_AT_REST:
 		if (q->ended && s->stuck) {
 			snprintf(why, len, "at-rest cannot come: the shaft is at "

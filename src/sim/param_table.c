@@ -21,6 +21,8 @@
 	{ name, q, unit, lo, hi, def, NULL, NULL, help, OFF(field) }
 
 static const char *const fuel_logics[] = { "time", "crank", NULL };
+/* Order is the value: 0 off, 1 on. */
+static const char *const off_on[] = { "off", "on", NULL };
 /* Order is enum as_control_mode. */
 static const char *const control_modes[] = {
 	"onoff", "fixed", "dual", "pid", "pid-aw", "smc", NULL
@@ -249,6 +251,9 @@ static const as_param_info table[] = {
 	    gas_warning, "gas warning level of the manifold's detector, of LEL"),
 	NUM("exhaust.gas_alarm", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(40),
 	    gas_alarm, "gas alarm level of the manifold's detector, of LEL"),
+	{ "exhaust.gas_trip", AS_QTY_CHOICE, "", 0, 1, 1, off_on, "on",
+	  "on: the gas alarm shuts the gas off and aborts the start (IGC); "
+	  "off for controller studies", OFF(gas_trip) },
 
 	/* [air] Table B.7 */
 	NUM("air.p_atm", AS_QTY_PRESSURE_ABS, "bar", 50000, 200000, 101325,
