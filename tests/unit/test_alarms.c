@@ -80,7 +80,9 @@ test_names(void **state)
 static void
 test_misfire_raises_and_purge_clears(void **state)
 {
-	as_sim *s = sim_of(NULL, NULL);
+	/* the gas alarm's protective action would end the start: off, to see
+	 * the clean exhaust clear the alarms (test_alarm_states.c tests it) */
+	as_sim *s = sim_of("exhaust.gas_trip", "off");
 	char err[256];
 	as_sample smp;
 

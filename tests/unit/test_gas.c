@@ -201,7 +201,9 @@ test_initial_gas(void **state)
 static void
 test_late_ignition(void **state)
 {
-	const char *kv[] = { "combustion.ignition_delay", "3 s", NULL };
+	/* the gas alarm would trip the start before the late ignition */
+	const char *kv[] = { "combustion.ignition_delay", "3 s",
+	                     "exhaust.gas_trip", "off", NULL };
 	as_sim *s = sim_set(kv);
 
 	(void)state;
