@@ -1,0 +1,319 @@
+/*
+ * test_alarm_states.c - alarm records as an alarm panel keeps them:
+ * raised (active), acknowledged, cleared, with the simulated time of each
+ * transition equal to the time of the event logged for it, and the gas
+ * level at the raising at or above the level (the sample, independent of
+ * the record); the gas alarm's protective action ending a start with every
+ * cylinder misfiring, and not with exhaust.gas_trip off; ack of one and of
+ * all; a re-raised alarm as a new record; a copy carrying the table.
+ */
+#include "testutil.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static as_sim *
+sim_kv(const char *name, const char *value)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	as_sim *s;
+
+	assert_non_null(sc);
+	if (name != NULL)
+		assert_int_equal(as_scenario_set(sc, name, value, err, sizeof err),
+		                 0);
+	s = as_sim_new(sc, err, sizeof err);
+	assert_non_null(s);
+	as_scenario_free(sc);
+	return s;
+}
+
+/* The time of the last event of kind k whose text starts with prefix;
+ * NAN when none. */
+static double
+event_time(const as_sim *s, as_event_kind k, const char *prefix)
+{
+	double t = NAN;
+
+	for (int i = 0; i < as_sim_event_count(s); i++) {
+		const as_event *e = as_sim_event_at(s, i);
+
+		if (e->kind == k && strncmp(e->text, prefix, strlen(prefix)) == 0)
+			t = e->t;
+	}
+	return t;
+}
+
+static int
+count_kind(const as_sim *s, as_event_kind k)
+{
+	int n = 0;
+
+	for (int i = 0; i < as_sim_event_count(s); i++)
+		n += as_sim_event_at(s, i)->kind == k;
+	return n;
+}
+
+static as_alarm_info
+rec(const as_sim *s, int i)
+{
+	as_alarm_info a;
+
+	assert_int_equal(as_sim_alarm_at(s, i, &a), 0);
+	return a;
+}
+
+static void
+run_to(as_sim *s, as_event_kind k)
+{
+	char err[256];
+
+	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, k, err, sizeof err),
+	                 AS_STOPPED);
+}
+
+/* Raised, acknowledged, cleared: each time is its event's time; the trip
+ * ends the start at the gas alarm. */
+static void
+test_states_and_times(void **state)
+{
+	as_sim *s = sim_kv(NULL, NULL);
+	char err[256];
+	as_sample smp;
+	as_alarm_info a, b;
+
+	(void)state;
+	assert_int_equal(as_sim_alarm_count(s), 0);
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	run_to(s, AS_EV_ALARM);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel >= 0.20);
+	assert_int_equal(as_sim_alarm_count(s), 1);
+	a = rec(s, 0);
+	assert_int_equal(a.id, 1);
+	assert_int_equal(a.kind, AS_AK_GAS_WARNING);
+	assert_int_equal(a.state, AS_AL_ACTIVE);
+	assert_true(a.t_raised == event_time(s, AS_EV_ALARM, "gas warning"));
+	assert_true(a.t_raised == smp.t);
+	assert_true(isnan(a.t_acked) && isnan(a.t_cleared));
+	assert_string_equal(a.text, as_sim_event_at(s,
+	                    as_sim_event_count(s) - 1)->text);
+
+	/* acknowledged while it stands */
+	assert_int_equal(as_sim_alarm_ack(s, 1, err, sizeof err), 1);
+	a = rec(s, 0);
+	assert_int_equal(a.state, AS_AL_ACKED);
+	assert_true(a.t_acked == event_time(s, AS_EV_ALARM_ACK, "alarm 1 "));
+	assert_true(a.t_acked == smp.t);
+	assert_int_equal(as_sim_alarm_ack(s, 1, err, sizeof err), -1);
+	assert_non_null(strstr(err, "already acknowledged"));
+
+	/* the gas alarm: the level reached, and the start aborted at once */
+	run_to(s, AS_EV_ALARM);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel >= 0.40);
+	b = rec(s, 1);
+	assert_int_equal(b.id, 2);
+	assert_int_equal(b.kind, AS_AK_GAS);
+	assert_true(b.t_raised == smp.t);
+	assert_true(b.t_raised == event_time(s, AS_EV_ALARM, "gas alarm"));
+	assert_int_equal(as_sim_state(s), AS_SEQ_FAILED);
+	assert_true(as_sim_metrics(s)->t_end_s == b.t_raised);
+	assert_true(event_time(s, AS_EV_FAILURE, "gas alarm") == b.t_raised);
+
+	/* to rest: the coasting shaft pumps the manifold clean */
+	/* the start has ended: AS_OK, on until the shaft is at rest */
+	assert_int_equal(as_sim_run(s, AS_RUN_END, 0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(as_sim_alarms(s) & (AS_ALARM_GAS |
+	                 AS_ALARM_GAS_WARNING), 0);
+	a = rec(s, 0);
+	b = rec(s, 1);
+	assert_int_equal(a.state, AS_AL_CLEARED);
+	assert_true(a.t_cleared == event_time(s, AS_EV_ALARM_CLEARED,
+	                                      "gas warning cleared"));
+	assert_int_equal(b.state, AS_AL_CLEARED_UNACKED);
+	assert_true(b.t_cleared == event_time(s, AS_EV_ALARM_CLEARED,
+	                                      "gas alarm cleared"));
+	assert_true(isnan(b.t_acked));
+	assert_true(b.t_cleared > b.t_raised);
+	as_sim_free(s);
+}
+
+/* The %LEL a "gas alarm: X %LEL ..." reason names. */
+static double
+reason_lel(const char *reason)
+{
+	const char *p = "gas alarm: ";
+
+	assert_true(strncmp(reason, p, strlen(p)) == 0);
+	return strtod(reason + strlen(p), NULL);
+}
+
+/* Every cylinder misfiring: the trip ends the start, with its reason;
+ * with exhaust.gas_trip off it cranks on to sequence.time_limit. */
+static void
+test_trip(void **state)
+{
+	as_sim *s = sim_kv(NULL, NULL), *o = sim_kv("exhaust.gas_trip", "off");
+	char err[256];
+	const as_metrics *m;
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	as_sim_set_misfire(o, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_start(o, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	m = as_sim_metrics(s);
+	assert_false(m->success);
+	assert_non_null(strstr(m->reason, "gas shut off, start aborted"));
+	assert_true(reason_lel(m->reason) >= 40.0);
+	assert_true(m->t_end_s > m->t_fuel_on_s);
+
+	assert_int_equal(as_sim_run(o, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	m = as_sim_metrics(o);
+	assert_false(m->success);
+	assert_null(strstr(m->reason, "gas"));
+	assert_true(as_sim_alarms(o) & AS_ALARM_GAS ||
+	            count_kind(o, AS_EV_ALARM) >= 2);
+	assert_near(m->t_end_s, 30.0, 1e-9);   /* sequence.time_limit */
+	assert_true(m->t_end_s > as_sim_metrics(s)->t_end_s);
+	as_sim_free(s);
+	as_sim_free(o);
+}
+
+/* ack all acknowledges each unacknowledged record once, with an event;
+ * bad ids are refused with a reason, nothing changed. */
+static void
+test_ack_all(void **state)
+{
+	as_sim *s = sim_kv(NULL, NULL);
+	char err[256];
+	int n_ack;
+
+	(void)state;
+	assert_int_equal(as_sim_alarm_ack(s, -1, err, sizeof err), 0);
+	assert_int_equal(as_sim_alarm_ack(s, 1, err, sizeof err), -1);
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_END, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	assert_true(as_sim_alarm_count(s) >= 2);
+	assert_int_equal(as_sim_alarm_ack(s, 99, err, sizeof err), -1);
+	assert_non_null(strstr(err, "no alarm 99"));
+	assert_int_equal(count_kind(s, AS_EV_ALARM_ACK), 0);
+	assert_int_equal(as_sim_alarm_ack(s, 2, err, sizeof err), 1);
+	n_ack = as_sim_alarm_ack(s, -1, err, sizeof err);
+	assert_int_equal(n_ack, as_sim_alarm_count(s) - 1);
+	assert_int_equal(count_kind(s, AS_EV_ALARM_ACK), as_sim_alarm_count(s));
+	for (int i = 0; i < as_sim_alarm_count(s); i++) {
+		as_alarm_info a = rec(s, i);
+
+		assert_false(isnan(a.t_acked));
+		assert_true(a.state == AS_AL_ACKED || a.state == AS_AL_CLEARED);
+		assert_int_equal(a.state == AS_AL_CLEARED, !isnan(a.t_cleared));
+	}
+	assert_int_equal(as_sim_alarm_ack(s, -1, err, sizeof err), 0);
+	as_sim_free(s);
+}
+
+/* A warning that cleared and comes back is a second record. */
+static void
+test_reraised_is_new(void **state)
+{
+	as_sim *s = sim_kv("exhaust.gas_trip", "off");
+	char err[256];
+	int n;
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	run_to(s, AS_EV_ALARM);
+	as_sim_set_misfire(s, 0);   /* fires again: the gas flushes out */
+	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 10.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(as_sim_alarms(s) & AS_ALARM_GAS_WARNING, 0);
+	n = as_sim_alarm_count(s);
+	as_sim_set_misfire(s, 0x1ffu);   /* running on its own: dead again */
+	run_to(s, AS_EV_ALARM);
+	assert_int_equal(as_sim_alarm_count(s), n + 1);
+	assert_int_equal(rec(s, n).kind, AS_AK_GAS_WARNING);
+	assert_int_equal(rec(s, n).state, AS_AL_ACTIVE);
+	assert_int_equal(rec(s, n).id, rec(s, n - 1).id + 1);
+	assert_int_equal(rec(s, 0).kind, AS_AK_GAS_WARNING);
+	assert_int_equal(rec(s, 0).state, AS_AL_CLEARED_UNACKED);
+	as_sim_free(s);
+}
+
+/* as_sim_dup carries the table bit for bit, and the two go on alike. */
+static void
+test_dup(void **state)
+{
+	as_sim *s = sim_kv(NULL, NULL), *d;
+	char err[256];
+	as_alarm_info a, b;
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	run_to(s, AS_EV_ALARM);
+	assert_int_equal(as_sim_alarm_ack(s, -1, err, sizeof err), 1);
+	run_to(s, AS_EV_ALARM);
+	d = as_sim_dup(s);
+	assert_non_null(d);
+	assert_int_equal(as_sim_alarm_count(d), as_sim_alarm_count(s));
+	for (int i = 0; i < as_sim_alarm_count(s); i++) {
+		a = rec(s, i);
+		b = rec(d, i);
+		assert_memory_equal(&a, &b, sizeof a);
+	}
+	/* an ack in the copy leaves the original alone */
+	assert_int_equal(as_sim_alarm_ack(d, 2, err, sizeof err), 1);
+	assert_int_equal(rec(s, 1).state, AS_AL_ACTIVE);
+	assert_int_equal(as_sim_alarm_ack(s, 2, err, sizeof err), 1);
+	assert_int_equal(as_sim_run(s, AS_RUN_END, 0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(as_sim_run(d, AS_RUN_END, 0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(as_sim_alarm_count(d), as_sim_alarm_count(s));
+	for (int i = 0; i < as_sim_alarm_count(s); i++) {
+		a = rec(s, i);
+		b = rec(d, i);
+		assert_memory_equal(&a, &b, sizeof a);
+	}
+	as_sim_free(s);
+	as_sim_free(d);
+}
+
+static void
+test_names(void **state)
+{
+	(void)state;
+	assert_string_equal(as_event_name(AS_EV_ALARM_ACK), "alarm-ack");
+	assert_int_equal(as_event_parse("alarm-ack"), AS_EV_ALARM_ACK);
+	assert_string_equal(as_alarm_kind_name(AS_AK_GAS), "gas-alarm");
+	assert_string_equal(as_alarm_state_name(AS_AL_CLEARED_UNACKED),
+	                    "cleared, unacknowledged");
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_names),
+		cmocka_unit_test(test_states_and_times),
+		cmocka_unit_test(test_trip),
+		cmocka_unit_test(test_ack_all),
+		cmocka_unit_test(test_reraised_is_new),
+		cmocka_unit_test(test_dup),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
