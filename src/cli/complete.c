@@ -6,6 +6,8 @@
 #include "cli/complete.h"
 
 #include <dirent.h>
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -284,6 +286,24 @@ cpl_fault_ids(cpl *c, const cmd_ctx *ctx)
 	}
 }
 
+/* The alarms not yet acknowledged: the ones `ack' takes. */
+static void
+cpl_alarm_ids(cpl *c, const cmd_ctx *ctx)
+{
+	as_alarm_info a;
+	char id[16];
+	int n = ctx->sim != NULL ? as_sim_alarm_count(ctx->sim) : 0;
+
+	cpl_add(c, "all");
+	for (int i = 0; i < n; i++) {
+		as_sim_alarm_at(ctx->sim, i, &a);
+		if (!isnan(a.t_acked))
+			continue;
+		snprintf(id, sizeof id, "%d", a.id);
+		cpl_add(c, id);
+	}
+}
+
 static void
 cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
@@ -360,6 +380,9 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	} else if (strcmp(n, "clear") == 0) {
 		if (nw == 1)
 			cpl_fault_ids(c, ctx);
+	} else if (strcmp(n, "ack") == 0) {
+		if (nw == 1)
+			cpl_alarm_ids(c, ctx);
 	}
 }
 

@@ -166,6 +166,20 @@ test_faults(void **state)
 	expect_exactly("clear ", "all 1");
 	as_sim_free(ctx.sim);
 	ctx.sim = NULL;
+	/* the unacknowledged alarms' ids: a bottle below the least starting
+	 * pressure stands in low-air alarm (id 1) from the start */
+	expect_exactly("ack ", "all");
+	assert_int_equal(as_scenario_set(ctx.sc, "tank.pressure", "1.5 bar",
+	                                 err, sizeof err), 0);
+	ctx.sim = as_sim_new(ctx.sc, err, sizeof err);
+	assert_non_null(ctx.sim);
+	expect_exactly("ack ", "all 1");
+	assert_int_equal(as_sim_alarm_ack(ctx.sim, 1, err, sizeof err), 1);
+	expect_exactly("ack ", "all");
+	as_sim_free(ctx.sim);
+	assert_int_equal(as_scenario_set(ctx.sc, "tank.pressure", "24.9 bar",
+	                                 err, sizeof err), 0);
+	ctx.sim = NULL;
 	cands("inject misfire 1", buf, sizeof buf, NULL);
 	assert_string_equal(buf, "1");
 }
