@@ -87,8 +87,10 @@ alm_ack(cmd_ctx *ctx, int argc, char **argv)
 	n = as_sim_alarm_ack(ctx->sim, (int)id, err, sizeof err);
 	if (n < 0)
 		return ctx_error(ctx, "ack: %s", err);
+	/* events not yet shown first (an acknowledgement from the dashboard's
+	 * k among them), then what this one did */
+	cmd_print_new_events(ctx);
 	if (n == 0)
 		ctx_printf(ctx, "no alarm to acknowledge\n");
-	cmd_print_new_events(ctx);
 	return CMD_OK;
 }

@@ -222,6 +222,13 @@ snap_of(const as_sim *s, int started, tui_snap *sn)
 	sn->m = *as_sim_metrics(s);
 	sn->started = started;
 	sn->alarms = as_sim_alarms(s);
+	for (i = 0; i < as_sim_alarm_count(s); i++) {
+		as_alarm_info a;
+
+		as_sim_alarm_at(s, i, &a);
+		sn->unacked += a.state == AS_AL_ACTIVE ||
+		               a.state == AS_AL_CLEARED_UNACKED;
+	}
 	sn->ev_total = n;
 	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
 	for (i = first; i < n; i++)
@@ -492,6 +499,7 @@ dash_loop(dash *d)
 		if (active)
 			dash_advance(d, dash_speeds[d->speed] * dt);
 		dash_snapshot(d);
+		d->blink_on = fmod(now, 1.0) < 0.5;
 		dash_follow_bottle(d, active);
 		if (d->msg[0] != '\0' && now - d->msg_wall > DASH_MSG_S)
 			d->msg[0] = '\0';

@@ -48,6 +48,8 @@ typedef struct dash {
 	                                faults (watch compare --no-faults) */
 	dash_col col[TUI_MAX_COLS];
 	int paused;
+	int blink_on;                /* the blink phase: on for half of each
+	                                second of wall time */
 	int speed;                   /* index into dash_speeds */
 	double wall_last;            /* s, monotonic */
 	int menu;                    /* fault menu open */

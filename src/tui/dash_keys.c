@@ -171,6 +171,27 @@ dash_clear_faults(dash *d)
 	dash_message(d, 0, "faults cleared");
 }
 
+/* k: acknowledge every alarm of every start shown (the engine logs each
+ * acknowledgement). */
+static void
+dash_ack(dash *d)
+{
+	char err[256];
+	int c, n = 0;
+
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+		int k = s != NULL ? as_sim_alarm_ack(s, -1, err, sizeof err) : 0;
+
+		if (k > 0)
+			n += k;
+	}
+	if (n == 0)
+		dash_message(d, 0, "no alarm to acknowledge");
+	else
+		dash_message(d, 0, "%d alarm%s acknowledged", n, n == 1 ? "" : "s");
+}
+
 static void
 dash_menu_key(dash *d, int ch)
 {
@@ -297,14 +318,16 @@ dash_key(dash *d, int ch)
 		d->menu_cyl = 0;
 		break;
 	case 'r': dash_reset(d); break;
+	case 'k': dash_ack(d); break;
 	case ':':
 		d->in_cmd = 1;
 		d->cmdlen = 0;
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
-		dash_message(d, 0, "s start a abort p pause n 1 rev +- speed "
-		             "f faults r reset : command q REPL");
+		/* 80 columns exactly: the width of the smallest screen */
+		dash_message(d, 0, "s start a abort p pause k ack n 1 rev +- "
+		             "speed f faults r reset : command q REPL");
 		break;
 	default:
 		return 0;

@@ -35,6 +35,15 @@ view_cmp(const void *a, const void *b)
 	return (x->t > y->t) - (x->t < y->t);
 }
 
+/* An alarm awaiting acknowledgement blinks: reverse video toggled each
+ * half second (drawn by the program, so it blinks on terminals without
+ * A_BLINK, and needs no colour: NO_COLOR keeps it). */
+static int
+view_blink(const dash *d, const tui_state *st, int attr)
+{
+	return st->blink && d->blink_on ? attr ^ (int)A_REVERSE : attr;
+}
+
 static void
 view_gauges(dash *d, int c, tui_rect r, int header, int gh)
 {
@@ -48,8 +57,9 @@ view_gauges(dash *d, int c, tui_rect r, int header, int gh)
 		snprintf(buf, sizeof buf, "%s  %s%s%s%s", col->mk.mode,
 		         col->state.label, col->state.alarms[0] ? "  [" : "",
 		         col->state.alarms, col->state.alarms[0] ? "]" : "");
-		draw_text(y++, r.x, r.w, term_attr(&d->caps, col->state.alarm ?
-		          TR_ALARM : TR_TITLE), buf);
+		draw_text(y++, r.x, r.w, view_blink(d, &col->state,
+		          term_attr(&d->caps, col->state.alarm ? TR_ALARM :
+		          TR_TITLE)), buf);
 	}
 	for (i = 0; i < NGAUGES && y + gh <= r.y + r.h; i++, y += gh) {
 		gauge_layout g;
@@ -197,6 +207,7 @@ view_title(dash *d, tui_rect r)
 		         st->why);
 		if (st->alarm)
 			a = term_attr(&d->caps, TR_ALARM);
+		a = view_blink(d, st, a);
 	} else {
 		int n = snprintf(buf, sizeof buf, " AIRSTART %s  COMPARE",
 		                 as_scenario_name(d->ctx->sc));
@@ -249,7 +260,8 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 	else
 		snprintf(spd, sizeof spd, "max");
 	n = snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
-	             "a abort p pause n 1 rev +- speed f faults r reset : command",
+	             "a abort p pause n 1 rev +- speed f faults k ack r reset "
+	             ": command",
 	             t, spd, d->paused ? " PAUSED" : "", d->ncols == 1 ?
 	             d->col[0].mk.mode : "compare");
 	if (n > f.w)             /* 80 columns: the keys that matter, ? the rest */

@@ -22,10 +22,19 @@ state_alarms(const tui_snap *sn, tui_state *o)
 	const char *gas = a & AS_ALARM_GAS ? "GAS ALARM" :
 	                  a & AS_ALARM_GAS_WARNING ? "GAS WARNING" : "";
 	const char *air = a & AS_ALARM_LOW_AIR ? "LOW AIR" : "";
+	char unack[24] = "";
+	int n;
 
-	snprintf(o->alarms, sizeof o->alarms, "%s%s%s", gas,
-	         gas[0] != '\0' && air[0] != '\0' ? "  " : "", air);
-	o->alarm = a != 0;
+	/* the alarms awaiting acknowledgement, cleared ones too (k acks) */
+	if (sn->started && sn->unacked > 0)
+		snprintf(unack, sizeof unack, "UNACK %d", sn->unacked);
+	n = snprintf(o->alarms, sizeof o->alarms, "%s%s%s", gas,
+	             gas[0] != '\0' && air[0] != '\0' ? "  " : "", air);
+	if (unack[0] != '\0' && n >= 0 && (size_t)n < sizeof o->alarms)
+		snprintf(o->alarms + n, sizeof o->alarms - (size_t)n, "%s%s",
+		         n > 0 ? "  " : "", unack);
+	o->alarm = a != 0 || unack[0] != '\0';
+	o->blink = unack[0] != '\0';
 }
 
 void

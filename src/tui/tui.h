@@ -26,6 +26,7 @@ typedef struct tui_snap {
 	int started;                 /* a start exists (not the preview) */
 	unsigned alarms;             /* the engine's alarms (enum as_alarm) */
 	unsigned next_alarms;        /* those a fresh start would begin with */
+	int unacked;                 /* alarm records not acknowledged */
 	double low_air_bar;          /* the engine's low-air level, bar */
 } tui_snap;
 
@@ -101,6 +102,7 @@ typedef struct tui_state {
 	char why[160];               /* reason of FAILED, RUNNING, STOPPED */
 	char alarms[48];             /* the engine's standing alarms, or "" */
 	int alarm;                   /* show in the alarm colour */
+	int blink;                   /* an alarm awaits acknowledgement */
 } tui_state;
 
 void tui_state_of(const tui_snap *sn, tui_state *out);
