@@ -45,6 +45,13 @@ tmx send-keys -t $S ':ack all' Enter
 tui_wait $S 'no alarm to acknowledge' || r=fail
 tui_check $r "k acknowledges every alarm; then :ack all finds none"
 
+# the key help still fits 80 columns with k in it
+r=ok
+tmx send-keys -t $S Escape '?'
+tui_wait $S 'k ack n 1 rev \+- speed f faults r reset : command q REPL$' ||
+	r=fail
+tui_check $r "the key help names k and fits 80 columns"
+
 tmx send-keys -t $S q
 tui_wait $S 's> *$' || r=fail
 tmx send-keys -t $S 'quit' Enter
