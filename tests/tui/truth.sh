@@ -199,7 +199,9 @@ for nf in "" " --no-faults"; do
 	tui_wait $S 's start  \? keys' || r=fail
 	tmx send-keys -t $S + + + + + s
 	if [ -z "$nf" ]; then
-		tui_wait $S 'onoff: failure' 60 && tui_wait $S 'pid: failure' 60 ||
+		# the column headers: the failure event itself (the gas alarm's
+		# trip, early) may have scrolled out of the event pane
+		tui_wait $S 'onoff  FAILED' 60 && tui_wait $S 'pid  FAILED' 60 ||
 			r=fail
 		what="with the prepared misfire both columns fail"
 	else
