@@ -246,8 +246,8 @@ as_sim_alarm_ack(as_sim *s, int id, char *err, size_t errlen)
 {
 	int n = 0;
 
-	/* the log may trigger faults that raise or clear alarms: look the
-	 * records up by id, not by a pointer held across sim_log */
+	/* each record is marked before its event is logged: the log may set
+	 * off a fault, and the record must not be read again after that */
 	for (int i = 0; i < s->n_alarms; i++) {
 		as_alarm_info *r = &s->alarm_rec[i];
 
