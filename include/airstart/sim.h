@@ -66,6 +66,8 @@ typedef enum as_event_kind {
 	AS_EV_FAULT_CLEARED,  /* a fault was removed (cleared or expired) */
 	AS_EV_ALARM,          /* an alarm was raised (as_sim_alarms) */
 	AS_EV_ALARM_CLEARED,  /* an alarm cleared */
+	AS_EV_BLOW_START,     /* blow-through began (as_sim_blow_through) */
+	AS_EV_BLOW_END,       /* blow-through ended (done or timed out) */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -121,6 +123,17 @@ typedef struct as_bottle {
 	double pressure;     /* Pa gauge */
 	double temperature;  /* K */
 	int starts;          /* starts it has given since it was filled */
+	/* The interlock state one start hands to the next rides with the
+	 * bottle (as_sim_new_bottle takes it, as_sim_bottle gives it): */
+	int failed;          /* consecutive failed starts since the last
+	                        success or fill (interlock.max_attempts) */
+	int purges;          /* blow-throughs it has given since filled */
+	int repurge;         /* a blow-through is pending (failed ignition) */
+	int turning_gear;    /* the turning gear is engaged */
+	/* and the unburned gas a failed start left in the exhaust manifold
+	 * (it stays there until blown through): */
+	int gas_set;         /* 0: the scenario's exhaust.initial_lel */
+	double gas_lel;      /* fraction of the LEL, when gas_set */
 } as_bottle;
 
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
@@ -145,11 +158,75 @@ int as_sim_refill(as_sim *s, char *err, size_t errlen);
 as_sim *as_sim_dup(const as_sim *s);
 void as_sim_free(as_sim *s);
 
-/* Whether a fresh start can follow s: 0, or -1 with the reason (a start
- * under way, or the shaft still turning: running on its own, or coasting
- * after a stop or a failure). */
+/*
+ * Start interlocks (interlock.c): what refuses a start, decided here so
+ * every front end shows the same decision with the same reason.  In
+ * table order (the first active one is the reason a start is refused):
+ *  - low-air: the bottle below the least starting pressure plus
+ *    interlock.low_air_margin (only when the low-air level is the least
+ *    starting pressure, as_sim_low_air_is_least_start);
+ *  - turning: the shaft turns (running on its own, or coasting); always
+ *    on: a start begins from rest;
+ *  - turning-gear: the turning gear is engaged;
+ *  - repurge: a blow-through is pending after a failed ignition;
+ *  - attempts: interlock.max_attempts consecutive failed starts (a
+ *    failure, not an operator stop) on this bottle since the last success
+ *    or fill.
+ * Each but turning is switched by its interlock.* parameter.
+ */
+typedef enum as_interlock_id {
+	AS_IL_LOW_AIR = 0,
+	AS_IL_TURNING,
+	AS_IL_TURNING_GEAR,
+	AS_IL_REPURGE,
+	AS_IL_ATTEMPTS,
+	AS_IL_COUNT
+} as_interlock_id;
+
+typedef struct as_interlock {
+	as_interlock_id id;
+	const char *name;    /* "low-air" */
+	int enabled;         /* its parameter is on */
+	int active;          /* enabled and blocking now */
+	double value, limit; /* in unit; NAN where it has none */
+	const char *unit;    /* "bar", "rpm", "starts", "" */
+	char reason[200];    /* active: why, and what to do */
+} as_interlock;
+
+/* The interlocks of s in table order, at most max of them written to out;
+ * returns how many are active. */
+int as_sim_interlocks(const as_sim *s, as_interlock *out, int max);
+const char *as_interlock_name(as_interlock_id id);
+
+/* Turning gear in (engage nonzero) or out.  Engaging is refused (-1, the
+ * reason) while the shaft turns or a start draws air. */
+int as_sim_turning_gear(as_sim *s, int engage, char *err, size_t errlen);
+int as_sim_turning_gear_engaged(const as_sim *s);
+/* A blow-through is pending (the repurge interlock's state). */
+int as_sim_repurge_pending(const as_sim *s);
+
+/* Whether an operator's start can follow s: 0, or -1 with the reason (a
+ * start under way, or the first active interlock, low-air included). */
 int as_sim_can_start(const as_sim *s, char *err, size_t errlen);
-/* Press the start button.  Fails when a start is already under way. */
+/*
+ * Blow-through: the starter turns the engine on air, with no fuel-on, for
+ * at least purge.revolutions and until the manifold gas is below
+ * purge.until_lel (both), checked after every integrator step; then the
+ * release valve closes and the shaft coasts (AS_EV_BLOW_END, "done").
+ * Not done within sequence.time_limit, it ends the same way but "not
+ * done", and a pending re-purge stays.  A done one clears it.  Refused by
+ * the turning and turning-gear interlocks, and while a start is under way.
+ * as_sim_run runs it (AS_RUN_END: to the end and the shaft at rest).
+ */
+int as_sim_blow_through(as_sim *s, char *err, size_t errlen);
+/* Nonzero while s is a blow-through, not a start. */
+int as_sim_is_blow_through(const as_sim *s);
+/* Press the start button.  Fails when a start is already under way or an
+ * interlock is active (the reason of the first), the low-air interlock
+ * aside: that one is the operator's (as_sim_can_start asks it, and the
+ * REPL's start, the dashboard's through it, refuses by it), while the
+ * library's own studies (least starting pressure, campaigns, sweeps,
+ * starts-remaining estimates) start below it on purpose. */
 int as_sim_start(as_sim *s, char *err, size_t errlen);
 /* Operator stop: close the release valve, cut the gas; the shaft coasts
  * to rest.  During a start that ends it (outcome: failure); after a

@@ -87,32 +87,52 @@ seq_need_start(cmd_ctx *ctx)
  * their triggers (as_sim_new_bottle); the trace is attached before the
  * press so that it sees the very first instant.
  */
+as_sim *
+cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
+{
+	as_bottle b = { 0 }, full;
+	double least;
+
+	if (ctx->sim != NULL)
+		as_sim_bottle(ctx->sim, 0, &b);
+	/* a bottle nothing has drawn on is full at tank.pressure as set now;
+	 * the plant's interlock state (turning gear, a pending re-purge) and
+	 * the gas in the manifold stay as they were */
+	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0)) {
+		as_bottle_full(ctx->sc, &full);
+		full.repurge = b.repurge;
+		full.turning_gear = b.turning_gear;
+		full.gas_set = b.gas_set;
+		full.gas_lel = b.gas_lel;
+		b = full;
+	}
+	/* the low-air alarm's level, the least starting pressure: searched
+	 * once per change of the scenario (a failed search leaves the
+	 * break-away level, and as_sim_new says what is wrong) */
+	(void)as_scenario_least_start(ctx->sc, &least, err, errlen);
+	return as_sim_new_bottle(ctx->sc, &b, err, errlen);
+}
+
 static int
 seq_start(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
-	as_bottle b;
-	double least;
 	as_sim *sim;
+	int st;
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim != NULL && as_sim_can_start(ctx->sim, err, sizeof err) != 0)
-		return ctx_error(ctx, "%s", err);
-	if (ctx->sim != NULL)
-		as_sim_bottle(ctx->sim, 0, &b);
-	/* a bottle no start has drawn on is full at tank.pressure as set now */
-	if (ctx->sim == NULL || b.starts == 0)
-		as_bottle_full(ctx->sc, &b);
-	/* the low-air alarm's level, the least starting pressure: searched
-	 * once per change of the scenario (a failed search leaves the
-	 * break-away level, and as_sim_new says what is wrong) */
-	(void)as_scenario_least_start(ctx->sc, &least, err, sizeof err);
-	sim = as_sim_new_bottle(ctx->sc, &b, err, sizeof err);
+	/* the engine as it stands (a start under way, the shaft turning),
+	 * then the interlocks the fresh start carries, under the settings as
+	 * they are now */
+	if ((st = cmd_engine_busy(ctx, "start")) != CMD_OK)
+		return st;
+	sim = cmd_fresh_sim(ctx, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
 	trace_attach(ctx, sim);
-	if (as_sim_start(sim, err, sizeof err) != 0) {
+	if (as_sim_can_start(sim, err, sizeof err) != 0 ||
+	    as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);
 		return ctx_error(ctx, "%s", err);
 	}
@@ -257,6 +277,7 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	as_sim *tmp = NULL;
 	as_sample s;
 	char err[256];
+	int gear;
 
 	(void)argc;
 	(void)argv;
@@ -266,13 +287,15 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "%s", err);
 	}
 	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
+	gear = as_sim_turning_gear_engaged(ctx->sim != NULL ? ctx->sim : tmp);
 	as_sim_free(tmp);
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
-	           "purge %.0f %%  gas %.1f %%LEL  %s\n",
+	           "purge %.0f %%  gas %.1f %%LEL  %s%s\n",
 	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
 	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
-	           s.gas_lel * 100.0, as_seq_state_name(s.state));
+	           s.gas_lel * 100.0, as_seq_state_name(s.state),
+	           gear ? "  turning gear engaged" : "");
 	return CMD_OK;
 }
 

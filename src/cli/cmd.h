@@ -41,6 +41,19 @@ extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_refill_entry,
 	cmd_mode_entry, cmd_fuel_logic_entry, cmd_onerror_entry,
 	cmd_runs_entry, cmd_step_entry;
 extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
+extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
+	cmd_purge_entry;
+
+/* A simulation at rest for the next start or blow-through: on the bottle
+ * and the interlock state ctx->sim leaves (a full bottle when nothing has
+ * drawn on it), the low-air level searched (cmd-sequence.c).  NULL with
+ * the reason. */
+as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
+/* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
+ * `what' with: a start or blow-through under way, the shaft turning
+ * (cmd-interlock.c).  The rest of the interlocks are the fresh
+ * simulation's, which has the scenario's settings as they are now. */
+int cmd_engine_busy(cmd_ctx *ctx, const char *what);
 
 /* The words after `inject', NULL-terminated (cmd-fault.c). */
 extern const char *const cmd_fault_kinds[];

@@ -61,6 +61,30 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 	}
 	if (s->ended && in != SEQ_START)
 		return 0;
+	/* a blow-through turns the engine on air alone: no fuel-on, and it
+	 * ends when done or at the time limit, as a stop, not a failure */
+	if (s->blow && (in == SEQ_PURGE_MET || in == SEQ_FUEL_TIMEOUT))
+		return 0;
+	if (s->blow && in == SEQ_SPEED_FUEL_ON) {
+		if (!s->fo_speed_seen) {
+			s->fo_speed_seen = 1;
+			s->t_fo_speed = t;
+		}
+		return 0;
+	}
+	if (s->blow && (in == SEQ_TIME_LIMIT || in == SEQ_BLOW_DONE)) {
+		unsigned act;
+
+		if (in == SEQ_BLOW_DONE)
+			snprintf(buf, sizeof buf, "blow-through done");
+		else
+			snprintf(buf, sizeof buf, "blow-through not done within "
+			         "%.3g s (sequence.time_limit)", p->time_limit);
+		act = fail(s, buf);
+		s->success = in == SEQ_BLOW_DONE;
+		s->state = AS_SEQ_STOPPED;
+		return act;
+	}
 	switch (in) {
 	case SEQ_START:
 		seq_init(s);
@@ -136,6 +160,15 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		s->state = AS_SEQ_STOPPED;
 		return act;
 	}
+	case SEQ_IGNITION_TIMEOUT:
+		if (!s->gas || s->fired)
+			return 0;
+		snprintf(buf, sizeof buf, "no combustion within %.3g s of gas "
+		         "admission: gas shut off; purge the exhaust manifold "
+		         "before the next start", p->ignition_timeout);
+		return fail(s, buf);
+	case SEQ_BLOW_DONE:
+		return 0;   /* only a blow-through, above */
 	}
 	return 0;
 }

@@ -35,7 +35,10 @@ typedef enum seq_input {
 	                       break-away: it never will move */
 	SEQ_FUEL_TIMEOUT,   /* fuel-on not reached in sequence.fuel_on_timeout */
 	SEQ_TIME_LIMIT,     /* no outcome in sequence.time_limit */
-	SEQ_STOP            /* operator stop / abort */
+	SEQ_STOP,           /* operator stop / abort */
+	SEQ_IGNITION_TIMEOUT, /* no combustion in sequence.ignition_timeout
+	                         after the gas was admitted */
+	SEQ_BLOW_DONE       /* blow-through: revolutions and gas level met */
 } seq_input;
 
 enum seq_action {
@@ -62,6 +65,8 @@ typedef struct seq {
 	int fired;           /* a charge has burned */
 	int ended;           /* outcome reached */
 	int success;
+	int blow;            /* a blow-through: no fuel-on, ends on
+	                        SEQ_BLOW_DONE or the time limit */
 	double t_fo_speed;   /* s, NAN before */
 	double t_fuel_on;
 	double t_gas;        /* s, gas reached the valves; NAN before */

@@ -164,6 +164,19 @@ typedef struct as_params {
 	double time_limit;        /* s, a start that has not ended fails */
 	double fuel_on_timeout;   /* s, fuel-on must come within this */
 	double success_fraction;  /* success: speed >= this * gov_speed */
+	double ignition_timeout;  /* s, gas admitted to first combustion, at
+	                             most (failed-ignition rule) */
+
+	/* [interlock] start interlocks (interlock.c); 1 on, 0 off */
+	int il_low_air;           /* bottle below least start + margin */
+	double il_low_air_margin; /* Pa above the least starting pressure */
+	int il_turning_gear;      /* turning gear engaged */
+	int il_repurge;           /* blow-through pending after a failure */
+	int il_max_attempts;      /* consecutive failed starts; 0: off */
+
+	/* [purge] the blow-through (`purge') */
+	double purge_revs;        /* revolutions on air, at least */
+	double purge_until_lel;   /* and the manifold below this, of LEL */
 
 	/* [solver] */
 	double rtol;              /* relative tolerance of the integrator */

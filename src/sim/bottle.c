@@ -1,14 +1,13 @@
 /*
  * bottle.c - the one starting-air bottle consecutive starts draw on (a
  * live session's, a campaign's): what a start leaves for the next, the
- * refill, and whether the engine is ready for the next start at all.
+ * refill.  Whether the engine is ready for the next start is interlock.c's.
  */
 #include "sim/engine_impl.h"
 
 #include <math.h>
 #include <stdio.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 
 void
@@ -18,6 +17,12 @@ as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out)
 	                s->p.p_atm_abs;
 	out->temperature = keep_temperature ? s->y[Y_TEMP] : s->t_room;
 	out->starts = s->bottle_starts;
+	out->failed = s->bottle_failed;
+	out->purges = s->bottle_purges;
+	out->repurge = s->repurge;
+	out->turning_gear = s->turning_gear;
+	out->gas_set = 1;
+	out->gas_lel = s->gas / s->p.lel;
 }
 
 /* Air flows from the bottle: a start under way, or a release valve that
@@ -46,6 +51,8 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 	s->atol[Y_MASS] = 1e-8 * s->y[Y_MASS] + 1e-12;
 	s->atol[Y_AIR] = s->atol[Y_MASS];
 	s->bottle_starts = 0;
+	s->bottle_failed = 0;   /* a fresh bottle: the attempts count anew */
+	s->bottle_purges = 0;
 	if (!s->seq.pressed) {
 		/* nothing started yet: the start to come begins full */
 		s->m.bottle_start_bar = s->p.tank_pressure / BAR;
@@ -54,27 +61,4 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 	sim_refresh(s);
 	alarms_check_air(s);
 	return 0;
-}
-
-int
-as_sim_can_start(const as_sim *s, char *err, size_t errlen)
-{
-	double rpm = fabs(s->y[Y_OMEGA]) * RPM;
-
-	if (s->seq.pressed && !s->seq.ended) {
-		snprintf(err, errlen, "a start is already under way (%s); 'stop' "
-		         "it or 'run' to its outcome",
-		         as_seq_state_name(s->seq.state));
-		return -1;
-	}
-	if (s->stuck)
-		return 0;
-	if (s->seq.fuel_on)
-		snprintf(err, errlen, "the engine is running on its own at %.0f "
-		         "rpm; 'stop' it and let it coast to rest ('run') before "
-		         "the next start", rpm);
-	else
-		snprintf(err, errlen, "the engine is turning at %.0f rpm; wait "
-		         "for it to stop ('run' runs on until it is at rest)", rpm);
-	return -1;
 }

@@ -80,10 +80,15 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->y[Y_MASS] = tank_initial_mass(&fill);
 	s->y[Y_TEMP] = b->temperature;
 	s->bottle_starts = b->starts;
+	s->bottle_failed = b->failed;
+	s->bottle_purges = b->purges;
+	s->repurge = b->repurge;
+	s->turning_gear = b->turning_gear;
+	s->phi_blow = NAN;
 	s->t_room = p->tank_temperature;
 	s->stuck = 1;
 	s->dir = 1;
-	s->gas = p->exhaust_gas * p->lel;
+	s->gas = (b->gas_set ? b->gas_lel : p->exhaust_gas) * p->lel;
 	s->phi0 = p->crank_angle;
 	s->phi_purge = p->crank_angle + exhaust_purge_angle(p);
 	s->phi_gas = NAN;
@@ -142,6 +147,12 @@ as_bottle_full(const as_scenario *sc, as_bottle *b)
 	b->pressure = sc->p.tank_pressure;
 	b->temperature = sc->p.tank_temperature;
 	b->starts = 0;
+	b->failed = 0;
+	b->purges = 0;
+	b->repurge = 0;
+	b->turning_gear = 0;
+	b->gas_set = 0;
+	b->gas_lel = 0.0;
 }
 
 as_sim *
@@ -169,7 +180,8 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	}
 	if (!(b->pressure + sc->p.p_atm_abs > 0.0) || !isfinite(b->pressure) ||
 	    !(b->temperature > 0.0) || !isfinite(b->temperature) ||
-	    b->starts < 0) {
+	    b->starts < 0 || b->failed < 0 || b->purges < 0 ||
+	    (b->gas_set && !(b->gas_lel >= 0.0 && b->gas_lel <= 1e3))) {
 		snprintf(err, errlen, "bottle at %g bar and %g K after %d "
 		         "starts: not a state a bottle can be in",
 		         b->pressure / BAR, b->temperature, b->starts);
@@ -297,6 +309,7 @@ sim_apply(as_sim *s, unsigned act)
 		        s->y[Y_OMEGA] * RPM);
 	}
 	if (act & SEQ_ACT_SUCCESS) {
+		s->bottle_failed = 0;
 		record_end(s);
 		sim_log(s, AS_EV_SUCCESS, "%s", s->seq.reason);
 	}
@@ -305,7 +318,18 @@ sim_apply(as_sim *s, unsigned act)
 		s->gov.active = 0;
 		s->gov.rack = 0.0;
 	}
-	if (act & SEQ_ACT_FAILURE) {
+	if ((act & SEQ_ACT_FAILURE) && s->seq.blow) {
+		/* a blow-through is no start: no outcome, no attempt */
+		if (s->seq.success)
+			s->repurge = 0;
+		sim_log(s, AS_EV_BLOW_END, "%s after %.2f rev, manifold "
+		        "gas %.2f %%LEL%s", s->seq.reason,
+		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI),
+		        s->gas / p->lel * 100.0, s->seq.success ? "" :
+		        s->repurge ? "; re-purge still pending" : "");
+	} else if (act & SEQ_ACT_FAILURE) {
+		if (s->seq.state == AS_SEQ_FAILED)
+			s->bottle_failed++;   /* an operator stop is no attempt */
 		record_end(s);
 		sim_log(s, s->seq.state == AS_SEQ_STOPPED ? AS_EV_STOP :
 		        AS_EV_FAILURE, "%s", s->seq.reason);
@@ -326,8 +350,8 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 		         "stop it or reset first", as_seq_state_name(s->seq.state));
 		return -1;
 	}
-	if (as_sim_can_start(s, err, errlen) != 0)
-		return -1;
+	if (sim_start_interlocks(s, err, errlen) != 0)
+		return -1;   /* the first active interlock */
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;

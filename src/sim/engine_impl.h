@@ -117,6 +117,12 @@ struct as_sim {
 	/* the bottle between starts: how many starts it had given before this
 	 * one, and the engine room temperature it returns to (bottle.c) */
 	int bottle_starts;
+	int bottle_failed;   /* consecutive failed starts (interlock.c) */
+	int bottle_purges;   /* blow-throughs since filled */
+	int repurge;         /* a blow-through is pending */
+	int turning_gear;    /* turning gear engaged */
+	double phi_blow;     /* blow-through: absolute angle at which its
+	                        purge.revolutions are done */
 	double t_room;       /* K */
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
@@ -142,6 +148,12 @@ void sim_sample_at(const as_sim *s, double t, const double *y,
 /* stepper.c: the crank-based purge volume is pumped (at the start when
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);
+
+/* interlock.c: the blow-through's end, checked after every step */
+void blow_check(as_sim *s);
+/* The interlocks as_sim_start honours: all but low-air, 0 or -1 and the
+ * reason */
+int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
 
 /* alarms.c */
 void alarms_check_gas(as_sim *s);

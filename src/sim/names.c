@@ -15,7 +15,7 @@ static const char *const event_names[AS_EV_COUNT] = {
 	"fuel-on-speed", "purge-complete", "fuel-on", "gas-admitted",
 	"ignition", "disengage",
 	"success", "failure", "stop", "fault", "fault-cleared",
-	"alarm", "alarm-cleared",
+	"alarm", "alarm-cleared", "blow-start", "blow-end",
 };
 
 const char *

@@ -28,6 +28,7 @@ static const char *const control_modes[] = {
 /* Order is enum as_speed_filter and enum as_pid_unit. */
 static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
 static const char *const pid_units[] = { "rad/s", "rpm", NULL };
+static const char *const on_off[] = { "off", "on", NULL };
 
 static const as_param_info table[] = {
 	/* [engine] Table B.3 */
@@ -269,6 +270,33 @@ static const as_param_info table[] = {
 	    fuel_on_timeout, "fuel-on must come within this time of the start"),
 	NUM("sequence.success_fraction", AS_QTY_NONE, "-", 0.1, 1, 0.9,
 	    success_fraction, "success: speed at least this times governor.speed"),
+	NUM("sequence.ignition_timeout", AS_QTY_TIME, "s", 0.1, 600, 5,
+	    ignition_timeout, "failed ignition: no combustion this long after "
+	    "the gas is admitted shuts the gas off and ends the start"),
+
+	/* [interlock] what refuses a start (interlock.c) */
+	{ "interlock.low_air", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
+	  "refuse a start with the bottle below the least starting pressure "
+	  "plus the margin", OFF(il_low_air) },
+	NUM("interlock.low_air_margin", AS_QTY_PRESSURE, "bar", 0, 1e7,
+	    U_BAR(0.5), il_low_air_margin,
+	    "margin above the least starting pressure of the low-air interlock"),
+	{ "interlock.turning_gear", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
+	  "refuse a start while the turning gear is engaged",
+	  OFF(il_turning_gear) },
+	{ "interlock.repurge", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
+	  "refuse a start while a blow-through is pending after a failed "
+	  "ignition", OFF(il_repurge) },
+	NUM("interlock.max_attempts", AS_QTY_COUNT, "-", 0, 100, 3,
+	    il_max_attempts, "refuse a start after this many consecutive "
+	    "failed starts on the bottle (0: off)"),
+
+	/* [purge] the blow-through */
+	NUM("purge.revolutions", AS_QTY_NONE, "rev", 0, 1000, 3, purge_revs,
+	    "a blow-through turns the engine on air at least this many "
+	    "revolutions"),
+	NUM("purge.until_lel", AS_QTY_FRACTION, "%", 0, 1, U_PCT(1),
+	    purge_until_lel, "and until the manifold gas is below this, of LEL"),
 
 	/* [solver] */
 	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,

@@ -108,7 +108,10 @@ next_time_event(const as_sim *s, const goal *g)
 	         !q->purge_met && !q->ended, q->t_fo_speed + p->purge_time);
 	CONSIDER(q->fuel_on && !q->gas && !q->ended,
 	         q->t_fuel_on + p->rack_delay);
-	CONSIDER(q->pressed && !q->ended && !q->fuel_on, p->fuel_on_timeout);
+	CONSIDER(q->pressed && !q->ended && !q->fuel_on && !q->blow,
+	         p->fuel_on_timeout);
+	CONSIDER(q->gas && !q->fired && !q->ended,
+	         q->t_gas + p->ignition_timeout);
 	CONSIDER(q->pressed && !q->ended, p->time_limit);
 	CONSIDER(g->kind == AS_RUN_TIME, g->t_stop);
 	CONSIDER(s->faults.n > 0, faults_next_time(s));
@@ -220,7 +223,7 @@ sim_purge_complete(as_sim *s)
 
 	/* the crank logic's condition; the time logic does not count the
 	 * volume (the root stays, so both logics step alike) */
-	if (p->fuel_logic != AS_FUEL_CRANK)
+	if (p->fuel_logic != AS_FUEL_CRANK || s->seq.blow)
 		return;
 	if (p->purge_factor > 0.0)
 		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
@@ -326,6 +329,16 @@ fire_time_events(as_sim *s, const goal *g)
 	    t >= p->fuel_on_timeout - TIME_EPS)
 		sim_apply(s, seq_feed(&s->seq, p, SEQ_FUEL_TIMEOUT, t,
 		                      s->y[Y_OMEGA], NULL));
+	/* the failed-ignition rule: the gas is shut off and the manifold
+	 * must be blown through before the next start */
+	if (q->gas && !q->fired && !q->ended &&
+	    t >= q->t_gas + p->ignition_timeout - TIME_EPS) {
+		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
+		                        s->y[Y_OMEGA], NULL);
+		if (act & SEQ_ACT_FAILURE)
+			s->repurge = 1;
+		sim_apply(s, act);
+	}
 	if (q->pressed && !q->ended && t >= p->time_limit - TIME_EPS)
 		sim_apply(s, seq_feed(&s->seq, p, SEQ_TIME_LIMIT, t,
 		                      s->y[Y_OMEGA], NULL));
@@ -497,6 +510,7 @@ advance_once(as_sim *s, goal *g)
 	if (landed)
 		fire_time_events(s, g);
 	settle_faults(s, g);
+	blow_check(s);
 	return 0;
 }
 

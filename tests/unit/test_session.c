@@ -201,6 +201,12 @@ test_failed_start_rests(void **state)
 	run_or_fail(s, AS_RUN_END, 0, AS_EV_START);
 	assert_false(as_sim_metrics(s)->success);
 	assert_true(s->stuck);
+	/* every cylinder misfiring ends the start by the failed-ignition
+	 * rule, which asks for a blow-through first; with that interlock off
+	 * nothing else holds the engine: it is at rest */
+	assert_int_equal(as_sim_can_start(s, err, sizeof err), -1);
+	assert_non_null(strstr(err, "repurge"));
+	s->p.il_repurge = 0;
 	assert_int_equal(as_sim_can_start(s, err, sizeof err), 0);
 	/* at rest after the end, with nothing pending, nothing can come */
 	assert_int_equal(as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_ALARM, err,

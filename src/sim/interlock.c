@@ -1,0 +1,260 @@
+/*
+ * interlock.c - what refuses a start (the start interlocks), the turning
+ * gear, and the blow-through that clears a pending re-purge.  Decided
+ * here, in the engine library, so the REPL, scripts and the dashboard
+ * refuse the same start with the same reason.
+ */
+#include "sim/engine_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define RPM (60.0 / (2.0 * M_PI))
+#define BAR 1e5
+
+static const char *const il_names[AS_IL_COUNT] = {
+	"low-air", "turning", "turning-gear", "repurge", "attempts",
+};
+
+const char *
+as_interlock_name(as_interlock_id id)
+{
+	if ((int)id < 0 || id >= AS_IL_COUNT)
+		return "?";
+	return il_names[id];
+}
+
+static double
+bottle_pa(const as_sim *s)
+{
+	return tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
+	       s->p.p_atm_abs;
+}
+
+/* One interlock's state and, when it blocks, its reason. */
+static void
+il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
+{
+	const as_params *p = &s->p;
+	double rpm = fabs(s->y[Y_OMEGA]) * RPM;
+
+	memset(o, 0, sizeof *o);
+	o->id = id;
+	o->name = il_names[id];
+	o->value = o->limit = NAN;
+	o->unit = "";
+	switch (id) {
+	case AS_IL_LOW_AIR:
+		o->enabled = p->il_low_air != 0;
+		o->unit = "bar";
+		o->value = bottle_pa(s) / BAR;
+		/* only against the least starting pressure: the break-away
+		 * fallback is no starting pressure, and INFINITY means more air
+		 * would not help (the alarm's rule) */
+		if (s->low_air_least && isfinite(s->p_low_air))
+			o->limit = (s->p_low_air + p->il_low_air_margin) / BAR;
+		o->active = o->enabled && o->value < o->limit;
+		if (o->active)
+			snprintf(o->reason, sizeof o->reason, "bottle "
+			         "%.2f bar, below the least starting pressure %.2f "
+			         "bar plus the %.2f bar margin; 'refill'",
+			         o->value, s->p_low_air / BAR,
+			         p->il_low_air_margin / BAR);
+		break;
+	case AS_IL_TURNING:
+		o->enabled = 1;
+		o->unit = "rpm";
+		o->value = rpm;
+		o->limit = 0.0;
+		o->active = !s->stuck;
+		if (!o->active)
+			break;
+		if (s->seq.fuel_on)
+			snprintf(o->reason, sizeof o->reason, "the engine is "
+			         "running on its own at %.0f rpm; 'stop' it and let "
+			         "it coast to rest ('run') before the next start", rpm);
+		else
+			snprintf(o->reason, sizeof o->reason, "the engine is turning "
+			         "at %.0f rpm; wait for it to stop ('run' runs on "
+			         "until it is at rest)", rpm);
+		break;
+	case AS_IL_TURNING_GEAR:
+		o->enabled = p->il_turning_gear != 0;
+		o->value = s->turning_gear;
+		o->limit = 0.0;
+		o->active = o->enabled && s->turning_gear;
+		if (o->active)
+			snprintf(o->reason, sizeof o->reason, "the turning gear is "
+			         "engaged; 'turning-gear disengage' first");
+		break;
+	case AS_IL_REPURGE:
+		o->enabled = p->il_repurge != 0;
+		o->value = s->repurge;
+		o->limit = 0.0;
+		o->active = o->enabled && s->repurge;
+		if (o->active)
+			snprintf(o->reason, sizeof o->reason, "re-purge pending after "
+			         "a failed ignition: blow the exhaust manifold "
+			         "through ('purge') first");
+		break;
+	case AS_IL_ATTEMPTS:
+		o->enabled = p->il_max_attempts > 0;
+		o->unit = "starts";
+		o->value = s->bottle_failed;
+		o->limit = p->il_max_attempts;
+		o->active = o->enabled && s->bottle_failed >= p->il_max_attempts;
+		if (o->active)
+			snprintf(o->reason, sizeof o->reason, "%d consecutive failed "
+			         "starts (interlock.max_attempts %d): find the cause; "
+			         "'refill' or 'reset' to count anew", s->bottle_failed,
+			         p->il_max_attempts);
+		break;
+	case AS_IL_COUNT:
+		break;
+	}
+}
+
+int
+as_sim_interlocks(const as_sim *s, as_interlock *out, int max)
+{
+	int active = 0;
+
+	for (int i = 0; i < AS_IL_COUNT; i++) {
+		as_interlock o;
+
+		il_eval(s, (as_interlock_id)i, &o);
+		active += o.active;
+		if (i < max)
+			out[i] = o;
+	}
+	return active;
+}
+
+/* The first active interlock of those in mask (bits of as_interlock_id):
+ * 0, or -1 with its reason. */
+static int
+il_first(const as_sim *s, unsigned mask, char *err, size_t errlen)
+{
+	for (int i = 0; i < AS_IL_COUNT; i++) {
+		as_interlock o;
+
+		if (!(mask & (1u << i)))
+			continue;
+		il_eval(s, (as_interlock_id)i, &o);
+		if (o.active) {
+			snprintf(err, errlen, "start refused by the %s interlock: %s",
+			         o.name, o.reason);
+			return -1;
+		}
+	}
+	return 0;
+}
+
+static int
+under_way(const as_sim *s, const char *what, char *err, size_t errlen)
+{
+	if (!s->seq.pressed || s->seq.ended)
+		return 0;
+	snprintf(err, errlen, "%s: a %s is under way (%s); 'stop' it or 'run' "
+	         "to its end", what, s->seq.blow ? "blow-through" : "start",
+	         as_seq_state_name(s->seq.state));
+	return -1;
+}
+
+int
+as_sim_can_start(const as_sim *s, char *err, size_t errlen)
+{
+	if (s->seq.pressed && !s->seq.ended) {
+		snprintf(err, errlen, "a %s is already under way (%s); 'stop' "
+		         "it or 'run' to its outcome",
+		         s->seq.blow ? "blow-through" : "start",
+		         as_seq_state_name(s->seq.state));
+		return -1;
+	}
+	return il_first(s, (1u << AS_IL_COUNT) - 1, err, errlen);
+}
+
+int
+sim_start_interlocks(const as_sim *s, char *err, size_t errlen)
+{
+	return il_first(s, ((1u << AS_IL_COUNT) - 1) & ~(1u << AS_IL_LOW_AIR),
+	                err, errlen);
+}
+
+int
+as_sim_turning_gear(as_sim *s, int engage, char *err, size_t errlen)
+{
+	if (engage && under_way(s, "turning-gear engage", err, errlen) != 0)
+		return -1;
+	if (engage && !s->stuck) {
+		snprintf(err, errlen, "turning-gear engage: the engine is turning "
+		         "at %.0f rpm; wait until it is at rest",
+		         fabs(s->y[Y_OMEGA]) * RPM);
+		return -1;
+	}
+	s->turning_gear = engage != 0;
+	return 0;
+}
+
+int
+as_sim_turning_gear_engaged(const as_sim *s)
+{
+	return s->turning_gear;
+}
+
+int
+as_sim_repurge_pending(const as_sim *s)
+{
+	return s->repurge;
+}
+
+int
+as_sim_is_blow_through(const as_sim *s)
+{
+	return s->seq.blow;
+}
+
+int
+as_sim_blow_through(as_sim *s, char *err, size_t errlen)
+{
+	char msg[200];
+
+	if (s->seq.pressed) {
+		snprintf(err, errlen, "purge: this simulation has had its %s; "
+		         "a blow-through begins from rest on a fresh one",
+		         s->seq.blow ? "blow-through" : "start");
+		return -1;
+	}
+	if (il_first(s, (1u << AS_IL_TURNING) | (1u << AS_IL_TURNING_GEAR),
+	             msg, sizeof msg) != 0) {
+		snprintf(err, errlen, "purge refused%s", msg + strlen("start "
+		         "refused"));
+		return -1;
+	}
+	if (ctl_start(s, err, errlen))
+		return -1;
+	s->bottle_purges++;
+	s->m.bottle_start_bar = bottle_pa(s) / BAR;
+	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	s->phi_blow = s->phi0 + 2.0 * M_PI * s->p.purge_revs;
+	sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at least "
+	        "%.3g rev and until below %.3g %%LEL; bottle %.2f bar, "
+	        "manifold %.2f %%LEL", s->p.purge_revs,
+	        s->p.purge_until_lel * 100.0, s->m.bottle_start_bar,
+	        s->gas / s->p.lel * 100.0);
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
+	s->seq.blow = 1;
+	blow_check(s);   /* nothing asked for: done at once */
+	return 0;
+}
+
+void
+blow_check(as_sim *s)
+{
+	if (!s->seq.blow || s->seq.ended || !(s->y[Y_PHI] >= s->phi_blow) ||
+	    !(s->gas < s->p.purge_until_lel * s->p.lel))
+		return;
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_BLOW_DONE, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
