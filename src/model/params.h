@@ -175,7 +175,7 @@ typedef struct as_params {
 	int il_max_attempts;      /* consecutive failed starts; 0: off */
 
 	/* [purge] the blow-through (`purge') */
-	double purge_revs;        /* revolutions on air, at least */
+	double purge_revs;        /* rad of crank travel on air, at least */
 	double purge_until_lel;   /* and the manifold below this, of LEL */
 
 	/* [solver] */

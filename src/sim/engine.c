@@ -322,11 +322,15 @@ sim_apply(as_sim *s, unsigned act)
 		/* a blow-through is no start: no outcome, no attempt */
 		if (s->seq.success)
 			s->repurge = 0;
-		sim_log(s, AS_EV_BLOW_END, "%s after %.2f rev, manifold "
-		        "gas %.2f %%LEL%s", s->seq.reason,
-		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI),
-		        s->gas / p->lel * 100.0, s->seq.success ? "" :
-		        s->repurge ? "; re-purge still pending" : "");
+		if (s->seq.success)
+			sim_log(s, AS_EV_BLOW_END, "%s after %.2f rev, manifold gas "
+			        "%.2f %%LEL", s->seq.reason,
+			        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI),
+			        s->gas / p->lel * 100.0);
+		else   /* the event log keeps 119 characters */
+			sim_log(s, AS_EV_BLOW_END, "%s%s",
+			        strncmp(s->seq.reason, "blow-through", 12) == 0 ?
+			        "" : "blow-through: ", s->seq.reason);
 	} else if (act & SEQ_ACT_FAILURE) {
 		if (s->seq.state == AS_SEQ_FAILED)
 			s->bottle_failed++;   /* an operator stop is no attempt */

@@ -237,10 +237,10 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 	s->bottle_purges++;
 	s->m.bottle_start_bar = bottle_pa(s) / BAR;
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
-	s->phi_blow = s->phi0 + 2.0 * M_PI * s->p.purge_revs;
+	s->phi_blow = s->phi0 + s->p.purge_revs;
 	sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at least "
 	        "%.3g rev and until below %.3g %%LEL; bottle %.2f bar, "
-	        "manifold %.2f %%LEL", s->p.purge_revs,
+	        "manifold %.2f %%LEL", s->p.purge_revs / (2.0 * M_PI),
 	        s->p.purge_until_lel * 100.0, s->m.bottle_start_bar,
 	        s->gas / s->p.lel * 100.0);
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));

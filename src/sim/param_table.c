@@ -292,7 +292,8 @@ static const as_param_info table[] = {
 	    "failed starts on the bottle (0: off)"),
 
 	/* [purge] the blow-through */
-	NUM("purge.revolutions", AS_QTY_NONE, "rev", 0, 1000, 3, purge_revs,
+	NUM("purge.revolutions", AS_QTY_ANGLE, "rev", 0, 1000.0 * 2.0 * AS_PI,
+	    3.0 * 2.0 * AS_PI, purge_revs,
 	    "a blow-through turns the engine on air at least this many "
 	    "revolutions"),
 	NUM("purge.until_lel", AS_QTY_FRACTION, "%", 0, 1, U_PCT(1),

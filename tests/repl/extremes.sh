@@ -59,6 +59,9 @@ awk '{
 for mode in onoff pid smc; do
 	{
 		echo "onerror continue"
+		# the model at its extremes is studied, not the operating
+		# rules: a start below the least starting pressure must run
+		echo "set interlock.low_air off"
 		echo "set control.mode $mode"
 		echo "trace $tmp/$mode.csv 100 ms"
 		while read -r name lo ilo ihi hi unit def; do

@@ -179,6 +179,11 @@ m=$(line $S '^BOTTLE' | grep -Eo '(M|min) [0-9.]+' | grep -Eo '[0-9.]+$')
 low=$(awk -v m="$m" 'BEGIN { printf "%.1f", m - 1 }')
 tmx send-keys -t $S ":set tank.pressure $low bar" Enter
 tui_wait $S 'READY  \[LOW AIR\]' || r=fail
+# the dashboard's start shows the library's refusal: the low-air
+# interlock (the mark plus its margin); off, the start goes on in alarm
+tmx send-keys -t $S s
+tui_wait $S "refused by the low-air interlock: bottle ${low}0 bar" || r=fail
+tmx send-keys -t $S ":set interlock.low_air off" Enter
 tmx send-keys -t $S s
 tui_wait $S "low air: bottle ${low}0 bar, below the" || r=fail
 lvl=$(line $S 'low air: bottle' | grep -Eo 'below the [0-9.]+' | grep -Eo '[0-9.]+$')
