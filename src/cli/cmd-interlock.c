@@ -53,6 +53,8 @@ il_number(char *buf, size_t len, const as_interlock *il, double v)
 		snprintf(buf, len, "-");
 	else if (strcmp(il->unit, "bar") == 0)
 		snprintf(buf, len, "%.2f bar", v);
+	else if (strcmp(il->unit, "starts") == 0 && v == 1.0)
+		snprintf(buf, len, "1 start");
 	else
 		snprintf(buf, len, "%.0f %s", v, il->unit);
 }

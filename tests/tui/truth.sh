@@ -204,7 +204,10 @@ for nf in "" " --no-faults"; do
 	tui_wait $S 's start  \? keys' || r=fail
 	tmx send-keys -t $S + + + + + s
 	if [ -z "$nf" ]; then
-		tui_wait $S 'onoff: failure' 60 && tui_wait $S 'pid: failure' 60 ||
+		# the column headers: the failed-ignition rule ends both starts
+		# early, and the events after them (valve closed, at rest) can
+		# scroll the failure lines out of the pane at this speed
+		tui_wait $S 'onoff  FAILED' 60 && tui_wait $S 'pid  FAILED' 60 ||
 			r=fail
 		what="with the prepared misfire both columns fail"
 	else
