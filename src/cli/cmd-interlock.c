@@ -139,16 +139,17 @@ cmd_engine_busy(cmd_ctx *ctx, const char *what)
 {
 	as_interlock il[AS_IL_COUNT];
 	as_seq_state st;
+	char err[256];
 
 	if (ctx->sim == NULL)
 		return CMD_OK;
 	st = as_sim_state(ctx->sim);
-	if (st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
-	    st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING)
-		return ctx_error(ctx, "%s: a %s is under way (%s); 'stop' it or "
-		                 "'run' to its end", what,
-		                 as_sim_is_blow_through(ctx->sim) ?
-		                 "blow-through" : "start", as_seq_state_name(st));
+	if ((st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
+	     st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING) &&
+	    as_sim_can_start(ctx->sim, err, sizeof err) != 0)
+		/* the library's words: a start (or blow-through) under way */
+		return strcmp(what, "start") == 0 ? ctx_error(ctx, "%s", err) :
+		       ctx_error(ctx, "%s: %s", what, err);
 	as_sim_interlocks(ctx->sim, il, AS_IL_COUNT);
 	if (il[AS_IL_TURNING].active)
 		return ctx_error(ctx, "%s refused by the turning interlock: %s",
