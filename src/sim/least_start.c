@@ -91,13 +91,23 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 	return 0;
 }
 
-/* The parameters as the search sees them: the bottle pressure left out. */
+/* The parameters as the search sees them: the bottle pressure left out,
+ * and the interlocks and the blow-through, which no start of the search
+ * meets (a fresh simulation has nothing pending, and as_sim_start does
+ * not hold a study by the low-air interlock). */
 static int
 ls_same(const as_params *a, const as_params *b)
 {
 	as_params x = *a;
 
 	x.tank_pressure = b->tank_pressure;
+	x.il_low_air = b->il_low_air;
+	x.il_low_air_margin = b->il_low_air_margin;
+	x.il_turning_gear = b->il_turning_gear;
+	x.il_repurge = b->il_repurge;
+	x.il_max_attempts = b->il_max_attempts;
+	x.purge_revs = b->purge_revs;
+	x.purge_until_lel = b->purge_until_lel;
 	return memcmp(&x, b, sizeof x) == 0;
 }
 
