@@ -113,7 +113,11 @@ gas_trip(as_sim *s, double pct)
 	if (!s->p.gas_trip || !s->seq.gas || s->seq.ended)
 		return;
 	snprintf(why, sizeof why, "gas alarm: %.1f %%LEL in the exhaust "
-	         "manifold: gas shut off, start aborted", pct);
+	         "manifold: gas shut off, start aborted; purge before the next "
+	         "start", pct);
+	/* the manifold holds gas above the alarm level: blow it through
+	 * before the next start, as after a failed ignition */
+	s->repurge = 1;
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t,
 	                      s->y[Y_OMEGA], why));
 }

@@ -153,7 +153,8 @@ reason_lel(const char *reason)
 }
 
 /* Every cylinder misfiring: the trip ends the start, with its reason;
- * with exhaust.gas_trip off it cranks on to sequence.time_limit. */
+ * with exhaust.gas_trip off it cranks on until the failed-ignition rule
+ * ends it, later. */
 static void
 test_trip(void **state)
 {
@@ -172,16 +173,18 @@ test_trip(void **state)
 	assert_false(m->success);
 	assert_non_null(strstr(m->reason, "gas shut off, start aborted"));
 	assert_true(reason_lel(m->reason) >= 40.0);
+	/* the manifold holds gas: the next start waits for a blow-through */
+	assert_true(as_sim_repurge_pending(s));
 	assert_true(m->t_end_s > m->t_fuel_on_s);
 
 	assert_int_equal(as_sim_run(o, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
 	                 AS_STOPPED);
 	m = as_sim_metrics(o);
 	assert_false(m->success);
-	assert_null(strstr(m->reason, "gas"));
+	assert_null(strstr(m->reason, "gas alarm"));
+	assert_non_null(strstr(m->reason, "no combustion within"));
 	assert_true(as_sim_alarms(o) & AS_ALARM_GAS ||
 	            count_kind(o, AS_EV_ALARM) >= 2);
-	assert_near(m->t_end_s, 30.0, 1e-9);   /* sequence.time_limit */
 	assert_true(m->t_end_s > as_sim_metrics(s)->t_end_s);
 	as_sim_free(s);
 	as_sim_free(o);
