@@ -275,7 +275,7 @@ static const as_param_info table[] = {
 	    fuel_on_timeout, "fuel-on must come within this time of the start"),
 	NUM("sequence.success_fraction", AS_QTY_NONE, "-", 0.1, 1, 0.9,
 	    success_fraction, "success: speed at least this times governor.speed"),
-	NUM("sequence.ignition_timeout", AS_QTY_TIME, "s", 0.1, 600, 5,
+	NUM("sequence.ignition_timeout", AS_QTY_TIME, "s", 0.1, 600, 1.2,
 	    ignition_timeout, "failed ignition: no combustion this long after "
 	    "the gas is admitted shuts the gas off and ends the start"),
 

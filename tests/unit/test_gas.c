@@ -197,20 +197,23 @@ test_initial_gas(void **state)
 	as_sim_free(s);
 }
 
-/* An ignition that comes live after the gas lets whole charges through. */
+/* An ignition that comes live after the gas lets whole charges through:
+ * live 2.5 s after fuel-on, 0.9 s after the gas, inside the failed-
+ * ignition rule's 1.2 s. */
 static void
 test_late_ignition(void **state)
 {
 	/* the gas alarm would trip the start before the late ignition */
-	const char *kv[] = { "combustion.ignition_delay", "3 s",
+	const char *kv[] = { "combustion.ignition_delay", "2.5 s",
 	                     "exhaust.gas_trip", "off", NULL };
 	as_sim *s = sim_set(kv);
 
 	(void)state;
 	run_outcome(s);
 	assert_true(as_sim_metrics(s)->gas_peak_lel > 20.0);
+	assert_true(as_sim_metrics(s)->success);
 	assert_true(as_sim_metrics(s)->t_ignition_s >=
-	            as_sim_metrics(s)->t_fuel_on_s + 3.0);
+	            as_sim_metrics(s)->t_fuel_on_s + 2.5);
 	as_sim_free(s);
 }
 
