@@ -12,23 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static as_sim *
-sim_kv(const char *name, const char *value)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	as_sim *s;
-
-	assert_non_null(sc);
-	if (name != NULL)
-		assert_int_equal(as_scenario_set(sc, name, value, err, sizeof err),
-		                 0);
-	s = as_sim_new(sc, err, sizeof err);
-	assert_non_null(s);
-	as_scenario_free(sc);
-	return s;
-}
-
 /* The time of the last event of kind k whose text starts with prefix;
  * NAN when none. */
 static double
@@ -78,7 +61,7 @@ run_to(as_sim *s, as_event_kind k)
 static void
 test_states_and_times(void **state)
 {
-	as_sim *s = sim_kv(NULL, NULL);
+	as_sim *s = tu_sim_with(NULL, NULL);
 	char err[256];
 	as_sample smp;
 	as_alarm_info a, b;
@@ -158,7 +141,7 @@ reason_lel(const char *reason)
 static void
 test_trip(void **state)
 {
-	as_sim *s = sim_kv(NULL, NULL), *o = sim_kv("exhaust.gas_trip", "off");
+	as_sim *s = tu_sim_with(NULL, NULL), *o = tu_sim_with("exhaust.gas_trip", "off");
 	char err[256];
 	const as_metrics *m;
 
@@ -195,7 +178,7 @@ test_trip(void **state)
 static void
 test_ack_all(void **state)
 {
-	as_sim *s = sim_kv(NULL, NULL);
+	as_sim *s = tu_sim_with(NULL, NULL);
 	char err[256];
 	int n_ack;
 
@@ -229,7 +212,7 @@ test_ack_all(void **state)
 static void
 test_reraised_is_new(void **state)
 {
-	as_sim *s = sim_kv("exhaust.gas_trip", "off");
+	as_sim *s = tu_sim_with("exhaust.gas_trip", "off");
 	char err[256];
 	int n;
 
@@ -259,7 +242,7 @@ test_reraised_is_new(void **state)
 static void
 test_dup(void **state)
 {
-	as_sim *s = sim_kv(NULL, NULL), *d;
+	as_sim *s = tu_sim_with(NULL, NULL), *d;
 	char err[256];
 	as_alarm_info a, b;
 

@@ -35,23 +35,6 @@ max_stroke_rise(double level)
 	return (y - level) * (1.0 - exp(-vd / 0.175));
 }
 
-static as_sim *
-sim_of(const char *name, const char *value)
-{
-	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	as_sim *s;
-
-	assert_non_null(sc);
-	if (name != NULL)
-		assert_int_equal(as_scenario_set(sc, name, value, err, sizeof err),
-		                 0);
-	s = as_sim_new(sc, err, sizeof err);
-	assert_non_null(s);
-	as_scenario_free(sc);
-	return s;
-}
-
 /* Events of kind k whose text starts with prefix. */
 static int
 count_events(const as_sim *s, as_event_kind k, const char *prefix)
@@ -82,7 +65,7 @@ test_misfire_raises_and_purge_clears(void **state)
 {
 	/* the gas alarm's protective action would end the start: off, to see
 	 * the clean exhaust clear the alarms (test_alarm_states.c tests it) */
-	as_sim *s = sim_of("exhaust.gas_trip", "off");
+	as_sim *s = tu_sim_with("exhaust.gas_trip", "off");
 	char err[256];
 	as_sample smp;
 
@@ -127,7 +110,7 @@ test_misfire_raises_and_purge_clears(void **state)
 static void
 test_levels_are_parameters(void **state)
 {
-	as_sim *s = sim_of("exhaust.gas_warning", "10 %");
+	as_sim *s = tu_sim_with("exhaust.gas_warning", "10 %");
 	char err[256];
 	as_sample smp;
 
@@ -152,7 +135,7 @@ breaks_away(double pa)
 	int i, n = 0;
 
 	snprintf(v, sizeof v, "%.6f bar", pa * 1e-5);
-	s = sim_of("tank.pressure", v);
+	s = tu_sim_with("tank.pressure", v);
 	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
 	as_sim_run(s, AS_RUN_TIME, 5.0, 0, err, sizeof err);
 	for (i = 0; i < as_sim_event_count(s); i++)
@@ -164,7 +147,7 @@ breaks_away(double pa)
 static void
 test_low_air(void **state)
 {
-	as_sim *s = sim_of(NULL, NULL);
+	as_sim *s = tu_sim_with(NULL, NULL);
 	double p_low = as_sim_low_air_pressure(s);
 
 	(void)state;
@@ -180,7 +163,7 @@ test_low_air(void **state)
 	as_sim_free(s);
 	assert_int_equal(breaks_away(1.03 * p_low), 1);
 	assert_int_equal(breaks_away(0.97 * p_low), 0);
-	s = sim_of("tank.pressure", "1.5 bar");
+	s = tu_sim_with("tank.pressure", "1.5 bar");
 	assert_int_equal(as_sim_alarms(s), AS_ALARM_LOW_AIR);
 	assert_int_equal(as_sim_event_count(s), 1);
 	assert_int_equal(as_sim_event_at(s, 0)->kind, AS_EV_ALARM);

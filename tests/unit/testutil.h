@@ -59,6 +59,25 @@ tu_scenario_mode(const char *mode)
 	return sc;
 }
 
+/* A simulation of the nominal scenario, with one parameter set first when
+ * name is not NULL; a failure ends the test. */
+static inline as_sim *
+tu_sim_with(const char *name, const char *value)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_sim *s;
+
+	if (name != NULL && as_scenario_set(sc, name, value, err,
+	                                    sizeof err) != 0)
+		fail_msg("%s: %s", name, err);
+	s = as_sim_new(sc, err, sizeof err);
+	if (s == NULL)
+		fail_msg("as_sim_new: %s", err);
+	as_scenario_free(sc);
+	return s;
+}
+
 /* A start of base from bar (gauge) to its outcome: 1 when it succeeds. */
 static inline int
 tu_succeeds_from(const as_scenario *base, double bar)
