@@ -21,6 +21,7 @@ seq_init(seq *s)
 	s->t_fo_speed = NAN;
 	s->t_fuel_on = NAN;
 	s->t_gas = NAN;
+	s->t_gas_charge = NAN;
 	s->t_ignition = NAN;
 }
 
@@ -113,6 +114,10 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		s->gas = 1;
 		s->t_gas = t;
 		return SEQ_ACT_GAS;
+	case SEQ_GAS_CHARGE:
+		if (s->gas && isnan(s->t_gas_charge))
+			s->t_gas_charge = t;
+		return 0;
 	case SEQ_COMBUSTION:
 		if (!s->fuel_on || s->fired)
 			return 0;
@@ -163,12 +168,35 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 	case SEQ_IGNITION_TIMEOUT:
 		if (!s->gas || s->fired)
 			return 0;
-		snprintf(buf, sizeof buf, "no combustion within %.3g s of gas "
-		         "admission: gas shut off; purge the exhaust manifold "
-		         "before the next start", p->ignition_timeout);
+		if (!isnan(s->t_gas_charge))
+			snprintf(buf, sizeof buf, "failed ignition: no combustion "
+			         "within %.3g s of the first charge of gas: gas shut "
+			         "off; re-purge the exhaust manifold before the next "
+			         "start", p->ignition_timeout);
+		else
+			snprintf(buf, sizeof buf, "failed ignition: gas at the "
+			         "valves but no charge took it (below the fuel-on "
+			         "speed): gas shut off; re-purge the exhaust manifold "
+			         "before the next start");
 		return fail(s, buf);
 	case SEQ_BLOW_DONE:
 		return 0;   /* only a blow-through, above */
 	}
 	return 0;
+}
+
+double
+seq_ignition_deadline(const seq *s, const as_params *p)
+{
+	double from;
+
+	if (!s->gas || s->fired || s->ended)
+		return INFINITY;
+	/* the clock starts at the first charge of gas, and at the latest one
+	 * revolution at the fuel-on speed after the gas reached the valves:
+	 * by then a charge turning that fast has taken gas */
+	from = s->t_gas + 2.0 * M_PI / p->on_speed;
+	if (s->t_gas_charge < from)
+		from = s->t_gas_charge;
+	return from + p->ignition_timeout;
 }

@@ -26,6 +26,8 @@ typedef enum seq_input {
 	SEQ_PURGE_MET,      /* purge time elapsed / purge angle reached */
 	SEQ_GAS_DUE,        /* rack delay after fuel-on elapsed: the gas is
 	                       at the admission valves */
+	SEQ_GAS_CHARGE,     /* a charge holding gas met its ignition point
+	                       (burned or not): the gas is in the cylinders */
 	SEQ_COMBUSTION,     /* the first charge burned */
 	SEQ_SPEED_DISENGAGE,/* speed rose through the disengagement speed */
 	SEQ_SPEED_SUCCESS,  /* speed rose through the success speed */
@@ -37,7 +39,8 @@ typedef enum seq_input {
 	SEQ_TIME_LIMIT,     /* no outcome in sequence.time_limit */
 	SEQ_STOP,           /* operator stop / abort */
 	SEQ_IGNITION_TIMEOUT, /* no combustion in sequence.ignition_timeout
-	                         after the gas was admitted */
+	                         after the first charge with gas met its
+	                         ignition point */
 	SEQ_BLOW_DONE       /* blow-through: revolutions and gas level met */
 } seq_input;
 
@@ -70,11 +73,18 @@ typedef struct seq {
 	double t_fo_speed;   /* s, NAN before */
 	double t_fuel_on;
 	double t_gas;        /* s, gas reached the valves; NAN before */
+	double t_gas_charge; /* s, the first charge with gas met its ignition
+	                        point; NAN before */
 	double t_ignition;   /* s, first combustion; NAN before */
 	char reason[160];
 } seq;
 
 void seq_init(seq *s);
+
+/* When the failed-ignition rule ends the start (SEQ_IGNITION_TIMEOUT): the
+ * ignition timeout after the first charge of gas met its ignition point,
+ * INFINITY when the rule has nothing to watch. */
+double seq_ignition_deadline(const seq *s, const as_params *p);
 
 /* Feed one input at time t with the shaft at speed omega (rad/s); `why' is
  * the failure detail for SEQ_CANNOT_MOVE (may be NULL).  Returns a mask of

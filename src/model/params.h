@@ -166,8 +166,9 @@ typedef struct as_params {
 	double time_limit;        /* s, a start that has not ended fails */
 	double fuel_on_timeout;   /* s, fuel-on must come within this */
 	double success_fraction;  /* success: speed >= this * gov_speed */
-	double ignition_timeout;  /* s, gas admitted to first combustion, at
-	                             most (failed-ignition rule) */
+	double ignition_timeout;  /* s, first charge of gas at its ignition
+	                             point to first combustion, at most
+	                             (failed-ignition rule) */
 
 	/* [interlock] start interlocks (interlock.c); 1 on, 0 off */
 	int il_low_air;           /* bottle below least start + margin */

@@ -162,8 +162,14 @@ ignite(as_sim *s, int i)
 	cyl_state *c = &s->cyl[i];
 	double burn;
 
-	if (!c->closed || c->fuel <= 0.0 || !ignition_live(s) ||
-	    (s->misfire >> i & 1u))
+	if (!c->closed || c->fuel <= 0.0)
+		return;
+	/* the combustion monitor's clock starts at the first charge of gas,
+	 * whether or not it burns (the failed-ignition rule) */
+	if (isnan(s->seq.t_gas_charge))
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_GAS_CHARGE, s->t,
+		                      s->y[Y_OMEGA], NULL));
+	if (!ignition_live(s) || (s->misfire >> i & 1u))
 		return;
 	burn = c->fuel * (1.0 - c->slip);
 	c->fuel -= burn;

@@ -132,24 +132,38 @@ as_sim_interlocks(const as_sim *s, as_interlock *out, int max)
 	return active;
 }
 
-/* The first active interlock of those in mask (bits of as_interlock_id):
- * 0, or -1 with its reason. */
+/* The active interlocks of those in mask (bits of as_interlock_id): 0, or
+ * -1 with the first one's reason and the names of the others, so a trainee
+ * who clears one learns at once what else stands in the way. */
 static int
 il_first(const as_sim *s, unsigned mask, char *err, size_t errlen)
 {
+	char others[96] = "";
+	int first = -1;
+
 	for (int i = 0; i < AS_IL_COUNT; i++) {
 		as_interlock o;
 
 		if (!(mask & (1u << i)))
 			continue;
 		il_eval(s, (as_interlock_id)i, &o);
-		if (o.active) {
+		if (!o.active)
+			continue;
+		if (first < 0) {
+			first = i;
 			snprintf(err, errlen, "start refused by the %s interlock: %s",
 			         o.name, o.reason);
-			return -1;
+		} else {
+			size_t n = strlen(others);
+			snprintf(others + n, sizeof others - n, "%s%s",
+			         n ? ", " : "", o.name);
 		}
 	}
-	return 0;
+	if (first >= 0 && others[0]) {
+		size_t n = strlen(err);
+		snprintf(err + n, errlen - n, " (also blocking: %s)", others);
+	}
+	return first < 0 ? 0 : -1;
 }
 
 static int

@@ -275,9 +275,10 @@ static const as_param_info table[] = {
 	    fuel_on_timeout, "fuel-on must come within this time of the start"),
 	NUM("sequence.success_fraction", AS_QTY_NONE, "-", 0.1, 1, 0.9,
 	    success_fraction, "success: speed at least this times governor.speed"),
-	NUM("sequence.ignition_timeout", AS_QTY_TIME, "s", 0.1, 600, 1.2,
+	NUM("sequence.ignition_timeout", AS_QTY_TIME, "s", 0.1, 600, 0.5,
 	    ignition_timeout, "failed ignition: no combustion this long after "
-	    "the gas is admitted shuts the gas off and ends the start"),
+	    "the first charge of gas meets its ignition shuts the gas off and "
+	    "ends the start"),
 
 	/* [interlock] what refuses a start (interlock.c) */
 	{ "interlock.low_air", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
@@ -291,7 +292,7 @@ static const as_param_info table[] = {
 	  OFF(il_turning_gear) },
 	{ "interlock.repurge", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
 	  "refuse a start while a blow-through is pending after a failed "
-	  "ignition", OFF(il_repurge) },
+	  "ignition or a gas trip", OFF(il_repurge) },
 	NUM("interlock.max_attempts", AS_QTY_COUNT, "-", 0, 100, 3,
 	    il_max_attempts, "refuse a start after this many consecutive "
 	    "failed starts on the bottle (0: off)"),

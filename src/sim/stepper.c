@@ -110,8 +110,7 @@ next_time_event(const as_sim *s, const goal *g)
 	         q->t_fuel_on + p->rack_delay);
 	CONSIDER(q->pressed && !q->ended && !q->fuel_on && !q->blow,
 	         p->fuel_on_timeout);
-	CONSIDER(q->gas && !q->fired && !q->ended,
-	         q->t_gas + p->ignition_timeout);
+	CONSIDER(1, seq_ignition_deadline(q, p));
 	CONSIDER(q->pressed && !q->ended, p->time_limit);
 	CONSIDER(g->kind == AS_RUN_TIME, g->t_stop);
 	CONSIDER(s->faults.n > 0, faults_next_time(s));
@@ -331,8 +330,7 @@ fire_time_events(as_sim *s, const goal *g)
 		                      s->y[Y_OMEGA], NULL));
 	/* the failed-ignition rule: the gas is shut off and the manifold
 	 * must be blown through before the next start */
-	if (q->gas && !q->fired && !q->ended &&
-	    t >= q->t_gas + p->ignition_timeout - TIME_EPS) {
+	if (t >= seq_ignition_deadline(q, p) - TIME_EPS) {
 		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
 		                        s->y[Y_OMEGA], NULL);
 		if (act & SEQ_ACT_FAILURE)

@@ -1,9 +1,10 @@
 #!/bin/sh
 # alarms.sh - the alarm panel of the dashboard at 80x24 with NO_COLOR: a
-# start on which every cylinder misfires raises the gas alarm, whose
-# protective action aborts it; the alarms await acknowledgement (UNACK
-# and a reverse-video blink each half second, no colour needed), k
-# acknowledges them all, and then nothing is left to acknowledge.
+# start on which every cylinder misfires ends by the failed-ignition rule
+# and the unburned charges raise the gas alarms; they await
+# acknowledgement (UNACK and a reverse-video blink each half second, no
+# colour needed), k acknowledges them all, and then nothing is left to
+# acknowledge.
 # Usage: sh tests/tui/alarms.sh BUILD/airstart
 airstart=$1
 . "$(dirname "$0")/lib.sh"
@@ -14,8 +15,8 @@ tui_open $S 80 24 "env NO_COLOR=1 $airstart --dashboard" || r=fail
 tui_wait $S 'READY' || r=fail
 tmx send-keys -t $S ':inject misfire all' Enter
 tmx send-keys -t $S + + + + + s
-tui_wait $S 'FAILED  \[.*UNACK [0-9]+\]: gas alarm: [0-9.]+ %LEL' 60 || r=fail
-tui_check $r "the gas alarm aborts the start and awaits acknowledgement"
+tui_wait $S 'FAILED  \[.*UNACK [0-9]+\]: failed ignition' 60 || r=fail
+tui_check $r "a failed ignition ends the start; its gas alarms await acknowledgement"
 
 # the title blinks: its attributes differ between two half-second phases
 r=ok

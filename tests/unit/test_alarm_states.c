@@ -61,7 +61,7 @@ run_to(as_sim *s, as_event_kind k)
 static void
 test_states_and_times(void **state)
 {
-	as_sim *s = tu_sim_with(NULL, NULL);
+	as_sim *s = tu_gas_study(NULL, NULL);
 	char err[256];
 	as_sample smp;
 	as_alarm_info a, b;
@@ -141,7 +141,10 @@ reason_lel(const char *reason)
 static void
 test_trip(void **state)
 {
-	as_sim *s = tu_sim_with(NULL, NULL), *o = tu_sim_with("exhaust.gas_trip", "off");
+	/* o: no trip, and a failed-ignition rule that waits 2 s */
+	const char *kv[] = { "exhaust.gas_trip", "off",
+	                     "sequence.ignition_timeout", "2 s", NULL };
+	as_sim *s = tu_gas_study(NULL, NULL), *o = tu_sim_kv(kv);
 	char err[256];
 	const as_metrics *m;
 
@@ -178,7 +181,7 @@ test_trip(void **state)
 static void
 test_ack_all(void **state)
 {
-	as_sim *s = tu_sim_with(NULL, NULL);
+	as_sim *s = tu_gas_study(NULL, NULL);
 	char err[256];
 	int n_ack;
 
@@ -212,7 +215,7 @@ test_ack_all(void **state)
 static void
 test_reraised_is_new(void **state)
 {
-	as_sim *s = tu_sim_with("exhaust.gas_trip", "off");
+	as_sim *s = tu_gas_study("exhaust.gas_trip", "off");
 	char err[256];
 	int n;
 
@@ -242,7 +245,7 @@ test_reraised_is_new(void **state)
 static void
 test_dup(void **state)
 {
-	as_sim *s = tu_sim_with(NULL, NULL), *d;
+	as_sim *s = tu_gas_study(NULL, NULL), *d;
 	char err[256];
 	as_alarm_info a, b;
 

@@ -65,7 +65,7 @@ test_misfire_raises_and_purge_clears(void **state)
 {
 	/* the gas alarm's protective action would end the start: off, to see
 	 * the clean exhaust clear the alarms (test_alarm_states.c tests it) */
-	as_sim *s = tu_sim_with("exhaust.gas_trip", "off");
+	as_sim *s = tu_gas_study("exhaust.gas_trip", "off");
 	char err[256];
 	as_sample smp;
 

@@ -11,23 +11,6 @@
 
 #include "airstart/sim.h"
 
-static as_sim *
-sim_set(const char *const *kv)
-{
-	char err[256];
-	as_scenario *sc = tu_nominal();
-	as_sim *s;
-
-	for (; kv != NULL && kv[0] != NULL; kv += 2)
-		if (as_scenario_set(sc, kv[0], kv[1], err, sizeof err) != 0)
-			fail_msg("%s: %s", kv[0], err);
-	s = as_sim_new(sc, err, sizeof err);
-	if (s == NULL)
-		fail_msg("sim: %s", err);
-	as_scenario_free(sc);
-	return s;
-}
-
 static double
 event_time(const as_sim *s, as_event_kind k)
 {
@@ -61,7 +44,7 @@ test_normal_starts_are_clean(void **state)
 		for (int l = 0; l < 2; l++) {
 			const char *kv[] = { "control.mode", modes[m],
 			                     "fuel.logic", logics[l], NULL };
-			as_sim *s = sim_set(kv);
+			as_sim *s = tu_sim_kv(kv);
 
 			run_outcome(s);
 			assert_true(as_sim_metrics(s)->success);
@@ -79,7 +62,7 @@ test_gas_after_rack_delay(void **state)
 {
 	const char *kv[] = { "fuel.rack_delay", "1.6 s", NULL };
 	const char *kv2[] = { "fuel.rack_delay", "0.8 s", NULL };
-	as_sim *s = sim_set(kv), *s2 = sim_set(kv2);
+	as_sim *s = tu_sim_kv(kv), *s2 = tu_sim_kv(kv2);
 	double t_fo, t_gas, t_ign, w;
 
 	(void)state;
@@ -122,7 +105,7 @@ test_full_slip_equals_misfire(void **state)
 {
 	const char *kv[] = { "combustion.slip", "100 %",
 	                     "combustion.slip_cycles", "1000", NULL };
-	as_sim *a = sim_set(kv), *b = sim_set(NULL);
+	as_sim *a = tu_sim_kv(kv), *b = tu_sim_kv(NULL);
 	char err[256];
 
 	(void)state;
@@ -146,7 +129,7 @@ static void
 test_partial_slip(void **state)
 {
 	const char *kv[] = { "combustion.slip", "20 %", NULL };
-	as_sim *s = sim_set(kv);
+	as_sim *s = tu_sim_kv(kv);
 	char err[256];
 	as_sample smp;
 
@@ -166,7 +149,7 @@ test_partial_slip(void **state)
 static void
 test_stop_with_gas_admitted(void **state)
 {
-	as_sim *s = sim_set(NULL);
+	as_sim *s = tu_sim_kv(NULL);
 	char err[256];
 
 	(void)state;
@@ -188,7 +171,7 @@ static void
 test_initial_gas(void **state)
 {
 	const char *kv[] = { "exhaust.initial_lel", "30 %", NULL };
-	as_sim *s = sim_set(kv);
+	as_sim *s = tu_sim_kv(kv);
 
 	(void)state;
 	assert_int_equal(as_sim_alarms(s), AS_ALARM_GAS_WARNING);
@@ -198,15 +181,16 @@ test_initial_gas(void **state)
 }
 
 /* An ignition that comes live after the gas lets whole charges through:
- * live 2.5 s after fuel-on, 0.9 s after the gas, inside the failed-
- * ignition rule's 1.2 s. */
+ * live 2.5 s after fuel-on, 0.9 s after the gas.  The failed-ignition
+ * rule (0.5 s from the first charge of gas) would end that start, and the
+ * gas alarm trip it: both are given room, to see the charges go through. */
 static void
 test_late_ignition(void **state)
 {
-	/* the gas alarm would trip the start before the late ignition */
 	const char *kv[] = { "combustion.ignition_delay", "2.5 s",
+	                     "sequence.ignition_timeout", "2 s",
 	                     "exhaust.gas_trip", "off", NULL };
-	as_sim *s = sim_set(kv);
+	as_sim *s = tu_sim_kv(kv);
 
 	(void)state;
 	run_outcome(s);
@@ -221,7 +205,7 @@ test_late_ignition(void **state)
 static void
 test_firing_after_combustion(void **state)
 {
-	as_sim *s = sim_set(NULL);
+	as_sim *s = tu_sim_kv(NULL);
 	char err[256];
 
 	(void)state;

@@ -75,15 +75,20 @@ misfired(const as_scenario *sc)
 	return s;
 }
 
-/* The failed-ignition rule ends the start at t_gas + timeout, the gas
- * admitted fuel.rack_delay (1.6 s) after fuel-on: both times from the
- * event log, the delays from the table's defaults, not from the code. */
+/* The failed-ignition rule ends the start the timeout after the first
+ * charge of gas meets its ignition.  That charge is closed after the gas
+ * reaches the valves (fuel.rack_delay, 1.6 s, after fuel-on) and burns at
+ * its top dead centre, within one revolution (0.75 s at the 80 rpm fuel-on
+ * speed): so the failure lies in (t_gas + timeout, t_gas + 0.75 s +
+ * timeout], and two timeouts on the same start differ by exactly their
+ * difference (the same first charge).  Times from the event log, the
+ * delays from the table's defaults, not from the code. */
 static void
 test_ignition_timeout(void **state)
 {
 	as_scenario *sc = tu_nominal();
 	char err[256];
-	double timeout[] = { 5.0, 2.0 };
+	double timeout[] = { 5.0, 2.0 }, t_fail[2];
 
 	(void)state;
 	for (int k = 0; k < 2; k++) {
@@ -102,12 +107,15 @@ test_ignition_timeout(void **state)
 		assert_non_null(gas);
 		assert_non_null(fail);
 		assert_near(gas->t, fo->t + 1.6, 1e-9);
-		/* a time event: the step lands on it */
-		assert_near(fail->t, gas->t + timeout[k], 1e-9);
-		assert_near(as_sim_metrics(s)->t_end_s, gas->t + timeout[k], 1e-9);
-		snprintf(v, sizeof v, "within %g s of gas admission", timeout[k]);
+		assert_true(fail->t > gas->t + timeout[k]);
+		assert_true(fail->t <= gas->t + 0.75 + timeout[k]);
+		t_fail[k] = fail->t;
+		assert_near(as_sim_metrics(s)->t_end_s, fail->t, 1e-9);
+		snprintf(v, sizeof v, "within %g s of the first charge of gas",
+		         timeout[k]);
 		assert_non_null(strstr(fail->text, v));
-		assert_non_null(strstr(as_sim_metrics(s)->reason, "purge the "
+		assert_non_null(strstr(fail->text, "failed ignition"));
+		assert_non_null(strstr(as_sim_metrics(s)->reason, "re-purge the "
 		                       "exhaust manifold"));
 		assert_false(as_sim_metrics(s)->success);
 		/* 30 s of cranking left about 2 bar of the 24.9: cut off within
@@ -116,7 +124,42 @@ test_ignition_timeout(void **state)
 		assert_true(as_sim_repurge_pending(s));
 		as_sim_free(s);
 	}
+	/* a time event: the step lands on it */
+	assert_near(t_fail[0] - t_fail[1], timeout[0] - timeout[1], 1e-9);
 	as_scenario_free(sc);
+}
+
+/* With the default rule (0.5 s) and the gas trip on, a start with every
+ * cylinder misfiring ends by the failed-ignition rule, before the manifold
+ * reaches the 40 %LEL trip; one or two misfiring cylinders do not trip the
+ * rule (the next cylinder in the firing order burns). */
+static void
+test_ignition_rule_first(void **state)
+{
+	as_sim *s = tu_sim_with(NULL, NULL);
+	char err[256];
+	const as_event *fail;
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	run_end(s);
+	fail = first_event(s, AS_EV_FAILURE);
+	assert_non_null(fail);
+	assert_non_null(strstr(fail->text, "failed ignition"));
+	assert_true(as_sim_repurge_pending(s));
+	as_sim_free(s);
+	for (int a = 0; a < 9; a++)
+		for (int b = a; b < 9; b++) {
+			s = tu_sim_with(NULL, NULL);
+			as_sim_set_misfire(s, 1u << a | 1u << b);
+			assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+			run_end(s);
+			if (!as_sim_metrics(s)->success)
+				fail_msg("misfire %d,%d: %s", a + 1, b + 1,
+				         as_sim_metrics(s)->reason);
+			as_sim_free(s);
+		}
 }
 
 /* The re-purge interlock blocks the next start; a blow-through turns the
@@ -428,6 +471,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ignition_timeout),
+		cmocka_unit_test(test_ignition_rule_first),
 		cmocka_unit_test(test_repurge_and_purge),
 		cmocka_unit_test(test_purge_time_limit),
 		cmocka_unit_test(test_low_air),

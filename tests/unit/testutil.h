@@ -59,23 +59,45 @@ tu_scenario_mode(const char *mode)
 	return sc;
 }
 
-/* A simulation of the nominal scenario, with one parameter set first when
- * name is not NULL; a failure ends the test. */
+/* A simulation of the nominal scenario with the NULL-terminated name,
+ * value pairs of kv set first (kv may be NULL); a failure ends the test. */
 static inline as_sim *
-tu_sim_with(const char *name, const char *value)
+tu_sim_kv(const char *const *kv)
 {
 	char err[256];
 	as_scenario *sc = tu_nominal();
 	as_sim *s;
 
-	if (name != NULL && as_scenario_set(sc, name, value, err,
-	                                    sizeof err) != 0)
-		fail_msg("%s: %s", name, err);
+	for (; kv != NULL && kv[0] != NULL; kv += 2)
+		if (as_scenario_set(sc, kv[0], kv[1], err, sizeof err) != 0)
+			fail_msg("%s: %s", kv[0], err);
 	s = as_sim_new(sc, err, sizeof err);
 	if (s == NULL)
 		fail_msg("as_sim_new: %s", err);
 	as_scenario_free(sc);
 	return s;
+}
+
+/* The same with one parameter set first when name is not NULL. */
+static inline as_sim *
+tu_sim_with(const char *name, const char *value)
+{
+	const char *kv[] = { name, value, NULL };
+
+	return tu_sim_kv(name != NULL ? kv : NULL);
+}
+
+/* A simulation for a study of the gas detector: the failed-ignition rule
+ * (sequence.ignition_timeout) acts before a manifold fed by misfiring
+ * cylinders reaches the alarm levels, so it is put out of the way; name,
+ * value (when name is not NULL) is set too. */
+static inline as_sim *
+tu_gas_study(const char *name, const char *value)
+{
+	const char *kv[] = { "sequence.ignition_timeout", "600 s",
+	                     name, value, NULL };
+
+	return tu_sim_kv(kv);
 }
 
 /* A start of base from bar (gauge) to its outcome: 1 when it succeeds. */
