@@ -19,6 +19,11 @@ typedef struct as_fault as_fault;   /* airstart/sim.h */
 as_scenario *as_scenario_new_default(char *err, size_t errlen);
 as_scenario *as_scenario_load(const char *path, char *err, size_t errlen);
 as_scenario *as_scenario_dup(const as_scenario *sc);
+/* The scenario as bytes for a snapshot file, and back (the same build
+ * only, as as_sim_image); NULL with a reason. */
+void *as_scenario_image(const as_scenario *sc, size_t *len);
+as_scenario *as_scenario_from_image(const void *img, size_t len, char *err,
+                                    size_t errlen);
 void as_scenario_free(as_scenario *sc);
 
 /* Set one parameter from text with an optional unit ("30 bar").  Setting

@@ -155,9 +155,31 @@ void as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out);
  * given.  Refused (-1, a message) while a start draws air. */
 int as_sim_refill(as_sim *s, char *err, size_t errlen);
 
-/* A whole-state copy, the event log included; NULL when out of memory. */
+/* A whole-state copy, the event log included; NULL when out of memory.
+ * The copy is the value alone: the front end's attachments (sample sinks,
+ * checkpoint, interrupt flag) stay with the original, so running the copy
+ * never writes into the original's trace.  Continued alike, the copy and
+ * the original give the same numbers to the bit. */
 as_sim *as_sim_dup(const as_sim *s);
 void as_sim_free(as_sim *s);
+
+/* An image of the value as bytes (malloc'd, *len set), for a snapshot
+ * file; NULL when out of memory.  An image reads back only into the same
+ * build of airstart (the format is the struct itself, checked by size and
+ * version), and what it reads back continues bit for bit. */
+void *as_sim_image(const as_sim *s, size_t *len);
+as_sim *as_sim_from_image(const void *img, size_t len, char *err,
+                          size_t errlen);
+
+/* Checkpoint: fn is called with the whole simulation at the end of the
+ * first integrator step at or past every multiple of dt seconds (a step
+ * boundary, where a copy continues bit for bit; no step is shortened to
+ * meet the mark, so a checkpoint never changes the numbers).  The
+ * callback may copy s, not change it.  fn NULL: off.  An attachment, like
+ * a sink. */
+typedef void (*as_checkpoint_fn)(void *ud, const as_sim *s);
+void as_sim_set_checkpoint(as_sim *s, as_checkpoint_fn fn, void *ud,
+                           double dt);
 
 /*
  * Start interlocks (interlock.c): what refuses a start, decided here so

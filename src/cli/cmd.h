@@ -44,6 +44,8 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry;
+extern const cmd_entry cmd_snapshot_entry, cmd_restore_entry,
+	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has

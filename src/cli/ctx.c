@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli/runs.h"
+#include "cli/snapshot.h"
 
 static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
 	CTX_PRINTFLIKE(2, 0);
@@ -58,6 +59,8 @@ ctx_free(cmd_ctx *ctx)
 	ctx->loaded = NULL;
 	runs_free(ctx->runs);
 	ctx->runs = NULL;
+	snap_store_free(ctx->snaps);
+	ctx->snaps = NULL;
 }
 
 void
@@ -115,6 +118,7 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 	if (sim != NULL) {
 		trace_attach(ctx, sim);
 		as_sim_set_interrupt(sim, ctx->interrupt);
+		snap_attach(ctx, sim);
 	}
 }
 

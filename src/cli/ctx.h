@@ -86,6 +86,8 @@ typedef struct cmd_ctx {
 	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
 	                            script file): set only by a failed trace
 	                            row, which must stop the run too */
+	struct snap_store *snaps; /* snapshots and backtrack points
+	                            (snapshot.c); NULL until the first */
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */

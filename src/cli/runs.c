@@ -56,6 +56,27 @@ runs_free(runs_list *rl)
 	free(rl);
 }
 
+runs_list *
+runs_dup(const runs_list *rl)
+{
+	runs_list *d;
+
+	if (rl == NULL || (d = malloc(sizeof *d)) == NULL)
+		return NULL;
+	*d = *rl;
+	d->r = NULL;
+	d->cap = rl->n;
+	if (rl->n > 0) {
+		d->r = malloc((size_t)rl->n * sizeof d->r[0]);
+		if (d->r == NULL) {
+			free(d);
+			return NULL;
+		}
+		memcpy(d->r, rl->r, (size_t)rl->n * sizeof d->r[0]);
+	}
+	return d;
+}
+
 void
 runs_begin(cmd_ctx *ctx)
 {

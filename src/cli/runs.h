@@ -26,6 +26,8 @@ typedef struct runs_list {
 } runs_list;
 
 void runs_free(runs_list *rl);
+/* A deep copy (a snapshot's); NULL for NULL or out of memory. */
+runs_list *runs_dup(const runs_list *rl);
 /* The start button was pressed on ctx->sim.  An earlier start still
  * pending is recorded as unfinished first.  Out of memory is ignored: the
  * list is a convenience, never a reason for a command to fail. */

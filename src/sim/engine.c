@@ -238,6 +238,7 @@ as_sim_dup(const as_sim *s)
 	if (d == NULL)
 		return NULL;
 	*d = *s;
+	memset(&d->att, 0, sizeof d->att);
 	d->events = NULL;
 	if (s->cap_events > 0) {
 		d->events = malloc((size_t)s->cap_events * sizeof d->events[0]);
@@ -464,12 +465,21 @@ as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud, double dt)
 
 	if (slot < 0 || slot >= AS_SIM_SINKS)
 		return -1;
-	sk = &s->sink[slot];
+	sk = &s->att.sink[slot];
 	sk->fn = fn;
 	sk->ud = ud;
 	sk->dt = dt > 0.0 ? dt : 0.01;
 	sk->next = s->t;
 	return 0;
+}
+
+void
+as_sim_set_checkpoint(as_sim *s, as_checkpoint_fn fn, void *ud, double dt)
+{
+	s->att.cp.fn = fn;
+	s->att.cp.ud = ud;
+	s->att.cp.dt = dt > 0.0 ? dt : 10.0;
+	s->att.cp.next = cp_next_mark(s->t, s->att.cp.dt);
 }
 
 void
@@ -499,5 +509,5 @@ as_sim_set_misfire(as_sim *s, unsigned mask)
 void
 as_sim_set_interrupt(as_sim *s, const as_interrupt_flag *flag)
 {
-	s->interrupt = flag;
+	s->att.interrupt = flag;
 }

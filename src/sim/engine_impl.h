@@ -5,11 +5,14 @@
  * the event log (unbounded: a start logs a few events a second, so even an
  * hour's run holds some thousands, well under a megabyte).  as_sim_dup
  * copies the struct and the log, a whole-state copy that continues bit for
- * bit.  The other pointers, the sample sinks' user data and the
- * interrupt flag, belong to the front end.
+ * bit.  The other pointers, the sample sinks, the checkpoint and the
+ * interrupt flag, belong to the front end and sit apart in att, which
+ * copies and images leave out.
  */
 #ifndef AS_SIM_ENGINE_IMPL_H
 #define AS_SIM_ENGINE_IMPL_H
+
+#include <math.h>
 
 #include "airstart/sim.h"
 #include "model/params.h"
@@ -49,6 +52,30 @@ typedef struct sim_sink {
 	void *ud;            /* the front end's */
 	double dt, next;     /* s: interval, time of the next sample */
 } sim_sink;
+
+/* The whole-state callback at step boundaries (as_sim_set_checkpoint). */
+typedef struct sim_checkpoint {
+	as_checkpoint_fn fn; /* NULL: off */
+	void *ud;
+	double dt, next;     /* s: interval, the next mark */
+} sim_checkpoint;
+
+/* The first multiple of dt after t (a time a hair under a multiple, as
+ * 2.0 reached by steps may be, counts as on it). */
+static inline double
+cp_next_mark(double t, double dt)
+{
+	return (floor(t / dt + 1e-9) + 1.0) * dt;
+}
+
+/* What the front end attached: pointers into its own world, never part of
+ * the simulation's value.  as_sim_dup and the images leave them out, so a
+ * copy that runs cannot write into the original's trace. */
+typedef struct sim_attach {
+	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
+	sim_checkpoint cp;
+	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
+} sim_attach;
 
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
@@ -131,10 +158,9 @@ struct as_sim {
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
 
-	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
-
 	faults_state faults;  /* instructor's faults (faults.c) */
-	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
+
+	sim_attach att;       /* last: not part of the value */
 };
 
 /* rhs.c */

@@ -46,6 +46,9 @@ sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 		return;
 	}
 	e = &s->events[s->n_events++];
+	/* every byte set: an event is the same bytes wherever it was logged
+	 * (copies and snapshot images compare and checksum them) */
+	memset(e, 0, sizeof *e);
 	e->t = s->t;
 	e->kind = k;
 	va_start(ap, fmt);

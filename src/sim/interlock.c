@@ -132,6 +132,13 @@ as_sim_interlocks(const as_sim *s, as_interlock *out, int max)
 	return active;
 }
 
+/* The order a refusal names them in: the engine's safety first (it turns,
+ * it is geared, gas is left in the manifold), then the operational ones. */
+static const as_interlock_id il_priority[AS_IL_COUNT] = {
+	AS_IL_TURNING, AS_IL_TURNING_GEAR, AS_IL_REPURGE, AS_IL_ATTEMPTS,
+	AS_IL_LOW_AIR,
+};
+
 /* The active interlocks of those in mask (bits of as_interlock_id): 0, or
  * -1 with the first one's reason and the names of the others, so a trainee
  * who clears one learns at once what else stands in the way. */
@@ -141,7 +148,8 @@ il_first(const as_sim *s, unsigned mask, char *err, size_t errlen)
 	char others[96] = "";
 	int first = -1;
 
-	for (int i = 0; i < AS_IL_COUNT; i++) {
+	for (int k = 0; k < AS_IL_COUNT; k++) {
+		int i = il_priority[k];
 		as_interlock o;
 
 		if (!(mask & (1u << i)))

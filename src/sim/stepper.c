@@ -126,7 +126,7 @@ emit_trace(as_sim *s, double t0, const double *y0, const double *f0,
 	as_sample smp;
 
 	for (int k = 0; k < AS_SIM_SINKS; k++) {
-		sim_sink *sk = &s->sink[k];
+		sim_sink *sk = &s->att.sink[k];
 
 		while (sk->fn && sk->next <= t0 + h + TIME_EPS) {
 			double th = h > 0.0 ? (sk->next - t0) / h : 1.0;
@@ -509,6 +509,10 @@ advance_once(as_sim *s, goal *g)
 		fire_time_events(s, g);
 	settle_faults(s, g);
 	blow_check(s);
+	if (s->att.cp.fn != NULL && s->t >= s->att.cp.next) {
+		s->att.cp.next = cp_next_mark(s->t, s->att.cp.dt);
+		s->att.cp.fn(s->att.cp.ud, s);
+	}
 	return 0;
 }
 
@@ -559,7 +563,7 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
 	settle_faults(s, &g);
 	while (!goal_met(s, &g)) {
-		if (s->interrupt != NULL && *s->interrupt) {
+		if (s->att.interrupt != NULL && *s->att.interrupt) {
 			snprintf(err, errlen, "interrupted at t = %.3f s", s->t);
 			return AS_INTERRUPTED;
 		}

@@ -97,8 +97,8 @@ test_commands(void **state)
 	expect_has("", "exit");       /* aliases too */
 	expect_exactly("xyzzy", "");
 	/* only the command after the last ';' counts */
-	expect_exactly("echo hi; res", "reset");
-	cands("echo hi; res", (char[64]){ 0 }, 64, &ws);
+	expect_exactly("echo hi; rese", "reset");
+	cands("echo hi; rese", (char[64]){ 0 }, 64, &ws);
 	assert_int_equal(ws, 9);
 }
 

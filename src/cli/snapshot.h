@@ -1,0 +1,72 @@
+/*
+ * snapshot.h - the whole session as one value: what a snapshot, a restore
+ * and a backtrack carry.
+ *
+ * The session is the scenario as it stands and as it was loaded, the
+ * simulation (engine, air plant, controller, faults, alarms, interlocks,
+ * event log, random generator: as_sim_dup's value), how much of its log
+ * has been shown, the starts recorded, and the campaigns `expect' reads.
+ * The trace file, the interrupt flag and the dashboard's sink are the
+ * front end's attachments: a restore keeps the ones in place and hangs
+ * them on the restored simulation.
+ */
+#ifndef AS_CLI_SNAPSHOT_H
+#define AS_CLI_SNAPSHOT_H
+
+#include <time.h>
+#include "cli/ctx.h"
+
+#define SNAP_NAME_MAX 32
+#define SNAP_BACKTRACK 12      /* automatic points kept, newest last */
+#define SNAP_BACKTRACK_DT 10.0 /* s of simulated time between them */
+
+typedef struct session_snap {
+	char name[SNAP_NAME_MAX];
+	double t;               /* s, the simulation's time; 0 before a start */
+	int starts;             /* starts recorded when taken */
+	as_seq_state state;
+	time_t taken;           /* wall clock */
+	as_scenario *sc, *loaded;
+	as_sim *sim;            /* NULL: no start yet */
+	int events_shown;
+	struct runs_list *runs;
+	ctx_campaign campaigns[CTX_CAMPAIGNS];
+	int ncampaigns;
+} session_snap;
+
+typedef struct snap_store {
+	int n, cap;
+	session_snap *named;    /* `snapshot NAME', in the order taken */
+	int nback;              /* automatic backtrack points, oldest first */
+	session_snap back[SNAP_BACKTRACK];
+	double back_dt;         /* s; 0: automatic points off */
+} snap_store;
+
+/* Copy the session of ctx into *out; 0, or -1 (out of memory, *out
+ * empty). */
+int snap_take(const cmd_ctx *ctx, session_snap *out);
+/* Make the session of ctx a copy of *in (which stays as it was), with the
+ * trace, interrupt and backtrack attachments in place; 0 or -1. */
+int snap_restore(cmd_ctx *ctx, const session_snap *in);
+void snap_free(session_snap *s);
+
+/* The store of ctx, created on first use (NULL: out of memory). */
+snap_store *snap_store_get(cmd_ctx *ctx);
+void snap_store_free(snap_store *st);
+/* A named snapshot, or NULL. */
+session_snap *snap_find(snap_store *st, const char *name);
+/* Keep *s (taken) under its name, replacing one of the same name; 0, or
+ * -1 out of memory (s freed). */
+int snap_keep(snap_store *st, session_snap *s);
+
+/* Hang the automatic backtrack checkpoint on sim (ctx_set_sim calls it). */
+void snap_attach(cmd_ctx *ctx, as_sim *sim);
+
+/* A snapshot to a file and back (the same build of airstart only); 0, or
+ * -1 with the reason in err. */
+int snap_write(const session_snap *s, const char *path, char *err,
+               size_t errlen);
+int snap_read(session_snap *out, const char *path, char *err,
+              size_t errlen);
+
+#endif

@@ -1,0 +1,282 @@
+/*
+ * snapshot_file.c - a snapshot to a file and back.  The file is a magic
+ * line and tagged records (a 4-byte tag, a 64-bit length, the bytes); the
+ * scenario and simulation records are the engine's own images (checked
+ * there for build and damage).  Written with as_file_write, so a failed
+ * save never leaves half a snapshot over a good one.
+ */
+#include "cli/snapshot.h"
+
+#include <errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/files.h"
+#include "cli/runs.h"
+
+#define SNAP_MAGIC "airstart snapshot 1\n"
+#define SNAP_FILE_MAX (256L << 20)   /* bytes: far above any session */
+
+/* The snapshot's small fields, as one record. */
+typedef struct snap_meta {
+	double t;
+	int32_t starts, state, events_shown, ncampaigns;
+	int64_t taken;
+} snap_meta;
+
+static int
+put_rec(FILE *fp, const char tag[4], const void *p, size_t n)
+{
+	uint64_t len = n;
+
+	if (fwrite(tag, 1, 4, fp) != 4 || fwrite(&len, sizeof len, 1, fp) != 1)
+		return -1;
+	return n == 0 || fwrite(p, 1, n, fp) == n ? 0 : -1;
+}
+
+/* An image record (img made by the engine, n its length, freed here);
+ * -1 with errno. */
+static int
+put_image(FILE *fp, const char tag[4], void *img, size_t n)
+{
+	int r;
+
+	if (img == NULL) {
+		errno = ENOMEM;
+		return -1;
+	}
+	r = put_rec(fp, tag, img, n);
+	free(img);
+	return r;
+}
+
+static int
+write_snap(FILE *fp, const void *ud)
+{
+	const session_snap *s = ud;
+	snap_meta m;
+	size_t n = 0;
+	void *img;
+
+	memset(&m, 0, sizeof m);
+	m.t = s->t;
+	m.starts = s->starts;
+	m.state = (int32_t)s->state;
+	m.events_shown = s->events_shown;
+	m.ncampaigns = s->ncampaigns;
+	m.taken = (int64_t)s->taken;
+	if (fputs(SNAP_MAGIC, fp) == EOF ||
+	    put_rec(fp, "NAME", s->name, strlen(s->name)) != 0 ||
+	    put_rec(fp, "META", &m, sizeof m) != 0)
+		return -1;
+	/* each image made before its length is read */
+	img = as_scenario_image(s->sc, &n);
+	if (put_image(fp, "SCEN", img, n) != 0)
+		return -1;
+	if (s->loaded != NULL) {
+		img = as_scenario_image(s->loaded, &n);
+		if (put_image(fp, "LOAD", img, n) != 0)
+			return -1;
+	}
+	if (s->sim != NULL) {
+		img = as_sim_image(s->sim, &n);
+		if (put_image(fp, "SIMU", img, n) != 0)
+			return -1;
+	}
+	if (s->runs != NULL) {
+		runs_list head = *s->runs;
+
+		head.r = NULL;
+		if (put_rec(fp, "RUNH", &head, sizeof head) != 0 ||
+		    put_rec(fp, "RUNR", s->runs->r,
+		            (size_t)s->runs->n * sizeof s->runs->r[0]) != 0)
+			return -1;
+	}
+	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0)
+		return -1;
+	return put_rec(fp, "END.", NULL, 0);
+}
+
+int
+snap_write(const session_snap *s, const char *path, char *err,
+           size_t errlen)
+{
+	return as_file_write(path, write_snap, s, err, errlen);
+}
+
+/* The whole file in memory; NULL with the reason. */
+static unsigned char *
+slurp(const char *path, size_t *len, char *err, size_t errlen)
+{
+	FILE *fp = fopen(path, "rb");
+	unsigned char *buf = NULL;
+	size_t n = 0, cap = 0;
+
+	if (fp == NULL) {
+		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+		return NULL;
+	}
+	for (;;) {
+		if (n == cap) {
+			unsigned char *nb;
+
+			if (cap >= (size_t)SNAP_FILE_MAX) {
+				snprintf(err, errlen, "%s: larger than %ld MB: not "
+				         "a snapshot", path, SNAP_FILE_MAX >> 20);
+				goto fail;
+			}
+			cap = cap ? 2 * cap : 1 << 16;
+			if ((nb = realloc(buf, cap)) == NULL) {
+				snprintf(err, errlen, "%s: out of memory", path);
+				goto fail;
+			}
+			buf = nb;
+		}
+		size_t got = fread(buf + n, 1, cap - n, fp);
+		n += got;
+		if (got == 0)
+			break;
+	}
+	if (ferror(fp)) {
+		snprintf(err, errlen, "%s: cannot read: %s", path,
+		         strerror(errno));
+		goto fail;
+	}
+	fclose(fp);
+	*len = n;
+	return buf;
+fail:
+	fclose(fp);
+	free(buf);
+	return NULL;
+}
+
+/* The records of buf into *out; 0, or -1 with the reason (which names
+ * the record). */
+static int
+parse_snap(const unsigned char *buf, size_t len, session_snap *out,
+           char *err, size_t errlen)
+{
+	size_t at = strlen(SNAP_MAGIC), ml = at;
+	int have_meta = 0, ended = 0;
+	runs_list *runs = NULL;
+
+	if (len < ml || memcmp(buf, SNAP_MAGIC, ml) != 0) {
+		snprintf(err, errlen, "not an airstart snapshot (no '%.*s' "
+		         "line)", (int)ml - 1, SNAP_MAGIC);
+		return -1;
+	}
+	while (!ended) {
+		char tag[5] = "";
+		uint64_t n;
+		const unsigned char *p;
+		char why[200] = "";
+
+		if (len - at < 12) {
+			snprintf(err, errlen, "truncated at byte %zu (no end "
+			         "record)", at);
+			return -1;
+		}
+		memcpy(tag, buf + at, 4);
+		memcpy(&n, buf + at + 4, sizeof n);
+		at += 12;
+		if (n > len - at) {
+			snprintf(err, errlen, "record %s at byte %zu runs past the "
+			         "end of the file", tag, at - 12);
+			return -1;
+		}
+		p = buf + at;
+		at += n;
+		if (strcmp(tag, "NAME") == 0) {
+			snprintf(out->name, sizeof out->name, "%.*s", (int)n,
+			         (const char *)p);
+		} else if (strcmp(tag, "META") == 0 && n == sizeof(snap_meta)) {
+			snap_meta m;
+
+			memcpy(&m, p, sizeof m);
+			out->t = m.t;
+			out->starts = m.starts;
+			out->state = (as_seq_state)m.state;
+			out->events_shown = m.events_shown;
+			out->ncampaigns = m.ncampaigns;
+			out->taken = (time_t)m.taken;
+			have_meta = 1;
+		} else if (strcmp(tag, "SCEN") == 0 || strcmp(tag, "LOAD") == 0) {
+			as_scenario **dst = tag[0] == 'S' ? &out->sc : &out->loaded;
+
+			as_scenario_free(*dst);
+			*dst = as_scenario_from_image(p, n, why, sizeof why);
+			if (*dst == NULL)
+				goto bad;
+		} else if (strcmp(tag, "SIMU") == 0) {
+			as_sim_free(out->sim);
+			out->sim = as_sim_from_image(p, n, why, sizeof why);
+			if (out->sim == NULL)
+				goto bad;
+		} else if (strcmp(tag, "RUNH") == 0 && n == sizeof(runs_list)) {
+			runs_free(out->runs);
+			if ((runs = out->runs = malloc(sizeof *runs)) == NULL)
+				goto nomem;
+			memcpy(runs, p, sizeof *runs);
+			runs->r = NULL;
+			runs->cap = 0;
+			if (runs->n < 0)
+				goto bad;
+		} else if (strcmp(tag, "RUNR") == 0 && runs != NULL &&
+		           n == (size_t)runs->n * sizeof runs->r[0]) {
+			if (n > 0 && (runs->r = malloc(n)) == NULL)
+				goto nomem;
+			if (n > 0)
+				memcpy(runs->r, p, n);
+			runs->cap = runs->n;
+		} else if (strcmp(tag, "CAMP") == 0 &&
+		           n == sizeof out->campaigns) {
+			memcpy(out->campaigns, p, n);
+		} else if (strcmp(tag, "END.") == 0) {
+			ended = 1;
+		} else {
+			snprintf(why, sizeof why, "unknown or wrong-sized record "
+			         "(%llu bytes)", (unsigned long long)n);
+			goto bad;
+		}
+		continue;
+	bad:
+		snprintf(err, errlen, "record %s: %s", tag,
+		         why[0] ? why : "malformed");
+		return -1;
+	nomem:
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	if (!have_meta || out->sc == NULL || (runs != NULL && runs->n > 0 &&
+	                                      runs->r == NULL)) {
+		snprintf(err, errlen, "incomplete: no %s record",
+		         !have_meta ? "META" : out->sc == NULL ? "SCEN" : "RUNR");
+		return -1;
+	}
+	if (out->ncampaigns < 0 || out->ncampaigns > CTX_CAMPAIGNS)
+		out->ncampaigns = 0;
+	return 0;
+}
+
+int
+snap_read(session_snap *out, const char *path, char *err, size_t errlen)
+{
+	size_t len;
+	unsigned char *buf = slurp(path, &len, err, errlen);
+	char why[300];
+	int r;
+
+	memset(out, 0, sizeof *out);
+	if (buf == NULL)
+		return -1;
+	r = parse_snap(buf, len, out, why, sizeof why);
+	free(buf);
+	if (r != 0) {
+		snap_free(out);
+		snprintf(err, errlen, "%s: %s", path, why);
+	}
+	return r;
+}
