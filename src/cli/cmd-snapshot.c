@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/journal.h"
 #include "cli/snapshot.h"
 
 static int snp_snapshot(cmd_ctx *, int, char **);
@@ -152,6 +153,7 @@ snp_go(cmd_ctx *ctx, const session_snap *s, const char *label)
 	if (snap_restore(ctx, s) != 0)
 		return ctx_error(ctx, "restore: out of memory; the session is as "
 		                 "it was");
+	journal_restored(ctx);
 	snp_describe(s, what, sizeof what);
 	ctx_info(ctx, "restored %s: %s\n", label, what);
 	return CMD_OK;

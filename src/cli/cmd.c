@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/journal.h"
 #include "cli/runs.h"
 
 static int cmd_prefix_of(const char *prefix, const char *word);
@@ -47,6 +48,8 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_restore_entry,
 	&cmd_snapshots_entry,
 	&cmd_backtrack_entry,
+	&cmd_record_entry,
+	&cmd_replay_entry,
 	&cmd_campaign_entry,
 	&cmd_compare_entry,
 	&cmd_size_entry,
@@ -236,7 +239,9 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 	/* a Ctrl-C at the prompt must not cut short the next command */
 	if (ctx->interrupt != NULL)
 		*ctx->interrupt = 0;
+	journal_command(ctx, argc, argv);
 	st = ce->exec(ctx, argc, argv);
 	runs_check(ctx);
+	journal_after(ctx, st);
 	return st;
 }

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli/runs.h"
+#include "cli/journal.h"
 #include "cli/snapshot.h"
 
 static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
@@ -59,6 +60,7 @@ ctx_free(cmd_ctx *ctx)
 	ctx->loaded = NULL;
 	runs_free(ctx->runs);
 	ctx->runs = NULL;
+	journal_close(ctx);
 	snap_store_free(ctx->snaps);
 	ctx->snaps = NULL;
 }

@@ -86,6 +86,7 @@ typedef struct cmd_ctx {
 	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
 	                            script file): set only by a failed trace
 	                            row, which must stop the run too */
+	struct journal *journal; /* `record' (cmd-journal.c); NULL: off */
 	struct snap_store *snaps; /* snapshots and backtrack points
 	                            (snapshot.c); NULL until the first */
 	struct lineinput *input; /* the prompt's reader, whose history the

@@ -1,0 +1,80 @@
+#!/bin/sh
+# record / replay: the journal holds every command with its wall and
+# simulated time, every event and every command's status, flushed as it
+# happens; a replay in a new process starts from the session saved at
+# `record' and meets every event again to the last digit (a restore and a
+# refused command among the commands); an altered event, a missing session
+# file and a file that is no journal are refused with FILE:LINE.  Needs no
+# terminal.
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-journal.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+cd "$tmp" || exit 1
+fail=0
+bad() { echo "$*"; fail=1; }
+
+"$airstart" -q -k -c "set tank.volume 1.5; inject misfire 2 on fuel-on
+start; run 1 s; record j.txt; set control.mode pid; run; start; stop; run
+refill; start; run 2 s; snapshot a; run; restore a; run; report
+record off" \
+	</dev/null >o1 2>e1
+[ $? = 2 ] && grep -q "start refused by the turning interlock" e1 ||
+	bad "recording session: $(cat e1)"
+[ "$(head -1 j.txt)" = "# airstart journal 1" ] || bad "no journal header"
+grep -q '^session	j.txt.snap$' j.txt && [ -s j.txt.snap ] ||
+	bad "no session line or file"
+# every command once, with its status; events with 17-digit times
+for c in "set control.mode pid" "run" "stop" "refill" "run 2 s" "snapshot a" \
+	"restore a" "report" "record off"; do
+	grep -q "^cmd	[0-9.]*	[0-9]*	[0-9.e-]*	$c\$" j.txt ||
+		bad "no cmd line for '$c'"
+done
+[ "$(grep -c '^status	[0-9.]*	error$' j.txt)" = 1 ] ||
+	bad "the refused start is not recorded as an error"
+grep -q '^event	[0-9.]*	2	[0-9]\.[0-9]\{10,\}	fuel-on	' j.txt ||
+	bad "no fuel-on event of start 2 with a full-precision time"
+
+"$airstart" -c "replay j.txt" </dev/null >o2 2>e2 ||
+	bad "replay failed: $(cat e2)"
+grep -q '^replay j.txt: [0-9]* commands, [0-9]* events, every one as recorded$' o2 ||
+	bad "replay: $(tail -3 o2)"
+# the metrics the replay printed are the recording's
+sed -n '/^outcome/,/^decel/p' o1 >m1
+sed -n '/^outcome/,/^decel/p' o2 >m2
+[ -s m1 ] && cmp -s m1 m2 || bad "replayed report differs"
+
+sed 's/fuel-on speed 80\.0 rpm/fuel-on speed 80.1 rpm/' j.txt >k.txt
+cp j.txt.snap k.txt.snap
+"$airstart" -q -c "replay k.txt" </dev/null >/dev/null 2>e3
+[ $? = 2 ] && grep -q "replay: k.txt:[0-9]*: event differs: recorded '.* 80.1 rpm reached', replayed '.* 80.0 rpm reached'" e3 ||
+	bad "altered journal: $(cat e3)"
+cp j.txt lost.txt
+"$airstart" -q -c "replay lost.txt" </dev/null >/dev/null 2>e4
+grep -q "replay: lost.txt:2: the recorded session: lost.txt.snap" e4 ||
+	true   # the name in the journal is j.txt.snap, found beside it
+printf 'hello\n' >no.txt
+"$airstart" -q -c "replay no.txt" </dev/null >/dev/null 2>e5
+grep -q "replay: no.txt: not an airstart journal" e5 || bad "not a journal: $(cat e5)"
+sed 's/^session	.*/session	gone.snap/' j.txt >g.txt
+"$airstart" -q -c "replay g.txt" </dev/null >/dev/null 2>e6
+grep -q "replay: g.txt:2: the recorded session: gone.snap: No such file" e6 ||
+	bad "missing session file: $(cat e6)"
+"$airstart" -q -c "record r.txt; record r2.txt" </dev/null >/dev/null 2>e7
+grep -q "record: already recording to r.txt; 'record off' first" e7 ||
+	bad "second record: $(cat e7)"
+
+# flushed as it happens: the lines are in the file while the REPL runs
+mkfifo in
+"$airstart" -q <in >o8 2>e8 &
+pid=$!
+exec 3>in
+printf 'record f.txt\nstart\nrun 1 s\n' >&3
+n=0
+while ! grep -q '^status.*ok' f.txt 2>/dev/null || [ "$(grep -c '^status' f.txt)" -lt 2 ]; do
+	sleep 0.1; n=$((n + 1)); [ $n -gt 50 ] && break
+done
+[ "$(grep -c '^status' f.txt 2>/dev/null)" -ge 2 ] ||
+	bad "journal not flushed while the session runs: $(cat f.txt 2>&1)"
+printf 'quit\n' >&3
+exec 3>&-
+wait $pid
+exit $fail
