@@ -75,7 +75,7 @@ typedef enum as_event_kind {
 typedef struct as_event {
 	double t;            /* s since the start button */
 	as_event_kind kind;
-	char text[120];      /* human-readable detail with units */
+	char text[200];      /* human-readable detail with units */
 } as_event;
 
 /* What the gauges and a trace show at one instant. SI units. */

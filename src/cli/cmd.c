@@ -42,6 +42,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,
 	&cmd_runs_entry,
+	&cmd_debrief_entry,
 	&cmd_expect_entry,
 	&cmd_trace_entry,
 	&cmd_snapshot_entry,

@@ -47,6 +47,7 @@ extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 extern const cmd_entry cmd_snapshot_entry, cmd_restore_entry,
 	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
 extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */
+extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has

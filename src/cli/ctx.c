@@ -117,6 +117,10 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 	as_sim_free(ctx->sim);
 	ctx->sim = sim;
 	ctx->events_shown = 0;
+	/* the last start's record follows its simulation no more (a new one
+	 * may come to lie at the old one's address) */
+	if (ctx->runs != NULL)
+		ctx->runs->last_sim = NULL;
 	if (sim != NULL) {
 		trace_attach(ctx, sim);
 		as_sim_set_interrupt(sim, ctx->interrupt);

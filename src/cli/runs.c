@@ -4,7 +4,10 @@
  */
 #include "cli/runs.h"
 
+#include "airstart/params.h"
+
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,6 +17,52 @@ runs_get(cmd_ctx *ctx)
 	if (ctx->runs == NULL)
 		ctx->runs = calloc(1, sizeof *ctx->runs);
 	return ctx->runs;
+}
+
+/* The settings of ctx->sc that differ from the scenario as loaded, as
+ * "name value (scenario value); ...". */
+static void
+runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
+{
+	char now[256], was[256];
+	size_t used = 0;
+
+	buf[0] = '\0';
+	if (ctx->loaded == NULL)
+		return;
+	for (int i = 0; i < as_param_count() && used + 1 < len; i++) {
+		const char *name = as_param_at(i)->name;
+		int k;
+
+		if (as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->loaded, name, was, sizeof was) != 0 ||
+		    strcmp(now, was) == 0)
+			continue;
+		k = snprintf(buf + used, len - used, "%s%s %s (scenario %s)",
+		             used ? "; " : "", name, now, was);
+		if (k < 0 || (size_t)k >= len - used) {
+			buf[used] = '\0';   /* the whole entry or none */
+			break;
+		}
+		used += (size_t)k;
+	}
+}
+
+/* The record's events and alarms from the simulation as it is now. */
+static void
+runs_refresh(run_record *r, const as_sim *s)
+{
+	int n = as_sim_event_count(s);
+
+	r->events_total = n;
+	r->n_events = n < RUN_EVENTS_MAX ? n : RUN_EVENTS_MAX;
+	for (int i = 0; i < r->n_events; i++)
+		r->events[i] = *as_sim_event_at(s, i);
+	r->n_alarms = as_sim_alarm_count(s);
+	if (r->n_alarms > AS_MAX_ALARMS)
+		r->n_alarms = AS_MAX_ALARMS;
+	for (int i = 0; i < r->n_alarms; i++)
+		as_sim_alarm_at(s, i, &r->alarms[i]);
 }
 
 static void
@@ -45,6 +94,11 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	r->t_fuel_on_s = m->t_fuel_on_s;
 	snprintf(r->outcome, sizeof r->outcome, "%s", outcome);
 	snprintf(r->reason, sizeof r->reason, "%s", m->reason);
+	r->m = *m;
+	runs_settings(ctx, r->settings, sizeof r->settings);
+	(void)as_scenario_faults_line(ctx->sc, r->faults, sizeof r->faults);
+	runs_refresh(r, ctx->sim);
+	rl->last_sim = ctx->sim;
 }
 
 void
@@ -64,6 +118,7 @@ runs_dup(const runs_list *rl)
 	if (rl == NULL || (d = malloc(sizeof *d)) == NULL)
 		return NULL;
 	*d = *rl;
+	d->last_sim = NULL;   /* the copy's simulation is another one */
 	d->r = NULL;
 	d->cap = rl->n;
 	if (rl->n > 0) {
@@ -95,6 +150,11 @@ runs_check(cmd_ctx *ctx)
 {
 	const as_metrics *m;
 
+	/* the last start recorded, still the current one: its alarms are
+	 * acknowledged and cleared after the outcome */
+	if (ctx->runs != NULL && ctx->runs->n > 0 && ctx->sim != NULL &&
+	    ctx->runs->last_sim == (const void *)ctx->sim)
+		runs_refresh(&ctx->runs->r[ctx->runs->n - 1], ctx->sim);
 	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
 		return;
 	m = as_sim_metrics(ctx->sim);

@@ -7,6 +7,10 @@
 
 #include "cli/ctx.h"
 
+#define RUN_EVENTS_MAX 96       /* events a record keeps (the first) */
+
+/* One start, for `runs' and the debrief.  Plain data with no pointers, so
+ * a snapshot copies and saves it as it is. */
 typedef struct run_record {
 	int number;              /* 1, 2, ... in this session */
 	char scenario[64];
@@ -16,6 +20,17 @@ typedef struct run_record {
 	double t_fuel_on_s;      /* NAN: never reached */
 	char outcome[16];        /* success, failure, unfinished */
 	char reason[160];
+	/* the debrief's: every metric, the settings that differed from the
+	 * scenario as loaded, the faults prepared, the events and alarms
+	 * (kept up to date while the start is the current one, so
+	 * acknowledgements after the outcome are in) */
+	as_metrics m;
+	char settings[1024];
+	char faults[256];
+	int n_events, events_total;
+	as_event events[RUN_EVENTS_MAX];
+	int n_alarms;
+	as_alarm_info alarms[AS_MAX_ALARMS];
 } run_record;
 
 typedef struct runs_list {
@@ -23,6 +38,8 @@ typedef struct runs_list {
 	run_record *r;
 	int pending;             /* ctx->sim is a start not yet recorded */
 	char mode[24];           /* its mode */
+	const void *last_sim;    /* the simulation of r[n - 1], compared only,
+	                            while it is the current one; NULL: gone */
 } runs_list;
 
 void runs_free(runs_list *rl);

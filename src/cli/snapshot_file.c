@@ -222,6 +222,7 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 			memcpy(runs, p, sizeof *runs);
 			runs->r = NULL;
 			runs->cap = 0;
+			runs->last_sim = NULL;
 			if (runs->n < 0)
 				goto bad;
 		} else if (strcmp(tag, "RUNR") == 0 && runs != NULL &&

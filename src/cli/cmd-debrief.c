@@ -1,0 +1,160 @@
+/*
+ * cmd-debrief.c - `debrief FILE': the session's record for the talk after
+ * the exercise.  For each start: its number and mode, the outcome and its
+ * reason, the settings that differed from the scenario as loaded, the
+ * faults prepared, every metric with its unit, the alarms with the times
+ * they were raised, acknowledged and cleared, and the events.  `--csv'
+ * writes one row a start instead, for a spreadsheet.  The records are the
+ * runs list's (runs.c); the file is written through a temporary file.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "airstart/files.h"
+#include "airstart/metrics.h"
+#include "cli/runs.h"
+
+static int dbf_debrief(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_debrief_entry = {
+	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
+	"the session's record: each start's settings, faults, alarms, "
+	"events, metrics", dbf_debrief
+};
+
+typedef struct dbf_job {
+	const runs_list *rl;
+	const char *scenario;
+} dbf_job;
+
+static void
+dbf_time(FILE *fp, double t)
+{
+	if (isnan(t))
+		fprintf(fp, "%10s", "-");
+	else
+		fprintf(fp, "%8.3f s", t);
+}
+
+static void
+dbf_start_text(FILE *fp, const run_record *r)
+{
+	fprintf(fp, "start %d  %s  %s: %s\n", r->number, r->mode, r->outcome,
+	        r->reason);
+	fprintf(fp, "  settings  %s\n", r->settings[0] ? r->settings :
+	        "as the scenario");
+	fprintf(fp, "  faults    %s\n", r->faults[0] ? r->faults : "none");
+	fprintf(fp, "  metrics\n");
+	for (int i = 0; i < as_metric_count(); i++) {
+		const char *name = as_metric_name(i), *text;
+		double v;
+		int kind = as_metric_get(&r->m, name, &v, &text);
+
+		if (kind == 2)
+			continue;   /* outcome and reason are in the heading */
+		if (isnan(v))
+			fprintf(fp, "    %-22s -\n", name);
+		else
+			fprintf(fp, "    %-22s %g %s\n", name, v, as_metric_unit(i));
+	}
+	fprintf(fp, "  alarms%s\n", r->n_alarms ? "" : "    none");
+	for (int i = 0; i < r->n_alarms; i++) {
+		const as_alarm_info *a = &r->alarms[i];
+
+		fprintf(fp, "    %2d  %-11s  raised ", a->id,
+		        as_alarm_kind_name(a->kind));
+		dbf_time(fp, a->t_raised);
+		fprintf(fp, "  acked ");
+		dbf_time(fp, a->t_acked);
+		fprintf(fp, "  cleared ");
+		dbf_time(fp, a->t_cleared);
+		fprintf(fp, "  %s\n", a->text);
+	}
+	fprintf(fp, "  events\n");
+	for (int i = 0; i < r->n_events; i++)
+		fprintf(fp, "    %8.3f s  %-14s  %s\n", r->events[i].t,
+		        as_event_name(r->events[i].kind), r->events[i].text);
+	if (r->events_total > r->n_events)
+		fprintf(fp, "    ... %d more events\n",
+		        r->events_total - r->n_events);
+	fputc('\n', fp);
+}
+
+static int
+dbf_write_text(FILE *fp, const void *ud)
+{
+	const dbf_job *j = ud;
+	char when[64];
+	time_t now = time(NULL);
+
+	strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", gmtime(&now));
+	fprintf(fp, "airstart debrief: scenario %s, %d start%s, written %s\n\n",
+	        j->scenario, j->rl->n, j->rl->n == 1 ? "" : "s", when);
+	for (int i = 0; i < j->rl->n; i++)
+		dbf_start_text(fp, &j->rl->r[i]);
+	return ferror(fp) ? -1 : 0;
+}
+
+/* A text field for CSV: quoted, with quotes doubled. */
+static void
+dbf_csv_text(FILE *fp, const char *s)
+{
+	fputc('"', fp);
+	for (; *s; s++) {
+		if (*s == '"')
+			fputc('"', fp);
+		fputc(*s, fp);
+	}
+	fputc('"', fp);
+}
+
+static int
+dbf_write_csv(FILE *fp, const void *ud)
+{
+	const dbf_job *j = ud;
+	char row[4096];
+
+	as_metrics_csv_header(row, sizeof row);
+	fprintf(fp, "start,mode,settings,faults,alarms,alarms_unacked,events,%s\n",
+	        row);
+	for (int i = 0; i < j->rl->n; i++) {
+		const run_record *r = &j->rl->r[i];
+		int unacked = 0;
+
+		for (int k = 0; k < r->n_alarms; k++)
+			unacked += isnan(r->alarms[k].t_acked);
+		as_metrics_csv_row(&r->m, row, sizeof row);
+		fprintf(fp, "%d,%s,", r->number, r->mode);
+		dbf_csv_text(fp, r->settings);
+		fputc(',', fp);
+		dbf_csv_text(fp, r->faults[0] ? r->faults : "none");
+		fprintf(fp, ",%d,%d,%d,%s\n", r->n_alarms, unacked,
+		        r->events_total, row);
+	}
+	return ferror(fp) ? -1 : 0;
+}
+
+static int
+dbf_debrief(cmd_ctx *ctx, int argc, char **argv)
+{
+	int csv = strcmp(argv[1], "--csv") == 0;
+	const char *path = argv[argc - 1];
+	runs_list none = { 0 };
+	dbf_job j = { ctx->runs != NULL ? ctx->runs : &none,
+	              as_scenario_name(ctx->sc) };
+	char err[600];
+
+	if ((argc == 3) != csv || path[0] == '-')
+		return cmd_usage(ctx, &cmd_debrief_entry);
+	runs_check(ctx);
+	if (as_file_write(path, csv ? dbf_write_csv : dbf_write_text, &j, err,
+	                  sizeof err) != 0)
+		return ctx_error(ctx, "debrief: %s", err);
+	ctx_info(ctx, "debrief of %d start%s written to %s\n", j.rl->n,
+	         j.rl->n == 1 ? "" : "s", path);
+	return CMD_OK;
+}
