@@ -206,6 +206,7 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
+	ctx->frozen = 0;   /* an instructor's run ends a freeze */
 	if (kind == AS_RUN_EVENT)
 		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
 	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,

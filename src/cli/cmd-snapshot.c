@@ -1,5 +1,6 @@
 /*
- * cmd-snapshot.c - the instructor's hold on time: `snapshot NAME' keeps
+ * cmd-snapshot.c - the instructor's hold on time: `freeze' stops the
+ * dashboard's clock until `run', `snapshot NAME' keeps
  * the whole session, `restore NAME' goes back to it (the continuation
  * equals the first one number for number), `snapshots' lists them,
  * `snapshot save|load' keeps one in a file, and `backtrack' rolls back to
@@ -19,6 +20,12 @@ static int snp_snapshot(cmd_ctx *, int, char **);
 static int snp_restore(cmd_ctx *, int, char **);
 static int snp_list(cmd_ctx *, int, char **);
 static int snp_backtrack(cmd_ctx *, int, char **);
+static int snp_freeze(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_freeze_entry = {
+	"freeze", NULL, "session", 0, 0, "",
+	"stop the clock (the dashboard's too) until 'run'", snp_freeze
+};
 
 const cmd_entry cmd_snapshot_entry = {
 	"snapshot", NULL, "session", 1, 3, "NAME | save|load ...",
@@ -249,5 +256,23 @@ snp_backtrack(cmd_ctx *ctx, int argc, char **argv)
 		snap_attach(ctx, ctx->sim);
 	cmd_join(argc, argv, 1, text, sizeof text);
 	ctx_info(ctx, "backtrack %s\n", text);
+	return CMD_OK;
+}
+
+static int
+snp_freeze(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_sample smp;
+
+	(void)argc;
+	(void)argv;
+	ctx->frozen = 1;
+	if (ctx->sim == NULL) {
+		ctx_info(ctx, "frozen before the first start; 'run' goes on\n");
+		return CMD_OK;
+	}
+	as_sim_sample(ctx->sim, &smp);
+	ctx_info(ctx, "frozen at t %.3f s (%s); 'run' goes on\n", smp.t,
+	         as_seq_state_name(smp.state));
 	return CMD_OK;
 }

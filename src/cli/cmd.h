@@ -44,7 +44,7 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry;
-extern const cmd_entry cmd_snapshot_entry, cmd_restore_entry,
+extern const cmd_entry cmd_freeze_entry, cmd_snapshot_entry, cmd_restore_entry,
 	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
 extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */
 extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */

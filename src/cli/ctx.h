@@ -86,6 +86,8 @@ typedef struct cmd_ctx {
 	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
 	                            script file): set only by a failed trace
 	                            row, which must stop the run too */
+	int frozen;             /* `freeze': the dashboard's clock stands
+	                           until `run' (or its p key) */
 	struct journal *journal; /* `record' (cmd-journal.c); NULL: off */
 	struct snap_store *snaps; /* snapshots and backtrack points
 	                            (snapshot.c); NULL until the first */

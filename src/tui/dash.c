@@ -323,7 +323,7 @@ dash_advance(dash *d, double dt)
 			if (as_sim_run(s, AS_RUN_TIME, chunk, AS_EV_START, err,
 			               sizeof err) >= AS_ERR_STATE) {
 				dash_message(d, 1, "%s", err);
-				d->paused = 1;
+				d->ctx->frozen = 1;
 				return;
 			}
 		}
@@ -338,7 +338,7 @@ dash_step_rev(dash *d)
 	char err[256];
 	int c;
 
-	d->paused = 1;
+	d->ctx->frozen = 1;
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 
@@ -495,7 +495,7 @@ dash_loop(dash *d)
 		d->wall_last = now;
 		if (dt > 0.25)
 			dt = 0.25;           /* after a stall: never leap */
-		active = !d->paused && dash_any_active(d);
+		active = !d->ctx->frozen && dash_any_active(d);
 		if (active)
 			dash_advance(d, dash_speeds[d->speed] * dt);
 		dash_snapshot(d);

@@ -47,7 +47,7 @@ typedef struct dash {
 	int no_faults;               /* compare columns without the prepared
 	                                faults (watch compare --no-faults) */
 	dash_col col[TUI_MAX_COLS];
-	int paused;
+	/* paused: ctx->frozen, the session's freeze (cmd-sequence.c) */
 	int blink_on;                /* the blink phase: on for half of each
 	                                second of wall time */
 	int speed;                   /* index into dash_speeds */

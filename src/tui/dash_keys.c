@@ -42,6 +42,13 @@ dash_command(dash *d, const char *line)
 	size_t len = 0;
 	int st, oi = ctx->interactive;
 
+	/* on the panel, an instructor's `run' after `freeze' lets the clock
+	 * go on (at the prompt it runs to the start's end) */
+	if (ctx->frozen && strcmp(line, "run") == 0) {
+		ctx->frozen = 0;
+		dash_message(d, 0, "running");
+		return;
+	}
 	mf = open_memstream(&buf, &len);
 	if (mf == NULL) {
 		dash_message(d, 1, "cannot capture the output");
@@ -301,8 +308,8 @@ dash_key(dash *d, int ch)
 	case 'a': dash_stop(d); break;
 	case ' ':
 	case 'p':
-		d->paused = !d->paused;
-		dash_message(d, 0, d->paused ? "paused" : "running");
+		d->ctx->frozen = !d->ctx->frozen;
+		dash_message(d, 0, d->ctx->frozen ? "paused" : "running");
 		break;
 	case 'n': case '.': dash_step_rev(d); break;
 	case '+': case '=': case '>':

@@ -262,12 +262,12 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 	n = snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
 	             "a abort p pause n 1 rev +- speed f faults k ack r reset "
 	             ": command",
-	             t, spd, d->paused ? " PAUSED" : "", d->ncols == 1 ?
+	             t, spd, d->ctx->frozen ? " PAUSED" : "", d->ncols == 1 ?
 	             d->col[0].mk.mode : "compare");
 	if (n > f.w)             /* 80 columns: the keys that matter, ? the rest */
 		snprintf(buf, sizeof buf, " t %.2f s | %s%s | s start a abort "
 		         "p pause f faults ? keys q REPL", t, spd,
-		         d->paused ? " PAUSED" : "");
+		         d->ctx->frozen ? " PAUSED" : "");
 	attrset(term_attr(&d->caps, TR_TITLE));
 	mvhline(f.y, f.x, ' ', f.w);
 	mvaddnstr(f.y, f.x, buf, f.w);

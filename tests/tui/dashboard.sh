@@ -49,6 +49,24 @@ if "$airstart" -q -c 'help faults' >/dev/null 2>&1; then
 fi
 tui_check $r "the fault menu injects a misfire (event list and faults)"
 
+# freeze and run, as an instructor says them on the ':' line: run lets
+# the paused clock go on, freeze stops it (PAUSED, the time stands)
+r=ok
+clock() { tui_cap $S | tail -1 | grep -Eo '^ *t [0-9.]+ s' | grep -Eo '[0-9.]+'; }
+tmx send-keys -t $S ':run' Enter
+tui_wait $S 'running' || r=fail
+tui_cap $S | tail -1 | grep -q PAUSED && { r=fail; echo "    still PAUSED after :run" >&2; }
+tmx send-keys -t $S ':freeze' Enter
+tui_wait $S 'PAUSED' || r=fail
+a=$(clock); sleep 0.5; b=$(clock)
+[ -n "$a" ] && [ "$a" = "$b" ] || { r=fail; echo "    clock $a then $b while frozen" >&2; }
+tui_check $r "':run' lets the clock go on, ':freeze' stops it"
+# where the frozen clock stands, for the q check below
+tmx send-keys -t $S ':status' Enter
+tui_wait $S '^t [0-9.]+ s  speed' || r=fail
+st=$(tui_cap $S | grep -E '^t [0-9.]+ s  speed')
+s_rpm=$(num "$st" 'speed [0-9.]+')
+
 # lay out at 80x24 and 200x60: every line fits, each gauge once, panels
 # in their places; below 80x24 it says how big the terminal must be
 layout_ok() {
