@@ -1,0 +1,125 @@
+/*
+ * assess.h - scoring an exercise by penalties, as engine-room simulators
+ * assess a trainee: points lost while a scored variable is outside its
+ * limits (weighted by time), for each alarm left unacknowledged too long,
+ * for each start pressed against an interlock or without the required
+ * purge, and a fail on an abort condition.
+ *
+ * An as_assess is a plain value (no pointers): copy it with `=' for a
+ * snapshot.  It knows nothing of simulations: a front end feeds it the
+ * samples, events, alarm records and start attempts it sees, so the same
+ * rules score a live session, a script and a unit test's hand-made data.
+ *
+ * Score = 100 - the sum of the penalties, not below 0; 0 when an abort
+ * condition was met.  Passed: not aborted and score >= pass.
+ */
+#ifndef AIRSTART_ASSESS_H
+#define AIRSTART_ASSESS_H
+
+#include <stddef.h>
+#include "airstart/sim.h"
+
+/* The sample fields a limit can watch, in SI. */
+typedef enum as_assess_var {
+	AS_AV_SPEED = 0,  /* speed, rad/s (shown in rpm) */
+	AS_AV_BOTTLE,     /* p_tank, Pa gauge (bar) */
+	AS_AV_PIPE,       /* p_pipe, Pa gauge (bar) */
+	AS_AV_STARTER,    /* p_starter, Pa gauge (bar) */
+	AS_AV_GAS,        /* gas_lel, fraction of the LEL (%LEL) */
+	AS_AV_COUNT
+} as_assess_var;
+
+#define AS_ASSESS_LIMITS 8
+
+typedef struct as_assess_limit {
+	as_assess_var var;
+	int upper;         /* 1: must stay <= value; 0: must stay >= value */
+	double value;      /* SI */
+	double weight;     /* points per second outside */
+	double t_out;      /* s outside so far */
+} as_assess_limit;
+
+typedef struct as_assess {
+	/* the rules (as_assess_init sets the defaults) */
+	int nlimits;
+	as_assess_limit limit[AS_ASSESS_LIMITS];
+	double ack_within;       /* s an alarm may stand unacknowledged: 30 */
+	double ack_weight;       /* points per alarm acknowledged late: 5 */
+	double interlock_weight; /* points per start refused: 10 */
+	double purge_weight;     /* points per start without the purge: 20 */
+	double abort_lel;        /* gas admitted with the manifold at or
+	                            above this fraction fails: 0.40;
+	                            INFINITY: no abort */
+	double time_limit;       /* s of simulated time; INFINITY: none */
+	double pass;             /* pass mark, points: 70 */
+
+	/* what has happened since as_assess_begin */
+	double elapsed;          /* s of simulated time assessed */
+	int timed_out;           /* elapsed reached time_limit */
+	int starts;              /* start buttons that started */
+	int late_alarms;
+	int refused[AS_IL_COUNT]; /* starts refused, by the first interlock */
+	int no_purge;            /* starts made with a re-purge pending (its
+	                            interlock switched off) */
+	int aborted;
+	double t_aborted;        /* s since that start's button */
+	int abort_start;         /* which start (1, 2, ...) */
+	char abort_reason[160];
+
+	/* feed state */
+	int have_prev;
+	double prev_t, prev_v[AS_AV_COUNT];
+	int gas_on;              /* gas admitted in this start */
+	unsigned long long alarm_done; /* alarm ids 1..64 of this start
+	                            already judged */
+} as_assess;
+
+/* The default rules, no limits, nothing happened. */
+void as_assess_init(as_assess *a);
+/* Add a limit; value in SI, weight > 0 points per second.  0, or -1 with
+ * a message (table full, a value not finite, a weight not positive). */
+int as_assess_add_limit(as_assess *a, as_assess_var var, int upper,
+                        double value, double weight, char *err,
+                        size_t errlen);
+/* Start scoring: what has happened is zeroed, the rules kept. */
+void as_assess_begin(as_assess *a);
+/* A new simulation follows (a start, a blow-through): its clock begins at
+ * its own 0, so nothing is interpolated across, and its alarms are new. */
+void as_assess_new_sim(as_assess *a);
+
+/* A sample: the time since the previous sample of this simulation counts
+ * towards elapsed, and each limit's time outside grows by the part of it
+ * that the straight line between the two samples spends outside (exact
+ * for a variable that changes linearly between them).  Samples beyond
+ * the time limit are not counted.  With the gas admitted, a manifold at
+ * or above abort_lel aborts. */
+void as_assess_sample(as_assess *a, const as_sample *smp);
+/* An event of the simulation, in order and before the samples after it:
+ * gas-admitted starts the abort watch, success, failure and stop end it;
+ * start counts a start. */
+void as_assess_event(as_assess *a, const as_event *ev);
+/* An alarm record of this simulation at time now (s): one acknowledged
+ * more than ack_within after it was raised, or still not acknowledged
+ * that long after, costs ack_weight, once. */
+void as_assess_alarm(as_assess *a, const as_alarm_info *al, double now);
+/* The start button was pressed with these interlocks (as_sim_interlocks)
+ * and repurge_pending (as_sim_repurge_pending).  Returns 1 when the start
+ * is refused (an interlock active: counted under the first), else 0 (a
+ * pending re-purge that no interlock held counts as no_purge). */
+int as_assess_start(as_assess *a, const as_interlock *il, int n,
+                    int repurge_pending);
+
+double as_assess_penalty(const as_assess *a);  /* points */
+double as_assess_score(const as_assess *a);    /* 0..100 points */
+int as_assess_passed(const as_assess *a);
+
+/* The i-th line of the breakdown ("bottle >= 10 bar: 2.000 s outside x
+ * 2 points/s = 4.0 points"); 0, or -1 past the last. */
+int as_assess_line(const as_assess *a, int i, char *buf, size_t len);
+
+const char *as_assess_var_name(as_assess_var v);  /* "bottle" */
+int as_assess_var_parse(const char *name);         /* -1 when unknown */
+/* The display unit of v ("rpm", "bar", "%LEL") and the factor from SI. */
+const char *as_assess_var_unit(as_assess_var v, double *per_si);
+
+#endif

@@ -1,0 +1,349 @@
+/*
+ * assess.c - the penalties of an exercise (airstart/assess.h), kept as a
+ * plain value that a front end feeds with what the simulation shows.
+ */
+#include "airstart/assess.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char *const av_names[AS_AV_COUNT] = {
+	"speed", "bottle", "pipe", "starter", "gas"
+};
+static const char *const av_units[AS_AV_COUNT] = {
+	"rpm", "bar", "bar", "bar", "%LEL"
+};
+static const double av_per_si[AS_AV_COUNT] = {
+	60.0 / (2.0 * M_PI), 1e-5, 1e-5, 1e-5, 100.0
+};
+
+const char *
+as_assess_var_name(as_assess_var v)
+{
+	return v >= 0 && v < AS_AV_COUNT ? av_names[v] : "?";
+}
+
+int
+as_assess_var_parse(const char *name)
+{
+	for (int i = 0; i < AS_AV_COUNT; i++)
+		if (strcmp(name, av_names[i]) == 0)
+			return i;
+	return -1;
+}
+
+const char *
+as_assess_var_unit(as_assess_var v, double *per_si)
+{
+	if (v < 0 || v >= AS_AV_COUNT) {
+		*per_si = 1.0;
+		return "";
+	}
+	*per_si = av_per_si[v];
+	return av_units[v];
+}
+
+void
+as_assess_init(as_assess *a)
+{
+	memset(a, 0, sizeof *a);
+	a->ack_within = 30.0;
+	a->ack_weight = 5.0;
+	a->interlock_weight = 10.0;
+	a->purge_weight = 20.0;
+	a->abort_lel = 0.40;
+	a->time_limit = INFINITY;
+	a->pass = 70.0;
+}
+
+int
+as_assess_add_limit(as_assess *a, as_assess_var var, int upper,
+                    double value, double weight, char *err, size_t errlen)
+{
+	as_assess_limit *l;
+
+	if (var < 0 || var >= AS_AV_COUNT) {
+		snprintf(err, errlen, "no such variable");
+		return -1;
+	}
+	if (a->nlimits >= AS_ASSESS_LIMITS) {
+		snprintf(err, errlen, "at most %d limits", AS_ASSESS_LIMITS);
+		return -1;
+	}
+	if (!isfinite(value) || !(weight > 0) || !isfinite(weight)) {
+		snprintf(err, errlen, "the limit must be a finite number and "
+		         "the weight a positive number of points per second");
+		return -1;
+	}
+	l = &a->limit[a->nlimits++];
+	memset(l, 0, sizeof *l);
+	l->var = var;
+	l->upper = upper != 0;
+	l->value = value;
+	l->weight = weight;
+	return 0;
+}
+
+void
+as_assess_begin(as_assess *a)
+{
+	as_assess keep = *a;
+
+	as_assess_init(a);
+	a->nlimits = keep.nlimits;
+	for (int i = 0; i < keep.nlimits; i++) {
+		a->limit[i] = keep.limit[i];
+		a->limit[i].t_out = 0.0;
+	}
+	a->ack_within = keep.ack_within;
+	a->ack_weight = keep.ack_weight;
+	a->interlock_weight = keep.interlock_weight;
+	a->purge_weight = keep.purge_weight;
+	a->abort_lel = keep.abort_lel;
+	a->time_limit = keep.time_limit;
+	a->pass = keep.pass;
+}
+
+void
+as_assess_new_sim(as_assess *a)
+{
+	a->have_prev = 0;
+	a->gas_on = 0;
+	a->alarm_done = 0;
+}
+
+static void
+av_values(const as_sample *smp, double *v)
+{
+	v[AS_AV_SPEED] = smp->speed;
+	v[AS_AV_BOTTLE] = smp->p_tank;
+	v[AS_AV_PIPE] = smp->p_pipe;
+	v[AS_AV_STARTER] = smp->p_starter;
+	v[AS_AV_GAS] = smp->gas_lel;
+}
+
+/* The time of [0, dt] that a line from g0 to g1 spends above 0 (g > 0 is
+ * outside the limit). */
+static double
+av_time_outside(double g0, double g1, double dt)
+{
+	if (g0 > 0.0 && g1 > 0.0)
+		return dt;
+	if (g0 <= 0.0 && g1 <= 0.0)
+		return 0.0;
+	return g0 > 0.0 ? dt * g0 / (g0 - g1) : dt * g1 / (g1 - g0);
+}
+
+void
+as_assess_sample(as_assess *a, const as_sample *smp)
+{
+	double v[AS_AV_COUNT], dt, frac = 1.0;
+
+	if (a->timed_out)
+		return;
+	av_values(smp, v);
+	if (a->gas_on && !a->aborted && smp->gas_lel >= a->abort_lel) {
+		a->aborted = 1;
+		a->t_aborted = smp->t;
+		a->abort_start = a->starts;
+		snprintf(a->abort_reason, sizeof a->abort_reason,
+		         "gas admitted with %.1f %%LEL in the exhaust manifold "
+		         "(abort at %.0f %%LEL), start %d at %.3f s",
+		         smp->gas_lel * 100.0, a->abort_lel * 100.0, a->starts,
+		         smp->t);
+	}
+	dt = smp->t - a->prev_t;
+	if (a->have_prev && dt > 0.0) {
+		/* the last interval is cut at the time limit, the values on
+		 * the line between the samples */
+		if (a->elapsed + dt >= a->time_limit) {
+			frac = (a->time_limit - a->elapsed) / dt;
+			a->timed_out = 1;
+		}
+		for (int i = 0; i < a->nlimits; i++) {
+			as_assess_limit *l = &a->limit[i];
+			double x0 = a->prev_v[l->var], x1 = v[l->var];
+			double xe = x0 + frac * (x1 - x0);
+			double g0 = l->upper ? x0 - l->value : l->value - x0;
+			double g1 = l->upper ? xe - l->value : l->value - xe;
+
+			l->t_out += av_time_outside(g0, g1, frac * dt);
+		}
+		a->elapsed = a->timed_out ? a->time_limit : a->elapsed + dt;
+	}
+	if (!a->have_prev || dt >= 0.0) {
+		a->have_prev = 1;
+		a->prev_t = smp->t;
+		memcpy(a->prev_v, v, sizeof v);
+	}
+}
+
+void
+as_assess_event(as_assess *a, const as_event *ev)
+{
+	switch (ev->kind) {
+	case AS_EV_START:
+		a->starts++;
+		break;
+	case AS_EV_GAS_ADMITTED:
+		a->gas_on = 1;
+		break;
+	case AS_EV_SUCCESS:
+	case AS_EV_FAILURE:
+	case AS_EV_STOP:
+		a->gas_on = 0;
+		break;
+	default:
+		break;
+	}
+}
+
+void
+as_assess_alarm(as_assess *a, const as_alarm_info *al, double now)
+{
+	unsigned long long bit;
+	double waited;
+
+	if (al->id < 1 || al->id > 64)
+		return;
+	bit = 1ull << (al->id - 1);
+	if (a->alarm_done & bit)
+		return;
+	waited = isnan(al->t_acked) ? now - al->t_raised :
+	         al->t_acked - al->t_raised;
+	if (waited > a->ack_within) {
+		a->late_alarms++;
+		a->alarm_done |= bit;
+	} else if (!isnan(al->t_acked)) {
+		a->alarm_done |= bit;   /* acknowledged in time */
+	}
+}
+
+int
+as_assess_start(as_assess *a, const as_interlock *il, int n,
+                int repurge_pending)
+{
+	for (int i = 0; i < n; i++)
+		if (il[i].active && il[i].id >= 0 && il[i].id < AS_IL_COUNT) {
+			a->refused[il[i].id]++;
+			return 1;
+		}
+	if (repurge_pending)
+		a->no_purge++;
+	return 0;
+}
+
+/* Refusals other than by the re-purge interlock. */
+static int
+as_refusals(const as_assess *a)
+{
+	int n = 0;
+
+	for (int i = 0; i < AS_IL_COUNT; i++)
+		if (i != AS_IL_REPURGE)
+			n += a->refused[i];
+	return n;
+}
+
+static int
+as_purges_missed(const as_assess *a)
+{
+	return a->refused[AS_IL_REPURGE] + a->no_purge;
+}
+
+double
+as_assess_penalty(const as_assess *a)
+{
+	double p = 0.0;
+
+	for (int i = 0; i < a->nlimits; i++)
+		p += a->limit[i].t_out * a->limit[i].weight;
+	p += a->late_alarms * a->ack_weight;
+	p += as_refusals(a) * a->interlock_weight;
+	p += as_purges_missed(a) * a->purge_weight;
+	return p;
+}
+
+double
+as_assess_score(const as_assess *a)
+{
+	double s = 100.0 - as_assess_penalty(a);
+
+	if (a->aborted)
+		return 0.0;
+	return s > 0.0 ? s : 0.0;
+}
+
+int
+as_assess_passed(const as_assess *a)
+{
+	return !a->aborted && as_assess_score(a) >= a->pass;
+}
+
+/* "low-air 1, repurge 2" or "none". */
+static void
+as_refusal_list(const as_assess *a, char *buf, size_t len)
+{
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < AS_IL_COUNT && used < len; i++)
+		if (i != AS_IL_REPURGE && a->refused[i] > 0)
+			used += (size_t)snprintf(buf + used, len - used, "%s%s %d",
+			                         used ? ", " : "",
+			                         as_interlock_name((as_interlock_id)i),
+			                         a->refused[i]);
+	if (buf[0] == '\0')
+		snprintf(buf, len, "none");
+}
+
+int
+as_assess_line(const as_assess *a, int i, char *buf, size_t len)
+{
+	char list[160];
+
+	if (i < a->nlimits) {
+		const as_assess_limit *l = &a->limit[i];
+		double k;
+		const char *u = as_assess_var_unit(l->var, &k);
+
+		snprintf(buf, len, "%s %s %g %s: %.3f s outside x %g points/s = "
+		         "%.1f points", as_assess_var_name(l->var),
+		         l->upper ? "<=" : ">=", l->value * k, u, l->t_out,
+		         l->weight, l->t_out * l->weight);
+		return 0;
+	}
+	switch (i - a->nlimits) {
+	case 0:
+		snprintf(buf, len, "alarms not acknowledged within %g s: %d x %g "
+		         "points = %.1f points", a->ack_within, a->late_alarms,
+		         a->ack_weight, a->late_alarms * a->ack_weight);
+		return 0;
+	case 1:
+		as_refusal_list(a, list, sizeof list);
+		snprintf(buf, len, "starts refused by an interlock: %d x %g points "
+		         "= %.1f points (%s)", as_refusals(a), a->interlock_weight,
+		         as_refusals(a) * a->interlock_weight, list);
+		return 0;
+	case 2:
+		snprintf(buf, len, "starts without the required purge: %d x %g "
+		         "points = %.1f points (%d refused, %d made)",
+		         as_purges_missed(a), a->purge_weight,
+		         as_purges_missed(a) * a->purge_weight,
+		         a->refused[AS_IL_REPURGE], a->no_purge);
+		return 0;
+	case 3:
+		if (a->aborted)
+			snprintf(buf, len, "abort: %s: the exercise is failed",
+			         a->abort_reason);
+		else if (isfinite(a->abort_lel))
+			snprintf(buf, len, "abort: none (gas admitted at %.0f %%LEL "
+			         "or more fails)", a->abort_lel * 100.0);
+		else
+			snprintf(buf, len, "abort: none (no abort condition)");
+		return 0;
+	default:
+		return -1;
+	}
+}

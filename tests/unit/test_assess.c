@@ -1,0 +1,303 @@
+/*
+ * test_assess.c - each penalty of an exercise's assessment against a hand
+ * calculation, on hand-made samples, events, alarm records and interlock
+ * tables (the rules must not depend on the model's numbers).
+ */
+#include "testutil.h"
+
+#include <string.h>
+
+#include "airstart/assess.h"
+
+#define BAR 1e5
+
+static as_sample
+smp_at(double t, double p_tank_bar)
+{
+	as_sample s;
+
+	memset(&s, 0, sizeof s);
+	s.t = t;
+	s.p_tank = p_tank_bar * BAR;
+	return s;
+}
+
+static void
+feed(as_assess *a, double t, double bar)
+{
+	as_sample s = smp_at(t, bar);
+
+	as_assess_sample(a, &s);
+}
+
+static as_assess
+with_bottle_limit(double bar, double weight)
+{
+	as_assess a;
+	char err[128];
+
+	as_assess_init(&a);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_BOTTLE, 0, bar * BAR,
+	                                     weight, err, sizeof err), 0);
+	as_assess_begin(&a);
+	return a;
+}
+
+/* Below 10 bar from 1.0 s to exactly 3.0 s (on the limit at both ends,
+ * 8 bar from 1.5 to 2.5 s): 2.0 s x 2 points/s = 4 points, score 96. */
+static void
+test_limit_time_weighted(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 2.0);
+
+	(void)state;
+	feed(&a, 0.0, 12.0);
+	feed(&a, 0.5, 12.0);
+	feed(&a, 1.0, 10.0);   /* on the limit: not outside */
+	feed(&a, 1.5, 8.0);
+	feed(&a, 2.0, 8.0);
+	feed(&a, 2.5, 8.0);
+	feed(&a, 3.0, 10.0);
+	feed(&a, 4.0, 12.0);
+	assert_near(a.limit[0].t_out, 2.0, 1e-12);
+	assert_near(as_assess_penalty(&a), 4.0, 1e-12);
+	assert_near(as_assess_score(&a), 96.0, 1e-12);
+	assert_near(a.elapsed, 4.0, 1e-12);
+	assert_true(as_assess_passed(&a));
+}
+
+/* A line from 11 to 7 bar over 1 s crosses 10 bar at 0.25 s: 0.75 s out;
+ * an upper limit on speed likewise. */
+static void
+test_limit_crossing_interpolated(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 1.0);
+	char err[128];
+	as_sample s;
+
+	(void)state;
+	feed(&a, 0.0, 11.0);
+	feed(&a, 1.0, 7.0);
+	assert_near(a.limit[0].t_out, 0.75, 1e-12);
+
+	as_assess_init(&a);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_SPEED, 1, 10.0, 3.0,
+	                                     err, sizeof err), 0);
+	as_assess_begin(&a);
+	memset(&s, 0, sizeof s);
+	as_assess_sample(&a, &s);            /* 0 rad/s at 0 s */
+	s.t = 2.0;
+	s.speed = 20.0;                      /* crosses 10 at 1 s */
+	as_assess_sample(&a, &s);
+	assert_near(a.limit[0].t_out, 1.0, 1e-12);
+	assert_near(as_assess_penalty(&a), 3.0, 1e-12);
+}
+
+/* A new simulation begins at its own 0 s: no interval across. */
+static void
+test_new_sim_no_interval(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 1.0);
+
+	(void)state;
+	feed(&a, 0.0, 8.0);
+	feed(&a, 1.0, 8.0);
+	as_assess_new_sim(&a);
+	feed(&a, 0.0, 8.0);
+	feed(&a, 0.5, 8.0);
+	assert_near(a.limit[0].t_out, 1.5, 1e-12);
+	assert_near(a.elapsed, 1.5, 1e-12);
+}
+
+/* The time limit cuts the interval it falls in: 3 s limit, outside all
+ * along, samples at 0, 2, 4 s: 3 s counted. */
+static void
+test_time_limit(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 1.0);
+
+	(void)state;
+	a.time_limit = 3.0;
+	feed(&a, 0.0, 8.0);
+	feed(&a, 2.0, 8.0);
+	assert_false(a.timed_out);
+	feed(&a, 4.0, 8.0);
+	assert_true(a.timed_out);
+	feed(&a, 6.0, 8.0);
+	assert_near(a.limit[0].t_out, 3.0, 1e-12);
+	assert_near(a.elapsed, 3.0, 1e-12);
+}
+
+static as_alarm_info
+alarm(int id, double raised, double acked)
+{
+	as_alarm_info al;
+
+	memset(&al, 0, sizeof al);
+	al.id = id;
+	al.t_raised = raised;
+	al.t_acked = acked;
+	al.t_cleared = NAN;
+	return al;
+}
+
+/* 30 s allowed, 5 points each: one acked after 10 s (none), one after 31 s
+ * (5), one never acked, looked at after 29 s (none yet) then after 40 s
+ * (5, once however often it is looked at): 10 points. */
+static void
+test_late_alarms(void **state)
+{
+	as_assess a;
+	as_alarm_info quick = alarm(1, 1.0, 11.0), slow = alarm(2, 2.0, 33.0),
+	              never = alarm(3, 5.0, NAN);
+
+	(void)state;
+	as_assess_init(&a);
+	as_assess_begin(&a);
+	as_assess_alarm(&a, &quick, 50.0);
+	as_assess_alarm(&a, &slow, 50.0);
+	as_assess_alarm(&a, &never, 34.0);
+	assert_int_equal(a.late_alarms, 1);
+	as_assess_alarm(&a, &never, 45.0);
+	as_assess_alarm(&a, &never, 60.0);
+	as_assess_alarm(&a, &slow, 60.0);
+	assert_int_equal(a.late_alarms, 2);
+	assert_near(as_assess_penalty(&a), 10.0, 1e-12);
+	/* a new simulation's alarm 1 is another alarm */
+	as_assess_new_sim(&a);
+	quick = alarm(1, 0.0, NAN);
+	as_assess_alarm(&a, &quick, 31.0);
+	assert_int_equal(a.late_alarms, 3);
+}
+
+static void
+interlocks(as_interlock *il, int low_air, int repurge)
+{
+	memset(il, 0, sizeof *il * AS_IL_COUNT);
+	for (int i = 0; i < AS_IL_COUNT; i++)
+		il[i].id = (as_interlock_id)i;
+	il[AS_IL_LOW_AIR].active = low_air;
+	il[AS_IL_REPURGE].active = repurge;
+}
+
+/* A refusal by low air costs 10, one by the re-purge interlock 20 (the
+ * purge penalty), a start made with a re-purge pending its interlock did
+ * not hold 20, a clean start nothing: 50 points. */
+static void
+test_start_attempts(void **state)
+{
+	as_interlock il[AS_IL_COUNT];
+	as_assess a;
+
+	(void)state;
+	as_assess_init(&a);
+	as_assess_begin(&a);
+	interlocks(il, 1, 1);
+	assert_int_equal(as_assess_start(&a, il, AS_IL_COUNT, 1), 1);
+	interlocks(il, 0, 1);
+	assert_int_equal(as_assess_start(&a, il, AS_IL_COUNT, 1), 1);
+	interlocks(il, 0, 0);
+	assert_int_equal(as_assess_start(&a, il, AS_IL_COUNT, 1), 0);
+	assert_int_equal(as_assess_start(&a, il, AS_IL_COUNT, 0), 0);
+	assert_int_equal(a.refused[AS_IL_LOW_AIR], 1);
+	assert_int_equal(a.refused[AS_IL_REPURGE], 1);
+	assert_int_equal(a.no_purge, 1);
+	assert_near(as_assess_penalty(&a), 10.0 + 20.0 + 20.0, 1e-12);
+	assert_near(as_assess_score(&a), 50.0, 1e-12);
+	assert_false(as_assess_passed(&a));
+}
+
+static void
+event(as_assess *a, as_event_kind k, double t)
+{
+	as_event ev;
+
+	memset(&ev, 0, sizeof ev);
+	ev.kind = k;
+	ev.t = t;
+	as_assess_event(a, &ev);
+}
+
+static void
+gas_sample(as_assess *a, double t, double lel)
+{
+	as_sample s = smp_at(t, 20.0);
+
+	s.gas_lel = lel;
+	as_assess_sample(a, &s);
+}
+
+/* 45 %LEL before the gas is admitted or after the start failed is no
+ * abort; 40 %LEL with the gas admitted is, and scores 0. */
+static void
+test_abort(void **state)
+{
+	as_assess a;
+
+	(void)state;
+	as_assess_init(&a);
+	as_assess_begin(&a);
+	event(&a, AS_EV_START, 0.0);
+	gas_sample(&a, 1.0, 0.45);
+	event(&a, AS_EV_GAS_ADMITTED, 2.0);
+	gas_sample(&a, 2.0, 0.39);
+	assert_false(a.aborted);
+	event(&a, AS_EV_FAILURE, 2.5);
+	gas_sample(&a, 3.0, 0.45);
+	assert_false(a.aborted);
+	assert_near(as_assess_score(&a), 100.0, 1e-12);
+	event(&a, AS_EV_START, 0.0);
+	event(&a, AS_EV_GAS_ADMITTED, 2.0);
+	gas_sample(&a, 4.0, 0.40);
+	assert_true(a.aborted);
+	assert_int_equal(a.abort_start, 2);
+	assert_near(as_assess_score(&a), 0.0, 0.0);
+	assert_false(as_assess_passed(&a));
+}
+
+/* begin keeps the rules and forgets what happened; the breakdown has a
+ * line per limit and four more. */
+static void
+test_begin_and_lines(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 2.0);
+	char buf[256];
+	int n = 0;
+
+	(void)state;
+	feed(&a, 0.0, 8.0);
+	feed(&a, 1.0, 8.0);
+	a.late_alarms = 2;
+	as_assess_begin(&a);
+	assert_int_equal(a.nlimits, 1);
+	assert_near(a.limit[0].t_out, 0.0, 0.0);
+	assert_int_equal(a.late_alarms, 0);
+	assert_near(as_assess_score(&a), 100.0, 0.0);
+	while (as_assess_line(&a, n, buf, sizeof buf) == 0)
+		n++;
+	assert_int_equal(n, 5);
+	as_assess_line(&a, 0, buf, sizeof buf);
+	assert_string_equal(buf, "bottle >= 10 bar: 0.000 s outside x 2 "
+	                    "points/s = 0.0 points");
+	assert_int_equal(as_assess_var_parse("gas"), AS_AV_GAS);
+	assert_int_equal(as_assess_var_parse("gaz"), -1);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_GAS, 1, 0.2, 0.0, buf,
+	                                     sizeof buf), -1);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_limit_time_weighted),
+		cmocka_unit_test(test_limit_crossing_interpolated),
+		cmocka_unit_test(test_new_sim_no_interval),
+		cmocka_unit_test(test_time_limit),
+		cmocka_unit_test(test_late_alarms),
+		cmocka_unit_test(test_start_attempts),
+		cmocka_unit_test(test_abort),
+		cmocka_unit_test(test_begin_and_lines),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
