@@ -72,6 +72,9 @@ typedef struct as_assess {
 	int gas_on;              /* gas admitted in this start */
 	unsigned long long alarm_done; /* alarm ids 1..64 of this start
 	                            already judged */
+	double alarm_from;       /* s: an alarm raised earlier in this
+	                            simulation (before the scoring began)
+	                            counts from here; 0 in a new one */
 } as_assess;
 
 /* The default rules, no limits, nothing happened. */
@@ -99,8 +102,9 @@ void as_assess_sample(as_assess *a, const as_sample *smp);
  * start counts a start. */
 void as_assess_event(as_assess *a, const as_event *ev);
 /* An alarm record of this simulation at time now (s): one acknowledged
- * more than ack_within after it was raised, or still not acknowledged
- * that long after, costs ack_weight, once. */
+ * more than ack_within after it was raised (or after alarm_from, if
+ * later), or still not acknowledged that long after, costs ack_weight,
+ * once. */
 void as_assess_alarm(as_assess *a, const as_alarm_info *al, double now);
 /* The start button was pressed with these interlocks (as_sim_interlocks)
  * and repurge_pending (as_sim_repurge_pending).  Returns 1 when the start

@@ -202,6 +202,9 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	int id, live = flt_under_way(ctx->sim), late = 0;
 	double now = 0.0;
 
+	if (ctx->trainee_view)
+		return ctx_error(ctx, "inject: the trainee's view cannot inject "
+		                 "faults; 'view instructor' first");
 	if (strcmp(argv[1], "crank-angle") == 0)
 		return flt_crank_angle(ctx, argc, argv);
 	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
@@ -285,13 +288,17 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 	as_fault_info fi;
 	as_fault f;
 	char what[96], when[96];
-	int i, id, n = as_scenario_fault_count(ctx->sc), shown = 0;
+	int i, id, n = as_scenario_fault_count(ctx->sc), shown = 0, hidden = 0;
 	int started = ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
 
 	(void)argc;
 	(void)argv;
 	for (i = 0; i < n; i++) {
 		id = as_scenario_fault_at(ctx->sc, i, &f);
+		if (exercise_fault_hidden(ctx, id)) {
+			hidden++;
+			continue;
+		}
 		flt_list_one(ctx, id, &f, started);
 		shown++;
 	}
@@ -311,7 +318,11 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 		           fi.id, flt_state_names[fi.state], what, when);
 		shown++;
 	}
-	if (shown == 0)
+	if (hidden > 0)
+		ctx_printf(ctx, "%d prepared fault%s hidden (the trainee's view; "
+		           "shown once %s)\n", hidden, hidden == 1 ? "" : "s",
+		           hidden == 1 ? "it acts" : "they act");
+	else if (shown == 0)
 		ctx_printf(ctx, "no faults\n");
 	return CMD_OK;
 }

@@ -140,6 +140,8 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 		ctx_printf(ctx, "alias: %s\n", ce->alias);
 	for (int i = 0; ce == &cmd_inject_entry && cmd_fault_help[i]; i++)
 		ctx_printf(ctx, "%s\n", cmd_fault_help[i]);
+	for (int i = 0; ce == &cmd_exercise_entry && cmd_exercise_help[i]; i++)
+		ctx_printf(ctx, "%s\n", cmd_exercise_help[i]);
 	return CMD_OK;
 }
 

@@ -298,6 +298,19 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 		                 "of == != < <= > >=", argv[2]);
 	if (strncmp(name, "campaign.", 9) == 0)
 		return rep_expect_campaign(ctx, argc, argv, op);
+	if (strcmp(name, "score") == 0 || strcmp(name, "penalty") == 0) {
+		/* the exercise's, in points */
+		if (exercise_value(ctx, name, &v) != 0)
+			return ctx_error(ctx, "expect: no exercise is being scored "
+			                 "('exercise begin' first)");
+		if ((st = rep_expected_number(ctx, argc, argv, "points", &expected)) !=
+		    CMD_OK)
+			return st;
+		if (rep_compare(op, v, expected))
+			return CMD_OK;
+		return ctx_fail(ctx, "expect failed: %s %s %s (actual %.1f "
+		                "points)", name, argv[2], argv[3], v);
+	}
 	for (unit = NULL, i = 0; i < as_metric_count(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			unit = as_metric_unit(i);

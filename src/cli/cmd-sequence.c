@@ -131,6 +131,7 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
 	trace_attach(ctx, sim);
+	exercise_start_attempt(ctx, sim);
 	if (as_sim_can_start(sim, err, sizeof err) != 0 ||
 	    as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);

@@ -37,6 +37,13 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_clear_entry,
 	&cmd_alarms_entry,
 	&cmd_ack_entry,
+	&cmd_exercise_entry,
+	&cmd_score_entry,
+	&cmd_trainee_entry,
+	&cmd_arm_entry,
+	&cmd_disarm_entry,
+	&cmd_fire_entry,
+	&cmd_view_entry,
 	&cmd_mode_entry,
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,
@@ -234,5 +241,6 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 		*ctx->interrupt = 0;
 	st = ce->exec(ctx, argc, argv);
 	runs_check(ctx);
+	exercise_after_command(ctx);
 	return st;
 }

@@ -44,6 +44,12 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry;
+extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
+	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
+extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
+	cmd_fire_entry;                           /* cmd-exfault.c */
+/* `help exercise': a line per directive, NULL-terminated. */
+extern const char *const cmd_exercise_help[];
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has

@@ -42,6 +42,7 @@ ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
 	ctx->onerror = CTX_ONERROR_STOP;
 	ctx->trace.dt = 0.01;
 	ctx->interrupt = &ctx->own_interrupt;
+	exercise_init(&ctx->ex);
 	ctx_set_loaded(ctx);
 }
 
@@ -114,6 +115,7 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 	ctx->events_shown = 0;
 	if (sim != NULL) {
 		trace_attach(ctx, sim);
+		exercise_attach(ctx, sim);
 		as_sim_set_interrupt(sim, ctx->interrupt);
 	}
 }

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
+#include "cli/exercise.h"
 
 #if defined(__GNUC__) || defined(__clang__)
 #define CTX_PRINTFLIKE(f, a) __attribute__((format(printf, f, a)))
@@ -89,6 +90,10 @@ typedef struct cmd_ctx {
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */
+	int trainee_view;       /* `view trainee': the exercise's prepared
+	                           faults hidden until they act */
+	cmd_exercise ex;        /* the exercise and its assessment: one
+	                           plain value, copied whole by a snapshot */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

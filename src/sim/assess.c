@@ -111,6 +111,7 @@ as_assess_new_sim(as_assess *a)
 	a->have_prev = 0;
 	a->gas_on = 0;
 	a->alarm_done = 0;
+	a->alarm_from = 0.0;
 }
 
 static void
@@ -203,15 +204,15 @@ void
 as_assess_alarm(as_assess *a, const as_alarm_info *al, double now)
 {
 	unsigned long long bit;
-	double waited;
+	double waited, raised;
 
 	if (al->id < 1 || al->id > 64)
 		return;
 	bit = 1ull << (al->id - 1);
 	if (a->alarm_done & bit)
 		return;
-	waited = isnan(al->t_acked) ? now - al->t_raised :
-	         al->t_acked - al->t_raised;
+	raised = al->t_raised > a->alarm_from ? al->t_raised : a->alarm_from;
+	waited = isnan(al->t_acked) ? now - raised : al->t_acked - raised;
 	if (waited > a->ack_within) {
 		a->late_alarms++;
 		a->alarm_done |= bit;

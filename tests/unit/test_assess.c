@@ -168,6 +168,14 @@ test_late_alarms(void **state)
 	quick = alarm(1, 0.0, NAN);
 	as_assess_alarm(&a, &quick, 31.0);
 	assert_int_equal(a.late_alarms, 3);
+	/* one standing before the scoring began counts from alarm_from */
+	as_assess_new_sim(&a);
+	a.alarm_from = 20.0;
+	never = alarm(1, 2.0, NAN);
+	as_assess_alarm(&a, &never, 49.0);
+	assert_int_equal(a.late_alarms, 3);
+	as_assess_alarm(&a, &never, 50.5);
+	assert_int_equal(a.late_alarms, 4);
 }
 
 static void

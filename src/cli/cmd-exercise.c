@@ -1,0 +1,563 @@
+/*
+ * cmd-exercise.c - exercises in words: `exercise' and its header
+ * directives (title, objective, fault, limit, ...), `exercise FILE' to load
+ * a header and leave the trainee to act, `exercise begin|end', `score',
+ * `trainee'.  The header is commands, so a header line is checked, and its
+ * error placed at FILE:LINE, exactly like any other script line.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/params.h"
+#include "cli/script.h"
+
+static int ex_exercise(cmd_ctx *, int, char **);
+static int ex_score(cmd_ctx *, int, char **);
+static int ex_trainee(cmd_ctx *, int, char **);
+static int ex_view(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_exercise_entry = {
+	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
+	"load an exercise FILE, or a header directive; 'help exercise'",
+	ex_exercise
+};
+const cmd_entry cmd_score_entry = {
+	"score", NULL, "exercises", 0, 0, "",
+	"the exercise's score and its breakdown of penalties", ex_score
+};
+const cmd_entry cmd_trainee_entry = {
+	"trainee", NULL, "exercises", 1, -1, "NAME",
+	"the trainee's name, for the results file", ex_trainee
+};
+const cmd_entry cmd_view_entry = {
+	"view", NULL, "exercises", 0, 1, "[trainee|instructor]",
+	"whose view: the trainee's hides the exercise's prepared faults",
+	ex_view
+};
+
+/* `help exercise': the directives, one line each. */
+const char *const cmd_exercise_help[] = {
+	"  exercise FILE                     read FILE's header (to 'exercise "
+	"begin'),",
+	"                                    then the trainee acts",
+	"  exercise title TEXT               the exercise's title",
+	"  exercise objective TEXT           one objective (up to 6)",
+	"  exercise fault NAME FAULT         a prepared fault under NAME, in "
+	"'inject' words",
+	"  exercise limit VAR >=|<= V weight W   W points per second outside; "
+	"VAR:",
+	"                                    speed (rpm), bottle, pipe, starter "
+	"(bar), gas (%LEL)",
+	"  exercise ack-within T weight W    W points per alarm not acked "
+	"within T (30 s, 5)",
+	"  exercise penalty interlock|purge W  per start refused (10) / "
+	"without the purge (20)",
+	"  exercise abort gas V %LEL|off     gas admitted at V or more fails "
+	"(40 %LEL)",
+	"  exercise time-limit T|off         simulated time, then the "
+	"exercise ends",
+	"  exercise pass POINTS              the pass mark (70)",
+	"  exercise results FILE|off         CSV appended at the end "
+	"(" EX_RESULTS_DEFAULT ")",
+	"  exercise begin                    end of the header: scoring starts",
+	"  exercise end                      print the score, append the CSV "
+	"line",
+	"  exercise                          the exercise as it stands",
+	"arm NAME, disarm NAME and fire NAME work on the prepared faults; score 100",
+	"less the penalties, 0 on an abort.",
+	NULL
+};
+
+static int
+ex_cylinders(const cmd_ctx *ctx)
+{
+	char buf[32];
+
+	if (as_scenario_format(ctx->sc, "engine.cylinders", buf,
+	                       sizeof buf) != 0)
+		return 0;
+	return (int)strtol(buf, NULL, 10);
+}
+
+/* Remove the exercise's faults from the scenario and the start: a new
+ * exercise starts from the lesson's own faults. */
+static void
+ex_drop_faults(cmd_ctx *ctx)
+{
+	for (int i = 0; i < ctx->ex.nfaults; i++) {
+		int id = ctx->ex.fault[i].id;
+
+		if (id <= 0)
+			continue;
+		as_scenario_fault_clear(ctx->sc, id, NULL, 0);
+		if (ctx->sim != NULL)
+			as_sim_fault_clear(ctx->sim, id, NULL, 0);
+	}
+}
+
+/* A directive after the end (or before any header) opens a new exercise;
+ * the trainee and the results file stay. */
+static void
+ex_open(cmd_ctx *ctx)
+{
+	char trainee[sizeof ctx->ex.trainee], results[sizeof ctx->ex.results];
+	int loading = ctx->ex.loading;
+
+	if (ctx->ex.state != EX_NONE && ctx->ex.state != EX_ENDED)
+		return;
+	ex_drop_faults(ctx);
+	memcpy(trainee, ctx->ex.trainee, sizeof trainee);
+	memcpy(results, ctx->ex.results, sizeof results);
+	exercise_init(&ctx->ex);
+	memcpy(ctx->ex.trainee, trainee, sizeof trainee);
+	memcpy(ctx->ex.results, results, sizeof results);
+	ctx->ex.loading = loading;
+	ctx->ex.state = EX_HEADER;
+	snprintf(ctx->ex.file, sizeof ctx->ex.file, "%s",
+	         ctx->source != NULL ? ctx->source : "");
+}
+
+/* argv[from..] up to the word `weight', joined into text, and the number
+ * after it (with an optional unit word) into *w; no weight: *w kept. */
+static int
+ex_split_weight(cmd_ctx *ctx, int argc, char **argv, int from, char *text,
+                size_t len, double *w)
+{
+	int i;
+	char *end;
+
+	for (i = from; i < argc && strcmp(argv[i], "weight") != 0; i++)
+		;
+	if (i == from || cmd_join(i, argv, from, text, len) != 0)
+		return ctx_error(ctx, "exercise %s: a value is missing before "
+		                 "'weight'", argv[1]);
+	if (i == argc)
+		return CMD_OK;
+	if (i + 1 >= argc || i + 3 < argc)
+		return ctx_error(ctx, "exercise %s: 'weight' takes one number "
+		                 "of points", argv[1]);
+	*w = strtod(argv[i + 1], &end);
+	if (end == argv[i + 1] || *end != '\0' || !(*w > 0) || !isfinite(*w))
+		return ctx_error(ctx, "exercise %s: weight '%s': expected a "
+		                 "positive number of points", argv[1], argv[i + 1]);
+	return CMD_OK;
+}
+
+static int
+ex_time(cmd_ctx *ctx, const char *what, const char *text, double *t)
+{
+	char err[256];
+
+	if (as_unit_parse(AS_QTY_TIME, "s", text, t, err, sizeof err) != 0 ||
+	    !(*t > 0) || !isfinite(*t))
+		return ctx_error(ctx, "exercise %s: '%s': expected a positive "
+		                 "time (20 s, 2 min)", what, text);
+	return CMD_OK;
+}
+
+/* A value of var in its display unit unless one is given; gas in %LEL. */
+static int
+ex_value(cmd_ctx *ctx, as_assess_var var, const char *text, double *si)
+{
+	static const as_quantity q[AS_AV_COUNT] = {
+		AS_QTY_SPEED, AS_QTY_PRESSURE, AS_QTY_PRESSURE, AS_QTY_PRESSURE, 0
+	};
+	char err[256], *end;
+	double k;
+	const char *unit = as_assess_var_unit(var, &k);
+
+	if (var == AS_AV_GAS) {
+		*si = strtod(text, &end) / 100.0;
+		while (*end == ' ')
+			end++;
+		if (end == text || (*end != '\0' && strcmp(end, "%LEL") != 0 &&
+		    strcmp(end, "%") != 0) || !isfinite(*si))
+			return ctx_error(ctx, "exercise: gas '%s': expected %%LEL "
+			                 "(40 %%LEL)", text);
+		return CMD_OK;
+	}
+	if (as_unit_parse(q[var], unit, text, si, err, sizeof err) != 0)
+		return ctx_error(ctx, "exercise: %s '%s': %s",
+		                 as_assess_var_name(var), text, err);
+	return CMD_OK;
+}
+
+static int
+ex_limit(cmd_ctx *ctx, int argc, char **argv)
+{
+	char text[256], err[256];
+	double w = 1.0, v;
+	int var, st;
+
+	if (argc < 5)
+		return ctx_error(ctx, "usage: exercise limit VAR >=|<= VALUE "
+		                 "[UNIT] weight POINTS");
+	var = as_assess_var_parse(argv[2]);
+	if (var < 0)
+		return ctx_error(ctx, "exercise limit: unknown variable '%s'; use "
+		                 "speed, bottle, pipe, starter or gas", argv[2]);
+	if (strcmp(argv[3], ">=") != 0 && strcmp(argv[3], "<=") != 0)
+		return ctx_error(ctx, "exercise limit: '%s': use >= (must stay at "
+		                 "or above) or <= (at or below)", argv[3]);
+	if ((st = ex_split_weight(ctx, argc, argv, 4, text, sizeof text,
+	                          &w)) != CMD_OK ||
+	    (st = ex_value(ctx, (as_assess_var)var, text, &v)) != CMD_OK)
+		return st;
+	if (as_assess_add_limit(&ctx->ex.as, (as_assess_var)var,
+	                        argv[3][0] == '<', v, w, err, sizeof err) != 0)
+		return ctx_error(ctx, "exercise limit: %s", err);
+	return CMD_OK;
+}
+
+static int
+ex_prepare(cmd_ctx *ctx, int argc, char **argv)
+{
+	ex_fault *xf;
+	char text[512], err[512];
+	const char *nm = argv[2];
+	int id;
+
+	if (argc < 4)
+		return ctx_error(ctx, "usage: exercise fault NAME KIND ARGS "
+		                 "[WHEN] [for T]");
+	if (strlen(nm) >= sizeof xf->name || strspn(nm, "ABCDEFGHIJKLMNOPQRS"
+	    "TUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_") != strlen(nm))
+		return ctx_error(ctx, "exercise fault: name '%s': letters, digits, "
+		                 "- and _, at most %zu", nm, sizeof xf->name - 1);
+	for (int i = 0; i < ctx->ex.nfaults; i++)
+		if (strcmp(ctx->ex.fault[i].name, nm) == 0)
+			return ctx_error(ctx, "exercise fault: %s is already "
+			                 "prepared", nm);
+	if (ctx->ex.nfaults >= EX_FAULTS)
+		return ctx_error(ctx, "exercise fault: at most %d", EX_FAULTS);
+	xf = &ctx->ex.fault[ctx->ex.nfaults];
+	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
+	    as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
+	                   sizeof err) != 0)
+		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
+	id = as_scenario_fault_add(ctx->sc, &xf->f, err, sizeof err);
+	if (id < 0)
+		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
+	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->started &&
+	    as_sim_fault_add_id(ctx->sim, id, &xf->f, err, sizeof err) < 0) {
+		as_scenario_fault_clear(ctx->sc, id, NULL, 0);
+		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
+	}
+	snprintf(xf->name, sizeof xf->name, "%s", nm);
+	xf->id = id;
+	xf->revealed = 0;
+	ctx->ex.nfaults++;
+	return CMD_OK;
+}
+
+/* The exercise's rules, as the briefing shows them. */
+static void
+ex_show_rules(cmd_ctx *ctx)
+{
+	const as_assess *a = &ctx->ex.as;
+
+	for (int i = 0; i < ctx->ex.nobjectives; i++)
+		ctx_printf(ctx, "  objective: %s\n", ctx->ex.objective[i]);
+	for (int i = 0; i < a->nlimits; i++) {
+		double k;
+		const char *u = as_assess_var_unit(a->limit[i].var, &k);
+
+		ctx_printf(ctx, "  limit: %s %s %g %s (%g points/s outside)\n",
+		           as_assess_var_name(a->limit[i].var),
+		           a->limit[i].upper ? "<=" : ">=", a->limit[i].value * k,
+		           u, a->limit[i].weight);
+	}
+	ctx_printf(ctx, "  alarms: acknowledge within %g s (%g points each "
+	           "late)\n", a->ack_within, a->ack_weight);
+	ctx_printf(ctx, "  starts: %g points per start refused, %g per start "
+	           "without the required purge\n", a->interlock_weight,
+	           a->purge_weight);
+	if (isfinite(a->abort_lel))
+		ctx_printf(ctx, "  abort: gas admitted at %g %%LEL or more in the "
+		           "manifold fails the exercise\n", a->abort_lel * 100.0);
+	if (isfinite(a->time_limit))
+		ctx_printf(ctx, "  time limit: %g s\n", a->time_limit);
+}
+
+static void
+ex_show_faults(cmd_ctx *ctx)
+{
+	char words[256];
+	int hidden = 0;
+
+	for (int i = 0; i < ctx->ex.nfaults; i++) {
+		const ex_fault *xf = &ctx->ex.fault[i];
+
+		if (xf->id > 0 && exercise_fault_hidden(ctx, xf->id)) {
+			hidden++;
+			continue;
+		}
+		as_fault_format(&xf->f, words, sizeof words);
+		if (xf->id > 0)
+			ctx_printf(ctx, "  fault %s (#%d): %s\n", xf->name, xf->id,
+			           words);
+		else
+			ctx_printf(ctx, "  fault %s (disarmed): %s\n", xf->name, words);
+	}
+	if (hidden > 0)
+		ctx_printf(ctx, "  %d prepared fault%s hidden\n", hidden,
+		           hidden == 1 ? "" : "s");
+}
+
+static int
+ex_show(cmd_ctx *ctx)
+{
+	static const char *const states[] = {
+		"none", "header read, not begun", "running", "ended"
+	};
+
+	if (ctx->ex.state == EX_NONE) {
+		ctx_printf(ctx, "no exercise; 'exercise FILE' loads one\n");
+		return CMD_OK;
+	}
+	ctx_printf(ctx, "exercise: %s (%s)%s%s\n", ctx->ex.title[0] ?
+	           ctx->ex.title : "(untitled)", states[ctx->ex.state],
+	           ctx->ex.trainee[0] ? ", trainee " : "", ctx->ex.trainee);
+	ex_show_rules(ctx);
+	ex_show_faults(ctx);
+	return CMD_OK;
+}
+
+static int
+ex_begin(cmd_ctx *ctx)
+{
+	ex_open(ctx);
+	if (ctx->ex.state == EX_RUNNING)
+		return ctx_error(ctx, "exercise begin: the exercise is already "
+		                 "running; 'exercise end' ends it");
+	as_assess_begin(&ctx->ex.as);
+	as_assess_new_sim(&ctx->ex.as);
+	if (ctx->sim != NULL) {
+		/* the alarms already standing count from now */
+		as_sample smp;
+
+		as_sim_sample(ctx->sim, &smp);
+		ctx->ex.as.alarm_from = smp.t;
+	}
+	ctx->ex.events_fed = ctx->sim != NULL ?
+	                     as_sim_event_count(ctx->sim) : 0;
+	for (int i = 0; i < ctx->ex.nfaults; i++)
+		ctx->ex.fault[i].revealed = 0;
+	ctx->ex.state = EX_RUNNING;
+	ctx_printf(ctx, "exercise begins: %s\n", ctx->ex.title[0] ?
+	           ctx->ex.title : "(untitled)");
+	ex_show_rules(ctx);
+	if (ctx->ex.loading) {
+		/* the header ends here: the trainee acts now */
+		ctx->ex.stop = 1;
+		ctx->quit = 1;
+	}
+	return CMD_OK;
+}
+
+static int
+ex_load(cmd_ctx *ctx, const char *path)
+{
+	int st;
+
+	if (ctx->ex.state == EX_RUNNING)
+		return ctx_error(ctx, "exercise: '%s' is running; 'exercise end' "
+		                 "first", ctx->ex.title);
+	ex_drop_faults(ctx);
+	ctx->ex.state = EX_NONE;
+	ctx->ex.nfaults = 0;
+	ctx->ex.loading = 1;
+	ctx->ex.stop = 0;
+	st = script_run_file(ctx, path);
+	ctx->ex.loading = 0;
+	if (ctx->ex.stop) {
+		ctx->ex.stop = 0;
+		ctx->quit = 0;
+		return st;
+	}
+	if (st == CMD_OK)
+		return ctx_error(ctx, "exercise: '%s' has no 'exercise begin' "
+		                 "line to end its header; scoring is not armed",
+		                 path);
+	return st;
+}
+
+/* `exercise DIRECTIVE ARGS' in the header; W a weight. */
+static int
+ex_directive(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *d = argv[1];
+	as_assess *a = &ctx->ex.as;
+	char text[256], *end;
+	double v;
+	int st;
+
+	if (strcmp(d, "limit") == 0)
+		return ex_limit(ctx, argc, argv);
+	if (strcmp(d, "fault") == 0)
+		return ex_prepare(ctx, argc, argv);
+	if (argc < 3)
+		return ctx_error(ctx, "exercise %s: an argument is missing; see "
+		                 "'help exercise'", d);
+	if (strcmp(d, "title") == 0 || strcmp(d, "objective") == 0) {
+		int obj = d[0] == 'o';
+		char *dst = obj ? ctx->ex.objective[ctx->ex.nobjectives] :
+		            ctx->ex.title;
+
+		if (obj && ctx->ex.nobjectives >= EX_OBJECTIVES)
+			return ctx_error(ctx, "exercise objective: at most %d",
+			                 EX_OBJECTIVES);
+		if (cmd_join(argc, argv, 2, dst, sizeof ctx->ex.title) != 0)
+			return ctx_error(ctx, "exercise %s: longer than %zu "
+			                 "characters", d, sizeof ctx->ex.title - 1);
+		ctx->ex.nobjectives += obj;
+		return CMD_OK;
+	}
+	if (strcmp(d, "ack-within") == 0) {
+		v = a->ack_weight;
+		if ((st = ex_split_weight(ctx, argc, argv, 2, text, sizeof text,
+		                          &v)) != CMD_OK ||
+		    (st = ex_time(ctx, d, text, &a->ack_within)) != CMD_OK)
+			return st;
+		a->ack_weight = v;
+		return CMD_OK;
+	}
+	if (strcmp(d, "time-limit") == 0) {
+		if (argc == 3 && strcmp(argv[2], "off") == 0) {
+			a->time_limit = INFINITY;
+			return CMD_OK;
+		}
+		cmd_join(argc, argv, 2, text, sizeof text);
+		return ex_time(ctx, d, text, &a->time_limit);
+	}
+	if (strcmp(d, "results") == 0) {
+		if (argc != 3)
+			return ctx_error(ctx, "usage: exercise results FILE|off");
+		snprintf(ctx->ex.results, sizeof ctx->ex.results, "%s",
+		         strcmp(argv[2], "off") == 0 ? "" : argv[2]);
+		return CMD_OK;
+	}
+	if (strcmp(d, "abort") == 0) {
+		if (argc == 3 && strcmp(argv[2], "off") == 0) {
+			a->abort_lel = INFINITY;
+			return CMD_OK;
+		}
+		if (strcmp(argv[2], "gas") != 0 || argc < 4)
+			return ctx_error(ctx, "usage: exercise abort gas VALUE %%LEL|"
+			                 "off");
+		cmd_join(argc, argv, 3, text, sizeof text);
+		if ((st = ex_value(ctx, AS_AV_GAS, text, &v)) != CMD_OK)
+			return st;
+		if (!(v > 0))
+			return ctx_error(ctx, "exercise abort: the level must be "
+			                 "above 0 %%LEL");
+		a->abort_lel = v;
+		return CMD_OK;
+	}
+	if (strcmp(d, "penalty") == 0 || strcmp(d, "pass") == 0) {
+		int pen = d[0] == 'p' && d[1] == 'e';
+		const char *num = argv[pen ? 3 : 2];
+
+		if (argc != (pen ? 4 : 3) || (pen &&
+		    strcmp(argv[2], "interlock") != 0 &&
+		    strcmp(argv[2], "purge") != 0))
+			return ctx_error(ctx, pen ? "usage: exercise penalty "
+			                 "interlock|purge POINTS" :
+			                 "usage: exercise pass POINTS");
+		v = strtod(num, &end);
+		if (end == num || *end != '\0' || !(v >= 0) || v > 100)
+			return ctx_error(ctx, "exercise %s: '%s': expected points "
+			                 "from 0 to 100", d, num);
+		if (!pen)
+			a->pass = v;
+		else if (argv[2][0] == 'i')
+			a->interlock_weight = v;
+		else
+			a->purge_weight = v;
+		return CMD_OK;
+	}
+	return ctx_error(ctx, "exercise: unknown directive '%s'; use title, "
+	                 "objective, fault, limit, ack-within, penalty, abort, "
+	                 "time-limit, pass, results, begin, end, or a FILE "
+	                 "(with a . or /)", d);
+}
+
+static int
+ex_exercise(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *d;
+
+	if (argc == 1)
+		return ex_show(ctx);
+	d = argv[1];
+	if (strcmp(d, "begin") == 0 || strcmp(d, "end") == 0) {
+		if (argc != 2)
+			return ctx_error(ctx, "usage: exercise %s", d);
+		if (d[0] == 'b')
+			return ex_begin(ctx);
+		if (ctx->ex.state != EX_RUNNING)
+			return ctx_error(ctx, "exercise end: no exercise is running");
+		return exercise_finish(ctx, "exercise end");
+	}
+	if (strchr(d, '.') != NULL || strchr(d, '/') != NULL) {
+		if (argc != 2)
+			return ctx_error(ctx, "usage: exercise FILE");
+		return ex_load(ctx, d);
+	}
+	if (ctx->trainee_view && strcmp(d, "fault") == 0)
+		return ctx_error(ctx, "exercise fault: the trainee's view cannot "
+		                 "prepare faults; 'view instructor' first");
+	ex_open(ctx);
+	return ex_directive(ctx, argc, argv);
+}
+
+static int
+ex_score(cmd_ctx *ctx, int argc, char **argv)
+{
+	(void)argc;
+	(void)argv;
+	if (ctx->ex.state < EX_RUNNING)
+		return ctx_error(ctx, "score: no exercise is being scored; "
+		                 "'exercise FILE' loads one, 'exercise begin' "
+		                 "starts the scoring");
+	if (ctx->ex.state == EX_RUNNING) {
+		/* the time limit may end it here, which prints the score */
+		exercise_after_command(ctx);
+		if (ctx->ex.state == EX_ENDED)
+			return CMD_OK;
+	}
+	exercise_print_score(ctx);
+	return CMD_OK;
+}
+
+static int
+ex_trainee(cmd_ctx *ctx, int argc, char **argv)
+{
+	char name[sizeof ctx->ex.trainee];
+
+	if (cmd_join(argc, argv, 1, name, sizeof name) != 0)
+		return ctx_error(ctx, "trainee: a name of at most %zu characters",
+		                 sizeof name - 1);
+	memcpy(ctx->ex.trainee, name, sizeof name);
+	ctx_info(ctx, "trainee: %s\n", name);
+	return CMD_OK;
+}
+
+static int
+ex_view(cmd_ctx *ctx, int argc, char **argv)
+{
+	if (argc == 2) {
+		if (strcmp(argv[1], "trainee") != 0 &&
+		    strcmp(argv[1], "instructor") != 0)
+			return ctx_error(ctx, "view: '%s': use trainee or instructor",
+			                 argv[1]);
+		ctx->trainee_view = argv[1][0] == 't';
+	}
+	ctx_printf(ctx, "view: %s\n", ctx->trainee_view ? "trainee (the "
+	           "exercise's prepared faults hidden until they act)" :
+	           "instructor");
+	return CMD_OK;
+}

@@ -1,0 +1,266 @@
+/*
+ * exercise.c - what feeds an exercise's assessment from the session (a
+ * sample sink on the current simulation, its events and alarm records,
+ * the start attempts), and its end: the score printed and a CSV line per
+ * trainee appended.  The rules themselves are the library's
+ * (src/sim/assess.c).
+ */
+#include "cli/exercise.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/ctx.h"
+
+/* The engine's sample slot the assessment uses (0 the trace, 1 the
+ * dashboard's trend), and its interval: the time outside a limit is
+ * interpolated between samples, so 10 ms is finer than any limit needs. */
+#define EX_SINK 2
+#define EX_DT 0.01
+
+void
+exercise_init(cmd_exercise *ex)
+{
+	memset(ex, 0, sizeof *ex);
+	snprintf(ex->results, sizeof ex->results, "%s", EX_RESULTS_DEFAULT);
+	as_assess_init(&ex->as);
+}
+
+/* A fault event: every exercise fault now active in the start has acted
+ * and is no longer hidden. */
+static void
+ex_reveal(cmd_ctx *ctx)
+{
+	as_fault_info fi;
+
+	for (int i = 0; i < ctx->ex.nfaults; i++) {
+		ex_fault *xf = &ctx->ex.fault[i];
+
+		if (xf->id > 0 && as_sim_fault_find(ctx->sim, xf->id, &fi) == 0 &&
+		    fi.state == AS_FAULT_ACTIVE)
+			xf->revealed = 1;
+	}
+}
+
+/* The events of ctx->sim up to time t, each once, in order. */
+static void
+ex_feed_events(cmd_ctx *ctx, double t)
+{
+	int n = as_sim_event_count(ctx->sim);
+
+	while (ctx->ex.events_fed < n) {
+		const as_event *ev = as_sim_event_at(ctx->sim, ctx->ex.events_fed);
+
+		if (ev->t > t)
+			break;
+		as_assess_event(&ctx->ex.as, ev);
+		if (ev->kind == AS_EV_FAULT)
+			ex_reveal(ctx);
+		ctx->ex.events_fed++;
+	}
+}
+
+static void
+ex_feed_alarms(cmd_ctx *ctx, double now)
+{
+	as_alarm_info al;
+	int n = as_sim_alarm_count(ctx->sim);
+
+	for (int i = 0; i < n; i++)
+		if (as_sim_alarm_at(ctx->sim, i, &al) == 0)
+			as_assess_alarm(&ctx->ex.as, &al, now);
+}
+
+/* Each sample of the current simulation: the events before it first, so
+ * that the end of a start (a gas trip) is known before the sample that
+ * shows its gas. */
+static void
+ex_sink(void *ud, const as_sample *smp)
+{
+	cmd_ctx *ctx = ud;
+
+	if (ctx->ex.state != EX_RUNNING || ctx->sim == NULL)
+		return;
+	ex_feed_events(ctx, smp->t);
+	ex_feed_alarms(ctx, smp->t);
+	as_assess_sample(&ctx->ex.as, smp);
+}
+
+void
+exercise_attach(cmd_ctx *ctx, as_sim *sim)
+{
+	as_sim_set_sink(sim, EX_SINK, ex_sink, ctx, EX_DT);
+	ctx->ex.events_fed = 0;
+	as_assess_new_sim(&ctx->ex.as);
+}
+
+void
+exercise_after_command(cmd_ctx *ctx)
+{
+	as_sample smp;
+
+	if (ctx->ex.state != EX_RUNNING)
+		return;
+	if (ctx->sim != NULL) {
+		as_sim_sample(ctx->sim, &smp);
+		ex_feed_events(ctx, INFINITY);
+		ex_feed_alarms(ctx, smp.t);
+	}
+	if (ctx->ex.as.timed_out)
+		exercise_finish(ctx, "time limit");
+}
+
+void
+exercise_start_attempt(cmd_ctx *ctx, const as_sim *fresh)
+{
+	as_interlock il[AS_IL_COUNT];
+	int n;
+
+	if (ctx->ex.state != EX_RUNNING)
+		return;
+	as_sim_interlocks(fresh, il, AS_IL_COUNT);
+	n = AS_IL_COUNT;
+	as_assess_start(&ctx->ex.as, il, n, as_sim_repurge_pending(fresh));
+}
+
+int
+exercise_fault_hidden(const cmd_ctx *ctx, int id)
+{
+	if (!ctx->trainee_view || ctx->ex.state == EX_NONE)
+		return 0;
+	for (int i = 0; i < ctx->ex.nfaults; i++)
+		if (ctx->ex.fault[i].id == id)
+			return !ctx->ex.fault[i].revealed;
+	return 0;
+}
+
+int
+exercise_value(const cmd_ctx *ctx, const char *name, double *v)
+{
+	if (ctx->ex.state < EX_RUNNING)
+		return -1;
+	*v = strcmp(name, "penalty") == 0 ? as_assess_penalty(&ctx->ex.as) :
+	     as_assess_score(&ctx->ex.as);
+	return 0;
+}
+
+void
+exercise_print_score(cmd_ctx *ctx)
+{
+	const as_assess *a = &ctx->ex.as;
+	char line[400], lim[48] = "";
+
+	if (isfinite(a->time_limit))
+		snprintf(lim, sizeof lim, " of %g s", a->time_limit);
+	ctx_printf(ctx, "exercise: %s%s%s\n", ctx->ex.title[0] ?
+	           ctx->ex.title : "(untitled)", ctx->ex.trainee[0] ?
+	           ", trainee " : "", ctx->ex.trainee);
+	ctx_printf(ctx, "  simulated time %.3f s%s, %d start%s\n", a->elapsed,
+	           lim, a->starts, a->starts == 1 ? "" : "s");
+	for (int i = 0; as_assess_line(a, i, line, sizeof line) == 0; i++)
+		ctx_printf(ctx, "  %s\n", line);
+	ctx_printf(ctx, "score: %.1f points of 100 (penalties %.1f points); "
+	           "%s (pass mark %g points)%s\n", as_assess_score(a),
+	           as_assess_penalty(a), as_assess_passed(a) ? "passed" :
+	           "not passed", a->pass, ctx->ex.state == EX_ENDED ? "" :
+	           "; the exercise goes on");
+}
+
+/* A CSV field, quoted when it holds a comma, a quote or a line break. */
+static size_t
+ex_csv_field(char *buf, size_t len, const char *s)
+{
+	size_t o = 0;
+
+	if (strpbrk(s, ",\"\r\n") == NULL)
+		return (size_t)snprintf(buf, len, "%s", s);
+	if (o + 1 < len)
+		buf[o++] = '"';
+	for (; *s != '\0' && o + 3 < len; s++) {
+		if (*s == '"')
+			buf[o++] = '"';
+		buf[o++] = *s;
+	}
+	buf[o++] = '"';
+	buf[o] = '\0';
+	return o;
+}
+
+#define EX_CSV_HEADER "trainee,exercise,title,finished_utc,simulated_s," \
+	"starts,penalty_points,score_points,result,abort\n"
+
+/*
+ * One line per trainee and exercise, appended in a single write on a
+ * descriptor opened O_APPEND, so that two sessions writing the same
+ * class's file never interleave inside a line; the header goes first when
+ * the file is new (empty).
+ */
+static int
+ex_append_csv(cmd_ctx *ctx)
+{
+	const as_assess *a = &ctx->ex.as;
+	char line[1400], when[32];
+	size_t o = 0;
+	struct stat st;
+	time_t now = time(NULL);
+	struct tm tmv;
+	int fd, ok;
+
+	if (ctx->ex.results[0] == '\0')
+		return CMD_OK;
+	gmtime_r(&now, &tmv);
+	strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tmv);
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.trainee[0] ?
+	                  ctx->ex.trainee : "-");
+	line[o++] = ',';
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.file);
+	line[o++] = ',';
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.title);
+	o += (size_t)snprintf(line + o, sizeof line - o, ",%s,%.3f,%d,%.1f,"
+	                      "%.1f,%s,", when, a->elapsed, a->starts,
+	                      as_assess_penalty(a), as_assess_score(a),
+	                      a->aborted ? "failed" : as_assess_passed(a) ?
+	                      "passed" : "not passed");
+	o += ex_csv_field(line + o, sizeof line - o, a->abort_reason);
+	snprintf(line + o, sizeof line - o, "\n");
+	fd = open(ctx->ex.results, O_WRONLY | O_APPEND | O_CREAT, 0644);
+	if (fd < 0)
+		return ctx_error(ctx, "exercise results: cannot open '%s': %s; "
+		                 "the score above is not recorded",
+		                 ctx->ex.results, strerror(errno));
+	ok = fstat(fd, &st) == 0;
+	if (ok && st.st_size == 0)
+		ok = write(fd, EX_CSV_HEADER, strlen(EX_CSV_HEADER)) ==
+		     (ssize_t)strlen(EX_CSV_HEADER);
+	ok = ok && write(fd, line, strlen(line)) == (ssize_t)strlen(line);
+	if (!ok) {
+		int e = errno;
+
+		close(fd);
+		return ctx_error(ctx, "exercise results: cannot write '%s': %s; "
+		                 "the score above is not recorded",
+		                 ctx->ex.results, strerror(e));
+	}
+	if (close(fd) != 0)
+		return ctx_error(ctx, "exercise results: cannot write '%s': %s",
+		                 ctx->ex.results, strerror(errno));
+	ctx_info(ctx, "result appended to %s\n", ctx->ex.results);
+	return CMD_OK;
+}
+
+int
+exercise_finish(cmd_ctx *ctx, const char *why)
+{
+	if (ctx->sim != NULL)
+		ex_feed_events(ctx, INFINITY);
+	ctx->ex.state = EX_ENDED;
+	ctx_printf(ctx, "exercise ended (%s)\n", why);
+	exercise_print_score(ctx);
+	return ex_append_csv(ctx);
+}
