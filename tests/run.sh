@@ -114,6 +114,23 @@ for air in *.air; do
 	fi
 done
 
+# Shipped exercises (scenarios/exercises/*.air) play their scripted correct
+# run and check their score with expect: each must exit 0.  They run in the
+# scratch folder, where their results file goes.
+for air in "$top"/scenarios/exercises/*.air; do
+	[ -f "$air" ] || continue
+	name=exercises/$(basename "$air")
+	if (cd "$tmp" && LC_ALL=C "$airstart" -q -f "$air" >"$tmp/out" \
+	    2>"$tmp/err") && grep -q '^score: ' "$tmp/out"; then
+		echo "ok scenarios/$name"
+		passed=$((passed + 1))
+	else
+		echo "FAIL scenarios/$name"
+		sed 's/^/    /' "$tmp/err"
+		failed=$((failed + 1))
+	fi
+done
+
 # Dashboard tests: each tests/tui/*.sh drives the binary in tmux, prints
 # "ok tui ..." / "FAIL tui ..." lines and exits 0 when all passed.  Each
 # line counts once; a script that fails without a FAIL line, or prints no

@@ -378,11 +378,9 @@ ex_load(cmd_ctx *ctx, const char *path)
 		ctx->quit = 0;
 		return st;
 	}
-	if (st == CMD_OK)
-		return ctx_error(ctx, "exercise: '%s' has no 'exercise begin' "
-		                 "line to end its header; scoring is not armed",
-		                 path);
-	return st;
+	ctx_error(ctx, "exercise: '%s' has no 'exercise begin' line to end "
+	          "its header; scoring is not armed", path);
+	return CMD_ERROR;
 }
 
 /* `exercise DIRECTIVE ARGS' in the header; W a weight. */
