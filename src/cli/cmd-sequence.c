@@ -125,8 +125,10 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	/* the engine as it stands (a start under way, the shaft turning),
 	 * then the interlocks the fresh start carries, under the settings as
 	 * they are now */
-	if ((st = cmd_engine_busy(ctx, "start")) != CMD_OK)
+	if ((st = cmd_engine_busy(ctx, "start")) != CMD_OK) {
+		exercise_start_busy(ctx);
 		return st;
+	}
 	sim = cmd_fresh_sim(ctx, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);

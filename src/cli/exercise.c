@@ -120,13 +120,28 @@ void
 exercise_start_attempt(cmd_ctx *ctx, const as_sim *fresh)
 {
 	as_interlock il[AS_IL_COUNT];
-	int n;
 
 	if (ctx->ex.state != EX_RUNNING)
 		return;
 	as_sim_interlocks(fresh, il, AS_IL_COUNT);
-	n = AS_IL_COUNT;
-	as_assess_start(&ctx->ex.as, il, n, as_sim_repurge_pending(fresh));
+	as_assess_start(&ctx->ex.as, il, AS_IL_COUNT,
+	                as_sim_repurge_pending(fresh));
+}
+
+void
+exercise_start_busy(cmd_ctx *ctx)
+{
+	as_interlock il[AS_IL_COUNT];
+	as_seq_state st;
+
+	if (ctx->ex.state != EX_RUNNING || ctx->sim == NULL)
+		return;
+	st = as_sim_state(ctx->sim);
+	if (st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
+	    st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING)
+		return;
+	as_sim_interlocks(ctx->sim, il, AS_IL_COUNT);
+	as_assess_start(&ctx->ex.as, &il[AS_IL_TURNING], 1, 0);
 }
 
 int

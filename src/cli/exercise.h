@@ -63,6 +63,10 @@ void exercise_after_command(struct cmd_ctx *ctx);
 /* The start button is pressed on fresh (interlocks as they are): the
  * assessment counts a refusal or a start without the required purge. */
 void exercise_start_attempt(struct cmd_ctx *ctx, const as_sim *fresh);
+/* The start button is pressed on the engine as it stands (ctx->sim) and
+ * refused: the turning interlock counts (the shaft turning, a start or
+ * blow-through not under way); pressing it during a start does not. */
+void exercise_start_busy(struct cmd_ctx *ctx);
 /* Nonzero when prepared fault id is an exercise's fault the trainee's
  * view hides (not yet acted). */
 int exercise_fault_hidden(const struct cmd_ctx *ctx, int id);
