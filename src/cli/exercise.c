@@ -100,11 +100,29 @@ exercise_attach(cmd_ctx *ctx, as_sim *sim)
 	as_assess_new_sim(&ctx->ex.as);
 }
 
+/* A fault `clear' or `reset --scenario' took out of the scenario is
+ * disarmed: `arm' brings it back. */
+static void
+ex_sync_faults(cmd_ctx *ctx)
+{
+	for (int i = 0; i < ctx->ex.nfaults; i++) {
+		ex_fault *xf = &ctx->ex.fault[i];
+		int j, n = as_scenario_fault_count(ctx->sc);
+
+		for (j = 0; xf->id > 0 && j < n; j++)
+			if (as_scenario_fault_at(ctx->sc, j, NULL) == xf->id)
+				break;
+		if (xf->id > 0 && j == n)
+			xf->id = 0;
+	}
+}
+
 void
 exercise_after_command(cmd_ctx *ctx)
 {
 	as_sample smp;
 
+	ex_sync_faults(ctx);
 	if (ctx->ex.state != EX_RUNNING)
 		return;
 	if (ctx->sim != NULL) {
