@@ -3,7 +3,8 @@
  * the exercise.  For each start: its number and mode, the outcome and its
  * reason, the settings that differed from the scenario as loaded, the
  * faults prepared, every metric with its unit, the alarms with the times
- * they were raised, acknowledged and cleared, and the events.  `--csv'
+ * they were raised, acknowledged and cleared, the events, the exercise's
+ * score after it, and at the end the exercise's breakdown.  `--csv'
  * writes one row a start instead, for a spreadsheet.  The records are the
  * runs list's (runs.c); the file is written through a temporary file.
  */
@@ -29,6 +30,7 @@ const cmd_entry cmd_debrief_entry = {
 typedef struct dbf_job {
 	const runs_list *rl;
 	const char *scenario;
+	const cmd_exercise *ex;
 } dbf_job;
 
 static void
@@ -48,6 +50,8 @@ dbf_start_text(FILE *fp, const run_record *r)
 	fprintf(fp, "  settings  %s\n", r->settings[0] ? r->settings :
 	        "as the scenario");
 	fprintf(fp, "  faults    %s\n", r->faults[0] ? r->faults : "none");
+	if (!isnan(r->score))
+		fprintf(fp, "  score     %.1f points after this start\n", r->score);
 	fprintf(fp, "  metrics\n");
 	for (int i = 0; i < as_metric_count(); i++) {
 		const char *name = as_metric_name(i), *text;
@@ -96,6 +100,19 @@ dbf_write_text(FILE *fp, const void *ud)
 	        j->scenario, j->rl->n, j->rl->n == 1 ? "" : "s", when);
 	for (int i = 0; i < j->rl->n; i++)
 		dbf_start_text(fp, &j->rl->r[i]);
+	if (j->ex->state == EX_RUNNING || j->ex->state == EX_ENDED) {
+		char line[400];
+
+		fprintf(fp, "exercise  %s%s%s\n", j->ex->title[0] ? j->ex->title :
+		        "(untitled)", j->ex->trainee[0] ? ", trainee " : "",
+		        j->ex->trainee);
+		for (int i = 0; as_assess_line(&j->ex->as, i, line,
+		                               sizeof line) == 0; i++)
+			fprintf(fp, "  %s\n", line);
+		fprintf(fp, "  score %.1f points of 100; %s\n",
+		        as_assess_score(&j->ex->as),
+		        as_assess_passed(&j->ex->as) ? "passed" : "not passed");
+	}
 	return ferror(fp) ? -1 : 0;
 }
 
@@ -119,8 +136,8 @@ dbf_write_csv(FILE *fp, const void *ud)
 	char row[4096];
 
 	as_metrics_csv_header(row, sizeof row);
-	fprintf(fp, "start,mode,settings,faults,alarms,alarms_unacked,events,%s\n",
-	        row);
+	fprintf(fp, "start,mode,settings,faults,score,alarms,alarms_unacked,"
+	        "events,%s\n", row);
 	for (int i = 0; i < j->rl->n; i++) {
 		const run_record *r = &j->rl->r[i];
 		int unacked = 0;
@@ -132,6 +149,10 @@ dbf_write_csv(FILE *fp, const void *ud)
 		dbf_csv_text(fp, r->settings);
 		fputc(',', fp);
 		dbf_csv_text(fp, r->faults[0] ? r->faults : "none");
+		if (isnan(r->score))
+			fputs(",", fp);
+		else
+			fprintf(fp, ",%.1f", r->score);
 		fprintf(fp, ",%d,%d,%d,%s\n", r->n_alarms, unacked,
 		        r->events_total, row);
 	}
@@ -145,7 +166,7 @@ dbf_debrief(cmd_ctx *ctx, int argc, char **argv)
 	const char *path = argv[argc - 1];
 	runs_list none = { 0 };
 	dbf_job j = { ctx->runs != NULL ? ctx->runs : &none,
-	              as_scenario_name(ctx->sc) };
+	              as_scenario_name(ctx->sc), &ctx->ex };
 	char err[600];
 
 	if ((argc == 3) != csv || path[0] == '-')

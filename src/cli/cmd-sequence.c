@@ -125,12 +125,15 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	/* the engine as it stands (a start under way, the shaft turning),
 	 * then the interlocks the fresh start carries, under the settings as
 	 * they are now */
-	if ((st = cmd_engine_busy(ctx, "start")) != CMD_OK)
+	if ((st = cmd_engine_busy(ctx, "start")) != CMD_OK) {
+		exercise_start_busy(ctx);
 		return st;
+	}
 	sim = cmd_fresh_sim(ctx, err, sizeof err);
 	if (sim == NULL)
 		return ctx_error(ctx, "%s", err);
 	trace_attach(ctx, sim);
+	exercise_start_attempt(ctx, sim);
 	if (as_sim_can_start(sim, err, sizeof err) != 0 ||
 	    as_sim_start(sim, err, sizeof err) != 0) {
 		as_sim_free(sim);

@@ -48,6 +48,12 @@ extern const cmd_entry cmd_freeze_entry, cmd_snapshot_entry, cmd_restore_entry,
 	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
 extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */
 extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
+extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
+	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
+extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
+	cmd_fire_entry;                           /* cmd-exfault.c */
+/* `help exercise': a line per directive, NULL-terminated. */
+extern const char *const cmd_exercise_help[];
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has

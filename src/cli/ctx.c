@@ -44,6 +44,7 @@ ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
 	ctx->onerror = CTX_ONERROR_STOP;
 	ctx->trace.dt = 0.01;
 	ctx->interrupt = &ctx->own_interrupt;
+	exercise_init(&ctx->ex);
 	ctx_set_loaded(ctx);
 }
 
@@ -123,6 +124,7 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 		ctx->runs->last_sim = NULL;
 	if (sim != NULL) {
 		trace_attach(ctx, sim);
+		exercise_attach(ctx, sim);
 		as_sim_set_interrupt(sim, ctx->interrupt);
 		snap_attach(ctx, sim);
 	}

@@ -95,6 +95,8 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	snprintf(r->outcome, sizeof r->outcome, "%s", outcome);
 	snprintf(r->reason, sizeof r->reason, "%s", m->reason);
 	r->m = *m;
+	r->score = ctx->ex.state == EX_RUNNING || ctx->ex.state == EX_ENDED ?
+	           as_assess_score(&ctx->ex.as) : NAN;
 	runs_settings(ctx, r->settings, sizeof r->settings);
 	(void)as_scenario_faults_line(ctx->sc, r->faults, sizeof r->faults);
 	runs_refresh(r, ctx->sim);

@@ -25,6 +25,8 @@ typedef struct run_record {
 	 * (kept up to date while the start is the current one, so
 	 * acknowledgements after the outcome are in) */
 	as_metrics m;
+	double score;            /* the exercise's score once this start
+	                            ended; NAN: no exercise scored */
 	char settings[1024];
 	char faults[256];
 	int n_events, events_total;

@@ -64,6 +64,7 @@ snap_take(const cmd_ctx *ctx, session_snap *out)
 	view.runs = ctx->runs;
 	memcpy(view.campaigns, ctx->campaigns, sizeof view.campaigns);
 	view.ncampaigns = ctx->ncampaigns;
+	view.ex = ctx->ex;
 	return snap_copy(&view, out);
 }
 
@@ -83,6 +84,9 @@ snap_restore(cmd_ctx *ctx, const session_snap *in)
 	ctx->runs = c.runs;
 	memcpy(ctx->campaigns, c.campaigns, sizeof ctx->campaigns);
 	ctx->ncampaigns = c.ncampaigns;
+	/* after ctx_set_sim, which began the assessment's feed afresh: the
+	 * score and the feed's place in the log as they were */
+	ctx->ex = c.ex;
 	return 0;
 }
 

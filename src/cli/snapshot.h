@@ -5,7 +5,8 @@
  * The session is the scenario as it stands and as it was loaded, the
  * simulation (engine, air plant, controller, faults, alarms, interlocks,
  * event log, random generator: as_sim_dup's value), how much of its log
- * has been shown, the starts recorded, and the campaigns `expect' reads.
+ * has been shown, the starts recorded, the campaigns `expect' reads, and
+ * the exercise with its score so far.
  * The trace file, the interrupt flag and the dashboard's sink are the
  * front end's attachments: a restore keeps the ones in place and hangs
  * them on the restored simulation.
@@ -32,6 +33,7 @@ typedef struct session_snap {
 	struct runs_list *runs;
 	ctx_campaign campaigns[CTX_CAMPAIGNS];
 	int ncampaigns;
+	cmd_exercise ex;        /* the exercise and its score so far */
 } session_snap;
 
 typedef struct snap_store {

@@ -94,7 +94,8 @@ write_snap(FILE *fp, const void *ud)
 		            (size_t)s->runs->n * sizeof s->runs->r[0]) != 0)
 			return -1;
 	}
-	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0)
+	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0 ||
+	    put_rec(fp, "EXER", &s->ex, sizeof s->ex) != 0)
 		return -1;
 	return put_rec(fp, "END.", NULL, 0);
 }
@@ -235,6 +236,8 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 		} else if (strcmp(tag, "CAMP") == 0 &&
 		           n == sizeof out->campaigns) {
 			memcpy(out->campaigns, p, n);
+		} else if (strcmp(tag, "EXER") == 0 && n == sizeof out->ex) {
+			memcpy(&out->ex, p, n);
 		} else if (strcmp(tag, "END.") == 0) {
 			ended = 1;
 		} else {
