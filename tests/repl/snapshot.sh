@@ -7,6 +7,7 @@
 # backtrack points come every 10 s of simulated time and roll back; bad
 # names, missing snapshots and damaged files are refused with a reason.
 # Needs no terminal.
+top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-snap.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
 cd "$tmp" || exit 1
@@ -42,6 +43,15 @@ grep -q '^restored backtrack point 1: t 10\.0' bt &&
 	grep -q '^t 10\.0[0-9]* s ' bt || bad "backtrack 1: $(cat bt)"
 grep -q 'backtrack every 5 s' bt && grep -q 'points are off' bt ||
 	bad "backtrack every/off: $(cat bt)"
+
+# the exercise and its score are part of the session: a penalty taken
+# after the snapshot is gone after the restore
+"$airstart" -q -k -c "exercise $top/scenarios/exercises/failed-ignition.air
+snapshot s; start; score; restore s; score" </dev/null >ex 2>exe
+[ "$(grep -c '^score: ' ex)" = 2 ] &&
+	[ "$(grep '^score: ' ex | head -1 | cut -d' ' -f2)" = 80.0 ] &&
+	[ "$(grep '^score: ' ex | tail -1 | cut -d' ' -f2)" = 100.0 ] ||
+	bad "score across a restore: $(grep '^score' ex)"
 
 # refusals, each with its reason and exit status 2
 check_err() {   # want-regex commands...
