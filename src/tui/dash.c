@@ -88,6 +88,49 @@ dash_sink(void *ud, const as_sample *smp)
 	trend_push(&((dash_col *)ud)->trend, smp);
 }
 
+/* A trend about to be cleared for a new start: kept for the overlay
+ * (single column; the oldest goes when DASH_PAST are kept; out of memory
+ * keeps nothing). */
+static void
+dash_keep_past(dash *d, const dash_col *col)
+{
+	trend_buf *t;
+
+	if (d->ncols != 1 || col->hooked == NULL || col->trend.samples < 2)
+		return;
+	d->starts_seen++;
+	if ((t = malloc(sizeof *t)) == NULL)
+		return;
+	*t = col->trend;
+	if (d->npast == DASH_PAST) {
+		free(d->past[0]);
+		memmove(&d->past[0], &d->past[1], (DASH_PAST - 1) * sizeof d->past[0]);
+		memmove(&d->past_no[0], &d->past_no[1],
+		        (DASH_PAST - 1) * sizeof d->past_no[0]);
+		d->npast--;
+		if (d->overlay > 0)
+			d->overlay--;
+	}
+	d->past[d->npast] = t;
+	d->past_no[d->npast++] = d->starts_seen;
+}
+
+void
+dash_overlay_next(dash *d)
+{
+	if (d->npast == 0) {
+		dash_message(d, 0, "no finished start to lay over this one yet");
+		return;
+	}
+	/* newest first, then older, then none */
+	d->overlay = d->overlay == 0 ? d->npast : d->overlay - 1;
+	if (d->overlay == 0)
+		dash_message(d, 0, "overlay off");
+	else
+		dash_message(d, 0, "overlay: start %d (o: older, then off)",
+		             d->past_no[d->overlay - 1]);
+}
+
 /* Attach the trend's sink to the start each column shows, before it runs
  * (so its first instant is in the trend); a new start gets a new trend. */
 void
@@ -99,8 +142,10 @@ dash_hook(dash *d)
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
 
-		if (s != col->hooked)
+		if (s != col->hooked) {
+			dash_keep_past(d, col);
 			trend_clear(&col->trend);
+		}
 		col->hooked = s;
 		if (s != NULL)
 			as_sim_set_sink(s, DASH_SINK, dash_sink, col, DASH_TREND_DT);
@@ -550,6 +595,8 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		r = 0;
 	}
 	dash_teardown(d);
+	for (int i = 0; i < d->npast; i++)
+		free(d->past[i]);
 	free(d);
 	return r;
 }

@@ -21,6 +21,8 @@ typedef struct dash_note {       /* an instructor action the engine
 	char text[100];
 } dash_note;
 
+#define DASH_PAST 8            /* finished trends kept for the overlay */
+
 /* One simulation on screen. */
 typedef struct dash_col {
 	as_scenario *sc;             /* compare: owned copy with the mode */
@@ -68,6 +70,12 @@ typedef struct dash {
 	int last_w, last_h;          /* screen size of the last frame */
 	long frames;
 	double busy;                 /* s spent outside getch */
+	/* the finished starts' trends, oldest first, to lay one over the
+	 * running start ('o'); single column only */
+	int npast, starts_seen;
+	int past_no[DASH_PAST];      /* the start's number in this watch */
+	trend_buf *past[DASH_PAST];
+	int overlay;                 /* 1 + index into past; 0: none */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -75,6 +83,7 @@ extern const int dash_nspeeds;
 
 /* dash.c */
 as_sim *dash_sim(dash *d, int c);    /* the start shown in column c */
+void dash_overlay_next(dash *d);     /* 'o': the next finished start */
 void dash_refresh_marks(dash *d, int estimate);
 void dash_note_add(dash_col *col, double t, const char *fmt, ...)
 	CTX_PRINTFLIKE(3, 4);

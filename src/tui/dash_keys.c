@@ -326,6 +326,7 @@ dash_key(dash *d, int ch)
 		break;
 	case 'r': dash_reset(d); break;
 	case 'k': dash_ack(d); break;
+	case 'o': dash_overlay_next(d); break;
 	case ':':
 		d->in_cmd = 1;
 		d->cmdlen = 0;

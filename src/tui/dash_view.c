@@ -79,19 +79,31 @@ view_trends(dash *d, tui_rect r)
 	int c, n = d->ncols == 1 ? 3 : 2, h = r.h / n;
 	tui_rect a = { r.y, r.x, h, r.w };
 
+	int nb = d->ncols;
+	char ts[3][48];
+
 	for (c = 0; c < d->ncols; c++)
 		bufs[c] = &d->col[c].trend;
+	snprintf(ts[0], sizeof ts[0], "SPEED rpm");
+	snprintf(ts[1], sizeof ts[1], "BOTTLE bar");
+	snprintf(ts[2], sizeof ts[2], "VALVE %%");
+	if (d->ncols == 1 && d->overlay > 0) {
+		/* a finished start laid under the running one, its own series */
+		bufs[nb++] = d->past[d->overlay - 1];
+		for (c = 0; c < 3; c++)
+			snprintf(ts[c] + strlen(ts[c]), sizeof ts[c] - strlen(ts[c]),
+			         " +start %d", d->past_no[d->overlay - 1]);
+	}
 	draw_blank(r);
-	trend_draw(bufs, d->ncols, TREND_SPEED, "SPEED rpm", 0, spd, &d->caps, a);
+	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a);
 	a.y += h;
 	if (n == 2)
 		a.h = r.h - h;
-	trend_draw(bufs, d->ncols, TREND_BOTTLE, "BOTTLE bar", 0, bot,
-	           &d->caps, a);
+	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a);
 	if (n == 3) {
 		a.y += h;
 		a.h = r.h - 2 * h;
-		trend_draw(bufs, 1, TREND_VALVE, "VALVE %", 0, 100, &d->caps, a);
+		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a);
 	}
 }
 
