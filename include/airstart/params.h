@@ -39,6 +39,7 @@ typedef enum as_quantity {
 	AS_QTY_FRACTION,      /* 0..1, accepts "%" */
 	AS_QTY_CHOICE,        /* one of a list of names */
 	AS_QTY_FILE,          /* a path */
+	AS_QTY_VOLUME_FLOW,   /* m^3/s (of free air, for a compressor) */
 	AS_QTY_COUNT_
 } as_quantity;
 

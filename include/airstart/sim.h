@@ -69,6 +69,8 @@ typedef enum as_event_kind {
 	AS_EV_ALARM_ACK,      /* an alarm was acknowledged (as_sim_alarm_ack) */
 	AS_EV_BLOW_START,     /* blow-through began (as_sim_blow_through) */
 	AS_EV_BLOW_END,       /* blow-through ended (done or timed out) */
+	AS_EV_COMPRESSOR_ON,  /* the compressor started (as_sim_compressor) */
+	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -135,6 +137,12 @@ typedef struct as_bottle {
 	 * (it stays there until blown through): */
 	int gas_set;         /* 0: the scenario's exhaust.initial_lel */
 	double gas_lel;      /* fraction of the LEL, when gas_set */
+	/* the air plant: */
+	int own;             /* time has run on it (a compressor may have
+	                        charged it): its pressure is its own, not
+	                        the scenario's tank.pressure */
+	int compressor_running; /* the compressor runs (compressor.mode
+	                        decides what it does next) */
 } as_bottle;
 
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
@@ -503,6 +511,30 @@ const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */
 int as_fault_kind_parse(const char *name);         /* -1 when unknown */
 const char *as_friction_term_name(int term);       /* "static", "all" */
 const char *as_sensor_fault_name(int what);       /* "noise", "bias" */
+
+/*
+ * The air plant's compressor (airplant.c): it delivers compressor.rate of
+ * free air (mass flow rate x air.density) into the receiver at
+ * tank.temperature while it runs, whether a start is under way or the
+ * engine stands at rest (as_sim_run by time runs the plant with no
+ * start).  Modes, compressor.mode's choices: off (0); on (1): runs now
+ * and stops at compressor.cut_out; auto (2): as on, and starts again
+ * whenever the receiver falls below compressor.cut_in.  Starting and
+ * stopping are AS_EV_COMPRESSOR_ON / _OFF events, landed on exactly (root
+ * events of the integrator).  The running state rides with the bottle.
+ */
+typedef struct as_compressor_info {
+	int mode;            /* 0 off, 1 on, 2 auto */
+	int running;
+	double mdot;         /* kg/s delivered while running */
+	double cut_in, cut_out; /* Pa gauge */
+} as_compressor_info;
+
+/* Switch the compressor to mode now (logging its start or stop).  -1 and
+ * a message for a mode out of range. */
+int as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen);
+void as_sim_compressor_info(const as_sim *s, as_compressor_info *out);
+const char *as_compressor_mode_name(int mode);   /* "auto" */
 
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);

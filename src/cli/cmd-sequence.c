@@ -97,8 +97,9 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		as_sim_bottle(ctx->sim, 0, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;
 	 * the plant's interlock state (turning gear, a pending re-purge) and
-	 * the gas in the manifold stay as they were */
-	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0)) {
+	 * the gas in the manifold stay as they were; one that time has run
+	 * on (the compressor may have charged it) is carried as it is */
+	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0 && !b.own)) {
 		as_bottle_full(ctx->sc, &full);
 		full.repurge = b.repurge;
 		full.turning_gear = b.turning_gear;
@@ -204,7 +205,9 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 		if (st != CMD_OK)
 			return st;
 	}
-	if ((st = seq_need_start(ctx)) != CMD_OK)
+	/* by time the engine at rest runs too: the air plant evolves */
+	if ((st = kind == AS_RUN_TIME ? cmd_sim_at_rest(ctx) :
+	     seq_need_start(ctx)) != CMD_OK)
 		return st;
 	if (kind == AS_RUN_EVENT)
 		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
@@ -248,7 +251,7 @@ seq_step(cmd_ctx *ctx, int argc, char **argv)
 	if (argc > 1 && (st = seq_parse_amount(ctx, argc, argv, &kind,
 	                                       &amount)) != CMD_OK)
 		return st;
-	if ((st = seq_need_start(ctx)) != CMD_OK)
+	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
 	return seq_after_run(ctx, as_sim_run(ctx->sim, kind, amount,
 	                                     AS_EV_COUNT, err, sizeof err), err);

@@ -44,11 +44,15 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry;
+extern const cmd_entry cmd_compressor_entry;   /* cmd-airplant.c */
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has
  * drawn on it), the low-air level searched (cmd-sequence.c).  NULL with
  * the reason. */
+/* Make sure there is a simulation: before the first start, one at rest
+ * that time can run on (the air plant evolves).  CMD_OK or reported. */
+int cmd_sim_at_rest(cmd_ctx *ctx);
 as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
 /* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning

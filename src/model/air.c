@@ -235,3 +235,10 @@ tank_dtemp(const as_params *p, double mass, double temp, double mdot)
 {
 	return -(p->kappa - 1.0) * mdot / mass * temp;
 }
+
+double
+tank_dtemp_charge(const as_params *p, double mass, double temp,
+                  double mdot_in, double t_in)
+{
+	return mdot_in * (p->kappa * t_in - temp) / mass;
+}

@@ -72,5 +72,10 @@ double tank_pressure(const as_params *p, double mass, double temp);
 double tank_initial_mass(const as_params *p);
 /* Temperature derivative of adiabatic discharge, Eq. 4.3, K/s. */
 double tank_dtemp(const as_params *p, double mass, double temp, double mdot);
+/* Temperature derivative from charging mdot_in (kg/s) of air at t_in (K):
+ * the energy balance d(m c_v T) = c_p t_in dm with dm = mdot_in dt gives
+ * mdot_in (kappa t_in - T) / m, K/s (added to tank_dtemp's). */
+double tank_dtemp_charge(const as_params *p, double mass, double temp,
+                         double mdot_in, double t_in);
 
 #endif

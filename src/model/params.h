@@ -20,6 +20,8 @@
 #define AS_MAX_CYLINDERS 20
 
 enum as_fuel_logic { AS_FUEL_TIME = 0, AS_FUEL_CRANK = 1 };
+/* compressor.mode; order is the parameter's choices */
+enum as_compressor_mode { AS_COMP_OFF = 0, AS_COMP_ON, AS_COMP_AUTO };
 
 /* Controller modes; this issue implements onoff and fixed, the others are
  * reserved names the control issue fills in. */
@@ -180,6 +182,12 @@ typedef struct as_params {
 	/* [purge] the blow-through (`purge') */
 	double purge_revs;        /* rad of crank travel on air, at least */
 	double purge_until_lel;   /* and the manifold below this, of LEL */
+
+	/* [compressor] the air plant's compressor (airplant.c) */
+	int comp_mode;            /* enum as_compressor_mode at creation */
+	double comp_rate;         /* m^3/s of free air (at air.density) */
+	double comp_cut_in;       /* Pa gauge: auto starts it below this */
+	double comp_cut_out;      /* Pa gauge: it stops at this */
 
 	/* [solver] */
 	double rtol;              /* relative tolerance of the integrator */

@@ -23,6 +23,8 @@ as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out)
 	out->turning_gear = s->turning_gear;
 	out->gas_set = 1;
 	out->gas_lel = s->gas / s->p.lel;
+	out->own = s->bottle_own || s->t > 0.0;
+	out->compressor_running = s->comp_running;
 }
 
 /* Air flows from the bottle: a start under way, or a release valve that

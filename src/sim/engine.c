@@ -153,6 +153,8 @@ as_bottle_full(const as_scenario *sc, as_bottle *b)
 	b->turning_gear = 0;
 	b->gas_set = 0;
 	b->gas_lel = 0.0;
+	b->own = 0;
+	b->compressor_running = 0;
 }
 
 as_sim *
@@ -223,6 +225,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		free(s);
 		return NULL;
 	}
+	airplant_init(s, b);
 	s->p_break = breakaway_pressure(s);
 	alarms_init_air(s, sc_least_start_cached(sc));
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */

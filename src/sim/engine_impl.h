@@ -131,6 +131,11 @@ struct as_sim {
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
 
+	/* the air plant (airplant.c) */
+	int comp_mode;       /* enum as_compressor_mode, as switched now */
+	int comp_running;    /* the compressor delivers air */
+	int bottle_own;      /* the bottle came carried with time run on it */
+
 	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
 
 	faults_state faults;  /* instructor's faults (faults.c) */
@@ -163,6 +168,16 @@ int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
 void alarms_check_gas(as_sim *s);
 void alarms_check_air(as_sim *s);
 void alarms_init_air(as_sim *s, double least_pa);
+
+/* airplant.c: the compressor's delivery, kg/s (0 when stopped); its
+ * pressure switch as a root function of the integrator */
+double airplant_inflow(const as_sim *s);
+void airplant_init(as_sim *s, const as_bottle *b);
+int airplant_root_active(const as_sim *s);
+double airplant_root_value(const as_sim *s, const double *y);
+void airplant_fire(as_sim *s);
+/* Nonzero when the plant can still change by itself (events to come). */
+int airplant_busy(const as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

@@ -121,7 +121,7 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 	}
 	if (q->ended && s->stuck && !actuator_busy(&s->valve, s->t) &&
 	    !fault_pending(s, 0) && !fault_pending(s, 1) &&
-	    !(s->faults.leak > 0.0)) {
+	    !(s->faults.leak > 0.0) && !airplant_busy(s)) {
 		/* nothing moves any more, so nothing can be logged */
 		snprintf(why, len, "%s cannot come: the start has ended (%s) "
 		         "and the engine is at rest", name, outcome);
@@ -150,6 +150,18 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 	case AS_EV_ALARM:
 	case AS_EV_ALARM_CLEARED:
 		return 0;
+	case AS_EV_COMPRESSOR_ON:
+	case AS_EV_COMPRESSOR_OFF:
+		if (airplant_busy(s) && (k == AS_EV_COMPRESSOR_OFF) ==
+		    (s->comp_running != 0))
+			return 0;
+		if (k == AS_EV_COMPRESSOR_ON && s->comp_mode == AS_COMP_AUTO)
+			return 0;   /* after it stops it cuts in again */
+		snprintf(why, len, "%s cannot come: the compressor is %s (mode "
+		         "%s); 'compressor on' or 'compressor auto'", name,
+		         s->comp_running ? "running" : "stopped",
+		         as_compressor_mode_name(s->comp_mode));
+		return -1;
 	case AS_EV_ALARM_ACK:
 		/* the operator acknowledges between runs, never during one */
 		snprintf(why, len, "alarm-ack comes only from 'ack', not while "

@@ -64,12 +64,37 @@ static int check_valve_queue(const as_params *p,
 	return -1;
 }
 
+/* The compressor's pressure switch needs a differential: with the cut-in
+ * at or above the cut-out, auto would start and stop it at once. */
+static int check_compressor(const as_params *p,
+                            const as_param_info *names[], char *err,
+                            size_t errlen)
+{
+	const as_param_info *pi = as_param_find("compressor.cut_in");
+	const as_param_info *po = as_param_find("compressor.cut_out");
+	char in[40], out[40];
+
+	if (p->comp_cut_in < p->comp_cut_out)
+		return 0;
+	shown(pi, p->comp_cut_in, 0, in, sizeof in);
+	shown(po, p->comp_cut_out, 0, out, sizeof out);
+	snprintf(err, errlen, "compressor.cut_in %s is not below "
+	         "compressor.cut_out %s: allowed a cut-in below the cut-out "
+	         "(the switch's differential)", in, out);
+	names[0] = pi;
+	names[1] = po;
+	names[2] = NULL;
+	return -1;
+}
+
 int params_check(const as_params *p,
                  const as_param_info *names[PARAM_CHECK_NAMES + 1],
                  char *err, size_t errlen)
 {
 	names[0] = NULL;
 	if (check_valve_queue(p, names, err, errlen) < 0)
+		return -1;
+	if (check_compressor(p, names, err, errlen) < 0)
 		return -1;
 	return 0;
 }

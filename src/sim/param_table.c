@@ -31,6 +31,8 @@ static const char *const control_modes[] = {
 static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
 static const char *const pid_units[] = { "rad/s", "rpm", NULL };
 static const char *const on_off[] = { "off", "on", NULL };
+/* Order is enum as_compressor_mode. */
+static const char *const comp_modes[] = { "off", "on", "auto", NULL };
 
 static const as_param_info table[] = {
 	/* [engine] Table B.3 */
@@ -304,6 +306,32 @@ static const as_param_info table[] = {
 	    "revolutions"),
 	NUM("purge.until_lel", AS_QTY_FRACTION, "%", 0, 1, U_PCT(1),
 	    purge_until_lel, "and until the manifold gas is below this, of LEL"),
+
+	/* [compressor] recharges the receiver while the simulation runs
+	 * (airplant.c); off by default, so nothing else changes */
+	{ "compressor.mode", AS_QTY_CHOICE, "", 0, 2, AS_COMP_OFF, comp_modes,
+	  "off", "on: runs now, stops at the cut-out; auto: also starts "
+	  "below the cut-in", OFF(comp_mode) },
+	/* 30 m3/h fills the 0.5 m3 receiver from empty to 25 bar in about
+	 * 25 min: class rules ask for the receivers charged from empty in
+	 * an hour, which two such receivers on one compressor just meet */
+	NUM("compressor.rate", AS_QTY_VOLUME_FLOW, "m3/h", 1e-6, 1.0,
+	    30.0 / 3600.0, comp_rate,
+	    "free air delivered (at air.density), entering at tank.temperature"),
+	/* cut-out at the 25 bar working pressure the scenario's full
+	 * receiver (24.9 bar) stands at, below its 30 bar design pressure;
+	 * cut-in 4 bar lower, a usual switch differential: a full receiver
+	 * does not start it, one start (down to about 15 bar) does */
+	/* ranges so that each end leaves room for the other (cut-in below
+	 * cut-out, param_check.c) */
+	NUM("compressor.cut_in", AS_QTY_PRESSURE, "bar", 0, U_BAR(399.0),
+	    U_BAR(21.0), comp_cut_in,
+	    "auto: the compressor starts when the receiver falls below this"),
+	NUM("compressor.cut_out", AS_QTY_PRESSURE, "bar", U_BAR(1.0),
+	    U_BAR(400.0),
+	    U_BAR(25.0), comp_cut_out,
+	    "the compressor stops when the receiver reaches this (at most "
+	    "the receiver's design pressure)"),
 
 	/* [solver] */
 	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,

@@ -83,5 +83,13 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	f[Y_MASS] = -air.mdot - leak;
 	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
 	f[Y_AIR] = air.mdot;
+	if (s->comp_running) {
+		/* the compressor's air enters at the engine room's temperature */
+		double q = airplant_inflow(s);
+
+		f[Y_MASS] += q;
+		f[Y_TEMP] += tank_dtemp_charge(p, y[Y_MASS], y[Y_TEMP], q,
+		                               s->t_room);
+	}
 	return 0;
 }

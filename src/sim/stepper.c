@@ -29,7 +29,7 @@
 
 enum root_id {
 	R_CRANK, R_PURGE, R_FO, R_DIS, R_SUCC, R_STALL, R_REST, R_BRK, R_REVS,
-	R_COUNT
+	R_COMP, R_COUNT
 };
 
 typedef struct goal {
@@ -66,6 +66,7 @@ root_active(const as_sim *s, int r, const goal *g)
 	case R_REST: return !s->stuck;
 	case R_BRK: return s->stuck && s->seq.pressed;
 	case R_REVS: return g->kind == AS_RUN_REVS && !g->revs_hit;
+	case R_COMP: return airplant_root_active(s);
 	}
 	return 0;
 }
@@ -89,6 +90,7 @@ root_value(const as_sim *s, int r, const goal *g, double t, const double *y)
 		sim_observe(s, t, y, &o);
 		return fabs(o.applied) - breakaway_threshold(s);
 	case R_REVS: return y[Y_PHI] - g->phi_stop;
+	case R_COMP: return airplant_root_value(s, y);
 	}
 	return -1.0;
 }
@@ -296,6 +298,9 @@ fire_root(as_sim *s, int r, goal *g)
 		break;
 	case R_REVS:
 		g->revs_hit = 1;
+		break;
+	case R_COMP:
+		airplant_fire(s);
 		break;
 	}
 	sim_refresh(s);

@@ -67,6 +67,12 @@ for mode in onoff pid smc; do
 		while read -r name lo ilo ihi hi unit def; do
 			[ "$unit" = _ ] && unit=
 			[ "$name" = control.mode ] && continue
+			# the compressor's switch needs cut-in < cut-out:
+			# its partner goes to the end of its range first
+			case $name in
+			compressor.cut_in) echo "set compressor.cut_out 400 bar" ;;
+			compressor.cut_out) echo "set compressor.cut_in 0 bar" ;;
+			esac
 			for v in "$lo" "$ilo" "$ihi" "$hi"; do
 				echo "echo CASE $name $v $unit"
 				echo "set $name $v $unit"
@@ -78,6 +84,10 @@ for mode in onoff pid smc; do
 				echo "report"
 				echo "set $name $def $unit"
 			done
+			case $name in
+			compressor.cut_in) echo "set compressor.cut_out 25 bar" ;;
+			compressor.cut_out) echo "set compressor.cut_in 21 bar" ;;
+			esac
 		done <"$tmp/values"
 	} >"$tmp/$mode.air"
 	LC_ALL=C "$airstart" -q -f "$tmp/$mode.air" >"$tmp/$mode.out" \

@@ -1,0 +1,99 @@
+/*
+ * cmd-airplant.c - the air plant from the operator's side: the compressor
+ * switch, and the simulation at rest that time runs on before any start
+ * (the plant evolves while the engine waits).
+ */
+#include "cli/cmd.h"
+
+#include <string.h>
+
+static int ap_compressor(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_compressor_entry = {
+	"compressor", NULL, "sequence", 0, 1, "[on|off|auto]",
+	"switch the compressor that recharges the receiver; no word: its state",
+	ap_compressor
+};
+
+/* A simulation nothing has happened to yet (no start, no time run: the
+ * one `reset' leaves) is made again, so the settings made since count. */
+static int
+untouched(const as_sim *sim)
+{
+	as_bottle b;
+
+	as_sim_bottle(sim, 0, &b);
+	return !as_sim_metrics(sim)->started && !b.own && b.purges == 0;
+}
+
+int
+cmd_sim_at_rest(cmd_ctx *ctx)
+{
+	char err[256];
+	as_sim *sim;
+
+	if (ctx->sim != NULL && !untouched(ctx->sim))
+		return CMD_OK;
+	sim = cmd_fresh_sim(ctx, err, sizeof err);
+	if (sim == NULL)
+		return ctx_error(ctx, "%s", err);
+	ctx_set_sim(ctx, sim);
+	return CMD_OK;
+}
+
+static int
+ap_show(cmd_ctx *ctx)
+{
+	as_compressor_info ci;
+	as_sample smp;
+	char err[256];
+	as_sim *tmp = NULL;
+
+	if (ctx->sim == NULL &&
+	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "%s", err);
+	as_sim_compressor_info(tmp != NULL ? tmp : ctx->sim, &ci);
+	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
+	as_sim_free(tmp);
+	ctx_printf(ctx, "compressor %s, %s: %.4f kg/s of free air; cut-in "
+	           "%.2f bar, cut-out %.2f bar; receiver %.2f bar\n",
+	           as_compressor_mode_name(ci.mode),
+	           ci.running ? "running" : "stopped", ci.mdot, ci.cut_in / 1e5,
+	           ci.cut_out / 1e5, smp.p_tank / 1e5);
+	return CMD_OK;
+}
+
+/* The switch acts on the plant now and, through compressor.mode, on every
+ * start after (and on `save'). */
+static int
+ap_compressor(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[512];
+	as_scenario *copy;
+	int mode;
+
+	if (argc == 1)
+		return ap_show(ctx);
+	for (mode = 0; mode <= 2; mode++)
+		if (strcmp(argv[1], as_compressor_mode_name(mode)) == 0)
+			break;
+	if (mode > 2)
+		return ctx_error(ctx, "compressor: '%s'; allowed on, off, auto",
+		                 argv[1]);
+	copy = as_scenario_dup(ctx->sc);
+	if (copy == NULL)
+		return ctx_error(ctx, "out of memory");
+	if (as_scenario_set(copy, "compressor.mode", argv[1], err,
+	                    sizeof err) != 0) {
+		as_scenario_free(copy);
+		return ctx_error(ctx, "%s", err);
+	}
+	ctx_set_scenario(ctx, copy);
+	/* before any start the plant is made with the mode as set */
+	if (ctx->sim != NULL &&
+	    as_sim_compressor(ctx->sim, mode, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	if (ctx->sim != NULL)
+		cmd_print_new_events(ctx);
+	return ctx->quiet ? CMD_OK : ap_show(ctx);
+}

@@ -1,0 +1,143 @@
+/*
+ * airplant.c - the starting-air plant around the receiver: the compressor
+ * that recharges it while the simulation runs, and its pressure switch.
+ *
+ * The compressor delivers compressor.rate of free air, a mass flow of
+ * rate x air.density (the density the model counts "air used in m3" at,
+ * so a start's m3 of free air is the compressor's m3 back), entering at
+ * the engine room's temperature (rhs.c adds the enthalpy it brings).  Its
+ * pressure switch is a root function of the integrator, so a step lands
+ * on the instant the receiver reaches the cut-out or falls below the
+ * cut-in, never a step's resolution late.
+ */
+#include "sim/engine_impl.h"
+
+#include <stdio.h>
+
+#define BAR 1e5
+
+static const char *const mode_names[] = { "off", "on", "auto" };
+
+const char *
+as_compressor_mode_name(int mode)
+{
+	return mode >= AS_COMP_OFF && mode <= AS_COMP_AUTO ? mode_names[mode] :
+	       "?";
+}
+
+static double
+gauge_of(const as_sim *s, const double *y)
+{
+	return tank_pressure(&s->p, y[Y_MASS], y[Y_TEMP]) - s->p.p_atm_abs;
+}
+
+double
+airplant_inflow(const as_sim *s)
+{
+	return s->comp_running ? s->p.comp_rate * s->p.density_atm : 0.0;
+}
+
+/* The plant as the bottle hands it over, under compressor.mode as the
+ * scenario has it now (a carried running compressor runs on unless the
+ * mode is off).  A compressor that starts here logs it. */
+void
+airplant_init(as_sim *s, const as_bottle *b)
+{
+	const as_params *p = &s->p;
+	double pg = gauge_of(s, s->y);
+	int was = b->own && b->compressor_running;
+
+	s->bottle_own = b->own;
+	s->comp_mode = p->comp_mode;
+	s->comp_running = was;
+	if (s->comp_mode == AS_COMP_OFF)
+		s->comp_running = 0;
+	else if (s->comp_mode == AS_COMP_AUTO && pg < p->comp_cut_in)
+		s->comp_running = 1;
+	else if (s->comp_mode == AS_COMP_ON && !b->own)
+		s->comp_running = 1;   /* the scenario says on: it runs */
+	if (pg >= p->comp_cut_out)
+		s->comp_running = 0;
+	if (s->comp_running && !was)
+		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
+		        "%.2f bar, stops at %.2f bar", mode_names[s->comp_mode],
+		        pg / BAR, p->comp_cut_out / BAR);
+	sim_refresh(s);   /* the derivative the first step starts from */
+}
+
+int
+airplant_root_active(const as_sim *s)
+{
+	return s->comp_running || s->comp_mode == AS_COMP_AUTO;
+}
+
+/* Rises through zero at the cut-out while running, at the cut-in while
+ * stopped under auto. */
+double
+airplant_root_value(const as_sim *s, const double *y)
+{
+	double pg = gauge_of(s, y);
+
+	return s->comp_running ? pg - s->p.comp_cut_out : s->p.comp_cut_in - pg;
+}
+
+void
+airplant_fire(as_sim *s)
+{
+	double pg = gauge_of(s, s->y);
+
+	if (s->comp_running) {
+		s->comp_running = 0;
+		sim_log(s, AS_EV_COMPRESSOR_OFF, "compressor cut out at %.2f bar",
+		        pg / BAR);
+	} else {
+		s->comp_running = 1;
+		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor cut in at %.2f bar "
+		        "(below %.2f bar), stops at %.2f bar", pg / BAR,
+		        s->p.comp_cut_in / BAR, s->p.comp_cut_out / BAR);
+	}
+	sim_refresh(s);
+}
+
+int
+airplant_busy(const as_sim *s)
+{
+	return airplant_root_active(s);
+}
+
+int
+as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen)
+{
+	double pg = gauge_of(s, s->y);
+
+	if (mode < AS_COMP_OFF || mode > AS_COMP_AUTO) {
+		snprintf(err, errlen, "compressor: mode %d; allowed off, on, "
+		         "auto", mode);
+		return -1;
+	}
+	s->comp_mode = mode;
+	s->p.comp_mode = mode;
+	if (mode == AS_COMP_OFF && s->comp_running) {
+		s->comp_running = 0;
+		sim_log(s, AS_EV_COMPRESSOR_OFF, "compressor switched off at "
+		        "%.2f bar", pg / BAR);
+	} else if (!s->comp_running && pg < s->p.comp_cut_out &&
+	           (mode == AS_COMP_ON || pg < s->p.comp_cut_in)) {
+		s->comp_running = 1;
+		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
+		        "%.2f bar, stops at %.2f bar", mode_names[mode], pg / BAR,
+		        s->p.comp_cut_out / BAR);
+	}
+	sim_refresh(s);   /* the derivative the next step starts from */
+	return 0;
+}
+
+void
+as_sim_compressor_info(const as_sim *s, as_compressor_info *out)
+{
+	out->mode = s->comp_mode;
+	out->running = s->comp_running;
+	out->mdot = s->p.comp_rate * s->p.density_atm;
+	out->cut_in = s->p.comp_cut_in;
+	out->cut_out = s->p.comp_cut_out;
+}
