@@ -92,9 +92,8 @@ airplant_fire(as_sim *s)
 		        pg / BAR);
 	} else {
 		s->comp_running = 1;
-		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor cut in at %.2f bar "
-		        "(below %.2f bar), stops at %.2f bar", pg / BAR,
-		        s->p.comp_cut_in / BAR, s->p.comp_cut_out / BAR);
+		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor cut in at %.2f bar, "
+		        "stops at %.2f bar", pg / BAR, s->p.comp_cut_out / BAR);
 	}
 	sim_refresh(s);
 }
