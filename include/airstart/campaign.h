@@ -72,6 +72,25 @@ int as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 int as_scenario_least_start(as_scenario *sc, double *pa, char *err,
                             size_t errlen);
 
+/* ---- starts remaining ------------------------------------------------ */
+
+/* How many more starts the receiver holds from from_pa (Pa gauge) in sc's
+ * mode, without recharging (the compressor off): consecutive whole starts,
+ * each from the pressure the one before left (at tank.temperature),
+ * counted until one fails (at most AS_MAX_STARTS_LEFT), and the pressure
+ * the last good one leaves; required is air.starts_required.  A few
+ * starts: some tens of milliseconds.  0, or -1 with a message (then
+ * out->starts is -1). */
+#define AS_MAX_STARTS_LEFT 50
+typedef struct as_starts_left {
+	int starts;          /* -1: unknown */
+	double left_pa;      /* Pa gauge after the last good one */
+	double least_pa;     /* the least starting pressure, Pa gauge */
+	int required;        /* air.starts_required */
+} as_starts_left;
+int as_starts_remaining(as_scenario *sc, double from_pa, as_starts_left *out,
+                        char *err, size_t errlen);
+
 /* ---- consecutive starts (Sections 6.7.1, 6.8.3) --------------------- */
 
 typedef enum as_angle_mode {

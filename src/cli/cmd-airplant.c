@@ -5,9 +5,13 @@
  */
 #include "cli/cmd.h"
 
+#include <math.h>
 #include <string.h>
 
+#include "airstart/campaign.h"
+
 static int ap_compressor(cmd_ctx *, int, char **);
+static int ap_air(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_compressor_entry = {
 	"compressor", NULL, "sequence", 0, 1, "[on|off|auto]",
@@ -25,6 +29,12 @@ untouched(const as_sim *sim)
 	as_sim_bottle(sim, 0, &b);
 	return !as_sim_metrics(sim)->started && !b.own && b.purges == 0;
 }
+
+const cmd_entry cmd_air_entry = {
+	"air", NULL, "sequence", 0, 0, "",
+	"the air plant: receiver, compressor, starts remaining of required",
+	ap_air
+};
 
 int
 cmd_sim_at_rest(cmd_ctx *ctx)
@@ -96,4 +106,40 @@ ap_compressor(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->sim != NULL)
 		cmd_print_new_events(ctx);
 	return ctx->quiet ? CMD_OK : ap_show(ctx);
+}
+
+/* The starts the receiver holds from its pressure now (the model's count,
+ * as_starts_remaining), beside the class rules' requirement. */
+static int
+ap_air(cmd_ctx *ctx, int argc, char **argv)
+{
+	as_starts_left sl;
+	as_sample smp;
+	char err[256];
+	as_sim *tmp = NULL;
+	int st;
+
+	(void)argc;
+	(void)argv;
+	if (ctx->sim == NULL &&
+	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "%s", err);
+	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
+	as_sim_free(tmp);
+	if ((st = ap_show(ctx)) != CMD_OK)
+		return st;
+	if (as_starts_remaining(ctx->sc, smp.p_tank, &sl, err, sizeof err) != 0)
+		return ctx_error(ctx, "starts remaining: %s", err);
+	if (!isfinite(sl.least_pa)) {
+		ctx_printf(ctx, "starts remaining 0 of %d required: no bottle "
+		           "pressure starts the engine in this mode\n",
+		           sl.required);
+		return CMD_OK;
+	}
+	ctx_printf(ctx, "starts remaining %d of %d required%s from %.2f bar "
+	           "(least starting pressure %.2f bar; %.2f bar left after "
+	           "them)\n", sl.starts, sl.required,
+	           sl.starts >= sl.required ? "" : " (short)", smp.p_tank / 1e5,
+	           sl.least_pa / 1e5, sl.left_pa / 1e5);
+	return CMD_OK;
 }

@@ -163,6 +163,8 @@ typedef struct as_params {
 	double gas_constant;      /* J/(kg K) */
 	double viscosity;         /* Pa s */
 	double density_atm;       /* kg/m^3, for air volumes in m^3 */
+	int starts_required;      /* consecutive starts the class rules ask
+	                             of the receivers (starts_left.c) */
 
 	/* [sequence] outcome rules */
 	double time_limit;        /* s, a start that has not ended fails */

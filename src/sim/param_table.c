@@ -269,6 +269,12 @@ static const as_param_info table[] = {
 	    viscosity, "dynamic viscosity of air mu_a (Table B.7, Eq. 4.4)"),
 	NUM("air.density", AS_QTY_DENSITY, "kg/m3", 0.1, 10, 1.2, density_atm,
 	    "atmospheric air density, for air used in m3 (Table B.7)"),
+	/* the class rules' consecutive starts without recharging: 6 for a
+	 * non-reversible propulsion engine (12 reversible), 3 for a
+	 * generator set's engine; shown beside "starts remaining" */
+	NUM("air.starts_required", AS_QTY_COUNT, "-", 1, 100, 6,
+	    starts_required, "consecutive starts the receivers must hold (6: "
+	    "non-reversible propulsion engine; 3: generator set)"),
 
 	/* [sequence] */
 	NUM("sequence.time_limit", AS_QTY_TIME, "s", 0.1, 3600, 30, time_limit,

@@ -1,6 +1,6 @@
 /*
  * estimate.c - gauge marks from the parameter table and the bottle
- * estimates.  Each estimate is a documented model calculation, not a rule
+ * estimates (the starts remaining are the library's, starts_left.c).  Each estimate is a documented model calculation, not a rule
  * of thumb:
  *  - least starting pressure: the engine library's (bisection of whole
  *    starts, as_least_start_pressure), the level of the engine's low-air
@@ -22,8 +22,6 @@
 
 #include "airstart/campaign.h"
 
-#define EST_TOL_BAR (AS_LEAST_START_TOL * TUI_BAR)
-#define EST_MAX_STARTS 50
 
 static double
 param(const as_scenario *sc, const char *name)
@@ -63,60 +61,23 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 	mk->min_start_bar = NAN;
 	mk->left_bar = NAN;
 	mk->starts_left = -1;
-}
-
-/* One start from bar on a private copy of base (its own mode and every
- * other parameter); 1 success, 0 not, -1 error.  *end_bar gets the bottle
- * pressure at the end. */
-static int
-try_start(const as_scenario *base, double bar, double *end_bar)
-{
-	char v[64], err[256];
-	as_scenario *sc = as_scenario_dup(base);
-	as_sim *s;
-	int r = -1;
-
-	if (sc == NULL)
-		return -1;
-	snprintf(v, sizeof v, "%.6f bar", bar);
-	s = as_scenario_set(sc, "tank.pressure", v, err, sizeof err) == 0 ?
-	    as_sim_new(sc, err, sizeof err) : NULL;
-	if (s != NULL && as_sim_start(s, err, sizeof err) == 0 &&
-	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) <
-	    AS_ERR_STATE) {
-		const as_metrics *m = as_sim_metrics(s);
-
-		r = m->ended && m->success;
-		if (end_bar != NULL)
-			*end_bar = m->bottle_end_bar;
-	}
-	as_sim_free(s);
-	as_scenario_free(sc);
-	return r;
+	mk->starts_required = (int)param(sc, "air.starts_required");
 }
 
 void
 tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk)
 {
 	char err[256];
-	double p = from_bar, pa;
-	int n = 0;
+	as_starts_left sl;
 
 	mk->min_start_bar = NAN;
 	mk->starts_left = -1;
 	mk->left_bar = NAN;
-	if (as_scenario_least_start(sc, &pa, err, sizeof err) != 0 ||
-	    !isfinite(pa))
+	if (as_starts_remaining(sc, from_bar / TUI_BAR, &sl, err,
+	                        sizeof err) != 0 || !isfinite(sl.least_pa))
 		return;
-	mk->min_start_bar = pa * TUI_BAR;
-	while (n < EST_MAX_STARTS && p >= mk->min_start_bar - EST_TOL_BAR) {
-		double end = p;
-
-		if (try_start(sc, p, &end) != 1 || !(end < p))
-			break;
-		n++;
-		p = end;
-	}
-	mk->starts_left = n;
-	mk->left_bar = p;
+	mk->min_start_bar = sl.least_pa * TUI_BAR;
+	mk->starts_left = sl.starts;
+	mk->left_bar = sl.left_pa * TUI_BAR;
+	mk->starts_required = sl.required;
 }

@@ -4,7 +4,8 @@
  * the current mode, how many starts the bottle holds from the pressure of
  * this start and what they leave in it (estimated in estimate.c; "?"
  * until then; a shorter note when the long one does not fit, down to
- * "M 14.9 2 st 8.2 left" on a 40-cell gauge, M for the mark).
+ * "M 14.9 2 st 8.2 left" on a 40-cell gauge, M for the mark; "2/6": held
+ * of air.starts_required, where it fits).
  * Below the least pressure the gauge is in alarm: low air.
  */
 #include "tui/tui.h"
@@ -37,16 +38,25 @@ bottle_layout(const tui_snap *sn, const tui_marks *mk, int width,
 		         mk->min_start_bar);
 	else {
 		/* the longest form that fits, as gauge_draw fits name, note and
-		 * value on one line; the last one fits a 40-cell gauge */
+		 * value on one line; the last one fits a 40-cell gauge.  With
+		 * air.starts_required known, "3/6": held of required */
 		int room = width - 3 - (int)strlen(g->name) -
 		           (int)strlen(g->value);
+		char n[24];
 
-		if (snprintf(g->note, sizeof g->note, "min %.1f bar  %d start%s  "
-		             "%.1f bar left", mk->min_start_bar, mk->starts_left,
+		if (mk->starts_required > 0)
+			snprintf(n, sizeof n, "%d/%d", mk->starts_left,
+			         mk->starts_required);
+		else
+			snprintf(n, sizeof n, "%d", mk->starts_left);
+		if (snprintf(g->note, sizeof g->note, "min %.1f bar  %s start%s  "
+		             "%.1f bar left", mk->min_start_bar, n,
 		             mk->starts_left == 1 ? "" : "s", mk->left_bar) > room &&
-		    snprintf(g->note, sizeof g->note, "min %.1f  %d st  %.1f left",
-		             mk->min_start_bar, mk->starts_left, mk->left_bar) >
-		    room)
+		    snprintf(g->note, sizeof g->note, "min %.1f  %s st  %.1f left",
+		             mk->min_start_bar, n, mk->left_bar) > room &&
+		    snprintf(g->note, sizeof g->note, "M %.1f %s st %.1f left",
+		             mk->min_start_bar, n, mk->left_bar) > room)
+			/* the requirement gives way first */
 			snprintf(g->note, sizeof g->note, "M %.1f %d st %.1f left",
 			         mk->min_start_bar, mk->starts_left, mk->left_bar);
 	}

@@ -41,6 +41,7 @@ typedef struct tui_marks {
 	double min_start_bar;        /* least bottle pressure that starts;
 	                                NAN while unknown */
 	int starts_left;             /* starts the bottle holds; -1 unknown */
+	int starts_required;         /* air.starts_required; 0: not shown */
 	double left_bar;             /* bottle pressure after those starts:
 	                                what tells a thrifty mode from a
 	                                wasteful one with as many starts;

@@ -69,7 +69,7 @@ r=ok
 open_dash $S 100 30 || r=fail
 tmx send-keys -t $S ':set fuel.logic crank' Enter
 tui_wait $S 'fuel.logic' || r=fail
-before=$(line $S '^BOTTLE' | grep -Eo '[0-9]+ st' | grep -Eo '[0-9]+')
+before=$(line $S '^BOTTLE' | grep -Eo '[0-9]+(/[0-9]+)? st' | grep -Eo '^[0-9]+')
 tmx send-keys -t $S + + + s
 tui_wait $S 'RUNNING' 20 || r=fail
 sleep 1.5
@@ -77,8 +77,8 @@ p=$(line $S '^PURGE' | grep -Eo '[0-9]+ %' | grep -Eo '[0-9]+')
 [ "$p" = 100 ] || { r=fail; echo "    purge $p %" >&2; }
 tui_check $r "the purge stops at 100 % ($p %)"
 r=ok
-tui_wait $S '^BOTTLE .* [0-9]+ st' || r=fail
-after=$(line $S '^BOTTLE' | grep -Eo '[0-9]+ st' | grep -Eo '[0-9]+')
+tui_wait $S '^BOTTLE .* [0-9]+(/[0-9]+)? st' || r=fail
+after=$(line $S '^BOTTLE' | grep -Eo '[0-9]+(/[0-9]+)? st' | grep -Eo '^[0-9]+')
 [ -n "$before" ] && [ -n "$after" ] && [ "$after" -lt "$before" ] ||
 	{ r=fail; echo "    starts left $before, then $after" >&2; }
 leave $S || r=fail
@@ -157,7 +157,7 @@ for speeds in '+ + +' '+ + + +'; do
 		{ r=fail; echo "    no whole valve-closed event" >&2; }
 	printf '%s\n' "$pane" | tail -1 | grep -q 's start a abort p pause f faults ? keys q REPL' ||
 		{ r=fail; echo "    the key line is cut" >&2; }
-	printf '%s\n' "$pane" | grep -Eq '^BOTTLE +M [0-9.]+ [0-9]+ st [0-9.]+ left +[0-9.]+ bar ' ||
+	printf '%s\n' "$pane" | grep -Eq '^BOTTLE +M [0-9.]+ [0-9]+(/[0-9]+)? st [0-9.]+ left +[0-9.]+ bar ' ||
 		{ r=fail; echo "    no bottle estimate" >&2; }
 	tmx send-keys -t $S f
 	tui_wait $S 'c clear' || r=fail

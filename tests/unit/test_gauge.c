@@ -135,9 +135,15 @@ test_gas_and_bottle(void **state)
 	assert_int_equal(g.mark_cell[0], 20);
 	assert_int_equal(g.band, GAUGE_NORMAL);
 	assert_string_equal(g.value, "20.00 bar");
-	assert_string_equal(g.note, "min 10.0  3 st  12.5 left");
+	/* held of required: the built-in scenario's air.starts_required */
+	assert_int_equal(mk.starts_required, 6);
+	assert_string_equal(g.note, "min 10.0  3/6 st  12.5 left");
 	gauge_bottle.layout(&sn, &mk, 60, &g);  /* room for the long note */
+	assert_string_equal(g.note, "min 10.0 bar  3/6 starts  12.5 bar left");
+	mk.starts_required = 0;                 /* unknown: the count alone */
+	gauge_bottle.layout(&sn, &mk, 60, &g);
 	assert_string_equal(g.note, "min 10.0 bar  3 starts  12.5 bar left");
+	mk.starts_required = 6;
 	sn.s.p_tank = 9e5;
 	gauge_bottle.layout(&sn, &mk, 50, &g);
 	assert_int_equal(g.band, GAUGE_ALARM);
