@@ -43,6 +43,8 @@ ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
 	 * must see exactly the pressure the bisection chose */
 	sc->p.tank_pressure = pa;
 	sc->nfaults = 0;
+	/* the receiver's own air: a compressor is no part of the figure */
+	sc->p.comp_mode = AS_COMP_OFF;
 	s = as_sim_new(sc, err, errlen);
 	if (s != NULL && as_sim_start(s, err, errlen) == 0 &&
 	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, errlen) <
@@ -92,7 +94,8 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 }
 
 /* The parameters as the search sees them: the bottle pressure left out,
- * and the interlocks and the blow-through, which no start of the search
+ * the compressor (off in the search) and the starts required, and the
+ * interlocks and the blow-through, which no start of the search
  * meets (a fresh simulation has nothing pending, and as_sim_start does
  * not hold a study by the low-air interlock). */
 static int
@@ -108,6 +111,13 @@ ls_same(const as_params *a, const as_params *b)
 	x.il_max_attempts = b->il_max_attempts;
 	x.purge_revs = b->purge_revs;
 	x.purge_until_lel = b->purge_until_lel;
+	/* the compressor is off in every probe; the requirement is a count
+	 * beside it */
+	x.comp_mode = b->comp_mode;
+	x.comp_rate = b->comp_rate;
+	x.comp_cut_in = b->comp_cut_in;
+	x.comp_cut_out = b->comp_cut_out;
+	x.starts_required = b->starts_required;
 	return memcmp(&x, b, sizeof x) == 0;
 }
 
