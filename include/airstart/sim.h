@@ -71,6 +71,7 @@ typedef enum as_event_kind {
 	AS_EV_BLOW_END,       /* blow-through ended (done or timed out) */
 	AS_EV_COMPRESSOR_ON,  /* the compressor started (as_sim_compressor) */
 	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
+	AS_EV_RECEIVER_SWITCH, /* the starter draws on another receiver */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -143,6 +144,14 @@ typedef struct as_bottle {
 	                        the scenario's tank.pressure */
 	int compressor_running; /* the compressor runs (compressor.mode
 	                        decides what it does next) */
+	/* two receivers (tank.count 2): pressure and temperature above are
+	 * receiver 1's; receiver 2's here, when r2_set (else tank2.pressure
+	 * at the same temperature), and the one in use (1, 2, 3: both; 0:
+	 * tank.selector) */
+	int r2_set;
+	int recv_use;        /* (before the doubles: no padding, so two
+	                        bottles compare by their bytes) */
+	double r2_pressure, r2_temperature;
 } as_bottle;
 
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
@@ -535,6 +544,28 @@ typedef struct as_compressor_info {
 int as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen);
 void as_sim_compressor_info(const as_sim *s, as_compressor_info *out);
 const char *as_compressor_mode_name(int mode);   /* "auto" */
+
+/*
+ * Two receivers (tank.count 2; receiver 1 is tank.*, receiver 2 tank2.*):
+ * the starter draws on the one tank.selector picks, or on both in
+ * parallel (one pressure: selecting both mixes them, mass and energy
+ * conserved).  When the one in use falls below tank.switch_over and the
+ * other stands above it, the other takes over (AS_EV_RECEIVER_SWITCH, a
+ * root event).  The compressor charges both, its delivery shared in
+ * proportion to the volumes; it cuts out when either reaches the cut-out
+ * and cuts in when the one in use falls below the cut-in.  The sample's
+ * p_tank is the receiver in use.
+ */
+typedef struct as_receivers {
+	int count;           /* 1 or 2 */
+	int use;             /* 1, 2, 3: both */
+	double p[2], temp[2]; /* Pa gauge, K: receivers 1 and 2 */
+	double volume[2];    /* m^3 */
+} as_receivers;
+void as_sim_receivers(const as_sim *s, as_receivers *out);
+/* Select receiver 1, 2 or 3 (both).  Refused (-1, the reason) with one
+ * receiver or while the starter draws air. */
+int as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen);
 
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);

@@ -12,6 +12,12 @@
 
 static int ap_compressor(cmd_ctx *, int, char **);
 static int ap_air(cmd_ctx *, int, char **);
+static int ap_receiver(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_receiver_entry = {
+	"receiver", NULL, "sequence", 0, 1, "[1|2|both]",
+	"select the receiver the starter draws on (tank.count 2)", ap_receiver
+};
 
 const cmd_entry cmd_compressor_entry = {
 	"compressor", NULL, "sequence", 0, 1, "[on|off|auto]",
@@ -141,5 +147,51 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 	           "them)\n", sl.starts, sl.required,
 	           sl.starts >= sl.required ? "" : " (short)", smp.p_tank / 1e5,
 	           sl.least_pa / 1e5, sl.left_pa / 1e5);
+	return CMD_OK;
+}
+
+/* The selector acts on the plant now and, through tank.selector, on the
+ * starts after; no word: the receivers as they are. */
+static int
+ap_receiver(cmd_ctx *ctx, int argc, char **argv)
+{
+	static const char *const names[] = { "1", "2", "both" };
+	char err[512];
+	as_scenario *copy;
+	as_receivers r;
+	int use, st;
+
+	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
+		return st;
+	if (argc == 1) {
+		as_sim_receivers(ctx->sim, &r);
+		if (r.count == 1)
+			ctx_printf(ctx, "one receiver: %.2f bar, %.3g m3 "
+			           "(tank.count 1)\n", r.p[0] / 1e5, r.volume[0]);
+		else
+			ctx_printf(ctx, "receiver 1 %.2f bar %.3g m3, receiver 2 "
+			           "%.2f bar %.3g m3; in use: %s\n", r.p[0] / 1e5,
+			           r.volume[0], r.p[1] / 1e5, r.volume[1],
+			           names[r.use - 1]);
+		return CMD_OK;
+	}
+	for (use = 1; use <= 3; use++)
+		if (strcmp(argv[1], names[use - 1]) == 0)
+			break;
+	if (use > 3)
+		return ctx_error(ctx, "receiver: '%s'; allowed 1, 2, both",
+		                 argv[1]);
+	if (as_sim_select_receiver(ctx->sim, use, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
+	copy = as_scenario_dup(ctx->sc);
+	if (copy == NULL)
+		return ctx_error(ctx, "out of memory");
+	if (as_scenario_set(copy, "tank.selector", argv[1], err,
+	                    sizeof err) != 0) {
+		as_scenario_free(copy);
+		return ctx_error(ctx, "%s", err);
+	}
+	ctx_set_scenario(ctx, copy);
+	cmd_print_new_events(ctx);
 	return CMD_OK;
 }

@@ -279,7 +279,8 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_sim *tmp = NULL;
 	as_sample s;
-	char err[256];
+	as_receivers r;
+	char err[256], recv[96] = "";
 	int gear;
 
 	(void)argc;
@@ -291,14 +292,19 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	}
 	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
 	gear = as_sim_turning_gear_engaged(ctx->sim != NULL ? ctx->sim : tmp);
+	as_sim_receivers(ctx->sim != NULL ? ctx->sim : tmp, &r);
 	as_sim_free(tmp);
+	if (r.count == 2)   /* tank is the one in use */
+		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "
+		         "%.2f bar  in use %s", r.p[0] / 1e5, r.p[1] / 1e5,
+		         r.use == 3 ? "both" : r.use == 1 ? "1" : "2");
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
-	           "purge %.0f %%  gas %.1f %%LEL  %s%s\n",
+	           "purge %.0f %%  gas %.1f %%LEL  %s%s%s\n",
 	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
 	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
 	           s.gas_lel * 100.0, as_seq_state_name(s.state),
-	           gear ? "  turning gear engaged" : "");
+	           gear ? "  turning gear engaged" : "", recv);
 	return CMD_OK;
 }
 

@@ -28,6 +28,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_refill_entry,
 	&cmd_compressor_entry,
 	&cmd_air_entry,
+	&cmd_receiver_entry,
 	&cmd_purge_entry,
 	&cmd_turning_gear_entry,
 	&cmd_interlocks_entry,

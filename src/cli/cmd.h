@@ -44,7 +44,8 @@ extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry;
-extern const cmd_entry cmd_compressor_entry, cmd_air_entry; /* cmd-airplant.c */
+extern const cmd_entry cmd_compressor_entry, cmd_air_entry,
+	cmd_receiver_entry;   /* cmd-airplant.c */
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has

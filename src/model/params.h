@@ -102,6 +102,13 @@ typedef struct as_params {
 	double tank_volume;       /* m^3 */
 	double tank_pressure;     /* Pa gauge, initial */
 	double tank_temperature;  /* K, initial */
+	/* a second receiver (airplant.c); tank.* is receiver 1 */
+	int tank_count;           /* 1 or 2 */
+	double tank2_volume;      /* m^3 */
+	double tank2_pressure;    /* Pa gauge, initial */
+	int tank_selector;        /* 0: receiver 1, 1: receiver 2, 2: both */
+	double tank_switch_over;  /* Pa gauge: the one in use below this
+	                             hands over to the other */
 
 	/* [pipe] equivalent straight pipe (Eqs. 4.9, 4.12) */
 	double pipe_diameter;     /* m */

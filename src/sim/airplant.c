@@ -78,6 +78,13 @@ airplant_root_value(const as_sim *s, const double *y)
 {
 	double pg = gauge_of(s, y);
 
+	if (s->comp_running && s->yb != 0) {
+		/* either receiver at the cut-out stops it */
+		double pb = y[s->yb] * s->p.gas_constant * y[s->yb + 1] / s->vol_b -
+		            s->p.p_atm_abs;
+		if (pb > pg)
+			pg = pb;
+	}
 	return s->comp_running ? pg - s->p.comp_cut_out : s->p.comp_cut_in - pg;
 }
 

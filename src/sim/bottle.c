@@ -25,6 +25,21 @@ as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out)
 	out->gas_lel = s->gas / s->p.lel;
 	out->own = s->bottle_own || s->t > 0.0;
 	out->compressor_running = s->comp_running;
+	out->r2_set = 0;
+	out->recv_use = s->recv_use;
+	out->r2_pressure = s->p.tank2_pressure;
+	out->r2_temperature = out->temperature;
+	if (s->recv_use != 0) {
+		double p1, t1;
+
+		airplant_receivers(s, &p1, &t1, &out->r2_pressure,
+		                   &out->r2_temperature);
+		out->pressure = p1;   /* tank.* is receiver 1 */
+		out->temperature = keep_temperature ? t1 : s->t_room;
+		if (!keep_temperature)
+			out->r2_temperature = s->t_room;
+		out->r2_set = 1;
+	}
 }
 
 /* Air flows from the bottle: a start under way, or a release valve that
@@ -55,6 +70,8 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 	s->bottle_starts = 0;
 	s->bottle_failed = 0;   /* a fresh bottle: the attempts count anew */
 	s->bottle_purges = 0;
+	if (s->recv_use != 0)
+		airplant_receivers_fill(s);
 	if (!s->seq.pressed) {
 		/* nothing started yet: the start to come begins full */
 		s->m.bottle_start_bar = s->p.tank_pressure / BAR;

@@ -155,6 +155,10 @@ as_bottle_full(const as_scenario *sc, as_bottle *b)
 	b->gas_lel = 0.0;
 	b->own = 0;
 	b->compressor_running = 0;
+	b->r2_set = 0;
+	b->r2_pressure = sc->p.tank2_pressure;
+	b->r2_temperature = sc->p.tank_temperature;
+	b->recv_use = 0;
 }
 
 as_sim *
@@ -225,6 +229,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		free(s);
 		return NULL;
 	}
+	airplant_receivers_init(s, b);
 	airplant_init(s, b);
 	s->p_break = breakaway_pressure(s);
 	alarms_init_air(s, sc_least_start_cached(sc));

@@ -135,6 +135,14 @@ struct as_sim {
 	int comp_mode;       /* enum as_compressor_mode, as switched now */
 	int comp_running;    /* the compressor delivers air */
 	int bottle_own;      /* the bottle came carried with time run on it */
+	/* two receivers: the one the starter draws on is at Y_MASS, Y_TEMP
+	 * with its volume in p.tank_volume (both in parallel: one receiver
+	 * of both volumes there); the other, when there is one apart, at
+	 * y[yb], y[yb + 1] with vol_b */
+	int recv_use;        /* 1, 2, or 3: both; 0: one receiver */
+	int yb;              /* index of the other's mass; 0: none */
+	double vol_b;
+	double vol[2];       /* m^3: receivers 1 and 2 */
 
 	sim_sink sink[AS_SIM_SINKS]; /* sample sinks; slot 0 the trace */
 
@@ -178,6 +186,15 @@ double airplant_root_value(const as_sim *s, const double *y);
 void airplant_fire(as_sim *s);
 /* Nonzero when the plant can still change by itself (events to come). */
 int airplant_busy(const as_sim *s);
+/* receivers (airplant.c): set up from the bottle; the switch-over root */
+void airplant_receivers_init(as_sim *s, const as_bottle *b);
+int airplant_switch_active(const as_sim *s);
+double airplant_switch_value(const as_sim *s, const double *y);
+void airplant_switch_fire(as_sim *s);
+/* receiver 1's and 2's gauge pressure and temperature now */
+void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
+                        double *t2);
+void airplant_receivers_fill(as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

@@ -31,6 +31,8 @@ static const char *const control_modes[] = {
 static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
 static const char *const pid_units[] = { "rad/s", "rpm", NULL };
 static const char *const on_off[] = { "off", "on", NULL };
+/* Order is the value: receiver 1, 2, both in parallel. */
+static const char *const selectors[] = { "1", "2", "both", NULL };
 /* Order is enum as_compressor_mode. */
 static const char *const comp_modes[] = { "off", "on", "auto", NULL };
 
@@ -145,6 +147,21 @@ static const as_param_info table[] = {
 	    "initial bottle pressure, gauge (Section 5.2, Figure 5.2)"),
 	NUM("tank.temperature", AS_QTY_TEMPERATURE, "K", 150, 500, 318,
 	    tank_temperature, "initial bottle temperature T_0,t (Table B.6)"),
+	/* the class rules' two receivers (airplant.c); 1 is the thesis */
+	NUM("tank.count", AS_QTY_COUNT, "-", 1, 2, 1, tank_count,
+	    "starting-air receivers: 1, or 2 (receiver 2 is tank2.*)"),
+	NUM("tank2.volume", AS_QTY_VOLUME, "m3", 0.001, 100, 0.5, tank2_volume,
+	    "receiver 2's volume"),
+	NUM("tank2.pressure", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(24.9), tank2_pressure, "receiver 2's initial pressure, gauge"),
+	{ "tank.selector", AS_QTY_CHOICE, "", 0, 2, 0, selectors, "1",
+	  "the receiver the starter draws on: 1, 2, or both in parallel",
+	  OFF(tank_selector) },
+	/* the least starting pressure (14.4 bar nominal) plus the low-air
+	 * margin: the one in use hands over before it can no longer start */
+	NUM("tank.switch_over", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(15.0), tank_switch_over,
+	    "two receivers: below this the one in use hands over to the other"),
 
 	/* [pipe] Table B.6, Eqs. 4.9-4.12 */
 	NUM("pipe.diameter", AS_QTY_LENGTH, "mm", 0.001, 1, U_MM(36.0),

@@ -83,7 +83,24 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	f[Y_MASS] = -air.mdot - leak;
 	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
 	f[Y_AIR] = air.mdot;
-	if (s->comp_running) {
+	if (s->yb != 0) {
+		/* the receiver apart gives nothing; it takes its share of the
+		 * compressor's air, in proportion to the volumes */
+		double q = airplant_inflow(s);
+		double qb = q * s->vol_b / (p->tank_volume + s->vol_b);
+
+		if (!(y[s->yb] > 0.0) || !(y[s->yb + 1] > 0.0))
+			return -1;
+		f[s->yb] = qb;
+		f[s->yb + 1] = s->comp_running ?
+		               tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
+		                                 s->t_room) : 0.0;
+		if (s->comp_running) {
+			f[Y_MASS] += q - qb;
+			f[Y_TEMP] += tank_dtemp_charge(p, y[Y_MASS], y[Y_TEMP],
+			                               q - qb, s->t_room);
+		}
+	} else if (s->comp_running) {
 		/* the compressor's air enters at the engine room's temperature */
 		double q = airplant_inflow(s);
 

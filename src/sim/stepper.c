@@ -29,7 +29,7 @@
 
 enum root_id {
 	R_CRANK, R_PURGE, R_FO, R_DIS, R_SUCC, R_STALL, R_REST, R_BRK, R_REVS,
-	R_COMP, R_COUNT
+	R_COMP, R_SWITCH, R_COUNT
 };
 
 typedef struct goal {
@@ -67,6 +67,7 @@ root_active(const as_sim *s, int r, const goal *g)
 	case R_BRK: return s->stuck && s->seq.pressed;
 	case R_REVS: return g->kind == AS_RUN_REVS && !g->revs_hit;
 	case R_COMP: return airplant_root_active(s);
+	case R_SWITCH: return airplant_switch_active(s);
 	}
 	return 0;
 }
@@ -91,6 +92,7 @@ root_value(const as_sim *s, int r, const goal *g, double t, const double *y)
 		return fabs(o.applied) - breakaway_threshold(s);
 	case R_REVS: return y[Y_PHI] - g->phi_stop;
 	case R_COMP: return airplant_root_value(s, y);
+	case R_SWITCH: return airplant_switch_value(s, y);
 	}
 	return -1.0;
 }
@@ -301,6 +303,9 @@ fire_root(as_sim *s, int r, goal *g)
 		break;
 	case R_COMP:
 		airplant_fire(s);
+		break;
+	case R_SWITCH:
+		airplant_switch_fire(s);
 		break;
 	}
 	sim_refresh(s);

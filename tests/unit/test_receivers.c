@@ -1,0 +1,141 @@
+/*
+ * test_receivers.c - the two receivers (tank.count 2) against hand
+ * calculations: selecting both mixes them to the volume-weighted absolute
+ * pressure (same temperature: p = (p1 V1 + p2 V2) / (V1 + V2), absolute);
+ * the switch-over comes at the isentropic instant a constant leak brings
+ * the one in use to tank.switch_over, and leaves it there; the compressor
+ * charges both, their masses together gaining rate x density x time.
+ */
+#include "testutil.h"
+
+#include <string.h>
+
+#define BAR 1e5
+#define P_ATM 101325.0
+#define R_AIR 287.058
+#define KAPPA 1.4
+#define Q (30.0 / 3600.0 * 1.2)
+
+static as_sim *
+two(const char *p1, const char *p2, const char *v2)
+{
+	const char *kv[] = { "tank.count", "2", "tank.pressure", p1,
+	                     "tank2.pressure", p2, "tank2.volume", v2, NULL };
+
+	return tu_sim_kv(kv);
+}
+
+static const as_event *
+find_event(const as_sim *s, as_event_kind k)
+{
+	for (int i = 0; i < as_sim_event_count(s); i++)
+		if (as_sim_event_at(s, i)->kind == k)
+			return as_sim_event_at(s, i);
+	return NULL;
+}
+
+static void
+test_both_equalises(void **state)
+{
+	char err[256];
+	as_sim *s = two("10 bar", "20 bar", "1 m3");
+	as_receivers r;
+	as_sample smp;
+	double pa = ((10 * BAR + P_ATM) * 0.5 + (20 * BAR + P_ATM) * 1.0) / 1.5;
+
+	(void)state;
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.count, 2);
+	assert_int_equal(r.use, 1);
+	assert_near(r.p[0], 10 * BAR, 1e-6);
+	assert_near(r.p[1], 20 * BAR, 1e-6);
+	as_sim_sample(s, &smp);
+	assert_near(smp.p_tank, 10 * BAR, 1e-6);    /* the one in use */
+	assert_int_equal(as_sim_select_receiver(s, 3, err, sizeof err), 0);
+	as_sim_receivers(s, &r);
+	assert_near(r.p[0], pa - P_ATM, 1e-6);
+	assert_near(r.p[1], pa - P_ATM, 1e-6);
+	assert_near(r.temp[0], 318.0, 1e-9);
+	as_sim_sample(s, &smp);
+	assert_near(smp.p_tank, pa - P_ATM, 1e-6);
+	/* and apart again: both at that pressure */
+	assert_int_equal(as_sim_select_receiver(s, 2, err, sizeof err), 0);
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 2);
+	assert_near(r.p[0], pa - P_ATM, 1e-6);
+	assert_near(r.p[1], pa - P_ATM, 1e-6);
+	assert_int_equal(as_sim_select_receiver(s, 4, err, sizeof err), -1);
+	as_sim_free(s);
+	s = tu_sim_with(NULL, NULL);
+	assert_int_equal(as_sim_select_receiver(s, 2, err, sizeof err), -1);
+	assert_non_null(strstr(err, "tank.count 2"));
+	as_sim_free(s);
+}
+
+static void
+test_switch_over(void **state)
+{
+	char err[256];
+	as_sim *s = two("16 bar", "24.9 bar", "0.5 m3");
+	const as_event *ev;
+	as_receivers r;
+	as_fault f;
+	double L = 0.05, m0 = (16 * BAR + P_ATM) * 0.5 / (R_AIR * 318.0);
+	double t_sw = m0 * (1.0 - pow((15 * BAR + P_ATM) / (16 * BAR + P_ATM),
+	                              1.0 / KAPPA)) / L;
+
+	(void)state;
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s", 9, 0.0, &f, err,
+	                                sizeof err), 0);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, t_sw + 1.0, 0, err,
+	                            sizeof err), AS_OK);
+	ev = find_event(s, AS_EV_RECEIVER_SWITCH);
+	assert_non_null(ev);
+	assert_near(ev->t, t_sw, 1e-6);
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 2);
+	assert_near(r.p[0], 15 * BAR, 1.0);        /* left at the level */
+	assert_true(r.p[1] < 24.9 * BAR && r.p[1] > 24.0 * BAR);
+	as_sim_free(s);
+}
+
+static void
+test_compressor_charges_both(void **state)
+{
+	char err[256];
+	const char *kv[] = { "tank.count", "2", "tank.pressure", "10 bar",
+	                     "tank2.pressure", "12 bar", "tank2.volume", "1 m3",
+	                     "compressor.mode", "on", NULL };
+	as_sim *s = tu_sim_kv(kv);
+	as_receivers a, b;
+	double m0, m1;
+
+	(void)state;
+	as_sim_receivers(s, &a);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 100.0, 0, err, sizeof err),
+	                 AS_OK);
+	as_sim_receivers(s, &b);
+	m0 = ((a.p[0] + P_ATM) * 0.5 / a.temp[0] + (a.p[1] + P_ATM) * 1.0 /
+	      a.temp[1]) / R_AIR;
+	m1 = ((b.p[0] + P_ATM) * 0.5 / b.temp[0] + (b.p[1] + P_ATM) * 1.0 /
+	      b.temp[1]) / R_AIR;
+	assert_rel(m1 - m0, Q * 100.0, 1e-9);
+	/* shared by volume: each rises by kappa R T q_i t / V_i, the same */
+	assert_rel(b.p[0] - a.p[0], KAPPA * R_AIR * 318.0 * Q * 100.0 / 1.5,
+	           1e-9);
+	assert_rel(b.p[1] - a.p[1], KAPPA * R_AIR * 318.0 * Q * 100.0 / 1.5,
+	           1e-9);
+	as_sim_free(s);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_both_equalises),
+		cmocka_unit_test(test_switch_over),
+		cmocka_unit_test(test_compressor_charges_both),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
