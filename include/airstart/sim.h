@@ -69,6 +69,9 @@ typedef enum as_event_kind {
 	AS_EV_ALARM_ACK,      /* an alarm was acknowledged (as_sim_alarm_ack) */
 	AS_EV_BLOW_START,     /* blow-through began (as_sim_blow_through) */
 	AS_EV_BLOW_END,       /* blow-through ended (done or timed out) */
+	AS_EV_COMPRESSOR_ON,  /* the compressor started (as_sim_compressor) */
+	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
+	AS_EV_RECEIVER_SWITCH, /* the starter draws on another receiver */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -135,6 +138,20 @@ typedef struct as_bottle {
 	 * (it stays there until blown through): */
 	int gas_set;         /* 0: the scenario's exhaust.initial_lel */
 	double gas_lel;      /* fraction of the LEL, when gas_set */
+	/* the air plant: */
+	int own;             /* time has run on it (a compressor may have
+	                        charged it): its pressure is its own, not
+	                        the scenario's tank.pressure */
+	int compressor_running; /* the compressor runs (compressor.mode
+	                        decides what it does next) */
+	/* two receivers (tank.count 2): pressure and temperature above are
+	 * receiver 1's; receiver 2's here, when r2_set (else tank2.pressure
+	 * at the same temperature), and the one in use (1, 2, 3: both; 0:
+	 * tank.selector) */
+	int r2_set;
+	int recv_use;        /* (before the doubles: no padding, so two
+	                        bottles compare by their bytes) */
+	double r2_pressure, r2_temperature;
 } as_bottle;
 
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
@@ -525,6 +542,52 @@ const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */
 int as_fault_kind_parse(const char *name);         /* -1 when unknown */
 const char *as_friction_term_name(int term);       /* "static", "all" */
 const char *as_sensor_fault_name(int what);       /* "noise", "bias" */
+
+/*
+ * The air plant's compressor (airplant.c): it delivers compressor.rate of
+ * free air (mass flow rate x air.density) into the receiver at
+ * tank.temperature while it runs, whether a start is under way or the
+ * engine stands at rest (as_sim_run by time runs the plant with no
+ * start).  Modes, compressor.mode's choices: off (0); on (1): runs now
+ * and stops at compressor.cut_out; auto (2): as on, and starts again
+ * whenever the receiver falls below compressor.cut_in.  Starting and
+ * stopping are AS_EV_COMPRESSOR_ON / _OFF events, landed on exactly (root
+ * events of the integrator).  The running state rides with the bottle.
+ */
+typedef struct as_compressor_info {
+	int mode;            /* 0 off, 1 on, 2 auto */
+	int running;
+	double mdot;         /* kg/s delivered while running */
+	double cut_in, cut_out; /* Pa gauge */
+} as_compressor_info;
+
+/* Switch the compressor to mode now (logging its start or stop).  -1 and
+ * a message for a mode out of range. */
+int as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen);
+void as_sim_compressor_info(const as_sim *s, as_compressor_info *out);
+const char *as_compressor_mode_name(int mode);   /* "auto" */
+
+/*
+ * Two receivers (tank.count 2; receiver 1 is tank.*, receiver 2 tank2.*):
+ * the starter draws on the one tank.selector picks, or on both in
+ * parallel (one pressure: selecting both mixes them, mass and energy
+ * conserved).  When the one in use falls below tank.switch_over and the
+ * other stands above it, the other takes over (AS_EV_RECEIVER_SWITCH, a
+ * root event).  The compressor charges both, its delivery shared in
+ * proportion to the volumes; it cuts out when either reaches the cut-out
+ * and cuts in when the one in use falls below the cut-in.  The sample's
+ * p_tank is the receiver in use.
+ */
+typedef struct as_receivers {
+	int count;           /* 1 or 2 */
+	int use;             /* 1, 2, 3: both */
+	double p[2], temp[2]; /* Pa gauge, K: receivers 1 and 2 */
+	double volume[2];    /* m^3 */
+} as_receivers;
+void as_sim_receivers(const as_sim *s, as_receivers *out);
+/* Select receiver 1, 2 or 3 (both).  Refused (-1, the reason) with one
+ * receiver or while the starter draws air. */
+int as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen);
 
 /* Integrator work of the last run call, for `make bench'. */
 long as_sim_steps(const as_sim *s);

@@ -97,8 +97,9 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		as_sim_bottle(ctx->sim, 0, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;
 	 * the plant's interlock state (turning gear, a pending re-purge) and
-	 * the gas in the manifold stay as they were */
-	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0)) {
+	 * the gas in the manifold stay as they were; one that time has run
+	 * on (the compressor may have charged it) is carried as it is */
+	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0 && !b.own)) {
 		as_bottle_full(ctx->sc, &full);
 		full.repurge = b.repurge;
 		full.turning_gear = b.turning_gear;
@@ -207,7 +208,9 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 		if (st != CMD_OK)
 			return st;
 	}
-	if ((st = seq_need_start(ctx)) != CMD_OK)
+	/* by time the engine at rest runs too: the air plant evolves */
+	if ((st = kind == AS_RUN_TIME ? cmd_sim_at_rest(ctx) :
+	     seq_need_start(ctx)) != CMD_OK)
 		return st;
 	ctx->frozen = 0;   /* an instructor's run ends a freeze */
 	if (kind == AS_RUN_EVENT)
@@ -252,7 +255,7 @@ seq_step(cmd_ctx *ctx, int argc, char **argv)
 	if (argc > 1 && (st = seq_parse_amount(ctx, argc, argv, &kind,
 	                                       &amount)) != CMD_OK)
 		return st;
-	if ((st = seq_need_start(ctx)) != CMD_OK)
+	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
 	return seq_after_run(ctx, as_sim_run(ctx->sim, kind, amount,
 	                                     AS_EV_COUNT, err, sizeof err), err);
@@ -280,7 +283,8 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_sim *tmp = NULL;
 	as_sample s;
-	char err[256];
+	as_receivers r;
+	char err[256], recv[96] = "";
 	int gear;
 
 	(void)argc;
@@ -292,14 +296,19 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	}
 	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
 	gear = as_sim_turning_gear_engaged(ctx->sim != NULL ? ctx->sim : tmp);
+	as_sim_receivers(ctx->sim != NULL ? ctx->sim : tmp, &r);
 	as_sim_free(tmp);
+	if (r.count == 2)   /* tank is the one in use */
+		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "
+		         "%.2f bar  in use %s", r.p[0] / 1e5, r.p[1] / 1e5,
+		         r.use == 3 ? "both" : r.use == 1 ? "1" : "2");
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
-	           "purge %.0f %%  gas %.1f %%LEL  %s%s\n",
+	           "purge %.0f %%  gas %.1f %%LEL  %s%s%s\n",
 	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
 	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
 	           s.gas_lel * 100.0, as_seq_state_name(s.state),
-	           gear ? "  turning gear engaged" : "");
+	           gear ? "  turning gear engaged" : "", recv);
 	return CMD_OK;
 }
 

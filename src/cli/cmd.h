@@ -54,11 +54,16 @@ extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 	cmd_fire_entry;                           /* cmd-exfault.c */
 /* `help exercise': a line per directive, NULL-terminated. */
 extern const char *const cmd_exercise_help[];
+extern const cmd_entry cmd_compressor_entry, cmd_air_entry,
+	cmd_receiver_entry;   /* cmd-airplant.c */
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has
  * drawn on it), the low-air level searched (cmd-sequence.c).  NULL with
  * the reason. */
+/* Make sure there is a simulation: before the first start, one at rest
+ * that time can run on (the air plant evolves).  CMD_OK or reported. */
+int cmd_sim_at_rest(cmd_ctx *ctx);
 as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
 /* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning

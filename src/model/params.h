@@ -20,6 +20,8 @@
 #define AS_MAX_CYLINDERS 20
 
 enum as_fuel_logic { AS_FUEL_TIME = 0, AS_FUEL_CRANK = 1 };
+/* compressor.mode; order is the parameter's choices */
+enum as_compressor_mode { AS_COMP_OFF = 0, AS_COMP_ON, AS_COMP_AUTO };
 
 /* Controller modes; this issue implements onoff and fixed, the others are
  * reserved names the control issue fills in. */
@@ -100,6 +102,13 @@ typedef struct as_params {
 	double tank_volume;       /* m^3 */
 	double tank_pressure;     /* Pa gauge, initial */
 	double tank_temperature;  /* K, initial */
+	/* a second receiver (airplant.c); tank.* is receiver 1 */
+	int tank_count;           /* 1 or 2 */
+	double tank2_volume;      /* m^3 */
+	double tank2_pressure;    /* Pa gauge, initial */
+	int tank_selector;        /* 0: receiver 1, 1: receiver 2, 2: both */
+	double tank_switch_over;  /* Pa gauge: the one in use below this
+	                             hands over to the other */
 
 	/* [pipe] equivalent straight pipe (Eqs. 4.9, 4.12) */
 	double pipe_diameter;     /* m */
@@ -161,6 +170,8 @@ typedef struct as_params {
 	double gas_constant;      /* J/(kg K) */
 	double viscosity;         /* Pa s */
 	double density_atm;       /* kg/m^3, for air volumes in m^3 */
+	int starts_required;      /* consecutive starts the class rules ask
+	                             of the receivers (starts_left.c) */
 
 	/* [sequence] outcome rules */
 	double time_limit;        /* s, a start that has not ended fails */
@@ -180,6 +191,12 @@ typedef struct as_params {
 	/* [purge] the blow-through (`purge') */
 	double purge_revs;        /* rad of crank travel on air, at least */
 	double purge_until_lel;   /* and the manifold below this, of LEL */
+
+	/* [compressor] the air plant's compressor (airplant.c) */
+	int comp_mode;            /* enum as_compressor_mode at creation */
+	double comp_rate;         /* m^3/s of free air (at air.density) */
+	double comp_cut_in;       /* Pa gauge: auto starts it below this */
+	double comp_cut_out;      /* Pa gauge: it stops at this */
 
 	/* [solver] */
 	double rtol;              /* relative tolerance of the integrator */

@@ -158,6 +158,19 @@ struct as_sim {
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
 
+	/* the air plant (airplant.c) */
+	int comp_mode;       /* enum as_compressor_mode, as switched now */
+	int comp_running;    /* the compressor delivers air */
+	int bottle_own;      /* the bottle came carried with time run on it */
+	/* two receivers: the one the starter draws on is at Y_MASS, Y_TEMP
+	 * with its volume in p.tank_volume (both in parallel: one receiver
+	 * of both volumes there); the other, when there is one apart, at
+	 * y[yb], y[yb + 1] with vol_b */
+	int recv_use;        /* 1, 2, or 3: both; 0: one receiver */
+	int yb;              /* index of the other's mass; 0: none */
+	double vol_b;
+	double vol[2];       /* m^3: receivers 1 and 2 */
+
 	faults_state faults;  /* instructor's faults (faults.c) */
 
 	sim_attach att;       /* last: not part of the value */
@@ -189,6 +202,25 @@ int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
 void alarms_check_gas(as_sim *s);
 void alarms_check_air(as_sim *s);
 void alarms_init_air(as_sim *s, double least_pa);
+
+/* airplant.c: the compressor's delivery, kg/s (0 when stopped); its
+ * pressure switch as a root function of the integrator */
+double airplant_inflow(const as_sim *s);
+void airplant_init(as_sim *s, const as_bottle *b);
+int airplant_root_active(const as_sim *s);
+double airplant_root_value(const as_sim *s, const double *y);
+void airplant_fire(as_sim *s);
+/* Nonzero when the plant can still change by itself (events to come). */
+int airplant_busy(const as_sim *s);
+/* receivers (airplant.c): set up from the bottle; the switch-over root */
+void airplant_receivers_init(as_sim *s, const as_bottle *b);
+int airplant_switch_active(const as_sim *s);
+double airplant_switch_value(const as_sim *s, const double *y);
+void airplant_switch_fire(as_sim *s);
+/* receiver 1's and 2's gauge pressure and temperature now */
+void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
+                        double *t2);
+void airplant_receivers_fill(as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

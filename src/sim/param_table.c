@@ -31,6 +31,10 @@ static const char *const control_modes[] = {
 static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
 static const char *const pid_units[] = { "rad/s", "rpm", NULL };
 static const char *const on_off[] = { "off", "on", NULL };
+/* Order is the value: receiver 1, 2, both in parallel. */
+static const char *const selectors[] = { "1", "2", "both", NULL };
+/* Order is enum as_compressor_mode. */
+static const char *const comp_modes[] = { "off", "on", "auto", NULL };
 
 static const as_param_info table[] = {
 	/* [engine] Table B.3 */
@@ -143,6 +147,21 @@ static const as_param_info table[] = {
 	    "initial bottle pressure, gauge (Section 5.2, Figure 5.2)"),
 	NUM("tank.temperature", AS_QTY_TEMPERATURE, "K", 150, 500, 318,
 	    tank_temperature, "initial bottle temperature T_0,t (Table B.6)"),
+	/* the class rules' two receivers (airplant.c); 1 is the thesis */
+	NUM("tank.count", AS_QTY_COUNT, "-", 1, 2, 1, tank_count,
+	    "starting-air receivers: 1, or 2 (receiver 2 is tank2.*)"),
+	NUM("tank2.volume", AS_QTY_VOLUME, "m3", 0.001, 100, 0.5, tank2_volume,
+	    "receiver 2's volume"),
+	NUM("tank2.pressure", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(24.9), tank2_pressure, "receiver 2's initial pressure, gauge"),
+	{ "tank.selector", AS_QTY_CHOICE, "", 0, 2, 0, selectors, "1",
+	  "the receiver the starter draws on: 1, 2, or both in parallel",
+	  OFF(tank_selector) },
+	/* the least starting pressure (14.4 bar nominal) plus the low-air
+	 * margin: the one in use hands over before it can no longer start */
+	NUM("tank.switch_over", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
+	    U_BAR(15.0), tank_switch_over,
+	    "two receivers: below this the one in use hands over to the other"),
 
 	/* [pipe] Table B.6, Eqs. 4.9-4.12 */
 	NUM("pipe.diameter", AS_QTY_LENGTH, "mm", 0.001, 1, U_MM(36.0),
@@ -267,6 +286,12 @@ static const as_param_info table[] = {
 	    viscosity, "dynamic viscosity of air mu_a (Table B.7, Eq. 4.4)"),
 	NUM("air.density", AS_QTY_DENSITY, "kg/m3", 0.1, 10, 1.2, density_atm,
 	    "atmospheric air density, for air used in m3 (Table B.7)"),
+	/* the class rules' consecutive starts without recharging: 6 for a
+	 * non-reversible propulsion engine (12 reversible), 3 for a
+	 * generator set's engine; shown beside "starts remaining" */
+	NUM("air.starts_required", AS_QTY_COUNT, "-", 1, 100, 6,
+	    starts_required, "consecutive starts the receivers must hold (6: "
+	    "non-reversible propulsion engine; 3: generator set)"),
 
 	/* [sequence] */
 	NUM("sequence.time_limit", AS_QTY_TIME, "s", 0.1, 3600, 30, time_limit,
@@ -304,6 +329,32 @@ static const as_param_info table[] = {
 	    "revolutions"),
 	NUM("purge.until_lel", AS_QTY_FRACTION, "%", 0, 1, U_PCT(1),
 	    purge_until_lel, "and until the manifold gas is below this, of LEL"),
+
+	/* [compressor] recharges the receiver while the simulation runs
+	 * (airplant.c); off by default, so nothing else changes */
+	{ "compressor.mode", AS_QTY_CHOICE, "", 0, 2, AS_COMP_OFF, comp_modes,
+	  "off", "on: runs now, stops at the cut-out; auto: also starts "
+	  "below the cut-in", OFF(comp_mode) },
+	/* 30 m3/h fills the 0.5 m3 receiver from empty to 25 bar in about
+	 * 25 min: class rules ask for the receivers charged from empty in
+	 * an hour, which two such receivers on one compressor just meet */
+	NUM("compressor.rate", AS_QTY_VOLUME_FLOW, "m3/h", 1e-6, 1.0,
+	    30.0 / 3600.0, comp_rate,
+	    "free air delivered (at air.density), entering at tank.temperature"),
+	/* cut-out at the 25 bar working pressure the scenario's full
+	 * receiver (24.9 bar) stands at, below its 30 bar design pressure;
+	 * cut-in 4 bar lower, a usual switch differential: a full receiver
+	 * does not start it, one start (down to about 15 bar) does */
+	/* ranges so that each end leaves room for the other (cut-in below
+	 * cut-out, param_check.c) */
+	NUM("compressor.cut_in", AS_QTY_PRESSURE, "bar", 0, U_BAR(399.0),
+	    U_BAR(21.0), comp_cut_in,
+	    "auto: the compressor starts when the receiver falls below this"),
+	NUM("compressor.cut_out", AS_QTY_PRESSURE, "bar", U_BAR(1.0),
+	    U_BAR(400.0),
+	    U_BAR(25.0), comp_cut_out,
+	    "the compressor stops when the receiver reaches this (at most "
+	    "the receiver's design pressure)"),
 
 	/* [solver] */
 	NUM("solver.rtol", AS_QTY_NONE, "-", 1e-12, 1e-2, 1e-6, rtol,
