@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli/cmd.h"
 #include "cli/runs.h"
@@ -229,6 +230,10 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 		                 "off' first", j->path);
 	if (strlen(argv[1]) >= sizeof j->path - 8)
 		return ctx_error(ctx, "record: file name too long");
+	/* a journal is a class's record: never written over */
+	if (access(argv[1], F_OK) == 0)
+		return ctx_error(ctx, "record: %s exists; a journal is never "
+		                 "written over: choose another name", argv[1]);
 	/* the session as it stands: where a replay begins */
 	snprintf(snap_path, sizeof snap_path, "%s.snap", argv[1]);
 	if (snap_take(ctx, &s) != 0)
@@ -241,7 +246,7 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 	snap_free(&s);
 	if ((j = calloc(1, sizeof *j)) == NULL)
 		return ctx_error(ctx, "record: out of memory");
-	j->fp = fopen(argv[1], "w");
+	j->fp = fopen(argv[1], "wx");
 	if (j->fp == NULL) {
 		int e = errno;
 

@@ -33,6 +33,7 @@ done
 grep -q '^event	[0-9.]*	2	[0-9]\.[0-9]\{10,\}	fuel-on	' j.txt ||
 	bad "no fuel-on event of start 2 with a full-precision time"
 
+cp j.txt j.keep
 "$airstart" -c "replay j.txt" </dev/null >o2 2>e2 ||
 	bad "replay failed: $(cat e2)"
 grep -q '^replay j.txt: [0-9]* commands, [0-9]* events, every one as recorded$' o2 ||
@@ -61,6 +62,11 @@ grep -q "replay: g.txt:2: the recorded session: gone.snap: No such file" e6 ||
 "$airstart" -q -c "record r.txt; record r2.txt" </dev/null >/dev/null 2>e7
 grep -q "record: already recording to r.txt; 'record off' first" e7 ||
 	bad "second record: $(cat e7)"
+
+# a journal is never written over
+"$airstart" -q -c "record j.txt" </dev/null >/dev/null 2>e9
+[ $? = 2 ] && grep -q "record: j.txt exists; a journal is never written over" e9 &&
+	cmp -s j.txt j.keep || bad "record over a journal: $(cat e9)"
 
 # flushed as it happens: the lines are in the file while the REPL runs
 mkfifo in
