@@ -132,7 +132,8 @@ typedef struct as_bottle {
 	int failed;          /* consecutive failed starts since the last
 	                        success or fill (interlock.max_attempts) */
 	int purges;          /* blow-throughs it has given since filled */
-	int repurge;         /* a blow-through is pending (failed ignition) */
+	int repurge;         /* a blow-through is pending: 0, or nonzero
+	                        (why, the engine's own code) */
 	int turning_gear;    /* the turning gear is engaged */
 	/* and the unburned gas a failed start left in the exhaust manifold
 	 * (it stays there until blown through): */

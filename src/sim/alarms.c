@@ -117,7 +117,7 @@ gas_trip(as_sim *s, double pct)
 	         "start", pct);
 	/* the manifold holds gas above the alarm level: blow it through
 	 * before the next start, as after a failed ignition */
-	s->repurge = 1;
+	s->repurge = REPURGE_GAS_TRIP;
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t,
 	                      s->y[Y_OMEGA], why));
 }

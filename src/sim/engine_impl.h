@@ -150,7 +150,8 @@ struct as_sim {
 	int bottle_starts;
 	int bottle_failed;   /* consecutive failed starts (interlock.c) */
 	int bottle_purges;   /* blow-throughs since filled */
-	int repurge;         /* a blow-through is pending */
+	int repurge;         /* a blow-through is pending: 0, or why
+	                        (enum sim_repurge) */
 	int turning_gear;    /* turning gear engaged */
 	double phi_blow;     /* blow-through: absolute angle at which its
 	                        purge.revolutions are done */
@@ -175,6 +176,10 @@ struct as_sim {
 
 	sim_attach att;       /* last: not part of the value */
 };
+
+/* Why a blow-through is pending (s->repurge), for the interlock's
+ * reason. */
+enum sim_repurge { REPURGE_NONE = 0, REPURGE_IGNITION, REPURGE_GAS_TRIP };
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);

@@ -90,14 +90,15 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 		break;
 	case AS_IL_REPURGE:
 		o->enabled = p->il_repurge != 0;
-		o->value = s->repurge;
+		o->value = s->repurge != 0;
 		o->limit = 0.0;
 		o->active = o->enabled && s->repurge;
 		if (o->active)
-			snprintf(o->reason, sizeof o->reason, "re-purge pending (a "
-			         "failed ignition or a gas trip left gas in the "
-			         "exhaust manifold): blow it through ('purge') "
-			         "first");
+			snprintf(o->reason, sizeof o->reason, "re-purge pending (%s "
+			         "left gas in the exhaust manifold): blow it through "
+			         "('purge') first", s->repurge == REPURGE_GAS_TRIP ?
+			         "the gas trip" : s->repurge == REPURGE_IGNITION ?
+			         "a failed ignition" : "an aborted start");
 		break;
 	case AS_IL_ATTEMPTS:
 		o->enabled = p->il_max_attempts > 0;

@@ -344,7 +344,7 @@ fire_time_events(as_sim *s, const goal *g)
 		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
 		                        s->y[Y_OMEGA], NULL);
 		if (act & SEQ_ACT_FAILURE)
-			s->repurge = 1;
+			s->repurge = REPURGE_IGNITION;
 		sim_apply(s, act);
 	}
 	if (q->pressed && !q->ended && t >= p->time_limit - TIME_EPS)

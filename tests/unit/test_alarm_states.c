@@ -159,8 +159,16 @@ test_trip(void **state)
 	assert_false(m->success);
 	assert_non_null(strstr(m->reason, "gas shut off, start aborted"));
 	assert_true(reason_lel(m->reason) >= 40.0);
-	/* the manifold holds gas: the next start waits for a blow-through */
+	/* the manifold holds gas: the next start waits for a blow-through,
+	 * and the interlock says it was the trip */
 	assert_true(as_sim_repurge_pending(s));
+	{
+		as_interlock il[AS_IL_COUNT];
+
+		as_sim_interlocks(s, il, AS_IL_COUNT);
+		assert_true(il[AS_IL_REPURGE].active);
+		assert_non_null(strstr(il[AS_IL_REPURGE].reason, "the gas trip"));
+	}
 	assert_true(m->t_end_s > m->t_fuel_on_s);
 
 	assert_int_equal(as_sim_run(o, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
