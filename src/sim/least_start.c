@@ -26,10 +26,9 @@
 #define LS_TOP_PA 40e5       /* the highest top tried past the bottle's */
 #define LS_STEP_PA 2.5e5     /* and the steps down from it */
 
-/* One start from pa (Pa gauge) on a copy of base: 1 success, 0 not, -1 an
- * error (in err). */
-static int
-ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
+int
+sc_trial_start(const as_scenario *base, double pa, int with_faults,
+               double *end_pa, char *err, size_t errlen)
 {
 	as_scenario *sc = as_scenario_dup(base);
 	as_sim *s = NULL;
@@ -40,9 +39,10 @@ ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
 		return -1;
 	}
 	/* the parameter is set directly, not through its text: every probe
-	 * must see exactly the pressure the bisection chose */
+	 * must see exactly the pressure asked for */
 	sc->p.tank_pressure = pa;
-	sc->nfaults = 0;
+	if (!with_faults)
+		sc->nfaults = 0;
 	/* the receiver's own air: a compressor is no part of the figure */
 	sc->p.comp_mode = AS_COMP_OFF;
 	s = as_sim_new(sc, err, errlen);
@@ -52,10 +52,19 @@ ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
 		const as_metrics *m = as_sim_metrics(s);
 
 		r = m->ended && m->success;
+		if (end_pa != NULL)
+			*end_pa = m->bottle_end_bar * 1e5;
 	}
 	as_sim_free(s);
 	as_scenario_free(sc);
 	return r;
+}
+
+/* A probe of the search: the healthy engine (see above). */
+static int
+ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
+{
+	return sc_trial_start(base, pa, 0, NULL, err, errlen);
 }
 
 int

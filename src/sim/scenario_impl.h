@@ -42,4 +42,12 @@ int scenario_set_text(as_scenario *sc, const char *name, const char *value,
  * parameters, or NAN when it has not been computed for them. */
 double sc_least_start_cached(const as_scenario *sc);
 
+/* One whole start from pa (Pa gauge) on a private copy of base, the
+ * compressor off, the prepared faults in or out: 1 success, 0 not, -1 an
+ * error (in err).  *end_pa (may be NULL) gets the bottle pressure at the
+ * end (least_start.c; the least starting pressure's probes and the starts
+ * remaining use it). */
+int sc_trial_start(const as_scenario *base, double pa, int with_faults,
+                   double *end_pa, char *err, size_t errlen);
+
 #endif

@@ -15,37 +15,8 @@
 #include <stdio.h>
 
 #include "airstart/params.h"
+#include "sim/scenario_impl.h"
 
-#define BAR 1e5
-
-/* One start from pa on a private copy of base; 1 success, 0 not, -1
- * error.  *end_pa gets the bottle pressure at the end. */
-static int
-try_start(const as_scenario *base, double pa, double *end_pa)
-{
-	char v[64], err[256];
-	as_scenario *sc = as_scenario_dup(base);
-	as_sim *s = NULL;
-	int r = -1;
-
-	if (sc == NULL)
-		return -1;
-	snprintf(v, sizeof v, "%.6f bar", pa / BAR);
-	if (as_scenario_set(sc, "tank.pressure", v, err, sizeof err) == 0 &&
-	    as_scenario_set(sc, "compressor.mode", "off", err, sizeof err) == 0)
-		s = as_sim_new(sc, err, sizeof err);
-	if (s != NULL && as_sim_start(s, err, sizeof err) == 0 &&
-	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) <
-	    AS_ERR_STATE) {
-		const as_metrics *m = as_sim_metrics(s);
-
-		r = m->ended && m->success;
-		*end_pa = m->bottle_end_bar * BAR;
-	}
-	as_sim_free(s);
-	as_scenario_free(sc);
-	return r;
-}
 
 int
 as_starts_remaining(as_scenario *sc, double from_pa, as_starts_left *out,
@@ -68,7 +39,8 @@ as_starts_remaining(as_scenario *sc, double from_pa, as_starts_left *out,
 		while (n < AS_MAX_STARTS_LEFT && p >= pa - AS_LEAST_START_TOL) {
 			double end = p;
 
-			if (try_start(sc, p, &end) != 1 || !(end < p))
+			if (sc_trial_start(sc, p, 1, &end, buf, sizeof buf) != 1 ||
+			    !(end < p))
 				break;
 			n++;
 			p = end;
