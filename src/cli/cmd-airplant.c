@@ -62,7 +62,7 @@ ap_show(cmd_ctx *ctx)
 {
 	as_compressor_info ci;
 	as_sample smp;
-	char err[256];
+	char err[256], rate[64];
 	as_sim *tmp = NULL;
 
 	if (ctx->sim == NULL &&
@@ -71,11 +71,15 @@ ap_show(cmd_ctx *ctx)
 	as_sim_compressor_info(tmp != NULL ? tmp : ctx->sim, &ci);
 	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
 	as_sim_free(tmp);
-	ctx_printf(ctx, "compressor %s, %s: %.4f kg/s of free air; cut-in "
-	           "%.2f bar, cut-out %.2f bar; receiver %.2f bar\n",
+	if (as_scenario_format(ctx->sc, "compressor.rate", rate,
+	                       sizeof rate) != 0)
+		snprintf(rate, sizeof rate, "?");
+	/* the rate as set (free air), and the mass flow it is */
+	ctx_printf(ctx, "compressor %s, %s: %s of free air (%.4f kg/s); "
+	           "cut-in %.2f bar, cut-out %.2f bar; receiver %.2f bar\n",
 	           as_compressor_mode_name(ci.mode),
-	           ci.running ? "running" : "stopped", ci.mdot, ci.cut_in / 1e5,
-	           ci.cut_out / 1e5, smp.p_tank / 1e5);
+	           ci.running ? "running" : "stopped", rate, ci.mdot,
+	           ci.cut_in / 1e5, ci.cut_out / 1e5, smp.p_tank / 1e5);
 	return CMD_OK;
 }
 
