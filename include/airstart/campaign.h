@@ -90,6 +90,12 @@ typedef struct as_starts_left {
 } as_starts_left;
 int as_starts_remaining(as_scenario *sc, double from_pa, as_starts_left *out,
                         char *err, size_t errlen);
+/* The same from the whole air plant as b holds it (two receivers: both,
+ * as the selector and the switch-over would use them); left_pa is then
+ * the pressure the next start would draw on. */
+int as_starts_remaining_plant(as_scenario *sc, const as_bottle *b,
+                              as_starts_left *out, char *err,
+                              size_t errlen);
 
 /* ---- consecutive starts (Sections 6.7.1, 6.8.3) --------------------- */
 

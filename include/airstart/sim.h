@@ -72,6 +72,7 @@ typedef enum as_event_kind {
 	AS_EV_COMPRESSOR_ON,  /* the compressor started (as_sim_compressor) */
 	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
 	AS_EV_RECEIVER_SWITCH, /* the starter draws on another receiver */
+	AS_EV_SHUTDOWN,       /* a shutdown latched or reset (as_sim_shutdown) */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -135,6 +136,8 @@ typedef struct as_bottle {
 	int repurge;         /* a blow-through is pending: 0, or nonzero
 	                        (why, the engine's own code) */
 	int turning_gear;    /* the turning gear is engaged */
+	int shutdown;        /* a shutdown is latched: 0, or nonzero (why,
+	                        the engine's own code) */
 	/* and the unburned gas a failed start left in the exhaust manifold
 	 * (it stays there until blown through): */
 	int gas_set;         /* 0: the scenario's exhaust.initial_lel */
@@ -212,7 +215,10 @@ void as_sim_set_checkpoint(as_sim *s, as_checkpoint_fn fn, void *ud,
  *  - repurge: a blow-through is pending after a failed ignition;
  *  - attempts: interlock.max_attempts consecutive failed starts (a
  *    failure, not an operator stop) on this bottle since the last success
- *    or fill.
+ *    or fill;
+ *  - shutdown: a shutdown is latched (the gas trip's protective action,
+ *    or the operator's emergency stop, as_sim_shutdown) and has not been
+ *    reset at rest (as_sim_shutdown_reset).
  * Each but turning is switched by its interlock.* parameter.
  */
 typedef enum as_interlock_id {
@@ -221,6 +227,7 @@ typedef enum as_interlock_id {
 	AS_IL_TURNING_GEAR,
 	AS_IL_REPURGE,
 	AS_IL_ATTEMPTS,
+	AS_IL_SHUTDOWN,
 	AS_IL_COUNT
 } as_interlock_id;
 
@@ -243,6 +250,16 @@ const char *as_interlock_name(as_interlock_id id);
  * reason) while the shaft turns or a start draws air. */
 int as_sim_turning_gear(as_sim *s, int engage, char *err, size_t errlen);
 int as_sim_turning_gear_engaged(const as_sim *s);
+/* The emergency stop: ends a start or blow-through under way (gas off,
+ * valve closed, as 'stop') and latches a shutdown that refuses every
+ * start until reset.  0, or -1 with a message (one is already latched
+ * by the same cause: nothing changes). */
+int as_sim_shutdown(as_sim *s, char *err, size_t errlen);
+/* Reset a latched shutdown, at rest only: 0, or -1 with why not. */
+int as_sim_shutdown_reset(as_sim *s, char *err, size_t errlen);
+/* What latched the shutdown ("the gas trip", "the emergency stop"), or
+ * NULL when none is. */
+const char *as_sim_shutdown_cause(const as_sim *s);
 /* A blow-through is pending (the repurge interlock's state). */
 int as_sim_repurge_pending(const as_sim *s);
 

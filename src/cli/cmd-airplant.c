@@ -125,7 +125,9 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_starts_left sl;
 	as_sample smp;
-	char err[256];
+	as_bottle plant;
+	as_receivers rc;
+	char err[256], from[80];
 	as_sim *tmp = NULL;
 	int st;
 
@@ -135,10 +137,18 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "%s", err);
 	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
+	as_sim_bottle(tmp != NULL ? tmp : ctx->sim, 0, &plant);
+	as_sim_receivers(tmp != NULL ? tmp : ctx->sim, &rc);
 	as_sim_free(tmp);
+	if (rc.count == 2 && rc.use != 3)
+		snprintf(from, sizeof from, "receivers 1 and 2 at %.2f and %.2f "
+		         "bar", rc.p[0] / 1e5, rc.p[1] / 1e5);
+	else
+		snprintf(from, sizeof from, "%.2f bar", smp.p_tank / 1e5);
 	if ((st = ap_show(ctx)) != CMD_OK)
 		return st;
-	if (as_starts_remaining(ctx->sc, smp.p_tank, &sl, err, sizeof err) != 0)
+	if (as_starts_remaining_plant(ctx->sc, &plant, &sl, err,
+	                              sizeof err) != 0)
 		return ctx_error(ctx, "starts remaining: %s", err);
 	if (!isfinite(sl.least_pa)) {
 		ctx_printf(ctx, "starts remaining 0 of %d required: no bottle "
@@ -146,10 +156,10 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 		           sl.required);
 		return CMD_OK;
 	}
-	ctx_printf(ctx, "starts remaining %d of %d required%s from %.2f bar "
+	ctx_printf(ctx, "starts remaining %d of %d required%s from %s "
 	           "(least starting pressure %.2f bar; %.2f bar left after "
 	           "them)\n", sl.starts, sl.required,
-	           sl.starts >= sl.required ? "" : " (short)", smp.p_tank / 1e5,
+	           sl.starts >= sl.required ? "" : " (short)", from,
 	           sl.least_pa / 1e5, sl.left_pa / 1e5);
 	return CMD_OK;
 }

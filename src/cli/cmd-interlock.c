@@ -11,6 +11,7 @@
 static int il_list(cmd_ctx *, int, char **);
 static int il_turning_gear(cmd_ctx *, int, char **);
 static int il_purge(cmd_ctx *, int, char **);
+static int il_shutdown(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_interlocks_entry = {
 	"interlocks", NULL, "sequence", 0, 0, "",
@@ -24,6 +25,12 @@ const cmd_entry cmd_turning_gear_entry = {
 const cmd_entry cmd_purge_entry = {
 	"purge", "blow-through", "sequence", 0, 0, "",
 	"blow the manifold through on air, no gas ('run' runs it)", il_purge
+};
+
+const cmd_entry cmd_shutdown_entry = {
+	"shutdown", NULL, "sequence", 0, 1, "[reset]",
+	"emergency stop: gas off, start ended, no start until 'shutdown "
+	"reset' at rest", il_shutdown
 };
 
 /* ctx->sim, or a fresh one at rest (before the first start) that the
@@ -82,6 +89,10 @@ il_list(cmd_ctx *ctx, int argc, char **argv)
 			snprintf(lim, sizeof lim, "out");
 		} else if (o->id == AS_IL_REPURGE) {
 			snprintf(val, sizeof val, "%s", o->value != 0.0 ? "pending" :
+			         "none");
+			snprintf(lim, sizeof lim, "none");
+		} else if (o->id == AS_IL_SHUTDOWN) {
+			snprintf(val, sizeof val, "%s", o->value != 0.0 ? "latched" :
 			         "none");
 			snprintf(lim, sizeof lim, "none");
 		} else {
@@ -177,6 +188,33 @@ il_purge(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_error(ctx, "%s", err);
 	}
 	ctx_set_sim(ctx, sim);
+	cmd_print_new_events(ctx);
+	return CMD_OK;
+}
+
+/* The library latches and resets it; here only the words and the new
+ * events (the emergency stop's, and the sequence's stop). */
+static int
+il_shutdown(cmd_ctx *ctx, int argc, char **argv)
+{
+	char err[256];
+	const char *cause;
+	as_sim *s;
+
+	if (argc == 2 && strcmp(argv[1], "reset") != 0)
+		return ctx_error(ctx, "shutdown: '%s': expected nothing (the "
+		                 "emergency stop) or reset", argv[1]);
+	if ((s = il_sim(ctx, 1)) == NULL)
+		return CMD_ERROR;
+	cause = as_sim_shutdown_cause(s);
+	if (argc == 2) {
+		if (as_sim_shutdown_reset(s, err, sizeof err) != 0)
+			return ctx_error(ctx, "%s", err);
+		ctx_info(ctx, "shutdown by %s reset: starts allowed again\n",
+		         cause);
+	} else if (as_sim_shutdown(s, err, sizeof err) != 0) {
+		return ctx_error(ctx, "%s", err);
+	}
 	cmd_print_new_events(ctx);
 	return CMD_OK;
 }

@@ -103,6 +103,7 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		as_bottle_full(ctx->sc, &full);
 		full.repurge = b.repurge;
 		full.turning_gear = b.turning_gear;
+		full.shutdown = b.shutdown;
 		full.gas_set = b.gas_set;
 		full.gas_lel = b.gas_lel;
 		b = full;

@@ -32,6 +32,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_receiver_entry,
 	&cmd_purge_entry,
 	&cmd_turning_gear_entry,
+	&cmd_shutdown_entry,
 	&cmd_interlocks_entry,
 	&cmd_status_entry,
 	&cmd_events_entry,

@@ -43,7 +43,7 @@ extern const cmd_entry cmd_save_entry, cmd_reset_entry, cmd_refill_entry,
 extern const cmd_entry cmd_inject_entry, cmd_faults_entry, cmd_clear_entry;
 extern const cmd_entry cmd_alarms_entry, cmd_ack_entry;   /* cmd-alarm.c */
 extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
-	cmd_purge_entry;
+	cmd_purge_entry, cmd_shutdown_entry;
 extern const cmd_entry cmd_freeze_entry, cmd_snapshot_entry, cmd_restore_entry,
 	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
 extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */

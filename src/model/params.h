@@ -186,6 +186,7 @@ typedef struct as_params {
 	double il_low_air_margin; /* Pa above the least starting pressure */
 	int il_turning_gear;      /* turning gear engaged */
 	int il_repurge;           /* blow-through pending after a failure */
+	int il_shutdown;          /* a latched shutdown not yet reset */
 	int il_max_attempts;      /* consecutive failed starts; 0: off */
 
 	/* [purge] the blow-through (`purge') */

@@ -118,6 +118,8 @@ gas_trip(as_sim *s, double pct)
 	/* the manifold holds gas above the alarm level: blow it through
 	 * before the next start, as after a failed ignition */
 	s->repurge = REPURGE_GAS_TRIP;
+	/* and the protective action stands until it is reset at rest */
+	s->shutdown = SHUTDOWN_GAS_TRIP;
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t,
 	                      s->y[Y_OMEGA], why));
 }
@@ -173,8 +175,9 @@ alarms_init_air(as_sim *s, double least_pa)
 void
 alarms_check_air(as_sim *s)
 {
-	double bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
-	              s->p.p_atm_abs);
+	/* the receiver the next start draws on (two receivers: the other,
+	 * when the switch-over would hand over to it) */
+	double bar = airplant_draw_gauge(s);
 	char text[120];
 	int r;
 

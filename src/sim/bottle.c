@@ -7,12 +7,15 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define BAR 1e5
 
 void
 as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out)
 {
+	/* padding too: a bottle is compared and copied as bytes */
+	memset(out, 0, sizeof *out);
 	out->pressure = tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
 	                s->p.p_atm_abs;
 	out->temperature = keep_temperature ? s->y[Y_TEMP] : s->t_room;
@@ -21,6 +24,7 @@ as_sim_bottle(const as_sim *s, int keep_temperature, as_bottle *out)
 	out->purges = s->bottle_purges;
 	out->repurge = s->repurge;
 	out->turning_gear = s->turning_gear;
+	out->shutdown = s->shutdown;
 	out->gas_set = 1;
 	out->gas_lel = s->gas / s->p.lel;
 	out->own = s->bottle_own || s->t > 0.0;

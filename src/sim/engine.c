@@ -84,6 +84,7 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->bottle_purges = b->purges;
 	s->repurge = b->repurge;
 	s->turning_gear = b->turning_gear;
+	s->shutdown = b->shutdown;
 	s->phi_blow = NAN;
 	s->t_room = p->tank_temperature;
 	s->stuck = 1;
@@ -151,6 +152,7 @@ as_bottle_full(const as_scenario *sc, as_bottle *b)
 	b->purges = 0;
 	b->repurge = 0;
 	b->turning_gear = 0;
+	b->shutdown = 0;
 	b->gas_set = 0;
 	b->gas_lel = 0.0;
 	b->own = 0;
@@ -365,6 +367,8 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	}
 	if (sim_start_interlocks(s, err, errlen) != 0)
 		return -1;   /* the first active interlock */
+	if (airplant_switch_due(s))
+		airplant_switch_fire(s);
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;

@@ -153,6 +153,8 @@ struct as_sim {
 	int repurge;         /* a blow-through is pending: 0, or why
 	                        (enum sim_repurge) */
 	int turning_gear;    /* turning gear engaged */
+	int shutdown;        /* a shutdown is latched: 0, or why (enum
+	                        sim_shutdown); 'shutdown reset' at rest */
 	double phi_blow;     /* blow-through: absolute angle at which its
 	                        purge.revolutions are done */
 	double t_room;       /* K */
@@ -162,6 +164,9 @@ struct as_sim {
 	/* the air plant (airplant.c) */
 	int comp_mode;       /* enum as_compressor_mode, as switched now */
 	int comp_running;    /* the compressor delivers air */
+	unsigned comp_full;  /* two receivers apart: those charged to the
+	                        cut-out (bit r-1 for receiver r), whose
+	                        charging valve is shut until the cut-in */
 	int bottle_own;      /* the bottle came carried with time run on it */
 	/* two receivers: the one the starter draws on is at Y_MASS, Y_TEMP
 	 * with its volume in p.tank_volume (both in parallel: one receiver
@@ -180,6 +185,9 @@ struct as_sim {
 /* Why a blow-through is pending (s->repurge), for the interlock's
  * reason. */
 enum sim_repurge { REPURGE_NONE = 0, REPURGE_IGNITION, REPURGE_GAS_TRIP };
+/* Why a shutdown is latched (s->shutdown): the gas trip's protective
+ * action, or the operator's emergency stop. */
+enum sim_shutdown { SHUTDOWN_NONE = 0, SHUTDOWN_GAS_TRIP, SHUTDOWN_EMERGENCY };
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);
@@ -211,6 +219,9 @@ void alarms_init_air(as_sim *s, double least_pa);
 /* airplant.c: the compressor's delivery, kg/s (0 when stopped); its
  * pressure switch as a root function of the integrator */
 double airplant_inflow(const as_sim *s);
+/* Two receivers apart: the compressor's mass flow into the one in use
+ * and the one apart (by volume among those still charging), kg/s. */
+void airplant_share(const as_sim *s, double *q_use, double *q_apart);
 void airplant_init(as_sim *s, const as_bottle *b);
 int airplant_root_active(const as_sim *s);
 double airplant_root_value(const as_sim *s, const double *y);
@@ -222,6 +233,11 @@ void airplant_receivers_init(as_sim *s, const as_bottle *b);
 int airplant_switch_active(const as_sim *s);
 double airplant_switch_value(const as_sim *s, const double *y);
 void airplant_switch_fire(as_sim *s);
+/* The switch-over is due at the start button (receivers.c), and the
+ * pressure the next start draws on (gauge, Pa): the other receiver's
+ * when it is due, the one in use's otherwise. */
+int airplant_switch_due(const as_sim *s);
+double airplant_draw_gauge(const as_sim *s);
 /* receiver 1's and 2's gauge pressure and temperature now */
 void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
                         double *t2);

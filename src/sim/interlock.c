@@ -15,6 +15,7 @@
 
 static const char *const il_names[AS_IL_COUNT] = {
 	"low-air", "turning", "turning-gear", "repurge", "attempts",
+	"shutdown",
 };
 
 const char *
@@ -48,7 +49,7 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 	case AS_IL_LOW_AIR:
 		o->enabled = p->il_low_air != 0;
 		o->unit = "bar";
-		o->value = bottle_pa(s) / BAR;
+		o->value = airplant_draw_gauge(s) / BAR;
 		/* only against the least starting pressure: the break-away
 		 * fallback is no starting pressure, and INFINITY means more air
 		 * would not help (the alarm's rule) */
@@ -112,6 +113,16 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 			         "'refill' or 'reset' to count anew", s->bottle_failed,
 			         p->il_max_attempts);
 		break;
+	case AS_IL_SHUTDOWN:
+		o->enabled = p->il_shutdown != 0;
+		o->value = s->shutdown != 0;
+		o->limit = 0.0;
+		o->active = o->enabled && s->shutdown;
+		if (o->active)
+			snprintf(o->reason, sizeof o->reason, "shutdown by %s is "
+			         "latched; 'shutdown reset' once the engine is at "
+			         "rest", as_sim_shutdown_cause(s));
+		break;
 	case AS_IL_COUNT:
 		break;
 	}
@@ -136,8 +147,8 @@ as_sim_interlocks(const as_sim *s, as_interlock *out, int max)
 /* The order a refusal names them in: the engine's safety first (it turns,
  * it is geared, gas is left in the manifold), then the operational ones. */
 static const as_interlock_id il_priority[AS_IL_COUNT] = {
-	AS_IL_TURNING, AS_IL_TURNING_GEAR, AS_IL_REPURGE, AS_IL_ATTEMPTS,
-	AS_IL_LOW_AIR,
+	AS_IL_TURNING, AS_IL_TURNING_GEAR, AS_IL_SHUTDOWN, AS_IL_REPURGE,
+	AS_IL_ATTEMPTS, AS_IL_LOW_AIR,
 };
 
 /* The active interlocks of those in mask (bits of as_interlock_id): 0, or
@@ -228,6 +239,54 @@ as_sim_turning_gear_engaged(const as_sim *s)
 }
 
 int
+as_sim_shutdown(as_sim *s, char *err, size_t errlen)
+{
+	if (s->shutdown == SHUTDOWN_EMERGENCY) {
+		snprintf(err, errlen, "shutdown: already latched by the emergency "
+		         "stop; 'shutdown reset' at rest clears it");
+		return -1;
+	}
+	/* what a start under way needs is what 'stop' does: gas off, valve
+	 * closed; the sequence logs it */
+	if (s->seq.pressed && !(s->seq.ended && !s->seq.fuel_on))
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t,
+		                      s->y[Y_OMEGA], NULL));
+	s->shutdown = SHUTDOWN_EMERGENCY;
+	sim_log(s, AS_EV_SHUTDOWN, "emergency stop: shutdown latched, no "
+	        "start until 'shutdown reset' at rest");
+	return 0;
+}
+
+int
+as_sim_shutdown_reset(as_sim *s, char *err, size_t errlen)
+{
+	if (!s->shutdown) {
+		snprintf(err, errlen, "shutdown reset: no shutdown is latched");
+		return -1;
+	}
+	if (!s->stuck) {
+		snprintf(err, errlen, "shutdown reset: the engine is turning at "
+		         "%.0f rpm; a shutdown is reset at rest ('run' runs on "
+		         "until it stops)", fabs(s->y[Y_OMEGA]) * RPM);
+		return -1;
+	}
+	sim_log(s, AS_EV_SHUTDOWN, "shutdown by %s reset",
+	        as_sim_shutdown_cause(s));
+	s->shutdown = SHUTDOWN_NONE;
+	return 0;
+}
+
+const char *
+as_sim_shutdown_cause(const as_sim *s)
+{
+	switch (s->shutdown) {
+	case SHUTDOWN_GAS_TRIP: return "the gas trip";
+	case SHUTDOWN_EMERGENCY: return "the emergency stop";
+	default: return NULL;
+	}
+}
+
+int
 as_sim_repurge_pending(const as_sim *s)
 {
 	return s->repurge;
@@ -256,6 +315,8 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 		         "refused"));
 		return -1;
 	}
+	if (airplant_switch_due(s))
+		airplant_switch_fire(s);
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->bottle_purges++;

@@ -45,6 +45,16 @@ sc_trial_start(const as_scenario *base, double pa, int with_faults,
 		sc->nfaults = 0;
 	/* the receiver's own air: a compressor is no part of the figure */
 	sc->p.comp_mode = AS_COMP_OFF;
+	/* of one receiver, the selected one (both: one of both volumes): the
+	 * other's air, through the switch-over, would make any pressure a
+	 * starting one */
+	if (sc->p.tank_count >= 2) {
+		if (sc->p.tank_selector == 1)
+			sc->p.tank_volume = sc->p.tank2_volume;
+		else if (sc->p.tank_selector == 2)
+			sc->p.tank_volume += sc->p.tank2_volume;
+		sc->p.tank_count = 1;
+	}
 	s = as_sim_new(sc, err, errlen);
 	if (s != NULL && as_sim_start(s, err, errlen) == 0 &&
 	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, errlen) <
@@ -117,6 +127,7 @@ ls_same(const as_params *a, const as_params *b)
 	x.il_low_air_margin = b->il_low_air_margin;
 	x.il_turning_gear = b->il_turning_gear;
 	x.il_repurge = b->il_repurge;
+	x.il_shutdown = b->il_shutdown;
 	x.il_max_attempts = b->il_max_attempts;
 	x.purge_revs = b->purge_revs;
 	x.purge_until_lel = b->purge_until_lel;

@@ -16,7 +16,7 @@ static const char *const event_names[AS_EV_COUNT] = {
 	"ignition", "disengage",
 	"success", "failure", "stop", "fault", "fault-cleared",
 	"alarm", "alarm-cleared", "alarm-ack", "blow-start", "blow-end",
-	"compressor-on", "compressor-off", "receiver-switch",
+	"compressor-on", "compressor-off", "switch-over", "shutdown",
 };
 
 const char *

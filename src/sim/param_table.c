@@ -318,6 +318,9 @@ static const as_param_info table[] = {
 	{ "interlock.repurge", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
 	  "refuse a start while a blow-through is pending after a failed "
 	  "ignition or a gas trip", OFF(il_repurge) },
+	{ "interlock.shutdown", AS_QTY_CHOICE, "", 0, 1, 1, on_off, "on",
+	  "refuse a start while a shutdown (the gas trip, 'shutdown') is "
+	  "latched and not reset", OFF(il_shutdown) },
 	NUM("interlock.max_attempts", AS_QTY_COUNT, "-", 0, 100, 3,
 	    il_max_attempts, "refuse a start after this many consecutive "
 	    "failed starts on the bottle (0: off)"),

@@ -117,6 +117,22 @@ airplant_switch_active(const as_sim *s)
 	return s->yb != 0 && gauge_b(s, s->y) > s->p.tank_switch_over;
 }
 
+/* The one in use below the switch-over and the other above it: the
+ * switch-over is due as the start button finds the plant (a receiver
+ * drained at rest, or the other charged apart). */
+int
+airplant_switch_due(const as_sim *s)
+{
+	return airplant_switch_active(s) && airplant_switch_value(s, s->y) > 0.0;
+}
+
+double
+airplant_draw_gauge(const as_sim *s)
+{
+	return airplant_switch_due(s) ? gauge_b(s, s->y) :
+	       tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) - s->p.p_atm_abs;
+}
+
 double
 airplant_switch_value(const as_sim *s, const double *y)
 {

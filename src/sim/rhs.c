@@ -85,9 +85,11 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	f[Y_AIR] = air.mdot;
 	if (s->yb != 0) {
 		/* the receiver apart gives nothing; it takes its share of the
-		 * compressor's air, in proportion to the volumes */
-		double q = airplant_inflow(s);
-		double qb = q * s->vol_b / (p->tank_volume + s->vol_b);
+		 * compressor's air (airplant.c: by volume among those still
+		 * charging) */
+		double qa, qb;
+
+		airplant_share(s, &qa, &qb);
 
 		if (!(y[s->yb] > 0.0) || !(y[s->yb + 1] > 0.0))
 			return -1;
@@ -96,9 +98,9 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		               tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
 		                                 s->t_room) : 0.0;
 		if (s->comp_running) {
-			f[Y_MASS] += q - qb;
+			f[Y_MASS] += qa;
 			f[Y_TEMP] += tank_dtemp_charge(p, y[Y_MASS], y[Y_TEMP],
-			                               q - qb, s->t_room);
+			                               qa, s->t_room);
 		}
 	} else if (s->comp_running) {
 		/* the compressor's air enters at the engine room's temperature */

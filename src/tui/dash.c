@@ -199,12 +199,16 @@ dash_estimate(dash *d, int c)
 	as_sim *s = dash_sim(d, c);
 	double bar = col->mk.bottle_bar;
 	as_sample smp;
+	as_bottle b;
 
 	if (s != NULL && as_sim_metrics(s)->started) {
 		as_sim_sample(s, &smp);
+		as_sim_bottle(s, 0, &b);
 		bar = smp.p_tank * TUI_BAR;
+		tui_estimate_plant(dash_scenario(d, c), &b, &col->mk);
+	} else {
+		tui_estimate(dash_scenario(d, c), bar, &col->mk);
 	}
-	tui_estimate(dash_scenario(d, c), bar, &col->mk);
 	col->est_bar = bar;
 	col->est_wall = wall();
 }

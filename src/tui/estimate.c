@@ -67,14 +67,24 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 void
 tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk)
 {
+	as_bottle b;
+
+	as_bottle_full(sc, &b);
+	b.pressure = from_bar / TUI_BAR;
+	tui_estimate_plant(sc, &b, mk);
+}
+
+void
+tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk)
+{
 	char err[256];
 	as_starts_left sl;
 
 	mk->min_start_bar = NAN;
 	mk->starts_left = -1;
 	mk->left_bar = NAN;
-	if (as_starts_remaining(sc, from_bar / TUI_BAR, &sl, err,
-	                        sizeof err) != 0 || !isfinite(sl.least_pa))
+	if (as_starts_remaining_plant(sc, b, &sl, err, sizeof err) != 0 ||
+	    !isfinite(sl.least_pa))
 		return;
 	mk->min_start_bar = sl.least_pa * TUI_BAR;
 	mk->starts_left = sl.starts;

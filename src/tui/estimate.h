@@ -20,5 +20,7 @@ void tui_marks_from(const as_scenario *sc, tui_marks *mk);
  * simulated starts: some tens of milliseconds), everything else from sc:
  * its mode, bottle and the rest.  Left unknown on any error. */
 void tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk);
+/* The same from the whole air plant as b holds it (both receivers). */
+void tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk);
 
 #endif

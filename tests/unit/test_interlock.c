@@ -466,6 +466,108 @@ test_dup_carries(void **state)
 	as_scenario_free(sc);
 }
 
+/* The emergency stop ends a start under way and latches a shutdown that
+ * refuses the next start with its reason; the reset is refused while the
+ * shaft turns, clears it at rest, and is logged both ways.  The latch
+ * rides with the bottle into the next simulation; with
+ * interlock.shutdown off it refuses nothing. */
+static void
+test_shutdown(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	as_sim *s = sim_from(sc, NULL), *next;
+	as_bottle b;
+	char err[256];
+
+	(void)state;
+	assert_false(interlock(s, AS_IL_SHUTDOWN).active);
+	assert_null(as_sim_shutdown_cause(s));
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 2.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(as_sim_shutdown(s, err, sizeof err), 0);
+	assert_non_null(first_event(s, AS_EV_STOP));
+	assert_non_null(first_event(s, AS_EV_SHUTDOWN));
+	assert_string_equal(as_sim_shutdown_cause(s), "the emergency stop");
+	/* a second press changes nothing and says so */
+	assert_int_equal(as_sim_shutdown(s, err, sizeof err), -1);
+	assert_non_null(strstr(err, "already latched"));
+	/* turning: no reset */
+	assert_int_equal(as_sim_shutdown_reset(s, err, sizeof err), -1);
+	assert_non_null(strstr(err, "turning"));
+	run_end(s);
+	assert_true(interlock(s, AS_IL_SHUTDOWN).active);
+	assert_int_equal(as_sim_can_start(s, err, sizeof err), -1);
+	assert_non_null(strstr(err, "shutdown interlock: shutdown by the "
+	                       "emergency stop is latched"));
+	/* the latch rides with the bottle to the next start */
+	as_sim_bottle(s, 0, &b);
+	next = sim_from(sc, &b);
+	assert_int_equal(as_sim_start(next, err, sizeof err), -1);
+	assert_non_null(strstr(err, "shutdown interlock"));
+	assert_int_equal(as_sim_shutdown_reset(next, err, sizeof err), 0);
+	assert_null(as_sim_shutdown_cause(next));
+	assert_int_equal(as_sim_shutdown_reset(next, err, sizeof err), -1);
+	assert_non_null(strstr(err, "no shutdown is latched"));
+	assert_int_equal(as_sim_can_start(next, err, sizeof err), 0);
+	as_sim_free(next);
+	/* switched off, the latch stands but refuses nothing */
+	assert_int_equal(as_scenario_set(sc, "interlock.shutdown", "off", err,
+	                                 sizeof err), 0);
+	next = sim_from(sc, &b);
+	assert_false(interlock(next, AS_IL_SHUTDOWN).enabled);
+	assert_false(interlock(next, AS_IL_SHUTDOWN).active);
+	assert_string_equal(as_sim_shutdown_cause(next), "the emergency stop");
+	as_sim_free(next);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
+/* The gas trip's protective action latches a shutdown besides the
+ * re-purge: a blow-through clears the re-purge, and the start is still
+ * refused until the shutdown is reset. */
+static void
+test_gas_trip_latches(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	as_sim *s = sim_from(sc, NULL), *p;
+	as_bottle b;
+	char err[256];
+
+	(void)state;
+	as_sim_set_misfire(s, 0x1ffu);
+	/* the failed-ignition rule would end it before the trip */
+	assert_int_equal(as_scenario_set(sc, "sequence.ignition_timeout", "60 s",
+	                                 err, sizeof err), 0);
+	as_sim_free(s);
+	s = sim_from(sc, NULL);
+	as_sim_set_misfire(s, 0x1ffu);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	run_end(s);
+	assert_non_null(strstr(as_sim_metrics(s)->reason, "start aborted"));
+	assert_string_equal(as_sim_shutdown_cause(s), "the gas trip");
+	assert_true(interlock(s, AS_IL_SHUTDOWN).active);
+	assert_true(interlock(s, AS_IL_REPURGE).active);
+	/* the refusal names the shutdown first, the re-purge beside it */
+	assert_int_equal(as_sim_can_start(s, err, sizeof err), -1);
+	assert_non_null(strstr(err, "shutdown interlock"));
+	assert_non_null(strstr(err, "also blocking: repurge"));
+	as_sim_bottle(s, 0, &b);
+	p = sim_from(sc, &b);
+	assert_int_equal(as_sim_blow_through(p, err, sizeof err), 0);
+	run_end(p);
+	assert_false(interlock(p, AS_IL_REPURGE).active);
+	assert_true(interlock(p, AS_IL_SHUTDOWN).active);
+	assert_int_equal(as_sim_shutdown_reset(p, err, sizeof err), 0);
+	as_sim_bottle(p, 0, &b);
+	as_sim_free(p);
+	p = sim_from(sc, &b);
+	assert_int_equal(as_sim_can_start(p, err, sizeof err), 0);
+	as_sim_free(p);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
 int
 main(void)
 {
@@ -479,6 +581,8 @@ main(void)
 		cmocka_unit_test(test_turning_gear),
 		cmocka_unit_test(test_attempts),
 		cmocka_unit_test(test_dup_carries),
+		cmocka_unit_test(test_shutdown),
+		cmocka_unit_test(test_gas_trip_latches),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -129,6 +129,61 @@ test_compressor_charges_both(void **state)
 	as_sim_free(s);
 }
 
+/* Each receiver's own charging valve: receiver 2 (1 m3) at 24 bar reaches
+ * the 25 bar cut-out first and is shut off; the compressor runs on into
+ * receiver 1 alone until it too is charged, and only then stops.  By hand
+ * (dp_i/dt = kappa R T_in q_i / V_i): together at kappa R T Q / 1.5 until
+ * receiver 2 gains 1 bar (receiver 1 then at 11 bar), then receiver 1
+ * alone at kappa R T Q / 0.5 for its last 14 bar. */
+static void
+test_compressor_charges_each(void **state)
+{
+	char err[256];
+	const char *kv[] = { "tank.count", "2", "tank.pressure", "10 bar",
+	                     "tank2.pressure", "24 bar", "tank2.volume", "1 m3",
+	                     "compressor.mode", "on", NULL };
+	as_sim *s = tu_sim_kv(kv);
+	const as_event *off;
+	as_receivers r;
+	double rate = KAPPA * R_AIR * 318.0 * Q;
+	double t1 = 1.0 * BAR / (rate / 1.5), t2 = 14.0 * BAR / (rate / 0.5);
+
+	(void)state;
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 2000.0, 0, err, sizeof err),
+	                 AS_OK);
+	off = find_event(s, AS_EV_COMPRESSOR_OFF);
+	assert_non_null(off);
+	assert_rel(off->t, t1 + t2, 1e-4);
+	as_sim_receivers(s, &r);
+	assert_near(r.p[0], 25.0 * BAR, 10.0);
+	assert_near(r.p[1], 25.0 * BAR, 10.0);
+	as_sim_free(s);
+}
+
+/* A start from a receiver drained at rest below the switch-over hands
+ * over at the button to the other, above it; the low-air alarm and
+ * interlock look at the receiver the start will draw on. */
+static void
+test_switch_at_button(void **state)
+{
+	char err[256];
+	as_sim *s = two("10 bar", "24.9 bar", "0.5 m3");
+	as_interlock il[AS_IL_COUNT];
+	as_receivers r;
+
+	(void)state;
+	as_sim_interlocks(s, il, AS_IL_COUNT);
+	assert_false(il[AS_IL_LOW_AIR].active);
+	assert_near(il[AS_IL_LOW_AIR].value, 24.9, 1e-9);
+	assert_int_equal(as_sim_alarms(s) & AS_ALARM_LOW_AIR, 0);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_non_null(find_event(s, AS_EV_RECEIVER_SWITCH));
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 2);
+	assert_near(as_sim_metrics(s)->bottle_start_bar, 24.9, 1e-9);
+	as_sim_free(s);
+}
+
 int
 main(void)
 {
@@ -136,6 +191,8 @@ main(void)
 		cmocka_unit_test(test_both_equalises),
 		cmocka_unit_test(test_switch_over),
 		cmocka_unit_test(test_compressor_charges_both),
+		cmocka_unit_test(test_compressor_charges_each),
+		cmocka_unit_test(test_switch_at_button),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

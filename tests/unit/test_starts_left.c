@@ -55,12 +55,58 @@ test_compressor_aside(void **state)
 	as_scenario_free(sc);
 }
 
+static int
+plant_starts(const char *const *kv, double *least)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_starts_left sl;
+	as_bottle b;
+
+	for (int i = 0; kv[i] != NULL; i += 2)
+		assert_int_equal(as_scenario_set(sc, kv[i], kv[i + 1], err,
+		                                 sizeof err), 0);
+	as_bottle_full(sc, &b);
+	assert_int_equal(as_starts_remaining_plant(sc, &b, &sl, err,
+	                                           sizeof err), 0);
+	*least = sl.least_pa;
+	as_scenario_free(sc);
+	return sl.starts;
+}
+
+/* Two receivers count as the plant: both in parallel are one receiver of
+ * both volumes (the same count and the same least starting pressure as a
+ * 1 m3 receiver); apart, the second adds its own starts to the first's
+ * (at least the one receiver's 2, at most their sum), and the least
+ * starting pressure is one receiver's, not made low by the other's air. */
+static void
+test_two_receivers(void **state)
+{
+	const char *one[] = { NULL };
+	const char *big[] = { "tank.volume", "1 m3", NULL };
+	const char *both[] = { "tank.count", "2", "tank.selector", "both", NULL };
+	const char *apart[] = { "tank.count", "2", NULL };
+	double l_one, l_big, l_both, l_apart;
+	int n_one = plant_starts(one, &l_one), n_big = plant_starts(big, &l_big);
+	int n_both = plant_starts(both, &l_both);
+	int n_apart = plant_starts(apart, &l_apart);
+
+	(void)state;
+	assert_int_equal(n_one, 2);
+	assert_int_equal(n_both, n_big);
+	assert_near(l_both, l_big, 1e-6);
+	assert_near(l_apart, l_one, 1e-6);
+	assert_true(n_apart > n_one);
+	assert_true(n_apart <= 2 * n_one);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_nominal),
 		cmocka_unit_test(test_compressor_aside),
+		cmocka_unit_test(test_two_receivers),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
