@@ -26,8 +26,9 @@ const cmd_entry cmd_start_entry = {
 	"press the start button (a fresh start)", seq_start
 };
 const cmd_entry cmd_run_entry = {
-	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
-	"run to the start's end, for a time, to an event", seq_run
+	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT|T]",
+	"run to the start's end, for a time, to an event or to time T s",
+	seq_run
 };
 const cmd_entry cmd_step_entry = {
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
@@ -186,6 +187,51 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 	return CMD_OK;
 }
 
+/* `run until T': T a number of seconds (a trailing "s" allowed), not an
+ * event's name.  Nonzero when it is one, with the value in *t. */
+static int
+seq_until_time(const char *w, double *t)
+{
+	char *end;
+
+	*t = strtod(w, &end);
+	return end != w && (*end == '\0' || strcmp(end, "s") == 0);
+}
+
+/*
+ * To the absolute simulated time t_goal: the dashboard's clock journals
+ * each of its advances so (printed to 17 digits, read back to the same
+ * double), and the amount is computed here from the time the simulation
+ * stands at, both when the dashboard runs it and when a replay does, so
+ * the replay repeats the very integrator steps.  A start whose outcome
+ * comes first stops there, as `run TIME' does.
+ */
+static int
+seq_run_until_time(cmd_ctx *ctx, double t_goal)
+{
+	char err[256] = "";
+	as_sample smp;
+	int st;
+
+	if (!isfinite(t_goal))
+		return ctx_error(ctx, "run until: the time must be a finite "
+		                 "number of seconds");
+	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
+		return st;
+	as_sim_sample(ctx->sim, &smp);
+	if (!(t_goal > smp.t))
+		return ctx_error(ctx, "run until %.17g s: the simulation is "
+		                 "already at %.17g s; give a later time", t_goal,
+		                 smp.t);
+	if (t_goal - smp.t > SEQ_MAX_RUN_S)
+		return ctx_error(ctx, "run until: at most %g s at a time (the "
+		                 "simulation is at %.3f s)", SEQ_MAX_RUN_S, smp.t);
+	ctx->frozen = 0;
+	return seq_after_run(ctx, as_sim_run(ctx->sim, AS_RUN_TIME,
+	                                     t_goal - smp.t, AS_EV_START, err,
+	                                     sizeof err), err);
+}
+
 static int
 seq_run(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -198,6 +244,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	if (argc > 1 && strcmp(argv[1], "until") == 0) {
 		if (argc != 3)
 			return cmd_usage(ctx, &cmd_run_entry);
+		if (seq_until_time(argv[2], &amount))
+			return seq_run_until_time(ctx, amount);
 		until = as_event_parse(argv[2]);
 		if (until < 0)
 			return ctx_error(ctx, "unknown event '%s'; see 'help "

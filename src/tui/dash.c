@@ -18,6 +18,7 @@
 #include <curses.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd.h"
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
@@ -345,36 +346,94 @@ dash_any_active(dash *d)
 	return 0;
 }
 
-/* Advance every active column by dt simulated seconds in chunks (the
- * engine feeds the trends); dt 0 means as far as the wall budget allows. */
+/* The single view's clock: one `run until T' through the REPL's own
+ * dispatcher, so that a journal records it (and a replay repeats it step
+ * for step), and the session's after-command work (the runs, the
+ * exercise's assessment and time limit) follows the clock as at the
+ * prompt.  The output (the run's events) is the event pane's already;
+ * only a failure is shown. */
+static int
+dash_clock_run(dash *d, double t_goal)
+{
+	cmd_ctx *ctx = d->ctx;
+	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	const char *osrc = ctx->source;
+	char *buf = NULL, t[40], w0[] = "run", w1[] = "until";
+	char *av[] = { w0, w1, t, NULL };
+	size_t len = 0;
+	int st, oi = ctx->interactive;
+
+	snprintf(t, sizeof t, "%.17g", t_goal);
+	if ((mf = open_memstream(&buf, &len)) == NULL) {
+		dash_message(d, 1, "cannot capture the output");
+		return CMD_ERROR;
+	}
+	ctx->out = ctx->err = mf;
+	ctx->interactive = 0;
+	ctx->source = NULL;
+	st = cmd_execute(ctx, 3, av);
+	fclose(mf);
+	ctx->out = oo;
+	ctx->err = oe;
+	ctx->interactive = oi;
+	ctx->source = osrc;
+	if (st != CMD_OK) {
+		char *nl = buf != NULL ? strrchr(buf, '\n') : NULL;
+
+		if (nl != NULL && nl[1] == '\0')
+			*nl = '\0';
+		nl = buf != NULL ? strrchr(buf, '\n') : NULL;
+		dash_message(d, 1, "%s", nl != NULL ? nl + 1 :
+		             buf != NULL ? buf : "run failed");
+	}
+	free(buf);
+	return st;
+}
+
+/* Advance every active column by dt simulated seconds, one request per
+ * column and frame (a request's end is a step's end: fewer, the same
+ * steps as one `run until T' of the same length); dt 0 means as far as
+ * the wall budget allows, the length learnt from the frames before. */
 static void
 dash_advance(dash *d, double dt)
 {
-	double t0 = wall(), done = 0;
+	double t0 = wall(), spent;
 	char err[256];
-	int c, any;
+	int c;
 
-	do {
-		double chunk = dt > 0 && dt - done < DASH_CHUNK_S ? dt - done :
-		               DASH_CHUNK_S;
+	if (!(dt > 0))
+		dt = d->max_chunk > 0 ? d->max_chunk : DASH_CHUNK_S;
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+		as_sample smp;
 
-		any = 0;
-		for (c = 0; c < d->ncols; c++) {
-			as_sim *s = dash_sim(d, c);
-
-			if (!dash_active(d, c))
-				continue;
-			any = 1;
-			if (as_sim_run(s, AS_RUN_TIME, chunk, AS_EV_START, err,
-			               sizeof err) >= AS_ERR_STATE) {
-				dash_message(d, 1, "%s", err);
+		if (!dash_active(d, c))
+			continue;
+		if (d->ncols == 1) {
+			as_sim_sample(s, &smp);
+			if (dash_clock_run(d, smp.t + dt) != CMD_OK) {
 				d->ctx->frozen = 1;
 				return;
 			}
+			continue;
 		}
-		done += chunk;
-	} while (any && (dt > 0 ? done < dt - 1e-12 :
-	                 wall() - t0 < DASH_MAX_BUDGET_S));
+		if (as_sim_run(s, AS_RUN_TIME, dt, AS_EV_START, err,
+		               sizeof err) >= AS_ERR_STATE) {
+			dash_message(d, 1, "%s", err);
+			d->ctx->frozen = 1;
+			return;
+		}
+	}
+	/* "max": the next frame's length from this one's cost, within a
+	 * factor of two a frame so that one slow start does not stall it */
+	spent = wall() - t0;
+	if (dash_speeds[d->speed] == 0) {
+		double f = spent > 1e-4 ? DASH_MAX_BUDGET_S / spent : 2.0;
+
+		d->max_chunk = dt * (f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f);
+		if (d->max_chunk < DASH_CHUNK_S)
+			d->max_chunk = DASH_CHUNK_S;
+	}
 }
 
 void
@@ -384,6 +443,13 @@ dash_step_rev(dash *d)
 	int c;
 
 	d->ctx->frozen = 1;
+	if (d->ncols == 1) {
+		/* the REPL's `step': journaled, and a replay repeats it */
+		if (d->ctx->sim != NULL && as_sim_metrics(d->ctx->sim)->started &&
+		    dash_command(d, "step") == CMD_OK)
+			dash_message(d, 0, "one revolution; paused");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 

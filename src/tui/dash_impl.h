@@ -53,6 +53,7 @@ typedef struct dash {
 	int blink_on;                /* the blink phase: on for half of each
 	                                second of wall time */
 	int speed;                   /* index into dash_speeds */
+	double max_chunk;            /* s simulated a frame at "max" */
 	double wall_last;            /* s, monotonic */
 	int menu;                    /* fault menu open */
 	unsigned menu_cyl;           /* cylinders chosen in the menu */
@@ -99,8 +100,8 @@ void dash_hook(dash *d);
 /* dash_keys.c: one key; returns nonzero when it changed anything. */
 int dash_key(dash *d, int ch);
 /* Run one command line through the REPL's parser and dispatcher, its
- * output captured into the message area. */
-void dash_command(dash *d, const char *line);
+ * output captured into the message area; its status (CMD_OK...). */
+int dash_command(dash *d, const char *line);
 
 /* dash_view.c */
 void dash_draw(dash *d);

@@ -32,7 +32,7 @@ dash_capture(dash *d, char *text)
 	}
 }
 
-void
+int
 dash_command(dash *d, const char *line)
 {
 	cmd_ctx *ctx = d->ctx;
@@ -47,12 +47,12 @@ dash_command(dash *d, const char *line)
 	if (ctx->frozen && strcmp(line, "run") == 0) {
 		ctx->frozen = 0;
 		dash_message(d, 0, "running");
-		return;
+		return CMD_OK;
 	}
 	mf = open_memstream(&buf, &len);
 	if (mf == NULL) {
 		dash_message(d, 1, "cannot capture the output");
-		return;
+		return CMD_ERROR;
 	}
 	ctx->out = mf;
 	ctx->err = mf;
@@ -65,7 +65,7 @@ dash_command(dash *d, const char *line)
 	ctx->err = oe;
 	ctx->interactive = oi;
 	if (buf == NULL)
-		return;
+		return st;
 	dash_capture(d, buf);
 	free(buf);
 	if (d->nout > 0)
@@ -79,6 +79,7 @@ dash_command(dash *d, const char *line)
 	/* the command may have changed the scenario, or made a new start */
 	dash_refresh_marks(d, 1);
 	dash_hook(d);
+	return st;
 }
 
 #ifdef AS_MAX_FAULTS
@@ -106,11 +107,44 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 
 /* Misfire on the chosen cylinders, and the other faults with a value
  * each; through the engine's fault table when the library has one. */
+/* The single view's fault keys as the REPL's `inject' (journaled, and a
+ * replay repeats them): misfire on the chosen cylinders, friction x1.5,
+ * starter wear x0.7, a leak of 0.05 kg/s.  0 when done so. */
+static int
+dash_inject(dash *d, int kind)
+{
+	char line[96], cyl[32] = "";
+	int k, n = 0;
+
+	if (d->ncols != 1)
+		return -1;
+	if (d->ctx->sim == NULL) {
+		dash_message(d, 1, "no start yet: press s first");
+		return 0;
+	}
+	for (k = 0; k < 9; k++)
+		if (d->menu_cyl & (1u << k))
+			n += snprintf(cyl + n, sizeof cyl - (size_t)n, "%s%d",
+			              n > 0 ? "," : "", k + 1);
+	switch (kind) {
+	case 0: snprintf(line, sizeof line, "inject misfire %s", cyl); break;
+	case 1: snprintf(line, sizeof line, "inject friction all 1.5"); break;
+	case 2: snprintf(line, sizeof line, "inject starter-wear 0.7"); break;
+	default: snprintf(line, sizeof line, "inject leak 0.05"); break;
+	}
+	if (dash_command(d, line) == CMD_OK)
+		dash_message(d, 0, "fault injected: %s", line + 7);
+	return 0;
+}
+
 static void
 dash_fault(dash *d, int kind)
 {
 	char err[256], text[96];
 	int c;
+
+	if (dash_inject(d, kind) == 0)
+		return;
 
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
@@ -161,6 +195,12 @@ dash_clear_faults(dash *d)
 {
 	int c;
 
+	if (d->ncols == 1) {
+		/* the REPL's own, journaled */
+		if (dash_command(d, "clear all") == CMD_OK)
+			dash_message(d, 0, "faults cleared");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 #ifdef AS_MAX_FAULTS
@@ -186,6 +226,20 @@ dash_ack(dash *d)
 	char err[256];
 	int c, n = 0;
 
+	if (d->ncols == 1) {
+		/* `ack all', journaled; the count from the snapshot before */
+		n = d->col[0].snap.unacked;
+		if (dash_command(d, "ack all") != CMD_OK)
+			return;
+		dash_snapshot(d);
+		n -= d->col[0].snap.unacked;
+		if (n <= 0)
+			dash_message(d, 0, "no alarm to acknowledge");
+		else
+			dash_message(d, 0, "%d alarm%s acknowledged", n,
+			             n == 1 ? "" : "s");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 		int k = s != NULL ? as_sim_alarm_ack(s, -1, err, sizeof err) : 0;

@@ -4,7 +4,8 @@
 # happens; a replay in a new process starts from the session saved at
 # `record' and meets every event again to the last digit (a restore and a
 # refused command among the commands); an altered event, a missing session
-# file and a file that is no journal are refused with FILE:LINE.  Needs no
+# file and a file that is no journal are refused with FILE:LINE; `run
+# until T' runs to an absolute time and replays so.  Needs no
 # terminal.
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-journal.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -67,6 +68,19 @@ grep -q "record: already recording to r.txt; 'record off' first" e7 ||
 "$airstart" -q -c "record j.txt" </dev/null >/dev/null 2>e9
 [ $? = 2 ] && grep -q "record: j.txt exists; a journal is never written over" e9 &&
 	cmp -s j.txt j.keep || bad "record over a journal: $(cat e9)"
+
+# `run until T' (the dashboard's clock in a journal): to the absolute time
+# T, in the same steps as the dashboard took; an earlier T is refused;
+# the time read back from 17 digits is the very double
+"$airstart" -q -c "start; run until 1.25; status; run until 0.5" \
+	</dev/null >o10 2>e10
+[ $? = 2 ] && grep -q '^t 1\.25' o10 &&
+	grep -q "run until 0.5 s: the simulation is already at 1.25 s; give a later time" e10 ||
+	bad "run until T: $(cat o10 e10)"
+"$airstart" -q -c "record u.txt; start; run until 0.30000000000000004; run until 1.1; run until 2.7182818284590451; record off" \
+	</dev/null >/dev/null 2>e11 || bad "run until in a journal: $(cat e11)"
+"$airstart" -c "replay u.txt" </dev/null 2>&1 | grep -q 'every one as recorded$' ||
+	bad "replay of run until: $("$airstart" -c "replay u.txt" 2>&1 | tail -2)"
 
 # flushed as it happens: the lines are in the file while the REPL runs
 mkfifo in
