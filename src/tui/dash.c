@@ -276,6 +276,15 @@ snap_of(const as_sim *s, int started, tui_snap *sn)
 		               a.state == AS_AL_CLEARED_UNACKED;
 	}
 	sn->ev_total = n;
+	for (i = 0; i < n && sn->nmark < TUI_MARKS; i++) {
+		const as_event *e = as_sim_event_at(s, i);
+		char tag = trend_event_tag((int)e->kind);
+
+		if (tag != 0) {
+			sn->mark_t[sn->nmark] = e->t;
+			sn->mark_tag[sn->nmark++] = tag;
+		}
+	}
 	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
 	for (i = first; i < n; i++)
 		sn->ev[sn->nev++] = *as_sim_event_at(s, i);

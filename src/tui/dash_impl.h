@@ -14,6 +14,7 @@
 #define DASH_LOG 32
 #define DASH_OUT_LINES 64
 #define DASH_HIST 32
+#define DASH_HELP_PAGES 3
 
 typedef struct dash_note {       /* an instructor action the engine
 	                                    does not log */
@@ -55,6 +56,7 @@ typedef struct dash {
 	int speed;                   /* index into dash_speeds */
 	double max_chunk;            /* s simulated a frame at "max" */
 	double wall_last;            /* s, monotonic */
+	int help_page;               /* the `?' page shown next; 0: first */
 	int menu;                    /* fault menu open */
 	unsigned menu_cyl;           /* cylinders chosen in the menu */
 	int in_cmd;                  /* `:' line being typed */

@@ -341,9 +341,19 @@ dash_cmd_key(dash *d, int ch)
 	}
 }
 
+static const char *const help_pages[DASH_HELP_PAGES] = {
+	"s start a abort p pause k ack n 1 rev +- speed f faults r reset "
+	": command q REPL",
+	"o lay a finished start over  i instructor panel  j replay: next "
+	"event  ? more",
+	"axis: " TREND_LEGEND,
+};
+
 int
 dash_key(dash *d, int ch)
 {
+	int help;
+
 	if (ch == KEY_RESIZE)
 		return 1;            /* the next frame lays out anew */
 	if (d->in_cmd) {
@@ -354,6 +364,9 @@ dash_key(dash *d, int ch)
 		dash_menu_key(d, ch);
 		return 1;
 	}
+	/* `?' again: the next page of help */
+	help = ch == '?' || ch == 'h' ? d->help_page % DASH_HELP_PAGES : 0;
+	d->help_page = 0;
 	d->nout = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
 	switch (ch) {
@@ -387,9 +400,9 @@ dash_key(dash *d, int ch)
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
-		/* 80 columns exactly: the width of the smallest screen */
-		dash_message(d, 0, "s start a abort p pause k ack n 1 rev +- "
-		             "speed f faults r reset : command q REPL");
+		/* 80 columns at most: the width of the smallest screen */
+		dash_message(d, 0, "%s", help_pages[help]);
+		d->help_page = help + 1;
 		break;
 	default:
 		return 0;

@@ -81,6 +81,7 @@ view_trends(dash *d, tui_rect r)
 
 	int nb = d->ncols;
 	char ts[3][48];
+	const tui_snap *mk;
 
 	for (c = 0; c < d->ncols; c++)
 		bufs[c] = &d->col[c].trend;
@@ -94,16 +95,19 @@ view_trends(dash *d, tui_rect r)
 			snprintf(ts[c] + strlen(ts[c]), sizeof ts[c] - strlen(ts[c]),
 			         " +start %d", d->past_no[d->overlay - 1]);
 	}
+	/* the running start's events on the time axis: the single view's
+	 * (compare columns each have their own times) */
+	mk = d->ncols == 1 && d->col[0].snap.started ? &d->col[0].snap : NULL;
 	draw_blank(r);
-	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a);
+	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a, mk);
 	a.y += h;
 	if (n == 2)
 		a.h = r.h - h;
-	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a);
+	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a, mk);
 	if (n == 3) {
 		a.y += h;
 		a.h = r.h - 2 * h;
-		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a);
+		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a, mk);
 	}
 }
 
@@ -146,6 +150,24 @@ view_wrap(const char *text, int w, const term_caps *caps, int y, int x,
 	return lines;
 }
 
+/* The pane's title, with the letters of the trends' time axis explained
+ * as far as the width lets (the single view's: compare marks none). */
+static void
+view_events_header(dash *d, tui_rect r)
+{
+	const char *const head[] = {
+		"EVENTS AND ALARMS   time axis: " TREND_LEGEND,
+		"EVENTS  " TREND_LEGEND,
+		"EVENTS AND ALARMS   axis letters F G I D S A X: ? ? ?",
+		"EVENTS AND ALARMS",
+	};
+	int i = d->ncols == 1 ? 0 : 3;
+
+	while (i < 3 && (int)strlen(head[i]) > r.w)
+		i++;
+	draw_text(r.y, r.x, r.w, A_BOLD, head[i]);
+}
+
 static void
 view_events(dash *d, tui_rect r)
 {
@@ -162,7 +184,7 @@ view_events(dash *d, tui_rect r)
 			draw_text(r.y + 1 + i - first, r.x, r.w, A_NORMAL, d->out[i]);
 		return;
 	}
-	draw_text(r.y, r.x, r.w, A_BOLD, "EVENTS AND ALARMS");
+	view_events_header(d, r);
 	v = calloc(TUI_MAX_COLS * (TUI_EVENTS + DASH_LOG), sizeof *v);
 	if (v == NULL)
 		return;

@@ -14,10 +14,11 @@
 void gauge_draw(const gauge_layout *g, const term_caps *caps, tui_rect r);
 
 /* A chart of one variable of nbuf series in r (the first row is the
- * title, the last the time axis). */
+ * title, the last the time axis, with the events of marks on it: NULL,
+ * none). */
 void trend_draw(const trend_buf *const *bufs, int nbuf, int var,
                 const char *title, double lo, double hi,
-                const term_caps *caps, tui_rect r);
+                const term_caps *caps, tui_rect r, const tui_snap *marks);
 
 /* Spaces over r. */
 void draw_blank(tui_rect r);

@@ -50,4 +50,22 @@ void trend_rasterize(trend_raster *r, const trend_buf *const *bufs,
 /* The time scale: a nice span covering every buffer, at least 5 s. */
 double trend_span(const trend_buf *const *bufs, int nbuf);
 
+/*
+ * Event marks on the time axis (trend_axis.c).  trend_event_tag: the
+ * letter of an event kind on the axis, 0 for one not marked.
+ * trend_axis_layout: the axis row of a chart cols cells wide (dx dots a
+ * cell, as its raster) over 0..t1: '-' with the times at its left, middle
+ * and right, then each event's letter in the cell its time falls in (the
+ * cell the raster draws that instant in), over a label; where two share a
+ * cell the graver shows (X over A over S, D, I, G, F).  row gets cols
+ * characters and a NUL, is_mark[i] nonzero where a letter stands.
+ */
+#define TREND_LEGEND "F fuel-on G gas I ignition D disengage S success " \
+	"A alarm X fail/stop"
+char trend_event_tag(int kind);
+int trend_mark_cell(double t, double t1, int cols, int dx);
+void trend_axis_layout(char *row, unsigned char *is_mark, int cols, int dx,
+                       double t1, const double *mark_t,
+                       const char *mark_tag, int nmark);
+
 #endif

@@ -29,10 +29,40 @@ braille(unsigned bits, char out[4])
 	out[3] = '\0';
 }
 
+/* The time axis as trend_axis_layout has it, the letters in the marks'
+ * colour (bold without colour). */
+static void
+trend_axis_draw(tui_rect r, double t1, int dx, const term_caps *caps,
+                const tui_snap *marks)
+{
+	char *row = malloc((size_t)r.w + 1);
+	unsigned char *is_mark = malloc((size_t)r.w);
+	int x;
+
+	if (row == NULL || is_mark == NULL) {
+		free(row);
+		free(is_mark);
+		return;
+	}
+	trend_axis_layout(row, is_mark, r.w, dx, t1,
+	                  marks != NULL ? marks->mark_t : NULL,
+	                  marks != NULL ? marks->mark_tag : NULL,
+	                  marks != NULL ? marks->nmark : 0);
+	move(r.y + r.h - 1, r.x);
+	for (x = 0; x < r.w; x++) {
+		attrset(is_mark[x] ? term_attr(caps, TR_MARK) | (int)A_BOLD :
+		        (int)A_NORMAL);
+		addch((chtype)(unsigned char)row[x]);
+	}
+	attrset(A_NORMAL);
+	free(row);
+	free(is_mark);
+}
+
 void
 trend_draw(const trend_buf *const *bufs, int nbuf, int var,
            const char *title, double lo, double hi, const term_caps *caps,
-           tui_rect r)
+           tui_rect r, const tui_snap *marks)
 {
 	static const char letters[] = "*o+x";
 	unsigned char *bits, *who;
@@ -83,12 +113,7 @@ trend_draw(const trend_buf *const *bufs, int nbuf, int var,
 		}
 	}
 	attrset(A_NORMAL);
-	mvhline(r.y + r.h - 1, r.x, '-', r.w);
-	mvaddstr(r.y + r.h - 1, r.x, "0");
-	snprintf(buf, sizeof buf, "%g s", t1 / 2);
-	mvaddstr(r.y + r.h - 1, r.x + r.w / 2 - (int)strlen(buf) / 2, buf);
-	snprintf(buf, sizeof buf, "%g s", t1);
-	mvaddstr(r.y + r.h - 1, r.x + r.w - (int)strlen(buf), buf);
 	free(bits);
 	free(who);
+	trend_axis_draw(r, t1, ra.dx, caps, marks);
 }

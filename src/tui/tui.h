@@ -14,6 +14,8 @@
 #define TUI_RPM (30.0 / 3.14159265358979323846)
 #define TUI_BAR 1e-5
 #define TUI_EVENTS 64           /* newest events kept in a snapshot */
+#define TUI_MARKS 48            /* events marked on the trends' time axis:
+                                   the first of the start's, in order */
 
 /* Everything drawn in one frame, copied out of one as_sim. */
 typedef struct tui_snap {
@@ -28,6 +30,9 @@ typedef struct tui_snap {
 	unsigned next_alarms;        /* those a fresh start would begin with */
 	int unacked;                 /* alarm records not acknowledged */
 	double low_air_bar;          /* the engine's low-air level, bar */
+	int nmark;                   /* events with a letter on the time axis */
+	double mark_t[TUI_MARKS];    /* s: when */
+	char mark_tag[TUI_MARKS];    /* trend_event_tag of each */
 } tui_snap;
 
 /* Marks in display units, from the scenario and the estimates. */

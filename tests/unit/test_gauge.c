@@ -2,7 +2,8 @@
  * test_gauge.c - the dashboard's pure layout: where a value falls on a
  * gauge (cells, eighths, marks, bands) checked against hand-computed
  * cells; the marks from the built-in scenario against its parameters; the
- * control-room state; the trend raster; and the screen layout at 80x24 and
+ * control-room state; the trend raster and its event letters on the time
+ * axis; and the screen layout at 80x24 and
  * 200x60 without overlapping panels.
  */
 #include "testutil.h"
@@ -319,6 +320,59 @@ test_trend(void **state)
 	assert_int_equal(tb.n, 1);
 }
 
+/* Event letters on the time axis: the cell of a time is the raster's
+ * dot column over dx (hand-computed), off the chart none; the labels
+ * stand where no letter is; the graver of two in one cell shows. */
+static void
+test_trend_marks(void **state)
+{
+	/* 40 cells over 0..10 s: 0.25 s a cell */
+	double t[] = { 4.45, 6.05, 6.37, 6.52, 6.68, 6.60, 12.0, -1.0 };
+	char tag[] = { 'F', 'G', 'I', 'D', 'S', 'X', 'A', 'A' };
+	char row[41];
+	unsigned char mk[40];
+	int i, n = 0;
+
+	(void)state;
+	assert_int_equal(trend_event_tag(AS_EV_FUEL_ON), 'F');
+	assert_int_equal(trend_event_tag(AS_EV_GAS_ADMITTED), 'G');
+	assert_int_equal(trend_event_tag(AS_EV_IGNITION), 'I');
+	assert_int_equal(trend_event_tag(AS_EV_DISENGAGE), 'D');
+	assert_int_equal(trend_event_tag(AS_EV_SUCCESS), 'S');
+	assert_int_equal(trend_event_tag(AS_EV_ALARM), 'A');
+	assert_int_equal(trend_event_tag(AS_EV_FAILURE), 'X');
+	assert_int_equal(trend_event_tag(AS_EV_STOP), 'X');
+	assert_int_equal(trend_event_tag(AS_EV_VALVE_OPEN), 0);
+	assert_int_equal(trend_mark_cell(4.45, 10, 40, 1), 17);
+	assert_int_equal(trend_mark_cell(4.45, 10, 40, 2), 17);  /* braille */
+	assert_int_equal(trend_mark_cell(0.0, 10, 40, 1), 0);
+	assert_int_equal(trend_mark_cell(10.0, 10, 40, 2), 39);
+	assert_int_equal(trend_mark_cell(10.01, 10, 40, 1), -1);
+	assert_int_equal(trend_mark_cell(-0.01, 10, 40, 1), -1);
+	assert_int_equal(trend_mark_cell(NAN, 10, 40, 1), -1);
+	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 8);
+	assert_int_equal((int)strlen(row), 40);
+	/* F at 17; G 24, I 25, D 26 (6.52 / 0.25 = 26.08), S and X in 26
+	 * too: X shows; 12 s and -1 s are off the chart */
+	assert_int_equal(row[17], 'F');
+	assert_int_equal(row[24], 'G');
+	assert_int_equal(row[25], 'I');
+	assert_int_equal(row[26], 'X');
+	for (i = 0; i < 40; i++)
+		n += mk[i] != 0;
+	assert_int_equal(n, 4);
+	/* the labels where no letter is: "0", "5 s" centred, "10 s" right */
+	assert_int_equal(row[0], '0');
+	assert_memory_equal(row + 19, "5 s", 3);
+	assert_memory_equal(row + 36, "10 s", 4);
+	assert_int_equal(row[1], '-');
+	/* a letter over a label wins it */
+	t[0] = 4.9;   /* cell 19, the '5' of "5 s" */
+	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 1);
+	assert_int_equal(row[19], 'F');
+	assert_int_equal(row[20], ' ');
+}
+
 /* An hour of samples every 10 ms (the dashboard's sink): the history
  * still begins at the first sample, covers the last, holds every sample
  * in some bin (counts and extremes), and stays within its size at more
@@ -428,6 +482,7 @@ main(void)
 		cmocka_unit_test(test_state),
 		cmocka_unit_test(test_trend),
 		cmocka_unit_test(test_trend_bins),
+		cmocka_unit_test(test_trend_marks),
 		cmocka_unit_test(test_panels),
 	};
 

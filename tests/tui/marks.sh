@@ -1,0 +1,41 @@
+#!/bin/sh
+# marks.sh - the start's events lettered on the trends' time axis at
+# 80x24 in ASCII: F fuel-on, then the gas, ignition or disengagement, S
+# success on every chart's axis, in time order; X where the operator
+# stopped the engine; the letters explained in the events pane's title
+# and on the third page of `?'.
+# Usage: sh tests/tui/marks.sh BUILD/airstart
+airstart=$1
+. "$(dirname "$0")/lib.sh"
+
+# axes NAME: the trend column's time-axis rows (they begin "0-")
+axes() {
+	tui_cap "$1" | cut -c42- | grep '^0-'
+}
+
+S=mrk
+r=ok
+tui_open $S 80 24 "env LANG=C LC_ALL=C $airstart --dashboard" || r=fail
+tui_wait $S 's start  \? keys' 20 || r=fail
+axes $S | grep -q '[FGIDSAX]' && { r=fail; echo "    letters before a start" >&2; }
+tmx send-keys -t $S + + + + s
+tui_wait $S 'RUNNING' 60 || r=fail
+tui_wait $S '^EVENTS  F fuel-on G gas I ignition D disengage S success A alarm X fail/stop' || r=fail
+n=$(axes $S | grep -c '^0-*F-*[GID]*[GIDS]*S')
+[ "$n" = 3 ] || { r=fail; echo "    $n axes with F..S:" >&2; tui_cap $S >&2; }
+tui_check $r "fuel-on, gas/ignition/disengage and success lettered in order on the three axes"
+
+r=ok
+tmx send-keys -t $S a
+tui_wait $S 'STOPPED' || r=fail
+n=0
+while [ $n -lt 100 ] && [ "$(axes $S | grep -c 'S-*X')" != 3 ]; do
+	sleep 0.05; n=$((n + 1))
+done
+[ "$(axes $S | grep -c 'S-*X')" = 3 ] || { r=fail; echo "    no X after S:" >&2; tui_cap $S >&2; }
+tmx send-keys -t $S '?' '?' '?'
+tui_wait $S '^axis: F fuel-on G gas I ignition D disengage S success A alarm X fail/stop' || r=fail
+tui_check $r "the operator's stop is an X after S; ? explains the letters"
+tmx send-keys -t $S q
+tmx kill-server 2>/dev/null
+exit $tui_fail
