@@ -79,6 +79,7 @@ typedef struct dash {
 	int past_no[DASH_PAST];      /* the start's number in this watch */
 	trend_buf *past[DASH_PAST];
 	int overlay;                 /* 1 + index into past; 0: none */
+	int instr_off;               /* i: the instructor's panel hidden */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */

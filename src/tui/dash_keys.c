@@ -341,6 +341,24 @@ dash_cmd_key(dash *d, int ch)
 	}
 }
 
+/* i: the instructor's panel on and off; none in the trainee's view */
+static void
+dash_instructor_key(dash *d)
+{
+	if (d->ctx->trainee_view)
+		dash_message(d, 0, "the trainee's view has no instructor panel");
+	else if (d->ctx->ex.state == EX_NONE)
+		dash_message(d, 0, "no exercise: the instructor panel shows an "
+		             "exercise's faults and score");
+	else if (d->ncols != 1)
+		dash_message(d, 0, "the instructor panel is the single view's");
+	else {
+		d->instr_off = !d->instr_off;
+		dash_message(d, 0, "instructor panel %s",
+		             d->instr_off ? "off (i: on)" : "on");
+	}
+}
+
 static const char *const help_pages[DASH_HELP_PAGES] = {
 	"s start a abort p pause k ack n 1 rev +- speed f faults r reset "
 	": command q REPL",
@@ -394,6 +412,7 @@ dash_key(dash *d, int ch)
 	case 'r': dash_reset(d); break;
 	case 'k': dash_ack(d); break;
 	case 'o': dash_overlay_next(d); break;
+	case 'i': dash_instructor_key(d); break;
 	case ':':
 		d->in_cmd = 1;
 		d->cmdlen = 0;

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "tui/draw.h"
+#include "tui/instructor.h"
 
 static const gauge_class *const gauges[] = {
 	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
@@ -168,6 +169,26 @@ view_events_header(dash *d, tui_rect r)
 	draw_text(r.y, r.x, r.w, A_BOLD, head[i]);
 }
 
+/* The instructor's panel at the top of the event pane (an exercise in
+ * the instructor's view, single view, not turned off with i): at most all
+ * but three rows, so the newest events stay in sight.  Rows it took. */
+static int
+view_instructor(dash *d, tui_rect r)
+{
+	char lines[8][TUI_INSTR_LINE];
+	int n, i, max = r.h - 3;
+
+	if (d->ncols != 1 || d->instr_off || !tui_instructor_shown(d->ctx))
+		return 0;
+	if (max > 8)
+		max = 8;
+	n = tui_instructor_lines(d->ctx, lines, max);
+	for (i = 0; i < n; i++)
+		draw_text(r.y + i, r.x, r.w, i == 0 ?
+		          term_attr(&d->caps, TR_TITLE) : (int)A_NORMAL, lines[i]);
+	return n;
+}
+
 static void
 view_events(dash *d, tui_rect r)
 {
@@ -177,6 +198,12 @@ view_events(dash *d, tui_rect r)
 	draw_blank(r);
 	if (r.h < 2)
 		return;
+	if (d->nout == 0) {
+		n = view_instructor(d, r);
+		r.y += n;
+		r.h -= n;
+		n = 0;
+	}
 	if (d->nout > 0) {
 		draw_text(r.y, r.x, r.w, A_BOLD, "OUTPUT (any key closes)");
 		first = d->nout > r.h - 1 ? d->nout - (r.h - 1) : 0;

@@ -1,0 +1,30 @@
+/*
+ * instructor.h - the instructor's panel of an exercise: its prepared
+ * faults with their state and trigger, and the running score, as lines
+ * of text for the dashboard's event pane.  Pure (no curses); the trainee's
+ * view gets none of it.
+ */
+#ifndef AS_TUI_INSTRUCTOR_H
+#define AS_TUI_INSTRUCTOR_H
+
+#include <stddef.h>
+
+#include "cli/ctx.h"
+
+#define TUI_INSTR_LINE 256
+
+/* Nonzero when ctx has a panel to show: an exercise loaded, the
+ * instructor's view. */
+int tui_instructor_shown(const cmd_ctx *ctx);
+/* The panel's lines into lines[0..max-1], the title first, a fault a
+ * line after it ("MIS  armed     misfire 1,4,7 on ignition"); when the
+ * faults do not fit, the last line counts the rest.  Returns the number
+ * written (0 when not shown). */
+int tui_instructor_lines(const cmd_ctx *ctx, char (*lines)[TUI_INSTR_LINE],
+                         int max);
+/* The state of exercise fault i in words: "disarmed", "armed" (in the
+ * lesson, its trigger not yet met in this start), "due 4.35 s" (met, it
+ * applies then), "fired" (it acts, or has acted). */
+void tui_instructor_state(const cmd_ctx *ctx, int i, char *buf, size_t len);
+
+#endif
