@@ -269,29 +269,39 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* Replay: the journal's lines, and where the check stands. */
-typedef struct replay {
-	FILE *fp;
-	const char *path;
-	long line;
-	char *buf;                /* the current line, without its newline */
-	size_t cap;
+/* Replay: the journal's lines (all read at the start, so the pacing of
+ * a replay in the dashboard can look ahead to the next command's time),
+ * and where the check stands. */
+struct journal_replay {
+	char path[512];
+	char **lines;             /* without their newlines */
+	long nlines;
+	long pos;                 /* the next line to read, 0-based */
+	long line;                /* 1-based number of r->buf */
+	const char *buf;          /* the current line; NULL past the end */
 	journal cursor;           /* which replayed events were compared */
-	int mismatch;             /* a difference was reported */
+	int want_st;              /* -1: the next status line is the last
+	                             command's */
+	int got_st;               /* that command's status */
+	int mismatch;             /* a difference was found */
+	int done;                 /* the end, or a difference */
 	long events, commands;
-} replay;
+	char last[256];           /* the last command run */
+	char result[700];         /* the outcome, once done */
+	const char *old_source;
+	long old_line;
+};
 
 /* The next line into r->buf; 0 at the end. */
 static int
-rp_next(replay *r)
+rp_next(journal_replay *r)
 {
-	ssize_t n = getline(&r->buf, &r->cap, r->fp);
-
-	if (n < 0)
+	if (r->pos >= r->nlines) {
+		r->buf = NULL;
 		return 0;
-	r->line++;
-	if (n > 0 && r->buf[n - 1] == '\n')
-		r->buf[--n] = '\0';
+	}
+	r->buf = r->lines[r->pos++];
+	r->line = r->pos;
 	return 1;
 }
 
@@ -314,11 +324,28 @@ rp_field(const char *line, int k, char *out, size_t len, int last)
 	return out;
 }
 
+/* The first difference: kept as the replay's result and reported. */
+static int
+rp_fail(cmd_ctx *ctx, journal_replay *r, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static int
+rp_fail(cmd_ctx *ctx, journal_replay *r, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(r->result, sizeof r->result, fmt, ap);
+	va_end(ap);
+	r->mismatch = 1;
+	r->done = 1;
+	return ctx_error(ctx, "%s", r->result);
+}
+
 /* One replayed event against the journal's next event line. */
 static void
 rp_compare(cmd_ctx *ctx, void *ud, const as_event *e)
 {
-	replay *r = ud;
+	journal_replay *r = ud;
 	char want[400], got[400], t[64], kind[64], text[200];
 
 	if (r->mismatch)
@@ -329,17 +356,15 @@ rp_compare(cmd_ctx *ctx, void *ud, const as_event *e)
 	    !rp_field(r->buf, 3, t, sizeof t, 0) ||
 	    !rp_field(r->buf, 4, kind, sizeof kind, 0) ||
 	    !rp_field(r->buf, 5, text, sizeof text, 1)) {
-		ctx_error(ctx, "replay: %s:%ld: the replay logged '%s' where the "
-		          "journal has %s", r->path, r->line, got,
-		          r->buf != NULL && r->buf[0] ? r->buf : "no more events");
-		r->mismatch = 1;
+		rp_fail(ctx, r, "replay: %s:%ld: the replay logged '%.200s' where "
+		        "the journal has %.200s", r->path, r->line, got,
+		        r->buf != NULL && r->buf[0] ? r->buf : "no more events");
 		return;
 	}
 	snprintf(want, sizeof want, "%s %s %s", t, kind, text);
 	if (strcmp(want, got) != 0) {
-		ctx_error(ctx, "replay: %s:%ld: event differs: recorded '%s', "
-		          "replayed '%s'", r->path, r->line, want, got);
-		r->mismatch = 1;
+		rp_fail(ctx, r, "replay: %s:%ld: event differs: recorded '%.200s', "
+		        "replayed '%.200s'", r->path, r->line, want, got);
 		return;
 	}
 	r->events++;
@@ -366,7 +391,7 @@ rp_skipped(const char *cmdline)
 /* The session file named by the journal, beside the journal when the
  * recorded path is relative and not found from here. */
 static int
-rp_session(cmd_ctx *ctx, replay *r, const char *named)
+rp_session(cmd_ctx *ctx, journal_replay *r, const char *named)
 {
 	session_snap s;
 	char err[700], alt[1200];
@@ -392,90 +417,257 @@ rp_session(cmd_ctx *ctx, replay *r, const char *named)
 	return CMD_OK;
 }
 
+static void
+rp_free(journal_replay *r)
+{
+	for (long i = 0; i < r->nlines; i++)
+		free(r->lines[i]);
+	free(r->lines);
+	free(r);
+}
+
+/* Every line of the file; -1 (errno set) when it cannot be read. */
+static int
+rp_load(journal_replay *r, FILE *fp)
+{
+	char *buf = NULL;
+	size_t cap = 0, room = 0;
+	ssize_t n;
+
+	while ((n = getline(&buf, &cap, fp)) >= 0) {
+		if (n > 0 && buf[n - 1] == '\n')
+			buf[--n] = '\0';
+		if ((size_t)r->nlines == room) {
+			char **more;
+
+			room = room ? 2 * room : 256;
+			if ((more = realloc(r->lines, room * sizeof *more)) == NULL)
+				break;
+			r->lines = more;
+		}
+		if ((r->lines[r->nlines] = strdup(buf)) == NULL)
+			break;
+		r->nlines++;
+	}
+	free(buf);
+	if (ferror(fp) || !feof(fp)) {
+		if (errno == 0)
+			errno = ENOMEM;
+		return -1;
+	}
+	return 0;
+}
+
+journal_replay *
+journal_replay_open(cmd_ctx *ctx, const char *path)
+{
+	journal_replay *r;
+	char sess[600];
+	FILE *fp;
+
+	if (ctx->journal != NULL) {
+		ctx_error(ctx, "replay: recording to %s; 'record off' first",
+		          ctx->journal->path);
+		return NULL;
+	}
+	if (strlen(path) >= sizeof r->path) {
+		ctx_error(ctx, "replay: file name too long");
+		return NULL;
+	}
+	if ((r = calloc(1, sizeof *r)) == NULL) {
+		ctx_error(ctx, "replay: out of memory");
+		return NULL;
+	}
+	snprintf(r->path, sizeof r->path, "%s", path);
+	errno = 0;
+	if ((fp = fopen(path, "r")) == NULL || rp_load(r, fp) != 0) {
+		ctx_error(ctx, "replay: %s: %s", path, strerror(errno));
+		if (fp != NULL)
+			fclose(fp);
+		rp_free(r);
+		return NULL;
+	}
+	fclose(fp);
+	if (!rp_next(r) || strcmp(r->buf, JOURNAL_MAGIC) != 0) {
+		ctx_error(ctx, "replay: %s: not an airstart journal (no '%s' "
+		          "line)", path, JOURNAL_MAGIC);
+		rp_free(r);
+		return NULL;
+	}
+	if (!rp_next(r) || !rp_field(r->buf, 1, sess, sizeof sess, 1) ||
+	    strncmp(r->buf, "session\t", 8) != 0) {
+		ctx_error(ctx, "replay: %s:%ld: no session line", path, r->line);
+		rp_free(r);
+		return NULL;
+	}
+	if (rp_session(ctx, r, sess) != CMD_OK) {
+		rp_free(r);
+		return NULL;
+	}
+	r->want_st = 0;
+	r->got_st = CMD_OK;
+	r->old_source = ctx->source;
+	r->old_line = ctx->line;
+	/* the cursor stands in for a journal while the commands run, so a
+	 * `restore' among them moves it as it moved the recording's */
+	ctx->journal = &r->cursor;
+	return r;
+}
+
+/* The simulated time of the cmd line at or after line index i, and that
+ * index; -1 when there is none. */
+static long
+rp_cmd_at(const journal_replay *r, long i, double *t)
+{
+	char f[64];
+
+	for (; i < r->nlines; i++)
+		if (strncmp(r->lines[i], "cmd\t", 4) == 0) {
+			*t = rp_field(r->lines[i], 3, f, sizeof f, 0) != NULL ?
+			     strtod(f, NULL) : 0.0;
+			return i;
+		}
+	return -1;
+}
+
+double
+journal_replay_next_cost(const journal_replay *r)
+{
+	double t0, t1;
+	long i;
+
+	if (r->done || (i = rp_cmd_at(r, r->pos, &t0)) < 0)
+		return 0.0;
+	/* the time to the command after it: what this one ran, as recorded
+	 * (none for a new start or a restore, whose clock went back) */
+	if (rp_cmd_at(r, i + 1, &t1) < 0 || !(t1 > t0))
+		return 0.0;
+	return t1 - t0;
+}
+
+/* The status line of the last command against what the replay got. */
+static void
+rp_status(cmd_ctx *ctx, journal_replay *r)
+{
+	char status[16];
+	const char *gs = r->got_st == CMD_OK ? "ok" :
+	                 r->got_st == CMD_FAIL ? "fail" : "error";
+
+	if (r->want_st >= 0)
+		return;
+	r->want_st = 0;
+	rp_field(r->buf, 2, status, sizeof status, 1);
+	if (strcmp(status, gs) != 0)
+		rp_fail(ctx, r, "replay: %s:%ld: the command ended '%s', recorded "
+		        "'%s'", r->path, r->line, gs, status);
+}
+
+int
+journal_replay_step(cmd_ctx *ctx, journal_replay *r)
+{
+	char cmdline[4096];
+
+	while (!r->done) {
+		if (!rp_next(r)) {
+			r->done = 1;
+			snprintf(r->result, sizeof r->result, "replay %s: %ld "
+			         "commands, %ld events, every one as recorded",
+			         r->path, r->commands, r->events);
+			ctx_info(ctx, "%s\n", r->result);
+			break;
+		}
+		if (strncmp(r->buf, "status\t", 7) == 0) {
+			rp_status(ctx, r);
+			continue;
+		}
+		if (strncmp(r->buf, "event\t", 6) == 0) {
+			/* an event the replay did not log (yet) */
+			rp_fail(ctx, r, "replay: %s:%ld: the journal has '%.300s' but "
+			        "the replay logged nothing there", r->path, r->line,
+			        r->buf + 6);
+			break;
+		}
+		if (strncmp(r->buf, "cmd\t", 4) != 0 ||
+		    !rp_field(r->buf, 4, cmdline, sizeof cmdline, 1)) {
+			rp_fail(ctx, r, "replay: %s:%ld: not a journal line: "
+			        "'%.60s'", r->path, r->line, r->buf);
+			break;
+		}
+		r->want_st = -1;
+		r->got_st = CMD_OK;
+		if (rp_skipped(cmdline))
+			continue;
+		r->commands++;
+		snprintf(r->last, sizeof r->last, "%.255s", cmdline);
+		ctx->source = r->path;
+		ctx->line = r->line;
+		r->got_st = script_run_line(ctx, cmdline, strlen(cmdline));
+		ctx->source = r->old_source;
+		ctx->line = r->old_line;
+		/* the events it caused, each against the journal's */
+		jr_each_event(ctx, &r->cursor, rp_compare, r);
+		return 1;
+	}
+	return 0;
+}
+
+int
+journal_replay_done(const journal_replay *r)
+{
+	return r->done;
+}
+
+int
+journal_replay_failed(const journal_replay *r)
+{
+	return r->mismatch;
+}
+
+const char *
+journal_replay_result(const journal_replay *r)
+{
+	return r->result;
+}
+
+const char *
+journal_replay_last(const journal_replay *r)
+{
+	return r->last;
+}
+
+void
+journal_replay_where(const journal_replay *r, long *line, long *nlines,
+                     long *events)
+{
+	*line = r->line;
+	*nlines = r->nlines;
+	*events = r->events;
+}
+
+void
+journal_replay_close(cmd_ctx *ctx, journal_replay *r)
+{
+	if (r == NULL)
+		return;
+	if (ctx->journal == &r->cursor)
+		ctx->journal = NULL;
+	ctx->source = r->old_source;
+	ctx->line = r->old_line;
+	rp_free(r);
+}
+
 static int
 jr_replay(cmd_ctx *ctx, int argc, char **argv)
 {
-	replay r;
-	char sess[600], cmdline[4096], status[16];
-	const char *old_source = ctx->source;
-	long old_line = ctx->line;
-	int st = CMD_OK, want_st = -1, got_st = CMD_OK;
+	journal_replay *r = journal_replay_open(ctx, argv[1]);
+	int failed;
 
 	(void)argc;
-	if (ctx->journal != NULL)
-		return ctx_error(ctx, "replay: recording to %s; 'record off' "
-		                 "first", ctx->journal->path);
-	memset(&r, 0, sizeof r);
-	r.path = argv[1];
-	if ((r.fp = fopen(r.path, "r")) == NULL)
-		return ctx_error(ctx, "replay: %s: %s", r.path, strerror(errno));
-	if (!rp_next(&r) || strcmp(r.buf, JOURNAL_MAGIC) != 0) {
-		st = ctx_error(ctx, "replay: %s: not an airstart journal (no '%s' "
-		               "line)", r.path, JOURNAL_MAGIC);
-		goto out;
-	}
-	if (!rp_next(&r) || !rp_field(r.buf, 1, sess, sizeof sess, 1) ||
-	    strncmp(r.buf, "session\t", 8) != 0) {
-		st = ctx_error(ctx, "replay: %s:%ld: no session line", r.path,
-		               r.line);
-		goto out;
-	}
-	if ((st = rp_session(ctx, &r, sess)) != CMD_OK)
-		goto out;
-	/* the cursor stands in for a journal while the commands run, so a
-	 * `restore' among them moves it as it moved the recording's */
-	ctx->journal = &r.cursor;
-	while (!r.mismatch && rp_next(&r)) {
-		if (strncmp(r.buf, "status\t", 7) == 0 && want_st < 0) {
-			rp_field(r.buf, 2, status, sizeof status, 1);
-			const char *gs = got_st == CMD_OK ? "ok" :
-			                 got_st == CMD_FAIL ? "fail" : "error";
-			if (strcmp(status, gs) != 0) {
-				st = ctx_error(ctx, "replay: %s:%ld: the command "
-				               "ended '%s', recorded '%s'", r.path,
-				               r.line, gs, status);
-				r.mismatch = 1;
-			}
-			want_st = 0;
-			continue;
-		}
-		if (strncmp(r.buf, "event\t", 6) == 0) {
-			/* an event the replay did not log (yet) */
-			st = ctx_error(ctx, "replay: %s:%ld: the journal has '%s' "
-			               "but the replay logged nothing there",
-			               r.path, r.line, r.buf + 6);
-			r.mismatch = 1;
-			break;
-		}
-		if (strncmp(r.buf, "cmd\t", 4) != 0 ||
-		    !rp_field(r.buf, 4, cmdline, sizeof cmdline, 1)) {
-			st = ctx_error(ctx, "replay: %s:%ld: not a journal line: "
-			               "'%.60s'", r.path, r.line, r.buf);
-			break;
-		}
-		want_st = -1;
-		got_st = CMD_OK;
-		if (rp_skipped(cmdline))
-			continue;
-		r.commands++;
-		ctx->source = r.path;
-		ctx->line = r.line;
-		got_st = script_run_line(ctx, cmdline, strlen(cmdline));
-		ctx->source = old_source;
-		ctx->line = old_line;
-		/* the events it caused, each against the journal's */
-		jr_each_event(ctx, &r.cursor, rp_compare, &r);
-		if (r.mismatch)
-			st = CMD_ERROR;
-	}
-	if (!r.mismatch && st == CMD_OK)
-		ctx_info(ctx, "replay %s: %ld commands, %ld events, every one "
-		         "as recorded\n", r.path, r.commands, r.events);
-out:
-	ctx->journal = NULL;
-	ctx->source = old_source;
-	ctx->line = old_line;
-	free(r.buf);
-	fclose(r.fp);
-	return st;
+	if (r == NULL)
+		return CMD_ERROR;
+	while (journal_replay_step(ctx, r))
+		;
+	failed = r->mismatch;
+	journal_replay_close(ctx, r);
+	return failed ? CMD_ERROR : CMD_OK;
 }

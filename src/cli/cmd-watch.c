@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -19,7 +20,8 @@
 static int watch_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_watch_entry = {
-	"watch", "dashboard", "sequence", 0, 6, "[compare MODE...]",
+	"watch", "dashboard", "sequence", 0, 6,
+	"[compare MODE... | --replay FILE [--speed X]]",
 	"the live dashboard (a status line per second when not a terminal)",
 	watch_exec
 };
@@ -141,6 +143,65 @@ watch_compare_batch(cmd_ctx *ctx, char **modes, int n, int no_faults)
 	return st;
 }
 
+/* --speed X: the dashboard's speeds of time, 0 for "max". */
+static int
+watch_speed(cmd_ctx *ctx, const char *w, double *speed)
+{
+	static const double ok[] = { 0.1, 0.2, 0.5, 1, 2, 5, 10 };
+	char *end;
+	double v;
+
+	if (strcmp(w, "max") == 0) {
+		*speed = 0;
+		return CMD_OK;
+	}
+	v = strtod(w, &end);
+	if (end != w && (*end == '\0' || strcmp(end, "x") == 0))
+		for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++)
+			if (v == ok[i]) {
+				*speed = v;
+				return CMD_OK;
+			}
+	return ctx_error(ctx, "watch --speed: '%s': one of 0.1 0.2 0.5 1 2 5 "
+	                 "10 (times real time) or max", w);
+}
+
+/* watch --replay FILE [--speed X]: the journal played back on the
+ * dashboard; anywhere else the batch `replay', which runs the very same
+ * commands and checks. */
+static int
+watch_replay(cmd_ctx *ctx, int argc, char **argv, int tty)
+{
+	char err[800], w0[] = "replay";
+	char *av[] = { w0, NULL, NULL };
+	double speed = 1;
+	int i, r;
+
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--replay") == 0 && i + 1 < argc && !av[1])
+			av[1] = argv[++i];
+		else if (strcmp(argv[i], "--speed") == 0 && i + 1 < argc) {
+			if (watch_speed(ctx, argv[++i], &speed) != CMD_OK)
+				return CMD_ERROR;
+		} else
+			return cmd_usage(ctx, &cmd_watch_entry);
+	}
+	if (av[1] == NULL)
+		return cmd_usage(ctx, &cmd_watch_entry);
+	if (!tty)
+		return cmd_execute(ctx, 2, av);
+	fflush(ctx->out);
+	r = tui_replay(ctx, av[1], speed, err, sizeof err);
+	if (r < 0)
+		return ctx_error(ctx, "watch: %s", err);
+	if (r == 1)
+		return CMD_ERROR;
+	if (r == 2)
+		return ctx_error(ctx, "%s", err);
+	ctx_info(ctx, "%s\n", err);
+	return CMD_OK;
+}
+
 static int
 watch_exec(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -149,6 +210,9 @@ watch_exec(cmd_ctx *ctx, int argc, char **argv)
 	int i, nmodes = 0, no_faults = 0;
 	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
 
+	for (i = 1; i < argc; i++)
+		if (strcmp(argv[i], "--replay") == 0)
+			return watch_replay(ctx, argc, argv, tty);
 	if (argc > 1) {
 		if (strcmp(argv[1], "compare") != 0)
 			return cmd_usage(ctx, &cmd_watch_entry);

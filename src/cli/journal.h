@@ -30,4 +30,32 @@ void journal_restored(cmd_ctx *ctx);
 /* Close the journal (ctx_free). */
 void journal_close(cmd_ctx *ctx);
 
+/*
+ * A replay one command at a time, for `replay' and the dashboard's
+ * playback (watch --replay), which run the very same commands: pacing
+ * only decides when each runs.  open restores the journal's session (NULL
+ * with the error reported); step runs the next command and checks its
+ * events and the status before it, 1 when it ran one, 0 at the end or at
+ * the first difference (done; the result says which, and was reported as
+ * `replay' reports it).  next_cost: the simulated time the next command
+ * ran in the recording (0 for one that ran none, or made a new start).
+ * close gives the session back with the journal cursor taken off.
+ */
+typedef struct journal_replay journal_replay;
+
+journal_replay *journal_replay_open(cmd_ctx *ctx, const char *path);
+int journal_replay_step(cmd_ctx *ctx, journal_replay *r);
+double journal_replay_next_cost(const journal_replay *r);
+int journal_replay_done(const journal_replay *r);
+int journal_replay_failed(const journal_replay *r);
+/* "replay FILE: N commands, M events, every one as recorded", or the
+ * first difference with its journal line; "" until done. */
+const char *journal_replay_result(const journal_replay *r);
+/* The command line run last ("" before the first). */
+const char *journal_replay_last(const journal_replay *r);
+/* The journal line reached, the lines in all, the events matched. */
+void journal_replay_where(const journal_replay *r, long *line,
+                          long *nlines, long *events);
+void journal_replay_close(cmd_ctx *ctx, journal_replay *r);
+
 #endif

@@ -19,6 +19,7 @@
 
 #include "airstart/campaign.h"
 #include "cli/cmd.h"
+#include "cli/journal.h"
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
@@ -615,9 +616,18 @@ dash_loop(dash *d)
 		d->wall_last = now;
 		if (dt > 0.25)
 			dt = 0.25;           /* after a stall: never leap */
-		active = !d->ctx->frozen && dash_any_active(d);
-		if (active)
-			dash_advance(d, dash_speeds[d->speed] * dt);
+		if (d->rp != NULL) {
+			/* the journal's commands move the clock, not the panel */
+			dash_replay_frame(d, dt);
+			active = !d->rp_paused;
+			if (d->msg[0] == '\0' && d->rp_result[0] != '\0')
+				dash_message(d, journal_replay_failed(d->rp), "%s",
+				             d->rp_result);
+		} else {
+			active = !d->ctx->frozen && dash_any_active(d);
+			if (active)
+				dash_advance(d, dash_speeds[d->speed] * dt);
+		}
 		dash_snapshot(d);
 		d->blink_on = fmod(now, 1.0) < 0.5;
 		dash_follow_bottle(d, active);
@@ -643,9 +653,12 @@ dash_loop(dash *d)
 	dash_stats(d, t_open);
 }
 
-int
-tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
-              char *err, size_t errlen)
+/* The live dashboard, or (rp not NULL) the playback of a journal at
+ * speed index speed. */
+static int
+dash_run(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
+         journal_replay *rp, const char *file, int speed, char *err,
+         size_t errlen)
 {
 	dash *d = calloc(1, sizeof *d);
 	int r = -1;
@@ -655,6 +668,9 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		return -1;
 	}
 	d->no_faults = no_faults;
+	d->rp = rp;
+	if (file != NULL)
+		snprintf(d->rp_file, sizeof d->rp_file, "%s", file);
 	if (nmodes < 0 || nmodes > TUI_MAX_COLS) {
 		snprintf(err, errlen, "compare shows 2 to %d modes", TUI_MAX_COLS);
 	} else if (dash_setup(d, ctx, modes, nmodes, err, errlen) == 0 &&
@@ -664,7 +680,14 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		dash_snapshot(d);
 		dash_draw(d);
 		dash_refresh_marks(d, 1);
-		dash_message(d, 0, "s start  ? keys");
+		if (rp != NULL) {
+			d->speed = speed;
+			dash_hook(d);
+			dash_message(d, 0, "replaying %s: space pauses, j next "
+			             "event, +- speed, q leaves", file);
+		} else {
+			dash_message(d, 0, "s start  ? keys");
+		}
 		dash_loop(d);
 		term_close();
 		r = 0;
@@ -673,5 +696,47 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 	for (int i = 0; i < d->npast; i++)
 		free(d->past[i]);
 	free(d);
+	return r;
+}
+
+int
+tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
+              char *err, size_t errlen)
+{
+	return dash_run(ctx, modes, nmodes, no_faults, NULL, NULL, 0, err,
+	                errlen);
+}
+
+int
+tui_replay(cmd_ctx *ctx, const char *file, double speed, char *err,
+           size_t errlen)
+{
+	journal_replay *rp;
+	int i, k = 3, r;
+
+	/* the nearest of the dashboard's speeds (0: as fast as it goes) */
+	for (i = 0; i < dash_nspeeds; i++)
+		if (dash_speeds[i] == speed)
+			k = i;
+	/* the session restored before the screen is taken: an error reads
+	 * as at the prompt */
+	if ((rp = journal_replay_open(ctx, file)) == NULL) {
+		snprintf(err, errlen, "the journal could not be replayed");
+		return 1;
+	}
+	r = dash_run(ctx, NULL, 0, 0, rp, file, k, err, errlen);
+	if (r == 0) {
+		long line, nlines, events;
+
+		journal_replay_where(rp, &line, &nlines, &events);
+		if (journal_replay_done(rp))
+			snprintf(err, errlen, "%s", journal_replay_result(rp));
+		else
+			snprintf(err, errlen, "replay %s: left at line %ld of %ld, "
+			         "%ld events as recorded so far", file, line, nlines,
+			         events);
+		r = journal_replay_failed(rp) ? 2 : 0;
+	}
+	journal_replay_close(ctx, rp);
 	return r;
 }

@@ -20,6 +20,16 @@
 int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
                   int no_faults, char *err, size_t errlen);
 
+/* watch --replay: the journal FILE played back on the dashboard at speed
+ * times real time (one of 0.1 0.2 0.5 1 2 5 10, or 0: as fast as it
+ * goes), by the commands `replay FILE' runs, checked as it checks them.
+ * Returns 0 with the outcome in err (as `replay' words it, or where it
+ * was left), 2 with the first difference there; 1 when the journal could
+ * not be opened (reported on ctx->err as `replay' reports it); -1 with a
+ * message in err when the terminal cannot be used. */
+int tui_replay(cmd_ctx *ctx, const char *file, double speed, char *err,
+               size_t errlen);
+
 /* With AIRSTART_DASH_STATS=FILE in the environment, tui_dashboard writes
  * "frames N wall S busy S" to FILE when it returns, for `make bench'. */
 #endif

@@ -80,6 +80,13 @@ typedef struct dash {
 	trend_buf *past[DASH_PAST];
 	int overlay;                 /* 1 + index into past; 0: none */
 	int instr_off;               /* i: the instructor's panel hidden */
+	/* watch --replay: a journal played back (dash_replay.c); NULL: the
+	 * live dashboard */
+	struct journal_replay *rp;
+	char rp_file[512];
+	double rp_credit;            /* s simulated the next commands may take */
+	int rp_paused;
+	char rp_result[300];         /* the message line once it has ended */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -105,6 +112,13 @@ int dash_key(dash *d, int ch);
 /* Run one command line through the REPL's parser and dispatcher, its
  * output captured into the message area; its status (CMD_OK...). */
 int dash_command(dash *d, const char *line);
+
+/* dash_replay.c: one frame of the playback (dt wall seconds); the j key
+ * (to the next event, paused); the keys it takes (nonzero) before the
+ * live dashboard's. */
+void dash_replay_frame(dash *d, double dt);
+void dash_replay_jump(dash *d);
+int dash_replay_key(dash *d, int ch);
 
 /* dash_view.c */
 void dash_draw(dash *d);

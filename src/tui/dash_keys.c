@@ -387,6 +387,8 @@ dash_key(dash *d, int ch)
 	d->help_page = 0;
 	d->nout = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
+	if (d->rp != NULL && dash_replay_key(d, ch))
+		return 1;
 	switch (ch) {
 	case 'q': d->leave = 1; break;
 	case 's': dash_start(d); break;
@@ -413,6 +415,10 @@ dash_key(dash *d, int ch)
 	case 'k': dash_ack(d); break;
 	case 'o': dash_overlay_next(d); break;
 	case 'i': dash_instructor_key(d); break;
+	case 'j':
+		dash_message(d, 0, "j goes to a journal's next event as it plays "
+		             "back: watch --replay FILE");
+		break;
 	case ':':
 		d->in_cmd = 1;
 		d->cmdlen = 0;

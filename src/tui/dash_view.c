@@ -15,6 +15,7 @@
 
 #include "tui/draw.h"
 #include "tui/instructor.h"
+#include "cli/journal.h"
 
 static const gauge_class *const gauges[] = {
 	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
@@ -320,6 +321,20 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 		snprintf(spd, sizeof spd, "%gx", dash_speeds[d->speed]);
 	else
 		snprintf(spd, sizeof spd, "max");
+	if (d->rp != NULL) {
+		long line, nlines, events;
+
+		journal_replay_where(d->rp, &line, &nlines, &events);
+		snprintf(buf, sizeof buf, " t %.2f s | %s%s | REPLAY line %ld/%ld "
+		         "| space pause j next event +- speed q", t, spd,
+		         journal_replay_done(d->rp) ? " ENDED" :
+		         d->rp_paused ? " PAUSED" : "", line, nlines);
+		attrset(term_attr(&d->caps, TR_TITLE));
+		mvhline(f.y, f.x, ' ', f.w);
+		mvaddnstr(f.y, f.x, buf, f.w);
+		attrset(A_NORMAL);
+		return;
+	}
 	n = snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
 	             "a abort p pause n 1 rev +- speed f faults k ack r reset "
 	             ": command",
