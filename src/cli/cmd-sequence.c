@@ -26,9 +26,9 @@ const cmd_entry cmd_start_entry = {
 	"press the start button (a fresh start)", seq_start
 };
 const cmd_entry cmd_run_entry = {
-	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT|T]",
-	"run to the start's end, for a time, to an event or to time T s",
-	seq_run
+	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
+	"run to the start's end, for a time, to an event (until T: to time T "
+	"s)", seq_run
 };
 const cmd_entry cmd_step_entry = {
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",

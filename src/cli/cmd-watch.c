@@ -20,9 +20,9 @@
 static int watch_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_watch_entry = {
-	"watch", "dashboard", "sequence", 0, 6,
-	"[compare MODE... | --replay FILE [--speed X]]",
-	"the live dashboard (a status line per second when not a terminal)",
+	"watch", "dashboard", "sequence", 0, 6, "[compare MODE...]",
+	"the live dashboard (a status line per second when not a terminal); "
+	"--replay FILE [--speed X] plays a journal back on it",
 	watch_exec
 };
 
@@ -184,10 +184,11 @@ watch_replay(cmd_ctx *ctx, int argc, char **argv, int tty)
 			if (watch_speed(ctx, argv[++i], &speed) != CMD_OK)
 				return CMD_ERROR;
 		} else
-			return cmd_usage(ctx, &cmd_watch_entry);
+			return ctx_error(ctx, "usage: watch --replay FILE [--speed "
+			                 "X]");
 	}
 	if (av[1] == NULL)
-		return cmd_usage(ctx, &cmd_watch_entry);
+		return ctx_error(ctx, "usage: watch --replay FILE [--speed X]");
 	if (!tty)
 		return cmd_execute(ctx, 2, av);
 	fflush(ctx->out);

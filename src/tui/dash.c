@@ -5,7 +5,10 @@
  * keys call (start, stop, step, reset).  The trends are fed by the
  * engine itself, through a sample sink of the dashboard's on each start
  * shown, so they hold every sample whatever the speed of time or the
- * frame rate.  Drawing is in dash_view.c and reads only the snapshots.
+ * frame rate.  In the single view each frame's advance is the REPL's
+ * `run until T', so a journal records the clock and a replay repeats it
+ * step for step.  Drawing is in dash_view.c and reads only the
+ * snapshots; a journal's playback is paced in dash_replay.c.
  */
 #include "tui/dash_impl.h"
 
@@ -23,8 +26,12 @@
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
-#define DASH_CHUNK_S 0.02        /* simulated time between budget checks */
+#define DASH_CHUNK_S 0.02        /* simulated time of the first frame at
+                                    "max", and its least */
 #define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
+#define DASH_MAX_CHUNK_S 2.5     /* simulated time per frame at "max": a
+                                    frame that cost nothing does not let
+                                    the next leap past the outcome's hold */
 #define DASH_HOLD_S 2.0          /* keep running this long past a success */
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
@@ -134,7 +141,11 @@ dash_overlay_next(dash *d)
 }
 
 /* Attach the trend's sink to the start each column shows, before it runs
- * (so its first instant is in the trend); a new start gets a new trend. */
+ * (so its first instant is in the trend); a new start gets a new trend.
+ * The start it is on already keeps its sink: setting it again would take
+ * the next sample at the time the start stands at, off the 10 ms grid (a
+ * command, a step, between two samples).  A new simulation at the old
+ * one's address is told by its steps or time going back. */
 void
 dash_hook(dash *d)
 {
@@ -143,12 +154,27 @@ dash_hook(dash *d)
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
+		as_sample smp;
+		long steps = 0;
 
-		if (s != col->hooked) {
+		smp.t = 0;
+		if (s != NULL) {
+			steps = as_sim_steps(s);
+			as_sim_sample(s, &smp);
+			if (s == col->hooked && steps >= col->hooked_steps &&
+			    smp.t >= col->hooked_t) {
+				col->hooked_steps = steps;
+				col->hooked_t = smp.t;
+				continue;
+			}
+		}
+		if (s != NULL || col->hooked != NULL) {
 			dash_keep_past(d, col);
 			trend_clear(&col->trend);
 		}
 		col->hooked = s;
+		col->hooked_steps = steps;
+		col->hooked_t = smp.t;
 		if (s != NULL)
 			as_sim_set_sink(s, DASH_SINK, dash_sink, col, DASH_TREND_DT);
 	}
@@ -443,6 +469,8 @@ dash_advance(dash *d, double dt)
 		d->max_chunk = dt * (f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f);
 		if (d->max_chunk < DASH_CHUNK_S)
 			d->max_chunk = DASH_CHUNK_S;
+		if (d->max_chunk > DASH_MAX_CHUNK_S)
+			d->max_chunk = DASH_MAX_CHUNK_S;
 	}
 }
 

@@ -32,6 +32,8 @@ typedef struct dash_col {
 	as_sim *preview;             /* the state before any start */
 	const as_sim *seen;          /* the sim the notes are of */
 	const as_sim *hooked;        /* the sim whose samples feed trend */
+	long hooked_steps;           /* its steps and time when last seen */
+	double hooked_t;
 	double est_bar;              /* bottle pressure the starts-left
 	                                estimate is from, bar; NAN: none */
 	double est_wall;             /* s, monotonic: when it was made */

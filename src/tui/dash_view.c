@@ -159,13 +159,15 @@ view_events_header(dash *d, tui_rect r)
 {
 	const char *const head[] = {
 		"EVENTS AND ALARMS   time axis: " TREND_LEGEND,
-		"EVENTS  " TREND_LEGEND,
-		"EVENTS AND ALARMS   axis letters F G I D S A X: ? ? ?",
+		"EVENTS AND ALARMS  " TREND_LEGEND,
+		"EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng. "
+		"S success A alarm X fail",
+		"EVENTS AND ALARMS  axis letters F G I D S A X: ? ? ?",
 		"EVENTS AND ALARMS",
 	};
-	int i = d->ncols == 1 ? 0 : 3;
+	int i = d->ncols == 1 ? 0 : 4;
 
-	while (i < 3 && (int)strlen(head[i]) > r.w)
+	while (i < 4 && (int)strlen(head[i]) > r.w)
 		i++;
 	draw_text(r.y, r.x, r.w, A_BOLD, head[i]);
 }

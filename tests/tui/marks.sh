@@ -8,20 +8,21 @@
 airstart=$1
 . "$(dirname "$0")/lib.sh"
 
-# axes NAME: the trend column's time-axis rows (they begin "0-")
+# axes NAME: the letters on the trend column's time-axis rows (they
+# begin "0-"), in order: the time labels are digits and a small s
 axes() {
-	tui_cap "$1" | cut -c42- | grep '^0-'
+	tui_cap "$1" | cut -c42- | grep '^0-' | tr -cd 'FGIDSAX\n'
 }
 
 S=mrk
 r=ok
 tui_open $S 80 24 "env LANG=C LC_ALL=C $airstart --dashboard" || r=fail
 tui_wait $S 's start  \? keys' 20 || r=fail
-axes $S | grep -q '[FGIDSAX]' && { r=fail; echo "    letters before a start" >&2; }
+axes $S | grep -q . && { r=fail; echo "    letters before a start" >&2; }
 tmx send-keys -t $S + + + + s
 tui_wait $S 'RUNNING' 60 || r=fail
-tui_wait $S '^EVENTS  F fuel-on G gas I ignition D disengage S success A alarm X fail/stop' || r=fail
-n=$(axes $S | grep -c '^0-*F-*[GID]*[GIDS]*S')
+tui_wait $S '^EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng\. S success A alarm X fail$' || r=fail
+n=$(axes $S | grep -c '^F[GID][GID]*S$')
 [ "$n" = 3 ] || { r=fail; echo "    $n axes with F..S:" >&2; tui_cap $S >&2; }
 tui_check $r "fuel-on, gas/ignition/disengage and success lettered in order on the three axes"
 
@@ -29,10 +30,10 @@ r=ok
 tmx send-keys -t $S a
 tui_wait $S 'STOPPED' || r=fail
 n=0
-while [ $n -lt 100 ] && [ "$(axes $S | grep -c 'S-*X')" != 3 ]; do
+while [ $n -lt 100 ] && [ "$(axes $S | grep -c '^F[GID][GID]*SX$')" != 3 ]; do
 	sleep 0.05; n=$((n + 1))
 done
-[ "$(axes $S | grep -c 'S-*X')" = 3 ] || { r=fail; echo "    no X after S:" >&2; tui_cap $S >&2; }
+[ "$(axes $S | grep -c '^F[GID][GID]*SX$')" = 3 ] || { r=fail; echo "    no X after S:" >&2; tui_cap $S >&2; }
 tmx send-keys -t $S '?' '?' '?'
 tui_wait $S '^axis: F fuel-on G gas I ignition D disengage S success A alarm X fail/stop' || r=fail
 tui_check $r "the operator's stop is an X after S; ? explains the letters"
