@@ -13,7 +13,10 @@
  * simulated time, written with 17 digits so that replay compares the very
  * doubles.  Each line is flushed as written.  The session at `record' is
  * a snapshot file beside the journal, so `replay' starts from exactly
- * where the recording started.
+ * where the recording started.  The dashboard's clock comes as `run until
+ * T' lines, one a frame.  The replay runs one command at a time
+ * (journal_replay_step), so the dashboard can pace a playback of the very
+ * commands the batch `replay' runs.
  */
 #include "cli/journal.h"
 

@@ -105,8 +105,6 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 }
 #endif
 
-/* Misfire on the chosen cylinders, and the other faults with a value
- * each; through the engine's fault table when the library has one. */
 /* The single view's fault keys as the REPL's `inject' (journaled, and a
  * replay repeats them): misfire on the chosen cylinders, friction x1.5,
  * starter wear x0.7, a leak of 0.05 kg/s.  0 when done so. */
@@ -137,6 +135,9 @@ dash_inject(dash *d, int kind)
 	return 0;
 }
 
+/* Misfire on the chosen cylinders, and the other faults with a value
+ * each: the single view's through `inject', the compare columns' through
+ * the engine's fault table when the library has one. */
 static void
 dash_fault(dash *d, int kind)
 {
@@ -145,7 +146,6 @@ dash_fault(dash *d, int kind)
 
 	if (dash_inject(d, kind) == 0)
 		return;
-
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 #ifdef AS_MAX_FAULTS
