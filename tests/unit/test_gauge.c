@@ -3,7 +3,7 @@
  * gauge (cells, eighths, marks, bands) checked against hand-computed
  * cells; the marks from the built-in scenario against its parameters; the
  * control-room state; the trend raster and its event letters on the time
- * axis; and the screen layout at 80x24 and
+ * axis; the instructor's panel; and the screen layout at 80x24 and
  * 200x60 without overlapping panels.
  */
 #include "testutil.h"
@@ -12,6 +12,7 @@
 
 #include "airstart/scenario.h"
 #include "tui/estimate.h"
+#include "tui/instructor.h"
 #include "tui/trend.h"
 #include "tui/tui.h"
 
@@ -373,6 +374,49 @@ test_trend_marks(void **state)
 	assert_int_equal(row[20], ' ');
 }
 
+/* The instructor's panel from an exercise with no start yet: the score
+ * line, each fault's state and trigger in inject's words, the faults that
+ * do not fit counted; nothing at all in the trainee's view or with no
+ * exercise. */
+static void
+test_instructor(void **state)
+{
+	static cmd_ctx ctx;
+	char lines[4][TUI_INSTR_LINE], err[256];
+	const char *words[] = { "misfire 1,4,7 on ignition", "leak 0.05 at 3",
+	                        "friction all 2.5", "starter-wear 0.7" };
+	int i;
+
+	(void)state;
+	memset(&ctx, 0, sizeof ctx);
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 0);
+	ctx.ex.state = EX_RUNNING;
+	snprintf(ctx.ex.title, sizeof ctx.ex.title, "Misfire");
+	ctx.ex.nfaults = 4;
+	for (i = 0; i < 4; i++) {
+		assert_int_equal(as_fault_parse(words[i], 9, 0.0,
+		                                &ctx.ex.fault[i].f, err,
+		                                sizeof err), 0);
+		snprintf(ctx.ex.fault[i].name, sizeof ctx.ex.fault[i].name,
+		         "F%d", i + 1);
+		ctx.ex.fault[i].id = i + 1;
+	}
+	ctx.ex.fault[1].id = 0;          /* disarmed */
+	ctx.ex.fault[2].revealed = 1;    /* has acted */
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 4);
+	assert_string_equal(lines[0], "INSTRUCTOR  score 100.0/100 (running, "
+	                    "penalty 0.0)  Misfire");
+	assert_string_equal(lines[1], "  F1     armed       misfire 1,4,7 on "
+	                    "ignition");
+	assert_non_null(strstr(lines[2], "F2     disarmed    leak "));
+	assert_string_equal(lines[3], "  +2 more prepared faults (:faults "
+	                    "lists them)");
+	tui_instructor_state(&ctx, 2, err, sizeof err);
+	assert_string_equal(err, "fired");
+	ctx.trainee_view = 1;
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 0);
+}
+
 /* An hour of samples every 10 ms (the dashboard's sink): the history
  * still begins at the first sample, covers the last, holds every sample
  * in some bin (counts and extremes), and stays within its size at more
@@ -483,6 +527,7 @@ main(void)
 		cmocka_unit_test(test_trend),
 		cmocka_unit_test(test_trend_bins),
 		cmocka_unit_test(test_trend_marks),
+		cmocka_unit_test(test_instructor),
 		cmocka_unit_test(test_panels),
 	};
 
