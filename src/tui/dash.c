@@ -5,7 +5,10 @@
  * keys call (start, stop, step, reset).  The trends are fed by the
  * engine itself, through a sample sink of the dashboard's on each start
  * shown, so they hold every sample whatever the speed of time or the
- * frame rate.  Drawing is in dash_view.c and reads only the snapshots.
+ * frame rate.  In the single view each frame's advance is the REPL's
+ * `run until T', so a journal records the clock and a replay repeats it
+ * step for step.  Drawing is in dash_view.c and reads only the
+ * snapshots; a journal's playback is paced in dash_replay.c.
  */
 #include "tui/dash_impl.h"
 
@@ -18,11 +21,17 @@
 #include <curses.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd.h"
+#include "cli/journal.h"
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
-#define DASH_CHUNK_S 0.02        /* simulated time between budget checks */
+#define DASH_CHUNK_S 0.02        /* simulated time of the first frame at
+                                    "max", and its least */
 #define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
+#define DASH_MAX_CHUNK_S 2.5     /* simulated time per frame at "max": a
+                                    frame that cost nothing does not let
+                                    the next leap past the outcome's hold */
 #define DASH_HOLD_S 2.0          /* keep running this long past a success */
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
@@ -132,7 +141,11 @@ dash_overlay_next(dash *d)
 }
 
 /* Attach the trend's sink to the start each column shows, before it runs
- * (so its first instant is in the trend); a new start gets a new trend. */
+ * (so its first instant is in the trend); a new start gets a new trend.
+ * The start it is on already keeps its sink: setting it again would take
+ * the next sample at the time the start stands at, off the 10 ms grid (a
+ * command, a step, between two samples).  A new simulation at the old
+ * one's address is told by its steps or time going back. */
 void
 dash_hook(dash *d)
 {
@@ -141,12 +154,27 @@ dash_hook(dash *d)
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
+		as_sample smp;
+		long steps = 0;
 
-		if (s != col->hooked) {
+		smp.t = 0;
+		if (s != NULL) {
+			steps = as_sim_steps(s);
+			as_sim_sample(s, &smp);
+			if (s == col->hooked && steps >= col->hooked_steps &&
+			    smp.t >= col->hooked_t) {
+				col->hooked_steps = steps;
+				col->hooked_t = smp.t;
+				continue;
+			}
+		}
+		if (s != NULL || col->hooked != NULL) {
 			dash_keep_past(d, col);
 			trend_clear(&col->trend);
 		}
 		col->hooked = s;
+		col->hooked_steps = steps;
+		col->hooked_t = smp.t;
 		if (s != NULL)
 			as_sim_set_sink(s, DASH_SINK, dash_sink, col, DASH_TREND_DT);
 	}
@@ -279,6 +307,15 @@ snap_of(const as_sim *s, int started, tui_snap *sn)
 		               a.state == AS_AL_CLEARED_UNACKED;
 	}
 	sn->ev_total = n;
+	for (i = 0; i < n && sn->nmark < TUI_MARKS; i++) {
+		const as_event *e = as_sim_event_at(s, i);
+		char tag = trend_event_tag((int)e->kind);
+
+		if (tag != 0) {
+			sn->mark_t[sn->nmark] = e->t;
+			sn->mark_tag[sn->nmark++] = tag;
+		}
+	}
 	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
 	for (i = first; i < n; i++)
 		sn->ev[sn->nev++] = *as_sim_event_at(s, i);
@@ -349,36 +386,96 @@ dash_any_active(dash *d)
 	return 0;
 }
 
-/* Advance every active column by dt simulated seconds in chunks (the
- * engine feeds the trends); dt 0 means as far as the wall budget allows. */
+/* The single view's clock: one `run until T' through the REPL's own
+ * dispatcher, so that a journal records it (and a replay repeats it step
+ * for step), and the session's after-command work (the runs, the
+ * exercise's assessment and time limit) follows the clock as at the
+ * prompt.  The output (the run's events) is the event pane's already;
+ * only a failure is shown. */
+static int
+dash_clock_run(dash *d, double t_goal)
+{
+	cmd_ctx *ctx = d->ctx;
+	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	const char *osrc = ctx->source;
+	char *buf = NULL, t[40], w0[] = "run", w1[] = "until";
+	char *av[] = { w0, w1, t, NULL };
+	size_t len = 0;
+	int st, oi = ctx->interactive;
+
+	snprintf(t, sizeof t, "%.17g", t_goal);
+	if ((mf = open_memstream(&buf, &len)) == NULL) {
+		dash_message(d, 1, "cannot capture the output");
+		return CMD_ERROR;
+	}
+	ctx->out = ctx->err = mf;
+	ctx->interactive = 0;
+	ctx->source = NULL;
+	st = cmd_execute(ctx, 3, av);
+	fclose(mf);
+	ctx->out = oo;
+	ctx->err = oe;
+	ctx->interactive = oi;
+	ctx->source = osrc;
+	if (st != CMD_OK) {
+		char *nl = buf != NULL ? strrchr(buf, '\n') : NULL;
+
+		if (nl != NULL && nl[1] == '\0')
+			*nl = '\0';
+		nl = buf != NULL ? strrchr(buf, '\n') : NULL;
+		dash_message(d, 1, "%s", nl != NULL ? nl + 1 :
+		             buf != NULL ? buf : "run failed");
+	}
+	free(buf);
+	return st;
+}
+
+/* Advance every active column by dt simulated seconds, one request per
+ * column and frame (a request's end is a step's end: fewer, the same
+ * steps as one `run until T' of the same length); dt 0 means as far as
+ * the wall budget allows, the length learnt from the frames before. */
 static void
 dash_advance(dash *d, double dt)
 {
-	double t0 = wall(), done = 0;
+	double t0 = wall(), spent;
 	char err[256];
-	int c, any;
+	int c;
 
-	do {
-		double chunk = dt > 0 && dt - done < DASH_CHUNK_S ? dt - done :
-		               DASH_CHUNK_S;
+	if (!(dt > 0))
+		dt = d->max_chunk > 0 ? d->max_chunk : DASH_CHUNK_S;
+	for (c = 0; c < d->ncols; c++) {
+		as_sim *s = dash_sim(d, c);
+		as_sample smp;
 
-		any = 0;
-		for (c = 0; c < d->ncols; c++) {
-			as_sim *s = dash_sim(d, c);
-
-			if (!dash_active(d, c))
-				continue;
-			any = 1;
-			if (as_sim_run(s, AS_RUN_TIME, chunk, AS_EV_START, err,
-			               sizeof err) >= AS_ERR_STATE) {
-				dash_message(d, 1, "%s", err);
+		if (!dash_active(d, c))
+			continue;
+		if (d->ncols == 1) {
+			as_sim_sample(s, &smp);
+			if (dash_clock_run(d, smp.t + dt) != CMD_OK) {
 				d->ctx->frozen = 1;
 				return;
 			}
+			continue;
 		}
-		done += chunk;
-	} while (any && (dt > 0 ? done < dt - 1e-12 :
-	                 wall() - t0 < DASH_MAX_BUDGET_S));
+		if (as_sim_run(s, AS_RUN_TIME, dt, AS_EV_START, err,
+		               sizeof err) >= AS_ERR_STATE) {
+			dash_message(d, 1, "%s", err);
+			d->ctx->frozen = 1;
+			return;
+		}
+	}
+	/* "max": the next frame's length from this one's cost, within a
+	 * factor of two a frame so that one slow start does not stall it */
+	spent = wall() - t0;
+	if (dash_speeds[d->speed] == 0) {
+		double f = spent > 1e-4 ? DASH_MAX_BUDGET_S / spent : 2.0;
+
+		d->max_chunk = dt * (f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f);
+		if (d->max_chunk < DASH_CHUNK_S)
+			d->max_chunk = DASH_CHUNK_S;
+		if (d->max_chunk > DASH_MAX_CHUNK_S)
+			d->max_chunk = DASH_MAX_CHUNK_S;
+	}
 }
 
 void
@@ -388,6 +485,13 @@ dash_step_rev(dash *d)
 	int c;
 
 	d->ctx->frozen = 1;
+	if (d->ncols == 1) {
+		/* the REPL's `step': journaled, and a replay repeats it */
+		if (d->ctx->sim != NULL && as_sim_metrics(d->ctx->sim)->started &&
+		    dash_command(d, "step") == CMD_OK)
+			dash_message(d, 0, "one revolution; paused");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 
@@ -544,9 +648,18 @@ dash_loop(dash *d)
 		d->wall_last = now;
 		if (dt > 0.25)
 			dt = 0.25;           /* after a stall: never leap */
-		active = !d->ctx->frozen && dash_any_active(d);
-		if (active)
-			dash_advance(d, dash_speeds[d->speed] * dt);
+		if (d->rp != NULL) {
+			/* the journal's commands move the clock, not the panel */
+			dash_replay_frame(d, dt);
+			active = !d->rp_paused;
+			if (d->msg[0] == '\0' && d->rp_result[0] != '\0')
+				dash_message(d, journal_replay_failed(d->rp), "%s",
+				             d->rp_result);
+		} else {
+			active = !d->ctx->frozen && dash_any_active(d);
+			if (active)
+				dash_advance(d, dash_speeds[d->speed] * dt);
+		}
 		dash_snapshot(d);
 		d->blink_on = fmod(now, 1.0) < 0.5;
 		dash_follow_bottle(d, active);
@@ -572,9 +685,12 @@ dash_loop(dash *d)
 	dash_stats(d, t_open);
 }
 
-int
-tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
-              char *err, size_t errlen)
+/* The live dashboard, or (rp not NULL) the playback of a journal at
+ * speed index speed. */
+static int
+dash_run(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
+         journal_replay *rp, const char *file, int speed, char *err,
+         size_t errlen)
 {
 	dash *d = calloc(1, sizeof *d);
 	int r = -1;
@@ -584,6 +700,9 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		return -1;
 	}
 	d->no_faults = no_faults;
+	d->rp = rp;
+	if (file != NULL)
+		snprintf(d->rp_file, sizeof d->rp_file, "%s", file);
 	if (nmodes < 0 || nmodes > TUI_MAX_COLS) {
 		snprintf(err, errlen, "compare shows 2 to %d modes", TUI_MAX_COLS);
 	} else if (dash_setup(d, ctx, modes, nmodes, err, errlen) == 0 &&
@@ -593,7 +712,14 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		dash_snapshot(d);
 		dash_draw(d);
 		dash_refresh_marks(d, 1);
-		dash_message(d, 0, "s start  ? keys");
+		if (rp != NULL) {
+			d->speed = speed;
+			dash_hook(d);
+			dash_message(d, 0, "replaying %s: space pauses, j next "
+			             "event, +- speed, q leaves", file);
+		} else {
+			dash_message(d, 0, "s start  ? keys");
+		}
 		dash_loop(d);
 		term_close();
 		r = 0;
@@ -602,5 +728,47 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 	for (int i = 0; i < d->npast; i++)
 		free(d->past[i]);
 	free(d);
+	return r;
+}
+
+int
+tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
+              char *err, size_t errlen)
+{
+	return dash_run(ctx, modes, nmodes, no_faults, NULL, NULL, 0, err,
+	                errlen);
+}
+
+int
+tui_replay(cmd_ctx *ctx, const char *file, double speed, char *err,
+           size_t errlen)
+{
+	journal_replay *rp;
+	int i, k = 3, r;
+
+	/* the nearest of the dashboard's speeds (0: as fast as it goes) */
+	for (i = 0; i < dash_nspeeds; i++)
+		if (dash_speeds[i] == speed)
+			k = i;
+	/* the session restored before the screen is taken: an error reads
+	 * as at the prompt */
+	if ((rp = journal_replay_open(ctx, file)) == NULL) {
+		snprintf(err, errlen, "the journal could not be replayed");
+		return 1;
+	}
+	r = dash_run(ctx, NULL, 0, 0, rp, file, k, err, errlen);
+	if (r == 0) {
+		long line, nlines, events;
+
+		journal_replay_where(rp, &line, &nlines, &events);
+		if (journal_replay_done(rp))
+			snprintf(err, errlen, "%s", journal_replay_result(rp));
+		else
+			snprintf(err, errlen, "replay %s: left at line %ld of %ld, "
+			         "%ld events as recorded so far", file, line, nlines,
+			         events);
+		r = journal_replay_failed(rp) ? 2 : 0;
+	}
+	journal_replay_close(ctx, rp);
 	return r;
 }

@@ -14,6 +14,7 @@
 #define DASH_LOG 32
 #define DASH_OUT_LINES 64
 #define DASH_HIST 32
+#define DASH_HELP_PAGES 3
 
 typedef struct dash_note {       /* an instructor action the engine
 	                                    does not log */
@@ -31,6 +32,8 @@ typedef struct dash_col {
 	as_sim *preview;             /* the state before any start */
 	const as_sim *seen;          /* the sim the notes are of */
 	const as_sim *hooked;        /* the sim whose samples feed trend */
+	long hooked_steps;           /* its steps and time when last seen */
+	double hooked_t;
 	double est_bar;              /* bottle pressure the starts-left
 	                                estimate is from, bar; NAN: none */
 	double est_wall;             /* s, monotonic: when it was made */
@@ -53,7 +56,9 @@ typedef struct dash {
 	int blink_on;                /* the blink phase: on for half of each
 	                                second of wall time */
 	int speed;                   /* index into dash_speeds */
+	double max_chunk;            /* s simulated a frame at "max" */
 	double wall_last;            /* s, monotonic */
+	int help_page;               /* the `?' page shown next; 0: first */
 	int menu;                    /* fault menu open */
 	unsigned menu_cyl;           /* cylinders chosen in the menu */
 	int in_cmd;                  /* `:' line being typed */
@@ -76,6 +81,14 @@ typedef struct dash {
 	int past_no[DASH_PAST];      /* the start's number in this watch */
 	trend_buf *past[DASH_PAST];
 	int overlay;                 /* 1 + index into past; 0: none */
+	int instr_off;               /* i: the instructor's panel hidden */
+	/* watch --replay: a journal played back (dash_replay.c); NULL: the
+	 * live dashboard */
+	struct journal_replay *rp;
+	char rp_file[512];
+	double rp_credit;            /* s simulated the next commands may take */
+	int rp_paused;
+	char rp_result[300];         /* the message line once it has ended */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -99,8 +112,15 @@ void dash_hook(dash *d);
 /* dash_keys.c: one key; returns nonzero when it changed anything. */
 int dash_key(dash *d, int ch);
 /* Run one command line through the REPL's parser and dispatcher, its
- * output captured into the message area. */
-void dash_command(dash *d, const char *line);
+ * output captured into the message area; its status (CMD_OK...). */
+int dash_command(dash *d, const char *line);
+
+/* dash_replay.c: one frame of the playback (dt wall seconds); the j key
+ * (to the next event, paused); the keys it takes (nonzero) before the
+ * live dashboard's. */
+void dash_replay_frame(dash *d, double dt);
+void dash_replay_jump(dash *d);
+int dash_replay_key(dash *d, int ch);
 
 /* dash_view.c */
 void dash_draw(dash *d);

@@ -32,7 +32,7 @@ dash_capture(dash *d, char *text)
 	}
 }
 
-void
+int
 dash_command(dash *d, const char *line)
 {
 	cmd_ctx *ctx = d->ctx;
@@ -47,12 +47,12 @@ dash_command(dash *d, const char *line)
 	if (ctx->frozen && strcmp(line, "run") == 0) {
 		ctx->frozen = 0;
 		dash_message(d, 0, "running");
-		return;
+		return CMD_OK;
 	}
 	mf = open_memstream(&buf, &len);
 	if (mf == NULL) {
 		dash_message(d, 1, "cannot capture the output");
-		return;
+		return CMD_ERROR;
 	}
 	ctx->out = mf;
 	ctx->err = mf;
@@ -65,7 +65,7 @@ dash_command(dash *d, const char *line)
 	ctx->err = oe;
 	ctx->interactive = oi;
 	if (buf == NULL)
-		return;
+		return st;
 	dash_capture(d, buf);
 	free(buf);
 	if (d->nout > 0)
@@ -79,6 +79,7 @@ dash_command(dash *d, const char *line)
 	/* the command may have changed the scenario, or made a new start */
 	dash_refresh_marks(d, 1);
 	dash_hook(d);
+	return st;
 }
 
 #ifdef AS_MAX_FAULTS
@@ -104,14 +105,47 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 }
 #endif
 
+/* The single view's fault keys as the REPL's `inject' (journaled, and a
+ * replay repeats them): misfire on the chosen cylinders, friction x1.5,
+ * starter wear x0.7, a leak of 0.05 kg/s.  0 when done so. */
+static int
+dash_inject(dash *d, int kind)
+{
+	char line[96], cyl[32] = "";
+	int k, n = 0;
+
+	if (d->ncols != 1)
+		return -1;
+	if (d->ctx->sim == NULL) {
+		dash_message(d, 1, "no start yet: press s first");
+		return 0;
+	}
+	for (k = 0; k < 9; k++)
+		if (d->menu_cyl & (1u << k))
+			n += snprintf(cyl + n, sizeof cyl - (size_t)n, "%s%d",
+			              n > 0 ? "," : "", k + 1);
+	switch (kind) {
+	case 0: snprintf(line, sizeof line, "inject misfire %s", cyl); break;
+	case 1: snprintf(line, sizeof line, "inject friction all 1.5"); break;
+	case 2: snprintf(line, sizeof line, "inject starter-wear 0.7"); break;
+	default: snprintf(line, sizeof line, "inject leak 0.05"); break;
+	}
+	if (dash_command(d, line) == CMD_OK)
+		dash_message(d, 0, "fault injected: %s", line + 7);
+	return 0;
+}
+
 /* Misfire on the chosen cylinders, and the other faults with a value
- * each; through the engine's fault table when the library has one. */
+ * each: the single view's through `inject', the compare columns' through
+ * the engine's fault table when the library has one. */
 static void
 dash_fault(dash *d, int kind)
 {
 	char err[256], text[96];
 	int c;
 
+	if (dash_inject(d, kind) == 0)
+		return;
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 #ifdef AS_MAX_FAULTS
@@ -161,6 +195,12 @@ dash_clear_faults(dash *d)
 {
 	int c;
 
+	if (d->ncols == 1) {
+		/* the REPL's own, journaled */
+		if (dash_command(d, "clear all") == CMD_OK)
+			dash_message(d, 0, "faults cleared");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 #ifdef AS_MAX_FAULTS
@@ -186,6 +226,20 @@ dash_ack(dash *d)
 	char err[256];
 	int c, n = 0;
 
+	if (d->ncols == 1) {
+		/* `ack all', journaled; the count from the snapshot before */
+		n = d->col[0].snap.unacked;
+		if (dash_command(d, "ack all") != CMD_OK)
+			return;
+		dash_snapshot(d);
+		n -= d->col[0].snap.unacked;
+		if (n <= 0)
+			dash_message(d, 0, "no alarm to acknowledge");
+		else
+			dash_message(d, 0, "%d alarm%s acknowledged", n,
+			             n == 1 ? "" : "s");
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
 		int k = s != NULL ? as_sim_alarm_ack(s, -1, err, sizeof err) : 0;
@@ -287,9 +341,37 @@ dash_cmd_key(dash *d, int ch)
 	}
 }
 
+/* i: the instructor's panel on and off; none in the trainee's view */
+static void
+dash_instructor_key(dash *d)
+{
+	if (d->ctx->trainee_view)
+		dash_message(d, 0, "the trainee's view has no instructor panel");
+	else if (d->ctx->ex.state == EX_NONE)
+		dash_message(d, 0, "no exercise: the instructor panel shows an "
+		             "exercise's faults and score");
+	else if (d->ncols != 1)
+		dash_message(d, 0, "the instructor panel is the single view's");
+	else {
+		d->instr_off = !d->instr_off;
+		dash_message(d, 0, "instructor panel %s",
+		             d->instr_off ? "off (i: on)" : "on");
+	}
+}
+
+static const char *const help_pages[DASH_HELP_PAGES] = {
+	"s start a abort p pause k ack n 1 rev +- speed f faults r reset "
+	": command q REPL",
+	"o lay a finished start over  i instructor panel  j replay: next "
+	"event  ? more",
+	"axis: " TREND_LEGEND,
+};
+
 int
 dash_key(dash *d, int ch)
 {
+	int help;
+
 	if (ch == KEY_RESIZE)
 		return 1;            /* the next frame lays out anew */
 	if (d->in_cmd) {
@@ -300,8 +382,13 @@ dash_key(dash *d, int ch)
 		dash_menu_key(d, ch);
 		return 1;
 	}
+	/* `?' again: the next page of help */
+	help = ch == '?' || ch == 'h' ? d->help_page % DASH_HELP_PAGES : 0;
+	d->help_page = 0;
 	d->nout = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
+	if (d->rp != NULL && dash_replay_key(d, ch))
+		return 1;
 	switch (ch) {
 	case 'q': d->leave = 1; break;
 	case 's': dash_start(d); break;
@@ -327,15 +414,20 @@ dash_key(dash *d, int ch)
 	case 'r': dash_reset(d); break;
 	case 'k': dash_ack(d); break;
 	case 'o': dash_overlay_next(d); break;
+	case 'i': dash_instructor_key(d); break;
+	case 'j':
+		dash_message(d, 0, "j goes to a journal's next event as it plays "
+		             "back: watch --replay FILE");
+		break;
 	case ':':
 		d->in_cmd = 1;
 		d->cmdlen = 0;
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
-		/* 80 columns exactly: the width of the smallest screen */
-		dash_message(d, 0, "s start a abort p pause k ack n 1 rev +- "
-		             "speed f faults r reset : command q REPL");
+		/* 80 columns at most: the width of the smallest screen */
+		dash_message(d, 0, "%s", help_pages[help]);
+		d->help_page = help + 1;
 		break;
 	default:
 		return 0;

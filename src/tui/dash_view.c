@@ -14,6 +14,8 @@
 #include <string.h>
 
 #include "tui/draw.h"
+#include "tui/instructor.h"
+#include "cli/journal.h"
 
 static const gauge_class *const gauges[] = {
 	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
@@ -81,6 +83,7 @@ view_trends(dash *d, tui_rect r)
 
 	int nb = d->ncols;
 	char ts[3][48];
+	const tui_snap *mk;
 
 	for (c = 0; c < d->ncols; c++)
 		bufs[c] = &d->col[c].trend;
@@ -94,16 +97,19 @@ view_trends(dash *d, tui_rect r)
 			snprintf(ts[c] + strlen(ts[c]), sizeof ts[c] - strlen(ts[c]),
 			         " +start %d", d->past_no[d->overlay - 1]);
 	}
+	/* the running start's events on the time axis: the single view's
+	 * (compare columns each have their own times) */
+	mk = d->ncols == 1 && d->col[0].snap.started ? &d->col[0].snap : NULL;
 	draw_blank(r);
-	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a);
+	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a, mk);
 	a.y += h;
 	if (n == 2)
 		a.h = r.h - h;
-	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a);
+	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a, mk);
 	if (n == 3) {
 		a.y += h;
 		a.h = r.h - 2 * h;
-		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a);
+		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a, mk);
 	}
 }
 
@@ -146,6 +152,46 @@ view_wrap(const char *text, int w, const term_caps *caps, int y, int x,
 	return lines;
 }
 
+/* The pane's title, with the letters of the trends' time axis explained
+ * as far as the width lets (the single view's: compare marks none). */
+static void
+view_events_header(dash *d, tui_rect r)
+{
+	const char *const head[] = {
+		"EVENTS AND ALARMS   time axis: " TREND_LEGEND,
+		"EVENTS AND ALARMS  " TREND_LEGEND,
+		"EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng. "
+		"S success A alarm X fail",
+		"EVENTS AND ALARMS  axis letters F G I D S A X: ? ? ?",
+		"EVENTS AND ALARMS",
+	};
+	int i = d->ncols == 1 ? 0 : 4;
+
+	while (i < 4 && (int)strlen(head[i]) > r.w)
+		i++;
+	draw_text(r.y, r.x, r.w, A_BOLD, head[i]);
+}
+
+/* The instructor's panel at the top of the event pane (an exercise in
+ * the instructor's view, single view, not turned off with i): at most all
+ * but three rows, so the newest events stay in sight.  Rows it took. */
+static int
+view_instructor(dash *d, tui_rect r)
+{
+	char lines[8][TUI_INSTR_LINE];
+	int n, i, max = r.h - 3;
+
+	if (d->ncols != 1 || d->instr_off || !tui_instructor_shown(d->ctx))
+		return 0;
+	if (max > 8)
+		max = 8;
+	n = tui_instructor_lines(d->ctx, lines, max);
+	for (i = 0; i < n; i++)
+		draw_text(r.y + i, r.x, r.w, i == 0 ?
+		          term_attr(&d->caps, TR_TITLE) : (int)A_NORMAL, lines[i]);
+	return n;
+}
+
 static void
 view_events(dash *d, tui_rect r)
 {
@@ -155,6 +201,12 @@ view_events(dash *d, tui_rect r)
 	draw_blank(r);
 	if (r.h < 2)
 		return;
+	if (d->nout == 0) {
+		n = view_instructor(d, r);
+		r.y += n;
+		r.h -= n;
+		n = 0;
+	}
 	if (d->nout > 0) {
 		draw_text(r.y, r.x, r.w, A_BOLD, "OUTPUT (any key closes)");
 		first = d->nout > r.h - 1 ? d->nout - (r.h - 1) : 0;
@@ -162,7 +214,7 @@ view_events(dash *d, tui_rect r)
 			draw_text(r.y + 1 + i - first, r.x, r.w, A_NORMAL, d->out[i]);
 		return;
 	}
-	draw_text(r.y, r.x, r.w, A_BOLD, "EVENTS AND ALARMS");
+	view_events_header(d, r);
 	v = calloc(TUI_MAX_COLS * (TUI_EVENTS + DASH_LOG), sizeof *v);
 	if (v == NULL)
 		return;
@@ -271,6 +323,20 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 		snprintf(spd, sizeof spd, "%gx", dash_speeds[d->speed]);
 	else
 		snprintf(spd, sizeof spd, "max");
+	if (d->rp != NULL) {
+		long line, nlines, events;
+
+		journal_replay_where(d->rp, &line, &nlines, &events);
+		snprintf(buf, sizeof buf, " t %.2f s | %s%s | REPLAY line %ld/%ld "
+		         "| space pause j next event +- speed q", t, spd,
+		         journal_replay_done(d->rp) ? " ENDED" :
+		         d->rp_paused ? " PAUSED" : "", line, nlines);
+		attrset(term_attr(&d->caps, TR_TITLE));
+		mvhline(f.y, f.x, ' ', f.w);
+		mvaddnstr(f.y, f.x, buf, f.w);
+		attrset(A_NORMAL);
+		return;
+	}
 	n = snprintf(buf, sizeof buf, " t %.2f s | %s%s | %s | q REPL  s start "
 	             "a abort p pause n 1 rev +- speed f faults k ack r reset "
 	             ": command",

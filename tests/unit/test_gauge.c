@@ -2,7 +2,8 @@
  * test_gauge.c - the dashboard's pure layout: where a value falls on a
  * gauge (cells, eighths, marks, bands) checked against hand-computed
  * cells; the marks from the built-in scenario against its parameters; the
- * control-room state; the trend raster; and the screen layout at 80x24 and
+ * control-room state; the trend raster and its event letters on the time
+ * axis; the instructor's panel; and the screen layout at 80x24 and
  * 200x60 without overlapping panels.
  */
 #include "testutil.h"
@@ -11,6 +12,7 @@
 
 #include "airstart/scenario.h"
 #include "tui/estimate.h"
+#include "tui/instructor.h"
 #include "tui/trend.h"
 #include "tui/tui.h"
 
@@ -319,6 +321,102 @@ test_trend(void **state)
 	assert_int_equal(tb.n, 1);
 }
 
+/* Event letters on the time axis: the cell of a time is the raster's
+ * dot column over dx (hand-computed), off the chart none; the labels
+ * stand where no letter is; the graver of two in one cell shows. */
+static void
+test_trend_marks(void **state)
+{
+	/* 40 cells over 0..10 s: 0.25 s a cell */
+	double t[] = { 4.45, 6.05, 6.37, 6.52, 6.68, 6.60, 12.0, -1.0 };
+	char tag[] = { 'F', 'G', 'I', 'D', 'S', 'X', 'A', 'A' };
+	char row[41];
+	unsigned char mk[40];
+	int i, n = 0;
+
+	(void)state;
+	assert_int_equal(trend_event_tag(AS_EV_FUEL_ON), 'F');
+	assert_int_equal(trend_event_tag(AS_EV_GAS_ADMITTED), 'G');
+	assert_int_equal(trend_event_tag(AS_EV_IGNITION), 'I');
+	assert_int_equal(trend_event_tag(AS_EV_DISENGAGE), 'D');
+	assert_int_equal(trend_event_tag(AS_EV_SUCCESS), 'S');
+	assert_int_equal(trend_event_tag(AS_EV_ALARM), 'A');
+	assert_int_equal(trend_event_tag(AS_EV_FAILURE), 'X');
+	assert_int_equal(trend_event_tag(AS_EV_STOP), 'X');
+	assert_int_equal(trend_event_tag(AS_EV_VALVE_OPEN), 0);
+	assert_int_equal(trend_mark_cell(4.45, 10, 40, 1), 17);
+	assert_int_equal(trend_mark_cell(4.45, 10, 40, 2), 17);  /* braille */
+	assert_int_equal(trend_mark_cell(0.0, 10, 40, 1), 0);
+	assert_int_equal(trend_mark_cell(10.0, 10, 40, 2), 39);
+	assert_int_equal(trend_mark_cell(10.01, 10, 40, 1), -1);
+	assert_int_equal(trend_mark_cell(-0.01, 10, 40, 1), -1);
+	assert_int_equal(trend_mark_cell(NAN, 10, 40, 1), -1);
+	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 8);
+	assert_int_equal((int)strlen(row), 40);
+	/* F at 17; G 24, I 25, D 26 (6.52 / 0.25 = 26.08), S and X in 26
+	 * too: X shows; 12 s and -1 s are off the chart */
+	assert_int_equal(row[17], 'F');
+	assert_int_equal(row[24], 'G');
+	assert_int_equal(row[25], 'I');
+	assert_int_equal(row[26], 'X');
+	for (i = 0; i < 40; i++)
+		n += mk[i] != 0;
+	assert_int_equal(n, 4);
+	/* the labels where no letter is: "0", "5 s" centred, "10 s" right */
+	assert_int_equal(row[0], '0');
+	assert_memory_equal(row + 19, "5 s", 3);
+	assert_memory_equal(row + 36, "10 s", 4);
+	assert_int_equal(row[1], '-');
+	/* a letter over a label wins it */
+	t[0] = 4.9;   /* cell 19, the '5' of "5 s" */
+	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 1);
+	assert_int_equal(row[19], 'F');
+	assert_int_equal(row[20], ' ');
+}
+
+/* The instructor's panel from an exercise with no start yet: the score
+ * line, each fault's state and trigger in inject's words, the faults that
+ * do not fit counted; nothing at all in the trainee's view or with no
+ * exercise. */
+static void
+test_instructor(void **state)
+{
+	static cmd_ctx ctx;
+	char lines[4][TUI_INSTR_LINE], err[256];
+	const char *words[] = { "misfire 1,4,7 on ignition", "leak 0.05 at 3",
+	                        "friction all 2.5", "starter-wear 0.7" };
+	int i;
+
+	(void)state;
+	memset(&ctx, 0, sizeof ctx);
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 0);
+	ctx.ex.state = EX_RUNNING;
+	snprintf(ctx.ex.title, sizeof ctx.ex.title, "Misfire");
+	ctx.ex.nfaults = 4;
+	for (i = 0; i < 4; i++) {
+		assert_int_equal(as_fault_parse(words[i], 9, 0.0,
+		                                &ctx.ex.fault[i].f, err,
+		                                sizeof err), 0);
+		snprintf(ctx.ex.fault[i].name, sizeof ctx.ex.fault[i].name,
+		         "F%d", i + 1);
+		ctx.ex.fault[i].id = i + 1;
+	}
+	ctx.ex.fault[1].id = 0;          /* disarmed */
+	ctx.ex.fault[2].revealed = 1;    /* has acted */
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 4);
+	assert_string_equal(lines[0], "INSTRUCTOR  score 100.0/100 (running, "
+	                    "penalty 0.0)  Misfire");
+	assert_string_equal(lines[1], "  F1     armed       misfire 1,4,7 on "
+	                    "ignition");
+	assert_non_null(strstr(lines[2], "F2     disarmed    leak "));
+	assert_string_equal(lines[3], "  +2 more prepared faults (:faults "
+	                    "lists them)");
+	tui_instructor_state(&ctx, 2, err, sizeof err);
+	assert_string_equal(err, "fired");
+	ctx.trainee_view = 1;
+	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 0);
+}
+
 /* An hour of samples every 10 ms (the dashboard's sink): the history
  * still begins at the first sample, covers the last, holds every sample
  * in some bin (counts and extremes), and stays within its size at more
@@ -428,6 +526,8 @@ main(void)
 		cmocka_unit_test(test_state),
 		cmocka_unit_test(test_trend),
 		cmocka_unit_test(test_trend_bins),
+		cmocka_unit_test(test_trend_marks),
+		cmocka_unit_test(test_instructor),
 		cmocka_unit_test(test_panels),
 	};
 
