@@ -15,6 +15,7 @@
 #include "cli/histfile.h"
 #include "cli/lineinput.h"
 #include "cli/script.h"
+#include "tui/dash_remote.h"
 
 #ifndef AS_VERSION
 #define AS_VERSION "unknown"
@@ -27,6 +28,7 @@ typedef struct opts {
 	int ncmds;
 	int keep_going, quiet;
 	int dashboard;          /* --dashboard: `watch' before the REPL */
+	const char *join;       /* --join PATH: a trainee's terminal */
 } opts;
 
 static void
@@ -49,6 +51,9 @@ usage(FILE *fp)
 	      "  --version        show the version and exit\n"
 	      "  --dashboard      open the live dashboard ('watch') first;\n"
 	      "                   q leaves it for the prompt\n"
+	      "  --join PATH      a trainee's panel of the session shared at\n"
+	      "                   PATH (its 'share'); without a terminal, the\n"
+	      "                   lines of stdin are sent as commands\n"
 	      "\n"
 	      "Without FILE and -c, commands are read from stdin, with a "
 	      "prompt on a terminal.\n"
@@ -105,6 +110,16 @@ parse_opts(int argc, char **argv, opts *o)
 				o->scenario = argv[i];
 			else
 				return bad_usage("a FILE must follow", a);
+			continue;
+		}
+		if (strncmp(a, "--join", 6) == 0 &&
+		    (a[6] == '=' || a[6] == '\0')) {
+			if (a[6] == '=')
+				o->join = a + 7;
+			else if (++i < argc)
+				o->join = argv[i];
+			else
+				return bad_usage("a PATH must follow", a);
 			continue;
 		}
 		if (strcmp(a, "--") == 0) {
@@ -227,6 +242,24 @@ run_stdin(cmd_ctx *ctx)
 	return 0;
 }
 
+/* --join PATH: this terminal a trainee's panel of a shared session (or
+ * without a terminal, stdin's lines sent as commands); nothing else. */
+static int
+join_main(const char *path)
+{
+	char msg[512];
+
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+		return tui_join_batch(path, stdin, stdout, stderr);
+	if (tui_join(path, msg, sizeof msg) != 0) {
+		fprintf(stderr, "airstart: %s\n", msg);
+		return 2;
+	}
+	if (msg[0] != '\0')
+		printf("airstart: %s\n", msg);
+	return 0;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -241,6 +274,10 @@ main(int argc, char **argv)
 	if (o.cmds == NULL)
 		return 2;
 	st = parse_opts(argc, argv, &o);
+	if (st < 0 && o.join != NULL) {
+		free(o.cmds);
+		return join_main(o.join);
+	}
 	if (st >= 0) {
 		free(o.cmds);
 		return st;

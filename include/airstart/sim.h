@@ -324,7 +324,7 @@ void as_sim_set_trace(as_sim *s, as_trace_fn fn, void *ud, double dt);
  * the slot off; dt <= 0 means 10 ms.  Like the trace, a sink is an
  * attachment of the front end: whoever sets it removes it before its ud
  * goes away.  Returns 0, or -1 for a slot out of range. */
-#define AS_SIM_SINKS 3
+#define AS_SIM_SINKS 4          /* 3: a shared session's trend */
 #define AS_SINK_TRACE 0
 int as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud,
                     double dt);

@@ -19,7 +19,7 @@
 static int watch_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_watch_entry = {
-	"watch", "dashboard", "sequence", 0, 6, "[compare MODE...]",
+	"watch", "dashboard", "sequence", 0, 6, "[--trainee | compare MODE...]",
 	"the live dashboard (a status line per second when not a terminal)",
 	watch_exec
 };
@@ -146,9 +146,17 @@ watch_exec(cmd_ctx *ctx, int argc, char **argv)
 {
 	char err[256];
 	char *modes[5];
-	int i, nmodes = 0, no_faults = 0;
+	int i, nmodes = 0, no_faults = 0, st, oview = ctx->trainee_view;
 	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
 
+	if (argc == 2 && strcmp(argv[1], "--trainee") == 0) {
+		/* the trainee's view for the while (as `view trainee' has it):
+		 * the dashboard follows ctx->trainee_view */
+		ctx->trainee_view = 1;
+		st = watch_exec(ctx, 1, argv);
+		ctx->trainee_view = oview;
+		return st;
+	}
 	if (argc > 1) {
 		if (strcmp(argv[1], "compare") != 0)
 			return cmd_usage(ctx, &cmd_watch_entry);

@@ -10,6 +10,7 @@
 
 #include "cli/journal.h"
 #include "cli/runs.h"
+#include "cli/share.h"
 
 static int cmd_prefix_of(const char *prefix, const char *word);
 static const char *cmd_suggest(const char *name, int *dist);
@@ -48,6 +49,8 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_disarm_entry,
 	&cmd_fire_entry,
 	&cmd_view_entry,
+	&cmd_share_entry,
+	&cmd_join_entry,
 	&cmd_mode_entry,
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,
@@ -256,5 +259,8 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 	runs_check(ctx);
 	exercise_after_command(ctx);
 	journal_after(ctx, st);
+	/* a shared session is serviced after every command, so that a
+	 * script or batch run keeps its trainees' panels going */
+	share_poll(ctx, NULL, 0);
 	return st;
 }

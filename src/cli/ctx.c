@@ -10,6 +10,7 @@
 
 #include "cli/runs.h"
 #include "cli/journal.h"
+#include "cli/share.h"
 #include "cli/snapshot.h"
 
 static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
@@ -62,6 +63,7 @@ ctx_free(cmd_ctx *ctx)
 	runs_free(ctx->runs);
 	ctx->runs = NULL;
 	journal_close(ctx);
+	share_close(ctx, NULL);
 	snap_store_free(ctx->snaps);
 	ctx->snaps = NULL;
 }

@@ -99,6 +99,8 @@ typedef struct cmd_ctx {
 	                           faults hidden until they act */
 	cmd_exercise ex;        /* the exercise and its assessment: one
 	                           plain value, copied whole by a snapshot */
+	struct share_server *share; /* `share': the socket trainees join
+	                            (share.c); NULL: not shared */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

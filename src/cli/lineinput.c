@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <wchar.h>
 
 #include "cli/complete.h"
 #include "cli/ctx.h"
@@ -28,6 +29,9 @@ struct lineinput {
 	char prompt[256];
 	char histpath[1024];
 	int hist_warned;
+	lineinput_wait_fn wait;     /* lineinput_set_wait; NULL: none */
+	void *wait_ud;
+	mbstate_t mb;               /* li_getc's character so far */
 };
 
 static int li_keep(lineinput *li, const char *s, size_t n);
@@ -117,6 +121,68 @@ li_complete(EditLine *el, int ch)
 	}
 	complete_free(&cl);
 	return r;
+}
+
+/*
+ * libedit's read of a key when a wait is set: wait first (the socket is
+ * serviced meanwhile), then read a byte at a time and put the bytes of a
+ * multibyte character together, as libedit's own read does.  1 a
+ * character, 0 end of input, -1 an error or a signal (the Ctrl-C check
+ * in li_read_editline then abandons the line).
+ */
+static int
+li_getc(EditLine *el, wchar_t *wc)
+{
+	lineinput *li = NULL;
+	int fd;
+
+	el_get(el, EL_CLIENTDATA, &li);
+	if (li == NULL)
+		return -1;
+	fd = fileno(li->in);
+	for (;;) {
+		char b;
+		ssize_t n;
+		size_t r;
+
+		if (li->wait != NULL && li->wait(li->wait_ud, fd) != 0)
+			return -1;
+		n = read(fd, &b, 1);
+		if (n == 0)
+			return 0;
+		if (n < 0) {
+			if (errno == EINTR && li->ctx != NULL &&
+			    (li->ctx->interrupt == NULL || !*li->ctx->interrupt))
+				continue;
+			return -1;
+		}
+		r = mbrtowc(wc, &b, 1, &li->mb);
+		if (r == (size_t)-2)
+			continue;            /* more bytes of this character */
+		if (r == (size_t)-1) {   /* not a character here: as a byte */
+			memset(&li->mb, 0, sizeof li->mb);
+			*wc = (wchar_t)(unsigned char)b;
+		}
+		return 1;
+	}
+}
+
+void
+lineinput_set_wait(lineinput *li, lineinput_wait_fn fn, void *ud)
+{
+	if (li == NULL || li->el == NULL)
+		return;
+	li->wait = fn;
+	li->wait_ud = ud;
+	memset(&li->mb, 0, sizeof li->mb);
+	el_set(li->el, EL_GETCFN, fn != NULL ? li_getc : EL_BUILTIN_GETCFN);
+}
+
+void
+lineinput_redraw(lineinput *li)
+{
+	if (li != NULL && li->el != NULL)
+		el_set(li->el, EL_REFRESH);
 }
 
 lineinput *

@@ -47,6 +47,17 @@ void lineinput_free(lineinput *li);
 int lineinput_history_add(lineinput *li, const char *line);
 int lineinput_history_get(lineinput *li, int n, char *buf, size_t len);
 
+/* While the prompt (libedit) waits for a key, wait(ud, fd) is called
+ * first: it returns 0 when fd (the terminal) is readable, doing
+ * meanwhile whatever must go on (a shared session's socket), or -1 when
+ * a signal cut the wait short.  fn NULL: the plain read.  No-op for a
+ * plain stream or li NULL. */
+typedef int (*lineinput_wait_fn)(void *ud, int fd);
+void lineinput_set_wait(lineinput *li, lineinput_wait_fn fn, void *ud);
+/* Draw the prompt and the line being typed again, after something else
+ * wrote on the terminal while the prompt waited.  No-op without libedit. */
+void lineinput_redraw(lineinput *li);
+
 /* One line without its newline (or "\r\n") in *line, length *len (the line
  * may hold NUL bytes: check *len); valid until the next call.  prompt may
  * be NULL.  Returns an enum lineinput_result. */

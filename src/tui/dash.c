@@ -18,6 +18,7 @@
 #include <curses.h>
 
 #include "airstart/campaign.h"
+#include "cli/share.h"
 #include "tui/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
@@ -257,8 +258,8 @@ dash_refresh_marks(dash *d, int estimate)
 	}
 }
 
-static void
-snap_of(const as_sim *s, int started, tui_snap *sn)
+void
+tui_snap_of(const as_sim *s, int started, tui_snap *sn)
 {
 	int i, n = as_sim_event_count(s), first;
 
@@ -300,7 +301,9 @@ dash_snapshot(dash *d)
 			col->seen = src;
 			col->nnote = 0;
 		}
-		snap_of(src, s != NULL, &col->snap);
+		tui_snap_of(src, s != NULL, &col->snap);
+		if (d->trainee)       /* watch --trainee: no hidden fault */
+			share_filter_snap(d->ctx, src, &col->snap);
 		if (col->preview != NULL) {
 			/* what a fresh start from the scenario begins with */
 			col->snap.next_alarms = as_sim_alarms(col->preview);
@@ -535,8 +538,17 @@ dash_loop(dash *d)
 	d->wall_last = t_open;
 	while (!d->leave && !d->ctx->quit && term_signal() == 0) {
 		double now = wall(), dt = now - d->wall_last, t_busy;
-		int ch, active;
+		int ch, active, sh;
+		char note[200];
 
+		/* a shared session's trainees (share.c), once a frame */
+		sh = share_poll(d->ctx, note, sizeof note);
+		if (sh & SHARE_RAN) {
+			dash_refresh_marks(d, 0);
+			dash_hook(d);
+		}
+		if (sh & SHARE_NOTE)
+			dash_message(d, 0, "%s", note);
 		d->wall_last = now;
 		if (dt > 0.25)
 			dt = 0.25;           /* after a stall: never leap */
@@ -555,7 +567,7 @@ dash_loop(dash *d)
 		if (active || d->in_cmd)
 			term_timeout((int)fmax(1.0, (DASH_FRAME_S - t_busy) * 1000.0));
 		else
-			term_timeout(DASH_IDLE_MS);
+			term_timeout(sh ? (int)(DASH_FRAME_S * 1000) : DASH_IDLE_MS);
 		ch = getch();
 		while (ch != ERR) {
 			dash_key(d, ch);
@@ -580,6 +592,7 @@ tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes, int no_faults,
 		return -1;
 	}
 	d->no_faults = no_faults;
+	d->trainee = ctx->trainee_view && nmodes == 0;  /* dash_trainee.c */
 	if (nmodes < 0 || nmodes > TUI_MAX_COLS) {
 		snprintf(err, errlen, "compare shows 2 to %d modes", TUI_MAX_COLS);
 	} else if (dash_setup(d, ctx, modes, nmodes, err, errlen) == 0 &&

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "cli/ctx.h"
+#include "tui/tui.h"
 
 /* Run the dashboard on ctx's simulation (nmodes 0) or on a compare of
  * nmodes (2..4) controller modes, each a fresh start of ctx's scenario
@@ -19,6 +20,11 @@
  * terminal is then as it was). */
 int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
                   int no_faults, char *err, size_t errlen);
+
+/* One frame's snapshot of s (started: a start exists, not the preview):
+ * its sample, metrics, alarms and TUI_EVENTS newest events.  The
+ * dashboard's, and a shared session's frames (src/cli/share_frame.c). */
+void tui_snap_of(const as_sim *s, int started, tui_snap *sn);
 
 /* With AIRSTART_DASH_STATS=FILE in the environment, tui_dashboard writes
  * "frames N wall S busy S" to FILE when it returns, for `make bench'. */

@@ -76,6 +76,11 @@ typedef struct dash {
 	int past_no[DASH_PAST];      /* the start's number in this watch */
 	trend_buf *past[DASH_PAST];
 	int overlay;                 /* 1 + index into past; 0: none */
+	/* the trainee's view (watch --trainee, a joined terminal;
+	 * dash_trainee.c): no fault menu, no instructor's keys */
+	int trainee;
+	struct share_client *remote; /* joined: commands go there */
+	const char *title;           /* scenario name; NULL: ctx->sc's */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -101,6 +106,12 @@ int dash_key(dash *d, int ch);
 /* Run one command line through the REPL's parser and dispatcher, its
  * output captured into the message area. */
 void dash_command(dash *d, const char *line);
+
+/* dash_trainee.c: the trainee's key or command line, when it is not the
+ * instructor's (nonzero: handled) */
+int dash_trainee_key(dash *d, int ch);
+int dash_trainee_command(dash *d, const char *line);
+void dash_trainee_footer(const dash *d, double t, char *buf, size_t len);
 
 /* dash_view.c */
 void dash_draw(dash *d);

@@ -42,6 +42,8 @@ dash_command(dash *d, const char *line)
 	size_t len = 0;
 	int st, oi = ctx->interactive;
 
+	if (d->trainee && dash_trainee_command(d, line))
+		return;
 	/* on the panel, an instructor's `run' after `freeze' lets the clock
 	 * go on (at the prompt it runs to the start's end) */
 	if (ctx->frozen && strcmp(line, "run") == 0) {
@@ -300,6 +302,8 @@ dash_key(dash *d, int ch)
 		dash_menu_key(d, ch);
 		return 1;
 	}
+	if (d->trainee && dash_trainee_key(d, ch))
+		return 1;
 	d->nout = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
 	switch (ch) {

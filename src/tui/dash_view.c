@@ -213,7 +213,8 @@ view_title(dash *d, tui_rect r)
 
 	if (d->ncols == 1) {
 		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s",
-		         as_scenario_name(d->ctx->sc), d->col[0].mk.mode,
+		         d->title != NULL ? d->title : as_scenario_name(d->ctx->sc),
+		         d->col[0].mk.mode,
 		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
 		         st->alarms[0] ? "]" : "", st->why[0] ? ": " : "",
 		         st->why);
@@ -276,7 +277,9 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 	             ": command",
 	             t, spd, d->ctx->frozen ? " PAUSED" : "", d->ncols == 1 ?
 	             d->col[0].mk.mode : "compare");
-	if (n > f.w)             /* 80 columns: the keys that matter, ? the rest */
+	if (d->trainee)          /* no pause, speed, faults, reset */
+		dash_trainee_footer(d, t, buf, sizeof buf);
+	else if (n > f.w)        /* 80 columns: the keys that matter, ? the rest */
 		snprintf(buf, sizeof buf, " t %.2f s | %s%s | s start a abort "
 		         "p pause f faults ? keys q REPL", t, spd,
 		         d->ctx->frozen ? " PAUSED" : "");

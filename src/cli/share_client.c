@@ -1,0 +1,216 @@
+/*
+ * share_client.c - the trainee's end of the socket: a growing buffer of
+ * what has arrived, cut into messages by their headers; a hello that
+ * names another build ends the session at once rather than misreading
+ * its frames.
+ */
+#include "cli/share_client.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include "cli/share_proto.h"
+
+struct share_client {
+	int fd;
+	unsigned char *buf;
+	size_t len, cap;        /* bytes held, bytes room */
+	size_t used;            /* bytes of buf the last message took */
+	int hello;              /* the hello was read and matched */
+	int closed;             /* end of file seen */
+};
+
+share_client *
+share_client_open(const char *path, char *err, size_t errlen)
+{
+	struct sockaddr_un sa;
+	share_client *c;
+
+	if (strlen(path) >= sizeof sa.sun_path) {
+		snprintf(err, errlen, "join: socket path too long (at most %zu "
+		         "bytes)", sizeof sa.sun_path - 1);
+		return NULL;
+	}
+	if ((c = calloc(1, sizeof *c)) == NULL) {
+		snprintf(err, errlen, "join: out of memory");
+		return NULL;
+	}
+	memset(&sa, 0, sizeof sa);
+	sa.sun_family = AF_UNIX;
+	memcpy(sa.sun_path, path, strlen(path) + 1);
+	c->fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+	if (c->fd < 0 || connect(c->fd, (struct sockaddr *)&sa, sizeof sa) != 0) {
+		snprintf(err, errlen, "join: cannot connect to '%s': %s%s", path,
+		         strerror(errno), errno == ENOENT || errno == ECONNREFUSED ?
+		         " (is 'share' open in the instructor's session?)" : "");
+		share_client_free(c);
+		return NULL;
+	}
+	(void)fcntl(c->fd, F_SETFL, fcntl(c->fd, F_GETFL) | O_NONBLOCK);
+	return c;
+}
+
+void
+share_client_free(share_client *c)
+{
+	if (c == NULL)
+		return;
+	if (c->fd >= 0)
+		close(c->fd);
+	free(c->buf);
+	free(c);
+}
+
+int
+share_client_fd(const share_client *c)
+{
+	return c->fd;
+}
+
+/* Everything the socket holds now, appended to the buffer. */
+static int
+sc_fill(share_client *c, char *err, size_t errlen)
+{
+	for (;;) {
+		ssize_t n;
+
+		if (c->cap - c->len < 65536) {
+			size_t cap = c->cap * 2 + 65536;
+			unsigned char *nb = realloc(c->buf, cap);
+
+			if (nb == NULL) {
+				snprintf(err, errlen, "out of memory");
+				return -1;
+			}
+			c->buf = nb;
+			c->cap = cap;
+		}
+		n = recv(c->fd, c->buf + c->len, c->cap - c->len, 0);
+		if (n > 0) {
+			c->len += (size_t)n;
+			continue;
+		}
+		if (n == 0) {
+			c->closed = 1;
+			return 0;
+		}
+		if (errno == EINTR)
+			continue;
+		if (errno == EAGAIN || errno == EWOULDBLOCK)
+			return 0;
+		snprintf(err, errlen, "the socket failed: %s", strerror(errno));
+		return -1;
+	}
+}
+
+static int
+sc_hello(share_client *c, const share_hello *h, size_t len, char *err,
+         size_t errlen)
+{
+	if (len != sizeof *h || h->frame_size != sizeof(share_frame) ||
+	    h->snap_size != sizeof(tui_snap) || h->marks_size !=
+	    sizeof(tui_marks) || h->trend_size != sizeof(trend_buf)) {
+		snprintf(err, errlen, "the instructor's airstart (%.*s) is "
+		         "another build; join with the same airstart binary",
+		         len == sizeof *h ? (int)sizeof h->program : 1,
+		         len == sizeof *h ? h->program : "?");
+		return -1;
+	}
+	c->hello = 1;
+	return 0;
+}
+
+int
+share_client_next(share_client *c, const void **payload, size_t *len,
+                  char *err, size_t errlen)
+{
+	share_hdr h;
+
+	if (c->used > 0) {           /* the message handed out last time */
+		memmove(c->buf, c->buf + c->used, c->len - c->used);
+		c->len -= c->used;
+		c->used = 0;
+	}
+	if (sc_fill(c, err, errlen) != 0)
+		return -1;
+	if (c->len < sizeof h) {
+		if (c->closed)
+			return snprintf(err, errlen, "session closed by the "
+			                "instructor"), -1;
+		return 0;
+	}
+	memcpy(&h, c->buf, sizeof h);
+	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION ||
+	    h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
+		snprintf(err, errlen, "the socket does not speak airstart's "
+		         "protocol version %d", SHARE_VERSION);
+		return -1;
+	}
+	if (c->len < sizeof h + h.len) {
+		if (c->closed)
+			return snprintf(err, errlen, "session closed by the "
+			                "instructor"), -1;
+		return 0;
+	}
+	c->used = sizeof h + h.len;
+	*payload = c->buf + sizeof h;
+	*len = h.len;
+	if (h.type == SHARE_BYE) {
+		snprintf(err, errlen, "%.*s", (int)h.len, (const char *)*payload);
+		return -1;
+	}
+	if (h.type == SHARE_HELLO &&
+	    sc_hello(c, *payload, h.len, err, errlen) != 0)
+		return -1;
+	if (h.type == SHARE_FRAME && (!c->hello || h.len != sizeof(share_frame))) {
+		snprintf(err, errlen, "a frame of the wrong size (another build "
+		         "of airstart?)");
+		return -1;
+	}
+	return (int)h.type;
+}
+
+int
+share_client_send(share_client *c, const char *line, char *err,
+                  size_t errlen)
+{
+	char buf[SHARE_LINE_MAX + 1];
+	size_t n = strlen(line), off = 0;
+
+	if (n >= SHARE_LINE_MAX) {
+		snprintf(err, errlen, "a command line of at most %d bytes",
+		         SHARE_LINE_MAX - 1);
+		return -1;
+	}
+	memcpy(buf, line, n);
+	buf[n++] = '\n';
+	/* a line is small and the instructor reads it within a frame: wait
+	 * for room (a few seconds at most) rather than lose half of it */
+	while (off < n) {
+		ssize_t k = send(c->fd, buf + off, n - off, MSG_NOSIGNAL);
+		struct pollfd pf = { c->fd, POLLOUT, 0 };
+
+		if (k > 0) {
+			off += (size_t)k;
+		} else if (k < 0 && errno == EINTR) {
+			continue;
+		} else if (k < 0 && errno == EAGAIN) {
+			if (poll(&pf, 1, 3000) == 0) {
+				snprintf(err, errlen, "the instructor's session takes "
+				         "no commands now (busy)");
+				return -1;
+			}
+		} else {
+			snprintf(err, errlen, "session closed by the instructor");
+			return -1;
+		}
+	}
+	return 0;
+}

@@ -1,0 +1,314 @@
+/*
+ * share_frame.c - the session half of a shared session: the frame a
+ * trainee's panel draws, built from the session as the instructor's
+ * dashboard builds its own (the same snapshot and marks) and filtered so
+ * that nothing of the instructor's prepared faults goes out; the
+ * whitelist of a control room's commands; and a trainee's command run in
+ * the session through the normal dispatcher, its output sent back.
+ */
+#include "cli/share_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cmd.h"
+#include "cli/script.h"
+#include "tui/dash.h"
+#include "tui/estimate.h"
+
+/* The engine's sample slot of the trainees' trend (0 the trace, 1 the
+ * instructor's dashboard, 2 the exercise's assessment). */
+#define SHARE_SINK 3
+#define SHARE_EST_BAR 0.1        /* re-count the starts left when the
+                                    bottle moved this much, bar */
+#define SHARE_EST_WALL_S 1.0     /* ... at most once a second */
+#define SHARE_SEEN 64            /* fault ids remembered as shown */
+
+/* A control room's commands: what a trainee at the panel may do. */
+static const char *const share_allowed[] = {
+	"start", "stop", "purge", "ack", "alarms", "turning-gear", "receiver",
+	"compressor", "status", "score", NULL
+};
+
+static void
+sh_sink(void *ud, const as_sample *smp)
+{
+	trend_push(((share_server *)ud)->trend, smp);
+}
+
+void
+share_hook(cmd_ctx *ctx, share_server *sv, int on)
+{
+	/* set again at every poll: a simulation made since the last one
+	 * (a start, a restore) has no sink, and a sample earlier than the
+	 * trend's newest begins a new trend */
+	if (ctx->sim != NULL)
+		as_sim_set_sink(ctx->sim, SHARE_SINK, on ? sh_sink : NULL,
+		                on ? sv : NULL, TREND_BIN0);
+}
+
+static const char *
+sh_allowed_list(char *buf, size_t len)
+{
+	size_t o = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; share_allowed[i] != NULL && o < len; i++)
+		o += (size_t)snprintf(buf + o, len - o, "%s%s", i ? ", " : "",
+		                      share_allowed[i]);
+	return buf;
+}
+
+/* The command a word names, as the dispatcher resolves it (exact name or
+ * alias, else a unique prefix); NULL when none or several. */
+static const cmd_entry *
+sh_resolve(const char *w)
+{
+	const cmd_entry *hit = NULL;
+	int i, n = 0;
+
+	for (i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+
+		if (strcmp(w, ce->name) == 0 ||
+		    (ce->alias != NULL && strcmp(w, ce->alias) == 0))
+			return ce;
+	}
+	for (i = 0; *w != '\0' && i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+
+		if (strncmp(w, ce->name, strlen(w)) == 0 ||
+		    (ce->alias != NULL && strncmp(w, ce->alias, strlen(w)) == 0)) {
+			hit = ce;
+			n++;
+		}
+	}
+	return n == 1 ? hit : NULL;
+}
+
+int
+share_trainee_allowed(const char *line, char *why, size_t whylen)
+{
+	char w[64], list[160];
+	const cmd_entry *ce;
+	size_t n;
+
+	line += strspn(line, " \t");
+	if (strpbrk(line, ";\\") != NULL) {
+		snprintf(why, whylen, "one command to a line from the trainee's "
+		         "view (no ';' or '\\')");
+		return 0;
+	}
+	n = strcspn(line, " \t");
+	if (n == 0 || line[0] == '#')
+		return 1;                /* nothing to run */
+	snprintf(w, sizeof w, "%.*s", (int)(n < sizeof w ? n : sizeof w - 1),
+	         line);
+	ce = sh_resolve(w);
+	for (int i = 0; ce != NULL && share_allowed[i] != NULL; i++)
+		if (strcmp(ce->name, share_allowed[i]) == 0)
+			return 1;
+	snprintf(why, whylen, "%s: %s from the trainee's view (it has: %s)",
+	         ce != NULL ? ce->name : w, ce != NULL ? "not allowed" :
+	         "not a command", sh_allowed_list(list, sizeof list));
+	return 0;
+}
+
+/* Whether an exercise's prepared fault of this id has yet to act: the
+ * trainee's view hides it, whatever view the instructor has. */
+static int
+sh_fault_hidden(const cmd_ctx *ctx, int id)
+{
+	if (ctx->ex.state == EX_NONE)
+		return 0;
+	for (int i = 0; i < ctx->ex.nfaults; i++)
+		if (ctx->ex.fault[i].id == id)
+			return !ctx->ex.fault[i].revealed;
+	return 0;
+}
+
+/* An event the trainee may see; shown[] is the fault ids whose acting
+ * was shown so far (a removal is shown only of a fault seen acting). */
+static int
+sh_event_shown(const cmd_ctx *ctx, const as_event *ev, int *shown, int *nshown)
+{
+	int id, i;
+
+	if (ev->kind != AS_EV_FAULT && ev->kind != AS_EV_FAULT_CLEARED)
+		return 1;
+	if (sscanf(ev->text, "#%d", &id) != 1)
+		return 0;
+	if (ev->kind == AS_EV_FAULT) {
+		if (sh_fault_hidden(ctx, id))
+			return 0;
+		if (*nshown < SHARE_SEEN)
+			shown[(*nshown)++] = id;
+		return 1;
+	}
+	for (i = 0; i < *nshown; i++)
+		if (shown[i] == id)
+			return 1;
+	return 0;
+}
+
+void
+share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
+{
+	int shown[SHARE_SEEN], nshown = 0, n = as_sim_event_count(sim), i;
+
+	sn->nev = 0;
+	sn->ev_total = 0;
+	sn->misfire = 0;
+	for (i = 0; i < n; i++) {
+		const as_event *ev = as_sim_event_at(sim, i);
+
+		if (!sh_event_shown(ctx, ev, shown, &nshown))
+			continue;
+		sn->ev_total++;
+		if (sn->nev == TUI_EVENTS) {
+			memmove(sn->ev, sn->ev + 1, (TUI_EVENTS - 1) * sizeof sn->ev[0]);
+			sn->nev--;
+		}
+		sn->ev[sn->nev++] = *ev;
+	}
+}
+
+/* Whether the engine is at rest (no start or blow-through moving it):
+ * the moment for an estimate that runs whole starts. */
+static int
+sh_at_rest(const cmd_ctx *ctx)
+{
+	as_sample smp;
+
+	if (ctx->sim == NULL)
+		return 1;
+	as_sim_sample(ctx->sim, &smp);
+	return fabs(smp.speed) < 1e-3 && (smp.state == AS_SEQ_READY ||
+	       smp.state == AS_SEQ_FAILED || smp.state == AS_SEQ_STOPPED ||
+	       smp.state == AS_SEQ_RUNNING || !as_sim_metrics(ctx->sim)->started);
+}
+
+/* The starts-left estimate and the preview's alarms, as the instructor's
+ * dashboard has them, redone when the scenario or the bottle moved. */
+static void
+sh_estimate(cmd_ctx *ctx, share_server *sv, const tui_marks *base)
+{
+	double bar = base->bottle_bar, now = share_wall();
+	char err[256];
+	as_sim *pv;
+	as_sample smp;
+
+	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started) {
+		as_sim_sample(ctx->sim, &smp);
+		bar = smp.p_tank * TUI_BAR;
+	}
+	if (sv->have_est && memcmp(base, &sv->est_base, sizeof *base) == 0 &&
+	    fabs(bar - sv->est_bar) <= SHARE_EST_BAR)
+		return;
+	if (sv->have_est && (now - sv->est_wall < SHARE_EST_WALL_S ||
+	                     !sh_at_rest(ctx)))
+		return;
+	sv->est_base = *base;
+	sv->est = *base;
+	tui_estimate(ctx->sc, bar, &sv->est);
+	sv->est_bar = bar;
+	sv->est_wall = now;
+	sv->have_est = 1;
+	pv = as_sim_new(ctx->sc, err, sizeof err);
+	if (pv != NULL) {
+		sv->next_alarms = as_sim_alarms(pv);
+		sv->low_air_bar = as_sim_low_air_pressure(pv) * TUI_BAR;
+	}
+	as_sim_free(sv->preview);
+	sv->preview = pv;
+}
+
+int
+share_build(cmd_ctx *ctx, share_server *sv)
+{
+	share_frame *f = sv->frame;
+	const as_sim *src;
+	tui_marks base;
+
+	memset(f, 0, sizeof *f);
+	memset(&base, 0, sizeof base);
+	tui_marks_from(ctx->sc, &base);
+	sh_estimate(ctx, sv, &base);
+	f->mk = base;
+	f->mk.min_start_bar = sv->est.min_start_bar;
+	f->mk.starts_left = sv->est.starts_left;
+	f->mk.left_bar = sv->est.left_bar;
+	snprintf(f->scenario, sizeof f->scenario, "%s",
+	         as_scenario_name(ctx->sc));
+	f->frozen = ctx->frozen;
+	f->trainees = share_trainees(ctx);
+	src = ctx->sim != NULL ? ctx->sim : sv->preview;
+	if (src != NULL) {
+		tui_snap_of(src, ctx->sim != NULL, &f->snap);
+		share_filter_snap(ctx, src, &f->snap);
+	}
+	f->snap.next_alarms = sv->next_alarms;
+	f->snap.low_air_bar = sv->low_air_bar;
+	if (ctx->sim != NULL)
+		f->trend = *sv->trend;
+	else
+		trend_clear(&f->trend);
+	return memcmp(f, sv->sent, sizeof *f) != 0;
+}
+
+void
+share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
+               const char *line)
+{
+	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	const char *osrc = ctx->source;
+	int oi = ctx->interactive, ostatus = ctx->status, oview = ctx->trainee_view;
+	int oshown = ctx->events_shown, st;
+	long oline = ctx->line;
+	char why[320], *buf = NULL;
+	size_t len = 0;
+
+	if (!share_trainee_allowed(line, why, sizeof why)) {
+		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
+		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
+		return;
+	}
+	if ((mf = open_memstream(&buf, &len)) == NULL) {
+		const char *m = "the instructor's session is out of memory";
+
+		(void)share_queue(p, SHARE_TEXT, m, strlen(m));
+		return;
+	}
+	/* typed at the panel: errors read `error: msg'; the instructor's
+	 * exit status and the events the prompt has still to print stay
+	 * the instructor's; the command sees the trainee's view */
+	ctx->out = ctx->err = mf;
+	ctx->interactive = 0;
+	ctx->source = NULL;
+	ctx->trainee_view = 1;
+	st = script_run_line(ctx, line, strlen(line));
+	fclose(mf);
+	ctx->out = oo;
+	ctx->err = oe;
+	ctx->interactive = oi;
+	ctx->source = osrc;
+	ctx->line = oline;
+	ctx->status = ostatus;
+	ctx->trainee_view = oview;
+	ctx->events_shown = oshown;
+	while (buf != NULL && len > 0 && buf[len - 1] == '\n')
+		buf[--len] = '\0';
+	if (buf == NULL || len == 0)
+		snprintf(why, sizeof why, "%s: %s", line, st == CMD_OK ? "ok" :
+		         "failed");
+	(void)share_queue(p, SHARE_TEXT, buf != NULL && len > 0 ? buf : why,
+	                  buf != NULL && len > 0 ?
+	                  (len < SHARE_TEXT_MAX ? len : SHARE_TEXT_MAX) :
+	                  strlen(why));
+	free(buf);
+	share_note(sv, "share: trainee %d ran '%s': %s", p->no, line,
+	           st == CMD_OK ? "ok" : "failed");
+	sv->ran = 1;
+}

@@ -1,0 +1,79 @@
+/*
+ * share_impl.h - the shared session's server, between its socket half
+ * (share.c) and its session half (share_frame.c: frames, the trainees'
+ * commands).  One struct on the heap, owned by the cmd_ctx.
+ */
+#ifndef AS_CLI_SHARE_IMPL_H
+#define AS_CLI_SHARE_IMPL_H
+
+#include <sys/un.h>
+
+#include "cli/share.h"
+#include "cli/share_proto.h"
+
+#define SHARE_OUT_MAX (1024 * 1024) /* bytes queued to a trainee before
+                                       it is dropped as too slow */
+#define SHARE_FRAME_S 0.05          /* at most 20 frames a second */
+#define SHARE_NOTES 8
+
+typedef struct share_peer {
+	int fd;                      /* -1: the slot is free */
+	int no;                      /* "trainee N" */
+	char in[SHARE_LINE_MAX + 1]; /* a command line coming in */
+	size_t inlen;
+	int overlong;                /* the line in[] is too long: dropped */
+	unsigned char *out;          /* queued to send */
+	size_t outlen, outoff, outcap;
+	int need_frame;              /* joined: a frame even if unchanged */
+} share_peer;
+
+typedef struct share_server {
+	int lfd;
+	char path[sizeof(((struct sockaddr_un *)0)->sun_path)];
+	char dir[sizeof(((struct sockaddr_un *)0)->sun_path)];
+	int made_dir;                /* the directory was made by share */
+	share_peer peer[SHARE_MAX_TRAINEES];
+	int joined;                  /* trainees so far, for their numbers */
+	int busy;                    /* in share_poll */
+	double last_send;            /* s, monotonic */
+	share_frame *frame, *sent;   /* built now, sent last */
+	trend_buf *trend;            /* fed by the engine's sample sink */
+	/* the marks' estimate (a few starts' worth of work): redone when
+	 * the bottle moved or the scenario was replaced, at rest only */
+	const as_scenario *est_sc;
+	double est_bar, est_wall;
+	tui_marks est, est_base;     /* the estimate, and the marks it was
+	                                made for */
+	int have_est;
+	as_sim *preview;             /* the state before any start */
+	unsigned next_alarms;
+	double low_air_bar;
+	struct lineinput *waiting;   /* the prompt whose wait polls us */
+	char note[SHARE_NOTES][200];
+	int nnote;
+	int ran;                     /* a trainee's command ran this poll */
+} share_server;
+
+/* share.c */
+void share_note(share_server *sv, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
+/* Queue a message to p; -1 when p is too far behind (dropped). */
+int share_queue(share_peer *p, int type, const void *data, size_t len);
+double share_wall(void);
+
+/* The prompt's wait (lineinput_set_wait): until fd is readable, the
+ * socket serviced meanwhile; -1 on a Ctrl-C. */
+int share_prompt_wait(void *ud, int fd);
+
+/* share_frame.c */
+/* Build sv->frame from the session; nonzero when it differs from the
+ * frame sent last. */
+int share_build(cmd_ctx *ctx, share_server *sv);
+/* Run a trainee's line in the session; the reply (its output, or the
+ * refusal) into reply. */
+void share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
+                    const char *line);
+/* Attach the trend's sample sink to ctx->sim (again: a sim that is new
+ * since the last poll has none); detach with on 0. */
+void share_hook(cmd_ctx *ctx, share_server *sv, int on);
+
+#endif

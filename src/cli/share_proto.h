@@ -1,0 +1,55 @@
+/*
+ * share_proto.h - what goes over a shared session's socket.  From the
+ * instructor to a trainee: messages, each a share_hdr and its payload (a
+ * hello with the layout, frames of what the panel draws, text, and a last
+ * word before the socket closes).  From a trainee: command lines of text,
+ * each ended by a newline.
+ *
+ * Both ends are the same build on the same machine, so a frame is the
+ * dashboard's own structs as bytes; the hello's sizes and the version
+ * refuse another build rather than misread it.
+ */
+#ifndef AS_CLI_SHARE_PROTO_H
+#define AS_CLI_SHARE_PROTO_H
+
+#include <stdint.h>
+
+#include "tui/trend.h"
+#include "tui/tui.h"
+
+#define SHARE_MAGIC 0x52485341u      /* "ASHR" read as little-endian */
+#define SHARE_VERSION 1
+#define SHARE_TEXT_MAX 4096          /* bytes of one text message */
+#define SHARE_LINE_MAX 512           /* bytes of a trainee's command line */
+
+enum share_msg {
+	SHARE_HELLO = 1,   /* share_hello */
+	SHARE_FRAME,       /* share_frame */
+	SHARE_TEXT,        /* text for the trainee's message area */
+	SHARE_BYE          /* the reason the socket closes, as text */
+};
+
+typedef struct share_hdr {
+	uint32_t magic;
+	uint16_t version;
+	uint16_t type;     /* enum share_msg */
+	uint32_t len;      /* payload bytes after the header */
+} share_hdr;
+
+typedef struct share_hello {
+	uint32_t frame_size, snap_size, marks_size, trend_size;
+	char program[32];  /* the instructor's airstart version */
+} share_hello;
+
+/* One frame of the trainee's panel, already filtered: what a control
+ * room shows and nothing of the instructor's prepared faults. */
+typedef struct share_frame {
+	char scenario[64]; /* the session's scenario name */
+	int frozen;        /* the instructor's freeze */
+	int trainees;      /* terminals joined */
+	tui_snap snap;
+	tui_marks mk;
+	trend_buf trend;
+} share_frame;
+
+#endif

@@ -1,0 +1,229 @@
+/*
+ * dash_remote.c - a trainee's terminal joined to a shared session.  The
+ * panel is the instructor's dashboard's own drawing (dash_draw) on a
+ * column filled from each frame received: nothing is simulated here, so
+ * the trainee sees exactly the session, as filtered by the instructor's
+ * side.  Keys and command lines go to the session as text; its answers
+ * show in the message line (several lines: in the event pane).  When the
+ * instructor closes the session the terminal leaves at once, saying so.
+ */
+#include "tui/dash_remote.h"
+
+#include <math.h>
+#include <poll.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <curses.h>
+
+#include "cli/share_client.h"
+#include "cli/share_proto.h"
+#include "tui/dash_impl.h"
+#include "tui/estimate.h"
+
+#define REMOTE_FRAME_MS 40       /* the screen is drawn 25 times a second */
+#define REMOTE_MSG_S 5.0         /* a message stands this long */
+#define REMOTE_WAIT_MS 5000      /* batch: longest wait for an answer */
+
+static double
+rm_wall(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void
+rm_frame(dash *d, const share_frame *f, char *title, size_t tlen)
+{
+	dash_col *col = &d->col[0];
+
+	snprintf(title, tlen, "%s", f->scenario);
+	d->ctx->frozen = f->frozen;
+	col->snap = f->snap;
+	col->mk = f->mk;
+	col->trend = f->trend;
+	tui_state_of(&col->snap, &col->state);
+}
+
+/* An answer of the session: one line in the message line, more in the
+ * event pane as the `:' line's output shows. */
+static void
+rm_text(dash *d, const char *text, size_t len)
+{
+	char *s = malloc(len + 1), *line, *save = NULL;
+	int alarm;
+
+	if (s == NULL)
+		return;
+	memcpy(s, text, len);
+	s[len] = '\0';
+	alarm = strstr(s, "not allowed") != NULL ||
+	        strstr(s, "not a command") != NULL ||
+	        strncmp(s, "error", 5) == 0;
+	d->nout = 0;
+	for (line = strtok_r(s, "\n", &save); line != NULL;
+	     line = strtok_r(NULL, "\n", &save))
+		if (d->nout < DASH_OUT_LINES)
+			snprintf(d->out[d->nout++], sizeof d->out[0], "%s", line);
+	if (d->nout > 0)
+		dash_message(d, alarm, "%s%s", d->out[d->nout - 1],
+		             d->nout > 1 ? "  [more in the event pane]" : "");
+	if (d->nout <= 1)
+		d->nout = 0;
+	free(s);
+}
+
+/* Everything that has arrived; -1 when the session is over (why in
+ * msg). */
+static int
+rm_take(dash *d, share_client *c, char *title, size_t tlen, char *msg,
+        size_t msglen)
+{
+	const void *p;
+	size_t len;
+	int t;
+
+	while ((t = share_client_next(c, &p, &len, msg, msglen)) > 0) {
+		if (t == SHARE_FRAME)
+			rm_frame(d, p, title, tlen);
+		else if (t == SHARE_TEXT)
+			rm_text(d, p, len);
+	}
+	return t;
+}
+
+static void
+rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
+        size_t msglen)
+{
+	while (!d->leave && term_signal() == 0) {
+		double now = rm_wall();
+		int ch;
+
+		if (rm_take(d, c, title, tlen, msg, msglen) < 0)
+			return;
+		d->blink_on = fmod(now, 1.0) < 0.5;
+		if (d->msg[0] != '\0' && now - d->msg_wall > REMOTE_MSG_S)
+			d->msg[0] = '\0';
+		dash_draw(d);
+		d->frames++;
+		term_timeout(REMOTE_FRAME_MS);
+		ch = getch();
+		while (ch != ERR && !d->leave) {
+			dash_key(d, ch);
+			term_timeout(0);
+			ch = getch();
+		}
+	}
+	msg[0] = '\0';               /* q: nothing to add */
+}
+
+int
+tui_join(const char *path, char *msg, size_t msglen)
+{
+	share_client *c;
+	as_scenario *sc;
+	cmd_ctx *ctx = NULL;
+	dash *d = NULL;
+	char title[64] = "";
+	int r = -1;
+
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+		return snprintf(msg, msglen, "join: the trainee's panel needs a "
+		                "terminal"), -1;
+	if ((c = share_client_open(path, msg, msglen)) == NULL)
+		return -1;
+	/* a context for the panel's own needs (its title's fallback, the
+	 * freeze flag); the session itself is the instructor's */
+	sc = as_scenario_new_default(msg, msglen);
+	ctx = calloc(1, sizeof *ctx);
+	d = calloc(1, sizeof *d);
+	if (sc == NULL || ctx == NULL || d == NULL) {
+		as_scenario_free(sc);
+		snprintf(msg, msglen, "join: out of memory");
+		goto out;
+	}
+	ctx_init(ctx, sc, stdout, stderr);
+	d->ctx = ctx;
+	d->ncols = 1;
+	d->speed = 3;
+	d->trainee = 1;
+	d->remote = c;
+	d->title = title;
+	d->col[0].est_bar = NAN;
+	tui_marks_from(sc, &d->col[0].mk);
+	if (term_open(&d->caps, msg, msglen) != 0)
+		goto out;
+	dash_message(d, 0, "joined %s: s start  ? keys  q leave", path);
+	rm_loop(d, c, title, sizeof title, msg, msglen);
+	term_close();
+	/* refused at the door: an error; closed by the instructor: said */
+	r = strncmp(msg, "refused", 7) == 0 ? -1 : 0;
+out:
+	if (ctx != NULL && ctx->sc != NULL)
+		ctx_free(ctx);
+	free(ctx);
+	free(d);
+	share_client_free(c);
+	return r;
+}
+
+/* Until a message of type want (or the end); its payload printed when
+ * it is text.  0, or -1 with why in msg. */
+static int
+rm_batch_wait(share_client *c, int want, FILE *out, char *msg, size_t msglen)
+{
+	struct pollfd pf = { share_client_fd(c), POLLIN, 0 };
+
+	for (;;) {
+		const void *p;
+		size_t len;
+		int t = share_client_next(c, &p, &len, msg, msglen);
+
+		if (t < 0)
+			return -1;
+		if (t == SHARE_TEXT)
+			fprintf(out, "%.*s\n", (int)len, (const char *)p);
+		if (t == want)
+			return 0;
+		if (t == 0 && poll(&pf, 1, REMOTE_WAIT_MS) == 0)
+			return snprintf(msg, msglen, "the instructor's session did "
+			                "not answer within %d s", REMOTE_WAIT_MS / 1000),
+			       -1;
+	}
+}
+
+int
+tui_join_batch(const char *path, FILE *in, FILE *out, FILE *err)
+{
+	char msg[512], line[SHARE_LINE_MAX + 2];
+	share_client *c = share_client_open(path, msg, sizeof msg);
+	int st = 0;
+
+	if (c == NULL) {
+		fprintf(err, "airstart: %s\n", msg);
+		return 2;
+	}
+	if (rm_batch_wait(c, SHARE_HELLO, out, msg, sizeof msg) != 0)
+		st = 2;
+	while (st == 0 && fgets(line, sizeof line, in) != NULL) {
+		line[strcspn(line, "\r\n")] = '\0';
+		if (line[0] == '\0')
+			continue;
+		if (share_client_send(c, line, msg, sizeof msg) != 0 ||
+		    rm_batch_wait(c, SHARE_TEXT, out, msg, sizeof msg) != 0)
+			st = 2;
+	}
+	fflush(out);
+	if (st != 0) {
+		/* the instructor closing the session is a clean end */
+		st = strcmp(msg, "session closed by the instructor") == 0 ? 0 : 2;
+		fprintf(st == 0 ? out : err, "%s%s\n", st ? "airstart: " : "",
+		        msg);
+	}
+	share_client_free(c);
+	return st;
+}
