@@ -19,7 +19,7 @@
 static int watch_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_watch_entry = {
-	"watch", "dashboard", "sequence", 0, 6, "[--trainee | compare MODE...]",
+	"watch", "dashboard", "sequence", 0, 6, "[--trainee|compare MODES]",
 	"the live dashboard (a status line per second when not a terminal)",
 	watch_exec
 };

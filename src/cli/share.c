@@ -428,9 +428,10 @@ sh_service(cmd_ctx *ctx)
 		memcpy(sv->sent, sv->frame, sizeof *sv->frame);
 		sv->last_send = now;
 	}
-	/* the prompt's wait, which polls us between keys */
+	/* the prompt's wait, which polls us between keys; a prompt that
+	 * is no longer ctx->input may be freed already: left alone (its wait
+	 * does nothing once the session is not shared) */
 	if (ctx->input != sv->waiting) {
-		lineinput_set_wait(sv->waiting, NULL, NULL);
 		sv->waiting = ctx->input;
 		lineinput_set_wait(sv->waiting, share_prompt_wait, ctx);
 	}
@@ -537,7 +538,8 @@ share_close(cmd_ctx *ctx, const char *why)
 	unlink(sv->path);
 	if (sv->made_dir)
 		rmdir(sv->dir);     /* fails, harmlessly, when others use it */
-	lineinput_set_wait(sv->waiting, NULL, NULL);
+	if (sv->waiting != NULL && sv->waiting == ctx->input)
+		lineinput_set_wait(sv->waiting, NULL, NULL);
 	share_hook(ctx, sv, 0);
 	ctx->share = NULL;
 	sh_free(sv);

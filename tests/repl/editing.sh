@@ -8,7 +8,7 @@ start_repl
 wait_for '^c26-33l9 onoff READY 0\.0s> *$'
 
 # Tab completes a command and a parameter; Enter runs what is shown
-keys 'sh' Tab 'tank.pres' Tab Enter
+keys 'sho' Tab 'tank.pres' Tab Enter
 wait_for '^tank\.pressure +24\.9 bar'
 screen | grep -q '> show tank\.pressure *$' || fail "completion not on the line"
 
