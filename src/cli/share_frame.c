@@ -157,22 +157,17 @@ void
 share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
 {
 	int shown[SHARE_SEEN], nshown = 0, n = as_sim_event_count(sim), i;
+	int keep[TUI_EVENTS], kept = 0;   /* a ring of the newest kept */
 
-	sn->nev = 0;
-	sn->ev_total = 0;
+	for (i = 0; i < n; i++)
+		if (sh_event_shown(ctx, as_sim_event_at(sim, i), shown, &nshown))
+			keep[kept++ % TUI_EVENTS] = i;
+	sn->ev_total = kept;
+	sn->nev = kept < TUI_EVENTS ? kept : TUI_EVENTS;
 	sn->misfire = 0;
-	for (i = 0; i < n; i++) {
-		const as_event *ev = as_sim_event_at(sim, i);
-
-		if (!sh_event_shown(ctx, ev, shown, &nshown))
-			continue;
-		sn->ev_total++;
-		if (sn->nev == TUI_EVENTS) {
-			memmove(sn->ev, sn->ev + 1, (TUI_EVENTS - 1) * sizeof sn->ev[0]);
-			sn->nev--;
-		}
-		sn->ev[sn->nev++] = *ev;
-	}
+	for (i = 0; i < sn->nev; i++)
+		sn->ev[i] = *as_sim_event_at(sim, keep[(kept - sn->nev + i) %
+		                                      TUI_EVENTS]);
 }
 
 /* Whether the engine is at rest (no start or blow-through moving it):

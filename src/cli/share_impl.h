@@ -15,6 +15,8 @@
                                        it is dropped as too slow */
 #define SHARE_FRAME_S 0.05          /* at most 20 frames a second */
 #define SHARE_NOTES 8
+#define SHARE_BEHIND_S 10.0         /* a trainee taking no frame this long
+                                       is dropped */
 
 typedef struct share_peer {
 	int fd;                      /* -1: the slot is free */
@@ -25,6 +27,9 @@ typedef struct share_peer {
 	unsigned char *out;          /* queued to send */
 	size_t outlen, outoff, outcap;
 	int need_frame;              /* joined: a frame even if unchanged */
+	double behind;               /* s, monotonic: since when a frame
+	                                waits for the last to be taken;
+	                                0: not behind */
 } share_peer;
 
 typedef struct share_server {
@@ -54,7 +59,17 @@ typedef struct share_server {
 	int ran;                     /* a trainee's command ran this poll */
 } share_server;
 
-/* share.c */
+/* share_peer.c: a connection's queue sent as far as the socket takes it
+ * (-1: the trainee is gone), a slot freed, a last word to a connection
+ * then closed, new connections taken in, a trainee's input read and run
+ * (-1: it left). */
+int share_flush(share_peer *p);
+void share_drop(share_peer *p);
+void share_bye(int fd, const char *why);
+void share_accept(share_server *sv);
+int share_read(cmd_ctx *ctx, share_server *sv, share_peer *p);
+
+/* share_poll.c */
 void share_note(share_server *sv, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
 /* Queue a message to p; -1 when p is too far behind (dropped). */
 int share_queue(share_peer *p, int type, const void *data, size_t len);

@@ -549,6 +549,7 @@ dash_loop(dash *d)
 		}
 		if (sh & SHARE_NOTE)
 			dash_message(d, 0, "%s", note);
+
 		d->wall_last = now;
 		if (dt > 0.25)
 			dt = 0.25;           /* after a stall: never leap */
