@@ -179,10 +179,13 @@ lineinput_set_wait(lineinput *li, lineinput_wait_fn fn, void *ud)
 }
 
 void
-lineinput_redraw(lineinput *li)
+lineinput_redraw(lineinput *li, const char *prompt)
 {
-	if (li != NULL && li->el != NULL)
-		el_set(li->el, EL_REFRESH);
+	if (li == NULL || li->el == NULL)
+		return;
+	if (prompt != NULL)
+		snprintf(li->prompt, sizeof li->prompt, "%s", prompt);
+	el_set(li->el, EL_REFRESH);
 }
 
 lineinput *

@@ -54,9 +54,10 @@ int lineinput_history_get(lineinput *li, int n, char *buf, size_t len);
  * plain stream or li NULL. */
 typedef int (*lineinput_wait_fn)(void *ud, int fd);
 void lineinput_set_wait(lineinput *li, lineinput_wait_fn fn, void *ud);
-/* Draw the prompt and the line being typed again, after something else
- * wrote on the terminal while the prompt waited.  No-op without libedit. */
-void lineinput_redraw(lineinput *li);
+/* Draw the prompt (now prompt, when not NULL: the session may have
+ * changed) and the line being typed again, after something else wrote on
+ * the terminal while the prompt waited.  No-op without libedit. */
+void lineinput_redraw(lineinput *li, const char *prompt);
 
 /* One line without its newline (or "\r\n") in *line, length *len (the line
  * may hold NUL bytes: check *len); valid until the next call.  prompt may

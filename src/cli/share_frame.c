@@ -261,6 +261,7 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	const char *osrc = ctx->source;
 	int oi = ctx->interactive, ostatus = ctx->status, oview = ctx->trainee_view;
 	int oshown = ctx->events_shown, st;
+	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
 	char why[320], *buf = NULL;
 	size_t len = 0;
@@ -292,7 +293,9 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	ctx->line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
-	ctx->events_shown = oshown;
+	/* the instructor's prompt prints what the trainee's command logged
+	 * (all of a new start's events) with its next command that does */
+	ctx->events_shown = ctx->sim == osim ? oshown : 0;
 	while (buf != NULL && len > 0 && buf[len - 1] == '\n')
 		buf[--len] = '\0';
 	if (buf == NULL || len == 0)

@@ -176,10 +176,13 @@ share_prompt_wait(void *ud, int fd)
 			continue;
 		}
 		if (sv != NULL && share_service(ctx) != 0 && sv->nnote > 0) {
+			char prompt[256];
+
 			fputs("\r\033[K", stdout);
 			fflush(stdout);
 			sh_deliver(ctx, sv, NULL, 0);
-			lineinput_redraw(ctx->input);
+			ctx_prompt(ctx, prompt, sizeof prompt);
+			lineinput_redraw(ctx->input, prompt);
 		}
 		if (r > 0 && (pf[0].revents & (POLLIN | POLLHUP | POLLERR)))
 			return 0;

@@ -38,7 +38,9 @@ tui_check $r "a second terminal joins the shared session; the instructor is told
 r=ok
 tmx send-keys -t ins:1 ':start' Enter
 tui_wait ins:0 "share: trainee 1 ran 'start': ok" || r=fail
+tui_wait ins:0 'onoff CRANKING 0\.0s> *$' || r=fail     # the prompt drawn anew
 tmx send-keys -t ins:0 'run 3 s' Enter
+tui_wait ins:0 '0\.000 s +start +start: bottle' || r=fail # its events here too
 tui_wait ins:1 't 3\.00 s \| TRAINEE' || r=fail
 tui_wait ins:1 'fuel-on-speed +fuel-on speed' || r=fail
 tui_cap ins:1 | grep -Eiq 'fault|misfir|MIS|#1' &&
