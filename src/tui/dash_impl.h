@@ -89,6 +89,11 @@ typedef struct dash {
 	double rp_credit;            /* s simulated the next commands may take */
 	int rp_paused;
 	char rp_result[300];         /* the message line once it has ended */
+	/* the trainee's view (watch --trainee, a joined terminal;
+	 * dash_trainee.c): no fault menu, no instructor's keys */
+	int trainee;
+	struct share_client *remote; /* joined: commands go there */
+	const char *title;           /* scenario name; NULL: ctx->sc's */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -121,6 +126,12 @@ int dash_command(dash *d, const char *line);
 void dash_replay_frame(dash *d, double dt);
 void dash_replay_jump(dash *d);
 int dash_replay_key(dash *d, int ch);
+
+/* dash_trainee.c: the trainee's key or command line, when it is not the
+ * instructor's (nonzero: handled) */
+int dash_trainee_key(dash *d, int ch);
+int dash_trainee_command(dash *d, const char *line);
+void dash_trainee_footer(const dash *d, double t, char *buf, size_t len);
 
 /* dash_view.c */
 void dash_draw(dash *d);

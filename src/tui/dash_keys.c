@@ -42,6 +42,8 @@ dash_command(dash *d, const char *line)
 	size_t len = 0;
 	int st, oi = ctx->interactive;
 
+	if (d->trainee && dash_trainee_command(d, line))
+		return d->msg_alarm ? CMD_ERROR : CMD_OK;  /* refused, or sent */
 	/* on the panel, an instructor's `run' after `freeze' lets the clock
 	 * go on (at the prompt it runs to the start's end) */
 	if (ctx->frozen && strcmp(line, "run") == 0) {
@@ -385,6 +387,8 @@ dash_key(dash *d, int ch)
 	/* `?' again: the next page of help */
 	help = ch == '?' || ch == 'h' ? d->help_page % DASH_HELP_PAGES : 0;
 	d->help_page = 0;
+	if (d->trainee && dash_trainee_key(d, ch))
+		return 1;
 	d->nout = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
 	if (d->rp != NULL && dash_replay_key(d, ch))
