@@ -338,3 +338,30 @@ script_run_string(cmd_ctx *ctx, const char *text, const char *name)
 	free(copy);
 	return st;
 }
+
+int
+script_run_captured(cmd_ctx *ctx, const char *line, char **text)
+{
+	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	const char *osrc = ctx->source;
+	int oi = ctx->interactive, st;
+	size_t len = 0;
+
+	*text = NULL;
+	if ((mf = open_memstream(text, &len)) == NULL)
+		return CMD_ERROR;
+	ctx->out = ctx->err = mf;
+	ctx->interactive = 0;
+	ctx->source = NULL;
+	st = script_run_line(ctx, line, strlen(line));
+	fclose(mf);
+	ctx->out = oo;
+	ctx->err = oe;
+	ctx->interactive = oi;
+	ctx->source = osrc;
+	if (*text != NULL && len == 0) {
+		free(*text);
+		*text = NULL;
+	}
+	return st;
+}

@@ -25,6 +25,9 @@ struct share_client {
 	size_t used;            /* bytes of buf the last message took */
 	int hello;              /* the hello was read and matched */
 	int closed;             /* end of file seen */
+	/* the last frame, copied out of buf: a payload there follows the
+	 * header and is not aligned for the frame's doubles */
+	share_frame frame;
 };
 
 share_client *
@@ -111,9 +114,13 @@ sc_fill(share_client *c, char *err, size_t errlen)
 }
 
 static int
-sc_hello(share_client *c, const share_hello *h, size_t len, char *err,
+sc_hello(share_client *c, const void *payload, size_t len, char *err,
          size_t errlen)
 {
+	share_hello hello, *h = &hello;
+
+	memset(h, 0, sizeof *h);
+	memcpy(h, payload, len < sizeof *h ? len : sizeof *h);
 	if (len != sizeof *h || h->frame_size != sizeof(share_frame) ||
 	    h->snap_size != sizeof(tui_snap) || h->marks_size !=
 	    sizeof(tui_marks) || h->trend_size != sizeof(trend_buf)) {
@@ -173,6 +180,10 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 		snprintf(err, errlen, "a frame of the wrong size (another build "
 		         "of airstart?)");
 		return -1;
+	}
+	if (h.type == SHARE_FRAME) {
+		memcpy(&c->frame, *payload, sizeof c->frame);
+		*payload = &c->frame;
 	}
 	return (int)h.type;
 }

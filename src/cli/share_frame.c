@@ -257,39 +257,24 @@ void
 share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                const char *line)
 {
-	FILE *oo = ctx->out, *oe = ctx->err, *mf;
-	const char *osrc = ctx->source;
-	int oi = ctx->interactive, ostatus = ctx->status, oview = ctx->trainee_view;
+	int ostatus = ctx->status, oview = ctx->trainee_view;
 	int oshown = ctx->events_shown, st;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
 	char why[320], *buf = NULL;
-	size_t len = 0;
+	size_t len;
 
 	if (!share_trainee_allowed(line, why, sizeof why)) {
 		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
 		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
 		return;
 	}
-	if ((mf = open_memstream(&buf, &len)) == NULL) {
-		const char *m = "the instructor's session is out of memory";
-
-		(void)share_queue(p, SHARE_TEXT, m, strlen(m));
-		return;
-	}
 	/* typed at the panel: errors read `error: msg'; the instructor's
 	 * exit status and the events the prompt has still to print stay
 	 * the instructor's; the command sees the trainee's view */
-	ctx->out = ctx->err = mf;
-	ctx->interactive = 0;
-	ctx->source = NULL;
 	ctx->trainee_view = 1;
-	st = script_run_line(ctx, line, strlen(line));
-	fclose(mf);
-	ctx->out = oo;
-	ctx->err = oe;
-	ctx->interactive = oi;
-	ctx->source = osrc;
+	st = script_run_captured(ctx, line, &buf);
+	len = buf != NULL ? strlen(buf) : 0;
 	ctx->line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;

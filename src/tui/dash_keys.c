@@ -36,11 +36,8 @@ int
 dash_command(dash *d, const char *line)
 {
 	cmd_ctx *ctx = d->ctx;
-	FILE *oo = ctx->out, *oe = ctx->err, *mf;
-	const char *osrc = ctx->source;
-	char *buf = NULL;
-	size_t len = 0;
-	int st, oi = ctx->interactive;
+	char *buf;
+	int st;
 
 	if (d->trainee && dash_trainee_command(d, line))
 		return d->msg_alarm ? CMD_ERROR : CMD_OK;  /* refused, or sent */
@@ -51,21 +48,7 @@ dash_command(dash *d, const char *line)
 		dash_message(d, 0, "running");
 		return CMD_OK;
 	}
-	mf = open_memstream(&buf, &len);
-	if (mf == NULL) {
-		dash_message(d, 1, "cannot capture the output");
-		return CMD_ERROR;
-	}
-	ctx->out = mf;
-	ctx->err = mf;
-	ctx->interactive = 0;
-	ctx->source = NULL;          /* typed: errors read `error: msg' */
-	st = script_run_line(ctx, line, strlen(line));
-	fclose(mf);
-	ctx->source = osrc;
-	ctx->out = oo;
-	ctx->err = oe;
-	ctx->interactive = oi;
+	st = script_run_captured(ctx, line, &buf);
 	if (buf == NULL)
 		return st;
 	dash_capture(d, buf);
