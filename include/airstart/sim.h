@@ -470,8 +470,49 @@ typedef enum as_friction_term {
 typedef enum as_fault_trigger {
 	AS_TRIG_NOW = 0, /* when added */
 	AS_TRIG_AT,      /* at time 'at' (s since the start button) */
-	AS_TRIG_ON       /* 'at' s after the next event 'on' is logged */
+	AS_TRIG_ON,      /* 'at' s after the next event 'on' is logged */
+	AS_TRIG_WHEN     /* when the condition 'when' turns true */
 } as_fault_trigger;
+
+/*
+ * A condition trigger: "when speed > 100 rpm and time > 3 s or event
+ * ignition every".  Atoms joined by and/or, and binding tighter than or:
+ * the expression is an or of and-groups, atom i opening a new group when
+ * its or_before is set.  Plain data inside the fault, so a copy of the
+ * simulation carries it.  The quantities are read at the state itself
+ * (the crossing of a continuous one is a root of the integrator, so a
+ * fault acts at the crossing, not at the next step's end).
+ */
+#define AS_COND_MAX 8
+
+typedef enum as_cond_var {
+	AS_CV_TIME = 0,  /* s since the start button */
+	AS_CV_REVS,      /* crank revolutions since the start button */
+	AS_CV_SPEED,     /* rad/s */
+	AS_CV_BOTTLE,    /* Pa gauge: the receiver in use */
+	AS_CV_EVENT,     /* the event has been logged in this start */
+	AS_CV_COUNT
+} as_cond_var;
+
+typedef enum as_cond_op {
+	AS_OP_LT = 0, AS_OP_GT, AS_OP_LE, AS_OP_GE, AS_OP_COUNT
+} as_cond_op;
+
+typedef struct as_cond {
+	as_cond_var var;
+	as_cond_op op;       /* not for AS_CV_EVENT */
+	double value;        /* SI: s, rev, rad/s or Pa gauge */
+	as_event_kind ev;    /* AS_CV_EVENT: the event (not a fault event) */
+	int or_before;       /* an 'or' (not 'and') joins it to the atom
+	                        before; ignored for the first */
+} as_cond;
+
+typedef struct as_fault_when {
+	int n;               /* atoms, 1 .. AS_COND_MAX */
+	int every;           /* 0: fires once, on the first false -> true;
+	                        1: again on every later false -> true */
+	as_cond atom[AS_COND_MAX];
+} as_fault_when;
 
 struct as_fault {
 	as_fault_kind kind;
@@ -483,10 +524,11 @@ struct as_fault {
 	double at;           /* AS_TRIG_AT: time, s; AS_TRIG_ON: delay, s */
 	as_event_kind on;    /* AS_TRIG_ON: the event (not a fault event) */
 	double duration;     /* s it lasts; 0: until cleared */
+	as_fault_when when;  /* AS_TRIG_WHEN: the condition */
 };
 
 typedef enum as_fault_state {
-	AS_FAULT_SCHEDULED = 0, /* waiting for its time or event */
+	AS_FAULT_SCHEDULED = 0, /* waiting for its time, event or condition */
 	AS_FAULT_ARMED,         /* its event happened; applies at t_due */
 	AS_FAULT_ACTIVE         /* in effect */
 } as_fault_state;
@@ -498,6 +540,8 @@ typedef struct as_fault_info {
 	double t_due;        /* SCHEDULED at / ARMED: s; NAN: awaits event */
 	double t_applied;    /* ACTIVE: s; NAN otherwise */
 	double t_clear;      /* ACTIVE: removal time; INFINITY: until cleared */
+	int cond_true;       /* AS_TRIG_WHEN: the condition holds now */
+	int fired;           /* times it has been applied in this start */
 } as_fault_info;
 
 /* Add a fault to this simulation only (not to a scenario: the next start
@@ -525,8 +569,11 @@ int as_fault_check(const as_fault *f, int cylinders, char *err,
                    size_t errlen);
 /*
  * A fault in the words `inject' takes, e.g. "misfire 1,3,5 on fuel-on for
- * 6 s", "friction static 1.5 at 2 s", "sensor bias 5 rpm after 1 s":
- *   KIND ARGS [at T | after T | on EVENT [+ DELAY]] [for D]
+ * 6 s", "friction static 1.5 at 2 s", "sensor bias 5 rpm after 1 s",
+ * "leak 0.05 when speed > 100 rpm and time > 3 s or event ignition":
+ *   KIND ARGS [at T | after T | on EVENT [+ DELAY] | when COND] [for D]
+ *   COND: ATOM [and|or ATOM]... [once|every]
+ *   ATOM: time|revs|speed|bottle < > <= >= VALUE[unit] | event NAME
  * (see man airstart, inject).  cylinders resolves "misfire all"; now (s)
  * is the time "after T" counts from.  Returns 0, or -1 with a message that
  * says what was wrong and what is allowed.  Values are checked.
@@ -537,6 +584,9 @@ int as_fault_parse(const char *text, int cylinders, double now,
  * to the same double ("after" is written as the "at" it became).  Returns
  * the length, like snprintf. */
 int as_fault_format(const as_fault *f, char *buf, size_t len);
+/* The trigger alone in those words: "at 2 s", "on fuel-on + 1 s", "when
+ * speed > 100 rpm and event ignition every"; "" for AS_TRIG_NOW. */
+int as_fault_trigger_format(const as_fault *f, char *buf, size_t len);
 /* "misfire 3,5", "friction static x1.5", "valve stuck open", ... */
 void as_fault_describe(const as_fault *f, char *buf, size_t len);
 const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */

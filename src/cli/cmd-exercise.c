@@ -285,7 +285,7 @@ ex_show_rules(cmd_ctx *ctx)
 static void
 ex_show_faults(cmd_ctx *ctx)
 {
-	char words[256];
+	char words[600];
 	int hidden = 0;
 
 	for (int i = 0; i < ctx->ex.nfaults; i++) {

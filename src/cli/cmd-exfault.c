@@ -60,7 +60,7 @@ xf_under_way(const as_sim *sim)
 static int
 xf_do_arm(cmd_ctx *ctx, ex_fault *xf)
 {
-	char err[256], words[256];
+	char err[256], words[600];
 	as_sample smp;
 	int id, live = xf_under_way(ctx->sim);
 

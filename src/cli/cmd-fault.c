@@ -54,7 +54,12 @@ const char *const cmd_fault_help[] = {
 	"sensor faults act only in the feedback modes (pid, pid-aw, smc, and "
 	"dual's",
 	"switch); allocation only in pid, pid-aw and smc.",
-	"WHEN: at T | after T | on EVENT [+ DELAY]; 'for D' ends it after D.",
+	"WHEN: at T | after T | on EVENT [+ DELAY] | when COND; 'for D' ends it",
+	"after D.  COND: ATOM [and|or ATOM]... [once|every], and before or;",
+	"ATOM: time|revs|speed|bottle <|>|<=|>= VALUE, or event NAME, e.g.",
+	"  inject leak 0.05 when speed > 100 rpm and time > 3 s or event ignition",
+	"once (the default) applies it at the first false -> true of COND,",
+	"every at each; a COND true when the fault is armed applies it at once.",
 	"Every start of every command (start, campaign, compare, size, sweep,",
 	"watch) arms the prepared faults at their triggers, timed from its own",
 	"start button; --no-faults leaves them out; save and load keep them.",
@@ -107,7 +112,12 @@ flt_trigger_text(const as_fault *f, char *buf, size_t len)
 
 	if (f->duration > 0)
 		snprintf(dur, sizeof dur, " for %g s", f->duration);
-	if (f->trigger == AS_TRIG_AT)
+	if (f->trigger == AS_TRIG_WHEN) {
+		char cond[512];
+
+		as_fault_trigger_format(f, cond, sizeof cond);
+		snprintf(buf, len, "%s%s", cond, dur);
+	} else if (f->trigger == AS_TRIG_AT)
 		snprintf(buf, len, "at %.3f s%s", f->at, dur);
 	else if (f->trigger == AS_TRIG_ON && f->at > 0)
 		snprintf(buf, len, "on %s + %g s%s", as_event_name(f->on), f->at,
@@ -198,7 +208,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_fault f;
 	as_sample smp;
-	char text[512], err[512], what[96], when[96];
+	char text[512], err[512], what[96], when[600];
 	int id, live = flt_under_way(ctx->sim), late = 0;
 	double now = 0.0;
 
@@ -253,6 +263,8 @@ flt_when(const as_fault_info *fi, char *buf, size_t len)
 		snprintf(buf, len, "since %.3f s", fi->t_applied);
 	else if (fi->state == AS_FAULT_ARMED)
 		snprintf(buf, len, "due at %.3f s%s", fi->t_due, dur);
+	else if (fi->f.trigger == AS_TRIG_WHEN)
+		flt_trigger_text(&fi->f, buf, len);
 	else if (fi->f.trigger == AS_TRIG_ON && fi->f.at > 0)
 		snprintf(buf, len, "on %s + %g s%s", as_event_name(fi->f.on),
 		         fi->f.at, dur);
@@ -267,7 +279,7 @@ static void
 flt_list_one(cmd_ctx *ctx, int id, const as_fault *f, int started)
 {
 	as_fault_info fi;
-	char what[96], when[96];
+	char what[96], when[600];
 	const char *state = "prepared";
 
 	as_fault_describe(f, what, sizeof what);
@@ -287,7 +299,7 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_fault_info fi;
 	as_fault f;
-	char what[96], when[96];
+	char what[96], when[600];
 	int i, id, n = as_scenario_fault_count(ctx->sc), shown = 0, hidden = 0;
 	int started = ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
 

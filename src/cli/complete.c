@@ -221,10 +221,55 @@ static int
 cpl_keyword(const char *w)
 {
 	return strcmp(w, "at") == 0 || strcmp(w, "after") == 0 ||
-	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0;
+	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0 ||
+	       strcmp(w, "when") == 0;
 }
 
-/* inject KIND ARGS [at T | after T | on EVENT [+ DELAY]] [for D] */
+static int
+cpl_in(const char *w, const char *const *list)
+{
+	for (int i = 0; list[i] != NULL; i++)
+		if (strcmp(w, list[i]) == 0)
+			return 1;
+	return 0;
+}
+
+/* After 'when': ATOM [and|or ATOM]... [once|every], an ATOM being
+ * time|revs|speed|bottle OP VALUE or event NAME.  Returns 1 when the
+ * words are inside a condition (and completed here). */
+static int
+cpl_when(cpl *c, int nw, char **w)
+{
+	static const char *const vars[] = {
+		"time", "revs", "speed", "bottle", "event", NULL
+	};
+	static const char *const ops[] = { "<", ">", "<=", ">=", NULL };
+	static const char *const joints[] = {
+		"and", "or", "once", "every", "for", NULL
+	};
+	const char *last = w[nw - 1];
+	int i;
+
+	for (i = nw - 1; i >= 2 && strcmp(w[i], "when") != 0; i--)
+		if (strcmp(w[i], "for") == 0)
+			return 0;   /* past the condition */
+	if (i < 2)
+		return 0;
+	if (strcmp(last, "when") == 0 || strcmp(last, "and") == 0 ||
+	    strcmp(last, "or") == 0)
+		cpl_words(c, vars);
+	else if (strcmp(last, "event") == 0)
+		cpl_events(c);
+	else if (cpl_in(last, vars))
+		cpl_words(c, ops);
+	else if (!cpl_in(last, ops) && strcmp(last, "once") != 0 &&
+	         strcmp(last, "every") != 0)
+		cpl_words(c, joints);
+	return 1;
+}
+
+/* inject KIND ARGS [at T | after T | on EVENT [+ DELAY] | when COND]
+ * [for D] */
 static void
 cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
@@ -234,7 +279,9 @@ cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	static const char *const valve[] = { "open", "closed", NULL };
 	static const char *const stuck[] = { "stuck", NULL };
 	static const char *const sensor[] = { "noise", "dropout", "bias", NULL };
-	static const char *const kws[] = { "at", "after", "on", "for", NULL };
+	static const char *const kws[] = {
+		"at", "after", "on", "for", "when", NULL
+	};
 	const char *kind;
 
 	if (nw == 1) {
@@ -242,6 +289,8 @@ cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		return;
 	}
 	kind = w[1];
+	if (cpl_when(c, nw, w))
+		return;
 	if (strcmp(w[nw - 1], "on") == 0) {
 		cpl_events(c);
 		return;

@@ -225,6 +225,9 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	air_consts_init(&s->air_k, &s->p);
 	rest_state(s, b);
 	faults_init(s);
+	/* conditions are looked at once the receivers are as the bottle
+	 * hands them over (a bottle pressure read before would be wrong) */
+	s->faults.hold = 1;
 	if (arm_faults(s, sc, err, errlen) != 0) {
 		free(s);
 		return NULL;
@@ -235,6 +238,9 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	alarms_init_air(s, sc_least_start_cached(sc));
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);
+	s->faults.hold = 0;
+	if (s->faults.n > 0)
+		faults_fire(s);   /* a condition true at the start applies now */
 	return s;
 }
 

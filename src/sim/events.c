@@ -39,8 +39,9 @@ sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	as_event *e;
 	va_list ap;
 
-	faults_on_event(s, k);
+	/* counted first: a condition on this event sees it logged */
 	s->ev_seen[k]++;
+	faults_on_event(s, k);
 	if (log_reserve(s) != 0) {
 		s->log_full = 1;   /* as_sim_run reports it and stops */
 		return;

@@ -14,7 +14,7 @@
 
 #include "airstart/params.h"
 
-#define FP_MAX_WORDS 32
+#define FP_MAX_WORDS 80   /* a condition of 8 atoms takes some 40 */
 #define FP_TEXT_MAX 512
 
 /* The words of one fault, split at blanks, and where the reading is. */
@@ -50,7 +50,8 @@ static int
 fp_is_keyword(const char *w)
 {
 	return strcmp(w, "at") == 0 || strcmp(w, "after") == 0 ||
-	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0;
+	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0 ||
+	       strcmp(w, "when") == 0;
 }
 
 /* Levenshtein distance, for "did you mean" on a mistyped kind. */
@@ -262,7 +263,151 @@ fp_on(fp_words *p, as_fault *f)
 	return 0;
 }
 
-/* at T | after T | on EVENT [+ DELAY], and for DURATION, in any order. */
+/* The words that end a condition's value: a joint, once/every, for. */
+static int
+fp_cond_end(const char *w)
+{
+	return strcmp(w, "and") == 0 || strcmp(w, "or") == 0 ||
+	       strcmp(w, "once") == 0 || strcmp(w, "every") == 0 ||
+	       fp_is_keyword(w);
+}
+
+static const char *const fp_cond_names[AS_CV_COUNT] = {
+	"time", "revs", "speed", "bottle", "event"
+};
+static const char *const fp_op_names[AS_OP_COUNT] = { "<", ">", "<=", ">=" };
+
+/* One atom: VAR OP VALUE[unit] | event NAME. */
+static int
+fp_atom(fp_words *p, as_cond *c)
+{
+	static const struct {
+		as_quantity q;
+		const char *unit;
+	} qty[AS_CV_EVENT] = {
+		{ AS_QTY_TIME, "s" }, { AS_QTY_NONE, "-" },
+		{ AS_QTY_SPEED, "rpm" }, { AS_QTY_PRESSURE, "bar" },
+	};
+	char text[160] = "", msg[256];
+	const char *name = p->i < p->n ? p->w[p->i] : "";
+	int v, op, j;
+
+	for (v = 0; v < AS_CV_COUNT; v++)
+		if (strcmp(name, fp_cond_names[v]) == 0)
+			break;
+	if (v == AS_CV_COUNT)
+		return fp_fail(p, "fault trigger: '%s' is not a condition; use "
+		               "time, revs, speed, bottle or event NAME",
+		               name[0] != '\0' ? name : "(nothing)");
+	p->i++;
+	c->var = (as_cond_var)v;
+	if (v == AS_CV_EVENT) {
+		int ev;
+
+		if (p->i >= p->n)
+			return fp_fail(p, "fault trigger: event which? see man "
+			               "airstart, EVENTS");
+		ev = as_event_parse(p->w[p->i]);
+		if (ev == AS_EV_FAULT || ev == AS_EV_FAULT_CLEARED)
+			return fp_fail(p, "fault trigger: event %s: a fault cannot "
+			               "wait for a fault", p->w[p->i]);
+		if (ev < 0)
+			return fp_fail(p, "fault trigger: unknown event '%s'; see "
+			               "man airstart, EVENTS", p->w[p->i]);
+		c->ev = (as_event_kind)ev;
+		p->i++;
+		return 0;
+	}
+	for (op = 0; op < AS_OP_COUNT && p->i < p->n; op++)
+		if (strcmp(p->w[p->i], fp_op_names[op]) == 0)
+			break;
+	if (p->i >= p->n || op == AS_OP_COUNT)
+		return fp_fail(p, "fault trigger: %s '%s': compare with <, >, <= "
+		               "or >=, e.g. %s > %s", name, p->i < p->n ?
+		               p->w[p->i] : "", name, v == AS_CV_TIME ? "3 s" :
+		               v == AS_CV_REVS ? "2" : v == AS_CV_SPEED ?
+		               "100 rpm" : "20 bar");
+	p->i++;
+	c->op = (as_cond_op)op;
+	for (j = p->i; j < p->n && !fp_cond_end(p->w[j]); j++) {
+		if (strlen(text) + strlen(p->w[j]) + 2 > sizeof text)
+			return fp_fail(p, "fault trigger: %s: value too long", name);
+		if (j > p->i)
+			strcat(text, " ");
+		strcat(text, p->w[j]);
+	}
+	if (j == p->i)
+		return fp_fail(p, "fault trigger: %s %s what? give a value, e.g. "
+		               "%s %s %s", name, fp_op_names[op], name,
+		               fp_op_names[op], v == AS_CV_TIME ? "3 s" :
+		               v == AS_CV_REVS ? "2" : v == AS_CV_SPEED ?
+		               "100 rpm" : "20 bar");
+	/* a number and its unit at most: a third word is a mistaken joint */
+	if (j - p->i > 2)
+		return fp_fail(p, "fault trigger: '%s' after a condition; join "
+		               "conditions with and or or, end with once or every",
+		               p->w[p->i + 2]);
+	p->i = j;
+	/* "revs > 2 rev" reads as well as "revs > 2" */
+	if (v == AS_CV_REVS) {
+		size_t n = strlen(text);
+
+		if (n > 4 && strcmp(text + n - 4, " rev") == 0)
+			text[n - 4] = '\0';
+		else if (n > 5 && strcmp(text + n - 5, " revs") == 0)
+			text[n - 5] = '\0';
+	}
+	if (as_unit_parse(qty[v].q, qty[v].unit, text, &c->value, msg,
+	                  sizeof msg) != 0)
+		return fp_fail(p, "fault trigger: %s: %s", name, msg);
+	return 0;
+}
+
+/* when ATOM [and|or ATOM]... [once|every] */
+static int
+fp_when(fp_words *p, as_fault *f)
+{
+	as_fault_when *w = &f->when;
+
+	memset(w, 0, sizeof *w);
+	f->trigger = AS_TRIG_WHEN;
+	f->at = 0.0;
+	if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+		return fp_fail(p, "fault trigger: when what? e.g. when speed > "
+		               "100 rpm and time > 3 s or event ignition");
+	for (;;) {
+		const char *j;
+
+		if (w->n == AS_COND_MAX)
+			return fp_fail(p, "fault trigger: at most %d conditions",
+			               AS_COND_MAX);
+		if (fp_atom(p, &w->atom[w->n]) != 0)
+			return -1;
+		w->n++;
+		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+			return 0;
+		j = p->w[p->i++];
+		if (strcmp(j, "once") == 0 || strcmp(j, "every") == 0) {
+			w->every = j[0] == 'e';
+			if (p->i < p->n && !fp_is_keyword(p->w[p->i]))
+				return fp_fail(p, "fault trigger: '%s' after %s; once "
+				               "or every ends the condition", p->w[p->i],
+				               j);
+			return 0;
+		}
+		if (strcmp(j, "and") != 0 && strcmp(j, "or") != 0)
+			return fp_fail(p, "fault trigger: '%s' after a condition; "
+			               "join conditions with and or or, end with once "
+			               "or every", j);
+		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+			return fp_fail(p, "fault trigger: '%s' with nothing after it",
+			               j);
+		w->atom[w->n].or_before = j[0] == 'o';
+	}
+}
+
+/* at T | after T | on EVENT [+ DELAY] | when COND, and for DURATION, in
+ * any order. */
 static int
 fp_trigger(fp_words *p, as_fault *f, double now)
 {
@@ -282,13 +427,18 @@ fp_trigger(fp_words *p, as_fault *f, double now)
 		}
 		if (!fp_is_keyword(kw))
 			return fp_fail(p, "unexpected '%s'; after the fault come "
-			               "at T, after T, on EVENT [+ DELAY] and for D",
-			               kw);
+			               "at T, after T, on EVENT [+ DELAY], when COND "
+			               "and for D", kw);
 		if (seen++)
-			return fp_fail(p, "'%s': one trigger per fault (at, after "
-			               "or on)", kw);
+			return fp_fail(p, "'%s': one trigger per fault (at, after, "
+			               "on or when)", kw);
 		if (strcmp(kw, "on") == 0) {
 			if (fp_on(p, f) != 0)
+				return -1;
+			continue;
+		}
+		if (strcmp(kw, "when") == 0) {
+			if (fp_when(p, f) != 0)
 				return -1;
 			continue;
 		}
@@ -323,7 +473,7 @@ as_fault_parse(const char *text, int cylinders, double now, as_fault *out,
 	}
 	if (p.n == 0)
 		return fp_fail(&p, "no fault given; write KIND ARGS [at T | "
-		               "after T | on EVENT [+ DELAY]] [for D]");
+		               "after T | on EVENT [+ DELAY] | when COND] [for D]");
 	if (strcmp(p.w[0], "crank-angle") == 0)
 		return fp_fail(&p, "crank-angle is engine.crank_angle, a setting "
 		               "of the next start, not a prepared fault");
@@ -410,23 +560,100 @@ fp_args(const as_fault *f, char *buf, size_t len)
 	}
 }
 
+/* A pressure in bar when that text reads back exactly, else in Pa. */
+static void
+fp_pressure(double si, char *buf, size_t len)
+{
+	char num[40];
+	double back;
+
+	fp_number(si / 1e5, num, sizeof num);
+	snprintf(buf, len, "%s bar", num);
+	if (as_unit_parse(AS_QTY_PRESSURE, "bar", buf, &back, NULL, 0) == 0 &&
+	    back == si)
+		return;
+	fp_number(si, num, sizeof num);
+	snprintf(buf, len, "%s Pa", num);
+}
+
+/* One atom of a condition, in the words fp_atom reads. */
+static int
+fp_atom_format(const as_cond *c, char *buf, size_t len)
+{
+	char v[48];
+
+	if (c->var == AS_CV_EVENT)
+		return snprintf(buf, len, "event %s", as_event_name(c->ev));
+	if ((int)c->var < 0 || c->var >= AS_CV_COUNT || (int)c->op < 0 ||
+	    c->op >= AS_OP_COUNT)
+		return snprintf(buf, len, "?");
+	switch (c->var) {
+	case AS_CV_TIME:
+		fp_number(c->value, v, sizeof v - 2);
+		strcat(v, " s");
+		break;
+	case AS_CV_SPEED:
+		fp_speed(c->value, v, sizeof v);
+		break;
+	case AS_CV_BOTTLE:
+		fp_pressure(c->value, v, sizeof v);
+		break;
+	default:
+		fp_number(c->value, v, sizeof v);
+		break;
+	}
+	return snprintf(buf, len, "%s %s %s", fp_cond_names[c->var],
+	                fp_op_names[c->op], v);
+}
+
+int
+as_fault_trigger_format(const as_fault *f, char *buf, size_t len)
+{
+	char a[40], atom[96];
+	size_t used;
+	int n;
+
+	fp_number(f->at, a, sizeof a);
+	switch (f->trigger) {
+	case AS_TRIG_AT:
+		return snprintf(buf, len, "at %s s", a);
+	case AS_TRIG_ON:
+		if (f->at > 0)
+			return snprintf(buf, len, "on %s + %s s",
+			                as_event_name(f->on), a);
+		return snprintf(buf, len, "on %s", as_event_name(f->on));
+	case AS_TRIG_WHEN:
+		break;
+	default:
+		return snprintf(buf, len, "%s", "");
+	}
+	used = (size_t)snprintf(buf, len, "when");
+	for (int i = 0; i < f->when.n && i < AS_COND_MAX; i++) {
+		fp_atom_format(&f->when.atom[i], atom, sizeof atom);
+		n = snprintf(buf + (used < len ? used : len), used < len ?
+		             len - used : 0, "%s %s", i == 0 ? "" :
+		             f->when.atom[i].or_before ? " or" : " and", atom);
+		used += (size_t)(n > 0 ? n : 0);
+	}
+	if (f->when.every) {
+		n = snprintf(buf + (used < len ? used : len), used < len ?
+		             len - used : 0, " every");
+		used += (size_t)(n > 0 ? n : 0);
+	}
+	return (int)used;
+}
+
 int
 as_fault_format(const as_fault *f, char *buf, size_t len)
 {
-	char args[256], when[96] = "", dur[48] = "", a[40], d[40];
+	char args[256], when[FP_TEXT_MAX], dur[48] = "", d[40];
 
 	fp_args(f, args, sizeof args);
-	fp_number(f->at, a, sizeof a);
-	if (f->trigger == AS_TRIG_AT)
-		snprintf(when, sizeof when, " at %s s", a);
-	else if (f->trigger == AS_TRIG_ON && f->at > 0)
-		snprintf(when, sizeof when, " on %s + %s s", as_event_name(f->on),
-		         a);
-	else if (f->trigger == AS_TRIG_ON)
-		snprintf(when, sizeof when, " on %s", as_event_name(f->on));
+	as_fault_trigger_format(f, when, sizeof when);
 	if (f->duration > 0) {
 		fp_number(f->duration, d, sizeof d);
 		snprintf(dur, sizeof dur, " for %s s", d);
 	}
-	return snprintf(buf, len, "%s%s%s", args, when, dur);
+	return snprintf(buf, len, "%s%s%s%s", args, when[0] != '\0' ? " " : "",
+	                when, dur);
 }

@@ -137,10 +137,14 @@ log_change(as_sim *s, const fault_slot *sl, int cleared, const char *why)
 		sim_log(s, AS_EV_FAULT, "#%d %s", sl->id, d);
 }
 
+/* Apply sl now; a fault with 'every' applied again starts its duration
+ * again. */
 static void
 activate(as_sim *s, fault_slot *sl)
 {
 	sl->state = AS_FAULT_ACTIVE;
+	sl->refire = 0;
+	sl->fired++;
 	sl->t_applied = s->t;
 	sl->t_due = NAN;
 	sl->t_clear = sl->f.duration > 0.0 ? s->t + sl->f.duration : INFINITY;
@@ -246,6 +250,8 @@ check_trigger(const as_sim *s, const as_fault *f, char *err, size_t errlen)
 			return -1;
 		}
 		return check_range("delay (s)", f->at, 0, 1e6, err, errlen);
+	case AS_TRIG_WHEN:
+		return faults_when_check(&f->when, err, errlen);
 	default:
 		snprintf(err, errlen, "unknown trigger");
 		return -1;
@@ -274,11 +280,13 @@ faults_fire(as_sim *s)
 	faults_state *fs = &s->faults;
 	int i, changed = 0;
 
+	faults_watch(s);
 	for (i = 0; i < fs->n; i++) {
 		fault_slot *sl = &fs->slot[i];
 
-		if (sl->state != AS_FAULT_ACTIVE && !isnan(sl->t_due) &&
-		    sl->t_due <= s->t + TIME_EPS) {
+		if ((sl->state != AS_FAULT_ACTIVE && !isnan(sl->t_due) &&
+		     sl->t_due <= s->t + TIME_EPS) ||
+		    (sl->state == AS_FAULT_ACTIVE && sl->refire)) {
 			activate(s, sl);
 			changed = 1;
 		}
@@ -286,11 +294,18 @@ faults_fire(as_sim *s)
 	for (i = 0; i < fs->n; i++) {
 		fault_slot *sl = &fs->slot[i];
 
-		if (sl->state == AS_FAULT_ACTIVE &&
-		    sl->t_clear <= s->t + TIME_EPS) {
-			log_change(s, sl, 1, "expired");
+		if (sl->state != AS_FAULT_ACTIVE ||
+		    sl->t_clear > s->t + TIME_EPS)
+			continue;
+		log_change(s, sl, 1, "expired");
+		changed = 1;
+		if (sl->f.trigger == AS_TRIG_WHEN && sl->f.when.every) {
+			/* back to waiting for the condition's next edge */
+			sl->state = AS_FAULT_SCHEDULED;
+			sl->t_due = sl->t_applied = NAN;
+			sl->t_clear = INFINITY;
+		} else {
 			remove_slot(s, i--);
-			changed = 1;
 		}
 	}
 	if (changed)
@@ -330,6 +345,7 @@ faults_on_event(as_sim *s, as_event_kind k)
 			fs->dirty = 1;
 		}
 	}
+	faults_watch(s);   /* an event atom may have turned a condition */
 }
 
 void
@@ -386,7 +402,7 @@ as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
 	sl->f = *f;
 	sl->state = AS_FAULT_SCHEDULED;
 	sl->t_due = f->trigger == AS_TRIG_NOW ? s->t :
-	            f->trigger == AS_TRIG_AT ? f->at : NAN;
+	            f->trigger == AS_TRIG_AT ? f->at : NAN;   /* ON, WHEN */
 	sl->t_applied = NAN;
 	sl->t_clear = INFINITY;
 	if (id >= fs->next_id)
@@ -448,6 +464,8 @@ as_sim_fault_at(const as_sim *s, int i, as_fault_info *out)
 	out->t_due = sl->t_due;
 	out->t_applied = sl->t_applied;
 	out->t_clear = sl->t_clear;
+	out->cond_true = sl->f.trigger == AS_TRIG_WHEN && sl->cond_prev;
+	out->fired = sl->fired;
 	return 0;
 }
 

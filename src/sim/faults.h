@@ -16,12 +16,26 @@ typedef struct fault_slot {
 	as_fault f;
 	as_fault_state state;
 	double t_due, t_applied, t_clear;
+	int fired;               /* applications in this start */
+
+	/* a condition trigger (fault_when.c) */
+	int cond_prev;           /* the condition as last seen */
+	int refire;              /* 'every', active: a new edge to apply */
+	/* A continuous atom whose crossing the stepper landed on holds its
+	 * new truth at that instant (pin, pin_val: bit i for atom i), though
+	 * the state the redone step reaches may lie a rounding short of the
+	 * threshold; from the next instant on the state decides.  flip and
+	 * flip_val are the crossings found in the step, applied on landing. */
+	unsigned pin, pin_val, flip, flip_val;
+	double t_pin;
 } fault_slot;
 
 typedef struct faults_state {
 	int n, next_id;
 	fault_slot slot[AS_MAX_FAULTS];
 	int dirty;               /* changed since the stepper last looked */
+	int hold;                /* conditions not looked at yet: the
+	                            simulation is still being built */
 
 	/* the scenario's values the faults scale or replace */
 	unsigned base_misfire;
@@ -49,8 +63,31 @@ void faults_init(struct as_sim *s);
 int faults_fire(struct as_sim *s);
 /* The next time a fault applies or expires, > s->t; INFINITY if none. */
 double faults_next_time(const struct as_sim *s);
-/* Called for every logged event: arms the faults waiting for it. */
+/* Called for every logged event (counted in ev_seen already): arms the
+ * faults waiting for it and looks at the conditions again. */
 void faults_on_event(struct as_sim *s, as_event_kind k);
+
+/* fault_when.c: condition triggers.  faults_watch looks at every fault
+ * waiting on a condition and arms (or, 'every' and active, marks to apply
+ * again) the ones whose condition has just turned true; faults_fire
+ * applies them. */
+void faults_watch(struct as_sim *s);
+/* Does a condition hold at the simulation's state now? */
+int faults_when_holds(const struct as_sim *s, const fault_slot *sl);
+/* A condition's atoms and event names are valid: 0, or -1 and why. */
+int faults_when_check(const as_fault_when *w, char *err, size_t errlen);
+/* The continuous atoms as one root function of the integrator: active
+ * while some atom could turn a waiting condition; its value (at t, y in
+ * the step that starts at s->t, s->y) rises through zero at the first
+ * atom to change.  mark records, at any root the stepper lands on (t, y
+ * on the step's interpolant, the state still at the step's start), which
+ * atoms change there; the next faults_watch, with the state at the root,
+ * gives them their new truth for that instant.  fire looks at the
+ * conditions. */
+int faults_root_active(const struct as_sim *s);
+double faults_root_value(const struct as_sim *s, double t, const double *y);
+void faults_root_mark(struct as_sim *s, double t, const double *y);
+void faults_root_fire(struct as_sim *s);
 /* The sequence commands the release valve: obeyed unless it is stuck. */
 void faults_valve_command(struct as_sim *s, double target);
 /* Bottle leak in kg/s at absolute bottle pressure p_tank: the rate fades

@@ -29,7 +29,7 @@
 
 enum root_id {
 	R_CRANK, R_PURGE, R_FO, R_DIS, R_SUCC, R_STALL, R_REST, R_BRK, R_REVS,
-	R_COMP, R_SWITCH, R_COUNT
+	R_COMP, R_SWITCH, R_FAULT, R_COUNT
 };
 
 typedef struct goal {
@@ -68,6 +68,7 @@ root_active(const as_sim *s, int r, const goal *g)
 	case R_REVS: return g->kind == AS_RUN_REVS && !g->revs_hit;
 	case R_COMP: return airplant_root_active(s);
 	case R_SWITCH: return airplant_switch_active(s);
+	case R_FAULT: return s->faults.n > 0 && faults_root_active(s);
 	}
 	return 0;
 }
@@ -93,6 +94,7 @@ root_value(const as_sim *s, int r, const goal *g, double t, const double *y)
 	case R_REVS: return y[Y_PHI] - g->phi_stop;
 	case R_COMP: return airplant_root_value(s, y);
 	case R_SWITCH: return airplant_switch_value(s, y);
+	case R_FAULT: return faults_root_value(s, t, y);
 	}
 	return -1.0;
 }
@@ -307,6 +309,9 @@ fire_root(as_sim *s, int r, goal *g)
 	case R_SWITCH:
 		airplant_switch_fire(s);
 		break;
+	case R_FAULT:
+		faults_root_fire(s);
+		break;
 	}
 	sim_refresh(s);
 }
@@ -496,6 +501,16 @@ advance_once(as_sim *s, goal *g)
 	th = locate_root(s, g, h, y1, f1, &which);
 	if (th <= 1.0) {
 		double hr = th * h;
+
+		if (root_active(s, R_FAULT, g)) {
+			/* which condition atoms change at this root (theirs, or
+			 * another root at the same instant), on the interpolant the
+			 * root was found on, while the state is the step's start */
+			double yr[RK_MAX_DIM];
+
+			rk_hermite(s->ny, h, th, s->y, s->f, y1, f1, yr);
+			faults_root_mark(s, s->t + hr, yr);
+		}
 
 		landed = 0;
 		if (hr > 0.0)

@@ -148,13 +148,21 @@ test_faults(void **state)
 	expect_exactly("inject se", "sensor");
 	expect_exactly("inject sensor ", "noise dropout bias");
 	expect_exactly("inject sensor d", "dropout");
-	expect_exactly("inject sensor dropout ", "at after on for");
+	expect_exactly("inject sensor dropout ", "at after on for when");
 	expect_exactly("inject sensor noise ", "");
-	expect_exactly("inject sensor bias 5 rpm ", "at after on for");
+	expect_exactly("inject sensor bias 5 rpm ", "at after on for when");
 	expect_exactly("inject al", "allocation");
-	expect_exactly("inject allocation 0.7 ", "at after on for");
-	expect_exactly("inject leak 0.1 kg/s ", "at after on for");
+	expect_exactly("inject allocation 0.7 ", "at after on for when");
+	expect_exactly("inject leak 0.1 kg/s ", "at after on for when");
 	expect_exactly("inject leak 0.1 kg/s on purge", "purge-complete");
+	expect_exactly("inject leak 0.1 kg/s when ", "time revs speed bottle event");
+	expect_exactly("inject leak 0.1 when sp", "speed");
+	expect_exactly("inject leak 0.1 when speed ", "< > <= >=");
+	expect_exactly("inject leak 0.1 when speed > 100 rpm ",
+	               "and or once every for");
+	expect_exactly("inject leak 0.1 when time > 3 s or event ign",
+	               "ignition");
+	expect_exactly("inject leak 0.1 when time > 3 s or b", "bottle");
 	/* fault ids of the current engine */
 	expect_exactly("clear ", "all");
 	ctx.sim = as_sim_new(ctx.sc, err, sizeof err);
