@@ -560,17 +560,48 @@ fp_args(const as_fault *f, char *buf, size_t len)
 	}
 }
 
-/* A pressure in bar when that text reads back exactly, else in Pa. */
+/* The shortest text of v in unit (v / k of it) that the parser reads back
+ * as exactly si: "120 rpm", not the "119.99999999999999 rpm" that
+ * converting back gives.  0 when none of 1 .. 17 digits does. */
+static int
+fp_shortest(as_quantity q, const char *unit, double si, double k, char *buf,
+            size_t len)
+{
+	double back;
+
+	/* plain digits first ("100", not "1e+02"), an exponent only if need
+	 * be */
+	for (int sci = 0; sci < 2; sci++)
+		for (int prec = 1; prec <= 17; prec++) {
+			snprintf(buf, len, "%.*g %s", prec, si / k, unit);
+			if ((strchr(buf, 'e') != NULL) != sci)
+				continue;
+			if (as_unit_parse(q, unit, buf, &back, NULL, 0) == 0 &&
+			    back == si)
+				return 1;
+		}
+	return 0;
+}
+
+/* A condition's speed in rpm, its pressure in bar, when some text reads
+ * back exactly; else in SI, which always does. */
+static void
+fp_cond_speed(double si, char *buf, size_t len)
+{
+	char num[40];
+
+	if (fp_shortest(AS_QTY_SPEED, "rpm", si, M_PI / 30.0, buf, len))
+		return;
+	fp_number(si, num, sizeof num);
+	snprintf(buf, len, "%s rad/s", num);
+}
+
 static void
 fp_pressure(double si, char *buf, size_t len)
 {
 	char num[40];
-	double back;
 
-	fp_number(si / 1e5, num, sizeof num);
-	snprintf(buf, len, "%s bar", num);
-	if (as_unit_parse(AS_QTY_PRESSURE, "bar", buf, &back, NULL, 0) == 0 &&
-	    back == si)
+	if (fp_shortest(AS_QTY_PRESSURE, "bar", si, 1e5, buf, len))
 		return;
 	fp_number(si, num, sizeof num);
 	snprintf(buf, len, "%s Pa", num);
@@ -593,7 +624,7 @@ fp_atom_format(const as_cond *c, char *buf, size_t len)
 		strcat(v, " s");
 		break;
 	case AS_CV_SPEED:
-		fp_speed(c->value, v, sizeof v);
+		fp_cond_speed(c->value, v, sizeof v);
 		break;
 	case AS_CV_BOTTLE:
 		fp_pressure(c->value, v, sizeof v);
