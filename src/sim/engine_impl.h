@@ -193,7 +193,7 @@ void sim_refresh(as_sim *s);
 void sim_sample_at(const as_sim *s, double t, const double *y,
                    as_sample *out);
 
-/* stepper.c: the crank-based purge volume is pumped (at the start when
+/* step_events.c: the crank-based purge volume is pumped (at the start when
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);
 

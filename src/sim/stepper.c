@@ -10,16 +10,15 @@
  * located on the step's Hermite interpolant, and the step is redone from
  * its start to that instant, so the state at an event is an integrator
  * state, never an interpolated one.  Discrete changes are then made and
- * the derivative recomputed before the next step.
+ * the derivative recomputed before the next step.  The events themselves
+ * are the rows of two const tables (step_events.c); the loops here run
+ * over them.
  */
-#include "sim/engine_impl.h"
+#include "sim/step_events.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-#include "model/friction.h"
-#include "model/exhaust.h"
 
 #define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
@@ -27,101 +26,38 @@
 #define MAX_STEPS_PER_RUN 20000000L
 #define TIME_EPS 1e-12
 
-enum root_id {
-	R_CRANK, R_PURGE, R_FO, R_DIS, R_SUCC, R_STALL, R_REST, R_BRK, R_REVS,
-	R_COMP, R_SWITCH, R_FAULT, R_COUNT
-};
-
-typedef struct goal {
-	as_run_kind kind;
-	double t_stop;       /* AS_RUN_TIME */
-	double phi_stop;     /* AS_RUN_REVS */
-	as_event_kind until; /* AS_RUN_EVENT */
-	unsigned long long until_seen; /* its count at the call's start */
-	int was_ended;
-	int revs_hit;
-} goal;
-
-static double
-breakaway_threshold(const as_sim *s)
-{
-	return friction_breakaway(&s->p) + s->p.load_torque;
-}
-
-static int
-root_active(const as_sim *s, int r, const goal *g)
-{
-	const seq *q = &s->seq;
-	int moving_fwd = !s->stuck && s->dir > 0;
-
-	switch (r) {
-	case R_CRANK: return moving_fwd;
-	case R_PURGE: return moving_fwd && q->pressed && !q->ended &&
-		             s->y[Y_PHI] < s->phi_purge;
-	case R_FO: return q->pressed && !q->ended && !q->fuel_on &&
-		          (!q->fo_speed_seen || q->purge_met);
-	case R_DIS: return q->engaged && !q->ended;
-	case R_SUCC: return !q->engaged && q->fired && !q->ended;
-	case R_STALL: return q->pressed && !q->engaged && !q->ended;
-	case R_REST: return !s->stuck;
-	case R_BRK: return s->stuck && s->seq.pressed;
-	case R_REVS: return g->kind == AS_RUN_REVS && !g->revs_hit;
-	case R_COMP: return airplant_root_active(s);
-	case R_SWITCH: return airplant_switch_active(s);
-	case R_FAULT: return s->faults.n > 0 && faults_root_active(s);
-	}
-	return 0;
-}
-
-/* Each root function rises through zero at its event. */
-static double
-root_value(const as_sim *s, int r, const goal *g, double t, const double *y)
-{
-	double w = y[Y_OMEGA];
-	sim_obs o;
-
-	switch (r) {
-	case R_CRANK: return y[Y_PHI] - crank_next_angle(s);
-	case R_PURGE: return y[Y_PHI] - s->phi_purge;
-	case R_FO: return w - s->p.on_speed;
-	case R_DIS: return w - s->p.disengage_speed;
-	case R_SUCC: return w - s->omega_success;
-	case R_STALL: return s->p.on_speed - w;
-	case R_REST: return -w * s->dir;
-	case R_BRK:
-		sim_observe(s, t, y, &o);
-		return fabs(o.applied) - breakaway_threshold(s);
-	case R_REVS: return y[Y_PHI] - g->phi_stop;
-	case R_COMP: return airplant_root_value(s, y);
-	case R_SWITCH: return airplant_switch_value(s, y);
-	case R_FAULT: return faults_root_value(s, t, y);
-	}
-	return -1.0;
-}
-
+/* The earliest time event after now: the step is shortened to land on
+ * it. */
 static double
 next_time_event(const as_sim *s, const goal *g)
 {
-	const seq *q = &s->seq;
-	const as_params *p = &s->p;
-	double t = s->t, next = actuator_next_time(&s->valve, t);
+	double t = s->t, next = INFINITY;
 
-	next = fmin(next, ctl_next_time(s, t));   /* controller samples */
+	for (int k = 0; k < T_COUNT; k++) {
+		double when = step_time_events[k].due(s, g);
 
-#define CONSIDER(cond, when) \
-	do { if ((cond) && (when) > t + TIME_EPS && (when) < next) next = (when); } while (0)
-	CONSIDER(p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen &&
-	         !q->purge_met && !q->ended, q->t_fo_speed + p->purge_time);
-	CONSIDER(q->fuel_on && !q->gas && !q->ended,
-	         q->t_fuel_on + p->rack_delay);
-	CONSIDER(q->pressed && !q->ended && !q->fuel_on && !q->blow,
-	         p->fuel_on_timeout);
-	CONSIDER(1, seq_ignition_deadline(q, p));
-	CONSIDER(q->pressed && !q->ended, p->time_limit);
-	CONSIDER(g->kind == AS_RUN_TIME, g->t_stop);
-	CONSIDER(s->faults.n > 0, faults_next_time(s));
-#undef CONSIDER
+		if (when > t + TIME_EPS && when < next)
+			next = when;
+	}
 	return next;
+}
+
+/* Landed on a time: each time event acts if it is due now, in table
+ * order. */
+static void
+fire_time_events(as_sim *s, goal *g)
+{
+	for (int k = 0; k < T_COUNT; k++)
+		if (step_time_events[k].fire != NULL)
+			step_time_events[k].fire(s, g);
+	sim_refresh(s);
+}
+
+static void
+fire_root(as_sim *s, int r, goal *g)
+{
+	step_root_events[r].fire(s, g);
+	sim_refresh(s);
 }
 
 static void
@@ -178,186 +114,6 @@ update_metrics(as_sim *s)
 	m->bottle_drop_bar = m->bottle_start_bar - m->bottle_end_bar;
 }
 
-/* At rest with the valve fully open and the torque below break-away the
- * shaft will never move again: the starter's torque only falls as the
- * bottle empties.  Ends the start with the reason. */
-static void
-check_cannot_move(as_sim *s)
-{
-	sim_obs o;
-	char why[200];
-	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
-	double cat_top = s->cat.pressure[s->cat.n_pressure - 1];
-
-	if (!s->stuck || !s->seq.pressed || s->seq.ended ||
-	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0 ||
-	    ctl_may_rise(s, s->t))
-		return;
-	sim_observe(s, s->t, s->y, &o);
-	if (fabs(o.applied) > breakaway_threshold(s))
-		return;
-	if (!isfinite(s->p_break)) {
-		char what[40] = "no break-away";
-		if (revs >= 1e-9)
-			snprintf(what, sizeof what, "stall after %.2f rev", revs);
-		/* the event log keeps 119 characters: say it short */
-		snprintf(why, sizeof why, "%s: needs %.0f Nm, no supply pressure "
-		         "gives it (starter at most %.0f Nm at rest)", what,
-		         breakaway_threshold(s), cat_torque(&s->cat, 0.0, cat_top));
-	} else if (revs < 1e-9)
-		snprintf(why, sizeof why, "no break-away: starter %.0f Nm at %.2f "
-		         "bar, break-away needs %.0f Nm (%.2f bar at the starter)",
-		         o.air.torque, o.air.p_starter_g / BAR,
-		         breakaway_threshold(s), s->p_break / BAR);
-	else if (o.air.p_pipe - s->p.p_atm_abs < s->p_break)
-		snprintf(why, sizeof why, "stall after %.2f rev: the bottle is down "
-		         "to %.2f bar, below the %.2f bar the starter needs to move "
-		         "the engine", revs, (o.air.p_pipe - s->p.p_atm_abs) / BAR,
-		         s->p_break / BAR);
-	else
-		snprintf(why, sizeof why, "stall after %.2f rev: starter %.0f Nm "
-		         "at %.2f bar cannot turn the engine past compression",
-		         revs, o.air.torque, o.air.p_starter_g / BAR);
-	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t, 0.0, why));
-}
-
-void
-sim_purge_complete(as_sim *s)
-{
-	const as_params *p = &s->p;
-
-	/* the crank logic's condition; the time logic does not count the
-	 * volume (the root stays, so both logics step alike) */
-	if (p->fuel_logic != AS_FUEL_CRANK || s->seq.blow)
-		return;
-	if (p->purge_factor > 0.0)
-		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
-		        "in %.2f rev", p->purge_factor,
-		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
-	else
-		sim_log(s, AS_EV_PURGE_COMPLETE, "no purge asked for "
-		        "(fuel.purge_factor 0)");
-	if (p->fuel_logic == AS_FUEL_CRANK)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
-		                      s->y[Y_OMEGA], NULL));
-}
-
-static void
-fire_root(as_sim *s, int r, goal *g)
-{
-	const as_params *p = &s->p;
-	sim_obs o;
-
-	switch (r) {
-	case R_CRANK:
-		crank_fire(s);
-		break;
-	case R_PURGE:
-		sim_purge_complete(s);
-		break;
-	case R_FO:
-		if (!s->seq.fo_speed_seen) {
-			s->m.t_fuel_on_speed_s = s->t;
-			sim_log(s, AS_EV_FUEL_ON_SPEED, "fuel-on speed %.1f rpm "
-			        "reached", p->on_speed * RPM);
-		}
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_FUEL_ON, s->t,
-		                      s->y[Y_OMEGA], NULL));
-		break;
-	case R_DIS:
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_DISENGAGE, s->t,
-		                      s->y[Y_OMEGA], NULL));
-		break;
-	case R_SUCC:
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_SUCCESS, s->t,
-		                      s->y[Y_OMEGA], NULL));
-		break;
-	case R_STALL:
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_STALL, s->t,
-		                      s->y[Y_OMEGA], NULL));
-		break;
-	case R_REST:
-		s->y[Y_OMEGA] = 0.0;
-		s->stuck = 1;
-		crank_events_seek(s, s->y[Y_PHI]);
-		sim_refresh(s);
-		sim_observe(s, s->t, s->y, &o);
-		if (fabs(o.applied) > breakaway_threshold(s)) {
-			s->stuck = 0;   /* rocked back: moves off again at once */
-			s->dir = o.applied > 0.0 ? 1 : -1;
-		} else if (s->seq.ended) {
-			sim_log(s, AS_EV_AT_REST, "shaft at rest");
-		} else {
-			check_cannot_move(s);
-		}
-		break;
-	case R_BRK:
-		sim_observe(s, s->t, s->y, &o);
-		s->stuck = 0;
-		s->dir = o.applied > 0.0 ? 1 : -1;
-		crank_events_seek(s, s->y[Y_PHI]);
-		if (s->dir > 0 && s->y[Y_PHI] == s->phi0)
-			sim_log(s, AS_EV_BREAKAWAY, "break-away: starter %.0f Nm at "
-			        "%.2f bar", o.air.torque, o.air.p_starter_g / BAR);
-		break;
-	case R_REVS:
-		g->revs_hit = 1;
-		break;
-	case R_COMP:
-		airplant_fire(s);
-		break;
-	case R_SWITCH:
-		airplant_switch_fire(s);
-		break;
-	case R_FAULT:
-		faults_root_fire(s);
-		break;
-	}
-	sim_refresh(s);
-}
-
-static void
-fire_time_events(as_sim *s, const goal *g)
-{
-	const seq *q = &s->seq;
-	const as_params *p = &s->p;
-	double t = s->t;
-
-	(void)g;
-	if (actuator_update(&s->valve, t)) {
-		double x = actuator_value(&s->valve, t);
-		sim_log(s, x > 0.5 ? AS_EV_VALVE_OPEN : AS_EV_VALVE_CLOSED,
-		        "release valve %s", x > 0.5 ? "fully open" : "closed");
-		check_cannot_move(s);
-	}
-	ctl_fire(s, t);   /* set point motion and controller samples */
-	if (p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen && !q->purge_met &&
-	    !q->ended && t >= q->t_fo_speed + p->purge_time - TIME_EPS)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, t, s->y[Y_OMEGA],
-		                      NULL));
-	if (q->fuel_on && !q->gas && !q->ended &&
-	    t >= q->t_fuel_on + p->rack_delay - TIME_EPS)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_GAS_DUE, t,
-		                      s->y[Y_OMEGA], NULL));
-	if (q->pressed && !q->ended && !q->fuel_on &&
-	    t >= p->fuel_on_timeout - TIME_EPS)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_FUEL_TIMEOUT, t,
-		                      s->y[Y_OMEGA], NULL));
-	/* the failed-ignition rule: the gas is shut off and the manifold
-	 * must be blown through before the next start */
-	if (t >= seq_ignition_deadline(q, p) - TIME_EPS) {
-		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
-		                        s->y[Y_OMEGA], NULL);
-		if (act & SEQ_ACT_FAILURE)
-			s->repurge = REPURGE_IGNITION;
-		sim_apply(s, act);
-	}
-	if (q->pressed && !q->ended && t >= p->time_limit - TIME_EPS)
-		sim_apply(s, seq_feed(&s->seq, p, SEQ_TIME_LIMIT, t,
-		                      s->y[Y_OMEGA], NULL));
-	sim_refresh(s);
-}
-
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.
  * Illinois iteration on the Hermite interpolant. */
 static double
@@ -370,10 +126,12 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 		double a = 0.0, b = 1.0, ga, gb;
 		int side = 0;
 
-		if (!root_active(s, r, g))
+		const root_event *ev = &step_root_events[r];
+
+		if (!ev->active(s, g))
 			continue;
-		ga = root_value(s, r, g, s->t, s->y);
-		gb = root_value(s, r, g, s->t + h, y1);
+		ga = ev->value(s, g, s->t, s->y);
+		gb = ev->value(s, g, s->t + h, y1);
 		if (!(ga < 0.0 && gb >= 0.0))
 			continue;
 		for (int it = 0; it < 60 && b - a > 1e-13; it++) {
@@ -382,7 +140,7 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 			if (!(c > a && c < b))
 				c = 0.5 * (a + b);
 			rk_hermite(s->ny, h, c, s->y, s->f, y1, f1, yi);
-			gc = root_value(s, r, g, s->t + c * h, yi);
+			gc = ev->value(s, g, s->t + c * h, yi);
 			if (gc >= 0.0) {
 				b = c;
 				gb = gc;
@@ -416,7 +174,8 @@ settle_faults(as_sim *s, goal *g)
 	if (!s->faults.dirty)
 		return;
 	s->faults.dirty = 0;
-	if (root_active(s, R_BRK, g) && root_value(s, R_BRK, g, s->t, s->y) >= 0.0)
+	if (step_root_events[R_BRK].active(s, g) &&
+	    step_root_events[R_BRK].value(s, g, s->t, s->y) >= 0.0)
 		fire_root(s, R_BRK, g);
 }
 
@@ -502,14 +261,15 @@ advance_once(as_sim *s, goal *g)
 	if (th <= 1.0) {
 		double hr = th * h;
 
-		if (root_active(s, R_FAULT, g)) {
-			/* which condition atoms change at this root (theirs, or
-			 * another root at the same instant), on the interpolant the
-			 * root was found on, while the state is the step's start */
+		/* the root on the interpolant it was found on, to those that
+		 * would know it, while the state is the step's start */
+		for (int r = 0; r < R_COUNT; r++) {
 			double yr[RK_MAX_DIM];
 
+			if (step_root_events[r].at_root == NULL)
+				continue;
 			rk_hermite(s->ny, h, th, s->y, s->f, y1, f1, yr);
-			faults_root_mark(s, s->t + hr, yr);
+			step_root_events[r].at_root(s, s->t + hr, yr);
 		}
 
 		landed = 0;

@@ -1,0 +1,613 @@
+/*
+ * step_events.c - every event the stepper lands on, in two const tables:
+ * the root events (a crank angle, the purge angle, the speed thresholds
+ * of the sequence, the shaft stopping or breaking away, a revolution
+ * goal, the compressor's pressure switch, the receivers' switch-over, the
+ * faults' conditions) and the time events (valve kinks, controller
+ * samples, the sequence's timers, the end of a requested interval, the
+ * faults' times).  Each row says when the event is active or due, its
+ * value, and what firing it does; stepper.c only runs over the rows.
+ */
+#include "sim/step_events.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model/friction.h"
+#include "model/exhaust.h"
+
+#define RPM (60.0 / (2.0 * M_PI))
+#define BAR 1e5
+#define TIME_EPS 1e-12
+
+static double
+breakaway_threshold(const as_sim *s)
+{
+	return friction_breakaway(&s->p) + s->p.load_torque;
+}
+
+/* At rest with the valve fully open and the torque below break-away the
+ * shaft will never move again: the starter's torque only falls as the
+ * bottle empties.  Ends the start with the reason. */
+static void
+check_cannot_move(as_sim *s)
+{
+	sim_obs o;
+	char why[200];
+	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+	double cat_top = s->cat.pressure[s->cat.n_pressure - 1];
+
+	if (!s->stuck || !s->seq.pressed || s->seq.ended ||
+	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0 ||
+	    ctl_may_rise(s, s->t))
+		return;
+	sim_observe(s, s->t, s->y, &o);
+	if (fabs(o.applied) > breakaway_threshold(s))
+		return;
+	if (!isfinite(s->p_break)) {
+		char what[40] = "no break-away";
+		if (revs >= 1e-9)
+			snprintf(what, sizeof what, "stall after %.2f rev", revs);
+		/* the event log keeps 119 characters: say it short */
+		snprintf(why, sizeof why, "%s: needs %.0f Nm, no supply pressure "
+		         "gives it (starter at most %.0f Nm at rest)", what,
+		         breakaway_threshold(s), cat_torque(&s->cat, 0.0, cat_top));
+	} else if (revs < 1e-9)
+		snprintf(why, sizeof why, "no break-away: starter %.0f Nm at %.2f "
+		         "bar, break-away needs %.0f Nm (%.2f bar at the starter)",
+		         o.air.torque, o.air.p_starter_g / BAR,
+		         breakaway_threshold(s), s->p_break / BAR);
+	else if (o.air.p_pipe - s->p.p_atm_abs < s->p_break)
+		snprintf(why, sizeof why, "stall after %.2f rev: the bottle is down "
+		         "to %.2f bar, below the %.2f bar the starter needs to move "
+		         "the engine", revs, (o.air.p_pipe - s->p.p_atm_abs) / BAR,
+		         s->p_break / BAR);
+	else
+		snprintf(why, sizeof why, "stall after %.2f rev: starter %.0f Nm "
+		         "at %.2f bar cannot turn the engine past compression",
+		         revs, o.air.torque, o.air.p_starter_g / BAR);
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t, 0.0, why));
+}
+
+void
+sim_purge_complete(as_sim *s)
+{
+	const as_params *p = &s->p;
+
+	/* the crank logic's condition; the time logic does not count the
+	 * volume (the root stays, so both logics step alike) */
+	if (p->fuel_logic != AS_FUEL_CRANK || s->seq.blow)
+		return;
+	if (p->purge_factor > 0.0)
+		sim_log(s, AS_EV_PURGE_COMPLETE, "%.3g manifold volumes pumped "
+		        "in %.2f rev", p->purge_factor,
+		        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
+	else
+		sim_log(s, AS_EV_PURGE_COMPLETE, "no purge asked for "
+		        "(fuel.purge_factor 0)");
+	if (p->fuel_logic == AS_FUEL_CRANK)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, s->t,
+		                      s->y[Y_OMEGA], NULL));
+}
+
+/* ---- root events: active, value (rising through zero), fire ---- */
+
+static int
+crank_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return !s->stuck && s->dir > 0;
+}
+
+static double
+crank_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_PHI] - crank_next_angle(s);
+}
+
+static void
+crank_root_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	crank_fire(s);
+}
+
+static int
+purge_active(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return !s->stuck && s->dir > 0 && q->pressed && !q->ended &&
+	       s->y[Y_PHI] < s->phi_purge;
+}
+
+static double
+purge_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_PHI] - s->phi_purge;
+}
+
+static void
+purge_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	sim_purge_complete(s);
+}
+
+static int
+fo_active(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return q->pressed && !q->ended && !q->fuel_on &&
+	       (!q->fo_speed_seen || q->purge_met);
+}
+
+static double
+fo_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_OMEGA] - s->p.on_speed;
+}
+
+static void
+fo_fire(as_sim *s, goal *g)
+{
+	const as_params *p = &s->p;
+
+	(void)g;
+	if (!s->seq.fo_speed_seen) {
+		s->m.t_fuel_on_speed_s = s->t;
+		sim_log(s, AS_EV_FUEL_ON_SPEED, "fuel-on speed %.1f rpm "
+		        "reached", p->on_speed * RPM);
+	}
+	sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_FUEL_ON, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
+
+static int
+dis_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->seq.engaged && !s->seq.ended;
+}
+
+static double
+dis_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_OMEGA] - s->p.disengage_speed;
+}
+
+static void
+dis_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_SPEED_DISENGAGE, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
+
+static int
+succ_active(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return !q->engaged && q->fired && !q->ended;
+}
+
+static double
+succ_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_OMEGA] - s->omega_success;
+}
+
+static void
+succ_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_SPEED_SUCCESS, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
+
+static int
+stall_active(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return q->pressed && !q->engaged && !q->ended;
+}
+
+static double
+stall_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return s->p.on_speed - y[Y_OMEGA];
+}
+
+static void
+stall_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_SPEED_STALL, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
+
+static int
+rest_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return !s->stuck;
+}
+
+static double
+rest_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return -y[Y_OMEGA] * s->dir;
+}
+
+static void
+rest_fire(as_sim *s, goal *g)
+{
+	sim_obs o;
+
+	(void)g;
+	s->y[Y_OMEGA] = 0.0;
+	s->stuck = 1;
+	crank_events_seek(s, s->y[Y_PHI]);
+	sim_refresh(s);
+	sim_observe(s, s->t, s->y, &o);
+	if (fabs(o.applied) > breakaway_threshold(s)) {
+		s->stuck = 0;   /* rocked back: moves off again at once */
+		s->dir = o.applied > 0.0 ? 1 : -1;
+	} else if (s->seq.ended) {
+		sim_log(s, AS_EV_AT_REST, "shaft at rest");
+	} else {
+		check_cannot_move(s);
+	}
+}
+
+static int
+brk_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->stuck && s->seq.pressed;
+}
+
+static double
+brk_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	sim_obs o;
+
+	(void)g;
+	sim_observe(s, t, y, &o);
+	return fabs(o.applied) - breakaway_threshold(s);
+}
+
+static void
+brk_fire(as_sim *s, goal *g)
+{
+	sim_obs o;
+
+	(void)g;
+	sim_observe(s, s->t, s->y, &o);
+	s->stuck = 0;
+	s->dir = o.applied > 0.0 ? 1 : -1;
+	crank_events_seek(s, s->y[Y_PHI]);
+	if (s->dir > 0 && s->y[Y_PHI] == s->phi0)
+		sim_log(s, AS_EV_BREAKAWAY, "break-away: starter %.0f Nm at "
+		        "%.2f bar", o.air.torque, o.air.p_starter_g / BAR);
+}
+
+static int
+revs_active(const as_sim *s, const goal *g)
+{
+	(void)s;
+	return g->kind == AS_RUN_REVS && !g->revs_hit;
+}
+
+static double
+revs_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)s;
+	(void)t;
+	return y[Y_PHI] - g->phi_stop;
+}
+
+static void
+revs_fire(as_sim *s, goal *g)
+{
+	(void)s;
+	g->revs_hit = 1;
+}
+
+static int
+comp_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return airplant_root_active(s);
+}
+
+static double
+comp_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return airplant_root_value(s, y);
+}
+
+static void
+comp_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	airplant_fire(s);
+}
+
+static int
+switch_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return airplant_switch_active(s);
+}
+
+static double
+switch_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return airplant_switch_value(s, y);
+}
+
+static void
+switch_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	airplant_switch_fire(s);
+}
+
+static int
+fault_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->faults.n > 0 && faults_root_active(s);
+}
+
+static double
+fault_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	return faults_root_value(s, t, y);
+}
+
+static void
+fault_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	faults_root_fire(s);
+}
+
+static void
+fault_at_root(as_sim *s, double t, const double *y)
+{
+	if (s->faults.n > 0 && faults_root_active(s))
+		faults_root_mark(s, t, y);
+}
+
+const root_event step_root_events[R_COUNT] = {
+	[R_CRANK] = { "crank-angle", crank_active, crank_value,
+	              crank_root_fire, NULL },
+	[R_PURGE] = { "purge-angle", purge_active, purge_value, purge_fire,
+	              NULL },
+	[R_FO] = { "fuel-on-speed", fo_active, fo_value, fo_fire, NULL },
+	[R_DIS] = { "disengage-speed", dis_active, dis_value, dis_fire, NULL },
+	[R_SUCC] = { "success-speed", succ_active, succ_value, succ_fire,
+	             NULL },
+	[R_STALL] = { "stall-speed", stall_active, stall_value, stall_fire,
+	              NULL },
+	[R_REST] = { "at-rest", rest_active, rest_value, rest_fire, NULL },
+	[R_BRK] = { "break-away", brk_active, brk_value, brk_fire, NULL },
+	[R_REVS] = { "run-revs", revs_active, revs_value, revs_fire, NULL },
+	[R_COMP] = { "compressor-switch", comp_active, comp_value, comp_fire,
+	             NULL },
+	[R_SWITCH] = { "receiver-switch", switch_active, switch_value,
+	               switch_fire, NULL },
+	[R_FAULT] = { "fault-condition", fault_active, fault_value, fault_fire,
+	              fault_at_root },
+};
+
+/* ---- time events: due (> s->t, or INFINITY), fire when due ---- */
+
+static double
+valve_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return actuator_next_time(&s->valve, s->t);
+}
+
+static void
+valve_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	if (actuator_update(&s->valve, s->t)) {
+		double x = actuator_value(&s->valve, s->t);
+		sim_log(s, x > 0.5 ? AS_EV_VALVE_OPEN : AS_EV_VALVE_CLOSED,
+		        "release valve %s", x > 0.5 ? "fully open" : "closed");
+		check_cannot_move(s);
+	}
+}
+
+static double
+control_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return ctl_next_time(s, s->t);
+}
+
+static void
+control_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	ctl_fire(s, s->t);   /* set point motion and controller samples */
+}
+
+static double
+purge_time_due(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+	const as_params *p = &s->p;
+
+	(void)g;
+	return p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen &&
+	       !q->purge_met && !q->ended ? q->t_fo_speed + p->purge_time :
+	       INFINITY;
+}
+
+static void
+purge_time_fire(as_sim *s, goal *g)
+{
+	const seq *q = &s->seq;
+	const as_params *p = &s->p;
+	double t = s->t;
+
+	(void)g;
+	if (p->fuel_logic == AS_FUEL_TIME && q->fo_speed_seen && !q->purge_met &&
+	    !q->ended && t >= q->t_fo_speed + p->purge_time - TIME_EPS)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_PURGE_MET, t, s->y[Y_OMEGA],
+		                      NULL));
+}
+
+static double
+rack_due(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return q->fuel_on && !q->gas && !q->ended ?
+	       q->t_fuel_on + s->p.rack_delay : INFINITY;
+}
+
+static void
+rack_fire(as_sim *s, goal *g)
+{
+	const seq *q = &s->seq;
+	const as_params *p = &s->p;
+	double t = s->t;
+
+	(void)g;
+	if (q->fuel_on && !q->gas && !q->ended &&
+	    t >= q->t_fuel_on + p->rack_delay - TIME_EPS)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_GAS_DUE, t,
+		                      s->y[Y_OMEGA], NULL));
+}
+
+static double
+fuel_timeout_due(const as_sim *s, const goal *g)
+{
+	const seq *q = &s->seq;
+
+	(void)g;
+	return q->pressed && !q->ended && !q->fuel_on && !q->blow ?
+	       s->p.fuel_on_timeout : INFINITY;
+}
+
+static void
+fuel_timeout_fire(as_sim *s, goal *g)
+{
+	const seq *q = &s->seq;
+	const as_params *p = &s->p;
+	double t = s->t;
+
+	(void)g;
+	if (q->pressed && !q->ended && !q->fuel_on &&
+	    t >= p->fuel_on_timeout - TIME_EPS)
+		sim_apply(s, seq_feed(&s->seq, p, SEQ_FUEL_TIMEOUT, t,
+		                      s->y[Y_OMEGA], NULL));
+}
+
+static double
+ignition_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return seq_ignition_deadline(&s->seq, &s->p);
+}
+
+/* the failed-ignition rule: the gas is shut off and the manifold must be
+ * blown through before the next start */
+static void
+ignition_fire(as_sim *s, goal *g)
+{
+	const as_params *p = &s->p;
+	double t = s->t;
+
+	(void)g;
+	if (t >= seq_ignition_deadline(&s->seq, p) - TIME_EPS) {
+		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
+		                        s->y[Y_OMEGA], NULL);
+		if (act & SEQ_ACT_FAILURE)
+			s->repurge = REPURGE_IGNITION;
+		sim_apply(s, act);
+	}
+}
+
+static double
+time_limit_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->seq.pressed && !s->seq.ended ? s->p.time_limit : INFINITY;
+}
+
+static void
+time_limit_fire(as_sim *s, goal *g)
+{
+	const seq *q = &s->seq;
+	double t = s->t;
+
+	(void)g;
+	if (q->pressed && !q->ended && t >= s->p.time_limit - TIME_EPS)
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_TIME_LIMIT, t,
+		                      s->y[Y_OMEGA], NULL));
+}
+
+/* the end of `run T': goal_met sees it */
+static double
+goal_due(const as_sim *s, const goal *g)
+{
+	(void)s;
+	return g->kind == AS_RUN_TIME ? g->t_stop : INFINITY;
+}
+
+/* the faults' own times: applied and removed between steps */
+static double
+faults_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->faults.n > 0 ? faults_next_time(s) : INFINITY;
+}
+
+const time_event step_time_events[T_COUNT] = {
+	[T_VALVE] = { "release-valve", valve_due, valve_fire },
+	[T_CONTROL] = { "controller", control_due, control_fire },
+	[T_PURGE] = { "purge-time", purge_time_due, purge_time_fire },
+	[T_RACK] = { "rack-delay", rack_due, rack_fire },
+	[T_FUEL_TIMEOUT] = { "fuel-on-timeout", fuel_timeout_due,
+	                     fuel_timeout_fire },
+	[T_IGNITION] = { "ignition-timeout", ignition_due, ignition_fire },
+	[T_TIME_LIMIT] = { "time-limit", time_limit_due, time_limit_fire },
+	[T_GOAL] = { "run-time", goal_due, NULL },
+	[T_FAULTS] = { "faults", faults_due, NULL },
+};
