@@ -240,7 +240,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	alarms_check_air(s);
 	s->faults.hold = 0;
 	if (s->faults.n > 0)
-		faults_fire(s);   /* a condition true at the start applies now */
+		sim_faults_fire(s);   /* a condition true at the start applies now */
 	return s;
 }
 

@@ -193,6 +193,10 @@ void sim_refresh(as_sim *s);
 void sim_sample_at(const as_sim *s, double t, const double *y,
                    as_sample *out);
 
+/* engine_faults.c: apply the faults due now and remove the expired,
+ * logging each; 1 when anything changed */
+int sim_faults_fire(as_sim *s);
+
 /* step_events.c: the crank-based purge volume is pumped (at the start when
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);

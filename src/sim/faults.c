@@ -4,7 +4,10 @@
  * or until cleared, and the effects they have on the model.
  *
  * No heap: the table is part of struct as_sim, so a copy of the simulation
- * carries its faults and continues bit for bit.
+ * carries its faults and continues bit for bit.  Nothing here logs or
+ * refreshes the derivative: the table reports the events it wants logged
+ * (fault_report) and the engine (engine_faults.c) logs them once the
+ * table is through, so no event reaches the table while it is looping.
  */
 #include "sim/engine_impl.h"
 
@@ -121,26 +124,32 @@ update_effects(as_sim *s)
 		if (x != fs->valve_want)
 			actuator_command(&s->valve, s->t, fs->valve_want);
 	}
-	fs->dirty = 1;
-	sim_refresh(s);
+	fs->dirty = 1;   /* the engine refreshes the derivative */
 }
 
+/* An application or removal, for the engine to log. */
 static void
-log_change(as_sim *s, const fault_slot *sl, int cleared, const char *why)
+note_change(fault_report *rep, const fault_slot *sl, int cleared,
+            const char *why)
 {
+	fault_note *n;
 	char d[96];
 
+	if (rep->n == FAULT_REPORT_MAX)
+		return;   /* cannot happen: two per slot at most */
+	n = &rep->note[rep->n++];
 	as_fault_describe(&sl->f, d, sizeof d);
+	n->kind = cleared ? AS_EV_FAULT_CLEARED : AS_EV_FAULT;
 	if (cleared)
-		sim_log(s, AS_EV_FAULT_CLEARED, "#%d %s %s", sl->id, d, why);
+		snprintf(n->text, sizeof n->text, "#%d %s %s", sl->id, d, why);
 	else
-		sim_log(s, AS_EV_FAULT, "#%d %s", sl->id, d);
+		snprintf(n->text, sizeof n->text, "#%d %s", sl->id, d);
 }
 
 /* Apply sl now; a fault with 'every' applied again starts its duration
  * again. */
 static void
-activate(as_sim *s, fault_slot *sl)
+activate(as_sim *s, fault_slot *sl, fault_report *rep)
 {
 	sl->state = AS_FAULT_ACTIVE;
 	sl->refire = 0;
@@ -148,7 +157,7 @@ activate(as_sim *s, fault_slot *sl)
 	sl->t_applied = s->t;
 	sl->t_due = NAN;
 	sl->t_clear = sl->f.duration > 0.0 ? s->t + sl->f.duration : INFINITY;
-	log_change(s, sl, 0, "");
+	note_change(rep, sl, 0, "");
 }
 
 static void
@@ -275,7 +284,7 @@ faults_init(as_sim *s)
 }
 
 int
-faults_fire(as_sim *s)
+faults_fire(as_sim *s, fault_report *rep)
 {
 	faults_state *fs = &s->faults;
 	int i, changed = 0;
@@ -287,7 +296,7 @@ faults_fire(as_sim *s)
 		if ((sl->state != AS_FAULT_ACTIVE && !isnan(sl->t_due) &&
 		     sl->t_due <= s->t + TIME_EPS) ||
 		    (sl->state == AS_FAULT_ACTIVE && sl->refire)) {
-			activate(s, sl);
+			activate(s, sl, rep);
 			changed = 1;
 		}
 	}
@@ -297,7 +306,7 @@ faults_fire(as_sim *s)
 		if (sl->state != AS_FAULT_ACTIVE ||
 		    sl->t_clear > s->t + TIME_EPS)
 			continue;
-		log_change(s, sl, 1, "expired");
+		note_change(rep, sl, 1, "expired");
 		changed = 1;
 		if (sl->f.trigger == AS_TRIG_WHEN && sl->f.when.every) {
 			/* back to waiting for the condition's next edge */
@@ -367,8 +376,8 @@ faults_leak(const as_sim *s, double p_tank)
 }
 
 int
-as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
-                    size_t errlen)
+faults_insert(as_sim *s, int id, const as_fault *f, char *err,
+              size_t errlen)
 {
 	faults_state *fs = &s->faults;
 	fault_slot *sl;
@@ -407,19 +416,12 @@ as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
 	sl->t_clear = INFINITY;
 	if (id >= fs->next_id)
 		fs->next_id = id + 1;
-	faults_fire(s);
-	fs->dirty = 1;
 	return id;
 }
 
 int
-as_sim_fault_add(as_sim *s, const as_fault *f, char *err, size_t errlen)
-{
-	return as_sim_fault_add_id(s, s->faults.next_id, f, err, errlen);
-}
-
-int
-as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen)
+faults_remove(as_sim *s, int id, fault_report *rep, char *err,
+              size_t errlen)
 {
 	faults_state *fs = &s->faults;
 	int i, n = 0, active = 0;
@@ -430,8 +432,8 @@ as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen)
 		if (id != -1 && sl->id != id)
 			continue;
 		active |= sl->state == AS_FAULT_ACTIVE;
-		log_change(s, sl, 1, sl->state == AS_FAULT_ACTIVE ? "cleared" :
-		           "cancelled");
+		note_change(rep, sl, 1, sl->state == AS_FAULT_ACTIVE ? "cleared" :
+		            "cancelled");
 		remove_slot(s, i--);
 		n++;
 	}
@@ -441,6 +443,7 @@ as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen)
 	}
 	if (active)
 		update_effects(s);
+	rep->changed = active;
 	return n;
 }
 

@@ -55,12 +55,36 @@ typedef struct faults_state {
 
 struct as_sim;
 
+/* The events a change of the table wants logged, in order, for the engine
+ * to log once the table is through (engine_faults.c). */
+#define FAULT_REPORT_MAX (2 * AS_MAX_FAULTS)
+
+typedef struct fault_note {
+	as_event_kind kind;      /* AS_EV_FAULT or AS_EV_FAULT_CLEARED */
+	char text[128];
+} fault_note;
+
+typedef struct fault_report {
+	int n;
+	int changed;             /* the effects changed: refresh the derivative */
+	fault_note note[FAULT_REPORT_MAX];
+} fault_report;
+
 /* Take the base values from s->p; no faults. */
 void faults_init(struct as_sim *s);
-/* Apply what is due at s->t and remove what has expired.  Returns 1 when
- * anything changed (effects then recomputed and the derivative refreshed,
- * and faults.dirty set), else 0. */
-int faults_fire(struct as_sim *s);
+/* Apply what is due at s->t and remove what has expired, noting each in
+ * rep (rep->n counted on).  Returns 1 when anything changed (effects then
+ * recomputed and faults.dirty set; the caller refreshes the derivative),
+ * else 0. */
+int faults_fire(struct as_sim *s, fault_report *rep);
+/* Check f and put it in the table under id, scheduled; nothing applied
+ * yet.  id, or -1 and why. */
+int faults_insert(struct as_sim *s, int id, const as_fault *f, char *err,
+                  size_t errlen);
+/* Take fault id (-1: all) out, noting each, effects recomputed
+ * (rep->changed).  The number removed, or -1 and why. */
+int faults_remove(struct as_sim *s, int id, fault_report *rep, char *err,
+                  size_t errlen);
 /* The next time a fault applies or expires, > s->t; INFINITY if none. */
 double faults_next_time(const struct as_sim *s);
 /* Called for every logged event (counted in ev_seen already): arms the

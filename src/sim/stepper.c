@@ -170,7 +170,7 @@ static void
 settle_faults(as_sim *s, goal *g)
 {
 	if (s->faults.n > 0)
-		faults_fire(s);
+		sim_faults_fire(s);
 	if (!s->faults.dirty)
 		return;
 	s->faults.dirty = 0;
