@@ -11,14 +11,29 @@
 
 #include "sim/scenario_impl.h"
 
+/* The longest line the scenario loader reads (inih's 200 with the line's
+ * end): a prepared fault is saved as one "ID = WORDS" line, so one that
+ * would not load back is refused here rather than at the next load. */
+#define SC_LINE_MAX 198
+
 int
 as_scenario_fault_add(as_scenario *sc, const as_fault *f, char *err,
                       size_t errlen)
 {
 	int id = sc->next_fault_id > 0 ? sc->next_fault_id : 1;
+	char text[600];
+	int len;
 
 	if (as_fault_check(f, sc->p.cylinders, err, errlen) != 0)
 		return -1;
+	len = snprintf(NULL, 0, "%d = ", id) +
+	      as_fault_format(f, text, sizeof text);
+	if (len > SC_LINE_MAX) {
+		snprintf(err, errlen, "in a scenario file this fault takes %d "
+		         "characters, and a line holds %d: shorten its condition "
+		         "(fewer parts, shorter numbers)", len, SC_LINE_MAX);
+		return -1;
+	}
 	if (sc->nfaults == AS_MAX_FAULTS) {
 		snprintf(err, errlen, "at most %d prepared faults; 'clear' one "
 		         "first", AS_MAX_FAULTS);

@@ -433,6 +433,27 @@ test_rearm_and_save(void **state)
 	as_scenario_free(back);
 }
 
+/* A prepared fault is saved as one line of a scenario file, which the
+ * loader reads up to 198 characters: a longer one is refused when it is
+ * prepared, not at the next load. */
+static void
+test_scenario_line_limit(void **state)
+{
+	char err[512];
+	as_scenario *sc = tu_nominal();
+	as_fault f = parse("leak 0.01 kg/s when time > 1.25 s and speed > "
+	                   "100.512345 rpm or time > 2.5 s and bottle < "
+	                   "23.2512345 bar or event ignition and revs >= 12.5 "
+	                   "or event fuel-on and speed >= 150.2512345 rpm every "
+	                   "for 0.125 s");
+
+	(void)state;
+	assert_int_equal(as_scenario_fault_add(sc, &f, err, sizeof err), -1);
+	assert_non_null(strstr(err, "a line holds 198"));
+	assert_int_equal(as_scenario_fault_count(sc), 0);
+	as_scenario_free(sc);
+}
+
 int
 main(void)
 {
@@ -446,6 +467,7 @@ main(void)
 		cmocka_unit_test(test_round_trip),
 		cmocka_unit_test(test_copy_carries_trigger),
 		cmocka_unit_test(test_rearm_and_save),
+		cmocka_unit_test(test_scenario_line_limit),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
