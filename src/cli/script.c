@@ -359,9 +359,5 @@ script_run_captured(cmd_ctx *ctx, const char *line, char **text)
 	ctx->err = oe;
 	ctx->interactive = oi;
 	ctx->source = osrc;
-	if (*text != NULL && len == 0) {
-		free(*text);
-		*text = NULL;
-	}
 	return st;
 }

@@ -33,7 +33,7 @@ int script_run_string(cmd_ctx *ctx, const char *text, const char *name);
 int script_run_line(cmd_ctx *ctx, const char *line, size_t len);
 /* Run one line as typed at a panel (the dashboard's `:' line, a
  * trainee's terminal): errors read `error: msg', not interactive, its
- * output and errors captured into *text (malloc'd; NULL when nothing was
+ * output and errors captured into *text (malloc'd, "" when nothing was
  * written).  Returns its status; CMD_ERROR with *text NULL when the
  * capture cannot be opened. */
 int script_run_captured(cmd_ctx *ctx, const char *line, char **text);

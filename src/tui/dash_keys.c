@@ -49,8 +49,10 @@ dash_command(dash *d, const char *line)
 		return CMD_OK;
 	}
 	st = script_run_captured(ctx, line, &buf);
-	if (buf == NULL)
+	if (buf == NULL) {           /* it did not run */
+		dash_message(d, 1, "cannot capture the output");
 		return st;
+	}
 	dash_capture(d, buf);
 	free(buf);
 	if (d->nout > 0)
