@@ -19,7 +19,7 @@ static int flt_clear(cmd_ctx *, int, char **);
 const cmd_entry cmd_inject_entry = {
 	"inject", NULL, "faults", 1, -1,
 	"KIND ARGS [WHEN] [for T]",
-	"prepare a fault for every start: now, at T, after T, on EVENT",
+	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
 	flt_inject
 };
 const cmd_entry cmd_faults_entry = {

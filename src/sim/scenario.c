@@ -471,7 +471,8 @@ static int build_faults(load_ctx *ctx)
 		                   sizeof msg) != 0)
 			return ctx_fail(ctx, fl->file, fl->line, "[faults] %d: %s; "
 			                "a fault reads as 'inject' takes it: KIND "
-			                "ARGS [at T | on EVENT [+ DELAY]] [for D]",
+			                "ARGS [at T | after T | on EVENT [+ DELAY] | when COND] "
+			                "[for D]",
 			                fl->id, msg);
 		sc->fault_id[sc->nfaults] = fl->id;
 		sc->faults[sc->nfaults++] = f;
