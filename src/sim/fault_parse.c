@@ -378,9 +378,6 @@ fp_when(fp_words *p, as_fault *f)
 	for (;;) {
 		const char *j;
 
-		if (w->n == AS_COND_MAX)
-			return fp_fail(p, "fault trigger: at most %d conditions",
-			               AS_COND_MAX);
 		if (fp_atom(p, &w->atom[w->n]) != 0)
 			return -1;
 		w->n++;
@@ -402,6 +399,11 @@ fp_when(fp_words *p, as_fault *f)
 		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
 			return fp_fail(p, "fault trigger: '%s' with nothing after it",
 			               j);
+		/* checked before the next atom is touched: atom[] holds
+		 * AS_COND_MAX */
+		if (w->n == AS_COND_MAX)
+			return fp_fail(p, "fault trigger: at most %d conditions",
+			               AS_COND_MAX);
 		w->atom[w->n].or_before = j[0] == 'o';
 	}
 }
