@@ -69,6 +69,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_campaign_entry,
 	&cmd_compare_entry,
 	&cmd_size_entry,
+	&cmd_sensitivity_entry,
 	&cmd_sweep_entry,
 	&cmd_echo_entry,
 	&cmd_source_entry,

@@ -33,7 +33,7 @@ extern const cmd_entry cmd_start_entry, cmd_run_entry, cmd_stop_entry,
 extern const cmd_entry cmd_report_entry, cmd_expect_entry;
 extern const cmd_entry cmd_trace_entry;
 extern const cmd_entry cmd_campaign_entry, cmd_compare_entry,
-	cmd_size_entry, cmd_sweep_entry;
+	cmd_size_entry, cmd_sweep_entry, cmd_sensitivity_entry;
 extern const cmd_entry cmd_watch_entry;
 extern const cmd_entry cmd_echo_entry, cmd_help_entry, cmd_version_entry,
 	cmd_quit_entry, cmd_source_entry;
