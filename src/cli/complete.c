@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include "airstart/params.h"
+#include "airstart/sensitivity.h"
 #include "cli/cmd.h"
 
 #define CPL_MAX_WORDS 32
@@ -412,6 +413,16 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 			cpl_metrics(c);
 		else if (nw == 2)
 			cpl_words(c, ops);
+	} else if (strcmp(n, "sensitivity") == 0) {
+		if (nw == 1) {
+			cpl_add(c, "starts");
+			cpl_metrics(c);
+		} else {
+			cpl_add(c, "--by");
+			cpl_add(c, AS_SENS_TORQUE);
+			cpl_add(c, AS_SENS_FLOW);
+			cpl_params(c, 0);
+		}
 	} else if (strcmp(n, "mode") == 0) {
 		if (nw == 1)
 			cpl_choices(c, "control.mode");

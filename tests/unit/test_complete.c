@@ -124,6 +124,11 @@ test_modes_metrics_events(void **state)
 	expect_exactly("mode pid", "pid pid-aw");
 	expect_exactly("fuel-logic c", "crank");
 	expect_exactly("expect outc", "outcome");
+	expect_exactly("sensitivity star", "starts");
+	expect_has("sensitivity air_", "air_used_kg");
+	expect_exactly("sensitivity starts starter.t", "starter.torque_scale");
+	expect_has("sensitivity starts ", "--by");
+	expect_has("sensitivity starts pipe.d", "pipe.diameter");
 	expect_has("expect air_used_kg ", ">=");
 	expect_exactly("run until fuel-on", "fuel-on-speed fuel-on");
 	expect_exactly("run un", "until");
