@@ -144,8 +144,9 @@ void as_campaign_free(as_campaign *c);
 #define AS_COMPARE_MAX 8       /* modes side by side */
 
 typedef struct as_compare {
-	int nmodes;
-	char mode[AS_COMPARE_MAX][32];
+	int nmodes;            /* columns: modes, or configurations */
+	char mode[AS_COMPARE_MAX][32];   /* each column's label */
+	char kind[16];         /* what the columns are: "mode", "design" */
 	int nrevs;             /* rows 0..nrevs; row 0 is the start button */
 	as_sample *rows;       /* (nrevs + 1) * nmodes samples; owned */
 	unsigned char *valid;  /* same shape: 0 once a mode had ended */
@@ -163,6 +164,15 @@ int as_compare_run(const as_scenario *sc, int nmodes,
                    const char *const modes[], int max_revs,
                    const as_interrupt_flag *interrupt, as_compare *out,
                    char *err, size_t errlen);
+/* The same for n configurations of the engine and its plant (designs
+ * that differ in parameters, or scenario files), labelled labels[] (at
+ * most 31 characters shown), each as its scenario has it, mode
+ * included; kind names the columns in messages ("design"). */
+int as_compare_run_scenarios(int n, const as_scenario *const scs[],
+                             const char *const labels[], const char *kind,
+                             int max_revs,
+                             const as_interrupt_flag *interrupt,
+                             as_compare *out, char *err, size_t errlen);
 /* Sample of mode m after rev revolutions, NULL when that mode had ended. */
 const as_sample *as_compare_at(const as_compare *c, int rev, int m);
 void as_compare_free(as_compare *c);

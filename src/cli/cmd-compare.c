@@ -3,7 +3,9 @@
  * control modes side by side, a row per crankshaft revolution (time,
  * speed, bottle pressure, air used, purge progress, valve opening and the
  * pressure-control valve's set point for each mode), then the metrics of
- * every mode.
+ * every mode.  The same across designs rather than modes: `compare
+ * NAME=V1,V2...' (the scenario with one parameter at each value) or
+ * `compare A.ini B.ini...' (scenario files, each as it is).
  */
 #include "cli/cmd.h"
 
@@ -18,7 +20,8 @@ static int cmp_compare(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_compare_entry = {
 	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
-	"control modes side by side, a row per revolution",
+	"control modes side by side, a row per revolution; or designs: "
+	"NAME=V1,V2... or FILE.ini...",
 	cmp_compare
 };
 
@@ -133,7 +136,7 @@ static void
 cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
 {
 	char buf[200];
-	int i, m, w = 0, n = as_metric_count();
+	int i, m, w = 0, n = as_metric_count(), cw = 12;
 
 	ctx_printf(ctx, "\n");
 	if (csv) {
@@ -155,9 +158,12 @@ cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
 	for (i = 0; i < n; i++)
 		if ((int)strlen(as_metric_name(i)) > w)
 			w = (int)strlen(as_metric_name(i));
+	for (m = 0; m < c->nmodes; m++)   /* a design's label may be longer */
+		if ((int)strlen(c->mode[m]) > cw)
+			cw = (int)strlen(c->mode[m]);
 	ctx_printf(ctx, "%-*s", w, "metric");
 	for (m = 0; m < c->nmodes; m++)
-		ctx_printf(ctx, "  %12s", c->mode[m]);
+		ctx_printf(ctx, "  %*s", cw, c->mode[m]);
 	ctx_printf(ctx, "\n");
 	for (i = 0; i < n; i++) {
 		const char *name = as_metric_name(i);
@@ -167,7 +173,7 @@ cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
 		ctx_printf(ctx, "%-*s", w, name);
 		for (m = 0; m < c->nmodes; m++) {
 			cmp_metric(&c->metrics[m], name, 0, buf, sizeof buf);
-			ctx_printf(ctx, "  %12s", buf);
+			ctx_printf(ctx, "  %*s", cw, buf);
 		}
 		ctx_printf(ctx, "\n");
 	}
@@ -175,6 +181,94 @@ cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
 		ctx_printf(ctx, "%-*s  %s: %s\n", w, m == 0 ? "reason" : "",
 		           c->mode[m], c->metrics[m].reason[0] ?
 		           c->metrics[m].reason : "-");
+}
+
+/* What the words name: 0 modes, 1 one parameter at several values, 2
+ * scenario files; -1 (an error said) when they mix kinds. */
+static int
+cmp_kind(cmd_ctx *ctx, const char *const *w, int n)
+{
+	int kind = -1;
+
+	for (int i = 0; i < n; i++) {
+		size_t len = strlen(w[i]);
+		int k = strchr(w[i], '=') != NULL ? 1 :
+		        (len > 4 && strcmp(w[i] + len - 4, ".ini") == 0) ||
+		        strchr(w[i], '/') != NULL ? 2 : 0;
+
+		if (kind >= 0 && k != kind) {
+			ctx_error(ctx, "compare: '%s' and '%s': compare modes, one "
+			          "parameter's values (NAME=V1,V2) or scenario files "
+			          "(FILE.ini), one kind at a time", w[0], w[i]);
+			return -1;
+		}
+		kind = k;
+	}
+	if (kind == 1 && n > 1) {
+		ctx_error(ctx, "compare: one parameter at a time: NAME=V1,V2,...");
+		return -1;
+	}
+	return kind;
+}
+
+/* The designs of NAME=V1,V2,... on sc, or of the files: scs[] owned,
+ * labels into lab[].  Returns how many, or -1 with the error said. */
+static int
+cmp_designs(cmd_ctx *ctx, const as_scenario *sc, int kind,
+            const char *const *w, int n, int no_faults,
+            as_scenario **scs, char lab[][32])
+{
+	char err[512], spec[512], *save = NULL, *v, name[64];
+	const char *eq;
+	int k = 0;
+
+	if (kind == 2) {
+		for (k = 0; k < n; k++) {
+			const char *base = strrchr(w[k], '/');
+			size_t len;
+
+			if ((scs[k] = as_scenario_load(w[k], err, sizeof err)) == NULL)
+				goto fail;
+			if (no_faults)
+				(void)as_scenario_fault_clear(scs[k], -1, err, sizeof err);
+			base = base != NULL ? base + 1 : w[k];
+			len = strlen(base);
+			if (len > 4 && strcmp(base + len - 4, ".ini") == 0)
+				len -= 4;
+			snprintf(lab[k], sizeof lab[k], "%.*s", (int)(len < 31 ?
+			         len : 31), base);
+		}
+		return k;
+	}
+	eq = strchr(w[0], '=');
+	snprintf(name, sizeof name, "%.*s", (int)(eq - w[0]), w[0]);
+	snprintf(spec, sizeof spec, "%s", eq + 1);
+	for (v = strtok_r(spec, ",", &save); v != NULL;
+	     v = strtok_r(NULL, ",", &save)) {
+		if (k == AS_COMPARE_MAX) {
+			ctx_error(ctx, "compare: at most %d values", AS_COMPARE_MAX);
+			goto done;
+		}
+		if ((scs[k] = as_scenario_dup(sc)) == NULL) {
+			snprintf(err, sizeof err, "out of memory");
+			goto fail;
+		}
+		if (as_scenario_set(scs[k++], name, v, err, sizeof err) != 0)
+			goto fail;
+		snprintf(lab[k - 1], sizeof lab[0], "%.*s=%.*s", 15, name, 15, v);
+	}
+	if (k < 2) {
+		ctx_error(ctx, "compare: %s: give two values or more, "
+		          "NAME=V1,V2,...", w[0]);
+		goto done;
+	}
+	return k;
+fail:
+	ctx_error(ctx, "compare: %s: %s", w[k < n ? k : 0], err);
+done:
+	while (k > 0)
+		as_scenario_free(scs[--k]);
+	return -1;
 }
 
 static int
@@ -185,7 +279,7 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	as_scenario *own;
 	const as_scenario *sc;
 	char err[256];
-	int i, nmodes = 0, csv = 0, st, no_faults = 0;
+	int i, nmodes = 0, csv = 0, st, no_faults = 0, kind;
 	long revs = CMP_DEFAULT_REVS;
 
 	for (i = 1; i < argc; i++) {
@@ -208,11 +302,36 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (nmodes == 0)
 		return cmd_usage(ctx, &cmd_compare_entry);
+	if ((kind = cmp_kind(ctx, modes, nmodes)) < 0)
+		return CMD_ERROR;
 	if ((sc = cmd_fault_scenario(ctx, "compare", no_faults, &own)) == NULL)
 		return CMD_ERROR;
-	st = as_compare_run(sc, nmodes, modes, (int)revs, ctx->interrupt, &c,
-	                    err, sizeof err);
-	cmd_faults_line(ctx, sc, no_faults, csv);
+	if (kind == 0) {
+		st = as_compare_run(sc, nmodes, modes, (int)revs, ctx->interrupt,
+		                    &c, err, sizeof err);
+		cmd_faults_line(ctx, sc, no_faults, csv);
+	} else {
+		as_scenario *scs[AS_COMPARE_MAX];
+		const char *labels[AS_COMPARE_MAX];
+		char lab[AS_COMPARE_MAX][32];
+		int n = cmp_designs(ctx, sc, kind, modes, nmodes, no_faults, scs,
+		                    lab);
+
+		if (n < 0) {
+			as_scenario_free(own);
+			return CMD_ERROR;
+		}
+		for (i = 0; i < n; i++)
+			labels[i] = lab[i];
+		st = as_compare_run_scenarios(n, (const as_scenario *const *)scs,
+		                              labels, "design", (int)revs,
+		                              ctx->interrupt, &c, err, sizeof err);
+		/* files carry their own faults: the line is the session's only
+		 * for its own scenario's designs */
+		cmd_faults_line(ctx, kind == 1 ? sc : scs[0], no_faults, csv);
+		for (i = 0; i < n; i++)
+			as_scenario_free(scs[i]);
+	}
 	as_scenario_free(own);
 	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
 		return ctx_error(ctx, "%s", err);

@@ -1,7 +1,8 @@
 /*
- * compare.c - the same scenario under several control modes side by side,
- * one simulation per mode advanced one crankshaft revolution at a time, so
- * that row k of every mode is the engine after k turns.
+ * compare.c - several configurations side by side (the same scenario
+ * under several control modes, or designs that differ in parameters or
+ * files), one simulation per column advanced one crankshaft revolution at
+ * a time, so that row k of every column is the engine after k turns.
  */
 #include "airstart/campaign.h"
 
@@ -16,23 +17,16 @@ compare_free_sims(as_sim **sims, int n)
 		as_sim_free(sims[i]);
 }
 
-/* A simulation of sc with control.mode = mode, start button pressed. */
+/* A simulation of sc, start button pressed; kind and label name it in
+ * errors ("mode pid"). */
 static as_sim *
-compare_new_sim(const as_scenario *sc, const char *mode,
+compare_new_sim(const as_scenario *sc, const char *kind, const char *label,
                 const as_interrupt_flag *interrupt, char *err,
                 size_t errlen)
 {
-	as_scenario *dup = as_scenario_dup(sc);
 	char why[256];
-	as_sim *s = NULL;
+	as_sim *s = as_sim_new(sc, why, sizeof why);
 
-	if (dup == NULL) {
-		snprintf(err, errlen, "compare: out of memory");
-		return NULL;
-	}
-	if (as_scenario_set(dup, "control.mode", mode, why, sizeof why) == 0)
-		s = as_sim_new(dup, why, sizeof why);
-	as_scenario_free(dup);
 	if (s != NULL && as_sim_start(s, why, sizeof why) != 0) {
 		as_sim_free(s);
 		s = NULL;
@@ -40,7 +34,7 @@ compare_new_sim(const as_scenario *sc, const char *mode,
 	if (s != NULL)
 		as_sim_set_interrupt(s, interrupt);
 	if (s == NULL)
-		snprintf(err, errlen, "compare: mode %s: %s", mode, why);
+		snprintf(err, errlen, "compare: %s %s: %s", kind, label, why);
 	return s;
 }
 
@@ -86,8 +80,8 @@ compare_step_all(as_compare *c, as_sim **sims, unsigned char *live, int k,
 		if (st == AS_INTERRUPTED)
 			return AS_CAMPAIGN_INTERRUPTED;
 		if (st >= AS_ERR_STATE) {
-			snprintf(err, errlen, "compare: mode %s: %s", c->mode[m],
-			         why);
+			snprintf(err, errlen, "compare: %s %s: %s", c->kind,
+			         c->mode[m], why);
 			return -1;
 		}
 		as_sim_sample(sims[m], &c->rows[at]);
@@ -117,6 +111,47 @@ as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
                int max_revs, const as_interrupt_flag *interrupt,
                as_compare *out, char *err, size_t errlen)
 {
+	as_scenario *scs[AS_COMPARE_MAX] = { 0 };
+	char why[256];
+	const char *labels[AS_COMPARE_MAX];
+	int m, st = -1;
+
+	memset(out, 0, sizeof *out);
+	if (nmodes < 1 || nmodes > AS_COMPARE_MAX) {
+		snprintf(err, errlen, "compare: give 1 to %d modes",
+		         AS_COMPARE_MAX);
+		return -1;
+	}
+	for (m = 0; m < nmodes; m++) {
+		labels[m] = modes[m];
+		if ((scs[m] = as_scenario_dup(sc)) == NULL) {
+			snprintf(err, errlen, "compare: out of memory");
+			goto done;
+		}
+		if (as_scenario_set(scs[m], "control.mode", modes[m], why,
+		                    sizeof why) != 0) {
+			snprintf(err, errlen, "compare: mode %s: %s", modes[m], why);
+			goto done;
+		}
+	}
+	st = as_compare_run_scenarios(nmodes, (const as_scenario *const *)scs,
+	                              labels, "mode", max_revs, interrupt, out,
+	                              err, errlen);
+done:
+	for (m = 0; m < nmodes; m++)
+		as_scenario_free(scs[m]);
+	return st;
+}
+
+int
+as_compare_run_scenarios(int n, const as_scenario *const scs[],
+                         const char *const labels[], const char *kind,
+                         int max_revs,
+                         const as_interrupt_flag *interrupt, as_compare *out,
+                         char *err, size_t errlen)
+{
+	const char *const *modes = labels;
+	int nmodes = n;
 	as_sim *sims[AS_COMPARE_MAX] = { 0 };
 	unsigned char live[AS_COMPARE_MAX] = { 0 };
 	size_t cells;
@@ -124,7 +159,7 @@ as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
 
 	memset(out, 0, sizeof *out);
 	if (nmodes < 1 || nmodes > AS_COMPARE_MAX) {
-		snprintf(err, errlen, "compare: give 1 to %d modes",
+		snprintf(err, errlen, "compare: give 1 to %d configurations",
 		         AS_COMPARE_MAX);
 		return -1;
 	}
@@ -141,9 +176,11 @@ as_compare_run(const as_scenario *sc, int nmodes, const char *const modes[],
 	}
 	out->nmodes = nmodes;
 	out->max_revs = max_revs;
+	snprintf(out->kind, sizeof out->kind, "%s", kind);
 	for (m = 0; m < nmodes; m++) {
 		snprintf(out->mode[m], sizeof out->mode[m], "%s", modes[m]);
-		sims[m] = compare_new_sim(sc, modes[m], interrupt, err, errlen);
+		sims[m] = compare_new_sim(scs[m], out->kind, modes[m], interrupt,
+		                          err, errlen);
 		if (sims[m] == NULL)
 			goto fail;
 		as_sim_sample(sims[m], &out->rows[m]);
