@@ -230,7 +230,7 @@ as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen)
 		        s->p.comp_cut_out / BAR);
 	}
 	sim_refresh(s);   /* the derivative the next step starts from */
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 void

@@ -270,7 +270,7 @@ as_sim_alarm_ack(as_sim *s, int id, char *err, size_t errlen)
 		ack_one(s, r);
 		n++;
 		if (id >= 0)
-			return n;
+			return sim_drain(s, err, errlen) != 0 ? -1 : n;
 	}
 	if (id >= 0) {
 		if (s->n_alarms == 0)
@@ -281,7 +281,7 @@ as_sim_alarm_ack(as_sim *s, int id, char *err, size_t errlen)
 			         s->alarm_rec[s->n_alarms - 1].id);
 		return -1;
 	}
-	return n;
+	return sim_drain(s, err, errlen) != 0 ? -1 : n;
 }
 
 const char *

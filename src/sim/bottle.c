@@ -83,5 +83,5 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 	}
 	sim_refresh(s);
 	alarms_check_air(s);
-	return 0;
+	return sim_drain(s, err, errlen);
 }

@@ -107,6 +107,7 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->log_full = 0;
 	s->air_final = 0;
 	memset(s->ev_seen, 0, sizeof s->ev_seen);
+	memset(&s->pend, 0, sizeof s->pend);
 	memset(&s->m, 0, sizeof s->m);
 	s->m.t_fuel_on_s = s->m.t_ignition_s = s->m.t_disengage_s = NAN;
 	s->m.t_end_s = s->m.t_fuel_on_speed_s = NAN;
@@ -240,9 +241,15 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	alarms_init_air(s, sc_least_start_cached(sc));
 	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
 	alarms_check_air(s);
+	/* the ON triggers hear these events while the conditions still wait */
+	sim_dispatch(s);
 	s->faults.hold = 0;
 	if (s->faults.n > 0)
 		sim_faults_fire(s);   /* a condition true at the start applies now */
+	if (sim_drain(s, err, errlen) != 0) {
+		as_sim_free(s);
+		return NULL;
+	}
 	return s;
 }
 
@@ -401,7 +408,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	if (s->phi_purge <= s->phi0)   /* nothing to pump: no root to cross */
 		sim_purge_complete(s);
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 int
@@ -420,7 +427,7 @@ as_sim_stop(as_sim *s, char *err, size_t errlen)
 	}
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t, s->y[Y_OMEGA],
 	                      NULL));
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 void

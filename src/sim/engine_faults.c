@@ -41,6 +41,8 @@ as_sim_fault_add_id(as_sim *s, int id, const as_fault *f, char *err,
 		return -1;
 	sim_faults_fire(s);   /* one due now applies now */
 	s->faults.dirty = 1;
+	if (sim_drain(s, err, errlen) != 0)
+		return -1;
 	return id;
 }
 
@@ -62,5 +64,7 @@ as_sim_fault_clear(as_sim *s, int id, char *err, size_t errlen)
 	if (n < 0)
 		return -1;
 	apply_report(s, &rep, rep.changed);
+	if (sim_drain(s, err, errlen) != 0)
+		return -1;
 	return n;
 }

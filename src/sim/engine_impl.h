@@ -77,6 +77,37 @@ typedef struct sim_attach {
 	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
 } sim_attach;
 
+/* The events logged and not yet handed to the modules that react to
+ * them (sim_dispatch).  Plain data inside the value: a copy taken between
+ * two commands has it empty.  Anything a reaction logs joins the same
+ * queue, so its room bounds a cascade at one instant; an event that finds
+ * it full is still logged, counted in lost, and reported as an error. */
+#define SIM_PENDING_MAX 64
+
+typedef struct sim_pending {
+	int n;               /* waiting, oldest first */
+	int lost;            /* logged but found the queue full */
+	as_event_kind kind[SIM_PENDING_MAX];
+} sim_pending;
+
+/* What a module's step or command did, for the engine to carry out: the
+ * events to log in their order and whether the derivative must be
+ * recomputed.  The modules that fill one (alarms.c, crank.c, airplant.c,
+ * receivers.c) never log or refresh themselves (sim_commit does). */
+#define SIM_FX_NOTES 6
+
+typedef struct sim_note {
+	as_event_kind kind;
+	char text[200];      /* as as_event's text */
+} sim_note;
+
+typedef struct sim_fx {
+	int n;
+	int lost;            /* notes that found no room (a bug: reported) */
+	int refresh;         /* the model's inputs changed */
+	sim_note note[SIM_FX_NOTES];
+} sim_fx;
+
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
 	air_out air;
@@ -144,6 +175,7 @@ struct as_sim {
 	int log_full;        /* an event could not be stored (out of memory) */
 	as_event *events;
 	unsigned long long ev_seen[AS_EV_COUNT];
+	sim_pending pend;    /* logged, not yet dispatched (dispatch.c) */
 
 	/* the bottle between starts: how many starts it had given before this
 	 * one, and the engine room temperature it returns to (bottle.c) */
@@ -193,7 +225,24 @@ enum sim_shutdown { SHUTDOWN_NONE = 0, SHUTDOWN_GAS_TRIP, SHUTDOWN_EMERGENCY };
 int sim_rhs(void *ctx, double t, const double *y, double *f);
 void sim_observe(const as_sim *s, double t, const double *y, sim_obs *o);
 
-/* engine.c */
+/* dispatch.c: the engine's one way from an event to the modules that
+ * react to one.  sim_dispatch hands every waiting event, oldest first, to
+ * each reacting module in a fixed order (today the faults' ON triggers and
+ * the conditions' event atoms), including events those reactions log;
+ * sim_drain does that and reports a queue that overflowed: 0, or -1 and
+ * why.  Every command that can log drains before it returns, and the
+ * stepper after each firing, so a reaction comes at the event's instant. */
+void sim_dispatch(as_sim *s);
+int sim_drain(as_sim *s, char *err, size_t errlen);
+/* fx: start empty; add an event to log; carry out (log each note, refresh
+ * when asked) and empty it again.  sim_commit reports lost notes the way
+ * an overflowing queue is reported. */
+void fx_init(sim_fx *fx);
+void fx_note(sim_fx *fx, as_event_kind k, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void sim_commit(as_sim *s, sim_fx *fx);
+
+/* events.c: append to the log and to the pending queue; nothing else */
 void sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void sim_apply(as_sim *s, unsigned actions);

@@ -39,9 +39,14 @@ sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	as_event *e;
 	va_list ap;
 
-	/* counted first: a condition on this event sees it logged */
+	/* counted first: a condition on this event sees it logged; the
+	 * modules that react hear of it from the engine (sim_dispatch), not
+	 * from here, so no module is re-entered while it loops */
 	s->ev_seen[k]++;
-	faults_on_event(s, k);
+	if (s->pend.n < SIM_PENDING_MAX)
+		s->pend.kind[s->pend.n++] = k;
+	else
+		s->pend.lost++;
 	if (log_reserve(s) != 0) {
 		s->log_full = 1;   /* as_sim_run reports it and stops */
 		return;

@@ -254,7 +254,7 @@ as_sim_shutdown(as_sim *s, char *err, size_t errlen)
 	s->shutdown = SHUTDOWN_EMERGENCY;
 	sim_log(s, AS_EV_SHUTDOWN, "emergency stop: shutdown latched, no "
 	        "start until 'shutdown reset' at rest");
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 int
@@ -273,7 +273,7 @@ as_sim_shutdown_reset(as_sim *s, char *err, size_t errlen)
 	sim_log(s, AS_EV_SHUTDOWN, "shutdown by %s reset",
 	        as_sim_shutdown_cause(s));
 	s->shutdown = SHUTDOWN_NONE;
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 const char *
@@ -331,7 +331,7 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	s->seq.blow = 1;
 	blow_check(s);   /* nothing asked for: done at once */
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 void

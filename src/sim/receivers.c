@@ -216,5 +216,5 @@ as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen)
 	else
 		sim_log(s, AS_EV_RECEIVER_SWITCH, "receiver %d in use: %.2f bar",
 		        use, (use == 1 ? p1 : p2) / BAR);
-	return 0;
+	return sim_drain(s, err, errlen);
 }

@@ -51,6 +51,7 @@ fire_time_events(as_sim *s, goal *g)
 		if (step_time_events[k].fire != NULL)
 			step_time_events[k].fire(s, g);
 	sim_refresh(s);
+	sim_dispatch(s);
 }
 
 static void
@@ -58,6 +59,7 @@ fire_root(as_sim *s, int r, goal *g)
 {
 	step_root_events[r].fire(s, g);
 	sim_refresh(s);
+	sim_dispatch(s);
 }
 
 static void
@@ -171,6 +173,7 @@ settle_faults(as_sim *s, goal *g)
 {
 	if (s->faults.n > 0)
 		sim_faults_fire(s);
+	sim_dispatch(s);
 	if (!s->faults.dirty)
 		return;
 	s->faults.dirty = 0;
@@ -288,12 +291,14 @@ advance_once(as_sim *s, goal *g)
 	s->steps++;
 	update_metrics(s);
 	alarms_check_air(s);
+	sim_dispatch(s);
 	if (which >= 0)
 		fire_root(s, which, g);
 	if (landed)
 		fire_time_events(s, g);
 	settle_faults(s, g);
 	blow_check(s);
+	sim_dispatch(s);
 	if (s->att.cp.fn != NULL && s->t >= s->att.cp.next) {
 		s->att.cp.next = cp_next_mark(s->t, s->att.cp.dt);
 		s->att.cp.fn(s->att.cp.ud, s);
@@ -347,6 +352,8 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 		g.t_stop = amount > 0.0 && isfinite(amount) ? s->t + amount : 0.0;
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
 	settle_faults(s, &g);
+	if (sim_drain(s, err, errlen) != 0)
+		return AS_ERR_STATE;
 	while (!goal_met(s, &g)) {
 		if (s->att.interrupt != NULL && *s->att.interrupt) {
 			snprintf(err, errlen, "interrupted at t = %.3f s", s->t);
@@ -367,6 +374,8 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 			         "grow (t = %.3f s)", s->t);
 			return AS_ERR_STATE;
 		}
+		if (sim_drain(s, err, errlen) != 0)
+			return AS_ERR_STATE;
 	}
 	if (kind == AS_RUN_EVENT) {
 		if (s->ev_seen[until] > g.until_seen)
