@@ -99,7 +99,7 @@ switch_gauge(const as_sim *s, const double *y)
  * scenario has it now (a carried running compressor runs on unless the
  * mode is off).  A compressor that starts here logs it. */
 void
-airplant_init(as_sim *s, const as_bottle *b)
+airplant_init(as_sim *s, const as_bottle *b, sim_fx *fx)
 {
 	const as_params *p = &s->p;
 	double pg = gauge_of(s, s->y);
@@ -123,10 +123,10 @@ airplant_init(as_sim *s, const as_bottle *b)
 	if (pg >= p->comp_cut_out)
 		s->comp_running = 0;
 	if (s->comp_running && !was)
-		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
+		fx_note(fx, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
 		        "%.2f bar, stops at %.2f bar", mode_names[s->comp_mode],
 		        pg / BAR, p->comp_cut_out / BAR);
-	sim_refresh(s);   /* the derivative the first step starts from */
+	fx->refresh = 1;   /* the derivative the first step starts from */
 }
 
 int
@@ -170,7 +170,7 @@ airplant_root_value(const as_sim *s, const double *y)
 }
 
 void
-airplant_fire(as_sim *s)
+airplant_fire(as_sim *s, sim_fx *fx)
 {
 	double pg = gauge_of(s, s->y);
 
@@ -180,23 +180,23 @@ airplant_fire(as_sim *s)
 		(void)valve_root(s, s->y, &r);
 		s->comp_full ^= 1u << (r - 1);
 		if (s->comp_full != 3u) {
-			sim_refresh(s);   /* the other receiver takes the air */
+			fx->refresh = 1;   /* the other receiver takes the air */
 			return;
 		}
 		pg = switch_gauge(s, s->y);
 	}
 	if (s->comp_running) {
 		s->comp_running = 0;
-		sim_log(s, AS_EV_COMPRESSOR_OFF, "compressor cut out at %.2f bar",
+		fx_note(fx, AS_EV_COMPRESSOR_OFF, "compressor cut out at %.2f bar",
 		        pg / BAR);
 	} else {
 		pg = switch_gauge(s, s->y);
 		s->comp_running = 1;
 		s->comp_full = s->yb != 0 ? full_now(s) : 0;
-		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor cut in at %.2f bar, "
+		fx_note(fx, AS_EV_COMPRESSOR_ON, "compressor cut in at %.2f bar, "
 		        "stops at %.2f bar", pg / BAR, s->p.comp_cut_out / BAR);
 	}
-	sim_refresh(s);
+	fx->refresh = 1;
 }
 
 int
@@ -206,7 +206,7 @@ airplant_busy(const as_sim *s)
 }
 
 int
-as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen)
+airplant_mode(as_sim *s, int mode, sim_fx *fx, char *err, size_t errlen)
 {
 	double pg = switch_gauge(s, s->y);
 
@@ -219,18 +219,18 @@ as_sim_compressor(as_sim *s, int mode, char *err, size_t errlen)
 	s->p.comp_mode = mode;
 	if (mode == AS_COMP_OFF && s->comp_running) {
 		s->comp_running = 0;
-		sim_log(s, AS_EV_COMPRESSOR_OFF, "compressor switched off at "
+		fx_note(fx, AS_EV_COMPRESSOR_OFF, "compressor switched off at "
 		        "%.2f bar", pg / BAR);
 	} else if (!s->comp_running && pg < s->p.comp_cut_out &&
 	           (mode == AS_COMP_ON || pg < s->p.comp_cut_in)) {
 		s->comp_running = 1;
 		s->comp_full = s->yb != 0 ? full_now(s) : 0;
-		sim_log(s, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
+		fx_note(fx, AS_EV_COMPRESSOR_ON, "compressor %s: running at "
 		        "%.2f bar, stops at %.2f bar", mode_names[mode], pg / BAR,
 		        s->p.comp_cut_out / BAR);
 	}
-	sim_refresh(s);   /* the derivative the next step starts from */
-	return sim_drain(s, err, errlen);
+	fx->refresh = 1;   /* the derivative the next step starts from */
+	return 0;
 }
 
 void

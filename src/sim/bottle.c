@@ -82,6 +82,6 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 		s->m.bottle_end_bar = s->m.bottle_start_bar;
 	}
 	sim_refresh(s);
-	alarms_check_air(s);
+	sim_air_check(s);
 	return sim_drain(s, err, errlen);
 }

@@ -7,6 +7,11 @@
  * the shaft turns.  A shaft turning backwards (a rock-back against a
  * compression before it stops) does not walk the list: the valve states are
  * re-derived from the valve timing when it comes to rest (crank_events_seek).
+ *
+ * The events change only the crank's own state (cylinders, the manifold's
+ * gas, the cursor): what the rest of the engine must hear (the sequence,
+ * the alarms, the log) is returned as CRANK_FX_* bits and carried out by
+ * the engine (sim_crank_fire), never from here.
  */
 #include "sim/engine_impl.h"
 
@@ -156,34 +161,32 @@ ignition_live(const as_sim *s)
 /* A charge with gas meets the ignition near top dead centre: what slips
  * stays in the cylinder and leaves on the exhaust stroke, like the whole
  * charge of a misfiring cylinder or one without a live ignition. */
-static void
+static unsigned
 ignite(as_sim *s, int i)
 {
 	cyl_state *c = &s->cyl[i];
+	unsigned fx = 0;
 	double burn;
 
 	if (!c->closed || c->fuel <= 0.0)
-		return;
+		return 0;
 	/* the combustion monitor's clock starts at the first charge of gas,
-	 * whether or not it burns (the failed-ignition rule) */
+	 * whether or not it burns (the failed-ignition rule): the sequence's,
+	 * which the engine feeds */
 	if (isnan(s->seq.t_gas_charge))
-		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_GAS_CHARGE, s->t,
-		                      s->y[Y_OMEGA], NULL));
+		fx |= CRANK_FX_GAS_CHARGE;
 	if (!ignition_live(s) || (s->misfire >> i & 1u))
-		return;
+		return fx;
 	burn = c->fuel * (1.0 - c->slip);
 	c->fuel -= burn;
 	if (burn <= 0.0)
-		return;
+		return fx;
 	c->burning = 1;
 	c->q_in = s->p.comb_efficiency * s->p.heating_value * burn;
-	if (!s->seq.fired) {
-		s->m.t_ignition_s = s->t;
-		s->m.decel_rpm = 0.0;   /* sampled from the next valve closing */
-		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_COMBUSTION, s->t,
-		                      s->y[Y_OMEGA], NULL));
-		sim_log(s, AS_EV_IGNITION, "first combustion, cylinder %d", i + 1);
-	}
+	if (!s->seq.fired)
+		fx |= CRANK_FX_FIRED;   /* the engine logs it and tells the
+		                           sequence */
+	return fx;
 }
 
 /* Exhaust stroke: one swept volume of the cylinder's contents goes into
@@ -199,38 +202,43 @@ exhaust(as_sim *s, int i)
 		if (y > 1.0)
 			y = 1.0;
 	}
+	/* the peak, the alarms and the trip are the engine's (sim_gas_check,
+	 * on CRANK_FX_GAS) */
 	s->gas = exhaust_mix(s->gas, y, vd, s->p.exhaust_volume);
-	if (s->gas / s->p.lel * 100.0 > s->m.gas_peak_lel)
-		s->m.gas_peak_lel = s->gas / s->p.lel * 100.0;
-	alarms_check_gas(s);
 	c->closed = 0;
 	c->burning = 0;
 	c->fuel = 0.0;
 }
 
-void
-crank_fire(as_sim *s)
+unsigned
+crank_fire(as_sim *s, int *cyl)
 {
 	const crank_event *ce = &s->crank[s->crank_next];
 	double theta = cyl_phase(&s->em, ce->cyl, crank_next_angle(s));
+	unsigned fx = 0;
+
+	*cyl = ce->cyl;
 
 	switch (ce->kind) {
 	case CK_IVC:
 		close_charge(s, ce->cyl, theta);
 		break;
 	case CK_COMB_START:
-		ignite(s, ce->cyl);
+		fx = ignite(s, ce->cyl);
 		break;
 	case CK_COMB_END:
 		s->cyl[ce->cyl].burning = 0;
 		break;
 	case CK_EVO:
-		if (s->cyl[ce->cyl].closed)
+		if (s->cyl[ce->cyl].closed) {
 			exhaust(s, ce->cyl);
+			fx = CRANK_FX_GAS;
+		}
 		break;
 	}
 	if (++s->crank_next == s->n_crank) {
 		s->crank_next = 0;
 		s->crank_base += CYCLE;
 	}
+	return fx;
 }

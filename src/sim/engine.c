@@ -176,6 +176,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 {
 	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_bottle full;
+	sim_fx fx;
 	as_sim *s;
 
 	/* set and load refuse these already; a scenario built another way
@@ -236,11 +237,13 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		return NULL;
 	}
 	airplant_receivers_init(s, b);
-	airplant_init(s, b);
+	fx_init(&fx);
+	airplant_init(s, b, &fx);
+	sim_commit(s, &fx);
 	s->p_break = breakaway_pressure(s);
-	alarms_init_air(s, sc_least_start_cached(sc));
-	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
-	alarms_check_air(s);
+	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break);
+	sim_gas_check(s);   /* a manifold or bottle that starts in alarm */
+	sim_air_check(s);
 	/* the ON triggers hear these events while the conditions still wait */
 	sim_dispatch(s);
 	s->faults.hold = 0;
@@ -381,7 +384,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	if (sim_start_interlocks(s, err, errlen) != 0)
 		return -1;   /* the first active interlock */
 	if (airplant_switch_due(s))
-		airplant_switch_fire(s);
+		sim_switch_fire(s);
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;

@@ -108,6 +108,17 @@ typedef struct sim_fx {
 	sim_note note[SIM_FX_NOTES];
 } sim_fx;
 
+/* The alarm panel: alarms.c's own state, which only it changes. */
+typedef struct sim_alarms {
+	unsigned bits;       /* enum as_alarm bits standing */
+	/* the records, oldest first; next_id numbers the next one raised */
+	int n, next_id;
+	as_alarm_info rec[AS_MAX_ALARMS];
+	double p_low_air;    /* Pa gauge: the low-air alarm's level */
+	int low_air_least;   /* p_low_air is the least starting pressure
+	                        (as_scenario_least_start), not p_break */
+} sim_alarms;
+
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
 	air_out air;
@@ -150,16 +161,9 @@ struct as_sim {
 	double phi_gas;      /* absolute angle when the gas reached the valves */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
-	double p_low_air;    /* Pa gauge: the low-air alarm's level */
-	int low_air_least;   /* p_low_air is the least starting pressure
-	                        (as_scenario_least_start), not p_break */
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
-	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
-	/* the alarm records (alarms.c), oldest first; next_alarm_id numbers
-	 * the next one raised */
-	int n_alarms, next_alarm_id;
-	as_alarm_info alarm_rec[AS_MAX_ALARMS];
+	sim_alarms al;       /* the alarm panel (alarms.c) */
 
 	/* crank-angle events, sorted by angle within one 4 pi cycle */
 	int n_crank;
@@ -264,10 +268,30 @@ void blow_check(as_sim *s);
  * reason */
 int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
 
-/* alarms.c */
-void alarms_check_gas(as_sim *s);
-void alarms_check_air(as_sim *s);
-void alarms_init_air(as_sim *s, double least_pa);
+/* alarms.c: each takes the panel, the values it watches and the time,
+ * and notes in fx the events to log; none logs, refreshes or acts.
+ * alarms_check_gas: the manifold's gas as a fraction of the LEL; 1 when
+ * it stands at the alarm level (the engine's gas trip acts on that).
+ * alarms_check_air: the gauge pressure the next start draws on.
+ * alarms_ack: acknowledge alarm id (-1: every one not yet acknowledged,
+ * at most SIM_FX_NOTES a call: call again while it returns that many);
+ * how many, or -1 and why. */
+void alarms_init_air(sim_alarms *al, double least_pa, double p_break);
+int alarms_check_gas(sim_alarms *al, const as_params *p, double t,
+                     double lel, sim_fx *fx);
+void alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx);
+int alarms_ack(sim_alarms *al, double t, int id, sim_fx *fx, char *err,
+               size_t errlen);
+
+/* engine_effects.c: the engine's side of alarms.c and crank.c: run the
+ * module, log what it noted, refresh, and carry out what it asks (the
+ * sequence's inputs, the gas trip). */
+void sim_gas_check(as_sim *s);
+void sim_air_check(as_sim *s);
+void sim_crank_fire(as_sim *s);
+/* and of the air plant: the compressor's switch, the switch-over */
+void sim_comp_fire(as_sim *s);
+void sim_switch_fire(as_sim *s);
 
 /* airplant.c: the compressor's delivery, kg/s (0 when stopped); its
  * pressure switch as a root function of the integrator */
@@ -275,17 +299,25 @@ double airplant_inflow(const as_sim *s);
 /* Two receivers apart: the compressor's mass flow into the one in use
  * and the one apart (by volume among those still charging), kg/s. */
 void airplant_share(const as_sim *s, double *q_use, double *q_apart);
-void airplant_init(as_sim *s, const as_bottle *b);
+/* The air plant (airplant.c, receivers.c) changes only its own fields
+ * (comp_*, recv_use, the receivers' masses in y, their volumes) and
+ * notes in fx the events to log and the refresh the engine owes. */
+void airplant_init(as_sim *s, const as_bottle *b, sim_fx *fx);
 int airplant_root_active(const as_sim *s);
 double airplant_root_value(const as_sim *s, const double *y);
-void airplant_fire(as_sim *s);
+void airplant_fire(as_sim *s, sim_fx *fx);
+/* compressor off|on|auto and receiver 1|2|both: 0, or -1 and why */
+int airplant_mode(as_sim *s, int mode, sim_fx *fx, char *err,
+                  size_t errlen);
+int airplant_select(as_sim *s, int use, sim_fx *fx, char *err,
+                    size_t errlen);
 /* Nonzero when the plant can still change by itself (events to come). */
 int airplant_busy(const as_sim *s);
 /* receivers (airplant.c): set up from the bottle; the switch-over root */
 void airplant_receivers_init(as_sim *s, const as_bottle *b);
 int airplant_switch_active(const as_sim *s);
 double airplant_switch_value(const as_sim *s, const double *y);
-void airplant_switch_fire(as_sim *s);
+void airplant_switch_fire(as_sim *s, sim_fx *fx);
 /* The switch-over is due at the start button (receivers.c), and the
  * pressure the next start draws on (gauge, Pa): the other receiver's
  * when it is due, the one in use's otherwise. */
@@ -300,6 +332,15 @@ void airplant_receivers_fill(as_sim *s);
 void crank_events_init(as_sim *s);
 void crank_events_seek(as_sim *s, double phi);
 double crank_next_angle(const as_sim *s);
-void crank_fire(as_sim *s);
+/* One crank-angle event: the crank's own state (cylinders, manifold gas,
+ * the event cursor) changes; what the engine must do is returned as
+ * CRANK_FX_* bits, with the cylinder that fired first in *cyl. */
+enum {
+	CRANK_FX_GAS_CHARGE = 1u << 0, /* the first charge of gas: the
+	                                  combustion monitor's clock starts */
+	CRANK_FX_FIRED = 1u << 1,      /* the start's first combustion */
+	CRANK_FX_GAS = 1u << 2,        /* the manifold's gas changed */
+};
+unsigned crank_fire(as_sim *s, int *cyl);
 
 #endif

@@ -53,14 +53,14 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 		/* only against the least starting pressure: the break-away
 		 * fallback is no starting pressure, and INFINITY means more air
 		 * would not help (the alarm's rule) */
-		if (s->low_air_least && isfinite(s->p_low_air))
-			o->limit = (s->p_low_air + p->il_low_air_margin) / BAR;
+		if (s->al.low_air_least && isfinite(s->al.p_low_air))
+			o->limit = (s->al.p_low_air + p->il_low_air_margin) / BAR;
 		o->active = o->enabled && o->value < o->limit;
 		if (o->active)
 			snprintf(o->reason, sizeof o->reason, "bottle "
 			         "%.2f bar, below the least starting pressure %.2f "
 			         "bar plus the %.2f bar margin; 'refill'",
-			         o->value, s->p_low_air / BAR,
+			         o->value, s->al.p_low_air / BAR,
 			         p->il_low_air_margin / BAR);
 		break;
 	case AS_IL_TURNING:
@@ -316,7 +316,7 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 		return -1;
 	}
 	if (airplant_switch_due(s))
-		airplant_switch_fire(s);
+		sim_switch_fire(s);
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->bottle_purges++;

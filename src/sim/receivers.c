@@ -76,7 +76,7 @@ setup(as_sim *s, double p1, double t1, double p2, double t2, int use)
 	}
 	s->ny = Y_E0 + s->em.n + (s->yb ? 2 : 0);
 	s->atol[Y_MASS] = 1e-8 * s->y[Y_MASS] + 1e-12;
-	sim_refresh(s);
+	/* the caller's engine refreshes the derivative (the state moved) */
 }
 
 void
@@ -141,7 +141,7 @@ airplant_switch_value(const as_sim *s, const double *y)
 }
 
 void
-airplant_switch_fire(as_sim *s)
+airplant_switch_fire(as_sim *s, sim_fx *fx)
 {
 	double m = s->y[Y_MASS], t = s->y[Y_TEMP], v = s->p.tank_volume;
 	double a = s->atol[Y_MASS];
@@ -156,12 +156,12 @@ airplant_switch_fire(as_sim *s)
 	s->vol_b = v;
 	s->atol[s->yb] = a;
 	s->recv_use = 3 - was;
-	sim_log(s, AS_EV_RECEIVER_SWITCH, "receiver %d at %.2f bar, below the "
+	fx_note(fx, AS_EV_RECEIVER_SWITCH, "receiver %d at %.2f bar, below the "
 	        "%.2f bar switch-over: receiver %d (%.2f bar) in use", was,
 	        gauge_b(s, s->y) / BAR, s->p.tank_switch_over / BAR,
 	        s->recv_use, (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
 	                      s->p.p_atm_abs) / BAR);
-	sim_refresh(s);
+	fx->refresh = 1;
 }
 
 void
@@ -184,7 +184,7 @@ as_sim_receivers(const as_sim *s, as_receivers *out)
 }
 
 int
-as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen)
+airplant_select(as_sim *s, int use, sim_fx *fx, char *err, size_t errlen)
 {
 	double p1, t1, p2, t2;
 
@@ -209,12 +209,13 @@ as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen)
 		return 0;
 	airplant_receivers(s, &p1, &t1, &p2, &t2);
 	setup(s, p1, t1, p2, t2, use);
+	fx->refresh = 1;
 	if (use == 3)
-		sim_log(s, AS_EV_RECEIVER_SWITCH, "both receivers in parallel: "
+		fx_note(fx, AS_EV_RECEIVER_SWITCH, "both receivers in parallel: "
 		        "%.2f bar", (tank_pressure(&s->p, s->y[Y_MASS],
 		        s->y[Y_TEMP]) - s->p.p_atm_abs) / BAR);
 	else
-		sim_log(s, AS_EV_RECEIVER_SWITCH, "receiver %d in use: %.2f bar",
+		fx_note(fx, AS_EV_RECEIVER_SWITCH, "receiver %d in use: %.2f bar",
 		        use, (use == 1 ? p1 : p2) / BAR);
-	return sim_drain(s, err, errlen);
+	return 0;
 }

@@ -112,7 +112,7 @@ static void
 crank_root_fire(as_sim *s, goal *g)
 {
 	(void)g;
-	crank_fire(s);
+	sim_crank_fire(s);
 }
 
 static int
@@ -355,7 +355,7 @@ static void
 comp_fire(as_sim *s, goal *g)
 {
 	(void)g;
-	airplant_fire(s);
+	sim_comp_fire(s);
 }
 
 static int
@@ -377,7 +377,7 @@ static void
 switch_fire(as_sim *s, goal *g)
 {
 	(void)g;
-	airplant_switch_fire(s);
+	sim_switch_fire(s);
 }
 
 static int

@@ -290,7 +290,7 @@ advance_once(as_sim *s, goal *g)
 	memcpy(s->f, f1, s->ny * sizeof s->f[0]);
 	s->steps++;
 	update_metrics(s);
-	alarms_check_air(s);
+	sim_air_check(s);
 	sim_dispatch(s);
 	if (which >= 0)
 		fire_root(s, which, g);
