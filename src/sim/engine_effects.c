@@ -1,11 +1,11 @@
 /*
  * engine_effects.c - the engine's side of the modules that report instead
  * of acting: the alarm panel (alarms.c), the crank-angle events (crank.c)
- * and the air plant (airplant.c, receivers.c).  Each function runs its module, logs the events the module
- * noted in their order, refreshes the derivative, and carries out what
- * the module asked for: the sequence's inputs and the gas trip, the
- * protective action of the IGC rules.  The events reach the faults later,
- * through sim_dispatch.
+ * and the air plant (airplant.c, receivers.c).  Each function runs its
+ * module, logs the events the module noted in their order, refreshes the
+ * derivative, and carries out what the module asked for: the sequence's
+ * inputs and the gas trip, the protective action of the IGC rules.  The
+ * events reach the faults later, through sim_dispatch.
  */
 #include "sim/engine_impl.h"
 

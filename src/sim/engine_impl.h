@@ -262,11 +262,14 @@ int sim_faults_fire(as_sim *s);
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);
 
-/* interlock.c: the blow-through's end, checked after every step */
+/* engine_cmds.c: the blow-through's end, checked after every step */
 void blow_check(as_sim *s);
-/* The interlocks as_sim_start honours: all but low-air, 0 or -1 and the
- * reason */
+/* interlock.c: the interlocks as_sim_start honours: all but low-air, 0 or
+ * -1 and the reason; and those of mask (bits of as_interlock_id), the
+ * first one's reason and the names of the others */
 int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
+int sim_interlocks_in(const as_sim *s, unsigned mask, char *err,
+                      size_t errlen);
 
 /* alarms.c: each takes the panel, the values it watches and the time,
  * and notes in fx the events to log; none logs, refreshes or acts.

@@ -87,8 +87,9 @@ int faults_remove(struct as_sim *s, int id, fault_report *rep, char *err,
                   size_t errlen);
 /* The next time a fault applies or expires, > s->t; INFINITY if none. */
 double faults_next_time(const struct as_sim *s);
-/* Called for every logged event (counted in ev_seen already): arms the
- * faults waiting for it and looks at the conditions again. */
+/* The engine's dispatch (dispatch.c) hands it every logged event (counted
+ * in ev_seen already), after the module that logged it has returned:
+ * arms the faults waiting for it and looks at the conditions again. */
 void faults_on_event(struct as_sim *s, as_event_kind k);
 
 /* fault_when.c: condition triggers.  faults_watch looks at every fault

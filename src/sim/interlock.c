@@ -1,8 +1,9 @@
 /*
- * interlock.c - what refuses a start (the start interlocks), the turning
- * gear, and the blow-through that clears a pending re-purge.  Decided
- * here, in the engine library, so the REPL, scripts and the dashboard
- * refuse the same start with the same reason.
+ * interlock.c - what refuses a start (the start interlocks) and the
+ * turning gear.  Decided here, in the engine library, so the REPL, scripts
+ * and the dashboard refuse the same start with the same reason.  Nothing
+ * here logs or runs the sequence: the commands that do (the emergency
+ * stop, its reset, the blow-through) are the engine's (engine_cmds.c).
  */
 #include "sim/engine_impl.h"
 
@@ -24,13 +25,6 @@ as_interlock_name(as_interlock_id id)
 	if ((int)id < 0 || id >= AS_IL_COUNT)
 		return "?";
 	return il_names[id];
-}
-
-static double
-bottle_pa(const as_sim *s)
-{
-	return tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
-	       s->p.p_atm_abs;
 }
 
 /* One interlock's state and, when it blocks, its reason. */
@@ -154,8 +148,8 @@ static const as_interlock_id il_priority[AS_IL_COUNT] = {
 /* The active interlocks of those in mask (bits of as_interlock_id): 0, or
  * -1 with the first one's reason and the names of the others, so a trainee
  * who clears one learns at once what else stands in the way. */
-static int
-il_first(const as_sim *s, unsigned mask, char *err, size_t errlen)
+int
+sim_interlocks_in(const as_sim *s, unsigned mask, char *err, size_t errlen)
 {
 	char others[96] = "";
 	int first = -1;
@@ -207,14 +201,14 @@ as_sim_can_start(const as_sim *s, char *err, size_t errlen)
 		         as_seq_state_name(s->seq.state));
 		return -1;
 	}
-	return il_first(s, (1u << AS_IL_COUNT) - 1, err, errlen);
+	return sim_interlocks_in(s, (1u << AS_IL_COUNT) - 1, err, errlen);
 }
 
 int
 sim_start_interlocks(const as_sim *s, char *err, size_t errlen)
 {
-	return il_first(s, ((1u << AS_IL_COUNT) - 1) & ~(1u << AS_IL_LOW_AIR),
-	                err, errlen);
+	return sim_interlocks_in(s, ((1u << AS_IL_COUNT) - 1) &
+	                         ~(1u << AS_IL_LOW_AIR), err, errlen);
 }
 
 int
@@ -238,44 +232,6 @@ as_sim_turning_gear_engaged(const as_sim *s)
 	return s->turning_gear;
 }
 
-int
-as_sim_shutdown(as_sim *s, char *err, size_t errlen)
-{
-	if (s->shutdown == SHUTDOWN_EMERGENCY) {
-		snprintf(err, errlen, "shutdown: already latched by the emergency "
-		         "stop; 'shutdown reset' at rest clears it");
-		return -1;
-	}
-	/* what a start under way needs is what 'stop' does: gas off, valve
-	 * closed; the sequence logs it */
-	if (s->seq.pressed && !(s->seq.ended && !s->seq.fuel_on))
-		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t,
-		                      s->y[Y_OMEGA], NULL));
-	s->shutdown = SHUTDOWN_EMERGENCY;
-	sim_log(s, AS_EV_SHUTDOWN, "emergency stop: shutdown latched, no "
-	        "start until 'shutdown reset' at rest");
-	return sim_drain(s, err, errlen);
-}
-
-int
-as_sim_shutdown_reset(as_sim *s, char *err, size_t errlen)
-{
-	if (!s->shutdown) {
-		snprintf(err, errlen, "shutdown reset: no shutdown is latched");
-		return -1;
-	}
-	if (!s->stuck) {
-		snprintf(err, errlen, "shutdown reset: the engine is turning at "
-		         "%.0f rpm; a shutdown is reset at rest ('run' runs on "
-		         "until it stops)", fabs(s->y[Y_OMEGA]) * RPM);
-		return -1;
-	}
-	sim_log(s, AS_EV_SHUTDOWN, "shutdown by %s reset",
-	        as_sim_shutdown_cause(s));
-	s->shutdown = SHUTDOWN_NONE;
-	return sim_drain(s, err, errlen);
-}
-
 const char *
 as_sim_shutdown_cause(const as_sim *s)
 {
@@ -296,50 +252,4 @@ int
 as_sim_is_blow_through(const as_sim *s)
 {
 	return s->seq.blow;
-}
-
-int
-as_sim_blow_through(as_sim *s, char *err, size_t errlen)
-{
-	char msg[200];
-
-	if (s->seq.pressed) {
-		snprintf(err, errlen, "purge: this simulation has had its %s; "
-		         "a blow-through begins from rest on a fresh one",
-		         s->seq.blow ? "blow-through" : "start");
-		return -1;
-	}
-	if (il_first(s, (1u << AS_IL_TURNING) | (1u << AS_IL_TURNING_GEAR),
-	             msg, sizeof msg) != 0) {
-		snprintf(err, errlen, "purge refused%s", msg + strlen("start "
-		         "refused"));
-		return -1;
-	}
-	if (airplant_switch_due(s))
-		sim_switch_fire(s);
-	if (ctl_start(s, err, errlen))
-		return -1;
-	s->bottle_purges++;
-	s->m.bottle_start_bar = bottle_pa(s) / BAR;
-	s->m.bottle_end_bar = s->m.bottle_start_bar;
-	s->phi_blow = s->phi0 + s->p.purge_revs;
-	sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at least "
-	        "%.3g rev and until below %.3g %%LEL; bottle %.2f bar, "
-	        "manifold %.2f %%LEL", s->p.purge_revs / (2.0 * M_PI),
-	        s->p.purge_until_lel * 100.0, s->m.bottle_start_bar,
-	        s->gas / s->p.lel * 100.0);
-	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
-	s->seq.blow = 1;
-	blow_check(s);   /* nothing asked for: done at once */
-	return sim_drain(s, err, errlen);
-}
-
-void
-blow_check(as_sim *s)
-{
-	if (!s->seq.blow || s->seq.ended || !(s->y[Y_PHI] >= s->phi_blow) ||
-	    !(s->gas < s->p.purge_until_lel * s->p.lel))
-		return;
-	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_BLOW_DONE, s->t,
-	                      s->y[Y_OMEGA], NULL));
 }

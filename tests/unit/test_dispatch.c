@@ -5,15 +5,18 @@
  * event's instant in id order, whatever order they were added in; a copy
  * taken between commands holds no waiting events; an instant that logs
  * more events than the queue holds is an error that says how many, not a
- * silent loss.
+ * silent loss; the alarm panel works as a value on its own, noting the
+ * events it wants logged.
  */
 #include "testutil.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "airstart/sim.h"
 #include "sim/engine_impl.h"
+#include "sim/scenario_impl.h"
 
 static as_sim *
 fresh(void)
@@ -171,6 +174,64 @@ test_cascade_bound_is_reported(void **st)
 	as_sim_free(s);
 }
 
+/* The alarm panel on its own, with no simulation: a jump of the
+ * manifold's gas past both levels raises the alarm, then the warning, and
+ * asks for the trip; the panel notes the events and logs nothing.  A fall
+ * clears both, alarm first. */
+static void
+test_alarm_panel_alone(void **st)
+{
+	as_scenario *sc = tu_nominal();
+	sim_alarms al;
+	sim_fx fx;
+
+	(void)st;
+	memset(&al, 0, sizeof al);
+	fx_init(&fx);
+	assert_int_equal(alarms_check_gas(&al, &sc->p, 2.5,
+	                                  sc->p.gas_alarm + 0.01, &fx), 1);
+	assert_int_equal(fx.n, 2);
+	assert_int_equal(fx.note[0].kind, AS_EV_ALARM);
+	assert_non_null(strstr(fx.note[0].text, "gas alarm"));
+	assert_non_null(strstr(fx.note[1].text, "gas warning"));
+	assert_int_equal(al.n, 2);
+	assert_true(al.rec[0].t_raised == 2.5);
+	assert_int_equal(al.bits, (1u << AS_AK_GAS) | (1u << AS_AK_GAS_WARNING));
+	fx_init(&fx);
+	assert_int_equal(alarms_check_gas(&al, &sc->p, 3.0, 0.0, &fx), 0);
+	assert_int_equal(fx.n, 2);
+	assert_int_equal(fx.note[0].kind, AS_EV_ALARM_CLEARED);
+	assert_non_null(strstr(fx.note[0].text, "gas alarm cleared"));
+	assert_int_equal(al.bits, 0u);
+	/* six low-air alarms raised and cleared: eight records */
+	alarms_init_air(&al, 10e5, NAN);
+	for (int i = 0; i < 6; i++) {
+		fx_init(&fx);
+		alarms_check_air(&al, 5.0 + i, 5e5, &fx);
+		assert_int_equal(fx.n, 1);
+		fx_init(&fx);
+		alarms_check_air(&al, 5.5 + i, 12e5, &fx);
+		assert_int_equal(fx.n, 1);
+	}
+	assert_int_equal(al.n, 8);
+	/* acknowledging all: one note per record, as many a call as the
+	 * notes hold, the rest in the next, none left after */
+	fx_init(&fx);
+	assert_int_equal(alarms_ack(&al, 20.0, -1, &fx, NULL, 0),
+	                 SIM_FX_NOTES);
+	assert_int_equal(fx.n, SIM_FX_NOTES);
+	assert_int_equal(fx.note[0].kind, AS_EV_ALARM_ACK);
+	assert_int_equal(fx.lost, 0);
+	fx_init(&fx);
+	assert_int_equal(alarms_ack(&al, 20.0, -1, &fx, NULL, 0),
+	                 8 - SIM_FX_NOTES);
+	fx_init(&fx);
+	assert_int_equal(alarms_ack(&al, 20.0, -1, &fx, NULL, 0), 0);
+	for (int i = 0; i < al.n; i++)
+		assert_int_equal(al.rec[i].state, AS_AL_CLEARED);
+	as_scenario_free(sc);
+}
+
 int
 main(void)
 {
@@ -179,6 +240,7 @@ main(void)
 		cmocka_unit_test(test_same_instant_in_id_order),
 		cmocka_unit_test(test_copy_between_commands_holds_nothing_waiting),
 		cmocka_unit_test(test_cascade_bound_is_reported),
+		cmocka_unit_test(test_alarm_panel_alone),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
