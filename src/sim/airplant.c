@@ -9,6 +9,10 @@
  * pressure switch is a root function of the integrator, so a step lands
  * on the instant the receiver reaches the cut-out or falls below the
  * cut-in, never a step's resolution late.
+ *
+ * Here and in receivers.c the plant changes only its own fields and notes
+ * in a sim_fx the events to log and the refresh it needs; the engine
+ * (engine_effects.c) logs, refreshes and dispatches.
  */
 #include "sim/engine_impl.h"
 
@@ -97,7 +101,7 @@ switch_gauge(const as_sim *s, const double *y)
 
 /* The plant as the bottle hands it over, under compressor.mode as the
  * scenario has it now (a carried running compressor runs on unless the
- * mode is off).  A compressor that starts here logs it. */
+ * mode is off).  A compressor that starts here is noted in fx. */
 void
 airplant_init(as_sim *s, const as_bottle *b, sim_fx *fx)
 {
