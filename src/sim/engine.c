@@ -107,6 +107,7 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->log_full = 0;
 	s->air_final = 0;
 	memset(s->ev_seen, 0, sizeof s->ev_seen);
+	memset(&s->pend, 0, sizeof s->pend);
 	memset(&s->m, 0, sizeof s->m);
 	s->m.t_fuel_on_s = s->m.t_ignition_s = s->m.t_disengage_s = NAN;
 	s->m.t_end_s = s->m.t_fuel_on_speed_s = NAN;
@@ -175,6 +176,7 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 {
 	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_bottle full;
+	sim_fx fx;
 	as_sim *s;
 
 	/* set and load refuse these already; a scenario built another way
@@ -235,14 +237,22 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		return NULL;
 	}
 	airplant_receivers_init(s, b);
-	airplant_init(s, b);
+	fx_init(&fx);
+	airplant_init(s, b, &fx);
+	sim_commit(s, &fx);
 	s->p_break = breakaway_pressure(s);
-	alarms_init_air(s, sc_least_start_cached(sc));
-	alarms_check_gas(s);   /* a manifold or bottle that starts in alarm */
-	alarms_check_air(s);
+	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break);
+	sim_gas_check(s);   /* a manifold or bottle that starts in alarm */
+	sim_air_check(s);
+	/* the ON triggers hear these events while the conditions still wait */
+	sim_dispatch(s);
 	s->faults.hold = 0;
 	if (s->faults.n > 0)
 		sim_faults_fire(s);   /* a condition true at the start applies now */
+	if (sim_drain(s, err, errlen) != 0) {
+		as_sim_free(s);
+		return NULL;
+	}
 	return s;
 }
 
@@ -374,7 +384,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	if (sim_start_interlocks(s, err, errlen) != 0)
 		return -1;   /* the first active interlock */
 	if (airplant_switch_due(s))
-		airplant_switch_fire(s);
+		sim_switch_fire(s);
 	if (ctl_start(s, err, errlen))
 		return -1;
 	s->m.started = 1;
@@ -401,7 +411,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	if (s->phi_purge <= s->phi0)   /* nothing to pump: no root to cross */
 		sim_purge_complete(s);
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 int
@@ -420,7 +430,7 @@ as_sim_stop(as_sim *s, char *err, size_t errlen)
 	}
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t, s->y[Y_OMEGA],
 	                      NULL));
-	return 0;
+	return sim_drain(s, err, errlen);
 }
 
 void

@@ -77,6 +77,48 @@ typedef struct sim_attach {
 	const as_interrupt_flag *interrupt; /* front end's flag, or NULL */
 } sim_attach;
 
+/* The events logged and not yet handed to the modules that react to
+ * them (sim_dispatch).  Plain data inside the value: a copy taken between
+ * two commands has it empty.  Anything a reaction logs joins the same
+ * queue, so its room bounds a cascade at one instant; an event that finds
+ * it full is still logged, counted in lost, and reported as an error. */
+#define SIM_PENDING_MAX 64
+
+typedef struct sim_pending {
+	int n;               /* waiting, oldest first */
+	int lost;            /* logged but found the queue full */
+	as_event_kind kind[SIM_PENDING_MAX];
+} sim_pending;
+
+/* What a module's step or command did, for the engine to carry out: the
+ * events to log in their order and whether the derivative must be
+ * recomputed.  The modules that fill one (alarms.c, crank.c, airplant.c,
+ * receivers.c) never log or refresh themselves (sim_commit does). */
+#define SIM_FX_NOTES 6
+
+typedef struct sim_note {
+	as_event_kind kind;
+	char text[200];      /* as as_event's text */
+} sim_note;
+
+typedef struct sim_fx {
+	int n;
+	int lost;            /* notes that found no room (a bug: reported) */
+	int refresh;         /* the model's inputs changed */
+	sim_note note[SIM_FX_NOTES];
+} sim_fx;
+
+/* The alarm panel: alarms.c's own state, which only it changes. */
+typedef struct sim_alarms {
+	unsigned bits;       /* enum as_alarm bits standing */
+	/* the records, oldest first; next_id numbers the next one raised */
+	int n, next_id;
+	as_alarm_info rec[AS_MAX_ALARMS];
+	double p_low_air;    /* Pa gauge: the low-air alarm's level */
+	int low_air_least;   /* p_low_air is the least starting pressure
+	                        (as_scenario_least_start), not p_break */
+} sim_alarms;
+
 /* Values of the air system and torques at one state (observation). */
 typedef struct sim_obs {
 	air_out air;
@@ -119,16 +161,9 @@ struct as_sim {
 	double phi_gas;      /* absolute angle when the gas reached the valves */
 	double omega_success;
 	double p_break;      /* Pa gauge: least supply that breaks away */
-	double p_low_air;    /* Pa gauge: the low-air alarm's level */
-	int low_air_least;   /* p_low_air is the least starting pressure
-	                        (as_scenario_least_start), not p_break */
 	double strobe_w;     /* rad/s at the last intake-valve closing since
 	                        the first combustion (decel_rpm); NAN: none */
-	unsigned alarms;     /* enum as_alarm bits standing (alarms.c) */
-	/* the alarm records (alarms.c), oldest first; next_alarm_id numbers
-	 * the next one raised */
-	int n_alarms, next_alarm_id;
-	as_alarm_info alarm_rec[AS_MAX_ALARMS];
+	sim_alarms al;       /* the alarm panel (alarms.c) */
 
 	/* crank-angle events, sorted by angle within one 4 pi cycle */
 	int n_crank;
@@ -144,6 +179,7 @@ struct as_sim {
 	int log_full;        /* an event could not be stored (out of memory) */
 	as_event *events;
 	unsigned long long ev_seen[AS_EV_COUNT];
+	sim_pending pend;    /* logged, not yet dispatched (dispatch.c) */
 
 	/* the bottle between starts: how many starts it had given before this
 	 * one, and the engine room temperature it returns to (bottle.c) */
@@ -193,7 +229,24 @@ enum sim_shutdown { SHUTDOWN_NONE = 0, SHUTDOWN_GAS_TRIP, SHUTDOWN_EMERGENCY };
 int sim_rhs(void *ctx, double t, const double *y, double *f);
 void sim_observe(const as_sim *s, double t, const double *y, sim_obs *o);
 
-/* engine.c */
+/* dispatch.c: the engine's one way from an event to the modules that
+ * react to one.  sim_dispatch hands every waiting event, oldest first, to
+ * each reacting module in a fixed order (today the faults' ON triggers and
+ * the conditions' event atoms), including events those reactions log;
+ * sim_drain does that and reports a queue that overflowed: 0, or -1 and
+ * why.  Every command that can log drains before it returns, and the
+ * stepper after each firing, so a reaction comes at the event's instant. */
+void sim_dispatch(as_sim *s);
+int sim_drain(as_sim *s, char *err, size_t errlen);
+/* fx: start empty; add an event to log; carry out (log each note, refresh
+ * when asked) and empty it again.  sim_commit reports lost notes the way
+ * an overflowing queue is reported. */
+void fx_init(sim_fx *fx);
+void fx_note(sim_fx *fx, as_event_kind k, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void sim_commit(as_sim *s, sim_fx *fx);
+
+/* events.c: append to the log and to the pending queue; nothing else */
 void sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void sim_apply(as_sim *s, unsigned actions);
@@ -209,16 +262,39 @@ int sim_faults_fire(as_sim *s);
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);
 
-/* interlock.c: the blow-through's end, checked after every step */
+/* engine_cmds.c: the blow-through's end, checked after every step */
 void blow_check(as_sim *s);
-/* The interlocks as_sim_start honours: all but low-air, 0 or -1 and the
- * reason */
+/* interlock.c: the interlocks as_sim_start honours: all but low-air, 0 or
+ * -1 and the reason; and those of mask (bits of as_interlock_id), the
+ * first one's reason and the names of the others */
 int sim_start_interlocks(const as_sim *s, char *err, size_t errlen);
+int sim_interlocks_in(const as_sim *s, unsigned mask, char *err,
+                      size_t errlen);
 
-/* alarms.c */
-void alarms_check_gas(as_sim *s);
-void alarms_check_air(as_sim *s);
-void alarms_init_air(as_sim *s, double least_pa);
+/* alarms.c: each takes the panel, the values it watches and the time,
+ * and notes in fx the events to log; none logs, refreshes or acts.
+ * alarms_check_gas: the manifold's gas as a fraction of the LEL; 1 when
+ * it stands at the alarm level (the engine's gas trip acts on that).
+ * alarms_check_air: the gauge pressure the next start draws on.
+ * alarms_ack: acknowledge alarm id (-1: every one not yet acknowledged,
+ * at most SIM_FX_NOTES a call: call again while it returns that many);
+ * how many, or -1 and why. */
+void alarms_init_air(sim_alarms *al, double least_pa, double p_break);
+int alarms_check_gas(sim_alarms *al, const as_params *p, double t,
+                     double lel, sim_fx *fx);
+void alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx);
+int alarms_ack(sim_alarms *al, double t, int id, sim_fx *fx, char *err,
+               size_t errlen);
+
+/* engine_effects.c: the engine's side of alarms.c and crank.c: run the
+ * module, log what it noted, refresh, and carry out what it asks (the
+ * sequence's inputs, the gas trip). */
+void sim_gas_check(as_sim *s);
+void sim_air_check(as_sim *s);
+void sim_crank_fire(as_sim *s);
+/* and of the air plant: the compressor's switch, the switch-over */
+void sim_comp_fire(as_sim *s);
+void sim_switch_fire(as_sim *s);
 
 /* airplant.c: the compressor's delivery, kg/s (0 when stopped); its
  * pressure switch as a root function of the integrator */
@@ -226,17 +302,25 @@ double airplant_inflow(const as_sim *s);
 /* Two receivers apart: the compressor's mass flow into the one in use
  * and the one apart (by volume among those still charging), kg/s. */
 void airplant_share(const as_sim *s, double *q_use, double *q_apart);
-void airplant_init(as_sim *s, const as_bottle *b);
+/* The air plant (airplant.c, receivers.c) changes only its own fields
+ * (comp_*, recv_use, the receivers' masses in y, their volumes) and
+ * notes in fx the events to log and the refresh the engine owes. */
+void airplant_init(as_sim *s, const as_bottle *b, sim_fx *fx);
 int airplant_root_active(const as_sim *s);
 double airplant_root_value(const as_sim *s, const double *y);
-void airplant_fire(as_sim *s);
+void airplant_fire(as_sim *s, sim_fx *fx);
+/* compressor off|on|auto and receiver 1|2|both: 0, or -1 and why */
+int airplant_mode(as_sim *s, int mode, sim_fx *fx, char *err,
+                  size_t errlen);
+int airplant_select(as_sim *s, int use, sim_fx *fx, char *err,
+                    size_t errlen);
 /* Nonzero when the plant can still change by itself (events to come). */
 int airplant_busy(const as_sim *s);
 /* receivers (airplant.c): set up from the bottle; the switch-over root */
 void airplant_receivers_init(as_sim *s, const as_bottle *b);
 int airplant_switch_active(const as_sim *s);
 double airplant_switch_value(const as_sim *s, const double *y);
-void airplant_switch_fire(as_sim *s);
+void airplant_switch_fire(as_sim *s, sim_fx *fx);
 /* The switch-over is due at the start button (receivers.c), and the
  * pressure the next start draws on (gauge, Pa): the other receiver's
  * when it is due, the one in use's otherwise. */
@@ -251,6 +335,15 @@ void airplant_receivers_fill(as_sim *s);
 void crank_events_init(as_sim *s);
 void crank_events_seek(as_sim *s, double phi);
 double crank_next_angle(const as_sim *s);
-void crank_fire(as_sim *s);
+/* One crank-angle event: the crank's own state (cylinders, manifold gas,
+ * the event cursor) changes; what the engine must do is returned as
+ * CRANK_FX_* bits, with the cylinder that fired first in *cyl. */
+enum {
+	CRANK_FX_GAS_CHARGE = 1u << 0, /* the first charge of gas: the
+	                                  combustion monitor's clock starts */
+	CRANK_FX_FIRED = 1u << 1,      /* the start's first combustion */
+	CRANK_FX_GAS = 1u << 2,        /* the manifold's gas changed */
+};
+unsigned crank_fire(as_sim *s, int *cyl);
 
 #endif
