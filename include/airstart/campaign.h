@@ -276,6 +276,50 @@ void as_sweep_summarize_point(const as_sweep *sw, int g, as_sweep_summary *out);
 int as_sweep_point_label(const as_sweep *sw, int g, char *buf, size_t len);
 /* Worker threads the last run used. */
 int as_sweep_threads_used(const as_sweep *sw);
+
+/*
+ * Shards: one sweep split over processes or machines.  Shard K of N runs
+ * the rows i with i % N == K - 1 (interleaved, so every shard gets its
+ * share of each grid region and of the slow starts), each with exactly the
+ * inputs it has in the whole sweep: row i's draws come from (seed, i)
+ * alone, so the same seed gives the same rows whatever N is.  Campaign
+ * sweeps are not sharded (as_sweep_shard_header refuses them).
+ */
+typedef struct as_sweep_about {
+	uint64_t seed;
+	int repeat;            /* runs per grid point */
+	int campaign;          /* rows are campaigns */
+	int max_starts;        /* of each campaign */
+	int shard_k, shard_n;  /* 1/1: the whole sweep */
+	long total;            /* rows of the whole sweep; -1: too many */
+} as_sweep_about;
+void as_sweep_info(const as_sweep *sw, as_sweep_about *out);
+/* Run only shard k of n (1 <= k <= n); 0, or -1 with why. */
+int as_sweep_set_shard(as_sweep *sw, long k, long n, char *err,
+                       size_t errlen);
+/* A shard file, for as_sweep_merge (after as_sweep_run), like snprintf:
+ * the header ("# airstart sweep shard K/N", then "# seed", "# starts",
+ * "# rows", "# scenario" (a fingerprint of every parameter and fault),
+ * "# faults" (the text given) and a "# spec" line per varied parameter,
+ * then the column line), and row j (0 .. as_sweep_rows - 1) of this shard:
+ * its row number in the whole sweep, each varied parameter in its display
+ * unit, then every metric, numbers at 17 significant digits so that they
+ * read back exactly.  The header returns -1 (and err says why) for a
+ * campaign sweep or a metric this writer does not know. */
+int as_sweep_shard_header(const as_sweep *sw, const char *faults, char *buf,
+                          size_t len, char *err, size_t errlen);
+int as_sweep_shard_row(const as_sweep *sw, long j, char *buf, size_t len);
+/* Read the shard files of one sweep (any order; every shard 1..N once)
+ * into a sweep over copies of sc built from their header, whose rows are
+ * then the whole sweep's in order, as if it had run unsharded: the CSV,
+ * summary and points functions above give what the unsharded run gives.
+ * faults gets the header's faults text.  Refuses, naming FILE:LINE, a file
+ * that is not a shard, shards of different sweeps, a missing or repeated
+ * shard, a row out of place or not drawn as the header's sweep draws it,
+ * and a truncated file.  NULL with why in err. */
+as_sweep *as_sweep_merge(const as_scenario *sc, int nfiles,
+                         const char *const files[], char *faults,
+                         size_t flen, char *err, size_t errlen);
 /* Rows of the last run's results: as_sweep_count, or fewer when it was
  * interrupted. */
 long as_sweep_rows(const as_sweep *sw);

@@ -2,6 +2,9 @@
  * cmd-sweep.c - `sweep PARAM=SPEC ...': parameters on a grid or drawn from
  * distributions, a start (or a campaign) per run in parallel, the rows as
  * CSV to a file and a summary here.  Progress shows on a terminal only.
+ * `--shard K/N' runs one part of the sweep and writes its shard file;
+ * `sweep --merge FILE...' reads the parts back and prints what the whole
+ * sweep run here would have printed.
  */
 #include "cli/cmd.h"
 
@@ -18,12 +21,13 @@ static int swp_sweep(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_sweep_entry = {
 	"sweep", NULL, "campaigns", 1, -1, "PARAM=SPEC... [OPTION...]",
-	"vary parameters on a grid or at random, runs in parallel",
+	"vary parameters on a grid or at random, runs in parallel; "
+	"--shard K/N runs a part, --merge FILE... joins the parts",
 	swp_sweep
 };
 
 #define SWP_OPTIONS "--starts N, --campaign, --max N, --seed S, " \
-	"--threads T, --csv FILE, --no-faults"
+	"--threads T, --csv FILE, --no-faults, --shard K/N, --merge FILE..."
 
 typedef struct swp_args {
 	char spec[8][512];      /* PARAM=SPEC, words after it joined */
@@ -32,6 +36,11 @@ typedef struct swp_args {
 	int campaign;
 	int no_faults;          /* --no-faults: run without the prepared */
 	const char *csv;        /* NULL, "-" (here) or a file */
+	long shard_k, shard_n;  /* --shard K/N; 0/0: the whole sweep */
+	int merge;              /* --merge: files[] are shard files */
+	const char **files;     /* nfiles words of argv; owned array */
+	int nfiles;
+	const char *other;      /* an option --merge does not take */
 } swp_args;
 
 typedef struct swp_progress {
@@ -76,6 +85,47 @@ swp_spec_word(cmd_ctx *ctx, swp_args *a, const char *w)
 	return CMD_OK;
 }
 
+/* "K/N" as two numbers; the range is as_sweep_set_shard's to check. */
+static int
+swp_shard_word(cmd_ctx *ctx, int argc, char **argv, int *i, swp_args *a)
+{
+	const char *w = *i + 1 < argc ? argv[++*i] : "";
+	char *slash, *end;
+
+	a->shard_k = strtol(w, &slash, 10);
+	if (slash == w || *slash != '/' ||
+	    (a->shard_n = strtol(slash + 1, &end, 10), end == slash + 1) ||
+	    *end != '\0')
+		return ctx_error(ctx, "sweep: --shard '%s': give K/N, shard K of N "
+		                 "(1 <= K <= N), for example --shard 2/8", w);
+	if (a->shard_k < 1 || a->shard_k > a->shard_n)
+		return ctx_error(ctx, "sweep: --shard %s: shard K/N needs "
+		                 "1 <= K <= N", w);
+	return CMD_OK;
+}
+
+/* A word after --merge that is not an option is a shard file. */
+static int
+swp_file_word(swp_args *a, const char *w)
+{
+	a->files[a->nfiles++] = w;
+	return CMD_OK;
+}
+
+/* What --merge allows: the files and --csv; the sweep is the files'. */
+static int
+swp_check_merge(cmd_ctx *ctx, const swp_args *a)
+{
+	if (a->other != NULL)
+		return ctx_error(ctx, "sweep --merge: %s is not taken here: the "
+		                 "sweep comes from the files' header; give "
+		                 "--merge FILE... [--csv FILE]", a->other);
+	if (a->nfiles == 0)
+		return ctx_error(ctx, "sweep --merge: give the shard files "
+		                 "(sweep --shard K/N --csv FILE wrote them)");
+	return CMD_OK;
+}
+
 static int
 swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 {
@@ -85,10 +135,20 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 	a->starts = 1;
 	a->seed = 1;
 	a->max = 100;
+	a->files = calloc((size_t)argc, sizeof a->files[0]);
+	if (a->files == NULL)
+		return ctx_error(ctx, "sweep: out of memory");
 	for (i = 1; i < argc; i++) {
 		const char *w = argv[i];
 
-		if (strcmp(w, "--starts") == 0)
+		if (strncmp(w, "--", 2) == 0 && strcmp(w, "--csv") != 0 &&
+		    strcmp(w, "--merge") != 0 && a->other == NULL)
+			a->other = w;
+		if (strcmp(w, "--merge") == 0)
+			a->merge = 1, st = CMD_OK;
+		else if (strcmp(w, "--shard") == 0)
+			st = swp_shard_word(ctx, argc, argv, &i, a);
+		else if (strcmp(w, "--starts") == 0)
 			st = cmd_opt_long(ctx, "sweep", argc, argv, &i, 1, 1000000,
 			                  &a->starts);
 		else if (strcmp(w, "--threads") == 0)
@@ -109,13 +169,28 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		else if (strncmp(w, "--", 2) == 0)
 			st = ctx_error(ctx, "sweep: unknown option '%s' (or a "
 			               "missing value); use " SWP_OPTIONS, w);
+		else if (a->merge)
+			st = swp_file_word(a, w);
 		else
 			st = swp_spec_word(ctx, a, w);
 		if (st != CMD_OK)
 			return st;
 	}
+	if (a->merge)
+		return a->nspec > 0 ?
+		       ctx_error(ctx, "sweep --merge: '%s' is not taken here: the "
+		                 "sweep comes from the files' header; give "
+		                 "--merge FILE... [--csv FILE]", a->spec[0]) :
+		       swp_check_merge(ctx, a);
 	if (a->nspec == 0)
 		return cmd_usage(ctx, &cmd_sweep_entry);
+	if (a->shard_n > 0 && a->campaign)
+		return ctx_error(ctx, "sweep: a campaign sweep (--campaign) cannot "
+		                 "be sharded; shard a sweep of single starts");
+	if (a->shard_n > 0 && a->csv == NULL)
+		return ctx_error(ctx, "sweep: --shard %ld/%ld needs --csv FILE (or "
+		                 "--csv - for standard output): the shard's rows "
+		                 "for sweep --merge", a->shard_k, a->shard_n);
 	return CMD_OK;
 }
 
@@ -146,6 +221,12 @@ swp_build(cmd_ctx *ctx, const swp_args *a)
 	as_sweep_set_repeat(sw, (int)a->starts);
 	as_sweep_set_seed(sw, (uint64_t)a->seed);
 	as_sweep_set_threads(sw, (int)a->threads);
+	if (a->shard_n > 0 &&
+	    as_sweep_set_shard(sw, a->shard_k, a->shard_n, err, sizeof err) != 0) {
+		ctx_error(ctx, "%s", err);
+		as_sweep_free(sw);
+		return NULL;
+	}
 	if (a->campaign) {
 		as_campaign_opts_default(&o);
 		o.max_starts = (int)a->max;
@@ -159,17 +240,26 @@ swp_build(cmd_ctx *ctx, const swp_args *a)
 	return sw;
 }
 
-/* Every row, to fp or (fp NULL) to the command output.  0 or -1. */
+/* Every row, to fp or (fp NULL) to the command output: the CSV, or with
+ * faults (the text for its header) the shard file.  0 or -1. */
 static int
-swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp)
+swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp, const char *faults)
 {
-	char line[8192];
+	char line[16384], err[256];
 	long n = as_sweep_rows(sw);
 
 	for (long i = -1; i < n; i++) {
-		if (i < 0)
+		if (i < 0 && faults != NULL &&
+		    as_sweep_shard_header(sw, faults, line, sizeof line, err,
+		                          sizeof err) < 0) {
+			ctx_error(ctx, "%s", err);
+			return -1;
+		}
+		if (i < 0 && faults == NULL)
 			as_sweep_csv_header(sw, line, sizeof line);
-		else
+		else if (i >= 0 && faults != NULL)
+			as_sweep_shard_row(sw, i, line, sizeof line);
+		else if (i >= 0)
 			as_sweep_csv_row(sw, i, line, sizeof line);
 		if (fp == NULL)
 			ctx_printf(ctx, "%s", line);
@@ -180,21 +270,64 @@ swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp)
 }
 
 static int
-swp_csv_file(cmd_ctx *ctx, const as_sweep *sw, const char *path)
+swp_csv_file(cmd_ctx *ctx, const as_sweep *sw, const char *path,
+             const char *faults)
 {
 	FILE *fp;
 	int bad;
 
 	if (strcmp(path, "-") == 0)
-		return swp_write_csv(ctx, sw, NULL) == 0 ? CMD_OK : CMD_ERROR;
+		return swp_write_csv(ctx, sw, NULL, faults) == 0 ? CMD_OK
+		                                                 : CMD_ERROR;
 	fp = fopen(path, "w");
 	if (fp == NULL)
 		return ctx_error(ctx, "sweep: cannot write %s", path);
-	bad = swp_write_csv(ctx, sw, fp) != 0;
+	bad = swp_write_csv(ctx, sw, fp, faults) != 0;
 	bad |= fclose(fp) != 0;
 	if (bad)
 		return ctx_error(ctx, "sweep: writing %s failed", path);
 	return CMD_OK;
+}
+
+/* The faults text of cmd_faults_line (after "faults: "), for a shard's
+ * header, so that the merge names the faults the shards ran with. */
+static void
+swp_faults_text(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
+                char *buf, size_t len)
+{
+	char line[1600];
+
+	as_scenario_faults_line(sc, line, sizeof line);
+	if (no_faults)
+		snprintf(buf, len, "%s (--no-faults: %d prepared left out)", line,
+		         as_scenario_fault_count(ctx->sc));
+	else
+		snprintf(buf, len, "%s", line);
+}
+
+/* Beside a shard's file, what it holds and what comes next; on stderr
+ * when the file itself goes to standard output. */
+static void
+swp_shard_note(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
+               const char *faults)
+{
+	int to_err = strcmp(a->csv, "-") == 0;
+	as_sweep_about in;
+	char note[4096];
+
+	as_sweep_info(sw, &in);
+	snprintf(note, sizeof note, "faults: %s\nsweep: shard %d/%d: %ld of "
+	         "%ld runs (rows %d, %d, ...), seed %ld, to %s; join the %d "
+	         "files with sweep --merge\n", faults, in.shard_k, in.shard_n,
+	         as_sweep_rows(sw), in.total, in.shard_k - 1,
+	         in.shard_k - 1 + in.shard_n, a->seed,
+	         to_err ? "standard output" : a->csv, in.shard_n);
+	if (to_err) {
+		fputs(note, ctx->err);
+		fflush(ctx->err);
+	} else {
+		ctx_printf(ctx, "%s", note);
+	}
 }
 
 static void
@@ -277,18 +410,50 @@ swp_points(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
 		           "--csv\n", n - SWP_MAX_POINTS);
 }
 
+/* `sweep --merge FILE...': the whole sweep's CSV and summary from its
+ * shards, as the unsharded run prints them. */
 static int
-swp_sweep(cmd_ctx *ctx, int argc, char **argv)
+swp_merge(cmd_ctx *ctx, swp_args *a)
+{
+	char faults[2048], err[1024];
+	as_sweep_about in;
+	as_sweep *sw;
+	int st;
+
+	sw = as_sweep_merge(ctx->sc, a->nfiles, a->files, faults, sizeof faults,
+	                    err, sizeof err);
+	if (sw == NULL)
+		return ctx_error(ctx, "%s", err);
+	as_sweep_info(sw, &in);
+	a->seed = (long)in.seed;
+	a->campaign = in.campaign;
+	st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, NULL) : CMD_OK;
+	if (st == CMD_OK && a->csv != NULL && strcmp(a->csv, "-") == 0) {
+		fprintf(ctx->err, "faults: %s\n", faults);
+		fflush(ctx->err);
+	} else if (st == CMD_OK) {
+		ctx_printf(ctx, "faults: %s\n", faults);
+	}
+	if (st == CMD_OK) {
+		swp_summary(ctx, sw, a);
+		swp_points(ctx, sw, a);
+	}
+	as_sweep_free(sw);
+	return st;
+}
+
+/* The sweep, or the shard, run here. */
+static int
+swp_run(cmd_ctx *ctx, const swp_args *a)
 {
 	swp_progress prog = { ctx, -1 };
+	as_scenario *own;
+	const as_scenario *sc;
 	as_sweep *sw;
-	swp_args a;
-	char err[256];
+	char err[256], faults[2048];
 	int st, show;
 
-	if ((st = swp_parse(ctx, argc, argv, &a)) != CMD_OK)
-		return st;
-	if ((sw = swp_build(ctx, &a)) == NULL)
+	if ((sw = swp_build(ctx, a)) == NULL)
 		return CMD_ERROR;
 	show = ctx->interactive && ctx->source == NULL && !ctx->quiet &&
 	       isatty(fileno(ctx->err));
@@ -303,21 +468,37 @@ swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 	if (st != 0)
 		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->interactive ?
 		           "\n" : "", err);
-	st = a.csv != NULL ? swp_csv_file(ctx, sw, a.csv) : CMD_OK;
-	if (st == CMD_OK) {
-		as_scenario *own;
-		const as_scenario *sc = cmd_fault_scenario(ctx, "sweep",
-		                                           a.no_faults, &own);
-
-		if (sc != NULL)
-			cmd_faults_line(ctx, sc, a.no_faults, a.csv != NULL &&
-			                strcmp(a.csv, "-") == 0);
-		as_scenario_free(own);
-		swp_summary(ctx, sw, &a);
-		swp_points(ctx, sw, &a);
+	sc = cmd_fault_scenario(ctx, "sweep", a->no_faults, &own);
+	if (sc == NULL) {
+		as_sweep_free(sw);
+		return CMD_ERROR;
 	}
+	swp_faults_text(ctx, sc, a->no_faults, faults, sizeof faults);
+	st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, a->shard_n > 0 ?
+	                                   faults : NULL) : CMD_OK;
+	if (st == CMD_OK && a->shard_n > 0) {
+		swp_shard_note(ctx, sw, a, faults);
+	} else if (st == CMD_OK) {
+		cmd_faults_line(ctx, sc, a->no_faults, a->csv != NULL &&
+		                strcmp(a->csv, "-") == 0);
+		swp_summary(ctx, sw, a);
+		swp_points(ctx, sw, a);
+	}
+	as_scenario_free(own);
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));
 	as_sweep_free(sw);
+	return st;
+}
+
+static int
+swp_sweep(cmd_ctx *ctx, int argc, char **argv)
+{
+	swp_args a;
+	int st = swp_parse(ctx, argc, argv, &a);
+
+	if (st == CMD_OK)
+		st = a.merge ? swp_merge(ctx, &a) : swp_run(ctx, &a);
+	free(a.files);
 	return st;
 }

@@ -5,7 +5,8 @@
  * so the results are the same whatever the thread count or the order the
  * rows finish in.  Progress is reported from the calling thread.  Once the
  * interrupt flag is set no worker takes a new row, and the rows running
- * stop (their simulations carry the flag).
+ * stop (their simulations carry the flag).  A shard (as_sweep_set_shard)
+ * runs only its rows, each with the inputs it has in the whole sweep.
  */
 #include "sim/sweep_impl.h"
 
@@ -89,7 +90,7 @@ sweep_worker(void *arg)
 		pthread_mutex_unlock(&pool->lock);
 		if (i < 0)
 			return NULL;
-		sweep_run_row(sw, i, &sw->rows[i]);
+		sweep_run_row(sw, sweep_global(sw, i), &sw->rows[i]);
 		pthread_mutex_lock(&pool->lock);
 		pool->done++;
 		pthread_cond_signal(&pool->changed);
@@ -176,7 +177,9 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 		snprintf(err, errlen, "sweep: more than %ld runs", SWEEP_MAX_ROWS);
 		return -1;
 	}
-	sw->rows = calloc((size_t)n, sizeof sw->rows[0]);
+	/* a shard past the last row has none: its file is still a part */
+	n = sweep_shard_rows(n, sw->shard_k, sw->shard_n);
+	sw->rows = calloc((size_t)n + 1, sizeof sw->rows[0]);
 	if (sw->rows == NULL) {
 		snprintf(err, errlen, "sweep: out of memory for %ld runs", n);
 		return -1;
@@ -209,8 +212,8 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 	sweep_cut(sw);
 	for (i = 0; i < sw->nrows; i++) {
 		if (sw->rows[i].failed) {
-			snprintf(err, errlen, "sweep: run %ld: %s", i + 1,
-			         sw->rows[i].err);
+			snprintf(err, errlen, "sweep: run %ld: %s",
+			         sweep_global(sw, i) + 1, sw->rows[i].err);
 			return -1;
 		}
 	}

@@ -30,6 +30,7 @@ typedef struct sweep_param {
 	char (*word)[SWEEP_WORD];   /* n words (other lists) */
 	double a, b;                /* uniform [a, b) or normal mu, sd; SI */
 	char column[96];            /* CSV header: NAME_UNIT or NAME */
+	char spec[512];             /* as given, for a shard file's header */
 } sweep_param;
 
 typedef struct sweep_row {
@@ -52,9 +53,25 @@ struct as_sweep {
 	uint64_t seed;
 	int threads, threads_used;
 	const as_interrupt_flag *interrupt; /* front end's; or NULL */
-	long nrows;                 /* rows of the last run */
+	int shard_k, shard_n;       /* run rows i with i % n == k - 1; 1/1 */
+	long nrows;                 /* rows of the last run (this shard's) */
 	sweep_row *rows;
 };
+
+/* Shard K/N holds the rows i = K-1, K-1+N, K-1+2N, ... of the whole sweep:
+ * its row j is the sweep's row sweep_global(sw, j). */
+static inline long
+sweep_global(const as_sweep *sw, long j)
+{
+	return sw->shard_k - 1 + j * sw->shard_n;
+}
+
+/* Rows of shard k of n in a sweep of total rows. */
+static inline long
+sweep_shard_rows(long total, int k, int n)
+{
+	return total > k - 1 ? (total - k) / n + 1 : 0;
+}
 
 /* The parameters of row i: fills row->value / row->pick (grid point from
  * i / repeat, the last grid parameter fastest; draws from stream i) and
@@ -62,6 +79,22 @@ struct as_sweep {
 uint64_t sweep_row_values(const as_sweep *sw, long i, sweep_row *row);
 /* Free the results of the last run. */
 void sweep_rows_free(as_sweep *sw);
+/* A shard file's text for the value of parameter k in row (the display
+ * unit, 17 significant digits; a word as CSV), the same when written by
+ * a shard and when a merge checks a row against its own draws. */
+void sweep_shard_value(const as_sweep *sw, int k, const sweep_row *row,
+                       char *buf, size_t len);
+
+/* What the shard writer (sweep_shard.c) and the merge (sweep_merge.c)
+ * share: the first words of a shard file, a numeric metric's place in
+ * as_metrics by name (NULL: not a numeric metric), a check that every
+ * metric has a place (0, or -1 with why), the fingerprint of a scenario,
+ * and the column line. */
+#define SHARD_MAGIC "# airstart sweep shard"
+double *shard_metric_slot(as_metrics *m, const char *name);
+int shard_metrics_known(char *err, size_t errlen);
+uint64_t shard_fingerprint(const as_scenario *sc);
+int shard_columns(const as_sweep *sw, char *buf, size_t len);
 /* Set one swept parameter on sc (si for a numeric one, word[pick] for a
  * word) without the checks between parameters: a row's values may fit
  * together only once all are set, and sweep_check_row then checks them. */

@@ -341,6 +341,7 @@ as_sweep_new(const as_scenario *sc)
 	}
 	sw->repeat = 1;
 	sw->seed = 1;
+	sw->shard_k = sw->shard_n = 1;
 	as_campaign_opts_default(&sw->co);
 	return sw;
 }
@@ -366,7 +367,13 @@ as_sweep_add(as_sweep *sw, const char *spec, char *err, size_t errlen)
 
 	if (spec_split(spec, &t, err, errlen) != 0)
 		return -1;
+	if (strchr(spec, '\n') != NULL || strlen(spec) >= sizeof p.spec) {
+		snprintf(err, errlen, "sweep: '%s': a spec is one line of at most "
+		         "%zu characters", spec, sizeof p.spec - 1);
+		return -1;
+	}
 	memset(&p, 0, sizeof p);
+	snprintf(p.spec, sizeof p.spec, "%s", spec);
 	p.info = as_param_find(t.name);
 	if (p.info == NULL) {
 		snprintf(err, errlen, "sweep: unknown parameter '%s'; did you "
@@ -428,6 +435,32 @@ void
 as_sweep_set_seed(as_sweep *sw, uint64_t seed)
 {
 	sw->seed = seed;
+}
+
+int
+as_sweep_set_shard(as_sweep *sw, long k, long n, char *err, size_t errlen)
+{
+	if (n < 1 || k < 1 || k > n || n > SWEEP_MAX_ROWS) {
+		snprintf(err, errlen, "sweep: shard %ld/%ld: shard K/N needs "
+		         "1 <= K <= N (N at most %ld)", k, n, SWEEP_MAX_ROWS);
+		return -1;
+	}
+	sw->shard_k = (int)k;
+	sw->shard_n = (int)n;
+	return 0;
+}
+
+void
+as_sweep_info(const as_sweep *sw, as_sweep_about *out)
+{
+	memset(out, 0, sizeof *out);
+	out->seed = sw->seed;
+	out->repeat = sw->repeat;
+	out->campaign = sw->campaign;
+	out->max_starts = sw->co.max_starts;
+	out->shard_k = sw->shard_k;
+	out->shard_n = sw->shard_n;
+	out->total = as_sweep_count(sw);
 }
 
 void
