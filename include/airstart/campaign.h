@@ -309,6 +309,8 @@ int as_sweep_set_shard(as_sweep *sw, long k, long n, char *err,
 int as_sweep_shard_header(const as_sweep *sw, const char *faults, char *buf,
                           size_t len, char *err, size_t errlen);
 int as_sweep_shard_row(const as_sweep *sw, long j, char *buf, size_t len);
+/* (After a shard's run the CSV, summary and points functions above see its
+ * own rows only, numbered from 0: what a shard means is its merge's.) */
 /* Read the shard files of one sweep (any order; every shard 1..N once)
  * into a sweep over copies of sc built from their header, whose rows are
  * then the whole sweep's in order, as if it had run unsharded: the CSV,

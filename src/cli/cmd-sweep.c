@@ -315,12 +315,20 @@ swp_shard_note(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
 	as_sweep_about in;
 	char note[4096];
 
+	char rows[96];
+
 	as_sweep_info(sw, &in);
-	snprintf(note, sizeof note, "faults: %s\nsweep: shard %d/%d: %ld of "
-	         "%ld runs (rows %d, %d, ...), seed %ld, to %s; join the %d "
-	         "files with sweep --merge\n", faults, in.shard_k, in.shard_n,
-	         as_sweep_rows(sw), in.total, in.shard_k - 1,
-	         in.shard_k - 1 + in.shard_n, a->seed,
+	/* an empty shard (N above the run count) is still a part to merge */
+	if (as_sweep_rows(sw) == 0)
+		snprintf(rows, sizeof rows, "no runs, the sweep having %ld",
+		         in.total);
+	else
+		snprintf(rows, sizeof rows, "%ld of %ld runs (rows %d, %d, ...)",
+		         as_sweep_rows(sw), in.total, in.shard_k - 1,
+		         in.shard_k - 1 + in.shard_n);
+	snprintf(note, sizeof note, "faults: %s\nsweep: shard %d/%d: %s, seed "
+	         "%ld, to %s; join the %d files with sweep --merge\n", faults,
+	         in.shard_k, in.shard_n, rows, a->seed,
 	         to_err ? "standard output" : a->csv, in.shard_n);
 	if (to_err) {
 		fputs(note, ctx->err);
