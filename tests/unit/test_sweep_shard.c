@@ -320,6 +320,58 @@ test_merge_refuses(void **state)
 	as_scenario_free(sc);
 }
 
+/* A reason holding a comma and a quote is quoted in the shard file (as
+ * csvbuf_word writes it) and comes back whole. */
+static void
+test_quoted_reason(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	const char *f[1];
+	char path[320], line[16384], err[1024], edited[340];
+	static const char plain[] = ",running on its own at ";
+	static const char quoted[] = ",\"running, \"\"quoted\"\", its own at ";
+	FILE *in, *out;
+	as_sweep *m;
+	int changed = 0;
+
+	(void)state;
+	snprintf(path, sizeof path, "%s", write_shard(sc, 2, 1, 1, "q"));
+	snprintf(edited, sizeof edited, "%s.edited", path);
+	in = fopen(path, "r");
+	out = fopen(edited, "w");
+	assert_non_null(in);
+	assert_non_null(out);
+	while (fgets(line, sizeof line, in) != NULL) {
+		char *at = strstr(line, plain), *rest;
+
+		if (at != NULL && !changed) {
+			/* ,running on its own at 180 rpm, -> ,"running, ""quoted"",
+			 * its own at 180 rpm", */
+			rest = strchr(at + 1, ',');
+			assert_non_null(rest);
+			*at = '\0';
+			*rest = '\0';
+			fprintf(out, "%s%s%s\",%s", line, quoted,
+			        at + strlen(plain), rest + 1);
+			changed = 1;
+		} else {
+			fputs(line, out);
+		}
+	}
+	fclose(in);
+	assert_int_equal(fclose(out), 0);
+	assert_true(changed);
+	f[0] = edited;
+	m = merge(sc, 1, f, err, sizeof err);
+	if (m == NULL)
+		fail_msg("merge: %s", err);
+	as_sweep_csv_row(m, 0, line, sizeof line);
+	if (strstr(line, quoted) == NULL)
+		fail_msg("row 0 '%s' has lost the quoted reason", line);
+	as_sweep_free(m);
+	as_scenario_free(sc);
+}
+
 /* Every metric has its place in a shard row (a metric added to the table
  * and not to the shard writer fails here first). */
 static void
@@ -345,6 +397,7 @@ main(void)
 		cmocka_unit_test(test_merge_equals_whole),
 		cmocka_unit_test(test_rows_whatever_n),
 		cmocka_unit_test(test_merge_refuses),
+		cmocka_unit_test(test_quoted_reason),
 		cmocka_unit_test(test_every_metric),
 	};
 
