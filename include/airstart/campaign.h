@@ -282,8 +282,7 @@ int as_sweep_threads_used(const as_sweep *sw);
  * the rows i with i % N == K - 1 (interleaved, so every shard gets its
  * share of each grid region and of the slow starts), each with exactly the
  * inputs it has in the whole sweep: row i's draws come from (seed, i)
- * alone, so the same seed gives the same rows whatever N is.  Campaign
- * sweeps are not sharded (as_sweep_shard_header refuses them).
+ * alone, so the same seed gives the same rows whatever N is.
  */
 typedef struct as_sweep_about {
 	uint64_t seed;
@@ -300,12 +299,15 @@ int as_sweep_set_shard(as_sweep *sw, long k, long n, char *err,
 /* A shard file, for as_sweep_merge (after as_sweep_run), like snprintf:
  * the header ("# airstart sweep shard K/N", then "# seed", "# starts",
  * "# rows", "# scenario" (a fingerprint of every parameter and fault),
- * "# faults" (the text given) and a "# spec" line per varied parameter,
- * then the column line), and row j (0 .. as_sweep_rows - 1) of this shard:
- * its row number in the whole sweep, each varied parameter in its display
- * unit, then every metric, numbers at 17 significant digits so that they
- * read back exactly.  The header returns -1 (and err says why) for a
- * campaign sweep or a metric this writer does not know. */
+ * "# faults" (the text given), "# campaign max M" for a campaign sweep
+ * and a "# spec" line per varied parameter, then the column line), and
+ * row j (0 .. as_sweep_rows - 1) of this shard: its row number in the
+ * whole sweep, each varied parameter in its display unit, then every
+ * metric (campaigns: the campaign CSV's columns, then start_success,
+ * start_air_used_kg and start_t_fuel_on_s, each a ';'-separated list with
+ * an entry per start), numbers at 17 significant digits so that they read
+ * back exactly.  The header returns -1 (and err says why) for a metric
+ * this writer does not know. */
 int as_sweep_shard_header(const as_sweep *sw, const char *faults, char *buf,
                           size_t len, char *err, size_t errlen);
 int as_sweep_shard_row(const as_sweep *sw, long j, char *buf, size_t len);

@@ -184,9 +184,6 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		       swp_check_merge(ctx, a);
 	if (a->nspec == 0)
 		return cmd_usage(ctx, &cmd_sweep_entry);
-	if (a->shard_n > 0 && a->campaign)
-		return ctx_error(ctx, "sweep: a campaign sweep (--campaign) cannot "
-		                 "be sharded; shard a sweep of single starts");
 	if (a->shard_n > 0 && a->csv == NULL)
 		return ctx_error(ctx, "sweep: --shard %ld/%ld needs --csv FILE (or "
 		                 "--csv - for standard output): the shard's rows "

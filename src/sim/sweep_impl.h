@@ -95,6 +95,12 @@ double *shard_metric_slot(as_metrics *m, const char *name);
 int shard_metrics_known(char *err, size_t errlen);
 uint64_t shard_fingerprint(const as_scenario *sc);
 int shard_columns(const as_sweep *sw, char *buf, size_t len);
+/* Fields of a row line; a campaign row's columns after its parameters. */
+int shard_ncols(const as_sweep *sw);
+#define SHARD_CAMPAIGN_COLS "starts_ok,starts,air_used_kg,air_used_m3," \
+	"bottle_start_bar,bottle_end_bar,start_success,start_air_used_kg," \
+	"start_t_fuel_on_s"
+#define SHARD_N_CAMPAIGN_COLS 9
 /* Set one swept parameter on sc (si for a numeric one, word[pick] for a
  * word) without the checks between parameters: a row's values may fit
  * together only once all are set, and sweep_check_row then checks them. */

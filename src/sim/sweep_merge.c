@@ -117,7 +117,9 @@ merge_build(merge *mg, const as_scenario *sc, const merge_file *f)
 	char why[4096];
 	unsigned long long seed = 0, starts = 0;
 	long rows = -1;
+	int max = 0;
 	as_sweep *sw = as_sweep_new(sc);
+	as_campaign_opts o;
 
 	if (sw == NULL) {
 		snprintf(mg->err, mg->errlen, "sweep --merge: out of memory");
@@ -129,7 +131,8 @@ merge_build(merge *mg, const as_scenario *sc, const merge_file *f)
 
 		if (sscanf(l, "# seed %llu", &seed) == 1 ||
 		    sscanf(l, "# starts %llu", &starts) == 1 ||
-		    sscanf(l, "# rows %ld", &rows) == 1)
+		    sscanf(l, "# rows %ld", &rows) == 1 ||
+		    sscanf(l, "# campaign max %d", &max) == 1)
 			continue;
 		if (strncmp(l, "# spec ", 7) == 0 &&
 		    as_sweep_add(sw, l + 7, why, sizeof why) != 0) {
@@ -144,6 +147,11 @@ merge_build(merge *mg, const as_scenario *sc, const merge_file *f)
 	}
 	as_sweep_set_seed(sw, (uint64_t)seed);
 	as_sweep_set_repeat(sw, (int)starts);
+	if (max > 0) {
+		as_campaign_opts_default(&o);
+		o.max_starts = max;
+		as_sweep_set_campaign(sw, &o);
+	}
 	if (as_sweep_count(sw) != rows) {
 		snprintf(mg->err, mg->errlen, "%s: the header says %ld rows, its "
 		         "specs make %ld", f->path, rows, as_sweep_count(sw));
@@ -259,6 +267,83 @@ merge_number(const char *s, double *v)
 	return *end == '\0' && end != s ? 0 : -1;
 }
 
+/* A ';'-separated list of n entries (n >= 0: "" is none) in place. */
+static int
+merge_list(char *s, int n, char *item[])
+{
+	int k = 0;
+
+	if (n == 0)
+		return *s == '\0' ? 0 : -1;
+	for (;;) {
+		item[k++] = s;
+		s = strchr(s, ';');
+		if (s == NULL)
+			return k == n ? 0 : -1;
+		*s++ = '\0';
+		if (k == n)
+			return -1;
+	}
+}
+
+/* A campaign row's fields (after its parameters) into c: its figures,
+ * and the starts as far as the CSV and the summary read them. */
+static int
+merge_campaign(merge *mg, merge_file *f, char *field[], as_campaign *c)
+{
+	char *end, **succ = NULL, **air = NULL, **tfo = NULL;
+	long n = strtol(field[1], &end, 10);
+	double b0, b1;
+	int rc = -1;
+
+	c->starts_ok = (int)strtol(field[0], NULL, 10);
+	if (*end != '\0' || n < 0 || n > 1000000)
+		return merge_fail(mg, f, "starts is not a count");
+	c->starts = calloc((size_t)n + 1, sizeof c->starts[0]);
+	succ = calloc((size_t)n + 1, sizeof *succ);
+	air = calloc((size_t)n + 1, sizeof *air);
+	tfo = calloc((size_t)n + 1, sizeof *tfo);
+	if (c->starts == NULL || succ == NULL || air == NULL || tfo == NULL) {
+		snprintf(mg->err, mg->errlen, "sweep --merge: out of memory");
+		goto out;
+	}
+	c->n = (int)n;
+	if (merge_number(field[2], &c->air_used_kg) != 0 ||
+	    merge_number(field[3], &c->air_used_m3) != 0 ||
+	    merge_number(field[4], &b0) != 0 || merge_number(field[5], &b1) != 0 ||
+	    merge_list(field[6], c->n, succ) != 0 ||
+	    merge_list(field[7], c->n, air) != 0 ||
+	    merge_list(field[8], c->n, tfo) != 0) {
+		merge_fail(mg, f, "a campaign's figures are not numbers, or its "
+		           "lists not one entry per start");
+		goto out;
+	}
+	for (int k = 0; k < c->n; k++) {
+		as_metrics *m = &c->starts[k].m;
+
+		m->started = m->ended = 1;
+		m->success = strcmp(succ[k], "1") == 0;
+		if ((!m->success && strcmp(succ[k], "0") != 0) ||
+		    merge_number(air[k], &m->air_used_kg) != 0 ||
+		    merge_number(tfo[k], &m->t_fuel_on_s) != 0) {
+			merge_fail(mg, f, "a start's success, air or time to fuel-on "
+			           "is not a number");
+			goto out;
+		}
+		m->bottle_start_bar = m->bottle_end_bar = NAN;
+	}
+	if (c->n > 0) {
+		c->starts[0].m.bottle_start_bar = b0;
+		c->starts[c->n - 1].m.bottle_end_bar = b1;
+	}
+	rc = 0;
+out:
+	free(succ);
+	free(air);
+	free(tfo);
+	return rc;
+}
+
 /* One row line into row i of the sweep. */
 static int
 merge_row(merge *mg, merge_file *f, long want)
@@ -266,7 +351,7 @@ merge_row(merge *mg, merge_file *f, long want)
 	as_sweep *sw = mg->sw;
 	char *field[MERGE_MAX_FIELDS + 1], text[600], *end;
 	int nf = merge_split(f->buf, field, MERGE_MAX_FIELDS);
-	int ncols = 1 + sw->nparams + as_metric_count(), c;
+	int ncols = shard_ncols(sw), c;
 	sweep_row *row = &sw->rows[want];
 	long i;
 
@@ -298,7 +383,9 @@ merge_row(merge *mg, merge_file *f, long want)
 		}
 	}
 	c = 1 + sw->nparams;
-	for (int m = 0; m < as_metric_count(); m++, c++) {
+	if (sw->campaign && merge_campaign(mg, f, field + c, &row->c) != 0)
+		return -1;
+	for (int m = 0; !sw->campaign && m < as_metric_count(); m++, c++) {
 		const char *name = as_metric_name(m);
 		double *slot = shard_metric_slot(&row->m, name);
 

@@ -2,7 +2,9 @@
  * sweep_shard.c - a shard's file: a header that says which sweep it is a
  * part of, and its rows at full precision (17 significant digits read back
  * as the same double), so that sweep_merge.c can rebuild the rows of the
- * whole sweep bit for bit and print what the unsharded run prints.
+ * whole sweep bit for bit and print what the unsharded run prints.  A
+ * campaign sweep's row has its campaign's figures and, as lists, what the
+ * summary takes from each of its starts.
  */
 #include "sim/sweep_impl.h"
 
@@ -119,9 +121,56 @@ shard_columns(const as_sweep *sw, char *buf, size_t len)
 	csvbuf_add(&o, "row");
 	for (int k = 0; k < sw->nparams; k++)
 		csvbuf_add(&o, ",%s", sw->par[k].column);
-	for (int i = 0; i < as_metric_count(); i++)
+	if (sw->campaign)
+		csvbuf_add(&o, ",%s", SHARD_CAMPAIGN_COLS);
+	for (int i = 0; !sw->campaign && i < as_metric_count(); i++)
 		csvbuf_add(&o, ",%s", as_metric_name(i));
 	return csvbuf_finish(&o);
+}
+
+int
+shard_ncols(const as_sweep *sw)
+{
+	return 1 + sw->nparams + (sw->campaign ? SHARD_N_CAMPAIGN_COLS
+	                                       : as_metric_count());
+}
+
+/* A number at full precision; NAN (not reached) as an empty field. */
+static void
+shard_number(csvbuf *o, double v)
+{
+	if (!isnan(v))
+		csvbuf_add(o, "%.17g", v);
+}
+
+/* The campaign's figures, then its starts' success, air and time to
+ * fuel-on as ';'-separated lists, one entry per start. */
+static void
+shard_campaign(csvbuf *o, const as_campaign *c)
+{
+	int k;
+
+	csvbuf_add(o, ",%d,%d,", c->starts_ok, c->n);
+	shard_number(o, c->air_used_kg);
+	csvbuf_add(o, ",");
+	shard_number(o, c->air_used_m3);
+	csvbuf_add(o, ",");
+	shard_number(o, c->n > 0 ? c->starts[0].m.bottle_start_bar : NAN);
+	csvbuf_add(o, ",");
+	shard_number(o, c->n > 0 ? c->starts[c->n - 1].m.bottle_end_bar : NAN);
+	csvbuf_add(o, ",");
+	for (k = 0; k < c->n; k++)
+		csvbuf_add(o, "%s%d", k ? ";" : "", c->starts[k].m.success);
+	csvbuf_add(o, ",");
+	for (k = 0; k < c->n; k++) {
+		csvbuf_add(o, "%s", k ? ";" : "");
+		shard_number(o, c->starts[k].m.air_used_kg);
+	}
+	csvbuf_add(o, ",");
+	for (k = 0; k < c->n; k++) {
+		csvbuf_add(o, "%s", k ? ";" : "");
+		shard_number(o, c->starts[k].m.t_fuel_on_s);
+	}
 }
 
 int
@@ -131,11 +180,6 @@ as_sweep_shard_header(const as_sweep *sw, const char *faults, char *buf,
 	csvbuf o = { buf, len, 0 };
 	char cols[4096];
 
-	if (sw->campaign) {
-		snprintf(err, errlen, "sweep: a campaign sweep (--campaign) cannot "
-		         "be sharded; shard a sweep of single starts");
-		return -1;
-	}
 	if (shard_metrics_known(err, errlen) != 0)
 		return -1;
 	csvbuf_add(&o, "%s %d/%d\n", SHARD_MAGIC, sw->shard_k, sw->shard_n);
@@ -145,6 +189,8 @@ as_sweep_shard_header(const as_sweep *sw, const char *faults, char *buf,
 	csvbuf_add(&o, "# scenario %016llx\n",
 	           (unsigned long long)shard_fingerprint(sw->base));
 	csvbuf_add(&o, "# faults %s\n", faults);
+	if (sw->campaign)
+		csvbuf_add(&o, "# campaign max %d\n", sw->co.max_starts);
 	for (int k = 0; k < sw->nparams; k++)
 		csvbuf_add(&o, "# spec %s\n", sw->par[k].spec);
 	shard_columns(sw, cols, sizeof cols);
@@ -172,15 +218,17 @@ as_sweep_shard_row(const as_sweep *sw, long j, char *buf, size_t len)
 		csvbuf_add(&o, ",%s", v);
 	}
 	unit_locale_push(&loc);
-	for (int i = 0; i < as_metric_count(); i++) {
+	if (sw->campaign)
+		shard_campaign(&o, &row->c);
+	for (int i = 0; !sw->campaign && i < as_metric_count(); i++) {
 		const char *text = NULL;
 		double x = NAN;
 
 		csvbuf_add(&o, ",");
 		if (as_metric_get(&row->m, as_metric_name(i), &x, &text) == 2)
 			csvbuf_word(&o, text != NULL ? text : "");
-		else if (!isnan(x))
-			csvbuf_add(&o, "%.17g", x);   /* NAN: empty, not reached */
+		else
+			shard_number(&o, x);
 	}
 	unit_locale_pop(&loc);
 	csvbuf_add(&o, "\n");

@@ -3,7 +3,7 @@
 # when installed, else xargs -P 2), and merged is the unsharded sweep:
 # its summary and grid points byte for byte (cmp) and its CSV row for
 # row; a shard written to standard output (--csv -, as a Slurm job's
-# output file) merges the same.  Then the merge's refusals at the command
+# output file) merges the same; so does a campaign sweep's.  Then the merge's refusals at the command
 # line: a shard of another sweep, a missing shard, a truncated file.
 # Needs no terminal.
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-shard.XXXXXX") || exit 1
@@ -42,6 +42,17 @@ rows=$(($(wc -l <whole.csv) - 1))
 cmp shard-2.csv stdout-2.csv || { diff shard-2.csv stdout-2.csv; exit 1; }
 grep -q "^sweep: shard 2/3: 4 of 12 runs" stdout-2.err ||
 	{ cat stdout-2.err; exit 1; }
+
+# a campaign sweep, two shards at once: the same summary and CSV
+camp='sweep tank.pressure=15,30 --starts 2 --campaign --max 3'
+"$airstart" -q -c "$camp --csv cwhole.csv" >cwhole.out || exit 1
+printf '1\n2\n' | xargs -P 2 -I K "$airstart" -q -c "$camp --shard K/2 --csv cshard-K.csv" \
+	>/dev/null || exit 1
+"$airstart" -q -c "sweep --merge cshard-1.csv cshard-2.csv --csv cmerged.csv" \
+	>cmerged.out || exit 1
+cmp cwhole.out cmerged.out || { diff cwhole.out cmerged.out; exit 1; }
+cmp cwhole.csv cmerged.csv || { diff cwhole.csv cmerged.csv; exit 1; }
+grep -q 'starts (campaigns)' cmerged.out || { cat cmerged.out; exit 1; }
 
 # refusals, each naming the file (and line)
 refused() {

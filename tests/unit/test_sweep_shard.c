@@ -43,10 +43,14 @@ teardown(void **state)
 	return system(cmd) == 0 ? 0 : -1;
 }
 
+/* Rows campaigns of at most 3 starts instead of single starts. */
+static int campaigns;
+
 static as_sweep *
 build(const as_scenario *sc, long seed, int k, int n)
 {
 	as_sweep *sw = as_sweep_new(sc);
+	as_campaign_opts o;
 	char err[512];
 
 	assert_non_null(sw);
@@ -56,6 +60,9 @@ build(const as_scenario *sc, long seed, int k, int n)
 	as_sweep_set_repeat(sw, REPEAT);
 	as_sweep_set_seed(sw, (uint64_t)seed);
 	as_sweep_set_threads(sw, 2);
+	as_campaign_opts_default(&o);
+	o.max_starts = 3;
+	as_sweep_set_campaign(sw, campaigns ? &o : NULL);
 	if (n > 0 && as_sweep_set_shard(sw, k, n, err, sizeof err) != 0)
 		fail_msg("shard %d/%d: %s", k, n, err);
 	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
@@ -114,6 +121,9 @@ same_summary(const as_sweep_summary *a, const as_sweep_summary *b)
 		assert_memory_equal(&a->air_kg[q], &b->air_kg[q], sizeof(double));
 		assert_memory_equal(&a->t_fuel_on_s[q], &b->t_fuel_on_s[q],
 		                    sizeof(double));
+		if (!isnan(a->starts_ok[q]) || !isnan(b->starts_ok[q]))
+			assert_memory_equal(&a->starts_ok[q], &b->starts_ok[q],
+			                    sizeof(double));
 	}
 }
 
@@ -172,6 +182,37 @@ test_merge_equals_whole(void **state)
 	as_sweep_free(m);
 	as_sweep_free(whole);
 	as_scenario_free(sc);
+}
+
+/* The same for a campaign sweep: each row's campaign figures and the
+ * starts the summary reads come back from the lists of its line. */
+static void
+test_campaign_merge(void **state)
+{
+	as_scenario *sc = tu_nominal();
+	as_sweep *whole, *m;
+	const char *files[2];
+	char own[2][320], err[1024];
+	as_sweep_summary s;
+
+	(void)state;
+	campaigns = 1;
+	whole = build(sc, 4, 0, 0);
+	snprintf(own[0], sizeof own[0], "%s", write_shard(sc, 4, 2, 2, "c"));
+	snprintf(own[1], sizeof own[1], "%s", write_shard(sc, 4, 1, 2, "c"));
+	files[0] = own[0];
+	files[1] = own[1];
+	m = merge(sc, 2, files, err, sizeof err);
+	if (m == NULL)
+		fail_msg("merge: %s", err);
+	same_sweep(whole, m);
+	/* more than one start somewhere, so the lists were lists */
+	as_sweep_summarize(m, &s);
+	assert_true(s.starts > s.runs);
+	as_sweep_free(m);
+	as_sweep_free(whole);
+	as_scenario_free(sc);
+	campaigns = 0;
 }
 
 /* Row j of shard K/N is row K-1+jN of the whole sweep, at full precision,
@@ -396,6 +437,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_merge_equals_whole),
 		cmocka_unit_test(test_rows_whatever_n),
+		cmocka_unit_test(test_campaign_merge),
 		cmocka_unit_test(test_merge_refuses),
 		cmocka_unit_test(test_quoted_reason),
 		cmocka_unit_test(test_every_metric),
