@@ -196,8 +196,9 @@ merge_header(merge *mg, const as_scenario *sc, merge_file *f,
 		return merge_fail(mg, f, "not a sweep shard file (it should begin "
 		                  "'" SHARD_MAGIC " K/N'; give the files that "
 		                  "sweep --shard K/N --csv FILE wrote)");
-	if (f->n < 1 || f->k < 1 || f->k > f->n)
-		return merge_fail(mg, f, "shard K/N needs 1 <= K <= N");
+	if (f->n < 1 || f->k < 1 || f->k > f->n || f->n > SWEEP_MAX_ROWS)
+		return merge_fail(mg, f, "shard K/N needs 1 <= K <= N (N at most "
+		                  "1000000)");
 	for (h = 0;; h++) {
 		if ((rc = merge_line(mg, f)) < 0)
 			return -1;
@@ -355,6 +356,9 @@ merge_row(merge *mg, merge_file *f, long want)
 	sweep_row *row = &sw->rows[want];
 	long i;
 
+	if (nf < 0)
+		return merge_fail(mg, f, "a quoted field is not closed (a line cut "
+		                  "short?)");
 	if (nf != ncols) {
 		snprintf(text, sizeof text, "%d fields, want %d (a line cut short "
 		         "or not of this sweep)", nf, ncols);
