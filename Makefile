@@ -62,11 +62,15 @@ LIB_LIBS += -lm
 VERSION := 0.1.0
 
 LIB_SRC := $(wildcard src/model/*.c src/control/*.c src/sim/*.c)
-APP_SRC := $(wildcard src/cli/*.c src/tui/*.c) src/main.c
+# src/plot is a pure plotting library (data in, text or SVG out) that the
+# front end links; the engine library never sees it
+PLOT_SRC := $(wildcard src/plot/*.c)
+APP_SRC := $(wildcard src/cli/*.c src/tui/*.c) $(PLOT_SRC) src/main.c
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 
 LIB_OBJ := $(LIB_SRC:%.c=$(B)/%.o) $(B)/gen/embedded.o
 APP_OBJ := $(APP_SRC:%.c=$(B)/%.o)
+PLOT_OBJ := $(PLOT_SRC:%.c=$(B)/%.o)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
@@ -108,6 +112,14 @@ $(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(B)/libairstart.a \
 		$(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
+# The plot tests link the plotting library alone (and the engine library
+# for the tests that make their data from a start).
+PLOT_TEST_BIN := $(filter $(B)/tests/test_plot%,$(UNIT_BIN))
+$(PLOT_TEST_BIN): $(B)/tests/%: tests/unit/%.c $(PLOT_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(PLOT_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
 
 # Completion is tested through the function libedit calls, so this test
 # links the front end's objects (all but main.o) as well as the library.

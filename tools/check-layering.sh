@@ -10,4 +10,13 @@ if [ -n "$bad" ]; then
 	echo "$bad" >&2
 	exit 1
 fi
+# The plotting library takes numbers and gives text: no engine, front
+# end or terminal headers, no printing of its own.
+bad=$(grep -nE '#include *"(airstart|sim|model|control|cli|tui)/|#include *<(n?curses|ncursesw/|histedit|editline)|[^a-z_](printf|puts|putchar|perror|exit|abort)[ ]*\(|(stdout|stderr)' \
+	src/plot/*.c src/plot/*.h 2>/dev/null | grep -vE 'snprintf|fprintf *\( *fp[,)]')
+if [ -n "$bad" ]; then
+	echo "layering: the plotting library must not use the engine, print or use the terminal:" >&2
+	echo "$bad" >&2
+	exit 1
+fi
 echo "layering: ok"

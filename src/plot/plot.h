@@ -1,0 +1,129 @@
+/*
+ * plot.h - a small plotting library: data series in, a character picture
+ * (Unicode braille or ASCII) or an SVG document out.
+ *
+ * It knows nothing of the engine, of curses or of where its output goes:
+ * a front end fills a plot_fig with series in the units it wants shown,
+ * and writes the text or the SVG wherever it likes.  Nothing here prints,
+ * exits or keeps state between calls.
+ */
+#ifndef AS_PLOT_PLOT_H
+#define AS_PLOT_PLOT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define PLOT_MAX_SERIES 8
+#define PLOT_MAX_TICKS 16
+
+/* How a series is drawn: a line through its points, or a mark at each. */
+enum plot_style {
+	PLOT_LINE = 0,
+	PLOT_MARKS
+};
+
+typedef struct plot_series {
+	char name[48];          /* legend text, its unit included */
+	int axis;               /* 0: the left y axis, 1: the right one */
+	int style;              /* enum plot_style */
+	char mark;              /* ASCII character for it (0: by index) */
+	int n, cap;
+	double *x, *y;          /* n points; owned */
+} plot_series;
+
+/* One axis: what it shows and in which unit. */
+typedef struct plot_axis {
+	char label[48];         /* "speed" */
+	char unit[16];          /* "rpm"; empty: a bare number */
+} plot_axis;
+
+typedef struct plot_fig {
+	char title[128];
+	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
+	int nseries;
+	plot_series s[PLOT_MAX_SERIES];
+} plot_fig;
+
+/* A nice axis: [lo, hi] covers the data and ends on ticks, n ticks from
+ * lo to hi at step (1, 2 or 5 times a power of ten). */
+typedef struct plot_scale {
+	double lo, hi, step;
+	int n;
+	double tick[PLOT_MAX_TICKS];
+} plot_scale;
+
+void plot_init(plot_fig *f, const char *title);
+void plot_set_axis(plot_axis *a, const char *label, const char *unit);
+/* A new empty series; its index, or -1 when there are PLOT_MAX_SERIES. */
+int plot_add_series(plot_fig *f, const char *name, int axis, int style);
+/* A point of series k; NaN or infinite values are left out (0).  -1: out
+ * of memory or no such series. */
+int plot_add_point(plot_fig *f, int k, double x, double y);
+void plot_free(plot_fig *f);
+
+/* Points in all series; whether any series uses the right axis. */
+int plot_points(const plot_fig *f);
+int plot_uses_right(const plot_fig *f);
+
+/* The data's range along x (axis -1) or y axis 0/1, over every series
+ * on it: 0, or -1 when there is no point. */
+int plot_range(const plot_fig *f, int axis, double *lo, double *hi);
+
+/* Nice ticks for [lo, hi] with at most max_ticks of them (2 ..
+ * PLOT_MAX_TICKS); a range of no width is widened around its value. */
+void plot_nice_scale(double lo, double hi, int max_ticks, plot_scale *out);
+/* A tick's text with as many decimals as the step needs ("0.25", "20"). */
+void plot_tick_label(double v, double step, char *buf, size_t len);
+
+/* ---- the character canvas ---------------------------------------- */
+
+/* Cells of w x h characters; in braille each holds 2 x 4 dots, in ASCII
+ * one.  owner[] is the series drawn last in a cell (-1: empty), which
+ * picks its colour or its ASCII character. */
+typedef struct plot_canvas {
+	int w, h;               /* cells */
+	int braille;            /* 1: 2x4 dots per cell */
+	int dw, dh;             /* dots: w*2 x h*4, or w x h */
+	unsigned char *bits;    /* braille dot bits per cell (w*h) */
+	signed char *owner;     /* w*h */
+	char *ascii;            /* w*h: the character of each ASCII cell */
+} plot_canvas;
+
+int plot_canvas_init(plot_canvas *c, int w, int h, int braille);
+void plot_canvas_free(plot_canvas *c);
+/* One dot at (x, y) in dots, y down from the top; out of bounds ignored. */
+void plot_canvas_dot(plot_canvas *c, int x, int y, int series, char mark);
+/* Whether the dot at (x, y) is set. */
+int plot_canvas_get(const plot_canvas *c, int x, int y);
+/* A straight line of dots between two dots, both ends included.  dash: a
+ * bit pattern of 8 (0xff solid) applied along the line from *phase, which
+ * is advanced so that a polyline's dashes run on. */
+void plot_canvas_line(plot_canvas *c, int x0, int y0, int x1, int y1,
+                      int series, char mark, unsigned dash, int *phase);
+/* The UTF-8 bytes of the braille character of cell (cx, cy): 3 bytes
+ * and a NUL (U+2800 when empty). */
+void plot_braille_char(unsigned bits, char out[4]);
+
+/* ---- pictures ----------------------------------------------------- */
+
+typedef struct plot_text_opts {
+	int width, height;      /* characters of the whole picture */
+	int utf8;               /* braille and box lines; 0: ASCII */
+	int colour;             /* ANSI colours per series (a terminal) */
+} plot_text_opts;
+
+/* The picture as text, malloc'd, lines ending in '\n': the title, the
+ * axes' units, the plot with its ticks, the x axis and the legend.  NULL
+ * with a reason in err (too small, out of memory, no point). */
+char *plot_render_text(const plot_fig *f, const plot_text_opts *o,
+                       char *err, size_t errlen);
+
+/* The smallest picture plot_render_text draws. */
+#define PLOT_MIN_WIDTH 30
+#define PLOT_MIN_HEIGHT 10
+
+/* A standalone SVG document of the same plot, width x height pixels.
+ * 0, or -1 with errno set (a write failed). */
+int plot_write_svg(FILE *fp, const plot_fig *f, int width, int height);
+
+#endif

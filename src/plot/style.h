@@ -1,0 +1,24 @@
+/*
+ * style.h - how series k looks, the same in every picture: its ASCII
+ * character, its dash pattern, its mark's shape and its colour (an ANSI
+ * code for a terminal, a hex colour for SVG), so that a report's SVG and
+ * the terminal agree on which line is which.
+ */
+#ifndef AS_PLOT_STYLE_H
+#define AS_PLOT_STYLE_H
+
+#include "plot/plot.h"
+
+/* ASCII character of series k: its own mark, else one by index. */
+char plot_style_char(const plot_series *s, int k);
+/* 8-bit dash pattern along a braille line (0xff: solid). */
+unsigned plot_style_dash(int k);
+/* SVG stroke-dasharray ("" solid, "6 3", ...). */
+const char *plot_style_svg_dash(int k);
+/* ANSI colour number (31..37, 90..97) and SVG colour ("#1f77b4"). */
+int plot_style_ansi(int k);
+const char *plot_style_svg_colour(int k);
+/* A mark's dots about its centre, in braille dots: n pairs in dx, dy. */
+int plot_style_mark_dots(int k, int dx[8], int dy[8]);
+
+#endif

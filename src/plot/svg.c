@@ -1,0 +1,231 @@
+/*
+ * svg.c - the plot as a standalone SVG 1.1 document: a frame with its
+ * ticks and grid, tick labels, the axes' names with their units, the
+ * title, a polyline per line series (a circle or cross per point of a
+ * mark series) and the legend.  Text is escaped for XML.
+ */
+#include "plot/plot.h"
+
+#include <errno.h>
+#include <string.h>
+
+#include "plot/style.h"
+
+/* Text with &, <, > and quotes escaped. */
+static int
+svg_text(FILE *fp, const char *s)
+{
+	for (; *s != '\0'; s++) {
+		int r;
+
+		switch (*s) {
+		case '&': r = fputs("&amp;", fp); break;
+		case '<': r = fputs("&lt;", fp); break;
+		case '>': r = fputs("&gt;", fp); break;
+		case '"': r = fputs("&quot;", fp); break;
+		default: r = fputc(*s, fp); break;
+		}
+		if (r == EOF)
+			return -1;
+	}
+	return 0;
+}
+
+static void
+svg_axis_name(FILE *fp, const plot_axis *a)
+{
+	svg_text(fp, a->label);
+	if (a->unit[0] != '\0') {
+		fputs(" (", fp);
+		svg_text(fp, a->unit);
+		fputs(")", fp);
+	}
+}
+
+typedef struct svg_box {
+	double x0, y0, x1, y1;  /* the plot area, pixels */
+	plot_scale xs, ys[2];
+} svg_box;
+
+static double
+svg_x(const svg_box *b, double v)
+{
+	return b->x0 + (v - b->xs.lo) / (b->xs.hi - b->xs.lo) * (b->x1 - b->x0);
+}
+
+static double
+svg_y(const svg_box *b, int axis, double v)
+{
+	const plot_scale *s = &b->ys[axis];
+
+	return b->y1 - (v - s->lo) / (s->hi - s->lo) * (b->y1 - b->y0);
+}
+
+static void
+svg_ticks(FILE *fp, const svg_box *b, int right)
+{
+	char lab[32];
+
+	fputs("<g class=\"ticks\" font-size=\"12\" fill=\"#000\">\n", fp);
+	for (int i = 0; i < b->xs.n; i++) {
+		double x = svg_x(b, b->xs.tick[i]);
+
+		plot_tick_label(b->xs.tick[i], b->xs.step, lab, sizeof lab);
+		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+		        "stroke=\"#ddd\"/>\n", x, b->y0, x, b->y1);
+		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+		        "stroke=\"#000\"/>\n", x, b->y1, x, b->y1 + 5);
+		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">"
+		        "%s</text>\n", x, b->y1 + 19, lab);
+	}
+	for (int a = 0; a <= right; a++) {
+		for (int i = 0; i < b->ys[a].n; i++) {
+			double y = svg_y(b, a, b->ys[a].tick[i]);
+			double x = a == 0 ? b->x0 : b->x1;
+
+			plot_tick_label(b->ys[a].tick[i], b->ys[a].step, lab,
+			                sizeof lab);
+			if (a == 0)
+				fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
+				        "y2=\"%.1f\" stroke=\"#ddd\"/>\n", b->x0, y,
+				        b->x1, y);
+			fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
+			        "y2=\"%.1f\" stroke=\"#000\"/>\n", x, y,
+			        a == 0 ? x - 5 : x + 5, y);
+			fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\">"
+			        "%s</text>\n", a == 0 ? x - 8 : x + 8, y + 4,
+			        a == 0 ? "end" : "start", lab);
+		}
+	}
+	fputs("</g>\n", fp);
+}
+
+static void
+svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
+{
+	const plot_series *s = &f->s[k];
+	const char *col = plot_style_svg_colour(k);
+
+	fputs("<g class=\"series\" data-name=\"", fp);
+	svg_text(fp, s->name);
+	fprintf(fp, "\" data-points=\"%d\">\n", s->n);
+	if (s->style == PLOT_MARKS) {
+		for (int i = 0; i < s->n; i++) {
+			double x = svg_x(b, s->x[i]), y = svg_y(b, s->axis, s->y[i]);
+
+			if (k % 2 == 0)
+				fprintf(fp, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" "
+				        "fill=\"%s\"/>\n", x, y, col);
+			else
+				fprintf(fp, "<path d=\"M%.2f %.2fl8 8m0 -8l-8 8\" "
+				        "stroke=\"%s\" stroke-width=\"2\"/>\n",
+				        x - 4, y - 4, col);
+		}
+	} else {
+		const char *dash = plot_style_svg_dash(k);
+
+		fprintf(fp, "<polyline fill=\"none\" stroke=\"%s\" "
+		        "stroke-width=\"1.5\"", col);
+		if (dash[0] != '\0')
+			fprintf(fp, " stroke-dasharray=\"%s\"", dash);
+		fputs(" points=\"", fp);
+		for (int i = 0; i < s->n; i++)
+			fprintf(fp, "%s%.2f,%.2f", i ? " " : "", svg_x(b, s->x[i]),
+			        svg_y(b, s->axis, s->y[i]));
+		fputs("\"/>\n", fp);
+	}
+	fputs("</g>\n", fp);
+}
+
+static void
+svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
+{
+	double x = b->x0 + 10, y = b->y0 + 16;
+
+	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
+	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"220\" height=\"%d\" "
+	        "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n",
+	        x - 6, y - 13, 18 * f->nseries + 6);
+	for (int k = 0; k < f->nseries; k++, y += 18) {
+		const char *col = plot_style_svg_colour(k);
+		const char *dash = plot_style_svg_dash(k);
+
+		if (f->s[k].style == PLOT_MARKS)
+			fprintf(fp, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" "
+			        "fill=\"%s\"/>\n", x + 14, y - 4, col);
+		else
+			fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
+			        "y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s%s%s/>\n",
+			        x, y - 4, x + 28, y - 4, col,
+			        dash[0] ? " stroke-dasharray=\"" : "", dash,
+			        dash[0] ? "\"" : "");
+		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\">", x + 36, y);
+		svg_text(fp, f->s[k].name);
+		fputs("</text>\n", fp);
+	}
+	fputs("</g>\n", fp);
+}
+
+int
+plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
+{
+	svg_box b;
+	double lo, hi;
+	int right = plot_uses_right(f);
+
+	memset(&b, 0, sizeof b);
+	b.x0 = 80;
+	b.y0 = 50;
+	b.x1 = width - (right ? 80 : 30);
+	b.y1 = height - 60;
+	if (plot_range(f, -1, &lo, &hi) != 0)
+		lo = 0.0, hi = 1.0;
+	plot_nice_scale(lo, hi, 11, &b.xs);
+	for (int a = 0; a <= right; a++) {
+		if (plot_range(f, a, &lo, &hi) != 0)
+			lo = 0.0, hi = 1.0;
+		plot_nice_scale(lo, hi, 9, &b.ys[a]);
+	}
+	fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+	        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+	        "width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
+	        "font-family=\"sans-serif\">\n", width, height, width, height);
+	fputs("<title>", fp);
+	svg_text(fp, f->title);
+	fputs("</title>\n", fp);
+	fprintf(fp, "<rect width=\"%d\" height=\"%d\" fill=\"#fff\"/>\n",
+	        width, height);
+	fprintf(fp, "<text x=\"%d\" y=\"26\" font-size=\"16\" "
+	        "text-anchor=\"middle\">", width / 2);
+	svg_text(fp, f->title);
+	fputs("</text>\n", fp);
+	svg_ticks(fp, &b, right);
+	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
+	        "fill=\"none\" stroke=\"#000\"/>\n", b.x0, b.y0, b.x1 - b.x0,
+	        b.y1 - b.y0);
+	fprintf(fp, "<text x=\"%.1f\" y=\"%d\" font-size=\"13\" "
+	        "text-anchor=\"middle\">", (b.x0 + b.x1) / 2, height - 18);
+	svg_axis_name(fp, &f->x);
+	fputs("</text>\n", fp);
+	fprintf(fp, "<text transform=\"translate(20 %.1f) rotate(-90)\" "
+	        "font-size=\"13\" text-anchor=\"middle\">", (b.y0 + b.y1) / 2);
+	svg_axis_name(fp, &f->y[0]);
+	fputs("</text>\n", fp);
+	if (right) {
+		fprintf(fp, "<text transform=\"translate(%d %.1f) rotate(90)\" "
+		        "font-size=\"13\" text-anchor=\"middle\">", width - 20,
+		        (b.y0 + b.y1) / 2);
+		svg_axis_name(fp, &f->y[1]);
+		fputs("</text>\n", fp);
+	}
+	for (int k = 0; k < f->nseries; k++)
+		svg_series(fp, f, k, &b);
+	svg_legend(fp, f, &b);
+	fputs("</svg>\n", fp);
+	if (ferror(fp)) {
+		if (errno == 0)
+			errno = EIO;
+		return -1;
+	}
+	return 0;
+}

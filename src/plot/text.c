@@ -1,0 +1,435 @@
+/*
+ * text.c - the plot as lines of characters: the title, the units of the
+ * y axes, the canvas between its y axes with their tick labels, the x
+ * axis with its ticks and labels, its name, and the legend.
+ */
+#include "plot/plot.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot/style.h"
+
+/* A growing string; oom set once an append failed (then it stays). */
+typedef struct sbuf {
+	char *p;
+	size_t n, cap;
+	int oom;
+} sbuf;
+
+static void
+sb_add(sbuf *b, const char *s, size_t len)
+{
+	if (b->oom)
+		return;
+	if (b->n + len + 1 > b->cap) {
+		size_t cap = b->cap ? b->cap : 1024;
+		char *np;
+
+		while (b->n + len + 1 > cap)
+			cap *= 2;
+		if ((np = realloc(b->p, cap)) == NULL) {
+			b->oom = 1;
+			return;
+		}
+		b->p = np;
+		b->cap = cap;
+	}
+	memcpy(b->p + b->n, s, len);
+	b->n += len;
+	b->p[b->n] = '\0';
+}
+
+static void
+sb_str(sbuf *b, const char *s)
+{
+	sb_add(b, s, strlen(s));
+}
+
+static void
+sb_spaces(sbuf *b, int n)
+{
+	while (n-- > 0)
+		sb_add(b, " ", 1);
+}
+
+/* "speed (rpm)", or the label alone without a unit */
+static void
+plot_axis_text(const plot_axis *a, char *buf, size_t len)
+{
+	if (a->unit[0] != '\0')
+		snprintf(buf, len, "%s (%s)", a->label, a->unit);
+	else
+		snprintf(buf, len, "%s", a->label);
+}
+
+/* The layout all the parts share. */
+typedef struct plot_layout {
+	int utf8, colour;
+	int width, rows, cols;  /* the canvas: rows x cols cells */
+	int lw, rw;             /* tick label widths left and right */
+	int right;              /* a right axis */
+	plot_scale xs, ys[2];
+} plot_layout;
+
+static int
+plot_label_width(const plot_scale *s)
+{
+	char buf[32];
+	int w = 0;
+
+	for (int i = 0; i < s->n; i++) {
+		plot_tick_label(s->tick[i], s->step, buf, sizeof buf);
+		if ((int)strlen(buf) > w)
+			w = (int)strlen(buf);
+	}
+	return w;
+}
+
+/* dot coordinates of a value along a scale with `dots' dots */
+static int
+plot_to_dot(double v, const plot_scale *s, int dots, int flip)
+{
+	double f = (v - s->lo) / (s->hi - s->lo);
+	int d;
+
+	if (flip)
+		f = 1.0 - f;
+	d = (int)floor(f * (dots - 1) + 0.5);
+	return d < 0 ? 0 : d >= dots ? dots - 1 : d;
+}
+
+/* The legend's entries: a sample of each series' line or mark. */
+static void
+plot_legend_sample(sbuf *b, const plot_fig *f, int k, const plot_layout *L)
+{
+	const plot_series *s = &f->s[k];
+	char ch[4];
+
+	if (L->colour) {
+		char esc[16];
+
+		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(k));
+		sb_str(b, esc);
+	}
+	if (!L->utf8) {
+		char c = plot_style_char(s, k);
+
+		/* four characters, as the braille sample's whole pattern */
+		for (int i = 0; i < 4; i++)
+			sb_add(b, s->style == PLOT_MARKS && i != 1 ? " " : &c, 1);
+	} else {
+		plot_canvas c;
+		int dx[8], dy[8], phase = 0;
+
+		if (plot_canvas_init(&c, 4, 1, 1) != 0) {
+			sb_str(b, "    ");
+		} else {
+			if (s->style == PLOT_MARKS) {
+				int n = plot_style_mark_dots(k, dx, dy);
+				for (int i = 0; i < n; i++)
+					plot_canvas_dot(&c, 2 + dx[i], 1 + dy[i], k, 0);
+			} else {
+				plot_canvas_line(&c, 0, 1, 7, 1, k, 0,
+				                 plot_style_dash(k), &phase);
+			}
+			for (int i = 0; i < 4; i++) {
+				plot_braille_char(c.bits[i], ch);
+				sb_str(b, ch);
+			}
+			plot_canvas_free(&c);
+		}
+	}
+	if (L->colour)
+		sb_str(b, "\033[0m");
+}
+
+/* The legend's lines: entries two spaces apart, wrapped at the width.
+ * Counted (b NULL) before the layout decides the canvas's height. */
+static int
+plot_legend(sbuf *b, const plot_fig *f, const plot_layout *L)
+{
+	int lines = 0, col = 0;
+
+	for (int k = 0; k < f->nseries; k++) {
+		int w = 5 + (int)strlen(f->s[k].name) + (col > 0 ? 2 : 0);
+
+		if (col > 0 && col + w > L->width) {
+			if (b != NULL)
+				sb_str(b, "\n");
+			lines++;
+			col = 0;
+			w -= 2;
+		}
+		if (col == 0)
+			lines += lines == 0;
+		if (b != NULL) {
+			if (col > 0)
+				sb_str(b, "  ");
+			plot_legend_sample(b, f, k, L);
+			sb_str(b, " ");
+			sb_str(b, f->s[k].name);
+		}
+		col += w;
+	}
+	if (b != NULL && col > 0)
+		sb_str(b, "\n");
+	return lines;
+}
+
+/* The points of every series drawn on the canvas: a line from point to
+ * point with its dash, or its mark at each. */
+static void
+plot_draw(plot_canvas *c, const plot_fig *f, const plot_layout *L)
+{
+	for (int k = 0; k < f->nseries; k++) {
+		const plot_series *s = &f->s[k];
+		const plot_scale *ys = &L->ys[s->axis];
+		char ch = plot_style_char(s, k);
+		int phase = 0, px = 0, py = 0;
+
+		for (int i = 0; i < s->n; i++) {
+			int x = plot_to_dot(s->x[i], &L->xs, c->dw, 0);
+			int y = plot_to_dot(s->y[i], ys, c->dh, 1);
+
+			if (s->style == PLOT_MARKS) {
+				int dx[8], dy[8], n = 1;
+
+				dx[0] = dy[0] = 0;
+				if (c->braille)
+					n = plot_style_mark_dots(k, dx, dy);
+				for (int j = 0; j < n; j++)
+					plot_canvas_dot(c, x + dx[j], y + dy[j], k, ch);
+			} else if (i == 0 || s->n == 1) {
+				plot_canvas_dot(c, x, y, k, ch);
+			} else {
+				plot_canvas_line(c, px, py, x, y, k, ch,
+				                 c->braille ? plot_style_dash(k) : 0xffu,
+				                 &phase);
+			}
+			px = x;
+			py = y;
+		}
+	}
+}
+
+/* The row of each y tick on the canvas, -1 where none falls. */
+static int
+plot_tick_at_row(const plot_scale *s, int row, int rows, int dots_per,
+                 double *v)
+{
+	for (int i = 0; i < s->n; i++) {
+		int d = plot_to_dot(s->tick[i], s, rows * dots_per, 1);
+
+		if (d / dots_per == row) {
+			*v = s->tick[i];
+			return 1;
+		}
+	}
+	return 0;
+}
+
+static void
+plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour)
+{
+	int cell = cy * c->w + cx, own = c->owner[cell];
+	char ch[4];
+
+	if (colour && own >= 0) {
+		char esc[16];
+
+		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(own));
+		sb_str(b, esc);
+	}
+	if (c->braille) {
+		if (c->bits[cell] == 0)
+			sb_str(b, " ");
+		else {
+			plot_braille_char(c->bits[cell], ch);
+			sb_str(b, ch);
+		}
+	} else {
+		sb_add(b, &c->ascii[cell], 1);
+	}
+	if (colour && own >= 0)
+		sb_str(b, "\033[0m");
+}
+
+/* The canvas rows between the y axes, tick labels beside them. */
+static void
+plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
+{
+	const char *vert = L->utf8 ? "\u2502" : "|";
+	const char *ltick = L->utf8 ? "\u2524" : "+";
+	const char *rtick = L->utf8 ? "\u251c" : "+";
+	int per = c->braille ? 4 : 1;
+	char lab[32];
+	double v;
+
+	for (int r = 0; r < L->rows; r++) {
+		if (plot_tick_at_row(&L->ys[0], r, L->rows, per, &v)) {
+			plot_tick_label(v, L->ys[0].step, lab, sizeof lab);
+			sb_spaces(b, L->lw - (int)strlen(lab));
+			sb_str(b, lab);
+			sb_str(b, ltick);
+		} else {
+			sb_spaces(b, L->lw);
+			sb_str(b, vert);
+		}
+		for (int x = 0; x < c->w; x++)
+			plot_cell(b, c, x, r, L->colour);
+		if (L->right) {
+			if (plot_tick_at_row(&L->ys[1], r, L->rows, per, &v)) {
+				plot_tick_label(v, L->ys[1].step, lab, sizeof lab);
+				sb_str(b, rtick);
+				sb_str(b, lab);
+			} else {
+				sb_str(b, vert);
+			}
+		}
+		sb_str(b, "\n");
+	}
+}
+
+/* The x axis, its ticks marked, and a line of their labels under them
+ * (a label that would run into the one before is left out). */
+static void
+plot_x_axis(sbuf *b, const plot_canvas *c, const plot_layout *L)
+{
+	char *mark = calloc((size_t)c->w, 1), lab[32];
+	char *line = malloc((size_t)L->width + 1);
+	int last = -1;
+
+	if (mark == NULL || line == NULL) {
+		free(mark);
+		free(line);
+		b->oom = 1;
+		return;
+	}
+	memset(line, ' ', (size_t)L->width);
+	line[L->width] = '\0';
+	for (int i = 0; i < L->xs.n; i++) {
+		int cx = plot_to_dot(L->xs.tick[i], &L->xs, c->dw, 0) /
+		         (c->braille ? 2 : 1);
+		int len, at;
+
+		plot_tick_label(L->xs.tick[i], L->xs.step, lab, sizeof lab);
+		len = (int)strlen(lab);
+		at = L->lw + 1 + cx - len / 2;
+		if (at < 0)
+			at = 0;
+		if (at + len > L->width)
+			at = L->width - len;
+		if (at <= last + 1 && last >= 0)
+			continue;
+		mark[cx] = 1;
+		memcpy(line + at, lab, (size_t)len);
+		last = at + len - 1;
+	}
+	sb_spaces(b, L->lw);
+	sb_str(b, L->utf8 ? "\u2514" : "+");
+	for (int x = 0; x < c->w; x++)
+		sb_str(b, mark[x] ? (L->utf8 ? "\u252c" : "+") :
+		       (L->utf8 ? "\u2500" : "-"));
+	if (L->right)
+		sb_str(b, L->utf8 ? "\u2518" : "+");
+	sb_str(b, "\n");
+	/* no blanks at the end of a line */
+	for (int n = L->width; n > 0 && line[n - 1] == ' '; n--)
+		line[n - 1] = '\0';
+	sb_str(b, line);
+	sb_str(b, "\n");
+	free(mark);
+	free(line);
+}
+
+static void
+plot_centred(sbuf *b, const char *text, int width)
+{
+	int len = (int)strlen(text);
+
+	sb_spaces(b, len < width ? (width - len) / 2 : 0);
+	sb_str(b, text);
+	sb_str(b, "\n");
+}
+
+char *
+plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
+                 size_t errlen)
+{
+	plot_layout L;
+	plot_canvas c;
+	sbuf b = { 0 };
+	double lo, hi;
+	char left[80], right[80];
+	int legend, xmax;
+
+	memset(&L, 0, sizeof L);
+	L.utf8 = o->utf8;
+	L.colour = o->colour;
+	L.width = o->width;
+	if (o->width < PLOT_MIN_WIDTH || o->height < PLOT_MIN_HEIGHT) {
+		snprintf(err, errlen, "a plot needs at least %d x %d characters",
+		         PLOT_MIN_WIDTH, PLOT_MIN_HEIGHT);
+		return NULL;
+	}
+	if (plot_points(f) == 0 || plot_range(f, -1, &lo, &hi) != 0) {
+		snprintf(err, errlen, "nothing to plot: no point in any series");
+		return NULL;
+	}
+	legend = plot_legend(NULL, f, &L);
+	/* title, units, x axis, tick labels, x name, the legend */
+	L.rows = o->height - 5 - legend;
+	if (L.rows < 4) {
+		snprintf(err, errlen, "a plot of %d series needs more than %d "
+		         "lines", f->nseries, o->height);
+		return NULL;
+	}
+	L.right = plot_uses_right(f);
+	for (int a = 0; a <= L.right; a++) {
+		if (plot_range(f, a, &lo, &hi) != 0)
+			lo = 0.0, hi = 1.0;
+		plot_nice_scale(lo, hi, L.rows / 3 + 1 < 8 ? L.rows / 3 + 1 : 8,
+		                &L.ys[a]);
+	}
+	L.lw = plot_label_width(&L.ys[0]);
+	L.rw = L.right ? plot_label_width(&L.ys[1]) : 0;
+	L.cols = o->width - L.lw - 1 - (L.right ? L.rw + 1 : 0);
+	plot_range(f, -1, &lo, &hi);
+	/* x ticks about every ten columns, each label with room */
+	xmax = L.cols / 10 + 1;
+	plot_nice_scale(lo, hi, xmax, &L.xs);
+	while (xmax > 2 && (plot_label_width(&L.xs) + 2) * L.xs.n > L.cols)
+		plot_nice_scale(lo, hi, --xmax, &L.xs);
+	if (plot_canvas_init(&c, L.cols, L.rows, L.utf8) != 0) {
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
+	plot_draw(&c, f, &L);
+	plot_centred(&b, f->title, o->width);
+	plot_axis_text(&f->y[0], left, sizeof left);
+	right[0] = '\0';
+	if (L.right)
+		plot_axis_text(&f->y[1], right, sizeof right);
+	sb_str(&b, left);
+	if (L.right) {
+		int gap = o->width - (int)strlen(left) - (int)strlen(right);
+		sb_spaces(&b, gap > 1 ? gap : 1);
+		sb_str(&b, right);
+	}
+	sb_str(&b, "\n");
+	plot_rows(&b, &c, &L);
+	plot_x_axis(&b, &c, &L);
+	plot_axis_text(&f->x, left, sizeof left);
+	plot_centred(&b, left, o->width);
+	plot_legend(&b, f, &L);
+	plot_canvas_free(&c);
+	if (b.oom) {
+		free(b.p);
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
+	return b.p;
+}
