@@ -11,6 +11,7 @@
 
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
+#include "cli/plot-store.h"
 
 static int camp_campaign(cmd_ctx *, int, char **);
 static int camp_size(cmd_ctx *, int, char **);
@@ -222,6 +223,7 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 		camp_print_csv(ctx, &c);
 	else
 		camp_print_table(ctx, &c);
+	plot_store_campaign(ctx, &c);
 	as_campaign_free(&c);
 	return CMD_OK;
 }

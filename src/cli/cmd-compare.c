@@ -13,6 +13,7 @@
 
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
+#include "cli/plot-store.h"
 
 static int cmp_compare(cmd_ctx *, int, char **);
 
@@ -224,6 +225,7 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	cmp_header(ctx, &c, csv);
 	cmp_rows(ctx, &c, csv);
 	cmp_summary(ctx, &c, csv);
+	plot_store_compare(ctx, &c);
 	as_compare_free(&c);
 	return CMD_OK;
 }

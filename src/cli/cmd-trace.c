@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/plot-store.h"
 #include "cli/runs.h"
 
 static int trc_trace(cmd_ctx *, int, char **);
@@ -54,6 +55,7 @@ trc_row(void *ud, const as_sample *s)
 	FILE *fp = ctx->trace.fp;
 	char sp[32] = "";   /* empty: no pressure-control valve (onoff) */
 
+	plot_store_sample(ctx, s);   /* what `plot' draws of this start */
 	if (fp == NULL || ctx->trace.write_failed)
 		return;
 	if (isfinite(s->setpoint))
@@ -125,10 +127,10 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 void
 trace_attach(cmd_ctx *ctx, as_sim *sim)
 {
-	if (ctx->trace.fp != NULL)
-		as_sim_set_trace(sim, trc_row, ctx, ctx->trace.dt);
-	else
-		as_sim_set_trace(sim, NULL, NULL, 0.0);
+	/* the slot is always on: without a file it keeps `plot''s samples
+	 * alone, every PLOT_REC_DT; with one, the file's rows are those */
+	as_sim_set_trace(sim, trc_row, ctx, ctx->trace.fp != NULL ?
+	                 ctx->trace.dt : PLOT_REC_DT);
 }
 
 int
@@ -148,6 +150,8 @@ trace_close(cmd_ctx *ctx)
 	}
 	t->fp = NULL;
 	t->write_failed = 0;
+	if (ctx->sim != NULL)
+		trace_attach(ctx, ctx->sim);   /* on for `plot' alone */
 	if (failed)
 		return ctx_error(ctx, "trace %s: write failed (%s); the file is "
 		                 "incomplete", t->path, strerror(t->write_errno));
@@ -172,6 +176,8 @@ trace_failed(cmd_ctx *ctx)
 		fclose(t->fp);
 		t->fp = NULL;
 		t->write_failed = 0;
+		if (ctx->sim != NULL)
+			trace_attach(ctx, ctx->sim);
 	}
 	return ctx_error(ctx, "trace %s: write failed (%s): the run stopped "
 	                 "at t = %.3f s; tracing is off", t->path, strerror(e),

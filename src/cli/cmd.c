@@ -59,6 +59,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_debrief_entry,
 	&cmd_expect_entry,
 	&cmd_trace_entry,
+	&cmd_plot_entry,
 	&cmd_freeze_entry,
 	&cmd_snapshot_entry,
 	&cmd_restore_entry,

@@ -32,6 +32,7 @@ extern const cmd_entry cmd_start_entry, cmd_run_entry, cmd_stop_entry,
 	cmd_status_entry, cmd_events_entry;
 extern const cmd_entry cmd_report_entry, cmd_expect_entry;
 extern const cmd_entry cmd_trace_entry;
+extern const cmd_entry cmd_plot_entry;                     /* cmd-plot.c */
 extern const cmd_entry cmd_campaign_entry, cmd_compare_entry,
 	cmd_size_entry, cmd_sweep_entry;
 extern const cmd_entry cmd_watch_entry;

@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <string.h>
 
+#include "cli/plot-store.h"
 #include "cli/runs.h"
 #include "cli/journal.h"
 #include "cli/share.h"
@@ -62,6 +63,8 @@ ctx_free(cmd_ctx *ctx)
 	ctx->loaded = NULL;
 	runs_free(ctx->runs);
 	ctx->runs = NULL;
+	plot_store_free(ctx->plots);
+	ctx->plots = NULL;
 	journal_close(ctx);
 	share_close(ctx, NULL);
 	snap_store_free(ctx->snaps);

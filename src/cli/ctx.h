@@ -101,6 +101,8 @@ typedef struct cmd_ctx {
 	                           plain value, copied whole by a snapshot */
 	struct share_server *share; /* `share': the socket trainees join
 	                            (share.c); NULL: not shared */
+	struct plot_store *plots; /* what `plot' draws (plot-store.c);
+	                            NULL until a sample or result is kept */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

@@ -391,7 +391,7 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	for (int a = 0; a <= L.right; a++) {
 		if (plot_range(f, a, &lo, &hi) != 0)
 			lo = 0.0, hi = 1.0;
-		plot_nice_scale(lo, hi, L.rows / 3 + 1 < 8 ? L.rows / 3 + 1 : 8,
+		plot_nice_scale(lo, hi, L.rows / 2 + 1 < 9 ? L.rows / 2 + 1 : 9,
 		                &L.ys[a]);
 	}
 	L.lw = plot_label_width(&L.ys[0]);
@@ -426,6 +426,21 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	plot_centred(&b, left, o->width);
 	plot_legend(&b, f, &L);
 	plot_canvas_free(&c);
+	if (!b.oom) {
+		/* no blanks at the ends of lines (an empty canvas's right) */
+		char *r = b.p, *w = b.p, *blank = NULL;
+
+		for (; *r != '\0'; r++) {
+			if (*r == '\n' && blank != NULL)
+				w = blank;
+			if (*r != ' ')
+				blank = NULL;
+			else if (blank == NULL)
+				blank = w;
+			*w++ = *r;
+		}
+		*w = '\0';
+	}
 	if (b.oom) {
 		free(b.p);
 		snprintf(err, errlen, "out of memory");

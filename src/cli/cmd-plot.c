@@ -1,0 +1,388 @@
+/*
+ * cmd-plot.c - `plot': pictures of the last start's trace, the last
+ * compare and the last campaign, drawn to the output in braille (ASCII
+ * when the locale is not UTF-8) or written as an SVG file.  The data
+ * comes from plot-store.c; the drawing from src/plot.
+ */
+#include "cli/cmd.h"
+
+#include <langinfo.h>
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "airstart/files.h"
+#include "cli/cmd-opt.h"
+#include "cli/plot-store.h"
+#include "cli/runs.h"
+#include "plot/plot.h"
+
+static int plot_cmd(cmd_ctx *, int, char **);
+
+const cmd_entry cmd_plot_entry = {
+	"plot", NULL, "report", 1, -1,
+	"WHAT [OPTION...]",
+	"draw speed,bottle of the last start, or compare, or campaign; --svg FILE",
+	plot_cmd
+};
+
+#define PLOT_RPM (30.0 / 3.14159265358979323846)
+#define PLOT_SVG_W 800
+#define PLOT_SVG_H 500
+
+/* What a trace can show, in the units shown. */
+typedef struct plot_qty {
+	const char *name, *label, *unit;
+	double (*get)(const as_sample *s);
+} plot_qty;
+
+static double q_speed(const as_sample *s) { return s->speed * PLOT_RPM; }
+static double q_bottle(const as_sample *s) { return s->p_tank / 1e5; }
+static double q_pipe(const as_sample *s) { return s->p_pipe / 1e5; }
+static double q_starter(const as_sample *s) { return s->p_starter / 1e5; }
+static double q_valve(const as_sample *s) { return s->valve * 100.0; }
+static double q_purge(const as_sample *s) { return s->purge * 100.0; }
+static double q_gas(const as_sample *s) { return s->gas_lel * 100.0; }
+static double q_air(const as_sample *s) { return s->air_used; }
+static double q_flow(const as_sample *s) { return s->air_flow; }
+/* onoff has no set point (INFINITY): left out as no point */
+static double q_setpoint(const as_sample *s) { return s->setpoint / 1e5; }
+
+static const plot_qty plot_qtys[] = {
+	{ "speed", "speed", "rpm", q_speed },
+	{ "bottle", "bottle", "bar", q_bottle },
+	{ "pipe", "pipe", "bar", q_pipe },
+	{ "starter", "starter", "bar", q_starter },
+	{ "setpoint", "set point", "bar", q_setpoint },
+	{ "valve", "valve", "%", q_valve },
+	{ "purge", "purge", "%", q_purge },
+	{ "gas", "gas", "% LEL", q_gas },
+	{ "air", "air used", "kg", q_air },
+	{ "flow", "air flow", "kg/s", q_flow },
+};
+#define PLOT_NQTY ((int)(sizeof plot_qtys / sizeof plot_qtys[0]))
+#define PLOT_QTY_NAMES "speed, bottle, pipe, starter, setpoint, valve, " \
+	"purge, gas, air or flow"
+
+/* The options every plot takes. */
+typedef struct plot_opts {
+	int width, height;
+	int revs;               /* x: revolutions, not time */
+	int against_set;
+	const char *svg;        /* NULL: draw to the output */
+	const char *what;       /* the first word that is not an option */
+} plot_opts;
+
+static int
+plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,
+             plot_opts *o)
+{
+	long v;
+
+	for (int i = from; i < argc; i++) {
+		if (strcmp(argv[i], "--width") == 0) {
+			if (cmd_opt_long(ctx, cmd, argc, argv, &i, PLOT_MIN_WIDTH,
+			                 1000, &v))
+				return CMD_ERROR;
+			o->width = (int)v;
+		} else if (strcmp(argv[i], "--height") == 0) {
+			if (cmd_opt_long(ctx, cmd, argc, argv, &i, PLOT_MIN_HEIGHT,
+			                 1000, &v))
+				return CMD_ERROR;
+			o->height = (int)v;
+		} else if (strcmp(argv[i], "--against") == 0) {
+			const char *a = i + 1 < argc ? argv[++i] : "";
+
+			if (strcmp(a, "time") == 0)
+				o->revs = 0;
+			else if (strcmp(a, "revs") == 0)
+				o->revs = 1;
+			else
+				return ctx_error(ctx, "%s: --against needs time or "
+				                 "revs, not '%s'", cmd, a);
+			o->against_set = 1;
+		} else if (strcmp(argv[i], "--svg") == 0) {
+			if (i + 1 >= argc)
+				return ctx_error(ctx, "%s: --svg needs a file name",
+				                 cmd);
+			o->svg = argv[++i];
+		} else if (strncmp(argv[i], "--", 2) == 0) {
+			return ctx_error(ctx, "%s: unknown option '%s'; use --against "
+			                 "time|revs, --width N, --height N or --svg "
+			                 "FILE", cmd, argv[i]);
+		} else if (o->what == NULL) {
+			o->what = argv[i];
+		} else {
+			return ctx_error(ctx, "%s: the quantities are one list with commas "
+			                 "('speed,bottle'), not '%s' apart", cmd,
+			                 argv[i]);
+		}
+	}
+	return CMD_OK;
+}
+
+static const plot_qty *
+plot_find_qty(const char *name, size_t len)
+{
+	for (int i = 0; i < PLOT_NQTY; i++)
+		if (strlen(plot_qtys[i].name) == len &&
+		    strncmp(plot_qtys[i].name, name, len) == 0)
+			return &plot_qtys[i];
+	return NULL;
+}
+
+/* Parse "speed,bottle" into up to PLOT_MAX_SERIES quantities on at most
+ * two axes (a unit each).  The count, or -1 (reported). */
+static int
+plot_parse_qtys(cmd_ctx *ctx, const char *cmd, const char *list,
+                const plot_qty **q, int *axis, plot_fig *f)
+{
+	const char *p = list;
+	int n = 0, nunits = 0;
+	const char *units[2] = { NULL, NULL };
+
+	while (*p != '\0') {
+		size_t len = strcspn(p, ",");
+		const plot_qty *qq = plot_find_qty(p, len);
+		int a;
+
+		if (qq == NULL) {
+			ctx_error(ctx, "%s: unknown quantity '%.*s'; use %s", cmd,
+			          (int)len, p, PLOT_QTY_NAMES);
+			return -1;
+		}
+		if (n == PLOT_MAX_SERIES) {
+			ctx_error(ctx, "%s: at most %d quantities", cmd,
+			          PLOT_MAX_SERIES);
+			return -1;
+		}
+		for (a = 0; a < nunits; a++)
+			if (strcmp(units[a], qq->unit) == 0)
+				break;
+		if (a == nunits) {
+			if (nunits == 2) {
+				ctx_error(ctx, "%s: at most two units in one plot (%s and "
+				          "%s); plot %s separately", cmd, units[0],
+				          units[1], qq->name);
+				return -1;
+			}
+			units[nunits++] = qq->unit;
+			plot_set_axis(&f->y[a], qq->label, qq->unit);
+		} else if (strcmp(f->y[a].label, qq->label) != 0) {
+			/* two quantities in one unit: the axis is the unit's */
+			plot_set_axis(&f->y[a], a == 0 ? "left" : "right", qq->unit);
+			if (strcmp(qq->unit, "bar") == 0)
+				plot_set_axis(&f->y[a], "pressure", "bar");
+		}
+		q[n] = qq;
+		axis[n++] = a;
+		p += len;
+		if (*p == ',')
+			p++;
+	}
+	if (n == 0)
+		ctx_error(ctx, "%s: name a quantity: %s", cmd, PLOT_QTY_NAMES);
+	return n > 0 ? n : -1;
+}
+
+/* Whether the output can show braille: the locale's character set, asked
+ * as the dashboard asks (src/tui/term.c), and put back as it was. */
+static int
+plot_utf8(void)
+{
+	const char *cur = setlocale(LC_CTYPE, NULL), *cs;
+	char *was = cur != NULL ? strdup(cur) : NULL;
+	int utf8;
+
+	setlocale(LC_CTYPE, "");
+	cs = nl_langinfo(CODESET);
+	utf8 = cs != NULL && strcmp(cs, "UTF-8") == 0;
+	if (was != NULL) {
+		setlocale(LC_CTYPE, was);
+		free(was);
+	}
+	return utf8;
+}
+
+static int
+plot_svg_fn(FILE *fp, const void *ud)
+{
+	return plot_write_svg(fp, ud, PLOT_SVG_W, PLOT_SVG_H);
+}
+
+/* Draw f, or write it as SVG; frees f. */
+static int
+plot_emit(cmd_ctx *ctx, const char *cmd, plot_fig *f, const plot_opts *o)
+{
+	char err[600];
+	int st = CMD_OK;
+
+	if (plot_points(f) == 0) {
+		plot_free(f);
+		return ctx_error(ctx, "%s: nothing to plot: no point has a value "
+		                 "(onoff has no set point)", cmd);
+	}
+	if (o->svg != NULL) {
+		if (as_file_write(o->svg, plot_svg_fn, f, err, sizeof err) != 0)
+			st = ctx_error(ctx, "%s: %s", cmd, err);
+		else
+			ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd,
+			         o->svg, f->nseries, plot_points(f));
+	} else {
+		plot_text_opts t;
+		char *text;
+
+		t.width = o->width;
+		t.height = o->height;
+		t.utf8 = plot_utf8();
+		t.colour = t.utf8 && isatty(fileno(ctx->out));
+		text = plot_render_text(f, &t, err, sizeof err);
+		if (text == NULL) {
+			st = ctx_error(ctx, "%s: %s", cmd, err);
+		} else {
+			ctx_printf(ctx, "%s", text);
+			free(text);
+		}
+	}
+	plot_free(f);
+	return st;
+}
+
+static int
+plot_trace(cmd_ctx *ctx, const plot_opts *o)
+{
+	const plot_store *ps = ctx->plots;
+	const plot_qty *q[PLOT_MAX_SERIES];
+	int axis[PLOT_MAX_SERIES], n, number;
+	char title[128];
+	plot_fig f;
+
+	if (ctx->sim == NULL || ps == NULL || ps->n == 0)
+		return ctx_error(ctx, "plot: no start has run in this session; "
+		                 "'start' and 'run' first");
+	number = ctx->runs != NULL ? ctx->runs->n + (ctx->runs->pending != 0)
+	                           : 1;
+	plot_init(&f, "");
+	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, &f)) < 0)
+		return CMD_ERROR;
+	snprintf(title, sizeof title, "start %d: %s", number > 0 ? number : 1,
+	         o->what);
+	snprintf(f.title, sizeof f.title, "%s", title);
+	if (o->revs)
+		plot_set_axis(&f.x, "revolutions", "rev");
+	else
+		plot_set_axis(&f.x, "time", "s");
+	for (int k = 0; k < n; k++) {
+		char name[48];
+
+		snprintf(name, sizeof name, "%s (%s)", q[k]->label, q[k]->unit);
+		plot_add_series(&f, name, axis[k], PLOT_LINE);
+		for (int i = 0; i < ps->n; i++) {
+			const as_sample *s = &ps->rec[i];
+
+			plot_add_point(&f, k, o->revs ? s->purge_revs : s->t,
+			               q[k]->get(s));
+		}
+	}
+	return plot_emit(ctx, "plot", &f, o);
+}
+
+static int
+plot_compare(cmd_ctx *ctx, const plot_opts *o)
+{
+	const plot_store *ps = ctx->plots;
+	const plot_qty *q;
+	plot_fig f;
+	const char *name = o->what != NULL ? o->what : "speed";
+
+	if (ps == NULL || !ps->have_compare)
+		return ctx_error(ctx, "plot compare: no compare has run in this "
+		                 "session; 'compare MODES' first");
+	if ((q = plot_find_qty(name, strlen(name))) == NULL)
+		return ctx_error(ctx, "plot compare: unknown quantity '%s'; use "
+		                 "one of %s", name, PLOT_QTY_NAMES);
+	plot_init(&f, "");
+	snprintf(f.title, sizeof f.title, "compare: %s by mode", q->label);
+	/* a row per revolution: revolutions are the natural x */
+	if (o->against_set && !o->revs)
+		plot_set_axis(&f.x, "time", "s");
+	else
+		plot_set_axis(&f.x, "revolutions", "rev");
+	plot_set_axis(&f.y[0], q->label, q->unit);
+	for (int m = 0; m < ps->nmodes; m++) {
+		plot_add_series(&f, ps->mode[m], 0, PLOT_LINE);
+		for (int r = 0; r <= ps->nrevs; r++) {
+			size_t at = (size_t)r * (size_t)ps->nmodes + (size_t)m;
+			const as_sample *s = &ps->cmp_rows[at];
+
+			if (ps->cmp_valid[at])
+				plot_add_point(&f, m, o->against_set && !o->revs ?
+				               s->t : (double)r, q->get(s));
+		}
+	}
+	return plot_emit(ctx, "plot compare", &f, o);
+}
+
+static int
+plot_campaign(cmd_ctx *ctx, const plot_opts *o)
+{
+	const plot_store *ps = ctx->plots;
+	plot_fig f;
+	int all, ok, bad;
+
+	if (ps == NULL || !ps->have_campaign)
+		return ctx_error(ctx, "plot campaign: no campaign has run in this "
+		                 "session; 'campaign' first");
+	if (o->what != NULL)
+		return ctx_error(ctx, "plot campaign: takes no quantity (it "
+		                 "plots the bottle before each start), not '%s'",
+		                 o->what);
+	if (o->against_set)
+		return ctx_error(ctx, "plot campaign: the starts are its x axis; "
+		                 "--against is for a start's trace");
+	plot_init(&f, "");
+	snprintf(f.title, sizeof f.title, "campaign%s%s: bottle before each "
+	         "start", ps->camp_mode[0] ? ", " : "", ps->camp_mode);
+	plot_set_axis(&f.x, "start", "");
+	plot_set_axis(&f.y[0], "bottle", "bar");
+	all = plot_add_series(&f, "bottle before the start (bar)", 0,
+	                      PLOT_LINE);
+	ok = plot_add_series(&f, "start succeeded", 0, PLOT_MARKS);
+	bad = plot_add_series(&f, "start failed", 0, PLOT_MARKS);
+	f.s[all].mark = '.';
+	f.s[ok].mark = 'o';
+	f.s[bad].mark = 'X';
+	for (int i = 0; i < ps->camp_n; i++) {
+		plot_add_point(&f, all, i + 1, ps->camp_bar[i]);
+		plot_add_point(&f, ps->camp_ok[i] ? ok : bad, i + 1,
+		               ps->camp_bar[i]);
+	}
+	return plot_emit(ctx, "plot campaign", &f, o);
+}
+
+static int
+plot_cmd(cmd_ctx *ctx, int argc, char **argv)
+{
+	/* 80 x 24 with the prompt's line below it */
+	plot_opts o = { 80, 23, 0, 0, NULL, NULL };
+	int kind = 0, st;
+
+	if (strcmp(argv[1], "compare") == 0)
+		kind = 1;
+	else if (strcmp(argv[1], "campaign") == 0)
+		kind = 2;
+	st = plot_options(ctx, kind == 1 ? "plot compare" : kind == 2 ?
+	                  "plot campaign" : "plot", argc, argv, kind ? 2 : 1,
+	                  &o);
+	if (st != CMD_OK)
+		return st;
+	if (kind == 1)
+		return plot_compare(ctx, &o);
+	if (kind == 2)
+		return plot_campaign(ctx, &o);
+	if (o.what == NULL)
+		return cmd_usage(ctx, &cmd_plot_entry);
+	return plot_trace(ctx, &o);
+}

@@ -1,0 +1,41 @@
+/*
+ * plot-store.h - what `plot' draws from: the samples of the current start
+ * (fed by the trace slot's callback, cmd-trace.c), and the results of the
+ * last compare and the last campaign, kept by those commands.
+ */
+#ifndef AS_CLI_PLOT_STORE_H
+#define AS_CLI_PLOT_STORE_H
+
+#include "airstart/campaign.h"
+#include "cli/ctx.h"
+
+/* Samples kept of one start: past this many every other one is dropped
+ * and the spacing doubles, so a long run costs bounded memory. */
+#define PLOT_REC_MAX 20000
+#define PLOT_REC_DT 0.01    /* s between samples without a trace file */
+
+typedef struct plot_store {
+	/* the current simulation's samples, in time order */
+	int n, cap, stride, skip;
+	as_sample *rec;
+	/* the last compare: its modes, rows and which rows hold a sample */
+	int have_compare, nmodes, nrevs;
+	char mode[AS_COMPARE_MAX][32];
+	as_sample *cmp_rows;
+	unsigned char *cmp_valid;
+	/* the last campaign: bottle before each start and whether it
+	 * succeeded, in the mode it ran */
+	int have_campaign, camp_n;
+	double *camp_bar;
+	unsigned char *camp_ok;
+	char camp_mode[24];
+} plot_store;
+
+/* A sample of ctx->sim.  One at or before the last kept drops the later
+ * ones: a new start, or a snapshot restored, begins its own trace. */
+void plot_store_sample(cmd_ctx *ctx, const as_sample *s);
+void plot_store_compare(cmd_ctx *ctx, const as_compare *c);
+void plot_store_campaign(cmd_ctx *ctx, const as_campaign *c);
+void plot_store_free(plot_store *ps);
+
+#endif
