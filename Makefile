@@ -115,11 +115,18 @@ $(B)/tests/%: tests/unit/%.c $(B)/libairstart.a
 
 # The plot tests link the plotting library alone (and the engine library
 # for the tests that make their data from a start).
-PLOT_TEST_BIN := $(filter $(B)/tests/test_plot%,$(UNIT_BIN))
+PLOT_TEST_BIN := $(filter-out $(B)/tests/test_plot_cli,$(filter $(B)/tests/test_plot%,$(UNIT_BIN)))
 $(PLOT_TEST_BIN): $(B)/tests/%: tests/unit/%.c $(PLOT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(PLOT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
+# The figures `plot' builds are tested on a session's data, through the
+# front end's objects, as completion is.
+$(B)/tests/test_plot_cli: tests/unit/test_plot_cli.c $(FRONT_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # Completion is tested through the function libedit calls, so this test
 # links the front end's objects (all but main.o) as well as the library.

@@ -14,7 +14,9 @@
 #include <unistd.h>
 
 #include "airstart/files.h"
+#include "airstart/params.h"
 #include "cli/cmd-opt.h"
+#include "cli/plot-cmd.h"
 #include "cli/plot-store.h"
 #include "cli/runs.h"
 #include "plot/plot.h"
@@ -24,7 +26,7 @@ static int plot_cmd(cmd_ctx *, int, char **);
 const cmd_entry cmd_plot_entry = {
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
-	"draw speed,bottle of the last start, or compare, or campaign; --svg FILE",
+	"draw speed,bottle of the last start, compare, campaign or sweep METRIC",
 	plot_cmd
 };
 
@@ -66,18 +68,9 @@ static const plot_qty plot_qtys[] = {
 #define PLOT_QTY_NAMES "speed, bottle, pipe, starter, setpoint, valve, " \
 	"purge, gas, air or flow"
 
-/* The options every plot takes. */
-typedef struct plot_opts {
-	int width, height;
-	int revs;               /* x: revolutions, not time */
-	int against_set;
-	const char *svg;        /* NULL: draw to the output */
-	const char *what;       /* the first word that is not an option */
-} plot_opts;
-
 static int
 plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,
-             plot_opts *o)
+             plot_req *o)
 {
 	long v;
 
@@ -211,91 +204,76 @@ plot_svg_fn(FILE *fp, const void *ud)
 {
 	return plot_write_svg(fp, ud, PLOT_SVG_W, PLOT_SVG_H);
 }
-
-/* Draw f, or write it as SVG; frees f. */
+/* Draw f, or write it as SVG. */
 static int
-plot_emit(cmd_ctx *ctx, const char *cmd, plot_fig *f, const plot_opts *o)
+plot_emit(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
+          const plot_req *o)
 {
 	char err[600];
-	int st = CMD_OK;
+	plot_text_opts t;
+	char *text;
 
-	if (plot_points(f) == 0) {
-		plot_free(f);
-		return ctx_error(ctx, "%s: nothing to plot: no point has a value "
-		                 "(onoff has no set point)", cmd);
-	}
 	if (o->svg != NULL) {
 		if (as_file_write(o->svg, plot_svg_fn, f, err, sizeof err) != 0)
-			st = ctx_error(ctx, "%s: %s", cmd, err);
-		else
-			ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd,
-			         o->svg, f->nseries, plot_points(f));
-	} else {
-		plot_text_opts t;
-		char *text;
-
-		t.width = o->width;
-		t.height = o->height;
-		t.utf8 = plot_utf8();
-		t.colour = t.utf8 && isatty(fileno(ctx->out));
-		text = plot_render_text(f, &t, err, sizeof err);
-		if (text == NULL) {
-			st = ctx_error(ctx, "%s: %s", cmd, err);
-		} else {
-			ctx_printf(ctx, "%s", text);
-			free(text);
-		}
+			return ctx_error(ctx, "%s: %s", cmd, err);
+		ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd, o->svg,
+		         f->nseries, plot_points(f));
+		return CMD_OK;
 	}
-	plot_free(f);
-	return st;
+	t.width = o->width;
+	t.height = o->height;
+	t.utf8 = plot_utf8();
+	t.colour = t.utf8 && isatty(fileno(ctx->out));
+	if ((text = plot_render_text(f, &t, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "%s: %s", cmd, err);
+	ctx_printf(ctx, "%s", text);
+	free(text);
+	return CMD_OK;
 }
 
 static int
-plot_trace(cmd_ctx *ctx, const plot_opts *o)
+plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 {
 	const plot_store *ps = ctx->plots;
 	const plot_qty *q[PLOT_MAX_SERIES];
 	int axis[PLOT_MAX_SERIES], n, number;
-	char title[128];
-	plot_fig f;
 
 	if (ctx->sim == NULL || ps == NULL || ps->n == 0)
 		return ctx_error(ctx, "plot: no start has run in this session; "
 		                 "'start' and 'run' first");
 	number = ctx->runs != NULL ? ctx->runs->n + (ctx->runs->pending != 0)
 	                           : 1;
-	plot_init(&f, "");
-	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, &f)) < 0)
+	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, f)) < 0)
 		return CMD_ERROR;
-	snprintf(title, sizeof title, "start %d: %s", number > 0 ? number : 1,
-	         o->what);
-	snprintf(f.title, sizeof f.title, "%s", title);
+	snprintf(f->title, sizeof f->title, "start %d: %s",
+	         number > 0 ? number : 1, o->what);
 	if (o->revs)
-		plot_set_axis(&f.x, "revolutions", "rev");
+		plot_set_axis(&f->x, "revolutions", "rev");
 	else
-		plot_set_axis(&f.x, "time", "s");
+		plot_set_axis(&f->x, "time", "s");
 	for (int k = 0; k < n; k++) {
 		char name[48];
 
 		snprintf(name, sizeof name, "%s (%s)", q[k]->label, q[k]->unit);
-		plot_add_series(&f, name, axis[k], PLOT_LINE);
+		plot_add_series(f, name, axis[k], PLOT_LINE);
 		for (int i = 0; i < ps->n; i++) {
 			const as_sample *s = &ps->rec[i];
 
-			plot_add_point(&f, k, o->revs ? s->purge_revs : s->t,
-			               q[k]->get(s));
+			if (plot_add_point(f, k, o->revs ? s->purge_revs : s->t,
+			                   q[k]->get(s)) != 0)
+				return ctx_error(ctx, "plot: out of memory");
 		}
 	}
-	return plot_emit(ctx, "plot", &f, o);
+	return CMD_OK;
 }
 
 static int
-plot_compare(cmd_ctx *ctx, const plot_opts *o)
+plot_compare(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 {
 	const plot_store *ps = ctx->plots;
 	const plot_qty *q;
-	plot_fig f;
 	const char *name = o->what != NULL ? o->what : "speed";
+	int time = o->against_set && !o->revs;
 
 	if (ps == NULL || !ps->have_compare)
 		return ctx_error(ctx, "plot compare: no compare has run in this "
@@ -303,33 +281,32 @@ plot_compare(cmd_ctx *ctx, const plot_opts *o)
 	if ((q = plot_find_qty(name, strlen(name))) == NULL)
 		return ctx_error(ctx, "plot compare: unknown quantity '%s'; use "
 		                 "one of %s", name, PLOT_QTY_NAMES);
-	plot_init(&f, "");
-	snprintf(f.title, sizeof f.title, "compare: %s by mode", q->label);
+	snprintf(f->title, sizeof f->title, "compare: %s by mode", q->label);
 	/* a row per revolution: revolutions are the natural x */
-	if (o->against_set && !o->revs)
-		plot_set_axis(&f.x, "time", "s");
+	if (time)
+		plot_set_axis(&f->x, "time", "s");
 	else
-		plot_set_axis(&f.x, "revolutions", "rev");
-	plot_set_axis(&f.y[0], q->label, q->unit);
+		plot_set_axis(&f->x, "revolutions", "rev");
+	plot_set_axis(&f->y[0], q->label, q->unit);
 	for (int m = 0; m < ps->nmodes; m++) {
-		plot_add_series(&f, ps->mode[m], 0, PLOT_LINE);
+		plot_add_series(f, ps->mode[m], 0, PLOT_LINE);
 		for (int r = 0; r <= ps->nrevs; r++) {
 			size_t at = (size_t)r * (size_t)ps->nmodes + (size_t)m;
 			const as_sample *s = &ps->cmp_rows[at];
 
-			if (ps->cmp_valid[at])
-				plot_add_point(&f, m, o->against_set && !o->revs ?
-				               s->t : (double)r, q->get(s));
+			if (ps->cmp_valid[at] &&
+			    plot_add_point(f, m, time ? s->t : (double)r,
+			                   q->get(s)) != 0)
+				return ctx_error(ctx, "plot: out of memory");
 		}
 	}
-	return plot_emit(ctx, "plot compare", &f, o);
+	return CMD_OK;
 }
 
 static int
-plot_campaign(cmd_ctx *ctx, const plot_opts *o)
+plot_campaign(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 {
 	const plot_store *ps = ctx->plots;
-	plot_fig f;
 	int all, ok, bad;
 
 	if (ps == NULL || !ps->have_campaign)
@@ -342,47 +319,203 @@ plot_campaign(cmd_ctx *ctx, const plot_opts *o)
 	if (o->against_set)
 		return ctx_error(ctx, "plot campaign: the starts are its x axis; "
 		                 "--against is for a start's trace");
-	plot_init(&f, "");
-	snprintf(f.title, sizeof f.title, "campaign%s%s: bottle before each "
+	snprintf(f->title, sizeof f->title, "campaign%s%s: bottle before each "
 	         "start", ps->camp_mode[0] ? ", " : "", ps->camp_mode);
-	plot_set_axis(&f.x, "start", "");
-	plot_set_axis(&f.y[0], "bottle", "bar");
-	all = plot_add_series(&f, "bottle before the start (bar)", 0,
+	plot_set_axis(&f->x, "start", "");
+	plot_set_axis(&f->y[0], "bottle", "bar");
+	all = plot_add_series(f, "bottle before the start (bar)", 0,
 	                      PLOT_LINE);
-	ok = plot_add_series(&f, "start succeeded", 0, PLOT_MARKS);
-	bad = plot_add_series(&f, "start failed", 0, PLOT_MARKS);
-	f.s[all].mark = '.';
-	f.s[ok].mark = 'o';
-	f.s[bad].mark = 'X';
-	for (int i = 0; i < ps->camp_n; i++) {
-		plot_add_point(&f, all, i + 1, ps->camp_bar[i]);
-		plot_add_point(&f, ps->camp_ok[i] ? ok : bad, i + 1,
-		               ps->camp_bar[i]);
+	ok = plot_add_series(f, "start succeeded", 0, PLOT_MARKS);
+	bad = plot_add_series(f, "start failed", 0, PLOT_MARKS);
+	f->s[all].mark = '.';
+	f->s[ok].mark = 'o';
+	f->s[bad].mark = 'X';
+	for (int i = 0; i < ps->camp_n; i++)
+		if (plot_add_point(f, all, i + 1, ps->camp_bar[i]) != 0 ||
+		    plot_add_point(f, ps->camp_ok[i] ? ok : bad, i + 1,
+		                   ps->camp_bar[i]) != 0)
+			return ctx_error(ctx, "plot: out of memory");
+	return CMD_OK;
+}
+
+/* "tank.pressure_bar": the parameter and its display unit, split where
+ * the name before the last '_' is a parameter ("control.mode" has none). */
+static void
+plot_param_axis(plot_axis *a, const char *col)
+{
+	const char *us = strrchr(col, '_');
+	char name[48];
+
+	if (us != NULL && as_param_find(col) == NULL) {
+		snprintf(name, sizeof name, "%.*s", (int)(us - col), col);
+		if (as_param_find(name) != NULL) {
+			plot_set_axis(a, name, us + 1);
+			return;
+		}
 	}
-	return plot_emit(ctx, "plot campaign", &f, o);
+	plot_set_axis(a, col, "");
+}
+
+static int
+plot_sweep_group(char keys[PLOT_MAX_SERIES][128], int *nkeys,
+                 const char *key)
+{
+	for (int g = 0; g < *nkeys; g++)
+		if (strcmp(keys[g], key) == 0)
+			return g;
+	if (*nkeys == PLOT_MAX_SERIES)
+		return -1;
+	snprintf(keys[*nkeys], sizeof keys[0], "%s", key);
+	return (*nkeys)++;
+}
+
+/* Sort series k by x; whether its x values are all different. */
+static int
+plot_sort_unique(plot_series *s)
+{
+	for (int i = 1; i < s->n; i++)   /* insertion sort: few points */
+		for (int j = i; j > 0 && s->x[j - 1] > s->x[j]; j--) {
+			double tx = s->x[j], ty = s->y[j];
+
+			s->x[j] = s->x[j - 1];
+			s->y[j] = s->y[j - 1];
+			s->x[j - 1] = tx;
+			s->y[j - 1] = ty;
+		}
+	for (int i = 1; i < s->n; i++)
+		if (s->x[i] == s->x[i - 1])
+			return 0;
+	return 1;
+}
+
+static int
+plot_sweep(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
+{
+	const plot_store *ps = ctx->plots;
+	char keys[PLOT_MAX_SERIES][128], list[400] = "";
+	int col = -1, xc = -1, nkeys = 0;
+
+	if (ps == NULL || !ps->have_sweep)
+		return ctx_error(ctx, "plot sweep: no sweep has run in this "
+		                 "session; 'sweep PARAM=SPEC...' first");
+	for (int c = ps->sw_params; c < ps->sw_cols; c++) {
+		size_t used = strlen(list);
+
+		if (o->what != NULL && strcmp(ps->sw_name[c], o->what) == 0)
+			col = c;
+		if (used + strlen(ps->sw_name[c]) + 6 < sizeof list)
+			snprintf(list + used, sizeof list - used, "%s%s",
+			         used ? ", " : "", ps->sw_name[c]);
+	}
+	if (col < 0)
+		return ctx_error(ctx, "plot sweep: %s%s%s a metric of the last "
+		                 "sweep: %s", o->what ? "'" : "name",
+		                 o->what ? o->what : "", o->what ? "' is not" : "",
+		                 list);
+	if (o->against_set)
+		return ctx_error(ctx, "plot sweep: the swept parameter is its x "
+		                 "axis; --against is for a start's trace");
+	/* x: the first parameter with a number in every row */
+	for (int c = 0; c < ps->sw_params && xc < 0; c++) {
+		xc = c;
+		for (long r = 0; r < ps->sw_rows; r++)
+			if (isnan(ps->sw_val[r * ps->sw_cols + c]))
+				xc = -1;
+	}
+	if (xc < 0)
+		return ctx_error(ctx, "plot sweep: no swept parameter is a number "
+		                 "for the x axis");
+	plot_param_axis(&f->x, ps->sw_name[xc]);
+	plot_set_axis(&f->y[0], ps->sw_name[col], "");
+	snprintf(f->title, sizeof f->title, "sweep: %s against %s",
+	         ps->sw_name[col], f->x.label);
+	for (long r = 0; r < ps->sw_rows; r++) {
+		char key[128] = "";
+		int g;
+
+		/* the other parameters' values name the row's group */
+		for (int c = 0; c < ps->sw_params; c++) {
+			size_t used = strlen(key);
+			char name[48];
+			plot_axis a;
+
+			if (c == xc)
+				continue;
+			plot_param_axis(&a, ps->sw_name[c]);
+			snprintf(name, sizeof name, "%s", a.label);
+			snprintf(key + used, sizeof key - used, "%s%s=%s%s%s",
+			         used ? " " : "", name,
+			         ps->sw_text[r * ps->sw_params + c],
+			         a.unit[0] ? " " : "", a.unit);
+		}
+		if ((g = plot_sweep_group(keys, &nkeys, key)) < 0)
+			return ctx_error(ctx, "plot sweep: more than %d groups of the "
+			                 "other parameters; at most %d series in one "
+			                 "plot", PLOT_MAX_SERIES, PLOT_MAX_SERIES);
+		if (g == f->nseries)
+			plot_add_series(f, key[0] ? key : ps->sw_name[col], 0,
+			                PLOT_LINE);
+		if (plot_add_point(f, g, ps->sw_val[r * ps->sw_cols + xc],
+		                   ps->sw_val[r * ps->sw_cols + col]) != 0)
+			return ctx_error(ctx, "plot: out of memory");
+	}
+	/* a line through a grid run once a point; marks for draws and
+	 * repeats, which scatter */
+	for (int k = 0; k < f->nseries; k++)
+		if (!plot_sort_unique(&f->s[k]) || !ps->sw_once)
+			f->s[k].style = PLOT_MARKS;
+	return CMD_OK;
+}
+
+static const char *const plot_kind_cmd[] = {
+	"plot", "plot compare", "plot campaign", "plot sweep"
+};
+
+int
+plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o, plot_fig *f)
+{
+	/* 80 x 24 with the prompt's line below it */
+	plot_req def = { 80, 23, 0, 0, NULL, NULL, "plot" };
+	int kind = 0, st;
+
+	*o = def;
+	plot_init(f, "");
+	if (argc > 1 && strcmp(argv[1], "compare") == 0)
+		kind = 1;
+	else if (argc > 1 && strcmp(argv[1], "campaign") == 0)
+		kind = 2;
+	else if (argc > 1 && strcmp(argv[1], "sweep") == 0)
+		kind = 3;
+	o->cmd = plot_kind_cmd[kind];
+	st = plot_options(ctx, o->cmd, argc, argv, kind ? 2 : 1, o);
+	if (st == CMD_OK) {
+		if (kind == 0 && o->what == NULL)
+			st = cmd_usage(ctx, &cmd_plot_entry);
+		else
+			st = kind == 1 ? plot_compare(ctx, o, f) :
+			     kind == 2 ? plot_campaign(ctx, o, f) :
+			     kind == 3 ? plot_sweep(ctx, o, f) : plot_trace(ctx, o, f);
+	}
+	if (st == CMD_OK && plot_points(f) == 0)
+		st = ctx_error(ctx, "%s: nothing to plot: no point has a value "
+		               "(%s)", plot_kind_cmd[kind], kind == 3 ?
+		               "a word metric has no number" :
+		               "onoff has no set point");
+	if (st != CMD_OK)
+		plot_free(f);
+	return st;
 }
 
 static int
 plot_cmd(cmd_ctx *ctx, int argc, char **argv)
 {
-	/* 80 x 24 with the prompt's line below it */
-	plot_opts o = { 80, 23, 0, 0, NULL, NULL };
-	int kind = 0, st;
+	plot_req o;
+	plot_fig f;
+	int st;
 
-	if (strcmp(argv[1], "compare") == 0)
-		kind = 1;
-	else if (strcmp(argv[1], "campaign") == 0)
-		kind = 2;
-	st = plot_options(ctx, kind == 1 ? "plot compare" : kind == 2 ?
-	                  "plot campaign" : "plot", argc, argv, kind ? 2 : 1,
-	                  &o);
-	if (st != CMD_OK)
+	if ((st = plot_build(ctx, argc, argv, &o, &f)) != CMD_OK)
 		return st;
-	if (kind == 1)
-		return plot_compare(ctx, &o);
-	if (kind == 2)
-		return plot_campaign(ctx, &o);
-	if (o.what == NULL)
-		return cmd_usage(ctx, &cmd_plot_entry);
-	return plot_trace(ctx, &o);
+	st = plot_emit(ctx, o.cmd, &f, &o);
+	plot_free(&f);
+	return st;
 }

@@ -13,6 +13,7 @@
 
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
+#include "cli/plot-store.h"
 
 static int swp_sweep(cmd_ctx *, int, char **);
 
@@ -315,6 +316,7 @@ swp_sweep(cmd_ctx *ctx, int argc, char **argv)
 		as_scenario_free(own);
 		swp_summary(ctx, sw, &a);
 		swp_points(ctx, sw, &a);
+		plot_store_sweep(ctx, sw);
 	}
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));

@@ -5,6 +5,9 @@
  */
 #include "cli/plot-store.h"
 
+#include "airstart/metrics.h"
+
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -122,11 +125,116 @@ plot_store_campaign(cmd_ctx *ctx, const as_campaign *c)
 	ps->have_campaign = 1;
 }
 
+/* Split a CSV line into at most max fields in place (quoted fields
+ * unquoted; a reason holds no '"'); the count. */
+static int
+plot_csv_split(char *line, char **field, int max)
+{
+	int n = 0;
+	char *p = line;
+
+	line[strcspn(line, "\n")] = '\0';
+	while (n < max) {
+		if (*p == '"') {
+			field[n++] = ++p;
+			p += strcspn(p, "\"");
+			if (*p == '"')
+				*p++ = '\0';
+		} else {
+			field[n++] = p;
+			p += strcspn(p, ",");
+		}
+		if (*p != ',')
+			break;
+		*p++ = '\0';
+	}
+	return n;
+}
+
+/* The first metric column: where the parameters end. */
+static int
+plot_sweep_params(char **name, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (strcmp(name[i], as_metric_name(0)) == 0 ||
+		    strcmp(name[i], "starts_ok") == 0)
+			return i;
+	return -1;
+}
+
+void
+plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
+{
+	plot_store *ps = plot_store_get(ctx);
+	long rows = as_sweep_rows(sw);
+	char line[8192], *field[256];
+	int cols, params;
+	char (*names)[48] = NULL, (*text)[32] = NULL;
+	double *val = NULL;
+
+	if (ps == NULL || rows <= 0)
+		return;
+	if (rows > PLOT_SWEEP_MAX_ROWS)
+		rows = PLOT_SWEEP_MAX_ROWS;
+	if (as_sweep_csv_header(sw, line, sizeof line) >= (int)sizeof line)
+		return;
+	cols = plot_csv_split(line, field, 256);
+	if ((params = plot_sweep_params(field, cols)) <= 0)
+		return;
+	names = malloc((size_t)cols * sizeof *names);
+	val = malloc((size_t)rows * (size_t)cols * sizeof *val);
+	text = malloc((size_t)rows * (size_t)params * sizeof *text);
+	if (names == NULL || val == NULL || text == NULL)
+		goto fail;
+	for (int c = 0; c < cols; c++)
+		snprintf(names[c], sizeof names[c], "%s", field[c]);
+	for (long r = 0; r < rows; r++) {
+		int n;
+
+		if (as_sweep_csv_row(sw, r, line, sizeof line) >= (int)sizeof line)
+			goto fail;
+		n = plot_csv_split(line, field, 256);
+		for (int c = 0; c < cols; c++) {
+			double *v = &val[(size_t)r * (size_t)cols + (size_t)c];
+			char *end;
+
+			*v = NAN;
+			if (c < n && field[c][0] != '\0') {
+				double d = strtod(field[c], &end);
+				if (*end == '\0')
+					*v = d;
+			}
+			if (c < params)
+				snprintf(text[(size_t)r * (size_t)params + (size_t)c],
+				         sizeof text[0], "%s", c < n ? field[c] : "");
+		}
+	}
+	free(ps->sw_name);
+	free(ps->sw_val);
+	free(ps->sw_text);
+	ps->sw_name = names;
+	ps->sw_val = val;
+	ps->sw_text = text;
+	ps->sw_cols = cols;
+	ps->sw_params = params;
+	ps->sw_rows = rows;
+	ps->sw_once = as_sweep_points(sw) == as_sweep_rows(sw);
+	ps->have_sweep = 1;
+	return;
+fail:
+	free(names);
+	free(val);
+	free(text);
+}
+
 void
 plot_store_free(plot_store *ps)
 {
 	if (ps == NULL)
 		return;
+	free(ps->sw_name);
+	free(ps->sw_val);
+	free(ps->sw_text);
 	free(ps->rec);
 	free(ps->cmp_rows);
 	free(ps->cmp_valid);

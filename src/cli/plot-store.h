@@ -29,13 +29,28 @@ typedef struct plot_store {
 	double *camp_bar;
 	unsigned char *camp_ok;
 	char camp_mode[24];
+	/* the last sweep, from its CSV: the column names, then a row of
+	 * numbers per run (NAN for a word) and the parameters' text */
+	int have_sweep, sw_cols, sw_params;
+	int sw_once;              /* each row its own grid point: no
+	                            repeats, no draws */
+	long sw_rows;
+	char (*sw_name)[48];     /* sw_cols names */
+	double *sw_val;          /* sw_rows x sw_cols */
+	char (*sw_text)[32];     /* sw_rows x sw_params */
 } plot_store;
+
+/* The most rows of a sweep kept for `plot sweep'. */
+#define PLOT_SWEEP_MAX_ROWS 200000
 
 /* A sample of ctx->sim.  One at or before the last kept drops the later
  * ones: a new start, or a snapshot restored, begins its own trace. */
 void plot_store_sample(cmd_ctx *ctx, const as_sample *s);
 void plot_store_compare(cmd_ctx *ctx, const as_compare *c);
 void plot_store_campaign(cmd_ctx *ctx, const as_campaign *c);
+/* Kept only from a sweep of single starts or of campaigns whose CSV has
+ * its known columns. */
+void plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw);
 void plot_store_free(plot_store *ps);
 
 #endif

@@ -1,0 +1,234 @@
+/*
+ * test_plot_cli.c - the figures `plot' builds from a session's data:
+ * series, points and ranges of the last start's trace, compare,
+ * campaign and sweep, checked against the session's own numbers; and the
+ * clear error when there is nothing yet.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/cmd.h"
+#include "cli/ctx.h"
+#include "cli/plot-cmd.h"
+#include "cli/plot-store.h"
+#include "cli/script.h"
+
+static cmd_ctx ctx;
+
+static int
+setup(void **state)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	FILE *null = fopen("/dev/null", "w");
+
+	(void)state;
+	if (sc == NULL || null == NULL)
+		return -1;
+	ctx_init(&ctx, sc, null, null);
+	return 0;
+}
+
+static int
+teardown(void **state)
+{
+	FILE *out = ctx.out;
+
+	(void)state;
+	ctx_free(&ctx);
+	fclose(out);
+	return 0;
+}
+
+/* Build `line' (words split at blanks) into f. */
+static int
+build(const char *line, plot_fig *f)
+{
+	char buf[256], *argv[16], *save = NULL;
+	int argc = 0;
+	plot_req o;
+
+	snprintf(buf, sizeof buf, "%s", line);
+	for (char *w = strtok_r(buf, " ", &save); w && argc < 16;
+	     w = strtok_r(NULL, " ", &save))
+		argv[argc++] = w;
+	return plot_build(&ctx, argc, argv, &o, f);
+}
+
+static void
+run(const char *cmds)
+{
+	assert_int_equal(script_run_string(&ctx, cmds, "test"), CMD_OK);
+}
+
+static void
+test_nothing_yet(void **state)
+{
+	plot_fig f;
+
+	(void)state;
+	assert_int_equal(build("plot speed", &f), CMD_ERROR);
+	assert_int_equal(build("plot compare", &f), CMD_ERROR);
+	assert_int_equal(build("plot campaign", &f), CMD_ERROR);
+	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_ERROR);
+	assert_int_equal(f.nseries, 0);
+}
+
+static void
+test_trace(void **state)
+{
+	plot_fig f;
+	as_sample now;
+	double lo, hi;
+
+	(void)state;
+	run("start\nrun\n");
+	as_sim_sample(ctx.sim, &now);
+	assert_int_equal(build("plot speed,bottle", &f), CMD_OK);
+	assert_int_equal(f.nseries, 2);
+	assert_string_equal(f.s[0].name, "speed (rpm)");
+	assert_int_equal(f.s[0].axis, 0);
+	assert_int_equal(f.s[1].axis, 1);
+	assert_string_equal(f.y[1].unit, "bar");
+	/* a sample every 10 ms from the button to where the run stopped */
+	assert_int_equal(f.s[0].n, f.s[1].n);
+	assert_true(fabs(f.s[0].n - (now.t / 0.01 + 1)) <= 2);
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(lo == 0.0 && fabs(hi - now.t) < 0.011);
+	/* the bottle from full to where the start left it */
+	assert_int_equal(plot_range(&f, 1, &lo, &hi), 0);
+	assert_true(fabs(hi - 24.9) < 1e-9);
+	assert_true(fabs(lo - now.p_tank / 1e5) < 0.01);
+	/* the speed from rest to the engine running on its own */
+	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
+	assert_true(lo == 0.0 && hi > 170.0 && hi < 260.0);
+	plot_free(&f);
+
+	assert_int_equal(build("plot speed --against revs", &f), CMD_OK);
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(fabs(hi - now.purge_revs) < 0.1);
+	assert_string_equal(f.x.unit, "rev");
+	plot_free(&f);
+
+	/* a new start begins its own trace */
+	run("stop\nrun\nstart\nrun 1 s\n");
+	assert_int_equal(build("plot speed", &f), CMD_OK);
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(lo == 0.0 && fabs(hi - 1.0) < 0.011);
+	assert_true(strstr(f.title, "start 2") != NULL);
+	plot_free(&f);
+}
+
+static void
+test_compare(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+
+	(void)state;
+	run("compare onoff pid\n");
+	ps = ctx.plots;
+	assert_int_equal(build("plot compare", &f), CMD_OK);
+	assert_int_equal(f.nseries, 2);
+	assert_string_equal(f.s[0].name, "onoff");
+	assert_string_equal(f.s[1].name, "pid");
+	for (int m = 0; m < 2; m++) {
+		int valid = 0;
+
+		for (int r = 0; r <= ps->nrevs; r++)
+			valid += ps->cmp_valid[r * ps->nmodes + m];
+		assert_int_equal(f.s[m].n, valid);
+		assert_true(f.s[m].n >= 5);
+		/* a point per revolution from the button */
+		for (int i = 0; i < f.s[m].n; i++)
+			assert_true(f.s[m].x[i] == i);
+		assert_true(f.s[m].y[0] == 0.0);
+	}
+	/* onoff uses more air than pid: it runs out of revolutions later */
+	plot_free(&f);
+	assert_int_equal(build("plot compare bottle --against time", &f),
+	                 CMD_OK);
+	assert_string_equal(f.y[0].unit, "bar");
+	assert_true(f.s[0].y[f.s[0].n - 1] < f.s[1].y[f.s[1].n - 1]);
+	plot_free(&f);
+}
+
+static void
+test_campaign(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+	double lo, hi;
+
+	(void)state;
+	run("campaign\n");
+	ps = ctx.plots;
+	assert_int_equal(build("plot campaign", &f), CMD_OK);
+	assert_int_equal(f.nseries, 3);
+	assert_int_equal(f.s[0].n, ps->camp_n);
+	assert_int_equal(f.s[1].n + f.s[2].n, ps->camp_n);
+	/* every start but the last succeeded; the last failed */
+	assert_int_equal(f.s[2].n, 1);
+	assert_true(f.s[2].x[0] == ps->camp_n);
+	assert_int_equal(f.s[1].style, PLOT_MARKS);
+	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
+	assert_true(fabs(hi - 24.9) < 1e-9 && lo > 0.0 && lo < hi);
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(lo == 1.0 && hi == ps->camp_n);
+	plot_free(&f);
+}
+
+static void
+test_sweep(void **state)
+{
+	plot_fig f;
+	double lo, hi;
+
+	(void)state;
+	run("sweep tank.pressure=12..30/7 control.mode=onoff,pid --threads 1\n");
+	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_OK);
+	assert_int_equal(f.nseries, 2);
+	assert_string_equal(f.s[0].name, "control.mode=onoff");
+	assert_string_equal(f.s[1].name, "control.mode=pid");
+	assert_string_equal(f.x.label, "tank.pressure");
+	assert_string_equal(f.x.unit, "bar");
+	for (int k = 0; k < 2; k++) {
+		assert_int_equal(f.s[k].n, 7);
+		assert_int_equal(f.s[k].style, PLOT_LINE);
+		for (int i = 0; i < 7; i++)
+			assert_true(fabs(f.s[k].x[i] - (12.0 + 3.0 * i)) < 1e-9);
+	}
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(fabs(lo - 12.0) < 1e-9 && fabs(hi - 30.0) < 1e-9);
+	plot_free(&f);
+	assert_int_equal(build("plot sweep outcome", &f), CMD_ERROR);
+	assert_int_equal(build("plot sweep no_such_metric", &f), CMD_ERROR);
+	run("sweep tank.pressure=uniform(12,30) --starts 5 --threads 1\n");
+	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_OK);
+	assert_int_equal(f.nseries, 1);
+	assert_int_equal(f.s[0].n, 5);
+	assert_int_equal(f.s[0].style, PLOT_MARKS);
+	plot_free(&f);
+}
+
+int
+main(void)
+{
+	/* in order: each test goes on from the session the one before left */
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_nothing_yet),
+		cmocka_unit_test(test_trace),
+		cmocka_unit_test(test_compare),
+		cmocka_unit_test(test_campaign),
+		cmocka_unit_test(test_sweep),
+	};
+
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
