@@ -287,6 +287,7 @@ plot_compare(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 		plot_set_axis(&f->x, "time", "s");
 	else
 		plot_set_axis(&f->x, "revolutions", "rev");
+	f->x.whole = !time;
 	plot_set_axis(&f->y[0], q->label, q->unit);
 	for (int m = 0; m < ps->nmodes; m++) {
 		plot_add_series(f, ps->mode[m], 0, PLOT_LINE);
@@ -322,6 +323,7 @@ plot_campaign(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	snprintf(f->title, sizeof f->title, "campaign%s%s: bottle before each "
 	         "start", ps->camp_mode[0] ? ", " : "", ps->camp_mode);
 	plot_set_axis(&f->x, "start", "");
+	f->x.whole = 1;
 	plot_set_axis(&f->y[0], "bottle", "bar");
 	all = plot_add_series(f, "bottle before the start (bar)", 0,
 	                      PLOT_LINE);

@@ -66,6 +66,19 @@ plot_canvas_dot(plot_canvas *c, int x, int y, int series, char mark)
 	c->owner[cell] = (signed char)series;
 }
 
+void
+plot_canvas_mark(plot_canvas *c, int x, int y, int series, char ch)
+{
+	int cell;
+
+	if (x < 0 || y < 0 || x >= c->dw || y >= c->dh)
+		return;
+	cell = c->braille ? (y / 4) * c->w + x / 2 : y * c->w + x;
+	c->bits[cell] |= c->braille ? 0 : 1;
+	c->ascii[cell] = ch;
+	c->owner[cell] = (signed char)series;
+}
+
 int
 plot_canvas_get(const plot_canvas *c, int x, int y)
 {

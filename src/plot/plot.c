@@ -189,6 +189,30 @@ plot_nice_scale(double lo, double hi, int max_ticks, plot_scale *out)
 }
 
 void
+plot_scale_whole(plot_scale *s)
+{
+	double lo, hi;
+
+	if (s->step >= 1.0)
+		return;
+	lo = floor(s->lo + 1e-9);
+	hi = ceil(s->hi - 1e-9);
+	if (hi <= lo)
+		hi = lo + 1.0;
+	/* a step under 1 means few whole numbers in the range: every one
+	 * fits as a tick; half a count beyond the ends keeps a mark on the
+	 * first and the last whole on the canvas */
+	s->lo = lo - 0.5;
+	s->hi = hi + 0.5;
+	s->step = 1.0;
+	s->n = (int)(hi - lo) + 1;
+	if (s->n > PLOT_MAX_TICKS)
+		s->n = PLOT_MAX_TICKS;
+	for (int i = 0; i < s->n; i++)
+		s->tick[i] = lo + i;
+}
+
+void
 plot_tick_label(double v, double step, char *buf, size_t len)
 {
 	int dec = 0;

@@ -35,6 +35,8 @@ typedef struct plot_series {
 typedef struct plot_axis {
 	char label[48];         /* "speed" */
 	char unit[16];          /* "rpm"; empty: a bare number */
+	int whole;              /* counts (start 1, 2, ...): no tick between
+	                           whole numbers */
 } plot_axis;
 
 typedef struct plot_fig {
@@ -72,6 +74,9 @@ int plot_range(const plot_fig *f, int axis, double *lo, double *hi);
 /* Nice ticks for [lo, hi] with at most max_ticks of them (2 ..
  * PLOT_MAX_TICKS); a range of no width is widened around its value. */
 void plot_nice_scale(double lo, double hi, int max_ticks, plot_scale *out);
+/* For an axis of counts: a step under 1 becomes 1, a tick on each
+ * whole number, the ends half a count beyond the first and last. */
+void plot_scale_whole(plot_scale *s);
 /* A tick's text with as many decimals as the step needs ("0.25", "20"). */
 void plot_tick_label(double v, double step, char *buf, size_t len);
 
@@ -86,13 +91,17 @@ typedef struct plot_canvas {
 	int dw, dh;             /* dots: w*2 x h*4, or w x h */
 	unsigned char *bits;    /* braille dot bits per cell (w*h) */
 	signed char *owner;     /* w*h */
-	char *ascii;            /* w*h: the character of each ASCII cell */
+	char *ascii;            /* w*h: the character of each ASCII cell,
+	                           or a braille cell's mark (' ': none) */
 } plot_canvas;
 
 int plot_canvas_init(plot_canvas *c, int w, int h, int braille);
 void plot_canvas_free(plot_canvas *c);
 /* One dot at (x, y) in dots, y down from the top; out of bounds ignored. */
 void plot_canvas_dot(plot_canvas *c, int x, int y, int series, char mark);
+/* A mark: the character ch in the cell holding dot (x, y), over any
+ * braille there (a letter reads where dots of two series would merge). */
+void plot_canvas_mark(plot_canvas *c, int x, int y, int series, char ch);
 /* Whether the dot at (x, y) is set. */
 int plot_canvas_get(const plot_canvas *c, int x, int y);
 /* A straight line of dots between two dots, both ends included.  dash: a

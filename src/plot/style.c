@@ -55,20 +55,10 @@ plot_style_svg_colour(int k)
 	return plot_styles[k % PLOT_MAX_SERIES].svg;
 }
 
-/* A plus for even series, a cross for odd ones: told apart without
- * colour when two mark series (ok and failed starts) meet. */
 int
-plot_style_mark_dots(int k, int dx[8], int dy[8])
+plot_style_cross(const plot_series *s, int k)
 {
-	static const int plus[5][2] = {
-		{ 0, 0 }, { -1, 0 }, { 1, 0 }, { 0, -1 }, { 0, 1 } };
-	static const int cross[5][2] = {
-		{ 0, 0 }, { -1, -1 }, { 1, 1 }, { 1, -1 }, { -1, 1 } };
-	const int (*shape)[2] = k % 2 == 0 ? plus : cross;
-
-	for (int i = 0; i < 5; i++) {
-		dx[i] = shape[i][0];
-		dy[i] = shape[i][1];
-	}
-	return 5;
+	if (s != NULL && s->mark != '\0')
+		return s->mark == 'X' || s->mark == 'x';
+	return k % 2 == 1;
 }

@@ -18,7 +18,8 @@ const char *plot_style_svg_dash(int k);
 /* ANSI colour number (31..37, 90..97) and SVG colour ("#1f77b4"). */
 int plot_style_ansi(int k);
 const char *plot_style_svg_colour(int k);
-/* A mark's dots about its centre, in braille dots: n pairs in dx, dy. */
-int plot_style_mark_dots(int k, int dx[8], int dy[8]);
+/* Whether series k's SVG marks are crosses (its character is X or x, or
+ * an odd series without one), else circles. */
+int plot_style_cross(const plot_series *s, int k);
 
 #endif

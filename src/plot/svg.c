@@ -113,7 +113,7 @@ svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
 		for (int i = 0; i < s->n; i++) {
 			double x = svg_x(b, s->x[i]), y = svg_y(b, s->axis, s->y[i]);
 
-			if (k % 2 == 0)
+			if (!plot_style_cross(s, k))
 				fprintf(fp, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" "
 				        "fill=\"%s\"/>\n", x, y, col);
 			else
@@ -150,9 +150,13 @@ svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
 		const char *col = plot_style_svg_colour(k);
 		const char *dash = plot_style_svg_dash(k);
 
-		if (f->s[k].style == PLOT_MARKS)
+		if (f->s[k].style == PLOT_MARKS && !plot_style_cross(&f->s[k], k))
 			fprintf(fp, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" "
 			        "fill=\"%s\"/>\n", x + 14, y - 4, col);
+		else if (f->s[k].style == PLOT_MARKS)
+			fprintf(fp, "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" "
+			        "stroke=\"%s\" stroke-width=\"2\"/>\n", x + 10,
+			        y - 8, col);
 		else
 			fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
 			        "y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s%s%s/>\n",
@@ -181,6 +185,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	if (plot_range(f, -1, &lo, &hi) != 0)
 		lo = 0.0, hi = 1.0;
 	plot_nice_scale(lo, hi, 11, &b.xs);
+	if (f->x.whole)
+		plot_scale_whole(&b.xs);
 	for (int a = 0; a <= right; a++) {
 		if (plot_range(f, a, &lo, &hi) != 0)
 			lo = 0.0, hi = 1.0;

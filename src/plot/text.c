@@ -114,7 +114,7 @@ plot_legend_sample(sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(k));
 		sb_str(b, esc);
 	}
-	if (!L->utf8) {
+	if (!L->utf8 || s->style == PLOT_MARKS) {
 		char c = plot_style_char(s, k);
 
 		/* four characters, as the braille sample's whole pattern */
@@ -122,19 +122,13 @@ plot_legend_sample(sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 			sb_add(b, s->style == PLOT_MARKS && i != 1 ? " " : &c, 1);
 	} else {
 		plot_canvas c;
-		int dx[8], dy[8], phase = 0;
+		int phase = 0;
 
 		if (plot_canvas_init(&c, 4, 1, 1) != 0) {
 			sb_str(b, "    ");
 		} else {
-			if (s->style == PLOT_MARKS) {
-				int n = plot_style_mark_dots(k, dx, dy);
-				for (int i = 0; i < n; i++)
-					plot_canvas_dot(&c, 2 + dx[i], 1 + dy[i], k, 0);
-			} else {
-				plot_canvas_line(&c, 0, 1, 7, 1, k, 0,
-				                 plot_style_dash(k), &phase);
-			}
+			plot_canvas_line(&c, 0, 1, 7, 1, k, 0, plot_style_dash(k),
+			                 &phase);
 			for (int i = 0; i < 4; i++) {
 				plot_braille_char(c.bits[i], ch);
 				sb_str(b, ch);
@@ -195,13 +189,7 @@ plot_draw(plot_canvas *c, const plot_fig *f, const plot_layout *L)
 			int y = plot_to_dot(s->y[i], ys, c->dh, 1);
 
 			if (s->style == PLOT_MARKS) {
-				int dx[8], dy[8], n = 1;
-
-				dx[0] = dy[0] = 0;
-				if (c->braille)
-					n = plot_style_mark_dots(k, dx, dy);
-				for (int j = 0; j < n; j++)
-					plot_canvas_dot(c, x + dx[j], y + dy[j], k, ch);
+				plot_canvas_mark(c, x, y, k, ch);
 			} else if (i == 0 || s->n == 1) {
 				plot_canvas_dot(c, x, y, k, ch);
 			} else {
@@ -243,7 +231,9 @@ plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour)
 		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(own));
 		sb_str(b, esc);
 	}
-	if (c->braille) {
+	if (c->braille && c->ascii[cell] != ' ') {
+		sb_add(b, &c->ascii[cell], 1);   /* a mark over the dots */
+	} else if (c->braille) {
 		if (c->bits[cell] == 0)
 			sb_str(b, " ");
 		else {
@@ -403,6 +393,8 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	plot_nice_scale(lo, hi, xmax, &L.xs);
 	while (xmax > 2 && (plot_label_width(&L.xs) + 2) * L.xs.n > L.cols)
 		plot_nice_scale(lo, hi, --xmax, &L.xs);
+	if (f->x.whole)
+		plot_scale_whole(&L.xs);
 	if (plot_canvas_init(&c, L.cols, L.rows, L.utf8) != 0) {
 		snprintf(err, errlen, "out of memory");
 		return NULL;

@@ -53,6 +53,34 @@ fi
 grep -q '<text[^>]*>time (s)</text>' "$svg" || { r=fail; echo "    no x name" >&2; }
 tui_check $r "plot --svg: a well-formed file, a polyline per series with every point"
 
+# the other kinds: each its title, braille lines and its legend last
+r=ok
+tmx send-keys -t $S 'compare onoff pid' Enter
+tui_wait $S 'reason' 60 || r=fail
+tmx send-keys -t $S 'plot compare' Enter
+tui_wait $S "^($br){4} onoff  ($br){4} pid\$" 20 || r=fail
+tui_cap $S | grep -q 'compare: speed by mode' || { r=fail; echo "    no title" >&2; }
+tui_cap $S | grep -q 'revolutions (rev)' || { r=fail; echo "    no x name" >&2; }
+tui_check $r "plot compare: a braille line per mode with its legend"
+
+r=ok
+tmx send-keys -t $S 'campaign' Enter
+tui_wait $S 'starts_ok' 60 || r=fail
+tmx send-keys -t $S 'plot campaign' Enter
+tui_wait $S 'o   start succeeded   X   start failed$' 20 || r=fail
+# the failed start's X stands on the canvas, braille beside it
+tui_cap $S | grep -Eq "($br)X" || { r=fail; echo "    no X on the canvas" >&2; }
+tui_cap $S | grep -q '^ *1 .* 2 ' || { r=fail; echo "    no start numbers" >&2; }
+tui_check $r "plot campaign: the bottle line, o for good starts, X for the failed one"
+
+r=ok
+tmx send-keys -t $S 'sweep tank.pressure=12..30/7 control.mode=onoff,pid' Enter
+tui_wait $S 'grid point' 60 || r=fail
+tmx send-keys -t $S 'plot sweep air_used_kg' Enter
+tui_wait $S "^($br){4} control.mode=onoff  ($br){4} control.mode=pid\$" 20 || r=fail
+tui_cap $S | grep -q 'tank.pressure (bar)' || { r=fail; echo "    no x name" >&2; }
+tui_check $r "plot sweep: a braille line per mode against the swept pressure"
+
 r=ok
 tmx send-keys -t $S 'quit' Enter
 tui_open asc 80 30 "env LANG=C LC_ALL=C $airstart -c 'start; run; plot speed --height 20'; sleep 30" || r=fail

@@ -51,6 +51,14 @@ test_nice_scale(void **state)
 	}
 	plot_tick_label(0.25, 0.25, buf, sizeof buf);
 	assert_string_equal(buf, "0.25");
+	/* counts: starts 1 to 3 tick at 1, 2, 3, not 1.5 */
+	plot_nice_scale(1.0, 3.0, 5, &s);
+	assert_true(s.step == 0.5);
+	plot_scale_whole(&s);
+	assert_true(s.step == 1.0 && s.lo == 0.5 && s.hi == 3.5);
+	assert_true(s.tick[0] == 1.0);
+	assert_int_equal(s.n, 3);
+	assert_true(s.tick[2] == 3.0);
 }
 
 static void

@@ -12,6 +12,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cmd.h"
@@ -60,6 +61,42 @@ build(const char *line, plot_fig *f)
 	     w = strtok_r(NULL, " ", &save))
 		argv[argc++] = w;
 	return plot_build(&ctx, argc, argv, &o, f);
+}
+
+static int
+count(const char *hay, const char *needle)
+{
+	int n = 0;
+
+	for (const char *p = hay; (p = strstr(p, needle)) != NULL; p++)
+		n++;
+	return n;
+}
+
+/* The SVG of f: its polylines, circles (ok marks and the legend's) and
+ * the points of every polyline together. */
+static void
+svg_counts(const plot_fig *f, int *lines, int *circles, int *points)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *fp = open_memstream(&buf, &len);
+
+	assert_non_null(fp);
+	assert_int_equal(plot_write_svg(fp, f, 800, 500), 0);
+	fclose(fp);
+	assert_non_null(strstr(buf, "</svg>\n"));
+	*lines = count(buf, "<polyline");
+	*circles = count(buf, "<circle");
+	*points = 0;
+	for (const char *p = strstr(buf, "<polyline"); p != NULL;
+	     p = strstr(p + 1, "<polyline")) {
+		const char *q = strstr(p, "points=\"") + 8;
+
+		for (*points += 1; *q != '"'; q++)
+			*points += *q == ' ';
+	}
+	free(buf);
 }
 
 static void
@@ -151,7 +188,14 @@ test_compare(void **state)
 			assert_true(f.s[m].x[i] == i);
 		assert_true(f.s[m].y[0] == 0.0);
 	}
-	/* onoff uses more air than pid: it runs out of revolutions later */
+	{
+		int lines, circles, points;
+
+		svg_counts(&f, &lines, &circles, &points);
+		assert_int_equal(lines, 2);
+		assert_int_equal(circles, 0);
+		assert_int_equal(points, f.s[0].n + f.s[1].n);
+	}
 	plot_free(&f);
 	assert_int_equal(build("plot compare bottle --against time", &f),
 	                 CMD_OK);
@@ -182,6 +226,16 @@ test_campaign(void **state)
 	assert_true(fabs(hi - 24.9) < 1e-9 && lo > 0.0 && lo < hi);
 	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
 	assert_true(lo == 1.0 && hi == ps->camp_n);
+	{
+		int lines, circles, points;
+
+		/* the line through every start; a circle per good start and
+		 * its legend's (the failed one's a cross) */
+		svg_counts(&f, &lines, &circles, &points);
+		assert_int_equal(lines, 1);
+		assert_int_equal(points, ps->camp_n);
+		assert_int_equal(circles, f.s[1].n + 1);
+	}
 	plot_free(&f);
 }
 
