@@ -16,7 +16,7 @@ CC ?= cc
 PKG_CONFIG ?= pkg-config
 
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils
 
 ifeq ($(SAN),1)
 B = build-san

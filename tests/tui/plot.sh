@@ -42,14 +42,8 @@ pts=$(sed -n 's/.*data-points="\([0-9]*\)".*/\1/p' "$svg" | sort -u)
 	{ r=fail; echo "    points: $pts" >&2; }
 got=$(grep '<polyline' "$svg" | head -1 | sed 's/.*points="//; s/".*//' | tr ' ' '\n' | grep -c ,)
 [ "$got" = "$pts" ] || { r=fail; echo "    polyline holds $got of $pts" >&2; }
-# well formed: xmllint when it is there, else open and close tags balance
-if command -v xmllint >/dev/null 2>&1; then
-	xmllint --noout "$svg" || r=fail
-else
-	o=$(grep -o '<[a-z][a-z]*[ >]' "$svg" | wc -l)
-	c=$(( $(grep -o '</[a-z]*>' "$svg" | wc -l) + $(grep -o '/>' "$svg" | wc -l) ))
-	[ "$o" = "$c" ] || { r=fail; echo "    $o open, $c closed" >&2; }
-fi
+# well formed XML (xmllint: libxml2-utils, which `make deps' installs)
+xmllint --noout "$svg" || r=fail
 grep -q '<text[^>]*>time (s)</text>' "$svg" || { r=fail; echo "    no x name" >&2; }
 tui_check $r "plot --svg: a well-formed file, a polyline per series with every point"
 
