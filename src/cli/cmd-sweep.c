@@ -16,6 +16,7 @@
 
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
+#include "cli/plot-store.h"
 
 static int swp_sweep(cmd_ctx *, int, char **);
 
@@ -442,6 +443,7 @@ swp_merge(cmd_ctx *ctx, swp_args *a)
 	if (st == CMD_OK) {
 		swp_summary(ctx, sw, a);
 		swp_points(ctx, sw, a);
+		plot_store_sweep(ctx, sw);   /* a merged sweep plots as one */
 	}
 	as_sweep_free(sw);
 	return st;
@@ -488,6 +490,7 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 		                strcmp(a->csv, "-") == 0);
 		swp_summary(ctx, sw, a);
 		swp_points(ctx, sw, a);
+		plot_store_sweep(ctx, sw);
 	}
 	as_scenario_free(own);
 	if (st == CMD_OK && show)

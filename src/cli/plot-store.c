@@ -1,0 +1,244 @@
+/*
+ * plot-store.c - keeping the data `plot' draws.  Out of memory is never a
+ * reason for a start, a compare or a campaign to fail: what could not be
+ * kept is simply not there to plot.
+ */
+#include "cli/plot-store.h"
+
+#include "airstart/metrics.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static plot_store *
+plot_store_get(cmd_ctx *ctx)
+{
+	if (ctx->plots == NULL)
+		ctx->plots = calloc(1, sizeof *ctx->plots);
+	return ctx->plots;
+}
+
+void
+plot_store_sample(cmd_ctx *ctx, const as_sample *s)
+{
+	plot_store *ps = plot_store_get(ctx);
+
+	if (ps == NULL)
+		return;
+	while (ps->n > 0 && ps->rec[ps->n - 1].t >= s->t)
+		ps->n--;
+	if (ps->n == 0) {
+		ps->stride = 1;
+		ps->skip = 0;
+	}
+	if (ps->skip > 0) {
+		ps->skip--;
+		return;
+	}
+	if (ps->n == PLOT_REC_MAX) {
+		/* keep every other sample and take every other one from now */
+		for (int i = 0; i < ps->n / 2; i++)
+			ps->rec[i] = ps->rec[2 * i];
+		ps->n /= 2;
+		ps->stride *= 2;
+	}
+	if (ps->n == ps->cap) {
+		int cap = ps->cap ? ps->cap * 2 : 1024;
+		as_sample *nr;
+
+		if (cap > PLOT_REC_MAX)
+			cap = PLOT_REC_MAX;
+		if ((nr = realloc(ps->rec, (size_t)cap * sizeof *nr)) == NULL)
+			return;
+		ps->rec = nr;
+		ps->cap = cap;
+	}
+	ps->rec[ps->n++] = *s;
+	ps->skip = ps->stride - 1;
+}
+
+void
+plot_store_compare(cmd_ctx *ctx, const as_compare *c)
+{
+	plot_store *ps = plot_store_get(ctx);
+	size_t cells = (size_t)(c->nrevs + 1) * (size_t)c->nmodes;
+	as_sample *rows;
+	unsigned char *valid;
+
+	if (ps == NULL)
+		return;
+	rows = malloc(cells * sizeof *rows);
+	valid = malloc(cells);
+	if (rows == NULL || valid == NULL) {
+		free(rows);
+		free(valid);
+		return;
+	}
+	for (int r = 0; r <= c->nrevs; r++)
+		for (int m = 0; m < c->nmodes; m++) {
+			const as_sample *s = as_compare_at(c, r, m);
+			size_t at = (size_t)r * (size_t)c->nmodes + (size_t)m;
+
+			valid[at] = s != NULL;
+			if (s != NULL)
+				rows[at] = *s;
+		}
+	free(ps->cmp_rows);
+	free(ps->cmp_valid);
+	ps->cmp_rows = rows;
+	ps->cmp_valid = valid;
+	ps->nmodes = c->nmodes;
+	ps->nrevs = c->nrevs;
+	memcpy(ps->mode, c->mode, sizeof ps->mode);
+	ps->have_compare = 1;
+}
+
+void
+plot_store_campaign(cmd_ctx *ctx, const as_campaign *c)
+{
+	plot_store *ps = plot_store_get(ctx);
+	double *bar;
+	unsigned char *ok;
+
+	if (ps == NULL)
+		return;
+	bar = malloc((size_t)(c->n > 0 ? c->n : 1) * sizeof *bar);
+	ok = malloc((size_t)(c->n > 0 ? c->n : 1));
+	if (bar == NULL || ok == NULL) {
+		free(bar);
+		free(ok);
+		return;
+	}
+	for (int i = 0; i < c->n; i++) {
+		bar[i] = c->starts[i].p_start / 1e5;
+		ok[i] = c->starts[i].m.success != 0;
+	}
+	free(ps->camp_bar);
+	free(ps->camp_ok);
+	ps->camp_bar = bar;
+	ps->camp_ok = ok;
+	ps->camp_n = c->n;
+	if (as_scenario_format(ctx->sc, "control.mode", ps->camp_mode,
+	                       sizeof ps->camp_mode) != 0)
+		ps->camp_mode[0] = '\0';
+	ps->have_campaign = 1;
+}
+
+/* Split a CSV line into at most max fields in place (quoted fields
+ * unquoted; a reason holds no '"'); the count. */
+static int
+plot_csv_split(char *line, char **field, int max)
+{
+	int n = 0;
+	char *p = line;
+
+	line[strcspn(line, "\n")] = '\0';
+	while (n < max) {
+		if (*p == '"') {
+			field[n++] = ++p;
+			p += strcspn(p, "\"");
+			if (*p == '"')
+				*p++ = '\0';
+		} else {
+			field[n++] = p;
+			p += strcspn(p, ",");
+		}
+		if (*p != ',')
+			break;
+		*p++ = '\0';
+	}
+	return n;
+}
+
+/* The first metric column: where the parameters end. */
+static int
+plot_sweep_params(char **name, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (strcmp(name[i], as_metric_name(0)) == 0 ||
+		    strcmp(name[i], "starts_ok") == 0)
+			return i;
+	return -1;
+}
+
+void
+plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
+{
+	plot_store *ps = plot_store_get(ctx);
+	long rows = as_sweep_rows(sw);
+	char line[8192], *field[256];
+	int cols, params;
+	char (*names)[48] = NULL, (*text)[32] = NULL;
+	double *val = NULL;
+
+	if (ps == NULL || rows <= 0)
+		return;
+	if (rows > PLOT_SWEEP_MAX_ROWS)
+		rows = PLOT_SWEEP_MAX_ROWS;
+	if (as_sweep_csv_header(sw, line, sizeof line) >= (int)sizeof line)
+		return;
+	cols = plot_csv_split(line, field, 256);
+	if ((params = plot_sweep_params(field, cols)) <= 0)
+		return;
+	names = malloc((size_t)cols * sizeof *names);
+	val = malloc((size_t)rows * (size_t)cols * sizeof *val);
+	text = malloc((size_t)rows * (size_t)params * sizeof *text);
+	if (names == NULL || val == NULL || text == NULL)
+		goto fail;
+	for (int c = 0; c < cols; c++)
+		snprintf(names[c], sizeof names[c], "%s", field[c]);
+	for (long r = 0; r < rows; r++) {
+		int n;
+
+		if (as_sweep_csv_row(sw, r, line, sizeof line) >= (int)sizeof line)
+			goto fail;
+		n = plot_csv_split(line, field, 256);
+		for (int c = 0; c < cols; c++) {
+			double *v = &val[(size_t)r * (size_t)cols + (size_t)c];
+			char *end;
+
+			*v = NAN;
+			if (c < n && field[c][0] != '\0') {
+				double d = strtod(field[c], &end);
+				if (*end == '\0')
+					*v = d;
+			}
+			if (c < params)
+				snprintf(text[(size_t)r * (size_t)params + (size_t)c],
+				         sizeof text[0], "%s", c < n ? field[c] : "");
+		}
+	}
+	free(ps->sw_name);
+	free(ps->sw_val);
+	free(ps->sw_text);
+	ps->sw_name = names;
+	ps->sw_val = val;
+	ps->sw_text = text;
+	ps->sw_cols = cols;
+	ps->sw_params = params;
+	ps->sw_rows = rows;
+	ps->sw_once = as_sweep_points(sw) == as_sweep_rows(sw);
+	ps->have_sweep = 1;
+	return;
+fail:
+	free(names);
+	free(val);
+	free(text);
+}
+
+void
+plot_store_free(plot_store *ps)
+{
+	if (ps == NULL)
+		return;
+	free(ps->sw_name);
+	free(ps->sw_val);
+	free(ps->sw_text);
+	free(ps->rec);
+	free(ps->cmp_rows);
+	free(ps->cmp_valid);
+	free(ps->camp_bar);
+	free(ps->camp_ok);
+	free(ps);
+}
