@@ -413,6 +413,24 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 			cpl_metrics(c);
 		else if (nw == 2)
 			cpl_words(c, ops);
+	} else if (strcmp(n, "plot") == 0) {
+		static const char *const kinds[] = { "compare", "campaign", "sweep",
+			"speed", "bottle", "pipe", "starter", "setpoint", "valve",
+			"purge", "gas", "air", "flow", NULL };
+		static const char *const opts[] = { "--svg", "--against",
+			"--width", "--height", NULL };
+		static const char *const against[] = { "time", "revs", NULL };
+
+		if (nw == 1)
+			cpl_words(c, kinds);
+		else if (strcmp(w[nw - 1], "--svg") == 0)
+			cpl_files(c);
+		else if (strcmp(w[nw - 1], "--against") == 0)
+			cpl_words(c, against);
+		else if (nw == 2 && strcmp(w[1], "sweep") == 0)
+			cpl_metrics(c);
+		else
+			cpl_words(c, opts);
 	} else if (strcmp(n, "sensitivity") == 0) {
 		if (nw == 1) {
 			cpl_add(c, "starts");

@@ -125,6 +125,10 @@ test_modes_metrics_events(void **state)
 	expect_exactly("fuel-logic c", "crank");
 	expect_exactly("expect outc", "outcome");
 	expect_exactly("sensitivity star", "starts");
+	expect_exactly("plot comp", "compare");
+	expect_exactly("plot speed --ag", "--against");
+	expect_exactly("plot speed --against r", "revs");
+	expect_has("plot sweep air_", "air_used_kg");
 	expect_has("sensitivity air_", "air_used_kg");
 	expect_exactly("sensitivity starts starter.t", "starter.torque_scale");
 	expect_has("sensitivity starts ", "--by");
