@@ -60,9 +60,9 @@ static void
 plot_axis_text(const plot_axis *a, char *buf, size_t len)
 {
 	if (a->unit[0] != '\0')
-		snprintf(buf, len, "%s (%s)", a->label, a->unit);
+		snprintf(buf, len, "%.60s (%.15s)", a->label, a->unit);
 	else
-		snprintf(buf, len, "%s", a->label);
+		snprintf(buf, len, "%.76s", a->label);
 }
 
 /* The layout all the parts share. */
