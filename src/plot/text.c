@@ -219,8 +219,14 @@ plot_tick_at_row(const plot_scale *s, int row, int rows, int dots_per,
 	return 0;
 }
 
+/* Braille's faint grid: one dot a cell down each x tick's column and
+ * along each y tick's row, behind the lines (a cell a line crosses shows
+ * the line), as a reader's ruler for the values between the ticks. */
+#define PLOT_GRID_DOT 0x02u
+
 static void
-plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour)
+plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour,
+          int grid)
 {
 	int cell = cy * c->w + cx, own = c->owner[cell];
 	char ch[4];
@@ -234,7 +240,10 @@ plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour)
 	if (c->braille && c->ascii[cell] != ' ') {
 		sb_add(b, &c->ascii[cell], 1);   /* a mark over the dots */
 	} else if (c->braille) {
-		if (c->bits[cell] == 0)
+		if (c->bits[cell] == 0 && grid) {
+			plot_braille_char(PLOT_GRID_DOT, ch);
+			sb_str(b, ch);
+		} else if (c->bits[cell] == 0)
 			sb_str(b, " ");
 		else {
 			plot_braille_char(c->bits[cell], ch);
@@ -255,10 +264,25 @@ plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
 	const char *ltick = L->utf8 ? "\u2524" : "+";
 	const char *rtick = L->utf8 ? "\u251c" : "+";
 	int per = c->braille ? 4 : 1;
-	char lab[32];
+	char lab[32], *gx = calloc((size_t)c->w, 1);
 	double v;
 
+	if (gx == NULL) {
+		b->oom = 1;
+		return;
+	}
+	/* the grid in braille only: an ASCII chart's dots would read as data */
+	for (int i = 0; c->braille && i < L->xs.n; i++) {
+		int cx = plot_to_dot(L->xs.tick[i], &L->xs, c->dw, 0) / 2;
+
+		if (cx > 0 && cx < c->w)
+			gx[cx] = 1;
+	}
 	for (int r = 0; r < L->rows; r++) {
+		int grow = c->braille &&
+		           plot_tick_at_row(&L->ys[0], r, L->rows, per, &v) &&
+		           r > 0 && r + 1 < L->rows;
+
 		if (plot_tick_at_row(&L->ys[0], r, L->rows, per, &v)) {
 			plot_tick_label(v, L->ys[0].step, lab, sizeof lab);
 			sb_spaces(b, L->lw - (int)strlen(lab));
@@ -269,7 +293,7 @@ plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
 			sb_str(b, vert);
 		}
 		for (int x = 0; x < c->w; x++)
-			plot_cell(b, c, x, r, L->colour);
+			plot_cell(b, c, x, r, L->colour, gx[x] || (grow && x % 2));
 		if (L->right) {
 			if (plot_tick_at_row(&L->ys[1], r, L->rows, per, &v)) {
 				plot_tick_label(v, L->ys[1].step, lab, sizeof lab);
@@ -281,6 +305,7 @@ plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
 		}
 		sb_str(b, "\n");
 	}
+	free(gx);
 }
 
 /* The x axis, its ticks marked, and a line of their labels under them

@@ -232,6 +232,14 @@ test_braille_picture(void **state)
 	o.colour = 0;
 	t = plot_render_text(&f, &o, err, sizeof err);
 	assert_null(strstr(t, "\033["));
+	/* the faint grid: the one-dot cell (U+2802) down the x ticks and
+	 * along the y ticks, in braille only */
+	assert_true(count(t, "\u2802") > 20);
+	free(t);
+	o.utf8 = 0;
+	t = plot_render_text(&f, &o, err, sizeof err);
+	assert_non_null(t);
+	assert_null(strstr(t, "\u2802"));
 	free(t);
 	plot_free(&f);
 }
