@@ -325,9 +325,10 @@ swp_shard_note(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
 		         as_sweep_rows(sw), in.total, in.shard_k - 1,
 		         in.shard_k - 1 + in.shard_n);
 	snprintf(note, sizeof note, "faults: %s\nsweep: shard %d/%d: %s, seed "
-	         "%ld, to %s; join the %d files with sweep --merge\n", faults,
+	         "%ld, to %s%s; join the %d files with sweep --merge\n", faults,
 	         in.shard_k, in.shard_n, rows, a->seed,
-	         to_err ? "standard output" : a->csv, in.shard_n);
+	         to_err ? "standard output" : a->csv,
+	         to_err ? "" : " (and its .shard beside it)", in.shard_n);
 	if (to_err) {
 		fputs(note, ctx->err);
 		fflush(ctx->err);
@@ -481,8 +482,20 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 		return CMD_ERROR;
 	}
 	swp_faults_text(ctx, sc, a->no_faults, faults, sizeof faults);
-	st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, a->shard_n > 0 ?
-	                                   faults : NULL) : CMD_OK;
+	if (a->shard_n > 0 && strcmp(a->csv, "-") != 0) {
+		/* FILE: this shard's rows as the whole sweep's CSV has them, for
+		 * a spreadsheet or a cat of the parts; FILE.shard beside it: the
+		 * rows to 17 digits with the header the merge checks */
+		char side[4096];
+
+		snprintf(side, sizeof side, "%s.shard", a->csv);
+		st = swp_csv_file(ctx, sw, a->csv, NULL);
+		if (st == CMD_OK)
+			st = swp_csv_file(ctx, sw, side, faults);
+	} else {
+		st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, a->shard_n > 0 ?
+		                                   faults : NULL) : CMD_OK;
+	}
 	if (st == CMD_OK && a->shard_n > 0) {
 		swp_shard_note(ctx, sw, a, faults);
 	} else if (st == CMD_OK) {

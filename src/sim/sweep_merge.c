@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sim/units.h"
 
@@ -471,8 +472,15 @@ as_sweep_merge(const as_scenario *sc, int nfiles, const char *const files[],
 	merge *mg = calloc(1, sizeof *mg);
 	as_sweep *sw = NULL;
 	int i, rc = 0;
+	/* a shard written to a file has its merge data in FILE.shard beside
+	 * the CSV; FILE itself is read when it is the shard data (a shard
+	 * written to the standard output) */
+	char (*side)[4104] = calloc(nfiles > 0 ? (size_t)nfiles : 1,
+	                            sizeof *side);
 
-	if (mg == NULL) {
+	if (mg == NULL || side == NULL) {
+		free(mg);
+		free(side);
 		snprintf(err, errlen, "sweep --merge: out of memory");
 		return NULL;
 	}
@@ -488,7 +496,8 @@ as_sweep_merge(const as_scenario *sc, int nfiles, const char *const files[],
 		merge_file f;
 
 		memset(&f, 0, sizeof f);
-		f.path = files[i];
+		snprintf(side[i], sizeof side[i], "%s.shard", files[i]);
+		f.path = access(side[i], R_OK) == 0 ? side[i] : files[i];
 		rc = merge_one(mg, sc, &f, faults, flen);
 	}
 	for (i = 0; rc == 0 && i < mg->n; i++) {
@@ -506,5 +515,6 @@ as_sweep_merge(const as_scenario *sc, int nfiles, const char *const files[],
 	as_sweep_free(mg->sw);
 	free(mg->shard_of);
 	free(mg);
+	free(side);
 	return sw;
 }

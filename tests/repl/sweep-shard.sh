@@ -22,7 +22,8 @@ else
 	seq $n | xargs -P 2 -I K sh -c "\"$airstart\" -q -c '$sweep --shard K/$n --csv shard-K.csv' >note-K.out"
 fi || { echo "a shard failed"; cat note-*.out; exit 1; }
 for k in $(seq $n); do
-	[ -s shard-$k.csv ] || { echo "no shard-$k.csv"; exit 1; }
+	[ -s shard-$k.csv ] && [ -s shard-$k.csv.shard ] ||
+		{ echo "no shard-$k.csv or its .shard"; exit 1; }
 	grep -q "^sweep: shard $k/$n: " note-$k.out ||
 		{ echo "shard $k said:"; cat note-$k.out; exit 1; }
 done
@@ -36,10 +37,17 @@ cmp whole.csv merged.csv || { diff whole.csv merged.csv | head; exit 1; }
 rows=$(($(wc -l <whole.csv) - 1))
 [ "$rows" -eq 12 ] || { echo "$rows rows, want 3 points x 4 starts"; exit 1; }
 
-# shard 2 again, to standard output: the file is the same, its note on stderr
+# each shard's FILE holds its rows as the whole sweep's CSV has them: the
+# parts' rows together are the whole's (the merge reads FILE.shard)
+tail -n +2 whole.csv | sort >rows-whole
+for k in $(seq $n); do tail -n +2 shard-$k.csv; done | sort >rows-parts
+cmp rows-whole rows-parts || { diff rows-whole rows-parts | head; exit 1; }
+
+# shard 2 again, to standard output: the merge data as in shard-2.csv.shard,
+# its note on stderr
 "$airstart" -q -c "$sweep --shard 2/$n --csv -" >stdout-2.csv 2>stdout-2.err ||
 	{ cat stdout-2.err; exit 1; }
-cmp shard-2.csv stdout-2.csv || { diff shard-2.csv stdout-2.csv; exit 1; }
+cmp shard-2.csv.shard stdout-2.csv || { diff shard-2.csv.shard stdout-2.csv; exit 1; }
 grep -q "^sweep: shard 2/3: 4 of 12 runs" stdout-2.err ||
 	{ cat stdout-2.err; exit 1; }
 
@@ -67,13 +75,13 @@ refused() {
 }
 "$airstart" -q -c "${sweep%--seed 11}--seed 12 --shard 2/$n --csv other-2.csv" \
 	>/dev/null || exit 1
-refused "other-2.csv:2: '# seed 12' is not '# seed 11' as in shard-1.csv:2" \
+refused "other-2.csv.shard:2: '# seed 12' is not '# seed 11' as in shard-1.csv.shard:2" \
 	shard-1.csv other-2.csv shard-3.csv
 refused "shard 2/3 is missing" shard-1.csv shard-3.csv
-head -c $(($(wc -c <shard-2.csv) - 25)) shard-2.csv >cut-2.csv
+head -c $(($(wc -c <shard-2.csv.shard) - 25)) shard-2.csv.shard >cut-2.csv
 refused "cut-2.csv:14: the last line has no end: the file is truncated" \
 	shard-1.csv cut-2.csv shard-3.csv
-head -n 11 shard-2.csv >short-2.csv
+head -n 11 shard-2.csv.shard >short-2.csv
 refused "short-2.csv:11: the file ends after 1 of the shard's 4 rows" \
 	shard-1.csv short-2.csv shard-3.csv
 exit 0
