@@ -200,19 +200,44 @@ campaign_bench(const as_scenario *nominal)
 	as_sweep_free(sw);
 }
 
+/* `bench [NAME=VALUE ...] [--quick]': the scenario's parameters changed
+ * first (to weigh a solver setting: `bench solver.max_step=20deg'), and
+ * --quick leaves out the campaigns and the sweep. */
 int
-main(void)
+main(int argc, char **argv)
 {
 	char err[256];
 	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	int quick = 0;
 
 	if (!sc) {
 		fprintf(stderr, "bench: %s\n", err);
 		return 1;
 	}
+	for (int i = 1; i < argc; i++) {
+		char name[128], *eq = strchr(argv[i], '=');
+
+		if (strcmp(argv[i], "--quick") == 0) {
+			quick = 1;
+			continue;
+		}
+		if (eq == NULL || (size_t)(eq - argv[i]) >= sizeof name) {
+			fprintf(stderr, "bench: '%s': expected NAME=VALUE or "
+			        "--quick\n", argv[i]);
+			return 2;
+		}
+		memcpy(name, argv[i], (size_t)(eq - argv[i]));
+		name[eq - argv[i]] = '\0';
+		if (as_scenario_set(sc, name, eq + 1, err, sizeof err) != 0) {
+			fprintf(stderr, "bench: %s\n", err);
+			return 2;
+		}
+		printf("bench: %s = %s\n", name, eq + 1);
+	}
 	speed_bench(sc);
 	accuracy_check(sc);
-	campaign_bench(sc);
+	if (!quick)
+		campaign_bench(sc);
 	as_scenario_free(sc);
 	return 0;
 }

@@ -92,7 +92,7 @@ alarm_update(sim_alarms *al, as_alarm_kind k, int above, int below_clear)
 /* Note a raising or a clearing and keep the records in step. */
 static void
 alarm_note(sim_alarms *al, double t, as_alarm_kind k, int r,
-           const char *text, sim_fx *fx)
+           const char *text, sim_fx *fx)   /* text read only if r != 0 */
 {
 	if (r > 0) {
 		record_raise(al, t, k, text);
@@ -121,7 +121,7 @@ alarms_check_gas(sim_alarms *al, const as_params *p, double t, double lel,
 		snprintf(text, sizeof text, "gas alarm: %.1f %%LEL in the exhaust "
 		         "manifold (alarm at %.0f %%LEL)", pct,
 		         p->gas_alarm * 100.0);
-	else
+	else if (r < 0)
 		snprintf(text, sizeof text, "gas alarm cleared: %.1f %%LEL", pct);
 	alarm_note(al, t, AS_AK_GAS, r, text, fx);
 	r = alarm_update(al, AS_AK_GAS_WARNING, lel >= p->gas_warning,
@@ -130,7 +130,7 @@ alarms_check_gas(sim_alarms *al, const as_params *p, double t, double lel,
 		snprintf(text, sizeof text, "gas warning: %.1f %%LEL in the "
 		         "exhaust manifold (warning at %.0f %%LEL)", pct,
 		         p->gas_warning * 100.0);
-	else
+	else if (r < 0)
 		snprintf(text, sizeof text, "gas warning cleared: %.1f %%LEL",
 		         pct);
 	alarm_note(al, t, AS_AK_GAS_WARNING, r, text, fx);
@@ -162,6 +162,8 @@ alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx)
 		return;
 	r = alarm_update(al, AS_AK_LOW_AIR, bar < al->p_low_air,
 	                 bar >= AIR_CLEAR * al->p_low_air);
+	if (r == 0)
+		return;   /* checked after every step: no text to make */
 	/* raised as the bottle falls through the level, the two would print
 	 * alike: "bottle 14.44 bar, below the 14.44 bar"; then the level is
 	 * said once */
