@@ -98,7 +98,7 @@ loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
 	} else {
 		/* f = 1/X^2, X = -1.8 log10(R + 6.9/Re) */
 		double q = k->rough_term + 6.9 / re;
-		double x = -1.8 * log10(q);
+		double x = -1.8 / M_LN10 * log(q);   /* log10, by the cheaper log */
 		double dx = 1.8 / M_LN10 * 6.9 / (re * mdot * q);
 		double f = 1.0 / (x * x);
 		g = mdot * mdot * f;

@@ -17,6 +17,7 @@ crank_geom_init(crank_geom *g, const as_params *p)
 {
 	g->r = p->stroke / 2.0;
 	g->lambda = p->rod_ratio;
+	g->inv_lambda = 1.0 / p->rod_ratio;
 	g->area = M_PI / 4.0 * p->bore * p->bore;
 	g->vd = g->area * p->stroke;
 	g->vc = g->vd / (p->compression_ratio - 1.0);
@@ -26,12 +27,13 @@ void
 crank_eval(const crank_geom *g, double s, double c, crank_point *out)
 {
 	double l = g->lambda;
-	double S = sqrt(1.0 - l * l * s * s);
+	double S = sqrt(1.0 - l * l * s * s), iS = 1.0 / S;  /* one division */
+	double sc = s * c;
 
-	out->x = g->r * (1.0 - c + (1.0 - S) / l);
-	out->f2 = g->r * (s + l * s * c / S);
-	out->f3 = g->r * (c + l * (c * c - s * s) / S
-	                  + l * l * l * s * s * c * c / (S * S * S));
+	out->x = g->r * (1.0 - c + (1.0 - S) * g->inv_lambda);
+	out->f2 = g->r * (s + l * sc * iS);
+	out->f3 = g->r * (c + l * (c * c - s * s) * iS
+	                  + l * l * l * sc * sc * iS * iS * iS);
 	out->volume = g->vc + g->area * out->x;
 }
 

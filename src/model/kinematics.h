@@ -13,6 +13,7 @@
 typedef struct crank_geom {
 	double r;        /* crank radius, m (stroke / 2) */
 	double lambda;   /* r / l */
+	double inv_lambda;   /* l / r, for the hot path */
 	double area;     /* piston area A_p, m^2 */
 	double vd;       /* swept volume of one cylinder, m^3 */
 	double vc;       /* clearance volume, m^3, Vd / (cr - 1) */

@@ -80,6 +80,49 @@ resync_valves(as_sim *s, double phi)
 	}
 }
 
+/* Whether an event would change anything as the cylinders stand now: a
+ * burn cannot start in a charge without gas, nor end where none burns,
+ * and an exhaust valve cannot open an open cylinder.  Only the crank's
+ * own events change these states, and every cylinder closes (an event
+ * that always acts) before its burn, so an idle event stays idle until the
+ * shaft reaches it.  Each event is a located root (a step taken again to
+ * it): passing over the idle ones halves the roots while no gas flows. */
+static int
+crank_event_acts(const as_sim *s, const crank_event *ce)
+{
+	const cyl_state *c = &s->cyl[ce->cyl];
+
+	switch (ce->kind) {
+	case CK_COMB_START:
+		return c->closed && c->fuel > 0.0;
+	case CK_COMB_END:
+		return c->burning;
+	case CK_EVO:
+		return c->closed;
+	default:
+		return 1;
+	}
+}
+
+static void
+cursor_advance(as_sim *s)
+{
+	if (++s->crank_next == s->n_crank) {
+		s->crank_next = 0;
+		s->crank_base += CYCLE;
+	}
+}
+
+/* The cursor on to the next event that acts (an intake closing always
+ * does, so this ends within one cycle). */
+static void
+cursor_skip_idle(as_sim *s)
+{
+	for (int k = 0; k < s->n_crank &&
+	     !crank_event_acts(s, &s->crank[s->crank_next]); k++)
+		cursor_advance(s);
+}
+
 void
 crank_events_seek(as_sim *s, double phi)
 {
@@ -95,6 +138,7 @@ crank_events_seek(as_sim *s, double phi)
 	}
 	s->crank_next = k;
 	s->crank_base = base;
+	cursor_skip_idle(s);
 }
 
 double
@@ -236,9 +280,7 @@ crank_fire(as_sim *s, int *cyl)
 		}
 		break;
 	}
-	if (++s->crank_next == s->n_crank) {
-		s->crank_next = 0;
-		s->crank_base += CYCLE;
-	}
+	cursor_advance(s);
+	cursor_skip_idle(s);
 	return fx;
 }

@@ -6,6 +6,7 @@
 #include "sim/integrator.h"
 
 #include <math.h>
+#include <stddef.h>
 
 static const double C2 = 1.0 / 5, C3 = 3.0 / 10, C4 = 4.0 / 5, C5 = 8.0 / 9;
 static const double A21 = 1.0 / 5;
@@ -23,13 +24,23 @@ static const double E1 = 71.0 / 57600, E3 = -71.0 / 16695,
                     E4 = 71.0 / 1920, E5 = -17253.0 / 339200,
                     E6 = 22.0 / 525, E7 = -1.0 / 40;
 
+/* dense output weights of the last bracket (DOPRI5's d1..d7; d2 = 0) */
+static const double D1 = -12715105075.0 / 11282082432.0,
+                    D3 = 87487479700.0 / 32700410799.0,
+                    D4 = -10690763975.0 / 1880347072.0,
+                    D5 = 701980252875.0 / 199316789632.0,
+                    D6 = -1453857185.0 / 822651844.0,
+                    D7 = 69997945.0 / 29380423.0;
+
 double
 rk_step(rk_rhs_fn f, void *ctx, int n, double t, const double *y,
         const double *f0, double h, const rk_tol *tol,
-        double *y1, double *f1)
+        double *y1, double *f1, rk_stages *keep)
 {
-	double k2[RK_MAX_DIM], k3[RK_MAX_DIM], k4[RK_MAX_DIM], k5[RK_MAX_DIM],
-	       k6[RK_MAX_DIM], ys[RK_MAX_DIM] = { 0 };
+	rk_stages local;
+	rk_stages *st = keep != NULL ? keep : &local;
+	double k2[RK_MAX_DIM], ys[RK_MAX_DIM] = { 0 };
+	double *k3 = st->k3, *k4 = st->k4, *k5 = st->k5, *k6 = st->k6;
 	double sum = 0.0;
 	int i;
 
@@ -83,6 +94,54 @@ rk_next_h(double h, double err)
 	if (fac < 0.2)
 		fac = 0.2;
 	return h * fac;
+}
+
+void
+rk_poly_init(rk_poly *p, int n, double h, const double *y0,
+             const double *f0, const double *y1, const double *f1,
+             const rk_stages *k)
+{
+	p->n = n;
+	for (int i = 0; i < n; i++) {
+		double r2 = y1[i] - y0[i], r3 = h * f0[i] - r2;
+
+		p->y0[i] = y0[i];
+		p->r2[i] = r2;
+		p->r3[i] = r3;
+		p->r4[i] = r2 - h * f1[i] - r3;
+		p->r5[i] = h * (D1 * f0[i] + D3 * k->k3[i] + D4 * k->k4[i] +
+		                D5 * k->k5[i] + D6 * k->k6[i] + D7 * f1[i]);
+	}
+}
+
+void
+rk_poly_eval(const rk_poly *p, double theta, double *out)
+{
+	double u = 1.0 - theta;
+
+	for (int i = 0; i < p->n; i++)
+		out[i] = p->y0[i] + theta * (p->r2[i] + u * (p->r3[i] +
+		         theta * (p->r4[i] + u * p->r5[i])));
+}
+
+double
+rk_poly_at(const rk_poly *p, int i, double theta)
+{
+	double u = 1.0 - theta;
+
+	return p->y0[i] + theta * (p->r2[i] + u * (p->r3[i] +
+	       theta * (p->r4[i] + u * p->r5[i])));
+}
+
+void
+rk_dense(int n, double h, double theta, const double *y0,
+         const double *f0, const double *y1, const double *f1,
+         const rk_stages *k, double *out)
+{
+	rk_poly p;
+
+	rk_poly_init(&p, n, h, y0, f0, y1, f1, k);
+	rk_poly_eval(&p, theta, out);
 }
 
 void

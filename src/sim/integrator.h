@@ -20,12 +20,42 @@ typedef struct rk_tol {
 	const double *atol;      /* per component */
 } rk_tol;
 
+/* The inner stages of a step, kept for its dense output (rk_dense). */
+typedef struct rk_stages {
+	double k3[RK_MAX_DIM], k4[RK_MAX_DIM], k5[RK_MAX_DIM], k6[RK_MAX_DIM];
+} rk_stages;
+
 /* Step from (t, y) with f0 = f(t, y) over h.  Writes the 5th-order
  * solution to y1 and f(t+h, y1) to f1, and returns the weighted RMS error
- * (accept when <= 1), or -1 when the right-hand side failed. */
+ * (accept when <= 1), or -1 when the right-hand side failed.  keep, when
+ * not NULL, receives the stages rk_dense needs. */
 double rk_step(rk_rhs_fn f, void *ctx, int n, double t, const double *y,
                const double *f0, double h, const rk_tol *tol,
-               double *y1, double *f1);
+               double *y1, double *f1, rk_stages *keep);
+
+/* The pair's own continuous extension (Dormand & Prince; the coefficients
+ * as Hairer, Norsett & Wanner give them for DOPRI5): y at t0 + theta h,
+ * 0 <= theta <= 1, fourth order, so that a state found inside a step is as
+ * accurate as the step's own error estimate says; the cubic Hermite below
+ * is one order short of that. */
+void rk_dense(int n, double h, double theta, const double *y0,
+              const double *f0, const double *y1, const double *f1,
+              const rk_stages *k, double *out);
+
+/* The same polynomial with its coefficients worked out once, for the many
+ * evaluations inside one step (locating a root, the trace's samples). */
+typedef struct rk_poly {
+	int n;
+	double y0[RK_MAX_DIM], r2[RK_MAX_DIM], r3[RK_MAX_DIM], r4[RK_MAX_DIM],
+	       r5[RK_MAX_DIM];
+} rk_poly;
+
+void rk_poly_init(rk_poly *p, int n, double h, const double *y0,
+                  const double *f0, const double *y1, const double *f1,
+                  const rk_stages *k);
+void rk_poly_eval(const rk_poly *p, double theta, double *out);
+/* One component i of it. */
+double rk_poly_at(const rk_poly *p, int i, double theta);
 
 /* Next step size after a step of size h with error err (> 0). */
 double rk_next_h(double h, double err);

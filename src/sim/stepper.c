@@ -62,22 +62,26 @@ fire_root(as_sim *s, int r, goal *g)
 	sim_dispatch(s);
 }
 
+/* The samples due in [t0, t0 + upto] of a step of h, read off its dense
+ * output poly: upto < h when the step ends at a root inside it. */
 static void
-emit_trace(as_sim *s, double t0, const double *y0, const double *f0,
-           double h, const double *y1, const double *f1)
+emit_trace_until(as_sim *s, double t0, double h, const rk_poly *poly,
+                 double upto)
 {
 	double yi[RK_MAX_DIM];
 	as_sample smp;
 
-	for (int k = 0; k < AS_SIM_SINKS; k++) {
-		sim_sink *sk = &s->att.sink[k];
+	for (int j = 0; j < AS_SIM_SINKS; j++) {
+		sim_sink *sk = &s->att.sink[j];
 
-		while (sk->fn && sk->next <= t0 + h + TIME_EPS) {
+		while (sk->fn && sk->next <= t0 + upto + TIME_EPS) {
 			double th = h > 0.0 ? (sk->next - t0) / h : 1.0;
 
 			if (th < 0.0)
 				th = 0.0;
-			rk_hermite(s->ny, h, th, y0, f0, y1, f1, yi);
+			if (th > 1.0)
+				th = 1.0;
+			rk_poly_eval(poly, th, yi);
 			sim_sample_at(s, sk->next, yi, &smp);
 			sk->fn(sk->ud, &smp);
 			sk->next += sk->dt;
@@ -85,11 +89,34 @@ emit_trace(as_sim *s, double t0, const double *y0, const double *f0,
 	}
 }
 
+/* The fastest the shaft turned within a step, in rpm: at its end, or at a
+ * crest of the speed ripple inside it (the acceleration falling through
+ * zero), found on the dense output by golden-section search.  The peak
+ * speed and the purge overshoot are maxima of the motion, not of wherever
+ * the steps happen to end. */
+static double
+step_peak_rpm(const as_sim *s, const double *f0, const rk_poly *poly)
+{
+	const double g = 0.6180339887498949;
+	double end = fabs(s->y[Y_OMEGA]) * RPM, a = 0.0, b = 1.0;
+
+	if (!(f0[Y_OMEGA] > 0.0 && s->f[Y_OMEGA] < 0.0))
+		return end;
+	for (int it = 0; it < 40; it++) {
+		double c = b - g * (b - a), d = a + g * (b - a);
+
+		if (rk_poly_at(poly, Y_OMEGA, c) > rk_poly_at(poly, Y_OMEGA, d))
+			b = d;
+		else
+			a = c;
+	}
+	return fmax(end, fabs(rk_poly_at(poly, Y_OMEGA, 0.5 * (a + b))) * RPM);
+}
+
 static void
-update_metrics(as_sim *s)
+update_metrics(as_sim *s, double rpm)
 {
 	as_metrics *m = &s->m;
-	double rpm = fabs(s->y[Y_OMEGA]) * RPM;
 
 	if (!s->seq.pressed)
 		return;
@@ -117,10 +144,10 @@ update_metrics(as_sim *s)
 }
 
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.
- * Illinois iteration on the Hermite interpolant. */
+ * Illinois iteration on the step's dense output. */
 static double
 locate_root(const as_sim *s, const goal *g, double h, const double *y1,
-            const double *f1, int *which)
+            const rk_poly *poly, int *which)
 {
 	double best = 2.0, yi[RK_MAX_DIM];
 
@@ -141,7 +168,7 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 
 			if (!(c > a && c < b))
 				c = 0.5 * (a + b);
-			rk_hermite(s->ny, h, c, s->y, s->f, y1, f1, yi);
+			rk_poly_eval(poly, c, yi);
 			gc = ev->value(s, g, s->t + c * h, yi);
 			if (gc >= 0.0) {
 				b = c;
@@ -241,7 +268,9 @@ static int
 advance_once(as_sim *s, goal *g)
 {
 	rk_tol tol = { s->p.rtol, s->atol };
-	double y1[RK_MAX_DIM], f1[RK_MAX_DIM];
+	rk_stages k;
+	rk_poly poly;
+	double y1[RK_MAX_DIM], f1[RK_MAX_DIM], f0[RK_MAX_DIM];
 	double t_ev = next_time_event(s, g), h, err, th;
 	int landed, which = -1;
 
@@ -250,7 +279,8 @@ advance_once(as_sim *s, goal *g)
 		landed = s->t + h >= t_ev - TIME_EPS;
 		if (landed)
 			h = t_ev - s->t;
-		err = rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, h, &tol, y1, f1);
+		err = rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, h, &tol, y1, f1,
+		              &k);
 		if (err >= 0.0 && err <= 1.0)
 			break;
 		s->rejects++;
@@ -260,36 +290,45 @@ advance_once(as_sim *s, goal *g)
 	}
 	if (!landed)
 		s->h = rk_next_h(h, err);
-	th = locate_root(s, g, h, y1, f1, &which);
+	rk_poly_init(&poly, s->ny, h, s->y, s->f, y1, f1, &k);
+	th = locate_root(s, g, h, y1, &poly, &which);
 	if (th <= 1.0) {
 		double hr = th * h;
 
-		/* the root on the interpolant it was found on, to those that
+		/* the root on the dense output it was found on, to those that
 		 * would know it, while the state is the step's start */
-		for (int r = 0; r < R_COUNT; r++) {
-			double yr[RK_MAX_DIM];
+		double yr[RK_MAX_DIM];
 
-			if (step_root_events[r].at_root == NULL)
-				continue;
-			rk_hermite(s->ny, h, th, s->y, s->f, y1, f1, yr);
-			step_root_events[r].at_root(s, s->t + hr, yr);
-		}
+		rk_poly_eval(&poly, th, yr);
+		for (int r = 0; r < R_COUNT; r++)
+			if (step_root_events[r].at_root != NULL)
+				step_root_events[r].at_root(s, s->t + hr, yr);
 
+		/* then the step is taken again, to the root: the state at an
+		 * event is an integrator state of fifth order (the dense output
+		 * is one order short, and its error would gather at every valve
+		 * event) */
 		landed = 0;
-		if (hr > 0.0)
-			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, hr, &tol, y1, f1);
-		else {
+		if (hr > 0.0) {
+			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, hr, &tol, y1, f1,
+			        &k);
+			rk_poly_init(&poly, s->ny, hr, s->y, s->f, y1, f1, &k);
+		} else {
+			/* the root at the step's start: no step, and a trace
+			 * polynomial that stands still there */
 			memcpy(y1, s->y, s->ny * sizeof y1[0]);
 			memcpy(f1, s->f, s->ny * sizeof f1[0]);
+			rk_poly_init(&poly, s->ny, 0.0, s->y, s->f, y1, f1, &k);
 		}
 		h = hr;
 	}
-	emit_trace(s, s->t, s->y, s->f, h, y1, f1);
+	emit_trace_until(s, s->t, h, &poly, h);
+	memcpy(f0, s->f, s->ny * sizeof f0[0]);
 	s->t = landed ? t_ev : s->t + h;
 	memcpy(s->y, y1, s->ny * sizeof s->y[0]);
 	memcpy(s->f, f1, s->ny * sizeof s->f[0]);
 	s->steps++;
-	update_metrics(s);
+	update_metrics(s, step_peak_rpm(s, f0, &poly));
 	sim_air_check(s);
 	sim_dispatch(s);
 	if (which >= 0)

@@ -287,7 +287,7 @@ test_integrator_order(void **state)
 		double h = 2.0 / n, y[1] = { 1.0 }, f[1], y1[1], f1[1], t = 0;
 		decay(NULL, 0, y, f);
 		for (int i = 0; i < n; i++) {
-			assert_true(rk_step(decay, NULL, 1, t, y, f, h, &tol, y1, f1) >= 0);
+			assert_true(rk_step(decay, NULL, 1, t, y, f, h, &tol, y1, f1, NULL) >= 0);
 			y[0] = y1[0];
 			f[0] = f1[0];
 			t += h;
@@ -296,6 +296,40 @@ test_integrator_order(void **state)
 		errs[k] = fabs(y[0] - (0.5 * (cos(2.0) + sin(2.0)) + 0.5 * exp(-2.0)));
 	}
 	assert_true(errs[0] / errs[1] > 25 && errs[0] / errs[1] < 40);
+}
+
+/* The dense output inside one step: exact at both ends, and its local
+ * error at mid-step falls as h^5 (halving h divides it by about 32),
+ * where the cubic Hermite's falls as h^4 (by about 16). */
+static void
+test_integrator_dense_order(void **state)
+{
+	double atol[1] = { 1e-12 };
+	rk_tol tol = { 1e-12, atol };
+	double e_dense[2], e_herm[2];
+
+	(void)state;
+	for (int k = 0; k < 2; k++) {
+		double h = 0.1 / (1 << k), y[1] = { 1.0 }, f[1], y1[1], f1[1];
+		double mid[1], ends[1], exact;
+		rk_stages st;
+
+		decay(NULL, 0, y, f);
+		assert_true(rk_step(decay, NULL, 1, 0.0, y, f, h, &tol, y1, f1,
+		                    &st) >= 0);
+		rk_dense(1, h, 0.0, y, f, y1, f1, &st, ends);
+		assert_true(ends[0] == y[0]);
+		rk_dense(1, h, 1.0, y, f, y1, f1, &st, ends);
+		assert_true(fabs(ends[0] - y1[0]) <= 1e-15);
+		exact = 0.5 * (cos(h / 2) + sin(h / 2)) + 0.5 * exp(-h / 2);
+		rk_dense(1, h, 0.5, y, f, y1, f1, &st, mid);
+		e_dense[k] = fabs(mid[0] - exact);
+		rk_hermite(1, h, 0.5, y, f, y1, f1, mid);
+		e_herm[k] = fabs(mid[0] - exact);
+	}
+	assert_true(e_dense[0] / e_dense[1] > 25 && e_dense[0] / e_dense[1] < 40);
+	assert_true(e_herm[0] / e_herm[1] > 12 && e_herm[0] / e_herm[1] < 20);
+	assert_true(e_dense[1] < e_herm[1]);
 }
 
 static void
@@ -491,6 +525,7 @@ main(void)
 		cmocka_unit_test(test_misfire),
 		cmocka_unit_test(test_bottle_balance),
 		cmocka_unit_test(test_integrator_order),
+		cmocka_unit_test(test_integrator_dense_order),
 		cmocka_unit_test(test_repeatable),
 		cmocka_unit_test(test_accuracy_against_fine_run),
 		cmocka_unit_test(test_no_purge),
