@@ -1,6 +1,7 @@
 /*
  * cmd-report.c - the metrics of the current start: a table for people,
- * CSV for machines, and `expect' checks that decide a script's exit status.
+ * CSV for machines, the whole session as an HTML page (report-html.c),
+ * and `expect' checks that decide a script's exit status.
  */
 #include "cli/cmd.h"
 
@@ -9,13 +10,15 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/report-html.h"
 
 static int rep_report(cmd_ctx *, int, char **);
 static int rep_expect(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_report_entry = {
-	"report", NULL, "report", 0, 1, "[--csv]",
-	"the metrics of the current start", rep_report
+	"report", NULL, "report", 0, 2, "[--csv | --html FILE]",
+	"the metrics of the current start; --html: the session as a page",
+	rep_report
 };
 const cmd_entry cmd_expect_entry = {
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
@@ -79,7 +82,11 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	char num[sizeof m->reason + 64];   /* the whole reason fits */
 	double v;
 
-	if (csv && strcmp(argv[1], "--csv") != 0)
+	if (argc == 3 && strcmp(argv[1], "--html") == 0)
+		return report_html(ctx, argv[2]);
+	if (argc == 2 && strcmp(argv[1], "--html") == 0)
+		return ctx_error(ctx, "report: --html needs a file name");
+	if (csv && (argc > 2 || strcmp(argv[1], "--csv") != 0))
 		return cmd_usage(ctx, &cmd_report_entry);
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;

@@ -91,6 +91,8 @@ plot_store_compare(cmd_ctx *ctx, const as_compare *c)
 	ps->nmodes = c->nmodes;
 	ps->nrevs = c->nrevs;
 	memcpy(ps->mode, c->mode, sizeof ps->mode);
+	memcpy(ps->cmp_metrics, c->metrics, sizeof ps->cmp_metrics);
+	snprintf(ps->cmp_kind, sizeof ps->cmp_kind, "%s", c->kind);
 	ps->have_compare = 1;
 }
 
@@ -100,24 +102,30 @@ plot_store_campaign(cmd_ctx *ctx, const as_campaign *c)
 	plot_store *ps = plot_store_get(ctx);
 	double *bar;
 	unsigned char *ok;
+	as_metrics *m;
 
 	if (ps == NULL)
 		return;
 	bar = malloc((size_t)(c->n > 0 ? c->n : 1) * sizeof *bar);
 	ok = malloc((size_t)(c->n > 0 ? c->n : 1));
-	if (bar == NULL || ok == NULL) {
+	m = malloc((size_t)(c->n > 0 ? c->n : 1) * sizeof *m);
+	if (bar == NULL || ok == NULL || m == NULL) {
 		free(bar);
 		free(ok);
+		free(m);
 		return;
 	}
 	for (int i = 0; i < c->n; i++) {
 		bar[i] = c->starts[i].p_start / 1e5;
 		ok[i] = c->starts[i].m.success != 0;
+		m[i] = c->starts[i].m;
 	}
 	free(ps->camp_bar);
 	free(ps->camp_ok);
+	free(ps->camp_m);
 	ps->camp_bar = bar;
 	ps->camp_ok = ok;
+	ps->camp_m = m;
 	ps->camp_n = c->n;
 	if (as_scenario_format(ctx->sc, "control.mode", ps->camp_mode,
 	                       sizeof ps->camp_mode) != 0)
@@ -240,5 +248,6 @@ plot_store_free(plot_store *ps)
 	free(ps->cmp_valid);
 	free(ps->camp_bar);
 	free(ps->camp_ok);
+	free(ps->camp_m);
 	free(ps);
 }

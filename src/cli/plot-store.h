@@ -18,16 +18,20 @@ typedef struct plot_store {
 	/* the current simulation's samples, in time order */
 	int n, cap, stride, skip;
 	as_sample *rec;
-	/* the last compare: its modes, rows and which rows hold a sample */
+	/* the last compare: its modes, rows and which rows hold a sample,
+	 * and each mode's metrics (for report --html) */
 	int have_compare, nmodes, nrevs;
 	char mode[AS_COMPARE_MAX][32];
+	char cmp_kind[16];        /* "mode" or "design" */
 	as_sample *cmp_rows;
 	unsigned char *cmp_valid;
+	as_metrics cmp_metrics[AS_COMPARE_MAX];
 	/* the last campaign: bottle before each start and whether it
-	 * succeeded, in the mode it ran */
+	 * succeeded, in the mode it ran, and each start's metrics */
 	int have_campaign, camp_n;
 	double *camp_bar;
 	unsigned char *camp_ok;
+	as_metrics *camp_m;
 	char camp_mode[24];
 	/* the last sweep, from its CSV: the column names, then a row of
 	 * numbers per run (NAN for a word) and the parameters' text */

@@ -1,0 +1,425 @@
+/*
+ * report-html.c - `report --html FILE': the page's frame and its first
+ * sections, the scenario with what differs from the nominal engine, the
+ * prepared faults, the current start (metrics, events, plots) and the
+ * earlier starts of the session (runs.c).  The compare, campaign and
+ * sweep sections are in report-html-results.c.  Every text that comes
+ * from the session goes through html_text.
+ */
+#include "cli/report-html.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/files.h"
+#include "airstart/params.h"
+#include "cli/html.h"
+#include "cli/plot-store.h"
+#include "cli/runs.h"
+
+/* What the writer gets: the session, whose kept data the plots are built
+ * from (plot_build takes it writable), and where the plot count goes. */
+typedef struct rh_job {
+	cmd_ctx *ctx;
+	int *nplots;
+} rh_job;
+
+/* A plain, printable page: a table per section, plots as wide as the
+ * window allows. */
+static const char rh_css[] =
+	"body{font-family:sans-serif;margin:2em auto;max-width:60em;"
+	"padding:0 1em;color:#222}\n"
+	"h1{font-size:1.6em}h2{border-bottom:1px solid #999;margin-top:2em}\n"
+	"table{border-collapse:collapse;margin:0.5em 0}\n"
+	"th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:left;"
+	"vertical-align:top}\n"
+	"td.num{text-align:right;font-variant-numeric:tabular-nums}\n"
+	"th{background:#f0f0f0}\n"
+	"figure{margin:1em 0}figure svg{max-width:100%;height:auto}\n"
+	"p.note{color:#666;font-style:italic}\n";
+
+static const char *const rh_fault_states[] = {
+	"scheduled", "armed", "active"
+};
+
+static void
+rh_head(FILE *fp, const cmd_ctx *ctx)
+{
+	const char *name = as_scenario_name(ctx->sc);
+
+	fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n"
+	      "<meta charset=\"utf-8\">\n<title>airstart report: ", fp);
+	html_text(fp, name);
+	fprintf(fp, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", rh_css);
+	fputs("<h1>airstart report: scenario ", fp);
+	html_text(fp, name);
+	fputs("</h1>\n", fp);
+}
+
+/* The nominal value of pi as `show' gives its default: display unit. */
+static void
+rh_nominal(const as_param_info *pi, char *buf, size_t len)
+{
+	size_t n;
+
+	if (pi->qty == AS_QTY_CHOICE || pi->qty == AS_QTY_FILE) {
+		snprintf(buf, len, "%s", pi->def_text != NULL ? pi->def_text : "-");
+		return;
+	}
+	as_param_show_si(pi, pi->def, buf, len);
+	n = strlen(buf);
+	if (pi->unit != NULL && *pi->unit && n + 1 < len)
+		snprintf(buf + n, len - n, " %s", pi->unit);
+}
+
+/* Whether parameter name of sc differs from the scenario as loaded (a
+ * `set' of this session); *was gets the loaded value. */
+static int
+rh_set_here(const cmd_ctx *ctx, const char *name, char *was, size_t len)
+{
+	char a[640];
+
+	if (ctx->loaded == NULL ||
+	    as_scenario_format(ctx->sc, name, a, sizeof a) != 0 ||
+	    as_scenario_format(ctx->loaded, name, was, len) != 0)
+		return 0;
+	if (strcmp(a, was) == 0)
+		return 0;
+	as_scenario_show(ctx->loaded, name, was, len);
+	return 1;
+}
+
+/* Every parameter that is not the nominal engine's, or that this session
+ * set, with its unit: the value, the nominal one, and where it came
+ * from. */
+static void
+rh_scenario(FILE *fp, const cmd_ctx *ctx)
+{
+	char now[640], nom[640], was[640], note[700], mode[64], logic[64];
+	const char *hdr[] = { "parameter", "value", "nominal", "from" };
+	int shown = 0;
+
+	if (as_scenario_show(ctx->sc, "control.mode", mode, sizeof mode) != 0)
+		snprintf(mode, sizeof mode, "?");
+	if (as_scenario_show(ctx->sc, "fuel.logic", logic, sizeof logic) != 0)
+		snprintf(logic, sizeof logic, "?");
+	fputs("<section id=\"scenario\">\n<h2>Scenario</h2>\n<p>", fp);
+	html_textf(fp, "Scenario %s, control mode %s, fuel logic %s.",
+	           as_scenario_name(ctx->sc), mode, logic);
+	fputs("</p>\n", fp);
+	for (int i = 0; i < as_param_count(); i++) {
+		const as_param_info *pi = as_param_at(i);
+		int here = rh_set_here(ctx, pi->name, was, sizeof was);
+		const char *cells[4];
+
+		if (!here && !as_scenario_changed(ctx->sc, pi->name))
+			continue;
+		if (shown++ == 0) {
+			fputs("<table class=\"changes\">\n", fp);
+			html_row(fp, 1, 4, hdr);
+		}
+		if (as_scenario_show(ctx->sc, pi->name, now, sizeof now) != 0)
+			snprintf(now, sizeof now, "?");
+		rh_nominal(pi, nom, sizeof nom);
+		if (here)
+			snprintf(note, sizeof note, "set in this session (%s as "
+			         "loaded)", was);
+		else
+			snprintf(note, sizeof note, "the scenario");
+		cells[0] = pi->name;
+		cells[1] = now;
+		cells[2] = nom;
+		cells[3] = note;
+		html_row(fp, 0, 4, cells);
+	}
+	if (shown > 0)
+		fputs("</table>\n", fp);
+	else
+		fputs("<p>Every parameter is the nominal C26:33L9's.</p>\n", fp);
+	fputs("</section>\n", fp);
+}
+
+/* A prepared fault's state in the current start, in words: one the
+ * start no longer holds has run its duration, or was prepared after its
+ * time and waits for the next start. */
+static void
+rh_fault_state(const cmd_ctx *ctx, int id, const as_fault *f, char *buf,
+               size_t len)
+{
+	as_fault_info fi;
+
+	if (ctx->sim == NULL || !as_sim_metrics(ctx->sim)->started)
+		snprintf(buf, len, "prepared");
+	else if (as_sim_fault_find(ctx->sim, id, &fi) != 0)
+		snprintf(buf, len, "%s", f->duration > 0 ? "expired" :
+		         "waits for the next start");
+	else if (fi.state == AS_FAULT_ACTIVE)
+		snprintf(buf, len, "active since %.3f s", fi.t_applied);
+	else if (fi.state == AS_FAULT_ARMED && !isnan(fi.t_due))
+		snprintf(buf, len, "armed, due at %.3f s", fi.t_due);
+	else
+		snprintf(buf, len, "%s", rh_fault_states[fi.state]);
+}
+
+static void
+rh_fault_row(FILE *fp, int id, const as_fault *f, const char *state)
+{
+	char num[16], words[600];
+	const char *cells[3] = { num, words, state };
+
+	snprintf(num, sizeof num, "#%d", id);
+	as_fault_format(f, words, sizeof words);
+	html_row(fp, 0, 3, cells);
+}
+
+/* The lesson's prepared faults (those the trainee's view hides only
+ * counted), then faults of the current start alone. */
+static void
+rh_faults(FILE *fp, const cmd_ctx *ctx)
+{
+	const char *hdr[] = { "id", "fault", "in the current start" };
+	int n = as_scenario_fault_count(ctx->sc), shown = 0, hidden = 0;
+	int nsim = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
+	char state[256];
+	as_fault f;
+	as_fault_info fi;
+
+	fputs("<section id=\"faults\">\n<h2>Faults</h2>\n", fp);
+	fputs("<table class=\"faults\">\n", fp);
+	html_row(fp, 1, 3, hdr);
+	for (int i = 0; i < n; i++) {
+		int id = as_scenario_fault_at(ctx->sc, i, &f);
+
+		if (exercise_fault_hidden(ctx, id)) {
+			hidden++;
+			continue;
+		}
+		rh_fault_state(ctx, id, &f, state, sizeof state);
+		rh_fault_row(fp, id, &f, state);
+		shown++;
+	}
+	for (int i = 0; i < nsim; i++) {
+		int prepared = 0;
+
+		as_sim_fault_at(ctx->sim, i, &fi);
+		for (int k = 0; k < n; k++)
+			prepared |= as_scenario_fault_at(ctx->sc, k, NULL) == fi.id;
+		if (prepared)
+			continue;
+		snprintf(state, sizeof state, "%s (this start only)",
+		         rh_fault_states[fi.state]);
+		rh_fault_row(fp, fi.id, &fi.f, state);
+		shown++;
+	}
+	fputs("</table>\n", fp);
+	if (shown == 0)
+		fputs("<p>No fault is prepared.</p>\n", fp);
+	if (hidden > 0)
+		fprintf(fp, "<p class=\"note\">%d prepared fault%s hidden (the "
+		        "trainee's view).</p>\n", hidden, hidden == 1 ? "" : "s");
+	fputs("</section>\n", fp);
+}
+
+int
+rh_metric_value(const as_metrics *m, int i, char *buf, size_t len)
+{
+	const char *text = NULL;
+	double v = NAN;
+	int kind = as_metric_get(m, as_metric_name(i), &v, &text);
+
+	if (kind == 2) {
+		snprintf(buf, len, "%s", text != NULL && *text ? text : "-");
+		return 0;
+	}
+	if (isnan(v)) {
+		snprintf(buf, len, "-");
+		return 0;
+	}
+	snprintf(buf, len, "%.6g", v);
+	return 1;
+}
+
+/* Every metric of a start, as `report' lists them. */
+static void
+rh_metrics(FILE *fp, const as_metrics *m)
+{
+	const char *hdr[] = { "metric", "value", "unit" };
+	char val[200];
+
+	fputs("<table class=\"metrics\">\n", fp);
+	html_row(fp, 1, 3, hdr);
+	for (int i = 0; i < as_metric_count(); i++) {
+		int num = rh_metric_value(m, i, val, sizeof val);
+
+		fputs("<tr><td>", fp);
+		html_text(fp, as_metric_name(i));
+		fprintf(fp, "</td><td%s>", num ? " class=\"num\"" : "");
+		html_text(fp, val);
+		fputs("</td><td>", fp);
+		html_text(fp, num ? as_metric_unit(i) : "");
+		fputs("</td></tr>\n", fp);
+	}
+	fputs("</table>\n", fp);
+}
+
+static void
+rh_event_row(FILE *fp, const as_event *e)
+{
+	fprintf(fp, "<tr><td class=\"num\">%.3f</td><td>", e->t);
+	html_text(fp, as_event_name(e->kind));
+	fputs("</td><td>", fp);
+	html_text(fp, e->text);
+	fputs("</td></tr>\n", fp);
+}
+
+static void
+rh_events_open(FILE *fp)
+{
+	const char *hdr[] = { "time (s)", "event", "detail" };
+
+	fputs("<table class=\"events\">\n", fp);
+	html_row(fp, 1, 3, hdr);
+}
+
+/* The number the current start has in the session and its mode, as the
+ * runs list knows them. */
+static int
+rh_current_number(const cmd_ctx *ctx, char *mode, size_t len)
+{
+	const runs_list *rl = ctx->runs;
+	int n = rl != NULL ? rl->n + (rl->pending != 0) : 0;
+
+	if (rl != NULL && rl->pending)
+		snprintf(mode, len, "%s", rl->mode);
+	else if (rl != NULL && rl->n > 0 && rl->last_sim == (const void *)ctx->sim)
+		snprintf(mode, len, "%s", rl->r[rl->n - 1].mode);
+	else if (as_scenario_show(ctx->sc, "control.mode", mode, len) != 0)
+		snprintf(mode, len, "?");
+	return n > 0 ? n : 1;
+}
+
+static int
+rh_current(FILE *fp, cmd_ctx *ctx)
+{
+	const as_metrics *m = as_sim_metrics(ctx->sim);
+	char mode[32], outcome[200];
+	int n = as_sim_event_count(ctx->sim), plots = 0;
+	int number = rh_current_number(ctx, mode, sizeof mode);
+
+	fputs("<section id=\"start\">\n<h2>", fp);
+	html_textf(fp, "Current start: start %d, %s", number, mode);
+	fputs("</h2>\n<p>", fp);
+	rh_metric_value(m, 0, outcome, sizeof outcome);
+	html_textf(fp, "%s%s%s", m->ended ? outcome : "under way",
+	           m->reason[0] ? ": " : "", m->reason);
+	fputs("</p>\n<h3>Metrics</h3>\n", fp);
+	rh_metrics(fp, m);
+	fputs("<h3>Events</h3>\n", fp);
+	rh_events_open(fp);
+	for (int i = 0; i < n; i++)
+		rh_event_row(fp, as_sim_event_at(ctx->sim, i));
+	fputs("</table>\n<h3>Plots</h3>\n", fp);
+	plots += rh_plot(fp, ctx, "plot speed");
+	plots += rh_plot(fp, ctx, "plot bottle,pipe,starter");
+	plots += rh_plot(fp, ctx, "plot valve,purge");
+	fputs("</section>\n", fp);
+	return plots;
+}
+
+/* The records of the runs list before the current start. */
+static int
+rh_earlier_count(const cmd_ctx *ctx)
+{
+	const runs_list *rl = ctx->runs;
+
+	if (rl == NULL)
+		return 0;
+	if (!rl->pending && rl->n > 0 && ctx->sim != NULL &&
+	    rl->last_sim == (const void *)ctx->sim)
+		return rl->n - 1;
+	return rl->n;
+}
+
+static void
+rh_earlier_one(FILE *fp, const run_record *r)
+{
+	fputs("<details>\n<summary>", fp);
+	html_textf(fp, "start %d, %s: %s%s%s", r->number, r->mode, r->outcome,
+	           r->reason[0] ? ": " : "", r->reason);
+	fputs("</summary>\n", fp);
+	if (r->settings[0]) {
+		fputs("<p>", fp);
+		html_textf(fp, "Settings: %s.", r->settings);
+		fputs("</p>\n", fp);
+	}
+	fputs("<p>", fp);
+	html_textf(fp, "Faults: %s.", r->faults[0] ? r->faults : "none");
+	fputs("</p>\n", fp);
+	rh_metrics(fp, &r->m);
+	rh_events_open(fp);
+	for (int i = 0; i < r->n_events; i++)
+		rh_event_row(fp, &r->events[i]);
+	fputs("</table>\n", fp);
+	if (r->events_total > r->n_events)
+		fprintf(fp, "<p class=\"note\">%d more events not kept.</p>\n",
+		        r->events_total - r->n_events);
+	fputs("</details>\n", fp);
+}
+
+static void
+rh_earlier(FILE *fp, const cmd_ctx *ctx, int n)
+{
+	fputs("<section id=\"starts\">\n<h2>Earlier starts</h2>\n", fp);
+	fputs("<p class=\"note\">Their metrics and events; the plots are the "
+	      "current start's only.</p>\n", fp);
+	for (int i = 0; i < n; i++)
+		rh_earlier_one(fp, &ctx->runs->r[i]);
+	fputs("</section>\n", fp);
+}
+
+static int
+rh_started(const cmd_ctx *ctx)
+{
+	return ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
+}
+
+static int
+rh_write(FILE *fp, const void *ud)
+{
+	const rh_job *j = ud;
+	cmd_ctx *ctx = j->ctx;
+	int earlier = rh_earlier_count(ctx);
+
+	*j->nplots = 0;
+	rh_head(fp, ctx);
+	rh_scenario(fp, ctx);
+	rh_faults(fp, ctx);
+	if (rh_started(ctx))
+		*j->nplots += rh_current(fp, ctx);
+	if (earlier > 0)
+		rh_earlier(fp, ctx, earlier);
+	*j->nplots += rh_results(fp, ctx);
+	fputs("</body>\n</html>\n", fp);
+	return ferror(fp) ? -1 : 0;
+}
+
+int
+report_html(cmd_ctx *ctx, const char *path)
+{
+	char err[600];
+	int nplots = 0;
+	rh_job j = { ctx, &nplots };
+
+	runs_check(ctx);
+	if (!rh_started(ctx) && rh_earlier_count(ctx) == 0 &&
+	    !rh_have_results(ctx))
+		return ctx_error(ctx, "report --html: nothing has run in this "
+		                 "session yet; 'start' and 'run', 'compare "
+		                 "MODES', 'campaign' or 'sweep' first");
+	if (as_file_write(path, rh_write, &j, err, sizeof err) != 0)
+		return ctx_error(ctx, "report: %s", err);
+	ctx_info(ctx, "report: wrote %s (%d plot%s)\n", path, nplots,
+	         nplots == 1 ? "" : "s");
+	return CMD_OK;
+}

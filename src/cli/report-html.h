@@ -1,0 +1,38 @@
+/*
+ * report-html.h - `report --html FILE': the session as one self-contained
+ * HTML page (inline CSS and SVG, nothing fetched): the scenario and what
+ * was changed in it, the prepared faults, the current start's metrics,
+ * events and plots, the earlier starts, and the last compare, campaign
+ * and sweep that the session keeps.  The page holds no clock time, so the
+ * same session writes the same bytes.
+ */
+#ifndef AS_CLI_REPORT_HTML_H
+#define AS_CLI_REPORT_HTML_H
+
+#include <stdio.h>
+
+#include "airstart/metrics.h"
+#include "cli/ctx.h"
+
+/* Write the page to path through a temporary file beside it.  CMD_OK, or
+ * CMD_ERROR reported: nothing has run yet (the page would be empty), or
+ * "report: PATH: reason" when it cannot be written. */
+int report_html(cmd_ctx *ctx, const char *path);
+
+/* ---- shared by report-html.c and report-html-results.c ------------- */
+
+/* Metric i of m as `report' prints it, without the unit: the number with
+ * six significant digits, the word, or "-" when not reached.  Returns 1
+ * when it is a number (the unit goes beside it), else 0. */
+int rh_metric_value(const as_metrics *m, int i, char *buf, size_t len);
+/* The plot `plot WORDS' draws, inline as SVG in a <figure>, or a note
+ * saying why there is none; the plot's own errors are not reported to
+ * the session, they are the note.  1 when a plot was written, else 0. */
+int rh_plot(FILE *fp, cmd_ctx *ctx, const char *words);
+/* Whether the session keeps a compare, a campaign or a sweep. */
+int rh_have_results(const cmd_ctx *ctx);
+/* Their sections: metrics by mode, the campaign's starts, the sweep's
+ * rows, each with its plots.  Returns the number of plots written. */
+int rh_results(FILE *fp, cmd_ctx *ctx);
+
+#endif
