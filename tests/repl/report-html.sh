@@ -1,0 +1,104 @@
+#!/bin/sh
+# report --html FILE: the page parses (every element closed in order,
+# nothing fetched, each inline SVG well-formed XML; html_check.py) and
+# holds one <svg> per plot with the right series and points, counted
+# against what airstart itself says the run held: after `compare onoff
+# pid' a line per mode in each plot, with as many points as the mode's
+# rows in `compare --csv'; after `start; run' as many points per series
+# as the trace file's rows; after a campaign a mark per start, ok or
+# failed as `campaign --csv' says.  Then: the same session writes the
+# same bytes, text from the session is escaped (a design file named
+# a&b<c>.ini), and the refusals (nothing has run; a folder that does not
+# exist).  Needs python3, no terminal.
+command -v python3 >/dev/null 2>&1 || { echo "python3 not installed"; exit 77; }
+check=$(cd "$(dirname "$0")" && pwd)/html_check.py
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-html.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+cd "$tmp" || exit 1
+export LC_ALL=C
+
+run() { "$airstart" -q -c "$1" >out 2>err || { echo "$1:"; cat err; exit 1; }; }
+page() { python3 "$check" "$1" >"$1.plots" || { echo "$1:"; cat "$1.plots"; exit 1; }; }
+same() {
+	diff -u "$1" "$2" >/dev/null && return 0
+	echo "$3"; diff -u "$1" "$2"; exit 1
+}
+
+# ---- compare: the acceptance check's command, then the plots' rows
+run "compare onoff pid; report --html r.html"
+grep -q '<html' r.html && grep -q '<svg' r.html || { echo "no <html or <svg in r.html"; exit 1; }
+page r.html
+run "compare onoff pid --csv"
+# the rows of each mode that hold a sample: rev 0 .. its outcome
+awk -F, '/^rev,/ { on = 1; for (i = 2; i <= NF; i++)
+                          if ($i ~ /\.t_s$/) { col[++n] = i; sub(/\.t_s$/, "", $i); name[n] = $i }
+                   next }
+         on && NF == 0 { exit }
+         on { for (k = 1; k <= n; k++) if ($col[k] != "") rows[k]++ }
+         END { for (k = 1; k <= n; k++) print name[k] "\t" rows[k] }' out >modes
+[ "$(wc -l <modes)" -eq 2 ] || { echo "compare --csv has no two modes:"; cat modes; exit 1; }
+: >want
+for title in "compare: speed by mode" "compare: bottle by mode" "compare: air used by mode"; do
+	printf 'svg\t%s\n' "$title" >>want
+	sed 's/^/series\t/' modes >>want
+done
+same want r.html.plots "compare: the page's plots differ from compare --csv's rows"
+
+# ---- one start: every series as many points as the trace's rows
+run "trace t.csv; start; run; report --html s.html"
+page s.html
+rows=$(awk -F, 'NR > 1 && $1 == 1' t.csv | wc -l)
+[ "$rows" -gt 100 ] || { echo "only $rows trace rows"; exit 1; }
+printf 'svg\tstart 1: speed\nseries\tspeed (rpm)\t%d\n' "$rows" >want
+printf 'svg\tstart 1: bottle,pipe,starter\n' >>want
+for s in bottle pipe starter; do printf 'series\t%s (bar)\t%d\n' $s "$rows" >>want; done
+printf 'svg\tstart 1: valve,purge\nseries\tvalve (%%)\t%d\nseries\tpurge (%%)\t%d\n' \
+	"$rows" "$rows" >>want
+same want s.html.plots "start: the page's plots differ from the trace's rows"
+for h in '<h2>Current start: start 1, onoff</h2>' '<td>air_used_kg</td>' \
+         '<td>fuel-on</td>' '<td>bottle_start_bar</td><td class="num">24.9</td><td>bar</td>'; do
+	grep -Fq "$h" s.html || { echo "s.html has no $h"; exit 1; }
+done
+# the events table: a row per event `run' printed
+ev=$(grep -c '^<tr><td class="num">[0-9.]*</td><td>' s.html)
+"$airstart" -c "start; run" 2>/dev/null | grep -c '^ *[0-9][0-9.]* s  ' >n
+[ "$ev" -eq "$(cat n)" ] || { echo "$ev event rows, run printed $(cat n)"; exit 1; }
+
+# ---- a campaign: the bottle line, then a mark per start
+run "set tank.volume 1 m3; campaign; report --html c.html"
+page c.html
+run "set tank.volume 1 m3; campaign --csv"
+awk -F, '/^start,/ { on = 1; next } on && NF == 0 { exit } on { n++; ok += $2 == "success" }
+         END { printf "svg\tcampaign, onoff: bottle before each start\n"
+               printf "series\tbottle before the start (bar)\t%d\n", n
+               printf "series\tstart succeeded\t%d\nseries\tstart failed\t%d\n", ok, n - ok }' \
+	out >want
+same want c.html.plots "campaign: the page's plots differ from campaign --csv"
+
+# ---- the same session, the same bytes (no clock time in the page)
+run "trace t.csv; start; run; report --html s2.html"
+cmp s.html s2.html || { echo "two runs of one session wrote different pages"; exit 1; }
+
+# ---- text from the session is escaped: a design named by its file
+printf '[tank]\nvolume = 1.0\n' >'a&b<c>.ini'
+cp 'a&b<c>.ini' plain.ini
+run "compare a&b<c>.ini plain.ini; report --html e.html"
+page e.html
+grep -q '^series	a&b<c>	' e.html.plots || { echo "no series a&b<c>:"; cat e.html.plots; exit 1; }
+grep -Fq 'a&b<c>' e.html && { echo "a&b<c> unescaped in the page"; exit 1; }
+grep -Fq '<th>a&amp;b&lt;c&gt;</th>' e.html || { echo "no escaped a&b<c> heading"; exit 1; }
+
+# ---- refusals: nothing has run; a file that cannot be written
+printf 'report --html n.html\n' >none.air
+"$airstart" -q -f none.air >out 2>err && { echo "nothing run: exit 0"; exit 1; }
+grep -q '^none.air:1: report --html: nothing has run in this session yet' err ||
+	{ echo "nothing run said:"; cat err; exit 1; }
+[ -e n.html ] && { echo "n.html written with nothing run"; exit 1; }
+"$airstart" -q -c "start; run; report --html nodir/r.html" >out 2>err &&
+	{ echo "unwritable: exit 0"; exit 1; }
+grep -q '^-c:1: report: nodir/r.html: cannot create a temporary file beside it: No such file or directory$' err ||
+	{ echo "unwritable said:"; cat err; exit 1; }
+"$airstart" -q -c "start; run; report --html" >out 2>err &&
+	{ echo "--html without a file: exit 0"; exit 1; }
+grep -q 'report: --html needs a file name' err || { cat err; exit 1; }
+exit 0
