@@ -84,8 +84,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 
 	if (argc == 3 && strcmp(argv[1], "--html") == 0)
 		return report_html(ctx, argv[2]);
-	if (argc == 2 && strcmp(argv[1], "--html") == 0)
-		return ctx_error(ctx, "report: --html needs a file name");
+	/* `--html' alone, or another word: the usage says what is allowed */
 	if (csv && (argc > 2 || strcmp(argv[1], "--csv") != 0))
 		return cmd_usage(ctx, &cmd_report_entry);
 	if ((st = rep_need_start(ctx)) != CMD_OK)

@@ -362,7 +362,6 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	static const char *const ops[] = { "==", "!=", "<", "<=", ">", ">=",
 	                                   NULL };
 	static const char *const onerr[] = { "stop", "continue", NULL };
-	static const char *const csv[] = { "--csv", NULL };
 	static const char *const off[] = { "off", NULL };
 	static const char *const helps[] = { "params", "units", NULL };
 	const cmd_entry *ce = cpl_command(w[0]);
@@ -451,8 +450,12 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		if (nw == 1)
 			cpl_words(c, onerr);
 	} else if (strcmp(n, "report") == 0) {
+		static const char *const rep[] = { "--csv", "--html", NULL };
+
 		if (nw == 1)
-			cpl_words(c, csv);
+			cpl_words(c, rep);
+		else if (nw == 2 && strcmp(w[1], "--html") == 0)
+			cpl_files(c);
 	} else if (strcmp(n, "inject") == 0) {
 		cpl_inject(c, ctx, nw, w);
 	} else if (strcmp(n, "clear") == 0) {

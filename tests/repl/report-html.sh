@@ -100,5 +100,5 @@ grep -q '^-c:1: report: nodir/r.html: cannot create a temporary file beside it: 
 	{ echo "unwritable said:"; cat err; exit 1; }
 "$airstart" -q -c "start; run; report --html" >out 2>err &&
 	{ echo "--html without a file: exit 0"; exit 1; }
-grep -q 'report: --html needs a file name' err || { cat err; exit 1; }
+grep -q '^-c:1: usage: report \[--csv | --html FILE\]$' err || { cat err; exit 1; }
 exit 0

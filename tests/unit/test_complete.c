@@ -138,7 +138,8 @@ test_modes_metrics_events(void **state)
 	expect_exactly("run un", "until");
 	expect_has("step 2 ", "rev");
 	expect_exactly("onerror c", "continue");
-	expect_exactly("report -", "--csv");
+	expect_exactly("report -", "--csv --html");
+	expect_exactly("report --h", "--html");
 }
 
 static void
