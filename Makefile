@@ -121,16 +121,21 @@ $(PLOT_TEST_BIN): $(B)/tests/%: tests/unit/%.c $(PLOT_OBJ) $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(PLOT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
 
-# The figures `plot' builds are tested on a session's data, through the
-# front end's objects, as completion is.
-$(B)/tests/test_plot_cli: tests/unit/test_plot_cli.c $(FRONT_OBJ) $(B)/libairstart.a
+# The front end's objects, all but main.o, for the tests that link them:
+# set before the first rule that names them, as a rule's prerequisites
+# are read when the rule is (a test binary would not be linked again
+# after a change to one of them).
+FRONT_OBJ = $(filter-out $(B)/src/main.o,$(APP_OBJ))
+
+# The figures `plot' builds and the pieces of the report page are tested
+# on a session's data, through the front end's objects, as completion is.
+$(B)/tests/test_plot_cli $(B)/tests/test_report_html: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # Completion is tested through the function libedit calls, so this test
 # links the front end's objects (all but main.o) as well as the library.
-FRONT_OBJ = $(filter-out $(B)/src/main.o,$(APP_OBJ))
 $(B)/tests/test_complete: tests/unit/test_complete.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \

@@ -19,7 +19,16 @@
  * "report: PATH: reason" when it cannot be written. */
 int report_html(cmd_ctx *ctx, const char *path);
 
-/* ---- shared by report-html.c and report-html-results.c ------------- */
+/* ---- shared by the report-html*.c files ---------------------------- */
+
+/* Whether the current start has been pressed. */
+int rh_started(const cmd_ctx *ctx);
+/* The current start's section; returns the number of plots written. */
+int rh_current(FILE *fp, cmd_ctx *ctx);
+/* How many starts the runs list holds before the current one, and their
+ * section (n of them). */
+int rh_earlier_count(const cmd_ctx *ctx);
+void rh_earlier(FILE *fp, const cmd_ctx *ctx, int n);
 
 /* Metric i of m as `report' prints it, without the unit: the number with
  * six significant digits, the word, or "-" when not reached.  Returns 1
