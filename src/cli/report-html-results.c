@@ -111,7 +111,8 @@ rh_plot(FILE *fp, cmd_ctx *ctx, const char *words)
 		argv[argc++] = w;
 	if (rh_build(ctx, argc, argv, &f, why, sizeof why) != CMD_OK) {
 		fputs("<p class=\"note\">", fp);
-		html_textf(fp, "No plot for '%s': %s.", words, why);
+		/* the message names the plot ("plot sweep: ...") */
+		html_textf(fp, "No plot: %s.", why);
 		fputs("</p>\n", fp);
 		return 0;
 	}
