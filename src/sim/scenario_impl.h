@@ -50,4 +50,9 @@ double sc_least_start_cached(const as_scenario *sc);
 int sc_trial_start(const as_scenario *base, double pa, int with_faults,
                    double *end_pa, char *err, size_t errlen);
 
+/* Multiply the starter catalogue's torque (flow 0) or air-flow table
+ * (flow 1) by f and forget the cached least starting pressure
+ * (cat_scale.c). */
+void sc_scale_catalogue(as_scenario *sc, int flow, double f);
+
 #endif

@@ -59,21 +59,6 @@ measure(as_scenario *sc, const char *metric, double *v, int *sims, char *err,
 	}
 }
 
-/* Scale the starter catalogue's torque or flow table by f. */
-static void
-scale_catalogue(as_scenario *sc, int flow, double f)
-{
-	as_catalogue *c = &sc->cat;
-	double *tab = flow ? c->flow : c->torque;
-
-	for (int i = 0; i < c->n_speed * c->n_pressure; i++)
-		tab[i] *= f;
-	cat_prepare(c);
-	/* the least starting pressure is of the catalogue too, which its
-	 * cache does not compare */
-	sc->least_known = 0;
-}
-
 /* A copy of sc with param at base x (1 + sign by); NULL with a note when
  * that value is not one the parameter takes. */
 static as_scenario *
@@ -88,7 +73,7 @@ varied(const as_scenario *sc, const char *param, const as_param_info *pi,
 		return NULL;
 	}
 	if (pi == NULL) {
-		scale_catalogue(v, strcmp(param, AS_SENS_FLOW) == 0, factor);
+		sc_scale_catalogue(v, strcmp(param, AS_SENS_FLOW) == 0, factor);
 		snprintf(shown, slen, "%.3g", factor);
 		return v;
 	}
