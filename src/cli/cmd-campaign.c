@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
 
@@ -27,7 +28,7 @@ const cmd_entry cmd_size_entry = {
 };
 
 #define CAMP_OPTIONS "--csv, --max N, --angle fixed|random, --seed N, " \
-	"--keep-temperature, --no-faults"
+	"--keep-temperature, --no-faults, --ensemble N, --ensemble-seed S"
 
 /* The human table: the columns that tell a campaign's story, each as wide
  * as its name (the metric names, so the table and the CSV agree). */
@@ -181,8 +182,10 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 	char err[256];
 	int i, csv = 0, st, no_faults = 0;
 	long v;
+	cmd_ens ens;
 
 	as_campaign_opts_default(&o);
+	cmd_ens_init(&ens);
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--csv") == 0) {
 			csv = 1;
@@ -200,12 +203,18 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 			continue;
 		}
 		st = camp_option(ctx, "campaign", argc, argv, &i, &o);
+		if (st < 0)
+			st = cmd_ens_option(ctx, "campaign", argc, argv, &i, &ens);
 		if (st == CMD_ERROR)
 			return st;
 		if (st < 0)
 			return ctx_error(ctx, "campaign: unknown option '%s'; use "
 			                 CAMP_OPTIONS, argv[i]);
 	}
+	if (cmd_ens_check(ctx, "campaign", &ens) != CMD_OK)
+		return CMD_ERROR;
+	if (ens.members > 0)
+		return cmd_ens_campaign(ctx, &ens, &o, no_faults, csv);
 	o.interrupt = ctx->interrupt;
 	if ((sc = cmd_fault_scenario(ctx, "campaign", no_faults, &own)) == NULL)
 		return CMD_ERROR;
@@ -281,11 +290,13 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	as_scenario *own;
 	const as_scenario *sc;
 	long n = strtol(argv[1], &end, 10);
+	cmd_ens ens;
 
 	if (end == argv[1] || *end != '\0' || n < 1 || n > 1000)
 		return ctx_error(ctx, "size: '%s': give the number of starts, "
 		                 "1 to 1000", argv[1]);
 	as_size_opts_default(&o, (int)n);
+	cmd_ens_init(&ens);
 	for (i = 2; i < argc; i++) {
 		if (strcmp(argv[i], "--from") == 0)
 			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
@@ -295,6 +306,8 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 			                      AS_QTY_VOLUME, "l", &o.tol);
 		else if (strcmp(argv[i], "--no-faults") == 0)
 			no_faults = 1, st = CMD_OK;
+		else if (strncmp(argv[i], "--ensemble", 10) == 0)
+			st = cmd_ens_option(ctx, "size", argc, argv, &i, &ens);
 		else if (strncmp(argv[i], "--", 2) == 0)
 			st = camp_option(ctx, "size", argc, argv, &i, &o.campaign);
 		else if (nmodes < 32)
@@ -306,10 +319,15 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		if (st < 0)
 			return ctx_error(ctx, "size: unknown option '%s'; use --from "
 			                 "P, --tol L, --angle, --seed, "
-			                 "--keep-temperature, --no-faults", argv[i]);
+			                 "--keep-temperature, --no-faults, --ensemble N, "
+			                 "--ensemble-seed S", argv[i]);
 	}
 	if (!(o.tol > 0))
 		return ctx_error(ctx, "size: --tol must be more than 0");
+	if (cmd_ens_check(ctx, "size", &ens) != CMD_OK)
+		return CMD_ERROR;
+	if (ens.members > 0)
+		return cmd_ens_size(ctx, &ens, &o, modes, nmodes, no_faults);
 	if (isnan(o.p_from))
 		as_scenario_format(ctx->sc, "tank.pressure", p, sizeof p);
 	else

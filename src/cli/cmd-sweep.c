@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
 
@@ -28,7 +29,8 @@ const cmd_entry cmd_sweep_entry = {
 };
 
 #define SWP_OPTIONS "--starts N, --campaign, --max N, --seed S, " \
-	"--threads T, --csv FILE, --no-faults, --shard K/N, --merge FILE..."
+	"--threads T, --csv FILE, --no-faults, --shard K/N, --merge FILE..., " \
+	"--ensemble N, --ensemble-seed S"
 
 typedef struct swp_args {
 	char spec[8][512];      /* PARAM=SPEC, words after it joined */
@@ -42,6 +44,7 @@ typedef struct swp_args {
 	const char **files;     /* nfiles words of argv; owned array */
 	int nfiles;
 	const char *other;      /* an option --merge does not take */
+	cmd_ens ens;            /* --ensemble N [--ensemble-seed S] */
 } swp_args;
 
 typedef struct swp_progress {
@@ -136,6 +139,7 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 	a->starts = 1;
 	a->seed = 1;
 	a->max = 100;
+	cmd_ens_init(&a->ens);
 	a->files = calloc((size_t)argc, sizeof a->files[0]);
 	if (a->files == NULL)
 		return ctx_error(ctx, "sweep: out of memory");
@@ -167,6 +171,9 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 			a->no_faults = 1, st = CMD_OK;
 		else if (strcmp(w, "--csv") == 0 && i + 1 < argc)
 			a->csv = argv[++i], st = CMD_OK;
+		else if ((st = cmd_ens_option(ctx, "sweep", argc, argv, &i,
+		                              &a->ens)) >= 0)
+			;
 		else if (strncmp(w, "--", 2) == 0)
 			st = ctx_error(ctx, "sweep: unknown option '%s' (or a "
 			               "missing value); use " SWP_OPTIONS, w);
@@ -185,6 +192,11 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		       swp_check_merge(ctx, a);
 	if (a->nspec == 0)
 		return cmd_usage(ctx, &cmd_sweep_entry);
+	if (cmd_ens_check(ctx, "sweep", &a->ens) != CMD_OK)
+		return CMD_ERROR;
+	if (a->ens.members > 0 && a->shard_n > 0)
+		return ctx_error(ctx, "sweep: --ensemble runs the whole sweep for "
+		                 "each member; it does not take --shard");
 	if (a->shard_n > 0 && a->csv == NULL)
 		return ctx_error(ctx, "sweep: --shard %ld/%ld needs --csv FILE (or "
 		                 "--csv - for standard output): the shard's rows "
@@ -463,6 +475,13 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 
 	if ((sw = swp_build(ctx, a)) == NULL)
 		return CMD_ERROR;
+	if (a->ens.members > 0) {
+		as_sweep_set_interrupt(sw, ctx->interrupt);
+		st = cmd_ens_sweep(ctx, &a->ens, sw, a->csv, a->campaign, a->seed,
+		                   a->no_faults);
+		as_sweep_free(sw);
+		return st;
+	}
 	show = ctx->interactive && ctx->source == NULL && !ctx->quiet &&
 	       isatty(fileno(ctx->err));
 	as_sweep_set_interrupt(sw, ctx->interrupt);

@@ -1,0 +1,163 @@
+/*
+ * cmd-ensemble-sweep.c - `sweep ... --ensemble N': the whole sweep once per
+ * member, and for each grid point the figures the sweep's point table
+ * shows (success rate, medians of air used, of the time to fuel-on and,
+ * campaign sweeps, of starts_ok) across the members as min, median and
+ * max.  --csv gets every run of every member, a member column first.
+ */
+#include "cli/cmd-ensemble.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/ensemble.h"
+#include "cli/cmd.h"
+#include "cli/cmd-ensemble-impl.h"
+
+#define ENS_SW_MAX_POINTS 100   /* as the sweep's own point table */
+
+typedef struct ens_sw_csv {
+	cmd_ctx *ctx;
+	FILE *fp;               /* NULL: the command output */
+	int bad;
+} ens_sw_csv;
+
+static const struct {
+	const char *name;
+	const char *unit;
+	double scale;           /* shown = value * scale */
+} ens_sw_figs[AS_ENS_SW_NFIG] = {
+	{ "success rate", "%", 100.0 },
+	{ "air_used_kg q50", "kg", 1.0 },
+	{ "t_fuel_on_s q50", "s", 1.0 },
+	{ "starts_ok q50", "", 1.0 },
+};
+
+static void
+ens_sw_put(ens_sw_csv *c, const char *line)
+{
+	if (c->fp == NULL)
+		ctx_printf(c->ctx, "%s", line);
+	else if (fputs(line, c->fp) == EOF)
+		c->bad = 1;
+}
+
+/* Member i's runs, as the sweep's CSV has them, after its number. */
+static int
+ens_sw_member(void *ud, int i, const double *f, const as_sweep *sw)
+{
+	ens_sw_csv *c = ud;
+	char line[16384];
+	long n = as_sweep_rows(sw);
+
+	(void)f;
+	if (i == 0) {
+		as_sweep_csv_header(sw, line, sizeof line);
+		ens_sw_put(c, "member,");
+		ens_sw_put(c, line);
+	}
+	for (long r = 0; r < n && !c->bad; r++) {
+		char num[24];
+
+		snprintf(num, sizeof num, "%d,", i + 1);
+		as_sweep_csv_row(sw, r, line, sizeof line);
+		ens_sw_put(c, num);
+		ens_sw_put(c, line);
+	}
+	if (c->bad)
+		ctx_error(c->ctx, "sweep --ensemble: writing the CSV failed");
+	return c->bad;
+}
+
+static void
+ens_sw_value(char *buf, size_t len, double v, int k)
+{
+	if (isnan(v))
+		snprintf(buf, len, "-");
+	else if (k == AS_ENS_SW_SUCCESS)
+		snprintf(buf, len, "%.1f %%", v * 100.0);
+	else
+		snprintf(buf, len, "%.4g%s%s", v * ens_sw_figs[k].scale,
+		         *ens_sw_figs[k].unit ? " " : "", ens_sw_figs[k].unit);
+}
+
+static void
+ens_sw_table(cmd_ctx *ctx, const as_ens_sweep *s, const as_sweep *sw,
+             int campaign)
+{
+	double *v = malloc((size_t)s->n * sizeof *v);
+	char label[1024];
+
+	if (v == NULL)
+		return;
+	ctx_printf(ctx, "%-24s  %-15s  %10s  %10s  %10s\n", "grid point",
+	           "figure", "min", "median", "max");
+	for (int g = 0; g < s->points && g < ENS_SW_MAX_POINTS; g++) {
+		if (s->points < 2 || as_sweep_point_label(sw, g, label,
+		                                          sizeof label) <= 0)
+			snprintf(label, sizeof label, "all runs");
+		for (int k = 0; k < AS_ENS_SW_NFIG; k++) {
+			char lo[24], mid[24], hi[24];
+
+			if (k == AS_ENS_SW_STARTS_OK && !campaign)
+				continue;
+			for (int i = 0; i < s->n; i++)
+				v[i] = as_ens_sweep_fig(s, i, g, k);
+			ens_sw_value(lo, sizeof lo, as_ens_quantile(v, s->n, 1e-9), k);
+			ens_sw_value(mid, sizeof mid, as_ens_quantile(v, s->n, 0.5), k);
+			ens_sw_value(hi, sizeof hi, as_ens_quantile(v, s->n, 1.0), k);
+			ctx_printf(ctx, "%-24s  %-15s  %10s  %10s  %10s\n",
+			           k == 0 ? label : "", ens_sw_figs[k].name, lo, mid,
+			           hi);
+		}
+	}
+	if (s->points > ENS_SW_MAX_POINTS)
+		ctx_printf(ctx, "... and %d more grid points: every run is in "
+		           "--csv\n", s->points - ENS_SW_MAX_POINTS);
+	free(v);
+}
+
+int
+cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
+              int campaign, long seed, int no_faults)
+{
+	ens_sw_csv c = { ctx, NULL, 0 };
+	int to_out = csv != NULL && strcmp(csv, "-") == 0, st;
+	as_scenario *own;
+	const as_scenario *sc;
+	ens_progress prog;
+	as_ens_sweep s;
+	as_ens_opts eo;
+	char err[512];
+
+	if (csv != NULL && !to_out && (c.fp = fopen(csv, "w")) == NULL)
+		return ctx_error(ctx, "sweep: cannot write %s", csv);
+	ens_opts(ctx, e, "sweep", &prog, &eo);
+	st = as_ens_sweep_run(sw, &eo, csv != NULL ? ens_sw_member : NULL, &c,
+	                      &s, err, sizeof err);
+	if (c.fp != NULL && fclose(c.fp) != 0 && !c.bad) {
+		c.bad = 1;
+		ctx_error(ctx, "sweep: writing %s failed", csv);
+	}
+	if (st != 0 && (c.bad || ens_failed(ctx, "sweep", st, err))) {
+		as_ens_sweep_free(&s);
+		return CMD_ERROR;
+	}
+	if ((sc = cmd_fault_scenario(ctx, "sweep", no_faults, &own)) == NULL) {
+		as_ens_sweep_free(&s);
+		return CMD_ERROR;
+	}
+	cmd_faults_line(ctx, sc, no_faults, to_out);
+	as_scenario_free(own);
+	ens_header(ctx, e, to_out);
+	ctx_printf(ctx, "sweep: %d members of %ld runs each%s, seed %ld (the "
+	           "same runs in every member); each grid point's figure across "
+	           "the members:\n", s.n, as_sweep_count(sw),
+	           campaign ? " (campaigns)" : "", seed);
+	if (s.n > 0)
+		ens_sw_table(ctx, &s, sw, campaign);
+	as_ens_sweep_free(&s);
+	return CMD_OK;
+}

@@ -1,0 +1,39 @@
+/*
+ * cmd-ensemble.h - `--ensemble N [--ensemble-seed S]' for campaign, size
+ * and sweep: the options read where each command reads its own, and the
+ * ensemble's run and its spread printed here, so that the commands' own
+ * files only hand over.
+ */
+#ifndef AS_CLI_CMD_ENSEMBLE_H
+#define AS_CLI_CMD_ENSEMBLE_H
+
+#include "airstart/campaign.h"
+#include "cli/ctx.h"
+
+typedef struct cmd_ens {
+	long members;          /* 0: no ensemble */
+	long seed;             /* --ensemble-seed, default 1 */
+	int seed_given;
+} cmd_ens;
+
+void cmd_ens_init(cmd_ens *e);
+/* argv[*i] is --ensemble or --ensemble-seed: read its value, step *i
+ * past it.  CMD_OK, CMD_ERROR (reported), or -1 (not one of them). */
+int cmd_ens_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv,
+                   int *i, cmd_ens *e);
+/* After the options: CMD_OK, or CMD_ERROR for a seed without members. */
+int cmd_ens_check(cmd_ctx *ctx, const char *cmd, const cmd_ens *e);
+
+/* The ensemble's campaign from the session's scenario (its faults unless
+ * no_faults), as a table or CSV.  CMD_OK or CMD_ERROR. */
+int cmd_ens_campaign(cmd_ctx *ctx, const cmd_ens *e,
+                     const as_campaign_opts *o, int no_faults, int csv);
+/* The ensemble's sizing for each mode (nmodes 0: the scenario's). */
+int cmd_ens_size(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
+                 const char *const *modes, int nmodes, int no_faults);
+/* The ensemble's sweep: sw as the sweep command built it; csv NULL, "-"
+ * or a file for every member's runs. */
+int cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw,
+                  const char *csv, int campaign, long seed, int no_faults);
+
+#endif
