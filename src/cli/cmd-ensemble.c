@@ -188,9 +188,10 @@ ens_campaign_csv(cmd_ctx *ctx, const as_ens_campaign *c,
 
 static void
 ens_campaign_table(cmd_ctx *ctx, const as_ens_campaign *c,
-                   const as_ens_bin *bins, int nbins)
+                   const as_ens_bin *bins, int nbins, int max)
 {
 	const double *a = c->air_per_start_kg;
+	int at_max = 0;
 
 	ctx_printf(ctx, "starts per receiver:");
 	for (int b = 0; b < nbins; b++)
@@ -201,6 +202,13 @@ ens_campaign_table(cmd_ctx *ctx, const as_ens_campaign *c,
 	           "%.3f kg (each member's successful starts' mean)\n",
 	           as_ens_quantile(a, c->n, 1e-9), as_ens_quantile(a, c->n, 0.5),
 	           as_ens_quantile(a, c->n, 1.0));
+	/* a member that never failed was cut by --max: its count is a floor */
+	for (int i = 0; i < c->n; i++)
+		at_max += c->starts_ok[i] == c->starts[i];
+	if (at_max > 0)
+		ctx_printf(ctx, "%d of %d members reached --max %d starts without "
+		           "a failure: the receiver holds at least that\n", at_max,
+		           c->n, max);
 }
 
 int
@@ -240,7 +248,7 @@ cmd_ens_campaign(cmd_ctx *ctx, const cmd_ens *e, const as_campaign_opts *o,
 	else if (csv)
 		ens_campaign_csv(ctx, &c, bins, nbins);
 	else
-		ens_campaign_table(ctx, &c, bins, nbins);
+		ens_campaign_table(ctx, &c, bins, nbins, o->max_starts);
 	free(bins);
 	as_ens_campaign_free(&c);
 	return CMD_OK;
