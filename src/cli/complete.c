@@ -354,6 +354,34 @@ cpl_alarm_ids(cpl *c, const cmd_ctx *ctx)
 	}
 }
 
+/* campaign, size and sweep: their options (an option's value words where
+ * it has a few), size's modes after its N. */
+static void
+cpl_study(cpl *c, const char *n, int nw, char **w)
+{
+	static const char *const camp[] = { "--csv", "--max", "--angle",
+		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
+		"--ensemble-seed", NULL };
+	static const char *const size[] = { "--from", "--tol", "--angle",
+		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
+		"--ensemble-seed", NULL };
+	static const char *const sweep[] = { "--starts", "--campaign", "--max",
+		"--seed", "--threads", "--csv", "--no-faults", "--shard",
+		"--merge", "--ensemble", "--ensemble-seed", NULL };
+	static const char *const angle[] = { "fixed", "random", NULL };
+
+	if (strcmp(w[nw - 1], "--angle") == 0) {
+		cpl_words(c, angle);
+	} else if (strcmp(n, "size") == 0) {
+		if (nw >= 2) {
+			cpl_choices(c, "control.mode");
+			cpl_words(c, size);
+		}
+	} else {
+		cpl_words(c, strcmp(n, "sweep") == 0 ? sweep : camp);
+	}
+}
+
 static void
 cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
@@ -441,6 +469,9 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 			cpl_add(c, AS_SENS_FLOW);
 			cpl_params(c, 0);
 		}
+	} else if (strcmp(n, "campaign") == 0 || strcmp(n, "size") == 0 ||
+	           strcmp(n, "sweep") == 0) {
+		cpl_study(c, n, nw, w);
 	} else if (strcmp(n, "mode") == 0) {
 		if (nw == 1)
 			cpl_choices(c, "control.mode");

@@ -132,6 +132,12 @@ test_modes_metrics_events(void **state)
 	expect_has("sensitivity air_", "air_used_kg");
 	expect_exactly("sensitivity starts starter.t", "starter.torque_scale");
 	expect_has("sensitivity starts ", "--by");
+	expect_exactly("campaign --ens", "--ensemble --ensemble-seed");
+	expect_exactly("size 6 --ensemble-", "--ensemble-seed");
+	expect_has("size 6 ", "pid-aw");
+	expect_exactly("sweep tank.pressure=20,30 --ensemble-s",
+	               "--ensemble-seed");
+	expect_exactly("campaign --angle r", "random");
 	expect_has("sensitivity starts pipe.d", "pipe.diameter");
 	expect_has("expect air_used_kg ", ">=");
 	expect_exactly("run until fuel-on", "fuel-on-speed fuel-on");
