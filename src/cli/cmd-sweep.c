@@ -24,7 +24,8 @@ static int swp_sweep(cmd_ctx *, int, char **);
 const cmd_entry cmd_sweep_entry = {
 	"sweep", NULL, "campaigns", 1, -1, "PARAM=SPEC... [OPTION...]",
 	"vary parameters on a grid or at random, runs in parallel; "
-	"--shard K/N runs a part, --merge FILE... joins the parts",
+	"--shard K/N runs a part, --merge FILE... joins the parts, "
+	"--ensemble N runs it per drawn member",
 	swp_sweep
 };
 
