@@ -22,9 +22,9 @@ typedef struct ens_progress {
 void ens_opts(cmd_ctx *ctx, const cmd_ens *e, const char *cmd,
               ens_progress *p, as_ens_opts *o);
 void ens_show_progress(void *ud, int done, int total);
-/* What was varied and by how much, on the output (or, beside CSV, on the
- * error stream). */
-void ens_header(cmd_ctx *ctx, const cmd_ens *e, int to_err);
+/* What was varied and by how much, for done of the members asked for, on
+ * the output (or, beside CSV, on the error stream). */
+void ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err);
 /* ",f1,f2,..." of a member's factors; the bounds' names the same way. */
 void ens_csv_factors(char *buf, size_t len, const double *f, int n);
 void ens_csv_names(cmd_ctx *ctx);

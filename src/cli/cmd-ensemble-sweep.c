@@ -151,10 +151,10 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 	}
 	cmd_faults_line(ctx, sc, no_faults, to_out);
 	as_scenario_free(own);
-	ens_header(ctx, e, to_out);
-	ctx_printf(ctx, "sweep: %d members of %ld run%s each%s, seed %ld (the "
+	ens_header(ctx, e, s.n, to_out);
+	ctx_printf(ctx, "sweep: %d member%s of %ld run%s each%s, seed %ld (the "
 	           "same runs in every member); each grid point's figure across "
-	           "the members:\n", s.n, as_sweep_count(sw),
+	           "the members:\n", s.n, s.n == 1 ? "" : "s", as_sweep_count(sw),
 	           as_sweep_count(sw) == 1 ? "" : "s",
 	           campaign ? " (campaigns)" : "", seed);
 	if (s.n > 0)

@@ -101,7 +101,7 @@ ens_show_progress(void *ud, int done, int total)
 }
 
 void
-ens_header(cmd_ctx *ctx, const cmd_ens *e, int to_err)
+ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err)
 {
 	char text[2048];
 	int n, len;
@@ -110,9 +110,16 @@ ens_header(cmd_ctx *ctx, const cmd_ens *e, int to_err)
 
 	as_ens_opts_default(&o, (int)e->members);
 	b = as_ens_table(&o, &n);
-	len = snprintf(text, sizeof text, "ensemble: %ld members, ensemble "
+	char count[48];
+
+	/* interrupted: the members that completed, of those asked for */
+	if (done < e->members)
+		snprintf(count, sizeof count, "%d of %ld", done, e->members);
+	else
+		snprintf(count, sizeof count, "%ld", e->members);
+	len = snprintf(text, sizeof text, "ensemble: %s members, ensemble "
 	               "seed %ld; each a copy of the scenario as run (the faults "
-	               "above), times factors drawn uniformly per member:\n", e->members,
+	               "above), times factors drawn uniformly per member:\n", count,
 	               e->seed);
 	for (int k = 0; k < n && len < (int)sizeof text; k++)
 		len += snprintf(text + len, sizeof text - (size_t)len,
@@ -229,13 +236,14 @@ cmd_ens_campaign(cmd_ctx *ctx, const cmd_ens *e, const as_campaign_opts *o,
 		return CMD_ERROR;
 	ens_opts(ctx, e, "campaign", &prog, &eo);
 	st = as_ens_campaign_run(sc, o, &eo, &c, err, sizeof err);
-	cmd_faults_line(ctx, sc, no_faults, csv);
-	as_scenario_free(own);
 	if (st != 0 && ens_failed(ctx, "campaign", st, err)) {
+		as_scenario_free(own);
 		as_ens_campaign_free(&c);
 		return CMD_ERROR;
 	}
-	ens_header(ctx, e, csv);
+	cmd_faults_line(ctx, sc, no_faults, csv);
+	as_scenario_free(own);
+	ens_header(ctx, e, c.n, csv);
 	/* a bin per member at most: every count is kept */
 	bins = calloc((size_t)c.n + 1, sizeof *bins);
 	if (bins == NULL) {
@@ -330,7 +338,7 @@ cmd_ens_size(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
 	           logic, o->tol * 1e3);
 	cmd_faults_line(ctx, sc, no_faults, 0);
 	as_scenario_free(own);
-	ens_header(ctx, e, 0);
+	ens_header(ctx, e, (int)e->members, 0);
 	ctx_printf(ctx, "mode      members  found   min_m3   p10_m3   p50_m3   "
 	           "p90_m3   max_m3\n");
 	for (int i = 0; i < n; i++) {
