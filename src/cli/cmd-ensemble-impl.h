@@ -1,7 +1,8 @@
 /*
  * cmd-ensemble-impl.h - what the ensemble printers (cmd-ensemble.c,
- * cmd-ensemble-sweep.c) share: the options as the library takes them,
- * the progress line, the header of bounds, the CSV factor fields.
+ * cmd-ensemble-size.c, cmd-ensemble-sweep.c) share: the options as the
+ * library takes them, the progress line, the header of bounds, the CSV
+ * factor fields.
  */
 #ifndef AS_CLI_CMD_ENSEMBLE_IMPL_H
 #define AS_CLI_CMD_ENSEMBLE_IMPL_H
