@@ -120,6 +120,28 @@ plot_range(const plot_fig *f, int axis, double *lo, double *hi)
 	return any ? 0 : -1;
 }
 
+int
+plot_add_cat(plot_fig *f, const char *name)
+{
+	if (f->ncat >= PLOT_MAX_CATS)
+		return -1;
+	snprintf(f->cat[f->ncat], sizeof f->cat[0], "%s", name);
+	return f->ncat++;
+}
+
+int
+plot_bar_range(const plot_fig *f, double *lo, double *hi)
+{
+	if (f->ncat <= 0)
+		return -1;
+	/* the centre is where every bar begins: always on the axis */
+	if (plot_range(f, -1, lo, hi) != 0)
+		*lo = *hi = f->centre;
+	*lo = fmin(*lo, f->centre);
+	*hi = fmax(*hi, f->centre);
+	return 0;
+}
+
 /* The nice step for about `want' intervals over span: 1, 2 or 5 times a
  * power of ten, the smallest that gives no more than want. */
 static double

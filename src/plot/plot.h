@@ -16,10 +16,15 @@
 #define PLOT_MAX_SERIES 8
 #define PLOT_MAX_TICKS 16
 
-/* How a series is drawn: a line through its points, or a mark at each. */
+#define PLOT_MAX_CATS 32
+#define PLOT_MAX_BARS 2     /* bar series a category row holds */
+
+/* How a series is drawn: a line through its points, a mark at each, or
+ * (in a bar chart) a bar from the centre to each point's x. */
 enum plot_style {
 	PLOT_LINE = 0,
-	PLOT_MARKS
+	PLOT_MARKS,
+	PLOT_BARS
 };
 
 typedef struct plot_series {
@@ -44,6 +49,14 @@ typedef struct plot_fig {
 	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
 	int nseries;
 	plot_series s[PLOT_MAX_SERIES];
+	/* A horizontal bar chart (a tornado) when ncat > 0: category i is
+	 * the row i from the top, named cat[i]; point (x, i) of the k-th
+	 * PLOT_BARS series is a bar on that row from x = centre to x, in the
+	 * k-th of its PLOT_MAX_BARS slices (the upper half, the lower). */
+	int ncat;
+	char cat[PLOT_MAX_CATS][48];
+	double centre;
+	char centre_name[64];   /* the centre line's legend ("as set 4.1 kg") */
 } plot_fig;
 
 /* A nice axis: [lo, hi] covers the data and ends on ticks, n ticks from
@@ -70,6 +83,12 @@ int plot_uses_right(const plot_fig *f);
 /* The data's range along x (axis -1) or y axis 0/1, over every series
  * on it: 0, or -1 when there is no point. */
 int plot_range(const plot_fig *f, int axis, double *lo, double *hi);
+
+/* A bar chart's category (its index, or -1 when there are
+ * PLOT_MAX_CATS); the range along x its bars span, the centre included
+ * (0, or -1 without categories). */
+int plot_add_cat(plot_fig *f, const char *name);
+int plot_bar_range(const plot_fig *f, double *lo, double *hi);
 
 /* Nice ticks for [lo, hi] with at most max_ticks of them (2 ..
  * PLOT_MAX_TICKS); a range of no width is widened around its value. */
@@ -122,8 +141,12 @@ typedef struct plot_text_opts {
 } plot_text_opts;
 
 /* The picture as text, malloc'd, lines ending in '\n': the title, the
- * axes' units, the plot with its ticks, the x axis and the legend.  NULL
- * with a reason in err (too small, out of memory, no point). */
+ * axes' units, the plot with its ticks, the x axis and the legend.  A bar
+ * chart: the title, a row per category (a blank row between them when
+ * the height has room), the x axis and the legend; block halves in UTF-8
+ * (upper the first bar series, lower the second, full both), in ASCII
+ * each series' character ('*' both).  NULL with a reason in err (too
+ * small, out of memory, no point). */
 char *plot_render_text(const plot_fig *f, const plot_text_opts *o,
                        char *err, size_t errlen);
 
@@ -131,7 +154,8 @@ char *plot_render_text(const plot_fig *f, const plot_text_opts *o,
 #define PLOT_MIN_WIDTH 30
 #define PLOT_MIN_HEIGHT 10
 
-/* A standalone SVG document of the same plot, width x height pixels.
+/* A standalone SVG document of the same plot, width x height pixels (a
+ * bar chart: a <rect> per bar, in a group per series).
  * 0, or -1 with errno set (a write failed). */
 int plot_write_svg(FILE *fp, const plot_fig *f, int width, int height);
 

@@ -10,10 +10,10 @@
 #include <string.h>
 
 #include "plot/style.h"
+#include "plot/svg_impl.h"
 
-/* Text with &, <, > and quotes escaped. */
-static int
-svg_text(FILE *fp, const char *s)
+int
+plot_svg_text(FILE *fp, const char *s)
 {
 	for (; *s != '\0'; s++) {
 		int r;
@@ -31,13 +31,13 @@ svg_text(FILE *fp, const char *s)
 	return 0;
 }
 
-static void
-svg_axis_name(FILE *fp, const plot_axis *a)
+void
+plot_svg_axis_name(FILE *fp, const plot_axis *a)
 {
-	svg_text(fp, a->label);
+	plot_svg_text(fp, a->label);
 	if (a->unit[0] != '\0') {
 		fputs(" (", fp);
-		svg_text(fp, a->unit);
+		plot_svg_text(fp, a->unit);
 		fputs(")", fp);
 	}
 }
@@ -107,7 +107,7 @@ svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
 	const char *col = plot_style_svg_colour(k);
 
 	fputs("<g class=\"series\" data-name=\"", fp);
-	svg_text(fp, s->name);
+	plot_svg_text(fp, s->name);
 	fprintf(fp, "\" data-points=\"%d\">\n", s->n);
 	if (s->style == PLOT_MARKS) {
 		for (int i = 0; i < s->n; i++) {
@@ -164,7 +164,7 @@ svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
 			        dash[0] ? " stroke-dasharray=\"" : "", dash,
 			        dash[0] ? "\"" : "");
 		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\">", x + 36, y);
-		svg_text(fp, f->s[k].name);
+		plot_svg_text(fp, f->s[k].name);
 		fputs("</text>\n", fp);
 	}
 	fputs("</g>\n", fp);
@@ -177,6 +177,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	double lo, hi;
 	int right = plot_uses_right(f);
 
+	if (f->ncat > 0)
+		return plot_write_svg_bars(fp, f, width, height);
 	memset(&b, 0, sizeof b);
 	b.x0 = 80;
 	b.y0 = 50;
@@ -197,13 +199,13 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	        "width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
 	        "font-family=\"sans-serif\">\n", width, height, width, height);
 	fputs("<title>", fp);
-	svg_text(fp, f->title);
+	plot_svg_text(fp, f->title);
 	fputs("</title>\n", fp);
 	fprintf(fp, "<rect width=\"%d\" height=\"%d\" fill=\"#fff\"/>\n",
 	        width, height);
 	fprintf(fp, "<text x=\"%d\" y=\"26\" font-size=\"16\" "
 	        "text-anchor=\"middle\">", width / 2);
-	svg_text(fp, f->title);
+	plot_svg_text(fp, f->title);
 	fputs("</text>\n", fp);
 	svg_ticks(fp, &b, right);
 	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
@@ -211,17 +213,17 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	        b.y1 - b.y0);
 	fprintf(fp, "<text x=\"%.1f\" y=\"%d\" font-size=\"13\" "
 	        "text-anchor=\"middle\">", (b.x0 + b.x1) / 2, height - 18);
-	svg_axis_name(fp, &f->x);
+	plot_svg_axis_name(fp, &f->x);
 	fputs("</text>\n", fp);
 	fprintf(fp, "<text transform=\"translate(20 %.1f) rotate(-90)\" "
 	        "font-size=\"13\" text-anchor=\"middle\">", (b.y0 + b.y1) / 2);
-	svg_axis_name(fp, &f->y[0]);
+	plot_svg_axis_name(fp, &f->y[0]);
 	fputs("</text>\n", fp);
 	if (right) {
 		fprintf(fp, "<text transform=\"translate(%d %.1f) rotate(90)\" "
 		        "font-size=\"13\" text-anchor=\"middle\">", width - 20,
 		        (b.y0 + b.y1) / 2);
-		svg_axis_name(fp, &f->y[1]);
+		plot_svg_axis_name(fp, &f->y[1]);
 		fputs("</text>\n", fp);
 	}
 	for (int k = 0; k < f->nseries; k++)

@@ -11,52 +11,10 @@
 #include <string.h>
 
 #include "plot/style.h"
-
-/* A growing string; oom set once an append failed (then it stays). */
-typedef struct sbuf {
-	char *p;
-	size_t n, cap;
-	int oom;
-} sbuf;
-
-static void
-sb_add(sbuf *b, const char *s, size_t len)
-{
-	if (b->oom)
-		return;
-	if (b->n + len + 1 > b->cap) {
-		size_t cap = b->cap ? b->cap : 1024;
-		char *np;
-
-		while (b->n + len + 1 > cap)
-			cap *= 2;
-		if ((np = realloc(b->p, cap)) == NULL) {
-			b->oom = 1;
-			return;
-		}
-		b->p = np;
-		b->cap = cap;
-	}
-	memcpy(b->p + b->n, s, len);
-	b->n += len;
-	b->p[b->n] = '\0';
-}
-
-static void
-sb_str(sbuf *b, const char *s)
-{
-	sb_add(b, s, strlen(s));
-}
-
-static void
-sb_spaces(sbuf *b, int n)
-{
-	while (n-- > 0)
-		sb_add(b, " ", 1);
-}
+#include "plot/text_impl.h"
 
 /* "speed (rpm)", or the label alone without a unit */
-static void
+void
 plot_axis_text(const plot_axis *a, char *buf, size_t len)
 {
 	if (a->unit[0] != '\0')
@@ -65,16 +23,7 @@ plot_axis_text(const plot_axis *a, char *buf, size_t len)
 		snprintf(buf, len, "%.76s", a->label);
 }
 
-/* The layout all the parts share. */
-typedef struct plot_layout {
-	int utf8, colour;
-	int width, rows, cols;  /* the canvas: rows x cols cells */
-	int lw, rw;             /* tick label widths left and right */
-	int right;              /* a right axis */
-	plot_scale xs, ys[2];
-} plot_layout;
-
-static int
+int
 plot_label_width(const plot_scale *s)
 {
 	char buf[32];
@@ -89,7 +38,7 @@ plot_label_width(const plot_scale *s)
 }
 
 /* dot coordinates of a value along a scale with `dots' dots */
-static int
+int
 plot_to_dot(double v, const plot_scale *s, int dots, int flip)
 {
 	double f = (v - s->lo) / (s->hi - s->lo);
@@ -103,7 +52,7 @@ plot_to_dot(double v, const plot_scale *s, int dots, int flip)
 
 /* The legend's entries: a sample of each series' line or mark. */
 static void
-plot_legend_sample(sbuf *b, const plot_fig *f, int k, const plot_layout *L)
+plot_legend_sample(plot_sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 {
 	const plot_series *s = &f->s[k];
 	char ch[4];
@@ -112,38 +61,38 @@ plot_legend_sample(sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 		char esc[16];
 
 		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(k));
-		sb_str(b, esc);
+		plot_sb_str(b, esc);
 	}
 	if (!L->utf8 || s->style == PLOT_MARKS) {
 		char c = plot_style_char(s, k);
 
 		/* four characters, as the braille sample's whole pattern */
 		for (int i = 0; i < 4; i++)
-			sb_add(b, s->style == PLOT_MARKS && i != 1 ? " " : &c, 1);
+			plot_sb_add(b, s->style == PLOT_MARKS && i != 1 ? " " : &c, 1);
 	} else {
 		plot_canvas c;
 		int phase = 0;
 
 		if (plot_canvas_init(&c, 4, 1, 1) != 0) {
-			sb_str(b, "    ");
+			plot_sb_str(b, "    ");
 		} else {
 			plot_canvas_line(&c, 0, 1, 7, 1, k, 0, plot_style_dash(k),
 			                 &phase);
 			for (int i = 0; i < 4; i++) {
 				plot_braille_char(c.bits[i], ch);
-				sb_str(b, ch);
+				plot_sb_str(b, ch);
 			}
 			plot_canvas_free(&c);
 		}
 	}
 	if (L->colour)
-		sb_str(b, "\033[0m");
+		plot_sb_str(b, "\033[0m");
 }
 
 /* The legend's lines: entries two spaces apart, wrapped at the width.
  * Counted (b NULL) before the layout decides the canvas's height. */
 static int
-plot_legend(sbuf *b, const plot_fig *f, const plot_layout *L)
+plot_legend(plot_sbuf *b, const plot_fig *f, const plot_layout *L)
 {
 	int lines = 0, col = 0;
 
@@ -152,7 +101,7 @@ plot_legend(sbuf *b, const plot_fig *f, const plot_layout *L)
 
 		if (col > 0 && col + w > L->width) {
 			if (b != NULL)
-				sb_str(b, "\n");
+				plot_sb_str(b, "\n");
 			lines++;
 			col = 0;
 			w -= 2;
@@ -161,15 +110,15 @@ plot_legend(sbuf *b, const plot_fig *f, const plot_layout *L)
 			lines += lines == 0;
 		if (b != NULL) {
 			if (col > 0)
-				sb_str(b, "  ");
+				plot_sb_str(b, "  ");
 			plot_legend_sample(b, f, k, L);
-			sb_str(b, " ");
-			sb_str(b, f->s[k].name);
+			plot_sb_str(b, " ");
+			plot_sb_str(b, f->s[k].name);
 		}
 		col += w;
 	}
 	if (b != NULL && col > 0)
-		sb_str(b, "\n");
+		plot_sb_str(b, "\n");
 	return lines;
 }
 
@@ -225,7 +174,7 @@ plot_tick_at_row(const plot_scale *s, int row, int rows, int dots_per,
 #define PLOT_GRID_DOT 0x02u
 
 static void
-plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour,
+plot_cell(plot_sbuf *b, const plot_canvas *c, int cx, int cy, int colour,
           int grid)
 {
 	int cell = cy * c->w + cx, own = c->owner[cell];
@@ -235,30 +184,30 @@ plot_cell(sbuf *b, const plot_canvas *c, int cx, int cy, int colour,
 		char esc[16];
 
 		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(own));
-		sb_str(b, esc);
+		plot_sb_str(b, esc);
 	}
 	if (c->braille && c->ascii[cell] != ' ') {
-		sb_add(b, &c->ascii[cell], 1);   /* a mark over the dots */
+		plot_sb_add(b, &c->ascii[cell], 1);   /* a mark over the dots */
 	} else if (c->braille) {
 		if (c->bits[cell] == 0 && grid) {
 			plot_braille_char(PLOT_GRID_DOT, ch);
-			sb_str(b, ch);
+			plot_sb_str(b, ch);
 		} else if (c->bits[cell] == 0)
-			sb_str(b, " ");
+			plot_sb_str(b, " ");
 		else {
 			plot_braille_char(c->bits[cell], ch);
-			sb_str(b, ch);
+			plot_sb_str(b, ch);
 		}
 	} else {
-		sb_add(b, &c->ascii[cell], 1);
+		plot_sb_add(b, &c->ascii[cell], 1);
 	}
 	if (colour && own >= 0)
-		sb_str(b, "\033[0m");
+		plot_sb_str(b, "\033[0m");
 }
 
 /* The canvas rows between the y axes, tick labels beside them. */
 static void
-plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
+plot_rows(plot_sbuf *b, const plot_canvas *c, const plot_layout *L)
 {
 	const char *vert = L->utf8 ? "\u2502" : "|";
 	const char *ltick = L->utf8 ? "\u2524" : "+";
@@ -285,33 +234,33 @@ plot_rows(sbuf *b, const plot_canvas *c, const plot_layout *L)
 
 		if (plot_tick_at_row(&L->ys[0], r, L->rows, per, &v)) {
 			plot_tick_label(v, L->ys[0].step, lab, sizeof lab);
-			sb_spaces(b, L->lw - (int)strlen(lab));
-			sb_str(b, lab);
-			sb_str(b, ltick);
+			plot_sb_spaces(b, L->lw - (int)strlen(lab));
+			plot_sb_str(b, lab);
+			plot_sb_str(b, ltick);
 		} else {
-			sb_spaces(b, L->lw);
-			sb_str(b, vert);
+			plot_sb_spaces(b, L->lw);
+			plot_sb_str(b, vert);
 		}
 		for (int x = 0; x < c->w; x++)
 			plot_cell(b, c, x, r, L->colour, gx[x] || (grow && x % 2));
 		if (L->right) {
 			if (plot_tick_at_row(&L->ys[1], r, L->rows, per, &v)) {
 				plot_tick_label(v, L->ys[1].step, lab, sizeof lab);
-				sb_str(b, rtick);
-				sb_str(b, lab);
+				plot_sb_str(b, rtick);
+				plot_sb_str(b, lab);
 			} else {
-				sb_str(b, vert);
+				plot_sb_str(b, vert);
 			}
 		}
-		sb_str(b, "\n");
+		plot_sb_str(b, "\n");
 	}
 	free(gx);
 }
 
 /* The x axis, its ticks marked, and a line of their labels under them
  * (a label that would run into the one before is left out). */
-static void
-plot_x_axis(sbuf *b, const plot_canvas *c, const plot_layout *L)
+void
+plot_x_axis(plot_sbuf *b, const plot_canvas *c, const plot_layout *L)
 {
 	char *mark = calloc((size_t)c->w, 1), lab[32];
 	char *line = malloc((size_t)L->width + 1);
@@ -343,31 +292,49 @@ plot_x_axis(sbuf *b, const plot_canvas *c, const plot_layout *L)
 		memcpy(line + at, lab, (size_t)len);
 		last = at + len - 1;
 	}
-	sb_spaces(b, L->lw);
-	sb_str(b, L->utf8 ? "\u2514" : "+");
-	for (int x = 0; x < c->w; x++)
-		sb_str(b, mark[x] ? (L->utf8 ? "\u252c" : "+") :
-		       (L->utf8 ? "\u2500" : "-"));
+	plot_sb_spaces(b, L->lw);
+	plot_sb_str(b, L->utf8 ? "\u2514" : "+");
+	for (int x = 0; x < c->w; x++) {
+		if (L->centre && x == L->centre_col)   /* the centre line's foot */
+			plot_sb_str(b, !L->utf8 ? "+" : mark[x] ? "\u253c" :
+			            "\u2534");
+		else
+			plot_sb_str(b, mark[x] ? (L->utf8 ? "\u252c" : "+") :
+			            (L->utf8 ? "\u2500" : "-"));
+	}
 	if (L->right)
-		sb_str(b, L->utf8 ? "\u2518" : "+");
-	sb_str(b, "\n");
+		plot_sb_str(b, L->utf8 ? "\u2518" : "+");
+	plot_sb_str(b, "\n");
 	/* no blanks at the end of a line */
 	for (int n = L->width; n > 0 && line[n - 1] == ' '; n--)
 		line[n - 1] = '\0';
-	sb_str(b, line);
-	sb_str(b, "\n");
+	plot_sb_str(b, line);
+	plot_sb_str(b, "\n");
 	free(mark);
 	free(line);
 }
 
-static void
-plot_centred(sbuf *b, const char *text, int width)
+void
+plot_x_scale(double lo, double hi, int cols, int whole, plot_scale *xs)
+{
+	/* x ticks about every ten columns, each label with room */
+	int xmax = cols / 10 + 1;
+
+	plot_nice_scale(lo, hi, xmax, xs);
+	while (xmax > 2 && (plot_label_width(xs) + 2) * xs->n > cols)
+		plot_nice_scale(lo, hi, --xmax, xs);
+	if (whole)
+		plot_scale_whole(xs);
+}
+
+void
+plot_centred(plot_sbuf *b, const char *text, int width)
 {
 	int len = (int)strlen(text);
 
-	sb_spaces(b, len < width ? (width - len) / 2 : 0);
-	sb_str(b, text);
-	sb_str(b, "\n");
+	plot_sb_spaces(b, len < width ? (width - len) / 2 : 0);
+	plot_sb_str(b, text);
+	plot_sb_str(b, "\n");
 }
 
 char *
@@ -376,11 +343,13 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 {
 	plot_layout L;
 	plot_canvas c;
-	sbuf b = { 0 };
+	plot_sbuf b = { 0 };
 	double lo, hi;
-	char left[80], right[80];
-	int legend, xmax;
+	char left[80], right[80], *text;
+	int legend;
 
+	if (f->ncat > 0)
+		return plot_render_bars(f, o, err, errlen);
 	memset(&L, 0, sizeof L);
 	L.utf8 = o->utf8;
 	L.colour = o->colour;
@@ -413,13 +382,7 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	L.rw = L.right ? plot_label_width(&L.ys[1]) : 0;
 	L.cols = o->width - L.lw - 1 - (L.right ? L.rw + 1 : 0);
 	plot_range(f, -1, &lo, &hi);
-	/* x ticks about every ten columns, each label with room */
-	xmax = L.cols / 10 + 1;
-	plot_nice_scale(lo, hi, xmax, &L.xs);
-	while (xmax > 2 && (plot_label_width(&L.xs) + 2) * L.xs.n > L.cols)
-		plot_nice_scale(lo, hi, --xmax, &L.xs);
-	if (f->x.whole)
-		plot_scale_whole(&L.xs);
+	plot_x_scale(lo, hi, L.cols, f->x.whole, &L.xs);
 	if (plot_canvas_init(&c, L.cols, L.rows, L.utf8) != 0) {
 		snprintf(err, errlen, "out of memory");
 		return NULL;
@@ -430,38 +393,20 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	right[0] = '\0';
 	if (L.right)
 		plot_axis_text(&f->y[1], right, sizeof right);
-	sb_str(&b, left);
+	plot_sb_str(&b, left);
 	if (L.right) {
 		int gap = o->width - (int)strlen(left) - (int)strlen(right);
-		sb_spaces(&b, gap > 1 ? gap : 1);
-		sb_str(&b, right);
+		plot_sb_spaces(&b, gap > 1 ? gap : 1);
+		plot_sb_str(&b, right);
 	}
-	sb_str(&b, "\n");
+	plot_sb_str(&b, "\n");
 	plot_rows(&b, &c, &L);
 	plot_x_axis(&b, &c, &L);
 	plot_axis_text(&f->x, left, sizeof left);
 	plot_centred(&b, left, o->width);
 	plot_legend(&b, f, &L);
 	plot_canvas_free(&c);
-	if (!b.oom) {
-		/* no blanks at the ends of lines (an empty canvas's right) */
-		char *r = b.p, *w = b.p, *blank = NULL;
-
-		for (; *r != '\0'; r++) {
-			if (*r == '\n' && blank != NULL)
-				w = blank;
-			if (*r != ' ')
-				blank = NULL;
-			else if (blank == NULL)
-				blank = w;
-			*w++ = *r;
-		}
-		*w = '\0';
-	}
-	if (b.oom) {
-		free(b.p);
+	if ((text = plot_sb_finish(&b)) == NULL)
 		snprintf(err, errlen, "out of memory");
-		return NULL;
-	}
-	return b.p;
+	return text;
 }

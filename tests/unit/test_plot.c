@@ -2,7 +2,8 @@
  * test_plot.c - the plotting library on known data: nice ticks and
  * ranges, the dots of a known line, braille characters, the ASCII
  * picture's axes, ticks and legend, and the SVG's structure (well-formed
- * nesting, one polyline per line series with its points).
+ * nesting, one polyline per line series with its points); a bar chart's
+ * rows, bars, centre line and rects.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -325,6 +326,165 @@ test_svg(void **state)
 	plot_free(&f);
 }
 
+/* A tornado of three parameters about a centre of 10: the first row's
+ * runs on either side, the second's reversed, the third's both above. */
+static void
+fill_bars(plot_fig *f)
+{
+	int lo, hi;
+
+	plot_init(f, "sensitivity: air");
+	plot_set_axis(&f->x, "air_used_kg", "kg");
+	f->centre = 10.0;
+	snprintf(f->centre_name, sizeof f->centre_name, "as set 10 kg");
+	plot_add_cat(f, "engine.inertia");
+	plot_add_cat(f, "tank.temperature");
+	plot_add_cat(f, "pipe.length");
+	lo = plot_add_series(f, "-10 %", 0, PLOT_BARS);
+	hi = plot_add_series(f, "+10 %", 0, PLOT_BARS);
+	f->s[lo].mark = '-';
+	f->s[hi].mark = '+';
+	plot_add_point(f, lo, 6.0, 0);
+	plot_add_point(f, hi, 14.0, 0);
+	plot_add_point(f, lo, 12.0, 1);
+	plot_add_point(f, hi, 8.0, 1);
+	plot_add_point(f, lo, 13.0, 2);
+	plot_add_point(f, hi, 11.0, 2);
+	plot_add_point(f, hi, NAN, 2);    /* a run that did not reach it */
+}
+
+/* The line of t that begins with prefix, as far as its newline. */
+static const char *
+line_of(const char *t, const char *prefix, char *buf, size_t len)
+{
+	for (const char *l = t; *l; l = strchr(l, '\n') + 1)
+		if (strncmp(l, prefix, strlen(prefix)) == 0) {
+			snprintf(buf, len, "%.*s", (int)(strchr(l, '\n') - l), l);
+			return buf;
+		}
+	return NULL;
+}
+
+static void
+test_bars(void **state)
+{
+	plot_text_opts o = { 80, 23, 0, 0 };
+	plot_fig f;
+	char err[128], row[256], *t;
+	const char *bar;
+	double lo, hi;
+	int lines = 0;
+
+	(void)state;
+	fill_bars(&f);
+	assert_int_equal(f.ncat, 3);
+	assert_int_equal(plot_points(&f), 6);
+	/* the bars span 6 .. 14, the centre inside */
+	assert_int_equal(plot_bar_range(&f, &lo, &hi), 0);
+	assert_true(lo == 6.0 && hi == 14.0);
+	f.centre = 20.0;
+	assert_int_equal(plot_bar_range(&f, &lo, &hi), 0);
+	assert_true(lo == 6.0 && hi == 20.0);
+	f.centre = 10.0;
+
+	t = plot_render_text(&f, &o, err, sizeof err);
+	assert_non_null(t);
+	for (const char *l = t; *l; l = strchr(l, '\n') + 1) {
+		assert_true(strchr(l, '\n') - l <= 80);
+		lines++;
+	}
+	/* title, three rows and two blank ones between, axis, ticks, name,
+	 * legend: no taller than it needs */
+	assert_int_equal(lines, 10);
+	assert_non_null(strstr(t, "air_used_kg (kg)"));
+	assert_non_null(strstr(t, "---- -10 %  ++++ +10 %  | as set 10 kg"));
+	/* row 1: lowered to the left of the centre, raised to the right,
+	 * as long as each other */
+	assert_non_null(line_of(t, "engine.inertia", row, sizeof row));
+	bar = strchr(strchr(row, '|') + 1, '|');   /* past the axis */
+	assert_non_null(bar);
+	assert_true(abs(count(row, "-") - count(row, "+")) <= 1);
+	assert_true(count(row, "-") > 20);
+	assert_true(strrchr(row, '-') < bar && strchr(bar, '+') > bar);
+	/* row 2 the other way about, as long as each other */
+	assert_non_null(line_of(t, "tank.temperature", row, sizeof row));
+	bar = strchr(strchr(row, '|') + 1, '|');   /* past the axis */
+	assert_true(strchr(row, '+') < bar);
+	assert_true(abs(count(row, "+") - count(row, "-")) <= 1);
+	assert_true(strchr(bar, '-') > bar);
+	/* row 3: both above, the shorter run shared ('*'), the longer
+	 * beyond it; its missing point draws nothing */
+	assert_non_null(line_of(t, "pipe.length", row, sizeof row));
+	bar = strchr(strchr(row, '|') + 1, '|');   /* past the axis */
+	assert_non_null(strstr(bar, "|***"));
+	assert_null(strchr(bar, '+'));
+	assert_true(count(bar, "-") > 0 && strrchr(bar, '*') < strchr(bar, '-'));
+	/* the x axis: the centre line's foot among the ticks */
+	assert_non_null(strstr(t, "+----"));
+	free(t);
+
+	/* UTF-8: upper half blocks for the first series, lower for the
+	 * second, full where both; colour per series */
+	o.utf8 = 1;
+	o.colour = 1;
+	t = plot_render_text(&f, &o, err, sizeof err);
+	assert_non_null(t);
+	assert_true(count(t, "\u2580") > 4 && count(t, "\u2584") > 4);
+	/* the centre line's foot on the axis, a tick there or not */
+	assert_true(strstr(t, "\u2534") != NULL || strstr(t, "\u253c") != NULL);
+	assert_non_null(strstr(t, "\033[34m"));
+	free(t);
+	o.colour = 0;
+	t = plot_render_text(&f, &o, err, sizeof err);
+	assert_true(count(t, "\u2588") > 0);
+	assert_null(strstr(t, "\033["));
+	free(t);
+
+	/* the least height: no blank rows between the categories */
+	o.height = 10;
+	t = plot_render_text(&f, &o, err, sizeof err);
+	assert_non_null(t);
+	assert_int_equal(count(t, "\n"), 10);
+	free(t);
+	o.height = 9;
+	assert_null(plot_render_text(&f, &o, err, sizeof err));
+	assert_non_null(strstr(err, "at least"));
+	/* too short for its rows: a clear error naming the height */
+	for (int i = 0; i < 5; i++)
+		plot_add_cat(&f, "friction.static");
+	o.height = 12;
+	assert_null(plot_render_text(&f, &o, err, sizeof err));
+	assert_non_null(strstr(err, "8 rows needs 13 lines; --height 13"));
+	plot_free(&f);
+}
+
+static void
+test_bars_svg(void **state)
+{
+	plot_fig f;
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *fp = open_memstream(&buf, &len);
+
+	(void)state;
+	fill_bars(&f);
+	assert_non_null(fp);
+	assert_int_equal(plot_write_svg(fp, &f, 800, 500), 0);
+	fclose(fp);
+	assert_true(svg_balanced(buf));
+	/* the background, the frame, a rect per bar, a swatch per series */
+	assert_int_equal(count(buf, "<rect"), 2 + 6 + 2);
+	assert_int_equal(count(buf, "<polyline"), 0);
+	assert_int_equal(count(buf, "<g class=\"series\""), 2);
+	assert_int_equal(count(buf, "data-points=\"3\""), 2);
+	assert_non_null(strstr(buf, ">engine.inertia</text>"));
+	assert_non_null(strstr(buf, ">as set 10 kg</text>"));
+	assert_non_null(strstr(buf, ">air_used_kg (kg)</text>"));
+	assert_non_null(strstr(buf, "<line class=\"centre\""));
+	free(buf);
+	plot_free(&f);
+}
+
 int
 main(void)
 {
@@ -335,6 +495,8 @@ main(void)
 		cmocka_unit_test(test_ascii_picture),
 		cmocka_unit_test(test_braille_picture),
 		cmocka_unit_test(test_svg),
+		cmocka_unit_test(test_bars),
+		cmocka_unit_test(test_bars_svg),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
