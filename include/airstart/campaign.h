@@ -187,6 +187,15 @@ typedef struct as_size_opts {
 	as_campaign_opts campaign; /* max_starts is set to starts */
 } as_size_opts;
 
+/* A volume the search tried and what it gave: the successful starts in
+ * a row, at most the N asked (the campaign stops there). */
+typedef struct as_size_probe {
+	double volume;         /* m3 */
+	int starts;
+} as_size_probe;
+
+#define AS_SIZE_PROBES 64
+
 typedef struct as_size_result {
 	int found;             /* 0: even v_max gives fewer than N starts */
 	double volume;         /* m3, smallest volume found giving N starts */
@@ -197,6 +206,9 @@ typedef struct as_size_result {
 	long sims;             /* simulations run in all */
 	int interrupted;       /* 1: stopped by the flag (campaign.interrupt);
 	                          found is 0, the counts are what completed */
+	int nprobes;           /* the campaigns tried, in the order run (the
+	                          first AS_SIZE_PROBES), for a plot */
+	as_size_probe probe[AS_SIZE_PROBES];
 } as_size_result;
 
 /* N = 1, scenario pressure, 1 litre, 100 m3, default campaign. */

@@ -45,6 +45,12 @@ size_starts(size_job *j, double v, char *err, size_t errlen)
 	j->res->sims += c.sims;
 	n = c.starts_ok;
 	as_campaign_free(&c);
+	if (j->res->nprobes < AS_SIZE_PROBES) {
+		as_size_probe *p = &j->res->probe[j->res->nprobes++];
+
+		p->volume = v;
+		p->starts = n;
+	}
 	return n;
 }
 

@@ -558,6 +558,27 @@ test_sizing(void **state)
 	assert_int_equal(starts_at(sc, r.volume, o.p_from, 2), 2);
 	assert_true(starts_at(sc, r.volume - o.tol, o.p_from, 2) < 2);
 	assert_true(r.campaigns >= 3);
+	/* every campaign tried is kept for a plot: the first at the
+	 * scenario's volume, each one's starts what a campaign there gives
+	 * (at most N), the answer and the largest failing volume among them */
+	assert_int_equal(r.nprobes, r.campaigns);
+	assert_true(r.probe[0].volume == sc->p.tank_volume);
+	{
+		int at_found = 0, at_fail = 0;
+
+		for (int i = 0; i < r.nprobes; i++) {
+			const as_size_probe *p = &r.probe[i];
+
+			assert_true(p->starts >= 0 && p->starts <= 2);
+			assert_true((p->starts >= 2) == (p->volume >= r.volume));
+			at_found += p->volume == r.volume;
+			at_fail += p->volume == r.volume_fail;
+		}
+		assert_int_equal(at_found, 1);
+		assert_int_equal(at_fail, 1);
+		assert_int_equal(starts_at(sc, r.probe[1].volume, o.p_from, 2),
+		                 r.probe[1].starts);
+	}
 	as_scenario_free(sc);
 }
 
