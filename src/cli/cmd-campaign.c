@@ -328,6 +328,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (nres == 0)
 		return CMD_OK;
+	plot_store_size(ctx, &o, nmodes > 0 ? modes : NULL, nres, res);
 	as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic);
 	as_scenario_format(ctx->sc, "control.mode", mode0, sizeof mode0);
 	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "

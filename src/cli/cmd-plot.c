@@ -1,8 +1,9 @@
 /*
  * cmd-plot.c - `plot': pictures of the last start's trace, the last
- * compare and the last campaign, drawn to the output in braille (ASCII
- * when the locale is not UTF-8) or written as an SVG file.  The data
- * comes from plot-store.c; the drawing from src/plot.
+ * compare, campaign and sweep (and, from plot-studies.c, sensitivity and
+ * size), drawn to the output in braille (ASCII when the locale is not
+ * UTF-8) or written as an SVG file.  The data comes from plot-store.c;
+ * the drawing from src/plot.
  */
 #include "cli/cmd.h"
 
@@ -26,7 +27,8 @@ static int plot_cmd(cmd_ctx *, int, char **);
 const cmd_entry cmd_plot_entry = {
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
-	"draw speed,bottle of the last start, compare, campaign or sweep METRIC",
+	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
+	"sensitivity or size",
 	plot_cmd
 };
 
@@ -470,7 +472,8 @@ plot_sweep(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 }
 
 static const char *const plot_kind_cmd[] = {
-	"plot", "plot compare", "plot campaign", "plot sweep"
+	"plot", "plot compare", "plot campaign", "plot sweep",
+	"plot sensitivity", "plot size"
 };
 
 int
@@ -488,6 +491,10 @@ plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o, plot_fig *f)
 		kind = 2;
 	else if (argc > 1 && strcmp(argv[1], "sweep") == 0)
 		kind = 3;
+	else if (argc > 1 && strcmp(argv[1], "sensitivity") == 0)
+		kind = 4;
+	else if (argc > 1 && strcmp(argv[1], "size") == 0)
+		kind = 5;
 	o->cmd = plot_kind_cmd[kind];
 	st = plot_options(ctx, o->cmd, argc, argv, kind ? 2 : 1, o);
 	if (st == CMD_OK) {
@@ -496,12 +503,15 @@ plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o, plot_fig *f)
 		else
 			st = kind == 1 ? plot_compare(ctx, o, f) :
 			     kind == 2 ? plot_campaign(ctx, o, f) :
-			     kind == 3 ? plot_sweep(ctx, o, f) : plot_trace(ctx, o, f);
+			     kind == 3 ? plot_sweep(ctx, o, f) :
+			     kind == 4 ? plot_sensitivity(ctx, o, f) :
+			     kind == 5 ? plot_size(ctx, o, f) : plot_trace(ctx, o, f);
 	}
 	if (st == CMD_OK && plot_points(f) == 0)
 		st = ctx_error(ctx, "%s: nothing to plot: no point has a value "
 		               "(%s)", plot_kind_cmd[kind], kind == 3 ?
-		               "a word metric has no number" :
+		               "a word metric has no number" : kind == 4 ?
+		               "no parameter's runs reached the measure" :
 		               "onoff has no set point");
 	if (st != CMD_OK)
 		plot_free(f);

@@ -3,7 +3,7 @@
  * library's one-at-a-time study (as_sensitivity_run) as a tornado table:
  * largest swing first, each run's change drawn about the base, '-' for
  * the parameter lowered, '+' for it raised ('*' where both go the same
- * way), in 80 columns.
+ * way), in 80 columns; kept for `plot sensitivity', its picture.
  */
 #include "cli/cmd.h"
 #include "cli/cmd-opt.h"
@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "airstart/sensitivity.h"
+#include "cli/plot-store.h"
 
 #define SENS_HALF 7               /* bar cells on each side of the base */
 
@@ -93,6 +94,7 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 	if (as_sensitivity_run(ctx->sc, argv[1], params, n, by, &s, err,
 	                       sizeof err) != 0)
 		return ctx_error(ctx, "sensitivity: %s", err);
+	plot_store_sensitivity(ctx, &s);   /* for `plot sensitivity' */
 	for (int i = 0; i < s.n; i++)
 		if (isfinite(s.row[i].swing) && s.row[i].swing > scale)
 			scale = s.row[i].swing;

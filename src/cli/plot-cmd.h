@@ -24,4 +24,9 @@ typedef struct plot_req {
 int plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o,
                plot_fig *f);
 
+/* The figures of the studies (plot-studies.c): the last sensitivity's
+ * tornado, the last size's search.  CMD_OK, or CMD_ERROR reported. */
+int plot_sensitivity(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
+int plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
+
 #endif

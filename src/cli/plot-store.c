@@ -228,6 +228,57 @@ fail:
 }
 
 void
+plot_store_sensitivity(cmd_ctx *ctx, const as_sensitivity *s)
+{
+	plot_store *ps = plot_store_get(ctx);
+
+	if (ps == NULL)
+		return;
+	ps->sens = *s;
+	ps->have_sens = 1;
+}
+
+void
+plot_store_size(cmd_ctx *ctx, const as_size_opts *o,
+                const char *const *modes, int n, const as_size_result *res)
+{
+	plot_store *ps = plot_store_get(ctx);
+	char (*names)[32];
+	as_size_result *r;
+
+	if (ps == NULL || n < 1)
+		return;
+	names = malloc((size_t)n * sizeof *names);
+	r = malloc((size_t)n * sizeof *r);
+	if (names == NULL || r == NULL) {
+		free(names);
+		free(r);
+		return;
+	}
+	for (int i = 0; i < n; i++) {
+		if (modes != NULL)
+			snprintf(names[i], sizeof names[i], "%s", modes[i]);
+		else if (as_scenario_format(ctx->sc, "control.mode", names[i],
+		                            sizeof names[i]) != 0)
+			names[i][0] = '\0';
+		r[i] = res[i];
+	}
+	free(ps->size_mode);
+	free(ps->size_res);
+	ps->size_mode = names;
+	ps->size_res = r;
+	ps->size_n = n;
+	ps->size_starts = o->starts;
+	if (!isnan(o->p_from))
+		snprintf(ps->size_from, sizeof ps->size_from, "%g bar",
+		         o->p_from / 1e5);
+	else if (as_scenario_format(ctx->sc, "tank.pressure", ps->size_from,
+	                            sizeof ps->size_from) != 0)
+		ps->size_from[0] = '\0';
+	ps->have_size = 1;
+}
+
+void
 plot_store_free(plot_store *ps)
 {
 	if (ps == NULL)
@@ -240,5 +291,7 @@ plot_store_free(plot_store *ps)
 	free(ps->cmp_valid);
 	free(ps->camp_bar);
 	free(ps->camp_ok);
+	free(ps->size_mode);
+	free(ps->size_res);
 	free(ps);
 }

@@ -1,12 +1,14 @@
 /*
  * plot-store.h - what `plot' draws from: the samples of the current start
  * (fed by the trace slot's callback, cmd-trace.c), and the results of the
- * last compare and the last campaign, kept by those commands.
+ * last compare, campaign, sweep, sensitivity and size, kept by those
+ * commands.
  */
 #ifndef AS_CLI_PLOT_STORE_H
 #define AS_CLI_PLOT_STORE_H
 
 #include "airstart/campaign.h"
+#include "airstart/sensitivity.h"
 #include "cli/ctx.h"
 
 /* Samples kept of one start: past this many every other one is dropped
@@ -38,6 +40,15 @@ typedef struct plot_store {
 	char (*sw_name)[48];     /* sw_cols names */
 	double *sw_val;          /* sw_rows x sw_cols */
 	char (*sw_text)[32];     /* sw_rows x sw_params */
+	/* the last sensitivity study, rows largest swing first */
+	int have_sens;
+	as_sensitivity sens;
+	/* the last size: the starts asked, the pressure the campaigns began
+	 * from, and each mode's search (the volumes it tried) */
+	int have_size, size_n, size_starts;
+	char size_from[32];
+	char (*size_mode)[32];
+	as_size_result *size_res;
 } plot_store;
 
 /* The most rows of a sweep kept for `plot sweep'. */
@@ -51,6 +62,11 @@ void plot_store_campaign(cmd_ctx *ctx, const as_campaign *c);
 /* Kept only from a sweep of single starts or of campaigns whose CSV has
  * its known columns. */
 void plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw);
+void plot_store_sensitivity(cmd_ctx *ctx, const as_sensitivity *s);
+/* n modes' results (modes NULL: the one is the scenario's own mode). */
+void plot_store_size(cmd_ctx *ctx, const as_size_opts *o,
+                     const char *const *modes, int n,
+                     const as_size_result *res);
 void plot_store_free(plot_store *ps);
 
 #endif

@@ -40,8 +40,8 @@ typedef struct plot_series {
 typedef struct plot_axis {
 	char label[48];         /* "speed" */
 	char unit[16];          /* "rpm"; empty: a bare number */
-	int whole;              /* counts (start 1, 2, ...): no tick between
-	                           whole numbers */
+	int whole;              /* counts (start 1, 2, ...; starts held): no
+	                           tick between whole numbers */
 } plot_axis;
 
 typedef struct plot_fig {
@@ -49,6 +49,8 @@ typedef struct plot_fig {
 	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
 	int nseries;
 	plot_series s[PLOT_MAX_SERIES];
+	int legend_low;         /* the SVG legend in the lower right, where a
+	                           rising curve leaves room (else upper left) */
 	/* A horizontal bar chart (a tornado) when ncat > 0: category i is
 	 * the row i from the top, named cat[i]; point (x, i) of the k-th
 	 * PLOT_BARS series is a bar on that row from x = centre to x, in the

@@ -142,6 +142,10 @@ svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
 {
 	double x = b->x0 + 10, y = b->y0 + 16;
 
+	if (f->legend_low) {   /* the box's 220 x 18n+6 in the lower right */
+		x = b->x1 - 224;
+		y = b->y1 - 18 * f->nseries - 1;
+	}
 	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
 	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"220\" height=\"%d\" "
 	        "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n",
@@ -193,6 +197,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 		if (plot_range(f, a, &lo, &hi) != 0)
 			lo = 0.0, hi = 1.0;
 		plot_nice_scale(lo, hi, 9, &b.ys[a]);
+		if (f->y[a].whole)
+			plot_scale_whole(&b.ys[a]);
 	}
 	fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
 	        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "

@@ -377,6 +377,8 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 			lo = 0.0, hi = 1.0;
 		plot_nice_scale(lo, hi, L.rows / 2 + 1 < 9 ? L.rows / 2 + 1 : 9,
 		                &L.ys[a]);
+		if (f->y[a].whole)
+			plot_scale_whole(&L.ys[a]);
 	}
 	L.lw = plot_label_width(&L.ys[0]);
 	L.rw = L.right ? plot_label_width(&L.ys[1]) : 0;
