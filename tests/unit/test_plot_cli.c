@@ -1,8 +1,8 @@
 /*
  * test_plot_cli.c - the figures `plot' builds from a session's data:
  * series, points and ranges of the last start's trace, compare,
- * campaign and sweep, checked against the session's own numbers; and the
- * clear error when there is nothing yet.
+ * campaign, sweep, sensitivity and size, checked against the session's
+ * own numbers; and the clear error when there is nothing yet.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -115,6 +115,8 @@ test_nothing_yet(void **state)
 	assert_int_equal(build("plot compare", &f), CMD_ERROR);
 	assert_int_equal(build("plot campaign", &f), CMD_ERROR);
 	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_ERROR);
+	assert_int_equal(build("plot sensitivity", &f), CMD_ERROR);
+	assert_int_equal(build("plot size", &f), CMD_ERROR);
 	assert_int_equal(f.nseries, 0);
 }
 
@@ -272,6 +274,147 @@ test_sweep(void **state)
 	plot_free(&f);
 }
 
+/* The tornado: a row per parameter in the study's order (largest swing
+ * first), the two runs as bars about the measure as set. */
+static void
+test_sensitivity(void **state)
+{
+	plot_fig f;
+	const as_sensitivity *s;
+	double lo, hi, mlo = INFINITY, mhi = -INFINITY;
+	int lines, circles, points;
+
+	(void)state;
+	run("sensitivity air_used_kg starter.flow_scale pipe.diameter "
+	    "tank.temperature\n");
+	s = &ctx.plots->sens;
+	assert_int_equal(build("plot sensitivity", &f), CMD_OK);
+	assert_int_equal(f.ncat, 3);
+	assert_int_equal(f.nseries, 2);
+	assert_string_equal(f.s[0].name, "at -10 %");
+	assert_string_equal(f.s[1].name, "at +10 %");
+	assert_int_equal(f.s[0].style, PLOT_BARS);
+	assert_string_equal(f.x.label, "air_used_kg");
+	assert_string_equal(f.x.unit, "kg");
+	assert_true(f.centre == s->m_base);
+	assert_non_null(strstr(f.centre_name, "kg"));
+	for (int i = 0; i < 3; i++) {
+		double dl = fabs(f.s[0].x[i] - f.centre);
+		double dh = fabs(f.s[1].x[i] - f.centre);
+
+		assert_string_equal(f.cat[i], s->row[i].param);
+		/* row i's bars on row i, at the measures the runs gave */
+		assert_true(f.s[0].y[i] == i && f.s[1].y[i] == i);
+		assert_true(f.s[0].x[i] == s->row[i].m_low);
+		assert_true(f.s[1].x[i] == s->row[i].m_high);
+		assert_true(fmax(dl, dh) == s->row[i].swing);
+		/* the largest swing on top */
+		if (i > 0)
+			assert_true(s->row[i].swing <= s->row[i - 1].swing);
+		mlo = fmin(mlo, fmin(f.s[0].x[i], f.s[1].x[i]));
+		mhi = fmax(mhi, fmax(f.s[0].x[i], f.s[1].x[i]));
+	}
+	assert_string_equal(f.cat[0], "starter.flow_scale");
+	/* the bars' range: the runs, the measure as set inside it */
+	assert_int_equal(plot_bar_range(&f, &lo, &hi), 0);
+	assert_true(lo == mlo && hi == mhi);
+	assert_true(lo < f.centre && f.centre < hi);
+	/* the SVG: the background, the frame, a rect per bar and a legend
+	 * swatch per series; no line series */
+	svg_counts(&f, &lines, &circles, &points);
+	assert_int_equal(lines, 0);
+	{
+		char *buf = NULL;
+		size_t len = 0;
+		FILE *fp = open_memstream(&buf, &len);
+
+		assert_int_equal(plot_write_svg(fp, &f, 800, 500), 0);
+		fclose(fp);
+		assert_int_equal(count(buf, "<rect"), 2 + 6 + 2);
+		assert_non_null(strstr(buf, ">starter.flow_scale</text>"));
+		free(buf);
+	}
+	plot_free(&f);
+	assert_int_equal(build("plot sensitivity air_used_kg", &f), CMD_ERROR);
+	assert_int_equal(build("plot sensitivity --against revs", &f),
+	                 CMD_ERROR);
+
+	/* starts: counts, on a whole axis; a row whose runs both give the
+	 * measure as set has bars of no length */
+	run("sensitivity starts engine.inertia --by 20%\n");
+	assert_int_equal(build("plot sensitivity", &f), CMD_OK);
+	assert_int_equal(f.ncat, 1);
+	assert_true(f.x.whole);
+	assert_string_equal(f.x.unit, "");
+	assert_string_equal(f.s[0].name, "at -20 %");
+	assert_true(f.s[0].x[0] == ctx.plots->sens.row[0].m_low);
+	plot_free(&f);
+}
+
+/* The size search: a line per mode through the volumes it tried in the
+ * order of volume, the starts asked as a level, the chosen volumes on it. */
+static void
+test_size(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+	double lo, hi, vlo = INFINITY, vhi = -INFINITY;
+	int lines, circles, points;
+
+	(void)state;
+	run("size 2 onoff pid --tol 10 l\n");
+	ps = ctx.plots;
+	assert_int_equal(ps->size_n, 2);
+	assert_string_equal(ps->size_mode[0], "onoff");
+	assert_int_equal(build("plot size", &f), CMD_OK);
+	assert_int_equal(f.nseries, 4);
+	assert_string_equal(f.x.label, "tank.volume");
+	assert_string_equal(f.x.unit, "m3");
+	assert_true(f.y[0].whole);
+	for (int m = 0; m < 2; m++) {
+		const as_size_result *r = &ps->size_res[m];
+		char name[48];
+
+		assert_true(r->found);
+		snprintf(name, sizeof name, "%s: %.4f m3", ps->size_mode[m],
+		         r->volume);
+		assert_string_equal(f.s[m].name, name);
+		/* every campaign of the search, ascending in volume, each the
+		 * starts it gave, the answer's N and the one below fewer */
+		assert_int_equal(f.s[m].n, r->campaigns);
+		assert_int_equal(f.s[m].n, r->nprobes);
+		for (int i = 0; i < f.s[m].n; i++) {
+			if (i > 0)
+				assert_true(f.s[m].x[i] > f.s[m].x[i - 1]);
+			assert_true(f.s[m].y[i] >= 0 && f.s[m].y[i] <= 2);
+			assert_true((f.s[m].y[i] >= 2) == (f.s[m].x[i] >= r->volume));
+			vlo = fmin(vlo, f.s[m].x[i]);
+			vhi = fmax(vhi, f.s[m].x[i]);
+		}
+		/* the chosen volume, marked on the level */
+		assert_true(f.s[3].x[m] == r->volume && f.s[3].y[m] == 2);
+	}
+	assert_string_equal(f.s[2].name, "2 starts asked");
+	assert_int_equal(f.s[2].n, 2);
+	assert_true(f.s[2].y[0] == 2 && f.s[2].y[1] == 2);
+	assert_int_equal(f.s[3].style, PLOT_MARKS);
+	assert_int_equal(f.s[3].n, 2);
+	/* x over every volume tried; the level spans it */
+	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
+	assert_true(lo == vlo && hi == vhi);
+	assert_true(f.s[2].x[0] == vlo && f.s[2].x[1] == vhi);
+	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
+	assert_true(hi == 2 && lo >= 0);
+	/* the SVG: three polylines, a circle per chosen volume and its
+	 * legend's */
+	svg_counts(&f, &lines, &circles, &points);
+	assert_int_equal(lines, 3);
+	assert_int_equal(points, f.s[0].n + f.s[1].n + 2);
+	assert_int_equal(circles, 2 + 1);
+	plot_free(&f);
+	assert_int_equal(build("plot size starts", &f), CMD_ERROR);
+}
+
 int
 main(void)
 {
@@ -282,6 +425,8 @@ main(void)
 		cmocka_unit_test(test_compare),
 		cmocka_unit_test(test_campaign),
 		cmocka_unit_test(test_sweep),
+		cmocka_unit_test(test_sensitivity),
+		cmocka_unit_test(test_size),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
