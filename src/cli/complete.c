@@ -415,8 +415,8 @@ cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 			cpl_words(c, ops);
 	} else if (strcmp(n, "plot") == 0) {
 		static const char *const kinds[] = { "compare", "campaign", "sweep",
-			"speed", "bottle", "pipe", "starter", "setpoint", "valve",
-			"purge", "gas", "air", "flow", NULL };
+			"sensitivity", "size", "speed", "bottle", "pipe", "starter",
+			"setpoint", "valve", "purge", "gas", "air", "flow", NULL };
 		static const char *const opts[] = { "--svg", "--against",
 			"--width", "--height", NULL };
 		static const char *const against[] = { "time", "revs", NULL };

@@ -129,6 +129,9 @@ test_modes_metrics_events(void **state)
 	expect_exactly("plot speed --ag", "--against");
 	expect_exactly("plot speed --against r", "revs");
 	expect_has("plot sweep air_", "air_used_kg");
+	expect_exactly("plot sen", "sensitivity");
+	expect_exactly("plot si", "size");
+	expect_exactly("plot size --s", "--svg");
 	expect_has("sensitivity air_", "air_used_kg");
 	expect_exactly("sensitivity starts starter.t", "starter.torque_scale");
 	expect_has("sensitivity starts ", "--by");
