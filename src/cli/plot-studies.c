@@ -133,7 +133,8 @@ plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 			vhi = fmax(vhi, p[i].volume);
 		}
 	}
-	snprintf(name, sizeof name, "%d starts asked", ps->size_starts);
+	snprintf(name, sizeof name, "%d start%s asked", ps->size_starts,
+	         ps->size_starts == 1 ? "" : "s");
 	need = plot_add_series(f, name, 0, PLOT_LINE);
 	if (isfinite(vlo) && (plot_add_point(f, need, vlo, ps->size_starts) ||
 	                      plot_add_point(f, need, vhi, ps->size_starts)))
