@@ -413,6 +413,12 @@ test_size(void **state)
 	assert_int_equal(circles, 2 + 1);
 	plot_free(&f);
 	assert_int_equal(build("plot size starts", &f), CMD_ERROR);
+	/* seven modes and the level and the marks are more than a plot's
+	 * eight series: refused, saying so */
+	run("size 1 onoff fixed dual pid pid-aw smc onoff --tol 50 l\n");
+	assert_int_equal(ctx.plots->size_n, 7);
+	assert_int_equal(build("plot size", &f), CMD_ERROR);
+	assert_int_equal(f.nseries, 0);
 }
 
 int
