@@ -408,6 +408,33 @@ fault_at_root(as_sim *s, double t, const double *y)
 		faults_root_mark(s, t, y);
 }
 
+/* A blow-through is done at its angle, the manifold clean: the angle is a
+ * root, so that it ends there and not at whatever step passes it (the
+ * manifold's gas changes only at exhaust-valve events, which are roots of
+ * their own, and blow_check looks after every step). */
+static int
+blow_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return !s->stuck && s->dir > 0 && s->seq.blow && !s->seq.ended &&
+	       s->y[Y_PHI] < s->phi_blow;
+}
+
+static double
+blow_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return y[Y_PHI] - s->phi_blow;
+}
+
+static void
+blow_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	blow_check(s);
+}
+
 const root_event step_root_events[R_COUNT] = {
 	[R_CRANK] = { "crank-angle", crank_active, crank_value,
 	              crank_root_fire, NULL },
@@ -428,6 +455,8 @@ const root_event step_root_events[R_COUNT] = {
 	               switch_fire, NULL },
 	[R_FAULT] = { "fault-condition", fault_active, fault_value, fault_fire,
 	              fault_at_root },
+	[R_BLOW] = { "blow-through-angle", blow_active, blow_value, blow_fire,
+	             NULL },
 };
 
 /* ---- time events: due (> s->t, or INFINITY), fire when due ---- */

@@ -273,8 +273,10 @@ test_compare(void **state)
 		for (int k = 1; k <= c.nrevs; k++)
 			if (as_compare_at(&c, k, m) != NULL)
 				last = k;
+		/* whole revolutions, to the accuracy of a located event
+		 * (about 1e-6 rev with the default 20 deg steps) */
 		for (int k = 1; k < last; k++)
-			assert_near(as_compare_at(&c, k, m)->purge_revs, k, 1e-6);
+			assert_near(as_compare_at(&c, k, m)->purge_revs, k, 1e-5);
 		/* the last row: the outcome, and the release valve shut
 		 * behind it (its delay plus at most a full closing) */
 		assert_true(as_compare_at(&c, last, m)->t >=

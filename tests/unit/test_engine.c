@@ -47,6 +47,12 @@ motored(as_scenario *sc, double omega)
 	as_sim *s;
 
 	sc->p.f_scale = 0.0;
+	/* these tests check the model's energy balance to 1e-7 and a hand
+	 * figure of the loss per cycle to 1e-4: the integrator is held to
+	 * 5 deg steps for them (the default 20 deg meets the engine's
+	 * accuracy check, 0.05 rpm against a run ten times finer, not a
+	 * balance of 23 J in 33.7 kJ) */
+	sc->p.max_step_angle = 5.0 * DEG;
 	s = new_sim(sc);
 	s->stuck = 0;
 	s->dir = 1;

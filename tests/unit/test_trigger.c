@@ -66,8 +66,16 @@ run_start(const char *fault, crossing *c, double more)
 {
 	char err[512];
 	as_scenario *sc = tu_nominal();
-	as_sim *s = as_sim_new(sc, err, sizeof err);
+	as_sim *s;
 
+	/* the triggers are checked against event times to 1e-9 s: with the
+	 * default 20 deg steps the state a root is stepped to differs from
+	 * the dense output it was found on by some 1e-5 rad/s, and a second
+	 * crossing of the same level follows microseconds later; 5 deg steps
+	 * bring that under 1e-9 s */
+	if (as_scenario_set(sc, "solver.max_step", "5 deg", err, sizeof err))
+		fail_msg("%s", err);
+	s = as_sim_new(sc, err, sizeof err);
 	if (s == NULL)
 		fail_msg("as_sim_new: %s", err);
 	as_scenario_free(sc);
