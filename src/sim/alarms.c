@@ -22,6 +22,7 @@
 #define BAR 1e5
 #define GAS_CLEAR 0.8        /* a gas level clears below 80 % of itself */
 #define AIR_CLEAR 1.05       /* low air clears 5 % above its level */
+#define AIR_LEVEL_TOL 1e-6   /* relative: on the level at a located root */
 
 /* A new record for an alarm just raised.  A full table drops its oldest
  * cleared record (acknowledged first); at most AS_AK_COUNT stand, so one
@@ -147,21 +148,39 @@ alarms_init_air(sim_alarms *al, double least_pa, double p_break)
 	al->p_low_air = al->low_air_least ? least_pa : p_break;
 }
 
-/* After each step (and when the simulation is made): the pressure the
- * next start draws on (two receivers: the other, when the switch-over
- * would hand over to it) against the low-air level.  The bottle falls
- * smoothly and slowly, so the step end (a few degrees of crank travel at
- * most) places the event closely enough without a root function. */
+/* The low-air level's crossing as a root function of the gauge pressure
+ * the next start draws on (step_events.c locates it, so the alarm comes
+ * at the crossing, not at the end of the step that passes it).  A located
+ * crossing puts the state on the level to within the integrator's
+ * tolerance (a few Pa either side, AIR_LEVEL_TOL): that counts as
+ * reaching it. */
+double
+alarms_air_root(const sim_alarms *al, double bar)
+{
+	if (!isfinite(al->p_low_air))
+		return NAN;
+	return (al->bits & 1u << AS_AK_LOW_AIR) ?
+	       bar - AIR_CLEAR * al->p_low_air * (1.0 - AIR_LEVEL_TOL) :
+	       al->p_low_air * (1.0 + AIR_LEVEL_TOL) - bar;
+}
+
+/* After each step, at that root, and when the simulation is made: the
+ * pressure the next start draws on (two receivers: the other, when the
+ * switch-over would hand over to it) against the low-air level; the
+ * after-step look catches the jumps no root sees (a switch-over). */
 void
 alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx)
 {
 	char text[120];
-	int r;
+	int r, crossed;
 
 	if (!isfinite(al->p_low_air))
 		return;
-	r = alarm_update(al, AS_AK_LOW_AIR, bar < al->p_low_air,
-	                 bar >= AIR_CLEAR * al->p_low_air);
+	/* the level crossed (alarm off) or the clearing level reached (on):
+	 * the same test as the root the stepper locates it by, so that the
+	 * state at that root changes the alarm */
+	crossed = alarms_air_root(al, bar) >= 0.0;
+	r = alarm_update(al, AS_AK_LOW_AIR, crossed, crossed);
 	if (r == 0)
 		return;   /* checked after every step: no text to make */
 	/* raised as the bottle falls through the level, the two would print

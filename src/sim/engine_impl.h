@@ -283,6 +283,10 @@ void alarms_init_air(sim_alarms *al, double least_pa, double p_break);
 int alarms_check_gas(sim_alarms *al, const as_params *p, double t,
                      double lel, sim_fx *fx);
 void alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx);
+/* The low-air alarm's next change as a root in the gauge pressure bar:
+ * rises through zero as bar falls to the level (alarm off) or climbs to
+ * the clearing level (alarm on); NAN when there is no level. */
+double alarms_air_root(const sim_alarms *al, double bar);
 int alarms_ack(sim_alarms *al, double t, int id, sim_fx *fx, char *err,
                size_t errlen);
 
@@ -326,6 +330,7 @@ void airplant_switch_fire(as_sim *s, sim_fx *fx);
  * when it is due, the one in use's otherwise. */
 int airplant_switch_due(const as_sim *s);
 double airplant_draw_gauge(const as_sim *s);
+double airplant_draw_gauge_at(const as_sim *s, const double *y);
 /* receiver 1's and 2's gauge pressure and temperature now */
 void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
                         double *t2);

@@ -127,10 +127,19 @@ airplant_switch_due(const as_sim *s)
 }
 
 double
+airplant_draw_gauge_at(const as_sim *s, const double *y)
+{
+	int due = airplant_switch_active(s) &&
+	          airplant_switch_value(s, y) > 0.0;
+
+	return due ? gauge_b(s, y) :
+	       tank_pressure(&s->p, y[Y_MASS], y[Y_TEMP]) - s->p.p_atm_abs;
+}
+
+double
 airplant_draw_gauge(const as_sim *s)
 {
-	return airplant_switch_due(s) ? gauge_b(s, s->y) :
-	       tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) - s->p.p_atm_abs;
+	return airplant_draw_gauge_at(s, s->y);
 }
 
 double

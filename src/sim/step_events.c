@@ -435,6 +435,31 @@ blow_fire(as_sim *s, goal *g)
 	blow_check(s);
 }
 
+/* The low-air alarm at the instant the pressure crosses its level, not at
+ * the end of the step that passes it (sim_air_check also looks after
+ * every step, for the jumps no root sees: a switch-over, a refill). */
+static int
+lowair_active(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return !isnan(alarms_air_root(&s->al, airplant_draw_gauge(s)));
+}
+
+static double
+lowair_value(const as_sim *s, const goal *g, double t, const double *y)
+{
+	(void)g;
+	(void)t;
+	return alarms_air_root(&s->al, airplant_draw_gauge_at(s, y));
+}
+
+static void
+lowair_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	sim_air_check(s);
+}
+
 const root_event step_root_events[R_COUNT] = {
 	[R_CRANK] = { "crank-angle", crank_active, crank_value,
 	              crank_root_fire, NULL },
@@ -457,6 +482,8 @@ const root_event step_root_events[R_COUNT] = {
 	              fault_at_root },
 	[R_BLOW] = { "blow-through-angle", blow_active, blow_value, blow_fire,
 	             NULL },
+	[R_LOWAIR] = { "low-air-level", lowair_active, lowair_value,
+	               lowair_fire, NULL },
 };
 
 /* ---- time events: due (> s->t, or INFINITY), fire when due ---- */

@@ -29,7 +29,7 @@ typedef struct goal {
 /* The root events, in table order (the order breaks ties). */
 enum root_id {
 	R_CRANK, R_PURGE, R_FO, R_DIS, R_SUCC, R_STALL, R_REST, R_BRK, R_REVS,
-	R_COMP, R_SWITCH, R_FAULT, R_BLOW, R_COUNT
+	R_COMP, R_SWITCH, R_FAULT, R_BLOW, R_LOWAIR, R_COUNT
 };
 
 typedef struct root_event {

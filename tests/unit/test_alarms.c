@@ -13,6 +13,7 @@
 
 #include <math.h>
 
+#include "airstart/campaign.h"
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
 
@@ -170,6 +171,74 @@ test_low_air(void **state)
 	as_sim_free(s);
 }
 
+/* Where the bottle crosses a level on a fine trace: the first sample
+ * below it, and the one before. */
+typedef struct level_watch {
+	double level, t_prev, p_prev, t_cross;
+} level_watch;
+
+static void
+watch_bottle(void *ud, const as_sample *smp)
+{
+	level_watch *w = ud;
+
+	if (isnan(w->t_cross) && smp->p_tank < w->level && !isnan(w->p_prev))
+		w->t_cross = w->t_prev + (w->p_prev - w->level) /
+		             (w->p_prev - smp->p_tank) * (smp->t - w->t_prev);
+	w->t_prev = smp->t;
+	w->p_prev = smp->p_tank;
+}
+
+/* The time of the low-air alarm of a start from 16 bar with the largest
+ * step max_step, the level the least starting pressure (14.4 bar, as at
+ * the prompt); *cross the crossing on a trace every 0.1 ms. */
+static double
+low_air_time(const char *max_step, double *cross)
+{
+	as_scenario *sc = tu_nominal();
+	level_watch w = { 0.0, NAN, NAN, NAN };
+	char err[256];
+	double t = NAN, least;
+	as_sim *s;
+
+	assert_int_equal(as_scenario_set(sc, "tank.pressure", "16 bar", err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_set(sc, "solver.max_step", max_step, err,
+	                                 sizeof err), 0);
+	assert_int_equal(as_scenario_least_start(sc, &least, err, sizeof err), 0);
+	s = as_sim_new(sc, err, sizeof err);
+	assert_non_null(s);
+	as_scenario_free(sc);
+	w.level = as_sim_low_air_pressure(s);
+	assert_near(w.level, least, 1e-6);
+	as_sim_set_trace(s, watch_bottle, &w, 1e-4);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	as_sim_run(s, AS_RUN_TIME, 10.0, 0, err, sizeof err);
+	for (int i = 0; i < as_sim_event_count(s); i++)
+		if (as_sim_event_at(s, i)->kind == AS_EV_ALARM && isnan(t))
+			t = as_sim_event_at(s, i)->t;
+	as_sim_free(s);
+	*cross = w.t_cross;
+	return t;
+}
+
+/* The bottle falling through the low-air level raises the alarm at the
+ * crossing (a root of the stepper), not at the end of the step that
+ * passes it: at the trace's crossing, whatever the step size. */
+static void
+test_low_air_at_crossing(void **state)
+{
+	double cross5, cross20;
+	double t5 = low_air_time("5 deg", &cross5);
+	double t20 = low_air_time("20 deg", &cross20);
+
+	(void)state;
+	assert_true(isfinite(cross20) && cross20 > 0.1);
+	assert_near(t20, cross20, 2e-4);
+	assert_near(t5, cross5, 2e-4);
+	assert_near(t5, t20, 1e-5);
+}
+
 int
 main(void)
 {
@@ -178,6 +247,7 @@ main(void)
 		cmocka_unit_test(test_misfire_raises_and_purge_clears),
 		cmocka_unit_test(test_levels_are_parameters),
 		cmocka_unit_test(test_low_air),
+		cmocka_unit_test(test_low_air_at_crossing),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
