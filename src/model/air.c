@@ -11,6 +11,7 @@
 #include "model/air.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #define LAMINAR_RE 2300.0
 
@@ -108,14 +109,16 @@ loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
 	return k->loss_per_rt * t_tank * g;
 }
 
-/* Starter state for a pipe-outlet pressure p2 (abs); *dp3 receives
- * dP3/dP2 (the valve opening, or 0 where the set point holds P3). */
+/* Starter state for a pipe-outlet pressure p2 (abs); *dflow and *dtorque
+ * receive the flow's and the torque's slopes in P2 (through dP3/dP2: the
+ * valve opening, or 0 where the set point holds P3). */
 static double
 demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
-       const air_in *in, double p2, air_out *o, double *dflow)
+       const air_in *in, double p2, air_out *o, double *dflow,
+       double *dtorque)
 {
 	double p3 = in->valve * (p2 - p->p_atm_abs), dp3 = in->valve;
-	double torque, flow, df;
+	double torque, flow, df, dt = 0.0;
 
 	if (p3 > in->setpoint_g) {
 		p3 = in->setpoint_g;
@@ -126,7 +129,7 @@ demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
 		dp3 = 0.0;
 	}
 	if (in->engaged) {
-		cat_eval_at(cat, cell, p3, &torque, &flow, &df);
+		cat_eval_at(cat, cell, p3, &torque, &flow, &df, &dt);
 	} else {
 		/* pinion out: the starter runs free until the valve has shut,
 		 * at its own free speed, whatever the engine does */
@@ -138,21 +141,51 @@ demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
 	o->mdot = flow;
 	o->torque = torque;
 	*dflow = df * dp3;
+	*dtorque = dt * dp3;
 	return flow;
 }
 
-/* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F'. */
+/* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F';
+ * d (may be NULL) receives the flow's and torque's slopes in P2. */
+typedef struct air_slopes {
+	double flow, torque;
+} air_slopes;
+
 static double
 residual(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
          const air_consts *k, const air_in *in, double p2, air_out *o,
-         double *dres)
+         double *dres, air_slopes *d)
 {
-	double dflow, dloss;
-	double flow = demand(p, cat, cell, in, p2, o, &dflow);
+	double dflow, dloss, dtorque;
+	double flow = demand(p, cat, cell, in, p2, o, &dflow, &dtorque);
 	double loss = loss_sq(k, in->t_tank, flow, &dloss);
 
+	if (d != NULL) {
+		d->flow = dflow;
+		d->torque = dtorque;
+	}
 	*dres = 2.0 * p2 + dloss * dflow;
 	return p2 * p2 - in->p_tank * in->p_tank + loss;
+}
+
+/* The starter's state carried from P2 = x to the Newton iterate next along
+ * its slopes: the catalogue is linear in pressure within a cell, so for a
+ * step this small the carried state is that of next to far below the
+ * loop's tolerance, and the residual there need not be evaluated. */
+static void
+carry(const as_params *p, const air_in *in, const air_slopes *d, double x,
+      double next, air_out *o)
+{
+	double p3 = in->valve * (next - p->p_atm_abs);
+
+	if (p3 > in->setpoint_g)
+		p3 = in->setpoint_g;
+	if (p3 < 0.0)
+		p3 = 0.0;
+	o->p_pipe = next;
+	o->p_starter_g = p3;
+	o->mdot += d->flow * (next - x);
+	o->torque += d->torque * (next - x);
 }
 
 int
@@ -160,13 +193,14 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
           const air_in *in, air_out *out)
 {
 	double p1 = in->p_tank, a, b, x, r, dr, tol = 1e-10 * p1;
+	double carry_tol = 1e-5 * p1;
 	int it;
 	cat_cell cell;
 
 	cat_speed_cell(cat, in->omega, &cell);
 
 	if (in->valve <= 0.0 || p1 <= p->p_atm_abs) {
-		residual(p, cat, &cell, k, in, p1, out, &dr);
+		residual(p, cat, &cell, k, in, p1, out, &dr, NULL);
 		out->mdot = 0.0;
 		out->torque = 0.0;
 		return 0;
@@ -177,7 +211,7 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	 * tight bracket [a, b] from the start, refined by Newton steps that
 	 * fall back to bisection when they would leave it */
 	b = p1;
-	r = residual(p, cat, &cell, k, in, b, out, &dr);
+	r = residual(p, cat, &cell, k, in, b, out, &dr, NULL);
 	if (r <= 0.0)
 		return 1;
 	a = p1 * p1 - r;
@@ -196,9 +230,10 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	if (!(x > a && x < b))
 		x = 0.5 * (a + b);
 	for (it = 2; it < 100; it++) {
+		air_slopes d;
 		double next;
 
-		r = residual(p, cat, &cell, k, in, x, out, &dr);
+		r = residual(p, cat, &cell, k, in, x, out, &dr, &d);
 		if (r == 0.0)
 			break;
 		if (r < 0.0)
@@ -208,6 +243,12 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 		next = x - r / dr;
 		if (fabs(next - x) <= tol)
 			break;   /* x is the root to within tol; out holds it */
+		if (fabs(next - x) <= carry_tol && next > a && next < b) {
+			/* Newton's next error is of the order of this step
+			 * squared: far inside tol; the state is carried there */
+			carry(p, in, &d, x, next, out);
+			break;
+		}
 		if (!(next > a && next < b))
 			next = 0.5 * (a + b);
 		if (b - a <= tol)

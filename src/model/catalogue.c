@@ -43,34 +43,43 @@ locate(const double *x, int n, double v, int *i, double *w)
 	*w = (v - x[lo]) / (x[lo + 1] - x[lo]);
 }
 
-static double
-bilinear(const as_catalogue *c, const double *tab, int is, double ws,
-         int ip, double wp)
-{
-	int n = c->n_speed;
-	double a = tab[ip * n + is] * (1.0 - ws) + tab[ip * n + is + 1] * ws;
-	double b = tab[(ip + 1) * n + is] * (1.0 - ws)
-	           + tab[(ip + 1) * n + is + 1] * ws;
-	return a * (1.0 - wp) + b * wp;
-}
-
 void
 cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell)
 {
 	locate(c->speed, c->n_speed, omega, &cell->i, &cell->w);
 }
 
+/* The value at pressure weight wp of a table column pair lo, hi (the
+ * speed cell's interpolation at the cell's two pressure rows), faded to
+ * zero below the first row, and its slope in pressure. */
+static double
+along_pressure(const as_catalogue *c, int ip, double wp, double fade,
+               double p, double lo, double hi, double *slope)
+{
+	if (fade < 1.0)
+		*slope = lo / c->pressure[0];
+	else if (p >= c->pressure[c->n_pressure - 1])
+		*slope = 0.0;
+	else
+		*slope = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
+	return fade * (lo * (1.0 - wp) + hi * wp);
+}
+
 void
 cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
-            double *torque, double *flow, double *dflow_dp)
+            double *torque, double *flow, double *dflow_dp,
+            double *dtorque_dp)
 {
 	int is = cell->i, ip, n = c->n_speed;
-	double ws = cell->w, wp, fade = 1.0, lo, hi;
+	double ws = cell->w, wp, fade = 1.0, dt;
+	const double *f = c->flow, *t = c->torque;
 
 	if (!(p > 0.0)) {
 		*torque = 0.0;
 		*flow = 0.0;
 		*dflow_dp = 0.0;
+		if (dtorque_dp != NULL)
+			*dtorque_dp = 0.0;
 		return;
 	}
 	if (p < c->pressure[0]) {
@@ -78,17 +87,18 @@ cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
 		p = c->pressure[0];
 	}
 	locate(c->pressure, c->n_pressure, p, &ip, &wp);
-	*torque = fade * bilinear(c, c->torque, is, ws, ip, wp);
-	lo = c->flow[ip * n + is] * (1.0 - ws) + c->flow[ip * n + is + 1] * ws;
-	hi = c->flow[(ip + 1) * n + is] * (1.0 - ws) +
-	     c->flow[(ip + 1) * n + is + 1] * ws;
-	*flow = fade * (lo * (1.0 - wp) + hi * wp);
-	if (fade < 1.0)
-		*dflow_dp = lo / c->pressure[0];
-	else if (p >= c->pressure[c->n_pressure - 1])
-		*dflow_dp = 0.0;
-	else
-		*dflow_dp = (hi - lo) / (c->pressure[ip + 1] - c->pressure[ip]);
+	*torque = along_pressure(c, ip, wp, fade, p,
+	                         t[ip * n + is] * (1.0 - ws) +
+	                         t[ip * n + is + 1] * ws,
+	                         t[(ip + 1) * n + is] * (1.0 - ws) +
+	                         t[(ip + 1) * n + is + 1] * ws, &dt);
+	*flow = along_pressure(c, ip, wp, fade, p,
+	                       f[ip * n + is] * (1.0 - ws) +
+	                       f[ip * n + is + 1] * ws,
+	                       f[(ip + 1) * n + is] * (1.0 - ws) +
+	                       f[(ip + 1) * n + is + 1] * ws, dflow_dp);
+	if (dtorque_dp != NULL)
+		*dtorque_dp = dt;
 }
 
 void
@@ -98,7 +108,7 @@ cat_eval_dp(const as_catalogue *c, double omega, double p, double *torque,
 	cat_cell cell;
 
 	cat_speed_cell(c, omega, &cell);
-	cat_eval_at(c, &cell, p, torque, flow, dflow_dp);
+	cat_eval_at(c, &cell, p, torque, flow, dflow_dp, NULL);
 }
 
 void

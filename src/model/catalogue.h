@@ -54,9 +54,11 @@ typedef struct cat_cell {
 	double w;     /* weight of speed[i+1], 0..1 */
 } cat_cell;
 void cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell);
-/* cat_eval_dp in a speed cell found by cat_speed_cell. */
+/* cat_eval_dp in a speed cell found by cat_speed_cell; *dtorque_dp (may
+ * be NULL) receives the torque's slope in pressure, N m/Pa. */
 void cat_eval_at(const as_catalogue *c, const cat_cell *cell, double p,
-                 double *torque, double *flow, double *dflow_dp);
+                 double *torque, double *flow, double *dflow_dp,
+                 double *dtorque_dp);
 
 /* The speed a disengaged (or overrun) starter runs at with supply p (Pa
  * gauge): per pressure row, where the torque line of its last two nodes

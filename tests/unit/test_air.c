@@ -205,6 +205,40 @@ test_air_loop(void **state)
 	assert_near(out.torque, 0.0, 0.0);
 }
 
+/* Across bottles, speeds and valve openings the loop's answer is one
+ * state: the flow and torque the catalogue gives at the starter pressure
+ * found to 1e-10, and Eq. 4.9 at the flow to 1e-9 of P1^2 (the loop's
+ * tolerance is 1e-10 of P1 in P2; the loop carries its last
+ * Newton step along the catalogue's slopes instead of evaluating it: this
+ * checks the carried state against the tables). */
+static void
+test_air_loop_state_consistent(void **state)
+{
+	as_catalogue c;
+	air_consts k;
+
+	(void)state;
+	fill_linear_catalogue(&c);
+	P.pipe_length = 120.0;
+	air_consts_init(&k, &P);
+	for (double bar = 5.0; bar <= 30.0; bar += 2.5)
+		for (double w = 0.5; w < 30.0; w += 3.7)
+			for (double v = 0.1; v <= 1.0; v += 0.3) {
+				air_in in = { bar * 1e5 + P.p_atm_abs, 300.0, v,
+				              INFINITY, w, 1 };
+				air_out o;
+
+				air_solve(&P, &c, &k, &in, &o);
+				assert_rel(o.mdot, cat_flow(&c, w, o.p_starter_g),
+				           1e-10);
+				assert_rel(o.torque, cat_torque(&c, w, o.p_starter_g),
+				           1e-10);
+				assert_rel(o.p_pipe * o.p_pipe +
+				           pipe_loss_sq(&P, 300.0, o.mdot),
+				           in.p_tank * in.p_tank, 1e-9);
+			}
+}
+
 int
 main(void)
 {
@@ -213,6 +247,7 @@ main(void)
 		cmocka_unit_test_setup(test_friction_stribeck_limit, setup),
 		cmocka_unit_test_setup(test_haaland_against_colebrook, setup),
 		cmocka_unit_test_setup(test_pipe_loss, setup),
+		cmocka_unit_test_setup(test_air_loop_state_consistent, setup),
 		cmocka_unit_test_setup(test_catalogue_interpolation, setup),
 		cmocka_unit_test_setup(test_bottle_isentropic, setup),
 		cmocka_unit_test_setup(test_air_loop, setup),
