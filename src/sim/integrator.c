@@ -1,7 +1,8 @@
 /*
- * integrator.c - Dormand-Prince 5(4) step, step-size update, Hermite
- * interpolation.  The tableau is the published one (Dormand & Prince,
- * 1980); tests/unit/test_integrator.c checks its order of convergence.
+ * integrator.c - Dormand-Prince 5(4) step, step-size update, dense
+ * output.  The tableau is the published one (Dormand & Prince, 1980);
+ * tests/unit/test_engine.c checks the step's order of convergence and the
+ * dense output's.
  */
 #include "sim/integrator.h"
 
@@ -142,18 +143,4 @@ rk_dense(int n, double h, double theta, const double *y0,
 
 	rk_poly_init(&p, n, h, y0, f0, y1, f1, k);
 	rk_poly_eval(&p, theta, out);
-}
-
-void
-rk_hermite(int n, double h, double theta, const double *y0,
-           const double *f0, const double *y1, const double *f1,
-           double *out)
-{
-	double t2 = theta * theta, t3 = t2 * theta;
-	double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta;
-	double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-
-	for (int i = 0; i < n; i++)
-		out[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] +
-		         h11 * h * f1[i];
 }

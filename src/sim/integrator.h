@@ -1,7 +1,7 @@
 /*
  * integrator.h - one explicit Runge-Kutta step of Dormand & Prince's 5(4)
- * pair, with its embedded error estimate, and cubic Hermite interpolation
- * between accepted steps (for locating events and for traces).
+ * pair, with its embedded error estimate, and the pair's dense output
+ * inside a step (for locating events and for traces).
  *
  * The step is first-same-as-last: the derivative at the new point comes out
  * of the step and is reused as the first stage of the next one.
@@ -36,8 +36,8 @@ double rk_step(rk_rhs_fn f, void *ctx, int n, double t, const double *y,
 /* The pair's own continuous extension (Dormand & Prince; the coefficients
  * as Hairer, Norsett & Wanner give them for DOPRI5): y at t0 + theta h,
  * 0 <= theta <= 1, fourth order, so that a state found inside a step is as
- * accurate as the step's own error estimate says; the cubic Hermite below
- * is one order short of that. */
+ * accurate as the step's own error estimate says (a cubic Hermite through
+ * the ends is one order short of that). */
 void rk_dense(int n, double h, double theta, const double *y0,
               const double *f0, const double *y1, const double *f1,
               const rk_stages *k, double *out);
@@ -59,11 +59,5 @@ double rk_poly_at(const rk_poly *p, int i, double theta);
 
 /* Next step size after a step of size h with error err (> 0). */
 double rk_next_h(double h, double err);
-
-/* Cubic Hermite interpolation of y at t0 + theta h, 0 <= theta <= 1, from
- * the values and derivatives at both ends. */
-void rk_hermite(int n, double h, double theta, const double *y0,
-                const double *f0, const double *y1, const double *f1,
-                double *out);
 
 #endif

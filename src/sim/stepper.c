@@ -7,9 +7,11 @@
  * land on them.  State events (a crank angle, a speed threshold, the shaft
  * stopping or breaking away) are functions of the state that rise through
  * zero: after each step their sign is checked, the earliest crossing is
- * located on the step's Hermite interpolant, and the step is redone from
- * its start to that instant, so the state at an event is an integrator
- * state, never an interpolated one.  Discrete changes are then made and
+ * located on the step's dense output (the pair's own fourth-order
+ * polynomial, which also gives the trace's samples and the crest of the
+ * speed inside a step), and the step is redone from its start to that
+ * instant, so the state at an event is an integrator state, never an
+ * interpolated one.  Discrete changes are then made and
  * the derivative recomputed before the next step.  The events themselves
  * are the rows of two const tables (step_events.c); the loops here run
  * over them.

@@ -330,7 +330,8 @@ test_integrator_dense_order(void **state)
 		exact = 0.5 * (cos(h / 2) + sin(h / 2)) + 0.5 * exp(-h / 2);
 		rk_dense(1, h, 0.5, y, f, y1, f1, &st, mid);
 		e_dense[k] = fabs(mid[0] - exact);
-		rk_hermite(1, h, 0.5, y, f, y1, f1, mid);
+		/* the cubic Hermite through both ends, at mid-step */
+		mid[0] = 0.5 * (y[0] + y1[0]) + h / 8.0 * (f[0] - f1[0]);
 		e_herm[k] = fabs(mid[0] - exact);
 	}
 	assert_true(e_dense[0] / e_dense[1] > 25 && e_dense[0] / e_dense[1] < 40);
