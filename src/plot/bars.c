@@ -194,15 +194,11 @@ plot_render_bars(const plot_fig *f, const plot_text_opts *o, char *err,
 	double lo, hi;
 	char name[80], *text;
 
+	/* the size was checked by plot_render, the one caller */
 	memset(&L, 0, sizeof L);
 	L.utf8 = o->utf8;
 	L.colour = o->colour;
 	L.width = o->width;
-	if (o->width < PLOT_MIN_WIDTH || o->height < PLOT_MIN_HEIGHT) {
-		snprintf(err, errlen, "a plot needs at least %d x %d characters",
-		         PLOT_MIN_WIDTH, PLOT_MIN_HEIGHT);
-		return NULL;
-	}
 	if ((nb = bars_series(f, idx)) < 0) {
 		snprintf(err, errlen, "a bar chart holds at most %d bar series "
 		         "and nothing else", PLOT_MAX_BARS);

@@ -61,6 +61,18 @@ svg_y(const svg_box *b, int axis, double v)
 	return b->y1 - (v - s->lo) / (s->hi - s->lo) * (b->y1 - b->y0);
 }
 
+void
+plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
+                const char *lab)
+{
+	fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+	        "stroke=\"#ddd\"/>\n", x, y_top, x, y_axis);
+	fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+	        "stroke=\"#000\"/>\n", x, y_axis, x, y_axis + 5);
+	fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">"
+	        "%s</text>\n", x, y_axis + 19, lab);
+}
+
 static void
 svg_ticks(FILE *fp, const svg_box *b, int right)
 {
@@ -71,12 +83,7 @@ svg_ticks(FILE *fp, const svg_box *b, int right)
 		double x = svg_x(b, b->xs.tick[i]);
 
 		plot_tick_label(b->xs.tick[i], b->xs.step, lab, sizeof lab);
-		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-		        "stroke=\"#ddd\"/>\n", x, b->y0, x, b->y1);
-		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-		        "stroke=\"#000\"/>\n", x, b->y1, x, b->y1 + 5);
-		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">"
-		        "%s</text>\n", x, b->y1 + 19, lab);
+		plot_svg_x_tick(fp, x, b->y0, b->y1, lab);
 	}
 	for (int a = 0; a <= right; a++) {
 		for (int i = 0; i < b->ys[a].n; i++) {

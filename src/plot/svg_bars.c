@@ -36,12 +36,7 @@ bars_ticks(FILE *fp, const bars_box *b)
 		double x = bars_x(b, b->xs.tick[i]);
 
 		plot_tick_label(b->xs.tick[i], b->xs.step, lab, sizeof lab);
-		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-		        "stroke=\"#ddd\"/>\n", x, b->y0, x, b->y1);
-		fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-		        "stroke=\"#000\"/>\n", x, b->y1, x, b->y1 + 5);
-		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">"
-		        "%s</text>\n", x, b->y1 + 19, lab);
+		plot_svg_x_tick(fp, x, b->y0, b->y1, lab);
 	}
 	fputs("</g>\n", fp);
 }

@@ -12,6 +12,10 @@
 int plot_svg_text(FILE *fp, const char *s);
 /* "speed (rpm)", escaped. */
 void plot_svg_axis_name(FILE *fp, const plot_axis *a);
+/* One tick of an x axis at x: its grid line from y_top down to the axis
+ * at y_axis, the tick mark below it and its label lab under that. */
+void plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
+                     const char *lab);
 /* The bar chart's document, for a figure with categories. */
 int plot_write_svg_bars(FILE *fp, const plot_fig *f, int width, int height);
 

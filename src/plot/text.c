@@ -348,17 +348,17 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	char left[80], right[80], *text;
 	int legend;
 
+	if (o->width < PLOT_MIN_WIDTH || o->height < PLOT_MIN_HEIGHT) {
+		snprintf(err, errlen, "a plot needs at least %d x %d characters",
+		         PLOT_MIN_WIDTH, PLOT_MIN_HEIGHT);
+		return NULL;
+	}
 	if (f->ncat > 0)
 		return plot_render_bars(f, o, err, errlen);
 	memset(&L, 0, sizeof L);
 	L.utf8 = o->utf8;
 	L.colour = o->colour;
 	L.width = o->width;
-	if (o->width < PLOT_MIN_WIDTH || o->height < PLOT_MIN_HEIGHT) {
-		snprintf(err, errlen, "a plot needs at least %d x %d characters",
-		         PLOT_MIN_WIDTH, PLOT_MIN_HEIGHT);
-		return NULL;
-	}
 	if (plot_points(f) == 0 || plot_range(f, -1, &lo, &hi) != 0) {
 		snprintf(err, errlen, "nothing to plot: no point in any series");
 		return NULL;
