@@ -1,6 +1,16 @@
 /*
- * files.h - how the engine library writes a file: never half a file over
- * a good one.
+ * files.h - how airstart writes a file: never half a file over a good one.
+ *
+ * A regular file (or a new one) is written under a temporary name beside
+ * its target, TARGET.tmp.PID.XXXXXX, flushed, synced and renamed over it
+ * when the writer commits, so a reader sees the old file or the new one,
+ * never a part.  A symbolic link is followed to the end of its chain and
+ * the target is replaced there; the link stays a link.  A FIFO or a device
+ * is written in place (through), never replaced by a file.  A writer that
+ * is discarded, or fails, removes its temporary and leaves the old file as
+ * it was; the temporaries of a process that was killed (kill -9, power
+ * cut) are removed by the next writer of the same target on the machine,
+ * once no process of that number lives.
  */
 #ifndef AIRSTART_FILES_H
 #define AIRSTART_FILES_H
@@ -10,11 +20,29 @@
 /* Writes the whole content to fp; 0, or -1 with errno set. */
 typedef int (*as_write_fn)(FILE *fp, const void *ud);
 
-/* Write path with fn: a regular file (or a new one) through a temporary
- * file beside it, flushed, synced and renamed over it, keeping the old
- * file's mode; a symbolic link is followed; a FIFO or a device is written
- * through.  0, or -1 with "PATH: reason" in err and the old file intact. */
+/* Write path with fn at once: as_file_begin, fn, as_file_commit.  0, or -1
+ * with "PATH: reason" in err and the old file intact. */
 int as_file_write(const char *path, as_write_fn fn, const void *ud,
                   char *err, size_t errlen);
+
+/* A file being written, for content that comes over time (a trace that
+ * streams rows while a start runs, a sweep's CSV member by member). */
+typedef struct as_file_out as_file_out;
+
+/* Open path for writing as above: the stream goes to the temporary (or to
+ * the FIFO or the device).  NULL with "PATH: reason" in err and errno
+ * set. */
+as_file_out *as_file_begin(const char *path, char *err, size_t errlen);
+/* Where to write; the writer owns it (never fclose it). */
+FILE *as_file_stream(const as_file_out *f);
+/* 1: a FIFO or a device, written in place (nothing to keep or replace). */
+int as_file_through(const as_file_out *f);
+/* Flush, sync and rename over the target, and free f.  0, or -1 with
+ * "PATH: cannot write: reason" in err, the temporary removed and the old
+ * file as it was (a FIFO or device got what was written before). */
+int as_file_commit(as_file_out *f, char *err, size_t errlen);
+/* Give up: the temporary removed, the target as it was; frees f (NULL is
+ * a no-op). */
+void as_file_discard(as_file_out *f);
 
 #endif

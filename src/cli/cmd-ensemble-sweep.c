@@ -7,12 +7,14 @@
  */
 #include "cli/cmd-ensemble.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "airstart/ensemble.h"
+#include "airstart/files.h"
 #include "cli/cmd.h"
 #include "cli/cmd-ensemble-impl.h"
 
@@ -22,6 +24,8 @@ typedef struct ens_sw_csv {
 	cmd_ctx *ctx;
 	FILE *fp;               /* NULL: the command output */
 	int bad;
+	const char *path;       /* of fp, for the message */
+	int why;                /* errno of the failed write */
 } ens_sw_csv;
 
 static const struct {
@@ -40,8 +44,10 @@ ens_sw_put(ens_sw_csv *c, const char *line)
 {
 	if (c->fp == NULL)
 		ctx_printf(c->ctx, "%s", line);
-	else if (fputs(line, c->fp) == EOF)
+	else if (fputs(line, c->fp) == EOF) {
 		c->bad = 1;
+		c->why = errno;
+	}
 }
 
 /* Member i's runs, as the sweep's CSV has them, after its number. */
@@ -67,7 +73,8 @@ ens_sw_member(void *ud, int i, const double *f, const as_sweep *sw)
 		ens_sw_put(c, line);
 	}
 	if (c->bad)
-		ctx_error(c->ctx, "sweep --ensemble: writing the CSV failed");
+		ctx_error(c->ctx, "sweep --ensemble: %s: cannot write: %s (the "
+		          "file is as it was)", c->path, strerror(c->why));
 	return c->bad;
 }
 
@@ -123,7 +130,8 @@ int
 cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
               int campaign, long seed, int no_faults)
 {
-	ens_sw_csv c = { ctx, NULL, 0 };
+	ens_sw_csv c = { ctx, NULL, 0, csv, 0 };
+	as_file_out *f = NULL;
 	int to_out = csv != NULL && strcmp(csv, "-") == 0, st;
 	as_scenario *own;
 	const as_scenario *sc;
@@ -132,14 +140,22 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 	as_ens_opts eo;
 	char err[512];
 
-	if (csv != NULL && !to_out && (c.fp = fopen(csv, "w")) == NULL)
-		return ctx_error(ctx, "sweep: cannot write %s", csv);
+	/* the members' rows go to a temporary beside the file, which takes
+	 * its name only when every member is in (airstart/files.h) */
+	if (csv != NULL && !to_out) {
+		if ((f = as_file_begin(csv, err, sizeof err)) == NULL)
+			return ctx_error(ctx, "sweep: %s", err);
+		c.fp = as_file_stream(f);
+	}
 	ens_opts(ctx, e, "sweep", &prog, &eo);
 	st = as_ens_sweep_run(sw, &eo, csv != NULL ? ens_sw_member : NULL, &c,
 	                      &s, err, sizeof err);
-	if (c.fp != NULL && fclose(c.fp) != 0 && !c.bad) {
+	if (f != NULL && (st != 0 || c.bad)) {
+		as_file_discard(f);
+	} else if (f != NULL && as_file_commit(f, err, sizeof err) != 0) {
 		c.bad = 1;
-		ctx_error(ctx, "sweep: writing %s failed", csv);
+		st = -1;
+		ctx_error(ctx, "sweep: %s", err);
 	}
 	if (st != 0 && (c.bad || ens_failed(ctx, "sweep", st, err))) {
 		as_ens_sweep_free(&s);

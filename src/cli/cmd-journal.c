@@ -11,7 +11,17 @@
  *
  * WALL_S counts seconds of the wall clock from `record'; SIM_T is the
  * simulated time, written with 17 digits so that replay compares the very
- * doubles.  Each line is flushed as written.  The session at `record' is
+ * doubles.  Each line is flushed as written.
+ *
+ * Unlike every other file airstart writes (airstart/files.h), a journal
+ * is appended in place, not written beside and renamed: it is the record
+ * of a class as it happens, and a session that is killed or crashes must
+ * leave every line written so far where a reader finds it.  It is created
+ * new (never over a file), each line is flushed as written (a killed
+ * process loses nothing flushed) and synced when the journal closes.  A
+ * line that cannot be written (a full disk) is said at once with the
+ * command's FILE:LINE, and nothing more is written: a journal with a hole
+ * would replay to a false difference.  The session at `record' is
  * a snapshot file beside the journal, so `replay' starts from exactly
  * where the recording started.  The dashboard's clock comes as `run until
  * T' lines, one a frame.  The replay runs one command at a time
@@ -82,9 +92,13 @@ jr_line(journal *j, const char *fmt, ...)
 {
 	va_list ap;
 
+	if (j->write_failed)
+		return;
 	va_start(ap, fmt);
-	if (vfprintf(j->fp, fmt, ap) < 0 || fflush(j->fp) != 0)
+	if (vfprintf(j->fp, fmt, ap) < 0 || fflush(j->fp) != 0) {
 		j->write_failed = 1;
+		j->write_errno = errno;
+	}
 	va_end(ap);
 }
 
@@ -183,6 +197,32 @@ journal_after(cmd_ctx *ctx, int status)
 	jr_events(ctx);
 	jr_line(j, "status\t%.3f\t%s\n", wall_now() - j->wall0,
 	        status == CMD_OK ? "ok" : status == CMD_FAIL ? "fail" : "error");
+	if (j->write_failed && !j->reported) {
+		j->reported = 1;
+		ctx_error(ctx, "record %s: a journal line could not be written "
+		          "(%s); the journal ends before this command",
+		          j->path, strerror(j->write_errno));
+	}
+}
+
+/* The file synced and closed, a failure kept in j.  EINVAL: a FIFO or a
+ * device, which has no disk to sync to. */
+static void
+jr_finish(journal *j)
+{
+	FILE *fp = j->fp;
+
+	if (fp == NULL)
+		return;
+	j->fp = NULL;
+	if (!j->write_failed && fsync(fileno(fp)) != 0 && errno != EINVAL) {
+		j->write_failed = 1;
+		j->write_errno = errno;
+	}
+	if (fclose(fp) != 0 && !j->write_failed) {
+		j->write_failed = 1;
+		j->write_errno = errno;
+	}
 }
 
 void
@@ -192,8 +232,7 @@ journal_close(cmd_ctx *ctx)
 
 	if (j == NULL)
 		return;
-	if (j->fp != NULL)
-		fclose(j->fp);
+	jr_finish(j);
 	free(j);
 	ctx->journal = NULL;
 }
@@ -211,20 +250,22 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 		else
 			ctx_printf(ctx, "recording to %s%s\n", j->path,
 			           j->write_failed ? " (a line could not be "
-			           "written)" : "");
+			           "written: the journal ends there)" : "");
 		return CMD_OK;
 	}
 	if (strcmp(argv[1], "off") == 0) {
-		int failed = j != NULL && j->write_failed;
 		char path[512];
+		int e;
 
 		if (j == NULL)
 			return ctx_error(ctx, "record off: not recording");
 		snprintf(path, sizeof path, "%s", j->path);
+		jr_finish(j);   /* the sync may be where a loss shows */
+		e = !j->write_failed ? 0 : j->write_errno ? j->write_errno : EIO;
 		journal_close(ctx);
-		if (failed)
+		if (e != 0)
 			return ctx_error(ctx, "record off: %s: lines were lost "
-			                 "(disk full?)", path);
+			                 "(%s)", path, strerror(e));
 		ctx_info(ctx, "journal %s closed\n", path);
 		return CMD_OK;
 	}

@@ -8,6 +8,7 @@
  */
 #include "cli/cmd.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "airstart/campaign.h"
+#include "airstart/files.h"
 #include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
@@ -252,7 +254,8 @@ swp_build(cmd_ctx *ctx, const swp_args *a)
 }
 
 /* Every row, to fp or (fp NULL) to the command output: the CSV, or with
- * faults (the text for its header) the shard file.  0 or -1. */
+ * faults (the text for its header) the shard file.  0, -1 when fp could
+ * not be written (errno says why), or -2 when the error is reported. */
 static int
 swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp, const char *faults)
 {
@@ -264,7 +267,7 @@ swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp, const char *faults)
 		    as_sweep_shard_header(sw, faults, line, sizeof line, err,
 		                          sizeof err) < 0) {
 			ctx_error(ctx, "%s", err);
-			return -1;
+			return -2;
 		}
 		if (i < 0 && faults == NULL)
 			as_sweep_csv_header(sw, line, sizeof line);
@@ -280,23 +283,33 @@ swp_write_csv(cmd_ctx *ctx, const as_sweep *sw, FILE *fp, const char *faults)
 	return 0;
 }
 
+/* The CSV (or the shard file) through a temporary beside path
+ * (airstart/files.h): a sweep that cannot finish writing leaves the file
+ * that was there before. */
 static int
 swp_csv_file(cmd_ctx *ctx, const as_sweep *sw, const char *path,
              const char *faults)
 {
-	FILE *fp;
-	int bad;
+	as_file_out *f;
+	char err[700];
 
 	if (strcmp(path, "-") == 0)
 		return swp_write_csv(ctx, sw, NULL, faults) == 0 ? CMD_OK
 		                                                 : CMD_ERROR;
-	fp = fopen(path, "w");
-	if (fp == NULL)
-		return ctx_error(ctx, "sweep: cannot write %s", path);
-	bad = swp_write_csv(ctx, sw, fp, faults) != 0;
-	bad |= fclose(fp) != 0;
-	if (bad)
-		return ctx_error(ctx, "sweep: writing %s failed", path);
+	if ((f = as_file_begin(path, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "sweep: %s", err);
+	errno = 0;
+	int st = swp_write_csv(ctx, sw, as_file_stream(f), faults);
+	int e = errno;
+
+	if (st != 0) {
+		as_file_discard(f);
+		return st == -2 ? CMD_ERROR :
+		       ctx_error(ctx, "sweep: %s: cannot write: %s", path,
+		                 strerror(e));
+	}
+	if (as_file_commit(f, err, sizeof err) != 0)
+		return ctx_error(ctx, "sweep: %s", err);
 	return CMD_OK;
 }
 

@@ -1,6 +1,12 @@
 /*
  * cmd-trace.c - streaming the gauges of every start to a CSV file at a
  * fixed interval of simulated time, in the units its header names.
+ *
+ * The rows go to a temporary beside the file (airstart/files.h) and take
+ * its name when the trace closes (`trace off', the next `trace', the end
+ * of the session): until then the old file is there as it was, and a
+ * session killed in the middle of a run leaves it so.  A FIFO or a device
+ * (/dev/stdout, a named pipe for a live plot) gets the rows as they come.
  */
 #include "cli/cmd.h"
 
@@ -8,6 +14,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "airstart/files.h"
 #include "airstart/params.h"
 #include "cli/plot-store.h"
 #include "cli/runs.h"
@@ -83,8 +90,9 @@ trc_row(void *ud, const as_sample *s)
 static int
 trc_trace(cmd_ctx *ctx, int argc, char **argv)
 {
-	char text[256], err[256];
+	char text[256], err[700];
 	double dt = 0.01;
+	as_file_out *f;
 	FILE *fp;
 	int st;
 
@@ -107,16 +115,24 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (strlen(argv[1]) >= sizeof ctx->trace.path)
 		return ctx_error(ctx, "trace: file name too long");
-	fp = fopen(argv[1], "w");
-	if (fp == NULL)
-		return ctx_error(ctx, "trace: cannot open %s: %s", argv[1],
+	f = as_file_begin(argv[1], err, sizeof err);
+	if (f == NULL)
+		return errno == ENXIO || errno == EISDIR ?
+		       ctx_error(ctx, "trace: %s", err) :
+		       ctx_error(ctx, "trace: cannot open %s: %s", argv[1],
 		                 strerror(errno));
 	/* A loss in the old file is reported; the new trace still starts. */
 	st = trace_close(ctx);
+	fp = as_file_stream(f);
+	ctx->trace.file = f;
 	ctx->trace.fp = fp;
 	ctx->trace.dt = dt;
+	errno = 0;
 	ctx->trace.write_failed = fputs(trc_header, fp) < 0;
 	ctx->trace.write_errno = errno;
+	snprintf(ctx->trace.origin, sizeof ctx->trace.origin, "%s",
+	         ctx->source != NULL ? ctx->source : "");
+	ctx->trace.origin_line = ctx->line;
 	snprintf(ctx->trace.path, sizeof ctx->trace.path, "%s", argv[1]);
 	if (ctx->sim != NULL)
 		trace_attach(ctx, ctx->sim);
@@ -133,29 +149,64 @@ trace_attach(cmd_ctx *ctx, as_sim *sim)
 	                 ctx->trace.dt : PLOT_REC_DT);
 }
 
+/* The trace's writer closed: committed (the file takes its new content)
+ * or, after a lost row, discarded (the old file stays).  *kept is 1 when
+ * the file is as it was before the trace. */
+static int
+trc_finish(ctx_trace *t, int commit, int *kept, char *err, size_t errlen)
+{
+	as_file_out *f = t->file;
+
+	*kept = !as_file_through(f);
+	t->file = NULL;
+	t->fp = NULL;
+	t->write_failed = 0;
+	if (!commit) {
+		as_file_discard(f);
+		return -1;
+	}
+	if (as_file_commit(f, err, errlen) == 0) {
+		*kept = 0;
+		return 0;
+	}
+	return -1;
+}
+
 int
 trace_close(cmd_ctx *ctx)
 {
 	ctx_trace *t = &ctx->trace;
-	int failed;
+	const char *src = ctx->source;
+	long line = ctx->line;
+	char err[700];
+	int failed, kept, st = CMD_OK;
 
 	if (t->fp == NULL)
 		return CMD_OK;
 	if (ctx->sim != NULL)
 		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
 	failed = t->write_failed || ferror(t->fp);
-	if (fclose(t->fp) != 0 && !failed) {
-		failed = 1;
-		t->write_errno = errno;
+	if (trc_finish(t, !failed, &kept, err, sizeof err) != 0) {
+		/* at the end of the session no line asked for the close: the
+		 * `trace' line did */
+		if (ctx->source == NULL && t->origin[0] != '\0') {
+			ctx->source = t->origin;
+			ctx->line = t->origin_line;
+		}
+		if (failed)
+			st = ctx_error(ctx, "trace %s: write failed (%s); %s",
+			               t->path, strerror(t->write_errno), kept ?
+			               "the file is as it was before the trace" :
+			               "the file is incomplete");
+		else
+			st = ctx_error(ctx, "trace %s%s", err, kept ? "; the "
+			               "file is as it was before the trace" : "");
+		ctx->source = src;
+		ctx->line = line;
 	}
-	t->fp = NULL;
-	t->write_failed = 0;
 	if (ctx->sim != NULL)
 		trace_attach(ctx, ctx->sim);   /* on for `plot' alone */
-	if (failed)
-		return ctx_error(ctx, "trace %s: write failed (%s); the file is "
-		                 "incomplete", t->path, strerror(t->write_errno));
-	return CMD_OK;
+	return st;
 }
 
 /* A row could not be written (the run stopped there): say so with the
@@ -165,7 +216,7 @@ int
 trace_failed(cmd_ctx *ctx)
 {
 	ctx_trace *t = &ctx->trace;
-	int e = t->write_errno;
+	int e = t->write_errno, kept = 0;
 	as_sample now = { 0 };
 
 	if (ctx->sim != NULL)
@@ -173,13 +224,14 @@ trace_failed(cmd_ctx *ctx)
 	if (t->fp != NULL) {
 		if (ctx->sim != NULL)
 			as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
-		fclose(t->fp);
-		t->fp = NULL;
-		t->write_failed = 0;
+		trc_finish(t, 0, &kept, NULL, 0);
 		if (ctx->sim != NULL)
 			trace_attach(ctx, ctx->sim);
 	}
+	/* a file keeps what it held before the trace: half a trace is not
+	 * put in its place */
 	return ctx_error(ctx, "trace %s: write failed (%s): the run stopped "
-	                 "at t = %.3f s; tracing is off", t->path, strerror(e),
-	                 now.t);
+	                 "at t = %.3f s; tracing is off%s", t->path, strerror(e),
+	                 now.t, kept ? " and the file is as it was before the "
+	                 "trace" : "");
 }

@@ -35,10 +35,16 @@ enum ctx_onerror {
 	CTX_ONERROR_CONTINUE   /* keep going (-k) */
 };
 
-/* An open trace file (cmd-trace.c); applies to the current and next starts. */
+/* An open trace file (cmd-trace.c); applies to the current and next starts.
+ * Its rows go to a temporary beside the file (files.h), renamed over it
+ * when the trace closes, so the old file stays until then. */
+struct as_file_out;
 typedef struct ctx_trace {
-	FILE *fp;               /* NULL: tracing off */
+	FILE *fp;               /* NULL: tracing off; else file's stream */
+	struct as_file_out *file; /* the writer */
 	char path[512];
+	char origin[512];       /* the script of the `trace' line ("": typed) */
+	long origin_line;       /* and its line, for an error at the end */
 	double dt;              /* s between rows */
 	int write_failed;       /* a row could not be written */
 	int write_errno;        /* why, for the message */

@@ -232,7 +232,10 @@ ex_csv_field(char *buf, size_t len, const char *s)
  * One line per trainee and exercise, appended in a single write on a
  * descriptor opened O_APPEND, so that two sessions writing the same
  * class's file never interleave inside a line; the header goes first when
- * the file is new (empty).
+ * the file is new (empty).  This file alone is appended in place rather
+ * than written beside and renamed (airstart/files.h): a rename would lose
+ * the line another session appended in between.  The line is synced
+ * before the result is said to be recorded.
  */
 static int
 ex_append_csv(cmd_ctx *ctx)
@@ -272,6 +275,8 @@ ex_append_csv(cmd_ctx *ctx)
 		ok = write(fd, EX_CSV_HEADER, strlen(EX_CSV_HEADER)) ==
 		     (ssize_t)strlen(EX_CSV_HEADER);
 	ok = ok && write(fd, line, strlen(line)) == (ssize_t)strlen(line);
+	/* EINVAL: a FIFO or a device, nothing to sync */
+	ok = ok && (fsync(fd) == 0 || errno == EINVAL);
 	if (!ok) {
 		int e = errno;
 

@@ -17,7 +17,9 @@ typedef struct journal {
 	double wall0;             /* s, monotonic clock at `record' */
 	const as_sim *sim;        /* the simulation whose events were written */
 	int events_written;       /* of that simulation */
-	int write_failed;
+	int write_failed;         /* a line was lost: nothing more is written */
+	int write_errno;          /* why */
+	int reported;             /* the loss has been said */
 	int cmd_open;             /* a cmd line awaits its status line */
 } journal;
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <wchar.h>
 
+#include "airstart/files.h"
 #include "cli/complete.h"
 #include "cli/ctx.h"
 
@@ -270,6 +271,37 @@ li_keep(lineinput *li, const char *s, size_t n)
 	return LI_OK;
 }
 
+/* libedit writes the entries to a stream, the writer's temporary. */
+typedef struct li_hist {
+	History *hist;
+} li_hist;
+
+static int
+li_save_fn(FILE *fp, const void *ud)
+{
+	const li_hist *h = ud;
+	HistEvent ev;
+
+	return history(h->hist, &ev, H_SAVE_FP, fp) < 0 ? -1 : 0;
+}
+
+/* The history file through a temporary beside it (airstart/files.h), so
+ * that a session killed while saving leaves the history it had: libedit's
+ * own H_SAVE writes the file in place. */
+static void
+li_save(lineinput *li)
+{
+	li_hist h = { li->hist };
+	char err[1200];
+
+	errno = 0;
+	if (as_file_write(li->histpath, li_save_fn, &h, err, sizeof err) == 0 ||
+	    li->hist_warned++)
+		return;
+	fprintf(li->err, "airstart: warning: history file not saved: %s; "
+	        "going on without it\n", err);
+}
+
 /* A new newest entry, saved at once.  Entries keep the newline el_gets
  * returns with a line, as every entry of an existing history file has. */
 static void
@@ -278,10 +310,8 @@ li_enter(lineinput *li, const char *s)
 	HistEvent ev;
 
 	history(li->hist, &ev, H_ENTER, s);
-	errno = 0;
-	if (li->histpath[0] != '\0' && !li->hist_warned &&
-	    history(li->hist, &ev, H_SAVE, li->histpath) < 0)
-		li_warn(li, "file not saved:");
+	if (li->histpath[0] != '\0' && !li->hist_warned)
+		li_save(li);
 }
 
 int

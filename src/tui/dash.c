@@ -21,6 +21,7 @@
 #include <curses.h>
 
 #include "airstart/campaign.h"
+#include "airstart/files.h"
 #include "cli/cmd.h"
 #include "cli/journal.h"
 #include "cli/share.h"
@@ -620,22 +621,38 @@ dash_teardown(dash *d)
 		d->ctx->events_shown = as_sim_event_count(d->ctx->sim);
 }
 
-static void
-dash_stats(const dash *d, double t_open)
-{
-	const char *path = getenv("AIRSTART_DASH_STATS");
-	FILE *fp;
-	const trend_buf *tb = &d->col[0].trend;
+typedef struct dash_stats_out {
+	const dash *d;
+	double t_open;
+} dash_stats_out;
 
-	if (path == NULL || *path == '\0' || (fp = fopen(path, "w")) == NULL)
-		return;
-	fprintf(fp, "frames %ld wall %.3f busy %.3f\n", d->frames,
-	        wall() - t_open, d->busy);
+static int
+dash_stats_fn(FILE *fp, const void *ud)
+{
+	const dash_stats_out *o = ud;
+	const trend_buf *tb = &o->d->col[0].trend;
+
+	fprintf(fp, "frames %ld wall %.3f busy %.3f\n", o->d->frames,
+	        wall() - o->t_open, o->d->busy);
 	/* what the first column's trend holds, for the tests */
 	fprintf(fp, "trend samples %ld first %.3f last %.3f bins %d bin %.3f\n",
 	        tb->samples, tb->n > 0 ? tb->t_first : NAN,
 	        tb->n > 0 ? tb->t[tb->n - 1] : NAN, tb->n, tb->bin);
-	fclose(fp);
+	return ferror(fp) ? -1 : 0;
+}
+
+/* For the tests (AIRSTART_DASH_STATS): written whole or not at all, as
+ * every file airstart writes (airstart/files.h); a test's diagnostics
+ * need no message. */
+static void
+dash_stats(const dash *d, double t_open)
+{
+	const char *path = getenv("AIRSTART_DASH_STATS");
+	dash_stats_out o = { d, t_open };
+	char err[600];
+
+	if (path != NULL && *path != '\0')
+		as_file_write(path, dash_stats_fn, &o, err, sizeof err);
 }
 
 static void
