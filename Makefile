@@ -5,6 +5,7 @@
 #   make test       build and run the whole test suite (unit + scripts)
 #   make bench      speed and accuracy of the engine (never part of test)
 #   make calibrate  the starter catalogue against the thesis's targets
+#   make memcheck   airstart under valgrind: no leak, no error (CI, after test)
 #   make deps       check the Debian packages (installs them when root)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           AddressSanitizer + UBSan build in build-san/
@@ -16,7 +17,7 @@ CC ?= cc
 PKG_CONFIG ?= pkg-config
 
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux libxml2-utils
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils valgrind
 
 ifeq ($(SAN),1)
 B = build-san
@@ -75,7 +76,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man
+.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man memcheck
 
 all: $(B)/airstart $(B)/airstart.1
 
@@ -172,6 +173,12 @@ unit: $(UNIT_BIN)
 test: all unit check-layering
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
+
+# A REPL session through a pipe, a script, a campaign, a compare, a sweep
+# on two threads and a dashboard session under tmux, each under valgrind's
+# memcheck; one line per job with its error count and lost bytes.
+memcheck: all
+	sh tools/memcheck.sh $(B)/airstart
 
 bench: all $(B)/bench
 	./$(B)/bench

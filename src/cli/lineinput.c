@@ -226,8 +226,11 @@ lineinput_new_editline(FILE *in, FILE *out, FILE *err, const cmd_ctx *ctx,
 	el_set(li->el, EL_EDITOR, "emacs");
 	el_set(li->el, EL_SIGNAL, 1);
 	el_set(li->el, EL_HIST, history, li->hist);
-	el_set(li->el, EL_ADDFN, "airstart-complete",
-	       "complete the word before the cursor", li_complete);
+	/* the wide call keeps these (static) names as they are: the narrow
+	 * el_set copies them, and el_end never frees the copies (valgrind:
+	 * 216 bytes definitely lost per session) */
+	el_wset(li->el, EL_ADDFN, L"airstart-complete",
+	        L"complete the word before the cursor", li_complete);
 	el_set(li->el, EL_BIND, "^I", "airstart-complete", NULL);
 	el_set(li->el, EL_BIND, "^R", "em-inc-search-prev", NULL);
 	/* ~/.editrc last, so that a user's own bindings win */
