@@ -68,7 +68,7 @@ cmp -s sc.ini sc.old || no "the old scenario was changed by a failed save"
 
 # the same on a real full file system, where one can be mounted (root)
 if [ "$(id -u)" -eq 0 ] && mkdir small &&
-	mount -t tmpfs -o size=64k airstart-nolost small 2>/dev/null; then
+	mount -t tmpfs -o size=512k airstart-nolost small 2>/dev/null; then
 	mnt=$tmp/small
 	printf 'the old trace\n' >small/t.csv
 	timeout 60 "$airstart" -q -c 'trace small/t.csv 0.1 ms; start; run' 2>err
@@ -76,6 +76,44 @@ if [ "$(id -u)" -eq 0 ] && mkdir small &&
 		no "trace on a full tmpfs: $(cat err)"
 	cmp -s small/t.csv t.old || no "the old trace on the full tmpfs changed"
 	[ -z "$(cd small && litter t.csv)" ] || no "temporary left on the tmpfs"
+
+	# a journal is appended in place (a class's record as it happens):
+	# when the disk fills under it, the first lost line is an error at
+	# once at that command's line, and the journal ends there.  The
+	# session reads a FIFO so that the disk fills between two commands.
+	rm -f small/t.csv
+	mkfifo jcmds || exit 1
+	trap "" PIPE   # a session that ended early: a failure below, not a kill
+	"$airstart" -q <jcmds >jout 2>jerr &
+	jpid=$!
+	exec 4>jcmds
+	printf 'record small/j.jnl\n' >&4
+	n=0
+	while ! grep -q 'session' small/j.jnl 2>/dev/null && [ $n -lt 400 ]; do
+		sleep 0.05
+		n=$((n + 1))
+	done
+	dd if=/dev/zero of=small/fill bs=4k 2>/dev/null
+	# the journal's last page fills first: lines enough to need another
+	long=$(printf '%0200d' 0)
+	i=0
+	while [ $i -lt 60 ]; do
+		printf 'echo %s\n' "$long" >&4
+		i=$((i + 1))
+	done
+	printf 'record\nquit\n' >&4
+	exec 4>&-
+	wait $jpid
+	rc=$?
+	[ $rc -eq 0 ] || no "journal on a full disk: exit $rc"
+	[ "$(grep -c 'a journal line could not be written' jerr)" -eq 1 ] ||
+		no "journal on a full disk: $(cat jerr)"
+	grep -Eq '^stdin:[0-9]+: record small/j.jnl: a journal line could not be written \(No space left on device\); the journal ends before this command$' jerr ||
+		no "journal on a full disk: $(cat jerr)"
+	grep -q 'recording to small/j.jnl (a line could not be written' jout ||
+		no "record does not say the journal lost a line"
+	head -1 small/j.jnl | grep -q '^# airstart journal 1$' ||
+		no "the journal lost its beginning"
 	umount small && mnt=
 fi
 
