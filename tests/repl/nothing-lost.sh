@@ -66,6 +66,21 @@ cmp -s sc.ini sc.old || no "the old scenario was changed by a failed save"
 [ -z "$(litter t.csv; litter s.csv; litter sc.ini)" ] ||
 	no "temporaries left: $(ls -a)"
 
+# a trace still open at the end of a script whose last rows cannot be
+# written: the error names the script's `trace' line
+printf 'echo go\ntrace t.csv 1 s\nstart\nrun\n' >end.air
+(
+	trap '' XFSZ
+	ulimit -f 1 # 512 or 1024 bytes: more than the header, less than a start
+	timeout 60 "$airstart" -q -f end.air >out 2>err
+	echo $? >rc
+)
+[ "$(cat rc)" -eq 2 ] || no "a trace lost at the end: exit $(cat rc), expected 2"
+grep -q '^end.air:2: trace t.csv: cannot write: File too large; the file is as it was before the trace$' err ||
+	no "a trace lost at the end: $(cat err)"
+cmp -s t.csv t.old || no "the old trace was changed by a trace lost at the end"
+[ -z "$(litter t.csv)" ] || no "temporaries left: $(ls -a)"
+
 # the same on a real full file system, where one can be mounted (root)
 if [ "$(id -u)" -eq 0 ] && mkdir small &&
 	mount -t tmpfs -o size=512k airstart-nolost small 2>/dev/null; then
