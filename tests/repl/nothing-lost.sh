@@ -156,21 +156,23 @@ timeout 30 "$airstart" -q -c 'trace link.csv 100 ms; start; run 1 s' 2>err ||
 [ -z "$(litter target.csv)" ] || no "temporary left beside the link's target"
 
 # 5. a folder that cannot be written: the error names the path (root
-# writes everywhere: run as nobody there, where setpriv can)
+# writes everywhere: run as nobody there, where setpriv can; setpriv
+# starts airstart itself, which it may do where nobody could not reach
+# the binary, so the probe is the very command)
 mkdir ro && printf 'keep\n' >ro/t.csv && chmod 555 ro
 as=
 if [ "$(id -u)" -ne 0 ]; then
-	as=" "
+	as=env
 elif command -v setpriv >/dev/null 2>&1 && chmod 755 "$tmp" &&
-	setpriv --reuid=65534 --regid=65534 --clear-groups \
-		"$airstart" -q -c 'echo ok' >/dev/null 2>&1; then
+	[ "$(setpriv --reuid=65534 --regid=65534 --clear-groups \
+		"$airstart" -q -c 'echo ok' 2>/dev/null)" = ok ]; then
 	as="setpriv --reuid=65534 --regid=65534 --clear-groups"
 fi
 if [ -n "$as" ]; then
-	$as timeout 30 "$airstart" -q -c 'trace ro/t.csv' 2>err
+	$as "$airstart" -q -c 'trace ro/t.csv' 2>err
 	grep -q '^-c:1: trace: cannot open ro/t.csv: Permission denied$' err ||
 		no "trace into a read-only folder: $(cat err)"
-	$as timeout 30 "$airstart" -q -c 'save ro/t.csv' 2>err
+	$as "$airstart" -q -c 'save ro/t.csv' 2>err
 	grep -q '^-c:1: ro/t.csv: cannot create a temporary file beside it: Permission denied$' err ||
 		no "save into a read-only folder: $(cat err)"
 	[ "$(cat ro/t.csv)" = keep ] || no "the file in the read-only folder changed"
