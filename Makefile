@@ -6,6 +6,8 @@
 #   make bench      speed and accuracy of the engine (never part of test)
 #   make calibrate  the starter catalogue against the thesis's targets
 #   make deps       check the Debian packages (installs them when root)
+#   make fuzz       run each libFuzzer target FUZZ_S seconds (default 60),
+#                   built with clang under ASan and UBSan in build-fuzz/
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           AddressSanitizer + UBSan build in build-san/
 #   WERROR=1        warnings are errors (CI)
@@ -16,11 +18,19 @@ CC ?= cc
 PKG_CONFIG ?= pkg-config
 
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux libxml2-utils
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils \
+               clang libclang-rt-14-dev
 
 ifeq ($(SAN),1)
 B = build-san
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+else ifeq ($(FUZZ),1)
+# `make fuzz' builds here: every object carries libFuzzer's coverage
+# counters (fuzzer-no-link); only the targets link libFuzzer's main
+B = build-fuzz
+CC = clang
+OPT = -O1
+SANFLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 else
 B = build
 SANFLAGS =
@@ -48,7 +58,7 @@ LDFLAGS += $(SANFLAGS) -pthread
 # would go on to build with no flags after deps had failed.  Goals that
 # need no flags skip it, so that `make clean' or `make deps' alone work
 # before the packages are there.
-NO_CONFIG_GOALS = clean deps check-layering
+NO_CONFIG_GOALS = clean deps check-layering fuzz
 ifneq ($(or $(filter-out $(NO_CONFIG_GOALS),$(MAKECMDGOALS)),$(if $(MAKECMDGOALS),,all)),)
 include $(B)/config.mk
 ifneq ($(strip $(CONFIG_MISSING_DEB)),)
@@ -75,7 +85,8 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man
+.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man \
+	fuzz fuzz-run fuzz-build
 
 all: $(B)/airstart $(B)/airstart.1
 
@@ -161,10 +172,47 @@ lint-man: $(B)/airstart.1
 run: all
 	./$(B)/airstart
 
+# Fuzzing (README, "Fuzzing").  fuzz/fuzz_NAME.c is one target each; with
+# FUZZ=1 they link libFuzzer in build-fuzz/fuzz/, otherwise replay_main.c
+# in $(B)/fuzz-replay/, which `make test' runs on the findings kept under
+# tests/fuzz-regress/NAME/.  The dictionary comes from the program's tables
+# (fuzz/gen_dict.c), the seeds from scenarios/ and tests/
+# (tools/fuzz-corpus.sh).
+FUZZ_S ?= 60
+FUZZ_TARGETS := scenario catalogue units cmdline script
+FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
+FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
+FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)
+
+$(B)/fuzz/%.o: CFLAGS += $(APP_CFLAGS) $(TUI_CFLAGS)
+
+$(FUZZ_BIN): $(B)/fuzz/fuzz_%: $(B)/fuzz/fuzz_%.o $(FUZZ_COMMON_OBJ) $(FRONT_OBJ) $(B)/libairstart.a
+	$(CC) $(LDFLAGS) -fsanitize=fuzzer -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+
+$(FUZZ_REPLAY_BIN): $(B)/fuzz-replay/%: $(B)/fuzz/fuzz_%.o $(B)/fuzz/replay_main.o $(FUZZ_COMMON_OBJ) $(FRONT_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+
+$(B)/fuzz/gen-dict: $(B)/fuzz/gen_dict.o $(FRONT_OBJ) $(B)/libairstart.a
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+
+$(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
+	{ cat fuzz/syntax.dict && ASAN_OPTIONS=detect_leaks=0 $(B)/fuzz/gen-dict; } > $@.tmp && mv $@.tmp $@
+
+fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict
+
+# a sub-make, so that build-fuzz has its own flags and config.mk
+fuzz:
+	@$(MAKE) --no-print-directory FUZZ=1 fuzz-run
+
+fuzz-run: fuzz-build
+	sh tools/fuzz-corpus.sh $(B)/corpus $(FUZZ_TARGETS)
+	sh tools/fuzz-run.sh $(B) $(FUZZ_S) $(FUZZ_TARGETS)
+
 unit: $(UNIT_BIN)
 
 # deps has run already, to write $(B)/config.mk
-test: all unit check-layering
+test: all unit check-layering $(FUZZ_REPLAY_BIN)
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
 
@@ -199,6 +247,6 @@ install: all
 	install -m 644 scenarios/* $(DESTDIR)$(PREFIX)/share/airstart/scenarios/
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-fuzz
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

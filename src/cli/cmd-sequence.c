@@ -94,6 +94,10 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 	as_bottle b = { 0 }, full;
 	double least;
 
+	if (ctx->sandbox.on && ctx->sandbox.sims_left-- <= 0) {
+		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
+		return NULL;
+	}
 	if (ctx->sim != NULL)
 		as_sim_bottle(ctx->sim, 0, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;

@@ -56,6 +56,9 @@ trc_row(void *ud, const as_sample *s)
 	char sp[32] = "";   /* empty: no pressure-control valve (onoff) */
 
 	plot_store_sample(ctx, s);   /* what `plot' draws of this start */
+	if (ctx->sandbox.on && ctx->sandbox.samples_left-- <= 0 &&
+	    ctx->interrupt != NULL)
+		*ctx->interrupt = 1;   /* the fuzz targets' budget is spent */
 	if (fp == NULL || ctx->trace.write_failed)
 		return;
 	if (isfinite(s->setpoint))

@@ -254,6 +254,8 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_ERROR;
 	if (nargs < ce->min_args || (ce->max_args >= 0 && nargs > ce->max_args))
 		return cmd_usage(ctx, ce);
+	if (ctx->sandbox.on && cmd_sandbox_check(ctx, ce, argc, argv) != CMD_OK)
+		return CMD_ERROR;
 	/* a Ctrl-C at the prompt must not cut short the next command */
 	if (ctx->interrupt != NULL)
 		*ctx->interrupt = 0;

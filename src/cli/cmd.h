@@ -109,6 +109,11 @@ const cmd_entry *cmd_find(cmd_ctx *ctx, const char *name);
 /* Resolve argv[0], check the argument count and run the command. */
 int cmd_execute(cmd_ctx *ctx, int argc, char **argv);
 
+/* With ctx->sandbox.on: CMD_OK when ce may run with these words, else
+ * the refusal, reported (cmd-sandbox.c). */
+int cmd_sandbox_check(cmd_ctx *ctx, const cmd_entry *ce, int argc,
+                      char **argv);
+
 /* Report `usage: NAME ARGS' for ce; returns CMD_ERROR. */
 int cmd_usage(cmd_ctx *ctx, const cmd_entry *ce);
 

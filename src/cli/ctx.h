@@ -53,6 +53,20 @@ typedef struct ctx_campaign {
 	double air_used_kg;     /* all its starts */
 } ctx_campaign;
 
+/* The fence the fuzz targets (fuzz/) run the command language in, so that
+ * random input can neither touch the file system, wait on a terminal, a
+ * socket or stdin, nor keep the engine busy: with `on', cmd_execute refuses
+ * the commands that would (cmd-sandbox.c); every start stops, as at a
+ * Ctrl-C, once the session has had `samples_left' samples of simulated time
+ * (one per PLOT_REC_DT, counted by the trace slot in cmd-trace.c); and
+ * after `sims_left' fresh simulations (each may search the least starting
+ * pressure: a dozen whole starts) cmd_fresh_sim makes no more. */
+typedef struct ctx_sandbox {
+	int on;
+	long samples_left;
+	int sims_left;
+} ctx_sandbox;
+
 typedef struct cmd_ctx {
 	as_scenario *sc;        /* current scenario, owned; never NULL */
 	as_sim *sim;            /* current start, owned; NULL before the first */
@@ -103,6 +117,8 @@ typedef struct cmd_ctx {
 	                            (share.c); NULL: not shared */
 	struct plot_store *plots; /* what `plot' draws (plot-store.c);
 	                            NULL until a sample or result is kept */
+	ctx_sandbox sandbox;    /* the fuzz targets' fence; off (zero) in
+	                           every front end */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

@@ -160,8 +160,8 @@ view_events_header(dash *d, tui_rect r)
 	const char *const head[] = {
 		"EVENTS AND ALARMS   time axis: " TREND_LEGEND,
 		"EVENTS AND ALARMS  " TREND_LEGEND,
-		"EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng. "
-		"S success A alarm X fail",
+		("EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng. "
+		 "S success A alarm X fail"),   /* one entry: clang asks */
 		"EVENTS AND ALARMS  axis letters F G I D S A X: ? ? ?",
 		"EVENTS AND ALARMS",
 	};
