@@ -1,6 +1,7 @@
 #!/bin/sh
 # The test suite: every unit-test binary in BUILD/tests, every script
-# transcript in tests/scripts, then the REPL tests in tests/repl.
+# transcript in tests/scripts, then the REPL tests in tests/repl, then the
+# fuzz targets' kept findings (tests/fuzz-regress).
 # Usage: sh tests/run.sh BUILD
 #
 # A script test NAME.air comes with NAME.out (stdout, exact), optionally
@@ -175,6 +176,33 @@ for t in "$top"/tests/repl/*.sh; do
 	else
 		echo "FAIL repl/$name"
 		sed 's/^/    /' "$tmp/repl.out"
+		failed=$((failed + 1))
+	fi
+done
+
+# Fuzz regressions: each fuzz target (fuzz/fuzz_NAME.c), built without
+# libFuzzer as BUILD/fuzz-replay/NAME, is fed the inputs its fuzzing found
+# once (tests/fuzz-regress/NAME/, fixed since) and the seeds it starts
+# from; it aborts or crashes on a finding that came back.
+for t in "$build"/fuzz-replay/*; do
+	[ -x "$t" ] || continue
+	name=$(basename "$t")
+	set -- "$top/tests/fuzz-regress/$name"
+	[ -d "$1" ] || set --
+	case $name in
+	scenario) set -- "$@" "$top/scenarios/c26-33l9.ini" "$top/tests/scripts/designs" ;;
+	catalogue) set -- "$@" "$top/scenarios/starter-catalogue.csv" ;;
+	script) set -- "$@" "$top/scenarios/validation-24.9bar.air" ;;
+	esac
+	if [ $# -eq 0 ]; then
+		echo "ok fuzz-regress/$name (nothing kept)"
+		passed=$((passed + 1))
+	elif (cd "$tmp" && "$t" "$@") >"$tmp/fz.out" 2>&1; then
+		echo "ok fuzz-regress/$name ($(sed -n 's/^replayed //p' "$tmp/fz.out"))"
+		passed=$((passed + 1))
+	else
+		echo "FAIL fuzz-regress/$name"
+		tail -n 30 "$tmp/fz.out" | sed 's/^/    /'
 		failed=$((failed + 1))
 	fi
 done

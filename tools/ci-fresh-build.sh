@@ -47,7 +47,8 @@ exec '$(command -v id)' \"\$@\""
 fresh() {
 	mkdir "$tmp/$1" &&
 		(cd "$top" && tar -cf - --exclude=./build --exclude=./build-san \
-			--exclude=./.git .) | (cd "$tmp/$1" && tar -xf -)
+			--exclude=./build-fuzz --exclude=./.git .) |
+		(cd "$tmp/$1" && tar -xf -)
 }
 
 # check WHAT COMMAND...: report ok when COMMAND succeeds, else FAIL with
@@ -77,7 +78,7 @@ no_objects() {
 		[ ! -e "$tmp/$1/build/config.mk" ]
 }
 
-all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils"
+all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils clang libclang-rt-14-dev"
 line="sudo apt-get install -y $all_pkgs"
 
 # 1. Not root, nothing installed: deps prints the exact apt-get line and
