@@ -26,8 +26,8 @@ int fz_write(const char *dir, const char *name, const void *p, size_t len);
 
 /* A command context on a copy of the built-in scenario (its time limit
  * 10 s), in the sandbox (ctx.h) with `samples' samples of simulated time
- * and `sims' fresh simulations, its output and errors thrown away.  0, or
- * -1 (then nothing to free). */
+ * and `sims' fresh simulations, its output and errors thrown away (on
+ * stdout with FUZZ_SHOW set).  0, or -1 (then nothing to free). */
 int fz_ctx_open(cmd_ctx *ctx, long samples, int sims);
 void fz_ctx_close(cmd_ctx *ctx);
 

@@ -107,7 +107,12 @@ int fz_ctx_open(cmd_ctx *ctx, long samples, int sims)
 		return -1;
 	if ((sc = as_scenario_dup(fz_nominal)) == NULL)
 		return -1;
-	ctx_init(ctx, sc, fz_null, fz_null);
+	/* FUZZ_SHOW=1: what the commands say, on stdout (for a person, and
+	 * for tests/repl/fuzz-sandbox.sh) */
+	if (getenv("FUZZ_SHOW") != NULL)
+		ctx_init(ctx, sc, stdout, stdout);
+	else
+		ctx_init(ctx, sc, fz_null, fz_null);
 	ctx->sandbox.on = 1;
 	ctx->sandbox.samples_left = samples;
 	ctx->sandbox.sims_left = sims;
