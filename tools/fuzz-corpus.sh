@@ -8,6 +8,9 @@
 #   cmdline    each command line of the shipped and tested scripts
 #   script     the shipped and tested scripts whole
 # and for every target its kept findings, tests/fuzz-regress/NAME/.
+# OUT/NAME is made afresh: every run starts from these seeds, so a short
+# run stays short (libFuzzer runs its whole corpus before the clock starts,
+# and the script target does a few inputs a second).
 # Usage: sh tools/fuzz-corpus.sh OUT NAME...
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,6 +25,7 @@ seed() { cat >"$1/$2"; }
 
 for name; do
 	d=$out/$name
+	rm -rf "$d"
 	mkdir -p "$d"
 	case $name in
 	scenario)
