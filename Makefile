@@ -201,8 +201,12 @@ $(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
 
 fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict
 
-# a sub-make, so that build-fuzz has its own flags and config.mk
+# a sub-make, so that build-fuzz has its own flags and config.mk; the
+# build in FUZZ_JOBS jobs even under a plain `make fuzz' (a first build
+# with clang's sanitizers is most of a short run), the targets one by one
+FUZZ_JOBS ?= 2
 fuzz:
+	@$(MAKE) --no-print-directory FUZZ=1 -j$(FUZZ_JOBS) fuzz-build
 	@$(MAKE) --no-print-directory FUZZ=1 fuzz-run
 
 fuzz-run: fuzz-build
