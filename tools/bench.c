@@ -16,8 +16,8 @@
 #include "airstart/campaign.h"
 #include "airstart/sim.h"
 #include "airstart/scenario.h"
+#include "airstart/physics.h"
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define TRACE_DT 0.001
 #define MAX_SAMPLES 40000
 
@@ -130,7 +130,7 @@ accuracy_check(as_scenario *sc)
 	air_b = as_sim_metrics(b)->air_used_kg;
 	n = base.n < fine.n ? base.n : fine.n;
 	for (int i = 0; i < n; i++)
-		dmax = fmax(dmax, fabs(base.speed[i] - fine.speed[i]) * RPM);
+		dmax = fmax(dmax, fabs(base.speed[i] - fine.speed[i]) * AS_RPM);
 	printf("  air used %.6f kg vs %.6f kg: %.4f %% (limit 0.1 %%)\n", air_a,
 	       air_b, 100 * fabs(air_a - air_b) / air_b);
 	printf("  speed: largest difference %.4f rpm over %d samples at %g s "

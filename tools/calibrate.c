@@ -19,8 +19,8 @@
 #include "model/friction.h"
 #include "control/allocation.h"
 #include "sim/engine_impl.h"
+#include "airstart/physics.h"
 
-#define RPM (60.0 / (2.0 * M_PI))
 
 typedef struct purge_window { double t0, t1, lo, hi, first, last; } purge_window;
 
@@ -94,9 +94,9 @@ report_start(const char *label, as_sim *s, const purge_window *pw)
 	       m->bottle_start_bar, m->bottle_end_bar, m->air_used_kg);
 	if (pw)
 		printf("  purge speed %.1f .. %.1f rpm over %.1f .. %.1f s "
-		       "(%.1f rpm first, %.1f rpm last)\n", pw->lo * RPM,
-		       pw->hi * RPM, pw->t0, pw->t1, pw->first * RPM,
-		       pw->last * RPM);
+		       "(%.1f rpm first, %.1f rpm last)\n", pw->lo * AS_RPM,
+		       pw->hi * AS_RPM, pw->t0, pw->t1, pw->first * AS_RPM,
+		       pw->last * AS_RPM);
 }
 
 /* Purge speeds of a start: the window from 1 s after the fuel-on speed
@@ -240,18 +240,18 @@ main(int argc, char **argv)
 		double need = 1.2 * friction_torque(&s->p, w_ref);
 		printf("Eq. 6.20: torque %.0f Nm (1.2 x friction) at %.1f rpm needs "
 		       "%.2f bar (thesis 4.5 bar; there %.0f Nm)\n", need,
-		       w_ref * RPM, alloc_pressure(&s->cat, need, w_ref) / 1e5,
+		       w_ref * AS_RPM, alloc_pressure(&s->cat, need, w_ref) / 1e5,
 		       cat_torque(&s->cat, w_ref, 4.5e5));
 		printf("free-running starter: %.0f rpm at 5 bar, %.0f at 15, %.0f "
 		       "at 25, %.0f at 30 (engine side); over-speed governor "
-		       "%.0f..%.0f rpm\n", cat_free_speed(&s->cat, 5e5, NULL) * RPM,
-		       cat_free_speed(&s->cat, 15e5, NULL) * RPM,
-		       cat_free_speed(&s->cat, 25e5, NULL) * RPM,
-		       cat_free_speed(&s->cat, 30e5, NULL) * RPM,
-		       mdl.gov_start * RPM, mdl.gov_end * RPM);
+		       "%.0f..%.0f rpm\n", cat_free_speed(&s->cat, 5e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->cat, 15e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->cat, 25e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->cat, 30e5, NULL) * AS_RPM,
+		       mdl.gov_start * AS_RPM, mdl.gov_end * AS_RPM);
 		printf("ripple: pistons +-%.2f rpm at 80 rpm, +-%.2f rpm at 110 rpm "
-		       "(thesis about +-5)\n", piston_ripple(&s->em, 80 / RPM) * RPM,
-		       piston_ripple(&s->em, 110 / RPM) * RPM);
+		       "(thesis about +-5)\n", piston_ripple(&s->em, 80 / AS_RPM) * AS_RPM,
+		       piston_ripple(&s->em, 110 / AS_RPM) * AS_RPM);
 		as_sim_free(s);
 	}
 	as_scenario_free(sc);

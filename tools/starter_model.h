@@ -15,8 +15,8 @@
 #include <string.h>
 
 #include "model/airmotor.h"
+#include "airstart/physics.h"
 
-#define SM_RPM (2.0 * M_PI / 60.0)   /* rad/s per rpm */
 #define SM_BAR 1e5                   /* Pa per bar */
 
 static inline as_airmotor
@@ -25,14 +25,14 @@ starter_model_default(void)
 	as_airmotor m;
 
 	m.torque_ref = 4260.0;           /* N m at stall, 14.2 bar */
-	m.free_ref = 180.0 * SM_RPM;
+	m.free_ref = 180.0 * AS_RAD_S_PER_RPM;
 	m.free_exp = 0.10;
 	m.p_ref = 14.2 * SM_BAR;
 	m.displacement = 2.25e-3;        /* m^3 per engine-side rad */
 	m.leak_ref = 0.05;               /* kg/s at 14.2 bar */
 	m.inlet_temp = 293.15;           /* K: a test bed's 20 C */
-	m.gov_start = 185.0 * SM_RPM;
-	m.gov_end = 210.0 * SM_RPM;
+	m.gov_start = 185.0 * AS_RAD_S_PER_RPM;
+	m.gov_end = 210.0 * AS_RAD_S_PER_RPM;
 	m.p_atm = 101325.0;
 	m.gas_constant = 287.058;
 	return m;
@@ -56,14 +56,14 @@ starter_model_set(as_airmotor *m, const char *kv)
 {
 	static const struct { const char *k; size_t off; double unit; } keys[] = {
 		{ "torque_ref", offsetof(as_airmotor, torque_ref), 1.0 },
-		{ "free_rpm", offsetof(as_airmotor, free_ref), SM_RPM },
+		{ "free_rpm", offsetof(as_airmotor, free_ref), AS_RAD_S_PER_RPM },
 		{ "free_exp", offsetof(as_airmotor, free_exp), 1.0 },
 		{ "ref_bar", offsetof(as_airmotor, p_ref), SM_BAR },
 		{ "displacement", offsetof(as_airmotor, displacement), 1.0 },
 		{ "leak", offsetof(as_airmotor, leak_ref), 1.0 },
 		{ "inlet_temp", offsetof(as_airmotor, inlet_temp), 1.0 },
-		{ "gov_start_rpm", offsetof(as_airmotor, gov_start), SM_RPM },
-		{ "gov_end_rpm", offsetof(as_airmotor, gov_end), SM_RPM },
+		{ "gov_start_rpm", offsetof(as_airmotor, gov_start), AS_RAD_S_PER_RPM },
+		{ "gov_end_rpm", offsetof(as_airmotor, gov_end), AS_RAD_S_PER_RPM },
 	};
 	const char *eq = strchr(kv, '=');
 
@@ -85,7 +85,7 @@ starter_model_fill(const as_airmotor *m, as_catalogue *c)
 	double w[SM_N(sm_speeds_rpm)], p[SM_N(sm_pressures_bar)];
 
 	for (int i = 0; i < SM_N(sm_speeds_rpm); i++)
-		w[i] = sm_speeds_rpm[i] * SM_RPM;
+		w[i] = sm_speeds_rpm[i] * AS_RAD_S_PER_RPM;
 	for (int i = 0; i < SM_N(sm_pressures_bar); i++)
 		p[i] = sm_pressures_bar[i] * SM_BAR;
 	airmotor_fill(m, w, SM_N(w), p, SM_N(p), c);

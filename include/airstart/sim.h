@@ -15,6 +15,7 @@
 #include <stddef.h>
 #include "airstart/scenario.h"
 #include "airstart/metrics.h"
+#include "airstart/physics.h"
 
 typedef struct as_sim as_sim;
 

@@ -16,6 +16,7 @@
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
+#include "airstart/physics.h"
 
 static int cmp_compare(cmd_ctx *, int, char **);
 
@@ -26,7 +27,6 @@ const cmd_entry cmd_compare_entry = {
 	cmp_compare
 };
 
-#define CMP_RPM (30.0 / 3.14159265358979323846)
 #define CMP_DEFAULT_REVS 100
 
 /* The columns of one mode, in the units their names carry. */
@@ -44,7 +44,7 @@ static void
 cmp_values(const as_sample *s, double v[CMP_NCOLS])
 {
 	v[0] = s->t;
-	v[1] = s->speed * CMP_RPM;
+	v[1] = s->speed * AS_RPM;
 	v[2] = s->p_tank / 1e5;
 	v[3] = s->air_used;
 	v[4] = 100.0 * s->purge;

@@ -21,6 +21,7 @@
 #include "cli/plot-store.h"
 #include "cli/runs.h"
 #include "plot/plot.h"
+#include "airstart/physics.h"
 
 static int plot_cmd(cmd_ctx *, int, char **);
 
@@ -32,7 +33,6 @@ const cmd_entry cmd_plot_entry = {
 	plot_cmd
 };
 
-#define PLOT_RPM (30.0 / 3.14159265358979323846)
 #define PLOT_SVG_W 800
 #define PLOT_SVG_H 500
 
@@ -42,7 +42,7 @@ typedef struct plot_qty {
 	double (*get)(const as_sample *s);
 } plot_qty;
 
-static double q_speed(const as_sample *s) { return s->speed * PLOT_RPM; }
+static double q_speed(const as_sample *s) { return s->speed * AS_RPM; }
 static double q_bottle(const as_sample *s) { return s->p_tank / 1e5; }
 static double q_pipe(const as_sample *s) { return s->p_pipe / 1e5; }
 static double q_starter(const as_sample *s) { return s->p_starter / 1e5; }

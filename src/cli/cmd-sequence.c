@@ -12,6 +12,7 @@
 #include "airstart/campaign.h"
 #include "airstart/params.h"
 #include "cli/runs.h"
+#include "airstart/physics.h"
 
 static int seq_start(cmd_ctx *, int, char **);
 static int seq_step(cmd_ctx *, int, char **);
@@ -47,7 +48,6 @@ const cmd_entry cmd_events_entry = {
 	"every event of the current start", seq_events
 };
 
-#define RPM_PER_RAD_S (30.0 / 3.14159265358979323846)
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
 #define SEQ_MAX_RUN_REVS 20000.0  /* about an hour at idle speed */
 
@@ -354,7 +354,7 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
 	           "purge %.0f %%  gas %.1f %%LEL  %s%s%s\n",
-	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
+	           s.t, s.speed * AS_RPM, s.p_tank / 1e5, s.p_pipe / 1e5,
 	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
 	           s.gas_lel * 100.0, as_seq_state_name(s.state),
 	           gear ? "  turning gear engaged" : "", recv);

@@ -13,9 +13,9 @@
 #include <unistd.h>
 
 #include "tui/dash.h"
+#include "airstart/physics.h"
 
 #define WATCH_MAX_S 3600.0
-#define WATCH_RPM (30.0 / 3.14159265358979323846)
 
 static int watch_exec(cmd_ctx *, int, char **);
 
@@ -45,7 +45,7 @@ watch_line(cmd_ctx *ctx, const char *who, const as_sim *s)
 	as_sim_sample(s, &smp);
 	ctx_printf(ctx, "%s%st %6.2f s  speed %6.1f rpm  bottle %5.2f bar  "
 	           "purge %3.0f %%  gas %5.1f %%LEL  %s\n", who,
-	           who[0] ? "  " : "", smp.t, smp.speed * WATCH_RPM,
+	           who[0] ? "  " : "", smp.t, smp.speed * AS_RPM,
 	           smp.p_tank * 1e-5, smp.purge * 100.0, smp.gas_lel * 100.0,
 	           as_seq_state_name(smp.state));
 }

@@ -6,12 +6,12 @@
  * ripple around a threshold cannot make them chatter.
  */
 #include "control/sequence.h"
+#include "airstart/physics.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 
 void
 seq_init(seq *s)
@@ -139,13 +139,13 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		s->success = 1;
 		s->state = AS_SEQ_RUNNING;
 		snprintf(s->reason, sizeof s->reason,
-		         "running on its own at %.0f rpm", omega * RPM);
+		         "running on its own at %.0f rpm", omega * AS_RPM);
 		return SEQ_ACT_SUCCESS;
 	case SEQ_SPEED_STALL:
 		if (s->engaged)
 			return 0;
 		snprintf(buf, sizeof buf, "stall: speed fell below %.0f rpm after "
-		         "disengagement", p->on_speed * RPM);
+		         "disengagement", p->on_speed * AS_RPM);
 		return fail(s, buf);
 	case SEQ_CANNOT_MOVE:
 		return fail(s, why ? why : "no break-away");

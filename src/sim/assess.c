@@ -15,7 +15,7 @@ static const char *const av_units[AS_AV_COUNT] = {
 	"rpm", "bar", "bar", "bar", "%LEL"
 };
 static const double av_per_si[AS_AV_COUNT] = {
-	60.0 / (2.0 * M_PI), 1e-5, 1e-5, 1e-5, 100.0
+	AS_RPM, 1e-5, 1e-5, 1e-5, 100.0
 };
 
 const char *

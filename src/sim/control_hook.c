@@ -47,7 +47,6 @@
 #include "control/noise.h"
 #include "control/smc.h"
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 #define TIME_EPS 1e-12
 
@@ -181,7 +180,7 @@ torque_demand(as_sim *s, double w, double p_avail)
 		                       s->phi_purge - s->phi0);
 		return smc_torque(&g, w - w_ref, rho1, rho2);
 	} else {
-		double unit = p->pid_error_unit == AS_PID_RPM ? RPM : 1.0;
+		double unit = p->pid_error_unit == AS_PID_RPM ? AS_RPM : 1.0;
 		/* the most torque the valve can deliver through the allocation's
 		 * error q: its saturation limit, for the anti-windup */
 		double hi = cat_torque(&s->cat, wa, p_avail / p->allocation_q);

@@ -21,7 +21,6 @@
 #include "model/exhaust.h"
 
 #define CYCLE (4.0 * M_PI)
-#define RPM (60.0 / (2.0 * M_PI))
 
 static int
 by_angle(const void *a, const void *b)
@@ -161,7 +160,7 @@ strobe_speed(as_sim *s, double omega)
 
 	if (!isfinite(s->m.t_ignition_s) || s->seq.ended)
 		return;
-	fall = isnan(s->strobe_w) ? 0.0 : (s->strobe_w - omega) * RPM;
+	fall = isnan(s->strobe_w) ? 0.0 : (s->strobe_w - omega) * AS_RPM;
 	if (fall > s->m.decel_rpm)
 		s->m.decel_rpm = fall;
 	s->strobe_w = omega;

@@ -16,7 +16,6 @@
 #include "model/exhaust.h"
 #include "control/allocation.h"
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 
 static double
@@ -321,19 +320,19 @@ sim_apply(as_sim *s, unsigned act)
 		s->m.purge_volumes = exhaust_pumped(p, revs) / p->exhaust_volume;
 		sim_log(s, AS_EV_FUEL_ON, "fuel-on at %.1f rpm after %.2f rev "
 		        "(%.2f manifold volumes purged); gas due in %.2f s",
-		        s->y[Y_OMEGA] * RPM, revs, s->m.purge_volumes,
+		        s->y[Y_OMEGA] * AS_RPM, revs, s->m.purge_volumes,
 		        p->rack_delay);
 	}
 	if (act & SEQ_ACT_GAS) {
 		s->phi_gas = s->y[Y_PHI];
 		sim_log(s, AS_EV_GAS_ADMITTED, "gas at the admission valves, "
-		        "%.1f rpm", s->y[Y_OMEGA] * RPM);
+		        "%.1f rpm", s->y[Y_OMEGA] * AS_RPM);
 	}
 	/* the first charge that burns logs the ignition (crank.c) */
 	if (act & SEQ_ACT_DISENGAGE) {
 		s->m.t_disengage_s = s->t;
 		sim_log(s, AS_EV_DISENGAGE, "starter disengaged at %.1f rpm",
-		        s->y[Y_OMEGA] * RPM);
+		        s->y[Y_OMEGA] * AS_RPM);
 	}
 	if (act & SEQ_ACT_SUCCESS) {
 		s->bottle_failed = 0;
@@ -367,7 +366,8 @@ sim_apply(as_sim *s, unsigned act)
 	}
 	if (act & SEQ_ACT_STOP_RUNNING)
 		sim_log(s, AS_EV_STOP, "stopped by the operator at %.0f rpm: "
-		        "gas off, the engine coasts to rest", s->y[Y_OMEGA] * RPM);
+		        "gas off, the engine coasts to rest",
+		        s->y[Y_OMEGA] * AS_RPM);
 	sim_refresh(s);
 }
 
@@ -402,7 +402,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 		        "pressure-control valve at %.1f bar, then %.1f bar from "
 		        "%.0f rpm", s->m.bottle_start_bar, given, s->p.tank_volume,
 		        s->p.setpoint_high / BAR, s->p.setpoint_low / BAR,
-		        (s->p.on_speed + s->p.ripple) * RPM);
+		        (s->p.on_speed + s->p.ripple) * AS_RPM);
 	else
 		sim_log(s, AS_EV_START, "start: bottle %.2f bar%s, %.3g m3, %s "
 		        "valve", s->m.bottle_start_bar, given, s->p.tank_volume,

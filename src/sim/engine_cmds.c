@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 
 int
@@ -43,7 +42,7 @@ as_sim_shutdown_reset(as_sim *s, char *err, size_t errlen)
 	if (!s->stuck) {
 		snprintf(err, errlen, "shutdown reset: the engine is turning at "
 		         "%.0f rpm; a shutdown is reset at rest ('run' runs on "
-		         "until it stops)", fabs(s->y[Y_OMEGA]) * RPM);
+		         "until it stops)", fabs(s->y[Y_OMEGA]) * AS_RPM);
 		return -1;
 	}
 	sim_log(s, AS_EV_SHUTDOWN, "shutdown by %s reset",

@@ -12,7 +12,6 @@
 #include <math.h>
 #include <stdio.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 
 /* At the gas alarm level, with gas admitted to a start, the gas is shut
  * off and the start aborted.  The sequence's generic failure-with-a-reason

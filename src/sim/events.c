@@ -11,7 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 
 /* Room for one more event; 0, or -1 when the log cannot grow. */
 static int
@@ -185,7 +184,7 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 		if (q->ended && q->fuel_on) {
 			snprintf(why, len, "at-rest cannot come: the engine runs on "
 			         "its own at %.0f rpm; 'stop' it first",
-			         s->y[Y_OMEGA] * RPM);
+			         s->y[Y_OMEGA] * AS_RPM);
 			return -1;
 		}
 		return 0;

@@ -592,7 +592,7 @@ fp_cond_speed(double si, char *buf, size_t len)
 {
 	char num[40];
 
-	if (fp_shortest(AS_QTY_SPEED, "rpm", si, M_PI / 30.0, buf, len))
+	if (fp_shortest(AS_QTY_SPEED, "rpm", si, AS_RAD_S_PER_RPM, buf, len))
 		return;
 	fp_number(si, num, sizeof num);
 	snprintf(buf, len, "%s rad/s", num);

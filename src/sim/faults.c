@@ -29,7 +29,6 @@ static const char *const term_names[] = {
 
 static const char *const sensor_names[] = { "noise", "dropout", "bias" };
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define SENSOR_MAX_RPM 100.0   /* as control.sensor_noise allows */
 
 static double *
@@ -215,12 +214,13 @@ as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 	case AS_FAULT_SENSOR:
 		/* checked in rpm, the unit an operator gives them in */
 		if (f->term == AS_SENSOR_NOISE)
-			return check_range("sensor noise SD (rpm)", f->value * RPM,
-			                   0, SENSOR_MAX_RPM, err, errlen);
+			return check_range("sensor noise SD (rpm)",
+			                   f->value * AS_RPM, 0, SENSOR_MAX_RPM,
+			                   err, errlen);
 		if (f->term == AS_SENSOR_BIAS)
-			return check_range("sensor bias (rpm)", f->value * RPM,
-			                   -SENSOR_MAX_RPM, SENSOR_MAX_RPM, err,
-			                   errlen);
+			return check_range("sensor bias (rpm)",
+			                   f->value * AS_RPM, -SENSOR_MAX_RPM,
+			                   SENSOR_MAX_RPM, err, errlen);
 		if (f->term == AS_SENSOR_DROPOUT)
 			return 0;
 		snprintf(err, errlen, "sensor: unknown fault");
@@ -530,7 +530,7 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 			snprintf(buf, len, "sensor %s %s%.4g rpm",
 			         as_sensor_fault_name(f->term),
 			         f->term == AS_SENSOR_BIAS && f->value >= 0 ? "+" :
-			         "", f->value * RPM);
+			         "", f->value * AS_RPM);
 		return;
 	case AS_FAULT_ALLOCATION:
 		snprintf(buf, len, "allocation q %g", f->value);

@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 
 static const char *const il_names[AS_IL_COUNT] = {
@@ -32,7 +31,7 @@ static void
 il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 {
 	const as_params *p = &s->p;
-	double rpm = fabs(s->y[Y_OMEGA]) * RPM;
+	double rpm = fabs(s->y[Y_OMEGA]) * AS_RPM;
 
 	memset(o, 0, sizeof *o);
 	o->id = id;
@@ -219,7 +218,7 @@ as_sim_turning_gear(as_sim *s, int engage, char *err, size_t errlen)
 	if (engage && !s->stuck) {
 		snprintf(err, errlen, "turning-gear engage: the engine is turning "
 		         "at %.0f rpm; wait until it is at rest",
-		         fabs(s->y[Y_OMEGA]) * RPM);
+		         fabs(s->y[Y_OMEGA]) * AS_RPM);
 		return -1;
 	}
 	s->turning_gear = engage != 0;

@@ -17,7 +17,6 @@
 #include "model/friction.h"
 #include "model/exhaust.h"
 
-#define RPM (60.0 / (2.0 * M_PI))
 #define BAR 1e5
 #define TIME_EPS 1e-12
 
@@ -167,7 +166,7 @@ fo_fire(as_sim *s, goal *g)
 	if (!s->seq.fo_speed_seen) {
 		s->m.t_fuel_on_speed_s = s->t;
 		sim_log(s, AS_EV_FUEL_ON_SPEED, "fuel-on speed %.1f rpm "
-		        "reached", p->on_speed * RPM);
+		        "reached", p->on_speed * AS_RPM);
 	}
 	sim_apply(s, seq_feed(&s->seq, p, SEQ_SPEED_FUEL_ON, s->t,
 	                      s->y[Y_OMEGA], NULL));

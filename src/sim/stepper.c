@@ -20,7 +20,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define RPM (60.0 / (2.0 * M_PI))
+#define RPM AS_RPM   /* airstart/physics.h */
 #define BAR 1e5
 #define MAX_STEP_TIME 0.1          /* s: bounds a step when nothing moves */
 #define MAX_STEPS_PER_RUN 20000000L

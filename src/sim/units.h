@@ -14,8 +14,7 @@
 #include <locale.h>
 #include <stddef.h>
 #include "airstart/params.h"
-
-#define AS_PI 3.14159265358979323846
+#include "airstart/physics.h"
 
 /* The factors the parameter table writes its defaults with. */
 #define U_DEG(x)  ((x) * AS_PI / 180.0)

@@ -13,7 +13,7 @@ static void
 speed_layout(const tui_snap *sn, const tui_marks *mk, int width,
              gauge_layout *g)
 {
-	double rpm = sn->s.speed * TUI_RPM;
+	double rpm = sn->s.speed * AS_RPM;
 	double hi = gauge_nice(mk->gov_rpm * 1.2);
 
 	gauge_begin(g, "SPEED", 0, hi, rpm, width);

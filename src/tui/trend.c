@@ -67,7 +67,7 @@ trend_push(trend_buf *tb, const as_sample *s)
 
 	if (!(tb->bin > 0) || (tb->n > 0 && s->t < tb->t[tb->n - 1]))
 		trend_clear(tb);
-	val[TREND_SPEED] = (float)(s->speed * TUI_RPM);
+	val[TREND_SPEED] = (float)(s->speed * AS_RPM);
 	val[TREND_BOTTLE] = (float)(s->p_tank * TUI_BAR);
 	val[TREND_VALVE] = (float)(s->valve * 100.0);
 	if (tb->samples++ == 0)

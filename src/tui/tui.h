@@ -11,7 +11,6 @@
 
 #include "airstart/sim.h"
 
-#define TUI_RPM (30.0 / 3.14159265358979323846)
 #define TUI_BAR 1e-5
 #define TUI_EVENTS 64           /* newest events kept in a snapshot */
 #define TUI_MARKS 48            /* events marked on the trends' time axis:

@@ -93,7 +93,7 @@ test_speed_gauge(void **state)
 	(void)state;
 	marks_of_default(&mk);
 	memset(&sn, 0, sizeof sn);
-	sn.s.speed = 100.0 / TUI_RPM;          /* 100 rpm */
+	sn.s.speed = 100.0 / AS_RPM;          /* 100 rpm */
 	gauge_speed.layout(&sn, &mk, 50, &g);
 	/* scale 0..250 rpm (nice of 1.2 x 200) on 50 cells: 5 rpm a cell */
 	assert_near(g.hi, 250, 1e-9);
@@ -302,7 +302,7 @@ test_trend(void **state)
 	trend_clear(&tb);
 	for (i = 0; i <= 10; i++) {
 		s.t = i * 0.5;
-		s.speed = (i * 10.0) / TUI_RPM;  /* 0..100 rpm */
+		s.speed = (i * 10.0) / AS_RPM;  /* 0..100 rpm */
 		trend_push(&tb, &s);
 	}
 	assert_int_equal(tb.n, 11);
@@ -436,7 +436,7 @@ test_trend_bins(void **state)
 	for (i = 0; i < n; i++) {
 		s.t = i * 0.01;
 		s.speed = (fabs(s.t - spike_t) < 0.005 ? 500.0 :
-		           100.0 + 10.0 * sin(s.t)) / TUI_RPM;
+		           100.0 + 10.0 * sin(s.t)) / AS_RPM;
 		s.p_tank = (30.0 - s.t / 360.0) * 1e5;
 		trend_push(&tb, &s);
 	}
