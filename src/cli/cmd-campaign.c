@@ -20,12 +20,14 @@ static int camp_size(cmd_ctx *, int, char **);
 const cmd_entry cmd_campaign_entry = {
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
 	"consecutive starts from the bottle until one fails; --ensemble N: "
-	"their spread over drawn catalogues and friction", camp_campaign
+	"their spread over drawn catalogues and friction", camp_campaign,
+	cpl_args_campaign
 };
 const cmd_entry cmd_size_entry = {
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
 	"least bottle volume for N consecutive starts; --ensemble N: its "
-	"spread", camp_size
+	"spread", camp_size,
+	cpl_args_size
 };
 
 #define CAMP_OPTIONS "--csv, --max N, --angle fixed|random, --seed N, " \

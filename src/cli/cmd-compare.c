@@ -24,7 +24,8 @@ const cmd_entry cmd_compare_entry = {
 	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
 	"control modes side by side, a row per revolution; or designs: "
 	"NAME=V1,V2... or FILE.ini...",
-	cmp_compare
+	cmp_compare,
+	NULL
 };
 
 #define CMP_DEFAULT_REVS 100

@@ -24,7 +24,8 @@ static int dbf_debrief(cmd_ctx *, int, char **);
 const cmd_entry cmd_debrief_entry = {
 	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
 	"the session's record: each start's settings, faults, alarms, "
-	"events, metrics", dbf_debrief
+	"events, metrics", dbf_debrief,
+	NULL
 };
 
 typedef struct dbf_job {

@@ -15,16 +15,19 @@ static int xf_arm(cmd_ctx *, int, char **);
 const cmd_entry cmd_arm_entry = {
 	"arm", NULL, "exercises", 1, 1, "NAME",
 	"prepare an exercise fault again for every start, at its trigger",
-	xf_arm
+	xf_arm,
+	NULL
 };
 const cmd_entry cmd_disarm_entry = {
 	"disarm", NULL, "exercises", 1, 1, "NAME",
 	"take an exercise fault out of every start (its effect ends now)",
-	xf_arm
+	xf_arm,
+	NULL
 };
 const cmd_entry cmd_fire_entry = {
 	"fire", NULL, "exercises", 1, 1, "NAME",
-	"apply an exercise fault now, in the start under way", xf_arm
+	"apply an exercise fault now, in the start under way", xf_arm,
+	NULL
 };
 
 static ex_fault *

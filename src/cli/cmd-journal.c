@@ -40,12 +40,14 @@ static int jr_replay(cmd_ctx *, int, char **);
 const cmd_entry cmd_record_entry = {
 	"record", NULL, "session", 0, 1, "[FILE | off]",
 	"journal every command and event to FILE, flushed as they happen",
-	jr_record
+	jr_record,
+	NULL
 };
 const cmd_entry cmd_replay_entry = {
 	"replay", NULL, "session", 1, 1, "FILE",
 	"play a journal back from its start and check every event comes again",
-	jr_replay
+	jr_replay,
+	NULL
 };
 
 static double

@@ -30,7 +30,8 @@ const cmd_entry cmd_plot_entry = {
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
-	plot_cmd
+	plot_cmd,
+	cpl_args_plot
 };
 
 #define PLOT_SVG_W 800

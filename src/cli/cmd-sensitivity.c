@@ -23,7 +23,8 @@ const cmd_entry cmd_sensitivity_entry = {
 	"sensitivity", NULL, "campaigns", 1, -1, "METRIC [PARAM...]",
 	"which parameter matters: each changed alone by --by F (10 %), "
 	"METRIC (a start's number, or starts) largest change first",
-	sens_exec
+	sens_exec,
+	cpl_args_sensitivity
 };
 
 static void

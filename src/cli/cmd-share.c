@@ -18,12 +18,14 @@ static int join_exec(cmd_ctx *, int, char **);
 const cmd_entry cmd_share_entry = {
 	"share", NULL, "exercises", 0, 1, "[PATH|off]",
 	"let a trainee's terminal join this session (airstart --join PATH)",
-	share_exec
+	share_exec,
+	NULL
 };
 const cmd_entry cmd_join_entry = {
 	"join", NULL, "exercises", 1, 1, "PATH",
 	"this terminal becomes a trainee's panel of the session shared at PATH",
-	join_exec
+	join_exec,
+	NULL
 };
 
 static int

@@ -26,7 +26,8 @@ const cmd_entry cmd_sweep_entry = {
 	"vary parameters on a grid or at random, runs in parallel; "
 	"--shard K/N runs a part, --merge FILE... joins the parts, "
 	"--ensemble N runs it per drawn member",
-	swp_sweep
+	swp_sweep,
+	cpl_args_sweep
 };
 
 #define SWP_OPTIONS "--starts N, --campaign, --max N, --seed S, " \

@@ -23,7 +23,8 @@ const cmd_entry cmd_watch_entry = {
 	"watch", "dashboard", "sequence", 0, 6, "[--trainee|compare MODES]",
 	"the live dashboard (a status line per second when not a terminal); "
 	"--replay FILE [--speed X] plays a journal back on it",
-	watch_exec
+	watch_exec,
+	NULL
 };
 
 static int

@@ -125,6 +125,27 @@ cmd_at(int i)
 	return i >= 0 && i < CMD_N ? cmd_table[i] : NULL;
 }
 
+const cmd_entry *
+cmd_lookup(const char *name)
+{
+	const cmd_entry *hit = NULL;
+	int i, n = 0;
+
+	for (i = 0; i < CMD_N; i++)
+		if (strcmp(name, cmd_table[i]->name) == 0 ||
+		    (cmd_table[i]->alias != NULL &&
+		     strcmp(name, cmd_table[i]->alias) == 0))
+			return cmd_table[i];
+	for (i = 0; *name != '\0' && i < CMD_N; i++) {
+		if (cmd_prefix_of(name, cmd_table[i]->name) ||
+		    cmd_prefix_of(name, cmd_table[i]->alias)) {
+			hit = cmd_table[i];
+			n++;
+		}
+	}
+	return n == 1 ? hit : NULL;
+}
+
 int
 cmd_edit_distance(const char *a, const char *b)
 {

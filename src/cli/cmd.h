@@ -10,6 +10,7 @@
 #ifndef AS_CLI_CMD_H
 #define AS_CLI_CMD_H
 
+#include "cli/complete.h"
 #include "cli/ctx.h"
 
 /* argv[0] is the command name as typed; argc counts it.  Returns an
@@ -24,6 +25,9 @@ typedef struct cmd_entry {
 	const char *args;       /* usage after the name: "FILE [INTERVAL]" */
 	const char *help;       /* one line, lower case, no full stop */
 	cmd_exec_fn exec;
+	/* What Tab offers for the arguments (complete-args.c); NULL: the
+	 * words args names for the first one (cpl_template). */
+	complete_fn complete;
 } cmd_entry;
 
 extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,
@@ -101,6 +105,10 @@ void cmd_print_new_events(cmd_ctx *ctx);
 
 int cmd_count(void);
 const cmd_entry *cmd_at(int i);
+
+/* The command a name means, quietly: exact name or alias, else a unique
+ * prefix of one; NULL for none or several. */
+const cmd_entry *cmd_lookup(const char *name);
 
 /* Resolve a name: exact name or alias, else a unique prefix.  Reports an
  * unknown (with a suggestion) or ambiguous name and returns NULL. */

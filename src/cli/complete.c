@@ -1,33 +1,25 @@
 /*
  * complete.c - what the Tab key offers: the words that fit where the
- * cursor is, from the command table, the parameter table, the metric,
- * event and fault names, and the file system.
+ * cursor is.  The command table says what each command's arguments take
+ * (its entry's callback, or its usage template); the words come from the
+ * parameter table, the metric, event and fault names of the library, and
+ * the file system.
  */
-#include "cli/complete.h"
+#include "cli/complete_impl.h"
 
+#include <ctype.h>
 #include <dirent.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "airstart/params.h"
-#include "airstart/sensitivity.h"
 #include "cli/cmd.h"
 
 #define CPL_MAX_WORDS 32
 
-typedef struct cpl {
-	complete_list *out;
-	const char *word;     /* the part being completed */
-	size_t wlen;
-	const char *prefix;   /* kept before each candidate ("2," in "2,5") */
-	char head[1024];      /* room for that prefix */
-	char wbuf[1024];      /* the word, NUL-terminated at the cursor */
-} cpl;
-
-static void
+void
 cpl_add(cpl *c, const char *cand)
 {
 	complete_list *o = c->out;
@@ -49,14 +41,14 @@ cpl_add(cpl *c, const char *cand)
 	o->item[o->n++] = s;
 }
 
-static void
+void
 cpl_words(cpl *c, const char *const *w)
 {
 	for (; *w != NULL; w++)
 		cpl_add(c, *w);
 }
 
-static void
+void
 cpl_commands(cpl *c)
 {
 	int i;
@@ -68,7 +60,7 @@ cpl_commands(cpl *c)
 	}
 }
 
-static void
+void
 cpl_params(cpl *c, int sections)
 {
 	char sec[64];
@@ -85,7 +77,7 @@ cpl_params(cpl *c, int sections)
 	}
 }
 
-static void
+void
 cpl_choices(cpl *c, const char *param)
 {
 	const as_param_info *pi = as_param_find(param);
@@ -94,7 +86,7 @@ cpl_choices(cpl *c, const char *param)
 		cpl_words(c, pi->choices);
 }
 
-static void
+void
 cpl_units(cpl *c, as_quantity q)
 {
 	const char *s = as_unit_list(q);
@@ -113,7 +105,7 @@ cpl_units(cpl *c, as_quantity q)
 	}
 }
 
-static void
+void
 cpl_events(cpl *c)
 {
 	int k;
@@ -123,7 +115,7 @@ cpl_events(cpl *c)
 			cpl_add(c, as_event_name((as_event_kind)k));
 }
 
-static void
+void
 cpl_metrics(cpl *c)
 {
 	int i;
@@ -132,8 +124,7 @@ cpl_metrics(cpl *c)
 		cpl_add(c, as_metric_name(i));
 }
 
-/* Cylinder numbers 1..n after the last comma of a list such as "2,5,". */
-static void
+void
 cpl_cylinders(cpl *c, const cmd_ctx *ctx)
 {
 	const char *comma = strrchr(c->word, ',');
@@ -157,8 +148,7 @@ cpl_cylinders(cpl *c, const cmd_ctx *ctx)
 	}
 }
 
-/* Entries of the word's directory that start with its last part. */
-static void
+void
 cpl_files(cpl *c)
 {
 	char *dir = c->head;
@@ -197,305 +187,141 @@ cpl_files(cpl *c)
 	closedir(d);
 }
 
-/* A command from the table by exact name, alias or unique prefix; quiet. */
-static const cmd_entry *
-cpl_command(const char *name)
+/*
+ * The usage template read as a grammar, just far enough to know what can
+ * come first:
+ *   alternatives := sequence { '|' sequence }
+ *   sequence     := { WORD | '[' alternatives ']' }
+ * An optional group may be skipped, so what follows it can come first
+ * too.  tpl_want collects the candidates, files last (cpl_files moves the
+ * word to its last part, which would hide the words after it).
+ */
+typedef struct tpl_want {
+	cpl *c;
+	int files;
+} tpl_want;
+
+static const char *tpl_alternatives(tpl_want *t, const char *s, int offer,
+                                    int *empty);
+
+static void
+tpl_word(tpl_want *t, const char *w, size_t n)
 {
-	const cmd_entry *hit = NULL;
-	int i, n = 0;
+	char word[64];
+	size_t i;
+	int literal = 1;
 
-	for (i = 0; i < cmd_count(); i++) {
-		const cmd_entry *ce = cmd_at(i);
+	if (n >= 3 && strncmp(w + n - 3, "...", 3) == 0)
+		n -= 3;     /* MODE... */
+	if (n == 0 || n >= sizeof word)
+		return;
+	memcpy(word, w, n);
+	word[n] = '\0';
+	for (i = 0; i < n; i++)
+		if (!(islower((unsigned char)word[i]) ||
+		      isdigit((unsigned char)word[i]) || word[i] == '-'))
+			literal = 0;
+	if (literal)
+		cpl_add(t->c, word);
+	else if (strncmp(word, "FILE", 4) == 0 || strcmp(word, "PATH") == 0)
+		t->files = 1;
+	else if (strcmp(word, "MODE") == 0)
+		cpl_choices(t->c, "control.mode");
+	else if (strcmp(word, "METRIC") == 0)
+		cpl_metrics(t->c);
+	else if (strcmp(word, "EVENT") == 0)
+		cpl_events(t->c);
+	else if (strcmp(word, "COMMAND") == 0)
+		cpl_commands(t->c);
+	/* other upper-case words (N, NAME, ID, TEXT) are values: nothing */
+}
 
-		if (strcmp(name, ce->name) == 0 ||
-		    (ce->alias != NULL && strcmp(name, ce->alias) == 0))
-			return ce;
-		if (strncmp(name, ce->name, strlen(name)) == 0) {
-			hit = ce;
-			n++;
+/* One sequence up to '|', ']' or the end; *empty: it can match nothing,
+ * so what follows it can come first. */
+static const char *
+tpl_sequence(tpl_want *t, const char *s, int offer, int *empty)
+{
+	for (;;) {
+		size_t n;
+
+		s += strspn(s, " ");
+		if (*s == '\0' || *s == '|' || *s == ']')
+			break;
+		if (*s == '[') {
+			int inner;
+
+			s = tpl_alternatives(t, s + 1, offer, &inner);
+			if (*s == ']')
+				s++;
+			continue;   /* optional: what follows may come first */
 		}
+		n = strcspn(s, " |[]");
+		if (offer)
+			tpl_word(t, s, n);
+		offer = 0;
+		s += n;
 	}
-	return n == 1 ? hit : NULL;
+	*empty = offer;
+	return s;
 }
 
-static int
-cpl_keyword(const char *w)
+static const char *
+tpl_alternatives(tpl_want *t, const char *s, int offer, int *empty)
 {
-	return strcmp(w, "at") == 0 || strcmp(w, "after") == 0 ||
-	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0 ||
-	       strcmp(w, "when") == 0;
+	int e;
+
+	*empty = 0;
+	for (;;) {
+		s = tpl_sequence(t, s, offer, &e);
+		*empty |= e;
+		if (*s != '|')
+			return s;
+		s++;
+	}
 }
 
-static int
-cpl_in(const char *w, const char *const *list)
+void
+cpl_template(cpl *c, const char *args)
 {
-	for (int i = 0; list[i] != NULL; i++)
-		if (strcmp(w, list[i]) == 0)
-			return 1;
-	return 0;
+	tpl_want t = { c, 0 };
+	int empty;
+
+	tpl_alternatives(&t, args != NULL ? args : "", 1, &empty);
+	if (t.files)
+		cpl_files(c);
 }
 
-/* After 'when': ATOM [and|or ATOM]... [once|every], an ATOM being
- * time|revs|speed|bottle OP VALUE or event NAME.  Returns 1 when the
- * words are inside a condition (and completed here). */
-static int
-cpl_when(cpl *c, int nw, char **w)
+int
+complete_template(const char *args, const char *word, complete_list *out)
 {
-	static const char *const vars[] = {
-		"time", "revs", "speed", "bottle", "event", NULL
-	};
-	static const char *const ops[] = { "<", ">", "<=", ">=", NULL };
-	static const char *const joints[] = {
-		"and", "or", "once", "every", "for", NULL
-	};
-	const char *last = w[nw - 1];
-	int i;
+	cpl c;
+	size_t n = strlen(word);
 
-	for (i = nw - 1; i >= 2 && strcmp(w[i], "when") != 0; i--)
-		if (strcmp(w[i], "for") == 0)
-			return 0;   /* past the condition */
-	if (i < 2)
+	memset(out, 0, sizeof *out);
+	if (n >= sizeof c.wbuf)
 		return 0;
-	if (strcmp(last, "when") == 0 || strcmp(last, "and") == 0 ||
-	    strcmp(last, "or") == 0)
-		cpl_words(c, vars);
-	else if (strcmp(last, "event") == 0)
-		cpl_events(c);
-	else if (cpl_in(last, vars))
-		cpl_words(c, ops);
-	else if (!cpl_in(last, ops) && strcmp(last, "once") != 0 &&
-	         strcmp(last, "every") != 0)
-		cpl_words(c, joints);
-	return 1;
+	memcpy(c.wbuf, word, n + 1);
+	c.out = out;
+	c.word = c.wbuf;
+	c.wlen = n;
+	c.prefix = "";
+	cpl_template(&c, args);
+	return out->n;
 }
 
-/* inject KIND ARGS [at T | after T | on EVENT [+ DELAY] | when COND]
- * [for D] */
-static void
-cpl_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
-{
-	static const char *const terms[] = {
-		"all", "static", "coulomb", "viscous", "stribeck", NULL
-	};
-	static const char *const valve[] = { "open", "closed", NULL };
-	static const char *const stuck[] = { "stuck", NULL };
-	static const char *const sensor[] = { "noise", "dropout", "bias", NULL };
-	static const char *const kws[] = {
-		"at", "after", "on", "for", "when", NULL
-	};
-	const char *kind;
-
-	if (nw == 1) {
-		cpl_words(c, cmd_fault_kinds);
-		return;
-	}
-	kind = w[1];
-	if (cpl_when(c, nw, w))
-		return;
-	if (strcmp(w[nw - 1], "on") == 0) {
-		cpl_events(c);
-		return;
-	}
-	if (nw == 2 && strcmp(kind, "misfire") == 0)
-		cpl_cylinders(c, ctx);
-	else if (nw == 2 && strcmp(kind, "friction") == 0)
-		cpl_words(c, terms);
-	else if (nw == 2 && strcmp(kind, "valve") == 0)
-		cpl_words(c, stuck);
-	else if (nw == 3 && strcmp(kind, "valve") == 0)
-		cpl_words(c, valve);
-	else if (nw == 2 && strcmp(kind, "sensor") == 0)
-		cpl_words(c, sensor);
-	else if (nw == 3 && strcmp(kind, "sensor") == 0) {
-		/* noise and bias want their value first */
-		if (strcmp(w[2], "dropout") == 0)
-			cpl_words(c, kws);
-	}
-	else if (nw >= 3 && !cpl_keyword(w[nw - 1]))
-		cpl_words(c, kws);
-}
-
-static void
-cpl_fault_ids(cpl *c, const cmd_ctx *ctx)
-{
-	as_fault_info fi;
-	char id[16];
-	int i, n = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
-
-	/* the prepared faults, then any of this start alone */
-	cpl_add(c, "all");
-	for (i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
-		snprintf(id, sizeof id, "%d",
-		         as_scenario_fault_at(ctx->sc, i, NULL));
-		cpl_add(c, id);
-	}
-	for (i = 0; i < n; i++) {
-		as_sim_fault_at(ctx->sim, i, &fi);
-		snprintf(id, sizeof id, "%d", fi.id);
-		cpl_add(c, id);
-	}
-}
-
-/* The alarms not yet acknowledged: the ones `ack' takes. */
-static void
-cpl_alarm_ids(cpl *c, const cmd_ctx *ctx)
-{
-	as_alarm_info a;
-	char id[16];
-	int n = ctx->sim != NULL ? as_sim_alarm_count(ctx->sim) : 0;
-
-	cpl_add(c, "all");
-	for (int i = 0; i < n; i++) {
-		as_sim_alarm_at(ctx->sim, i, &a);
-		if (!isnan(a.t_acked))
-			continue;
-		snprintf(id, sizeof id, "%d", a.id);
-		cpl_add(c, id);
-	}
-}
-
-/* campaign, size and sweep: their options (an option's value words where
- * it has a few), size's modes after its N. */
-static void
-cpl_study(cpl *c, const char *n, int nw, char **w)
-{
-	static const char *const camp[] = { "--csv", "--max", "--angle",
-		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
-		"--ensemble-seed", NULL };
-	static const char *const size[] = { "--from", "--tol", "--angle",
-		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
-		"--ensemble-seed", NULL };
-	static const char *const sweep[] = { "--starts", "--campaign", "--max",
-		"--seed", "--threads", "--csv", "--no-faults", "--shard",
-		"--merge", "--ensemble", "--ensemble-seed", NULL };
-	static const char *const angle[] = { "fixed", "random", NULL };
-
-	if (strcmp(w[nw - 1], "--angle") == 0) {
-		cpl_words(c, angle);
-	} else if (strcmp(n, "size") == 0) {
-		if (nw >= 2) {
-			cpl_choices(c, "control.mode");
-			cpl_words(c, size);
-		}
-	} else {
-		cpl_words(c, strcmp(n, "sweep") == 0 ? sweep : camp);
-	}
-}
-
+/* A command's arguments: its own callback, else its usage template for
+ * the first one. */
 static void
 cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const run1[] = { "until", NULL };
-	static const char *const amounts[] = { "s", "ms", "rev", NULL };
-	static const char *const ops[] = { "==", "!=", "<", "<=", ">", ">=",
-	                                   NULL };
-	static const char *const onerr[] = { "stop", "continue", NULL };
-	static const char *const off[] = { "off", NULL };
-	static const char *const helps[] = { "params", "units", NULL };
-	const cmd_entry *ce = cpl_command(w[0]);
-	const char *n = ce != NULL ? ce->name : "";
-	const as_param_info *pi;
+	const cmd_entry *ce = cmd_lookup(w[0]);
 
-	if (strcmp(n, "load") == 0 || strcmp(n, "save") == 0 ||
-	    strcmp(n, "source") == 0) {
-		if (nw == 1)
-			cpl_files(c);
-	} else if (strcmp(n, "trace") == 0) {
-		if (nw == 1) {
-			cpl_words(c, off);
-			cpl_files(c);
-		}
-	} else if (strcmp(n, "set") == 0) {
-		if (nw == 1)
-			cpl_params(c, 0);
-		else if ((pi = as_param_find(w[1])) != NULL && nw == 2 &&
-		         pi->choices != NULL)
-			cpl_words(c, pi->choices);
-		else if (pi != NULL && nw == 2 && pi->qty == AS_QTY_FILE)
-			cpl_files(c);
-		else if (pi != NULL && nw == 3 && pi->qty != AS_QTY_CHOICE)
-			cpl_units(c, pi->qty);
-	} else if (strcmp(n, "show") == 0) {
-		if (nw == 1) {
-			cpl_add(c, "changed");
-			cpl_params(c, 1);
-		}
-	} else if (strcmp(n, "params") == 0) {
-		if (nw == 1)
-			cpl_params(c, 1);
-	} else if (strcmp(n, "help") == 0) {
-		if (nw == 1) {
-			cpl_words(c, helps);
-			cpl_commands(c);
-		}
-	} else if (strcmp(n, "run") == 0 || strcmp(n, "step") == 0) {
-		if (nw == 1 && strcmp(n, "run") == 0)
-			cpl_words(c, run1);
-		else if (nw == 2 && strcmp(w[1], "until") == 0)
-			cpl_events(c);
-		else if (nw == 2)
-			cpl_words(c, amounts);
-	} else if (strcmp(n, "expect") == 0) {
-		if (nw == 1)
-			cpl_metrics(c);
-		else if (nw == 2)
-			cpl_words(c, ops);
-	} else if (strcmp(n, "plot") == 0) {
-		static const char *const kinds[] = { "compare", "campaign", "sweep",
-			"sensitivity", "size", "speed", "bottle", "pipe", "starter",
-			"setpoint", "valve", "purge", "gas", "air", "flow", NULL };
-		static const char *const opts[] = { "--svg", "--against",
-			"--width", "--height", NULL };
-		static const char *const against[] = { "time", "revs", NULL };
-
-		if (nw == 1)
-			cpl_words(c, kinds);
-		else if (strcmp(w[nw - 1], "--svg") == 0)
-			cpl_files(c);
-		else if (strcmp(w[nw - 1], "--against") == 0)
-			cpl_words(c, against);
-		else if (nw == 2 && strcmp(w[1], "sweep") == 0)
-			cpl_metrics(c);
-		else
-			cpl_words(c, opts);
-	} else if (strcmp(n, "sensitivity") == 0) {
-		if (nw == 1) {
-			cpl_add(c, "starts");
-			cpl_metrics(c);
-		} else {
-			cpl_add(c, "--by");
-			cpl_add(c, AS_SENS_TORQUE);
-			cpl_add(c, AS_SENS_FLOW);
-			cpl_params(c, 0);
-		}
-	} else if (strcmp(n, "campaign") == 0 || strcmp(n, "size") == 0 ||
-	           strcmp(n, "sweep") == 0) {
-		cpl_study(c, n, nw, w);
-	} else if (strcmp(n, "mode") == 0) {
-		if (nw == 1)
-			cpl_choices(c, "control.mode");
-	} else if (strcmp(n, "fuel-logic") == 0) {
-		if (nw == 1)
-			cpl_choices(c, "fuel.logic");
-	} else if (strcmp(n, "onerror") == 0) {
-		if (nw == 1)
-			cpl_words(c, onerr);
-	} else if (strcmp(n, "report") == 0) {
-		static const char *const rep[] = { "--csv", "--html", NULL };
-
-		if (nw == 1)
-			cpl_words(c, rep);
-		else if (nw == 2 && strcmp(w[1], "--html") == 0)
-			cpl_files(c);
-	} else if (strcmp(n, "inject") == 0) {
-		cpl_inject(c, ctx, nw, w);
-	} else if (strcmp(n, "clear") == 0) {
-		if (nw == 1)
-			cpl_fault_ids(c, ctx);
-	} else if (strcmp(n, "ack") == 0) {
-		if (nw == 1)
-			cpl_alarm_ids(c, ctx);
-	}
+	if (ce == NULL)
+		return;
+	if (ce->complete != NULL)
+		ce->complete(c, ctx, nw, w);
+	else if (nw == 1)
+		cpl_template(c, ce->args);
 }
 
 int

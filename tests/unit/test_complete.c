@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli/cmd.h"
 #include "cli/complete.h"
 #include "cli/ctx.h"
 
@@ -100,6 +101,83 @@ test_commands(void **state)
 	expect_exactly("echo hi; rese", "reset");
 	cands("echo hi; rese", (char[64]){ 0 }, 64, &ws);
 	assert_int_equal(ws, 9);
+}
+
+/* The first word offers the table's names and aliases, each once, and
+ * nothing else: completion has no list of commands of its own. */
+static void
+test_commands_are_the_table(void **state)
+{
+	complete_list cl;
+	int i, j, n = complete_line(&ctx, "", 0, &cl), want = 0;
+
+	(void)state;
+	for (i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+		const char *names[2] = { ce->name, ce->alias };
+
+		for (int k = 0; k < 2 && names[k] != NULL; k++) {
+			for (j = 0; j < n; j++)
+				if (strcmp(cl.item[j], names[k]) == 0)
+					break;
+			if (j == n)
+				fail_msg("'%s' is not offered", names[k]);
+			want++;
+		}
+	}
+	assert_int_equal(n, want);
+	complete_free(&cl);
+}
+
+/* What a usage template offers for the first argument, spaced. */
+static void
+tpl(const char *args, const char *word, char *buf, size_t len)
+{
+	complete_list cl;
+	int n = complete_template(args, word, &cl);
+
+	buf[0] = '\0';
+	for (int i = 0; i < n; i++) {
+		if (i)
+			strncat(buf, " ", len - strlen(buf) - 1);
+		strncat(buf, cl.item[i], len - strlen(buf) - 1);
+	}
+	complete_free(&cl);
+}
+
+/* A command with no completion of its own offers what its usage template
+ * names for its first argument. */
+static void
+test_from_the_template(void **state)
+{
+	(void)state;
+	expect_exactly("compressor ", "on off auto");
+	expect_exactly("receiver ", "1 2 both");
+	expect_exactly("turning-gear ", "engage disengage");
+	expect_exactly("shutdown ", "reset");
+	expect_exactly("view ", "trainee instructor");
+	expect_exactly("reset ", "--scenario");
+	expect_exactly("snapshot ", "save load");
+	expect_exactly("backtrack ", "every off");
+	expect_exactly("watch ", "--trainee compare");
+	expect_exactly("record o", "off");
+	expect_exactly("debrief --", "--csv");
+	expect_exactly("compare pid", "pid pid-aw");
+	expect_exactly("echo ", "");
+	expect_exactly("score ", "");
+	expect_exactly("trainee ", "");
+	expect_exactly("onerror ", "stop continue");
+	/* the template's grammar: an optional group lets what follows come
+	 * first; a value (N, ID) offers nothing */
+	{
+		char buf[256];
+		tpl("[--csv] FILE", "--c", buf, sizeof buf);
+		assert_string_equal(buf, "--csv");
+		tpl("N [MODE...] [OPTION...]", "", buf, sizeof buf);
+		assert_string_equal(buf, "");
+		tpl("[a|b [c]] [d] e | f", "", buf, sizeof buf);
+		assert_string_equal(buf, "a b d e f");
+	}
 }
 
 static void
@@ -310,6 +388,8 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_commands),
+		cmocka_unit_test(test_commands_are_the_table),
+		cmocka_unit_test(test_from_the_template),
 		cmocka_unit_test(test_parameters_and_units),
 		cmocka_unit_test(test_modes_metrics_events),
 		cmocka_unit_test(test_faults),

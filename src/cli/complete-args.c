@@ -1,0 +1,358 @@
+/*
+ * complete-args.c - what the arguments of the commands that take more
+ * than their usage template says complete to: parameters and their units,
+ * events, metrics, fault words and triggers, the options of the studies.
+ * Each function is the `complete' of one entry of the command table
+ * (cmd.h); complete.c calls it with the words typed so far.
+ */
+#include "cli/complete_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "airstart/sensitivity.h"
+#include "airstart/sim.h"
+#include "cli/cmd.h"
+
+static int
+ca_keyword(const char *w)
+{
+	return strcmp(w, "at") == 0 || strcmp(w, "after") == 0 ||
+	       strcmp(w, "on") == 0 || strcmp(w, "for") == 0 ||
+	       strcmp(w, "when") == 0;
+}
+
+static int
+ca_in(const char *w, const char *const *list)
+{
+	for (int i = 0; list[i] != NULL; i++)
+		if (strcmp(w, list[i]) == 0)
+			return 1;
+	return 0;
+}
+
+/* After 'when': ATOM [and|or ATOM]... [once|every], an ATOM being
+ * time|revs|speed|bottle OP VALUE or event NAME.  Returns 1 when the
+ * words are inside a condition (and completed here). */
+static int
+ca_when(cpl *c, int nw, char **w)
+{
+	static const char *const vars[] = {
+		"time", "revs", "speed", "bottle", "event", NULL
+	};
+	static const char *const ops[] = { "<", ">", "<=", ">=", NULL };
+	static const char *const joints[] = {
+		"and", "or", "once", "every", "for", NULL
+	};
+	const char *last = w[nw - 1];
+	int i;
+
+	for (i = nw - 1; i >= 2 && strcmp(w[i], "when") != 0; i--)
+		if (strcmp(w[i], "for") == 0)
+			return 0;   /* past the condition */
+	if (i < 2)
+		return 0;
+	if (strcmp(last, "when") == 0 || strcmp(last, "and") == 0 ||
+	    strcmp(last, "or") == 0)
+		cpl_words(c, vars);
+	else if (strcmp(last, "event") == 0)
+		cpl_events(c);
+	else if (ca_in(last, vars))
+		cpl_words(c, ops);
+	else if (!ca_in(last, ops) && strcmp(last, "once") != 0 &&
+	         strcmp(last, "every") != 0)
+		cpl_words(c, joints);
+	return 1;
+}
+
+/* inject KIND ARGS [at T | after T | on EVENT [+ DELAY] | when COND]
+ * [for D] */
+void
+cpl_args_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const terms[] = {
+		"all", "static", "coulomb", "viscous", "stribeck", NULL
+	};
+	static const char *const valve[] = { "open", "closed", NULL };
+	static const char *const stuck[] = { "stuck", NULL };
+	static const char *const sensor[] = { "noise", "dropout", "bias", NULL };
+	static const char *const kws[] = {
+		"at", "after", "on", "for", "when", NULL
+	};
+	const char *kind;
+
+	if (nw == 1) {
+		cpl_words(c, cmd_fault_kinds);
+		return;
+	}
+	kind = w[1];
+	if (ca_when(c, nw, w))
+		return;
+	if (strcmp(w[nw - 1], "on") == 0) {
+		cpl_events(c);
+		return;
+	}
+	if (nw == 2 && strcmp(kind, "misfire") == 0)
+		cpl_cylinders(c, ctx);
+	else if (nw == 2 && strcmp(kind, "friction") == 0)
+		cpl_words(c, terms);
+	else if (nw == 2 && strcmp(kind, "valve") == 0)
+		cpl_words(c, stuck);
+	else if (nw == 3 && strcmp(kind, "valve") == 0)
+		cpl_words(c, valve);
+	else if (nw == 2 && strcmp(kind, "sensor") == 0)
+		cpl_words(c, sensor);
+	else if (nw == 3 && strcmp(kind, "sensor") == 0) {
+		/* noise and bias want their value first */
+		if (strcmp(w[2], "dropout") == 0)
+			cpl_words(c, kws);
+	}
+	else if (nw >= 3 && !ca_keyword(w[nw - 1]))
+		cpl_words(c, kws);
+}
+
+/* The prepared faults, then any of this start alone. */
+void
+cpl_args_clear(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	as_fault_info fi;
+	char id[16];
+	int i, n = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
+
+	(void)w;
+	if (nw != 1)
+		return;
+	cpl_add(c, "all");
+	for (i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
+		snprintf(id, sizeof id, "%d",
+		         as_scenario_fault_at(ctx->sc, i, NULL));
+		cpl_add(c, id);
+	}
+	for (i = 0; i < n; i++) {
+		as_sim_fault_at(ctx->sim, i, &fi);
+		snprintf(id, sizeof id, "%d", fi.id);
+		cpl_add(c, id);
+	}
+}
+
+/* The alarms not yet acknowledged: the ones `ack' takes. */
+void
+cpl_args_ack(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	as_alarm_info a;
+	char id[16];
+	int n = ctx->sim != NULL ? as_sim_alarm_count(ctx->sim) : 0;
+
+	(void)w;
+	if (nw != 1)
+		return;
+	cpl_add(c, "all");
+	for (int i = 0; i < n; i++) {
+		as_sim_alarm_at(ctx->sim, i, &a);
+		if (!isnan(a.t_acked))
+			continue;
+		snprintf(id, sizeof id, "%d", a.id);
+		cpl_add(c, id);
+	}
+}
+
+static const char *const ca_angle[] = { "fixed", "random", NULL };
+
+void
+cpl_args_campaign(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const opts[] = { "--csv", "--max", "--angle",
+		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
+		"--ensemble-seed", NULL };
+
+	(void)ctx;
+	cpl_words(c, strcmp(w[nw - 1], "--angle") == 0 ? ca_angle : opts);
+}
+
+/* size N [MODE...] [OPTION...]: the modes and options after its N. */
+void
+cpl_args_size(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const opts[] = { "--from", "--tol", "--angle",
+		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
+		"--ensemble-seed", NULL };
+
+	(void)ctx;
+	if (strcmp(w[nw - 1], "--angle") == 0) {
+		cpl_words(c, ca_angle);
+	} else if (nw >= 2) {
+		cpl_choices(c, "control.mode");
+		cpl_words(c, opts);
+	}
+}
+
+void
+cpl_args_sweep(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const opts[] = { "--starts", "--campaign", "--max",
+		"--seed", "--threads", "--csv", "--no-faults", "--shard",
+		"--merge", "--ensemble", "--ensemble-seed", NULL };
+
+	(void)ctx;
+	cpl_words(c, strcmp(w[nw - 1], "--angle") == 0 ? ca_angle : opts);
+}
+
+void
+cpl_args_set(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	const as_param_info *pi;
+
+	(void)ctx;
+	if (nw == 1)
+		cpl_params(c, 0);
+	else if ((pi = as_param_find(w[1])) != NULL && nw == 2 &&
+	         pi->choices != NULL)
+		cpl_words(c, pi->choices);
+	else if (pi != NULL && nw == 2 && pi->qty == AS_QTY_FILE)
+		cpl_files(c);
+	else if (pi != NULL && nw == 3 && pi->qty != AS_QTY_CHOICE)
+		cpl_units(c, pi->qty);
+}
+
+void
+cpl_args_show(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	(void)w;
+	if (nw == 1) {
+		cpl_add(c, "changed");
+		cpl_params(c, 1);
+	}
+}
+
+void
+cpl_args_params(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	(void)w;
+	if (nw == 1)
+		cpl_params(c, 1);
+}
+
+void
+cpl_args_help(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const topics[] = { "params", "units", NULL };
+
+	(void)ctx;
+	(void)w;
+	if (nw == 1) {
+		cpl_words(c, topics);
+		cpl_commands(c);
+	}
+}
+
+static const char *const ca_amounts[] = { "s", "ms", "rev", NULL };
+
+void
+cpl_args_run(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const until[] = { "until", NULL };
+
+	(void)ctx;
+	if (nw == 1)
+		cpl_words(c, until);
+	else if (nw == 2 && strcmp(w[1], "until") == 0)
+		cpl_events(c);
+	else if (nw == 2)
+		cpl_words(c, ca_amounts);
+}
+
+void
+cpl_args_step(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	if (nw == 2 && strcmp(w[1], "until") == 0)
+		cpl_events(c);
+	else if (nw == 2)
+		cpl_words(c, ca_amounts);
+}
+
+void
+cpl_args_expect(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const ops[] = { "==", "!=", "<", "<=", ">", ">=",
+	                                   NULL };
+
+	(void)ctx;
+	(void)w;
+	if (nw == 1)
+		cpl_metrics(c);
+	else if (nw == 2)
+		cpl_words(c, ops);
+}
+
+void
+cpl_args_plot(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const kinds[] = { "compare", "campaign", "sweep",
+		"sensitivity", "size", "speed", "bottle", "pipe", "starter",
+		"setpoint", "valve", "purge", "gas", "air", "flow", NULL };
+	static const char *const opts[] = { "--svg", "--against",
+		"--width", "--height", NULL };
+	static const char *const against[] = { "time", "revs", NULL };
+
+	(void)ctx;
+	if (nw == 1)
+		cpl_words(c, kinds);
+	else if (strcmp(w[nw - 1], "--svg") == 0)
+		cpl_files(c);
+	else if (strcmp(w[nw - 1], "--against") == 0)
+		cpl_words(c, against);
+	else if (nw == 2 && strcmp(w[1], "sweep") == 0)
+		cpl_metrics(c);
+	else
+		cpl_words(c, opts);
+}
+
+void
+cpl_args_sensitivity(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	(void)w;
+	if (nw == 1) {
+		cpl_add(c, "starts");
+		cpl_metrics(c);
+	} else {
+		cpl_add(c, "--by");
+		cpl_add(c, AS_SENS_TORQUE);
+		cpl_add(c, AS_SENS_FLOW);
+		cpl_params(c, 0);
+	}
+}
+
+void
+cpl_args_mode(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	(void)w;
+	if (nw == 1)
+		cpl_choices(c, "control.mode");
+}
+
+void
+cpl_args_fuel_logic(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	(void)w;
+	if (nw == 1)
+		cpl_choices(c, "fuel.logic");
+}
+
+void
+cpl_args_report(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const opts[] = { "--csv", "--html", NULL };
+
+	(void)ctx;
+	if (nw == 1)
+		cpl_words(c, opts);
+	else if (nw == 2 && strcmp(w[1], "--html") == 0)
+		cpl_files(c);
+}
