@@ -37,6 +37,7 @@
  */
 #include "sim/control_hook.h"
 #include "sim/engine_impl.h"
+#include "sim/rng.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -44,7 +45,6 @@
 
 #include "model/friction.h"
 #include "control/allocation.h"
-#include "control/noise.h"
 #include "control/smc.h"
 
 #define BAR 1e5
@@ -152,7 +152,7 @@ measure(as_sim *s)
 		w = c->w_meas;
 	} else {
 		if (sd > 0.0)
-			w += sd * noise_gauss(&c->rng);
+			w += sd * rng_sensor_gauss(&c->rng);
 		w += fs->sensor_bias;
 	}
 	c->w_meas = w;

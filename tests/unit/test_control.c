@@ -18,7 +18,7 @@
 #include "control/kalman.h"
 #include "control/allocation.h"
 #include "control/smc.h"
-#include "control/noise.h"
+#include "sim/rng.h"
 
 #include "sim/param_table.h"
 
@@ -284,7 +284,7 @@ kalman_tracks_ramp(void **state)
 	assert_true(worst < 0.25 * a);
 }
 
-/* The noise generator: deterministic for a seed, mean 0 and variance 1. */
+/* The sensor noise generator (sim/rng.c): deterministic for a seed, mean 0 and variance 1. */
 static void
 noise_gauss_moments(void **state)
 {
@@ -294,8 +294,8 @@ noise_gauss_moments(void **state)
 
 	(void)state;
 	for (int i = 0; i < n; i++) {
-		double x = noise_gauss(&s1);
-		assert_true(x == noise_gauss(&s2));
+		double x = rng_sensor_gauss(&s1);
+		assert_true(x == rng_sensor_gauss(&s2));
 		sum += x;
 		sq += x * x;
 	}
