@@ -11,6 +11,7 @@
 
 #include "airstart/params.h"
 #include "cli/report-html.h"
+#include "airstart/words.h"
 
 static int rep_report(cmd_ctx *, int, char **);
 static int rep_expect(cmd_ctx *, int, char **);
@@ -58,7 +59,7 @@ rep_suggest(const char *name)
 	int i, d, bd = 1 << 30;
 
 	for (i = 0; i < as_metric_count(); i++) {
-		d = cmd_edit_distance(name, as_metric_name(i));
+		d = as_edit_distance(name, as_metric_name(i));
 		if (d < bd) {
 			bd = d;
 			best = as_metric_name(i);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/words.h"
 
 static int scn_load(cmd_ctx *, int, char **);
 static int scn_set(cmd_ctx *, int, char **);
@@ -117,7 +118,7 @@ static const char *
 scn_suggest(const char *what, char *best, size_t len)
 {
 	const char *pname = as_param_suggest(what);
-	int i, d, bd = cmd_edit_distance(what, pname);
+	int i, d, bd = as_edit_distance(what, pname);
 	char sec[64];
 
 	snprintf(best, len, "%s", pname);
@@ -125,7 +126,7 @@ scn_suggest(const char *what, char *best, size_t len)
 		const char *n = as_param_at(i)->name;
 
 		snprintf(sec, sizeof sec, "%.*s", (int)strcspn(n, "."), n);
-		d = cmd_edit_distance(what, sec);
+		d = as_edit_distance(what, sec);
 		if (d < bd) {
 			bd = d;
 			snprintf(best, len, "%s", sec);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/words.h"
 #include "cli/journal.h"
 #include "cli/runs.h"
 #include "cli/share.h"
@@ -97,14 +98,14 @@ cmd_suggest(const char *name, int *dist)
 
 	*dist = 1 << 30;
 	for (i = 0; i < CMD_N; i++) {
-		d = cmd_edit_distance(name, cmd_table[i]->name);
+		d = as_edit_distance(name, cmd_table[i]->name);
 		if (d < *dist) {
 			*dist = d;
 			best = cmd_table[i]->name;
 		}
 		if (cmd_table[i]->alias == NULL)
 			continue;
-		d = cmd_edit_distance(name, cmd_table[i]->alias);
+		d = as_edit_distance(name, cmd_table[i]->alias);
 		if (d < *dist) {
 			*dist = d;
 			best = cmd_table[i]->alias;
@@ -144,43 +145,6 @@ cmd_lookup(const char *name)
 		}
 	}
 	return n == 1 ? hit : NULL;
-}
-
-int
-cmd_edit_distance(const char *a, const char *b)
-{
-	size_t la = strlen(a), lb = strlen(b), i, j;
-	int *d, r;
-
-	if (la > 256 || lb > 256)
-		return (int)(la > lb ? la : lb);
-	d = malloc((la + 1) * (lb + 1) * sizeof *d);
-	if (d == NULL)
-		return (int)(la > lb ? la : lb);
-#define D(x, y) d[(x) * (lb + 1) + (y)]
-	for (i = 0; i <= la; i++)
-		D(i, 0) = (int)i;
-	for (j = 0; j <= lb; j++)
-		D(0, j) = (int)j;
-	for (i = 1; i <= la; i++) {
-		for (j = 1; j <= lb; j++) {
-			int cost = a[i - 1] != b[j - 1];
-			int v = D(i - 1, j) + 1;
-
-			if (D(i, j - 1) + 1 < v)
-				v = D(i, j - 1) + 1;
-			if (D(i - 1, j - 1) + cost < v)
-				v = D(i - 1, j - 1) + cost;
-			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
-			    a[i - 2] == b[j - 1] && D(i - 2, j - 2) + 1 < v)
-				v = D(i - 2, j - 2) + 1;
-			D(i, j) = v;
-		}
-	}
-	r = D(la, lb);
-#undef D
-	free(d);
-	return r;
 }
 
 int

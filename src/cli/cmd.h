@@ -120,10 +120,6 @@ int cmd_execute(cmd_ctx *ctx, int argc, char **argv);
 /* Report `usage: NAME ARGS' for ce; returns CMD_ERROR. */
 int cmd_usage(cmd_ctx *ctx, const cmd_entry *ce);
 
-/* Edit distance with transpositions (optimal string alignment), for
- * "did you mean" suggestions; the C strings are compared bytewise. */
-int cmd_edit_distance(const char *a, const char *b);
-
 /* Join argv[from..argc-1] with single spaces into buf; -1 when it does not
  * fit (buf then holds a truncated copy). */
 int cmd_join(int argc, char **argv, int from, char *buf, size_t len);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/words.h"
 
 #define FP_MAX_WORDS 80   /* a condition of 8 atoms takes some 40 */
 #define FP_TEXT_MAX 512
@@ -54,32 +55,6 @@ fp_is_keyword(const char *w)
 	       strcmp(w, "when") == 0;
 }
 
-/* Levenshtein distance, for "did you mean" on a mistyped kind. */
-static int
-fp_distance(const char *a, const char *b)
-{
-	int row[64], n = (int)strlen(b), i, j, prev, cur;
-
-	if (n > 63)
-		n = 63;
-	for (j = 0; j <= n; j++)
-		row[j] = j;
-	for (i = 1; a[i - 1] != '\0'; i++) {
-		prev = row[0];
-		row[0] = i;
-		for (j = 1; j <= n; j++) {
-			cur = row[j];
-			row[j] = a[i - 1] == b[j - 1] ? prev :
-			         1 + (prev < row[j - 1] ?
-			              (prev < row[j] ? prev : row[j]) :
-			              (row[j - 1] < row[j] ? row[j - 1] : row[j]));
-			prev = cur;
-		}
-	}
-	return row[n];
-}
-
-/* A quantity from the words up to the next keyword, e.g. "2.5 s". */
 static int
 fp_value(fp_words *p, as_quantity q, const char *unit, const char *what,
          double *out)
@@ -185,7 +160,7 @@ fp_unknown_kind(fp_words *p, const char *kind)
 	int j, d, bd = 1 << 30;
 
 	for (j = 0; fp_kinds[j] != NULL; j++) {
-		d = fp_distance(kind, fp_kinds[j]);
+		d = as_edit_distance(kind, fp_kinds[j]);
 		if (d < bd) {
 			bd = d;
 			best = fp_kinds[j];

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "airstart/words.h"
 #include "sim/units.h"
 
 #define OFF(field) offsetof(as_params, field)
@@ -383,35 +384,6 @@ static const struct { const char *alias, *name; } aliases[] = {
 };
 
 #define N_ALIASES ((int)(sizeof aliases / sizeof aliases[0]))
-#define NAME_CAP 64
-
-/* Levenshtein distance over at most NAME_CAP characters of each name:
- * enough for "did you mean", which only needs the nearest. */
-static int edit_distance(const char *a, const char *b)
-{
-	int row[NAME_CAP + 1];
-	size_t la = strlen(a), lb = strlen(b);
-
-	la = la > NAME_CAP ? NAME_CAP : la;
-	lb = lb > NAME_CAP ? NAME_CAP : lb;
-	for (size_t j = 0; j <= lb; j++)
-		row[j] = (int)j;
-	for (size_t i = 1; i <= la; i++) {
-		int diag = row[0];
-		row[0] = (int)i;
-		for (size_t j = 1; j <= lb; j++) {
-			int up = row[j];
-			int best = diag + (a[i - 1] != b[j - 1]);
-			if (up + 1 < best)
-				best = up + 1;
-			if (row[j - 1] + 1 < best)
-				best = row[j - 1] + 1;
-			row[j] = best;
-			diag = up;
-		}
-	}
-	return row[lb];
-}
 
 static double *dbl_field(as_params *p, const as_param_info *pi)
 {
@@ -482,7 +454,7 @@ const char *as_param_suggest(const char *name)
 	int best = 0, best_d = -1;
 
 	for (int i = 0; i < N_PARAMS; i++) {
-		int d = edit_distance(name ? name : "", table[i].name);
+		int d = as_edit_distance(name ? name : "", table[i].name);
 		if (best_d < 0 || d < best_d) {
 			best = i;
 			best_d = d;
