@@ -1,7 +1,8 @@
 /*
  * gen-man-params.c - writes the airstart(1) page: copies the template and
- * puts the metric and parameter lists in from the library's own tables, so
- * the manual can never disagree with what `set' and `report' accept.
+ * puts the metric and parameter lists in from the library's own tables
+ * (names, units and help), so the manual can never disagree with what
+ * `set' and `report' accept.
  *
  *   gen-man-params man/airstart.1.in > airstart.1
  *
@@ -16,41 +17,6 @@
 #include "airstart/params.h"
 #include "sim/param_table.h"
 
-/* What each metric means; a metric missing here is still listed. */
-static const struct {
-	const char *name, *text;
-} metric_help[] = {
-	{ "outcome", "success or failure, or none before the outcome" },
-	{ "reason", "why the start ended, in words" },
-	{ "t_fuel_on_s", "time from the start button to gas admission" },
-	{ "t_ignition_s", "time to the first combustion" },
-	{ "t_disengage_s", "time at which the starter disengaged" },
-	{ "t_end_s", "time of the outcome" },
-	{ "air_used_kg", "starting air taken from the bottle, until the "
-	  "release valve had closed after the outcome" },
-	{ "air_used_m3", "the same as a volume at atmospheric density" },
-	{ "bottle_start_bar", "bottle pressure at the start button" },
-	{ "bottle_end_bar", "bottle pressure once the release valve had "
-	  "closed after the outcome" },
-	{ "bottle_drop_bar", "bottle pressure drop over the start" },
-	{ "purge_volumes", "exhaust-manifold volumes pumped before fuel-on" },
-	{ "revs_to_fuel_on", "crankshaft revolutions before fuel-on" },
-	{ "max_purge_rpm", "highest speed between the fuel-on speed and fuel-on" },
-	{ "overshoot_rpm", "how far the purge speed rose above its reference" },
-	{ "gas_peak_lel", "peak unburned gas in the exhaust manifold, per cent "
-	  "of the lower explosive limit" },
-	{ "t_fuel_on_speed_s", "time at which the fuel-on speed was first "
-	  "reached" },
-	{ "max_rpm", "highest speed of the start" },
-	{ "effort_bar_s", "controller effort: the set point command integrated "
-	  "over the start, bar s (not reached for onoff and fixed)" },
-	{ "setpoint_travel_bar", "total change of the set point command: how "
-	  "much the controller chatters" },
-	{ "decel_rpm", "largest fall of the speed from one intake-valve closing "
-	  "to the next (every 4 pi / n of crank angle, so the same phase of the "
-	  "piston-torque ripple) between the first combustion and the outcome; "
-	  "0 when the engine never decelerates, not reached without ignition" },
-};
 
 /* A text line for mdoc: backslashes escaped, and a leading dot or quote
  * kept from being read as a macro.  With full_stop, a sentence: the
@@ -85,17 +51,6 @@ put_item(const char *name, const char *unit)
 		printf(".It Cm %s\n", name);
 }
 
-static const char *
-metric_text(const char *name)
-{
-	size_t i;
-
-	for (i = 0; i < sizeof metric_help / sizeof metric_help[0]; i++)
-		if (strcmp(metric_help[i].name, name) == 0)
-			return metric_help[i].text;
-	return NULL;
-}
-
 static void
 put_metrics(void)
 {
@@ -103,11 +58,8 @@ put_metrics(void)
 
 	puts(".Bl -tag -width Ds");
 	for (i = 0; i < as_metric_count(); i++) {
-		const char *unit = as_metric_unit(i), *text;
-
-		put_item(as_metric_name(i), unit);
-		text = metric_text(as_metric_name(i));
-		put_text(text != NULL ? text : "(no description yet)", 1);
+		put_item(as_metric_name(i), as_metric_unit(i));
+		put_text(as_metric_help(i), 1);
 	}
 	puts(".El");
 }

@@ -44,6 +44,9 @@ typedef struct as_metrics {
 int as_metric_count(void);
 const char *as_metric_name(int i);
 const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
+/* What the metric measures: lower case, no full stop (the manual's
+ * METRICS list and `help report'). */
+const char *as_metric_help(int i);
 /* The words a word metric can take, NULL-terminated ("none", "success",
  * "failure" for outcome); NULL for a number or for free text (reason). */
 const char *const *as_metric_choices(int i);

@@ -349,6 +349,8 @@ int as_sim_set_sink(as_sim *s, int slot, as_trace_fn fn, void *ud,
 
 const char *as_seq_state_name(as_seq_state st);   /* "PURGING" */
 const char *as_event_name(as_event_kind k);       /* "fuel-on" */
+/* What the event means, one line, lower case, no full stop. */
+const char *as_event_help(as_event_kind k);
 /* Parse an event name ("fuel-on", "disengage", ...); -1 when unknown. */
 int as_event_parse(const char *name);
 
@@ -607,10 +609,25 @@ int as_fault_format(const as_fault *f, char *buf, size_t len);
 int as_fault_trigger_format(const as_fault *f, char *buf, size_t len);
 /* "misfire 3,5", "friction static x1.5", "valve stuck open", ... */
 void as_fault_describe(const as_fault *f, char *buf, size_t len);
+/* The words a fault begins with, in `inject' and a scenario's [faults]
+ * (fault_words.c): each with the arguments it takes and what it does, in
+ * the order `help inject' lists them.  The fault kinds come first, in
+ * as_fault_kind's order; crank-angle, a setting of the next start rather
+ * than a fault the engine keeps, has kind -1. */
+typedef struct as_fault_word {
+	const char *name;   /* "starter-wear" */
+	int kind;           /* an as_fault_kind, or -1 */
+	const char *args;   /* "SCALE", "[TERM] SCALE" */
+	const char *help;   /* one line, lower case, no full stop */
+} as_fault_word;
+int as_fault_word_count(void);
+const as_fault_word *as_fault_word_at(int i);   /* NULL out of range */
 const char *as_fault_kind_name(as_fault_kind k);   /* "starter-wear" */
 int as_fault_kind_parse(const char *name);         /* -1 when unknown */
 const char *as_friction_term_name(int term);       /* "static", "all" */
 const char *as_sensor_fault_name(int what);       /* "noise", "bias" */
+const char *as_cond_var_name(int v);       /* as_cond_var: "speed" */
+const char *as_cond_op_name(int op);       /* as_cond_op: "<=" */
 
 /*
  * The air plant's compressor (airplant.c): it delivers compressor.rate of

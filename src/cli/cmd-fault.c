@@ -34,26 +34,8 @@ const cmd_entry cmd_clear_entry = {
 	cpl_args_clear
 };
 
-/* Every word `inject' takes, for "did you mean" and completion. */
-const char *const cmd_fault_kinds[] = {
-	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay", "crank-angle", "sensor", "allocation", NULL
-};
-
-/* `help inject': every kind with its arguments, one line each. */
-const char *const cmd_fault_help[] = {
-	"  misfire CYL[,CYL..]|all          cylinders burn nothing",
-	"  friction [TERM] SCALE            static, coulomb, viscous, stribeck "
-	"or all",
-	"  starter-wear SCALE               starter torque times 0..1",
-	"  valve stuck open|closed|OPENING  release valve ignores commands",
-	"  leak RATE                        kg/s out of the bottle",
-	"  ignition-delay S                 ignition live S after fuel-on",
-	"  sensor noise SD|dropout|bias B   speed sensor: SD and B in rpm; "
-	"dropout",
-	"                                   holds the last reading",
-	"  allocation Q                     allocation error q of Eq. 7.1",
-	"  crank-angle DEG                  initial angle of the next start",
+/* `help inject' after the fault words: the triggers, one line each. */
+static const char *const flt_trigger_help[] = {
 	"sensor faults act only in the feedback modes (pid, pid-aw, smc, and "
 	"dual's",
 	"switch); allocation only in pid, pid-aw and smc.",
@@ -372,6 +354,21 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->sim != NULL)
 		cmd_print_new_events(ctx);
 	return CMD_OK;
+}
+
+/* A line per fault word from the library's table, then the triggers. */
+void
+cmd_fault_help(cmd_ctx *ctx)
+{
+	for (int i = 0; i < as_fault_word_count(); i++) {
+		const as_fault_word *fw = as_fault_word_at(i);
+		char head[64];
+
+		snprintf(head, sizeof head, "%s %s", fw->name, fw->args);
+		cmd_help_item(ctx, 33, head, fw->help);
+	}
+	for (int i = 0; flt_trigger_help[i] != NULL; i++)
+		ctx_printf(ctx, "%s\n", flt_trigger_help[i]);
 }
 
 const as_scenario *

@@ -7,7 +7,9 @@
 
 #include <string.h>
 
+#include "airstart/metrics.h"
 #include "airstart/params.h"
+#include "airstart/sim.h"
 #include "cli/script.h"
 
 #ifndef AS_VERSION
@@ -123,6 +125,59 @@ misc_help_units(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
+void
+cmd_help_item(cmd_ctx *ctx, int col, const char *head, const char *text)
+{
+	enum { WIDTH = 76 };
+	size_t room = WIDTH - 2 - (size_t)col;
+
+	ctx_printf(ctx, "  %-*s", col, head);
+	if (strlen(head) >= (size_t)col)
+		ctx_printf(ctx, "\n  %-*s", col, "");
+	for (;;) {
+		size_t n = strlen(text);
+
+		if (n > room) {
+			n = room;
+			while (n > 0 && text[n] != ' ')
+				n--;
+			if (n == 0)
+				n = strcspn(text, " ");
+		}
+		ctx_printf(ctx, "%.*s\n", (int)n, text);
+		text += n;
+		text += strspn(text, " ");
+		if (*text == '\0')
+			break;
+		ctx_printf(ctx, "  %-*s", col, "");
+	}
+}
+
+/* `help events' and `help report': the library's events and metrics with
+ * what each means, in the column `help inject' uses for fault words. */
+static void
+misc_help_events(cmd_ctx *ctx)
+{
+	ctx_printf(ctx, "events (run until EVENT, inject ... on EVENT):\n");
+	for (int k = 0; k < AS_EV_COUNT; k++)
+		cmd_help_item(ctx, 17, as_event_name((as_event_kind)k),
+		              as_event_help((as_event_kind)k));
+}
+
+static void
+misc_help_metrics(cmd_ctx *ctx)
+{
+	ctx_printf(ctx, "metrics (report, expect, report --csv):\n");
+	for (int i = 0; i < as_metric_count(); i++) {
+		char name[64];
+
+		snprintf(name, sizeof name, "%s%s%s%s", as_metric_name(i),
+		         *as_metric_unit(i) ? " (" : "", as_metric_unit(i),
+		         *as_metric_unit(i) ? ")" : "");
+		cmd_help_item(ctx, 28, name, as_metric_help(i));
+	}
+}
+
 static int
 misc_help(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -143,8 +198,12 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 	           ce->args, ce->help);
 	if (ce->alias != NULL)
 		ctx_printf(ctx, "alias: %s\n", ce->alias);
-	for (int i = 0; ce == &cmd_inject_entry && cmd_fault_help[i]; i++)
-		ctx_printf(ctx, "%s\n", cmd_fault_help[i]);
+	if (ce == &cmd_inject_entry)
+		cmd_fault_help(ctx);
+	if (ce == &cmd_events_entry)
+		misc_help_events(ctx);
+	if (ce == &cmd_report_entry)
+		misc_help_metrics(ctx);
 	for (int i = 0; ce == &cmd_exercise_entry && cmd_exercise_help[i]; i++)
 		ctx_printf(ctx, "%s\n", cmd_exercise_help[i]);
 	return CMD_OK;

@@ -71,6 +71,12 @@ static const plot_qty plot_qtys[] = {
 #define PLOT_QTY_NAMES "speed, bottle, pipe, starter, setpoint, valve, " \
 	"purge, gas, air or flow"
 
+const char *
+plot_quantity_name(int i)
+{
+	return i >= 0 && i < PLOT_NQTY ? plot_qtys[i].name : NULL;
+}
+
 static int
 plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,
              plot_req *o)

@@ -77,10 +77,14 @@ as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
  * simulation's, which has the scenario's settings as they are now. */
 int cmd_engine_busy(cmd_ctx *ctx, const char *what);
 
-/* The words after `inject', NULL-terminated (cmd-fault.c). */
-extern const char *const cmd_fault_kinds[];
-/* `help inject': a line per fault kind, NULL-terminated (cmd-fault.c). */
-extern const char *const cmd_fault_help[];
+/* One item of a `help' list: head in a column col wide after two spaces,
+ * then text wrapped to 76 columns under itself (cmd-misc.c). */
+void cmd_help_item(cmd_ctx *ctx, int col, const char *head,
+                   const char *text);
+
+/* `help inject' after its usage: a line per fault word of the library
+ * (as_fault_word_at), then the triggers (cmd-fault.c). */
+void cmd_fault_help(cmd_ctx *ctx);
 
 /* The scenario a command that runs its own starts (campaign, compare,
  * size, sweep, watch compare) works on (cmd-fault.c): ctx->sc, or with

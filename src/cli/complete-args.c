@@ -14,6 +14,7 @@
 #include "airstart/sensitivity.h"
 #include "airstart/sim.h"
 #include "cli/cmd.h"
+#include "cli/plot-cmd.h"
 
 static int
 ca_keyword(const char *w)
@@ -24,10 +25,19 @@ ca_keyword(const char *w)
 }
 
 static int
-ca_in(const char *w, const char *const *list)
+ca_cond_var(const char *w)
 {
-	for (int i = 0; list[i] != NULL; i++)
-		if (strcmp(w, list[i]) == 0)
+	for (int i = 0; i < AS_CV_COUNT; i++)
+		if (strcmp(w, as_cond_var_name(i)) == 0)
+			return 1;
+	return 0;
+}
+
+static int
+ca_cond_op(const char *w)
+{
+	for (int i = 0; i < AS_OP_COUNT; i++)
+		if (strcmp(w, as_cond_op_name(i)) == 0)
 			return 1;
 	return 0;
 }
@@ -38,10 +48,6 @@ ca_in(const char *w, const char *const *list)
 static int
 ca_when(cpl *c, int nw, char **w)
 {
-	static const char *const vars[] = {
-		"time", "revs", "speed", "bottle", "event", NULL
-	};
-	static const char *const ops[] = { "<", ">", "<=", ">=", NULL };
 	static const char *const joints[] = {
 		"and", "or", "once", "every", "for", NULL
 	};
@@ -54,15 +60,18 @@ ca_when(cpl *c, int nw, char **w)
 	if (i < 2)
 		return 0;
 	if (strcmp(last, "when") == 0 || strcmp(last, "and") == 0 ||
-	    strcmp(last, "or") == 0)
-		cpl_words(c, vars);
-	else if (strcmp(last, "event") == 0)
+	    strcmp(last, "or") == 0) {
+		for (i = 0; i < AS_CV_COUNT; i++)
+			cpl_add(c, as_cond_var_name(i));
+	} else if (strcmp(last, "event") == 0) {
 		cpl_events(c);
-	else if (ca_in(last, vars))
-		cpl_words(c, ops);
-	else if (!ca_in(last, ops) && strcmp(last, "once") != 0 &&
-	         strcmp(last, "every") != 0)
+	} else if (ca_cond_var(last)) {
+		for (i = 0; i < AS_OP_COUNT; i++)
+			cpl_add(c, as_cond_op_name(i));
+	} else if (!ca_cond_op(last) && strcmp(last, "once") != 0 &&
+	           strcmp(last, "every") != 0) {
 		cpl_words(c, joints);
+	}
 	return 1;
 }
 
@@ -71,19 +80,18 @@ ca_when(cpl *c, int nw, char **w)
 void
 cpl_args_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const terms[] = {
-		"all", "static", "coulomb", "viscous", "stribeck", NULL
-	};
 	static const char *const valve[] = { "open", "closed", NULL };
 	static const char *const stuck[] = { "stuck", NULL };
-	static const char *const sensor[] = { "noise", "dropout", "bias", NULL };
 	static const char *const kws[] = {
 		"at", "after", "on", "for", "when", NULL
 	};
 	const char *kind;
 
+	int i;
+
 	if (nw == 1) {
-		cpl_words(c, cmd_fault_kinds);
+		for (i = 0; i < as_fault_word_count(); i++)
+			cpl_add(c, as_fault_word_at(i)->name);
 		return;
 	}
 	kind = w[1];
@@ -93,23 +101,25 @@ cpl_args_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		cpl_events(c);
 		return;
 	}
-	if (nw == 2 && strcmp(kind, "misfire") == 0)
+	if (nw == 2 && strcmp(kind, "misfire") == 0) {
 		cpl_cylinders(c, ctx);
-	else if (nw == 2 && strcmp(kind, "friction") == 0)
-		cpl_words(c, terms);
-	else if (nw == 2 && strcmp(kind, "valve") == 0)
+	} else if (nw == 2 && strcmp(kind, "friction") == 0) {
+		for (i = AS_FT_ALL; i <= AS_FT_STRIBECK; i++)
+			cpl_add(c, as_friction_term_name(i));
+	} else if (nw == 2 && strcmp(kind, "valve") == 0) {
 		cpl_words(c, stuck);
-	else if (nw == 3 && strcmp(kind, "valve") == 0)
+	} else if (nw == 3 && strcmp(kind, "valve") == 0) {
 		cpl_words(c, valve);
-	else if (nw == 2 && strcmp(kind, "sensor") == 0)
-		cpl_words(c, sensor);
-	else if (nw == 3 && strcmp(kind, "sensor") == 0) {
+	} else if (nw == 2 && strcmp(kind, "sensor") == 0) {
+		for (i = AS_SENSOR_NOISE; i <= AS_SENSOR_BIAS; i++)
+			cpl_add(c, as_sensor_fault_name(i));
+	} else if (nw == 3 && strcmp(kind, "sensor") == 0) {
 		/* noise and bias want their value first */
 		if (strcmp(w[2], "dropout") == 0)
 			cpl_words(c, kws);
-	}
-	else if (nw >= 3 && !ca_keyword(w[nw - 1]))
+	} else if (nw >= 3 && !ca_keyword(w[nw - 1])) {
 		cpl_words(c, kws);
+	}
 }
 
 /* The prepared faults, then any of this start alone. */
@@ -291,24 +301,27 @@ cpl_args_expect(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 void
 cpl_args_plot(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const kinds[] = { "compare", "campaign", "sweep",
-		"sensitivity", "size", "speed", "bottle", "pipe", "starter",
-		"setpoint", "valve", "purge", "gas", "air", "flow", NULL };
+	/* the studies' figures, then the trace's quantities */
+	static const char *const studies[] = { "compare", "campaign", "sweep",
+		"sensitivity", "size", NULL };
 	static const char *const opts[] = { "--svg", "--against",
 		"--width", "--height", NULL };
 	static const char *const against[] = { "time", "revs", NULL };
 
 	(void)ctx;
-	if (nw == 1)
-		cpl_words(c, kinds);
-	else if (strcmp(w[nw - 1], "--svg") == 0)
+	if (nw == 1) {
+		cpl_words(c, studies);
+		for (int i = 0; plot_quantity_name(i) != NULL; i++)
+			cpl_add(c, plot_quantity_name(i));
+	} else if (strcmp(w[nw - 1], "--svg") == 0) {
 		cpl_files(c);
-	else if (strcmp(w[nw - 1], "--against") == 0)
+	} else if (strcmp(w[nw - 1], "--against") == 0) {
 		cpl_words(c, against);
-	else if (nw == 2 && strcmp(w[1], "sweep") == 0)
+	} else if (nw == 2 && strcmp(w[1], "sweep") == 0) {
 		cpl_metrics(c);
-	else
+	} else {
 		cpl_words(c, opts);
+	}
 }
 
 void

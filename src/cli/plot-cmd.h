@@ -24,6 +24,10 @@ typedef struct plot_req {
 int plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o,
                plot_fig *f);
 
+/* The i-th quantity a trace plot shows ("speed", "bottle", ...), NULL past
+ * the last: what completion offers after `plot' (cmd-plot.c). */
+const char *plot_quantity_name(int i);
+
 /* The figures of the studies (plot-studies.c): the last sensitivity's
  * tornado, the last size's search.  CMD_OK, or CMD_ERROR reported. */
 int plot_sensitivity(cmd_ctx *ctx, const plot_req *o, plot_fig *f);

@@ -28,11 +28,6 @@ typedef struct fp_words {
 	size_t errlen;
 } fp_words;
 
-static const char *const fp_kinds[] = {
-	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay", "sensor", "allocation", "crank-angle", NULL
-};
-
 static int fp_fail(fp_words *p, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
@@ -156,19 +151,25 @@ fp_valve(fp_words *p, as_fault *f)
 static int
 fp_unknown_kind(fp_words *p, const char *kind)
 {
-	const char *best = fp_kinds[0];
+	const char *best = as_fault_word_at(0)->name;
+	char list[256] = "";
+	size_t o = 0;
 	int j, d, bd = 1 << 30;
 
-	for (j = 0; fp_kinds[j] != NULL; j++) {
-		d = as_edit_distance(kind, fp_kinds[j]);
+	for (j = 0; j < as_fault_word_count(); j++) {
+		const char *w = as_fault_word_at(j)->name;
+
+		d = as_edit_distance(kind, w);
 		if (d < bd) {
 			bd = d;
-			best = fp_kinds[j];
+			best = w;
 		}
+		if (o < sizeof list)
+			o += (size_t)snprintf(list + o, sizeof list - o, "%s%s",
+			                      j ? ", " : "", w);
 	}
-	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (misfire, "
-	               "friction, starter-wear, valve, leak, ignition-delay, "
-	               "sensor, allocation, crank-angle)", kind, best);
+	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (%s)", kind,
+	               best, list);
 }
 
 /* The kind and its own arguments, up to the first keyword. */
@@ -247,10 +248,6 @@ fp_cond_end(const char *w)
 	       fp_is_keyword(w);
 }
 
-static const char *const fp_cond_names[AS_CV_COUNT] = {
-	"time", "revs", "speed", "bottle", "event"
-};
-static const char *const fp_op_names[AS_OP_COUNT] = { "<", ">", "<=", ">=" };
 
 /* One atom: VAR OP VALUE[unit] | event NAME. */
 static int
@@ -268,7 +265,7 @@ fp_atom(fp_words *p, as_cond *c)
 	int v, op, j;
 
 	for (v = 0; v < AS_CV_COUNT; v++)
-		if (strcmp(name, fp_cond_names[v]) == 0)
+		if (strcmp(name, as_cond_var_name(v)) == 0)
 			break;
 	if (v == AS_CV_COUNT)
 		return fp_fail(p, "fault trigger: '%s' is not a condition; use "
@@ -294,7 +291,7 @@ fp_atom(fp_words *p, as_cond *c)
 		return 0;
 	}
 	for (op = 0; op < AS_OP_COUNT && p->i < p->n; op++)
-		if (strcmp(p->w[p->i], fp_op_names[op]) == 0)
+		if (strcmp(p->w[p->i], as_cond_op_name(op)) == 0)
 			break;
 	if (p->i >= p->n || op == AS_OP_COUNT)
 		return fp_fail(p, "fault trigger: %s '%s': compare with <, >, <= "
@@ -313,8 +310,8 @@ fp_atom(fp_words *p, as_cond *c)
 	}
 	if (j == p->i)
 		return fp_fail(p, "fault trigger: %s %s what? give a value, e.g. "
-		               "%s %s %s", name, fp_op_names[op], name,
-		               fp_op_names[op], v == AS_CV_TIME ? "3 s" :
+		               "%s %s %s", name, as_cond_op_name(op), name,
+		               as_cond_op_name(op), v == AS_CV_TIME ? "3 s" :
 		               v == AS_CV_REVS ? "2" : v == AS_CV_SPEED ?
 		               "100 rpm" : "20 bar");
 	/* a number and its unit at most: a third word is a mistaken joint */
@@ -610,8 +607,8 @@ fp_atom_format(const as_cond *c, char *buf, size_t len)
 		fp_number(c->value, v, sizeof v);
 		break;
 	}
-	return snprintf(buf, len, "%s %s %s", fp_cond_names[c->var],
-	                fp_op_names[c->op], v);
+	return snprintf(buf, len, "%s %s %s", as_cond_var_name(c->var),
+	                as_cond_op_name(c->op), v);
 }
 
 int

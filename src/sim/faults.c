@@ -18,17 +18,6 @@
 #define TIME_EPS 1e-12
 #define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out */
 
-static const char *const kind_names[AS_FAULT_KIND_COUNT] = {
-	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay", "sensor", "allocation",
-};
-
-static const char *const term_names[] = {
-	"all", "static", "coulomb", "viscous", "stribeck",
-};
-
-static const char *const sensor_names[] = { "noise", "dropout", "bias" };
-
 #define SENSOR_MAX_RPM 100.0   /* as control.sensor_noise allows */
 
 static double *
@@ -539,39 +528,4 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 		snprintf(buf, len, "?");
 		return;
 	}
-}
-
-const char *
-as_fault_kind_name(as_fault_kind k)
-{
-	if ((int)k < 0 || k >= AS_FAULT_KIND_COUNT)
-		return "?";
-	return kind_names[k];
-}
-
-int
-as_fault_kind_parse(const char *name)
-{
-	int k;
-
-	for (k = 0; k < AS_FAULT_KIND_COUNT; k++)
-		if (strcmp(name, kind_names[k]) == 0)
-			return k;
-	return -1;
-}
-
-const char *
-as_friction_term_name(int term)
-{
-	if (term < AS_FT_ALL || term > AS_FT_STRIBECK)
-		return "?";
-	return term_names[term];
-}
-
-const char *
-as_sensor_fault_name(int what)
-{
-	if (what < AS_SENSOR_NOISE || what > AS_SENSOR_BIAS)
-		return "?";
-	return sensor_names[what];
 }

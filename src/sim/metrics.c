@@ -14,32 +14,62 @@ typedef struct metric_def {
 	const char *name;
 	const char *unit;
 	size_t offset;   /* of the double in as_metrics; 0 for word metrics */
+	const char *help;
 } metric_def;
 
-#define M(field, unit) { #field, unit, offsetof(as_metrics, field) }
+#define M(field, unit, help) \
+	{ #field, unit, offsetof(as_metrics, field), help }
 
 static const metric_def metric_defs[] = {
-	{ "outcome", "", 0 },
-	{ "reason", "", 0 },
-	M(t_fuel_on_s, "s"),
-	M(t_ignition_s, "s"),
-	M(t_disengage_s, "s"),
-	M(t_end_s, "s"),
-	M(air_used_kg, "kg"),
-	M(air_used_m3, "m3"),
-	M(bottle_start_bar, "bar"),
-	M(bottle_end_bar, "bar"),
-	M(bottle_drop_bar, "bar"),
-	M(purge_volumes, ""),
-	M(revs_to_fuel_on, "rev"),
-	M(max_purge_rpm, "rpm"),
-	M(overshoot_rpm, "rpm"),
-	M(gas_peak_lel, "%"),
-	M(t_fuel_on_speed_s, "s"),
-	M(max_rpm, "rpm"),
-	M(effort_bar_s, "bar*s"),
-	M(setpoint_travel_bar, "bar"),
-	M(decel_rpm, "rpm"),
+	{ "outcome", "", 0, "success or failure, or none before the outcome" },
+	{ "reason", "", 0, "why the start ended, in words" },
+	M(t_fuel_on_s, "s",
+	  "time from the start button to gas admission"),
+	M(t_ignition_s, "s",
+	  "time to the first combustion"),
+	M(t_disengage_s, "s",
+	  "time at which the starter disengaged"),
+	M(t_end_s, "s",
+	  "time of the outcome"),
+	M(air_used_kg, "kg",
+	  "starting air taken from the bottle, until the "
+	  "release valve had closed after the outcome"),
+	M(air_used_m3, "m3",
+	  "the same as a volume at atmospheric density"),
+	M(bottle_start_bar, "bar",
+	  "bottle pressure at the start button"),
+	M(bottle_end_bar, "bar",
+	  "bottle pressure once the release valve had "
+	  "closed after the outcome"),
+	M(bottle_drop_bar, "bar",
+	  "bottle pressure drop over the start"),
+	M(purge_volumes, "",
+	  "exhaust-manifold volumes pumped before fuel-on"),
+	M(revs_to_fuel_on, "rev",
+	  "crankshaft revolutions before fuel-on"),
+	M(max_purge_rpm, "rpm",
+	  "highest speed between the fuel-on speed and fuel-on"),
+	M(overshoot_rpm, "rpm",
+	  "how far the purge speed rose above its reference"),
+	M(gas_peak_lel, "%",
+	  "peak unburned gas in the exhaust manifold, per cent "
+	  "of the lower explosive limit"),
+	M(t_fuel_on_speed_s, "s",
+	  "time at which the fuel-on speed was first "
+	  "reached"),
+	M(max_rpm, "rpm",
+	  "highest speed of the start"),
+	M(effort_bar_s, "bar*s",
+	  "controller effort: the set point command integrated "
+	  "over the start, bar s (not reached for onoff and fixed)"),
+	M(setpoint_travel_bar, "bar",
+	  "total change of the set point command: how "
+	  "much the controller chatters"),
+	M(decel_rpm, "rpm",
+	  "largest fall of the speed from one intake-valve closing "
+	  "to the next (every 4 pi / n of crank angle, so the same phase of the "
+	  "piston-torque ripple) between the first combustion and the outcome; "
+	  "0 when the engine never decelerates, not reached without ignition"),
 };
 
 #define N_METRICS ((int)(sizeof metric_defs / sizeof metric_defs[0]))
@@ -60,6 +90,12 @@ const char *
 as_metric_unit(int i)
 {
 	return i >= 0 && i < N_METRICS ? metric_defs[i].unit : NULL;
+}
+
+const char *
+as_metric_help(int i)
+{
+	return i >= 0 && i < N_METRICS ? metric_defs[i].help : NULL;
 }
 
 const char *const *

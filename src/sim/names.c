@@ -1,5 +1,7 @@
 /*
- * names.c - the words scripts use for sequence states and events.
+ * names.c - the words scripts use for sequence states and events, and
+ * what each event means: `help events', completion and the manual's
+ * check read them from here.
  */
 #include "airstart/sim.h"
 
@@ -19,6 +21,34 @@ static const char *const event_names[AS_EV_COUNT] = {
 	"compressor-on", "compressor-off", "switch-over", "shutdown",
 };
 
+static const char *const event_help[AS_EV_COUNT] = {
+	"the start button was pressed",
+	"the release valve reached fully open",
+	"the release valve reached fully closed",
+	"the shaft broke away from rest",
+	"the shaft came to rest after the start's end",
+	"the fuel-on speed was first reached",
+	"the required purge volume was pumped (crank fuel logic)",
+	"fuel-on: the ignition is live and the gas train opens",
+	"the gas reached the admission valves, fuel.rack_delay after fuel-on",
+	"first combustion",
+	"the starter disengaged",
+	"the start succeeded",
+	"the start failed",
+	"operator stop",
+	"a fault took effect",
+	"a fault was cleared, cancelled or expired",
+	"the engine raised an alarm (gas warning, gas alarm, low air)",
+	"an alarm cleared",
+	"an alarm was acknowledged (ack)",
+	"a blow-through (purge) began",
+	"the blow-through ended, done or not",
+	"the compressor started",
+	"the compressor stopped",
+	"the starter draws on another receiver",
+	"a shutdown latched or was reset",
+};
+
 const char *
 as_seq_state_name(as_seq_state st)
 {
@@ -33,6 +63,14 @@ as_event_name(as_event_kind k)
 	if ((int)k < 0 || k >= AS_EV_COUNT)
 		return "?";
 	return event_names[k];
+}
+
+const char *
+as_event_help(as_event_kind k)
+{
+	if ((int)k < 0 || k >= AS_EV_COUNT)
+		return "?";
+	return event_help[k];
 }
 
 int
