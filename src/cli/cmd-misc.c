@@ -7,7 +7,9 @@
 
 #include <string.h>
 
+#include "airstart/metrics.h"
 #include "airstart/params.h"
+#include "airstart/sim.h"
 #include "cli/script.h"
 
 #ifndef AS_VERSION
@@ -22,23 +24,28 @@ static int misc_source(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_echo_entry = {
 	"echo", NULL, "session", 0, -1, "[TEXT...]",
-	"print the words", misc_echo
+	"print the words", misc_echo,
+	NULL
 };
 const cmd_entry cmd_source_entry = {
 	"source", NULL, "session", 1, 1, "FILE",
-	"run the commands of a script file here", misc_source
+	"run the commands of a script file here", misc_source,
+	NULL
 };
 const cmd_entry cmd_help_entry = {
 	"help", NULL, "session", 0, 1, "[COMMAND | params | units]",
-	"the commands, one command, the parameters or the units", misc_help
+	"the commands, one command, the parameters or the units", misc_help,
+	cpl_args_help
 };
 const cmd_entry cmd_version_entry = {
 	"version", NULL, "session", 0, 0, "",
-	"print the version", misc_version
+	"print the version", misc_version,
+	NULL
 };
 const cmd_entry cmd_quit_entry = {
 	"quit", "exit", "session", 0, 0, "",
-	"leave airstart", misc_quit
+	"leave airstart", misc_quit,
+	NULL
 };
 
 static int
@@ -118,6 +125,59 @@ misc_help_units(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
+void
+cmd_help_item(cmd_ctx *ctx, int col, const char *head, const char *text)
+{
+	enum { WIDTH = 76 };
+	size_t room = WIDTH - 2 - (size_t)col;
+
+	ctx_printf(ctx, "  %-*s", col, head);
+	if (strlen(head) >= (size_t)col)
+		ctx_printf(ctx, "\n  %-*s", col, "");
+	for (;;) {
+		size_t n = strlen(text);
+
+		if (n > room) {
+			n = room;
+			while (n > 0 && text[n] != ' ')
+				n--;
+			if (n == 0)
+				n = strcspn(text, " ");
+		}
+		ctx_printf(ctx, "%.*s\n", (int)n, text);
+		text += n;
+		text += strspn(text, " ");
+		if (*text == '\0')
+			break;
+		ctx_printf(ctx, "  %-*s", col, "");
+	}
+}
+
+/* `help events' and `help report': the library's events and metrics with
+ * what each means, in the column `help inject' uses for fault words. */
+static void
+misc_help_events(cmd_ctx *ctx)
+{
+	ctx_printf(ctx, "events (run until EVENT, inject ... on EVENT):\n");
+	for (int k = 0; k < AS_EV_COUNT; k++)
+		cmd_help_item(ctx, 17, as_event_name((as_event_kind)k),
+		              as_event_help((as_event_kind)k));
+}
+
+static void
+misc_help_metrics(cmd_ctx *ctx)
+{
+	ctx_printf(ctx, "metrics (report, expect, report --csv):\n");
+	for (int i = 0; i < as_metric_count(); i++) {
+		char name[64];
+
+		snprintf(name, sizeof name, "%s%s%s%s", as_metric_name(i),
+		         *as_metric_unit(i) ? " (" : "", as_metric_unit(i),
+		         *as_metric_unit(i) ? ")" : "");
+		cmd_help_item(ctx, 28, name, as_metric_help(i));
+	}
+}
+
 static int
 misc_help(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -138,8 +198,12 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 	           ce->args, ce->help);
 	if (ce->alias != NULL)
 		ctx_printf(ctx, "alias: %s\n", ce->alias);
-	for (int i = 0; ce == &cmd_inject_entry && cmd_fault_help[i]; i++)
-		ctx_printf(ctx, "%s\n", cmd_fault_help[i]);
+	if (ce == &cmd_inject_entry)
+		cmd_fault_help(ctx);
+	if (ce == &cmd_events_entry)
+		misc_help_events(ctx);
+	if (ce == &cmd_report_entry)
+		misc_help_metrics(ctx);
 	for (int i = 0; ce == &cmd_exercise_entry && cmd_exercise_help[i]; i++)
 		ctx_printf(ctx, "%s\n", cmd_exercise_help[i]);
 	return CMD_OK;

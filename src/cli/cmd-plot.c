@@ -21,6 +21,7 @@
 #include "cli/plot-store.h"
 #include "cli/runs.h"
 #include "plot/plot.h"
+#include "airstart/physics.h"
 
 static int plot_cmd(cmd_ctx *, int, char **);
 
@@ -29,10 +30,10 @@ const cmd_entry cmd_plot_entry = {
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
-	plot_cmd
+	plot_cmd,
+	cpl_args_plot
 };
 
-#define PLOT_RPM (30.0 / 3.14159265358979323846)
 #define PLOT_SVG_W 800
 #define PLOT_SVG_H 500
 
@@ -42,7 +43,7 @@ typedef struct plot_qty {
 	double (*get)(const as_sample *s);
 } plot_qty;
 
-static double q_speed(const as_sample *s) { return s->speed * PLOT_RPM; }
+static double q_speed(const as_sample *s) { return s->speed * AS_RPM; }
 static double q_bottle(const as_sample *s) { return s->p_tank / 1e5; }
 static double q_pipe(const as_sample *s) { return s->p_pipe / 1e5; }
 static double q_starter(const as_sample *s) { return s->p_starter / 1e5; }
@@ -69,6 +70,12 @@ static const plot_qty plot_qtys[] = {
 #define PLOT_NQTY ((int)(sizeof plot_qtys / sizeof plot_qtys[0]))
 #define PLOT_QTY_NAMES "speed, bottle, pipe, starter, setpoint, valve, " \
 	"purge, gas, air or flow"
+
+const char *
+plot_quantity_name(int i)
+{
+	return i >= 0 && i < PLOT_NQTY ? plot_qtys[i].name : NULL;
+}
 
 static int
 plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,

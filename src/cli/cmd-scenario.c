@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/words.h"
 
 static int scn_load(cmd_ctx *, int, char **);
 static int scn_set(cmd_ctx *, int, char **);
@@ -18,20 +19,24 @@ static int scn_params(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_load_entry = {
 	"load", NULL, "scenario", 1, 1, "FILE",
-	"load a scenario file (INI)", scn_load
+	"load a scenario file (INI)", scn_load,
+	NULL
 };
 const cmd_entry cmd_set_entry = {
 	"set", NULL, "scenario", 2, 3, "NAME VALUE [UNIT]",
-	"set a parameter: set tank.pressure 24.9 bar", scn_set
+	"set a parameter: set tank.pressure 24.9 bar", scn_set,
+	cpl_args_set
 };
 const cmd_entry cmd_show_entry = {
 	"show", NULL, "scenario", 0, 1, "[NAME|SECTION|changed]",
-	"values with their default, range and help", scn_show
+	"values with their default, range and help", scn_show,
+	cpl_args_show
 };
 const cmd_entry cmd_params_entry = {
 	"params", NULL, "scenario", 0, 1, "[PATTERN]",
 	"parameter names matching a text or glob",
-	scn_params
+	scn_params,
+	cpl_args_params
 };
 
 /* Widest parameter name, so columns line up the same in every listing. */
@@ -113,7 +118,7 @@ static const char *
 scn_suggest(const char *what, char *best, size_t len)
 {
 	const char *pname = as_param_suggest(what);
-	int i, d, bd = cmd_edit_distance(what, pname);
+	int i, d, bd = as_edit_distance(what, pname);
 	char sec[64];
 
 	snprintf(best, len, "%s", pname);
@@ -121,7 +126,7 @@ scn_suggest(const char *what, char *best, size_t len)
 		const char *n = as_param_at(i)->name;
 
 		snprintf(sec, sizeof sec, "%.*s", (int)strcspn(n, "."), n);
-		d = cmd_edit_distance(what, sec);
+		d = as_edit_distance(what, sec);
 		if (d < bd) {
 			bd = d;
 			snprintf(best, len, "%s", sec);

@@ -12,6 +12,7 @@
 #include "airstart/campaign.h"
 #include "airstart/params.h"
 #include "cli/runs.h"
+#include "airstart/physics.h"
 
 static int seq_start(cmd_ctx *, int, char **);
 static int seq_step(cmd_ctx *, int, char **);
@@ -23,31 +24,36 @@ static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 
 const cmd_entry cmd_start_entry = {
 	"start", NULL, "sequence", 0, 0, "",
-	"press the start button (a fresh start)", seq_start
+	"press the start button (a fresh start)", seq_start,
+	NULL
 };
 const cmd_entry cmd_run_entry = {
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
 	"run to the start's end, for a time, to an event (until T: to time T "
-	"s)", seq_run
+	"s)", seq_run,
+	cpl_args_run
 };
 const cmd_entry cmd_step_entry = {
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
-	"advance a little: N revolutions, one by default", seq_step
+	"advance a little: N revolutions, one by default", seq_step,
+	cpl_args_step
 };
 const cmd_entry cmd_stop_entry = {
 	"stop", "abort", "sequence", 0, 0, "",
-	"operator stop: valve closed, gas off, the engine coasts", seq_stop
+	"operator stop: valve closed, gas off, the engine coasts", seq_stop,
+	NULL
 };
 const cmd_entry cmd_status_entry = {
 	"status", NULL, "sequence", 0, 0, "",
-	"one line of gauges and the sequence state", seq_status
+	"one line of gauges and the sequence state", seq_status,
+	NULL
 };
 const cmd_entry cmd_events_entry = {
 	"events", NULL, "sequence", 0, 0, "",
-	"every event of the current start", seq_events
+	"every event of the current start", seq_events,
+	NULL
 };
 
-#define RPM_PER_RAD_S (30.0 / 3.14159265358979323846)
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
 #define SEQ_MAX_RUN_REVS 20000.0  /* about an hour at idle speed */
 
@@ -358,7 +364,7 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
 	           "purge %.0f %%  gas %.1f %%LEL  %s%s%s\n",
-	           s.t, s.speed * RPM_PER_RAD_S, s.p_tank / 1e5, s.p_pipe / 1e5,
+	           s.t, s.speed * AS_RPM, s.p_tank / 1e5, s.p_pipe / 1e5,
 	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
 	           s.gas_lel * 100.0, as_seq_state_name(s.state),
 	           gear ? "  turning gear engaged" : "", recv);

@@ -10,6 +10,7 @@
 #ifndef AS_CLI_CMD_H
 #define AS_CLI_CMD_H
 
+#include "cli/complete.h"
 #include "cli/ctx.h"
 
 /* argv[0] is the command name as typed; argc counts it.  Returns an
@@ -24,6 +25,9 @@ typedef struct cmd_entry {
 	const char *args;       /* usage after the name: "FILE [INTERVAL]" */
 	const char *help;       /* one line, lower case, no full stop */
 	cmd_exec_fn exec;
+	/* What Tab offers for the arguments (complete-args.c); NULL: the
+	 * words args names for the first one (cpl_template). */
+	complete_fn complete;
 } cmd_entry;
 
 extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,
@@ -73,10 +77,14 @@ as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
  * simulation's, which has the scenario's settings as they are now. */
 int cmd_engine_busy(cmd_ctx *ctx, const char *what);
 
-/* The words after `inject', NULL-terminated (cmd-fault.c). */
-extern const char *const cmd_fault_kinds[];
-/* `help inject': a line per fault kind, NULL-terminated (cmd-fault.c). */
-extern const char *const cmd_fault_help[];
+/* One item of a `help' list: head in a column col wide after two spaces,
+ * then text wrapped to 76 columns under itself (cmd-misc.c). */
+void cmd_help_item(cmd_ctx *ctx, int col, const char *head,
+                   const char *text);
+
+/* `help inject' after its usage: a line per fault word of the library
+ * (as_fault_word_at), then the triggers (cmd-fault.c). */
+void cmd_fault_help(cmd_ctx *ctx);
 
 /* The scenario a command that runs its own starts (campaign, compare,
  * size, sweep, watch compare) works on (cmd-fault.c): ctx->sc, or with
@@ -102,6 +110,10 @@ void cmd_print_new_events(cmd_ctx *ctx);
 int cmd_count(void);
 const cmd_entry *cmd_at(int i);
 
+/* The command a name means, quietly: exact name or alias, else a unique
+ * prefix of one; NULL for none or several. */
+const cmd_entry *cmd_lookup(const char *name);
+
 /* Resolve a name: exact name or alias, else a unique prefix.  Reports an
  * unknown (with a suggestion) or ambiguous name and returns NULL. */
 const cmd_entry *cmd_find(cmd_ctx *ctx, const char *name);
@@ -116,10 +128,6 @@ int cmd_sandbox_check(cmd_ctx *ctx, const cmd_entry *ce, int argc,
 
 /* Report `usage: NAME ARGS' for ce; returns CMD_ERROR. */
 int cmd_usage(cmd_ctx *ctx, const cmd_entry *ce);
-
-/* Edit distance with transpositions (optimal string alignment), for
- * "did you mean" suggestions; the C strings are compared bytewise. */
-int cmd_edit_distance(const char *a, const char *b);
 
 /* Join argv[from..argc-1] with single spaces into buf; -1 when it does not
  * fit (buf then holds a truncated copy). */

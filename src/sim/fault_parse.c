@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/words.h"
 
 #define FP_MAX_WORDS 80   /* a condition of 8 atoms takes some 40 */
 #define FP_TEXT_MAX 512
@@ -26,11 +27,6 @@ typedef struct fp_words {
 	char *err;
 	size_t errlen;
 } fp_words;
-
-static const char *const fp_kinds[] = {
-	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay", "sensor", "allocation", "crank-angle", NULL
-};
 
 static int fp_fail(fp_words *p, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
@@ -54,32 +50,6 @@ fp_is_keyword(const char *w)
 	       strcmp(w, "when") == 0;
 }
 
-/* Levenshtein distance, for "did you mean" on a mistyped kind. */
-static int
-fp_distance(const char *a, const char *b)
-{
-	int row[64], n = (int)strlen(b), i, j, prev, cur;
-
-	if (n > 63)
-		n = 63;
-	for (j = 0; j <= n; j++)
-		row[j] = j;
-	for (i = 1; a[i - 1] != '\0'; i++) {
-		prev = row[0];
-		row[0] = i;
-		for (j = 1; j <= n; j++) {
-			cur = row[j];
-			row[j] = a[i - 1] == b[j - 1] ? prev :
-			         1 + (prev < row[j - 1] ?
-			              (prev < row[j] ? prev : row[j]) :
-			              (row[j - 1] < row[j] ? row[j - 1] : row[j]));
-			prev = cur;
-		}
-	}
-	return row[n];
-}
-
-/* A quantity from the words up to the next keyword, e.g. "2.5 s". */
 static int
 fp_value(fp_words *p, as_quantity q, const char *unit, const char *what,
          double *out)
@@ -181,19 +151,25 @@ fp_valve(fp_words *p, as_fault *f)
 static int
 fp_unknown_kind(fp_words *p, const char *kind)
 {
-	const char *best = fp_kinds[0];
+	const char *best = as_fault_word_at(0)->name;
+	char list[256] = "";
+	size_t o = 0;
 	int j, d, bd = 1 << 30;
 
-	for (j = 0; fp_kinds[j] != NULL; j++) {
-		d = fp_distance(kind, fp_kinds[j]);
+	for (j = 0; j < as_fault_word_count(); j++) {
+		const char *w = as_fault_word_at(j)->name;
+
+		d = as_edit_distance(kind, w);
 		if (d < bd) {
 			bd = d;
-			best = fp_kinds[j];
+			best = w;
 		}
+		if (o < sizeof list)
+			o += (size_t)snprintf(list + o, sizeof list - o, "%s%s",
+			                      j ? ", " : "", w);
 	}
-	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (misfire, "
-	               "friction, starter-wear, valve, leak, ignition-delay, "
-	               "sensor, allocation, crank-angle)", kind, best);
+	return fp_fail(p, "unknown fault '%s'; did you mean '%s'? (%s)", kind,
+	               best, list);
 }
 
 /* The kind and its own arguments, up to the first keyword. */
@@ -272,10 +248,6 @@ fp_cond_end(const char *w)
 	       fp_is_keyword(w);
 }
 
-static const char *const fp_cond_names[AS_CV_COUNT] = {
-	"time", "revs", "speed", "bottle", "event"
-};
-static const char *const fp_op_names[AS_OP_COUNT] = { "<", ">", "<=", ">=" };
 
 /* One atom: VAR OP VALUE[unit] | event NAME. */
 static int
@@ -293,7 +265,7 @@ fp_atom(fp_words *p, as_cond *c)
 	int v, op, j;
 
 	for (v = 0; v < AS_CV_COUNT; v++)
-		if (strcmp(name, fp_cond_names[v]) == 0)
+		if (strcmp(name, as_cond_var_name(v)) == 0)
 			break;
 	if (v == AS_CV_COUNT)
 		return fp_fail(p, "fault trigger: '%s' is not a condition; use "
@@ -319,7 +291,7 @@ fp_atom(fp_words *p, as_cond *c)
 		return 0;
 	}
 	for (op = 0; op < AS_OP_COUNT && p->i < p->n; op++)
-		if (strcmp(p->w[p->i], fp_op_names[op]) == 0)
+		if (strcmp(p->w[p->i], as_cond_op_name(op)) == 0)
 			break;
 	if (p->i >= p->n || op == AS_OP_COUNT)
 		return fp_fail(p, "fault trigger: %s '%s': compare with <, >, <= "
@@ -338,8 +310,8 @@ fp_atom(fp_words *p, as_cond *c)
 	}
 	if (j == p->i)
 		return fp_fail(p, "fault trigger: %s %s what? give a value, e.g. "
-		               "%s %s %s", name, fp_op_names[op], name,
-		               fp_op_names[op], v == AS_CV_TIME ? "3 s" :
+		               "%s %s %s", name, as_cond_op_name(op), name,
+		               as_cond_op_name(op), v == AS_CV_TIME ? "3 s" :
 		               v == AS_CV_REVS ? "2" : v == AS_CV_SPEED ?
 		               "100 rpm" : "20 bar");
 	/* a number and its unit at most: a third word is a mistaken joint */
@@ -592,7 +564,7 @@ fp_cond_speed(double si, char *buf, size_t len)
 {
 	char num[40];
 
-	if (fp_shortest(AS_QTY_SPEED, "rpm", si, M_PI / 30.0, buf, len))
+	if (fp_shortest(AS_QTY_SPEED, "rpm", si, AS_RAD_S_PER_RPM, buf, len))
 		return;
 	fp_number(si, num, sizeof num);
 	snprintf(buf, len, "%s rad/s", num);
@@ -635,8 +607,8 @@ fp_atom_format(const as_cond *c, char *buf, size_t len)
 		fp_number(c->value, v, sizeof v);
 		break;
 	}
-	return snprintf(buf, len, "%s %s %s", fp_cond_names[c->var],
-	                fp_op_names[c->op], v);
+	return snprintf(buf, len, "%s %s %s", as_cond_var_name(c->var),
+	                as_cond_op_name(c->op), v);
 }
 
 int

@@ -18,18 +18,6 @@
 #define TIME_EPS 1e-12
 #define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out */
 
-static const char *const kind_names[AS_FAULT_KIND_COUNT] = {
-	"misfire", "friction", "starter-wear", "valve", "leak",
-	"ignition-delay", "sensor", "allocation",
-};
-
-static const char *const term_names[] = {
-	"all", "static", "coulomb", "viscous", "stribeck",
-};
-
-static const char *const sensor_names[] = { "noise", "dropout", "bias" };
-
-#define RPM (60.0 / (2.0 * M_PI))
 #define SENSOR_MAX_RPM 100.0   /* as control.sensor_noise allows */
 
 static double *
@@ -215,12 +203,13 @@ as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 	case AS_FAULT_SENSOR:
 		/* checked in rpm, the unit an operator gives them in */
 		if (f->term == AS_SENSOR_NOISE)
-			return check_range("sensor noise SD (rpm)", f->value * RPM,
-			                   0, SENSOR_MAX_RPM, err, errlen);
+			return check_range("sensor noise SD (rpm)",
+			                   f->value * AS_RPM, 0, SENSOR_MAX_RPM,
+			                   err, errlen);
 		if (f->term == AS_SENSOR_BIAS)
-			return check_range("sensor bias (rpm)", f->value * RPM,
-			                   -SENSOR_MAX_RPM, SENSOR_MAX_RPM, err,
-			                   errlen);
+			return check_range("sensor bias (rpm)",
+			                   f->value * AS_RPM, -SENSOR_MAX_RPM,
+			                   SENSOR_MAX_RPM, err, errlen);
 		if (f->term == AS_SENSOR_DROPOUT)
 			return 0;
 		snprintf(err, errlen, "sensor: unknown fault");
@@ -530,7 +519,7 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 			snprintf(buf, len, "sensor %s %s%.4g rpm",
 			         as_sensor_fault_name(f->term),
 			         f->term == AS_SENSOR_BIAS && f->value >= 0 ? "+" :
-			         "", f->value * RPM);
+			         "", f->value * AS_RPM);
 		return;
 	case AS_FAULT_ALLOCATION:
 		snprintf(buf, len, "allocation q %g", f->value);
@@ -539,39 +528,4 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 		snprintf(buf, len, "?");
 		return;
 	}
-}
-
-const char *
-as_fault_kind_name(as_fault_kind k)
-{
-	if ((int)k < 0 || k >= AS_FAULT_KIND_COUNT)
-		return "?";
-	return kind_names[k];
-}
-
-int
-as_fault_kind_parse(const char *name)
-{
-	int k;
-
-	for (k = 0; k < AS_FAULT_KIND_COUNT; k++)
-		if (strcmp(name, kind_names[k]) == 0)
-			return k;
-	return -1;
-}
-
-const char *
-as_friction_term_name(int term)
-{
-	if (term < AS_FT_ALL || term > AS_FT_STRIBECK)
-		return "?";
-	return term_names[term];
-}
-
-const char *
-as_sensor_fault_name(int what)
-{
-	if (what < AS_SENSOR_NOISE || what > AS_SENSOR_BIAS)
-		return "?";
-	return sensor_names[what];
 }
