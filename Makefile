@@ -19,8 +19,11 @@ CC ?= cc
 PKG_CONFIG ?= pkg-config
 
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux libxml2-utils valgrind \
-               clang libclang-rt-14-dev
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils
+# only the targets that use them ask for these (CI installs every one), so
+# that building and testing airstart needs no compiler besides gcc
+MEMCHECK_PACKAGES = valgrind
+FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 ifeq ($(SAN),1)
 B = build-san
@@ -212,6 +215,7 @@ fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict
 # with clang's sanitizers is most of a short run), the targets one by one
 FUZZ_JOBS ?= 2
 fuzz:
+	@sh tools/deps.sh $(FUZZ_PACKAGES)
 	@$(MAKE) --no-print-directory FUZZ=1 -j$(FUZZ_JOBS) fuzz-build
 	@$(MAKE) --no-print-directory FUZZ=1 fuzz-run
 
@@ -230,6 +234,7 @@ test: all unit check-layering $(FUZZ_REPLAY_BIN)
 # on two threads and a dashboard session under tmux, each under valgrind's
 # memcheck; one line per job with its error count and lost bytes.
 memcheck: all
+	@sh tools/deps.sh $(MEMCHECK_PACKAGES)
 	sh tools/memcheck.sh $(B)/airstart
 
 bench: all $(B)/bench

@@ -78,7 +78,7 @@ no_objects() {
 		[ ! -e "$tmp/$1/build/config.mk" ]
 }
 
-all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils valgrind clang libclang-rt-14-dev"
+all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils"
 line="sudo apt-get install -y $all_pkgs"
 
 # 1. Not root, nothing installed: deps prints the exact apt-get line and

@@ -28,10 +28,12 @@ kill -INT "$pid"
 printf 'status\necho swept\n' >&9
 wait_line '^swept$'
 
-# a campaign from a 100 m3 bottle: hundreds of starts
-printf 'set tank.volume 100 m3\necho starting\ncampaign --max 10000\n' >&9
+# a campaign from a 100 m3 bottle at 30 bar: some 300 starts, about a
+# second of work (at 24.9 bar its 207 starts could end within the half
+# second the test used to wait before the signal)
+printf 'set tank.volume 100 m3\nset tank.pressure 30 bar\necho starting\ncampaign --max 10000\n' >&9
 wait_line '^starting$'
-sleep 0.5
+sleep 0.2
 kill -INT "$pid"
 printf 'echo done\n' >&9
 exec 9>&-
