@@ -226,7 +226,9 @@ fuzz-run: fuzz-build
 unit: $(UNIT_BIN)
 
 # deps has run already, to write $(B)/config.mk
-test: all unit check-layering $(FUZZ_REPLAY_BIN)
+# (the fuzz dictionary's generator is built too: it reads the program's
+# tables, and would otherwise break unseen until the next make fuzz)
+test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
 

@@ -84,8 +84,8 @@ int main(void)
 		param(as_param_at(i));
 	for (i = 0; i < AS_QTY_COUNT_; i++)
 		words(as_unit_list((as_quantity)i));
-	for (i = 0; cmd_fault_kinds[i] != NULL; i++)
-		entry(cmd_fault_kinds[i]);
+	for (i = 0; i < as_fault_word_count(); i++)
+		entry(as_fault_word_at(i)->name);
 	for (i = 0; i < AS_EV_COUNT; i++)
 		entry(as_event_name((as_event_kind)i));
 	for (i = 0; i < as_metric_count(); i++)
