@@ -75,7 +75,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man
+.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man check-long
 
 all: $(B)/airstart $(B)/airstart.1
 
@@ -172,6 +172,13 @@ unit: $(UNIT_BIN)
 test: all unit check-layering
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
+
+# The randomized property test at length (README, "Invariants"): the
+# normal test run draws 1000 scenarios, this 100000 (about a quarter of an
+# hour on one core); SEED=N draws another set.
+SEED ?= 11
+check-long: $(B)/tests/test_property
+	./$(B)/tests/test_property 100000 $(SEED)
 
 bench: all $(B)/bench
 	./$(B)/bench

@@ -289,6 +289,7 @@ as_sim_free(as_sim *s)
 void
 sim_refresh(as_sim *s)
 {
+	sim_books_refresh(s);   /* the air books keep the step's end rate */
 	sim_rhs(s, s->t, s->y, s->f);
 }
 

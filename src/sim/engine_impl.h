@@ -130,6 +130,22 @@ typedef struct sim_obs {
 	double applied;      /* starter + piston torque, N m (stuck test) */
 } sim_obs;
 
+/* The air books of invariants.c: the account since its opening (the
+ * first step of a run), kept to check that the receivers lose what the
+ * starter draws plus the leaks, less the compressor's air. */
+typedef struct sim_books {
+	double t0;           /* s: the account opened */
+	double recv0, air0;  /* kg: receivers' air and Y_AIR then */
+	double flows;        /* kg: compressor in less leaks out since */
+	double slack;        /* kg: the quadrature's bound over the steps */
+	double gross;        /* kg/s: leak plus compressor at the last check */
+	double t, rate;      /* s, kg/s: the last check and the net rate
+	                        there, the next step's left end */
+	double rate_end;     /* kg/s: the net rate the step ended with, saved
+	                        before an event recomputed the derivative */
+	int end_saved;
+} sim_books;
+
 struct as_sim {
 	as_params p;
 	as_catalogue cat;
@@ -214,6 +230,7 @@ struct as_sim {
 	double vol[2];       /* m^3: receivers 1 and 2 */
 
 	faults_state faults;  /* instructor's faults (faults.c) */
+	sim_books books;      /* invariants.c's own */
 
 	sim_attach att;       /* last: not part of the value */
 };
@@ -224,6 +241,14 @@ enum sim_repurge { REPURGE_NONE = 0, REPURGE_IGNITION, REPURGE_GAS_TRIP };
 /* Why a shutdown is latched (s->shutdown): the gas trip's protective
  * action, or the operator's emergency stop. */
 enum sim_shutdown { SHUTDOWN_NONE = 0, SHUTDOWN_GAS_TRIP, SHUTDOWN_EMERGENCY };
+
+/* invariants.c: after each accepted step of a run (step_in_run counts
+ * them from 1), the checks its header lists: 0, or -1 and a message with
+ * the broken quantity, its value and the time.  sim_books_refresh: the
+ * derivative is about to be recomputed at the step's end (sim_refresh
+ * calls it first). */
+int sim_invariants(as_sim *s, long step_in_run, char *err, size_t errlen);
+void sim_books_refresh(as_sim *s);
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);

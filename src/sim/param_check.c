@@ -1,8 +1,12 @@
 /*
  * param_check.c - checks between parameters (see param_check.h).
  *
- * One today: the pressure-control valve's set point is a delayed
- * actuator, and every controller sample puts a command on its way; the
+ * The rotating parts' inertia positive (check_inertia), the viscous
+ * friction's time constant (check_damping), the friction's
+ * static term at least its Coulomb term (check_friction),
+ * the compressor's switch differential (check_compressor), and the
+ * valve queue (check_valve_queue): the pressure-control valve's set point
+ * is a delayed actuator, and every controller sample puts a command on its way; the
  * actuator holds ACT_MAX_PENDING commands, so valve.delay must be fewer
  * control samples than that (a full queue would drop commands and the
  * valve would act on stale ones).  The check is made in every mode, since
@@ -14,6 +18,7 @@
 #include <stdio.h>
 
 #include "model/actuator.h"
+#include "model/kinematics.h"
 #include "sim/param_table.h"
 #include "sim/units.h"
 
@@ -87,6 +92,106 @@ static int check_compressor(const as_params *p,
 	return -1;
 }
 
+/* Eq. 3.42's Stribeck curve falls from the break-away torque at rest to
+ * the Coulomb level in motion: the static term is the larger.  The other
+ * way round the friction would rise with speed from the break-away, and
+ * with a small inertia or a narrow Stribeck speed the shaft would creep
+ * on a branch so stiff that the integrator needs millions of steps a
+ * second (the property test found 1e6 N m of Coulomb friction over
+ * 120 N m of break-away, on 2.4 kg m^2: two million steps in 4 s). */
+static int check_friction(const as_params *p,
+                          const as_param_info *names[], char *err,
+                          size_t errlen)
+{
+	const as_param_info *ps = as_param_find("friction.static");
+	const as_param_info *pc = as_param_find("friction.coulomb");
+	double ts = p->f_static * p->f_static_scale;
+	double tc = p->f_coulomb * p->f_coulomb_scale;
+	char st[40], co[40];
+
+	if (ts >= tc)
+		return 0;
+	shown(ps, ts, 0, st, sizeof st);
+	shown(pc, tc, 0, co, sizeof co);
+	snprintf(err, errlen, "friction.static %s (times its scale) is below "
+	         "friction.coulomb %s: allowed a break-away torque at least the "
+	         "Coulomb friction (Eq. 3.42 falls from one to the other; set "
+	         "friction.coulomb first to lower both)", st, co);
+	names[0] = ps;
+	names[1] = pc;
+	names[2] = NULL;
+	return -1;
+}
+
+/* engine.inertia is the whole shaft's mean inertia, the pistons' and
+ * rods' reciprocating share (n m_p mean f2^2, Eq. 3.41) included: the
+ * rest, the rotating parts, must be positive, or the shaft's inertia
+ * would pass through zero within a revolution and the acceleration
+ * through infinity (the property test: 1.16 kg m^2 on four 70 kg
+ * pistons, the step size collapsed at 0.3 s).  The mean is a numerical
+ * integral, worked out only when the crude bound f2 <= r (1 + lambda /
+ * sqrt(1 - lambda^2)) does not settle it. */
+static int check_inertia(const as_params *p,
+                         const as_param_info *names[], char *err,
+                         size_t errlen)
+{
+	const as_param_info *pi = as_param_find("engine.inertia");
+	const as_param_info *pm = as_param_find("engine.piston_mass");
+	double lam = p->rod_ratio, r = p->stroke / 2.0;
+	double lever = r * (1.0 + lam / sqrt(1.0 - lam * lam));
+	double share = p->cylinders * p->piston_mass * lever * lever;
+	char in[40], sh[40];
+	crank_geom g;
+
+	if (p->inertia > share)
+		return 0;
+	crank_geom_init(&g, p);
+	share = p->cylinders * p->piston_mass * crank_mean_f2_squared(&g);
+	if (p->inertia > share)
+		return 0;
+	shown(pi, p->inertia, 0, in, sizeof in);
+	shown(pi, share, 1, sh, sizeof sh);
+	snprintf(err, errlen, "engine.inertia %s is not above the reciprocating "
+	         "masses' mean share %s (engine.cylinders x engine.piston_mass "
+	         "x the crank's mean squared lever): allowed above it, the "
+	         "rotating parts' own inertia positive", in, sh);
+	names[0] = pi;
+	names[1] = pm;
+	names[2] = NULL;
+	return -1;
+}
+
+/* The viscous friction damps the shaft with the time constant I / c_v:
+ * the integrator is explicit, so it must take steps shorter than that,
+ * and below a millisecond a start needs millions of them (the property
+ * test: 3.8e6 N m s/rad on 4.5 kg m^2, a microsecond, two million steps
+ * in 11 s of a start).  No engine is that damped: the C26:33L9's is
+ * 3.4 s. */
+#define MIN_DAMPING_S 1e-3
+
+static int check_damping(const as_params *p,
+                         const as_param_info *names[], char *err,
+                         size_t errlen)
+{
+	const as_param_info *pv = as_param_find("friction.viscous");
+	const as_param_info *pi = as_param_find("engine.inertia");
+	double c = p->f_viscous * p->f_viscous_scale * p->f_scale;
+	char cv[40], in[40];
+
+	if (!(c * MIN_DAMPING_S > p->inertia))
+		return 0;
+	shown(pv, c, 0, cv, sizeof cv);
+	shown(pi, p->inertia, 0, in, sizeof in);
+	snprintf(err, errlen, "friction.viscous %s (times its scales) damps "
+	         "engine.inertia %s within %.3g ms: allowed a time constant "
+	         "inertia / viscous friction of at least %g ms", cv, in,
+	         p->inertia / c * 1e3, MIN_DAMPING_S * 1e3);
+	names[0] = pv;
+	names[1] = pi;
+	names[2] = NULL;
+	return -1;
+}
+
 int params_check(const as_params *p,
                  const as_param_info *names[PARAM_CHECK_NAMES + 1],
                  char *err, size_t errlen)
@@ -95,6 +200,12 @@ int params_check(const as_params *p,
 	if (check_valve_queue(p, names, err, errlen) < 0)
 		return -1;
 	if (check_compressor(p, names, err, errlen) < 0)
+		return -1;
+	if (check_friction(p, names, err, errlen) < 0)
+		return -1;
+	if (check_inertia(p, names, err, errlen) < 0)
+		return -1;
+	if (check_damping(p, names, err, errlen) < 0)
 		return -1;
 	return 0;
 }

@@ -415,6 +415,8 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 		}
 		if (sim_drain(s, err, errlen) != 0)
 			return AS_ERR_STATE;
+		if (sim_invariants(s, s->steps - n0, err, errlen) != 0)
+			return AS_ERR_NUMERIC;
 	}
 	if (kind == AS_RUN_EVENT) {
 		if (s->ev_seen[until] > g.until_seen)
