@@ -21,10 +21,19 @@
 #define BAR 1e5
 #define TIME_EPS 1e-12
 
+/* The torque the shaft must exceed to break away.  With no friction and
+ * no brake it is zero, and the root function |applied| - 0 starts at the
+ * button already at or above zero (the pistons' rounding residue at rest
+ * is 3e-13 N m), so it never crosses: the shaft stood still under the
+ * full starter torque.  BREAKAWAY_LEAST, a torque far below any the model
+ * resolves, stands in for zero. */
+#define BREAKAWAY_LEAST 1e-6   /* N m */
+
 static double
 breakaway_threshold(const as_sim *s)
 {
-	return friction_breakaway(&s->p) + s->p.load_torque;
+	return fmax(friction_breakaway(&s->p) + s->p.load_torque,
+	            BREAKAWAY_LEAST);
 }
 
 /* At rest with the valve fully open and the torque below break-away the
