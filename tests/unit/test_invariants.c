@@ -238,6 +238,71 @@ test_books_nominal(void **state)
 	as_sim_free(s);
 }
 
+/* A start of the nominal scenario with kv set and the leak, run to its
+ * end and then to t_end: every step checked, none broken. */
+static void
+run_clean(const char *const *kv, const char *leak, double t_end)
+{
+	char err[256];
+	as_sim *s = tu_sim_kv(kv);
+	as_fault f;
+	as_status st;
+
+	assert_int_equal(as_fault_parse(leak, s->p.cylinders, 0.0, &f, err,
+	                                sizeof err), 0);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) >= 0);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	while (s->t < t_end) {
+		err[0] = '\0';
+		st = as_sim_run(s, AS_RUN_TIME, 1.0, 0, err, sizeof err);
+		if (st != AS_OK && st != AS_STOPPED)
+			fail_msg("t = %g s: %s", s->t, err);
+	}
+	as_sim_free(s);
+}
+
+/* The property test's finds (seed 11): a leak far larger than a small
+ * bottle holds fades at atmosphere, stiff, against the compressor, and
+ * the trapezoid of the rate bends away from the integrator's quadrature
+ * by 1 % of the flows; the same leak with the shaft held and steps of
+ * 0.1 s at rest, its time constant 0.04 s, the trapezoid 50 % high.  The
+ * books' allowance covers both. */
+static void
+test_books_stiff_leak(void **state)
+{
+	const char *small[] = {
+		"engine.cylinders", "18", "engine.inertia", "195004",
+		"friction.static", "164434", "friction.coulomb", "13720",
+		"friction.viscous", "0.313762",
+		"friction.stribeck", "30.0282", "friction.scale", "4.48895",
+		"load.torque", "62819.3", "tank.volume", "0.00111399",
+		"tank.pressure", "121.416", "tank.temperature", "155.156",
+		"valve.delay", "0.181205", "valve.open_time", "0.00804141",
+		"valve.close_time", "51.0939", "control.mode", "pid-aw",
+		"control.setpoint", "8.31738", "fuel.on_speed", "359.045",
+		"compressor.mode", "auto", "compressor.rate", "3.31323",
+		"compressor.cut_out", "337.559", "compressor.cut_in", "160.119",
+		NULL
+	};
+	const char *held[] = {
+		"engine.cylinders", "14", "engine.inertia", "1147.49",
+		"engine.crank_angle", "78.7755", "friction.coulomb", "188.964",
+		"friction.static", "910.857", "friction.viscous", "87.1518",
+		"friction.stribeck", "0.630073", "friction.scale", "0.538951",
+		"tank.volume", "0.342344", "tank.pressure", "26.9617",
+		"tank.temperature", "309.914", "pipe.diameter", "25.3151",
+		"pipe.length", "72.0022", "valve.delay", "0.391033",
+		"valve.open_time", "1.41707", "valve.close_time", "0.297131",
+		"control.mode", "fixed", "control.setpoint", "15.2822",
+		"fuel.logic", "crank", "fuel.on_speed", "108.253",
+		"fuel.purge_time", "1.91661", NULL
+	};
+
+	(void)state;
+	run_clean(small, "leak 1.784 kg/s", 12.0);
+	run_clean(held, "leak 2.716 kg/s", 12.0);
+}
+
 int
 main(void)
 {
@@ -249,6 +314,7 @@ main(void)
 		cmocka_unit_test(test_direct_mass),
 		cmocka_unit_test(test_books_hold_for_an_hour),
 		cmocka_unit_test(test_books_nominal),
+		cmocka_unit_test(test_books_stiff_leak),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
