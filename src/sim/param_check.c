@@ -18,6 +18,7 @@
 #include <stdio.h>
 
 #include "model/actuator.h"
+#include "model/cylinder.h"
 #include "model/kinematics.h"
 #include "sim/param_table.h"
 #include "sim/units.h"
@@ -124,13 +125,40 @@ static int check_friction(const as_params *p,
 }
 
 /* engine.inertia is the whole shaft's mean inertia, the pistons' and
- * rods' reciprocating share (n m_p mean f2^2, Eq. 3.41) included: the
- * rest, the rotating parts, must be positive, or the shaft's inertia
- * would pass through zero within a revolution and the acceleration
- * through infinity (the property test: 1.16 kg m^2 on four 70 kg
- * pistons, the step size collapsed at 0.3 s).  The mean is a numerical
- * integral, worked out only when the crude bound f2 <= r (1 + lambda /
- * sqrt(1 - lambda^2)) does not settle it. */
+ * rods' reciprocating share (m_p f2^2 per cylinder, Eq. 3.41) included;
+ * with few cylinders that share swings with the crank angle (four: from
+ * 0 to twice its mean), and a light shaft's inertia would pass through
+ * zero within a revolution and its acceleration through infinity (the
+ * property test: 1.16 kg m^2 on four 70 kg pistons, the step size
+ * collapsed at 0.3 s).  The least inertia over a cycle, sampled every
+ * quarter degree, must be at least INERTIA_LEAST of the mean, so the
+ * acceleration stays within a hundredfold of its mean; worked out only
+ * when the bound f2 <= r (1 + lambda / sqrt(1 - lambda^2)) with the whole
+ * share taken off does not settle it (nine or more cylinders in line
+ * hardly swing: there any engine.inertia passes). */
+#define INERTIA_LEAST 0.01
+
+static double
+least_inertia(const as_params *p)
+{
+	engine_model em;
+	double least = INFINITY;
+
+	engine_model_init(&em, p);
+	for (int k = 0; k < 2880; k++) {
+		double phi = k * (4.0 * M_PI / 2880.0), rec = 0.0;
+
+		for (int i = 0; i < em.n; i++) {
+			crank_point pt;
+
+			crank_eval_angle(&em.g, phi + em.offset[i], &pt);
+			rec += pt.f2 * pt.f2;
+		}
+		least = fmin(least, em.i_base + em.mp * rec);
+	}
+	return least;
+}
+
 static int check_inertia(const as_params *p,
                          const as_param_info *names[], char *err,
                          size_t errlen)
@@ -139,22 +167,21 @@ static int check_inertia(const as_params *p,
 	const as_param_info *pm = as_param_find("engine.piston_mass");
 	double lam = p->rod_ratio, r = p->stroke / 2.0;
 	double lever = r * (1.0 + lam / sqrt(1.0 - lam * lam));
-	double share = p->cylinders * p->piston_mass * lever * lever;
-	char in[40], sh[40];
-	crank_geom g;
+	double share = p->cylinders * p->piston_mass * lever * lever, least;
+	char in[40], le[40];
 
-	if (p->inertia > share)
+	if (p->inertia - share >= INERTIA_LEAST * p->inertia)
 		return 0;
-	crank_geom_init(&g, p);
-	share = p->cylinders * p->piston_mass * crank_mean_f2_squared(&g);
-	if (p->inertia > share)
+	least = least_inertia(p);
+	if (least >= INERTIA_LEAST * p->inertia)
 		return 0;
 	shown(pi, p->inertia, 0, in, sizeof in);
-	shown(pi, share, 1, sh, sizeof sh);
-	snprintf(err, errlen, "engine.inertia %s is not above the reciprocating "
-	         "masses' mean share %s (engine.cylinders x engine.piston_mass "
-	         "x the crank's mean squared lever): allowed above it, the "
-	         "rotating parts' own inertia positive", in, sh);
+	shown(pi, least, 0, le, sizeof le);
+	snprintf(err, errlen, "engine.inertia %s falls to %s within a cycle "
+	         "(the %d pistons' reciprocating share swings with the crank "
+	         "angle): allowed an inertia whose least is at least %g %% of "
+	         "it; raise engine.inertia or lower engine.piston_mass", in, le,
+	         p->cylinders, INERTIA_LEAST * 100.0);
 	names[0] = pi;
 	names[1] = pm;
 	names[2] = NULL;
@@ -163,11 +190,12 @@ static int check_inertia(const as_params *p,
 
 /* The viscous friction damps the shaft with the time constant I / c_v:
  * the integrator is explicit, so it must take steps shorter than that,
- * and below a millisecond a start needs millions of them (the property
- * test: 3.8e6 N m s/rad on 4.5 kg m^2, a microsecond, two million steps
- * in 11 s of a start).  No engine is that damped: the C26:33L9's is
- * 3.4 s. */
-#define MIN_DAMPING_S 1e-3
+ * and below some tens of microseconds a start needs millions of them (the
+ * property test: 3.8e6 N m s/rad on 4.5 kg m^2, a microsecond, two
+ * million steps in 11 s of a start; at 50 us a 30 s start takes some
+ * 200000).  No engine is that damped: the C26:33L9's is 3.4 s, and the
+ * top of friction.viscous's range on its inertia 0.39 ms. */
+#define MIN_DAMPING_S 50e-6
 
 static int check_damping(const as_params *p,
                          const as_param_info *names[], char *err,
@@ -183,9 +211,9 @@ static int check_damping(const as_params *p,
 	shown(pv, c, 0, cv, sizeof cv);
 	shown(pi, p->inertia, 0, in, sizeof in);
 	snprintf(err, errlen, "friction.viscous %s (times its scales) damps "
-	         "engine.inertia %s within %.3g ms: allowed a time constant "
-	         "inertia / viscous friction of at least %g ms", cv, in,
-	         p->inertia / c * 1e3, MIN_DAMPING_S * 1e3);
+	         "engine.inertia %s within %.3g us: allowed a time constant "
+	         "inertia / viscous friction of at least %g us", cv, in,
+	         p->inertia / c * 1e6, MIN_DAMPING_S * 1e6);
 	names[0] = pv;
 	names[1] = pi;
 	names[2] = NULL;

@@ -69,9 +69,15 @@ for mode in onoff pid smc; do
 			[ "$name" = control.mode ] && continue
 			# the compressor's switch needs cut-in < cut-out:
 			# its partner goes to the end of its range first
+			# so does the friction's static term >= its Coulomb
+			# term (param_check.c)
 			case $name in
 			compressor.cut_in) echo "set compressor.cut_out 400 bar" ;;
 			compressor.cut_out) echo "set compressor.cut_in 0 bar" ;;
+			friction.static) echo "set friction.coulomb 0 Nm" ;;
+			friction.coulomb) echo "set friction.static 1000000 Nm" ;;
+			friction.static_scale) echo "set friction.coulomb_scale 0" ;;
+			friction.coulomb_scale) echo "set friction.static_scale 10" ;;
 			esac
 			for v in "$lo" "$ilo" "$ihi" "$hi"; do
 				echo "echo CASE $name $v $unit"
@@ -87,6 +93,10 @@ for mode in onoff pid smc; do
 			case $name in
 			compressor.cut_in) echo "set compressor.cut_out 25 bar" ;;
 			compressor.cut_out) echo "set compressor.cut_in 21 bar" ;;
+			friction.static) echo "set friction.coulomb 155 Nm" ;;
+			friction.coulomb) echo "set friction.static 1400 Nm" ;;
+			friction.static_scale) echo "set friction.coulomb_scale 1" ;;
+			friction.coulomb_scale) echo "set friction.static_scale 1" ;;
 			esac
 		done <"$tmp/values"
 	} >"$tmp/$mode.air"
