@@ -85,3 +85,19 @@ as_sim_refill(as_sim *s, char *err, size_t errlen)
 	sim_air_check(s);
 	return sim_drain(s, err, errlen);
 }
+
+double
+bottle_mass_at(const as_params *p, double pg, double temp, double vol)
+{
+	double m = (pg + p->p_atm_abs) * vol / (p->gas_constant * temp);
+
+	/* tank_pressure's own expression, so the nudge settles what it reads */
+	for (int i = 0; pg == 0.0 && i < 4; i++) {
+		double r = m * p->gas_constant * temp / vol - p->p_atm_abs;
+
+		if (r == 0.0)
+			break;
+		m = nextafter(m, r < 0.0 ? INFINITY : 0.0);
+	}
+	return m;
+}

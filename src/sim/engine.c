@@ -66,18 +66,15 @@ static void
 rest_state(as_sim *s, const as_bottle *b)
 {
 	const as_params *p = &s->p;
-	as_params fill = *p;
-
-	/* the bottle's mass by the same law a full one's is */
-	fill.tank_pressure = b->pressure;
-	fill.tank_temperature = b->temperature;
 
 	memset(s->y, 0, sizeof s->y);
 	memset(s->cyl, 0, sizeof s->cyl);
 	s->t = 0.0;
 	s->ny = Y_E0 + s->em.n;
 	s->y[Y_PHI] = p->crank_angle;
-	s->y[Y_MASS] = tank_initial_mass(&fill);
+	/* the bottle's mass by the same law a full one's is */
+	s->y[Y_MASS] = bottle_mass_at(p, b->pressure, b->temperature,
+	                              p->tank_volume);
 	s->y[Y_TEMP] = b->temperature;
 	s->bottle_starts = b->starts;
 	s->bottle_failed = b->failed;

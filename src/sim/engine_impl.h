@@ -242,6 +242,15 @@ enum sim_repurge { REPURGE_NONE = 0, REPURGE_IGNITION, REPURGE_GAS_TRIP };
  * action, or the operator's emergency stop. */
 enum sim_shutdown { SHUTDOWN_NONE = 0, SHUTDOWN_GAS_TRIP, SHUTDOWN_EMERGENCY };
 
+/* bottle.c: the air mass at gauge pressure pg (Pa), temp (K) in vol
+ * (m^3).  An empty receiver (pg 0) gets the mass, a few ulps from the
+ * formula's, whose pressure reads back as exactly atmospheric: 0 bar, not
+ * the -3e-16 bar of the division's rounding ("bottle -0.00 bar" in the
+ * low-air interlock's message).  Any other pressure gets the formula's
+ * mass bit for bit. */
+double bottle_mass_at(const as_params *p, double pg, double temp,
+                      double vol);
+
 /* invariants.c: after each accepted step of a run (step_in_run counts
  * them from 1), the checks its header lists: 0, or -1 and a message with
  * the broken quantity, its value and the time.  sim_books_refresh: the

@@ -22,7 +22,7 @@
 static double
 mass_at(const as_sim *s, double pg, double temp, double vol)
 {
-	return (pg + s->p.p_atm_abs) * vol / (s->p.gas_constant * temp);
+	return bottle_mass_at(&s->p, pg, temp, vol);
 }
 
 static double
