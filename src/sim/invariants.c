@@ -45,7 +45,7 @@
  *    compressor's delivery, for a rate that bends back within the step
  *    (1 % of it seen on a 1 l bottle with a 1.8 kg/s leak fading at
  *    atmosphere against the compressor).  An hour with a leak and the
- *    compressor cycling closes to 1e-6 of its allowance; air moved
+ *    compressor cycling closes to 1e-11 of its allowance; air moved
  *    outside the integrator (a receiver emptied or filled by a bug, a
  *    poke) breaks it at the next step.
  * The account starts again at the first step of every run, since a command
