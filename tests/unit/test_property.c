@@ -44,7 +44,7 @@ static long opt_count = 1000, opt_from = 0;
 static unsigned long long opt_seed = 11;
 static int opt_verbose;   /* PROPERTY_VERBOSE set: say why each refusal */
 
-/* A broken property: what was drawn, then the failure; -1.  The run goes
+/* A broken property: the failure, then what was drawn; -1.  The run goes
  * on to the other scenarios and fails at the end with the count. */
 static int
 scenario_fail(const draw *d, const char *fmt, ...)
@@ -59,7 +59,15 @@ scenario_fail(const draw *d, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	print_message("%sBROKEN: %s\n", d->log, msg);
+	/* the message first and alone: cmocka's printing cuts a long text */
+	print_message("BROKEN: %s\n", msg);
+	for (const char *l = d->log; *l != '\0';) {
+		const char *e = strchr(l, '\n');
+		int n = e != NULL ? (int)(e - l) : (int)strlen(l);
+
+		print_message("  %.*s\n", n, l);
+		l += n + (e != NULL);
+	}
 	return -1;
 }
 
