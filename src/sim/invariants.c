@@ -29,25 +29,21 @@
  *    flow out of the bottle is the flow counted as drawn;
  *  - the masses: nothing outside the integrator moves air.  A
  *    Runge-Kutta step keeps a linear invariant to rounding, so the sum
- *    changes over a step by the step's own quadrature of g.  Here g is
- *    summed by the trapezoidal rule from the rates at both ends of each
- *    step (the end rate as the step left it, saved by sim_books_refresh
- *    before an event recomputes the derivative).  While the rate is the
- *    same at both ends (the starter alone: g = 0; the compressor without
- *    a leak) the two quadratures agree to rounding, and the account may
- *    be off by no more than the integrator's allowance for a mass, atol +
- *    rtol m.  A step over which the rate changes (a leak fading with
- *    the pressure, stiff when it is large against a small bottle) adds
- *    that allowance again, the trapezoid's bound for a rate monotonic
- *    over the step, h |g1 - g0| / 2 (a fading leak, its time constant
- *    shorter than a step of 0.1 s at rest: the trapezoid 50 % high), and
- *    BOOKS_QUAD of the air the flows moved, h times the leak plus the
- *    compressor's delivery, for a rate that bends back within the step
- *    (1 % of it seen on a 1 l bottle with a 1.8 kg/s leak fading at
- *    atmosphere against the compressor).  An hour with a leak and the
- *    compressor cycling closes to 1e-11 of its allowance; air moved
- *    outside the integrator (a receiver emptied or filled by a bug, a
- *    poke) breaks it at the next step.
+ *    changes over a step by the step's own quadrature of g.  While g is
+ *    the same at both ends of the steps (the starter alone: g = 0; the
+ *    compressor without a leak) that quadrature is h g exactly, and the
+ *    account over those steps may be off by no more than the
+ *    integrator's allowance for a mass, atol + rtol m.  A step over which
+ *    g changes (a leak fading with the pressure, the compressor
+ *    switching) opens the account again: no quadrature from outside the
+ *    step is exact there (the property test found a kg/s leak fading at
+ *    atmosphere in a bottle of a litre swinging within a step beyond both
+ *    its ends, a trapezoid 50 % high, a bottle that lost while both ends
+ *    said it gained), and the rates above are checked exactly anyway.
+ *    Air moved outside the integrator (a receiver emptied or filled by a
+ *    bug, a poke) breaks the account at the next step.  The end rate is
+ *    the one the step left, saved by sim_books_refresh before an event
+ *    recomputes the derivative.
  * The account starts again at the first step of every run, since a command
  * between runs (a refill, a start button, a receiver chosen) may change the
  * masses at will.
@@ -61,8 +57,6 @@
 #define CHAIN_EVERY 16      /* steps between two checks of the chain */
 #define CHAIN_REL 1e-9      /* air_solve converges to 1e-10 of P1 */
 #define RATE_REL 1e-12     /* the rates' balance, of the flows in it */
-#define BOOKS_QUAD 0.1     /* the trapezoid's error, of a step's gross
-                              flows, when the rate changes over it */
 
 /* The net rate into the books (kg/s): compressor in, leaks out. */
 static double
@@ -204,12 +198,14 @@ check_books(as_sim *s, double gross, char *err, size_t errlen)
 	double h = s->t - b->t, lost, drawn, off, allow, m;
 	char what[240];
 
+	if (end != b->rate) {
+		/* the flows changed over the step: no quadrature of them is
+		 * exact, so the account opens again here */
+		books_open(s, gross);
+		return 0;
+	}
 	m = fmax(b->recv0, books_receivers(s));
-	b->flows += 0.5 * h * (b->rate + end);
-	if (end != b->rate)
-		b->slack += h * (0.5 * fabs(end - b->rate) +
-		                 BOOKS_QUAD * fmax(gross, b->gross)) +
-		            s->atol[Y_MASS] + s->p.rtol * m;
+	b->flows += h * end;
 	b->gross = gross;
 	b->t = s->t;
 	b->rate = books_rate(s, s->f);

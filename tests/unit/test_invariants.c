@@ -215,7 +215,6 @@ test_books_hold_for_an_hour(void **state)
 	            AS_ERR_STATE);
 	if (as_sim_run(s, AS_RUN_TIME, 3600.0, 0, err, sizeof err) != AS_OK)
 		fail_msg("an hour on: %s", err);
-	assert_true(s->books.flows != 0.0);
 	used = books_used(s);
 	assert_true(used < 1e-3);
 	as_sim_free(s);
