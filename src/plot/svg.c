@@ -62,6 +62,24 @@ svg_y(const svg_box *b, int axis, double v)
 }
 
 void
+plot_svg_head(FILE *fp, int width, int height, const char *title)
+{
+	fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+	        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+	        "width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
+	        "font-family=\"sans-serif\">\n", width, height, width, height);
+	fputs("<title>", fp);
+	plot_svg_text(fp, title);
+	fputs("</title>\n", fp);
+	fprintf(fp, "<rect width=\"%d\" height=\"%d\" fill=\"#fff\"/>\n",
+	        width, height);
+	fprintf(fp, "<text x=\"%d\" y=\"26\" font-size=\"16\" "
+	        "text-anchor=\"middle\">", width / 2);
+	plot_svg_text(fp, title);
+	fputs("</text>\n", fp);
+}
+
+void
 plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
                 const char *lab)
 {
@@ -207,19 +225,7 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 		if (f->y[a].whole)
 			plot_scale_whole(&b.ys[a]);
 	}
-	fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
-	        "width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
-	        "font-family=\"sans-serif\">\n", width, height, width, height);
-	fputs("<title>", fp);
-	plot_svg_text(fp, f->title);
-	fputs("</title>\n", fp);
-	fprintf(fp, "<rect width=\"%d\" height=\"%d\" fill=\"#fff\"/>\n",
-	        width, height);
-	fprintf(fp, "<text x=\"%d\" y=\"26\" font-size=\"16\" "
-	        "text-anchor=\"middle\">", width / 2);
-	plot_svg_text(fp, f->title);
-	fputs("</text>\n", fp);
+	plot_svg_head(fp, width, height, f->title);
 	svg_ticks(fp, &b, right);
 	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
 	        "fill=\"none\" stroke=\"#000\"/>\n", b.x0, b.y0, b.x1 - b.x0,

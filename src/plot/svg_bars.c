@@ -133,19 +133,7 @@ plot_write_svg_bars(FILE *fp, const plot_fig *f, int width, int height)
 	plot_nice_scale(lo, hi, 11, &b.xs);
 	if (f->x.whole)
 		plot_scale_whole(&b.xs);
-	fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
-	        "width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" "
-	        "font-family=\"sans-serif\">\n", width, height, width, height);
-	fputs("<title>", fp);
-	plot_svg_text(fp, f->title);
-	fputs("</title>\n", fp);
-	fprintf(fp, "<rect width=\"%d\" height=\"%d\" fill=\"#fff\"/>\n",
-	        width, height);
-	fprintf(fp, "<text x=\"%d\" y=\"26\" font-size=\"16\" "
-	        "text-anchor=\"middle\">", width / 2);
-	plot_svg_text(fp, f->title);
-	fputs("</text>\n", fp);
+	plot_svg_head(fp, width, height, f->title);
 	bars_legend(fp, f, idx, nb, &b);
 	bars_ticks(fp, &b);
 	bars_labels(fp, f, &b);

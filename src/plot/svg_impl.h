@@ -12,6 +12,9 @@
 int plot_svg_text(FILE *fp, const char *s);
 /* "speed (rpm)", escaped. */
 void plot_svg_axis_name(FILE *fp, const plot_axis *a);
+/* The document's start: the XML declaration, the svg element of width x
+ * height, its title, a white ground and the title written over it. */
+void plot_svg_head(FILE *fp, int width, int height, const char *title);
 /* One tick of an x axis at x: its grid line from y_top down to the axis
  * at y_axis, the tick mark below it and its label lab under that. */
 void plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
