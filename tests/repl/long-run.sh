@@ -13,7 +13,11 @@ pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
 
 mkfifo "$tmp/in" || exit 1
-LC_ALL=C "$airstart" -q <"$tmp/in" >"$tmp/out" 2>&1 &
+# under AddressSanitizer freed blocks wait in a quarantine (256 MB) before
+# they are reused, so the peak would grow with every allocation made and
+# freed; without one the peak is the program's own (no effect otherwise)
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0" \
+	LC_ALL=C "$airstart" -q <"$tmp/in" >"$tmp/out" 2>&1 &
 pid=$!
 exec 3>"$tmp/in"
 
