@@ -52,7 +52,8 @@ fresh() {
 }
 
 # check WHAT COMMAND...: report ok when COMMAND succeeds, else FAIL with
-# the last make's output
+# the last make's output, less its compile lines and passing tests (CI
+# shows only part of a long output: the failure must be in that part)
 check() {
 	what=$1
 	shift
@@ -60,7 +61,7 @@ check() {
 		echo "ok fresh: $what"
 	else
 		echo "FAIL fresh: $what"
-		sed 's/^/    /' "$tmp/log"
+		grep -v -e '^ok ' -e '^cc ' -e '^ar ' "$tmp/log" | sed 's/^/    /'
 		bad=1
 	fi
 }
