@@ -81,180 +81,265 @@ air_consts_init(air_consts *k, const as_params *p)
 	                 (M_PI * M_PI * d * d * d * d * d);
 }
 
-/* The squared loss of Eq. 4.9 and its slope in mdot, with the constants
- * worked out once: the hot path of the loop. */
-static double
-loss_sq(const air_consts *k, double t_tank, double mdot, double *dloss)
+/* The squared loss of Eq. 4.9 at flow mdot, L = K T mdot^2 f, K from
+ * air_consts.  Turbulent, it is written L = K T s^2 with s = mdot / X and
+ * 1/sqrt(f) = X = -1.8 log10(R + 6.9/Re): s is nearly linear in the flow
+ * (X moves with its logarithm), so a step that takes s as linear and the
+ * square exactly lands much closer than one linear in L.  Laminar, L is
+ * linear in the flow, K T 64 mdot / re_per_flow.  *ds receives ds/dmdot
+ * (turbulent) or *dl dL/dmdot (laminar), *laminar which form holds. */
+typedef struct loss_at {
+	double loss;      /* Pa^2 */
+	double s, ds;     /* turbulent: s, ds/dmdot */
+	double dl;        /* dL/dmdot, Pa^2 s/kg */
+	int laminar;
+} loss_at;
+
+static void
+loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
 {
-	double re = k->re_per_flow * mdot, g, dg;
+	double re = k->re_per_flow * mdot;
 
 	if (mdot <= 0.0) {
-		*dloss = 0.0;
-		return 0.0;
+		l->loss = 0.0;
+		l->s = 0.0;
+		l->ds = 0.0;
+		l->dl = 0.0;
+		l->laminar = 1;
+		return;
 	}
 	if (re < LAMINAR_RE) {
-		/* mdot^2 f = 64 mdot / (re_per_flow) */
-		g = 64.0 * mdot / k->re_per_flow;
-		dg = 64.0 / k->re_per_flow;
-	} else {
-		/* f = 1/X^2, X = -1.8 log10(R + 6.9/Re) */
+		/* mdot^2 f = 64 mdot / re_per_flow */
+		l->dl = kt * 64.0 / k->re_per_flow;
+		l->loss = l->dl * mdot;
+		l->s = 0.0;
+		l->ds = 0.0;
+		l->laminar = 1;
+		return;
+	}
+	{
 		double q = k->rough_term + 6.9 / re;
 		double x = -1.8 / M_LN10 * log(q);   /* log10, by the cheaper log */
-		double dx = 1.8 / M_LN10 * 6.9 / (re * mdot * q);
-		double f = 1.0 / (x * x);
-		g = mdot * mdot * f;
-		dg = 2.0 * mdot * f - 2.0 * mdot * mdot * f / x * dx;
+		/* mdot dX/dmdot = 1.8/ln10 6.9/(Re q) */
+		double m_dx = 1.8 / M_LN10 * 6.9 / (re * q);
+
+		l->s = mdot / x;
+		l->ds = (1.0 - m_dx / x) / x;
+		l->loss = kt * l->s * l->s;
+		l->dl = 2.0 * kt * l->s * l->ds;
+		l->laminar = 0;
 	}
-	*dloss = k->loss_per_rt * t_tank * dg;
-	return k->loss_per_rt * t_tank * g;
 }
 
-/* Starter state for a pipe-outlet pressure p2 (abs); *dflow and *dtorque
- * receive the flow's and the torque's slopes in P2 (through dP3/dP2: the
- * valve opening, or 0 where the set point holds P3). */
+/* The starter supply pressure P3 (Pa gauge) the valves make of pipe
+ * outlet pressure p2 (abs), Eqs. 4.13, 4.16 on gauge pressure, and its
+ * slope in p2: the opening, or 0 where the set point (or atmosphere, for
+ * a pipe below it) holds P3. */
 static double
-demand(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
-       const air_in *in, double p2, air_out *o, double *dflow,
-       double *dtorque)
+supply(const as_params *p, const air_in *in, double p2, double *dp3)
 {
-	double p3 = in->valve * (p2 - p->p_atm_abs), dp3 = in->valve;
-	double torque, flow, df, dt = 0.0;
+	double p3 = in->valve * (p2 - p->p_atm_abs);
 
+	*dp3 = in->valve;
 	if (p3 > in->setpoint_g) {
 		p3 = in->setpoint_g;
-		dp3 = 0.0;
+		*dp3 = 0.0;
 	}
 	if (p3 < 0.0) {
 		p3 = 0.0;
-		dp3 = 0.0;
+		*dp3 = 0.0;
 	}
-	if (in->engaged) {
-		cat_eval_at(cat, cell, p3, &torque, &flow, &df, &dt);
-	} else {
+	return p3;
+}
+
+static void
+piece_for(const as_catalogue *cat, const cat_cell *cell, int engaged,
+          double p3, cat_piece *pc)
+{
+	if (engaged)
+		cat_piece_at(cat, cell, p3, pc);
+	else
 		/* pinion out: the starter runs free until the valve has shut,
 		 * at its own free speed, whatever the engine does */
-		torque = 0.0;
-		cat_eval_free(cat, p3, &flow, &df);
-	}
+		cat_piece_free(cat, p3, pc);
+}
+
+/* The starter's state at p2 from the piece holding its P3. */
+static void
+state_at(const cat_piece *pc, double p2, double p3, air_out *o)
+{
+	double d = p3 - pc->base;
+
 	o->p_pipe = p2;
 	o->p_starter_g = p3;
-	o->mdot = flow;
-	o->torque = torque;
-	*dflow = df * dp3;
-	*dtorque = dt * dp3;
-	return flow;
+	o->mdot = pc->f0 + d * (pc->f1 + d * pc->f2);
+	o->torque = pc->t0 + d * pc->t1;
 }
 
-/* F(P2) = P2^2 - P1^2 + loss(mdot(P2)), increasing in P2; *dres = F';
- * d (may be NULL) receives the flow's and torque's slopes in P2. */
-typedef struct air_slopes {
-	double flow, torque;
-} air_slopes;
+/* Where the solver accepts the model's root unevaluated: it differs from
+ * the residual's root by the model's error, the curvature of s in the
+ * flow times the flow's change squared, over the residual's slope
+ * (~ 2 P2).  That curvature is some percent of the square's; taken as a
+ * whole 1, a step of sqrt(1e-11) P1 leaves 1e-11 P1, a tenth of the
+ * tolerance, with orders of magnitude to spare. */
+#define ACCEPT_REL 3.1e-6
 
+/* The loss as one evaluation models it around flow m0: laminar exactly,
+ * dl m; turbulent K T (s + ds (m - m0))^2, s taken linear in the flow
+ * (its curvature, from the logarithm's, is all the model leaves out). */
+typedef struct loss_model {
+	double kt, s, ds, m0, dl;
+	int laminar;
+} loss_model;
+
+/* The root in P2 of the modelled residual P2^2 - P1^2 + L(mdot(P2)),
+ * from x, with the demand exact on the catalogue's pieces: no logarithm
+ * is taken, so crossing catalogue nodes and the set point costs only the
+ * pieces.  pc caches the last piece found (any piece is right over its
+ * range). */
 static double
-residual(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
-         const air_consts *k, const air_in *in, double p2, air_out *o,
-         double *dres, air_slopes *d)
+model_root(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
+           const air_in *in, const loss_model *lm, double x, double tol,
+           cat_piece *pc)
 {
-	double dflow, dloss, dtorque;
-	double flow = demand(p, cat, cell, in, p2, o, &dflow, &dtorque);
-	double loss = loss_sq(k, in->t_tank, flow, &dloss);
+	double p1 = in->p_tank;
 
-	if (d != NULL) {
-		d->flow = dflow;
-		d->torque = dtorque;
+	for (int j = 0; j < 8; j++) {
+		double dp3, p3 = supply(p, in, x, &dp3), d, m, dm, ddm, g, dg, c2;
+		double disc, u, next, dp3n, p3n;
+
+		if (!(p3 >= pc->lo && p3 <= pc->hi))
+			piece_for(cat, cell, in->engaged, p3, pc);
+		d = p3 - pc->base;
+		m = pc->f0 + d * (pc->f1 + d * pc->f2);
+		dm = (pc->f1 + 2.0 * d * pc->f2) * dp3;
+		ddm = 2.0 * pc->f2 * dp3 * dp3;
+		/* g(x + u) ~ g + dg u + c2 u^2, exact where the piece is
+		 * linear and the step stays on it */
+		if (lm->laminar) {
+			g = x * x - p1 * p1 + lm->dl * m;
+			dg = 2.0 * x + lm->dl * dm;
+			c2 = 1.0 + 0.5 * lm->dl * ddm;
+		} else {
+			double sv = lm->s + lm->ds * (m - lm->m0);
+			double sl = lm->ds * dm;
+			g = x * x - p1 * p1 + lm->kt * sv * sv;
+			dg = 2.0 * x + 2.0 * lm->kt * sv * sl;
+			c2 = 1.0 + lm->kt * (sl * sl + sv * lm->ds * ddm);
+		}
+		if (!(dg > 0.0))
+			return x;   /* the caller's bracket takes over */
+		disc = dg * dg - 4.0 * c2 * g;
+		u = disc >= 0.0 ? -2.0 * g / (dg + sqrt(disc)) : -g / dg;
+		next = x + u;
+		p3n = supply(p, in, next, &dp3n);
+		/* on the same piece: exact if it is linear, else its next
+		 * step's error (~ the cube of this one) is negligible */
+		if (fabs(u) <= tol ||
+		    (dp3n == dp3 && p3n >= pc->lo && p3n <= pc->hi &&
+		     (pc->f2 == 0.0 || fabs(u) <= ACCEPT_REL * p1)))
+			return next;
+		x = next;
 	}
-	*dres = 2.0 * p2 + dloss * dflow;
-	return p2 * p2 - in->p_tank * in->p_tank + loss;
-}
-
-/* The starter's state carried from P2 = x to the Newton iterate next along
- * its slopes: the catalogue is linear in pressure within a cell, so for a
- * step this small the carried state is that of next to far below the
- * loop's tolerance, and the residual there need not be evaluated. */
-static void
-carry(const as_params *p, const air_in *in, const air_slopes *d, double x,
-      double next, air_out *o)
-{
-	double p3 = in->valve * (next - p->p_atm_abs);
-
-	if (p3 > in->setpoint_g)
-		p3 = in->setpoint_g;
-	if (p3 < 0.0)
-		p3 = 0.0;
-	o->p_pipe = next;
-	o->p_starter_g = p3;
-	o->mdot += d->flow * (next - x);
-	o->torque += d->torque * (next - x);
+	return x;
 }
 
 int
 air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
           const air_in *in, air_out *out)
 {
-	double p1 = in->p_tank, a, b, x, r, dr, tol = 1e-10 * p1;
-	double carry_tol = 1e-5 * p1;
+	double p1 = in->p_tank, patm = p->p_atm_abs, tol = 1e-10 * p1;
+	double a, b, x, dp3, p3;
 	int it;
-	cat_cell cell;
+	cat_cell cell = { 0, 0.0 };
+	cat_piece pc;
+	loss_model lm;
 
-	cat_speed_cell(cat, in->omega, &cell);
-
-	if (in->valve <= 0.0 || p1 <= p->p_atm_abs) {
-		residual(p, cat, &cell, k, in, p1, out, &dr, NULL);
+	if (in->valve <= 0.0 || p1 <= patm) {
+		out->p_pipe = p1;
+		out->p_starter_g = supply(p, in, p1, &dp3);
 		out->mdot = 0.0;
 		out->torque = 0.0;
 		return 0;
 	}
-	/* b = P1 has the largest demand, so the residual there is >= 0; one
-	 * fixed-point step from it, P2 = sqrt(P1^2 - loss(mdot(P1))), charges
-	 * the loss at too high a flow and so lands at or below the root: a
-	 * tight bracket [a, b] from the start, refined by Newton steps that
-	 * fall back to bisection when they would leave it */
+	if (in->engaged)
+		cat_speed_cell(cat, in->omega, &cell);
+	lm.kt = k->loss_per_rt * in->t_tank;
+	/* F(P2) = P2^2 - P1^2 + L(mdot(P2)) rises with P2; at P1 it is the
+	 * loss, >= 0, and at atmosphere (no flow) P_atm^2 - P1^2 < 0: the
+	 * root is bracketed in [a, b] before anything is evaluated.  Each
+	 * evaluation (one logarithm) models the loss; the model's root, found
+	 * on the catalogue's pieces without another, is the next iterate.
+	 * The first is P1. */
+	a = patm;
 	b = p1;
-	r = residual(p, cat, &cell, k, in, b, out, &dr, NULL);
-	if (r <= 0.0)
-		return 1;
-	a = p1 * p1 - r;
-	a = a > p->p_atm_abs * p->p_atm_abs ? sqrt(a) : p->p_atm_abs;
-	/* start from the root of P2^2 - P1^2 + (the loss linearised at b):
-	 * the square taken exactly, only the loss's curvature left.  The loss
-	 * is convex in P2 where the valve passes it (~ mdot^2, mdot rising
-	 * with P2), so its tangent lies under it and this start, like the
-	 * Newton steps after it, sits at or above the root: no overshoot.
-	 * F(b) = loss(b) = r and F'(b) = 2 P1 + loss'(b) = dr. */
-	{
-		double sl = dr - 2.0 * p1;
-		double disc = sl * sl + 4.0 * (p1 * p1 - r + sl * p1);
-		x = disc > 0.0 ? 0.5 * (sqrt(disc) - sl) : 0.5 * (a + b);
-	}
-	if (!(x > a && x < b))
-		x = 0.5 * (a + b);
-	for (it = 2; it < 100; it++) {
-		air_slopes d;
-		double next;
+	x = p1;
+	p3 = supply(p, in, x, &dp3);
+	piece_for(cat, &cell, in->engaged, p3, &pc);
+	for (it = 1; it <= 100; it++) {
+		double d, m, f, next, u, p3n, dp3n;
+		loss_at l;
 
-		r = residual(p, cat, &cell, k, in, x, out, &dr, &d);
-		if (r == 0.0)
+		p3 = supply(p, in, x, &dp3);
+		if (!(p3 >= pc.lo && p3 <= pc.hi))
+			piece_for(cat, &cell, in->engaged, p3, &pc);
+		d = p3 - pc.base;
+		m = pc.f0 + d * (pc.f1 + d * pc.f2);
+		loss_eval(k, lm.kt, m, &l);
+		f = x * x - p1 * p1 + l.loss;
+		if (f == 0.0)
 			break;
-		if (r < 0.0)
+		if (f < 0.0)
 			a = x;
 		else
 			b = x;
-		next = x - r / dr;
-		if (fabs(next - x) <= tol)
-			break;   /* x is the root to within tol; out holds it */
-		if (fabs(next - x) <= carry_tol && next > a && next < b) {
-			/* Newton's next error is of the order of this step
-			 * squared: far inside tol; the state is carried there */
-			carry(p, in, &d, x, next, out);
+		lm.s = l.s;
+		lm.ds = l.ds;
+		lm.m0 = m;
+		lm.dl = l.dl;
+		lm.laminar = l.laminar;
+		next = model_root(p, cat, &cell, in, &lm, x, tol, &pc);
+		u = next - x;
+		if (fabs(u) <= tol) {
+			/* x is the root to within tol, next closer still */
+			if (next > a && next < b)
+				x = next;
 			break;
 		}
-		if (!(next > a && next < b))
-			next = 0.5 * (a + b);
-		if (b - a <= tol)
-			break;
+		if (!(next > a && next < b)) {
+			/* the model failed here (a jump from laminar to
+			 * turbulent flow, a table falling in pressure) */
+			if (b - a <= tol)
+				break;
+			x = 0.5 * (a + b);
+			continue;
+		}
+		p3n = supply(p, in, next, &dp3n);
+		if (!(p3n >= pc.lo && p3n <= pc.hi))
+			piece_for(cat, &cell, in->engaged, p3n, &pc);
+		{
+			double dn = p3n - pc.base;
+			double mn = pc.f0 + dn * (pc.f1 + dn * pc.f2);
+			int lam = !(mn > 0.0) ||
+			          !(k->re_per_flow * mn >= LAMINAR_RE);
+			/* the model is exact if laminar, or at the same flow
+			 * (a set point holding P3) */
+			int exact = lm.laminar || mn == lm.m0;
+
+			if (lam == lm.laminar &&
+			    (exact || fabs(u) <= ACCEPT_REL * p1)) {
+				x = next;
+				break;
+			}
+		}
 		x = next;
 	}
+	if (it > 100)
+		it = 100;   /* bisected onto a jump in F: x within tol of it */
+	p3 = supply(p, in, x, &dp3);
+	if (!(p3 >= pc.lo && p3 <= pc.hi))
+		piece_for(cat, &cell, in->engaged, p3, &pc);
+	state_at(&pc, x, p3, out);
 	return it;
 }
 

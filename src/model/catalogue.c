@@ -253,6 +253,167 @@ cat_eval_free(const as_catalogue *c, double p, double *flow,
 	}
 }
 
+/* The engaged tables' values at pressure row r in the speed cell. */
+static double
+row_at(const as_catalogue *c, const double *tab, const cat_cell *cell, int r)
+{
+	const double *t = tab + r * c->n_speed + cell->i;
+
+	return t[0] * (1.0 - cell->w) + t[1] * cell->w;
+}
+
+void
+cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
+             cat_piece *pc)
+{
+	const double *pr = c->pressure;
+	int last = c->n_pressure - 1, ip;
+	double wp, span;
+
+	pc->f2 = 0.0;
+	if (p < pr[0]) {
+		/* fading linearly to nothing at zero gauge */
+		pc->lo = -INFINITY;
+		pc->hi = pr[0];
+		pc->base = 0.0;
+		pc->f0 = 0.0;
+		pc->t0 = 0.0;
+		pc->f1 = row_at(c, c->flow, cell, 0) / pr[0];
+		pc->t1 = row_at(c, c->torque, cell, 0) / pr[0];
+		return;
+	}
+	if (p >= pr[last]) {
+		/* held above the last row */
+		pc->lo = pr[last];
+		pc->hi = INFINITY;
+		pc->base = pr[last];
+		pc->f0 = row_at(c, c->flow, cell, last);
+		pc->t0 = row_at(c, c->torque, cell, last);
+		pc->f1 = 0.0;
+		pc->t1 = 0.0;
+		return;
+	}
+	locate(pr, c->n_pressure, p, &ip, &wp);
+	span = pr[ip + 1] - pr[ip];
+	pc->lo = pr[ip];
+	pc->hi = pr[ip + 1];
+	pc->base = pr[ip];
+	pc->f0 = row_at(c, c->flow, cell, ip);
+	pc->t0 = row_at(c, c->torque, cell, ip);
+	pc->f1 = (row_at(c, c->flow, cell, ip + 1) - pc->f0) / span;
+	pc->t1 = (row_at(c, c->torque, cell, ip + 1) - pc->t0) / span;
+}
+
+/* The speed cell of free speed w as cat_eval_free takes it (the cell
+ * below a node), its weight's constant and slope in w (0 slope where the
+ * speed is held at an edge), and the range of w it holds for. */
+static void
+free_speed_cell(const as_catalogue *c, double w, int *is, double *ws0,
+                double *ws_per_w, double *wa, double *wb)
+{
+	const double *s = c->speed;
+	int n = c->n_speed;
+	double ws, ds;
+
+	locate(s, n, w, is, &ws);
+	if (ws == 0.0 && *is > 0) {
+		--*is;
+		ws = 1.0;
+	}
+	if (!(w > s[0])) {
+		*ws0 = 0.0;
+		*ws_per_w = 0.0;
+		*wa = -INFINITY;
+		*wb = s[0];
+		return;
+	}
+	if (w >= s[n - 1]) {
+		*ws0 = 1.0;
+		*ws_per_w = 0.0;
+		*wa = s[n - 1];
+		*wb = INFINITY;
+		return;
+	}
+	ds = s[*is + 1] - s[*is];
+	*ws_per_w = 1.0 / ds;
+	*ws0 = -s[*is] / ds;
+	*wa = s[*is];
+	*wb = s[*is + 1];
+}
+
+void
+cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
+{
+	const double *pr = c->pressure;
+	int last = c->n_pressure - 1, n = c->n_speed, ip, is;
+	double wp, span, w_lo, w_hi, kw, ws0, ws_w, wa, wb, a0, da, b0, db;
+	const double *fa, *fb;
+
+	pc->t0 = 0.0;
+	pc->t1 = 0.0;
+	if (p < pr[0] || p >= pr[last]) {
+		/* below the first row the flow at the first row's free speed,
+		 * faded; above the last, held at the last row's */
+		int r = p < pr[0] ? 0 : last;
+		double w = free_speed_of(c, r), f;
+
+		free_speed_cell(c, w, &is, &ws0, &ws_w, &wa, &wb);
+		fa = c->flow + r * n;
+		ws0 += ws_w * w;
+		f = fa[is] * (1.0 - ws0) + fa[is + 1] * ws0;
+		pc->f2 = 0.0;
+		if (r == 0) {
+			pc->lo = -INFINITY;
+			pc->hi = pr[0];
+			pc->base = 0.0;
+			pc->f0 = 0.0;
+			pc->f1 = f / pr[0];
+		} else {
+			pc->lo = pr[last];
+			pc->hi = INFINITY;
+			pc->base = pr[last];
+			pc->f0 = f;
+			pc->f1 = 0.0;
+		}
+		return;
+	}
+	locate(pr, c->n_pressure, p, &ip, &wp);
+	span = pr[ip + 1] - pr[ip];
+	w_lo = free_speed_of(c, ip);
+	w_hi = free_speed_of(c, ip + 1);
+	kw = (w_hi - w_lo) / span;  /* free speed's slope in pressure */
+	free_speed_cell(c, w_lo * (1.0 - wp) + w_hi * wp, &is, &ws0, &ws_w,
+	                &wa, &wb);
+	/* the speed weight along d = p - pr[ip]: ws0 + ws_w (w_lo + kw d) */
+	ws0 += ws_w * w_lo;
+	ws_w *= kw;
+	pc->lo = pr[ip];
+	pc->hi = pr[ip + 1];
+	if (kw > 0.0) {
+		pc->lo = fmax(pc->lo, pr[ip] + (wa - w_lo) / kw);
+		pc->hi = fmin(pc->hi, pr[ip] + (wb - w_lo) / kw);
+	} else if (kw < 0.0) {
+		pc->lo = fmax(pc->lo, pr[ip] + (wb - w_lo) / kw);
+		pc->hi = fmin(pc->hi, pr[ip] + (wa - w_lo) / kw);
+	}
+	pc->base = pr[ip];
+	/* flow = (a0 + da ws)(1 - d/span) + (b0 + db ws) d/span, bilinear,
+	 * with ws linear in d: a quadratic in d */
+	fa = c->flow + ip * n;
+	fb = fa + n;
+	a0 = fa[is];
+	da = fa[is + 1] - fa[is];
+	b0 = fb[is];
+	db = fb[is + 1] - fb[is];
+	{
+		double lo = a0 + da * ws0, hi = b0 + db * ws0;
+
+		pc->f0 = lo;
+		pc->f1 = (hi - lo) / span + da * ws_w;
+		pc->f2 = (db - da) * ws_w / span;
+	}
+}
+
 static int
 ascending(const double *x, int n)
 {

@@ -72,6 +72,28 @@ double cat_free_speed(const as_catalogue *c, double p, double *dw_dp);
 void cat_eval_free(const as_catalogue *c, double p, double *flow,
                    double *dflow_dp);
 
+/* The catalogue along supply pressure as one polynomial piece: over P3
+ * (Pa gauge) in [lo, hi], with d = P3 - base, the flow is
+ * f0 + d (f1 + d f2) kg/s and the torque t0 + d t1 N m, exactly as the
+ * interpolation gives them there.  Within a pressure cell (and below the
+ * first row, and above the last) the engaged starter's tables are linear
+ * in pressure; the free-running one's flow is quadratic, its free speed
+ * moving linearly in pressure through one speed cell.  The pipe loop
+ * finds a piece once and solves on it, leaving it only if the iterate
+ * does. */
+typedef struct cat_piece {
+	double lo, hi;      /* Pa gauge, the range the piece holds for */
+	double base;        /* Pa gauge */
+	double f0, f1, f2;  /* kg/s, kg/(s Pa), kg/(s Pa^2) */
+	double t0, t1;      /* N m, N m/Pa */
+} cat_piece;
+
+/* The piece holding p (Pa gauge, >= 0) for the engaged starter in the
+ * speed cell, and for the free-running one (torque 0). */
+void cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
+                  cat_piece *pc);
+void cat_piece_free(const as_catalogue *c, double p, cat_piece *pc);
+
 /* Check a filled table: sizes, strictly ascending axes, finite values.
  * Returns 0, or -1 with a message in err. */
 int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);
