@@ -196,13 +196,16 @@ typedef struct loss_model {
  * from x, with the demand exact on the catalogue's pieces: no logarithm
  * is taken, so crossing catalogue nodes and the set point costs only the
  * pieces.  pc caches the last piece found (any piece is right over its
- * range). */
+ * range); *solved says whether the model's root was found (not where a
+ * step had to fall back to Newton's, the model having no root near). */
 static double
 model_root(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
            const air_in *in, const loss_model *lm, double x, double tol,
-           cat_piece *pc)
+           cat_piece *pc, int *solved)
 {
 	double p1 = in->p_tank;
+
+	*solved = 0;
 
 	for (int j = 0; j < 8; j++) {
 		double dp3, p3 = supply(p, in, x, &dp3), d, m, dm, ddm, g, dg, c2;
@@ -236,9 +239,12 @@ model_root(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
 		/* on the same piece: exact if it is linear, else its next
 		 * step's error (~ the cube of this one) is negligible */
 		if (fabs(u) <= tol ||
-		    (dp3n == dp3 && p3n >= pc->lo && p3n <= pc->hi &&
-		     (pc->f2 == 0.0 || fabs(u) <= ACCEPT_REL * p1)))
+		    (disc >= 0.0 && dp3n == dp3 && p3n >= pc->lo &&
+		     p3n <= pc->hi &&
+		     (pc->f2 == 0.0 || fabs(u) <= ACCEPT_REL * p1))) {
+			*solved = 1;
 			return next;
+		}
 		x = next;
 	}
 	return x;
@@ -278,6 +284,7 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	piece_for(cat, &cell, in->engaged, p3, &pc);
 	for (it = 1; it <= 100; it++) {
 		double d, m, f, next, u, p3n, dp3n;
+		int solved;
 		loss_at l;
 
 		p3 = supply(p, in, x, &dp3);
@@ -298,17 +305,18 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 		lm.m0 = m;
 		lm.dl = l.dl;
 		lm.laminar = l.laminar;
-		next = model_root(p, cat, &cell, in, &lm, x, tol, &pc);
+		next = model_root(p, cat, &cell, in, &lm, x, tol, &pc, &solved);
 		u = next - x;
-		if (fabs(u) <= tol) {
+		if (solved && fabs(u) <= tol) {
 			/* x is the root to within tol, next closer still */
 			if (next > a && next < b)
 				x = next;
 			break;
 		}
-		if (!(next > a && next < b)) {
+		if (!(next > a && next < b) || (!solved && fabs(u) <= tol)) {
 			/* the model failed here (a jump from laminar to
-			 * turbulent flow, a table falling in pressure) */
+			 * turbulent flow, a table falling in pressure, no
+			 * root near) */
 			if (b - a <= tol)
 				break;
 			x = 0.5 * (a + b);
@@ -326,7 +334,7 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 			 * (a set point holding P3) */
 			int exact = lm.laminar || mn == lm.m0;
 
-			if (lam == lm.laminar &&
+			if (solved && lam == lm.laminar &&
 			    (exact || fabs(u) <= ACCEPT_REL * p1)) {
 				x = next;
 				break;

@@ -239,6 +239,220 @@ test_air_loop_state_consistent(void **state)
 			}
 }
 
+/* A catalogue with curvature in both axes and a torque line that falls
+ * to zero inside the grid, so the free-running starter's speed moves
+ * through speed cells with pressure. */
+static void
+fill_curved_catalogue(as_catalogue *c)
+{
+	memset(c, 0, sizeof *c);
+	c->n_speed = 7;
+	c->n_pressure = 6;
+	for (int is = 0; is < c->n_speed; is++)
+		c->speed[is] = 4.0 * is;
+	for (int ip = 0; ip < c->n_pressure; ip++)
+		c->pressure[ip] = (2.0 + 5.0 * ip + 0.3 * ip * ip) * 1e5;
+	for (int ip = 0; ip < c->n_pressure; ip++) {
+		for (int is = 0; is < c->n_speed; is++) {
+			double p = c->pressure[ip] / 1e5, w = c->speed[is];
+			double t = 60.0 * p * (1.0 - w / (12.0 + 0.5 * p));
+			c->torque[ip * 7 + is] = t > 0.0 ? t : 0.0;
+			c->flow[ip * 7 + is] = 0.004 * p * (1.0 + 0.3 * w) +
+			                       1e-5 * p * p;
+		}
+	}
+	cat_prepare(c);
+}
+
+/* The loop's residual written out from Eqs. 4.9-4.13 and the catalogue's
+ * own evaluation: P2^2 - P1^2 + 16 R T mdot^2 f L / (pi^2 D^5), f laminar
+ * 64/Re or Haaland's with log10, mdot at the starter pressure the valves
+ * give. */
+static double
+direct_residual(const as_catalogue *c, const air_in *in, double p2)
+{
+	double p3 = in->valve * (p2 - P.p_atm_abs), m, t, dm, re, f, d;
+
+	if (p3 > in->setpoint_g)
+		p3 = in->setpoint_g;
+	if (p3 < 0.0)
+		p3 = 0.0;
+	if (in->engaged)
+		cat_eval(c, in->omega, p3, &t, &m);
+	else
+		cat_eval_free(c, p3, &m, &dm);
+	d = P.pipe_diameter;
+	re = 4.0 * m / (M_PI * d * P.viscosity);
+	if (m <= 0.0)
+		f = 0.0;
+	else if (re < 2300.0)
+		f = 64.0 / re;
+	else {
+		double x = -1.8 * log10(pow(P.pipe_roughness / d / 3.7, 1.11) +
+		                        6.9 / re);
+		f = 1.0 / (x * x);
+	}
+	return p2 * p2 - in->p_tank * in->p_tank +
+	       16.0 * P.gas_constant * in->t_tank * m * m * f * P.pipe_length /
+	       (M_PI * M_PI * d * d * d * d * d);
+}
+
+/* Bisection on the direct residual to 1e-14 of P1 (or onto its jump
+ * from laminar to turbulent flow, where it has no root). */
+static double
+bisected_root(const as_catalogue *c, const air_in *in)
+{
+	double a = P.p_atm_abs, b = in->p_tank;
+
+	if (direct_residual(c, in, b) <= 0.0)
+		return b;
+	while (b - a > 1e-14 * in->p_tank) {
+		double m = 0.5 * (a + b);
+		if (!(m > a && m < b))
+			break;
+		if (direct_residual(c, in, m) < 0.0)
+			a = m;
+		else
+			b = m;
+	}
+	return 0.5 * (a + b);
+}
+
+static double
+uniform(unsigned long *seed, double lo, double hi)
+{
+	*seed = *seed * 6364136223846793005UL + 1442695040888963407UL;
+	return lo + (hi - lo) * (double)(*seed >> 11) / 9007199254740992.0;
+}
+
+/* Many random inputs across bottle pressures, speeds, valve openings
+ * (down to laminar flow), set points, engaged and free-running, two
+ * catalogues and two pipes: P2 within the loop's tolerance (1e-10 of P1)
+ * of the bisected root, and the state the catalogue's at that P2. */
+static void
+test_air_loop_against_bisection(void **state)
+{
+	as_catalogue cats[2];
+	unsigned long seed = 12345;
+	int laminar = 0, held = 0, faded = 0, free_runs = 0;
+
+	(void)state;
+	fill_linear_catalogue(&cats[0]);
+	cat_prepare(&cats[0]);
+	fill_curved_catalogue(&cats[1]);
+	for (int n = 0; n < 6000; n++) {
+		const as_catalogue *c = &cats[n % 2];
+		air_consts k;
+		air_in in;
+		air_out o;
+		double root, t, m, dm;
+
+		P.pipe_length = n % 3 == 0 ? 400.0 : 40.0;
+		air_consts_init(&k, &P);
+		in.p_tank = P.p_atm_abs + uniform(&seed, 0.05, 32.0) * 1e5;
+		in.t_tank = uniform(&seed, 240.0, 330.0);
+		in.valve = pow(10.0, uniform(&seed, -4.5, 0.0));
+		if (n % 7 == 0)
+			in.valve = 1.0;
+		in.setpoint_g = n % 4 == 0 ? uniform(&seed, 1e5, 25e5) : INFINITY;
+		in.omega = uniform(&seed, -1.0, 30.0);
+		in.engaged = n % 5 != 0;
+		air_solve(&P, c, &k, &in, &o);
+		root = bisected_root(c, &in);
+		assert_near(o.p_pipe, root, 1e-10 * in.p_tank);
+		assert_true(o.p_starter_g >= 0.0);
+		if (in.engaged) {
+			cat_eval(c, in.omega, o.p_starter_g, &t, &m);
+			assert_near(o.torque, t, 1e-12 * (1.0 + fabs(t)));
+		} else {
+			cat_eval_free(c, o.p_starter_g, &m, &dm);
+			assert_near(o.torque, 0.0, 0.0);
+			free_runs++;
+		}
+		assert_near(o.mdot, m, 1e-12 * (1.0 + m));
+		laminar += m > 0.0 &&
+		           4.0 * m / (M_PI * P.pipe_diameter * P.viscosity) < 2300.0;
+		held += o.p_starter_g == in.setpoint_g;
+		faded += o.p_starter_g > 0.0 && o.p_starter_g < c->pressure[0];
+	}
+	/* the draw reached every regime */
+	assert_true(laminar > 50 && held > 50 && faded > 50 && free_runs > 500);
+}
+
+/* Edge cases one by one, each against its own number. */
+static void
+test_air_loop_edges(void **state)
+{
+	as_catalogue c;
+	air_consts k;
+	air_in in = { 20e5 + 101325, 300.0, 1.0, INFINITY, 5.0, 1 };
+	air_out o, o2;
+	double t, m, dm;
+
+	(void)state;
+	fill_curved_catalogue(&c);
+	P.pipe_length = 200.0;
+	air_consts_init(&k, &P);
+	/* valve shut: nothing flows, the pipe at the bottle's pressure */
+	in.valve = 0.0;
+	assert_int_equal(air_solve(&P, &c, &k, &in, &o), 0);
+	assert_true(o.mdot == 0.0 && o.torque == 0.0 && o.p_starter_g == 0.0);
+	assert_true(o.p_pipe == in.p_tank);
+	/* a bottle at or below atmosphere feeds nothing */
+	in.valve = 1.0;
+	in.p_tank = P.p_atm_abs;
+	assert_int_equal(air_solve(&P, &c, &k, &in, &o), 0);
+	assert_true(o.mdot == 0.0 && o.torque == 0.0 && o.p_starter_g == 0.0);
+	in.p_tank = 0.5 * P.p_atm_abs;
+	assert_int_equal(air_solve(&P, &c, &k, &in, &o), 0);
+	assert_true(o.mdot == 0.0 && o.p_starter_g == 0.0);
+	/* a set point holding P3: the flow is the set point's, and P2 the
+	 * closed form sqrt(P1^2 - loss) */
+	in.p_tank = 20e5 + 101325;
+	in.setpoint_g = 7e5;
+	air_solve(&P, &c, &k, &in, &o);
+	assert_true(o.p_starter_g == 7e5);
+	cat_eval(&c, 5.0, 7e5, &t, &m);
+	assert_near(o.mdot, m, 1e-12 * m);
+	assert_near(o.torque, t, 1e-12 * t);
+	assert_near(o.p_pipe, sqrt(in.p_tank * in.p_tank -
+	                           pipe_loss_sq(&P, 300.0, m)), 1e-10 * in.p_tank);
+	/* disengaged: the starter runs free, no torque, the free flow */
+	in.setpoint_g = INFINITY;
+	in.engaged = 0;
+	air_solve(&P, &c, &k, &in, &o);
+	cat_eval_free(&c, o.p_starter_g, &m, &dm);
+	assert_near(o.torque, 0.0, 0.0);
+	assert_near(o.mdot, m, 1e-12 * m);
+	assert_near(o.p_pipe, bisected_root(&c, &in), 1e-10 * in.p_tank);
+	/* below the first catalogue row the demand fades to zero with P3 */
+	in.engaged = 1;
+	in.valve = 0.05;
+	air_solve(&P, &c, &k, &in, &o);
+	assert_true(o.p_starter_g > 0.0 && o.p_starter_g < c.pressure[0]);
+	cat_eval(&c, 5.0, o.p_starter_g, &t, &m);
+	assert_near(o.mdot, m, 1e-12 * m);
+	assert_near(o.p_pipe, bisected_root(&c, &in), 1e-10 * in.p_tank);
+	/* laminar flow in the pipe */
+	in.valve = 2e-4;
+	air_solve(&P, &c, &k, &in, &o);
+	assert_true(pipe_reynolds(&P, o.mdot) < 2300.0 && o.mdot > 0.0);
+	assert_near(o.p_pipe, bisected_root(&c, &in), 1e-10 * in.p_tank);
+	/* a pure function: the same inputs after other calls give the same
+	 * bits */
+	in.valve = 0.7;
+	air_solve(&P, &c, &k, &in, &o);
+	for (int i = 0; i < 20; i++) {
+		air_in other = in;
+		other.p_tank = (3.0 + i) * 1e5;
+		other.valve = 0.05 * (i + 1);
+		other.engaged = i % 2;
+		air_solve(&P, &c, &k, &other, &o2);
+	}
+	air_solve(&P, &c, &k, &in, &o2);
+	assert_memory_equal(&o, &o2, sizeof o);
+}
+
 int
 main(void)
 {
@@ -251,6 +465,8 @@ main(void)
 		cmocka_unit_test_setup(test_catalogue_interpolation, setup),
 		cmocka_unit_test_setup(test_bottle_isentropic, setup),
 		cmocka_unit_test_setup(test_air_loop, setup),
+		cmocka_unit_test_setup(test_air_loop_against_bisection, setup),
+		cmocka_unit_test_setup(test_air_loop_edges, setup),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
