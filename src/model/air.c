@@ -91,6 +91,7 @@ air_consts_init(air_consts *k, const as_params *p)
 typedef struct loss_at {
 	double loss;      /* Pa^2 */
 	double s, ds;     /* turbulent: s, ds/dmdot */
+	double dds;       /* turbulent: d2s/dmdot2, kg^-1 */
 	double dl;        /* dL/dmdot, Pa^2 s/kg */
 	int laminar;
 } loss_at;
@@ -104,6 +105,7 @@ loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
 		l->loss = 0.0;
 		l->s = 0.0;
 		l->ds = 0.0;
+		l->dds = 0.0;
 		l->dl = 0.0;
 		l->laminar = 1;
 		return;
@@ -114,6 +116,7 @@ loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
 		l->loss = l->dl * mdot;
 		l->s = 0.0;
 		l->ds = 0.0;
+		l->dds = 0.0;
 		l->laminar = 1;
 		return;
 	}
@@ -125,6 +128,9 @@ loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
 
 		l->s = mdot / x;
 		l->ds = (1.0 - m_dx / x) / x;
+		/* d2s/dmdot2 from X's slopes (X'' = -X' (2 - 6.9/(Re q)) /
+		 * mdot): the error of taking s as linear */
+		l->dds = m_dx * m_dx / (mdot * x * x) * (2.0 / x - M_LN10 / 1.8);
 		l->loss = kt * l->s * l->s;
 		l->dl = 2.0 * kt * l->s * l->ds;
 		l->laminar = 0;
@@ -176,90 +182,15 @@ state_at(const cat_piece *pc, double p2, double p3, air_out *o)
 	o->torque = pc->t0 + d * pc->t1;
 }
 
-/* Where the solver accepts the model's root unevaluated: it differs from
- * the residual's root by the model's error, the curvature of s in the
- * flow times the flow's change squared, over the residual's slope
- * (~ 2 P2).  That curvature is some percent of the square's; taken as a
- * whole 1, a step of sqrt(1e-11) P1 leaves 1e-11 P1, a tenth of the
- * tolerance, with orders of magnitude to spare. */
-#define ACCEPT_REL 3.1e-6
-
-/* The loss as one evaluation models it around flow m0: laminar exactly,
- * dl m; turbulent K T (s + ds (m - m0))^2, s taken linear in the flow
- * (its curvature, from the logarithm's, is all the model leaves out). */
-typedef struct loss_model {
-	double kt, s, ds, m0, dl;
-	int laminar;
-} loss_model;
-
-/* The root in P2 of the modelled residual P2^2 - P1^2 + L(mdot(P2)),
- * from x, with the demand exact on the catalogue's pieces: no logarithm
- * is taken, so crossing catalogue nodes and the set point costs only the
- * pieces.  pc caches the last piece found (any piece is right over its
- * range); *solved says whether the model's root was found (not where a
- * step had to fall back to Newton's, the model having no root near). */
-static double
-model_root(const as_params *p, const as_catalogue *cat, const cat_cell *cell,
-           const air_in *in, const loss_model *lm, double x, double tol,
-           cat_piece *pc, int *solved)
-{
-	double p1 = in->p_tank;
-
-	*solved = 0;
-
-	for (int j = 0; j < 8; j++) {
-		double dp3, p3 = supply(p, in, x, &dp3), d, m, dm, ddm, g, dg, c2;
-		double disc, u, next, dp3n, p3n;
-
-		if (!(p3 >= pc->lo && p3 <= pc->hi))
-			piece_for(cat, cell, in->engaged, p3, pc);
-		d = p3 - pc->base;
-		m = pc->f0 + d * (pc->f1 + d * pc->f2);
-		dm = (pc->f1 + 2.0 * d * pc->f2) * dp3;
-		ddm = 2.0 * pc->f2 * dp3 * dp3;
-		/* g(x + u) ~ g + dg u + c2 u^2, exact where the piece is
-		 * linear and the step stays on it */
-		if (lm->laminar) {
-			g = x * x - p1 * p1 + lm->dl * m;
-			dg = 2.0 * x + lm->dl * dm;
-			c2 = 1.0 + 0.5 * lm->dl * ddm;
-		} else {
-			double sv = lm->s + lm->ds * (m - lm->m0);
-			double sl = lm->ds * dm;
-			g = x * x - p1 * p1 + lm->kt * sv * sv;
-			dg = 2.0 * x + 2.0 * lm->kt * sv * sl;
-			c2 = 1.0 + lm->kt * (sl * sl + sv * lm->ds * ddm);
-		}
-		if (!(dg > 0.0))
-			return x;   /* the caller's bracket takes over */
-		disc = dg * dg - 4.0 * c2 * g;
-		u = disc >= 0.0 ? -2.0 * g / (dg + sqrt(disc)) : -g / dg;
-		next = x + u;
-		p3n = supply(p, in, next, &dp3n);
-		/* on the same piece: exact if it is linear, else its next
-		 * step's error (~ the cube of this one) is negligible */
-		if (fabs(u) <= tol ||
-		    (disc >= 0.0 && dp3n == dp3 && p3n >= pc->lo &&
-		     p3n <= pc->hi &&
-		     (pc->f2 == 0.0 || fabs(u) <= ACCEPT_REL * p1))) {
-			*solved = 1;
-			return next;
-		}
-		x = next;
-	}
-	return x;
-}
-
 int
 air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
           const air_in *in, air_out *out)
 {
 	double p1 = in->p_tank, patm = p->p_atm_abs, tol = 1e-10 * p1;
-	double a, b, x, dp3, p3;
+	double kt = k->loss_per_rt * in->t_tank, a, b, x, dp3, p3;
 	int it;
 	cat_cell cell = { 0, 0.0 };
 	cat_piece pc;
-	loss_model lm;
 
 	if (in->valve <= 0.0 || p1 <= patm) {
 		out->p_pipe = p1;
@@ -270,29 +201,25 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	}
 	if (in->engaged)
 		cat_speed_cell(cat, in->omega, &cell);
-	lm.kt = k->loss_per_rt * in->t_tank;
 	/* F(P2) = P2^2 - P1^2 + L(mdot(P2)) rises with P2; at P1 it is the
 	 * loss, >= 0, and at atmosphere (no flow) P_atm^2 - P1^2 < 0: the
-	 * root is bracketed in [a, b] before anything is evaluated.  Each
-	 * evaluation (one logarithm) models the loss; the model's root, found
-	 * on the catalogue's pieces without another, is the next iterate.
-	 * The first is P1. */
+	 * root is bracketed in [a, b] before anything is evaluated.  The
+	 * first iterate is P1. */
 	a = patm;
 	b = p1;
 	x = p1;
 	p3 = supply(p, in, x, &dp3);
 	piece_for(cat, &cell, in->engaged, p3, &pc);
 	for (it = 1; it <= 100; it++) {
-		double d, m, f, next, u, p3n, dp3n;
-		int solved;
+		double d = p3 - pc.base, m, dm, ddm, f, df, c2, disc, u, next;
+		double p3n, dp3n;
 		loss_at l;
 
-		p3 = supply(p, in, x, &dp3);
-		if (!(p3 >= pc.lo && p3 <= pc.hi))
-			piece_for(cat, &cell, in->engaged, p3, &pc);
-		d = p3 - pc.base;
+		/* the flow and its first two slopes in P2, on the piece */
 		m = pc.f0 + d * (pc.f1 + d * pc.f2);
-		loss_eval(k, lm.kt, m, &l);
+		dm = (pc.f1 + 2.0 * d * pc.f2) * dp3;
+		ddm = 2.0 * pc.f2 * dp3 * dp3;
+		loss_eval(k, kt, m, &l);
 		f = x * x - p1 * p1 + l.loss;
 		if (f == 0.0)
 			break;
@@ -300,51 +227,81 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 			a = x;
 		else
 			b = x;
-		lm.s = l.s;
-		lm.ds = l.ds;
-		lm.m0 = m;
-		lm.dl = l.dl;
-		lm.laminar = l.laminar;
-		next = model_root(p, cat, &cell, in, &lm, x, tol, &pc, &solved);
-		u = next - x;
-		if (solved && fabs(u) <= tol) {
+		/* F(x + u) ~ f + df u + c2 u^2: the square exact; turbulent,
+		 * s taken linear in the flow, laminar, L exact in it; the
+		 * demand exact on the piece (to second order where it is
+		 * quadratic) */
+		if (l.laminar) {
+			df = 2.0 * x + l.dl * dm;
+			c2 = 1.0 + 0.5 * l.dl * ddm;
+		} else {
+			double sl = l.ds * dm;   /* ds/dP2 */
+			df = 2.0 * x + 2.0 * kt * l.s * sl;
+			c2 = 1.0 + kt * (sl * sl + l.s * l.ds * ddm);
+		}
+		disc = df * df - 4.0 * c2 * f;
+		if (df > 0.0)
+			u = disc >= 0.0 ? -2.0 * f / (df + sqrt(disc)) : -f / df;
+		else
+			u = 0.0;   /* the demand falls with pressure: bisect */
+		next = x + u;
+		if (df > 0.0 && fabs(u) <= tol) {
 			/* x is the root to within tol, next closer still */
-			if (next > a && next < b)
+			if (next > a && next < b) {
 				x = next;
+				p3 = supply(p, in, x, &dp3);
+			}
 			break;
 		}
-		if (!(next > a && next < b) || (!solved && fabs(u) <= tol)) {
-			/* the model failed here (a jump from laminar to
-			 * turbulent flow, a table falling in pressure, no
-			 * root near) */
+		if (!(df > 0.0 && next > a && next < b)) {
+			/* the step left the bracket (a jump from laminar to
+			 * turbulent flow, a kink far off): bisect */
 			if (b - a <= tol)
 				break;
-			x = 0.5 * (a + b);
-			continue;
+			next = 0.5 * (a + b);
+			disc = -1.0;   /* not a step to accept */
 		}
 		p3n = supply(p, in, next, &dp3n);
-		if (!(p3n >= pc.lo && p3n <= pc.hi))
-			piece_for(cat, &cell, in->engaged, p3n, &pc);
-		{
+		if (disc >= 0.0 && dp3n == dp3 && p3n >= pc.lo &&
+		    p3n <= pc.hi) {
+			/* next on the same smooth piece: the model's root.  It
+			 * is exact where the loss is exact in the flow (laminar
+			 * on a linear piece) or the flow does not move (a set
+			 * point holding P3, a held table); else it errs by the
+			 * part of s the model leaves out, s'' dm^2 / 2, which
+			 * moves the loss by K T s s'' dm^2 and P2 by that over
+			 * F' >= 2 P2.  On a quadratic piece (the free-running
+			 * starter) the model's s, quadratic in u, has its square
+			 * cut after u^2: K T 2 s' (s'' / 2) u^3 more, s' = ds
+			 * dm, s'' = ds ddm.  Their sum taken twice over and ten
+			 * times under the tolerance (the curvature changing
+			 * little over a change of the flow of at most a
+			 * quarter), next is the root with no evaluation */
 			double dn = p3n - pc.base;
-			double mn = pc.f0 + dn * (pc.f1 + dn * pc.f2);
+			double mn = pc.f0 + dn * (pc.f1 + dn * pc.f2), dmn = mn - m;
 			int lam = !(mn > 0.0) ||
 			          !(k->re_per_flow * mn >= LAMINAR_RE);
-			/* the model is exact if laminar, or at the same flow
-			 * (a set point holding P3) */
-			int exact = lm.laminar || mn == lm.m0;
 
-			if (solved && lam == lm.laminar &&
-			    (exact || fabs(u) <= ACCEPT_REL * p1)) {
+			double err = kt * (fabs(l.s * l.dds) * dmn * dmn +
+			                   fabs(l.ds * l.ds * dm * ddm * u) * u * u);
+
+			if (lam == l.laminar &&
+			    ((l.laminar && pc.f2 == 0.0) || dmn == 0.0 ||
+			     (!l.laminar && fabs(dmn) <= 0.25 * m &&
+			      10.0 * err <= tol * next))) {
 				x = next;
+				p3 = p3n;
 				break;
 			}
+		} else if (!(p3n >= pc.lo && p3n <= pc.hi)) {
+			piece_for(cat, &cell, in->engaged, p3n, &pc);
 		}
 		x = next;
+		p3 = p3n;
+		dp3 = dp3n;
 	}
 	if (it > 100)
 		it = 100;   /* bisected onto a jump in F: x within tol of it */
-	p3 = supply(p, in, x, &dp3);
 	if (!(p3 >= pc.lo && p3 <= pc.hi))
 		piece_for(cat, &cell, in->engaged, p3, &pc);
 	state_at(&pc, x, p3, out);

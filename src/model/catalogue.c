@@ -253,22 +253,35 @@ cat_eval_free(const as_catalogue *c, double p, double *flow,
 	}
 }
 
-/* The engaged tables' values at pressure row r in the speed cell. */
-static double
-row_at(const as_catalogue *c, const double *tab, const cat_cell *cell, int r)
+/* The pressure cell i, pr[i] <= p < pr[i + 1], of a p inside the axis:
+ * guessed from an even step (right at once for an even axis), then
+ * walked to. */
+static int
+pressure_cell(const as_catalogue *c, double p)
 {
-	const double *t = tab + r * c->n_speed + cell->i;
+	const double *pr = c->pressure;
+	int n = c->n_pressure;
+	int i = (int)((p - pr[0]) / (pr[n - 1] - pr[0]) * (n - 1));
 
-	return t[0] * (1.0 - cell->w) + t[1] * cell->w;
+	if (i > n - 2)
+		i = n - 2;
+	if (i < 0)
+		i = 0;
+	while (i > 0 && pr[i] > p)
+		i--;
+	while (i < n - 2 && pr[i + 1] <= p)
+		i++;
+	return i;
 }
 
 void
 cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
              cat_piece *pc)
 {
-	const double *pr = c->pressure;
-	int last = c->n_pressure - 1, ip;
-	double wp, span;
+	const double *pr = c->pressure, *f = c->flow + cell->i;
+	const double *t = c->torque + cell->i;
+	int last = c->n_pressure - 1, n = c->n_speed, ip;
+	double ws = cell->w, us = 1.0 - ws, inv;
 
 	pc->f2 = 0.0;
 	if (p < pr[0]) {
@@ -278,30 +291,34 @@ cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
 		pc->base = 0.0;
 		pc->f0 = 0.0;
 		pc->t0 = 0.0;
-		pc->f1 = row_at(c, c->flow, cell, 0) / pr[0];
-		pc->t1 = row_at(c, c->torque, cell, 0) / pr[0];
+		pc->f1 = (f[0] * us + f[1] * ws) / pr[0];
+		pc->t1 = (t[0] * us + t[1] * ws) / pr[0];
 		return;
 	}
 	if (p >= pr[last]) {
 		/* held above the last row */
+		f += last * n;
+		t += last * n;
 		pc->lo = pr[last];
 		pc->hi = INFINITY;
 		pc->base = pr[last];
-		pc->f0 = row_at(c, c->flow, cell, last);
-		pc->t0 = row_at(c, c->torque, cell, last);
+		pc->f0 = f[0] * us + f[1] * ws;
+		pc->t0 = t[0] * us + t[1] * ws;
 		pc->f1 = 0.0;
 		pc->t1 = 0.0;
 		return;
 	}
-	locate(pr, c->n_pressure, p, &ip, &wp);
-	span = pr[ip + 1] - pr[ip];
+	ip = pressure_cell(c, p);
+	f += ip * n;
+	t += ip * n;
+	inv = 1.0 / (pr[ip + 1] - pr[ip]);
 	pc->lo = pr[ip];
 	pc->hi = pr[ip + 1];
 	pc->base = pr[ip];
-	pc->f0 = row_at(c, c->flow, cell, ip);
-	pc->t0 = row_at(c, c->torque, cell, ip);
-	pc->f1 = (row_at(c, c->flow, cell, ip + 1) - pc->f0) / span;
-	pc->t1 = (row_at(c, c->torque, cell, ip + 1) - pc->t0) / span;
+	pc->f0 = f[0] * us + f[1] * ws;
+	pc->t0 = t[0] * us + t[1] * ws;
+	pc->f1 = (f[n] * us + f[n + 1] * ws - pc->f0) * inv;
+	pc->t1 = (t[n] * us + t[n + 1] * ws - pc->t0) * inv;
 }
 
 /* The speed cell of free speed w as cat_eval_free takes it (the cell
@@ -377,8 +394,9 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 		}
 		return;
 	}
-	locate(pr, c->n_pressure, p, &ip, &wp);
+	ip = pressure_cell(c, p);
 	span = pr[ip + 1] - pr[ip];
+	wp = (p - pr[ip]) / span;
 	w_lo = free_speed_of(c, ip);
 	w_hi = free_speed_of(c, ip + 1);
 	kw = (w_hi - w_lo) / span;  /* free speed's slope in pressure */
@@ -389,12 +407,18 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 	ws_w *= kw;
 	pc->lo = pr[ip];
 	pc->hi = pr[ip + 1];
-	if (kw > 0.0) {
-		pc->lo = fmax(pc->lo, pr[ip] + (wa - w_lo) / kw);
-		pc->hi = fmin(pc->hi, pr[ip] + (wb - w_lo) / kw);
-	} else if (kw < 0.0) {
-		pc->lo = fmax(pc->lo, pr[ip] + (wb - w_lo) / kw);
-		pc->hi = fmin(pc->hi, pr[ip] + (wa - w_lo) / kw);
+	if (kw != 0.0) {
+		/* where the free speed leaves the speed cell */
+		double pa = pr[ip] + (wa - w_lo) / kw, pb = pr[ip] + (wb - w_lo) / kw;
+		if (kw < 0.0) {
+			double sw = pa;
+			pa = pb;
+			pb = sw;
+		}
+		if (pa > pc->lo)
+			pc->lo = pa;
+		if (pb < pc->hi)
+			pc->hi = pb;
 	}
 	pc->base = pr[ip];
 	/* flow = (a0 + da ws)(1 - d/span) + (b0 + db ws) d/span, bilinear,
