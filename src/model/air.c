@@ -91,21 +91,46 @@ air_consts_init(air_consts *k, const as_params *p)
 typedef struct loss_at {
 	double loss;      /* Pa^2 */
 	double s, ds;     /* turbulent: s, ds/dmdot */
-	double dds;       /* turbulent: d2s/dmdot2, kg^-1 */
-	double dl;        /* dL/dmdot, Pa^2 s/kg */
+	double x, m_dx;   /* turbulent: X and mdot dX/dmdot */
+	double dl;        /* laminar: dL/dmdot, Pa^2 s/kg */
 	int laminar;
 } loss_at;
 
+/* ln q by the library once a solve, and near that q (within 4 %) from
+ * it: ln q = ln q0 + 2 atanh z, z = (q - q0) / (q + q0), |z| < 0.0205,
+ * by its series to z^7; the first term left out, 2 z^9 / 9, is under
+ * 1.5e-16, below the library's own rounding of ln q (|ln q| > 1). */
+typedef struct log_near {
+	double q0, ln_q0;
+	int have;
+} log_near;
+
+static double
+ln_near(log_near *b, double q)
+{
+	double z, z2;
+
+	if (!b->have || !(fabs(q - b->q0) <= 0.04 * b->q0)) {
+		b->q0 = q;
+		b->ln_q0 = log(q);
+		b->have = 1;
+		return b->ln_q0;
+	}
+	z = (q - b->q0) / (q + b->q0);
+	z2 = z * z;
+	return b->ln_q0 +
+	       2.0 * z * (1.0 + z2 * (1.0 / 3.0 + z2 * (0.2 + z2 / 7.0)));
+}
+
 static void
-loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
+loss_eval(const air_consts *k, double kt, double mdot, log_near *lb,
+          loss_at *l)
 {
 	double re = k->re_per_flow * mdot;
 
+	l->s = l->ds = l->x = l->m_dx = 0.0;
 	if (mdot <= 0.0) {
 		l->loss = 0.0;
-		l->s = 0.0;
-		l->ds = 0.0;
-		l->dds = 0.0;
 		l->dl = 0.0;
 		l->laminar = 1;
 		return;
@@ -114,25 +139,19 @@ loss_eval(const air_consts *k, double kt, double mdot, loss_at *l)
 		/* mdot^2 f = 64 mdot / re_per_flow */
 		l->dl = kt * 64.0 / k->re_per_flow;
 		l->loss = l->dl * mdot;
-		l->s = 0.0;
-		l->ds = 0.0;
-		l->dds = 0.0;
 		l->laminar = 1;
 		return;
 	}
 	{
 		double q = k->rough_term + 6.9 / re;
-		double x = -1.8 / M_LN10 * log(q);   /* log10, by the cheaper log */
-		/* mdot dX/dmdot = 1.8/ln10 6.9/(Re q) */
-		double m_dx = 1.8 / M_LN10 * 6.9 / (re * q);
+		double x = -1.8 / M_LN10 * ln_near(lb, q);   /* log10 by ln */
 
+		l->x = x;
+		/* mdot dX/dmdot = 1.8/ln10 6.9/(Re q) */
+		l->m_dx = 1.8 / M_LN10 * 6.9 / (re * q);
 		l->s = mdot / x;
-		l->ds = (1.0 - m_dx / x) / x;
-		/* d2s/dmdot2 from X's slopes (X'' = -X' (2 - 6.9/(Re q)) /
-		 * mdot): the error of taking s as linear */
-		l->dds = m_dx * m_dx / (mdot * x * x) * (2.0 / x - M_LN10 / 1.8);
+		l->ds = (1.0 - l->m_dx / x) / x;
 		l->loss = kt * l->s * l->s;
-		l->dl = 2.0 * kt * l->s * l->ds;
 		l->laminar = 0;
 	}
 }
@@ -191,6 +210,7 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	int it;
 	cat_cell cell = { 0, 0.0 };
 	cat_piece pc;
+	log_near lb = { 0.0, 0.0, 0 };
 
 	if (in->valve <= 0.0 || p1 <= patm) {
 		out->p_pipe = p1;
@@ -219,7 +239,7 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 		m = pc.f0 + d * (pc.f1 + d * pc.f2);
 		dm = (pc.f1 + 2.0 * d * pc.f2) * dp3;
 		ddm = 2.0 * pc.f2 * dp3 * dp3;
-		loss_eval(k, kt, m, &l);
+		loss_eval(k, kt, m, &lb, &l);
 		f = x * x - p1 * p1 + l.loss;
 		if (f == 0.0)
 			break;
@@ -281,14 +301,23 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 			double mn = pc.f0 + dn * (pc.f1 + dn * pc.f2), dmn = mn - m;
 			int lam = !(mn > 0.0) ||
 			          !(k->re_per_flow * mn >= LAMINAR_RE);
+			int done = 0;
 
-			double err = kt * (fabs(l.s * l.dds) * dmn * dmn +
-			                   fabs(l.ds * l.ds * dm * ddm * u) * u * u);
-
-			if (lam == l.laminar &&
-			    ((l.laminar && pc.f2 == 0.0) || dmn == 0.0 ||
-			     (!l.laminar && fabs(dmn) <= 0.25 * m &&
-			      10.0 * err <= tol * next))) {
+			if (lam != l.laminar)
+				done = 0;
+			else if ((l.laminar && pc.f2 == 0.0) || dmn == 0.0)
+				done = 1;
+			else if (!l.laminar && fabs(dmn) <= 0.25 * m) {
+				/* s'' from X's slopes: mdot^2 X'' = -mdot X'
+				 * (2 - 6.9/(Re q)) */
+				double dds = l.m_dx * l.m_dx / (m * l.x * l.x) *
+				             (2.0 / l.x - M_LN10 / 1.8);
+				double err = kt * (fabs(l.s * dds) * dmn * dmn +
+				                   fabs(l.ds * l.ds * dm * ddm * u) *
+				                   u * u);
+				done = 10.0 * err <= tol * next;
+			}
+			if (done) {
 				x = next;
 				p3 = p3n;
 				break;

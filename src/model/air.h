@@ -60,14 +60,16 @@ typedef struct air_out {
 /* Solve the algebraic loop bottle -> pipe -> valves -> starter: find P2
  * with P1^2 - P2^2 = loss(mdot(P3(P2))).  The loss grows with P2 through
  * the starter's demand, so the residual is monotonic and the root is
- * bracketed in [p_atm, P1] before any evaluation.  The catalogue piece
- * holding P3 is found once (cat_piece_at, cat_piece_free) and the demand
- * on it taken in closed form; safeguarded Newton steps with the square
- * taken exactly find P2 to 1e-10 of P1 (falling back to bisection when a
- * step would leave the bracket), and the state returned is the piece's at
- * that P2.  A pure function of its arguments.  k from air_consts_init(p).
- * Returns the loss (residual) evaluations used, 0 for a shut valve or an
- * empty bottle. */
+ * bracketed in [p_atm, P1] before any evaluation.  The demand is taken in
+ * closed form on the catalogue piece holding P3 (cat_piece_at,
+ * cat_piece_free), found again only when an iterate leaves it; steps
+ * with the square taken exactly and the loss's square root linear in the
+ * flow, kept in the bracket (bisection otherwise), find P2 to 1e-10 of P1,
+ * a step's end accepted unevaluated where its estimated error is ten
+ * times under that.  One logarithm a solve (Haaland's; the rest from it
+ * by series).  The state returned is the piece's at P2.  A pure function
+ * of its arguments.  k from air_consts_init(p).  Returns the residual
+ * evaluations used, 0 for a shut valve or an empty bottle. */
 int air_solve(const as_params *p, const as_catalogue *cat,
               const air_consts *k, const air_in *in, air_out *out);
 

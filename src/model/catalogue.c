@@ -329,15 +329,11 @@ free_speed_cell(const as_catalogue *c, double w, int *is, double *ws0,
                 double *ws_per_w, double *wa, double *wb)
 {
 	const double *s = c->speed;
-	int n = c->n_speed;
-	double ws, ds;
+	int n = c->n_speed, i;
+	double inv;
 
-	locate(s, n, w, is, &ws);
-	if (ws == 0.0 && *is > 0) {
-		--*is;
-		ws = 1.0;
-	}
 	if (!(w > s[0])) {
+		*is = 0;
 		*ws0 = 0.0;
 		*ws_per_w = 0.0;
 		*wa = -INFINITY;
@@ -345,17 +341,27 @@ free_speed_cell(const as_catalogue *c, double w, int *is, double *ws0,
 		return;
 	}
 	if (w >= s[n - 1]) {
+		*is = n - 2;
 		*ws0 = 1.0;
 		*ws_per_w = 0.0;
 		*wa = s[n - 1];
 		*wb = INFINITY;
 		return;
 	}
-	ds = s[*is + 1] - s[*is];
-	*ws_per_w = 1.0 / ds;
-	*ws0 = -s[*is] / ds;
-	*wa = s[*is];
-	*wb = s[*is + 1];
+	/* s[i] < w <= s[i + 1]: on a node, the cell below */
+	i = (int)((w - s[0]) / (s[n - 1] - s[0]) * (n - 1));
+	if (i > n - 2)
+		i = n - 2;
+	while (i > 0 && !(s[i] < w))
+		i--;
+	while (i < n - 2 && s[i + 1] < w)
+		i++;
+	inv = 1.0 / (s[i + 1] - s[i]);
+	*is = i;
+	*ws_per_w = inv;
+	*ws0 = -s[i] * inv;
+	*wa = s[i];
+	*wb = s[i + 1];
 }
 
 void
