@@ -17,21 +17,69 @@
 static int camp_campaign(cmd_ctx *, int, char **);
 static int camp_size(cmd_ctx *, int, char **);
 
+static const char *const camp_angles[] = { "fixed", "random", NULL };
+
+/* The options of the campaigns, shared by campaign and size. */
+static const cmd_opt camp_opt_angle = {
+	.name = "--angle", .arg = "fixed|random", .kind = CMD_OPT_WORD,
+	.words = camp_angles,
+	.help = "the initial crank angle: engine.crank_angle every time "
+	        "(default), or drawn over the working cycle, 0 to 720 deg",
+};
+static const cmd_opt camp_opt_seed = {
+	.name = "--seed", .arg = "N", .kind = CMD_OPT_LONG,
+	.lo = 0, .hi = 2147483647L,
+	.help = "seed of the drawn angles (default 1)",
+};
+static const cmd_opt camp_opt_keep_temperature = {
+	.name = "--keep-temperature", .kind = CMD_OPT_FLAG,
+	.help = "start from the previous start's end temperature, not "
+	        "tank.temperature",
+};
+static const cmd_opt camp_opt_csv = {
+	.name = "--csv", .kind = CMD_OPT_FLAG,
+	.help = "a CSV row per start with every metric, then the summary row",
+};
+static const cmd_opt camp_opt_max = {
+	.name = "--max", .arg = "N", .kind = CMD_OPT_LONG, .lo = 1, .hi = 10000,
+	.help = "stop after N starts (default 100)",
+};
+static const cmd_opt camp_opt_from = {
+	.name = "--from", .arg = "PRESSURE", .kind = CMD_OPT_QTY,
+	.qty = AS_QTY_PRESSURE, .unit = "bar",
+	.help = "the bottle pressure of the first start (default "
+	        "tank.pressure; a bare number is in bar)",
+};
+static const cmd_opt camp_opt_tol = {
+	.name = "--tol", .arg = "VOLUME", .kind = CMD_OPT_QTY,
+	.qty = AS_QTY_VOLUME, .unit = "l",
+	.help = "bisection to this width (default 1 l; a bare number is in "
+	        "litres)",
+};
+
+static const cmd_opt *const camp_campaign_opts[] = {
+	&camp_opt_csv, &camp_opt_max, &camp_opt_angle, &camp_opt_seed,
+	&camp_opt_keep_temperature, &cmd_opt_no_faults, &cmd_opt_ensemble,
+	&cmd_opt_ensemble_seed, NULL
+};
+static const cmd_opt *const camp_size_opts[] = {
+	&camp_opt_from, &camp_opt_tol, &camp_opt_angle, &camp_opt_seed,
+	&camp_opt_keep_temperature, &cmd_opt_no_faults, &cmd_opt_ensemble,
+	&cmd_opt_ensemble_seed, NULL
+};
+
 const cmd_entry cmd_campaign_entry = {
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
 	"consecutive starts from the bottle until one fails; --ensemble N: "
 	"their spread over drawn catalogues and friction", camp_campaign,
-	cpl_args_campaign
+	cpl_args_options, camp_campaign_opts
 };
 const cmd_entry cmd_size_entry = {
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
 	"least bottle volume for N consecutive starts; --ensemble N: its "
 	"spread", camp_size,
-	cpl_args_size
+	cpl_args_size, camp_size_opts
 };
-
-#define CAMP_OPTIONS "--csv, --max N, --angle fixed|random, --seed N, " \
-	"--keep-temperature, --no-faults, --ensemble N, --ensemble-seed S"
 
 /* The human table: the columns that tell a campaign's story, each as wide
  * as its name (the metric names, so the table and the CSV agree). */
@@ -114,37 +162,20 @@ camp_interrupted(cmd_ctx *ctx, const char *cmd, const char *what)
 	ctx_printf(ctx, "%s%s: %s\n", ctx->interactive ? "\n" : "", cmd, what);
 }
 
-/* The campaign options every campaign command shares; *i at an option.
- * Returns CMD_OK (consumed), CMD_ERROR (reported) or -1 (not one). */
+/* The campaign options campaign and size share, as cmd_opt_read found
+ * them: 1 when v was one of them (kept in o), else 0. */
 static int
-camp_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int *i,
-            as_campaign_opts *o)
+camp_option(const cmd_optval *v, as_campaign_opts *o)
 {
-	const char *a = argv[*i];
-	long v;
-
-	if (strcmp(a, "--keep-temperature") == 0) {
+	if (v->opt == &camp_opt_keep_temperature)
 		o->keep_temperature = 1;
-		return CMD_OK;
-	}
-	if (strcmp(a, "--angle") == 0) {
-		if (*i + 1 < argc && strcmp(argv[*i + 1], "fixed") == 0)
-			o->angle = AS_ANGLE_FIXED;
-		else if (*i + 1 < argc && strcmp(argv[*i + 1], "random") == 0)
-			o->angle = AS_ANGLE_RANDOM;
-		else
-			return ctx_error(ctx, "%s: --angle takes fixed or random",
-			                 cmd);
-		*i += 1;
-		return CMD_OK;
-	}
-	if (strcmp(a, "--seed") == 0) {
-		if (cmd_opt_long(ctx, cmd, argc, argv, i, 0, 2147483647L, &v))
-			return CMD_ERROR;
-		o->seed = (uint64_t)v;
-		return CMD_OK;
-	}
-	return -1;
+	else if (v->opt == &camp_opt_angle)
+		o->angle = v->word == 0 ? AS_ANGLE_FIXED : AS_ANGLE_RANDOM;
+	else if (v->opt == &camp_opt_seed)
+		o->seed = (uint64_t)v->n;
+	else
+		return 0;
+	return 1;
 }
 
 /* Keep the count for `expect campaign.starts_ok' (the last campaign) and
@@ -184,35 +215,23 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 	const as_scenario *sc;
 	char err[256];
 	int i, csv = 0, st, no_faults = 0;
-	long v;
+	cmd_optval v;
 	cmd_ens ens;
 
 	as_campaign_opts_default(&o);
 	cmd_ens_init(&ens);
 	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--csv") == 0) {
+		if (cmd_opt_read(ctx, "campaign", camp_campaign_opts, argc, argv,
+		                 &i, &v) != CMD_OK)
+			return CMD_ERROR;
+		if (v.opt == &camp_opt_csv)
 			csv = 1;
-			continue;
-		}
-		if (strcmp(argv[i], "--no-faults") == 0) {
+		else if (v.opt == &cmd_opt_no_faults)
 			no_faults = 1;
-			continue;
-		}
-		if (strcmp(argv[i], "--max") == 0) {
-			if (cmd_opt_long(ctx, "campaign", argc, argv, &i, 1, 10000,
-			                 &v))
-				return CMD_ERROR;
-			o.max_starts = (int)v;
-			continue;
-		}
-		st = camp_option(ctx, "campaign", argc, argv, &i, &o);
-		if (st < 0)
-			st = cmd_ens_option(ctx, "campaign", argc, argv, &i, &ens);
-		if (st == CMD_ERROR)
-			return st;
-		if (st < 0)
-			return ctx_error(ctx, "campaign: unknown option '%s'; use "
-			                 CAMP_OPTIONS, argv[i]);
+		else if (v.opt == &camp_opt_max)
+			o.max_starts = (int)v.n;
+		else if (!camp_option(&v, &o))
+			cmd_ens_take(&ens, &v);
 	}
 	if (cmd_ens_check(ctx, "campaign", &ens) != CMD_OK)
 		return CMD_ERROR;
@@ -290,6 +309,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	const char *modes[32];
 	char logic[64], mode0[64], p[64], *end;
 	int i, nmodes = 0, nres, st, no_faults = 0;
+	cmd_optval v;
 	as_scenario *own;
 	const as_scenario *sc;
 	long n = strtol(argv[1], &end, 10);
@@ -301,29 +321,23 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	as_size_opts_default(&o, (int)n);
 	cmd_ens_init(&ens);
 	for (i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "--from") == 0)
-			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
-			                      AS_QTY_PRESSURE, "bar", &o.p_from);
-		else if (strcmp(argv[i], "--tol") == 0)
-			st = cmd_opt_quantity(ctx, "size", argc, argv, &i,
-			                      AS_QTY_VOLUME, "l", &o.tol);
-		else if (strcmp(argv[i], "--no-faults") == 0)
-			no_faults = 1, st = CMD_OK;
-		else if (strncmp(argv[i], "--ensemble", 10) == 0)
-			st = cmd_ens_option(ctx, "size", argc, argv, &i, &ens);
-		else if (strncmp(argv[i], "--", 2) == 0)
-			st = camp_option(ctx, "size", argc, argv, &i, &o.campaign);
-		else if (nmodes < 32)
-			modes[nmodes++] = argv[i], st = CMD_OK;
-		else
-			return ctx_error(ctx, "size: at most 32 modes");
-		if (st == CMD_ERROR)
-			return st;
-		if (st < 0)
-			return ctx_error(ctx, "size: unknown option '%s'; use --from "
-			                 "P, --tol L, --angle, --seed, "
-			                 "--keep-temperature, --no-faults, --ensemble N, "
-			                 "--ensemble-seed S", argv[i]);
+		if (argv[i][0] != '-') {
+			if (nmodes == 32)
+				return ctx_error(ctx, "size: at most 32 modes");
+			modes[nmodes++] = argv[i];
+			continue;
+		}
+		if (cmd_opt_read(ctx, "size", camp_size_opts, argc, argv, &i,
+		                 &v) != CMD_OK)
+			return CMD_ERROR;
+		if (v.opt == &camp_opt_from)
+			o.p_from = v.si;
+		else if (v.opt == &camp_opt_tol)
+			o.tol = v.si;
+		else if (v.opt == &cmd_opt_no_faults)
+			no_faults = 1;
+		else if (!camp_option(&v, &o.campaign))
+			cmd_ens_take(&ens, &v);
 	}
 	if (!(o.tol > 0))
 		return ctx_error(ctx, "size: --tol must be more than 0");

@@ -20,15 +20,29 @@
 
 static int cmp_compare(cmd_ctx *, int, char **);
 
+#define CMP_DEFAULT_REVS 100
+
+static const cmd_opt cmp_opt_csv = {
+	.name = "--csv", .kind = CMD_OPT_FLAG,
+	.help = "the rows as CSV (rev, then each mode's columns), then a row "
+	        "per mode with every metric",
+};
+static const cmd_opt cmp_opt_revs = {
+	.name = "--revs", .arg = "N", .kind = CMD_OPT_LONG,
+	.lo = 1, .hi = 100000,
+	.help = "at most N crankshaft revolutions (default 100)",
+};
+static const cmd_opt *const cmp_opts[] = {
+	&cmp_opt_csv, &cmp_opt_revs, &cmd_opt_no_faults, NULL
+};
+
 const cmd_entry cmd_compare_entry = {
 	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
 	"control modes side by side, a row per revolution; or designs: "
 	"NAME=V1,V2... or FILE.ini...",
 	cmp_compare,
-	NULL
+	cpl_args_compare, cmp_opts
 };
-
-#define CMP_DEFAULT_REVS 100
 
 /* The columns of one mode, in the units their names carry. */
 static const struct {
@@ -283,20 +297,20 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	char err[256];
 	int i, nmodes = 0, csv = 0, st, no_faults = 0, kind;
 	long revs = CMP_DEFAULT_REVS;
+	cmd_optval v;
 
 	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--csv") == 0)
-			csv = 1;
-		else if (strcmp(argv[i], "--no-faults") == 0)
-			no_faults = 1;
-		else if (strcmp(argv[i], "--revs") == 0) {
-			if (cmd_opt_long(ctx, "compare", argc, argv, &i, 1, 100000,
-			                 &revs))
+		if (strncmp(argv[i], "--", 2) == 0) {
+			if (cmd_opt_read(ctx, "compare", cmp_opts, argc, argv, &i,
+			                 &v) != CMD_OK)
 				return CMD_ERROR;
-		} else if (strncmp(argv[i], "--", 2) == 0)
-			return ctx_error(ctx, "compare: unknown option '%s'; use "
-			                 "--csv, --revs N or --no-faults", argv[i]);
-		else if (nmodes == AS_COMPARE_MAX)
+			if (v.opt == &cmp_opt_csv)
+				csv = 1;
+			else if (v.opt == &cmd_opt_no_faults)
+				no_faults = 1;
+			else if (v.opt == &cmp_opt_revs)
+				revs = v.n;
+		} else if (nmodes == AS_COMPARE_MAX)
 			return ctx_error(ctx, "compare: at most %d modes",
 			                 AS_COMPARE_MAX);
 		else

@@ -25,7 +25,7 @@ const cmd_entry cmd_debrief_entry = {
 	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
 	"the session's record: each start's settings, faults, alarms, "
 	"events, metrics", dbf_debrief,
-	NULL
+	NULL, NULL
 };
 
 typedef struct dbf_job {

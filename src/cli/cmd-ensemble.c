@@ -26,36 +26,18 @@ cmd_ens_init(cmd_ens *e)
 }
 
 int
-cmd_ens_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv,
-               int *i, cmd_ens *e)
+cmd_ens_take(cmd_ens *e, const cmd_optval *v)
 {
-	const char *opt = argv[*i], *w = *i + 1 < argc ? argv[*i + 1] : "";
-	int members = strcmp(opt, "--ensemble") == 0;
-	long lo = members ? AS_ENS_MIN_MEMBERS : 0;
-	long hi = members ? AS_ENS_MAX_MEMBERS : 2147483647L, v;
-	char *end;
-
-	if (!members && strcmp(opt, "--ensemble-seed") != 0)
-		return -1;
-	errno = 0;
-	v = strtol(w, &end, 10);
-	if (end == w || *end != '\0' || errno != 0 || v < lo || v > hi) {
-		if (members)
-			return ctx_error(ctx, "%s: --ensemble '%s': give the members, "
-			                 "%ld to %ld (one member has no spread: "
-			                 "without --ensemble %s gives the nominal "
-			                 "answer)", cmd, w, lo, hi, cmd);
-		return ctx_error(ctx, "%s: --ensemble-seed '%s': give a whole "
-		                 "number from %ld to %ld", cmd, w, lo, hi);
+	if (v->opt == &cmd_opt_ensemble) {
+		e->members = v->n;
+		return 1;
 	}
-	if (members) {
-		e->members = v;
-	} else {
-		e->seed = v;
+	if (v->opt == &cmd_opt_ensemble_seed) {
+		e->seed = v->n;
 		e->seed_given = 1;
+		return 1;
 	}
-	*i += 1;
-	return CMD_OK;
+	return 0;
 }
 
 int

@@ -8,6 +8,7 @@
 #define AS_CLI_CMD_ENSEMBLE_H
 
 #include "airstart/campaign.h"
+#include "cli/cmd-opt.h"
 #include "cli/ctx.h"
 
 typedef struct cmd_ens {
@@ -17,10 +18,10 @@ typedef struct cmd_ens {
 } cmd_ens;
 
 void cmd_ens_init(cmd_ens *e);
-/* argv[*i] is --ensemble or --ensemble-seed: read its value, step *i
- * past it.  CMD_OK, CMD_ERROR (reported), or -1 (not one of them). */
-int cmd_ens_option(cmd_ctx *ctx, const char *cmd, int argc, char **argv,
-                   int *i, cmd_ens *e);
+/* v is an option cmd_opt_read found: when it is --ensemble or
+ * --ensemble-seed (cmd_opt_ensemble, cmd_opt_ensemble_seed), keep its
+ * value in e and return 1; else 0. */
+int cmd_ens_take(cmd_ens *e, const cmd_optval *v);
 /* After the options: CMD_OK, or CMD_ERROR for a seed without members. */
 int cmd_ens_check(cmd_ctx *ctx, const char *cmd, const cmd_ens *e);
 

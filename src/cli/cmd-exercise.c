@@ -23,23 +23,23 @@ const cmd_entry cmd_exercise_entry = {
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_score_entry = {
 	"score", NULL, "exercises", 0, 0, "",
 	"the exercise's score and its breakdown of penalties", ex_score,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_trainee_entry = {
 	"trainee", NULL, "exercises", 1, -1, "NAME",
 	"the trainee's name, for the results file", ex_trainee,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_view_entry = {
 	"view", NULL, "exercises", 0, 1, "[trainee|instructor]",
 	"whose view: the trainee's hides the exercise's prepared faults",
 	ex_view,
-	NULL
+	NULL, NULL
 };
 
 /* `help exercise': the directives, one line each. */

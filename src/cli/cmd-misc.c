@@ -4,6 +4,7 @@
  * another script with source.
  */
 #include "cli/cmd.h"
+#include "cli/cmd-opt.h"
 
 #include <string.h>
 
@@ -25,27 +26,27 @@ static int misc_source(cmd_ctx *, int, char **);
 const cmd_entry cmd_echo_entry = {
 	"echo", NULL, "session", 0, -1, "[TEXT...]",
 	"print the words", misc_echo,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_source_entry = {
 	"source", NULL, "session", 1, 1, "FILE",
 	"run the commands of a script file here", misc_source,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_help_entry = {
 	"help", NULL, "session", 0, 1, "[COMMAND | params | units]",
 	"the commands, one command, the parameters or the units", misc_help,
-	cpl_args_help
+	cpl_args_help, NULL
 };
 const cmd_entry cmd_version_entry = {
 	"version", NULL, "session", 0, 0, "",
 	"print the version", misc_version,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_quit_entry = {
 	"quit", "exit", "session", 0, 0, "",
 	"leave airstart", misc_quit,
-	NULL
+	NULL, NULL
 };
 
 static int
@@ -198,6 +199,7 @@ misc_help(cmd_ctx *ctx, int argc, char **argv)
 	           ce->args, ce->help);
 	if (ce->alias != NULL)
 		ctx_printf(ctx, "alias: %s\n", ce->alias);
+	cmd_opt_help(ctx, ce->opts);
 	if (ce == &cmd_inject_entry)
 		cmd_fault_help(ctx);
 	if (ce == &cmd_events_entry)

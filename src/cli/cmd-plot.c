@@ -31,7 +31,7 @@ const cmd_entry cmd_plot_entry = {
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
 	plot_cmd,
-	cpl_args_plot
+	cpl_args_plot, NULL
 };
 
 #define PLOT_SVG_W 800

@@ -20,23 +20,23 @@ static int scn_params(cmd_ctx *, int, char **);
 const cmd_entry cmd_load_entry = {
 	"load", NULL, "scenario", 1, 1, "FILE",
 	"load a scenario file (INI)", scn_load,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_set_entry = {
 	"set", NULL, "scenario", 2, 3, "NAME VALUE [UNIT]",
 	"set a parameter: set tank.pressure 24.9 bar", scn_set,
-	cpl_args_set
+	cpl_args_set, NULL
 };
 const cmd_entry cmd_show_entry = {
 	"show", NULL, "scenario", 0, 1, "[NAME|SECTION|changed]",
 	"values with their default, range and help", scn_show,
-	cpl_args_show
+	cpl_args_show, NULL
 };
 const cmd_entry cmd_params_entry = {
 	"params", NULL, "scenario", 0, 1, "[PATTERN]",
 	"parameter names matching a text or glob",
 	scn_params,
-	cpl_args_params
+	cpl_args_params, NULL
 };
 
 /* Widest parameter name, so columns line up the same in every listing. */

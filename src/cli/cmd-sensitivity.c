@@ -19,12 +19,20 @@
 
 static int sens_exec(cmd_ctx *, int, char **);
 
+static const cmd_opt sens_opt_by = {
+	.name = "--by", .arg = "FRACTION", .kind = CMD_OPT_QTY,
+	.qty = AS_QTY_FRACTION, .unit = "%",
+	.help = "each parameter lowered and raised by this (default 10 %; "
+	        "a number with % or a bare fraction below 1)",
+};
+static const cmd_opt *const sens_opts[] = { &sens_opt_by, NULL };
+
 const cmd_entry cmd_sensitivity_entry = {
 	"sensitivity", NULL, "campaigns", 1, -1, "METRIC [PARAM...]",
 	"which parameter matters: each changed alone by --by F (10 %), "
 	"METRIC (a start's number, or starts) largest change first",
 	sens_exec,
-	cpl_args_sensitivity
+	cpl_args_sensitivity, sens_opts
 };
 
 static void
@@ -74,17 +82,16 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 	char h_lo[24], h_hi[24];
 	as_sensitivity s;
 	double by = 0.1, scale = 0.0;
+	cmd_optval v;
 	int n = 0;
 
 	for (int i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "--by") == 0) {
-			if (cmd_opt_quantity(ctx, "sensitivity", argc, argv, &i,
-			                     AS_QTY_FRACTION, "%", &by) != 0)
+		if (argv[i][0] == '-') {
+			/* --by is its one option */
+			if (cmd_opt_read(ctx, "sensitivity", sens_opts, argc, argv,
+			                 &i, &v) != CMD_OK)
 				return CMD_ERROR;
-		} else if (argv[i][0] == '-') {
-			return ctx_error(ctx, "sensitivity: unknown option '%s'; "
-			                 "allowed: --by F (a fraction: 10%%, 0.1)",
-			                 argv[i]);
+			by = v.si;
 		} else if (n == AS_SENS_MAX) {
 			return ctx_error(ctx, "sensitivity: at most %d parameters",
 			                 AS_SENS_MAX);

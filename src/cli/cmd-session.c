@@ -23,38 +23,38 @@ static int ses_runs(cmd_ctx *, int, char **);
 const cmd_entry cmd_save_entry = {
 	"save", NULL, "scenario", 1, 1, "FILE",
 	"write the scenario as a complete INI file (atomically)", ses_save,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_reset_entry = {
 	"reset", NULL, "scenario", 0, 1, "[--scenario]",
 	"engine at rest, bottle full; --scenario: back to the file too",
 	ses_reset,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_refill_entry = {
 	"refill", NULL, "sequence", 0, 0, "",
 	"fill the bottle to tank.pressure between starts", ses_refill,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_mode_entry = {
 	"mode", NULL, "control", 0, 1, "[MODE]",
 	"the controller mode (set control.mode MODE)", ses_mode,
-	cpl_args_mode
+	cpl_args_mode, NULL
 };
 const cmd_entry cmd_fuel_logic_entry = {
 	"fuel-logic", NULL, "control", 0, 1, "[time|crank]",
 	"the fuel-on logic (set fuel.logic)", ses_fuel_logic,
-	cpl_args_fuel_logic
+	cpl_args_fuel_logic, NULL
 };
 const cmd_entry cmd_onerror_entry = {
 	"onerror", NULL, "session", 0, 1, "[stop|continue]",
 	"what a script does after a failed command", ses_onerror,
-	NULL
+	NULL, NULL
 };
 const cmd_entry cmd_runs_entry = {
 	"runs", NULL, "report", 0, 0, "",
 	"the starts of this session, one line each", ses_runs,
-	NULL
+	NULL, NULL
 };
 
 /* set NAME VALUE on a copy, so a refused value changes nothing. */

@@ -23,18 +23,56 @@
 
 static int swp_sweep(cmd_ctx *, int, char **);
 
+static const cmd_opt swp_opt_starts = {
+	.name = "--starts", .arg = "N", .kind = CMD_OPT_LONG,
+	.lo = 1, .hi = 1000000, .help = "runs per grid point (default 1)",
+};
+static const cmd_opt swp_opt_campaign = {
+	.name = "--campaign", .kind = CMD_OPT_FLAG,
+	.help = "each run a consecutive-start campaign",
+};
+static const cmd_opt swp_opt_max = {
+	.name = "--max", .arg = "N", .kind = CMD_OPT_LONG, .lo = 1, .hi = 10000,
+	.help = "with --campaign: starts at most per campaign (default 100)",
+};
+static const cmd_opt swp_opt_seed = {
+	.name = "--seed", .arg = "S", .kind = CMD_OPT_LONG,
+	.lo = 0, .hi = 2147483647L,
+	.help = "seed of the draws: run i draws from S and i (default 1)",
+};
+static const cmd_opt swp_opt_threads = {
+	.name = "--threads", .arg = "T", .kind = CMD_OPT_LONG, .lo = 1, .hi = 256,
+	.help = "threads to run on (default one per core; the rows do not "
+	        "depend on it)",
+};
+static const cmd_opt swp_opt_csv = {
+	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "a row per run to FILE (- for standard output)",
+};
+static const cmd_opt swp_opt_shard = {
+	.name = "--shard", .arg = "K/N", .kind = CMD_OPT_TEXT,
+	.help = "run only shard K of N (1 <= K <= N) and write its shard file "
+	        "beside --csv FILE",
+};
+static const cmd_opt swp_opt_merge = {
+	.name = "--merge", .arg = "FILE...", .kind = CMD_OPT_FILES,
+	.help = "instead of PARAM=SPEC: join the shard files of one sweep and "
+	        "print what the whole sweep prints",
+};
+static const cmd_opt *const swp_opts[] = {
+	&swp_opt_starts, &swp_opt_campaign, &swp_opt_max, &swp_opt_seed,
+	&swp_opt_threads, &swp_opt_csv, &cmd_opt_no_faults, &swp_opt_shard,
+	&swp_opt_merge, &cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
+};
+
 const cmd_entry cmd_sweep_entry = {
 	"sweep", NULL, "campaigns", 1, -1, "PARAM=SPEC... [OPTION...]",
 	"vary parameters on a grid or at random, runs in parallel; "
 	"--shard K/N runs a part, --merge FILE... joins the parts, "
 	"--ensemble N runs it per drawn member",
 	swp_sweep,
-	cpl_args_sweep
+	cpl_args_sweep, swp_opts
 };
-
-#define SWP_OPTIONS "--starts N, --campaign, --max N, --seed S, " \
-	"--threads T, --csv FILE, --no-faults, --shard K/N, --merge FILE..., " \
-	"--ensemble N, --ensemble-seed S"
 
 typedef struct swp_args {
 	char spec[8][512];      /* PARAM=SPEC, words after it joined */
@@ -95,9 +133,8 @@ swp_spec_word(cmd_ctx *ctx, swp_args *a, const char *w)
 
 /* "K/N" as two numbers; the range is as_sweep_set_shard's to check. */
 static int
-swp_shard_word(cmd_ctx *ctx, int argc, char **argv, int *i, swp_args *a)
+swp_shard_word(cmd_ctx *ctx, const char *w, swp_args *a)
 {
-	const char *w = *i + 1 < argc ? argv[++*i] : "";
 	char *slash, *end;
 
 	a->shard_k = strtol(w, &slash, 10);
@@ -149,42 +186,44 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		return ctx_error(ctx, "sweep: out of memory");
 	for (i = 1; i < argc; i++) {
 		const char *w = argv[i];
+		cmd_optval v;
 
-		if (strncmp(w, "--", 2) == 0 && strcmp(w, "--csv") != 0 &&
-		    strcmp(w, "--merge") != 0 && a->other == NULL)
+		if (strncmp(w, "--", 2) != 0) {
+			st = a->merge ? swp_file_word(a, w) :
+			     swp_spec_word(ctx, a, w);
+			if (st != CMD_OK)
+				return st;
+			continue;
+		}
+		if (cmd_opt_read(ctx, "sweep", swp_opts, argc, argv, &i, &v) !=
+		    CMD_OK)
+			return CMD_ERROR;
+		/* --merge takes only the files and --csv: the first other
+		 * option is refused once the words are all read */
+		if (v.opt != &swp_opt_csv && v.opt != &swp_opt_merge &&
+		    a->other == NULL)
 			a->other = w;
-		if (strcmp(w, "--merge") == 0)
-			a->merge = 1, st = CMD_OK;
-		else if (strcmp(w, "--shard") == 0)
-			st = swp_shard_word(ctx, argc, argv, &i, a);
-		else if (strcmp(w, "--starts") == 0)
-			st = cmd_opt_long(ctx, "sweep", argc, argv, &i, 1, 1000000,
-			                  &a->starts);
-		else if (strcmp(w, "--threads") == 0)
-			st = cmd_opt_long(ctx, "sweep", argc, argv, &i, 1, 256,
-			                  &a->threads);
-		else if (strcmp(w, "--seed") == 0)
-			st = cmd_opt_long(ctx, "sweep", argc, argv, &i, 0,
-			                  2147483647L, &a->seed);
-		else if (strcmp(w, "--max") == 0)
-			st = cmd_opt_long(ctx, "sweep", argc, argv, &i, 1, 10000,
-			                  &a->max);
-		else if (strcmp(w, "--campaign") == 0)
-			a->campaign = 1, st = CMD_OK;
-		else if (strcmp(w, "--no-faults") == 0)
-			a->no_faults = 1, st = CMD_OK;
-		else if (strcmp(w, "--csv") == 0 && i + 1 < argc)
-			a->csv = argv[++i], st = CMD_OK;
-		else if ((st = cmd_ens_option(ctx, "sweep", argc, argv, &i,
-		                              &a->ens)) >= 0)
-			;
-		else if (strncmp(w, "--", 2) == 0)
-			st = ctx_error(ctx, "sweep: unknown option '%s' (or a "
-			               "missing value); use " SWP_OPTIONS, w);
-		else if (a->merge)
-			st = swp_file_word(a, w);
+		st = CMD_OK;
+		if (v.opt == &swp_opt_merge)
+			a->merge = 1;
+		else if (v.opt == &swp_opt_shard)
+			st = swp_shard_word(ctx, v.text, a);
+		else if (v.opt == &swp_opt_starts)
+			a->starts = v.n;
+		else if (v.opt == &swp_opt_threads)
+			a->threads = v.n;
+		else if (v.opt == &swp_opt_seed)
+			a->seed = v.n;
+		else if (v.opt == &swp_opt_max)
+			a->max = v.n;
+		else if (v.opt == &swp_opt_campaign)
+			a->campaign = 1;
+		else if (v.opt == &cmd_opt_no_faults)
+			a->no_faults = 1;
+		else if (v.opt == &swp_opt_csv)
+			a->csv = v.text;
 		else
-			st = swp_spec_word(ctx, a, w);
+			cmd_ens_take(&a->ens, &v);
 		if (st != CMD_OK)
 			return st;
 	}

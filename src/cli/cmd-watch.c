@@ -24,7 +24,7 @@ const cmd_entry cmd_watch_entry = {
 	"the live dashboard (a status line per second when not a terminal); "
 	"--replay FILE [--speed X] plays a journal back on it",
 	watch_exec,
-	NULL
+	NULL, NULL
 };
 
 static int

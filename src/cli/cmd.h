@@ -5,7 +5,8 @@
  *
  * Each command family lives in its own cmd-<family>.c and exports one const
  * cmd_entry per command; cmd.c lists them.  Help, completion and the man
- * page's command list all read this table.
+ * page's command list all read this table, and the options of the
+ * commands that take `--name' options (cmd-opt.h) hang from it.
  */
 #ifndef AS_CLI_CMD_H
 #define AS_CLI_CMD_H
@@ -28,6 +29,10 @@ typedef struct cmd_entry {
 	/* What Tab offers for the arguments (complete-args.c); NULL: the
 	 * words args names for the first one (cpl_template). */
 	complete_fn complete;
+	/* Its `--name' options (cmd-opt.h), NULL-terminated; NULL: none.
+	 * The command's parser, `help NAME', completion and the man page's
+	 * check read them here. */
+	const struct cmd_opt *const *opts;
 } cmd_entry;
 
 extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,

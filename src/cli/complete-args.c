@@ -1,7 +1,9 @@
 /*
  * complete-args.c - what the arguments of the commands that take more
  * than their usage template says complete to: parameters and their units,
- * events, metrics, fault words and triggers, the options of the studies.
+ * events, metrics, fault words and triggers, the studies' modes and
+ * where their options go (the options themselves are their tables',
+ * cmd-opt.h, which complete.c reads).
  * Each function is the `complete' of one entry of the command table
  * (cmd.h); complete.c calls it with the words typed so far.
  */
@@ -167,45 +169,42 @@ cpl_args_ack(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	}
 }
 
-static const char *const ca_angle[] = { "fixed", "random", NULL };
-
+/* Only `--' options (campaign): their names; what their values take is
+ * their table's (complete.c). */
 void
-cpl_args_campaign(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+cpl_args_options(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const opts[] = { "--csv", "--max", "--angle",
-		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
-		"--ensemble-seed", NULL };
-
 	(void)ctx;
-	cpl_words(c, strcmp(w[nw - 1], "--angle") == 0 ? ca_angle : opts);
+	(void)nw;
+	cpl_options(c, w[0]);
+}
+
+/* compare MODE... [OPTION...]: the modes, then the options too. */
+void
+cpl_args_compare(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)ctx;
+	cpl_choices(c, "control.mode");
+	if (nw >= 2)
+		cpl_options(c, w[0]);
 }
 
 /* size N [MODE...] [OPTION...]: the modes and options after its N. */
 void
 cpl_args_size(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const opts[] = { "--from", "--tol", "--angle",
-		"--seed", "--keep-temperature", "--no-faults", "--ensemble",
-		"--ensemble-seed", NULL };
-
 	(void)ctx;
-	if (strcmp(w[nw - 1], "--angle") == 0) {
-		cpl_words(c, ca_angle);
-	} else if (nw >= 2) {
+	if (nw >= 2) {
 		cpl_choices(c, "control.mode");
-		cpl_words(c, opts);
+		cpl_options(c, w[0]);
 	}
 }
 
+/* sweep PARAM=SPEC... [OPTION...]: the options (a spec is typed). */
 void
 cpl_args_sweep(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const opts[] = { "--starts", "--campaign", "--max",
-		"--seed", "--threads", "--csv", "--no-faults", "--shard",
-		"--merge", "--ensemble", "--ensemble-seed", NULL };
-
-	(void)ctx;
-	cpl_words(c, strcmp(w[nw - 1], "--angle") == 0 ? ca_angle : opts);
+	cpl_args_options(c, ctx, nw, w);
 }
 
 void
@@ -328,12 +327,11 @@ void
 cpl_args_sensitivity(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
 	(void)ctx;
-	(void)w;
 	if (nw == 1) {
 		cpl_add(c, "starts");
 		cpl_metrics(c);
 	} else {
-		cpl_add(c, "--by");
+		cpl_options(c, w[0]);
 		cpl_add(c, AS_SENS_TORQUE);
 		cpl_add(c, AS_SENS_FLOW);
 		cpl_params(c, 0);

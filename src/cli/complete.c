@@ -16,6 +16,7 @@
 
 #include "airstart/params.h"
 #include "cli/cmd.h"
+#include "cli/cmd-opt.h"
 
 #define CPL_MAX_WORDS 32
 
@@ -309,14 +310,60 @@ complete_template(const char *args, const char *word, complete_list *out)
 	return out->n;
 }
 
-/* A command's arguments: its own callback, else its usage template for
- * the first one. */
+void
+cpl_options(cpl *c, const char *cmd)
+{
+	const cmd_entry *ce = cmd_lookup(cmd);
+
+	for (int k = 0; ce != NULL && ce->opts != NULL && ce->opts[k]; k++)
+		cpl_add(c, ce->opts[k]->name);
+}
+
+/* Where the command's option table (cmd-opt.h) says what comes: the value
+ * of the option before the cursor, an option's name for a word begun
+ * with '-', the files after --merge FILE....  1: done; 0: the command's
+ * own callback goes on (after a quantity's number its units are offered
+ * first, the unit being optional). */
+static int
+cpl_by_options(cpl *c, const cmd_entry *ce, int nw, char **w)
+{
+	const cmd_opt *o;
+
+	if (ce->opts == NULL)
+		return 0;
+	if (nw >= 2 && (o = cmd_opt_find(ce->opts, w[nw - 1])) != NULL) {
+		if (o->kind == CMD_OPT_WORD)
+			cpl_words(c, o->words);
+		else if (o->kind == CMD_OPT_FILE)
+			cpl_files(c);
+		if (o->kind != CMD_OPT_FLAG && o->kind != CMD_OPT_FILES)
+			return 1;   /* a number or text: nothing to offer */
+	}
+	if (c->word[0] == '-') {
+		cpl_options(c, w[0]);
+		return 1;
+	}
+	for (int k = 1; k < nw; k++) {
+		o = cmd_opt_find(ce->opts, w[k]);
+		if (o != NULL && o->kind == CMD_OPT_FILES) {
+			cpl_files(c);
+			return 1;
+		}
+	}
+	if (nw >= 3 && (o = cmd_opt_find(ce->opts, w[nw - 2])) != NULL &&
+	    o->kind == CMD_OPT_QTY)
+		cpl_units(c, o->qty);
+	return 0;
+}
+
+/* A command's arguments: its options' table, then its own callback, else
+ * its usage template for the first one. */
 static void
 cpl_args(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
 	const cmd_entry *ce = cmd_lookup(w[0]);
 
-	if (ce == NULL)
+	if (ce == NULL || cpl_by_options(c, ce, nw, w))
 		return;
 	if (ce->complete != NULL)
 		ce->complete(c, ctx, nw, w);

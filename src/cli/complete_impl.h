@@ -33,6 +33,8 @@ void cpl_events(cpl *c);
 void cpl_metrics(cpl *c);
 /* Cylinder numbers after the last comma of a list such as "2,5,". */
 void cpl_cylinders(cpl *c, const cmd_ctx *ctx);
+/* The names of the `--' options of the command named cmd (cmd-opt.h). */
+void cpl_options(cpl *c, const char *cmd);
 /* File names; call last: it moves the word to its last part. */
 void cpl_files(cpl *c);
 

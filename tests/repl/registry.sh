@@ -6,7 +6,10 @@
 #  - every fault word `help inject' lists is an item of the page's fault
 #    list, and the other way round;
 #  - the events `help events' lists are exactly the page's EVENTS items,
-#    the metrics `help report' lists exactly its METRICS items.
+#    the metrics `help report' lists exactly its METRICS items;
+#  - the options `help COMMAND' lists (from the command's option table,
+#    src/cli/cmd-opt.h) are exactly the `.It Fl' items of the command's
+#    description in the page, each with its argument, for every command.
 # The page's synopses are read from its mdoc source as a reader sees them
 # (macros dropped, Op and Oo/Oc as brackets, Fl as a dash); both sides are
 # then compared in lower case with the spacing around | [ ] , and ...
@@ -24,11 +27,10 @@ norm() {
 		s/ *\.\.\./.../g; s/ *, */,/g; s/  */ /g; s/^ *//; s/ *$//'
 }
 
-# The synopsis of every .It of section SEC (a .Sh heading), one a line.
-items() {
-	awk -v want="$1" '
-	/^\.Sh / { sec = substr($0, 5) }
-	/^\.It / && sec == want {
+# The synopsis of each .It line read on stdin, one a line.
+synopsis() {
+	awk '
+	{
 		out = ""; glue = 0; opens = 0; flag = 0
 		for (i = 2; i <= NF; i++) {
 			w = $i
@@ -47,7 +49,26 @@ items() {
 		}
 		for (; opens > 0; opens--) out = out "]"
 		print out
-	}' "$page"
+	}'
+}
+
+# The synopsis of every .It of section SEC (a .Sh heading), one a line.
+items() {
+	awk -v want="$1" '/^\.Sh / { sec = substr($0, 5) }
+		/^\.It / && sec == want' "$page" | synopsis
+}
+
+# The synopses of the `.It Fl' items of command CMD's description in
+# COMMANDS: from its `.It Ic CMD' items to the next command's item or
+# subsection.
+opt_items() {
+	awk -v want="$1" '
+	/^\.Sh / { sec = $2 }
+	/^\.S[hs] / { c = "" }
+	sec == "COMMANDS" {
+		if ($0 ~ /^\.It Ic /) c = $3
+		if (c == want && $0 ~ /^\.It Fl /) print
+	}' "$page" | synopsis
 }
 
 # --- commands: `help' lists "  USAGE  help", USAGE with single spaces
@@ -105,4 +126,26 @@ if ! cmp -s "$tmp/metrics" "$tmp/man-metrics"; then
 	diff "$tmp/metrics" "$tmp/man-metrics"
 	bad=1
 fi
+
+# --- options: every command's `help' list against its page items
+names=$(cut -d' ' -f1 "$tmp/names" | tr '\n' ' ')
+for n in $names; do
+	"$airstart" -q -c "help $n" >"$tmp/h" 2>&1 ||
+		{ echo "help $n: $(cat "$tmp/h")"; bad=1; continue; }
+	sed -n '/^options:$/,$p' "$tmp/h" | grep '^  --' |
+		sed 's/^  //; s/  .*//' | norm | sort >"$tmp/help-opts"
+	opt_items "$n" | norm | sort >"$tmp/man-opts"
+	if ! cmp -s "$tmp/help-opts" "$tmp/man-opts"; then
+		echo "options of $n: help $n (<) and the page (>) differ:"
+		diff "$tmp/help-opts" "$tmp/man-opts"
+		bad=1
+	fi
+	# the options an option table has are listed by help
+	[ -s "$tmp/help-opts" ] && echo "$n" >>"$tmp/with-opts"
+done
+# the study commands have their tables: a help that lost its list fails
+for n in campaign compare size sensitivity sweep; do
+	grep -qx "$n" "$tmp/with-opts" 2>/dev/null ||
+		{ echo "help $n lists no option"; bad=1; }
+done
 exit $bad

@@ -227,6 +227,16 @@ test_modes_metrics_events(void **state)
 	expect_exactly("onerror c", "continue");
 	expect_exactly("report -", "--csv --html");
 	expect_exactly("report --h", "--html");
+	/* the options and their values are the option tables' */
+	expect_exactly("compare pid --c", "--csv");
+	expect_has("compare ", "pid");
+	expect_exactly("campaign --max ", "");
+	expect_exactly("campaign --angle ", "fixed random");
+	expect_exactly("size 6 --angle f", "fixed");
+	expect_has("size 6 --from 30 ", "bar");
+	expect_has("size 6 --from 30 ", "--tol");
+	expect_exactly("sensitivity starts --by ", "");
+	expect_exactly("sweep tank.pressure=20 --sh", "--shard");
 }
 
 static void

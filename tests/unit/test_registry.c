@@ -3,8 +3,9 @@
  * command of the table with its usage, every fault word of the library
  * after `help inject', every event after `help events', every metric
  * after `help report'; the fault words agree with the enum of kinds and
- * with the parser.  (tests/repl/registry.sh holds the man page to the
- * same help.)
+ * with the parser; every option of a command's option table is listed
+ * by `help COMMAND', offered by Tab and taken by the command's parser.
+ * (tests/repl/registry.sh holds the man page to the same help.)
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -19,6 +20,8 @@
 #include "airstart/metrics.h"
 #include "airstart/sim.h"
 #include "cli/cmd.h"
+#include "cli/cmd-opt.h"
+#include "cli/complete.h"
 #include "cli/ctx.h"
 
 /* What the command line prints, malloc'ed. */
@@ -134,6 +137,167 @@ test_events_and_metrics(void **state)
 	free(met);
 }
 
+/* Run line (words split at spaces) and keep its error stream in errbuf
+ * (malloc'ed); returns the command's status. */
+static int
+run_err(const char *line, char **errbuf)
+{
+	char err[256], *obuf = NULL, *argv[16], copy[256];
+	size_t olen = 0, elen = 0;
+	int argc = 0, st;
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	FILE *out = open_memstream(&obuf, &olen);
+	FILE *ef = open_memstream(errbuf, &elen);
+	cmd_ctx ctx;
+
+	assert_non_null(sc);
+	assert_non_null(out);
+	assert_non_null(ef);
+	snprintf(copy, sizeof copy, "%s", line);
+	for (char *p = strtok(copy, " "); p != NULL && argc < 16;
+	     p = strtok(NULL, " "))
+		argv[argc++] = p;
+	ctx_init(&ctx, sc, out, ef);
+	ctx.quiet = 1;
+	st = cmd_execute(&ctx, argc, argv);
+	ctx_free(&ctx);
+	fclose(out);
+	fclose(ef);
+	free(obuf);
+	return st;
+}
+
+/* The words before a command's options: what it needs first. */
+static const char *
+lead_words(const cmd_entry *ce)
+{
+	if (strcmp(ce->name, "size") == 0)
+		return " 2";
+	if (strcmp(ce->name, "compare") == 0)
+		return " pid";
+	if (strcmp(ce->name, "sweep") == 0)
+		return " tank.pressure=20";
+	if (strcmp(ce->name, "sensitivity") == 0)
+		return " starts";
+	return "";
+}
+
+/* A value the option takes, so that only the next word is wrong. */
+static const char *
+good_value(const cmd_opt *o)
+{
+	switch (o->kind) {
+	case CMD_OPT_LONG:
+		return o->lo == 2 ? " 2" : o->lo == 0 ? " 0" : " 1";
+	case CMD_OPT_QTY:
+		return " 1";
+	case CMD_OPT_WORD:
+		return o->words[0] != NULL ? " " : "";
+	case CMD_OPT_FILE:
+		return " x.csv";
+	case CMD_OPT_TEXT:
+		return " 1/2";
+	default:
+		return "";
+	}
+}
+
+/* Every option of every table: `help NAME' lists it with its argument,
+ * Tab offers exactly the table's names after "NAME --", and the parser
+ * takes it with a good value (the error is the unknown word after it,
+ * not the option). */
+static void
+test_options(void **state)
+{
+	int with = 0;
+
+	(void)state;
+	for (int i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+		char line[256], use[96], *help, *err;
+		complete_list cl;
+		cmd_ctx cctx;
+		as_scenario *sc;
+		int n = 0, got;
+
+		if (ce->opts == NULL)
+			continue;
+		with++;
+		snprintf(line, sizeof line, "help %s", ce->name);
+		help = run(line);
+		sc = as_scenario_new_default(use, sizeof use);
+		assert_non_null(sc);
+		ctx_init(&cctx, sc, stdout, stderr);
+		snprintf(line, sizeof line, "%s --", ce->name);
+		got = complete_line(&cctx, line, strlen(line), &cl);
+		for (int k = 0; ce->opts[k] != NULL; k++, n++) {
+			const cmd_opt *o = ce->opts[k];
+			int j;
+
+			cmd_opt_usage(o, use, sizeof use);
+			if (!has_item(help, use))
+				fail_msg("help %s does not list '%s'", ce->name, use);
+			assert_true(strlen(o->help) > 0);
+			for (j = 0; j < got; j++)
+				if (strcmp(cl.item[j], o->name) == 0)
+					break;
+			if (j == got)
+				fail_msg("'%s' does not offer '%s'", line, o->name);
+			snprintf(line, sizeof line, "%s%s %s%s%s --zzzz-not-one",
+			         ce->name, lead_words(ce), o->name, good_value(o),
+			         o->kind == CMD_OPT_WORD ? o->words[0] : "");
+			assert_int_equal(run_err(line, &err), CMD_ERROR);
+			if (strstr(err, "unknown option '--zzzz-not-one'") == NULL)
+				fail_msg("'%s': %s", line, err);
+			free(err);
+			snprintf(line, sizeof line, "%s --", ce->name);
+		}
+		assert_int_equal(got, n);
+		complete_free(&cl);
+		ctx_free(&cctx);
+		free(help);
+	}
+	assert_true(with >= 5);   /* campaign, compare, size, sensitivity, sweep */
+}
+
+/* The refusals: a near name is suggested, a far one gets the list; a
+ * missing or bad value says what is allowed. */
+static void
+test_option_errors(void **state)
+{
+	static const struct {
+		const char *line, *want;
+	} cases[] = {
+		{ "campaign --ensemble-sed 3",
+		  "campaign: unknown option '--ensemble-sed'; did you mean "
+		  "'--ensemble-seed'?" },
+		{ "sweep tank.pressure=20 --thread 2",
+		  "sweep: unknown option '--thread'; did you mean '--threads'?" },
+		{ "compare pid --bogus",
+		  "compare: unknown option '--bogus'; use --csv, --revs N, "
+		  "--no-faults" },
+		{ "campaign --angle", "campaign: --angle needs fixed or random" },
+		{ "size 2 --from", "size: --from needs a value (units: " },
+		{ "sweep tank.pressure=20 --csv",
+		  "sweep: --csv needs a file name" },
+		{ "sweep tank.pressure=20 --shard", "sweep: --shard needs K/N" },
+		{ "sensitivity starts --by", "sensitivity: --by needs a value" },
+		{ "campaign --max x",
+		  "campaign: --max 'x': give a whole number from 1 to 10000" },
+	};
+
+	(void)state;
+	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		char *err;
+
+		assert_int_equal(run_err(cases[k].line, &err), CMD_ERROR);
+		if (strstr(err, cases[k].want) == NULL)
+			fail_msg("'%s': got '%s', want '%s'", cases[k].line, err,
+			         cases[k].want);
+		free(err);
+	}
+}
+
 int
 main(void)
 {
@@ -141,6 +305,8 @@ main(void)
 		cmocka_unit_test(test_commands),
 		cmocka_unit_test(test_fault_words),
 		cmocka_unit_test(test_events_and_metrics),
+		cmocka_unit_test(test_options),
+		cmocka_unit_test(test_option_errors),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
