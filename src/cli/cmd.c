@@ -5,6 +5,9 @@
  */
 #include "cli/cmd.h"
 
+#include <errno.h>
+#include <stdio.h>
+#include <stdio_ext.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -226,6 +229,31 @@ cmd_usage(cmd_ctx *ctx, const cmd_entry *ce)
 	                 ce->args[0] != '\0' ? " " : "", ce->args);
 }
 
+/*
+ * What a command printed has to reach its output: a full disk or device
+ * under standard output (`campaign --csv >/dev/full') is that command's
+ * error, at its script line, like a file it could not write, rather than
+ * one line at exit that names no command.  The output that could not be
+ * written is dropped, so the next command is judged on its own.
+ */
+static int
+cmd_output_check(cmd_ctx *ctx, const cmd_entry *ce, int st)
+{
+	int why;
+
+	errno = 0;
+	if (fflush(ctx->out) == 0 && !ferror(ctx->out))
+		return st;
+	why = errno != 0 ? errno : ctx->out_errno;
+	__fpurge(ctx->out);
+	clearerr(ctx->out);
+	ctx->out_errno = 0;
+	if (why != 0)
+		return ctx_error(ctx, "%s: standard output: cannot write: %s",
+		                 ce->name, strerror(why));
+	return ctx_error(ctx, "%s: standard output: cannot write", ce->name);
+}
+
 int
 cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -246,6 +274,7 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 		*ctx->interrupt = 0;
 	journal_command(ctx, argc, argv);
 	st = ce->exec(ctx, argc, argv);
+	st = cmd_output_check(ctx, ce, st);
 	runs_check(ctx);
 	exercise_after_command(ctx);
 	journal_after(ctx, st);

@@ -5,6 +5,7 @@
  */
 #include "cli/ctx.h"
 
+#include <errno.h>
 #include <stdarg.h>
 #include <string.h>
 
@@ -77,7 +78,8 @@ ctx_printf(cmd_ctx *ctx, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	vfprintf(ctx->out, fmt, ap);
+	if (vfprintf(ctx->out, fmt, ap) < 0 && ctx->out_errno == 0)
+		ctx->out_errno = errno;
 	va_end(ap);
 }
 
@@ -89,7 +91,8 @@ ctx_info(cmd_ctx *ctx, const char *fmt, ...)
 	if (ctx->quiet)
 		return;
 	va_start(ap, fmt);
-	vfprintf(ctx->out, fmt, ap);
+	if (vfprintf(ctx->out, fmt, ap) < 0 && ctx->out_errno == 0)
+		ctx->out_errno = errno;
 	va_end(ap);
 }
 

@@ -79,6 +79,8 @@ typedef struct cmd_ctx {
 	int events_shown;       /* events of sim already printed by `run' */
 
 	FILE *out;              /* command output */
+	int out_errno;          /* errno of a failed write to out, until
+	                           the command's end reports it (cmd.c) */
 	FILE *err;              /* error messages */
 	const char *source;     /* script name for messages; NULL: typed at
 	                           the prompt, errors read `error: msg' */

@@ -38,6 +38,23 @@ if [ -c /dev/full ]; then
 		no "snapshot save /dev/full: $(cat err)"
 fi
 
+# 1b. standard output on /dev/full: the command that wrote there is in
+# error at its own line (campaign --csv and compare --csv print their CSV
+# there), each once, and nothing is left to be reported at exit
+if [ -c /dev/full ]; then
+	printf '%s\n' 'set tank.volume 0.3' 'campaign --csv --max 3' \
+		'compare pid onoff --csv --revs 5' 'show tank.volume' >fullout.air
+	timeout 60 "$airstart" -q -k -f fullout.air >/dev/full 2>err
+	rc=$?
+	[ $rc -eq 2 ] || no "stdout on /dev/full: exit $rc, expected 2"
+	grep -q '^fullout.air:1: ' err && no "set printed nothing, yet: $(cat err)"
+	for l in '2: campaign' '3: compare' '4: show'; do
+		[ "$(grep -c "^fullout.air:$l: standard output: cannot write: No space left on device\$" err)" -eq 1 ] ||
+			no "stdout on /dev/full, line $l: $(cat err)"
+	done
+	grep -q 'error writing output' err && no "reported at exit too: $(cat err)"
+fi
+
 # 2. a full file system: a regular file over the size limit (ulimit -f,
 # the write fails with EFBIG as it would with ENOSPC).  Each write fails
 # at its line, the old file is unchanged, no temporary is left.
