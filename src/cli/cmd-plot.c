@@ -25,13 +25,41 @@
 
 static int plot_cmd(cmd_ctx *, int, char **);
 
+static const char *const plot_axes[] = { "time", "revs", NULL };
+
+static const cmd_opt plot_opt_against = {
+	.name = "--against", .arg = "time|revs", .kind = CMD_OPT_WORD,
+	.words = plot_axes,
+	.help = "a start's trace against time in s (default) or the "
+	        "revolutions since the button",
+};
+static const cmd_opt plot_opt_width = {
+	.name = "--width", .arg = "N", .kind = CMD_OPT_LONG,
+	.lo = PLOT_MIN_WIDTH, .hi = 1000,
+	.help = "the picture's width in characters (default 80)",
+};
+static const cmd_opt plot_opt_height = {
+	.name = "--height", .arg = "N", .kind = CMD_OPT_LONG,
+	.lo = PLOT_MIN_HEIGHT, .hi = 1000,
+	.help = "its height in characters (default 23)",
+};
+static const cmd_opt plot_opt_svg = {
+	.name = "--svg", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "write the plot to FILE as an SVG picture (800 x 500 px) "
+	        "instead of drawing it",
+};
+static const cmd_opt *const plot_opts[] = {
+	&plot_opt_against, &plot_opt_width, &plot_opt_height, &plot_opt_svg,
+	NULL
+};
+
 const cmd_entry cmd_plot_entry = {
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
 	plot_cmd,
-	cpl_args_plot, NULL
+	cpl_args_plot, plot_opts
 };
 
 #define PLOT_SVG_W 800
@@ -81,39 +109,23 @@ static int
 plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,
              plot_req *o)
 {
-	long v;
+	cmd_optval v;
 
 	for (int i = from; i < argc; i++) {
-		if (strcmp(argv[i], "--width") == 0) {
-			if (cmd_opt_long(ctx, cmd, argc, argv, &i, PLOT_MIN_WIDTH,
-			                 1000, &v))
+		if (strncmp(argv[i], "--", 2) == 0) {
+			if (cmd_opt_read(ctx, cmd, plot_opts, argc, argv, &i, &v) !=
+			    CMD_OK)
 				return CMD_ERROR;
-			o->width = (int)v;
-		} else if (strcmp(argv[i], "--height") == 0) {
-			if (cmd_opt_long(ctx, cmd, argc, argv, &i, PLOT_MIN_HEIGHT,
-			                 1000, &v))
-				return CMD_ERROR;
-			o->height = (int)v;
-		} else if (strcmp(argv[i], "--against") == 0) {
-			const char *a = i + 1 < argc ? argv[++i] : "";
-
-			if (strcmp(a, "time") == 0)
-				o->revs = 0;
-			else if (strcmp(a, "revs") == 0)
-				o->revs = 1;
-			else
-				return ctx_error(ctx, "%s: --against needs time or "
-				                 "revs, not '%s'", cmd, a);
-			o->against_set = 1;
-		} else if (strcmp(argv[i], "--svg") == 0) {
-			if (i + 1 >= argc)
-				return ctx_error(ctx, "%s: --svg needs a file name",
-				                 cmd);
-			o->svg = argv[++i];
-		} else if (strncmp(argv[i], "--", 2) == 0) {
-			return ctx_error(ctx, "%s: unknown option '%s'; use --against "
-			                 "time|revs, --width N, --height N or --svg "
-			                 "FILE", cmd, argv[i]);
+			if (v.opt == &plot_opt_width)
+				o->width = (int)v.n;
+			else if (v.opt == &plot_opt_height)
+				o->height = (int)v.n;
+			else if (v.opt == &plot_opt_svg)
+				o->svg = v.text;
+			else if (v.opt == &plot_opt_against) {
+				o->revs = v.word == 1;
+				o->against_set = 1;
+			}
 		} else if (o->what == NULL) {
 			o->what = argv[i];
 		} else {

@@ -300,26 +300,20 @@ cpl_args_expect(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 void
 cpl_args_plot(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	/* the studies' figures, then the trace's quantities */
+	/* the studies' figures, then the trace's quantities; the options'
+	 * values are their table's (complete.c) */
 	static const char *const studies[] = { "compare", "campaign", "sweep",
 		"sensitivity", "size", NULL };
-	static const char *const opts[] = { "--svg", "--against",
-		"--width", "--height", NULL };
-	static const char *const against[] = { "time", "revs", NULL };
 
 	(void)ctx;
 	if (nw == 1) {
 		cpl_words(c, studies);
 		for (int i = 0; plot_quantity_name(i) != NULL; i++)
 			cpl_add(c, plot_quantity_name(i));
-	} else if (strcmp(w[nw - 1], "--svg") == 0) {
-		cpl_files(c);
-	} else if (strcmp(w[nw - 1], "--against") == 0) {
-		cpl_words(c, against);
 	} else if (nw == 2 && strcmp(w[1], "sweep") == 0) {
 		cpl_metrics(c);
 	} else {
-		cpl_words(c, opts);
+		cpl_options(c, w[0]);
 	}
 }
 

@@ -182,24 +182,31 @@ lead_words(const cmd_entry *ce)
 	return "";
 }
 
-/* A value the option takes, so that only the next word is wrong. */
+/* A value the option takes (into buf), so that only the next word is
+ * wrong: a whole number's lower bound, a choice's first word. */
 static const char *
-good_value(const cmd_opt *o)
+good_value(const cmd_opt *o, char *buf, size_t len)
 {
 	switch (o->kind) {
 	case CMD_OPT_LONG:
-		return o->lo == 2 ? " 2" : o->lo == 0 ? " 0" : " 1";
+		snprintf(buf, len, " %ld", o->lo);
+		break;
 	case CMD_OPT_QTY:
-		return " 1";
+		snprintf(buf, len, " 1");
+		break;
 	case CMD_OPT_WORD:
-		return o->words[0] != NULL ? " " : "";
+		snprintf(buf, len, " %s", o->words[0]);
+		break;
 	case CMD_OPT_FILE:
-		return " x.csv";
+		snprintf(buf, len, " x.csv");
+		break;
 	case CMD_OPT_TEXT:
-		return " 1/2";
+		snprintf(buf, len, " 1/2");
+		break;
 	default:
-		return "";
+		buf[0] = '\0';
 	}
+	return buf;
 }
 
 /* Every option of every table: `help NAME' lists it with its argument,
@@ -214,7 +221,7 @@ test_options(void **state)
 	(void)state;
 	for (int i = 0; i < cmd_count(); i++) {
 		const cmd_entry *ce = cmd_at(i);
-		char line[256], use[96], *help, *err;
+		char line[256], use[96], val[32], *help, *err;
 		complete_list cl;
 		cmd_ctx cctx;
 		as_scenario *sc;
@@ -243,9 +250,9 @@ test_options(void **state)
 					break;
 			if (j == got)
 				fail_msg("'%s' does not offer '%s'", line, o->name);
-			snprintf(line, sizeof line, "%s%s %s%s%s --zzzz-not-one",
-			         ce->name, lead_words(ce), o->name, good_value(o),
-			         o->kind == CMD_OPT_WORD ? o->words[0] : "");
+			snprintf(line, sizeof line, "%s%s %s%s --zzzz-not-one",
+			         ce->name, lead_words(ce), o->name,
+			         good_value(o, val, sizeof val));
 			assert_int_equal(run_err(line, &err), CMD_ERROR);
 			if (strstr(err, "unknown option '--zzzz-not-one'") == NULL)
 				fail_msg("'%s': %s", line, err);
