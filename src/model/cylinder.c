@@ -21,6 +21,8 @@
 void
 engine_model_init(engine_model *em, const as_params *p)
 {
+	double mean_f2sq;
+
 	crank_geom_init(&em->g, p);
 	em->n = p->cylinders;
 	for (int i = 0; i < em->n; i++) {
@@ -31,7 +33,6 @@ engine_model_init(engine_model *em, const as_params *p)
 		em->off_cos[i] = cos(em->offset[i]);
 	}
 	em->mp = p->piston_mass;
-	em->i_base = p->inertia - em->n * em->mp * crank_mean_f2_squared(&em->g);
 	em->kappa = p->kappa;
 	em->p_atm = p->p_atm_abs;
 	em->ivc = p->ivc;
@@ -41,6 +42,13 @@ engine_model_init(engine_model *em, const as_params *p)
 	em->wa = p->wiebe_a;
 	em->wm = p->wiebe_m;
 	em->wnorm = 1.0 / (1.0 - exp(-p->wiebe_a));
+	/* no table (a geometry off the grid rule): piston_eval takes the
+	 * exact path; with one, the mean of f2^2 comes with it */
+	if (crank_table_build(&em->tab, &em->g, em->kappa, em->n) == 0)
+		mean_f2sq = em->tab.mean_f2sq;
+	else
+		mean_f2sq = crank_mean_f2_squared(&em->g);
+	em->i_base = p->inertia - em->n * em->mp * mean_f2sq;
 }
 
 double
@@ -94,9 +102,9 @@ wiebe_slope(const engine_model *em, double u)
 }
 
 void
-piston_eval(const engine_model *em, double phi, double omega,
-            const cyl_state *cyl, const double *e, double *de,
-            double *torque, double *inertia)
+piston_eval_exact(const engine_model *em, double phi, double omega,
+                  const cyl_state *cyl, const double *e, double *de,
+                  double *torque, double *inertia)
 {
 	double s1 = sin(phi), c1 = cos(phi);
 	double tq = 0.0, rec = 0.0, w2 = omega * omega;
@@ -127,6 +135,79 @@ piston_eval(const engine_model *em, double phi, double omega,
 	}
 	*torque = tq;
 	*inertia = em->i_base + em->mp * rec;
+}
+
+/* dE/dt of burning cylinder i (Eq. 3.13 in E = P V^kappa) with the
+ * table's V^(kappa-1) at its interval j (side as in piston_eval_table). */
+static double
+burn_rate(const engine_model *em, const ct_at *at, int i, int side, int j,
+          const cyl_state *c, double omega)
+{
+	const crank_table *t = &em->tab;
+	/* the cylinder's angle in its cycle from the shaft's interval of
+	 * [0, 4 pi): cyl_phase without its fmod */
+	double th = (at->k2 + at->x) * t->h + em->offset[i], u;
+	double vk1 = ct_interp(at, side, t->w[j], t->w[j + 1]);
+
+	if (th >= CYCLE)
+		th -= CYCLE;
+	u = th - em->comb_start;
+	if (u < 0.0)
+		u += CYCLE;
+	return (em->kappa - 1.0) * vk1 * c->q_in * wiebe_slope(em, u) * omega;
+}
+
+/* The table's version: the shaft's interval and weights once, then for a
+ * closed cylinder one paired interpolation, V^-kappa and the lever, at its
+ * own interval (its offset is a whole number of intervals); an open one
+ * costs nothing, its mass terms being in the tabulated sums. */
+static void
+piston_eval_table(const engine_model *em, double phi, double omega,
+                  const cyl_state *cyl, const double *e, double *de,
+                  double *torque, double *inertia)
+{
+	const crank_table *t = &em->tab;
+	const ct_node *node = t->node;
+	const int *off = t->off;
+	ct_at at;
+	int side, j, n = t->grid, half = t->half, ncyl = em->n;
+	double tq = 0.0, s23[2], p_atm = em->p_atm;
+
+	ct_locate(t, phi, &at);
+	side = at.k >= half;
+	j = side ? n - 1 - at.k : at.k;
+	ct_interp_node(&at, side, &t->sum[j], s23);   /* sum f2^2, f2 f3 */
+	for (int i = 0; i < ncyl; i++) {
+		double pl[2];   /* V^-kappa, lever A_p f2 */
+		int k;
+
+		if (de)
+			de[i] = 0.0;
+		if (!cyl[i].closed)
+			continue;
+		k = at.k + off[i];
+		if (k >= n)
+			k -= n;
+		side = k >= half;
+		j = side ? n - 1 - k : k;
+		ct_interp_node(&at, side, &node[j], pl);
+		tq += pl[1] * (e[i] * pl[0] - p_atm);
+		if (cyl[i].burning && de)
+			de[i] = burn_rate(em, &at, i, side, j, &cyl[i], omega);
+	}
+	*torque = tq - em->mp * s23[1] * omega * omega;
+	*inertia = em->i_base + em->mp * s23[0];
+}
+
+void
+piston_eval(const engine_model *em, double phi, double omega,
+            const cyl_state *cyl, const double *e, double *de,
+            double *torque, double *inertia)
+{
+	if (em->tab.grid > 0)
+		piston_eval_table(em, phi, omega, cyl, e, de, torque, inertia);
+	else
+		piston_eval_exact(em, phi, omega, cyl, e, de, torque, inertia);
 }
 
 double

@@ -13,6 +13,7 @@
 
 #include "model/params.h"
 #include "model/kinematics.h"
+#include "model/crank_table.h"
 
 /* Discrete state of one cylinder, changed at valve and combustion events. */
 typedef struct cyl_state {
@@ -34,6 +35,9 @@ typedef struct engine_model {
 	double kappa, p_atm;                    /* -, Pa abs */
 	double ivc, evo, comb_start, comb_dur;  /* rad in the 4 pi cycle */
 	double wa, wm, wnorm;                   /* Wiebe a, m, 1/(1-e^-a) */
+	/* the angle-only terms of piston_eval, built by engine_model_init;
+	 * last, so the scalars above share a cache line */
+	crank_table tab;
 } engine_model;
 
 void engine_model_init(engine_model *em, const as_params *p);
@@ -55,10 +59,18 @@ double wiebe_slope(const engine_model *em, double u);
 /* Piston torque (N m) on the crankshaft, Eq. 3.35 with gauge gas pressure
  * and the reciprocating mass force by d'Alembert, and the effective shaft
  * inertia (kg m^2) with the reciprocating masses' angle-dependent part.
- * e[i] is cylinder i's invariant; de (may be NULL) receives dE/dt. */
+ * e[i] is cylinder i's invariant; de (may be NULL) receives dE/dt.
+ * Reads the crank-angle table (crank_table.h) when the engine has one,
+ * which agrees with piston_eval_exact to about 1e-10 of the torque's
+ * scale; otherwise it is piston_eval_exact. */
 void piston_eval(const engine_model *em, double phi, double omega,
                  const cyl_state *cyl, const double *e, double *de,
                  double *torque, double *inertia);
+/* The same from the formulas of kinematics.c at every call: the
+ * reference the table is tested against. */
+void piston_eval_exact(const engine_model *em, double phi, double omega,
+                       const cyl_state *cyl, const double *e, double *de,
+                       double *torque, double *inertia);
 
 /* The speed ripple the pistons cause at a steady mean speed omega (rad/s)
  * without combustion: half its peak-to-peak, rad/s.  Every charge is

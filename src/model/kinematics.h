@@ -31,6 +31,12 @@ void crank_geom_init(crank_geom *g, const as_params *p);
 /* Geometry at the angle whose sine and cosine are s and c. */
 void crank_eval(const crank_geom *g, double s, double c, crank_point *out);
 
+/* The third and fourth derivatives of the piston travel, d3x/dphi3 and
+ * d4x/dphi4 (m), at the angle whose sine and cosine are s and c: the
+ * slopes and curvatures the crank-angle tables store (crank_table.h). */
+void crank_eval_higher(const crank_geom *g, double s, double c, double *f4,
+                       double *f5);
+
 /* Convenience for one angle (tests, set-up). */
 void crank_eval_angle(const crank_geom *g, double phi, crank_point *out);
 

@@ -1,0 +1,181 @@
+/*
+ * crank_table.h - the pistons' crank-angle terms tabulated once per engine.
+ *
+ * Between valve events a closed cylinder's pressure is P = E V^-kappa with
+ * E constant (cylinder.h), so everything piston_eval needs apart from E and
+ * the speed is a function of crank angle alone: per cylinder V^-kappa, the
+ * lever A_p f2 and V^(kappa-1), and over all cylinders the reciprocating
+ * terms sum f2^2 and sum f2 f3.  They are stored on an even grid over one
+ * revolution (the geometry's period; the 4 pi valve cycle stays in
+ * cyl_state) with their first and second derivatives, worked out exactly
+ * from Eqs. 3.5-3.7 and two more derivatives of the travel, and read back
+ * by quintic Hermite interpolation.
+ *
+ * Why quintic: V^-kappa is sharp at top dead centre (width about
+ * 2 / sqrt((cr-1)(1+lambda)) rad).  A cubic Hermite on exact slopes needs
+ * about 1500 intervals a revolution for 1e-9 on the nominal engine and
+ * 3400 at the accepted extremes (cr 40, lambda 0.5, kappa 2); adding the
+ * exact curvature makes the error fall as h^6 instead of h^4, and 340 resp.
+ * 640 intervals do, for a table a quarter the size and build cost.
+ *
+ * The geometry is symmetric about the dead centres (V even, f2 odd), so
+ * only the nodes of [0, pi] are kept and the other half read mirrored.
+ * The grid is a multiple of 2n intervals, so every cylinder's offset is a
+ * whole number of intervals: one set of interpolation weights per call
+ * serves the shaft and every cylinder.
+ *
+ * Accuracy (tests/unit/test_crank_table.c): against the exact formulas,
+ * V^-kappa and V^(kappa-1) within 1e-9 of their value, A_p f2 and the sums
+ * within 1e-9 of their largest magnitude, over the accepted ranges of
+ * compression ratio, rod ratio and kappa.  An engine that the grid rule or
+ * the check at build cannot bring there gets no table (grid 0) and the
+ * exact path.
+ */
+#ifndef AS_MODEL_CRANK_TABLE_H
+#define AS_MODEL_CRANK_TABLE_H
+
+#include "model/params.h"
+#include "model/kinematics.h"
+
+/* intervals a revolution: what the grid rule asks at the accepted
+ * extremes (cr 40, lambda 0.5, kappa 2; 616 on 14 cylinders) */
+#define CT_GRID_MAX 616
+#define CT_NODES_MAX (CT_GRID_MAX / 2 + 1)  /* nodes over [0, pi] */
+#define CT_TOL 1e-9                          /* relative, see above */
+
+/* Two terms at one node, pv[d][0] even about the dead centres and
+ * pv[d][1] odd, for d = 0 value, 1 d/dtheta, 2 d2/dtheta2: side by side,
+ * because they are always wanted together and the compiler then does the
+ * two in one pass of paired instructions. */
+typedef struct ct_node {
+	double pv[3][2];
+} ct_node;
+
+typedef struct crank_table {
+	int grid;       /* N intervals a revolution; 0: none, exact path */
+	int half;       /* N / 2 */
+	double per_rad; /* N / (2 pi), intervals per radian */
+	double h;       /* 2 pi / N, rad */
+	int off[AS_MAX_CYLINDERS];      /* cylinder offsets, intervals mod N */
+	/* per cylinder at its angle theta: V^-kappa (m^(-3 kappa)) and the
+	 * lever A_p f2 (m^3) */
+	ct_node node[CT_NODES_MAX];
+	double w[CT_NODES_MAX][3];      /* V^(kappa-1), m^(3 (kappa-1)) */
+	/* over all cylinders at shaft angle phi: sum f2^2 and sum f2 f3
+	 * (m^2) */
+	ct_node sum[CT_NODES_MAX];
+	double mean_f2sq;   /* f2^2 over a revolution, m^2 (cylinder.c) */
+} crank_table;
+
+/* Where the shaft is on the grid: its interval k of [0, 2 pi), the
+ * interval k2 of [0, 4 pi) (the valve cycle), and the interpolation
+ * weights (h and h^2 folded in), wt[0] for an interval in [0, pi], wt[1]
+ * for one read mirrored from there; each weight twice, for the even and
+ * the odd term of a ct_node, the odd one's mirrored weights turned in
+ * sign, so that a mirrored read needs no correction. */
+typedef struct ct_at {
+	int k, k2;
+	double x;   /* position within the interval, 0 .. 1 */
+	double wt[2][6][2];
+} ct_at;
+
+/* Intervals a revolution the table needs for this geometry and kappa on
+ * n cylinders (a multiple of 2n), or 0 when that is over CT_GRID_MAX. */
+int crank_table_grid(const crank_geom *g, double kappa, int n);
+
+/* Build the table for n cylinders at offsets i 4 pi / n (cylinder.c).
+ * Returns 0, or -1 with t->grid = 0 when the grid rule or the check of
+ * the error where it is largest (near top dead centre) fails. */
+int crank_table_build(crank_table *t, const crank_geom *g, double kappa,
+                      int n);
+
+/* The exact terms at cylinder angle theta (rad), as the table stores
+ * them: out[0..2] V^-kappa, out[3..5] A_p f2, out[6..8] V^(kappa-1), each
+ * value, first and second derivative. */
+void crank_table_exact(const crank_geom *g, double kappa, double theta,
+                       double out[9]);
+
+/* Interpolated V^-kappa, A_p f2 and V^(kappa-1) at cylinder angle theta,
+ * and sum f2^2, sum f2 f3 at shaft angle theta (tests, tools); the table
+ * must have been built (grid > 0). */
+void crank_table_at(const crank_table *t, double theta, double *p,
+                    double *h, double *w, double *s2, double *s3);
+
+static inline void
+ct_pair(double *wt, double even, double odd)
+{
+	wt[0] = even;
+	wt[1] = odd;
+}
+
+/* The interval and weights for shaft angle phi (rad, any value). */
+static inline void
+ct_locate(const crank_table *t, double phi, ct_at *at)
+{
+	double u = phi * t->per_rad, x, x2, x3, y, y2, y3, w[6];
+	long k = (long)u;
+	double h = t->h, hh = 0.5 * h * h;
+
+	if ((double)k > u)   /* truncation went up for u < 0 */
+		k--;
+	x = u - (double)k;
+	k %= 2 * t->grid;
+	if (k < 0)
+		k += 2 * t->grid;
+	at->k2 = (int)k;
+	at->k = (int)(k >= t->grid ? k - t->grid : k);
+	at->x = x;
+	/* quintic Hermite weights on [0, 1]: value, slope, curvature at the
+	 * left node, then at the right node */
+	y = 1.0 - x;
+	x2 = x * x;
+	x3 = x2 * x;
+	y2 = y * y;
+	y3 = y2 * y;
+	w[3] = x3 * (10.0 - 15.0 * x + 6.0 * x2);
+	w[0] = 1.0 - w[3];
+	w[1] = h * y3 * x * (1.0 + 3.0 * x);
+	w[2] = hh * y3 * x2;
+	w[4] = -h * x3 * y * (4.0 - 3.0 * x);
+	w[5] = hh * x3 * y2;
+	ct_pair(at->wt[0][0], w[0], w[0]);
+	ct_pair(at->wt[0][1], w[1], w[1]);
+	ct_pair(at->wt[0][2], w[2], w[2]);
+	ct_pair(at->wt[0][3], w[3], w[3]);
+	ct_pair(at->wt[0][4], w[4], w[4]);
+	ct_pair(at->wt[0][5], w[5], w[5]);
+	/* mirrored: the same interval read backwards from its right node,
+	 * where the slopes count the other way */
+	ct_pair(at->wt[1][0], w[3], -w[3]);
+	ct_pair(at->wt[1][1], -w[4], w[4]);
+	ct_pair(at->wt[1][2], w[5], -w[5]);
+	ct_pair(at->wt[1][3], w[0], -w[0]);
+	ct_pair(at->wt[1][4], -w[1], w[1]);
+	ct_pair(at->wt[1][5], w[2], -w[2]);
+}
+
+/* Quintic Hermite of an even term from the value/slope/curvature triples
+ * at two nodes, a[0..2] and b[0..2]. */
+static inline double
+ct_interp(const ct_at *at, int side, const double *a, const double *b)
+{
+	const double (*wt)[2] = at->wt[side];
+
+	return wt[0][0] * a[0] + wt[1][0] * a[1] + wt[2][0] * a[2] +
+	       wt[3][0] * b[0] + wt[4][0] * b[1] + wt[5][0] * b[2];
+}
+
+/* The same for both terms of a node and the next, out[0] the even one,
+ * out[1] the odd one. */
+static inline void
+ct_interp_node(const ct_at *at, int side, const ct_node *a, double out[2])
+{
+	const double (*wt)[2] = at->wt[side];
+
+	for (int l = 0; l < 2; l++)
+		out[l] = wt[0][l] * a[0].pv[0][l] + wt[1][l] * a[0].pv[1][l] +
+		         wt[2][l] * a[0].pv[2][l] + wt[3][l] * a[1].pv[0][l] +
+		         wt[4][l] * a[1].pv[1][l] + wt[5][l] * a[1].pv[2][l];
+}
+
+#endif
