@@ -114,7 +114,7 @@ crank_table_exact(const crank_geom *g, double kappa, double theta,
 int
 crank_table_build(crank_table *t, const crank_geom *g, double kappa, int n)
 {
-	double f[4][CT_NODES_MAX];   /* f2 .. f5 at the nodes */
+	double f[4][CT_HALF_MAX];   /* f2 .. f5 at the nodes of [0, pi] */
 	int grid = crank_table_grid(g, kappa, n), period;
 
 	t->grid = 0;
@@ -142,6 +142,15 @@ crank_table_build(crank_table *t, const crank_geom *g, double kappa, int n)
 			t->w[j][d] = ex[6 + d];
 		}
 	}
+	/* the half beyond pi mirrored: V^-kappa even, the lever odd, and
+	 * each derivative turns the parity */
+	for (int j = t->half + 1; j <= grid; j++)
+		for (int d = 0; d < 3; d++) {
+			double turn = d == 1 ? -1.0 : 1.0;
+
+			t->node[j].pv[d][0] = turn * t->node[grid - j].pv[d][0];
+			t->node[j].pv[d][1] = -turn * t->node[grid - j].pv[d][1];
+		}
 	/* the trapezoidal rule on the nodes, mirrored: f2^2 is smooth and
 	 * periodic, so this is exact to rounding at any grid of the rule */
 	t->mean_f2sq = 0.0;
@@ -152,7 +161,7 @@ crank_table_build(crank_table *t, const crank_geom *g, double kappa, int n)
 	/* offsets are the multiples of 2 pi / n (n odd) or 4 pi / n (n even)
 	 * mod 2 pi, so the sums repeat after that many intervals */
 	period = n % 2 ? grid / n : 2 * grid / n;
-	for (int k = 0; k <= t->half; k++) {
+	for (int k = 0; k <= grid; k++) {
 		double s2 = 0.0, s3 = 0.0, s3d = 0.0, s3dd = 0.0;
 
 		if (k >= period) {
@@ -194,17 +203,14 @@ crank_table_at(const crank_table *t, double theta, double *p, double *h,
                double *w, double *s2, double *s3)
 {
 	ct_at at;
-	int side, j;
 	double ph[2];
 
 	ct_locate(t, theta, &at);
-	side = at.k >= t->half;
-	j = side ? t->grid - 1 - at.k : at.k;
-	ct_interp_node(&at, side, &t->node[j], ph);
+	ct_interp_node(&at, &t->node[at.k], ph);
 	*p = ph[0];
 	*h = ph[1];
-	*w = ct_interp(&at, side, t->w[j], t->w[j + 1]);
-	ct_interp_node(&at, side, &t->sum[j], ph);
+	*w = ct_interp_half(t, &at, at.k, t->w[0], 3, 1.0);
+	ct_interp_node(&at, &t->sum[at.k], ph);
 	*s2 = ph[0];
 	*s3 = ph[1];
 }

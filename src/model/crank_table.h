@@ -19,7 +19,9 @@
  * 640 intervals do, for a table a quarter the size and build cost.
  *
  * The geometry is symmetric about the dead centres (V even, f2 odd), so
- * only the nodes of [0, pi] are kept and the other half read mirrored.
+ * V^(kappa-1), read only while a cylinder burns, keeps the nodes of
+ * [0, pi] and reads the other half mirrored; the terms read at every call
+ * keep the whole revolution, which spares each read the choice of side.
  * The grid is a multiple of 2n intervals, so every cylinder's offset is a
  * whole number of intervals: one set of interpolation weights per call
  * serves the shaft and every cylinder.
@@ -40,11 +42,12 @@
 /* intervals a revolution: what the grid rule asks at the accepted
  * extremes (cr 40, lambda 0.5, kappa 2; 616 on 14 cylinders) */
 #define CT_GRID_MAX 616
-#define CT_NODES_MAX (CT_GRID_MAX / 2 + 1)  /* nodes over [0, pi] */
+#define CT_NODES_MAX (CT_GRID_MAX + 1)      /* nodes over [0, 2 pi] */
+#define CT_HALF_MAX (CT_GRID_MAX / 2 + 1)   /* nodes over [0, pi] */
 #define CT_TOL 1e-9                          /* relative, see above */
 
-/* Two terms at one node, pv[d][0] even about the dead centres and
- * pv[d][1] odd, for d = 0 value, 1 d/dtheta, 2 d2/dtheta2: side by side,
+/* Two terms at one node, pv[d][0] and pv[d][1], for d = 0 value,
+ * 1 d/dtheta, 2 d2/dtheta2: side by side,
  * because they are always wanted together and the compiler then does the
  * two in one pass of paired instructions. */
 typedef struct ct_node {
@@ -60,23 +63,22 @@ typedef struct crank_table {
 	/* per cylinder at its angle theta: V^-kappa (m^(-3 kappa)) and the
 	 * lever A_p f2 (m^3) */
 	ct_node node[CT_NODES_MAX];
-	double w[CT_NODES_MAX][3];      /* V^(kappa-1), m^(3 (kappa-1)) */
+	double w[CT_HALF_MAX][3];       /* V^(kappa-1), m^(3 (kappa-1)) */
 	/* over all cylinders at shaft angle phi: sum f2^2 and sum f2 f3
-	 * (m^2) */
+	 * (m^2); d/dphi of the first is twice the second */
 	ct_node sum[CT_NODES_MAX];
 	double mean_f2sq;   /* f2^2 over a revolution, m^2 (cylinder.c) */
 } crank_table;
 
 /* Where the shaft is on the grid: its interval k of [0, 2 pi), the
- * interval k2 of [0, 4 pi) (the valve cycle), and the interpolation
- * weights (h and h^2 folded in), wt[0] for an interval in [0, pi], wt[1]
- * for one read mirrored from there; each weight twice, for the even and
- * the odd term of a ct_node, the odd one's mirrored weights turned in
- * sign, so that a mirrored read needs no correction. */
+ * interval k2 of [0, 4 pi) (the valve cycle), its place x in it, and the
+ * interpolation weights (h and h^2 folded in) for the value, slope and
+ * curvature at the left node, then at the right one, each twice side by
+ * side for the paired terms of ct_node. */
 typedef struct ct_at {
 	int k, k2;
-	double x;   /* position within the interval, 0 .. 1 */
-	double wt[2][6][2];
+	double x;
+	double wt[6][2];
 } ct_at;
 
 /* Intervals a revolution the table needs for this geometry and kappa on
@@ -102,17 +104,17 @@ void crank_table_at(const crank_table *t, double theta, double *p,
                     double *h, double *w, double *s2, double *s3);
 
 static inline void
-ct_pair(double *wt, double even, double odd)
+ct_pair(double *wt, double w)
 {
-	wt[0] = even;
-	wt[1] = odd;
+	wt[0] = w;
+	wt[1] = w;
 }
 
 /* The interval and weights for shaft angle phi (rad, any value). */
 static inline void
 ct_locate(const crank_table *t, double phi, ct_at *at)
 {
-	double u = phi * t->per_rad, x, x2, x3, y, y2, y3, w[6];
+	double u = phi * t->per_rad, x, x2, x3, y, y2, y3, g0;
 	long k = (long)u;
 	double h = t->h, hh = 0.5 * h * h;
 
@@ -132,50 +134,47 @@ ct_locate(const crank_table *t, double phi, ct_at *at)
 	x3 = x2 * x;
 	y2 = y * y;
 	y3 = y2 * y;
-	w[3] = x3 * (10.0 - 15.0 * x + 6.0 * x2);
-	w[0] = 1.0 - w[3];
-	w[1] = h * y3 * x * (1.0 + 3.0 * x);
-	w[2] = hh * y3 * x2;
-	w[4] = -h * x3 * y * (4.0 - 3.0 * x);
-	w[5] = hh * x3 * y2;
-	ct_pair(at->wt[0][0], w[0], w[0]);
-	ct_pair(at->wt[0][1], w[1], w[1]);
-	ct_pair(at->wt[0][2], w[2], w[2]);
-	ct_pair(at->wt[0][3], w[3], w[3]);
-	ct_pair(at->wt[0][4], w[4], w[4]);
-	ct_pair(at->wt[0][5], w[5], w[5]);
-	/* mirrored: the same interval read backwards from its right node,
-	 * where the slopes count the other way */
-	ct_pair(at->wt[1][0], w[3], -w[3]);
-	ct_pair(at->wt[1][1], -w[4], w[4]);
-	ct_pair(at->wt[1][2], w[5], -w[5]);
-	ct_pair(at->wt[1][3], w[0], -w[0]);
-	ct_pair(at->wt[1][4], -w[1], w[1]);
-	ct_pair(at->wt[1][5], w[2], -w[2]);
+	g0 = x3 * (10.0 - 15.0 * x + 6.0 * x2);
+	ct_pair(at->wt[0], 1.0 - g0);
+	ct_pair(at->wt[1], h * y3 * x * (1.0 + 3.0 * x));
+	ct_pair(at->wt[2], hh * y3 * x2);
+	ct_pair(at->wt[3], g0);
+	ct_pair(at->wt[4], -h * x3 * y * (4.0 - 3.0 * x));
+	ct_pair(at->wt[5], hh * x3 * y2);
 }
 
-/* Quintic Hermite of an even term from the value/slope/curvature triples
- * at two nodes, a[0..2] and b[0..2]. */
-static inline double
-ct_interp(const ct_at *at, int side, const double *a, const double *b)
-{
-	const double (*wt)[2] = at->wt[side];
-
-	return wt[0][0] * a[0] + wt[1][0] * a[1] + wt[2][0] * a[2] +
-	       wt[3][0] * b[0] + wt[4][0] * b[1] + wt[5][0] * b[2];
-}
-
-/* The same for both terms of a node and the next, out[0] the even one,
- * out[1] the odd one. */
+/* Both terms of node a and the next, out[0] and out[1]. */
 static inline void
-ct_interp_node(const ct_at *at, int side, const ct_node *a, double out[2])
+ct_interp_node(const ct_at *at, const ct_node *a, double out[2])
 {
-	const double (*wt)[2] = at->wt[side];
+	const double (*wt)[2] = at->wt;
 
 	for (int l = 0; l < 2; l++)
 		out[l] = wt[0][l] * a[0].pv[0][l] + wt[1][l] * a[0].pv[1][l] +
 		         wt[2][l] * a[0].pv[2][l] + wt[3][l] * a[1].pv[0][l] +
 		         wt[4][l] * a[1].pv[1][l] + wt[5][l] * a[1].pv[2][l];
+}
+
+/* A term kept over [0, pi] (triples of value, slope, curvature a node,
+ * stride doubles apart) at interval k of [0, 2 pi): read forward there,
+ * or beyond pi mirrored from interval N-1-k, backwards, where the slopes
+ * count the other way; an odd term (odd = -1) turns its sign too. */
+static inline double
+ct_interp_half(const crank_table *t, const ct_at *at, int k,
+               const double *base, int stride, double odd)
+{
+	const double (*w)[2] = at->wt, *a, *b;
+
+	if (k < t->half) {
+		a = base + k * stride;
+		b = a + stride;
+		return w[0][0] * a[0] + w[1][0] * a[1] + w[2][0] * a[2] +
+		       w[3][0] * b[0] + w[4][0] * b[1] + w[5][0] * b[2];
+	}
+	a = base + (t->grid - 1 - k) * stride;
+	b = a + stride;
+	return odd * (w[3][0] * a[0] - w[4][0] * a[1] + w[5][0] * a[2] +
+	              w[0][0] * b[0] - w[1][0] * b[1] + w[2][0] * b[2]);
 }
 
 #endif

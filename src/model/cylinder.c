@@ -41,6 +41,8 @@ engine_model_init(engine_model *em, const as_params *p)
 	em->comb_dur = p->comb_duration;
 	em->wa = p->wiebe_a;
 	em->wm = p->wiebe_m;
+	em->wm_int = p->wiebe_m == floor(p->wiebe_m) && p->wiebe_m >= 0.0 &&
+	             p->wiebe_m <= 16.0 ? (int)p->wiebe_m : -1;
 	em->wnorm = 1.0 / (1.0 - exp(-p->wiebe_a));
 	/* no table (a geometry off the grid rule): piston_eval takes the
 	 * exact path; with one, the mean of f2^2 comes with it */
@@ -96,7 +98,14 @@ wiebe_slope(const engine_model *em, double u)
 
 	if (y <= 0.0 || y > 1.0)
 		return 0.0;
-	ym = pow(y, em->wm);
+	/* pow was two thirds of this function's cost; the usual m is whole */
+	if (em->wm_int >= 0) {
+		ym = 1.0;
+		for (int k = 0; k < em->wm_int; k++)
+			ym *= y;
+	} else {
+		ym = pow(y, em->wm);
+	}
 	return em->wnorm * em->wa * (em->wm + 1.0) / em->comb_dur * ym *
 	       exp(-em->wa * ym * y);
 }
@@ -137,77 +146,88 @@ piston_eval_exact(const engine_model *em, double phi, double omega,
 	*inertia = em->i_base + em->mp * rec;
 }
 
-/* dE/dt of burning cylinder i (Eq. 3.13 in E = P V^kappa) with the
- * table's V^(kappa-1) at its interval j (side as in piston_eval_table). */
+/* dE/dt of burning cylinder i (Eq. 3.13 in E = P V^kappa), at its
+ * interval k of the revolution, with the table's V^(kappa-1). */
 static double
-burn_rate(const engine_model *em, const ct_at *at, int i, int side, int j,
+burn_rate(const engine_model *em, const ct_at *at, int i, int k,
           const cyl_state *c, double omega)
 {
 	const crank_table *t = &em->tab;
 	/* the cylinder's angle in its cycle from the shaft's interval of
 	 * [0, 4 pi): cyl_phase without its fmod */
-	double th = (at->k2 + at->x) * t->h + em->offset[i], u;
-	double vk1 = ct_interp(at, side, t->w[j], t->w[j + 1]);
+	double th = (at->k2 + at->x) * t->h + em->offset[i], u, y;
 
 	if (th >= CYCLE)
 		th -= CYCLE;
 	u = th - em->comb_start;
 	if (u < 0.0)
 		u += CYCLE;
-	return (em->kappa - 1.0) * vk1 * c->q_in * wiebe_slope(em, u) * omega;
+	/* past the window (a step's stages reach beyond its end) nothing is
+	 * released, as wiebe_slope would say: spare the interpolation */
+	y = u / em->comb_dur;
+	if (y <= 0.0 || y > 1.0)
+		return 0.0;
+	return (em->kappa - 1.0) * ct_interp_half(t, at, k, t->w[0], 3, 1.0) *
+	       c->q_in * wiebe_slope(em, u) * omega;
 }
 
-/* The table's version: the shaft's interval and weights once, then for a
- * closed cylinder one paired interpolation, V^-kappa and the lever, at its
- * own interval (its offset is a whole number of intervals); an open one
- * costs nothing, its mass terms being in the tabulated sums. */
-static void
-piston_eval_table(const engine_model *em, double phi, double omega,
-                  const cyl_state *cyl, const double *e, double *de,
-                  double *torque, double *inertia)
+/* The gas torque of the closed cylinders from the table, and with rates
+ * set (a constant at each call site, so the loop is made twice, without
+ * the tests of de) their dE/dt into de. */
+static inline double
+closed_torque(const engine_model *em, const ct_at *at, const cyl_state *cyl,
+              const double *e, double *de, int rates, double omega)
 {
 	const crank_table *t = &em->tab;
 	const ct_node *node = t->node;
 	const int *off = t->off;
-	ct_at at;
-	int side, j, n = t->grid, half = t->half, ncyl = em->n;
-	double tq = 0.0, s23[2], p_atm = em->p_atm;
+	int n = t->grid, ncyl = em->n;
+	double tq = 0.0, p_atm = em->p_atm;
 
-	ct_locate(t, phi, &at);
-	side = at.k >= half;
-	j = side ? n - 1 - at.k : at.k;
-	ct_interp_node(&at, side, &t->sum[j], s23);   /* sum f2^2, f2 f3 */
 	for (int i = 0; i < ncyl; i++) {
 		double pl[2];   /* V^-kappa, lever A_p f2 */
 		int k;
 
-		if (de)
+		if (rates)
 			de[i] = 0.0;
 		if (!cyl[i].closed)
 			continue;
-		k = at.k + off[i];
+		k = at->k + off[i];
 		if (k >= n)
 			k -= n;
-		side = k >= half;
-		j = side ? n - 1 - k : k;
-		ct_interp_node(&at, side, &node[j], pl);
+		ct_interp_node(at, &node[k], pl);
 		tq += pl[1] * (e[i] * pl[0] - p_atm);
-		if (cyl[i].burning && de)
-			de[i] = burn_rate(em, &at, i, side, j, &cyl[i], omega);
+		if (rates && cyl[i].burning)
+			de[i] = burn_rate(em, at, i, k, &cyl[i], omega);
 	}
-	*torque = tq - em->mp * s23[1] * omega * omega;
-	*inertia = em->i_base + em->mp * s23[0];
+	return tq;
 }
 
+/* Today's formulas traded for the table when the engine has one: the
+ * shaft's interval and weights once, then for a closed cylinder one paired
+ * interpolation, V^-kappa and the lever, at its own interval (its offset
+ * is a whole number of intervals); an open one costs nothing, its mass
+ * terms being in the tabulated sums. */
 void
 piston_eval(const engine_model *em, double phi, double omega,
             const cyl_state *cyl, const double *e, double *de,
             double *torque, double *inertia)
 {
-	if (em->tab.grid > 0)
-		piston_eval_table(em, phi, omega, cyl, e, de, torque, inertia);
-	else
+	ct_at at;
+	double tq, s23[2];
+
+	if (em->tab.grid == 0) {
 		piston_eval_exact(em, phi, omega, cyl, e, de, torque, inertia);
+		return;
+	}
+	ct_locate(&em->tab, phi, &at);
+	ct_interp_node(&at, &em->tab.sum[at.k], s23);   /* sum f2^2, f2 f3 */
+	if (de)
+		tq = closed_torque(em, &at, cyl, e, de, 1, omega);
+	else
+		tq = closed_torque(em, &at, cyl, e, NULL, 0, omega);
+	*torque = tq - em->mp * s23[1] * omega * omega;
+	*inertia = em->i_base + em->mp * s23[0];
 }
 
 double

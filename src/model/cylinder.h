@@ -35,6 +35,7 @@ typedef struct engine_model {
 	double kappa, p_atm;                    /* -, Pa abs */
 	double ivc, evo, comb_start, comb_dur;  /* rad in the 4 pi cycle */
 	double wa, wm, wnorm;                   /* Wiebe a, m, 1/(1-e^-a) */
+	int wm_int;      /* m when a whole number (y^m by products), else -1 */
 	/* the angle-only terms of piston_eval, built by engine_model_init;
 	 * last, so the scalars above share a cache line */
 	crank_table tab;
