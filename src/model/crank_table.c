@@ -159,15 +159,18 @@ crank_table_build(crank_table *t, const crank_geom *g, double kappa, int n)
 		                f[0][j] * f[0][j];
 	t->mean_f2sq /= grid;
 	/* offsets are the multiples of 2 pi / n (n odd) or 4 pi / n (n even)
-	 * mod 2 pi, so the sums repeat after that many intervals */
+	 * mod 2 pi, so the sums repeat after that many intervals: at most
+	 * half the revolution from three cylinders on */
 	period = n % 2 ? grid / n : 2 * grid / n;
-	for (int k = 0; k <= grid; k++) {
+	if (period > t->half)   /* one or two cylinders: the mirrored half */
+		period = 0;
+	for (int k = 0; k < grid; k++)
+		t->sum_at[k] = (unsigned short)(period ? (unsigned)(k % period) :
+		               k < t->half ? (unsigned)k :
+		               (unsigned)(grid - 1 - k) | CT_MIRROR);
+	for (int k = 0; k <= (period ? period : t->half); k++) {
 		double s2 = 0.0, s3 = 0.0, s3d = 0.0, s3dd = 0.0;
 
-		if (k >= period) {
-			t->sum[k] = t->sum[k - period];
-			continue;
-		}
 		for (int i = 0; i < n; i++) {
 			int m = (k + t->off[i]) % grid;
 			double odd = 1.0, f2, f3, f4, f5;
@@ -210,7 +213,7 @@ crank_table_at(const crank_table *t, double theta, double *p, double *h,
 	*p = ph[0];
 	*h = ph[1];
 	*w = ct_interp_half(t, &at, at.k, t->w[0], 3, 1.0);
-	ct_interp_node(&at, &t->sum[at.k], ph);
+	ct_sums(t, &at, ph);
 	*s2 = ph[0];
 	*s3 = ph[1];
 }

@@ -20,8 +20,11 @@
  *
  * The geometry is symmetric about the dead centres (V even, f2 odd), so
  * V^(kappa-1), read only while a cylinder burns, keeps the nodes of
- * [0, pi] and reads the other half mirrored; the terms read at every call
- * keep the whole revolution, which spares each read the choice of side.
+ * [0, pi] and reads the other half mirrored; the two terms every closed
+ * cylinder reads keep the whole revolution, which spares each read the
+ * choice of side.  The sums over the cylinders repeat after 2 pi / n (n
+ * odd) or 4 pi / n (n even) and keep that one period, or on one or two
+ * cylinders, where the period is the revolution, the mirrored half.
  * The grid is a multiple of 2n intervals, so every cylinder's offset is a
  * whole number of intervals: one set of interpolation weights per call
  * serves the shaft and every cylinder.
@@ -45,6 +48,7 @@
 #define CT_NODES_MAX (CT_GRID_MAX + 1)      /* nodes over [0, 2 pi] */
 #define CT_HALF_MAX (CT_GRID_MAX / 2 + 1)   /* nodes over [0, pi] */
 #define CT_TOL 1e-9                          /* relative, see above */
+#define CT_MIRROR 0x8000u
 
 /* Two terms at one node, pv[d][0] and pv[d][1], for d = 0 value,
  * 1 d/dtheta, 2 d2/dtheta2: side by side,
@@ -66,7 +70,11 @@ typedef struct crank_table {
 	double w[CT_HALF_MAX][3];       /* V^(kappa-1), m^(3 (kappa-1)) */
 	/* over all cylinders at shaft angle phi: sum f2^2 and sum f2 f3
 	 * (m^2); d/dphi of the first is twice the second */
-	ct_node sum[CT_NODES_MAX];
+	ct_node sum[CT_HALF_MAX];
+	/* which node of sum starts each interval of the revolution (one
+	 * load, not a division by the period), CT_MIRROR added where it is
+	 * read mirrored */
+	unsigned short sum_at[CT_GRID_MAX];
 	double mean_f2sq;   /* f2^2 over a revolution, m^2 (cylinder.c) */
 } crank_table;
 
@@ -153,6 +161,27 @@ ct_interp_node(const ct_at *at, const ct_node *a, double out[2])
 		out[l] = wt[0][l] * a[0].pv[0][l] + wt[1][l] * a[0].pv[1][l] +
 		         wt[2][l] * a[0].pv[2][l] + wt[3][l] * a[1].pv[0][l] +
 		         wt[4][l] * a[1].pv[1][l] + wt[5][l] * a[1].pv[2][l];
+}
+
+/* sum f2^2 and sum f2 f3 at the shaft's interval. */
+static inline void
+ct_sums(const crank_table *t, const ct_at *at, double out[2])
+{
+	const double (*w)[2] = at->wt;
+	unsigned m = t->sum_at[at->k];
+	const ct_node *a;
+
+	if (!(m & CT_MIRROR)) {
+		ct_interp_node(at, &t->sum[m], out);
+		return;
+	}
+	/* mirrored as in ct_interp_half: sum f2^2 even, sum f2 f3 odd */
+	a = &t->sum[m & ~CT_MIRROR];
+	for (int l = 0; l < 2; l++)
+		out[l] = w[3][0] * a[0].pv[0][l] - w[4][0] * a[0].pv[1][l] +
+		         w[5][0] * a[0].pv[2][l] + w[0][0] * a[1].pv[0][l] -
+		         w[1][0] * a[1].pv[1][l] + w[2][0] * a[1].pv[2][l];
+	out[1] = -out[1];
 }
 
 /* A term kept over [0, pi] (triples of value, slope, curvature a node,

@@ -221,11 +221,11 @@ piston_eval(const engine_model *em, double phi, double omega,
 		return;
 	}
 	ct_locate(&em->tab, phi, &at);
-	ct_interp_node(&at, &em->tab.sum[at.k], s23);   /* sum f2^2, f2 f3 */
 	if (de)
 		tq = closed_torque(em, &at, cyl, e, de, 1, omega);
 	else
 		tq = closed_torque(em, &at, cyl, e, NULL, 0, omega);
+	ct_sums(&em->tab, &at, s23);   /* sum f2^2, sum f2 f3 */
 	*torque = tq - em->mp * s23[1] * omega * omega;
 	*inertia = em->i_base + em->mp * s23[0];
 }
