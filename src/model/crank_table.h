@@ -15,8 +15,8 @@
  * 2 / sqrt((cr-1)(1+lambda)) rad).  A cubic Hermite on exact slopes needs
  * about 1500 intervals a revolution for 1e-9 on the nominal engine and
  * 3400 at the accepted extremes (cr 40, lambda 0.5, kappa 2); adding the
- * exact curvature makes the error fall as h^6 instead of h^4, and 340 resp.
- * 640 intervals do, for a table a quarter the size and build cost.
+ * exact curvature makes the error fall as h^6 instead of h^4, and 270
+ * resp. about 600 intervals do, for a table a fifth the size and build.
  *
  * The geometry is symmetric about the dead centres (V even, f2 odd), so
  * V^(kappa-1), read only while a cylinder burns, keeps the nodes of
@@ -30,9 +30,10 @@
  * serves the shaft and every cylinder.
  *
  * Accuracy (tests/unit/test_crank_table.c): against the exact formulas,
- * V^-kappa and V^(kappa-1) within 1e-9 of their value, A_p f2 and the sums
- * within 1e-9 of their largest magnitude, over the accepted ranges of
- * compression ratio, rod ratio and kappa.  An engine that the grid rule or
+ * V^-kappa and V^(kappa-1) within 1e-9 of their value, A_p f2 within 1e-9
+ * of its largest magnitude and the sums of n times one cylinder's, over
+ * the accepted ranges of compression ratio, rod ratio, kappa and
+ * cylinders.  An engine that the grid rule or
  * the check at build cannot bring there gets no table (grid 0) and the
  * exact path.
  */
