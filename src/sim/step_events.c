@@ -116,6 +116,13 @@ crank_value(const as_sim *s, const goal *g, double t, const double *y)
 	return y[Y_PHI] - crank_next_angle(s);
 }
 
+static double
+crank_angle(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return crank_next_angle(s);
+}
+
 static void
 crank_root_fire(as_sim *s, goal *g)
 {
@@ -139,6 +146,13 @@ purge_value(const as_sim *s, const goal *g, double t, const double *y)
 	(void)g;
 	(void)t;
 	return y[Y_PHI] - s->phi_purge;
+}
+
+static double
+purge_angle(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->phi_purge;
 }
 
 static void
@@ -337,6 +351,13 @@ revs_value(const as_sim *s, const goal *g, double t, const double *y)
 	return y[Y_PHI] - g->phi_stop;
 }
 
+static double
+revs_angle(const as_sim *s, const goal *g)
+{
+	(void)s;
+	return g->phi_stop;
+}
+
 static void
 revs_fire(as_sim *s, goal *g)
 {
@@ -436,6 +457,13 @@ blow_value(const as_sim *s, const goal *g, double t, const double *y)
 	return y[Y_PHI] - s->phi_blow;
 }
 
+static double
+blow_angle(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return s->phi_blow;
+}
+
 static void
 blow_fire(as_sim *s, goal *g)
 {
@@ -470,28 +498,33 @@ lowair_fire(as_sim *s, goal *g)
 
 const root_event step_root_events[R_COUNT] = {
 	[R_CRANK] = { "crank-angle", crank_active, crank_value,
-	              crank_root_fire, NULL },
+	              crank_root_fire, NULL, crank_angle },
 	[R_PURGE] = { "purge-angle", purge_active, purge_value, purge_fire,
-	              NULL },
-	[R_FO] = { "fuel-on-speed", fo_active, fo_value, fo_fire, NULL },
-	[R_DIS] = { "disengage-speed", dis_active, dis_value, dis_fire, NULL },
+	              NULL, purge_angle },
+	[R_FO] = { "fuel-on-speed", fo_active, fo_value, fo_fire, NULL,
+	           NULL },
+	[R_DIS] = { "disengage-speed", dis_active, dis_value, dis_fire, NULL,
+	            NULL },
 	[R_SUCC] = { "success-speed", succ_active, succ_value, succ_fire,
-	             NULL },
+	             NULL, NULL },
 	[R_STALL] = { "stall-speed", stall_active, stall_value, stall_fire,
-	              NULL },
-	[R_REST] = { "at-rest", rest_active, rest_value, rest_fire, NULL },
-	[R_BRK] = { "break-away", brk_active, brk_value, brk_fire, NULL },
-	[R_REVS] = { "run-revs", revs_active, revs_value, revs_fire, NULL },
+	              NULL, NULL },
+	[R_REST] = { "at-rest", rest_active, rest_value, rest_fire, NULL,
+	             NULL },
+	[R_BRK] = { "break-away", brk_active, brk_value, brk_fire, NULL,
+	            NULL },
+	[R_REVS] = { "run-revs", revs_active, revs_value, revs_fire, NULL,
+	             revs_angle },
 	[R_COMP] = { "compressor-switch", comp_active, comp_value, comp_fire,
-	             NULL },
+	             NULL, NULL },
 	[R_SWITCH] = { "receiver-switch", switch_active, switch_value,
-	               switch_fire, NULL },
+	               switch_fire, NULL, NULL },
 	[R_FAULT] = { "fault-condition", fault_active, fault_value, fault_fire,
-	              fault_at_root },
+	              fault_at_root, NULL },
 	[R_BLOW] = { "blow-through-angle", blow_active, blow_value, blow_fire,
-	             NULL },
+	             NULL, blow_angle },
 	[R_LOWAIR] = { "low-air-level", lowair_active, lowair_value,
-	               lowair_fire, NULL },
+	               lowair_fire, NULL, NULL },
 };
 
 /* ---- time events: due (> s->t, or INFINITY), fire when due ---- */

@@ -45,6 +45,11 @@ typedef struct root_event {
 	 * another's), at its time and state on the step's interpolant, while
 	 * the state is still the step's start */
 	void (*at_root)(as_sim *s, double t, const double *y);
+	/* NULL, or for an event at a crank angle known in advance (value is
+	 * y[Y_PHI] minus it): that angle, in rad.  The stepper reaches such
+	 * an event with a step in the crank angle that ends on it, instead of
+	 * locating a crossing and taking the step again. */
+	double (*angle)(const as_sim *s, const goal *g);
 } root_event;
 
 enum time_id {

@@ -17,6 +17,7 @@
  * over them.
  */
 #include "sim/step_events.h"
+#include "sim/step_span.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -64,26 +65,19 @@ fire_root(as_sim *s, int r, goal *g)
 	sim_dispatch(s);
 }
 
-/* The samples due in [t0, t0 + upto] of a step of h, read off its dense
- * output poly: upto < h when the step ends at a root inside it. */
+/* The samples due in the span's first upto seconds, read off its dense
+ * output: upto < sp->h when the step ends at a root inside it. */
 static void
-emit_trace_until(as_sim *s, double t0, double h, const rk_poly *poly,
-                 double upto)
+emit_trace_until(as_sim *s, const step_span *sp, double upto)
 {
-	double yi[RK_MAX_DIM];
+	double yi[RK_MAX_DIM], ti;
 	as_sample smp;
 
 	for (int j = 0; j < AS_SIM_SINKS; j++) {
 		sim_sink *sk = &s->att.sink[j];
 
-		while (sk->fn && sk->next <= t0 + upto + TIME_EPS) {
-			double th = h > 0.0 ? (sk->next - t0) / h : 1.0;
-
-			if (th < 0.0)
-				th = 0.0;
-			if (th > 1.0)
-				th = 1.0;
-			rk_poly_eval(poly, th, yi);
+		while (sk->fn && sk->next <= sp->t0 + upto + TIME_EPS) {
+			span_state(sp, span_fraction_at(sp, sk->next), &ti, yi);
 			sim_sample_at(s, sk->next, yi, &smp);
 			sk->fn(sk->ud, &smp);
 			sk->next += sk->dt;
@@ -146,12 +140,13 @@ update_metrics(as_sim *s, double rpm)
 }
 
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.
- * Illinois iteration on the step's dense output. */
+ * Illinois iteration on the step's dense output.  A step in crank angle
+ * ends on the next angle event: those are not looked for in it. */
 static double
-locate_root(const as_sim *s, const goal *g, double h, const double *y1,
-            const rk_poly *poly, int *which)
+locate_root(const as_sim *s, const goal *g, const step_span *sp,
+            const double *y1, int *which)
 {
-	double best = 2.0, yi[RK_MAX_DIM];
+	double best = 2.0, yi[RK_MAX_DIM], ti;
 
 	for (int r = 0; r < R_COUNT; r++) {
 		double a = 0.0, b = 1.0, ga, gb;
@@ -159,10 +154,10 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 
 		const root_event *ev = &step_root_events[r];
 
-		if (!ev->active(s, g))
+		if ((sp->in_angle && ev->angle != NULL) || !ev->active(s, g))
 			continue;
 		ga = ev->value(s, g, s->t, s->y);
-		gb = ev->value(s, g, s->t + h, y1);
+		gb = ev->value(s, g, s->t + sp->h, y1);
 		if (!(ga < 0.0 && gb >= 0.0))
 			continue;
 		for (int it = 0; it < 60 && b - a > 1e-13; it++) {
@@ -170,8 +165,8 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 
 			if (!(c > a && c < b))
 				c = 0.5 * (a + b);
-			rk_poly_eval(poly, c, yi);
-			gc = ev->value(s, g, s->t + c * h, yi);
+			span_state(sp, c, &ti, yi);
+			gc = ev->value(s, g, ti, yi);
 			if (gc >= 0.0) {
 				b = c;
 				gb = gc;
@@ -192,6 +187,55 @@ locate_root(const as_sim *s, const goal *g, double h, const double *y1,
 		}
 	}
 	return best;
+}
+
+/* The nearest angle event ahead while the shaft turns forward, in rad,
+ * or INFINITY. */
+static double
+next_angle_event(const as_sim *s, const goal *g)
+{
+	double next = INFINITY;
+
+	if (s->stuck || s->dir <= 0 || !(s->y[Y_OMEGA] > 0.0))
+		return next;
+	for (int r = 0; r < R_COUNT; r++) {
+		const root_event *ev = &step_root_events[r];
+
+		if (ev->angle != NULL && ev->active(s, g)) {
+			double a = ev->angle(s, g);
+
+			if (a > s->y[Y_PHI] && a < next)
+				next = a;
+		}
+	}
+	return next;
+}
+
+/* Whether a time step of h would carry the shaft to the angle target, by
+ * the speed and acceleration at its start (a guess either way is safe: a
+ * step that passes the angle after all finds it as a root, one in angle
+ * that cannot reach it fails and a time step is taken). */
+static int
+reaches_angle(const as_sim *s, double h, double target)
+{
+	double w = s->y[Y_OMEGA], a = s->f[Y_OMEGA];
+
+	return isfinite(target) && w + a * h > 0.0 &&
+	       s->y[Y_PHI] + h * (w + 0.5 * a * h) >= target;
+}
+
+/* Landed on an angle: each angle event due there fires, in table order
+ * (crank events sharing the angle one after another). */
+static void
+fire_angle_events(as_sim *s, goal *g)
+{
+	for (int r = 0; r < R_COUNT; r++) {
+		const root_event *ev = &step_root_events[r];
+
+		for (int n = 0; ev->angle != NULL && n <= AS_MAX_CYLINDERS * 4 &&
+		     ev->active(s, g) && ev->angle(s, g) <= s->y[Y_PHI]; n++)
+			fire_root(s, r, g);
+	}
 }
 
 /* Faults due now take effect between steps.  One that changes friction
@@ -271,16 +315,35 @@ advance_once(as_sim *s, goal *g)
 {
 	rk_tol tol = { s->p.rtol, s->atol };
 	rk_stages k;
-	rk_poly poly;
+	step_span sp;
 	double y1[RK_MAX_DIM], f1[RK_MAX_DIM], f0[RK_MAX_DIM];
 	double t_ev = next_time_event(s, g), h, err, th;
-	int landed, which = -1;
+	double target = next_angle_event(s, g);
+	int landed, on_angle = 0, which = -1;
 
 	for (;;) {
 		h = fmin(s->h, max_step(s));
 		landed = s->t + h >= t_ev - TIME_EPS;
 		if (landed)
 			h = t_ev - s->t;
+		if (reaches_angle(s, h, target)) {
+			err = angle_step(s, target, y1, f1, &sp);
+			if (err >= 0.0 && err <= 1.0 &&
+			    s->t + sp.h <= t_ev + TIME_EPS) {
+				on_angle = 1;
+				landed = s->t + sp.h >= t_ev - TIME_EPS;
+				break;
+			}
+			/* too long a step for the tolerance, or one past a time
+			 * event: a time step, shorter or to that event */
+			if (err > 1.0) {
+				s->rejects++;
+				s->h = rk_next_h((target - s->y[Y_PHI]) /
+				                 s->y[Y_OMEGA], err);
+			}
+			target = INFINITY;
+			continue;
+		}
 		err = rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, h, &tol, y1, f1,
 		              &k);
 		if (err >= 0.0 && err <= 1.0)
@@ -290,51 +353,60 @@ advance_once(as_sim *s, goal *g)
 		if (s->h < 1e-14)
 			return -1;
 	}
-	if (!landed)
+	if (!landed && !on_angle)
 		s->h = rk_next_h(h, err);
-	rk_poly_init(&poly, s->ny, h, s->y, s->f, y1, f1, &k);
-	th = locate_root(s, g, h, y1, &poly, &which);
+	if (!on_angle)
+		span_of_time_step(&sp, s, h, y1, f1, &k);
+	th = locate_root(s, g, &sp, y1, &which);
 	if (th <= 1.0) {
-		double hr = th * h;
+		double tr, yr[RK_MAX_DIM];
 
 		/* the root on the dense output it was found on, to those that
 		 * would know it, while the state is the step's start */
-		double yr[RK_MAX_DIM];
-
-		rk_poly_eval(&poly, th, yr);
+		span_state(&sp, th, &tr, yr);
 		for (int r = 0; r < R_COUNT; r++)
 			if (step_root_events[r].at_root != NULL)
-				step_root_events[r].at_root(s, s->t + hr, yr);
+				step_root_events[r].at_root(s, tr, yr);
 
-		/* then the step is taken again, to the root: the state at an
+		/* then a time step is taken again, to the root: the state at an
 		 * event is an integrator state of fifth order (the dense output
 		 * is one order short, and its error would gather at every valve
 		 * event) */
 		landed = 0;
-		if (hr > 0.0) {
-			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, hr, &tol, y1, f1,
+		on_angle = 0;
+		h = tr - s->t;
+		if (h > 0.0) {
+			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, h, &tol, y1, f1,
 			        &k);
-			rk_poly_init(&poly, s->ny, hr, s->y, s->f, y1, f1, &k);
 		} else {
 			/* the root at the step's start: no step, and a trace
 			 * polynomial that stands still there */
+			h = 0.0;
+			memset(&k, 0, sizeof k);
 			memcpy(y1, s->y, s->ny * sizeof y1[0]);
 			memcpy(f1, s->f, s->ny * sizeof f1[0]);
-			rk_poly_init(&poly, s->ny, 0.0, s->y, s->f, y1, f1, &k);
 		}
-		h = hr;
+		span_of_time_step(&sp, s, h, y1, f1, &k);
+	} else if (on_angle) {
+		/* the angle events are landed on as roots are */
+		for (int r = 0; r < R_COUNT; r++)
+			if (step_root_events[r].at_root != NULL)
+				step_root_events[r].at_root(s, s->t + sp.h, y1);
 	}
-	emit_trace_until(s, s->t, h, &poly, h);
+	h = sp.h;
+	emit_trace_until(s, &sp, h);
 	memcpy(f0, s->f, s->ny * sizeof f0[0]);
 	s->t = landed ? t_ev : s->t + h;
 	memcpy(s->y, y1, s->ny * sizeof s->y[0]);
 	memcpy(s->f, f1, s->ny * sizeof s->f[0]);
 	s->steps++;
-	update_metrics(s, step_peak_rpm(s, f0, &poly));
+	update_metrics(s, step_peak_rpm(s, f0, &sp.poly));
 	sim_air_check(s);
 	sim_dispatch(s);
 	if (which >= 0)
 		fire_root(s, which, g);
+	if (on_angle)
+		fire_angle_events(s, g);
 	if (landed)
 		fire_time_events(s, g);
 	settle_faults(s, g);

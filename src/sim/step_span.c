@@ -1,0 +1,149 @@
+/*
+ * step_span.c - steps in time or in crank angle, and their dense output
+ * read back as (time, state).
+ *
+ * A step in crank angle integrates z = y with time in the angle's slot,
+ * dz/dphi = f(t, y) / omega and dt/dphi = 1 / omega.  It is the same
+ * model and the same Dormand-Prince pair; only the independent variable
+ * differs, so its error estimate measures the same state error.  The one
+ * new component is time, counted from the step's start: its allowance is
+ * the angle's, turned into time at the speed of the start, plus the
+ * relative tolerance of the time the step takes.  (Time since the run
+ * began would give it rtol times several seconds: a phase error of a
+ * tenth of a degree a step, which the speed's ripple turns into a speed
+ * error five times today's.)
+ */
+#include "sim/step_span.h"
+
+#include <math.h>
+#include <string.h>
+
+void
+span_of_time_step(step_span *sp, const as_sim *s, double h,
+                  const double *y1, const double *f1, const rk_stages *k)
+{
+	sp->in_angle = 0;
+	sp->t0 = s->t;
+	sp->h = h;
+	sp->phi0 = s->y[Y_PHI];
+	sp->dphi = y1[Y_PHI] - s->y[Y_PHI];
+	rk_poly_init(&sp->poly, s->ny, h, s->y, s->f, y1, f1, k);
+}
+
+/* dz/dphi: the model's right-hand side per radian of shaft travel. */
+static int
+rhs_in_angle(void *ctx, double phi, const double *z, double *dz)
+{
+	as_sim *s = ctx;
+	double y[RK_MAX_DIM], f[RK_MAX_DIM], per_rad;
+
+	if (!(z[Y_OMEGA] > 0.0))
+		return -1;   /* the shaft would stand or turn back: no angle
+		                step can pass that */
+	memcpy(y, z, (size_t)s->ny * sizeof y[0]);
+	y[Y_PHI] = phi;
+	if (sim_rhs(s, s->t + z[Y_PHI], y, f) != 0)
+		return -1;
+	per_rad = 1.0 / z[Y_OMEGA];
+	for (int i = 0; i < s->ny; i++)
+		dz[i] = f[i] * per_rad;
+	dz[Y_PHI] = per_rad;
+	return 0;
+}
+
+double
+angle_step(as_sim *s, double target, double *y1, double *f1,
+           step_span *sp)
+{
+	double z0[RK_MAX_DIM], dz0[RK_MAX_DIM], z1[RK_MAX_DIM], dz1[RK_MAX_DIM];
+	double atol[RK_MAX_DIM], w0 = s->y[Y_OMEGA], phi0 = s->y[Y_PHI];
+	double dphi = target - phi0, err;
+	rk_tol tol = { s->p.rtol, atol };
+	rk_stages k;
+	int n = s->ny;
+
+	if (!(w0 > 0.0) || !(dphi > 0.0))
+		return -1.0;
+	memcpy(z0, s->y, (size_t)n * sizeof z0[0]);
+	memcpy(atol, s->atol, (size_t)n * sizeof atol[0]);
+	z0[Y_PHI] = 0.0;
+	atol[Y_PHI] = s->atol[Y_PHI] / w0;
+	for (int i = 0; i < n; i++)
+		dz0[i] = s->f[i] / w0;
+	dz0[Y_PHI] = 1.0 / w0;
+	err = rk_step(rhs_in_angle, s, n, phi0, z0, dz0, dphi, &tol, z1, dz1,
+	              &k);
+	if (err < 0.0 || err > 1.0)
+		return err;
+	sp->in_angle = 1;
+	sp->t0 = s->t;
+	sp->h = z1[Y_PHI];
+	sp->phi0 = phi0;
+	sp->dphi = dphi;
+	rk_poly_init(&sp->poly, n, dphi, z0, dz0, z1, dz1, &k);
+	memcpy(y1, z1, (size_t)n * sizeof y1[0]);
+	y1[Y_PHI] = target;
+	for (int i = 0; i < n; i++)
+		f1[i] = dz1[i] * z1[Y_OMEGA];
+	f1[Y_PHI] = z1[Y_OMEGA];
+	return err;
+}
+
+void
+span_state(const step_span *sp, double th, double *t, double *y)
+{
+	rk_poly_eval(&sp->poly, th, y);
+	if (sp->in_angle) {
+		*t = sp->t0 + y[Y_PHI];
+		y[Y_PHI] = sp->phi0 + th * sp->dphi;
+	} else {
+		*t = sp->t0 + th * sp->h;
+	}
+}
+
+double
+span_fraction_at(const step_span *sp, double t)
+{
+	double a = 0.0, b = 1.0, ga, gb, th;
+	int side = 0;
+
+	if (!(sp->h > 0.0))
+		return 1.0;
+	th = (t - sp->t0) / sp->h;
+	if (!(th > 0.0))
+		return 0.0;
+	if (th >= 1.0)
+		return 1.0;
+	if (!sp->in_angle)
+		return th;
+	/* time rises with the angle (the shaft turns forward all through):
+	 * Illinois steps on the time polynomial, from the linear guess */
+	t -= sp->t0;   /* the polynomial holds the time since the start */
+	ga = -t;
+	gb = sp->h - t;
+	for (int it = 0; it < 60 && b - a > 1e-15; it++) {
+		double gc = rk_poly_at(&sp->poly, Y_PHI, th) - t;
+
+		if (gc == 0.0)
+			return th;
+		if (gc > 0.0) {
+			b = th;
+			gb = gc;
+			if (side == 1)
+				ga *= 0.5;
+			side = 1;
+		} else {
+			a = th;
+			ga = gc;
+			if (side == -1)
+				gb *= 0.5;
+			side = -1;
+		}
+		th = (a * gb - b * ga) / (gb - ga);
+		if (!(th > a && th < b))
+			th = 0.5 * (a + b);
+		if (fabs(gc) <= 1e-14 * (fabs(t) + 1.0))
+			break;
+	}
+	return th;
+}
