@@ -118,6 +118,18 @@ int as_scenario_changed(const as_scenario *sc, const char *name)
 	return param_get(&sc->p, pi) != pi->def;
 }
 
+int as_scenario_same(const as_scenario *a, const as_scenario *b,
+                     const char *name)
+{
+	const as_param_info *pi = as_param_find(name);
+
+	if (!pi)
+		return 0;
+	if (pi->qty == AS_QTY_FILE)
+		return strcmp(a->p.catalogue, b->p.catalogue) == 0;
+	return param_get(&a->p, pi) == param_get(&b->p, pi);
+}
+
 const char *as_scenario_name(const as_scenario *sc)
 {
 	return sc->name;

@@ -224,16 +224,34 @@ reaches_angle(const as_sim *s, double h, double target)
 	       s->y[Y_PHI] + h * (w + 0.5 * a * h) >= target;
 }
 
-/* Landed on an angle: each angle event due there fires, in table order
- * (crank events sharing the angle one after another). */
+/* The angle events a step in angle to target ends on, marked in due[]
+ * while the state is the step's start (some are active only short of
+ * their angle). */
 static void
-fire_angle_events(as_sim *s, goal *g)
+angle_events_due(const as_sim *s, const goal *g, double target, int *due)
 {
 	for (int r = 0; r < R_COUNT; r++) {
 		const root_event *ev = &step_root_events[r];
 
-		for (int n = 0; ev->angle != NULL && n <= AS_MAX_CYLINDERS * 4 &&
-		     ev->active(s, g) && ev->angle(s, g) <= s->y[Y_PHI]; n++)
+		due[r] = ev->angle != NULL && ev->active(s, g) &&
+		         ev->angle(s, g) <= target;
+	}
+}
+
+/* Landed on an angle: each angle event due there fires, in table order,
+ * and any that come due at the same angle after it (crank events of two
+ * cylinders sharing an angle). */
+static void
+fire_angle_events(as_sim *s, goal *g, const int *due)
+{
+	for (int r = 0; r < R_COUNT; r++) {
+		const root_event *ev = &step_root_events[r];
+
+		if (!due[r])
+			continue;
+		fire_root(s, r, g);
+		for (int n = 0; n < AS_MAX_CYLINDERS * 4 && ev->active(s, g) &&
+		     ev->angle(s, g) <= s->y[Y_PHI]; n++)
 			fire_root(s, r, g);
 	}
 }
@@ -319,7 +337,7 @@ advance_once(as_sim *s, goal *g)
 	double y1[RK_MAX_DIM], f1[RK_MAX_DIM], f0[RK_MAX_DIM];
 	double t_ev = next_time_event(s, g), h, err, th;
 	double target = next_angle_event(s, g);
-	int landed, on_angle = 0, which = -1;
+	int landed, on_angle = 0, which = -1, due[R_COUNT];
 
 	for (;;) {
 		h = fmin(s->h, max_step(s));
@@ -389,6 +407,7 @@ advance_once(as_sim *s, goal *g)
 		span_of_time_step(&sp, s, h, y1, f1, &k);
 	} else if (on_angle) {
 		/* the angle events are landed on as roots are */
+		angle_events_due(s, g, target, due);
 		for (int r = 0; r < R_COUNT; r++)
 			if (step_root_events[r].at_root != NULL)
 				step_root_events[r].at_root(s, s->t + sp.h, y1);
@@ -406,7 +425,7 @@ advance_once(as_sim *s, goal *g)
 	if (which >= 0)
 		fire_root(s, which, g);
 	if (on_angle)
-		fire_angle_events(s, g);
+		fire_angle_events(s, g, due);
 	if (landed)
 		fire_time_events(s, g);
 	settle_faults(s, g);
