@@ -366,7 +366,7 @@ static const as_param_info table[] = {
 	/* at least 0.5 deg (the bench's fine run): 0.01 deg made a start
 	 * take seconds of CPU for no accuracy the tolerance does not give */
 	NUM("solver.max_step", AS_QTY_ANGLE, "deg", U_DEG(0.5), U_DEG(90.0),
-	    U_DEG(20.0), max_step_angle, "largest crank travel per integrator step"),
+	    U_DEG(15.0), max_step_angle, "largest crank travel per integrator step"),
 };
 
 #define N_PARAMS ((int)(sizeof table / sizeof table[0]))

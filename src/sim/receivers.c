@@ -18,6 +18,12 @@
 #include <stdio.h>
 
 #define BAR 1e5
+/* Pa: how far above the switch-over the other receiver must stand to be
+ * taken.  The switch happens at a located root, which leaves the receiver
+ * handed over within the integrator's tolerance of the switch-over, on
+ * either side; without the margin two receivers both at the switch-over
+ * could hand over to each other at every step, time standing still. */
+#define SWITCH_MARGIN_PA 100.0
 
 static double
 mass_at(const as_sim *s, double pg, double temp, double vol)
@@ -109,12 +115,13 @@ airplant_receivers_fill(as_sim *s)
 }
 
 /* The one in use hands over only to another that stands above the
- * switch-over pressure: from two low receivers the starter keeps the one
- * it has. */
+ * switch-over pressure (by the margin above): from two low receivers the
+ * starter keeps the one it has. */
 int
 airplant_switch_active(const as_sim *s)
 {
-	return s->yb != 0 && gauge_b(s, s->y) > s->p.tank_switch_over;
+	return s->yb != 0 &&
+	       gauge_b(s, s->y) > s->p.tank_switch_over + SWITCH_MARGIN_PA;
 }
 
 /* The one in use below the switch-over and the other above it: the

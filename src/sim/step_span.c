@@ -102,6 +102,12 @@ span_state(const step_span *sp, double th, double *t, double *y)
 }
 
 double
+span_elapsed(const step_span *sp, double th)
+{
+	return sp->in_angle ? rk_poly_at(&sp->poly, Y_PHI, th) : th * sp->h;
+}
+
+double
 span_fraction_at(const step_span *sp, double t)
 {
 	double a = 0.0, b = 1.0, ga, gb, th;

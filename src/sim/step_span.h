@@ -38,6 +38,11 @@ double angle_step(as_sim *s, double target, double *y1, double *f1,
 /* Time and state at fraction th (0..1) of the span. */
 void span_state(const step_span *sp, double th, double *t, double *y);
 
+/* The time from the span's start to fraction th of it, s: th h exactly
+ * in a time step, so that a root inside the step, however near its start,
+ * is a step of its own. */
+double span_elapsed(const step_span *sp, double th);
+
 /* The fraction of the span at time t, t0 <= t <= t0 + h. */
 double span_fraction_at(const step_span *sp, double t);
 

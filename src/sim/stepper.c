@@ -392,7 +392,7 @@ advance_once(as_sim *s, goal *g)
 		 * event) */
 		landed = 0;
 		on_angle = 0;
-		h = tr - s->t;
+		h = span_elapsed(&sp, th);
 		if (h > 0.0) {
 			rk_step(sim_rhs, s, s->ny, s->t, s->y, s->f, h, &tol, y1, f1,
 			        &k);
