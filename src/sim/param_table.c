@@ -623,8 +623,9 @@ void param_format_si(const as_param_info *pi, double si, char *buf, size_t len)
 			unit_shortest(si, buf, len);
 		return;
 	}
-	if (unit_display_exact(pi->qty, pi->unit, si, &x) == 0 ||
-	    as_unit_from_si(pi->qty, pi->unit, si, &x) == 0)
+	if (unit_shortest_si(pi->qty, pi->unit, si, buf, len) == 0)
+		return;
+	if (as_unit_from_si(pi->qty, pi->unit, si, &x) == 0)
 		unit_shortest(x, buf, len);
 	else
 		unit_shortest(si, buf, len);

@@ -279,24 +279,48 @@ size_t unit_scan_number(const char *s, double *v)
 	return n;
 }
 
-void unit_shortest(double v, char *buf, size_t len)
+/* The fewest significant digits of v whose text reads back, through u
+ * when u is given (to exactly si), else as exactly v; whole numbers up to
+ * 1e17 in full (%g writes 300 as "3e+02" at one digit). */
+static void
+shortest_back(double v, const unit_def *u, double si, char *buf, size_t len)
 {
 	unit_locale l;
 	int prec = 1;
 
 	unit_locale_push(&l);
 	for (; prec < 17; prec++) {
+		double back;
+
 		snprintf(buf, len, "%.*g", prec, v);
-		if (strtod(buf, NULL) == v)
+		back = strtod(buf, NULL);
+		if (u != NULL ? to_si(u, back) == si : back == v)
 			break;
 	}
-	/* %g turns 300 into "3e+02" at one digit: give whole numbers up to
-	 * 1e17 their digits instead. */
 	int e10 = v != 0 ? (int)floor(log10(fabs(v))) : 0;
 	if (e10 >= prec && e10 < 17)
 		prec = e10 + 1;
 	snprintf(buf, len, "%.*g", prec, v);
 	unit_locale_pop(&l);
+}
+
+void unit_shortest(double v, char *buf, size_t len)
+{
+	shortest_back(v, NULL, 0.0, buf, len);
+}
+
+int unit_shortest_si(as_quantity q, const char *unit, double si, char *buf,
+                     size_t len)
+{
+	const unit_def *u = is_numeric(q) && unit ? unit_find(q, unit) : NULL;
+	double x;
+
+	if (u == NULL || unit_display_exact(q, unit, si, &x) != 0)
+		return -1;
+	/* x converts back to si, but a shorter text may too: 15 deg and
+	 * 14.999999999999998 deg are one angle in rad */
+	shortest_back(x, u, si, buf, len);
+	return 0;
 }
 
 const char *unit_si_name(as_quantity q)

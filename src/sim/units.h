@@ -49,6 +49,11 @@ int unit_display_exact(as_quantity q, const char *unit, double si,
  * back as exactly v. */
 void unit_shortest(double v, char *buf, size_t len);
 
+/* The shortest text of si in `unit' that converts back to exactly si
+ * (0), or -1 as unit_display_exact. */
+int unit_shortest_si(as_quantity q, const char *unit, double si, char *buf,
+                     size_t len);
+
 /* Numbers in files and messages are never localized, whatever locale the
  * front end set: code between push and pop formats and reads in the C
  * locale (this thread only; nesting is fine). */
