@@ -134,6 +134,17 @@ rk_poly_at(const rk_poly *p, int i, double theta)
 	       theta * (p->r4[i] + u * p->r5[i])));
 }
 
+double
+rk_poly_slope(const rk_poly *p, int i, double theta)
+{
+	/* y0 + theta (r2 + r3) + theta^2 (r4 + r5 - r3) - theta^3 (r4 + 2 r5)
+	 * + theta^4 r5, the nested form above multiplied out */
+	double c1 = p->r2[i] + p->r3[i], c2 = p->r4[i] + p->r5[i] - p->r3[i];
+	double c3 = -(p->r4[i] + 2.0 * p->r5[i]), c4 = p->r5[i];
+
+	return c1 + theta * (2.0 * c2 + theta * (3.0 * c3 + theta * 4.0 * c4));
+}
+
 void
 rk_dense(int n, double h, double theta, const double *y0,
          const double *f0, const double *y1, const double *f1,

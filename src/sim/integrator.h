@@ -56,6 +56,8 @@ void rk_poly_init(rk_poly *p, int n, double h, const double *y0,
 void rk_poly_eval(const rk_poly *p, double theta, double *out);
 /* One component i of it. */
 double rk_poly_at(const rk_poly *p, int i, double theta);
+/* Its slope in theta (h times the derivative in time) for component i. */
+double rk_poly_slope(const rk_poly *p, int i, double theta);
 
 /* Next step size after a step of size h with error err (> 0). */
 double rk_next_h(double h, double err);

@@ -85,28 +85,85 @@ emit_trace_until(as_sim *s, const step_span *sp, double upto)
 	}
 }
 
-/* The fastest the shaft turned within a step, in rpm: at its end, or at a
- * crest of the speed ripple inside it (the acceleration falling through
- * zero), found on the dense output by golden-section search.  The peak
- * speed and the purge overshoot are maxima of the motion, not of wherever
- * the steps happen to end. */
+/* Where the speed turns inside a step, as a fraction of it: a crest
+ * (crest = 1: the speed rising at the step's start and falling at its
+ * end) or a trough (crest = 0: the other way round), the root of the
+ * dense output's slope by Illinois steps; -1 when the speed does not turn
+ * that way in it. */
 static double
-step_peak_rpm(const as_sim *s, const double *f0, const rk_poly *poly)
+speed_turn(const rk_poly *poly, int crest)
 {
-	const double g = 0.6180339887498949;
-	double end = fabs(s->y[Y_OMEGA]) * RPM, a = 0.0, b = 1.0;
+	double sign = crest ? 1.0 : -1.0, a = 0.0, b = 1.0, c = 0.5;
+	double ga = sign * rk_poly_slope(poly, Y_OMEGA, 0.0);
+	double gb = sign * rk_poly_slope(poly, Y_OMEGA, 1.0);
+	int side = 0;
 
-	if (!(f0[Y_OMEGA] > 0.0 && s->f[Y_OMEGA] < 0.0))
-		return end;
-	for (int it = 0; it < 40; it++) {
-		double c = b - g * (b - a), d = a + g * (b - a);
+	if (!(ga > 0.0 && gb < 0.0))
+		return -1.0;
+	for (int it = 0; it < 60 && b - a > 1e-12; it++) {
+		double gc;
 
-		if (rk_poly_at(poly, Y_OMEGA, c) > rk_poly_at(poly, Y_OMEGA, d))
-			b = d;
-		else
+		c = (a * gb - b * ga) / (gb - ga);
+		if (!(c > a && c < b))
+			c = 0.5 * (a + b);
+		gc = sign * rk_poly_slope(poly, Y_OMEGA, c);
+		if (gc == 0.0)
+			break;
+		if (gc < 0.0) {
+			b = c;
+			gb = gc;
+			if (side == 1)
+				ga *= 0.5;
+			side = 1;
+		} else {
 			a = c;
+			ga = gc;
+			if (side == -1)
+				gb *= 0.5;
+			side = -1;
+		}
 	}
-	return fmax(end, fabs(rk_poly_at(poly, Y_OMEGA, 0.5 * (a + b))) * RPM);
+	return c;
+}
+
+/* A step's crest and trough, worked out when first asked for (most steps
+ * need neither: no speed event near). */
+typedef struct step_turns {
+	const rk_poly *poly;
+	double at[2];   /* at[0] crest, at[1] trough; -1: none */
+	int known;
+} step_turns;
+
+static void
+turns_init(step_turns *tt, const rk_poly *poly)
+{
+	tt->poly = poly;
+	tt->known = 0;
+}
+
+static const double *
+turns_get(step_turns *tt)
+{
+	if (!tt->known) {
+		tt->at[0] = speed_turn(tt->poly, 1);
+		tt->at[1] = speed_turn(tt->poly, 0);
+		tt->known = 1;
+	}
+	return tt->at;
+}
+
+/* The fastest the shaft turned within a step, in rpm: at its end, or at a
+ * crest of the speed ripple inside it.  The peak speed and the purge
+ * overshoot are maxima of the motion, not of wherever the steps happen to
+ * end. */
+static double
+step_peak_rpm(const as_sim *s, const rk_poly *poly, double crest)
+{
+	double end = fabs(s->y[Y_OMEGA]) * RPM;
+
+	if (!(crest >= 0.0))
+		return end;
+	return fmax(end, fabs(rk_poly_at(poly, Y_OMEGA, crest)) * RPM);
 }
 
 static void
@@ -141,10 +198,14 @@ update_metrics(as_sim *s, double rpm)
 
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.
  * Illinois iteration on the step's dense output.  A step in crank angle
- * ends on the next angle event: those are not looked for in it. */
+ * ends on the next angle event: those are not looked for in it.  An event
+ * short of zero at both ends may still be crossed inside, by a speed that
+ * passes a threshold on the crest of its ripple and falls back (or dips
+ * through one in a trough): turn[] holds the step's crest and trough (or
+ * -1), and the value there is looked at too. */
 static double
 locate_root(const as_sim *s, const goal *g, const step_span *sp,
-            const double *y1, int *which)
+            const double *y1, step_turns *tt, int *which)
 {
 	double best = 2.0, yi[RK_MAX_DIM], ti;
 
@@ -157,8 +218,21 @@ locate_root(const as_sim *s, const goal *g, const step_span *sp,
 		if ((sp->in_angle && ev->angle != NULL) || !ev->active(s, g))
 			continue;
 		ga = ev->value(s, g, s->t, s->y);
+		if (!(ga < 0.0))
+			continue;
 		gb = ev->value(s, g, s->t + sp->h, y1);
-		if (!(ga < 0.0 && gb >= 0.0))
+		for (int k = 0; k < 2 && !(gb >= 0.0); k++) {
+			const double *turn = turns_get(tt);
+
+			if (!(turn[k] > 0.0 && turn[k] < b))
+				continue;
+			span_state(sp, turn[k], &ti, yi);
+			if (ev->value(s, g, ti, yi) >= 0.0) {
+				b = turn[k];
+				gb = ev->value(s, g, ti, yi);
+			}
+		}
+		if (!(gb >= 0.0))
 			continue;
 		for (int it = 0; it < 60 && b - a > 1e-13; it++) {
 			double c = (a * gb - b * ga) / (gb - ga), gc;
@@ -337,6 +411,7 @@ advance_once(as_sim *s, goal *g)
 	double y1[RK_MAX_DIM], f1[RK_MAX_DIM], f0[RK_MAX_DIM];
 	double t_ev = next_time_event(s, g), h, err, th;
 	double target = next_angle_event(s, g);
+	step_turns tt;
 	int landed, on_angle = 0, which = -1, due[R_COUNT];
 
 	for (;;) {
@@ -375,7 +450,8 @@ advance_once(as_sim *s, goal *g)
 		s->h = rk_next_h(h, err);
 	if (!on_angle)
 		span_of_time_step(&sp, s, h, y1, f1, &k);
-	th = locate_root(s, g, &sp, y1, &which);
+	turns_init(&tt, &sp.poly);
+	th = locate_root(s, g, &sp, y1, &tt, &which);
 	if (th <= 1.0) {
 		double tr, yr[RK_MAX_DIM];
 
@@ -419,7 +495,9 @@ advance_once(as_sim *s, goal *g)
 	memcpy(s->y, y1, s->ny * sizeof s->y[0]);
 	memcpy(s->f, f1, s->ny * sizeof s->f[0]);
 	s->steps++;
-	update_metrics(s, step_peak_rpm(s, f0, &sp.poly));
+	if (th <= 1.0)   /* the step taken again: another polynomial */
+		turns_init(&tt, &sp.poly);
+	update_metrics(s, step_peak_rpm(s, &sp.poly, turns_get(&tt)[0]));
 	sim_air_check(s);
 	sim_dispatch(s);
 	if (which >= 0)
