@@ -125,7 +125,7 @@ test_other_engines_match_fine_run(void **state)
 
 /* y' = cos t, y(0) = 0: the step's dense output and its slope in theta
  * (h y') against the closed forms sin t and h cos t, inside one step of
- * 0.5 (the slope is what finds the speed's crest in a step). */
+ * 0.1 (the slope is what finds the speed's crest in a step). */
 static int
 cosine(void *ctx, double t, const double *y, double *f)
 {
@@ -138,7 +138,7 @@ cosine(void *ctx, double t, const double *y, double *f)
 static void
 test_dense_slope_closed_form(void **state)
 {
-	double y0 = 0.0, f0 = 1.0, y1, f1, atol = 1e-12, h = 0.5;
+	double y0 = 0.0, f0 = 1.0, y1, f1, atol = 1e-12, h = 0.1;
 	rk_tol tol = { 1e-12, &atol };
 	rk_stages k;
 	rk_poly p;
@@ -155,8 +155,8 @@ test_dense_slope_closed_form(void **state)
 		/* the polynomial's own derivative, and near the true one (the
 		 * dense output is of fourth order, its slope a little less) */
 		assert_near(rk_poly_slope(&p, 0, th), fd, 1e-8);
-		assert_near(rk_poly_at(&p, 0, th), sin(th * h), 1e-6);
-		assert_near(rk_poly_slope(&p, 0, th), h * cos(th * h), 1e-4);
+		assert_near(rk_poly_at(&p, 0, th), sin(th * h), 1e-9);
+		assert_near(rk_poly_slope(&p, 0, th), h * cos(th * h), 1e-8);
 	}
 	/* the ends exactly: h f0 and h f1 */
 	assert_near(rk_poly_slope(&p, 0, 0.0), h * f0, 1e-15);
