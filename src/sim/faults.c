@@ -16,7 +16,7 @@
 #include <string.h>
 
 #define TIME_EPS 1e-12
-#define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out */
+#define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out, at least */
 
 #define SENSOR_MAX_RPM 100.0   /* as control.sensor_noise allows */
 
@@ -354,14 +354,49 @@ faults_valve_command(as_sim *s, double target)
 		actuator_command(&s->valve, s->t, target);
 }
 
-double
-faults_leak(const as_sim *s, double p_tank)
-{
-	double g = (p_tank - s->p.p_atm_abs) / LEAK_FADE;
+/*
+ * The leak is a rate in kg/s that must die out as the bottle reaches
+ * atmosphere.  It does so linearly over a band of pressure above it, and
+ * the band's width sets how fast the bottle settles at its end: in the
+ * band d(leak)/dm = (L / w) dp/dm = L R T / (w V), so the excess air
+ * drains with the time constant tau = w V / (L R T).  With the band a
+ * fixed 0.2 bar, a kg/s leak in a bottle of a litre has tau ~ 1e-4 s,
+ * while the stepper takes steps of up to 0.1 s at rest (MAX_STEP_TIME):
+ * the explicit Dormand-Prince step is then far outside its stability
+ * (|h lambda| < 3.3), and the error control only holds the mass to its
+ * tolerance by letting the state chatter across the band's lower corner,
+ * so that a step with both ends below atmosphere (no leak there) had
+ * stages above it that leaked.  The receivers lost air no end rate
+ * accounts for, and the air books (invariants.c) broke (property test,
+ * seed 11: scenarios 50847, 52758, 59965, each against a compressor's
+ * trickle that held the bottle at its equilibrium in the band).
+ *
+ * So the band is never narrower than the width that gives tau of
+ * LEAK_TAU_MIN = the longest step: h lambda <= 1 for every step, where
+ * the step's amplification (1 + z + ... + z^6/600, z = h lambda in
+ * [-1, 0]) is positive and below one, so the pressure settles onto its
+ * end without overshoot and never crosses the corner within a step.  In
+ * the band the leak is then (p - p_atm) V / (R T tau): the air above an
+ * atmosphere's worth draining with the time constant tau.  A leak of
+ * ordinary size in a ship's bottle (under ~2 kg/s per m3 at 300 K) keeps
+ * the 0.2 bar band and its behaviour exactly; only a leak that would
+ * empty its bottle's last air in well under a step gets the wider band.
+ */
+#define LEAK_TAU_MIN 0.1   /* s: the stepper's longest step */
 
+double
+faults_leak(const as_sim *s, double p_tank, double t_tank)
+{
+	double rate = s->faults.leak, width, g;
+
+	width = rate * s->p.gas_constant * t_tank * LEAK_TAU_MIN /
+	        s->p.tank_volume;
+	if (!(width > LEAK_FADE))
+		width = LEAK_FADE;
+	g = (p_tank - s->p.p_atm_abs) / width;
 	if (g <= 0.0)
 		return 0.0;
-	return s->faults.leak * (g < 1.0 ? g : 1.0);
+	return rate * (g < 1.0 ? g : 1.0);
 }
 
 int

@@ -115,8 +115,10 @@ void faults_root_mark(struct as_sim *s, double t, const double *y);
 void faults_root_fire(struct as_sim *s);
 /* The sequence commands the release valve: obeyed unless it is stuck. */
 void faults_valve_command(struct as_sim *s, double target);
-/* Bottle leak in kg/s at absolute bottle pressure p_tank: the rate fades
- * out over the last 0.2 bar so the bottle never drops below atmosphere. */
-double faults_leak(const struct as_sim *s, double p_tank);
+/* Bottle leak in kg/s at absolute bottle pressure p_tank (Pa) and
+ * temperature t_tank (K): the rate fades out over the last 0.2 bar (more
+ * for a leak that would empty a small bottle's last air faster than a
+ * step: faults.c) so the bottle never drops below atmosphere. */
+double faults_leak(const struct as_sim *s, double p_tank, double t_tank);
 
 #endif

@@ -40,6 +40,10 @@
  *    atmosphere in a bottle of a litre swinging within a step beyond both
  *    its ends, a trapezoid 50 % high, a bottle that lost while both ends
  *    said it gained), and the rates above are checked exactly anyway.
+ *    Steady ends with a flow that moved between them are the model's
+ *    fault, not the check's: a leak whose fade was too stiff for the
+ *    steps chattered across atmosphere so (faults.c, faults_leak, now
+ *    keeps the fade's time constant at least the longest step).
  *    Air moved outside the integrator (a receiver emptied or filled by a
  *    bug, a poke) breaks the account at the next step.  The end rate is
  *    the one the step left, saved by sim_books_refresh before an event
@@ -168,7 +172,7 @@ static int
 check_rates(const as_sim *s, double p1, double *gross, char *err,
             size_t errlen)
 {
-	double leak = s->faults.leak > 0.0 ? faults_leak(s, p1) : 0.0;
+	double leak = s->faults.leak > 0.0 ? faults_leak(s, p1, s->y[Y_TEMP]) : 0.0;
 	double q_use, q_apart, q, g = books_rate(s, s->f), scale;
 	char what[240];
 

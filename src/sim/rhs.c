@@ -79,7 +79,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		f[Y_OMEGA] = (tq_p + air.torque - resist) / inertia;
 	}
 	/* a leak fault empties the bottle besides the starter's flow */
-	leak = s->faults.leak > 0.0 ? faults_leak(s, p1) : 0.0;
+	leak = s->faults.leak > 0.0 ? faults_leak(s, p1, y[Y_TEMP]) : 0.0;
 	f[Y_MASS] = -air.mdot - leak;
 	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
 	f[Y_AIR] = air.mdot;
