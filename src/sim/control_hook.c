@@ -98,7 +98,7 @@ ctl_start(as_sim *s, char *err, size_t errlen)
 	c->t0 = s->t;
 	c->k = 1;
 	c->t_next = s->t + p->sample_time;
-	c->rng = (uint64_t)p->seed * UINT64_C(0x2545F4914F6CDD1D) + 1;
+	rng_seed(&c->rng, (uint64_t)p->seed, RNG_STREAM_SENSOR);
 	{
 		const notch_damping dmp = { p->notch_zn, p->notch_zd_mid,
 		                            p->notch_zd_outer };
@@ -152,7 +152,7 @@ measure(as_sim *s)
 		w = c->w_meas;
 	} else {
 		if (sd > 0.0)
-			w += sd * rng_sensor_gauss(&c->rng);
+			w += sd * rng_normal(&c->rng);
 		w += fs->sensor_bias;
 	}
 	c->w_meas = w;

@@ -20,6 +20,7 @@
 #include "control/pid.h"
 #include "control/notch.h"
 #include "control/kalman.h"
+#include "sim/rng.h"
 
 typedef struct ctl_state {
 	actuator pcv;        /* set point of the pressure-control valve, Pa */
@@ -27,7 +28,7 @@ typedef struct ctl_state {
 	long k;              /* index of the next sample, t0 + k T */
 	double t0;           /* s, first sample (the start button) */
 	double t_next;       /* s, next sample */
-	uint64_t rng;        /* sensor noise generator */
+	rng_state rng;       /* sensor noise: the library's one generator */
 	notch nf;
 	kalman kf;
 	pid pid;

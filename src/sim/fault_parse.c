@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/physics.h"
 #include "airstart/words.h"
 
 #define FP_MAX_WORDS 80   /* a condition of 8 atoms takes some 40 */
@@ -483,7 +484,7 @@ fp_speed(double si, char *buf, size_t len)
 	char num[40];
 	double back;
 
-	fp_number(si * 30.0 / M_PI, num, sizeof num);
+	fp_number(si * 30.0 / AS_PI, num, sizeof num);
 	snprintf(buf, len, "%s rpm", num);
 	if (as_unit_parse(AS_QTY_SPEED, "rpm", buf, &back, NULL, 0) == 0 &&
 	    back == si)

@@ -19,6 +19,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "airstart/physics.h"
+
 /* The quantity an atom compares, at time t and state y. */
 static double
 quantity(const as_sim *s, as_cond_var var, double t, const double *y)
@@ -27,7 +29,7 @@ quantity(const as_sim *s, as_cond_var var, double t, const double *y)
 	case AS_CV_TIME:
 		return t;
 	case AS_CV_REVS:
-		return (y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+		return (y[Y_PHI] - s->phi0) / (2.0 * AS_PI);
 	case AS_CV_SPEED:
 		return y[Y_OMEGA];
 	case AS_CV_BOTTLE:

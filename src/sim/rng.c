@@ -1,14 +1,15 @@
 /*
- * rng.c - the library's random numbers, all of them: xoshiro256**
- * (Blackman and Vigna, 2018) seeded through splitmix64 (Steele, Lea and
- * Flood, 2014) for the studies, and splitmix64 alone for the speed
- * sensor's noise, whose state is one integer of the simulation.  Both
- * written from the published algorithm descriptions, sharing the one
- * splitmix64 step.
+ * rng.c - the library's random numbers, all of them, for the studies'
+ * draws and the speed sensor's noise alike: xoshiro256** (Blackman and
+ * Vigna, 2018) seeded through splitmix64 (Steele, Lea and Flood, 2014),
+ * written from the published algorithm descriptions.  splitmix64 is only
+ * the seeding's mixer, never a stream of its own.
  */
 #include "sim/rng.h"
 
 #include <math.h>
+
+#include "airstart/physics.h"
 
 static uint64_t
 rng_rotl(uint64_t x, int k)
@@ -60,30 +61,11 @@ rng_uniform(rng_state *r)
 	return (double)(rng_next(r) >> 11) * 0x1.0p-53;
 }
 
-/* The sensor's stream keeps its own conversion, ((z >> 11) + 0.5) / 2^53,
- * which never gives 0 (log(u1) stays finite): it is the sequence every
- * sensor-noise result has been computed with. */
-double
-rng_sensor_uniform(uint64_t *state)
-{
-	uint64_t z = rng_splitmix(state);
-
-	return ((double)(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-}
-
-double
-rng_sensor_gauss(uint64_t *state)
-{
-	double u1 = rng_sensor_uniform(state), u2 = rng_sensor_uniform(state);
-
-	return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
-}
-
 double
 rng_normal(rng_state *r)
 {
 	double u1 = 1.0 - rng_uniform(r);   /* (0, 1]: log is finite */
 	double u2 = rng_uniform(r);
 
-	return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
+	return sqrt(-2.0 * log(u1)) * cos(2.0 * AS_PI * u2);
 }

@@ -1,9 +1,10 @@
 /*
  * rng.h - the engine library's own pseudo-random generator: xoshiro256**
  * seeded through splitmix64, so that a (seed, stream) pair always gives
- * the same numbers on every platform and in every thread; and the speed
- * sensor's noise, splitmix64 on a one-word state.  The state lives in the
- * caller's struct; there is no global generator, and no other one in the
+ * the same numbers on every platform and in every thread.  The state
+ * lives in the caller's struct (a study's draw, the speed sensor's noise
+ * in the controller's state, so a copied simulation draws the same
+ * numbers); there is no global generator, and no other one in the
  * library.
  */
 #ifndef AS_SIM_RNG_H
@@ -25,11 +26,11 @@ double rng_uniform(rng_state *r);
  * copy of the struct is the whole generator). */
 double rng_normal(rng_state *r);
 
-/* The speed sensor's noise (control_hook.c): its whole state is one
- * integer kept in the simulation, so a copied simulation draws the same
- * numbers.  Uniform in (0, 1), and standard normal (Box-Muller, two draws
- * each); both advance *state. */
-double rng_sensor_uniform(uint64_t *state);
-double rng_sensor_gauss(uint64_t *state);
+/* The stream the speed sensor's noise draws from, for control.seed
+ * (control_hook.c).  The studies seed their draws with streams that are
+ * run or start indices, from 0 up; this one is far beyond any of them, so
+ * an ensemble's seed 1 and a sensor's control.seed 1 never share their
+ * numbers. */
+#define RNG_STREAM_SENSOR UINT64_C(0x73656e736f72)   /* "sensor" */
 
 #endif

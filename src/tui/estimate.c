@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "airstart/physics.h"
 
 
 static double
@@ -37,7 +38,7 @@ void
 tui_marks_from(const as_scenario *sc, tui_marks *mk)
 {
 	double n = param(sc, "engine.cylinders"), b = param(sc, "engine.bore");
-	double swept = n * 0.25 * 3.14159265358979 * b * b *
+	double swept = n * 0.25 * AS_PI * b * b *
 	               param(sc, "engine.stroke") / 2.0;
 
 	memset(mk, 0, sizeof *mk);

@@ -284,18 +284,21 @@ kalman_tracks_ramp(void **state)
 	assert_true(worst < 0.25 * a);
 }
 
-/* The sensor noise generator (sim/rng.c): deterministic for a seed, mean 0 and variance 1. */
+/* The sensor noise's draws (the library's one generator, sim/rng.c, on
+ * its sensor stream): deterministic for a seed, mean 0 and variance 1. */
 static void
 noise_gauss_moments(void **state)
 {
-	uint64_t s1 = 42, s2 = 42;
+	rng_state s1, s2;
 	double sum = 0.0, sq = 0.0;
 	int n = 200000;
 
 	(void)state;
+	rng_seed(&s1, 42, RNG_STREAM_SENSOR);
+	rng_seed(&s2, 42, RNG_STREAM_SENSOR);
 	for (int i = 0; i < n; i++) {
-		double x = rng_sensor_gauss(&s1);
-		assert_true(x == rng_sensor_gauss(&s2));
+		double x = rng_normal(&s1);
+		assert_true(x == rng_normal(&s2));
 		sum += x;
 		sq += x * x;
 	}
