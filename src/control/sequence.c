@@ -4,6 +4,26 @@
  * Once disengaged the starter stays out (its pinion is withdrawn); once on,
  * the fuel stays on until the start ends: the PLC latches both, so a speed
  * ripple around a threshold cannot make them chatter.
+ *
+ * When the starter comes out.  Eq. 2.2 reads the disengagement speed
+ * alone, but the thesis defines omega_d as "the speed where we assume that
+ * the torque from the combustion forces is large enough to accelerate the
+ * engine, without the aid of the starting system" (Section 2.1.3), and
+ * Chapter 6 orders the tasks so: purge at the fuel-on speed, fuel on, and
+ * only then "accelerate the engine to the disengagement speed" (Control
+ * Task 3, Section 6.6.2; objective 3 of Section 6.1, "after ignition").
+ * Below the first combustion there is no such torque, so the speed means
+ * nothing yet: the starter stays in until the engine has fired and runs
+ * at omega_d or faster.  Read as the bare speed test, an on/off start
+ * from a large bottle (100 m3 at 40 bar) passed 150 rpm at 2.85 s, still
+ * purging, and the engine coasted without air or fuel to a stall at
+ * 4.69 s, before the gas it was waiting for came; fuel-on alone would not
+ * do either, since the gas reaches the cylinders the rack delay (1.6 s)
+ * later, and the engine coasts through it just the same.  The starter's
+ * own characteristic bounds the speed it drives to meanwhile (its torque
+ * falls to nothing at its free speed), and an engine that never fires
+ * ends on the failed-ignition rule or the time limit, which name the
+ * trouble, rather than as a stall.
  */
 #include "control/sequence.h"
 #include "airstart/physics.h"
@@ -36,6 +56,33 @@ fail(seq *s, const char *reason)
 	s->fuel_on = 0;
 	s->gas = 0;
 	return SEQ_ACT_CLOSE_VALVE | SEQ_ACT_FUEL_OFF | SEQ_ACT_FAILURE;
+}
+
+int
+seq_may_disengage(const seq *s)
+{
+	return s->engaged && s->fired && !s->ended;
+}
+
+/* The pinion out and the release valve shut, the engine on its own gas.
+ * An engine that fired above the success speed too has left behind the
+ * rising crossing the engine watches for (SEQ_SPEED_SUCCESS): it has
+ * succeeded here. */
+static unsigned
+disengage(seq *s, const as_params *p, double omega)
+{
+	unsigned act = SEQ_ACT_DISENGAGE | SEQ_ACT_CLOSE_VALVE;
+
+	s->engaged = 0;
+	s->state = AS_SEQ_RUNNING;
+	if (omega >= p->success_fraction * p->gov_speed) {
+		s->ended = 1;
+		s->success = 1;
+		snprintf(s->reason, sizeof s->reason,
+		         "running on its own at %.0f rpm", omega * AS_RPM);
+		act |= SEQ_ACT_SUCCESS;
+	}
+	return act;
 }
 
 static unsigned
@@ -124,14 +171,14 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		s->fired = 1;
 		s->t_ignition = t;
 		s->state = s->engaged ? AS_SEQ_FIRING : AS_SEQ_RUNNING;
+		/* driven past omega_d before it fired: out now */
+		if (s->engaged && omega >= p->disengage_speed)
+			return disengage(s, p, omega);
 		return 0;
 	case SEQ_SPEED_DISENGAGE:
-		if (!s->engaged)
+		if (!seq_may_disengage(s))
 			return 0;
-		s->engaged = 0;
-		if (s->fired)
-			s->state = AS_SEQ_RUNNING;
-		return SEQ_ACT_DISENGAGE | SEQ_ACT_CLOSE_VALVE;
+		return disengage(s, p, omega);
 	case SEQ_SPEED_SUCCESS:
 		if (s->engaged || !s->fired)
 			return 0;

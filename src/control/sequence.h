@@ -1,6 +1,7 @@
 /*
  * sequence.h - the engine's start logic as its PLC runs it: starter on
- * below the disengagement speed (Eq. 2.2), fuel on after the purge by time
+ * until the engine has fired and reached the disengagement speed (Eq. 2.2
+ * read with omega_d's definition: sequence.c), fuel on after the purge by time
  * (Eq. 2.1) or by crank angle (Eq. 6.2), gas at the cylinders the rack
  * delay after fuel-on, and the outcome of the start with its reason.
  *
@@ -85,6 +86,11 @@ void seq_init(seq *s);
  * ignition timeout after the first charge of gas met its ignition point,
  * INFINITY when the rule has nothing to watch. */
 double seq_ignition_deadline(const seq *s, const as_params *p);
+
+/* Whether the speed rising through the disengagement speed takes the
+ * starter out now: engaged, and the engine has fired (sequence.c says
+ * why not before); the engine watches the crossing only then. */
+int seq_may_disengage(const seq *s);
 
 /* Feed one input at time t with the shaft at speed omega (rad/s); `why' is
  * the failure detail for SEQ_CANNOT_MOVE (may be NULL).  Returns a mask of

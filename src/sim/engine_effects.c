@@ -75,10 +75,11 @@ sim_crank_fire(as_sim *s)
 	if (fx & CRANK_FX_FIRED) {
 		s->m.t_ignition_s = s->t;
 		s->m.decel_rpm = 0.0;   /* sampled from the next valve closing */
-		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_COMBUSTION, s->t,
-		                      s->y[Y_OMEGA], NULL));
+		/* logged first: the sequence may take the starter out on it */
 		sim_log(s, AS_EV_IGNITION, "first combustion, cylinder %d",
 		        cyl + 1);
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_COMBUSTION, s->t,
+		                      s->y[Y_OMEGA], NULL));
 	}
 	if (fx & CRANK_FX_GAS)
 		sim_gas_check(s);

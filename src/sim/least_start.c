@@ -85,12 +85,13 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 	int r = hi > 0.0 ? ls_try(sc, hi, err, errlen) : 0;
 
 	*pa = INFINITY;
-	/* Too much air fails a start too: an on/off start from a large bottle
-	 * at 40 bar purges above the disengagement speed and stalls once the
-	 * pinion is out.  So the top is a pressure that does start: the
-	 * bottle's own, or the first from LS_TOP_PA down in LS_STEP_PA steps;
-	 * below it more air never makes a start fail (the starter's torque
-	 * rises with its supply). */
+	/* Too much air could fail a start too (an on/off start from a large
+	 * bottle at 40 bar purged above the disengagement speed and stalled
+	 * once the pinion was out, until the starter waited for the first
+	 * combustion: control/sequence.c).  So, as a guard, the top is a
+	 * pressure that does start: the bottle's own, or the first from
+	 * LS_TOP_PA down in LS_STEP_PA steps; below it more air never makes a
+	 * start fail (the starter's torque rises with its supply). */
 	for (double top = LS_TOP_PA; r == 0 && top > 0.0; top -= LS_STEP_PA) {
 		hi = top;
 		r = ls_try(sc, hi, err, errlen);

@@ -185,7 +185,7 @@ static int
 dis_active(const as_sim *s, const goal *g)
 {
 	(void)g;
-	return s->seq.engaged && !s->seq.ended;
+	return seq_may_disengage(&s->seq);
 }
 
 static double
