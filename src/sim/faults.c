@@ -15,6 +15,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "sim/units.h"
+
 #define TIME_EPS 1e-12
 #define LEAK_FADE 0.2e5   /* Pa gauge over which a leak dies out, at least */
 
@@ -169,6 +171,23 @@ check_range(const char *what, double v, double lo, double hi, char *err,
 	return -1;
 }
 
+/* A speed v (rad/s) within lo .. hi rpm.  The limits are converted to
+ * rad/s the way a typed value is (units.c: x 2 pi / 60), never v back to
+ * rpm: 100 rpm typed is 10.471975511965978 rad/s, which times 30 / pi
+ * gives 100.00000000000001 and was refused as above the 100 allowed
+ * (property test, seed 11, scenario 45571). */
+static int
+check_rpm(const char *what, double v, double lo, double hi, char *err,
+          size_t errlen)
+{
+	if (isfinite(v) && v >= U_RPM(lo) && v <= U_RPM(hi))
+		return 0;
+	/* enough digits that a value just past a limit does not read as it */
+	snprintf(err, errlen, "%s %.10g is out of range; allowed %g .. %g",
+	         what, v * AS_RPM, lo, hi);
+	return -1;
+}
+
 int
 as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 {
@@ -203,13 +222,12 @@ as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 	case AS_FAULT_SENSOR:
 		/* checked in rpm, the unit an operator gives them in */
 		if (f->term == AS_SENSOR_NOISE)
-			return check_range("sensor noise SD (rpm)",
-			                   f->value * AS_RPM, 0, SENSOR_MAX_RPM,
-			                   err, errlen);
+			return check_rpm("sensor noise SD (rpm)", f->value, 0,
+			                 SENSOR_MAX_RPM, err, errlen);
 		if (f->term == AS_SENSOR_BIAS)
-			return check_range("sensor bias (rpm)",
-			                   f->value * AS_RPM, -SENSOR_MAX_RPM,
-			                   SENSOR_MAX_RPM, err, errlen);
+			return check_rpm("sensor bias (rpm)", f->value,
+			                 -SENSOR_MAX_RPM, SENSOR_MAX_RPM, err,
+			                 errlen);
 		if (f->term == AS_SENSOR_DROPOUT)
 			return 0;
 		snprintf(err, errlen, "sensor: unknown fault");
