@@ -66,21 +66,36 @@ fire_root(as_sim *s, int r, goal *g)
 }
 
 /* The samples due in the span's first upto seconds, read off its dense
- * output: upto < sp->h when the step ends at a root inside it. */
+ * output: upto < sp->h when the step ends at a root inside it.  Sinks
+ * due at the same instant (the plot's record and the exercise's, both
+ * every 0.01 s from the start) share one sample: its observation solves
+ * the pipe loop, the dearest part of a sample. */
 static void
 emit_trace_until(as_sim *s, const step_span *sp, double upto)
 {
-	double yi[RK_MAX_DIM], ti;
+	double yi[RK_MAX_DIM], ti, limit = sp->t0 + upto + TIME_EPS;
 	as_sample smp;
 
-	for (int j = 0; j < AS_SIM_SINKS; j++) {
-		sim_sink *sk = &s->att.sink[j];
+	for (;;) {
+		double due = INFINITY;
 
-		while (sk->fn && sk->next <= sp->t0 + upto + TIME_EPS) {
-			span_state(sp, span_fraction_at(sp, sk->next), &ti, yi);
-			sim_sample_at(s, sk->next, yi, &smp);
-			sk->fn(sk->ud, &smp);
-			sk->next += sk->dt;
+		for (int j = 0; j < AS_SIM_SINKS; j++) {
+			const sim_sink *sk = &s->att.sink[j];
+
+			if (sk->fn && sk->next <= limit && sk->next < due)
+				due = sk->next;
+		}
+		if (!isfinite(due))
+			return;
+		span_state(sp, span_fraction_at(sp, due), &ti, yi);
+		sim_sample_at(s, due, yi, &smp);
+		for (int j = 0; j < AS_SIM_SINKS; j++) {
+			sim_sink *sk = &s->att.sink[j];
+
+			if (sk->fn && sk->next == due) {
+				sk->fn(sk->ud, &smp);
+				sk->next += sk->dt;
+			}
 		}
 	}
 }
