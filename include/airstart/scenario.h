@@ -40,11 +40,11 @@ int as_scenario_show(const as_scenario *sc, const char *name,
                      char *buf, size_t len);
 /* Nonzero when the value differs from the table default. */
 int as_scenario_changed(const as_scenario *sc, const char *name);
-/* Nonzero when the parameter holds the same value in both scenarios (a
- * comparison without formatting: what a list of changed settings asks of
- * every parameter).  0 for an unknown name. */
-int as_scenario_same(const as_scenario *a, const as_scenario *b,
-                     const char *name);
+/* Nonzero when the parameter at index i of the table (as_param_at) holds
+ * the same value in both scenarios: a comparison without formatting, what
+ * a list of the changed settings asks of every parameter.  0 for an index
+ * out of the table. */
+int as_scenario_same_at(const as_scenario *a, const as_scenario *b, int i);
 /* Write a complete, re-loadable INI (every parameter), atomically: a
  * temporary file beside the target, then rename. */
 int as_scenario_save(const as_scenario *sc, const char *path,

@@ -135,7 +135,7 @@ ses_discards(cmd_ctx *ctx)
 	for (i = 0; i < as_param_count(); i++) {
 		const char *name = as_param_at(i)->name;
 
-		if (as_scenario_same(ctx->sc, ctx->loaded, name) ||
+		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
 		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
 		    as_scenario_format(ctx->loaded, name, file, sizeof file) != 0 ||
 		    strcmp(now, file) == 0)

@@ -34,7 +34,7 @@ runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
 		const char *name = as_param_at(i)->name;
 		int k;
 
-		if (as_scenario_same(ctx->sc, ctx->loaded, name) ||
+		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
 		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
 		    as_scenario_format(ctx->loaded, name, was, sizeof was) != 0 ||
 		    strcmp(now, was) == 0)

@@ -118,16 +118,20 @@ int as_scenario_changed(const as_scenario *sc, const char *name)
 	return param_get(&sc->p, pi) != pi->def;
 }
 
-int as_scenario_same(const as_scenario *a, const as_scenario *b,
-                     const char *name)
+static int
+same_param(const as_scenario *a, const as_scenario *b,
+           const as_param_info *pi)
 {
-	const as_param_info *pi = as_param_find(name);
-
 	if (!pi)
 		return 0;
 	if (pi->qty == AS_QTY_FILE)
 		return strcmp(a->p.catalogue, b->p.catalogue) == 0;
 	return param_get(&a->p, pi) == param_get(&b->p, pi);
+}
+
+int as_scenario_same_at(const as_scenario *a, const as_scenario *b, int i)
+{
+	return i >= 0 && i < as_param_count() && same_param(a, b, as_param_at(i));
 }
 
 const char *as_scenario_name(const as_scenario *sc)
