@@ -564,10 +564,44 @@ static void test_catalogue_csv(void **state)
 	          "above 0");
 }
 
+/* as_scenario_same_at: every parameter the same in two copies; one set
+ * differs at its own index only, and a value set back is the same again
+ * (the list of changed settings after a start reads this). */
+static void
+test_same_at_finds_the_one_changed(void **state)
+{
+	char err[256];
+	as_scenario *a = as_scenario_new_default(err, sizeof err);
+	as_scenario *b = as_scenario_dup(a);
+	int n = as_param_count(), differ = 0, at = -1;
+
+	(void)state;
+	assert_non_null(b);
+	for (int i = 0; i < n; i++)
+		assert_true(as_scenario_same_at(a, b, i));
+	assert_false(as_scenario_same_at(a, b, -1));
+	assert_false(as_scenario_same_at(a, b, n));
+	assert_int_equal(as_scenario_set(b, "engine.inertia", "391 kgm2", err,
+	                                 sizeof err), 0);
+	for (int i = 0; i < n; i++)
+		if (!as_scenario_same_at(a, b, i)) {
+			differ++;
+			at = i;
+		}
+	assert_int_equal(differ, 1);
+	assert_string_equal(as_param_at(at)->name, "engine.inertia");
+	assert_int_equal(as_scenario_set(b, "engine.inertia", "390 kgm2", err,
+	                                 sizeof err), 0);
+	assert_true(as_scenario_same_at(a, b, at));
+	as_scenario_free(a);
+	as_scenario_free(b);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_builtin_is_table),
+		cmocka_unit_test(test_same_at_finds_the_one_changed),
 		cmocka_unit_test(test_builtin_lists_every_key),
 		cmocka_unit_test_setup_teardown(test_base_inheritance, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_base_errors, setup, teardown),
