@@ -28,6 +28,7 @@
 #define MAX_STEP_TIME 0.1          /* s: bounds a step when nothing moves */
 #define MAX_STEPS_PER_RUN 20000000L
 #define TIME_EPS 1e-12
+#define BURN_STEPS 6.0             /* steps at least over one heat release */
 
 /* The earliest time event after now: the step is shortened to land on
  * it. */
@@ -409,9 +410,19 @@ static double
 max_step(const as_sim *s)
 {
 	double h = MAX_STEP_TIME, w = fabs(s->y[Y_OMEGA]);
+	double most = s->p.max_step_angle;
 
-	if (!s->stuck && w * h > s->p.max_step_angle)
-		h = s->p.max_step_angle / w;
+	/* while a charge burns, a sixth of the heat release at most: the
+	 * Wiebe release rises from nothing to its peak in the first third,
+	 * and a step of the full length met it with seventy times the
+	 * tolerance, to be rejected and shortened at every firing */
+	for (int i = 0; i < s->em.n; i++)
+		if (s->cyl[i].burning) {
+			most = fmin(most, s->em.comb_dur / BURN_STEPS);
+			break;
+		}
+	if (!s->stuck && w * h > most)
+		h = most / w;
 	return h;
 }
 
@@ -427,7 +438,7 @@ advance_once(as_sim *s, goal *g)
 	double t_ev = next_time_event(s, g), h, err, th;
 	double target = next_angle_event(s, g);
 	step_turns tt;
-	int landed, on_angle = 0, which = -1, due[R_COUNT];
+	int landed, on_angle = 0, which = -1, due[R_COUNT], rejected = 0;
 
 	for (;;) {
 		h = fmin(s->h, max_step(s));
@@ -446,6 +457,7 @@ advance_once(as_sim *s, goal *g)
 			 * event: a time step, shorter or to that event */
 			if (err > 1.0) {
 				s->rejects++;
+				rejected = 1;
 				s->h = rk_next_h((target - s->y[Y_PHI]) /
 				                 s->y[Y_OMEGA], err);
 			}
@@ -457,12 +469,13 @@ advance_once(as_sim *s, goal *g)
 		if (err >= 0.0 && err <= 1.0)
 			break;
 		s->rejects++;
+		rejected = 1;
 		s->h = err < 0.0 ? 0.25 * h : rk_next_h(h, err);
 		if (s->h < 1e-14)
 			return -1;
 	}
 	if (!landed && !on_angle)
-		s->h = rk_next_h(h, err);
+		s->h = rejected ? fmin(h, rk_next_h(h, err)) : rk_next_h(h, err);
 	if (!on_angle)
 		span_of_time_step(&sp, s, h, y1, f1, &k);
 	turns_init(&tt, &sp.poly);
