@@ -14,6 +14,7 @@
  * error five times today's.)
  */
 #include "sim/step_span.h"
+#include "sim/illinois.h"
 
 #include <math.h>
 #include <string.h>
@@ -110,8 +111,8 @@ span_elapsed(const step_span *sp, double th)
 double
 span_fraction_at(const step_span *sp, double t)
 {
-	double a = 0.0, b = 1.0, ga, gb, th;
-	int side = 0;
+	double th;
+	illinois il;
 
 	if (!(sp->h > 0.0))
 		return 1.0;
@@ -123,33 +124,17 @@ span_fraction_at(const step_span *sp, double t)
 	if (!sp->in_angle)
 		return th;
 	/* time rises with the angle (the shaft turns forward all through):
-	 * Illinois steps on the time polynomial, from the linear guess */
-	t -= sp->t0;   /* the polynomial holds the time since the start */
-	ga = -t;
-	gb = sp->h - t;
-	for (int it = 0; it < 60 && b - a > 1e-15; it++) {
+	 * Illinois steps on the time polynomial (which holds the time since
+	 * the start), from the linear guess */
+	t -= sp->t0;
+	illinois_init(&il, 0.0, -t, 1.0, sp->h - t);
+	for (int it = 0; it < 60 && il.b - il.a > 1e-15; it++) {
 		double gc = rk_poly_at(&sp->poly, Y_PHI, th) - t;
 
-		if (gc == 0.0)
+		if (gc == 0.0 || fabs(gc) <= 1e-14 * (fabs(t) + 1.0))
 			return th;
-		if (gc > 0.0) {
-			b = th;
-			gb = gc;
-			if (side == 1)
-				ga *= 0.5;
-			side = 1;
-		} else {
-			a = th;
-			ga = gc;
-			if (side == -1)
-				gb *= 0.5;
-			side = -1;
-		}
-		th = (a * gb - b * ga) / (gb - ga);
-		if (!(th > a && th < b))
-			th = 0.5 * (a + b);
-		if (fabs(gc) <= 1e-14 * (fabs(t) + 1.0))
-			break;
+		illinois_keep(&il, th, gc);
+		th = illinois_guess(&il);
 	}
 	return th;
 }

@@ -18,6 +18,7 @@
  */
 #include "sim/step_events.h"
 #include "sim/step_span.h"
+#include "sim/illinois.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -109,35 +110,24 @@ emit_trace_until(as_sim *s, const step_span *sp, double upto)
 static double
 speed_turn(const rk_poly *poly, int crest)
 {
-	double sign = crest ? 1.0 : -1.0, a = 0.0, b = 1.0, c = 0.5;
-	double ga = sign * rk_poly_slope(poly, Y_OMEGA, 0.0);
-	double gb = sign * rk_poly_slope(poly, Y_OMEGA, 1.0);
-	int side = 0;
+	/* g = -(slope) for a crest, +(slope) for a trough: below zero at the
+	 * step's start, at or above it at its end when the speed turns */
+	double sign = crest ? -1.0 : 1.0, c = 0.5;
+	double g0 = sign * rk_poly_slope(poly, Y_OMEGA, 0.0);
+	double g1 = sign * rk_poly_slope(poly, Y_OMEGA, 1.0);
+	illinois il;
 
-	if (!(ga > 0.0 && gb < 0.0))
+	if (!(g0 < 0.0 && g1 > 0.0))
 		return -1.0;
-	for (int it = 0; it < 60 && b - a > 1e-12; it++) {
+	illinois_init(&il, 0.0, g0, 1.0, g1);
+	for (int it = 0; it < 60 && il.b - il.a > 1e-12; it++) {
 		double gc;
 
-		c = (a * gb - b * ga) / (gb - ga);
-		if (!(c > a && c < b))
-			c = 0.5 * (a + b);
+		c = illinois_guess(&il);
 		gc = sign * rk_poly_slope(poly, Y_OMEGA, c);
 		if (gc == 0.0)
 			break;
-		if (gc < 0.0) {
-			b = c;
-			gb = gc;
-			if (side == 1)
-				ga *= 0.5;
-			side = 1;
-		} else {
-			a = c;
-			ga = gc;
-			if (side == -1)
-				gb *= 0.5;
-			side = -1;
-		}
+		illinois_keep(&il, c, gc);
 	}
 	return c;
 }
@@ -226,10 +216,9 @@ locate_root(const as_sim *s, const goal *g, const step_span *sp,
 	double best = 2.0, yi[RK_MAX_DIM], ti;
 
 	for (int r = 0; r < R_COUNT; r++) {
-		double a = 0.0, b = 1.0, ga, gb;
-		int side = 0;
-
 		const root_event *ev = &step_root_events[r];
+		double b = 1.0, ga, gb, gc;
+		illinois il;
 
 		if ((sp->in_angle && ev->angle != NULL) || !ev->active(s, g))
 			continue;
@@ -243,34 +232,22 @@ locate_root(const as_sim *s, const goal *g, const step_span *sp,
 			if (!(turn[k] > 0.0 && turn[k] < b))
 				continue;
 			span_state(sp, turn[k], &ti, yi);
-			if (ev->value(s, g, ti, yi) >= 0.0) {
+			gc = ev->value(s, g, ti, yi);
+			if (gc >= 0.0) {
 				b = turn[k];
-				gb = ev->value(s, g, ti, yi);
+				gb = gc;
 			}
 		}
 		if (!(gb >= 0.0))
 			continue;
-		for (int it = 0; it < 60 && b - a > 1e-13; it++) {
-			double c = (a * gb - b * ga) / (gb - ga), gc;
+		illinois_init(&il, 0.0, ga, b, gb);
+		for (int it = 0; it < 60 && il.b - il.a > 1e-13; it++) {
+			double c = illinois_guess(&il);
 
-			if (!(c > a && c < b))
-				c = 0.5 * (a + b);
 			span_state(sp, c, &ti, yi);
-			gc = ev->value(s, g, ti, yi);
-			if (gc >= 0.0) {
-				b = c;
-				gb = gc;
-				if (side == 1)
-					ga *= 0.5;
-				side = 1;
-			} else {
-				a = c;
-				ga = gc;
-				if (side == -1)
-					gb *= 0.5;
-				side = -1;
-			}
+			illinois_keep(&il, c, ev->value(s, g, ti, yi));
 		}
+		b = il.b;
 		if (b < best) {
 			best = b;
 			*which = r;

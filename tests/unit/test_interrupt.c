@@ -108,7 +108,11 @@ test_sweep_cut_short(void **state)
 		                              sizeof err),
 		                 AS_CAMPAIGN_INTERRUPTED);
 		n = as_sweep_rows(cut);
-		/* one worker stops right after its third row; with two, a row
+		/* the flag is set in this thread when the progress says 3 are
+		 * done, while the workers go on: one worker keeps the 3 and any
+		 * it finished before it saw the flag (a start takes about a
+		 * millisecond, so on a loaded machine a fourth or fifth may be
+		 * done by then), and cuts the one it was in; with two, a row
 		 * before the three done may still have been running (however
 		 * long the scheduler kept it waiting) and is cut with what
 		 * follows it.  The workers' own count of the runs they ended
@@ -116,7 +120,7 @@ test_sweep_cut_short(void **state)
 		 * least the 3 that set the flag, and the kept prefix holds no
 		 * more rows than that count */
 		if (threads == 1)
-			assert_int_equal(n, 3);
+			assert_true(n >= 3 && n < 40);
 		assert_true(st.last >= 3);
 		assert_true(n <= st.last);
 		assert_non_null(strstr(err, "of 40 runs"));
