@@ -4,17 +4,20 @@
  *
  * Time events (valve kinks, purge time, rack delay, time limits, the
  * end of a requested interval) are known in advance: a step is shortened to
- * land on them.  State events (a crank angle, a speed threshold, the shaft
- * stopping or breaking away) are functions of the state that rise through
- * zero: after each step their sign is checked, the earliest crossing is
- * located on the step's dense output (the pair's own fourth-order
- * polynomial, which also gives the trace's samples and the crest of the
- * speed inside a step), and the step is redone from its start to that
- * instant, so the state at an event is an integrator state, never an
- * interpolated one.  Discrete changes are then made and
- * the derivative recomputed before the next step.  The events themselves
- * are the rows of two const tables (step_events.c); the loops here run
- * over them.
+ * land on them.  Events at a crank angle known in advance (valves, burns,
+ * the crank purge, a number of revolutions) are landed on too, by a step
+ * in the crank angle over exactly the angle left (step_span.c).  Other
+ * state events (a speed threshold, the shaft stopping or breaking away)
+ * are functions of the state that rise through zero: after each step their
+ * sign is checked, at its ends and at the crest and trough of the speed
+ * inside it, the earliest crossing is located on the step's dense output
+ * (the pair's own fourth-order polynomial, which also gives the trace's
+ * samples and the crest of the speed inside a step), and the step is
+ * taken again from its start to that instant, so the state at an event is
+ * an integrator state, never an interpolated one.  Discrete changes are
+ * then made and the derivative recomputed before the next step.  The
+ * events themselves are the rows of two const tables (step_events.c); the
+ * loops here run over them.
  */
 #include "sim/step_events.h"
 #include "sim/step_span.h"
