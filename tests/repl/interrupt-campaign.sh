@@ -28,10 +28,11 @@ kill -INT "$pid"
 printf 'status\necho swept\n' >&9
 wait_line '^swept$'
 
-# a campaign from a 100 m3 bottle at 30 bar: some 300 starts, about a
-# second of work (at 24.9 bar its 207 starts could end within the half
-# second the test used to wait before the signal)
-printf 'set tank.volume 100 m3\nset tank.pressure 30 bar\necho starting\ncampaign --max 10000\n' >&9
+# a campaign from a 100 m3 bottle at 30 bar, some 300 starts, each at
+# 1 deg steps and a 1e-8 tolerance: seconds of work, however fast the
+# engine gets (at the default solver its starts took 0.3 s in all and
+# could end before the signal came)
+printf 'set tank.volume 100 m3\nset tank.pressure 30 bar\nset solver.max_step 1 deg\nset solver.rtol 1e-8\necho starting\ncampaign --max 10000\n' >&9
 wait_line '^starting$'
 sleep 0.2
 kill -INT "$pid"
