@@ -140,7 +140,7 @@ if command -v tmux >/dev/null 2>&1; then
 	for t in "$top"/tests/tui/*.sh; do
 		[ -f "$t" ] || continue
 		name=$(basename "$t" .sh)
-		[ "$name" = lib ] && continue
+		case $name in lib | lib-*) continue ;; esac   # sourced, not tests
 		sh "$t" "$airstart" >"$tmp/tui.out" 2>&1
 		rc=$?
 		cat "$tmp/tui.out"
@@ -165,7 +165,7 @@ fi
 for t in "$top"/tests/repl/*.sh; do
 	[ -f "$t" ] || continue
 	name=$(basename "$t" .sh)
-	[ "$name" = lib ] && continue
+	case $name in lib | lib-*) continue ;; esac   # sourced, not tests
 	airstart=$airstart sh "$t" >"$tmp/repl.out" 2>&1
 	rc=$?
 	if [ "$rc" -eq 0 ]; then

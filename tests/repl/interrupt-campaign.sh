@@ -2,23 +2,7 @@
 # Ctrl-C (SIGINT) during a long sweep and a long campaign: each stops,
 # prints what completed, and the session answers the next commands.
 # airstart reads commands from a FIFO, as in interrupt.sh.
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-intr.XXXXXX") || exit 1
-trap 'exec 9>&-; kill "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
-mkfifo "$tmp/in" || exit 1
-
-"$airstart" -q <"$tmp/in" >"$tmp/out" 2>"$tmp/err" &
-pid=$!
-exec 9>"$tmp/in"
-
-# wait_line REGEX: poll the output (never a fixed sleep as the test)
-wait_line() {
-	n=0
-	until grep -q "$1" "$tmp/out" 2>/dev/null; do
-		n=$((n + 1))
-		[ $n -gt 600 ] && { echo "timed out waiting for: $1"; cat "$tmp/out" "$tmp/err"; exit 1; }
-		sleep 0.05
-	done
-}
+. "$(dirname "$0")/lib-fifo.sh"
 
 # a sweep of 20000 starts: a minute or more of work on two cores
 printf 'echo sweeping\nsweep tank.pressure=15..30/100 engine.crank_angle=0..710/200 --threads 2\n' >&9
@@ -37,15 +21,7 @@ wait_line '^starting$'
 sleep 0.2
 kill -INT "$pid"
 printf 'echo done\n' >&9
-exec 9>&-
-n=0
-while kill -0 "$pid" 2>/dev/null; do
-	n=$((n + 1))
-	[ $n -gt 600 ] && { echo "airstart did not finish"; cat "$tmp/out"; exit 1; }
-	sleep 0.05
-done
-wait "$pid"
-rc=$?
+wait_end
 
 runs=$(sed -n 's/^sweep: interrupted after \([0-9]*\) of 20000 runs$/\1/p' "$tmp/out")
 [ -n "$runs" ] || { echo "no sweep interruption message"; cat "$tmp/out" "$tmp/err"; exit 1; }

@@ -4,23 +4,7 @@
 # that completed (their count in the header and in every fraction), and
 # the session answers the next command.  Commands go through a FIFO, as in
 # interrupt-campaign.sh.
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-intr-ens.XXXXXX") || exit 1
-trap 'exec 9>&-; kill "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
-mkfifo "$tmp/in" || exit 1
-
-"$airstart" -q <"$tmp/in" >"$tmp/out" 2>"$tmp/err" &
-pid=$!
-exec 9>"$tmp/in"
-
-# wait_line REGEX: poll the output (never a fixed sleep as the test)
-wait_line() {
-	n=0
-	until grep -q "$1" "$tmp/out" 2>/dev/null; do
-		n=$((n + 1))
-		[ $n -gt 600 ] && { echo "timed out waiting for: $1"; cat "$tmp/out" "$tmp/err"; exit 1; }
-		sleep 0.05
-	done
-}
+. "$(dirname "$0")/lib-fifo.sh"
 
 # 10000 members of four starts each: a minute or more on two cores
 printf 'set tank.volume 1.5 m3\necho starting\ncampaign --ensemble 10000\n' >&9
@@ -36,15 +20,7 @@ wait_line '^sweeping$'
 sleep 0.5
 kill -INT "$pid"
 printf 'echo done\n' >&9
-exec 9>&-
-n=0
-while kill -0 "$pid" 2>/dev/null; do
-	n=$((n + 1))
-	[ $n -gt 600 ] && { echo "airstart did not finish"; cat "$tmp/out"; exit 1; }
-	sleep 0.05
-done
-wait "$pid"
-rc=$?
+wait_end
 
 k=$(sed -n 's/^campaign --ensemble: interrupted after \([0-9]*\) of 10000 members$/\1/p' "$tmp/out")
 [ -n "$k" ] || { echo "no campaign interruption message"; cat "$tmp/out" "$tmp/err"; exit 1; }

@@ -2,33 +2,14 @@
 # Ctrl-C (SIGINT) interrupts a long run between two steps; the session
 # goes on with the simulation where it stopped.  airstart reads commands
 # from a FIFO, as it would from any front end that is not a terminal.
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-intr.XXXXXX") || exit 1
-trap 'exec 9>&-; kill "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT INT TERM
-mkfifo "$tmp/in" || exit 1
-
-"$airstart" -q <"$tmp/in" >"$tmp/out" 2>"$tmp/err" &
-pid=$!
-exec 9>"$tmp/in"
+. "$(dirname "$0")/lib-fifo.sh"
 # a start that ends, then an hour of running: seconds of work
 printf 'start\nrun until success\necho success\nrun 3600 s\n' >&9
-n=0
-until grep -q success "$tmp/out" 2>/dev/null; do
-	n=$((n + 1))
-	[ $n -gt 200 ] && { echo "no success"; cat "$tmp/out" "$tmp/err"; exit 1; }
-	sleep 0.05
-done
+wait_line success
 sleep 0.2
 kill -INT "$pid"
 printf 'status\necho done\n' >&9
-exec 9>&-
-n=0
-while kill -0 "$pid" 2>/dev/null; do
-	n=$((n + 1))
-	[ $n -gt 200 ] && { echo "airstart did not finish"; cat "$tmp/out"; exit 1; }
-	sleep 0.05
-done
-wait "$pid"
-rc=$?
+wait_end
 grep -q '^interrupted at t = [0-9.]* s (RUNNING)' "$tmp/out" ||
 	{ echo "no interruption message"; cat "$tmp/out" "$tmp/err"; exit 1; }
 # the run stopped well short of its hour, and the session carried on
