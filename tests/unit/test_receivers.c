@@ -100,6 +100,56 @@ test_switch_over(void **state)
 	as_sim_free(s);
 }
 
+static int
+count_events(const as_sim *s, as_event_kind k)
+{
+	int n = 0;
+
+	for (int i = 0; i < as_sim_event_count(s); i++)
+		n += as_sim_event_at(s, i)->kind == k;
+	return n;
+}
+
+/* A receiver left at the switch-over is not taken back: once the second
+ * has drained to it too, the one in use stays and time goes on (two
+ * receivers at the level, each within the root's tolerance of it, once
+ * handed over to each other at every step with time standing still).
+ * And one standing only 50 Pa above the level is not taken at all. */
+static void
+test_switch_over_once(void **state)
+{
+	char err[256];
+	as_sim *s = two("16 bar", "15.5 bar", "0.05 m3");
+	as_receivers r;
+	as_fault f;
+
+	(void)state;
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s", 9, 0.0, &f, err,
+	                                sizeof err), 0);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	/* receiver 1 reaches 15 bar at about 7.8 s (as test_switch_over
+	 * works out), receiver 2 (0.05 m3) its 15 bar some 0.6 s later; by
+	 * 12 s it is well below */
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 12.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(count_events(s, AS_EV_RECEIVER_SWITCH), 1);
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 2);
+	assert_true(r.p[1] < 14 * BAR);   /* the one in use drained on */
+	assert_near(r.p[0], 15 * BAR, 1.0);
+	as_sim_free(s);
+
+	s = two("16 bar", "15.0005 bar", "0.5 m3");
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 12.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_int_equal(count_events(s, AS_EV_RECEIVER_SWITCH), 0);
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 1);
+	assert_true(r.p[0] < 15 * BAR);
+	as_sim_free(s);
+}
+
 static void
 test_compressor_charges_both(void **state)
 {
@@ -190,6 +240,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_both_equalises),
 		cmocka_unit_test(test_switch_over),
+		cmocka_unit_test(test_switch_over_once),
 		cmocka_unit_test(test_compressor_charges_both),
 		cmocka_unit_test(test_compressor_charges_each),
 		cmocka_unit_test(test_switch_at_button),
