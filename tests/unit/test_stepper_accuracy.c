@@ -12,6 +12,7 @@
 #include "testutil.h"
 
 #include "airstart/metrics.h"
+#include "airstart/physics.h"
 #include "sim/integrator.h"
 
 /* One start to its end under kv (NULL-terminated name, value pairs), with
@@ -123,6 +124,71 @@ test_other_engines_match_fine_run(void **state)
 	check_against_fine(many);
 }
 
+/* The trace's samples, read off the steps' dense output (in crank-angle
+ * steps by finding the instant on the time polynomial): each at its
+ * time, and its speed and crank angle where the fine run has them. */
+enum { TRACE_MAX = 8000 };
+
+typedef struct trace_rec {
+	int n;
+	double t[TRACE_MAX], speed[TRACE_MAX], angle[TRACE_MAX];
+} trace_rec;
+
+static void
+record(void *ud, const as_sample *smp)
+{
+	trace_rec *tr = ud;
+
+	if (tr->n < TRACE_MAX) {
+		tr->t[tr->n] = smp->t;
+		tr->speed[tr->n] = smp->speed;
+		tr->angle[tr->n] = smp->crank_angle;
+		tr->n++;
+	}
+}
+
+static void
+traced_start(int fine, trace_rec *tr)
+{
+	char err[256];
+	as_scenario *sc = tu_nominal();
+	as_sim *s;
+
+	if (fine && (as_scenario_set(sc, "solver.rtol", "1e-9", err,
+	                             sizeof err) != 0 ||
+	             as_scenario_set(sc, "solver.max_step", "1 deg", err,
+	                             sizeof err) != 0))
+		fail_msg("solver: %s", err);
+	s = as_sim_new(sc, err, sizeof err);
+	if (s == NULL || as_sim_start(s, err, sizeof err) != 0)
+		fail_msg("start: %s", err);
+	tr->n = 0;
+	as_sim_set_trace(s, record, tr, 0.001);
+	if (as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) >=
+	    AS_ERR_STATE)
+		fail_msg("run: %s", err);
+	as_sim_free(s);
+	as_scenario_free(sc);
+}
+
+static void
+test_trace_samples_match_fine_run(void **state)
+{
+	static trace_rec a, b;
+	int n;
+
+	(void)state;
+	traced_start(0, &a);
+	traced_start(1, &b);
+	n = a.n < b.n ? a.n : b.n;
+	assert_true(n > 6000);   /* 6.7 s at 1 ms */
+	for (int i = 0; i < n; i++) {
+		assert_near(a.t[i], b.t[i], 1e-12);
+		assert_near(a.speed[i] * AS_RPM, b.speed[i] * AS_RPM, 0.01);
+		assert_near(a.angle[i], b.angle[i], 1e-4);
+	}
+}
+
 /* y' = cos t, y(0) = 0: the step's dense output and its slope in theta
  * (h y') against the closed forms sin t and h cos t, inside one step of
  * 0.1 (the slope is what finds the speed's crest in a step). */
@@ -170,6 +236,7 @@ main(void)
 		cmocka_unit_test(test_dense_slope_closed_form),
 		cmocka_unit_test(test_modes_match_fine_run),
 		cmocka_unit_test(test_threshold_met_on_a_ripple_crest),
+		cmocka_unit_test(test_trace_samples_match_fine_run),
 		cmocka_unit_test(test_other_engines_match_fine_run),
 	};
 
