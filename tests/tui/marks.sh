@@ -27,6 +27,11 @@ n=$(axes $S | grep -c '^F[GID][GID]*S$')
 tui_check $r "fuel-on, gas/ignition/disengage and success lettered in order on the three axes"
 
 r=ok
+# the stop at least a second of the clock after the success (6.7 s), so X
+# and S never share a cell of the 20 s axis (0.5 s a cell; the graver X
+# would hide the S): at max speed the key can otherwise land within the
+# success's cell on a slow machine, as it did in CI
+tui_wait $S ' t ([89]|[1-9][0-9])\.[0-9]+ s \|' 60 || r=fail
 tmx send-keys -t $S a
 tui_wait $S 'STOPPED' || r=fail
 n=0
