@@ -44,7 +44,7 @@ dbf_time(FILE *fp, double t)
 }
 
 static void
-dbf_start_text(FILE *fp, const run_record *r)
+dbf_start_text(FILE *fp, const runs_list *rl, const run_record *r)
 {
 	fprintf(fp, "start %d  %s  %s: %s\n", r->number, r->mode, r->outcome,
 	        r->reason);
@@ -68,7 +68,7 @@ dbf_start_text(FILE *fp, const run_record *r)
 	}
 	fprintf(fp, "  alarms%s\n", r->n_alarms ? "" : "    none");
 	for (int i = 0; i < r->n_alarms; i++) {
-		const as_alarm_info *a = &r->alarms[i];
+		const as_alarm_info *a = runs_alarm(rl, r, i);
 
 		fprintf(fp, "    %2d  %-11s  raised ", a->id,
 		        as_alarm_kind_name(a->kind));
@@ -80,9 +80,12 @@ dbf_start_text(FILE *fp, const run_record *r)
 		fprintf(fp, "  %s\n", a->text);
 	}
 	fprintf(fp, "  events\n");
-	for (int i = 0; i < r->n_events; i++)
-		fprintf(fp, "    %8.3f s  %-14s  %s\n", r->events[i].t,
-		        as_event_name(r->events[i].kind), r->events[i].text);
+	for (int i = 0; i < r->n_events; i++) {
+		const as_event *ev = runs_event(rl, r, i);
+
+		fprintf(fp, "    %8.3f s  %-14s  %s\n", ev->t,
+		        as_event_name(ev->kind), ev->text);
+	}
 	if (r->events_total > r->n_events)
 		fprintf(fp, "    ... %d more events\n",
 		        r->events_total - r->n_events);
@@ -100,7 +103,7 @@ dbf_write_text(FILE *fp, const void *ud)
 	fprintf(fp, "airstart debrief: scenario %s, %d start%s, written %s\n\n",
 	        j->scenario, j->rl->n, j->rl->n == 1 ? "" : "s", when);
 	for (int i = 0; i < j->rl->n; i++)
-		dbf_start_text(fp, &j->rl->r[i]);
+		dbf_start_text(fp, j->rl, &j->rl->r[i]);
 	if (j->ex->state == EX_RUNNING || j->ex->state == EX_ENDED) {
 		char line[400];
 
@@ -144,7 +147,7 @@ dbf_write_csv(FILE *fp, const void *ud)
 		int unacked = 0;
 
 		for (int k = 0; k < r->n_alarms; k++)
-			unacked += isnan(r->alarms[k].t_acked);
+			unacked += isnan(runs_alarm(j->rl, r, k)->t_acked);
 		as_metrics_csv_row(&r->m, row, sizeof row);
 		fprintf(fp, "%d,%s,", r->number, r->mode);
 		dbf_csv_text(fp, r->settings);

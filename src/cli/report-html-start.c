@@ -132,7 +132,7 @@ rh_earlier_count(const cmd_ctx *ctx)
 }
 
 static void
-rh_earlier_one(FILE *fp, const run_record *r)
+rh_earlier_one(FILE *fp, const runs_list *rl, const run_record *r)
 {
 	fputs("<details>\n<summary>", fp);
 	html_textf(fp, "start %d, %s: %s%s%s", r->number, r->mode, r->outcome,
@@ -149,7 +149,7 @@ rh_earlier_one(FILE *fp, const run_record *r)
 	rh_metrics(fp, &r->m);
 	rh_events_open(fp);
 	for (int i = 0; i < r->n_events; i++)
-		rh_event_row(fp, &r->events[i]);
+		rh_event_row(fp, runs_event(rl, r, i));
 	fputs("</table>\n", fp);
 	if (r->events_total > r->n_events)
 		fprintf(fp, "<p class=\"note\">%d more events not kept.</p>\n",
@@ -164,7 +164,7 @@ rh_earlier(FILE *fp, const cmd_ctx *ctx, int n)
 	fputs("<p class=\"note\">Their metrics and events; the plots are the "
 	      "current start's only.</p>\n", fp);
 	for (int i = 0; i < n; i++)
-		rh_earlier_one(fp, &ctx->runs->r[i]);
+		rh_earlier_one(fp, ctx->runs, &ctx->runs->r[i]);
 	fputs("</section>\n", fp);
 }
 

@@ -49,21 +49,101 @@ runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
 	}
 }
 
-/* The record's events and alarms from the simulation as it is now. */
-static void
-runs_refresh(run_record *r, const as_sim *s)
+/* Room for n more items of size sz in the pool *base (*count used of
+ * *cap); 0, or -1 out of memory with the pool as it was. */
+static int
+pool_room(void **base, int count, int *cap, int n, size_t sz)
 {
-	int n = as_sim_event_count(s);
+	void *nb;
+	int c = *cap;
+
+	if (count + n <= c)
+		return 0;
+	while (count + n > c)
+		c = c ? 2 * c : 64;
+	if ((nb = realloc(*base, (size_t)c * sz)) == NULL)
+		return -1;
+	*base = nb;
+	*cap = c;
+	return 0;
+}
+
+/* The last record's events and alarms from the simulation as it is now:
+ * its runs are the pools' ends, so they are written over (out of memory,
+ * what did not fit is left out: the list is a convenience). */
+static void
+runs_refresh(runs_list *rl, run_record *r, const as_sim *s)
+{
+	int n = as_sim_event_count(s), na = as_sim_alarm_count(s);
 
 	r->events_total = n;
-	r->n_events = n < RUN_EVENTS_MAX ? n : RUN_EVENTS_MAX;
-	for (int i = 0; i < r->n_events; i++)
-		r->events[i] = *as_sim_event_at(s, i);
-	r->n_alarms = as_sim_alarm_count(s);
-	if (r->n_alarms > AS_MAX_ALARMS)
-		r->n_alarms = AS_MAX_ALARMS;
-	for (int i = 0; i < r->n_alarms; i++)
-		as_sim_alarm_at(s, i, &r->alarms[i]);
+	if (n > RUN_EVENTS_MAX)
+		n = RUN_EVENTS_MAX;
+	if (na > AS_MAX_ALARMS)
+		na = AS_MAX_ALARMS;
+	rl->nev = r->ev0;
+	if (pool_room((void **)&rl->ev, rl->nev, &rl->cap_ev, n,
+	              sizeof rl->ev[0]) != 0)
+		n = 0;
+	for (int i = 0; i < n; i++)
+		rl->ev[rl->nev + i] = *as_sim_event_at(s, i);
+	r->n_events = n;
+	rl->nev += n;
+	rl->nal = r->al0;
+	if (pool_room((void **)&rl->al, rl->nal, &rl->cap_al, na,
+	              sizeof rl->al[0]) != 0)
+		na = 0;
+	for (int i = 0; i < na; i++)
+		as_sim_alarm_at(s, i, &rl->al[rl->nal + i]);
+	r->n_alarms = na;
+	rl->nal += na;
+}
+
+const as_event *
+runs_event(const runs_list *rl, const run_record *r, int i)
+{
+	return &rl->ev[r->ev0 + i];
+}
+
+const as_alarm_info *
+runs_alarm(const runs_list *rl, const run_record *r, int i)
+{
+	return &rl->al[r->al0 + i];
+}
+
+int
+runs_valid(const runs_list *rl, char *err, size_t errlen)
+{
+	int ev = 0, al = 0;
+
+	if (rl->n < 0 || rl->nev < 0 || rl->nal < 0 ||
+	    (rl->n > 0 && rl->r == NULL) || (rl->nev > 0 && rl->ev == NULL) ||
+	    (rl->nal > 0 && rl->al == NULL)) {
+		snprintf(err, errlen, "%d starts, %d events, %d alarms: not "
+		         "what the records hold", rl->n, rl->nev, rl->nal);
+		return -1;
+	}
+	for (int i = 0; i < rl->n; i++) {
+		const run_record *r = &rl->r[i];
+
+		if (r->ev0 != ev || r->n_events < 0 ||
+		    r->n_events > RUN_EVENTS_MAX ||
+		    r->n_events > rl->nev - ev || r->al0 != al ||
+		    r->n_alarms < 0 || r->n_alarms > AS_MAX_ALARMS ||
+		    r->n_alarms > rl->nal - al) {
+			snprintf(err, errlen, "start %d: its events or alarms lie "
+			         "outside the kept ones", i + 1);
+			return -1;
+		}
+		ev += r->n_events;
+		al += r->n_alarms;
+	}
+	if (ev != rl->nev || al != rl->nal) {
+		snprintf(err, errlen, "%d events and %d alarms kept, %d and %d "
+		         "belong to a start", rl->nev, rl->nal, ev, al);
+		return -1;
+	}
+	return 0;
 }
 
 static void
@@ -100,7 +180,9 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	           as_assess_score(&ctx->ex.as) : NAN;
 	runs_settings(ctx, r->settings, sizeof r->settings);
 	(void)as_scenario_faults_line(ctx->sc, r->faults, sizeof r->faults);
-	runs_refresh(r, ctx->sim);
+	r->ev0 = rl->nev;
+	r->al0 = rl->nal;
+	runs_refresh(rl, r, ctx->sim);
 	rl->last_sim = ctx->sim;
 }
 
@@ -110,7 +192,23 @@ runs_free(runs_list *rl)
 	if (rl == NULL)
 		return;
 	free(rl->r);
+	free(rl->ev);
+	free(rl->al);
 	free(rl);
+}
+
+/* A copy of the n items of size sz at p (NULL for none); -1 out of
+ * memory. */
+static int
+copy_out(void **dst, const void *p, int n, size_t sz)
+{
+	*dst = NULL;
+	if (n <= 0)
+		return 0;
+	if ((*dst = malloc((size_t)n * sz)) == NULL)
+		return -1;
+	memcpy(*dst, p, (size_t)n * sz);
+	return 0;
 }
 
 runs_list *
@@ -122,15 +220,16 @@ runs_dup(const runs_list *rl)
 		return NULL;
 	*d = *rl;
 	d->last_sim = NULL;   /* the copy's simulation is another one */
-	d->r = NULL;
 	d->cap = rl->n;
-	if (rl->n > 0) {
-		d->r = malloc((size_t)rl->n * sizeof d->r[0]);
-		if (d->r == NULL) {
-			free(d);
-			return NULL;
-		}
-		memcpy(d->r, rl->r, (size_t)rl->n * sizeof d->r[0]);
+	d->cap_ev = rl->nev;
+	d->cap_al = rl->nal;
+	d->ev = NULL;
+	d->al = NULL;
+	if (copy_out((void **)&d->r, rl->r, rl->n, sizeof rl->r[0]) != 0 ||
+	    copy_out((void **)&d->ev, rl->ev, rl->nev, sizeof rl->ev[0]) != 0 ||
+	    copy_out((void **)&d->al, rl->al, rl->nal, sizeof rl->al[0]) != 0) {
+		runs_free(d);
+		return NULL;
 	}
 	return d;
 }
@@ -157,7 +256,8 @@ runs_check(cmd_ctx *ctx)
 	 * acknowledged and cleared after the outcome */
 	if (ctx->runs != NULL && ctx->runs->n > 0 && ctx->sim != NULL &&
 	    ctx->runs->last_sim == (const void *)ctx->sim)
-		runs_refresh(&ctx->runs->r[ctx->runs->n - 1], ctx->sim);
+		runs_refresh(ctx->runs, &ctx->runs->r[ctx->runs->n - 1],
+		             ctx->sim);
 	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
 		return;
 	m = as_sim_metrics(ctx->sim);

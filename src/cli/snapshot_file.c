@@ -89,9 +89,15 @@ write_snap(FILE *fp, const void *ud)
 		runs_list head = *s->runs;
 
 		head.r = NULL;
+		head.ev = NULL;
+		head.al = NULL;
 		if (put_rec(fp, "RUNH", &head, sizeof head) != 0 ||
 		    put_rec(fp, "RUNR", s->runs->r,
-		            (size_t)s->runs->n * sizeof s->runs->r[0]) != 0)
+		            (size_t)s->runs->n * sizeof s->runs->r[0]) != 0 ||
+		    put_rec(fp, "RUNE", s->runs->ev,
+		            (size_t)s->runs->nev * sizeof s->runs->ev[0]) != 0 ||
+		    put_rec(fp, "RUNA", s->runs->al,
+		            (size_t)s->runs->nal * sizeof s->runs->al[0]) != 0)
 			return -1;
 	}
 	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0 ||
@@ -152,6 +158,19 @@ fail:
 	fclose(fp);
 	free(buf);
 	return NULL;
+}
+
+/* A pool of count items read from the n bytes at p into *base, its
+ * capacity count; 0, or -1 out of memory. */
+static int
+pool_in(void **base, int *cap, int count, const unsigned char *p, size_t n)
+{
+	if (n > 0 && (*base = malloc(n)) == NULL)
+		return -1;
+	if (n > 0)
+		memcpy(*base, p, n);
+	*cap = count;
+	return 0;
 }
 
 /* The records of buf into *out; 0, or -1 with the reason (which names
@@ -222,17 +241,26 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 				goto nomem;
 			memcpy(runs, p, sizeof *runs);
 			runs->r = NULL;
-			runs->cap = 0;
+			runs->ev = NULL;
+			runs->al = NULL;
+			runs->cap = runs->cap_ev = runs->cap_al = 0;
 			runs->last_sim = NULL;
-			if (runs->n < 0)
+			if (runs->n < 0 || runs->nev < 0 || runs->nal < 0)
 				goto bad;
 		} else if (strcmp(tag, "RUNR") == 0 && runs != NULL &&
 		           n == (size_t)runs->n * sizeof runs->r[0]) {
-			if (n > 0 && (runs->r = malloc(n)) == NULL)
+			if (pool_in((void **)&runs->r, &runs->cap, runs->n, p, n))
 				goto nomem;
-			if (n > 0)
-				memcpy(runs->r, p, n);
-			runs->cap = runs->n;
+		} else if (strcmp(tag, "RUNE") == 0 && runs != NULL &&
+		           n == (size_t)runs->nev * sizeof runs->ev[0]) {
+			if (pool_in((void **)&runs->ev, &runs->cap_ev, runs->nev, p,
+			            n))
+				goto nomem;
+		} else if (strcmp(tag, "RUNA") == 0 && runs != NULL &&
+		           n == (size_t)runs->nal * sizeof runs->al[0]) {
+			if (pool_in((void **)&runs->al, &runs->cap_al, runs->nal, p,
+			            n))
+				goto nomem;
 		} else if (strcmp(tag, "CAMP") == 0 &&
 		           n == sizeof out->campaigns) {
 			memcpy(out->campaigns, p, n);
@@ -254,11 +282,19 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	if (!have_meta || out->sc == NULL || (runs != NULL && runs->n > 0 &&
-	                                      runs->r == NULL)) {
+	if (!have_meta || out->sc == NULL) {
 		snprintf(err, errlen, "incomplete: no %s record",
-		         !have_meta ? "META" : out->sc == NULL ? "SCEN" : "RUNR");
+		         !have_meta ? "META" : "SCEN");
 		return -1;
+	}
+	if (runs != NULL) {
+		char why[200];
+
+		if (runs_valid(runs, why, sizeof why) != 0) {
+			snprintf(err, errlen, "records RUNH, RUNR, RUNE, RUNA: %s",
+			         why);
+			return -1;
+		}
 	}
 	if (out->ncampaigns < 0 || out->ncampaigns > CTX_CAMPAIGNS)
 		out->ncampaigns = 0;
