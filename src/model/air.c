@@ -143,14 +143,16 @@ loss_eval(const air_consts *k, double kt, double mdot, log_near *lb,
 		return;
 	}
 	{
-		double q = k->rough_term + 6.9 / re;
+		/* divisions are the solve's critical path: 6.9/Re and 1/X once */
+		double w = 6.9 / re, q = k->rough_term + w;
 		double x = -1.8 / M_LN10 * ln_near(lb, q);   /* log10 by ln */
+		double inv_x = 1.0 / x;
 
 		l->x = x;
 		/* mdot dX/dmdot = 1.8/ln10 6.9/(Re q) */
-		l->m_dx = 1.8 / M_LN10 * 6.9 / (re * q);
-		l->s = mdot / x;
-		l->ds = (1.0 - l->m_dx / x) / x;
+		l->m_dx = 1.8 / M_LN10 * w / q;
+		l->s = mdot * inv_x;
+		l->ds = (1.0 - l->m_dx * inv_x) * inv_x;
 		l->loss = kt * l->s * l->s;
 		l->laminar = 0;
 	}

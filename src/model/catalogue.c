@@ -46,7 +46,25 @@ locate(const double *x, int n, double v, int *i, double *w)
 void
 cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell)
 {
-	locate(c->speed, c->n_speed, omega, &cell->i, &cell->w);
+	const double *x = c->speed;
+	int n = c->n_speed, i;
+
+	if (!c->prepared || !(omega > x[0]) || omega >= x[n - 1]) {
+		locate(x, n, omega, &cell->i, &cell->w);
+		return;
+	}
+	/* locate's walk from a multiplied guess, and the weight so */
+	i = (int)((omega - x[0]) * c->speed_guess);
+	if (i > n - 2)
+		i = n - 2;
+	while (i > 0 && x[i] > omega)
+		i--;
+	while (i < n - 2 && x[i + 1] <= omega)
+		i++;
+	cell->i = i;
+	cell->w = (omega - x[i]) * c->inv_dspeed[i];
+	if (cell->w > 1.0)
+		cell->w = 1.0;   /* the reciprocal's rounding, at most an ulp */
 }
 
 /* The value at pressure weight wp of a table column pair lo, hi (the
@@ -167,8 +185,16 @@ row_free_speed(const as_catalogue *c, int r)
 void
 cat_prepare(as_catalogue *c)
 {
-	for (int r = 0; r < c->n_pressure; r++)
+	int ns = c->n_speed, np = c->n_pressure;
+
+	for (int r = 0; r < np; r++)
 		c->free_speed[r] = row_free_speed(c, r);
+	c->speed_guess = (ns - 1) / (c->speed[ns - 1] - c->speed[0]);
+	c->pressure_guess = (np - 1) / (c->pressure[np - 1] - c->pressure[0]);
+	for (int i = 0; i + 1 < ns; i++)
+		c->inv_dspeed[i] = 1.0 / (c->speed[i + 1] - c->speed[i]);
+	for (int i = 0; i + 1 < np; i++)
+		c->inv_dpressure[i] = 1.0 / (c->pressure[i + 1] - c->pressure[i]);
 	c->prepared = 1;
 }
 
@@ -261,7 +287,8 @@ pressure_cell(const as_catalogue *c, double p)
 {
 	const double *pr = c->pressure;
 	int n = c->n_pressure;
-	int i = (int)((p - pr[0]) / (pr[n - 1] - pr[0]) * (n - 1));
+	int i = c->prepared ? (int)((p - pr[0]) * c->pressure_guess) :
+	        (int)((p - pr[0]) / (pr[n - 1] - pr[0]) * (n - 1));
 
 	if (i > n - 2)
 		i = n - 2;
@@ -311,7 +338,7 @@ cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
 	ip = pressure_cell(c, p);
 	f += ip * n;
 	t += ip * n;
-	inv = 1.0 / (pr[ip + 1] - pr[ip]);
+	inv = c->prepared ? c->inv_dpressure[ip] : 1.0 / (pr[ip + 1] - pr[ip]);
 	pc->lo = pr[ip];
 	pc->hi = pr[ip + 1];
 	pc->base = pr[ip];
@@ -349,14 +376,15 @@ free_speed_cell(const as_catalogue *c, double w, int *is, double *ws0,
 		return;
 	}
 	/* s[i] < w <= s[i + 1]: on a node, the cell below */
-	i = (int)((w - s[0]) / (s[n - 1] - s[0]) * (n - 1));
+	i = c->prepared ? (int)((w - s[0]) * c->speed_guess) :
+	    (int)((w - s[0]) / (s[n - 1] - s[0]) * (n - 1));
 	if (i > n - 2)
 		i = n - 2;
 	while (i > 0 && !(s[i] < w))
 		i--;
 	while (i < n - 2 && s[i + 1] < w)
 		i++;
-	inv = 1.0 / (s[i + 1] - s[i]);
+	inv = c->prepared ? c->inv_dspeed[i] : 1.0 / (s[i + 1] - s[i]);
 	*is = i;
 	*ws_per_w = inv;
 	*ws0 = -s[i] * inv;
@@ -369,7 +397,8 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 {
 	const double *pr = c->pressure;
 	int last = c->n_pressure - 1, n = c->n_speed, ip, is;
-	double wp, span, w_lo, w_hi, kw, ws0, ws_w, wa, wb, a0, da, b0, db;
+	double wp, span, inv_span, w_lo, w_hi, kw, ws0, ws_w, wa, wb;
+	double a0, da, b0, db;
 	const double *fa, *fb;
 
 	pc->t0 = 0.0;
@@ -402,10 +431,11 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 	}
 	ip = pressure_cell(c, p);
 	span = pr[ip + 1] - pr[ip];
-	wp = (p - pr[ip]) / span;
+	inv_span = c->prepared ? c->inv_dpressure[ip] : 1.0 / span;
+	wp = (p - pr[ip]) * inv_span;
 	w_lo = free_speed_of(c, ip);
 	w_hi = free_speed_of(c, ip + 1);
-	kw = (w_hi - w_lo) / span;  /* free speed's slope in pressure */
+	kw = (w_hi - w_lo) * inv_span;  /* free speed's slope in pressure */
 	free_speed_cell(c, w_lo * (1.0 - wp) + w_hi * wp, &is, &ws0, &ws_w,
 	                &wa, &wb);
 	/* the speed weight along d = p - pr[ip]: ws0 + ws_w (w_lo + kw d) */
@@ -415,7 +445,9 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 	pc->hi = pr[ip + 1];
 	if (kw != 0.0) {
 		/* where the free speed leaves the speed cell */
-		double pa = pr[ip] + (wa - w_lo) / kw, pb = pr[ip] + (wb - w_lo) / kw;
+		double inv_kw = 1.0 / kw;
+		double pa = pr[ip] + (wa - w_lo) * inv_kw;
+		double pb = pr[ip] + (wb - w_lo) * inv_kw;
 		if (kw < 0.0) {
 			double sw = pa;
 			pa = pb;
@@ -439,8 +471,8 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 		double lo = a0 + da * ws0, hi = b0 + db * ws0;
 
 		pc->f0 = lo;
-		pc->f1 = (hi - lo) / span + da * ws_w;
-		pc->f2 = (db - da) * ws_w / span;
+		pc->f1 = (hi - lo) * inv_span + da * ws_w;
+		pc->f2 = (db - da) * ws_w * inv_span;
 	}
 }
 

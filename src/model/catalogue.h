@@ -25,10 +25,17 @@ typedef struct as_catalogue {
 	 * (the free-running starter asks for it at every evaluation) */
 	int prepared;
 	double free_speed[AS_CAT_MAX_NODES];
+	/* and the axes' reciprocals, so the pipe loop's lookups (a few
+	 * thousand a start, each on its critical path) multiply where they
+	 * divided: (n - 1) / span of each axis, the cell guess, and
+	 * 1 / width of each cell, its weight */
+	double speed_guess, pressure_guess;
+	double inv_dspeed[AS_CAT_MAX_NODES], inv_dpressure[AS_CAT_MAX_NODES];
 } as_catalogue;
 
-/* Fill free_speed from the table; a table changed afterwards must be
- * prepared again.  An unprepared table works, only slower. */
+/* Fill free_speed and the axes' reciprocals from the table; a table
+ * changed afterwards must be prepared again.  An unprepared table works,
+ * only slower. */
 void cat_prepare(as_catalogue *c);
 
 /* Starter torque on the crankshaft, N m, at engine speed omega (rad/s) and
