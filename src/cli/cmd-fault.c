@@ -228,7 +228,12 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (late)
 		ctx_printf(ctx, "note: this start is at %.3f s, past %g s: the fault "
 		         "waits for the next start\n", now, f.at);
-	if (ctx->sim != NULL)
+	/* a start under way logs the fault as it applies; one not yet
+	 * pressed logs it again when the button makes its own start, so its
+	 * arming here is no news (as `reset' treats its faults) */
+	if (ctx->sim != NULL && flt_not_started(ctx->sim))
+		ctx->events_shown = as_sim_event_count(ctx->sim);
+	else if (ctx->sim != NULL)
 		cmd_print_new_events(ctx);
 	flt_mode_note(ctx, &f);
 	return CMD_OK;
