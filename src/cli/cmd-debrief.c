@@ -12,20 +12,28 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 #include <time.h>
 
 #include "airstart/files.h"
 #include "airstart/metrics.h"
+#include "cli/cmd-opt.h"
 #include "cli/runs.h"
 
 static int dbf_debrief(cmd_ctx *, int, char **);
+
+static const cmd_opt dbf_opt_csv = {
+	.name = "--csv", .kind = CMD_OPT_FLAG,
+	.help = "one row a start (number, mode, settings, faults, score, "
+	        "alarms, events, the metrics as report --csv) for a "
+	        "spreadsheet",
+};
+static const cmd_opt *const dbf_opts[] = { &dbf_opt_csv, NULL };
 
 const cmd_entry cmd_debrief_entry = {
 	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
 	"the session's record: each start's settings, faults, alarms, "
 	"events, metrics", dbf_debrief,
-	NULL, NULL
+	NULL, dbf_opts
 };
 
 typedef struct dbf_job {
@@ -163,18 +171,42 @@ dbf_write_csv(FILE *fp, const void *ud)
 	return ferror(fp) ? -1 : 0;
 }
 
+/* debrief [--csv] FILE: the options, then the file as the last word;
+ * without it, or with a word after it, the usage.  The file, or NULL with
+ * the refusal reported. */
+static const char *
+dbf_words(cmd_ctx *ctx, int argc, char **argv, int *csv)
+{
+	cmd_optval v;
+
+	*csv = 0;
+	for (int i = 1; i < argc; i++) {
+		if (argv[i][0] != '-') {
+			if (i + 1 == argc)
+				return argv[i];
+			break;
+		}
+		if (cmd_opt_read(ctx, "debrief", dbf_opts, argc, argv, &i, &v) !=
+		    CMD_OK)
+			return NULL;
+		*csv = 1;   /* --csv is its one option */
+	}
+	cmd_usage(ctx, &cmd_debrief_entry);
+	return NULL;
+}
+
 static int
 dbf_debrief(cmd_ctx *ctx, int argc, char **argv)
 {
-	int csv = strcmp(argv[1], "--csv") == 0;
-	const char *path = argv[argc - 1];
+	int csv;
+	const char *path = dbf_words(ctx, argc, argv, &csv);
 	runs_list none = { 0 };
 	dbf_job j = { ctx->runs != NULL ? ctx->runs : &none,
 	              as_scenario_name(ctx->sc), &ctx->ex };
 	char err[600];
 
-	if ((argc == 3) != csv || path[0] == '-')
-		return cmd_usage(ctx, &cmd_debrief_entry);
+	if (path == NULL)
+		return CMD_ERROR;
 	runs_check(ctx);
 	if (as_file_write(path, csv ? dbf_write_csv : dbf_write_text, &j, err,
 	                  sizeof err) != 0)

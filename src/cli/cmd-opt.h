@@ -1,10 +1,10 @@
 /*
  * cmd-opt.h - the `--name value' options of the commands that take them
- * (campaign, compare, size, sensitivity, sweep), declared once per
- * command as a table of cmd_opt: its parser (cmd_opt_read), `help
- * COMMAND', Tab completion and the man page's check
- * (tests/repl/registry.sh) all read that table, so an option cannot be
- * known to one of them and not to the others.
+ * (campaign, compare, size, sensitivity, sweep, plot, report, debrief,
+ * watch, reset), declared once per command as a table of cmd_opt: its
+ * parser (cmd_opt_read), `help COMMAND', Tab completion and the man
+ * page's check (tests/repl/registry.sh) all read that table, so an option
+ * cannot be known to one of them and not to the others.
  */
 #ifndef AS_CLI_CMD_OPT_H
 #define AS_CLI_CMD_OPT_H
@@ -30,7 +30,9 @@ typedef struct cmd_opt {
 	long lo, hi;               /* CMD_OPT_LONG */
 	as_quantity qty;           /* CMD_OPT_QTY */
 	const char *unit;          /* CMD_OPT_QTY: of a bare number */
-	const char *const *words;  /* CMD_OPT_WORD, NULL-terminated */
+	/* CMD_OPT_WORD: the words taken, NULL-terminated; CMD_OPT_TEXT: the
+	 * usual ones, which Tab offers (the command checks the word) */
+	const char *const *words;
 	/* CMD_OPT_LONG: the value named in a refusal ("the members": "give
 	 * the members, 2 to 10000") and why the range is what it is, with
 	 * CMD where the command's name goes; NULL: "a whole number" */

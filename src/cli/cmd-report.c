@@ -10,17 +10,34 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/cmd-opt.h"
 #include "cli/report-html.h"
 #include "airstart/words.h"
 
 static int rep_report(cmd_ctx *, int, char **);
 static int rep_expect(cmd_ctx *, int, char **);
 
+static const cmd_opt rep_opt_csv = {
+	.name = "--csv", .kind = CMD_OPT_FLAG,
+	.help = "a header line of the metric names and one data row, in the "
+	        "units the names carry",
+};
+static const cmd_opt rep_opt_html = {
+	.name = "--html", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "the whole session as one self-contained HTML page: scenario, "
+	        "faults, starts, plots, the studies kept",
+};
+static const cmd_opt *const rep_opts[] = {
+	&rep_opt_csv, &rep_opt_html, NULL
+};
+
+/* No limit on the words: the parser refuses the extra ones, after an
+ * unknown option among them has been named. */
 const cmd_entry cmd_report_entry = {
-	"report", NULL, "report", 0, 2, "[--csv | --html FILE]",
+	"report", NULL, "report", 0, -1, "[--csv | --html FILE]",
 	"the metrics of the current start; --html: the session as a page",
 	rep_report,
-	cpl_args_report, NULL
+	cpl_args_report, rep_opts
 };
 const cmd_entry cmd_expect_entry = {
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
@@ -76,20 +93,47 @@ rep_need_start(cmd_ctx *ctx)
 	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
 }
 
+/*
+ * The one option of `report', if any, into *v (v->opt NULL for none).  An
+ * unknown option is named with the nearest one; a second option, a word
+ * that is none, or `--html' without its file: the usage says what is
+ * allowed, as the two exclude each other.  CMD_OK or reported.
+ */
+static int
+rep_option(cmd_ctx *ctx, int argc, char **argv, cmd_optval *v)
+{
+	cmd_optval one;
+
+	memset(v, 0, sizeof *v);
+	for (int i = 1; i < argc; i++) {
+		if (argv[i][0] != '-' || (i + 1 == argc &&
+		    cmd_opt_find(rep_opts, argv[i]) == &rep_opt_html))
+			return cmd_usage(ctx, &cmd_report_entry);
+		if (cmd_opt_read(ctx, "report", rep_opts, argc, argv, &i,
+		                 &one) != CMD_OK)
+			return CMD_ERROR;
+		if (v->opt != NULL)
+			return cmd_usage(ctx, &cmd_report_entry);
+		*v = one;
+	}
+	return CMD_OK;
+}
+
 static int
 rep_report(cmd_ctx *ctx, int argc, char **argv)
 {
-	int csv = argc > 1, i, n = as_metric_count(), w = 0, st, kind;
+	int csv, i, n = as_metric_count(), w = 0, st, kind;
 	const as_metrics *m;
 	const char *text;
 	char num[sizeof m->reason + 64];   /* the whole reason fits */
 	double v;
+	cmd_optval opt;
 
-	if (argc == 3 && strcmp(argv[1], "--html") == 0)
-		return report_html(ctx, argv[2]);
-	/* `--html' alone, or another word: the usage says what is allowed */
-	if (csv && (argc > 2 || strcmp(argv[1], "--csv") != 0))
-		return cmd_usage(ctx, &cmd_report_entry);
+	if (rep_option(ctx, argc, argv, &opt) != CMD_OK)
+		return CMD_ERROR;
+	if (opt.opt == &rep_opt_html)
+		return report_html(ctx, opt.text);
+	csv = opt.opt == &rep_opt_csv;
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
 	m = as_sim_metrics(ctx->sim);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/cmd-opt.h"
 #include "cli/runs.h"
 
 static int ses_save(cmd_ctx *, int, char **);
@@ -20,16 +21,25 @@ static int ses_fuel_logic(cmd_ctx *, int, char **);
 static int ses_onerror(cmd_ctx *, int, char **);
 static int ses_runs(cmd_ctx *, int, char **);
 
+static const cmd_opt ses_opt_scenario = {
+	.name = "--scenario", .kind = CMD_OPT_FLAG,
+	.help = "back to the scenario as last loaded, its prepared faults "
+	        "included, listing what that discards",
+};
+static const cmd_opt *const ses_reset_opts[] = { &ses_opt_scenario, NULL };
+
 const cmd_entry cmd_save_entry = {
 	"save", NULL, "scenario", 1, 1, "FILE",
 	"write the scenario as a complete INI file (atomically)", ses_save,
 	NULL, NULL
 };
+/* Two words, so that an unknown option after --scenario is named by the
+ * parser rather than refused by the count. */
 const cmd_entry cmd_reset_entry = {
-	"reset", NULL, "scenario", 0, 1, "[--scenario]",
+	"reset", NULL, "scenario", 0, 2, "[--scenario]",
 	"engine at rest, bottle full; --scenario: back to the file too",
 	ses_reset,
-	NULL, NULL
+	NULL, ses_reset_opts
 };
 const cmd_entry cmd_refill_entry = {
 	"refill", NULL, "sequence", 0, 0, "",
@@ -174,10 +184,20 @@ static int
 ses_reset(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_scenario *copy;
+	cmd_optval v;
 	char bar[64];
 	int st;
 
-	if (argc > 1 && strcmp(argv[1], "--scenario") != 0)
+	/* --scenario is its one option; another word, or it twice: the
+	 * usage */
+	for (int i = 1; i < argc; i++) {
+		if (argv[i][0] != '-')
+			return cmd_usage(ctx, &cmd_reset_entry);
+		if (cmd_opt_read(ctx, "reset", ses_reset_opts, argc, argv, &i,
+		                 &v) != CMD_OK)
+			return CMD_ERROR;
+	}
+	if (argc > 2)
 		return cmd_usage(ctx, &cmd_reset_entry);
 	if (argc == 1) {
 		if ((st = ses_rest(ctx)) != CMD_OK)

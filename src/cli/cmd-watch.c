@@ -12,6 +12,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli/cmd-opt.h"
 #include "tui/dash.h"
 #include "airstart/physics.h"
 
@@ -19,13 +20,56 @@
 
 static int watch_exec(cmd_ctx *, int, char **);
 
+/* The dashboard's speeds of time, as Tab offers them (watch_speed reads
+ * them, "2x" too). */
+static const char *const watch_speeds[] = {
+	"0.1", "0.2", "0.5", "1", "2", "5", "10", "max", NULL
+};
+static const cmd_opt watch_opt_trainee = {
+	.name = "--trainee", .kind = CMD_OPT_FLAG,
+	.help = "alone: the dashboard in the trainee's view, as after view "
+	        "trainee",
+};
+/* its own, not cmd_opt_no_faults: here it goes with compare alone */
+static const cmd_opt watch_opt_no_faults = {
+	.name = "--no-faults", .kind = CMD_OPT_FLAG,
+	.help = "with compare: each mode without the prepared faults",
+};
+static const cmd_opt watch_opt_replay = {
+	.name = "--replay", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "play the journal FILE (see record) back on the dashboard; "
+	        "not on a terminal, replay FILE",
+};
+static const cmd_opt watch_opt_speed = {
+	.name = "--speed", .arg = "X", .kind = CMD_OPT_TEXT,
+	.words = watch_speeds,
+	.help = "with --replay: X times real time, one of 0.1 0.2 0.5 1 2 5 "
+	        "10 or max (default 1)",
+};
+static const cmd_opt *const watch_opts[] = {
+	&watch_opt_trainee, &watch_opt_no_faults, &watch_opt_replay,
+	&watch_opt_speed, NULL
+};
+
 const cmd_entry cmd_watch_entry = {
 	"watch", "dashboard", "sequence", 0, 6, "[--trainee|compare MODES]",
 	"the live dashboard (a status line per second when not a terminal); "
 	"--replay FILE [--speed X] plays a journal back on it",
 	watch_exec,
-	NULL, NULL
+	NULL, watch_opts
 };
+
+/* What the words of `watch' say (watch_read): its options in any order,
+ * and `compare' as the first word with the modes after it. */
+typedef struct watch_args {
+	char *replay;                 /* --replay FILE: the word of argv */
+	const char *speed;            /* --speed X */
+	int replaying;                /* --replay given, with a file or not */
+	int trainee, no_faults;
+	int compare, nmodes;          /* nmodes may be one more than 4 */
+	char *modes[5];
+	int odd;                      /* a word that no form of watch takes */
+} watch_args;
 
 static int
 watch_done(const as_sim *s)
@@ -167,29 +211,67 @@ watch_speed(cmd_ctx *ctx, const char *w, double *speed)
 	                 "10 (times real time) or max", w);
 }
 
+/* The words into *a.  An unknown option is refused here with the nearest
+ * one; a value missing (the option the last word), --replay twice or a
+ * word out of place is only marked, for the usage of the form meant
+ * (watch_exec).  CMD_OK or reported. */
+static int
+watch_read(cmd_ctx *ctx, int argc, char **argv, watch_args *a)
+{
+	const cmd_opt *o;
+	cmd_optval v;
+
+	memset(a, 0, sizeof *a);
+	for (int i = 1; i < argc; i++) {
+		if (argv[i][0] != '-') {
+			if (i == 1 && strcmp(argv[i], "compare") == 0)
+				a->compare = 1;
+			else if (!a->compare)
+				a->odd = 1;
+			else if (a->nmodes < 5)
+				a->modes[a->nmodes++] = argv[i];
+			continue;
+		}
+		o = cmd_opt_find(watch_opts, argv[i]);
+		a->replaying |= o == &watch_opt_replay;
+		if (o != NULL && o->arg != NULL && i + 1 == argc) {
+			a->odd = 1;
+			break;
+		}
+		if (cmd_opt_read(ctx, "watch", watch_opts, argc, argv, &i, &v) !=
+		    CMD_OK)
+			return CMD_ERROR;
+		if (v.opt == &watch_opt_replay) {
+			a->odd |= a->replay != NULL;
+			a->replay = argv[i];   /* cmd_opt_read stepped onto FILE */
+		} else if (v.opt == &watch_opt_speed) {
+			a->speed = v.text;
+		} else if (v.opt == &watch_opt_trainee) {
+			a->trainee = 1;
+		} else {
+			a->no_faults = 1;
+		}
+	}
+	return CMD_OK;
+}
+
 /* watch --replay FILE [--speed X]: the journal played back on the
  * dashboard; anywhere else the batch `replay', which runs the very same
  * commands and checks. */
 static int
-watch_replay(cmd_ctx *ctx, int argc, char **argv, int tty)
+watch_replay(cmd_ctx *ctx, const watch_args *a, int tty)
 {
 	char err[800], w0[] = "replay";
 	char *av[] = { w0, NULL, NULL };
 	double speed = 1;
-	int i, r;
+	int r;
 
-	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--replay") == 0 && i + 1 < argc && !av[1])
-			av[1] = argv[++i];
-		else if (strcmp(argv[i], "--speed") == 0 && i + 1 < argc) {
-			if (watch_speed(ctx, argv[++i], &speed) != CMD_OK)
-				return CMD_ERROR;
-		} else
-			return ctx_error(ctx, "usage: watch --replay FILE [--speed "
-			                 "X]");
-	}
-	if (av[1] == NULL)
+	if (a->replay == NULL || a->odd || a->trainee || a->no_faults ||
+	    a->compare)
 		return ctx_error(ctx, "usage: watch --replay FILE [--speed X]");
+	if (a->speed != NULL && watch_speed(ctx, a->speed, &speed) != CMD_OK)
+		return CMD_ERROR;
+	av[1] = a->replay;
 	if (!tty)
 		return cmd_execute(ctx, 2, av);
 	fflush(ctx->out);
@@ -204,48 +286,50 @@ watch_replay(cmd_ctx *ctx, int argc, char **argv, int tty)
 	return CMD_OK;
 }
 
+/* The dashboard on the current start or on modes side by side; not on a
+ * terminal, their status lines. */
 static int
-watch_exec(cmd_ctx *ctx, int argc, char **argv)
+watch_live(cmd_ctx *ctx, char **modes, int n, int no_faults, int tty)
 {
 	char err[256];
-	char *modes[5];
-	int i, nmodes = 0, no_faults = 0, st, oview = ctx->trainee_view;
-	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
 
-	for (i = 1; i < argc; i++)
-		if (strcmp(argv[i], "--replay") == 0)
-			return watch_replay(ctx, argc, argv, tty);
-	if (argc == 2 && strcmp(argv[1], "--trainee") == 0) {
-		/* the trainee's view for the while (as `view trainee' has it):
-		 * the dashboard follows ctx->trainee_view */
-		ctx->trainee_view = 1;
-		st = watch_exec(ctx, 1, argv);
-		ctx->trainee_view = oview;
-		return st;
-	}
-	if (argc > 1) {
-		if (strcmp(argv[1], "compare") != 0)
-			return cmd_usage(ctx, &cmd_watch_entry);
-		for (i = 2; i < argc; i++) {
-			if (strcmp(argv[i], "--no-faults") == 0)
-				no_faults = 1;
-			else if (nmodes == 4)
-				return ctx_error(ctx, "watch compare: at most 4 modes");
-			else
-				modes[nmodes++] = argv[i];
-		}
-		if (nmodes < 2)
-			return cmd_usage(ctx, &cmd_watch_entry);
-	}
 	if (!tty)
-		return nmodes > 0 ? watch_compare_batch(ctx, modes, nmodes,
-		                                        no_faults) :
+		return n > 0 ? watch_compare_batch(ctx, modes, n, no_faults) :
 		       watch_batch(ctx);
 	/* the dashboard's columns follow the session's scenario, faults and
 	 * all (unless --no-faults), as its `:' commands change it */
 	fflush(ctx->out);
-	if (tui_dashboard(ctx, nmodes > 0 ? modes : NULL, nmodes, no_faults,
-	                  err, sizeof err) != 0)
+	if (tui_dashboard(ctx, n > 0 ? modes : NULL, n, no_faults, err,
+	                  sizeof err) != 0)
 		return ctx_error(ctx, "watch: %s", err);
 	return CMD_OK;
+}
+
+static int
+watch_exec(cmd_ctx *ctx, int argc, char **argv)
+{
+	watch_args a;
+	int st, oview = ctx->trainee_view;
+	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
+
+	if (watch_read(ctx, argc, argv, &a) != CMD_OK)
+		return CMD_ERROR;
+	if (a.replaying)
+		return watch_replay(ctx, &a, tty);
+	if (a.trainee && argc == 2) {
+		/* the trainee's view for the while (as `view trainee' has it):
+		 * the dashboard follows ctx->trainee_view */
+		ctx->trainee_view = 1;
+		st = watch_live(ctx, NULL, 0, 0, tty);
+		ctx->trainee_view = oview;
+		return st;
+	}
+	if (a.odd || a.trainee || a.speed != NULL ||
+	    (a.no_faults && !a.compare))
+		return cmd_usage(ctx, &cmd_watch_entry);
+	if (a.nmodes > 4)
+		return ctx_error(ctx, "watch compare: at most 4 modes");
+	if (a.compare && a.nmodes < 2)
+		return cmd_usage(ctx, &cmd_watch_entry);
+	return watch_live(ctx, a.modes, a.nmodes, a.no_faults, tty);
 }

@@ -350,14 +350,12 @@ cpl_args_fuel_logic(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		cpl_choices(c, "fuel.logic");
 }
 
+/* report [--csv | --html FILE]: one option, its table's (the file after
+ * --html is the table's too, complete.c). */
 void
 cpl_args_report(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	static const char *const opts[] = { "--csv", "--html", NULL };
-
 	(void)ctx;
 	if (nw == 1)
-		cpl_words(c, opts);
-	else if (nw == 2 && strcmp(w[1], "--html") == 0)
-		cpl_files(c);
+		cpl_options(c, w[0]);
 }

@@ -320,7 +320,8 @@ cpl_options(cpl *c, const char *cmd)
 }
 
 /* Where the command's option table (cmd-opt.h) says what comes: the value
- * of the option before the cursor, an option's name for a word begun
+ * of the option before the cursor (a text's usual words, as watch
+ * --speed's, when it has them), an option's name for a word begun
  * with '-', the files after --merge FILE....  1: done; 0: the command's
  * own callback goes on (after a quantity's number its units are offered
  * first, the unit being optional). */
@@ -332,12 +333,13 @@ cpl_by_options(cpl *c, const cmd_entry *ce, int nw, char **w)
 	if (ce->opts == NULL)
 		return 0;
 	if (nw >= 2 && (o = cmd_opt_find(ce->opts, w[nw - 1])) != NULL) {
-		if (o->kind == CMD_OPT_WORD)
+		if ((o->kind == CMD_OPT_WORD || o->kind == CMD_OPT_TEXT) &&
+		    o->words != NULL)
 			cpl_words(c, o->words);
 		else if (o->kind == CMD_OPT_FILE)
 			cpl_files(c);
 		if (o->kind != CMD_OPT_FLAG && o->kind != CMD_OPT_FILES)
-			return 1;   /* a number or text: nothing to offer */
+			return 1;   /* a value: nothing else goes here */
 	}
 	if (c->word[0] == '-') {
 		cpl_options(c, w[0]);

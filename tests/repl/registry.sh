@@ -143,8 +143,9 @@ for n in $names; do
 	# the options an option table has are listed by help
 	[ -s "$tmp/help-opts" ] && echo "$n" >>"$tmp/with-opts"
 done
-# the study commands have their tables: a help that lost its list fails
-for n in campaign compare size sensitivity sweep; do
+# the commands with option tables: a help that lost its list fails
+for n in campaign compare size sensitivity sweep plot report debrief watch \
+	reset; do
 	grep -qx "$n" "$tmp/with-opts" 2>/dev/null ||
 		{ echo "help $n lists no option"; bad=1; }
 done

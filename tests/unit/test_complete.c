@@ -227,6 +227,13 @@ test_modes_metrics_events(void **state)
 	expect_exactly("onerror c", "continue");
 	expect_exactly("report -", "--csv --html");
 	expect_exactly("report --h", "--html");
+	expect_exactly("report --csv ", "");
+	expect_exactly("reset --", "--scenario");
+	expect_exactly("watch --", "--trainee --no-faults --replay --speed");
+	expect_exactly("watch --replay j.air --sp", "--speed");
+	expect_exactly("watch --replay j.air --speed ",
+	               "0.1 0.2 0.5 1 2 5 10 max");
+	expect_exactly("watch --replay j.air --speed m", "max");
 	/* the options and their values are the option tables' */
 	expect_exactly("compare pid --c", "--csv");
 	expect_has("compare ", "pid");

@@ -4,7 +4,9 @@
  * after `help inject', every event after `help events', every metric
  * after `help report'; the fault words agree with the enum of kinds and
  * with the parser; every option of a command's option table is listed
- * by `help COMMAND', offered by Tab and taken by the command's parser.
+ * by `help COMMAND', offered by Tab and taken by the command's parser;
+ * the forms of the commands whose grammar is more than a list of
+ * options still get their usage.
  * (tests/repl/registry.sh holds the man page to the same help.)
  */
 #include <setjmp.h>
@@ -264,7 +266,9 @@ test_options(void **state)
 		ctx_free(&cctx);
 		free(help);
 	}
-	assert_true(with >= 5);   /* campaign, compare, size, sensitivity, sweep */
+	/* campaign, compare, size, sensitivity, sweep, plot, report,
+	 * debrief, watch, reset */
+	assert_true(with >= 10);
 }
 
 /* The refusals: a near name is suggested, a far one gets the list; a
@@ -291,6 +295,73 @@ test_option_errors(void **state)
 		{ "sensitivity starts --by", "sensitivity: --by needs a value" },
 		{ "campaign --max x",
 		  "campaign: --max 'x': give a whole number from 1 to 10000" },
+		{ "report --htm x.html",
+		  "report: unknown option '--htm'; did you mean '--html'?" },
+		{ "report -x", "report: unknown option '-x'; use --csv, "
+		  "--html FILE" },
+		{ "debrief --cvs d.txt",
+		  "debrief: unknown option '--cvs'; did you mean '--csv'?" },
+		{ "watch --replay j.air --sped 2",
+		  "watch: unknown option '--sped'; did you mean '--speed'?" },
+		{ "watch compare pid onoff --no-fault",
+		  "watch: unknown option '--no-fault'; did you mean "
+		  "'--no-faults'?" },
+		{ "watch --bogus", "watch: unknown option '--bogus'; use "
+		  "--trainee, --no-faults, --replay FILE, --speed X" },
+		{ "reset --scenari",
+		  "reset: unknown option '--scenari'; did you mean "
+		  "'--scenario'?" },
+	};
+
+	(void)state;
+	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		char *err;
+
+		assert_int_equal(run_err(cases[k].line, &err), CMD_ERROR);
+		if (strstr(err, cases[k].want) == NULL)
+			fail_msg("'%s': got '%s', want '%s'", cases[k].line, err,
+			         cases[k].want);
+		free(err);
+	}
+}
+
+/* The words each option takes, in a form the command does not: the usage
+ * of the form, as before the commands had tables (a missing value
+ * included, for report's and watch's usage say more than "needs a file
+ * name"), and watch's own refusal of a speed. */
+static void
+test_option_forms(void **state)
+{
+	static const struct {
+		const char *line, *want;
+	} cases[] = {
+		{ "report --html", "usage: report [--csv | --html FILE]" },
+		{ "report --csv --csv", "usage: report [--csv | --html FILE]" },
+		{ "report --csv --html x.html",
+		  "usage: report [--csv | --html FILE]" },
+		{ "report now", "usage: report [--csv | --html FILE]" },
+		{ "debrief --csv", "usage: debrief [--csv] FILE" },
+		{ "debrief d.txt --csv", "usage: debrief [--csv] FILE" },
+		{ "watch --replay", "usage: watch --replay FILE [--speed X]" },
+		{ "watch --replay j.air --speed",
+		  "usage: watch --replay FILE [--speed X]" },
+		{ "watch --replay j.air --replay k.air",
+		  "usage: watch --replay FILE [--speed X]" },
+		{ "watch --replay j.air --no-faults",
+		  "usage: watch --replay FILE [--speed X]" },
+		{ "watch --replay j.air --speed 3",
+		  "watch --speed: '3': one of 0.1 0.2 0.5 1 2 5 10 (times real "
+		  "time) or max" },
+		{ "watch --trainee compare", "usage: watch [--trainee|compare" },
+		{ "watch --speed 2", "usage: watch [--trainee|compare" },
+		{ "watch --no-faults", "usage: watch [--trainee|compare" },
+		{ "watch --no-faults compare pid onoff",
+		  "usage: watch [--trainee|compare" },
+		{ "watch compare pid", "usage: watch [--trainee|compare" },
+		{ "watch compare pid onoff pid-aw pid onoff",
+		  "watch compare: at most 4 modes" },
+		{ "reset --scenario --scenario", "usage: reset [--scenario]" },
+		{ "reset --scenario now", "usage: reset [--scenario]" },
 	};
 
 	(void)state;
@@ -314,6 +385,7 @@ main(void)
 		cmocka_unit_test(test_events_and_metrics),
 		cmocka_unit_test(test_options),
 		cmocka_unit_test(test_option_errors),
+		cmocka_unit_test(test_option_forms),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
