@@ -74,7 +74,7 @@ cmd_print_new_events(cmd_ctx *ctx)
 	int n = as_sim_event_count(ctx->sim);
 
 	for (; ctx->events_shown < n; ctx->events_shown++)
-		if (!ctx->quiet)
+		if (!ctx->quiet && !ctx->event_pane)
 			seq_print_event(ctx, as_sim_event_at(ctx->sim,
 			                                     ctx->events_shown));
 }

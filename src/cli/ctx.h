@@ -87,6 +87,9 @@ typedef struct cmd_ctx {
 	long line;              /* line in source, 1-based */
 	int interactive;        /* a person at a terminal reads the output */
 	int quiet;              /* -q: no banner, no progress lines */
+	int event_pane;         /* the dashboard's event pane shows the
+	                           start's events: the commands it runs leave
+	                           them out of their output */
 	int onerror;            /* enum ctx_onerror */
 	int depth;              /* nesting of `source' */
 	const char *script_dir; /* folder of the script being run, which

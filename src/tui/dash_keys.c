@@ -37,7 +37,7 @@ dash_command(dash *d, const char *line)
 {
 	cmd_ctx *ctx = d->ctx;
 	char *buf;
-	int st;
+	int st, pane;
 
 	if (d->trainee && dash_trainee_command(d, line))
 		return d->msg_alarm ? CMD_ERROR : CMD_OK;  /* refused, or sent */
@@ -48,16 +48,26 @@ dash_command(dash *d, const char *line)
 		dash_message(d, 0, "running");
 		return CMD_OK;
 	}
+	/* the pane lists the start's events: a key's message is what else
+	 * the command said (a start's "0.000 s start ..." would stand under
+	 * the list long after, as if it came last) */
+	pane = ctx->event_pane;
+	ctx->event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
+	ctx->event_pane = pane;
 	if (buf == NULL) {           /* it did not run */
 		dash_message(d, 1, "cannot capture the output");
 		return st;
 	}
 	dash_capture(d, buf);
 	free(buf);
-	if (d->nout > 0)
-		dash_message(d, st != CMD_OK, "%s%s", d->out[d->nout - 1],
-		             d->nout > 1 ? "  [more in the event pane]" : "");
+	/* one line in the message line; more in the pane, which has the last
+	 * one too */
+	if (d->nout > 1)
+		dash_message(d, st != CMD_OK, "%s: %d lines of output above", line,
+		             d->nout);
+	else if (d->nout == 1)
+		dash_message(d, st != CMD_OK, "%s", d->out[0]);
 	else
 		dash_message(d, st != CMD_OK, "%s: %s", line,
 		             st == CMD_OK ? "ok" : "failed");

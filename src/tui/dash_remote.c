@@ -49,7 +49,7 @@ rm_frame(dash *d, const share_frame *f, char *title, size_t tlen)
 }
 
 /* An answer of the session: one line in the message line, more in the
- * event pane as the `:' line's output shows. */
+ * event pane as the `:' line's output shows (the message line says so). */
 static void
 rm_text(dash *d, const char *text, size_t len)
 {
@@ -68,9 +68,10 @@ rm_text(dash *d, const char *text, size_t len)
 	     line = strtok_r(NULL, "\n", &save))
 		if (d->nout < DASH_OUT_LINES)
 			snprintf(d->out[d->nout++], sizeof d->out[0], "%s", line);
-	if (d->nout > 0)
-		dash_message(d, alarm, "%s%s", d->out[d->nout - 1],
-		             d->nout > 1 ? "  [more in the event pane]" : "");
+	if (d->nout > 1)
+		dash_message(d, alarm, "the answer: %d lines above", d->nout);
+	else if (d->nout == 1)
+		dash_message(d, alarm, "%s", d->out[0]);
 	if (d->nout <= 1)
 		d->nout = 0;
 	free(s);

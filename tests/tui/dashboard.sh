@@ -21,6 +21,7 @@ r=ok
 tui_wait $S 'READY' || r=fail
 tmx send-keys -t $S s
 tui_wait $S 'PURGING' || r=fail
+started=$(tui_cap $S)
 tmx send-keys -t $S p
 tui_wait $S 'PAUSED' || r=fail
 pane=$(tui_cap $S)
@@ -37,6 +38,22 @@ near "$g_rpm" "$s_rpm" 0.051 || { r=fail; echo "    speed $g_rpm vs $s_rpm" >&2;
 near "$g_bar" "$s_bar" 0.0051 || { r=fail; echo "    bottle $g_bar vs $s_bar" >&2; }
 near "$g_purge" "$s_purge" 0.5 || { r=fail; echo "    purge $g_purge vs $s_purge" >&2; }
 tui_check $r "gauges read what the engine reports ($g_rpm rpm, $g_bar bar, $g_purge %)"
+
+# a key's message is what its command said beyond the start's events,
+# which the pane lists once (the start's own "0.000 s start" stood under
+# the list as the message, as if it came last); a longer output is in the
+# pane, the message says so
+r=ok
+n=$(printf '%s\n' "$started" | grep -c '0\.000 s  start ')
+[ "$n" = 1 ] || { r=fail; echo "    the start's event shown $n times" >&2; }
+printf '%s\n' "$started" | tail -2 | head -1 | grep -q '^start: ok *$' ||
+	{ r=fail; echo "    no 'start: ok' over the keys:" >&2; printf '%s\n' "$started" >&2; }
+tmx send-keys -t $S ':events' Enter
+tui_wait $S '^events: [0-9]+ lines of output above *$' || r=fail
+tui_wait $S '^OUTPUT \(any key closes\)' || r=fail
+tmx send-keys -t $S Escape
+tui_wait $S '^EVENTS AND ALARMS' || r=fail
+tui_check $r "a key's message leaves the start's events to the pane; more output is above"
 
 # a fault from the menu: misfire on cylinder 3
 r=ok
