@@ -302,7 +302,9 @@ plot_compare(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	if ((q = plot_find_qty(name, strlen(name))) == NULL)
 		return ctx_error(ctx, "plot compare: unknown quantity '%s'; use "
 		                 "one of %s", name, PLOT_QTY_NAMES);
-	snprintf(f->title, sizeof f->title, "compare: %s by mode", q->label);
+	/* the columns are modes, or designs (`compare tank.volume=1,1.5') */
+	snprintf(f->title, sizeof f->title, "compare: %s by %s", q->label,
+	         ps->cmp_kind[0] ? ps->cmp_kind : "mode");
 	/* a row per revolution: revolutions are the natural x */
 	if (time)
 		plot_set_axis(&f->x, "time", "s");

@@ -204,6 +204,15 @@ test_compare(void **state)
 	assert_string_equal(f.y[0].unit, "bar");
 	assert_true(f.s[0].y[f.s[0].n - 1] < f.s[1].y[f.s[1].n - 1]);
 	plot_free(&f);
+	/* the title names what the columns are */
+	assert_int_equal(build("plot compare", &f), CMD_OK);
+	assert_string_equal(f.title, "compare: speed by mode");
+	plot_free(&f);
+	run("compare tank.volume=0.5,1.0\n");
+	assert_int_equal(build("plot compare", &f), CMD_OK);
+	assert_string_equal(f.title, "compare: speed by design");
+	assert_string_equal(f.s[1].name, "tank.volume=1.0");
+	plot_free(&f);
 }
 
 static void
