@@ -11,6 +11,8 @@
 #                   built with clang under ASan and UBSan in build-fuzz/
 #   make install    PREFIX=/usr/local DESTDIR=
 #   SAN=1           AddressSanitizer + UBSan build in build-san/
+#   CLANG=1         the same build with clang in build-clang/ (CI builds
+#                   it for clang's warnings: `make CLANG=1 all unit')
 #   WERROR=1        warnings are errors (CI)
 
 PREFIX ?= /usr/local
@@ -35,6 +37,12 @@ B = build-fuzz
 CC = clang
 OPT = -O1
 SANFLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+else ifeq ($(CLANG),1)
+# the warnings of both compilers hold the code (DESIGN: clean with gcc and
+# clang); clang's -Wformat-nonliteral, for one, is gcc's only at -Wformat=2
+B = build-clang
+CC = clang
+SANFLAGS =
 else
 B = build
 SANFLAGS =
@@ -264,7 +272,7 @@ $(B)/bench: tools/bench.c $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
 
 deps:
-	@sh tools/deps.sh $(DEB_PACKAGES)
+	@sh tools/deps.sh $(DEB_PACKAGES) $(if $(filter 1,$(CLANG)),clang)
 
 # The engine library must stay free of terminal code and process exits.
 check-layering:
@@ -278,6 +286,6 @@ install: all
 	install -m 644 scenarios/* $(DESTDIR)$(PREFIX)/share/airstart/scenarios/
 
 clean:
-	rm -rf build build-san build-fuzz
+	rm -rf build build-san build-fuzz build-clang
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

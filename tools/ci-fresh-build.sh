@@ -47,7 +47,8 @@ exec '$(command -v id)' \"\$@\""
 fresh() {
 	mkdir "$tmp/$1" &&
 		(cd "$top" && tar -cf - --exclude=./build --exclude=./build-san \
-			--exclude=./build-fuzz --exclude=./.git .) |
+			--exclude=./build-fuzz --exclude=./build-clang \
+			--exclude=./.git .) |
 		(cd "$tmp/$1" && tar -xf -)
 }
 

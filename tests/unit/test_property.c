@@ -99,6 +99,11 @@ pick(draw *d, int n)
 	return (int)(rng_uniform(&d->r) * n);
 }
 
+static void note(draw *d, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+static int put(draw *d, const char *name, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
 static void
 note(draw *d, const char *fmt, ...)
 {
