@@ -13,11 +13,14 @@
 #include <stdio.h>
 
 /* Index i of the cell [x[i], x[i+1]] holding v, and the weight of x[i+1];
- * the weight is clamped to [0, 1] outside the axis. */
+ * the weight is clamped to [0, 1] outside the axis.  guess is (n - 1) over
+ * the axis's span and inv each cell's reciprocal width, as cat_prepare
+ * keeps them (NULL: divide). */
 static void
-locate(const double *x, int n, double v, int *i, double *w)
+locate_by(const double *x, int n, double v, double guess, const double *inv,
+          int *i, double *w)
 {
-	int lo = 0, hi = n - 1;
+	int lo;
 
 	if (!(v > x[0])) {   /* NaN too: the guess below would be undefined */
 		*i = 0;
@@ -32,39 +35,37 @@ locate(const double *x, int n, double v, int *i, double *w)
 	/* catalogues are tabulated on (near) even steps: guess the cell from
 	 * the axis's span, then walk to it; exact for any ascending axis, one
 	 * step for an even one (the hot path of the pipe loop) */
-	lo = (int)((v - x[0]) / (x[n - 1] - x[0]) * (n - 1));
+	lo = (int)((v - x[0]) * guess);
 	if (lo > n - 2)
 		lo = n - 2;
 	while (lo > 0 && x[lo] > v)
 		lo--;
-	while (lo < hi - 1 && x[lo + 1] <= v)
+	while (lo < n - 2 && x[lo + 1] <= v)
 		lo++;
 	*i = lo;
-	*w = (v - x[lo]) / (x[lo + 1] - x[lo]);
+	if (inv == NULL) {
+		*w = (v - x[lo]) / (x[lo + 1] - x[lo]);
+		return;
+	}
+	*w = (v - x[lo]) * inv[lo];
+	if (*w > 1.0)
+		*w = 1.0;   /* the reciprocal's rounding, at most an ulp */
+}
+
+static void
+locate(const double *x, int n, double v, int *i, double *w)
+{
+	locate_by(x, n, v, (n - 1) / (x[n - 1] - x[0]), NULL, i, w);
 }
 
 void
 cat_speed_cell(const as_catalogue *c, double omega, cat_cell *cell)
 {
-	const double *x = c->speed;
-	int n = c->n_speed, i;
-
-	if (!c->prepared || !(omega > x[0]) || omega >= x[n - 1]) {
-		locate(x, n, omega, &cell->i, &cell->w);
-		return;
-	}
-	/* locate's walk from a multiplied guess, and the weight so */
-	i = (int)((omega - x[0]) * c->speed_guess);
-	if (i > n - 2)
-		i = n - 2;
-	while (i > 0 && x[i] > omega)
-		i--;
-	while (i < n - 2 && x[i + 1] <= omega)
-		i++;
-	cell->i = i;
-	cell->w = (omega - x[i]) * c->inv_dspeed[i];
-	if (cell->w > 1.0)
-		cell->w = 1.0;   /* the reciprocal's rounding, at most an ulp */
+	if (c->prepared)
+		locate_by(c->speed, c->n_speed, omega, c->speed_guess,
+		          c->inv_dspeed, &cell->i, &cell->w);
+	else
+		locate(c->speed, c->n_speed, omega, &cell->i, &cell->w);
 }
 
 /* The value at pressure weight wp of a table column pair lo, hi (the

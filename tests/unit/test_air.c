@@ -453,6 +453,92 @@ test_air_loop_edges(void **state)
 	assert_memory_equal(&o, &o2, sizeof o);
 }
 
+/* x and y agree to within tol of the larger of their sizes (the pieces'
+ * numbers are products of the same few numbers, a few roundings apart). */
+static int
+close_enough(double x, double y, double tol)
+{
+	double scale = fmax(fabs(x), fabs(y));
+
+	if (isinf(x) || isinf(y))
+		return x == y;
+	return fabs(x - y) <= tol * scale;
+}
+/* macros, so that a failure names the line of the comparison */
+#define assert_close(x, y, tol) assert_true(close_enough(x, y, tol))
+#define assert_abs(x, y, tol) assert_true(fabs((x) - (y)) <= (tol))
+
+static double
+piece_flow(const cat_piece *pc, double p)
+{
+	double d = p - pc->base;
+
+	return pc->f0 + d * (pc->f1 + d * pc->f2);
+}
+
+static double
+piece_torque(const cat_piece *pc, double p)
+{
+	return pc->t0 + (p - pc->base) * pc->t1;
+}
+
+/* The pipe loop's lookups on a prepared table (reciprocals multiplied)
+ * and on the same table unprepared (divided): the same cell and piece to
+ * a few ulps, at random speeds and pressures on an even and an uneven
+ * axis, off both ends too. */
+static void
+test_prepared_lookups_match(void **state)
+{
+	as_catalogue cats[3], raw;
+	unsigned long seed = 777;
+	double fmax_f = 0.0, fmax_t = 0.0;
+
+	(void)state;
+	fill_linear_catalogue(&cats[0]);
+	fill_curved_catalogue(&cats[1]);   /* uneven pressures */
+	cats[2] = cats[1];                 /* and uneven speeds */
+	for (int is = 0; is < cats[2].n_speed; is++)
+		cats[2].speed[is] = 4.0 * is + 0.5 * is * is;
+	for (int n = 0; n < 6000; n++) {
+		as_catalogue *c = &cats[n % 3];
+		double w = uniform(&seed, -2.0, 30.0);
+		double p = uniform(&seed, -0.5, 40.0) * 1e5;
+		cat_cell a, b;
+		cat_piece pa, pb;
+
+		cat_prepare(c);
+		raw = *c;
+		raw.prepared = 0;
+		for (int k = 0; k < c->n_speed * c->n_pressure; k++) {
+			fmax_f = fmax(fmax_f, c->flow[k]);
+			fmax_t = fmax(fmax_t, c->torque[k]);
+		}
+		cat_speed_cell(c, w, &a);
+		cat_speed_cell(&raw, w, &b);
+		assert_int_equal(a.i, b.i);
+		assert_close(a.w, b.w, 4e-16);
+		assert_true(a.w >= 0.0 && a.w <= 1.0);
+		cat_piece_at(c, &a, p, &pa);
+		cat_piece_at(&raw, &b, p, &pb);
+		assert_true(pa.lo == pb.lo && pa.hi == pb.hi && pa.base == pb.base);
+		/* what the loop takes of a piece: the flow and torque at p, to
+		 * ulps of the table's largest (a weight next to 1 leaves 1 - w
+		 * with few digits, so a term can differ by more of itself) */
+		assert_abs(piece_flow(&pa, p), piece_flow(&pb, p), 1e-15 * fmax_f);
+		assert_abs(piece_torque(&pa, p), piece_torque(&pb, p),
+		           1e-15 * fmax_t);
+		/* the free-running starter (unprepared, its free speeds found
+		 * again: the same numbers cat_prepare keeps); its bounds come
+		 * from the free speed's slope, a few ulps apart */
+		cat_piece_free(c, p, &pa);
+		cat_piece_free(&raw, p, &pb);
+		assert_true(pa.base == pb.base);
+		assert_close(pa.lo, pb.lo, 1e-15);
+		assert_close(pa.hi, pb.hi, 1e-15);
+		assert_abs(piece_flow(&pa, p), piece_flow(&pb, p), 1e-15 * fmax_f);
+	}
+}
+
 int
 main(void)
 {
@@ -467,6 +553,7 @@ main(void)
 		cmocka_unit_test_setup(test_air_loop, setup),
 		cmocka_unit_test_setup(test_air_loop_against_bisection, setup),
 		cmocka_unit_test_setup(test_air_loop_edges, setup),
+		cmocka_unit_test_setup(test_prepared_lookups_match, setup),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
