@@ -324,8 +324,10 @@ watch_exec(cmd_ctx *ctx, int argc, char **argv)
 		ctx->trainee_view = oview;
 		return st;
 	}
-	if (a.odd || a.trainee || a.speed != NULL ||
-	    (a.no_faults && !a.compare))
+	if (a.speed != NULL)
+		return ctx_error(ctx, "watch: --speed goes with --replay: usage: "
+		                 "watch --replay FILE [--speed X]");
+	if (a.odd || a.trainee || (a.no_faults && !a.compare))
 		return cmd_usage(ctx, &cmd_watch_entry);
 	if (a.nmodes > 4)
 		return ctx_error(ctx, "watch compare: at most 4 modes");
