@@ -160,11 +160,15 @@ fail:
 	return NULL;
 }
 
-/* A pool of count items read from the n bytes at p into *base, its
- * capacity count; 0, or -1 out of memory. */
+/* A pool of count items read from the n bytes at p into *base (one a
+ * damaged file gave before is dropped), its capacity count; 0, or -1 out
+ * of memory. */
 static int
 pool_in(void **base, int *cap, int count, const unsigned char *p, size_t n)
 {
+	free(*base);
+	*base = NULL;
+	*cap = 0;
 	if (n > 0 && (*base = malloc(n)) == NULL)
 		return -1;
 	if (n > 0)
