@@ -353,7 +353,8 @@ test_option_forms(void **state)
 		  "watch --speed: '3': one of 0.1 0.2 0.5 1 2 5 10 (times real "
 		  "time) or max" },
 		{ "watch --trainee compare", "usage: watch [--trainee|compare" },
-		{ "watch --speed 2", "usage: watch [--trainee|compare" },
+		{ "watch --speed 2", "watch: --speed goes with --replay: usage: "
+		  "watch --replay FILE [--speed X]" },
 		{ "watch --no-faults", "usage: watch [--trainee|compare" },
 		{ "watch --no-faults compare pid onoff",
 		  "usage: watch [--trainee|compare" },
