@@ -258,6 +258,7 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                const char *line)
 {
 	int ostatus = ctx->status, oview = ctx->trainee_view;
+	int opane = ctx->event_pane;
 	int oshown = ctx->events_shown, st;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
@@ -273,11 +274,13 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	 * exit status and the events the prompt has still to print stay
 	 * the instructor's; the command sees the trainee's view */
 	ctx->trainee_view = 1;
+	ctx->event_pane = p->panel;   /* a panel lists them itself */
 	st = script_run_captured(ctx, line, &buf);
 	len = buf != NULL ? strlen(buf) : 0;
 	ctx->line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
+	ctx->event_pane = opane;
 	/* the instructor's prompt prints what the trainee's command logged
 	 * (all of a new start's events) with its next command that does */
 	ctx->events_shown = ctx->sim == osim ? oshown : 0;

@@ -24,6 +24,8 @@ typedef struct share_peer {
 	char in[SHARE_LINE_MAX + 1]; /* a command line coming in */
 	size_t inlen;
 	int overlong;                /* the line in[] is too long: dropped */
+	int panel;                   /* a panel (SHARE_PANEL_LINE): it lists
+	                                the events itself */
 	unsigned char *out;          /* queued to send */
 	size_t outlen, outoff, outcap;
 	int need_frame;              /* joined: a frame even if unchanged */

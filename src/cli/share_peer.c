@@ -164,6 +164,8 @@ share_read(cmd_ctx *ctx, share_server *sv, share_peer *p)
 				const char *m = "a command line of at most 511 bytes";
 
 				(void)share_queue(p, SHARE_TEXT, m, strlen(m));
+			} else if (strcmp(p->in, SHARE_PANEL_LINE) == 0) {
+				p->panel = 1;
 			} else if (p->inlen > 0 && lines++ < 8) {
 				share_run_line(ctx, sv, p, p->in);
 			}

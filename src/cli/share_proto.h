@@ -3,7 +3,7 @@
  * instructor to a trainee: messages, each a share_hdr and its payload (a
  * hello with the layout, frames of what the panel draws, text, and a last
  * word before the socket closes).  From a trainee: command lines of text,
- * each ended by a newline.
+ * each ended by a newline (a panel's first says it is one).
  *
  * Both ends are the same build on the same machine, so a frame is the
  * dashboard's own structs as bytes; the hello's sizes and the version
@@ -21,6 +21,10 @@
 #define SHARE_VERSION 1
 #define SHARE_TEXT_MAX 4096          /* bytes of one text message */
 #define SHARE_LINE_MAX 512           /* bytes of a trainee's command line */
+/* A trainee's panel sends this line first: it lists the start's events
+ * from the frames, so the answers to its commands leave them out (a
+ * batch `--join' sends none and gets them in the answers' text). */
+#define SHARE_PANEL_LINE "#panel"
 
 enum share_msg {
 	SHARE_HELLO = 1,   /* share_hello */

@@ -137,6 +137,13 @@ tui_join(const char *path, char *msg, size_t msglen)
 		                "terminal"), -1;
 	if ((c = share_client_open(path, msg, msglen)) == NULL)
 		return -1;
+	/* a panel: the answers leave out the events its pane lists (a failed
+	 * send shows as the session's end in the loop) */
+	{
+		char why[256];
+
+		(void)share_client_send(c, SHARE_PANEL_LINE, why, sizeof why);
+	}
 	/* a context for the panel's own needs (its title's fallback, the
 	 * freeze flag); the session itself is the instructor's */
 	sc = as_scenario_new_default(msg, msglen);

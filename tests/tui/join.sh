@@ -38,6 +38,8 @@ tui_check $r "a second terminal joins the shared session; the instructor is told
 r=ok
 tmx send-keys -t ins:1 ':start' Enter
 tui_wait ins:0 "share: trainee 1 ran 'start': ok" || r=fail
+# its message is the answer less the events its pane lists
+tui_wait ins:1 '^start: ok *$' || r=fail
 tui_wait ins:0 'onoff CRANKING 0\.0s> *$' || r=fail     # the prompt drawn anew
 tmx send-keys -t ins:0 'run 3 s' Enter
 tui_wait ins:0 '0\.000 s +start +start: bottle' || r=fail # its events here too
