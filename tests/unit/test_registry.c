@@ -271,14 +271,31 @@ test_options(void **state)
 	assert_true(with >= 10);
 }
 
+/* A command line and a part of the error it must be refused with. */
+typedef struct refusal {
+	const char *line, *want;
+} refusal;
+
+static void
+assert_refusals(const refusal *cases, size_t n)
+{
+	for (size_t k = 0; k < n; k++) {
+		char *err;
+
+		assert_int_equal(run_err(cases[k].line, &err), CMD_ERROR);
+		if (strstr(err, cases[k].want) == NULL)
+			fail_msg("'%s': got '%s', want '%s'", cases[k].line, err,
+			         cases[k].want);
+		free(err);
+	}
+}
+
 /* The refusals: a near name is suggested, a far one gets the list; a
  * missing or bad value says what is allowed. */
 static void
 test_option_errors(void **state)
 {
-	static const struct {
-		const char *line, *want;
-	} cases[] = {
+	static const refusal cases[] = {
 		{ "campaign --ensemble-sed 3",
 		  "campaign: unknown option '--ensemble-sed'; did you mean "
 		  "'--ensemble-seed'?" },
@@ -314,15 +331,7 @@ test_option_errors(void **state)
 	};
 
 	(void)state;
-	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-		char *err;
-
-		assert_int_equal(run_err(cases[k].line, &err), CMD_ERROR);
-		if (strstr(err, cases[k].want) == NULL)
-			fail_msg("'%s': got '%s', want '%s'", cases[k].line, err,
-			         cases[k].want);
-		free(err);
-	}
+	assert_refusals(cases, sizeof cases / sizeof cases[0]);
 }
 
 /* The words each option takes, in a form the command does not: the usage
@@ -332,9 +341,7 @@ test_option_errors(void **state)
 static void
 test_option_forms(void **state)
 {
-	static const struct {
-		const char *line, *want;
-	} cases[] = {
+	static const refusal cases[] = {
 		{ "report --html", "usage: report [--csv | --html FILE]" },
 		{ "report --csv --csv", "usage: report [--csv | --html FILE]" },
 		{ "report --csv --html x.html",
@@ -366,15 +373,7 @@ test_option_forms(void **state)
 	};
 
 	(void)state;
-	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-		char *err;
-
-		assert_int_equal(run_err(cases[k].line, &err), CMD_ERROR);
-		if (strstr(err, cases[k].want) == NULL)
-			fail_msg("'%s': got '%s', want '%s'", cases[k].line, err,
-			         cases[k].want);
-		free(err);
-	}
+	assert_refusals(cases, sizeof cases / sizeof cases[0]);
 }
 
 int
