@@ -127,8 +127,10 @@ dash_inject(dash *d, int kind)
 	case 2: snprintf(line, sizeof line, "inject starter-wear 0.7"); break;
 	default: snprintf(line, sizeof line, "inject leak 0.05"); break;
 	}
-	if (dash_command(d, line) == CMD_OK)
-		dash_message(d, 0, "fault injected: %s", line + 7);
+	/* its message is inject's own: the fault's number, what it is and
+	 * when it applies (this start, or the next ones once this has
+	 * ended) */
+	(void)dash_command(d, line);
 	return 0;
 }
 

@@ -58,7 +58,7 @@ tui_check $r "a key's message leaves the start's events to the pane; more output
 # a fault from the menu: misfire on cylinder 3
 r=ok
 tmx send-keys -t $S f 3 m
-tui_wait $S 'fault injected' || r=fail
+tui_wait $S '^fault #1 prepared: misfire 3, from the start button' || r=fail
 tui_wait $S 'misfire' || r=fail
 if "$airstart" -q -c 'help faults' >/dev/null 2>&1; then
 	tmx send-keys -t $S ':faults' Enter

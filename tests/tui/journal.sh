@@ -24,7 +24,7 @@ tui_wait $S 'PURGING|FUEL ON' 20 || r=fail
 tmx send-keys -t $S n
 tui_wait $S 'one revolution; paused' || r=fail
 tmx send-keys -t $S f 2 m
-tui_wait $S 'fault injected: misfire 2' || r=fail
+tui_wait $S '^fault #1 prepared: misfire 2, from the start button' || r=fail
 tmx send-keys -t $S p
 tui_wait $S 'RUNNING|FAILED' 60 || r=fail
 tmx send-keys -t $S a
