@@ -26,28 +26,53 @@
 #include "cli/complete.h"
 #include "cli/ctx.h"
 
-/* What the command line prints, malloc'ed. */
-static char *
-run(const char *line)
+/* Run line (words split at spaces) in a fresh session; its output and
+ * its error stream into *out and *errout (malloc'ed; NULL: dropped).
+ * Returns the command's status. */
+static int
+run_line(const char *line, char **out, char **errout)
 {
-	char err[256], *buf = NULL, *argv[4], copy[128];
-	size_t len = 0;
-	int argc = 0;
+	char err[256], *obuf = NULL, *ebuf = NULL, *argv[16], copy[256];
+	size_t olen = 0, elen = 0;
+	int argc = 0, st;
 	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	FILE *out = open_memstream(&buf, &len);
+	FILE *of = open_memstream(&obuf, &olen);
+	FILE *ef = open_memstream(&ebuf, &elen);
 	cmd_ctx ctx;
 
 	assert_non_null(sc);
-	assert_non_null(out);
+	assert_non_null(of);
+	assert_non_null(ef);
 	snprintf(copy, sizeof copy, "%s", line);
-	for (char *p = strtok(copy, " "); p != NULL && argc < 4;
+	for (char *p = strtok(copy, " "); p != NULL && argc < 16;
 	     p = strtok(NULL, " "))
 		argv[argc++] = p;
-	ctx_init(&ctx, sc, out, stderr);
+	ctx_init(&ctx, sc, of, ef);
 	ctx.quiet = 1;
-	assert_int_equal(cmd_execute(&ctx, argc, argv), CMD_OK);
+	st = cmd_execute(&ctx, argc, argv);
 	ctx_free(&ctx);
-	fclose(out);
+	fclose(of);
+	fclose(ef);
+	if (out != NULL)
+		*out = obuf;
+	else
+		free(obuf);
+	if (errout != NULL)
+		*errout = ebuf;
+	else
+		free(ebuf);
+	return st;
+}
+
+/* What the command line prints, malloc'ed; it must succeed. */
+static char *
+run(const char *line)
+{
+	char *buf, *err;
+
+	if (run_line(line, &buf, &err) != CMD_OK)
+		fail_msg("'%s' failed: %s", line, err);
+	free(err);
 	return buf;
 }
 
@@ -139,34 +164,12 @@ test_events_and_metrics(void **state)
 	free(met);
 }
 
-/* Run line (words split at spaces) and keep its error stream in errbuf
- * (malloc'ed); returns the command's status. */
+/* Run line and keep its error stream in errbuf (malloc'ed); returns the
+ * command's status. */
 static int
 run_err(const char *line, char **errbuf)
 {
-	char err[256], *obuf = NULL, *argv[16], copy[256];
-	size_t olen = 0, elen = 0;
-	int argc = 0, st;
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	FILE *out = open_memstream(&obuf, &olen);
-	FILE *ef = open_memstream(errbuf, &elen);
-	cmd_ctx ctx;
-
-	assert_non_null(sc);
-	assert_non_null(out);
-	assert_non_null(ef);
-	snprintf(copy, sizeof copy, "%s", line);
-	for (char *p = strtok(copy, " "); p != NULL && argc < 16;
-	     p = strtok(NULL, " "))
-		argv[argc++] = p;
-	ctx_init(&ctx, sc, out, ef);
-	ctx.quiet = 1;
-	st = cmd_execute(&ctx, argc, argv);
-	ctx_free(&ctx);
-	fclose(out);
-	fclose(ef);
-	free(obuf);
-	return st;
+	return run_line(line, NULL, errbuf);
 }
 
 /* The words before a command's options: what it needs first. */

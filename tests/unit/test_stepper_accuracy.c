@@ -15,15 +15,15 @@
 #include "airstart/physics.h"
 #include "sim/integrator.h"
 
-/* One start to its end under kv (NULL-terminated name, value pairs), with
- * the solver fine or as set; the metrics copied out. */
-static as_metrics
-start_metrics(const char *const *kv, int fine)
+/* The nominal engine under kv (NULL-terminated name, value pairs), with
+ * the solver fine or as set, its start button pressed (the simulation
+ * keeps what it needs of the scenario). */
+static as_sim *
+pressed(const char *const *kv, int fine)
 {
 	char err[256];
 	as_scenario *sc = tu_nominal();
 	as_sim *s;
-	as_metrics m;
 
 	for (; kv != NULL && kv[0] != NULL; kv += 2)
 		if (as_scenario_set(sc, kv[0], kv[1], err, sizeof err) != 0)
@@ -36,12 +36,31 @@ start_metrics(const char *const *kv, int fine)
 	s = as_sim_new(sc, err, sizeof err);
 	if (s == NULL || as_sim_start(s, err, sizeof err) != 0)
 		fail_msg("start: %s", err);
+	as_scenario_free(sc);
+	return s;
+}
+
+static void
+run_to_outcome(as_sim *s)
+{
+	char err[256];
+
 	if (as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) >=
 	    AS_ERR_STATE)
 		fail_msg("run: %s", err);
+}
+
+/* One start to its end under kv, the solver fine or as set; the metrics
+ * copied out. */
+static as_metrics
+start_metrics(const char *const *kv, int fine)
+{
+	as_sim *s = pressed(kv, fine);
+	as_metrics m;
+
+	run_to_outcome(s);
 	m = *as_sim_metrics(s);
 	as_sim_free(s);
-	as_scenario_free(sc);
 	return m;
 }
 
@@ -150,25 +169,12 @@ record(void *ud, const as_sample *smp)
 static void
 traced_start(int fine, trace_rec *tr)
 {
-	char err[256];
-	as_scenario *sc = tu_nominal();
-	as_sim *s;
+	as_sim *s = pressed(NULL, fine);
 
-	if (fine && (as_scenario_set(sc, "solver.rtol", "1e-9", err,
-	                             sizeof err) != 0 ||
-	             as_scenario_set(sc, "solver.max_step", "1 deg", err,
-	                             sizeof err) != 0))
-		fail_msg("solver: %s", err);
-	s = as_sim_new(sc, err, sizeof err);
-	if (s == NULL || as_sim_start(s, err, sizeof err) != 0)
-		fail_msg("start: %s", err);
 	tr->n = 0;
 	as_sim_set_trace(s, record, tr, 0.001);
-	if (as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) >=
-	    AS_ERR_STATE)
-		fail_msg("run: %s", err);
+	run_to_outcome(s);
 	as_sim_free(s);
-	as_scenario_free(sc);
 }
 
 static void
