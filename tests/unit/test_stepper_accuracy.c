@@ -16,27 +16,29 @@
 #include "sim/integrator.h"
 
 /* The nominal engine under kv (NULL-terminated name, value pairs), with
- * the solver fine or as set, its start button pressed (the simulation
- * keeps what it needs of the scenario). */
+ * the solver fine or as set, its start button pressed. */
 static as_sim *
 pressed(const char *const *kv, int fine)
 {
+	const char *all[64];
 	char err[256];
-	as_scenario *sc = tu_nominal();
+	int n = 0;
 	as_sim *s;
 
-	for (; kv != NULL && kv[0] != NULL; kv += 2)
-		if (as_scenario_set(sc, kv[0], kv[1], err, sizeof err) != 0)
-			fail_msg("%s: %s", kv[0], err);
-	if (fine && (as_scenario_set(sc, "solver.rtol", "1e-9", err,
-	                             sizeof err) != 0 ||
-	             as_scenario_set(sc, "solver.max_step", "1 deg", err,
-	                             sizeof err) != 0))
-		fail_msg("solver: %s", err);
-	s = as_sim_new(sc, err, sizeof err);
-	if (s == NULL || as_sim_start(s, err, sizeof err) != 0)
+	for (; kv != NULL && kv[0] != NULL && n < 56; kv += 2) {
+		all[n++] = kv[0];
+		all[n++] = kv[1];
+	}
+	if (fine) {
+		all[n++] = "solver.rtol";
+		all[n++] = "1e-9";
+		all[n++] = "solver.max_step";
+		all[n++] = "1 deg";
+	}
+	all[n] = NULL;
+	s = tu_sim_kv(all);
+	if (as_sim_start(s, err, sizeof err) != 0)
 		fail_msg("start: %s", err);
-	as_scenario_free(sc);
 	return s;
 }
 
