@@ -10,7 +10,16 @@
 # before -f) and NAME.stdin (fed to stdin; default /dev/null).  Each runs as
 #   airstart -q [ARGS] -f NAME.air
 # from inside tests/scripts with LC_ALL=C.  Prints one line per test and
-# ends with "N passed, N failed"; exits 1 when anything failed.
+# ends with "N passed, N failed"; exits 1 when anything failed.  A test
+# that could not run here (tmux missing, a fuzz target with nothing to
+# replay) prints "skip ..." and counts as neither; their number comes on
+# the line before the last.
+#
+# Every test runs under a time limit (coreutils timeout, on the test's
+# whole process group), so a test that hangs FAILs with its name instead of
+# holding CI to its own limit: a unit binary, a script or a fuzz replay
+# AIRSTART_TEST_TIMEOUT seconds (default 120), a dashboard or REPL test
+# under tmux AIRSTART_TMUX_TIMEOUT (default 300).
 
 build=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd) || exit 2
@@ -21,8 +30,30 @@ esac
 airstart=$build/airstart
 passed=0
 failed=0
+skipped=0
+limit=${AIRSTART_TEST_TIMEOUT:-120}
+tmux_limit=${AIRSTART_TMUX_TIMEOUT:-300}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-test.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT INT TERM
+
+# limited SECONDS CMD...: CMD under the time limit.  Its status is CMD's,
+# or 124 when the limit ended it (137 when it ignored the TERM and was
+# killed 10 s later).  Without timeout (not coreutils) tests run unlimited.
+if command -v timeout >/dev/null 2>&1; then
+	limited() {
+		timeout -k 10 "$@"
+	}
+else
+	limited() {
+		shift
+		"$@"
+	}
+fi
+
+# timed_out STATUS: did the limit end the test?
+timed_out() {
+	[ "$1" -eq 124 ] || [ "$1" -eq 137 ]
+}
 
 # Unit tests, all cmocka: count cmocka's cases.  A binary that ends
 # without cmocka's "[  PASSED  ]" summary line did not run its cases to the
@@ -31,12 +62,17 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 for t in "$build"/tests/test_*; do
 	[ -x "$t" ] || continue
 	name=$(basename "$t")
-	"$t" >"$tmp/unit.out" 2>&1
+	limited "$limit" "$t" >"$tmp/unit.out" 2>&1
 	rc=$?
 	p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
 	f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$tmp/unit.out" | tail -1)
 	why=""
-	if [ -z "$p" ]; then
+	if timed_out "$rc"; then
+		why="timed out after $limit s"
+		p=${p:-0}
+		f=${f:-0}
+		[ "$f" -eq 0 ] && f=1
+	elif [ -z "$p" ]; then
 		why="no cmocka summary, exit status $rc"
 		p=0
 	elif [ "$rc" -ne 0 ] && [ -z "$f" ]; then
@@ -65,11 +101,16 @@ for air in *.air; do
 	[ -f "$name.args" ] && eval "set -- $(cat "$name.args")"
 	input=/dev/null
 	[ -f "$name.stdin" ] && input=$name.stdin
-	LC_ALL=C "$airstart" -q "$@" -f "$air" <"$input" \
+	LC_ALL=C limited "$limit" "$airstart" -q "$@" -f "$air" <"$input" \
 		>"$tmp/out" 2>"$tmp/err"
 	status=$?
 	ok=1
 	msg=""
+	if timed_out "$status"; then
+		ok=0
+		msg="    timed out after $limit s
+"
+	fi
 	if [ -f "$name.out" ]; then
 		diff -u "$name.out" "$tmp/out" >"$tmp/diff.out" || ok=0
 	else
@@ -105,11 +146,17 @@ done
 cd "$top/scenarios" || exit 2
 for air in *.air; do
 	[ -f "$air" ] || continue
-	if LC_ALL=C "$airstart" -q -f "$air" >"$tmp/out" 2>"$tmp/err"; then
+	LC_ALL=C limited "$limit" "$airstart" -q -f "$air" >"$tmp/out" \
+		2>"$tmp/err"
+	rc=$?
+	if [ "$rc" -eq 0 ]; then
 		echo "ok scenarios/$air"
 		passed=$((passed + 1))
+	elif timed_out "$rc"; then
+		echo "FAIL scenarios/$air (timed out after $limit s)"
+		failed=$((failed + 1))
 	else
-		echo "FAIL scenarios/$air (exit status $?)"
+		echo "FAIL scenarios/$air (exit status $rc)"
 		sed 's/^/    /' "$tmp/err"
 		failed=$((failed + 1))
 	fi
@@ -121,11 +168,14 @@ done
 for air in "$top"/scenarios/exercises/*.air; do
 	[ -f "$air" ] || continue
 	name=exercises/$(basename "$air")
-	if (cd "$tmp" && LC_ALL=C "$airstart" -q -f "$air" >"$tmp/out" \
-	    2>"$tmp/err") && grep -q '^score: ' "$tmp/out"; then
+	(cd "$tmp" && LC_ALL=C limited "$limit" "$airstart" -q -f "$air" \
+	    >"$tmp/out" 2>"$tmp/err")
+	rc=$?
+	if [ "$rc" -eq 0 ] && grep -q '^score: ' "$tmp/out"; then
 		echo "ok scenarios/$name"
 		passed=$((passed + 1))
 	else
+		timed_out "$rc" && echo "    timed out after $limit s" >>"$tmp/err"
 		echo "FAIL scenarios/$name"
 		sed 's/^/    /' "$tmp/err"
 		failed=$((failed + 1))
@@ -141,12 +191,16 @@ if command -v tmux >/dev/null 2>&1; then
 		[ -f "$t" ] || continue
 		name=$(basename "$t" .sh)
 		case $name in lib | lib-*) continue ;; esac   # sourced, not tests
-		sh "$t" "$airstart" >"$tmp/tui.out" 2>&1
+		limited "$tmux_limit" sh "$t" "$airstart" >"$tmp/tui.out" 2>&1
 		rc=$?
 		cat "$tmp/tui.out"
 		p=$(grep -c '^ok ' "$tmp/tui.out")
 		f=$(grep -c '^FAIL ' "$tmp/tui.out")
-		if [ "$f" -eq 0 ] && [ "$rc" -ne 0 ]; then
+		if timed_out "$rc"; then
+			# what it printed before it hung counts; the hang fails
+			echo "FAIL tui/$name: timed out after $tmux_limit s"
+			f=$((f + 1))
+		elif [ "$f" -eq 0 ] && [ "$rc" -ne 0 ]; then
 			echo "FAIL tui/$name: exit status $rc"
 			f=1
 		elif [ "$f" -eq 0 ] && [ "$p" -eq 0 ]; then
@@ -158,6 +212,7 @@ if command -v tmux >/dev/null 2>&1; then
 	done
 else
 	echo "skip tui: tmux is not installed"
+	skipped=$((skipped + 1))
 fi
 
 # REPL tests (tests/repl/*.sh): the real binary at a terminal under tmux,
@@ -166,13 +221,18 @@ for t in "$top"/tests/repl/*.sh; do
 	[ -f "$t" ] || continue
 	name=$(basename "$t" .sh)
 	case $name in lib | lib-*) continue ;; esac   # sourced, not tests
-	airstart=$airstart sh "$t" >"$tmp/repl.out" 2>&1
+	airstart=$airstart limited "$tmux_limit" sh "$t" >"$tmp/repl.out" 2>&1
 	rc=$?
 	if [ "$rc" -eq 0 ]; then
 		echo "ok repl/$name"
 		passed=$((passed + 1))
+	elif timed_out "$rc"; then
+		echo "FAIL repl/$name (timed out after $tmux_limit s)"
+		sed 's/^/    /' "$tmp/repl.out"
+		failed=$((failed + 1))
 	elif [ "$rc" -eq 77 ]; then
 		echo "skip repl/$name: $(head -1 "$tmp/repl.out")"
+		skipped=$((skipped + 1))
 	else
 		echo "FAIL repl/$name"
 		sed 's/^/    /' "$tmp/repl.out"
@@ -194,12 +254,21 @@ for t in "$build"/fuzz-replay/*; do
 	catalogue) set -- "$@" "$top/scenarios/starter-catalogue.csv" ;;
 	script) set -- "$@" "$top/scenarios/validation-24.9bar.air" ;;
 	esac
+	# a target with no finding kept and no seed has nothing to replay:
+	# it tested nothing, so it is skipped, not passed
 	if [ $# -eq 0 ]; then
-		echo "ok fuzz-regress/$name (nothing kept)"
-		passed=$((passed + 1))
-	elif (cd "$tmp" && "$t" "$@") >"$tmp/fz.out" 2>&1; then
+		echo "skip fuzz-regress/$name (nothing kept)"
+		skipped=$((skipped + 1))
+		continue
+	fi
+	(cd "$tmp" && limited "$limit" "$t" "$@") >"$tmp/fz.out" 2>&1
+	rc=$?
+	if [ "$rc" -eq 0 ]; then
 		echo "ok fuzz-regress/$name ($(sed -n 's/^replayed //p' "$tmp/fz.out"))"
 		passed=$((passed + 1))
+	elif timed_out "$rc"; then
+		echo "FAIL fuzz-regress/$name (timed out after $limit s)"
+		failed=$((failed + 1))
 	else
 		echo "FAIL fuzz-regress/$name"
 		tail -n 30 "$tmp/fz.out" | sed 's/^/    /'
@@ -207,5 +276,7 @@ for t in "$build"/fuzz-replay/*; do
 	fi
 done
 
+# the last line stays "N passed, N failed" (tools/ci-fresh-build.sh reads it)
+[ "$skipped" -gt 0 ] && echo "$skipped skipped (counted neither passed nor failed)"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -30,6 +30,31 @@ unit() {
 	chmod +x "$tmp/top/build/tests/$1"
 }
 
+# repl NAME BODY: a fake REPL test script
+repl() {
+	printf '%s\n' "$2" >"$tmp/top/tests/repl/$1.sh"
+}
+
+# fuzz NAME: a fake fuzz replay binary that replays nothing and passes
+fuzz() {
+	mkdir -p "$tmp/top/build/fuzz-replay"
+	printf '#!/bin/sh\necho "replayed $# inputs"\n' \
+		>"$tmp/top/build/fuzz-replay/$1"
+	chmod +x "$tmp/top/build/fuzz-replay/$1"
+}
+
+# has CASE PATTERN: the last run's log has a line matching PATTERN (grep
+# -E): the test that failed is named
+has() {
+	if grep -qE "$2" "$tmp/log"; then
+		echo "ok selftest-run: $1"
+	else
+		echo "FAIL selftest-run: $1: no line matching '$2' in"
+		sed 's/^/    /' "$tmp/log"
+		bad=1
+	fi
+}
+
 # tui NAME BODY: a fake dashboard test script
 tui() {
 	printf '%s\n' "$2" >"$tmp/top/tests/tui/$1.sh"
@@ -109,5 +134,50 @@ unit test_silent 'exit 0'
 tui onefail 'echo "ok tui one"; echo "FAIL tui two"; exit 1'
 tui good 'echo "ok tui three"; exit 0'
 expect "units and dashboard scripts together" 6 2
+
+# Time limits, set short here (run.sh's are minutes): a test that hangs
+# fails with its name and the limit, and the rest of the suite still runs.
+export AIRSTART_TEST_TIMEOUT=1 AIRSTART_TMUX_TIMEOUT=1
+
+tree
+unit test_good "$summary"
+unit test_hang 'echo "[ RUN      ] first_case"; sleep 600'
+expect "a unit binary that hangs fails, the others run" 4 1
+has "a unit binary that hangs fails by name" \
+	'^FAIL test_hang \(1 of 1 failed; timed out after 1 s\)$'
+
+tree
+unit test_deaf "$summary"'
+trap "" TERM; sleep 600'
+expect "a unit binary that ignores the TERM is killed and fails" 4 1
+has "a unit binary that ignores the TERM fails by name" \
+	'^FAIL test_deaf .*timed out after 1 s'
+
+tree
+tui hang 'echo "ok tui one"; sleep 600'
+expect "a dashboard script that hangs: its passes count, the hang fails" 2 1
+has "a dashboard script that hangs fails by name" \
+	'^FAIL tui/hang: timed out after 1 s$'
+
+tree
+repl hang 'sleep 600'
+expect "a REPL test that hangs fails" 1 1
+has "a REPL test that hangs fails by name" \
+	'^FAIL repl/hang \(timed out after 1 s\)$'
+unset AIRSTART_TEST_TIMEOUT AIRSTART_TMUX_TIMEOUT
+
+# A fuzz target with no finding kept and no seed replays nothing: skipped,
+# not a pass.
+tree
+fuzz units
+expect "a fuzz target with nothing kept is not a pass" 1 0
+has "a fuzz target with nothing kept says it is skipped" \
+	'^skip fuzz-regress/units \(nothing kept\)$'
+
+tree
+fuzz units
+mkdir -p "$tmp/top/tests/fuzz-regress/units"
+echo x >"$tmp/top/tests/fuzz-regress/units/crash-1"
+expect "a fuzz target with a finding kept passes when it replays" 2 0
 
 exit $bad
