@@ -466,6 +466,8 @@ typedef enum as_fault_kind {
 	AS_FAULT_IGNITION_DELAY, /* ignition live only value s after fuel-on */
 	AS_FAULT_SENSOR,         /* the speed sensor: term is as_sensor_fault */
 	AS_FAULT_ALLOCATION,     /* allocation error q (Eq. 7.1) is value */
+	AS_FAULT_FUEL_DELAY,     /* the gas reaches cylinders value s after
+	                            the others (Test 2, Section 7.2.2) */
 	AS_FAULT_KIND_COUNT
 } as_fault_kind;
 
@@ -536,7 +538,7 @@ typedef struct as_fault_when {
 
 struct as_fault {
 	as_fault_kind kind;
-	unsigned cylinders;  /* misfire: bit i is cylinder i+1 */
+	unsigned cylinders;  /* misfire, fuel-delay: bit i is cylinder i+1 */
 	int term;            /* friction: enum as_friction_term;
 	                        sensor: enum as_sensor_fault */
 	double value;        /* scale, opening, kg/s, s, rad/s or q, by kind */
@@ -611,14 +613,16 @@ int as_fault_trigger_format(const as_fault *f, char *buf, size_t len);
 void as_fault_describe(const as_fault *f, char *buf, size_t len);
 /* The words a fault begins with, in `inject' and a scenario's [faults]
  * (fault_words.c): each with the arguments it takes and what it does, in
- * the order `help inject' lists them.  The fault kinds come first, in
- * as_fault_kind's order; crank-angle, a setting of the next start rather
- * than a fault the engine keeps, has kind -1. */
+ * the order `help inject' lists them; crank-angle, a setting of the next
+ * start rather than a fault the engine keeps, has kind -1.  `example' is
+ * a typical instance's arguments, CYL standing for the cylinders chosen:
+ * what the dashboard's fault menu injects. */
 typedef struct as_fault_word {
 	const char *name;   /* "starter-wear" */
 	int kind;           /* an as_fault_kind, or -1 */
 	const char *args;   /* "SCALE", "[TERM] SCALE" */
 	const char *help;   /* one line, lower case, no full stop */
+	const char *example;   /* "CYL 6 s", "all 1.5"; NULL: none */
 } as_fault_word;
 int as_fault_word_count(void);
 const as_fault_word *as_fault_word_at(int i);   /* NULL out of range */

@@ -183,8 +183,10 @@ close_charge(as_sim *s, int i, double theta)
 	 * the rack delay after fuel-on.  Eq. 2.1: while the starter is in, gas
 	 * is admitted only at or above the fuel-on speed; a start that sags
 	 * below it gets no gas until it recovers, rather than filling the
-	 * manifold at a crawl. */
-	if (s->seq.gas && (omega >= s->p.on_speed || !s->seq.engaged)) {
+	 * manifold at a crawl.  A fuel-delay fault holds one cylinder's gas
+	 * back longer (Test 2, Section 7.2.2). */
+	if (s->seq.gas && (omega >= s->p.on_speed || !s->seq.engaged) &&
+	    !faults_fuel_held(s, i)) {
 		double rack = governor_sample(&s->gov, &s->p, s->t, omega);
 		c->fuel = fuel_charge(&s->p, rack, omega);
 		if (s->y[Y_PHI] - s->phi_gas < s->p.slip_cycles * CYCLE)

@@ -93,11 +93,12 @@ fp_cylinders(fp_words *p, const char *list, unsigned *mask)
 	for (;;) {
 		c = strtol(s, &end, 10);
 		if (end == s || (*end != ',' && *end != '\0'))
-			return fp_fail(p, "misfire: '%s': give cylinder numbers "
-			               "1..%s as 3 or 2,5 or all", list, n_text);
+			return fp_fail(p, "%s: '%s': give cylinder numbers "
+			               "1..%s as 3 or 2,5 or all", p->w[0], list,
+			               n_text);
 		if (c < 1 || c > n) {
-			snprintf(p->err, p->errlen, "misfire: no cylinder %ld; this "
-			         "engine has cylinders 1..%ld", c, n);
+			snprintf(p->err, p->errlen, "%s: no cylinder %ld; this "
+			         "engine has cylinders 1..%ld", p->w[0], c, n);
 			return -1;
 		}
 		*mask |= 1u << (c - 1);
@@ -187,6 +188,17 @@ fp_kind_args(fp_words *p, as_fault *f)
 		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
 			return fp_fail(p, "usage: misfire CYL[,CYL..]|all");
 		return fp_cylinders(p, p->w[p->i++], &f->cylinders);
+	case AS_FAULT_FUEL_DELAY:
+		/* fuel-delay CYL[,CYL..]|all D: the cylinders, then the delay */
+		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+			return fp_fail(p, "usage: fuel-delay CYL[,CYL..]|all D, e.g. "
+			               "fuel-delay 1,3,5,7,9 6 s");
+		if (fp_cylinders(p, p->w[p->i++], &f->cylinders) != 0)
+			return -1;
+		if (p->i >= p->n || fp_is_keyword(p->w[p->i]))
+			return fp_fail(p, "fuel-delay: how long? e.g. fuel-delay "
+			               "%s 6 s", p->w[p->i - 1]);
+		return fp_value(p, AS_QTY_TIME, "s", "fuel delay", &f->value);
 	case AS_FAULT_FRICTION:
 		f->term = AS_FT_ALL;
 		for (t = AS_FT_ALL; p->i < p->n && t <= AS_FT_STRIBECK; t++)
@@ -493,23 +505,40 @@ fp_speed(double si, char *buf, size_t len)
 	snprintf(buf, len, "%s rad/s", num);
 }
 
+/* "KIND 1,3,5": the kind's word and its cylinders. */
+static int
+fp_cyl_list(const as_fault *f, char *buf, size_t len)
+{
+	size_t used = (size_t)snprintf(buf, len, "%s",
+	                               as_fault_kind_name(f->kind));
+	int first = 1;
+
+	for (int i = 0; i < 32; i++) {
+		if (!(f->cylinders >> i & 1u))
+			continue;
+		used += (size_t)snprintf(buf + (used < len ? used : len),
+		                         used < len ? len - used : 0, "%s%d",
+		                         first ? " " : ",", i + 1);
+		first = 0;
+	}
+	return (int)used;
+}
+
 static int
 fp_args(const as_fault *f, char *buf, size_t len)
 {
 	char v[48];
-	int i, used;
+	int used;
 
 	fp_number(f->value, v, sizeof v);
 	switch (f->kind) {
 	case AS_FAULT_MISFIRE:
-		used = snprintf(buf, len, "misfire ");
-		for (i = 0; i < 32; i++)
-			if (f->cylinders >> i & 1u)
-				used += snprintf(buf + ((size_t)used < len ? (size_t)used :
-				                 len), (size_t)used < len ?
-				                 len - (size_t)used : 0, "%s%d",
-				                 used > 8 ? "," : "", i + 1);
-		return used;
+		return fp_cyl_list(f, buf, len);
+	case AS_FAULT_FUEL_DELAY:
+		used = fp_cyl_list(f, buf, len);
+		return used + snprintf(buf + ((size_t)used < len ? (size_t)used :
+		                       len), (size_t)used < len ?
+		                       len - (size_t)used : 0, " %s s", v);
 	case AS_FAULT_FRICTION:
 		return snprintf(buf, len, "friction %s %s",
 		                as_friction_term_name(f->term), v);

@@ -10,26 +10,33 @@
 
 #include <string.h>
 
-/* In the order `help inject' lists them; the kinds first, in the order of
- * as_fault_kind, so that a kind's word is words[kind]. */
+/* In the order `help inject' lists them (a kind's word is found by its
+ * kind, so the order is free); the dashboard's fault menu and `help
+ * inject' read the same entries. */
 static const as_fault_word words[] = {
 	{ "misfire", AS_FAULT_MISFIRE, "CYL[,CYL..]|all",
-	  "cylinders burn nothing" },
+	  "gas admitted, never ignited (training)", "CYL" },
+	/* the thesis's misfire (Test 2): no gas, so none reaches the
+	 * manifold; misfire above is the gas alarm's lesson */
+	{ "fuel-delay", AS_FAULT_FUEL_DELAY, "CYL[,CYL..]|all D",
+	  "gas D s after the others' (Test 2, 7.2.2)", "CYL 6 s" },
 	{ "friction", AS_FAULT_FRICTION, "[TERM] SCALE",
-	  "static, coulomb, viscous, stribeck or all" },
+	  "static, coulomb, viscous, stribeck or all", "all 1.5" },
 	{ "starter-wear", AS_FAULT_STARTER_WEAR, "SCALE",
-	  "starter torque times 0..1" },
+	  "starter torque times 0..1", "0.7" },
 	{ "valve", AS_FAULT_VALVE_STUCK, "stuck open|closed|OPENING",
-	  "release valve ignores commands" },
-	{ "leak", AS_FAULT_LEAK, "RATE", "kg/s out of the bottle" },
+	  "release valve ignores commands", "stuck closed" },
+	{ "leak", AS_FAULT_LEAK, "RATE", "kg/s out of the bottle",
+	  "0.05 kg/s" },
 	{ "ignition-delay", AS_FAULT_IGNITION_DELAY, "S",
-	  "ignition live S after fuel-on" },
+	  "ignition live S after fuel-on", "2 s" },
 	{ "sensor", AS_FAULT_SENSOR, "noise SD|dropout|bias B",
-	  "speed sensor: SD and B in rpm; dropout holds the last reading" },
+	  "speed sensor: SD and B in rpm; dropout holds the last reading",
+	  "noise 5 rpm" },
 	{ "allocation", AS_FAULT_ALLOCATION, "Q",
-	  "allocation error q of Eq. 7.1" },
+	  "allocation error q of Eq. 7.1", "0.7" },
 	/* a setting of the next start, not a fault the engine keeps */
-	{ "crank-angle", -1, "DEG", "initial angle of the next start" },
+	{ "crank-angle", -1, "DEG", "initial angle of the next start", NULL },
 };
 
 #define N_WORDS ((int)(sizeof words / sizeof words[0]))
@@ -61,9 +68,10 @@ as_fault_word_at(int i)
 const char *
 as_fault_kind_name(as_fault_kind k)
 {
-	if ((int)k < 0 || k >= AS_FAULT_KIND_COUNT)
-		return "?";
-	return words[k].name;
+	for (int i = 0; i < N_WORDS; i++)
+		if (words[i].kind >= 0 && words[i].kind == (int)k)
+			return words[i].name;
+	return "?";
 }
 
 int

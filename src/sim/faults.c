@@ -64,6 +64,7 @@ update_effects(as_sim *s)
 	fs->sensor_noise = 0.0;
 	fs->sensor_bias = 0.0;
 	fs->sensor_dropout = 0;
+	memset(fs->fuel_delay, 0, sizeof fs->fuel_delay);
 	for (i = 0; i < fs->n; i++) {
 		const as_fault *f = &fs->slot[i].f;
 
@@ -100,6 +101,13 @@ update_effects(as_sim *s)
 			break;
 		case AS_FAULT_ALLOCATION:
 			s->p.allocation_q = f->value;
+			break;
+		case AS_FAULT_FUEL_DELAY:
+			/* per cylinder, the latest fault wins, as the ignition
+			 * delay's does */
+			for (t = 0; t < AS_MAX_CYLINDERS; t++)
+				if (f->cylinders >> t & 1u)
+					fs->fuel_delay[t] = f->value;
 			break;
 		default:
 			break;
@@ -195,12 +203,19 @@ as_fault_check(const as_fault *f, int cylinders, char *err, size_t errlen)
 
 	switch (f->kind) {
 	case AS_FAULT_MISFIRE:
+	case AS_FAULT_FUEL_DELAY:
 		if (f->cylinders == 0 || (f->cylinders & ~all) != 0) {
-			snprintf(err, errlen, "misfire: cylinders are 1 .. %d on "
-			         "this engine", cylinders);
+			snprintf(err, errlen, "%s: cylinders are 1 .. %d on "
+			         "this engine", as_fault_kind_name(f->kind),
+			         cylinders);
 			return -1;
 		}
-		return 0;
+		if (f->kind == AS_FAULT_MISFIRE)
+			return 0;
+		/* a start's gas comes well within a minute of fuel-on; a
+		 * delay of zero would change nothing */
+		return check_range("fuel delay (s)", f->value, 0.001, 60, err,
+		                   errlen);
 	case AS_FAULT_FRICTION:
 		if (f->term < AS_FT_ALL || f->term > AS_FT_STRIBECK) {
 			snprintf(err, errlen, "friction: unknown term");
@@ -362,6 +377,14 @@ faults_on_event(as_sim *s, as_event_kind k)
 		}
 	}
 	faults_watch(s);   /* an event atom may have turned a condition */
+}
+
+int
+faults_fuel_held(const as_sim *s, int i)
+{
+	double d = s->faults.fuel_delay[i];
+
+	return d > 0.0 && !(s->t >= s->seq.t_gas + d - TIME_EPS);
 }
 
 void
@@ -533,7 +556,9 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 
 	switch (f->kind) {
 	case AS_FAULT_MISFIRE:
-		used = (size_t)snprintf(buf, len, "misfire ");
+	case AS_FAULT_FUEL_DELAY:
+		used = (size_t)snprintf(buf, len, "%s ",
+		                        as_fault_kind_name(f->kind));
 		for (i = 0; i < 32 && used < len; i++) {
 			if (!(f->cylinders >> i & 1u))
 				continue;
@@ -541,6 +566,8 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 			                         first ? "" : ",", i + 1);
 			first = 0;
 		}
+		if (f->kind == AS_FAULT_FUEL_DELAY && used < len)
+			snprintf(buf + used, len - used, " by %g s", f->value);
 		return;
 	case AS_FAULT_FRICTION:
 		snprintf(buf, len, "friction %s x%g",

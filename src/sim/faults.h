@@ -10,6 +10,7 @@
 #define AS_SIM_FAULTS_H
 
 #include "airstart/sim.h"
+#include "model/params.h"
 
 typedef struct fault_slot {
 	int id;
@@ -51,6 +52,9 @@ typedef struct faults_state {
 	double sensor_noise;     /* rad/s SD on top of control.sensor_noise */
 	double sensor_bias;      /* rad/s added to every reading */
 	int sensor_dropout;      /* readings hold the last one */
+	/* s after the gas reached the valves (seq.t_gas) that each
+	 * cylinder's own gas comes (fuel-delay; 0: with the others) */
+	double fuel_delay[AS_MAX_CYLINDERS];
 } faults_state;
 
 struct as_sim;
@@ -113,6 +117,10 @@ int faults_root_active(const struct as_sim *s);
 double faults_root_value(const struct as_sim *s, double t, const double *y);
 void faults_root_mark(struct as_sim *s, double t, const double *y);
 void faults_root_fire(struct as_sim *s);
+/* Cylinder i (0-based) gets no gas yet at a charge closing now: a
+ * fuel-delay holds its gas back until fuel_delay[i] s after the gas
+ * reached the valves (Test 2, Section 7.2.2). */
+int faults_fuel_held(const struct as_sim *s, int i);
 /* The sequence commands the release valve: obeyed unless it is stuck. */
 void faults_valve_command(struct as_sim *s, double target);
 /* Bottle leak in kg/s at absolute bottle pressure p_tank (Pa) and
