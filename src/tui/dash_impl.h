@@ -101,6 +101,9 @@ extern const int dash_nspeeds;
 
 /* dash.c */
 as_sim *dash_sim(dash *d, int c);    /* the start shown in column c */
+/* The open fault menu's line, from its table (dash_keys.c): the widest
+ * form that fits width columns. */
+int dash_menu_line(const dash *d, char *buf, size_t len, int width);
 void dash_overlay_next(dash *d);     /* 'o': the next finished start */
 void dash_refresh_marks(dash *d, int estimate);
 void dash_note_add(dash_col *col, double t, const char *fmt, ...)

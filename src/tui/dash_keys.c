@@ -79,7 +79,100 @@ dash_command(dash *d, const char *line)
 	return st;
 }
 
-#ifdef AS_MAX_FAULTS
+/* The fault menu's keys, each a fault word of the library's table
+ * (fault_words.c), which gives its typical arguments too (its example,
+ * CYL standing for the cylinders chosen with 1-9): the menu keeps no
+ * kinds or values of its own. */
+static const struct {
+	int key;
+	const char *word;
+} menu_faults[] = {
+	{ 'm', "misfire" },
+	{ 'd', "fuel-delay" },
+	{ 'f', "friction" },
+	{ 'w', "starter-wear" },
+	{ 'l', "leak" },
+};
+
+#define N_MENU_FAULTS ((int)(sizeof menu_faults / sizeof menu_faults[0]))
+
+static const as_fault_word *
+menu_word(int i)
+{
+	int k = as_fault_kind_parse(menu_faults[i].word);
+
+	for (int j = 0; k >= 0 && j < as_fault_word_count(); j++)
+		if (as_fault_word_at(j)->kind == k)
+			return as_fault_word_at(j);
+	return NULL;
+}
+
+/* The fault's words with the chosen cylinders for CYL: "fuel-delay 1,3
+ * 6 s".  0, or -1 when it needs cylinders and none is chosen. */
+static int
+menu_fault_text(const dash *d, const as_fault_word *fw, char *buf,
+                size_t len)
+{
+	const char *ex = fw->example != NULL ? fw->example : "";
+	const char *at = strstr(ex, "CYL");
+	char cyl[64] = "";
+	int k, n = 0;
+
+	for (k = 0; k < 9; k++)
+		if (d->menu_cyl & (1u << k))
+			n += snprintf(cyl + n, sizeof cyl - (size_t)n, "%s%d",
+			              n > 0 ? "," : "", k + 1);
+	if (at == NULL) {
+		snprintf(buf, len, "%s %s", fw->name, ex);
+		return 0;
+	}
+	if (n == 0)
+		return -1;
+	snprintf(buf, len, "%s %.*s%s%s", fw->name, (int)(at - ex), ex, cyl,
+	         at + 3);
+	return 0;
+}
+
+int
+dash_menu_line(const dash *d, char *buf, size_t len, int width)
+{
+	char cyl[16] = "";
+	int c, k = 0;
+
+	for (c = 0; c < 9; c++)
+		if (d->menu_cyl & (1u << c))
+			cyl[k++] = (char)('1' + c);
+	cyl[k] = '\0';
+	/* the widest form that fits: the faults with their values, then
+	 * with their words alone */
+	for (int form = 0; form < 2; form++) {
+		size_t used = (size_t)snprintf(buf, len, form == 0 ?
+		              "FAULTS cyl [%s] 1-9 choose" : "cyl[%s]", cyl);
+
+		for (int i = 0; i < N_MENU_FAULTS; i++) {
+			const as_fault_word *fw = menu_word(i);
+			const char *ex = fw != NULL && fw->example != NULL ?
+			                 fw->example : "";
+
+			if (fw == NULL)
+				continue;
+			if (strncmp(ex, "CYL", 3) == 0)
+				ex += ex[3] == ' ' ? 4 : 3;
+			used += (size_t)snprintf(buf + (used < len ? used : len),
+			                         used < len ? len - used : 0,
+			                         form == 0 ? "  %c %s%s%s" : " %c %s",
+			                         menu_faults[i].key, fw->name,
+			                         *ex != '\0' ? " " : "", ex);
+		}
+		used += (size_t)snprintf(buf + (used < len ? used : len),
+		                         used < len ? len - used : 0, form == 0 ?
+		                         "  c clear" : " c clear");
+		if ((int)used <= width)
+			break;
+	}
+	return 0;
+}
+
 /* One column: a prepared fault of the session, as `inject' makes it (the
  * next starts have it too), and in this start under the same id.  The
  * compare columns: in their own starts only. */
@@ -100,91 +193,60 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 	}
 	return id;
 }
-#endif
 
-/* The single view's fault keys as the REPL's `inject' (journaled, and a
- * replay repeats them): misfire on the chosen cylinders, friction x1.5,
- * starter wear x0.7, a leak of 0.05 kg/s.  0 when done so. */
+/* Column c's engine's cylinders, which "all" stands for. */
 static int
-dash_inject(dash *d, int kind)
+col_cylinders(const dash *d, int c)
 {
-	char line[96], cyl[32] = "";
-	int k, n = 0;
+	const as_scenario *sc = d->col[c].sc != NULL ? d->col[c].sc :
+	                        d->ctx->sc;
+	char buf[32];
 
-	if (d->ncols != 1)
-		return -1;
-	if (d->ctx->sim == NULL) {
-		dash_message(d, 1, "no start yet: press s first");
+	if (as_scenario_format(sc, "engine.cylinders", buf, sizeof buf) != 0)
 		return 0;
-	}
-	for (k = 0; k < 9; k++)
-		if (d->menu_cyl & (1u << k))
-			n += snprintf(cyl + n, sizeof cyl - (size_t)n, "%s%d",
-			              n > 0 ? "," : "", k + 1);
-	switch (kind) {
-	case 0: snprintf(line, sizeof line, "inject misfire %s", cyl); break;
-	case 1: snprintf(line, sizeof line, "inject friction all 1.5"); break;
-	case 2: snprintf(line, sizeof line, "inject starter-wear 0.7"); break;
-	default: snprintf(line, sizeof line, "inject leak 0.05"); break;
-	}
-	/* its message is inject's own: the fault's number, what it is and
-	 * when it applies (this start, or the next ones once this has
-	 * ended) */
-	(void)dash_command(d, line);
-	return 0;
+	return (int)strtol(buf, NULL, 10);
 }
 
-/* Misfire on the chosen cylinders, and the other faults with a value
- * each: the single view's through `inject', the compare columns' through
- * the engine's fault table when the library has one. */
+/* Menu entry i on the chosen cylinders with its typical values: the
+ * single view's through the REPL's `inject' (journaled, and a replay
+ * repeats it; its message is inject's own: the fault's number, what it
+ * is and when it applies), the compare columns' through the engine's
+ * fault table, from the same words. */
 static void
-dash_fault(dash *d, int kind)
+dash_fault(dash *d, int i)
 {
-	char err[256], text[96];
+	const as_fault_word *fw = menu_word(i);
+	char err[256], text[128], line[160];
+	as_fault f;
 	int c;
 
-	if (dash_inject(d, kind) == 0)
+	if (fw == NULL || menu_fault_text(d, fw, text, sizeof text) != 0) {
+		dash_message(d, 1, "choose cylinders with 1-9 first");
 		return;
+	}
+	if (d->ctx->sim == NULL && d->ncols == 1) {
+		dash_message(d, 1, "no start yet: press s first");
+		return;
+	}
+	if (d->ncols == 1) {
+		snprintf(line, sizeof line, "inject %s", text);
+		(void)dash_command(d, line);
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
-#ifdef AS_MAX_FAULTS
-		as_fault f;
 
-		memset(&f, 0, sizeof f);
-		f.trigger = AS_TRIG_NOW;
-		f.kind = (as_fault_kind)kind;
-		f.cylinders = d->menu_cyl;
-		f.term = AS_FT_ALL;
-		f.value = kind == AS_FAULT_FRICTION ? 1.5 :
-		          kind == AS_FAULT_STARTER_WEAR ? 0.7 :
-		          kind == AS_FAULT_LEAK ? 0.05 : 0;
 		if (s == NULL) {
 			dash_message(d, 1, "no start yet: press s first");
 			return;
 		}
-		if (dash_fault_add(d, s, &f, err, sizeof err) < 0) {
+		if (as_fault_parse(text, col_cylinders(d, c), 0, &f, err,
+		                   sizeof err) != 0 ||
+		    dash_fault_add(d, s, &f, err, sizeof err) < 0) {
 			dash_message(d, 1, "%s", err);
 			return;
 		}
 		as_fault_describe(&f, text, sizeof text);
-#else
-		as_sample smp;
-
-		(void)err;
-		if (kind != 0) {
-			dash_message(d, 1, "only misfire: this build has no "
-			             "fault table");
-			return;
-		}
-		if (s == NULL) {
-			dash_message(d, 1, "no start yet: press s first");
-			return;
-		}
-		as_sim_set_misfire(s, d->menu_cyl);
-		as_sim_sample(s, &smp);
-		snprintf(text, sizeof text, "misfire mask 0x%x", d->menu_cyl);
-		dash_note_add(&d->col[c], smp.t, "fault: %s (instructor)", text);
-#endif
 		dash_message(d, 0, "fault injected: %s", text);
 	}
 }
@@ -202,17 +264,10 @@ dash_clear_faults(dash *d)
 	}
 	for (c = 0; c < d->ncols; c++) {
 		as_sim *s = dash_sim(d, c);
-#ifdef AS_MAX_FAULTS
 		char err[256];
 
 		if (s != NULL && as_sim_fault_count(s) > 0)
 			as_sim_fault_clear(s, -1, err, sizeof err);
-		if (d->ncols == 1)
-			as_scenario_fault_clear(d->ctx->sc, -1, NULL, 0);
-#else
-		if (s != NULL)
-			as_sim_set_misfire(s, 0);
-#endif
 	}
 	dash_message(d, 0, "faults cleared");
 }
@@ -255,24 +310,24 @@ dash_ack(dash *d)
 static void
 dash_menu_key(dash *d, int ch)
 {
-	enum { MISFIRE = 0, FRICTION = 1, WEAR = 2, LEAK = 4 };
-
 	if (ch >= '1' && ch <= '9') {
 		d->menu_cyl ^= 1u << (ch - '1');
 		return;
 	}
 	d->menu = 0;
+	for (int i = 0; i < N_MENU_FAULTS; i++) {
+		const as_fault_word *fw;
+
+		if (ch != menu_faults[i].key)
+			continue;
+		fw = menu_word(i);
+		dash_fault(d, i);
+		/* a fault on cylinders with none chosen keeps the menu open */
+		d->menu = d->menu_cyl == 0 && fw != NULL &&
+		          fw->example != NULL && strstr(fw->example, "CYL");
+		return;
+	}
 	switch (ch) {
-	case 'm':
-		if (d->menu_cyl == 0)
-			dash_message(d, 1, "choose cylinders with 1-9 first");
-		else
-			dash_fault(d, MISFIRE);
-		d->menu = d->menu_cyl == 0;
-		break;
-	case 'f': dash_fault(d, FRICTION); break;
-	case 'w': dash_fault(d, WEAR); break;
-	case 'l': dash_fault(d, LEAK); break;
 	case 'c': dash_clear_faults(d); break;
 	default: dash_message(d, 0, "fault menu closed"); break;
 	}

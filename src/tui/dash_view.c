@@ -300,18 +300,7 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 		snprintf(buf, sizeof buf, ":%.*s_", d->cmdlen, d->cmd);
 		draw_text(m.y, m.x, m.w, A_BOLD, buf);
 	} else if (d->menu) {
-		char cyl[16] = "";
-		int k = 0;
-
-		for (c = 0; c < 9; c++)
-			if (d->menu_cyl & (1u << c))
-				cyl[k++] = (char)('1' + c);
-		cyl[k] = '\0';
-		if (snprintf(buf, sizeof buf, "FAULTS cyl [%s] 1-9 choose  m misfire"
-		             "  f friction x1.5  w starter wear x0.7  l leak 0.05 "
-		             "kg/s  c clear", cyl) > m.w)
-			snprintf(buf, sizeof buf, "cyl[%s] m misfire f friction x1.5 "
-			         "w wear x0.7 l leak .05 kg/s c clear", cyl);
+		dash_menu_line(d, buf, sizeof buf, m.w);
 		draw_text(m.y, m.x, m.w, term_attr(&d->caps, TR_WARN), buf);
 	} else {
 		draw_text(m.y, m.x, m.w, d->msg_alarm ?
