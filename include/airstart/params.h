@@ -55,6 +55,28 @@ typedef struct as_param_info {
 	size_t offset;        /* into the model's as_params */
 } as_param_info;
 
+/*
+ * The control modes' properties (control.mode), from the one table of
+ * them (src/control/modes.c):
+ */
+#define AS_MODEF_REGULATED 1u   /* a pressure-control valve holds a set
+                                   pressure before the starter: all but
+                                   onoff, which passes the pipe's on */
+#define AS_MODEF_FEEDBACK 2u    /* a controller samples the speed sensor
+                                   every control.sample_time (the sensor
+                                   faults act on it) */
+#define AS_MODEF_TORQUE 4u      /* it asks a starter torque, which the
+                                   allocation turns into a pressure
+                                   (Section 6.3; the allocation fault,
+                                   Eq. 7.1) */
+#define AS_MODEF_INTEGRATING 8u /* it has an integral term (the PIDs) */
+/* The AS_MODEF_* flags of the mode named name ("pid"); -1 when there is
+ * no such mode. */
+int as_mode_flags(const char *name);
+/* The modes with every flag of want, in the table's order, as text:
+ * "pid, pid-aw and smc".  Returns how many. */
+int as_mode_list(unsigned want, char *buf, size_t len);
+
 int as_param_count(void);
 const as_param_info *as_param_at(int i);
 /* Exact name, or an alias kept for scripts; NULL when unknown. */

@@ -472,8 +472,9 @@ typedef enum as_fault_kind {
 } as_fault_kind;
 
 /* What a sensor fault does to the speed the controller reads.  Only the
- * feedback modes read it (pid, pid-aw, smc, and dual's switch); the
- * allocation fault matters to pid, pid-aw and smc only. */
+ * modes whose controller reads it (AS_MODEF_FEEDBACK, airstart/params.h)
+ * feel it; the allocation fault only those that ask a torque
+ * (AS_MODEF_TORQUE). */
 typedef enum as_sensor_fault {
 	AS_SENSOR_NOISE = 0, /* Gaussian noise of SD value rad/s, added in
 	                        quadrature to control.sensor_noise */

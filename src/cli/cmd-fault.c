@@ -34,11 +34,9 @@ const cmd_entry cmd_clear_entry = {
 	cpl_args_clear, NULL
 };
 
-/* `help inject' after the fault words: the triggers, one line each. */
+/* `help inject' after the fault words and the modes they act in: the
+ * triggers, one line each. */
 static const char *const flt_trigger_help[] = {
-	"sensor faults act only in the feedback modes (pid, pid-aw, smc, and "
-	"dual's",
-	"switch); allocation only in pid, pid-aw and smc.",
 	"WHEN: at T | after T | on EVENT [+ DELAY] | when COND; 'for D' ends it",
 	"after D.  COND: ATOM [and|or ATOM]... [once|every], and before or;",
 	"ATOM: time|revs|speed|bottle <|>|<=|>= VALUE, or event NAME, e.g.",
@@ -142,21 +140,29 @@ flt_crank_angle(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* Only the feedback modes read the speed sensor, and only the torque
- * controllers go through the allocation: say so when the fault is moot. */
+/* The modes a fault acts in, by their property in the library's table of
+ * modes: the sensor faults where a controller reads the speed, the
+ * allocation fault where it asks a torque; 0 for the others (all modes). */
+static unsigned
+flt_mode_need(const as_fault *f)
+{
+	return f->kind == AS_FAULT_SENSOR ? AS_MODEF_FEEDBACK :
+	       f->kind == AS_FAULT_ALLOCATION ? AS_MODEF_TORQUE : 0u;
+}
+
+/* Say so when the fault is moot in the scenario's mode. */
 static void
 flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 {
 	char mode[32] = "";
-	int feedback, torque;
+	unsigned need = flt_mode_need(f);
+	int has;
 
-	if (f->kind != AS_FAULT_SENSOR && f->kind != AS_FAULT_ALLOCATION)
+	if (need == 0)
 		return;
 	as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode);
-	torque = strcmp(mode, "pid") == 0 || strcmp(mode, "pid-aw") == 0 ||
-	         strcmp(mode, "smc") == 0;
-	feedback = torque || strcmp(mode, "dual") == 0;
-	if (f->kind == AS_FAULT_SENSOR ? !feedback : !torque)
+	has = as_mode_flags(mode);
+	if (has >= 0 && ((unsigned)has & need) == 0)
 		ctx_info(ctx, "note: control.mode %s does not %s; the fault has "
 		         "no effect in it\n", mode,
 		         f->kind == AS_FAULT_SENSOR ? "read the speed sensor" :
@@ -361,10 +367,13 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* A line per fault word from the library's table, then the triggers. */
+/* A line per fault word from the library's table, the modes the
+ * mode-bound ones act in from its table of modes, then the triggers. */
 void
 cmd_fault_help(cmd_ctx *ctx)
 {
+	char fb[96], tq[96];
+
 	for (int i = 0; i < as_fault_word_count(); i++) {
 		const as_fault_word *fw = as_fault_word_at(i);
 		char head[64];
@@ -372,6 +381,11 @@ cmd_fault_help(cmd_ctx *ctx)
 		snprintf(head, sizeof head, "%s %s", fw->name, fw->args);
 		cmd_help_item(ctx, 33, head, fw->help);
 	}
+	as_mode_list(AS_MODEF_FEEDBACK, fb, sizeof fb);
+	as_mode_list(AS_MODEF_TORQUE, tq, sizeof tq);
+	ctx_printf(ctx, "sensor faults act only where a controller reads the "
+	           "speed\n(%s); the allocation fault only where it asks a "
+	           "torque\n(%s).\n", fb, tq);
 	for (int i = 0; flt_trigger_help[i] != NULL; i++)
 		ctx_printf(ctx, "%s\n", flt_trigger_help[i]);
 }

@@ -45,18 +45,17 @@
 
 #include "model/friction.h"
 #include "control/allocation.h"
+#include "control/modes.h"
 #include "control/smc.h"
 
 #define BAR 1e5
 #define TIME_EPS 1e-12
 
+/* A controller samples the speed (the modes table, control/modes.c). */
 static int
 controlled(const as_sim *s)
 {
-	int m = s->p.control_mode;
-
-	return m == AS_MODE_DUAL || m == AS_MODE_PID || m == AS_MODE_PID_AW ||
-	       m == AS_MODE_SMC;
+	return (mode_flags(s->p.control_mode) & AS_MODEF_FEEDBACK) != 0;
 }
 
 static double
@@ -119,10 +118,12 @@ ctl_start(as_sim *s, char *err, size_t errlen)
 double
 ctl_setpoint(const as_sim *s, double t)
 {
-	if (s->p.control_mode == AS_MODE_ONOFF)
-		return INFINITY;
-	if (s->p.control_mode == AS_MODE_FIXED)
-		return s->p.setpoint;
+	unsigned f = mode_flags(s->p.control_mode);
+
+	if (!(f & AS_MODEF_REGULATED))
+		return INFINITY;       /* no valve: the pipe's pressure on */
+	if (!(f & AS_MODEF_FEEDBACK))
+		return s->p.setpoint;  /* a spring valve's fixed set point */
 	return actuator_value(&s->ctl.pcv, t);
 }
 
@@ -247,8 +248,8 @@ int
 ctl_may_rise(const as_sim *s, double t)
 {
 	const ctl_state *c = &s->ctl;
-	int integrating = s->p.control_mode == AS_MODE_PID ||
-	                  s->p.control_mode == AS_MODE_PID_AW;
+	int integrating = (mode_flags(s->p.control_mode) &
+	                   AS_MODEF_INTEGRATING) != 0;
 
 	if (!c->active)
 		return 0;

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "airstart/words.h"
+#include "control/modes.h"
 #include "sim/units.h"
 
 #define OFF(field) offsetof(as_params, field)
@@ -24,10 +25,6 @@
 static const char *const fuel_logics[] = { "time", "crank", NULL };
 /* Order is the value: 0 off, 1 on. */
 static const char *const off_on[] = { "off", "on", NULL };
-/* Order is enum as_control_mode. */
-static const char *const control_modes[] = {
-	"onoff", "fixed", "dual", "pid", "pid-aw", "smc", NULL
-};
 /* Order is enum as_speed_filter and enum as_pid_unit. */
 static const char *const speed_filters[] = { "none", "notch", "kalman", NULL };
 static const char *const pid_units[] = { "rad/s", "rpm", NULL };
@@ -184,7 +181,7 @@ static const as_param_info table[] = {
 
 	/* [control] Chapter 6 */
 	{ "control.mode", AS_QTY_CHOICE, "", 0, AS_MODE_COUNT - 1, AS_MODE_ONOFF,
-	  control_modes, "onoff",
+	  mode_names, "onoff",
 	  "starting-air control: onoff, fixed, dual, pid, pid-aw, smc (Ch. 6)",
 	  OFF(control_mode) },
 	NUM("control.setpoint", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
