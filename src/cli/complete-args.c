@@ -103,8 +103,11 @@ cpl_args_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 		cpl_events(c);
 		return;
 	}
-	if (nw == 2 && strcmp(kind, "misfire") == 0) {
+	if (nw == 2 && (strcmp(kind, "misfire") == 0 ||
+	                strcmp(kind, "fuel-delay") == 0)) {
 		cpl_cylinders(c, ctx);
+	} else if (nw == 3 && strcmp(kind, "fuel-delay") == 0) {
+		return;   /* the delay comes before any trigger */
 	} else if (nw == 2 && strcmp(kind, "friction") == 0) {
 		for (i = AS_FT_ALL; i <= AS_FT_STRIBECK; i++)
 			cpl_add(c, as_friction_term_name(i));

@@ -256,6 +256,10 @@ test_faults(void **state)
 	expect_exactly("inject st", "starter-wear");
 	expect_exactly("inject misfire ", "all 1 2 3 4 5 6 7 8 9");
 	expect_exactly("inject misfire 2,", "2,1 2,2 2,3 2,4 2,5 2,6 2,7 2,8 2,9");
+	expect_exactly("inject fu", "fuel-delay");
+	expect_exactly("inject fuel-delay ", "all 1 2 3 4 5 6 7 8 9");
+	expect_exactly("inject fuel-delay 1,3 ", "");
+	expect_exactly("inject fuel-delay 1,3 6 s ", "at after on for when");
 	expect_exactly("inject friction st", "static stribeck");
 	expect_exactly("inject valve ", "stuck");
 	expect_exactly("inject valve stuck ", "open closed");
