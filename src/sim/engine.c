@@ -15,6 +15,7 @@
 #include "model/friction.h"
 #include "model/exhaust.h"
 #include "control/allocation.h"
+#include "control/modes.h"
 
 #define BAR 1e5
 
@@ -404,8 +405,8 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	else
 		sim_log(s, AS_EV_START, "start: bottle %.2f bar%s, %.3g m3, %s "
 		        "valve", s->m.bottle_start_bar, given, s->p.tank_volume,
-		        s->p.control_mode == AS_MODE_ONOFF ? "on/off" :
-		        "pressure-control");
+		        mode_flags(s->p.control_mode) & AS_MODEF_REGULATED ?
+		        "pressure-control" : "on/off");
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	if (s->phi_purge <= s->phi0)   /* nothing to pump: no root to cross */
 		sim_purge_complete(s);
