@@ -18,8 +18,10 @@
 # Every test runs under a time limit (coreutils timeout, on the test's
 # whole process group), so a test that hangs FAILs with its name instead of
 # holding CI to its own limit: a unit binary, a script or a fuzz replay
-# AIRSTART_TEST_TIMEOUT seconds (default 120), a dashboard or REPL test
-# under tmux AIRSTART_TMUX_TIMEOUT (default 300).
+# AIRSTART_TEST_TIMEOUT seconds (default 240), a dashboard or REPL test
+# under tmux AIRSTART_TMUX_TIMEOUT (default 300).  Generous: the slowest
+# unit binary (test_property) takes 16 s alone, 59 s on two cores under a
+# load of 7, 15 s under the sanitizers.
 
 build=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd) || exit 2
@@ -31,7 +33,7 @@ airstart=$build/airstart
 passed=0
 failed=0
 skipped=0
-limit=${AIRSTART_TEST_TIMEOUT:-120}
+limit=${AIRSTART_TEST_TIMEOUT:-240}
 tmux_limit=${AIRSTART_TMUX_TIMEOUT:-300}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-test.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT INT TERM
