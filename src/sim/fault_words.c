@@ -17,7 +17,7 @@ static const as_fault_word words[] = {
 	{ "misfire", AS_FAULT_MISFIRE, "CYL[,CYL..]|all",
 	  "gas admitted, never ignited (training)", "CYL" },
 	/* the thesis's misfire (Test 2): no gas, so none reaches the
-	 * manifold; misfire above is the gas alarm's lesson */
+	 * manifold; misfire above is the gas detector's lesson */
 	{ "fuel-delay", AS_FAULT_FUEL_DELAY, "CYL[,CYL..]|all D",
 	  "gas D s after the others' (Test 2, 7.2.2)", "CYL 6 s" },
 	{ "friction", AS_FAULT_FRICTION, "[TERM] SCALE",
