@@ -96,13 +96,12 @@ static const struct {
 
 #define N_MENU_FAULTS ((int)(sizeof menu_faults / sizeof menu_faults[0]))
 
+/* Menu entry i's word in the library's table; NULL if it has none. */
 static const as_fault_word *
 menu_word(int i)
 {
-	int k = as_fault_kind_parse(menu_faults[i].word);
-
-	for (int j = 0; k >= 0 && j < as_fault_word_count(); j++)
-		if (as_fault_word_at(j)->kind == k)
+	for (int j = 0; j < as_fault_word_count(); j++)
+		if (strcmp(as_fault_word_at(j)->name, menu_faults[i].word) == 0)
 			return as_fault_word_at(j);
 	return NULL;
 }
