@@ -13,26 +13,43 @@
 #include <stdio.h>
 
 
-/* At the gas alarm level, with gas admitted to a start, the gas is shut
- * off and the start aborted.  The sequence's generic failure-with-a-reason
- * input (SEQ_CANNOT_MOVE takes its reason as given) carries it, so the
- * sequence needs no new input: its failure path closes the valve, shuts
- * the gas and logs the failure with this reason. */
+/* At the gas alarm level, with gas admitted, the gas is shut off and a
+ * shutdown latched (the IGC rules' protective action), whatever the
+ * engine is doing: during a start the start is aborted, and the
+ * sequence's generic failure-with-a-reason input (SEQ_CANNOT_MOVE takes
+ * its reason as given) closes the valve, shuts the gas and logs the
+ * failure with this reason; an engine running on its gas after a success
+ * has its gas shut off as an operator stop does (SEQ_STOP: the start's
+ * outcome stays), and coasts to rest, the shutdown logged with the trip's
+ * reason instead of the operator's. */
 static void
 gas_trip(as_sim *s, double pct)
 {
 	char why[120];
+	int running = s->seq.ended && s->seq.fuel_on;
 
-	if (!s->p.gas_trip || !s->seq.gas || s->seq.ended)
+	if (!s->p.gas_trip || (!running && (!s->seq.gas || s->seq.ended)))
 		return;
-	snprintf(why, sizeof why, "gas alarm: %.1f %%LEL in the exhaust "
-	         "manifold: gas shut off, start aborted; purge before the next "
-	         "start", pct);
 	/* the manifold holds gas above the alarm level: blow it through
 	 * before the next start, as after a failed ignition */
 	s->repurge = REPURGE_GAS_TRIP;
 	/* and the protective action stands until it is reset at rest */
 	s->shutdown = SHUTDOWN_GAS_TRIP;
+	if (running) {
+		double rpm = s->y[Y_OMEGA] * AS_RPM;
+
+		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_STOP, s->t,
+		                      s->y[Y_OMEGA], NULL) &
+		             ~(unsigned)SEQ_ACT_STOP_RUNNING);
+		sim_log(s, AS_EV_SHUTDOWN, "gas trip: %.1f %%LEL in the exhaust "
+		        "manifold at %.0f rpm: gas shut off, the engine coasts to "
+		        "rest; shutdown latched, purge before the next start", pct,
+		        rpm);
+		return;
+	}
+	snprintf(why, sizeof why, "gas alarm: %.1f %%LEL in the exhaust "
+	         "manifold: gas shut off, start aborted; purge before the next "
+	         "start", pct);
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CANNOT_MOVE, s->t,
 	                      s->y[Y_OMEGA], why));
 }

@@ -184,6 +184,50 @@ test_trip(void **state)
 	as_sim_free(o);
 }
 
+/* The protections act whenever gas is admitted: an engine running on its
+ * own after a success that loses its ignition on six cylinders reaches
+ * the gas alarm, and the trip shuts its gas off (it coasts to rest, no
+ * longer RUNNING), latches the shutdown by the gas trip with its reason
+ * logged, and leaves the start's outcome a success; with
+ * exhaust.gas_trip off the same engine runs on. */
+static void
+test_trip_running(void **state)
+{
+	as_sim *s = tu_gas_study(NULL, NULL);
+	as_sim *o = tu_gas_study("exhaust.gas_trip", "off");
+	as_sim *both[2] = { s, o };
+	char err[256];
+	double t_alarm;
+	as_sample smp;
+
+	(void)state;
+	for (int i = 0; i < 2; i++) {
+		assert_int_equal(as_sim_start(both[i], err, sizeof err), 0);
+		assert_int_equal(as_sim_run(both[i], AS_RUN_OUTCOME, 0, 0, err,
+		                            sizeof err), AS_STOPPED);
+		assert_true(as_sim_metrics(both[i])->success);
+		as_sim_set_misfire(both[i], 0x3fu);   /* cylinders 1-6 */
+		assert_int_equal(as_sim_run(both[i], AS_RUN_TIME, 20.0, 0, err,
+		                            sizeof err), AS_OK);
+	}
+	t_alarm = event_time(s, AS_EV_ALARM, "gas alarm");
+	assert_false(isnan(t_alarm));
+	assert_true(event_time(s, AS_EV_SHUTDOWN, "gas trip") == t_alarm);
+	assert_int_equal(as_sim_state(s), AS_SEQ_STOPPED);
+	assert_string_equal(as_sim_shutdown_cause(s), "the gas trip");
+	assert_true(as_sim_repurge_pending(s));
+	assert_true(as_sim_metrics(s)->success);   /* the outcome stays */
+	assert_int_equal(count_kind(s, AS_EV_STOP), 0);   /* no operator */
+	as_sim_sample(s, &smp);
+	assert_true(smp.speed * AS_RPM < 50.0);   /* coasting down */
+
+	assert_false(isnan(event_time(o, AS_EV_ALARM, "gas alarm")));
+	assert_int_equal(as_sim_state(o), AS_SEQ_RUNNING);
+	assert_int_equal(count_kind(o, AS_EV_SHUTDOWN), 0);
+	as_sim_free(s);
+	as_sim_free(o);
+}
+
 /* ack all acknowledges each unacknowledged record once, with an event;
  * bad ids are refused with a reason, nothing changed. */
 static void
@@ -307,6 +351,7 @@ main(void)
 		cmocka_unit_test(test_names),
 		cmocka_unit_test(test_states_and_times),
 		cmocka_unit_test(test_trip),
+		cmocka_unit_test(test_trip_running),
 		cmocka_unit_test(test_ack_all),
 		cmocka_unit_test(test_reraised_is_new),
 		cmocka_unit_test(test_dup),
