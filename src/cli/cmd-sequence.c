@@ -104,8 +104,12 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
 		return NULL;
 	}
+	/* the receiver as the last start and the time since have left it,
+	 * its temperature too: the room warms it back (tank.heat_tau), and
+	 * a reset to the room's temperature at the same pressure would take
+	 * air out of it (campaigns keep that thesis's reset, Section 6.7.1) */
 	if (ctx->sim != NULL)
-		as_sim_bottle(ctx->sim, 0, &b);
+		as_sim_bottle(ctx->sim, 1, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;
 	 * the plant's interlock state (turning gear, a pending re-purge) and
 	 * the gas in the manifold stay as they were; one that time has run

@@ -359,6 +359,14 @@ tank_dtemp(const as_params *p, double mass, double temp, double mdot)
 }
 
 double
+tank_dtemp_heat(const as_params *p, double temp, double t_room)
+{
+	if (!(p->tank_heat_tau > 0.0))
+		return 0.0;
+	return (t_room - temp) / p->tank_heat_tau;
+}
+
+double
 tank_dtemp_charge(const as_params *p, double mass, double temp,
                   double mdot_in, double t_in)
 {

@@ -84,5 +84,13 @@ double tank_dtemp(const as_params *p, double mass, double temp, double mdot);
  * mdot_in (kappa t_in - T) / m, K/s (added to tank_dtemp's). */
 double tank_dtemp_charge(const as_params *p, double mass, double temp,
                          double mdot_in, double t_in);
+/* Temperature derivative from the heat the receiver exchanges with the
+ * room at t_room (K) through its wall (beyond the thesis, whose Eq. 4.3
+ * is adiabatic): Q = m c_v (t_room - T) / tau, so dT/dt = (t_room - T) /
+ * tau, K/s, added to the others; at constant mass and volume T relaxes
+ * to t_room as exp(-t / tau).  0 when tank.heat_tau is 0 (adiabatic).
+ * Why a time constant and not a conductance: README, "The receiver and
+ * the room". */
+double tank_dtemp_heat(const as_params *p, double temp, double t_room);
 
 #endif

@@ -109,6 +109,9 @@ typedef struct as_params {
 	int tank_selector;        /* 0: receiver 1, 1: receiver 2, 2: both */
 	double tank_switch_over;  /* Pa gauge: the one in use below this
 	                             hands over to the other */
+	double tank_heat_tau;     /* s: time constant of each receiver's
+	                             heat exchange with the room at constant
+	                             mass; 0: adiabatic (tank_dtemp_heat) */
 
 	/* [pipe] equivalent straight pipe (Eqs. 4.9, 4.12) */
 	double pipe_diameter;     /* m */
@@ -163,6 +166,12 @@ typedef struct as_params {
 	double gas_alarm;         /* gas alarm level, fraction of LEL */
 	int gas_trip;             /* 1: the gas alarm shuts the gas off and
 	                             aborts a start (exhaust.gas_trip) */
+
+	/* [alarm] the analogue alarms' deadbands (alarms.c) */
+	double gas_deadband;      /* fraction of its level: a gas level
+	                             clears below (1 - this) x the level */
+	double low_air_deadband;  /* fraction of its level: low air clears
+	                             at (1 + this) x the level */
 
 	/* [air] properties (Table B.7) */
 	double p_atm_abs;         /* Pa absolute */

@@ -10,8 +10,14 @@
  * panel lists it.  The functions here change only the panel: they take the
  * values they watch as plain inputs and note the events in a sim_fx; the
  * engine (engine_effects.c) logs them and carries out the gas trip.
- * Each clears a little below the level that raised it (a detector's
- * hysteresis): a value that hovers at a level does not fill the log.
+ * Each clears only a deadband past the level that raised it (the
+ * parameters alarm.gas_deadband, alarm.low_air_deadband, each a share of
+ * its level): a value that hovers at a level, or ripples across it with
+ * every exhaust stroke, raises its alarm once.  The gas in the manifold
+ * ripples in proportion to its level (each exhaust stroke of a firing
+ * cylinder dilutes it by about a tenth: README, "Alarms"), so the gas
+ * deadband is a share of the level, the same for the warning and the
+ * alarm.
  */
 #include "sim/engine_impl.h"
 
@@ -20,8 +26,6 @@
 #include <string.h>
 
 #define BAR 1e5
-#define GAS_CLEAR 0.8        /* a gas level clears below 80 % of itself */
-#define AIR_CLEAR 1.05       /* low air clears 5 % above its level */
 #define AIR_LEVEL_TOL 1e-6   /* relative: on the level at a located root */
 
 /* A new record for an alarm just raised.  A full table drops its oldest
@@ -113,11 +117,12 @@ alarms_check_gas(sim_alarms *al, const as_params *p, double t, double lel,
                  sim_fx *fx)
 {
 	double pct = lel * 100.0;
+	double clear = 1.0 - p->gas_deadband;
 	char text[120];
 	int r;
 
 	r = alarm_update(al, AS_AK_GAS, lel >= p->gas_alarm,
-	                 lel < GAS_CLEAR * p->gas_alarm);
+	                 lel < clear * p->gas_alarm);
 	if (r > 0)
 		snprintf(text, sizeof text, "gas alarm: %.1f %%LEL in the exhaust "
 		         "manifold (alarm at %.0f %%LEL)", pct,
@@ -126,7 +131,7 @@ alarms_check_gas(sim_alarms *al, const as_params *p, double t, double lel,
 		snprintf(text, sizeof text, "gas alarm cleared: %.1f %%LEL", pct);
 	alarm_note(al, t, AS_AK_GAS, r, text, fx);
 	r = alarm_update(al, AS_AK_GAS_WARNING, lel >= p->gas_warning,
-	                 lel < GAS_CLEAR * p->gas_warning);
+	                 lel < clear * p->gas_warning);
 	if (r > 0)
 		snprintf(text, sizeof text, "gas warning: %.1f %%LEL in the "
 		         "exhaust manifold (warning at %.0f %%LEL)", pct,
@@ -140,12 +145,14 @@ alarms_check_gas(sim_alarms *al, const as_params *p, double t, double lel,
 
 /* When the simulation is made: the low-air level from the scenario's
  * least starting pressure when it knows one, else the break-away supply
- * p_break. */
+ * p_break, and its deadband (a share of the level). */
 void
-alarms_init_air(sim_alarms *al, double least_pa, double p_break)
+alarms_init_air(sim_alarms *al, double least_pa, double p_break,
+                double deadband)
 {
 	al->low_air_least = !isnan(least_pa);
 	al->p_low_air = al->low_air_least ? least_pa : p_break;
+	al->air_clear = 1.0 + deadband;
 }
 
 /* The low-air level's crossing as a root function of the gauge pressure
@@ -160,7 +167,7 @@ alarms_air_root(const sim_alarms *al, double bar)
 	if (!isfinite(al->p_low_air))
 		return NAN;
 	return (al->bits & 1u << AS_AK_LOW_AIR) ?
-	       bar - AIR_CLEAR * al->p_low_air * (1.0 - AIR_LEVEL_TOL) :
+	       bar - al->air_clear * al->p_low_air * (1.0 - AIR_LEVEL_TOL) :
 	       al->p_low_air * (1.0 + AIR_LEVEL_TOL) - bar;
 }
 

@@ -237,7 +237,8 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	airplant_init(s, b, &fx);
 	sim_commit(s, &fx);
 	s->p_break = breakaway_pressure(s);
-	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break);
+	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break,
+	                s->p.low_air_deadband);
 	sim_gas_check(s);   /* a manifold or bottle that starts in alarm */
 	sim_air_check(s);
 	/* the ON triggers hear these events while the conditions still wait */

@@ -117,6 +117,7 @@ typedef struct sim_alarms {
 	double p_low_air;    /* Pa gauge: the low-air alarm's level */
 	int low_air_least;   /* p_low_air is the least starting pressure
 	                        (as_scenario_least_start), not p_break */
+	double air_clear;    /* low air clears at this times p_low_air */
 } sim_alarms;
 
 /* Values of the air system and torques at one state (observation). */
@@ -313,7 +314,8 @@ int sim_interlocks_in(const as_sim *s, unsigned mask, char *err,
  * alarms_ack: acknowledge alarm id (-1: every one not yet acknowledged,
  * at most SIM_FX_NOTES a call: call again while it returns that many);
  * how many, or -1 and why. */
-void alarms_init_air(sim_alarms *al, double least_pa, double p_break);
+void alarms_init_air(sim_alarms *al, double least_pa, double p_break,
+                     double deadband);
 int alarms_check_gas(sim_alarms *al, const as_params *p, double t,
                      double lel, sim_fx *fx);
 void alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx);

@@ -163,6 +163,11 @@ static const as_param_info table[] = {
 	NUM("tank.switch_over", AS_QTY_PRESSURE, "bar", 0, U_BAR(400.0),
 	    U_BAR(15.0), tank_switch_over,
 	    "two receivers: below this the one in use hands over to the other"),
+	/* natural convection inside a 0.5 m3 receiver, the steel wall at
+	 * the room's temperature (README, "The receiver and the room") */
+	NUM("tank.heat_tau", AS_QTY_TIME, "s", 0, 1e6, 90, tank_heat_tau,
+	    "time constant of each receiver's warming toward the room at "
+	    "constant mass; not while a start draws air (0: adiabatic)"),
 
 	/* [pipe] Table B.6, Eqs. 4.9-4.12 */
 	NUM("pipe.diameter", AS_QTY_LENGTH, "mm", 0.001, 1, U_MM(36.0),
@@ -275,6 +280,16 @@ static const as_param_info table[] = {
 	{ "exhaust.gas_trip", AS_QTY_CHOICE, "", 0, 1, 1, off_on, "on",
 	  "on: the gas alarm shuts the gas off and aborts the start (IGC); "
 	  "off for controller studies", OFF(gas_trip) },
+
+	/* [alarm] deadbands: an alarm clears only a margin past the level
+	 * that raised it (README, "Alarms") */
+	NUM("alarm.gas_deadband", AS_QTY_FRACTION, "%", 0, 0.9, U_PCT(40),
+	    gas_deadband, "a gas warning or alarm clears below its level less "
+	    "this share of it (40 %: the gas alarm at 40 %LEL clears below "
+	    "24 %LEL)"),
+	NUM("alarm.low_air_deadband", AS_QTY_FRACTION, "%", 0, 1, U_PCT(5),
+	    low_air_deadband, "low air clears at its level plus this share "
+	    "of it"),
 
 	/* [air] Table B.7 */
 	NUM("air.p_atm", AS_QTY_PRESSURE_ABS, "bar", 50000, 200000, 101325,

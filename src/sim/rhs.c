@@ -82,6 +82,13 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	leak = s->faults.leak > 0.0 ? faults_leak(s, p1, y[Y_TEMP]) : 0.0;
 	f[Y_MASS] = -air.mdot - leak;
 	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
+	/* the room warms the receiver back, except while a start draws on it:
+	 * from the button until the release valve has shut after the outcome
+	 * the discharge is the thesis's adiabatic one (Eq. 4.3; README, "The
+	 * receiver and the room", says why the few seconds of exchange are
+	 * left out) */
+	if (!(s->seq.pressed && !s->air_final))
+		f[Y_TEMP] += tank_dtemp_heat(p, y[Y_TEMP], s->t_room);
 	f[Y_AIR] = air.mdot;
 	if (s->yb != 0) {
 		/* the receiver apart gives nothing; it takes its share of the
@@ -94,9 +101,10 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		if (!(y[s->yb] > 0.0) || !(y[s->yb + 1] > 0.0))
 			return -1;
 		f[s->yb] = qb;
-		f[s->yb + 1] = s->comp_running ?
-		               tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
-		                                 s->t_room) : 0.0;
+		f[s->yb + 1] = (s->comp_running ?
+		                tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
+		                                  s->t_room) : 0.0) +
+		               tank_dtemp_heat(p, y[s->yb + 1], s->t_room);
 		if (s->comp_running) {
 			f[Y_MASS] += qa;
 			f[Y_TEMP] += tank_dtemp_charge(p, y[Y_MASS], y[Y_TEMP],

@@ -194,9 +194,10 @@ update_metrics(as_sim *s, double rpm)
 	/* the start's air and bottle figures run until the release valve has
 	 * shut after the outcome: a leak or a refill later is not the start's */
 	if (s->seq.ended && !actuator_busy(&s->valve, s->t) &&
-	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final)
+	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final) {
 		s->air_final = 1;
-	else if (s->air_final)
+		sim_refresh(s);   /* the receiver exchanges heat again (rhs.c) */
+	} else if (s->air_final)
 		return;
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;

@@ -1,7 +1,8 @@
 /*
  * test_air.c - friction curve, pipe friction factors, the bottle, the
  * catalogue interpolation and the pipe/starter loop, each against an
- * independent number.
+ * independent number; the receiver's heat exchange with the room against
+ * its closed form.
  */
 #include "testutil.h"
 
@@ -171,6 +172,28 @@ test_bottle_isentropic(void **state)
 		m -= dt * mdot;
 	}
 	assert_rel(tank_pressure(&P, m, t) / pow(m, P.kappa), inv0, 1e-7);
+}
+
+/* The room's heat: dT/dt = (T_room - T) / tau, by hand at tau 90 s; zero
+ * at the room's temperature and with tank.heat_tau 0 (adiabatic); and
+ * integrated at constant mass it follows the closed form
+ * T_room + (T0 - T_room) exp(-t / tau). */
+static void
+test_bottle_heat(void **state)
+{
+	double t = 277.0, t_room = 318.0, tau = 90.0, dt = 1e-3;
+
+	(void)state;
+	P.tank_heat_tau = tau;
+	assert_rel(tank_dtemp_heat(&P, 277.0, 318.0), 41.0 / 90.0, 1e-15);
+	assert_true(tank_dtemp_heat(&P, 318.0, 318.0) == 0.0);
+	for (int i = 0; i < 300000; i++) {   /* RK2 over 300 s */
+		double k1 = tank_dtemp_heat(&P, t, t_room);
+		t += dt * tank_dtemp_heat(&P, t + 0.5 * dt * k1, t_room);
+	}
+	assert_rel(t, t_room + (277.0 - t_room) * exp(-300.0 / tau), 1e-9);
+	P.tank_heat_tau = 0.0;
+	assert_true(tank_dtemp_heat(&P, 277.0, 318.0) == 0.0);
 }
 
 /* The algebraic loop's solution satisfies Eq. 4.9 with the starter's
@@ -550,6 +573,7 @@ main(void)
 		cmocka_unit_test_setup(test_air_loop_state_consistent, setup),
 		cmocka_unit_test_setup(test_catalogue_interpolation, setup),
 		cmocka_unit_test_setup(test_bottle_isentropic, setup),
+		cmocka_unit_test_setup(test_bottle_heat, setup),
 		cmocka_unit_test_setup(test_air_loop, setup),
 		cmocka_unit_test_setup(test_air_loop_against_bisection, setup),
 		cmocka_unit_test_setup(test_air_loop_edges, setup),

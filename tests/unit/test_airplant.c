@@ -40,8 +40,10 @@ find_event(const as_sim *s, as_event_kind k, int nth)
 static as_sim *
 plant(const char *mode, const char *bar)
 {
+	/* adiabatic (tank.heat_tau 0), the limit these closed forms hold in;
+	 * the exchange with the room is test_air's and test_heat's */
 	const char *kv[] = { "compressor.mode", mode, "tank.pressure", bar,
-	                     NULL };
+	                     "tank.heat_tau", "0", NULL };
 
 	return tu_sim_kv(kv);
 }

@@ -4,8 +4,11 @@
  * transition equal to the time of the event logged for it, and the gas
  * level at the raising at or above the level (the sample, independent of
  * the record); the gas alarm's protective action ending a start with every
- * cylinder misfiring, and not with exhaust.gas_trip off; ack of one and of
- * all; a re-raised alarm as a new record; a copy carrying the table.
+ * cylinder misfiring, and not with exhaust.gas_trip off, and on an engine
+ * running after a success; each clearing only past its deadband (the
+ * gas ripple with six cylinders misfiring raises each alarm once); ack of
+ * one and of all; a re-raised alarm as a new record; a copy carrying the
+ * table.
  */
 #include "testutil.h"
 
@@ -106,17 +109,23 @@ test_states_and_times(void **state)
 	assert_true(as_sim_metrics(s)->t_end_s == b.t_raised);
 	assert_true(event_time(s, AS_EV_FAILURE, "gas alarm") == b.t_raised);
 
-	/* to rest: the coasting shaft pumps the manifold clean */
+	/* to rest: the coasting shaft pumps the manifold below the gas
+	 * alarm's deadband (40 % of 40 %LEL: under 24 %LEL), not below the
+	 * warning's (under 12 %LEL): the manifold still holds gas, and the
+	 * warning stands until a blow-through */
 	/* the start has ended: AS_OK, on until the shaft is at rest */
 	assert_int_equal(as_sim_run(s, AS_RUN_END, 0, 0, err, sizeof err),
 	                 AS_OK);
+	as_sim_sample(s, &smp);
+	assert_true(smp.gas_lel < 0.24 && smp.gas_lel >= 0.12);
 	assert_int_equal(as_sim_alarms(s) & (AS_ALARM_GAS |
-	                 AS_ALARM_GAS_WARNING), 0);
+	                 AS_ALARM_GAS_WARNING), AS_ALARM_GAS_WARNING);
 	a = rec(s, 0);
 	b = rec(s, 1);
-	assert_int_equal(a.state, AS_AL_CLEARED);
-	assert_true(a.t_cleared == event_time(s, AS_EV_ALARM_CLEARED,
-	                                      "gas warning cleared"));
+	assert_int_equal(a.state, AS_AL_ACKED);
+	assert_true(isnan(a.t_cleared));
+	assert_true(isnan(event_time(s, AS_EV_ALARM_CLEARED,
+	                             "gas warning cleared")));
 	assert_int_equal(b.state, AS_AL_CLEARED_UNACKED);
 	assert_true(b.t_cleared == event_time(s, AS_EV_ALARM_CLEARED,
 	                                      "gas alarm cleared"));
@@ -226,6 +235,51 @@ test_trip_running(void **state)
 	assert_int_equal(count_kind(o, AS_EV_SHUTDOWN), 0);
 	as_sim_free(s);
 	as_sim_free(o);
+}
+
+/* Alarms have a deadband: an engine running on its own with six
+ * cylinders misfiring (the gas trip off, so the gas stands) ripples its
+ * manifold gas by about a quarter of its level with every engine cycle
+ * (40-55 %LEL, dipping to 30 %LEL and 15 %LEL just after each level is
+ * first crossed): with alarm.gas_deadband at its 40 % each alarm is raised
+ * once and never cleared; with a deadband of 10 % (clearing at 36 and 18
+ * %LEL) the same gas raises, clears and raises them again within a
+ * second. */
+static void
+test_deadband(void **state)
+{
+	const char *narrow[] = { "sequence.ignition_timeout", "600 s",
+	                         "exhaust.gas_trip", "off",
+	                         "alarm.gas_deadband", "10 %", NULL };
+	as_sim *s = tu_gas_study("exhaust.gas_trip", "off");
+	as_sim *n = tu_sim_kv(narrow);
+	as_sim *both[2] = { s, n };
+	char err[256];
+
+	(void)state;
+	for (int i = 0; i < 2; i++) {
+		assert_int_equal(as_sim_start(both[i], err, sizeof err), 0);
+		assert_int_equal(as_sim_run(both[i], AS_RUN_OUTCOME, 0, 0, err,
+		                            sizeof err), AS_STOPPED);
+		as_sim_set_misfire(both[i], 0x3fu);
+		assert_int_equal(as_sim_run(both[i], AS_RUN_TIME, 20.0, 0, err,
+		                            sizeof err), AS_OK);
+		assert_int_equal(as_sim_state(both[i]), AS_SEQ_RUNNING);
+	}
+	assert_int_equal(count_kind(s, AS_EV_ALARM), 2);   /* each once */
+	assert_int_equal(count_kind(s, AS_EV_ALARM_CLEARED), 0);
+	assert_int_equal(as_sim_alarms(s) & (AS_ALARM_GAS |
+	                 AS_ALARM_GAS_WARNING), AS_ALARM_GAS |
+	                 AS_ALARM_GAS_WARNING);
+	assert_int_equal(as_sim_alarm_count(s), 2);
+	/* the narrow deadband chatters: a clearing, and a raising again
+	 * within a second of it */
+	assert_true(count_kind(n, AS_EV_ALARM) > 2);
+	assert_true(count_kind(n, AS_EV_ALARM_CLEARED) >= 1);
+	assert_true(event_time(n, AS_EV_ALARM, "gas") -
+	            event_time(n, AS_EV_ALARM_CLEARED, "gas") < 1.0);
+	as_sim_free(s);
+	as_sim_free(n);
 }
 
 /* ack all acknowledges each unacknowledged record once, with an event;
@@ -352,6 +406,7 @@ main(void)
 		cmocka_unit_test(test_states_and_times),
 		cmocka_unit_test(test_trip),
 		cmocka_unit_test(test_trip_running),
+		cmocka_unit_test(test_deadband),
 		cmocka_unit_test(test_ack_all),
 		cmocka_unit_test(test_reraised_is_new),
 		cmocka_unit_test(test_dup),

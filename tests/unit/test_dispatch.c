@@ -204,7 +204,7 @@ test_alarm_panel_alone(void **st)
 	assert_non_null(strstr(fx.note[0].text, "gas alarm cleared"));
 	assert_int_equal(al.bits, 0u);
 	/* six low-air alarms raised and cleared: eight records */
-	alarms_init_air(&al, 10e5, NAN);
+	alarms_init_air(&al, 10e5, NAN, 0.05);
 	for (int i = 0; i < 6; i++) {
 		fx_init(&fx);
 		alarms_check_air(&al, 5.0 + i, 5e5, &fx);

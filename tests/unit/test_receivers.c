@@ -19,8 +19,11 @@
 static as_sim *
 two(const char *p1, const char *p2, const char *v2)
 {
+	/* adiabatic (tank.heat_tau 0): the isentropic instants below hold
+	 * in that limit; the exchange is test_heat_apart's */
 	const char *kv[] = { "tank.count", "2", "tank.pressure", p1,
-	                     "tank2.pressure", p2, "tank2.volume", v2, NULL };
+	                     "tank2.pressure", p2, "tank2.volume", v2,
+	                     "tank.heat_tau", "0", NULL };
 
 	return tu_sim_kv(kv);
 }
@@ -156,7 +159,8 @@ test_compressor_charges_both(void **state)
 	char err[256];
 	const char *kv[] = { "tank.count", "2", "tank.pressure", "10 bar",
 	                     "tank2.pressure", "12 bar", "tank2.volume", "1 m3",
-	                     "compressor.mode", "on", NULL };
+	                     "compressor.mode", "on", "tank.heat_tau", "0",
+	                     NULL };
 	as_sim *s = tu_sim_kv(kv);
 	as_receivers a, b;
 	double m0, m1;
@@ -191,7 +195,8 @@ test_compressor_charges_each(void **state)
 	char err[256];
 	const char *kv[] = { "tank.count", "2", "tank.pressure", "10 bar",
 	                     "tank2.pressure", "24 bar", "tank2.volume", "1 m3",
-	                     "compressor.mode", "on", NULL };
+	                     "compressor.mode", "on", "tank.heat_tau", "0",
+	                     NULL };
 	as_sim *s = tu_sim_kv(kv);
 	const as_event *off;
 	as_receivers r;
