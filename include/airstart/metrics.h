@@ -28,7 +28,9 @@ typedef struct as_metrics {
 	double overshoot_rpm;   /* max purge speed above the speed reference */
 	double gas_peak_lel;    /* percent of LEL, manifold, whole start */
 	double t_fuel_on_speed_s; /* first time at the fuel-on speed */
-	double max_rpm;         /* highest speed of the start */
+	double max_rpm;         /* highest shaft speed from the start button
+	                           until the release valve has shut after
+	                           the outcome (the air figures' window) */
 	double effort_bar_s;    /* controller effort: integral of the set point
 	                           command, bar s (NAN for onoff, fixed) */
 	double setpoint_travel_bar; /* total change of the set point command,

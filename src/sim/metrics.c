@@ -58,7 +58,9 @@ static const metric_def metric_defs[] = {
 	  "time at which the fuel-on speed was first "
 	  "reached"),
 	M(max_rpm, "rpm",
-	  "highest speed of the start"),
+	  "highest shaft speed from the start button until the release "
+	  "valve had closed after the outcome (the run-up and its "
+	  "overshoot past the success speed)"),
 	M(effort_bar_s, "bar*s",
 	  "controller effort: the set point command integrated "
 	  "over the start, bar s (not reached for onoff and fixed)"),

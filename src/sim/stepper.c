@@ -182,7 +182,10 @@ update_metrics(as_sim *s, double rpm)
 
 	if (!s->seq.pressed)
 		return;
-	if (!s->seq.ended && !(rpm <= m->max_rpm))
+	/* the highest speed over the start's own window, the air figures'
+	 * (below): the run-up and its overshoot past the success speed, as
+	 * the panel showed them, not just the speed at the outcome */
+	if (!s->air_final && !(rpm <= m->max_rpm))
 		m->max_rpm = rpm;
 	if (s->seq.fo_speed_seen && !s->seq.fuel_on && !s->seq.ended &&
 	    !(rpm <= m->max_purge_rpm)) {
