@@ -262,6 +262,10 @@ void sim_books_refresh(as_sim *s);
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);
+/* The leak faults' flows (kg/s) out of the receiver in use and the one
+ * apart (0 without one): each leak stays on the receiver that leaks. */
+void sim_leaks(const as_sim *s, const double *y, double *use,
+               double *apart);
 void sim_observe(const as_sim *s, double t, const double *y, sim_obs *o);
 
 /* dispatch.c: the engine's one way from an event to the modules that

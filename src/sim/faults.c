@@ -61,6 +61,7 @@ update_effects(as_sim *s)
 	s->p.allocation_q = fs->base_allocation_q;
 	fs->starter_scale = 1.0;
 	fs->leak = 0.0;
+	fs->leak_r[0] = fs->leak_r[1] = 0.0;
 	fs->sensor_noise = 0.0;
 	fs->sensor_bias = 0.0;
 	fs->sensor_dropout = 0;
@@ -85,6 +86,7 @@ update_effects(as_sim *s)
 			break;
 		case AS_FAULT_LEAK:
 			fs->leak += f->value;
+			fs->leak_r[fs->slot[i].recv == 2] += f->value;
 			break;
 		case AS_FAULT_IGNITION_DELAY:
 			s->p.ignition_delay = f->value;
@@ -142,6 +144,8 @@ static void
 activate(as_sim *s, fault_slot *sl, fault_report *rep)
 {
 	sl->state = AS_FAULT_ACTIVE;
+	/* a leak belongs to the receiver that was in use when it began */
+	sl->recv = s->recv_use == 2 ? 2 : 1;
 	sl->refire = 0;
 	sl->fired++;
 	sl->t_applied = s->t;
@@ -405,10 +409,17 @@ faults_valve_command(as_sim *s, double target)
 double
 faults_leak(const as_sim *s, double p_tank, double t_tank)
 {
-	double rate = s->faults.leak, width, g;
+	return faults_leak_at(s, s->faults.leak, p_tank, t_tank,
+	                      s->p.tank_volume);
+}
 
-	width = rate * s->p.gas_constant * t_tank * LEAK_TAU_MIN /
-	        s->p.tank_volume;
+double
+faults_leak_at(const as_sim *s, double rate, double p_tank, double t_tank,
+               double vol)
+{
+	double width, g;
+
+	width = rate * s->p.gas_constant * t_tank * LEAK_TAU_MIN / vol;
 	if (!(width > LEAK_FADE))
 		width = LEAK_FADE;
 	g = (p_tank - s->p.p_atm_abs) / width;

@@ -17,6 +17,9 @@ typedef struct fault_slot {
 	as_fault_state state;
 	double t_due, t_applied, t_clear;
 	int fired;               /* applications in this start */
+	int recv;                /* a leak: the receiver that leaks (1, 2),
+	                            the one in use when it was applied; it
+	                            stays on that receiver (rhs.c) */
 
 	/* a condition trigger (fault_when.c) */
 	int cond_prev;           /* the condition as last seen */
@@ -46,6 +49,8 @@ typedef struct faults_state {
 	/* effects read on every right-hand side */
 	double starter_scale;    /* multiplies the starter torque */
 	double leak;             /* kg/s out of the bottle at full pressure */
+	double leak_r[2];        /* the same from receiver 1 and 2 (two
+	                            receivers: leak is their sum) */
 	int valve_stuck;         /* the release valve ignores commands */
 	double valve_want;       /* the last opening the sequence commanded */
 	double sensor_noise;     /* rad/s SD on top of control.sensor_noise */
@@ -120,5 +125,8 @@ void faults_valve_command(struct as_sim *s, double target);
  * for a leak that would empty a small bottle's last air faster than a
  * step: faults.c) so the bottle never drops below atmosphere. */
 double faults_leak(const struct as_sim *s, double p_tank, double t_tank);
+/* The same for a leak of rate kg/s from a receiver of vol m^3. */
+double faults_leak_at(const struct as_sim *s, double rate, double p_tank,
+                      double t_tank, double vol);
 
 #endif

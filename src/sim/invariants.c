@@ -172,9 +172,12 @@ static int
 check_rates(const as_sim *s, double p1, double *gross, char *err,
             size_t errlen)
 {
-	double leak = s->faults.leak > 0.0 ? faults_leak(s, p1, s->y[Y_TEMP]) : 0.0;
-	double q_use, q_apart, q, g = books_rate(s, s->f), scale;
+	double leak, leak_b, q_use, q_apart, q, g = books_rate(s, s->f), scale;
 	char what[240];
+
+	(void)p1;
+	sim_leaks(s, s->y, &leak, &leak_b);
+	leak += leak_b;
 
 	if (s->yb != 0) {
 		airplant_share(s, &q_use, &q_apart);

@@ -43,12 +43,35 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	}
 }
 
+void
+sim_leaks(const as_sim *s, const double *y, double *use, double *apart)
+{
+	const as_params *p = &s->p;
+	const faults_state *fs = &s->faults;
+	double p1 = tank_pressure(p, y[Y_MASS], y[Y_TEMP]);
+
+	*use = *apart = 0.0;
+	if (!(fs->leak > 0.0))
+		return;
+	if (s->yb == 0) {
+		/* one receiver, or both in parallel as one: every leak */
+		*use = faults_leak(s, p1, y[Y_TEMP]);
+		return;
+	}
+	/* apart: each leak stays on the receiver that leaks */
+	*use = faults_leak_at(s, fs->leak_r[s->recv_use - 1], p1, y[Y_TEMP],
+	                      p->tank_volume);
+	*apart = faults_leak_at(s, fs->leak_r[2 - s->recv_use],
+	                        y[s->yb] * p->gas_constant * y[s->yb + 1] /
+	                        s->vol_b, y[s->yb + 1], s->vol_b);
+}
+
 int
 sim_rhs(void *ctx, double t, const double *y, double *f)
 {
 	as_sim *s = ctx;
 	const as_params *p = &s->p;
-	double omega = y[Y_OMEGA], tq_p, inertia, p1, leak;
+	double omega = y[Y_OMEGA], tq_p, inertia, p1, leak, leak_b;
 	air_in in;
 	air_out air;
 
@@ -78,8 +101,8 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		f[Y_PHI] = omega;
 		f[Y_OMEGA] = (tq_p + air.torque - resist) / inertia;
 	}
-	/* a leak fault empties the bottle besides the starter's flow */
-	leak = s->faults.leak > 0.0 ? faults_leak(s, p1, y[Y_TEMP]) : 0.0;
+	/* a leak fault empties its receiver besides the starter's flow */
+	sim_leaks(s, y, &leak, &leak_b);
 	f[Y_MASS] = -air.mdot - leak;
 	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
 	/* the room warms the receiver back, except while a start draws on it:
@@ -100,10 +123,11 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 
 		if (!(y[s->yb] > 0.0) || !(y[s->yb + 1] > 0.0))
 			return -1;
-		f[s->yb] = qb;
+		f[s->yb] = qb - leak_b;
 		f[s->yb + 1] = (s->comp_running ?
 		                tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
 		                                  s->t_room) : 0.0) +
+		               tank_dtemp(p, y[s->yb], y[s->yb + 1], leak_b) +
 		               tank_dtemp_heat(p, y[s->yb + 1], s->t_room);
 		if (s->comp_running) {
 			f[Y_MASS] += qa;

@@ -3,7 +3,9 @@
  * calculations: selecting both mixes them to the volume-weighted absolute
  * pressure (same temperature: p = (p1 V1 + p2 V2) / (V1 + V2), absolute);
  * the switch-over comes at the isentropic instant a constant leak brings
- * the one in use to tank.switch_over, and leaves it there; the compressor
+ * the one in use to tank.switch_over; a leak stays on the receiver that
+ * leaks, whichever the starter draws on after a selection or a
+ * switch-over; the compressor
  * charges both, their masses together gaining rate x density x time.
  */
 #include "testutil.h"
@@ -98,8 +100,12 @@ test_switch_over(void **state)
 	assert_near(ev->t, t_sw, 1e-6);
 	as_sim_receivers(s, &r);
 	assert_int_equal(r.use, 2);
-	assert_near(r.p[0], 15 * BAR, 1.0);        /* left at the level */
-	assert_true(r.p[1] < 24.9 * BAR && r.p[1] > 24.0 * BAR);
+	/* the leak stays on receiver 1, which drains on below the level;
+	 * receiver 2 keeps its air */
+	assert_rel(r.p[0], (16 * BAR + P_ATM) * pow(1.0 - L * (t_sw + 1.0) /
+	           m0, KAPPA) - P_ATM, 1e-6);
+	assert_true(r.p[0] < 15 * BAR);
+	assert_near(r.p[1], 24.9 * BAR, 1e-6);
 	as_sim_free(s);
 }
 
@@ -111,6 +117,52 @@ count_events(const as_sim *s, as_event_kind k)
 	for (int i = 0; i < as_sim_event_count(s); i++)
 		n += as_sim_event_at(s, i)->kind == k;
 	return n;
+}
+
+/* A leak stays on the receiver that leaks: given while receiver 1 is in
+ * use, it drains receiver 1 after 'receiver 2' selects the other, and
+ * after a switch-over hands the starter to receiver 2, at the isentropic
+ * rate (adiabatic: tank.heat_tau 0); receiver 2 keeps its air. */
+static void
+test_leak_stays(void **state)
+{
+	char err[256];
+	as_sim *s = two("16 bar", "24.9 bar", "0.5 m3");
+	as_receivers r0, r;
+	as_fault f;
+	double L = 0.05, m0 = (16 * BAR + P_ATM) * 0.5 / (R_AIR * 318.0);
+	double m1, p_want;
+
+	(void)state;
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s", 9, 0.0, &f, err,
+	                                sizeof err), 0);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	assert_int_equal(as_sim_select_receiver(s, 2, err, sizeof err), 0);
+	as_sim_receivers(s, &r0);
+	assert_int_equal(r0.use, 2);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 5.0, 0, err, sizeof err),
+	                 AS_OK);
+	as_sim_receivers(s, &r);
+	assert_true(r.p[1] == r0.p[1]);    /* the selected one: untouched */
+	m1 = m0 - L * 5.0;
+	p_want = (16 * BAR + P_ATM) * pow(m1 / m0, KAPPA) - P_ATM;
+	assert_rel(r.p[0], p_want, 1e-6);  /* the leaking one drains */
+	as_sim_free(s);
+
+	/* across a switch-over: receiver 1 falls through 15 bar, receiver 2
+	 * takes the starter, and the leak drains receiver 1 on */
+	s = two("16 bar", "24.9 bar", "0.5 m3");
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 20.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_non_null(find_event(s, AS_EV_RECEIVER_SWITCH));
+	as_sim_receivers(s, &r);
+	assert_int_equal(r.use, 2);
+	assert_near(r.p[1], 24.9 * BAR, 1e-6);
+	m1 = m0 - L * 20.0;
+	p_want = (16 * BAR + P_ATM) * pow(m1 / m0, KAPPA) - P_ATM;
+	assert_rel(r.p[0], p_want, 1e-6);
+	as_sim_free(s);
 }
 
 /* A receiver left at the switch-over is not taken back: once the second
@@ -131,15 +183,19 @@ test_switch_over_once(void **state)
 	                                sizeof err), 0);
 	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
 	/* receiver 1 reaches 15 bar at about 7.8 s (as test_switch_over
-	 * works out), receiver 2 (0.05 m3) its 15 bar some 0.6 s later; by
-	 * 12 s it is well below */
-	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 12.0, 0, err, sizeof err),
+	 * works out) and drains on (its leak stays on it); a second leak
+	 * given at 9 s acts on receiver 2 (0.05 m3), in use then, which
+	 * reaches its 15 bar some 0.4 s later; by 12 s it is well below */
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 9.0, 0, err, sizeof err),
+	                 AS_OK);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 3.0, 0, err, sizeof err),
 	                 AS_OK);
 	assert_int_equal(count_events(s, AS_EV_RECEIVER_SWITCH), 1);
 	as_sim_receivers(s, &r);
 	assert_int_equal(r.use, 2);
 	assert_true(r.p[1] < 14 * BAR);   /* the one in use drained on */
-	assert_near(r.p[0], 15 * BAR, 1.0);
+	assert_true(r.p[0] < 15 * BAR);
 	as_sim_free(s);
 
 	s = two("16 bar", "15.0005 bar", "0.5 m3");
@@ -246,6 +302,7 @@ main(void)
 		cmocka_unit_test(test_both_equalises),
 		cmocka_unit_test(test_switch_over),
 		cmocka_unit_test(test_switch_over_once),
+		cmocka_unit_test(test_leak_stays),
 		cmocka_unit_test(test_compressor_charges_both),
 		cmocka_unit_test(test_compressor_charges_each),
 		cmocka_unit_test(test_switch_at_button),
