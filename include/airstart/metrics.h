@@ -40,6 +40,16 @@ typedef struct as_metrics {
 	                           the same phase of the piston-torque ripple)
 	                           from the first combustion to the outcome;
 	                           0 when it only rises, NAN before ignition */
+	/* Two receivers apart (tank.count 2): receiver 1's and 2's gauge
+	 * pressure at the start button and when the start's air figures are
+	 * final; NAN with one receiver (or both in parallel, one receiver).
+	 * bottle_drop_bar is then the sum of the drops of the receivers the
+	 * start drew on (the one in use at the button and any it switched
+	 * over to): the air the start took, whichever receiver it came
+	 * from; bottle_start_bar is the one in use at the button's,
+	 * bottle_end_bar the one in use at the end's. */
+	double recv_start_bar[2];
+	double recv_end_bar[2];
 } as_metrics;
 
 /* Metric names in table order, for report and completion. */

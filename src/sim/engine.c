@@ -110,6 +110,8 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->m.purge_volumes = s->m.revs_to_fuel_on = NAN;
 	s->m.max_purge_rpm = s->m.overshoot_rpm = NAN;
 	s->m.decel_rpm = NAN;
+	s->m.recv_start_bar[0] = s->m.recv_start_bar[1] = NAN;
+	s->m.recv_end_bar[0] = s->m.recv_end_bar[1] = NAN;
 	s->strobe_w = NAN;
 	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
@@ -391,6 +393,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	/* the bottle as the button finds it (a leak may have run at rest) */
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	airplant_figures_open(s);
 	if (s->bottle_starts == 1)
 		snprintf(given, sizeof given, " (full)");
 	else

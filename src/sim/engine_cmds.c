@@ -76,6 +76,7 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 	s->m.bottle_start_bar = (tank_pressure(&s->p, s->y[Y_MASS],
 	                                       s->y[Y_TEMP]) - s->p.p_atm_abs) / BAR;
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	airplant_figures_open(s);
 	s->phi_blow = s->phi0 + s->p.purge_revs;
 	sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at least "
 	        "%.3g rev and until below %.3g %%LEL; bottle %.2f bar, "

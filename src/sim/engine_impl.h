@@ -226,6 +226,8 @@ struct as_sim {
 	 * of both volumes there); the other, when there is one apart, at
 	 * y[yb], y[yb + 1] with vol_b */
 	int recv_use;        /* 1, 2, or 3: both; 0: one receiver */
+	unsigned recv_drawn; /* receivers the start has drawn on (bit r-1
+	                        for receiver r; receivers.c) */
 	int yb;              /* index of the other's mass; 0: none */
 	double vol_b;
 	double vol[2];       /* m^3: receivers 1 and 2 */
@@ -375,6 +377,12 @@ double airplant_draw_gauge_at(const as_sim *s, const double *y);
 void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
                         double *t2);
 void airplant_receivers_fill(as_sim *s);
+/* The start's figures per receiver (as_metrics.recv_*): opened at the
+ * start button (and a blow-through's), brought up to date with the
+ * receivers as they stand (stepper.c, until the air figures are final),
+ * bottle_end_bar and bottle_drop_bar with them. */
+void airplant_figures_open(as_sim *s);
+void airplant_figures_update(as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

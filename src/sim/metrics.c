@@ -42,7 +42,9 @@ static const metric_def metric_defs[] = {
 	  "bottle pressure once the release valve had "
 	  "closed after the outcome"),
 	M(bottle_drop_bar, "bar",
-	  "bottle pressure drop over the start"),
+	  "bottle pressure drop over the start; with two receivers the "
+	  "sum of the drops of those it drew on (across a switch-over: "
+	  "both), the air it took"),
 	M(purge_volumes, "",
 	  "exhaust-manifold volumes pumped before fuel-on"),
 	M(revs_to_fuel_on, "rev",

@@ -15,6 +15,7 @@
  */
 #include "sim/engine_impl.h"
 
+#include <math.h>
 #include <stdio.h>
 
 #define BAR 1e5
@@ -107,6 +108,54 @@ airplant_receivers_init(as_sim *s, const as_bottle *b)
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
 }
 
+static void
+figures_none(as_metrics *m)
+{
+	m->recv_start_bar[0] = m->recv_start_bar[1] = NAN;
+	m->recv_end_bar[0] = m->recv_end_bar[1] = NAN;
+}
+
+void
+airplant_figures_open(as_sim *s)
+{
+	as_metrics *m = &s->m;
+	double t1, t2;
+
+	figures_none(m);
+	s->recv_drawn = 0;
+	if (s->yb == 0)
+		return;   /* one receiver, or both as one */
+	airplant_receivers(s, &m->recv_start_bar[0], &t1, &m->recv_start_bar[1],
+	                   &t2);
+	m->recv_start_bar[0] /= BAR;
+	m->recv_start_bar[1] /= BAR;
+	m->recv_end_bar[0] = m->recv_start_bar[0];
+	m->recv_end_bar[1] = m->recv_start_bar[1];
+	s->recv_drawn = 1u << (s->recv_use - 1);
+}
+
+void
+airplant_figures_update(as_sim *s)
+{
+	as_metrics *m = &s->m;
+	double t1, t2, drop = 0.0;
+
+	m->bottle_end_bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
+	                     s->p.p_atm_abs) / BAR;
+	if (s->yb == 0 || isnan(m->recv_start_bar[0])) {
+		m->bottle_drop_bar = m->bottle_start_bar - m->bottle_end_bar;
+		return;
+	}
+	airplant_receivers(s, &m->recv_end_bar[0], &t1, &m->recv_end_bar[1],
+	                   &t2);
+	for (int r = 0; r < 2; r++) {
+		m->recv_end_bar[r] /= BAR;
+		if (s->recv_drawn & (1u << r))
+			drop += m->recv_start_bar[r] - m->recv_end_bar[r];
+	}
+	m->bottle_drop_bar = drop;
+}
+
 void
 airplant_receivers_fill(as_sim *s)
 {
@@ -172,6 +221,7 @@ airplant_switch_fire(as_sim *s, sim_fx *fx)
 	s->vol_b = v;
 	s->atol[s->yb] = a;
 	s->recv_use = 3 - was;
+	s->recv_drawn |= 1u << (s->recv_use - 1);
 	fx_note(fx, AS_EV_RECEIVER_SWITCH, "receiver %d at %.2f bar, below the "
 	        "%.2f bar switch-over: receiver %d (%.2f bar) in use", was,
 	        gauge_b(s, s->y) / BAR, s->p.tank_switch_over / BAR,

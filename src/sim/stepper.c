@@ -204,9 +204,8 @@ update_metrics(as_sim *s, double rpm)
 		return;
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;
-	m->bottle_end_bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
-	                     s->p.p_atm_abs) / BAR;
-	m->bottle_drop_bar = m->bottle_start_bar - m->bottle_end_bar;
+	/* bottle_end_bar and the drop, per receiver with two */
+	airplant_figures_update(s);
 }
 
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.

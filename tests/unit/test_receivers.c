@@ -165,6 +165,49 @@ test_leak_stays(void **state)
 	as_sim_free(s);
 }
 
+/* A start across a switch-over: its figures are per receiver (each one's
+ * pressure at the button and at the end, as the receivers read), and its
+ * drop is the sum of the two receivers' drops, the air it took from both:
+ * the receivers' mass loss (from their pressures and temperatures) is
+ * the start's air_used_kg.  One receiver has no per-receiver figures. */
+static void
+test_start_figures(void **state)
+{
+	char err[256];
+	as_sim *s = two("16 bar", "24.9 bar", "0.5 m3");
+	as_receivers a, b;
+	const as_metrics *m;
+	double lost = 0.0;
+
+	(void)state;
+	as_sim_receivers(s, &a);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_int_equal(as_sim_run(s, AS_RUN_OUTCOME, 0, 0, err, sizeof err),
+	                 AS_STOPPED);
+	assert_non_null(find_event(s, AS_EV_RECEIVER_SWITCH));
+	as_sim_receivers(s, &b);
+	m = as_sim_metrics(s);
+	assert_true(m->success);
+	for (int r = 0; r < 2; r++) {
+		assert_near(m->recv_start_bar[r] * BAR, a.p[r], 1e-6);
+		assert_near(m->recv_end_bar[r] * BAR, b.p[r], 1e-6);
+		lost += ((a.p[r] + P_ATM) / a.temp[r] - (b.p[r] + P_ATM) /
+		         b.temp[r]) * 0.5 / R_AIR;
+	}
+	assert_near(m->bottle_start_bar, 16.0, 1e-9);
+	assert_near(m->bottle_end_bar * BAR, b.p[1], 1e-6);   /* in use */
+	assert_near(m->bottle_drop_bar, m->recv_start_bar[0] -
+	            m->recv_end_bar[0] + m->recv_start_bar[1] -
+	            m->recv_end_bar[1], 1e-12);
+	assert_true(m->bottle_drop_bar > 9.0);   /* not 16 - 15.4 */
+	assert_rel(lost, m->air_used_kg, 1e-6);
+	as_sim_free(s);
+	s = tu_sim_with(NULL, NULL);
+	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
+	assert_true(isnan(as_sim_metrics(s)->recv_start_bar[0]));
+	as_sim_free(s);
+}
+
 /* A receiver left at the switch-over is not taken back: once the second
  * has drained to it too, the one in use stays and time goes on (two
  * receivers at the level, each within the root's tolerance of it, once
@@ -303,6 +346,7 @@ main(void)
 		cmocka_unit_test(test_switch_over),
 		cmocka_unit_test(test_switch_over_once),
 		cmocka_unit_test(test_leak_stays),
+		cmocka_unit_test(test_start_figures),
 		cmocka_unit_test(test_compressor_charges_both),
 		cmocka_unit_test(test_compressor_charges_each),
 		cmocka_unit_test(test_switch_at_button),
