@@ -537,7 +537,9 @@ typedef struct as_fault_when {
 struct as_fault {
 	as_fault_kind kind;
 	unsigned cylinders;  /* misfire: bit i is cylinder i+1 */
-	int term;            /* friction: enum as_friction_term;
+	int term;            /* leak: the receiver that leaks (1, 2; 0: the
+	                        one in use when it begins);
+	                        friction: enum as_friction_term;
 	                        sensor: enum as_sensor_fault */
 	double value;        /* scale, opening, kg/s, s, rad/s or q, by kind */
 	as_fault_trigger trigger;

@@ -211,6 +211,15 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (as_fault_parse(text, flt_cylinders(ctx), now, &f, err,
 	                   sizeof err) != 0)
 		return flt_parse_error(ctx, argv[1], err);
+	if (f.kind == AS_FAULT_LEAK && ctx->sim != NULL) {
+		/* the leak is in the receiver in use now, and stays there for
+		 * every start, whichever is selected later */
+		as_receivers r;
+
+		as_sim_receivers(ctx->sim, &r);
+		if (r.count == 2 && (r.use == 1 || r.use == 2))
+			f.term = r.use;
+	}
 	id = as_scenario_fault_add(ctx->sc, &f, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "inject %s: %s", argv[1], err);

@@ -144,8 +144,12 @@ static void
 activate(as_sim *s, fault_slot *sl, fault_report *rep)
 {
 	sl->state = AS_FAULT_ACTIVE;
-	/* a leak belongs to the receiver that was in use when it began */
-	sl->recv = s->recv_use == 2 ? 2 : 1;
+	/* a leak belongs to the receiver it was given on (term: 1, 2), or
+	 * else to the one in use when it begins */
+	if (sl->f.kind == AS_FAULT_LEAK && (sl->f.term == 1 || sl->f.term == 2))
+		sl->recv = sl->f.term;
+	else
+		sl->recv = s->recv_use == 2 ? 2 : 1;
 	sl->refire = 0;
 	sl->fired++;
 	sl->t_applied = s->t;
