@@ -278,8 +278,9 @@ static const as_param_info table[] = {
 	NUM("exhaust.gas_alarm", AS_QTY_FRACTION, "%", 0.01, 1, U_PCT(40),
 	    gas_alarm, "gas alarm level of the manifold's detector, of LEL"),
 	{ "exhaust.gas_trip", AS_QTY_CHOICE, "", 0, 1, 1, off_on, "on",
-	  "on: the gas alarm shuts the gas off and aborts the start (IGC); "
-	  "off for controller studies", OFF(gas_trip) },
+	  "on: the gas alarm shuts the gas off and latches a shutdown, "
+	  "aborting a start or stopping a running engine (IGC); off for "
+	  "controller studies", OFF(gas_trip) },
 
 	/* [alarm] deadbands: an alarm clears only a margin past the level
 	 * that raised it (README, "Alarms") */
