@@ -28,7 +28,9 @@ typedef struct as_metrics {
 	double overshoot_rpm;   /* max purge speed above the speed reference */
 	double gas_peak_lel;    /* percent of LEL, manifold, whole start */
 	double t_fuel_on_speed_s; /* first time at the fuel-on speed */
-	double max_rpm;         /* highest speed of the start */
+	double max_rpm;         /* highest shaft speed from the start button
+	                           until the release valve has shut after
+	                           the outcome (the air figures' window) */
 	double effort_bar_s;    /* controller effort: integral of the set point
 	                           command, bar s (NAN for onoff, fixed) */
 	double setpoint_travel_bar; /* total change of the set point command,
@@ -38,6 +40,16 @@ typedef struct as_metrics {
 	                           the same phase of the piston-torque ripple)
 	                           from the first combustion to the outcome;
 	                           0 when it only rises, NAN before ignition */
+	/* Two receivers apart (tank.count 2): receiver 1's and 2's gauge
+	 * pressure at the start button and when the start's air figures are
+	 * final; NAN with one receiver (or both in parallel, one receiver).
+	 * bottle_drop_bar is then the sum of the drops of the receivers the
+	 * start drew on (the one in use at the button and any it switched
+	 * over to): the air the start took, whichever receiver it came
+	 * from; bottle_start_bar is the one in use at the button's,
+	 * bottle_end_bar the one in use at the end's. */
+	double recv_start_bar[2];
+	double recv_end_bar[2];
 } as_metrics;
 
 /* Metric names in table order, for report and completion. */

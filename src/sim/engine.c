@@ -111,6 +111,8 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->m.purge_volumes = s->m.revs_to_fuel_on = NAN;
 	s->m.max_purge_rpm = s->m.overshoot_rpm = NAN;
 	s->m.decel_rpm = NAN;
+	s->m.recv_start_bar[0] = s->m.recv_start_bar[1] = NAN;
+	s->m.recv_end_bar[0] = s->m.recv_end_bar[1] = NAN;
 	s->strobe_w = NAN;
 	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
@@ -238,7 +240,8 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 	airplant_init(s, b, &fx);
 	sim_commit(s, &fx);
 	s->p_break = breakaway_pressure(s);
-	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break);
+	alarms_init_air(&s->al, sc_least_start_cached(sc), s->p_break,
+	                s->p.low_air_deadband);
 	sim_gas_check(s);   /* a manifold or bottle that starts in alarm */
 	sim_air_check(s);
 	/* the ON triggers hear these events while the conditions still wait */
@@ -391,6 +394,7 @@ as_sim_start(as_sim *s, char *err, size_t errlen)
 	/* the bottle as the button finds it (a leak may have run at rest) */
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
+	airplant_figures_open(s);
 	if (s->bottle_starts == 1)
 		snprintf(given, sizeof given, " (full)");
 	else

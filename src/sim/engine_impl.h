@@ -117,6 +117,7 @@ typedef struct sim_alarms {
 	double p_low_air;    /* Pa gauge: the low-air alarm's level */
 	int low_air_least;   /* p_low_air is the least starting pressure
 	                        (as_scenario_least_start), not p_break */
+	double air_clear;    /* low air clears at this times p_low_air */
 } sim_alarms;
 
 /* Values of the air system and torques at one state (observation). */
@@ -225,6 +226,8 @@ struct as_sim {
 	 * of both volumes there); the other, when there is one apart, at
 	 * y[yb], y[yb + 1] with vol_b */
 	int recv_use;        /* 1, 2, or 3: both; 0: one receiver */
+	unsigned recv_drawn; /* receivers the start has drawn on (bit r-1
+	                        for receiver r; receivers.c) */
 	int yb;              /* index of the other's mass; 0: none */
 	double vol_b;
 	double vol[2];       /* m^3: receivers 1 and 2 */
@@ -261,6 +264,10 @@ void sim_books_refresh(as_sim *s);
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);
+/* The leak faults' flows (kg/s) out of the receiver in use and the one
+ * apart (0 without one): each leak stays on the receiver that leaks. */
+void sim_leaks(const as_sim *s, const double *y, double *use,
+               double *apart);
 void sim_observe(const as_sim *s, double t, const double *y, sim_obs *o);
 
 /* dispatch.c: the engine's one way from an event to the modules that
@@ -313,7 +320,8 @@ int sim_interlocks_in(const as_sim *s, unsigned mask, char *err,
  * alarms_ack: acknowledge alarm id (-1: every one not yet acknowledged,
  * at most SIM_FX_NOTES a call: call again while it returns that many);
  * how many, or -1 and why. */
-void alarms_init_air(sim_alarms *al, double least_pa, double p_break);
+void alarms_init_air(sim_alarms *al, double least_pa, double p_break,
+                     double deadband);
 int alarms_check_gas(sim_alarms *al, const as_params *p, double t,
                      double lel, sim_fx *fx);
 void alarms_check_air(sim_alarms *al, double t, double bar, sim_fx *fx);
@@ -369,6 +377,12 @@ double airplant_draw_gauge_at(const as_sim *s, const double *y);
 void airplant_receivers(const as_sim *s, double *p1, double *t1, double *p2,
                         double *t2);
 void airplant_receivers_fill(as_sim *s);
+/* The start's figures per receiver (as_metrics.recv_*): opened at the
+ * start button (and a blow-through's), brought up to date with the
+ * receivers as they stand (stepper.c, until the air figures are final),
+ * bottle_end_bar and bottle_drop_bar with them. */
+void airplant_figures_open(as_sim *s);
+void airplant_figures_update(as_sim *s);
 
 /* crank.c */
 void crank_events_init(as_sim *s);

@@ -42,7 +42,9 @@ static const metric_def metric_defs[] = {
 	  "bottle pressure once the release valve had "
 	  "closed after the outcome"),
 	M(bottle_drop_bar, "bar",
-	  "bottle pressure drop over the start"),
+	  "bottle pressure drop over the start; with two receivers the "
+	  "sum of the drops of those it drew on (across a switch-over: "
+	  "both), the air it took"),
 	M(purge_volumes, "",
 	  "exhaust-manifold volumes pumped before fuel-on"),
 	M(revs_to_fuel_on, "rev",
@@ -58,7 +60,9 @@ static const metric_def metric_defs[] = {
 	  "time at which the fuel-on speed was first "
 	  "reached"),
 	M(max_rpm, "rpm",
-	  "highest speed of the start"),
+	  "highest shaft speed from the start button until the release "
+	  "valve had closed after the outcome (the run-up and its "
+	  "overshoot past the success speed)"),
 	M(effort_bar_s, "bar*s",
 	  "controller effort: the set point command integrated "
 	  "over the start, bar s (not reached for onoff and fixed)"),

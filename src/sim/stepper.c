@@ -182,7 +182,10 @@ update_metrics(as_sim *s, double rpm)
 
 	if (!s->seq.pressed)
 		return;
-	if (!s->seq.ended && !(rpm <= m->max_rpm))
+	/* the highest speed over the start's own window, the air figures'
+	 * (below): the run-up and its overshoot past the success speed, as
+	 * the panel showed them, not just the speed at the outcome */
+	if (!s->air_final && !(rpm <= m->max_rpm))
 		m->max_rpm = rpm;
 	if (s->seq.fo_speed_seen && !s->seq.fuel_on && !s->seq.ended &&
 	    !(rpm <= m->max_purge_rpm)) {
@@ -194,15 +197,15 @@ update_metrics(as_sim *s, double rpm)
 	/* the start's air and bottle figures run until the release valve has
 	 * shut after the outcome: a leak or a refill later is not the start's */
 	if (s->seq.ended && !actuator_busy(&s->valve, s->t) &&
-	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final)
+	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final) {
 		s->air_final = 1;
-	else if (s->air_final)
+		sim_refresh(s);   /* the receiver exchanges heat again (rhs.c) */
+	} else if (s->air_final)
 		return;
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;
-	m->bottle_end_bar = (tank_pressure(&s->p, s->y[Y_MASS], s->y[Y_TEMP]) -
-	                     s->p.p_atm_abs) / BAR;
-	m->bottle_drop_bar = m->bottle_start_bar - m->bottle_end_bar;
+	/* bottle_end_bar and the drop, per receiver with two */
+	airplant_figures_update(s);
 }
 
 /* Earliest root crossing in the step, as a fraction of it, or 2 for none.
