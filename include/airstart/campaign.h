@@ -42,6 +42,8 @@ typedef struct as_start_result {
 	double crank_angle;    /* rad, initial angle of cylinder 1 */
 	long steps;            /* integrator steps */
 	as_bottle left;        /* the bottle it leaves for the next start */
+	double reset_loss_kg;  /* kg the reset to tank.temperature between
+	                          starts takes out (0: temperature kept) */
 } as_start_result;
 
 /* Start the engine from rest with scenario sc and run to the outcome and
@@ -72,30 +74,68 @@ int as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 int as_scenario_least_start(as_scenario *sc, double *pa, char *err,
                             size_t errlen);
 
+/* ---- the studies and the interlocks --------------------------------- */
+
+/* Make sc ready for a study's starts to meet the low-air interlock as the
+ * start button does: with interlock.low_air on, its least starting
+ * pressure found and kept (as_scenario_least_start; simulations made
+ * from sc afterwards take it as their low-air level).  0, or -1 with a
+ * message.  The campaign, size, sweep and starts-remaining functions
+ * call it on their own copies. */
+int as_study_prepare(as_scenario *sc, char *err, size_t errlen);
+
+/* One line for a study's output saying how its count meets the low-air
+ * interlock (on: where it refuses, with the level when sc knows it;
+ * off: that starts are counted to the first failure), written like
+ * snprintf, with no newline. */
+int as_study_interlock_note(const as_scenario *sc, char *buf, size_t len);
+
 /* ---- starts remaining ------------------------------------------------ */
 
-/* How many more starts the receiver holds from from_pa (Pa gauge) in sc's
- * mode, without recharging (the compressor off): consecutive whole starts,
- * each from the pressure the one before left (at tank.temperature),
- * counted until one fails (at most AS_MAX_STARTS_LEFT), and the pressure
- * the last good one leaves; required is air.starts_required.  A few
+/*
+ * "Starts remaining": how many more starts the air plant holds, counted
+ * as the start button would give them: consecutive whole starts on
+ * private simulations, each from the plant the one before left (the
+ * thesis's rule between starts: the end pressure at tank.temperature),
+ * the compressor off (what the receivers hold, not what they will), each
+ * asked of the one predicate (as_sim_try_start), until one fails, one is
+ * refused by the low-air interlock (on: below the least starting
+ * pressure plus interlock.low_air_margin) or AS_MAX_STARTS_LEFT held.
+ * The interlocks the operator clears by hand (turning gear, a pending
+ * blow-through, a latched shutdown, the attempts count) are left clear:
+ * the count is of the air.  required is air.starts_required.  A few
  * starts: some tens of milliseconds.  0, or -1 with a message (then
- * out->starts is -1). */
+ * out->starts is -1).  The dashboard, the trainee's panel and `air' all
+ * read this one count (as_sim_starts_remaining).
+ */
 #define AS_MAX_STARTS_LEFT 50
 typedef struct as_starts_left {
 	int starts;          /* -1: unknown */
-	double left_pa;      /* Pa gauge after the last good one */
-	double least_pa;     /* the least starting pressure, Pa gauge */
+	double left_pa;      /* Pa gauge the next start would draw on after
+	                        them */
+	double least_pa;     /* the least starting pressure, Pa gauge;
+	                        INFINITY: no pressure starts the engine */
+	double refuse_pa;    /* Pa gauge below which the low-air interlock
+	                        refuses a start; NAN when it is off */
+	as_start_verdict next; /* what ends the count: the next start
+	                        FAILS, is REFUSED, or SUCCEEDS (the cap) */
 	int required;        /* air.starts_required */
 } as_starts_left;
+/* From one receiver at from_pa (Pa gauge), full otherwise. */
 int as_starts_remaining(as_scenario *sc, double from_pa, as_starts_left *out,
                         char *err, size_t errlen);
-/* The same from the whole air plant as b holds it (two receivers: both,
- * as the selector and the switch-over would use them); left_pa is then
- * the pressure the next start would draw on. */
+/* From the whole air plant as b holds it (two receivers: both, as the
+ * selector and the switch-over would use them); left_pa is then the
+ * pressure the next start would draw on. */
 int as_starts_remaining_plant(as_scenario *sc, const as_bottle *b,
                               as_starts_left *out, char *err,
                               size_t errlen);
+/* From the plant of the session's simulation s as it stands now (its
+ * receivers as as_sim_bottle gives them), or, s NULL, from sc's full
+ * plant: what every view of a session shows (sc is the session's
+ * scenario; its least starting pressure is kept in it). */
+int as_sim_starts_remaining(as_scenario *sc, const as_sim *s,
+                            as_starts_left *out, char *err, size_t errlen);
 
 /* ---- consecutive starts (Sections 6.7.1, 6.8.3) --------------------- */
 
@@ -104,10 +144,27 @@ typedef enum as_angle_mode {
 	AS_ANGLE_RANDOM        /* drawn uniformly on [0, 720) deg per start */
 } as_angle_mode;
 
+/*
+ * Between two starts the receiver, cooled by the expansion, is taken one
+ * of three ways:
+ *  - by default as the thesis's Section 6.7.1 does: the next start from
+ *    the pressure the last one left, at the scenario's tank.temperature.
+ *    It is a warming at constant pressure, so it loses air mass (the
+ *    warmer air at that pressure is less); a live session's starts take
+ *    the bottle the same way (as_sim_bottle);
+ *  - held cold (keep_temperature): the next start at once, from the end
+ *    pressure and temperature;
+ *  - rested (rest_s > 0): the engine stopped, the plant run on at rest
+ *    for rest_s as the model has it (constant mass unless the compressor
+ *    charges; warming as the receiver's heat exchange with the room
+ *    gives), the next start from the state it then has.
+ */
 typedef struct as_campaign_opts {
 	int keep_temperature;  /* 0: every start at the scenario's
 	                          tank.temperature (as the thesis did);
 	                          1: at the previous start's end temperature */
+	double rest_s;         /* s, > 0: rest this long between starts
+	                          (keep_temperature then implied); 0: none */
 	as_angle_mode angle;
 	uint64_t seed;         /* for AS_ANGLE_RANDOM; start k uses stream k */
 	int max_starts;        /* stop after this many starts, >= 1 */
@@ -122,18 +179,29 @@ typedef struct as_campaign {
 	long steps;            /* integrator steps of all starts */
 	double air_used_kg;    /* air of all starts, kg */
 	double air_used_m3;    /* the same at atmospheric density, m^3 */
+	double reset_loss_kg;  /* kg lost to the resets between starts */
 	as_start_result *starts; /* n entries, start k+1 at index k; owned */
 	int interrupted;       /* 1: stopped by the flag; n starts completed */
+	int refused;           /* 0, or the number of the start an interlock
+	                          refused (as the start button would): the
+	                          count ends before it */
+	int refused_by;        /* then its as_interlock_id (-1: none) */
+	char refused_why[256]; /* and the button's words */
 } as_campaign;
 
 /* Fixed angle, seed 1, end temperature reset, at most 100 starts, no
  * interrupt flag. */
 void as_campaign_opts_default(as_campaign_opts *o);
 
-/* From the bottle of sc, start after start until one fails (or max_starts
- * have run), each from rest at the previous start's end pressure.  out is
- * overwritten; free it with as_campaign_free.  Interrupted: the starts
- * before the one in progress, out->interrupted set. */
+/* From the bottle of sc, start after start until one fails, one is
+ * refused by an interlock (out->refused) or max_starts have run, each
+ * from rest at the previous start's end pressure (the thermal rule as
+ * above).  Every start is asked of the one predicate (as_sim_try_start),
+ * with the interlocks as sc sets them: with interlock.low_air on a start
+ * from below the least starting pressure plus the margin is refused, as
+ * at the start button.  out is overwritten; free it with
+ * as_campaign_free.  Interrupted: the starts before the one in progress,
+ * out->interrupted set. */
 int as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
                     as_campaign *out, char *err, size_t errlen);
 /* Free what a campaign holds and zero it; a zeroed struct is fine. */

@@ -267,6 +267,42 @@ int as_sim_repurge_pending(const as_sim *s);
 /* Whether an operator's start can follow s: 0, or -1 with the reason (a
  * start under way, or the first active interlock, low-air included). */
 int as_sim_can_start(const as_sim *s, char *err, size_t errlen);
+/* The active interlock a refusal names first (an as_interlock_id), or -1
+ * when none is active. */
+int as_sim_refusing_interlock(const as_sim *s);
+
+/*
+ * The one predicate on a start, which the start button and every study
+ * (campaign, size, sweep, starts remaining) share: can a start be made
+ * from s as it stands, and does it succeed?
+ *
+ * as_sim_try_start asks as_sim_can_start (the interlocks as the button
+ * does: the low-air interlock included, at s's low-air level, which is
+ * the least starting pressure its scenario knew when s was made: see
+ * as_study_prepare in campaign.h); refused, nothing is pressed and
+ * out->verdict is AS_START_REFUSED with the button's words in out->why
+ * and the interlock in out->interlock (-1: a start was under way).
+ * Else it presses the button and runs to the outcome and on until the
+ * release valve has closed (AS_RUN_OUTCOME), so the metrics are final:
+ * AS_START_SUCCEEDS or AS_START_FAILS, the outcome's reason in out->why.
+ * s's interrupt flag set: AS_START_INTERRUPTED (no outcome).
+ * Returns 0 (out says which), or -1 with a message in err when the
+ * simulation could not be run.  An interlock switched off (its
+ * interlock.* parameter) refuses nothing, here as at the button.
+ */
+typedef enum as_start_verdict {
+	AS_START_SUCCEEDS = 0,
+	AS_START_FAILS,
+	AS_START_REFUSED,
+	AS_START_INTERRUPTED
+} as_start_verdict;
+typedef struct as_start_check {
+	as_start_verdict verdict;
+	int interlock;       /* AS_START_REFUSED: the as_interlock_id */
+	char why[256];       /* the refusal, or the outcome's reason */
+} as_start_check;
+int as_sim_try_start(as_sim *s, as_start_check *out, char *err,
+                     size_t errlen);
 /*
  * Blow-through: the starter turns the engine on air, with no fuel-on, for
  * at least purge.revolutions and until the manifold gas is below

@@ -33,8 +33,18 @@ static const cmd_opt camp_opt_seed = {
 };
 static const cmd_opt camp_opt_keep_temperature = {
 	.name = "--keep-temperature", .kind = CMD_OPT_FLAG,
-	.help = "start from the previous start's end temperature, not "
-	        "tank.temperature",
+	.help = "the receiver held cold: each start at once from the previous "
+	        "one's end pressure and temperature (by default the "
+	        "temperature goes back to tank.temperature at that pressure, "
+	        "as the thesis's Sec. 6.7.1 does: air mass is lost)",
+};
+static const cmd_opt camp_opt_rest = {
+	.name = "--rest", .arg = "TIME", .kind = CMD_OPT_QTY,
+	.qty = AS_QTY_TIME, .unit = "s",
+	.help = "rest this long between starts: the engine stopped, the "
+	        "plant run on at rest at constant mass (compressor as set), "
+	        "the receiver warming as the model has it; a bare number is "
+	        "in seconds",
 };
 static const cmd_opt camp_opt_csv = {
 	.name = "--csv", .kind = CMD_OPT_FLAG,
@@ -59,13 +69,13 @@ static const cmd_opt camp_opt_tol = {
 
 static const cmd_opt *const camp_campaign_opts[] = {
 	&camp_opt_csv, &camp_opt_max, &camp_opt_angle, &camp_opt_seed,
-	&camp_opt_keep_temperature, &cmd_opt_no_faults, &cmd_opt_ensemble,
-	&cmd_opt_ensemble_seed, NULL
+	&camp_opt_keep_temperature, &camp_opt_rest, &cmd_opt_no_faults,
+	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
 };
 static const cmd_opt *const camp_size_opts[] = {
 	&camp_opt_from, &camp_opt_tol, &camp_opt_angle, &camp_opt_seed,
-	&camp_opt_keep_temperature, &cmd_opt_no_faults, &cmd_opt_ensemble,
-	&cmd_opt_ensemble_seed, NULL
+	&camp_opt_keep_temperature, &camp_opt_rest, &cmd_opt_no_faults,
+	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
 };
 
 const cmd_entry cmd_campaign_entry = {
@@ -116,14 +126,31 @@ camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
 		ctx_printf(ctx, "%d,", k + 1);
 		camp_csv_metrics(ctx, &c->starts[k].m);
 	}
-	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3\n"
-	           "%d,%d,%.6g,%.6g\n", c->starts_ok, c->n, c->air_used_kg,
-	           c->air_used_m3);
+	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3,"
+	           "refused\n%d,%d,%.6g,%.6g,%d\n", c->starts_ok, c->n,
+	           c->air_used_kg, c->air_used_m3, c->refused);
+}
+
+/* What ended the count, for the summary line. */
+static void
+camp_ended_by(const as_campaign *c, char *buf, size_t len)
+{
+	if (c->refused && c->refused_by >= 0)
+		snprintf(buf, len, " (start %d refused by the %s interlock)",
+		         c->refused, as_interlock_name(c->refused_by));
+	else if (c->refused)
+		snprintf(buf, len, " (start %d refused)", c->refused);
+	else if (c->failed)
+		buf[0] = '\0';
+	else
+		snprintf(buf, len, "%s", c->interrupted ? " (interrupted)" :
+		         " (--max reached)");
 }
 
 static void
 camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 {
+	char why[96];
 	int i, k;
 
 	ctx_printf(ctx, "start");
@@ -149,9 +176,43 @@ camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 		ctx_printf(ctx, "  %-7s  %s\n", m->success ? "success" :
 		           "failure", m->reason);
 	}
+	if (c->refused)
+		ctx_printf(ctx, "%5d  %s\n", c->refused, c->refused_why);
+	camp_ended_by(c, why, sizeof why);
 	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
-	           c->starts_ok, c->n, c->failed ? "" : c->interrupted ?
-	           " (interrupted)" : " (--max reached)", c->air_used_kg);
+	           c->starts_ok, c->n, why, c->air_used_kg);
+}
+
+/* How the starts met between them: the thermal rule (the thesis's
+ * reset says what it cost) and the low-air interlock, each a line. */
+static void
+camp_rules(cmd_ctx *ctx, as_scenario *sc, const as_campaign_opts *o,
+           const as_campaign *c)
+{
+	char note[320], err[256];
+
+	if (o->rest_s > 0)
+		ctx_printf(ctx, "between starts: %g s at rest (--rest), the "
+		           "receiver at constant mass as the model warms it\n",
+		           o->rest_s);
+	else if (o->keep_temperature)
+		ctx_printf(ctx, "between starts: none, the receiver held cold "
+		           "(--keep-temperature)\n");
+	else if (c != NULL)
+		ctx_printf(ctx, "between starts: the temperature reset to "
+		           "tank.temperature at the end pressure (Sec. 6.7.1); "
+		           "%.3f kg of air lost to it (--keep-temperature, --rest "
+		           "TIME: at constant mass)\n", c->reset_loss_kg);
+	else
+		ctx_printf(ctx, "between starts: the temperature reset to "
+		           "tank.temperature at the end pressure (Sec. 6.7.1), "
+		           "which loses air mass (--keep-temperature, --rest "
+		           "TIME: at constant mass)\n");
+	/* the level as the study met it: the session's scenario keeps it */
+	if (c != NULL)
+		(void)as_study_prepare(sc, err, sizeof err);
+	as_study_interlock_note(sc, note, sizeof note);
+	ctx_printf(ctx, "%s\n", note);
 }
 
 /* Ctrl-C is the operator's wish, not a failure: say what completed (the
@@ -169,6 +230,8 @@ camp_option(const cmd_optval *v, as_campaign_opts *o)
 {
 	if (v->opt == &camp_opt_keep_temperature)
 		o->keep_temperature = 1;
+	else if (v->opt == &camp_opt_rest)
+		o->rest_s = v->si;
 	else if (v->opt == &camp_opt_angle)
 		o->angle = v->word == 0 ? AS_ANGLE_FIXED : AS_ANGLE_RANDOM;
 	else if (v->opt == &camp_opt_seed)
@@ -250,10 +313,12 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 		camp_interrupted(ctx, "campaign", err);
 	else
 		camp_record(ctx, &c);
-	if (csv)
+	if (csv) {
 		camp_print_csv(ctx, &c);
-	else
+	} else {
 		camp_print_table(ctx, &c);
+		camp_rules(ctx, ctx->sc, &o, &c);
+	}
 	plot_store_campaign(ctx, &c);
 	as_campaign_free(&c);
 	return CMD_OK;
@@ -268,8 +333,12 @@ camp_size_line(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
 		           "starts\n", mode, o->v_max, r->starts_at_max,
 		           o->starts);
 	else
+		/* the volume rounded up, the failing one down, so that the
+		 * printed volume still gives the starts it is printed for */
 		ctx_printf(ctx, "%-8s  %9.4f  %11.4f  %9d  %6ld\n", mode,
-		           r->volume, r->volume_fail, r->campaigns, r->sims);
+		           ceil(r->volume * 1e4) / 1e4,
+		           floor(r->volume_fail * 1e4) / 1e4, r->campaigns,
+		           r->sims);
 }
 
 /* Size for one mode (NULL: the scenario's own).  0, -1 reported, or
@@ -373,6 +442,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_ERROR;
 	cmd_faults_line(ctx, sc, no_faults, 0);
 	as_scenario_free(own);
+	camp_rules(ctx, ctx->sc, &o.campaign, NULL);
 	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
 	for (i = 0; i < nres; i++)
 		camp_size_line(ctx, nmodes > 0 ? modes[i] : mode0, &o, &res[i]);

@@ -13,6 +13,8 @@
 
 #include "airstart/params.h"
 #include "sim/campaign_impl.h"
+#include "sim/engine_impl.h"
+#include "sim/scenario_impl.h"
 #include "sim/param_table.h"
 #include "sim/rng.h"
 
@@ -34,49 +36,122 @@ campaign_set_number(as_scenario *sc, const char *name, double si,
 	return as_scenario_set(sc, name, text, err, errlen);
 }
 
-int
-campaign_start(const as_scenario *sc, const as_bottle *b,
-               int keep_temperature, const as_interrupt_flag *interrupt,
-               as_start_result *out, char *err, size_t errlen)
+/*
+ * Between two starts with a rest (o->rest_s > 0): the engine stopped if
+ * it runs on its own, then the plant run on at rest for rest_s (the
+ * coast-down included), the receiver at constant mass unless the
+ * compressor charges it, warming as the model's heat exchange with the
+ * room has it; the next start takes the temperature it then has.  The
+ * state after the rest is checked by the predicate's first half: a shaft
+ * still turning refuses the next start as the button would.
+ */
+static int
+campaign_rest(as_sim *s, double rest_s, as_start_check *chk, char *err,
+              size_t errlen)
 {
-	as_sim *s;
-	as_sample smp;
+	char why[256];
 	as_status st;
 
+	if (as_sim_state(s) == AS_SEQ_RUNNING &&
+	    as_sim_stop(s, why, sizeof why) != 0) {
+		snprintf(err, errlen, "rest: %s", why);
+		return -1;
+	}
+	st = as_sim_run(s, AS_RUN_TIME, rest_s, AS_EV_START, err, errlen);
+	if (st == AS_INTERRUPTED)
+		return AS_CAMPAIGN_INTERRUPTED;
+	if (st >= AS_ERR_STATE)
+		return -1;
+	if (as_sim_can_start(s, chk->why, sizeof chk->why) != 0) {
+		chk->verdict = AS_START_REFUSED;
+		chk->interlock = as_sim_refusing_interlock(s);
+	}
+	return 0;
+}
+
+/* The air the thesis's rule between starts takes out of the receivers:
+ * what they hold cold, at the end of the start, less what the same
+ * pressure holds back at the room's temperature (0 when the temperature
+ * is kept). */
+static double
+reset_loss(const as_scenario *sc, const as_sim *s, const as_bottle *left)
+{
+	const as_params *p = &sc->p;
+	as_bottle cold;
+	double kg;
+
+	as_sim_bottle(s, 1, &cold);
+	kg = bottle_mass_at(p, cold.pressure, cold.temperature, p->tank_volume) -
+	     bottle_mass_at(p, left->pressure, left->temperature,
+	                    p->tank_volume);
+	if (left->r2_set && p->tank_count >= 2)
+		kg += bottle_mass_at(p, cold.r2_pressure, cold.r2_temperature,
+		                     p->tank2_volume) -
+		      bottle_mass_at(p, left->r2_pressure, left->r2_temperature,
+		                     p->tank2_volume);
+	return kg;
+}
+
+int
+campaign_start(const as_scenario *sc, const as_bottle *b,
+               const as_campaign_opts *o, as_start_result *out,
+               as_start_check *chk, char *err, size_t errlen)
+{
+	as_start_check own;
+	as_sim *s;
+	as_sample smp;
+	int rc = 0;
+
+	if (chk == NULL)
+		chk = &own;
 	memset(out, 0, sizeof *out);
 	s = as_sim_new_bottle(sc, b, err, errlen);
 	if (s == NULL)
 		return -1;
-	as_sim_set_interrupt(s, interrupt);
+	as_sim_set_interrupt(s, o->interrupt);
 	as_sim_sample(s, &smp);
 	out->p_start = smp.p_tank;
 	out->temp_start = smp.t_tank;
 	out->crank_angle = smp.crank_angle;
-	if (as_sim_start(s, err, errlen) != 0) {
-		as_sim_free(s);
-		return -1;
-	}
-	st = as_sim_run(s, AS_RUN_OUTCOME, 0.0, AS_EV_START, err, errlen);
-	if (st >= AS_ERR_STATE) {
-		as_sim_free(s);
+	if (as_sim_try_start(s, chk, err, errlen) != 0)
+		rc = -1;
+	else if (chk->verdict == AS_START_INTERRUPTED)
+		rc = AS_CAMPAIGN_INTERRUPTED;
+	if (rc != 0 || chk->verdict == AS_START_REFUSED) {
 		memset(out, 0, sizeof *out);
-		return st == AS_INTERRUPTED ? AS_CAMPAIGN_INTERRUPTED : -1;
+		if (rc == 0) {
+			/* no start: the metrics of none, and the refusal */
+			out->m = *as_sim_metrics(s);
+			snprintf(out->m.reason, sizeof out->m.reason, "%.*s",
+			         (int)sizeof out->m.reason - 1, chk->why);
+		}
+		as_sim_free(s);
+		return rc;
 	}
 	as_sim_sample(s, &smp);
 	out->p_end = smp.p_tank;
 	out->temp_end = smp.t_tank;
 	out->m = *as_sim_metrics(s);
 	out->steps = as_sim_steps(s);
-	as_sim_bottle(s, keep_temperature, &out->left);
+	if (o->rest_s > 0.0 && chk->verdict == AS_START_SUCCEEDS)
+		rc = campaign_rest(s, o->rest_s, chk, err, errlen);
+	if (rc == 0) {
+		as_sim_bottle(s, o->keep_temperature || o->rest_s > 0.0,
+		              &out->left);
+		out->reset_loss_kg = reset_loss(sc, s, &out->left);
+	}
 	as_sim_free(s);
-	return 0;
+	return rc;
 }
 
 int
 as_start_once(const as_scenario *sc, as_start_result *out, char *err,
               size_t errlen)
 {
-	return campaign_start(sc, NULL, 0, NULL, out, err, errlen);
+	as_campaign_opts o;
+
+	as_campaign_opts_default(&o);
+	return campaign_start(sc, NULL, &o, out, NULL, err, errlen);
 }
 
 void
@@ -120,6 +195,14 @@ campaign_prepare(as_scenario *sc, const as_campaign_opts *o, int k,
 	return 0;
 }
 
+static void
+campaign_refused(as_campaign *c, int start, const as_start_check *chk)
+{
+	c->refused = start;
+	c->refused_by = chk->interlock;
+	snprintf(c->refused_why, sizeof c->refused_why, "%s", chk->why);
+}
+
 int
 as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
                 as_campaign *out, char *err, size_t errlen)
@@ -140,15 +223,17 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		snprintf(err, errlen, "campaign: out of memory");
 		goto fail;
 	}
+	if (as_study_prepare(work, err, errlen) != 0)
+		goto fail;
 	as_bottle_full(sc, &bottle);
 	for (k = 0; k < o->max_starts; k++) {
 		as_start_result *r = &out->starts[k];
+		as_start_check chk;
 
 		if (campaign_prepare(work, o, k, err, errlen) != 0)
 			goto fail;
 		out->sims++;
-		st = campaign_start(work, &bottle, o->keep_temperature,
-		                    o->interrupt, r, err, errlen);
+		st = campaign_start(work, &bottle, o, r, &chk, err, errlen);
 		if (st == AS_CAMPAIGN_INTERRUPTED) {
 			/* start k+1 did not finish: the table ends before it */
 			out->interrupted = 1;
@@ -159,16 +244,27 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		}
 		if (st != 0)
 			goto fail;
+		if (chk.verdict == AS_START_REFUSED && r->m.started == 0) {
+			/* the button would refuse it: no start, the count ends */
+			campaign_refused(out, k + 1, &chk);
+			break;
+		}
 		out->n++;
 		out->steps += r->steps;
 		out->air_used_kg += r->m.air_used_kg;
 		out->air_used_m3 += r->m.air_used_m3;
+		out->reset_loss_kg += r->reset_loss_kg;
 		bottle = r->left;
 		if (!r->m.success) {
 			out->failed = 1;
 			break;
 		}
 		out->starts_ok++;
+		if (chk.verdict == AS_START_REFUSED) {
+			/* made and good, but the rest left the next one refused */
+			campaign_refused(out, k + 2, &chk);
+			break;
+		}
 	}
 	as_scenario_free(work);
 	return 0;

@@ -179,6 +179,19 @@ sim_interlocks_in(const as_sim *s, unsigned mask, char *err, size_t errlen)
 	return first < 0 ? 0 : -1;
 }
 
+int
+as_sim_refusing_interlock(const as_sim *s)
+{
+	for (int k = 0; k < AS_IL_COUNT; k++) {
+		as_interlock o;
+
+		il_eval(s, il_priority[k], &o);
+		if (o.active)
+			return (int)il_priority[k];
+	}
+	return -1;
+}
+
 static int
 under_way(const as_sim *s, const char *what, char *err, size_t errlen)
 {

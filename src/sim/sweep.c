@@ -60,9 +60,18 @@ sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 		o.interrupt = sw->interrupt;
 		rc = as_campaign_run(sc, &o, &row->c, row->err, sizeof row->err);
 	} else if (rc == 0) {
-		rc = campaign_start(sc, NULL, 0, sw->interrupt, &res, row->err,
-		                    sizeof row->err);
-		row->m = res.m;
+		as_campaign_opts o;
+
+		/* the row's own low-air level (its parameters may move it),
+		 * then the one predicate: a refused start counts as one that
+		 * did not succeed, its reason the refusal */
+		as_campaign_opts_default(&o);
+		o.interrupt = sw->interrupt;
+		rc = as_study_prepare(sc, row->err, sizeof row->err);
+		if (rc == 0 &&
+		    (rc = campaign_start(sc, NULL, &o, &res, NULL, row->err,
+		                         sizeof row->err)) == 0)
+			row->m = res.m;
 	}
 	as_scenario_free(sc);
 	if (rc == AS_CAMPAIGN_INTERRUPTED)
@@ -173,6 +182,10 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 	int t, started = 0;
 
 	sweep_rows_free(sw);
+	/* the rows that keep the base's parameters (a grid of tank.pressure)
+	 * share its least starting pressure, found once here */
+	if (as_study_prepare(sw->base, err, errlen) != 0)
+		return -1;
 	if (n < 0) {
 		snprintf(err, errlen, "sweep: more than %ld runs", SWEEP_MAX_ROWS);
 		return -1;
