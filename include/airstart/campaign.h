@@ -55,12 +55,15 @@ int as_start_once(const as_scenario *sc, as_start_result *out,
 
 /* ---- the least starting pressure ------------------------------------ */
 
-/* The least bottle pressure (Pa gauge) from which a start of sc succeeds,
- * everything else as in sc (mode, bottle volume and temperature, crank
- * angle; not the faults a front end injects into its simulations): found
- * by bisection of whole starts to within 0.05 bar between 0 and the larger
- * of tank.pressure and 40 bar, about 12 starts (some tens of milliseconds).
- * *pa is INFINITY when no start succeeds even at the top.  Returns 0, or
+/* The least bottle pressure (Pa gauge) from which the air does its part
+ * of a start of sc: the starter breaks the shaft away, purges and brings
+ * the engine to fuel-on (what the gas does after fuel-on is not the
+ * air's, and does not move it), everything else as in sc (mode, bottle
+ * volume and temperature, crank angle; not the faults a front end
+ * injects into its simulations): found by bisection of starts run to
+ * fuel-on, to within 0.05 bar between 0 and the larger of tank.pressure
+ * and 40 bar, about 12 starts (some tens of milliseconds).  *pa is
+ * INFINITY when no start reaches fuel-on even at the top.  Returns 0, or
  * -1 with a message when a simulation could not be made or run. */
 #define AS_LEAST_START_TOL 5000.0   /* Pa: 0.05 bar */
 int as_least_start_pressure(const as_scenario *sc, double *pa, char *err,

@@ -121,17 +121,34 @@ ap_compressor(cmd_ctx *ctx, int argc, char **argv)
 	return ctx->quiet ? CMD_OK : ap_show(ctx);
 }
 
-/* The starts the receiver holds from its pressure now (the model's count,
- * as_starts_remaining), beside the class rules' requirement. */
+/* What ends the count of starts remaining, after the pressure left. */
+static void
+ap_ended_by(const as_starts_left *sl, char *buf, size_t len)
+{
+	if (isnan(sl->refuse_pa))
+		snprintf(buf, len, "; low-air interlock off: counted to the "
+		         "first start that fails");
+	else if (sl->next == AS_START_REFUSED)
+		snprintf(buf, len, ", below the low-air interlock's %.2f bar",
+		         sl->refuse_pa / 1e5);
+	else if (sl->next == AS_START_FAILS)
+		snprintf(buf, len, ", from which the next start fails");
+	else
+		buf[0] = '\0';
+}
+
+/* The starts the receivers hold from their pressure now: the engine's
+ * count (as_sim_starts_remaining, which the panels read too), beside the
+ * class rules' requirement. */
 static int
 ap_air(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_starts_left sl;
 	as_sample smp;
-	as_bottle plant;
 	as_receivers rc;
-	char err[256], from[80];
+	char err[256], from[80], end[128];
 	as_sim *tmp = NULL;
+	const as_sim *s;
 	int st;
 
 	(void)argc;
@@ -139,19 +156,21 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->sim == NULL &&
 	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "%s", err);
-	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
-	as_sim_bottle(tmp != NULL ? tmp : ctx->sim, 0, &plant);
-	as_sim_receivers(tmp != NULL ? tmp : ctx->sim, &rc);
-	as_sim_free(tmp);
+	s = tmp != NULL ? tmp : ctx->sim;
+	as_sim_sample(s, &smp);
+	as_sim_receivers(s, &rc);
 	if (rc.count == 2 && rc.use != 3)
 		snprintf(from, sizeof from, "receivers 1 and 2 at %.2f and %.2f "
 		         "bar", rc.p[0] / 1e5, rc.p[1] / 1e5);
 	else
 		snprintf(from, sizeof from, "%.2f bar", smp.p_tank / 1e5);
-	if ((st = ap_show(ctx)) != CMD_OK)
+	if ((st = ap_show(ctx)) != CMD_OK) {
+		as_sim_free(tmp);
 		return st;
-	if (as_starts_remaining_plant(ctx->sc, &plant, &sl, err,
-	                              sizeof err) != 0)
+	}
+	st = as_sim_starts_remaining(ctx->sc, s, &sl, err, sizeof err);
+	as_sim_free(tmp);
+	if (st != 0)
 		return ctx_error(ctx, "starts remaining: %s", err);
 	if (!isfinite(sl.least_pa)) {
 		ctx_printf(ctx, "starts remaining 0 of %d required: no bottle "
@@ -159,11 +178,12 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 		           sl.required);
 		return CMD_OK;
 	}
+	ap_ended_by(&sl, end, sizeof end);
 	ctx_printf(ctx, "starts remaining %d of %d required%s from %s "
 	           "(least starting pressure %.2f bar; %.2f bar left after "
-	           "them)\n", sl.starts, sl.required,
+	           "them%s)\n", sl.starts, sl.required,
 	           sl.starts >= sl.required ? "" : " (short)", from,
-	           sl.least_pa / 1e5, sl.left_pa / 1e5);
+	           sl.least_pa / 1e5, sl.left_pa / 1e5, end);
 	return CMD_OK;
 }
 

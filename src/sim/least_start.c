@@ -1,12 +1,19 @@
 /*
- * least_start.c - the least bottle pressure from which a start succeeds:
- * the level of the engine's low-air alarm and the M mark of the
- * dashboard's bottle gauge, one number computed in one place.
+ * least_start.c - the least bottle pressure from which the air does its
+ * part of a start: the level of the engine's low-air alarm and of the
+ * low-air interlock, and the M mark of the dashboard's bottle gauge, one
+ * number computed in one place.
  *
- * A start either succeeds or not, and below a pressure that starts the
- * engine more air never makes a start fail (the starter's torque rises
- * with its supply pressure), so a bisection on whole starts under such a
- * pressure finds the threshold.  Each probe is a real start on a private copy of the
+ * The air's part is what a low-air pressure switch guards: the starter
+ * breaks the shaft away, turns the engine through the purge and brings it
+ * to the fuel-on speed, so the sequence gives fuel-on.  What the gas does
+ * after that (slip, a weak mixture, a gas alarm) is no property of the
+ * air: a probe ends at fuel-on, and `set combustion.slip 60' leaves the
+ * level where the starter puts it instead of raising it above a full
+ * receiver.  Below a pressure that reaches fuel-on more air never makes a
+ * probe fall short (the starter's torque rises with its supply pressure),
+ * so a bisection on whole probes under such a pressure finds the
+ * threshold.  Each probe is a real start on a private copy of the
  * scenario: the search never touches the caller's simulations.
  *
  * The probes leave the prepared faults out: the alarm's level is a set
@@ -26,20 +33,16 @@
 #define LS_TOP_PA 40e5       /* the highest top tried past the bottle's */
 #define LS_STEP_PA 2.5e5     /* and the steps down from it */
 
-int
-sc_trial_start(const as_scenario *base, double pa, int with_faults,
-               double *end_pa, char *err, size_t errlen)
+/* A private copy of base for a probe from pa: the parameter set
+ * directly, not through its text, so every probe sees exactly the
+ * pressure asked for; NULL when out of memory. */
+static as_scenario *
+ls_copy(const as_scenario *base, double pa, int with_faults)
 {
 	as_scenario *sc = as_scenario_dup(base);
-	as_sim *s = NULL;
-	int r = -1;
 
-	if (sc == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
-	/* the parameter is set directly, not through its text: every probe
-	 * must see exactly the pressure asked for */
+	if (sc == NULL)
+		return NULL;
 	sc->p.tank_pressure = pa;
 	if (!with_faults)
 		sc->nfaults = 0;
@@ -54,6 +57,21 @@ sc_trial_start(const as_scenario *base, double pa, int with_faults,
 		else if (sc->p.tank_selector == 2)
 			sc->p.tank_volume += sc->p.tank2_volume;
 		sc->p.tank_count = 1;
+	}
+	return sc;
+}
+
+int
+sc_trial_start(const as_scenario *base, double pa, int with_faults,
+               double *end_pa, char *err, size_t errlen)
+{
+	as_scenario *sc = ls_copy(base, pa, with_faults);
+	as_sim *s = NULL;
+	int r = -1;
+
+	if (sc == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
 	}
 	s = as_sim_new(sc, err, errlen);
 	if (s != NULL && as_sim_start(s, err, errlen) == 0 &&
@@ -70,11 +88,41 @@ sc_trial_start(const as_scenario *base, double pa, int with_faults,
 	return r;
 }
 
-/* A probe of the search: the healthy engine (see above). */
+/*
+ * A probe of the search: does the air do its part of a start from pa?
+ * The starter must break the shaft away, turn the engine through the
+ * purge and bring it to the fuel-on speed: then the sequence gives
+ * fuel-on, and from there the gas decides.  So a probe ends at fuel-on
+ * (or at an outcome before it), and what the gas does after it (slip, a
+ * weak mixture, a gas alarm) neither moves the pressure switch nor makes
+ * the interlock refuse a full receiver.  The healthy engine (see above).
+ * 1 fuel-on reached, 0 not, -1 an error.
+ */
 static int
 ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
 {
-	return sc_trial_start(base, pa, 0, NULL, err, errlen);
+	as_scenario *sc = ls_copy(base, pa, 0);
+	as_sim *s = NULL;
+	int r = -1;
+
+	if (sc == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	s = as_sim_new(sc, err, errlen);
+	if (s != NULL && as_sim_start(s, err, errlen) == 0) {
+		char why[256];
+		as_status st = as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_FUEL_ON, why,
+		                          sizeof why);
+
+		if (st < AS_ERR_STATE)
+			r = !isnan(as_sim_metrics(s)->t_fuel_on_s);
+		else
+			snprintf(err, errlen, "%s", why);
+	}
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return r;
 }
 
 int
