@@ -159,6 +159,11 @@ typedef struct as_bottle {
 	double r2_pressure, r2_temperature;
 } as_bottle;
 
+/* Nonzero when sc's control mode supplies the starter through a
+ * pressure-control valve with a set point (control.setpoint: every mode
+ * but onoff); 0 for the release valve alone. */
+int as_scenario_has_setpoint(const as_scenario *sc);
+
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
 void as_bottle_full(const as_scenario *sc, as_bottle *b);
 

@@ -1,17 +1,14 @@
 /*
- * estimate.c - gauge marks from the parameter table and the bottle
- * estimates (the starts remaining are the library's, starts_left.c).  Each estimate is a documented model calculation, not a rule
- * of thumb:
- *  - least starting pressure: the engine library's (bisection of whole
- *    starts, as_least_start_pressure), the level of the engine's low-air
- *    alarm too, so the M mark and the alarm are one number;
- *  - starts in the bottle: consecutive starts without recharging, from the
- *    pressure given (the bottle as it is now), each one beginning at the
- *    bottle pressure the previous one ended with (at the scenario's
- *    bottle temperature), counted until one fails (at most 50), and the
- *    pressure the last good one leaves: two modes may get as many starts
- *    from a bottle (both 2 from the nominal 0.5 m3 at 24.9 bar) while one
- *    leaves far more air in it.
+ * estimate.c - gauge marks from the parameter table, and the bottle
+ * estimates, which are the engine library's answers read, not computed
+ * here:
+ *  - the least starting pressure (as_least_start_pressure), the level of
+ *    the engine's low-air alarm and interlock too, so the M mark, the
+ *    alarm and the interlock are one number;
+ *  - the starts left (starts_left.c: as_sim_starts_remaining and its
+ *    kin), counted by the one predicate the start button and the studies
+ *    share, so the panel, the trainee's panel and `air' say one number;
+ *  - whether the mode has a set point to mark (as_scenario_has_setpoint).
  */
 #include "tui/estimate.h"
 
@@ -57,22 +54,38 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 	                 param(sc, "exhaust.volume") / swept : NAN;
 	if (as_scenario_format(sc, "control.mode", mk->mode, sizeof mk->mode))
 		strcpy(mk->mode, "?");
-	mk->setpoint_bar = strcmp(mk->mode, "onoff") == 0 ? NAN :
-	                   param(sc, "control.setpoint");
+	mk->setpoint_bar = as_scenario_has_setpoint(sc) ?
+	                   param(sc, "control.setpoint") : NAN;
 	mk->min_start_bar = NAN;
 	mk->left_bar = NAN;
 	mk->starts_left = -1;
 	mk->starts_required = (int)param(sc, "air.starts_required");
 }
 
+/* The engine's count (starts_left.c) into the marks; unknown on an
+ * error or when no pressure starts the engine. */
+static void
+estimate_fill(int rc, const as_starts_left *sl, tui_marks *mk)
+{
+	mk->min_start_bar = NAN;
+	mk->starts_left = -1;
+	mk->left_bar = NAN;
+	if (rc != 0 || !isfinite(sl->least_pa))
+		return;
+	mk->min_start_bar = sl->least_pa * TUI_BAR;
+	mk->starts_left = sl->starts;
+	mk->left_bar = sl->left_pa * TUI_BAR;
+	mk->starts_required = sl->required;
+}
+
 void
 tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk)
 {
-	as_bottle b;
+	char err[256];
+	as_starts_left sl;
 
-	as_bottle_full(sc, &b);
-	b.pressure = from_bar / TUI_BAR;
-	tui_estimate_plant(sc, &b, mk);
+	estimate_fill(as_starts_remaining(sc, from_bar / TUI_BAR, &sl, err,
+	                                  sizeof err), &sl, mk);
 }
 
 void
@@ -81,14 +94,16 @@ tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk)
 	char err[256];
 	as_starts_left sl;
 
-	mk->min_start_bar = NAN;
-	mk->starts_left = -1;
-	mk->left_bar = NAN;
-	if (as_starts_remaining_plant(sc, b, &sl, err, sizeof err) != 0 ||
-	    !isfinite(sl.least_pa))
-		return;
-	mk->min_start_bar = sl.least_pa * TUI_BAR;
-	mk->starts_left = sl.starts;
-	mk->left_bar = sl.left_pa * TUI_BAR;
-	mk->starts_required = sl.required;
+	estimate_fill(as_starts_remaining_plant(sc, b, &sl, err, sizeof err),
+	              &sl, mk);
+}
+
+void
+tui_estimate_sim(as_scenario *sc, const as_sim *s, tui_marks *mk)
+{
+	char err[256];
+	as_starts_left sl;
+
+	estimate_fill(as_sim_starts_remaining(sc, s, &sl, err, sizeof err),
+	              &sl, mk);
 }

@@ -22,5 +22,8 @@ void tui_marks_from(const as_scenario *sc, tui_marks *mk);
 void tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk);
 /* The same from the whole air plant as b holds it (both receivers). */
 void tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk);
+/* The same from the session's simulation s as it stands (NULL: sc's full
+ * plant): as_sim_starts_remaining, the count `air' prints. */
+void tui_estimate_sim(as_scenario *sc, const as_sim *s, tui_marks *mk);
 
 #endif

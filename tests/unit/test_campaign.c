@@ -136,6 +136,9 @@ test_six_starts_cost_six(void **state)
 	char err[256];
 
 	(void)state;
+	/* six starts of 1.5 m3 from 30 bar reach below the low-air
+	 * interlock's level: counted past it here, the cost is the point */
+	set(sc, "interlock.low_air", "off");
 	as_campaign_opts_default(&o);
 	o.max_starts = 6;
 	run_campaign(sc, &o, &c);
@@ -163,8 +166,8 @@ test_six_starts_cost_six(void **state)
 	as_scenario_free(sc);
 }
 
-/* Until the bottle gives out: the last start fails, the others succeed,
- * and starts_ok counts them. */
+/* With the low-air interlock off, until the bottle gives out: the last
+ * start fails, the others succeed, and starts_ok counts them. */
 static void
 test_until_failure(void **state)
 {
@@ -173,6 +176,7 @@ test_until_failure(void **state)
 	as_campaign c;
 
 	(void)state;
+	set(sc, "interlock.low_air", "off");
 	as_campaign_opts_default(&o);
 	run_campaign(sc, &o, &c);
 	assert_true(c.failed);

@@ -223,7 +223,8 @@ test_campaign(void **state)
 	double lo, hi;
 
 	(void)state;
-	run("campaign\n");
+	/* to the first failure, past the low-air interlock's level */
+	run("set interlock.low_air off\ncampaign\n");
 	ps = ctx.plots;
 	assert_int_equal(build("plot campaign", &f), CMD_OK);
 	assert_int_equal(f.nseries, 3);

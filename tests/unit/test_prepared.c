@@ -85,6 +85,10 @@ test_campaign_rearms_at_trigger(void **state)
 	int k, i, seen;
 
 	(void)state;
+	/* the second start, from below the low-air interlock's level, is
+	 * made: the fault's timing is the point here */
+	assert_int_equal(as_scenario_set(sc, "interlock.low_air", "off", err,
+	                                 sizeof err), 0);
 	prepare(sc, "leak 0.02 kg/s at 2 s");
 	campaign(sc, 2, &c);
 	assert_int_equal(c.n, 2);
@@ -120,6 +124,8 @@ test_campaign_rearms_at_trigger(void **state)
 		as_scenario *clean = tu_nominal();
 		as_campaign c0;
 
+		assert_int_equal(as_scenario_set(clean, "interlock.low_air",
+		                                 "off", err, sizeof err), 0);
 		campaign(clean, 2, &c0);
 		assert_true(c.starts[1].p_start < c0.starts[1].p_start);
 		as_campaign_free(&c0);
