@@ -88,10 +88,13 @@ int as_scenario_least_start(as_scenario *sc, double *pa, char *err,
 int as_study_prepare(as_scenario *sc, char *err, size_t errlen);
 
 /* One line for a study's output saying how its count meets the low-air
- * interlock (on: where it refuses, with the level when sc knows it;
- * off: that starts are counted to the first failure), written like
- * snprintf, with no newline. */
-int as_study_interlock_note(const as_scenario *sc, char *buf, size_t len);
+ * interlock (on: where it refuses, with the level in bar when with_level
+ * and sc knows it, i.e. after as_study_prepare; without it for a study
+ * whose starts each have their own level, as size's volumes do; off:
+ * that starts are counted to the first failure), written like snprintf,
+ * with no newline. */
+int as_study_interlock_note(const as_scenario *sc, int with_level,
+                            char *buf, size_t len);
 
 /* ---- starts remaining ------------------------------------------------ */
 

@@ -211,7 +211,7 @@ camp_rules(cmd_ctx *ctx, as_scenario *sc, const as_campaign_opts *o,
 	/* the level as the study met it: the session's scenario keeps it */
 	if (c != NULL)
 		(void)as_study_prepare(sc, err, sizeof err);
-	as_study_interlock_note(sc, note, sizeof note);
+	as_study_interlock_note(sc, c != NULL, note, sizeof note);
 	ctx_printf(ctx, "%s\n", note);
 }
 

@@ -195,9 +195,11 @@ ens_campaign_table(cmd_ctx *ctx, const as_ens_campaign *c,
 		           as_ens_quantile(a, c->n, 1e-9),
 		           as_ens_quantile(a, c->n, 0.5),
 		           as_ens_quantile(a, c->n, 1.0));
-	/* a member that never failed was cut by --max: its count is a floor */
+	/* a member that ran --max starts was cut there: its count is a floor
+	 * (one that ended without a failure was refused by the low-air
+	 * interlock, as the start button would) */
 	for (int i = 0; i < c->n; i++)
-		at_max += c->starts_ok[i] == c->starts[i];
+		at_max += c->starts[i] >= max;
 	if (at_max > 0)
 		ctx_printf(ctx, "%d of %d members reached --max %d starts without "
 		           "a failure: the receiver holds at least that\n", at_max,

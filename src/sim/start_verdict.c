@@ -62,10 +62,11 @@ as_study_prepare(as_scenario *sc, char *err, size_t errlen)
 }
 
 int
-as_study_interlock_note(const as_scenario *sc, char *buf, size_t len)
+as_study_interlock_note(const as_scenario *sc, int with_level, char *buf,
+                        size_t len)
 {
 	const as_params *p = &sc->p;
-	double least = sc_least_start_cached(sc);
+	double least = with_level ? sc_least_start_cached(sc) : NAN;
 
 	if (!p->il_low_air)
 		return snprintf(buf, len, "low-air interlock off (interlock."
@@ -75,7 +76,7 @@ as_study_interlock_note(const as_scenario *sc, char *buf, size_t len)
 		return snprintf(buf, len, "low-air interlock on: no bottle "
 		                "pressure starts the engine, so it refuses no "
 		                "start; starts counted to the first that fails");
-	if (isnan(least))   /* a study of many volumes: each has its own */
+	if (isnan(least))   /* not known, or each volume of a study has its own */
 		return snprintf(buf, len, "low-air interlock on: a start from "
 		                "below the least starting pressure plus the "
 		                "%.2f bar margin is refused, as at the start "
