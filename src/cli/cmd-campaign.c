@@ -80,8 +80,9 @@ static const cmd_opt *const camp_size_opts[] = {
 
 const cmd_entry cmd_campaign_entry = {
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
-	"consecutive starts from the bottle until one fails; --ensemble N: "
-	"their spread over drawn catalogues and friction", camp_campaign,
+	"consecutive starts from the bottle until one fails or an interlock "
+	"refuses one; --ensemble N: their spread over drawn catalogues and "
+	"friction", camp_campaign,
 	cpl_args_options, camp_campaign_opts
 };
 const cmd_entry cmd_size_entry = {
@@ -231,7 +232,7 @@ camp_option(const cmd_optval *v, as_campaign_opts *o)
 	if (v->opt == &camp_opt_keep_temperature)
 		o->keep_temperature = 1;
 	else if (v->opt == &camp_opt_rest)
-		o->rest_s = v->si;
+		o->rest_s = v->si > 0.0 ? v->si : -1.0;   /* -1: refused */
 	else if (v->opt == &camp_opt_angle)
 		o->angle = v->word == 0 ? AS_ANGLE_FIXED : AS_ANGLE_RANDOM;
 	else if (v->opt == &camp_opt_seed)
@@ -239,6 +240,18 @@ camp_option(const cmd_optval *v, as_campaign_opts *o)
 	else
 		return 0;
 	return 1;
+}
+
+/* A rest is a time from above 0 to a day (CAMP_REST_MAX_S): a typo must
+ * not keep the campaign busy for months of plant time. */
+#define CAMP_REST_MAX_S 86400.0
+static int
+camp_check_rest(cmd_ctx *ctx, const char *cmd, const as_campaign_opts *o)
+{
+	if (o->rest_s < 0.0 || o->rest_s > CAMP_REST_MAX_S)
+		return ctx_error(ctx, "%s: --rest: give a time above 0 s and at "
+		                 "most %g s (24 h)", cmd, CAMP_REST_MAX_S);
+	return CMD_OK;
 }
 
 /* Keep the count for `expect campaign.starts_ok' (the last campaign) and
@@ -296,7 +309,8 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 		else if (!camp_option(&v, &o))
 			cmd_ens_take(&ens, &v);
 	}
-	if (cmd_ens_check(ctx, "campaign", &ens) != CMD_OK)
+	if (camp_check_rest(ctx, "campaign", &o) != CMD_OK ||
+	    cmd_ens_check(ctx, "campaign", &ens) != CMD_OK)
 		return CMD_ERROR;
 	if (ens.members > 0)
 		return cmd_ens_campaign(ctx, &ens, &o, no_faults, csv);
@@ -408,6 +422,8 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		else if (!camp_option(&v, &o.campaign))
 			cmd_ens_take(&ens, &v);
 	}
+	if (camp_check_rest(ctx, "size", &o.campaign) != CMD_OK)
+		return CMD_ERROR;
 	if (!(o.tol > 0))
 		return ctx_error(ctx, "size: --tol must be more than 0");
 	if (cmd_ens_check(ctx, "size", &ens) != CMD_OK)

@@ -260,7 +260,7 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 			break;
 		}
 		out->starts_ok++;
-		if (chk.verdict == AS_START_REFUSED) {
+		if (chk.verdict == AS_START_REFUSED && k + 1 < o->max_starts) {
 			/* made and good, but the rest left the next one refused */
 			campaign_refused(out, k + 2, &chk);
 			break;
