@@ -323,10 +323,11 @@ int as_sim_blow_through(as_sim *s, char *err, size_t errlen);
 int as_sim_is_blow_through(const as_sim *s);
 /* Press the start button.  Fails when a start is already under way or an
  * interlock is active (the reason of the first), the low-air interlock
- * aside: that one is the operator's (as_sim_can_start asks it, and the
- * REPL's start, the dashboard's through it, refuses by it), while the
- * library's own studies (least starting pressure, campaigns, sweeps,
- * starts-remaining estimates) start below it on purpose. */
+ * aside: that one is asked by as_sim_can_start, which the REPL's start
+ * (the dashboard's through it) and every study (as_sim_try_start:
+ * campaigns, size, sweeps, starts remaining) ask before they press; only
+ * the search for the least starting pressure, which defines its level,
+ * starts below it. */
 int as_sim_start(as_sim *s, char *err, size_t errlen);
 /* Operator stop: close the release valve, cut the gas; the shaft coasts
  * to rest.  During a start that ends it (outcome: failure); after a
