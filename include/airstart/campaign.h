@@ -309,7 +309,8 @@ typedef struct as_sweep_summary {
 	int starts;            /* starts run (runs, or all campaign starts) */
 	int ok;                /* successful starts */
 	double success_rate;   /* ok / starts */
-	double air_kg[3];      /* quantiles 5, 50, 95 % of air used per start */
+	double air_kg[3];      /* quantiles 5, 50, 95 % of air used per start
+	                          made (a refused one drew none); NAN: none */
 	int n_fuel_on;         /* starts that reached fuel-on */
 	double t_fuel_on_s[3]; /* quantiles over those; NAN when none */
 	double starts_ok[3];   /* campaign sweeps: quantiles of starts_ok */

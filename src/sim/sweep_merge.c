@@ -409,7 +409,9 @@ merge_row(merge *mg, merge_file *f, long want)
 			return merge_fail(mg, f, text);
 		}
 	}
-	row->m.started = 1;
+	/* a single start always runs to an outcome: "none" is a start the
+	 * interlocks refused, which was never made */
+	row->m.started = row->m.ended;
 	row->done = 1;
 	return 0;
 }

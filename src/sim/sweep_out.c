@@ -159,7 +159,7 @@ out_summarize_rows(const as_sweep *sw, long from, long to,
 	const as_metrics *m;
 	double *air, *tfo, *sok;
 	long total = 0, i;
-	int k;
+	int k, nair = 0;
 
 	memset(out, 0, sizeof *out);
 	out->runs = (int)(to - from);
@@ -172,7 +172,11 @@ out_summarize_rows(const as_sweep *sw, long from, long to,
 		total = 0;
 	for (i = from; total > 0 && i < to; i++) {
 		for (k = 0; (m = out_start_at(sw, i, k)) != NULL; k++) {
-			air[out->starts++] = m->air_used_kg;
+			/* a start the interlocks refused counts as one that did
+			 * not succeed, but it drew no air: not in the quantiles */
+			out->starts++;
+			if (m->started)
+				air[nair++] = m->air_used_kg;
 			out->ok += m->success;
 			if (!isnan(m->t_fuel_on_s))
 				tfo[out->n_fuel_on++] = m->t_fuel_on_s;
@@ -181,7 +185,7 @@ out_summarize_rows(const as_sweep *sw, long from, long to,
 	}
 	out->success_rate = out->starts > 0 ? (double)out->ok / out->starts
 	                                    : NAN;
-	out_quantiles(air, out->starts, out->air_kg);
+	out_quantiles(air, nair, out->air_kg);
 	out_quantiles(tfo, out->n_fuel_on, out->t_fuel_on_s);
 	out_quantiles(sok, sw->campaign && total > 0 ? out->runs : 0,
 	              out->starts_ok);

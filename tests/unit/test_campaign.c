@@ -432,38 +432,55 @@ test_sweep_threads(void **state)
 	as_scenario_free(sc);
 }
 
-/* Three runs: the median of air used is the middle one, the success rate
- * counts successes. */
+/* Three runs: the success rate counts successes, the air quantiles the
+ * starts made.  With the low-air interlock on the 5 bar run is refused as
+ * at the start button (no start, no air): the median is the mean of the
+ * other two; with it off the start is made and fails, and the median is
+ * the middle one. */
 static void
 test_sweep_summary(void **state)
 {
 	as_scenario *sc = tu_nominal();
-	as_sweep *sw = as_sweep_new(sc);
 	as_sweep_summary s;
 	char err[256];
 	double air[3];
 
 	(void)state;
-	sweep_add(sw, "tank.pressure=5,20,30");
-	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
-		fail_msg("sweep: %s", err);
-	as_sweep_summarize(sw, &s);
-	for (int i = 0; i < 3; i++)
-		air[i] = as_sweep_metrics(sw, i)->air_used_kg;
-	assert_int_equal(s.runs, 3);
-	assert_int_equal(s.ok, 2);           /* 5 bar cannot turn it */
-	assert_near(s.success_rate, 2.0 / 3.0, 1e-12);
-	assert_near(s.air_kg[1], air[1], 0);
-	assert_true(s.air_kg[0] > air[0] && s.air_kg[0] < air[1]);
-	assert_int_equal(s.n_fuel_on, 2);
-	as_sweep_free(sw);
+	for (int off = 0; off < 2; off++) {
+		as_sweep *sw;
+		const as_metrics *m0;
+
+		if (off)
+			set(sc, "interlock.low_air", "off");
+		sw = as_sweep_new(sc);
+		sweep_add(sw, "tank.pressure=5,20,30");
+		if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0)
+			fail_msg("sweep: %s", err);
+		as_sweep_summarize(sw, &s);
+		for (int i = 0; i < 3; i++)
+			air[i] = as_sweep_metrics(sw, i)->air_used_kg;
+		m0 = as_sweep_metrics(sw, 0);
+		assert_int_equal(s.runs, 3);
+		assert_int_equal(s.starts, 3);
+		assert_int_equal(s.ok, 2);       /* 5 bar cannot turn it */
+		assert_near(s.success_rate, 2.0 / 3.0, 1e-12);
+		assert_int_equal(s.n_fuel_on, 2);
+		if (!off) {
+			assert_false(m0->started);
+			assert_non_null(strstr(m0->reason, "low-air interlock"));
+			assert_near(s.air_kg[1], 0.5 * (air[1] + air[2]), 1e-12);
+			assert_near(s.air_kg[0], air[1] + 0.05 * (air[2] - air[1]),
+			            1e-12);
+		} else {
+			assert_true(m0->started && m0->ended && !m0->success);
+			assert_near(s.air_kg[1], air[1], 0);
+			assert_true(s.air_kg[0] > air[0] && s.air_kg[0] < air[1]);
+		}
+		as_sweep_free(sw);
+	}
 	as_scenario_free(sc);
 }
 
-/* Per grid point: 2 modes x 2 pressures, 3 runs each with a drawn
- * friction scale; a point's figures are those of its own three rows
- * (row g*3 .. g*3+2, the last parameter fastest), its median the middle
- * of their three air figures, and its label the values of that point. */
 static void
 test_sweep_points(void **state)
 {
