@@ -47,9 +47,12 @@ typedef struct as_start_result {
 } as_start_result;
 
 /* Start the engine from rest with scenario sc and run to the outcome and
- * on until the release valve has closed, so the air used is complete.
- * Returns 0 (the start may have failed: see out->m.success) or -1 when the
- * simulation could not be made or run. */
+ * on until the release valve has closed, so the air used is complete,
+ * asked of the one predicate as the start button would be
+ * (as_sim_try_start, the low-air level sc's least starting pressure).
+ * Returns 0 (the start may have failed, see out->m.success, or been
+ * refused, out->m.started 0 and the refusal in out->m.reason) or -1 when
+ * the simulation could not be made or run. */
 int as_start_once(const as_scenario *sc, as_start_result *out,
                   char *err, size_t errlen);
 

@@ -2,7 +2,9 @@
  * campaign.c - one start from rest, and consecutive starts from one bottle
  * (Sections 6.7.1 and 6.8.3): each start from rest on the bottle the
  * previous one left (bottle.c: its end pressure, the temperature back at
- * tank.temperature or kept), until a start fails.
+ * tank.temperature, kept, or as a rest at constant mass left it), each
+ * asked of the one predicate the start button shares (as_sim_try_start),
+ * until a start fails or the interlocks refuse one.
  */
 #include "airstart/campaign.h"
 
@@ -148,10 +150,20 @@ int
 as_start_once(const as_scenario *sc, as_start_result *out, char *err,
               size_t errlen)
 {
+	as_scenario *work = as_scenario_dup(sc);
 	as_campaign_opts o;
+	int rc = -1;
 
+	memset(out, 0, sizeof *out);
+	if (work == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
 	as_campaign_opts_default(&o);
-	return campaign_start(sc, NULL, &o, out, NULL, err, errlen);
+	if (as_study_prepare(work, err, errlen) == 0)
+		rc = campaign_start(work, NULL, &o, out, NULL, err, errlen);
+	as_scenario_free(work);
+	return rc;
 }
 
 void

@@ -58,7 +58,9 @@ tui_cap $S | grep -q 'revolutions (rev)' || { r=fail; echo "    no x name" >&2; 
 tui_check $r "plot compare: a braille line per mode with its legend"
 
 r=ok
-tmx send-keys -t $S 'campaign' Enter
+# to the first failure: the low-air interlock would refuse the start
+# before it
+tmx send-keys -t $S 'set interlock.low_air off' Enter 'campaign' Enter
 tui_wait $S 'starts_ok' 60 || r=fail
 tmx send-keys -t $S 'plot campaign' Enter
 tui_wait $S 'o   start succeeded   X   start failed$' 20 || r=fail
