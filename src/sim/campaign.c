@@ -160,7 +160,7 @@ as_start_once(const as_scenario *sc, as_start_result *out, char *err,
 		return -1;
 	}
 	as_campaign_opts_default(&o);
-	if (as_study_prepare(work, err, errlen) == 0)
+	if (study_prepare_at(work, work->p.tank_pressure, err, errlen) == 0)
 		rc = campaign_start(work, NULL, &o, out, NULL, err, errlen);
 	as_scenario_free(work);
 	return rc;
@@ -235,14 +235,15 @@ as_campaign_run(const as_scenario *sc, const as_campaign_opts *o,
 		snprintf(err, errlen, "campaign: out of memory");
 		goto fail;
 	}
-	if (as_study_prepare(work, err, errlen) != 0)
-		goto fail;
 	as_bottle_full(sc, &bottle);
 	for (k = 0; k < o->max_starts; k++) {
 		as_start_result *r = &out->starts[k];
 		as_start_check chk;
 
-		if (campaign_prepare(work, o, k, err, errlen) != 0)
+		/* the low-air level this start meets (searched once it can
+		 * matter, then kept in work for the starts after) */
+		if (campaign_prepare(work, o, k, err, errlen) != 0 ||
+		    study_prepare_at(work, bottle.pressure, err, errlen) != 0)
 			goto fail;
 		out->sims++;
 		st = campaign_start(work, &bottle, o, r, &chk, err, errlen);

@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "sim/campaign_impl.h"
 #include "sim/scenario_impl.h"
 
 #define LS_TOP_PA 40e5       /* the highest top tried past the bottle's */
@@ -98,8 +99,8 @@ sc_trial_start(const as_scenario *base, double pa, int with_faults,
  * the interlock refuse a full receiver.  The healthy engine (see above).
  * 1 fuel-on reached, 0 not, -1 an error.
  */
-static int
-ls_try(const as_scenario *base, double pa, char *err, size_t errlen)
+int
+least_probe(const as_scenario *base, double pa, char *err, size_t errlen)
 {
 	as_scenario *sc = ls_copy(base, pa, 0);
 	as_sim *s = NULL;
@@ -130,7 +131,7 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
                         size_t errlen)
 {
 	double lo = 0.0, hi = sc->p.tank_pressure;
-	int r = hi > 0.0 ? ls_try(sc, hi, err, errlen) : 0;
+	int r = hi > 0.0 ? least_probe(sc, hi, err, errlen) : 0;
 
 	*pa = INFINITY;
 	/* Too much air could fail a start too (an on/off start from a large
@@ -142,14 +143,14 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 	 * start fail (the starter's torque rises with its supply). */
 	for (double top = LS_TOP_PA; r == 0 && top > 0.0; top -= LS_STEP_PA) {
 		hi = top;
-		r = ls_try(sc, hi, err, errlen);
+		r = least_probe(sc, hi, err, errlen);
 	}
 	if (r <= 0)
 		return r;
 	while (hi - lo > AS_LEAST_START_TOL) {
 		double mid = 0.5 * (lo + hi);
 
-		r = ls_try(sc, mid, err, errlen);
+		r = least_probe(sc, mid, err, errlen);
 		if (r < 0)
 			return -1;
 		if (r)

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "sim/campaign_impl.h"
 #include "sim/scenario_impl.h"
 
 #define BAR 1e5
@@ -59,6 +60,24 @@ as_study_prepare(as_scenario *sc, char *err, size_t errlen)
 	if (!sc->p.il_low_air)
 		return 0;
 	return as_scenario_least_start(sc, &pa, err, errlen);
+}
+
+int
+study_prepare_at(as_scenario *sc, double pa, char *err, size_t errlen)
+{
+	double q = pa - sc->p.il_low_air_margin - 2.0 * AS_LEAST_START_TOL;
+
+	if (!sc->p.il_low_air || !isnan(sc_least_start_cached(sc)))
+		return 0;
+	if (sc->p.tank_count < 2 && q > 0.0) {
+		int r = least_probe(sc, q, err, errlen);
+
+		if (r < 0)
+			return -1;
+		if (r == 1)
+			return 0;
+	}
+	return as_study_prepare(sc, err, errlen);
 }
 
 int

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "sim/campaign_impl.h"
+#include "sim/scenario_impl.h"
 
 typedef struct sweep_pool {
 	as_sweep *sw;
@@ -67,7 +68,8 @@ sweep_run_row(const as_sweep *sw, long i, sweep_row *row)
 		 * did not succeed, its reason the refusal */
 		as_campaign_opts_default(&o);
 		o.interrupt = sw->interrupt;
-		rc = as_study_prepare(sc, row->err, sizeof row->err);
+		rc = study_prepare_at(sc, sc->p.tank_pressure, row->err,
+		                      sizeof row->err);
 		if (rc == 0 &&
 		    (rc = campaign_start(sc, NULL, &o, &res, NULL, row->err,
 		                         sizeof row->err)) == 0)
