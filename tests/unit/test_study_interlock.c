@@ -16,7 +16,9 @@
  *    refused with slip 60 %;
  *  - between starts: the thesis's reset loses exactly the mass the cold
  *    receiver held above the warm one at the same pressure, and a rest
- *    keeps the mass.
+ *    keeps the mass;
+ *  - the search for the level spared where one probe shows the interlock
+ *    cannot refuse gives the button's verdict either side of the level.
  */
 #include "testutil.h"
 
@@ -24,6 +26,7 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "sim/campaign_impl.h"
 
 #define BAR 1e5
 
@@ -296,6 +299,54 @@ test_between_starts(void **state)
 	as_scenario_free(sc);
 }
 
+/* Whether the button takes a start from bar on sc as study_prepare_at
+ * (quick) or as_study_prepare (the full search) left it. */
+static int
+allowed_from(const as_scenario *base, double bar, int quick)
+{
+	as_scenario *sc = as_scenario_dup(base);
+	char err[256], v[64];
+	as_sim *s;
+	int ok;
+
+	snprintf(v, sizeof v, "%.6f bar", bar);
+	set(sc, "tank.pressure", v);
+	if (quick)
+		assert_int_equal(study_prepare_at(sc, bar * BAR, err, sizeof err),
+		                 0);
+	else
+		assert_int_equal(as_study_prepare(sc, err, sizeof err), 0);
+	s = as_sim_new(sc, err, sizeof err);
+	assert_non_null(s);
+	ok = as_sim_can_start(s, err, sizeof err) == 0;
+	as_sim_free(s);
+	as_scenario_free(sc);
+	return ok;
+}
+
+/* The search spared where one probe shows the interlock cannot refuse:
+ * the same verdict as with the level searched, either side of it. */
+static void
+test_quick_prepare_agrees(void **state)
+{
+	static const double off[] = { -0.3, -0.06, -0.02, 0.02, 0.06, 0.3 };
+	as_scenario *sc = tu_nominal();
+	char err[256];
+	double least, level;
+
+	(void)state;
+	assert_int_equal(as_least_start_pressure(sc, &least, err, sizeof err),
+	                 0);
+	level = (least + number(sc, "interlock.low_air_margin") * BAR) / BAR;
+	for (size_t i = 0; i < sizeof off / sizeof off[0]; i++) {
+		int full = allowed_from(sc, level + off[i], 0);
+
+		assert_int_equal(full, off[i] > 0);
+		assert_int_equal(allowed_from(sc, level + off[i], 1), full);
+	}
+	as_scenario_free(sc);
+}
+
 int
 main(void)
 {
@@ -304,6 +355,7 @@ main(void)
 		cmocka_unit_test(test_campaign_stops_at_refusal),
 		cmocka_unit_test(test_slip_leaves_the_level),
 		cmocka_unit_test(test_between_starts),
+		cmocka_unit_test(test_quick_prepare_agrees),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
