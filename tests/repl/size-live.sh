@@ -15,8 +15,6 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 v=$(awk '$1 == "onoff" { print $2 }' "$tmp/size")
 bad=$(awk '$1 == "onoff" { print $3 }' "$tmp/size")
 [ -n "$v" ] && [ -n "$bad" ] || { echo "size gave no onoff volume:"; cat "$tmp/size"; exit 1; }
-grep -q '^low-air interlock on: ' "$tmp/size" ||
-	{ echo "size does not say how it meets the low-air interlock:"; cat "$tmp/size"; exit 1; }
 
 live() {
 	{ echo "set tank.volume $1 m3"; echo "set tank.pressure 30 bar"
@@ -33,6 +31,8 @@ if [ "$ok" -ne 6 ] || grep -qi refused "$tmp/live"; then
 	cat "$tmp/live"
 	exit 1
 fi
+grep -q '^low-air interlock on: ' "$tmp/size" ||
+	{ echo "size does not say how it meets the low-air interlock:"; cat "$tmp/size"; exit 1; }
 grep -q '^starts remaining 6 of 6 required from 30.00 bar' "$tmp/live" ||
 	{ echo "air before the first start does not say 6 of 6:"; grep remaining "$tmp/live"; exit 1; }
 
