@@ -159,6 +159,11 @@ typedef struct as_bottle {
 	double r2_pressure, r2_temperature;
 } as_bottle;
 
+/* Nonzero when sc's control mode supplies the starter through a
+ * pressure-control valve with a set point (control.setpoint: every mode
+ * but onoff); 0 for the release valve alone. */
+int as_scenario_has_setpoint(const as_scenario *sc);
+
 /* A full bottle: the scenario's tank.pressure and tank.temperature. */
 void as_bottle_full(const as_scenario *sc, as_bottle *b);
 
@@ -267,6 +272,42 @@ int as_sim_repurge_pending(const as_sim *s);
 /* Whether an operator's start can follow s: 0, or -1 with the reason (a
  * start under way, or the first active interlock, low-air included). */
 int as_sim_can_start(const as_sim *s, char *err, size_t errlen);
+/* The active interlock a refusal names first (an as_interlock_id), or -1
+ * when none is active. */
+int as_sim_refusing_interlock(const as_sim *s);
+
+/*
+ * The one predicate on a start, which the start button and every study
+ * (campaign, size, sweep, starts remaining) share: can a start be made
+ * from s as it stands, and does it succeed?
+ *
+ * as_sim_try_start asks as_sim_can_start (the interlocks as the button
+ * does: the low-air interlock included, at s's low-air level, which is
+ * the least starting pressure its scenario knew when s was made: see
+ * as_study_prepare in campaign.h); refused, nothing is pressed and
+ * out->verdict is AS_START_REFUSED with the button's words in out->why
+ * and the interlock in out->interlock (-1: a start was under way).
+ * Else it presses the button and runs to the outcome and on until the
+ * release valve has closed (AS_RUN_OUTCOME), so the metrics are final:
+ * AS_START_SUCCEEDS or AS_START_FAILS, the outcome's reason in out->why.
+ * s's interrupt flag set: AS_START_INTERRUPTED (no outcome).
+ * Returns 0 (out says which), or -1 with a message in err when the
+ * simulation could not be run.  An interlock switched off (its
+ * interlock.* parameter) refuses nothing, here as at the button.
+ */
+typedef enum as_start_verdict {
+	AS_START_SUCCEEDS = 0,
+	AS_START_FAILS,
+	AS_START_REFUSED,
+	AS_START_INTERRUPTED
+} as_start_verdict;
+typedef struct as_start_check {
+	as_start_verdict verdict;
+	int interlock;       /* AS_START_REFUSED: the as_interlock_id */
+	char why[256];       /* the refusal, or the outcome's reason */
+} as_start_check;
+int as_sim_try_start(as_sim *s, as_start_check *out, char *err,
+                     size_t errlen);
 /*
  * Blow-through: the starter turns the engine on air, with no fuel-on, for
  * at least purge.revolutions and until the manifold gas is below
@@ -282,10 +323,11 @@ int as_sim_blow_through(as_sim *s, char *err, size_t errlen);
 int as_sim_is_blow_through(const as_sim *s);
 /* Press the start button.  Fails when a start is already under way or an
  * interlock is active (the reason of the first), the low-air interlock
- * aside: that one is the operator's (as_sim_can_start asks it, and the
- * REPL's start, the dashboard's through it, refuses by it), while the
- * library's own studies (least starting pressure, campaigns, sweeps,
- * starts-remaining estimates) start below it on purpose. */
+ * aside: that one is asked by as_sim_can_start, which the REPL's start
+ * (the dashboard's through it) and every study (as_sim_try_start:
+ * campaigns, size, sweeps, starts remaining) ask before they press; only
+ * the search for the least starting pressure, which defines its level,
+ * starts below it. */
 int as_sim_start(as_sim *s, char *err, size_t errlen);
 /* Operator stop: close the release valve, cut the gas; the shaft coasts
  * to rest.  During a start that ends it (outcome: failure); after a
