@@ -3,15 +3,29 @@
  * (`replay').  A journal is a text file, one record a line, fields
  * separated by tabs:
  *
- *   # airstart journal 1                       (first line)
+ *   # airstart journal 2                       (first line)
  *   session  FILE.snap                         the session at `record'
- *   cmd      WALL_S  START  SIM_T  COMMAND...  before the command runs
+ *   cmd      WALL_S  START  SIM_T  BY  COMMAND before the command runs
  *   event    WALL_S  START  SIM_T  KIND  TEXT  each event the engine logs
  *   status   WALL_S  ok|fail|error             after the command
  *
  * WALL_S counts seconds of the wall clock from `record'; SIM_T is the
  * simulated time, written with 17 digits so that replay compares the very
- * doubles.  Each line is flushed as written.
+ * doubles.  BY is who gave the command: `instructor' (this terminal, its
+ * scripts and dashboard) or `trainee N' (joined through `share'); a
+ * replay runs a trainee's command in the trainee's view, as it ran.  A
+ * TEXT's tab, newline and backslash are written \t, \n and \\, so a
+ * line is one record whatever an event says.  Version 1 journals (no BY)
+ * replay as the instructor's.  Each line is flushed as written.
+ *
+ * A command that runs commands of its own (`source FILE', `exercise
+ * FILE' reading its header) is one line: its own commands are not
+ * written, since the replay runs it again and it runs them.  Only the
+ * commands a replay skips (record, replay, watch, quit, share, join) let
+ * theirs be written, so the dashboard's clock and keys under `watch'
+ * are in the journal.  The replay decides what it skips by the command
+ * the line's first word resolves to in the command table, as
+ * cmd_execute resolves it (a prefix, blanks and tabs included).
  *
  * Unlike every other file airstart writes (airstart/files.h), a journal
  * is appended in place, not written beside and renamed: it is the record
@@ -42,10 +56,13 @@
 #include "cli/script.h"
 #include "cli/snapshot.h"
 
-#define JOURNAL_MAGIC "# airstart journal 1"
+#define JOURNAL_MAGIC "# airstart journal 2"
+#define JOURNAL_MAGIC_V1 "# airstart journal 1"
 
 static int jr_record(cmd_ctx *, int, char **);
 static int jr_replay(cmd_ctx *, int, char **);
+static int jr_skipped_entry(const cmd_entry *ce);
+static const char *rp_shown(const char *line, char *out, size_t len);
 
 const cmd_entry cmd_record_entry = {
 	"record", NULL, "session", 0, 1, "[FILE | off]",
@@ -140,14 +157,37 @@ jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
 		fn(ctx, ud, as_sim_event_at(ctx->sim, j->events_written));
 }
 
+/* An event's text as one field: tab, newline, CR and backslash
+ * escaped (\t \n \r \\); out holds at least 2 * strlen + 1. */
+static void
+jr_escape(const char *in, char *out, size_t len)
+{
+	size_t o = 0;
+
+	for (; *in != '\0' && o + 3 < len; in++) {
+		char c = *in == '\t' ? 't' : *in == '\n' ? 'n' :
+		         *in == '\r' ? 'r' : *in == '\\' ? '\\' : 0;
+
+		if (c != 0) {
+			out[o++] = '\\';
+			out[o++] = c;
+		} else {
+			out[o++] = *in;
+		}
+	}
+	out[o] = '\0';
+}
+
 static void
 jr_write_event(cmd_ctx *ctx, void *ud, const as_event *e)
 {
 	journal *j = ud;
+	char text[2 * sizeof e->text + 1];
 
+	jr_escape(e->text, text, sizeof text);
 	jr_line(j, "event\t%.3f\t%d\t%.17g\t%s\t%s\n",
 	        wall_now() - j->wall0, jr_start_number(ctx), e->t,
-	        as_event_name(e->kind), e->text);
+	        as_event_name(e->kind), text);
 }
 
 static void
@@ -176,9 +216,16 @@ journal_command(cmd_ctx *ctx, int argc, char **argv)
 
 	if (j == NULL || j->fp == NULL)
 		return;
+	j->level++;
+	if (j->hold != 0)
+		return;   /* run by a journaled command, which runs it again */
 	jr_events(ctx);   /* what the dashboard's keys did in between */
 	jr_line(j, "cmd\t%.3f\t%d\t%.17g\t", wall_now() - j->wall0,
 	        jr_start_number(ctx), jr_sim_t(ctx));
+	if (ctx->origin > 0)
+		jr_line(j, "trainee %d\t", ctx->origin);
+	else
+		jr_line(j, "instructor\t");
 	for (int i = 0; i < argc; i++) {
 		if (i > 0)
 			jr_line(j, " ");
@@ -186,6 +233,8 @@ journal_command(cmd_ctx *ctx, int argc, char **argv)
 	}
 	jr_line(j, "\n");
 	j->cmd_open = 1;
+	if (argc < 1 || !jr_skipped_entry(cmd_lookup(argv[0])))
+		j->hold = j->level;
 }
 
 void
@@ -193,7 +242,12 @@ journal_after(cmd_ctx *ctx, int status)
 {
 	journal *j = ctx->journal;
 
-	if (j == NULL || j->fp == NULL || !j->cmd_open)
+	if (j == NULL || j->fp == NULL || j->level == 0)
+		return;   /* level 0: the `record' that opened it */
+	if (j->level-- != j->hold && j->hold != 0)
+		return;   /* one of a held command's own */
+	j->hold = 0;
+	if (!j->cmd_open)
 		return;
 	j->cmd_open = 0;
 	jr_events(ctx);
@@ -232,8 +286,8 @@ journal_close(cmd_ctx *ctx)
 {
 	journal *j = ctx->journal;
 
-	if (j == NULL)
-		return;
+	if (j == NULL || j->cursor)
+		return;   /* a replay's cursor is the replay's to drop */
 	jr_finish(j);
 	free(j);
 	ctx->journal = NULL;
@@ -246,6 +300,12 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 	char snap_path[600], err[700];
 	session_snap s;
 
+	if (j != NULL && j->cursor) {
+		/* a journal's own `record' met in a replayed `source': the
+		 * replay neither records nor stops, as the recording went on */
+		ctx_info(ctx, "record: not during a replay (skipped)\n");
+		return CMD_OK;
+	}
 	if (argc == 1) {
 		if (j == NULL)
 			ctx_printf(ctx, "not recording ('record FILE' starts)\n");
@@ -334,6 +394,7 @@ struct journal_replay {
 	long events, commands;
 	char last[256];           /* the last command run */
 	char result[700];         /* the outcome, once done */
+	int version;              /* 1: no BY field; 2 */
 	const char *old_source;
 	long old_line;
 };
@@ -392,45 +453,90 @@ static void
 rp_compare(cmd_ctx *ctx, void *ud, const as_event *e)
 {
 	journal_replay *r = ud;
-	char want[400], got[400], t[64], kind[64], text[200];
+	char want[1000], got[1000], t[64], kind[64], text[800], esc[420];
+	char seen[300];
 
 	if (r->mismatch)
 		return;
+	jr_escape(e->text, esc, sizeof esc);
 	snprintf(got, sizeof got, "%.17g %s %s", e->t, as_event_name(e->kind),
-	         e->text);
+	         esc);
 	if (!rp_next(r) || strncmp(r->buf, "event\t", 6) != 0 ||
 	    !rp_field(r->buf, 3, t, sizeof t, 0) ||
 	    !rp_field(r->buf, 4, kind, sizeof kind, 0) ||
 	    !rp_field(r->buf, 5, text, sizeof text, 1)) {
-		rp_fail(ctx, r, "replay: %s:%ld: the replay logged '%.200s' where "
-		        "the journal has %.200s", r->path, r->line, got,
-		        r->buf != NULL && r->buf[0] ? r->buf : "no more events");
+		rp_fail(ctx, r, "replay: %s:%ld: the replay logged '%.300s' where "
+		        "the journal has %s", r->path, r->line, got,
+		        r->buf != NULL && r->buf[0] ?
+		        rp_shown(r->buf, seen, sizeof seen) : "no more events");
 		return;
 	}
 	snprintf(want, sizeof want, "%s %s %s", t, kind, text);
 	if (strcmp(want, got) != 0) {
-		rp_fail(ctx, r, "replay: %s:%ld: event differs: recorded '%.200s', "
-		        "replayed '%.200s'", r->path, r->line, want, got);
+		rp_fail(ctx, r, "replay: %s:%ld: event differs: recorded '%.300s', "
+		        "replayed '%.300s'", r->path, r->line, want, got);
 		return;
 	}
 	r->events++;
 }
 
-/* Commands a replay does not run again: the journal's own, and the
- * interactive dashboard. */
+/* Commands a replay does not run again: the journal's own, the
+ * interactive dashboard (whose clock and keys are journaled as commands
+ * of their own), leaving, and the trainees' socket (whose commands are
+ * journaled as theirs). */
 static int
-rp_skipped(const char *cmdline)
+jr_skipped_entry(const cmd_entry *ce)
 {
-	static const char *const skip[] = { "record", "replay", "watch",
-	                                    "quit", "exit", NULL };
+	return ce == &cmd_record_entry || ce == &cmd_replay_entry ||
+	       ce == &cmd_watch_entry || ce == &cmd_quit_entry ||
+	       ce == &cmd_share_entry || ce == &cmd_join_entry;
+}
 
-	for (int i = 0; skip[i] != NULL; i++) {
-		size_t n = strlen(skip[i]);
+/* A journal line for a message: its tabs as spaces, at most len - 1
+ * bytes. */
+static const char *
+rp_shown(const char *line, char *out, size_t len)
+{
+	size_t i;
 
-		if (strncmp(cmdline, skip[i], n) == 0 &&
-		    (cmdline[n] == '\0' || cmdline[n] == ' '))
-			return 1;
+	for (i = 0; line[i] != '\0' && i + 1 < len; i++)
+		out[i] = line[i] == '\t' ? ' ' : line[i];
+	out[i] = '\0';
+	return out;
+}
+
+/*
+ * The first word of a command line as script_run_line reads it (blanks
+ * are spaces and tabs; a quoted run with \" and \\ its only escapes)
+ * into word; 0, or -1 when the line holds more than one command (a `;'
+ * or `#' outside quotes), which a journal never writes: such a line could
+ * hide a `record' after a `;'.
+ */
+static int
+rp_first_word(const char *line, char *word, size_t len)
+{
+	size_t o = 0;
+	int quoted = 0, words = 0, inword = 0;
+
+	for (const char *p = line; *p != '\0'; p++) {
+		if (!quoted && (*p == ';' || *p == '#'))
+			return -1;
+		if (!quoted && (*p == ' ' || *p == '\t')) {
+			words += inword;
+			inword = 0;
+			continue;
+		}
+		inword = 1;
+		if (*p == '"') {
+			quoted = !quoted;
+			continue;
+		}
+		if (quoted && *p == '\\' && (p[1] == '"' || p[1] == '\\'))
+			p++;
+		if (words == 0 && o + 1 < len)
+			word[o++] = *p;
 	}
+	word[o] = '\0';
 	return 0;
 }
 
@@ -511,6 +617,10 @@ journal_replay_open(cmd_ctx *ctx, const char *path)
 	char sess[600];
 	FILE *fp;
 
+	if (ctx->journal != NULL && ctx->journal->cursor) {
+		ctx_error(ctx, "replay: a replay is playing; one at a time");
+		return NULL;
+	}
 	if (ctx->journal != NULL) {
 		ctx_error(ctx, "replay: recording to %s; 'record off' first",
 		          ctx->journal->path);
@@ -534,7 +644,11 @@ journal_replay_open(cmd_ctx *ctx, const char *path)
 		return NULL;
 	}
 	fclose(fp);
-	if (!rp_next(r) || strcmp(r->buf, JOURNAL_MAGIC) != 0) {
+	if (rp_next(r) && strcmp(r->buf, JOURNAL_MAGIC_V1) == 0)
+		r->version = 1;
+	else if (r->buf != NULL && strcmp(r->buf, JOURNAL_MAGIC) == 0)
+		r->version = 2;
+	else {
 		ctx_error(ctx, "replay: %s: not an airstart journal (no '%s' "
 		          "line)", path, JOURNAL_MAGIC);
 		rp_free(r);
@@ -552,6 +666,7 @@ journal_replay_open(cmd_ctx *ctx, const char *path)
 	}
 	r->want_st = 0;
 	r->got_st = CMD_OK;
+	r->cursor.cursor = 1;
 	r->old_source = ctx->source;
 	r->old_line = ctx->line;
 	/* the cursor stands in for a journal while the commands run, so a
@@ -608,10 +723,63 @@ rp_status(cmd_ctx *ctx, journal_replay *r)
 		        "'%s'", r->path, r->line, gs, status);
 }
 
+/* A cmd line's command into cmdline and who gave it into *by (0 the
+ * instructor, N trainee N); -1 (reported) when it is no cmd line. */
+static int
+rp_command(cmd_ctx *ctx, journal_replay *r, char *cmdline, size_t len,
+           int *by)
+{
+	char who[32], seen[64];
+	int k = r->version >= 2 ? 5 : 4;
+	char *end;
+	long n;
+
+	*by = 0;
+	if (strncmp(r->buf, "cmd\t", 4) != 0 ||
+	    !rp_field(r->buf, k, cmdline, len, 1) ||
+	    (k == 5 && !rp_field(r->buf, 4, who, sizeof who, 0))) {
+		rp_fail(ctx, r, "replay: %s:%ld: not a journal line: '%s'",
+		        r->path, r->line, rp_shown(r->buf, seen, sizeof seen));
+		return -1;
+	}
+	if (k == 4 || strcmp(who, "instructor") == 0)
+		return 0;
+	n = strncmp(who, "trainee ", 8) == 0 ? strtol(who + 8, &end, 10) : 0;
+	if (n <= 0 || n > 1000000 || *end != '\0') {
+		rp_fail(ctx, r, "replay: %s:%ld: '%s' gave the command: expected "
+		        "'instructor' or 'trainee N'", r->path, r->line,
+		        rp_shown(who, seen, sizeof seen));
+		return -1;
+	}
+	*by = (int)n;
+	return 0;
+}
+
+/* Run one command as it ran: at its journal line, and a trainee's in
+ * the trainee's view (which hides the exercise's prepared faults). */
+static void
+rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
+{
+	int oview = ctx->trainee_view, oorigin = ctx->origin;
+
+	ctx->source = r->path;
+	ctx->line = r->line;
+	if (by > 0) {
+		ctx->trainee_view = 1;
+		ctx->origin = by;
+	}
+	r->got_st = script_run_line(ctx, cmdline, strlen(cmdline));
+	ctx->trainee_view = oview;
+	ctx->origin = oorigin;
+	ctx->source = r->old_source;
+	ctx->line = r->old_line;
+}
+
 int
 journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 {
-	char cmdline[4096];
+	char cmdline[4096], word[64];
+	int by;
 
 	while (!r->done) {
 		if (!rp_next(r)) {
@@ -627,29 +795,28 @@ journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 			continue;
 		}
 		if (strncmp(r->buf, "event\t", 6) == 0) {
+			char seen[300];
+
 			/* an event the replay did not log (yet) */
-			rp_fail(ctx, r, "replay: %s:%ld: the journal has '%.300s' but "
+			rp_fail(ctx, r, "replay: %s:%ld: the journal has '%s' but "
 			        "the replay logged nothing there", r->path, r->line,
-			        r->buf + 6);
+			        rp_shown(r->buf + 6, seen, sizeof seen));
 			break;
 		}
-		if (strncmp(r->buf, "cmd\t", 4) != 0 ||
-		    !rp_field(r->buf, 4, cmdline, sizeof cmdline, 1)) {
-			rp_fail(ctx, r, "replay: %s:%ld: not a journal line: "
-			        "'%.60s'", r->path, r->line, r->buf);
+		if (rp_command(ctx, r, cmdline, sizeof cmdline, &by) != 0)
 			break;
-		}
 		r->want_st = -1;
 		r->got_st = CMD_OK;
-		if (rp_skipped(cmdline))
+		if (rp_first_word(cmdline, word, sizeof word) != 0) {
+			rp_fail(ctx, r, "replay: %s:%ld: more than one command in a "
+			        "journal line: '%.60s'", r->path, r->line, cmdline);
+			break;
+		}
+		if (jr_skipped_entry(cmd_lookup(word)))
 			continue;
 		r->commands++;
 		snprintf(r->last, sizeof r->last, "%.255s", cmdline);
-		ctx->source = r->path;
-		ctx->line = r->line;
-		r->got_st = script_run_line(ctx, cmdline, strlen(cmdline));
-		ctx->source = r->old_source;
-		ctx->line = r->old_line;
+		rp_run(ctx, r, cmdline, by);
 		/* the events it caused, each against the journal's */
 		jr_each_event(ctx, &r->cursor, rp_compare, r);
 		return 1;

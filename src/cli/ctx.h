@@ -120,6 +120,11 @@ typedef struct cmd_ctx {
 	struct lineinput *input; /* the prompt's reader, whose history the
 	                            dashboard's `:' line shares; not owned;
 	                            NULL: no prompt */
+	int origin;             /* who gave the command running: 0 the
+	                           instructor (this terminal, its script or
+	                           dashboard), N trainee N joined through
+	                           `share' (share_run_line); the journal
+	                           writes it on each command line */
 	int trainee_view;       /* `view trainee': the exercise's prepared
 	                           faults hidden until they act */
 	cmd_exercise ex;        /* the exercise and its assessment: one

@@ -1,7 +1,8 @@
 /*
  * journal.h - `record FILE': the session's journal, every command with its
  * wall and simulated time and every event the engine logged, appended and
- * flushed as it happens (a crash loses nothing written), and `replay FILE'
+ * flushed as it happens (a crash loses nothing written), with who gave it
+ * (the instructor or a trainee joined through `share'), and `replay FILE'
  * that plays the commands back from the session recorded at its first line
  * and checks that every event comes again, to the bit.
  */
@@ -21,6 +22,14 @@ typedef struct journal {
 	int write_errno;          /* why */
 	int reported;             /* the loss has been said */
 	int cmd_open;             /* a cmd line awaits its status line */
+	int level;                /* commands under way (cmd_execute's
+	                             nesting) since `record' */
+	int hold;                 /* the level of the journaled command
+	                             whose own commands (a `source', an
+	                             exercise's header) are not written:
+	                             it runs them again on replay; 0: none */
+	int cursor;               /* a replay's stand-in: never written,
+	                             never freed */
 } journal;
 
 /* Before and after each command (cmd_execute): the command line, then the

@@ -258,6 +258,7 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                const char *line)
 {
 	int ostatus = ctx->status, oview = ctx->trainee_view;
+	int oorigin = ctx->origin;
 	int opane = ctx->event_pane;
 	int oshown = ctx->events_shown, st;
 	const as_sim *osim = ctx->sim;
@@ -274,8 +275,10 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	 * exit status and the events the prompt has still to print stay
 	 * the instructor's; the command sees the trainee's view */
 	ctx->trainee_view = 1;
+	ctx->origin = p->no;          /* the journal says who */
 	ctx->event_pane = p->panel;   /* a panel lists them itself */
 	st = script_run_captured(ctx, line, &buf);
+	ctx->origin = oorigin;
 	len = buf != NULL ? strlen(buf) : 0;
 	ctx->line = oline;
 	ctx->status = ostatus;
