@@ -7,6 +7,7 @@
 # file and a file that is no journal are refused with FILE:LINE; `run
 # until T' runs to an absolute time and replays so.  Needs no
 # terminal.
+top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-journal.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
 cd "$tmp" || exit 1
@@ -20,13 +21,13 @@ record off" \
 	</dev/null >o1 2>e1
 [ $? = 2 ] && grep -q "start refused by the turning interlock" e1 ||
 	bad "recording session: $(cat e1)"
-[ "$(head -1 j.txt)" = "# airstart journal 1" ] || bad "no journal header"
+[ "$(head -1 j.txt)" = "# airstart journal 2" ] || bad "no journal header"
 grep -q '^session	j.txt.snap$' j.txt && [ -s j.txt.snap ] ||
 	bad "no session line or file"
 # every command once, with its status; events with 17-digit times
 for c in "set control.mode pid" "run" "stop" "refill" "run 2 s" "snapshot a" \
 	"restore a" "report" "record off"; do
-	grep -q "^cmd	[0-9.]*	[0-9]*	[0-9.e-]*	$c\$" j.txt ||
+	grep -q "^cmd	[0-9.]*	[0-9]*	[0-9.e-]*	instructor	$c\$" j.txt ||
 		bad "no cmd line for '$c'"
 done
 [ "$(grep -c '^status	[0-9.]*	error$' j.txt)" = 1 ] ||
@@ -81,6 +82,60 @@ grep -q "record: already recording to r.txt; 'record off' first" e7 ||
 	</dev/null >/dev/null 2>e11 || bad "run until in a journal: $(cat e11)"
 "$airstart" -c "replay u.txt" </dev/null 2>&1 | grep -q 'every one as recorded$' ||
 	bad "replay of run until: $("$airstart" -c "replay u.txt" 2>&1 | tail -2)"
+
+# a journal of an exercise replays: `exercise FILE' is one line (its
+# header is not written again after it), and the replay reads the file
+# again; so does a `source'
+"$airstart" -q -c "record x.jnl; exercise $top/scenarios/exercises/normal-start.air; turning-gear disengage; start; run; exercise end; record off" \
+	</dev/null >/dev/null 2>ex1 || bad "exercise recording: $(cat ex1)"
+[ "$(grep -c '^cmd.*	exercise' x.jnl)" = 2 ] ||
+	bad "the exercise's header is in the journal: $(grep '^cmd' x.jnl)"
+"$airstart" -q -c "replay x.jnl" </dev/null >/dev/null 2>ex2 ||
+	bad "an exercise journal does not replay: $(cat ex2)"
+printf 'set tank.volume 1.5\nstart\nrun\n' >lesson.air
+"$airstart" -q -c "record s.jnl; source lesson.air; stop; run; start; run; record off" \
+	</dev/null >/dev/null 2>ex3 || bad "source recording: $(cat ex3)"
+"$airstart" -c "replay s.jnl" </dev/null 2>&1 | grep -q 'every one as recorded$' ||
+	bad "a journal with a source does not replay: $("$airstart" -q -c "replay s.jnl" 2>&1)"
+
+# the replay skips the journal's own commands as the command table
+# resolves them: a prefix (`reco off'), a tab or leading blanks in a
+# line, where it once ran `record off' on its own cursor and aborted
+"$airstart" -q -c "record p.jnl; start; run 1 s; reco off" </dev/null >/dev/null 2>&1
+"$airstart" -q -c "replay p.jnl" </dev/null >/dev/null 2>p1
+st=$?
+[ $st = 0 ] || bad "replay of 'reco off': exit $st: $(cat p1)"
+for form in 'record	off' '  record off' '	rec off'; do
+	sed "\$s/	[^	]*\$/	$form/" p.jnl >q.jnl
+	cp p.jnl.snap q.jnl.snap
+	tail -1 q.jnl | grep -q "	$form\$" || bad "the test's journal: $(tail -1 q.jnl)"
+	"$airstart" -q -c "replay q.jnl" </dev/null >/dev/null 2>p2
+	st=$?
+	[ $st = 0 ] || bad "replay of '$form': exit $st: $(cat p2)"
+	rm -f q.jnl q.jnl.snap
+done
+# a line holding two commands is no journal line (it could hide a record)
+sed '$s/	[^	]*$/	start; record off/' p.jnl >q.jnl
+cp p.jnl.snap q.jnl.snap
+"$airstart" -q -c "replay q.jnl" </dev/null >/dev/null 2>p3
+st=$?
+[ $st = 2 ] && grep -q "replay: q.jnl:[0-9]*: more than one command in a journal line" p3 ||
+	bad "two commands in a line: exit $st: $(cat p3)"
+rm -f q.jnl q.jnl.snap
+# the difference's text shows the journal's line whole, tabs as blanks
+sed '$i\
+event	0.000	0	0	alarm	a gas alarm that never was' p.jnl >q.jnl
+cp p.jnl.snap q.jnl.snap
+"$airstart" -q -c "replay q.jnl" </dev/null >/dev/null 2>p4
+grep -q "the journal has '0.000 0 0 alarm a gas alarm that never was' but" p4 &&
+	! grep -q '	' p4 || bad "difference text: $(cat p4)"
+rm -f q.jnl q.jnl.snap
+# a version 1 journal (no BY field) still replays
+sed -e '1s/ 2$/ 1/' -e 's/^\(cmd	[^	]*	[^	]*	[^	]*\)	instructor	/\1	/' p.jnl >v1.jnl
+cp p.jnl.snap v1.jnl.snap
+grep -q instructor v1.jnl && bad "the test's v1 journal has a BY field"
+"$airstart" -q -c "replay v1.jnl" </dev/null >/dev/null 2>p5 ||
+	bad "a version 1 journal: $(cat p5)"
 
 # flushed as it happens: the lines are in the file while the REPL runs
 mkfifo in
