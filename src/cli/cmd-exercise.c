@@ -12,6 +12,8 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/cmd-opt.h"
+#include "cli/runs.h"
 #include "cli/script.h"
 
 static int ex_exercise(cmd_ctx *, int, char **);
@@ -19,11 +21,18 @@ static int ex_score(cmd_ctx *, int, char **);
 static int ex_trainee(cmd_ctx *, int, char **);
 static int ex_view(cmd_ctx *, int, char **);
 
+static const cmd_opt ex_opt_keep = {
+	.name = "--keep", .kind = CMD_OPT_FLAG,
+	.help = "with FILE: keep the session's settings and faults (each "
+	        "one listed) instead of starting from the scenario as loaded",
+};
+static const cmd_opt *const ex_opts[] = { &ex_opt_keep, NULL };
+
 const cmd_entry cmd_exercise_entry = {
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
-	NULL, NULL
+	NULL, ex_opts
 };
 const cmd_entry cmd_score_entry = {
 	"score", NULL, "exercises", 0, 0, "",
@@ -44,9 +53,12 @@ const cmd_entry cmd_view_entry = {
 
 /* `help exercise': the directives, one line each. */
 const char *const cmd_exercise_help[] = {
-	"  exercise FILE                     read FILE's header (to 'exercise "
-	"begin'),",
-	"                                    then the trainee acts",
+	"  exercise FILE [--keep]            from the scenario as loaded (what "
+	"it drops",
+	"                                    listed; --keep: kept, listed), read",
+	"                                    FILE's header (to 'exercise begin'), "
+	"then",
+	"                                    the trainee acts",
 	"  exercise title TEXT               the exercise's title",
 	"  exercise objective TEXT           one objective (up to 6)",
 	"  exercise fault NAME FAULT         a prepared fault under NAME, in "
@@ -362,8 +374,86 @@ ex_begin(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
+/* What the session holds that the scenario as loaded does not: each
+ * parameter set with both values, each prepared fault, a line each
+ * after `verb' ("dropped", "kept").  Returns how many. */
 static int
-ex_load(cmd_ctx *ctx, const char *path)
+ex_carried(cmd_ctx *ctx, const char *verb)
+{
+	char now[640], file[640], what[96], was[96];
+	as_fault f, g;
+	int n = 0, nl = as_scenario_fault_count(ctx->loaded);
+
+	for (int i = 0; i < as_param_count(); i++) {
+		const char *name = as_param_at(i)->name;
+
+		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
+		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->loaded, name, file, sizeof file) != 0 ||
+		    strcmp(now, file) == 0)
+			continue;
+		ctx_printf(ctx, "exercise: %s %s %s (as loaded %s)\n", verb, name,
+		           now, file);
+		n++;
+	}
+	for (int i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
+		int id = as_scenario_fault_at(ctx->sc, i, &f), j;
+
+		as_fault_describe(&f, what, sizeof what);
+		for (j = 0; j < nl; j++) {
+			if (as_scenario_fault_at(ctx->loaded, j, &g) != id)
+				continue;
+			as_fault_describe(&g, was, sizeof was);
+			if (strcmp(was, what) == 0)
+				break;
+		}
+		if (j == nl) {
+			ctx_printf(ctx, "exercise: %s fault #%d %s\n", verb, id, what);
+			n++;
+		}
+	}
+	return n;
+}
+
+/*
+ * An exercise starts from its own conditions: the scenario as loaded
+ * (the session's `load', or the header's own), the engine at rest on a
+ * full receiver, no fault but the header's; what the session had set is
+ * dropped and said, so nothing is carried in silently.  With keep the
+ * session's settings stay, each one said.  CMD_OK or reported.
+ */
+static int
+ex_clean(cmd_ctx *ctx, int keep)
+{
+	char err[256];
+	as_scenario *copy;
+	as_sim *fresh;
+
+	if (ctx->loaded == NULL)
+		return ctx_error(ctx, "exercise: out of memory");
+	if (keep) {
+		if (ex_carried(ctx, "kept") > 0)
+			ctx_printf(ctx, "exercise: the session's settings above are "
+			           "kept (--keep)\n");
+		return CMD_OK;
+	}
+	if (ex_carried(ctx, "dropped") > 0)
+		ctx_printf(ctx, "exercise: starts from scenario %s as loaded "
+		           "('exercise FILE --keep' keeps the settings)\n",
+		           as_scenario_name(ctx->loaded));
+	if ((copy = as_scenario_dup(ctx->loaded)) == NULL)
+		return ctx_error(ctx, "exercise: out of memory");
+	ctx_set_scenario(ctx, copy);
+	if ((fresh = as_sim_new(ctx->sc, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "exercise: %s", err);
+	runs_abandon(ctx);
+	ctx_set_sim(ctx, fresh);
+	ctx->events_shown = as_sim_event_count(fresh);
+	return CMD_OK;
+}
+
+static int
+ex_load(cmd_ctx *ctx, const char *path, int keep)
 {
 	int st;
 
@@ -371,6 +461,8 @@ ex_load(cmd_ctx *ctx, const char *path)
 		return ctx_error(ctx, "exercise: '%s' is running; 'exercise end' "
 		                 "first", ctx->ex.title);
 	ex_drop_faults(ctx);
+	if ((st = ex_clean(ctx, keep)) != CMD_OK)
+		return st;
 	ctx->ex.state = EX_NONE;
 	ctx->ex.nfaults = 0;
 	ctx->ex.loading = 1;
@@ -505,9 +597,19 @@ ex_exercise(cmd_ctx *ctx, int argc, char **argv)
 		return exercise_finish(ctx, "exercise end");
 	}
 	if (strchr(d, '.') != NULL || strchr(d, '/') != NULL) {
-		if (argc != 2)
-			return ctx_error(ctx, "usage: exercise FILE");
-		return ex_load(ctx, d);
+		int keep = 0;
+
+		for (int i = 2; i < argc; i++) {
+			cmd_optval v;
+
+			if (argv[i][0] != '-')
+				return ctx_error(ctx, "usage: exercise FILE [--keep]");
+			if (cmd_opt_read(ctx, "exercise", ex_opts, argc, argv, &i,
+			                 &v) != CMD_OK)
+				return CMD_ERROR;
+			keep = 1;   /* --keep is its one option */
+		}
+		return ex_load(ctx, d, keep);
 	}
 	if (ctx->trainee_view && strcmp(d, "fault") == 0)
 		return ctx_error(ctx, "exercise fault: the trainee's view cannot "

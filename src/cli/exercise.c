@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "cli/ctx.h"
+#include "cli/journal.h"
 
 /* The engine's sample slot the assessment uses (0 the trace, 1 the
  * dashboard's trend), and its interval: the time outside a limit is
@@ -250,6 +251,13 @@ ex_append_csv(cmd_ctx *ctx)
 
 	if (ctx->ex.results[0] == '\0')
 		return CMD_OK;
+	if (ctx->journal != NULL && ctx->journal->cursor) {
+		/* a replay checks a lesson, it is no new attempt: the class's
+		 * file keeps the one line the recording appended */
+		ctx_info(ctx, "result not appended to %s (a replay)\n",
+		         ctx->ex.results);
+		return CMD_OK;
+	}
 	gmtime_r(&now, &tmv);
 	strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tmv);
 	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.trainee[0] ?

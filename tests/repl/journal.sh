@@ -92,6 +92,9 @@ grep -q "record: already recording to r.txt; 'record off' first" e7 ||
 	bad "the exercise's header is in the journal: $(grep '^cmd' x.jnl)"
 "$airstart" -q -c "replay x.jnl" </dev/null >/dev/null 2>ex2 ||
 	bad "an exercise journal does not replay: $(cat ex2)"
+# a replay is a check, not a new attempt: the results file keeps one line
+[ "$(wc -l <airstart-results.csv)" = 2 ] ||
+	bad "the replay appended to the results: $(cat airstart-results.csv)"
 printf 'set tank.volume 1.5\nstart\nrun\n' >lesson.air
 "$airstart" -q -c "record s.jnl; source lesson.air; stop; run; start; run; record off" \
 	</dev/null >/dev/null 2>ex3 || bad "source recording: $(cat ex3)"
