@@ -4,7 +4,9 @@
  * reason, the settings that differed from the scenario as loaded, the
  * faults prepared, every metric with its unit, the alarms with the times
  * they were raised, acknowledged and cleared, the events, the exercise's
- * score after it, and at the end the exercise's breakdown.  `--csv'
+ * score after it; the blow-throughs after it (what each did, whether a
+ * re-purge required it); at the end the instructor's remarks and the
+ * exercise's breakdown.  `--csv'
  * writes one row a start instead, for a spreadsheet.  The records are the
  * runs list's (runs.c); the file is written through a temporary file.
  */
@@ -100,18 +102,64 @@ dbf_start_text(FILE *fp, const runs_list *rl, const run_record *r)
 	fputc('\n', fp);
 }
 
+/* The blow-throughs given after start k (0: before the first), each
+ * with what it did and whether a re-purge required it. */
+static void
+dbf_blows_text(FILE *fp, const ex_log *lg, int k)
+{
+	char words[400];
+
+	for (int i = 0; i < lg->nblows; i++) {
+		const ex_blow *b = &lg->blow[i];
+
+		if (b->after_start != k)
+			continue;
+		exercise_blow_words(b, words, sizeof words);
+		fprintf(fp, "blow-through %d  after start %d%s\n  %s\n", i + 1, k,
+		        b->scored ? "  (scored)" : "", words);
+		if (b->end[0] != '\0')
+			fprintf(fp, "  %s\n", b->end);
+		fputc('\n', fp);
+	}
+}
+
+static void
+dbf_remarks_text(FILE *fp, const ex_log *lg)
+{
+	char when[96];
+
+	if (lg->nremarks == 0)
+		return;
+	fprintf(fp, "remarks\n");
+	for (int i = 0; i < lg->nremarks; i++) {
+		exercise_remark_when(&lg->remark[i], when, sizeof when);
+		fprintf(fp, "  %d  at %s: %s\n", i + 1, when, lg->remark[i].text);
+	}
+	fputc('\n', fp);
+}
+
 static int
 dbf_write_text(FILE *fp, const void *ud)
 {
 	const dbf_job *j = ud;
+	const ex_log *lg = &j->ex->log;
 	char when[64];
 	time_t now = time(NULL);
 
 	strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", gmtime(&now));
-	fprintf(fp, "airstart debrief: scenario %s, %d start%s, written %s\n\n",
-	        j->scenario, j->rl->n, j->rl->n == 1 ? "" : "s", when);
-	for (int i = 0; i < j->rl->n; i++)
+	fprintf(fp, "airstart debrief: scenario %s, %d start%s, %d "
+	        "blow-through%s, written %s\n\n", j->scenario, j->rl->n,
+	        j->rl->n == 1 ? "" : "s", lg->blows_total,
+	        lg->blows_total == 1 ? "" : "s", when);
+	dbf_blows_text(fp, lg, 0);
+	for (int i = 0; i < j->rl->n; i++) {
 		dbf_start_text(fp, j->rl, &j->rl->r[i]);
+		dbf_blows_text(fp, lg, j->rl->r[i].number);
+	}
+	if (lg->blows_total > lg->nblows)
+		fprintf(fp, "... %d more blow-throughs (the record keeps the "
+		        "first %d)\n\n", lg->blows_total - lg->nblows, EX_BLOWS);
+	dbf_remarks_text(fp, lg);
 	if (j->ex->state == EX_RUNNING || j->ex->state == EX_ENDED) {
 		char line[400];
 

@@ -115,21 +115,16 @@ ex_drop_faults(cmd_ctx *ctx)
 }
 
 /* A directive after the end (or before any header) opens a new exercise;
- * the trainee and the results file stay. */
+ * the trainee, the results file and the blow-throughs stay. */
 static void
 ex_open(cmd_ctx *ctx)
 {
-	char trainee[sizeof ctx->ex.trainee], results[sizeof ctx->ex.results];
 	int loading = ctx->ex.loading;
 
 	if (ctx->ex.state != EX_NONE && ctx->ex.state != EX_ENDED)
 		return;
 	ex_drop_faults(ctx);
-	memcpy(trainee, ctx->ex.trainee, sizeof trainee);
-	memcpy(results, ctx->ex.results, sizeof results);
-	exercise_init(&ctx->ex);
-	memcpy(ctx->ex.trainee, trainee, sizeof trainee);
-	memcpy(ctx->ex.results, results, sizeof results);
+	exercise_renew(&ctx->ex);
 	ctx->ex.loading = loading;
 	ctx->ex.state = EX_HEADER;
 	snprintf(ctx->ex.file, sizeof ctx->ex.file, "%s",

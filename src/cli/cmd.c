@@ -50,6 +50,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_exercise_entry,
 	&cmd_score_entry,
 	&cmd_trainee_entry,
+	&cmd_remark_entry,
 	&cmd_arm_entry,
 	&cmd_disarm_entry,
 	&cmd_fire_entry,

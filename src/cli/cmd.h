@@ -60,6 +60,7 @@ extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */
 extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
 extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
+extern const cmd_entry cmd_remark_entry;          /* cmd-remark.c */
 extern const cmd_entry cmd_share_entry, cmd_join_entry; /* cmd-share.c */
 extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 	cmd_fire_entry;                           /* cmd-exfault.c */

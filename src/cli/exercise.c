@@ -29,6 +29,7 @@ void
 exercise_init(cmd_exercise *ex)
 {
 	memset(ex, 0, sizeof *ex);
+	ex->log.blow_cur = -1;
 	snprintf(ex->results, sizeof ex->results, "%s", EX_RESULTS_DEFAULT);
 	as_assess_init(&ex->as);
 }
@@ -98,6 +99,7 @@ exercise_attach(cmd_ctx *ctx, as_sim *sim)
 {
 	as_sim_set_sink(sim, EX_SINK, ex_sink, ctx, EX_DT);
 	ctx->ex.events_fed = 0;
+	ctx->ex.log.sim_seen = 0;   /* exercise_log_after_command looks */
 	as_assess_new_sim(&ctx->ex.as);
 }
 
@@ -124,6 +126,7 @@ exercise_after_command(cmd_ctx *ctx)
 	as_sample smp;
 
 	ex_sync_faults(ctx);
+	exercise_log_after_command(ctx);
 	if (ctx->ex.state != EX_RUNNING)
 		return;
 	if (ctx->sim != NULL) {

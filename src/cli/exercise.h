@@ -16,6 +16,10 @@
 
 #define EX_FAULTS 8
 #define EX_OBJECTIVES 6
+#define EX_BLOWS 16             /* blow-throughs the record keeps (the
+                                   first; the rest only counted) */
+#define EX_REMARKS 12
+#define EX_REMARK_LEN 200
 #define EX_RESULTS_DEFAULT "airstart-results.csv"
 
 enum ex_state {
@@ -33,6 +37,52 @@ typedef struct ex_fault {
 	int revealed;           /* it has acted: the trainee may see it */
 } ex_fault;
 
+/* A blow-through of the session, for the debrief and the assessment
+ * record: figures from its own simulation, refreshed after every command
+ * while it is the current one. */
+enum ex_blow_state { EX_BLOW_UNDER_WAY = 0, EX_BLOW_DONE, EX_BLOW_SHORT };
+
+typedef struct ex_blow {
+	int after_start;        /* the starts made before it (0: none) */
+	int required;           /* a re-purge was pending when it was given */
+	int scored;             /* given while the exercise was scored */
+	int state;              /* enum ex_blow_state */
+	double t_s;             /* s it has run, by its own clock */
+	double revs;            /* rev the shaft turned */
+	double gas_from_lel;    /* %LEL in the manifold at its begin (NAN:
+	                           not seen at its begin) */
+	double gas_lel;         /* %LEL now (at its end, once ended) */
+	double bottle_from_bar, bottle_bar;  /* gauge */
+	double air_kg;          /* air it took */
+	char end[200];          /* its blow-end event's words; "" under way */
+} ex_blow;
+
+/* `remark TEXT': the instructor's remark, with when it was made. */
+typedef struct ex_remark {
+	int start;              /* the starts made so far (0: none) */
+	int blow;               /* the current simulation is blow-through
+	                           N (1, 2, ...); 0: it is a start's */
+	double t_s;             /* s of the current start or blow-through;
+	                           NAN: no simulation yet */
+	double elapsed_s;       /* s of the exercise scored so far; NAN:
+	                           not being scored */
+	char text[EX_REMARK_LEN + 1];
+} ex_remark;
+
+/* What the session keeps of blow-throughs and remarks: plain data, part
+ * of the exercise value (a snapshot copies it), and not cleared by a new
+ * exercise, except the remarks, which are the exercise's. */
+typedef struct ex_log {
+	ex_blow blow[EX_BLOWS];
+	int nblows;             /* kept */
+	int blows_total;        /* given */
+	int blow_cur;           /* blow[] of ctx->sim; -1: it is none */
+	int sim_seen;           /* ctx->sim was looked at (blow_cur holds) */
+	int repurge_was;        /* a re-purge pending after the last command */
+	ex_remark remark[EX_REMARKS];
+	int nremarks;
+} ex_log;
+
 typedef struct cmd_exercise {
 	int state;              /* enum ex_state */
 	int loading;            /* `exercise FILE' reads the header: its
@@ -48,6 +98,7 @@ typedef struct cmd_exercise {
 	int nfaults;
 	int events_fed;         /* events of ctx->sim the assessment saw */
 	as_assess as;
+	ex_log log;             /* the session's blow-throughs, the remarks */
 } cmd_exercise;
 
 struct cmd_ctx;
@@ -78,5 +129,19 @@ void exercise_print_score(struct cmd_ctx *ctx);
 int exercise_finish(struct cmd_ctx *ctx, const char *why);
 /* `expect score|penalty OP N': the value, or -1 when no exercise. */
 int exercise_value(const struct cmd_ctx *ctx, const char *name, double *v);
+/* Start a new exercise's value in ex: the trainee, the results file and
+ * the session's blow-throughs stay; the remarks go with the old one. */
+void exercise_renew(cmd_exercise *ex);
+/* A remark now; 0, or -1 with the reason (the record is full). */
+int exercise_remark(struct cmd_ctx *ctx, const char *text, char *err,
+                    size_t errlen);
+/* Blow-through i's description ("done after 5.75 rev, ...; required")
+ * for the debrief and the report. */
+void exercise_blow_words(const ex_blow *b, char *buf, size_t len);
+/* After every command: a new blow-through recorded, the current one's
+ * figures refreshed (exercise-log.c). */
+void exercise_log_after_command(struct cmd_ctx *ctx);
+/* "12.345 s of start 2 (exercise 45.6 s)" for remark r. */
+void exercise_remark_when(const ex_remark *r, char *buf, size_t len);
 
 #endif
