@@ -11,9 +11,25 @@ fail=0
 bad() { echo "$*"; fail=1; }
 
 "$airstart" -q -k -c "set tank.volume 1.5; inject misfire all; start; run
-report --csv; ack 1; purge; run; clear all; set control.mode pid; start
+report --csv; ack 1; remark the gas alarm stood; purge; run; events; clear all; set control.mode pid; start
 run; report --csv; debrief d.txt; debrief --csv d.csv" </dev/null >o 2>e ||
 	bad "session failed: $(cat e)"
+# the blow-through between the starts, with the manifold's gas at its
+# begin as its own blow-start event said it, and the re-purge that the
+# failed ignition left pending
+gas=$(sed -n 's/.*blow-start .*manifold \([0-9.]*\) %LEL.*/\1/p' o)
+[ -n "$gas" ] || bad "no blow-start event in the session's output"
+grep -q '^airstart debrief: scenario c26-33l9, 2 starts, 1 blow-through, ' d.txt ||
+	bad "heading: $(head -1 d.txt)"
+sed -n '/^blow-through 1  after start 1$/,/^$/p' d.txt >b.txt
+grep -q "^  done; manifold $gas %LEL at its begin; by [0-9.]* s of its own: [0-9.]* rev, [0-9.]* kg of air, bottle [0-9.]* -> [0-9.]* bar, manifold [0-9.]* %LEL; required (a re-purge was pending)\$" b.txt &&
+	grep -q '^  blow-through done after [0-9.]* rev' b.txt ||
+	bad "no blow-through after start 1 in the debrief: $(grep -A3 '^blow' d.txt)"
+# it lies between the two starts
+awk '/^start 1 /{ s = 1 } /^blow-through 1 /{ if (s == 1) b = 1 } /^start 2 /{ if (b) ok = 1 }
+     END { exit !ok }' d.txt || bad "the blow-through is not between start 1 and 2"
+grep -q '^  1  at [0-9.]* s of start 1: the gas alarm stood$' d.txt ||
+	bad "remark: $(sed -n '/^remarks/,/^$/p' d.txt)"
 grep -q '^start 1  onoff  failure: failed ignition' d.txt &&
 	grep -q '^start 2  pid  success: running on its own' d.txt ||
 	bad "start headings: $(grep '^start' d.txt)"
