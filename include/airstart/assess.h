@@ -117,8 +117,31 @@ double as_assess_penalty(const as_assess *a);  /* points */
 double as_assess_score(const as_assess *a);    /* 0..100 points */
 int as_assess_passed(const as_assess *a);
 
+/* One penalty criterion as the breakdown and an assessment record show
+ * it: what is judged, how much of it happened, the weight and the points
+ * it cost (amount x weight). */
+typedef struct as_assess_item {
+	char what[96];      /* "bottle >= 10 bar", "alarms not acknowledged
+	                       within 30 s" */
+	int timed;          /* 1: amount is seconds outside a limit, weight
+	                       points per second; 0: a count, points each */
+	double amount;      /* s, or a count */
+	double weight;      /* points per second, or points each */
+	double points;      /* the penalty */
+	char note[160];     /* "low-air 1", "0 refused, 1 made"; "" none */
+} as_assess_item;
+
+/* Criterion i: the limits in order, then the late alarms, the starts
+ * refused by an interlock and the starts without the required purge.
+ * 0, or -1 past the last.  The points of all of them sum to
+ * as_assess_penalty. */
+int as_assess_item_at(const as_assess *a, int i, as_assess_item *it);
+/* How many criteria as_assess_item_at gives. */
+int as_assess_item_count(const as_assess *a);
+
 /* The i-th line of the breakdown ("bottle >= 10 bar: 2.000 s outside x
- * 2 points/s = 4.0 points"); 0, or -1 past the last. */
+ * 2 points/s = 4.0 points"): the criteria, then the abort; 0, or -1 past
+ * the last. */
 int as_assess_line(const as_assess *a, int i, char *buf, size_t len);
 
 const char *as_assess_var_name(as_assess_var v);  /* "bottle" */

@@ -256,13 +256,13 @@ as_purges_missed(const as_assess *a)
 double
 as_assess_penalty(const as_assess *a)
 {
+	as_assess_item it;
 	double p = 0.0;
 
-	for (int i = 0; i < a->nlimits; i++)
-		p += a->limit[i].t_out * a->limit[i].weight;
-	p += a->late_alarms * a->ack_weight;
-	p += as_refusals(a) * a->interlock_weight;
-	p += as_purges_missed(a) * a->purge_weight;
+	/* the sum of the criteria as the breakdown shows them, so that the
+	 * record and the total cannot disagree */
+	for (int i = 0; as_assess_item_at(a, i, &it) == 0; i++)
+		p += it.points;
 	return p;
 }
 
@@ -300,51 +300,80 @@ as_refusal_list(const as_assess *a, char *buf, size_t len)
 }
 
 int
-as_assess_line(const as_assess *a, int i, char *buf, size_t len)
+as_assess_item_count(const as_assess *a)
 {
-	char list[160];
+	int n = a->nlimits;
 
-	if (i < a->nlimits) {
+	return (n >= 0 && n <= AS_ASSESS_LIMITS ? n : 0) + 3;
+}
+
+int
+as_assess_item_at(const as_assess *a, int i, as_assess_item *it)
+{
+	int nl = as_assess_item_count(a) - 3;
+
+	memset(it, 0, sizeof *it);
+	if (i < 0 || i >= nl + 3)
+		return -1;
+	if (i < nl) {
 		const as_assess_limit *l = &a->limit[i];
 		double k;
 		const char *u = as_assess_var_unit(l->var, &k);
 
-		snprintf(buf, len, "%s %s %g %s: %.3f s outside x %g points/s = "
-		         "%.1f points", as_assess_var_name(l->var),
-		         l->upper ? "<=" : ">=", l->value * k, u, l->t_out,
-		         l->weight, l->t_out * l->weight);
-		return 0;
-	}
-	switch (i - a->nlimits) {
-	case 0:
-		snprintf(buf, len, "alarms not acknowledged within %g s: %d x %g "
-		         "points = %.1f points", a->ack_within, a->late_alarms,
-		         a->ack_weight, a->late_alarms * a->ack_weight);
-		return 0;
-	case 1:
-		as_refusal_list(a, list, sizeof list);
-		snprintf(buf, len, "starts refused by an interlock: %d x %g points "
-		         "= %.1f points (%s)", as_refusals(a), a->interlock_weight,
-		         as_refusals(a) * a->interlock_weight, list);
-		return 0;
-	case 2:
-		snprintf(buf, len, "starts without the required purge: %d x %g "
-		         "points = %.1f points (%d refused, %d made)",
-		         as_purges_missed(a), a->purge_weight,
-		         as_purges_missed(a) * a->purge_weight,
+		snprintf(it->what, sizeof it->what, "%s %s %g %s",
+		         as_assess_var_name(l->var), l->upper ? "<=" : ">=",
+		         l->value * k, u);
+		it->timed = 1;
+		it->amount = l->t_out;
+		it->weight = l->weight;
+	} else if (i == nl) {
+		snprintf(it->what, sizeof it->what, "alarms not acknowledged "
+		         "within %g s", a->ack_within);
+		it->amount = a->late_alarms;
+		it->weight = a->ack_weight;
+	} else if (i == nl + 1) {
+		snprintf(it->what, sizeof it->what, "starts refused by an "
+		         "interlock");
+		it->amount = as_refusals(a);
+		it->weight = a->interlock_weight;
+		as_refusal_list(a, it->note, sizeof it->note);
+	} else {
+		snprintf(it->what, sizeof it->what, "starts without the "
+		         "required purge");
+		it->amount = as_purges_missed(a);
+		it->weight = a->purge_weight;
+		snprintf(it->note, sizeof it->note, "%d refused, %d made",
 		         a->refused[AS_IL_REPURGE], a->no_purge);
-		return 0;
-	case 3:
-		if (a->aborted)
-			snprintf(buf, len, "abort: %s: the exercise is failed",
-			         a->abort_reason);
-		else if (isfinite(a->abort_lel))
-			snprintf(buf, len, "abort: none (gas admitted at %.0f %%LEL "
-			         "or more fails)", a->abort_lel * 100.0);
-		else
-			snprintf(buf, len, "abort: none (no abort condition)");
-		return 0;
-	default:
-		return -1;
 	}
+	it->points = it->amount * it->weight;
+	return 0;
+}
+
+int
+as_assess_line(const as_assess *a, int i, char *buf, size_t len)
+{
+	as_assess_item it;
+
+	if (as_assess_item_at(a, i, &it) == 0) {
+		if (it.timed)
+			snprintf(buf, len, "%s: %.3f s outside x %g points/s = %.1f "
+			         "points", it.what, it.amount, it.weight, it.points);
+		else
+			snprintf(buf, len, "%s: %d x %g points = %.1f points%s%s%s",
+			         it.what, (int)it.amount, it.weight, it.points,
+			         it.note[0] ? " (" : "", it.note,
+			         it.note[0] ? ")" : "");
+		return 0;
+	}
+	if (i != as_assess_item_count(a))
+		return -1;
+	if (a->aborted)
+		snprintf(buf, len, "abort: %s: the exercise is failed",
+		         a->abort_reason);
+	else if (isfinite(a->abort_lel))
+		snprintf(buf, len, "abort: none (gas admitted at %.0f %%LEL "
+		         "or more fails)", a->abort_lel * 100.0);
+	else
+		snprintf(buf, len, "abort: none (no abort condition)");
+	return 0;
 }

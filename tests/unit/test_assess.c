@@ -293,6 +293,58 @@ test_begin_and_lines(void **state)
 	                                     sizeof buf), -1);
 }
 
+/* The criteria of an assessment record, each with its penalty by hand:
+ * below 10 bar from 1.0 to 3.0 s (2.0 s x 2 points/s = 4), one alarm late
+ * (x 5), a start refused by low air (x 10) and one made with a re-purge
+ * pending (x 20): 39 points, the penalty; a count beyond the table is
+ * none of them. */
+static void
+test_items(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 2.0);
+	as_interlock il[AS_IL_COUNT];
+	as_assess_item it;
+	double sum = 0.0;
+	const double want[] = { 4.0, 5.0, 10.0, 20.0 };
+
+	(void)state;
+	feed(&a, 0.0, 12.0);
+	feed(&a, 1.0, 10.0);
+	feed(&a, 1.5, 8.0);
+	feed(&a, 2.5, 8.0);
+	feed(&a, 3.0, 10.0);
+	a.late_alarms = 1;
+	interlocks(il, 1, 0);
+	as_assess_start(&a, il, AS_IL_COUNT, 0);
+	interlocks(il, 0, 0);
+	as_assess_start(&a, il, AS_IL_COUNT, 1);
+	assert_int_equal(as_assess_item_count(&a), 4);
+	for (int i = 0; i < 4; i++) {
+		assert_int_equal(as_assess_item_at(&a, i, &it), 0);
+		assert_near(it.points, want[i], 1e-9);
+		assert_near(it.points, it.amount * it.weight, 1e-12);
+		sum += it.points;
+	}
+	assert_near(sum, 39.0, 1e-9);
+	assert_near(as_assess_penalty(&a), sum, 1e-12);
+	as_assess_item_at(&a, 0, &it);
+	assert_string_equal(it.what, "bottle >= 10 bar");
+	assert_true(it.timed);
+	assert_near(it.amount, 2.0, 1e-9);
+	as_assess_item_at(&a, 1, &it);
+	assert_string_equal(it.what, "alarms not acknowledged within 30 s");
+	assert_false(it.timed);
+	as_assess_item_at(&a, 2, &it);
+	assert_string_equal(it.note, "low-air 1");
+	as_assess_item_at(&a, 3, &it);
+	assert_string_equal(it.note, "0 refused, 1 made");
+	assert_int_equal(as_assess_item_at(&a, 4, &it), -1);
+	assert_int_equal(as_assess_item_at(&a, -1, &it), -1);
+	/* a crafted count (a damaged snapshot) reads no limit past the table */
+	a.nlimits = AS_ASSESS_LIMITS + 5;
+	assert_int_equal(as_assess_item_count(&a), 3);
+}
+
 int
 main(void)
 {
@@ -305,6 +357,7 @@ main(void)
 		cmocka_unit_test(test_start_attempts),
 		cmocka_unit_test(test_abort),
 		cmocka_unit_test(test_begin_and_lines),
+		cmocka_unit_test(test_items),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
