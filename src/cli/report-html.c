@@ -1,7 +1,8 @@
 /*
- * report-html.c - `report --html FILE': the page's frame and its first
- * sections, the scenario with what differs from the nominal engine and
- * the prepared faults.  The starts' sections are in report-html-start.c,
+ * report-html.c - `report --html FILE': the page's frame (its style, for
+ * the screen and for A4 paper) and its first sections, the scenario with
+ * what differs from the nominal engine and the prepared faults; an
+ * exercise's assessment record (report-html-assess.c) comes first.  The starts' sections are in report-html-start.c,
  * the compare, campaign and sweep in report-html-results.c.  Every text
  * that comes from the session goes through html_text.
  */
@@ -34,7 +35,15 @@ static const char rh_css[] =
 	"td.num{text-align:right;font-variant-numeric:tabular-nums}\n"
 	"th{background:#f0f0f0}\n"
 	"figure{margin:1em 0}figure svg{max-width:100%;height:auto}\n"
-	"p.note{color:#666;font-style:italic}\n";
+	"p.note{color:#666;font-style:italic}\n"
+	"table.record th{width:10em}p.result{font-size:1.2em}\n"
+	"table.sign{width:100%}table.sign td{height:3em;width:30%}\n"
+	/* printed: A4 with its margins, the record on its own sheet, no
+	 * table or plot split across two */
+	"@page{size:A4;margin:18mm 16mm}\n"
+	"@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}"
+	"h2,h3{break-after:avoid}table,figure{break-inside:avoid}"
+	"section#assessment{break-after:page}th{background:none}}\n";
 
 static const char *const rh_fault_states[] = {
 	"scheduled", "armed", "active"
@@ -227,6 +236,8 @@ rh_write(FILE *fp, const void *ud)
 
 	*j->nplots = 0;
 	rh_head(fp, ctx);
+	if (rh_have_assessment(ctx))
+		rh_assessment(fp, ctx);
 	rh_scenario(fp, ctx);
 	rh_faults(fp, ctx);
 	if (rh_started(ctx))
@@ -247,7 +258,7 @@ report_html(cmd_ctx *ctx, const char *path)
 
 	runs_check(ctx);
 	if (!rh_started(ctx) && rh_earlier_count(ctx) == 0 &&
-	    !rh_have_results(ctx))
+	    !rh_have_results(ctx) && !rh_have_assessment(ctx))
 		return ctx_error(ctx, "report --html: nothing has run in this "
 		                 "session yet; 'start' and 'run', 'compare "
 		                 "MODES', 'campaign' or 'sweep' first");

@@ -1,7 +1,7 @@
 /*
  * report-html.h - `report --html FILE': the session as one self-contained
- * HTML page (inline CSS and SVG, nothing fetched): the scenario and what
- * was changed in it, the prepared faults, the current start's metrics,
+ * HTML page (inline CSS and SVG, nothing fetched): with an exercise, its
+ * assessment record first; the scenario and what was changed in it, the prepared faults, the current start's metrics,
  * events and plots, the earlier starts, and the last compare, campaign
  * and sweep that the session keeps.  The page holds no clock time, so the
  * same session writes the same bytes.
@@ -38,6 +38,10 @@ int rh_metric_value(const as_metrics *m, int i, char *buf, size_t len);
  * saying why there is none; the plot's own errors are not reported to
  * the session, they are the note.  1 when a plot was written, else 0. */
 int rh_plot(FILE *fp, cmd_ctx *ctx, const char *words);
+/* Whether an exercise is scored or ended, and its assessment record
+ * (report-html-assess.c). */
+int rh_have_assessment(const cmd_ctx *ctx);
+void rh_assessment(FILE *fp, const cmd_ctx *ctx);
 /* Whether the session keeps a compare, a campaign or a sweep. */
 int rh_have_results(const cmd_ctx *ctx);
 /* Their sections: metrics by mode, the campaign's starts, the sweep's

@@ -25,14 +25,15 @@ wait_for 'success|failure'
 out=$(printf 'stop\n' | "$airstart" --join "$ssock" 2>&1) ||
 	fail "join exited $?: $out"
 wait_for "share: trainee 2 ran 'stop': ok"
-keys 'run' Enter 'purge' Enter 'run' Enter 'exercise end' Enter
+keys 'run' Enter 'remark stopped it in time' Enter 'purge' Enter 'run' Enter 'exercise end' Enter
 wait_for '^score: '
 keys 'record off' Enter
 wait_for 'closed'
 
 for want in "instructor	exercise $top/scenarios/exercises/misfire-runup.air" \
 	"trainee 1	status" "trainee 1	start" "instructor	run" \
-	"trainee 2	stop" "instructor	purge" "instructor	exercise end"; do
+	"trainee 2	stop" "instructor	remark stopped it in time" "instructor	purge" \
+	"instructor	exercise end"; do
 	grep -q "^cmd	[0-9.]*	[0-9]*	[0-9.e-]*	$want\$" "$J" ||
 		fail "no journal line '$want': $(grep '^cmd' "$J")"
 done
@@ -42,4 +43,8 @@ grep -q '^event	.*	fault	' "$J" || fail "no fault event in the journal"
 out=$(cd "$tmp" && "$airstart" -c "replay $J" </dev/null 2>&1)
 echo "$out" | grep -Eq "^replay .*: [0-9]+ commands, [1-9][0-9]* events, every one as recorded$" ||
 	fail "the lesson does not replay: $out"
+# the remark is made again by the replay, at the time it was made
+rec=$(cd "$tmp" && "$airstart" -q -c "replay $J; remark" </dev/null 2>&1 | grep '^remark 1 at')
+echo "$rec" | grep -Eq '^remark 1 at [0-9.]+ s of start 1 \(exercise [0-9.]+ s\): stopped it in time$' ||
+	fail "the replay's remark: $rec"
 exit 0

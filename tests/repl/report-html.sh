@@ -9,9 +9,13 @@
 # failed as `campaign --csv' says.  Then: the same session writes the
 # same bytes, text from the session is escaped (a design file named
 # a&b<c>.ini), and the refusals (nothing has run; a folder that does not
-# exist).  Needs python3, no terminal.
+# exist).  An exercise's assessment record: the trainee, the objectives,
+# each criterion with the penalty the score's breakdown printed, the
+# remarks, the signatures and an A4 print style.  Needs python3, no
+# terminal.
 command -v python3 >/dev/null 2>&1 || { echo "python3 not installed"; exit 77; }
 check=$(cd "$(dirname "$0")" && pwd)/html_check.py
+top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-html.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
 cd "$tmp" || exit 1
@@ -87,6 +91,67 @@ page e.html
 grep -q '^series	a&b<c>	' e.html.plots || { echo "no series a&b<c>:"; cat e.html.plots; exit 1; }
 grep -Fq 'a&b<c>' e.html && { echo "a&b<c> unescaped in the page"; exit 1; }
 grep -Fq '<th>a&amp;b&lt;c&gt;</th>' e.html || { echo "no escaped a&b<c> heading"; exit 1; }
+
+# ---- an exercise: the assessment record, for a trainee's certificate
+# file, first on the page: the trainee, the exercise and its objectives
+# as its file states them, each criterion with the penalty the score's
+# breakdown gave, the total and the score against the pass mark, the
+# remarks, a block to sign, and a print style for A4
+ex=$top/scenarios/exercises/normal-start.air
+sess="trainee Ann <Lee>; exercise $ex; start; turning-gear disengage; start; run
+remark took the <gear> out late; exercise end; report --html x.html"
+"$airstart" -q -k -c "$sess" >xo 2>xe
+grep -q 'start refused by the turning-gear interlock' xe || { echo "exercise session:"; cat xe; exit 1; }
+page x.html
+python3 - "$ex" xo x.html <<'PY' || exit 1
+import re, sys, html
+ex, out, page = sys.argv[1], open(sys.argv[2]).read(), open(sys.argv[3]).read()
+def need(cond, what):
+    if not cond:
+        print("assessment record: " + what); sys.exit(1)
+sec = re.search(r'<section id="assessment">(.*?)</section>', page, re.S)
+need(sec, "no assessment section")
+need(page.index('id="assessment"') < page.index('id="scenario"'), "the record is not first")
+rec = sec.group(1)
+cells = lambda row: [html.unescape(c) for c in re.findall(r'<t[dh][^>]*>(.*?)</t[dh]>', row)]
+rows = [cells(r) for r in re.findall(r'<tr>.*?</tr>|<tr class="total">.*?</tr>', rec)]
+need(["Trainee", "Ann <Lee>"] in rows, "trainee row: %s" % rows[:2])
+title = re.search(r'^exercise title (.*)$', open(ex).read(), re.M).group(1)
+need(["Exercise", title] in rows, "exercise title %r" % title)
+objs = re.findall(r'^exercise objective (.*)$', open(ex).read(), re.M)
+lis = [html.unescape(x) for x in re.findall(r'<li>(.*?)</li>', rec)]
+need(objs and lis == objs, "objectives %s, the file has %s" % (lis, objs))
+# each criterion of the printed breakdown, with its penalty
+crit = {r[0]: r for r in rows if len(r) == 5}
+n = 0
+for m in re.finditer(r'^  (.*?): (?:([0-9.]+) s outside x ([0-9.]+) points/s|([0-9]+) x ([0-9.]+) points) = ([0-9.]+) points', out, re.M):
+    n += 1
+    what, pts = m.group(1), m.group(6)
+    need(what in crit, "no criterion row %r" % what)
+    need(crit[what][3] == pts, "%s: %s points on the page, %s in the breakdown" % (what, crit[what][3], pts))
+need(n >= 4, "only %d breakdown lines in the output" % n)
+need(crit["starts refused by an interlock"][3] == "10.0" and "turning-gear 1" in crit["starts refused by an interlock"][4],
+     "the refused start: %s" % crit.get("starts refused by an interlock"))
+sc = re.search(r'^score: ([0-9.]+) points of 100 \(penalties ([0-9.]+) points\); (passed|not passed) \(pass mark ([0-9.]+) points\)', out, re.M)
+need(sc, "no score line in the output")
+need(any(r[0] == "penalties" and r[3] == sc.group(2) for r in rows), "total row")
+need(re.search(r'Score <strong>%s points</strong> of 100, pass mark %s points: <strong>%s</strong>' %
+               (re.escape(sc.group(1)), sc.group(4), sc.group(3)), rec), "score and pass mark")
+need(any(len(r) == 3 and r[2] == "took the <gear> out late" and re.match(r'[0-9.]+ s of start 1 \(exercise [0-9.]+ s\)$', r[1])
+         for r in rows), "remark row")
+need(["Instructor", "", "", ""] in rows and ["Trainee", "Ann <Lee>", "", ""] in rows, "signature block")
+need("@page{size:A4" in page and "@media print{" in page, "no A4 print style")
+PY
+"$airstart" -q -k -c "$sess" >/dev/null 2>&1
+mv x.html x1.html
+"$airstart" -q -k -c "$sess" >/dev/null 2>&1
+cmp -s x.html x1.html || { echo "two runs of one exercise wrote different records"; exit 1; }
+# an exercise loaded, nothing started yet: a record of it under way
+"$airstart" -q -c "exercise $ex; report --html y.html" >out 2>err ||
+	{ echo "record before a start:"; cat err; exit 1; }
+page y.html
+grep -Fq '<tr><th>State</th><td>under way: the score may still change</td></tr>' y.html ||
+	{ echo "y.html: no state under way"; exit 1; }
 
 # ---- refusals: nothing has run; a file that cannot be written
 printf 'report --html n.html\n' >none.air
