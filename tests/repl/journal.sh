@@ -108,7 +108,7 @@ printf 'set tank.volume 1.5\nstart\nrun\n' >lesson.air
 "$airstart" -q -c "replay p.jnl" </dev/null >/dev/null 2>p1
 st=$?
 [ $st = 0 ] || bad "replay of 'reco off': exit $st: $(cat p1)"
-for form in 'record	off' '  record off' '	rec off'; do
+for form in 'record	off' '  record off' '	reco off'; do
 	sed "\$s/	[^	]*\$/	$form/" p.jnl >q.jnl
 	cp p.jnl.snap q.jnl.snap
 	tail -1 q.jnl | grep -q "	$form\$" || bad "the test's journal: $(tail -1 q.jnl)"
