@@ -8,6 +8,10 @@
  *   cmd      WALL_S  START  SIM_T  BY  COMMAND before the command runs
  *   event    WALL_S  START  SIM_T  KIND  TEXT  each event the engine logs
  *   status   WALL_S  ok|fail|error             after the command
+ *   dir      FOLDER                            relative paths of the
+ *                                              commands after it start
+ *                                              from FOLDER ("": the
+ *                                              working directory)
  *
  * WALL_S counts seconds of the wall clock from `record'; SIM_T is the
  * simulated time, written with 17 digits so that replay compares the very
@@ -209,6 +213,21 @@ journal_restored(cmd_ctx *ctx)
 	j->events_written = ctx->events_shown;
 }
 
+/* The folder a script's relative `source' and `exercise' paths start
+ * from, when it is not the one written last: a replay resolves them as
+ * the recording did (a folder too long to write is written as none). */
+static void
+jr_dir(journal *j, const char *dir)
+{
+	if (dir == NULL || strlen(dir) >= sizeof j->dir ||
+	    strpbrk(dir, "\t\n\r") != NULL)
+		dir = "";
+	if (strcmp(dir, j->dir) == 0)
+		return;
+	snprintf(j->dir, sizeof j->dir, "%s", dir);
+	jr_line(j, "dir\t%s\n", dir);
+}
+
 void
 journal_command(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -220,6 +239,7 @@ journal_command(cmd_ctx *ctx, int argc, char **argv)
 	if (j->hold != 0)
 		return;   /* run by a journaled command, which runs it again */
 	jr_events(ctx);   /* what the dashboard's keys did in between */
+	jr_dir(j, ctx->script_dir);
 	jr_line(j, "cmd\t%.3f\t%d\t%.17g\t", wall_now() - j->wall0,
 	        jr_start_number(ctx), jr_sim_t(ctx));
 	if (ctx->origin > 0)
@@ -395,6 +415,7 @@ struct journal_replay {
 	char last[256];           /* the last command run */
 	char result[700];         /* the outcome, once done */
 	int version;              /* 1: no BY field; 2 */
+	char dir[1024];           /* the last dir line's folder; "" none */
 	const char *old_source;
 	long old_line;
 };
@@ -761,9 +782,11 @@ static void
 rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
 {
 	int oview = ctx->trainee_view, oorigin = ctx->origin;
+	const char *odir = ctx->script_dir;
 
 	ctx->source = r->path;
 	ctx->line = r->line;
+	ctx->script_dir = r->dir[0] != '\0' ? r->dir : NULL;
 	if (by > 0) {
 		ctx->trainee_view = 1;
 		ctx->origin = by;
@@ -771,6 +794,7 @@ rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
 	r->got_st = script_run_line(ctx, cmdline, strlen(cmdline));
 	ctx->trainee_view = oview;
 	ctx->origin = oorigin;
+	ctx->script_dir = odir;
 	ctx->source = r->old_source;
 	ctx->line = r->old_line;
 }
@@ -792,6 +816,10 @@ journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 		}
 		if (strncmp(r->buf, "status\t", 7) == 0) {
 			rp_status(ctx, r);
+			continue;
+		}
+		if (strncmp(r->buf, "dir\t", 4) == 0) {
+			snprintf(r->dir, sizeof r->dir, "%s", r->buf + 4);
 			continue;
 		}
 		if (strncmp(r->buf, "event\t", 6) == 0) {

@@ -30,6 +30,9 @@ typedef struct journal {
 	                             it runs them again on replay; 0: none */
 	int cursor;               /* a replay's stand-in: never written,
 	                             never freed */
+	char dir[1024];           /* the script folder written last ("":
+	                             none, relative paths from the working
+	                             directory) */
 } journal;
 
 /* Before and after each command (cmd_execute): the command line, then the

@@ -101,6 +101,17 @@ printf 'set tank.volume 1.5\nstart\nrun\n' >lesson.air
 "$airstart" -c "replay s.jnl" </dev/null 2>&1 | grep -q 'every one as recorded$' ||
 	bad "a journal with a source does not replay: $("$airstart" -q -c "replay s.jnl" 2>&1)"
 
+# a lesson script in its own folder names its exercise relative to it:
+# the journal says the folder, and the replay from here finds the file
+mkdir -p course/ex
+cp "$top/scenarios/exercises/normal-start.air" course/ex/
+printf 'record c.jnl\nexercise ex/normal-start.air\nturning-gear disengage\nstart\nrun\nexercise end\nrecord off\n' >course/lesson.air
+"$airstart" -q -f course/lesson.air </dev/null >/dev/null 2>cl1 ||
+	bad "the lesson in a folder: $(cat cl1)"
+grep -q '^dir	course$' c.jnl || bad "no dir line: $(head -4 c.jnl)"
+"$airstart" -q -c "replay c.jnl" </dev/null >/dev/null 2>cl2 ||
+	bad "a lesson's relative exercise does not replay: $(cat cl2)"
+
 # the replay skips the journal's own commands as the command table
 # resolves them: a prefix (`reco off'), a tab or leading blanks in a
 # line, where it once ran `record off' on its own cursor and aborted
