@@ -144,7 +144,7 @@ if [ "$(id -u)" -eq 0 ] && mkdir small &&
 		no "journal on a full disk: $(cat jerr)"
 	grep -q 'recording to small/j.jnl (a line could not be written' jout ||
 		no "record does not say the journal lost a line"
-	head -1 small/j.jnl | grep -q '^# airstart journal 1$' ||
+	head -1 small/j.jnl | grep -q '^# airstart journal 2$' ||
 		no "the journal lost its beginning"
 	umount small && mnt=
 fi

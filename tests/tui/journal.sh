@@ -57,8 +57,8 @@ tui_check $r "the dashboard session replays with no difference"
 # and the check can fail: one clock advance 1 ms shorter moves the
 # events after it
 r=ok
-awk -F'\t' 'BEGIN { OFS = "\t" } !done && $1 == "cmd" && $5 ~ /^run until / &&
-	++n == 5 { $5 = sprintf("run until %.17g", substr($5, 11) - 0.001); done = 1 } { print }' "$J" >"$J.bad"
+awk -F'\t' 'BEGIN { OFS = "\t" } !done && $1 == "cmd" && $6 ~ /^run until / &&
+	++n == 5 { $6 = sprintf("run until %.17g", substr($6, 11) - 0.001); done = 1 } { print }' "$J" >"$J.bad"
 out=$("$airstart" -c "replay $J.bad" 2>&1)
 printf '%s\n' "$out" | grep -Eq "replay: .*journal.bad:[0-9]+: (event differs|the replay logged|the journal has)" ||
 	{ r=fail; printf '    %s\n' "$out" | tail -5 >&2; }

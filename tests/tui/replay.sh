@@ -81,9 +81,9 @@ tui_check $r "the end shows the check: identical, and so at the prompt"
 
 r=ok
 # one clock advance 1 ms shorter: the events after it move
-awk -F'\t' 'BEGIN { OFS = "\t" } !done && $1 == "cmd" && $5 ~ /^run until / &&
-	++n == 3 { $5 = sprintf("run until %.17g", substr($5, 11) - 0.001); done = 1 } { print }' "$J" >"$J.bad"
-bad=$(awk -F'\t' '$1 == "cmd" && $5 ~ /^run until / && ++n == 3 { print NR }' "$J")
+awk -F'\t' 'BEGIN { OFS = "\t" } !done && $1 == "cmd" && $6 ~ /^run until / &&
+	++n == 3 { $6 = sprintf("run until %.17g", substr($6, 11) - 0.001); done = 1 } { print }' "$J" >"$J.bad"
+bad=$(awk -F'\t' '$1 == "cmd" && $6 ~ /^run until / && ++n == 3 { print NR }' "$J")
 tmx send-keys -t $S "watch --replay $J.bad --speed max" Enter
 tui_wait $S '^REPLAY DIFFERS at j\.bad:[0-9]+ \(event pane; q leaves\)' 60 || r=fail
 tui_wait $S '^ t [0-9.]+ s \| max ENDED' || r=fail
