@@ -133,7 +133,7 @@ dbf_remarks_text(FILE *fp, const ex_log *lg)
 	fprintf(fp, "remarks\n");
 	for (int i = 0; i < lg->nremarks; i++) {
 		exercise_remark_when(&lg->remark[i], when, sizeof when);
-		fprintf(fp, "  %d  at %s: %s\n", i + 1, when, lg->remark[i].text);
+		fprintf(fp, "  %d  %s: %s\n", i + 1, when, lg->remark[i].text);
 	}
 	fputc('\n', fp);
 }

@@ -34,7 +34,7 @@ rm_list(cmd_ctx *ctx)
 	}
 	for (int i = 0; i < lg->nremarks; i++) {
 		exercise_remark_when(&lg->remark[i], when, sizeof when);
-		ctx_printf(ctx, "remark %d at %s: %s\n", i + 1, when,
+		ctx_printf(ctx, "remark %d %s: %s\n", i + 1, when,
 		           lg->remark[i].text);
 	}
 }
@@ -58,6 +58,6 @@ rm_remark(cmd_ctx *ctx, int argc, char **argv)
 	if (exercise_remark(ctx, text, err, sizeof err) != 0)
 		return ctx_error(ctx, "remark: %s", err);
 	exercise_remark_when(&lg->remark[lg->nremarks - 1], when, sizeof when);
-	ctx_info(ctx, "remark %d at %s\n", lg->nremarks, when);
+	ctx_info(ctx, "remark %d %s\n", lg->nremarks, when);
 	return CMD_OK;
 }

@@ -78,7 +78,7 @@ exl_blow_refresh(cmd_ctx *ctx, ex_blow *b)
 
 		if (ev->kind != AS_EV_BLOW_END && ev->kind != AS_EV_STOP)
 			continue;
-		snprintf(b->end, sizeof b->end, "%s", ev->text);
+		snprintf(b->end, sizeof b->end, "%.119s", ev->text);
 		/* the library's words for one that met its revolutions and
 		 * gas level (the sequence's reason), else a stop or the time */
 		b->state = ev->kind == AS_EV_BLOW_END &&
@@ -140,12 +140,13 @@ exercise_remark_when(const ex_remark *r, char *buf, size_t len)
 	if (isnan(r->t_s))
 		snprintf(buf, len, "before any start%s", ex);
 	else if (r->blow > 0)
-		snprintf(buf, len, "%.3f s of blow-through %d%s", r->t_s, r->blow,
-		         ex);
+		snprintf(buf, len, "at %.3f s of blow-through %d%s", r->t_s,
+		         r->blow, ex);
 	else if (r->start == 0)
-		snprintf(buf, len, "%.3f s at rest%s", r->t_s, ex);
+		snprintf(buf, len, "at %.3f s at rest%s", r->t_s, ex);
 	else
-		snprintf(buf, len, "%.3f s of start %d%s", r->t_s, r->start, ex);
+		snprintf(buf, len, "at %.3f s of start %d%s", r->t_s, r->start,
+		         ex);
 }
 
 int

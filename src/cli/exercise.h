@@ -16,10 +16,10 @@
 
 #define EX_FAULTS 8
 #define EX_OBJECTIVES 6
-#define EX_BLOWS 16             /* blow-throughs the record keeps (the
+#define EX_BLOWS 8              /* blow-throughs the record keeps (the
                                    first; the rest only counted) */
-#define EX_REMARKS 12
-#define EX_REMARK_LEN 200
+#define EX_REMARKS 10
+#define EX_REMARK_LEN 160
 #define EX_RESULTS_DEFAULT "airstart-results.csv"
 
 enum ex_state {
@@ -54,7 +54,8 @@ typedef struct ex_blow {
 	double gas_lel;         /* %LEL now (at its end, once ended) */
 	double bottle_from_bar, bottle_bar;  /* gauge */
 	double air_kg;          /* air it took */
-	char end[200];          /* its blow-end event's words; "" under way */
+	char end[120];          /* its blow-end event's words (cut to 119
+	                           characters); "" under way */
 } ex_blow;
 
 /* `remark TEXT': the instructor's remark, with when it was made. */
@@ -141,7 +142,7 @@ void exercise_blow_words(const ex_blow *b, char *buf, size_t len);
 /* After every command: a new blow-through recorded, the current one's
  * figures refreshed (exercise-log.c). */
 void exercise_log_after_command(struct cmd_ctx *ctx);
-/* "12.345 s of start 2 (exercise 45.6 s)" for remark r. */
+/* "at 12.345 s of start 2 (exercise 45.6 s)" for remark r. */
 void exercise_remark_when(const ex_remark *r, char *buf, size_t len);
 
 #endif

@@ -137,7 +137,7 @@ need(sc, "no score line in the output")
 need(any(r[0] == "penalties" and r[3] == sc.group(2) for r in rows), "total row")
 need(re.search(r'Score <strong>%s points</strong> of 100, pass mark %s points: <strong>%s</strong>' %
                (re.escape(sc.group(1)), sc.group(4), sc.group(3)), rec), "score and pass mark")
-need(any(len(r) == 3 and r[2] == "took the <gear> out late" and re.match(r'[0-9.]+ s of start 1 \(exercise [0-9.]+ s\)$', r[1])
+need(any(len(r) == 3 and r[2] == "took the <gear> out late" and re.match(r'at [0-9.]+ s of start 1 \(exercise [0-9.]+ s\)$', r[1])
          for r in rows), "remark row")
 need(["Instructor", "", "", ""] in rows and ["Trainee", "Ann <Lee>", "", ""] in rows, "signature block")
 need("@page{size:A4" in page and "@media print{" in page, "no A4 print style")
