@@ -474,6 +474,32 @@ ex_load(cmd_ctx *ctx, const char *path, int keep)
 	return CMD_ERROR;
 }
 
+/* `exercise FILE [--keep]', the option before or after the file. */
+static int
+ex_file(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *file = NULL;
+	int keep = 0;
+
+	for (int i = 1; i < argc; i++) {
+		cmd_optval v;
+
+		if (argv[i][0] != '-') {
+			if (file != NULL)
+				return ctx_error(ctx, "usage: exercise FILE [--keep]");
+			file = argv[i];
+			continue;
+		}
+		if (cmd_opt_read(ctx, "exercise", ex_opts, argc, argv, &i, &v) !=
+		    CMD_OK)
+			return CMD_ERROR;
+		keep = 1;   /* --keep is its one option */
+	}
+	if (file == NULL)
+		return ctx_error(ctx, "usage: exercise FILE [--keep]");
+	return ex_load(ctx, file, keep);
+}
+
 /* `exercise DIRECTIVE ARGS' in the header; W a weight. */
 static int
 ex_directive(cmd_ctx *ctx, int argc, char **argv)
@@ -591,21 +617,8 @@ ex_exercise(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "exercise end: no exercise is running");
 		return exercise_finish(ctx, "exercise end");
 	}
-	if (strchr(d, '.') != NULL || strchr(d, '/') != NULL) {
-		int keep = 0;
-
-		for (int i = 2; i < argc; i++) {
-			cmd_optval v;
-
-			if (argv[i][0] != '-')
-				return ctx_error(ctx, "usage: exercise FILE [--keep]");
-			if (cmd_opt_read(ctx, "exercise", ex_opts, argc, argv, &i,
-			                 &v) != CMD_OK)
-				return CMD_ERROR;
-			keep = 1;   /* --keep is its one option */
-		}
-		return ex_load(ctx, d, keep);
-	}
+	if (d[0] == '-' || strchr(d, '.') != NULL || strchr(d, '/') != NULL)
+		return ex_file(ctx, argc, argv);
 	if (ctx->trainee_view && strcmp(d, "fault") == 0)
 		return ctx_error(ctx, "exercise fault: the trainee's view cannot "
 		                 "prepare faults; 'view instructor' first");
