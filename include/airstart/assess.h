@@ -77,6 +77,10 @@ typedef struct as_assess {
 	                            counts from here; 0 in a new one */
 } as_assess;
 
+/* 0 when every count, variable and text of a (read back) assessment lies
+ * within its bounds (nlimits, each limit's variable, the refusal counts,
+ * the abort reason terminated); else -1 with what is wrong. */
+int as_assess_valid(const as_assess *a, char *err, size_t errlen);
 /* The default rules, no limits, nothing happened. */
 void as_assess_init(as_assess *a);
 /* Add a limit; value in SI, weight > 0 points per second.  0, or -1 with

@@ -3,7 +3,8 @@
  * the talk after an exercise: each blow-through (the debrief lists them,
  * the exercises grade the ones a re-purge required) and the instructor's
  * remarks (`remark TEXT').  Both are plain data in the exercise value
- * (exercise.h), so a snapshot, a restore and a replay carry them.
+ * (exercise.h), so a snapshot, a restore and a replay carry them; and
+ * the check of that value read back from a snapshot file.
  */
 #include "cli/exercise.h"
 
@@ -179,4 +180,70 @@ exercise_remark(cmd_ctx *ctx, const char *text, char *err, size_t errlen)
 	               ctx->ex.state == EX_ENDED ? ctx->ex.as.elapsed : NAN;
 	snprintf(r->text, sizeof r->text, "%s", text);
 	return 0;
+}
+
+/* Whether the len bytes at s hold their terminating NUL. */
+static int
+exl_text(const char *s, size_t len)
+{
+	return memchr(s, '\0', len) != NULL;
+}
+
+static int
+exl_log_valid(const ex_log *lg, char *err, size_t errlen)
+{
+	if (lg->nblows < 0 || lg->nblows > EX_BLOWS ||
+	    lg->blows_total < lg->nblows || lg->blow_cur < -1 ||
+	    lg->blow_cur >= lg->nblows || lg->nremarks < 0 ||
+	    lg->nremarks > EX_REMARKS) {
+		snprintf(err, errlen, "blow-through or remark counts out of "
+		         "bounds (%d kept of %d, current %d, %d remarks)",
+		         lg->nblows, lg->blows_total, lg->blow_cur, lg->nremarks);
+		return -1;
+	}
+	for (int i = 0; i < lg->nblows; i++)
+		if (lg->blow[i].state < EX_BLOW_UNDER_WAY ||
+		    lg->blow[i].state > EX_BLOW_SHORT ||
+		    !exl_text(lg->blow[i].end, sizeof lg->blow[i].end)) {
+			snprintf(err, errlen, "blow-through %d: a bad state or an "
+			         "unterminated text", i + 1);
+			return -1;
+		}
+	for (int i = 0; i < lg->nremarks; i++)
+		if (!exl_text(lg->remark[i].text, sizeof lg->remark[i].text)) {
+			snprintf(err, errlen, "remark %d: unterminated", i + 1);
+			return -1;
+		}
+	return 0;
+}
+
+int
+exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
+{
+	int ok = ex->state >= EX_NONE && ex->state <= EX_ENDED &&
+	         ex->nfaults >= 0 && ex->nfaults <= EX_FAULTS &&
+	         ex->nobjectives >= 0 && ex->nobjectives <= EX_OBJECTIVES &&
+	         ex->events_fed >= 0;
+
+	if (!ok) {
+		snprintf(err, errlen, "exercise state %d, %d faults, %d "
+		         "objectives: out of bounds", ex->state, ex->nfaults,
+		         ex->nobjectives);
+		return -1;
+	}
+	ok = exl_text(ex->file, sizeof ex->file) &&
+	     exl_text(ex->title, sizeof ex->title) &&
+	     exl_text(ex->trainee, sizeof ex->trainee) &&
+	     exl_text(ex->results, sizeof ex->results);
+	for (int i = 0; ok && i < EX_OBJECTIVES; i++)
+		ok = exl_text(ex->objective[i], sizeof ex->objective[i]);
+	for (int i = 0; ok && i < ex->nfaults; i++)
+		ok = exl_text(ex->fault[i].name, sizeof ex->fault[i].name);
+	if (!ok) {
+		snprintf(err, errlen, "an unterminated text");
+		return -1;
+	}
+	if (as_assess_valid(&ex->as, err, errlen) != 0)
+		return -1;
+	return exl_log_valid(&ex->log, err, errlen);
 }

@@ -104,6 +104,10 @@ typedef struct cmd_exercise {
 
 struct cmd_ctx;
 
+/* 0 when every count, index, state and text of ex (a snapshot read
+ * back) lies within its bounds, the assessment's too; else -1 with what
+ * is wrong.  The prepared faults' own values are not checked here. */
+int exercise_valid(const cmd_exercise *ex, char *err, size_t errlen);
 /* No exercise; the results file the default one. */
 void exercise_init(cmd_exercise *ex);
 /* A new current simulation (from ctx_set_sim): feed the assessment

@@ -270,6 +270,8 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 			memcpy(out->campaigns, p, n);
 		} else if (strcmp(tag, "EXER") == 0 && n == sizeof out->ex) {
 			memcpy(&out->ex, p, n);
+			if (exercise_valid(&out->ex, why, sizeof why) != 0)
+				goto bad;
 		} else if (strcmp(tag, "END.") == 0) {
 			ended = 1;
 		} else {

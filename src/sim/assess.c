@@ -44,6 +44,34 @@ as_assess_var_unit(as_assess_var v, double *per_si)
 	return av_units[v];
 }
 
+int
+as_assess_valid(const as_assess *a, char *err, size_t errlen)
+{
+	if (a->nlimits < 0 || a->nlimits > AS_ASSESS_LIMITS) {
+		snprintf(err, errlen, "%d limits (at most %d)", a->nlimits,
+		         AS_ASSESS_LIMITS);
+		return -1;
+	}
+	for (int i = 0; i < a->nlimits; i++)
+		if (a->limit[i].var < 0 || a->limit[i].var >= AS_AV_COUNT) {
+			snprintf(err, errlen, "limit %d watches variable %d", i + 1,
+			         (int)a->limit[i].var);
+			return -1;
+		}
+	for (int i = 0; i < AS_IL_COUNT; i++)
+		if (a->refused[i] < 0) {
+			snprintf(err, errlen, "a negative count of refused starts");
+			return -1;
+		}
+	if (a->starts < 0 || a->late_alarms < 0 || a->no_purge < 0 ||
+	    memchr(a->abort_reason, '\0', sizeof a->abort_reason) == NULL) {
+		snprintf(err, errlen, "a negative count or an unterminated "
+		         "abort reason");
+		return -1;
+	}
+	return 0;
+}
+
 void
 as_assess_init(as_assess *a)
 {

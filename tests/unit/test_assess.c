@@ -345,6 +345,35 @@ test_items(void **state)
 	assert_int_equal(as_assess_item_count(&a), 3);
 }
 
+/* A read-back assessment is checked field by field: a count of limits
+ * past the table, a variable outside the list, a negative count and an
+ * unterminated abort reason are each refused; the defaults pass. */
+static void
+test_valid(void **state)
+{
+	as_assess a = with_bottle_limit(10.0, 2.0), b;
+	char err[160];
+
+	(void)state;
+	assert_int_equal(as_assess_valid(&a, err, sizeof err), 0);
+	b = a;
+	b.nlimits = AS_ASSESS_LIMITS + 1;
+	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
+	b = a;
+	b.nlimits = -1;
+	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
+	b = a;
+	b.limit[0].var = (as_assess_var)AS_AV_COUNT;
+	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
+	assert_non_null(strstr(err, "limit 1"));
+	b = a;
+	b.refused[AS_IL_LOW_AIR] = -3;
+	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
+	b = a;
+	memset(b.abort_reason, 'x', sizeof b.abort_reason);
+	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
+}
+
 int
 main(void)
 {
@@ -358,6 +387,7 @@ main(void)
 		cmocka_unit_test(test_abort),
 		cmocka_unit_test(test_begin_and_lines),
 		cmocka_unit_test(test_items),
+		cmocka_unit_test(test_valid),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
