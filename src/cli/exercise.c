@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "cli/ctx.h"
+#include "cli/journal.h"
 
 /* The engine's sample slot the assessment uses (0 the trace, 1 the
  * dashboard's trend), and its interval: the time outside a limit is
@@ -28,6 +29,7 @@ void
 exercise_init(cmd_exercise *ex)
 {
 	memset(ex, 0, sizeof *ex);
+	ex->log.blow_cur = -1;
 	snprintf(ex->results, sizeof ex->results, "%s", EX_RESULTS_DEFAULT);
 	as_assess_init(&ex->as);
 }
@@ -97,6 +99,7 @@ exercise_attach(cmd_ctx *ctx, as_sim *sim)
 {
 	as_sim_set_sink(sim, EX_SINK, ex_sink, ctx, EX_DT);
 	ctx->ex.events_fed = 0;
+	ctx->ex.log.sim_seen = 0;   /* exercise_log_after_command looks */
 	as_assess_new_sim(&ctx->ex.as);
 }
 
@@ -123,6 +126,7 @@ exercise_after_command(cmd_ctx *ctx)
 	as_sample smp;
 
 	ex_sync_faults(ctx);
+	exercise_log_after_command(ctx);
 	if (ctx->ex.state != EX_RUNNING)
 		return;
 	if (ctx->sim != NULL) {
@@ -250,6 +254,13 @@ ex_append_csv(cmd_ctx *ctx)
 
 	if (ctx->ex.results[0] == '\0')
 		return CMD_OK;
+	if (ctx->journal != NULL && ctx->journal->cursor) {
+		/* a replay checks a lesson, it is no new attempt: the class's
+		 * file keeps the one line the recording appended */
+		ctx_info(ctx, "result not appended to %s (a replay)\n",
+		         ctx->ex.results);
+		return CMD_OK;
+	}
 	gmtime_r(&now, &tmv);
 	strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tmv);
 	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.trainee[0] ?
