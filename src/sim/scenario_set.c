@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "control/modes.h"
 #include "sim/param_check.h"
 #include "sim/param_table.h"
 #include "sim/scenario_files.h"
@@ -137,4 +138,11 @@ int as_scenario_same_at(const as_scenario *a, const as_scenario *b, int i)
 const char *as_scenario_name(const as_scenario *sc)
 {
 	return sc->name;
+}
+
+/* Asked of the one table of modes (src/control/modes.c), so no view keeps
+ * its own list of which modes hold a set point. */
+int as_scenario_has_setpoint(const as_scenario *sc)
+{
+	return (mode_flags(sc->p.control_mode) & AS_MODEF_REGULATED) != 0;
 }
