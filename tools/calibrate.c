@@ -240,18 +240,18 @@ main(int argc, char **argv)
 		double need = 1.2 * friction_torque(&s->p, w_ref);
 		printf("Eq. 6.20: torque %.0f Nm (1.2 x friction) at %.1f rpm needs "
 		       "%.2f bar (thesis 4.5 bar; there %.0f Nm)\n", need,
-		       w_ref * AS_RPM, alloc_pressure(&s->cat, need, w_ref) / 1e5,
-		       cat_torque(&s->cat, w_ref, 4.5e5));
+		       w_ref * AS_RPM, alloc_pressure(&s->model->cat, need, w_ref) / 1e5,
+		       cat_torque(&s->model->cat, w_ref, 4.5e5));
 		printf("free-running starter: %.0f rpm at 5 bar, %.0f at 15, %.0f "
 		       "at 25, %.0f at 30 (engine side); over-speed governor "
-		       "%.0f..%.0f rpm\n", cat_free_speed(&s->cat, 5e5, NULL) * AS_RPM,
-		       cat_free_speed(&s->cat, 15e5, NULL) * AS_RPM,
-		       cat_free_speed(&s->cat, 25e5, NULL) * AS_RPM,
-		       cat_free_speed(&s->cat, 30e5, NULL) * AS_RPM,
+		       "%.0f..%.0f rpm\n", cat_free_speed(&s->model->cat, 5e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->model->cat, 15e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->model->cat, 25e5, NULL) * AS_RPM,
+		       cat_free_speed(&s->model->cat, 30e5, NULL) * AS_RPM,
 		       mdl.gov_start * AS_RPM, mdl.gov_end * AS_RPM);
 		printf("ripple: pistons +-%.2f rpm at 80 rpm, +-%.2f rpm at 110 rpm "
-		       "(thesis about +-5)\n", piston_ripple(&s->em, 80 / AS_RPM) * AS_RPM,
-		       piston_ripple(&s->em, 110 / AS_RPM) * AS_RPM);
+		       "(thesis about +-5)\n", piston_ripple(&s->model->em, 80 / AS_RPM) * AS_RPM,
+		       piston_ripple(&s->model->em, 110 / AS_RPM) * AS_RPM);
 		as_sim_free(s);
 	}
 	as_scenario_free(sc);

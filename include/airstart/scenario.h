@@ -24,6 +24,13 @@ as_scenario *as_scenario_dup(const as_scenario *sc);
 void *as_scenario_image(const as_scenario *sc, size_t *len);
 as_scenario *as_scenario_from_image(const void *img, size_t len, char *err,
                                     size_t errlen);
+/* The same, the starter catalogue left out when it equals base's (the
+ * scenario as loaded beside the scenario as set); reading needs base. */
+void *as_scenario_image_on(const as_scenario *sc, const as_scenario *base,
+                           size_t *len);
+as_scenario *as_scenario_from_image_on(const void *img, size_t len,
+                                       const as_scenario *base, char *err,
+                                       size_t errlen);
 void as_scenario_free(as_scenario *sc);
 
 /* Set one parameter from text with an optional unit ("30 bar").  Setting

@@ -187,11 +187,20 @@ void as_sim_free(as_sim *s);
 
 /* An image of the value as bytes (malloc'd, *len set), for a snapshot
  * file; NULL when out of memory.  An image reads back only into the same
- * build of airstart (the format is the struct itself, checked by size and
- * version), and what it reads back continues bit for bit. */
+ * build of airstart (the format is the struct itself, checked by a
+ * fingerprint of its layout), and what it reads back continues bit for
+ * bit. */
 void *as_sim_image(const as_sim *s, size_t *len);
 as_sim *as_sim_from_image(const void *img, size_t len, char *err,
                           size_t errlen);
+/* The same, the image's starter catalogue left out when it is base's
+ * (the file keeps base beside it); reading it back needs that base (NULL:
+ * the image must carry its own).  The simulation's shared model is
+ * rebuilt from the image and checked against the checksum saved. */
+void *as_sim_image_on(const as_sim *s, const as_scenario *base, size_t *len);
+as_sim *as_sim_from_image_on(const void *img, size_t len,
+                             const as_scenario *base, char *err,
+                             size_t errlen);
 
 /* Checkpoint: fn is called with the whole simulation at the end of the
  * first integrator step at or past every multiple of dt seconds (a step

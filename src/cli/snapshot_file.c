@@ -2,7 +2,9 @@
  * snapshot_file.c - a snapshot to a file and back.  The file is a magic
  * line and tagged records (a 4-byte tag, a 64-bit length, the bytes); the
  * scenario and simulation records are the engine's own images (checked
- * there for build and damage).  Written with as_file_write, so a failed
+ * there for build and damage), the scenario as set (SCEN) first and
+ * whole, the scenario as loaded and the simulation after it, leaving out
+ * the starter table they share with it.  Written with as_file_write, so a failed
  * save never leaves half a snapshot over a good one.
  */
 #include "cli/snapshot.h"
@@ -75,13 +77,15 @@ write_snap(FILE *fp, const void *ud)
 	img = as_scenario_image(s->sc, &n);
 	if (put_image(fp, "SCEN", img, n) != 0)
 		return -1;
+	/* the scenario as loaded and the simulation leave out a starter
+	 * table that is the scenario's: SCEN comes first to read them on */
 	if (s->loaded != NULL) {
-		img = as_scenario_image(s->loaded, &n);
+		img = as_scenario_image_on(s->loaded, s->sc, &n);
 		if (put_image(fp, "LOAD", img, n) != 0)
 			return -1;
 	}
 	if (s->sim != NULL) {
-		img = as_sim_image(s->sim, &n);
+		img = as_sim_image_on(s->sim, s->sc, &n);
 		if (put_image(fp, "SIMU", img, n) != 0)
 			return -1;
 	}
@@ -229,14 +233,19 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 			have_meta = 1;
 		} else if (strcmp(tag, "SCEN") == 0 || strcmp(tag, "LOAD") == 0) {
 			as_scenario **dst = tag[0] == 'S' ? &out->sc : &out->loaded;
+			as_scenario *fresh = tag[0] == 'S' ?
+			        as_scenario_from_image(p, n, why, sizeof why) :
+			        as_scenario_from_image_on(p, n, out->sc, why,
+			                                  sizeof why);
 
 			as_scenario_free(*dst);
-			*dst = as_scenario_from_image(p, n, why, sizeof why);
+			*dst = fresh;
 			if (*dst == NULL)
 				goto bad;
 		} else if (strcmp(tag, "SIMU") == 0) {
 			as_sim_free(out->sim);
-			out->sim = as_sim_from_image(p, n, why, sizeof why);
+			out->sim = as_sim_from_image_on(p, n, out->sc, why,
+			                                sizeof why);
 			if (out->sim == NULL)
 				goto bad;
 		} else if (strcmp(tag, "RUNH") == 0 && n == sizeof(runs_list)) {

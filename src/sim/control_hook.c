@@ -183,7 +183,7 @@ torque_demand(as_sim *s, double w, double p_avail)
 		double unit = p->pid_error_unit == AS_PID_RPM ? AS_RPM : 1.0;
 		/* the most torque the valve can deliver through the allocation's
 		 * error q: its saturation limit, for the anti-windup */
-		double hi = cat_torque(&s->cat, wa, p_avail / p->allocation_q);
+		double hi = cat_torque(&s->model->cat, wa, p_avail / p->allocation_q);
 		return pid_sample(&c->pid, (w_ref - w) * unit, 0.0, hi);
 	}
 }
@@ -209,7 +209,7 @@ sample(as_sim *s, double t)
 		sp = c->reached ? p->setpoint_low : p->setpoint_high;
 	} else {
 		c->tau_cmd = torque_demand(s, w, p_avail);
-		sp = alloc_setpoint(&s->cat, c->tau_cmd, w > 0.0 ? w : 0.0,
+		sp = alloc_setpoint(&s->model->cat, c->tau_cmd, w > 0.0 ? w : 0.0,
 		                    p->allocation_q, p_avail);
 	}
 	if (!s->seq.engaged)

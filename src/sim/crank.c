@@ -43,7 +43,7 @@ wrap(double a)
 void
 crank_events_init(as_sim *s)
 {
-	const engine_model *em = &s->em;
+	const engine_model *em = &s->model->em;
 	double at[4];
 
 	at[CK_IVC] = em->ivc;
@@ -67,12 +67,12 @@ crank_events_init(as_sim *s)
 static void
 resync_valves(as_sim *s, double phi)
 {
-	for (int i = 0; i < s->em.n; i++) {
-		double th = cyl_phase(&s->em, i, phi);
-		int closed = cyl_is_closed(&s->em, th);
+	for (int i = 0; i < s->model->em.n; i++) {
+		double th = cyl_phase(&s->model->em, i, phi);
+		int closed = cyl_is_closed(&s->model->em, th);
 
 		if (closed && !s->cyl[i].closed)
-			s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, th);
+			s->y[Y_E0 + i] = cyl_charge_invariant(&s->model->em, th);
 		if (!closed)
 			s->cyl[i].burning = 0;
 		s->cyl[i].closed = closed;
@@ -178,7 +178,7 @@ close_charge(as_sim *s, int i, double theta)
 	c->q_in = 0.0;
 	c->fuel = 0.0;
 	c->slip = 0.0;
-	s->y[Y_E0 + i] = cyl_charge_invariant(&s->em, theta);
+	s->y[Y_E0 + i] = cyl_charge_invariant(&s->model->em, theta);
 	/* Gas is in the charge only once it has reached the admission valves,
 	 * the rack delay after fuel-on.  Eq. 2.1: while the starter is in, gas
 	 * is admitted only at or above the fuel-on speed; a start that sags
@@ -238,7 +238,7 @@ static void
 exhaust(as_sim *s, int i)
 {
 	cyl_state *c = &s->cyl[i];
-	double vd = s->em.g.vd, y = 0.0;
+	double vd = s->model->em.g.vd, y = 0.0;
 
 	if (c->fuel > 0.0) {
 		y = c->fuel / s->p.gas_density / vd;
@@ -257,7 +257,7 @@ unsigned
 crank_fire(as_sim *s, int *cyl)
 {
 	const crank_event *ce = &s->crank[s->crank_next];
-	double theta = cyl_phase(&s->em, ce->cyl, crank_next_angle(s));
+	double theta = cyl_phase(&s->model->em, ce->cyl, crank_next_angle(s));
 	unsigned fx = 0;
 
 	*cyl = ce->cyl;

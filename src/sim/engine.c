@@ -30,13 +30,14 @@ static double
 breakaway_pressure(const as_sim *s)
 {
 	double need = friction_breakaway(&s->p) + s->p.load_torque;
-	double lo = 0.0, hi = s->cat.pressure[s->cat.n_pressure - 1];
+	const as_catalogue *cat = &s->model->cat;
+	double lo = 0.0, hi = cat->pressure[cat->n_pressure - 1];
 
-	if (cat_torque(&s->cat, 0.0, hi) < need)
+	if (cat_torque(cat, 0.0, hi) < need)
 		return INFINITY;
 	for (int i = 0; i < 60; i++) {
 		double mid = 0.5 * (lo + hi);
-		if (cat_torque(&s->cat, 0.0, mid) < need)
+		if (cat_torque(cat, 0.0, mid) < need)
 			lo = mid;
 		else
 			hi = mid;
@@ -47,14 +48,15 @@ breakaway_pressure(const as_sim *s)
 static void
 set_tolerances(as_sim *s)
 {
-	double e0 = s->p.p_atm_abs * pow(s->em.g.vc + s->em.g.vd, s->p.kappa);
+	const engine_model *em = &s->model->em;
+	double e0 = s->p.p_atm_abs * pow(em->g.vc + em->g.vd, s->p.kappa);
 
 	s->atol[Y_PHI] = 1e-8;
 	s->atol[Y_OMEGA] = 1e-6;
 	s->atol[Y_MASS] = 1e-8 * s->y[Y_MASS] + 1e-12;
 	s->atol[Y_TEMP] = 1e-6;
 	s->atol[Y_AIR] = 1e-8 * s->y[Y_MASS] + 1e-12;
-	for (int i = 0; i < s->em.n; i++)
+	for (int i = 0; i < em->n; i++)
 		s->atol[Y_E0 + i] = 1e-6 * e0;
 }
 
@@ -69,7 +71,7 @@ rest_state(as_sim *s, const as_bottle *b)
 	memset(s->y, 0, sizeof s->y);
 	memset(s->cyl, 0, sizeof s->cyl);
 	s->t = 0.0;
-	s->ny = Y_E0 + s->em.n;
+	s->ny = Y_E0 + s->model->em.n;
 	s->y[Y_PHI] = p->crank_angle;
 	/* the bottle's mass by the same law a full one's is */
 	s->y[Y_MASS] = bottle_mass_at(p, b->pressure, b->temperature,
@@ -200,36 +202,33 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		return NULL;
 	}
 	s = calloc(1, sizeof *s);
-	if (!s) {
+	if (s == NULL || (s->model = sim_model_new(&sc->p, &sc->cat)) == NULL) {
+		free(s);
 		snprintf(err, errlen, "out of memory");
 		return NULL;
 	}
 	s->p = sc->p;
-	s->cat = sc->cat;
-	cat_prepare(&s->cat);   /* cheap, and sure for a table built by hand */
 	snprintf(s->scenario, sizeof s->scenario, "%s", sc->name);
-	engine_model_init(&s->em, &s->p);
 	/* control.ripple 0: A_w,max of Eq. 6.17 from the model's own piston
 	 * ripple at the fuel-on speed, the lowest speed it must clear */
 	if (s->p.ripple <= 0.0)
-		s->p.ripple = piston_ripple(&s->em, s->p.on_speed);
+		s->p.ripple = piston_ripple(&s->model->em, s->p.on_speed);
 	/* control.setpoint_low 0: u1 of Eq. 6.20 on this catalogue, the
 	 * pressure whose torque at the reference speed is the friction bound
 	 * rho1 = 1.2 tau_f of Eq. 6.10 (Section 6.7) */
 	if (s->p.setpoint_low <= 0.0) {
 		double w_ref = s->p.on_speed + s->p.ripple;
-		double p_low = alloc_pressure(&s->cat, 1.2 * friction_torque(&s->p,
-		                              w_ref), w_ref);
+		double tau = 1.2 * friction_torque(&s->p, w_ref);
+		double p_low = alloc_pressure(&s->model->cat, tau, w_ref);
 		s->p.setpoint_low = isfinite(p_low) ? p_low : s->p.setpoint_high;
 	}
-	air_consts_init(&s->air_k, &s->p);
 	rest_state(s, b);
 	faults_init(s);
 	/* conditions are looked at once the receivers are as the bottle
 	 * hands them over (a bottle pressure read before would be wrong) */
 	s->faults.hold = 1;
 	if (arm_faults(s, sc, err, errlen) != 0) {
-		free(s);
+		as_sim_free(s);
 		return NULL;
 	}
 	airplant_receivers_init(s, b);
@@ -262,8 +261,12 @@ as_sim_dup(const as_sim *s)
 	*d = *s;
 	memset(&d->att, 0, sizeof d->att);
 	d->events = NULL;
-	if (s->cap_events > 0) {
-		d->events = malloc((size_t)s->cap_events * sizeof d->events[0]);
+	/* the copy's log is as long as the original's, not as roomy: a copy
+	 * kept (a backtrack point, a snapshot) never grows, and one that
+	 * runs grows it as the original would */
+	d->cap_events = s->n_events;
+	if (s->n_events > 0) {
+		d->events = malloc((size_t)s->n_events * sizeof d->events[0]);
 		if (d->events == NULL) {
 			free(d);
 			return NULL;
@@ -271,14 +274,17 @@ as_sim_dup(const as_sim *s)
 		memcpy(d->events, s->events,
 		       (size_t)s->n_events * sizeof d->events[0]);
 	}
+	sim_model_ref(d->model);
 	return d;
 }
 
 void
 as_sim_free(as_sim *s)
 {
-	if (s != NULL)
-		free(s->events);
+	if (s == NULL)
+		return;
+	free(s->events);
+	sim_model_unref(s->model);
 	free(s);
 }
 

@@ -1,13 +1,25 @@
 /*
  * engine_impl.h - the body of as_sim: everything a running simulation is.
  *
- * One plain struct with no pointers into itself, and one block on the heap,
- * the event log (unbounded: a start logs a few events a second, so even an
- * hour's run holds some thousands, well under a megabyte).  as_sim_dup
- * copies the struct and the log, a whole-state copy that continues bit for
- * bit.  The other pointers, the sample sinks, the checkpoint and the
- * interrupt flag, belong to the front end and sit apart in att, which
- * copies and images leave out.
+ * Two parts.  The model (sim/model.h: the catalogue, the engine's tables,
+ * the pipe's constants, built once at as_sim_new and never written after)
+ * is shared: every copy points at the same one, counted.  The state is
+ * this struct: one plain block with no pointers into itself, and one block
+ * on the heap, the event log (unbounded: a start logs a few events a
+ * second, so even an hour's run holds some thousands, well under a
+ * megabyte).  as_sim_dup copies the struct and the log and takes a
+ * reference to the model, a whole-state copy that continues bit for bit.
+ * The other pointers, the sample sinks, the checkpoint and the interrupt
+ * flag, belong to the front end and sit apart in att, which copies and
+ * images leave out.
+ *
+ * Where a new field goes: anything a command, an event or a step may
+ * change (including a parameter a fault or the air plant overrides: p is
+ * state) goes in struct as_sim below, and is copied, imaged and restored
+ * with no more code.  Anything computed from the scenario at as_sim_new
+ * and only read after (a table, a constant of the equations) goes in
+ * sim_model, filled in sim_model_new; a snapshot file rebuilds it from
+ * the parameters and catalogue it was built from and checks its sum.
  */
 #ifndef AS_SIM_ENGINE_IMPL_H
 #define AS_SIM_ENGINE_IMPL_H
@@ -25,6 +37,7 @@
 #include "sim/integrator.h"
 #include "sim/control_hook.h"
 #include "sim/faults.h"
+#include "sim/model.h"
 
 /* Indices into the continuous state vector y. */
 enum {
@@ -147,10 +160,10 @@ typedef struct sim_books {
 } sim_books;
 
 struct as_sim {
-	as_params p;
-	as_catalogue cat;
-	engine_model em;
-	air_consts air_k;
+	/* shared and immutable (model.h): never written through a
+	 * simulation; as_sim_dup takes a reference */
+	sim_model *model;
+	as_params p;          /* state: the air plant and faults change some */
 	char scenario[64];
 
 	/* continuous state, FSAL derivative, integrator */

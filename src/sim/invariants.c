@@ -103,7 +103,7 @@ state_name(const as_sim *s, int i, char *buf, size_t len)
 
 	if (i < Y_E0)
 		snprintf(buf, len, "%s", fixed[i]);
-	else if (i < Y_E0 + s->em.n)
+	else if (i < Y_E0 + s->model->em.n)
 		snprintf(buf, len, "cylinder %d charge P V^kappa", i - Y_E0 + 1);
 	else if (i == s->yb)
 		snprintf(buf, len, "receiver %d air mass (kg)", 3 - s->recv_use);
@@ -150,7 +150,7 @@ check_state(const as_sim *s, double *p1, char *err, size_t errlen)
 		         s->y[bad]);
 		return broken(s, err, errlen, what);
 	}
-	for (int i = 0; i < s->em.n; i++)
+	for (int i = 0; i < s->model->em.n; i++)
 		if (s->cyl[i].closed && !(s->y[Y_E0 + i] > 0.0)) {
 			snprintf(what, sizeof what, "cylinder %d is closed with a "
 			         "charge P V^kappa of %g; its pressure must be "
@@ -245,7 +245,7 @@ check_chain(const as_sim *s, double p1, char *err, size_t errlen)
 	in.setpoint_g = ctl_setpoint(s, s->t);
 	in.omega = s->y[Y_OMEGA];
 	in.engaged = s->seq.engaged;
-	air_solve(&s->p, &s->cat, &s->air_k, &in, &o);
+	air_solve(&s->p, &s->model->cat, &s->model->air_k, &in, &o);
 	p3 = o.p_starter_g + s->p.p_atm_abs;
 	if (!(o.p_pipe > 0.0) || !(o.p_starter_g >= 0.0)) {
 		snprintf(what, sizeof what, "pipe pressure %g Pa absolute, "

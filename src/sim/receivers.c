@@ -70,7 +70,7 @@ setup(as_sim *s, double p1, double t1, double p2, double t2, int use)
 	} else {
 		int a = use - 1, b = 2 - use;
 
-		s->yb = Y_E0 + s->em.n;
+		s->yb = Y_E0 + s->model->em.n;
 		s->y[Y_MASS] = a == 0 ? m1 : m2;
 		s->y[Y_TEMP] = a == 0 ? t1 : t2;
 		s->y[s->yb] = b == 0 ? m1 : m2;
@@ -80,7 +80,7 @@ setup(as_sim *s, double p1, double t1, double p2, double t2, int use)
 		s->atol[s->yb] = 1e-8 * s->y[s->yb] + 1e-12;
 		s->atol[s->yb + 1] = 1e-6;
 	}
-	s->ny = Y_E0 + s->em.n + (s->yb ? 2 : 0);
+	s->ny = Y_E0 + s->model->em.n + (s->yb ? 2 : 0);
 	s->atol[Y_MASS] = 1e-8 * s->y[Y_MASS] + 1e-12;
 	/* the caller's engine refreshes the derivative (the state moved) */
 }

@@ -29,9 +29,9 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	in.setpoint_g = setpoint_of(s, t);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
-	air_solve(p, &s->cat, &s->air_k, &in, &o->air);
+	air_solve(p, &s->model->cat, &s->model->air_k, &in, &o->air);
 	o->air.torque *= s->faults.starter_scale;  /* starter-wear fault */
-	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
+	piston_eval(&s->model->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
 	            &o->tq_piston, &o->inertia);
 	o->applied = o->air.torque + o->tq_piston;
 	if (s->stuck) {
@@ -61,9 +61,9 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	in.setpoint_g = setpoint_of(s, t);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
-	air_solve(p, &s->cat, &s->air_k, &in, &air);
+	air_solve(p, &s->model->cat, &s->model->air_k, &in, &air);
 	air.torque *= s->faults.starter_scale;  /* starter-wear fault */
-	piston_eval(&s->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
+	piston_eval(&s->model->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
 	            &tq_p, &inertia);
 	if (s->stuck) {
 		f[Y_PHI] = 0.0;

@@ -44,7 +44,7 @@ check_cannot_move(as_sim *s)
 	sim_obs o;
 	char why[200];
 	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
-	double cat_top = s->cat.pressure[s->cat.n_pressure - 1];
+	double cat_top = s->model->cat.pressure[s->model->cat.n_pressure - 1];
 
 	if (!s->stuck || !s->seq.pressed || s->seq.ended ||
 	    actuator_busy(&s->valve, s->t) || actuator_value(&s->valve, s->t) < 1.0 ||
@@ -60,7 +60,7 @@ check_cannot_move(as_sim *s)
 		/* the event log keeps 119 characters: say it short */
 		snprintf(why, sizeof why, "%s: needs %.0f Nm, no supply pressure "
 		         "gives it (starter at most %.0f Nm at rest)", what,
-		         breakaway_threshold(s), cat_torque(&s->cat, 0.0, cat_top));
+		         breakaway_threshold(s), cat_torque(&s->model->cat, 0.0, cat_top));
 	} else if (revs < 1e-9)
 		snprintf(why, sizeof why, "no break-away: starter %.0f Nm at %.2f "
 		         "bar, break-away needs %.0f Nm (%.2f bar at the starter)",

@@ -396,9 +396,9 @@ max_step(const as_sim *s)
 	 * Wiebe release rises from nothing to its peak in the first third,
 	 * and a step of the full length met it with seventy times the
 	 * tolerance, to be rejected and shortened at every firing */
-	for (int i = 0; i < s->em.n; i++)
+	for (int i = 0; i < s->model->em.n; i++)
 		if (s->cyl[i].burning) {
-			most = fmin(most, s->em.comb_dur / BURN_STEPS);
+			most = fmin(most, s->model->em.comb_dur / BURN_STEPS);
 			break;
 		}
 	if (!s->stuck && w * h > most)

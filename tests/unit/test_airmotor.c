@@ -442,7 +442,7 @@ test_dual_low_setpoint_is_eq_6_20(void **state)
 	sc->p.control_mode = AS_MODE_DUAL;
 	s = as_sim_new(sc, err, sizeof err);
 	assert_non_null(s);
-	assert_near(cat_torque(&s->cat, w_ref, s->p.setpoint_low), 1425.381, 0.001);
+	assert_near(cat_torque(&s->model->cat, w_ref, s->p.setpoint_low), 1425.381, 0.001);
 	assert_true(s->p.setpoint_low > 1e5 && s->p.setpoint_low < 14.2e5);
 	as_sim_free(s);
 	/* a set value is kept */

@@ -66,7 +66,7 @@ kinetic(const as_sim *s)
 {
 	double tq, inertia;
 
-	piston_eval(&s->em, s->y[Y_PHI], s->y[Y_OMEGA], s->cyl, s->y + Y_E0,
+	piston_eval(&s->model->em, s->y[Y_PHI], s->y[Y_OMEGA], s->cyl, s->y + Y_E0,
 	            NULL, &tq, &inertia);
 	return 0.5 * inertia * s->y[Y_OMEGA] * s->y[Y_OMEGA];
 }
@@ -118,8 +118,8 @@ test_motored_loss_per_cycle(void **state)
 	double k = sc->p.kappa, p0 = sc->p.p_atm_abs, w, p_evo, k1, k2;
 
 	(void)state;
-	crank_eval_angle(&s->em.g, sc->p.ivc, &ivc);
-	crank_eval_angle(&s->em.g, sc->p.evo, &evo);
+	crank_eval_angle(&s->model->em.g, sc->p.ivc, &ivc);
+	crank_eval_angle(&s->model->em.g, sc->p.evo, &evo);
 	p_evo = p0 * pow(ivc.volume / evo.volume, k);
 	w = (p0 * ivc.volume - p_evo * evo.volume) / (k - 1) -
 	    p0 * (evo.volume - ivc.volume);
@@ -161,10 +161,10 @@ test_ripple_estimate(void **state)
 	cycle(s);
 	as_sim_set_trace(s, track_speed, &sp, 1e-4);
 	cycle(s);
-	est = piston_ripple(&s->em, 0.5 * (sp.hi + sp.lo));
+	est = piston_ripple(&s->model->em, 0.5 * (sp.hi + sp.lo));
 	assert_rel(0.5 * (sp.hi - sp.lo), est, 0.03);
 	/* a few rpm at the fuel-on speed, as the thesis's +-5 rpm says */
-	est = piston_ripple(&s->em, sc->p.on_speed) * 60 / (2 * M_PI);
+	est = piston_ripple(&s->model->em, sc->p.on_speed) * 60 / (2 * M_PI);
 	assert_true(est > 2.0 && est < 6.0);
 	as_sim_free(s);
 	as_scenario_free(sc);

@@ -71,7 +71,7 @@ poke_nan_cylinder(as_sim *s)
 {
 	/* an open cylinder's charge the model never reads: only the check
 	 * can see it */
-	for (int i = 0; i < s->em.n; i++)
+	for (int i = 0; i < s->model->em.n; i++)
 		if (!s->cyl[i].closed) {
 			s->y[Y_E0 + i] = NAN;
 			return;
