@@ -168,6 +168,12 @@ as_sim *as_sim_new(const as_scenario *sc, char *err, size_t errlen);
  * below vacuum or at no temperature. */
 as_sim *as_sim_new_bottle(const as_scenario *sc, const as_bottle *b,
                           char *err, size_t errlen);
+/* as_sim_new_bottle, sharing like's model (its catalogue and engine
+ * tables, built once from the scenario) when sc would build the same one
+ * (like may be NULL): the same simulation, made without rebuilding the
+ * tables. */
+as_sim *as_sim_new_like(const as_scenario *sc, const as_bottle *b,
+                        const as_sim *like, char *err, size_t errlen);
 /* The bottle as s leaves it for the next start: its pressure now, its
  * temperature now when keep_temperature, else back at the scenario's
  * tank.temperature; the starts it has given, s's own included once its

@@ -110,8 +110,8 @@ dbf_write_text(FILE *fp, const void *ud)
 	strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", gmtime(&now));
 	fprintf(fp, "airstart debrief: scenario %s, %d start%s, written %s\n\n",
 	        j->scenario, j->rl->n, j->rl->n == 1 ? "" : "s", when);
-	for (int i = 0; i < j->rl->n; i++)
-		dbf_start_text(fp, j->rl, &j->rl->r[i]);
+	for (int i = j->rl->first; i < j->rl->n; i++)
+		dbf_start_text(fp, j->rl, runs_at(j->rl, i));
 	if (j->ex->state == EX_RUNNING || j->ex->state == EX_ENDED) {
 		char line[400];
 
@@ -150,8 +150,8 @@ dbf_write_csv(FILE *fp, const void *ud)
 	as_metrics_csv_header(row, sizeof row);
 	fprintf(fp, "start,mode,settings,faults,score,alarms,alarms_unacked,"
 	        "events,%s\n", row);
-	for (int i = 0; i < j->rl->n; i++) {
-		const run_record *r = &j->rl->r[i];
+	for (int i = j->rl->first; i < j->rl->n; i++) {
+		const run_record *r = runs_at(j->rl, i);
 		int unacked = 0;
 
 		for (int k = 0; k < r->n_alarms; k++)

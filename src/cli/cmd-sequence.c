@@ -123,7 +123,7 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 	 * once per change of the scenario (a failed search leaves the
 	 * break-away level, and as_sim_new says what is wrong) */
 	(void)as_scenario_least_start(ctx->sc, &least, err, errlen);
-	return as_sim_new_bottle(ctx->sc, &b, err, errlen);
+	return as_sim_new_like(ctx->sc, &b, ctx->sim, err, errlen);
 }
 
 static int

@@ -282,8 +282,11 @@ ses_runs(cmd_ctx *ctx, int argc, char **argv)
 	}
 	ctx_printf(ctx, "  #  scenario    mode    bottle_start  bottle_end  "
 	           "air_used   fuel-on   outcome\n");
-	for (i = 0; i < rl->n; i++) {
-		const run_record *r = &rl->r[i];
+	if (rl->first > 0)
+		ctx_printf(ctx, "  (starts 1-%d not kept: the session keeps the "
+		           "last %d records)\n", rl->first, RUNS_KEEP);
+	for (i = rl->first; i < rl->n; i++) {
+		const run_record *r = runs_at(rl, i);
 
 		if (isnan(r->t_fuel_on_s))
 			snprintf(fo, sizeof fo, "-");

@@ -83,7 +83,7 @@ rh_current_number(const cmd_ctx *ctx, char *mode, size_t len)
 	if (rl != NULL && rl->pending)
 		snprintf(mode, len, "%s", rl->mode);
 	else if (rl != NULL && rl->n > 0 && rl->last_sim == (const void *)ctx->sim)
-		snprintf(mode, len, "%s", rl->r[rl->n - 1].mode);
+		snprintf(mode, len, "%s", runs_at(rl, rl->n - 1)->mode);
 	else if (as_scenario_show(ctx->sc, "control.mode", mode, len) != 0)
 		snprintf(mode, len, "?");
 	return n > 0 ? n : 1;
@@ -163,8 +163,8 @@ rh_earlier(FILE *fp, const cmd_ctx *ctx, int n)
 	fputs("<section id=\"starts\">\n<h2>Earlier starts</h2>\n", fp);
 	fputs("<p class=\"note\">Their metrics and events; the plots are the "
 	      "current start's only.</p>\n", fp);
-	for (int i = 0; i < n; i++)
-		rh_earlier_one(fp, ctx->runs, &ctx->runs->r[i]);
+	for (int i = ctx->runs->first; i < n; i++)
+		rh_earlier_one(fp, ctx->runs, runs_at(ctx->runs, i));
 	fputs("</section>\n", fp);
 }
 

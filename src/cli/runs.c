@@ -7,6 +7,7 @@
 #include "airstart/params.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,18 +50,45 @@ runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
 	}
 }
 
-/* Room for n more items of size sz in the pool *base (*count used of
- * *cap); 0, or -1 out of memory with the pool as it was. */
+/* A record's block: the record, then its events and alarms on the heap,
+ * shared by the lists that hold it (refs of them). */
+struct run_block {
+	int refs;
+	int cap_ev, cap_al;
+	as_event *ev;
+	as_alarm_info *al;
+	run_record rec;
+};
+
+static const struct run_block *
+blk_of(const run_record *r)
+{
+	return (const struct run_block *)(const void *)
+	       ((const char *)r - offsetof(struct run_block, rec));
+}
+
+static void
+blk_unref(struct run_block *b)
+{
+	if (b != NULL && --b->refs == 0) {
+		free(b->ev);
+		free(b->al);
+		free(b);
+	}
+}
+
+/* Room for n items of size sz in *base (of *cap); 0, or -1 out of memory
+ * with the pool as it was. */
 static int
-pool_room(void **base, int count, int *cap, int n, size_t sz)
+pool_room(void **base, int *cap, int n, size_t sz)
 {
 	void *nb;
 	int c = *cap;
 
-	if (count + n <= c)
+	if (n <= c)
 		return 0;
-	while (count + n > c)
-		c = c ? 2 * c : 64;
+	while (n > c)
+		c = c ? 2 * c : 16;
 	if ((nb = realloc(*base, (size_t)c * sz)) == NULL)
 		return -1;
 	*base = nb;
@@ -68,82 +96,126 @@ pool_room(void **base, int count, int *cap, int n, size_t sz)
 	return 0;
 }
 
-/* The last record's events and alarms from the simulation as it is now:
- * its runs are the pools' ends, so they are written over (out of memory,
- * what did not fit is left out: the list is a convenience). */
-static void
-runs_refresh(runs_list *rl, run_record *r, const as_sim *s)
+/* A block holding r with n_ev events and n_al alarms copied from ev, al;
+ * NULL out of memory. */
+static struct run_block *
+blk_make(const run_record *r, const as_event *ev, int n_ev,
+         const as_alarm_info *al, int n_al)
 {
+	struct run_block *b = calloc(1, sizeof *b);
+
+	if (b == NULL)
+		return NULL;
+	b->refs = 1;
+	b->rec = *r;
+	if (pool_room((void **)&b->ev, &b->cap_ev, n_ev, sizeof *ev) != 0 ||
+	    pool_room((void **)&b->al, &b->cap_al, n_al, sizeof *al) != 0) {
+		blk_unref(b);
+		return NULL;
+	}
+	if (n_ev > 0)
+		memcpy(b->ev, ev, (size_t)n_ev * sizeof *ev);
+	if (n_al > 0)
+		memcpy(b->al, al, (size_t)n_al * sizeof *al);
+	return b;
+}
+
+/* The newest record's block, unshared (copied first when a snapshot holds
+ * it too), to write; NULL out of memory. */
+static struct run_block *
+runs_own_last(runs_list *rl)
+{
+	struct run_block **bp = &rl->b[rl->n - 1 - rl->first];
+
+	if ((*bp)->refs > 1) {
+		struct run_block *c = blk_make(&(*bp)->rec, (*bp)->ev,
+		                               (*bp)->rec.n_events, (*bp)->al,
+		                               (*bp)->rec.n_alarms);
+		if (c == NULL)
+			return NULL;
+		(*bp)->refs--;
+		*bp = c;
+	}
+	return *bp;
+}
+
+/* The newest record's events and alarms from the simulation as it is now
+ * (out of memory, what did not fit is left out: the list is a
+ * convenience). */
+static void
+runs_refresh(runs_list *rl, const as_sim *s)
+{
+	struct run_block *b = runs_own_last(rl);
 	int n = as_sim_event_count(s), na = as_sim_alarm_count(s);
 
-	r->events_total = n;
+	if (b == NULL)
+		return;
+	b->rec.events_total = n;
 	if (n > RUN_EVENTS_MAX)
 		n = RUN_EVENTS_MAX;
 	if (na > AS_MAX_ALARMS)
 		na = AS_MAX_ALARMS;
-	rl->nev = r->ev0;
-	if (pool_room((void **)&rl->ev, rl->nev, &rl->cap_ev, n,
-	              sizeof rl->ev[0]) != 0)
+	if (pool_room((void **)&b->ev, &b->cap_ev, n, sizeof b->ev[0]) != 0)
 		n = 0;
 	for (int i = 0; i < n; i++)
-		rl->ev[rl->nev + i] = *as_sim_event_at(s, i);
-	r->n_events = n;
-	rl->nev += n;
-	rl->nal = r->al0;
-	if (pool_room((void **)&rl->al, rl->nal, &rl->cap_al, na,
-	              sizeof rl->al[0]) != 0)
+		b->ev[i] = *as_sim_event_at(s, i);
+	b->rec.n_events = n;
+	if (pool_room((void **)&b->al, &b->cap_al, na, sizeof b->al[0]) != 0)
 		na = 0;
 	for (int i = 0; i < na; i++)
-		as_sim_alarm_at(s, i, &rl->al[rl->nal + i]);
-	r->n_alarms = na;
-	rl->nal += na;
+		as_sim_alarm_at(s, i, &b->al[i]);
+	b->rec.n_alarms = na;
+}
+
+const run_record *
+runs_at(const runs_list *rl, int i)
+{
+	if (rl == NULL || i < rl->first || i >= rl->n)
+		return NULL;
+	return &rl->b[i - rl->first]->rec;
 }
 
 const as_event *
 runs_event(const runs_list *rl, const run_record *r, int i)
 {
-	return &rl->ev[r->ev0 + i];
+	(void)rl;
+	return &blk_of(r)->ev[i];
 }
 
 const as_alarm_info *
 runs_alarm(const runs_list *rl, const run_record *r, int i)
 {
-	return &rl->al[r->al0 + i];
+	(void)rl;
+	return &blk_of(r)->al[i];
 }
 
-int
-runs_valid(const runs_list *rl, char *err, size_t errlen)
+/* One more record at the end, the oldest dropped beyond RUNS_KEEP; the
+ * new block, or NULL out of memory. */
+static struct run_block *
+runs_push(runs_list *rl)
 {
-	int ev = 0, al = 0;
+	run_record blank;
+	struct run_block *b;
 
-	if (rl->n < 0 || rl->nev < 0 || rl->nal < 0 ||
-	    (rl->n > 0 && rl->r == NULL) || (rl->nev > 0 && rl->ev == NULL) ||
-	    (rl->nal > 0 && rl->al == NULL)) {
-		snprintf(err, errlen, "%d starts, %d events, %d alarms: not "
-		         "what the records hold", rl->n, rl->nev, rl->nal);
-		return -1;
+	if (rl->n - rl->first == RUNS_KEEP) {
+		blk_unref(rl->b[0]);
+		memmove(&rl->b[0], &rl->b[1], (RUNS_KEEP - 1) * sizeof rl->b[0]);
+		rl->first++;
 	}
-	for (int i = 0; i < rl->n; i++) {
-		const run_record *r = &rl->r[i];
+	if (rl->n - rl->first == rl->cap) {
+		int cap = rl->cap ? rl->cap * 2 : 16;
+		struct run_block **nb = realloc(rl->b, (size_t)cap * sizeof *nb);
 
-		if (r->ev0 != ev || r->n_events < 0 ||
-		    r->n_events > RUN_EVENTS_MAX ||
-		    r->n_events > rl->nev - ev || r->al0 != al ||
-		    r->n_alarms < 0 || r->n_alarms > AS_MAX_ALARMS ||
-		    r->n_alarms > rl->nal - al) {
-			snprintf(err, errlen, "start %d: its events or alarms lie "
-			         "outside the kept ones", i + 1);
-			return -1;
-		}
-		ev += r->n_events;
-		al += r->n_alarms;
+		if (nb == NULL)
+			return NULL;
+		rl->b = nb;
+		rl->cap = cap;
 	}
-	if (ev != rl->nev || al != rl->nal) {
-		snprintf(err, errlen, "%d events and %d alarms kept, %d and %d "
-		         "belong to a start", rl->nev, rl->nal, ev, al);
-		return -1;
-	}
-	return 0;
+	memset(&blank, 0, sizeof blank);
+	if ((b = blk_make(&blank, NULL, 0, NULL, 0)) == NULL)
+		return NULL;
+	rl->b[rl->n++ - rl->first] = b;
+	return b;
 }
 
 static void
@@ -151,20 +223,13 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 {
 	runs_list *rl = ctx->runs;
 	const as_metrics *m = as_sim_metrics(ctx->sim);
+	struct run_block *b;
 	run_record *r;
 
 	rl->pending = 0;
-	if (rl->n == rl->cap) {
-		int cap = rl->cap ? rl->cap * 2 : 16;
-		run_record *nr = realloc(rl->r, (size_t)cap * sizeof *nr);
-
-		if (nr == NULL)
-			return;
-		rl->r = nr;
-		rl->cap = cap;
-	}
-	r = &rl->r[rl->n++];
-	memset(r, 0, sizeof *r);
+	if ((b = runs_push(rl)) == NULL)
+		return;
+	r = &b->rec;
 	r->number = rl->n;
 	snprintf(r->scenario, sizeof r->scenario, "%s",
 	         as_scenario_name(ctx->sc));
@@ -180,9 +245,7 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	           as_assess_score(&ctx->ex.as) : NAN;
 	runs_settings(ctx, r->settings, sizeof r->settings);
 	(void)as_scenario_faults_line(ctx->sc, r->faults, sizeof r->faults);
-	r->ev0 = rl->nev;
-	r->al0 = rl->nal;
-	runs_refresh(rl, r, ctx->sim);
+	runs_refresh(rl, ctx->sim);
 	rl->last_sim = ctx->sim;
 }
 
@@ -191,47 +254,153 @@ runs_free(runs_list *rl)
 {
 	if (rl == NULL)
 		return;
-	free(rl->r);
-	free(rl->ev);
-	free(rl->al);
+	for (int i = 0; i < rl->n - rl->first; i++)
+		blk_unref(rl->b[i]);
+	free(rl->b);
 	free(rl);
-}
-
-/* A copy of the n items of size sz at p (NULL for none); -1 out of
- * memory. */
-static int
-copy_out(void **dst, const void *p, int n, size_t sz)
-{
-	*dst = NULL;
-	if (n <= 0)
-		return 0;
-	if ((*dst = malloc((size_t)n * sz)) == NULL)
-		return -1;
-	memcpy(*dst, p, (size_t)n * sz);
-	return 0;
 }
 
 runs_list *
 runs_dup(const runs_list *rl)
 {
 	runs_list *d;
+	int kept;
 
 	if (rl == NULL || (d = malloc(sizeof *d)) == NULL)
 		return NULL;
 	*d = *rl;
 	d->last_sim = NULL;   /* the copy's simulation is another one */
-	d->cap = rl->n;
-	d->cap_ev = rl->nev;
-	d->cap_al = rl->nal;
-	d->ev = NULL;
-	d->al = NULL;
-	if (copy_out((void **)&d->r, rl->r, rl->n, sizeof rl->r[0]) != 0 ||
-	    copy_out((void **)&d->ev, rl->ev, rl->nev, sizeof rl->ev[0]) != 0 ||
-	    copy_out((void **)&d->al, rl->al, rl->nal, sizeof rl->al[0]) != 0) {
-		runs_free(d);
+	kept = rl->n - rl->first;
+	d->cap = kept;
+	d->b = NULL;
+	if (kept > 0 && (d->b = malloc((size_t)kept * sizeof *d->b)) == NULL) {
+		free(d);
 		return NULL;
 	}
+	for (int i = 0; i < kept; i++) {
+		d->b[i] = rl->b[i];
+		d->b[i]->refs++;
+	}
 	return d;
+}
+
+void
+runs_flat_free(runs_flat *f)
+{
+	free(f->r);
+	free(f->ev);
+	free(f->al);
+	memset(f, 0, sizeof *f);
+}
+
+int
+runs_flatten(const runs_list *rl, runs_flat *f)
+{
+	int kept = rl->n - rl->first, ev = 0, al = 0;
+
+	memset(f, 0, sizeof *f);
+	f->n = rl->n;
+	f->first = rl->first;
+	f->pending = rl->pending;
+	memcpy(f->mode, rl->mode, sizeof f->mode);
+	for (int i = 0; i < kept; i++) {
+		ev += rl->b[i]->rec.n_events;
+		al += rl->b[i]->rec.n_alarms;
+	}
+	if ((kept > 0 && (f->r = malloc((size_t)kept * sizeof *f->r)) == NULL) ||
+	    (ev > 0 && (f->ev = malloc((size_t)ev * sizeof *f->ev)) == NULL) ||
+	    (al > 0 && (f->al = malloc((size_t)al * sizeof *f->al)) == NULL)) {
+		runs_flat_free(f);
+		return -1;
+	}
+	for (int i = 0; i < kept; i++) {
+		const struct run_block *b = rl->b[i];
+		run_record *r = &f->r[f->nrec++];
+
+		*r = b->rec;
+		r->ev0 = f->nev;
+		r->al0 = f->nal;
+		if (r->n_events > 0)
+			memcpy(f->ev + f->nev, b->ev,
+			       (size_t)r->n_events * sizeof *f->ev);
+		if (r->n_alarms > 0)
+			memcpy(f->al + f->nal, b->al,
+			       (size_t)r->n_alarms * sizeof *f->al);
+		f->nev += r->n_events;
+		f->nal += r->n_alarms;
+	}
+	return 0;
+}
+
+int
+runs_valid(const runs_flat *f, char *err, size_t errlen)
+{
+	int ev = 0, al = 0;
+
+	if (f->n < 0 || f->first < 0 || f->first > f->n ||
+	    f->nrec != f->n - f->first || f->nrec > RUNS_KEEP ||
+	    f->nev < 0 || f->nal < 0 || (f->nrec > 0 && f->r == NULL) ||
+	    (f->nev > 0 && f->ev == NULL) || (f->nal > 0 && f->al == NULL)) {
+		snprintf(err, errlen, "%d starts, %d records from start %d, %d "
+		         "events, %d alarms: not what the records hold", f->n,
+		         f->nrec, f->first + 1, f->nev, f->nal);
+		return -1;
+	}
+	for (int i = 0; i < f->nrec; i++) {
+		const run_record *r = &f->r[i];
+
+		if (r->ev0 != ev || r->n_events < 0 ||
+		    r->n_events > RUN_EVENTS_MAX ||
+		    r->n_events > f->nev - ev || r->al0 != al ||
+		    r->n_alarms < 0 || r->n_alarms > AS_MAX_ALARMS ||
+		    r->n_alarms > f->nal - al) {
+			snprintf(err, errlen, "start %d: its events or alarms lie "
+			         "outside the kept ones", f->first + i + 1);
+			return -1;
+		}
+		ev += r->n_events;
+		al += r->n_alarms;
+	}
+	if (ev != f->nev || al != f->nal) {
+		snprintf(err, errlen, "%d events and %d alarms kept, %d and %d "
+		         "belong to a start", f->nev, f->nal, ev, al);
+		return -1;
+	}
+	return 0;
+}
+
+runs_list *
+runs_from_flat(const runs_flat *f, char *err, size_t errlen)
+{
+	runs_list *rl;
+
+	if (runs_valid(f, err, errlen) != 0)
+		return NULL;
+	if ((rl = calloc(1, sizeof *rl)) == NULL ||
+	    (f->nrec > 0 &&
+	     (rl->b = calloc((size_t)f->nrec, sizeof *rl->b)) == NULL)) {
+		free(rl);
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
+	rl->first = rl->n = f->first;
+	rl->cap = f->nrec;
+	rl->pending = f->pending != 0;
+	memcpy(rl->mode, f->mode, sizeof rl->mode);
+	rl->mode[sizeof rl->mode - 1] = '\0';
+	for (int i = 0; i < f->nrec; i++) {
+		const run_record *r = &f->r[i];
+
+		rl->b[i] = blk_make(r, f->ev + r->ev0, r->n_events, f->al + r->al0,
+		                    r->n_alarms);
+		if (rl->b[i] == NULL) {
+			runs_free(rl);
+			snprintf(err, errlen, "out of memory");
+			return NULL;
+		}
+		rl->n++;
+	}
+	return rl;
 }
 
 void
@@ -254,10 +423,9 @@ runs_check(cmd_ctx *ctx)
 
 	/* the last start recorded, still the current one: its alarms are
 	 * acknowledged and cleared after the outcome */
-	if (ctx->runs != NULL && ctx->runs->n > 0 && ctx->sim != NULL &&
-	    ctx->runs->last_sim == (const void *)ctx->sim)
-		runs_refresh(ctx->runs, &ctx->runs->r[ctx->runs->n - 1],
-		             ctx->sim);
+	if (ctx->runs != NULL && ctx->runs->n > ctx->runs->first &&
+	    ctx->sim != NULL && ctx->runs->last_sim == (const void *)ctx->sim)
+		runs_refresh(ctx->runs, ctx->sim);
 	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
 		return;
 	m = as_sim_metrics(ctx->sim);

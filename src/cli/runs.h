@@ -9,12 +9,15 @@
 
 #define RUN_EVENTS_MAX 96       /* events a record keeps (the first) */
 
-/* One start, for `runs' and the debrief.  Plain data with no pointers, so
- * a snapshot copies and saves it as it is: its events and alarms are
- * runs in the list's two pools, found by index (a start's dozen events
- * take 3 KB there, where an inline array for the most a record keeps took
- * 26 KB a start, each of its pages faulted in as the record was cleared:
- * 60 us of a 1 ms start). */
+/* The records a session keeps, the newest: a start beyond them drops the
+ * oldest record (its number is not reused; `runs' says how many went).
+ * At about 4.5 KB a record with its events, that is 4.5 MB at most, and
+ * the cost of a start, a snapshot or a backtrack point does not grow with
+ * the lesson's length. */
+#define RUNS_KEEP 1000
+
+/* One start, for `runs' and the debrief.  Plain data with no pointers;
+ * its events and alarms follow it in its block (runs_event, runs_alarm). */
 typedef struct run_record {
 	int number;              /* 1, 2, ... in this session */
 	char scenario[64];
@@ -33,36 +36,65 @@ typedef struct run_record {
 	                            ended; NAN: no exercise scored */
 	char settings[1024];
 	char faults[256];
-	int ev0, n_events;       /* runs_list.ev[ev0 ...], at most
-	                            RUN_EVENTS_MAX */
+	int ev0, n_events;       /* at most RUN_EVENTS_MAX; ev0: the first's
+	                            place in a snapshot file's pool */
 	int events_total;        /* the start's events, kept or not */
-	int al0, n_alarms;       /* runs_list.al[al0 ...] */
+	int al0, n_alarms;       /* the same for its alarms */
 } run_record;
 
+/* The records, each in a block of its own shared by every copy of the
+ * list (a snapshot, a backtrack point): a record is written only while it
+ * is the current start's, and a shared one is copied first.  So copying
+ * the list copies RUNS_KEEP pointers at most, never the records.  The
+ * CLI is one thread: the blocks' counts are plain ints. */
+struct run_block;
+
 typedef struct runs_list {
-	int n, cap;
-	run_record *r;
-	int nev, cap_ev;         /* the records' events, each record's in a */
-	as_event *ev;            /* run, in the records' order */
-	int nal, cap_al;         /* their alarms, the same way */
-	as_alarm_info *al;
+	int n;                   /* starts recorded in this session */
+	int first;               /* records first .. n - 1 are kept */
+	int cap;
+	struct run_block **b;    /* b[i - first]: record i */
 	int pending;             /* ctx->sim is a start not yet recorded */
 	char mode[24];           /* its mode */
-	const void *last_sim;    /* the simulation of r[n - 1], compared only,
-	                            while it is the current one; NULL: gone */
+	const void *last_sim;    /* the simulation of record n - 1, compared
+	                            only, while it is the current one; NULL:
+	                            gone */
 } runs_list;
 
-/* Event i (0 .. r->n_events - 1) and alarm i of record r of rl. */
+/* Record i (0 .. n - 1), or NULL for one no longer kept. */
+const run_record *runs_at(const runs_list *rl, int i);
+/* Event i (0 .. r->n_events - 1) and alarm i of record r (from runs_at;
+ * rl is not needed, kept for the callers' sake). */
 const as_event *runs_event(const runs_list *rl, const run_record *r, int i);
 const as_alarm_info *runs_alarm(const runs_list *rl, const run_record *r,
                                 int i);
-/* 0 when every record's events and alarms lie in rl's pools, in order and
- * within the most a record keeps (a snapshot read back is checked so);
- * else -1 with what is wrong. */
-int runs_valid(const runs_list *rl, char *err, size_t errlen);
 void runs_free(runs_list *rl);
-/* A deep copy (a snapshot's); NULL for NULL or out of memory. */
+/* A copy sharing the records (a snapshot's); NULL for NULL or out of
+ * memory. */
 runs_list *runs_dup(const runs_list *rl);
+
+/* The list laid flat, as a snapshot file holds it: the kept records in
+ * order, their events and alarms in two pools, each record's a run at
+ * its ev0, al0. */
+typedef struct runs_flat {
+	int n, first, pending;
+	char mode[24];
+	int nrec, nev, nal;
+	run_record *r;
+	as_event *ev;
+	as_alarm_info *al;
+} runs_flat;
+/* Lay rl flat (malloc'd pools in *f; runs_flat_free); 0, or -1 out of
+ * memory. */
+int runs_flatten(const runs_list *rl, runs_flat *f);
+void runs_flat_free(runs_flat *f);
+/* 0 when every record's events and alarms lie in f's pools, in order and
+ * within the most a record keeps, and the counts agree (a snapshot read
+ * back is checked so); else -1 with what is wrong. */
+int runs_valid(const runs_flat *f, char *err, size_t errlen);
+/* The list of a valid flat one; NULL with the reason. */
+runs_list *runs_from_flat(const runs_flat *f, char *err, size_t errlen);
+
 /* The start button was pressed on ctx->sim.  An earlier start still
  * pending is recorded as unfinished first.  Out of memory is ignored: the
  * list is a convenience, never a reason for a command to fail. */

@@ -54,6 +54,39 @@ put_image(FILE *fp, const char tag[4], void *img, size_t n)
 	return r;
 }
 
+/* The records' head as the file keeps it (RUNH). */
+typedef struct runs_head {
+	int32_t n, first, pending;
+	char mode[24];
+} runs_head;
+
+/* The start records laid flat: RUNH, then the records, their events and
+ * their alarms (RUNR, RUNE, RUNA); -1 with errno. */
+static int
+write_runs(FILE *fp, const runs_list *rl)
+{
+	runs_flat f;
+	runs_head h;
+	int r;
+
+	if (runs_flatten(rl, &f) != 0) {
+		errno = ENOMEM;
+		return -1;
+	}
+	memset(&h, 0, sizeof h);
+	h.n = f.n;
+	h.first = f.first;
+	h.pending = f.pending;
+	memcpy(h.mode, f.mode, sizeof h.mode);
+	r = put_rec(fp, "RUNH", &h, sizeof h) != 0 ||
+	    put_rec(fp, "RUNR", f.r, (size_t)f.nrec * sizeof f.r[0]) != 0 ||
+	    put_rec(fp, "RUNE", f.ev, (size_t)f.nev * sizeof f.ev[0]) != 0 ||
+	    put_rec(fp, "RUNA", f.al, (size_t)f.nal * sizeof f.al[0]) != 0 ?
+	    -1 : 0;
+	runs_flat_free(&f);
+	return r;
+}
+
 static int
 write_snap(FILE *fp, const void *ud)
 {
@@ -89,21 +122,8 @@ write_snap(FILE *fp, const void *ud)
 		if (put_image(fp, "SIMU", img, n) != 0)
 			return -1;
 	}
-	if (s->runs != NULL) {
-		runs_list head = *s->runs;
-
-		head.r = NULL;
-		head.ev = NULL;
-		head.al = NULL;
-		if (put_rec(fp, "RUNH", &head, sizeof head) != 0 ||
-		    put_rec(fp, "RUNR", s->runs->r,
-		            (size_t)s->runs->n * sizeof s->runs->r[0]) != 0 ||
-		    put_rec(fp, "RUNE", s->runs->ev,
-		            (size_t)s->runs->nev * sizeof s->runs->ev[0]) != 0 ||
-		    put_rec(fp, "RUNA", s->runs->al,
-		            (size_t)s->runs->nal * sizeof s->runs->al[0]) != 0)
-			return -1;
-	}
+	if (s->runs != NULL && write_runs(fp, s->runs) != 0)
+		return -1;
 	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0 ||
 	    put_rec(fp, "EXER", &s->ex, sizeof s->ex) != 0)
 		return -1;
@@ -164,32 +184,29 @@ fail:
 	return NULL;
 }
 
-/* A pool of count items read from the n bytes at p into *base (one a
- * damaged file gave before is dropped), its capacity count; 0, or -1 out
- * of memory. */
+/* The n bytes at p into *base (what a damaged file gave before is
+ * dropped); 0, or -1 out of memory. */
 static int
-pool_in(void **base, int *cap, int count, const unsigned char *p, size_t n)
+pool_in(void **base, const unsigned char *p, size_t n)
 {
 	free(*base);
 	*base = NULL;
-	*cap = 0;
 	if (n > 0 && (*base = malloc(n)) == NULL)
 		return -1;
 	if (n > 0)
 		memcpy(*base, p, n);
-	*cap = count;
 	return 0;
 }
 
-/* The records of buf into *out; 0, or -1 with the reason (which names
- * the record). */
+/* The records of buf into *out, the start records laid flat into *flat
+ * (*have_runs set when there are any); 0, or -1 with the reason (which
+ * names the record). */
 static int
-parse_snap(const unsigned char *buf, size_t len, session_snap *out,
-           char *err, size_t errlen)
+parse_records(const unsigned char *buf, size_t len, session_snap *out,
+              runs_flat *fl, int *have, char *err, size_t errlen)
 {
 	size_t at = strlen(SNAP_MAGIC), ml = at;
 	int have_meta = 0, ended = 0;
-	runs_list *runs = NULL;
 
 	if (len < ml || memcmp(buf, SNAP_MAGIC, ml) != 0) {
 		snprintf(err, errlen, "not an airstart snapshot (no '%.*s' "
@@ -248,31 +265,33 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 			                                sizeof why);
 			if (out->sim == NULL)
 				goto bad;
-		} else if (strcmp(tag, "RUNH") == 0 && n == sizeof(runs_list)) {
-			runs_free(out->runs);
-			if ((runs = out->runs = malloc(sizeof *runs)) == NULL)
-				goto nomem;
-			memcpy(runs, p, sizeof *runs);
-			runs->r = NULL;
-			runs->ev = NULL;
-			runs->al = NULL;
-			runs->cap = runs->cap_ev = runs->cap_al = 0;
-			runs->last_sim = NULL;
-			if (runs->n < 0 || runs->nev < 0 || runs->nal < 0)
+		} else if (strcmp(tag, "RUNH") == 0 && n == sizeof(runs_head)) {
+			runs_head h;
+
+			memcpy(&h, p, sizeof h);
+			runs_flat_free(fl);
+			fl->n = h.n;
+			fl->first = h.first;
+			fl->pending = h.pending;
+			memcpy(fl->mode, h.mode, sizeof fl->mode);
+			*have = 1;
+			if (h.n < 0 || h.first < 0 || h.first > h.n ||
+			    h.n - h.first > RUNS_KEEP)
 				goto bad;
-		} else if (strcmp(tag, "RUNR") == 0 && runs != NULL &&
-		           n == (size_t)runs->n * sizeof runs->r[0]) {
-			if (pool_in((void **)&runs->r, &runs->cap, runs->n, p, n))
+			fl->nrec = h.n - h.first;
+		} else if (strcmp(tag, "RUNR") == 0 && *have &&
+		           n == (size_t)fl->nrec * sizeof fl->r[0]) {
+			if (pool_in((void **)&fl->r, p, n))
 				goto nomem;
-		} else if (strcmp(tag, "RUNE") == 0 && runs != NULL &&
-		           n == (size_t)runs->nev * sizeof runs->ev[0]) {
-			if (pool_in((void **)&runs->ev, &runs->cap_ev, runs->nev, p,
-			            n))
+		} else if (strcmp(tag, "RUNE") == 0 && *have &&
+		           n % sizeof fl->ev[0] == 0) {
+			fl->nev = (int)(n / sizeof fl->ev[0]);
+			if (pool_in((void **)&fl->ev, p, n))
 				goto nomem;
-		} else if (strcmp(tag, "RUNA") == 0 && runs != NULL &&
-		           n == (size_t)runs->nal * sizeof runs->al[0]) {
-			if (pool_in((void **)&runs->al, &runs->cap_al, runs->nal, p,
-			            n))
+		} else if (strcmp(tag, "RUNA") == 0 && *have &&
+		           n % sizeof fl->al[0] == 0) {
+			fl->nal = (int)(n / sizeof fl->al[0]);
+			if (pool_in((void **)&fl->al, p, n))
 				goto nomem;
 		} else if (strcmp(tag, "CAMP") == 0 &&
 		           n == sizeof out->campaigns) {
@@ -300,18 +319,34 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 		         !have_meta ? "META" : "SCEN");
 		return -1;
 	}
-	if (runs != NULL) {
-		char why[200];
-
-		if (runs_valid(runs, why, sizeof why) != 0) {
-			snprintf(err, errlen, "records RUNH, RUNR, RUNE, RUNA: %s",
-			         why);
-			return -1;
-		}
-	}
 	if (out->ncampaigns < 0 || out->ncampaigns > CTX_CAMPAIGNS)
 		out->ncampaigns = 0;
 	return 0;
+}
+
+/* The records of buf into *out, the start records checked and rebuilt;
+ * 0, or -1 with the reason. */
+static int
+parse_snap(const unsigned char *buf, size_t len, session_snap *out,
+           char *err, size_t errlen)
+{
+	runs_flat flat;
+	int have = 0, r;
+
+	memset(&flat, 0, sizeof flat);
+	r = parse_records(buf, len, out, &flat, &have, err, errlen);
+	if (r == 0 && have) {
+		char why[200];
+
+		out->runs = runs_from_flat(&flat, why, sizeof why);
+		if (out->runs == NULL) {
+			snprintf(err, errlen, "records RUNH, RUNR, RUNE, RUNA: %s",
+			         why);
+			r = -1;
+		}
+	}
+	runs_flat_free(&flat);
+	return r;
 }
 
 int

@@ -172,6 +172,13 @@ as_sim *
 as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
                   size_t errlen)
 {
+	return as_sim_new_like(sc, b, NULL, err, errlen);
+}
+
+as_sim *
+as_sim_new_like(const as_scenario *sc, const as_bottle *b,
+                const as_sim *like, char *err, size_t errlen)
+{
 	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	as_bottle full;
 	sim_fx fx;
@@ -202,7 +209,14 @@ as_sim_new_bottle(const as_scenario *sc, const as_bottle *b, char *err,
 		return NULL;
 	}
 	s = calloc(1, sizeof *s);
-	if (s == NULL || (s->model = sim_model_new(&sc->p, &sc->cat)) == NULL) {
+	/* the model like has is the one sc would build: shared, not built
+	 * again (a lesson's starts on one scenario build it once) */
+	if (s != NULL && like != NULL && sim_model_is(like->model, &sc->p,
+	                                              &sc->cat))
+		s->model = sim_model_ref(like->model);
+	else if (s != NULL)
+		s->model = sim_model_new(&sc->p, &sc->cat);
+	if (s == NULL || s->model == NULL) {
 		free(s);
 		snprintf(err, errlen, "out of memory");
 		return NULL;

@@ -1,10 +1,12 @@
 /*
  * test_runs.c - the session's record of its starts: each record's events
- * and alarms are its start's, kept in the list's pools in the records'
- * order; the current start's record follows its alarms being acknowledged
- * after the outcome without the pools growing; a copy and a snapshot file
- * read back hold the same; and a snapshot whose records point outside
- * the pools is refused with what is wrong.
+ * and alarms are its start's; the current start's record follows its
+ * alarms being acknowledged after the outcome; a copy shares the records
+ * (a backtrack point costs the same at the thousandth start as at the
+ * first) and keeps the current one as it was when the original's changes;
+ * the list keeps RUNS_KEEP records and numbers on; a snapshot file read
+ * back holds the same; and a snapshot whose records point outside its
+ * pools is refused with what is wrong.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -74,13 +76,21 @@ static void
 assert_same_runs(const runs_list *a, const runs_list *b)
 {
 	assert_int_equal(a->n, b->n);
-	assert_int_equal(a->nev, b->nev);
-	assert_int_equal(a->nal, b->nal);
-	assert_memory_equal(a->r, b->r, (size_t)a->n * sizeof a->r[0]);
-	assert_memory_equal(a->ev, b->ev, (size_t)a->nev * sizeof a->ev[0]);
-	if (a->nal > 0)
-		assert_memory_equal(a->al, b->al,
-		                    (size_t)a->nal * sizeof a->al[0]);
+	assert_int_equal(a->first, b->first);
+	for (int i = a->first; i < a->n; i++) {
+		const run_record *ra = runs_at(a, i), *rb = runs_at(b, i);
+
+		/* ev0 and al0 are a file's places, not compared */
+		assert_memory_equal(ra, rb, offsetof(run_record, ev0));
+		assert_int_equal(ra->n_events, rb->n_events);
+		assert_int_equal(ra->n_alarms, rb->n_alarms);
+		for (int k = 0; k < ra->n_events; k++)
+			assert_memory_equal(runs_event(a, ra, k), runs_event(b, rb, k),
+			                    sizeof(as_event));
+		for (int k = 0; k < ra->n_alarms; k++)
+			assert_memory_equal(runs_alarm(a, ra, k), runs_alarm(b, rb, k),
+			                    sizeof(as_alarm_info));
+	}
 }
 
 /* Three starts: a nominal success, a failure with two alarms, and one
@@ -97,61 +107,128 @@ static void
 test_records_hold_their_starts(void **state)
 {
 	const runs_list *rl;
+	runs_flat f;
 	char err[200];
-	int ev = 0, al = 0;
 
 	(void)state;
 	run("start\nrun\n");
 	rl = ctx.runs;
 	assert_non_null(rl);
 	assert_int_equal(rl->n, 1);
-	assert_events_of(rl, &rl->r[0], ctx.sim);
-	assert_true(rl->r[0].n_events >= 5);   /* start ... success */
-	assert_int_equal(rl->r[0].n_alarms, 0);
+	assert_events_of(rl, runs_at(rl, 0), ctx.sim);
+	assert_true(runs_at(rl, 0)->n_events >= 5);   /* start ... success */
+	assert_int_equal(runs_at(rl, 0)->n_alarms, 0);
 	run("reset\ninject misfire all on fuel-on\nstart\nrun\n");
 	run("reset\nclear all\nstart\nrun 2 s\nreset\n");
 	assert_int_equal(rl->n, 3);
-	assert_string_equal(rl->r[0].outcome, "success");
-	assert_string_equal(rl->r[1].outcome, "failure");
-	assert_string_equal(rl->r[2].outcome, "unfinished");
-	assert_int_equal(rl->r[1].n_alarms, 2);   /* gas warning and alarm */
-	assert_string_equal(runs_alarm(rl, &rl->r[1], 1)->text,
+	assert_null(runs_at(rl, 3));
+	assert_string_equal(runs_at(rl, 0)->outcome, "success");
+	assert_string_equal(runs_at(rl, 1)->outcome, "failure");
+	assert_string_equal(runs_at(rl, 2)->outcome, "unfinished");
+	assert_int_equal(runs_at(rl, 1)->n_alarms, 2);   /* gas warning, alarm */
+	assert_string_equal(runs_alarm(rl, runs_at(rl, 1), 1)->text,
 	                    "gas alarm: 42.9 %LEL in the exhaust manifold "
 	                    "(alarm at 40 %LEL)");
-	for (int i = 0; i < rl->n; i++) {
-		assert_int_equal(rl->r[i].ev0, ev);
-		assert_int_equal(rl->r[i].al0, al);
-		ev += rl->r[i].n_events;
-		al += rl->r[i].n_alarms;
+	/* laid flat, each record's events follow the one before's */
+	assert_int_equal(runs_flatten(rl, &f), 0);
+	assert_int_equal(f.nrec, 3);
+	for (int i = 0, ev = 0, al = 0; i < f.nrec; i++) {
+		assert_int_equal(f.r[i].ev0, ev);
+		assert_int_equal(f.r[i].al0, al);
+		ev += f.r[i].n_events;
+		al += f.r[i].n_alarms;
+		assert_true(i < f.nrec - 1 || (ev == f.nev && al == f.nal));
 	}
-	assert_int_equal(rl->nev, ev);
-	assert_int_equal(rl->nal, al);
-	assert_int_equal(runs_valid(rl, err, sizeof err), 0);
+	assert_int_equal(runs_valid(&f, err, sizeof err), 0);
+	runs_flat_free(&f);
 }
 
 /* An alarm acknowledged after the outcome shows in the record of the
- * start it belongs to, rewritten in place: the pools keep their size. */
+ * start it belongs to. */
 static void
 test_ack_after_outcome(void **state)
 {
 	const runs_list *rl;
-	int nev, nal;
+	int nev;
 
 	(void)state;
 	run("start\nrun\ninject misfire all on fuel-on\nreset\nstart\nrun\n");
 	rl = ctx.runs;
 	assert_int_equal(rl->n, 2);
-	assert_true(isnan(runs_alarm(rl, &rl->r[1], 1)->t_acked));
-	nev = rl->nev;
-	nal = rl->nal;
+	assert_true(isnan(runs_alarm(rl, runs_at(rl, 1), 1)->t_acked));
+	nev = runs_at(rl, 1)->n_events;
 	run("ack all\nrun\n");
 	assert_int_equal(rl->n, 2);
-	assert_false(isnan(runs_alarm(rl, &rl->r[1], 1)->t_acked));
+	assert_false(isnan(runs_alarm(rl, runs_at(rl, 1), 1)->t_acked));
 	/* the acknowledgements and the coast to rest are its events too */
-	assert_events_of(rl, &rl->r[1], ctx.sim);
-	assert_true(rl->nev > nev);
-	assert_int_equal(rl->nal, nal);
-	assert_int_equal(rl->r[1].ev0 + rl->r[1].n_events, rl->nev);
+	assert_events_of(rl, runs_at(rl, 1), ctx.sim);
+	assert_true(runs_at(rl, 1)->n_events > nev);
+}
+
+/* A copy (what a snapshot and a backtrack point hold) shares every
+ * record instead of copying it; when the current start's record changes
+ * in the original, the copy's stays as it was taken. */
+static void
+test_copy_shares_records(void **state)
+{
+	runs_list *d;
+	run_record was;
+	double acked;
+
+	(void)state;
+	run("start\nrun\ninject misfire all on fuel-on\nreset\nstart\nrun\n");
+	d = runs_dup(ctx.runs);
+	assert_non_null(d);
+	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.runs, 0));
+	assert_ptr_equal(runs_at(d, 1), runs_at(ctx.runs, 1));
+	was = *runs_at(d, 1);
+	run("ack all\nrun\n");
+	acked = runs_alarm(ctx.runs, runs_at(ctx.runs, 1), 1)->t_acked;
+	assert_false(isnan(acked));
+	/* the original's current record was copied before it changed */
+	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.runs, 0));
+	assert_ptr_not_equal(runs_at(d, 1), runs_at(ctx.runs, 1));
+	assert_memory_equal(runs_at(d, 1), &was, sizeof was);
+	assert_true(isnan(runs_alarm(d, runs_at(d, 1), 1)->t_acked));
+	runs_free(d);
+	/* and the original's records live on without the copy */
+	assert_true(runs_alarm(ctx.runs, runs_at(ctx.runs, 1), 1)->t_acked ==
+	            acked);
+}
+
+/* Past RUNS_KEEP starts the oldest record goes: the list keeps that many,
+ * numbered on, and `runs' says which went. */
+static void
+test_keeps_the_newest(void **state)
+{
+	const runs_list *rl;
+	char *script = malloc(32 * (RUNS_KEEP + 3) + 1), *at = script;
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *out = ctx.out;
+
+	(void)state;
+	assert_non_null(script);
+	for (int i = 0; i < RUNS_KEEP + 3; i++)
+		at += sprintf(at, "start\nstop\nreset\n");
+	run(script);
+	free(script);
+	rl = ctx.runs;
+	assert_int_equal(rl->n, RUNS_KEEP + 3);
+	assert_int_equal(rl->first, 3);
+	assert_null(runs_at(rl, 2));
+	assert_int_equal(runs_at(rl, 3)->number, 4);
+	assert_int_equal(runs_at(rl, rl->n - 1)->number, RUNS_KEEP + 3);
+	ctx.out = open_memstream(&buf, &len);
+	assert_non_null(ctx.out);
+	run("runs\n");
+	fclose(ctx.out);
+	ctx.out = out;
+	assert_non_null(strstr(buf, "(starts 1-3 not kept: the session keeps "
+	                       "the last 1000 records)"));
+	assert_null(strstr(buf, "\n  3  "));
+	assert_non_null(strstr(buf, "\n  4  "));
+	free(buf);
 }
 
 static void
@@ -167,7 +244,6 @@ test_copy_and_file(void **state)
 	d = runs_dup(ctx.runs);
 	assert_non_null(d);
 	assert_same_runs(ctx.runs, d);
-	assert_ptr_not_equal(d->ev, ctx.runs->ev);
 	runs_free(d);
 
 	fd = mkstemp(path);
@@ -178,7 +254,6 @@ test_copy_and_file(void **state)
 	assert_int_equal(snap_read(&b, path, err, sizeof err), 0);
 	assert_non_null(b.runs);
 	assert_same_runs(a.runs, b.runs);
-	assert_int_equal(runs_valid(b.runs, err, sizeof err), 0);
 	snap_free(&a);
 	snap_free(&b);
 	unlink(path);
@@ -187,30 +262,35 @@ test_copy_and_file(void **state)
 static void
 test_damage_refused(void **state)
 {
-	runs_list *d;
+	runs_flat f;
 	char err[200];
+	int n2;
 
 	(void)state;
 	three_starts();
-	d = runs_dup(ctx.runs);
-	assert_non_null(d);
+	assert_int_equal(runs_flatten(ctx.runs, &f), 0);
 
-	d->r[1].ev0++;   /* overlaps the next: no longer in order */
-	assert_int_equal(runs_valid(d, err, sizeof err), -1);
+	f.r[1].ev0++;   /* overlaps the next: no longer in order */
+	assert_int_equal(runs_valid(&f, err, sizeof err), -1);
 	assert_string_equal(err, "start 2: its events or alarms lie outside "
 	                    "the kept ones");
-	d->r[1].ev0--;
-	d->r[2].n_events = d->nev;   /* past the pool's end */
-	assert_int_equal(runs_valid(d, err, sizeof err), -1);
+	assert_null(runs_from_flat(&f, err, sizeof err));
+	f.r[1].ev0--;
+	n2 = f.r[2].n_events;
+	f.r[2].n_events = f.nev;   /* past the pool's end */
+	assert_int_equal(runs_valid(&f, err, sizeof err), -1);
 	assert_string_equal(err, "start 3: its events or alarms lie outside "
 	                    "the kept ones");
-	d->r[2].n_events = ctx.runs->r[2].n_events;
-	d->nal++;   /* an alarm no record owns */
-	assert_int_equal(runs_valid(d, err, sizeof err), -1);
+	f.r[2].n_events = n2;
+	f.nal++;   /* an alarm no record owns */
+	assert_int_equal(runs_valid(&f, err, sizeof err), -1);
 	assert_non_null(strstr(err, "belong to a start"));
-	d->nal--;
-	assert_int_equal(runs_valid(d, err, sizeof err), 0);
-	runs_free(d);
+	f.nal--;
+	f.first = 1;   /* records that do not match the starts counted */
+	assert_int_equal(runs_valid(&f, err, sizeof err), -1);
+	f.first = 0;
+	assert_int_equal(runs_valid(&f, err, sizeof err), 0);
+	runs_flat_free(&f);
 }
 
 int
@@ -220,6 +300,10 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_records_hold_their_starts,
 		                                setup, teardown),
 		cmocka_unit_test_setup_teardown(test_ack_after_outcome, setup,
+		                                teardown),
+		cmocka_unit_test_setup_teardown(test_copy_shares_records, setup,
+		                                teardown),
+		cmocka_unit_test_setup_teardown(test_keeps_the_newest, setup,
 		                                teardown),
 		cmocka_unit_test_setup_teardown(test_copy_and_file, setup,
 		                                teardown),
