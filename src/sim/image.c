@@ -17,6 +17,7 @@
  */
 #include "sim/engine_impl.h"
 #include "sim/scenario_impl.h"
+#include "sim/image.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -24,42 +25,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define IMG_MAGIC "ASIMAGE"   /* 8 bytes with its NUL */
-#define IMG_VERSION 2u        /* 2: shared model rebuilt, packed tables */
-
-enum img_kind { IMG_SIM = 1, IMG_SCENARIO = 2 };
-
-typedef struct img_head {
-	char magic[8];
-	uint32_t kind, version;
-	uint32_t flags;        /* IMG_CAT_BASED */
-	uint32_t pad;
-	uint64_t layout;       /* img_layout(): this build's structs */
-	uint64_t body_size;    /* sizeof the struct */
-	uint64_t body_len;     /* its bytes written: all but its catalogue */
-	uint64_t extra_size;   /* what follows it: model, catalogue */
-	uint64_t n_items;      /* events that follow (a simulation) */
-	uint64_t item_size;
-	uint64_t sum;          /* FNV-1a of everything after the header */
-} img_head;
-
-/* The image's catalogue is its base's (the scenario handed to the
- * reader), not in the image: a snapshot's scenario as set and as loaded
- * and its simulation share one starter table more often than not. */
-enum { IMG_CAT_BASED = 1u };
-
 /* One stretch of bytes of an image. */
 typedef struct img_seg {
 	const void *p;
 	size_t n;
 } img_seg;
-
-/* A simulation's model as the image carries it, before the packed
- * catalogue. */
-typedef struct img_model {
-	as_params p;
-	uint64_t sum;          /* sim_model_sum of the model saved */
-} img_model;
 
 /* The place and size of every member the images hold, and the sizes of
  * the structs inside them: a member added, moved or resized anywhere in
