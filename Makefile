@@ -257,6 +257,7 @@ check-long: $(B)/tests/test_property
 
 bench: all $(B)/bench
 	./$(B)/bench
+	sh tools/bench-lesson.sh $(B)/airstart
 	sh tools/bench-dash.sh $(B)/airstart
 
 # The starter catalogue's generator and calibration (README, "Calibration"):

@@ -3,9 +3,11 @@
  * nominal start (C26:33L9, 0.5 m3 at 24.9 bar, on/off valve, to success).
  *
  * Prints the wall time per start and the real-time factor (median of
- * several batches), and the accuracy check: air used and the speed trace
- * against a run with ten times tighter tolerance and ten times shorter
- * steps.
+ * several batches), what a copy of a simulation costs (a snapshot's, a
+ * backtrack point's: the state only, the model shared), and the accuracy
+ * check: air used and the speed trace against a run with ten times
+ * tighter tolerance and ten times shorter steps.  A long lesson of live
+ * starts through the command layer is tools/bench-lesson.sh.
  */
 #include <math.h>
 #include <stdio.h>
@@ -96,6 +98,45 @@ speed_bench(const as_scenario *sc)
 	       PER_BATCH);
 	printf("  real-time factor: %.0fx  (budget: 10 ms, 1000x)\n",
 	       t_sim / per_start[BATCHES / 2]);
+}
+
+/* A copy of a simulation halfway through a start, and an image of it:
+ * time each and their bytes (the model is shared, not copied). */
+static void
+copy_bench(const as_scenario *sc)
+{
+	enum { COPIES = 2000 };
+	char err[256];
+	as_sim *s = as_sim_new(sc, err, sizeof err), *d;
+	double t0, per;
+	size_t len = 0, blen = 0;
+	void *img;
+
+	if (!s || as_sim_start(s, err, sizeof err) ||
+	    as_sim_run(s, AS_RUN_TIME, 3.0, AS_EV_COUNT, err, sizeof err) !=
+	    AS_OK) {
+		fprintf(stderr, "bench: %s\n", err);
+		exit(1);
+	}
+	t0 = now();
+	for (int i = 0; i < COPIES; i++) {
+		if ((d = as_sim_dup(s)) == NULL) {
+			fprintf(stderr, "bench: out of memory\n");
+			exit(1);
+		}
+		as_sim_free(d);
+	}
+	per = (now() - t0) / COPIES;
+	img = as_sim_image(s, &len);
+	free(img);
+	img = as_sim_image_on(s, sc, &blen);
+	free(img);
+	printf("copy of a simulation 3 s into a start: %.2f us, %.1f KB of "
+	       "state with its %d events (the model shared)\n", per * 1e6,
+	       (double)as_sim_state_bytes(s) / 1024.0, as_sim_event_count(s));
+	printf("  its image: %.1f KB, %.1f KB beside its scenario (snapshot "
+	       "file)\n", (double)len / 1024.0, (double)blen / 1024.0);
+	as_sim_free(s);
 }
 
 static void
@@ -235,6 +276,7 @@ main(int argc, char **argv)
 		printf("bench: %s = %s\n", name, eq + 1);
 	}
 	speed_bench(sc);
+	copy_bench(sc);
 	accuracy_check(sc);
 	if (!quick)
 		campaign_bench(sc);

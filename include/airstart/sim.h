@@ -190,6 +190,9 @@ int as_sim_refill(as_sim *s, char *err, size_t errlen);
  * the original give the same numbers to the bit. */
 as_sim *as_sim_dup(const as_sim *s);
 void as_sim_free(as_sim *s);
+/* The bytes a copy of s holds of its own (the state and its event log;
+ * the model it shares is not counted), for the benchmarks. */
+size_t as_sim_state_bytes(const as_sim *s);
 
 /* An image of the value as bytes (malloc'd, *len set), for a snapshot
  * file; NULL when out of memory.  An image reads back only into the same

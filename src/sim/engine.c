@@ -292,6 +292,12 @@ as_sim_dup(const as_sim *s)
 	return d;
 }
 
+size_t
+as_sim_state_bytes(const as_sim *s)
+{
+	return sizeof *s + (size_t)s->n_events * sizeof s->events[0];
+}
+
 void
 as_sim_free(as_sim *s)
 {
