@@ -63,7 +63,8 @@ const cmd_entry cmd_onerror_entry = {
 };
 const cmd_entry cmd_runs_entry = {
 	"runs", NULL, "report", 0, 0, "",
-	"the starts of this session, one line each", ses_runs,
+	"the starts of this session, one line each (the last 1000 kept)",
+	ses_runs,
 	NULL, NULL
 };
 

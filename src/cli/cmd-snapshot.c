@@ -47,7 +47,8 @@ const cmd_entry cmd_snapshots_entry = {
 };
 const cmd_entry cmd_backtrack_entry = {
 	"backtrack", NULL, "session", 0, 3, "[N | every T | off]",
-	"the automatic points (every 10 s): list, roll back to one, interval",
+	"the automatic points (every 10 s, the last 12): list, roll back, "
+	"interval",
 	snp_backtrack,
 	NULL, NULL
 };
