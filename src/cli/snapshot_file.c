@@ -1,11 +1,12 @@
 /*
  * snapshot_file.c - a snapshot to a file and back.  The file is a magic
- * line and tagged records (a 4-byte tag, a 64-bit length, the bytes); the
- * scenario and simulation records are the engine's own images (checked
- * there for build and damage), the scenario as set (SCEN) first and
- * whole, the scenario as loaded and the simulation after it, leaving out
- * the starter table they share with it.  Written with as_file_write, so a failed
- * save never leaves half a snapshot over a good one.
+ * line and tagged records (a 4-byte tag, a 64-bit length, the bytes, their
+ * runs of zeros squeezed out and a checksum over them: airstart/zrun.h);
+ * the scenario and simulation records are the engine's own images
+ * (checked there for build and damage), the scenario as set (SCEN) first
+ * and whole, the scenario as loaded and the simulation after it, leaving
+ * out the starter table they share with it.  Written with as_file_write,
+ * so a failed save never leaves half a snapshot over a good one.
  */
 #include "cli/snapshot.h"
 
@@ -16,9 +17,10 @@
 #include <string.h>
 
 #include "airstart/files.h"
+#include "airstart/zrun.h"
 #include "cli/runs.h"
 
-#define SNAP_MAGIC "airstart snapshot 1\n"
+#define SNAP_MAGIC "airstart snapshot 2\n"
 #define SNAP_FILE_MAX (256L << 20)   /* bytes: far above any session */
 
 /* The snapshot's small fields, as one record. */
@@ -28,14 +30,25 @@ typedef struct snap_meta {
 	int64_t taken;
 } snap_meta;
 
+/* A record: its tag, the length of what follows, the n bytes at p
+ * zero-run encoded; -1 with errno. */
 static int
 put_rec(FILE *fp, const char tag[4], const void *p, size_t n)
 {
-	uint64_t len = n;
+	unsigned char *enc;
+	size_t elen;
+	uint64_t len;
+	int r;
 
-	if (fwrite(tag, 1, 4, fp) != 4 || fwrite(&len, sizeof len, 1, fp) != 1)
+	if (as_zrun_encode(p, n, &enc, &elen) != 0) {
+		errno = ENOMEM;
 		return -1;
-	return n == 0 || fwrite(p, 1, n, fp) == n ? 0 : -1;
+	}
+	len = elen;
+	r = fwrite(tag, 1, 4, fp) == 4 && fwrite(&len, sizeof len, 1, fp) == 1 &&
+	    fwrite(enc, 1, elen, fp) == elen ? 0 : -1;
+	free(enc);
+	return r;
 }
 
 /* An image record (img made by the engine, n its length, freed here);
@@ -217,6 +230,8 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 		char tag[5] = "";
 		uint64_t n;
 		const unsigned char *p;
+		unsigned char *raw = NULL;
+		size_t rawlen;
 		char why[200] = "";
 
 		if (len - at < 12) {
@@ -232,8 +247,12 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			         "end of the file", tag, at - 12);
 			return -1;
 		}
-		p = buf + at;
+		if (as_zrun_decode(buf + at, n, SNAP_FILE_MAX, &raw, &rawlen, why,
+		                   sizeof why) != 0)
+			goto bad;
 		at += n;
+		p = raw;
+		n = rawlen;
 		if (strcmp(tag, "NAME") == 0) {
 			snprintf(out->name, sizeof out->name, "%.*s", (int)n,
 			         (const char *)p);
@@ -305,13 +324,16 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			         "(%llu bytes)", (unsigned long long)n);
 			goto bad;
 		}
+		free(raw);
 		continue;
 	bad:
 		snprintf(err, errlen, "record %s: %s", tag,
 		         why[0] ? why : "malformed");
+		free(raw);
 		return -1;
 	nomem:
 		snprintf(err, errlen, "out of memory");
+		free(raw);
 		return -1;
 	}
 	if (!have_meta || out->sc == NULL) {
