@@ -123,7 +123,10 @@ static int
 ses_rest(cmd_ctx *ctx)
 {
 	char err[256];
-	as_sim *fresh = as_sim_new(ctx->sc, err, sizeof err);
+	/* the model of the simulation it replaces, when the scenario would
+	 * build the same one, is shared rather than built again */
+	as_sim *fresh = as_sim_new_like(ctx->sc, NULL, ctx->sim, err,
+	                                sizeof err);
 
 	if (fresh == NULL)
 		return ctx_error(ctx, "%s", err);
