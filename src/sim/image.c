@@ -18,6 +18,7 @@
 #include "sim/engine_impl.h"
 #include "sim/scenario_impl.h"
 #include "sim/image.h"
+#include "sim/param_check.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -190,6 +191,7 @@ static sim_model *
 model_rebuild(const unsigned char *rec, size_t n, const as_catalogue *base,
               char *err, size_t errlen)
 {
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	img_model im;
 	as_catalogue *cat = NULL;
 	sim_model *m = NULL;
@@ -200,6 +202,14 @@ model_rebuild(const unsigned char *rec, size_t n, const as_catalogue *base,
 		return NULL;
 	}
 	memcpy(&im, rec, sizeof im);
+	/* the tables are built from these: what as_sim_new would refuse is
+	 * refused here, before a loop sized by them runs */
+	if (im.p.cylinders < 1 || im.p.cylinders > AS_MAX_CYLINDERS ||
+	    params_check(&im.p, names, why, sizeof why) != 0) {
+		snprintf(err, errlen, "the simulation image's model has "
+		         "parameters no simulation is made with");
+		return NULL;
+	}
 	if (base == NULL && (cat = malloc(sizeof *cat)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return NULL;

@@ -265,6 +265,14 @@ test_image_rebuilds_and_checks(void **state)
 	assert_null(as_sim_from_image(img, len, err, sizeof err));
 	assert_non_null(strstr(err, "differs from the one saved"));
 
+	/* parameters no simulation is made with: refused before any table
+	 * is built from them */
+	im.p.cylinders = AS_MAX_CYLINDERS + 1000;
+	memcpy(img + at, &im, sizeof im);
+	reseal(img, len);
+	assert_null(as_sim_from_image(img, len, err, sizeof err));
+	assert_non_null(strstr(err, "no simulation is made with"));
+
 	/* another build's layout, the struct's size the same */
 	memcpy(&h, img, sizeof h);
 	h.layout ^= 1;
