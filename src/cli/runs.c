@@ -120,21 +120,85 @@ blk_make(const run_record *r, const as_event *ev, int n_ev,
 	return b;
 }
 
-/* The newest record's block, unshared (copied first when a snapshot holds
- * it too), to write; NULL out of memory. */
+/* The chunks: RUN_CHUNK records' blocks each, shared by the lists that
+ * hold them (refs of them) and, but for the last, full and never written
+ * again.  A copy of a list takes the chunks, not the records, so a
+ * backtrack point costs a few dozen counts whatever the lesson's length. */
+struct run_chunk {
+	int refs;
+	int n;
+	struct run_block *b[RUN_CHUNK];
+};
+
+static void
+chunk_unref(struct run_chunk *c)
+{
+	if (c != NULL && --c->refs == 0) {
+		for (int i = 0; i < c->n; i++)
+			blk_unref(c->b[i]);
+		free(c);
+	}
+}
+
+/* Chunk ci of rl, unshared (copied first, its blocks then held by both
+ * copies), to write; NULL out of memory. */
+static struct run_chunk *
+chunk_own(runs_list *rl, int ci)
+{
+	struct run_chunk *c = rl->c[ci], *d;
+
+	if (c->refs == 1)
+		return c;
+	if ((d = malloc(sizeof *d)) == NULL)
+		return NULL;
+	*d = *c;
+	d->refs = 1;
+	for (int i = 0; i < d->n; i++)
+		d->b[i]->refs++;
+	c->refs--;
+	return rl->c[ci] = d;
+}
+
+/* Record i's place: chunk and slot. */
+static void
+runs_place(const runs_list *rl, int i, int *ci, int *slot)
+{
+	int k = i - rl->first + rl->skip;
+
+	*ci = k / RUN_CHUNK;
+	*slot = k % RUN_CHUNK;
+}
+
+static struct run_block *
+blk_at(const runs_list *rl, int i)
+{
+	int ci, slot;
+
+	runs_place(rl, i, &ci, &slot);
+	return rl->c[ci]->b[slot];
+}
+
+/* The newest record's block, unshared (its chunk and itself copied first
+ * when a snapshot holds them too), to write; NULL out of memory. */
 static struct run_block *
 runs_own_last(runs_list *rl)
 {
-	struct run_block **bp = &rl->b[rl->n - 1 - rl->first];
+	struct run_chunk *c;
+	struct run_block **bp;
+	int ci, slot;
 
+	runs_place(rl, rl->n - 1, &ci, &slot);
+	if ((c = chunk_own(rl, ci)) == NULL)
+		return NULL;
+	bp = &c->b[slot];
 	if ((*bp)->refs > 1) {
-		struct run_block *c = blk_make(&(*bp)->rec, (*bp)->ev,
+		struct run_block *d = blk_make(&(*bp)->rec, (*bp)->ev,
 		                               (*bp)->rec.n_events, (*bp)->al,
 		                               (*bp)->rec.n_alarms);
-		if (c == NULL)
+		if (d == NULL)
 			return NULL;
 		(*bp)->refs--;
-		*bp = c;
+		*bp = d;
 	}
 	return *bp;
 }
@@ -172,7 +236,7 @@ runs_at(const runs_list *rl, int i)
 {
 	if (rl == NULL || i < rl->first || i >= rl->n)
 		return NULL;
-	return &rl->b[i - rl->first]->rec;
+	return &blk_at(rl, i)->rec;
 }
 
 const as_event *
@@ -189,6 +253,44 @@ runs_alarm(const runs_list *rl, const run_record *r, int i)
 	return &blk_of(r)->al[i];
 }
 
+/* The oldest record kept let go: its chunk goes with the last of its
+ * records. */
+static void
+runs_drop_oldest(runs_list *rl)
+{
+	rl->first++;
+	if (++rl->skip == rl->c[0]->n) {
+		chunk_unref(rl->c[0]);
+		memmove(&rl->c[0], &rl->c[1], (size_t)(rl->nc - 1) *
+		        sizeof rl->c[0]);
+		rl->nc--;
+		rl->skip = 0;
+	}
+}
+
+/* b as record n of rl (the list's count moves on); 0, or -1 out of memory
+ * (b freed). */
+static int
+runs_append(runs_list *rl, struct run_block *b)
+{
+	struct run_chunk *c;
+
+	if (rl->nc == 0 || rl->c[rl->nc - 1]->n == RUN_CHUNK) {
+		if (rl->nc == RUNS_CHUNKS || (c = calloc(1, sizeof *c)) == NULL) {
+			blk_unref(b);
+			return -1;
+		}
+		c->refs = 1;
+		rl->c[rl->nc++] = c;
+	} else if ((c = chunk_own(rl, rl->nc - 1)) == NULL) {
+		blk_unref(b);
+		return -1;
+	}
+	c->b[c->n++] = b;
+	rl->n++;
+	return 0;
+}
+
 /* One more record at the end, the oldest dropped beyond RUNS_KEEP; the
  * new block, or NULL out of memory. */
 static struct run_block *
@@ -197,25 +299,12 @@ runs_push(runs_list *rl)
 	run_record blank;
 	struct run_block *b;
 
-	if (rl->n - rl->first == RUNS_KEEP) {
-		blk_unref(rl->b[0]);
-		memmove(&rl->b[0], &rl->b[1], (RUNS_KEEP - 1) * sizeof rl->b[0]);
-		rl->first++;
-	}
-	if (rl->n - rl->first == rl->cap) {
-		int cap = rl->cap ? rl->cap * 2 : 16;
-		struct run_block **nb = realloc(rl->b, (size_t)cap * sizeof *nb);
-
-		if (nb == NULL)
-			return NULL;
-		rl->b = nb;
-		rl->cap = cap;
-	}
 	memset(&blank, 0, sizeof blank);
 	if ((b = blk_make(&blank, NULL, 0, NULL, 0)) == NULL)
 		return NULL;
-	rl->b[rl->n++ - rl->first] = b;
-	return b;
+	if (rl->n - rl->first == RUNS_KEEP)
+		runs_drop_oldest(rl);
+	return runs_append(rl, b) == 0 ? b : NULL;
 }
 
 static void
@@ -254,9 +343,8 @@ runs_free(runs_list *rl)
 {
 	if (rl == NULL)
 		return;
-	for (int i = 0; i < rl->n - rl->first; i++)
-		blk_unref(rl->b[i]);
-	free(rl->b);
+	for (int i = 0; i < rl->nc; i++)
+		chunk_unref(rl->c[i]);
 	free(rl);
 }
 
@@ -264,23 +352,13 @@ runs_list *
 runs_dup(const runs_list *rl)
 {
 	runs_list *d;
-	int kept;
 
 	if (rl == NULL || (d = malloc(sizeof *d)) == NULL)
 		return NULL;
 	*d = *rl;
 	d->last_sim = NULL;   /* the copy's simulation is another one */
-	kept = rl->n - rl->first;
-	d->cap = kept;
-	d->b = NULL;
-	if (kept > 0 && (d->b = malloc((size_t)kept * sizeof *d->b)) == NULL) {
-		free(d);
-		return NULL;
-	}
-	for (int i = 0; i < kept; i++) {
-		d->b[i] = rl->b[i];
-		d->b[i]->refs++;
-	}
+	for (int i = 0; i < d->nc; i++)
+		d->c[i]->refs++;
 	return d;
 }
 
@@ -303,9 +381,9 @@ runs_flatten(const runs_list *rl, runs_flat *f)
 	f->first = rl->first;
 	f->pending = rl->pending;
 	memcpy(f->mode, rl->mode, sizeof f->mode);
-	for (int i = 0; i < kept; i++) {
-		ev += rl->b[i]->rec.n_events;
-		al += rl->b[i]->rec.n_alarms;
+	for (int i = rl->first; i < rl->n; i++) {
+		ev += blk_at(rl, i)->rec.n_events;
+		al += blk_at(rl, i)->rec.n_alarms;
 	}
 	if ((kept > 0 && (f->r = malloc((size_t)kept * sizeof *f->r)) == NULL) ||
 	    (ev > 0 && (f->ev = malloc((size_t)ev * sizeof *f->ev)) == NULL) ||
@@ -314,7 +392,7 @@ runs_flatten(const runs_list *rl, runs_flat *f)
 		return -1;
 	}
 	for (int i = 0; i < kept; i++) {
-		const struct run_block *b = rl->b[i];
+		const struct run_block *b = blk_at(rl, rl->first + i);
 		run_record *r = &f->r[f->nrec++];
 
 		*r = b->rec;
@@ -376,29 +454,24 @@ runs_from_flat(const runs_flat *f, char *err, size_t errlen)
 
 	if (runs_valid(f, err, errlen) != 0)
 		return NULL;
-	if ((rl = calloc(1, sizeof *rl)) == NULL ||
-	    (f->nrec > 0 &&
-	     (rl->b = calloc((size_t)f->nrec, sizeof *rl->b)) == NULL)) {
-		free(rl);
+	if ((rl = calloc(1, sizeof *rl)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return NULL;
 	}
 	rl->first = rl->n = f->first;
-	rl->cap = f->nrec;
 	rl->pending = f->pending != 0;
 	memcpy(rl->mode, f->mode, sizeof rl->mode);
 	rl->mode[sizeof rl->mode - 1] = '\0';
 	for (int i = 0; i < f->nrec; i++) {
 		const run_record *r = &f->r[i];
+		struct run_block *b = blk_make(r, f->ev + r->ev0, r->n_events,
+		                               f->al + r->al0, r->n_alarms);
 
-		rl->b[i] = blk_make(r, f->ev + r->ev0, r->n_events, f->al + r->al0,
-		                    r->n_alarms);
-		if (rl->b[i] == NULL) {
+		if (b == NULL || runs_append(rl, b) != 0) {
 			runs_free(rl);
 			snprintf(err, errlen, "out of memory");
 			return NULL;
 		}
-		rl->n++;
 	}
 	return rl;
 }

@@ -42,18 +42,23 @@ typedef struct run_record {
 	int al0, n_alarms;       /* the same for its alarms */
 } run_record;
 
-/* The records, each in a block of its own shared by every copy of the
- * list (a snapshot, a backtrack point): a record is written only while it
- * is the current start's, and a shared one is copied first.  So copying
- * the list copies RUNS_KEEP pointers at most, never the records.  The
- * CLI is one thread: the blocks' counts are plain ints. */
-struct run_block;
+/* The records, each in a block of its own, RUN_CHUNK blocks to a chunk;
+ * chunks and blocks are shared by every copy of the list (a snapshot, a
+ * backtrack point) and counted.  A record is written only while it is the
+ * current start's, and a shared chunk or record is copied first; so
+ * copying the list counts RUNS_CHUNKS chunks at most, never the records.
+ * The CLI is one thread: the counts are plain ints. */
+#define RUN_CHUNK 50
+#define RUNS_CHUNKS (RUNS_KEEP / RUN_CHUNK + 2)
+
+struct run_chunk;
 
 typedef struct runs_list {
 	int n;                   /* starts recorded in this session */
 	int first;               /* records first .. n - 1 are kept */
-	int cap;
-	struct run_block **b;    /* b[i - first]: record i */
+	int nc;                  /* chunks: all full but the last */
+	int skip;                /* records of c[0] no longer kept */
+	struct run_chunk *c[RUNS_CHUNKS];
 	int pending;             /* ctx->sim is a start not yet recorded */
 	char mode[24];           /* its mode */
 	const void *last_sim;    /* the simulation of record n - 1, compared
