@@ -173,6 +173,12 @@ as_sim *as_sim_new(const as_scenario *sc, char *err, size_t errlen);
  * below vacuum or at no temperature. */
 as_sim *as_sim_new_bottle(const as_scenario *sc, const as_bottle *b,
                           char *err, size_t errlen);
+/* as_sim_new_bottle, sharing like's model (its catalogue and engine
+ * tables, built once from the scenario) when sc would build the same one
+ * (like may be NULL): the same simulation, made without rebuilding the
+ * tables. */
+as_sim *as_sim_new_like(const as_scenario *sc, const as_bottle *b,
+                        const as_sim *like, char *err, size_t errlen);
 /* The bottle as s leaves it for the next start: its pressure now, its
  * temperature now when keep_temperature, else back at the scenario's
  * tank.temperature; the starts it has given, s's own included once its
@@ -189,14 +195,26 @@ int as_sim_refill(as_sim *s, char *err, size_t errlen);
  * the original give the same numbers to the bit. */
 as_sim *as_sim_dup(const as_sim *s);
 void as_sim_free(as_sim *s);
+/* The bytes a copy of s holds of its own (the state and its event log;
+ * the model it shares is not counted), for the benchmarks. */
+size_t as_sim_state_bytes(const as_sim *s);
 
 /* An image of the value as bytes (malloc'd, *len set), for a snapshot
  * file; NULL when out of memory.  An image reads back only into the same
- * build of airstart (the format is the struct itself, checked by size and
- * version), and what it reads back continues bit for bit. */
+ * build of airstart (the format is the struct itself, checked by a
+ * fingerprint of its layout), and what it reads back continues bit for
+ * bit. */
 void *as_sim_image(const as_sim *s, size_t *len);
 as_sim *as_sim_from_image(const void *img, size_t len, char *err,
                           size_t errlen);
+/* The same, the image's starter catalogue left out when it is base's
+ * (the file keeps base beside it); reading it back needs that base (NULL:
+ * the image must carry its own).  The simulation's shared model is
+ * rebuilt from the image and checked against the checksum saved. */
+void *as_sim_image_on(const as_sim *s, const as_scenario *base, size_t *len);
+as_sim *as_sim_from_image_on(const void *img, size_t len,
+                             const as_scenario *base, char *err,
+                             size_t errlen);
 
 /* Checkpoint: fn is called with the whole simulation at the end of the
  * first integrator step at or past every multiple of dt seconds (a step

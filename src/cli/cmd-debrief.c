@@ -152,9 +152,11 @@ dbf_write_text(FILE *fp, const void *ud)
 	        j->rl->n == 1 ? "" : "s", lg->blows_total,
 	        lg->blows_total == 1 ? "" : "s", when);
 	dbf_blows_text(fp, lg, 0);
-	for (int i = 0; i < j->rl->n; i++) {
-		dbf_start_text(fp, j->rl, &j->rl->r[i]);
-		dbf_blows_text(fp, lg, j->rl->r[i].number);
+	for (int i = j->rl->first; i < j->rl->n; i++) {
+		const run_record *r = runs_at(j->rl, i);
+
+		dbf_start_text(fp, j->rl, r);
+		dbf_blows_text(fp, lg, r->number);
 	}
 	if (lg->blows_total > lg->nblows)
 		fprintf(fp, "... %d more blow-throughs (the record keeps the "
@@ -198,8 +200,8 @@ dbf_write_csv(FILE *fp, const void *ud)
 	as_metrics_csv_header(row, sizeof row);
 	fprintf(fp, "start,mode,settings,faults,score,alarms,alarms_unacked,"
 	        "events,%s\n", row);
-	for (int i = 0; i < j->rl->n; i++) {
-		const run_record *r = &j->rl->r[i];
+	for (int i = j->rl->first; i < j->rl->n; i++) {
+		const run_record *r = runs_at(j->rl, i);
 		int unacked = 0;
 
 		for (int k = 0; k < r->n_alarms; k++)

@@ -63,7 +63,8 @@ const cmd_entry cmd_onerror_entry = {
 };
 const cmd_entry cmd_runs_entry = {
 	"runs", NULL, "report", 0, 0, "",
-	"the starts of this session, one line each", ses_runs,
+	"the starts of this session, one line each (the last 1000 kept)",
+	ses_runs,
 	NULL, NULL
 };
 
@@ -122,7 +123,10 @@ static int
 ses_rest(cmd_ctx *ctx)
 {
 	char err[256];
-	as_sim *fresh = as_sim_new(ctx->sc, err, sizeof err);
+	/* the model of the simulation it replaces, when the scenario would
+	 * build the same one, is shared rather than built again */
+	as_sim *fresh = as_sim_new_like(ctx->sc, NULL, ctx->sim, err,
+	                                sizeof err);
 
 	if (fresh == NULL)
 		return ctx_error(ctx, "%s", err);
@@ -282,8 +286,11 @@ ses_runs(cmd_ctx *ctx, int argc, char **argv)
 	}
 	ctx_printf(ctx, "  #  scenario    mode    bottle_start  bottle_end  "
 	           "air_used   fuel-on   outcome\n");
-	for (i = 0; i < rl->n; i++) {
-		const run_record *r = &rl->r[i];
+	if (rl->first > 0)
+		ctx_printf(ctx, "  (starts 1-%d not kept: the session keeps the "
+		           "last %d records)\n", rl->first, RUNS_KEEP);
+	for (i = rl->first; i < rl->n; i++) {
+		const run_record *r = runs_at(rl, i);
 
 		if (isnan(r->t_fuel_on_s))
 			snprintf(fo, sizeof fo, "-");
