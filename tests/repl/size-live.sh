@@ -3,9 +3,11 @@
 # take the volume `size 6 --from 30 bar' prints, then six live starts at
 # it as a lesson makes them (start; run; stop; run), the low-air
 # interlock on: all six are made and succeed, none is refused, and `air'
-# before the first says 6 of 6.  Then the same from the volume size names
-# as failing: the sixth start is refused by the low-air interlock, where
-# size's campaign stopped.  (Before the predicate `size' answered 1.7969
+# before the first says 6 of 6.  Then, on a receiver without the room's
+# heat (tank.heat_tau 0), where a live start takes the receiver cold as
+# the last left it, from the failing volume of `size --keep-temperature'
+# (the same rule between starts): the sixth start is refused by the
+# low-air interlock, where size's campaign stopped.  (Before the predicate `size' answered 1.7969
 # m3, from which the sixth start was refused at 14.23 bar.)  Needs no
 # terminal.
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-sizelive.XXXXXX") || exit 1
@@ -13,11 +15,14 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 
 "$airstart" -q -c 'size 6 --from 30 bar' </dev/null >"$tmp/size" 2>&1
 v=$(awk '$1 == "onoff" { print $2 }' "$tmp/size")
-bad=$(awk '$1 == "onoff" { print $3 }' "$tmp/size")
+"$airstart" -q -c 'set tank.heat_tau 0; size 6 --from 30 bar --keep-temperature' \
+	</dev/null >"$tmp/size-cold" 2>&1
+bad=$(awk '$1 == "onoff" { print $3 }' "$tmp/size-cold")
 [ -n "$v" ] && [ -n "$bad" ] || { echo "size gave no onoff volume:"; cat "$tmp/size"; exit 1; }
 
 live() {
 	{ echo "set tank.volume $1 m3"; echo "set tank.pressure 30 bar"
+	  [ -n "${2:-}" ] && echo "$2"
 	  echo "onerror continue"; echo air
 	  for _ in 1 2 3 4 5 6; do printf 'start\nrun\nstop\nrun\n'; done
 	  echo runs; } >"$tmp/live.air"
@@ -36,7 +41,7 @@ grep -q '^low-air interlock on: ' "$tmp/size" ||
 grep -q '^starts remaining 6 of 6 required from 30.00 bar' "$tmp/live" ||
 	{ echo "air before the first start does not say 6 of 6:"; grep remaining "$tmp/live"; exit 1; }
 
-live "$bad"
+live "$bad" "set tank.heat_tau 0"
 ok=$(grep -cE '^ *[0-9]+ .*success' "$tmp/live")
 if [ "$ok" -ne 5 ] || ! grep -q 'start refused by the low-air interlock' "$tmp/live"; then
 	echo "at the failing volume $bad m3 want 5 starts and the sixth refused by low air, got $ok:"

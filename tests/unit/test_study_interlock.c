@@ -59,6 +59,12 @@ at(double volume_m3, double bar)
 	set(sc, "tank.volume", v);
 	snprintf(v, sizeof v, "%.6f bar", bar);
 	set(sc, "tank.pressure", v);
+	/* the live starts below coast 30 s between presses; the room's heat
+	 * would give the receiver back part of its pressure in that time,
+	 * which the studies' default rule (the thesis's reset) leaves out:
+	 * the counts are compared on a receiver that keeps its heat, so the
+	 * coast changes nothing and only the predicate is under test */
+	set(sc, "tank.heat_tau", "0");
 	return sc;
 }
 
