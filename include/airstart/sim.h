@@ -351,6 +351,10 @@ const char *as_seq_state_name(as_seq_state st);   /* "PURGING" */
 const char *as_event_name(as_event_kind k);       /* "fuel-on" */
 /* What the event means, one line, lower case, no full stop. */
 const char *as_event_help(as_event_kind k);
+/* Nonzero for an event that names a cause the instructor put in (a
+ * fault acting or removed), which a trainee's panel never shows; 0 for
+ * what the plant's instruments, alarms and sequence show. */
+int as_event_is_cause(as_event_kind k);
 /* Parse an event name ("fuel-on", "disengage", ...); -1 when unknown. */
 int as_event_parse(const char *name);
 

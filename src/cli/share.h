@@ -3,7 +3,7 @@
  * Unix-domain socket in a directory only the user can open (mode 0700),
  * and up to SHARE_MAX_TRAINEES trainee terminals of the same user join it
  * (`airstart --join PATH').  Each gets the control room's panel as frames
- * (filtered: nothing of the instructor's prepared faults) and may send
+ * (filtered: no event that names a fault, share_event_shown) and may send
  * the commands a control room has (start, stop, purge, ack, ...), which
  * run in the instructor's session; anything else is refused with the
  * reason.
@@ -59,10 +59,14 @@ int share_poll(cmd_ctx *ctx, char *note, size_t notelen);
  * trainee's view") in why. */
 int share_trainee_allowed(const char *line, char *why, size_t whylen);
 
-/* The trainee's copy of a snapshot of sim (ctx's session): the events of
- * the instructor's faults the trainee must not see are taken out (an
- * exercise's prepared fault until it acts, and the removal of one never
- * seen to act); the newest TUI_EVENTS of the rest stay. */
+/* Whether a trainee may see event ev: not when it names a cause (the
+ * engine's as_event_is_cause: a fault acting or removed, whoever gave
+ * it).  The one filter of the frames and the answers a trainee gets. */
+int share_event_shown(const as_event *ev);
+
+/* The trainee's copy of a snapshot of sim (ctx's session): the events
+ * share_event_shown refuses taken out, the newest TUI_EVENTS of the rest
+ * kept, and no misfire mask. */
 void share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn);
 
 #endif

@@ -24,7 +24,6 @@
 #define SHARE_EST_BAR 0.1        /* re-count the starts left when the
                                     bottle moved this much, bar */
 #define SHARE_EST_WALL_S 1.0     /* ... at most once a second */
-#define SHARE_SEEN 64            /* fault ids remembered as shown */
 
 /* A control room's commands: what a trainee at the panel may do. */
 static const char *const share_allowed[] = {
@@ -116,51 +115,28 @@ share_trainee_allowed(const char *line, char *why, size_t whylen)
 	return 0;
 }
 
-/* Whether an exercise's prepared fault of this id has yet to act: the
- * trainee's view hides it, whatever view the instructor has. */
-static int
-sh_fault_hidden(const cmd_ctx *ctx, int id)
+/*
+ * The one filter of what reaches a trainee, frames and answers alike:
+ * the engine says which events are causes (as_event_is_cause: a fault
+ * acting or taken out, whoever gave it, exercise or `f' menu); the
+ * trainee sees their symptoms on the gauges, in the alarms and in the
+ * sequence's own events, never the cause by name.
+ */
+int
+share_event_shown(const as_event *ev)
 {
-	if (ctx->ex.state == EX_NONE)
-		return 0;
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (ctx->ex.fault[i].id == id)
-			return !ctx->ex.fault[i].revealed;
-	return 0;
-}
-
-/* An event the trainee may see; shown[] is the fault ids whose acting
- * was shown so far (a removal is shown only of a fault seen acting). */
-static int
-sh_event_shown(const cmd_ctx *ctx, const as_event *ev, int *shown, int *nshown)
-{
-	int id, i;
-
-	if (ev->kind != AS_EV_FAULT && ev->kind != AS_EV_FAULT_CLEARED)
-		return 1;
-	if (sscanf(ev->text, "#%d", &id) != 1)
-		return 0;
-	if (ev->kind == AS_EV_FAULT) {
-		if (sh_fault_hidden(ctx, id))
-			return 0;
-		if (*nshown < SHARE_SEEN)
-			shown[(*nshown)++] = id;
-		return 1;
-	}
-	for (i = 0; i < *nshown; i++)
-		if (shown[i] == id)
-			return 1;
-	return 0;
+	return !as_event_is_cause(ev->kind);
 }
 
 void
 share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
 {
-	int shown[SHARE_SEEN], nshown = 0, n = as_sim_event_count(sim), i;
+	int n = as_sim_event_count(sim), i;
 	int keep[TUI_EVENTS], kept = 0;   /* a ring of the newest kept */
 
+	(void)ctx;
 	for (i = 0; i < n; i++)
-		if (sh_event_shown(ctx, as_sim_event_at(sim, i), shown, &nshown))
+		if (share_event_shown(as_sim_event_at(sim, i)))
 			keep[kept++ % TUI_EVENTS] = i;
 	sn->ev_total = kept;
 	sn->nev = kept < TUI_EVENTS ? kept : TUI_EVENTS;
@@ -253,16 +229,45 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	return memcmp(f, sv->sent, sizeof *f) != 0;
 }
 
+/* A batch trainee's answer: the events its command logged (from event
+ * first of the session's start, those share_event_shown lets through),
+ * then what the command said.  A panel lists the events from its frames
+ * and gets the command's text alone.  Returns a string to free, or NULL
+ * (out of memory). */
+static char *
+sh_answer(const cmd_ctx *ctx, const share_peer *p, int first,
+          const char *said)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&text, &len);
+	int n = ctx->sim != NULL ? as_sim_event_count(ctx->sim) : 0;
+
+	if (m == NULL)
+		return NULL;
+	for (int i = first; !p->panel && !ctx->quiet && i < n; i++) {
+		const as_event *ev = as_sim_event_at(ctx->sim, i);
+
+		if (!share_event_shown(ev))
+			continue;
+		fprintf(m, "%8.3f s  %-14s  %s\n", ev->t, as_event_name(ev->kind),
+		        ev->text);
+	}
+	fputs(said != NULL ? said : "", m);
+	fclose(m);
+	return text;
+}
+
 void
 share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                const char *line)
 {
 	int ostatus = ctx->status, oview = ctx->trainee_view;
 	int opane = ctx->event_pane;
-	int oshown = ctx->events_shown, st;
+	int oshown = ctx->events_shown, st, first;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
-	char why[320], *buf = NULL;
+	char why[320], *buf = NULL, *text;
 	size_t len;
 
 	if (!share_trainee_allowed(line, why, sizeof why)) {
@@ -272,28 +277,33 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	}
 	/* typed at the panel: errors read `error: msg'; the instructor's
 	 * exit status and the events the prompt has still to print stay
-	 * the instructor's; the command sees the trainee's view */
+	 * the instructor's; the command sees the trainee's view, and prints
+	 * no event itself: the answer has those the filter lets through */
+	first = osim != NULL ? as_sim_event_count(osim) : 0;
 	ctx->trainee_view = 1;
-	ctx->event_pane = p->panel;   /* a panel lists them itself */
+	ctx->event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
-	len = buf != NULL ? strlen(buf) : 0;
 	ctx->line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
 	ctx->event_pane = opane;
 	/* the instructor's prompt prints what the trainee's command logged
 	 * (all of a new start's events) with its next command that does */
+	if (ctx->sim != osim)
+		first = 0;
 	ctx->events_shown = ctx->sim == osim ? oshown : 0;
-	while (buf != NULL && len > 0 && buf[len - 1] == '\n')
-		buf[--len] = '\0';
-	if (buf == NULL || len == 0)
+	text = sh_answer(ctx, p, first, buf);
+	free(buf);
+	len = text != NULL ? strlen(text) : 0;
+	while (len > 0 && text[len - 1] == '\n')
+		text[--len] = '\0';
+	if (len == 0)
 		snprintf(why, sizeof why, "%s: %s", line, st == CMD_OK ? "ok" :
 		         "failed");
-	(void)share_queue(p, SHARE_TEXT, buf != NULL && len > 0 ? buf : why,
-	                  buf != NULL && len > 0 ?
+	(void)share_queue(p, SHARE_TEXT, len > 0 ? text : why, len > 0 ?
 	                  (len < SHARE_TEXT_MAX ? len : SHARE_TEXT_MAX) :
 	                  strlen(why));
-	free(buf);
+	free(text);
 	share_note(sv, "share: trainee %d ran '%s': %s", p->no, line,
 	           st == CMD_OK ? "ok" : "failed");
 	sv->ran = 1;

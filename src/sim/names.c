@@ -73,6 +73,15 @@ as_event_help(as_event_kind k)
 	return event_help[k];
 }
 
+/* Causes are what the instructor did to the plant (a fault acting, or
+ * taken out); a control room's panel shows their symptoms only, through
+ * its instruments, alarms and the sequence's events. */
+int
+as_event_is_cause(as_event_kind k)
+{
+	return k == AS_EV_FAULT || k == AS_EV_FAULT_CLEARED;
+}
+
 int
 as_event_parse(const char *name)
 {

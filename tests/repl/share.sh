@@ -62,6 +62,17 @@ for want in "^t 0\.000 s  speed" \
 done
 wait_for "share: trainee 1 ran 'stop': ok"
 wait_for "share: trainee 1: 'inject misfire 3' refused"
+# a fault the instructor gives acts in the trainee's start: its answer
+# has the start's events and never the fault's name
+keys 'run' Enter
+wait_for 'STOPPED'
+keys 'inject leak 0.05' Enter
+wait_for 'fault #1 prepared: leak'
+out=$(printf 'start\nstop\n' | "$airstart" --join "$ssock" 2>&1) || fail "join exited $?: $out"
+echo "$out" | grep -Eq '^ +0\.000 s  start  +start: bottle' ||
+	fail "the trainee's start without its events: $out"
+echo "$out" | grep -Eiq 'fault|leak' && fail "the trainee's answer names the fault: $out"
+keys 'clear all' Enter
 keys 'show tank.pressure' Enter
 wait_for '^tank\.pressure +24\.9 bar'
 keys 'share' Enter

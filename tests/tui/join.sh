@@ -4,7 +4,7 @@
 # first combustion) is hidden from the trainee, and shares the session; a
 # second terminal joins it with `airstart --join'.  The trainee's start
 # runs in the instructor's session and shows on the trainee's panel with
-# nothing of the fault until it acts; the trainee's `inject' is refused
+# nothing of the fault, before or after it acts; the trainee's `inject' is refused
 # on its screen; the trainee leaving leaves the instructor's prompt
 # working, and the instructor leaving makes a trainee's terminal leave
 # cleanly.  Then `watch --trainee': the local panel in the trainee's view.
@@ -71,11 +71,18 @@ tmx send-keys -t ins:1 p
 tui_wait ins:1 "p: not a key of the trainee's view" || r=fail
 tui_check $r "inject is refused on the trainee's screen; no pause key there"
 
-# to the end: the fault acts at the first combustion, and only then shows
+# to the end: the fault acts at the first combustion; the instructor's
+# prompt names it, the trainee's panel shows its symptoms only (the
+# sequence's events, the gas), never the fault
 r=ok
 tmx send-keys -t ins:0 'run' Enter
-tui_wait ins:1 'fault +#2 misfire 1,4,7' || r=fail
-tui_check $r "the prepared fault shows on the trainee's panel once it acts"
+tui_wait ins:0 'fault +#2 +misfire 1,4,7' || r=fail
+tui_wait ins:1 'ignition +first combustion' || r=fail
+tui_wait ins:1 'success +running on its own' || r=fail
+tui_cap ins:1 | grep -Eiq 'fault +#?[0-9]|misfire +([0-9]|all)' &&
+	{ r=fail; echo "    the trainee's panel names the fault that acts:" >&2;
+	  tui_cap ins:1 | sed 's/^/    | /' >&2; }
+tui_check $r "a fault that acts shows its symptoms on the trainee's panel, never its name"
 
 r=ok
 tmx send-keys -t ins:1 q
