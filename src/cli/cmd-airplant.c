@@ -17,14 +17,16 @@ static int ap_receiver(cmd_ctx *, int, char **);
 const cmd_entry cmd_receiver_entry = {
 	"receiver", NULL, "sequence", 0, 1, "[1|2|both]",
 	"select the receiver the starter draws on (tank.count 2)", ap_receiver,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 
 const cmd_entry cmd_compressor_entry = {
 	"compressor", NULL, "sequence", 0, 1, "[on|off|auto]",
 	"switch the compressor that recharges the receiver; no word: its state",
 	ap_compressor,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 
 /* A simulation nothing has happened to yet (no start, no time run: the
@@ -42,7 +44,8 @@ const cmd_entry cmd_air_entry = {
 	"air", NULL, "sequence", 0, 0, "",
 	"the air plant: receiver, compressor, starts remaining of required",
 	ap_air,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 int

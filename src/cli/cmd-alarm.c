@@ -17,12 +17,14 @@ const cmd_entry cmd_alarms_entry = {
 	"alarms", NULL, "alarms", 0, 0, "",
 	"the alarms of the start: kind, state, raised/acked/cleared times",
 	alm_alarms,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 const cmd_entry cmd_ack_entry = {
 	"ack", NULL, "alarms", 1, 1, "ID|all",
 	"acknowledge alarm ID, or every unacknowledged one", alm_ack,
-	cpl_args_ack, NULL
+	cpl_args_ack, NULL,
+	.flags = CMD_TRAINEE,
 };
 
 /* " 1.234 s" or " -" for a time not reached. */

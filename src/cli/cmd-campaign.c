@@ -72,13 +72,15 @@ const cmd_entry cmd_campaign_entry = {
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
 	"consecutive starts from the bottle until one fails; --ensemble N: "
 	"their spread over drawn catalogues and friction", camp_campaign,
-	cpl_args_options, camp_campaign_opts
+	cpl_args_options, camp_campaign_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 const cmd_entry cmd_size_entry = {
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
 	"least bottle volume for N consecutive starts; --ensemble N: its "
 	"spread", camp_size,
-	cpl_args_size, camp_size_opts
+	cpl_args_size, camp_size_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 /* The human table: the columns that tell a campaign's story, each as wide

@@ -41,7 +41,8 @@ const cmd_entry cmd_compare_entry = {
 	"control modes side by side, a row per revolution; or designs: "
 	"NAME=V1,V2... or FILE.ini...",
 	cmp_compare,
-	cpl_args_compare, cmp_opts
+	cpl_args_compare, cmp_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 /* The columns of one mode, in the units their names carry. */

@@ -33,7 +33,8 @@ const cmd_entry cmd_debrief_entry = {
 	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
 	"the session's record: each start's settings, faults, alarms, "
 	"events, metrics", dbf_debrief,
-	NULL, dbf_opts
+	NULL, dbf_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 typedef struct dbf_job {

@@ -23,23 +23,27 @@ const cmd_entry cmd_exercise_entry = {
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 const cmd_entry cmd_score_entry = {
 	"score", NULL, "exercises", 0, 0, "",
 	"the exercise's score and its breakdown of penalties", ex_score,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 const cmd_entry cmd_trainee_entry = {
 	"trainee", NULL, "exercises", 1, -1, "NAME",
 	"the trainee's name, for the results file", ex_trainee,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_view_entry = {
 	"view", NULL, "exercises", 0, 1, "[trainee|instructor]",
 	"whose view: the trainee's hides the exercise's prepared faults",
 	ex_view,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 /* `help exercise': the directives, one line each. */
@@ -51,6 +55,8 @@ const char *const cmd_exercise_help[] = {
 	"  exercise objective TEXT           one objective (up to 6)",
 	"  exercise fault NAME FAULT         a prepared fault under NAME, in "
 	"'inject' words",
+	"  exercise allow COMMAND...         a joined trainee may run these "
+	"too",
 	"  exercise limit VAR >=|<= V weight W   W points per second outside; "
 	"VAR:",
 	"                                    speed (rpm), bottle, pipe, starter "
@@ -401,6 +407,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		return ex_limit(ctx, argc, argv);
 	if (strcmp(d, "fault") == 0)
 		return ex_prepare(ctx, argc, argv);
+	if (strcmp(d, "allow") == 0)
+		return share_exercise_allow(ctx, argc, argv);
 	if (argc < 3)
 		return ctx_error(ctx, "exercise %s: an argument is missing; see "
 		                 "'help exercise'", d);
@@ -482,8 +490,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_OK;
 	}
 	return ctx_error(ctx, "exercise: unknown directive '%s'; use title, "
-	                 "objective, fault, limit, ack-within, penalty, abort, "
-	                 "time-limit, pass, results, begin, end, or a FILE "
+	                 "objective, fault, allow, limit, ack-within, penalty, "
+	                 "abort, time-limit, pass, results, begin, end, or a FILE "
 	                 "(with a . or /)", d);
 }
 

@@ -16,18 +16,21 @@ const cmd_entry cmd_arm_entry = {
 	"arm", NULL, "exercises", 1, 1, "NAME",
 	"prepare an exercise fault again for every start, at its trigger",
 	xf_arm,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_disarm_entry = {
 	"disarm", NULL, "exercises", 1, 1, "NAME",
 	"take an exercise fault out of every start (its effect ends now)",
 	xf_arm,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_fire_entry = {
 	"fire", NULL, "exercises", 1, 1, "NAME",
 	"apply an exercise fault now, in the start under way", xf_arm,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 static ex_fault *

@@ -21,17 +21,20 @@ const cmd_entry cmd_inject_entry = {
 	"KIND ARGS [WHEN] [for T]",
 	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
 	flt_inject,
-	cpl_args_inject, NULL
+	cpl_args_inject, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_faults_entry = {
 	"faults", NULL, "faults", 0, 0, "",
 	"the prepared faults, and their state in the start", flt_faults,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_clear_entry = {
 	"clear", NULL, "faults", 1, 1, "ID|all",
 	"remove a prepared fault (or all), undoing its effect", flt_clear,
-	cpl_args_clear, NULL
+	cpl_args_clear, NULL,
+	.flags = 0,
 };
 
 /* `help inject' after the fault words: the triggers, one line each. */

@@ -51,13 +51,15 @@ const cmd_entry cmd_record_entry = {
 	"record", NULL, "session", 0, 1, "[FILE | off]",
 	"journal every command and event to FILE, flushed as they happen",
 	jr_record,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 const cmd_entry cmd_replay_entry = {
 	"replay", NULL, "session", 1, 1, "FILE",
 	"play a journal back from its start and check every event comes again",
 	jr_replay,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 static double

@@ -26,27 +26,32 @@ static int misc_source(cmd_ctx *, int, char **);
 const cmd_entry cmd_echo_entry = {
 	"echo", NULL, "session", 0, -1, "[TEXT...]",
 	"print the words", misc_echo,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_source_entry = {
 	"source", NULL, "session", 1, 1, "FILE",
 	"run the commands of a script file here", misc_source,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 const cmd_entry cmd_help_entry = {
 	"help", NULL, "session", 0, 1, "[COMMAND | params | units]",
 	"the commands, one command, the parameters or the units", misc_help,
-	cpl_args_help, NULL
+	cpl_args_help, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_version_entry = {
 	"version", NULL, "session", 0, 0, "",
 	"print the version", misc_version,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_quit_entry = {
 	"quit", "exit", "session", 0, 0, "",
 	"leave airstart", misc_quit,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 static int

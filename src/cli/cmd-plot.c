@@ -59,7 +59,8 @@ const cmd_entry cmd_plot_entry = {
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
 	plot_cmd,
-	cpl_args_plot, plot_opts
+	cpl_args_plot, plot_opts,
+	.flags = 0,
 };
 
 #define PLOT_SVG_W 800

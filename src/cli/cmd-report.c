@@ -37,13 +37,15 @@ const cmd_entry cmd_report_entry = {
 	"report", NULL, "report", 0, -1, "[--csv | --html FILE]",
 	"the metrics of the current start; --html: the session as a page",
 	rep_report,
-	cpl_args_report, rep_opts
+	cpl_args_report, rep_opts,
+	.flags = 0,
 };
 const cmd_entry cmd_expect_entry = {
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
 	"check a metric or a campaign; a failure exits 1",
 	rep_expect,
-	cpl_args_expect, NULL
+	cpl_args_expect, NULL,
+	.flags = 0,
 };
 
 enum rep_op { OP_EQ, OP_NE, OP_LT, OP_LE, OP_GT, OP_GE };

@@ -2,7 +2,9 @@
  * cmd-sandbox.c - the commands the fuzz targets (fuzz/) may not run: random
  * input must not write or read files (the loaders have targets of their
  * own), wait on a terminal, a socket or stdin, or start the campaigns that
- * run many starts.  Only a context with sandbox.on asks; the front ends
+ * run many starts.  A command refused whatever its words says so in its
+ * entry (CMD_SANDBOX_REFUSED); the words that make others refused are
+ * checked here.  Only a context with sandbox.on asks; the front ends
  * never set it.
  */
 #include "cli/cmd.h"
@@ -11,36 +13,15 @@
 
 #include "airstart/params.h"
 
-/* Commands refused whatever their words. */
-static const cmd_entry *const sandbox_refused[] = {
-	&cmd_load_entry,        /* reads a file */
-	&cmd_save_entry,        /* writes one */
-	&cmd_watch_entry,       /* a terminal, or a line a second for ever */
-	&cmd_exercise_entry,    /* reads a file; writes results */
-	&cmd_share_entry,       /* a socket */
-	&cmd_join_entry,
-	&cmd_debrief_entry,     /* writes FILE */
-	&cmd_record_entry,
-	&cmd_replay_entry,
-	&cmd_campaign_entry,    /* many starts each */
-	&cmd_compare_entry,
-	&cmd_size_entry,
-	&cmd_sensitivity_entry,
-	&cmd_sweep_entry,
-	&cmd_air_entry,         /* whole starts until one fails */
-	&cmd_source_entry,      /* a file, or stdin with '-' */
-};
-
 int
 cmd_sandbox_check(cmd_ctx *ctx, const cmd_entry *ce, int argc, char **argv)
 {
-	size_t i;
 	int k;
 
-	for (i = 0; i < sizeof sandbox_refused / sizeof sandbox_refused[0]; i++)
-		if (ce == sandbox_refused[i])
-			return ctx_error(ctx, "%s: not run in the fuzz sandbox",
-			                 ce->name);
+	/* refused whatever their words: the entry says (CMD_SANDBOX_REFUSED) */
+	if (ce->flags & CMD_SANDBOX_REFUSED)
+		return ctx_error(ctx, "%s: not run in the fuzz sandbox",
+		                 ce->name);
 	/* file words: `trace FILE' (but `trace off'), `snapshot save|load',
 	 * `plot ... --svg FILE' */
 	if ((ce == &cmd_trace_entry && strcmp(argv[1], "off") != 0) ||

@@ -32,7 +32,8 @@ const cmd_entry cmd_sensitivity_entry = {
 	"which parameter matters: each changed alone by --by F (10 %), "
 	"METRIC (a start's number, or starts) largest change first",
 	sens_exec,
-	cpl_args_sensitivity, sens_opts
+	cpl_args_sensitivity, sens_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 static void

@@ -25,33 +25,39 @@ static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 const cmd_entry cmd_start_entry = {
 	"start", NULL, "sequence", 0, 0, "",
 	"press the start button (a fresh start)", seq_start,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 const cmd_entry cmd_run_entry = {
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
 	"run to the start's end, for a time, to an event (until T: to time T "
 	"s)", seq_run,
-	cpl_args_run, NULL
+	cpl_args_run, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_step_entry = {
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
 	"advance a little: N revolutions, one by default", seq_step,
-	cpl_args_step, NULL
+	cpl_args_step, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_stop_entry = {
 	"stop", "abort", "sequence", 0, 0, "",
 	"operator stop: valve closed, gas off, the engine coasts", seq_stop,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 const cmd_entry cmd_status_entry = {
 	"status", NULL, "sequence", 0, 0, "",
 	"one line of gauges and the sequence state", seq_status,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_TRAINEE,
 };
 const cmd_entry cmd_events_entry = {
 	"events", NULL, "sequence", 0, 0, "",
 	"every event of the current start", seq_events,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
@@ -381,7 +387,9 @@ seq_events(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
 	n = as_sim_event_count(ctx->sim);
-	for (i = 0; i < n; i++)
-		seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
+	for (i = 0; i < n; i++)      /* the trainee's: symptoms, no causes */
+		if (!ctx->trainee_view ||
+		    !as_event_is_cause(as_sim_event_at(ctx->sim, i)->kind))
+			seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
 	return CMD_OK;
 }

@@ -31,7 +31,8 @@ static const cmd_opt *const ses_reset_opts[] = { &ses_opt_scenario, NULL };
 const cmd_entry cmd_save_entry = {
 	"save", NULL, "scenario", 1, 1, "FILE",
 	"write the scenario as a complete INI file (atomically)", ses_save,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 /* Two words, so that an unknown option after --scenario is named by the
  * parser rather than refused by the count. */
@@ -39,32 +40,38 @@ const cmd_entry cmd_reset_entry = {
 	"reset", NULL, "scenario", 0, 2, "[--scenario]",
 	"engine at rest, bottle full; --scenario: back to the file too",
 	ses_reset,
-	NULL, ses_reset_opts
+	NULL, ses_reset_opts,
+	.flags = 0,
 };
 const cmd_entry cmd_refill_entry = {
 	"refill", NULL, "sequence", 0, 0, "",
 	"fill the bottle to tank.pressure between starts", ses_refill,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_mode_entry = {
 	"mode", NULL, "control", 0, 1, "[MODE]",
 	"the controller mode (set control.mode MODE)", ses_mode,
-	cpl_args_mode, NULL
+	cpl_args_mode, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_fuel_logic_entry = {
 	"fuel-logic", NULL, "control", 0, 1, "[time|crank]",
 	"the fuel-on logic (set fuel.logic)", ses_fuel_logic,
-	cpl_args_fuel_logic, NULL
+	cpl_args_fuel_logic, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_onerror_entry = {
 	"onerror", NULL, "session", 0, 1, "[stop|continue]",
 	"what a script does after a failed command", ses_onerror,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_runs_entry = {
 	"runs", NULL, "report", 0, 0, "",
 	"the starts of this session, one line each", ses_runs,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 /* set NAME VALUE on a copy, so a refused value changes nothing. */

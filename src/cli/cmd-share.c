@@ -19,13 +19,15 @@ const cmd_entry cmd_share_entry = {
 	"share", NULL, "exercises", 0, 1, "[PATH|off]",
 	"let a trainee's terminal join this session (airstart --join PATH)",
 	share_exec,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 const cmd_entry cmd_join_entry = {
 	"join", NULL, "exercises", 1, 1, "PATH",
 	"this terminal becomes a trainee's panel of the session shared at PATH",
 	join_exec,
-	NULL, NULL
+	NULL, NULL,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 static int

@@ -25,31 +25,36 @@ static int snp_freeze(cmd_ctx *, int, char **);
 const cmd_entry cmd_freeze_entry = {
 	"freeze", NULL, "session", 0, 0, "",
 	"stop the clock (the dashboard's too) until 'run'", snp_freeze,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 const cmd_entry cmd_snapshot_entry = {
 	"snapshot", NULL, "session", 1, 3, "NAME | save|load ...",
 	"keep the whole session as NAME; save NAME FILE; load FILE [NAME]",
 	snp_snapshot,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_restore_entry = {
 	"restore", NULL, "session", 1, 1, "NAME",
 	"go back to snapshot NAME: the session exactly as it was",
 	snp_restore,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_snapshots_entry = {
 	"snapshots", NULL, "session", 0, 0, "",
 	"list the snapshots and the backtrack points", snp_list,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 const cmd_entry cmd_backtrack_entry = {
 	"backtrack", NULL, "session", 0, 3, "[N | every T | off]",
 	"the automatic points (every 10 s): list, roll back to one, interval",
 	snp_backtrack,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 /* Names are words a script can type back: letters, digits, - _ .

@@ -71,7 +71,8 @@ const cmd_entry cmd_sweep_entry = {
 	"--shard K/N runs a part, --merge FILE... joins the parts, "
 	"--ensemble N runs it per drawn member",
 	swp_sweep,
-	cpl_args_sweep, swp_opts
+	cpl_args_sweep, swp_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 typedef struct swp_args {

@@ -25,7 +25,8 @@ const cmd_entry cmd_trace_entry = {
 	"trace", NULL, "report", 1, 3, "FILE.csv [INTERVAL] | off",
 	"stream the gauges to CSV (every 10 ms)",
 	trc_trace,
-	NULL, NULL
+	NULL, NULL,
+	.flags = 0,
 };
 
 #define TRC_PI 3.14159265358979323846

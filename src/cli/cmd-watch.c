@@ -56,7 +56,8 @@ const cmd_entry cmd_watch_entry = {
 	"the live dashboard (a status line per second when not a terminal); "
 	"--replay FILE [--speed X] plays a journal back on it",
 	watch_exec,
-	NULL, watch_opts
+	NULL, watch_opts,
+	.flags = CMD_SANDBOX_REFUSED,
 };
 
 /* What the words of `watch' say (watch_read): its options in any order,

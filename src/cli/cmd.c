@@ -18,6 +18,7 @@
 
 static int cmd_prefix_of(const char *prefix, const char *word);
 static const char *cmd_suggest(const char *name, int *dist);
+static const cmd_entry *cmd_resolve(const char *name, int *nhit);
 
 /* In `help' order: groups appear in the order of their first command. */
 static const cmd_entry *const cmd_table[] = {
@@ -129,25 +130,43 @@ cmd_at(int i)
 	return i >= 0 && i < CMD_N ? cmd_table[i] : NULL;
 }
 
-const cmd_entry *
-cmd_lookup(const char *name)
+/*
+ * An exact name or alias always wins, so that adding a command never
+ * breaks a script that spells a name out; otherwise a prefix must pick a
+ * single command.  *nhit is how many the prefix matched (1 for an exact
+ * name), the first of them returned; NULL when none.
+ */
+static const cmd_entry *
+cmd_resolve(const char *name, int *nhit)
 {
 	const cmd_entry *hit = NULL;
-	int i, n = 0;
+	int i;
 
+	*nhit = 0;
 	for (i = 0; i < CMD_N; i++)
 		if (strcmp(name, cmd_table[i]->name) == 0 ||
 		    (cmd_table[i]->alias != NULL &&
-		     strcmp(name, cmd_table[i]->alias) == 0))
+		     strcmp(name, cmd_table[i]->alias) == 0)) {
+			*nhit = 1;
 			return cmd_table[i];
-	for (i = 0; *name != '\0' && i < CMD_N; i++) {
+		}
+	for (i = 0; *name != '\0' && i < CMD_N; i++)
 		if (cmd_prefix_of(name, cmd_table[i]->name) ||
 		    cmd_prefix_of(name, cmd_table[i]->alias)) {
-			hit = cmd_table[i];
-			n++;
+			if (hit == NULL)
+				hit = cmd_table[i];
+			(*nhit)++;
 		}
-	}
-	return n == 1 ? hit : NULL;
+	return hit;
+}
+
+const cmd_entry *
+cmd_lookup(const char *name)
+{
+	int n;
+	const cmd_entry *ce = cmd_resolve(name, &n);
+
+	return n == 1 ? ce : NULL;
 }
 
 int
@@ -171,44 +190,30 @@ cmd_join(int argc, char **argv, int from, char *buf, size_t len)
 	return 0;
 }
 
-/*
- * An exact name or alias always wins, so that adding a command never
- * breaks a script that spells a name out; otherwise a prefix must pick a
- * single command.  A suggestion is offered only when it is close enough to
- * be a likely typo rather than a different word.
- */
+/* A suggestion is offered only when it is close enough to be a likely
+ * typo rather than a different word. */
 const cmd_entry *
 cmd_find(cmd_ctx *ctx, const char *name)
 {
-	const cmd_entry *hit = NULL;
 	char list[256] = "";
-	int i, nhit = 0, dist;
+	int i, nhit, dist;
+	const cmd_entry *hit = cmd_resolve(name, &nhit);
 	const char *sug;
 
-	for (i = 0; i < CMD_N; i++) {
-		const cmd_entry *ce = cmd_table[i];
-
-		if (strcmp(name, ce->name) == 0 ||
-		    (ce->alias != NULL && strcmp(name, ce->alias) == 0))
-			return ce;
-	}
-	for (i = 0; *name != '\0' && i < CMD_N; i++) {
-		const cmd_entry *ce = cmd_table[i];
-
-		if (!cmd_prefix_of(name, ce->name) &&
-		    !cmd_prefix_of(name, ce->alias))
-			continue;
-		hit = ce;
-		nhit++;
-		if (strlen(list) + strlen(ce->name) + 3 < sizeof list) {
-			if (list[0] != '\0')
-				strcat(list, ", ");
-			strcat(list, ce->name);
-		}
-	}
 	if (nhit == 1)
 		return hit;
 	if (nhit > 1) {
+		for (i = 0; i < CMD_N; i++) {
+			const cmd_entry *ce = cmd_table[i];
+
+			if ((cmd_prefix_of(name, ce->name) ||
+			     cmd_prefix_of(name, ce->alias)) &&
+			    strlen(list) + strlen(ce->name) + 3 < sizeof list) {
+				if (list[0] != '\0')
+					strcat(list, ", ");
+				strcat(list, ce->name);
+			}
+		}
 		ctx_error(ctx, "ambiguous command '%s': %s", name, list);
 		return NULL;
 	}

@@ -18,6 +18,19 @@
  * enum cmd_status; on CMD_ERROR the command changed nothing. */
 typedef int (*cmd_exec_fn)(cmd_ctx *ctx, int argc, char **argv);
 
+/* A command's properties, in its entry (.flags), so that every gate
+ * asks the table rather than keeping a list of names of its own. */
+enum cmd_flags {
+	/* a control room's command: a trainee's panel may run it in the
+	 * instructor's session (share_frame.c); an exercise may allow more
+	 * (`exercise allow CMD') */
+	CMD_TRAINEE = 1u << 0,
+	/* refused whatever its words in the fuzz targets' sandbox: it reads
+	 * or writes files, waits on a terminal, a socket or stdin, or runs
+	 * many starts (cmd-sandbox.c checks the words of the rest) */
+	CMD_SANDBOX_REFUSED = 1u << 1
+};
+
 typedef struct cmd_entry {
 	const char *name;
 	const char *alias;      /* NULL or a second name kept for scripts */
@@ -33,6 +46,7 @@ typedef struct cmd_entry {
 	 * The command's parser, `help NAME', completion and the man page's
 	 * check read them here. */
 	const struct cmd_opt *const *opts;
+	unsigned flags;         /* enum cmd_flags; every entry says, 0: none */
 } cmd_entry;
 
 extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,
@@ -67,6 +81,13 @@ extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 extern const char *const cmd_exercise_help[];
 extern const cmd_entry cmd_compressor_entry, cmd_air_entry,
 	cmd_receiver_entry;   /* cmd-airplant.c */
+
+/* `exercise allow COMMAND...' (share_frame.c): the exercise lets a joined
+ * trainee run these too (kept in ctx->ex, named as the table names them);
+ * refused for an unknown command and for those that stay the
+ * instructor's (files, the terminal, sockets, many starts:
+ * CMD_SANDBOX_REFUSED; quit).  CMD_OK or reported. */
+int share_exercise_allow(cmd_ctx *ctx, int argc, char **argv);
 
 /* A simulation at rest for the next start or blow-through: on the bottle
  * and the interlock state ctx->sim leaves (a full bottle when nothing has
@@ -116,11 +137,12 @@ int cmd_count(void);
 const cmd_entry *cmd_at(int i);
 
 /* The command a name means, quietly: exact name or alias, else a unique
- * prefix of one; NULL for none or several. */
+ * prefix of one; NULL for none or several.  The one resolution of names:
+ * cmd_find, the trainee's gate and `exercise allow' use it. */
 const cmd_entry *cmd_lookup(const char *name);
 
-/* Resolve a name: exact name or alias, else a unique prefix.  Reports an
- * unknown (with a suggestion) or ambiguous name and returns NULL. */
+/* The same, reporting an unknown (with a suggestion) or ambiguous name
+ * (listing the commands it begins) and returning NULL. */
 const cmd_entry *cmd_find(cmd_ctx *ctx, const char *name);
 
 /* Resolve argv[0], check the argument count and run the command. */

@@ -16,6 +16,8 @@
 
 #define EX_FAULTS 8
 #define EX_OBJECTIVES 6
+#define EX_ALLOW 8              /* commands allowed to a trainee besides
+                                   a control room's */
 #define EX_RESULTS_DEFAULT "airstart-results.csv"
 
 enum ex_state {
@@ -46,6 +48,8 @@ typedef struct cmd_exercise {
 	char results[256];      /* CSV appended at the end; "" none */
 	ex_fault fault[EX_FAULTS];
 	int nfaults;
+	char allow[EX_ALLOW][24]; /* `exercise allow': command names */
+	int nallow;
 	int events_fed;         /* events of ctx->sim the assessment saw */
 	as_assess as;
 } cmd_exercise;

@@ -54,10 +54,12 @@ int share_trainees(const cmd_ctx *ctx);
  * trainee's command that itself polls) does nothing. */
 int share_poll(cmd_ctx *ctx, char *note, size_t notelen);
 
-/* Whether a trainee may run line: only the control room's commands, one
- * to a line.  1, or 0 with the reason ("inject: not allowed from the
- * trainee's view") in why. */
-int share_trainee_allowed(const char *line, char *why, size_t whylen);
+/* Whether a trainee may run line: a control room's commands (their
+ * entries' CMD_TRAINEE) and those ctx's exercise allows, one to a line.
+ * 1, or 0 with the reason ("inject: not allowed from the trainee's view
+ * (it has: start, stop, ...)") in why. */
+int share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
+                          size_t whylen);
 
 /* Whether a trainee may see event ev: not when it names a cause (the
  * engine's as_event_is_cause: a fault acting or removed, whoever gave

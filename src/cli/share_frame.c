@@ -2,9 +2,10 @@
  * share_frame.c - the session half of a shared session: the frame a
  * trainee's panel draws, built from the session as the instructor's
  * dashboard builds its own (the same snapshot and marks) and filtered so
- * that nothing of the instructor's prepared faults goes out; the
- * whitelist of a control room's commands; and a trainee's command run in
- * the session through the normal dispatcher, its output sent back.
+ * that no event naming a fault goes out; the gate of a trainee's
+ * commands (a control room's, CMD_TRAINEE in their entries, and what the
+ * exercise allows); and a trainee's command run in the session through
+ * the normal dispatcher, its output sent back.
  */
 #include "cli/share_impl.h"
 
@@ -25,12 +26,6 @@
                                     bottle moved this much, bar */
 #define SHARE_EST_WALL_S 1.0     /* ... at most once a second */
 
-/* A control room's commands: what a trainee at the panel may do. */
-static const char *const share_allowed[] = {
-	"start", "stop", "purge", "ack", "alarms", "turning-gear", "receiver",
-	"compressor", "status", "score", NULL
-};
-
 static void
 sh_sink(void *ud, const as_sample *smp)
 {
@@ -48,49 +43,42 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 		                on ? sv : NULL, TREND_BIN0);
 }
 
+/* Whether the exercise allows ce besides a control room's own. */
+static int
+sh_exercise_allows(const cmd_ctx *ctx, const cmd_entry *ce)
+{
+	for (int i = 0; ctx->ex.state != EX_NONE && i < ctx->ex.nallow; i++)
+		if (strcmp(ctx->ex.allow[i], ce->name) == 0)
+			return 1;
+	return 0;
+}
+
+static int
+sh_may(const cmd_ctx *ctx, const cmd_entry *ce)
+{
+	return ce != NULL && ((ce->flags & CMD_TRAINEE) ||
+	                      sh_exercise_allows(ctx, ce));
+}
+
+/* The commands a trainee has, in `help' order: the entries' word. */
 static const char *
-sh_allowed_list(char *buf, size_t len)
+sh_allowed_list(const cmd_ctx *ctx, char *buf, size_t len)
 {
 	size_t o = 0;
 
 	buf[0] = '\0';
-	for (int i = 0; share_allowed[i] != NULL && o < len; i++)
-		o += (size_t)snprintf(buf + o, len - o, "%s%s", i ? ", " : "",
-		                      share_allowed[i]);
+	for (int i = 0; i < cmd_count() && o < len; i++)
+		if (sh_may(ctx, cmd_at(i)))
+			o += (size_t)snprintf(buf + o, len - o, "%s%s",
+			                      o > 0 ? ", " : "", cmd_at(i)->name);
 	return buf;
 }
 
-/* The command a word names, as the dispatcher resolves it (exact name or
- * alias, else a unique prefix); NULL when none or several. */
-static const cmd_entry *
-sh_resolve(const char *w)
-{
-	const cmd_entry *hit = NULL;
-	int i, n = 0;
-
-	for (i = 0; i < cmd_count(); i++) {
-		const cmd_entry *ce = cmd_at(i);
-
-		if (strcmp(w, ce->name) == 0 ||
-		    (ce->alias != NULL && strcmp(w, ce->alias) == 0))
-			return ce;
-	}
-	for (i = 0; *w != '\0' && i < cmd_count(); i++) {
-		const cmd_entry *ce = cmd_at(i);
-
-		if (strncmp(w, ce->name, strlen(w)) == 0 ||
-		    (ce->alias != NULL && strncmp(w, ce->alias, strlen(w)) == 0)) {
-			hit = ce;
-			n++;
-		}
-	}
-	return n == 1 ? hit : NULL;
-}
-
 int
-share_trainee_allowed(const char *line, char *why, size_t whylen)
+share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
+                      size_t whylen)
 {
-	char w[64], list[160];
+	char w[64], list[320];
 	const cmd_entry *ce;
 	size_t n;
 
@@ -105,14 +93,48 @@ share_trainee_allowed(const char *line, char *why, size_t whylen)
 		return 1;                /* nothing to run */
 	snprintf(w, sizeof w, "%.*s", (int)(n < sizeof w ? n : sizeof w - 1),
 	         line);
-	ce = sh_resolve(w);
-	for (int i = 0; ce != NULL && share_allowed[i] != NULL; i++)
-		if (strcmp(ce->name, share_allowed[i]) == 0)
-			return 1;
+	ce = cmd_lookup(w);
+	if (sh_may(ctx, ce))
+		return 1;
 	snprintf(why, whylen, "%s: %s from the trainee's view (it has: %s)",
 	         ce != NULL ? ce->name : w, ce != NULL ? "not allowed" :
-	         "not a command", sh_allowed_list(list, sizeof list));
+	         "not a command", sh_allowed_list(ctx, list, sizeof list));
 	return 0;
+}
+
+int
+share_exercise_allow(cmd_ctx *ctx, int argc, char **argv)
+{
+	cmd_exercise *ex = &ctx->ex;
+
+	if (argc < 3)
+		return ctx_error(ctx, "usage: exercise allow COMMAND...");
+	for (int i = 2; i < argc; i++) {
+		const cmd_entry *ce = cmd_lookup(argv[i]);
+		int k;
+
+		if (ce == NULL)
+			return ctx_error(ctx, "exercise allow: '%s' is not a "
+			                 "command", argv[i]);
+		/* what reads or writes files, waits on a terminal or a socket,
+		 * runs many starts or ends the session stays the instructor's */
+		if ((ce->flags & CMD_SANDBOX_REFUSED) || ce == &cmd_quit_entry)
+			return ctx_error(ctx, "exercise allow: '%s' stays the "
+			                 "instructor's (it reads or writes files, "
+			                 "holds the terminal, or ends the session)",
+			                 ce->name);
+		for (k = 0; k < ex->nallow; k++)
+			if (strcmp(ex->allow[k], ce->name) == 0)
+				break;
+		if (k < ex->nallow || (ce->flags & CMD_TRAINEE))
+			continue;            /* the trainee has it already */
+		if (ex->nallow == EX_ALLOW)
+			return ctx_error(ctx, "exercise allow: at most %d commands "
+			                 "besides a control room's", EX_ALLOW);
+		snprintf(ex->allow[ex->nallow++], sizeof ex->allow[0], "%s",
+		         ce->name);
+	}
+	return CMD_OK;
 }
 
 /*
@@ -270,7 +292,7 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	char why[320], *buf = NULL, *text;
 	size_t len;
 
-	if (!share_trainee_allowed(line, why, sizeof why)) {
+	if (!share_trainee_allowed(ctx, line, why, sizeof why)) {
 		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
 		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
 		return;

@@ -56,7 +56,7 @@ dash_trainee_command(dash *d, const char *line)
 			             line);
 		return 1;
 	}
-	if (!share_trainee_allowed(line, why, sizeof why)) {
+	if (!share_trainee_allowed(d->ctx, line, why, sizeof why)) {
 		dash_message(d, 1, "%s", why);
 		return 1;
 	}

@@ -52,7 +52,7 @@ wait_for 'a trainee joins with'
 out=$(printf 'status\ninject misfire 3\nset tank.pressure 10 bar\nview instructor\nst\nstart\nstop\n' |
 	"$airstart" --join "$ssock" 2>&1) || fail "join exited $?: $out"
 for want in "^t 0\.000 s  speed" \
-	"^inject: not allowed from the trainee's view \(it has: start, stop, purge" \
+	"^inject: not allowed from the trainee's view \(it has: start, stop, .*shutdown, interlocks, status, alarms, ack, score\)" \
 	"^set: not allowed from the trainee's view" \
 	"^view: not allowed from the trainee's view" \
 	"^st: not a command from the trainee's view" \
@@ -73,6 +73,30 @@ echo "$out" | grep -Eq '^ +0\.000 s  start  +start: bottle' ||
 	fail "the trainee's start without its events: $out"
 echo "$out" | grep -Eiq 'fault|leak' && fail "the trainee's answer names the fault: $out"
 keys 'clear all' Enter
+wait_for 'fault #1 cleared|cleared'
+
+# the emergency stop is the trainee's, its reset at rest, the interlocks
+# readable; an exercise allows more (`exercise allow'), never what stays
+# the instructor's
+keys 'run' Enter
+wait_for "trainee 2 left"
+out=$(printf 'shutdown\ninterlocks\nshutdown reset\nevents\n' |
+	"$airstart" --join "$ssock" 2>&1) || fail "join exited $?: $out"
+for want in "shutdown +emergency stop: shutdown latched" \
+	"^shutdown +BLOCKS +latched" \
+	"shutdown by the emergency stop reset: starts allowed again" \
+	"^events: not allowed from the trainee's view"; do
+	echo "$out" | grep -Eq -- "$want" || fail "the trainee's answers lack /$want/: $out"
+done
+keys 'exercise allow events' Enter 'exercise allow quit' Enter
+wait_for "exercise allow: 'quit' stays the instructor's"
+out=$(printf 'events\nquit\n' | "$airstart" --join "$ssock" 2>&1) ||
+	fail "join exited $?: $out"
+echo "$out" | grep -Eq '^events: not allowed' && fail "exercise allow events: $out"
+echo "$out" | grep -Eq '^ +0\.000 s  start ' || fail "events, allowed: $out"
+echo "$out" | grep -Eiq 'fault|leak' && fail "the trainee's events name the fault: $out"
+echo "$out" | grep -Eq "^quit: not allowed from the trainee's view \(it has: .*status, events, alarms, ack, score\)" ||
+	fail "quit from an exercise's trainee: $out"
 keys 'show tank.pressure' Enter
 wait_for '^tank\.pressure +24\.9 bar'
 keys 'share' Enter

@@ -6,7 +6,10 @@
  * with the parser; every option of a command's option table is listed
  * by `help COMMAND', offered by Tab and taken by the command's parser;
  * the forms of the commands whose grammar is more than a list of
- * options still get their usage.
+ * options still get their usage; a name resolves one way whoever asks
+ * (cmd_lookup, cmd_find, the trainee's gate); the trainee's gate and the
+ * fuzz sandbox read the entries' flags, and an exercise's `allow' adds
+ * to the trainee's.
  * (tests/repl/registry.sh holds the man page to the same help.)
  */
 #include <setjmp.h>
@@ -25,6 +28,7 @@
 #include "cli/cmd-opt.h"
 #include "cli/complete.h"
 #include "cli/ctx.h"
+#include "cli/share.h"
 
 /* Run line (words split at spaces) in a fresh session; its output and
  * its error stream into *out and *errout (malloc'ed; NULL: dropped).
@@ -379,6 +383,169 @@ test_option_forms(void **state)
 	assert_refusals(cases, sizeof cases / sizeof cases[0]);
 }
 
+/* What a typed word means, worked out here from the table alone: an
+ * exact name or alias, else the one entry a prefix picks; NULL for none
+ * or several. */
+static const cmd_entry *
+expect_entry(const char *w)
+{
+	const cmd_entry *hit = NULL;
+	int n = 0;
+	size_t len = strlen(w);
+
+	for (int i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+
+		if (strcmp(ce->name, w) == 0 ||
+		    (ce->alias != NULL && strcmp(ce->alias, w) == 0))
+			return ce;
+		if (strncmp(ce->name, w, len) == 0 ||
+		    (ce->alias != NULL && strncmp(ce->alias, w, len) == 0)) {
+			hit = ce;
+			n++;
+		}
+	}
+	return n == 1 ? hit : NULL;
+}
+
+/* Every prefix of every name and alias (and a word that is none)
+ * resolves the same through cmd_lookup and cmd_find, and as the table
+ * says; cmd_find reports what it does not resolve. */
+static void
+test_resolution(void **state)
+{
+	char err[256], w[64], *ebuf = NULL;
+	size_t elen = 0;
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	FILE *ef = open_memstream(&ebuf, &elen);
+	FILE *of = fopen("/dev/null", "w");
+	cmd_ctx ctx;
+
+	(void)state;
+	assert_non_null(sc);
+	ctx_init(&ctx, sc, of, ef);
+	for (int i = 0; i < cmd_count(); i++)
+		for (int a = 0; a < 2; a++) {
+			const char *nm = a ? cmd_at(i)->alias : cmd_at(i)->name;
+
+			for (size_t k = 1; nm != NULL && k <= strlen(nm); k++) {
+				const cmd_entry *want, *found;
+				long before = ftell(ef);
+
+				snprintf(w, sizeof w, "%.*s", (int)k, nm);
+				want = expect_entry(w);
+				assert_ptr_equal(cmd_lookup(w), want);
+				found = cmd_find(&ctx, w);
+				assert_ptr_equal(found, want);
+				fflush(ef);
+				if ((found == NULL) != (ftell(ef) > before))
+					fail_msg("cmd_find '%s': %s", w, found == NULL ?
+					         "not reported" : "reported a hit");
+			}
+		}
+	assert_null(cmd_lookup("zzz"));
+	assert_null(cmd_find(&ctx, "zzz"));
+	ctx_free(&ctx);
+	fclose(ef);
+	fclose(of);
+	assert_non_null(strstr(ebuf, "unknown command 'zzz'"));
+	assert_non_null(strstr(ebuf, "ambiguous command 's': "));
+	free(ebuf);
+}
+
+/* The trainee's gate asks the entries (CMD_TRAINEE): each command is let
+ * through, by any prefix the table resolves to it, exactly when its
+ * entry says so, and the refusal lists those commands; an exercise's
+ * `allow' adds one, refuses what stays the instructor's. */
+static void
+test_trainee_flags(void **state)
+{
+	char err[256], why[512], line[96], *ebuf = NULL;
+	size_t elen = 0;
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	FILE *ef = open_memstream(&ebuf, &elen);
+	FILE *of = fopen("/dev/null", "w");
+	char *argv[4] = { "exercise", "allow", "events", NULL };
+	int ntrainee = 0;
+	cmd_ctx ctx;
+
+	(void)state;
+	assert_non_null(sc);
+	ctx_init(&ctx, sc, of, ef);
+	for (int i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+		int want = (ce->flags & CMD_TRAINEE) != 0;
+
+		ntrainee += want;
+		snprintf(line, sizeof line, "%s %s", ce->name, "x");
+		why[0] = '\0';
+		if (share_trainee_allowed(&ctx, line, why, sizeof why) != want)
+			fail_msg("'%s' %s the trainee (%s)", ce->name, want ?
+			         "refused to" : "allowed to", why);
+		if (!want)
+			assert_non_null(strstr(why, "not allowed"));
+	}
+	/* the shutdown, its reset and the interlocks are a control room's */
+	assert_true(ntrainee >= 3);
+	assert_true(cmd_lookup("shutdown")->flags & CMD_TRAINEE);
+	assert_true(cmd_lookup("interlocks")->flags & CMD_TRAINEE);
+	assert_false(cmd_lookup("inject")->flags & CMD_TRAINEE);
+	assert_int_equal(share_trainee_allowed(&ctx, "inject misfire 3", why,
+	                                       sizeof why), 0);
+	for (int i = 0; i < cmd_count(); i++)
+		if (cmd_at(i)->flags & CMD_TRAINEE)
+			assert_non_null(strstr(why, cmd_at(i)->name));
+	assert_int_equal(share_trainee_allowed(&ctx, "events", why,
+	                                       sizeof why), 0);
+	/* `exercise allow events': the exercise's trainee has it too */
+	assert_int_equal(cmd_execute(&ctx, 3, argv), CMD_OK);
+	assert_int_equal(share_trainee_allowed(&ctx, "ev", why, sizeof why), 1);
+	argv[2] = "quit";
+	assert_int_equal(cmd_execute(&ctx, 3, argv), CMD_ERROR);
+	argv[2] = "share";
+	assert_int_equal(cmd_execute(&ctx, 3, argv), CMD_ERROR);
+	assert_int_equal(share_trainee_allowed(&ctx, "share", why,
+	                                       sizeof why), 0);
+	ctx_free(&ctx);
+	fclose(ef);
+	fclose(of);
+	assert_non_null(strstr(ebuf, "'quit' stays the instructor's"));
+	free(ebuf);
+}
+
+/* The fuzz sandbox refuses, whatever the words, exactly the entries
+ * flagged CMD_SANDBOX_REFUSED. */
+static void
+test_sandbox_flags(void **state)
+{
+	char err[256];
+	as_scenario *sc = as_scenario_new_default(err, sizeof err);
+	FILE *ef = fopen("/dev/null", "w");
+	char name[64], *argv[3] = { name, "off", NULL };
+	cmd_ctx ctx;
+	int n = 0;
+
+	(void)state;
+	assert_non_null(sc);
+	ctx_init(&ctx, sc, ef, ef);
+	ctx.sandbox.on = 1;
+	for (int i = 0; i < cmd_count(); i++) {
+		const cmd_entry *ce = cmd_at(i);
+		int refused;
+
+		snprintf(name, sizeof name, "%s", ce->name);
+		refused = cmd_sandbox_check(&ctx, ce, 2, argv) != CMD_OK;
+		if ((ce->flags & CMD_SANDBOX_REFUSED) && !refused)
+			fail_msg("'%s' flagged, run in the sandbox", ce->name);
+		n += refused;
+	}
+	assert_true(n > 0);
+	assert_true(cmd_lookup("load")->flags & CMD_SANDBOX_REFUSED);
+	assert_false(cmd_lookup("start")->flags & CMD_SANDBOX_REFUSED);
+	ctx_free(&ctx);
+	fclose(ef);
+}
+
 int
 main(void)
 {
@@ -389,6 +556,9 @@ main(void)
 		cmocka_unit_test(test_options),
 		cmocka_unit_test(test_option_errors),
 		cmocka_unit_test(test_option_forms),
+		cmocka_unit_test(test_resolution),
+		cmocka_unit_test(test_trainee_flags),
+		cmocka_unit_test(test_sandbox_flags),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
