@@ -114,6 +114,7 @@ sh_free(share_server *sv)
 	free(sv->sent);
 	free(sv->trend);
 	as_sim_free(sv->preview);
+	as_scenario_free(sv->air_sc);
 	free(sv);
 }
 
@@ -166,7 +167,6 @@ share_open(cmd_ctx *ctx, const char *path, char *err, size_t errlen)
 		return -1;
 	}
 	trend_clear(sv->trend);
-	sv->est_bar = NAN;
 	ctx->share = sv;
 	share_hook(ctx, sv, 1);
 	return 0;

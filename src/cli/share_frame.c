@@ -22,9 +22,6 @@
 /* The engine's sample slot of the trainees' trend (0 the trace, 1 the
  * instructor's dashboard, 2 the exercise's assessment). */
 #define SHARE_SINK 3
-#define SHARE_EST_BAR 0.1        /* re-count the starts left when the
-                                    bottle moved this much, bar */
-#define SHARE_EST_WALL_S 1.0     /* ... at most once a second */
 
 static void
 sh_sink(void *ud, const as_sample *smp)
@@ -168,71 +165,15 @@ share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
 		                                      TUI_EVENTS]);
 }
 
-/* Whether the engine is at rest (no start or blow-through moving it):
- * the moment for an estimate that runs whole starts. */
-static int
-sh_at_rest(const cmd_ctx *ctx)
-{
-	as_sample smp;
-
-	if (ctx->sim == NULL)
-		return 1;
-	as_sim_sample(ctx->sim, &smp);
-	return fabs(smp.speed) < 1e-3 && (smp.state == AS_SEQ_READY ||
-	       smp.state == AS_SEQ_FAILED || smp.state == AS_SEQ_STOPPED ||
-	       smp.state == AS_SEQ_RUNNING || !as_sim_metrics(ctx->sim)->started);
-}
-
-/* The starts-left estimate and the preview's alarms, as the instructor's
- * dashboard has them, redone when the scenario or the bottle moved. */
-static void
-sh_estimate(cmd_ctx *ctx, share_server *sv, const tui_marks *base)
-{
-	double bar = base->bottle_bar, now = share_wall();
-	char err[256];
-	as_sim *pv;
-	as_sample smp;
-
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started) {
-		as_sim_sample(ctx->sim, &smp);
-		bar = smp.p_tank * TUI_BAR;
-	}
-	if (sv->have_est && memcmp(base, &sv->est_base, sizeof *base) == 0 &&
-	    fabs(bar - sv->est_bar) <= SHARE_EST_BAR)
-		return;
-	if (sv->have_est && (now - sv->est_wall < SHARE_EST_WALL_S ||
-	                     !sh_at_rest(ctx)))
-		return;
-	sv->est_base = *base;
-	sv->est = *base;
-	tui_estimate(ctx->sc, bar, &sv->est);
-	sv->est_bar = bar;
-	sv->est_wall = now;
-	sv->have_est = 1;
-	pv = as_sim_new(ctx->sc, err, sizeof err);
-	if (pv != NULL) {
-		sv->next_alarms = as_sim_alarms(pv);
-		sv->low_air_bar = as_sim_low_air_pressure(pv) * TUI_BAR;
-	}
-	as_sim_free(sv->preview);
-	sv->preview = pv;
-}
-
 int
 share_build(cmd_ctx *ctx, share_server *sv)
 {
 	share_frame *f = sv->frame;
 	const as_sim *src;
-	tui_marks base;
 
 	memset(f, 0, sizeof *f);
-	memset(&base, 0, sizeof base);
-	tui_marks_from(ctx->sc, &base);
-	sh_estimate(ctx, sv, &base);
-	f->mk = base;
-	f->mk.min_start_bar = sv->est.min_start_bar;
-	f->mk.starts_left = sv->est.starts_left;
-	f->mk.left_bar = sv->est.left_bar;
+	tui_marks_from(ctx->sc, &f->mk);
+	share_air(ctx, sv, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
 	         as_scenario_name(ctx->sc));
 	f->frozen = ctx->frozen;

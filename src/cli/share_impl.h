@@ -8,6 +8,7 @@
 
 #include <sys/un.h>
 
+#include "airstart/campaign.h"
 #include "cli/share.h"
 #include "cli/share_proto.h"
 
@@ -29,6 +30,7 @@ typedef struct share_peer {
 	unsigned char *out;          /* queued to send */
 	size_t outlen, outoff, outcap;
 	int need_frame;              /* joined: a frame even if unchanged */
+	int need_brief;              /* joined: the exercise's briefing */
 	double behind;               /* s, monotonic: since when a frame
 	                                waits for the last to be taken;
 	                                0: not behind */
@@ -45,13 +47,14 @@ typedef struct share_server {
 	double last_send;            /* s, monotonic */
 	share_frame *frame, *sent;   /* built now, sent last */
 	trend_buf *trend;            /* fed by the engine's sample sink */
-	/* the marks' estimate (a few starts' worth of work): redone when
-	 * the bottle moved or the scenario was replaced, at rest only */
-	const as_scenario *est_sc;
-	double est_bar, est_wall;
-	tui_marks est, est_base;     /* the estimate, and the marks it was
-	                                made for */
-	int have_est;
+	/* the air figures (share_air.c): the count, the scenario it runs
+	 * on (the session's without faults, a copy of air_of) and the plant
+	 * it was made for */
+	as_scenario *air_sc;
+	const as_scenario *air_of;
+	as_starts_left air;
+	int air_have, air_starts, air_purges;
+	double air_pa, air_wall;     /* Pa; s, monotonic */
 	as_sim *preview;             /* the state before any start */
 	unsigned next_alarms;
 	double low_air_bar;
@@ -59,6 +62,8 @@ typedef struct share_server {
 	char note[SHARE_NOTES][200];
 	int nnote;
 	int ran;                     /* a trainee's command ran this poll */
+	int ex_state;                /* the exercise as the news last saw it */
+	char ex_title[128];
 } share_server;
 
 /* share_peer.c: a connection's queue sent as far as the socket takes it
@@ -89,6 +94,14 @@ int share_build(cmd_ctx *ctx, share_server *sv);
  * refusal) into reply. */
 void share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                     const char *line);
+/* share_news.c: the exercise's briefing to a trainee who joined and to
+ * all when one begins, its final score to all when it ends. */
+void share_news(cmd_ctx *ctx, share_server *sv);
+/* share_air.c: the starts left, the pressure they leave and the least
+ * starting pressure into mk, the engine's count from the plant now on
+ * the session's scenario without its faults (counted again as the plant
+ * moves); sv->preview, next_alarms and low_air_bar follow the scenario. */
+void share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk);
 /* Attach the trend's sample sink to ctx->sim (again: a sim that is new
  * since the last poll has none); detach with on 0. */
 void share_hook(cmd_ctx *ctx, share_server *sv, int on);

@@ -124,6 +124,7 @@ share_accept(share_server *sv)
 		sv->peer[i].fd = fd;
 		sv->peer[i].no = ++sv->joined;
 		sv->peer[i].need_frame = 1;
+		sv->peer[i].need_brief = 1;
 		memset(&h, 0, sizeof h);
 		h.frame_size = sizeof(share_frame);
 		h.snap_size = sizeof(tui_snap);

@@ -76,6 +76,7 @@ share_service(cmd_ctx *ctx)
 			share_drop(p);
 		}
 	}
+	share_news(ctx, sv);
 	share_hook(ctx, sv, 1);
 	now = share_wall();
 	for (i = 0; i < SHARE_MAX_TRAINEES; i++) {

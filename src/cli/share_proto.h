@@ -1,8 +1,9 @@
 /*
  * share_proto.h - what goes over a shared session's socket.  From the
  * instructor to a trainee: messages, each a share_hdr and its payload (a
- * hello with the layout, frames of what the panel draws, text, and a last
- * word before the socket closes).  From a trainee: command lines of text,
+ * hello with the layout, frames of what the panel draws, the answers to
+ * its commands, news it did not ask for, and a last word before the
+ * socket closes).  From a trainee: command lines of text,
  * each ended by a newline (a panel's first says it is one).
  *
  * Both ends are the same build on the same machine, so a frame is the
@@ -18,7 +19,7 @@
 #include "tui/tui.h"
 
 #define SHARE_MAGIC 0x52485341u      /* "ASHR" read as little-endian */
-#define SHARE_VERSION 1
+#define SHARE_VERSION 2
 #define SHARE_TEXT_MAX 4096          /* bytes of one text message */
 #define SHARE_LINE_MAX 512           /* bytes of a trainee's command line */
 /* A trainee's panel sends this line first: it lists the start's events
@@ -30,7 +31,9 @@ enum share_msg {
 	SHARE_HELLO = 1,   /* share_hello */
 	SHARE_FRAME,       /* share_frame */
 	SHARE_TEXT,        /* text for the trainee's message area */
-	SHARE_BYE          /* the reason the socket closes, as text */
+	SHARE_BYE,         /* the reason the socket closes, as text */
+	SHARE_NEWS         /* text the trainee did not ask for: the
+	                      exercise's briefing, its final score */
 };
 
 typedef struct share_hdr {

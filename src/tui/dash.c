@@ -301,6 +301,7 @@ tui_snap_of(const as_sim *s, int started, tui_snap *sn)
 	sn->m = *as_sim_metrics(s);
 	sn->started = started;
 	sn->alarms = as_sim_alarms(s);
+	sn->lamps = tui_lamps_of(s);
 	for (i = 0; i < as_sim_alarm_count(s); i++) {
 		as_alarm_info a;
 

@@ -48,10 +48,11 @@ rm_frame(dash *d, const share_frame *f, char *title, size_t tlen)
 	tui_state_of(&col->snap, &col->state);
 }
 
-/* An answer of the session: one line in the message line, more in the
- * event pane as the `:' line's output shows (the message line says so). */
+/* An answer of the session, or its news (what: "the answer", "from the
+ * instructor"): one line in the message line, more in the event pane as
+ * the `:' line's output shows (the message line says so). */
 static void
-rm_text(dash *d, const char *text, size_t len)
+rm_text(dash *d, const char *text, size_t len, const char *what)
 {
 	char *s = malloc(len + 1), *line, *save = NULL;
 	int alarm;
@@ -69,7 +70,8 @@ rm_text(dash *d, const char *text, size_t len)
 		if (d->nout < DASH_OUT_LINES)
 			snprintf(d->out[d->nout++], sizeof d->out[0], "%s", line);
 	if (d->nout > 1)
-		dash_message(d, alarm, "the answer: %d lines above", d->nout);
+		dash_message(d, alarm, "%s: %d lines above (a key closes them)",
+		             what, d->nout);
 	else if (d->nout == 1)
 		dash_message(d, alarm, "%s", d->out[0]);
 	if (d->nout <= 1)
@@ -90,8 +92,9 @@ rm_take(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 	while ((t = share_client_next(c, &p, &len, msg, msglen)) > 0) {
 		if (t == SHARE_FRAME)
 			rm_frame(d, p, title, tlen);
-		else if (t == SHARE_TEXT)
-			rm_text(d, p, len);
+		else if (t == SHARE_TEXT || t == SHARE_NEWS)
+			rm_text(d, p, len, t == SHARE_NEWS ? "from the instructor" :
+			        "the answer");
 	}
 	return t;
 }
@@ -193,7 +196,7 @@ rm_batch_wait(share_client *c, int want, FILE *out, char *msg, size_t msglen)
 
 		if (t < 0)
 			return -1;
-		if (t == SHARE_TEXT)
+		if (t == SHARE_TEXT || t == SHARE_NEWS)
 			fprintf(out, "%.*s\n", (int)len, (const char *)p);
 		if (t == want)
 			return 0;

@@ -35,6 +35,7 @@ dash_trainee_key(dash *d, int ch)
 		             d->remote != NULL ? "leave" : "REPL");
 		return 1;
 	default:
+		d->nout = 0;             /* any key closes an answer or news */
 		if (ch > 0x20 && ch < 0x7f)
 			dash_message(d, 1, "%c: not a key of the trainee's view (? "
 			             "lists them)", ch);

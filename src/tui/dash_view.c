@@ -260,17 +260,25 @@ static void
 view_title(dash *d, tui_rect r)
 {
 	const tui_state *st = &d->col[0].state;
-	char buf[320];
+	char buf[480];
 	int c, a = term_attr(&d->caps, TR_TITLE);
 
 	if (d->ncols == 1) {
-		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s",
+		unsigned lamps = d->col[0].snap.lamps;
+		char lit[80];
+
+		/* the lamps of the interlocks that block: the button would be
+		 * refused, so the state does not read READY */
+		tui_lamps_text(lamps, lit, sizeof lit);
+		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s%s%s%s",
 		         d->title != NULL ? d->title : as_scenario_name(d->ctx->sc),
-		         d->col[0].mk.mode,
-		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
+		         d->col[0].mk.mode, lit[0] != '\0' &&
+		         strcmp(st->label, "READY") == 0 ? "START BLOCKED" :
+		         st->label, lit[0] ? "  {" : "", lit, lit[0] ? "}" : "",
+		         st->alarms[0] ? "  [" : "", st->alarms,
 		         st->alarms[0] ? "]" : "", st->why[0] ? ": " : "",
 		         st->why);
-		if (st->alarm)
+		if (st->alarm || tui_lamps_alarm(lamps))
 			a = term_attr(&d->caps, TR_ALARM);
 		a = view_blink(d, st, a);
 	} else {

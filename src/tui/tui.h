@@ -29,6 +29,9 @@ typedef struct tui_snap {
 	unsigned next_alarms;        /* those a fresh start would begin with */
 	int unacked;                 /* alarm records not acknowledged */
 	double low_air_bar;          /* the engine's low-air level, bar */
+	unsigned lamps;              /* the start interlocks blocking now
+	                                (bit 1u << AS_IL_*), the turning
+	                                shaft aside: the panel's lamps */
 	int nmark;                   /* events with a letter on the time axis */
 	double mark_t[TUI_MARKS];    /* s: when */
 	char mark_tag[TUI_MARKS];    /* trend_event_tag of each */
@@ -111,6 +114,14 @@ typedef struct tui_state {
 } tui_state;
 
 void tui_state_of(const tui_snap *sn, tui_state *out);
+
+/* The panel's lamps (lamps.c): the interlocks of s that block a start
+ * now as tui_snap.lamps bits (the turning shaft aside: the speed gauge
+ * shows it); their words ("TURNING GEAR  SHUTDOWN", "" for none) into
+ * buf; whether one of them is an alarm's (a latched shutdown). */
+unsigned tui_lamps_of(const as_sim *s);
+void tui_lamps_text(unsigned lamps, char *buf, size_t len);
+int tui_lamps_alarm(unsigned lamps);
 
 /* Screen layout (panel.c): rectangles for each part of the screen. */
 typedef struct tui_rect {
