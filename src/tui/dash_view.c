@@ -268,16 +268,19 @@ view_title(dash *d, tui_rect r)
 		char lit[80];
 
 		/* the lamps of the interlocks that block: the button would be
-		 * refused, so the state does not read READY */
+		 * refused, so the state does not read READY; after the reason,
+		 * which the tests and the eye look for beside the state (the
+		 * low-air alarm, when it stands, says low air already) */
+		if (strstr(st->alarms, "LOW AIR") != NULL)
+			lamps &= ~(1u << AS_IL_LOW_AIR);
 		tui_lamps_text(lamps, lit, sizeof lit);
 		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s%s%s%s",
 		         d->title != NULL ? d->title : as_scenario_name(d->ctx->sc),
 		         d->col[0].mk.mode, lit[0] != '\0' &&
 		         strcmp(st->label, "READY") == 0 ? "START BLOCKED" :
-		         st->label, lit[0] ? "  {" : "", lit, lit[0] ? "}" : "",
-		         st->alarms[0] ? "  [" : "", st->alarms,
+		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
 		         st->alarms[0] ? "]" : "", st->why[0] ? ": " : "",
-		         st->why);
+		         st->why, lit[0] ? "  {" : "", lit, lit[0] ? "}" : "");
 		if (st->alarm || tui_lamps_alarm(lamps))
 			a = term_attr(&d->caps, TR_ALARM);
 		a = view_blink(d, st, a);

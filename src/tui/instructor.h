@@ -1,6 +1,7 @@
 /*
- * instructor.h - the instructor's panel of an exercise: its prepared
- * faults with their state and trigger, and the running score, as lines
+ * instructor.h - the instructor's panel: an exercise's prepared faults
+ * and every other fault given in the session, with their state and
+ * trigger, and the exercise's running score, as lines
  * of text for the dashboard's event pane.  Pure (no curses); the trainee's
  * view gets none of it.
  */
@@ -12,14 +13,18 @@
 #include "cli/ctx.h"
 
 #define TUI_INSTR_LINE 256
+#define TUI_INSTR_OTHERS 16     /* the session's faults listed besides the
+                                   exercise's */
 
-/* Nonzero when ctx has a panel to show: an exercise loaded, the
- * instructor's view. */
+/* Nonzero when ctx has a panel to show: the instructor's view, and an
+ * exercise loaded or a fault given in the session. */
 int tui_instructor_shown(const cmd_ctx *ctx);
 /* The panel's lines into lines[0..max-1], the title first, a fault a
- * line after it ("MIS  armed     misfire 1,4,7 on ignition"); when the
- * faults do not fit, the last line counts the rest.  Returns the number
- * written (0 when not shown). */
+ * line after it: the exercise's under their names ("MIS  armed
+ * misfire 1,4,7 on ignition"), then the others the session has (given
+ * by `inject' or the f menu) under their numbers ("#2  fired  leak
+ * 0.05"); when the faults do not fit, the last line counts the rest.
+ * Returns the number written (0 when not shown). */
 int tui_instructor_lines(const cmd_ctx *ctx, char (*lines)[TUI_INSTR_LINE],
                          int max);
 /* The state of exercise fault i in words: "disarmed", "armed" (in the
