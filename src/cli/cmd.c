@@ -1,7 +1,7 @@
 /*
  * cmd.c - the command table, name resolution (alias, unique prefix, "did
- * you mean") and the single arity check, so that no command counts its own
- * arguments.
+ * you mean"), the single arity check, so that no command counts its own
+ * arguments, and the table of hooks around every command.
  */
 #include "cli/cmd.h"
 
@@ -87,6 +87,65 @@ static const cmd_entry *const cmd_table[] = {
 
 #define CMD_N ((int)(sizeof cmd_table / sizeof cmd_table[0]))
 
+/* The hooks' own words, adapted to one signature. */
+static void
+hk_journal_before(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)st;
+	journal_command(ctx, argc, argv);
+}
+
+static void
+hk_journal_after(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	journal_after(ctx, st);
+}
+
+static void
+hk_runs(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	runs_check(ctx);
+}
+
+static void
+hk_exercise(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	exercise_after_command(ctx);
+}
+
+/* a shared session is serviced after every command, so that a script
+ * or batch run keeps its trainees' panels going */
+static void
+hk_share(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	share_poll(ctx, NULL, 0);
+}
+
+/* In the order they run: the start records before the exercise (which
+ * assesses the start), both before the journal notes the command's end
+ * (what they printed is part of it), the trainees last (they see it
+ * all). */
+static const cmd_hook cmd_hooks[] = {
+	{ .name = "runs", .after = hk_runs },
+	{ .name = "exercise", .after = hk_exercise },
+	{ .name = "journal", .before = hk_journal_before,
+	  .after = hk_journal_after },
+	{ .name = "share", .after = hk_share },
+};
+
+#define CMD_NHOOKS ((int)(sizeof cmd_hooks / sizeof cmd_hooks[0]))
+
 static int
 cmd_prefix_of(const char *prefix, const char *word)
 {
@@ -128,6 +187,18 @@ const cmd_entry *
 cmd_at(int i)
 {
 	return i >= 0 && i < CMD_N ? cmd_table[i] : NULL;
+}
+
+int
+cmd_hook_count(void)
+{
+	return CMD_NHOOKS;
+}
+
+const cmd_hook *
+cmd_hook_at(int i)
+{
+	return i >= 0 && i < CMD_NHOOKS ? &cmd_hooks[i] : NULL;
 }
 
 /*
@@ -263,7 +334,7 @@ int
 cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 {
 	const cmd_entry *ce;
-	int nargs = argc - 1, st;
+	int nargs = argc - 1, st, i;
 
 	if (argc < 1)
 		return CMD_OK;
@@ -277,14 +348,13 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 	/* a Ctrl-C at the prompt must not cut short the next command */
 	if (ctx->interrupt != NULL)
 		*ctx->interrupt = 0;
-	journal_command(ctx, argc, argv);
+	for (i = 0; i < CMD_NHOOKS; i++)
+		if (cmd_hooks[i].before != NULL)
+			cmd_hooks[i].before(ctx, argc, argv, CMD_OK);
 	st = ce->exec(ctx, argc, argv);
 	st = cmd_output_check(ctx, ce, st);
-	runs_check(ctx);
-	exercise_after_command(ctx);
-	journal_after(ctx, st);
-	/* a shared session is serviced after every command, so that a
-	 * script or batch run keeps its trainees' panels going */
-	share_poll(ctx, NULL, 0);
+	for (i = 0; i < CMD_NHOOKS; i++)
+		if (cmd_hooks[i].after != NULL)
+			cmd_hooks[i].after(ctx, argc, argv, st);
 	return st;
 }

@@ -136,6 +136,23 @@ void cmd_print_new_events(cmd_ctx *ctx);
 int cmd_count(void);
 const cmd_entry *cmd_at(int i);
 
+/*
+ * The work around every command that is not the command's own: the
+ * journal records it, the start records and the exercise's assessment
+ * take what it did, a shared session is serviced.  Each registers in
+ * cmd.c's table of hooks, run in its order: every hook's before (the
+ * command resolved and its arguments checked), the command, then every
+ * hook's after with its status.  cmd_execute knows none of them by name.
+ */
+typedef void (*cmd_hook_fn)(cmd_ctx *ctx, int argc, char **argv, int st);
+typedef struct cmd_hook {
+	const char *name;       /* "journal" */
+	cmd_hook_fn before;     /* NULL: none; st is CMD_OK */
+	cmd_hook_fn after;      /* NULL: none */
+} cmd_hook;
+int cmd_hook_count(void);
+const cmd_hook *cmd_hook_at(int i);
+
 /* The command a name means, quietly: exact name or alias, else a unique
  * prefix of one; NULL for none or several.  The one resolution of names:
  * cmd_find, the trainee's gate and `exercise allow' use it. */

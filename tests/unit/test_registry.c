@@ -546,6 +546,32 @@ test_sandbox_flags(void **state)
 	fclose(ef);
 }
 
+/* The work after a command registers as hooks, run in this order: the
+ * start records, the exercise that assesses the start, the journal that
+ * notes the command (before it, to record it; after, its end), the
+ * trainees' panels; no other hook and none twice. */
+static void
+test_hooks(void **state)
+{
+	static const char *const want[] = { "runs", "exercise", "journal",
+	                                    "share" };
+	int n = (int)(sizeof want / sizeof want[0]);
+
+	(void)state;
+	assert_int_equal(cmd_hook_count(), n);
+	for (int i = 0; i < n; i++) {
+		const cmd_hook *h = cmd_hook_at(i);
+
+		assert_non_null(h);
+		assert_string_equal(h->name, want[i]);
+		assert_non_null(h->after);
+		assert_true((h->before != NULL) == (strcmp(want[i], "journal") ==
+		                                    0));
+	}
+	assert_null(cmd_hook_at(n));
+	assert_null(cmd_hook_at(-1));
+}
+
 int
 main(void)
 {
@@ -559,6 +585,7 @@ main(void)
 		cmocka_unit_test(test_resolution),
 		cmocka_unit_test(test_trainee_flags),
 		cmocka_unit_test(test_sandbox_flags),
+		cmocka_unit_test(test_hooks),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
