@@ -1,7 +1,8 @@
 /*
  * share_news.c - what reaches a trainee's terminal unasked: the
- * exercise's briefing (its title, objectives, time limit and pass mark:
- * nothing of its prepared faults) when the trainee joins an exercise
+ * exercise's briefing (its title, objectives, time limit, pass mark and
+ * the commands it allows: nothing of its prepared faults) when the
+ * trainee joins an exercise
  * and when one begins, and the final score when it ends, as the
  * instructor's `score' prints it.  Sent as SHARE_NEWS, which a batch
  * trainee prints without taking it for the answer to its command.
@@ -30,6 +31,9 @@ sh_briefing(const cmd_ctx *ctx)
 	if (isfinite(ex->as.time_limit))
 		fprintf(m, "  time limit: %g s\n", ex->as.time_limit);
 	fprintf(m, "  pass mark: %g points of 100\n", ex->as.pass);
+	for (int i = 0; i < ex->nallow; i++)
+		fprintf(m, "%s%s%s", i == 0 ? "  you may also run: " : ", ",
+		        ex->allow[i], i == ex->nallow - 1 ? "\n" : "");
 	fprintf(m, "%s", ex->state == EX_RUNNING ? "  the exercise is running" :
 	        "  the exercise begins when the instructor says");
 	fclose(m);

@@ -94,6 +94,8 @@ out=$(printf 'events\nquit\n' | "$airstart" --join "$ssock" 2>&1) ||
 	fail "join exited $?: $out"
 echo "$out" | grep -Eq '^events: not allowed' && fail "exercise allow events: $out"
 echo "$out" | grep -Eq '^ +0\.000 s  start ' || fail "events, allowed: $out"
+echo "$out" | grep -Eq '^BRIEFING: \(untitled\)' || fail "no briefing on joining: $out"
+echo "$out" | grep -Eq '^  you may also run: events$' || fail "the briefing lacks what it allows: $out"
 echo "$out" | grep -Eiq 'fault|leak' && fail "the trainee's events name the fault: $out"
 echo "$out" | grep -Eq "^quit: not allowed from the trainee's view \(it has: .*status, events, alarms, ack, score\)" ||
 	fail "quit from an exercise's trainee: $out"
