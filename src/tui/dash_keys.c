@@ -118,7 +118,9 @@ dash_fault_given(dash *d, const char *words)
 	as_sample smp;
 	int i, id;
 
-	as_sim_sample(ctx->sim, &smp);
+	smp.t = 0;
+	if (ctx->sim != NULL)
+		as_sim_sample(ctx->sim, &smp);
 	if (as_scenario_format(ctx->sc, "engine.cylinders", cyl,
 	                       sizeof cyl) != 0 ||
 	    as_fault_parse(words, atoi(cyl), smp.t, &f, err, sizeof err) != 0)
@@ -129,7 +131,8 @@ dash_fault_given(dash *d, const char *words)
 		if (strcmp(want, have) == 0)
 			return id;
 	}
-	for (i = 0; as_sim_fault_at(ctx->sim, i, &fi) == 0; i++) {
+	for (i = 0; ctx->sim != NULL && as_sim_fault_at(ctx->sim, i, &fi) == 0;
+	     i++) {
 		as_fault_format(&fi.f, have, sizeof have);
 		if (strcmp(want, have) == 0)
 			return fi.id;
@@ -148,10 +151,8 @@ dash_inject(dash *d, int kind)
 
 	if (d->ncols != 1)
 		return -1;
-	if (d->ctx->sim == NULL) {
-		dash_message(d, 1, "no start yet: press s first");
-		return 0;
-	}
+	/* before any start too: inject prepares it for the next start, and
+	 * the instructor's panel lists it armed */
 	for (k = 0; k < 9; k++)
 		if (d->menu_cyl & (1u << k))
 			n += snprintf(cyl + n, sizeof cyl - (size_t)n, "%s%d",

@@ -4,7 +4,7 @@
 # "no prepared faults" while the menu's leak acted), and the same fault
 # from the menu twice is refused (it would be a second leak of the same
 # rate), while another fault is taken; with no exercise the panel lists
-# the session's faults too.  The trainee's view of the same session
+# the session's faults too, one given before any start among them.  The trainee's view of the same session
 # shows none of them.
 # Usage: sh tests/tui/fault-menu.sh BUILD/airstart
 airstart=$1
@@ -57,11 +57,15 @@ tui_wait fn 's> *$' || r=fail
 tmx send-keys -t fn watch Enter
 tui_wait fn 's start' 20 || r=fail
 tui_cap fn | grep -q '^INSTRUCTOR' && { r=fail; echo "    a panel with nothing to show" >&2; }
+tmx send-keys -t fn f l
+tui_wait fn 'fault #1 prepared: leak 0\.05' || r=fail
+tui_wait fn '^INSTRUCTOR  the faults given' || r=fail
+tui_wait fn '^  #1 +armed +leak 0\.05 kg/s' || r=fail
 tmx send-keys -t fn s
 tui_wait fn 'CRANKING|PURGING' || r=fail
+tui_wait fn '^  #1 +fired +leak 0\.05 kg/s' || r=fail
 tmx send-keys -t fn f 3 m
-tui_wait fn '^INSTRUCTOR  the faults given' || r=fail
-tui_wait fn '^  #1 +(fired|armed) +misfire 3' || r=fail
-tui_check $r "with no exercise the instructor's panel lists the faults given"
+tui_wait fn '^  #2 +(fired|armed) +misfire 3' || r=fail
+tui_check $r "with no exercise the panel lists the faults given, before a start too"
 tmx send-keys -t fn q
 exit $tui_fail
