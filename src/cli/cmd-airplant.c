@@ -15,18 +15,18 @@ static int ap_air(cmd_ctx *, int, char **);
 static int ap_receiver(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_receiver_entry = {
+	.flags = CMD_TRAINEE,
 	"receiver", NULL, "sequence", 0, 1, "[1|2|both]",
 	"select the receiver the starter draws on (tank.count 2)", ap_receiver,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 
 const cmd_entry cmd_compressor_entry = {
+	.flags = CMD_TRAINEE,
 	"compressor", NULL, "sequence", 0, 1, "[on|off|auto]",
 	"switch the compressor that recharges the receiver; no word: its state",
 	ap_compressor,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 
 /* A simulation nothing has happened to yet (no start, no time run: the
@@ -41,11 +41,11 @@ untouched(const as_sim *sim)
 }
 
 const cmd_entry cmd_air_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"air", NULL, "sequence", 0, 0, "",
 	"the air plant: receiver, compressor, starts remaining of required",
 	ap_air,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 
 int

@@ -14,17 +14,17 @@ static int alm_alarms(cmd_ctx *, int, char **);
 static int alm_ack(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_alarms_entry = {
+	.flags = CMD_TRAINEE,
 	"alarms", NULL, "alarms", 0, 0, "",
 	"the alarms of the start: kind, state, raised/acked/cleared times",
 	alm_alarms,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_ack_entry = {
+	.flags = CMD_TRAINEE,
 	"ack", NULL, "alarms", 1, 1, "ID|all",
 	"acknowledge alarm ID, or every unacknowledged one", alm_ack,
-	cpl_args_ack, NULL,
-	.flags = CMD_TRAINEE,
+	cpl_args_ack, NULL
 };
 
 /* " 1.234 s" or " -" for a time not reached. */

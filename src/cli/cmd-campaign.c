@@ -69,18 +69,18 @@ static const cmd_opt *const camp_size_opts[] = {
 };
 
 const cmd_entry cmd_campaign_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
 	"consecutive starts from the bottle until one fails; --ensemble N: "
 	"their spread over drawn catalogues and friction", camp_campaign,
-	cpl_args_options, camp_campaign_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	cpl_args_options, camp_campaign_opts
 };
 const cmd_entry cmd_size_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
 	"least bottle volume for N consecutive starts; --ensemble N: its "
 	"spread", camp_size,
-	cpl_args_size, camp_size_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	cpl_args_size, camp_size_opts
 };
 
 /* The human table: the columns that tell a campaign's story, each as wide

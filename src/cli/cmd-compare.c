@@ -37,12 +37,12 @@ static const cmd_opt *const cmp_opts[] = {
 };
 
 const cmd_entry cmd_compare_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
 	"control modes side by side, a row per revolution; or designs: "
 	"NAME=V1,V2... or FILE.ini...",
 	cmp_compare,
-	cpl_args_compare, cmp_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	cpl_args_compare, cmp_opts
 };
 
 /* The columns of one mode, in the units their names carry. */

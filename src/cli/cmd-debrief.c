@@ -30,11 +30,11 @@ static const cmd_opt dbf_opt_csv = {
 static const cmd_opt *const dbf_opts[] = { &dbf_opt_csv, NULL };
 
 const cmd_entry cmd_debrief_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"debrief", NULL, "report", 1, 2, "[--csv] FILE",
 	"the session's record: each start's settings, faults, alarms, "
 	"events, metrics", dbf_debrief,
-	NULL, dbf_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, dbf_opts
 };
 
 typedef struct dbf_job {

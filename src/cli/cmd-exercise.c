@@ -20,30 +20,30 @@ static int ex_trainee(cmd_ctx *, int, char **);
 static int ex_view(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_exercise_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 const cmd_entry cmd_score_entry = {
+	.flags = CMD_TRAINEE,
 	"score", NULL, "exercises", 0, 0, "",
 	"the exercise's score and its breakdown of penalties", ex_score,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_trainee_entry = {
+	.flags = 0,
 	"trainee", NULL, "exercises", 1, -1, "NAME",
 	"the trainee's name, for the results file", ex_trainee,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_view_entry = {
+	.flags = 0,
 	"view", NULL, "exercises", 0, 1, "[trainee|instructor]",
 	"whose view: the trainee's hides the exercise's prepared faults",
 	ex_view,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 /* `help exercise': the directives, one line each. */

@@ -13,24 +13,24 @@
 static int xf_arm(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_arm_entry = {
+	.flags = 0,
 	"arm", NULL, "exercises", 1, 1, "NAME",
 	"prepare an exercise fault again for every start, at its trigger",
 	xf_arm,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_disarm_entry = {
+	.flags = 0,
 	"disarm", NULL, "exercises", 1, 1, "NAME",
 	"take an exercise fault out of every start (its effect ends now)",
 	xf_arm,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_fire_entry = {
+	.flags = 0,
 	"fire", NULL, "exercises", 1, 1, "NAME",
 	"apply an exercise fault now, in the start under way", xf_arm,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 static ex_fault *

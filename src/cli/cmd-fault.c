@@ -17,24 +17,24 @@ static int flt_faults(cmd_ctx *, int, char **);
 static int flt_clear(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_inject_entry = {
+	.flags = 0,
 	"inject", NULL, "faults", 1, -1,
 	"KIND ARGS [WHEN] [for T]",
 	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
 	flt_inject,
-	cpl_args_inject, NULL,
-	.flags = 0,
+	cpl_args_inject, NULL
 };
 const cmd_entry cmd_faults_entry = {
+	.flags = 0,
 	"faults", NULL, "faults", 0, 0, "",
 	"the prepared faults, and their state in the start", flt_faults,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_clear_entry = {
+	.flags = 0,
 	"clear", NULL, "faults", 1, 1, "ID|all",
 	"remove a prepared fault (or all), undoing its effect", flt_clear,
-	cpl_args_clear, NULL,
-	.flags = 0,
+	cpl_args_clear, NULL
 };
 
 /* `help inject' after the fault words: the triggers, one line each. */

@@ -14,31 +14,31 @@ static int il_purge(cmd_ctx *, int, char **);
 static int il_shutdown(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_interlocks_entry = {
+	.flags = CMD_TRAINEE,
 	"interlocks", NULL, "sequence", 0, 0, "",
 	"the start interlocks: name, state, value, limit", il_list,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_turning_gear_entry = {
+	.flags = CMD_TRAINEE,
 	"turning-gear", NULL, "sequence", 0, 1, "[engage|disengage]",
 	"engage or disengage the turning gear (no start while engaged)",
 	il_turning_gear,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_purge_entry = {
+	.flags = CMD_TRAINEE,
 	"purge", "blow-through", "sequence", 0, 0, "",
 	"blow the manifold through on air, no gas ('run' runs it)", il_purge,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 
 const cmd_entry cmd_shutdown_entry = {
+	.flags = CMD_TRAINEE,
 	"shutdown", NULL, "sequence", 0, 1, "[reset]",
 	"emergency stop: gas off, start ended, no start until 'shutdown "
 	"reset' at rest", il_shutdown,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 
 /* ctx->sim, or a fresh one at rest (before the first start) that the

@@ -48,18 +48,18 @@ static int jr_record(cmd_ctx *, int, char **);
 static int jr_replay(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_record_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"record", NULL, "session", 0, 1, "[FILE | off]",
 	"journal every command and event to FILE, flushed as they happen",
 	jr_record,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 const cmd_entry cmd_replay_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"replay", NULL, "session", 1, 1, "FILE",
 	"play a journal back from its start and check every event comes again",
 	jr_replay,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 
 static double

@@ -24,34 +24,34 @@ static int misc_quit(cmd_ctx *, int, char **);
 static int misc_source(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_echo_entry = {
+	.flags = 0,
 	"echo", NULL, "session", 0, -1, "[TEXT...]",
 	"print the words", misc_echo,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_source_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"source", NULL, "session", 1, 1, "FILE",
 	"run the commands of a script file here", misc_source,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 const cmd_entry cmd_help_entry = {
+	.flags = 0,
 	"help", NULL, "session", 0, 1, "[COMMAND | params | units]",
 	"the commands, one command, the parameters or the units", misc_help,
-	cpl_args_help, NULL,
-	.flags = 0,
+	cpl_args_help, NULL
 };
 const cmd_entry cmd_version_entry = {
+	.flags = 0,
 	"version", NULL, "session", 0, 0, "",
 	"print the version", misc_version,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_quit_entry = {
+	.flags = 0,
 	"quit", "exit", "session", 0, 0, "",
 	"leave airstart", misc_quit,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 static int

@@ -54,13 +54,13 @@ static const cmd_opt *const plot_opts[] = {
 };
 
 const cmd_entry cmd_plot_entry = {
+	.flags = 0,
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
 	"sensitivity or size",
 	plot_cmd,
-	cpl_args_plot, plot_opts,
-	.flags = 0,
+	cpl_args_plot, plot_opts
 };
 
 #define PLOT_SVG_W 800

@@ -34,18 +34,18 @@ static const cmd_opt *const rep_opts[] = {
 /* No limit on the words: the parser refuses the extra ones, after an
  * unknown option among them has been named. */
 const cmd_entry cmd_report_entry = {
+	.flags = 0,
 	"report", NULL, "report", 0, -1, "[--csv | --html FILE]",
 	"the metrics of the current start; --html: the session as a page",
 	rep_report,
-	cpl_args_report, rep_opts,
-	.flags = 0,
+	cpl_args_report, rep_opts
 };
 const cmd_entry cmd_expect_entry = {
+	.flags = 0,
 	"expect", NULL, "report", 3, 4, "METRIC OP VALUE [UNIT]",
 	"check a metric or a campaign; a failure exits 1",
 	rep_expect,
-	cpl_args_expect, NULL,
-	.flags = 0,
+	cpl_args_expect, NULL
 };
 
 enum rep_op { OP_EQ, OP_NE, OP_LT, OP_LE, OP_GT, OP_GE };

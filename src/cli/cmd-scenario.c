@@ -18,29 +18,29 @@ static int scn_show(cmd_ctx *, int, char **);
 static int scn_params(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_load_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"load", NULL, "scenario", 1, 1, "FILE",
 	"load a scenario file (INI)", scn_load,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 const cmd_entry cmd_set_entry = {
+	.flags = 0,
 	"set", NULL, "scenario", 2, 3, "NAME VALUE [UNIT]",
 	"set a parameter: set tank.pressure 24.9 bar", scn_set,
-	cpl_args_set, NULL,
-	.flags = 0,
+	cpl_args_set, NULL
 };
 const cmd_entry cmd_show_entry = {
+	.flags = 0,
 	"show", NULL, "scenario", 0, 1, "[NAME|SECTION|changed]",
 	"values with their default, range and help", scn_show,
-	cpl_args_show, NULL,
-	.flags = 0,
+	cpl_args_show, NULL
 };
 const cmd_entry cmd_params_entry = {
+	.flags = 0,
 	"params", NULL, "scenario", 0, 1, "[PATTERN]",
 	"parameter names matching a text or glob",
 	scn_params,
-	cpl_args_params, NULL,
-	.flags = 0,
+	cpl_args_params, NULL
 };
 
 /* Widest parameter name, so columns line up the same in every listing. */

@@ -28,12 +28,12 @@ static const cmd_opt sens_opt_by = {
 static const cmd_opt *const sens_opts[] = { &sens_opt_by, NULL };
 
 const cmd_entry cmd_sensitivity_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"sensitivity", NULL, "campaigns", 1, -1, "METRIC [PARAM...]",
 	"which parameter matters: each changed alone by --by F (10 %), "
 	"METRIC (a start's number, or starts) largest change first",
 	sens_exec,
-	cpl_args_sensitivity, sens_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	cpl_args_sensitivity, sens_opts
 };
 
 static void

@@ -23,41 +23,41 @@ static int seq_events(cmd_ctx *, int, char **);
 static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 
 const cmd_entry cmd_start_entry = {
+	.flags = CMD_TRAINEE,
 	"start", NULL, "sequence", 0, 0, "",
 	"press the start button (a fresh start)", seq_start,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_run_entry = {
+	.flags = 0,
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
 	"run to the start's end, for a time, to an event (until T: to time T "
 	"s)", seq_run,
-	cpl_args_run, NULL,
-	.flags = 0,
+	cpl_args_run, NULL
 };
 const cmd_entry cmd_step_entry = {
+	.flags = 0,
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
 	"advance a little: N revolutions, one by default", seq_step,
-	cpl_args_step, NULL,
-	.flags = 0,
+	cpl_args_step, NULL
 };
 const cmd_entry cmd_stop_entry = {
+	.flags = CMD_TRAINEE,
 	"stop", "abort", "sequence", 0, 0, "",
 	"operator stop: valve closed, gas off, the engine coasts", seq_stop,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_status_entry = {
+	.flags = CMD_TRAINEE,
 	"status", NULL, "sequence", 0, 0, "",
 	"one line of gauges and the sequence state", seq_status,
-	NULL, NULL,
-	.flags = CMD_TRAINEE,
+	NULL, NULL
 };
 const cmd_entry cmd_events_entry = {
+	.flags = 0,
 	"events", NULL, "sequence", 0, 0, "",
 	"every event of the current start", seq_events,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */

@@ -29,49 +29,49 @@ static const cmd_opt ses_opt_scenario = {
 static const cmd_opt *const ses_reset_opts[] = { &ses_opt_scenario, NULL };
 
 const cmd_entry cmd_save_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"save", NULL, "scenario", 1, 1, "FILE",
 	"write the scenario as a complete INI file (atomically)", ses_save,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 /* Two words, so that an unknown option after --scenario is named by the
  * parser rather than refused by the count. */
 const cmd_entry cmd_reset_entry = {
+	.flags = 0,
 	"reset", NULL, "scenario", 0, 2, "[--scenario]",
 	"engine at rest, bottle full; --scenario: back to the file too",
 	ses_reset,
-	NULL, ses_reset_opts,
-	.flags = 0,
+	NULL, ses_reset_opts
 };
 const cmd_entry cmd_refill_entry = {
+	.flags = 0,
 	"refill", NULL, "sequence", 0, 0, "",
 	"fill the bottle to tank.pressure between starts", ses_refill,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_mode_entry = {
+	.flags = 0,
 	"mode", NULL, "control", 0, 1, "[MODE]",
 	"the controller mode (set control.mode MODE)", ses_mode,
-	cpl_args_mode, NULL,
-	.flags = 0,
+	cpl_args_mode, NULL
 };
 const cmd_entry cmd_fuel_logic_entry = {
+	.flags = 0,
 	"fuel-logic", NULL, "control", 0, 1, "[time|crank]",
 	"the fuel-on logic (set fuel.logic)", ses_fuel_logic,
-	cpl_args_fuel_logic, NULL,
-	.flags = 0,
+	cpl_args_fuel_logic, NULL
 };
 const cmd_entry cmd_onerror_entry = {
+	.flags = 0,
 	"onerror", NULL, "session", 0, 1, "[stop|continue]",
 	"what a script does after a failed command", ses_onerror,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_runs_entry = {
+	.flags = 0,
 	"runs", NULL, "report", 0, 0, "",
 	"the starts of this session, one line each", ses_runs,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 /* set NAME VALUE on a copy, so a refused value changes nothing. */

@@ -16,18 +16,18 @@ static int share_exec(cmd_ctx *, int, char **);
 static int join_exec(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_share_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"share", NULL, "exercises", 0, 1, "[PATH|off]",
 	"let a trainee's terminal join this session (airstart --join PATH)",
 	share_exec,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 const cmd_entry cmd_join_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"join", NULL, "exercises", 1, 1, "PATH",
 	"this terminal becomes a trainee's panel of the session shared at PATH",
 	join_exec,
-	NULL, NULL,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, NULL
 };
 
 static int

@@ -23,38 +23,38 @@ static int snp_backtrack(cmd_ctx *, int, char **);
 static int snp_freeze(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_freeze_entry = {
+	.flags = 0,
 	"freeze", NULL, "session", 0, 0, "",
 	"stop the clock (the dashboard's too) until 'run'", snp_freeze,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 const cmd_entry cmd_snapshot_entry = {
+	.flags = 0,
 	"snapshot", NULL, "session", 1, 3, "NAME | save|load ...",
 	"keep the whole session as NAME; save NAME FILE; load FILE [NAME]",
 	snp_snapshot,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_restore_entry = {
+	.flags = 0,
 	"restore", NULL, "session", 1, 1, "NAME",
 	"go back to snapshot NAME: the session exactly as it was",
 	snp_restore,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_snapshots_entry = {
+	.flags = 0,
 	"snapshots", NULL, "session", 0, 0, "",
 	"list the snapshots and the backtrack points", snp_list,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 const cmd_entry cmd_backtrack_entry = {
+	.flags = 0,
 	"backtrack", NULL, "session", 0, 3, "[N | every T | off]",
 	"the automatic points (every 10 s): list, roll back to one, interval",
 	snp_backtrack,
-	NULL, NULL,
-	.flags = 0,
+	NULL, NULL
 };
 
 /* Names are words a script can type back: letters, digits, - _ .

@@ -66,13 +66,13 @@ static const cmd_opt *const swp_opts[] = {
 };
 
 const cmd_entry cmd_sweep_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"sweep", NULL, "campaigns", 1, -1, "PARAM=SPEC... [OPTION...]",
 	"vary parameters on a grid or at random, runs in parallel; "
 	"--shard K/N runs a part, --merge FILE... joins the parts, "
 	"--ensemble N runs it per drawn member",
 	swp_sweep,
-	cpl_args_sweep, swp_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	cpl_args_sweep, swp_opts
 };
 
 typedef struct swp_args {

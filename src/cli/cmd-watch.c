@@ -52,12 +52,12 @@ static const cmd_opt *const watch_opts[] = {
 };
 
 const cmd_entry cmd_watch_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"watch", "dashboard", "sequence", 0, 6, "[--trainee|compare MODES]",
 	"the live dashboard (a status line per second when not a terminal); "
 	"--replay FILE [--speed X] plays a journal back on it",
 	watch_exec,
-	NULL, watch_opts,
-	.flags = CMD_SANDBOX_REFUSED,
+	NULL, watch_opts
 };
 
 /* What the words of `watch' say (watch_read): its options in any order,

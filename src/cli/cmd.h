@@ -31,7 +31,11 @@ enum cmd_flags {
 	CMD_SANDBOX_REFUSED = 1u << 1
 };
 
+/* Written with .flags first, then the rest in order: an entry names its
+ * properties on its first line, and one that leaves them out does not
+ * compile (its name would land in flags). */
 typedef struct cmd_entry {
+	unsigned flags;         /* enum cmd_flags; 0: none */
 	const char *name;
 	const char *alias;      /* NULL or a second name kept for scripts */
 	const char *group;      /* heading in `help' */
@@ -46,7 +50,6 @@ typedef struct cmd_entry {
 	 * The command's parser, `help NAME', completion and the man page's
 	 * check read them here. */
 	const struct cmd_opt *const *opts;
-	unsigned flags;         /* enum cmd_flags; every entry says, 0: none */
 } cmd_entry;
 
 extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,

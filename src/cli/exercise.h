@@ -16,9 +16,9 @@
 
 #define EX_FAULTS 8
 #define EX_OBJECTIVES 6
+#define EX_RESULTS_DEFAULT "airstart-results.csv"
 #define EX_ALLOW 8              /* commands allowed to a trainee besides
                                    a control room's */
-#define EX_RESULTS_DEFAULT "airstart-results.csv"
 
 enum ex_state {
 	EX_NONE = 0,   /* no exercise */

@@ -103,43 +103,6 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 }
 #endif
 
-/* The fault the words give (inject's, after the command word) is one the
- * session has already, as the lesson's prepared fault or in this start
- * alone: its id, else 0.  The same words twice would be the same fault
- * twice (a leak of twice the rate), which no instructor means by
- * pressing the key again. */
-static int
-dash_fault_given(dash *d, const char *words)
-{
-	cmd_ctx *ctx = d->ctx;
-	char err[256], want[160], have[160], cyl[16];
-	as_fault f;
-	as_fault_info fi;
-	as_sample smp;
-	int i, id;
-
-	smp.t = 0;
-	if (ctx->sim != NULL)
-		as_sim_sample(ctx->sim, &smp);
-	if (as_scenario_format(ctx->sc, "engine.cylinders", cyl,
-	                       sizeof cyl) != 0 ||
-	    as_fault_parse(words, atoi(cyl), smp.t, &f, err, sizeof err) != 0)
-		return 0;                /* inject says what is wrong */
-	as_fault_format(&f, want, sizeof want);
-	for (i = 0; (id = as_scenario_fault_at(ctx->sc, i, &f)) > 0; i++) {
-		as_fault_format(&f, have, sizeof have);
-		if (strcmp(want, have) == 0)
-			return id;
-	}
-	for (i = 0; ctx->sim != NULL && as_sim_fault_at(ctx->sim, i, &fi) == 0;
-	     i++) {
-		as_fault_format(&fi.f, have, sizeof have);
-		if (strcmp(want, have) == 0)
-			return fi.id;
-	}
-	return 0;
-}
-
 /* The single view's fault keys as the REPL's `inject' (journaled, and a
  * replay repeats them): misfire on the chosen cylinders, friction x1.5,
  * starter wear x0.7, a leak of 0.05 kg/s.  0 when done so. */
@@ -163,7 +126,7 @@ dash_inject(dash *d, int kind)
 	case 2: snprintf(line, sizeof line, "inject starter-wear 0.7"); break;
 	default: snprintf(line, sizeof line, "inject leak 0.05"); break;
 	}
-	if ((k = dash_fault_given(d, line + strlen("inject "))) > 0) {
+	if ((k = tui_fault_given(d->ctx, line + strlen("inject "))) > 0) {
 		dash_message(d, 1, "%s: given already (#%d); f c clears the "
 		             "faults", line + strlen("inject "), k);
 		return 0;

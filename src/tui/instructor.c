@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "airstart/assess.h"
@@ -137,4 +138,35 @@ tui_instructor_lines(const cmd_ctx *ctx, char (*lines)[TUI_INSTR_LINE],
 	if (nitem == 0 && n < max)
 		snprintf(lines[n++], TUI_INSTR_LINE, "  no prepared faults");
 	return n;
+}
+
+int
+tui_fault_given(const cmd_ctx *ctx, const char *words)
+{
+	char err[256], want[160], have[160], cyl[16];
+	as_fault f;
+	as_fault_info fi;
+	as_sample smp;
+	int i, id;
+
+	smp.t = 0;
+	if (ctx->sim != NULL)
+		as_sim_sample(ctx->sim, &smp);
+	if (as_scenario_format(ctx->sc, "engine.cylinders", cyl,
+	                       sizeof cyl) != 0 ||
+	    as_fault_parse(words, atoi(cyl), smp.t, &f, err, sizeof err) != 0)
+		return 0;                /* inject says what is wrong */
+	as_fault_format(&f, want, sizeof want);
+	for (i = 0; (id = as_scenario_fault_at(ctx->sc, i, &f)) > 0; i++) {
+		as_fault_format(&f, have, sizeof have);
+		if (strcmp(want, have) == 0)
+			return id;
+	}
+	for (i = 0; ctx->sim != NULL && as_sim_fault_at(ctx->sim, i, &fi) == 0;
+	     i++) {
+		as_fault_format(&fi.f, have, sizeof have);
+		if (strcmp(want, have) == 0)
+			return fi.id;
+	}
+	return 0;
 }

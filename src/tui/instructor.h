@@ -31,5 +31,12 @@ int tui_instructor_lines(const cmd_ctx *ctx, char (*lines)[TUI_INSTR_LINE],
  * lesson, its trigger not yet met in this start), "due 4.35 s" (met, it
  * applies then), "fired" (it acts, or has acted). */
 void tui_instructor_state(const cmd_ctx *ctx, int i, char *buf, size_t len);
+/* Whether the fault in inject's words (after the command word) is one
+ * the session has already, as the lesson's prepared fault or in this
+ * start alone (the engine's own words of both compared): its id, else 0
+ * (also when the words do not parse: inject says why).  The f menu
+ * refuses it: the same key twice would give the same fault twice (a
+ * second leak of the same rate), which no instructor means. */
+int tui_fault_given(const cmd_ctx *ctx, const char *words);
 
 #endif

@@ -1,12 +1,12 @@
 #!/bin/sh
-# fault-menu.sh - a fault given from the dashboard's f menu shows in the
-# instructor's panel at once, beside the exercise's own (the panel said
-# "no prepared faults" while the menu's leak acted), and the same fault
-# from the menu twice is refused (it would be a second leak of the same
-# rate), while another fault is taken; with no exercise the panel lists
-# the session's faults too, one given before any start among them.  The trainee's view of the same session
-# shows none of them.
-# Usage: sh tests/tui/fault-menu.sh BUILD/airstart
+# instructor-faults.sh - a fault given from the dashboard's f menu
+# shows in the instructor's panel at once, beside the exercise's own (the
+# panel said "no prepared faults" while the menu's leak acted), and the
+# same fault from the menu twice is refused (it would be a second leak of
+# the same rate), while another fault is taken; with no exercise the
+# panel lists the session's faults too, one given before any start among
+# them.  The trainee's view of the same session shows none of them.
+# Usage: sh tests/tui/instructor-faults.sh BUILD/airstart
 airstart=$1
 . "$(dirname "$0")/lib.sh"
 
