@@ -79,6 +79,7 @@ static const cmd_opt *const camp_size_opts[] = {
 };
 
 const cmd_entry cmd_campaign_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"campaign", NULL, "campaigns", 0, -1, "[OPTION...]",
 	"consecutive starts from the bottle until one fails or an interlock "
 	"refuses one; --ensemble N: their spread over drawn catalogues and "
@@ -86,6 +87,7 @@ const cmd_entry cmd_campaign_entry = {
 	cpl_args_options, camp_campaign_opts
 };
 const cmd_entry cmd_size_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
 	"least bottle volume for N consecutive starts; --ensemble N: its "
 	"spread", camp_size,

@@ -37,6 +37,7 @@ static const cmd_opt *const cmp_opts[] = {
 };
 
 const cmd_entry cmd_compare_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"compare", NULL, "campaigns", 1, -1, "MODE... [OPTION...]",
 	"control modes side by side, a row per revolution; or designs: "
 	"NAME=V1,V2... or FILE.ini...",

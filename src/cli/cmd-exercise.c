@@ -29,22 +29,26 @@ static const cmd_opt ex_opt_keep = {
 static const cmd_opt *const ex_opts[] = { &ex_opt_keep, NULL };
 
 const cmd_entry cmd_exercise_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
 	NULL, ex_opts
 };
 const cmd_entry cmd_score_entry = {
+	.flags = CMD_TRAINEE,
 	"score", NULL, "exercises", 0, 0, "",
 	"the exercise's score and its breakdown of penalties", ex_score,
 	NULL, NULL
 };
 const cmd_entry cmd_trainee_entry = {
+	.flags = 0,
 	"trainee", NULL, "exercises", 1, -1, "NAME",
 	"the trainee's name, for the results file", ex_trainee,
 	NULL, NULL
 };
 const cmd_entry cmd_view_entry = {
+	.flags = 0,
 	"view", NULL, "exercises", 0, 1, "[trainee|instructor]",
 	"whose view: the trainee's hides the exercise's prepared faults",
 	ex_view,
@@ -63,6 +67,8 @@ const char *const cmd_exercise_help[] = {
 	"  exercise objective TEXT           one objective (up to 6)",
 	"  exercise fault NAME FAULT         a prepared fault under NAME, in "
 	"'inject' words",
+	"  exercise allow COMMAND...         a joined trainee may run these "
+	"too",
 	"  exercise limit VAR >=|<= V weight W   W points per second outside; "
 	"VAR:",
 	"                                    speed (rpm), bottle, pipe, starter "
@@ -514,6 +520,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		return ex_limit(ctx, argc, argv);
 	if (strcmp(d, "fault") == 0)
 		return ex_prepare(ctx, argc, argv);
+	if (strcmp(d, "allow") == 0)
+		return share_exercise_allow(ctx, argc, argv);
 	if (argc < 3)
 		return ctx_error(ctx, "exercise %s: an argument is missing; see "
 		                 "'help exercise'", d);
@@ -595,8 +603,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_OK;
 	}
 	return ctx_error(ctx, "exercise: unknown directive '%s'; use title, "
-	                 "objective, fault, limit, ack-within, penalty, abort, "
-	                 "time-limit, pass, results, begin, end, or a FILE "
+	                 "objective, fault, allow, limit, ack-within, penalty, "
+	                 "abort, time-limit, pass, results, begin, end, or a FILE "
 	                 "(with a . or /)", d);
 }
 

@@ -17,6 +17,7 @@ static int flt_faults(cmd_ctx *, int, char **);
 static int flt_clear(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_inject_entry = {
+	.flags = 0,
 	"inject", NULL, "faults", 1, -1,
 	"KIND ARGS [WHEN] [for T]",
 	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
@@ -24,11 +25,13 @@ const cmd_entry cmd_inject_entry = {
 	cpl_args_inject, NULL
 };
 const cmd_entry cmd_faults_entry = {
+	.flags = 0,
 	"faults", NULL, "faults", 0, 0, "",
 	"the prepared faults, and their state in the start", flt_faults,
 	NULL, NULL
 };
 const cmd_entry cmd_clear_entry = {
+	.flags = 0,
 	"clear", NULL, "faults", 1, 1, "ID|all",
 	"remove a prepared fault (or all), undoing its effect", flt_clear,
 	cpl_args_clear, NULL

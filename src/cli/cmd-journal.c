@@ -69,12 +69,14 @@ static int jr_skipped_entry(const cmd_entry *ce);
 static const char *rp_shown(const char *line, char *out, size_t len);
 
 const cmd_entry cmd_record_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"record", NULL, "session", 0, 1, "[FILE | off]",
 	"journal every command and event to FILE, flushed as they happen",
 	jr_record,
 	NULL, NULL
 };
 const cmd_entry cmd_replay_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"replay", NULL, "session", 1, 1, "FILE",
 	"play a journal back from its start and check every event comes again",
 	jr_replay,

@@ -54,6 +54,7 @@ static const cmd_opt *const plot_opts[] = {
 };
 
 const cmd_entry cmd_plot_entry = {
+	.flags = 0,
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "

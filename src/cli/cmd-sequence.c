@@ -23,32 +23,38 @@ static int seq_events(cmd_ctx *, int, char **);
 static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 
 const cmd_entry cmd_start_entry = {
+	.flags = CMD_TRAINEE,
 	"start", NULL, "sequence", 0, 0, "",
 	"press the start button (a fresh start)", seq_start,
 	NULL, NULL
 };
 const cmd_entry cmd_run_entry = {
+	.flags = 0,
 	"run", NULL, "sequence", 0, 2, "[TIME | N rev | until EVENT]",
 	"run to the start's end, for a time, to an event (until T: to time T "
 	"s)", seq_run,
 	cpl_args_run, NULL
 };
 const cmd_entry cmd_step_entry = {
+	.flags = 0,
 	"step", NULL, "sequence", 0, 2, "[N [rev] | N s | N ms]",
 	"advance a little: N revolutions, one by default", seq_step,
 	cpl_args_step, NULL
 };
 const cmd_entry cmd_stop_entry = {
+	.flags = CMD_TRAINEE,
 	"stop", "abort", "sequence", 0, 0, "",
 	"operator stop: valve closed, gas off, the engine coasts", seq_stop,
 	NULL, NULL
 };
 const cmd_entry cmd_status_entry = {
+	.flags = CMD_TRAINEE,
 	"status", NULL, "sequence", 0, 0, "",
 	"one line of gauges and the sequence state", seq_status,
 	NULL, NULL
 };
 const cmd_entry cmd_events_entry = {
+	.flags = 0,
 	"events", NULL, "sequence", 0, 0, "",
 	"every event of the current start", seq_events,
 	NULL, NULL
@@ -385,7 +391,9 @@ seq_events(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
 	n = as_sim_event_count(ctx->sim);
-	for (i = 0; i < n; i++)
-		seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
+	for (i = 0; i < n; i++)      /* the trainee's: symptoms, no causes */
+		if (!ctx->trainee_view ||
+		    !as_event_is_cause(as_sim_event_at(ctx->sim, i)->kind))
+			seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
 	return CMD_OK;
 }

@@ -23,29 +23,34 @@ static int snp_backtrack(cmd_ctx *, int, char **);
 static int snp_freeze(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_freeze_entry = {
+	.flags = 0,
 	"freeze", NULL, "session", 0, 0, "",
 	"stop the clock (the dashboard's too) until 'run'", snp_freeze,
 	NULL, NULL
 };
 
 const cmd_entry cmd_snapshot_entry = {
+	.flags = 0,
 	"snapshot", NULL, "session", 1, 3, "NAME | save|load ...",
 	"keep the whole session as NAME; save NAME FILE; load FILE [NAME]",
 	snp_snapshot,
 	NULL, NULL
 };
 const cmd_entry cmd_restore_entry = {
+	.flags = 0,
 	"restore", NULL, "session", 1, 1, "NAME",
 	"go back to snapshot NAME: the session exactly as it was",
 	snp_restore,
 	NULL, NULL
 };
 const cmd_entry cmd_snapshots_entry = {
+	.flags = 0,
 	"snapshots", NULL, "session", 0, 0, "",
 	"list the snapshots and the backtrack points", snp_list,
 	NULL, NULL
 };
 const cmd_entry cmd_backtrack_entry = {
+	.flags = 0,
 	"backtrack", NULL, "session", 0, 3, "[N | every T | off]",
 	"the automatic points (every 10 s, the last 12): list, roll back, "
 	"interval",

@@ -66,6 +66,7 @@ static const cmd_opt *const swp_opts[] = {
 };
 
 const cmd_entry cmd_sweep_entry = {
+	.flags = CMD_SANDBOX_REFUSED,
 	"sweep", NULL, "campaigns", 1, -1, "PARAM=SPEC... [OPTION...]",
 	"vary parameters on a grid or at random, runs in parallel; "
 	"--shard K/N runs a part, --merge FILE... joins the parts, "

@@ -22,6 +22,7 @@
 static int trc_trace(cmd_ctx *, int, char **);
 
 const cmd_entry cmd_trace_entry = {
+	.flags = 0,
 	"trace", NULL, "report", 1, 3, "FILE.csv [INTERVAL] | off",
 	"stream the gauges to CSV (every 10 ms)",
 	trc_trace,

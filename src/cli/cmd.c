@@ -1,7 +1,7 @@
 /*
  * cmd.c - the command table, name resolution (alias, unique prefix, "did
- * you mean") and the single arity check, so that no command counts its own
- * arguments.
+ * you mean"), the single arity check, so that no command counts its own
+ * arguments, and the table of hooks around every command.
  */
 #include "cli/cmd.h"
 
@@ -18,6 +18,7 @@
 
 static int cmd_prefix_of(const char *prefix, const char *word);
 static const char *cmd_suggest(const char *name, int *dist);
+static const cmd_entry *cmd_resolve(const char *name, int *nhit);
 
 /* In `help' order: groups appear in the order of their first command. */
 static const cmd_entry *const cmd_table[] = {
@@ -87,6 +88,65 @@ static const cmd_entry *const cmd_table[] = {
 
 #define CMD_N ((int)(sizeof cmd_table / sizeof cmd_table[0]))
 
+/* The hooks' own words, adapted to one signature. */
+static void
+hk_journal_before(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)st;
+	journal_command(ctx, argc, argv);
+}
+
+static void
+hk_journal_after(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	journal_after(ctx, st);
+}
+
+static void
+hk_runs(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	runs_check(ctx);
+}
+
+static void
+hk_exercise(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	exercise_after_command(ctx);
+}
+
+/* a shared session is serviced after every command, so that a script
+ * or batch run keeps its trainees' panels going */
+static void
+hk_share(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)argc;
+	(void)argv;
+	(void)st;
+	share_poll(ctx, NULL, 0);
+}
+
+/* In the order they run: the start records before the exercise (which
+ * assesses the start), both before the journal notes the command's end
+ * (what they printed is part of it), the trainees last (they see it
+ * all). */
+static const cmd_hook cmd_hooks[] = {
+	{ .name = "runs", .after = hk_runs },
+	{ .name = "exercise", .after = hk_exercise },
+	{ .name = "journal", .before = hk_journal_before,
+	  .after = hk_journal_after },
+	{ .name = "share", .after = hk_share },
+};
+
+#define CMD_NHOOKS ((int)(sizeof cmd_hooks / sizeof cmd_hooks[0]))
+
 static int
 cmd_prefix_of(const char *prefix, const char *word)
 {
@@ -130,25 +190,55 @@ cmd_at(int i)
 	return i >= 0 && i < CMD_N ? cmd_table[i] : NULL;
 }
 
-const cmd_entry *
-cmd_lookup(const char *name)
+int
+cmd_hook_count(void)
+{
+	return CMD_NHOOKS;
+}
+
+const cmd_hook *
+cmd_hook_at(int i)
+{
+	return i >= 0 && i < CMD_NHOOKS ? &cmd_hooks[i] : NULL;
+}
+
+/*
+ * An exact name or alias always wins, so that adding a command never
+ * breaks a script that spells a name out; otherwise a prefix must pick a
+ * single command.  *nhit is how many the prefix matched (1 for an exact
+ * name), the first of them returned; NULL when none.
+ */
+static const cmd_entry *
+cmd_resolve(const char *name, int *nhit)
 {
 	const cmd_entry *hit = NULL;
-	int i, n = 0;
+	int i;
 
+	*nhit = 0;
 	for (i = 0; i < CMD_N; i++)
 		if (strcmp(name, cmd_table[i]->name) == 0 ||
 		    (cmd_table[i]->alias != NULL &&
-		     strcmp(name, cmd_table[i]->alias) == 0))
+		     strcmp(name, cmd_table[i]->alias) == 0)) {
+			*nhit = 1;
 			return cmd_table[i];
-	for (i = 0; *name != '\0' && i < CMD_N; i++) {
+		}
+	for (i = 0; *name != '\0' && i < CMD_N; i++)
 		if (cmd_prefix_of(name, cmd_table[i]->name) ||
 		    cmd_prefix_of(name, cmd_table[i]->alias)) {
-			hit = cmd_table[i];
-			n++;
+			if (hit == NULL)
+				hit = cmd_table[i];
+			(*nhit)++;
 		}
-	}
-	return n == 1 ? hit : NULL;
+	return hit;
+}
+
+const cmd_entry *
+cmd_lookup(const char *name)
+{
+	int n;
+	const cmd_entry *ce = cmd_resolve(name, &n);
+
+	return n == 1 ? ce : NULL;
 }
 
 int
@@ -172,44 +262,30 @@ cmd_join(int argc, char **argv, int from, char *buf, size_t len)
 	return 0;
 }
 
-/*
- * An exact name or alias always wins, so that adding a command never
- * breaks a script that spells a name out; otherwise a prefix must pick a
- * single command.  A suggestion is offered only when it is close enough to
- * be a likely typo rather than a different word.
- */
+/* A suggestion is offered only when it is close enough to be a likely
+ * typo rather than a different word. */
 const cmd_entry *
 cmd_find(cmd_ctx *ctx, const char *name)
 {
-	const cmd_entry *hit = NULL;
 	char list[256] = "";
-	int i, nhit = 0, dist;
+	int i, nhit, dist;
+	const cmd_entry *hit = cmd_resolve(name, &nhit);
 	const char *sug;
 
-	for (i = 0; i < CMD_N; i++) {
-		const cmd_entry *ce = cmd_table[i];
-
-		if (strcmp(name, ce->name) == 0 ||
-		    (ce->alias != NULL && strcmp(name, ce->alias) == 0))
-			return ce;
-	}
-	for (i = 0; *name != '\0' && i < CMD_N; i++) {
-		const cmd_entry *ce = cmd_table[i];
-
-		if (!cmd_prefix_of(name, ce->name) &&
-		    !cmd_prefix_of(name, ce->alias))
-			continue;
-		hit = ce;
-		nhit++;
-		if (strlen(list) + strlen(ce->name) + 3 < sizeof list) {
-			if (list[0] != '\0')
-				strcat(list, ", ");
-			strcat(list, ce->name);
-		}
-	}
 	if (nhit == 1)
 		return hit;
 	if (nhit > 1) {
+		for (i = 0; i < CMD_N; i++) {
+			const cmd_entry *ce = cmd_table[i];
+
+			if ((cmd_prefix_of(name, ce->name) ||
+			     cmd_prefix_of(name, ce->alias)) &&
+			    strlen(list) + strlen(ce->name) + 3 < sizeof list) {
+				if (list[0] != '\0')
+					strcat(list, ", ");
+				strcat(list, ce->name);
+			}
+		}
 		ctx_error(ctx, "ambiguous command '%s': %s", name, list);
 		return NULL;
 	}
@@ -259,7 +335,7 @@ int
 cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 {
 	const cmd_entry *ce;
-	int nargs = argc - 1, st;
+	int nargs = argc - 1, st, i;
 
 	if (argc < 1)
 		return CMD_OK;
@@ -273,14 +349,13 @@ cmd_execute(cmd_ctx *ctx, int argc, char **argv)
 	/* a Ctrl-C at the prompt must not cut short the next command */
 	if (ctx->interrupt != NULL)
 		*ctx->interrupt = 0;
-	journal_command(ctx, argc, argv);
+	for (i = 0; i < CMD_NHOOKS; i++)
+		if (cmd_hooks[i].before != NULL)
+			cmd_hooks[i].before(ctx, argc, argv, CMD_OK);
 	st = ce->exec(ctx, argc, argv);
 	st = cmd_output_check(ctx, ce, st);
-	runs_check(ctx);
-	exercise_after_command(ctx);
-	journal_after(ctx, st);
-	/* a shared session is serviced after every command, so that a
-	 * script or batch run keeps its trainees' panels going */
-	share_poll(ctx, NULL, 0);
+	for (i = 0; i < CMD_NHOOKS; i++)
+		if (cmd_hooks[i].after != NULL)
+			cmd_hooks[i].after(ctx, argc, argv, st);
 	return st;
 }

@@ -223,12 +223,13 @@ exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
 	int ok = ex->state >= EX_NONE && ex->state <= EX_ENDED &&
 	         ex->nfaults >= 0 && ex->nfaults <= EX_FAULTS &&
 	         ex->nobjectives >= 0 && ex->nobjectives <= EX_OBJECTIVES &&
+	         ex->nallow >= 0 && ex->nallow <= EX_ALLOW &&
 	         ex->events_fed >= 0;
 
 	if (!ok) {
 		snprintf(err, errlen, "exercise state %d, %d faults, %d "
-		         "objectives: out of bounds", ex->state, ex->nfaults,
-		         ex->nobjectives);
+		         "objectives, %d allowed commands: out of bounds",
+		         ex->state, ex->nfaults, ex->nobjectives, ex->nallow);
 		return -1;
 	}
 	ok = exl_text(ex->file, sizeof ex->file) &&
@@ -239,6 +240,8 @@ exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
 		ok = exl_text(ex->objective[i], sizeof ex->objective[i]);
 	for (int i = 0; ok && i < ex->nfaults; i++)
 		ok = exl_text(ex->fault[i].name, sizeof ex->fault[i].name);
+	for (int i = 0; ok && i < ex->nallow; i++)
+		ok = exl_text(ex->allow[i], sizeof ex->allow[i]);
 	if (!ok) {
 		snprintf(err, errlen, "an unterminated text");
 		return -1;

@@ -21,6 +21,8 @@
 #define EX_REMARKS 10
 #define EX_REMARK_LEN 160
 #define EX_RESULTS_DEFAULT "airstart-results.csv"
+#define EX_ALLOW 8              /* commands allowed to a trainee besides
+                                   a control room's */
 
 enum ex_state {
 	EX_NONE = 0,   /* no exercise */
@@ -97,6 +99,8 @@ typedef struct cmd_exercise {
 	char results[256];      /* CSV appended at the end; "" none */
 	ex_fault fault[EX_FAULTS];
 	int nfaults;
+	char allow[EX_ALLOW][24]; /* `exercise allow': command names */
+	int nallow;
 	int events_fed;         /* events of ctx->sim the assessment saw */
 	as_assess as;
 	ex_log log;             /* the session's blow-throughs, the remarks */

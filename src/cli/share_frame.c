@@ -2,9 +2,10 @@
  * share_frame.c - the session half of a shared session: the frame a
  * trainee's panel draws, built from the session as the instructor's
  * dashboard builds its own (the same snapshot and marks) and filtered so
- * that nothing of the instructor's prepared faults goes out; the
- * whitelist of a control room's commands; and a trainee's command run in
- * the session through the normal dispatcher, its output sent back.
+ * that no event naming a fault goes out; the gate of a trainee's
+ * commands (a control room's, CMD_TRAINEE in their entries, and what the
+ * exercise allows); and a trainee's command run in the session through
+ * the normal dispatcher, its output sent back.
  */
 #include "cli/share_impl.h"
 
@@ -21,16 +22,6 @@
 /* The engine's sample slot of the trainees' trend (0 the trace, 1 the
  * instructor's dashboard, 2 the exercise's assessment). */
 #define SHARE_SINK 3
-#define SHARE_EST_BAR 0.1        /* re-count the starts left when the
-                                    bottle moved this much, bar */
-#define SHARE_EST_WALL_S 1.0     /* ... at most once a second */
-#define SHARE_SEEN 64            /* fault ids remembered as shown */
-
-/* A control room's commands: what a trainee at the panel may do. */
-static const char *const share_allowed[] = {
-	"start", "stop", "purge", "ack", "alarms", "turning-gear", "receiver",
-	"compressor", "status", "score", NULL
-};
 
 static void
 sh_sink(void *ud, const as_sample *smp)
@@ -49,49 +40,42 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 		                on ? sv : NULL, TREND_BIN0);
 }
 
+/* Whether the exercise allows ce besides a control room's own. */
+static int
+sh_exercise_allows(const cmd_ctx *ctx, const cmd_entry *ce)
+{
+	for (int i = 0; ctx->ex.state != EX_NONE && i < ctx->ex.nallow; i++)
+		if (strcmp(ctx->ex.allow[i], ce->name) == 0)
+			return 1;
+	return 0;
+}
+
+static int
+sh_may(const cmd_ctx *ctx, const cmd_entry *ce)
+{
+	return ce != NULL && ((ce->flags & CMD_TRAINEE) ||
+	                      sh_exercise_allows(ctx, ce));
+}
+
+/* The commands a trainee has, in `help' order: the entries' word. */
 static const char *
-sh_allowed_list(char *buf, size_t len)
+sh_allowed_list(const cmd_ctx *ctx, char *buf, size_t len)
 {
 	size_t o = 0;
 
 	buf[0] = '\0';
-	for (int i = 0; share_allowed[i] != NULL && o < len; i++)
-		o += (size_t)snprintf(buf + o, len - o, "%s%s", i ? ", " : "",
-		                      share_allowed[i]);
+	for (int i = 0; i < cmd_count() && o < len; i++)
+		if (sh_may(ctx, cmd_at(i)))
+			o += (size_t)snprintf(buf + o, len - o, "%s%s",
+			                      o > 0 ? ", " : "", cmd_at(i)->name);
 	return buf;
 }
 
-/* The command a word names, as the dispatcher resolves it (exact name or
- * alias, else a unique prefix); NULL when none or several. */
-static const cmd_entry *
-sh_resolve(const char *w)
-{
-	const cmd_entry *hit = NULL;
-	int i, n = 0;
-
-	for (i = 0; i < cmd_count(); i++) {
-		const cmd_entry *ce = cmd_at(i);
-
-		if (strcmp(w, ce->name) == 0 ||
-		    (ce->alias != NULL && strcmp(w, ce->alias) == 0))
-			return ce;
-	}
-	for (i = 0; *w != '\0' && i < cmd_count(); i++) {
-		const cmd_entry *ce = cmd_at(i);
-
-		if (strncmp(w, ce->name, strlen(w)) == 0 ||
-		    (ce->alias != NULL && strncmp(w, ce->alias, strlen(w)) == 0)) {
-			hit = ce;
-			n++;
-		}
-	}
-	return n == 1 ? hit : NULL;
-}
-
 int
-share_trainee_allowed(const char *line, char *why, size_t whylen)
+share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
+                      size_t whylen)
 {
-	char w[64], list[160];
+	char w[64], list[320];
 	const cmd_entry *ce;
 	size_t n;
 
@@ -106,61 +90,72 @@ share_trainee_allowed(const char *line, char *why, size_t whylen)
 		return 1;                /* nothing to run */
 	snprintf(w, sizeof w, "%.*s", (int)(n < sizeof w ? n : sizeof w - 1),
 	         line);
-	ce = sh_resolve(w);
-	for (int i = 0; ce != NULL && share_allowed[i] != NULL; i++)
-		if (strcmp(ce->name, share_allowed[i]) == 0)
-			return 1;
+	ce = cmd_lookup(w);
+	if (sh_may(ctx, ce))
+		return 1;
 	snprintf(why, whylen, "%s: %s from the trainee's view (it has: %s)",
 	         ce != NULL ? ce->name : w, ce != NULL ? "not allowed" :
-	         "not a command", sh_allowed_list(list, sizeof list));
+	         "not a command", sh_allowed_list(ctx, list, sizeof list));
 	return 0;
 }
 
-/* Whether an exercise's prepared fault of this id has yet to act: the
- * trainee's view hides it, whatever view the instructor has. */
-static int
-sh_fault_hidden(const cmd_ctx *ctx, int id)
+int
+share_exercise_allow(cmd_ctx *ctx, int argc, char **argv)
 {
-	if (ctx->ex.state == EX_NONE)
-		return 0;
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (ctx->ex.fault[i].id == id)
-			return !ctx->ex.fault[i].revealed;
-	return 0;
-}
+	cmd_exercise *ex = &ctx->ex;
 
-/* An event the trainee may see; shown[] is the fault ids whose acting
- * was shown so far (a removal is shown only of a fault seen acting). */
-static int
-sh_event_shown(const cmd_ctx *ctx, const as_event *ev, int *shown, int *nshown)
-{
-	int id, i;
+	if (argc < 3)
+		return ctx_error(ctx, "usage: exercise allow COMMAND...");
+	for (int i = 2; i < argc; i++) {
+		const cmd_entry *ce = cmd_lookup(argv[i]);
+		int k;
 
-	if (ev->kind != AS_EV_FAULT && ev->kind != AS_EV_FAULT_CLEARED)
-		return 1;
-	if (sscanf(ev->text, "#%d", &id) != 1)
-		return 0;
-	if (ev->kind == AS_EV_FAULT) {
-		if (sh_fault_hidden(ctx, id))
-			return 0;
-		if (*nshown < SHARE_SEEN)
-			shown[(*nshown)++] = id;
-		return 1;
+		if (ce == NULL)
+			return ctx_error(ctx, "exercise allow: '%s' is not a "
+			                 "command", argv[i]);
+		/* what reads or writes files, waits on a terminal or a socket,
+		 * runs many starts or ends the session stays the instructor's */
+		if ((ce->flags & CMD_SANDBOX_REFUSED) || ce == &cmd_quit_entry)
+			return ctx_error(ctx, "exercise allow: '%s' stays the "
+			                 "instructor's (it reads or writes files, "
+			                 "holds the terminal, or ends the session)",
+			                 ce->name);
+		for (k = 0; k < ex->nallow; k++)
+			if (strcmp(ex->allow[k], ce->name) == 0)
+				break;
+		if (k < ex->nallow || (ce->flags & CMD_TRAINEE))
+			continue;            /* the trainee has it already */
+		if (ex->nallow == EX_ALLOW)
+			return ctx_error(ctx, "exercise allow: at most %d commands "
+			                 "besides a control room's", EX_ALLOW);
+		snprintf(ex->allow[ex->nallow++], sizeof ex->allow[0], "%s",
+		         ce->name);
 	}
-	for (i = 0; i < *nshown; i++)
-		if (shown[i] == id)
-			return 1;
-	return 0;
+	return CMD_OK;
+}
+
+/*
+ * The one filter of what reaches a trainee, frames and answers alike:
+ * the engine says which events are causes (as_event_is_cause: a fault
+ * acting or taken out, whoever gave it, exercise or `f' menu); the
+ * trainee sees their symptoms on the gauges, in the alarms and in the
+ * sequence's own events, never the cause by name.
+ */
+int
+share_event_shown(const as_event *ev)
+{
+	return !as_event_is_cause(ev->kind);
 }
 
 void
 share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
 {
-	int shown[SHARE_SEEN], nshown = 0, n = as_sim_event_count(sim), i;
+	int n = as_sim_event_count(sim), i;
 	int keep[TUI_EVENTS], kept = 0;   /* a ring of the newest kept */
 
+	(void)ctx;
 	for (i = 0; i < n; i++)
-		if (sh_event_shown(ctx, as_sim_event_at(sim, i), shown, &nshown))
+		if (share_event_shown(as_sim_event_at(sim, i)))
 			keep[kept++ % TUI_EVENTS] = i;
 	sn->ev_total = kept;
 	sn->nev = kept < TUI_EVENTS ? kept : TUI_EVENTS;
@@ -170,71 +165,15 @@ share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
 		                                      TUI_EVENTS]);
 }
 
-/* Whether the engine is at rest (no start or blow-through moving it):
- * the moment for an estimate that runs whole starts. */
-static int
-sh_at_rest(const cmd_ctx *ctx)
-{
-	as_sample smp;
-
-	if (ctx->sim == NULL)
-		return 1;
-	as_sim_sample(ctx->sim, &smp);
-	return fabs(smp.speed) < 1e-3 && (smp.state == AS_SEQ_READY ||
-	       smp.state == AS_SEQ_FAILED || smp.state == AS_SEQ_STOPPED ||
-	       smp.state == AS_SEQ_RUNNING || !as_sim_metrics(ctx->sim)->started);
-}
-
-/* The starts-left estimate and the preview's alarms, as the instructor's
- * dashboard has them, redone when the scenario or the bottle moved. */
-static void
-sh_estimate(cmd_ctx *ctx, share_server *sv, const tui_marks *base)
-{
-	double bar = base->bottle_bar, now = share_wall();
-	char err[256];
-	as_sim *pv;
-	as_sample smp;
-
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started) {
-		as_sim_sample(ctx->sim, &smp);
-		bar = smp.p_tank * TUI_BAR;
-	}
-	if (sv->have_est && memcmp(base, &sv->est_base, sizeof *base) == 0 &&
-	    fabs(bar - sv->est_bar) <= SHARE_EST_BAR)
-		return;
-	if (sv->have_est && (now - sv->est_wall < SHARE_EST_WALL_S ||
-	                     !sh_at_rest(ctx)))
-		return;
-	sv->est_base = *base;
-	sv->est = *base;
-	tui_estimate(ctx->sc, bar, &sv->est);
-	sv->est_bar = bar;
-	sv->est_wall = now;
-	sv->have_est = 1;
-	pv = as_sim_new(ctx->sc, err, sizeof err);
-	if (pv != NULL) {
-		sv->next_alarms = as_sim_alarms(pv);
-		sv->low_air_bar = as_sim_low_air_pressure(pv) * TUI_BAR;
-	}
-	as_sim_free(sv->preview);
-	sv->preview = pv;
-}
-
 int
 share_build(cmd_ctx *ctx, share_server *sv)
 {
 	share_frame *f = sv->frame;
 	const as_sim *src;
-	tui_marks base;
 
 	memset(f, 0, sizeof *f);
-	memset(&base, 0, sizeof base);
-	tui_marks_from(ctx->sc, &base);
-	sh_estimate(ctx, sv, &base);
-	f->mk = base;
-	f->mk.min_start_bar = sv->est.min_start_bar;
-	f->mk.starts_left = sv->est.starts_left;
-	f->mk.left_bar = sv->est.left_bar;
+	tui_marks_from(ctx->sc, &f->mk);
+	share_air(ctx, sv, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
 	         as_scenario_name(ctx->sc));
 	f->frozen = ctx->frozen;
@@ -253,6 +192,35 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	return memcmp(f, sv->sent, sizeof *f) != 0;
 }
 
+/* A batch trainee's answer: the events its command logged (from event
+ * first of the session's start, those share_event_shown lets through),
+ * then what the command said.  A panel lists the events from its frames
+ * and gets the command's text alone.  Returns a string to free, or NULL
+ * (out of memory). */
+static char *
+sh_answer(const cmd_ctx *ctx, const share_peer *p, int first,
+          const char *said)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&text, &len);
+	int n = ctx->sim != NULL ? as_sim_event_count(ctx->sim) : 0;
+
+	if (m == NULL)
+		return NULL;
+	for (int i = first; !p->panel && !ctx->quiet && i < n; i++) {
+		const as_event *ev = as_sim_event_at(ctx->sim, i);
+
+		if (!share_event_shown(ev))
+			continue;
+		fprintf(m, "%8.3f s  %-14s  %s\n", ev->t, as_event_name(ev->kind),
+		        ev->text);
+	}
+	fputs(said != NULL ? said : "", m);
+	fclose(m);
+	return text;
+}
+
 void
 share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
                const char *line)
@@ -260,43 +228,48 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	int ostatus = ctx->status, oview = ctx->trainee_view;
 	int oorigin = ctx->origin;
 	int opane = ctx->event_pane;
-	int oshown = ctx->events_shown, st;
+	int oshown = ctx->events_shown, st, first;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
-	char why[320], *buf = NULL;
+	char why[320], *buf = NULL, *text;
 	size_t len;
 
-	if (!share_trainee_allowed(line, why, sizeof why)) {
+	if (!share_trainee_allowed(ctx, line, why, sizeof why)) {
 		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
 		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
 		return;
 	}
 	/* typed at the panel: errors read `error: msg'; the instructor's
 	 * exit status and the events the prompt has still to print stay
-	 * the instructor's; the command sees the trainee's view */
+	 * the instructor's; the command sees the trainee's view, and prints
+	 * no event itself: the answer has those the filter lets through */
+	first = osim != NULL ? as_sim_event_count(osim) : 0;
 	ctx->trainee_view = 1;
 	ctx->origin = p->no;          /* the journal says who */
-	ctx->event_pane = p->panel;   /* a panel lists them itself */
+	ctx->event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
 	ctx->origin = oorigin;
-	len = buf != NULL ? strlen(buf) : 0;
 	ctx->line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
 	ctx->event_pane = opane;
 	/* the instructor's prompt prints what the trainee's command logged
 	 * (all of a new start's events) with its next command that does */
+	if (ctx->sim != osim)
+		first = 0;
 	ctx->events_shown = ctx->sim == osim ? oshown : 0;
-	while (buf != NULL && len > 0 && buf[len - 1] == '\n')
-		buf[--len] = '\0';
-	if (buf == NULL || len == 0)
+	text = sh_answer(ctx, p, first, buf);
+	free(buf);
+	len = text != NULL ? strlen(text) : 0;
+	while (len > 0 && text[len - 1] == '\n')
+		text[--len] = '\0';
+	if (len == 0)
 		snprintf(why, sizeof why, "%s: %s", line, st == CMD_OK ? "ok" :
 		         "failed");
-	(void)share_queue(p, SHARE_TEXT, buf != NULL && len > 0 ? buf : why,
-	                  buf != NULL && len > 0 ?
+	(void)share_queue(p, SHARE_TEXT, len > 0 ? text : why, len > 0 ?
 	                  (len < SHARE_TEXT_MAX ? len : SHARE_TEXT_MAX) :
 	                  strlen(why));
-	free(buf);
+	free(text);
 	share_note(sv, "share: trainee %d ran '%s': %s", p->no, line,
 	           st == CMD_OK ? "ok" : "failed");
 	sv->ran = 1;

@@ -14,6 +14,7 @@
 
 #include "cli/lineinput.h"
 #include "cli/script.h"
+#include "tui/instructor.h"
 
 static void
 dash_capture(dash *d, char *text)
@@ -223,11 +224,14 @@ dash_fault(dash *d, int i)
 		dash_message(d, 1, "choose cylinders with 1-9 first");
 		return;
 	}
-	if (d->ctx->sim == NULL && d->ncols == 1) {
-		dash_message(d, 1, "no start yet: press s first");
-		return;
-	}
+	/* the single view's before any start too: inject prepares it for
+	 * the next start, and the instructor's panel lists it armed */
 	if (d->ncols == 1) {
+		if ((c = tui_fault_given(d->ctx, text)) > 0) {
+			dash_message(d, 1, "%s: given already (#%d); f c clears "
+			             "the faults", text, c);
+			return;
+		}
 		snprintf(line, sizeof line, "inject %s", text);
 		(void)dash_command(d, line);
 		return;
@@ -400,9 +404,10 @@ dash_instructor_key(dash *d)
 {
 	if (d->ctx->trainee_view)
 		dash_message(d, 0, "the trainee's view has no instructor panel");
-	else if (d->ctx->ex.state == EX_NONE)
-		dash_message(d, 0, "no exercise: the instructor panel shows an "
-		             "exercise's faults and score");
+	else if (!tui_instructor_shown(d->ctx))
+		dash_message(d, 0, "nothing to show: the instructor panel shows "
+		             "an exercise's faults and score, and the faults "
+		             "given");
 	else if (d->ncols != 1)
 		dash_message(d, 0, "the instructor panel is the single view's");
 	else {
