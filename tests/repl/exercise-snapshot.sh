@@ -23,7 +23,12 @@ grep -q '^remark 1 at .*: fine$' o1 || bad "the remark was not read back: $(cat 
 
 # patch FIELD VALUE OUT: the int at the field's offset in the EXER record
 # (offsets of a cmd_exercise on this ABI: 3 ints, file[256], title[128],
-# objective[6][128], then nobjectives)
+# objective[6][128], then nobjectives).  A record is its tag, its length
+# (8 bytes) and the value with its runs of zeros squeezed out
+# (airstart/zrun.h: raw length, FNV-1a sum, then groups of literal count,
+# literal, zero count); the patched value is written back whole with its
+# sum made again, as a crafted file would be, so only the check of the
+# value's fields can refuse it.
 patch() {
 	python3 - "$1" "$2" "$3" <<'PY'
 import struct, sys
@@ -31,12 +36,46 @@ field, value, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 b = bytearray(open("ex.snap", "rb").read())
 i = b.find(b"EXER")
 assert i >= 0, "no EXER record"
-base = i + 12
+(elen,) = struct.unpack_from("<Q", b, i + 4)
+enc = b[i + 12: i + 12 + elen]
+
+def varint(buf, k):
+    v = shift = 0
+    while True:
+        c = buf[k]; k += 1
+        v |= (c & 0x7f) << shift; shift += 7
+        if not c & 0x80:
+            return v, k
+
+def put_varint(v):
+    o = bytearray()
+    while True:
+        c = v & 0x7f; v >>= 7
+        o.append(c | (0x80 if v else 0))
+        if not v:
+            return o
+
+def fnv1a(data):
+    h = 1469598103934665603
+    for c in data:
+        h = ((h ^ c) * 1099511628211) & 0xffffffffffffffff
+    return h
+
+(raw,) = struct.unpack_from("<Q", enc, 0)
+val, k = bytearray(), 16
+while k < len(enc):
+    lit, k = varint(enc, k)
+    val += enc[k:k + lit]; k += lit
+    z, k = varint(enc, k)
+    val += bytes(z)
+assert len(val) == raw, "EXER record did not decode"
 off = {"state": 0, "nobjectives": 12 + 256 + 128 + 6 * 128}
 if field == "title":
-    b[base + 12 + 256: base + 12 + 256 + 128] = b"T" * 128
+    val[12 + 256: 12 + 256 + 128] = b"T" * 128
 else:
-    struct.pack_into("<i", b, base + off[field], value)
+    struct.pack_into("<i", val, off[field], value)
+enc = struct.pack("<QQ", len(val), fnv1a(val)) + put_varint(len(val)) + val + put_varint(0)
+b[i + 4: i + 12 + elen] = struct.pack("<Q", len(enc)) + enc
 open(out, "wb").write(b)
 PY
 }
