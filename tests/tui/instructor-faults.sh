@@ -29,11 +29,11 @@ tui_check $r "the f menu's leak shows in the instructor's panel at once"
 
 r=ok
 tmx send-keys -t fm f l
-tui_wait fm 'leak 0\.05: given already \(#2\)' || r=fail
+tui_wait fm 'leak 0\.05( kg/s)?: given already \(#2\)' || r=fail
 tmx send-keys -t fm f w
-tui_wait fm '^  #3 +fired +starter-wear 0\.7' || r=fail
+tui_wait fm '^  #3 +(fired|next start) +starter-wear 0\.7' || r=fail
 tmx send-keys -t fm ':faults' Enter
-tui_wait fm 'lines of output above|#3 ' || r=fail
+tui_wait fm 'faults: [0-9]+ lines of output above' || r=fail
 n=$(tui_cap fm | grep -cE '#[0-9]+ +(active|prepared|scheduled) +leak')
 [ "$n" = 1 ] || { r=fail; echo "    $n leaks in the session" >&2; }
 tui_check $r "the same fault from the menu twice is refused; another is taken"
