@@ -318,6 +318,11 @@ as_status as_sim_run(as_sim *s, as_run_kind kind, double amount,
 
 void as_sim_sample(const as_sim *s, as_sample *out);
 const as_metrics *as_sim_metrics(const as_sim *s);
+/* Nonzero once the start's air and bottle figures are final: its outcome
+ * has come and the release valve has shut behind it (the metrics stand
+ * from then on).  A record of the start taken before then is of a valve
+ * still passing air. */
+int as_sim_air_final(const as_sim *s);
 as_seq_state as_sim_state(const as_sim *s);
 
 /* The event log of the start, unbounded (a few events a second). */

@@ -29,8 +29,8 @@ const cmd_entry cmd_compressor_entry = {
 
 /* A simulation nothing has happened to yet (no start, no time run: the
  * one `reset' leaves) is made again, so the settings made since count. */
-static int
-untouched(const as_sim *sim)
+int
+cmd_sim_untouched(const as_sim *sim)
 {
 	as_bottle b;
 
@@ -51,7 +51,7 @@ cmd_sim_at_rest(cmd_ctx *ctx)
 	char err[256];
 	as_sim *sim;
 
-	if (ctx->sim != NULL && !untouched(ctx->sim))
+	if (ctx->sim != NULL && !cmd_sim_untouched(ctx->sim))
 		return CMD_OK;
 	sim = cmd_fresh_sim(ctx, err, sizeof err);
 	if (sim == NULL)

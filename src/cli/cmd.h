@@ -75,6 +75,11 @@ extern const cmd_entry cmd_compressor_entry, cmd_air_entry,
 /* Make sure there is a simulation: before the first start, one at rest
  * that time can run on (the air plant evolves).  CMD_OK or reported. */
 int cmd_sim_at_rest(cmd_ctx *ctx);
+/* Nonzero for a simulation nothing has happened to yet (no start, no
+ * blow-through, no time run: the one `reset' leaves): the next start, or
+ * time run, makes it again from the settings as they are then, so it is
+ * the next start's bottle only through cmd_fresh_sim (cmd-airplant.c). */
+int cmd_sim_untouched(const as_sim *sim);
 as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
 /* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning

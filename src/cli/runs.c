@@ -260,15 +260,26 @@ runs_check(cmd_ctx *ctx)
 		             ctx->sim);
 	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
 		return;
+	/* once, when the start's air figures are final (the release valve
+	 * shut behind the outcome), whichever view ran it: a dashboard frame
+	 * that ends between the outcome and the valve's closing must not
+	 * record air still flowing */
 	m = as_sim_metrics(ctx->sim);
-	if (m->ended)
+	if (m->ended && as_sim_air_final(ctx->sim))
 		runs_add(ctx, m->success ? "success" : "failure");
 }
 
 void
 runs_abandon(cmd_ctx *ctx)
 {
+	const as_metrics *m;
+
 	runs_check(ctx);
-	if (ctx->runs != NULL && ctx->runs->pending && ctx->sim != NULL)
-		runs_add(ctx, "unfinished");
+	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
+		return;
+	/* dropped with its valve still closing: its outcome, the figures as
+	 * far as they came */
+	m = as_sim_metrics(ctx->sim);
+	runs_add(ctx, !m->ended ? "unfinished" : m->success ? "success" :
+	         "failure");
 }

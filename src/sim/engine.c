@@ -478,6 +478,12 @@ as_sim_metrics(const as_sim *s)
 	return &s->m;
 }
 
+int
+as_sim_air_final(const as_sim *s)
+{
+	return s->air_final;
+}
+
 as_seq_state
 as_sim_state(const as_sim *s)
 {

@@ -34,7 +34,6 @@
 #define DASH_MAX_CHUNK_S 2.5     /* simulated time per frame at "max": a
                                     frame that cost nothing does not let
                                     the next leap past the outcome's hold */
-#define DASH_HOLD_S 2.0          /* keep running this long past a success */
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
                                     (AS_SINK_TRACE is the trace file's) */
@@ -300,6 +299,7 @@ tui_snap_of(const as_sim *s, int started, tui_snap *sn)
 	as_sim_sample(s, &sn->s);
 	sn->m = *as_sim_metrics(s);
 	sn->started = started;
+	sn->blow = as_sim_is_blow_through(s);
 	sn->alarms = as_sim_alarms(s);
 	for (i = 0; i < as_sim_alarm_count(s); i++) {
 		as_alarm_info a;
@@ -356,26 +356,28 @@ dash_snapshot(dash *d)
 	}
 }
 
-/* Whether column c still has something to show happening. */
+/* Whether the clock runs column c's plant.  It runs in every phase, as
+ * the REPL's `run TIME' does: the start, the engine running on its own or
+ * coasting after the outcome, a blow-through, the plant at rest (the
+ * compressor charging, the receiver warming), until the session is frozen
+ * (the caller's test).  It stands only where there is no plant yet (a
+ * compare column before its start) and on the single view's untouched
+ * plant (the one `reset' leaves, nothing done to it) while its compressor
+ * delivers nothing: run on, it would stop following the settings, and
+ * `set tank.pressure' would no longer reach the next start
+ * (cmd_sim_untouched). */
 static int
 dash_active(dash *d, int c)
 {
 	as_sim *s = dash_sim(d, c);
-	const as_metrics *m;
-	as_sample smp;
+	as_compressor_info ci;
 
 	if (s == NULL)
 		return 0;
-	m = as_sim_metrics(s);
-	as_sim_sample(s, &smp);
-	if (!m->started || smp.state == AS_SEQ_READY)
-		return 0;
-	/* after the outcome the panel holds a while; an engine stopped or
-	 * failed coasts on to rest on it (one running on its own does not
-	 * keep the clock going) */
-	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S &&
-	    (smp.state == AS_SEQ_RUNNING || fabs(smp.speed) < 1e-3))
-		return 0;
+	if (d->ncols == 1 && cmd_sim_untouched(s)) {
+		as_sim_compressor_info(s, &ci);
+		return ci.running;
+	}
 	return 1;
 }
 

@@ -37,6 +37,21 @@ state_alarms(const tui_snap *sn, tui_state *o)
 	o->blink = unack[0] != '\0';
 }
 
+/* A blow-through's end in the engine's own words ("blow-through done
+ * after 6.02 rev, ..."): it is no operator stop. */
+static void
+state_blow_end(const tui_snap *sn, tui_state *o)
+{
+	int i;
+
+	for (i = sn->nev - 1; i >= 0; i--)
+		if (sn->ev[i].kind == AS_EV_BLOW_END) {
+			snprintf(o->why, sizeof o->why, "%s", sn->ev[i].text);
+			return;
+		}
+	snprintf(o->why, sizeof o->why, "blow-through ended");
+}
+
 void
 tui_state_of(const tui_snap *sn, tui_state *o)
 {
@@ -55,9 +70,14 @@ tui_state_of(const tui_snap *sn, tui_state *o)
 		snprintf(o->why, sizeof o->why, "%s", sn->m.reason);
 		break;
 	case AS_SEQ_STOPPED:
-		snprintf(o->why, sizeof o->why, "operator stop");
+		if (sn->blow)
+			state_blow_end(sn, o);
+		else
+			snprintf(o->why, sizeof o->why, "operator stop");
 		break;
 	default:
+		if (sn->blow && sn->started)   /* cranking on air, no gas */
+			snprintf(o->why, sizeof o->why, "blow-through");
 		break;
 	}
 }

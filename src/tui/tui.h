@@ -25,6 +25,7 @@ typedef struct tui_snap {
 	as_event ev[TUI_EVENTS];
 	unsigned misfire;            /* mask the dashboard set */
 	int started;                 /* a start exists (not the preview) */
+	int blow;                    /* it is a blow-through, not a start */
 	unsigned alarms;             /* the engine's alarms (enum as_alarm) */
 	unsigned next_alarms;        /* those a fresh start would begin with */
 	int unacked;                 /* alarm records not acknowledged */
