@@ -56,6 +56,8 @@ const cmd_entry cmd_events_entry = {
 
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
 #define SEQ_MAX_RUN_REVS 20000.0  /* about an hour at idle speed */
+#define SEQ_TIME_EPS 1e-9         /* s: a run by time that far from its
+                                     goal has reached it */
 
 static void
 seq_print_event(cmd_ctx *ctx, const as_event *ev)
@@ -198,6 +200,36 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 	return CMD_OK;
 }
 
+/*
+ * A run for a time runs that time.  The engine's run by time stops at a
+ * start's outcome once the release valve has shut (its air figures final,
+ * as_sim_air_final); the rest of the time is run on after it, the engine
+ * running on its own or coasting, so an exercise's time limit or the
+ * compressor's recharge comes as at the dashboard.  The amount left is
+ * computed from the time the simulation stands at, as `run until T' does,
+ * so a replay repeats the same steps.
+ */
+static as_status
+seq_run_for(cmd_ctx *ctx, double amount, char *err, size_t errlen)
+{
+	as_sample smp;
+	as_status rs;
+	double goal;
+
+	as_sim_sample(ctx->sim, &smp);
+	goal = smp.t + amount;
+	for (;;) {
+		rs = as_sim_run(ctx->sim, AS_RUN_TIME, amount, AS_EV_START, err,
+		                errlen);
+		if (rs != AS_STOPPED)
+			return rs;
+		as_sim_sample(ctx->sim, &smp);
+		amount = goal - smp.t;
+		if (!(amount > SEQ_TIME_EPS))
+			return AS_OK;
+	}
+}
+
 /* `run until T': T a number of seconds (a trailing "s" allowed), not an
  * event's name.  Nonzero when it is one, with the value in *t. */
 static int
@@ -214,8 +246,8 @@ seq_until_time(const char *w, double *t)
  * each of its advances so (printed to 17 digits, read back to the same
  * double), and the amount is computed here from the time the simulation
  * stands at, both when the dashboard runs it and when a replay does, so
- * the replay repeats the very integrator steps.  A start whose outcome
- * comes first stops there, as `run TIME' does.
+ * the replay repeats the very integrator steps.  It runs through a
+ * start's outcome, as `run TIME' does (seq_run_for).
  */
 static int
 seq_run_until_time(cmd_ctx *ctx, double t_goal)
@@ -238,9 +270,8 @@ seq_run_until_time(cmd_ctx *ctx, double t_goal)
 		return ctx_error(ctx, "run until: at most %g s at a time (the "
 		                 "simulation is at %.3f s)", SEQ_MAX_RUN_S, smp.t);
 	ctx->frozen = 0;
-	return seq_after_run(ctx, as_sim_run(ctx->sim, AS_RUN_TIME,
-	                                     t_goal - smp.t, AS_EV_START, err,
-	                                     sizeof err), err);
+	return seq_after_run(ctx, seq_run_for(ctx, t_goal - smp.t, err,
+	                                      sizeof err), err);
 }
 
 static int
@@ -274,7 +305,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	ctx->frozen = 0;   /* an instructor's run ends a freeze */
 	if (kind == AS_RUN_EVENT)
 		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
-	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
+	rs = kind == AS_RUN_TIME ? seq_run_for(ctx, amount, err, sizeof err) :
+	     as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
 	return seq_after_run(ctx, rs, err);
 }

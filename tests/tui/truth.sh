@@ -40,9 +40,12 @@ trend_whole() {
 
 # trend_from_zero NAME X: the speed chart's first cell at its bottom row
 # (0 rpm at 0 s; the chart starts at column X) has dots, not the bare axis
+# (whose first cells may carry event letters: "0S---" once the clock has
+# run on past the start, the whole start in the first cells)
 trend_from_zero() {
 	pane=$(tui_cap "$1")
-	axis=$(printf '%s\n' "$pane" | grep -n -- '0---' | head -1 | cut -d: -f1)
+	axis=$(printf '%s\n' "$pane" | grep -n -- '0[A-Z]*---' | head -1 |
+		cut -d: -f1)
 	[ -n "$axis" ] || return 1
 	c=$(printf '%s\n' "$pane" | sed -n "$((axis - 1))p" |
 		LC_ALL=C.UTF-8 sed "s/^.\{$2\}\(.\).*/\1/")
