@@ -219,8 +219,8 @@ dash_column_scenario(dash *d, int c)
 	col->sc = sc;
 }
 
-/* The starts the bottle holds from its pressure now: the shown start's
- * bottle, or the scenario's before any. */
+/* The starts the bottle holds from its pressure now: the plant's bottle
+ * (a start's, or at rest), or the scenario's before there is one. */
 static void
 dash_estimate(dash *d, int c)
 {
@@ -230,7 +230,7 @@ dash_estimate(dash *d, int c)
 	as_sample smp;
 	as_bottle b;
 
-	if (s != NULL && as_sim_metrics(s)->started) {
+	if (s != NULL) {    /* a plant at rest too: the compressor's charge */
 		as_sim_sample(s, &smp);
 		as_sim_bottle(s, 0, &b);
 		bar = smp.p_tank * TUI_BAR;
