@@ -96,16 +96,11 @@ seq_need_start(cmd_ctx *ctx)
  * their triggers (as_sim_new_bottle); the trace is attached before the
  * press so that it sees the very first instant.
  */
-as_sim *
-cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
+static void
+seq_next_bottle(const cmd_ctx *ctx, as_bottle *out)
 {
 	as_bottle b = { 0 }, full;
-	double least;
 
-	if (ctx->sandbox.on && ctx->sandbox.sims_left-- <= 0) {
-		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
-		return NULL;
-	}
 	if (ctx->sim != NULL)
 		as_sim_bottle(ctx->sim, 0, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;
@@ -121,11 +116,31 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		full.gas_lel = b.gas_lel;
 		b = full;
 	}
+	*out = b;
+}
+
+as_sim *
+cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen)
+{
+	as_bottle b;
+	double least;
+
+	seq_next_bottle(ctx, &b);
 	/* the low-air alarm's level, the least starting pressure: searched
 	 * once per change of the scenario (a failed search leaves the
 	 * break-away level, and as_sim_new says what is wrong) */
 	(void)as_scenario_least_start(ctx->sc, &least, err, errlen);
 	return as_sim_new_bottle(ctx->sc, &b, err, errlen);
+}
+
+as_sim *
+cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
+{
+	if (ctx->sandbox.on && ctx->sandbox.sims_left-- <= 0) {
+		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
+		return NULL;
+	}
+	return cmd_next_sim(ctx, err, errlen);
 }
 
 static int
@@ -368,7 +383,8 @@ seq_stop(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* Before the first start the gauges read the scenario's initial state. */
+/* Before the first start, and on the plant `reset' leaves, the gauges
+ * read what the next start begins from. */
 static int
 seq_status(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -380,14 +396,17 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim == NULL) {
-		tmp = as_sim_new(ctx->sc, err, sizeof err);
+	/* the plant nothing has happened to yet is made again by the next
+	 * start (or time run) from the settings as they are now: the gauges
+	 * read that one, the bottle the next start will use */
+	if (ctx->sim == NULL || cmd_sim_untouched(ctx->sim)) {
+		tmp = cmd_next_sim(ctx, err, sizeof err);
 		if (tmp == NULL)
 			return ctx_error(ctx, "%s", err);
 	}
-	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
-	gear = as_sim_turning_gear_engaged(ctx->sim != NULL ? ctx->sim : tmp);
-	as_sim_receivers(ctx->sim != NULL ? ctx->sim : tmp, &r);
+	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &s);
+	gear = as_sim_turning_gear_engaged(tmp != NULL ? tmp : ctx->sim);
+	as_sim_receivers(tmp != NULL ? tmp : ctx->sim, &r);
 	as_sim_free(tmp);
 	if (r.count == 2)   /* tank is the one in use */
 		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "

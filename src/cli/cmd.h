@@ -81,6 +81,10 @@ int cmd_sim_at_rest(cmd_ctx *ctx);
  * the next start's bottle only through cmd_fresh_sim (cmd-airplant.c). */
 int cmd_sim_untouched(const as_sim *sim);
 as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
+/* The same simulation, for a reading of what the next start begins from
+ * (status, the dashboard's gauges before it): not counted against the
+ * fuzz sandbox's simulations. */
+as_sim *cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen);
 /* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning
  * (cmd-interlock.c).  The rest of the interlocks are the fresh

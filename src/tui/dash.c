@@ -285,8 +285,11 @@ dash_refresh_marks(dash *d, int estimate)
 			col->mk.starts_left = old.starts_left;
 			col->mk.left_bar = old.left_bar;
 		}
+		/* the single view's: what the session's next start begins from
+		 * (the bottle carried, the interlocks' state), as `status' reads */
 		as_sim_free(col->preview);
-		col->preview = as_sim_new(dash_scenario(d, c), err, sizeof err);
+		col->preview = d->ncols == 1 ? cmd_next_sim(d->ctx, err, sizeof err) :
+		               as_sim_new(dash_scenario(d, c), err, sizeof err);
 	}
 }
 
@@ -331,9 +334,15 @@ dash_snapshot(dash *d)
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
-		const as_sim *src = s != NULL ? s : col->preview;
+		const as_sim *src;
 		as_sample smp;
 
+		/* the plant `reset' leaves, nothing done to it, is made again
+		 * from the settings by the next start: the preview is that one */
+		if (s != NULL && d->ncols == 1 && cmd_sim_untouched(s) &&
+		    col->preview != NULL)
+			s = NULL;
+		src = s != NULL ? s : col->preview;
 		if (src == NULL)
 			continue;
 		as_sim_sample(src, &smp);

@@ -87,6 +87,13 @@ tui_check $r "a dashboard start's record is the batch start's"
 S=rest
 r=ok
 repl $S || r=fail
+# the plant `reset' leaves is the next start's: a setting made since shows
+tmx send-keys -t $S 'reset' Enter 'set tank.pressure 30 bar' Enter 'watch' Enter
+tui_wait $S '^BOTTLE .* 30\.00 bar' || r=fail
+tui_check $r "after reset the panel reads the next start's bottle (30.00 bar)"
+r=ok
+tmx send-keys -t $S q
+tui_wait $S 's> *$' || r=fail
 tmx send-keys -t $S 'set tank.pressure 10 bar' Enter 'reset' Enter \
 	'compressor on' Enter 'watch' Enter
 tui_wait $S 's start  \? keys' || r=fail
