@@ -637,6 +637,45 @@ typedef struct dash_stats_out {
 	double t_open;
 } dash_stats_out;
 
+static void
+dash_stats_rect(FILE *fp, const char *name, tui_rect r)
+{
+	fprintf(fp, "rect %s %d %d %d %d\n", name, r.y, r.x, r.h, r.w);
+}
+
+/* The layout of the last frame, as the view drew it (dash_draw: the
+ * panels of tui_panels_layout, each gauge gauge_h rows under the one
+ * before, below a header row in compare), so tests/tui/dashboard.sh can
+ * check the screen against the layout at the size it names. */
+static void
+dash_stats_layout(FILE *fp, const dash *d)
+{
+	tui_panels p;
+	int c, i;
+
+	tui_panels_layout(d->last_w, d->last_h, d->ncols, tui_ngauges, &p);
+	fprintf(fp, "layout %d %d ok %d gauge_h %d gauges %d\n", d->last_w,
+	        d->last_h, p.ok, p.gauge_h, tui_ngauges);
+	if (!p.ok)
+		return;
+	dash_stats_rect(fp, "title", p.title);
+	for (c = 0; c < d->ncols; c++)
+		dash_stats_rect(fp, "gauges", p.gauges[c]);
+	dash_stats_rect(fp, "trend", p.trend);
+	dash_stats_rect(fp, "events", p.events);
+	dash_stats_rect(fp, "msg", p.msg);
+	dash_stats_rect(fp, "footer", p.footer);
+	for (c = 0; c < d->ncols; c++)
+		for (i = 0; i < tui_ngauges; i++) {
+			gauge_layout g;
+
+			tui_gauges[i]->layout(&d->col[c].snap, &d->col[c].mk,
+			                      p.gauges[c].w, &g);
+			fprintf(fp, "gauge %s %d %d\n", g.name, p.gauges[c].y +
+			        (d->ncols > 1) + i * p.gauge_h, p.gauges[c].x);
+		}
+}
+
 static int
 dash_stats_fn(FILE *fp, const void *ud)
 {
@@ -649,6 +688,7 @@ dash_stats_fn(FILE *fp, const void *ud)
 	fprintf(fp, "trend samples %ld first %.3f last %.3f bins %d bin %.3f\n",
 	        tb->samples, tb->n > 0 ? tb->t_first : NAN,
 	        tb->n > 0 ? tb->t[tb->n - 1] : NAN, tb->n, tb->bin);
+	dash_stats_layout(fp, o->d);
 	return ferror(fp) ? -1 : 0;
 }
 
@@ -670,6 +710,7 @@ static void
 dash_loop(dash *d)
 {
 	double t_open = wall();
+	int stats_w = 0, stats_h = 0;
 
 	d->wall_last = t_open;
 	while (!d->leave && !d->ctx->quit && term_signal() == 0) {
@@ -707,6 +748,12 @@ dash_loop(dash *d)
 		if (d->msg[0] != '\0' && now - d->msg_wall > DASH_MSG_S)
 			d->msg[0] = '\0';
 		dash_draw(d);
+		if (d->last_w != stats_w || d->last_h != stats_h) {
+			/* a new size: its layout, for the tests, at once */
+			stats_w = d->last_w;
+			stats_h = d->last_h;
+			dash_stats(d, t_open);
+		}
 		d->frames++;
 		t_busy = wall() - now;
 		d->busy += t_busy;

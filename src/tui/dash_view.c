@@ -17,11 +17,7 @@
 #include "tui/instructor.h"
 #include "cli/journal.h"
 
-static const gauge_class *const gauges[] = {
-	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
-	&gauge_starter, &gauge_valve, &gauge_rack,
-};
-#define NGAUGES ((int)(sizeof gauges / sizeof gauges[0]))
+#define NGAUGES tui_ngauges     /* the list is gauge.c's */
 
 typedef struct view_line {
 	double t;
@@ -67,7 +63,7 @@ view_gauges(dash *d, int c, tui_rect r, int header, int gh)
 		gauge_layout g;
 		tui_rect gr = { y, r.x, gh > 3 ? 3 : gh, r.w };
 
-		gauges[i]->layout(&col->snap, &col->mk, r.w, &g);
+		tui_gauges[i]->layout(&col->snap, &col->mk, r.w, &g);
 		gauge_draw(&g, &d->caps, gr);
 	}
 }

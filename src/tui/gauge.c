@@ -9,6 +9,12 @@
 #include <stdio.h>
 #include <string.h>
 
+const gauge_class *const tui_gauges[] = {
+	&gauge_speed, &gauge_bottle, &gauge_purge, &gauge_gas,
+	&gauge_starter, &gauge_valve, &gauge_rack,
+};
+const int tui_ngauges = (int)(sizeof tui_gauges / sizeof tui_gauges[0]);
+
 int
 gauge_cell(double lo, double hi, double v, int width)
 {

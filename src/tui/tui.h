@@ -86,6 +86,10 @@ typedef struct gauge_class {
 
 extern const gauge_class gauge_speed, gauge_bottle, gauge_purge,
 	gauge_gas, gauge_starter, gauge_valve, gauge_rack;
+/* The dashboard's gauges, top to bottom (gauge.c): the one list that the
+ * view draws and the layout makes room for, and the tests count. */
+extern const gauge_class *const tui_gauges[];
+extern const int tui_ngauges;
 
 /* Common layout arithmetic (gauge.c).  gauge_cell: the cell of v on a
  * width-cell scale lo..hi, clamped to 0..width-1.  gauge_fill8: the filled

@@ -15,8 +15,9 @@ near() {
 		exit !(a != "" && b != "" && d <= t) }'
 }
 
+stats=$tui_home/stats
 S=dash
-tui_open $S 100 30 "$airstart --dashboard"
+tui_open $S 100 30 "env AIRSTART_DASH_STATS=$stats $airstart --dashboard"
 r=ok
 tui_wait $S 'READY' || r=fail
 tmx send-keys -t $S s
@@ -84,34 +85,89 @@ tui_wait $S '^t [0-9.]+ s  speed' || r=fail
 st=$(tui_cap $S | grep -E '^t [0-9.]+ s  speed')
 s_rpm=$(num "$st" 'speed [0-9.]+')
 
-# lay out at 80x24 and 200x60: every line fits, each gauge once, panels
-# in their places; below 80x24 it says how big the terminal must be
+# lay out at 80x24 and 200x60 as the dashboard's own layout says (the
+# rectangles and each gauge's row it writes to AIRSTART_DASH_STATS at each
+# new size): the stats are of the size named, the panels lie on the screen
+# without overlap, each gauge of the binary's list stands once, at its row
+# and column, inside the gauges' panel (none in the events), and the
+# headings stand where their panels begin; below 80x24 it says how big
+# the terminal must be
 layout_ok() {
-	pane=$(tui_cap $S)
 	w=$1
 	h=$2
-	[ "$(printf '%s\n' "$pane" | wc -l)" -eq "$h" ] || return 1
-	[ "$(printf '%s\n' "$pane" | LC_ALL=C.UTF-8 wc -L)" -le "$w" ] || return 1
-	for g in SPEED BOTTLE PURGE GAS STARTER VALVE RACK; do
-		[ "$(printf '%s\n' "$pane" | grep -c "^$g ")" -eq 1 ] || return 1
+	n=100
+	until grep -q "^layout $w $h ok 1 " "$stats" 2>/dev/null ||
+		[ $n -le 0 ]; do
+		sleep 0.05
+		n=$((n - 1))
 	done
-	printf '%s\n' "$pane" | head -1 | grep -q 'AIRSTART' || return 1
-	printf '%s\n' "$pane" | tail -1 | grep -q 'q REPL' || return 1
-	printf '%s\n' "$pane" | grep -q 'EVENTS AND ALARMS' || return 1
-	printf '%s\n' "$pane" | grep -q 'SPEED rpm' || return 1
+	tui_cap $S >"$tui_home/pane"
+	python3 - "$stats" "$tui_home/pane" "$w" "$h" <<'PY'
+import sys
+stats, pane_f, w, h = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+lines = open(stats, encoding="utf-8").read().splitlines()
+pane = open(pane_f, encoding="utf-8").read().split("\n")
+if pane and pane[-1] == "":
+    pane.pop()
+def bad(msg):
+    print("    %dx%d: %s" % (w, h, msg)); sys.exit(1)
+lay = [l.split() for l in lines if l.startswith("layout ")]
+if not lay or lay[-1][1:5] != [str(w), str(h), "ok", "1"]:
+    bad("the dashboard's layout is not of this size: %s" % (lay[-1:] or "none"))
+gh, ng = int(lay[-1][6]), int(lay[-1][8])
+rects = {}
+for l in lines:
+    f = l.split()
+    if f[0] == "rect":
+        rects.setdefault(f[1], []).append(tuple(int(v) for v in f[2:6]))
+gauges = [(l.split()[1], int(l.split()[2]), int(l.split()[3]))
+          for l in lines if l.startswith("gauge ")]
+if len(gauges) != ng or ng < 1:
+    bad("%d gauge rows for %d gauges" % (len(gauges), ng))
+if len(pane) != h or max(len(l) for l in pane) > w:
+    bad("the screen is %d lines, %d wide" % (len(pane), max(len(l) for l in pane)))
+allr = [(k, r) for k, rs in rects.items() for r in rs if r[2] > 0 and r[3] > 0]
+for k, (y, x, rh, rw) in allr:
+    if y < 0 or x < 0 or y + rh > h or x + rw > w:
+        bad("%s %s off the screen" % (k, (y, x, rh, rw)))
+for i, (k, a) in enumerate(allr):
+    for m, b in allr[i + 1:]:
+        if a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and \
+           a[1] < b[1] + b[3] and b[1] < a[1] + a[3]:
+            bad("%s %s overlaps %s %s" % (k, a, m, b))
+gy, gx, gr, gw = rects["gauges"][0]
+for name, y, x in gauges:
+    if not (gy <= y and y + min(gh, 3) <= gy + gr and x == gx):
+        bad("gauge %s at row %d lies outside the gauges' panel %s" % (name, y, rects["gauges"][0]))
+    if not pane[y][x:].startswith(name + " "):
+        bad("row %d is not gauge %s: %r" % (y, name, pane[y][:60]))
+    rows = [i for i, l in enumerate(pane) if l[gx:].startswith(name + " ")]
+    if rows != [y]:
+        bad("gauge %s stands at rows %s" % (name, rows))
+def heading(panel, text):
+    y, x, _, _ = rects[panel][0]
+    if not pane[y][x:].startswith(text):
+        bad("%s does not begin with %r: %r" % (panel, text, pane[y][x:x + 40]))
+heading("events", "EVENTS AND ALARMS")
+heading("trend", "SPEED rpm")
+if "AIRSTART" not in pane[rects["title"][0][0]]:
+    bad("no title on row 0")
+if "q REPL" not in pane[rects["footer"][0][0]]:
+    bad("no keys on the footer row")
+PY
 }
 r=ok
 tmx send-keys -t $S Escape
 tmx resize-window -t $S -x 80 -y 24
 tui_wait $S 'ALARMS' || r=fail
 sleep 0.2
-layout_ok 80 24 || { r=fail; tui_cap $S | sed 's/^/    | /' >&2; }
+layout_ok 80 24 || { r=fail; sed 's/^/    | /' "$tui_home/pane" >&2; }
 tui_check $r "80x24 lays out without overlap"
 r=ok
 tmx resize-window -t $S -x 200 -y 60
 tui_wait $S 'ALARMS' || r=fail
 sleep 0.2
-layout_ok 200 60 || { r=fail; tui_cap $S | sed 's/^/    | /' >&2; }
+layout_ok 200 60 || { r=fail; sed 's/^/    | /' "$tui_home/pane" >&2; }
 tui_check $r "200x60 lays out without overlap"
 r=ok
 tmx resize-window -t $S -x 60 -y 20

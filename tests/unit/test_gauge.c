@@ -467,7 +467,7 @@ check_panels(int w, int h, int ncols)
 	tui_rect all[5 + TUI_MAX_COLS];
 	int n = 0, i, j;
 
-	tui_panels_layout(w, h, ncols, 7, &p);
+	tui_panels_layout(w, h, ncols, tui_ngauges, &p);
 	assert_true(p.ok);
 	all[n++] = p.title;
 	for (i = 0; i < ncols; i++)
@@ -487,7 +487,7 @@ check_panels(int w, int h, int ncols)
 	}
 	/* every gauge fits in its column */
 	for (i = 0; i < ncols; i++)
-		assert_true(p.gauges[i].h >= 7 * p.gauge_h + (ncols > 1));
+		assert_true(p.gauges[i].h >= tui_ngauges * p.gauge_h + (ncols > 1));
 	assert_true(p.trend.h >= 6);
 }
 
@@ -503,12 +503,12 @@ test_panels(void **state)
 		check_panels(200, 60, c);
 		check_panels(120, 40, c);
 	}
-	tui_panels_layout(79, 24, 1, 7, &p);
+	tui_panels_layout(79, 24, 1, tui_ngauges, &p);
 	assert_false(p.ok);
-	tui_panels_layout(80, 23, 1, 7, &p);
+	tui_panels_layout(80, 23, 1, tui_ngauges, &p);
 	assert_false(p.ok);
 	/* more room, more rows per gauge */
-	tui_panels_layout(200, 60, 1, 7, &p);
+	tui_panels_layout(200, 60, 1, tui_ngauges, &p);
 	assert_int_equal(p.gauge_h, 4);
 	assert_true(p.events.h >= 20);
 }
