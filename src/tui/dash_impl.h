@@ -12,9 +12,10 @@
 #include "tui/tui.h"
 
 #define DASH_LOG 32
-#define DASH_OUT_LINES 64
+#define DASH_OUT_LINES 256      /* an answer's last lines kept */
+#define DASH_OUT_W 512          /* bytes of one of its lines */
 #define DASH_HIST 32
-#define DASH_HELP_PAGES 3
+#define DASH_HELP_PAGES 4
 
 typedef struct dash_note {       /* an instructor action the engine
 	                                    does not log */
@@ -70,7 +71,12 @@ typedef struct dash {
 	int msg_alarm;
 	double msg_wall;             /* s, monotonic: when msg was set */
 	int nout;                    /* lines of the last command's output */
-	char out[DASH_OUT_LINES][160];
+	char out[DASH_OUT_LINES][DASH_OUT_W];
+	int out_dropped;             /* its first lines, past DASH_OUT_LINES */
+	int out_back;                /* rows the pane is scrolled back from
+	                                the answer's end; 0: at its end */
+	int out_rows, out_page;      /* its rows, and those shown, as the
+	                                last frame wrapped them */
 	int leave;
 	int last_w, last_h;          /* screen size of the last frame */
 	long frames;

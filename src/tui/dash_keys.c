@@ -21,15 +21,40 @@ dash_capture(dash *d, char *text)
 	char *line, *save = NULL;
 
 	d->nout = 0;
+	d->out_dropped = 0;
+	d->out_back = 0;
 	for (line = strtok_r(text, "\n", &save); line != NULL;
 	     line = strtok_r(NULL, "\n", &save)) {
 		if (d->nout == DASH_OUT_LINES) {
 			memmove(d->out[0], d->out[1],
 			        (DASH_OUT_LINES - 1) * sizeof d->out[0]);
 			d->nout--;
+			d->out_dropped++;
 		}
 		snprintf(d->out[d->nout++], sizeof d->out[0], "%s", line);
 	}
+}
+
+/* The output pane scrolls (its rows as the last frame wrapped them);
+ * nonzero when ch was a scroll key.  Any other key closes it. */
+static int
+dash_output_key(dash *d, int ch)
+{
+	int most = d->out_rows - d->out_page, back = d->out_back;
+
+	switch (ch) {
+	case KEY_UP: back++; break;
+	case KEY_DOWN: back--; break;
+	case KEY_PPAGE: back += d->out_page > 1 ? d->out_page - 1 : 1; break;
+	case KEY_NPAGE: back -= d->out_page > 1 ? d->out_page - 1 : 1; break;
+	case KEY_HOME: back = most; break;
+	case KEY_END: back = 0; break;
+	default: return 0;
+	}
+	d->out_back = back > most ? most : back;
+	if (d->out_back < 0)
+		d->out_back = 0;
+	return 1;
 }
 
 int
@@ -37,7 +62,7 @@ dash_command(dash *d, const char *line)
 {
 	cmd_ctx *ctx = d->ctx;
 	char *buf;
-	int st, pane;
+	int st, pane, wide;
 
 	if (d->trainee && dash_trainee_command(d, line))
 		return d->msg_alarm ? CMD_ERROR : CMD_OK;  /* refused, or sent */
@@ -62,16 +87,22 @@ dash_command(dash *d, const char *line)
 	dash_capture(d, buf);
 	free(buf);
 	/* one line in the message line; more in the pane, which has the last
-	 * one too */
+	 * one too; so has a line too long for the message line (an error's
+	 * words wrapped there, not cut at the edge) */
+	wide = d->nout == 1 && tui_wrap_rows(d->out[0], COLS) > 1;
 	if (d->nout > 1)
 		dash_message(d, st != CMD_OK, "%s: %d lines of output above", line,
 		             d->nout);
+	else if (wide)
+		dash_message(d, st != CMD_OK, "%.*s: %s; the whole answer is "
+		             "above", (int)strcspn(line, " "), line,
+		             st == CMD_OK ? "ok" : "failed");
 	else if (d->nout == 1)
 		dash_message(d, st != CMD_OK, "%s", d->out[0]);
 	else
 		dash_message(d, st != CMD_OK, "%s: %s", line,
 		             st == CMD_OK ? "ok" : "failed");
-	if (d->nout <= 1)
+	if (d->nout <= 1 && !wide)
 		d->nout = 0;
 	/* the command may have changed the scenario, or made a new start */
 	dash_refresh_marks(d, 1);
@@ -364,6 +395,7 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	"o lay a finished start over  i instructor panel  j replay: next "
 	"event  ? more",
 	"axis: " TREND_LEGEND,
+	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 
 int
@@ -384,9 +416,12 @@ dash_key(dash *d, int ch)
 	/* `?' again: the next page of help */
 	help = ch == '?' || ch == 'h' ? d->help_page % DASH_HELP_PAGES : 0;
 	d->help_page = 0;
+	if (d->nout > 0 && dash_output_key(d, ch))
+		return 1;
 	if (d->trainee && dash_trainee_key(d, ch))
 		return 1;
 	d->nout = 0;
+	d->out_back = 0;
 	d->msg[0] = '\0';           /* the next key clears the message line */
 	if (d->rp != NULL && dash_replay_key(d, ch))
 		return 1;

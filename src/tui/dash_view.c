@@ -188,6 +188,49 @@ view_instructor(dash *d, tui_rect r)
 	return n;
 }
 
+/* The last command's answer, its long lines wrapped, scrolled back
+ * d->out_back rows from its end (dash_keys.c's scroll keys); the frame
+ * keeps the rows it made for those keys. */
+static void
+view_output(dash *d, tui_rect r)
+{
+	int total = 0, page = r.h - 1, top, skip, y = r.y + 1, i, k, n;
+	char head[200];
+
+	for (i = 0; i < d->nout; i++)
+		total += tui_wrap_rows(d->out[i], r.w);
+	if (d->out_back > total - page)
+		d->out_back = total > page ? total - page : 0;
+	top = total > page ? total - page - d->out_back : 0;
+	d->out_rows = total;
+	d->out_page = page;
+	if (total > page)
+		snprintf(head, sizeof head, "OUTPUT (any key closes; Up Down PgUp "
+		         "PgDn scroll) rows %d-%d of %d%s", top + 1, top + page,
+		         total, d->out_dropped ? " (its first lines not kept)" :
+		         "");
+	else
+		snprintf(head, sizeof head, "OUTPUT (any key closes)");
+	draw_text(r.y, r.x, r.w, A_BOLD, head);
+	skip = top;
+	for (i = 0; i < d->nout && y < r.y + r.h; i++) {
+		n = tui_wrap_rows(d->out[i], r.w);
+		for (k = 0; k < n && y < r.y + r.h; k++) {
+			char row[DASH_OUT_W];
+			int nb;
+			const char *p;
+
+			if (skip > 0) {
+				skip--;
+				continue;
+			}
+			p = tui_wrap_at(d->out[i], r.w, k, &nb);
+			snprintf(row, sizeof row, "%.*s", nb, p);
+			draw_text(y++, r.x, r.w, A_NORMAL, row);
+		}
+	}
+}
+
 static void
 view_events(dash *d, tui_rect r)
 {
@@ -204,10 +247,7 @@ view_events(dash *d, tui_rect r)
 		n = 0;
 	}
 	if (d->nout > 0) {
-		draw_text(r.y, r.x, r.w, A_BOLD, "OUTPUT (any key closes)");
-		first = d->nout > r.h - 1 ? d->nout - (r.h - 1) : 0;
-		for (i = first; i < d->nout; i++)
-			draw_text(r.y + 1 + i - first, r.x, r.w, A_NORMAL, d->out[i]);
+		view_output(d, r);
 		return;
 	}
 	view_events_header(d, r);

@@ -137,6 +137,12 @@ typedef struct tui_panels {
 	tui_rect footer;
 } tui_panels;
 
+/* The output pane's wrapping (outpane.c): the rows line s takes at w
+ * characters a row (1 for an empty line), and where row k of it begins,
+ * with its length in bytes in *nbytes (0 past the end). */
+int tui_wrap_rows(const char *s, int w);
+const char *tui_wrap_at(const char *s, int w, int k, int *nbytes);
+
 /* Lay out a w x h screen for ncols columns of gauges (1..4). */
 void tui_panels_layout(int w, int h, int ncols, int ngauges,
                        tui_panels *out);

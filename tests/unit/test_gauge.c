@@ -513,6 +513,58 @@ test_panels(void **state)
 	assert_true(p.events.h >= 20);
 }
 
+/* The output pane's rows: by characters (a UTF-8 character of two bytes
+ * is one), every character in exactly one row, none cut. */
+static void
+test_wrap(void **state)
+{
+	const char *s = "ab\xc2\xb0" "cdefg";   /* "ab°cdefg": 8 characters */
+	char joined[64] = "";
+	int k, nb, rows;
+
+	(void)state;
+	assert_int_equal(tui_wrap_rows("", 10), 1);
+	assert_int_equal(tui_wrap_rows("abc", 3), 1);
+	assert_int_equal(tui_wrap_rows("abcd", 3), 2);
+	rows = tui_wrap_rows(s, 3);
+	assert_int_equal(rows, 3);
+	for (k = 0; k < rows; k++) {
+		const char *p = tui_wrap_at(s, 3, k, &nb);
+
+		assert_true(nb > 0);
+		strncat(joined, p, (size_t)nb);
+	}
+	assert_string_equal(joined, s);
+	/* row 0 holds the degree sign whole: a, b and its two bytes */
+	(void)tui_wrap_at(s, 3, 0, &nb);
+	assert_int_equal(nb, 4);
+	(void)tui_wrap_at(s, 3, rows, &nb);
+	assert_int_equal(nb, 0);
+}
+
+/* The gauge list is one: unique names, each laid out with its name. */
+static void
+test_gauge_list(void **state)
+{
+	tui_snap sn;
+	tui_marks mk;
+	int i, j;
+
+	(void)state;
+	memset(&sn, 0, sizeof sn);
+	memset(&mk, 0, sizeof mk);
+	assert_true(tui_ngauges >= 1);
+	for (i = 0; i < tui_ngauges; i++) {
+		gauge_layout a;
+
+		tui_gauges[i]->layout(&sn, &mk, 40, &a);
+		assert_true(a.name[0] != '\0');
+		for (j = 0; j < i; j++)
+			assert_string_not_equal(tui_gauges[i]->name,
+			                        tui_gauges[j]->name);
+	}
+}
+
 int
 main(void)
 {
@@ -529,6 +581,8 @@ main(void)
 		cmocka_unit_test(test_trend_marks),
 		cmocka_unit_test(test_instructor),
 		cmocka_unit_test(test_panels),
+		cmocka_unit_test(test_wrap),
+		cmocka_unit_test(test_gauge_list),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
