@@ -32,8 +32,9 @@
                                     "max", and its least */
 #define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
 #define DASH_MAX_CHUNK_S 2.5     /* simulated time per frame at "max": a
-                                    frame that cost nothing does not let
-                                    the next leap past the outcome's hold */
+                                    frame that cost nothing (the plant at
+                                    rest) does not let the next leap
+                                    minutes ahead */
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
                                     (AS_SINK_TRACE is the trace file's) */
