@@ -8,6 +8,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "cli/runs.h"
+
 static int il_list(cmd_ctx *, int, char **);
 static int il_turning_gear(cmd_ctx *, int, char **);
 static int il_purge(cmd_ctx *, int, char **);
@@ -191,6 +193,7 @@ il_purge(cmd_ctx *ctx, int argc, char **argv)
 		as_sim_free(sim);
 		return ctx_error(ctx, "%s", err);
 	}
+	runs_abandon(ctx);   /* a start before it keeps its record */
 	ctx_set_sim(ctx, sim);
 	cmd_print_new_events(ctx);
 	return CMD_OK;

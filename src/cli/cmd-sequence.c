@@ -169,6 +169,9 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 		as_sim_free(sim);
 		return ctx_error(ctx, "%s", err);
 	}
+	/* the start before, stopped with its valve still closing, keeps its
+	 * record (runs_check waits for the valve) */
+	runs_abandon(ctx);
 	ctx_set_sim(ctx, sim);
 	runs_begin(ctx);
 	cmd_print_new_events(ctx);

@@ -69,7 +69,9 @@ runs_list *runs_dup(const runs_list *rl);
 void runs_begin(cmd_ctx *ctx);
 /* Record ctx->sim when its start has reached an outcome. */
 void runs_check(cmd_ctx *ctx);
-/* Record a pending start as unfinished (before `reset' drops it). */
+/* Record a pending start before its simulation goes (`reset', the next
+ * start or blow-through): unfinished, or with its outcome when it had one
+ * and its release valve was still closing. */
 void runs_abandon(cmd_ctx *ctx);
 
 #endif

@@ -45,4 +45,10 @@ if abs(got[0] - want[0]) > 0.005 or abs(got[1] - want[1]) > 0.0005:
     print("runs says %.2f bar %.3f kg, report %.4f bar %.4f kg" % (got + want))
     sys.exit(1)
 PY
+
+# 4. a start stopped with its valve still closing, and the next start made
+# at once, keeps its record: two starts, two records
+n=$("$airstart" -q -c 'start; run 10 ms; stop; start; run; runs' </dev/null 2>&1 |
+	grep -cE '^ +[0-9]+ ')
+[ "$n" = 2 ] || bad "start; stop; start: $n records, want 2"
 exit $fail
