@@ -167,6 +167,11 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 		           " " : "", kind == 1 && !isnan(v) ?
 		           as_metric_unit(i) : "");
 	}
+	/* at the outcome, before the valve has shut: the air figures still
+	 * move, and the start's record (runs, debrief) waits for them */
+	if (m->ended && !as_sim_air_final(ctx->sim))
+		ctx_printf(ctx, "(the release valve is still closing: the air and "
+		           "bottle figures are not final; run on)\n");
 	return CMD_OK;
 }
 
