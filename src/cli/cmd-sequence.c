@@ -62,6 +62,8 @@ const cmd_entry cmd_events_entry = {
 
 #define SEQ_MAX_RUN_S 3600.0      /* one simulated hour: seconds of CPU */
 #define SEQ_MAX_RUN_REVS 20000.0  /* about an hour at idle speed */
+#define SEQ_TIME_EPS 1e-9         /* s: a run by time that far from its
+                                     goal has reached it */
 
 static void
 seq_print_event(cmd_ctx *ctx, const as_event *ev)
@@ -100,16 +102,11 @@ seq_need_start(cmd_ctx *ctx)
  * their triggers (as_sim_new_bottle); the trace is attached before the
  * press so that it sees the very first instant.
  */
-as_sim *
-cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
+static void
+seq_next_bottle(const cmd_ctx *ctx, as_bottle *out)
 {
 	as_bottle b = { 0 }, full;
-	double least;
 
-	if (ctx->sandbox.on && ctx->sandbox.sims_left-- <= 0) {
-		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
-		return NULL;
-	}
 	/* the receiver as the last start and the time since have left it,
 	 * its temperature too: the room warms it back (tank.heat_tau), and
 	 * a reset to the room's temperature at the same pressure would take
@@ -129,11 +126,31 @@ cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
 		full.gas_lel = b.gas_lel;
 		b = full;
 	}
+	*out = b;
+}
+
+as_sim *
+cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen)
+{
+	as_bottle b;
+	double least;
+
+	seq_next_bottle(ctx, &b);
 	/* the low-air alarm's level, the least starting pressure: searched
 	 * once per change of the scenario (a failed search leaves the
 	 * break-away level, and as_sim_new says what is wrong) */
 	(void)as_scenario_least_start(ctx->sc, &least, err, errlen);
 	return as_sim_new_like(ctx->sc, &b, ctx->sim, err, errlen);
+}
+
+as_sim *
+cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen)
+{
+	if (ctx->sandbox.on && ctx->sandbox.sims_left-- <= 0) {
+		snprintf(err, errlen, "the fuzz sandbox's simulations are spent");
+		return NULL;
+	}
+	return cmd_next_sim(ctx, err, errlen);
 }
 
 static int
@@ -162,6 +179,9 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 		as_sim_free(sim);
 		return ctx_error(ctx, "%s", err);
 	}
+	/* the start before, stopped with its valve still closing, keeps its
+	 * record (runs_check waits for the valve) */
+	runs_abandon(ctx);
 	ctx_set_sim(ctx, sim);
 	runs_begin(ctx);
 	cmd_print_new_events(ctx);
@@ -208,6 +228,36 @@ seq_parse_amount(cmd_ctx *ctx, int argc, char **argv, as_run_kind *kind,
 	return CMD_OK;
 }
 
+/*
+ * A run for a time runs that time.  The engine's run by time stops at a
+ * start's outcome once the release valve has shut (its air figures final,
+ * as_sim_air_final); the rest of the time is run on after it, the engine
+ * running on its own or coasting, so an exercise's time limit or the
+ * compressor's recharge comes as at the dashboard.  The amount left is
+ * computed from the time the simulation stands at, as `run until T' does,
+ * so a replay repeats the same steps.
+ */
+static as_status
+seq_run_for(cmd_ctx *ctx, double amount, char *err, size_t errlen)
+{
+	as_sample smp;
+	as_status rs;
+	double goal;
+
+	as_sim_sample(ctx->sim, &smp);
+	goal = smp.t + amount;
+	for (;;) {
+		rs = as_sim_run(ctx->sim, AS_RUN_TIME, amount, AS_EV_START, err,
+		                errlen);
+		if (rs != AS_STOPPED)
+			return rs;
+		as_sim_sample(ctx->sim, &smp);
+		amount = goal - smp.t;
+		if (!(amount > SEQ_TIME_EPS))
+			return AS_OK;
+	}
+}
+
 /* `run until T': T a number of seconds (a trailing "s" allowed), not an
  * event's name.  Nonzero when it is one, with the value in *t. */
 static int
@@ -224,8 +274,8 @@ seq_until_time(const char *w, double *t)
  * each of its advances so (printed to 17 digits, read back to the same
  * double), and the amount is computed here from the time the simulation
  * stands at, both when the dashboard runs it and when a replay does, so
- * the replay repeats the very integrator steps.  A start whose outcome
- * comes first stops there, as `run TIME' does.
+ * the replay repeats the very integrator steps.  It runs through a
+ * start's outcome, as `run TIME' does (seq_run_for).
  */
 static int
 seq_run_until_time(cmd_ctx *ctx, double t_goal)
@@ -248,9 +298,8 @@ seq_run_until_time(cmd_ctx *ctx, double t_goal)
 		return ctx_error(ctx, "run until: at most %g s at a time (the "
 		                 "simulation is at %.3f s)", SEQ_MAX_RUN_S, smp.t);
 	ctx->frozen = 0;
-	return seq_after_run(ctx, as_sim_run(ctx->sim, AS_RUN_TIME,
-	                                     t_goal - smp.t, AS_EV_START, err,
-	                                     sizeof err), err);
+	return seq_after_run(ctx, seq_run_for(ctx, t_goal - smp.t, err,
+	                                      sizeof err), err);
 }
 
 static int
@@ -284,7 +333,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	ctx->frozen = 0;   /* an instructor's run ends a freeze */
 	if (kind == AS_RUN_EVENT)
 		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
-	rs = as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
+	rs = kind == AS_RUN_TIME ? seq_run_for(ctx, amount, err, sizeof err) :
+	     as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
 	return seq_after_run(ctx, rs, err);
 }
@@ -346,7 +396,8 @@ seq_stop(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-/* Before the first start the gauges read the scenario's initial state. */
+/* Before the first start, and on the plant `reset' leaves, the gauges
+ * read what the next start begins from. */
 static int
 seq_status(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -358,14 +409,17 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim == NULL) {
-		tmp = as_sim_new(ctx->sc, err, sizeof err);
+	/* the plant nothing has happened to yet is made again by the next
+	 * start (or time run) from the settings as they are now: the gauges
+	 * read that one, the bottle the next start will use */
+	if (ctx->sim == NULL || cmd_sim_untouched(ctx->sim)) {
+		tmp = cmd_next_sim(ctx, err, sizeof err);
 		if (tmp == NULL)
 			return ctx_error(ctx, "%s", err);
 	}
-	as_sim_sample(ctx->sim != NULL ? ctx->sim : tmp, &s);
-	gear = as_sim_turning_gear_engaged(ctx->sim != NULL ? ctx->sim : tmp);
-	as_sim_receivers(ctx->sim != NULL ? ctx->sim : tmp, &r);
+	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &s);
+	gear = as_sim_turning_gear_engaged(tmp != NULL ? tmp : ctx->sim);
+	as_sim_receivers(tmp != NULL ? tmp : ctx->sim, &r);
 	as_sim_free(tmp);
 	if (r.count == 2)   /* tank is the one in use */
 		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "

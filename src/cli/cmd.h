@@ -100,7 +100,16 @@ int share_exercise_allow(cmd_ctx *ctx, int argc, char **argv);
 /* Make sure there is a simulation: before the first start, one at rest
  * that time can run on (the air plant evolves).  CMD_OK or reported. */
 int cmd_sim_at_rest(cmd_ctx *ctx);
+/* Nonzero for a simulation nothing has happened to yet (no start, no
+ * blow-through, no time run: the one `reset' leaves): the next start, or
+ * time run, makes it again from the settings as they are then, so it is
+ * the next start's bottle only through cmd_fresh_sim (cmd-airplant.c). */
+int cmd_sim_untouched(const as_sim *sim);
 as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
+/* The same simulation, for a reading of what the next start begins from
+ * (status, the dashboard's gauges before it): not counted against the
+ * fuzz sandbox's simulations. */
+as_sim *cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen);
 /* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning
  * (cmd-interlock.c).  The rest of the interlocks are the fresh

@@ -32,9 +32,9 @@
                                     "max", and its least */
 #define DASH_MAX_BUDGET_S 0.030  /* wall time per frame at "max" */
 #define DASH_MAX_CHUNK_S 2.5     /* simulated time per frame at "max": a
-                                    frame that cost nothing does not let
-                                    the next leap past the outcome's hold */
-#define DASH_HOLD_S 2.0          /* keep running this long past a success */
+                                    frame that cost nothing (the plant at
+                                    rest) does not let the next leap
+                                    minutes ahead */
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
                                     (AS_SINK_TRACE is the trace file's) */
@@ -220,8 +220,8 @@ dash_column_scenario(dash *d, int c)
 	col->sc = sc;
 }
 
-/* The starts the bottle holds from its pressure now: the shown start's
- * bottle, or the scenario's before any. */
+/* The starts the bottle holds from its pressure now: the plant's bottle
+ * (a start's, or at rest), or the scenario's before there is one. */
 static void
 dash_estimate(dash *d, int c)
 {
@@ -231,7 +231,7 @@ dash_estimate(dash *d, int c)
 	as_sample smp;
 	as_bottle b;
 
-	if (s != NULL && as_sim_metrics(s)->started) {
+	if (s != NULL) {    /* a plant at rest too: the compressor's charge */
 		as_sim_sample(s, &smp);
 		as_sim_bottle(s, 0, &b);
 		bar = smp.p_tank * TUI_BAR;
@@ -286,8 +286,11 @@ dash_refresh_marks(dash *d, int estimate)
 			col->mk.starts_left = old.starts_left;
 			col->mk.left_bar = old.left_bar;
 		}
+		/* the single view's: what the session's next start begins from
+		 * (the bottle carried, the interlocks' state), as `status' reads */
 		as_sim_free(col->preview);
-		col->preview = as_sim_new(dash_scenario(d, c), err, sizeof err);
+		col->preview = d->ncols == 1 ? cmd_next_sim(d->ctx, err, sizeof err) :
+		               as_sim_new(dash_scenario(d, c), err, sizeof err);
 	}
 }
 
@@ -300,6 +303,7 @@ tui_snap_of(const as_sim *s, int started, tui_snap *sn)
 	as_sim_sample(s, &sn->s);
 	sn->m = *as_sim_metrics(s);
 	sn->started = started;
+	sn->blow = as_sim_is_blow_through(s);
 	sn->alarms = as_sim_alarms(s);
 	sn->lamps = tui_lamps_of(s);
 	for (i = 0; i < as_sim_alarm_count(s); i++) {
@@ -332,9 +336,15 @@ dash_snapshot(dash *d)
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
-		const as_sim *src = s != NULL ? s : col->preview;
+		const as_sim *src;
 		as_sample smp;
 
+		/* the plant `reset' leaves, nothing done to it, is made again
+		 * from the settings by the next start: the preview is that one */
+		if (s != NULL && d->ncols == 1 && cmd_sim_untouched(s) &&
+		    col->preview != NULL)
+			s = NULL;
+		src = s != NULL ? s : col->preview;
 		if (src == NULL)
 			continue;
 		as_sim_sample(src, &smp);
@@ -357,26 +367,28 @@ dash_snapshot(dash *d)
 	}
 }
 
-/* Whether column c still has something to show happening. */
+/* Whether the clock runs column c's plant.  It runs in every phase, as
+ * the REPL's `run TIME' does: the start, the engine running on its own or
+ * coasting after the outcome, a blow-through, the plant at rest (the
+ * compressor charging, the receiver warming), until the session is frozen
+ * (the caller's test).  It stands only where there is no plant yet (a
+ * compare column before its start) and on the single view's untouched
+ * plant (the one `reset' leaves, nothing done to it) while its compressor
+ * delivers nothing: run on, it would stop following the settings, and
+ * `set tank.pressure' would no longer reach the next start
+ * (cmd_sim_untouched). */
 static int
 dash_active(dash *d, int c)
 {
 	as_sim *s = dash_sim(d, c);
-	const as_metrics *m;
-	as_sample smp;
+	as_compressor_info ci;
 
 	if (s == NULL)
 		return 0;
-	m = as_sim_metrics(s);
-	as_sim_sample(s, &smp);
-	if (!m->started || smp.state == AS_SEQ_READY)
-		return 0;
-	/* after the outcome the panel holds a while; an engine stopped or
-	 * failed coasts on to rest on it (one running on its own does not
-	 * keep the clock going) */
-	if (m->ended && smp.t >= m->t_end_s + DASH_HOLD_S &&
-	    (smp.state == AS_SEQ_RUNNING || fabs(smp.speed) < 1e-3))
-		return 0;
+	if (d->ncols == 1 && cmd_sim_untouched(s)) {
+		as_sim_compressor_info(s, &ci);
+		return ci.running;
+	}
 	return 1;
 }
 
@@ -627,6 +639,45 @@ typedef struct dash_stats_out {
 	double t_open;
 } dash_stats_out;
 
+static void
+dash_stats_rect(FILE *fp, const char *name, tui_rect r)
+{
+	fprintf(fp, "rect %s %d %d %d %d\n", name, r.y, r.x, r.h, r.w);
+}
+
+/* The layout of the last frame, as the view drew it (dash_draw: the
+ * panels of tui_panels_layout, each gauge gauge_h rows under the one
+ * before, below a header row in compare), so tests/tui/dashboard.sh can
+ * check the screen against the layout at the size it names. */
+static void
+dash_stats_layout(FILE *fp, const dash *d)
+{
+	tui_panels p;
+	int c, i;
+
+	tui_panels_layout(d->last_w, d->last_h, d->ncols, tui_ngauges, &p);
+	fprintf(fp, "layout %d %d ok %d gauge_h %d gauges %d\n", d->last_w,
+	        d->last_h, p.ok, p.gauge_h, tui_ngauges);
+	if (!p.ok)
+		return;
+	dash_stats_rect(fp, "title", p.title);
+	for (c = 0; c < d->ncols; c++)
+		dash_stats_rect(fp, "gauges", p.gauges[c]);
+	dash_stats_rect(fp, "trend", p.trend);
+	dash_stats_rect(fp, "events", p.events);
+	dash_stats_rect(fp, "msg", p.msg);
+	dash_stats_rect(fp, "footer", p.footer);
+	for (c = 0; c < d->ncols; c++)
+		for (i = 0; i < tui_ngauges; i++) {
+			gauge_layout g;
+
+			tui_gauges[i]->layout(&d->col[c].snap, &d->col[c].mk,
+			                      p.gauges[c].w, &g);
+			fprintf(fp, "gauge %s %d %d\n", g.name, p.gauges[c].y +
+			        (d->ncols > 1) + i * p.gauge_h, p.gauges[c].x);
+		}
+}
+
 static int
 dash_stats_fn(FILE *fp, const void *ud)
 {
@@ -639,6 +690,7 @@ dash_stats_fn(FILE *fp, const void *ud)
 	fprintf(fp, "trend samples %ld first %.3f last %.3f bins %d bin %.3f\n",
 	        tb->samples, tb->n > 0 ? tb->t_first : NAN,
 	        tb->n > 0 ? tb->t[tb->n - 1] : NAN, tb->n, tb->bin);
+	dash_stats_layout(fp, o->d);
 	return ferror(fp) ? -1 : 0;
 }
 
@@ -660,6 +712,7 @@ static void
 dash_loop(dash *d)
 {
 	double t_open = wall();
+	int stats_w = 0, stats_h = 0;
 
 	d->wall_last = t_open;
 	while (!d->leave && !d->ctx->quit && term_signal() == 0) {
@@ -697,6 +750,12 @@ dash_loop(dash *d)
 		if (d->msg[0] != '\0' && now - d->msg_wall > DASH_MSG_S)
 			d->msg[0] = '\0';
 		dash_draw(d);
+		if (d->last_w != stats_w || d->last_h != stats_h) {
+			/* a new size: its layout, for the tests, at once */
+			stats_w = d->last_w;
+			stats_h = d->last_h;
+			dash_stats(d, t_open);
+		}
 		d->frames++;
 		t_busy = wall() - now;
 		d->busy += t_busy;

@@ -25,6 +25,7 @@ typedef struct tui_snap {
 	as_event ev[TUI_EVENTS];
 	unsigned misfire;            /* mask the dashboard set */
 	int started;                 /* a start exists (not the preview) */
+	int blow;                    /* it is a blow-through, not a start */
 	unsigned alarms;             /* the engine's alarms (enum as_alarm) */
 	unsigned next_alarms;        /* those a fresh start would begin with */
 	int unacked;                 /* alarm records not acknowledged */
@@ -88,6 +89,10 @@ typedef struct gauge_class {
 
 extern const gauge_class gauge_speed, gauge_bottle, gauge_purge,
 	gauge_gas, gauge_starter, gauge_valve, gauge_rack;
+/* The dashboard's gauges, top to bottom (gauge.c): the one list that the
+ * view draws and the layout makes room for, and the tests count. */
+extern const gauge_class *const tui_gauges[];
+extern const int tui_ngauges;
 
 /* Common layout arithmetic (gauge.c).  gauge_cell: the cell of v on a
  * width-cell scale lo..hi, clamped to 0..width-1.  gauge_fill8: the filled
@@ -142,6 +147,12 @@ typedef struct tui_panels {
 	tui_rect msg;
 	tui_rect footer;
 } tui_panels;
+
+/* The output pane's wrapping (outpane.c): the rows line s takes at w
+ * characters a row (1 for an empty line), and where row k of it begins,
+ * with its length in bytes in *nbytes (0 past the end). */
+int tui_wrap_rows(const char *s, int w);
+const char *tui_wrap_at(const char *s, int w, int k, int *nbytes);
 
 /* Lay out a w x h screen for ncols columns of gauges (1..4). */
 void tui_panels_layout(int w, int h, int ncols, int ngauges,
