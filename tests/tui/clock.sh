@@ -107,6 +107,15 @@ later "$c1" "$c2" 1 && later "$p1" "$p2" 0.05 ||
 tui_check $r "at rest the compressor charges on the clock (t $c1 s $p1 bar, then $c2 s $p2 bar)"
 
 r=ok
+# the blow-through from a receiver the compressor has charged past 16 bar:
+# below about 13.5 bar the starter cannot turn the engine past
+# compression, a stall the model gives on purpose (the charge's heat goes
+# to the wall, so the receiver stands lower than its mass alone says)
+n=0
+until later 16 "$(num $S '^BOTTLE')" 0 || [ $n -ge 100 ]; do
+	sleep 0.2
+	n=$((n + 1))
+done
 tmx send-keys -t $S -- '-' '-' '-' '-'
 tmx send-keys -t $S ':'
 tmx send-keys -t $S 'purge' Enter

@@ -148,7 +148,15 @@ def heading(panel, text):
     y, x, _, _ = rects[panel][0]
     if not pane[y][x:].startswith(text):
         bad("%s does not begin with %r: %r" % (panel, text, pane[y][x:x + 40]))
-heading("events", "EVENTS AND ALARMS")
+# the instructor's panel (faults given, an exercise) heads the event
+# pane when it is shown; the event list's heading follows it there
+ey, ex_, erh, _ = rects["events"][0]
+if pane[ey][ex_:].startswith("INSTRUCTOR"):
+    if not any(pane[y][ex_:].startswith("EVENTS AND ALARMS")
+               for y in range(ey + 1, ey + erh)):
+        bad("no EVENTS AND ALARMS under the instructor's panel in the event pane")
+else:
+    heading("events", "EVENTS AND ALARMS")
 heading("trend", "SPEED rpm")
 if "AIRSTART" not in pane[rects["title"][0][0]]:
     bad("no title on row 0")
