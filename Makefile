@@ -87,12 +87,17 @@ LIB_SRC := $(wildcard src/model/*.c src/control/*.c src/sim/*.c)
 # src/plot is a pure plotting library (data in, text or SVG out) that the
 # front end links; the engine library never sees it
 PLOT_SRC := $(wildcard src/plot/*.c)
-APP_SRC := $(wildcard src/cli/*.c src/tui/*.c) $(PLOT_SRC) src/main.c
+# src/view is the curses-free view layer (the panel's snapshot, the trend
+# buffers, the starts-left estimate, the lamps) that both the command
+# language's trainee server (src/cli) and the dashboard (src/tui) read
+VIEW_SRC := $(wildcard src/view/*.c)
+APP_SRC := $(wildcard src/cli/*.c src/tui/*.c) $(VIEW_SRC) $(PLOT_SRC) src/main.c
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 
 LIB_OBJ := $(LIB_SRC:%.c=$(B)/%.o) $(B)/gen/embedded.o
 APP_OBJ := $(APP_SRC:%.c=$(B)/%.o)
 PLOT_OBJ := $(PLOT_SRC:%.c=$(B)/%.o)
+VIEW_OBJ := $(VIEW_SRC:%.c=$(B)/%.o)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
@@ -144,11 +149,13 @@ $(PLOT_TEST_BIN): $(B)/tests/%: tests/unit/%.c $(PLOT_OBJ) $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(PLOT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
 
-# The front end's objects, all but main.o, for the tests that link them:
+# The command language's objects (src/cli, the view layer and the plotting
+# library: not main.o, not the dashboard, so no curses), for the tests and
+# fuzz targets that link them:
 # set before the first rule that names them, as a rule's prerequisites
 # are read when the rule is (a test binary would not be linked again
 # after a change to one of them).
-FRONT_OBJ = $(filter-out $(B)/src/main.o,$(APP_OBJ))
+FRONT_OBJ = $(filter-out $(B)/src/main.o $(B)/src/tui/%,$(APP_OBJ))
 
 # The figures `plot' builds and the pieces of the report page are tested
 # on a session's data, through the front end's objects, as completion is.
@@ -156,23 +163,23 @@ $(B)/tests/test_plot_cli $(B)/tests/test_report_html $(B)/tests/test_registry \
 $(B)/tests/test_runs: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
-		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # Completion is tested through the function libedit calls, so this test
 # links the front end's objects (all but main.o) as well as the library.
 $(B)/tests/test_complete: tests/unit/test_complete.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
-		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # The gauge test links the dashboard's widgets (not its loop, which needs
-# the command language).
+# the command language) and the view layer they lay out.
 TUI_WIDGET_OBJ := $(filter-out $(B)/src/tui/dash%,$(filter $(B)/src/tui/%,$(APP_OBJ)))
-$(B)/src/tui/%.o $(B)/src/cli/cmd-watch.o: CFLAGS += $(TUI_CFLAGS)
+$(B)/src/tui/%.o: CFLAGS += $(TUI_CFLAGS)
 
-$(B)/tests/test_gauge: tests/unit/test_gauge.c $(TUI_WIDGET_OBJ) $(B)/libairstart.a
+$(B)/tests/test_gauge: tests/unit/test_gauge.c $(TUI_WIDGET_OBJ) $(VIEW_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(TUI_WIDGET_OBJ) \
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(TUI_WIDGET_OBJ) $(VIEW_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
 # The man page's parameter list is generated from the parameter table.
@@ -202,17 +209,17 @@ FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
 FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)
 
-$(B)/fuzz/%.o: CFLAGS += $(APP_CFLAGS) $(TUI_CFLAGS)
+$(B)/fuzz/%.o: CFLAGS += $(APP_CFLAGS)
 
 $(FUZZ_BIN): $(B)/fuzz/fuzz_%: $(B)/fuzz/fuzz_%.o $(FUZZ_COMMON_OBJ) $(FRONT_OBJ) $(B)/libairstart.a
-	$(CC) $(LDFLAGS) -fsanitize=fuzzer -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+	$(CC) $(LDFLAGS) -fsanitize=fuzzer -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
 $(FUZZ_REPLAY_BIN): $(B)/fuzz-replay/%: $(B)/fuzz/fuzz_%.o $(B)/fuzz/replay_main.o $(FUZZ_COMMON_OBJ) $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
 $(B)/fuzz/gen-dict: $(B)/fuzz/gen_dict.o $(FRONT_OBJ) $(B)/libairstart.a
-	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(TUI_LIBS) $(LIB_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
 $(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
 	{ cat fuzz/syntax.dict && ASAN_OPTIONS=detect_leaks=0 $(B)/fuzz/gen-dict; } > $@.tmp && mv $@.tmp $@

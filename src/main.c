@@ -15,6 +15,7 @@
 #include "cli/histfile.h"
 #include "cli/lineinput.h"
 #include "cli/script.h"
+#include "tui/dash.h"
 #include "tui/dash_remote.h"
 
 #ifndef AS_VERSION
@@ -290,6 +291,7 @@ main(int argc, char **argv)
 		return 2;
 	}
 	ctx_init(&ctx, sc, stdout, stderr);
+	ctx.front = &tui_front;     /* `watch' and `join' reach the dashboard */
 	ctx.quiet = o.quiet;
 	ctx.onerror = o.keep_going ? CTX_ONERROR_CONTINUE : CTX_ONERROR_STOP;
 

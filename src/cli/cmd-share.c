@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "cli/share.h"
-#include "tui/dash_remote.h"
+#include "cli/front.h"
 
 static int share_exec(cmd_ctx *, int, char **);
 static int join_exec(cmd_ctx *, int, char **);
@@ -72,8 +72,10 @@ join_exec(cmd_ctx *ctx, int argc, char **argv)
 	if (share_path(ctx) != NULL)
 		return ctx_error(ctx, "join: this session is shared itself; "
 		                 "'share off' first");
+	if (ctx->front == NULL || ctx->front->join == NULL)
+		return ctx_error(ctx, "join: no terminal panel in this program");
 	fflush(ctx->out);
-	if (tui_join(argv[1], msg, sizeof msg) != 0)
+	if (ctx->front->join(argv[1], msg, sizeof msg) != 0)
 		return ctx_error(ctx, "%s", msg);
 	if (msg[0] != '\0')
 		ctx_printf(ctx, "join: %s\n", msg);

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "cli/cmd-opt.h"
-#include "tui/dash.h"
+#include "cli/front.h"
 #include "airstart/physics.h"
 
 #define WATCH_MAX_S 3600.0
@@ -275,8 +275,10 @@ watch_replay(cmd_ctx *ctx, const watch_args *a, int tty)
 	av[1] = a->replay;
 	if (!tty)
 		return cmd_execute(ctx, 2, av);
+	if (ctx->front == NULL || ctx->front->replay == NULL)
+		return ctx_error(ctx, "watch: no dashboard in this program");
 	fflush(ctx->out);
-	r = tui_replay(ctx, av[1], speed, err, sizeof err);
+	r = ctx->front->replay(ctx, av[1], speed, err, sizeof err);
 	if (r < 0)
 		return ctx_error(ctx, "watch: %s", err);
 	if (r == 1)
@@ -299,9 +301,11 @@ watch_live(cmd_ctx *ctx, char **modes, int n, int no_faults, int tty)
 		       watch_batch(ctx);
 	/* the dashboard's columns follow the session's scenario, faults and
 	 * all (unless --no-faults), as its `:' commands change it */
+	if (ctx->front == NULL || ctx->front->dashboard == NULL)
+		return ctx_error(ctx, "watch: no dashboard in this program");
 	fflush(ctx->out);
-	if (tui_dashboard(ctx, n > 0 ? modes : NULL, n, no_faults, err,
-	                  sizeof err) != 0)
+	if (ctx->front->dashboard(ctx, n > 0 ? modes : NULL, n, no_faults, err,
+	                          sizeof err) != 0)
 		return ctx_error(ctx, "watch: %s", err);
 	return CMD_OK;
 }

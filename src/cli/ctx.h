@@ -135,6 +135,9 @@ typedef struct cmd_ctx {
 	                            NULL until a sample or result is kept */
 	ctx_sandbox sandbox;    /* the fuzz targets' fence; off (zero) in
 	                           every front end */
+	const struct cmd_front *front; /* the dashboard's operations
+	                            (cli/front.h), handed in by main.c;
+	                            NULL: none (tests, fuzz targets) */
 } cmd_ctx;
 
 /* Take ownership of sc (not NULL). */

@@ -166,7 +166,7 @@ share_open(cmd_ctx *ctx, const char *path, char *err, size_t errlen)
 		sh_free(sv);
 		return -1;
 	}
-	trend_clear(sv->trend);
+	view_trend_clear(sv->trend);
 	ctx->share = sv;
 	share_hook(ctx, sv, 1);
 	return 0;

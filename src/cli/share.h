@@ -19,7 +19,7 @@
 #include <stddef.h>
 
 #include "cli/ctx.h"
-#include "tui/tui.h"
+#include "view/view.h"
 
 #define SHARE_MAX_TRAINEES 4
 
@@ -67,8 +67,8 @@ int share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
 int share_event_shown(const as_event *ev);
 
 /* The trainee's copy of a snapshot of sim (ctx's session): the events
- * share_event_shown refuses taken out, the newest TUI_EVENTS of the rest
+ * share_event_shown refuses taken out, the newest VIEW_EVENTS of the rest
  * kept, and no misfire mask. */
-void share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn);
+void share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, view_snap *sn);
 
 #endif

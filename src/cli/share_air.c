@@ -66,7 +66,7 @@ sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 	pv = as_sim_new(ctx->sc, err, sizeof err);
 	if (pv != NULL) {
 		sv->next_alarms = as_sim_alarms(pv);
-		sv->low_air_bar = as_sim_low_air_pressure(pv) * TUI_BAR;
+		sv->low_air_bar = as_sim_low_air_pressure(pv) * VIEW_BAR;
 	}
 	as_sim_free(sv->preview);
 	sv->preview = pv;
@@ -74,7 +74,7 @@ sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 }
 
 void
-share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk)
+share_air(cmd_ctx *ctx, share_server *sv, view_marks *mk)
 {
 	as_bottle b;
 	char err[256];
@@ -87,7 +87,7 @@ share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk)
 	 * plant moving during one: once a second */
 	if (fresh || !sv->air_have || b.starts != sv->air_starts ||
 	    b.purges != sv->air_purges ||
-	    (fabs(pa - sv->air_pa) * TUI_BAR > SHARE_AIR_BAR &&
+	    (fabs(pa - sv->air_pa) * VIEW_BAR > SHARE_AIR_BAR &&
 	     now - sv->air_wall >= SHARE_AIR_WALL_S)) {
 		if (as_starts_remaining_plant(sv->air_sc, &b, &sv->air, err,
 		                              sizeof err) != 0)
@@ -99,9 +99,9 @@ share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk)
 		sv->air_wall = now;
 	}
 	mk->min_start_bar = isfinite(sv->air.least_pa) ?
-	                    sv->air.least_pa * TUI_BAR : NAN;
+	                    sv->air.least_pa * VIEW_BAR : NAN;
 	mk->starts_left = isfinite(sv->air.least_pa) ? sv->air.starts : -1;
-	mk->left_bar = mk->starts_left >= 0 ? sv->air.left_pa * TUI_BAR : NAN;
+	mk->left_bar = mk->starts_left >= 0 ? sv->air.left_pa * VIEW_BAR : NAN;
 	if (sv->air.required > 0)
 		mk->starts_required = sv->air.required;
 }

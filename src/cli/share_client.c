@@ -122,8 +122,8 @@ sc_hello(share_client *c, const void *payload, size_t len, char *err,
 	memset(h, 0, sizeof *h);
 	memcpy(h, payload, len < sizeof *h ? len : sizeof *h);
 	if (len != sizeof *h || h->frame_size != sizeof(share_frame) ||
-	    h->snap_size != sizeof(tui_snap) || h->marks_size !=
-	    sizeof(tui_marks) || h->trend_size != sizeof(trend_buf)) {
+	    h->snap_size != sizeof(view_snap) || h->marks_size !=
+	    sizeof(view_marks) || h->trend_size != sizeof(view_trend)) {
 		snprintf(err, errlen, "the instructor's airstart (%.*s) is "
 		         "another build; join with the same airstart binary",
 		         len == sizeof *h ? (int)sizeof h->program : 1,

@@ -16,8 +16,7 @@
 
 #include "cli/cmd.h"
 #include "cli/script.h"
-#include "tui/dash.h"
-#include "tui/estimate.h"
+#include "view/estimate.h"
 
 /* The engine's sample slot of the trainees' trend (0 the trace, 1 the
  * instructor's dashboard, 2 the exercise's assessment). */
@@ -26,7 +25,7 @@
 static void
 sh_sink(void *ud, const as_sample *smp)
 {
-	trend_push(((share_server *)ud)->trend, smp);
+	view_trend_push(((share_server *)ud)->trend, smp);
 }
 
 void
@@ -37,7 +36,7 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 	 * trend's newest begins a new trend */
 	if (ctx->sim != NULL)
 		as_sim_set_sink(ctx->sim, SHARE_SINK, on ? sh_sink : NULL,
-		                on ? sv : NULL, TREND_BIN0);
+		                on ? sv : NULL, VIEW_TREND_BIN0);
 }
 
 /* Whether the exercise allows ce besides a control room's own. */
@@ -148,21 +147,21 @@ share_event_shown(const as_event *ev)
 }
 
 void
-share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, tui_snap *sn)
+share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, view_snap *sn)
 {
 	int n = as_sim_event_count(sim), i;
-	int keep[TUI_EVENTS], kept = 0;   /* a ring of the newest kept */
+	int keep[VIEW_EVENTS], kept = 0;   /* a ring of the newest kept */
 
 	(void)ctx;
 	for (i = 0; i < n; i++)
 		if (share_event_shown(as_sim_event_at(sim, i)))
-			keep[kept++ % TUI_EVENTS] = i;
+			keep[kept++ % VIEW_EVENTS] = i;
 	sn->ev_total = kept;
-	sn->nev = kept < TUI_EVENTS ? kept : TUI_EVENTS;
+	sn->nev = kept < VIEW_EVENTS ? kept : VIEW_EVENTS;
 	sn->misfire = 0;
 	for (i = 0; i < sn->nev; i++)
 		sn->ev[i] = *as_sim_event_at(sim, keep[(kept - sn->nev + i) %
-		                                      TUI_EVENTS]);
+		                                      VIEW_EVENTS]);
 }
 
 int
@@ -172,7 +171,7 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	const as_sim *src;
 
 	memset(f, 0, sizeof *f);
-	tui_marks_from(ctx->sc, &f->mk);
+	view_marks_from(ctx->sc, &f->mk);
 	share_air(ctx, sv, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
 	         as_scenario_name(ctx->sc));
@@ -180,7 +179,7 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	f->trainees = share_trainees(ctx);
 	src = ctx->sim != NULL ? ctx->sim : sv->preview;
 	if (src != NULL) {
-		tui_snap_of(src, ctx->sim != NULL, &f->snap);
+		view_snap_of(src, ctx->sim != NULL, &f->snap);
 		share_filter_snap(ctx, src, &f->snap);
 	}
 	f->snap.next_alarms = sv->next_alarms;
@@ -188,7 +187,7 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	if (ctx->sim != NULL)
 		f->trend = *sv->trend;
 	else
-		trend_clear(&f->trend);
+		view_trend_clear(&f->trend);
 	return memcmp(f, sv->sent, sizeof *f) != 0;
 }
 

@@ -46,7 +46,7 @@ typedef struct share_server {
 	int busy;                    /* in share_poll */
 	double last_send;            /* s, monotonic */
 	share_frame *frame, *sent;   /* built now, sent last */
-	trend_buf *trend;            /* fed by the engine's sample sink */
+	view_trend *trend;            /* fed by the engine's sample sink */
 	/* the air figures (share_air.c): the count, the scenario it runs
 	 * on (the session's without faults, a copy of air_of) and the plant
 	 * it was made for */
@@ -101,7 +101,7 @@ void share_news(cmd_ctx *ctx, share_server *sv);
  * starting pressure into mk, the engine's count from the plant now on
  * the session's scenario without its faults (counted again as the plant
  * moves); sv->preview, next_alarms and low_air_bar follow the scenario. */
-void share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk);
+void share_air(cmd_ctx *ctx, share_server *sv, view_marks *mk);
 /* Attach the trend's sample sink to ctx->sim (again: a sim that is new
  * since the last poll has none); detach with on 0. */
 void share_hook(cmd_ctx *ctx, share_server *sv, int on);

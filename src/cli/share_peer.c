@@ -127,9 +127,9 @@ share_accept(share_server *sv)
 		sv->peer[i].need_brief = 1;
 		memset(&h, 0, sizeof h);
 		h.frame_size = sizeof(share_frame);
-		h.snap_size = sizeof(tui_snap);
-		h.marks_size = sizeof(tui_marks);
-		h.trend_size = sizeof(trend_buf);
+		h.snap_size = sizeof(view_snap);
+		h.marks_size = sizeof(view_marks);
+		h.trend_size = sizeof(view_trend);
 		snprintf(h.program, sizeof h.program, "airstart %s", AS_VERSION);
 		(void)share_queue(&sv->peer[i], SHARE_HELLO, &h, sizeof h);
 		share_note(sv, "share: trainee %d joined", sv->peer[i].no);

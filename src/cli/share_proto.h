@@ -15,8 +15,8 @@
 
 #include <stdint.h>
 
-#include "tui/trend.h"
-#include "tui/tui.h"
+#include "view/trend.h"
+#include "view/view.h"
 
 #define SHARE_MAGIC 0x52485341u      /* "ASHR" read as little-endian */
 #define SHARE_VERSION 2
@@ -54,9 +54,9 @@ typedef struct share_frame {
 	char scenario[64]; /* the session's scenario name */
 	int frozen;        /* the instructor's freeze */
 	int trainees;      /* terminals joined */
-	tui_snap snap;
-	tui_marks mk;
-	trend_buf trend;
+	view_snap snap;
+	view_marks mk;
+	view_trend trend;
 } share_frame;
 
 #endif

@@ -25,7 +25,7 @@
 #include "cli/cmd.h"
 #include "cli/journal.h"
 #include "cli/share.h"
-#include "tui/estimate.h"
+#include "view/estimate.h"
 
 #define DASH_FRAME_S 0.040       /* 25 frames a second */
 #define DASH_CHUNK_S 0.02        /* simulated time of the first frame at
@@ -38,7 +38,7 @@
 #define DASH_IDLE_MS 500
 #define DASH_SINK 1              /* the engine's sample slot the trend uses
                                     (AS_SINK_TRACE is the trace file's) */
-#define DASH_TREND_DT TREND_BIN0 /* s between the trend's samples */
+#define DASH_TREND_DT VIEW_TREND_BIN0 /* s between the trend's samples */
 #define DASH_MSG_S 5.0           /* a message stands this long */
 #define DASH_EST_BAR 0.1         /* re-count the starts left when the
                                     bottle moved this much, bar */
@@ -96,7 +96,7 @@ dash_message(dash *d, int alarm, const char *fmt, ...)
 static void
 dash_sink(void *ud, const as_sample *smp)
 {
-	trend_push(&((dash_col *)ud)->trend, smp);
+	view_trend_push(&((dash_col *)ud)->trend, smp);
 }
 
 /* A trend about to be cleared for a new start: kept for the overlay
@@ -105,7 +105,7 @@ dash_sink(void *ud, const as_sample *smp)
 static void
 dash_keep_past(dash *d, const dash_col *col)
 {
-	trend_buf *t;
+	view_trend *t;
 
 	if (d->ncols != 1 || col->hooked == NULL || col->trend.samples < 2)
 		return;
@@ -172,7 +172,7 @@ dash_hook(dash *d)
 		}
 		if (s != NULL || col->hooked != NULL) {
 			dash_keep_past(d, col);
-			trend_clear(&col->trend);
+			view_trend_clear(&col->trend);
 		}
 		col->hooked = s;
 		col->hooked_steps = steps;
@@ -234,10 +234,10 @@ dash_estimate(dash *d, int c)
 	if (s != NULL) {    /* a plant at rest too: the compressor's charge */
 		as_sim_sample(s, &smp);
 		as_sim_bottle(s, 0, &b);
-		bar = smp.p_tank * TUI_BAR;
-		tui_estimate_plant(dash_scenario(d, c), &b, &col->mk);
+		bar = smp.p_tank * VIEW_BAR;
+		view_estimate_plant(dash_scenario(d, c), &b, &col->mk);
 	} else {
-		tui_estimate(dash_scenario(d, c), bar, &col->mk);
+		view_estimate(dash_scenario(d, c), bar, &col->mk);
 	}
 	col->est_bar = bar;
 	col->est_wall = wall();
@@ -253,7 +253,7 @@ dash_follow_bottle(dash *d, int running)
 
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
-		double bar = col->snap.s.p_tank * TUI_BAR;
+		double bar = col->snap.s.p_tank * VIEW_BAR;
 
 		if (!isfinite(col->mk.min_start_bar) ||
 		    (isfinite(col->est_bar) &&
@@ -274,11 +274,11 @@ dash_refresh_marks(dash *d, int estimate)
 
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
-		tui_marks old = col->mk;
+		view_marks old = col->mk;
 
 		if (d->ncols > 1)
 			dash_column_scenario(d, c);
-		tui_marks_from(dash_scenario(d, c), &col->mk);
+		view_marks_from(dash_scenario(d, c), &col->mk);
 		if (estimate) {
 			dash_estimate(d, c);
 		} else {
@@ -292,40 +292,6 @@ dash_refresh_marks(dash *d, int estimate)
 		col->preview = d->ncols == 1 ? cmd_next_sim(d->ctx, err, sizeof err) :
 		               as_sim_new(dash_scenario(d, c), err, sizeof err);
 	}
-}
-
-void
-tui_snap_of(const as_sim *s, int started, tui_snap *sn)
-{
-	int i, n = as_sim_event_count(s), first;
-
-	memset(sn, 0, sizeof *sn);
-	as_sim_sample(s, &sn->s);
-	sn->m = *as_sim_metrics(s);
-	sn->started = started;
-	sn->blow = as_sim_is_blow_through(s);
-	sn->alarms = as_sim_alarms(s);
-	sn->lamps = tui_lamps_of(s);
-	for (i = 0; i < as_sim_alarm_count(s); i++) {
-		as_alarm_info a;
-
-		as_sim_alarm_at(s, i, &a);
-		sn->unacked += a.state == AS_AL_ACTIVE ||
-		               a.state == AS_AL_CLEARED_UNACKED;
-	}
-	sn->ev_total = n;
-	for (i = 0; i < n && sn->nmark < TUI_MARKS; i++) {
-		const as_event *e = as_sim_event_at(s, i);
-		char tag = trend_event_tag((int)e->kind);
-
-		if (tag != 0) {
-			sn->mark_t[sn->nmark] = e->t;
-			sn->mark_tag[sn->nmark++] = tag;
-		}
-	}
-	first = n > TUI_EVENTS ? n - TUI_EVENTS : 0;
-	for (i = first; i < n; i++)
-		sn->ev[sn->nev++] = *as_sim_event_at(s, i);
 }
 
 void
@@ -354,14 +320,14 @@ dash_snapshot(dash *d)
 			col->seen = src;
 			col->nnote = 0;
 		}
-		tui_snap_of(src, s != NULL, &col->snap);
+		view_snap_of(src, s != NULL, &col->snap);
 		if (d->trainee)       /* watch --trainee: no hidden fault */
 			share_filter_snap(d->ctx, src, &col->snap);
 		if (col->preview != NULL) {
 			/* what a fresh start from the scenario begins with */
 			col->snap.next_alarms = as_sim_alarms(col->preview);
 			col->snap.low_air_bar = as_sim_low_air_pressure(col->preview) *
-			                        TUI_BAR;
+			                        VIEW_BAR;
 		}
 		tui_state_of(&col->snap, &col->state);
 	}
@@ -682,7 +648,7 @@ static int
 dash_stats_fn(FILE *fp, const void *ud)
 {
 	const dash_stats_out *o = ud;
-	const trend_buf *tb = &o->d->col[0].trend;
+	const view_trend *tb = &o->d->col[0].trend;
 
 	fprintf(fp, "frames %ld wall %.3f busy %.3f\n", o->d->frames,
 	        wall() - o->t_open, o->d->busy);

@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "cli/ctx.h"
+#include "cli/front.h"
 #include "tui/tui.h"
 
 /* Run the dashboard on ctx's simulation (nmodes 0) or on a compare of
@@ -30,10 +31,10 @@ int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
  * message in err when the terminal cannot be used. */
 int tui_replay(cmd_ctx *ctx, const char *file, double speed, char *err,
                size_t errlen);
-/* One frame's snapshot of s (started: a start exists, not the preview):
- * its sample, metrics, alarms and TUI_EVENTS newest events.  The
- * dashboard's, and a shared session's frames (src/cli/share_frame.c). */
-void tui_snap_of(const as_sim *s, int started, tui_snap *sn);
+
+/* The dashboard's operations for the command language (dash_front.c): what
+ * main.c hands in as ctx->front. */
+extern const cmd_front tui_front;
 
 /* With AIRSTART_DASH_STATS=FILE in the environment, tui_dashboard writes
  * "frames N wall S busy S" to FILE when it returns, for `make bench'. */

@@ -8,7 +8,7 @@
 
 #include "tui/dash.h"
 #include "tui/term.h"
-#include "tui/trend.h"
+#include "view/trend.h"
 #include "tui/tui.h"
 
 #define DASH_LOG 32
@@ -38,10 +38,10 @@ typedef struct dash_col {
 	double est_bar;              /* bottle pressure the starts-left
 	                                estimate is from, bar; NAN: none */
 	double est_wall;             /* s, monotonic: when it was made */
-	tui_marks mk;
-	tui_snap snap;
+	view_marks mk;
+	view_snap snap;
 	tui_state state;
-	trend_buf trend;
+	view_trend trend;
 	int nnote;
 	dash_note note[DASH_LOG];
 } dash_col;
@@ -85,7 +85,7 @@ typedef struct dash {
 	 * running start ('o'); single column only */
 	int npast, starts_seen;
 	int past_no[DASH_PAST];      /* the start's number in this watch */
-	trend_buf *past[DASH_PAST];
+	view_trend *past[DASH_PAST];
 	int overlay;                 /* 1 + index into past; 0: none */
 	int instr_off;               /* i: the instructor's panel hidden */
 	/* watch --replay: a journal played back (dash_replay.c); NULL: the

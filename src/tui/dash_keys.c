@@ -453,7 +453,7 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	": command q REPL",
 	"o lay a finished start over  i instructor panel  j replay: next "
 	"event  ? more",
-	"axis: " TREND_LEGEND,
+	"axis: " VIEW_TREND_LEGEND,
 	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 

@@ -20,7 +20,7 @@
 #include "cli/share_client.h"
 #include "cli/share_proto.h"
 #include "tui/dash_impl.h"
-#include "tui/estimate.h"
+#include "view/estimate.h"
 
 #define REMOTE_FRAME_MS 40       /* the screen is drawn 25 times a second */
 #define REMOTE_MSG_S 5.0         /* a message stands this long */
@@ -165,7 +165,7 @@ tui_join(const char *path, char *msg, size_t msglen)
 	d->remote = c;
 	d->title = title;
 	d->col[0].est_bar = NAN;
-	tui_marks_from(sc, &d->col[0].mk);
+	view_marks_from(sc, &d->col[0].mk);
 	if (term_open(&d->caps, msg, msglen) != 0)
 		goto out;
 	dash_message(d, 0, "joined %s: s start  ? keys  q leave", path);

@@ -71,15 +71,15 @@ view_gauges(dash *d, int c, tui_rect r, int header, int gh)
 static void
 view_trends(dash *d, tui_rect r)
 {
-	const trend_buf *bufs[TUI_MAX_COLS];
-	double spd = gauge_nice(d->col[0].mk.gov_rpm * 1.2);
-	double bot = gauge_nice(d->col[0].mk.bottle_bar);
+	const view_trend *bufs[TUI_MAX_COLS];
+	double spd = view_nice(d->col[0].mk.gov_rpm * 1.2);
+	double bot = view_nice(d->col[0].mk.bottle_bar);
 	int c, n = d->ncols == 1 ? 3 : 2, h = r.h / n;
 	tui_rect a = { r.y, r.x, h, r.w };
 
 	int nb = d->ncols;
 	char ts[3][48];
-	const tui_snap *mk;
+	const view_snap *mk;
 
 	for (c = 0; c < d->ncols; c++)
 		bufs[c] = &d->col[c].trend;
@@ -97,15 +97,15 @@ view_trends(dash *d, tui_rect r)
 	 * (compare columns each have their own times) */
 	mk = d->ncols == 1 && d->col[0].snap.started ? &d->col[0].snap : NULL;
 	draw_blank(r);
-	trend_draw(bufs, nb, TREND_SPEED, ts[0], 0, spd, &d->caps, a, mk);
+	trend_draw(bufs, nb, VIEW_TREND_SPEED, ts[0], 0, spd, &d->caps, a, mk);
 	a.y += h;
 	if (n == 2)
 		a.h = r.h - h;
-	trend_draw(bufs, nb, TREND_BOTTLE, ts[1], 0, bot, &d->caps, a, mk);
+	trend_draw(bufs, nb, VIEW_TREND_BOTTLE, ts[1], 0, bot, &d->caps, a, mk);
 	if (n == 3) {
 		a.y += h;
 		a.h = r.h - 2 * h;
-		trend_draw(bufs, nb, TREND_VALVE, ts[2], 0, 100, &d->caps, a, mk);
+		trend_draw(bufs, nb, VIEW_TREND_VALVE, ts[2], 0, 100, &d->caps, a, mk);
 	}
 }
 
@@ -154,8 +154,8 @@ static void
 view_events_header(dash *d, tui_rect r)
 {
 	const char *const head[] = {
-		"EVENTS AND ALARMS   time axis: " TREND_LEGEND,
-		"EVENTS AND ALARMS  " TREND_LEGEND,
+		"EVENTS AND ALARMS   time axis: " VIEW_TREND_LEGEND,
+		"EVENTS AND ALARMS  " VIEW_TREND_LEGEND,
 		("EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng. "
 		 "S success A alarm X fail"),   /* one entry: clang asks */
 		"EVENTS AND ALARMS  axis letters F G I D S A X: ? ? ?",
@@ -251,7 +251,7 @@ view_events(dash *d, tui_rect r)
 		return;
 	}
 	view_events_header(d, r);
-	v = calloc(TUI_MAX_COLS * (TUI_EVENTS + DASH_LOG), sizeof *v);
+	v = calloc(TUI_MAX_COLS * (VIEW_EVENTS + DASH_LOG), sizeof *v);
 	if (v == NULL)
 		return;
 	for (c = 0; c < d->ncols; c++) {
@@ -309,7 +309,7 @@ view_title(dash *d, tui_rect r)
 		 * low-air alarm, when it stands, says low air already) */
 		if (strstr(st->alarms, "LOW AIR") != NULL)
 			lamps &= ~(1u << AS_IL_LOW_AIR);
-		tui_lamps_text(lamps, lit, sizeof lit);
+		view_lamps_text(lamps, lit, sizeof lit);
 		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s%s%s%s",
 		         d->title != NULL ? d->title : as_scenario_name(d->ctx->sc),
 		         d->col[0].mk.mode, lit[0] != '\0' &&
@@ -317,7 +317,7 @@ view_title(dash *d, tui_rect r)
 		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
 		         st->alarms[0] ? "]" : "", st->why[0] ? ": " : "",
 		         st->why, lit[0] ? "  {" : "", lit, lit[0] ? "}" : "");
-		if (st->alarm || tui_lamps_alarm(lamps))
+		if (st->alarm || view_lamps_alarm(lamps))
 			a = term_attr(&d->caps, TR_ALARM);
 		a = view_blink(d, st, a);
 	} else {

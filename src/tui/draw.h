@@ -6,7 +6,7 @@
 #define AS_TUI_DRAW_H
 
 #include "tui/term.h"
-#include "tui/trend.h"
+#include "view/trend.h"
 #include "tui/tui.h"
 
 /* A gauge laid out for r.w cells, in r.h rows (2: name/value and bar;
@@ -16,9 +16,9 @@ void gauge_draw(const gauge_layout *g, const term_caps *caps, tui_rect r);
 /* A chart of one variable of nbuf series in r (the first row is the
  * title, the last the time axis, with the events of marks on it: NULL,
  * none). */
-void trend_draw(const trend_buf *const *bufs, int nbuf, int var,
+void trend_draw(const view_trend *const *bufs, int nbuf, int var,
                 const char *title, double lo, double hi,
-                const term_caps *caps, tui_rect r, const tui_snap *marks);
+                const term_caps *caps, tui_rect r, const view_snap *marks);
 
 /* Spaces over r. */
 void draw_blank(tui_rect r);

@@ -47,22 +47,6 @@ gauge_fill8(double lo, double hi, double v, int width)
 	return (int)floor(f * 8 * width + 0.5);
 }
 
-double
-gauge_nice(double v)
-{
-	static const double step[] = { 1, 2, 2.5, 5, 10 };
-	double p;
-	int i;
-
-	if (!(v > 0) || !isfinite(v))
-		return 1;
-	p = pow(10, floor(log10(v)));
-	for (i = 0; i < 5; i++)
-		if (step[i] * p >= v * (1 - 1e-12))
-			return step[i] * p;
-	return 10 * p;
-}
-
 void
 gauge_begin(gauge_layout *g, const char *name, double lo, double hi,
             double v, int width)

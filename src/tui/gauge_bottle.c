@@ -15,11 +15,11 @@
 #include <string.h>
 
 static void
-bottle_layout(const tui_snap *sn, const tui_marks *mk, int width,
+bottle_layout(const view_snap *sn, const view_marks *mk, int width,
               gauge_layout *g)
 {
-	double bar = sn->s.p_tank * TUI_BAR;
-	double hi = gauge_nice(mk->bottle_bar > bar ? mk->bottle_bar : bar);
+	double bar = sn->s.p_tank * VIEW_BAR;
+	double hi = view_nice(mk->bottle_bar > bar ? mk->bottle_bar : bar);
 
 	gauge_begin(g, "BOTTLE", 0, hi, bar, width);
 	gauge_mark(g, mk->min_start_bar, 'M');

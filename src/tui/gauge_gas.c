@@ -8,7 +8,7 @@
 #include <stdio.h>
 
 static void
-gas_layout(const tui_snap *sn, const tui_marks *mk, int width,
+gas_layout(const view_snap *sn, const view_marks *mk, int width,
            gauge_layout *g)
 {
 	double lel = sn->s.gas_lel * 100.0;

@@ -10,7 +10,7 @@
 #include <stdio.h>
 
 static void
-purge_layout(const tui_snap *sn, const tui_marks *mk, int width,
+purge_layout(const view_snap *sn, const view_marks *mk, int width,
              gauge_layout *g)
 {
 	double pct = sn->s.purge * 100.0;

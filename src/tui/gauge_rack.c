@@ -7,7 +7,7 @@
 #include <stdio.h>
 
 static void
-rack_layout(const tui_snap *sn, const tui_marks *mk, int width,
+rack_layout(const view_snap *sn, const view_marks *mk, int width,
             gauge_layout *g)
 {
 	double hi = mk->rack_max > 0 ? mk->rack_max : 1.0;

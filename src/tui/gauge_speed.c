@@ -10,11 +10,11 @@
 #include <stdio.h>
 
 static void
-speed_layout(const tui_snap *sn, const tui_marks *mk, int width,
+speed_layout(const view_snap *sn, const view_marks *mk, int width,
              gauge_layout *g)
 {
 	double rpm = sn->s.speed * AS_RPM;
-	double hi = gauge_nice(mk->gov_rpm * 1.2);
+	double hi = view_nice(mk->gov_rpm * 1.2);
 
 	gauge_begin(g, "SPEED", 0, hi, rpm, width);
 	gauge_mark(g, mk->on_rpm, 'F');

@@ -8,13 +8,13 @@
 #include <stdio.h>
 
 static void
-starter_layout(const tui_snap *sn, const tui_marks *mk, int width,
+starter_layout(const view_snap *sn, const view_marks *mk, int width,
                gauge_layout *g)
 {
-	double bar = sn->s.p_starter * TUI_BAR;
+	double bar = sn->s.p_starter * VIEW_BAR;
 	double top = mk->bottle_bar > bar ? mk->bottle_bar : bar;
 
-	gauge_begin(g, "STARTER", 0, gauge_nice(top), bar, width);
+	gauge_begin(g, "STARTER", 0, view_nice(top), bar, width);
 	gauge_mark(g, mk->setpoint_bar, 'S');
 	snprintf(g->value, sizeof g->value, "%.2f bar", bar);
 	snprintf(g->note, sizeof g->note, "%.0f Nm", sn->s.tq_starter);

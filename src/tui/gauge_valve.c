@@ -7,7 +7,7 @@
 #include <stdio.h>
 
 static void
-valve_layout(const tui_snap *sn, const tui_marks *mk, int width,
+valve_layout(const view_snap *sn, const view_marks *mk, int width,
              gauge_layout *g)
 {
 	double pct = sn->s.valve * 100.0;

@@ -16,7 +16,7 @@
 
 /* The engine's alarms of the start shown, or of the next one before any. */
 static void
-state_alarms(const tui_snap *sn, tui_state *o)
+state_alarms(const view_snap *sn, tui_state *o)
 {
 	unsigned a = sn->started ? sn->alarms : sn->next_alarms;
 	const char *gas = a & AS_ALARM_GAS ? "GAS ALARM" :
@@ -40,7 +40,7 @@ state_alarms(const tui_snap *sn, tui_state *o)
 /* A blow-through's end in the engine's own words ("blow-through done
  * after 6.02 rev, ..."): it is no operator stop. */
 static void
-state_blow_end(const tui_snap *sn, tui_state *o)
+state_blow_end(const view_snap *sn, tui_state *o)
 {
 	int i;
 
@@ -53,7 +53,7 @@ state_blow_end(const tui_snap *sn, tui_state *o)
 }
 
 void
-tui_state_of(const tui_snap *sn, tui_state *o)
+tui_state_of(const view_snap *sn, tui_state *o)
 {
 	as_seq_state st = sn->started ? sn->s.state : AS_SEQ_READY;
 

@@ -29,11 +29,11 @@ braille(unsigned bits, char out[4])
 	out[3] = '\0';
 }
 
-/* The time axis as trend_axis_layout has it, the letters in the marks'
+/* The time axis as view_trend_axis_layout has it, the letters in the marks'
  * colour (bold without colour). */
 static void
 trend_axis_draw(tui_rect r, double t1, int dx, const term_caps *caps,
-                const tui_snap *marks)
+                const view_snap *marks)
 {
 	char *row = malloc((size_t)r.w + 1);
 	unsigned char *is_mark = malloc((size_t)r.w);
@@ -44,7 +44,7 @@ trend_axis_draw(tui_rect r, double t1, int dx, const term_caps *caps,
 		free(is_mark);
 		return;
 	}
-	trend_axis_layout(row, is_mark, r.w, dx, t1,
+	view_trend_axis_layout(row, is_mark, r.w, dx, t1,
 	                  marks != NULL ? marks->mark_t : NULL,
 	                  marks != NULL ? marks->mark_tag : NULL,
 	                  marks != NULL ? marks->nmark : 0);
@@ -60,14 +60,14 @@ trend_axis_draw(tui_rect r, double t1, int dx, const term_caps *caps,
 }
 
 void
-trend_draw(const trend_buf *const *bufs, int nbuf, int var,
+trend_draw(const view_trend *const *bufs, int nbuf, int var,
            const char *title, double lo, double hi, const term_caps *caps,
-           tui_rect r, const tui_snap *marks)
+           tui_rect r, const view_snap *marks)
 {
 	static const char letters[] = "*o+x";
 	unsigned char *bits, *who;
-	trend_raster ra;
-	double t1 = trend_span(bufs, nbuf);
+	view_trend_raster ra;
+	double t1 = view_trend_span(bufs, nbuf);
 	char buf[96];
 	int y, x;
 
@@ -91,7 +91,7 @@ trend_draw(const trend_buf *const *bufs, int nbuf, int var,
 	}
 	ra.bits = bits;
 	ra.who = who;
-	trend_rasterize(&ra, bufs, nbuf, var, t1, lo, hi);
+	view_trend_rasterize(&ra, bufs, nbuf, var, t1, lo, hi);
 	for (y = 0; y < ra.rows; y++) {
 		move(r.y + 1 + y, r.x);
 		for (x = 0; x < ra.cols; x++) {

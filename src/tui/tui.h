@@ -1,7 +1,8 @@
 /*
- * tui.h - the types the dashboard's pieces share: the snapshot copied out
- * of the engine each frame, the marks taken from the scenario, and the
- * gauge "class" (a pure layout and a draw that only calls curses).
+ * tui.h - the types the dashboard's pieces share: the gauge "class" (a
+ * pure layout and a draw that only calls curses), the state label and the
+ * screen layout.  The snapshot and the marks they lay out are the view
+ * layer's (view/view.h), which the trainee server reads too.
  *
  * Nothing here includes curses, so the layout code and its unit tests
  * build without a terminal.
@@ -10,57 +11,7 @@
 #define AS_TUI_TUI_H
 
 #include "airstart/sim.h"
-
-#define TUI_BAR 1e-5
-#define TUI_EVENTS 64           /* newest events kept in a snapshot */
-#define TUI_MARKS 48            /* events marked on the trends' time axis:
-                                   the first of the start's, in order */
-
-/* Everything drawn in one frame, copied out of one as_sim. */
-typedef struct tui_snap {
-	as_sample s;
-	as_metrics m;
-	int nev;                     /* events in ev[] (the newest) */
-	int ev_total;                /* events in the run's log */
-	as_event ev[TUI_EVENTS];
-	unsigned misfire;            /* mask the dashboard set */
-	int started;                 /* a start exists (not the preview) */
-	int blow;                    /* it is a blow-through, not a start */
-	unsigned alarms;             /* the engine's alarms (enum as_alarm) */
-	unsigned next_alarms;        /* those a fresh start would begin with */
-	int unacked;                 /* alarm records not acknowledged */
-	double low_air_bar;          /* the engine's low-air level, bar */
-	unsigned lamps;              /* the start interlocks blocking now
-	                                (bit 1u << AS_IL_*), the turning
-	                                shaft aside: the panel's lamps */
-	int nmark;                   /* events with a letter on the time axis */
-	double mark_t[TUI_MARKS];    /* s: when */
-	char mark_tag[TUI_MARKS];    /* trend_event_tag of each */
-} tui_snap;
-
-/* Marks in display units, from the scenario and the estimates. */
-typedef struct tui_marks {
-	double on_rpm;               /* fuel.on_speed */
-	double ref_rpm;              /* fuel.on_speed + control.ripple */
-	double disengage_rpm;        /* starter.disengage_speed */
-	double running_rpm;          /* success_fraction * governor.speed */
-	double gov_rpm;              /* governor.speed */
-	double bottle_bar;           /* tank.pressure at the start */
-	double min_start_bar;        /* least bottle pressure that starts;
-	                                NAN while unknown */
-	int starts_left;             /* starts the bottle holds; -1 unknown */
-	int starts_required;         /* air.starts_required; 0: not shown */
-	double left_bar;             /* bottle pressure after those starts:
-	                                what tells a thrifty mode from a
-	                                wasteful one with as many starts;
-	                                NAN while unknown */
-	double purge_revs;           /* revolutions for the required purge */
-	double rack_max;             /* fuel.rack_max */
-	double gas_warn_pct;         /* exhaust.gas_warning, %LEL */
-	double gas_alarm_pct;        /* exhaust.gas_alarm, %LEL */
-	double setpoint_bar;         /* control.setpoint; NAN for onoff */
-	char mode[32];               /* control.mode */
-} tui_marks;
+#include "view/view.h"
 
 /* One bar gauge laid out in cells; the draw function only paints this. */
 #define GAUGE_MARKS 6
@@ -83,7 +34,7 @@ typedef struct gauge_layout {
 
 typedef struct gauge_class {
 	const char *name;
-	void (*layout)(const tui_snap *sn, const tui_marks *mk, int width,
+	void (*layout)(const view_snap *sn, const view_marks *mk, int width,
 	               gauge_layout *out);
 } gauge_class;
 
@@ -106,8 +57,6 @@ void gauge_begin(gauge_layout *g, const char *name, double lo, double hi,
 void gauge_mark(gauge_layout *g, double v, char tag);
 /* Warning and alarm bands from these values up (NAN: none). */
 void gauge_bands(gauge_layout *g, double warn, double alarm, double v);
-/* A "nice" upper end of a scale at least v: 1, 2, 2.5, 5 times 10^k. */
-double gauge_nice(double v);
 
 /* Sequence state as the control room names it (state.c). */
 typedef struct tui_state {
@@ -118,15 +67,7 @@ typedef struct tui_state {
 	int blink;                   /* an alarm awaits acknowledgement */
 } tui_state;
 
-void tui_state_of(const tui_snap *sn, tui_state *out);
-
-/* The panel's lamps (lamps.c): the interlocks of s that block a start
- * now as tui_snap.lamps bits (the turning shaft aside: the speed gauge
- * shows it); their words ("TURNING GEAR  SHUTDOWN", "" for none) into
- * buf; whether one of them is an alarm's (a latched shutdown). */
-unsigned tui_lamps_of(const as_sim *s);
-void tui_lamps_text(unsigned lamps, char *buf, size_t len);
-int tui_lamps_alarm(unsigned lamps);
+void tui_state_of(const view_snap *sn, tui_state *out);
 
 /* Screen layout (panel.c): rectangles for each part of the screen. */
 typedef struct tui_rect {

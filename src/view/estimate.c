@@ -10,7 +10,7 @@
  *    share, so the panel, the trainee's panel and `air' say one number;
  *  - whether the mode has a set point to mark (as_scenario_has_setpoint).
  */
-#include "tui/estimate.h"
+#include "view/estimate.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -32,7 +32,7 @@ param(const as_scenario *sc, const char *name)
 }
 
 void
-tui_marks_from(const as_scenario *sc, tui_marks *mk)
+view_marks_from(const as_scenario *sc, view_marks *mk)
 {
 	double n = param(sc, "engine.cylinders"), b = param(sc, "engine.bore");
 	double swept = n * 0.25 * AS_PI * b * b *
@@ -65,31 +65,31 @@ tui_marks_from(const as_scenario *sc, tui_marks *mk)
 /* The engine's count (starts_left.c) into the marks; unknown on an
  * error or when no pressure starts the engine. */
 static void
-estimate_fill(int rc, const as_starts_left *sl, tui_marks *mk)
+estimate_fill(int rc, const as_starts_left *sl, view_marks *mk)
 {
 	mk->min_start_bar = NAN;
 	mk->starts_left = -1;
 	mk->left_bar = NAN;
 	if (rc != 0 || !isfinite(sl->least_pa))
 		return;
-	mk->min_start_bar = sl->least_pa * TUI_BAR;
+	mk->min_start_bar = sl->least_pa * VIEW_BAR;
 	mk->starts_left = sl->starts;
-	mk->left_bar = sl->left_pa * TUI_BAR;
+	mk->left_bar = sl->left_pa * VIEW_BAR;
 	mk->starts_required = sl->required;
 }
 
 void
-tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk)
+view_estimate(as_scenario *sc, double from_bar, view_marks *mk)
 {
 	char err[256];
 	as_starts_left sl;
 
-	estimate_fill(as_starts_remaining(sc, from_bar / TUI_BAR, &sl, err,
+	estimate_fill(as_starts_remaining(sc, from_bar / VIEW_BAR, &sl, err,
 	                                  sizeof err), &sl, mk);
 }
 
 void
-tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk)
+view_estimate_plant(as_scenario *sc, const as_bottle *b, view_marks *mk)
 {
 	char err[256];
 	as_starts_left sl;
@@ -99,7 +99,7 @@ tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk)
 }
 
 void
-tui_estimate_sim(as_scenario *sc, const as_sim *s, tui_marks *mk)
+view_estimate_sim(as_scenario *sc, const as_sim *s, view_marks *mk)
 {
 	char err[256];
 	as_starts_left sl;

@@ -6,24 +6,24 @@
  * how many starts the bottle holds from a given pressure.
  * Runs whole starts on private simulations; never touches the caller's.
  */
-#ifndef AS_TUI_ESTIMATE_H
-#define AS_TUI_ESTIMATE_H
+#ifndef AS_VIEW_ESTIMATE_H
+#define AS_VIEW_ESTIMATE_H
 
 #include "airstart/scenario.h"
-#include "tui/tui.h"
+#include "view/view.h"
 
 /* Marks from the scenario's parameters; the estimates are set unknown. */
-void tui_marks_from(const as_scenario *sc, tui_marks *mk);
+void view_marks_from(const as_scenario *sc, view_marks *mk);
 
 /* Fill min_start_bar (searched once per change of sc, then kept in it)
  * and starts_left and left_bar counted from a bottle at from_bar (a few
  * simulated starts: some tens of milliseconds), everything else from sc:
  * its mode, bottle and the rest.  Left unknown on any error. */
-void tui_estimate(as_scenario *sc, double from_bar, tui_marks *mk);
+void view_estimate(as_scenario *sc, double from_bar, view_marks *mk);
 /* The same from the whole air plant as b holds it (both receivers). */
-void tui_estimate_plant(as_scenario *sc, const as_bottle *b, tui_marks *mk);
+void view_estimate_plant(as_scenario *sc, const as_bottle *b, view_marks *mk);
 /* The same from the session's simulation s as it stands (NULL: sc's full
  * plant): as_sim_starts_remaining, the count `air' prints. */
-void tui_estimate_sim(as_scenario *sc, const as_sim *s, tui_marks *mk);
+void view_estimate_sim(as_scenario *sc, const as_sim *s, view_marks *mk);
 
 #endif

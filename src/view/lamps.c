@@ -6,7 +6,7 @@
  * READY where the start button would be refused.  The turning shaft has
  * no lamp: the speed gauge and the state show it.  Pure, no curses.
  */
-#include "tui/tui.h"
+#include "view/view.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -21,7 +21,7 @@ static const char *const lamp_words[AS_IL_COUNT] = {
 };
 
 unsigned
-tui_lamps_of(const as_sim *s)
+view_lamps_of(const as_sim *s)
 {
 	as_interlock il[AS_IL_COUNT];
 	unsigned lamps = 0;
@@ -35,7 +35,7 @@ tui_lamps_of(const as_sim *s)
 }
 
 void
-tui_lamps_text(unsigned lamps, char *buf, size_t len)
+view_lamps_text(unsigned lamps, char *buf, size_t len)
 {
 	size_t o = 0;
 
@@ -49,7 +49,7 @@ tui_lamps_text(unsigned lamps, char *buf, size_t len)
 }
 
 int
-tui_lamps_alarm(unsigned lamps)
+view_lamps_alarm(unsigned lamps)
 {
 	return (lamps & (1u << AS_IL_SHUTDOWN)) != 0;
 }

@@ -4,7 +4,7 @@
  * its greatest value, joined to the previous bin, so that a fast rise
  * shows as a line and not as scattered dots.
  */
-#include "tui/trend.h"
+#include "view/trend.h"
 
 #include <math.h>
 #include <string.h>
@@ -24,17 +24,17 @@ bin_of(double t, double w)
 }
 
 void
-trend_clear(trend_buf *tb)
+view_trend_clear(view_trend *tb)
 {
 	tb->n = 0;
-	tb->bin = TREND_BIN0;
+	tb->bin = VIEW_TREND_BIN0;
 	tb->samples = 0;
 	tb->t_first = NAN;
 }
 
 /* Twice the width: neighbours merge, keeping the extremes of both. */
 static void
-trend_merge(trend_buf *tb)
+view_trend_merge(view_trend *tb)
 {
 	int i, k = 0, v;
 
@@ -42,7 +42,7 @@ trend_merge(trend_buf *tb)
 	for (i = 0; i < tb->n; i++) {
 		if (k > 0 && bin_of(tb->t[i], tb->bin) ==
 		    bin_of(tb->t[k - 1], tb->bin)) {
-			for (v = 0; v < TREND_VARS; v++) {
+			for (v = 0; v < VIEW_TREND_VARS; v++) {
 				tb->lo[v][k - 1] = fminf(tb->lo[v][k - 1], tb->lo[v][i]);
 				tb->hi[v][k - 1] = fmaxf(tb->hi[v][k - 1], tb->hi[v][i]);
 			}
@@ -50,7 +50,7 @@ trend_merge(trend_buf *tb)
 			continue;
 		}
 		tb->t[k] = tb->t[i];
-		for (v = 0; v < TREND_VARS; v++) {
+		for (v = 0; v < VIEW_TREND_VARS; v++) {
 			tb->lo[v][k] = tb->lo[v][i];
 			tb->hi[v][k] = tb->hi[v][i];
 		}
@@ -60,38 +60,38 @@ trend_merge(trend_buf *tb)
 }
 
 void
-trend_push(trend_buf *tb, const as_sample *s)
+view_trend_push(view_trend *tb, const as_sample *s)
 {
-	float val[TREND_VARS];
+	float val[VIEW_TREND_VARS];
 	int i, v;
 
 	if (!(tb->bin > 0) || (tb->n > 0 && s->t < tb->t[tb->n - 1]))
-		trend_clear(tb);
-	val[TREND_SPEED] = (float)(s->speed * AS_RPM);
-	val[TREND_BOTTLE] = (float)(s->p_tank * TUI_BAR);
-	val[TREND_VALVE] = (float)(s->valve * 100.0);
+		view_trend_clear(tb);
+	val[VIEW_TREND_SPEED] = (float)(s->speed * AS_RPM);
+	val[VIEW_TREND_BOTTLE] = (float)(s->p_tank * VIEW_BAR);
+	val[VIEW_TREND_VALVE] = (float)(s->valve * 100.0);
 	if (tb->samples++ == 0)
 		tb->t_first = s->t;
 	if (tb->n > 0 && bin_of(s->t, tb->bin) ==
 	    bin_of(tb->t[tb->n - 1], tb->bin)) {
 		i = tb->n - 1;
 		tb->t[i] = s->t;
-		for (v = 0; v < TREND_VARS; v++) {
+		for (v = 0; v < VIEW_TREND_VARS; v++) {
 			tb->lo[v][i] = fminf(tb->lo[v][i], val[v]);
 			tb->hi[v][i] = fmaxf(tb->hi[v][i], val[v]);
 		}
 		return;
 	}
-	while (tb->n == TREND_CAP)
-		trend_merge(tb);
+	while (tb->n == VIEW_TREND_CAP)
+		view_trend_merge(tb);
 	i = tb->n++;
 	tb->t[i] = s->t;
-	for (v = 0; v < TREND_VARS; v++)
+	for (v = 0; v < VIEW_TREND_VARS; v++)
 		tb->lo[v][i] = tb->hi[v][i] = val[v];
 }
 
 double
-trend_span(const trend_buf *const *bufs, int nbuf)
+view_trend_span(const view_trend *const *bufs, int nbuf)
 {
 	double t = 5.0;
 	int i;
@@ -99,12 +99,12 @@ trend_span(const trend_buf *const *bufs, int nbuf)
 	for (i = 0; i < nbuf; i++)
 		if (bufs[i]->n > 0 && bufs[i]->t[bufs[i]->n - 1] > t)
 			t = bufs[i]->t[bufs[i]->n - 1];
-	return gauge_nice(t);
+	return view_nice(t);
 }
 
 /* Dot (x, y), y counted from the top, into its cell's bit. */
 static void
-dot(trend_raster *r, int x, int y, int series)
+dot(view_trend_raster *r, int x, int y, int series)
 {
 	int c = x / r->dx, row = y / r->dy, sub = y % r->dy, i;
 
@@ -125,7 +125,7 @@ row_of(double v, double lo, double hi, int H)
 }
 
 void
-trend_rasterize(trend_raster *r, const trend_buf *const *bufs, int nbuf,
+view_trend_rasterize(view_trend_raster *r, const view_trend *const *bufs, int nbuf,
                 int var, double t1, double lo, double hi)
 {
 	int W = r->cols * r->dx, H = r->rows * r->dy, b, i;
@@ -135,7 +135,7 @@ trend_rasterize(trend_raster *r, const trend_buf *const *bufs, int nbuf,
 	if (W <= 0 || H <= 0 || !(t1 > 0) || !(hi > lo))
 		return;
 	for (b = 0; b < nbuf; b++) {
-		const trend_buf *tb = bufs[b];
+		const view_trend *tb = bufs[b];
 		int pa = -1, pz = -1;
 
 		for (i = 0; i < tb->n; i++) {

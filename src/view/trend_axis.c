@@ -4,14 +4,14 @@
  * fuel-on, the gas, the first firing and the outcome fell on the curve.
  * Pure (no curses): the draw code paints the row as laid out here.
  */
-#include "tui/trend.h"
+#include "view/trend.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 char
-trend_event_tag(int kind)
+view_trend_event_tag(int kind)
 {
 	switch (kind) {
 	case AS_EV_FUEL_ON: return 'F';
@@ -36,10 +36,10 @@ tag_rank(char tag)
 	return p != NULL ? (int)(p - order) : -1;
 }
 
-/* The cell of time t: the same arithmetic as trend_rasterize's dot
+/* The cell of time t: the same arithmetic as view_trend_rasterize's dot
  * column, divided into cells, so a letter stands under its instant. */
 int
-trend_mark_cell(double t, double t1, int cols, int dx)
+view_trend_mark_cell(double t, double t1, int cols, int dx)
 {
 	int w = cols * dx, x;
 
@@ -67,7 +67,7 @@ put_label(char *row, int cols, int at, const char *s)
 }
 
 void
-trend_axis_layout(char *row, unsigned char *is_mark, int cols, int dx,
+view_trend_axis_layout(char *row, unsigned char *is_mark, int cols, int dx,
                   double t1, const double *mark_t, const char *mark_tag,
                   int nmark)
 {
@@ -85,7 +85,7 @@ trend_axis_layout(char *row, unsigned char *is_mark, int cols, int dx,
 	snprintf(buf, sizeof buf, "%g s", t1);
 	put_label(row, cols, cols - (int)strlen(buf), buf);
 	for (i = 0; i < nmark; i++) {
-		int c = trend_mark_cell(mark_t[i], t1, cols, dx);
+		int c = view_trend_mark_cell(mark_t[i], t1, cols, dx);
 
 		if (c < 0 || tag_rank(mark_tag[i]) < 0)
 			continue;

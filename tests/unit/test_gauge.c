@@ -11,9 +11,9 @@
 #include <string.h>
 
 #include "airstart/scenario.h"
-#include "tui/estimate.h"
+#include "view/estimate.h"
 #include "tui/instructor.h"
-#include "tui/trend.h"
+#include "view/trend.h"
 #include "tui/tui.h"
 
 static void
@@ -42,30 +42,30 @@ static void
 test_nice(void **state)
 {
 	(void)state;
-	assert_near(gauge_nice(24.9), 25, 1e-12);
-	assert_near(gauge_nice(240), 250, 1e-12);
-	assert_near(gauge_nice(251), 500, 1e-12);
-	assert_near(gauge_nice(7.3), 10, 1e-12);
-	assert_near(gauge_nice(1.5), 2, 1e-12);
-	assert_near(gauge_nice(100), 100, 1e-9);
-	assert_near(gauge_nice(0), 1, 1e-12);
+	assert_near(view_nice(24.9), 25, 1e-12);
+	assert_near(view_nice(240), 250, 1e-12);
+	assert_near(view_nice(251), 500, 1e-12);
+	assert_near(view_nice(7.3), 10, 1e-12);
+	assert_near(view_nice(1.5), 2, 1e-12);
+	assert_near(view_nice(100), 100, 1e-9);
+	assert_near(view_nice(0), 1, 1e-12);
 }
 
 static void
-marks_of_default(tui_marks *mk)
+marks_of_default(view_marks *mk)
 {
 	char err[256];
 	as_scenario *sc = as_scenario_new_default(err, sizeof err);
 
 	assert_non_null(sc);
-	tui_marks_from(sc, mk);
+	view_marks_from(sc, mk);
 	as_scenario_free(sc);
 }
 
 static void
 test_marks(void **state)
 {
-	tui_marks mk;
+	view_marks mk;
 
 	(void)state;
 	marks_of_default(&mk);
@@ -86,8 +86,8 @@ test_marks(void **state)
 static void
 test_speed_gauge(void **state)
 {
-	tui_marks mk;
-	tui_snap sn;
+	view_marks mk;
+	view_snap sn;
 	gauge_layout g;
 
 	(void)state;
@@ -110,8 +110,8 @@ test_speed_gauge(void **state)
 static void
 test_gas_and_bottle(void **state)
 {
-	tui_marks mk;
-	tui_snap sn;
+	view_marks mk;
+	view_snap sn;
 	gauge_layout g;
 
 	(void)state;
@@ -184,12 +184,12 @@ column_of(const char *volume, const char *bar, const char *mode)
 
 static void
 estimate_of(const char *volume, const char *bar, const char *mode,
-            tui_marks *mk)
+            view_marks *mk)
 {
 	as_scenario *col = column_of(volume, bar, mode);
 
-	tui_marks_from(col, mk);
-	tui_estimate(col, mk->bottle_bar, mk);
+	view_marks_from(col, mk);
+	view_estimate(col, mk->bottle_bar, mk);
 	assert_string_equal(mk->mode, mode);
 	as_scenario_free(col);
 }
@@ -206,7 +206,7 @@ static void
 test_compare_estimates(void **state)
 {
 	static const char *const modes[] = { "onoff", "pid" };
-	tui_marks mk, big, twice;
+	view_marks mk, big, twice;
 	char err[256];
 	int i;
 
@@ -215,8 +215,8 @@ test_compare_estimates(void **state)
 		as_scenario *col = column_of(NULL, NULL, modes[i]);
 		as_sim *s;
 
-		tui_marks_from(col, &mk);
-		tui_estimate(col, mk.bottle_bar, &mk);
+		view_marks_from(col, &mk);
+		view_estimate(col, mk.bottle_bar, &mk);
 		s = as_sim_new(col, err, sizeof err);
 		assert_non_null(s);
 		assert_near(mk.min_start_bar, as_sim_low_air_pressure(s) * 1e-5, 0);
@@ -227,7 +227,7 @@ test_compare_estimates(void **state)
 		assert_false(tu_succeeds_from(col, mk.left_bar));
 		assert_true(mk.left_bar < mk.min_start_bar);
 
-		tui_estimate(col, mk.min_start_bar - 0.1, &mk);
+		view_estimate(col, mk.min_start_bar - 0.1, &mk);
 		assert_int_equal(mk.starts_left, 0);
 		assert_near(mk.left_bar, mk.min_start_bar - 0.1, 1e-12);
 		as_scenario_free(col);
@@ -245,7 +245,7 @@ test_compare_estimates(void **state)
 static void
 test_state(void **state)
 {
-	tui_snap sn;
+	view_snap sn;
 	tui_state st;
 
 	(void)state;
@@ -290,24 +290,24 @@ test_state(void **state)
 static void
 test_trend(void **state)
 {
-	static trend_buf tb;
-	const trend_buf *bufs[1] = { &tb };
+	static view_trend tb;
+	const view_trend *bufs[1] = { &tb };
 	unsigned char bits[10 * 4], who[10 * 4];
-	trend_raster r = { 10, 4, 2, 4, bits, who };
+	view_trend_raster r = { 10, 4, 2, 4, bits, who };
 	as_sample s;
 	int i, lit = 0;
 
 	(void)state;
 	memset(&s, 0, sizeof s);
-	trend_clear(&tb);
+	view_trend_clear(&tb);
 	for (i = 0; i <= 10; i++) {
 		s.t = i * 0.5;
 		s.speed = (i * 10.0) / AS_RPM;  /* 0..100 rpm */
-		trend_push(&tb, &s);
+		view_trend_push(&tb, &s);
 	}
 	assert_int_equal(tb.n, 11);
-	assert_near(trend_span(bufs, 1), 5, 1e-12);
-	trend_rasterize(&r, bufs, 1, TREND_SPEED, 5, 0, 100);
+	assert_near(view_trend_span(bufs, 1), 5, 1e-12);
+	view_trend_rasterize(&r, bufs, 1, VIEW_TREND_SPEED, 5, 0, 100);
 	/* t 0, 0 rpm: bottom-left dot (row 15 of 16 = cell row 3, sub 3) */
 	assert_true(bits[3 * 10 + 0] & (1u << 3));
 	/* t 5, 100 rpm: top-right dot, column 19 = cell 9 right half */
@@ -317,7 +317,7 @@ test_trend(void **state)
 	assert_true(lit >= 10);                 /* a joined line, not dots */
 	/* an earlier time is a new start */
 	s.t = 0.1;
-	trend_push(&tb, &s);
+	view_trend_push(&tb, &s);
 	assert_int_equal(tb.n, 1);
 }
 
@@ -335,23 +335,23 @@ test_trend_marks(void **state)
 	int i, n = 0;
 
 	(void)state;
-	assert_int_equal(trend_event_tag(AS_EV_FUEL_ON), 'F');
-	assert_int_equal(trend_event_tag(AS_EV_GAS_ADMITTED), 'G');
-	assert_int_equal(trend_event_tag(AS_EV_IGNITION), 'I');
-	assert_int_equal(trend_event_tag(AS_EV_DISENGAGE), 'D');
-	assert_int_equal(trend_event_tag(AS_EV_SUCCESS), 'S');
-	assert_int_equal(trend_event_tag(AS_EV_ALARM), 'A');
-	assert_int_equal(trend_event_tag(AS_EV_FAILURE), 'X');
-	assert_int_equal(trend_event_tag(AS_EV_STOP), 'X');
-	assert_int_equal(trend_event_tag(AS_EV_VALVE_OPEN), 0);
-	assert_int_equal(trend_mark_cell(4.45, 10, 40, 1), 17);
-	assert_int_equal(trend_mark_cell(4.45, 10, 40, 2), 17);  /* braille */
-	assert_int_equal(trend_mark_cell(0.0, 10, 40, 1), 0);
-	assert_int_equal(trend_mark_cell(10.0, 10, 40, 2), 39);
-	assert_int_equal(trend_mark_cell(10.01, 10, 40, 1), -1);
-	assert_int_equal(trend_mark_cell(-0.01, 10, 40, 1), -1);
-	assert_int_equal(trend_mark_cell(NAN, 10, 40, 1), -1);
-	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 8);
+	assert_int_equal(view_trend_event_tag(AS_EV_FUEL_ON), 'F');
+	assert_int_equal(view_trend_event_tag(AS_EV_GAS_ADMITTED), 'G');
+	assert_int_equal(view_trend_event_tag(AS_EV_IGNITION), 'I');
+	assert_int_equal(view_trend_event_tag(AS_EV_DISENGAGE), 'D');
+	assert_int_equal(view_trend_event_tag(AS_EV_SUCCESS), 'S');
+	assert_int_equal(view_trend_event_tag(AS_EV_ALARM), 'A');
+	assert_int_equal(view_trend_event_tag(AS_EV_FAILURE), 'X');
+	assert_int_equal(view_trend_event_tag(AS_EV_STOP), 'X');
+	assert_int_equal(view_trend_event_tag(AS_EV_VALVE_OPEN), 0);
+	assert_int_equal(view_trend_mark_cell(4.45, 10, 40, 1), 17);
+	assert_int_equal(view_trend_mark_cell(4.45, 10, 40, 2), 17);  /* braille */
+	assert_int_equal(view_trend_mark_cell(0.0, 10, 40, 1), 0);
+	assert_int_equal(view_trend_mark_cell(10.0, 10, 40, 2), 39);
+	assert_int_equal(view_trend_mark_cell(10.01, 10, 40, 1), -1);
+	assert_int_equal(view_trend_mark_cell(-0.01, 10, 40, 1), -1);
+	assert_int_equal(view_trend_mark_cell(NAN, 10, 40, 1), -1);
+	view_trend_axis_layout(row, mk, 40, 1, 10, t, tag, 8);
 	assert_int_equal((int)strlen(row), 40);
 	/* F at 17; G 24, I 25, D 26 (6.52 / 0.25 = 26.08), S and X in 26
 	 * too: X shows; 12 s and -1 s are off the chart */
@@ -369,7 +369,7 @@ test_trend_marks(void **state)
 	assert_int_equal(row[1], '-');
 	/* a letter over a label wins it */
 	t[0] = 4.9;   /* cell 19, the '5' of "5 s" */
-	trend_axis_layout(row, mk, 40, 1, 10, t, tag, 1);
+	view_trend_axis_layout(row, mk, 40, 1, 10, t, tag, 1);
 	assert_int_equal(row[19], 'F');
 	assert_int_equal(row[20], ' ');
 }
@@ -424,7 +424,7 @@ test_instructor(void **state)
 static void
 test_trend_bins(void **state)
 {
-	static trend_buf tb;
+	static view_trend tb;
 	as_sample s;
 	long i, n = 360000;
 	double top = 0, spike_t = 1234.56;
@@ -432,31 +432,31 @@ test_trend_bins(void **state)
 
 	(void)state;
 	memset(&s, 0, sizeof s);
-	trend_clear(&tb);
+	view_trend_clear(&tb);
 	for (i = 0; i < n; i++) {
 		s.t = i * 0.01;
 		s.speed = (fabs(s.t - spike_t) < 0.005 ? 500.0 :
 		           100.0 + 10.0 * sin(s.t)) / AS_RPM;
 		s.p_tank = (30.0 - s.t / 360.0) * 1e5;
-		trend_push(&tb, &s);
+		view_trend_push(&tb, &s);
 	}
 	assert_int_equal(tb.samples, n);
 	assert_near(tb.t_first, 0, 0);
 	assert_near(tb.t[tb.n - 1], (n - 1) * 0.01, 1e-9);
-	assert_true(tb.n > TREND_CAP / 2 && tb.n <= TREND_CAP);
+	assert_true(tb.n > VIEW_TREND_CAP / 2 && tb.n <= VIEW_TREND_CAP);
 	/* 3600 s in at most 2048 bins: 2048 bins of 1.28 s hold only 2621 s,
 	 * of 2.56 s = 10 ms x 2^8 they hold 5243 s: the first width that fits */
 	assert_near(tb.bin, 0.01 * 256, 1e-12);
 	for (k = 0; k < tb.n; k++) {
-		if (tb.hi[TREND_SPEED][k] > top)
-			top = tb.hi[TREND_SPEED][k];
-		seen += tb.hi[TREND_SPEED][k] > 400;
+		if (tb.hi[VIEW_TREND_SPEED][k] > top)
+			top = tb.hi[VIEW_TREND_SPEED][k];
+		seen += tb.hi[VIEW_TREND_SPEED][k] > 400;
 	}
 	assert_near(top, 500, 1e-3);
 	assert_int_equal(seen, 1);
 	/* the bottle fell from 30 to 20 bar: first bin's high, last's low */
-	assert_near(tb.hi[TREND_BOTTLE][0], 30, 1e-5);
-	assert_near(tb.lo[TREND_BOTTLE][tb.n - 1], 30 - (n - 1) * 0.01 / 360,
+	assert_near(tb.hi[VIEW_TREND_BOTTLE][0], 30, 1e-5);
+	assert_near(tb.lo[VIEW_TREND_BOTTLE][tb.n - 1], 30 - (n - 1) * 0.01 / 360,
 	            1e-4);
 }
 
@@ -546,8 +546,8 @@ test_wrap(void **state)
 static void
 test_gauge_list(void **state)
 {
-	tui_snap sn;
-	tui_marks mk;
+	view_snap sn;
+	view_marks mk;
 	int i, j;
 
 	(void)state;
