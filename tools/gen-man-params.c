@@ -57,7 +57,7 @@ put_metrics(void)
 	int i;
 
 	puts(".Bl -tag -width Ds");
-	for (i = 0; i < as_metric_count(); i++) {
+	for (i = 0; i < as_metric_count_all(); i++) {
 		put_item(as_metric_name(i), as_metric_unit(i));
 		put_text(as_metric_help(i), 1);
 	}

@@ -52,8 +52,20 @@ typedef struct as_metrics {
 	double recv_end_bar[2];
 } as_metrics;
 
-/* Metric names in table order, for report and completion. */
+/* Metric names in table order, for report and completion.
+ * as_metric_count() metrics belong to every start (the columns of every
+ * table); after them, up to as_metric_count_all(), come the per-receiver
+ * figures receiver1_start_bar, receiver1_end_bar, receiver2_start_bar,
+ * receiver2_end_bar (recv_start_bar, recv_end_bar), which a start has
+ * only when it drew on two receivers apart (tank.count 2, not parallel).
+ * Name, unit, help, choices and as_metric_get take every index or name. */
 int as_metric_count(void);
+int as_metric_count_all(void);
+/* 1 when the start has the per-receiver figures (two receivers apart). */
+int as_metrics_per_receiver(const as_metrics *m);
+/* Whether a view lists metric i for this start: every metric of every
+ * start, and the per-receiver figures when it has them. */
+int as_metric_shown(const as_metrics *m, int i);
 const char *as_metric_name(int i);
 const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
 /* What the metric measures: lower case, no full stop (the manual's
@@ -74,5 +86,10 @@ int as_metric_get(const as_metrics *m, const char *name, double *value,
  * needed, writes at most len bytes including the NUL. */
 int as_metrics_csv_header(char *buf, size_t len);
 int as_metrics_csv_row(const as_metrics *m, char *buf, size_t len);
+/* The same with the per-receiver columns after the others when receivers
+ * is non-zero (a table of starts on two receivers apart). */
+int as_metrics_csv_header_ex(int receivers, char *buf, size_t len);
+int as_metrics_csv_row_ex(const as_metrics *m, int receivers, char *buf,
+                          size_t len);
 
 #endif

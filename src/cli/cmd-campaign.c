@@ -103,31 +103,33 @@ static const struct {
 	{ "bottle_start_bar", 3 }, { "bottle_drop_bar", 3 },
 	{ "air_used_m3", 3 }, { "air_used_kg", 3 }, { "t_fuel_on_s", 3 },
 	{ "purge_volumes", 2 }, { "max_purge_rpm", 1 },
+	/* with two receivers apart: each one's pressure at the button and
+	 * at the end, so a switch-over shows which receiver gave the air */
+	{ "receiver1_start_bar", 3 }, { "receiver1_end_bar", 3 },
+	{ "receiver2_start_bar", 3 }, { "receiver2_end_bar", 3 },
 };
 #define CAMP_NCOLS ((int)(sizeof camp_cols / sizeof camp_cols[0]))
+#define CAMP_NCOLS_ONE (CAMP_NCOLS - 4)
 
-/* One CSV row of every metric, as report --csv writes them. */
-static void
-camp_csv_metrics(cmd_ctx *ctx, const as_metrics *m)
+/* Whether the campaign's starts have the per-receiver figures: one
+ * scenario, so the first start says it for all. */
+static int
+camp_two(const as_campaign *c)
 {
-	char row[2048];
-
-	as_metrics_csv_row(m, row, sizeof row);
-	ctx_printf(ctx, "%s\n", row);
+	return c->n > 0 && as_metrics_per_receiver(&c->starts[0].m);
 }
 
 static void
 camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
 {
-	int i, k;
+	int k, two = camp_two(c);
+	char row[2048];
 
-	ctx_printf(ctx, "start");
-	for (i = 0; i < as_metric_count(); i++)
-		ctx_printf(ctx, ",%s", as_metric_name(i));
-	ctx_printf(ctx, "\n");
+	as_metrics_csv_header_ex(two, row, sizeof row);
+	ctx_printf(ctx, "start,%s\n", row);
 	for (k = 0; k < c->n; k++) {
-		ctx_printf(ctx, "%d,", k + 1);
-		camp_csv_metrics(ctx, &c->starts[k].m);
+		as_metrics_csv_row_ex(&c->starts[k].m, two, row, sizeof row);
+		ctx_printf(ctx, "%d,%s\n", k + 1, row);
 	}
 	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3,"
 	           "refused\n%d,%d,%.6g,%.6g,%d\n", c->starts_ok, c->n,
@@ -154,17 +156,17 @@ static void
 camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 {
 	char why[96];
-	int i, k;
+	int i, k, ncols = camp_two(c) ? CAMP_NCOLS : CAMP_NCOLS_ONE;
 
 	ctx_printf(ctx, "start");
-	for (i = 0; i < CAMP_NCOLS; i++)
+	for (i = 0; i < ncols; i++)
 		ctx_printf(ctx, "  %s", camp_cols[i].metric);
 	ctx_printf(ctx, "  outcome  reason\n");
 	for (k = 0; k < c->n; k++) {
 		const as_metrics *m = &c->starts[k].m;
 
 		ctx_printf(ctx, "%5d", k + 1);
-		for (i = 0; i < CAMP_NCOLS; i++) {
+		for (i = 0; i < ncols; i++) {
 			int w = (int)strlen(camp_cols[i].metric);
 			const char *text;
 			double v = NAN;

@@ -65,12 +65,12 @@ dbf_start_text(FILE *fp, const runs_list *rl, const run_record *r)
 	if (!isnan(r->score))
 		fprintf(fp, "  score     %.1f points after this start\n", r->score);
 	fprintf(fp, "  metrics\n");
-	for (int i = 0; i < as_metric_count(); i++) {
+	for (int i = 0; i < as_metric_count_all(); i++) {
 		const char *name = as_metric_name(i), *text;
 		double v;
 		int kind = as_metric_get(&r->m, name, &v, &text);
 
-		if (kind == 2)
+		if (kind == 2 || !as_metric_shown(&r->m, i))
 			continue;   /* outcome and reason are in the heading */
 		if (isnan(v))
 			fprintf(fp, "    %-22s -\n", name);
@@ -197,8 +197,12 @@ dbf_write_csv(FILE *fp, const void *ud)
 {
 	const dbf_job *j = ud;
 	char row[4096];
+	int two = 0;
 
-	as_metrics_csv_header(row, sizeof row);
+	/* the per-receiver columns when any start drew on two receivers */
+	for (int i = j->rl->first; i < j->rl->n; i++)
+		two |= as_metrics_per_receiver(&runs_at(j->rl, i)->m);
+	as_metrics_csv_header_ex(two, row, sizeof row);
 	fprintf(fp, "start,mode,settings,faults,score,alarms,alarms_unacked,"
 	        "events,%s\n", row);
 	for (int i = j->rl->first; i < j->rl->n; i++) {
@@ -207,7 +211,7 @@ dbf_write_csv(FILE *fp, const void *ud)
 
 		for (int k = 0; k < r->n_alarms; k++)
 			unacked += isnan(runs_alarm(j->rl, r, k)->t_acked);
-		as_metrics_csv_row(&r->m, row, sizeof row);
+		as_metrics_csv_row_ex(&r->m, two, row, sizeof row);
 		fprintf(fp, "%d,%s,", r->number, r->mode);
 		dbf_csv_text(fp, r->settings);
 		fputc(',', fp);

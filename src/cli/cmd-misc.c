@@ -174,7 +174,7 @@ static void
 misc_help_metrics(cmd_ctx *ctx)
 {
 	ctx_printf(ctx, "metrics (report, expect, report --csv):\n");
-	for (int i = 0; i < as_metric_count(); i++) {
+	for (int i = 0; i < as_metric_count_all(); i++) {
 		char name[64];
 
 		snprintf(name, sizeof name, "%s%s%s%s", as_metric_name(i),

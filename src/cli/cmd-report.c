@@ -77,7 +77,7 @@ rep_suggest(const char *name)
 	const char *best = as_metric_name(0);
 	int i, d, bd = 1 << 30;
 
-	for (i = 0; i < as_metric_count(); i++) {
+	for (i = 0; i < as_metric_count_all(); i++) {
 		d = as_edit_distance(name, as_metric_name(i));
 		if (d < bd) {
 			bd = d;
@@ -124,7 +124,7 @@ rep_option(cmd_ctx *ctx, int argc, char **argv, cmd_optval *v)
 static int
 rep_report(cmd_ctx *ctx, int argc, char **argv)
 {
-	int csv, i, n = as_metric_count(), w = 0, st, kind;
+	int csv, i, n = as_metric_count_all(), w = 0, st, kind, two;
 	const as_metrics *m;
 	const char *text;
 	char num[sizeof m->reason + 64];   /* the whole reason fits */
@@ -139,21 +139,27 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
 	m = as_sim_metrics(ctx->sim);
+	two = as_metrics_per_receiver(m);
 	if (csv) {
 		char row[2048];
 
-		as_metrics_csv_header(row, sizeof row);
+		as_metrics_csv_header_ex(two, row, sizeof row);
 		ctx_printf(ctx, "%s\n", row);
-		as_metrics_csv_row(m, row, sizeof row);
+		as_metrics_csv_row_ex(m, two, row, sizeof row);
 		ctx_printf(ctx, "%s\n", row);
 		return CMD_OK;
 	}
+	/* the per-receiver names are longer: with one receiver the column
+	 * stays as wide as before */
 	for (i = 0; i < n; i++) {
 		int l = (int)strlen(as_metric_name(i));
 
-		w = l > w ? l : w;
+		if (as_metric_shown(m, i))
+			w = l > w ? l : w;
 	}
 	for (i = 0; i < n; i++) {
+		if (!as_metric_shown(m, i))
+			continue;
 		text = NULL;
 		v = NAN;
 		kind = as_metric_get(m, as_metric_name(i), &v, &text);
@@ -238,7 +244,7 @@ rep_check_word(cmd_ctx *ctx, const char *name, const char *want)
 	char list[256] = "";
 	int i;
 
-	for (i = 0; i < as_metric_count(); i++)
+	for (i = 0; i < as_metric_count_all(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			ch = as_metric_choices(i);
 	if (ch == NULL)
@@ -371,7 +377,7 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_fail(ctx, "expect failed: %s %s %s (actual %.1f "
 		                "points)", name, argv[2], argv[3], v);
 	}
-	for (unit = NULL, i = 0; i < as_metric_count(); i++)
+	for (unit = NULL, i = 0; i < as_metric_count_all(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			unit = as_metric_unit(i);
 	if (unit == NULL)

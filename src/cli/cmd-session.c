@@ -309,6 +309,12 @@ ses_runs(cmd_ctx *ctx, int argc, char **argv)
 		           r->air_used_kg, fo, r->outcome,
 		           r->reason[0] ? " (" : "", r->reason,
 		           r->reason[0] ? ")" : "");
+		/* two receivers apart: which one gave the air */
+		if (as_metrics_per_receiver(&r->m))
+			ctx_printf(ctx, "     receiver 1  %8.2f bar  %6.2f bar   "
+			           "receiver 2  %.2f bar  %.2f bar\n",
+			           r->m.recv_start_bar[0], r->m.recv_end_bar[0],
+			           r->m.recv_start_bar[1], r->m.recv_end_bar[1]);
 	}
 	return CMD_OK;
 }

@@ -121,7 +121,7 @@ cpl_metrics(cpl *c)
 {
 	int i;
 
-	for (i = 0; i < as_metric_count(); i++)
+	for (i = 0; i < as_metric_count_all(); i++)
 		cpl_add(c, as_metric_name(i));
 }
 

@@ -39,9 +39,12 @@ rh_metrics(FILE *fp, const as_metrics *m)
 
 	fputs("<table class=\"metrics\">\n", fp);
 	html_row(fp, 1, 3, hdr);
-	for (int i = 0; i < as_metric_count(); i++) {
-		int num = rh_metric_value(m, i, val, sizeof val);
+	for (int i = 0; i < as_metric_count_all(); i++) {
+		int num;
 
+		if (!as_metric_shown(m, i))
+			continue;
+		num = rh_metric_value(m, i, val, sizeof val);
 		fputs("<tr><td>", fp);
 		html_text(fp, as_metric_name(i));
 		fprintf(fp, "</td><td%s>", num ? " class=\"num\"" : "");

@@ -74,9 +74,21 @@ static const metric_def metric_defs[] = {
 	  "to the next (every 4 pi / n of crank angle, so the same phase of the "
 	  "piston-torque ripple) between the first combustion and the outcome; "
 	  "0 when the engine never decelerates, not reached without ignition"),
+	/* the per-receiver figures: after the metrics of every start, so
+	 * the tables of one receiver keep their columns */
+	{ "receiver1_start_bar", "bar", offsetof(as_metrics, recv_start_bar),
+	  "receiver 1's pressure at the start button (two receivers apart)" },
+	{ "receiver1_end_bar", "bar", offsetof(as_metrics, recv_end_bar),
+	  "receiver 1's pressure when the start's air figures are final" },
+	{ "receiver2_start_bar", "bar", offsetof(as_metrics, recv_start_bar) +
+	  sizeof(double), "receiver 2's pressure at the start button" },
+	{ "receiver2_end_bar", "bar", offsetof(as_metrics, recv_end_bar) +
+	  sizeof(double), "receiver 2's pressure when the start's air "
+	  "figures are final" },
 };
 
-#define N_METRICS ((int)(sizeof metric_defs / sizeof metric_defs[0]))
+#define N_ALL ((int)(sizeof metric_defs / sizeof metric_defs[0]))
+#define N_METRICS (N_ALL - 4)
 
 int
 as_metric_count(void)
@@ -84,22 +96,41 @@ as_metric_count(void)
 	return N_METRICS;
 }
 
+int
+as_metric_count_all(void)
+{
+	return N_ALL;
+}
+
+int
+as_metrics_per_receiver(const as_metrics *m)
+{
+	return !isnan(m->recv_start_bar[0]) && !isnan(m->recv_start_bar[1]);
+}
+
+int
+as_metric_shown(const as_metrics *m, int i)
+{
+	return i >= 0 && (i < N_METRICS ||
+	                  (i < N_ALL && as_metrics_per_receiver(m)));
+}
+
 const char *
 as_metric_name(int i)
 {
-	return i >= 0 && i < N_METRICS ? metric_defs[i].name : NULL;
+	return i >= 0 && i < N_ALL ? metric_defs[i].name : NULL;
 }
 
 const char *
 as_metric_unit(int i)
 {
-	return i >= 0 && i < N_METRICS ? metric_defs[i].unit : NULL;
+	return i >= 0 && i < N_ALL ? metric_defs[i].unit : NULL;
 }
 
 const char *
 as_metric_help(int i)
 {
-	return i >= 0 && i < N_METRICS ? metric_defs[i].help : NULL;
+	return i >= 0 && i < N_ALL ? metric_defs[i].help : NULL;
 }
 
 const char *const *
@@ -110,7 +141,7 @@ as_metric_choices(int i)
 		"none", "success", "failure", NULL
 	};
 
-	return i >= 0 && i < N_METRICS &&
+	return i >= 0 && i < N_ALL &&
 	       strcmp(metric_defs[i].name, "outcome") == 0 ? outcomes : NULL;
 }
 
@@ -126,7 +157,7 @@ as_metric_get(const as_metrics *m, const char *name, double *value,
 		*text = m->reason;
 		return 2;
 	}
-	for (int i = 2; i < N_METRICS; i++) {
+	for (int i = 2; i < N_ALL; i++) {
 		if (strcmp(name, metric_defs[i].name) == 0) {
 			*value = *(const double *)((const char *)m +
 			                           metric_defs[i].offset);
@@ -139,9 +170,16 @@ as_metric_get(const as_metrics *m, const char *name, double *value,
 int
 as_metrics_csv_header(char *buf, size_t len)
 {
-	csvbuf o = { buf, len, 0 };
+	return as_metrics_csv_header_ex(0, buf, len);
+}
 
-	for (int i = 0; i < N_METRICS; i++)
+int
+as_metrics_csv_header_ex(int receivers, char *buf, size_t len)
+{
+	csvbuf o = { buf, len, 0 };
+	int n = receivers ? N_ALL : N_METRICS;
+
+	for (int i = 0; i < n; i++)
 		csvbuf_add(&o, "%s%s", i ? "," : "", metric_defs[i].name);
 	return csvbuf_finish(&o);
 }
@@ -149,9 +187,17 @@ as_metrics_csv_header(char *buf, size_t len)
 int
 as_metrics_csv_row(const as_metrics *m, char *buf, size_t len)
 {
-	csvbuf o = { buf, len, 0 };
+	return as_metrics_csv_row_ex(m, 0, buf, len);
+}
 
-	for (int i = 0; i < N_METRICS; i++) {
+int
+as_metrics_csv_row_ex(const as_metrics *m, int receivers, char *buf,
+                      size_t len)
+{
+	csvbuf o = { buf, len, 0 };
+	int n = receivers ? N_ALL : N_METRICS;
+
+	for (int i = 0; i < n; i++) {
 		const char *text = NULL;
 		double v = NAN;
 

@@ -201,10 +201,28 @@ test_start_figures(void **state)
 	            m->recv_end_bar[1], 1e-12);
 	assert_true(m->bottle_drop_bar > 9.0);   /* not 16 - 15.4 */
 	assert_rel(lost, m->air_used_kg, 1e-6);
+	/* the metric table reads them by name (report, expect, CSV) */
+	for (int r = 0; r < 2; r++) {
+		char name[32];
+		const char *text;
+		double v = NAN;
+
+		snprintf(name, sizeof name, "receiver%d_start_bar", r + 1);
+		assert_int_equal(as_metric_get(m, name, &v, &text), 1);
+		assert_near(v * BAR, a.p[r], 1e-6);
+		snprintf(name, sizeof name, "receiver%d_end_bar", r + 1);
+		assert_int_equal(as_metric_get(m, name, &v, &text), 1);
+		assert_near(v * BAR, b.p[r], 1e-6);
+	}
+	assert_true(as_metrics_per_receiver(m));
+	assert_true(as_metric_shown(m, as_metric_count_all() - 1));
 	as_sim_free(s);
 	s = tu_sim_with(NULL, NULL);
 	assert_int_equal(as_sim_start(s, err, sizeof err), 0);
 	assert_true(isnan(as_sim_metrics(s)->recv_start_bar[0]));
+	/* one receiver: listed nowhere, the common metrics still are */
+	assert_false(as_metric_shown(as_sim_metrics(s), as_metric_count()));
+	assert_true(as_metric_shown(as_sim_metrics(s), as_metric_count() - 1));
 	as_sim_free(s);
 }
 
