@@ -226,7 +226,13 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 		as_receivers r;
 
 		as_sim_receivers(ctx->sim, &r);
-		if (r.count == 2 && (r.use == 1 || r.use == 2))
+		if (f.term != 0 && r.count < 2)
+			return ctx_error(ctx, "inject %s: the plant has one "
+			                 "receiver; 'set tank.count 2' first, or "
+			                 "leave out 'receiver %d'", argv[1],
+			                 f.term);
+		/* one named stays named; else the one in use now */
+		if (f.term == 0 && r.count == 2 && (r.use == 1 || r.use == 2))
 			f.term = r.use;
 	}
 	id = as_scenario_fault_add(ctx->sc, &f, err, sizeof err);

@@ -150,6 +150,36 @@ fp_valve(fp_words *p, as_fault *f)
 	return fp_value(p, AS_QTY_FRACTION, "-", "valve opening", &f->value);
 }
 
+/* "leak RATE [receiver 1|2]": the rate, and the receiver that leaks if
+ * named (term 1, 2); without it (term 0) the one in use when it begins.
+ * The rate's words end where "receiver" begins. */
+static int
+fp_leak(fp_words *p, as_fault *f)
+{
+	int j, n = p->n, rc;
+	char *end;
+	long r;
+
+	for (j = p->i; j < n && !fp_is_keyword(p->w[j]) &&
+	     strcmp(p->w[j], "receiver") != 0; j++)
+		;
+	p->n = j;
+	rc = fp_value(p, AS_QTY_MASS_FLOW, "kg/s", "leak rate", &f->value);
+	p->n = n;
+	f->term = 0;
+	if (rc != 0 || p->i >= n || strcmp(p->w[p->i], "receiver") != 0)
+		return rc;
+	if (++p->i >= n)
+		return fp_fail(p, "leak: which receiver? (receiver 1 or 2)");
+	r = strtol(p->w[p->i], &end, 10);
+	if (end == p->w[p->i] || *end != '\0' || (r != 1 && r != 2))
+		return fp_fail(p, "leak: no receiver '%s'; give receiver 1 or 2",
+		               p->w[p->i]);
+	p->i++;
+	f->term = (int)r;
+	return 0;
+}
+
 static int
 fp_unknown_kind(fp_words *p, const char *kind)
 {
@@ -214,8 +244,7 @@ fp_kind_args(fp_words *p, as_fault *f)
 	case AS_FAULT_VALVE_STUCK:
 		return fp_valve(p, f);
 	case AS_FAULT_LEAK:
-		return fp_value(p, AS_QTY_MASS_FLOW, "kg/s", "leak rate",
-		                &f->value);
+		return fp_leak(p, f);
 	case AS_FAULT_IGNITION_DELAY:
 		return fp_value(p, AS_QTY_TIME, "s", "ignition delay", &f->value);
 	case AS_FAULT_SENSOR:
@@ -548,6 +577,9 @@ fp_args(const as_fault *f, char *buf, size_t len)
 		return snprintf(buf, len, "valve stuck %s", f->value == 1.0 ?
 		                "open" : f->value == 0.0 ? "closed" : v);
 	case AS_FAULT_LEAK:
+		if (f->term == 1 || f->term == 2)
+			return snprintf(buf, len, "leak %s kg/s receiver %d", v,
+			                f->term);
 		return snprintf(buf, len, "leak %s kg/s", v);
 	case AS_FAULT_IGNITION_DELAY:
 		return snprintf(buf, len, "ignition-delay %s s", v);

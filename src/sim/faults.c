@@ -602,7 +602,12 @@ as_fault_describe(const as_fault *f, char *buf, size_t len)
 			         f->value * 100.0);
 		return;
 	case AS_FAULT_LEAK:
-		snprintf(buf, len, "leak %g kg/s from the bottle", f->value);
+		if (f->term == 1 || f->term == 2)
+			snprintf(buf, len, "leak %g kg/s from receiver %d",
+			         f->value, f->term);
+		else
+			snprintf(buf, len, "leak %g kg/s from the bottle",
+			         f->value);
 		return;
 	case AS_FAULT_IGNITION_DELAY:
 		snprintf(buf, len, "ignition-delay %g s", f->value);

@@ -165,6 +165,54 @@ test_leak_stays(void **state)
 	as_sim_free(s);
 }
 
+/* A leak's receiver is in its words: "leak 0.05 kg/s receiver 2" reads
+ * back as it was written (term 2), a leak without one keeps the old
+ * words, and the words alone (as a saved lesson holds them) drain
+ * receiver 2 while receiver 1, in use, keeps its air, at the isentropic
+ * rate of the closed form. */
+static void
+test_leak_words(void **state)
+{
+	char err[256], text[128];
+	as_sim *s = two("16 bar", "24.9 bar", "0.5 m3");
+	as_receivers r0, r;
+	as_fault f, g;
+	double m0 = (24.9 * BAR + P_ATM) * 0.5 / (R_AIR * 318.0), m1, p_want;
+
+	(void)state;
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s receiver 2 at 1 s", 9,
+	                                0.0, &f, err, sizeof err), 0);
+	assert_int_equal(f.term, 2);
+	assert_near(f.at, 1.0, 1e-12);
+	as_fault_format(&f, text, sizeof text);
+	assert_string_equal(text, "leak 0.05 kg/s receiver 2 at 1 s");
+	assert_int_equal(as_fault_parse(text, 9, 0.0, &g, err, sizeof err), 0);
+	assert_int_equal(g.term, 2);
+	assert_true(g.value == f.value);
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s", 9, 0.0, &g, err,
+	                                sizeof err), 0);
+	assert_int_equal(g.term, 0);
+	as_fault_format(&g, text, sizeof text);
+	assert_string_equal(text, "leak 0.05 kg/s");
+	assert_int_not_equal(as_fault_parse("leak 0.05 kg/s receiver 3", 9,
+	                                    0.0, &g, err, sizeof err), 0);
+	assert_non_null(strstr(err, "receiver 1 or 2"));
+
+	assert_int_equal(as_fault_parse("leak 0.05 kg/s receiver 2", 9, 0.0,
+	                                &f, err, sizeof err), 0);
+	assert_true(as_sim_fault_add(s, &f, err, sizeof err) > 0);
+	as_sim_receivers(s, &r0);
+	assert_int_equal(r0.use, 1);
+	assert_int_equal(as_sim_run(s, AS_RUN_TIME, 5.0, 0, err, sizeof err),
+	                 AS_OK);
+	as_sim_receivers(s, &r);
+	assert_true(r.p[0] == r0.p[0]);
+	m1 = m0 - 0.05 * 5.0;
+	p_want = (24.9 * BAR + P_ATM) * pow(m1 / m0, KAPPA) - P_ATM;
+	assert_rel(r.p[1], p_want, 1e-6);
+	as_sim_free(s);
+}
+
 /* A start across a switch-over: its figures are per receiver (each one's
  * pressure at the button and at the end, as the receivers read), and its
  * drop is the sum of the two receivers' drops, the air it took from both:
@@ -364,6 +412,7 @@ main(void)
 		cmocka_unit_test(test_switch_over),
 		cmocka_unit_test(test_switch_over_once),
 		cmocka_unit_test(test_leak_stays),
+		cmocka_unit_test(test_leak_words),
 		cmocka_unit_test(test_start_figures),
 		cmocka_unit_test(test_compressor_charges_both),
 		cmocka_unit_test(test_compressor_charges_each),
