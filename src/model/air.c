@@ -359,11 +359,29 @@ tank_dtemp(const as_params *p, double mass, double temp, double mdot)
 }
 
 double
+tank_heat_tau(const as_params *p, double volume)
+{
+	/* tau = m c_v / (h A): m grows as D^3, A as D^2, and h of the
+	 * turbulent natural convection not at all with the size (Nu as
+	 * Ra^(1/3), Ra as H^3), so tau grows as D, V^(1/3) at one shape */
+	if (!(p->tank_heat_volume > 0.0) || !(volume > 0.0))
+		return p->tank_heat_tau;
+	return p->tank_heat_tau * cbrt(volume / p->tank_heat_volume);
+}
+
+double
+tank_dtemp_heat_tau(double tau, double temp, double t_room)
+{
+	if (!(tau > 0.0))
+		return 0.0;
+	return (t_room - temp) / tau;
+}
+
+double
 tank_dtemp_heat(const as_params *p, double temp, double t_room)
 {
-	if (!(p->tank_heat_tau > 0.0))
-		return 0.0;
-	return (t_room - temp) / p->tank_heat_tau;
+	return tank_dtemp_heat_tau(tank_heat_tau(p, p->tank_volume), temp,
+	                           t_room);
 }
 
 double

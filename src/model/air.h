@@ -92,5 +92,13 @@ double tank_dtemp_charge(const as_params *p, double mass, double temp,
  * Why a time constant and not a conductance: README, "The receiver and
  * the room". */
 double tank_dtemp_heat(const as_params *p, double temp, double t_room);
+/* The time constant of a receiver of the given volume (m^3), s:
+ * tank.heat_tau at tank.heat_volume, scaled as (volume /
+ * tank.heat_volume)^(1/3), the receiver's diameter at one shape; the
+ * one place it is derived.  tank.heat_tau itself when tank.heat_volume is
+ * 0.  tank_dtemp_heat uses it at tank_volume (the one in use). */
+double tank_heat_tau(const as_params *p, double volume);
+/* The same derivative for a time constant tau (s; 0: adiabatic). */
+double tank_dtemp_heat_tau(double tau, double temp, double t_room);
 
 #endif

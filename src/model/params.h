@@ -112,6 +112,9 @@ typedef struct as_params {
 	double tank_heat_tau;     /* s: time constant of each receiver's
 	                             heat exchange with the room at constant
 	                             mass; 0: adiabatic (tank_dtemp_heat) */
+	double tank_heat_volume;  /* m^3: the volume tank_heat_tau holds
+	                             for; others scale as V^(1/3) (the same
+	                             shape; tank_heat_tau()); 0: no scaling */
 
 	/* [pipe] equivalent straight pipe (Eqs. 4.9, 4.12) */
 	double pipe_diameter;     /* m */

@@ -361,6 +361,10 @@ double airplant_inflow(const as_sim *s);
 /* Two receivers apart: the compressor's mass flow into the one in use
  * and the one apart (by volume among those still charging), kg/s. */
 void airplant_share(const as_sim *s, double *q_use, double *q_apart);
+/* The time constants (s) of the receiver in use and of the one apart (0
+ * with none apart) toward the room: tank_heat_tau of each one's volume,
+ * both as one with their walls' conductances added. */
+void airplant_heat_taus(const as_sim *s, double *use, double *apart);
 /* The air plant (airplant.c, receivers.c) changes only its own fields
  * (comp_*, recv_use, the receivers' masses in y, their volumes) and
  * notes in fx the events to log and the refresh the engine owes. */

@@ -165,6 +165,13 @@ static const as_param_info table[] = {
 	NUM("tank.heat_tau", AS_QTY_TIME, "s", 0, 1e6, 90, tank_heat_tau,
 	    "time constant of each receiver's warming toward the room at "
 	    "constant mass; not while a start draws air (0: adiabatic)"),
+	/* tau = m c_v / (h A) with h as Ra^(1/3): at one shape it grows as
+	 * the diameter, V^(1/3) (README, "The receiver and the room") */
+	NUM("tank.heat_volume", AS_QTY_VOLUME, "m3", 0, 100, 0.5,
+	    tank_heat_volume,
+	    "the volume tank.heat_tau holds for: a receiver of volume V "
+	    "warms with tank.heat_tau (V / this)^(1/3) (0: tank.heat_tau "
+	    "for every volume)"),
 
 	/* [pipe] Table B.6, Eqs. 4.9-4.12 */
 	NUM("pipe.diameter", AS_QTY_LENGTH, "mm", 0.001, 1, U_MM(36.0),

@@ -157,6 +157,26 @@ airplant_figures_update(as_sim *s)
 }
 
 void
+airplant_heat_taus(const as_sim *s, double *use, double *apart)
+{
+	const as_params *p = &s->p;
+
+	*apart = s->yb != 0 ? tank_heat_tau(p, s->vol_b) : 0.0;
+	if (p->tank_count >= 2 && s->recv_use == 3) {
+		/* both as one: the walls' conductances m c_v / tau add, and
+		 * each receiver's mass is in proportion to its volume at the
+		 * one state */
+		double t1 = tank_heat_tau(p, s->vol[0]);
+		double t2 = tank_heat_tau(p, s->vol[1]);
+
+		*use = t1 > 0.0 && t2 > 0.0 ? (s->vol[0] + s->vol[1]) /
+		       (s->vol[0] / t1 + s->vol[1] / t2) : 0.0;
+		return;
+	}
+	*use = tank_heat_tau(p, p->tank_volume);
+}
+
+void
 airplant_receivers_fill(as_sim *s)
 {
 	setup(s, s->p.tank_pressure, s->t_room, s->p.tank2_pressure, s->t_room,

@@ -72,6 +72,7 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	as_sim *s = ctx;
 	const as_params *p = &s->p;
 	double omega = y[Y_OMEGA], tq_p, inertia, p1, leak, leak_b;
+	double tau_use, tau_b;
 	air_in in;
 	air_out air;
 
@@ -110,8 +111,9 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	 * the discharge is the thesis's adiabatic one (Eq. 4.3; README, "The
 	 * receiver and the room", says why the few seconds of exchange are
 	 * left out) */
+	airplant_heat_taus(s, &tau_use, &tau_b);
 	if (!(s->seq.pressed && !s->air_final))
-		f[Y_TEMP] += tank_dtemp_heat(p, y[Y_TEMP], s->t_room);
+		f[Y_TEMP] += tank_dtemp_heat_tau(tau_use, y[Y_TEMP], s->t_room);
 	f[Y_AIR] = air.mdot;
 	if (s->yb != 0) {
 		/* the receiver apart gives nothing; it takes its share of the
@@ -128,7 +130,8 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 		                tank_dtemp_charge(p, y[s->yb], y[s->yb + 1], qb,
 		                                  s->t_room) : 0.0) +
 		               tank_dtemp(p, y[s->yb], y[s->yb + 1], leak_b) +
-		               tank_dtemp_heat(p, y[s->yb + 1], s->t_room);
+		               tank_dtemp_heat_tau(tau_b, y[s->yb + 1],
+		                                   s->t_room);
 		if (s->comp_running) {
 			f[Y_MASS] += qa;
 			f[Y_TEMP] += tank_dtemp_charge(p, y[Y_MASS], y[Y_TEMP],
