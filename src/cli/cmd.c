@@ -122,15 +122,21 @@ hk_exercise(cmd_ctx *ctx, int argc, char **argv, int st)
 	exercise_after_command(ctx);
 }
 
-/* a shared session is serviced after every command, so that a script
- * or batch run keeps its trainees' panels going */
+/* a shared session counts the commands under way (a trainee's waits
+ * for them) and is serviced after every command, so that a script or
+ * batch run keeps its trainees' panels going */
+static void
+hk_share_before(cmd_ctx *ctx, int argc, char **argv, int st)
+{
+	(void)st;
+	share_command_begins(ctx, argc, argv);
+}
+
 static void
 hk_share(cmd_ctx *ctx, int argc, char **argv, int st)
 {
-	(void)argc;
-	(void)argv;
 	(void)st;
-	share_poll(ctx, NULL, 0);
+	share_command_ends(ctx, argc, argv);
 }
 
 /* In the order they run: the start records before the exercise (which
@@ -142,7 +148,7 @@ static const cmd_hook cmd_hooks[] = {
 	{ .name = "exercise", .after = hk_exercise },
 	{ .name = "journal", .before = hk_journal_before,
 	  .after = hk_journal_after },
-	{ .name = "share", .after = hk_share },
+	{ .name = "share", .before = hk_share_before, .after = hk_share },
 };
 
 #define CMD_NHOOKS ((int)(sizeof cmd_hooks / sizeof cmd_hooks[0]))

@@ -141,6 +141,7 @@ share_open(cmd_ctx *ctx, const char *path, char *err, size_t errlen)
 		return snprintf(err, errlen, "share: out of memory"), -1;
 	}
 	sv->lfd = -1;
+	sv->level = 1;               /* the `share' running now */
 	for (i = 0; i < SHARE_MAX_TRAINEES; i++)
 		sv->peer[i].fd = -1;
 	snprintf(sv->path, sizeof sv->path, "%s", path);
@@ -195,6 +196,18 @@ share_close(cmd_ctx *ctx, const char *why)
 
 	if (sv == NULL)
 		return;
+	/* a line still waiting is answered, not dropped */
+	for (int q = 0; q < sv->nqueue; q++) {
+		share_peer *p = &sv->peer[sv->queue[q].slot];
+		char m[SHARE_LINE_MAX + 64];
+
+		if (p->fd < 0 || p->no != sv->queue[q].no)
+			continue;
+		snprintf(m, sizeof m, "%s: not run: the session closed",
+		         sv->queue[q].line);
+		(void)share_queue(p, SHARE_TEXT, m, strlen(m));
+	}
+	sv->nqueue = 0;
 	for (int i = 0; i < SHARE_MAX_TRAINEES; i++)
 		if (sv->peer[i].fd >= 0) {
 			int fd = sv->peer[i].fd;

@@ -9,9 +9,13 @@
  * reason.
  *
  * The server is polled, never waited on: once per dashboard frame, while
- * the prompt waits for a key, and after every command.  A trainee that
- * is slow or gone is dropped; nothing a trainee does blocks or stops the
- * instructor.
+ * the prompt waits for a key, and after every command; one service
+ * (share_poll.c) for all three.  A trainee's command runs only between
+ * the instructor's (at the prompt, at a frame, after a command given at
+ * the top): meanwhile it waits in a queue of SHARE_QUEUE, answered in
+ * order; a line beyond it, or sent while a journal is replayed, is
+ * refused with a reply.  A trainee that is slow or gone is dropped;
+ * nothing a trainee does blocks or stops the instructor.
  */
 #ifndef AS_CLI_SHARE_H
 #define AS_CLI_SHARE_H
@@ -46,13 +50,24 @@ void share_close(cmd_ctx *ctx, const char *why);
 const char *share_path(const cmd_ctx *ctx);
 int share_trainees(const cmd_ctx *ctx);
 
+/* Where share_poll is called from: between commands (the prompt's wait,
+ * the end of a command), a dashboard frame (the dashboard itself runs in
+ * the `watch' command), a frame of `watch --replay' (trainees' lines are
+ * refused). */
+enum share_at { SHARE_AT_COMMAND, SHARE_AT_FRAME, SHARE_AT_REPLAY };
+
+/* The hooks of every command (cmd.c): one begins (argv its words), one
+ * ended; the end polls the socket (SHARE_AT_COMMAND). */
+void share_command_begins(cmd_ctx *ctx, int argc, char **argv);
+void share_command_ends(cmd_ctx *ctx, int argc, char **argv);
+
 /* Service the socket: new trainees, their commands, a frame when the
  * session changed (at most 20 a second).  The news for the instructor
  * (a trainee joined, left, ran a command) goes into note (the newest,
  * flag SHARE_NOTE) when note is not NULL, else to ctx->err, a line each.
  * Returns enum share_poll_flags; 0 when not shared.  Re-entry (a
  * trainee's command that itself polls) does nothing. */
-int share_poll(cmd_ctx *ctx, char *note, size_t notelen);
+int share_poll(cmd_ctx *ctx, int at, char *note, size_t notelen);
 
 /* Whether a trainee may run line: a control room's commands (their
  * entries' CMD_TRAINEE) and those ctx's exercise allows, one to a line.

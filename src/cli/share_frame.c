@@ -231,12 +231,13 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	int oshown = ctx->events_shown, st, first;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
-	char why[320], *buf = NULL, *text;
+	char why[320], shown[160], *buf = NULL, *text;
 	size_t len;
 
 	if (!share_trainee_allowed(ctx, line, why, sizeof why)) {
 		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
-		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
+		share_note(sv, "share: trainee %d: '%s' refused", p->no,
+		           share_shown(line, shown, sizeof shown));
 		return;
 	}
 	/* typed at the panel: errors read `error: msg'; the instructor's
@@ -270,7 +271,8 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	                  (len < SHARE_TEXT_MAX ? len : SHARE_TEXT_MAX) :
 	                  strlen(why));
 	free(text);
-	share_note(sv, "share: trainee %d ran '%s': %s", p->no, line,
+	share_note(sv, "share: trainee %d ran '%s': %s", p->no,
+	           share_shown(line, shown, sizeof shown),
 	           st == CMD_OK ? "ok" : "failed");
 	sv->ran = 1;
 }

@@ -16,6 +16,9 @@
                                        it is dropped as too slow */
 #define SHARE_FRAME_S 0.05          /* at most 20 frames a second */
 #define SHARE_NOTES 8
+#define SHARE_QUEUE 16              /* trainees' lines waiting for the
+                                       instructor's command to end */
+#define SHARE_RUN_POLL 8            /* queued lines run at one poll */
 #define SHARE_BEHIND_S 10.0         /* a trainee taking no frame this long
                                        is dropped */
 
@@ -25,6 +28,9 @@ typedef struct share_peer {
 	char in[SHARE_LINE_MAX + 1]; /* a command line coming in */
 	size_t inlen;
 	int overlong;                /* the line in[] is too long: dropped */
+	int eof;                     /* its write side shut: it leaves once
+	                                its lines are answered */
+	int refused;                 /* lines refused this poll, for a note */
 	int panel;                   /* a panel (SHARE_PANEL_LINE): it lists
 	                                the events itself */
 	unsigned char *out;          /* queued to send */
@@ -36,6 +42,14 @@ typedef struct share_peer {
 	                                0: not behind */
 } share_peer;
 
+/* A trainee's line waiting its turn: it runs between the instructor's
+ * commands, never inside one (a `source', an exercise's lines), where
+ * the journal would not hold it. */
+typedef struct share_wait {
+	int slot, no;                /* the peer it came from (it may leave) */
+	char line[SHARE_LINE_MAX + 1];
+} share_wait;
+
 typedef struct share_server {
 	int lfd;
 	char path[sizeof(((struct sockaddr_un *)0)->sun_path)];
@@ -44,6 +58,12 @@ typedef struct share_server {
 	share_peer peer[SHARE_MAX_TRAINEES];
 	int joined;                  /* trainees so far, for their numbers */
 	int busy;                    /* in share_poll */
+	int level;                   /* commands under way (cmd_execute's
+	                                hooks); 1 at first: the `share' that
+	                                opened it */
+	int replaying;               /* of them, `replay's */
+	share_wait queue[SHARE_QUEUE];
+	int nqueue;
 	double last_send;            /* s, monotonic */
 	share_frame *frame, *sent;   /* built now, sent last */
 	trend_buf *trend;            /* fed by the engine's sample sink */
@@ -74,13 +94,16 @@ int share_flush(share_peer *p);
 void share_drop(share_peer *p);
 void share_bye(int fd, const char *why);
 void share_accept(share_server *sv);
-int share_read(cmd_ctx *ctx, share_server *sv, share_peer *p);
+int share_read(cmd_ctx *ctx, share_server *sv, share_peer *p, int at);
 
 /* share_poll.c */
 void share_note(share_server *sv, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
 /* Queue a message to p; -1 when p is too far behind (dropped). */
 int share_queue(share_peer *p, int type, const void *data, size_t len);
 double share_wall(void);
+/* line with its control bytes escaped (\xHH) into buf: what the
+ * instructor's terminal is shown of a trainee's line. */
+const char *share_shown(const char *line, char *buf, size_t len);
 
 /* The prompt's wait (lineinput_set_wait): until fd is readable, the
  * socket serviced meanwhile; -1 on a Ctrl-C. */

@@ -136,19 +136,66 @@ share_accept(share_server *sv)
 	}
 }
 
-/* What a trainee sent: whole lines run, at most a few a poll so that a
- * flood cannot hold the instructor up; 0, or -1 when it left. */
+/* A whole line from p: a panel's word taken, an empty line passed over;
+ * anything else waits its turn in the queue, or is refused with a reply
+ * (a journal being replayed, the queue full). */
+static void
+sh_line(share_server *sv, share_peer *p, int at)
+{
+	const char *why = NULL;
+	char m[SHARE_LINE_MAX + 160], full[96];
+
+	if (p->overlong)
+		why = "a command line of at most 511 bytes";
+	else if (strcmp(p->in, SHARE_PANEL_LINE) == 0)
+		p->panel = 1;
+	else if (p->in[strspn(p->in, " \t\r")] == '\0')
+		;                        /* nothing to run */
+	else if (at == SHARE_AT_REPLAY || sv->replaying > 0)
+		why = "refused: the instructor is replaying a journal; send it "
+		      "again when the replay ends";
+	else if (sv->nqueue == SHARE_QUEUE)
+		why = (snprintf(full, sizeof full, "refused: %d commands wait "
+		                "already in the instructor's session; send it "
+		                "again", SHARE_QUEUE), full);
+	else {
+		share_wait *w = &sv->queue[sv->nqueue++];
+
+		w->slot = (int)(p - sv->peer);
+		w->no = p->no;
+		memcpy(w->line, p->in, p->inlen + 1);
+	}
+	if (why != NULL && !p->overlong) {
+		snprintf(m, sizeof m, "%s: %s", p->in, why);
+		why = m;
+		p->refused++;
+	}
+	if (why != NULL)
+		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
+	p->inlen = 0;
+	p->overlong = 0;
+}
+
+/* What a trainee sent, cut into lines (sh_line); 0, or -1 when it is
+ * gone.  A trainee that shut its write side stays until its lines are
+ * answered (p->eof); a last line without its newline counts. */
 int
-share_read(cmd_ctx *ctx, share_server *sv, share_peer *p)
+share_read(cmd_ctx *ctx, share_server *sv, share_peer *p, int at)
 {
 	char buf[1024];
-	int lines = 0;
 
-	for (;;) {
+	(void)ctx;
+	while (!p->eof) {
 		ssize_t n = recv(p->fd, buf, sizeof buf, MSG_DONTWAIT);
 
-		if (n == 0)
-			return -1;
+		if (n == 0) {
+			p->eof = 1;
+			if (p->inlen > 0 || p->overlong) {
+				p->in[p->inlen] = '\0';
+				sh_line(sv, p, at);
+			}
+			break;
+		}
 		if (n < 0)
 			return errno == EAGAIN || errno == EWOULDBLOCK ||
 			       errno == EINTR ? 0 : -1;
@@ -161,17 +208,8 @@ share_read(cmd_ctx *ctx, share_server *sv, share_peer *p)
 				continue;
 			}
 			p->in[p->inlen] = '\0';
-			if (p->overlong) {
-				const char *m = "a command line of at most 511 bytes";
-
-				(void)share_queue(p, SHARE_TEXT, m, strlen(m));
-			} else if (strcmp(p->in, SHARE_PANEL_LINE) == 0) {
-				p->panel = 1;
-			} else if (p->inlen > 0 && lines++ < 8) {
-				share_run_line(ctx, sv, p, p->in);
-			}
-			p->inlen = 0;
-			p->overlong = 0;
+			sh_line(sv, p, at);
 		}
 	}
+	return 0;
 }

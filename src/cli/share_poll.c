@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "cli/cmd.h"
 #include "cli/lineinput.h"
 
 double
@@ -39,6 +40,32 @@ share_note(share_server *sv, const char *fmt, ...)
 	va_end(ap);
 }
 
+/*
+ * A trainee's line as the instructor's terminal may print it: a control
+ * byte (C0, DEL, or a C1 code as UTF-8 writes it) shown as \xHH, and a
+ * backslash doubled so that the escape reads one way; cut to len.
+ */
+const char *
+share_shown(const char *line, char *buf, size_t len)
+{
+	const unsigned char *s = (const unsigned char *)line;
+	size_t o = 0;
+
+	for (; *s != '\0' && o + 5 < len; s++) {
+		if (*s == 0xc2 && s[1] >= 0x80 && s[1] <= 0x9f)
+			o += (size_t)snprintf(buf + o, len - o, "\\x%02x\\x%02x",
+			                      s[0], s[1]), s++;
+		else if (*s < 0x20 || *s == 0x7f)
+			o += (size_t)snprintf(buf + o, len - o, "\\x%02x", *s);
+		else if (*s == '\\')
+			o += (size_t)snprintf(buf + o, len - o, "\\\\");
+		else
+			buf[o++] = (char)*s;
+	}
+	buf[o < len ? o : len - 1] = '\0';
+	return buf;
+}
+
 static void
 sh_deliver(cmd_ctx *ctx, share_server *sv, char *note, size_t notelen)
 {
@@ -53,9 +80,76 @@ sh_deliver(cmd_ctx *ctx, share_server *sv, char *note, size_t notelen)
 	sv->nnote = 0;
 }
 
+/* Whether a trainee's command may run now: between the instructor's
+ * commands, where the journal writes it as a command of its own (a
+ * dashboard's frame runs inside its `watch'). */
+static int
+sh_between(const share_server *sv, int at)
+{
+	if (at == SHARE_AT_REPLAY || sv->replaying > 0)
+		return 0;
+	return sv->level <= (at == SHARE_AT_FRAME ? 1 : 0);
+}
+
+/* The queued lines, in the order they came, as far as now allows. */
+static void
+sh_run_queue(cmd_ctx *ctx, share_server *sv, int at)
+{
+	int ran = 0;
+
+	while (sv->nqueue > 0 && ran < SHARE_RUN_POLL && sh_between(sv, at) &&
+	       ctx->share == sv) {
+		share_wait w = sv->queue[0];
+		share_peer *p = &sv->peer[w.slot];
+
+		sv->nqueue--;
+		memmove(&sv->queue[0], &sv->queue[1],
+		        (size_t)sv->nqueue * sizeof sv->queue[0]);
+		if (p->fd < 0 || p->no != w.no)
+			continue;            /* it left: nobody to answer */
+		share_run_line(ctx, sv, p, w.line);
+		ran++;
+	}
+}
+
+/* Whether p has a line still waiting. */
+static int
+sh_waiting(const share_server *sv, const share_peer *p)
+{
+	for (int q = 0; q < sv->nqueue; q++)
+		if (&sv->peer[sv->queue[q].slot] == p && sv->queue[q].no == p->no)
+			return 1;
+	return 0;
+}
+
+/* New trainees and what they sent; those that shut their side and have
+ * had every answer leave. */
+static void
+sh_take(cmd_ctx *ctx, share_server *sv, int at)
+{
+	share_accept(sv);
+	for (int i = 0; i < SHARE_MAX_TRAINEES; i++) {
+		share_peer *p = &sv->peer[i];
+
+		if (p->fd < 0)
+			continue;
+		if (share_read(ctx, sv, p, at) != 0) {
+			share_note(sv, "share: trainee %d left", p->no);
+			share_drop(p);
+			continue;
+		}
+		if (p->refused > 0)
+			share_note(sv, "share: trainee %d: %d line%s refused (%s)",
+			           p->no, p->refused, p->refused == 1 ? "" : "s",
+			           at == SHARE_AT_REPLAY || sv->replaying ?
+			           "a journal is replayed" : "the queue is full");
+		p->refused = 0;
+	}
+}
+
 /* The socket's work for now, without printing the news. */
 static int
-share_service(cmd_ctx *ctx)
+share_service(cmd_ctx *ctx, int at)
 {
 	share_server *sv = ctx->share;
 	double now;
@@ -67,15 +161,10 @@ share_service(cmd_ctx *ctx)
 		return SHARE_ON;
 	sv->busy = 1;
 	sv->ran = 0;
-	share_accept(sv);
-	for (i = 0; i < SHARE_MAX_TRAINEES; i++) {
-		share_peer *p = &sv->peer[i];
-
-		if (p->fd >= 0 && share_read(ctx, sv, p) != 0) {
-			share_note(sv, "share: trainee %d left", p->no);
-			share_drop(p);
-		}
-	}
+	sh_take(ctx, sv, at);
+	sh_run_queue(ctx, sv, at);
+	if (ctx->share != sv)
+		return SHARE_ON;         /* closed by what ran (not a trainee's) */
 	share_news(ctx, sv);
 	share_hook(ctx, sv, 1);
 	now = share_wall();
@@ -88,7 +177,7 @@ share_service(cmd_ctx *ctx)
 			p->behind = now;
 		else if (p->outoff == p->outlen)
 			p->behind = 0;
-		if (p->outoff == p->outlen &&
+		if (p->outoff == p->outlen && !p->eof &&
 		    (p->need_frame || now - sv->last_send >= SHARE_FRAME_S)) {
 			if (changed < 0)
 				changed = share_build(ctx, sv);
@@ -110,6 +199,10 @@ share_service(cmd_ctx *ctx)
 			share_note(sv, "share: trainee %d dropped (it took no frame "
 			           "for %.0f s)", p->no, SHARE_BEHIND_S);
 			share_drop(p);
+		} else if (p->eof && p->outoff == p->outlen &&
+		           !sh_waiting(sv, p)) {
+			share_note(sv, "share: trainee %d left", p->no);
+			share_drop(p);       /* every answer given */
 		}
 	}
 	if (queued) {
@@ -128,16 +221,43 @@ share_service(cmd_ctx *ctx)
 }
 
 int
-share_poll(cmd_ctx *ctx, char *note, size_t notelen)
+share_poll(cmd_ctx *ctx, int at, char *note, size_t notelen)
 {
-	int r = share_service(ctx);
+	int r = share_service(ctx, at);
 
-	if (r != 0 && ctx->share->nnote > 0 && !ctx->share->busy) {
+	if (r != 0 && ctx->share != NULL && ctx->share->nnote > 0 &&
+	    !ctx->share->busy) {
 		sh_deliver(ctx, ctx->share, note, notelen);
 		if (note != NULL)
 			r |= SHARE_NOTE;
 	}
 	return r;
+}
+
+void
+share_command_begins(cmd_ctx *ctx, int argc, char **argv)
+{
+	share_server *sv = ctx->share;
+
+	if (sv == NULL)
+		return;
+	sv->level++;
+	sv->replaying += argc > 0 && cmd_lookup(argv[0]) == &cmd_replay_entry;
+}
+
+void
+share_command_ends(cmd_ctx *ctx, int argc, char **argv)
+{
+	share_server *sv = ctx->share;
+
+	if (sv == NULL)
+		return;
+	if (sv->level > 0)
+		sv->level--;
+	if (sv->replaying > 0 && argc > 0 &&
+	    cmd_lookup(argv[0]) == &cmd_replay_entry)
+		sv->replaying--;
+	(void)share_poll(ctx, SHARE_AT_COMMAND, NULL, 0);
 }
 
 /*
@@ -176,7 +296,8 @@ share_prompt_wait(void *ud, int fd)
 				return -1;
 			continue;
 		}
-		if (sv != NULL && share_service(ctx) != 0 && sv->nnote > 0) {
+		if (sv != NULL && share_service(ctx, SHARE_AT_COMMAND) != 0 &&
+		    ctx->share == sv && sv->nnote > 0) {
 			char prompt[256];
 
 			fputs("\r\033[K", stdout);

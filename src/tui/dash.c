@@ -721,7 +721,9 @@ dash_loop(dash *d)
 		char note[200];
 
 		/* a shared session's trainees (share.c), once a frame */
-		sh = share_poll(d->ctx, note, sizeof note);
+		sh = share_poll(d->ctx, d->rp != NULL &&
+		                !journal_replay_done(d->rp) ? SHARE_AT_REPLAY :
+		                SHARE_AT_FRAME, note, sizeof note);
 		if (sh & SHARE_RAN) {
 			dash_refresh_marks(d, 0);
 			dash_hook(d);
