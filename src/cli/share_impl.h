@@ -15,7 +15,8 @@
 #define SHARE_OUT_MAX (1024 * 1024) /* bytes queued to a trainee before
                                        it is dropped as too slow */
 #define SHARE_FRAME_S 0.05          /* at most 20 frames a second */
-#define SHARE_NOTES 8
+#define SHARE_NOTES 16              /* news kept between two prints: a
+                                       poll runs up to SHARE_RUN_POLL */
 #define SHARE_QUEUE 16              /* trainees' lines waiting for the
                                        instructor's command to end */
 #define SHARE_RUN_POLL 8            /* queued lines run at one poll */
