@@ -33,12 +33,13 @@ sh_same_params(const as_scenario *a, const as_scenario *b)
 	return 1;
 }
 
-/* The plant now: the session's receivers, or full before any start. */
+/* The plant the panel shows (plant: the start under way, or the one the
+ * next start makes), or full without one. */
 static void
-sh_plant(const cmd_ctx *ctx, as_bottle *b)
+sh_plant(const cmd_ctx *ctx, const as_sim *plant, as_bottle *b)
 {
-	if (ctx->sim != NULL)
-		as_sim_bottle(ctx->sim, 0, b);
+	if (plant != NULL)
+		as_sim_bottle(plant, 0, b);
 	else
 		as_bottle_full(ctx->sc, b);
 }
@@ -74,14 +75,15 @@ sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 }
 
 void
-share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk)
+share_air(cmd_ctx *ctx, share_server *sv, const as_sim *plant,
+          tui_marks *mk)
 {
 	as_bottle b;
 	char err[256];
 	double pa, now = share_wall();
 	int fresh = sh_air_scenario(ctx, sv);
 
-	sh_plant(ctx, &b);
+	sh_plant(ctx, plant, &b);
 	pa = b.pressure + (b.r2_set ? b.r2_pressure : 0);
 	/* a new scenario, a start given or a blow-through: at once; the
 	 * plant moving during one: once a second */

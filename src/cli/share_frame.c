@@ -169,23 +169,33 @@ int
 share_build(cmd_ctx *ctx, share_server *sv)
 {
 	share_frame *f = sv->frame;
-	const as_sim *src;
+	const as_sim *live = NULL, *src;
+	as_sim *next = NULL;
+	char err[256];
 
+	/* the plant `reset' leaves, nothing done to it, is made again by the
+	 * next start from the settings: the panel reads that one, as
+	 * `status' and the instructor's panel do (cmd_next_sim) */
+	if (ctx->sim != NULL && !cmd_sim_untouched(ctx->sim))
+		live = ctx->sim;
+	else
+		next = cmd_next_sim(ctx, err, sizeof err);
+	src = live != NULL ? live : next != NULL ? next : sv->preview;
 	memset(f, 0, sizeof *f);
 	tui_marks_from(ctx->sc, &f->mk);
-	share_air(ctx, sv, &f->mk);
+	share_air(ctx, sv, src, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
 	         as_scenario_name(ctx->sc));
 	f->frozen = ctx->frozen;
 	f->trainees = share_trainees(ctx);
-	src = ctx->sim != NULL ? ctx->sim : sv->preview;
 	if (src != NULL) {
-		tui_snap_of(src, ctx->sim != NULL, &f->snap);
+		tui_snap_of(src, live != NULL, &f->snap);
 		share_filter_snap(ctx, src, &f->snap);
 	}
+	as_sim_free(next);
 	f->snap.next_alarms = sv->next_alarms;
 	f->snap.low_air_bar = sv->low_air_bar;
-	if (ctx->sim != NULL)
+	if (live != NULL)
 		f->trend = *sv->trend;
 	else
 		trend_clear(&f->trend);

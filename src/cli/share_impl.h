@@ -122,10 +122,12 @@ void share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
  * all when one begins, its final score to all when it ends. */
 void share_news(cmd_ctx *ctx, share_server *sv);
 /* share_air.c: the starts left, the pressure they leave and the least
- * starting pressure into mk, the engine's count from the plant now on
+ * starting pressure into mk, the engine's count from plant (the panel's:
+ * the start under way or the next one; NULL: a full plant) on
  * the session's scenario without its faults (counted again as the plant
  * moves); sv->preview, next_alarms and low_air_bar follow the scenario. */
-void share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk);
+void share_air(cmd_ctx *ctx, share_server *sv, const as_sim *plant,
+               tui_marks *mk);
 /* Attach the trend's sample sink to ctx->sim (again: a sim that is new
  * since the last poll has none); detach with on 0. */
 void share_hook(cmd_ctx *ctx, share_server *sv, int on);
