@@ -549,7 +549,8 @@ test_sandbox_flags(void **state)
 /* The work after a command registers as hooks, run in this order: the
  * start records, the exercise that assesses the start, the journal that
  * notes the command (before it, to record it; after, its end), the
- * trainees' panels; no other hook and none twice. */
+ * trainees' panels (before, to count the commands under way a trainee's
+ * waits for; after, the socket served); no other hook and none twice. */
 static void
 test_hooks(void **state)
 {
@@ -565,8 +566,9 @@ test_hooks(void **state)
 		assert_non_null(h);
 		assert_string_equal(h->name, want[i]);
 		assert_non_null(h->after);
-		assert_true((h->before != NULL) == (strcmp(want[i], "journal") ==
-		                                    0));
+		assert_true((h->before != NULL) ==
+		            (strcmp(want[i], "journal") == 0 ||
+		             strcmp(want[i], "share") == 0));
 	}
 	assert_null(cmd_hook_at(n));
 	assert_null(cmd_hook_at(-1));
