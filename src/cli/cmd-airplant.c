@@ -4,6 +4,7 @@
  * (the plant evolves while the engine waits).
  */
 #include "cli/cmd.h"
+#include "cli/share.h"
 
 #include <math.h>
 #include <string.h>
@@ -171,7 +172,16 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 		as_sim_free(tmp);
 		return st;
 	}
-	st = as_sim_starts_remaining(ctx->sc, s, &sl, err, sizeof err);
+	if (ctx->trainee_view) {
+		/* a trainee's count: the faults hidden from the trainee left
+		 * out, as the joined panel counts (share_trainee_starts) */
+		as_bottle b;
+
+		as_sim_bottle(s, 0, &b);
+		st = share_trainee_starts(ctx->sc, NULL, &b, &sl, err, sizeof err);
+	} else {
+		st = as_sim_starts_remaining(ctx->sc, s, &sl, err, sizeof err);
+	}
 	as_sim_free(tmp);
 	if (st != 0)
 		return ctx_error(ctx, "starts remaining: %s", err);

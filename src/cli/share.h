@@ -22,6 +22,7 @@
 
 #include <stddef.h>
 
+#include "airstart/campaign.h"
 #include "cli/ctx.h"
 #include "tui/tui.h"
 
@@ -80,6 +81,22 @@ int share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
  * engine's as_event_is_cause: a fault acting or removed, whoever gave
  * it).  The one filter of the frames and the answers a trainee gets. */
 int share_event_shown(const as_event *ev);
+
+/* The one count of a trainee's starts left, which every trainee view
+ * shows (the joined panel, and `air' and `watch --trainee' in the
+ * trainee's view): the engine's count (as_starts_remaining_plant) from
+ * the plant as b holds it (NULL: sc's full plant) on sc without its
+ * faults, so no cause the trainee cannot know of moves it (a cold-start
+ * fault's friction before the trainee acts).  *keep caches the faultless
+ * copy while sc's parameters stay (free it with as_scenario_free); keep
+ * NULL: made for this count alone.  0, or -1 with the reason in err. */
+int share_trainee_starts(const as_scenario *sc, as_scenario **keep,
+                         const as_bottle *b, as_starts_left *out,
+                         char *err, size_t errlen);
+/* The same into a panel's marks (starts left, the pressure they leave,
+ * the least starting pressure; unknown on an error). */
+void share_trainee_marks(const as_scenario *sc, as_scenario **keep,
+                         const as_bottle *b, tui_marks *mk);
 
 /* The trainee's copy of a snapshot of sim (ctx's session): the events
  * share_event_shown refuses taken out, the newest TUI_EVENTS of the rest

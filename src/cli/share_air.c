@@ -44,25 +44,89 @@ sh_plant(const cmd_ctx *ctx, const as_sim *plant, as_bottle *b)
 		as_bottle_full(ctx->sc, b);
 }
 
-/* The session's scenario without its faults, kept while its parameters
- * stay (the least starting pressure is searched once per copy), and the
- * preview that gives a fresh start's alarms (faults and all: an alarm
- * a start begins with is a symptom).  Nonzero when made anew. */
+/* The copy of sc a trainee's count runs on: its faults taken out (a
+ * control room's estimate knows the plant, not the causes the instructor
+ * put into it).  Kept in *keep while sc's parameters stay (the least
+ * starting pressure is searched once per copy).  NULL: out of memory. */
+static as_scenario *
+sh_trainee_sc(const as_scenario *sc, as_scenario **keep)
+{
+	as_scenario *t;
+
+	if (*keep != NULL && sh_same_params(*keep, sc))
+		return *keep;
+	if ((t = as_scenario_dup(sc)) == NULL)
+		return NULL;
+	as_scenario_fault_clear(t, -1, NULL, 0);
+	as_scenario_free(*keep);
+	*keep = t;
+	return t;
+}
+
+int
+share_trainee_starts(const as_scenario *sc, as_scenario **keep,
+                     const as_bottle *b, as_starts_left *out, char *err,
+                     size_t errlen)
+{
+	as_scenario *own = NULL, *t;
+	as_bottle full;
+	int r;
+
+	if (keep == NULL)
+		keep = &own;
+	if ((t = sh_trainee_sc(sc, keep)) == NULL)
+		return snprintf(err, errlen, "out of memory"), -1;
+	if (b == NULL) {
+		as_bottle_full(t, &full);
+		b = &full;
+	}
+	r = as_starts_remaining_plant(t, b, out, err, errlen);
+	as_scenario_free(own);
+	return r;
+}
+
+/* A trainee's count into the marks; unknown on an error or when no
+ * pressure starts the engine. */
+static void
+sh_fill(int rc, const as_starts_left *sl, tui_marks *mk)
+{
+	mk->min_start_bar = NAN;
+	mk->starts_left = -1;
+	mk->left_bar = NAN;
+	if (rc != 0 || !isfinite(sl->least_pa))
+		return;
+	mk->min_start_bar = sl->least_pa * TUI_BAR;
+	mk->starts_left = sl->starts;
+	mk->left_bar = sl->left_pa * TUI_BAR;
+	if (sl->required > 0)
+		mk->starts_required = sl->required;
+}
+
+void
+share_trainee_marks(const as_scenario *sc, as_scenario **keep,
+                    const as_bottle *b, tui_marks *mk)
+{
+	as_starts_left sl;
+	char err[256];
+
+	sh_fill(share_trainee_starts(sc, keep, b, &sl, err, sizeof err), &sl,
+	        mk);
+}
+
+/* The preview that gives a fresh start's alarms (faults and all: an
+ * alarm a start begins with is a symptom), made again with the scenario;
+ * nonzero when the trainee's copy is new. */
 static int
 sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 {
 	char err[256];
-	as_scenario *sc;
 	as_sim *pv;
 
 	if (sv->air_sc != NULL && sv->air_of == ctx->sc &&
 	    sh_same_params(sv->air_sc, ctx->sc))
 		return 0;
-	if ((sc = as_scenario_dup(ctx->sc)) == NULL)
+	if (sh_trainee_sc(ctx->sc, &sv->air_sc) == NULL)
 		return 0;                /* out of memory: the old figures */
-	as_scenario_fault_clear(sc, -1, NULL, 0);
-	as_scenario_free(sv->air_sc);
-	sv->air_sc = sc;
 	sv->air_of = ctx->sc;
 	pv = as_sim_new(ctx->sc, err, sizeof err);
 	if (pv != NULL) {
@@ -91,19 +155,13 @@ share_air(cmd_ctx *ctx, share_server *sv, const as_sim *plant,
 	    b.purges != sv->air_purges ||
 	    (fabs(pa - sv->air_pa) * TUI_BAR > SHARE_AIR_BAR &&
 	     now - sv->air_wall >= SHARE_AIR_WALL_S)) {
-		if (as_starts_remaining_plant(sv->air_sc, &b, &sv->air, err,
-		                              sizeof err) != 0)
-			sv->air.starts = -1;
+		sv->air_rc = share_trainee_starts(ctx->sc, &sv->air_sc, &b,
+		                                  &sv->air, err, sizeof err);
 		sv->air_have = 1;
 		sv->air_pa = pa;
 		sv->air_starts = b.starts;
 		sv->air_purges = b.purges;
 		sv->air_wall = now;
 	}
-	mk->min_start_bar = isfinite(sv->air.least_pa) ?
-	                    sv->air.least_pa * TUI_BAR : NAN;
-	mk->starts_left = isfinite(sv->air.least_pa) ? sv->air.starts : -1;
-	mk->left_bar = mk->starts_left >= 0 ? sv->air.left_pa * TUI_BAR : NAN;
-	if (sv->air.required > 0)
-		mk->starts_required = sv->air.required;
+	sh_fill(sv->air_rc, &sv->air, mk);
 }

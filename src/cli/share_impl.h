@@ -74,7 +74,7 @@ typedef struct share_server {
 	as_scenario *air_sc;
 	const as_scenario *air_of;
 	as_starts_left air;
-	int air_have, air_starts, air_purges;
+	int air_have, air_rc, air_starts, air_purges;
 	double air_pa, air_wall;     /* Pa; s, monotonic */
 	as_sim *preview;             /* the state before any start */
 	unsigned next_alarms;

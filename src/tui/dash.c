@@ -231,7 +231,15 @@ dash_estimate(dash *d, int c)
 	as_sample smp;
 	as_bottle b;
 
-	if (s != NULL) {    /* a plant at rest too: the compressor's charge */
+	if (d->trainee) {   /* watch --trainee: the trainee's one count */
+		if (s != NULL) {
+			as_sim_sample(s, &smp);
+			as_sim_bottle(s, 0, &b);
+			bar = smp.p_tank * TUI_BAR;
+		}
+		share_trainee_marks(dash_scenario(d, c), NULL, s != NULL ? &b :
+		                    NULL, &col->mk);
+	} else if (s != NULL) { /* a plant at rest too: the compressor's */
 		as_sim_sample(s, &smp);
 		as_sim_bottle(s, 0, &b);
 		bar = smp.p_tank * TUI_BAR;
