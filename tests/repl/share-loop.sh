@@ -4,7 +4,8 @@
 # terminal) and runs when it ends; a client that sends its lines and
 # shuts its write side gets every answer, a flood beyond the queue
 # refused line by line with a reply, none dropped; the trainee's line
-# shown to the instructor with its control bytes escaped.  The trainee
+# shown to the instructor with its control bytes escaped; refused with a
+# reply while `watch --replay' plays.  The trainee
 # is a raw socket client (python3; skipped without it).
 . "$(dirname "$0")/lib.sh"
 command -v python3 >/dev/null 2>&1 || { echo "python3 not installed"; exit 77; }
@@ -83,5 +84,30 @@ grep -q '^TEXT .*start: bottle' "$tmp/out1" ||
 printf '\033]0;PWNED\007\033[2Jinject leak 1\n' >"$tmp/in3"
 python3 "$tmp/client.py" "$ssock" "$tmp/in3" "$tmp/sent3" >"$tmp/out3" 2>&1
 wait_for "trainee 3: '\\\\x1b\]0;PWNED\\\\x07\\\\x1b\[2Jinject leak 1' refused"
+keys 'quit' Enter
+
+# while `watch --replay' plays a journal the trainee's line is refused
+# with a reply (it would break the replay); the journal's start plays in
+# real time, about 7 s
+J=$tmp/j.jnl
+start_repl
+wait_for 's> *$'
+keys "record $J" Enter
+wait_for 'recording to'
+keys 'start' Enter 'run' Enter
+wait_for 'valve-closed'
+keys 'record off' Enter
+wait_for 'closed'
+keys "share $ssock" Enter
+wait_for 'a trainee joins with'
+keys "watch --replay $J" Enter
+wait_for 'REPLAY line'
+printf 'status\n' >"$tmp/in4"
+python3 "$tmp/client.py" "$ssock" "$tmp/in4" "$tmp/sent4" >"$tmp/out4" 2>&1
+grep -q '^TEXT status: refused: the instructor is replaying a journal' "$tmp/out4" ||
+	fail "a trainee's line during watch --replay: $(cat "$tmp/out4")"
+wait_for 'identical|every one as recorded' 20
+keys q
+wait_for 'RUNNING 7.1s> *$'
 keys 'quit' Enter
 exit 0
