@@ -168,23 +168,33 @@ int
 share_build(cmd_ctx *ctx, share_server *sv)
 {
 	share_frame *f = sv->frame;
-	const as_sim *src;
+	const as_sim *live = NULL, *src;
+	as_sim *next = NULL;
+	char err[256];
 
+	/* the plant `reset' leaves, nothing done to it, is made again by the
+	 * next start from the settings: the panel reads that one, as
+	 * `status' and the instructor's panel do (cmd_next_sim) */
+	if (ctx->sim != NULL && !cmd_sim_untouched(ctx->sim))
+		live = ctx->sim;
+	else
+		next = cmd_next_sim(ctx, err, sizeof err);
+	src = live != NULL ? live : next != NULL ? next : sv->preview;
 	memset(f, 0, sizeof *f);
 	view_marks_from(ctx->sc, &f->mk);
-	share_air(ctx, sv, &f->mk);
+	share_air(ctx, sv, src, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
 	         as_scenario_name(ctx->sc));
 	f->frozen = ctx->frozen;
 	f->trainees = share_trainees(ctx);
-	src = ctx->sim != NULL ? ctx->sim : sv->preview;
 	if (src != NULL) {
-		view_snap_of(src, ctx->sim != NULL, &f->snap);
+		view_snap_of(src, live != NULL, &f->snap);
 		share_filter_snap(ctx, src, &f->snap);
 	}
+	as_sim_free(next);
 	f->snap.next_alarms = sv->next_alarms;
 	f->snap.low_air_bar = sv->low_air_bar;
-	if (ctx->sim != NULL)
+	if (live != NULL)
 		f->trend = *sv->trend;
 	else
 		view_trend_clear(&f->trend);
@@ -230,12 +240,13 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	int oshown = ctx->events_shown, st, first;
 	const as_sim *osim = ctx->sim;
 	long oline = ctx->line;
-	char why[320], *buf = NULL, *text;
+	char why[320], shown[160], *buf = NULL, *text;
 	size_t len;
 
 	if (!share_trainee_allowed(ctx, line, why, sizeof why)) {
 		(void)share_queue(p, SHARE_TEXT, why, strlen(why));
-		share_note(sv, "share: trainee %d: '%s' refused", p->no, line);
+		share_note(sv, "share: trainee %d: '%s' refused", p->no,
+		           share_shown(line, shown, sizeof shown));
 		return;
 	}
 	/* typed at the panel: errors read `error: msg'; the instructor's
@@ -269,7 +280,8 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	                  (len < SHARE_TEXT_MAX ? len : SHARE_TEXT_MAX) :
 	                  strlen(why));
 	free(text);
-	share_note(sv, "share: trainee %d ran '%s': %s", p->no, line,
+	share_note(sv, "share: trainee %d ran '%s': %s", p->no,
+	           share_shown(line, shown, sizeof shown),
 	           st == CMD_OK ? "ok" : "failed");
 	sv->ran = 1;
 }

@@ -231,7 +231,15 @@ dash_estimate(dash *d, int c)
 	as_sample smp;
 	as_bottle b;
 
-	if (s != NULL) {    /* a plant at rest too: the compressor's charge */
+	if (d->trainee) {   /* watch --trainee: the trainee's one count */
+		if (s != NULL) {
+			as_sim_sample(s, &smp);
+			as_sim_bottle(s, 0, &b);
+			bar = smp.p_tank * VIEW_BAR;
+		}
+		share_trainee_marks(dash_scenario(d, c), NULL, s != NULL ? &b :
+		                    NULL, &col->mk);
+	} else if (s != NULL) { /* a plant at rest too: the compressor's */
 		as_sim_sample(s, &smp);
 		as_sim_bottle(s, 0, &b);
 		bar = smp.p_tank * VIEW_BAR;
@@ -687,7 +695,9 @@ dash_loop(dash *d)
 		char note[200];
 
 		/* a shared session's trainees (share.c), once a frame */
-		sh = share_poll(d->ctx, note, sizeof note);
+		sh = share_poll(d->ctx, d->rp != NULL &&
+		                !journal_replay_done(d->rp) ? SHARE_AT_REPLAY :
+		                SHARE_AT_FRAME, note, sizeof note);
 		if (sh & SHARE_RAN) {
 			dash_refresh_marks(d, 0);
 			dash_hook(d);
