@@ -19,7 +19,9 @@ r=ok
 tui_open $S 80 24 "env LANG=C LC_ALL=C $airstart --dashboard" || r=fail
 tui_wait $S 's start  \? keys' 20 || r=fail
 axes $S | grep -q . && { r=fail; echo "    letters before a start" >&2; }
-tmx send-keys -t $S + + + + s
+# 5x, not max: the clock runs on after the success, and at max speed the
+# 20 s axis would be 100 s before the stop, its letters sharing cells
+tmx send-keys -t $S + + s
 tui_wait $S 'RUNNING' 60 || r=fail
 tui_wait $S '^EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng\. S success A alarm X fail$' || r=fail
 n=$(axes $S | grep -c '^F[GID][GID]*S$')
@@ -29,9 +31,10 @@ tui_check $r "fuel-on, gas/ignition/disengage and success lettered in order on t
 r=ok
 # the stop at least a second of the clock after the success (6.7 s), so X
 # and S never share a cell of the 20 s axis (0.5 s a cell; the graver X
-# would hide the S): at max speed the key can otherwise land within the
-# success's cell on a slow machine, as it did in CI
-tui_wait $S ' t ([89]|[1-9][0-9])\.[0-9]+ s \|' 60 || r=fail
+# would hide the S), and before the clock passes 20 s (the axis would
+# widen): back to 1x for it, whatever the machine's load
+tmx send-keys -t $S - -
+tui_wait $S ' t ([89]|1[0-9])\.[0-9]+ s \| 1x' 60 || r=fail
 tmx send-keys -t $S a
 tui_wait $S 'STOPPED' || r=fail
 n=0
