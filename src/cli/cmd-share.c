@@ -74,7 +74,7 @@ join_exec(cmd_ctx *ctx, int argc, char **argv)
 		                 "'share off' first");
 	if (ctx->front == NULL || ctx->front->join == NULL)
 		return ctx_error(ctx, "join: no terminal panel in this program");
-	fflush(ctx->out);
+	fflush(ctx->io.out);
 	if (ctx->front->join(argv[1], msg, sizeof msg) != 0)
 		return ctx_error(ctx, "%s", msg);
 	if (msg[0] != '\0')

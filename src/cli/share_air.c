@@ -41,7 +41,7 @@ sh_plant(const cmd_ctx *ctx, const as_sim *plant, as_bottle *b)
 	if (plant != NULL)
 		as_sim_bottle(plant, 0, b);
 	else
-		as_bottle_full(ctx->sc, b);
+		as_bottle_full(ctx->ses.sc, b);
 }
 
 /* The copy of sc a trainee's count runs on: its faults taken out (a
@@ -122,13 +122,13 @@ sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 	char err[256];
 	as_sim *pv;
 
-	if (sv->air_sc != NULL && sv->air_of == ctx->sc &&
-	    sh_same_params(sv->air_sc, ctx->sc))
+	if (sv->air_sc != NULL && sv->air_of == ctx->ses.sc &&
+	    sh_same_params(sv->air_sc, ctx->ses.sc))
 		return 0;
-	if (sh_trainee_sc(ctx->sc, &sv->air_sc) == NULL)
+	if (sh_trainee_sc(ctx->ses.sc, &sv->air_sc) == NULL)
 		return 0;                /* out of memory: the old figures */
-	sv->air_of = ctx->sc;
-	pv = as_sim_new(ctx->sc, err, sizeof err);
+	sv->air_of = ctx->ses.sc;
+	pv = as_sim_new(ctx->ses.sc, err, sizeof err);
 	if (pv != NULL) {
 		sv->next_alarms = as_sim_alarms(pv);
 		sv->low_air_bar = as_sim_low_air_pressure(pv) * VIEW_BAR;
@@ -155,7 +155,7 @@ share_air(cmd_ctx *ctx, share_server *sv, const as_sim *plant,
 	    b.purges != sv->air_purges ||
 	    (fabs(pa - sv->air_pa) * VIEW_BAR > SHARE_AIR_BAR &&
 	     now - sv->air_wall >= SHARE_AIR_WALL_S)) {
-		sv->air_rc = share_trainee_starts(ctx->sc, &sv->air_sc, &b,
+		sv->air_rc = share_trainee_starts(ctx->ses.sc, &sv->air_sc, &b,
 		                                  &sv->air, err, sizeof err);
 		sv->air_have = 1;
 		sv->air_pa = pa;

@@ -34,8 +34,8 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 	/* set again at every poll: a simulation made since the last one
 	 * (a start, a restore) has no sink, and a sample earlier than the
 	 * trend's newest begins a new trend */
-	if (ctx->sim != NULL)
-		as_sim_set_sink(ctx->sim, SHARE_SINK, on ? sh_sink : NULL,
+	if (ctx->ses.sim != NULL)
+		as_sim_set_sink(ctx->ses.sim, SHARE_SINK, on ? sh_sink : NULL,
 		                on ? sv : NULL, VIEW_TREND_BIN0);
 }
 
@@ -43,8 +43,8 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 static int
 sh_exercise_allows(const cmd_ctx *ctx, const cmd_entry *ce)
 {
-	for (int i = 0; ctx->ex.state != EX_NONE && i < ctx->ex.nallow; i++)
-		if (strcmp(ctx->ex.allow[i], ce->name) == 0)
+	for (int i = 0; ctx->ses.ex.state != EX_NONE && i < ctx->ses.ex.nallow; i++)
+		if (strcmp(ctx->ses.ex.allow[i], ce->name) == 0)
 			return 1;
 	return 0;
 }
@@ -101,7 +101,7 @@ share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
 int
 share_exercise_allow(cmd_ctx *ctx, int argc, char **argv)
 {
-	cmd_exercise *ex = &ctx->ex;
+	cmd_exercise *ex = &ctx->ses.ex;
 
 	if (argc < 3)
 		return ctx_error(ctx, "usage: exercise allow COMMAND...");
@@ -175,16 +175,16 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	/* the plant `reset' leaves, nothing done to it, is made again by the
 	 * next start from the settings: the panel reads that one, as
 	 * `status' and the instructor's panel do (cmd_next_sim) */
-	if (ctx->sim != NULL && !cmd_sim_untouched(ctx->sim))
-		live = ctx->sim;
+	if (ctx->ses.sim != NULL && !cmd_sim_untouched(ctx->ses.sim))
+		live = ctx->ses.sim;
 	else
 		next = cmd_next_sim(ctx, err, sizeof err);
 	src = live != NULL ? live : next != NULL ? next : sv->preview;
 	memset(f, 0, sizeof *f);
-	view_marks_from(ctx->sc, &f->mk);
+	view_marks_from(ctx->ses.sc, &f->mk);
 	share_air(ctx, sv, src, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
-	         as_scenario_name(ctx->sc));
+	         as_scenario_name(ctx->ses.sc));
 	f->frozen = ctx->frozen;
 	f->trainees = share_trainees(ctx);
 	if (src != NULL) {
@@ -213,12 +213,12 @@ sh_answer(const cmd_ctx *ctx, const share_peer *p, int first,
 	char *text = NULL;
 	size_t len = 0;
 	FILE *m = open_memstream(&text, &len);
-	int n = ctx->sim != NULL ? as_sim_event_count(ctx->sim) : 0;
+	int n = ctx->ses.sim != NULL ? as_sim_event_count(ctx->ses.sim) : 0;
 
 	if (m == NULL)
 		return NULL;
-	for (int i = first; !p->panel && !ctx->quiet && i < n; i++) {
-		const as_event *ev = as_sim_event_at(ctx->sim, i);
+	for (int i = first; !p->panel && !ctx->io.quiet && i < n; i++) {
+		const as_event *ev = as_sim_event_at(ctx->ses.sim, i);
 
 		if (!share_event_shown(ev))
 			continue;
@@ -236,10 +236,10 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 {
 	int ostatus = ctx->status, oview = ctx->trainee_view;
 	int oorigin = ctx->origin;
-	int opane = ctx->event_pane;
-	int oshown = ctx->events_shown, st, first;
-	const as_sim *osim = ctx->sim;
-	long oline = ctx->line;
+	int opane = ctx->io.event_pane;
+	int oshown = ctx->ses.events_shown, st, first;
+	const as_sim *osim = ctx->ses.sim;
+	long oline = ctx->io.line;
 	char why[320], shown[160], *buf = NULL, *text;
 	size_t len;
 
@@ -256,18 +256,18 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	first = osim != NULL ? as_sim_event_count(osim) : 0;
 	ctx->trainee_view = 1;
 	ctx->origin = p->no;          /* the journal says who */
-	ctx->event_pane = 1;
+	ctx->io.event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
 	ctx->origin = oorigin;
-	ctx->line = oline;
+	ctx->io.line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
-	ctx->event_pane = opane;
+	ctx->io.event_pane = opane;
 	/* the instructor's prompt prints what the trainee's command logged
 	 * (all of a new start's events) with its next command that does */
-	if (ctx->sim != osim)
+	if (ctx->ses.sim != osim)
 		first = 0;
-	ctx->events_shown = ctx->sim == osim ? oshown : 0;
+	ctx->ses.events_shown = ctx->ses.sim == osim ? oshown : 0;
 	text = sh_answer(ctx, p, first, buf);
 	free(buf);
 	len = text != NULL ? strlen(text) : 0;

@@ -80,7 +80,7 @@ run_with(const cmd_front *front, const char *line, char **out, char **errout)
 	     p = strtok(NULL, " "))
 		argv[argc++] = p;
 	ctx_init(&ctx, sc, of, ef);
-	ctx.quiet = 1;
+	ctx.io.quiet = 1;
 	ctx.front = front;
 	st = cmd_execute(&ctx, argc, argv);
 	ctx_free(&ctx);
