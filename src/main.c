@@ -228,12 +228,12 @@ run_stdin(cmd_ctx *ctx)
 		lineinput_free(li);
 		return script_run_file(ctx, "-");
 	}
-	ctx->interactive = 1;
+	ctx->io.interactive = 1;
 	ctx->input = li;   /* `watch' shares the prompt's history */
-	if (!ctx->quiet)
+	if (!ctx->io.quiet)
 		ctx_printf(ctx, "airstart %s - %s; 'help' lists the commands, "
 		           "'quit' leaves\n", AS_VERSION,
-		           as_scenario_name(ctx->sc));
+		           as_scenario_name(ctx->ses.sc));
 	script_run(ctx, li, NULL);
 	if (!ctx->quit)
 		ctx_printf(ctx, "\n");
@@ -290,7 +290,7 @@ main(int argc, char **argv)
 		return 2;
 	}
 	ctx_init(&ctx, sc, stdout, stderr);
-	ctx.quiet = o.quiet;
+	ctx.io.quiet = o.quiet;
 	ctx.onerror = o.keep_going ? CTX_ONERROR_CONTINUE : CTX_ONERROR_STOP;
 
 	for (i = 0; i < o.ncmds && !ctx.quit; i++) {
@@ -314,7 +314,7 @@ main(int argc, char **argv)
 		st = ctx.status;
 	/* A trace left open is closed here, where a lost row can still be
 	 * reported and change the exit status. */
-	ctx.source = NULL;
+	ctx.io.source = NULL;
 	if (trace_close(&ctx) != 0 && st < 2)
 		st = 2;
 

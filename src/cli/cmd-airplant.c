@@ -54,7 +54,7 @@ cmd_sim_at_rest(cmd_ctx *ctx)
 	char err[256];
 	as_sim *sim;
 
-	if (ctx->sim != NULL && !cmd_sim_untouched(ctx->sim))
+	if (ctx->ses.sim != NULL && !cmd_sim_untouched(ctx->ses.sim))
 		return CMD_OK;
 	sim = cmd_fresh_sim(ctx, err, sizeof err);
 	if (sim == NULL)
@@ -71,13 +71,13 @@ ap_show(cmd_ctx *ctx)
 	char err[256], rate[64];
 	as_sim *tmp = NULL;
 
-	if (ctx->sim == NULL &&
+	if (ctx->ses.sim == NULL &&
 	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "%s", err);
-	as_sim_compressor_info(tmp != NULL ? tmp : ctx->sim, &ci);
-	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &smp);
+	as_sim_compressor_info(tmp != NULL ? tmp : ctx->ses.sim, &ci);
+	as_sim_sample(tmp != NULL ? tmp : ctx->ses.sim, &smp);
 	as_sim_free(tmp);
-	if (as_scenario_format(ctx->sc, "compressor.rate", rate,
+	if (as_scenario_format(ctx->ses.sc, "compressor.rate", rate,
 	                       sizeof rate) != 0)
 		snprintf(rate, sizeof rate, "?");
 	/* the rate as set (free air), and the mass flow it is */
@@ -106,7 +106,7 @@ ap_compressor(cmd_ctx *ctx, int argc, char **argv)
 	if (mode > 2)
 		return ctx_error(ctx, "compressor: '%s'; allowed on, off, auto",
 		                 argv[1]);
-	copy = as_scenario_dup(ctx->sc);
+	copy = as_scenario_dup(ctx->ses.sc);
 	if (copy == NULL)
 		return ctx_error(ctx, "out of memory");
 	if (as_scenario_set(copy, "compressor.mode", argv[1], err,
@@ -116,12 +116,12 @@ ap_compressor(cmd_ctx *ctx, int argc, char **argv)
 	}
 	ctx_set_scenario(ctx, copy);
 	/* before any start the plant is made with the mode as set */
-	if (ctx->sim != NULL &&
-	    as_sim_compressor(ctx->sim, mode, err, sizeof err) != 0)
+	if (ctx->ses.sim != NULL &&
+	    as_sim_compressor(ctx->ses.sim, mode, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
-	return ctx->quiet ? CMD_OK : ap_show(ctx);
+	return ctx->io.quiet ? CMD_OK : ap_show(ctx);
 }
 
 /* What ends the count of starts remaining, after the pressure left. */
@@ -156,10 +156,10 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim == NULL &&
+	if (ctx->ses.sim == NULL &&
 	    (tmp = cmd_fresh_sim(ctx, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "%s", err);
-	s = tmp != NULL ? tmp : ctx->sim;
+	s = tmp != NULL ? tmp : ctx->ses.sim;
 	as_sim_sample(s, &smp);
 	as_sim_receivers(s, &rc);
 	if (rc.count == 2 && rc.use != 3)
@@ -171,7 +171,7 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 		as_sim_free(tmp);
 		return st;
 	}
-	st = as_sim_starts_remaining(ctx->sc, s, &sl, err, sizeof err);
+	st = as_sim_starts_remaining(ctx->ses.sc, s, &sl, err, sizeof err);
 	as_sim_free(tmp);
 	if (st != 0)
 		return ctx_error(ctx, "starts remaining: %s", err);
@@ -204,7 +204,7 @@ ap_receiver(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
 	if (argc == 1) {
-		as_sim_receivers(ctx->sim, &r);
+		as_sim_receivers(ctx->ses.sim, &r);
 		if (r.count == 1)
 			ctx_printf(ctx, "one receiver: %.2f bar, %.3g m3 "
 			           "(tank.count 1)\n", r.p[0] / 1e5, r.volume[0]);
@@ -221,9 +221,9 @@ ap_receiver(cmd_ctx *ctx, int argc, char **argv)
 	if (use > 3)
 		return ctx_error(ctx, "receiver: '%s'; allowed 1, 2, both",
 		                 argv[1]);
-	if (as_sim_select_receiver(ctx->sim, use, err, sizeof err) != 0)
+	if (as_sim_select_receiver(ctx->ses.sim, use, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
-	copy = as_scenario_dup(ctx->sc);
+	copy = as_scenario_dup(ctx->ses.sc);
 	if (copy == NULL)
 		return ctx_error(ctx, "out of memory");
 	if (as_scenario_set(copy, "tank.selector", argv[1], err,

@@ -41,7 +41,7 @@ static int
 alm_alarms(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_alarm_info a;
-	int n = ctx->sim != NULL ? as_sim_alarm_count(ctx->sim) : 0;
+	int n = ctx->ses.sim != NULL ? as_sim_alarm_count(ctx->ses.sim) : 0;
 
 	(void)argc;
 	(void)argv;
@@ -54,7 +54,7 @@ alm_alarms(cmd_ctx *ctx, int argc, char **argv)
 	for (int i = 0; i < n; i++) {
 		char tr[24], ta[24], tc[24];
 
-		as_sim_alarm_at(ctx->sim, i, &a);
+		as_sim_alarm_at(ctx->ses.sim, i, &a);
 		alm_time(tr, sizeof tr, a.t_raised);
 		alm_time(ta, sizeof ta, a.t_acked);
 		alm_time(tc, sizeof tc, a.t_cleared);
@@ -80,7 +80,7 @@ alm_ack(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "ack: '%s' is not an alarm id; use a "
 			                 "number from 'alarms' or 'all'", a);
 	}
-	if (ctx->sim == NULL) {
+	if (ctx->ses.sim == NULL) {
 		if (id == -1) {
 			ctx_printf(ctx, "no alarm to acknowledge\n");
 			return CMD_OK;
@@ -88,7 +88,7 @@ alm_ack(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_error(ctx, "ack: no alarm %ld: there are no alarms",
 		                 id);
 	}
-	n = as_sim_alarm_ack(ctx->sim, (int)id, err, sizeof err);
+	n = as_sim_alarm_ack(ctx->ses.sim, (int)id, err, sizeof err);
 	if (n < 0)
 		return ctx_error(ctx, "ack: %s", err);
 	/* events not yet shown first (an acknowledgement from the dashboard's

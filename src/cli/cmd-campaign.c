@@ -223,7 +223,7 @@ camp_rules(cmd_ctx *ctx, as_scenario *sc, const as_campaign_opts *o,
 static void
 camp_interrupted(cmd_ctx *ctx, const char *cmd, const char *what)
 {
-	ctx_printf(ctx, "%s%s: %s\n", ctx->interactive ? "\n" : "", cmd, what);
+	ctx_printf(ctx, "%s%s: %s\n", ctx->io.interactive ? "\n" : "", cmd, what);
 }
 
 /* The campaign options campaign and size share, as cmd_opt_read found
@@ -266,22 +266,22 @@ camp_record(cmd_ctx *ctx, const as_campaign *c)
 	ctx_campaign r;
 	int i;
 
-	if (as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode) ||
-	    as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic))
+	if (as_scenario_format(ctx->ses.sc, "control.mode", mode, sizeof mode) ||
+	    as_scenario_format(ctx->ses.sc, "fuel.logic", logic, sizeof logic))
 		return;
 	snprintf(r.key, sizeof r.key, "%s.%s", mode, logic);
 	r.starts_ok = c->starts_ok;
 	r.starts = c->n;
 	r.air_used_kg = c->air_used_kg;
-	ctx->campaigns[0] = r;
-	for (i = 1; i < ctx->ncampaigns; i++)
-		if (strcmp(ctx->campaigns[i].key, r.key) == 0)
+	ctx->ses.campaigns[0] = r;
+	for (i = 1; i < ctx->ses.ncampaigns; i++)
+		if (strcmp(ctx->ses.campaigns[i].key, r.key) == 0)
 			break;
 	if (i == CTX_CAMPAIGNS)
 		return;   /* more than 15 kinds: only the last is kept */
-	ctx->campaigns[i] = r;
-	if (i >= ctx->ncampaigns)
-		ctx->ncampaigns = i + 1;
+	ctx->ses.campaigns[i] = r;
+	if (i >= ctx->ses.ncampaigns)
+		ctx->ses.ncampaigns = i + 1;
 }
 
 static int
@@ -333,7 +333,7 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 		camp_print_csv(ctx, &c);
 	} else {
 		camp_print_table(ctx, &c);
-		camp_rules(ctx, ctx->sc, &o, &c);
+		camp_rules(ctx, ctx->ses.sc, &o, &c);
 	}
 	plot_store_campaign(ctx, &c);
 	as_campaign_free(&c);
@@ -363,7 +363,7 @@ static int
 camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
                int no_faults, as_size_result *r)
 {
-	as_scenario *sc = as_scenario_dup(ctx->sc);
+	as_scenario *sc = as_scenario_dup(ctx->ses.sc);
 	char err[256] = "out of memory";
 	int st = sc == NULL ? -1 : 0;
 
@@ -433,7 +433,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	if (ens.members > 0)
 		return cmd_ens_size(ctx, &ens, &o, modes, nmodes, no_faults);
 	if (isnan(o.p_from))
-		as_scenario_format(ctx->sc, "tank.pressure", p, sizeof p);
+		as_scenario_format(ctx->ses.sc, "tank.pressure", p, sizeof p);
 	else
 		snprintf(p, sizeof p, "%g bar", o.p_from / 1e5);
 	nres = nmodes > 0 ? nmodes : 1;
@@ -451,8 +451,8 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	if (nres == 0)
 		return CMD_OK;
 	plot_store_size(ctx, &o, nmodes > 0 ? modes : NULL, nres, res);
-	as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic);
-	as_scenario_format(ctx->sc, "control.mode", mode0, sizeof mode0);
+	as_scenario_format(ctx->ses.sc, "fuel.logic", logic, sizeof logic);
+	as_scenario_format(ctx->ses.sc, "control.mode", mode0, sizeof mode0);
 	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "
 	           "from %s, fuel.logic %s; bisection to %g l\n", o.starts, p,
 	           logic, o.tol * 1e3);
@@ -460,7 +460,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_ERROR;
 	cmd_faults_line(ctx, sc, no_faults, 0);
 	as_scenario_free(own);
-	camp_rules(ctx, ctx->sc, &o.campaign, NULL);
+	camp_rules(ctx, ctx->ses.sc, &o.campaign, NULL);
 	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
 	for (i = 0; i < nres; i++)
 		camp_size_line(ctx, nmodes > 0 ? modes[i] : mode0, &o, &res[i]);

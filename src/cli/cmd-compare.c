@@ -355,7 +355,7 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	/* Ctrl-C: the revolutions that completed, and the session goes on */
 	if (st != 0)
 		ctx_printf(ctx, "%scompare: %s; the metrics are those of where "
-		           "each mode stood\n", ctx->interactive ? "\n" : "",
+		           "each mode stood\n", ctx->io.interactive ? "\n" : "",
 		           err);
 	cmp_header(ctx, &c, csv);
 	cmp_rows(ctx, &c, csv);

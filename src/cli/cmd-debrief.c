@@ -252,8 +252,8 @@ dbf_debrief(cmd_ctx *ctx, int argc, char **argv)
 	int csv;
 	const char *path = dbf_words(ctx, argc, argv, &csv);
 	runs_list none = { 0 };
-	dbf_job j = { ctx->runs != NULL ? ctx->runs : &none,
-	              as_scenario_name(ctx->sc), &ctx->ex };
+	dbf_job j = { ctx->ses.runs != NULL ? ctx->ses.runs : &none,
+	              as_scenario_name(ctx->ses.sc), &ctx->ses.ex };
 	char err[600];
 
 	if (path == NULL)

@@ -47,7 +47,7 @@ static int
 ens_size_mode(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
               const char *mode, int no_faults, as_ens_size *s)
 {
-	as_scenario *sc = as_scenario_dup(ctx->sc);
+	as_scenario *sc = as_scenario_dup(ctx->ses.sc);
 	char err[512] = "out of memory";
 	ens_progress prog;
 	as_ens_opts eo;
@@ -77,11 +77,11 @@ cmd_ens_size(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
 	const as_scenario *sc;
 
 	if (isnan(o->p_from))
-		as_scenario_format(ctx->sc, "tank.pressure", p, sizeof p);
+		as_scenario_format(ctx->ses.sc, "tank.pressure", p, sizeof p);
 	else
 		snprintf(p, sizeof p, "%g bar", o->p_from / 1e5);
-	as_scenario_format(ctx->sc, "fuel.logic", logic, sizeof logic);
-	as_scenario_format(ctx->sc, "control.mode", mode0, sizeof mode0);
+	as_scenario_format(ctx->ses.sc, "fuel.logic", logic, sizeof logic);
+	as_scenario_format(ctx->ses.sc, "control.mode", mode0, sizeof mode0);
 	if ((sc = cmd_fault_scenario(ctx, "size", no_faults, &own)) == NULL)
 		return CMD_ERROR;
 	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "

@@ -60,8 +60,8 @@ ens_opts(cmd_ctx *ctx, const cmd_ens *e, const char *cmd, ens_progress *p,
 	p->cmd = cmd;
 	p->last_pct = -1;
 	/* on a terminal only, over itself, as the sweep shows its runs */
-	if (ctx->interactive && ctx->source == NULL && !ctx->quiet &&
-	    isatty(fileno(ctx->err))) {
+	if (ctx->io.interactive && ctx->io.source == NULL && !ctx->io.quiet &&
+	    isatty(fileno(ctx->io.err))) {
 		o->progress = ens_show_progress;
 		o->ud = p;
 	}
@@ -76,10 +76,10 @@ ens_show_progress(void *ud, int done, int total)
 	if (pct == p->last_pct && done != total)
 		return;
 	p->last_pct = pct;
-	fprintf(p->ctx->err, "\r%s --ensemble: %d of %d %s (%d %%)%s", p->cmd,
+	fprintf(p->ctx->io.err, "\r%s --ensemble: %d of %d %s (%d %%)%s", p->cmd,
 	        done, total, strcmp(p->cmd, "sweep") == 0 ? "runs" : "members",
 	        pct, done == total ? "\n" : "");
-	fflush(p->ctx->err);
+	fflush(p->ctx->io.err);
 }
 
 void
@@ -109,8 +109,8 @@ ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err)
 		                b[k].name, 1.0 - b[k].half, 1.0 + b[k].half,
 		                100.0 * b[k].half, b[k].why);
 	if (to_err) {
-		fputs(text, ctx->err);
-		fflush(ctx->err);
+		fputs(text, ctx->io.err);
+		fflush(ctx->io.err);
 	} else {
 		ctx_printf(ctx, "%s", text);
 	}
@@ -145,7 +145,7 @@ int
 ens_failed(cmd_ctx *ctx, const char *cmd, int st, const char *err)
 {
 	if (st == AS_CAMPAIGN_INTERRUPTED) {
-		ctx_printf(ctx, "%s%s --ensemble: %s\n", ctx->interactive ? "\n" :
+		ctx_printf(ctx, "%s%s --ensemble: %s\n", ctx->io.interactive ? "\n" :
 		           "", cmd, err);
 		return 0;
 	}

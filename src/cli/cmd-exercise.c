@@ -98,7 +98,7 @@ ex_cylinders(const cmd_ctx *ctx)
 {
 	char buf[32];
 
-	if (as_scenario_format(ctx->sc, "engine.cylinders", buf,
+	if (as_scenario_format(ctx->ses.sc, "engine.cylinders", buf,
 	                       sizeof buf) != 0)
 		return 0;
 	return (int)strtol(buf, NULL, 10);
@@ -109,14 +109,14 @@ ex_cylinders(const cmd_ctx *ctx)
 static void
 ex_drop_faults(cmd_ctx *ctx)
 {
-	for (int i = 0; i < ctx->ex.nfaults; i++) {
-		int id = ctx->ex.fault[i].id;
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++) {
+		int id = ctx->ses.ex.fault[i].id;
 
 		if (id <= 0)
 			continue;
-		as_scenario_fault_clear(ctx->sc, id, NULL, 0);
-		if (ctx->sim != NULL)
-			as_sim_fault_clear(ctx->sim, id, NULL, 0);
+		as_scenario_fault_clear(ctx->ses.sc, id, NULL, 0);
+		if (ctx->ses.sim != NULL)
+			as_sim_fault_clear(ctx->ses.sim, id, NULL, 0);
 	}
 }
 
@@ -125,16 +125,16 @@ ex_drop_faults(cmd_ctx *ctx)
 static void
 ex_open(cmd_ctx *ctx)
 {
-	int loading = ctx->ex.loading;
+	int loading = ctx->ses.ex.loading;
 
-	if (ctx->ex.state != EX_NONE && ctx->ex.state != EX_ENDED)
+	if (ctx->ses.ex.state != EX_NONE && ctx->ses.ex.state != EX_ENDED)
 		return;
 	ex_drop_faults(ctx);
-	exercise_renew(&ctx->ex);
-	ctx->ex.loading = loading;
-	ctx->ex.state = EX_HEADER;
-	snprintf(ctx->ex.file, sizeof ctx->ex.file, "%s",
-	         ctx->source != NULL ? ctx->source : "");
+	exercise_renew(&ctx->ses.ex);
+	ctx->ses.ex.loading = loading;
+	ctx->ses.ex.state = EX_HEADER;
+	snprintf(ctx->ses.ex.file, sizeof ctx->ses.ex.file, "%s",
+	         ctx->io.source != NULL ? ctx->io.source : "");
 }
 
 /* argv[from..] up to the word `weight', joined into text, and the number
@@ -223,7 +223,7 @@ ex_limit(cmd_ctx *ctx, int argc, char **argv)
 	                          &w)) != CMD_OK ||
 	    (st = ex_value(ctx, (as_assess_var)var, text, &v)) != CMD_OK)
 		return st;
-	if (as_assess_add_limit(&ctx->ex.as, (as_assess_var)var,
+	if (as_assess_add_limit(&ctx->ses.ex.as, (as_assess_var)var,
 	                        argv[3][0] == '<', v, w, err, sizeof err) != 0)
 		return ctx_error(ctx, "exercise limit: %s", err);
 	return CMD_OK;
@@ -244,29 +244,29 @@ ex_prepare(cmd_ctx *ctx, int argc, char **argv)
 	    "TUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_") != strlen(nm))
 		return ctx_error(ctx, "exercise fault: name '%s': letters, digits, "
 		                 "- and _, at most %zu", nm, sizeof xf->name - 1);
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (strcmp(ctx->ex.fault[i].name, nm) == 0)
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		if (strcmp(ctx->ses.ex.fault[i].name, nm) == 0)
 			return ctx_error(ctx, "exercise fault: %s is already "
 			                 "prepared", nm);
-	if (ctx->ex.nfaults >= EX_FAULTS)
+	if (ctx->ses.ex.nfaults >= EX_FAULTS)
 		return ctx_error(ctx, "exercise fault: at most %d", EX_FAULTS);
-	xf = &ctx->ex.fault[ctx->ex.nfaults];
+	xf = &ctx->ses.ex.fault[ctx->ses.ex.nfaults];
 	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
 	    as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
 	                   sizeof err) != 0)
 		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
-	id = as_scenario_fault_add(ctx->sc, &xf->f, err, sizeof err);
+	id = as_scenario_fault_add(ctx->ses.sc, &xf->f, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
-	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->started &&
-	    as_sim_fault_add_id(ctx->sim, id, &xf->f, err, sizeof err) < 0) {
-		as_scenario_fault_clear(ctx->sc, id, NULL, 0);
+	if (ctx->ses.sim != NULL && !as_sim_metrics(ctx->ses.sim)->started &&
+	    as_sim_fault_add_id(ctx->ses.sim, id, &xf->f, err, sizeof err) < 0) {
+		as_scenario_fault_clear(ctx->ses.sc, id, NULL, 0);
 		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
 	}
 	snprintf(xf->name, sizeof xf->name, "%s", nm);
 	xf->id = id;
 	xf->revealed = 0;
-	ctx->ex.nfaults++;
+	ctx->ses.ex.nfaults++;
 	return CMD_OK;
 }
 
@@ -274,10 +274,10 @@ ex_prepare(cmd_ctx *ctx, int argc, char **argv)
 static void
 ex_show_rules(cmd_ctx *ctx)
 {
-	const as_assess *a = &ctx->ex.as;
+	const as_assess *a = &ctx->ses.ex.as;
 
-	for (int i = 0; i < ctx->ex.nobjectives; i++)
-		ctx_printf(ctx, "  objective: %s\n", ctx->ex.objective[i]);
+	for (int i = 0; i < ctx->ses.ex.nobjectives; i++)
+		ctx_printf(ctx, "  objective: %s\n", ctx->ses.ex.objective[i]);
 	for (int i = 0; i < a->nlimits; i++) {
 		double k;
 		const char *u = as_assess_var_unit(a->limit[i].var, &k);
@@ -305,8 +305,8 @@ ex_show_faults(cmd_ctx *ctx)
 	char words[600];
 	int hidden = 0;
 
-	for (int i = 0; i < ctx->ex.nfaults; i++) {
-		const ex_fault *xf = &ctx->ex.fault[i];
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++) {
+		const ex_fault *xf = &ctx->ses.ex.fault[i];
 
 		if (xf->id > 0 && exercise_fault_hidden(ctx, xf->id)) {
 			hidden++;
@@ -331,13 +331,13 @@ ex_show(cmd_ctx *ctx)
 		"none", "header read, not begun", "running", "ended"
 	};
 
-	if (ctx->ex.state == EX_NONE) {
+	if (ctx->ses.ex.state == EX_NONE) {
 		ctx_printf(ctx, "no exercise; 'exercise FILE' loads one\n");
 		return CMD_OK;
 	}
-	ctx_printf(ctx, "exercise: %s (%s)%s%s\n", ctx->ex.title[0] ?
-	           ctx->ex.title : "(untitled)", states[ctx->ex.state],
-	           ctx->ex.trainee[0] ? ", trainee " : "", ctx->ex.trainee);
+	ctx_printf(ctx, "exercise: %s (%s)%s%s\n", ctx->ses.ex.title[0] ?
+	           ctx->ses.ex.title : "(untitled)", states[ctx->ses.ex.state],
+	           ctx->ses.ex.trainee[0] ? ", trainee " : "", ctx->ses.ex.trainee);
 	ex_show_rules(ctx);
 	ex_show_faults(ctx);
 	return CMD_OK;
@@ -347,29 +347,29 @@ static int
 ex_begin(cmd_ctx *ctx)
 {
 	ex_open(ctx);
-	if (ctx->ex.state == EX_RUNNING)
+	if (ctx->ses.ex.state == EX_RUNNING)
 		return ctx_error(ctx, "exercise begin: the exercise is already "
 		                 "running; 'exercise end' ends it");
-	as_assess_begin(&ctx->ex.as);
-	as_assess_new_sim(&ctx->ex.as);
-	if (ctx->sim != NULL) {
+	as_assess_begin(&ctx->ses.ex.as);
+	as_assess_new_sim(&ctx->ses.ex.as);
+	if (ctx->ses.sim != NULL) {
 		/* the alarms already standing count from now */
 		as_sample smp;
 
-		as_sim_sample(ctx->sim, &smp);
-		ctx->ex.as.alarm_from = smp.t;
+		as_sim_sample(ctx->ses.sim, &smp);
+		ctx->ses.ex.as.alarm_from = smp.t;
 	}
-	ctx->ex.events_fed = ctx->sim != NULL ?
-	                     as_sim_event_count(ctx->sim) : 0;
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		ctx->ex.fault[i].revealed = 0;
-	ctx->ex.state = EX_RUNNING;
-	ctx_printf(ctx, "exercise begins: %s\n", ctx->ex.title[0] ?
-	           ctx->ex.title : "(untitled)");
+	ctx->ses.ex.events_fed = ctx->ses.sim != NULL ?
+	                     as_sim_event_count(ctx->ses.sim) : 0;
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		ctx->ses.ex.fault[i].revealed = 0;
+	ctx->ses.ex.state = EX_RUNNING;
+	ctx_printf(ctx, "exercise begins: %s\n", ctx->ses.ex.title[0] ?
+	           ctx->ses.ex.title : "(untitled)");
 	ex_show_rules(ctx);
-	if (ctx->ex.loading) {
+	if (ctx->ses.ex.loading) {
 		/* the header ends here: the trainee acts now */
-		ctx->ex.stop = 1;
+		ctx->ses.ex.stop = 1;
 		ctx->quit = 1;
 	}
 	return CMD_OK;
@@ -383,26 +383,26 @@ ex_carried(cmd_ctx *ctx, const char *verb)
 {
 	char now[640], file[640], what[96], was[96];
 	as_fault f, g;
-	int n = 0, nl = as_scenario_fault_count(ctx->loaded);
+	int n = 0, nl = as_scenario_fault_count(ctx->ses.loaded);
 
 	for (int i = 0; i < as_param_count(); i++) {
 		const char *name = as_param_at(i)->name;
 
-		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
-		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
-		    as_scenario_format(ctx->loaded, name, file, sizeof file) != 0 ||
+		if (as_scenario_same_at(ctx->ses.sc, ctx->ses.loaded, i) ||
+		    as_scenario_format(ctx->ses.sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->ses.loaded, name, file, sizeof file) != 0 ||
 		    strcmp(now, file) == 0)
 			continue;
 		ctx_printf(ctx, "exercise: %s %s %s (as loaded %s)\n", verb, name,
 		           now, file);
 		n++;
 	}
-	for (int i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
-		int id = as_scenario_fault_at(ctx->sc, i, &f), j;
+	for (int i = 0; i < as_scenario_fault_count(ctx->ses.sc); i++) {
+		int id = as_scenario_fault_at(ctx->ses.sc, i, &f), j;
 
 		as_fault_describe(&f, what, sizeof what);
 		for (j = 0; j < nl; j++) {
-			if (as_scenario_fault_at(ctx->loaded, j, &g) != id)
+			if (as_scenario_fault_at(ctx->ses.loaded, j, &g) != id)
 				continue;
 			as_fault_describe(&g, was, sizeof was);
 			if (strcmp(was, what) == 0)
@@ -430,7 +430,7 @@ ex_clean(cmd_ctx *ctx, int keep)
 	as_scenario *copy;
 	as_sim *fresh;
 
-	if (ctx->loaded == NULL)
+	if (ctx->ses.loaded == NULL)
 		return ctx_error(ctx, "exercise: out of memory");
 	if (keep) {
 		if (ex_carried(ctx, "kept") > 0)
@@ -441,15 +441,15 @@ ex_clean(cmd_ctx *ctx, int keep)
 	if (ex_carried(ctx, "dropped") > 0)
 		ctx_printf(ctx, "exercise: starts from scenario %s as loaded "
 		           "('exercise FILE --keep' keeps the settings)\n",
-		           as_scenario_name(ctx->loaded));
-	if ((copy = as_scenario_dup(ctx->loaded)) == NULL)
+		           as_scenario_name(ctx->ses.loaded));
+	if ((copy = as_scenario_dup(ctx->ses.loaded)) == NULL)
 		return ctx_error(ctx, "exercise: out of memory");
 	ctx_set_scenario(ctx, copy);
-	if ((fresh = as_sim_new(ctx->sc, err, sizeof err)) == NULL)
+	if ((fresh = as_sim_new(ctx->ses.sc, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "exercise: %s", err);
 	runs_abandon(ctx);
 	ctx_set_sim(ctx, fresh);
-	ctx->events_shown = as_sim_event_count(fresh);
+	ctx->ses.events_shown = as_sim_event_count(fresh);
 	return CMD_OK;
 }
 
@@ -458,20 +458,20 @@ ex_load(cmd_ctx *ctx, const char *path, int keep)
 {
 	int st;
 
-	if (ctx->ex.state == EX_RUNNING)
+	if (ctx->ses.ex.state == EX_RUNNING)
 		return ctx_error(ctx, "exercise: '%s' is running; 'exercise end' "
-		                 "first", ctx->ex.title);
+		                 "first", ctx->ses.ex.title);
 	ex_drop_faults(ctx);
 	if ((st = ex_clean(ctx, keep)) != CMD_OK)
 		return st;
-	ctx->ex.state = EX_NONE;
-	ctx->ex.nfaults = 0;
-	ctx->ex.loading = 1;
-	ctx->ex.stop = 0;
+	ctx->ses.ex.state = EX_NONE;
+	ctx->ses.ex.nfaults = 0;
+	ctx->ses.ex.loading = 1;
+	ctx->ses.ex.stop = 0;
 	st = script_run_file(ctx, path);
-	ctx->ex.loading = 0;
-	if (ctx->ex.stop) {
-		ctx->ex.stop = 0;
+	ctx->ses.ex.loading = 0;
+	if (ctx->ses.ex.stop) {
+		ctx->ses.ex.stop = 0;
 		ctx->quit = 0;
 		return st;
 	}
@@ -511,7 +511,7 @@ static int
 ex_directive(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *d = argv[1];
-	as_assess *a = &ctx->ex.as;
+	as_assess *a = &ctx->ses.ex.as;
 	char text[256], *end;
 	double v;
 	int st;
@@ -527,16 +527,16 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		                 "'help exercise'", d);
 	if (strcmp(d, "title") == 0 || strcmp(d, "objective") == 0) {
 		int obj = d[0] == 'o';
-		char *dst = obj ? ctx->ex.objective[ctx->ex.nobjectives] :
-		            ctx->ex.title;
+		char *dst = obj ? ctx->ses.ex.objective[ctx->ses.ex.nobjectives] :
+		            ctx->ses.ex.title;
 
-		if (obj && ctx->ex.nobjectives >= EX_OBJECTIVES)
+		if (obj && ctx->ses.ex.nobjectives >= EX_OBJECTIVES)
 			return ctx_error(ctx, "exercise objective: at most %d",
 			                 EX_OBJECTIVES);
-		if (cmd_join(argc, argv, 2, dst, sizeof ctx->ex.title) != 0)
+		if (cmd_join(argc, argv, 2, dst, sizeof ctx->ses.ex.title) != 0)
 			return ctx_error(ctx, "exercise %s: longer than %zu "
-			                 "characters", d, sizeof ctx->ex.title - 1);
-		ctx->ex.nobjectives += obj;
+			                 "characters", d, sizeof ctx->ses.ex.title - 1);
+		ctx->ses.ex.nobjectives += obj;
 		return CMD_OK;
 	}
 	if (strcmp(d, "ack-within") == 0) {
@@ -559,7 +559,7 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 	if (strcmp(d, "results") == 0) {
 		if (argc != 3)
 			return ctx_error(ctx, "usage: exercise results FILE|off");
-		snprintf(ctx->ex.results, sizeof ctx->ex.results, "%s",
+		snprintf(ctx->ses.ex.results, sizeof ctx->ses.ex.results, "%s",
 		         strcmp(argv[2], "off") == 0 ? "" : argv[2]);
 		return CMD_OK;
 	}
@@ -621,7 +621,7 @@ ex_exercise(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "usage: exercise %s", d);
 		if (d[0] == 'b')
 			return ex_begin(ctx);
-		if (ctx->ex.state != EX_RUNNING)
+		if (ctx->ses.ex.state != EX_RUNNING)
 			return ctx_error(ctx, "exercise end: no exercise is running");
 		return exercise_finish(ctx, "exercise end");
 	}
@@ -639,14 +639,14 @@ ex_score(cmd_ctx *ctx, int argc, char **argv)
 {
 	(void)argc;
 	(void)argv;
-	if (ctx->ex.state < EX_RUNNING)
+	if (ctx->ses.ex.state < EX_RUNNING)
 		return ctx_error(ctx, "score: no exercise is being scored; "
 		                 "'exercise FILE' loads one, 'exercise begin' "
 		                 "starts the scoring");
-	if (ctx->ex.state == EX_RUNNING) {
+	if (ctx->ses.ex.state == EX_RUNNING) {
 		/* the time limit may end it here, which prints the score */
 		exercise_after_command(ctx);
-		if (ctx->ex.state == EX_ENDED)
+		if (ctx->ses.ex.state == EX_ENDED)
 			return CMD_OK;
 	}
 	exercise_print_score(ctx);
@@ -656,12 +656,12 @@ ex_score(cmd_ctx *ctx, int argc, char **argv)
 static int
 ex_trainee(cmd_ctx *ctx, int argc, char **argv)
 {
-	char name[sizeof ctx->ex.trainee];
+	char name[sizeof ctx->ses.ex.trainee];
 
 	if (cmd_join(argc, argv, 1, name, sizeof name) != 0)
 		return ctx_error(ctx, "trainee: a name of at most %zu characters",
 		                 sizeof name - 1);
-	memcpy(ctx->ex.trainee, name, sizeof name);
+	memcpy(ctx->ses.ex.trainee, name, sizeof name);
 	ctx_info(ctx, "trainee: %s\n", name);
 	return CMD_OK;
 }

@@ -38,16 +38,16 @@ xf_find(cmd_ctx *ctx, const char *verb, const char *name)
 {
 	char list[160] = "";
 
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (strcmp(ctx->ex.fault[i].name, name) == 0)
-			return &ctx->ex.fault[i];
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (strlen(list) + strlen(ctx->ex.fault[i].name) + 3 < sizeof list) {
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		if (strcmp(ctx->ses.ex.fault[i].name, name) == 0)
+			return &ctx->ses.ex.fault[i];
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		if (strlen(list) + strlen(ctx->ses.ex.fault[i].name) + 3 < sizeof list) {
 			if (list[0] != '\0')
 				strcat(list, ", ");
-			strcat(list, ctx->ex.fault[i].name);
+			strcat(list, ctx->ses.ex.fault[i].name);
 		}
-	if (ctx->ex.nfaults == 0)
+	if (ctx->ses.ex.nfaults == 0)
 		ctx_error(ctx, "%s: the exercise has no prepared faults "
 		          "('exercise fault NAME ...' prepares one)", verb);
 	else
@@ -68,20 +68,20 @@ xf_do_arm(cmd_ctx *ctx, ex_fault *xf)
 {
 	char err[256], words[600];
 	as_sample smp;
-	int id, live = xf_under_way(ctx->sim);
+	int id, live = xf_under_way(ctx->ses.sim);
 
 	if (xf->id > 0)
 		return ctx_error(ctx, "arm: %s is armed already (#%d)", xf->name,
 		                 xf->id);
-	id = as_scenario_fault_add(ctx->sc, &xf->f, err, sizeof err);
+	id = as_scenario_fault_add(ctx->ses.sc, &xf->f, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "arm %s: %s", xf->name, err);
 	if (live)
-		as_sim_sample(ctx->sim, &smp);
+		as_sim_sample(ctx->ses.sim, &smp);
 	/* this start too, unless its trigger time has passed in it */
-	if ((ctx->sim != NULL && !as_sim_metrics(ctx->sim)->started) ||
+	if ((ctx->ses.sim != NULL && !as_sim_metrics(ctx->ses.sim)->started) ||
 	    (live && !(xf->f.trigger == AS_TRIG_AT && xf->f.at < smp.t)))
-		as_sim_fault_add_id(ctx->sim, id, &xf->f, err, sizeof err);
+		as_sim_fault_add_id(ctx->ses.sim, id, &xf->f, err, sizeof err);
 	xf->id = id;
 	as_fault_format(&xf->f, words, sizeof words);
 	ctx_info(ctx, "%s armed (#%d): %s, in every start\n", xf->name, id,
@@ -96,13 +96,13 @@ xf_do_fire(cmd_ctx *ctx, ex_fault *xf)
 	char err[256];
 	int id;
 
-	if (!xf_under_way(ctx->sim))
+	if (!xf_under_way(ctx->ses.sim))
 		return ctx_error(ctx, "fire %s: no start under way; 'start' "
 		                 "first, or 'arm %s' for its trigger", xf->name,
 		                 xf->name);
 	now.trigger = AS_TRIG_NOW;
 	now.at = 0.0;
-	id = as_sim_fault_add(ctx->sim, &now, err, sizeof err);
+	id = as_sim_fault_add(ctx->ses.sim, &now, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "fire %s: %s", xf->name, err);
 	xf->revealed = 1;
@@ -129,12 +129,12 @@ xf_arm(cmd_ctx *ctx, int argc, char **argv)
 		return xf_do_fire(ctx, xf);
 	if (xf->id == 0)
 		return ctx_error(ctx, "disarm: %s is not armed", xf->name);
-	as_scenario_fault_clear(ctx->sc, xf->id, NULL, 0);
-	if (ctx->sim != NULL)
-		as_sim_fault_clear(ctx->sim, xf->id, NULL, 0);
+	as_scenario_fault_clear(ctx->ses.sc, xf->id, NULL, 0);
+	if (ctx->ses.sim != NULL)
+		as_sim_fault_clear(ctx->ses.sim, xf->id, NULL, 0);
 	ctx_info(ctx, "%s disarmed (was #%d)\n", xf->name, xf->id);
 	xf->id = 0;
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
 	return CMD_OK;
 }

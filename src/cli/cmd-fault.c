@@ -66,7 +66,7 @@ flt_cylinders(const cmd_ctx *ctx)
 {
 	char buf[32];
 
-	if (as_scenario_format(ctx->sc, "engine.cylinders", buf,
+	if (as_scenario_format(ctx->ses.sc, "engine.cylinders", buf,
 	                       sizeof buf) != 0)
 		return 0;
 	return (int)strtol(buf, NULL, 10);
@@ -130,7 +130,7 @@ flt_crank_angle(cmd_ctx *ctx, int argc, char **argv)
 			                 "next start; it takes no trigger");
 	if (cmd_join(argc, argv, 2, text, sizeof text) != 0)
 		return ctx_error(ctx, "inject: value too long");
-	copy = as_scenario_dup(ctx->sc);
+	copy = as_scenario_dup(ctx->ses.sc);
 	if (copy == NULL)
 		return ctx_error(ctx, "out of memory");
 	if (as_scenario_set(copy, "engine.crank_angle", text, err,
@@ -163,7 +163,7 @@ flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 
 	if (need == 0)
 		return;
-	as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode);
+	as_scenario_format(ctx->ses.sc, "control.mode", mode, sizeof mode);
 	has = as_mode_flags(mode);
 	if (has >= 0 && ((unsigned)has & need) == 0)
 		ctx_info(ctx, "note: control.mode %s does not %s; the fault has "
@@ -203,7 +203,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	as_fault f;
 	as_sample smp;
 	char text[512], err[512], what[96], when[600];
-	int id, live = flt_under_way(ctx->sim), late = 0;
+	int id, live = flt_under_way(ctx->ses.sim), late = 0;
 	double now = 0.0;
 
 	if (ctx->trainee_view)
@@ -214,28 +214,28 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
 		return ctx_error(ctx, "inject: the fault is too long");
 	if (live) {
-		as_sim_sample(ctx->sim, &smp);
+		as_sim_sample(ctx->ses.sim, &smp);
 		now = smp.t;
 	}
 	if (as_fault_parse(text, flt_cylinders(ctx), now, &f, err,
 	                   sizeof err) != 0)
 		return flt_parse_error(ctx, argv[1], err);
-	if (f.kind == AS_FAULT_LEAK && ctx->sim != NULL) {
+	if (f.kind == AS_FAULT_LEAK && ctx->ses.sim != NULL) {
 		/* the leak is in the receiver in use now, and stays there for
 		 * every start, whichever is selected later */
 		as_receivers r;
 
-		as_sim_receivers(ctx->sim, &r);
+		as_sim_receivers(ctx->ses.sim, &r);
 		if (r.count == 2 && (r.use == 1 || r.use == 2))
 			f.term = r.use;
 	}
-	id = as_scenario_fault_add(ctx->sc, &f, err, sizeof err);
+	id = as_scenario_fault_add(ctx->ses.sc, &f, err, sizeof err);
 	if (id < 0)
 		return ctx_error(ctx, "inject %s: %s", argv[1], err);
 	late = live && f.trigger == AS_TRIG_AT && f.at < now;
-	if ((live && !late) || flt_not_started(ctx->sim)) {
-		if (as_sim_fault_add_id(ctx->sim, id, &f, err, sizeof err) < 0) {
-			as_scenario_fault_clear(ctx->sc, id, NULL, 0);
+	if ((live && !late) || flt_not_started(ctx->ses.sim)) {
+		if (as_sim_fault_add_id(ctx->ses.sim, id, &f, err, sizeof err) < 0) {
+			as_scenario_fault_clear(ctx->ses.sc, id, NULL, 0);
 			return ctx_error(ctx, "inject %s: %s", argv[1], err);
 		}
 	}
@@ -249,9 +249,9 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	/* a start under way logs the fault as it applies; one not yet
 	 * pressed logs it again when the button makes its own start, so its
 	 * arming here is no news (as `reset' treats its faults) */
-	if (ctx->sim != NULL && flt_not_started(ctx->sim))
-		ctx->events_shown = as_sim_event_count(ctx->sim);
-	else if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL && flt_not_started(ctx->ses.sim))
+		ctx->ses.events_shown = as_sim_event_count(ctx->ses.sim);
+	else if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
 	flt_mode_note(ctx, &f);
 	return CMD_OK;
@@ -292,7 +292,7 @@ flt_list_one(cmd_ctx *ctx, int id, const as_fault *f, int started)
 
 	as_fault_describe(f, what, sizeof what);
 	flt_trigger_text(f, when, sizeof when);
-	if (started && as_sim_fault_find(ctx->sim, id, &fi) == 0) {
+	if (started && as_sim_fault_find(ctx->ses.sim, id, &fi) == 0) {
 		state = flt_state_names[fi.state];
 		flt_when(&fi, when, sizeof when);
 	} else if (started) {
@@ -308,13 +308,13 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 	as_fault_info fi;
 	as_fault f;
 	char what[96], when[600];
-	int i, id, n = as_scenario_fault_count(ctx->sc), shown = 0, hidden = 0;
-	int started = ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
+	int i, id, n = as_scenario_fault_count(ctx->ses.sc), shown = 0, hidden = 0;
+	int started = ctx->ses.sim != NULL && as_sim_metrics(ctx->ses.sim)->started;
 
 	(void)argc;
 	(void)argv;
 	for (i = 0; i < n; i++) {
-		id = as_scenario_fault_at(ctx->sc, i, &f);
+		id = as_scenario_fault_at(ctx->ses.sc, i, &f);
 		if (exercise_fault_hidden(ctx, id)) {
 			hidden++;
 			continue;
@@ -324,12 +324,12 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 	}
 	/* a fault of this start alone (the dashboard's compare columns or
 	 * a library caller put it there): listed, marked as such */
-	for (i = 0; ctx->sim != NULL && i < as_sim_fault_count(ctx->sim); i++) {
+	for (i = 0; ctx->ses.sim != NULL && i < as_sim_fault_count(ctx->ses.sim); i++) {
 		int j, prepared = 0;
 
-		as_sim_fault_at(ctx->sim, i, &fi);
+		as_sim_fault_at(ctx->ses.sim, i, &fi);
 		for (j = 0; j < n; j++)
-			prepared |= as_scenario_fault_at(ctx->sc, j, NULL) == fi.id;
+			prepared |= as_scenario_fault_at(ctx->ses.sc, j, NULL) == fi.id;
 		if (prepared)
 			continue;
 		as_fault_describe(&fi.f, what, sizeof what);
@@ -364,17 +364,17 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "clear: '%s' is not a fault id; "
 			                 "'faults' lists them", a);
 	}
-	in_sim = ctx->sim != NULL && (id == -1 ?
-	         as_sim_fault_count(ctx->sim) > 0 :
-	         as_sim_fault_find(ctx->sim, (int)id, &fi) == 0);
-	if (as_scenario_fault_clear(ctx->sc, (int)id, err, sizeof err) > 0)
+	in_sim = ctx->ses.sim != NULL && (id == -1 ?
+	         as_sim_fault_count(ctx->ses.sim) > 0 :
+	         as_sim_fault_find(ctx->ses.sim, (int)id, &fi) == 0);
+	if (as_scenario_fault_clear(ctx->ses.sc, (int)id, err, sizeof err) > 0)
 		n++;
-	if (in_sim && as_sim_fault_clear(ctx->sim, (int)id, err,
+	if (in_sim && as_sim_fault_clear(ctx->ses.sim, (int)id, err,
 	                                 sizeof err) > 0)
 		n++;
 	if (n == 0 && id != -1)
 		return ctx_error(ctx, "no fault #%ld; 'faults' lists them", id);
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
 	return CMD_OK;
 }
@@ -408,8 +408,8 @@ cmd_fault_scenario(cmd_ctx *ctx, const char *cmd, int no_faults,
 {
 	*own = NULL;
 	if (!no_faults)
-		return ctx->sc;
-	*own = as_scenario_dup(ctx->sc);
+		return ctx->ses.sc;
+	*own = as_scenario_dup(ctx->ses.sc);
 	if (*own == NULL) {
 		ctx_error(ctx, "%s: out of memory", cmd);
 		return NULL;
@@ -423,15 +423,15 @@ cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
                 int csv)
 {
 	char line[1600], left[64] = "";
-	int n = as_scenario_fault_count(ctx->sc);
+	int n = as_scenario_fault_count(ctx->ses.sc);
 
 	as_scenario_faults_line(sc, line, sizeof line);
 	if (no_faults)
 		snprintf(left, sizeof left, " (--no-faults: %d prepared left out)",
 		         n);
 	if (csv) {
-		fprintf(ctx->err, "faults: %s%s\n", line, left);
-		fflush(ctx->err);
+		fprintf(ctx->io.err, "faults: %s%s\n", line, left);
+		fflush(ctx->io.err);
 	} else {
 		ctx_printf(ctx, "faults: %s%s\n", line, left);
 	}
@@ -440,9 +440,9 @@ cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
 static void
 flt_warn(cmd_ctx *ctx, const char *what, int id, const char *text)
 {
-	if (ctx->source != NULL)
-		fprintf(ctx->err, "%s:%ld: ", ctx->source, ctx->line);
-	fprintf(ctx->err, "save: warning: fault #%d (%s) %s\n", id, text, what);
+	if (ctx->io.source != NULL)
+		fprintf(ctx->io.err, "%s:%ld: ", ctx->io.source, ctx->io.line);
+	fprintf(ctx->io.err, "save: warning: fault #%d (%s) %s\n", id, text, what);
 }
 
 void
@@ -450,13 +450,13 @@ cmd_faults_save_warnings(cmd_ctx *ctx)
 {
 	as_fault_info fi;
 	char what[96];
-	int i, j, prepared, live = flt_under_way(ctx->sim);
+	int i, j, prepared, live = flt_under_way(ctx->ses.sim);
 
-	for (i = 0; ctx->sim != NULL && i < as_sim_fault_count(ctx->sim); i++) {
-		as_sim_fault_at(ctx->sim, i, &fi);
+	for (i = 0; ctx->ses.sim != NULL && i < as_sim_fault_count(ctx->ses.sim); i++) {
+		as_sim_fault_at(ctx->ses.sim, i, &fi);
 		as_fault_describe(&fi.f, what, sizeof what);
-		for (j = prepared = 0; j < as_scenario_fault_count(ctx->sc); j++)
-			prepared |= as_scenario_fault_at(ctx->sc, j, NULL) == fi.id;
+		for (j = prepared = 0; j < as_scenario_fault_count(ctx->ses.sc); j++)
+			prepared |= as_scenario_fault_at(ctx->ses.sc, j, NULL) == fi.id;
 		if (!prepared)
 			flt_warn(ctx, "belongs to this start alone; not saved", fi.id,
 			         what);
@@ -464,5 +464,5 @@ cmd_faults_save_warnings(cmd_ctx *ctx)
 			flt_warn(ctx, "is saved at its trigger; its state in the "
 			         "start under way is not", fi.id, what);
 	}
-	fflush(ctx->err);
+	fflush(ctx->io.err);
 }

@@ -43,7 +43,7 @@ const cmd_entry cmd_shutdown_entry = {
 	NULL, NULL
 };
 
-/* ctx->sim, or a fresh one at rest (before the first start) that the
+/* ctx->ses.sim, or a fresh one at rest (before the first start) that the
  * session then keeps, so what is set on it carries to the first start. */
 static as_sim *
 il_sim(cmd_ctx *ctx, int keep)
@@ -51,8 +51,8 @@ il_sim(cmd_ctx *ctx, int keep)
 	char err[256];
 	as_sim *s;
 
-	if (ctx->sim != NULL)
-		return ctx->sim;
+	if (ctx->ses.sim != NULL)
+		return ctx->ses.sim;
 	s = cmd_fresh_sim(ctx, err, sizeof err);
 	if (s == NULL) {
 		ctx_error(ctx, "%s", err);
@@ -117,7 +117,7 @@ il_list(cmd_ctx *ctx, int argc, char **argv)
 	for (int i = 0; i < AS_IL_COUNT; i++)
 		if (il[i].active)
 			ctx_printf(ctx, "%s: %s\n", il[i].name, il[i].reason);
-	if (s != ctx->sim)
+	if (s != ctx->ses.sim)
 		as_sim_free(s);
 	return CMD_OK;
 }
@@ -135,7 +135,7 @@ il_turning_gear(cmd_ctx *ctx, int argc, char **argv)
 			return CMD_ERROR;
 		ctx_printf(ctx, "turning gear %s\n", as_sim_turning_gear_engaged(s) ?
 		           "engaged" : "disengaged");
-		if (s != ctx->sim)
+		if (s != ctx->ses.sim)
 			as_sim_free(s);
 		return CMD_OK;
 	}
@@ -162,16 +162,16 @@ cmd_engine_busy(cmd_ctx *ctx, const char *what)
 	as_seq_state st;
 	char err[256];
 
-	if (ctx->sim == NULL)
+	if (ctx->ses.sim == NULL)
 		return CMD_OK;
-	st = as_sim_state(ctx->sim);
+	st = as_sim_state(ctx->ses.sim);
 	if ((st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
 	     st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING) &&
-	    as_sim_can_start(ctx->sim, err, sizeof err) != 0)
+	    as_sim_can_start(ctx->ses.sim, err, sizeof err) != 0)
 		/* the library's words: a start (or blow-through) under way */
 		return strcmp(what, "start") == 0 ? ctx_error(ctx, "%s", err) :
 		       ctx_error(ctx, "%s: %s", what, err);
-	as_sim_interlocks(ctx->sim, il, AS_IL_COUNT);
+	as_sim_interlocks(ctx->ses.sim, il, AS_IL_COUNT);
 	if (il[AS_IL_TURNING].active)
 		return ctx_error(ctx, "%s refused by the turning interlock: %s",
 		                 what, il[AS_IL_TURNING].reason);

@@ -95,7 +95,7 @@ wall_now(void)
 static int
 jr_start_number(const cmd_ctx *ctx)
 {
-	return ctx->runs != NULL ? ctx->runs->n + ctx->runs->pending : 0;
+	return ctx->ses.runs != NULL ? ctx->ses.runs->n + ctx->ses.runs->pending : 0;
 }
 
 static double
@@ -103,9 +103,9 @@ jr_sim_t(const cmd_ctx *ctx)
 {
 	as_sample smp;
 
-	if (ctx->sim == NULL)
+	if (ctx->ses.sim == NULL)
 		return 0.0;
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	return smp.t;
 }
 
@@ -152,15 +152,15 @@ jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
 {
 	int n;
 
-	if (ctx->sim == NULL)
+	if (ctx->ses.sim == NULL)
 		return;
-	if (ctx->sim != j->sim) {
-		j->sim = ctx->sim;
+	if (ctx->ses.sim != j->sim) {
+		j->sim = ctx->ses.sim;
 		j->events_written = 0;
 	}
-	n = as_sim_event_count(ctx->sim);
+	n = as_sim_event_count(ctx->ses.sim);
 	for (; j->events_written < n; j->events_written++)
-		fn(ctx, ud, as_sim_event_at(ctx->sim, j->events_written));
+		fn(ctx, ud, as_sim_event_at(ctx->ses.sim, j->events_written));
 }
 
 /* An event's text as one field: tab, newline, CR and backslash
@@ -211,8 +211,8 @@ journal_restored(cmd_ctx *ctx)
 		return;
 	/* the restored log up to where the session had shown it is history,
 	 * not news */
-	j->sim = ctx->sim;
-	j->events_written = ctx->events_shown;
+	j->sim = ctx->ses.sim;
+	j->events_written = ctx->ses.events_shown;
 }
 
 /* The folder a script's relative `source' and `exercise' paths start
@@ -383,8 +383,8 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 	}
 	snprintf(j->path, sizeof j->path, "%s", argv[1]);
 	j->wall0 = wall_now();
-	j->sim = ctx->sim;
-	j->events_written = ctx->sim != NULL ? as_sim_event_count(ctx->sim) : 0;
+	j->sim = ctx->ses.sim;
+	j->events_written = ctx->ses.sim != NULL ? as_sim_event_count(ctx->ses.sim) : 0;
 	ctx->journal = j;
 	jr_line(j, "%s\n", JOURNAL_MAGIC);
 	jr_line(j, "session\t%s\n", snap_path);
@@ -587,8 +587,8 @@ rp_session(cmd_ctx *ctx, journal_replay *r, const char *named)
 	snap_free(&s);
 	if (rc != 0)
 		return ctx_error(ctx, "replay: out of memory");
-	r->cursor.sim = ctx->sim;
-	r->cursor.events_written = ctx->events_shown;
+	r->cursor.sim = ctx->ses.sim;
+	r->cursor.events_written = ctx->ses.events_shown;
 	return CMD_OK;
 }
 
@@ -690,8 +690,8 @@ journal_replay_open(cmd_ctx *ctx, const char *path)
 	r->want_st = 0;
 	r->got_st = CMD_OK;
 	r->cursor.cursor = 1;
-	r->old_source = ctx->source;
-	r->old_line = ctx->line;
+	r->old_source = ctx->io.source;
+	r->old_line = ctx->io.line;
 	/* the cursor stands in for a journal while the commands run, so a
 	 * `restore' among them moves it as it moved the recording's */
 	ctx->journal = &r->cursor;
@@ -786,8 +786,8 @@ rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
 	int oview = ctx->trainee_view, oorigin = ctx->origin;
 	const char *odir = ctx->script_dir;
 
-	ctx->source = r->path;
-	ctx->line = r->line;
+	ctx->io.source = r->path;
+	ctx->io.line = r->line;
 	ctx->script_dir = r->dir[0] != '\0' ? r->dir : NULL;
 	if (by > 0) {
 		ctx->trainee_view = 1;
@@ -797,8 +797,8 @@ rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
 	ctx->trainee_view = oview;
 	ctx->origin = oorigin;
 	ctx->script_dir = odir;
-	ctx->source = r->old_source;
-	ctx->line = r->old_line;
+	ctx->io.source = r->old_source;
+	ctx->io.line = r->old_line;
 }
 
 int
@@ -894,8 +894,8 @@ journal_replay_close(cmd_ctx *ctx, journal_replay *r)
 		return;
 	if (ctx->journal == &r->cursor)
 		ctx->journal = NULL;
-	ctx->source = r->old_source;
-	ctx->line = r->old_line;
+	ctx->io.source = r->old_source;
+	ctx->io.line = r->old_line;
 	rp_free(r);
 }
 

@@ -245,7 +245,7 @@ plot_emit(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
 	t.width = o->width;
 	t.height = o->height;
 	t.utf8 = plot_utf8();
-	t.colour = t.utf8 && isatty(fileno(ctx->out));
+	t.colour = t.utf8 && isatty(fileno(ctx->io.out));
 	if ((text = plot_render_text(f, &t, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "%s: %s", cmd, err);
 	ctx_printf(ctx, "%s", text);
@@ -260,10 +260,10 @@ plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	const plot_qty *q[PLOT_MAX_SERIES];
 	int axis[PLOT_MAX_SERIES], n, number;
 
-	if (ctx->sim == NULL || ps == NULL || ps->n == 0)
+	if (ctx->ses.sim == NULL || ps == NULL || ps->n == 0)
 		return ctx_error(ctx, "plot: no start has run in this session; "
 		                 "'start' and 'run' first");
-	number = ctx->runs != NULL ? ctx->runs->n + (ctx->runs->pending != 0)
+	number = ctx->ses.runs != NULL ? ctx->ses.runs->n + (ctx->ses.runs->pending != 0)
 	                           : 1;
 	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, f)) < 0)
 		return CMD_ERROR;

@@ -25,7 +25,7 @@ const cmd_entry cmd_remark_entry = {
 static void
 rm_list(cmd_ctx *ctx)
 {
-	const ex_log *lg = &ctx->ex.log;
+	const ex_log *lg = &ctx->ses.ex.log;
 	char when[96];
 
 	if (lg->nremarks == 0) {
@@ -43,7 +43,7 @@ static int
 rm_remark(cmd_ctx *ctx, int argc, char **argv)
 {
 	char text[EX_REMARK_LEN + 2], err[128], when[96];
-	const ex_log *lg = &ctx->ex.log;
+	const ex_log *lg = &ctx->ses.ex.log;
 
 	if (argc == 1) {
 		rm_list(ctx);

@@ -90,7 +90,7 @@ rep_suggest(const char *name)
 static int
 rep_need_start(cmd_ctx *ctx)
 {
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		return CMD_OK;
 	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
 }
@@ -138,7 +138,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	csv = opt.opt == &rep_opt_csv;
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
-	m = as_sim_metrics(ctx->sim);
+	m = as_sim_metrics(ctx->ses.sim);
 	if (csv) {
 		char row[2048];
 
@@ -171,7 +171,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	}
 	/* at the outcome, before the valve has shut: the air figures still
 	 * move, and the start's record (runs, debrief) waits for them */
-	if (m->ended && !as_sim_air_final(ctx->sim))
+	if (m->ended && !as_sim_air_final(ctx->ses.sim))
 		ctx_printf(ctx, "(the release valve is still closing: the air and "
 		           "bottle figures are not final; run on)\n");
 	return CMD_OK;
@@ -292,15 +292,15 @@ rep_campaign_value(cmd_ctx *ctx, const char *name, double *v)
 		                 "use campaign.starts_ok, campaign.starts or "
 		                 "campaign.air_used_kg, or campaign.MODE.LOGIC."
 		                 "starts_ok (onoff.time)", name);
-	if (ctx->ncampaigns == 0)
+	if (ctx->ses.ncampaigns == 0)
 		return ctx_error(ctx, "expect: no campaign yet; run 'campaign' "
 		                 "first");
 	if (klen == 0)
-		c = &ctx->campaigns[0];
-	for (i = 1; c == NULL && i < ctx->ncampaigns; i++)
-		if (strlen(ctx->campaigns[i].key) == klen - 1 &&
-		    strncmp(ctx->campaigns[i].key, name + 9, klen - 1) == 0)
-			c = &ctx->campaigns[i];
+		c = &ctx->ses.campaigns[0];
+	for (i = 1; c == NULL && i < ctx->ses.ncampaigns; i++)
+		if (strlen(ctx->ses.campaigns[i].key) == klen - 1 &&
+		    strncmp(ctx->ses.campaigns[i].key, name + 9, klen - 1) == 0)
+			c = &ctx->ses.campaigns[i];
 	if (c == NULL)
 		return ctx_error(ctx, "expect: no campaign '%.*s' in this "
 		                 "session (give MODE.LOGIC, such as onoff.time)",
@@ -379,7 +379,7 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 		                 name, rep_suggest(name));
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
-	kind = as_metric_get(as_sim_metrics(ctx->sim), name, &v, &text);
+	kind = as_metric_get(as_sim_metrics(ctx->ses.sim), name, &v, &text);
 	if (kind == 0)
 		return ctx_error(ctx, "unknown metric '%s'", name);
 	/* the check as written, for a failure: argv[4] is a unit or absent */

@@ -109,7 +109,7 @@ scn_show_one(cmd_ctx *ctx, const as_param_info *pi, int width)
 {
 	char val[640], def[640], range[160];
 
-	if (as_scenario_show(ctx->sc, pi->name, val, sizeof val) != 0)
+	if (as_scenario_show(ctx->ses.sc, pi->name, val, sizeof val) != 0)
 		snprintf(val, sizeof val, "?");
 	scn_format_si(pi, pi->def, 1, def, sizeof def);
 	scn_range(pi, range, sizeof range);
@@ -163,10 +163,10 @@ scn_bottle_note(cmd_ctx *ctx, const char *name)
 {
 	as_bottle b;
 
-	if (ctx->sim == NULL || (strcmp(name, "tank.pressure") != 0 &&
+	if (ctx->ses.sim == NULL || (strcmp(name, "tank.pressure") != 0 &&
 	    strcmp(name, "tank.temperature") != 0))
 		return;
-	as_sim_bottle(ctx->sim, 0, &b);
+	as_sim_bottle(ctx->ses.sim, 0, &b);
 	if (b.starts > 0)
 		ctx_info(ctx, "note: the bottle stands at %.2f bar after %d "
 		         "start%s; 'refill' or 'reset' fills it to tank.pressure\n",
@@ -190,23 +190,23 @@ scn_set(cmd_ctx *ctx, int argc, char **argv)
 		                 "'%s'?", argv[1], as_param_suggest(argv[1]));
 	if (cmd_join(argc, argv, 2, value, sizeof value) != 0)
 		return ctx_error(ctx, "value too long");
-	copy = as_scenario_dup(ctx->sc);
+	copy = as_scenario_dup(ctx->ses.sc);
 	if (copy == NULL)
 		return ctx_error(ctx, "out of memory");
 	if (as_scenario_set(copy, pi->name, value, err, sizeof err) != 0) {
 		as_scenario_free(copy);
 		return ctx_error(ctx, "%s", err);
 	}
-	if (as_scenario_show(ctx->sc, pi->name, was, sizeof was) != 0)
+	if (as_scenario_show(ctx->ses.sc, pi->name, was, sizeof was) != 0)
 		snprintf(was, sizeof was, "?");
 	ctx_set_scenario(ctx, copy);
 	/* a person at the prompt sees what the value became in the display
 	 * unit ("30 bar" typed as "435 psi"); scripts and -q stay silent, so
 	 * their transcripts do not change */
-	if (ctx->interactive && ctx->source == NULL && !ctx->quiet &&
-	    as_scenario_show(ctx->sc, pi->name, now, sizeof now) == 0)
+	if (ctx->io.interactive && ctx->io.source == NULL && !ctx->io.quiet &&
+	    as_scenario_show(ctx->ses.sc, pi->name, now, sizeof now) == 0)
 		ctx_printf(ctx, "%s = %s (was %s)\n", pi->name, now, was);
-	if (ctx->sim != NULL && !as_sim_metrics(ctx->sim)->ended)
+	if (ctx->ses.sim != NULL && !as_sim_metrics(ctx->ses.sim)->ended)
 		ctx_info(ctx, "note: %s applies from the next start\n",
 		         pi->name);
 	scn_bottle_note(ctx, pi->name);
@@ -232,7 +232,7 @@ scn_show(cmd_ctx *ctx, int argc, char **argv)
 		if (what == NULL)
 			;
 		else if (strcmp(what, "changed") == 0) {
-			if (!as_scenario_changed(ctx->sc, pi->name))
+			if (!as_scenario_changed(ctx->ses.sc, pi->name))
 				continue;
 		} else if (strncmp(pi->name, what, wl) != 0 ||
 		           pi->name[wl] != '.')

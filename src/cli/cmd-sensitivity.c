@@ -100,7 +100,7 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 			params[n++] = argv[i];
 		}
 	}
-	if (as_sensitivity_run(ctx->sc, argv[1], params, n, by, &s, err,
+	if (as_sensitivity_run(ctx->ses.sc, argv[1], params, n, by, &s, err,
 	                       sizeof err) != 0)
 		return ctx_error(ctx, "sensitivity: %s", err);
 	plot_store_sensitivity(ctx, &s);   /* for `plot sensitivity' */

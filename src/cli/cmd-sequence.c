@@ -79,18 +79,18 @@ seq_print_event(cmd_ctx *ctx, const as_event *ev)
 void
 cmd_print_new_events(cmd_ctx *ctx)
 {
-	int n = as_sim_event_count(ctx->sim);
+	int n = as_sim_event_count(ctx->ses.sim);
 
-	for (; ctx->events_shown < n; ctx->events_shown++)
-		if (!ctx->quiet && !ctx->event_pane)
-			seq_print_event(ctx, as_sim_event_at(ctx->sim,
-			                                     ctx->events_shown));
+	for (; ctx->ses.events_shown < n; ctx->ses.events_shown++)
+		if (!ctx->io.quiet && !ctx->io.event_pane)
+			seq_print_event(ctx, as_sim_event_at(ctx->ses.sim,
+			                                     ctx->ses.events_shown));
 }
 
 static int
 seq_need_start(cmd_ctx *ctx)
 {
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		return CMD_OK;
 	return ctx_error(ctx, "no start yet; use 'start' first");
 }
@@ -111,14 +111,14 @@ seq_next_bottle(const cmd_ctx *ctx, as_bottle *out)
 	 * its temperature too: the room warms it back (tank.heat_tau), and
 	 * a reset to the room's temperature at the same pressure would take
 	 * air out of it (campaigns keep that thesis's reset, Section 6.7.1) */
-	if (ctx->sim != NULL)
-		as_sim_bottle(ctx->sim, 1, &b);
+	if (ctx->ses.sim != NULL)
+		as_sim_bottle(ctx->ses.sim, 1, &b);
 	/* a bottle nothing has drawn on is full at tank.pressure as set now;
 	 * the plant's interlock state (turning gear, a pending re-purge) and
 	 * the gas in the manifold stay as they were; one that time has run
 	 * on (the compressor may have charged it) is carried as it is */
-	if (ctx->sim == NULL || (b.starts == 0 && b.purges == 0 && !b.own)) {
-		as_bottle_full(ctx->sc, &full);
+	if (ctx->ses.sim == NULL || (b.starts == 0 && b.purges == 0 && !b.own)) {
+		as_bottle_full(ctx->ses.sc, &full);
 		full.repurge = b.repurge;
 		full.turning_gear = b.turning_gear;
 		full.shutdown = b.shutdown;
@@ -139,8 +139,8 @@ cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen)
 	/* the low-air alarm's level, the least starting pressure: searched
 	 * once per change of the scenario (a failed search leaves the
 	 * break-away level, and as_sim_new says what is wrong) */
-	(void)as_scenario_least_start(ctx->sc, &least, err, errlen);
-	return as_sim_new_like(ctx->sc, &b, ctx->sim, err, errlen);
+	(void)as_scenario_least_start(ctx->ses.sc, &least, err, errlen);
+	return as_sim_new_like(ctx->ses.sc, &b, ctx->ses.sim, err, errlen);
 }
 
 as_sim *
@@ -244,14 +244,14 @@ seq_run_for(cmd_ctx *ctx, double amount, char *err, size_t errlen)
 	as_status rs;
 	double goal;
 
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	goal = smp.t + amount;
 	for (;;) {
-		rs = as_sim_run(ctx->sim, AS_RUN_TIME, amount, AS_EV_START, err,
+		rs = as_sim_run(ctx->ses.sim, AS_RUN_TIME, amount, AS_EV_START, err,
 		                errlen);
 		if (rs != AS_STOPPED)
 			return rs;
-		as_sim_sample(ctx->sim, &smp);
+		as_sim_sample(ctx->ses.sim, &smp);
 		amount = goal - smp.t;
 		if (!(amount > SEQ_TIME_EPS))
 			return AS_OK;
@@ -289,7 +289,7 @@ seq_run_until_time(cmd_ctx *ctx, double t_goal)
 		                 "number of seconds");
 	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	if (!(t_goal > smp.t))
 		return ctx_error(ctx, "run until %.17g s: the simulation is "
 		                 "already at %.17g s; give a later time", t_goal,
@@ -334,7 +334,7 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	if (kind == AS_RUN_EVENT)
 		amount = SEQ_MAX_RUN_S;   /* an event that never comes */
 	rs = kind == AS_RUN_TIME ? seq_run_for(ctx, amount, err, sizeof err) :
-	     as_sim_run(ctx->sim, kind, amount, (as_event_kind)until, err,
+	     as_sim_run(ctx->ses.sim, kind, amount, (as_event_kind)until, err,
 	                sizeof err);
 	return seq_after_run(ctx, rs, err);
 }
@@ -356,8 +356,8 @@ seq_after_run(cmd_ctx *ctx, as_status rs, const char *err)
 	if (rs == AS_INTERRUPTED) {
 		/* the terminal echoed ^C: start a fresh line */
 		ctx_printf(ctx, "%s%s (%s); the simulation stands there\n",
-		           ctx->interactive ? "\n" : "", err,
-		           as_seq_state_name(as_sim_state(ctx->sim)));
+		           ctx->io.interactive ? "\n" : "", err,
+		           as_seq_state_name(as_sim_state(ctx->ses.sim)));
 		return CMD_OK;
 	}
 	return ctx_error(ctx, "%s", err[0] != '\0' ? err : "run failed");
@@ -376,7 +376,7 @@ seq_step(cmd_ctx *ctx, int argc, char **argv)
 		return st;
 	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
-	return seq_after_run(ctx, as_sim_run(ctx->sim, kind, amount,
+	return seq_after_run(ctx, as_sim_run(ctx->ses.sim, kind, amount,
 	                                     AS_EV_COUNT, err, sizeof err), err);
 }
 
@@ -390,7 +390,7 @@ seq_stop(cmd_ctx *ctx, int argc, char **argv)
 	(void)argv;
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
-	if (as_sim_stop(ctx->sim, err, sizeof err) != 0)
+	if (as_sim_stop(ctx->ses.sim, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
 	cmd_print_new_events(ctx);
 	return CMD_OK;
@@ -412,14 +412,14 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	/* the plant nothing has happened to yet is made again by the next
 	 * start (or time run) from the settings as they are now: the gauges
 	 * read that one, the bottle the next start will use */
-	if (ctx->sim == NULL || cmd_sim_untouched(ctx->sim)) {
+	if (ctx->ses.sim == NULL || cmd_sim_untouched(ctx->ses.sim)) {
 		tmp = cmd_next_sim(ctx, err, sizeof err);
 		if (tmp == NULL)
 			return ctx_error(ctx, "%s", err);
 	}
-	as_sim_sample(tmp != NULL ? tmp : ctx->sim, &s);
-	gear = as_sim_turning_gear_engaged(tmp != NULL ? tmp : ctx->sim);
-	as_sim_receivers(tmp != NULL ? tmp : ctx->sim, &r);
+	as_sim_sample(tmp != NULL ? tmp : ctx->ses.sim, &s);
+	gear = as_sim_turning_gear_engaged(tmp != NULL ? tmp : ctx->ses.sim);
+	as_sim_receivers(tmp != NULL ? tmp : ctx->ses.sim, &r);
 	as_sim_free(tmp);
 	if (r.count == 2)   /* tank is the one in use */
 		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "
@@ -444,10 +444,10 @@ seq_events(cmd_ctx *ctx, int argc, char **argv)
 	(void)argv;
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
-	n = as_sim_event_count(ctx->sim);
+	n = as_sim_event_count(ctx->ses.sim);
 	for (i = 0; i < n; i++)      /* the trainee's: symptoms, no causes */
 		if (!ctx->trainee_view ||
-		    !as_event_is_cause(as_sim_event_at(ctx->sim, i)->kind))
-			seq_print_event(ctx, as_sim_event_at(ctx->sim, i));
+		    !as_event_is_cause(as_sim_event_at(ctx->ses.sim, i)->kind))
+			seq_print_event(ctx, as_sim_event_at(ctx->ses.sim, i));
 	return CMD_OK;
 }

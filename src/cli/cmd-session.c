@@ -80,7 +80,7 @@ static int
 ses_set(cmd_ctx *ctx, const char *name, const char *value)
 {
 	char err[512];
-	as_scenario *copy = as_scenario_dup(ctx->sc);
+	as_scenario *copy = as_scenario_dup(ctx->ses.sc);
 
 	if (copy == NULL)
 		return ctx_error(ctx, "out of memory");
@@ -89,8 +89,8 @@ ses_set(cmd_ctx *ctx, const char *name, const char *value)
 		return ctx_error(ctx, "%s", err);
 	}
 	ctx_set_scenario(ctx, copy);
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started &&
-	    !as_sim_metrics(ctx->sim)->ended)
+	if (ctx->ses.sim != NULL && as_sim_metrics(ctx->ses.sim)->started &&
+	    !as_sim_metrics(ctx->ses.sim)->ended)
 		ctx_info(ctx, "note: %s applies from the next start\n", name);
 	return CMD_OK;
 }
@@ -103,7 +103,7 @@ ses_show_or_set(cmd_ctx *ctx, int argc, char **argv, const char *name)
 
 	if (argc > 1)
 		return ses_set(ctx, name, argv[1]);
-	if (as_scenario_format(ctx->sc, name, val, sizeof val) != 0)
+	if (as_scenario_format(ctx->ses.sc, name, val, sizeof val) != 0)
 		return ctx_error(ctx, "%s: unknown parameter", name);
 	ctx_printf(ctx, "%s\n", val);
 	return CMD_OK;
@@ -115,9 +115,9 @@ ses_save(cmd_ctx *ctx, int argc, char **argv)
 	char err[512];
 
 	(void)argc;
-	if (as_scenario_save(ctx->sc, argv[1], err, sizeof err) != 0)
+	if (as_scenario_save(ctx->ses.sc, argv[1], err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
-	ctx_info(ctx, "saved scenario %s to %s\n", as_scenario_name(ctx->sc),
+	ctx_info(ctx, "saved scenario %s to %s\n", as_scenario_name(ctx->ses.sc),
 	         argv[1]);
 	cmd_faults_save_warnings(ctx);
 	return CMD_OK;
@@ -132,7 +132,7 @@ ses_rest(cmd_ctx *ctx)
 	char err[256];
 	/* the model of the simulation it replaces, when the scenario would
 	 * build the same one, is shared rather than built again */
-	as_sim *fresh = as_sim_new_like(ctx->sc, NULL, ctx->sim, err,
+	as_sim *fresh = as_sim_new_like(ctx->ses.sc, NULL, ctx->ses.sim, err,
 	                                sizeof err);
 
 	if (fresh == NULL)
@@ -140,7 +140,7 @@ ses_rest(cmd_ctx *ctx)
 	runs_abandon(ctx);
 	ctx_set_sim(ctx, fresh);
 	/* the armed faults' events are no news */
-	ctx->events_shown = as_sim_event_count(fresh);
+	ctx->ses.events_shown = as_sim_event_count(fresh);
 	return CMD_OK;
 }
 
@@ -156,9 +156,9 @@ ses_discards(cmd_ctx *ctx)
 	for (i = 0; i < as_param_count(); i++) {
 		const char *name = as_param_at(i)->name;
 
-		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
-		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
-		    as_scenario_format(ctx->loaded, name, file, sizeof file) != 0 ||
+		if (as_scenario_same_at(ctx->ses.sc, ctx->ses.loaded, i) ||
+		    as_scenario_format(ctx->ses.sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->ses.loaded, name, file, sizeof file) != 0 ||
 		    strcmp(now, file) == 0)
 			continue;
 		ctx_printf(ctx, "reset: discarded %s %s (back to %s)\n", name,
@@ -166,17 +166,17 @@ ses_discards(cmd_ctx *ctx)
 		n++;
 	}
 	/* the prepared faults the file does not have, as they are */
-	for (i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
-		id = as_scenario_fault_at(ctx->sc, i, &f);
+	for (i = 0; i < as_scenario_fault_count(ctx->ses.sc); i++) {
+		id = as_scenario_fault_at(ctx->ses.sc, i, &f);
 		as_fault_describe(&f, what, sizeof what);
-		for (j = 0; j < as_scenario_fault_count(ctx->loaded); j++) {
-			if (as_scenario_fault_at(ctx->loaded, j, &g) != id)
+		for (j = 0; j < as_scenario_fault_count(ctx->ses.loaded); j++) {
+			if (as_scenario_fault_at(ctx->ses.loaded, j, &g) != id)
 				continue;
 			as_fault_describe(&g, was, sizeof was);
 			if (strcmp(was, what) == 0)
 				break;
 		}
-		if (j < as_scenario_fault_count(ctx->loaded))
+		if (j < as_scenario_fault_count(ctx->ses.loaded))
 			continue;
 		ctx_printf(ctx, "reset: discarded fault #%d %s\n", id, what);
 		n++;
@@ -213,15 +213,15 @@ ses_reset(cmd_ctx *ctx, int argc, char **argv)
 	if (argc == 1) {
 		if ((st = ses_rest(ctx)) != CMD_OK)
 			return st;
-		as_scenario_format(ctx->sc, "tank.pressure", bar, sizeof bar);
+		as_scenario_format(ctx->ses.sc, "tank.pressure", bar, sizeof bar);
 		ctx_info(ctx, "reset: engine at rest, bottle full at %s; "
 		         "settings and %d fault%s kept ('reset --scenario' goes "
 		         "back to the file)\n", bar,
-		         as_scenario_fault_count(ctx->sc),
-		         as_scenario_fault_count(ctx->sc) == 1 ? "" : "s");
+		         as_scenario_fault_count(ctx->ses.sc),
+		         as_scenario_fault_count(ctx->ses.sc) == 1 ? "" : "s");
 		return CMD_OK;
 	}
-	if (ctx->loaded == NULL || (copy = as_scenario_dup(ctx->loaded)) == NULL)
+	if (ctx->ses.loaded == NULL || (copy = as_scenario_dup(ctx->ses.loaded)) == NULL)
 		return ctx_error(ctx, "out of memory");
 	if (ses_discards(ctx) == 0)
 		ctx_printf(ctx, "reset: nothing discarded: the scenario is as "
@@ -230,7 +230,7 @@ ses_reset(cmd_ctx *ctx, int argc, char **argv)
 	if ((st = ses_rest(ctx)) != CMD_OK)
 		return st;
 	ctx_info(ctx, "reset: scenario %s as loaded, engine at rest, bottle "
-	         "full\n", as_scenario_name(ctx->sc));
+	         "full\n", as_scenario_name(ctx->ses.sc));
 	return CMD_OK;
 }
 
@@ -242,9 +242,9 @@ ses_refill(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
-	if (ctx->sim != NULL && as_sim_refill(ctx->sim, err, sizeof err) != 0)
+	if (ctx->ses.sim != NULL && as_sim_refill(ctx->ses.sim, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
-	as_scenario_format(ctx->sc, "tank.pressure", bar, sizeof bar);
+	as_scenario_format(ctx->ses.sc, "tank.pressure", bar, sizeof bar);
 	ctx_info(ctx, "refill: bottle full at %s\n", bar);
 	return CMD_OK;
 }
@@ -281,7 +281,7 @@ ses_onerror(cmd_ctx *ctx, int argc, char **argv)
 static int
 ses_runs(cmd_ctx *ctx, int argc, char **argv)
 {
-	const runs_list *rl = ctx->runs;
+	const runs_list *rl = ctx->ses.runs;
 	char fo[32];
 	int i;
 

@@ -72,7 +72,7 @@ join_exec(cmd_ctx *ctx, int argc, char **argv)
 	if (share_path(ctx) != NULL)
 		return ctx_error(ctx, "join: this session is shared itself; "
 		                 "'share off' first");
-	fflush(ctx->out);
+	fflush(ctx->io.out);
 	if (tui_join(argv[1], msg, sizeof msg) != 0)
 		return ctx_error(ctx, "%s", msg);
 	if (msg[0] != '\0')

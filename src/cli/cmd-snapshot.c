@@ -263,8 +263,8 @@ snp_backtrack(cmd_ctx *ctx, int argc, char **argv)
 	} else {
 		return cmd_usage(ctx, &cmd_backtrack_entry);
 	}
-	if (ctx->sim != NULL)
-		snap_attach(ctx, ctx->sim);
+	if (ctx->ses.sim != NULL)
+		snap_attach(ctx, ctx->ses.sim);
 	cmd_join(argc, argv, 1, text, sizeof text);
 	ctx_info(ctx, "backtrack %s\n", text);
 	return CMD_OK;
@@ -278,11 +278,11 @@ snp_freeze(cmd_ctx *ctx, int argc, char **argv)
 	(void)argc;
 	(void)argv;
 	ctx->frozen = 1;
-	if (ctx->sim == NULL) {
+	if (ctx->ses.sim == NULL) {
 		ctx_info(ctx, "frozen before the first start; 'run' goes on\n");
 		return CMD_OK;
 	}
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	ctx_info(ctx, "frozen at t %.3f s (%s); 'run' goes on\n", smp.t,
 	         as_seq_state_name(smp.state));
 	return CMD_OK;

@@ -105,9 +105,9 @@ swp_show_progress(void *ud, int done, int total)
 	if (pct == p->last_pct && done != total)
 		return;
 	p->last_pct = pct;
-	fprintf(p->ctx->err, "\rsweep: %d of %d runs (%d %%)%s", done, total,
+	fprintf(p->ctx->io.err, "\rsweep: %d of %d runs (%d %%)%s", done, total,
 	        pct, done == total ? "\n" : "");
-	fflush(p->ctx->err);
+	fflush(p->ctx->io.err);
 }
 
 /* A word that is not an option or a new PARAM=SPEC continues the last
@@ -365,7 +365,7 @@ swp_faults_text(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
 	as_scenario_faults_line(sc, line, sizeof line);
 	if (no_faults)
 		snprintf(buf, len, "%s (--no-faults: %d prepared left out)", line,
-		         as_scenario_fault_count(ctx->sc));
+		         as_scenario_fault_count(ctx->ses.sc));
 	else
 		snprintf(buf, len, "%s", line);
 }
@@ -397,8 +397,8 @@ swp_shard_note(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
 	         to_err ? "standard output" : a->csv,
 	         to_err ? "" : " (and its .shard beside it)", in.shard_n);
 	if (to_err) {
-		fputs(note, ctx->err);
-		fflush(ctx->err);
+		fputs(note, ctx->io.err);
+		fflush(ctx->io.err);
 	} else {
 		ctx_printf(ctx, "%s", note);
 	}
@@ -494,7 +494,7 @@ swp_merge(cmd_ctx *ctx, swp_args *a)
 	as_sweep *sw;
 	int st;
 
-	sw = as_sweep_merge(ctx->sc, a->nfiles, a->files, faults, sizeof faults,
+	sw = as_sweep_merge(ctx->ses.sc, a->nfiles, a->files, faults, sizeof faults,
 	                    err, sizeof err);
 	if (sw == NULL)
 		return ctx_error(ctx, "%s", err);
@@ -503,8 +503,8 @@ swp_merge(cmd_ctx *ctx, swp_args *a)
 	a->campaign = in.campaign;
 	st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, NULL) : CMD_OK;
 	if (st == CMD_OK && a->csv != NULL && strcmp(a->csv, "-") == 0) {
-		fprintf(ctx->err, "faults: %s\n", faults);
-		fflush(ctx->err);
+		fprintf(ctx->io.err, "faults: %s\n", faults);
+		fflush(ctx->io.err);
 	} else if (st == CMD_OK) {
 		ctx_printf(ctx, "faults: %s\n", faults);
 	}
@@ -537,8 +537,8 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 		as_sweep_free(sw);
 		return st;
 	}
-	show = ctx->interactive && ctx->source == NULL && !ctx->quiet &&
-	       isatty(fileno(ctx->err));
+	show = ctx->io.interactive && ctx->io.source == NULL && !ctx->io.quiet &&
+	       isatty(fileno(ctx->io.err));
 	as_sweep_set_interrupt(sw, ctx->interrupt);
 	st = as_sweep_run(sw, show ? swp_show_progress : NULL, &prog, err,
 	                  sizeof err);
@@ -548,7 +548,7 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	}
 	/* Ctrl-C: the runs that completed, and the session goes on */
 	if (st != 0)
-		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->interactive ?
+		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->io.interactive ?
 		           "\n" : "", err);
 	sc = cmd_fault_scenario(ctx, "sweep", a->no_faults, &own);
 	if (sc == NULL) {

@@ -46,7 +46,7 @@ static const char trc_header[] =
 static int
 trc_start_number(const cmd_ctx *ctx)
 {
-	const runs_list *rl = ctx->runs;
+	const runs_list *rl = ctx->ses.runs;
 	int n = rl != NULL ? rl->n + (rl->pending != 0) : 0;
 
 	return n > 0 ? n : 1;
@@ -136,11 +136,11 @@ trc_trace(cmd_ctx *ctx, int argc, char **argv)
 	ctx->trace.write_failed = fputs(trc_header, fp) < 0;
 	ctx->trace.write_errno = errno;
 	snprintf(ctx->trace.origin, sizeof ctx->trace.origin, "%s",
-	         ctx->source != NULL ? ctx->source : "");
-	ctx->trace.origin_line = ctx->line;
+	         ctx->io.source != NULL ? ctx->io.source : "");
+	ctx->trace.origin_line = ctx->io.line;
 	snprintf(ctx->trace.path, sizeof ctx->trace.path, "%s", argv[1]);
-	if (ctx->sim != NULL)
-		trace_attach(ctx, ctx->sim);
+	if (ctx->ses.sim != NULL)
+		trace_attach(ctx, ctx->ses.sim);
 	ctx_info(ctx, "tracing to %s every %g s\n", argv[1], dt);
 	return st;
 }
@@ -181,22 +181,22 @@ int
 trace_close(cmd_ctx *ctx)
 {
 	ctx_trace *t = &ctx->trace;
-	const char *src = ctx->source;
-	long line = ctx->line;
+	const char *src = ctx->io.source;
+	long line = ctx->io.line;
 	char err[700];
 	int failed, kept, st = CMD_OK;
 
 	if (t->fp == NULL)
 		return CMD_OK;
-	if (ctx->sim != NULL)
-		as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
+	if (ctx->ses.sim != NULL)
+		as_sim_set_trace(ctx->ses.sim, NULL, NULL, 0.0);
 	failed = t->write_failed || ferror(t->fp);
 	if (trc_finish(t, !failed, &kept, err, sizeof err) != 0) {
 		/* at the end of the session no line asked for the close: the
 		 * `trace' line did */
-		if (ctx->source == NULL && t->origin[0] != '\0') {
-			ctx->source = t->origin;
-			ctx->line = t->origin_line;
+		if (ctx->io.source == NULL && t->origin[0] != '\0') {
+			ctx->io.source = t->origin;
+			ctx->io.line = t->origin_line;
 		}
 		if (failed)
 			st = ctx_error(ctx, "trace %s: write failed (%s); %s",
@@ -206,11 +206,11 @@ trace_close(cmd_ctx *ctx)
 		else
 			st = ctx_error(ctx, "trace %s%s", err, kept ? "; the "
 			               "file is as it was before the trace" : "");
-		ctx->source = src;
-		ctx->line = line;
+		ctx->io.source = src;
+		ctx->io.line = line;
 	}
-	if (ctx->sim != NULL)
-		trace_attach(ctx, ctx->sim);   /* on for `plot' alone */
+	if (ctx->ses.sim != NULL)
+		trace_attach(ctx, ctx->ses.sim);   /* on for `plot' alone */
 	return st;
 }
 
@@ -224,14 +224,14 @@ trace_failed(cmd_ctx *ctx)
 	int e = t->write_errno, kept = 0;
 	as_sample now = { 0 };
 
-	if (ctx->sim != NULL)
-		as_sim_sample(ctx->sim, &now);
+	if (ctx->ses.sim != NULL)
+		as_sim_sample(ctx->ses.sim, &now);
 	if (t->fp != NULL) {
-		if (ctx->sim != NULL)
-			as_sim_set_trace(ctx->sim, NULL, NULL, 0.0);
+		if (ctx->ses.sim != NULL)
+			as_sim_set_trace(ctx->ses.sim, NULL, NULL, 0.0);
 		trc_finish(t, 0, &kept, NULL, 0);
-		if (ctx->sim != NULL)
-			trace_attach(ctx, ctx->sim);
+		if (ctx->ses.sim != NULL)
+			trace_attach(ctx, ctx->ses.sim);
 	}
 	/* a file keeps what it held before the trace: half a trace is not
 	 * put in its place */

@@ -131,20 +131,20 @@ watch_batch(cmd_ctx *ctx)
 	/* `inject' before any start leaves an engine at rest that holds the
 	 * prepared faults but was never started: it is pressed here too, or
 	 * the loop would watch it stand still for an hour */
-	if (ctx->sim == NULL || !as_sim_metrics(ctx->sim)->started ||
-	    watch_done(ctx->sim)) {
+	if (ctx->ses.sim == NULL || !as_sim_metrics(ctx->ses.sim)->started ||
+	    watch_done(ctx->ses.sim)) {
 		st = cmd_execute(ctx, 1, av);
 		if (st != CMD_OK)
 			return st;
 	}
-	watch_line(ctx, "", ctx->sim);
-	while (!watch_done(ctx->sim)) {
-		if ((st = watch_second(ctx, ctx->sim)) != CMD_OK)
+	watch_line(ctx, "", ctx->ses.sim);
+	while (!watch_done(ctx->ses.sim)) {
+		if ((st = watch_second(ctx, ctx->ses.sim)) != CMD_OK)
 			return st;
-		watch_line(ctx, "", ctx->sim);
+		watch_line(ctx, "", ctx->ses.sim);
 	}
-	watch_outcome(ctx, "", ctx->sim);
-	ctx->events_shown = as_sim_event_count(ctx->sim);
+	watch_outcome(ctx, "", ctx->ses.sim);
+	ctx->ses.events_shown = as_sim_event_count(ctx->ses.sim);
 	return CMD_OK;
 }
 
@@ -156,7 +156,7 @@ watch_compare_batch(cmd_ctx *ctx, char **modes, int n, int no_faults)
 	int i, st = CMD_OK, busy = 1;
 
 	for (i = 0; i < n && st == CMD_OK; i++) {
-		as_scenario *sc = as_scenario_dup(ctx->sc);
+		as_scenario *sc = as_scenario_dup(ctx->ses.sc);
 
 		if (sc != NULL && no_faults)
 			as_scenario_fault_clear(sc, -1, NULL, 0);
@@ -275,7 +275,7 @@ watch_replay(cmd_ctx *ctx, const watch_args *a, int tty)
 	av[1] = a->replay;
 	if (!tty)
 		return cmd_execute(ctx, 2, av);
-	fflush(ctx->out);
+	fflush(ctx->io.out);
 	r = tui_replay(ctx, av[1], speed, err, sizeof err);
 	if (r < 0)
 		return ctx_error(ctx, "watch: %s", err);
@@ -299,7 +299,7 @@ watch_live(cmd_ctx *ctx, char **modes, int n, int no_faults, int tty)
 		       watch_batch(ctx);
 	/* the dashboard's columns follow the session's scenario, faults and
 	 * all (unless --no-faults), as its `:' commands change it */
-	fflush(ctx->out);
+	fflush(ctx->io.out);
 	if (tui_dashboard(ctx, n > 0 ? modes : NULL, n, no_faults, err,
 	                  sizeof err) != 0)
 		return ctx_error(ctx, "watch: %s", err);
@@ -311,7 +311,7 @@ watch_exec(cmd_ctx *ctx, int argc, char **argv)
 {
 	watch_args a;
 	int st, oview = ctx->trainee_view;
-	int tty = isatty(fileno(ctx->out)) && isatty(STDIN_FILENO);
+	int tty = isatty(fileno(ctx->io.out)) && isatty(STDIN_FILENO);
 
 	if (watch_read(ctx, argc, argv, &a) != CMD_OK)
 		return CMD_ERROR;

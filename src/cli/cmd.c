@@ -319,12 +319,12 @@ cmd_output_check(cmd_ctx *ctx, const cmd_entry *ce, int st)
 	int why;
 
 	errno = 0;
-	if (fflush(ctx->out) == 0 && !ferror(ctx->out))
+	if (fflush(ctx->io.out) == 0 && !ferror(ctx->io.out))
 		return st;
-	why = errno != 0 ? errno : ctx->out_errno;
-	__fpurge(ctx->out);
-	clearerr(ctx->out);
-	ctx->out_errno = 0;
+	why = errno != 0 ? errno : ctx->io.out_errno;
+	__fpurge(ctx->io.out);
+	clearerr(ctx->io.out);
+	ctx->io.out_errno = 0;
 	if (why != 0)
 		return ctx_error(ctx, "%s: standard output: cannot write: %s",
 		                 ce->name, strerror(why));

@@ -87,14 +87,14 @@ extern const cmd_entry cmd_compressor_entry, cmd_air_entry,
 	cmd_receiver_entry;   /* cmd-airplant.c */
 
 /* `exercise allow COMMAND...' (share_frame.c): the exercise lets a joined
- * trainee run these too (kept in ctx->ex, named as the table names them);
+ * trainee run these too (kept in ctx->ses.ex, named as the table names them);
  * refused for an unknown command and for those that stay the
  * instructor's (files, the terminal, sockets, many starts:
  * CMD_SANDBOX_REFUSED; quit).  CMD_OK or reported. */
 int share_exercise_allow(cmd_ctx *ctx, int argc, char **argv);
 
 /* A simulation at rest for the next start or blow-through: on the bottle
- * and the interlock state ctx->sim leaves (a full bottle when nothing has
+ * and the interlock state ctx->ses.sim leaves (a full bottle when nothing has
  * drawn on it), the low-air level searched (cmd-sequence.c).  NULL with
  * the reason. */
 /* Make sure there is a simulation: before the first start, one at rest
@@ -110,7 +110,7 @@ as_sim *cmd_fresh_sim(cmd_ctx *ctx, char *err, size_t errlen);
  * (status, the dashboard's gauges before it): not counted against the
  * fuzz sandbox's simulations. */
 as_sim *cmd_next_sim(cmd_ctx *ctx, char *err, size_t errlen);
-/* CMD_OK, or the error that the engine as it stands (ctx->sim) refuses
+/* CMD_OK, or the error that the engine as it stands (ctx->ses.sim) refuses
  * `what' with: a start or blow-through under way, the shaft turning
  * (cmd-interlock.c).  The rest of the interlocks are the fresh
  * simulation's, which has the scenario's settings as they are now. */
@@ -126,7 +126,7 @@ void cmd_help_item(cmd_ctx *ctx, int col, const char *head,
 void cmd_fault_help(cmd_ctx *ctx);
 
 /* The scenario a command that runs its own starts (campaign, compare,
- * size, sweep, watch compare) works on (cmd-fault.c): ctx->sc, or with
+ * size, sweep, watch compare) works on (cmd-fault.c): ctx->ses.sc, or with
  * no_faults a copy without the prepared faults, returned in *own too (the
  * caller frees it; NULL when no copy was made).  NULL: out of memory,
  * reported. */
@@ -143,7 +143,7 @@ void cmd_faults_line(cmd_ctx *ctx, const as_scenario *sc, int no_faults,
  * prepared ones have in a start under way. */
 void cmd_faults_save_warnings(cmd_ctx *ctx);
 
-/* Print the events of ctx->sim not yet shown (cmd-sequence.c). */
+/* Print the events of ctx->ses.sim not yet shown (cmd-sequence.c). */
 void cmd_print_new_events(cmd_ctx *ctx);
 
 int cmd_count(void);

@@ -133,19 +133,19 @@ cpl_args_clear(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
 	as_fault_info fi;
 	char id[16];
-	int i, n = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
+	int i, n = ctx->ses.sim != NULL ? as_sim_fault_count(ctx->ses.sim) : 0;
 
 	(void)w;
 	if (nw != 1)
 		return;
 	cpl_add(c, "all");
-	for (i = 0; i < as_scenario_fault_count(ctx->sc); i++) {
+	for (i = 0; i < as_scenario_fault_count(ctx->ses.sc); i++) {
 		snprintf(id, sizeof id, "%d",
-		         as_scenario_fault_at(ctx->sc, i, NULL));
+		         as_scenario_fault_at(ctx->ses.sc, i, NULL));
 		cpl_add(c, id);
 	}
 	for (i = 0; i < n; i++) {
-		as_sim_fault_at(ctx->sim, i, &fi);
+		as_sim_fault_at(ctx->ses.sim, i, &fi);
 		snprintf(id, sizeof id, "%d", fi.id);
 		cpl_add(c, id);
 	}
@@ -157,14 +157,14 @@ cpl_args_ack(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
 	as_alarm_info a;
 	char id[16];
-	int n = ctx->sim != NULL ? as_sim_alarm_count(ctx->sim) : 0;
+	int n = ctx->ses.sim != NULL ? as_sim_alarm_count(ctx->ses.sim) : 0;
 
 	(void)w;
 	if (nw != 1)
 		return;
 	cpl_add(c, "all");
 	for (int i = 0; i < n; i++) {
-		as_sim_alarm_at(ctx->sim, i, &a);
+		as_sim_alarm_at(ctx->ses.sim, i, &a);
 		if (!isnan(a.t_acked))
 			continue;
 		snprintf(id, sizeof id, "%d", a.id);

@@ -132,7 +132,7 @@ cpl_cylinders(cpl *c, const cmd_ctx *ctx)
 	char buf[32], num[12];
 	long i, n = 0;
 
-	if (as_scenario_format(ctx->sc, "engine.cylinders", buf, sizeof buf) == 0)
+	if (as_scenario_format(ctx->ses.sc, "engine.cylinders", buf, sizeof buf) == 0)
 		n = strtol(buf, NULL, 10);
 	if (comma != NULL) {
 		snprintf(c->head, sizeof c->head, "%.*s",

@@ -27,27 +27,27 @@ static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
 static void
 ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
 {
-	fflush(ctx->out);
-	if (ctx->source != NULL)
-		fprintf(ctx->err, "%s:%ld: ", ctx->source, ctx->line);
+	fflush(ctx->io.out);
+	if (ctx->io.source != NULL)
+		fprintf(ctx->io.err, "%s:%ld: ", ctx->io.source, ctx->io.line);
 	else
-		fputs("error: ", ctx->err);
-	vfprintf(ctx->err, fmt, ap);
-	fputc('\n', ctx->err);
-	fflush(ctx->err);
+		fputs("error: ", ctx->io.err);
+	vfprintf(ctx->io.err, fmt, ap);
+	fputc('\n', ctx->io.err);
+	fflush(ctx->io.err);
 }
 
 void
 ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
 {
 	memset(ctx, 0, sizeof *ctx);
-	ctx->sc = sc;
-	ctx->out = out;
-	ctx->err = err;
+	ctx->ses.sc = sc;
+	ctx->io.out = out;
+	ctx->io.err = err;
 	ctx->onerror = CTX_ONERROR_STOP;
 	ctx->trace.dt = 0.01;
 	ctx->interrupt = &ctx->own_interrupt;
-	exercise_init(&ctx->ex);
+	exercise_init(&ctx->ses.ex);
 	ctx_set_loaded(ctx);
 }
 
@@ -56,14 +56,14 @@ ctx_free(cmd_ctx *ctx)
 {
 	if (ctx->trace.fp != NULL)
 		trace_close(ctx);
-	as_sim_free(ctx->sim);
-	ctx->sim = NULL;
-	as_scenario_free(ctx->sc);
-	ctx->sc = NULL;
-	as_scenario_free(ctx->loaded);
-	ctx->loaded = NULL;
-	runs_free(ctx->runs);
-	ctx->runs = NULL;
+	as_sim_free(ctx->ses.sim);
+	ctx->ses.sim = NULL;
+	as_scenario_free(ctx->ses.sc);
+	ctx->ses.sc = NULL;
+	as_scenario_free(ctx->ses.loaded);
+	ctx->ses.loaded = NULL;
+	runs_free(ctx->ses.runs);
+	ctx->ses.runs = NULL;
 	plot_store_free(ctx->plots);
 	ctx->plots = NULL;
 	journal_close(ctx);
@@ -78,8 +78,8 @@ ctx_printf(cmd_ctx *ctx, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	if (vfprintf(ctx->out, fmt, ap) < 0 && ctx->out_errno == 0)
-		ctx->out_errno = errno;
+	if (vfprintf(ctx->io.out, fmt, ap) < 0 && ctx->io.out_errno == 0)
+		ctx->io.out_errno = errno;
 	va_end(ap);
 }
 
@@ -88,11 +88,11 @@ ctx_info(cmd_ctx *ctx, const char *fmt, ...)
 {
 	va_list ap;
 
-	if (ctx->quiet)
+	if (ctx->io.quiet)
 		return;
 	va_start(ap, fmt);
-	if (vfprintf(ctx->out, fmt, ap) < 0 && ctx->out_errno == 0)
-		ctx->out_errno = errno;
+	if (vfprintf(ctx->io.out, fmt, ap) < 0 && ctx->io.out_errno == 0)
+		ctx->io.out_errno = errno;
 	va_end(ap);
 }
 
@@ -121,15 +121,15 @@ ctx_fail(cmd_ctx *ctx, const char *fmt, ...)
 void
 ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 {
-	if (ctx->sim == sim)
+	if (ctx->ses.sim == sim)
 		return;
-	as_sim_free(ctx->sim);
-	ctx->sim = sim;
-	ctx->events_shown = 0;
+	as_sim_free(ctx->ses.sim);
+	ctx->ses.sim = sim;
+	ctx->ses.events_shown = 0;
 	/* the last start's record follows its simulation no more (a new one
 	 * may come to lie at the old one's address) */
-	if (ctx->runs != NULL)
-		ctx->runs->last_sim = NULL;
+	if (ctx->ses.runs != NULL)
+		ctx->ses.runs->last_sim = NULL;
 	if (sim != NULL) {
 		trace_attach(ctx, sim);
 		exercise_attach(ctx, sim);
@@ -141,17 +141,17 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 void
 ctx_set_scenario(cmd_ctx *ctx, as_scenario *sc)
 {
-	if (ctx->sc == sc)
+	if (ctx->ses.sc == sc)
 		return;
-	as_scenario_free(ctx->sc);
-	ctx->sc = sc;
+	as_scenario_free(ctx->ses.sc);
+	ctx->ses.sc = sc;
 }
 
 void
 ctx_set_loaded(cmd_ctx *ctx)
 {
-	as_scenario_free(ctx->loaded);
-	ctx->loaded = as_scenario_dup(ctx->sc);
+	as_scenario_free(ctx->ses.loaded);
+	ctx->ses.loaded = as_scenario_dup(ctx->ses.sc);
 }
 
 void
@@ -161,15 +161,15 @@ ctx_prompt(const cmd_ctx *ctx, char *buf, size_t len)
 	as_seq_state st = AS_SEQ_READY;
 	double t = 0.0;
 
-	if (as_scenario_format(ctx->sc, "control.mode", mode, sizeof mode) != 0)
+	if (as_scenario_format(ctx->ses.sc, "control.mode", mode, sizeof mode) != 0)
 		strcpy(mode, "?");
-	if (ctx->sim != NULL) {
+	if (ctx->ses.sim != NULL) {
 		as_sample smp;
 
-		as_sim_sample(ctx->sim, &smp);
+		as_sim_sample(ctx->ses.sim, &smp);
 		st = smp.state;
 		t = smp.t;
 	}
-	snprintf(buf, len, "%s %s %s %.1fs> ", as_scenario_name(ctx->sc),
+	snprintf(buf, len, "%s %s %s %.1fs> ", as_scenario_name(ctx->ses.sc),
 	         mode, as_seq_state_name(st), t);
 }

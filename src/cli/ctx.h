@@ -2,8 +2,13 @@
  * ctx.h - the command context: everything one command needs to run, and the
  * one place that decides where its output and errors go.
  *
- * A script, the REPL and (later) the dashboard or a socket each fill a
- * cmd_ctx their way; commands only ever see the context, so the command
+ * It is three parts: the session (session.h), the one value a snapshot
+ * copies; the output channel (outchan.h); and the front end's attachments
+ * (trace, interrupt, journal, snapshot store, plots, share, input, sandbox)
+ * that a copy of the session never carries.
+ *
+ * A script, the REPL, the dashboard or a socket each fill a cmd_ctx their
+ * way; commands only ever see the context, so the command
  * language runs on any channel.  Nothing here is global: two contexts can
  * live side by side.
  */
@@ -15,12 +20,8 @@
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
 #include "cli/exercise.h"
-
-#if defined(__GNUC__) || defined(__clang__)
-#define CTX_PRINTFLIKE(f, a) __attribute__((format(printf, f, a)))
-#else
-#define CTX_PRINTFLIKE(f, a)
-#endif
+#include "cli/outchan.h"
+#include "cli/session.h"
 
 /* Result of a command, and exit status of a script: the worst one wins. */
 enum cmd_status {
@@ -50,15 +51,6 @@ typedef struct ctx_trace {
 	int write_errno;        /* why, for the message */
 } ctx_trace;
 
-/* A campaign's count, kept for `expect campaign.NAME' (cmd-campaign.c
- * records, cmd-report.c reads). */
-#define CTX_CAMPAIGNS 16
-typedef struct ctx_campaign {
-	char key[48];           /* "onoff.time": its mode and fuel logic */
-	int starts_ok, starts;
-	double air_used_kg;     /* all its starts */
-} ctx_campaign;
-
 /* The fence the fuzz targets (fuzz/) run the command language in, so that
  * random input can neither touch the file system, wait on a terminal, a
  * socket or stdin, nor keep the engine busy: with `on', cmd_execute refuses
@@ -74,22 +66,11 @@ typedef struct ctx_sandbox {
 } ctx_sandbox;
 
 typedef struct cmd_ctx {
-	as_scenario *sc;        /* current scenario, owned; never NULL */
-	as_sim *sim;            /* current start, owned; NULL before the first */
-	int events_shown;       /* events of sim already printed by `run' */
+	cmd_session ses;        /* the session: one value, which snapshots,
+	                           backtrack points and restores copy whole
+	                           (session.h) */
+	out_chan io;            /* where output and errors go (outchan.h) */
 
-	FILE *out;              /* command output */
-	int out_errno;          /* errno of a failed write to out, until
-	                           the command's end reports it (cmd.c) */
-	FILE *err;              /* error messages */
-	const char *source;     /* script name for messages; NULL: typed at
-	                           the prompt, errors read `error: msg' */
-	long line;              /* line in source, 1-based */
-	int interactive;        /* a person at a terminal reads the output */
-	int quiet;              /* -q: no banner, no progress lines */
-	int event_pane;         /* the dashboard's event pane shows the
-	                           start's events: the commands it runs leave
-	                           them out of their output */
 	int onerror;            /* enum ctx_onerror */
 	int depth;              /* nesting of `source' */
 	const char *script_dir; /* folder of the script being run, which
@@ -100,14 +81,6 @@ typedef struct cmd_ctx {
 
 	ctx_trace trace;
 
-	/* the last campaign that ran to its end ([0]), then the last of each
-	 * mode and fuel logic; ncampaigns 0: none yet */
-	ctx_campaign campaigns[CTX_CAMPAIGNS];
-	int ncampaigns;
-
-	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
-	                           owned, may be NULL (out of memory) */
-	struct runs_list *runs; /* the starts of this session (runs.c) */
 	as_interrupt_flag *interrupt; /* set by SIGINT, or own_interrupt */
 	as_interrupt_flag own_interrupt; /* without a SIGINT handler (a
 	                            script file): set only by a failed trace
@@ -127,8 +100,6 @@ typedef struct cmd_ctx {
 	                           writes it on each command line */
 	int trainee_view;       /* `view trainee': the exercise's prepared
 	                           faults hidden until they act */
-	cmd_exercise ex;        /* the exercise and its assessment: one
-	                           plain value, copied whole by a snapshot */
 	struct share_server *share; /* `share': the socket trainees join
 	                            (share.c); NULL: not shared */
 	struct plot_store *plots; /* what `plot' draws (plot-store.c);
@@ -139,7 +110,7 @@ typedef struct cmd_ctx {
 
 /* Take ownership of sc (not NULL). */
 void ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err);
-/* Free the scenario and simulation and close the trace file. */
+/* Free the session and close the trace file and the attachments. */
 void ctx_free(cmd_ctx *ctx);
 
 /* Command output. */

@@ -19,7 +19,7 @@
 static int
 exl_starts(const cmd_ctx *ctx)
 {
-	return ctx->runs != NULL ? ctx->runs->n + ctx->runs->pending : 0;
+	return ctx->ses.runs != NULL ? ctx->ses.runs->n + ctx->ses.runs->pending : 0;
 }
 
 void
@@ -41,7 +41,7 @@ exercise_renew(cmd_exercise *ex)
 static void
 exl_blow_new(cmd_ctx *ctx)
 {
-	ex_log *lg = &ctx->ex.log;
+	ex_log *lg = &ctx->ses.ex.log;
 	ex_blow *b;
 	as_sample smp;
 
@@ -50,11 +50,11 @@ exl_blow_new(cmd_ctx *ctx)
 		return;
 	b = &lg->blow[lg->nblows];
 	memset(b, 0, sizeof *b);
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	b->after_start = exl_starts(ctx);
 	/* the state the purge button was pressed in: the last command's */
 	b->required = lg->repurge_was;
-	b->scored = ctx->ex.state == EX_RUNNING;
+	b->scored = ctx->ses.ex.state == EX_RUNNING;
 	/* its own clock starts at 0; seen later, its start is not known */
 	b->gas_from_lel = smp.t == 0.0 ? 100.0 * smp.gas_lel : NAN;
 	b->bottle_from_bar = smp.t == 0.0 ? 1e-5 * smp.p_tank : NAN;
@@ -66,16 +66,16 @@ static void
 exl_blow_refresh(cmd_ctx *ctx, ex_blow *b)
 {
 	as_sample smp;
-	int n = as_sim_event_count(ctx->sim);
+	int n = as_sim_event_count(ctx->ses.sim);
 
-	as_sim_sample(ctx->sim, &smp);
+	as_sim_sample(ctx->ses.sim, &smp);
 	b->t_s = smp.t;
 	b->revs = smp.purge_revs;
 	b->gas_lel = 100.0 * smp.gas_lel;
 	b->bottle_bar = 1e-5 * smp.p_tank;
 	b->air_kg = smp.air_used;
 	for (int i = 0; i < n && b->state == EX_BLOW_UNDER_WAY; i++) {
-		const as_event *ev = as_sim_event_at(ctx->sim, i);
+		const as_event *ev = as_sim_event_at(ctx->ses.sim, i);
 
 		if (ev->kind != AS_EV_BLOW_END && ev->kind != AS_EV_STOP)
 			continue;
@@ -97,19 +97,19 @@ exl_blow_refresh(cmd_ctx *ctx, ex_blow *b)
 void
 exercise_log_after_command(cmd_ctx *ctx)
 {
-	ex_log *lg = &ctx->ex.log;
+	ex_log *lg = &ctx->ses.ex.log;
 
-	if (ctx->sim == NULL)
+	if (ctx->ses.sim == NULL)
 		return;
 	if (!lg->sim_seen) {
 		lg->sim_seen = 1;
 		lg->blow_cur = -1;
-		if (as_sim_is_blow_through(ctx->sim))
+		if (as_sim_is_blow_through(ctx->ses.sim))
 			exl_blow_new(ctx);
 	}
 	if (lg->blow_cur >= 0 && lg->blow_cur < lg->nblows)
 		exl_blow_refresh(ctx, &lg->blow[lg->blow_cur]);
-	lg->repurge_was = as_sim_repurge_pending(ctx->sim);
+	lg->repurge_was = as_sim_repurge_pending(ctx->ses.sim);
 }
 
 void
@@ -153,7 +153,7 @@ exercise_remark_when(const ex_remark *r, char *buf, size_t len)
 int
 exercise_remark(cmd_ctx *ctx, const char *text, char *err, size_t errlen)
 {
-	ex_log *lg = &ctx->ex.log;
+	ex_log *lg = &ctx->ses.ex.log;
 	ex_remark *r;
 	as_sample smp;
 
@@ -172,12 +172,12 @@ exercise_remark(cmd_ctx *ctx, const char *text, char *err, size_t errlen)
 	r->start = exl_starts(ctx);
 	r->blow = lg->sim_seen && lg->blow_cur >= 0 ? lg->blow_cur + 1 : 0;
 	r->t_s = NAN;
-	if (ctx->sim != NULL) {
-		as_sim_sample(ctx->sim, &smp);
+	if (ctx->ses.sim != NULL) {
+		as_sim_sample(ctx->ses.sim, &smp);
 		r->t_s = smp.t;
 	}
-	r->elapsed_s = ctx->ex.state == EX_RUNNING ||
-	               ctx->ex.state == EX_ENDED ? ctx->ex.as.elapsed : NAN;
+	r->elapsed_s = ctx->ses.ex.state == EX_RUNNING ||
+	               ctx->ses.ex.state == EX_ENDED ? ctx->ses.ex.as.elapsed : NAN;
 	snprintf(r->text, sizeof r->text, "%s", text);
 	return 0;
 }

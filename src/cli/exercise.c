@@ -41,30 +41,30 @@ ex_reveal(cmd_ctx *ctx)
 {
 	as_fault_info fi;
 
-	for (int i = 0; i < ctx->ex.nfaults; i++) {
-		ex_fault *xf = &ctx->ex.fault[i];
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++) {
+		ex_fault *xf = &ctx->ses.ex.fault[i];
 
-		if (xf->id > 0 && as_sim_fault_find(ctx->sim, xf->id, &fi) == 0 &&
+		if (xf->id > 0 && as_sim_fault_find(ctx->ses.sim, xf->id, &fi) == 0 &&
 		    fi.state == AS_FAULT_ACTIVE)
 			xf->revealed = 1;
 	}
 }
 
-/* The events of ctx->sim up to time t, each once, in order. */
+/* The events of ctx->ses.sim up to time t, each once, in order. */
 static void
 ex_feed_events(cmd_ctx *ctx, double t)
 {
-	int n = as_sim_event_count(ctx->sim);
+	int n = as_sim_event_count(ctx->ses.sim);
 
-	while (ctx->ex.events_fed < n) {
-		const as_event *ev = as_sim_event_at(ctx->sim, ctx->ex.events_fed);
+	while (ctx->ses.ex.events_fed < n) {
+		const as_event *ev = as_sim_event_at(ctx->ses.sim, ctx->ses.ex.events_fed);
 
 		if (ev->t > t)
 			break;
-		as_assess_event(&ctx->ex.as, ev);
+		as_assess_event(&ctx->ses.ex.as, ev);
 		if (ev->kind == AS_EV_FAULT)
 			ex_reveal(ctx);
-		ctx->ex.events_fed++;
+		ctx->ses.ex.events_fed++;
 	}
 }
 
@@ -72,11 +72,11 @@ static void
 ex_feed_alarms(cmd_ctx *ctx, double now)
 {
 	as_alarm_info al;
-	int n = as_sim_alarm_count(ctx->sim);
+	int n = as_sim_alarm_count(ctx->ses.sim);
 
 	for (int i = 0; i < n; i++)
-		if (as_sim_alarm_at(ctx->sim, i, &al) == 0)
-			as_assess_alarm(&ctx->ex.as, &al, now);
+		if (as_sim_alarm_at(ctx->ses.sim, i, &al) == 0)
+			as_assess_alarm(&ctx->ses.ex.as, &al, now);
 }
 
 /* Each sample of the current simulation: the events before it first, so
@@ -87,20 +87,20 @@ ex_sink(void *ud, const as_sample *smp)
 {
 	cmd_ctx *ctx = ud;
 
-	if (ctx->ex.state != EX_RUNNING || ctx->sim == NULL)
+	if (ctx->ses.ex.state != EX_RUNNING || ctx->ses.sim == NULL)
 		return;
 	ex_feed_events(ctx, smp->t);
 	ex_feed_alarms(ctx, smp->t);
-	as_assess_sample(&ctx->ex.as, smp);
+	as_assess_sample(&ctx->ses.ex.as, smp);
 }
 
 void
 exercise_attach(cmd_ctx *ctx, as_sim *sim)
 {
 	as_sim_set_sink(sim, EX_SINK, ex_sink, ctx, EX_DT);
-	ctx->ex.events_fed = 0;
-	ctx->ex.log.sim_seen = 0;   /* exercise_log_after_command looks */
-	as_assess_new_sim(&ctx->ex.as);
+	ctx->ses.ex.events_fed = 0;
+	ctx->ses.ex.log.sim_seen = 0;   /* exercise_log_after_command looks */
+	as_assess_new_sim(&ctx->ses.ex.as);
 }
 
 /* A fault `clear' or `reset --scenario' took out of the scenario is
@@ -108,12 +108,12 @@ exercise_attach(cmd_ctx *ctx, as_sim *sim)
 static void
 ex_sync_faults(cmd_ctx *ctx)
 {
-	for (int i = 0; i < ctx->ex.nfaults; i++) {
-		ex_fault *xf = &ctx->ex.fault[i];
-		int j, n = as_scenario_fault_count(ctx->sc);
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++) {
+		ex_fault *xf = &ctx->ses.ex.fault[i];
+		int j, n = as_scenario_fault_count(ctx->ses.sc);
 
 		for (j = 0; xf->id > 0 && j < n; j++)
-			if (as_scenario_fault_at(ctx->sc, j, NULL) == xf->id)
+			if (as_scenario_fault_at(ctx->ses.sc, j, NULL) == xf->id)
 				break;
 		if (xf->id > 0 && j == n)
 			xf->id = 0;
@@ -127,14 +127,14 @@ exercise_after_command(cmd_ctx *ctx)
 
 	ex_sync_faults(ctx);
 	exercise_log_after_command(ctx);
-	if (ctx->ex.state != EX_RUNNING)
+	if (ctx->ses.ex.state != EX_RUNNING)
 		return;
-	if (ctx->sim != NULL) {
-		as_sim_sample(ctx->sim, &smp);
+	if (ctx->ses.sim != NULL) {
+		as_sim_sample(ctx->ses.sim, &smp);
 		ex_feed_events(ctx, INFINITY);
 		ex_feed_alarms(ctx, smp.t);
 	}
-	if (ctx->ex.as.timed_out)
+	if (ctx->ses.ex.as.timed_out)
 		exercise_finish(ctx, "time limit");
 }
 
@@ -143,10 +143,10 @@ exercise_start_attempt(cmd_ctx *ctx, const as_sim *fresh)
 {
 	as_interlock il[AS_IL_COUNT];
 
-	if (ctx->ex.state != EX_RUNNING)
+	if (ctx->ses.ex.state != EX_RUNNING)
 		return;
 	as_sim_interlocks(fresh, il, AS_IL_COUNT);
-	as_assess_start(&ctx->ex.as, il, AS_IL_COUNT,
+	as_assess_start(&ctx->ses.ex.as, il, AS_IL_COUNT,
 	                as_sim_repurge_pending(fresh));
 }
 
@@ -156,48 +156,48 @@ exercise_start_busy(cmd_ctx *ctx)
 	as_interlock il[AS_IL_COUNT];
 	as_seq_state st;
 
-	if (ctx->ex.state != EX_RUNNING || ctx->sim == NULL)
+	if (ctx->ses.ex.state != EX_RUNNING || ctx->ses.sim == NULL)
 		return;
-	st = as_sim_state(ctx->sim);
+	st = as_sim_state(ctx->ses.sim);
 	if (st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
 	    st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING)
 		return;
-	as_sim_interlocks(ctx->sim, il, AS_IL_COUNT);
-	as_assess_start(&ctx->ex.as, &il[AS_IL_TURNING], 1, 0);
+	as_sim_interlocks(ctx->ses.sim, il, AS_IL_COUNT);
+	as_assess_start(&ctx->ses.ex.as, &il[AS_IL_TURNING], 1, 0);
 }
 
 int
 exercise_fault_hidden(const cmd_ctx *ctx, int id)
 {
-	if (!ctx->trainee_view || ctx->ex.state == EX_NONE)
+	if (!ctx->trainee_view || ctx->ses.ex.state == EX_NONE)
 		return 0;
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (ctx->ex.fault[i].id == id)
-			return !ctx->ex.fault[i].revealed;
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		if (ctx->ses.ex.fault[i].id == id)
+			return !ctx->ses.ex.fault[i].revealed;
 	return 0;
 }
 
 int
 exercise_value(const cmd_ctx *ctx, const char *name, double *v)
 {
-	if (ctx->ex.state < EX_RUNNING)
+	if (ctx->ses.ex.state < EX_RUNNING)
 		return -1;
-	*v = strcmp(name, "penalty") == 0 ? as_assess_penalty(&ctx->ex.as) :
-	     as_assess_score(&ctx->ex.as);
+	*v = strcmp(name, "penalty") == 0 ? as_assess_penalty(&ctx->ses.ex.as) :
+	     as_assess_score(&ctx->ses.ex.as);
 	return 0;
 }
 
 void
 exercise_print_score(cmd_ctx *ctx)
 {
-	const as_assess *a = &ctx->ex.as;
+	const as_assess *a = &ctx->ses.ex.as;
 	char line[400], lim[48] = "";
 
 	if (isfinite(a->time_limit))
 		snprintf(lim, sizeof lim, " of %g s", a->time_limit);
-	ctx_printf(ctx, "exercise: %s%s%s\n", ctx->ex.title[0] ?
-	           ctx->ex.title : "(untitled)", ctx->ex.trainee[0] ?
-	           ", trainee " : "", ctx->ex.trainee);
+	ctx_printf(ctx, "exercise: %s%s%s\n", ctx->ses.ex.title[0] ?
+	           ctx->ses.ex.title : "(untitled)", ctx->ses.ex.trainee[0] ?
+	           ", trainee " : "", ctx->ses.ex.trainee);
 	ctx_printf(ctx, "  simulated time %.3f s%s, %d start%s\n", a->elapsed,
 	           lim, a->starts, a->starts == 1 ? "" : "s");
 	for (int i = 0; as_assess_line(a, i, line, sizeof line) == 0; i++)
@@ -205,7 +205,7 @@ exercise_print_score(cmd_ctx *ctx)
 	ctx_printf(ctx, "score: %.1f points of 100 (penalties %.1f points); "
 	           "%s (pass mark %g points)%s\n", as_assess_score(a),
 	           as_assess_penalty(a), as_assess_passed(a) ? "passed" :
-	           "not passed", a->pass, ctx->ex.state == EX_ENDED ? "" :
+	           "not passed", a->pass, ctx->ses.ex.state == EX_ENDED ? "" :
 	           "; the exercise goes on");
 }
 
@@ -244,7 +244,7 @@ ex_csv_field(char *buf, size_t len, const char *s)
 static int
 ex_append_csv(cmd_ctx *ctx)
 {
-	const as_assess *a = &ctx->ex.as;
+	const as_assess *a = &ctx->ses.ex.as;
 	char line[1400], when[32];
 	size_t o = 0;
 	struct stat st;
@@ -252,23 +252,23 @@ ex_append_csv(cmd_ctx *ctx)
 	struct tm tmv;
 	int fd, ok;
 
-	if (ctx->ex.results[0] == '\0')
+	if (ctx->ses.ex.results[0] == '\0')
 		return CMD_OK;
 	if (ctx->journal != NULL && ctx->journal->cursor) {
 		/* a replay checks a lesson, it is no new attempt: the class's
 		 * file keeps the one line the recording appended */
 		ctx_info(ctx, "result not appended to %s (a replay)\n",
-		         ctx->ex.results);
+		         ctx->ses.ex.results);
 		return CMD_OK;
 	}
 	gmtime_r(&now, &tmv);
 	strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tmv);
-	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.trainee[0] ?
-	                  ctx->ex.trainee : "-");
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ses.ex.trainee[0] ?
+	                  ctx->ses.ex.trainee : "-");
 	line[o++] = ',';
-	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.file);
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ses.ex.file);
 	line[o++] = ',';
-	o += ex_csv_field(line + o, sizeof line - o, ctx->ex.title);
+	o += ex_csv_field(line + o, sizeof line - o, ctx->ses.ex.title);
 	o += (size_t)snprintf(line + o, sizeof line - o, ",%s,%.3f,%d,%.1f,"
 	                      "%.1f,%s,", when, a->elapsed, a->starts,
 	                      as_assess_penalty(a), as_assess_score(a),
@@ -276,11 +276,11 @@ ex_append_csv(cmd_ctx *ctx)
 	                      "passed" : "not passed");
 	o += ex_csv_field(line + o, sizeof line - o, a->abort_reason);
 	snprintf(line + o, sizeof line - o, "\n");
-	fd = open(ctx->ex.results, O_WRONLY | O_APPEND | O_CREAT, 0644);
+	fd = open(ctx->ses.ex.results, O_WRONLY | O_APPEND | O_CREAT, 0644);
 	if (fd < 0)
 		return ctx_error(ctx, "exercise results: cannot open '%s': %s; "
 		                 "the score above is not recorded",
-		                 ctx->ex.results, strerror(errno));
+		                 ctx->ses.ex.results, strerror(errno));
 	ok = fstat(fd, &st) == 0;
 	if (ok && st.st_size == 0)
 		ok = write(fd, EX_CSV_HEADER, strlen(EX_CSV_HEADER)) ==
@@ -294,21 +294,21 @@ ex_append_csv(cmd_ctx *ctx)
 		close(fd);
 		return ctx_error(ctx, "exercise results: cannot write '%s': %s; "
 		                 "the score above is not recorded",
-		                 ctx->ex.results, strerror(e));
+		                 ctx->ses.ex.results, strerror(e));
 	}
 	if (close(fd) != 0)
 		return ctx_error(ctx, "exercise results: cannot write '%s': %s",
-		                 ctx->ex.results, strerror(errno));
-	ctx_info(ctx, "result appended to %s\n", ctx->ex.results);
+		                 ctx->ses.ex.results, strerror(errno));
+	ctx_info(ctx, "result appended to %s\n", ctx->ses.ex.results);
 	return CMD_OK;
 }
 
 int
 exercise_finish(cmd_ctx *ctx, const char *why)
 {
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		ex_feed_events(ctx, INFINITY);
-	ctx->ex.state = EX_ENDED;
+	ctx->ses.ex.state = EX_ENDED;
 	ctx_printf(ctx, "exercise ended (%s)\n", why);
 	exercise_print_score(ctx);
 	return ex_append_csv(ctx);

@@ -5,7 +5,7 @@
  *
  * cmd_exercise is one plain value inside cmd_ctx (no pointers), so that a
  * snapshot copies it with the session and a restore puts it back; a
- * restore that replaces ctx->sim through ctx_set_sim restores ctx->ex
+ * restore that replaces ctx->ses.sim through ctx_set_sim restores ctx->ses.ex
  * after it (ctx_set_sim starts the feed of a new simulation afresh).
  */
 #ifndef AS_CLI_EXERCISE_H
@@ -79,8 +79,8 @@ typedef struct ex_log {
 	ex_blow blow[EX_BLOWS];
 	int nblows;             /* kept */
 	int blows_total;        /* given */
-	int blow_cur;           /* blow[] of ctx->sim; -1: it is none */
-	int sim_seen;           /* ctx->sim was looked at (blow_cur holds) */
+	int blow_cur;           /* blow[] of ctx->ses.sim; -1: it is none */
+	int sim_seen;           /* ctx->ses.sim was looked at (blow_cur holds) */
 	int repurge_was;        /* a re-purge pending after the last command */
 	ex_remark remark[EX_REMARKS];
 	int nremarks;
@@ -101,7 +101,7 @@ typedef struct cmd_exercise {
 	int nfaults;
 	char allow[EX_ALLOW][24]; /* `exercise allow': command names */
 	int nallow;
-	int events_fed;         /* events of ctx->sim the assessment saw */
+	int events_fed;         /* events of ctx->ses.sim the assessment saw */
 	as_assess as;
 	ex_log log;             /* the session's blow-throughs, the remarks */
 } cmd_exercise;
@@ -123,7 +123,7 @@ void exercise_after_command(struct cmd_ctx *ctx);
 /* The start button is pressed on fresh (interlocks as they are): the
  * assessment counts a refusal or a start without the required purge. */
 void exercise_start_attempt(struct cmd_ctx *ctx, const as_sim *fresh);
-/* The start button is pressed on the engine as it stands (ctx->sim) and
+/* The start button is pressed on the engine as it stands (ctx->ses.sim) and
  * refused: the turning interlock counts (the shaft turning, a start or
  * blow-through not under way); pressing it during a start does not. */
 void exercise_start_busy(struct cmd_ctx *ctx);

@@ -127,7 +127,7 @@ plot_store_campaign(cmd_ctx *ctx, const as_campaign *c)
 	ps->camp_ok = ok;
 	ps->camp_m = m;
 	ps->camp_n = c->n;
-	if (as_scenario_format(ctx->sc, "control.mode", ps->camp_mode,
+	if (as_scenario_format(ctx->ses.sc, "control.mode", ps->camp_mode,
 	                       sizeof ps->camp_mode) != 0)
 		ps->camp_mode[0] = '\0';
 	ps->have_campaign = 1;
@@ -266,7 +266,7 @@ plot_store_size(cmd_ctx *ctx, const as_size_opts *o,
 	for (int i = 0; i < n; i++) {
 		if (modes != NULL)
 			snprintf(names[i], sizeof names[i], "%s", modes[i]);
-		else if (as_scenario_format(ctx->sc, "control.mode", names[i],
+		else if (as_scenario_format(ctx->ses.sc, "control.mode", names[i],
 		                            sizeof names[i]) != 0)
 			names[i][0] = '\0';
 		r[i] = res[i];
@@ -280,7 +280,7 @@ plot_store_size(cmd_ctx *ctx, const as_size_opts *o,
 	if (!isnan(o->p_from))
 		snprintf(ps->size_from, sizeof ps->size_from, "%g bar",
 		         o->p_from / 1e5);
-	else if (as_scenario_format(ctx->sc, "tank.pressure", ps->size_from,
+	else if (as_scenario_format(ctx->ses.sc, "tank.pressure", ps->size_from,
 	                            sizeof ps->size_from) != 0)
 		ps->size_from[0] = '\0';
 	ps->have_size = 1;

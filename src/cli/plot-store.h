@@ -58,7 +58,7 @@ typedef struct plot_store {
 /* The most rows of a sweep kept for `plot sweep'. */
 #define PLOT_SWEEP_MAX_ROWS 200000
 
-/* A sample of ctx->sim.  One at or before the last kept drops the later
+/* A sample of ctx->ses.sim.  One at or before the last kept drops the later
  * ones: a new start, or a snapshot restored, begins its own trace. */
 void plot_store_sample(cmd_ctx *ctx, const as_sample *s);
 void plot_store_compare(cmd_ctx *ctx, const as_compare *c);

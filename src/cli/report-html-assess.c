@@ -17,7 +17,7 @@
 int
 rh_have_assessment(const cmd_ctx *ctx)
 {
-	return ctx->ex.state == EX_RUNNING || ctx->ex.state == EX_ENDED;
+	return ctx->ses.ex.state == EX_RUNNING || ctx->ses.ex.state == EX_ENDED;
 }
 
 /* A row of two cells: a heading and its text. */
@@ -34,7 +34,7 @@ rh_pair(FILE *fp, const char *head, const char *text)
 static void
 rh_who(FILE *fp, const cmd_ctx *ctx)
 {
-	const cmd_exercise *ex = &ctx->ex;
+	const cmd_exercise *ex = &ctx->ses.ex;
 	const as_assess *a = &ex->as;
 	char buf[320];
 
@@ -43,7 +43,7 @@ rh_who(FILE *fp, const cmd_ctx *ctx)
 	        "(not named)");
 	rh_pair(fp, "Exercise", ex->title[0] ? ex->title : "(untitled)");
 	rh_pair(fp, "Exercise file", ex->file[0] ? ex->file : "(typed)");
-	rh_pair(fp, "Scenario", as_scenario_name(ctx->sc));
+	rh_pair(fp, "Scenario", as_scenario_name(ctx->ses.sc));
 	rh_pair(fp, "State", ex->state == EX_ENDED ? "ended: the score is "
 	        "final" : "under way: the score may still change");
 	if (isfinite(a->time_limit))
@@ -184,9 +184,9 @@ rh_assessment(FILE *fp, const cmd_ctx *ctx)
 {
 	fputs("<section id=\"assessment\">\n<h2>Assessment record</h2>\n", fp);
 	rh_who(fp, ctx);
-	rh_criteria(fp, &ctx->ex.as);
-	rh_blows(fp, &ctx->ex.log);
-	rh_remarks(fp, &ctx->ex.log);
-	rh_signatures(fp, &ctx->ex);
+	rh_criteria(fp, &ctx->ses.ex.as);
+	rh_blows(fp, &ctx->ses.ex.log);
+	rh_remarks(fp, &ctx->ses.ex.log);
+	rh_signatures(fp, &ctx->ses.ex);
 	fputs("</section>\n", fp);
 }

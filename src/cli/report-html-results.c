@@ -47,8 +47,8 @@ static int
 rh_build(cmd_ctx *ctx, int argc, char **argv, plot_fig *f, char *why,
          size_t len)
 {
-	FILE *was_err = ctx->err, *mf;
-	const char *was_source = ctx->source;
+	FILE *was_err = ctx->io.err, *mf;
+	const char *was_source = ctx->io.source;
 	char *msg = NULL;
 	size_t n = 0;
 	plot_req o;
@@ -58,11 +58,11 @@ rh_build(cmd_ctx *ctx, int argc, char **argv, plot_fig *f, char *why,
 		snprintf(why, len, "out of memory");
 		return CMD_ERROR;
 	}
-	ctx->err = mf;
-	ctx->source = NULL;
+	ctx->io.err = mf;
+	ctx->io.source = NULL;
 	st = plot_build(ctx, argc, argv, &o, f);
-	ctx->err = was_err;
-	ctx->source = was_source;
+	ctx->io.err = was_err;
+	ctx->io.source = was_source;
 	fclose(mf);
 	if (st != CMD_OK && msg != NULL) {
 		const char *m = strncmp(msg, "error: ", 7) == 0 ? msg + 7 : msg;

@@ -77,14 +77,14 @@ rh_events_open(FILE *fp)
 static int
 rh_current_number(const cmd_ctx *ctx, char *mode, size_t len)
 {
-	const runs_list *rl = ctx->runs;
+	const runs_list *rl = ctx->ses.runs;
 	int n = rl != NULL ? rl->n + (rl->pending != 0) : 0;
 
 	if (rl != NULL && rl->pending)
 		snprintf(mode, len, "%s", rl->mode);
-	else if (rl != NULL && rl->n > 0 && rl->last_sim == (const void *)ctx->sim)
+	else if (rl != NULL && rl->n > 0 && rl->last_sim == (const void *)ctx->ses.sim)
 		snprintf(mode, len, "%s", runs_at(rl, rl->n - 1)->mode);
-	else if (as_scenario_show(ctx->sc, "control.mode", mode, len) != 0)
+	else if (as_scenario_show(ctx->ses.sc, "control.mode", mode, len) != 0)
 		snprintf(mode, len, "?");
 	return n > 0 ? n : 1;
 }
@@ -92,9 +92,9 @@ rh_current_number(const cmd_ctx *ctx, char *mode, size_t len)
 int
 rh_current(FILE *fp, cmd_ctx *ctx)
 {
-	const as_metrics *m = as_sim_metrics(ctx->sim);
+	const as_metrics *m = as_sim_metrics(ctx->ses.sim);
 	char mode[32], outcome[200];
-	int n = as_sim_event_count(ctx->sim), plots = 0;
+	int n = as_sim_event_count(ctx->ses.sim), plots = 0;
 	int number = rh_current_number(ctx, mode, sizeof mode);
 
 	fputs("<section id=\"start\">\n<h2>", fp);
@@ -108,7 +108,7 @@ rh_current(FILE *fp, cmd_ctx *ctx)
 	fputs("<h3>Events</h3>\n", fp);
 	rh_events_open(fp);
 	for (int i = 0; i < n; i++)
-		rh_event_row(fp, as_sim_event_at(ctx->sim, i));
+		rh_event_row(fp, as_sim_event_at(ctx->ses.sim, i));
 	fputs("</table>\n<h3>Plots</h3>\n", fp);
 	plots += rh_plot(fp, ctx, "plot speed");
 	plots += rh_plot(fp, ctx, "plot bottle,pipe,starter");
@@ -121,12 +121,12 @@ rh_current(FILE *fp, cmd_ctx *ctx)
 int
 rh_earlier_count(const cmd_ctx *ctx)
 {
-	const runs_list *rl = ctx->runs;
+	const runs_list *rl = ctx->ses.runs;
 
 	if (rl == NULL)
 		return 0;
-	if (!rl->pending && rl->n > 0 && ctx->sim != NULL &&
-	    rl->last_sim == (const void *)ctx->sim)
+	if (!rl->pending && rl->n > 0 && ctx->ses.sim != NULL &&
+	    rl->last_sim == (const void *)ctx->ses.sim)
 		return rl->n - 1;
 	return rl->n;
 }
@@ -163,14 +163,14 @@ rh_earlier(FILE *fp, const cmd_ctx *ctx, int n)
 	fputs("<section id=\"starts\">\n<h2>Earlier starts</h2>\n", fp);
 	fputs("<p class=\"note\">Their metrics and events; the plots are the "
 	      "current start's only.</p>\n", fp);
-	for (int i = ctx->runs->first; i < n; i++)
-		rh_earlier_one(fp, ctx->runs, runs_at(ctx->runs, i));
+	for (int i = ctx->ses.runs->first; i < n; i++)
+		rh_earlier_one(fp, ctx->ses.runs, runs_at(ctx->ses.runs, i));
 	fputs("</section>\n", fp);
 }
 
 int
 rh_started(const cmd_ctx *ctx)
 {
-	return ctx->sim != NULL && as_sim_metrics(ctx->sim)->started;
+	return ctx->ses.sim != NULL && as_sim_metrics(ctx->ses.sim)->started;
 }
 

@@ -52,7 +52,7 @@ static const char *const rh_fault_states[] = {
 static void
 rh_head(FILE *fp, const cmd_ctx *ctx)
 {
-	const char *name = as_scenario_name(ctx->sc);
+	const char *name = as_scenario_name(ctx->ses.sc);
 
 	fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n"
 	      "<meta charset=\"utf-8\">\n<title>airstart report: ", fp);
@@ -86,13 +86,13 @@ rh_set_here(const cmd_ctx *ctx, const char *name, char *was, size_t len)
 {
 	char a[640];
 
-	if (ctx->loaded == NULL ||
-	    as_scenario_format(ctx->sc, name, a, sizeof a) != 0 ||
-	    as_scenario_format(ctx->loaded, name, was, len) != 0)
+	if (ctx->ses.loaded == NULL ||
+	    as_scenario_format(ctx->ses.sc, name, a, sizeof a) != 0 ||
+	    as_scenario_format(ctx->ses.loaded, name, was, len) != 0)
 		return 0;
 	if (strcmp(a, was) == 0)
 		return 0;
-	as_scenario_show(ctx->loaded, name, was, len);
+	as_scenario_show(ctx->ses.loaded, name, was, len);
 	return 1;
 }
 
@@ -106,26 +106,26 @@ rh_scenario(FILE *fp, const cmd_ctx *ctx)
 	const char *hdr[] = { "parameter", "value", "nominal", "from" };
 	int shown = 0;
 
-	if (as_scenario_show(ctx->sc, "control.mode", mode, sizeof mode) != 0)
+	if (as_scenario_show(ctx->ses.sc, "control.mode", mode, sizeof mode) != 0)
 		snprintf(mode, sizeof mode, "?");
-	if (as_scenario_show(ctx->sc, "fuel.logic", logic, sizeof logic) != 0)
+	if (as_scenario_show(ctx->ses.sc, "fuel.logic", logic, sizeof logic) != 0)
 		snprintf(logic, sizeof logic, "?");
 	fputs("<section id=\"scenario\">\n<h2>Scenario</h2>\n<p>", fp);
 	html_textf(fp, "Scenario %s, control mode %s, fuel logic %s.",
-	           as_scenario_name(ctx->sc), mode, logic);
+	           as_scenario_name(ctx->ses.sc), mode, logic);
 	fputs("</p>\n", fp);
 	for (int i = 0; i < as_param_count(); i++) {
 		const as_param_info *pi = as_param_at(i);
 		int here = rh_set_here(ctx, pi->name, was, sizeof was);
 		const char *cells[4];
 
-		if (!here && !as_scenario_changed(ctx->sc, pi->name))
+		if (!here && !as_scenario_changed(ctx->ses.sc, pi->name))
 			continue;
 		if (shown++ == 0) {
 			fputs("<table class=\"changes\">\n", fp);
 			html_row(fp, 1, 4, hdr);
 		}
-		if (as_scenario_show(ctx->sc, pi->name, now, sizeof now) != 0)
+		if (as_scenario_show(ctx->ses.sc, pi->name, now, sizeof now) != 0)
 			snprintf(now, sizeof now, "?");
 		rh_nominal(pi, nom, sizeof nom);
 		if (here)
@@ -155,9 +155,9 @@ rh_fault_state(const cmd_ctx *ctx, int id, const as_fault *f, char *buf,
 {
 	as_fault_info fi;
 
-	if (ctx->sim == NULL || !as_sim_metrics(ctx->sim)->started)
+	if (ctx->ses.sim == NULL || !as_sim_metrics(ctx->ses.sim)->started)
 		snprintf(buf, len, "prepared");
-	else if (as_sim_fault_find(ctx->sim, id, &fi) != 0)
+	else if (as_sim_fault_find(ctx->ses.sim, id, &fi) != 0)
 		snprintf(buf, len, "%s", f->duration > 0 ? "expired" :
 		         "waits for the next start");
 	else if (fi.state == AS_FAULT_ACTIVE)
@@ -185,8 +185,8 @@ static void
 rh_faults(FILE *fp, const cmd_ctx *ctx)
 {
 	const char *hdr[] = { "id", "fault", "in the current start" };
-	int n = as_scenario_fault_count(ctx->sc), shown = 0, hidden = 0;
-	int nsim = ctx->sim != NULL ? as_sim_fault_count(ctx->sim) : 0;
+	int n = as_scenario_fault_count(ctx->ses.sc), shown = 0, hidden = 0;
+	int nsim = ctx->ses.sim != NULL ? as_sim_fault_count(ctx->ses.sim) : 0;
 	char state[256];
 	as_fault f;
 	as_fault_info fi;
@@ -195,7 +195,7 @@ rh_faults(FILE *fp, const cmd_ctx *ctx)
 	fputs("<table class=\"faults\">\n", fp);
 	html_row(fp, 1, 3, hdr);
 	for (int i = 0; i < n; i++) {
-		int id = as_scenario_fault_at(ctx->sc, i, &f);
+		int id = as_scenario_fault_at(ctx->ses.sc, i, &f);
 
 		if (exercise_fault_hidden(ctx, id)) {
 			hidden++;
@@ -208,9 +208,9 @@ rh_faults(FILE *fp, const cmd_ctx *ctx)
 	for (int i = 0; i < nsim; i++) {
 		int prepared = 0;
 
-		as_sim_fault_at(ctx->sim, i, &fi);
+		as_sim_fault_at(ctx->ses.sim, i, &fi);
 		for (int k = 0; k < n; k++)
-			prepared |= as_scenario_fault_at(ctx->sc, k, NULL) == fi.id;
+			prepared |= as_scenario_fault_at(ctx->ses.sc, k, NULL) == fi.id;
 		if (prepared)
 			continue;
 		snprintf(state, sizeof state, "%s (this start only)",

@@ -15,12 +15,12 @@
 static runs_list *
 runs_get(cmd_ctx *ctx)
 {
-	if (ctx->runs == NULL)
-		ctx->runs = calloc(1, sizeof *ctx->runs);
-	return ctx->runs;
+	if (ctx->ses.runs == NULL)
+		ctx->ses.runs = calloc(1, sizeof *ctx->ses.runs);
+	return ctx->ses.runs;
 }
 
-/* The settings of ctx->sc that differ from the scenario as loaded, as
+/* The settings of ctx->ses.sc that differ from the scenario as loaded, as
  * "name value (scenario value); ...". */
 static void
 runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
@@ -29,15 +29,15 @@ runs_settings(const cmd_ctx *ctx, char *buf, size_t len)
 	size_t used = 0;
 
 	buf[0] = '\0';
-	if (ctx->loaded == NULL)
+	if (ctx->ses.loaded == NULL)
 		return;
 	for (int i = 0; i < as_param_count() && used + 1 < len; i++) {
 		const char *name = as_param_at(i)->name;
 		int k;
 
-		if (as_scenario_same_at(ctx->sc, ctx->loaded, i) ||
-		    as_scenario_format(ctx->sc, name, now, sizeof now) != 0 ||
-		    as_scenario_format(ctx->loaded, name, was, sizeof was) != 0 ||
+		if (as_scenario_same_at(ctx->ses.sc, ctx->ses.loaded, i) ||
+		    as_scenario_format(ctx->ses.sc, name, now, sizeof now) != 0 ||
+		    as_scenario_format(ctx->ses.loaded, name, was, sizeof was) != 0 ||
 		    strcmp(now, was) == 0)
 			continue;
 		k = snprintf(buf + used, len - used, "%s%s %s (scenario %s)",
@@ -310,8 +310,8 @@ runs_push(runs_list *rl)
 static void
 runs_add(cmd_ctx *ctx, const char *outcome)
 {
-	runs_list *rl = ctx->runs;
-	const as_metrics *m = as_sim_metrics(ctx->sim);
+	runs_list *rl = ctx->ses.runs;
+	const as_metrics *m = as_sim_metrics(ctx->ses.sim);
 	struct run_block *b;
 	run_record *r;
 
@@ -321,7 +321,7 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	r = &b->rec;
 	r->number = rl->n;
 	snprintf(r->scenario, sizeof r->scenario, "%s",
-	         as_scenario_name(ctx->sc));
+	         as_scenario_name(ctx->ses.sc));
 	snprintf(r->mode, sizeof r->mode, "%s", rl->mode);
 	r->bottle_start_bar = m->bottle_start_bar;
 	r->bottle_end_bar = m->bottle_end_bar;
@@ -330,12 +330,12 @@ runs_add(cmd_ctx *ctx, const char *outcome)
 	snprintf(r->outcome, sizeof r->outcome, "%s", outcome);
 	snprintf(r->reason, sizeof r->reason, "%s", m->reason);
 	r->m = *m;
-	r->score = ctx->ex.state == EX_RUNNING || ctx->ex.state == EX_ENDED ?
-	           as_assess_score(&ctx->ex.as) : NAN;
+	r->score = ctx->ses.ex.state == EX_RUNNING || ctx->ses.ex.state == EX_ENDED ?
+	           as_assess_score(&ctx->ses.ex.as) : NAN;
 	runs_settings(ctx, r->settings, sizeof r->settings);
-	(void)as_scenario_faults_line(ctx->sc, r->faults, sizeof r->faults);
-	runs_refresh(rl, ctx->sim);
-	rl->last_sim = ctx->sim;
+	(void)as_scenario_faults_line(ctx->ses.sc, r->faults, sizeof r->faults);
+	runs_refresh(rl, ctx->ses.sim);
+	rl->last_sim = ctx->ses.sim;
 }
 
 void
@@ -484,7 +484,7 @@ runs_begin(cmd_ctx *ctx)
 	if (rl == NULL)
 		return;
 	rl->pending = 1;
-	if (as_scenario_format(ctx->sc, "control.mode", rl->mode,
+	if (as_scenario_format(ctx->ses.sc, "control.mode", rl->mode,
 	                       sizeof rl->mode) != 0)
 		snprintf(rl->mode, sizeof rl->mode, "?");
 }
@@ -496,17 +496,17 @@ runs_check(cmd_ctx *ctx)
 
 	/* the last start recorded, still the current one: its alarms are
 	 * acknowledged and cleared after the outcome */
-	if (ctx->runs != NULL && ctx->runs->n > ctx->runs->first &&
-	    ctx->sim != NULL && ctx->runs->last_sim == (const void *)ctx->sim)
-		runs_refresh(ctx->runs, ctx->sim);
-	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
+	if (ctx->ses.runs != NULL && ctx->ses.runs->n > ctx->ses.runs->first &&
+	    ctx->ses.sim != NULL && ctx->ses.runs->last_sim == (const void *)ctx->ses.sim)
+		runs_refresh(ctx->ses.runs, ctx->ses.sim);
+	if (ctx->ses.runs == NULL || !ctx->ses.runs->pending || ctx->ses.sim == NULL)
 		return;
 	/* once, when the start's air figures are final (the release valve
 	 * shut behind the outcome), whichever view ran it: a dashboard frame
 	 * that ends between the outcome and the valve's closing must not
 	 * record air still flowing */
-	m = as_sim_metrics(ctx->sim);
-	if (m->ended && as_sim_air_final(ctx->sim))
+	m = as_sim_metrics(ctx->ses.sim);
+	if (m->ended && as_sim_air_final(ctx->ses.sim))
 		runs_add(ctx, m->success ? "success" : "failure");
 }
 
@@ -516,11 +516,11 @@ runs_abandon(cmd_ctx *ctx)
 	const as_metrics *m;
 
 	runs_check(ctx);
-	if (ctx->runs == NULL || !ctx->runs->pending || ctx->sim == NULL)
+	if (ctx->ses.runs == NULL || !ctx->ses.runs->pending || ctx->ses.sim == NULL)
 		return;
 	/* dropped with its valve still closing: its outcome, the figures as
 	 * far as they came */
-	m = as_sim_metrics(ctx->sim);
+	m = as_sim_metrics(ctx->ses.sim);
 	runs_add(ctx, !m->ended ? "unfinished" : m->success ? "success" :
 	         "failure");
 }

@@ -59,7 +59,7 @@ typedef struct runs_list {
 	int nc;                  /* chunks: all full but the last */
 	int skip;                /* records of c[0] no longer kept */
 	struct run_chunk *c[RUNS_CHUNKS];
-	int pending;             /* ctx->sim is a start not yet recorded */
+	int pending;             /* ctx->ses.sim is a start not yet recorded */
 	char mode[24];           /* its mode */
 	const void *last_sim;    /* the simulation of record n - 1, compared
 	                            only, while it is the current one; NULL:
@@ -100,11 +100,11 @@ int runs_valid(const runs_flat *f, char *err, size_t errlen);
 /* The list of a valid flat one; NULL with the reason. */
 runs_list *runs_from_flat(const runs_flat *f, char *err, size_t errlen);
 
-/* The start button was pressed on ctx->sim.  An earlier start still
+/* The start button was pressed on ctx->ses.sim.  An earlier start still
  * pending is recorded as unfinished first.  Out of memory is ignored: the
  * list is a convenience, never a reason for a command to fail. */
 void runs_begin(cmd_ctx *ctx);
-/* Record ctx->sim when its start has reached an outcome. */
+/* Record ctx->ses.sim when its start has reached an outcome. */
 void runs_check(cmd_ctx *ctx);
 /* Record a pending start before its simulation goes (`reset', the next
  * start or blow-through): unfinished, or with its outcome when it had one

@@ -166,13 +166,13 @@ script_run_line(cmd_ctx *ctx, const char *line, size_t len)
 int
 script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 {
-	const char *old_source = ctx->source;
-	long old_line = ctx->line, phys = 0, first = 0;
+	const char *old_source = ctx->io.source;
+	long old_line = ctx->io.line, phys = 0, first = 0;
 	char *text = NULL, *line, prompt[160];
 	size_t used = 0, cap = 0, len;
 	int r, st, worst = CMD_OK, pending = 0, toolong = 0;
 
-	ctx->source = name;
+	ctx->io.source = name;
 	for (;;) {
 		if (name == NULL)
 			ctx_prompt(ctx, prompt, sizeof prompt);
@@ -186,10 +186,10 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 			used = 0;
 			toolong = 0;
 		}
-		ctx->line = first;
+		ctx->io.line = first;
 		st = CMD_OK;
 		if (r == LI_ERROR) {
-			ctx->line = phys;
+			ctx->io.line = phys;
 			worst = script_worse(worst, ctx_error(ctx,
 			    "cannot read input: %s", strerror(errno)));
 			break;
@@ -216,7 +216,7 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 		else
 			st = script_run_line(ctx, text, used);
 		/* a front end driving us through a pipe sees each answer */
-		fflush(ctx->out);
+		fflush(ctx->io.out);
 		worst = script_worse(worst, st);
 		if (ctx->quit || r == LI_EOF)
 			break;
@@ -225,8 +225,8 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 			break;
 	}
 	free(text);
-	ctx->source = old_source;
-	ctx->line = old_line;
+	ctx->io.source = old_source;
+	ctx->io.line = old_line;
 	ctx->status = script_worse(ctx->status, worst);
 	return worst;
 }
@@ -342,22 +342,22 @@ script_run_string(cmd_ctx *ctx, const char *text, const char *name)
 int
 script_run_captured(cmd_ctx *ctx, const char *line, char **text)
 {
-	FILE *oo = ctx->out, *oe = ctx->err, *mf;
-	const char *osrc = ctx->source;
-	int oi = ctx->interactive, st;
+	FILE *oo = ctx->io.out, *oe = ctx->io.err, *mf;
+	const char *osrc = ctx->io.source;
+	int oi = ctx->io.interactive, st;
 	size_t len = 0;
 
 	*text = NULL;
 	if ((mf = open_memstream(text, &len)) == NULL)
 		return CMD_ERROR;
-	ctx->out = ctx->err = mf;
-	ctx->interactive = 0;
-	ctx->source = NULL;
+	ctx->io.out = ctx->io.err = mf;
+	ctx->io.interactive = 0;
+	ctx->io.source = NULL;
 	st = script_run_line(ctx, line, strlen(line));
 	fclose(mf);
-	ctx->out = oo;
-	ctx->err = oe;
-	ctx->interactive = oi;
-	ctx->source = osrc;
+	ctx->io.out = oo;
+	ctx->io.err = oe;
+	ctx->io.interactive = oi;
+	ctx->io.source = osrc;
 	return st;
 }

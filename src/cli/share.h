@@ -49,7 +49,7 @@ int share_trainees(const cmd_ctx *ctx);
 /* Service the socket: new trainees, their commands, a frame when the
  * session changed (at most 20 a second).  The news for the instructor
  * (a trainee joined, left, ran a command) goes into note (the newest,
- * flag SHARE_NOTE) when note is not NULL, else to ctx->err, a line each.
+ * flag SHARE_NOTE) when note is not NULL, else to ctx->io.err, a line each.
  * Returns enum share_poll_flags; 0 when not shared.  Re-entry (a
  * trainee's command that itself polls) does nothing. */
 int share_poll(cmd_ctx *ctx, char *note, size_t notelen);

@@ -37,10 +37,10 @@ sh_same_params(const as_scenario *a, const as_scenario *b)
 static void
 sh_plant(const cmd_ctx *ctx, as_bottle *b)
 {
-	if (ctx->sim != NULL)
-		as_sim_bottle(ctx->sim, 0, b);
+	if (ctx->ses.sim != NULL)
+		as_sim_bottle(ctx->ses.sim, 0, b);
 	else
-		as_bottle_full(ctx->sc, b);
+		as_bottle_full(ctx->ses.sc, b);
 }
 
 /* The session's scenario without its faults, kept while its parameters
@@ -54,16 +54,16 @@ sh_air_scenario(cmd_ctx *ctx, share_server *sv)
 	as_scenario *sc;
 	as_sim *pv;
 
-	if (sv->air_sc != NULL && sv->air_of == ctx->sc &&
-	    sh_same_params(sv->air_sc, ctx->sc))
+	if (sv->air_sc != NULL && sv->air_of == ctx->ses.sc &&
+	    sh_same_params(sv->air_sc, ctx->ses.sc))
 		return 0;
-	if ((sc = as_scenario_dup(ctx->sc)) == NULL)
+	if ((sc = as_scenario_dup(ctx->ses.sc)) == NULL)
 		return 0;                /* out of memory: the old figures */
 	as_scenario_fault_clear(sc, -1, NULL, 0);
 	as_scenario_free(sv->air_sc);
 	sv->air_sc = sc;
-	sv->air_of = ctx->sc;
-	pv = as_sim_new(ctx->sc, err, sizeof err);
+	sv->air_of = ctx->ses.sc;
+	pv = as_sim_new(ctx->ses.sc, err, sizeof err);
 	if (pv != NULL) {
 		sv->next_alarms = as_sim_alarms(pv);
 		sv->low_air_bar = as_sim_low_air_pressure(pv) * TUI_BAR;

@@ -35,8 +35,8 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 	/* set again at every poll: a simulation made since the last one
 	 * (a start, a restore) has no sink, and a sample earlier than the
 	 * trend's newest begins a new trend */
-	if (ctx->sim != NULL)
-		as_sim_set_sink(ctx->sim, SHARE_SINK, on ? sh_sink : NULL,
+	if (ctx->ses.sim != NULL)
+		as_sim_set_sink(ctx->ses.sim, SHARE_SINK, on ? sh_sink : NULL,
 		                on ? sv : NULL, TREND_BIN0);
 }
 
@@ -44,8 +44,8 @@ share_hook(cmd_ctx *ctx, share_server *sv, int on)
 static int
 sh_exercise_allows(const cmd_ctx *ctx, const cmd_entry *ce)
 {
-	for (int i = 0; ctx->ex.state != EX_NONE && i < ctx->ex.nallow; i++)
-		if (strcmp(ctx->ex.allow[i], ce->name) == 0)
+	for (int i = 0; ctx->ses.ex.state != EX_NONE && i < ctx->ses.ex.nallow; i++)
+		if (strcmp(ctx->ses.ex.allow[i], ce->name) == 0)
 			return 1;
 	return 0;
 }
@@ -102,7 +102,7 @@ share_trainee_allowed(const cmd_ctx *ctx, const char *line, char *why,
 int
 share_exercise_allow(cmd_ctx *ctx, int argc, char **argv)
 {
-	cmd_exercise *ex = &ctx->ex;
+	cmd_exercise *ex = &ctx->ses.ex;
 
 	if (argc < 3)
 		return ctx_error(ctx, "usage: exercise allow COMMAND...");
@@ -172,20 +172,20 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	const as_sim *src;
 
 	memset(f, 0, sizeof *f);
-	tui_marks_from(ctx->sc, &f->mk);
+	tui_marks_from(ctx->ses.sc, &f->mk);
 	share_air(ctx, sv, &f->mk);
 	snprintf(f->scenario, sizeof f->scenario, "%s",
-	         as_scenario_name(ctx->sc));
+	         as_scenario_name(ctx->ses.sc));
 	f->frozen = ctx->frozen;
 	f->trainees = share_trainees(ctx);
-	src = ctx->sim != NULL ? ctx->sim : sv->preview;
+	src = ctx->ses.sim != NULL ? ctx->ses.sim : sv->preview;
 	if (src != NULL) {
-		tui_snap_of(src, ctx->sim != NULL, &f->snap);
+		tui_snap_of(src, ctx->ses.sim != NULL, &f->snap);
 		share_filter_snap(ctx, src, &f->snap);
 	}
 	f->snap.next_alarms = sv->next_alarms;
 	f->snap.low_air_bar = sv->low_air_bar;
-	if (ctx->sim != NULL)
+	if (ctx->ses.sim != NULL)
 		f->trend = *sv->trend;
 	else
 		trend_clear(&f->trend);
@@ -204,12 +204,12 @@ sh_answer(const cmd_ctx *ctx, const share_peer *p, int first,
 	char *text = NULL;
 	size_t len = 0;
 	FILE *m = open_memstream(&text, &len);
-	int n = ctx->sim != NULL ? as_sim_event_count(ctx->sim) : 0;
+	int n = ctx->ses.sim != NULL ? as_sim_event_count(ctx->ses.sim) : 0;
 
 	if (m == NULL)
 		return NULL;
-	for (int i = first; !p->panel && !ctx->quiet && i < n; i++) {
-		const as_event *ev = as_sim_event_at(ctx->sim, i);
+	for (int i = first; !p->panel && !ctx->io.quiet && i < n; i++) {
+		const as_event *ev = as_sim_event_at(ctx->ses.sim, i);
 
 		if (!share_event_shown(ev))
 			continue;
@@ -227,10 +227,10 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 {
 	int ostatus = ctx->status, oview = ctx->trainee_view;
 	int oorigin = ctx->origin;
-	int opane = ctx->event_pane;
-	int oshown = ctx->events_shown, st, first;
-	const as_sim *osim = ctx->sim;
-	long oline = ctx->line;
+	int opane = ctx->io.event_pane;
+	int oshown = ctx->ses.events_shown, st, first;
+	const as_sim *osim = ctx->ses.sim;
+	long oline = ctx->io.line;
 	char why[320], *buf = NULL, *text;
 	size_t len;
 
@@ -246,18 +246,18 @@ share_run_line(cmd_ctx *ctx, share_server *sv, share_peer *p,
 	first = osim != NULL ? as_sim_event_count(osim) : 0;
 	ctx->trainee_view = 1;
 	ctx->origin = p->no;          /* the journal says who */
-	ctx->event_pane = 1;
+	ctx->io.event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
 	ctx->origin = oorigin;
-	ctx->line = oline;
+	ctx->io.line = oline;
 	ctx->status = ostatus;
 	ctx->trainee_view = oview;
-	ctx->event_pane = opane;
+	ctx->io.event_pane = opane;
 	/* the instructor's prompt prints what the trainee's command logged
 	 * (all of a new start's events) with its next command that does */
-	if (ctx->sim != osim)
+	if (ctx->ses.sim != osim)
 		first = 0;
-	ctx->events_shown = ctx->sim == osim ? oshown : 0;
+	ctx->ses.events_shown = ctx->ses.sim == osim ? oshown : 0;
 	text = sh_answer(ctx, p, first, buf);
 	free(buf);
 	len = text != NULL ? strlen(text) : 0;

@@ -102,7 +102,7 @@ void share_news(cmd_ctx *ctx, share_server *sv);
  * the session's scenario without its faults (counted again as the plant
  * moves); sv->preview, next_alarms and low_air_bar follow the scenario. */
 void share_air(cmd_ctx *ctx, share_server *sv, tui_marks *mk);
-/* Attach the trend's sample sink to ctx->sim (again: a sim that is new
+/* Attach the trend's sample sink to ctx->ses.sim (again: a sim that is new
  * since the last poll has none); detach with on 0. */
 void share_hook(cmd_ctx *ctx, share_server *sv, int on);
 

@@ -18,7 +18,7 @@
 static char *
 sh_briefing(const cmd_ctx *ctx)
 {
-	const cmd_exercise *ex = &ctx->ex;
+	const cmd_exercise *ex = &ctx->ses.ex;
 	char *text = NULL;
 	size_t len = 0;
 	FILE *m;
@@ -44,15 +44,15 @@ sh_briefing(const cmd_ctx *ctx)
 static char *
 sh_score(cmd_ctx *ctx)
 {
-	FILE *out = ctx->out, *m;
+	FILE *out = ctx->io.out, *m;
 	char *text = NULL;
 	size_t len = 0;
 
 	if ((m = open_memstream(&text, &len)) == NULL)
 		return NULL;
-	ctx->out = m;
+	ctx->io.out = m;
 	exercise_print_score(ctx);
-	ctx->out = out;
+	ctx->io.out = out;
 	fclose(m);
 	while (len > 0 && text[len - 1] == '\n')
 		text[--len] = '\0';
@@ -72,7 +72,7 @@ sh_send(share_peer *p, const char *text)
 void
 share_news(cmd_ctx *ctx, share_server *sv)
 {
-	const cmd_exercise *ex = &ctx->ex;
+	const cmd_exercise *ex = &ctx->ses.ex;
 	int begun = ex->state != sv->ex_state && ex->state == EX_RUNNING;
 	int ended = ex->state != sv->ex_state && ex->state == EX_ENDED;
 	char *brief = NULL, *score = NULL;

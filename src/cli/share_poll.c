@@ -46,10 +46,10 @@ sh_deliver(cmd_ctx *ctx, share_server *sv, char *note, size_t notelen)
 		if (note != NULL)
 			snprintf(note, notelen, "%s", sv->note[i]);
 		else
-			fprintf(ctx->err, "%s\n", sv->note[i]);
+			fprintf(ctx->io.err, "%s\n", sv->note[i]);
 	}
 	if (note == NULL)
-		fflush(ctx->err);
+		fflush(ctx->io.err);
 	sv->nnote = 0;
 }
 

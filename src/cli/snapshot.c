@@ -47,24 +47,24 @@ snap_take(const cmd_ctx *ctx, session_snap *out)
 
 	memset(&view, 0, sizeof view);
 	view.state = AS_SEQ_READY;
-	if (ctx->sim != NULL) {
+	if (ctx->ses.sim != NULL) {
 		as_sample smp;
 
-		as_sim_sample(ctx->sim, &smp);
+		as_sim_sample(ctx->ses.sim, &smp);
 		view.t = smp.t;
 		view.state = smp.state;
 	}
-	view.starts = ctx->runs != NULL ? ctx->runs->n : 0;
+	view.starts = ctx->ses.runs != NULL ? ctx->ses.runs->n : 0;
 	view.taken = time(NULL);
 	/* borrowed for the copy, which owns its own */
-	view.sc = ctx->sc;
-	view.loaded = ctx->loaded;
-	view.sim = ctx->sim;
-	view.events_shown = ctx->events_shown;
-	view.runs = ctx->runs;
-	memcpy(view.campaigns, ctx->campaigns, sizeof view.campaigns);
-	view.ncampaigns = ctx->ncampaigns;
-	view.ex = ctx->ex;
+	view.sc = ctx->ses.sc;
+	view.loaded = ctx->ses.loaded;
+	view.sim = ctx->ses.sim;
+	view.events_shown = ctx->ses.events_shown;
+	view.runs = ctx->ses.runs;
+	memcpy(view.campaigns, ctx->ses.campaigns, sizeof view.campaigns);
+	view.ncampaigns = ctx->ses.ncampaigns;
+	view.ex = ctx->ses.ex;
 	return snap_copy(&view, out);
 }
 
@@ -76,17 +76,17 @@ snap_restore(cmd_ctx *ctx, const session_snap *in)
 	if (snap_copy(in, &c) != 0)
 		return -1;
 	ctx_set_scenario(ctx, c.sc);
-	as_scenario_free(ctx->loaded);
-	ctx->loaded = c.loaded;
+	as_scenario_free(ctx->ses.loaded);
+	ctx->ses.loaded = c.loaded;
 	ctx_set_sim(ctx, c.sim);   /* hangs the trace and interrupt on it */
-	ctx->events_shown = c.events_shown;
-	runs_free(ctx->runs);
-	ctx->runs = c.runs;
-	memcpy(ctx->campaigns, c.campaigns, sizeof ctx->campaigns);
-	ctx->ncampaigns = c.ncampaigns;
+	ctx->ses.events_shown = c.events_shown;
+	runs_free(ctx->ses.runs);
+	ctx->ses.runs = c.runs;
+	memcpy(ctx->ses.campaigns, c.campaigns, sizeof ctx->ses.campaigns);
+	ctx->ses.ncampaigns = c.ncampaigns;
 	/* after ctx_set_sim, which began the assessment's feed afresh: the
 	 * score and the feed's place in the log as they were */
-	ctx->ex = c.ex;
+	ctx->ses.ex = c.ex;
 	return 0;
 }
 
@@ -157,7 +157,7 @@ snap_checkpoint(void *ud, const as_sim *sim)
 	snap_store *st = ctx->snaps;
 	session_snap s;
 
-	if (st == NULL || sim != ctx->sim || snap_take(ctx, &s) != 0)
+	if (st == NULL || sim != ctx->ses.sim || snap_take(ctx, &s) != 0)
 		return;
 	snprintf(s.name, sizeof s.name, "%.0f s", s.t);
 	if (st->nback == SNAP_BACKTRACK) {

@@ -60,7 +60,7 @@ wall(void)
 as_sim *
 dash_sim(dash *d, int c)
 {
-	return d->ncols == 1 ? d->ctx->sim : d->col[c].own;
+	return d->ncols == 1 ? d->ctx->ses.sim : d->col[c].own;
 }
 
 void
@@ -195,7 +195,7 @@ dash_unhook(dash *d)
 static as_scenario *
 dash_scenario(dash *d, int c)
 {
-	return d->ncols == 1 ? d->ctx->sc : d->col[c].sc;
+	return d->ncols == 1 ? d->ctx->ses.sc : d->col[c].sc;
 }
 
 /* A compare column's scenario is the session's with the column's mode:
@@ -206,7 +206,7 @@ static void
 dash_column_scenario(dash *d, int c)
 {
 	dash_col *col = &d->col[c];
-	as_scenario *sc = as_scenario_dup(d->ctx->sc);
+	as_scenario *sc = as_scenario_dup(d->ctx->ses.sc);
 	char err[256];
 
 	if (sc == NULL || as_scenario_set(sc, "control.mode", col->mode, err,
@@ -413,27 +413,27 @@ static int
 dash_clock_run(dash *d, double t_goal)
 {
 	cmd_ctx *ctx = d->ctx;
-	FILE *oo = ctx->out, *oe = ctx->err, *mf;
-	const char *osrc = ctx->source;
+	FILE *oo = ctx->io.out, *oe = ctx->io.err, *mf;
+	const char *osrc = ctx->io.source;
 	char *buf = NULL, t[40], w0[] = "run", w1[] = "until";
 	char *av[] = { w0, w1, t, NULL };
 	size_t len = 0;
-	int st, oi = ctx->interactive;
+	int st, oi = ctx->io.interactive;
 
 	snprintf(t, sizeof t, "%.17g", t_goal);
 	if ((mf = open_memstream(&buf, &len)) == NULL) {
 		dash_message(d, 1, "cannot capture the output");
 		return CMD_ERROR;
 	}
-	ctx->out = ctx->err = mf;
-	ctx->interactive = 0;
-	ctx->source = NULL;
+	ctx->io.out = ctx->io.err = mf;
+	ctx->io.interactive = 0;
+	ctx->io.source = NULL;
 	st = cmd_execute(ctx, 3, av);
 	fclose(mf);
-	ctx->out = oo;
-	ctx->err = oe;
-	ctx->interactive = oi;
-	ctx->source = osrc;
+	ctx->io.out = oo;
+	ctx->io.err = oe;
+	ctx->io.interactive = oi;
+	ctx->io.source = osrc;
 	if (st != CMD_OK) {
 		char *nl = buf != NULL ? strrchr(buf, '\n') : NULL;
 
@@ -504,7 +504,7 @@ dash_step_rev(dash *d)
 	d->ctx->frozen = 1;
 	if (d->ncols == 1) {
 		/* the REPL's `step': journaled, and a replay repeats it */
-		if (d->ctx->sim != NULL && as_sim_metrics(d->ctx->sim)->started &&
+		if (d->ctx->ses.sim != NULL && as_sim_metrics(d->ctx->ses.sim)->started &&
 		    dash_command(d, "step") == CMD_OK)
 			dash_message(d, 0, "one revolution; paused");
 		return;
@@ -603,7 +603,7 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 	for (c = 0; c < TUI_MAX_COLS; c++)
 		d->col[c].est_bar = NAN;
 	for (c = 0; c < nmodes; c++) {
-		d->col[c].sc = as_scenario_dup(ctx->sc);
+		d->col[c].sc = as_scenario_dup(ctx->ses.sc);
 		if (d->col[c].sc == NULL) {
 			snprintf(err, errlen, "out of memory");
 			return -1;
@@ -630,8 +630,8 @@ dash_teardown(dash *d)
 		as_sim_free(d->col[c].preview);
 		as_scenario_free(d->col[c].sc);
 	}
-	if (d->ctx->sim != NULL)  /* the panel showed them */
-		d->ctx->events_shown = as_sim_event_count(d->ctx->sim);
+	if (d->ctx->ses.sim != NULL)  /* the panel showed them */
+		d->ctx->ses.events_shown = as_sim_event_count(d->ctx->ses.sim);
 }
 
 typedef struct dash_stats_out {

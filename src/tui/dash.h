@@ -15,7 +15,7 @@
  * nmodes (2..4) controller modes, each a fresh start of ctx's scenario
  * (with its prepared faults, or without them when no_faults).
  * Returns when the user presses q (or `:quit' sets ctx->quit, or SIGINT /
- * SIGTERM); ctx->sim is left exactly where the simulation was.  Returns
+ * SIGTERM); ctx->ses.sim is left exactly where the simulation was.  Returns
  * 0, or -1 with a message in err when the terminal cannot be used (the
  * terminal is then as it was). */
 int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
@@ -26,7 +26,7 @@ int tui_dashboard(cmd_ctx *ctx, char *const *modes, int nmodes,
  * goes), by the commands `replay FILE' runs, checked as it checks them.
  * Returns 0 with the outcome in err (as `replay' words it, or where it
  * was left), 2 with the first difference there; 1 when the journal could
- * not be opened (reported on ctx->err as `replay' reports it); -1 with a
+ * not be opened (reported on ctx->io.err as `replay' reports it); -1 with a
  * message in err when the terminal cannot be used. */
 int tui_replay(cmd_ctx *ctx, const char *file, double speed, char *err,
                size_t errlen);

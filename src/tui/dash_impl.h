@@ -49,7 +49,7 @@ typedef struct dash_col {
 typedef struct dash {
 	cmd_ctx *ctx;
 	term_caps caps;
-	int ncols;                   /* 1: ctx->sim; 2..4: compare */
+	int ncols;                   /* 1: ctx->ses.sim; 2..4: compare */
 	int no_faults;               /* compare columns without the prepared
 	                                faults (watch compare --no-faults) */
 	dash_col col[TUI_MAX_COLS];
@@ -99,7 +99,7 @@ typedef struct dash {
 	 * dash_trainee.c): no fault menu, no instructor's keys */
 	int trainee;
 	struct share_client *remote; /* joined: commands go there */
-	const char *title;           /* scenario name; NULL: ctx->sc's */
+	const char *title;           /* scenario name; NULL: ctx->ses.sc's */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */

@@ -77,10 +77,10 @@ dash_command(dash *d, const char *line)
 	/* the pane lists the start's events: a key's message is what else
 	 * the command said (a start's "0.000 s start ..." would stand under
 	 * the list long after, as if it came last) */
-	pane = ctx->event_pane;
-	ctx->event_pane = 1;
+	pane = ctx->io.event_pane;
+	ctx->io.event_pane = 1;
 	st = script_run_captured(ctx, line, &buf);
-	ctx->event_pane = pane;
+	ctx->io.event_pane = pane;
 	if (buf == NULL) {           /* it did not run */
 		dash_message(d, 1, "cannot capture the output");
 		return st;
@@ -215,11 +215,11 @@ dash_fault_add(dash *d, as_sim *s, const as_fault *f, char *err,
 
 	if (d->ncols > 1)
 		return as_sim_fault_add(s, f, err, errlen);
-	id = as_scenario_fault_add(d->ctx->sc, f, err, errlen);
+	id = as_scenario_fault_add(d->ctx->ses.sc, f, err, errlen);
 	if (id < 0)
 		return -1;
 	if (as_sim_fault_add_id(s, id, f, err, errlen) < 0) {
-		as_scenario_fault_clear(d->ctx->sc, id, NULL, 0);
+		as_scenario_fault_clear(d->ctx->ses.sc, id, NULL, 0);
 		return -1;
 	}
 	return id;
@@ -230,7 +230,7 @@ static int
 col_cylinders(const dash *d, int c)
 {
 	const as_scenario *sc = d->col[c].sc != NULL ? d->col[c].sc :
-	                        d->ctx->sc;
+	                        d->ctx->ses.sc;
 	char buf[32];
 
 	if (as_scenario_format(sc, "engine.cylinders", buf, sizeof buf) != 0)

@@ -174,7 +174,7 @@ tui_join(const char *path, char *msg, size_t msglen)
 	/* refused at the door: an error; closed by the instructor: said */
 	r = strncmp(msg, "refused", 7) == 0 ? -1 : 0;
 out:
-	if (ctx != NULL && ctx->sc != NULL)
+	if (ctx != NULL && ctx->ses.sc != NULL)
 		ctx_free(ctx);
 	free(ctx);
 	free(d);

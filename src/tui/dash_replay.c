@@ -80,21 +80,21 @@ static void
 rp_step(dash *d)
 {
 	cmd_ctx *ctx = d->ctx;
-	FILE *oo = ctx->out, *oe = ctx->err, *mf;
+	FILE *oo = ctx->io.out, *oe = ctx->io.err, *mf;
 	char *buf = NULL;
 	size_t len = 0;
-	int oi = ctx->interactive;
+	int oi = ctx->io.interactive;
 
 	if ((mf = open_memstream(&buf, &len)) == NULL)
 		return;
-	ctx->out = ctx->err = mf;
-	ctx->interactive = 0;
+	ctx->io.out = ctx->io.err = mf;
+	ctx->io.interactive = 0;
 	(void)journal_replay_step(ctx, d->rp);
 	fclose(mf);
 	free(buf);
-	ctx->out = oo;
-	ctx->err = oe;
-	ctx->interactive = oi;
+	ctx->io.out = oo;
+	ctx->io.err = oe;
+	ctx->io.interactive = oi;
 	if (!rp_clock_only(journal_replay_last(d->rp)))
 		dash_refresh_marks(d, 0);
 	dash_hook(d);            /* a new start's trend, before it runs */

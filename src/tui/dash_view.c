@@ -311,7 +311,7 @@ view_title(dash *d, tui_rect r)
 			lamps &= ~(1u << AS_IL_LOW_AIR);
 		tui_lamps_text(lamps, lit, sizeof lit);
 		snprintf(buf, sizeof buf, " AIRSTART %s  %s   %s%s%s%s%s%s%s%s%s",
-		         d->title != NULL ? d->title : as_scenario_name(d->ctx->sc),
+		         d->title != NULL ? d->title : as_scenario_name(d->ctx->ses.sc),
 		         d->col[0].mk.mode, lit[0] != '\0' &&
 		         strcmp(st->label, "READY") == 0 ? "START BLOCKED" :
 		         st->label, st->alarms[0] ? "  [" : "", st->alarms,
@@ -322,7 +322,7 @@ view_title(dash *d, tui_rect r)
 		a = view_blink(d, st, a);
 	} else {
 		int n = snprintf(buf, sizeof buf, " AIRSTART %s  COMPARE",
-		                 as_scenario_name(d->ctx->sc));
+		                 as_scenario_name(d->ctx->ses.sc));
 
 		for (c = 0; c < d->ncols && n < (int)sizeof buf; c++)
 			n += snprintf(buf + n, sizeof buf - (size_t)n, " %s",

@@ -18,8 +18,8 @@
 static int
 instr_is_exercise(const cmd_ctx *ctx, int id)
 {
-	for (int i = 0; i < ctx->ex.nfaults; i++)
-		if (ctx->ex.fault[i].id == id)
+	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
+		if (ctx->ses.ex.fault[i].id == id)
 			return 1;
 	return 0;
 }
@@ -31,8 +31,8 @@ instr_is_exercise(const cmd_ctx *ctx, int id)
 static int
 instr_others(const cmd_ctx *ctx, char (*out)[TUI_INSTR_LINE], int max)
 {
-	const as_sim *s = ctx->sim != NULL &&
-	                  as_sim_metrics(ctx->sim)->started ? ctx->sim : NULL;
+	const as_sim *s = ctx->ses.sim != NULL &&
+	                  as_sim_metrics(ctx->ses.sim)->started ? ctx->ses.sim : NULL;
 	as_fault_info fi;
 	as_fault f;
 	char st[48], words[112];
@@ -52,8 +52,8 @@ instr_others(const cmd_ctx *ctx, char (*out)[TUI_INSTR_LINE], int max)
 		snprintf(out[n++], TUI_INSTR_LINE, "  #%-5d %-11s %s", fi.id, st,
 		         words);
 	}
-	for (i = 0; ctx->sc != NULL && n < max &&
-	     (id = as_scenario_fault_at(ctx->sc, i, &f)) > 0; i++) {
+	for (i = 0; ctx->ses.sc != NULL && n < max &&
+	     (id = as_scenario_fault_at(ctx->ses.sc, i, &f)) > 0; i++) {
 		if (instr_is_exercise(ctx, id) ||
 		    (s != NULL && as_sim_fault_find(s, id, &fi) == 0))
 			continue;
@@ -69,22 +69,22 @@ tui_instructor_shown(const cmd_ctx *ctx)
 {
 	char none[1][TUI_INSTR_LINE];
 
-	return !ctx->trainee_view && (ctx->ex.state != EX_NONE ||
+	return !ctx->trainee_view && (ctx->ses.ex.state != EX_NONE ||
 	                              instr_others(ctx, none, 1) > 0);
 }
 
 void
 tui_instructor_state(const cmd_ctx *ctx, int i, char *buf, size_t len)
 {
-	const ex_fault *xf = &ctx->ex.fault[i];
+	const ex_fault *xf = &ctx->ses.ex.fault[i];
 	as_fault_info fi;
 
 	if (xf->id <= 0) {
 		snprintf(buf, len, xf->revealed ? "disarmed (fired)" : "disarmed");
 		return;
 	}
-	if (ctx->sim != NULL && as_sim_metrics(ctx->sim)->started &&
-	    as_sim_fault_find(ctx->sim, xf->id, &fi) == 0) {
+	if (ctx->ses.sim != NULL && as_sim_metrics(ctx->ses.sim)->started &&
+	    as_sim_fault_find(ctx->ses.sim, xf->id, &fi) == 0) {
 		if (fi.state == AS_FAULT_ACTIVE)
 			snprintf(buf, len, "fired");
 		else if (fi.state == AS_FAULT_ARMED && isfinite(fi.t_due))
@@ -103,7 +103,7 @@ tui_instructor_lines(const cmd_ctx *ctx, char (*lines)[TUI_INSTR_LINE],
 {
 	static const char *const phase[] = { "", "not begun", "running",
 	                                     "final" };
-	const cmd_exercise *ex = &ctx->ex;
+	const cmd_exercise *ex = &ctx->ses.ex;
 	char item[EX_FAULTS + TUI_INSTR_OTHERS][TUI_INSTR_LINE];
 	int i, n = 0, nitem = 0;
 
@@ -150,19 +150,19 @@ tui_fault_given(const cmd_ctx *ctx, const char *words)
 	int i, id;
 
 	smp.t = 0;
-	if (ctx->sim != NULL)
-		as_sim_sample(ctx->sim, &smp);
-	if (as_scenario_format(ctx->sc, "engine.cylinders", cyl,
+	if (ctx->ses.sim != NULL)
+		as_sim_sample(ctx->ses.sim, &smp);
+	if (as_scenario_format(ctx->ses.sc, "engine.cylinders", cyl,
 	                       sizeof cyl) != 0 ||
 	    as_fault_parse(words, atoi(cyl), smp.t, &f, err, sizeof err) != 0)
 		return 0;                /* inject says what is wrong */
 	as_fault_format(&f, want, sizeof want);
-	for (i = 0; (id = as_scenario_fault_at(ctx->sc, i, &f)) > 0; i++) {
+	for (i = 0; (id = as_scenario_fault_at(ctx->ses.sc, i, &f)) > 0; i++) {
 		as_fault_format(&f, have, sizeof have);
 		if (strcmp(want, have) == 0)
 			return id;
 	}
-	for (i = 0; ctx->sim != NULL && as_sim_fault_at(ctx->sim, i, &fi) == 0;
+	for (i = 0; ctx->ses.sim != NULL && as_sim_fault_at(ctx->ses.sim, i, &fi) == 0;
 	     i++) {
 		as_fault_format(&fi.f, have, sizeof have);
 		if (strcmp(want, have) == 0)

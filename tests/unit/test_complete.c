@@ -283,29 +283,29 @@ test_faults(void **state)
 	expect_exactly("inject leak 0.1 when time > 3 s or b", "bottle");
 	/* fault ids of the current engine */
 	expect_exactly("clear ", "all");
-	ctx.sim = as_sim_new(ctx.sc, err, sizeof err);
-	assert_non_null(ctx.sim);
+	ctx.ses.sim = as_sim_new(ctx.ses.sc, err, sizeof err);
+	assert_non_null(ctx.ses.sim);
 	memset(&f, 0, sizeof f);
 	f.kind = AS_FAULT_MISFIRE;
 	f.cylinders = 4;
-	assert_int_equal(as_sim_fault_add(ctx.sim, &f, err, sizeof err), 1);
+	assert_int_equal(as_sim_fault_add(ctx.ses.sim, &f, err, sizeof err), 1);
 	expect_exactly("clear ", "all 1");
-	as_sim_free(ctx.sim);
-	ctx.sim = NULL;
+	as_sim_free(ctx.ses.sim);
+	ctx.ses.sim = NULL;
 	/* the unacknowledged alarms' ids: a bottle below the least starting
 	 * pressure stands in low-air alarm (id 1) from the start */
 	expect_exactly("ack ", "all");
-	assert_int_equal(as_scenario_set(ctx.sc, "tank.pressure", "1.5 bar",
+	assert_int_equal(as_scenario_set(ctx.ses.sc, "tank.pressure", "1.5 bar",
 	                                 err, sizeof err), 0);
-	ctx.sim = as_sim_new(ctx.sc, err, sizeof err);
-	assert_non_null(ctx.sim);
+	ctx.ses.sim = as_sim_new(ctx.ses.sc, err, sizeof err);
+	assert_non_null(ctx.ses.sim);
 	expect_exactly("ack ", "all 1");
-	assert_int_equal(as_sim_alarm_ack(ctx.sim, 1, err, sizeof err), 1);
+	assert_int_equal(as_sim_alarm_ack(ctx.ses.sim, 1, err, sizeof err), 1);
 	expect_exactly("ack ", "all");
-	as_sim_free(ctx.sim);
-	assert_int_equal(as_scenario_set(ctx.sc, "tank.pressure", "24.9 bar",
+	as_sim_free(ctx.ses.sim);
+	assert_int_equal(as_scenario_set(ctx.ses.sc, "tank.pressure", "24.9 bar",
 	                                 err, sizeof err), 0);
-	ctx.sim = NULL;
+	ctx.ses.sim = NULL;
 	cands("inject misfire 1", buf, sizeof buf, NULL);
 	assert_string_equal(buf, "1");
 }

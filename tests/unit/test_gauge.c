@@ -390,19 +390,19 @@ test_instructor(void **state)
 	(void)state;
 	memset(&ctx, 0, sizeof ctx);
 	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 0);
-	ctx.ex.state = EX_RUNNING;
-	snprintf(ctx.ex.title, sizeof ctx.ex.title, "Misfire");
-	ctx.ex.nfaults = 4;
+	ctx.ses.ex.state = EX_RUNNING;
+	snprintf(ctx.ses.ex.title, sizeof ctx.ses.ex.title, "Misfire");
+	ctx.ses.ex.nfaults = 4;
 	for (i = 0; i < 4; i++) {
 		assert_int_equal(as_fault_parse(words[i], 9, 0.0,
-		                                &ctx.ex.fault[i].f, err,
+		                                &ctx.ses.ex.fault[i].f, err,
 		                                sizeof err), 0);
-		snprintf(ctx.ex.fault[i].name, sizeof ctx.ex.fault[i].name,
+		snprintf(ctx.ses.ex.fault[i].name, sizeof ctx.ses.ex.fault[i].name,
 		         "F%d", i + 1);
-		ctx.ex.fault[i].id = i + 1;
+		ctx.ses.ex.fault[i].id = i + 1;
 	}
-	ctx.ex.fault[1].id = 0;          /* disarmed */
-	ctx.ex.fault[2].revealed = 1;    /* has acted */
+	ctx.ses.ex.fault[1].id = 0;          /* disarmed */
+	ctx.ses.ex.fault[2].revealed = 1;    /* has acted */
 	assert_int_equal(tui_instructor_lines(&ctx, lines, 4), 4);
 	assert_string_equal(lines[0], "INSTRUCTOR  score 100.0/100 (running, "
 	                    "penalty 0.0)  Misfire");

@@ -40,7 +40,7 @@ setup(void **state)
 static int
 teardown(void **state)
 {
-	FILE *out = ctx.out;
+	FILE *out = ctx.io.out;
 
 	(void)state;
 	ctx_free(&ctx);
@@ -129,7 +129,7 @@ test_trace(void **state)
 
 	(void)state;
 	run("start\nrun\n");
-	as_sim_sample(ctx.sim, &now);
+	as_sim_sample(ctx.ses.sim, &now);
 	assert_int_equal(build("plot speed,bottle", &f), CMD_OK);
 	assert_int_equal(f.nseries, 2);
 	assert_string_equal(f.s[0].name, "speed (rpm)");

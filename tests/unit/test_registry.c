@@ -52,7 +52,7 @@ run_line(const char *line, char **out, char **errout)
 	     p = strtok(NULL, " "))
 		argv[argc++] = p;
 	ctx_init(&ctx, sc, of, ef);
-	ctx.quiet = 1;
+	ctx.io.quiet = 1;
 	st = cmd_execute(&ctx, argc, argv);
 	ctx_free(&ctx);
 	fclose(of);

@@ -137,8 +137,8 @@ test_nothing_run(void **state)
 	close(fd);
 	unlink(path);
 	ctx_init(&ctx, sc, null, ef);
-	ctx.source = "t.air";
-	ctx.line = 3;
+	ctx.io.source = "t.air";
+	ctx.io.line = 3;
 	assert_int_equal(report_html(&ctx, path), CMD_ERROR);
 	fflush(ef);
 	assert_non_null(strstr(msg, "t.air:3: report --html: nothing has run"));

@@ -45,7 +45,7 @@ setup(void **state)
 static int
 teardown(void **state)
 {
-	FILE *out = ctx.out;
+	FILE *out = ctx.io.out;
 
 	(void)state;
 	ctx_free(&ctx);
@@ -112,10 +112,10 @@ test_records_hold_their_starts(void **state)
 
 	(void)state;
 	run("start\nrun\n");
-	rl = ctx.runs;
+	rl = ctx.ses.runs;
 	assert_non_null(rl);
 	assert_int_equal(rl->n, 1);
-	assert_events_of(rl, runs_at(rl, 0), ctx.sim);
+	assert_events_of(rl, runs_at(rl, 0), ctx.ses.sim);
 	assert_true(runs_at(rl, 0)->n_events >= 5);   /* start ... success */
 	assert_int_equal(runs_at(rl, 0)->n_alarms, 0);
 	run("reset\ninject misfire all on fuel-on\nstart\nrun\n");
@@ -153,7 +153,7 @@ test_ack_after_outcome(void **state)
 
 	(void)state;
 	run("start\nrun\ninject misfire all on fuel-on\nreset\nstart\nrun\n");
-	rl = ctx.runs;
+	rl = ctx.ses.runs;
 	assert_int_equal(rl->n, 2);
 	assert_true(isnan(runs_alarm(rl, runs_at(rl, 1), 1)->t_acked));
 	nev = runs_at(rl, 1)->n_events;
@@ -161,7 +161,7 @@ test_ack_after_outcome(void **state)
 	assert_int_equal(rl->n, 2);
 	assert_false(isnan(runs_alarm(rl, runs_at(rl, 1), 1)->t_acked));
 	/* the acknowledgements and the coast to rest are its events too */
-	assert_events_of(rl, runs_at(rl, 1), ctx.sim);
+	assert_events_of(rl, runs_at(rl, 1), ctx.ses.sim);
 	assert_true(runs_at(rl, 1)->n_events > nev);
 }
 
@@ -177,22 +177,22 @@ test_copy_shares_records(void **state)
 
 	(void)state;
 	run("start\nrun\ninject misfire all on fuel-on\nreset\nstart\nrun\n");
-	d = runs_dup(ctx.runs);
+	d = runs_dup(ctx.ses.runs);
 	assert_non_null(d);
-	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.runs, 0));
-	assert_ptr_equal(runs_at(d, 1), runs_at(ctx.runs, 1));
+	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.ses.runs, 0));
+	assert_ptr_equal(runs_at(d, 1), runs_at(ctx.ses.runs, 1));
 	was = *runs_at(d, 1);
 	run("ack all\nrun\n");
-	acked = runs_alarm(ctx.runs, runs_at(ctx.runs, 1), 1)->t_acked;
+	acked = runs_alarm(ctx.ses.runs, runs_at(ctx.ses.runs, 1), 1)->t_acked;
 	assert_false(isnan(acked));
 	/* the original's current record was copied before it changed */
-	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.runs, 0));
-	assert_ptr_not_equal(runs_at(d, 1), runs_at(ctx.runs, 1));
+	assert_ptr_equal(runs_at(d, 0), runs_at(ctx.ses.runs, 0));
+	assert_ptr_not_equal(runs_at(d, 1), runs_at(ctx.ses.runs, 1));
 	assert_memory_equal(runs_at(d, 1), &was, sizeof was);
 	assert_true(isnan(runs_alarm(d, runs_at(d, 1), 1)->t_acked));
 	runs_free(d);
 	/* and the original's records live on without the copy */
-	assert_true(runs_alarm(ctx.runs, runs_at(ctx.runs, 1), 1)->t_acked ==
+	assert_true(runs_alarm(ctx.ses.runs, runs_at(ctx.ses.runs, 1), 1)->t_acked ==
 	            acked);
 }
 
@@ -205,7 +205,7 @@ test_keeps_the_newest(void **state)
 	char *script = malloc(32 * (RUNS_KEEP + 3) + 1), *at = script;
 	char *buf = NULL;
 	size_t len = 0;
-	FILE *out = ctx.out;
+	FILE *out = ctx.io.out;
 
 	(void)state;
 	assert_non_null(script);
@@ -213,17 +213,17 @@ test_keeps_the_newest(void **state)
 		at += sprintf(at, "start\nstop\nreset\n");
 	run(script);
 	free(script);
-	rl = ctx.runs;
+	rl = ctx.ses.runs;
 	assert_int_equal(rl->n, RUNS_KEEP + 3);
 	assert_int_equal(rl->first, 3);
 	assert_null(runs_at(rl, 2));
 	assert_int_equal(runs_at(rl, 3)->number, 4);
 	assert_int_equal(runs_at(rl, rl->n - 1)->number, RUNS_KEEP + 3);
-	ctx.out = open_memstream(&buf, &len);
-	assert_non_null(ctx.out);
+	ctx.io.out = open_memstream(&buf, &len);
+	assert_non_null(ctx.io.out);
 	run("runs\n");
-	fclose(ctx.out);
-	ctx.out = out;
+	fclose(ctx.io.out);
+	ctx.io.out = out;
 	assert_non_null(strstr(buf, "(starts 1-3 not kept: the session keeps "
 	                       "the last 1000 records)"));
 	assert_null(strstr(buf, "\n  3  "));
@@ -241,9 +241,9 @@ test_copy_and_file(void **state)
 
 	(void)state;
 	three_starts();
-	d = runs_dup(ctx.runs);
+	d = runs_dup(ctx.ses.runs);
 	assert_non_null(d);
-	assert_same_runs(ctx.runs, d);
+	assert_same_runs(ctx.ses.runs, d);
 	runs_free(d);
 
 	fd = mkstemp(path);
@@ -268,7 +268,7 @@ test_damage_refused(void **state)
 
 	(void)state;
 	three_starts();
-	assert_int_equal(runs_flatten(ctx.runs, &f), 0);
+	assert_int_equal(runs_flatten(ctx.ses.runs, &f), 0);
 
 	f.r[1].ev0++;   /* overlaps the next: no longer in order */
 	assert_int_equal(runs_valid(&f, err, sizeof err), -1);
