@@ -88,7 +88,7 @@ snp_name_ok(cmd_ctx *ctx, const char *name)
 static void
 snp_describe(const session_snap *s, char *buf, size_t len)
 {
-	if (s->sim == NULL)
+	if (s->ses.sim == NULL)
 		snprintf(buf, len, "before the first start, %d start%s recorded",
 		         s->starts, s->starts == 1 ? "" : "s");
 	else

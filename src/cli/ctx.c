@@ -1,11 +1,10 @@
 /*
- * ctx.c - the command context: routes command output and errors, and owns
- * the current scenario and start so that every command changes them the
- * same way.
+ * ctx.c - the command context: hands command output and errors to its
+ * channel (outchan.c), and owns the session (session.c) so that every
+ * command changes the current scenario and start the same way.
  */
 #include "cli/ctx.h"
 
-#include <errno.h>
 #include <stdarg.h>
 #include <string.h>
 
@@ -14,28 +13,6 @@
 #include "cli/journal.h"
 #include "cli/share.h"
 #include "cli/snapshot.h"
-
-static void ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
-	CTX_PRINTFLIKE(2, 0);
-
-/*
- * Errors name the script line they come from, as a compiler does, so that
- * an editor can jump there; lines typed at the prompt have no source (the
- * REPL leaves it NULL), so only `error:' is shown.  Command output is flushed first
- * so that stdout and stderr interleave in order when both go to one place.
- */
-static void
-ctx_vmessage(cmd_ctx *ctx, const char *fmt, va_list ap)
-{
-	fflush(ctx->io.out);
-	if (ctx->io.source != NULL)
-		fprintf(ctx->io.err, "%s:%ld: ", ctx->io.source, ctx->io.line);
-	else
-		fputs("error: ", ctx->io.err);
-	vfprintf(ctx->io.err, fmt, ap);
-	fputc('\n', ctx->io.err);
-	fflush(ctx->io.err);
-}
 
 void
 ctx_init(cmd_ctx *ctx, as_scenario *sc, FILE *out, FILE *err)
@@ -56,14 +33,7 @@ ctx_free(cmd_ctx *ctx)
 {
 	if (ctx->trace.fp != NULL)
 		trace_close(ctx);
-	as_sim_free(ctx->ses.sim);
-	ctx->ses.sim = NULL;
-	as_scenario_free(ctx->ses.sc);
-	ctx->ses.sc = NULL;
-	as_scenario_free(ctx->ses.loaded);
-	ctx->ses.loaded = NULL;
-	runs_free(ctx->ses.runs);
-	ctx->ses.runs = NULL;
+	session_free(&ctx->ses);
 	plot_store_free(ctx->plots);
 	ctx->plots = NULL;
 	journal_close(ctx);
@@ -78,8 +48,7 @@ ctx_printf(cmd_ctx *ctx, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	if (vfprintf(ctx->io.out, fmt, ap) < 0 && ctx->io.out_errno == 0)
-		ctx->io.out_errno = errno;
+	chan_vprintf(&ctx->io, fmt, ap);
 	va_end(ap);
 }
 
@@ -91,8 +60,7 @@ ctx_info(cmd_ctx *ctx, const char *fmt, ...)
 	if (ctx->io.quiet)
 		return;
 	va_start(ap, fmt);
-	if (vfprintf(ctx->io.out, fmt, ap) < 0 && ctx->io.out_errno == 0)
-		ctx->io.out_errno = errno;
+	chan_vprintf(&ctx->io, fmt, ap);
 	va_end(ap);
 }
 
@@ -102,7 +70,7 @@ ctx_error(cmd_ctx *ctx, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	ctx_vmessage(ctx, fmt, ap);
+	chan_vmessage(&ctx->io, fmt, ap);
 	va_end(ap);
 	return CMD_ERROR;
 }
@@ -113,7 +81,7 @@ ctx_fail(cmd_ctx *ctx, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	ctx_vmessage(ctx, fmt, ap);
+	chan_vmessage(&ctx->io, fmt, ap);
 	va_end(ap);
 	return CMD_FAIL;
 }

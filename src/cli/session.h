@@ -31,17 +31,20 @@ typedef struct ctx_campaign {
 struct runs_list;
 
 typedef struct cmd_session {
+	/* the owned parts first, then the plain ones, in an order that
+	 * leaves no padding: snapshot_file.c checks that the fields it
+	 * writes are the whole struct, so a new one cannot miss the file */
 	as_scenario *sc;        /* current scenario, owned; never NULL in a
 	                           command context */
 	as_scenario *loaded;    /* the scenario as last loaded, for `reset';
 	                           owned, may be NULL (out of memory) */
 	as_sim *sim;            /* current start, owned; NULL before the first */
-	int events_shown;       /* events of sim already printed by `run' */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
+	int events_shown;       /* events of sim already printed by `run' */
+	int ncampaigns;         /* campaigns kept, 0: none yet */
 	/* the last campaign that ran to its end ([0]), then the last of each
-	 * mode and fuel logic; ncampaigns 0: none yet */
+	 * mode and fuel logic */
 	ctx_campaign campaigns[CTX_CAMPAIGNS];
-	int ncampaigns;
 	cmd_exercise ex;        /* the exercise and its assessment: one
 	                           plain value */
 } cmd_session;

@@ -15,78 +15,66 @@ snap_free(session_snap *s)
 {
 	if (s == NULL)
 		return;
-	as_scenario_free(s->sc);
-	as_scenario_free(s->loaded);
-	as_sim_free(s->sim);
-	runs_free(s->runs);
+	session_free(&s->ses);
 	memset(s, 0, sizeof *s);
-}
-
-/* A deep copy of in into *out; 0, or -1 with *out empty. */
-static int
-snap_copy(const session_snap *in, session_snap *out)
-{
-	*out = *in;
-	out->sc = as_scenario_dup(in->sc);
-	out->loaded = in->loaded != NULL ? as_scenario_dup(in->loaded) : NULL;
-	out->sim = in->sim != NULL ? as_sim_dup(in->sim) : NULL;
-	out->runs = in->runs != NULL ? runs_dup(in->runs) : NULL;
-	if (out->sc == NULL || (in->loaded != NULL && out->loaded == NULL) ||
-	    (in->sim != NULL && out->sim == NULL) ||
-	    (in->runs != NULL && out->runs == NULL)) {
-		snap_free(out);
-		return -1;
-	}
-	return 0;
 }
 
 int
 snap_take(const cmd_ctx *ctx, session_snap *out)
 {
-	session_snap view;
-
-	memset(&view, 0, sizeof view);
-	view.state = AS_SEQ_READY;
+	memset(out, 0, sizeof *out);
+	out->state = AS_SEQ_READY;
 	if (ctx->ses.sim != NULL) {
 		as_sample smp;
 
 		as_sim_sample(ctx->ses.sim, &smp);
-		view.t = smp.t;
-		view.state = smp.state;
+		out->t = smp.t;
+		out->state = smp.state;
 	}
-	view.starts = ctx->ses.runs != NULL ? ctx->ses.runs->n : 0;
-	view.taken = time(NULL);
-	/* borrowed for the copy, which owns its own */
-	view.sc = ctx->ses.sc;
-	view.loaded = ctx->ses.loaded;
-	view.sim = ctx->ses.sim;
-	view.events_shown = ctx->ses.events_shown;
-	view.runs = ctx->ses.runs;
-	memcpy(view.campaigns, ctx->ses.campaigns, sizeof view.campaigns);
-	view.ncampaigns = ctx->ses.ncampaigns;
-	view.ex = ctx->ses.ex;
-	return snap_copy(&view, out);
+	out->starts = ctx->ses.runs != NULL ? ctx->ses.runs->n : 0;
+	out->taken = time(NULL);
+	if (session_dup(&ctx->ses, &out->ses) != 0) {
+		memset(out, 0, sizeof *out);
+		return -1;
+	}
+	return 0;
+}
+
+/* Hang the context's attachments on its simulation, as ctx_set_sim does,
+ * the exercise's assessment kept as the session holds it (attaching begins
+ * its feed afresh). */
+static void
+snap_hang(cmd_ctx *ctx)
+{
+	cmd_exercise ex = ctx->ses.ex;
+	as_sim *sim = ctx->ses.sim;
+
+	if (sim == NULL)
+		return;
+	trace_attach(ctx, sim);
+	exercise_attach(ctx, sim);
+	as_sim_set_interrupt(sim, ctx->interrupt);
+	snap_attach(ctx, sim);
+	ctx->ses.ex = ex;
 }
 
 int
 snap_restore(cmd_ctx *ctx, const session_snap *in)
 {
-	session_snap c;
+	cmd_session c, old;
 
-	if (snap_copy(in, &c) != 0)
+	if (session_dup(&in->ses, &c) != 0 || c.sc == NULL) {
+		session_free(&c);
 		return -1;
-	ctx_set_scenario(ctx, c.sc);
-	as_scenario_free(ctx->ses.loaded);
-	ctx->ses.loaded = c.loaded;
-	ctx_set_sim(ctx, c.sim);   /* hangs the trace and interrupt on it */
-	ctx->ses.events_shown = c.events_shown;
-	runs_free(ctx->ses.runs);
-	ctx->ses.runs = c.runs;
-	memcpy(ctx->ses.campaigns, c.campaigns, sizeof ctx->ses.campaigns);
-	ctx->ses.ncampaigns = c.ncampaigns;
-	/* after ctx_set_sim, which began the assessment's feed afresh: the
-	 * score and the feed's place in the log as they were */
-	ctx->ses.ex = c.ex;
+	}
+	old = ctx->ses;
+	ctx->ses = c;
+	/* the old record list loses its simulation before that is freed (a
+	 * new one may come to lie at its address) */
+	if (old.runs != NULL)
+		old.runs->last_sim = NULL;
+	session_free(&old);
+	snap_hang(ctx);
 	return 0;
 }
 

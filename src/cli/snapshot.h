@@ -1,15 +1,13 @@
 /*
- * snapshot.h - the whole session as one value: what a snapshot, a restore
- * and a backtrack carry.
+ * snapshot.h - snapshots and backtrack points: the session value
+ * (session.h) under a name, with what `snapshots' shows of it.
  *
- * The session is the scenario as it stands and as it was loaded, the
- * simulation (engine, air plant, controller, faults, alarms, interlocks,
- * event log, random generator: as_sim_dup's value), how much of its log
- * has been shown, the starts recorded, the campaigns `expect' reads, and
- * the exercise with its score so far.
- * The trace file, the interrupt flag and the dashboard's sink are the
- * front end's attachments: a restore keeps the ones in place and hangs
- * them on the restored simulation.
+ * A snapshot holds a session_dup of the context's session, and a restore
+ * puts a session_dup of the snapshot's in its place, so whatever the
+ * session holds is carried without a word here.  The trace file, the
+ * interrupt flag, the exercise's sink and the checkpoint are the front
+ * end's attachments: a restore keeps the ones in place and hangs them on
+ * the restored simulation.
  */
 #ifndef AS_CLI_SNAPSHOT_H
 #define AS_CLI_SNAPSHOT_H
@@ -27,13 +25,7 @@ typedef struct session_snap {
 	int starts;             /* starts recorded when taken */
 	as_seq_state state;
 	time_t taken;           /* wall clock */
-	as_scenario *sc, *loaded;
-	as_sim *sim;            /* NULL: no start yet */
-	int events_shown;
-	struct runs_list *runs;
-	ctx_campaign campaigns[CTX_CAMPAIGNS];
-	int ncampaigns;
-	cmd_exercise ex;        /* the exercise and its score so far */
+	cmd_session ses;        /* the session, owned */
 } session_snap;
 
 typedef struct snap_store {

@@ -23,6 +23,20 @@
 #define SNAP_MAGIC "airstart snapshot 2\n"
 #define SNAP_FILE_MAX (256L << 20)   /* bytes: far above any session */
 
+/*
+ * The file names each field of the session (session.h) in its own record,
+ * as the reader must check each: a field added to cmd_session needs its
+ * record here too.  The build stops until it has one: the fields written
+ * below are the whole struct (which has no padding to hide one in).
+ */
+#define SES_SIZE(f) sizeof ((cmd_session *)0)->f
+_Static_assert(sizeof(cmd_session) ==
+               SES_SIZE(sc) + SES_SIZE(loaded) + SES_SIZE(sim) +
+               SES_SIZE(runs) + SES_SIZE(events_shown) +
+               SES_SIZE(ncampaigns) + SES_SIZE(campaigns) + SES_SIZE(ex),
+               "cmd_session has a field the snapshot file does not write "
+               "(or padding): give it a record here");
+
 /* The snapshot's small fields, as one record. */
 typedef struct snap_meta {
 	double t;
@@ -112,33 +126,33 @@ write_snap(FILE *fp, const void *ud)
 	m.t = s->t;
 	m.starts = s->starts;
 	m.state = (int32_t)s->state;
-	m.events_shown = s->events_shown;
-	m.ncampaigns = s->ncampaigns;
+	m.events_shown = s->ses.events_shown;
+	m.ncampaigns = s->ses.ncampaigns;
 	m.taken = (int64_t)s->taken;
 	if (fputs(SNAP_MAGIC, fp) == EOF ||
 	    put_rec(fp, "NAME", s->name, strlen(s->name)) != 0 ||
 	    put_rec(fp, "META", &m, sizeof m) != 0)
 		return -1;
 	/* each image made before its length is read */
-	img = as_scenario_image(s->sc, &n);
+	img = as_scenario_image(s->ses.sc, &n);
 	if (put_image(fp, "SCEN", img, n) != 0)
 		return -1;
 	/* the scenario as loaded and the simulation leave out a starter
 	 * table that is the scenario's: SCEN comes first to read them on */
-	if (s->loaded != NULL) {
-		img = as_scenario_image_on(s->loaded, s->sc, &n);
+	if (s->ses.loaded != NULL) {
+		img = as_scenario_image_on(s->ses.loaded, s->ses.sc, &n);
 		if (put_image(fp, "LOAD", img, n) != 0)
 			return -1;
 	}
-	if (s->sim != NULL) {
-		img = as_sim_image_on(s->sim, s->sc, &n);
+	if (s->ses.sim != NULL) {
+		img = as_sim_image_on(s->ses.sim, s->ses.sc, &n);
 		if (put_image(fp, "SIMU", img, n) != 0)
 			return -1;
 	}
-	if (s->runs != NULL && write_runs(fp, s->runs) != 0)
+	if (s->ses.runs != NULL && write_runs(fp, s->ses.runs) != 0)
 		return -1;
-	if (put_rec(fp, "CAMP", s->campaigns, sizeof s->campaigns) != 0 ||
-	    put_rec(fp, "EXER", &s->ex, sizeof s->ex) != 0)
+	if (put_rec(fp, "CAMP", s->ses.campaigns, sizeof s->ses.campaigns) != 0 ||
+	    put_rec(fp, "EXER", &s->ses.ex, sizeof s->ses.ex) != 0)
 		return -1;
 	return put_rec(fp, "END.", NULL, 0);
 }
@@ -263,15 +277,15 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			out->t = m.t;
 			out->starts = m.starts;
 			out->state = (as_seq_state)m.state;
-			out->events_shown = m.events_shown;
-			out->ncampaigns = m.ncampaigns;
+			out->ses.events_shown = m.events_shown;
+			out->ses.ncampaigns = m.ncampaigns;
 			out->taken = (time_t)m.taken;
 			have_meta = 1;
 		} else if (strcmp(tag, "SCEN") == 0 || strcmp(tag, "LOAD") == 0) {
-			as_scenario **dst = tag[0] == 'S' ? &out->sc : &out->loaded;
+			as_scenario **dst = tag[0] == 'S' ? &out->ses.sc : &out->ses.loaded;
 			as_scenario *fresh = tag[0] == 'S' ?
 			        as_scenario_from_image(p, n, why, sizeof why) :
-			        as_scenario_from_image_on(p, n, out->sc, why,
+			        as_scenario_from_image_on(p, n, out->ses.sc, why,
 			                                  sizeof why);
 
 			as_scenario_free(*dst);
@@ -279,10 +293,10 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			if (*dst == NULL)
 				goto bad;
 		} else if (strcmp(tag, "SIMU") == 0) {
-			as_sim_free(out->sim);
-			out->sim = as_sim_from_image_on(p, n, out->sc, why,
+			as_sim_free(out->ses.sim);
+			out->ses.sim = as_sim_from_image_on(p, n, out->ses.sc, why,
 			                                sizeof why);
-			if (out->sim == NULL)
+			if (out->ses.sim == NULL)
 				goto bad;
 		} else if (strcmp(tag, "RUNH") == 0 && n == sizeof(runs_head)) {
 			runs_head h;
@@ -313,11 +327,11 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			if (pool_in((void **)&fl->al, p, n))
 				goto nomem;
 		} else if (strcmp(tag, "CAMP") == 0 &&
-		           n == sizeof out->campaigns) {
-			memcpy(out->campaigns, p, n);
-		} else if (strcmp(tag, "EXER") == 0 && n == sizeof out->ex) {
-			memcpy(&out->ex, p, n);
-			if (exercise_valid(&out->ex, why, sizeof why) != 0)
+		           n == sizeof out->ses.campaigns) {
+			memcpy(out->ses.campaigns, p, n);
+		} else if (strcmp(tag, "EXER") == 0 && n == sizeof out->ses.ex) {
+			memcpy(&out->ses.ex, p, n);
+			if (exercise_valid(&out->ses.ex, why, sizeof why) != 0)
 				goto bad;
 		} else if (strcmp(tag, "END.") == 0) {
 			ended = 1;
@@ -338,13 +352,13 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 		free(raw);
 		return -1;
 	}
-	if (!have_meta || out->sc == NULL) {
+	if (!have_meta || out->ses.sc == NULL) {
 		snprintf(err, errlen, "incomplete: no %s record",
 		         !have_meta ? "META" : "SCEN");
 		return -1;
 	}
-	if (out->ncampaigns < 0 || out->ncampaigns > CTX_CAMPAIGNS)
-		out->ncampaigns = 0;
+	if (out->ses.ncampaigns < 0 || out->ses.ncampaigns > CTX_CAMPAIGNS)
+		out->ses.ncampaigns = 0;
 	return 0;
 }
 
@@ -362,8 +376,8 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 	if (r == 0 && have) {
 		char why[200];
 
-		out->runs = runs_from_flat(&flat, why, sizeof why);
-		if (out->runs == NULL) {
+		out->ses.runs = runs_from_flat(&flat, why, sizeof why);
+		if (out->ses.runs == NULL) {
 			snprintf(err, errlen, "records RUNH, RUNR, RUNE, RUNA: %s",
 			         why);
 			r = -1;

@@ -252,8 +252,8 @@ test_copy_and_file(void **state)
 	assert_int_equal(snap_take(&ctx, &a), 0);
 	assert_int_equal(snap_write(&a, path, err, sizeof err), 0);
 	assert_int_equal(snap_read(&b, path, err, sizeof err), 0);
-	assert_non_null(b.runs);
-	assert_same_runs(a.runs, b.runs);
+	assert_non_null(b.ses.runs);
+	assert_same_runs(a.ses.runs, b.ses.runs);
 	snap_free(&a);
 	snap_free(&b);
 	unlink(path);
