@@ -98,12 +98,20 @@ ctx_set_sim(cmd_ctx *ctx, as_sim *sim)
 	 * may come to lie at the old one's address) */
 	if (ctx->ses.runs != NULL)
 		ctx->ses.runs->last_sim = NULL;
-	if (sim != NULL) {
-		trace_attach(ctx, sim);
-		exercise_attach(ctx, sim);
-		as_sim_set_interrupt(sim, ctx->interrupt);
-		snap_attach(ctx, sim);
-	}
+	ctx_hang_sim(ctx);
+}
+
+void
+ctx_hang_sim(cmd_ctx *ctx)
+{
+	as_sim *sim = ctx->ses.sim;
+
+	if (sim == NULL)
+		return;
+	trace_attach(ctx, sim);
+	exercise_attach(ctx, sim);
+	as_sim_set_interrupt(sim, ctx->interrupt);
+	snap_attach(ctx, sim);
 }
 
 void

@@ -126,6 +126,10 @@ int ctx_fail(cmd_ctx *ctx, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
 /* Make sim the current start (NULL allowed), freeing the previous one and
  * attaching the trace file if one is open. */
 void ctx_set_sim(cmd_ctx *ctx, as_sim *sim);
+/* Hang the front end's attachments (trace, the exercise's sink, interrupt,
+ * backtrack checkpoint) on the session's simulation, if any; the exercise's
+ * feed begins afresh.  ctx_set_sim and a restore call it. */
+void ctx_hang_sim(cmd_ctx *ctx);
 /* Replace the scenario (sc not NULL); the running start keeps its copy. */
 void ctx_set_scenario(cmd_ctx *ctx, as_scenario *sc);
 /* Remember the current scenario as the loaded one `reset' returns to. */

@@ -40,28 +40,11 @@ snap_take(const cmd_ctx *ctx, session_snap *out)
 	return 0;
 }
 
-/* Hang the context's attachments on its simulation, as ctx_set_sim does,
- * the exercise's assessment kept as the session holds it (attaching begins
- * its feed afresh). */
-static void
-snap_hang(cmd_ctx *ctx)
-{
-	cmd_exercise ex = ctx->ses.ex;
-	as_sim *sim = ctx->ses.sim;
-
-	if (sim == NULL)
-		return;
-	trace_attach(ctx, sim);
-	exercise_attach(ctx, sim);
-	as_sim_set_interrupt(sim, ctx->interrupt);
-	snap_attach(ctx, sim);
-	ctx->ses.ex = ex;
-}
-
 int
 snap_restore(cmd_ctx *ctx, const session_snap *in)
 {
 	cmd_session c, old;
+	cmd_exercise ex;
 
 	if (session_dup(&in->ses, &c) != 0 || c.sc == NULL) {
 		session_free(&c);
@@ -69,12 +52,11 @@ snap_restore(cmd_ctx *ctx, const session_snap *in)
 	}
 	old = ctx->ses;
 	ctx->ses = c;
-	/* the old record list loses its simulation before that is freed (a
-	 * new one may come to lie at its address) */
-	if (old.runs != NULL)
-		old.runs->last_sim = NULL;
 	session_free(&old);
-	snap_hang(ctx);
+	/* the assessment as the snapshot holds it, not begun afresh */
+	ex = ctx->ses.ex;
+	ctx_hang_sim(ctx);
+	ctx->ses.ex = ex;
 	return 0;
 }
 
