@@ -15,78 +15,48 @@ snap_free(session_snap *s)
 {
 	if (s == NULL)
 		return;
-	as_scenario_free(s->sc);
-	as_scenario_free(s->loaded);
-	as_sim_free(s->sim);
-	runs_free(s->runs);
+	session_free(&s->ses);
 	memset(s, 0, sizeof *s);
 }
 
-/* A deep copy of in into *out; 0, or -1 with *out empty. */
-static int
-snap_copy(const session_snap *in, session_snap *out)
+int
+snap_take(const cmd_ctx *ctx, session_snap *out)
 {
-	*out = *in;
-	out->sc = as_scenario_dup(in->sc);
-	out->loaded = in->loaded != NULL ? as_scenario_dup(in->loaded) : NULL;
-	out->sim = in->sim != NULL ? as_sim_dup(in->sim) : NULL;
-	out->runs = in->runs != NULL ? runs_dup(in->runs) : NULL;
-	if (out->sc == NULL || (in->loaded != NULL && out->loaded == NULL) ||
-	    (in->sim != NULL && out->sim == NULL) ||
-	    (in->runs != NULL && out->runs == NULL)) {
-		snap_free(out);
+	memset(out, 0, sizeof *out);
+	out->state = AS_SEQ_READY;
+	if (ctx->ses.sim != NULL) {
+		as_sample smp;
+
+		as_sim_sample(ctx->ses.sim, &smp);
+		out->t = smp.t;
+		out->state = smp.state;
+	}
+	out->starts = ctx->ses.runs != NULL ? ctx->ses.runs->n : 0;
+	out->taken = time(NULL);
+	if (session_dup(&ctx->ses, &out->ses) != 0) {
+		memset(out, 0, sizeof *out);
 		return -1;
 	}
 	return 0;
 }
 
 int
-snap_take(const cmd_ctx *ctx, session_snap *out)
-{
-	session_snap view;
-
-	memset(&view, 0, sizeof view);
-	view.state = AS_SEQ_READY;
-	if (ctx->ses.sim != NULL) {
-		as_sample smp;
-
-		as_sim_sample(ctx->ses.sim, &smp);
-		view.t = smp.t;
-		view.state = smp.state;
-	}
-	view.starts = ctx->ses.runs != NULL ? ctx->ses.runs->n : 0;
-	view.taken = time(NULL);
-	/* borrowed for the copy, which owns its own */
-	view.sc = ctx->ses.sc;
-	view.loaded = ctx->ses.loaded;
-	view.sim = ctx->ses.sim;
-	view.events_shown = ctx->ses.events_shown;
-	view.runs = ctx->ses.runs;
-	memcpy(view.campaigns, ctx->ses.campaigns, sizeof view.campaigns);
-	view.ncampaigns = ctx->ses.ncampaigns;
-	view.ex = ctx->ses.ex;
-	return snap_copy(&view, out);
-}
-
-int
 snap_restore(cmd_ctx *ctx, const session_snap *in)
 {
-	session_snap c;
+	cmd_session c, old;
+	cmd_exercise ex;
 
-	if (snap_copy(in, &c) != 0)
+	if (session_dup(&in->ses, &c) != 0 || c.sc == NULL) {
+		session_free(&c);
 		return -1;
-	ctx_set_scenario(ctx, c.sc);
-	as_scenario_free(ctx->ses.loaded);
-	ctx->ses.loaded = c.loaded;
-	ctx_set_sim(ctx, c.sim);   /* hangs the trace and interrupt on it */
-	ctx->ses.events_shown = c.events_shown;
-	runs_free(ctx->ses.runs);
-	ctx->ses.runs = c.runs;
-	memcpy(ctx->ses.campaigns, c.campaigns, sizeof ctx->ses.campaigns);
-	ctx->ses.ncampaigns = c.ncampaigns;
-	/* after ctx_set_sim, which began the assessment's feed afresh: the
-	 * score and the feed's place in the log as they were */
-	ctx->ses.ex = c.ex;
+	}
+	old = ctx->ses;
+	ctx->ses = c;
+	session_free(&old);
+	/* the assessment as the snapshot holds it, not begun afresh */
+	ex = ctx->ses.ex;
+	ctx_hang_sim(ctx);
+	ctx->ses.ex = ex;
 	return 0;
 }
 
