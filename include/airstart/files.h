@@ -6,7 +6,11 @@
  * when the writer commits, so a reader sees the old file or the new one,
  * never a part.  A symbolic link is followed to the end of its chain and
  * the target is replaced there; the link stays a link.  A FIFO or a device
- * is written in place (through), never replaced by a file.  A writer that
+ * is written in place (through), never replaced by a file; so is the
+ * process's own standard output or error, by whatever name (/dev/stdout,
+ * /dev/fd/1, /proc/self/fd/2, or the file it was redirected to), through
+ * a copy of its descriptor: what the session printed before and after
+ * stays, appended where the descriptor appends.  A writer that
  * is discarded, or fails, removes its temporary and leaves the old file as
  * it was; the temporaries of a process that was killed (kill -9, power
  * cut) are removed by the next writer of the same target on the machine,

@@ -71,19 +71,61 @@ struct as_file_out {
 
 #define FIFO_WAIT_TRIES 100   /* of 10 ms */
 
+/* The descriptor (1 or 2) of the process's own standard output or error
+ * when path names the same open file (/dev/stdout, /dev/fd/1,
+ * /proc/self/fd/2, or the file they were redirected to), else -1. */
+static int own_stream(const char *path)
+{
+	struct stat st, own;
+
+	if (stat(path, &st) != 0)
+		return -1;
+	for (int fd = STDOUT_FILENO; fd <= STDERR_FILENO; fd++)
+		if (fstat(fd, &own) == 0 && own.st_dev == st.st_dev &&
+		    own.st_ino == st.st_ino)
+			return fd;
+	return -1;
+}
+
+/* The process's own output is written through a copy of its descriptor:
+ * the same offset and the same append flag, so what was printed before
+ * and after stays (a reopen by name would start at byte 0 of a
+ * redirected file, and a rename would replace it). */
+static int begin_own(as_file_out *f, int own, char *err, size_t errlen)
+{
+	fflush(NULL);   /* what the session printed comes first */
+	int fd = dup(own);
+
+	if (fd < 0) {
+		snprintf(err, errlen, "%s: %s", f->path, strerror(errno));
+		return -1;
+	}
+	f->through = 1;
+	f->fp = fdopen(fd, (fcntl(fd, F_GETFL) & O_APPEND) ? "a" : "w");
+	if (f->fp == NULL) {
+		int e = errno;
+		close(fd);
+		snprintf(err, errlen, "%s: %s", f->path, strerror(e));
+		errno = e;
+		return -1;
+	}
+	return 0;
+}
+
 /* A FIFO or a device is opened in place: its reader gets what is written.
  * A FIFO nobody reads is an error after a second (O_NONBLOCK), not a
- * hang. */
+ * hang.  It is opened by the name given: a descriptor's link in /proc
+ * (pipe:[N]) names no file that a link chain could reach. */
 static int begin_through(as_file_out *f, char *err, size_t errlen)
 {
-	int fd = open(f->target, O_WRONLY | O_NONBLOCK);
+	int fd = open(f->path, O_WRONLY | O_NONBLOCK);
 
 	/* a reader started just before the write may not have opened its end
 	 * yet: give it a moment, never more */
 	for (int i = 0; fd < 0 && errno == ENXIO && i < FIFO_WAIT_TRIES; i++) {
 		struct timespec nap = { 0, 10 * 1000 * 1000 };
 		nanosleep(&nap, NULL);
-		fd = open(f->target, O_WRONLY | O_NONBLOCK);
+		fd = open(f->path, O_WRONLY | O_NONBLOCK);
 	}
 	if (fd < 0) {
 		if (errno == ENXIO)
@@ -200,6 +242,24 @@ as_file_out *as_file_begin(const char *path, char *err, size_t errlen)
 		return NULL;
 	}
 	memcpy(f->path, path, strlen(path) + 1);
+	int own = own_stream(path);
+	if (own >= 0) {
+		if (begin_own(f, own, err, errlen) == 0)
+			return f;
+		int e = errno;
+		free(f);
+		errno = e;
+		return NULL;
+	}
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) &&
+	    !S_ISDIR(st.st_mode)) {
+		if (begin_through(f, err, errlen) == 0)
+			return f;
+		int e = errno;
+		as_file_discard(f);
+		errno = e;
+		return NULL;
+	}
 	if (save_target(path, f->target, sizeof f->target) < 0) {
 		int e = errno;
 		snprintf(err, errlen, "%s: cannot follow the link: %s", path,
