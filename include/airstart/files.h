@@ -49,4 +49,14 @@ int as_file_commit(as_file_out *f, char *err, size_t errlen);
  * a no-op). */
 void as_file_discard(as_file_out *f);
 
+/* Reading a file to its end, the one way every reader opens what the user
+ * names (scripts, journals, shards, snapshots, exercises): a regular file
+ * of at most max bytes (0: any size).  A FIFO, a device (/dev/zero), a
+ * socket or a directory is refused at once, never waited on nor read
+ * without end.  The stream, or NULL with "PATH: reason" in err and errno
+ * set (EINVAL not a file, EISDIR, EFBIG too large). */
+#define AS_READ_MAX (256L << 20)   /* 256 MB: far past any file airstart
+                                      writes */
+FILE *as_file_read(const char *path, long max, char *err, size_t errlen);
+
 #endif

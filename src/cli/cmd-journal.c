@@ -55,6 +55,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "airstart/files.h"
 #include "cli/cmd.h"
 #include "cli/runs.h"
 #include "cli/script.h"
@@ -637,7 +638,7 @@ journal_replay *
 journal_replay_open(cmd_ctx *ctx, const char *path)
 {
 	journal_replay *r;
-	char sess[600];
+	char sess[600], why[700];
 	FILE *fp;
 
 	if (ctx->journal != NULL && ctx->journal->cursor) {
@@ -659,7 +660,12 @@ journal_replay_open(cmd_ctx *ctx, const char *path)
 	}
 	snprintf(r->path, sizeof r->path, "%s", path);
 	errno = 0;
-	if ((fp = fopen(path, "r")) == NULL || rp_load(r, fp) != 0) {
+	if ((fp = as_file_read(path, AS_READ_MAX, why, sizeof why)) == NULL) {
+		ctx_error(ctx, "replay: %s", why);
+		rp_free(r);
+		return NULL;
+	}
+	if (rp_load(r, fp) != 0) {
 		ctx_error(ctx, "replay: %s: %s", path, strerror(errno));
 		if (fp != NULL)
 			fclose(fp);

@@ -276,11 +276,16 @@ ex_append_csv(cmd_ctx *ctx)
 	                      "passed" : "not passed");
 	o += ex_csv_field(line + o, sizeof line - o, a->abort_reason);
 	snprintf(line + o, sizeof line - o, "\n");
-	fd = open(ctx->ex.results, O_WRONLY | O_APPEND | O_CREAT, 0644);
+	/* O_NONBLOCK: a FIFO that no process reads is an error now, not a
+	 * session hung at `exercise end' */
+	fd = open(ctx->ex.results, O_WRONLY | O_APPEND | O_CREAT | O_NONBLOCK,
+	          0644);
 	if (fd < 0)
 		return ctx_error(ctx, "exercise results: cannot open '%s': %s; "
 		                 "the score above is not recorded",
-		                 ctx->ex.results, strerror(errno));
+		                 ctx->ex.results, errno == ENXIO ?
+		                 "a FIFO that no process reads" : strerror(errno));
+	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
 	ok = fstat(fd, &st) == 0;
 	if (ok && st.st_size == 0)
 		ok = write(fd, EX_CSV_HEADER, strlen(EX_CSV_HEADER)) ==

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "airstart/files.h"
 #include "cli/cmd.h"
 
 static int script_check_bytes(cmd_ctx *ctx, const char *line, size_t len);
@@ -265,7 +266,7 @@ script_dirname(const char *path, char *dir, size_t len)
 int
 script_run_file(cmd_ctx *ctx, const char *path)
 {
-	char full[4096], dir[4096];
+	char full[4096], dir[4096], why[4200];
 	const char *old_dir = ctx->script_dir;
 	struct stat sb;
 	FILE *fp;
@@ -277,10 +278,12 @@ script_run_file(cmd_ctx *ctx, const char *path)
 		               path, SCRIPT_MAX_DEPTH);
 	else if (script_resolve(ctx, path, full, sizeof full) != 0)
 		st = ctx_error(ctx, "%s: path too long", path);
-	else if ((fp = strcmp(full, "-") == 0 ? stdin : fopen(full, "r")) ==
-	         NULL)
-		st = ctx_error(ctx, "cannot open %s: %s", full,
-		               strerror(errno));
+	else if ((fp = strcmp(full, "-") == 0 ? stdin :
+	               as_file_read(full, AS_READ_MAX, why, sizeof why)) == NULL)
+		st = errno == EISDIR ?
+		     ctx_error(ctx, "cannot run %s: it is a directory, not a "
+		               "script", full) :
+		     ctx_error(ctx, "cannot open %s", why);
 	else if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) {
 		if (fp != stdin)
 			fclose(fp);

@@ -154,14 +154,12 @@ snap_write(const session_snap *s, const char *path, char *err,
 static unsigned char *
 slurp(const char *path, size_t *len, char *err, size_t errlen)
 {
-	FILE *fp = fopen(path, "rb");
+	FILE *fp = as_file_read(path, SNAP_FILE_MAX, err, errlen);
 	unsigned char *buf = NULL;
 	size_t n = 0, cap = 0;
 
-	if (fp == NULL) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+	if (fp == NULL)
 		return NULL;
-	}
 	for (;;) {
 		if (n == cap) {
 			unsigned char *nb;

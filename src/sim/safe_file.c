@@ -371,3 +371,67 @@ int as_file_write(const char *path, as_write_fn fn, const void *ud,
 	}
 	return as_file_commit(f, err, errlen);
 }
+
+/* What a path names when it is not a regular file, for the refusal. */
+static const char *read_kind(mode_t m)
+{
+	if (S_ISDIR(m))
+		return "a directory";
+	if (S_ISFIFO(m))
+		return "a FIFO";
+	if (S_ISCHR(m) || S_ISBLK(m))
+		return "a device";
+	if (S_ISSOCK(m))
+		return "a socket";
+	return "not a regular file";
+}
+
+FILE *as_file_read(const char *path, long max, char *err, size_t errlen)
+{
+	struct stat st;
+	FILE *fp;
+	int fd, e;
+
+	if (!path || !path[0]) {
+		snprintf(err, errlen, "no file name");
+		errno = ENOENT;
+		return NULL;
+	}
+	/* O_NONBLOCK: a FIFO with no writer opens at once (and is refused
+	 * below) instead of blocking the session for ever */
+	if ((fd = open(path, O_RDONLY | O_NONBLOCK)) < 0) {
+		e = errno;
+		snprintf(err, errlen, "%s: %s", path, strerror(e));
+		errno = e;
+		return NULL;
+	}
+	if (fstat(fd, &st) != 0) {
+		e = errno;
+		snprintf(err, errlen, "%s: %s", path, strerror(e));
+		goto refuse;
+	}
+	if (!S_ISREG(st.st_mode)) {
+		e = S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
+		snprintf(err, errlen, "%s: %s, not a regular file: only a file "
+		         "is read (a FIFO or a device may never end)", path,
+		         read_kind(st.st_mode));
+		goto refuse;
+	}
+	if (max > 0 && st.st_size > max) {
+		e = EFBIG;
+		snprintf(err, errlen, "%s: %lld bytes, larger than the %ld kB "
+		         "read at most", path, (long long)st.st_size, max >> 10);
+		goto refuse;
+	}
+	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	if ((fp = fdopen(fd, "rb")) == NULL) {
+		e = errno;
+		snprintf(err, errlen, "%s: %s", path, strerror(e));
+		goto refuse;
+	}
+	return fp;
+refuse:
+	close(fd);
+	errno = e;
+	return NULL;
+}

@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "airstart/files.h"
 #include "sim/units.h"
 
 #define MERGE_MAX_FIELDS (SWEEP_MAX_PARAMS + 64)
@@ -448,10 +449,12 @@ merge_one(merge *mg, const as_scenario *sc, merge_file *f, char *faults,
 {
 	int rc;
 
-	f->fp = fopen(f->path, "r");
+	char why[1024];
+
+	f->fp = as_file_read(f->path, AS_READ_MAX, why, sizeof why);
 	if (f->fp == NULL) {
-		snprintf(mg->err, mg->errlen, "sweep --merge: cannot read %s: %s",
-		         f->path, strerror(errno));
+		snprintf(mg->err, mg->errlen, "sweep --merge: cannot read %s",
+		         why);
 		return -1;
 	}
 	rc = merge_header(mg, sc, f, faults, flen);
