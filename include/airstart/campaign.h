@@ -256,10 +256,16 @@ void as_compare_free(as_compare *c);
 
 /* ---- class-rule sizing ---------------------------------------------- */
 
+/* The narrowest bisection asked for: 1 ml.  Far finer than any bottle is
+ * sized, and far above a double's resolution at the volumes tried (a
+ * tolerance of 1e-15 m3 never narrowed and ran without end). */
+#define AS_SIZE_TOL_MIN 1e-6   /* m3 */
+
 typedef struct as_size_opts {
 	int starts;            /* N consecutive successful starts, >= 1 */
 	double p_from;         /* Pa gauge initial bottle; NAN: sc's */
-	double tol;            /* m3, bisection stops at this width, > 0 */
+	double tol;            /* m3, bisection stops at this width,
+	                          >= AS_SIZE_TOL_MIN */
 	double v_max;          /* m3, bracket limit (100, the table's max) */
 	as_campaign_opts campaign; /* max_starts is set to starts */
 } as_size_opts;

@@ -357,6 +357,12 @@ int as_sim_stop(as_sim *s, char *err, size_t errlen);
  * engine running on its own, or at rest). */
 #define AS_RUN_ON_S 10.0
 
+/* The most simulated time one request covers: a request that waits for
+ * something (an outcome, rest, an event, revolutions) that has not come
+ * by then ends with AS_ERR_STATE and says so, so that an engine that
+ * never comes to rest (no friction) cannot run on for days of CPU. */
+#define AS_RUN_MAX_S 3600.0
+
 /* Advance.
  *  - AS_RUN_OUTCOME: to the outcome, then on until the release valve has
  *    closed, so the start's air figures are whole; AS_ERR_STATE when the

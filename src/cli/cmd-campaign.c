@@ -63,8 +63,8 @@ static const cmd_opt camp_opt_from = {
 static const cmd_opt camp_opt_tol = {
 	.name = "--tol", .arg = "VOLUME", .kind = CMD_OPT_QTY,
 	.qty = AS_QTY_VOLUME, .unit = "l",
-	.help = "bisection to this width (default 1 l; a bare number is in "
-	        "litres)",
+	.help = "bisection to this width, at least 0.001 l (default 1 l; a "
+	        "bare number is in litres)",
 };
 
 static const cmd_opt *const camp_campaign_opts[] = {
@@ -426,8 +426,11 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (camp_check_rest(ctx, "size", &o.campaign) != CMD_OK)
 		return CMD_ERROR;
-	if (!(o.tol > 0))
-		return ctx_error(ctx, "size: --tol must be more than 0");
+	if (!(o.tol >= AS_SIZE_TOL_MIN))
+		return ctx_error(ctx, "size: --tol %g l: the bisection narrows to "
+		                 "%g l at the finest (a narrower width is below "
+		                 "what the volumes resolve)", o.tol * 1e3,
+		                 AS_SIZE_TOL_MIN * 1e3);
 	if (cmd_ens_check(ctx, "size", &ens) != CMD_OK)
 		return CMD_ERROR;
 	if (ens.members > 0)

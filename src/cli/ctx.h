@@ -92,6 +92,8 @@ typedef struct cmd_ctx {
 	                           them out of their output */
 	int onerror;            /* enum ctx_onerror */
 	int depth;              /* nesting of `source' */
+	int unwind;             /* a `source' too deep: every script of the
+	                           chain stops, -k or not */
 	const char *script_dir; /* folder of the script being run, which
 	                           its relative `source' paths start from;
 	                           NULL: the working directory */

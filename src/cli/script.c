@@ -149,7 +149,7 @@ script_run_line(cmd_ctx *ctx, const char *line, size_t len)
 		st = cmd_execute(ctx, i - start, tok + start);
 		worst = script_worse(worst, st);
 		start = i + 1;
-		if (ctx->quit)
+		if (ctx->quit || ctx->unwind)
 			break;
 		if (st != CMD_OK && ctx->onerror == CTX_ONERROR_CONTINUE)
 			st = CMD_OK;
@@ -219,7 +219,7 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 		/* a front end driving us through a pipe sees each answer */
 		fflush(ctx->out);
 		worst = script_worse(worst, st);
-		if (ctx->quit || r == LI_EOF)
+		if (ctx->quit || ctx->unwind || r == LI_EOF)
 			break;
 		if (st != CMD_OK && name != NULL &&
 		    ctx->onerror == CTX_ONERROR_STOP)
@@ -273,9 +273,14 @@ script_run_file(cmd_ctx *ctx, const char *path)
 	lineinput *li;
 	int st;
 
-	if (ctx->depth >= SCRIPT_MAX_DEPTH)
-		st = ctx_error(ctx, "%s: scripts nested more than %d deep",
-		               path, SCRIPT_MAX_DEPTH);
+	if (ctx->depth >= SCRIPT_MAX_DEPTH) {
+		/* a script that sources itself N times would otherwise run
+		 * N^depth times under -k: the whole chain stops here */
+		ctx->unwind = 1;
+		st = ctx_error(ctx, "%s: scripts nested more than %d deep; the "
+		               "scripts that sourced it stop too", path,
+		               SCRIPT_MAX_DEPTH);
+	}
 	else if (script_resolve(ctx, path, full, sizeof full) != 0)
 		st = ctx_error(ctx, "%s: path too long", path);
 	else if ((fp = strcmp(full, "-") == 0 ? stdin :
@@ -299,6 +304,8 @@ script_run_file(cmd_ctx *ctx, const char *path)
 		ctx->depth++;
 		st = script_run(ctx, li, fp == stdin ? "stdin" : full);
 		ctx->depth--;
+		if (ctx->depth == 0)
+			ctx->unwind = 0;   /* the session itself goes on */
 		ctx->script_dir = old_dir;
 		lineinput_free(li);
 		if (fp != stdin)

@@ -126,9 +126,10 @@ as_size_run(const as_scenario *sc, const as_size_opts *o,
 	int st;
 
 	memset(out, 0, sizeof *out);
-	if (o->starts < 1 || !(o->tol > 0) || !(o->v_max >= SIZE_V_MIN)) {
+	if (o->starts < 1 || !(o->tol >= AS_SIZE_TOL_MIN) ||
+	    !(o->v_max >= SIZE_V_MIN)) {
 		snprintf(err, errlen, "size: need N >= 1 starts, a tolerance "
-		         "> 0 and a volume limit >= 1 l");
+		         ">= %g l and a volume limit >= 1 l", AS_SIZE_TOL_MIN * 1e3);
 		return -1;
 	}
 	j.o = o;

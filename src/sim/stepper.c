@@ -527,12 +527,31 @@ advance_once(as_sim *s, goal *g)
 	return 0;
 }
 
+/* What a request that waits was waiting for, for its bound's message. */
+static const char *goal_word(const goal *g)
+{
+	switch (g->kind) {
+	case AS_RUN_OUTCOME:
+		return "outcome";
+	case AS_RUN_END:
+		return "end of the start (the shaft at rest)";
+	case AS_RUN_REVS:
+		return "end of the revolutions asked";
+	case AS_RUN_EVENT:
+		return as_event_name(g->until);
+	case AS_RUN_TIME:
+		break;
+	}
+	return "end";
+}
+
 as_status
 as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
            char *err, size_t errlen)
 {
 	goal g;
 	long n0 = s->steps;
+	double t0 = s->t;
 
 	memset(&g, 0, sizeof g);
 	if (kind == AS_RUN_EVENT && (until < 0 || until >= AS_EV_COUNT)) {
@@ -579,6 +598,12 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 		if (s->att.interrupt != NULL && *s->att.interrupt) {
 			snprintf(err, errlen, "interrupted at t = %.3f s", s->t);
 			return AS_INTERRUPTED;
+		}
+		if (g.kind != AS_RUN_TIME && s->t - t0 >= AS_RUN_MAX_S) {
+			snprintf(err, errlen, "no %s within %g s, the most one "
+			         "request covers (t = %.3f s)", goal_word(&g),
+			         AS_RUN_MAX_S, s->t);
+			return AS_ERR_STATE;
 		}
 		if (s->steps - n0 > MAX_STEPS_PER_RUN) {
 			snprintf(err, errlen, "integrator step limit reached at "
