@@ -110,22 +110,69 @@ jr_sim_t(const cmd_ctx *ctx)
 	return smp.t;
 }
 
-/* One line, flushed; a failure is kept for `record' to report. */
+/* A write failed: the file is cut back to the end of its last whole
+ * command (a full disk took part of this line, and a command without
+ * all its events would read as a difference), and nothing more is
+ * written. */
+static void
+jr_lost(journal *j, int e)
+{
+	j->write_failed = 1;
+	j->write_errno = e;
+	j->plen = 0;
+	/* fails (EINVAL) only on a FIFO or a device: nothing to cut back */
+	int cut = ftruncate(fileno(j->fp), (off_t)j->commit_end);
+	(void)cut;
+}
+
+/* The pending line to the file in one write (the stream is unbuffered),
+ * flushed; its end is the new place to cut back to. */
+static void
+jr_flush_line(journal *j)
+{
+	if (fwrite(j->pend, 1, j->plen, j->fp) != j->plen ||
+	    fflush(j->fp) != 0) {
+		jr_lost(j, errno ? errno : EIO);
+		return;
+	}
+	j->good_end += (long long)j->plen;
+	j->plen = 0;
+}
+
+/* A piece of a line; the line goes to the file whole at its newline.  A
+ * failure is kept for `record' to report. */
 static void
 jr_line(journal *j, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static void
 jr_line(journal *j, const char *fmt, ...)
 {
 	va_list ap;
+	int n;
 
 	if (j->write_failed)
 		return;
 	va_start(ap, fmt);
-	if (vfprintf(j->fp, fmt, ap) < 0 || fflush(j->fp) != 0) {
-		j->write_failed = 1;
-		j->write_errno = errno;
-	}
+	n = vsnprintf(NULL, 0, fmt, ap);
 	va_end(ap);
+	if (n < 0 || j->plen + (size_t)n + 1 > j->pcap) {
+		size_t cap = j->pcap ? j->pcap : 256;
+		char *nb;
+
+		while (n >= 0 && j->plen + (size_t)n + 1 > cap)
+			cap *= 2;
+		if (n < 0 || (nb = realloc(j->pend, cap)) == NULL) {
+			jr_lost(j, n < 0 ? EINVAL : ENOMEM);
+			return;
+		}
+		j->pend = nb;
+		j->pcap = cap;
+	}
+	va_start(ap, fmt);
+	vsnprintf(j->pend + j->plen, j->pcap - j->plen, fmt, ap);
+	va_end(ap);
+	j->plen += (size_t)n;
+	if (j->plen > 0 && j->pend[j->plen - 1] == '\n')
+		jr_flush_line(j);
 }
 
 /* An argument as the tokenizer reads it back: quoted when it holds a
@@ -276,11 +323,17 @@ journal_after(cmd_ctx *ctx, int status)
 	jr_events(ctx);
 	jr_line(j, "status\t%.3f\t%s\n", wall_now() - j->wall0,
 	        status == CMD_OK ? "ok" : status == CMD_FAIL ? "fail" : "error");
+	j->commit_end = j->good_end;
 	if (j->write_failed && !j->reported) {
 		j->reported = 1;
 		ctx_error(ctx, "record %s: a journal line could not be written "
 		          "(%s); the journal ends before this command",
 		          j->path, strerror(j->write_errno));
+		/* the record is what the session was for: it fails, and a
+		 * script stops here unless told to keep going (-k) */
+		ctx->status = CMD_ERROR;
+		if (ctx->source != NULL && ctx->onerror == CTX_ONERROR_STOP)
+			ctx->quit = 1;
 	}
 }
 
@@ -312,6 +365,7 @@ journal_close(cmd_ctx *ctx)
 	if (j == NULL || j->cursor)
 		return;   /* a replay's cursor is the replay's to drop */
 	jr_finish(j);
+	free(j->pend);
 	free(j);
 	ctx->journal = NULL;
 }
@@ -382,6 +436,9 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 		free(j);
 		return ctx_error(ctx, "record: %s: %s", argv[1], strerror(e));
 	}
+	/* unbuffered: a line goes out in one write or is cut back, never
+	 * left half in a buffer for fclose to write later */
+	setvbuf(j->fp, NULL, _IONBF, 0);
 	snprintf(j->path, sizeof j->path, "%s", argv[1]);
 	j->wall0 = wall_now();
 	j->sim = ctx->sim;
@@ -389,6 +446,7 @@ jr_record(cmd_ctx *ctx, int argc, char **argv)
 	ctx->journal = j;
 	jr_line(j, "%s\n", JOURNAL_MAGIC);
 	jr_line(j, "session\t%s\n", snap_path);
+	j->commit_end = j->good_end;
 	if (j->write_failed) {
 		journal_close(ctx);
 		return ctx_error(ctx, "record: %s: cannot write", argv[1]);

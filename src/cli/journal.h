@@ -21,6 +21,14 @@ typedef struct journal {
 	int write_failed;         /* a line was lost: nothing more is written */
 	int write_errno;          /* why */
 	int reported;             /* the loss has been said */
+	char *pend;               /* the line being built, written whole at
+	                             its newline */
+	size_t plen, pcap;
+	long long good_end;       /* bytes: the end of the last whole line */
+	long long commit_end;     /* bytes: the end of the last command's
+	                             status line (or of the head), where a
+	                             failed write cuts the file back to: a
+	                             replay reads whole commands only */
 	int cmd_open;             /* a cmd line awaits its status line */
 	int level;                /* commands under way (cmd_execute's
 	                             nesting) since `record' */
