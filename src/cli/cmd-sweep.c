@@ -45,6 +45,8 @@ static const cmd_opt swp_opt_threads = {
 	.help = "threads to run on (default one per core; the rows do not "
 	        "depend on it)",
 };
+#define SWP_INTERRUPTED 130   /* 128 + SIGINT: a --csv sweep cut short */
+
 static const cmd_opt swp_opt_csv = {
 	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
 	.help = "a row per run to FILE (- for standard output)",
@@ -556,20 +558,33 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 		return CMD_ERROR;
 	}
 	swp_faults_text(ctx, sc, a->no_faults, faults, sizeof faults);
-	if (a->shard_n > 0 && strcmp(a->csv, "-") != 0) {
+	int cut = st != 0;
+	const char *csv = a->csv;
+	char partial[4096];
+
+	if (cut && csv != NULL && strcmp(csv, "-") != 0) {
+		/* an interrupted sweep's rows are not the sweep asked for: they
+		 * go beside FILE under a name that says so, FILE is kept */
+		snprintf(partial, sizeof partial, "%s.partial", csv);
+		csv = partial;
+	}
+	if (a->shard_n > 0 && strcmp(csv, "-") != 0) {
 		/* FILE: this shard's rows as the whole sweep's CSV has them, for
 		 * a spreadsheet or a cat of the parts; FILE.shard beside it: the
 		 * rows to 17 digits with the header the merge checks */
-		char side[4096];
+		char side[4200];
 
-		snprintf(side, sizeof side, "%s.shard", a->csv);
-		st = swp_csv_file(ctx, sw, a->csv, NULL);
+		snprintf(side, sizeof side, "%s.shard", csv);
+		st = swp_csv_file(ctx, sw, csv, NULL);
 		if (st == CMD_OK)
 			st = swp_csv_file(ctx, sw, side, faults);
 	} else {
-		st = a->csv != NULL ? swp_csv_file(ctx, sw, a->csv, a->shard_n > 0 ?
-		                                   faults : NULL) : CMD_OK;
+		st = csv != NULL ? swp_csv_file(ctx, sw, csv, a->shard_n > 0 ?
+		                                faults : NULL) : CMD_OK;
 	}
+	if (st == CMD_OK && cut && csv == partial)
+		ctx_printf(ctx, "sweep: the rows of the runs that completed are "
+		           "in %s; %s is as it was\n", partial, a->csv);
 	if (st == CMD_OK && a->shard_n > 0) {
 		swp_shard_note(ctx, sw, a, faults);
 	} else if (st == CMD_OK) {
@@ -583,7 +598,9 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));
 	as_sweep_free(sw);
-	return st;
+	/* a CSV cut short is not the file asked for: the session's status
+	 * says so, as a shell says an interrupted command */
+	return st == CMD_OK && cut && a->csv != NULL ? SWP_INTERRUPTED : st;
 }
 
 static int
