@@ -137,13 +137,17 @@ if [ "$(id -u)" -eq 0 ] && mkdir small &&
 	exec 4>&-
 	wait $jpid
 	rc=$?
-	[ $rc -eq 0 ] || no "journal on a full disk: exit $rc"
+	# the record was the session's point: status 2, and the session
+	# (a script on its standard input) stops at that line
+	[ $rc -eq 2 ] || no "journal on a full disk: exit $rc, expected 2"
 	[ "$(grep -c 'a journal line could not be written' jerr)" -eq 1 ] ||
 		no "journal on a full disk: $(cat jerr)"
 	grep -Eq '^stdin:[0-9]+: record small/j.jnl: a journal line could not be written \(No space left on device\); the journal ends before this command$' jerr ||
 		no "journal on a full disk: $(cat jerr)"
-	grep -q 'recording to small/j.jnl (a line could not be written' jout ||
-		no "record does not say the journal lost a line"
+	grep -q 'recording to small/j.jnl' jout &&
+		no "the session went on after the journal lost a line"
+	[ "$(tail -c 1 small/j.jnl | od -An -c | tr -d ' ')" = '\n' ] ||
+		no "the journal on the full disk ends mid-line"
 	head -1 small/j.jnl | grep -q '^# airstart journal 2$' ||
 		no "the journal lost its beginning"
 	umount small && mnt=
