@@ -219,6 +219,9 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 		/* a front end driving us through a pipe sees each answer */
 		fflush(ctx->out);
 		worst = script_worse(worst, st);
+		if (ctx->quit)   /* what ended the session (a journal that
+		                    could not be written) is its status */
+			worst = script_worse(worst, ctx->status);
 		if (ctx->quit || ctx->unwind || r == LI_EOF)
 			break;
 		if (st != CMD_OK && name != NULL &&
