@@ -72,7 +72,7 @@ struct as_file_out {
 #define FIFO_WAIT_TRIES 100   /* of 10 ms */
 
 /* The descriptor (1 or 2) of the process's own standard output or error
- * when path names the same open file (/dev/stdout, /dev/fd/1,
+ * when path names the same open file (/dev/fd/1,
  * /proc/self/fd/2, or the file they were redirected to), else -1. */
 static int own_stream(const char *path)
 {
