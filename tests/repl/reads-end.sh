@@ -10,19 +10,23 @@ cd "$tmp" || exit 1
 fail=0
 no() { echo "$*"; fail=1; }
 mkfifo ff || exit 1
+# a memory limit, so that /dev/zero read into memory fails the test and
+# not the machine; a sanitizer build reserves terabytes of shadow
+# address space and cannot start under one, and runs without it
+lim=2000000
+( (ulimit -v $lim; "$airstart" -q -c 'echo x') ) >/dev/null 2>&1 || lim=unlimited
 
 for f in /dev/zero ./ff; do
 	case $f in ./ff) why='a FIFO, not a regular file' ;;
 	*) why='a device, not a regular file' ;; esac
 	for c in "source $f" "replay $f" "sweep --merge $f" "snapshot load $f" \
 		"watch --replay $f" "exercise $f"; do
-		# ulimit: /dev/zero read into memory fails the test, not the box
-		(ulimit -v 2000000; timeout 15 "$airstart" -q -c "$c") >out 2>err
+		(ulimit -v $lim; timeout 15 "$airstart" -q -c "$c") >out 2>err
 		rc=$?
 		[ $rc -eq 2 ] || no "'$c': exit $rc, expected 2 (a refusal)"
 		grep -q "$f: $why" err || no "'$c': no reason: $(head -c 160 err)"
 	done
-	(ulimit -v 2000000; timeout 15 "$airstart" -q -f "$f") >out 2>err
+	(ulimit -v $lim; timeout 15 "$airstart" -q -f "$f") >out 2>err
 	rc=$?
 	[ $rc -eq 2 ] || no "-f $f: exit $rc, expected 2"
 	grep -q "$f: $why" err || no "-f $f: no reason: $(head -c 160 err)"
