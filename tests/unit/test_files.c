@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -174,6 +175,71 @@ test_stale_temporaries(void **state)
 	assert_int_equal(access(other, F_OK), 0);
 }
 
+/* The one reader: a regular file opens and reads to its end; a FIFO
+ * with no writer and a device are refused at once with their kind (the
+ * FIFO's open does not block); a file over the limit by its size. */
+static void
+test_read_refuses_what_never_ends(void **state)
+{
+	fixture *f = *state;
+	char err[600], fifo[160], line[64];
+	FILE *fp;
+
+	put(f->path, "one line\n");
+	fp = as_file_read(f->path, 1024, err, sizeof err);
+	assert_non_null(fp);
+	assert_non_null(fgets(line, sizeof line, fp));
+	assert_string_equal(line, "one line\n");
+	assert_null(fgets(line, sizeof line, fp));
+	fclose(fp);
+
+	assert_null(as_file_read(f->path, 4, err, sizeof err));
+	assert_non_null(strstr(err, "larger than"));
+
+	snprintf(fifo, sizeof fifo, "%s/ff", f->dir);
+	assert_int_equal(mkfifo(fifo, 0600), 0);
+	assert_null(as_file_read(fifo, 0, err, sizeof err));
+	assert_non_null(strstr(err, "a FIFO, not a regular file"));
+
+	assert_null(as_file_read("/dev/zero", 0, err, sizeof err));
+	assert_non_null(strstr(err, "/dev/zero: a device, not a regular file"));
+	assert_null(as_file_read(f->dir, 0, err, sizeof err));
+	assert_non_null(strstr(err, "a directory"));
+}
+
+/* The process's own standard output redirected to a file, named by its
+ * descriptor's link: written through at the descriptor's offset, so what
+ * was written before stays and nothing is renamed over the file. */
+static void
+test_own_output_written_through(void **state)
+{
+	fixture *f = *state;
+	char err[600], text[128] = "";
+	int keep = dup(STDOUT_FILENO), fd;
+	as_file_out *w;
+	FILE *fp;
+
+	fflush(stdout);
+	fd = open(f->path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+	assert_true(fd >= 0);
+	assert_true(write(fd, "BEFORE\n", 7) == 7);
+	dup2(fd, STDOUT_FILENO);
+	close(fd);
+	w = as_file_begin("/proc/self/fd/1", err, sizeof err);
+	assert_non_null(w);
+	assert_int_equal(as_file_through(w), 1);
+	fputs("CONTENT\n", as_file_stream(w));
+	assert_int_equal(as_file_commit(w, err, sizeof err), 0);
+	assert_true(write(STDOUT_FILENO, "AFTER\n", 6) == 6);
+	dup2(keep, STDOUT_FILENO);
+	close(keep);
+	fp = fopen(f->path, "r");
+	assert_non_null(fp);
+	assert_true(fread(text, 1, sizeof text - 1, fp) > 0);
+	fclose(fp);
+	assert_string_equal(text, "BEFORE\nCONTENT\nAFTER\n");
+}
+
 int
 main(void)
 {
@@ -183,6 +249,10 @@ main(void)
 		cmocka_unit_test(test_device_written_through),
 		cmocka_unit_test_setup_teardown(test_stale_temporaries, setup,
 		                                teardown),
+		cmocka_unit_test_setup_teardown(test_read_refuses_what_never_ends,
+		                                setup, teardown),
+		cmocka_unit_test_setup_teardown(test_own_output_written_through,
+		                                setup, teardown),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
