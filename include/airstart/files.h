@@ -6,7 +6,11 @@
  * when the writer commits, so a reader sees the old file or the new one,
  * never a part.  A symbolic link is followed to the end of its chain and
  * the target is replaced there; the link stays a link.  A FIFO or a device
- * is written in place (through), never replaced by a file.  A writer that
+ * is written in place (through), never replaced by a file; so is the
+ * process's own standard output or error, by whatever name (/dev/stdout,
+ * /dev/fd/1, /proc/self/fd/2, or the file it was redirected to), through
+ * a copy of its descriptor: what the session printed before and after
+ * stays, appended where the descriptor appends.  A writer that
  * is discarded, or fails, removes its temporary and leaves the old file as
  * it was; the temporaries of a process that was killed (kill -9, power
  * cut) are removed by the next writer of the same target on the machine,
@@ -44,5 +48,15 @@ int as_file_commit(as_file_out *f, char *err, size_t errlen);
 /* Give up: the temporary removed, the target as it was; frees f (NULL is
  * a no-op). */
 void as_file_discard(as_file_out *f);
+
+/* Reading a file to its end, the one way every reader opens what the user
+ * names (scripts, journals, shards, snapshots, exercises): a regular file
+ * of at most max bytes (0: any size).  A FIFO, a device (/dev/zero), a
+ * socket or a directory is refused at once, never waited on nor read
+ * without end.  The stream, or NULL with "PATH: reason" in err and errno
+ * set (EINVAL not a file, EISDIR, EFBIG too large). */
+#define AS_READ_MAX (256L << 20)   /* 256 MB: far past any file airstart
+                                      writes */
+FILE *as_file_read(const char *path, long max, char *err, size_t errlen);
 
 #endif

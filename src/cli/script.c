@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "airstart/files.h"
 #include "cli/cmd.h"
 
 static int script_check_bytes(cmd_ctx *ctx, const char *line, size_t len);
@@ -148,7 +149,7 @@ script_run_line(cmd_ctx *ctx, const char *line, size_t len)
 		st = cmd_execute(ctx, i - start, tok + start);
 		worst = script_worse(worst, st);
 		start = i + 1;
-		if (ctx->quit)
+		if (ctx->quit || ctx->unwind)
 			break;
 		if (st != CMD_OK && ctx->onerror == CTX_ONERROR_CONTINUE)
 			st = CMD_OK;
@@ -218,7 +219,10 @@ script_run(cmd_ctx *ctx, lineinput *li, const char *name)
 		/* a front end driving us through a pipe sees each answer */
 		fflush(ctx->io.out);
 		worst = script_worse(worst, st);
-		if (ctx->quit || r == LI_EOF)
+		if (ctx->quit)   /* what ended the session (a journal that
+		                    could not be written) is its status */
+			worst = script_worse(worst, ctx->status);
+		if (ctx->quit || ctx->unwind || r == LI_EOF)
 			break;
 		if (st != CMD_OK && name != NULL &&
 		    ctx->onerror == CTX_ONERROR_STOP)
@@ -265,22 +269,29 @@ script_dirname(const char *path, char *dir, size_t len)
 int
 script_run_file(cmd_ctx *ctx, const char *path)
 {
-	char full[4096], dir[4096];
+	char full[4096], dir[4096], why[4200];
 	const char *old_dir = ctx->script_dir;
 	struct stat sb;
 	FILE *fp;
 	lineinput *li;
 	int st;
 
-	if (ctx->depth >= SCRIPT_MAX_DEPTH)
-		st = ctx_error(ctx, "%s: scripts nested more than %d deep",
-		               path, SCRIPT_MAX_DEPTH);
+	if (ctx->depth >= SCRIPT_MAX_DEPTH) {
+		/* a script that sources itself N times would otherwise run
+		 * N^depth times under -k: the whole chain stops here */
+		ctx->unwind = 1;
+		st = ctx_error(ctx, "%s: scripts nested more than %d deep; the "
+		               "scripts that sourced it stop too", path,
+		               SCRIPT_MAX_DEPTH);
+	}
 	else if (script_resolve(ctx, path, full, sizeof full) != 0)
 		st = ctx_error(ctx, "%s: path too long", path);
-	else if ((fp = strcmp(full, "-") == 0 ? stdin : fopen(full, "r")) ==
-	         NULL)
-		st = ctx_error(ctx, "cannot open %s: %s", full,
-		               strerror(errno));
+	else if ((fp = strcmp(full, "-") == 0 ? stdin :
+	               as_file_read(full, AS_READ_MAX, why, sizeof why)) == NULL)
+		st = errno == EISDIR ?
+		     ctx_error(ctx, "cannot run %s: it is a directory, not a "
+		               "script", full) :
+		     ctx_error(ctx, "cannot open %s", why);
 	else if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) {
 		if (fp != stdin)
 			fclose(fp);
@@ -296,6 +307,8 @@ script_run_file(cmd_ctx *ctx, const char *path)
 		ctx->depth++;
 		st = script_run(ctx, li, fp == stdin ? "stdin" : full);
 		ctx->depth--;
+		if (ctx->depth == 0)
+			ctx->unwind = 0;   /* the session itself goes on */
 		ctx->script_dir = old_dir;
 		lineinput_free(li);
 		if (fp != stdin)
