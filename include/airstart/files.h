@@ -20,6 +20,7 @@
 #define AIRSTART_FILES_H
 
 #include <stdio.h>
+#include <sys/types.h>
 
 /* Writes the whole content to fp; 0, or -1 with errno set. */
 typedef int (*as_write_fn)(FILE *fp, const void *ud);
@@ -58,5 +59,8 @@ void as_file_discard(as_file_out *f);
 #define AS_READ_MAX (256L << 20)   /* 256 MB: far past any file airstart
                                       writes */
 FILE *as_file_read(const char *path, long max, char *err, size_t errlen);
+/* What a path of mode m names when it is not a regular file ("a FIFO",
+ * "a device", ...), for a refusal's message. */
+const char *as_file_node_kind(mode_t m);
 
 #endif

@@ -17,6 +17,7 @@
 
 #include "airstart/campaign.h"
 #include "airstart/params.h"
+#include "view/estimate.h"
 
 #define SHARE_AIR_BAR 0.1        /* count again when the plant moved this
                                     much, bar */
@@ -85,23 +86,6 @@ share_trainee_starts(const as_scenario *sc, as_scenario **keep,
 	return r;
 }
 
-/* A trainee's count into the marks; unknown on an error or when no
- * pressure starts the engine. */
-static void
-sh_fill(int rc, const as_starts_left *sl, view_marks *mk)
-{
-	mk->min_start_bar = NAN;
-	mk->starts_left = -1;
-	mk->left_bar = NAN;
-	if (rc != 0 || !isfinite(sl->least_pa))
-		return;
-	mk->min_start_bar = sl->least_pa * VIEW_BAR;
-	mk->starts_left = sl->starts;
-	mk->left_bar = sl->left_pa * VIEW_BAR;
-	if (sl->required > 0)
-		mk->starts_required = sl->required;
-}
-
 void
 share_trainee_marks(const as_scenario *sc, as_scenario **keep,
                     const as_bottle *b, view_marks *mk)
@@ -109,8 +93,8 @@ share_trainee_marks(const as_scenario *sc, as_scenario **keep,
 	as_starts_left sl;
 	char err[256];
 
-	sh_fill(share_trainee_starts(sc, keep, b, &sl, err, sizeof err), &sl,
-	        mk);
+	view_marks_fill(share_trainee_starts(sc, keep, b, &sl, err, sizeof err),
+	                &sl, mk);
 }
 
 /* The preview that gives a fresh start's alarms (faults and all: an
@@ -163,5 +147,5 @@ share_air(cmd_ctx *ctx, share_server *sv, const as_sim *plant,
 		sv->air_purges = b.purges;
 		sv->air_wall = now;
 	}
-	sh_fill(sv->air_rc, &sv->air, mk);
+	view_marks_fill(sv->air_rc, &sv->air, mk);
 }

@@ -87,6 +87,22 @@ static int own_stream(const char *path)
 	return -1;
 }
 
+/* The stream of a file written in place, on its descriptor fd (taken:
+ * closed on failure), appending where fd was opened to append.  0, or -1
+ * with the reason and errno. */
+static int through_stream(as_file_out *f, int fd, char *err, size_t errlen)
+{
+	f->fp = fdopen(fd, (fcntl(fd, F_GETFL) & O_APPEND) ? "a" : "w");
+	if (f->fp == NULL) {
+		int e = errno;
+		close(fd);
+		snprintf(err, errlen, "%s: %s", f->path, strerror(e));
+		errno = e;
+		return -1;
+	}
+	return 0;
+}
+
 /* The process's own output is written through a copy of its descriptor:
  * the same offset and the same append flag, so what was printed before
  * and after stays (a reopen by name would start at byte 0 of a
@@ -101,15 +117,7 @@ static int begin_own(as_file_out *f, int own, char *err, size_t errlen)
 		return -1;
 	}
 	f->through = 1;
-	f->fp = fdopen(fd, (fcntl(fd, F_GETFL) & O_APPEND) ? "a" : "w");
-	if (f->fp == NULL) {
-		int e = errno;
-		close(fd);
-		snprintf(err, errlen, "%s: %s", f->path, strerror(e));
-		errno = e;
-		return -1;
-	}
-	return 0;
+	return through_stream(f, fd, err, errlen);
 }
 
 /* A FIFO or a device is opened in place: its reader gets what is written.
@@ -137,15 +145,7 @@ static int begin_through(as_file_out *f, char *err, size_t errlen)
 	}
 	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
 	f->through = 1;
-	f->fp = fdopen(fd, "w");
-	if (f->fp == NULL) {
-		int e = errno;
-		close(fd);
-		snprintf(err, errlen, "%s: %s", f->path, strerror(e));
-		errno = e;
-		return -1;
-	}
-	return 0;
+	return through_stream(f, fd, err, errlen);
 }
 
 /* The process number in a temporary's name "BASE.tmp.PID.XXXXXX", or 0
@@ -372,8 +372,7 @@ int as_file_write(const char *path, as_write_fn fn, const void *ud,
 	return as_file_commit(f, err, errlen);
 }
 
-/* What a path names when it is not a regular file, for the refusal. */
-static const char *read_kind(mode_t m)
+const char *as_file_node_kind(mode_t m)
 {
 	if (S_ISDIR(m))
 		return "a directory";
@@ -414,7 +413,7 @@ FILE *as_file_read(const char *path, long max, char *err, size_t errlen)
 		e = S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
 		snprintf(err, errlen, "%s: %s, not a regular file: only a file "
 		         "is read (a FIFO or a device may never end)", path,
-		         read_kind(st.st_mode));
+		         as_file_node_kind(st.st_mode));
 		goto refuse;
 	}
 	if (max > 0 && st.st_size > max) {

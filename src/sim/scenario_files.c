@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "airstart/files.h"
 #include "sim/catalogue_csv.h"
 #include "sim/embedded.h"
 
@@ -63,20 +64,6 @@ static int join(const char *dir, const char *name, char *out, size_t len)
 	return n < 0 || (size_t)n >= len ? -1 : 0;
 }
 
-/* What a path names when it is not a regular file, for the message. */
-static const char *node_kind(mode_t m)
-{
-	if (S_ISDIR(m))
-		return "a directory";
-	if (S_ISFIFO(m))
-		return "a FIFO";
-	if (S_ISCHR(m) || S_ISBLK(m))
-		return "a device";
-	if (S_ISSOCK(m))
-		return "a socket";
-	return "not a regular file";
-}
-
 /* Whole file into a malloc'd string; NULL with errno set on failure, or
  * with *kind naming what the path is when it is not a regular file (a
  * FIFO with no writer would block the load for ever, a directory reads
@@ -96,7 +83,7 @@ static char *read_all(const char *path, const char **kind)
 	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
 		int e = errno;
 		if (fstat(fd, &st) == 0)
-			*kind = node_kind(st.st_mode);
+			*kind = as_file_node_kind(st.st_mode);
 		close(fd);
 		errno = e;
 		return NULL;

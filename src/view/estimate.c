@@ -62,10 +62,8 @@ view_marks_from(const as_scenario *sc, view_marks *mk)
 	mk->starts_required = (int)param(sc, "air.starts_required");
 }
 
-/* The engine's count (starts_left.c) into the marks; unknown on an
- * error or when no pressure starts the engine. */
-static void
-estimate_fill(int rc, const as_starts_left *sl, view_marks *mk)
+void
+view_marks_fill(int rc, const as_starts_left *sl, view_marks *mk)
 {
 	mk->min_start_bar = NAN;
 	mk->starts_left = -1;
@@ -75,7 +73,8 @@ estimate_fill(int rc, const as_starts_left *sl, view_marks *mk)
 	mk->min_start_bar = sl->least_pa * VIEW_BAR;
 	mk->starts_left = sl->starts;
 	mk->left_bar = sl->left_pa * VIEW_BAR;
-	mk->starts_required = sl->required;
+	if (sl->required > 0)
+		mk->starts_required = sl->required;
 }
 
 void
@@ -84,7 +83,7 @@ view_estimate(as_scenario *sc, double from_bar, view_marks *mk)
 	char err[256];
 	as_starts_left sl;
 
-	estimate_fill(as_starts_remaining(sc, from_bar / VIEW_BAR, &sl, err,
+	view_marks_fill(as_starts_remaining(sc, from_bar / VIEW_BAR, &sl, err,
 	                                  sizeof err), &sl, mk);
 }
 
@@ -94,7 +93,7 @@ view_estimate_plant(as_scenario *sc, const as_bottle *b, view_marks *mk)
 	char err[256];
 	as_starts_left sl;
 
-	estimate_fill(as_starts_remaining_plant(sc, b, &sl, err, sizeof err),
+	view_marks_fill(as_starts_remaining_plant(sc, b, &sl, err, sizeof err),
 	              &sl, mk);
 }
 
@@ -104,6 +103,6 @@ view_estimate_sim(as_scenario *sc, const as_sim *s, view_marks *mk)
 	char err[256];
 	as_starts_left sl;
 
-	estimate_fill(as_sim_starts_remaining(sc, s, &sl, err, sizeof err),
+	view_marks_fill(as_sim_starts_remaining(sc, s, &sl, err, sizeof err),
 	              &sl, mk);
 }

@@ -9,11 +9,18 @@
 #ifndef AS_VIEW_ESTIMATE_H
 #define AS_VIEW_ESTIMATE_H
 
+#include "airstart/campaign.h"
 #include "airstart/scenario.h"
 #include "view/view.h"
 
 /* Marks from the scenario's parameters; the estimates are set unknown. */
 void view_marks_from(const as_scenario *sc, view_marks *mk);
+
+/* The engine's count of starts left (starts_left.c; rc its return) into
+ * the marks: every view of starts left fills them here.  Unknown on an
+ * error or when no pressure starts the engine; starts_required kept
+ * from the scenario unless the count names it. */
+void view_marks_fill(int rc, const as_starts_left *sl, view_marks *mk);
 
 /* Fill min_start_bar (searched once per change of sc, then kept in it)
  * and starts_left and left_bar counted from a bottle at from_bar (a few
