@@ -22,7 +22,9 @@ axes $S | grep -q . && { r=fail; echo "    letters before a start" >&2; }
 # 5x, not max: the clock runs on after the success, and at max speed the
 # 20 s axis would be 100 s before the stop, its letters sharing cells
 tmx send-keys -t $S + + s
-tui_wait $S 'RUNNING' 60 || r=fail
+# RUNNING shows from the disengage on; the letters are checked once the
+# success itself is in the event list
+tui_wait $S 'success +running on its own' 60 || r=fail
 tui_wait $S '^EVENTS AND ALARMS  F fuel-on G gas I ignition D diseng\. S success A alarm X fail$' || r=fail
 n=$(axes $S | grep -c '^F[GID][GID]*S$')
 [ "$n" = 3 ] || { r=fail; echo "    $n axes with F..S:" >&2; tui_cap $S >&2; }
