@@ -87,10 +87,10 @@ static int own_stream(const char *path)
 	return -1;
 }
 
-/* The stream of a file written in place, on its descriptor fd (taken:
- * closed on failure), appending where fd was opened to append.  0, or -1
- * with the reason and errno. */
-static int through_stream(as_file_out *f, int fd, char *err, size_t errlen)
+/* The writer's stream on its descriptor fd (taken: closed on failure):
+ * the temporary's, or a file's written in place, appending where fd was
+ * opened to append.  0, or -1 with the reason and errno. */
+static int file_stream(as_file_out *f, int fd, char *err, size_t errlen)
 {
 	f->fp = fdopen(fd, (fcntl(fd, F_GETFL) & O_APPEND) ? "a" : "w");
 	if (f->fp == NULL) {
@@ -117,7 +117,7 @@ static int begin_own(as_file_out *f, int own, char *err, size_t errlen)
 		return -1;
 	}
 	f->through = 1;
-	return through_stream(f, fd, err, errlen);
+	return file_stream(f, fd, err, errlen);
 }
 
 /* A FIFO or a device is opened in place: its reader gets what is written.
@@ -145,7 +145,7 @@ static int begin_through(as_file_out *f, char *err, size_t errlen)
 	}
 	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
 	f->through = 1;
-	return through_stream(f, fd, err, errlen);
+	return file_stream(f, fd, err, errlen);
 }
 
 /* The process number in a temporary's name "BASE.tmp.PID.XXXXXX", or 0
@@ -214,15 +214,7 @@ static int begin_temp(as_file_out *f, mode_t mode, char *err, size_t errlen)
 		return -1;
 	}
 	fchmod(fd, mode);
-	f->fp = fdopen(fd, "w");
-	if (f->fp == NULL) {
-		int e = errno;
-		close(fd);
-		snprintf(err, errlen, "%s: %s", f->path, strerror(e));
-		errno = e;
-		return -1;
-	}
-	return 0;
+	return file_stream(f, fd, err, errlen);
 }
 
 as_file_out *as_file_begin(const char *path, char *err, size_t errlen)
