@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/words.h"
 #include "sim/class_rules_impl.h"
 
 #define RULES_SECTION "rules"
@@ -104,7 +105,9 @@ static int pass_handler(void *user, const char *section, const char *name,
 			return pass_fail(ps, "key '%s' outside any section; a rules "
 			                 "file has its keys under [rules]", name);
 		return pass_fail(ps, "unknown section [%s]; a rules file has "
-		                 "[rules] only", section);
+		                 "[rules] only%s", section,
+		                 as_edit_distance(section, RULES_SECTION) <= 2 ?
+		                 " (did you mean [rules]?)" : "");
 	}
 	int slot = seen_slot(name);
 	if (slot >= 0 && ps->seen[slot])
