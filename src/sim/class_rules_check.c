@@ -89,9 +89,8 @@ static void engine_lines(const as_rules *r, const as_rules_plant *p,
 			snprintf(num, sizeof num, "engine %d", i + 1);
 			name = num;
 		}
-		snprintf(l->what, sizeof l->what, "%.20s (%s)%s", name,
-		         role_words[role],
-		         role == AS_ROLE_EMERGENCY ? ", own air" : "");
+		snprintf(l->what, sizeof l->what, "%.32s (%s)", name,
+		         role_words[role]);
 		l->engine = i;
 		judge(l, need[i], starts_figure(f, i));
 	}
@@ -110,7 +109,7 @@ static void plant_total_line(const as_rules *r, const as_rules_figures *f,
 			    t->line[i].rule == AS_RULE_CLUTCHED)
 				id = t->line[i].rule;
 	l = add_line(t, r, id, AS_RULE_AT_LEAST, "starts", 0);
-	snprintf(l->what, sizeof l->what, "plant, in all (worst order)");
+	snprintf(l->what, sizeof l->what, "plant (worst order)");
 	judge(l, nd->main_total,
 	      f && f->plant_starts >= 0 ? f->plant_starts : NAN);
 }
@@ -139,7 +138,7 @@ static void receiver_lines(const as_rules *r, const as_rules_plant *p,
 			hi = v[i] > hi ? v[i] : hi;
 		}
 		l = add_line(t, r, AS_RULE_RECEIVERS_TOL, AS_RULE_AT_MOST, "%", 1);
-		snprintf(l->what, sizeof l->what, "receivers alike (%.3g-%.3g m3)",
+		snprintf(l->what, sizeof l->what, "receiver sizes %.3g-%.3g m3",
 		         lo, hi);
 		judge(l, 100.0 * r->value[AS_RULE_RECEIVERS_TOL],
 		      100.0 * as_rules_size_spread(v, n));
@@ -147,7 +146,7 @@ static void receiver_lines(const as_rules *r, const as_rules_plant *p,
 	if (t->need.n_emergency > 0) {
 		l = add_line(t, r, AS_RULE_EMERGENCY, AS_RULE_AT_LEAST,
 		             "receivers", 0);
-		snprintf(l->what, sizeof l->what, "emergency gen.'s own air");
+		snprintf(l->what, sizeof l->what, "emergency own receivers");
 		judge(l, 1, n_em);
 	}
 }
@@ -162,10 +161,10 @@ static void compressor_lines(const as_rules *r, const as_rules_plant *p,
 		n += !p->compressors[i].emergency;
 	l = add_line(t, r, AS_RULE_COMPRESSORS_MIN, AS_RULE_AT_LEAST,
 	             "compressors", 0);
-	snprintf(l->what, sizeof l->what, "compressors (main)");
+	snprintf(l->what, sizeof l->what, "main compressors");
 	judge(l, r->value[AS_RULE_COMPRESSORS_MIN], n);
 	l = add_line(t, r, AS_RULE_CHARGE_TIME, AS_RULE_AT_MOST, "min", 1);
-	snprintf(l->what, sizeof l->what, "charge, atmospheric to full");
+	snprintf(l->what, sizeof l->what, "charge from atmospheric");
 	double s = as_rules_charge_time(p);
 	judge(l, r->value[AS_RULE_CHARGE_TIME] / 60.0,
 	      s >= 0 ? s / 60.0 : INFINITY);

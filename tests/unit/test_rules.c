@@ -320,7 +320,7 @@ static void test_table_emergency(void **state)
 	as_rules_default(&r);
 	assert_int_equal(as_rules_check(&r, &p, &f, &t, err, sizeof err), 0);
 	l = find_line(&t, AS_RULE_EMERGENCY, 2);
-	assert_string_equal(l->what, "engine 3 (emergency gen.), own air");
+	assert_string_equal(l->what, "engine 3 (emergency gen.)");
 	assert_near(l->margin, 1, 0);
 	for (int i = 0; i < t.n; i++)
 		if (t.line[i].rule == AS_RULE_EMERGENCY && t.line[i].engine < 0)
