@@ -216,10 +216,10 @@ static int set_text(char *dst, size_t cap, const char *key,
 	}
 	/* what a [rules] line could not carry back (as_rules_write) */
 	for (const char *c = value; *c; c++)
-		if (*c == '\n' || (*c == '#' && c > value &&
+		if (*c == '\n' || ((*c == '#' || *c == ';') && c > value &&
 		                   (c[-1] == ' ' || c[-1] == '\t'))) {
 			snprintf(err, errlen, "%s: a text of one line without "
-			         "' #' (which begins a comment)", key);
+			         "' #' or ' ;' (which begin a comment)", key);
 			return -1;
 		}
 	memcpy(dst, value, strlen(value) + 1);
@@ -232,6 +232,8 @@ int as_rules_set(as_rules *r, const char *key, const char *value,
 	char near[80];
 	int is_source;
 
+	if (!value)
+		value = "";
 	if (strcmp(key, "name") == 0)
 		return set_text(r->name, sizeof r->name, key, value, err, errlen);
 	int id = rules_find(key, &is_source);

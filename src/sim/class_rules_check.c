@@ -117,31 +117,31 @@ static void plant_total_line(const as_rules *r, const as_rules_figures *f,
 static void receiver_lines(const as_rules *r, const as_rules_plant *p,
                            as_rules_table *t)
 {
-	double v[AS_RULES_LINES_MAX];
+	double lo = 0, hi = 0;
 	int n = 0, n_em = 0;
 	as_rule_line *l;
 
 	for (int i = 0; i < p->n_receivers; i++) {
-		if (p->receivers[i].emergency)
+		double v = p->receivers[i].volume;
+		if (p->receivers[i].emergency) {
 			n_em++;
-		else if (n < AS_RULES_LINES_MAX)
-			v[n++] = p->receivers[i].volume;
+			continue;
+		}
+		lo = n == 0 || v < lo ? v : lo;
+		hi = n == 0 || v > hi ? v : hi;
+		n++;
 	}
 	l = add_line(t, r, AS_RULE_RECEIVERS_MIN, AS_RULE_AT_LEAST,
 	             "receivers", 0);
 	snprintf(l->what, sizeof l->what, "main receivers");
 	judge(l, r->value[AS_RULE_RECEIVERS_MIN], n);
 	if (n >= 2) {
-		double lo = v[0], hi = v[0];
-		for (int i = 1; i < n; i++) {
-			lo = v[i] < lo ? v[i] : lo;
-			hi = v[i] > hi ? v[i] : hi;
-		}
+		const double two[2] = { lo, hi };
 		l = add_line(t, r, AS_RULE_RECEIVERS_TOL, AS_RULE_AT_MOST, "%", 1);
 		snprintf(l->what, sizeof l->what, "receiver sizes %.3g-%.3g m3",
 		         lo, hi);
 		judge(l, 100.0 * r->value[AS_RULE_RECEIVERS_TOL],
-		      100.0 * as_rules_size_spread(v, n));
+		      100.0 * as_rules_size_spread(two, 2));
 	}
 	if (t->need.n_emergency > 0) {
 		l = add_line(t, r, AS_RULE_EMERGENCY, AS_RULE_AT_LEAST,

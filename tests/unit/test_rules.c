@@ -332,6 +332,35 @@ static void test_table_emergency(void **state)
 	assert_int_equal(t.failed, 1);
 }
 
+/* Three main receivers of 1.0, 1.02 and 0.95 m3 and an emergency one of
+ * 0.1 m3 (not compared): (1.02 - 0.95) / 1.02 = 6.86 %, alike. */
+static void test_table_three_receivers(void **state)
+{
+	const as_plant_role roles[] = { G, G, E };
+	const as_rules_receiver rc[] = { { 1.0, 30e5, 0, 0 },
+	                                 { 1.02, 30e5, 0, 0 },
+	                                 { 0.1, 30e5, 0, 1 },
+	                                 { 0.95, 30e5, 0, 0 } };
+	const as_rules_compressor cp[] = { { 60 * M3H, 0 }, { 60 * M3H, 0 } };
+	const as_rules_plant p = { 3, roles, NULL, 4, rc, 2, cp, 0, 0 };
+	as_rules r;
+	static as_rules_table t;
+	char err[200];
+	const as_rule_line *l;
+
+	(void)state;
+	as_rules_default(&r);
+	assert_int_equal(as_rules_check(&r, &p, NULL, &t, err, sizeof err), 0);
+	l = find_line(&t, AS_RULE_RECEIVERS_TOL, -1);
+	assert_near(l->figure, 6.8627, 1e-4);
+	assert_int_equal(l->verdict, AS_RULE_PASS);
+	assert_string_equal(l->what, "receiver sizes 0.95-1.02 m3");
+	l = find_line(&t, AS_RULE_RECEIVERS_MIN, -1);
+	assert_near(l->figure, 3, 0);
+	l = find_line(&t, AS_RULE_EMERGENCY, -1);
+	assert_int_equal(l->verdict, AS_RULE_PASS);
+}
+
 static void test_table_bad_plant(void **state)
 {
 	const as_plant_role roles[] = { G };
@@ -386,6 +415,7 @@ int main(void)
 		cmocka_unit_test(test_table_gensets4),
 		cmocka_unit_test(test_table_unlike),
 		cmocka_unit_test(test_table_emergency),
+		cmocka_unit_test(test_table_three_receivers),
 		cmocka_unit_test(test_table_bad_plant),
 		cmocka_unit_test(test_consecutive),
 	};

@@ -185,6 +185,10 @@ static void test_set(void **state)
 	assert_int_equal(as_rules_set(&r, "starts.emergency.source",
 	                              "SOLAS as amended # not a comment here",
 	                              err, sizeof err), -1);
+	assert_int_equal(as_rules_set(&r, "name", "X ; 2025", err, sizeof err),
+	                 -1);
+	assert_non_null(strstr(err, "which begin a comment"));
+	assert_int_equal(as_rules_set(&r, "name", "X;2025", err, sizeof err), 0);
 	assert_int_equal(as_rules_set(&r, "charge.tme", "1", err, sizeof err),
 	                 -1);
 	assert_non_null(strstr(err, "did you mean 'charge.time'?"));
