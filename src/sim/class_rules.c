@@ -46,7 +46,7 @@ static const rule_def defs[AS_RULE_COUNT_] = {
 	[AS_RULE_MULTI_MAX] = { "starts.multi_max", RK_COUNT, 0, 1000, 18,
 	    SRC_DNV ", multi-engine propulsion" },
 	[AS_RULE_EMERGENCY] = { "starts.emergency", RK_COUNT, 0, 1000, 3,
-	    "SOLAS II-1 Reg.44 (emergency generator starting)" },
+	    "SOLAS II-1 Reg.44; " SRC_DNV ", own receiver" },
 	[AS_RULE_RECEIVERS_MIN] = { "receivers.min", RK_COUNT, 0, 100, 2,
 	    SRC_M61 },
 	/* "about the same size": README, "The class rules" */
