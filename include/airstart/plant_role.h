@@ -3,13 +3,17 @@
  * the class rules count its starts by (rules.h) and the plant file names
  * (plant.h).  One small header so that both include the one enum.
  *
- * The guard AS_PLANT_ROLE_DEFINED lets a header that defines the same
- * enum first (plant.h, written at the same time) stand beside this one.
+ * plant.h, written at the same time, defines the same enum (the same
+ * names and values) without a guard; this one stands aside when plant.h
+ * came first (AIRSTART_PLANT_H) or when a header defined it under
+ * AS_PLANT_ROLE_DEFINED.  To keep one definition, plant.h includes this
+ * header in place of its own enum and the AIRSTART_PLANT_H test below
+ * goes (it would then hide the enum from plant.h itself).
  */
 #ifndef AIRSTART_PLANT_ROLE_H
 #define AIRSTART_PLANT_ROLE_H
 
-#ifndef AS_PLANT_ROLE_DEFINED
+#if !defined(AS_PLANT_ROLE_DEFINED) && !defined(AIRSTART_PLANT_H)
 #define AS_PLANT_ROLE_DEFINED
 typedef enum as_plant_role {
 	AS_ROLE_GENSET = 0,         /* generator set (auxiliary engine) */
@@ -17,7 +21,7 @@ typedef enum as_plant_role {
 	AS_ROLE_PROP_CLUTCHED,      /* propulsion, non-reversible, started
 	                               declutched or on a CP propeller */
 	AS_ROLE_EMERGENCY,          /* emergency generator set, own air */
-	AS_ROLE_COUNT_
+	AS_ROLE_COUNT
 } as_plant_role;
 #endif
 

@@ -17,7 +17,7 @@
 
 #include "sim/class_rules_impl.h"
 
-static const char *const role_words[AS_ROLE_COUNT_] = {
+static const char *const role_words[AS_ROLE_COUNT] = {
 	[AS_ROLE_GENSET] = "generator set",
 	[AS_ROLE_PROP_REVERSIBLE] = "reversible prop.",
 	[AS_ROLE_PROP_CLUTCHED] = "clutched prop.",
