@@ -174,6 +174,10 @@ typedef enum as_rule_verdict {
 	AS_RULE_PASS, AS_RULE_FAIL, AS_RULE_UNKNOWN  /* no figure */
 } as_rule_verdict;
 
+/* "pass", "fail", "n/a" (NULL out of range): the one word every view
+ * (the table, --csv, expect) prints for a verdict. */
+const char *as_rule_verdict_name(as_rule_verdict v);
+
 /* One line of the table, its numbers in `unit'; margin > 0 is to spare
  * (figure - required for AT_LEAST, required - figure for AT_MOST). */
 typedef struct as_rule_line {

@@ -25,11 +25,6 @@ typedef struct fmt_widths {
 	int what, req, fig, mar, ver, note;
 } fmt_widths;
 
-static const char *const verdict_words[] = {
-	[AS_RULE_PASS] = "pass", [AS_RULE_FAIL] = "FAIL",
-	[AS_RULE_UNKNOWN] = "n/a",
-};
-
 void rules_fmt_number(const as_rule_line *l, double v, int sign, char *buf,
                       size_t len)
 {
@@ -73,7 +68,7 @@ static void make_rows(const as_rules_table *t, fmt_row *rows,
 		         l->cmp == AS_RULE_AT_LEAST ? ">=" : "<=", num);
 		rules_fmt_number(l, l->figure, 0, r->fig, sizeof r->fig);
 		rules_fmt_number(l, l->margin, 1, r->mar, sizeof r->mar);
-		snprintf(r->ver, sizeof r->ver, "%s", verdict_words[l->verdict]);
+		snprintf(r->ver, sizeof r->ver, "%s", as_rule_verdict_name(l->verdict));
 		snprintf(r->note, sizeof r->note, "[%d]",
 		         note_of(notes, nnotes, l->source));
 		w->req = widen(w->req, r->req);

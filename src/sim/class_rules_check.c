@@ -24,6 +24,16 @@ static const char *const role_words[AS_ROLE_COUNT] = {
 	[AS_ROLE_EMERGENCY] = "emergency gen.",
 };
 
+static const char *const verdict_names[] = {
+	[AS_RULE_PASS] = "pass", [AS_RULE_FAIL] = "fail",
+	[AS_RULE_UNKNOWN] = "n/a",
+};
+
+const char *as_rule_verdict_name(as_rule_verdict v)
+{
+	return (unsigned)v <= AS_RULE_UNKNOWN ? verdict_names[v] : NULL;
+}
+
 static as_rule_line *add_line(as_rules_table *t, const as_rules *r,
                               as_rule_id id, as_rule_cmp cmp,
                               const char *unit, int decimals)

@@ -262,6 +262,9 @@ static void test_table_gensets4(void **state)
 	assert_int_equal(l->verdict, AS_RULE_PASS);
 	assert_int_equal(t.failed, 1);
 	assert_int_equal(t.unknown, 0);
+	assert_string_equal(as_rule_verdict_name(AS_RULE_FAIL), "fail");
+	assert_string_equal(as_rule_verdict_name(AS_RULE_UNKNOWN), "n/a");
+	assert_null(as_rule_verdict_name((as_rule_verdict)3));
 	assert_int_equal(t.passed, t.n - 1);
 }
 

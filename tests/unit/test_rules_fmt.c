@@ -99,7 +99,7 @@ static void check_shape(const char *text)
 }
 
 /* gensets-4, hand numbers as test_rules.c's: 7 starts alone (+4), the
- * plant 10 of 12 (-2, FAIL); receivers 1.0 and 1.05 m3, (1.05 - 1.0) /
+ * plant 10 of 12 (-2, fail); receivers 1.0 and 1.05 m3, (1.05 - 1.0) /
  * 1.05 = 4.8 % of 10 %; 2.05 m3 x 30e5 / 101325 = 60.696 m3 of free air
  * at 120 m3/h: 30.3 min of 60, 29.7 min to spare. */
 static void test_gensets4(void **state)
@@ -124,7 +124,7 @@ static void test_gensets4(void **state)
 	l = line_of(s, "plant (worst order)");
 	assert_non_null(l);
 	assert_non_null(strstr(l, ">= 12 starts"));
-	assert_non_null(strstr(l, "-2 starts FAIL [1]\n"));
+	assert_non_null(strstr(l, "-2 starts fail [1]\n"));
 	l = line_of(s, "receiver sizes 1-1.05 m3");
 	assert_non_null(l);
 	assert_non_null(strstr(l, "<= 10.0 %"));
@@ -161,7 +161,7 @@ static void test_unknown_never_long(void **state)
 	assert_true(strstr(l, "n/a [1]\n") < strchr(l, '\n') + 1);
 	l = line_of(s, "charge from atmospheric");
 	assert_non_null(strstr(l, " never "));
-	assert_non_null(strstr(l, " - FAIL [2]\n"));
+	assert_non_null(strstr(l, " - fail [2]\n"));
 	assert_non_null(strstr(s, "5 not simulated"));
 	free(s);
 }
