@@ -78,6 +78,8 @@ static void make_rows(const as_rules_table *t, fmt_row *rows,
 	}
 	w->what = RULES_FMT_WIDTH - (w->req + w->fig + w->mar + w->ver +
 	                             w->note + 5);
+	if (w->what < 0)  /* every text then on its own line */
+		w->what = 0;
 }
 
 /* A note, "[k] text", wrapped at blanks to the width, its lines after
