@@ -7,6 +7,7 @@
 #include "cli/share_impl.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,34 +35,49 @@ share_default_path(char *buf, size_t len)
  * The socket's directory keeps everyone else out: made with mode 0700
  * when missing (its parent must exist), else it must be a real directory
  * (not a link someone else planted), ours, and closed to the group and
- * others.  What is wrong is said, with what would be accepted.
+ * others.  It is checked through the descriptor it is opened as (never
+ * following a link), and the socket is bound, its mode set and later
+ * removed through that descriptor too (sh_at): a directory swapped for
+ * a link after the check cannot take the socket elsewhere.  What is
+ * wrong is said, with what would be accepted.
  */
 static int
 sh_dir(share_server *sv, char *err, size_t errlen)
 {
 	struct stat st;
 	char *slash;
+	int fd;
 
 	slash = strrchr(sv->dir, '/');
+	snprintf(sv->name, sizeof sv->name, "%s", slash ? slash + 1 : sv->dir);
 	if (slash == NULL)
 		snprintf(sv->dir, sizeof sv->dir, ".");
 	else if (slash == sv->dir)
 		slash[1] = '\0';
 	else
 		*slash = '\0';
-	if (lstat(sv->dir, &st) != 0 && errno == ENOENT) {
-		if (mkdir(sv->dir, 0700) != 0)
-			return snprintf(err, errlen, "share: cannot make the "
-			                "directory '%s': %s", sv->dir,
-			                strerror(errno)), -1;
+	if (sv->name[0] == '\0')
+		return snprintf(err, errlen, "share: '%s' names a directory; the "
+		                "socket needs a file name in it", sv->path), -1;
+	if (mkdir(sv->dir, 0700) == 0)
 		sv->made_dir = 1;
-		if (lstat(sv->dir, &st) != 0)
-			return snprintf(err, errlen, "share: '%s': %s", sv->dir,
-			                strerror(errno)), -1;
-	} else if (lstat(sv->dir, &st) != 0) {
-		return snprintf(err, errlen, "share: '%s': %s", sv->dir,
-		                strerror(errno)), -1;
+	else if (errno != EEXIST)
+		return snprintf(err, errlen, "share: cannot make the directory "
+		                "'%s': %s", sv->dir, strerror(errno)), -1;
+	fd = open(sv->dir, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+	if (fd < 0 && (errno == ELOOP || errno == ENOTDIR))
+		return snprintf(err, errlen, "share: '%s' is not a directory "
+		                "(a link or a file): the socket goes in a "
+		                "directory of yours with mode 0700", sv->dir), -1;
+	if (fd < 0 || fstat(fd, &st) != 0) {
+		snprintf(err, errlen, "share: '%s': %s", sv->dir, strerror(errno));
+		if (fd >= 0)
+			close(fd);
+		return -1;
 	}
+	sv->dfd = fd;
+	sv->dir_dev = st.st_dev;
+	sv->dir_ino = st.st_ino;
 	if (!S_ISDIR(st.st_mode))
 		return snprintf(err, errlen, "share: '%s' is not a directory "
 		                "(a link or a file): the socket goes in a "
@@ -80,29 +96,64 @@ sh_dir(share_server *sv, char *err, size_t errlen)
 	return 0;
 }
 
-/* A socket left at path by a session that ended without removing it is
- * taken over; a live one, or anything else there, is not. */
+/* The socket's address through the directory's descriptor: the
+ * descriptor's own name under /proc (Linux has no bindat or connectat;
+ * the kernel resolves that name to the directory opened, whatever its
+ * path now names).  -1 when it does not fit an address. */
 static int
-sh_stale(const struct sockaddr_un *sa, char *err, size_t errlen)
+sh_at(const share_server *sv, struct sockaddr_un *sa, char *err,
+      size_t errlen)
+{
+	int n;
+
+	memset(sa, 0, sizeof *sa);
+	sa->sun_family = AF_UNIX;
+	n = snprintf(sa->sun_path, sizeof sa->sun_path, "/proc/self/fd/%d/%s",
+	             sv->dfd, sv->name);
+	if (n > 0 && (size_t)n < sizeof sa->sun_path)
+		return 0;
+	return snprintf(err, errlen, "share: the socket's name '%s' is too "
+	                "long (at most %zu bytes in a directory)", sv->name,
+	                sizeof sa->sun_path - (size_t)(n - (int)strlen(sv->name))
+	                - 1), -1;
+}
+
+/* A socket left at the path by a session that ended without removing it
+ * is taken over; a live one, or anything else there, is not. */
+static int
+sh_stale(const share_server *sv, const struct sockaddr_un *sa, char *err,
+         size_t errlen)
 {
 	struct stat st;
 	int fd, r;
 
-	if (lstat(sa->sun_path, &st) != 0)
+	if (fstatat(sv->dfd, sv->name, &st, AT_SYMLINK_NOFOLLOW) != 0)
 		return 0;
 	if (!S_ISSOCK(st.st_mode))
 		return snprintf(err, errlen, "share: '%s' exists and is not a "
-		                "socket; choose another PATH", sa->sun_path), -1;
+		                "socket; choose another PATH", sv->path), -1;
 	fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
 	r = fd >= 0 ? connect(fd, (const struct sockaddr *)sa, sizeof *sa) : -1;
 	if (fd >= 0)
 		close(fd);
 	if (r == 0)
 		return snprintf(err, errlen, "share: '%s' is another session's "
-		                "live socket; choose another PATH", sa->sun_path),
-		       -1;
-	unlink(sa->sun_path);
+		                "live socket; choose another PATH", sv->path), -1;
+	unlinkat(sv->dfd, sv->name, 0);
 	return 0;
+}
+
+/* The directory share made is removed when it is still the one made (a
+ * directory put in its place is not ours to remove); failing, harmlessly,
+ * when others use it. */
+static void
+sh_rmdir(const share_server *sv)
+{
+	struct stat st;
+
+	if (sv->made_dir && lstat(sv->dir, &st) == 0 && S_ISDIR(st.st_mode) &&
+	    st.st_dev == sv->dir_dev && st.st_ino == sv->dir_ino)
+		rmdir(sv->dir);
 }
 
 static void
@@ -115,6 +166,8 @@ sh_free(share_server *sv)
 	free(sv->trend);
 	as_sim_free(sv->preview);
 	as_scenario_free(sv->air_sc);
+	if (sv->dfd >= 0)
+		close(sv->dfd);
 	free(sv);
 }
 
@@ -141,29 +194,29 @@ share_open(cmd_ctx *ctx, const char *path, char *err, size_t errlen)
 		return snprintf(err, errlen, "share: out of memory"), -1;
 	}
 	sv->lfd = -1;
+	sv->dfd = -1;
 	sv->level = 1;               /* the `share' running now */
 	for (i = 0; i < SHARE_MAX_TRAINEES; i++)
 		sv->peer[i].fd = -1;
 	snprintf(sv->path, sizeof sv->path, "%s", path);
 	snprintf(sv->dir, sizeof sv->dir, "%s", path);
-	memset(&sa, 0, sizeof sa);
-	sa.sun_family = AF_UNIX;
-	memcpy(sa.sun_path, path, strlen(path) + 1);
-	if (sh_dir(sv, err, errlen) != 0 || sh_stale(&sa, err, errlen) != 0) {
+	if (sh_dir(sv, err, errlen) != 0 || sh_at(sv, &sa, err, errlen) != 0 ||
+	    sh_stale(sv, &sa, err, errlen) != 0) {
+		sh_rmdir(sv);
 		sh_free(sv);
 		return -1;
 	}
 	sv->lfd = socket(AF_UNIX, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
 	if (sv->lfd < 0 || bind(sv->lfd, (struct sockaddr *)&sa, sizeof sa) != 0 ||
-	    chmod(path, 0600) != 0 || listen(sv->lfd, SHARE_MAX_TRAINEES) != 0) {
+	    fchmodat(sv->dfd, sv->name, 0600, 0) != 0 ||
+	    listen(sv->lfd, SHARE_MAX_TRAINEES) != 0) {
 		snprintf(err, errlen, "share: cannot listen at '%s': %s", path,
 		         strerror(errno));
 		if (sv->lfd >= 0) {
 			close(sv->lfd);
-			unlink(path);
+			unlinkat(sv->dfd, sv->name, 0);
 		}
-		if (sv->made_dir)
-			rmdir(sv->dir);
+		sh_rmdir(sv);
 		sh_free(sv);
 		return -1;
 	}
@@ -219,9 +272,8 @@ share_close(cmd_ctx *ctx, const char *why)
 			       "session closed by the instructor");
 		}
 	close(sv->lfd);
-	unlink(sv->path);
-	if (sv->made_dir)
-		rmdir(sv->dir);     /* fails, harmlessly, when others use it */
+	unlinkat(sv->dfd, sv->name, 0);
+	sh_rmdir(sv);
 	if (sv->waiting != NULL && sv->waiting == ctx->input)
 		lineinput_set_wait(sv->waiting, NULL, NULL);
 	share_hook(ctx, sv, 0);

@@ -2,8 +2,10 @@
  * share_client.c - the trainee's end of the socket: a growing buffer of
  * what has arrived, cut into messages by their headers; a hello that
  * names another build ends the session at once rather than misreading
- * its frames.
+ * its frames.  Only the same user's session is joined: the kernel says
+ * who listens (SO_PEERCRED), as it tells the server who connected.
  */
+#define _GNU_SOURCE              /* struct ucred */
 #include "cli/share_client.h"
 
 #include <errno.h>
@@ -30,6 +32,40 @@ struct share_client {
 	share_frame frame;
 };
 
+long
+share_peer_uid(int fd)
+{
+	struct ucred cr;
+	socklen_t cl = sizeof cr;
+
+	if (getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &cr, &cl) != 0 ||
+	    cl != sizeof cr)
+		return -1;
+	return (long)cr.uid;
+}
+
+/* The session at path is refused unless it is our own user's: a socket
+ * of another user's, wherever it was put (a directory swapped in the
+ * path), could show any panel and take the trainee's commands. */
+static int
+sc_same_user(const share_client *c, const char *path, char *err,
+             size_t errlen)
+{
+	long uid = share_peer_uid(c->fd);
+
+	if (uid == (long)geteuid())
+		return 0;
+	if (uid < 0)
+		snprintf(err, errlen, "join: refused: cannot tell whose session "
+		         "'%s' is: %s", path, strerror(errno));
+	else
+		snprintf(err, errlen, "join: refused: the session at '%s' "
+		         "belongs to uid %ld, not to you (uid %ld); a trainee "
+		         "joins only a session of the same user", path, uid,
+		         (long)geteuid());
+	return -1;
+}
+
 share_client *
 share_client_open(const char *path, char *err, size_t errlen)
 {
@@ -53,6 +89,10 @@ share_client_open(const char *path, char *err, size_t errlen)
 		snprintf(err, errlen, "join: cannot connect to '%s': %s%s", path,
 		         strerror(errno), errno == ENOENT || errno == ECONNREFUSED ?
 		         " (is 'share' open in the instructor's session?)" : "");
+		share_client_free(c);
+		return NULL;
+	}
+	if (sc_same_user(c, path, err, errlen) != 0) {
 		share_client_free(c);
 		return NULL;
 	}

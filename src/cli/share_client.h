@@ -11,10 +11,15 @@
 
 typedef struct share_client share_client;
 
-/* Connect to the socket at path.  NULL with the reason (no such socket,
- * not a socket, permission) in err. */
+/* Connect to the socket at path, a session of the same user only (the
+ * server's uid checked, as the server checks ours).  NULL with the
+ * reason (no such socket, not a socket, permission, another user's:
+ * "join: refused: ...") in err. */
 share_client *share_client_open(const char *path, char *err, size_t errlen);
 void share_client_free(share_client *c);
+/* The uid of the process at the other end of the connected Unix socket
+ * fd (SO_PEERCRED), or -1: the one check both ends make. */
+long share_peer_uid(int fd);
 /* The descriptor to poll for input. */
 int share_client_fd(const share_client *c);
 

@@ -6,6 +6,7 @@
 #ifndef AS_CLI_SHARE_IMPL_H
 #define AS_CLI_SHARE_IMPL_H
 
+#include <sys/types.h>
 #include <sys/un.h>
 
 #include "airstart/campaign.h"
@@ -55,6 +56,11 @@ typedef struct share_server {
 	int lfd;
 	char path[sizeof(((struct sockaddr_un *)0)->sun_path)];
 	char dir[sizeof(((struct sockaddr_un *)0)->sun_path)];
+	char name[sizeof(((struct sockaddr_un *)0)->sun_path)]; /* in dir */
+	int dfd;                     /* dir, opened and checked: the socket
+	                                is bound and removed through it */
+	dev_t dir_dev;               /* dir as checked, so that share removes */
+	ino_t dir_ino;               /* only the directory it made */
 	int made_dir;                /* the directory was made by share */
 	share_peer peer[SHARE_MAX_TRAINEES];
 	int joined;                  /* trainees so far, for their numbers */

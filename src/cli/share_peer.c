@@ -6,8 +6,9 @@
  * the instructor does not wait on a trainee, and a send to one that is
  * gone cannot raise SIGPIPE (MSG_NOSIGNAL).
  */
-#define _GNU_SOURCE              /* struct ucred, accept4 */
+#define _GNU_SOURCE              /* accept4 */
 #include "cli/share_impl.h"
+#include "cli/share_client.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -97,19 +98,17 @@ share_accept(share_server *sv)
 
 	while ((fd = accept4(sv->lfd, NULL, NULL,
 	                     SOCK_NONBLOCK | SOCK_CLOEXEC)) >= 0) {
-		struct ucred cr;
-		socklen_t cl = sizeof cr;
+		long uid = share_peer_uid(fd);
 		share_hello h;
 		char why[160];
 
-		if (getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &cr, &cl) != 0 ||
-		    cr.uid != geteuid()) {
+		if (uid != (long)geteuid()) {
 			snprintf(why, sizeof why, "refused: this session belongs to "
 			         "uid %ld; a trainee's terminal must be the same "
 			         "user's", (long)geteuid());
 			share_bye(fd, why);
 			share_note(sv, "share: refused a connection from uid %ld "
-			           "(not yours)", (long)cr.uid);
+			           "(not yours)", uid);
 			continue;
 		}
 		for (i = 0; i < SHARE_MAX_TRAINEES && sv->peer[i].fd >= 0; i++)

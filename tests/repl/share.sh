@@ -141,7 +141,7 @@ until [ -S "$nd/s.sock" ]; do
 done
 out=$(echo status | "$airstart" --join "$nd/s.sock" 2>&1) &&
 	{ echo "root joined nobody's session"; exit 1; }
-echo "$out" | grep -q "refused: this session belongs to uid $(id -u nobody)" ||
+echo "$out" | grep -q "join: refused: the session at '$nd/s.sock' belongs to uid $(id -u nobody)" ||
 	{ echo "another user: $out"; exit 1; }
 n=0
 until tmux -S "$sock2" capture-pane -p -t n | grep -q 'refused a connection from uid 0'; do
