@@ -249,16 +249,16 @@ static int
 join_main(const char *path)
 {
 	char msg[512];
+	int st;
 
 	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
 		return tui_join_batch(path, stdin, stdout, stderr);
-	if (tui_join(path, msg, sizeof msg) != 0) {
+	/* the status is the join's own (share_join_status), as the batch's */
+	if ((st = tui_join(path, msg, sizeof msg)) != 0)
 		fprintf(stderr, "airstart: %s\n", msg);
-		return 2;
-	}
-	if (msg[0] != '\0')
+	else if (msg[0] != '\0')
 		printf("airstart: %s\n", msg);
-	return 0;
+	return st;
 }
 
 int

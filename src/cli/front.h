@@ -25,7 +25,8 @@ typedef struct cmd_front {
 	int (*replay)(struct cmd_ctx *ctx, const char *file, double speed,
 	              char *err, size_t errlen);
 	/* `join': this terminal a trainee's panel of the session at path;
-	 * 0 (msg: what to say on leaving), or -1 with the reason in msg */
+	 * 0 (msg: what to say on leaving), or the nonzero exit status of how
+	 * it ended (share_join_status) with the reason in msg */
 	int (*join)(const char *path, char *msg, size_t msglen);
 } cmd_front;
 

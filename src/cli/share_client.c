@@ -27,10 +27,31 @@ struct share_client {
 	size_t used;            /* bytes of buf the last message took */
 	int hello;              /* the hello was read and matched */
 	int closed;             /* end of file seen */
+	enum share_join_end end; /* why the session is over */
 	/* the last frame, copied out of buf: a payload there follows the
 	 * header and is not aligned for the frame's doubles */
 	share_frame frame;
 };
+
+int
+share_join_status(enum share_join_end end)
+{
+	return end == SHARE_JOIN_LEFT || end == SHARE_JOIN_CLOSED ? 0 : 2;
+}
+
+enum share_join_end
+share_client_end(const share_client *c)
+{
+	return c->end;
+}
+
+/* -1 with the session over for why (the message already in err). */
+static int
+sc_end(share_client *c, enum share_join_end why)
+{
+	c->end = why;
+	return -1;
+}
 
 long
 share_peer_uid(int fd)
@@ -84,6 +105,7 @@ share_client_open(const char *path, char *err, size_t errlen)
 	memset(&sa, 0, sizeof sa);
 	sa.sun_family = AF_UNIX;
 	memcpy(sa.sun_path, path, strlen(path) + 1);
+	c->end = SHARE_JOIN_FAILED;
 	c->fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
 	if (c->fd < 0 || connect(c->fd, (struct sockaddr *)&sa, sizeof sa) != 0) {
 		snprintf(err, errlen, "join: cannot connect to '%s': %s%s", path,
@@ -130,7 +152,7 @@ sc_fill(share_client *c, char *err, size_t errlen)
 
 			if (nb == NULL) {
 				snprintf(err, errlen, "out of memory");
-				return -1;
+				return sc_end(c, SHARE_JOIN_FAILED);
 			}
 			c->buf = nb;
 			c->cap = cap;
@@ -140,7 +162,9 @@ sc_fill(share_client *c, char *err, size_t errlen)
 			c->len += (size_t)n;
 			continue;
 		}
-		if (n == 0) {
+		/* a server that closes with our line unread resets the
+		 * connection: what it sent before (its last word) still counts */
+		if (n == 0 || (n < 0 && errno == ECONNRESET)) {
 			c->closed = 1;
 			return 0;
 		}
@@ -149,7 +173,7 @@ sc_fill(share_client *c, char *err, size_t errlen)
 		if (errno == EAGAIN || errno == EWOULDBLOCK)
 			return 0;
 		snprintf(err, errlen, "the socket failed: %s", strerror(errno));
-		return -1;
+		return sc_end(c, SHARE_JOIN_FAILED);
 	}
 }
 
@@ -168,7 +192,7 @@ sc_hello(share_client *c, const void *payload, size_t len, char *err,
 		         "another build; join with the same airstart binary",
 		         len == sizeof *h ? (int)sizeof h->program : 1,
 		         len == sizeof *h ? h->program : "?");
-		return -1;
+		return sc_end(c, SHARE_JOIN_BUILD);
 	}
 	c->hello = 1;
 	return 0;
@@ -190,7 +214,7 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 	if (c->len < sizeof h) {
 		if (c->closed)
 			return snprintf(err, errlen, "session closed by the "
-			                "instructor"), -1;
+			                "instructor"), sc_end(c, SHARE_JOIN_CLOSED);
 		return 0;
 	}
 	memcpy(&h, c->buf, sizeof h);
@@ -198,12 +222,12 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 	    h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
 		snprintf(err, errlen, "the socket does not speak airstart's "
 		         "protocol version %d", SHARE_VERSION);
-		return -1;
+		return sc_end(c, SHARE_JOIN_BAD_FRAME);
 	}
 	if (c->len < sizeof h + h.len) {
 		if (c->closed)
 			return snprintf(err, errlen, "session closed by the "
-			                "instructor"), -1;
+			                "instructor"), sc_end(c, SHARE_JOIN_CLOSED);
 		return 0;
 	}
 	c->used = sizeof h + h.len;
@@ -211,7 +235,9 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 	*len = h.len;
 	if (h.type == SHARE_BYE) {
 		snprintf(err, errlen, "%.*s", (int)h.len, (const char *)*payload);
-		return -1;
+		/* a last word at the door refuses; any other closes */
+		return sc_end(c, h.len >= 7 && memcmp(*payload, "refused", 7) == 0 ?
+		              SHARE_JOIN_REFUSED : SHARE_JOIN_CLOSED);
 	}
 	if (h.type == SHARE_HELLO &&
 	    sc_hello(c, *payload, h.len, err, errlen) != 0)
@@ -219,7 +245,7 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 	if (h.type == SHARE_FRAME && (!c->hello || h.len != sizeof(share_frame))) {
 		snprintf(err, errlen, "a frame of the wrong size (another build "
 		         "of airstart?)");
-		return -1;
+		return sc_end(c, SHARE_JOIN_BAD_FRAME);
 	}
 	if (h.type == SHARE_FRAME) {
 		memcpy(&c->frame, *payload, sizeof c->frame);
@@ -256,11 +282,11 @@ share_client_send(share_client *c, const char *line, char *err,
 			if (poll(&pf, 1, 3000) == 0) {
 				snprintf(err, errlen, "the instructor's session takes "
 				         "no commands now (busy)");
-				return -1;
+				return sc_end(c, SHARE_JOIN_FAILED);
 			}
 		} else {
 			snprintf(err, errlen, "session closed by the instructor");
-			return -1;
+			return sc_end(c, SHARE_JOIN_CLOSED);
 		}
 	}
 	return 0;

@@ -11,6 +11,24 @@
 
 typedef struct share_client share_client;
 
+/* How a trainee's join ended: the one table the terminal's panel and the
+ * batch join (src/tui/dash_remote.c) both end by, and `airstart --join'
+ * exits with share_join_status of it. */
+enum share_join_end {
+	SHARE_JOIN_LEFT,       /* q at the panel, a signal, the batch's input
+	                          ended: 0 */
+	SHARE_JOIN_CLOSED,     /* the instructor closed the session: 0 */
+	SHARE_JOIN_REFUSED,    /* refused at the door (the session is another
+	                          user's, or full): 2 */
+	SHARE_JOIN_BUILD,      /* the instructor's airstart is another build: 2 */
+	SHARE_JOIN_BAD_FRAME,  /* a message that does not hold (the protocol,
+	                          a frame's size or field): 2 */
+	SHARE_JOIN_FAILED      /* not joined or cut off: no such session, the
+	                          socket failed, no answer, no terminal: 2 */
+};
+/* The exit status of a join that ended so: 0, or 2 (an error). */
+int share_join_status(enum share_join_end end);
+
 /* Connect to the socket at path, a session of the same user only (the
  * server's uid checked, as the server checks ours).  NULL with the
  * reason (no such socket, not a socket, permission, another user's:
@@ -29,6 +47,10 @@ int share_client_fd(const share_client *c);
  * why in err (the instructor's last word, or the socket closed). */
 int share_client_next(share_client *c, const void **payload, size_t *len,
                       char *err, size_t errlen);
+
+/* Why the session is over, once share_client_next or share_client_send
+ * returned -1 (SHARE_JOIN_FAILED before). */
+enum share_join_end share_client_end(const share_client *c);
 
 /* Send one command line (no newline in it).  0, or -1 with the reason. */
 int share_client_send(share_client *c, const char *line, char *err,

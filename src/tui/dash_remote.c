@@ -99,7 +99,8 @@ rm_take(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 	return t;
 }
 
-static void
+/* Until q, a signal or the session's end: how it ended. */
+static enum share_join_end
 rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
         size_t msglen)
 {
@@ -108,7 +109,7 @@ rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 		int ch;
 
 		if (rm_take(d, c, title, tlen, msg, msglen) < 0)
-			return;
+			return share_client_end(c);
 		d->blink_on = fmod(now, 1.0) < 0.5;
 		if (d->msg[0] != '\0' && now - d->msg_wall > REMOTE_MSG_S)
 			d->msg[0] = '\0';
@@ -123,6 +124,7 @@ rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 		}
 	}
 	msg[0] = '\0';               /* q: nothing to add */
+	return SHARE_JOIN_LEFT;
 }
 
 int
@@ -133,13 +135,13 @@ tui_join(const char *path, char *msg, size_t msglen)
 	cmd_ctx *ctx = NULL;
 	dash *d = NULL;
 	char title[64] = "";
-	int r = -1;
+	int r = share_join_status(SHARE_JOIN_FAILED);
 
 	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
 		return snprintf(msg, msglen, "join: the trainee's panel needs a "
-		                "terminal"), -1;
+		                "terminal"), r;
 	if ((c = share_client_open(path, msg, msglen)) == NULL)
-		return -1;
+		return r;
 	/* a panel: the answers leave out the events its pane lists (a failed
 	 * send shows as the session's end in the loop) */
 	{
@@ -169,10 +171,10 @@ tui_join(const char *path, char *msg, size_t msglen)
 	if (term_open(&d->caps, msg, msglen) != 0)
 		goto out;
 	dash_message(d, 0, "joined %s: s start  ? keys  q leave", path);
-	rm_loop(d, c, title, sizeof title, msg, msglen);
+	/* refused, another build, a bad frame: an error; closed by the
+	 * instructor: said; the batch join ends by the same table */
+	r = share_join_status(rm_loop(d, c, title, sizeof title, msg, msglen));
 	term_close();
-	/* refused at the door: an error; closed by the instructor: said */
-	r = strncmp(msg, "refused", 7) == 0 ? -1 : 0;
 out:
 	if (ctx != NULL && ctx->ses.sc != NULL)
 		ctx_free(ctx);
@@ -183,9 +185,10 @@ out:
 }
 
 /* Until a message of type want (or the end); its payload printed when
- * it is text.  0, or -1 with why in msg. */
+ * it is text.  0, or -1 with why in msg and in *end. */
 static int
-rm_batch_wait(share_client *c, int want, FILE *out, char *msg, size_t msglen)
+rm_batch_wait(share_client *c, int want, FILE *out, char *msg, size_t msglen,
+              enum share_join_end *end)
 {
 	struct pollfd pf = { share_client_fd(c), POLLIN, 0 };
 
@@ -195,15 +198,17 @@ rm_batch_wait(share_client *c, int want, FILE *out, char *msg, size_t msglen)
 		int t = share_client_next(c, &p, &len, msg, msglen);
 
 		if (t < 0)
-			return -1;
+			return *end = share_client_end(c), -1;
 		if (t == SHARE_TEXT || t == SHARE_NEWS)
 			fprintf(out, "%.*s\n", (int)len, (const char *)p);
 		if (t == want)
 			return 0;
-		if (t == 0 && poll(&pf, 1, REMOTE_WAIT_MS) == 0)
+		if (t == 0 && poll(&pf, 1, REMOTE_WAIT_MS) == 0) {
+			*end = SHARE_JOIN_FAILED;
 			return snprintf(msg, msglen, "the instructor's session did "
 			                "not answer within %d s", REMOTE_WAIT_MS / 1000),
 			       -1;
+		}
 	}
 }
 
@@ -212,29 +217,33 @@ tui_join_batch(const char *path, FILE *in, FILE *out, FILE *err)
 {
 	char msg[512], line[SHARE_LINE_MAX + 2];
 	share_client *c = share_client_open(path, msg, sizeof msg);
-	int st = 0;
+	enum share_join_end end = SHARE_JOIN_LEFT;
+	int over, st;
 
 	if (c == NULL) {
 		fprintf(err, "airstart: %s\n", msg);
-		return 2;
+		return share_join_status(SHARE_JOIN_FAILED);
 	}
-	if (rm_batch_wait(c, SHARE_HELLO, out, msg, sizeof msg) != 0)
-		st = 2;
-	while (st == 0 && fgets(line, sizeof line, in) != NULL) {
+	over = rm_batch_wait(c, SHARE_HELLO, out, msg, sizeof msg, &end) != 0;
+	while (!over && fgets(line, sizeof line, in) != NULL) {
 		line[strcspn(line, "\r\n")] = '\0';
 		if (line[0] == '\0')
 			continue;
-		if (share_client_send(c, line, msg, sizeof msg) != 0 ||
-		    rm_batch_wait(c, SHARE_TEXT, out, msg, sizeof msg) != 0)
-			st = 2;
+		if (share_client_send(c, line, msg, sizeof msg) != 0) {
+			end = share_client_end(c);
+			over = 1;
+		} else {
+			over = rm_batch_wait(c, SHARE_TEXT, out, msg, sizeof msg,
+			                     &end) != 0;
+		}
 	}
 	fflush(out);
-	if (st != 0) {
-		/* the instructor closing the session is a clean end */
-		st = strcmp(msg, "session closed by the instructor") == 0 ? 0 : 2;
+	/* the same table as the terminal's panel: the instructor closing the
+	 * session is a clean end, said on the output */
+	st = share_join_status(end);
+	if (over)
 		fprintf(st == 0 ? out : err, "%s%s\n", st ? "airstart: " : "",
 		        msg);
-	}
 	share_client_free(c);
 	return st;
 }
