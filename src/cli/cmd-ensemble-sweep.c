@@ -22,9 +22,10 @@
 
 typedef struct ens_sw_csv {
 	cmd_ctx *ctx;
-	FILE *fp;               /* NULL: the command output */
+	FILE *fp;               /* the spool (an unnamed temporary); NULL:
+	                           the command output */
 	int bad;
-	const char *path;       /* of fp, for the message */
+	const char *path;       /* the file asked for, for the message */
 	int why;                /* errno of the failed write */
 } ens_sw_csv;
 
@@ -73,9 +74,38 @@ ens_sw_member(void *ud, int i, const double *f, const as_sweep *sw)
 		ens_sw_put(c, line);
 	}
 	if (c->bad)
-		ctx_error(c->ctx, "sweep --ensemble: %s: cannot write: %s (the "
-		          "file is as it was)", c->path, strerror(c->why));
+		ctx_error(c->ctx, "sweep --ensemble: %s: cannot write its rows: %s "
+		          "(the file is as it was)", c->path, strerror(c->why));
 	return c->bad;
+}
+
+/* The spooled rows to path (FILE, or FILE.partial for an ensemble cut
+ * short: cmd_sweep_csv_path), written as every file is (airstart/
+ * files.h): the old file stays until the new one is whole. */
+static int
+ens_sw_write(const ens_sw_csv *c, const char *path)
+{
+	char buf[65536], err[700];
+	as_file_out *f;
+	size_t n;
+	int e = 0;
+
+	if ((f = as_file_begin(path, err, sizeof err)) == NULL)
+		return ctx_error(c->ctx, "sweep: %s", err);
+	rewind(c->fp);
+	while (e == 0 && (n = fread(buf, 1, sizeof buf, c->fp)) > 0)
+		if (fwrite(buf, 1, n, as_file_stream(f)) != n)
+			e = errno != 0 ? errno : EIO;
+	if (e == 0 && ferror(c->fp))
+		e = errno != 0 ? errno : EIO;
+	if (e != 0) {
+		as_file_discard(f);
+		return ctx_error(c->ctx, "sweep: %s: cannot write: %s (the file "
+		                 "is as it was)", path, strerror(e));
+	}
+	if (as_file_commit(f, err, sizeof err) != 0)
+		return ctx_error(c->ctx, "sweep: %s", err);
+	return CMD_OK;
 }
 
 static void
@@ -131,37 +161,38 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
               int campaign, long seed, int no_faults)
 {
 	ens_sw_csv c = { ctx, NULL, 0, csv, 0 };
-	as_file_out *f = NULL;
-	int to_out = csv != NULL && strcmp(csv, "-") == 0, st;
+	int to_out = csv != NULL && strcmp(csv, "-") == 0, st, cut;
 	as_scenario *own;
 	const as_scenario *sc;
 	ens_progress prog;
 	as_ens_sweep s;
 	as_ens_opts eo;
-	char err[512];
+	char err[512], partial[4096];
+	const char *path;
 
-	/* the members' rows go to a temporary beside the file, which takes
-	 * its name only when every member is in (airstart/files.h) */
-	if (csv != NULL && !to_out) {
-		if ((f = as_file_begin(csv, err, sizeof err)) == NULL)
-			return ctx_error(ctx, "sweep: %s", err);
-		c.fp = as_file_stream(f);
-	}
+	/* the members' rows are spooled, and go to FILE when every member is
+	 * in, or to FILE.partial when Ctrl-C cut the ensemble short, as the
+	 * plain sweep's rows do (cmd_sweep_csv_path) */
+	if (csv != NULL && !to_out && (c.fp = tmpfile()) == NULL)
+		return ctx_error(ctx, "sweep: cannot make a temporary file for the "
+		                 "rows of %s: %s", csv, strerror(errno));
 	ens_opts(ctx, e, "sweep", &prog, &eo);
 	st = as_ens_sweep_run(sw, &eo, csv != NULL ? ens_sw_member : NULL, &c,
 	                      &s, err, sizeof err);
-	if (f != NULL && (st != 0 || c.bad)) {
-		as_file_discard(f);
-	} else if (f != NULL && as_file_commit(f, err, sizeof err) != 0) {
-		c.bad = 1;
-		st = -1;
-		ctx_error(ctx, "sweep: %s", err);
-	}
-	if (st != 0 && (c.bad || ens_failed(ctx, "sweep", st, err))) {
+	cut = st == AS_CAMPAIGN_INTERRUPTED;
+	if (c.bad || (st != 0 && ens_failed(ctx, "sweep", st, err))) {
+		if (c.fp != NULL)
+			fclose(c.fp);
 		as_ens_sweep_free(&s);
 		return CMD_ERROR;
 	}
-	if ((sc = cmd_fault_scenario(ctx, "sweep", no_faults, &own)) == NULL) {
+	path = cmd_sweep_csv_path(csv, cut, partial, sizeof partial);
+	st = c.fp != NULL ? ens_sw_write(&c, path) : CMD_OK;
+	if (c.fp != NULL)
+		fclose(c.fp);
+	st = cmd_sweep_csv_cut(ctx, csv, path, cut, st);
+	if (st == CMD_ERROR ||
+	    (sc = cmd_fault_scenario(ctx, "sweep", no_faults, &own)) == NULL) {
 		as_ens_sweep_free(&s);
 		return CMD_ERROR;
 	}
@@ -176,5 +207,5 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 	if (s.n > 0)
 		ens_sw_table(ctx, &s, sw, campaign);
 	as_ens_sweep_free(&s);
-	return CMD_OK;
+	return st;
 }

@@ -37,4 +37,16 @@ int cmd_ens_size(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
 int cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw,
                   const char *csv, int campaign, long seed, int no_faults);
 
+/* A sweep's CSV cut short by Ctrl-C, the one way of `sweep --csv FILE'
+ * and `sweep --ensemble N --csv FILE' (cmd-sweep.c): the rows that
+ * completed go to FILE.partial and FILE is kept (cmd_sweep_csv_path: the
+ * file to write, csv itself when the sweep is whole or csv is "-"); once
+ * written (st CMD_OK), cmd_sweep_csv_cut says where they are and returns
+ * the status, CMD_SWEEP_INTERRUPTED when cut, else st. */
+#define CMD_SWEEP_INTERRUPTED 130   /* 128 + SIGINT */
+const char *cmd_sweep_csv_path(const char *csv, int cut, char *buf,
+                               size_t len);
+int cmd_sweep_csv_cut(cmd_ctx *ctx, const char *csv, const char *path,
+                      int cut, int st);
+
 #endif

@@ -45,8 +45,6 @@ static const cmd_opt swp_opt_threads = {
 	.help = "threads to run on (default one per core; the rows do not "
 	        "depend on it)",
 };
-#define SWP_INTERRUPTED 130   /* 128 + SIGINT: a --csv sweep cut short */
-
 static const cmd_opt swp_opt_csv = {
 	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
 	.help = "a row per run to FILE (- for standard output)",
@@ -519,6 +517,29 @@ swp_merge(cmd_ctx *ctx, swp_args *a)
 	return st;
 }
 
+const char *
+cmd_sweep_csv_path(const char *csv, int cut, char *buf, size_t len)
+{
+	/* an interrupted sweep's rows are not the sweep asked for: they go
+	 * beside FILE under a name that says so, FILE is kept */
+	if (csv == NULL || !cut || strcmp(csv, "-") == 0)
+		return csv;
+	snprintf(buf, len, "%s.partial", csv);
+	return buf;
+}
+
+int
+cmd_sweep_csv_cut(cmd_ctx *ctx, const char *csv, const char *path, int cut,
+                  int st)
+{
+	if (st == CMD_OK && cut && path != NULL && path != csv)
+		ctx_printf(ctx, "sweep: the rows of the runs that completed are "
+		           "in %s; %s is as it was\n", path, csv);
+	/* a CSV cut short is not the file asked for: the session's status
+	 * says so, as a shell says an interrupted command */
+	return st == CMD_OK && cut && csv != NULL ? CMD_SWEEP_INTERRUPTED : st;
+}
+
 /* The sweep, or the shard, run here. */
 static int
 swp_run(cmd_ctx *ctx, const swp_args *a)
@@ -559,15 +580,10 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	}
 	swp_faults_text(ctx, sc, a->no_faults, faults, sizeof faults);
 	int cut = st != 0;
-	const char *csv = a->csv;
 	char partial[4096];
+	const char *csv = cmd_sweep_csv_path(a->csv, cut, partial,
+	                                     sizeof partial);
 
-	if (cut && csv != NULL && strcmp(csv, "-") != 0) {
-		/* an interrupted sweep's rows are not the sweep asked for: they
-		 * go beside FILE under a name that says so, FILE is kept */
-		snprintf(partial, sizeof partial, "%s.partial", csv);
-		csv = partial;
-	}
 	if (a->shard_n > 0 && strcmp(csv, "-") != 0) {
 		/* FILE: this shard's rows as the whole sweep's CSV has them, for
 		 * a spreadsheet or a cat of the parts; FILE.shard beside it: the
@@ -582,9 +598,8 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 		st = csv != NULL ? swp_csv_file(ctx, sw, csv, a->shard_n > 0 ?
 		                                faults : NULL) : CMD_OK;
 	}
-	if (st == CMD_OK && cut && csv == partial)
-		ctx_printf(ctx, "sweep: the rows of the runs that completed are "
-		           "in %s; %s is as it was\n", partial, a->csv);
+	int csv_st = cmd_sweep_csv_cut(ctx, a->csv, csv, cut, st);
+
 	if (st == CMD_OK && a->shard_n > 0) {
 		swp_shard_note(ctx, sw, a, faults);
 	} else if (st == CMD_OK) {
@@ -598,9 +613,7 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	if (st == CMD_OK && show)
 		ctx_printf(ctx, "(%d threads)\n", as_sweep_threads_used(sw));
 	as_sweep_free(sw);
-	/* a CSV cut short is not the file asked for: the session's status
-	 * says so, as a shell says an interrupted command */
-	return st == CMD_OK && cut && a->csv != NULL ? SWP_INTERRUPTED : st;
+	return csv_st;
 }
 
 static int
