@@ -47,7 +47,8 @@ static const cmd_opt swp_opt_threads = {
 };
 static const cmd_opt swp_opt_csv = {
 	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
-	.help = "a row per run to FILE (- for standard output)",
+	.help = "a row per run to FILE (- for standard output); Ctrl-C keeps "
+	        "FILE and writes the rows so far to FILE.partial",
 };
 static const cmd_opt swp_opt_shard = {
 	.name = "--shard", .arg = "K/N", .kind = CMD_OPT_TEXT,
