@@ -65,25 +65,19 @@ share_peer_uid(int fd)
 	return (long)cr.uid;
 }
 
-/* The session at path is refused unless it is our own user's: a socket
- * of another user's, wherever it was put (a directory swapped in the
- * path), could show any panel and take the trainee's commands. */
-static int
-sc_same_user(const share_client *c, const char *path, char *err,
-             size_t errlen)
+int
+share_same_user(long peer, long self, const char *path, char *err,
+                size_t errlen)
 {
-	long uid = share_peer_uid(c->fd);
-
-	if (uid == (long)geteuid())
+	if (peer >= 0 && peer == self)
 		return 0;
-	if (uid < 0)
+	if (peer < 0)
 		snprintf(err, errlen, "join: refused: cannot tell whose session "
 		         "'%s' is: %s", path, strerror(errno));
 	else
 		snprintf(err, errlen, "join: refused: the session at '%s' "
 		         "belongs to uid %ld, not to you (uid %ld); a trainee "
-		         "joins only a session of the same user", path, uid,
-		         (long)geteuid());
+		         "joins only a session of the same user", path, peer, self);
 	return -1;
 }
 
@@ -114,7 +108,11 @@ share_client_open(const char *path, char *err, size_t errlen)
 		share_client_free(c);
 		return NULL;
 	}
-	if (sc_same_user(c, path, err, errlen) != 0) {
+	/* a socket of another user's, wherever it was put (a directory
+	 * swapped in the path), could show any panel and take the
+	 * trainee's commands */
+	if (share_same_user(share_peer_uid(c->fd), (long)geteuid(), path, err,
+	                    errlen) != 0) {
 		share_client_free(c);
 		return NULL;
 	}

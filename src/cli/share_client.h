@@ -38,6 +38,11 @@ void share_client_free(share_client *c);
 /* The uid of the process at the other end of the connected Unix socket
  * fd (SO_PEERCRED), or -1: the one check both ends make. */
 long share_peer_uid(int fd);
+/* The trainee's decision on the session at path whose server runs as
+ * uid peer (-1: unknown, errno why), for a trainee of uid self: 0 for
+ * the same user, else -1 with "join: refused: ..." in err. */
+int share_same_user(long peer, long self, const char *path, char *err,
+                    size_t errlen);
 /* The descriptor to poll for input. */
 int share_client_fd(const share_client *c);
 
