@@ -54,7 +54,9 @@ usage(FILE *fp)
 	      "                   q leaves it for the prompt\n"
 	      "  --join PATH      a trainee's panel of the session shared at\n"
 	      "                   PATH (its 'share'); without a terminal, the\n"
-	      "                   lines of stdin are sent as commands\n"
+	      "                   lines of stdin are sent as commands; exits 2\n"
+	      "                   when refused (another user's or another\n"
+	      "                   build's session), 0 when it is closed\n"
 	      "\n"
 	      "Without FILE and -c, commands are read from stdin, with a "
 	      "prompt on a terminal.\n"
@@ -249,16 +251,16 @@ static int
 join_main(const char *path)
 {
 	char msg[512];
+	int st;
 
 	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
 		return tui_join_batch(path, stdin, stdout, stderr);
-	if (tui_join(path, msg, sizeof msg) != 0) {
+	/* the status is the join's own (share_join_status), as the batch's */
+	if ((st = tui_join(path, msg, sizeof msg)) != 0)
 		fprintf(stderr, "airstart: %s\n", msg);
-		return 2;
-	}
-	if (msg[0] != '\0')
+	else if (msg[0] != '\0')
 		printf("airstart: %s\n", msg);
-	return 0;
+	return st;
 }
 
 int
