@@ -74,6 +74,9 @@ typedef enum as_event_kind {
 	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
 	AS_EV_RECEIVER_SWITCH, /* the starter draws on another receiver */
 	AS_EV_SHUTDOWN,       /* a shutdown latched or reset (as_sim_shutdown) */
+	AS_EV_DIESEL_ON,      /* diesel at the injectors (engine.fuel diesel,
+	                         dual-fuel: the rack delay after fuel-on) */
+	AS_EV_CHANGEOVER,     /* dual-fuel: changed over from diesel to gas */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -258,6 +261,9 @@ typedef enum as_interlock_id {
 typedef struct as_interlock {
 	as_interlock_id id;
 	const char *name;    /* "low-air" */
+	int applies;         /* the engine has what it guards: 0 for the
+	                        re-purge of a diesel (engine.fuel), which
+	                        has no gas to purge; then never enabled */
 	int enabled;         /* its parameter is on */
 	int active;          /* enabled and blocking now */
 	double value, limit; /* in unit; NAN where it has none */

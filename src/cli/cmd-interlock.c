@@ -93,6 +93,8 @@ il_list(cmd_ctx *ctx, int argc, char **argv)
 	for (int i = 0; i < AS_IL_COUNT; i++) {
 		const as_interlock *o = &il[i];
 
+		if (!o->applies)
+			continue;   /* the engine has nothing it guards */
 		if (o->id == AS_IL_TURNING_GEAR) {
 			snprintf(val, sizeof val, "%s", o->value != 0.0 ? "engaged" :
 			         "out");

@@ -43,6 +43,7 @@ seq_init(seq *s)
 	s->t_gas = NAN;
 	s->t_gas_charge = NAN;
 	s->t_ignition = NAN;
+	s->t_changeover = NAN;
 }
 
 static unsigned
@@ -94,11 +95,27 @@ fuel_on(seq *s, double t)
 	return SEQ_ACT_FUEL_ON;
 }
 
+int
+seq_changeover_pending(const seq *s, const as_params *p)
+{
+	return p->engine_fuel == AS_ENGINE_DUAL && s->ended && s->success &&
+	       s->fuel_on && !s->on_gas && !s->blow;
+}
+
 unsigned
 seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
          const char *why)
 {
 	char buf[160];
+
+	if (in == SEQ_CHANGEOVER) {
+		if (!seq_changeover_pending(s, p))
+			return 0;
+		s->on_gas = 1;
+		s->changeover_wait = 0;
+		s->t_changeover = t;
+		return SEQ_ACT_CHANGEOVER;
+	}
 
 	/* after a success the engine runs on its gas until the operator
 	 * stops it; the start's outcome stays what it was */
@@ -139,6 +156,10 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		s->pressed = 1;
 		s->engaged = 1;
 		s->state = AS_SEQ_CRANKING;
+		/* a diesel start, a dual-fuel one's too, has nothing to purge
+		 * for: its fuel comes at the fuel-on speed */
+		s->on_gas = p->engine_fuel == AS_ENGINE_GAS;
+		s->purge_met = !s->on_gas;
 		return SEQ_ACT_OPEN_VALVE;
 	case SEQ_SPEED_FUEL_ON:
 		if (!s->fo_speed_seen) {
@@ -215,7 +236,15 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 	case SEQ_IGNITION_TIMEOUT:
 		if (!s->gas || s->fired)
 			return 0;
-		if (!isnan(s->t_gas_charge))
+		if (!s->on_gas && !isnan(s->t_gas_charge))
+			snprintf(buf, sizeof buf, "failed ignition: no combustion "
+			         "within %.3g s of the first charge of diesel: fuel "
+			         "shut off", p->ignition_timeout);
+		else if (!s->on_gas)
+			snprintf(buf, sizeof buf, "failed ignition: diesel at the "
+			         "injectors but no charge took it (below the fuel-on "
+			         "speed): fuel shut off");
+		else if (!isnan(s->t_gas_charge))
 			snprintf(buf, sizeof buf, "failed ignition: no combustion "
 			         "within %.3g s of the first charge of gas: gas shut "
 			         "off; re-purge the exhaust manifold before the next "
@@ -228,6 +257,8 @@ seq_feed(seq *s, const as_params *p, seq_input in, double t, double omega,
 		return fail(s, buf);
 	case SEQ_BLOW_DONE:
 		return 0;   /* only a blow-through, above */
+	case SEQ_CHANGEOVER:
+		return 0;   /* above: it comes after the start's end */
 	}
 	return 0;
 }

@@ -12,6 +12,16 @@
  * that gets gas meets a live ignition, and a normal start sends no unburned
  * gas to the exhaust manifold.
  *
+ * The engine's fuel (engine.fuel) changes the first half.  A diesel has no
+ * gas to purge: its fuel (diesel injection) comes at the fuel-on speed, and
+ * the charge ignites by its own compression; the rack delay stands for the
+ * fuel rack and injection pumps' own lag, and "gas" below means the fuel
+ * at the cylinders, whichever it is.  A dual-fuel engine starts so, on
+ * diesel, and changes over to gas once it runs (SEQ_CHANGEOVER, whose
+ * conditions the engine checks: step_events.c): on_gas says the fuel in
+ * the cylinders is gas, and only then do the gas's rules (the manifold's
+ * unburned gas, the gas trip, the re-purge) apply.
+ *
  * The engine reports what happened (an input, at the instant it happened);
  * the sequence answers with actions for the engine to carry out.
  */
@@ -42,7 +52,9 @@ typedef enum seq_input {
 	SEQ_IGNITION_TIMEOUT, /* no combustion in sequence.ignition_timeout
 	                         after the first charge with gas met its
 	                         ignition point */
-	SEQ_BLOW_DONE       /* blow-through: revolutions and gas level met */
+	SEQ_BLOW_DONE,      /* blow-through: revolutions and gas level met */
+	SEQ_CHANGEOVER      /* dual-fuel, running on diesel: the changeover
+	                       delay is past and the manifold fit for gas */
 } seq_input;
 
 enum seq_action {
@@ -54,8 +66,9 @@ enum seq_action {
 	SEQ_ACT_DISENGAGE = 1 << 5,
 	SEQ_ACT_SUCCESS = 1 << 6,
 	SEQ_ACT_FAILURE = 1 << 7,
-	SEQ_ACT_STOP_RUNNING = 1 << 8  /* stop after success: gas off, the
+	SEQ_ACT_STOP_RUNNING = 1 << 8, /* stop after success: gas off, the
 	                                  outcome stays */
+	SEQ_ACT_CHANGEOVER = 1 << 9    /* dual-fuel: gas from now on */
 };
 
 typedef struct seq {
@@ -71,12 +84,18 @@ typedef struct seq {
 	int success;
 	int blow;            /* a blow-through: no fuel-on, ends on
 	                        SEQ_BLOW_DONE or the time limit */
+	int on_gas;          /* the fuel the cylinders take is gas: from the
+	                        button for a gas engine, from the changeover
+	                        for a dual-fuel one, never for a diesel */
+	int changeover_wait; /* dual-fuel: the delay passed with the manifold
+	                        not fit for gas; retried as it clears */
 	double t_fo_speed;   /* s, NAN before */
 	double t_fuel_on;
 	double t_gas;        /* s, gas reached the valves; NAN before */
 	double t_gas_charge; /* s, the first charge with gas met its ignition
 	                        point; NAN before */
 	double t_ignition;   /* s, first combustion; NAN before */
+	double t_changeover; /* s, dual-fuel's changeover to gas; NAN before */
 	char reason[160];
 } seq;
 
@@ -91,6 +110,10 @@ double seq_ignition_deadline(const seq *s, const as_params *p);
  * starter out now: engaged, and the engine has fired (sequence.c says
  * why not before); the engine watches the crossing only then. */
 int seq_may_disengage(const seq *s);
+
+/* Whether a dual-fuel engine waits to change over: it runs on its
+ * diesel after a successful start, not yet on gas. */
+int seq_changeover_pending(const seq *s, const as_params *p);
 
 /* Feed one input at time t with the shaft at speed omega (rad/s); `why' is
  * the failure detail for SEQ_CANNOT_MOVE (may be NULL).  Returns a mask of

@@ -20,6 +20,11 @@
 #define AS_MAX_CYLINDERS 20
 
 enum as_fuel_logic { AS_FUEL_TIME = 0, AS_FUEL_CRANK = 1 };
+/* engine.fuel; order is the parameter's choices.  A gas engine purges its
+ * exhaust manifold before gas (Section 2.1.3); a diesel takes its fuel at
+ * the fuel-on speed and has no gas to purge or detect; a dual-fuel engine
+ * starts as a diesel and changes over to gas once it runs (sequence.c). */
+enum as_engine_fuel { AS_ENGINE_GAS = 0, AS_ENGINE_DIESEL, AS_ENGINE_DUAL };
 /* compressor.mode; order is the parameter's choices */
 enum as_compressor_mode { AS_COMP_OFF = 0, AS_COMP_ON, AS_COMP_AUTO };
 
@@ -53,6 +58,9 @@ typedef struct as_params {
 	double crank_angle;       /* rad, initial angle of cylinder 1 */
 	double ivc;               /* rad, air (intake) valve closes */
 	double evo;               /* rad, exhaust valve opens */
+	int engine_fuel;          /* enum as_engine_fuel */
+	double changeover_delay;  /* s, dual-fuel: the start's success to the
+	                             changeover to gas, at the least */
 
 	/* [combustion] Wiebe heat release (Table B.4) */
 	double comb_start;        /* rad, start of combustion */

@@ -189,7 +189,9 @@ close_charge(as_sim *s, int i, double theta)
 	    !faults_fuel_held(s, i)) {
 		double rack = governor_sample(&s->gov, &s->p, s->t, omega);
 		c->fuel = fuel_charge(&s->p, rack, omega);
-		if (s->y[Y_PHI] - s->phi_gas < s->p.slip_cycles * CYCLE)
+		/* slip is the gas's (a diesel charge burns whole) */
+		if (s->seq.on_gas &&
+		    s->y[Y_PHI] - s->phi_gas < s->p.slip_cycles * CYCLE)
 			c->slip = s->p.slip;
 	}
 }
@@ -242,7 +244,10 @@ exhaust(as_sim *s, int i)
 	cyl_state *c = &s->cyl[i];
 	double vd = s->model->em.g.vd, y = 0.0;
 
-	if (c->fuel > 0.0) {
+	/* unburned diesel (engine.fuel diesel, a dual-fuel engine before
+	 * its changeover) is no gas the detector reads: the stroke only
+	 * dilutes what the manifold holds */
+	if (c->fuel > 0.0 && s->seq.on_gas) {
 		y = c->fuel / s->p.gas_density / vd;
 		if (y > 1.0)
 			y = 1.0;

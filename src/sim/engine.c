@@ -89,6 +89,11 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->stuck = 1;
 	s->dir = 1;
 	s->gas = (b->gas_set ? b->gas_lel : p->exhaust_gas) * p->lel;
+	/* a diesel's manifold holds no gas (params_check refuses an initial
+	 * one): what a bottle carried from a gas engine's session is not
+	 * this engine's */
+	if (p->engine_fuel == AS_ENGINE_DIESEL)
+		s->gas = 0.0;
 	s->phi0 = p->crank_angle;
 	s->phi_purge = p->crank_angle + exhaust_purge_angle(p);
 	s->phi_gas = NAN;
@@ -116,7 +121,9 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->m.recv_start_bar[0] = s->m.recv_start_bar[1] = NAN;
 	s->m.recv_end_bar[0] = s->m.recv_end_bar[1] = NAN;
 	s->strobe_w = NAN;
-	s->m.gas_peak_lel = s->gas / p->lel * 100.0;
+	/* a diesel has no gas detector: no peak to read */
+	s->m.gas_peak_lel = p->engine_fuel == AS_ENGINE_DIESEL ? NAN :
+	                    s->gas / p->lel * 100.0;
 	s->m.bottle_start_bar = gauge_bar(s, s->y);
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
 	ctl_reset(s);
@@ -345,16 +352,38 @@ sim_apply(as_sim *s, unsigned act)
 		governor_enable(&s->gov, s->t);
 		s->m.t_fuel_on_s = s->t;
 		s->m.revs_to_fuel_on = revs;
-		s->m.purge_volumes = exhaust_pumped(p, revs) / p->exhaust_volume;
-		sim_log(s, AS_EV_FUEL_ON, "fuel-on at %.1f rpm after %.2f rev "
-		        "(%.2f manifold volumes purged); gas due in %.2f s",
-		        s->y[Y_OMEGA] * AS_RPM, revs, s->m.purge_volumes,
-		        p->rack_delay);
+		if (!s->seq.on_gas)   /* a diesel start purges nothing */
+			sim_log(s, AS_EV_FUEL_ON, "fuel-on at %.1f rpm after %.2f "
+			        "rev: diesel start, no purge; diesel due in %.2f s, "
+			        "compression ignition", s->y[Y_OMEGA] * AS_RPM, revs,
+			        p->rack_delay);
+		else {
+			s->m.purge_volumes = exhaust_pumped(p, revs) /
+			                     p->exhaust_volume;
+			sim_log(s, AS_EV_FUEL_ON, "fuel-on at %.1f rpm after %.2f "
+			        "rev (%.2f manifold volumes purged); gas due in "
+			        "%.2f s", s->y[Y_OMEGA] * AS_RPM, revs,
+			        s->m.purge_volumes, p->rack_delay);
+		}
 	}
-	if (act & SEQ_ACT_GAS) {
+	if ((act & SEQ_ACT_GAS) && !s->seq.on_gas)
+		sim_log(s, AS_EV_DIESEL_ON, "diesel on: fuel at the injectors, "
+		        "%.1f rpm", s->y[Y_OMEGA] * AS_RPM);
+	else if (act & SEQ_ACT_GAS) {
 		s->phi_gas = s->y[Y_PHI];
 		sim_log(s, AS_EV_GAS_ADMITTED, "gas at the admission valves, "
 		        "%.1f rpm", s->y[Y_OMEGA] * AS_RPM);
+	}
+	if (act & SEQ_ACT_CHANGEOVER) {
+		/* the slip of the first cycles with gas counts from here */
+		s->phi_gas = s->y[Y_PHI];
+		sim_log(s, AS_EV_CHANGEOVER, "changeover to gas at %.0f rpm, "
+		        "%.3g s after the start's success: manifold %.2f %%LEL, "
+		        "%.3g manifold volumes pumped since the start; pilot "
+		        "diesel ignition", s->y[Y_OMEGA] * AS_RPM,
+		        s->t - s->m.t_end_s, s->gas / p->lel * 100.0,
+		        exhaust_pumped(p, (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI)) /
+		        p->exhaust_volume);
 	}
 	/* the first charge that burns logs the ignition (crank.c) */
 	if (act & SEQ_ACT_DISENGAGE) {

@@ -28,7 +28,11 @@ gas_trip(as_sim *s, double pct)
 	char why[120];
 	int running = s->seq.ended && s->seq.fuel_on;
 
-	if (!s->p.gas_trip || (!running && (!s->seq.gas || s->seq.ended)))
+	/* only where there is gas to shut off: never a diesel, and a
+	 * dual-fuel engine only from its changeover on (on diesel its alarm
+	 * stands and holds the changeover back: step_events.c) */
+	if (!s->p.gas_trip || !s->seq.on_gas ||
+	    (!running && (!s->seq.gas || s->seq.ended)))
 		return;
 	/* the manifold holds gas above the alarm level: blow it through
 	 * before the next start, as after a failed ignition */
@@ -61,6 +65,9 @@ sim_gas_check(as_sim *s)
 	sim_fx fx;
 	int at_alarm;
 
+	/* a diesel has no gas in its manifold, and no gas detector */
+	if (s->p.engine_fuel == AS_ENGINE_DIESEL)
+		return;
 	if (lel * 100.0 > s->m.gas_peak_lel)
 		s->m.gas_peak_lel = lel * 100.0;
 	fx_init(&fx);
@@ -98,8 +105,12 @@ sim_crank_fire(as_sim *s)
 		sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_COMBUSTION, s->t,
 		                      s->y[Y_OMEGA], NULL));
 	}
-	if (fx & CRANK_FX_GAS)
+	if (fx & CRANK_FX_GAS) {
 		sim_gas_check(s);
+		/* a held changeover: the manifold changes only here */
+		if (s->seq.changeover_wait)
+			sim_changeover_try(s);
+	}
 }
 
 int

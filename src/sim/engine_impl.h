@@ -315,6 +315,13 @@ int sim_faults_fire(as_sim *s);
 /* step_events.c: the crank-based purge volume is pumped (at the start when
  * fuel.purge_factor is 0) */
 void sim_purge_complete(as_sim *s);
+/* step_events.c: a dual-fuel engine running on diesel past its
+ * changeover delay changes over to gas if its manifold is fit for gas,
+ * else waits (seq.changeover_wait) and is tried again as it clears */
+void sim_changeover_try(as_sim *s);
+/* The reason a dual-fuel engine may not change over to gas now, or NULL
+ * when it may (step_events.c says what a real one requires). */
+const char *sim_changeover_block(const as_sim *s, char *buf, size_t len);
 
 /* engine_cmds.c: the blow-through's end, checked after every step */
 void blow_check(as_sim *s);

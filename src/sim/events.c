@@ -107,11 +107,37 @@ once_per_start(as_event_kind k)
 	case AS_EV_BREAKAWAY:
 	case AS_EV_FUEL_ON_SPEED: case AS_EV_PURGE_COMPLETE: case AS_EV_FUEL_ON:
 	case AS_EV_GAS_ADMITTED: case AS_EV_IGNITION: case AS_EV_DISENGAGE: case AS_EV_SUCCESS:
-	case AS_EV_FAILURE:
+	case AS_EV_FAILURE: case AS_EV_DIESEL_ON: case AS_EV_CHANGEOVER:
 		return 1;
 	default:
 		return 0;
 	}
+}
+
+/* The events the engine's fuel rules out (engine.fuel): 1 and why. */
+static int
+fuel_event_impossible(const as_sim *s, as_event_kind k, char *why,
+                      size_t len)
+{
+	int fuel = s->p.engine_fuel;
+	const char *name = as_event_name(k);
+
+	if ((k == AS_EV_GAS_ADMITTED || k == AS_EV_PURGE_COMPLETE ||
+	     k == AS_EV_CHANGEOVER) && fuel == AS_ENGINE_DIESEL)
+		snprintf(why, len, "%s cannot come: a diesel engine (engine.fuel "
+		         "diesel) has no gas and no purge", name);
+	else if ((k == AS_EV_GAS_ADMITTED || k == AS_EV_PURGE_COMPLETE) &&
+	         fuel == AS_ENGINE_DUAL)
+		snprintf(why, len, "%s cannot come: a dual-fuel engine starts on "
+		         "diesel (no purge) and takes gas at its changeover: wait "
+		         "for changeover", name);
+	else if ((k == AS_EV_DIESEL_ON || k == AS_EV_CHANGEOVER) &&
+	         fuel == AS_ENGINE_GAS)
+		snprintf(why, len, "%s cannot come: a gas engine (engine.fuel "
+		         "gas) takes no diesel", name);
+	else
+		return 0;
+	return 1;
 }
 
 int
@@ -147,7 +173,15 @@ as_sim_event_possible(const as_sim *s, as_event_kind k, char *why,
 		         name, last_time(s, k));
 		return -1;
 	}
+	if (fuel_event_impossible(s, k, why, len))
+		return -1;
 	switch (k) {
+	case AS_EV_CHANGEOVER:
+		if (seq_changeover_pending(q, &s->p))
+			return 0;
+		if (q->ended)
+			break;
+		return 0;
 	case AS_EV_FAULT:
 	case AS_EV_FAULT_CLEARED:
 		if (fault_pending(s, k == AS_EV_FAULT_CLEARED))

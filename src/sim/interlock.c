@@ -38,6 +38,7 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 	o->name = il_names[id];
 	o->value = o->limit = NAN;
 	o->unit = "";
+	o->applies = 1;
 	switch (id) {
 	case AS_IL_LOW_AIR:
 		o->enabled = p->il_low_air != 0;
@@ -83,7 +84,10 @@ il_eval(const as_sim *s, as_interlock_id id, as_interlock *o)
 			         "engaged; 'turning-gear disengage' first");
 		break;
 	case AS_IL_REPURGE:
-		o->enabled = p->il_repurge != 0;
+		/* a diesel leaves no gas to blow through (a dual-fuel engine
+		 * does, once it has run on gas) */
+		o->applies = p->engine_fuel != AS_ENGINE_DIESEL;
+		o->enabled = o->applies && p->il_repurge != 0;
 		o->value = s->repurge != 0;
 		o->limit = 0.0;
 		o->active = o->enabled && s->repurge;

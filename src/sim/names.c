@@ -19,6 +19,7 @@ static const char *const event_names[AS_EV_COUNT] = {
 	"success", "failure", "stop", "fault", "fault-cleared",
 	"alarm", "alarm-cleared", "alarm-ack", "blow-start", "blow-end",
 	"compressor-on", "compressor-off", "switch-over", "shutdown",
+	"diesel-on", "changeover",
 };
 
 static const char *const event_help[AS_EV_COUNT] = {
@@ -47,6 +48,9 @@ static const char *const event_help[AS_EV_COUNT] = {
 	"the compressor stopped",
 	"the starter draws on another receiver",
 	"a shutdown latched or was reset",
+	"diesel at the injectors, fuel.rack_delay after fuel-on (diesel, "
+	"dual-fuel)",
+	"dual-fuel: changed over from diesel to gas (engine.changeover_delay)",
 };
 
 const char *

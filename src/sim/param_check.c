@@ -93,6 +93,28 @@ static int check_compressor(const as_params *p,
 	return -1;
 }
 
+/* A diesel's manifold holds no gas for the detector to read (no gas
+ * reaches it: crank.c), so an initial unburned gas is a gas engine's or a
+ * dual-fuel one's. */
+static int check_diesel_gas(const as_params *p,
+                            const as_param_info *names[], char *err,
+                            size_t errlen)
+{
+	const as_param_info *pf = as_param_find("engine.fuel");
+	const as_param_info *pg = as_param_find("exhaust.gas");
+
+	if (p->engine_fuel != AS_ENGINE_DIESEL || !(p->exhaust_gas > 0.0))
+		return 0;
+	snprintf(err, errlen, "exhaust.gas %.3g %%LEL with engine.fuel diesel: "
+	         "a diesel engine has no gas in its exhaust manifold; set "
+	         "exhaust.gas 0 (or engine.fuel gas or dual-fuel)",
+	         p->exhaust_gas * 100.0);
+	names[0] = pf;
+	names[1] = pg;
+	names[2] = NULL;
+	return -1;
+}
+
 /* Eq. 3.42's Stribeck curve falls from the break-away torque at rest to
  * the Coulomb level in motion: the static term is the larger.  The other
  * way round the friction would rise with speed from the break-away, and
@@ -234,6 +256,8 @@ int params_check(const as_params *p,
 	if (check_inertia(p, names, err, errlen) < 0)
 		return -1;
 	if (check_damping(p, names, err, errlen) < 0)
+		return -1;
+	if (check_diesel_gas(p, names, err, errlen) < 0)
 		return -1;
 	return 0;
 }

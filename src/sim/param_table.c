@@ -23,6 +23,9 @@
 	{ name, q, unit, lo, hi, def, NULL, NULL, help, OFF(field) }
 
 static const char *const fuel_logics[] = { "time", "crank", NULL };
+/* Order is enum as_engine_fuel. */
+static const char *const engine_fuels[] = { "gas", "diesel", "dual-fuel",
+                                            NULL };
 /* Order is the value: 0 off, 1 on. */
 static const char *const off_on[] = { "off", "on", NULL };
 /* Order is enum as_speed_filter and enum as_pid_unit. */
@@ -57,6 +60,13 @@ static const as_param_info table[] = {
 	    U_DEG(499.3), ivc, "air (intake) valve closes, phi_a (Table B.3)"),
 	NUM("engine.evo", AS_QTY_ANGLE, "deg", 0, U_DEG(360.0), U_DEG(151.0),
 	    evo, "exhaust valve opens, phi_e (Table B.3)"),
+	{ "engine.fuel", AS_QTY_CHOICE, "", 0, 2, AS_ENGINE_GAS, engine_fuels,
+	  "gas", "the engine's fuel: gas (purge, then gas), diesel (fuel at the "
+	  "fuel-on speed) or dual-fuel (diesel start, then gas)",
+	  OFF(engine_fuel) },
+	NUM("engine.changeover_delay", AS_QTY_TIME, "s", 0, 3600, 30,
+	    changeover_delay, "dual-fuel: the start's success to the changeover "
+	    "to gas, at the least"),
 
 	/* [combustion] Table B.4, Eq. 3.18 */
 	NUM("combustion.start", AS_QTY_ANGLE, "deg", 0, U_DEG(720.0),

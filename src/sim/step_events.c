@@ -136,8 +136,9 @@ purge_active(const as_sim *s, const goal *g)
 	const seq *q = &s->seq;
 
 	(void)g;
+	/* a start on diesel purges nothing */
 	return !s->stuck && s->dir > 0 && q->pressed && !q->ended &&
-	       s->y[Y_PHI] < s->phi_purge;
+	       q->on_gas && s->y[Y_PHI] < s->phi_purge;
 }
 
 static double
@@ -655,7 +656,9 @@ ignition_fire(as_sim *s, goal *g)
 	if (t >= seq_ignition_deadline(&s->seq, p) - TIME_EPS) {
 		unsigned act = seq_feed(&s->seq, p, SEQ_IGNITION_TIMEOUT, t,
 		                        s->y[Y_OMEGA], NULL);
-		if (act & SEQ_ACT_FAILURE)
+		/* unburned diesel is no explosive gas in the manifold: no
+		 * blow-through is owed after a diesel start */
+		if ((act & SEQ_ACT_FAILURE) && s->seq.on_gas)
 			s->repurge = REPURGE_IGNITION;
 		sim_apply(s, act);
 	}
@@ -696,6 +699,88 @@ faults_due(const as_sim *s, const goal *g)
 	return s->faults.n > 0 ? faults_next_time(s) : INFINITY;
 }
 
+/*
+ * The dual-fuel changeover.  A dual-fuel engine starts on diesel and
+ * takes gas only once it runs, and only where a gas engine could admit
+ * it: what the engine's control checks before it opens the gas valve unit
+ * (the gas train's own tightness test and supply pressure are the fuel
+ * plant's, outside this model), each as this model has it:
+ *   - the engine runs on its own: the start succeeded and its fuel is on
+ *     (the pilot diesel keeps the ignition live through the changeover),
+ *     engine.changeover_delay after the success at the least (warm-up and
+ *     load, which this model does not carry, are the operator's delay);
+ *   - no shutdown latched;
+ *   - the exhaust manifold swept by fuel.purge_factor manifold volumes
+ *     since the button (Eq. 6.2's a, the purge a gas start asks before
+ *     its fuel-on; an engine running on diesel pumps it within seconds);
+ *   - the gas detector reads below purge.until_lel (the level a
+ *     blow-through must reach) and no gas alarm stands: gas left by an
+ *     earlier run on gas must have been carried out first.
+ * At the delay a manifold not yet fit holds the changeover back; it comes
+ * at the first exhaust stroke that leaves the manifold fit (crank events
+ * are the only ones that change it).  The gas valve unit stands
+ * pressurised before a changeover, so the gas is at the admission valves
+ * at the changeover's instant (no rack delay), and the gas's rules (the
+ * manifold's unburned gas, the trip, the re-purge) apply from then on.
+ */
+const char *
+sim_changeover_block(const as_sim *s, char *buf, size_t len)
+{
+	const as_params *p = &s->p;
+	double revs = (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI);
+	double swept = exhaust_pumped(p, revs) / p->exhaust_volume;
+	double lel = s->gas / p->lel;
+
+	if (!seq_changeover_pending(&s->seq, p))
+		snprintf(buf, len, "the engine is not running on its diesel");
+	else if (s->shutdown)
+		snprintf(buf, len, "a shutdown is latched");
+	else if (swept < p->purge_factor)
+		snprintf(buf, len, "the manifold swept by %.3g of the %.3g "
+		         "manifold volumes fuel.purge_factor asks", swept,
+		         p->purge_factor);
+	else if ((s->al.bits & (1u << AS_AK_GAS)) ||
+	         !(lel < p->purge_until_lel))
+		snprintf(buf, len, "the manifold holds %.2f %%LEL, not below "
+		         "purge.until_lel %.3g %%LEL", lel * 100.0,
+		         p->purge_until_lel * 100.0);
+	else
+		return NULL;
+	return buf;
+}
+
+void
+sim_changeover_try(as_sim *s)
+{
+	char why[160];
+
+	if (sim_changeover_block(s, why, sizeof why) != NULL) {
+		s->seq.changeover_wait = seq_changeover_pending(&s->seq, &s->p);
+		return;
+	}
+	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_CHANGEOVER, s->t,
+	                      s->y[Y_OMEGA], NULL));
+}
+
+static double
+changeover_due(const as_sim *s, const goal *g)
+{
+	(void)g;
+	return seq_changeover_pending(&s->seq, &s->p) &&
+	       !s->seq.changeover_wait ?
+	       s->m.t_end_s + s->p.changeover_delay : INFINITY;
+}
+
+static void
+changeover_fire(as_sim *s, goal *g)
+{
+	(void)g;
+	if (seq_changeover_pending(&s->seq, &s->p) &&
+	    !s->seq.changeover_wait &&
+	    s->t >= s->m.t_end_s + s->p.changeover_delay - TIME_EPS)
+		sim_changeover_try(s);
+}
+
 const time_event step_time_events[T_COUNT] = {
 	[T_VALVE] = { "release-valve", valve_due, valve_fire },
 	[T_CONTROL] = { "controller", control_due, control_fire },
@@ -707,4 +792,5 @@ const time_event step_time_events[T_COUNT] = {
 	[T_TIME_LIMIT] = { "time-limit", time_limit_due, time_limit_fire },
 	[T_GOAL] = { "run-time", goal_due, NULL },
 	[T_FAULTS] = { "faults", faults_due, NULL },
+	[T_CHANGEOVER] = { "changeover", changeover_due, changeover_fire },
 };

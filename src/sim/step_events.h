@@ -54,7 +54,7 @@ typedef struct root_event {
 
 enum time_id {
 	T_VALVE, T_CONTROL, T_PURGE, T_RACK, T_FUEL_TIMEOUT, T_IGNITION,
-	T_TIME_LIMIT, T_GOAL, T_FAULTS, T_COUNT
+	T_TIME_LIMIT, T_GOAL, T_FAULTS, T_CHANGEOVER, T_COUNT
 };
 
 typedef struct time_event {
