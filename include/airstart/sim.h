@@ -271,6 +271,15 @@ typedef struct as_interlock {
 	char reason[200];    /* active: why, and what to do */
 } as_interlock;
 
+/* The engine's fuel and the gas's rules (engine.fuel): nonzero when the
+ * engine of sc burns gas at some time (gas, dual-fuel), 0 for a diesel.
+ * as_scenario_gas_rule: 0 when a rule about the manifold's gas or the
+ * purge (named what, "exercise limit gas") can apply to sc's engine, -1
+ * with the reason when it cannot (a diesel). */
+int as_scenario_has_gas(const as_scenario *sc);
+int as_scenario_gas_rule(const as_scenario *sc, const char *what, char *err,
+                         size_t errlen);
+
 /* The interlocks of s in table order, at most max of them written to out;
  * returns how many are active. */
 int as_sim_interlocks(const as_sim *s, as_interlock *out, int max);

@@ -216,6 +216,9 @@ ex_limit(cmd_ctx *ctx, int argc, char **argv)
 	if (var < 0)
 		return ctx_error(ctx, "exercise limit: unknown variable '%s'; use "
 		                 "speed, bottle, pipe, starter or gas", argv[2]);
+	if (var == AS_AV_GAS && as_scenario_gas_rule(ctx->ses.sc,
+	    "exercise limit gas", err, sizeof err) != 0)
+		return ctx_error(ctx, "%s", err);
 	if (strcmp(argv[3], ">=") != 0 && strcmp(argv[3], "<=") != 0)
 		return ctx_error(ctx, "exercise limit: '%s': use >= (must stay at "
 		                 "or above) or <= (at or below)", argv[3]);
@@ -292,7 +295,7 @@ ex_show_rules(cmd_ctx *ctx)
 	ctx_printf(ctx, "  starts: %g points per start refused, %g per start "
 	           "without the required purge\n", a->interlock_weight,
 	           a->purge_weight);
-	if (isfinite(a->abort_lel))
+	if (isfinite(a->abort_lel) && as_scenario_has_gas(ctx->ses.sc))
 		ctx_printf(ctx, "  abort: gas admitted at %g %%LEL or more in the "
 		           "manifold fails the exercise\n", a->abort_lel * 100.0);
 	if (isfinite(a->time_limit))
@@ -571,6 +574,9 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		if (strcmp(argv[2], "gas") != 0 || argc < 4)
 			return ctx_error(ctx, "usage: exercise abort gas VALUE %%LEL|"
 			                 "off");
+		if (as_scenario_gas_rule(ctx->ses.sc, "exercise abort gas", text,
+		                         sizeof text) != 0)
+			return ctx_error(ctx, "%s", text);
 		cmd_join(argc, argv, 3, text, sizeof text);
 		if ((st = ex_value(ctx, AS_AV_GAS, text, &v)) != CMD_OK)
 			return st;
@@ -598,6 +604,9 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 			a->pass = v;
 		else if (argv[2][0] == 'i')
 			a->interlock_weight = v;
+		else if (v > 0 && as_scenario_gas_rule(ctx->ses.sc,
+		         "exercise penalty purge", text, sizeof text) != 0)
+			return ctx_error(ctx, "%s", text);
 		else
 			a->purge_weight = v;
 		return CMD_OK;
