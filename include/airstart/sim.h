@@ -277,6 +277,9 @@ typedef struct as_interlock {
  * purge (named what, "exercise limit gas") can apply to sc's engine, -1
  * with the reason when it cannot (a diesel). */
 int as_scenario_has_gas(const as_scenario *sc);
+/* Nonzero when a start of sc's engine purges before its fuel: a gas
+ * engine; a diesel and a dual-fuel one start on diesel, with no purge. */
+int as_scenario_purges(const as_scenario *sc);
 int as_scenario_gas_rule(const as_scenario *sc, const char *what, char *err,
                          size_t errlen);
 

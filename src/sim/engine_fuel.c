@@ -18,6 +18,12 @@ as_scenario_has_gas(const as_scenario *sc)
 }
 
 int
+as_scenario_purges(const as_scenario *sc)
+{
+	return sc->p.engine_fuel == AS_ENGINE_GAS;
+}
+
+int
 as_scenario_gas_rule(const as_scenario *sc, const char *what, char *err,
                      size_t errlen)
 {

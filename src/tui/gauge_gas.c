@@ -13,6 +13,12 @@ gas_layout(const view_snap *sn, const view_marks *mk, int width,
 {
 	double lel = sn->s.gas_lel * 100.0;
 
+	if (mk->no_gas) {     /* a diesel has no gas detector */
+		gauge_begin(g, "GAS", 0, 100, 0.0, width);
+		snprintf(g->value, sizeof g->value, "n/a");
+		snprintf(g->note, sizeof g->note, "diesel: no gas");
+		return;
+	}
 	gauge_begin(g, "GAS", 0, 100, lel, width);
 	gauge_bands(g, mk->gas_warn_pct, mk->gas_alarm_pct, lel);
 	gauge_mark(g, mk->gas_warn_pct, 'W');

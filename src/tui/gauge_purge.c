@@ -15,6 +15,12 @@ purge_layout(const view_snap *sn, const view_marks *mk, int width,
 {
 	double pct = sn->s.purge * 100.0;
 
+	if (mk->no_purge) {   /* a start on diesel: nothing to purge */
+		gauge_begin(g, "PURGE", 0, 150, 0.0, width);
+		snprintf(g->value, sizeof g->value, "n/a");
+		snprintf(g->note, sizeof g->note, "diesel start: no purge");
+		return;
+	}
 	gauge_begin(g, "PURGE", 0, 150, pct, width);
 	gauge_mark(g, 100.0, '|');
 	snprintf(g->value, sizeof g->value, "%.0f %%", pct);

@@ -52,6 +52,8 @@ view_marks_from(const as_scenario *sc, view_marks *mk)
 	 * two revolutions */
 	mk->purge_revs = swept > 0 ? param(sc, "fuel.purge_factor") *
 	                 param(sc, "exhaust.volume") / swept : NAN;
+	mk->no_purge = !as_scenario_purges(sc);
+	mk->no_gas = !as_scenario_has_gas(sc);
 	if (as_scenario_format(sc, "control.mode", mk->mode, sizeof mk->mode))
 		strcpy(mk->mode, "?");
 	mk->setpoint_bar = as_scenario_has_setpoint(sc) ?

@@ -60,6 +60,10 @@ typedef struct view_marks {
 	                                wasteful one with as many starts;
 	                                NAN while unknown */
 	double purge_revs;           /* revolutions for the required purge */
+	int no_purge;                /* the start purges nothing: it is on
+	                                diesel (as_scenario_purges) */
+	int no_gas;                  /* a diesel: no gas, no gas detector
+	                                (as_scenario_has_gas) */
 	double rack_max;             /* fuel.rack_max */
 	double gas_warn_pct;         /* exhaust.gas_warning, %LEL */
 	double gas_alarm_pct;        /* exhaust.gas_alarm, %LEL */

@@ -188,6 +188,10 @@ test_parameters_and_units(void **state)
 	expect_has("set tank.pressure 20 ", "psi");
 	expect_has("set tank.pressure 20 ", "bar");
 	expect_exactly("set fuel.logic ", "time crank");
+	expect_exactly("set engine.fu", "engine.fuel");
+	expect_exactly("set engine.fuel ", "gas diesel dual-fuel");
+	expect_exactly("set engine.fuel d", "diesel dual-fuel");
+	expect_exactly("set engine.ch", "engine.changeover_delay");
 	expect_has("show ", "changed");
 	expect_has("show ", "tank");       /* sections */
 	expect_has("params fri", "friction.static");

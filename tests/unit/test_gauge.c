@@ -158,6 +158,45 @@ test_gas_and_bottle(void **state)
 	assert_string_equal(g.note, "6.7/13.3 rev");
 }
 
+/* A diesel's purge and gas gauges read "n/a" (it purges nothing and has
+ * no gas detector); a dual-fuel engine's purge reads so, its gas gauge is
+ * the gas engine's. */
+static void
+test_diesel_gauges(void **state)
+{
+	static const char *const fuels[] = { "gas", "diesel", "dual-fuel" };
+
+	(void)state;
+	for (int f = 0; f < 3; f++) {
+		char err[256];
+		as_scenario *sc = as_scenario_new_default(err, sizeof err);
+		view_marks mk;
+		view_snap sn;
+		gauge_layout g;
+
+		assert_non_null(sc);
+		assert_int_equal(as_scenario_set(sc, "engine.fuel", fuels[f], err,
+		                                 sizeof err), 0);
+		view_marks_from(sc, &mk);
+		as_scenario_free(sc);
+		memset(&sn, 0, sizeof sn);
+		sn.s.purge = 0.5;
+		sn.s.purge_revs = 6.65;
+		sn.s.gas_lel = 0.30;
+		gauge_purge.layout(&sn, &mk, 30, &g);
+		assert_string_equal(g.value, f == 0 ? "50 %" : "n/a");
+		if (f > 0) {
+			assert_string_equal(g.note, "diesel start: no purge");
+			assert_int_equal(g.fill8, 0);
+		}
+		gauge_gas.layout(&sn, &mk, 40, &g);
+		assert_string_equal(g.value, f == 1 ? "n/a" : "30.0 %LEL");
+		assert_int_equal(g.warn_cell, f == 1 ? -1 : 8);
+		if (f == 1)
+			assert_string_equal(g.note, "diesel: no gas");
+	}
+}
+
 /* The compare view's bottle estimate is each column's own: the session's
  * scenario with the column's mode (as dash.c derives it), counted from
  * the bottle pressure given. */
@@ -574,6 +613,7 @@ main(void)
 		cmocka_unit_test(test_marks),
 		cmocka_unit_test(test_speed_gauge),
 		cmocka_unit_test(test_gas_and_bottle),
+		cmocka_unit_test(test_diesel_gauges),
 		cmocka_unit_test(test_compare_estimates),
 		cmocka_unit_test(test_state),
 		cmocka_unit_test(test_trend),
