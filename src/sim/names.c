@@ -48,8 +48,7 @@ static const char *const event_help[AS_EV_COUNT] = {
 	"the compressor stopped",
 	"the starter draws on another receiver",
 	"a shutdown latched or was reset",
-	"diesel at the injectors, fuel.rack_delay after fuel-on (diesel, "
-	"dual-fuel)",
+	"diesel at the injectors, fuel.rack_delay after fuel-on (no gas)",
 	"dual-fuel: changed over from diesel to gas (engine.changeover_delay)",
 };
 
