@@ -102,7 +102,8 @@ void as_assess_new_sim(as_assess *a);
  * or above abort_lel aborts. */
 void as_assess_sample(as_assess *a, const as_sample *smp);
 /* An event of the simulation, in order and before the samples after it:
- * gas-admitted starts the abort watch, success, failure and stop end it;
+ * gas-admitted (or a dual-fuel engine's changeover) starts the abort
+ * watch, success, failure and stop end it;
  * start counts a start. */
 void as_assess_event(as_assess *a, const as_event *ev);
 /* An alarm record of this simulation at time now (s): one acknowledged

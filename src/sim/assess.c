@@ -216,6 +216,7 @@ as_assess_event(as_assess *a, const as_event *ev)
 		a->starts++;
 		break;
 	case AS_EV_GAS_ADMITTED:
+	case AS_EV_CHANGEOVER:   /* a dual-fuel engine's gas, after success */
 		a->gas_on = 1;
 		break;
 	case AS_EV_SUCCESS:

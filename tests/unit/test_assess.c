@@ -263,6 +263,28 @@ test_abort(void **state)
 	assert_false(as_assess_passed(&a));
 }
 
+/* A dual-fuel engine takes its gas at the changeover, after the start's
+ * success: from there the abort watch holds (a diesel's diesel-on starts
+ * none). */
+static void
+test_abort_after_changeover(void **state)
+{
+	as_assess a;
+
+	(void)state;
+	as_assess_init(&a);
+	as_assess_begin(&a);
+	event(&a, AS_EV_START, 0.0);
+	event(&a, AS_EV_DIESEL_ON, 2.0);
+	gas_sample(&a, 2.5, 0.45);
+	event(&a, AS_EV_SUCCESS, 3.0);
+	gas_sample(&a, 4.0, 0.45);
+	assert_false(a.aborted);
+	event(&a, AS_EV_CHANGEOVER, 30.0);
+	gas_sample(&a, 31.0, 0.45);
+	assert_true(a.aborted);
+}
+
 /* begin keeps the rules and forgets what happened; the breakdown has a
  * line per limit and four more. */
 static void
@@ -385,6 +407,7 @@ main(void)
 		cmocka_unit_test(test_late_alarms),
 		cmocka_unit_test(test_start_attempts),
 		cmocka_unit_test(test_abort),
+		cmocka_unit_test(test_abort_after_changeover),
 		cmocka_unit_test(test_begin_and_lines),
 		cmocka_unit_test(test_items),
 		cmocka_unit_test(test_valid),
