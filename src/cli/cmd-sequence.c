@@ -404,7 +404,7 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 	as_sim *tmp = NULL;
 	as_sample s;
 	as_receivers r;
-	char err[256], recv[96] = "";
+	char err[256], recv[96] = "", purge[24] = "n/a", gas[24] = "n/a";
 	int gear;
 
 	(void)argc;
@@ -425,12 +425,17 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 		snprintf(recv, sizeof recv, "  receiver 1 %.2f bar  receiver 2 "
 		         "%.2f bar  in use %s", r.p[0] / 1e5, r.p[1] / 1e5,
 		         r.use == 3 ? "both" : r.use == 1 ? "1" : "2");
+	/* a start on diesel purges nothing; a diesel has no gas detector */
+	if (as_scenario_purges(ctx->ses.sc))
+		snprintf(purge, sizeof purge, "%.0f %%", s.purge * 100.0);
+	if (as_scenario_has_gas(ctx->ses.sc))
+		snprintf(gas, sizeof gas, "%.1f %%LEL", s.gas_lel * 100.0);
 	ctx_printf(ctx, "t %.3f s  speed %.1f rpm  tank %.2f bar  "
 	           "pipe %.2f bar  starter %.2f bar  valve %.0f %%  "
-	           "purge %.0f %%  gas %.1f %%LEL  %s%s%s\n",
+	           "purge %s  gas %s  %s%s%s\n",
 	           s.t, s.speed * AS_RPM, s.p_tank / 1e5, s.p_pipe / 1e5,
-	           s.p_starter / 1e5, s.valve * 100.0, s.purge * 100.0,
-	           s.gas_lel * 100.0, as_seq_state_name(s.state),
+	           s.p_starter / 1e5, s.valve * 100.0, purge, gas,
+	           as_seq_state_name(s.state),
 	           gear ? "  turning gear engaged" : "", recv);
 	return CMD_OK;
 }
