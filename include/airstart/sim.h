@@ -74,6 +74,9 @@ typedef enum as_event_kind {
 	AS_EV_COMPRESSOR_OFF, /* the compressor stopped */
 	AS_EV_RECEIVER_SWITCH, /* the starter draws on another receiver */
 	AS_EV_SHUTDOWN,       /* a shutdown latched or reset (as_sim_shutdown) */
+	AS_EV_DIESEL_ON,      /* diesel at the injectors (engine.fuel diesel,
+	                         dual-fuel: the rack delay after fuel-on) */
+	AS_EV_CHANGEOVER,     /* dual-fuel: changed over from diesel to gas */
 	AS_EV_COUNT
 } as_event_kind;
 
@@ -258,12 +261,27 @@ typedef enum as_interlock_id {
 typedef struct as_interlock {
 	as_interlock_id id;
 	const char *name;    /* "low-air" */
+	int applies;         /* the engine has what it guards: 0 for the
+	                        re-purge of a diesel (engine.fuel), which
+	                        has no gas to purge; then never enabled */
 	int enabled;         /* its parameter is on */
 	int active;          /* enabled and blocking now */
 	double value, limit; /* in unit; NAN where it has none */
 	const char *unit;    /* "bar", "rpm", "starts", "" */
 	char reason[200];    /* active: why, and what to do */
 } as_interlock;
+
+/* The engine's fuel and the gas's rules (engine.fuel): nonzero when the
+ * engine of sc burns gas at some time (gas, dual-fuel), 0 for a diesel.
+ * as_scenario_gas_rule: 0 when a rule about the manifold's gas or the
+ * purge (named what, "exercise limit gas") can apply to sc's engine, -1
+ * with the reason when it cannot (a diesel). */
+int as_scenario_has_gas(const as_scenario *sc);
+/* Nonzero when a start of sc's engine purges before its fuel: a gas
+ * engine; a diesel and a dual-fuel one start on diesel, with no purge. */
+int as_scenario_purges(const as_scenario *sc);
+int as_scenario_gas_rule(const as_scenario *sc, const char *what, char *err,
+                         size_t errlen);
 
 /* The interlocks of s in table order, at most max of them written to out;
  * returns how many are active. */
