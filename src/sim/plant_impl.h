@@ -1,0 +1,41 @@
+/*
+ * plant_impl.h - the body of the plant description (plant_file.c loads
+ * it, plant_save.c writes it, plant.c simulates it).
+ */
+#ifndef AS_SIM_PLANT_IMPL_H
+#define AS_SIM_PLANT_IMPL_H
+
+#include "airstart/plant.h"
+#include "model/params.h"
+
+struct as_plant_desc {
+	char name[64];
+	char path[AS_PATH_MAX];  /* the file it was read from (messages) */
+	char dir[AS_PATH_MAX];   /* its folder: scenario names resolve here */
+	double sync;             /* s */
+	int ne, nr, nc;
+	as_plant_engine eng[AS_PLANT_MAX_ENGINES];
+	as_plant_receiver rcv[AS_PLANT_MAX_RECEIVERS];
+	as_plant_compressor cmp[AS_PLANT_MAX_COMPRESSORS];
+	as_scenario *sc[AS_PLANT_MAX_ENGINES]; /* owned, overrides set */
+};
+
+/* The synchronisation interval when the file gives none. */
+#define PLANT_SYNC_DEFAULT 0.01
+
+/* Join dir and name ("" dir or an absolute name: name alone). */
+void plant_join(const char *dir, const char *name, char *out, size_t len);
+
+/* plant_seam.c: the one place the plant reaches into an engine's state.
+ * The engine's bottle (Y_MASS, Y_TEMP, p.tank_volume) is set to the
+ * receivers it draws on, as one, before each synchronisation interval;
+ * what it holds after says what the engine drew. */
+void plant_seam_boundary(as_sim *s, double mass, double temp, double vol);
+double plant_seam_mass(const as_sim *s);     /* kg in its bottle */
+double plant_seam_air(const as_sim *s);      /* kg its starter drew */
+double plant_seam_time(const as_sim *s);     /* s on its clock */
+/* The air's constants of the engine's parameters. */
+void plant_seam_air_consts(const as_sim *s, double *r_gas, double *kappa,
+                           double *p_atm, double *rho_atm);
+
+#endif
