@@ -155,6 +155,8 @@ ap_air(cmd_ctx *ctx, int argc, char **argv)
 	const as_sim *s;
 	int st;
 
+	if (ctx->ses.plant != NULL)
+		return plant_cmd_air(ctx);
 	(void)argc;
 	(void)argv;
 	if (ctx->ses.sim == NULL &&

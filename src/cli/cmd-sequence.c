@@ -22,11 +22,21 @@ static int seq_status(cmd_ctx *, int, char **);
 static int seq_events(cmd_ctx *, int, char **);
 static int seq_after_run(cmd_ctx *ctx, as_status rs, const char *err);
 
+/* start's word: with a plant, all or an engine's name */
+static void
+cpl_args_start(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	(void)w;
+	if (nw == 1)
+		plant_cpl_engines(c, ctx, 1);
+}
+
 const cmd_entry cmd_start_entry = {
 	.flags = CMD_TRAINEE,
-	"start", NULL, "sequence", 0, 0, "",
-	"press the start button (a fresh start)", seq_start,
-	NULL, NULL
+	"start", NULL, "sequence", 0, 1, "[all | ENGINE]",
+	"press the start button (a fresh start); with a plant: all engines or "
+	"one, to the outcome", seq_start,
+	cpl_args_start, NULL
 };
 const cmd_entry cmd_run_entry = {
 	.flags = 0,
@@ -160,8 +170,11 @@ seq_start(cmd_ctx *ctx, int argc, char **argv)
 	as_sim *sim;
 	int st;
 
-	(void)argc;
-	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_cmd_start(ctx, argc > 1 ? argv[1] : NULL);
+	if (argc > 1)
+		return ctx_error(ctx, "start %s: no plant loaded; start takes a "
+		                 "word only with a plant (plant FILE)", argv[1]);
 	/* the engine as it stands (a start under way, the shaft turning),
 	 * then the interlocks the fresh start carries, under the settings as
 	 * they are now */
@@ -409,6 +422,8 @@ seq_status(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_cmd_status(ctx);
 	/* the plant nothing has happened to yet is made again by the next
 	 * start (or time run) from the settings as they are now: the gauges
 	 * read that one, the bottle the next start will use */

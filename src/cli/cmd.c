@@ -52,6 +52,8 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_score_entry,
 	&cmd_trainee_entry,
 	&cmd_remark_entry,
+	&cmd_plant_entry,
+	&cmd_engine_entry,
 	&cmd_arm_entry,
 	&cmd_disarm_entry,
 	&cmd_fire_entry,

@@ -78,6 +78,13 @@ extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
 extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
 extern const cmd_entry cmd_remark_entry;          /* cmd-remark.c */
+extern const cmd_entry cmd_plant_entry, cmd_engine_entry;  /* cmd-plant.c */
+/* The plant's forms of status, air and start (cmd-plant.c), which those
+ * commands hand over to while a plant is loaded (ctx->ses.plant). */
+int plant_cmd_status(cmd_ctx *ctx);
+int plant_cmd_air(cmd_ctx *ctx);
+int plant_cmd_start(cmd_ctx *ctx, const char *which);
+void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
 extern const cmd_entry cmd_share_entry, cmd_join_entry; /* cmd-share.c */
 extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 	cmd_fire_entry;                           /* cmd-exfault.c */

@@ -29,6 +29,7 @@ typedef struct ctx_campaign {
 } ctx_campaign;
 
 struct runs_list;
+struct as_plant;
 
 typedef struct cmd_session {
 	/* the owned parts first, then the plain ones, in an order that
@@ -40,6 +41,10 @@ typedef struct cmd_session {
 	                           owned, may be NULL (out of memory) */
 	as_sim *sim;            /* current start, owned; NULL before the first */
 	struct runs_list *runs; /* the starts of this session (runs.c) */
+	struct as_plant *plant; /* the plant loaded by `plant FILE', owned;
+	                           NULL: none (the single engine alone) */
+	long plant_sel;         /* the plant's engine `engine NAME' chose
+	                           (index); a long: no padding */
 	int events_shown;       /* events of sim already printed by `run' */
 	int ncampaigns;         /* campaigns kept, 0: none yet */
 	/* the last campaign that ran to its end ([0]), then the last of each

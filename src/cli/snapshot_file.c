@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "airstart/files.h"
+#include "airstart/plant.h"
 #include "airstart/zrun.h"
 #include "cli/runs.h"
 
@@ -32,7 +33,8 @@
 #define SES_SIZE(f) sizeof ((cmd_session *)0)->f
 _Static_assert(sizeof(cmd_session) ==
                SES_SIZE(sc) + SES_SIZE(loaded) + SES_SIZE(sim) +
-               SES_SIZE(runs) + SES_SIZE(events_shown) +
+               SES_SIZE(runs) + SES_SIZE(plant) + SES_SIZE(plant_sel) +
+               SES_SIZE(events_shown) +
                SES_SIZE(ncampaigns) + SES_SIZE(campaigns) + SES_SIZE(ex),
                "cmd_session has a field the snapshot file does not write "
                "(or padding): give it a record here");
@@ -114,6 +116,60 @@ write_runs(FILE *fp, const runs_list *rl)
 	return r;
 }
 
+/* The plant as its file's text (PLNT: the path it was read from, a NUL,
+ * the text), read again on restore: the plant comes back at rest, as
+ * `plant FILE' leaves it; and the engine chosen (PLSL). */
+static int
+write_plant(FILE *fp, const cmd_session *ses)
+{
+	const as_plant_desc *d = as_plant_desc_of(ses->plant);
+	char *text = as_plant_desc_text(d, NULL), *rec;
+	size_t pl = strlen(as_plant_desc_path(d)), tl;
+	int64_t sel = ses->plant_sel;
+	int r;
+
+	if (text == NULL || (rec = malloc(pl + 1 + (tl = strlen(text)))) == NULL) {
+		free(text);
+		errno = ENOMEM;
+		return -1;
+	}
+	memcpy(rec, as_plant_desc_path(d), pl + 1);
+	memcpy(rec + pl + 1, text, tl);
+	r = put_rec(fp, "PLNT", rec, pl + 1 + tl) != 0 ||
+	    put_rec(fp, "PLSL", &sel, sizeof sel) != 0 ? -1 : 0;
+	free(rec);
+	free(text);
+	return r;
+}
+
+/* A PLNT record back into a plant at rest; NULL with why. */
+static as_plant *
+read_plant(const unsigned char *p, size_t n, char *why, size_t len)
+{
+	const unsigned char *nul = memchr(p, '\0', n);
+	char *text;
+	as_plant_desc *d;
+	as_plant *pl;
+
+	if (nul == NULL) {
+		snprintf(why, len, "no path");
+		return NULL;
+	}
+	if ((text = malloc(n - (size_t)(nul - p))) == NULL) {
+		snprintf(why, len, "out of memory");
+		return NULL;
+	}
+	memcpy(text, nul + 1, n - (size_t)(nul - p) - 1);
+	text[n - (size_t)(nul - p) - 1] = '\0';
+	d = as_plant_desc_parse(text, (const char *)p, why, len);
+	free(text);
+	if (d == NULL)
+		return NULL;
+	pl = as_plant_new(d, why, len);
+	as_plant_desc_free(d);
+	return pl;
+}
+
 static int
 write_snap(FILE *fp, const void *ud)
 {
@@ -150,6 +206,8 @@ write_snap(FILE *fp, const void *ud)
 			return -1;
 	}
 	if (s->ses.runs != NULL && write_runs(fp, s->ses.runs) != 0)
+		return -1;
+	if (s->ses.plant != NULL && write_plant(fp, &s->ses) != 0)
 		return -1;
 	if (put_rec(fp, "CAMP", s->ses.campaigns, sizeof s->ses.campaigns) != 0 ||
 	    put_rec(fp, "EXER", &s->ses.ex, sizeof s->ses.ex) != 0)
@@ -324,6 +382,20 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			fl->nal = (int)(n / sizeof fl->al[0]);
 			if (pool_in((void **)&fl->al, p, n))
 				goto nomem;
+		} else if (strcmp(tag, "PLNT") == 0) {
+			as_plant_free(out->ses.plant);
+			out->ses.plant = read_plant(p, n, why, sizeof why);
+			if (out->ses.plant == NULL)
+				goto bad;
+		} else if (strcmp(tag, "PLSL") == 0 && n == sizeof(int64_t) &&
+		           out->ses.plant != NULL) {
+			int64_t sel;
+
+			memcpy(&sel, p, sizeof sel);
+			if (sel < 0 || sel >= as_plant_desc_engines(
+			        as_plant_desc_of(out->ses.plant)))
+				goto bad;
+			out->ses.plant_sel = (long)sel;
 		} else if (strcmp(tag, "CAMP") == 0 &&
 		           n == sizeof out->ses.campaigns) {
 			memcpy(out->ses.campaigns, p, n);

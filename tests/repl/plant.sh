@@ -1,0 +1,46 @@
+#!/bin/sh
+# plant.sh - the plant from the REPL: `plant FILE' loads a shipped plant,
+# `status' prints a line per engine beginning with its name (and today's
+# line without a plant), `start all' / `start NAME' run the engines on one
+# clock, `engine NAME' chooses one, `air' shows receivers and compressors,
+# errors name what is allowed, and a snapshot file carries the plant.
+top=$(cd "$(dirname "$0")/../.." && pwd)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-plant.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+fail=0
+bad() { echo "$*"; fail=1; }
+G=$top/scenarios/plants/gensets-4.ini
+F=$top/scenarios/plants/ferry.ini
+
+"$airstart" -q -c "plant $G; status" </dev/null >"$tmp/st" 2>&1 || bad "plant; status: $(cat "$tmp/st")"
+for e in G1 G2 G3 G4; do
+	grep -q "^$e  *genset  *READY  *0.0 rpm  starter  *0.00 bar" "$tmp/st" || bad "no status line for $e: $(cat "$tmp/st")"
+done
+"$airstart" -q -c "status" </dev/null >"$tmp/one" 2>&1
+grep -q "^G1 " "$tmp/one" && bad "status without a plant speaks of engines: $(cat "$tmp/one")"
+
+"$airstart" -c "plant $G; start all; status; air" </dev/null >"$tmp/all" 2>&1 || bad "start all: $(cat "$tmp/all")"
+[ "$(grep -c '^G[1-4]  *success at' "$tmp/all")" -eq 4 ] || bad "start all: not four successes: $(cat "$tmp/all")"
+[ "$(grep -c '^G[1-4]  *genset  *RUNNING' "$tmp/all")" -eq 4 ] || bad "status after start all: $(cat "$tmp/all")"
+grep -q '^receiver R1 .* bar' "$tmp/all" || bad "air shows no receiver: $(cat "$tmp/all")"
+grep -q '^compressor C1 .*m3/h.*running' "$tmp/all" || bad "air shows no running compressor: $(cat "$tmp/all")"
+
+"$airstart" -c "plant $F; engine P2; start; status" </dev/null >"$tmp/p2" 2>&1 || bad "engine P2; start: $(cat "$tmp/p2")"
+grep -q '^P2  *success' "$tmp/p2" || bad "start of the chosen engine: $(cat "$tmp/p2")"
+grep -q '^P2  *prop-clutched  *RUNNING.*\*$' "$tmp/p2" || bad "the chosen engine not marked: $(cat "$tmp/p2")"
+grep -q '^G1  *genset  *READY' "$tmp/p2" || bad "another engine started: $(cat "$tmp/p2")"
+
+"$airstart" -q -c "plant $G; start G9" </dev/null >"$tmp/e1" 2>&1 && bad "start G9 passed"
+grep -q "no engine 'G9' in plant gensets-4; its engines: G1, G2, G3, G4" "$tmp/e1" || bad "start G9: $(cat "$tmp/e1")"
+"$airstart" -q -c "start G1" </dev/null >"$tmp/e2" 2>&1 && bad "start G1 without a plant passed"
+grep -q "no plant loaded" "$tmp/e2" || bad "start G1 without a plant: $(cat "$tmp/e2")"
+printf '[receiver R1]\nvolum = 2 m3\n' >"$tmp/bad.ini"
+"$airstart" -q -c "plant $tmp/bad.ini" </dev/null >"$tmp/e3" 2>&1 && bad "a bad plant loaded"
+grep -q "bad.ini:2: unknown key 'volum' in \[receiver R1\]; did you mean 'volume'?" "$tmp/e3" || bad "bad plant: $(cat "$tmp/e3")"
+
+# a snapshot file carries the plant and the engine chosen
+"$airstart" -q -c "plant $G; engine G3; snapshot a; snapshot save a $tmp/p.snap" </dev/null >"$tmp/s0" 2>&1 || bad "snapshot save: $(cat "$tmp/s0")"
+"$airstart" -q -c "snapshot load $tmp/p.snap z; restore z; status; engine" </dev/null >"$tmp/s1" 2>&1 || bad "snapshot load: $(cat "$tmp/s1")"
+grep -q '^G3  *genset .*\*$' "$tmp/s1" || bad "restored plant lost the engine chosen: $(cat "$tmp/s1")"
+grep -q '^engine G3$' "$tmp/s1" || bad "engine after restore: $(cat "$tmp/s1")"
+exit $fail
