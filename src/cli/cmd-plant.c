@@ -29,9 +29,9 @@ const cmd_entry cmd_plant_entry = {
 };
 
 const cmd_entry cmd_engine_entry = {
-	.flags = CMD_TRAINEE,
+	.flags = 0,
 	"engine", NULL, "plant", 0, 1, "[NAME]",
-	"choose the plant's engine that start, status and air address", pl_engine,
+	"choose the plant's engine a bare start starts (marked * in status)", pl_engine,
 	cpl_args_engine, NULL
 };
 
@@ -59,6 +59,14 @@ cpl_args_engine(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	(void)w;
 	if (nw == 1)
 		plant_cpl_engines(c, ctx, 0);
+}
+
+const as_sim *
+cmd_addressed_sim(const cmd_ctx *ctx)
+{
+	if (ctx->ses.plant != NULL)
+		return as_plant_sim(ctx->ses.plant, (int)ctx->ses.plant_sel);
+	return ctx->ses.sim;
 }
 
 static int

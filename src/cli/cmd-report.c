@@ -90,7 +90,7 @@ rep_suggest(const char *name)
 static int
 rep_need_start(cmd_ctx *ctx)
 {
-	if (ctx->ses.sim != NULL)
+	if (cmd_addressed_sim(ctx) != NULL)
 		return CMD_OK;
 	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
 }
@@ -138,7 +138,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	csv = opt.opt == &rep_opt_csv;
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
-	m = as_sim_metrics(ctx->ses.sim);
+	m = as_sim_metrics(cmd_addressed_sim(ctx));
 	two = as_metrics_per_receiver(m);
 	if (csv) {
 		char row[2048];
@@ -177,7 +177,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	}
 	/* at the outcome, before the valve has shut: the air figures still
 	 * move, and the start's record (runs, debrief) waits for them */
-	if (m->ended && !as_sim_air_final(ctx->ses.sim))
+	if (m->ended && !as_sim_air_final(cmd_addressed_sim(ctx)))
 		ctx_printf(ctx, "(the release valve is still closing: the air and "
 		           "bottle figures are not final; run on)\n");
 	return CMD_OK;
@@ -385,7 +385,8 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 		                 name, rep_suggest(name));
 	if ((st = rep_need_start(ctx)) != CMD_OK)
 		return st;
-	kind = as_metric_get(as_sim_metrics(ctx->ses.sim), name, &v, &text);
+	kind = as_metric_get(as_sim_metrics(cmd_addressed_sim(ctx)), name, &v,
+	                     &text);
 	if (kind == 0)
 		return ctx_error(ctx, "unknown metric '%s'", name);
 	/* the check as written, for a failure: argv[4] is a unit or absent */

@@ -85,6 +85,10 @@ int plant_cmd_status(cmd_ctx *ctx);
 int plant_cmd_air(cmd_ctx *ctx);
 int plant_cmd_start(cmd_ctx *ctx, const char *which);
 void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
+/* The simulation the single-engine reading commands (report, expect)
+ * address: the plant's chosen engine's while a plant is loaded, else the
+ * session's own (NULL before a start). */
+const as_sim *cmd_addressed_sim(const cmd_ctx *ctx);
 extern const cmd_entry cmd_share_entry, cmd_join_entry; /* cmd-share.c */
 extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 	cmd_fire_entry;                           /* cmd-exfault.c */

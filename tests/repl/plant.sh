@@ -38,6 +38,25 @@ printf '[receiver R1]\nvolum = 2 m3\n' >"$tmp/bad.ini"
 "$airstart" -q -c "plant $tmp/bad.ini" </dev/null >"$tmp/e3" 2>&1 && bad "a bad plant loaded"
 grep -q "bad.ini:2: unknown key 'volum' in \[receiver R1\]; did you mean 'volume'?" "$tmp/e3" || bad "bad plant: $(cat "$tmp/e3")"
 
+# a plant of one engine is the single start: the same report, byte for byte
+cat >"$tmp/one.ini" <<EOT
+[receiver R1]
+volume = 0.5 m3
+pressure = 24.9 bar
+temperature = 318 K
+[engine G1]
+scenario = $top/scenarios/c26-33l9.ini
+role = genset
+draws = R1
+EOT
+"$airstart" -q -c "start; run; report" </dev/null >"$tmp/r1" 2>&1 || bad "the single start: $(cat "$tmp/r1")"
+"$airstart" -q -c "plant $tmp/one.ini; start; report" </dev/null >"$tmp/r2" 2>&1 || bad "the plant of one: $(cat "$tmp/r2")"
+cmp -s "$tmp/r1" "$tmp/r2" || bad "a plant of one engine reports otherwise: $(diff "$tmp/r1" "$tmp/r2" | head -5)"
+grep -q '^outcome  *success' "$tmp/r2" || bad "no report of the plant's start: $(cat "$tmp/r2")"
+# report and expect address the chosen engine
+"$airstart" -q -c "plant $F; engine G2; start; expect outcome == success; report" </dev/null >"$tmp/x" 2>&1 || bad "expect on the chosen engine: $(cat "$tmp/x")"
+"$airstart" -q -c "plant $F; engine G2; start; engine P1; expect outcome == success" </dev/null >"$tmp/y" 2>&1 && bad "expect on an engine not started passed"
+
 # a snapshot file carries the plant and the engine chosen
 "$airstart" -q -c "plant $G; engine G3; snapshot a; snapshot save a $tmp/p.snap" </dev/null >"$tmp/s0" 2>&1 || bad "snapshot save: $(cat "$tmp/s0")"
 "$airstart" -q -c "snapshot load $tmp/p.snap z; restore z; status; engine" </dev/null >"$tmp/s1" 2>&1 || bad "snapshot load: $(cat "$tmp/s1")"

@@ -67,6 +67,7 @@ plain_part(const cmd_session *s)
 	p.sc = p.loaded = NULL;
 	p.sim = NULL;
 	p.runs = NULL;
+	p.plant = NULL;
 	return p;
 }
 
@@ -134,6 +135,7 @@ assert_same_session(const cmd_session *a, const cmd_session *b)
 	assert_same_scenario(a->loaded, b->loaded);
 	assert_same_sim(a->sim, b->sim);
 	assert_same_runs(a->runs, b->runs);
+	assert_true((a->plant == NULL) == (b->plant == NULL));
 }
 
 /* A copy of *s to compare with, its plain part taken byte for byte (not
@@ -149,6 +151,7 @@ reference_of(const cmd_session *s, cmd_session *ref)
 	ref->loaded = owned.loaded;
 	ref->sim = owned.sim;
 	ref->runs = owned.runs;
+	ref->plant = owned.plant;
 }
 
 /* Every byte of the plain fields, padding and any field added later
@@ -166,6 +169,7 @@ test_dup_carries_every_byte(void **state)
 	s->sc = s->loaded = NULL;
 	s->sim = NULL;
 	s->runs = NULL;
+	s->plant = NULL;
 	memset(d, 0, sizeof *d);
 	assert_int_equal(session_dup(s, d), 0);
 	ps = plain_part(s);
