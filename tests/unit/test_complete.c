@@ -19,6 +19,7 @@
 #include "cli/cmd.h"
 #include "cli/complete.h"
 #include "cli/ctx.h"
+#include "cli/script.h"
 
 static cmd_ctx ctx;
 
@@ -404,6 +405,21 @@ test_common_prefix(void **state)
 	complete_free(&cl);
 }
 
+/* With a plant loaded, engine and start offer its engines' names (start
+ * all of them as well); without one, nothing. */
+static void
+test_plant_engines(void **state)
+{
+	(void)state;
+	expect_exactly("engine ", "");
+	assert_int_equal(script_run_string(&ctx, "plant "
+	                 "scenarios/plants/gensets-4.ini\n", "test"), 0);
+	expect_exactly("engine ", "G1 G2 G3 G4");
+	expect_exactly("engine G", "G1 G2 G3 G4");
+	expect_exactly("start ", "all G1 G2 G3 G4");
+	expect_exactly("start a", "all");
+}
+
 int
 main(void)
 {
@@ -416,6 +432,7 @@ main(void)
 		cmocka_unit_test(test_faults),
 		cmocka_unit_test(test_files),
 		cmocka_unit_test(test_common_prefix),
+		cmocka_unit_test(test_plant_engines),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
