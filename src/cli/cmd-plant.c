@@ -13,6 +13,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "airstart/params.h"
 #include "airstart/plant.h"
 #include "cli/complete_impl.h"
 
@@ -257,5 +258,41 @@ plant_cmd_start(cmd_ctx *ctx, const char *which)
 		           m->success ? "success" : "failure", m->t_end_s, m->reason,
 		           m->air_used_kg);
 	}
+	return CMD_OK;
+}
+
+/* `run TIME' with a plant: the whole plant on its one clock for that
+ * long (engines running on or at rest, compressors charging); `run'
+ * alone: to every outcome of the engines started. */
+int
+plant_cmd_run(cmd_ctx *ctx, int argc, char **argv)
+{
+	char text[128] = "", err[600];
+	double secs;
+	as_plant *p;
+	as_status st;
+
+	for (int i = 1; i < argc; i++) {
+		strncat(text, i > 1 ? " " : "", sizeof text - strlen(text) - 1);
+		strncat(text, argv[i], sizeof text - strlen(text) - 1);
+	}
+	if (argc > 1 && as_unit_parse(AS_QTY_TIME, "s", text, &secs, err,
+	                              sizeof err) != 0)
+		return ctx_error(ctx, "run %s: with a plant, run takes a time "
+		                 "(run 10 s) or nothing (to every outcome): %s",
+		                 text, err);
+	if (argc > 1 && !(secs > 0.0 && secs <= AS_RUN_MAX_S))
+		return ctx_error(ctx, "run %s: the time must be above 0 and at "
+		                 "most %g s", text, AS_RUN_MAX_S);
+	if ((p = as_plant_dup(ctx->ses.plant)) == NULL)
+		return ctx_error(ctx, "out of memory");
+	st = argc > 1 ? as_plant_run(p, secs, err, sizeof err) :
+	     as_plant_run_outcome(p, err, sizeof err);
+	if (st != AS_OK) {
+		as_plant_free(p);
+		return ctx_error(ctx, "%s", err);
+	}
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = p;
 	return CMD_OK;
 }

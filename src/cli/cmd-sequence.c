@@ -324,6 +324,8 @@ seq_run(cmd_ctx *ctx, int argc, char **argv)
 	char err[256] = "";
 	as_status rs;
 
+	if (ctx->ses.plant != NULL)
+		return plant_cmd_run(ctx, argc, argv);
 	if (argc > 1 && strcmp(argv[1], "until") == 0) {
 		if (argc != 3)
 			return cmd_usage(ctx, &cmd_run_entry);

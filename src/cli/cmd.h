@@ -84,6 +84,7 @@ extern const cmd_entry cmd_plant_entry, cmd_engine_entry;  /* cmd-plant.c */
 int plant_cmd_status(cmd_ctx *ctx);
 int plant_cmd_air(cmd_ctx *ctx);
 int plant_cmd_start(cmd_ctx *ctx, const char *which);
+int plant_cmd_run(cmd_ctx *ctx, int argc, char **argv);
 void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
 /* The simulation the single-engine reading commands (report, expect)
  * address: the plant's chosen engine's while a plant is loaded, else the

@@ -329,6 +329,46 @@ order_does_not_matter(void **state)
 	free(rev);
 }
 
+/* Two engines at rest, a compressor of 36 m3/h of free air charging a
+ * receiver below its cut-in: 36 / 3600 m3/s x 1.2 kg/m3 = 0.012 kg/s,
+ * 1.2 kg in 100 s, all of it in the receiver it charges; the other one,
+ * not charged, holds what it held. */
+static void
+compressor_charges(void **state)
+{
+	char path[128], text[2 * PATH_MAX + 600], err[400];
+	double m0, m1, o0, o1;
+	as_plant_books b;
+	(void)state;
+
+	snprintf(text, sizeof text, "[receiver R1]\nvolume = 1 m3\npressure = "
+	         "20 bar\ntemperature = 318 K\n[receiver R2]\nvolume = 1 m3\n"
+	         "pressure = 20 bar\ntemperature = 318 K\n[compressor C1]\n"
+	         "rate = 36 m3/h\ncut_in = 25 bar\ncut_out = 30 bar\n"
+	         "charges = R1\n[engine G1]\nscenario = %s\nrole = genset\n"
+	         "draws = R1 R2\n[engine G2]\nscenario = %s\nrole = genset\n"
+	         "draws = R2\n", c26, c26);
+	snprintf(path, sizeof path, "%s/comp.ini", tmpdir);
+	write_file(path, text);
+	as_plant_desc *d = load_ok(path);
+	as_plant *p = as_plant_new(d, err, sizeof err);
+	assert_non_null(p);
+	as_plant_receiver_state(p, 0, NULL, NULL, &m0);
+	as_plant_receiver_state(p, 1, NULL, NULL, &o0);
+	assert_int_equal(as_plant_run(p, 100.0, err, sizeof err), AS_OK);
+	as_plant_receiver_state(p, 0, NULL, NULL, &m1);
+	as_plant_receiver_state(p, 1, NULL, NULL, &o1);
+	as_plant_books_get(p, &b);
+	assert_near(as_plant_time(p), 100.0, 1e-9);
+	assert_true(as_plant_compressor_running(p, 0));
+	assert_rel(m1 - m0, 1.2, 1e-9);
+	assert_rel(b.compressed, 1.2, 1e-9);
+	assert_near(o1, o0, 1e-12);
+	assert_near(b.receivers_lost, 0.0, 1e-12);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
 int
 main(void)
 {
@@ -339,6 +379,7 @@ main(void)
 		cmocka_unit_test(one_engine_is_the_single_start),
 		cmocka_unit_test(air_books_close),
 		cmocka_unit_test(order_does_not_matter),
+		cmocka_unit_test(compressor_charges),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
