@@ -121,6 +121,14 @@ as_plant *as_plant_dup(const as_plant *p);
 void as_plant_free(as_plant *p);
 const as_plant_desc *as_plant_desc_of(const as_plant *p);
 
+/* The running plant as bytes for a snapshot file (malloc'd, *len set;
+ * NULL out of memory), and back onto its description d (the image does
+ * not hold it): the same build only, every field checked; NULL with why.
+ * What reads back continues bit for bit. */
+void *as_plant_image(const as_plant *p, size_t *len);
+as_plant *as_plant_from_image(const as_plant_desc *d, const void *img,
+                              size_t len, char *err, size_t errlen);
+
 /* Press engine i's start button (the interlocks as the button asks
  * them).  0, or -1 with why. */
 int as_plant_start(as_plant *p, int i, char *err, size_t errlen);

@@ -117,8 +117,8 @@ write_runs(FILE *fp, const runs_list *rl)
 }
 
 /* The plant as its file's text (PLNT: the path it was read from, a NUL,
- * the text), read again on restore: the plant comes back at rest, as
- * `plant FILE' leaves it; and the engine chosen (PLSL). */
+ * the text), read again on restore; the engine chosen (PLSL); and the
+ * running plant's state on that description (PLST: as_plant_image). */
 static int
 write_plant(FILE *fp, const cmd_session *ses)
 {
@@ -135,10 +135,17 @@ write_plant(FILE *fp, const cmd_session *ses)
 	}
 	memcpy(rec, as_plant_desc_path(d), pl + 1);
 	memcpy(rec + pl + 1, text, tl);
+	size_t in = 0;
+	void *img = as_plant_image(ses->plant, &in);
+
 	r = put_rec(fp, "PLNT", rec, pl + 1 + tl) != 0 ||
 	    put_rec(fp, "PLSL", &sel, sizeof sel) != 0 ? -1 : 0;
 	free(rec);
 	free(text);
+	if (r == 0)
+		r = put_image(fp, "PLST", img, in);
+	else
+		free(img);
 	return r;
 }
 
@@ -387,6 +394,15 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			out->ses.plant = read_plant(p, n, why, sizeof why);
 			if (out->ses.plant == NULL)
 				goto bad;
+		} else if (strcmp(tag, "PLST") == 0 && out->ses.plant != NULL) {
+			as_plant *run = as_plant_from_image(
+			        as_plant_desc_of(out->ses.plant), p, n, why,
+			        sizeof why);
+
+			if (run == NULL)
+				goto bad;
+			as_plant_free(out->ses.plant);
+			out->ses.plant = run;
 		} else if (strcmp(tag, "PLSL") == 0 && n == sizeof(int64_t) &&
 		           out->ses.plant != NULL) {
 			int64_t sel;

@@ -43,23 +43,6 @@
 
 #define T_EPS 1e-9           /* s: an engine's clock at the plant's */
 
-typedef struct plant_recv {
-	double m, temp;          /* kg, K */
-} plant_recv;
-
-struct as_plant {
-	as_plant_desc *d;        /* owned copy */
-	as_sim *sim[AS_PLANT_MAX_ENGINES];
-	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
-	int coupled;             /* more than one engine */
-	double t;
-	plant_recv r[AS_PLANT_MAX_RECEIVERS];
-	int comp_on[AS_PLANT_MAX_COMPRESSORS];
-	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];
-	double r_gas, kappa, p_atm, rho_atm;
-	as_plant_books books;
-};
-
 static int
 popcount(unsigned x)
 {

@@ -26,6 +26,25 @@ struct as_plant_desc {
 /* Join dir and name ("" dir or an absolute name: name alone). */
 void plant_join(const char *dir, const char *name, char *out, size_t len);
 
+/* The plant simulation (plant.c; plant_image.c lays it out as bytes).
+ * Its plain part is everything after the owned pointers. */
+typedef struct plant_recv {
+	double m, temp;          /* kg, K */
+} plant_recv;
+
+struct as_plant {
+	as_plant_desc *d;        /* owned copy */
+	as_sim *sim[AS_PLANT_MAX_ENGINES];
+	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
+	int coupled;             /* more than one engine */
+	double t;
+	plant_recv r[AS_PLANT_MAX_RECEIVERS];
+	int comp_on[AS_PLANT_MAX_COMPRESSORS];
+	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];
+	double r_gas, kappa, p_atm, rho_atm;
+	as_plant_books books;
+};
+
 /* plant_seam.c: the one place the plant reaches into an engine's state.
  * The engine's bottle (Y_MASS, Y_TEMP, p.tank_volume) is set to the
  * receivers it draws on, as one, before each synchronisation interval;

@@ -71,4 +71,9 @@ grep -q '^outcome  *success' "$tmp/r2" || bad "no report of the plant's start: $
 "$airstart" -q -c "snapshot load $tmp/p.snap z; restore z; status; engine" </dev/null >"$tmp/s1" 2>&1 || bad "snapshot load: $(cat "$tmp/s1")"
 grep -q '^G3  *genset .*\*$' "$tmp/s1" || bad "restored plant lost the engine chosen: $(cat "$tmp/s1")"
 grep -q '^engine G3$' "$tmp/s1" || bad "engine after restore: $(cat "$tmp/s1")"
+# and the running plant: restored from the file it goes on as it was
+"$airstart" -q -c "plant $G; start G1; snapshot a; snapshot save a $tmp/q.snap; start G2; status; air" </dev/null >"$tmp/q0" 2>&1 || bad "the session: $(cat "$tmp/q0")"
+"$airstart" -q -c "snapshot load $tmp/q.snap z; restore z; start G2; status; air" </dev/null >"$tmp/q1" 2>&1 || bad "from the file: $(cat "$tmp/q1")"
+cmp -s "$tmp/q0" "$tmp/q1" || bad "the plant restored from a file goes on otherwise: $(diff "$tmp/q0" "$tmp/q1" | head -6)"
+grep -q '^G1  *genset  *RUNNING' "$tmp/q1" || bad "the restored plant lost G1's start: $(cat "$tmp/q1")"
 exit $fail

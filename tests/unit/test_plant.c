@@ -14,6 +14,14 @@
 #include <unistd.h>
 
 #include "airstart/plant.h"
+#include "sim/plant_impl.h"
+
+/* where receiver 1's mass sits in the plain part of an image */
+static size_t
+offsetof_r(void)
+{
+	return offsetof(struct as_plant, r);
+}
 
 #define GENSETS "scenarios/plants/gensets-4.ini"
 #define FERRY "scenarios/plants/ferry.ini"
@@ -369,6 +377,52 @@ compressor_charges(void **state)
 	as_plant_desc_free(d);
 }
 
+/* A plant's image, mid-start, reads back and goes on to the same bits;
+ * a damaged one is refused with why. */
+static void
+image_round_trip(void **state)
+{
+	char err[400];
+	size_t n;
+	(void)state;
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p = as_plant_new(d, err, sizeof err);
+	assert_non_null(p);
+	assert_int_equal(as_plant_start(p, 0, err, sizeof err), 0);
+	assert_int_equal(as_plant_start(p, 2, err, sizeof err), 0);
+	assert_int_equal(as_plant_run(p, 2.0, err, sizeof err), AS_OK);
+	unsigned char *img = as_plant_image(p, &n);
+	assert_non_null(img);
+	as_plant *q = as_plant_from_image(d, img, n, err, sizeof err);
+	if (q == NULL)
+		fail_msg("%s", err);
+	assert_int_equal(as_plant_run_outcome(p, err, sizeof err), AS_OK);
+	assert_int_equal(as_plant_run_outcome(q, err, sizeof err), AS_OK);
+	for (int i = 0; i < 4; i++)
+		assert_memory_equal(as_sim_metrics(as_plant_sim(p, i)),
+		                    as_sim_metrics(as_plant_sim(q, i)),
+		                    sizeof(as_metrics));
+	double a, b;
+	as_plant_receiver_state(p, 1, &a, NULL, NULL);
+	as_plant_receiver_state(q, 1, &b, NULL, NULL);
+	assert_memory_equal(&a, &b, sizeof a);
+	/* damaged: cut short, another plant, a receiver's air made NaN */
+	assert_null(as_plant_from_image(d, img, n - 1, err, sizeof err));
+	assert_non_null(strstr(err, "plant image"));
+	as_plant_desc *f = load_ok(FERRY);
+	assert_null(as_plant_from_image(f, img, n, err, sizeof err));
+	assert_non_null(strstr(err, "not of plant ferry"));
+	double nan_ = NAN;
+	memcpy(img + 16 + offsetof_r(), &nan_, sizeof nan_);
+	assert_null(as_plant_from_image(d, img, n, err, sizeof err));
+	assert_non_null(strstr(err, "receiver R1"));
+	free(img);
+	as_plant_free(p);
+	as_plant_free(q);
+	as_plant_desc_free(d);
+	as_plant_desc_free(f);
+}
+
 int
 main(void)
 {
@@ -380,6 +434,7 @@ main(void)
 		cmocka_unit_test(air_books_close),
 		cmocka_unit_test(order_does_not_matter),
 		cmocka_unit_test(compressor_charges),
+		cmocka_unit_test(image_round_trip),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
