@@ -128,37 +128,52 @@ sort_by_name(as_plant *p)
 		}
 }
 
-/* Engine i's simulation, sharing the model of an engine made before it
- * from the same scenario. */
-static int
-make_engine(as_plant *p, int i, char *err, size_t errlen)
+/* Engine i's scenario as the plant runs it: in a plant of more than one,
+ * one receiver of its own (the plant's boundary) and no compressor; alone,
+ * the plant's receivers and compressors as its own.  NULL with why. */
+static as_scenario *
+prepared_scenario(const as_plant *p, int i, char *err, size_t errlen)
 {
 	const as_plant_desc *d = p->d;
 	as_scenario *sc = as_scenario_dup(d->sc[i]);
-	const as_sim *like = NULL;
-	char e2[400];
 	int rc;
 
 	if (sc == NULL) {
 		snprintf(err, errlen, "out of memory");
-		return -1;
+		return NULL;
 	}
 	if (p->coupled)
-		rc = (as_scenario_set(sc, "tank.count", "1", e2, sizeof e2) |
-		      as_scenario_set(sc, "compressor.mode", "off", e2, sizeof e2));
+		rc = (as_scenario_set(sc, "tank.count", "1", err, errlen) |
+		      as_scenario_set(sc, "compressor.mode", "off", err, errlen));
 	else
-		rc = own_air(d, sc, e2, sizeof e2);
+		rc = own_air(d, sc, err, errlen);
+	if (rc != 0) {
+		as_scenario_free(sc);
+		return NULL;
+	}
+	return sc;
+}
+
+/* Engine i's simulation on bottle b (NULL: full), sharing like's model or
+ * that of an engine made before it from the same scenario. */
+static as_sim *
+make_sim(as_plant *p, int i, const as_bottle *b, const as_sim *like,
+         char *err, size_t errlen)
+{
+	const as_plant_desc *d = p->d;
+	char e2[400];
+	as_scenario *sc = prepared_scenario(p, i, e2, sizeof e2);
+	as_sim *s = NULL;
+
 	for (int j = 0; j < i && like == NULL; j++)
 		if (strcmp(d->eng[j].scenario, d->eng[i].scenario) == 0)
 			like = p->sim[j];
-	if (rc == 0)
-		p->sim[i] = as_sim_new_like(sc, NULL, like, e2, sizeof e2);
+	if (sc != NULL)
+		s = as_sim_new_like(sc, b, like, e2, sizeof e2);
 	as_scenario_free(sc);
-	if (rc != 0 || p->sim[i] == NULL) {
+	if (s == NULL)
 		snprintf(err, errlen, "engine %s: %s", d->eng[i].name, e2);
-		return -1;
-	}
-	return 0;
+	return s;
 }
 
 as_plant *
@@ -174,7 +189,7 @@ as_plant_new(const as_plant_desc *d, char *err, size_t errlen)
 	p->coupled = d->ne > 1;
 	sort_by_name(p);
 	for (int i = 0; i < d->ne; i++)
-		if (make_engine(p, i, err, errlen) != 0) {
+		if ((p->sim[i] = make_sim(p, i, NULL, NULL, err, errlen)) == NULL) {
 			as_plant_free(p);
 			return NULL;
 		}
@@ -230,10 +245,28 @@ as_plant_sim(const as_plant *p, int i)
 	return i >= 0 && i < p->d->ne ? p->sim[i] : NULL;
 }
 
+/* The receivers engine i draws on, as one: kg, K, m^3. */
+static void
+group_of(const as_plant *p, int i, double *m, double *temp, double *v)
+{
+	double mt = 0.0;
+
+	*m = *v = 0.0;
+	for (int r = 0; r < p->d->nr; r++)
+		if (p->d->eng[i].draws & (1u << r)) {
+			*m += p->r[r].m;
+			mt += p->r[r].m * p->r[r].temp;
+			*v += p->d->rcv[r].volume;
+		}
+	*temp = mt / *m;
+}
+
 int
 as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 {
 	char why[300];
+	double m, temp, v;
+	as_sim *s;
 
 	if (i < 0 || i >= p->d->ne) {
 		snprintf(err, errlen, "no engine %d in the plant", i + 1);
@@ -241,17 +274,29 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 	}
 	if (p->coupled) {
 		/* the button reads the receivers as they stand */
-		double m = 0, mt = 0, v = 0;
-		for (int r = 0; r < p->d->nr; r++)
-			if (p->d->eng[i].draws & (1u << r)) {
-				m += p->r[r].m;
-				mt += p->r[r].m * p->r[r].temp;
-				v += p->d->rcv[r].volume;
-			}
-		plant_seam_boundary(p->sim[i], m, mt / m, v);
+		group_of(p, i, &m, &temp, &v);
+		plant_seam_boundary(p->sim[i], m, temp, v);
 	}
-	if (as_sim_can_start(p->sim[i], why, sizeof why) != 0 ||
-	    as_sim_start(p->sim[i], why, sizeof why) != 0) {
+	if (as_sim_can_start(p->sim[i], why, sizeof why) != 0) {
+		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
+		return -1;
+	}
+	/* time has run on the engine: it is made afresh on the bottle it
+	 * stands on (its interlock state, its manifold's gas), so its clock
+	 * and its start's figures begin at this button */
+	if (plant_seam_time(p->sim[i]) > 0.0) {
+		as_bottle b;
+		as_sim_bottle(p->sim[i], 1, &b);
+		s = make_sim(p, i, &b, p->sim[i], err, errlen);
+		if (s == NULL)
+			return -1;
+		if (p->coupled)
+			plant_seam_boundary(s, m, temp, v);
+		as_sim_free(p->sim[i]);
+		p->sim[i] = s;
+		p->t0[i] = p->t;
+	}
+	if (as_sim_start(p->sim[i], why, sizeof why) != 0) {
 		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
 		return -1;
 	}
@@ -351,17 +396,13 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	char e2[400];
 
 	for (int i = 0; i < d->ne; i++) {
-		double m = 0, mt = 0, v = 0, a0;
-		for (int r = 0; r < d->nr; r++)
-			if (d->eng[i].draws & (1u << r)) {
-				m += p->r[r].m;
-				mt += p->r[r].m * p->r[r].temp;
-				v += d->rcv[r].volume;
-			}
+		double m, temp, v, a0;
+		group_of(p, i, &m, &temp, &v);
 		gm[i] = m;
-		plant_seam_boundary(p->sim[i], m, mt / m, v);
+		plant_seam_boundary(p->sim[i], m, temp, v);
 		a0 = plant_seam_air(p->sim[i]);
-		as_status st = engine_to(p->sim[i], p->t + dt, e2, sizeof e2);
+		as_status st = engine_to(p->sim[i], p->t + dt - p->t0[i], e2,
+		                         sizeof e2);
 		if (st != AS_OK) {
 			snprintf(err, errlen, "%s: %s", d->eng[i].name, e2);
 			return st;
@@ -398,8 +439,8 @@ as_plant_run(as_plant *p, double seconds, char *err, size_t errlen)
 		return AS_ERR_ARG;
 	}
 	if (!p->coupled) {
-		as_status st = engine_to(p->sim[0], end, err, errlen);
-		p->t = plant_seam_time(p->sim[0]);
+		as_status st = engine_to(p->sim[0], end - p->t0[0], err, errlen);
+		p->t = p->t0[0] + plant_seam_time(p->sim[0]);
 		return st;
 	}
 	while (p->t < end - T_EPS) {
@@ -437,7 +478,7 @@ as_plant_run_outcome(as_plant *p, char *err, size_t errlen)
 	if (!p->coupled) {
 		as_status st = as_sim_run(p->sim[0], AS_RUN_OUTCOME, 0, AS_EV_START,
 		                          err, errlen);
-		p->t = plant_seam_time(p->sim[0]);
+		p->t = p->t0[0] + plant_seam_time(p->sim[0]);
 		return st == AS_STOPPED ? AS_OK : st;
 	}
 	while (!all_ended(p, &pressed)) {

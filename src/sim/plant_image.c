@@ -92,6 +92,11 @@ plain_valid(const struct as_plant *q, const as_plant_desc *d, char *why,
 		snprintf(why, len, "clock %g s", q->t);
 		return -1;
 	}
+	for (int i = 0; i < d->ne; i++)
+		if (!(isfinite(q->t0[i]) && q->t0[i] >= 0.0 && q->t0[i] <= q->t)) {
+			snprintf(why, len, "engine %s's clock", d->eng[i].name);
+			return -1;
+		}
 	for (int r = 0; r < d->nr; r++)
 		if (!(isfinite(q->r[r].m) && q->r[r].m > 0.0 &&
 		      isfinite(q->r[r].temp) && q->r[r].temp > 0.0)) {

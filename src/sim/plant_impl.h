@@ -38,6 +38,10 @@ struct as_plant {
 	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
 	int coupled;             /* more than one engine */
 	double t;
+	/* s: the plant's time at engine i's clock zero (its last start
+	 * button: each press makes the engine afresh, as the REPL's start
+	 * does, so its metrics count from the button) */
+	double t0[AS_PLANT_MAX_ENGINES];
 	plant_recv r[AS_PLANT_MAX_RECEIVERS];
 	int comp_on[AS_PLANT_MAX_COMPRESSORS];
 	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];

@@ -423,6 +423,36 @@ image_round_trip(void **state)
 	as_plant_desc_free(f);
 }
 
+/* An engine started after the plant's clock has run counts its start
+ * from its own button, as the REPL's start does: G2 pressed once G1 has
+ * run 6.9 s to its outcome takes fuel about when G1 did (from a receiver
+ * a little lower), not 6.9 s later; and the plant's clock goes on. */
+static void
+later_start_counts_from_its_button(void **state)
+{
+	char err[400];
+	(void)state;
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p = as_plant_new(d, err, sizeof err);
+	assert_non_null(p);
+	assert_int_equal(as_plant_start(p, 0, err, sizeof err), 0);
+	assert_int_equal(as_plant_run_outcome(p, err, sizeof err), AS_OK);
+	double t1 = as_plant_time(p);
+	const as_metrics *g1 = as_sim_metrics(as_plant_sim(p, 0));
+	assert_true(t1 > 5.0);
+	if (as_plant_start(p, 1, err, sizeof err) != 0 ||
+	    as_plant_run_outcome(p, err, sizeof err) != AS_OK)
+		fail_msg("%s", err);
+	const as_metrics *g2 = as_sim_metrics(as_plant_sim(p, 1));
+	assert_true(g2->success);
+	assert_rel(g2->t_fuel_on_s, g1->t_fuel_on_s, 0.2);
+	assert_true(as_plant_time(p) > t1 + g2->t_end_s - 1e-6);
+	/* the bottle G2 began on is what G1 left (less than full) */
+	assert_true(g2->bottle_start_bar < 30.0 - 1.0);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
 int
 main(void)
 {
@@ -435,6 +465,7 @@ main(void)
 		cmocka_unit_test(order_does_not_matter),
 		cmocka_unit_test(compressor_charges),
 		cmocka_unit_test(image_round_trip),
+		cmocka_unit_test(later_start_counts_from_its_button),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
