@@ -3,22 +3,26 @@
  * receivers and compressors, advanced on one clock.
  *
  * The coupling.  The plant's clock moves in synchronisation intervals
- * (plant.sync, 10 ms by default).  At the start of each, every engine's
+ * (plant.sync, 50 ms by default).  At the start of each, every engine's
  * bottle is set to the receivers it draws on as one (their masses and
  * volumes added, the temperature the masses' mean: the manifold joins
- * them), the engine runs the interval on its own integrator with that
- * boundary, and the mass its bottle lost is what it drew (its starter's
- * air and its leaks).  The plant then takes each engine's draw from its
- * receivers in proportion to their masses, lets the air left in each
- * expand as the engine's own bottle does (T m^(1 - kappa) constant), adds
- * the compressors' air at the room's temperature and relaxes each
- * receiver toward the room.  Why this and not one combined state: each
- * engine keeps its own integrator, events and step sizes (a single state
- * vector would make every engine step at the smallest step any engine
- * needs, and would rebuild the engine's stepper); the receivers change by
- * a fraction of a percent in 10 ms, so holding them over an interval is
- * an error far below the thesis's figures; and the books close exactly,
- * since the plant moves only the masses the engines report.
+ * them) as they will stand at the interval's middle by what the others
+ * (the other engines, the compressors) did in the last interval, the
+ * engine runs the interval on its own integrator from that boundary
+ * (following its own draw itself), and the mass its bottle lost is what
+ * it drew (its starter's air and its leaks).  The plant then takes each
+ * engine's draw from its receivers in proportion to their masses, lets
+ * the air left in each expand as the engine's own bottle does
+ * (T m^(1 - kappa) constant), adds the compressors' air at the room's
+ * temperature and relaxes each receiver toward the room.  Why this and
+ * not one combined state: each engine keeps its own integrator, events
+ * and step sizes (a single state vector would make every engine step at
+ * the smallest step any engine needs, and would rebuild the engine's
+ * stepper); with the midpoint boundary the coupling's error is second
+ * order in the interval (four engines starting at once: the air each uses
+ * is the same to 1e-6 with intervals of 1 ms and of 100 ms; without it
+ * 50 ms moved it by 3e-4); and the books close exactly, since the plant
+ * moves only the masses the engines report.
  *
  * Order.  Every engine runs from the same boundary, and the plant sums
  * the draws in the order of the engines' names (unique), not of the
@@ -385,6 +389,26 @@ receivers_step(as_plant *p, const double *out, const double *in, double dt)
 	}
 }
 
+/* What the others (the other engines on engine i's receivers and the
+ * compressors) do to them over half of the coming interval, kg, from
+ * what they did in the last one: the engine then runs the interval from
+ * the receivers as they will stand at its middle, less its own draw,
+ * which its integrator follows itself.  That makes the coupling's error
+ * second order in the interval instead of first (the engine no longer
+ * sees the others' air only at the next synchronisation), at no cost to
+ * the books: what the engine drew is still measured from the boundary it
+ * was given. */
+static double
+midpoint_others(const as_plant *p, int i, double m, double dt)
+{
+	double others;
+
+	if (!(p->prev_dt > 0.0) || !(p->prev_gm[i] > 0.0))
+		return 0.0;
+	others = (m - p->prev_gm[i]) + p->prev_drawn[i];
+	return 0.5 * others * (dt / p->prev_dt);
+}
+
 /* One synchronisation interval of dt, coupled. */
 static as_status
 interval(as_plant *p, double dt, char *err, size_t errlen)
@@ -396,10 +420,12 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	char e2[400];
 
 	for (int i = 0; i < d->ne; i++) {
-		double m, temp, v, a0;
+		double m, temp, v, a0, bm;
 		group_of(p, i, &m, &temp, &v);
 		gm[i] = m;
-		plant_seam_boundary(p->sim[i], m, temp, v);
+		bm = m + midpoint_others(p, i, m, dt);
+		plant_seam_boundary(p->sim[i], bm,
+		                    temp * pow(bm / m, p->kappa - 1.0), v);
 		a0 = plant_seam_air(p->sim[i]);
 		as_status st = engine_to(p->sim[i], p->t + dt - p->t0[i], e2,
 		                         sizeof e2);
@@ -407,9 +433,14 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 			snprintf(err, errlen, "%s: %s", d->eng[i].name, e2);
 			return st;
 		}
-		drawn[i] = m - plant_seam_mass(p->sim[i]);
+		drawn[i] = bm - plant_seam_mass(p->sim[i]);
 		air[i] = plant_seam_air(p->sim[i]) - a0;
 	}
+	for (int i = 0; i < d->ne; i++) {
+		p->prev_gm[i] = gm[i];
+		p->prev_drawn[i] = drawn[i];
+	}
+	p->prev_dt = dt;
 	/* the draws summed in the order of the names */
 	for (int k = 0; k < d->ne; k++) {
 		int i = p->order[k];

@@ -21,7 +21,7 @@ struct as_plant_desc {
 };
 
 /* The synchronisation interval when the file gives none. */
-#define PLANT_SYNC_DEFAULT 0.01
+#define PLANT_SYNC_DEFAULT 0.05
 
 /* Join dir and name ("" dir or an absolute name: name alone). */
 void plant_join(const char *dir, const char *name, char *out, size_t len);
@@ -43,6 +43,11 @@ struct as_plant {
 	 * does, so its metrics count from the button) */
 	double t0[AS_PLANT_MAX_ENGINES];
 	plant_recv r[AS_PLANT_MAX_RECEIVERS];
+	/* the last interval, for the midpoint boundary (plant.c): its length,
+	 * and per engine the air of its receivers at its start and what the
+	 * engine drew in it */
+	double prev_dt;
+	double prev_gm[AS_PLANT_MAX_ENGINES], prev_drawn[AS_PLANT_MAX_ENGINES];
 	int comp_on[AS_PLANT_MAX_COMPRESSORS];
 	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];
 	double r_gas, kappa, p_atm, rho_atm;

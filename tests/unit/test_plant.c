@@ -86,7 +86,7 @@ shipped_plants_load(void **state)
 	assert_near(as_plant_desc_receiver(g, 0)->volume, 2.0, 0);
 	assert_near(as_plant_desc_receiver(g, 1)->pressure, 30e5, 0);
 	assert_near(as_plant_desc_compressor(g, 0)->rate, 60.0 / 3600.0, 1e-18);
-	assert_near(as_plant_desc_sync(g), 0.01, 1e-18);
+	assert_near(as_plant_desc_sync(g), 0.05, 1e-18);
 
 	assert_int_equal(as_plant_desc_engines(f), 5);
 	assert_int_equal(as_plant_desc_engine(f, 0)->role, AS_ROLE_PROP_CLUTCHED);
