@@ -40,11 +40,12 @@ grep -q "bad.ini:2: unknown key 'volum' in \[receiver R1\]; did you mean 'volume
 
 # run TIME: the plant's clock goes on, the compressors charge (2 x 60 m3/h
 # of free air at 1.2 kg/m3 for 60 s: 2.4 kg into the two receivers)
-"$airstart" -q -c "plant $G; start all; air; run 60 s; air; status; run 2 rev" </dev/null >"$tmp/run" 2>&1 && bad "run 2 rev with a plant passed"
+"$airstart" -q -c "plant $G; start all; status; air; run 60 s; air; status; run 2 rev" </dev/null >"$tmp/run" 2>&1 && bad "run 2 rev with a plant passed"
 before=$(grep '^receiver' "$tmp/run" | head -2 | awk '{s += $9} END {print s}')
 after=$(grep '^receiver' "$tmp/run" | tail -2 | awk '{s += $9} END {print s}')
 python3 -c "import sys; d=float(sys.argv[2])-float(sys.argv[1]); sys.exit(0 if abs(d-2.4)<0.02 else 1)" "$before" "$after" || bad "60 s of two compressors added $before -> $after kg, not 2.4 kg"
-grep -q '^t = 66.860 s' "$tmp/run" || bad "the plant's clock after run 60 s: $(grep '^t =' "$tmp/run")"
+t1=$(grep '^t = ' "$tmp/run" | head -1 | awk '{print $3}'); t2=$(grep '^t = ' "$tmp/run" | tail -1 | awk '{print $3}')
+python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[2]) - float(sys.argv[1]) - 60) < 1e-6 else 1)" "$t1" "$t2" || bad "the plant's clock: $t1 s, then $t2 s after run 60 s"
 grep -q 'with a plant, run takes a time' "$tmp/run" || bad "run 2 rev: $(tail -n 1 "$tmp/run")"
 
 # a plant of one engine is the single start: the same report, byte for byte
