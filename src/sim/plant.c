@@ -326,69 +326,6 @@ engine_to(as_sim *s, double t, char *err, size_t errlen)
 	return AS_ERR_STATE;
 }
 
-/* The compressors' switches (the lowest receiver each charges against
- * its cut-in and cut-out) and their air into the receivers over dt. */
-static void
-compressors(as_plant *p, double dt, double *in)
-{
-	const as_plant_desc *d = p->d;
-
-	for (int r = 0; r < d->nr; r++)
-		in[r] = 0.0;
-	for (int c = 0; c < d->nc; c++) {
-		const as_plant_compressor *cp = &d->cmp[c];
-		double q = cp->rate * p->rho_atm * dt, vol = 0.0;
-		int low = 0, all_full = 1;
-
-		for (int r = 0; r < d->nr; r++) {
-			double pg;
-			if (!(cp->charges & (1u << r)))
-				continue;
-			as_plant_receiver_state(p, r, &pg, NULL, NULL);
-			if (pg < cp->cut_in)
-				low = 1;
-			if (pg >= cp->cut_out)
-				p->comp_full[c] |= 1u << r;
-			else if (pg < cp->cut_in)
-				p->comp_full[c] &= ~(1u << r);
-			if (!(p->comp_full[c] & (1u << r)))
-				all_full = 0;
-		}
-		if (low)
-			p->comp_on[c] = 1;
-		if (all_full)
-			p->comp_on[c] = 0;
-		if (!p->comp_on[c])
-			continue;
-		for (int r = 0; r < d->nr; r++)
-			if ((cp->charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
-				vol += d->rcv[r].volume;
-		for (int r = 0; r < d->nr; r++)
-			if ((cp->charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
-				in[r] += q * d->rcv[r].volume / vol;
-	}
-}
-
-/* The receivers after the interval: draws out, compressors in, the
- * room's heat. */
-static void
-receivers_step(as_plant *p, const double *out, const double *in, double dt)
-{
-	for (int r = 0; r < p->d->nr; r++) {
-		plant_recv *rv = &p->r[r];
-		double room = p->d->rcv[r].temperature;
-		double tau = 90.0 * cbrt(p->d->rcv[r].volume / 0.5);
-		double m1 = rv->m - out[r];
-
-		if (out[r] != 0.0 && m1 > 0.0)
-			rv->temp *= pow(m1 / rv->m, p->kappa - 1.0);
-		if (in[r] > 0.0)
-			rv->temp = (m1 * rv->temp + in[r] * room) / (m1 + in[r]);
-		rv->m = m1 + in[r];
-		rv->temp = room + (rv->temp - room) * exp(-dt / tau);
-	}
-}
-
 /* What the others (the other engines on engine i's receivers and the
  * compressors) do to them over half of the coming interval, kg, from
  * what they did in the last one: the engine then runs the interval from
@@ -450,12 +387,12 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 		p->books.starters += air[i];
 		p->books.leaks += drawn[i] - air[i];
 	}
-	compressors(p, dt, in);
+	plant_compressors(p, dt, in);
 	for (int r = 0; r < d->nr; r++) {
 		p->books.receivers_lost += out[r];
 		p->books.compressed += in[r];
 	}
-	receivers_step(p, out, in, dt);
+	plant_receivers_step(p, out, in, dt);
 	p->t += dt;
 	return AS_OK;
 }

@@ -54,6 +54,13 @@ struct as_plant {
 	as_plant_books books;
 };
 
+/* plant_air.c: the compressors' switches and their air into each
+ * receiver over dt (kg, in[r]); the receivers after the interval, out[r]
+ * kg drawn from each, in[r] put in. */
+void plant_compressors(as_plant *p, double dt, double *in);
+void plant_receivers_step(as_plant *p, const double *out, const double *in,
+                          double dt);
+
 /* plant_seam.c: the one place the plant reaches into an engine's state.
  * The engine's bottle (Y_MASS, Y_TEMP, p.tank_volume) is set to the
  * receivers it draws on, as one, before each synchronisation interval;
