@@ -58,6 +58,8 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_view_entry,
 	&cmd_share_entry,
 	&cmd_join_entry,
+	&cmd_plant_entry,
+	&cmd_engine_entry,
 	&cmd_mode_entry,
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,

@@ -78,6 +78,18 @@ extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
 extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
 extern const cmd_entry cmd_remark_entry;          /* cmd-remark.c */
+extern const cmd_entry cmd_plant_entry, cmd_engine_entry;  /* cmd-plant.c */
+/* The plant's forms of status, air and start (cmd-plant.c), which those
+ * commands hand over to while a plant is loaded (ctx->ses.plant). */
+int plant_cmd_status(cmd_ctx *ctx);
+int plant_cmd_air(cmd_ctx *ctx);
+int plant_cmd_start(cmd_ctx *ctx, const char *which);
+int plant_cmd_run(cmd_ctx *ctx, int argc, char **argv);
+void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
+/* The simulation the single-engine reading commands (report, expect)
+ * address: the plant's chosen engine's while a plant is loaded, else the
+ * session's own (NULL before a start). */
+const as_sim *cmd_addressed_sim(const cmd_ctx *ctx);
 extern const cmd_entry cmd_share_entry, cmd_join_entry; /* cmd-share.c */
 extern const cmd_entry cmd_arm_entry, cmd_disarm_entry,
 	cmd_fire_entry;                           /* cmd-exfault.c */
