@@ -60,6 +60,23 @@ share_client_open(const char *path, char *err, size_t errlen)
 	return c;
 }
 
+share_client *
+share_client_from_bytes(const void *p, size_t n)
+{
+	share_client *c = calloc(1, sizeof *c);
+
+	if (c == NULL || (c->buf = malloc(n > 0 ? n : 1)) == NULL) {
+		free(c);
+		return NULL;
+	}
+	if (n > 0)
+		memcpy(c->buf, p, n);
+	c->fd = -1;
+	c->len = c->cap = n;
+	c->closed = 1;
+	return c;
+}
+
 void
 share_client_free(share_client *c)
 {
@@ -113,6 +130,16 @@ sc_fill(share_client *c, char *err, size_t errlen)
 	}
 }
 
+/* A message that breaks the protocol: the session ends with what was
+ * wrong (kind: "frame", "message"). */
+static int
+sc_bad(const char *kind, const char *why, char *err, size_t errlen)
+{
+	snprintf(err, errlen, "the instructor's session sent a bad %s: %s",
+	         kind, why);
+	return SHARE_CLIENT_BAD;
+}
+
 static int
 sc_hello(share_client *c, const void *payload, size_t len, char *err,
          size_t errlen)
@@ -128,10 +155,47 @@ sc_hello(share_client *c, const void *payload, size_t len, char *err,
 		         "another build; join with the same airstart binary",
 		         len == sizeof *h ? (int)sizeof h->program : 1,
 		         len == sizeof *h ? h->program : "?");
-		return -1;
+		return SHARE_CLIENT_BAD;
+	}
+	if (share_check_hello(h, err, errlen) != 0) {
+		char why[96];
+
+		snprintf(why, sizeof why, "%s", err);
+		return sc_bad("hello", why, err, errlen);
 	}
 	c->hello = 1;
-	return 0;
+	return SHARE_HELLO;
+}
+
+/* The whole message at the buffer's head, checked (share_decode.c)
+ * before anyone reads it; the frame copied out aligned. */
+static int
+sc_take(share_client *c, const share_hdr *h, const void **payload,
+        size_t *len, char *err, size_t errlen)
+{
+	char why[192];
+
+	c->used = sizeof *h + h->len;
+	*payload = c->buf + sizeof *h;
+	*len = h->len;
+	if (share_check_message(h->type, h->len, why, sizeof why) != 0)
+		return sc_bad("message", why, err, errlen);
+	if (h->type == SHARE_BYE) {
+		snprintf(err, errlen, "%.*s", (int)strnlen((const char *)*payload, h->len),
+		         (const char *)*payload);
+		return -1;
+	}
+	if (h->type == SHARE_HELLO)
+		return sc_hello(c, *payload, h->len, err, errlen);
+	if (h->type == SHARE_FRAME && !c->hello)
+		return sc_bad("frame", "a frame before the hello", err, errlen);
+	if (h->type == SHARE_FRAME) {
+		memcpy(&c->frame, *payload, sizeof c->frame);
+		if (share_check_frame(&c->frame, why, sizeof why) != 0)
+			return sc_bad("frame", why, err, errlen);
+		*payload = &c->frame;
+	}
+	return (int)h->type;
 }
 
 int
@@ -145,47 +209,37 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 		c->len -= c->used;
 		c->used = 0;
 	}
-	if (sc_fill(c, err, errlen) != 0)
+	if (c->fd >= 0 && sc_fill(c, err, errlen) != 0)
 		return -1;
 	if (c->len < sizeof h) {
+		if (c->len > 0 && c->closed)
+			return sc_bad("message", "cut short in its header", err,
+			              errlen);
 		if (c->closed)
 			return snprintf(err, errlen, "session closed by the "
 			                "instructor"), -1;
 		return 0;
 	}
 	memcpy(&h, c->buf, sizeof h);
-	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION ||
-	    h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
+	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION) {
 		snprintf(err, errlen, "the socket does not speak airstart's "
 		         "protocol version %d", SHARE_VERSION);
-		return -1;
+		return SHARE_CLIENT_BAD;
+	}
+	if (h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
+		char why[96];
+
+		snprintf(why, sizeof why, "payload of %lu bytes (at most %zu)",
+		         (unsigned long)h.len, sizeof(share_frame) + SHARE_TEXT_MAX);
+		return sc_bad("message", why, err, errlen);
 	}
 	if (c->len < sizeof h + h.len) {
 		if (c->closed)
-			return snprintf(err, errlen, "session closed by the "
-			                "instructor"), -1;
+			return sc_bad(h.type == SHARE_FRAME ? "frame" : "message",
+			              "cut short before its end", err, errlen);
 		return 0;
 	}
-	c->used = sizeof h + h.len;
-	*payload = c->buf + sizeof h;
-	*len = h.len;
-	if (h.type == SHARE_BYE) {
-		snprintf(err, errlen, "%.*s", (int)h.len, (const char *)*payload);
-		return -1;
-	}
-	if (h.type == SHARE_HELLO &&
-	    sc_hello(c, *payload, h.len, err, errlen) != 0)
-		return -1;
-	if (h.type == SHARE_FRAME && (!c->hello || h.len != sizeof(share_frame))) {
-		snprintf(err, errlen, "a frame of the wrong size (another build "
-		         "of airstart?)");
-		return -1;
-	}
-	if (h.type == SHARE_FRAME) {
-		memcpy(&c->frame, *payload, sizeof c->frame);
-		*payload = &c->frame;
-	}
-	return (int)h.type;
+	return sc_take(c, &h, payload, len, err, errlen);
 }
 
 int
@@ -195,6 +249,10 @@ share_client_send(share_client *c, const char *line, char *err,
 	char buf[SHARE_LINE_MAX + 1];
 	size_t n = strlen(line), off = 0;
 
+	if (c->fd < 0) {
+		snprintf(err, errlen, "session closed by the instructor");
+		return -1;
+	}
 	if (n >= SHARE_LINE_MAX) {
 		snprintf(err, errlen, "a command line of at most %d bytes",
 		         SHARE_LINE_MAX - 1);

@@ -18,12 +18,21 @@ void share_client_free(share_client *c);
 /* The descriptor to poll for input. */
 int share_client_fd(const share_client *c);
 
-/* The next whole message: its enum share_msg type, with *payload and
- * *len valid until the next call; 0 when none is complete yet (read
- * what has arrived, without waiting); -1 when the session is over, with
- * why in err (the instructor's last word, or the socket closed). */
+/* The next whole message, checked field by field (share_decode.c): its
+ * enum share_msg type, with *payload and *len valid until the next call
+ * (a frame's payload an aligned share_frame); 0 when none is complete
+ * yet (read what has arrived, without waiting); -1 when the session is
+ * over, with why in err (the instructor's last word, or the socket
+ * closed); SHARE_CLIENT_BAD when what arrived breaks the protocol (a bad
+ * frame, another build), what was wrong in err. */
+#define SHARE_CLIENT_BAD (-2)
 int share_client_next(share_client *c, const void **payload, size_t *len,
                       char *err, size_t errlen);
+
+/* A client on bytes in memory rather than a socket: they are all that
+ * arrives, then the end (the fuzz target, the decoder's tests).  NULL:
+ * out of memory.  share_client_send fails on it. */
+share_client *share_client_from_bytes(const void *p, size_t n);
 
 /* Send one command line (no newline in it).  0, or -1 with the reason. */
 int share_client_send(share_client *c, const char *line, char *err,

@@ -13,6 +13,7 @@
 #ifndef AS_CLI_SHARE_PROTO_H
 #define AS_CLI_SHARE_PROTO_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "view/trend.h"
@@ -58,5 +59,17 @@ typedef struct share_frame {
 	view_marks mk;
 	view_trend trend;
 } share_frame;
+
+/* share_decode.c: the trainee's one check of what it receives, before
+ * anything reads it.  share_check_message: a message's type and its
+ * payload's length for that type; share_check_hello: its strings;
+ * share_check_frame: every count, index, enum, string and number of a
+ * frame against its bounds (the entries past a count are cleared).
+ * Each 0, or -1 with the first field that is wrong in why ("event count
+ * 65 (at most 64)"). */
+#define SHARE_NUM_MAX 1e9            /* largest size of a frame's number */
+int share_check_message(int type, size_t len, char *why, size_t whylen);
+int share_check_hello(const share_hello *h, char *why, size_t whylen);
+int share_check_frame(share_frame *f, char *why, size_t whylen);
 
 #endif

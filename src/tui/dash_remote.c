@@ -99,16 +99,18 @@ rm_take(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 	return t;
 }
 
-static void
+/* Until q, a signal or the session's end: 0, or SHARE_CLIENT_BAD when
+ * the session sent what breaks the protocol (why in msg). */
+static int
 rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
         size_t msglen)
 {
 	while (!d->leave && term_signal() == 0) {
 		double now = rm_wall();
-		int ch;
+		int ch, t;
 
-		if (rm_take(d, c, title, tlen, msg, msglen) < 0)
-			return;
+		if ((t = rm_take(d, c, title, tlen, msg, msglen)) < 0)
+			return t == SHARE_CLIENT_BAD ? t : 0;
 		d->blink_on = fmod(now, 1.0) < 0.5;
 		if (d->msg[0] != '\0' && now - d->msg_wall > REMOTE_MSG_S)
 			d->msg[0] = '\0';
@@ -123,6 +125,7 @@ rm_loop(dash *d, share_client *c, char *title, size_t tlen, char *msg,
 		}
 	}
 	msg[0] = '\0';               /* q: nothing to add */
+	return 0;
 }
 
 int
@@ -169,10 +172,11 @@ tui_join(const char *path, char *msg, size_t msglen)
 	if (term_open(&d->caps, msg, msglen) != 0)
 		goto out;
 	dash_message(d, 0, "joined %s: s start  ? keys  q leave", path);
-	rm_loop(d, c, title, sizeof title, msg, msglen);
+	r = rm_loop(d, c, title, sizeof title, msg, msglen);
 	term_close();
-	/* refused at the door: an error; closed by the instructor: said */
-	r = strncmp(msg, "refused", 7) == 0 ? -1 : 0;
+	/* refused at the door or a bad frame: an error; closed by the
+	 * instructor: said */
+	r = r != 0 || strncmp(msg, "refused", 7) == 0 ? -1 : 0;
 out:
 	if (ctx != NULL && ctx->ses.sc != NULL)
 		ctx_free(ctx);

@@ -260,7 +260,8 @@ view_events(dash *d, tui_rect r)
 
 		if (d->ncols > 1)
 			snprintf(who, sizeof who, "%s: ", col->mk.mode);
-		for (i = 0; col->snap.started && i < col->snap.nev; i++, n++) {
+		for (i = 0; col->snap.started && i < col->snap.nev &&
+		     i < VIEW_EVENTS; i++, n++) {
 			const as_event *ev = &col->snap.ev[i];
 
 			v[n].t = ev->t;

@@ -28,6 +28,8 @@ gauge_cell(double lo, double hi, double v, int width)
 	f = (v - lo) / (hi - lo);
 	if (f <= 0)
 		return 0;
+	if (f >= 1)                  /* off the scale: not through an int */
+		return width - 1;
 	c = (int)floor(f * width);
 	return c >= width ? width - 1 : c;
 }

@@ -16,11 +16,35 @@ clampi(int v, int lo, int hi)
 }
 
 /* The bin of time t at width w; the small offset keeps a sample at an
- * exact multiple of w (10 ms steps in binary) in its own bin. */
+ * exact multiple of w (10 ms steps in binary) in its own bin.  Clamped
+ * before the conversion: a time far past any session's (or a width of
+ * nothing) must not overflow a long. */
 static long
 bin_of(double t, double w)
 {
-	return (long)floor(t / w + 1e-6);
+	double b = floor(t / w + 1e-6);
+
+	return !(b > -1e15) ? -1000000000000000L : b > 1e15 ?
+	       1000000000000000L : (long)b;
+}
+
+/* The bins of tb a reader may walk: its count, within the arrays (a
+ * buffer that came over a socket is checked before, this is the last
+ * word). */
+static int
+bins_of(const view_trend *tb)
+{
+	return clampi(tb->n, 0, VIEW_TREND_CAP);
+}
+
+/* The dot column of time t on a chart W dots wide over 0..t1, clamped
+ * in double before it becomes an int. */
+static int
+col_of(double t, double t1, int W)
+{
+	double x = floor(t / t1 * W);
+
+	return !(x > 0) ? 0 : x > W - 1 ? W - 1 : (int)x;
 }
 
 void
@@ -65,7 +89,8 @@ view_trend_push(view_trend *tb, const as_sample *s)
 	float val[VIEW_TREND_VARS];
 	int i, v;
 
-	if (!(tb->bin > 0) || (tb->n > 0 && s->t < tb->t[tb->n - 1]))
+	if (!(tb->bin > 0) || tb->n != bins_of(tb) ||
+	    (tb->n > 0 && s->t < tb->t[tb->n - 1]))
 		view_trend_clear(tb);
 	val[VIEW_TREND_SPEED] = (float)(s->speed * AS_RPM);
 	val[VIEW_TREND_BOTTLE] = (float)(s->p_tank * VIEW_BAR);
@@ -97,8 +122,8 @@ view_trend_span(const view_trend *const *bufs, int nbuf)
 	int i;
 
 	for (i = 0; i < nbuf; i++)
-		if (bufs[i]->n > 0 && bufs[i]->t[bufs[i]->n - 1] > t)
-			t = bufs[i]->t[bufs[i]->n - 1];
+		if (bins_of(bufs[i]) > 0 && bufs[i]->t[bins_of(bufs[i]) - 1] > t)
+			t = bufs[i]->t[bins_of(bufs[i]) - 1];
 	return view_nice(t);
 }
 
@@ -121,6 +146,8 @@ row_of(double v, double lo, double hi, int H)
 
 	if (!isfinite(f))
 		return -1;
+	/* in double first: a value far off the scale is its edge */
+	f = f < 0 ? 0 : f > 1 ? 1 : f;
 	return clampi(H - 1 - (int)floor(f * (H - 1) + 0.5), 0, H - 1);
 }
 
@@ -136,10 +163,10 @@ view_trend_rasterize(view_trend_raster *r, const view_trend *const *bufs, int nb
 		return;
 	for (b = 0; b < nbuf; b++) {
 		const view_trend *tb = bufs[b];
-		int pa = -1, pz = -1;
+		int pa = -1, pz = -1, n = bins_of(tb);
 
-		for (i = 0; i < tb->n; i++) {
-			int x = clampi((int)floor(tb->t[i] / t1 * W), 0, W - 1);
+		for (i = 0; i < n; i++) {
+			int x = col_of(tb->t[i], t1, W);
 			int ya = row_of(tb->hi[var][i], lo, hi, H);
 			int yz = row_of(tb->lo[var][i], lo, hi, H);
 

@@ -47,7 +47,7 @@ view_trend_mark_cell(double t, double t1, int cols, int dx)
 		return -1;
 	if (t < 0 || t > t1)
 		return -1;           /* off the chart: no letter at its edge */
-	x = (int)floor(t / t1 * w);
+	x = t >= t1 ? w - 1 : (int)floor(t / t1 * w);
 	if (x > w - 1)
 		x = w - 1;
 	return x / dx;
@@ -76,6 +76,8 @@ view_trend_axis_layout(char *row, unsigned char *is_mark, int cols, int dx,
 
 	if (cols <= 0)
 		return;
+	/* the marks are a snapshot's: never more than it holds */
+	nmark = nmark < 0 ? 0 : nmark > VIEW_MARKS ? VIEW_MARKS : nmark;
 	memset(row, '-', (size_t)cols);
 	row[cols] = '\0';
 	memset(is_mark, 0, (size_t)cols);
