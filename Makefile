@@ -204,7 +204,7 @@ run: all
 # (fuzz/gen_dict.c), the seeds from scenarios/ and tests/
 # (tools/fuzz-corpus.sh).
 FUZZ_S ?= 60
-FUZZ_TARGETS := scenario catalogue units cmdline script
+FUZZ_TARGETS := scenario catalogue units cmdline script frame share_line
 FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
 FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)
@@ -219,6 +219,11 @@ $(FUZZ_REPLAY_BIN): $(B)/fuzz-replay/%: $(B)/fuzz/fuzz_%.o $(B)/fuzz/replay_main
 	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
 $(B)/fuzz/gen-dict: $(B)/fuzz/gen_dict.o $(FRONT_OBJ) $(B)/libairstart.a
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
+
+# what a real session sends a trainee, to files: the frame target's seeds
+# and the crafted-server test's frames (tests/repl/join-bad-frame.sh)
+$(B)/fuzz/gen-frames: $(B)/fuzz/gen_frames.o $(FRONT_OBJ) $(B)/libairstart.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
 $(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
@@ -244,7 +249,7 @@ unit: $(UNIT_BIN)
 # deps has run already, to write $(B)/config.mk
 # (the fuzz dictionary's generator is built too: it reads the program's
 # tables, and would otherwise break unseen until the next make fuzz)
-test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict
+test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict $(B)/fuzz/gen-frames
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
 

@@ -179,7 +179,8 @@ sc_take(share_client *c, const share_hdr *h, const void **payload,
 	*payload = c->buf + sizeof *h;
 	*len = h->len;
 	if (share_check_message(h->type, h->len, why, sizeof why) != 0)
-		return sc_bad("message", why, err, errlen);
+		return sc_bad(h->type == SHARE_FRAME ? "frame" : "message", why,
+		              err, errlen);
 	if (h->type == SHARE_BYE) {
 		snprintf(err, errlen, "%.*s", (int)strnlen((const char *)*payload, h->len),
 		         (const char *)*payload);

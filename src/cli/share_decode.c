@@ -315,8 +315,9 @@ share_check_message(int type, size_t len, char *why, size_t whylen)
 	                                another build */
 		break;
 	case SHARE_FRAME:
-		(void)ck_int(&c, "frame size", (long)len, sizeof(share_frame),
-		             sizeof(share_frame));
+		if (len != sizeof(share_frame))
+			(void)ck_bad(&c, "%zu bytes (a frame is %zu)", len,
+			             sizeof(share_frame));
 		break;
 	case SHARE_TEXT: case SHARE_BYE: case SHARE_NEWS:
 		(void)ck_int(&c, "text size", (long)len, 0, SHARE_TEXT_MAX);
