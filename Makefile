@@ -229,7 +229,7 @@ $(B)/fuzz/gen-frames: $(B)/fuzz/gen_frames.o $(FRONT_OBJ) $(B)/libairstart.a
 $(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
 	{ cat fuzz/syntax.dict && ASAN_OPTIONS=detect_leaks=0 $(B)/fuzz/gen-dict; } > $@.tmp && mv $@.tmp $@
 
-fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict
+fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict $(B)/fuzz/gen-frames
 
 # a sub-make, so that build-fuzz has its own flags and config.mk; the
 # build in FUZZ_JOBS jobs even under a plain `make fuzz' (a first build

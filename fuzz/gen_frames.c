@@ -3,12 +3,13 @@
  * files: the seeds of the frame fuzz target and the frames of the
  * crafted-server test (tests/repl/join-bad-frame.sh).  A session on the
  * built-in scenario shares itself on a socket in a private folder (the
- * real server, share_open and share_poll), a raw connection takes the
- * bytes as they come while the session runs a start, and they are
- * written as they arrived:
+ * real server: its `share' command and share_poll), a raw connection
+ * takes the bytes as they come while the session runs a start, and they
+ * are written as they arrived:
  *   real-rest     the hello and the first frame (a plant at rest)
  *   real-start    everything through a start: frames as it runs, the
- *                 answers of the trainee's `status' and `ack all'
+ *                 answers of the trainee's `status' and `ack all', an
+ *                 exercise's briefing, the last word of `share off'
  * then each bad-NAME, the hello and the start's last frame with one
  * field made wrong as a hostile server would (the first line of each
  * says what the join must answer; see BAD below).  No curses, no
@@ -187,8 +188,12 @@ main(int argc, char **argv)
 		die("a private folder");
 	ctx_init(&ctx, sc, null, null);
 	snprintf(path, sizeof path, "%s/s.sock", tmpl);
-	if (share_open(&ctx, path, err, sizeof err) != 0)
-		return fprintf(stderr, "gen-frames: %s\n", err), 1;
+	/* the instructor's command: its hooks count the commands under way,
+	 * between which a trainee's lines run */
+	snprintf(err, sizeof err, "share %s", path);
+	run(&ctx, err);
+	if (share_path(&ctx) == NULL)
+		return fprintf(stderr, "gen-frames: cannot share at %s\n", path), 1;
 	memset(&sa, 0, sizeof sa);
 	sa.sun_family = AF_UNIX;
 	snprintf(sa.sun_path, sizeof sa.sun_path, "%s", path);
@@ -221,6 +226,11 @@ main(int argc, char **argv)
 	}
 	(void)!write(fd, "ack all\n", 8);
 	serve(&ctx, fd, &r, 200);
+	/* news unasked (an exercise's briefing), then the last word */
+	run(&ctx, "exercise title Drill");
+	serve(&ctx, fd, &r, 100);
+	run(&ctx, "share off");
+	take(fd, &r);
 	put(argv[1], "real-start", r.buf, r.len);
 	if ((at = last_of(&r, SHARE_FRAME)) < 0 || (last = malloc(sizeof *last))
 	    == NULL)

@@ -7,6 +7,9 @@
 #   units      values of each quantity (a quantity byte, a unit byte, text)
 #   cmdline    each command line of the shipped and tested scripts
 #   script     the shipped and tested scripts whole
+#   frame      the streams a real shared session sends a trainee (recorded
+#              by BUILD/fuzz/gen-frames, beside OUT), and the crafted ones
+#   share_line a trainee's lines: the tests', a control room's commands
 # and for every target its kept findings, tests/fuzz-regress/NAME/.
 # OUT/NAME is made afresh: every run starts from these seeds, so a short
 # run stays short (libFuzzer runs its whole corpus before the clock starts,
@@ -71,6 +74,26 @@ for name; do
 	script)
 		for f in $scripts; do
 			seed "$d" "air-$(basename "$(dirname "$f")")-$(basename "$f")" <"$f"
+		done
+		;;
+	frame)
+		"$(dirname "$out")/fuzz/gen-frames" "$d"
+		;;
+	share_line)
+		i=0
+		for v in '#panel\nstatus\nstart\nstop\n' 'ack all\nshutdown\n' \
+			'shutdown reset\ninterlocks\nalarms\nscore\n' \
+			'inject misfire 3\nset tank.pressure 10 bar\nview instructor\n' \
+			'st\nevents\nquit\nstart; stop\n' 'status \\\n\033]0;x\007\n' \
+			'#panel\nstart\npurge\nair\nstatus\nstop\nack\n' 'start\nstatus'; do
+			i=$((i + 1))
+			printf "$v" | seed "$d" "lines-$i"
+		done
+		# the trainees' lines of the share tests
+		grep -ah "printf '.*' *|$" "$top"/tests/repl/share*.sh |
+			sed "s/.*printf '\(.*\)' *|$/\1/" | while IFS= read -r v; do
+			i=$((i + 1))
+			printf "$v" | seed "$d" "test-$i"
 		done
 		;;
 	*)
