@@ -160,7 +160,8 @@ FRONT_OBJ = $(filter-out $(B)/src/main.o $(B)/src/tui/%,$(APP_OBJ))
 # The figures `plot' builds and the pieces of the report page are tested
 # on a session's data, through the front end's objects, as completion is.
 $(B)/tests/test_plot_cli $(B)/tests/test_report_html $(B)/tests/test_registry \
-$(B)/tests/test_runs $(B)/tests/test_front $(B)/tests/test_session_value: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
+$(B)/tests/test_runs $(B)/tests/test_front $(B)/tests/test_session_value \
+$(B)/tests/test_share_decode: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
