@@ -60,7 +60,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	char cmd[600], *said = NULL;
 	const char *path;
 	cmd_ctx ctx;
-	int fd, joined = 0;
+	int fd;
 
 	if (dir == NULL || size > FZ_LINE_MAX ||
 	    fz_ctx_open(&ctx, FZ_LINE_SAMPLES, FZ_LINE_SIMS) != 0)
@@ -85,9 +85,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		for (int i = 0; i < FZ_LINE_POLLS; i++) {
 			(void)share_poll(&ctx, SHARE_AT_COMMAND, NULL, 0);
 			fz_drain(fd);
-			joined |= share_trainees(&ctx) > 0;
-			if (joined && share_trainees(&ctx) == 0)
-				break;
+			if (share_trainees(&ctx) == 0)
+				break;       /* the first poll took it in */
 		}
 		close(fd);
 	}

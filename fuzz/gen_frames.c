@@ -176,7 +176,7 @@ main(int argc, char **argv)
 	share_frame *last;
 	as_scenario *sc;
 	cmd_ctx ctx;
-	FILE *null;
+	FILE *null = NULL;
 	long at;
 	int fd;
 

@@ -22,6 +22,7 @@ struct share_client {
 	int fd;
 	unsigned char *buf;
 	size_t len, cap;        /* bytes held, bytes room */
+	size_t head;            /* bytes of buf taken already */
 	size_t used;            /* bytes of buf the last message took */
 	int hello;              /* the hello was read and matched */
 	int closed;             /* end of file seen */
@@ -176,7 +177,7 @@ sc_take(share_client *c, const share_hdr *h, const void **payload,
 	char why[192];
 
 	c->used = sizeof *h + h->len;
-	*payload = c->buf + sizeof *h;
+	*payload = c->buf + c->head + sizeof *h;
 	*len = h->len;
 	if (share_check_message(h->type, h->len, why, sizeof why) != 0)
 		return sc_bad(h->type == SHARE_FRAME ? "frame" : "message", why,
@@ -204,16 +205,23 @@ share_client_next(share_client *c, const void **payload, size_t *len,
                   char *err, size_t errlen)
 {
 	share_hdr h;
+	size_t have;
 
-	if (c->used > 0) {           /* the message handed out last time */
-		memmove(c->buf, c->buf + c->used, c->len - c->used);
-		c->len -= c->used;
-		c->used = 0;
+	c->head += c->used;          /* the message handed out last time */
+	c->used = 0;
+	if (c->fd >= 0) {
+		/* what is taken makes room before the socket is read (bytes in
+		 * memory are only walked: no copy per message) */
+		if (c->head > 0)
+			memmove(c->buf, c->buf + c->head, c->len - c->head);
+		c->len -= c->head;
+		c->head = 0;
+		if (sc_fill(c, err, errlen) != 0)
+			return -1;
 	}
-	if (c->fd >= 0 && sc_fill(c, err, errlen) != 0)
-		return -1;
-	if (c->len < sizeof h) {
-		if (c->len > 0 && c->closed)
+	have = c->len - c->head;
+	if (have < sizeof h) {
+		if (have > 0 && c->closed)
 			return sc_bad("message", "cut short in its header", err,
 			              errlen);
 		if (c->closed)
@@ -221,7 +229,7 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 			                "instructor"), -1;
 		return 0;
 	}
-	memcpy(&h, c->buf, sizeof h);
+	memcpy(&h, c->buf + c->head, sizeof h);
 	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION) {
 		snprintf(err, errlen, "the socket does not speak airstart's "
 		         "protocol version %d", SHARE_VERSION);
@@ -234,7 +242,7 @@ share_client_next(share_client *c, const void **payload, size_t *len,
 		         (unsigned long)h.len, sizeof(share_frame) + SHARE_TEXT_MAX);
 		return sc_bad("message", why, err, errlen);
 	}
-	if (c->len < sizeof h + h.len) {
+	if (have < sizeof h + h.len) {
 		if (c->closed)
 			return sc_bad(h.type == SHARE_FRAME ? "frame" : "message",
 			              "cut short before its end", err, errlen);

@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli/ctx.h"
 #include "cli/share.h"
 
 #define NUM_NAN 1u                   /* NAN means "not known yet" */
@@ -28,6 +29,8 @@ typedef struct chk {
 	size_t len;
 	int bad;
 } chk;
+
+static int ck_bad(chk *c, const char *fmt, ...) CTX_PRINTFLIKE(2, 3);
 
 static int
 ck_bad(chk *c, const char *fmt, ...)
