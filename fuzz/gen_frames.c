@@ -10,6 +10,7 @@
  *   real-start    everything through a start: frames as it runs, the
  *                 answers of the trainee's `status' and `ack all', an
  *                 exercise's briefing, the last word of `share off'
+ *   real-msg-NN   the hello and each message of real-start alone
  * then each bad-NAME, the hello and the start's last frame with one
  * field made wrong as a hostile server would (the first line of each
  * says what the join must answer; see BAD below).  No curses, no
@@ -97,6 +98,36 @@ put(const char *dir, const char *name, const void *p, size_t n)
 	if ((fp = fopen(path, "wb")) == NULL ||
 	    (n > 0 && fwrite(p, 1, n, fp) != n) || fclose(fp) != 0)
 		die(path);
+}
+
+/* Each message of r after the hello, as a seed of its own behind the
+ * hello (real-msg-NN): a fuzzer mutates one frame at a time faster than
+ * a whole start's stream. */
+static void
+put_each(const char *dir, const rec *r, const rec *hello)
+{
+	size_t at = hello->len;
+	int no = 0;
+	share_hdr h;
+
+	while (at + sizeof h <= r->len) {
+		char name[32];
+		unsigned char *b;
+		size_t n;
+
+		memcpy(&h, r->buf + at, sizeof h);
+		if (at + sizeof h + h.len > r->len)
+			break;
+		n = hello->len + sizeof h + h.len;
+		if ((b = malloc(n)) == NULL)
+			die("out of memory");
+		memcpy(b, hello->buf, hello->len);
+		memcpy(b + hello->len, r->buf + at, sizeof h + h.len);
+		snprintf(name, sizeof name, "real-msg-%02d", ++no);
+		put(dir, name, b, n);
+		free(b);
+		at += sizeof h + h.len;
+	}
 }
 
 /* The offset of the last message of type in r (its header's), or -1. */
@@ -232,6 +263,7 @@ main(int argc, char **argv)
 	run(&ctx, "share off");
 	take(fd, &r);
 	put(argv[1], "real-start", r.buf, r.len);
+	put_each(argv[1], &r, &hello);
 	if ((at = last_of(&r, SHARE_FRAME)) < 0 || (last = malloc(sizeof *last))
 	    == NULL)
 		return fprintf(stderr, "gen-frames: no frame of the start\n"), 1;

@@ -78,6 +78,9 @@ for name; do
 		;;
 	frame)
 		"$(dirname "$out")/fuzz/gen-frames" "$d"
+		# its messages are seeds one by one (real-msg-*): the whole
+		# start's stream, ten times a frame, would slow every input
+		rm -f "$d/real-start"
 		;;
 	share_line)
 		i=0
