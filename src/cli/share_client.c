@@ -182,9 +182,12 @@ sc_take(share_client *c, const share_hdr *h, const void **payload,
 	if (share_check_message(h->type, h->len, why, sizeof why) != 0)
 		return sc_bad(h->type == SHARE_FRAME ? "frame" : "message", why,
 		              err, errlen);
+	if ((h->type == SHARE_TEXT || h->type == SHARE_NEWS ||
+	     h->type == SHARE_BYE) &&
+	    share_check_text(h->type, *payload, h->len, why, sizeof why) != 0)
+		return sc_bad("message", why, err, errlen);
 	if (h->type == SHARE_BYE) {
-		snprintf(err, errlen, "%.*s", (int)strnlen((const char *)*payload, h->len),
-		         (const char *)*payload);
+		snprintf(err, errlen, "%.*s", (int)h->len, (const char *)*payload);
 		return -1;
 	}
 	if (h->type == SHARE_HELLO)

@@ -304,7 +304,29 @@ share_check_hello(const share_hello *h, char *why, size_t whylen)
 {
 	chk c = { why, whylen, 0 };
 
-	(void)ck_str(&c, "hello's version", h->program, sizeof h->program);
+	if (!ck_str(&c, "hello's version", h->program, sizeof h->program))
+		return -1;
+	return share_check_text(SHARE_HELLO, h->program, strlen(h->program),
+	                        why, whylen);
+}
+
+/* Text for the trainee's terminal: no control byte but a newline or a
+ * tab (an escape sequence from a hostile server would reach the
+ * terminal as it is), and not empty where it is the session's last
+ * word. */
+int
+share_check_text(int type, const char *p, size_t len, char *why,
+                 size_t whylen)
+{
+	chk c = { why, whylen, 0 };
+
+	for (size_t i = 0; i < len && !c.bad; i++)
+		if (((unsigned char)p[i] < 0x20 && p[i] != '\n' && p[i] != '\t') ||
+		    p[i] == 0x7f)
+			(void)ck_bad(&c, "text byte %zu is a control byte (0x%02x)", i,
+			             (unsigned char)p[i]);
+	if (!c.bad && type == SHARE_BYE && len == 0)
+		(void)ck_bad(&c, "a last word with no text");
 	return c.bad ? -1 : 0;
 }
 

@@ -70,6 +70,10 @@ typedef struct share_frame {
 #define SHARE_NUM_MAX 1e9            /* largest size of a frame's number */
 int share_check_message(int type, size_t len, char *why, size_t whylen);
 int share_check_hello(const share_hello *h, char *why, size_t whylen);
+/* share_check_text: a text message's bytes (no control byte but a
+ * newline or a tab; a last word not empty). */
+int share_check_text(int type, const char *p, size_t len, char *why,
+                     size_t whylen);
 int share_check_frame(share_frame *f, char *why, size_t whylen);
 
 #endif

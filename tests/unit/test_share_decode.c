@@ -312,6 +312,27 @@ test_messages(void **state)
 	assert_string_equal(err, "the instructor's session sent a bad message: "
 	                    "message type 9 (one of 1 to 5)");
 	share_client_free(c);
+	/* an escape sequence for the terminal, a last word of nothing */
+	s.len = 0;
+	add_hello(&s);
+	add(&s, SHARE_NEWS, "score\n\x1b]0;x\x07", 13, 13);
+	c = share_client_from_bytes(s.b, s.len);
+	(void)share_client_next(c, &p, &len, err, sizeof err);
+	assert_int_equal(share_client_next(c, &p, &len, err, sizeof err),
+	                 SHARE_CLIENT_BAD);
+	assert_string_equal(err, "the instructor's session sent a bad message: "
+	                    "text byte 6 is a control byte (0x1b)");
+	share_client_free(c);
+	s.len = 0;
+	add_hello(&s);
+	add(&s, SHARE_BYE, "", 0, 0);
+	c = share_client_from_bytes(s.b, s.len);
+	(void)share_client_next(c, &p, &len, err, sizeof err);
+	assert_int_equal(share_client_next(c, &p, &len, err, sizeof err),
+	                 SHARE_CLIENT_BAD);
+	assert_string_equal(err, "the instructor's session sent a bad message: "
+	                    "a last word with no text");
+	share_client_free(c);
 	c = share_client_from_bytes(s.b, 5);
 	assert_int_equal(share_client_next(c, &p, &len, err, sizeof err),
 	                 SHARE_CLIENT_BAD);
