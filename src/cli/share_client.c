@@ -146,24 +146,23 @@ sc_hello(share_client *c, const void *payload, size_t len, char *err,
          size_t errlen)
 {
 	share_hello hello, *h = &hello;
+	char why[96];
+	int named;
 
 	memset(h, 0, sizeof *h);
 	memcpy(h, payload, len < sizeof *h ? len : sizeof *h);
+	/* its version is shown only when it is text for a terminal */
+	named = len == sizeof *h && share_check_hello(h, why, sizeof why) == 0;
 	if (len != sizeof *h || h->frame_size != sizeof(share_frame) ||
 	    h->snap_size != sizeof(view_snap) || h->marks_size !=
 	    sizeof(view_marks) || h->trend_size != sizeof(view_trend)) {
-		snprintf(err, errlen, "the instructor's airstart (%.*s) is "
+		snprintf(err, errlen, "the instructor's airstart (%s) is "
 		         "another build; join with the same airstart binary",
-		         len == sizeof *h ? (int)sizeof h->program : 1,
-		         len == sizeof *h ? h->program : "?");
+		         named ? h->program : "?");
 		return SHARE_CLIENT_BAD;
 	}
-	if (share_check_hello(h, err, errlen) != 0) {
-		char why[96];
-
-		snprintf(why, sizeof why, "%s", err);
+	if (!named)
 		return sc_bad("hello", why, err, errlen);
-	}
 	c->hello = 1;
 	return SHARE_HELLO;
 }
