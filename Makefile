@@ -161,8 +161,8 @@ FRONT_OBJ = $(filter-out $(B)/src/main.o $(B)/src/tui/%,$(APP_OBJ))
 # on a session's data, through the front end's objects, as completion is.
 $(B)/tests/test_plot_cli $(B)/tests/test_report_html $(B)/tests/test_registry \
 $(B)/tests/test_runs $(B)/tests/test_front $(B)/tests/test_session_value \
-$(B)/tests/test_rules_fmt \
-$(B)/tests/test_share_uid: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
+$(B)/tests/test_rules_fmt $(B)/tests/test_share_uid \
+$(B)/tests/test_share_decode: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
@@ -206,7 +206,7 @@ run: all
 # (fuzz/gen_dict.c), the seeds from scenarios/ and tests/
 # (tools/fuzz-corpus.sh).
 FUZZ_S ?= 60
-FUZZ_TARGETS := scenario catalogue units cmdline script
+FUZZ_TARGETS := scenario catalogue units cmdline script frame share_line
 FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
 FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)
@@ -223,10 +223,15 @@ $(FUZZ_REPLAY_BIN): $(B)/fuzz-replay/%: $(B)/fuzz/fuzz_%.o $(B)/fuzz/replay_main
 $(B)/fuzz/gen-dict: $(B)/fuzz/gen_dict.o $(FRONT_OBJ) $(B)/libairstart.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
 
+# what a real session sends a trainee, to files: the frame target's seeds
+# and the crafted-server test's frames (tests/repl/join-bad-frame.sh)
+$(B)/fuzz/gen-frames: $(B)/fuzz/gen_frames.o $(FRONT_OBJ) $(B)/libairstart.a
+	$(CC) $(LDFLAGS) -o $@ $^ $(APP_LIBS) $(LIB_LIBS)
+
 $(B)/airstart.dict: fuzz/syntax.dict $(B)/fuzz/gen-dict
 	{ cat fuzz/syntax.dict && ASAN_OPTIONS=detect_leaks=0 $(B)/fuzz/gen-dict; } > $@.tmp && mv $@.tmp $@
 
-fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict
+fuzz-build: $(FUZZ_BIN) $(B)/airstart.dict $(B)/fuzz/gen-frames
 
 # a sub-make, so that build-fuzz has its own flags and config.mk; the
 # build in FUZZ_JOBS jobs even under a plain `make fuzz' (a first build
@@ -246,7 +251,7 @@ unit: $(UNIT_BIN)
 # deps has run already, to write $(B)/config.mk
 # (the fuzz dictionary's generator is built too: it reads the program's
 # tables, and would otherwise break unseen until the next make fuzz)
-test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict
+test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict $(B)/fuzz/gen-frames
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
 

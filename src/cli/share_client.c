@@ -24,6 +24,7 @@ struct share_client {
 	int fd;
 	unsigned char *buf;
 	size_t len, cap;        /* bytes held, bytes room */
+	size_t head;            /* bytes of buf taken already */
 	size_t used;            /* bytes of buf the last message took */
 	int hello;              /* the hello was read and matched */
 	int closed;             /* end of file seen */
@@ -120,6 +121,23 @@ share_client_open(const char *path, char *err, size_t errlen)
 	return c;
 }
 
+share_client *
+share_client_from_bytes(const void *p, size_t n)
+{
+	share_client *c = calloc(1, sizeof *c);
+
+	if (c == NULL || (c->buf = malloc(n > 0 ? n : 1)) == NULL) {
+		free(c);
+		return NULL;
+	}
+	if (n > 0)
+		memcpy(c->buf, p, n);
+	c->fd = -1;
+	c->len = c->cap = n;
+	c->closed = 1;
+	return c;
+}
+
 void
 share_client_free(share_client *c)
 {
@@ -175,25 +193,81 @@ sc_fill(share_client *c, char *err, size_t errlen)
 	}
 }
 
+/* A message that breaks the protocol: the session ends with what was
+ * wrong (kind: "frame", "message"). */
+static int
+sc_bad(share_client *c, const char *kind, const char *why, char *err,
+       size_t errlen)
+{
+	snprintf(err, errlen, "the instructor's session sent a bad %s: %s",
+	         kind, why);
+	c->end = SHARE_JOIN_BAD_FRAME;
+	return SHARE_CLIENT_BAD;
+}
+
 static int
 sc_hello(share_client *c, const void *payload, size_t len, char *err,
          size_t errlen)
 {
 	share_hello hello, *h = &hello;
+	char why[96];
+	int named;
 
 	memset(h, 0, sizeof *h);
 	memcpy(h, payload, len < sizeof *h ? len : sizeof *h);
+	/* its version is shown only when it is text for a terminal */
+	named = len == sizeof *h && share_check_hello(h, why, sizeof why) == 0;
 	if (len != sizeof *h || h->frame_size != sizeof(share_frame) ||
 	    h->snap_size != sizeof(view_snap) || h->marks_size !=
 	    sizeof(view_marks) || h->trend_size != sizeof(view_trend)) {
-		snprintf(err, errlen, "the instructor's airstart (%.*s) is "
+		snprintf(err, errlen, "the instructor's airstart (%s) is "
 		         "another build; join with the same airstart binary",
-		         len == sizeof *h ? (int)sizeof h->program : 1,
-		         len == sizeof *h ? h->program : "?");
-		return sc_end(c, SHARE_JOIN_BUILD);
+		         named ? h->program : "?");
+		c->end = SHARE_JOIN_BUILD;
+		return SHARE_CLIENT_BAD;
 	}
+	if (!named)
+		return sc_bad(c, "hello", why, err, errlen);
 	c->hello = 1;
-	return 0;
+	return SHARE_HELLO;
+}
+
+/* The whole message at the buffer's head, checked (share_decode.c)
+ * before anyone reads it; the frame copied out aligned. */
+static int
+sc_take(share_client *c, const share_hdr *h, const void **payload,
+        size_t *len, char *err, size_t errlen)
+{
+	char why[192];
+
+	c->used = sizeof *h + h->len;
+	*payload = c->buf + c->head + sizeof *h;
+	*len = h->len;
+	if (share_check_message(h->type, h->len, why, sizeof why) != 0)
+		return sc_bad(c, h->type == SHARE_FRAME ? "frame" : "message", why,
+		              err, errlen);
+	if ((h->type == SHARE_TEXT || h->type == SHARE_NEWS ||
+	     h->type == SHARE_BYE) &&
+	    share_check_text(h->type, *payload, h->len, why, sizeof why) != 0)
+		return sc_bad(c, "message", why, err, errlen);
+	if (h->type == SHARE_BYE) {
+		snprintf(err, errlen, "%.*s", (int)h->len, (const char *)*payload);
+		/* a last word at the door refuses; any other closes */
+		return sc_end(c, h->len >= 7 &&
+		              memcmp(*payload, "refused", 7) == 0 ?
+		              SHARE_JOIN_REFUSED : SHARE_JOIN_CLOSED);
+	}
+	if (h->type == SHARE_HELLO)
+		return sc_hello(c, *payload, h->len, err, errlen);
+	if (h->type == SHARE_FRAME && !c->hello)
+		return sc_bad(c, "frame", "a frame before the hello", err, errlen);
+	if (h->type == SHARE_FRAME) {
+		memcpy(&c->frame, *payload, sizeof c->frame);
+		if (share_check_frame(&c->frame, why, sizeof why) != 0)
+			return sc_bad(c, "frame", why, err, errlen);
+		*payload = &c->frame;
+	}
+	return (int)h->type;
 }
 
 int
@@ -201,55 +275,51 @@ share_client_next(share_client *c, const void **payload, size_t *len,
                   char *err, size_t errlen)
 {
 	share_hdr h;
+	size_t have;
 
-	if (c->used > 0) {           /* the message handed out last time */
-		memmove(c->buf, c->buf + c->used, c->len - c->used);
-		c->len -= c->used;
-		c->used = 0;
+	c->head += c->used;          /* the message handed out last time */
+	c->used = 0;
+	if (c->fd >= 0) {
+		/* what is taken makes room before the socket is read (bytes in
+		 * memory are only walked: no copy per message) */
+		if (c->head > 0)
+			memmove(c->buf, c->buf + c->head, c->len - c->head);
+		c->len -= c->head;
+		c->head = 0;
+		if (sc_fill(c, err, errlen) != 0)
+			return -1;
 	}
-	if (sc_fill(c, err, errlen) != 0)
-		return -1;
-	if (c->len < sizeof h) {
+	have = c->len - c->head;
+	if (have < sizeof h) {
+		if (have > 0 && c->closed)
+			return sc_bad(c, "message", "cut short in its header", err,
+			              errlen);
 		if (c->closed)
 			return snprintf(err, errlen, "session closed by the "
 			                "instructor"), sc_end(c, SHARE_JOIN_CLOSED);
 		return 0;
 	}
-	memcpy(&h, c->buf, sizeof h);
-	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION ||
-	    h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
+	memcpy(&h, c->buf + c->head, sizeof h);
+	if (h.magic != SHARE_MAGIC || h.version != SHARE_VERSION) {
 		snprintf(err, errlen, "the socket does not speak airstart's "
 		         "protocol version %d", SHARE_VERSION);
-		return sc_end(c, SHARE_JOIN_BAD_FRAME);
+		c->end = SHARE_JOIN_BAD_FRAME;
+		return SHARE_CLIENT_BAD;
 	}
-	if (c->len < sizeof h + h.len) {
+	if (h.len > sizeof(share_frame) + SHARE_TEXT_MAX) {
+		char why[96];
+
+		snprintf(why, sizeof why, "payload of %lu bytes (at most %zu)",
+		         (unsigned long)h.len, sizeof(share_frame) + SHARE_TEXT_MAX);
+		return sc_bad(c, "message", why, err, errlen);
+	}
+	if (have < sizeof h + h.len) {
 		if (c->closed)
-			return snprintf(err, errlen, "session closed by the "
-			                "instructor"), sc_end(c, SHARE_JOIN_CLOSED);
+			return sc_bad(c, h.type == SHARE_FRAME ? "frame" : "message",
+			              "cut short before its end", err, errlen);
 		return 0;
 	}
-	c->used = sizeof h + h.len;
-	*payload = c->buf + sizeof h;
-	*len = h.len;
-	if (h.type == SHARE_BYE) {
-		snprintf(err, errlen, "%.*s", (int)h.len, (const char *)*payload);
-		/* a last word at the door refuses; any other closes */
-		return sc_end(c, h.len >= 7 && memcmp(*payload, "refused", 7) == 0 ?
-		              SHARE_JOIN_REFUSED : SHARE_JOIN_CLOSED);
-	}
-	if (h.type == SHARE_HELLO &&
-	    sc_hello(c, *payload, h.len, err, errlen) != 0)
-		return -1;
-	if (h.type == SHARE_FRAME && (!c->hello || h.len != sizeof(share_frame))) {
-		snprintf(err, errlen, "a frame of the wrong size (another build "
-		         "of airstart?)");
-		return sc_end(c, SHARE_JOIN_BAD_FRAME);
-	}
-	if (h.type == SHARE_FRAME) {
-		memcpy(&c->frame, *payload, sizeof c->frame);
-		*payload = &c->frame;
-	}
-	return (int)h.type;
+	return sc_take(c, &h, payload, len, err, errlen);
 }
 
 int
@@ -259,6 +329,10 @@ share_client_send(share_client *c, const char *line, char *err,
 	char buf[SHARE_LINE_MAX + 1];
 	size_t n = strlen(line), off = 0;
 
+	if (c->fd < 0) {
+		snprintf(err, errlen, "session closed by the instructor");
+		return -1;
+	}
 	if (n >= SHARE_LINE_MAX) {
 		snprintf(err, errlen, "a command line of at most %d bytes",
 		         SHARE_LINE_MAX - 1);
