@@ -244,6 +244,8 @@ ck_marks(chk *c, const view_marks *mk)
 	return ck_fields(c, "mark", mk, mark_fields, NFIELDS(mark_fields)) &&
 	       ck_int(c, "starts left", mk->starts_left, -1, INT_MAX) &&
 	       ck_int(c, "starts required", mk->starts_required, 0, INT_MAX) &&
+	       ck_flag(c, "no purge", mk->no_purge) &&
+	       ck_flag(c, "no gas", mk->no_gas) &&
 	       ck_str(c, "control mode", mk->mode, sizeof mk->mode);
 }
 

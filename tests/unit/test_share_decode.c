@@ -191,6 +191,8 @@ test_counts_and_enums(void **state)
 	BAD(f->snap.lamps = 1u << AS_IL_COUNT, "lamps 0x40 has unknown bits "
 	    "(at most 0x3f)");
 	BAD(f->mk.starts_left = -2, "starts left -2 (at least -1)");
+	BAD(f->mk.no_purge = 2, "no purge 2 (at most 1)");
+	BAD(f->mk.no_gas = -1, "no gas -1 (at least 0)");
 	snprintf(w, sizeof w, "trend samples %d (at least %d)", good->trend.n - 1,
 	         good->trend.n);
 	BAD(f->trend.samples = f->trend.n - 1, w);
