@@ -73,7 +73,7 @@ extern const cmd_entry cmd_interlocks_entry, cmd_turning_gear_entry,
 	cmd_purge_entry, cmd_shutdown_entry;
 extern const cmd_entry cmd_freeze_entry, cmd_snapshot_entry, cmd_restore_entry,
 	cmd_snapshots_entry, cmd_backtrack_entry;   /* cmd-snapshot.c */
-extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal.c */
+extern const cmd_entry cmd_record_entry, cmd_replay_entry; /* cmd-journal-record.c, -replay.c */
 extern const cmd_entry cmd_debrief_entry;                  /* cmd-debrief.c */
 extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */

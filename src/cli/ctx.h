@@ -89,7 +89,7 @@ typedef struct cmd_ctx {
 	                            row, which must stop the run too */
 	int frozen;             /* `freeze': the dashboard's clock stands
 	                           until `run' (or its p key) */
-	struct journal *journal; /* `record' (cmd-journal.c); NULL: off */
+	struct journal *journal; /* `record' (cmd-journal-record.c); NULL: off */
 	struct snap_store *snaps; /* snapshots and backtrack points
 	                            (snapshot.c); NULL until the first */
 	struct lineinput *input; /* the prompt's reader, whose history the
