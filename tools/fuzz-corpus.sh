@@ -7,6 +7,10 @@
 #   units      values of each quantity (a quantity byte, a unit byte, text)
 #   cmdline    each command line of the shipped and tested scripts
 #   script     the shipped and tested scripts whole
+#   journal    journals `record' writes (build/airstart, made now: never
+#              stale), version 2 and as version 1
+#   shard      shard files of `sweep --shard 1/2' and 2/2, split at %%
+#   exercise   the shipped exercises
 # and for every target its kept findings, tests/fuzz-regress/NAME/.
 # OUT/NAME is made afresh: every run starts from these seeds, so a short
 # run stays short (libFuzzer runs its whole corpus before the clock starts,
@@ -22,6 +26,23 @@ scripts=$(find "$top/scenarios" "$top/tests/scripts" -name '*.air' | sort)
 
 # seed DIR NAME: stdin into DIR/NAME
 seed() { cat >"$1/$2"; }
+
+# real files: the program writes them, from this tree, in a scratch folder
+bin=$top/build/airstart
+real() {
+	if [ ! -x "$bin" ]; then
+		# not the fuzz build's flags: a plain build of the program
+		env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C "$top" -j2 build/airstart >&2 ||
+			{ echo "fuzz-corpus: cannot build $bin" >&2; exit 2; }
+	fi
+	scratch=$(mktemp -d "${TMPDIR:-/tmp}/airstart-corpus.XXXXXX")
+}
+# journal NAME COMMANDS: the journal `record j.txt; COMMANDS; record off'
+journal() {
+	rm -f "$scratch"/j.txt "$scratch"/j.txt.snap
+	(cd "$scratch" && "$bin" -q -k -c "record j.txt; $2; record off" >/dev/null 2>&1) || :
+	seed "$d" "$1" <"$scratch/j.txt"
+}
 
 for name; do
 	d=$out/$name
@@ -71,6 +92,41 @@ for name; do
 	script)
 		for f in $scripts; do
 			seed "$d" "air-$(basename "$(dirname "$f")")-$(basename "$f")" <"$f"
+		done
+		;;
+	journal)
+		real
+		journal start-run 'start; run 1 s'
+		journal reco-off 'start; run 2 s; reco off'
+		journal faults 'inject misfire 1,4 on ignition; inject friction all 1.5 at 1 s; start; run 3 s; faults; clear all'
+		journal stop-again 'start; run 1 s; stop; run 1 s; start; run 0.5 s'
+		journal exercise "exercise $top/scenarios/exercises/misfire-runup.air; turning-gear disengage; start; run 2 s; score"
+		journal settings 'set tank.pressure 20 bar; status; start; run until 1.5 s'
+		# as version 1 (no BY field), and a trainee's command
+		sed -e '1s/ 2$/ 1/' -e 's/^\(cmd	[^	]*	[^	]*	[^	]*\)	instructor	/\1	/' \
+			"$d/start-run" | seed "$d" version-1
+		sed 's/	instructor	faults$/	trainee 1	faults/' "$d/faults" | seed "$d" trainee
+		rm -rf "$scratch"
+		;;
+	shard)
+		real
+		for sw in 'tank.pressure=18..30/3 --starts 2 --seed 11' \
+			'tank.pressure=18..30/3 engine.crank_angle=uniform(0,720) --starts 2 --seed 3' \
+			'tank.pressure=15,30 --starts 2 --campaign --max 3'; do
+			i=$((${i:-0} + 1))
+			for k in 1 2; do
+				(cd "$scratch" && "$bin" -q -c "sweep $sw --shard $k/2 --csv s$k.csv" >/dev/null 2>&1) || :
+			done
+			{ cat "$scratch/s1.csv.shard"; echo '%%'; cat "$scratch/s2.csv.shard"; } |
+				seed "$d" "two-$i"
+			seed "$d" "half-$i" <"$scratch/s1.csv.shard"
+			rm -f "$scratch"/s*.csv*
+		done
+		rm -rf "$scratch"
+		;;
+	exercise)
+		for f in "$top"/scenarios/exercises/*.air; do
+			seed "$d" "air-$(basename "$f")" <"$f"
 		done
 		;;
 	*)

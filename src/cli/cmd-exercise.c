@@ -29,7 +29,7 @@ static const cmd_opt ex_opt_keep = {
 static const cmd_opt *const ex_opts[] = { &ex_opt_keep, NULL };
 
 const cmd_entry cmd_exercise_entry = {
-	.flags = CMD_SANDBOX_REFUSED,
+	.flags = 0,   /* the sandbox refuses its file words (cmd-sandbox.c) */
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,

@@ -252,7 +252,8 @@ ex_append_csv(cmd_ctx *ctx)
 	struct tm tmv;
 	int fd, ok;
 
-	if (ctx->ses.ex.results[0] == '\0')
+	/* the fuzz sandbox writes no file: its exercises end unrecorded */
+	if (ctx->ses.ex.results[0] == '\0' || ctx->sandbox.on)
 		return CMD_OK;
 	if (ctx->journal != NULL && ctx->journal->cursor) {
 		/* a replay checks a lesson, it is no new attempt: the class's
