@@ -251,8 +251,11 @@ ex_prepare(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->ses.ex.nfaults >= EX_FAULTS)
 		return ctx_error(ctx, "exercise fault: at most %d", EX_FAULTS);
 	xf = &ctx->ses.ex.fault[ctx->ses.ex.nfaults];
-	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
-	    as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
+	/* too long to join: said as such (err has no reason to print yet) */
+	if (cmd_join(argc, argv, 3, text, sizeof text) != 0)
+		return ctx_error(ctx, "exercise fault %s: longer than %zu "
+		                 "characters", nm, sizeof text - 1);
+	if (as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
 	                   sizeof err) != 0)
 		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
 	id = as_scenario_fault_add(ctx->ses.sc, &xf->f, err, sizeof err);
@@ -506,6 +509,15 @@ ex_file(cmd_ctx *ctx, int argc, char **argv)
 	return ex_load(ctx, file, keep);
 }
 
+/* A directive's words too long to read whole: refused, never read cut
+ * short (a cut value could read as another, valid one). */
+static int
+ex_long(cmd_ctx *ctx, const char *d, size_t len)
+{
+	return ctx_error(ctx, "exercise %s: longer than %zu characters", d,
+	                 len - 1);
+}
+
 /* `exercise DIRECTIVE ARGS' in the header; W a weight. */
 static int
 ex_directive(cmd_ctx *ctx, int argc, char **argv)
@@ -553,7 +565,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 			a->time_limit = INFINITY;
 			return CMD_OK;
 		}
-		cmd_join(argc, argv, 2, text, sizeof text);
+		if (cmd_join(argc, argv, 2, text, sizeof text) != 0)
+			return ex_long(ctx, d, sizeof text);
 		return ex_time(ctx, d, text, &a->time_limit);
 	}
 	if (strcmp(d, "results") == 0) {
@@ -571,7 +584,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		if (strcmp(argv[2], "gas") != 0 || argc < 4)
 			return ctx_error(ctx, "usage: exercise abort gas VALUE %%LEL|"
 			                 "off");
-		cmd_join(argc, argv, 3, text, sizeof text);
+		if (cmd_join(argc, argv, 3, text, sizeof text) != 0)
+			return ex_long(ctx, d, sizeof text);
 		if ((st = ex_value(ctx, AS_AV_GAS, text, &v)) != CMD_OK)
 			return st;
 		if (!(v > 0))
