@@ -38,6 +38,7 @@ typedef struct merge {
 	const char **shard_of; /* [n]: the file that gave shard k+1 */
 	int n;
 	long total;
+	int max_starts;      /* a campaign's starts at most (its header's) */
 	char *err;
 	size_t errlen;
 } merge;
@@ -149,9 +150,11 @@ merge_build(merge *mg, const as_scenario *sc, const merge_file *f)
 	}
 	as_sweep_set_seed(sw, (uint64_t)seed);
 	as_sweep_set_repeat(sw, (int)starts);
+	as_campaign_opts_default(&o);
+	mg->max_starts = o.max_starts;
 	if (max > 0) {
-		as_campaign_opts_default(&o);
 		o.max_starts = max;
+		mg->max_starts = max;
 		as_sweep_set_campaign(sw, &o);
 	}
 	if (as_sweep_count(sw) != rows) {
@@ -294,14 +297,21 @@ merge_list(char *s, int n, char *item[])
 static int
 merge_campaign(merge *mg, merge_file *f, char *field[], as_campaign *c)
 {
-	char *end, **succ = NULL, **air = NULL, **tfo = NULL;
+	char *end, *oend, **succ = NULL, **air = NULL, **tfo = NULL;
 	long n = strtol(field[1], &end, 10);
+	long ok = strtol(field[0], &oend, 10), made_ok = 0;
 	double b0, b1;
 	int rc = -1;
 
-	c->starts_ok = (int)strtol(field[0], NULL, 10);
-	if (*end != '\0' || n < 0 || n > 1000000)
-		return merge_fail(mg, f, "starts is not a count");
+	/* a campaign makes at most its header's starts, and its good ones
+	 * are among them: the counts are checked before they size anything */
+	if (*end != '\0' || end == field[1] || n < 0 || n > mg->max_starts)
+		return merge_fail(mg, f, "starts is not a count of at most the "
+		                  "header's campaign starts");
+	if (*oend != '\0' || oend == field[0] || ok < 0 || ok > n)
+		return merge_fail(mg, f, "starts_ok is not a count of at most "
+		                  "its starts");
+	c->starts_ok = (int)ok;
 	c->starts = calloc((size_t)n + 1, sizeof c->starts[0]);
 	succ = calloc((size_t)n + 1, sizeof *succ);
 	air = calloc((size_t)n + 1, sizeof *air);
@@ -334,6 +344,12 @@ merge_campaign(merge *mg, merge_file *f, char *field[], as_campaign *c)
 			goto out;
 		}
 		m->bottle_start_bar = m->bottle_end_bar = NAN;
+		made_ok += m->success;
+	}
+	if (made_ok != c->starts_ok) {
+		merge_fail(mg, f, "starts_ok is not the count of its starts' "
+		           "successes");
+		goto out;
 	}
 	if (c->n > 0) {
 		c->starts[0].m.bottle_start_bar = b0;
