@@ -65,7 +65,8 @@ rp_next(journal_replay *r)
 	return 1;
 }
 
-/* Field k (0-based, tab-separated) of line, or NULL; the last field
+/* Field k (0-based, tab-separated) of line, or NULL (none, or longer
+ * than len - 1: a cut field is no field of a journal); the last field
  * takes the rest of the line. */
 const char *
 rp_field(const char *line, int k, char *out, size_t len, int last)
@@ -80,6 +81,10 @@ rp_field(const char *line, int k, char *out, size_t len, int last)
 	e = last ? p + strlen(p) : strchr(p, '\t');
 	if (e == NULL)
 		e = p + strlen(p);
+	/* a field longer than its place is no field of a journal: read cut
+	 * short it would name another file or run another command */
+	if ((size_t)(e - p) >= len)
+		return NULL;
 	snprintf(out, len, "%.*s", (int)(e - p), p);
 	return out;
 }

@@ -171,7 +171,13 @@ rp_status(cmd_ctx *ctx, journal_replay *r)
 	if (r->want_st >= 0)
 		return;
 	r->want_st = 0;
-	rp_field(r->buf, 2, status, sizeof status, 1);
+	if (rp_field(r->buf, 2, status, sizeof status, 1) == NULL) {
+		char seen[64];
+
+		rp_fail(ctx, r, "replay: %s:%ld: not a journal line: '%s'",
+		        r->path, r->line, rp_shown(r->buf, seen, sizeof seen));
+		return;
+	}
 	if (strcmp(status, gs) != 0)
 		rp_fail(ctx, r, "replay: %s:%ld: the command ended '%s', recorded "
 		        "'%s'", r->path, r->line, gs, status);
@@ -200,11 +206,48 @@ rp_run(cmd_ctx *ctx, journal_replay *r, const char *cmdline, int by)
 	ctx->io.line = r->old_line;
 }
 
+/* The cmd line at r->buf run as it ran, and its events checked: 1; 0
+ * when the replay skips it; -1 at a difference (reported).  The command
+ * has the line's length: a line typed may be LINEINPUT_MAX bytes, more
+ * once its quotes are escaped, and a command cut short is another. */
+static int
+rp_play(cmd_ctx *ctx, journal_replay *r)
+{
+	size_t len = strlen(r->buf) + 1;
+	char *cmdline = malloc(len), word[64];
+	int by, played = -1;
+
+	if (cmdline == NULL) {
+		rp_fail(ctx, r, "replay: %s:%ld: out of memory", r->path, r->line);
+		return -1;
+	}
+	if (rp_command(ctx, r, cmdline, len, &by) != 0)
+		goto out;
+	r->want_st = -1;
+	r->got_st = CMD_OK;
+	if (rp_first_word(cmdline, word, sizeof word) != 0) {
+		rp_fail(ctx, r, "replay: %s:%ld: more than one command in a "
+		        "journal line: '%.60s'", r->path, r->line, cmdline);
+		goto out;
+	}
+	played = 0;
+	if (jr_skipped_entry(cmd_lookup(word)))
+		goto out;
+	r->commands++;
+	snprintf(r->last, sizeof r->last, "%.255s", cmdline);
+	rp_run(ctx, r, cmdline, by);
+	/* the events it caused, each against the journal's */
+	jr_each_event(ctx, &r->cursor, rp_compare, r);
+	played = 1;
+out:
+	free(cmdline);
+	return played;
+}
+
 int
 journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 {
-	char cmdline[4096], word[64];
-	int by;
+	int played;
 
 	while (!r->done) {
 		if (!rp_next(r)) {
@@ -220,6 +263,14 @@ journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 			continue;
 		}
 		if (strncmp(r->buf, "dir\t", 4) == 0) {
+			/* the writer writes no folder this long (jr_dir): cut
+			 * short, it would be another folder */
+			if (strlen(r->buf + 4) >= sizeof r->dir) {
+				rp_fail(ctx, r, "replay: %s:%ld: a dir line's folder "
+				        "longer than %zu bytes", r->path, r->line,
+				        sizeof r->dir - 1);
+				break;
+			}
 			snprintf(r->dir, sizeof r->dir, "%s", r->buf + 4);
 			continue;
 		}
@@ -232,23 +283,10 @@ journal_replay_step(cmd_ctx *ctx, journal_replay *r)
 			        rp_shown(r->buf + 6, seen, sizeof seen));
 			break;
 		}
-		if (rp_command(ctx, r, cmdline, sizeof cmdline, &by) != 0)
+		if ((played = rp_play(ctx, r)) < 0)
 			break;
-		r->want_st = -1;
-		r->got_st = CMD_OK;
-		if (rp_first_word(cmdline, word, sizeof word) != 0) {
-			rp_fail(ctx, r, "replay: %s:%ld: more than one command in a "
-			        "journal line: '%.60s'", r->path, r->line, cmdline);
-			break;
-		}
-		if (jr_skipped_entry(cmd_lookup(word)))
-			continue;
-		r->commands++;
-		snprintf(r->last, sizeof r->last, "%.255s", cmdline);
-		rp_run(ctx, r, cmdline, by);
-		/* the events it caused, each against the journal's */
-		jr_each_event(ctx, &r->cursor, rp_compare, r);
-		return 1;
+		if (played > 0)
+			return 1;
 	}
 	return 0;
 }

@@ -74,6 +74,8 @@ struct journal_replay {
 int rp_load(journal_replay *r, FILE *fp);
 void rp_free(journal_replay *r);
 int rp_next(journal_replay *r);
+/* Field k (0-based, tab-separated) of line into out, the last field the
+ * rest of the line; NULL when there is none or it does not fit in len. */
 const char *rp_field(const char *line, int k, char *out, size_t len, int last);
 const char *rp_shown(const char *line, char *out, size_t len);
 int rp_first_word(const char *line, char *word, size_t len);
