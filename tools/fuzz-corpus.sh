@@ -110,10 +110,11 @@ for name; do
 		;;
 	shard)
 		real
+		i=0
 		for sw in 'tank.pressure=18..30/3 --starts 2 --seed 11' \
 			'tank.pressure=18..30/3 engine.crank_angle=uniform(0,720) --starts 2 --seed 3' \
 			'tank.pressure=15,30 --starts 2 --campaign --max 3'; do
-			i=$((${i:-0} + 1))
+			i=$((i + 1))
 			for k in 1 2; do
 				(cd "$scratch" && "$bin" -q -c "sweep $sw --shard $k/2 --csv s$k.csv" >/dev/null 2>&1) || :
 			done
