@@ -29,7 +29,7 @@ static const cmd_opt ex_opt_keep = {
 static const cmd_opt *const ex_opts[] = { &ex_opt_keep, NULL };
 
 const cmd_entry cmd_exercise_entry = {
-	.flags = CMD_SANDBOX_REFUSED,
+	.flags = 0,   /* the sandbox refuses its file words (cmd-sandbox.c) */
 	"exercise", NULL, "exercises", 0, -1, "[FILE|DIRECTIVE ARGS]",
 	"load an exercise FILE, or a header directive; 'help exercise'",
 	ex_exercise,
@@ -254,8 +254,11 @@ ex_prepare(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->ses.ex.nfaults >= EX_FAULTS)
 		return ctx_error(ctx, "exercise fault: at most %d", EX_FAULTS);
 	xf = &ctx->ses.ex.fault[ctx->ses.ex.nfaults];
-	if (cmd_join(argc, argv, 3, text, sizeof text) != 0 ||
-	    as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
+	/* too long to join: said as such (err has no reason to print yet) */
+	if (cmd_join(argc, argv, 3, text, sizeof text) != 0)
+		return ctx_error(ctx, "exercise fault %s: longer than %zu "
+		                 "characters", nm, sizeof text - 1);
+	if (as_fault_parse(text, ex_cylinders(ctx), 0.0, &xf->f, err,
 	                   sizeof err) != 0)
 		return ctx_error(ctx, "exercise fault %s: %s", nm, err);
 	id = as_scenario_fault_add(ctx->ses.sc, &xf->f, err, sizeof err);
@@ -509,6 +512,15 @@ ex_file(cmd_ctx *ctx, int argc, char **argv)
 	return ex_load(ctx, file, keep);
 }
 
+/* A directive's words too long to read whole: refused, never read cut
+ * short (a cut value could read as another, valid one). */
+static int
+ex_long(cmd_ctx *ctx, const char *d, size_t len)
+{
+	return ctx_error(ctx, "exercise %s: longer than %zu characters", d,
+	                 len - 1);
+}
+
 /* `exercise DIRECTIVE ARGS' in the header; W a weight. */
 static int
 ex_directive(cmd_ctx *ctx, int argc, char **argv)
@@ -556,7 +568,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 			a->time_limit = INFINITY;
 			return CMD_OK;
 		}
-		cmd_join(argc, argv, 2, text, sizeof text);
+		if (cmd_join(argc, argv, 2, text, sizeof text) != 0)
+			return ex_long(ctx, d, sizeof text);
 		return ex_time(ctx, d, text, &a->time_limit);
 	}
 	if (strcmp(d, "results") == 0) {
@@ -577,7 +590,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		if (as_scenario_gas_rule(ctx->ses.sc, "exercise abort gas", text,
 		                         sizeof text) != 0)
 			return ctx_error(ctx, "%s", text);
-		cmd_join(argc, argv, 3, text, sizeof text);
+		if (cmd_join(argc, argv, 3, text, sizeof text) != 0)
+			return ex_long(ctx, d, sizeof text);
 		if ((st = ex_value(ctx, AS_AV_GAS, text, &v)) != CMD_OK)
 			return st;
 		if (!(v > 0))
