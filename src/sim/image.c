@@ -18,6 +18,7 @@
 #include "sim/engine_impl.h"
 #include "sim/scenario_impl.h"
 #include "sim/image.h"
+#include "sim/image_check.h"
 #include "sim/param_check.h"
 
 #include <stddef.h>
@@ -294,6 +295,7 @@ as_sim_from_image_on(const void *img, size_t len, const as_scenario *base,
 	img_head h;
 	as_sim *s;
 	const unsigned char *p = (const unsigned char *)img + sizeof h;
+	char why[240];
 
 	if (image_check(img, len, IMG_SIM, sizeof *s, sizeof *s,
 	                sizeof s->events[0], &h, err, errlen) != 0 ||
@@ -307,6 +309,9 @@ as_sim_from_image_on(const void *img, size_t len, const as_scenario *base,
 	memcpy(s, p, sizeof *s);
 	s->events = NULL;
 	s->model = NULL;
+	/* the front end's pointers are never in an image (as written they
+	 * are zeros): whatever bytes stand there are not followed */
+	memset(&s->att, 0, sizeof s->att);
 	if ((uint64_t)s->n_events != h.n_items || s->n_events < 0) {
 		free(s);
 		snprintf(err, errlen, "the simulation image's event count does "
@@ -330,6 +335,13 @@ as_sim_from_image_on(const void *img, size_t len, const as_scenario *base,
 		}
 		memcpy(s->events, p + sizeof *s + h.extra_size,
 		       (size_t)s->n_events * sizeof s->events[0]);
+	}
+	/* the checksum finds damage, not a change made on purpose: every
+	 * member is checked before anything steps or shows it */
+	if (img_check_sim(s, why, sizeof why) != 0) {
+		snprintf(err, errlen, "the simulation image: %s", why);
+		as_sim_free(s);
+		return NULL;
 	}
 	return s;
 }
@@ -382,6 +394,20 @@ as_scenario_image(const as_scenario *sc, size_t *len)
 	return as_scenario_image_on(sc, NULL, len);
 }
 
+/* sc, restored whole, checked member by member (image_check.c); freed
+ * and NULL with the reason when anything is out of bounds. */
+static as_scenario *
+scenario_checked(as_scenario *sc, char *err, size_t errlen)
+{
+	char why[240];
+
+	if (img_check_scenario(sc, why, sizeof why) == 0)
+		return sc;
+	snprintf(err, errlen, "the scenario image: %s", why);
+	free(sc);
+	return NULL;
+}
+
 as_scenario *
 as_scenario_from_image_on(const void *img, size_t len,
                           const as_scenario *base, char *err, size_t errlen)
@@ -406,12 +432,12 @@ as_scenario_from_image_on(const void *img, size_t len,
 	if (h.flags & IMG_CAT_BASED) {
 		if (h.extra_size == 0) {
 			sc->cat = base->cat;
-			return sc;
+			return scenario_checked(sc, err, errlen);
 		}
 		snprintf(why, sizeof why, "catalogue: bytes over");
 	} else if (cat_unpack(p + SC_BODY_LEN, (size_t)h.extra_size, &sc->cat,
 	                      why, sizeof why) == 0)
-		return sc;
+		return scenario_checked(sc, err, errlen);
 	snprintf(err, errlen, "the scenario image's %s", why);
 	free(sc);
 	return NULL;
