@@ -204,7 +204,7 @@ run: all
 # (fuzz/gen_dict.c), the seeds from scenarios/ and tests/
 # (tools/fuzz-corpus.sh).
 FUZZ_S ?= 60
-FUZZ_TARGETS := scenario catalogue units cmdline script
+FUZZ_TARGETS := scenario catalogue units cmdline script snap
 FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
 FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)

@@ -7,6 +7,8 @@
 #   units      values of each quantity (a quantity byte, a unit byte, text)
 #   cmdline    each command line of the shipped and tested scripts
 #   script     the shipped and tested scripts whole
+#   snap       snapshot files build/airstart writes (fresh, started,
+#              an exercise, two receivers, faults): fuzz_snap.c
 # and for every target its kept findings, tests/fuzz-regress/NAME/.
 # OUT/NAME is made afresh: every run starts from these seeds, so a short
 # run stays short (libFuzzer runs its whole corpus before the clock starts,
@@ -72,6 +74,31 @@ for name; do
 		for f in $scripts; do
 			seed "$d" "air-$(basename "$(dirname "$f")")-$(basename "$f")" <"$f"
 		done
+		;;
+	snap)
+		# snapshot files the real binary writes now (an image is good
+		# only for the build that wrote it: none is kept as a seed),
+		# each as it is and after a mode byte 1 (fuzz_snap.c: sums
+		# made good after the change)
+		a=$top/build/airstart
+		[ -x "$a" ] || env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+			make -C "$top" FUZZ= -j2 all >/dev/null
+		w=$(mktemp -d)
+		ex=$top/scenarios/exercises/misfire-runup.air
+		i=0
+		for c in '' 'start; run 2 s' "exercise $ex; start; run 2 s" \
+			'set tank.count 2; receiver 2; compressor on; start; run 3 s' \
+			'inject leak 0.01 kg/s; inject misfire 2 at 1 s; inject friction static 2 when speed > 50 rpm; inject starter-wear 0.8 on fuel-on; start; run 3 s' \
+			'set control.mode pid; start; run 3 s' 'start; run; stop; run 2 s'; do
+			i=$((i + 1))
+			(cd "$w" && "$a" -q -c "$c${c:+; }snapshot a; snapshot save a s.snap" \
+				>/dev/null 2>&1) || true
+			[ -s "$w/s.snap" ] || continue
+			seed "$d" "file-$i" <"$w/s.snap"
+			{ printf '\001'; cat "$w/s.snap"; } | seed "$d" "fixed-$i"
+			rm -f "$w/s.snap"
+		done
+		rm -rf "$w"
 		;;
 	*)
 		echo "fuzz-corpus: no target $name" >&2
