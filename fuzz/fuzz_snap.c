@@ -17,6 +17,7 @@
  */
 #include "fuzz.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,6 +27,7 @@
 #include "cli/snapshot.h"
 #include "sim/image.h"
 #include "sim/model.h"
+#include "sim/scenario_impl.h"
 
 #define FZ_SNAP_SAMPLES 30     /* 0.3 s of simulated time */
 #define FZ_SNAP_SIMS 2
@@ -34,10 +36,14 @@
 #define FZ_REC_MAX (4u << 20)  /* a record decoded, at most (bytes) */
 
 /* What a restored session is asked: every view of the state read back,
- * then a start and a run on it. */
+ * then a run on it, and a start (fz_snap_start) when the scenario's least
+ * starting pressure is known: a fresh simulation searches it otherwise,
+ * many whole starts of a scenario the mutation made (the scenario target
+ * covers those), seconds an input that would starve the fuzzer. */
 static const char fz_snap_cmds[] =
 	"view trainee; faults; score; alarms; report; snapshots; "
-	"view instructor; faults; start; run 1 s; status; stop; run 0.1 s";
+	"view instructor; faults; run 0.5 s; status";
+static const char fz_snap_start[] = "stop; run 0.1 s; start; run 1 s";
 
 /* A growing buffer. */
 typedef struct fz_buf {
@@ -182,8 +188,12 @@ static void fz_run_snapshot(const char *path)
 	if (snap_read(&snap, path, err, sizeof err) != 0)
 		return;
 	if (fz_ctx_open(&ctx, FZ_SNAP_SAMPLES, FZ_SNAP_SIMS) == 0) {
-		if (snap_restore(&ctx, &snap) == 0)
+		if (snap_restore(&ctx, &snap) == 0) {
 			script_run_line(&ctx, fz_snap_cmds, strlen(fz_snap_cmds));
+			if (!isnan(sc_least_start_cached(ctx.ses.sc)))
+				script_run_line(&ctx, fz_snap_start,
+				                strlen(fz_snap_start));
+		}
 		fz_ctx_close(&ctx);
 	}
 	snap_free(&snap);

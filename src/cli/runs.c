@@ -464,8 +464,11 @@ runs_from_flat(const runs_flat *f, char *err, size_t errlen)
 	rl->mode[sizeof rl->mode - 1] = '\0';
 	for (int i = 0; i < f->nrec; i++) {
 		const run_record *r = &f->r[i];
-		struct run_block *b = blk_make(r, f->ev + r->ev0, r->n_events,
-		                               f->al + r->al0, r->n_alarms);
+		/* a file with no events (or alarms) kept has no block for
+		 * them: no offset into a NULL one */
+		struct run_block *b = blk_make(r, r->n_events ? f->ev + r->ev0 : NULL,
+		                               r->n_events, r->n_alarms ?
+		                               f->al + r->al0 : NULL, r->n_alarms);
 
 		if (b == NULL || runs_append(rl, b) != 0) {
 			runs_free(rl);

@@ -218,8 +218,9 @@ model_rebuild(const unsigned char *rec, size_t n, const as_catalogue *base,
 	if (base != NULL && n != sizeof im)
 		snprintf(err, errlen, "the simulation image's model has bytes "
 		         "over");
-	else if (base == NULL && cat_unpack(rec + sizeof im, n - sizeof im,
-	                                    cat, why, sizeof why) != 0)
+	else if (base == NULL && (cat_unpack(rec + sizeof im, n - sizeof im,
+	                                     cat, why, sizeof why) != 0 ||
+	                          img_check_catalogue(cat, why, sizeof why) != 0))
 		snprintf(err, errlen, "the simulation image's model: %s", why);
 	else if ((m = sim_model_new(&im.p, base ? base : cat)) == NULL)
 		snprintf(err, errlen, "out of memory");

@@ -138,6 +138,42 @@ img_check_params(const as_params *p, int strict, char *err, size_t errlen)
 }
 
 int
+img_check_catalogue(const as_catalogue *c, char *err, size_t errlen)
+{
+	ck k = { err, errlen };
+	as_catalogue *fresh;
+	char why[200];
+	int same;
+
+	if (cat_validate(c, why, sizeof why) != 0)
+		return ck_bad(&k, "%s", why);
+	if (!c->prepared)
+		return 0;
+	/* what cat_prepare derives (the cell guesses index the axes) must
+	 * be what it derives from this table, bit for bit */
+	if ((fresh = malloc(sizeof *fresh)) == NULL)
+		return ck_bad(&k, "out of memory");
+	*fresh = *c;
+	cat_prepare(fresh);
+	same = memcmp(fresh->free_speed, c->free_speed,
+	              (size_t)c->n_pressure * sizeof c->free_speed[0]) == 0 &&
+	       memcmp(&fresh->speed_guess, &c->speed_guess,
+	              sizeof c->speed_guess) == 0 &&
+	       memcmp(&fresh->pressure_guess, &c->pressure_guess,
+	              sizeof c->pressure_guess) == 0 &&
+	       memcmp(fresh->inv_dspeed, c->inv_dspeed,
+	              (size_t)(c->n_speed - 1) * sizeof c->inv_dspeed[0]) == 0 &&
+	       memcmp(fresh->inv_dpressure, c->inv_dpressure,
+	              (size_t)(c->n_pressure - 1) *
+	              sizeof c->inv_dpressure[0]) == 0;
+	free(fresh);
+	if (!same)
+		return ck_bad(&k, "catalogue: its prepared free speeds and axis "
+		              "steps differ from the ones its table gives");
+	return 0;
+}
+
+int
 img_check_fault(const as_fault *f, int cylinders, char *err, size_t errlen)
 {
 	ck c = { err, errlen };
@@ -560,6 +596,8 @@ img_check_scenario(const as_scenario *sc, char *err, size_t errlen)
 
 	if (img_check_params(&sc->p, 1, why, sizeof why) != 0)
 		return ck_bad(&c, "parameter %s", why);
+	if (img_check_catalogue(&sc->cat, why, sizeof why) != 0)
+		return ck_bad(&c, "%s", why);
 	if (ck_str(&c, "name", sc->name, sizeof sc->name) ||
 	    ck_str(&c, "folder", sc->dir, sizeof sc->dir) ||
 	    ck_str(&c, "catalogue path", sc->catalogue_path,

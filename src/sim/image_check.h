@@ -18,6 +18,7 @@
 #include "airstart/sim.h"
 #include "airstart/scenario.h"
 #include "model/params.h"
+#include "model/catalogue.h"
 
 /* The simulation restored, its model rebuilt and its event log in place
  * (s->model must be the rebuilt one: the checks compare with it). */
@@ -25,6 +26,9 @@ int img_check_sim(const as_sim *s, char *err, size_t errlen);
 /* The scenario restored, its catalogue unpacked. */
 int img_check_scenario(const as_scenario *sc, char *err, size_t errlen);
 
+/* A starter catalogue unpacked: its table as cat_validate wants it and,
+ * prepared, what cat_prepare derives from it. */
+int img_check_catalogue(const as_catalogue *c, char *err, size_t errlen);
 /* One prepared or instructor's fault on an engine of `cylinders'. */
 int img_check_fault(const as_fault *f, int cylinders, char *err,
                     size_t errlen);
