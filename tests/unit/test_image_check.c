@@ -9,12 +9,15 @@
 #include "testutil.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "airstart/sim.h"
 #include "sim/engine_impl.h"
 #include "sim/scenario_impl.h"
+#include "sim/image.h"
+#include "sim/model.h"
 
 /* A start two seconds in under the PID controller (its sampling is
  * live), with a fault in the table and events in the log. */
@@ -175,11 +178,6 @@ test_sim_fields_refused(void **state)
 }
 
 static void e_none(as_sim *s) { (void)s; }
-static void e_attach(as_sim *s)
-{
-	/* bytes where the front end's pointers sit, as a file could hold */
-	memset(&s->att, 0x41, sizeof s->att);
-}
 
 /* The untouched image loads and continues; pointers in the attachments'
  * place are never taken from the file. */
@@ -189,6 +187,9 @@ test_sim_clean_loads(void **state)
 	as_sim *s = running(), *back;
 	char err[512];
 	const sim_attach zero = { 0 };
+	img_head h;
+	size_t len = 0;
+	void *img;
 
 	(void)state;
 	back = read_edited(s, e_none, err, sizeof err);
@@ -197,7 +198,18 @@ test_sim_clean_loads(void **state)
 	assert_int_equal(as_sim_run(back, AS_RUN_TIME, 0.5, AS_EV_COUNT, err,
 	                            sizeof err), AS_OK);
 	as_sim_free(back);
-	back = read_edited(s, e_attach, err, sizeof err);
+	/* bytes where the front end's pointers sit (the writer leaves
+	 * zeros: a file changed after it was written), the sum made good */
+	img = as_sim_image(s, &len);
+	assert_non_null(img);
+	memset((unsigned char *)img + sizeof h + offsetof(as_sim, att), 0x41,
+	       sizeof s->att);
+	memcpy(&h, img, sizeof h);
+	h.sum = fnv1a_more(FNV_START, (unsigned char *)img + sizeof h,
+	                   len - sizeof h);
+	memcpy(img, &h, sizeof h);
+	back = as_sim_from_image(img, len, err, sizeof err);
+	free(img);
 	if (back == NULL)
 		fail_msg("the image with bytes in the attachments: %s", err);
 	assert_memory_equal(&back->att, &zero, sizeof zero);
