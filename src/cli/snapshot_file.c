@@ -11,6 +11,7 @@
 #include "cli/snapshot.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -223,6 +224,49 @@ pool_in(void **base, const unsigned char *p, size_t n)
 	return 0;
 }
 
+/* The session's small fields read back (META, CAMP) against what the
+ * rest holds: the sequence state is an index into names, the events shown
+ * one into the simulation's log; 0, or -1 with the reason. */
+static int
+session_check(const session_snap *out, char *err, size_t errlen)
+{
+	int nev = out->ses.sim != NULL ? as_sim_event_count(out->ses.sim) : 0;
+
+	if ((int)out->state < AS_SEQ_READY || out->state > AS_SEQ_STOPPED) {
+		snprintf(err, errlen, "record META: sequence state %d (allowed "
+		         "%d .. %d)", (int)out->state, AS_SEQ_READY, AS_SEQ_STOPPED);
+		return -1;
+	}
+	if (!isfinite(out->t) || out->starts < 0) {
+		snprintf(err, errlen, "record META: time %g s, %d starts (allowed "
+		         "a finite time, 0 or more starts)", out->t, out->starts);
+		return -1;
+	}
+	if (out->ses.events_shown < 0 || out->ses.events_shown > nev) {
+		snprintf(err, errlen, "record META: %d events shown (allowed 0 .. "
+		         "%d, the simulation's)", out->ses.events_shown, nev);
+		return -1;
+	}
+	if (out->ses.ncampaigns < 0 || out->ses.ncampaigns > CTX_CAMPAIGNS) {
+		snprintf(err, errlen, "record META: %d campaigns (allowed 0 .. %d)",
+		         out->ses.ncampaigns, CTX_CAMPAIGNS);
+		return -1;
+	}
+	for (int i = 0; i < CTX_CAMPAIGNS; i++) {
+		const ctx_campaign *c = &out->ses.campaigns[i];
+
+		if (memchr(c->key, '\0', sizeof c->key) == NULL ||
+		    c->starts < 0 || c->starts_ok < 0 ||
+		    c->starts_ok > c->starts || isnan(c->air_used_kg)) {
+			snprintf(err, errlen, "record CAMP: campaign %d: its key "
+			         "unterminated or %d of %d starts (allowed 0 .. the "
+			         "starts)", i + 1, c->starts_ok, c->starts);
+			return -1;
+		}
+	}
+	return 0;
+}
+
 /* The records of buf into *out, the start records laid flat into *flat
  * (*have_runs set when there are any); 0, or -1 with the reason (which
  * names the record). */
@@ -355,9 +399,7 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 		         !have_meta ? "META" : "SCEN");
 		return -1;
 	}
-	if (out->ses.ncampaigns < 0 || out->ses.ncampaigns > CTX_CAMPAIGNS)
-		out->ses.ncampaigns = 0;
-	return 0;
+	return session_check(out, err, errlen);
 }
 
 /* The records of buf into *out, the start records checked and rebuilt;

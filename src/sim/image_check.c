@@ -23,6 +23,14 @@
 #define CK_T_MAX 1e9
 /* The step size to try next, s: the stepper never grows one past this. */
 #define CK_H_MAX 1e3
+/* rad: a billion seconds at a hundred rad/s, and rad/s: no starter
+ * turns a shaft a hundred times faster than an engine runs */
+#define CK_PHI_MAX 1e12
+#define CK_OMEGA_MAX 1e5
+/* A starter catalogue's nodes: a thousand times the torque and air flow
+ * of the largest starter tabulated, far past any scaling of one */
+#define CK_TORQUE_MAX 1e7
+#define CK_FLOW_MAX 1e3
 
 typedef struct ck {
 	char *err;
@@ -147,6 +155,19 @@ img_check_catalogue(const as_catalogue *c, char *err, size_t errlen)
 
 	if (cat_validate(c, why, sizeof why) != 0)
 		return ck_bad(&k, "%s", why);
+	/* finite is not enough: one node of 1e42 N m ran a trial start's
+	 * crank angle past what the crank table's index holds */
+	for (int i = 0; i < c->n_speed * c->n_pressure; i++)
+		if (ck_range(&k, "catalogue torque (N m)", c->torque[i], 0,
+		             CK_TORQUE_MAX) ||
+		    ck_range(&k, "catalogue air flow (kg/s)", c->flow[i], 0,
+		             CK_FLOW_MAX))
+			return -1;
+	if (ck_range(&k, "catalogue's last speed (rad/s)",
+	             c->speed[c->n_speed - 1], 0, CK_OMEGA_MAX) ||
+	    ck_range(&k, "catalogue's last pressure (Pa)",
+	             c->pressure[c->n_pressure - 1], 0, 1e9))
+		return -1;
 	if (!c->prepared)
 		return 0;
 	/* what cat_prepare derives (the cell guesses index the axes) must
@@ -253,6 +274,19 @@ ck_state(ck *c, const as_sim *s)
 	     ck_bad(c, "direction is %d (allowed -1 or 1)", s->dir)) ||
 	    ck_bits(c, "misfiring cylinders", s->misfire,
 	            n >= 32 ? ~0u : (1u << n) - 1u))
+		return -1;
+	/* the crank angle indexes the crank table through a long (crank
+	 * table.h): a finite angle past any run's still overflows it */
+	if (ck_range(c, "crank angle (rad)", s->y[Y_PHI], -CK_PHI_MAX,
+	             CK_PHI_MAX) ||
+	    ck_range(c, "speed (rad/s)", s->y[Y_OMEGA], -CK_OMEGA_MAX,
+	             CK_OMEGA_MAX) ||
+	    ck_range(c, "receiver's air (kg)", s->y[Y_MASS], 0, 1e6) ||
+	    ck_range(c, "receiver's temperature (K)", s->y[Y_TEMP], 1.0, 1e4) ||
+	    (s->yb != 0 && s->yb + 1 < s->ny &&
+	     (ck_range(c, "other receiver's air (kg)", s->y[s->yb], 0, 1e6) ||
+	      ck_range(c, "other receiver's temperature (K)", s->y[s->yb + 1],
+	               1.0, 1e4))))
 		return -1;
 	for (int i = 0; i < s->ny; i++)
 		if (ck_fin(c, nth(w, sizeof w, "state", i), s->y[i]) ||
@@ -400,8 +434,8 @@ ck_crank(ck *c, const as_sim *s)
 		return -1;
 	return ck_int(c, "next crank event", s->crank_next, 0,
 	              s->n_crank - 1) ||
-	       ck_range(c, "crank cycle start (rad)", s->crank_base, -1e12,
-	                1e12) ? -1 : 0;
+	       ck_range(c, "crank cycle start (rad)", s->crank_base,
+	                -CK_PHI_MAX, CK_PHI_MAX) ? -1 : 0;
 }
 
 static int

@@ -132,7 +132,7 @@ static const struct {
 	{ "time nan", e_time_nan, "time (s) is nan (allowed " },
 	{ "time huge", e_time_huge, "time (s) is 1e+300 (allowed " },
 	{ "step zero", e_step_zero, "next step (s) is 0 (allowed " },
-	{ "state inf", e_state_inf, "state 1 is inf (allowed a finite number)" },
+	{ "state inf", e_state_inf, "speed (rad/s) is inf (allowed -100000 .. 100000)" },
 	{ "state size", e_ny, "state size is 40 (allowed " },
 	{ "receiver index", e_yb, "index of the receiver apart is 30 (allowed 0 .. 0)" },
 	{ "sequence state", e_seq_state, "sequence state is 42 (allowed 0 .. 7)" },
