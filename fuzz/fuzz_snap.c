@@ -33,7 +33,10 @@
 #define FZ_SNAP_SIMS 2
 #define FZ_SNAP_MAGIC "airstart snapshot"
 #define FZ_SNAP_HEAD 20        /* the magic line's bytes (snapshot_file.c) */
-#define FZ_REC_MAX (4u << 20)  /* a record decoded, at most (bytes) */
+/* A record decoded, at most (bytes): the largest a seed has is some
+ * 30 KB; a mutated zero count past this is cut here, not filled out to
+ * megabytes that every later step would copy, sum and encode again. */
+#define FZ_REC_MAX (256u << 10)
 
 /* What a restored session is asked: every view of the state read back,
  * then a run on it, and a start (fz_snap_start) when the scenario's least
@@ -54,7 +57,7 @@ typedef struct fz_buf {
 static int fz_put(fz_buf *b, const void *p, size_t n)
 {
 	if (b->n + n > b->cap) {
-		size_t cap = b->cap ? b->cap : 4096;
+		size_t cap = b->cap ? b->cap : 65536;
 		unsigned char *nb;
 
 		while (cap < b->n + n)
@@ -116,13 +119,19 @@ static int fz_decode(const unsigned char *in, size_t n, fz_buf *out)
 			break;
 		if (lit > (size_t)(end - p))
 			lit = (size_t)(end - p);
-		if (out->n + lit > FZ_REC_MAX || fz_put(out, p, lit) != 0)
+		if (lit > FZ_REC_MAX - out->n)
+			lit = FZ_REC_MAX - out->n;
+		if (fz_put(out, p, lit) != 0)
 			return -1;
 		p += lit;
 		if (fz_varint(&p, end, &z) != 0)
 			break;
-		if (z > FZ_REC_MAX - out->n || fz_zeros(out, z) != 0)
+		if (z > FZ_REC_MAX - out->n)
+			z = FZ_REC_MAX - out->n;
+		if (fz_zeros(out, z) != 0)
 			return -1;
+		if (out->n == FZ_REC_MAX)
+			break;
 	}
 	return 0;
 }
