@@ -122,6 +122,30 @@ nth(char *buf, size_t n, const char *what, int i)
 	return buf;
 }
 
+/* The parameters a simulation itself writes past the table's ranges:
+ * the faults scale the friction terms and replace the ignition delay and
+ * the allocation (faults.c), the air plant puts two receivers' volume in
+ * one (receivers.c), and a start derives the ripple and the low set point
+ * (engine.c).  Every other one is as `set' left it. */
+static int
+sim_moves(const as_param_info *pi)
+{
+	static const size_t moved[] = {
+		offsetof(as_params, f_scale), offsetof(as_params, f_static_scale),
+		offsetof(as_params, f_coulomb_scale),
+		offsetof(as_params, f_viscous_scale),
+		offsetof(as_params, f_stribeck_scale),
+		offsetof(as_params, ignition_delay),
+		offsetof(as_params, allocation_q), offsetof(as_params, tank_volume),
+		offsetof(as_params, ripple), offsetof(as_params, setpoint_low),
+	};
+
+	for (size_t i = 0; i < sizeof moved / sizeof moved[0]; i++)
+		if (pi->offset == moved[i])
+			return 1;
+	return 0;
+}
+
 int
 img_check_params(const as_params *p, int strict, char *err, size_t errlen)
 {
@@ -134,11 +158,10 @@ img_check_params(const as_params *p, int strict, char *err, size_t errlen)
 		if (pi->qty == AS_QTY_FILE)
 			continue;
 		v = param_get(p, pi);
-		if (pi->qty == AS_QTY_COUNT || pi->qty == AS_QTY_CHOICE) {
-			if (ck_range(&c, pi->name, v, pi->min, pi->max))
+		if (!strict && sim_moves(pi)) {
+			if (ck_num(&c, pi->name, v))
 				return -1;
-		} else if (strict ? ck_range(&c, pi->name, v, pi->min, pi->max) :
-		           ck_num(&c, pi->name, v))
+		} else if (ck_range(&c, pi->name, v, pi->min, pi->max))
 			return -1;
 	}
 	return ck_str(&c, "starter.catalogue", p->catalogue,

@@ -33,8 +33,8 @@ int img_check_catalogue(const as_catalogue *c, char *err, size_t errlen);
 int img_check_fault(const as_fault *f, int cylinders, char *err,
                     size_t errlen);
 /* A parameter set: every table entry in its range (strict) or, for a
- * simulation's, whose faults and air plant move some doubles past the
- * table's ranges, its whole numbers in range and no double NaN. */
+ * simulation's, whose faults, air plant and start move a few doubles past
+ * the table's ranges, those few not NaN and the rest in range. */
 int img_check_params(const as_params *p, int strict, char *err,
                      size_t errlen);
 
