@@ -44,7 +44,7 @@
  * many whole starts of a scenario the mutation made (the scenario target
  * covers those), seconds an input that would starve the fuzzer. */
 static const char fz_snap_cmds[] =
-	"view trainee; faults; score; alarms; report; snapshots; "
+	"view trainee; faults; score; alarms; report; runs; snapshots; "
 	"view instructor; faults; run 0.5 s; status";
 static const char fz_snap_start[] = "stop; run 0.1 s; start; run 1 s";
 

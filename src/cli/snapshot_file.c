@@ -402,6 +402,48 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 	return session_check(out, err, errlen);
 }
 
+#define TERMINATED(a) (memchr((a), '\0', sizeof (a)) != NULL)
+
+/* The start records' text and words read back (runs_valid checks their
+ * counts): every string ends inside its buffer, every kind and state
+ * names one; 0, or -1 with the reason. */
+static int
+runs_fields_check(const runs_flat *f, char *err, size_t errlen)
+{
+	for (int i = 0; i < f->nrec; i++) {
+		const run_record *r = &f->r[i];
+
+		if (!TERMINATED(r->scenario) || !TERMINATED(r->mode) ||
+		    !TERMINATED(r->outcome) || !TERMINATED(r->reason) ||
+		    !TERMINATED(r->settings) || !TERMINATED(r->faults) ||
+		    !TERMINATED(r->m.reason) || r->events_total < 0) {
+			snprintf(err, errlen, "record RUNR: start %d: a text runs "
+			         "past its buffer, or %d events (allowed 0 or more)",
+			         f->first + i + 1, r->events_total);
+			return -1;
+		}
+	}
+	for (int i = 0; i < f->nev; i++)
+		if ((int)f->ev[i].kind < 0 || f->ev[i].kind >= AS_EV_COUNT ||
+		    !TERMINATED(f->ev[i].text)) {
+			snprintf(err, errlen, "record RUNE: event %d: kind %d (allowed "
+			         "0 .. %d) or its text past its buffer", i + 1,
+			         (int)f->ev[i].kind, AS_EV_COUNT - 1);
+			return -1;
+		}
+	for (int i = 0; i < f->nal; i++)
+		if ((int)f->al[i].kind < 0 || f->al[i].kind >= AS_AK_COUNT ||
+		    (int)f->al[i].state < AS_AL_ACTIVE ||
+		    f->al[i].state > AS_AL_CLEARED || !TERMINATED(f->al[i].text)) {
+			snprintf(err, errlen, "record RUNA: alarm %d: kind %d, state "
+			         "%d (allowed 0 .. %d, 0 .. %d) or its text past its "
+			         "buffer", i + 1, (int)f->al[i].kind,
+			         (int)f->al[i].state, AS_AK_COUNT - 1, AS_AL_CLEARED);
+			return -1;
+		}
+	return 0;
+}
+
 /* The records of buf into *out, the start records checked and rebuilt;
  * 0, or -1 with the reason. */
 static int
@@ -416,6 +458,11 @@ parse_snap(const unsigned char *buf, size_t len, session_snap *out,
 	if (r == 0 && have) {
 		char why[200];
 
+		if (runs_valid(&flat, why, sizeof why) == 0 &&
+		    runs_fields_check(&flat, err, errlen) != 0) {
+			runs_flat_free(&flat);
+			return -1;
+		}
 		out->ses.runs = runs_from_flat(&flat, why, sizeof why);
 		if (out->ses.runs == NULL) {
 			snprintf(err, errlen, "records RUNH, RUNR, RUNE, RUNA: %s",

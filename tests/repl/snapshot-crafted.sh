@@ -59,6 +59,9 @@ if what == "state":
     struct.pack_into("<i", raw, 12, int(value))
 elif what == "shown":
     struct.pack_into("<i", raw, 16, int(value))
+elif what == "runtext":
+    # the first start record's scenario name (after its number), unended
+    raw[4:68] = b"x" * 64
 elif what == "time":
     # the image's time: the first double after its header that is the
     # META record's time (the simulation's clock when saved)
@@ -92,6 +95,10 @@ cp a.snap st.snap && patch st.snap META state 99 &&
 	check st.snap 'record META: sequence state 99 (allowed 0 .. 7)'
 cp a.snap sh.snap && patch sh.snap META shown -5 &&
 	check sh.snap 'record META: -5 events shown (allowed 0 .. '
+"$airstart" -q -c "start; run; snapshot b; snapshot save b b.snap" </dev/null \
+	>/dev/null 2>e0 || bad "the session with a start recorded: $(cat e0)"
+cp b.snap rt.snap && patch rt.snap RUNR runtext x &&
+	check rt.snap 'record RUNR: start 1: a text runs past its buffer'
 cp a.snap tn.snap && patch tn.snap SIMU time nan &&
 	check tn.snap 'record SIMU: the simulation image: time (s) is nan (allowed '
 
