@@ -255,26 +255,34 @@ img_check_fault(const as_fault *f, int cylinders, char *err, size_t errlen)
 	return 0;
 }
 
+/* "what's member", for the messages about one of a struct's members */
+static const char *
+of(char *buf, size_t n, const char *what, const char *member)
+{
+	snprintf(buf, n, "%s%s", what, member);
+	return buf;
+}
+
 static int
 ck_actuator(ck *c, const char *what, const actuator *a)
 {
 	char w[96];
 
-	if (ck_int(c, strcat(strcpy(w, what), "'s pending commands"), a->npend,
+	if (ck_int(c, of(w, sizeof w, what, "'s pending commands"), a->npend,
 	           0, ACT_MAX_PENDING) ||
-	    ck_fin(c, strcat(strcpy(w, what), "'s start time"), a->ts) ||
-	    ck_fin(c, strcat(strcpy(w, what), "'s start value"), a->xs) ||
-	    ck_fin(c, strcat(strcpy(w, what), "'s target"), a->target) ||
-	    ck_range(c, strcat(strcpy(w, what), "'s opening rate"), a->up_rate,
+	    ck_fin(c, of(w, sizeof w, what, "'s start time"), a->ts) ||
+	    ck_fin(c, of(w, sizeof w, what, "'s start value"), a->xs) ||
+	    ck_fin(c, of(w, sizeof w, what, "'s target"), a->target) ||
+	    ck_range(c, of(w, sizeof w, what, "'s opening rate"), a->up_rate,
 	             1e-300, INFINITY) ||
-	    ck_range(c, strcat(strcpy(w, what), "'s closing rate"),
+	    ck_range(c, of(w, sizeof w, what, "'s closing rate"),
 	             a->down_rate, 1e-300, INFINITY) ||
-	    ck_range(c, strcat(strcpy(w, what), "'s delay"), a->delay, 0, 1e6))
+	    ck_range(c, of(w, sizeof w, what, "'s delay"), a->delay, 0, 1e6))
 		return -1;
 	for (int i = 0; i < a->npend; i++)
-		if (ck_fin(c, strcat(strcpy(w, what), "'s pending time"),
+		if (ck_fin(c, of(w, sizeof w, what, "'s pending time"),
 		           a->pend_t[i]) ||
-		    ck_fin(c, strcat(strcpy(w, what), "'s pending value"),
+		    ck_fin(c, of(w, sizeof w, what, "'s pending value"),
 		           a->pend_x[i]))
 			return -1;
 	return 0;
