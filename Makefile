@@ -207,7 +207,7 @@ run: all
 # (tools/fuzz-corpus.sh).
 FUZZ_S ?= 60
 FUZZ_TARGETS := scenario catalogue units cmdline script frame share_line \
-	journal shard exercise
+	journal shard exercise snap
 FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
 FUZZ_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz/fuzz_%)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/fuzz-replay/%)

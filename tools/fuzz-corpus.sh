@@ -14,6 +14,8 @@
 #              stale), version 2 and as version 1
 #   shard      shard files of `sweep --shard 1/2' and 2/2, split at %%
 #   exercise   the shipped exercises
+#   snap       snapshot files build/airstart writes (fresh, started,
+#              an exercise, two receivers, faults): fuzz_snap.c
 # and for every target its kept findings, tests/fuzz-regress/NAME/.
 # OUT/NAME is made afresh: every run starts from these seeds, so a short
 # run stays short (libFuzzer runs its whole corpus before the clock starts,
@@ -155,6 +157,30 @@ for name; do
 		for f in "$top"/scenarios/exercises/*.air; do
 			seed "$d" "air-$(basename "$f")" <"$f"
 		done
+		;;
+	snap)
+		# snapshot files the real binary writes now (an image is good
+		# only for the build that wrote it: none is kept as a seed),
+		# each as it is and after a mode byte 1 (fuzz_snap.c: sums
+		# made good after the change)
+		real
+		a=$bin
+		w=$scratch
+		ex=$top/scenarios/exercises/misfire-runup.air
+		i=0
+		for c in '' 'start; run 2 s' "exercise $ex; start; run 2 s" \
+			'set tank.count 2; receiver 2; compressor on; start; run 3 s' \
+			'inject leak 0.01 kg/s; inject misfire 2 at 1 s; inject friction static 2 when speed > 50 rpm; inject starter-wear 0.8 on fuel-on; start; run 3 s' \
+			'set control.mode pid; start; run 3 s' 'start; run; stop; run 2 s'; do
+			i=$((i + 1))
+			(cd "$w" && "$a" -q -c "$c${c:+; }snapshot a; snapshot save a s.snap" \
+				>/dev/null 2>&1) || true
+			[ -s "$w/s.snap" ] || continue
+			seed "$d" "file-$i" <"$w/s.snap"
+			{ printf '\001'; cat "$w/s.snap"; } | seed "$d" "fixed-$i"
+			rm -f "$w/s.snap"
+		done
+		rm -rf "$w"
 		;;
 	*)
 		echo "fuzz-corpus: no target $name" >&2
