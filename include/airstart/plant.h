@@ -71,6 +71,9 @@ as_plant_desc *as_plant_desc_load(const char *path, char *err,
 as_plant_desc *as_plant_desc_parse(const char *text, const char *path,
                                    char *err, size_t errlen);
 as_plant_desc *as_plant_desc_dup(const as_plant_desc *d);
+/* The class rules the plant is held to: its file's [rules] section over
+ * the default set (rules.h). */
+const struct as_rules *as_plant_desc_rules(const as_plant_desc *d);
 void as_plant_desc_free(as_plant_desc *d);
 /* The plant as a plant file (malloc'd, NUL-terminated): its scenarios
  * named so they resolve from dir (NULL: as the file named them), which

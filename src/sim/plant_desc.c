@@ -99,13 +99,54 @@ scenarios_same(const as_scenario *a, const as_scenario *b)
 	return 1;
 }
 
+/* r as its [rules] section (malloc'd; NULL: out of memory). */
+static char *
+rules_text(const as_rules *r)
+{
+	size_t n = as_rules_write(r, NULL, 0);
+	char *t = malloc(n + 1);
+
+	if (t != NULL)
+		as_rules_write(r, t, n + 1);
+	return t;
+}
+
+/* 1 when a and b write the same section: the same rules, whatever bytes
+ * lie past their strings' ends. */
+static int
+rules_same(const as_rules *a, const as_rules *b)
+{
+	char *x = rules_text(a), *y = rules_text(b);
+	int same = x != NULL && y != NULL && strcmp(x, y) == 0;
+
+	free(x);
+	free(y);
+	return same;
+}
+
+static int
+rules_default(const as_rules *r)
+{
+	as_rules d;
+
+	as_rules_default(&d);
+	return rules_same(r, &d);
+}
+
+const as_rules *
+as_plant_desc_rules(const as_plant_desc *d)
+{
+	return &d->rules;
+}
+
 int
 as_plant_desc_same(const as_plant_desc *a, const as_plant_desc *b)
 {
 	if (a->ne != b->ne || a->nr != b->nr || a->nc != b->nc ||
 	    a->sync != b->sync || strcmp(a->name, b->name) != 0 ||
 	    memcmp(a->rcv, b->rcv, sizeof a->rcv[0] * (size_t)a->nr) != 0 ||
-	    memcmp(a->cmp, b->cmp, sizeof a->cmp[0] * (size_t)a->nc) != 0)
+	    memcmp(a->cmp, b->cmp, sizeof a->cmp[0] * (size_t)a->nc) != 0 ||
+	    !rules_same(&a->rules, &b->rules))
 		return 0;
 	for (int i = 0; i < a->ne; i++) {
 		const as_plant_engine *x = &a->eng[i], *y = &b->eng[i];
@@ -190,6 +231,13 @@ write_text(FILE *fp, const as_plant_desc *d, const char *dir)
 		put_list(fp, d, e->draws);
 		for (int k = 0; k < e->nsets; k++)
 			fprintf(fp, "set = %s\n", e->sets[k]);
+	}
+	if (!rules_default(&d->rules)) {
+		char *t = rules_text(&d->rules);
+
+		if (t != NULL)
+			fprintf(fp, "\n%s", t);
+		free(t);
 	}
 }
 

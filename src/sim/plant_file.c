@@ -25,7 +25,7 @@
 #include "sim/units.h"
 
 enum sec_kind { SEC_NONE = 0, SEC_PLANT, SEC_RECEIVER, SEC_COMPRESSOR,
-                SEC_ENGINE };
+                SEC_ENGINE, SEC_RULES };
 
 /* Where a name list or a scenario was given, for the late checks. */
 typedef struct ref_line {
@@ -54,7 +54,8 @@ typedef struct plant_read {
 } plant_read;
 
 static const char *const sec_words[] = { "plant", "receiver", "compressor",
-                                         "engine" };
+                                         "engine", "rules" };
+#define NSEC_WORDS ((int)(sizeof sec_words / sizeof sec_words[0]))
 static const char *const plant_keys[] = { "name", "sync", NULL };
 static const char *const recv_keys[] = { "volume", "pressure",
                                          "temperature", NULL };
@@ -234,18 +235,21 @@ open_section(plant_read *r, const char *section)
 	snprintf(r->section, sizeof r->section, "%s", section);
 	if (wl < sizeof word)
 		memcpy(word, section, wl), word[wl] = '\0';
-	for (int i = 0; i < 4; i++)
+	for (int i = 0; i < NSEC_WORDS; i++)
 		if (strcmp(word, sec_words[i]) == 0)
 			k = i + 1;
 	if (k < 0)
 		return rd_fail(r, "unknown section [%s]; did you mean [%s]? A plant "
 		               "file has [plant], [receiver NAME], [compressor "
-		               "NAME] and [engine NAME]", section,
-		               nearest(sec_words, 4, word));
+		               "NAME], [engine NAME] and [rules]", section,
+		               nearest(sec_words, NSEC_WORDS, word));
 	r->kind = k;
-	if (k == SEC_PLANT) {
-		if (name[0])
+	if (k == SEC_PLANT || k == SEC_RULES) {
+		if (name[0] && k == SEC_PLANT)
 			return rd_fail(r, "[plant] takes no name; give it as "
+			               "name = %s", name);
+		if (name[0])
+			return rd_fail(r, "[rules] takes no name; give the set's as "
 			               "name = %s", name);
 		return 1;
 	}
@@ -444,6 +448,8 @@ rd_handler(void *ud, const char *section, const char *name,
 		return receiver_key(r, name, value);
 	case SEC_COMPRESSOR:
 		return compressor_key(r, name, value);
+	case SEC_RULES:
+		return 1;    /* the rules' own reader takes the section (finish) */
 	default:
 		return engine_key(r, name, value);
 	}
@@ -591,6 +597,7 @@ desc_new(const char *path)
 	if (dot && strcmp(dot, ".ini") == 0)
 		*dot = '\0';
 	d->sync = PLANT_SYNC_DEFAULT;
+	as_rules_default(&d->rules);
 	return d;
 }
 
@@ -628,6 +635,13 @@ as_plant_desc_parse(const char *text, const char *path, char *err,
 		return NULL;
 	}
 	free(r);
+	/* [rules] is the class rules' own format (class_rules_ini.c), read
+	 * by their reader over the whole text: it skips the plant's sections
+	 * and names its own lines */
+	if (as_rules_load_text(&d->rules, path, text, 0, err, errlen) != 0) {
+		as_plant_desc_free(d);
+		return NULL;
+	}
 	return d;
 }
 

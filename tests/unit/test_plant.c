@@ -176,6 +176,55 @@ errors_name_the_line(void **state)
 	as_plant_desc_free(load_ok(path));
 }
 
+/* A [rules] section is the plant's class rules: read over the default
+ * set with its own messages (FILE:LINE, did-you-mean), written back by
+ * save only when it differs, and part of what makes two plants the same. */
+static void
+rules_section(void **state)
+{
+	char good[PATH_MAX + 200], text[2 * PATH_MAX + 400], path[128],
+	     err[800];
+	(void)state;
+
+	snprintf(good, sizeof good,
+	         "[receiver R1]\nvolume = 1 m3\npressure = 30 bar\n"
+	         "temperature = 318 K\n\n[engine G1]\nscenario = %s\n"
+	         "role = genset\ndraws = R1\n", c26);
+	snprintf(path, sizeof path, "%s/plain.ini", tmpdir);
+	write_file(path, good);
+	as_plant_desc *plain = load_ok(path);
+	const as_rules *r = as_plant_desc_rules(plain);
+	assert_string_equal(r->name, "DNV/IACS");
+	assert_true(r->value[AS_RULE_GENSET] == 3);
+	/* a yard's numbers, the section anywhere in the file */
+	snprintf(text, sizeof text, "[rules]\nname = yard\nstarts.genset = 4\n"
+	         "\n%s", good);
+	snprintf(path, sizeof path, "%s/yard.ini", tmpdir);
+	write_file(path, text);
+	as_plant_desc *yard = load_ok(path);
+	r = as_plant_desc_rules(yard);
+	assert_string_equal(r->name, "yard");
+	assert_true(r->value[AS_RULE_GENSET] == 4);
+	assert_false(as_plant_desc_same(plain, yard));
+	/* saved and loaded back: the same rules; the default set adds no
+	 * section to what save writes */
+	snprintf(path, sizeof path, "%s/yard-saved.ini", tmpdir);
+	assert_int_equal(as_plant_desc_save(yard, path, err, sizeof err), 0);
+	as_plant_desc *back = load_ok(path);
+	assert_true(as_plant_desc_same(yard, back));
+	char *t = as_plant_desc_text(plain, NULL);
+	assert_non_null(t);
+	assert_null(strstr(t, "[rules]"));
+	free(t);
+	snprintf(text, sizeof text, "%s[rules]\nstarts.gensets = 4\n", good);
+	fails(text, 11, "did you mean 'starts.genset'");
+	snprintf(text, sizeof text, "%s[rules yard]\nstarts.genset = 4\n", good);
+	fails(text, 10, "[rules] takes no name");
+	as_plant_desc_free(back);
+	as_plant_desc_free(yard);
+	as_plant_desc_free(plain);
+}
+
 /* The single start of the nominal scenario, run to its outcome. */
 static as_sim *
 single_start(void)
@@ -460,6 +509,7 @@ main(void)
 		cmocka_unit_test(shipped_plants_load),
 		cmocka_unit_test(save_loads_back),
 		cmocka_unit_test(errors_name_the_line),
+		cmocka_unit_test(rules_section),
 		cmocka_unit_test(one_engine_is_the_single_start),
 		cmocka_unit_test(air_books_close),
 		cmocka_unit_test(order_does_not_matter),
