@@ -99,18 +99,45 @@ sc_trial_start(const as_scenario *base, double pa, int with_faults,
  * the interlock refuse a full receiver.  The healthy engine (see above).
  * 1 fuel-on reached, 0 not, -1 an error.
  */
-int
-least_probe(const as_scenario *base, double pa, char *err, size_t errlen)
-{
-	as_scenario *sc = ls_copy(base, pa, 0);
-	as_sim *s = NULL;
-	int r = -1;
+/* The probes of one search: one private copy of the scenario and one
+ * model for all of them.  A probe differs from the next only in the
+ * bottle's pressure, which it takes as the bottle's state
+ * (as_sim_new_like), so every probe after the first shares the first's
+ * model instead of building its engine tables and catalogue again: the
+ * build was most of a probe's cost, and a search makes ten to twenty. */
+typedef struct ls_search {
+	as_scenario *sc;
+	as_sim *like;        /* the first probe, kept for its model */
+} ls_search;
 
-	if (sc == NULL) {
+static int
+ls_open(ls_search *q, const as_scenario *base, char *err, size_t errlen)
+{
+	q->like = NULL;
+	if ((q->sc = ls_copy(base, base->p.tank_pressure, 0)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	s = as_sim_new(sc, err, errlen);
+	return 0;
+}
+
+static void
+ls_close(ls_search *q)
+{
+	as_sim_free(q->like);
+	as_scenario_free(q->sc);
+}
+
+static int
+ls_probe(ls_search *q, double pa, char *err, size_t errlen)
+{
+	as_bottle b;
+	as_sim *s;
+	int r = -1;
+
+	as_bottle_full(q->sc, &b);
+	b.pressure = pa;
+	s = as_sim_new_like(q->sc, &b, q->like, err, errlen);
 	if (s != NULL && as_sim_start(s, err, errlen) == 0) {
 		char why[256];
 		as_status st = as_sim_run(s, AS_RUN_EVENT, 0, AS_EV_FUEL_ON, why,
@@ -121,17 +148,31 @@ least_probe(const as_scenario *base, double pa, char *err, size_t errlen)
 		else
 			snprintf(err, errlen, "%s", why);
 	}
-	as_sim_free(s);
-	as_scenario_free(sc);
+	if (q->like == NULL)
+		q->like = s;
+	else
+		as_sim_free(s);
 	return r;
 }
 
 int
-as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
-                        size_t errlen)
+least_probe(const as_scenario *base, double pa, char *err, size_t errlen)
 {
-	double lo = 0.0, hi = sc->p.tank_pressure;
-	int r = hi > 0.0 ? least_probe(sc, hi, err, errlen) : 0;
+	ls_search q;
+	int r;
+
+	if (ls_open(&q, base, err, errlen) != 0)
+		return -1;
+	r = ls_probe(&q, pa, err, errlen);
+	ls_close(&q);
+	return r;
+}
+
+static int
+ls_bisect(ls_search *q, double *pa, char *err, size_t errlen)
+{
+	double lo = 0.0, hi = q->sc->p.tank_pressure;
+	int r = hi > 0.0 ? ls_probe(q, hi, err, errlen) : 0;
 
 	*pa = INFINITY;
 	/* Too much air could fail a start too (an on/off start from a large
@@ -143,14 +184,14 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 	 * start fail (the starter's torque rises with its supply). */
 	for (double top = LS_TOP_PA; r == 0 && top > 0.0; top -= LS_STEP_PA) {
 		hi = top;
-		r = least_probe(sc, hi, err, errlen);
+		r = ls_probe(q, hi, err, errlen);
 	}
 	if (r <= 0)
 		return r;
 	while (hi - lo > AS_LEAST_START_TOL) {
 		double mid = 0.5 * (lo + hi);
 
-		r = least_probe(sc, mid, err, errlen);
+		r = ls_probe(q, mid, err, errlen);
 		if (r < 0)
 			return -1;
 		if (r)
@@ -160,6 +201,21 @@ as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
 	}
 	*pa = hi;
 	return 0;
+}
+
+int
+as_least_start_pressure(const as_scenario *sc, double *pa, char *err,
+                        size_t errlen)
+{
+	ls_search q;
+	int r;
+
+	*pa = INFINITY;
+	if (ls_open(&q, sc, err, errlen) != 0)
+		return -1;
+	r = ls_bisect(&q, pa, err, errlen);
+	ls_close(&q);
+	return r;
 }
 
 /* The parameters as the search sees them: the bottle pressure left out,
