@@ -477,6 +477,15 @@ cat_piece_free(const as_catalogue *c, double p, cat_piece *pc)
 	}
 }
 
+/* Bounds past any starter, tabulated or scaled (a thousand times the
+ * largest one's torque and air flow, speeds a hundred times an engine's,
+ * 10,000 bar): finite is not enough, a node of 1e42 N m drove a trial
+ * start's crank angle past what the crank table's index holds. */
+#define CAT_TORQUE_MAX 1e7      /* N m */
+#define CAT_FLOW_MAX 1e3        /* kg/s */
+#define CAT_SPEED_MAX 1e5       /* rad/s */
+#define CAT_PRESSURE_MAX 1e9    /* Pa */
+
 static int
 ascending(const double *x, int n)
 {
@@ -499,21 +508,25 @@ cat_validate(const as_catalogue *c, char *err, unsigned long errlen)
 		         AS_CAT_MAX_NODES, AS_CAT_MAX_NODES);
 		return -1;
 	}
-	if (!ascending(c->speed, c->n_speed) || c->speed[0] < 0.0) {
-		snprintf(err, errlen, "catalogue speeds must be >= 0 and strictly "
-		         "ascending");
+	if (!ascending(c->speed, c->n_speed) || c->speed[0] < 0.0 ||
+	    c->speed[c->n_speed - 1] > CAT_SPEED_MAX) {
+		snprintf(err, errlen, "catalogue speeds must be >= 0, at most %g "
+		         "rpm and strictly ascending", CAT_SPEED_MAX * 30.0 / M_PI);
 		return -1;
 	}
-	if (!ascending(c->pressure, c->n_pressure) || !(c->pressure[0] > 0.0)) {
-		snprintf(err, errlen, "catalogue pressures must be > 0 bar (gauge) "
-		         "and strictly ascending");
+	if (!ascending(c->pressure, c->n_pressure) || !(c->pressure[0] > 0.0) ||
+	    c->pressure[c->n_pressure - 1] > CAT_PRESSURE_MAX) {
+		snprintf(err, errlen, "catalogue pressures must be > 0 bar (gauge), "
+		         "at most %g bar and strictly ascending",
+		         CAT_PRESSURE_MAX / 1e5);
 		return -1;
 	}
 	for (int k = 0; k < cells; k++) {
-		if (!isfinite(c->torque[k]) || !isfinite(c->flow[k]) ||
-		    c->torque[k] < 0.0 || c->flow[k] < 0.0) {
+		if (!(c->torque[k] >= 0.0 && c->torque[k] <= CAT_TORQUE_MAX) ||
+		    !(c->flow[k] >= 0.0 && c->flow[k] <= CAT_FLOW_MAX)) {
 			snprintf(err, errlen, "catalogue torque and air flow must be "
-			         "finite and >= 0 (node %d)", k + 1);
+			         "finite, >= 0 and at most %g N m and %g kg/s "
+			         "(node %d)", CAT_TORQUE_MAX, CAT_FLOW_MAX, k + 1);
 			return -1;
 		}
 	}

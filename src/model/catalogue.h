@@ -101,7 +101,8 @@ void cat_piece_at(const as_catalogue *c, const cat_cell *cell, double p,
                   cat_piece *pc);
 void cat_piece_free(const as_catalogue *c, double p, cat_piece *pc);
 
-/* Check a filled table: sizes, strictly ascending axes, finite values.
+/* Check a filled table: sizes, strictly ascending axes, values finite
+ * and within bounds past any starter (catalogue.c, CAT_*_MAX).
  * Returns 0, or -1 with a message in err. */
 int cat_validate(const as_catalogue *c, char *err, unsigned long errlen);
 

@@ -27,10 +27,6 @@
  * turns a shaft a hundred times faster than an engine runs */
 #define CK_PHI_MAX 1e12
 #define CK_OMEGA_MAX 1e5
-/* A starter catalogue's nodes: a thousand times the torque and air flow
- * of the largest starter tabulated, far past any scaling of one */
-#define CK_TORQUE_MAX 1e7
-#define CK_FLOW_MAX 1e3
 
 typedef struct ck {
 	char *err;
@@ -178,19 +174,8 @@ img_check_catalogue(const as_catalogue *c, char *err, size_t errlen)
 
 	if (cat_validate(c, why, sizeof why) != 0)
 		return ck_bad(&k, "%s", why);
-	/* finite is not enough: one node of 1e42 N m ran a trial start's
-	 * crank angle past what the crank table's index holds */
-	for (int i = 0; i < c->n_speed * c->n_pressure; i++)
-		if (ck_range(&k, "catalogue torque (N m)", c->torque[i], 0,
-		             CK_TORQUE_MAX) ||
-		    ck_range(&k, "catalogue air flow (kg/s)", c->flow[i], 0,
-		             CK_FLOW_MAX))
-			return -1;
-	if (ck_range(&k, "catalogue's last speed (rad/s)",
-	             c->speed[c->n_speed - 1], 0, CK_OMEGA_MAX) ||
-	    ck_range(&k, "catalogue's last pressure (Pa)",
-	             c->pressure[c->n_pressure - 1], 0, 1e9))
-		return -1;
+	/* cat_validate bounds the nodes too: finite is not enough, one of
+	 * 1e42 N m ran a trial start's crank angle past the crank table */
 	if (!c->prepared)
 		return 0;
 	/* what cat_prepare derives (the cell guesses index the axes) must

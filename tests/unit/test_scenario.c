@@ -562,6 +562,13 @@ static void test_catalogue_csv(void **state)
 	csv_fails(CAT_CSV_HEADER "\n0,5,1,-0.5\n", "t.csv:2: air flow -0.5 kg/s");
 	csv_fails(CAT_CSV_HEADER "\n0,0,1,1\n", "t.csv:2: pressure 0 bar is not "
 	          "above 0");
+	/* finite but past any starter: a node of 1e42 N m ran a start's
+	 * crank angle past the crank table's index (a snapshot fuzz finding;
+	 * a CSV reached it the same way) */
+	csv_fails(CAT_CSV_HEADER "\n0,5,1,1\n100,5,1e42,1\n0,30,1,1\n"
+	          "100,30,1,1\n", "at most 1e+07 N m and 1000 kg/s (node 2)");
+	csv_fails(CAT_CSV_HEADER "\n0,5,1,1\n100,5,1,1\n0,30,1,1\n"
+	          "100,30,1,5000\n", "(node 4)");
 }
 
 /* as_scenario_same_at: every parameter the same in two copies; one set
