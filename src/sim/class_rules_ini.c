@@ -17,6 +17,7 @@
 
 #include "airstart/words.h"
 #include "sim/class_rules_impl.h"
+#include "sim/ini_text.h"
 
 #define RULES_SECTION "rules"
 #define FILE_MAX (1L << 20)
@@ -52,30 +53,15 @@ static int pass_fail(rules_pass *ps, const char *fmt, ...)
 static char *pass_reader(char *str, int num, void *stream)
 {
 	rules_pass *ps = stream;
-	const char *s = ps->pos;
+	int n;
 
-	if (ps->err_line || *s == '\0')
+	if (ps->err_line || (n = ini_text_line(&ps->pos, str, num)) == -1)
 		return NULL;
-	const char *nl = strchr(s, '\n');
-	size_t n = nl ? (size_t)(nl - s) : strlen(s);
-	ps->pos = nl ? nl + 1 : s + n;
 	ps->line++;
-	while (n > 0 && (*s == ' ' || *s == '\t')) {
-		s++;
-		n--;
-	}
-	for (size_t i = 1; i < n; i++)
-		if (s[i] == '#' && (s[i - 1] == ' ' || s[i - 1] == '\t')) {
-			n = i;
-			break;
-		}
-	if (n + 2 > (size_t)num) {
+	if (n == -2) {
 		pass_fail(ps, "line too long; at most %d characters", num - 2);
 		return NULL;
 	}
-	memcpy(str, s, n);
-	str[n] = '\n';
-	str[n + 1] = '\0';
 	return str;
 }
 

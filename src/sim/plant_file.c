@@ -23,6 +23,7 @@
 #include "airstart/words.h"
 #include "sim/scenario_files.h"
 #include "sim/units.h"
+#include "sim/ini_text.h"
 
 enum sec_kind { SEC_NONE = 0, SEC_PLANT, SEC_RECEIVER, SEC_COMPRESSOR,
                 SEC_ENGINE, SEC_RULES };
@@ -158,34 +159,18 @@ static char *
 rd_reader(char *str, int num, void *stream)
 {
 	plant_read *r = stream;
-	const char *s = r->pos;
+	int n;
 
-	if (r->err_line || s == NULL || *s == '\0')
+	if (r->err_line || (n = ini_text_line(&r->pos, str, num)) == -1)
 		return NULL;
-	const char *nl = strchr(s, '\n');
-	size_t n = nl ? (size_t)(nl - s) : strlen(s);
-	r->pos = nl ? nl + 1 : s + n;
 	r->line++;
-	while (n > 0 && (*s == ' ' || *s == '\t')) {
-		s++;
-		n--;
-	}
-	if (n > 0 && s[0] == '#')
-		n = 0;
-	if (n > 0 && s[0] == '[')
-		r->head_line = r->line;
-	for (size_t i = 1; i < n; i++)
-		if (s[i] == '#' && (s[i - 1] == ' ' || s[i - 1] == '\t')) {
-			n = i;
-			break;
-		}
-	if (n + 2 > (size_t)num) {
+	if (n == -2) {
 		rd_fail(r, "line too long; at most %d characters", num - 2);
 		return NULL;
 	}
-	memcpy(str, s, n);
-	str[n] = '\n';
-	str[n + 1] = '\0';
+	/* a section's head: where a record opened (its errors' line) */
+	if (str[0] == '[')
+		r->head_line = r->line;
 	return str;
 }
 
