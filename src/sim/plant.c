@@ -105,10 +105,19 @@ own_air(const as_plant_desc *d, as_scenario *sc, char *err, size_t errlen)
 	if (first != NULL && rc == 0) {
 		rc |= set_num(sc, "compressor.rate", rate * 3600.0, "m3/h", err,
 		              errlen);
-		rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5, "bar",
-		              err, errlen);
-		rc |= set_num(sc, "compressor.cut_out", first->cut_out / 1e5, "bar",
-		              err, errlen);
+		/* the scenario holds its cut-in below its cut-out at every
+		 * set: the cut-out first when the new cut-in is at or above
+		 * the old cut-out, else the cut-in first (one order always
+		 * passes, the new pair being in order) */
+		if (set_num(sc, "compressor.cut_out", first->cut_out / 1e5, "bar",
+		            err, errlen) != 0)
+			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
+			              "bar", err, errlen) |
+			      set_num(sc, "compressor.cut_out", first->cut_out / 1e5,
+			              "bar", err, errlen);
+		else
+			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
+			              "bar", err, errlen);
 		rc |= as_scenario_set(sc, "compressor.mode", "auto", err, errlen);
 	}
 	if (popcount(e->draws) == 2 && rc == 0)

@@ -276,6 +276,35 @@ one_engine_is_the_single_start(void **state)
 	as_plant_desc_free(d);
 }
 
+/* A plant of one engine hands its compressor's switch to the engine's
+ * scenario, which keeps cut-in below cut-out at every set: a pair above
+ * the scenario's own (25/30 bar over its cut-out of 25 bar) and one below
+ * its cut-in (10/15 bar) both make a plant. */
+static void
+one_engine_takes_any_switch_pair(void **state)
+{
+	char path[128], text[PATH_MAX + 600], err[400];
+	static const char *const pairs[][2] = { { "25", "30" }, { "10", "15" } };
+	(void)state;
+
+	for (int k = 0; k < 2; k++) {
+		snprintf(text, sizeof text, "[receiver R1]\nvolume = 2 m3\npressure "
+		         "= 30 bar\ntemperature = 318 K\n[compressor C1]\nrate = 60 "
+		         "m3/h\ncut_in = %s bar\ncut_out = %s bar\ncharges = R1\n"
+		         "[engine G1]\nscenario = %s\nrole = genset\ndraws = R1\n",
+		         pairs[k][0], pairs[k][1], c26);
+		snprintf(path, sizeof path, "%s/switch-%d.ini", tmpdir, k);
+		write_file(path, text);
+		as_plant_desc *d = load_ok(path);
+		as_plant *p = as_plant_new(d, err, sizeof err);
+		if (p == NULL)
+			fail_msg("cut-in %s, cut-out %s bar: %s", pairs[k][0],
+			         pairs[k][1], err);
+		as_plant_free(p);
+		as_plant_desc_free(d);
+	}
+}
+
 static as_plant *
 start_all(const as_plant_desc *d)
 {
@@ -511,6 +540,7 @@ main(void)
 		cmocka_unit_test(errors_name_the_line),
 		cmocka_unit_test(rules_section),
 		cmocka_unit_test(one_engine_is_the_single_start),
+		cmocka_unit_test(one_engine_takes_any_switch_pair),
 		cmocka_unit_test(air_books_close),
 		cmocka_unit_test(order_does_not_matter),
 		cmocka_unit_test(compressor_charges),
