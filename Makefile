@@ -284,8 +284,9 @@ calibrate: $(B)/calibrate
 $(B)/calibrate $(B)/gen-catalogue: $(B)/%: tools/%.c tools/starter_model.h $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
 
-$(B)/bench: tools/bench.c $(B)/libairstart.a
-	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
+$(B)/bench: tools/bench.c tools/bench_plant.c tools/bench.h $(B)/libairstart.a
+	$(CC) $(CPPFLAGS) -I. $(CFLAGS) -o $@ tools/bench.c tools/bench_plant.c \
+		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
 
 deps:
 	@sh tools/deps.sh $(DEB_PACKAGES) $(if $(filter 1,$(CLANG)),clang)

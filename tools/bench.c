@@ -7,7 +7,8 @@
  * backtrack point's: the state only, the model shared), and the accuracy
  * check: air used and the speed trace against a run with ten times
  * tighter tolerance and ten times shorter steps.  A long lesson of live
- * starts through the command layer is tools/bench-lesson.sh.
+ * starts through the command layer is tools/bench-lesson.sh; plants of
+ * several engines starting at once are bench_plant.c.
  */
 #include <math.h>
 #include <stdio.h>
@@ -19,6 +20,7 @@
 #include "airstart/sim.h"
 #include "airstart/scenario.h"
 #include "airstart/physics.h"
+#include "tools/bench.h"
 
 #define TRACE_DT 0.001
 #define MAX_SAMPLES 40000
@@ -37,8 +39,8 @@ record(void *ud, const as_sample *smp)
 		tb->speed[tb->n++] = smp->speed;
 }
 
-static double
-now(void)
+double
+bench_now(void)
 {
 	struct timespec ts;
 
@@ -65,15 +67,16 @@ one_start(const as_scenario *sc, trace_buf *tb)
 	return s;
 }
 
-static int
-cmp_double(const void *a, const void *b)
+int
+bench_cmp_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;
 
 	return (x > y) - (x < y);
 }
 
-static void
+/* Returns the median wall time of a start, s. */
+static double
 speed_bench(const as_scenario *sc)
 {
 	enum { BATCHES = 9, PER_BATCH = 40 };
@@ -81,16 +84,16 @@ speed_bench(const as_scenario *sc)
 	long steps = 0;
 
 	for (int b = 0; b < BATCHES; b++) {
-		double t0 = now();
+		double t0 = bench_now();
 		for (int i = 0; i < PER_BATCH; i++) {
 			as_sim *s = one_start(sc, NULL);
 			t_sim = as_sim_metrics(s)->t_end_s;
 			steps = as_sim_steps(s);
 			as_sim_free(s);
 		}
-		per_start[b] = (now() - t0) / PER_BATCH;
+		per_start[b] = (bench_now() - t0) / PER_BATCH;
 	}
-	qsort(per_start, BATCHES, sizeof per_start[0], cmp_double);
+	qsort(per_start, BATCHES, sizeof per_start[0], bench_cmp_double);
 	printf("nominal start: %.3f s simulated, %ld steps\n", t_sim, steps);
 	printf("  wall time per start: median %.3f ms (min %.3f, max %.3f) "
 	       "over %d batches of %d\n", per_start[BATCHES / 2] * 1e3,
@@ -98,6 +101,7 @@ speed_bench(const as_scenario *sc)
 	       PER_BATCH);
 	printf("  real-time factor: %.0fx  (budget: 10 ms, 1000x)\n",
 	       t_sim / per_start[BATCHES / 2]);
+	return per_start[BATCHES / 2];
 }
 
 /* A copy of a simulation halfway through a start, and an image of it:
@@ -118,7 +122,7 @@ copy_bench(const as_scenario *sc)
 		fprintf(stderr, "bench: %s\n", err);
 		exit(1);
 	}
-	t0 = now();
+	t0 = bench_now();
 	for (int i = 0; i < COPIES; i++) {
 		if ((d = as_sim_dup(s)) == NULL) {
 			fprintf(stderr, "bench: out of memory\n");
@@ -126,7 +130,7 @@ copy_bench(const as_scenario *sc)
 		}
 		as_sim_free(d);
 	}
-	per = (now() - t0) / COPIES;
+	per = (bench_now() - t0) / COPIES;
 	img = as_sim_image(s, &len);
 	free(img);
 	img = as_sim_image_on(s, sc, &blen);
@@ -203,7 +207,7 @@ campaign_bench(const as_scenario *nominal)
 	printf("campaigns: 1.5 m3 from 30 bar, until a start fails\n");
 	for (size_t i = 0; i < sizeof modes / sizeof modes[0]; i++) {
 		as_campaign c;
-		double t0 = now(), kg = 0;
+		double t0 = bench_now(), kg = 0;
 
 		if (as_scenario_set(sc, "control.mode", modes[i], err,
 		                    sizeof err) != 0 ||
@@ -215,7 +219,7 @@ campaign_bench(const as_scenario *nominal)
 			kg += c.starts[k].m.air_used_kg;
 		printf("  %-7s %2d starts ok of %2d, %.3f kg per start, "
 		       "wall %.3f s\n", modes[i], c.starts_ok, c.n,
-		       c.starts_ok ? kg / c.starts_ok : 0.0, now() - t0);
+		       c.starts_ok ? kg / c.starts_ok : 0.0, bench_now() - t0);
 		as_campaign_free(&c);
 	}
 	as_scenario_free(sc);
@@ -227,7 +231,7 @@ campaign_bench(const as_scenario *nominal)
 		fprintf(stderr, "bench: %s\n", err);
 		exit(1);
 	}
-	double t0 = now();
+	double t0 = bench_now();
 	if (as_sweep_run(sw, NULL, NULL, err, sizeof err) != 0) {
 		fprintf(stderr, "bench: %s\n", err);
 		exit(1);
@@ -236,7 +240,7 @@ campaign_bench(const as_scenario *nominal)
 	printf("sweep: 1000 starts, tank.pressure uniform 15..30 bar, "
 	       "engine.crank_angle uniform 0..720 deg\n");
 	printf("  wall %.3f s on %d threads (budget: 10 s on 2 cores); "
-	       "%d ok, air q50 %.3f kg\n", now() - t0,
+	       "%d ok, air q50 %.3f kg\n", bench_now() - t0,
 	       as_sweep_threads_used(sw), sum.ok, sum.air_kg[1]);
 	as_sweep_free(sw);
 }
@@ -275,8 +279,10 @@ main(int argc, char **argv)
 		}
 		printf("bench: %s = %s\n", name, eq + 1);
 	}
-	speed_bench(sc);
+	double single_s = speed_bench(sc);
+
 	copy_bench(sc);
+	plant_bench(single_s);
 	accuracy_check(sc);
 	if (!quick)
 		campaign_bench(sc);
