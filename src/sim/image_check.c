@@ -343,11 +343,14 @@ ck_seq(ck *c, const seq *q)
 	       ck_flag(c, "sequence ended", q->ended) ||
 	       ck_flag(c, "sequence success", q->success) ||
 	       ck_flag(c, "sequence blow-through", q->blow) ||
+	       ck_flag(c, "sequence on gas", q->on_gas) ||
+	       ck_flag(c, "sequence changeover waiting", q->changeover_wait) ||
 	       ck_opt(c, "sequence fuel-on speed time", q->t_fo_speed) ||
 	       ck_opt(c, "sequence fuel-on time", q->t_fuel_on) ||
 	       ck_opt(c, "sequence gas time", q->t_gas) ||
 	       ck_opt(c, "sequence gas charge time", q->t_gas_charge) ||
 	       ck_opt(c, "sequence ignition time", q->t_ignition) ||
+	       ck_opt(c, "sequence changeover time", q->t_changeover) ||
 	       ck_str(c, "sequence reason", q->reason, sizeof q->reason) ?
 	       -1 : 0;
 }

@@ -91,6 +91,8 @@ static void e_state_inf(as_sim *s) { s->y[Y_OMEGA] = INFINITY; }
 static void e_ny(as_sim *s) { s->ny = RK_MAX_DIM + 8; }
 static void e_yb(as_sim *s) { s->yb = 30; }
 static void e_seq_state(as_sim *s) { s->seq.state = 42; }
+static void e_seq_on_gas(as_sim *s) { s->seq.on_gas = 3; }
+static void e_seq_changeover(as_sim *s) { s->seq.t_changeover = INFINITY; }
 static void e_seq_reason(as_sim *s)
 {
 	memset(s->seq.reason, 'r', sizeof s->seq.reason);
@@ -136,6 +138,8 @@ static const struct {
 	{ "state size", e_ny, "state size is 40 (allowed " },
 	{ "receiver index", e_yb, "index of the receiver apart is 30 (allowed 0 .. 0)" },
 	{ "sequence state", e_seq_state, "sequence state is 42 (allowed 0 .. 7)" },
+	{ "sequence on gas", e_seq_on_gas, "sequence on gas is 3" },
+	{ "sequence changeover", e_seq_changeover, "sequence changeover time" },
 	{ "sequence reason", e_seq_reason, "sequence reason has no end" },
 	{ "controller behind", e_ctl_behind, "controller's next sample (s) is " },
 	{ "notch", e_notch, "notch sections is 9 (allowed 0 .. 3)" },
