@@ -206,6 +206,9 @@ run: all
 # (fuzz/gen_dict.c), the seeds from scenarios/ and tests/
 # (tools/fuzz-corpus.sh).
 FUZZ_S ?= 60
+# empty: a seed of libFuzzer's own each run; N: the same mutations each run
+# (CI's short step, tools/fuzz-run.sh)
+FUZZ_SEED ?=
 FUZZ_TARGETS := scenario catalogue units cmdline script frame share_line \
 	journal shard exercise snap
 FUZZ_COMMON_OBJ := $(B)/fuzz/fuzz_util.o
@@ -245,7 +248,7 @@ fuzz:
 
 fuzz-run: fuzz-build
 	sh tools/fuzz-corpus.sh $(B)/corpus $(FUZZ_TARGETS)
-	sh tools/fuzz-run.sh $(B) $(FUZZ_S) $(FUZZ_TARGETS)
+	FUZZ_SEED=$(FUZZ_SEED) sh tools/fuzz-run.sh $(B) $(FUZZ_S) $(FUZZ_TARGETS)
 
 unit: $(UNIT_BIN)
 

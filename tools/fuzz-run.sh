@@ -4,6 +4,11 @@
 # it ran and how many edges it covered.  A finding (crash, leak, sanitizer
 # report, timeout, out of memory) leaves its input in
 # BUILD/findings/NAME/ and the log's end on the output, and fails.
+# With FUZZ_SEED set in the environment every target draws its mutations
+# from that seed: CI does, so that its few seconds are a prefix of what a
+# longer run with the same seed tried (a slower machine runs fewer of the
+# same inputs, not others), and a finding there is one found here first.
+# Without it libFuzzer picks a seed of its own each run, to explore.
 # Usage: sh tools/fuzz-run.sh BUILD SECONDS NAME...
 b=$1
 secs=$2
@@ -14,7 +19,8 @@ for name; do
 	mkdir -p "$b/findings/$name"
 	log=$b/log/$name.log
 	# stdin is /dev/null: nothing a target runs may wait on a terminal
-	"$b/fuzz/fuzz_$name" -max_total_time="$secs" -timeout=25 \
+	"$b/fuzz/fuzz_$name" ${FUZZ_SEED:+-seed="$FUZZ_SEED"} \
+		-max_total_time="$secs" -timeout=25 \
 		-rss_limit_mb=2048 -print_final_stats=1 -dict="$b/airstart.dict" \
 		-artifact_prefix="$b/findings/$name/" "$b/corpus/$name" \
 		</dev/null >"$log" 2>&1

@@ -40,6 +40,8 @@
 #ifndef AS_MODEL_CRANK_TABLE_H
 #define AS_MODEL_CRANK_TABLE_H
 
+#include <math.h>
+
 #include "model/params.h"
 #include "model/kinematics.h"
 
@@ -48,6 +50,8 @@
 #define CT_GRID_MAX 616
 #define CT_NODES_MAX (CT_GRID_MAX + 1)      /* nodes over [0, 2 pi] */
 #define CT_HALF_MAX (CT_GRID_MAX / 2 + 1)   /* nodes over [0, pi] */
+/* intervals past which an angle is folded before its cast (ct_locate) */
+#define CT_U_MAX 4.0e15
 #define CT_TOL 1e-9                          /* relative, see above */
 #define CT_MIRROR 0x8000u
 
@@ -124,8 +128,17 @@ static inline void
 ct_locate(const crank_table *t, double phi, ct_at *at)
 {
 	double u = phi * t->per_rad, x, x2, x3, y, y2, y3, g0;
-	long k = (long)u;
 	double h = t->h, hh = 0.5 * h * h;
+	long k;
+
+	/* A trial stage of a diverging step, or a crafted image, can hand
+	 * over an angle whose interval count does not fit a long (a cast
+	 * past it is undefined): past 2^52 intervals the angle has no
+	 * fraction left anyway, so fold it into one revolution pair first.
+	 * A NaN reads as angle 0; the step that made it is rejected. */
+	if (!(fabs(u) < CT_U_MAX))
+		u = isfinite(u) ? fmod(u, 2.0 * t->grid) : 0.0;
+	k = (long)u;
 
 	if ((double)k > u)   /* truncation went up for u < 0 */
 		k--;

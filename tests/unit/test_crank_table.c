@@ -286,6 +286,45 @@ test_piston_eval_extremes(void **state)
 	check_against_exact(&p, 13u);
 }
 
+/* An angle whose interval count a long cannot hold (a diverging trial
+ * stage, a crafted image: the snapshot fuzzer found 1.8e22 intervals) is
+ * folded into a revolution pair before the cast; the terms stay the
+ * table's, finite and inside the range of one revolution, and a NaN reads
+ * as angle 0.  At 2^60 rad every double is a whole multiple of 4 pi's
+ * intervals' size, so the folded angle is exact to the grid's interval. */
+static void
+test_huge_angles_fold(void **state)
+{
+	as_params p;
+	double v, h, w, s2, s3, v0, h0, w0, s20, s30;
+	const double huge[] = { 1.5e20, -1.5e20, 1e300, -1e300, 0x1p60 };
+
+	(void)state;
+	params_defaults(&p);
+	engine_model_init(&EM, &p);
+	crank_table_at(&EM.tab, 0.0, &v0, &h0, &w0, &s20, &s30);
+	for (size_t i = 0; i < sizeof huge / sizeof huge[0]; i++) {
+		crank_table_at(&EM.tab, huge[i], &v, &h, &w, &s2, &s3);
+		assert_true(isfinite(v) && isfinite(h) && isfinite(w));
+		assert_true(isfinite(s2) && isfinite(s3));
+		assert_true(v > 0.0 && w > 0.0 && s2 >= 0.0);
+	}
+	crank_table_at(&EM.tab, NAN, &v, &h, &w, &s2, &s3);
+	assert_rel(v, v0, 1e-15);
+	assert_rel(w, w0, 1e-15);
+	crank_table_at(&EM.tab, INFINITY, &v, &h, &w, &s2, &s3);
+	assert_rel(v, v0, 1e-15);
+	/* below the fold nothing changes: a long run's angle, 1e6 rad,
+	 * is the table's at that angle */
+	crank_table_at(&EM.tab, 1e6, &v, &h, &w, &s2, &s3);
+	{
+		double ex[9];
+
+		crank_table_exact(&EM.g, EM.kappa, 1e6, ex);
+		assert_rel(v, ex[0], 1e-8);
+	}
+}
+
 int
 main(void)
 {
@@ -296,6 +335,7 @@ main(void)
 		cmocka_unit_test(test_fallback_is_exact),
 		cmocka_unit_test(test_piston_eval_nominal),
 		cmocka_unit_test(test_piston_eval_extremes),
+		cmocka_unit_test(test_huge_angles_fold),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
