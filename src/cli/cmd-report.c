@@ -348,6 +348,47 @@ rep_expect_campaign(cmd_ctx *ctx, int argc, char **argv, int op)
 	                argc > 4 ? argv[4] : "", v, *unit ? " " : "", unit);
 }
 
+/* expect STUDY.FIELD OP VALUE [UNIT]: a figure a study stored in the
+ * session's answers (answers.h), in its unit. */
+static int
+rep_expect_answer(cmd_ctx *ctx, int argc, char **argv, int op)
+{
+	const char *name = argv[1];
+	const answer_study *study = answers_study_of(name);
+	const ses_answer *a = answers_find(&ctx->ses.answers, name);
+	double want;
+	int st;
+
+	if (a == NULL) {
+		size_t n = strlen(study->prefix);
+		int have = 0;
+
+		for (int64_t i = 0; i < ctx->ses.answers.n; i++)
+			if (strncmp(ctx->ses.answers.a[i].name, name, n) == 0)
+				have = 1;
+		if (!have)
+			return ctx_error(ctx, "expect: no answer '%s' yet: run "
+			                 "'%s' first", name, study->command);
+		return ctx_error(ctx, "expect: '%s' has no answer '%s'; "
+		                 "'answers %s' lists them", study->command,
+		                 name + n + 1, study->prefix);
+	}
+	if ((st = rep_expected_number(ctx, argc, argv, a->unit, &want)) !=
+	    CMD_OK)
+		return st;
+	if (isnan(a->value))
+		return ctx_fail(ctx, "expect failed: %s %s %s%s%s (%s not "
+		                "reached)", name, argv[2], argv[3],
+		                argc > 4 ? " " : "", argc > 4 ? argv[4] : "",
+		                name);
+	if (rep_compare(op, a->value, want))
+		return CMD_OK;
+	return ctx_fail(ctx, "expect failed: %s %s %s%s%s (actual %.6g%s%s)",
+	                name, argv[2], argv[3], argc > 4 ? " " : "",
+	                argc > 4 ? argv[4] : "", a->value,
+	                a->unit[0] ? " " : "", a->unit);
+}
+
 static int
 rep_expect(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -377,6 +418,8 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_fail(ctx, "expect failed: %s %s %s (actual %.1f "
 		                "points)", name, argv[2], argv[3], v);
 	}
+	if (answers_study_of(name) != NULL)
+		return rep_expect_answer(ctx, argc, argv, op);
 	for (unit = NULL, i = 0; i < as_metric_count_all(); i++)
 		if (strcmp(as_metric_name(i), name) == 0)
 			unit = as_metric_unit(i);

@@ -66,6 +66,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_runs_entry,
 	&cmd_debrief_entry,
 	&cmd_expect_entry,
+	&cmd_answers_entry,
 	&cmd_trace_entry,
 	&cmd_plot_entry,
 	&cmd_freeze_entry,

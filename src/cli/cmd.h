@@ -56,7 +56,8 @@ extern const cmd_entry cmd_load_entry, cmd_set_entry, cmd_show_entry,
 	cmd_params_entry;
 extern const cmd_entry cmd_start_entry, cmd_run_entry, cmd_stop_entry,
 	cmd_status_entry, cmd_events_entry;
-extern const cmd_entry cmd_report_entry, cmd_expect_entry;
+extern const cmd_entry cmd_report_entry, cmd_expect_entry,
+	cmd_answers_entry;                              /* cmd-answers.c */
 extern const cmd_entry cmd_trace_entry;
 extern const cmd_entry cmd_plot_entry;                     /* cmd-plot.c */
 extern const cmd_entry cmd_campaign_entry, cmd_compare_entry,

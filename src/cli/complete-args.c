@@ -292,12 +292,25 @@ cpl_args_expect(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	static const char *const ops[] = { "==", "!=", "<", "<=", ">", ">=",
 	                                   NULL };
 
+	(void)w;
+	if (nw == 1) {
+		cpl_metrics(c);
+		/* the studies' stored answers, as they are now */
+		for (int64_t i = 0; i < ctx->ses.answers.n; i++)
+			cpl_add(c, ctx->ses.answers.a[i].name);
+	} else if (nw == 2) {
+		cpl_words(c, ops);
+	}
+}
+
+void
+cpl_args_answers(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
 	(void)ctx;
 	(void)w;
 	if (nw == 1)
-		cpl_metrics(c);
-	else if (nw == 2)
-		cpl_words(c, ops);
+		for (const answer_study *s = answer_studies; s->prefix; s++)
+			cpl_add(c, s->prefix);
 }
 
 void

@@ -39,6 +39,7 @@ void cpl_args_help(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_run(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_step(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_expect(cpl *, const cmd_ctx *, int, char **);
+void cpl_args_answers(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_plot(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_sensitivity(cpl *, const cmd_ctx *, int, char **);
 void cpl_args_options(cpl *, const cmd_ctx *, int, char **);

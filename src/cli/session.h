@@ -17,6 +17,7 @@
 
 #include "airstart/scenario.h"
 #include "airstart/sim.h"
+#include "cli/answers.h"
 #include "cli/exercise.h"
 
 /* A campaign's count, kept for `expect campaign.NAME' (cmd-campaign.c
@@ -52,6 +53,8 @@ typedef struct cmd_session {
 	ctx_campaign campaigns[CTX_CAMPAIGNS];
 	cmd_exercise ex;        /* the exercise and its assessment: one
 	                           plain value */
+	ses_answers answers;    /* what the studies answered, by name, for
+	                           `expect' (answers.h); a plain value */
 } cmd_session;
 
 /* *out a copy of *in that owns its own: the scenarios copied, the

@@ -36,7 +36,8 @@ _Static_assert(sizeof(cmd_session) ==
                SES_SIZE(sc) + SES_SIZE(loaded) + SES_SIZE(sim) +
                SES_SIZE(runs) + SES_SIZE(plant) + SES_SIZE(plant_sel) +
                SES_SIZE(events_shown) +
-               SES_SIZE(ncampaigns) + SES_SIZE(campaigns) + SES_SIZE(ex),
+               SES_SIZE(ncampaigns) + SES_SIZE(campaigns) + SES_SIZE(ex) +
+               SES_SIZE(answers),
                "cmd_session has a field the snapshot file does not write "
                "(or padding): give it a record here");
 
@@ -218,7 +219,8 @@ write_snap(FILE *fp, const void *ud)
 	if (s->ses.plant != NULL && write_plant(fp, &s->ses) != 0)
 		return -1;
 	if (put_rec(fp, "CAMP", s->ses.campaigns, sizeof s->ses.campaigns) != 0 ||
-	    put_rec(fp, "EXER", &s->ses.ex, sizeof s->ses.ex) != 0)
+	    put_rec(fp, "EXER", &s->ses.ex, sizeof s->ses.ex) != 0 ||
+	    put_rec(fp, "ANSW", &s->ses.answers, sizeof s->ses.answers) != 0)
 		return -1;
 	return put_rec(fp, "END.", NULL, 0);
 }
@@ -462,6 +464,11 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 		} else if (strcmp(tag, "EXER") == 0 && n == sizeof out->ses.ex) {
 			memcpy(&out->ses.ex, p, n);
 			if (exercise_valid(&out->ses.ex, why, sizeof why) != 0)
+				goto bad;
+		} else if (strcmp(tag, "ANSW") == 0 &&
+		           n == sizeof out->ses.answers) {
+			memcpy(&out->ses.answers, p, n);
+			if (answers_valid(&out->ses.answers, why, sizeof why) != 0)
 				goto bad;
 		} else if (strcmp(tag, "END.") == 0) {
 			ended = 1;
