@@ -20,8 +20,9 @@ DESTDIR ?=
 CC ?= cc
 PKG_CONFIG ?= pkg-config
 
+# (python3: the REPL tests craft files and fake servers with it)
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux libxml2-utils
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils python3
 # only the targets that use them ask for these (CI installs every one), so
 # that building and testing airstart needs no compiler besides gcc
 MEMCHECK_PACKAGES = valgrind
