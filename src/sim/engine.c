@@ -405,7 +405,11 @@ sim_apply(as_sim *s, unsigned act)
 		/* a blow-through is no start: no outcome, no attempt */
 		if (s->seq.success)
 			s->repurge = 0;
-		if (s->seq.success)
+		if (s->seq.success && p->engine_fuel == AS_ENGINE_DIESEL)
+			sim_log(s, AS_EV_BLOW_END, "%s after %.2f rev",
+			        s->seq.reason,
+			        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI));
+		else if (s->seq.success)
 			sim_log(s, AS_EV_BLOW_END, "%s after %.2f rev, manifold gas "
 			        "%.2f %%LEL", s->seq.reason,
 			        (s->y[Y_PHI] - s->phi0) / (2.0 * M_PI),

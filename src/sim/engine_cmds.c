@@ -78,11 +78,19 @@ as_sim_blow_through(as_sim *s, char *err, size_t errlen)
 	s->m.bottle_end_bar = s->m.bottle_start_bar;
 	airplant_figures_open(s);
 	s->phi_blow = s->phi0 + s->p.purge_revs;
-	sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at least "
-	        "%.3g rev and until below %.3g %%LEL; bottle %.2f bar, "
-	        "manifold %.2f %%LEL", s->p.purge_revs / (2.0 * M_PI),
-	        s->p.purge_until_lel * 100.0, s->m.bottle_start_bar,
-	        s->gas / s->p.lel * 100.0);
+	/* a diesel has no gas in its manifold: its blow-through turns the
+	 * engine on air to clear the cylinders, for the revolutions alone */
+	if (s->p.engine_fuel == AS_ENGINE_DIESEL)
+		sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no fuel, "
+		        "%.3g rev; bottle %.2f bar",
+		        s->p.purge_revs / (2.0 * M_PI), s->m.bottle_start_bar);
+	else
+		sim_log(s, AS_EV_BLOW_START, "blow-through: on air, no gas, at "
+		        "least %.3g rev and until below %.3g %%LEL; bottle %.2f "
+		        "bar, manifold %.2f %%LEL",
+		        s->p.purge_revs / (2.0 * M_PI),
+		        s->p.purge_until_lel * 100.0, s->m.bottle_start_bar,
+		        s->gas / s->p.lel * 100.0);
 	sim_apply(s, seq_feed(&s->seq, &s->p, SEQ_START, s->t, 0.0, NULL));
 	s->seq.blow = 1;
 	blow_check(s);   /* nothing asked for: done at once */
