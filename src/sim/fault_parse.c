@@ -15,6 +15,7 @@
 #include "airstart/params.h"
 #include "airstart/physics.h"
 #include "airstart/words.h"
+#include "sim/faults.h"
 
 #define FP_MAX_WORDS 80   /* a condition of 8 atoms takes some 40 */
 #define FP_TEXT_MAX 512
@@ -502,6 +503,52 @@ as_fault_parse(const char *text, int cylinders, double now, as_fault *out,
 	if (fp_trigger(&p, &f, now) != 0)
 		return -1;
 	if (as_fault_check(&f, cylinders, err, errlen) != 0)
+		return -1;
+	*out = f;
+	return 0;
+}
+
+/* The trigger's values as a fault's are checked (faults.c checks an
+ * engine's against its clock too). */
+static int
+fp_trigger_check(fp_words *p, const as_fault *f)
+{
+	if (!(f->duration >= 0.0 && f->duration <= 1e6))
+		return fp_fail(p, "duration %g s is out of range; allowed 0 .. "
+		               "1e+06 s", f->duration);
+	if ((f->trigger == AS_TRIG_AT || f->trigger == AS_TRIG_ON) &&
+	    !(f->at >= 0.0 && f->at <= 1e6))
+		return fp_fail(p, "%s %g s is out of range; allowed 0 .. 1e+06 s",
+		               f->trigger == AS_TRIG_AT ? "time" : "delay", f->at);
+	if (f->trigger == AS_TRIG_WHEN)
+		return faults_when_check(&f->when, p->err, p->errlen);
+	return 0;
+}
+
+int
+fault_parse_trigger(const char *text, double now, as_fault *out, char *err,
+                    size_t errlen)
+{
+	fp_words p;
+	as_fault f;
+	char *s, *save = NULL;
+
+	memset(&p, 0, sizeof p);
+	p.err = err;
+	p.errlen = errlen;
+	if (strlen(text) >= sizeof p.buf)
+		return fp_fail(&p, "a fault of at most %d characters",
+		               FP_TEXT_MAX - 1);
+	strcpy(p.buf, text);
+	for (s = strtok_r(p.buf, " \t\r\n", &save); s != NULL;
+	     s = strtok_r(NULL, " \t\r\n", &save)) {
+		if (p.n == FP_MAX_WORDS)
+			return fp_fail(&p, "too many words in a fault");
+		p.w[p.n++] = s;
+	}
+	memset(&f, 0, sizeof f);
+	f.trigger = AS_TRIG_NOW;
+	if (fp_trigger(&p, &f, now) != 0 || fp_trigger_check(&p, &f) != 0)
 		return -1;
 	*out = f;
 	return 0;

@@ -101,6 +101,13 @@ double faults_next_time(const struct as_sim *s);
  * arms the faults waiting for it and looks at the conditions again. */
 void faults_on_event(struct as_sim *s, as_event_kind k);
 
+/* fault_parse.c: the trigger words alone ("at 2 s", "on fuel-on + 1 s for
+ * 3 s", "when bottle < 20 bar every"; "" is now) into out's trigger, at,
+ * on, when and duration (the rest zero), checked as a fault's trigger
+ * is, "after T" counted from now.  0, or -1 with why. */
+int fault_parse_trigger(const char *text, double now, as_fault *out,
+                        char *err, size_t errlen);
+
 /* fault_when.c: condition triggers.  faults_watch looks at every fault
  * waiting on a condition and arms (or, 'every' and active, marks to apply
  * again) the ones whose condition has just turned true; faults_fire

@@ -258,15 +258,22 @@ as_plant_sim(const as_plant *p, int i)
 	return i >= 0 && i < p->d->ne ? p->sim[i] : NULL;
 }
 
-/* The receivers engine i draws on, as one: kg, K, m^3. */
+/* The receivers engine i draws on, as one: kg, K, m^3 (those isolated
+ * left out: plant_faults.c; none open, the manifold's air at the room's
+ * pressure in the volume of its receivers). */
 static void
 group_of(const as_plant *p, int i, double *m, double *temp, double *v)
 {
+	unsigned draws = plant_faults_draws(p, i);
 	double mt = 0.0;
 
 	*m = *v = 0.0;
+	if (draws == 0) {
+		plant_faults_dead_group(p, i, m, temp, v);
+		return;
+	}
 	for (int r = 0; r < p->d->nr; r++)
-		if (p->d->eng[i].draws & (1u << r)) {
+		if (draws & (1u << r)) {
 			*m += p->r[r].m;
 			mt += p->r[r].m * p->r[r].temp;
 			*v += p->d->rcv[r].volume;
@@ -303,6 +310,11 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 		s = make_sim(p, i, &b, p->sim[i], err, errlen);
 		if (s == NULL)
 			return -1;
+		if (plant_faults_engine_made(p, i, s, why, sizeof why) != 0) {
+			as_sim_free(s);
+			snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
+			return -1;
+		}
 		if (p->coupled)
 			plant_seam_boundary(s, m, temp, v);
 		as_sim_free(p->sim[i]);
@@ -365,6 +377,10 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	double gm[AS_PLANT_MAX_ENGINES];
 	char e2[400];
 
+	/* a fault that changes what the engines draw on makes the last
+	 * interval's draws no guide to this one's */
+	if (plant_faults_step(p))
+		p->prev_dt = 0.0;
 	for (int i = 0; i < d->ne; i++) {
 		double m, temp, v, a0, bm;
 		group_of(p, i, &m, &temp, &v);
@@ -390,12 +406,16 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	/* the draws summed in the order of the names */
 	for (int k = 0; k < d->ne; k++) {
 		int i = p->order[k];
+		unsigned draws = plant_faults_draws(p, i);
 		for (int r = 0; r < d->nr; r++)
-			if (d->eng[i].draws & (1u << r))
+			if (draws & (1u << r))
 				out[r] += drawn[i] * (p->r[r].m / gm[i]);
+		if (draws == 0)   /* the manifold's own air (plant_faults.c) */
+			p->books.receivers_lost += drawn[i];
 		p->books.starters += air[i];
 		p->books.leaks += drawn[i] - air[i];
 	}
+	plant_faults_leaks(p, dt, out);
 	plant_compressors(p, dt, in);
 	for (int r = 0; r < d->nr; r++) {
 		p->books.receivers_lost += out[r];
@@ -421,7 +441,7 @@ as_plant_run(as_plant *p, double seconds, char *err, size_t errlen)
 		return st;
 	}
 	while (p->t < end - T_EPS) {
-		double dt = fmin(p->d->sync, end - p->t);
+		double dt = plant_faults_dt(p, fmin(p->d->sync, end - p->t));
 		as_status st = interval(p, dt, err, errlen);
 		if (st != AS_OK)
 			return st;
@@ -463,7 +483,8 @@ as_plant_run_outcome(as_plant *p, char *err, size_t errlen)
 			snprintf(err, errlen, "no outcome within %g s", AS_RUN_MAX_S);
 			return AS_ERR_STATE;
 		}
-		as_status st = interval(p, p->d->sync, err, errlen);
+		as_status st = interval(p, plant_faults_dt(p, p->d->sync), err,
+		                        errlen);
 		if (st != AS_OK)
 			return st;
 	}

@@ -20,11 +20,18 @@ plant_compressors(as_plant *p, double dt, double *in)
 	for (int c = 0; c < d->nc; c++) {
 		const as_plant_compressor *cp = &d->cmp[c];
 		double q = cp->rate * p->rho_atm * dt, vol = 0.0;
+		/* a failed compressor charges nothing, and none charges an
+		 * isolated receiver (plant_faults.c) */
+		unsigned charges = plant_faults_charges(p, c);
 		int low = 0, all_full = 1;
 
+		if (charges == 0) {
+			p->comp_on[c] = 0;
+			continue;
+		}
 		for (int r = 0; r < d->nr; r++) {
 			double pg;
-			if (!(cp->charges & (1u << r)))
+			if (!(charges & (1u << r)))
 				continue;
 			as_plant_receiver_state(p, r, &pg, NULL, NULL);
 			if (pg < cp->cut_in)
@@ -43,10 +50,10 @@ plant_compressors(as_plant *p, double dt, double *in)
 		if (!p->comp_on[c])
 			continue;
 		for (int r = 0; r < d->nr; r++)
-			if ((cp->charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
+			if ((charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
 				vol += d->rcv[r].volume;
 		for (int r = 0; r < d->nr; r++)
-			if ((cp->charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
+			if ((charges & (1u << r)) && !(p->comp_full[c] & (1u << r)))
 				in[r] += q * d->rcv[r].volume / vol;
 	}
 }

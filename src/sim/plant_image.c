@@ -116,7 +116,7 @@ plain_valid(const struct as_plant *q, const as_plant_desc *d, char *why,
 		snprintf(why, len, "the air's constants");
 		return -1;
 	}
-	return 0;
+	return plant_faults_valid(&q->faults, d, q->t, why, len);
 }
 
 as_plant *

@@ -8,6 +8,7 @@
 #include "airstart/plant.h"
 #include "airstart/rules.h"
 #include "model/params.h"
+#include "sim/plant_faults.h"
 
 struct as_plant_desc {
 	char name[64];
@@ -54,6 +55,7 @@ struct as_plant {
 	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];
 	double r_gas, kappa, p_atm, rho_atm;
 	as_plant_books books;
+	plant_faults faults;      /* plant_faults.c */
 };
 
 /* plant_air.c: the compressors' switches and their air into each

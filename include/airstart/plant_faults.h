@@ -1,0 +1,109 @@
+/*
+ * plant_faults.h - the instructor's malfunctions of a plant: a fault of
+ * one engine (any fault `inject' takes, landing in that engine's own
+ * fault table only), and the plant's own: a receiver isolated (its valve
+ * stuck shut: no engine draws on it, no compressor charges it), a
+ * receiver leaking (kg/s to the room), a compressor failed (it delivers
+ * nothing).
+ *
+ * An engine's fault is prepared for every start of that engine and
+ * follows the engine's own triggers and clock (s since its start button),
+ * as a single engine's does.  A fault of the plant's air is a state of
+ * the plant: its triggers read the plant's clock (as_plant_time), "now"
+ * acts at once and stays until cleared (or for D), "on EVENT" waits for
+ * the event in any engine's log, and a condition reads the plant's time,
+ * the receiver's own pressure (bottle; for a compressor the lowest of the
+ * receivers it charges) and events; the plant looks at them once per
+ * synchronisation interval and lands on an "at" time exactly.
+ *
+ * Ids are the plant's (1, 2, ... in order of adding), one sequence for
+ * every kind.  Every function that can fail returns -1 with one message
+ * in err and changes nothing.
+ */
+#ifndef AIRSTART_PLANT_FAULTS_H
+#define AIRSTART_PLANT_FAULTS_H
+
+#include <stddef.h>
+#include "airstart/plant.h"
+#include "airstart/sim.h"
+
+#define AS_PLANT_MAX_FAULTS 32
+
+typedef enum as_plant_part {
+	AS_PP_ENGINE = 0,
+	AS_PP_RECEIVER,
+	AS_PP_COMPRESSOR
+} as_plant_part;
+
+typedef enum as_plant_fault_kind {
+	AS_PF_ENGINE = 0,    /* the engine's fault f */
+	AS_PF_ISOLATED,      /* a receiver's valve stuck shut */
+	AS_PF_LEAK,          /* a receiver leaks f.value kg/s */
+	AS_PF_FAILED         /* a compressor delivers nothing */
+} as_plant_fault_kind;
+
+/* A receiver leak's allowed rate, kg/s (0.5 kg/s empties a 2 m3
+ * receiver at 30 bar in some two minutes). */
+#define AS_PLANT_LEAK_MIN 1e-4
+#define AS_PLANT_LEAK_MAX 0.5
+
+typedef struct as_plant_fault {
+	as_plant_part part;
+	int index;           /* the engine, receiver or compressor, file order */
+	as_plant_fault_kind kind;
+	as_fault f;          /* the engine's fault; for the plant's own, its
+	                        trigger and duration (and a leak's kg/s in
+	                        value) */
+} as_plant_fault;
+
+typedef struct as_plant_fault_info {
+	int id;
+	as_plant_fault pf;
+	/* the plant's own: its state on the plant's clock (s); an engine's:
+	 * its state in that engine's start, or, with in_start 0, waiting
+	 * for the engine's next start */
+	int in_start;
+	as_fault_state state;
+	double t_due;        /* SCHEDULED at / ARMED; NAN: awaits its event */
+	double t_applied;    /* ACTIVE; NAN otherwise */
+	double t_clear;      /* ACTIVE: removal time; INFINITY: until cleared */
+	double leaked;       /* kg a leak has let out */
+} as_plant_fault_info;
+
+/* "receiver R1 isolated [WHEN] [for D]", "receiver R2 leak RATE [WHEN]",
+ * "compressor C1 failed [WHEN]": the plant's own fault, names
+ * case-insensitive, WHEN as `inject' takes it (speed and revs belong to
+ * an engine: refused).  0, or -1 with what is wrong and what is
+ * allowed (a did-you-mean for a name). */
+int as_plant_fault_parse(const as_plant *p, const char *text,
+                         as_plant_fault *out, char *err, size_t errlen);
+/* The engine's fault in `inject' words for engine i (its cylinders, "after"
+ * from its clock now). */
+int as_plant_engine_fault_parse(const as_plant *p, int i, const char *text,
+                                as_plant_fault *out, char *err,
+                                size_t errlen);
+/* Add it: an engine's goes to that engine's start (not yet pressed, or
+ * under way and its time not past) and to each later start of it; the
+ * plant's own are refused in a plant of one engine (it runs its engine's
+ * own air plant).  Its id, or -1 with why. */
+int as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
+                       size_t errlen);
+/* Remove fault id (-1: all, with every engine's faults in its start),
+ * its effect undone now.  The number removed, or -1 when no such id. */
+int as_plant_fault_clear(as_plant *p, int id, char *err, size_t errlen);
+int as_plant_fault_count(const as_plant *p);
+/* The i-th (0-based, in id order); -1 out of range. */
+int as_plant_fault_at(const as_plant *p, int i, as_plant_fault_info *out);
+/* "isolated", "leak 0.05 kg/s", "failed", or the engine's fault's words. */
+void as_plant_fault_describe(const as_plant_fault *pf, char *buf,
+                             size_t len);
+/* The name of the part it acts on ("G2", "R1", "C1"). */
+const char *as_plant_fault_part_name(const as_plant *p,
+                                     const as_plant_fault *pf);
+
+/* What acts now on the plant's air. */
+int as_plant_receiver_isolated(const as_plant *p, int r);
+double as_plant_receiver_leak(const as_plant *p, int r);  /* kg/s set */
+int as_plant_compressor_failed(const as_plant *p, int c);
+
+#endif

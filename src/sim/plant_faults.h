@@ -1,0 +1,63 @@
+/*
+ * plant_faults.h - the plant's fault table inside struct as_plant (plain
+ * data: a copy or an image of the plant carries it) and the hooks through
+ * which the plant's clock (plant.c) and its air (plant_air.c) see it.
+ */
+#ifndef AS_SIM_PLANT_FAULTS_H
+#define AS_SIM_PLANT_FAULTS_H
+
+#include "airstart/plant_faults.h"
+
+typedef struct plant_fslot {
+	int id;
+	as_plant_fault pf;
+	/* the plant's own (an engine's lives in its engine's table) */
+	as_fault_state state;
+	double t_due, t_applied, t_clear;   /* s on the plant's clock */
+	double leaked;           /* kg */
+	unsigned ev_logged;      /* bit k: event k logged since it was added
+	                            (or last applied) */
+	int cond_prev;           /* a condition as last seen */
+	int fired;               /* times applied */
+} plant_fslot;
+
+typedef struct plant_faults {
+	int n, next_id;          /* next_id 0: not yet chosen */
+	plant_fslot slot[AS_PLANT_MAX_FAULTS];
+	/* events of each engine's log already looked at */
+	int ev_seen[AS_PLANT_MAX_ENGINES];
+} plant_faults;
+
+struct as_plant;
+
+/* Apply what is due at the plant's time, remove what expired, after the
+ * engines' new events; 1 when what acts on the air changed. */
+int plant_faults_step(struct as_plant *p);
+/* The interval dt cut short at the next time a fault applies or
+ * expires. */
+double plant_faults_dt(const struct as_plant *p, double dt);
+/* The receivers engine i draws on now (its manifold less the isolated). */
+unsigned plant_faults_draws(const struct as_plant *p, int i);
+/* The receivers compressor c charges now; 0 when it has failed. */
+unsigned plant_faults_charges(const struct as_plant *p, int c);
+/* The leaks' kg over dt added to out[r] (and to the books' leaks). */
+void plant_faults_leaks(struct as_plant *p, double dt, double *out);
+/* Engine i was made afresh as s (its start button): its faults put in s
+ * and its event log read from the beginning.  0, or -1 with why. */
+int plant_faults_engine_made(struct as_plant *p, int i, as_sim *s,
+                             char *err, size_t errlen);
+/* Engine i with every receiver it draws on isolated: the manifold behind
+ * the shut valves, its receivers' volume at the room's pressure (kg, K,
+ * m^3). */
+void plant_faults_dead_group(const struct as_plant *p, int i, double *m,
+                             double *temp, double *v);
+/* Engine i's cylinders (its scenario's engine.cylinders). */
+struct as_plant_desc;
+int plant_desc_cylinders(const struct as_plant_desc *d, int i);
+/* The table read back from an image is sound for description d: 0, or
+ * -1 with why. */
+struct as_plant_desc;
+int plant_faults_valid(const plant_faults *t, const struct as_plant_desc *d,
+                       double now, char *why, size_t len);
+
+#endif
