@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/cmd-plant-fault.h"
 
 static int flt_inject(cmd_ctx *, int, char **);
 static int flt_faults(cmd_ctx *, int, char **);
@@ -155,7 +156,7 @@ flt_mode_need(const as_fault *f)
 
 /* Say so when the fault is moot in the scenario's mode. */
 static void
-flt_mode_note(cmd_ctx *ctx, const as_fault *f)
+flt_mode_note(cmd_ctx *ctx, const as_scenario *sc, const as_fault *f)
 {
 	char mode[32] = "";
 	unsigned need = flt_mode_need(f);
@@ -163,7 +164,7 @@ flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 
 	if (need == 0)
 		return;
-	as_scenario_format(ctx->ses.sc, "control.mode", mode, sizeof mode);
+	as_scenario_format(sc, "control.mode", mode, sizeof mode);
 	has = as_mode_flags(mode);
 	if (has >= 0 && ((unsigned)has & need) == 0)
 		ctx_info(ctx, "note: control.mode %s does not %s; the fault has "
@@ -209,6 +210,10 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->trainee_view)
 		return ctx_error(ctx, "inject: the trainee's view cannot inject "
 		                 "faults; 'view instructor' first");
+	/* a plant: the fault is one engine's, or the plant's own air's */
+	if (ctx->ses.plant != NULL)
+		return plant_fault_inject(ctx, argc, argv, flt_parse_error,
+		                          flt_mode_note);
 	if (strcmp(argv[1], "crank-angle") == 0)
 		return flt_crank_angle(ctx, argc, argv);
 	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
@@ -259,7 +264,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 		ctx->ses.events_shown = as_sim_event_count(ctx->ses.sim);
 	else if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
-	flt_mode_note(ctx, &f);
+	flt_mode_note(ctx, ctx->ses.sc, &f);
 	return CMD_OK;
 }
 
@@ -319,6 +324,8 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_fault_list(ctx);
 	for (i = 0; i < n; i++) {
 		id = as_scenario_fault_at(ctx->ses.sc, i, &f);
 		if (exercise_fault_hidden(ctx, id)) {
@@ -370,6 +377,8 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "clear: '%s' is not a fault id; "
 			                 "'faults' lists them", a);
 	}
+	if (ctx->ses.plant != NULL)
+		return plant_fault_clear(ctx, id);
 	in_sim = ctx->ses.sim != NULL && (id == -1 ?
 	         as_sim_fault_count(ctx->ses.sim) > 0 :
 	         as_sim_fault_find(ctx->ses.sim, (int)id, &fi) == 0);

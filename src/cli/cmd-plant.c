@@ -15,6 +15,8 @@
 
 #include "airstart/params.h"
 #include "airstart/plant.h"
+#include "airstart/plant_faults.h"
+#include "cli/cmd-plant-fault.h"
 #include "cli/complete_impl.h"
 
 static int pl_plant(cmd_ctx *, int, char **);
@@ -170,6 +172,7 @@ int
 plant_cmd_status(cmd_ctx *ctx)
 {
 	const as_plant_desc *d = desc(ctx);
+	char acting[512];
 
 	for (int i = 0; i < as_plant_desc_engines(d); i++) {
 		const as_sim *s = as_plant_sim(ctx->ses.plant, i);
@@ -184,6 +187,9 @@ plant_cmd_status(cmd_ctx *ctx)
 		           fuel_word(smp.state), i == ctx->ses.plant_sel ? "  *" : "");
 	}
 	ctx_printf(ctx, "t = %.3f s\n", as_plant_time(ctx->ses.plant));
+	plant_fault_acting(ctx->ses.plant, acting, sizeof acting);
+	if (acting[0] != '\0' && !ctx->trainee_view)
+		ctx_printf(ctx, "faults acting: %s\n", acting);
 	return CMD_OK;
 }
 
@@ -194,10 +200,21 @@ plant_cmd_air(cmd_ctx *ctx)
 
 	for (int r = 0; r < as_plant_desc_receivers(d); r++) {
 		double pg, t, m;
+		char fault[64] = "";
 		as_plant_receiver_state(ctx->ses.plant, r, &pg, &t, &m);
+		/* the plant's faults are symptoms a trainee may see: a shut
+		 * valve, a falling gauge */
+		if (as_plant_receiver_isolated(ctx->ses.plant, r))
+			snprintf(fault, sizeof fault, "  isolated");
+		if (as_plant_receiver_leak(ctx->ses.plant, r) > 0 &&
+		    !ctx->trainee_view)
+			snprintf(fault + strlen(fault), sizeof fault - strlen(fault),
+			         "  leak %g kg/s",
+			         as_plant_receiver_leak(ctx->ses.plant, r));
 		ctx_printf(ctx, "receiver %-4s %5.2f m3  %6.2f bar  %6.1f K  %7.2f "
-		           "kg\n", as_plant_desc_receiver(d, r)->name,
-		           as_plant_desc_receiver(d, r)->volume, pg / 1e5, t, m);
+		           "kg%s\n", as_plant_desc_receiver(d, r)->name,
+		           as_plant_desc_receiver(d, r)->volume, pg / 1e5, t, m,
+		           fault);
 	}
 	for (int c = 0; c < as_plant_desc_compressors(d); c++) {
 		const as_plant_compressor *cp = as_plant_desc_compressor(d, c);
@@ -210,6 +227,7 @@ plant_cmd_air(cmd_ctx *ctx)
 		ctx_printf(ctx, "compressor %-4s %5.1f m3/h  cut-in %5.2f bar  "
 		           "cut-out %5.2f bar  %s  charges %s\n", cp->name,
 		           cp->rate * 3600.0, cp->cut_in / 1e5, cp->cut_out / 1e5,
+		           as_plant_compressor_failed(ctx->ses.plant, c) ? "failed" :
 		           as_plant_compressor_running(ctx->ses.plant, c) ? "running" :
 		           "stopped", list);
 	}

@@ -16,6 +16,7 @@
 #include "airstart/sensitivity.h"
 #include "airstart/sim.h"
 #include "cli/cmd.h"
+#include "cli/cmd-plant-fault.h"
 #include "cli/plot-cmd.h"
 
 static int
@@ -91,6 +92,8 @@ cpl_args_inject(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 
 	int i;
 
+	if (plant_fault_complete(c, ctx, nw, w))
+		return;
 	if (nw == 1) {
 		for (i = 0; i < as_fault_word_count(); i++)
 			cpl_add(c, as_fault_word_at(i)->name);

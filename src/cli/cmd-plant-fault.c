@@ -1,0 +1,346 @@
+/*
+ * cmd-plant-fault.c - `inject', `faults' and `clear' while a plant is
+ * loaded: an engine's fault for one engine ("inject misfire 3 engine G2";
+ * without the engine words, the engine `engine NAME' chose), and the
+ * plant's own ("inject receiver R1 isolated", "inject receiver R2 leak
+ * 0.05 kg/s", "inject compressor C1 failed").  The plant keeps and
+ * decides them (src/sim/plant_faults.c); this file reads the words and
+ * shows the table.
+ */
+#include "cli/cmd.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+#include "airstart/params.h"
+#include "airstart/plant.h"
+#include "airstart/plant_faults.h"
+#include "airstart/words.h"
+#include "cli/cmd-plant-fault.h"
+#include "cli/complete_impl.h"
+
+static const char *const pf_state_names[] = { "scheduled", "armed", "active" };
+
+static const as_plant_desc *
+pf_desc(const cmd_ctx *ctx)
+{
+	return as_plant_desc_of(ctx->ses.plant);
+}
+
+/* The engine named, or -1 after an error with the nearest name and the
+ * engines there are. */
+static int
+pf_engine(cmd_ctx *ctx, const char *name)
+{
+	const as_plant_desc *d = pf_desc(ctx);
+	char names[AS_PLANT_MAX_ENGINES * (AS_PLANT_NAME_MAX + 2)] = "";
+	int i = as_plant_desc_find(d, name), best = 0, bd = 1 << 30;
+
+	if (i >= 0)
+		return i;
+	for (int k = 0; k < as_plant_desc_engines(d); k++) {
+		const char *nm = as_plant_desc_engine(d, k)->name;
+		int dist = as_edit_distance(name, nm);
+		if (dist < bd) {
+			bd = dist;
+			best = k;
+		}
+		strcat(names, k ? ", " : "");
+		strcat(names, nm);
+	}
+	if (bd <= 2)
+		ctx_error(ctx, "inject: no engine '%s' in plant %s; did you mean "
+		          "'%s'? (its engines: %s)", name, as_plant_desc_name(d),
+		          as_plant_desc_engine(d, best)->name, names);
+	else
+		ctx_error(ctx, "inject: no engine '%s' in plant %s; its engines: "
+		          "%s", name, as_plant_desc_name(d), names);
+	return -1;
+}
+
+/* When a fault applies: its trigger in words, "" for now. */
+static void
+pf_trigger(const as_fault *f, const char *now, char *buf, size_t len)
+{
+	char trig[560] = "", dur[48] = "";
+
+	if (f->duration > 0)
+		snprintf(dur, sizeof dur, " for %g s", f->duration);
+	if (f->trigger == AS_TRIG_NOW)
+		snprintf(buf, len, "%s%s", now, dur);
+	else {
+		as_fault_trigger_format(f, trig, sizeof trig);
+		snprintf(buf, len, "%s%s", trig, dur);
+	}
+}
+
+/* The plant's own: "R1: fault #2: isolated, now (t = 0.000 s), until
+ * cleared". */
+static int
+pf_inject_air(cmd_ctx *ctx, const char *text)
+{
+	as_plant_fault pf;
+	char err[600], what[96], when[640], now[64];
+	int id;
+
+	if (as_plant_fault_parse(ctx->ses.plant, text, &pf, err,
+	                         sizeof err) != 0)
+		return ctx_error(ctx, "inject: %s", err);
+	if ((id = as_plant_fault_add(ctx->ses.plant, &pf, err,
+	                             sizeof err)) < 0)
+		return ctx_error(ctx, "inject %s: %s", text, err);
+	as_plant_fault_describe(&pf, what, sizeof what);
+	snprintf(now, sizeof now, "now (plant t = %.3f s)",
+	         as_plant_time(ctx->ses.plant));
+	pf_trigger(&pf.f, now, when, sizeof when);
+	ctx_info(ctx, "%s: fault #%d: %s, %s%s\n",
+	         as_plant_fault_part_name(ctx->ses.plant, &pf), id, what, when,
+	         pf.f.duration > 0 ? "" : ", until cleared");
+	return CMD_OK;
+}
+
+/* The words "engine NAME" taken out of argv (the last pair, wherever
+ * it stands after the fault's kind): the engine's index, the chosen
+ * engine's without them, or -1 after an error. */
+static int
+pf_take_engine(cmd_ctx *ctx, int *argc, char **argv)
+{
+	for (int j = *argc - 1; j >= 2; j--) {
+		int i;
+		if (strcmp(argv[j], "engine") != 0)
+			continue;
+		if (j + 1 >= *argc) {
+			ctx_error(ctx, "inject: engine which? e.g. inject misfire 3 "
+			          "engine %s", as_plant_desc_engine(pf_desc(ctx), 0)
+			          ->name);
+			return -1;
+		}
+		if ((i = pf_engine(ctx, argv[j + 1])) < 0)
+			return -1;
+		for (int k = j; k + 2 < *argc; k++)
+			argv[k] = argv[k + 2];
+		*argc -= 2;
+		return i;
+	}
+	return (int)ctx->ses.plant_sel;
+}
+
+int
+plant_fault_inject(cmd_ctx *ctx, int argc, char **argv, flt_error_fn perr,
+                   flt_note_fn note)
+{
+	as_plant_fault pf;
+	char text[512], err[600], what[96], when[640];
+	const char *name;
+	int i, id;
+
+	if (strcmp(argv[1], "receiver") == 0 || strcmp(argv[1], "compressor") == 0) {
+		if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
+			return ctx_error(ctx, "inject: the fault is too long");
+		return pf_inject_air(ctx, text);
+	}
+	if (strcmp(argv[1], "crank-angle") == 0)
+		return ctx_error(ctx, "inject crank-angle: with a plant, each "
+		                 "engine's crank angle is its scenario's "
+		                 "engine.crank_angle (the plant file's set lines)");
+	if ((i = pf_take_engine(ctx, &argc, argv)) < 0)
+		return CMD_ERROR;
+	name = as_plant_desc_engine(pf_desc(ctx), i)->name;
+	if (argc < 2 || cmd_join(argc, argv, 1, text, sizeof text) != 0)
+		return ctx_error(ctx, "inject: the fault is too long");
+	if (as_plant_engine_fault_parse(ctx->ses.plant, i, text, &pf, err,
+	                                sizeof err) != 0)
+		return perr(ctx, argv[1], err);
+	if ((id = as_plant_fault_add(ctx->ses.plant, &pf, err, sizeof err)) < 0)
+		return ctx_error(ctx, "inject %s: %s", argv[1], err);
+	as_fault_describe(&pf.f, what, sizeof what);
+	pf_trigger(&pf.f, "from the start button", when, sizeof when);
+	ctx_info(ctx, "%s: fault #%d prepared: %s, %s, in every start of %s\n",
+	         name, id, what, when, name);
+	note(ctx, as_plant_desc_scenario(pf_desc(ctx), i), &pf.f);
+	return CMD_OK;
+}
+
+/* When a fault acts, from its state: as the single engine's list says. */
+static void
+pf_when(const as_plant_fault_info *fi, char *buf, size_t len)
+{
+	char dur[48] = "";
+
+	if (fi->pf.f.duration > 0)
+		snprintf(dur, sizeof dur, " for %g s", fi->pf.f.duration);
+	if (fi->state == AS_FAULT_ACTIVE && isfinite(fi->t_clear))
+		snprintf(buf, len, "since %.3f s, until %.3f s", fi->t_applied,
+		         fi->t_clear);
+	else if (fi->state == AS_FAULT_ACTIVE)
+		snprintf(buf, len, "since %.3f s", fi->t_applied);
+	else if (fi->state == AS_FAULT_ARMED)
+		snprintf(buf, len, "due at %.3f s%s", fi->t_due, dur);
+	else
+		pf_trigger(&fi->pf.f, "from the start button", buf, len);
+}
+
+static void
+pf_list_one(cmd_ctx *ctx, const as_plant_fault_info *fi)
+{
+	const as_plant *p = ctx->ses.plant;
+	char what[96], when[700], leaked[48] = "";
+	const char *state;
+
+	as_plant_fault_describe(&fi->pf, what, sizeof what);
+	if (fi->pf.part != AS_PP_ENGINE) {
+		state = pf_state_names[fi->state];
+		pf_when(fi, when, sizeof when);
+		if (fi->pf.kind == AS_PF_LEAK && fi->leaked > 0)
+			snprintf(leaked, sizeof leaked, "; %.3f kg let out",
+			         fi->leaked);
+		if (fi->state != AS_FAULT_ACTIVE && fi->pf.f.trigger == AS_TRIG_AT)
+			snprintf(when, sizeof when, "at %.3f s (the plant's clock)",
+			         fi->t_due);
+	} else {
+		const as_sim *s = as_plant_sim(p, fi->pf.index);
+		int started = as_sim_metrics(s)->started;
+		pf_trigger(&fi->pf.f, "from the start button", when, sizeof when);
+		state = "prepared";
+		if (started && fi->in_start) {
+			state = pf_state_names[fi->state];
+			pf_when(fi, when, sizeof when);
+		} else if (started) {
+			state = fi->pf.f.duration > 0 ? "expired" : "next";
+		}
+	}
+	ctx_printf(ctx, "%-4s #%-3d %-9s  %-36s  %s%s\n",
+	           as_plant_fault_part_name(p, &fi->pf), fi->id, state, what,
+	           when, leaked);
+}
+
+/* An engine's faults its own scenario gave it (not injected here). */
+static int
+pf_list_engine_own(cmd_ctx *ctx, int i)
+{
+	const as_sim *s = as_plant_sim(ctx->ses.plant, i);
+	as_plant_fault_info pi;
+	as_fault_info fi;
+	int shown = 0;
+
+	for (int k = 0; k < as_sim_fault_count(s); k++) {
+		char what[96];
+		int ours = 0;
+		as_sim_fault_at(s, k, &fi);
+		for (int j = 0; j < as_plant_fault_count(ctx->ses.plant); j++)
+			ours |= as_plant_fault_at(ctx->ses.plant, j, &pi) == fi.id &&
+			        pi.pf.part == AS_PP_ENGINE;
+		if (ours)
+			continue;
+		as_fault_describe(&fi.f, what, sizeof what);
+		ctx_printf(ctx, "%-4s #%-3d %-9s  %-36s  (from its scenario)\n",
+		           as_plant_desc_engine(pf_desc(ctx), i)->name, fi.id,
+		           pf_state_names[fi.state], what);
+		shown++;
+	}
+	return shown;
+}
+
+int
+plant_fault_list(cmd_ctx *ctx)
+{
+	as_plant_fault_info fi;
+	int n = as_plant_fault_count(ctx->ses.plant), shown = 0;
+
+	if (ctx->trainee_view && n > 0) {
+		ctx_printf(ctx, "%d fault%s of the plant hidden (the trainee's "
+		           "view)\n", n, n == 1 ? "" : "s");
+		return CMD_OK;
+	}
+	for (int i = 0; i < n; i++) {
+		as_plant_fault_at(ctx->ses.plant, i, &fi);
+		pf_list_one(ctx, &fi);
+		shown++;
+	}
+	for (int i = 0; i < as_plant_desc_engines(pf_desc(ctx)); i++)
+		shown += pf_list_engine_own(ctx, i);
+	if (shown == 0)
+		ctx_printf(ctx, "no faults\n");
+	return CMD_OK;
+}
+
+int
+plant_fault_clear(cmd_ctx *ctx, long id)
+{
+	char err[300];
+	int n = as_plant_fault_clear(ctx->ses.plant, (int)id, err, sizeof err);
+
+	if (n < 0)
+		return ctx_error(ctx, "%s", err);
+	if (!ctx->io.quiet)
+		ctx_info(ctx, "%d fault%s cleared\n", n, n == 1 ? "" : "s");
+	return CMD_OK;
+}
+
+/* "R1 isolated, R2 leak 0.05 kg/s, C1 failed": what acts on the plant's
+ * air now; "" when nothing does. */
+void
+plant_fault_acting(const as_plant *p, char *buf, size_t len)
+{
+	const as_plant_desc *d = as_plant_desc_of(p);
+	size_t o = 0;
+
+	buf[0] = '\0';
+	for (int r = 0; r < as_plant_desc_receivers(d) && o < len; r++) {
+		const char *nm = as_plant_desc_receiver(d, r)->name;
+		if (as_plant_receiver_isolated(p, r))
+			o += (size_t)snprintf(buf + o, len - o, "%s%s isolated",
+			                      o ? ", " : "", nm);
+		if (as_plant_receiver_leak(p, r) > 0 && o < len)
+			o += (size_t)snprintf(buf + o, len - o, "%s%s leak %g kg/s",
+			                      o ? ", " : "", nm,
+			                      as_plant_receiver_leak(p, r));
+	}
+	for (int c = 0; c < as_plant_desc_compressors(d) && o < len; c++)
+		if (as_plant_compressor_failed(p, c))
+			o += (size_t)snprintf(buf + o, len - o, "%s%s failed",
+			                      o ? ", " : "",
+			                      as_plant_desc_compressor(d, c)->name);
+}
+
+/* Completion of `inject' with a plant: the parts' words and names, the
+ * engines after "engine"; 1 when that is all there is to offer. */
+int
+plant_fault_complete(cpl *c, const cmd_ctx *ctx, int nw, char **w)
+{
+	static const char *const rk[] = { "isolated", "leak", NULL };
+	static const char *const ck[] = { "failed", NULL };
+	const as_plant_desc *d;
+
+	if (ctx->ses.plant == NULL)
+		return 0;
+	d = pf_desc(ctx);
+	if (nw == 1) {
+		cpl_add(c, "receiver");
+		cpl_add(c, "compressor");
+		return 0;
+	}
+	if (strcmp(w[nw - 1], "engine") == 0) {
+		plant_cpl_engines(c, ctx, 0);
+		return 1;
+	}
+	if (strcmp(w[1], "receiver") == 0 || strcmp(w[1], "compressor") == 0) {
+		int rcv = w[1][0] == 'r';
+		if (nw == 2)
+			for (int k = 0; k < (rcv ? as_plant_desc_receivers(d) :
+			                     as_plant_desc_compressors(d)); k++)
+				cpl_add(c, rcv ? as_plant_desc_receiver(d, k)->name :
+				        as_plant_desc_compressor(d, k)->name);
+		else if (nw == 3)
+			cpl_words(c, rcv ? rk : ck);
+		else
+			return 0;
+		return 1;
+	}
+	/* after the fault's own words, the engine it is for */
+	if (nw >= 3)
+		cpl_add(c, "engine");
+	return 0;
+}
