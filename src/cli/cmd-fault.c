@@ -20,7 +20,7 @@ static int flt_clear(cmd_ctx *, int, char **);
 const cmd_entry cmd_inject_entry = {
 	.flags = 0,
 	"inject", NULL, "faults", 1, -1,
-	"KIND ARGS [WHEN] [for T]",
+	"KIND ARGS [WHEN] [for T] [engine NAME]",
 	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
 	flt_inject,
 	cpl_args_inject, NULL
@@ -50,6 +50,22 @@ static const char *const flt_trigger_help[] = {
 	"Every start of every command (start, campaign, compare, size, sweep,",
 	"watch) arms the prepared faults at their triggers, timed from its own",
 	"start button; --no-faults leaves them out; save and load keep them.",
+	NULL
+};
+
+/* With a plant: the engine a fault is for, and the plant's own faults
+ * (cmd-plant-fault.c, src/sim/plant_faults.c). */
+static const char *const flt_plant_help[] = {
+	"With a plant loaded (plant FILE), 'engine NAME' after the fault names",
+	"the engine it is for (else the one 'engine' chose): it lands in that",
+	"engine's faults only, in each of its starts.  The receiver and",
+	"compressor faults are the plant's own: their WHEN reads the plant's",
+	"clock (status's t = ...), bottle is the receiver's pressure (for a",
+	"compressor the lowest it charges) and events are any engine's; speed",
+	"and revs are refused.  The plant looks at them every synchronisation",
+	"interval (plant.sync) and lands on an 'at' time exactly, e.g.",
+	"  inject misfire 3 engine G2",
+	"  inject receiver R1 isolated on fuel-on",
 	NULL
 };
 
@@ -415,6 +431,14 @@ cmd_fault_help(cmd_ctx *ctx)
 	           "torque\n(%s).\n", fb, tq);
 	for (int i = 0; flt_trigger_help[i] != NULL; i++)
 		ctx_printf(ctx, "%s\n", flt_trigger_help[i]);
+	cmd_help_item(ctx, 33, "receiver R isolated|leak RATE",
+	              "a plant's receiver: its valve stuck shut (no engine "
+	              "draws on it, no compressor charges it), or RATE kg/s to "
+	              "the room (0.0001 .. 0.5; g/s, kg/h)");
+	cmd_help_item(ctx, 33, "compressor C failed",
+	              "a plant's compressor delivers nothing");
+	for (int i = 0; flt_plant_help[i] != NULL; i++)
+		ctx_printf(ctx, "%s\n", flt_plant_help[i]);
 }
 
 const as_scenario *

@@ -175,6 +175,13 @@ engine_fault_acts_on_its_engine_only(void **state)
 		assert_int_equal(fault_events(as_plant_sim(b, i)), 0);
 		assert_true(same_kinds(as_plant_sim(a, i), as_plant_sim(b, i)));
 		assert_true(as_sim_metrics(as_plant_sim(b, i))->success);
+		/* the same start but for what G2's other draw did to the
+		 * receivers they share: 3e-8 of the air (measured) */
+		const as_metrics *ma = as_sim_metrics(as_plant_sim(a, i));
+		const as_metrics *mb = as_sim_metrics(as_plant_sim(b, i));
+		assert_rel(mb->t_end_s, ma->t_end_s, 1e-9);
+		assert_rel(mb->t_fuel_on_s, ma->t_fuel_on_s, 1e-9);
+		assert_rel(mb->air_used_kg, ma->air_used_kg, 1e-6);
 	}
 	as_plant_free(a);
 	as_plant_free(b);
