@@ -424,6 +424,24 @@ test_plant_engines(void **state)
 	expect_exactly("start a", "all");
 }
 
+/* With a plant loaded, inject offers its receivers and compressors, their
+ * faults, and after a fault the engine it is for and the engines' names. */
+static void
+test_plant_faults(void **state)
+{
+	(void)state;
+	assert_int_equal(script_run_string(&ctx, "plant "
+	                 "scenarios/plants/gensets-4.ini\n", "test"), 0);
+	expect_exactly("inject r", "receiver");
+	expect_exactly("inject receiver ", "R1 R2");
+	expect_exactly("inject receiver R1 ", "isolated leak");
+	expect_exactly("inject compressor ", "C1 C2");
+	expect_exactly("inject compressor C2 ", "failed");
+	expect_exactly("inject misfire 3 e", "engine");
+	expect_exactly("inject misfire 3 engine ", "G1 G2 G3 G4");
+	expect_exactly("inject misfire 3 at 2 s engine G", "G1 G2 G3 G4");
+}
+
 int
 main(void)
 {
@@ -437,6 +455,7 @@ main(void)
 		cmocka_unit_test(test_files),
 		cmocka_unit_test(test_common_prefix),
 		cmocka_unit_test(test_plant_engines),
+		cmocka_unit_test(test_plant_faults),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
