@@ -279,6 +279,28 @@ plant_fault_clear(cmd_ctx *ctx, long id)
 	return CMD_OK;
 }
 
+/* The plant's own faults that took effect since t0 (s on its clock), a
+ * line each: what a start or a run of the plant did to its air. */
+void
+plant_fault_news(cmd_ctx *ctx, double t0)
+{
+	as_plant_fault_info fi;
+	char what[96];
+
+	if (ctx->io.quiet || ctx->trainee_view)
+		return;
+	for (int i = 0; i < as_plant_fault_count(ctx->ses.plant); i++) {
+		as_plant_fault_at(ctx->ses.plant, i, &fi);
+		if (fi.pf.part == AS_PP_ENGINE || fi.state != AS_FAULT_ACTIVE ||
+		    !(fi.t_applied > t0))
+			continue;
+		as_plant_fault_describe(&fi.pf, what, sizeof what);
+		ctx_printf(ctx, "%s: fault #%d %s from %.3f s\n",
+		           as_plant_fault_part_name(ctx->ses.plant, &fi.pf), fi.id,
+		           what, fi.t_applied);
+	}
+}
+
 /* "R1 isolated, R2 leak 0.05 kg/s, C1 failed": what acts on the plant's
  * air now; "" when nothing does. */
 void

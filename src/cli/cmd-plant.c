@@ -244,6 +244,7 @@ plant_cmd_start(cmd_ctx *ctx, const char *which)
 	char err[600];
 	int lo = (int)ctx->ses.plant_sel, hi = lo + 1;
 	as_plant *p = as_plant_dup(ctx->ses.plant);
+	double t0 = as_plant_time(ctx->ses.plant);
 
 	if (p == NULL)
 		return ctx_error(ctx, "out of memory");
@@ -276,6 +277,7 @@ plant_cmd_start(cmd_ctx *ctx, const char *which)
 		           m->success ? "success" : "failure", m->t_end_s, m->reason,
 		           m->air_used_kg);
 	}
+	plant_fault_news(ctx, t0);
 	return CMD_OK;
 }
 
@@ -286,7 +288,7 @@ int
 plant_cmd_run(cmd_ctx *ctx, int argc, char **argv)
 {
 	char text[128] = "", err[600];
-	double secs;
+	double secs, t0;
 	as_plant *p;
 	as_status st;
 
@@ -304,6 +306,7 @@ plant_cmd_run(cmd_ctx *ctx, int argc, char **argv)
 		                 "most %g s", text, AS_RUN_MAX_S);
 	if ((p = as_plant_dup(ctx->ses.plant)) == NULL)
 		return ctx_error(ctx, "out of memory");
+	t0 = as_plant_time(p);
 	st = argc > 1 ? as_plant_run(p, secs, err, sizeof err) :
 	     as_plant_run_outcome(p, err, sizeof err);
 	if (st != AS_OK) {
@@ -312,5 +315,6 @@ plant_cmd_run(cmd_ctx *ctx, int argc, char **argv)
 	}
 	as_plant_free(ctx->ses.plant);
 	ctx->ses.plant = p;
+	plant_fault_news(ctx, t0);
 	return CMD_OK;
 }
