@@ -102,12 +102,12 @@ pf_inject_air(cmd_ctx *ctx, const char *text)
 }
 
 /* The words "engine NAME" taken out of argv (the last pair, wherever
- * it stands after the fault's kind): the engine's index, the chosen
- * engine's without them, or -1 after an error. */
+ * it stands: after the fault as a rule, before it as well): the engine's
+ * index, the chosen engine's without them, or -1 after an error. */
 static int
 pf_take_engine(cmd_ctx *ctx, int *argc, char **argv)
 {
-	for (int j = *argc - 1; j >= 2; j--) {
+	for (int j = *argc - 1; j >= 1; j--) {
 		int i;
 		if (strcmp(argv[j], "engine") != 0)
 			continue;
@@ -148,7 +148,10 @@ plant_fault_inject(cmd_ctx *ctx, int argc, char **argv, flt_error_fn perr,
 	if ((i = pf_take_engine(ctx, &argc, argv)) < 0)
 		return CMD_ERROR;
 	name = as_plant_desc_engine(pf_desc(ctx), i)->name;
-	if (argc < 2 || cmd_join(argc, argv, 1, text, sizeof text) != 0)
+	if (argc < 2)
+		return ctx_error(ctx, "usage: inject KIND ARGS [WHEN] [for T] "
+		                 "engine %s", name);
+	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
 		return ctx_error(ctx, "inject: the fault is too long");
 	if (as_plant_engine_fault_parse(ctx->ses.plant, i, text, &pf, err,
 	                                sizeof err) != 0)

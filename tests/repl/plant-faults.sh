@@ -25,7 +25,8 @@ done
 [ "$(grep '^G2  *success' "$tmp/ok")" != "$(grep '^G2  *success' "$tmp/g2")" ] || bad "G2's outcome did not move: $(grep '^G2 ' "$tmp/g2")"
 
 # without the words: the engine chosen; the words before a trigger too
-"$airstart" -c "plant $G; engine G3; inject friction 1.5; inject misfire 2 engine G4 at 1 s; faults" </dev/null >"$tmp/sel" 2>&1 || bad "inject on the chosen engine: $(cat "$tmp/sel")"
+"$airstart" -c "plant $G; engine G3; inject friction 1.5; inject misfire 2 engine G4 at 1 s; inject engine g1 starter-wear 0.8; faults" </dev/null >"$tmp/sel" 2>&1 || bad "inject on the chosen engine: $(cat "$tmp/sel")"
+grep -q '^G1: fault #3 prepared: starter-wear x0.8' "$tmp/sel" || bad "engine before the fault: $(cat "$tmp/sel")"
 grep -q '^G3: fault #1 prepared: friction all x1.5' "$tmp/sel" || bad "chosen engine: $(cat "$tmp/sel")"
 grep -q '^G4: fault #2 prepared: misfire 2, at 1 s' "$tmp/sel" || bad "engine before... : $(cat "$tmp/sel")"
 
@@ -61,6 +62,7 @@ check() {
 }
 check "inject misfire 3 engine G22" "inject: no engine 'G22' in plant gensets-4; did you mean 'G2'? (its engines: G1, G2, G3, G4)"
 check "inject misfire 3 engine" "inject: engine which?"
+check "inject engine G2" "usage: inject KIND ARGS [WHEN] [for T] engine G2"
 check "inject receiver R9 isolated" "no receiver 'R9' in plant gensets-4; did you mean 'R1'? (its receivers: R1, R2)"
 check "inject receiver R1 leak 1 kg/s" "receiver leak rate 1 kg/s is out of range; allowed 0.0001 .. 0.5 kg/s"
 check "inject compressor C1 stuck" "a compressor's fault is: failed"
