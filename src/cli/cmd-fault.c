@@ -20,7 +20,7 @@ static int flt_clear(cmd_ctx *, int, char **);
 const cmd_entry cmd_inject_entry = {
 	.flags = 0,
 	"inject", NULL, "faults", 1, -1,
-	"KIND ARGS [WHEN] [for T] [engine NAME]",
+	"KIND ARGS [WHEN] [for T]",
 	"prepare a fault for every start: now, at T, after T, on EVENT, when COND",
 	flt_inject,
 	cpl_args_inject, NULL
