@@ -423,6 +423,10 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	}
 	plant_receivers_step(p, out, in, dt);
 	p->t += dt;
+	/* and at its end, so that the plant stands as its faults say at
+	 * every time it stops at */
+	if (plant_faults_step(p))
+		p->prev_dt = 0.0;
 	return AS_OK;
 }
 

@@ -293,6 +293,44 @@ isolated_receiver_keeps_its_air(void **state)
 	as_plant_desc_free(d);
 }
 
+/* An engine whose only receiver is shut mid-start sees the manifold at
+ * the room's pressure: it stalls, its receiver keeps what was left at
+ * the valve's closing, and the books still close. */
+static void
+engine_cut_off_from_its_air(void **state)
+{
+	as_plant_books b;
+	(void)state;
+	as_plant_desc *d = separate_plant();
+	as_plant *p = new_ok(d);
+	double m0 = 0, m1 = 0, used = 0, at2;
+	char err[200];
+
+	for (int r = 0; r < 4; r++)
+		m0 += mass(p, r);
+	inject(p, -1, "receiver R1 isolated at 2 s");
+	for (int i = 0; i < 4; i++)
+		assert_int_equal(as_plant_start(p, i, err, sizeof err), 0);
+	assert_int_equal(as_plant_run(p, 2.0, err, sizeof err), AS_OK);
+	assert_near(as_plant_time(p), 2.0, 1e-12);
+	assert_true(as_plant_receiver_isolated(p, 0));
+	at2 = mass(p, 0);
+	assert_int_equal(as_plant_run_outcome(p, err, sizeof err), AS_OK);
+	assert_true(mass(p, 0) == at2);
+	assert_false(as_sim_metrics(as_plant_sim(p, 0))->success);
+	for (int i = 1; i < 4; i++)
+		assert_true(as_sim_metrics(as_plant_sim(p, i))->success);
+	for (int r = 0; r < 4; r++)
+		m1 += mass(p, r);
+	for (int i = 0; i < 4; i++)
+		used += as_sim_metrics(as_plant_sim(p, i))->air_used_kg;
+	as_plant_books_get(p, &b);
+	assert_rel(b.receivers_lost, b.starters + b.leaks, 1e-12);
+	assert_rel(m0 - m1, used, 1e-9);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
 /* 0.05 kg/s for 60 s is 3 kg; from 20 s on, 2 kg; for 10 s, 0.5 kg: the
  * receivers stay above the compressors' cut-in, so nothing else moves. */
 static void
@@ -531,6 +569,7 @@ main(void)
 		cmocka_unit_test(engine_fault_acts_on_its_engine_only),
 		cmocka_unit_test(engine_fault_in_every_start),
 		cmocka_unit_test(isolated_receiver_keeps_its_air),
+		cmocka_unit_test(engine_cut_off_from_its_air),
 		cmocka_unit_test(leaking_receiver_loses_at_its_rate),
 		cmocka_unit_test(failed_compressor_delivers_nothing),
 		cmocka_unit_test(triggers_on_the_plants_clock),
