@@ -202,9 +202,11 @@ plant_cmd_air(cmd_ctx *ctx)
 		double pg, t, m;
 		char fault[64] = "";
 		as_plant_receiver_state(ctx->ses.plant, r, &pg, &t, &m);
-		/* the plant's faults are symptoms a trainee may see: a shut
-		 * valve, a falling gauge */
-		if (as_plant_receiver_isolated(ctx->ses.plant, r))
+		/* the faults are causes, which the trainee's view hides: it
+		 * shows the gauges (a receiver that does not fall, a
+		 * compressor stopped) */
+		if (as_plant_receiver_isolated(ctx->ses.plant, r) &&
+		    !ctx->trainee_view)
 			snprintf(fault, sizeof fault, "  isolated");
 		if (as_plant_receiver_leak(ctx->ses.plant, r) > 0 &&
 		    !ctx->trainee_view)
@@ -227,7 +229,8 @@ plant_cmd_air(cmd_ctx *ctx)
 		ctx_printf(ctx, "compressor %-4s %5.1f m3/h  cut-in %5.2f bar  "
 		           "cut-out %5.2f bar  %s  charges %s\n", cp->name,
 		           cp->rate * 3600.0, cp->cut_in / 1e5, cp->cut_out / 1e5,
-		           as_plant_compressor_failed(ctx->ses.plant, c) ? "failed" :
+		           as_plant_compressor_failed(ctx->ses.plant, c) &&
+		           !ctx->trainee_view ? "failed" :
 		           as_plant_compressor_running(ctx->ses.plant, c) ? "running" :
 		           "stopped", list);
 	}

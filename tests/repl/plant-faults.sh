@@ -45,6 +45,12 @@ grep -q '^R1   #1   active     isolated' "$tmp/air" || bad "faults: $(cat "$tmp/
 grep -q '^2 faults cleared$' "$tmp/air" || bad "clear all: $(cat "$tmp/air")"
 [ "$(tail -n 1 "$tmp/air")" = "no faults" ] || bad "faults after clear all: $(tail -n 1 "$tmp/air")"
 
+# the trainee's view: the gauges, not the causes
+"$airstart" -q -c "plant $G; inject receiver R1 isolated; inject compressor C1 failed; view trainee; start all; air; status; faults" </dev/null >"$tmp/tr" 2>&1 || bad "trainee: $(cat "$tmp/tr")"
+grep -q 'isolated\|failed\|faults acting' "$tmp/tr" && bad "the trainee's view shows the causes: $(cat "$tmp/tr")"
+grep -q '^compressor C1 .* stopped  charges' "$tmp/tr" || bad "trainee's C1: $(cat "$tmp/tr")"
+grep -q '^2 faults of the plant hidden' "$tmp/tr" || bad "trainee's faults: $(cat "$tmp/tr")"
+
 # a leak at its rate: 0.05 kg/s for 60 s at rest is 3 kg (R2 from 67.95)
 "$airstart" -q -c "plant $G; inject receiver R2 leak 50 g/s; run 60 s; air; faults" </dev/null >"$tmp/leak" 2>&1 || bad "leak: $(cat "$tmp/leak")"
 grep -q '^receiver R2 .*  64.95 kg  leak 0.05 kg/s$' "$tmp/leak" || bad "leak: $(cat "$tmp/leak")"
