@@ -175,6 +175,14 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 			goto fail;
 		}
 		at += n;
+		/* the plant's faults have read no more of its log than it
+		 * holds */
+		if (p->faults.ev_seen[i] > as_sim_event_count(p->sim[i])) {
+			snprintf(err, errlen, "plant image: engine %s: the faults "
+			         "read %d events of its %d", d->eng[i].name,
+			         p->faults.ev_seen[i], as_sim_event_count(p->sim[i]));
+			goto fail;
+		}
 	}
 	if (at != end) {
 		snprintf(err, errlen, "plant image: %zu bytes after the last "

@@ -495,6 +495,12 @@ image_carries_the_faults(void **state)
 	memcpy(bad + at + offsetof(plant_faults, n), &many, sizeof many);
 	assert_null(as_plant_from_image(d, bad, n, err, sizeof err));
 	assert_non_null(strstr(err, "99 faults"));
+	/* more of G3's log read than it holds */
+	memcpy(bad, img, n);
+	memcpy(bad + at + offsetof(plant_faults, ev_seen) + 2 * sizeof(int),
+	       &many, sizeof many);
+	assert_null(as_plant_from_image(d, bad, n, err, sizeof err));
+	assert_non_null(strstr(err, "engine G3: the faults read 99 events"));
 	free(bad);
 	free(img);
 	as_plant_free(p);
