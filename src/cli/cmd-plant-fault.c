@@ -95,6 +95,12 @@ pf_inject_air(cmd_ctx *ctx, const char *text)
 	snprintf(now, sizeof now, "now (plant t = %.3f s)",
 	         as_plant_time(ctx->ses.plant));
 	pf_trigger(&pf.f, now, when, sizeof when);
+	if (pf.f.trigger == AS_TRIG_AT)
+		snprintf(when, sizeof when, "at %.3f s on the plant's clock",
+		         pf.f.at);
+	if (pf.f.trigger == AS_TRIG_AT && pf.f.duration > 0)
+		snprintf(when + strlen(when), sizeof when - strlen(when),
+		         " for %g s", pf.f.duration);
 	ctx_info(ctx, "%s: fault #%d: %s, %s%s\n",
 	         as_plant_fault_part_name(ctx->ses.plant, &pf), id, what, when,
 	         pf.f.duration > 0 ? "" : ", until cleared");

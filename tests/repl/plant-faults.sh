@@ -60,6 +60,7 @@ grep -q '^R2   #1   active     leak 0.05 kg/s .*since 0.000 s; 3.000 kg let out$
 "$airstart" -c "plant $G; inject receiver R1 isolated on fuel-on; inject receiver R2 leak 0.01 kg/s at 10 s; start all; run 20 s" </dev/null >"$tmp/news" 2>&1 || bad "triggers: $(cat "$tmp/news")"
 grep -q '^R1: fault #1 isolated from 4\.[23][0-9]* s$' "$tmp/news" || bad "isolated on fuel-on: $(cat "$tmp/news")"
 grep -q '^R2: fault #2 leak 0.01 kg/s from 10.000 s$' "$tmp/news" || bad "leak at 10 s: $(cat "$tmp/news")"
+grep -q "^R2: fault #2: leak 0.01 kg/s, at 10.000 s on the plant's clock, until cleared$" "$tmp/news" || bad "confirmation of at: $(cat "$tmp/news")"
 
 # bad words
 check() {
