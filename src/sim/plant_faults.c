@@ -3,7 +3,7 @@
  * each start of that engine (and handed to its as_sim, where its own
  * fault machinery decides them), and the plant's own (a receiver
  * isolated or leaking, a compressor failed) decided here on the plant's
- * clock, once per synchronisation interval.
+ * clock (their triggers: plant_fault_when.c).
  *
  * No heap, no global state: the table is plain data inside struct
  * as_plant, so a copy or an image of the plant carries it and goes on
@@ -79,8 +79,8 @@ check_air(const as_plant *p, const as_plant_fault *pf, char *err,
 	return 0;
 }
 
-static void
-activate(as_plant *p, plant_fslot *sl)
+void
+plant_fslot_activate(as_plant *p, plant_fslot *sl)
 {
 	sl->state = AS_FAULT_ACTIVE;
 	sl->fired++;
@@ -91,8 +91,8 @@ activate(as_plant *p, plant_fslot *sl)
 	sl->ev_logged = 0;
 }
 
-static void
-schedule(as_plant *p, plant_fslot *sl)
+void
+plant_fslot_schedule(as_plant *p, plant_fslot *sl)
 {
 	const as_fault *f = &sl->pf.f;
 
@@ -162,9 +162,9 @@ as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
 			return -1;
 		}
 	} else {
-		schedule(p, sl);
+		plant_fslot_schedule(p, sl);
 		if (pf->f.trigger == AS_TRIG_NOW)
-			activate(p, sl);
+			plant_fslot_activate(p, sl);
 		else if (pf->f.trigger == AS_TRIG_WHEN)
 			sl->cond_prev = 0;
 	}
@@ -173,8 +173,8 @@ as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
 	return sl->id;
 }
 
-static void
-remove_at(plant_faults *t, int k)
+void
+plant_fslot_remove(plant_faults *t, int k)
 {
 	memmove(&t->slot[k], &t->slot[k + 1],
 	        (size_t)(t->n - k - 1) * sizeof t->slot[0]);
@@ -214,7 +214,7 @@ as_plant_fault_clear(as_plant *p, int id, char *err, size_t errlen)
 		if (sl->pf.part == AS_PP_ENGINE &&
 		    as_sim_fault_find(p->sim[sl->pf.index], id, &fi) == 0)
 			as_sim_fault_clear(p->sim[sl->pf.index], id, NULL, 0);
-		remove_at(t, k);
+		plant_fslot_remove(t, k);
 		return 1;
 	}
 	snprintf(err, errlen, "no fault #%d in the plant; 'faults' lists them",
@@ -318,154 +318,6 @@ plant_faults_charges(const as_plant *p, int c)
 	if (as_plant_compressor_failed(p, c))
 		return 0;
 	return p->d->cmp[c].charges & ~isolated_mask(p);
-}
-
-/* What the condition of a plant's fault reads as "bottle": the
- * receiver's own gauge pressure, or the lowest a compressor charges. */
-static double
-bottle_of(const as_plant *p, const as_plant_fault *pf)
-{
-	double low = INFINITY, pg;
-
-	if (pf->part == AS_PP_RECEIVER) {
-		as_plant_receiver_state(p, pf->index, &pg, NULL, NULL);
-		return pg;
-	}
-	for (int r = 0; r < p->d->nr; r++)
-		if (p->d->cmp[pf->index].charges & (1u << r)) {
-			as_plant_receiver_state(p, r, &pg, NULL, NULL);
-			low = fmin(low, pg);
-		}
-	return low;
-}
-
-static int
-atom_holds(const as_plant *p, const plant_fslot *sl, const as_cond *c)
-{
-	double x;
-
-	if (c->var == AS_CV_EVENT)
-		return (sl->ev_logged >> c->ev) & 1u;
-	x = c->var == AS_CV_TIME ? p->t : bottle_of(p, &sl->pf);
-	switch (c->op) {
-	case AS_OP_LT: return x < c->value;
-	case AS_OP_GT: return x > c->value;
-	case AS_OP_LE: return x <= c->value;
-	default: return x >= c->value;
-	}
-}
-
-/* An or of and-groups, as the engine's conditions read. */
-static int
-cond_holds(const as_plant *p, const plant_fslot *sl)
-{
-	const as_fault_when *w = &sl->pf.f.when;
-	int any = 0, group = 1;
-
-	for (int k = 0; k < w->n; k++) {
-		if (k > 0 && w->atom[k].or_before) {
-			any |= group;
-			group = 1;
-		}
-		group &= atom_holds(p, sl, &w->atom[k]);
-	}
-	return any | group;
-}
-
-/* The engines' events logged since last looked at: the faults waiting
- * for one arm (on EVENT + DELAY: due that long after the event, on the
- * plant's clock) and the conditions remember it. */
-static void
-read_events(as_plant *p)
-{
-	plant_faults *t = tab(p);
-
-	for (int i = 0; i < p->d->ne; i++) {
-		int n = as_sim_event_count(p->sim[i]);
-
-		for (; t->ev_seen[i] < n; t->ev_seen[i]++) {
-			const as_event *e = as_sim_event_at(p->sim[i], t->ev_seen[i]);
-			for (int k = 0; k < t->n; k++) {
-				plant_fslot *sl = &t->slot[k];
-				if (sl->pf.part == AS_PP_ENGINE)
-					continue;
-				sl->ev_logged |= 1u << e->kind;
-				if (sl->pf.f.trigger == AS_TRIG_ON &&
-				    sl->state == AS_FAULT_SCHEDULED &&
-				    e->kind == sl->pf.f.on) {
-					sl->state = AS_FAULT_ARMED;
-					sl->t_due = p->t0[i] + e->t + sl->pf.f.at;
-				}
-			}
-		}
-	}
-}
-
-/* One fault of the plant's own at the plant's time: 1 when it changed
- * what acts; *gone when it expired for good. */
-static int
-step_one(as_plant *p, plant_fslot *sl, int *gone)
-{
-	const as_fault *f = &sl->pf.f;
-	int was = sl->state == AS_FAULT_ACTIVE, now;
-
-	*gone = 0;
-	if (sl->state == AS_FAULT_ACTIVE && sl->t_clear <= p->t + T_EPS) {
-		if (f->trigger == AS_TRIG_WHEN && f->when.every) {
-			schedule(p, sl);
-			sl->cond_prev = cond_holds(p, sl);
-		} else {
-			*gone = 1;
-		}
-		return 1;
-	}
-	if (f->trigger == AS_TRIG_WHEN) {
-		now = cond_holds(p, sl);
-		if (now && !sl->cond_prev &&
-		    (sl->state != AS_FAULT_ACTIVE || f->when.every) &&
-		    (sl->fired == 0 || f->when.every))
-			activate(p, sl);
-		sl->cond_prev = now;
-	} else if ((sl->state == AS_FAULT_SCHEDULED ||
-	            sl->state == AS_FAULT_ARMED) && isfinite(sl->t_due) &&
-	           sl->t_due <= p->t + T_EPS) {
-		activate(p, sl);
-	}
-	return was != (sl->state == AS_FAULT_ACTIVE);
-}
-
-int
-plant_faults_step(as_plant *p)
-{
-	plant_faults *t = tab(p);
-	int changed = 0, gone;
-
-	if (t->n == 0)
-		return 0;
-	read_events(p);
-	for (int k = 0; k < t->n; k++) {
-		if (t->slot[k].pf.part == AS_PP_ENGINE)
-			continue;
-		changed |= step_one(p, &t->slot[k], &gone);
-		if (gone)
-			remove_at(t, k--);
-	}
-	return changed;
-}
-
-double
-plant_faults_dt(const as_plant *p, double dt)
-{
-	const plant_faults *t = ctab(p);
-
-	for (int k = 0; k < t->n; k++) {
-		const plant_fslot *sl = &t->slot[k];
-		double at = sl->state == AS_FAULT_ACTIVE ? sl->t_clear : sl->t_due;
-		if (sl->pf.part != AS_PP_ENGINE && isfinite(at) &&
-		    at > p->t + T_EPS && at < p->t + dt)
-			dt = at - p->t;
-	}
-	return dt;
 }
 
 /* A leak fades out over the receiver's last 0.2 bar, so that it never

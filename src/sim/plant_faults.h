@@ -51,6 +51,11 @@ int plant_faults_engine_made(struct as_plant *p, int i, as_sim *s,
  * m^3). */
 void plant_faults_dead_group(const struct as_plant *p, int i, double *m,
                              double *temp, double *v);
+/* plant_faults.c, for plant_fault_when.c: a slot of the plant's own
+ * applied now, scheduled at its trigger afresh, removed (k-th). */
+void plant_fslot_activate(struct as_plant *p, plant_fslot *sl);
+void plant_fslot_schedule(struct as_plant *p, plant_fslot *sl);
+void plant_fslot_remove(plant_faults *t, int k);
 /* Engine i's cylinders (its scenario's engine.cylinders). */
 struct as_plant_desc;
 int plant_desc_cylinders(const struct as_plant_desc *d, int i);
