@@ -116,7 +116,7 @@ plain_valid(const struct as_plant *q, const as_plant_desc *d, char *why,
 		snprintf(why, len, "the air's constants");
 		return -1;
 	}
-	return 0;
+	return plant_faults_valid(&q->faults, d, q->t, why, len);
 }
 
 as_plant *
@@ -175,6 +175,14 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 			goto fail;
 		}
 		at += n;
+		/* the plant's faults have read no more of its log than it
+		 * holds */
+		if (p->faults.ev_seen[i] > as_sim_event_count(p->sim[i])) {
+			snprintf(err, errlen, "plant image: engine %s: the faults "
+			         "read %d events of its %d", d->eng[i].name,
+			         p->faults.ev_seen[i], as_sim_event_count(p->sim[i]));
+			goto fail;
+		}
 	}
 	if (at != end) {
 		snprintf(err, errlen, "plant image: %zu bytes after the last "
