@@ -128,6 +128,9 @@ as_plant *as_plant_from_image(const as_plant_desc *d, const void *img,
 /* Press engine i's start button (the interlocks as the button asks
  * them).  0, or -1 with why. */
 int as_plant_start(as_plant *p, int i, char *err, size_t errlen);
+/* Blow engine i's manifold through on air (as_sim_blow_through), made
+ * afresh as the start button makes it.  0, or -1 with why. */
+int as_plant_blow_through(as_plant *p, int i, char *err, size_t errlen);
 /* Advance the whole plant by seconds. */
 as_status as_plant_run(as_plant *p, double seconds, char *err,
                        size_t errlen);

@@ -316,6 +316,40 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 	return 0;
 }
 
+/* The blow-through as the start button makes it: the engine made afresh
+ * on the bottle it stands on when time has run on it, its clock from
+ * here (the PMS's retry after a failed ignition, plant_pms.c). */
+int
+as_plant_blow_through(as_plant *p, int i, char *err, size_t errlen)
+{
+	char why[300];
+	double m = 0.0, temp = 0.0, v = 0.0;
+
+	if (i < 0 || i >= p->d->ne) {
+		snprintf(err, errlen, "no engine %d in the plant", i + 1);
+		return -1;
+	}
+	if (p->coupled)
+		group_of(p, i, &m, &temp, &v);
+	if (plant_seam_time(p->sim[i]) > 0.0) {
+		as_bottle b;
+		as_sim *s;
+		as_sim_bottle(p->sim[i], 1, &b);
+		if ((s = make_sim(p, i, &b, p->sim[i], err, errlen)) == NULL)
+			return -1;
+		as_sim_free(p->sim[i]);
+		p->sim[i] = s;
+		p->t0[i] = p->t;
+	}
+	if (p->coupled)
+		plant_seam_boundary(p->sim[i], m, temp, v);
+	if (as_sim_blow_through(p->sim[i], why, sizeof why) != 0) {
+		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
+		return -1;
+	}
+	return 0;
+}
+
 /* Run engine s on until its clock reads t (a run by time may stop early
  * at an outcome: then it is asked again). */
 static as_status

@@ -139,6 +139,18 @@ as_plant_desc_rules(const as_plant_desc *d)
 	return &d->rules;
 }
 
+/* The same sequence: every field, the standby engines in order. */
+static int
+pms_same(const as_pms *a, const as_pms *b)
+{
+	return a->nstandby == b->nstandby && a->mode == b->mode &&
+	       a->delay == b->delay && a->on_failure == b->on_failure &&
+	       a->attempts == b->attempts && a->needed == b->needed &&
+	       a->interval == b->interval &&
+	       memcmp(a->standby, b->standby,
+	              sizeof a->standby[0] * (size_t)a->nstandby) == 0;
+}
+
 int
 as_plant_desc_same(const as_plant_desc *a, const as_plant_desc *b)
 {
@@ -146,7 +158,7 @@ as_plant_desc_same(const as_plant_desc *a, const as_plant_desc *b)
 	    a->sync != b->sync || strcmp(a->name, b->name) != 0 ||
 	    memcmp(a->rcv, b->rcv, sizeof a->rcv[0] * (size_t)a->nr) != 0 ||
 	    memcmp(a->cmp, b->cmp, sizeof a->cmp[0] * (size_t)a->nc) != 0 ||
-	    !rules_same(&a->rules, &b->rules))
+	    !rules_same(&a->rules, &b->rules) || !pms_same(&a->pms, &b->pms))
 		return 0;
 	for (int i = 0; i < a->ne; i++) {
 		const as_plant_engine *x = &a->eng[i], *y = &b->eng[i];
@@ -201,6 +213,33 @@ put_scenario(FILE *fp, const as_plant_desc *d, const as_plant_engine *e,
 		fprintf(fp, "scenario = %s\n", real);
 }
 
+/* [pms], when it says anything the defaults do not. */
+static void
+put_pms(FILE *fp, const as_plant_desc *d)
+{
+	const as_pms *m = &d->pms;
+	as_pms def;
+
+	as_pms_default(d, &def);
+	def.needed = def.nstandby;
+	if (pms_same(m, &def))
+		return;
+	/* no standby engine: none given and no generator set, which the
+	 * defaults say again on reading */
+	fprintf(fp, "\n[pms]\n");
+	if (m->nstandby > 0) {
+		fprintf(fp, "standby =");
+		for (int k = 0; k < m->nstandby; k++)
+			fprintf(fp, " %s", d->eng[m->standby[k]].name);
+		fprintf(fp, "\nneeded = %d\n", m->needed);
+	}
+	fprintf(fp, "mode = %s\n", as_pms_mode_name(m->mode));
+	put_qty(fp, "delay", AS_QTY_TIME, "s", m->delay);
+	fprintf(fp, "on_failure = %s\nattempts = %d\n",
+	        as_pms_on_failure_name(m->on_failure), m->attempts);
+	put_qty(fp, "interval", AS_QTY_TIME, "s", m->interval);
+}
+
 static void
 write_text(FILE *fp, const as_plant_desc *d, const char *dir)
 {
@@ -232,6 +271,7 @@ write_text(FILE *fp, const as_plant_desc *d, const char *dir)
 		for (int k = 0; k < e->nsets; k++)
 			fprintf(fp, "set = %s\n", e->sets[k]);
 	}
+	put_pms(fp, d);
 	if (!rules_default(&d->rules)) {
 		char *t = rules_text(&d->rules);
 

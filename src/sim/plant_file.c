@@ -1,6 +1,6 @@
 /*
  * plant_file.c - reading a plant file: [plant], [receiver NAME],
- * [compressor NAME] and [engine NAME] sections in the scenario format's
+ * [compressor NAME], [engine NAME] and [pms] sections in the scenario format's
  * conventions (a ` # comment' anywhere, FILE:LINE errors that say what is
  * allowed, did-you-mean on an unknown key or section, values with units
  * through the project's units parser).
@@ -26,7 +26,7 @@
 #include "sim/ini_text.h"
 
 enum sec_kind { SEC_NONE = 0, SEC_PLANT, SEC_RECEIVER, SEC_COMPRESSOR,
-                SEC_ENGINE, SEC_RULES };
+                SEC_ENGINE, SEC_RULES, SEC_PMS };
 
 /* Where a name list or a scenario was given, for the late checks. */
 typedef struct ref_line {
@@ -52,16 +52,25 @@ typedef struct plant_read {
 	int sec_line[AS_PLANT_MAX_ENGINES];
 	unsigned char given[AS_PLANT_MAX_RECEIVERS][3];
 	unsigned char cgiven[AS_PLANT_MAX_COMPRESSORS][3];
+	/* [pms]: its standby list (names resolved late) and its needed */
+	ref_line standby;
+	int needed_line;
 } plant_read;
 
 static const char *const sec_words[] = { "plant", "receiver", "compressor",
-                                         "engine", "rules" };
+                                         "engine", "rules", "pms" };
 #define NSEC_WORDS ((int)(sizeof sec_words / sizeof sec_words[0]))
 static const char *const plant_keys[] = { "name", "sync", NULL };
 static const char *const recv_keys[] = { "volume", "pressure",
                                          "temperature", NULL };
 static const char *const comp_keys[] = { "rate", "cut_in", "cut_out",
                                          "charges", NULL };
+static const char *const pms_keys[] = { "standby", "mode", "delay",
+                                        "on_failure", "attempts", "needed",
+                                        "interval", NULL };
+static const char *const pms_modes[] = { "simultaneous", "staggered", NULL };
+static const char *const pms_failures[] = { "retry", "next", NULL };
+#define PMS_ATTEMPTS_MAX 20
 static const char *const eng_keys[] = { "scenario", "role", "draws", "set",
                                         NULL };
 static const char *const role_names[AS_ROLE_COUNT] = {
@@ -226,13 +235,16 @@ open_section(plant_read *r, const char *section)
 	if (k < 0)
 		return rd_fail(r, "unknown section [%s]; did you mean [%s]? A plant "
 		               "file has [plant], [receiver NAME], [compressor "
-		               "NAME], [engine NAME] and [rules]", section,
+		               "NAME], [engine NAME], [rules] and [pms]", section,
 		               nearest(sec_words, NSEC_WORDS, word));
 	r->kind = k;
-	if (k == SEC_PLANT || k == SEC_RULES) {
+	if (k == SEC_PLANT || k == SEC_RULES || k == SEC_PMS) {
 		if (name[0] && k == SEC_PLANT)
 			return rd_fail(r, "[plant] takes no name; give it as "
 			               "name = %s", name);
+		if (name[0] && k == SEC_PMS)
+			return rd_fail(r, "[pms] takes no name; the plant has one "
+			               "power management sequence");
 		if (name[0])
 			return rd_fail(r, "[rules] takes no name; give the set's as "
 			               "name = %s", name);
@@ -366,6 +378,73 @@ compressor_key(plant_read *r, const char *name, const char *value)
 	return unknown_key(r, comp_keys, name);
 }
 
+/* One word of a list of choices, with a did-you-mean. */
+static int
+read_choice(plant_read *r, const char *what, const char *const *words,
+            const char *value, int *out)
+{
+	for (int i = 0; words[i]; i++)
+		if (strcmp(value, words[i]) == 0) {
+			*out = i;
+			return 1;
+		}
+	return rd_fail(r, "%s = %s is not one of %s, %s; did you mean '%s'?",
+	               what, value, words[0], words[1],
+	               nearest(words, count_of(words), value));
+}
+
+/* A whole number from lo to hi. */
+static int
+read_count(plant_read *r, const char *what, const char *value, int lo,
+           int hi, int *out)
+{
+	char *end;
+	long v = strtol(value, &end, 10);
+
+	if (end == value || *end != '\0' || v < lo || v > hi)
+		return rd_fail(r, "%s = %s: give a whole number from %d to %d",
+		               what, value, lo, hi);
+	*out = (int)v;
+	return 1;
+}
+
+static int
+pms_key(plant_read *r, const char *name, const char *value)
+{
+	as_pms *m = &r->d->pms;
+	int k;
+
+	if (strcmp(name, "standby") == 0)
+		return keep_ref(r, &r->standby, value);
+	if (strcmp(name, "mode") == 0) {
+		if (!read_choice(r, "pms.mode", pms_modes, value, &k))
+			return 0;
+		m->mode = (as_pms_mode)k;
+		return 1;
+	}
+	if (strcmp(name, "on_failure") == 0) {
+		if (!read_choice(r, "pms.on_failure", pms_failures, value, &k))
+			return 0;
+		m->on_failure = (as_pms_on_failure)k;
+		return 1;
+	}
+	if (strcmp(name, "delay") == 0)
+		return read_qty(r, AS_QTY_TIME, "s", "pms.delay", value, &m->delay,
+		                0.0, 0);
+	if (strcmp(name, "interval") == 0)
+		return read_qty(r, AS_QTY_TIME, "s", "pms.interval", value,
+		                &m->interval, 0.0, 0);
+	if (strcmp(name, "attempts") == 0)
+		return read_count(r, "pms.attempts", value, 1, PMS_ATTEMPTS_MAX,
+		                  &m->attempts);
+	if (strcmp(name, "needed") == 0) {
+		r->needed_line = r->line;
+		return read_count(r, "pms.needed", value, 1, AS_PLANT_MAX_ENGINES,
+		                  &m->needed);
+	}
+	return unknown_key(r, pms_keys, name);
+}
+
 static int
 engine_key(plant_read *r, const char *name, const char *value)
 {
@@ -435,6 +514,8 @@ rd_handler(void *ud, const char *section, const char *name,
 		return compressor_key(r, name, value);
 	case SEC_RULES:
 		return 1;    /* the rules' own reader takes the section (finish) */
+	case SEC_PMS:
+		return pms_key(r, name, value);
 	default:
 		return engine_key(r, name, value);
 	}
@@ -475,6 +556,63 @@ resolve_list(plant_read *r, const ref_line *ref, const char *who,
 		return rd_fail_at(r, ref->line, "%s names no receiver; give one or "
 		                  "more receiver names", who);
 	*out = bits;
+	return 0;
+}
+
+/* [pms] standby's engine names into the PMS's order of asking. */
+static int
+resolve_standby(plant_read *r)
+{
+	as_plant_desc *d = r->d;
+	as_pms *m = &d->pms;
+	char buf[256], *save = NULL;
+	const char *names[AS_PLANT_MAX_ENGINES + 1];
+
+	for (int i = 0; i < d->ne; i++)
+		names[i] = d->eng[i].name;
+	names[d->ne] = NULL;
+	snprintf(buf, sizeof buf, "%s", r->standby.text);
+	m->nstandby = 0;
+	for (char *w = strtok_r(buf, " ,\t", &save); w;
+	     w = strtok_r(NULL, " ,\t", &save)) {
+		int k = as_plant_desc_find(d, w);
+		if (k < 0)
+			return rd_fail_at(r, r->standby.line, "pms.standby names "
+			                  "engine '%s', which does not exist; did you "
+			                  "mean '%s'?", w, nearest(names, d->ne, w));
+		for (int j = 0; j < m->nstandby; j++)
+			if (m->standby[j] == k)
+				return rd_fail_at(r, r->standby.line, "pms.standby names "
+				                  "%s twice; name each engine once, in the "
+				                  "order the PMS asks them", w);
+		m->standby[m->nstandby++] = k;
+	}
+	if (m->nstandby == 0)
+		return rd_fail_at(r, r->standby.line, "pms.standby names no "
+		                  "engine; give the standby engines' names");
+	return 0;
+}
+
+/* The sequence once the engines are known: the standby list (given, or
+ * every generator set) and how many of them must run. */
+static int
+finish_pms(plant_read *r)
+{
+	as_pms *m = &r->d->pms, def;
+
+	as_pms_default(r->d, &def);
+	if (r->standby.line == 0) {
+		m->nstandby = def.nstandby;
+		memcpy(m->standby, def.standby, sizeof m->standby);
+	} else if (resolve_standby(r) != 0)
+		return -1;
+	if (r->needed_line == 0)
+		m->needed = m->nstandby;
+	else if (m->needed > m->nstandby)
+		return rd_fail_at(r, r->needed_line, "pms.needed = %d, but the "
+		                  "plant has %d standby engine%s; at most %d can be "
+		                  "needed", m->needed, m->nstandby,
+		                  m->nstandby == 1 ? "" : "s", m->nstandby);
 	return 0;
 }
 
@@ -563,7 +701,7 @@ finish(plant_read *r)
 		    load_engine(r, i) != 0)
 			return -1;
 	}
-	return 0;
+	return finish_pms(r);
 }
 
 static as_plant_desc *
@@ -583,6 +721,7 @@ desc_new(const char *path)
 		*dot = '\0';
 	d->sync = PLANT_SYNC_DEFAULT;
 	as_rules_default(&d->rules);
+	as_pms_default(d, &d->pms);
 	return d;
 }
 

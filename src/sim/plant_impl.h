@@ -6,6 +6,7 @@
 #define AS_SIM_PLANT_IMPL_H
 
 #include "airstart/plant.h"
+#include "airstart/pms.h"
 #include "airstart/rules.h"
 #include "model/params.h"
 
@@ -20,6 +21,7 @@ struct as_plant_desc {
 	as_plant_compressor cmp[AS_PLANT_MAX_COMPRESSORS];
 	as_scenario *sc[AS_PLANT_MAX_ENGINES]; /* owned, overrides set */
 	as_rules rules;          /* [rules]: the class rules it is held to */
+	as_pms pms;              /* [pms]: the blackout sequence (pms.h) */
 };
 
 /* The synchronisation interval when the file gives none. */

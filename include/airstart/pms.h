@@ -1,0 +1,149 @@
+/*
+ * pms.h - blackout recovery: the power management system's sequence that
+ * starts the plant's standby engines from the shared receivers after a
+ * blackout, and the count of recoveries in a row the receivers allow.
+ *
+ * The sequence is a parameter set of the plant (its file's [pms]
+ * section): which engines are standby and in what order the PMS asks
+ * them, all at once or one at a time a delay apart, what a failed start
+ * does (retry the same engine after the blow-through its interlock asks
+ * for, or hand over to the next standby engine not yet asked), how many
+ * presses an engine gets, how many engines must run.  The decisions are
+ * taken here, at the plant's synchronisation interval, through the
+ * plant's own start button (as_plant_start) and blow-through
+ * (as_plant_blow_through): an engine's interlocks refuse the PMS as they
+ * refuse an operator.  Nothing here prints, exits or keeps global state.
+ */
+#ifndef AIRSTART_PMS_H
+#define AIRSTART_PMS_H
+
+#include <stddef.h>
+#include "airstart/plant.h"
+
+typedef enum as_pms_mode {
+	AS_PMS_SIMULTANEOUS = 0,   /* every engine asked is pressed at once */
+	AS_PMS_STAGGERED           /* one press at a time, delay apart */
+} as_pms_mode;
+
+typedef enum as_pms_on_failure {
+	AS_PMS_RETRY = 0,          /* the same engine again (after its
+	                              blow-through), up to attempts presses,
+	                              then the next standby engine */
+	AS_PMS_NEXT                /* the next standby engine at once: one
+	                              press an engine */
+} as_pms_on_failure;
+
+/* The [pms] section.  Defaults (as_pms_default): standby every generator
+ * set (role genset) in the order of their names, simultaneous, delay 5 s,
+ * retry, attempts 3, needed every standby engine, interval 60 s. */
+typedef struct as_pms {
+	int nstandby;
+	int standby[AS_PLANT_MAX_ENGINES]; /* engine indices (file order),
+	                                      in the order the PMS asks them */
+	as_pms_mode mode;
+	double delay;              /* s between two presses when staggered */
+	as_pms_on_failure on_failure;
+	int attempts;              /* presses an engine gets (retry), >= 1 */
+	int needed;                /* engines that must run, 1..nstandby */
+	double interval;           /* s from one recovery's end to the next
+	                              blackout in the recoveries table: the
+	                              engines stopped, the compressors (when
+	                              on) charging */
+} as_pms;
+
+/* The default sequence of plant d (its generator sets by name). */
+void as_pms_default(const as_plant_desc *d, as_pms *out);
+/* The plant's sequence: its [pms] section over the defaults. */
+const as_pms *as_plant_desc_pms(const as_plant_desc *d);
+const char *as_pms_mode_name(as_pms_mode m);           /* "staggered" */
+const char *as_pms_on_failure_name(as_pms_on_failure f); /* "retry" */
+
+/* One event of the sequence: an engine's own (its log's, with its time
+ * moved to the blackout's clock) or the PMS's decision. */
+typedef struct as_pms_event {
+	double t;                  /* s since the blackout */
+	int engine;                /* file index; -1: the PMS's own */
+	int attempt;               /* the engine's press it follows (1, 2,
+	                              ...); 0 before its first */
+	int kind;                  /* as_event_kind; -1 for the PMS's own */
+	char text[200];
+} as_pms_event;
+
+/* What became of one engine in the blackout. */
+typedef struct as_pms_engine {
+	int asked;                 /* the PMS asked it (pressed or refused) */
+	int attempts;              /* start presses made */
+	int blow_throughs;         /* blow-throughs given between them */
+	int ran;                   /* it runs on its own at the end */
+	double t_run;              /* s since the blackout at its success;
+	                              NaN when it did not run */
+	double air_used_kg;        /* its starter's air, every press and
+	                              blow-through summed */
+	char why[200];             /* why it does not run ("" when it does,
+	                              or was not asked) */
+} as_pms_engine;
+
+typedef struct as_pms_outcome {
+	int nengines;              /* the plant's engines (file order) */
+	as_pms_engine eng[AS_PLANT_MAX_ENGINES];
+	int needed;                /* the sequence's needed */
+	int nstandby;
+	int running;               /* engines asked that run */
+	int failed;                /* engines asked that do not */
+	int recovered;             /* running >= needed */
+	double t_first;            /* s since the blackout: the first engine
+	                              ran; NaN none did */
+	double t_last;             /* the last of them; NaN none */
+	double t_end;              /* s the sequence took to its end (every
+	                              engine asked has its outcome) */
+	double air_used_kg;        /* every engine's air_used_kg summed */
+	int nreceivers;
+	double receiver_bar[AS_PLANT_MAX_RECEIVERS]; /* gauge, at the end */
+	double receiver_min_bar;   /* the least of them */
+	/* the events, merged in time order (ties by the engines' names, the
+	 * PMS's own first): malloc'd, freed by as_pms_outcome_free */
+	int nev;
+	as_pms_event *ev;
+} as_pms_outcome;
+
+/* The blackout on p as it stands: every engine that turns is tripped
+ * (stopped) at once, the PMS waits for each engine it asks to be at rest
+ * and presses, retries or hands over as pms says, and the plant runs on
+ * until every engine asked has its outcome with its valve shut (a retry
+ * waits for the shaft at rest and the blow-through its re-purge
+ * interlock asks for).  p is left as the sequence leaves it.  0 with *out
+ * filled (engines failing is an outcome, not an error), or -1 with why
+ * (the plant could not be run; no standby engine).  *out is to be freed
+ * with as_pms_outcome_free either way. */
+int as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
+                      char *err, size_t errlen);
+void as_pms_outcome_free(as_pms_outcome *out);
+
+/* Blackout recoveries in a row from the plant d as filled: a blackout,
+ * then the engines stopped and the plant run on for pms->interval, then
+ * the next, each from the receivers the one before left, until one
+ * recovers fewer than needed engines or max have been run.  The
+ * compressors charge when charging is nonzero, else they stay off. */
+typedef struct as_pms_row {
+	int running;               /* engines that ran */
+	double t_first;            /* s, NaN none */
+	double air_used_kg;
+	double receiver_min_bar;   /* after the recovery */
+	double receiver_bar[AS_PLANT_MAX_RECEIVERS];
+} as_pms_row;
+
+#define AS_PMS_TABLE_MAX 64
+typedef struct as_pms_table {
+	int charging;
+	int nrows;                 /* blackouts run (the last may be short) */
+	int recoveries;            /* of them in a row that recovered */
+	int capped;                /* stopped at max, every one recovered */
+	as_pms_row row[AS_PMS_TABLE_MAX];
+} as_pms_table;
+
+/* max in 1..AS_PMS_TABLE_MAX.  0, or -1 with why. */
+int as_plant_recoveries(const as_plant_desc *d, const as_pms *pms,
+                        int charging, int max, as_pms_table *out,
+                        char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,555 @@
+/*
+ * plant_pms.c - the power management system's blackout sequence on a
+ * plant: which standby engine it presses when, what it does when a start
+ * fails, and the record of it all (pms.h).
+ *
+ * The PMS decides at the plant's synchronisation interval (the plant's
+ * clock moves in those steps anyway), and lands a staggered press on its
+ * time exactly.  Each engine it asks goes through: waiting (its
+ * interlocks decide when it may be pressed: at rest, no re-purge owed,
+ * air enough), starting (pressed, until its outcome with its valve
+ * shut), and on a failure back to waiting for a retry (the blow-through
+ * its re-purge interlock asks for comes first) or given up, when the next
+ * standby engine not yet asked is asked in its place.  The engines are
+ * looked at in the PMS's order of asking, never the file's, so listing
+ * the engines in another order gives the same sequence.
+ *
+ * Every engine's events live in its own simulation, which the plant
+ * makes afresh at every press; they are copied out before each press,
+ * with their times moved to the blackout's clock, and merged at the end.
+ */
+#include "sim/plant_impl.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define T_EPS 1e-9   /* s */
+
+enum phase { PH_IDLE = 0, PH_WAIT, PH_STARTING, PH_BLOWING, PH_RAN,
+             PH_GAVE_UP };
+
+/* One blackout under way. */
+typedef struct bk_run {
+	as_plant *p;
+	const as_pms *pms;
+	as_pms_outcome *out;
+	double tb;                 /* plant time at the blackout */
+	double last_press;         /* plant time of the PMS's last press */
+	int pressed_any;
+	int phase[AS_PLANT_MAX_ENGINES];
+	int seen[AS_PLANT_MAX_ENGINES];  /* events of its sim copied out */
+	int own[AS_PLANT_MAX_ENGINES];   /* its sim is the blackout's */
+	int rank[AS_PLANT_MAX_ENGINES];  /* its place by name */
+	long seq;                  /* events appended, for a stable merge */
+	long *ev_seq;
+	int ev_cap;
+	int oom;
+} bk_run;
+
+static const char *const mode_names[] = { "simultaneous", "staggered" };
+static const char *const failure_names[] = { "retry", "next" };
+
+const char *
+as_pms_mode_name(as_pms_mode m)
+{
+	return (unsigned)m < 2 ? mode_names[m] : NULL;
+}
+
+const char *
+as_pms_on_failure_name(as_pms_on_failure f)
+{
+	return (unsigned)f < 2 ? failure_names[f] : NULL;
+}
+
+void
+as_pms_default(const as_plant_desc *d, as_pms *out)
+{
+	memset(out, 0, sizeof *out);
+	out->mode = AS_PMS_SIMULTANEOUS;
+	out->delay = 5.0;
+	out->on_failure = AS_PMS_RETRY;
+	out->attempts = 3;
+	out->interval = 60.0;
+	/* every generator set, by name: the file's order decides nothing */
+	for (int i = 0; i < d->ne; i++) {
+		int k;
+		if (d->eng[i].role != AS_ROLE_GENSET)
+			continue;
+		for (k = out->nstandby; k > 0 &&
+		     strcmp(d->eng[out->standby[k - 1]].name, d->eng[i].name) > 0;
+		     k--)
+			out->standby[k] = out->standby[k - 1];
+		out->standby[k] = i;
+		out->nstandby++;
+	}
+	out->needed = out->nstandby;
+}
+
+const as_pms *
+as_plant_desc_pms(const as_plant_desc *d)
+{
+	return &d->pms;
+}
+
+void
+as_pms_outcome_free(as_pms_outcome *out)
+{
+	if (out == NULL)
+		return;
+	free(out->ev);
+	out->ev = NULL;
+	out->nev = 0;
+}
+
+/* Room for one more event. */
+static as_pms_event *
+ev_new(bk_run *b)
+{
+	as_pms_outcome *o = b->out;
+
+	if (o->nev == b->ev_cap) {
+		int cap = b->ev_cap ? 2 * b->ev_cap : 64;
+		as_pms_event *e = realloc(o->ev, sizeof *e * (size_t)cap);
+		long *s = realloc(b->ev_seq, sizeof *s * (size_t)cap);
+		if (e != NULL)
+			o->ev = e;
+		if (s != NULL)
+			b->ev_seq = s;
+		if (e == NULL || s == NULL) {
+			b->oom = 1;
+			return NULL;
+		}
+		b->ev_cap = cap;
+	}
+	b->ev_seq[o->nev] = b->seq++;
+	return &o->ev[o->nev++];
+}
+
+static void pms_say(bk_run *b, int engine, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/* The PMS's own event, now, about engine (-1: the plant). */
+static void
+pms_say(bk_run *b, int engine, const char *fmt, ...)
+{
+	as_pms_event *e = ev_new(b);
+	va_list ap;
+
+	if (e == NULL)
+		return;
+	e->t = b->p->t - b->tb;
+	e->engine = -1;
+	e->attempt = engine >= 0 ? b->out->eng[engine].attempts : 0;
+	e->kind = -1;
+	va_start(ap, fmt);
+	vsnprintf(e->text, sizeof e->text, fmt, ap);
+	va_end(ap);
+}
+
+/* Engine i's events not yet copied, on the blackout's clock. */
+static void
+harvest(bk_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+	int n = as_sim_event_count(s);
+
+	for (; b->seen[i] < n; b->seen[i]++) {
+		const as_event *ev = as_sim_event_at(s, b->seen[i]);
+		as_pms_event *e = ev_new(b);
+		if (e == NULL)
+			return;
+		e->t = b->p->t0[i] + ev->t - b->tb;
+		e->engine = i;
+		e->attempt = b->out->eng[i].attempts;
+		e->kind = (int)ev->kind;
+		snprintf(e->text, sizeof e->text, "%s", ev->text);
+	}
+}
+
+/* Before the plant makes engine i afresh (a press, a blow-through): its
+ * events and air copied out; after: a new simulation starts its count. */
+static void
+before_press(bk_run *b, int i, const as_sim **was, double *air)
+{
+	harvest(b, i);
+	*was = b->p->sim[i];
+	*air = b->own[i] ? as_sim_metrics(b->p->sim[i])->air_used_kg : 0.0;
+}
+
+static void
+after_press(bk_run *b, int i, const as_sim *was, double air)
+{
+	if (b->p->sim[i] != was) {
+		b->out->eng[i].air_used_kg += air;
+		b->seen[i] = 0;
+	}
+	b->own[i] = 1;
+}
+
+/* Every engine that turns is stopped: a blackout trips what ran. */
+static void
+trip_all(as_plant *p)
+{
+	char err[256];
+
+	for (int i = 0; i < p->d->ne; i++) {
+		as_seq_state st = as_sim_state(p->sim[i]);
+		if (st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
+		    st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING ||
+		    st == AS_SEQ_RUNNING)
+			(void)as_sim_stop(p->sim[i], err, sizeof err);
+	}
+}
+
+static void
+give_up(bk_run *b, int i, const char *why)
+{
+	char *to = b->out->eng[i].why;
+	size_t n = strlen(why);
+
+	b->phase[i] = PH_GAVE_UP;
+	/* the engine's words, cut to the record's length */
+	if (n >= sizeof b->out->eng[i].why)
+		n = sizeof b->out->eng[i].why - 1;
+	memcpy(to, why, n);
+	to[n] = '\0';
+}
+
+/* Ask standby engines not yet asked until as many run or are on their
+ * way as are needed. */
+static void
+ask_more(bk_run *b)
+{
+	const as_pms *m = b->pms;
+	int busy = 0;
+
+	for (int i = 0; i < b->p->d->ne; i++)
+		if (b->phase[i] != PH_IDLE && b->phase[i] != PH_GAVE_UP)
+			busy++;
+	for (int k = 0; k < m->nstandby && busy < m->needed; k++) {
+		int i = m->standby[k];
+		if (b->phase[i] != PH_IDLE)
+			continue;
+		b->phase[i] = PH_WAIT;
+		b->out->eng[i].asked = 1;
+		busy++;
+	}
+}
+
+/* The press of a waiting engine whose interlocks allow it. */
+static void
+press(bk_run *b, int i)
+{
+	as_pms_engine *e = &b->out->eng[i];
+	const as_sim *was;
+	char err[400];
+	double air;
+
+	before_press(b, i, &was, &air);
+	pms_say(b, i, "presses %s's start button (attempt %d of %d)",
+	        b->p->d->eng[i].name, e->attempts + 1,
+	        b->pms->on_failure == AS_PMS_RETRY ? b->pms->attempts : 1);
+	if (as_plant_start(b->p, i, err, sizeof err) != 0) {
+		after_press(b, i, was, air);
+		give_up(b, i, err);
+		pms_say(b, i, "%s refused: %s", b->p->d->eng[i].name, err);
+		return;
+	}
+	after_press(b, i, was, air);
+	e->attempts++;
+	b->phase[i] = PH_STARTING;
+	b->last_press = b->p->t;
+	b->pressed_any = 1;
+}
+
+static void
+blow(bk_run *b, int i)
+{
+	const as_sim *was;
+	char err[400];
+	double air;
+
+	before_press(b, i, &was, &air);
+	pms_say(b, i, "blows %s through before its next attempt (re-purge "
+	        "pending)", b->p->d->eng[i].name);
+	if (as_plant_blow_through(b->p, i, err, sizeof err) != 0) {
+		after_press(b, i, was, air);
+		give_up(b, i, err);
+		pms_say(b, i, "%s: blow-through refused: %s",
+		        b->p->d->eng[i].name, err);
+		return;
+	}
+	after_press(b, i, was, air);
+	b->out->eng[i].blow_throughs++;
+	b->phase[i] = PH_BLOWING;
+}
+
+/* A waiting engine: pressed, blown through, left to come to rest, or
+ * given up on when an interlock refuses it for good.  Returns the plant
+ * time its staggered press is due (INFINITY: not waiting for one). */
+static double
+wait_step(bk_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+	int il = as_sim_refusing_interlock(s);
+	char why[300];
+	double due;
+
+	if (il == AS_IL_TURNING)
+		return INFINITY;          /* coasting to rest */
+	if (il == AS_IL_REPURGE) {
+		blow(b, i);
+		return INFINITY;
+	}
+	if (il >= 0) {
+		as_sim_can_start(s, why, sizeof why);
+		give_up(b, i, why);
+		pms_say(b, i, "%s cannot be started: %s", b->p->d->eng[i].name,
+		        why);
+		return INFINITY;
+	}
+	due = b->pms->mode == AS_PMS_STAGGERED && b->pressed_any ?
+	      b->last_press + b->pms->delay : b->p->t;
+	if (due > b->p->t + T_EPS)
+		return due;
+	press(b, i);
+	return INFINITY;
+}
+
+/* A start under way: its outcome, once its valve has shut. */
+static void
+starting_step(bk_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+	const as_metrics *m = as_sim_metrics(s);
+	as_pms_engine *e = &b->out->eng[i];
+	const char *name = b->p->d->eng[i].name;
+	int tries = b->pms->on_failure == AS_PMS_RETRY ? b->pms->attempts : 1;
+
+	if (!m->ended || !as_sim_air_final(s))
+		return;
+	if (m->success) {
+		b->phase[i] = PH_RAN;
+		e->ran = 1;
+		e->t_run = b->p->t0[i] + m->t_end_s - b->tb;
+		return;
+	}
+	if (e->attempts < tries) {
+		b->phase[i] = PH_WAIT;
+		pms_say(b, i, "%s failed to start (%s); attempt %d follows at "
+		        "rest", name, m->reason, e->attempts + 1);
+		return;
+	}
+	give_up(b, i, m->reason);
+	pms_say(b, i, "%s gave no start in %d attempt%s (%s); hands over",
+	        name, e->attempts, e->attempts == 1 ? "" : "s", m->reason);
+}
+
+/* A blow-through under way: back to waiting once it has ended. */
+static void
+blowing_step(bk_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+
+	if (as_sim_state(s) != AS_SEQ_STOPPED)
+		return;
+	if (as_sim_repurge_pending(s)) {
+		give_up(b, i, "the blow-through did not clear the re-purge");
+		pms_say(b, i, "%s: the blow-through did not clear the re-purge",
+		        b->p->d->eng[i].name);
+		return;
+	}
+	b->phase[i] = PH_WAIT;
+}
+
+/* One round of decisions, in the PMS's order.  Returns the plant time of
+ * the next staggered press due (INFINITY: none) and in *active whether
+ * any engine asked is still on its way. */
+static double
+decide(bk_run *b, int *active)
+{
+	const as_pms *m = b->pms;
+	double next = INFINITY;
+
+	for (int pass = 0; pass < 2; pass++) {
+		for (int k = 0; k < m->nstandby; k++) {
+			int i = m->standby[k];
+			if (b->phase[i] == PH_STARTING)
+				starting_step(b, i);
+			else if (b->phase[i] == PH_BLOWING)
+				blowing_step(b, i);
+		}
+		/* a hand-over asks the next engine in the same round */
+		ask_more(b);
+		next = INFINITY;
+		for (int k = 0; k < m->nstandby; k++) {
+			int i = m->standby[k];
+			if (b->phase[i] == PH_WAIT)
+				next = fmin(next, wait_step(b, i));
+		}
+	}
+	*active = 0;
+	for (int k = 0; k < m->nstandby; k++) {
+		int ph = b->phase[m->standby[k]];
+		if (ph == PH_WAIT || ph == PH_STARTING || ph == PH_BLOWING)
+			*active = 1;
+	}
+	return next;
+}
+
+static int
+ev_cmp(const as_pms_event *x, long sx, const as_pms_event *y, long sy,
+       const int *rank)
+{
+	int rx = x->engine < 0 ? -1 : rank[x->engine];
+	int ry = y->engine < 0 ? -1 : rank[y->engine];
+
+	if (x->t != y->t)
+		return x->t < y->t ? -1 : 1;
+	if (rx != ry)
+		return rx < ry ? -1 : 1;
+	return sx < sy ? -1 : sx > sy;
+}
+
+/* The events in time order, ties by name (the PMS's first), each
+ * engine's own in their order: an insertion sort, the list being nearly
+ * in order already (an engine's events come in runs). */
+static void
+merge_events(bk_run *b)
+{
+	as_pms_event *ev = b->out->ev;
+	long *sq = b->ev_seq;
+
+	for (int j = 1; j < b->out->nev; j++) {
+		as_pms_event e = ev[j];
+		long s = sq[j];
+		int k = j;
+		for (; k > 0 && ev_cmp(&e, s, &ev[k - 1], sq[k - 1], b->rank) < 0;
+		     k--) {
+			ev[k] = ev[k - 1];
+			sq[k] = sq[k - 1];
+		}
+		ev[k] = e;
+		sq[k] = s;
+	}
+}
+
+/* The outcome's figures once the sequence has ended. */
+static void
+sum_up(bk_run *b)
+{
+	as_pms_outcome *o = b->out;
+	as_plant *p = b->p;
+
+	o->t_end = p->t - b->tb;
+	o->receiver_min_bar = INFINITY;
+	for (int r = 0; r < p->d->nr; r++) {
+		double pg;
+		as_plant_receiver_state(p, r, &pg, NULL, NULL);
+		o->receiver_bar[r] = pg / 1e5;
+		o->receiver_min_bar = fmin(o->receiver_min_bar, pg / 1e5);
+	}
+	if (p->d->nr == 0)
+		o->receiver_min_bar = NAN;
+	for (int i = 0; i < p->d->ne; i++) {
+		as_pms_engine *e = &o->eng[i];
+		harvest(b, i);
+		if (b->own[i])
+			e->air_used_kg += as_sim_metrics(p->sim[i])->air_used_kg;
+		o->air_used_kg += e->air_used_kg;
+		if (!e->asked)
+			continue;
+		if (!e->ran) {
+			o->failed++;
+			continue;
+		}
+		o->running++;
+		if (isnan(o->t_first) || e->t_run < o->t_first)
+			o->t_first = e->t_run;
+		if (isnan(o->t_last) || e->t_run > o->t_last)
+			o->t_last = e->t_run;
+	}
+	o->recovered = o->running >= o->needed;
+	merge_events(b);
+}
+
+static void
+outcome_init(as_pms_outcome *o, const as_plant *p, const as_pms *pms)
+{
+	memset(o, 0, sizeof *o);
+	o->nengines = p->d->ne;
+	o->nreceivers = p->d->nr;
+	o->needed = pms->needed;
+	o->nstandby = pms->nstandby;
+	o->t_first = o->t_last = NAN;
+	for (int i = 0; i < p->d->ne; i++)
+		o->eng[i].t_run = NAN;
+}
+
+/* The plant on until the next decision: one synchronisation interval,
+ * or less to land on a staggered press. */
+static as_status
+advance(bk_run *b, double next, char *err, size_t errlen)
+{
+	double dt = b->p->d->sync;
+
+	if (next - b->p->t > T_EPS && next - b->p->t < dt)
+		dt = next - b->p->t;
+	return as_plant_run(b->p, dt, err, errlen);
+}
+
+int
+as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
+                  char *err, size_t errlen)
+{
+	bk_run b;
+	int active = 1, rc = 0;
+
+	outcome_init(out, p, pms);
+	if (pms->nstandby == 0 || pms->needed < 1) {
+		snprintf(err, errlen, "blackout: plant %s has no standby engine "
+		         "(no generator set); name them in [pms] standby = ...",
+		         p->d->name);
+		return -1;
+	}
+	memset(&b, 0, sizeof b);
+	b.p = p;
+	b.pms = pms;
+	b.out = out;
+	b.tb = p->t;
+	for (int k = 0; k < p->d->ne; k++)
+		b.rank[p->order[k]] = k;
+	for (int i = 0; i < p->d->ne; i++)
+		b.seen[i] = as_sim_event_count(p->sim[i]);
+	pms_say(&b, -1, "blackout: %d of %d standby engine%s needed, %s%s, "
+	        "on failure %s", pms->needed, pms->nstandby,
+	        pms->nstandby == 1 ? "" : "s", as_pms_mode_name(pms->mode),
+	        pms->mode == AS_PMS_STAGGERED ? " by the delay" : "",
+	        as_pms_on_failure_name(pms->on_failure));
+	trip_all(p);
+	while (rc == 0) {
+		double next = decide(&b, &active);
+		as_status st;
+
+		if (!active)
+			break;
+		if (p->t - b.tb >= AS_RUN_MAX_S) {
+			snprintf(err, errlen, "blackout: no end of the sequence "
+			         "within %g s", AS_RUN_MAX_S);
+			rc = -1;
+			break;
+		}
+		if ((st = advance(&b, next, err, errlen)) != AS_OK)
+			rc = -1;
+	}
+	sum_up(&b);
+	free(b.ev_seq);
+	if (rc == 0 && b.oom) {
+		snprintf(err, errlen, "blackout: out of memory");
+		rc = -1;
+	}
+	return rc;
+}
