@@ -319,6 +319,16 @@ wait_step(bk_run *b, int i)
 	return INFINITY;
 }
 
+/* Is a standby engine left that the PMS has not asked? */
+static int
+idle_left(const bk_run *b)
+{
+	for (int k = 0; k < b->pms->nstandby; k++)
+		if (b->phase[b->pms->standby[k]] == PH_IDLE)
+			return 1;
+	return 0;
+}
+
 /* A start under way: its outcome, once its valve has shut. */
 static void
 starting_step(bk_run *b, int i)
@@ -339,13 +349,16 @@ starting_step(bk_run *b, int i)
 	}
 	if (e->attempts < tries) {
 		b->phase[i] = PH_WAIT;
-		pms_say(b, i, "%s failed to start (%s); attempt %d follows at "
-		        "rest", name, m->reason, e->attempts + 1);
+		pms_say(b, i, "%s failed to start; attempt %d follows at rest",
+		        name, e->attempts + 1);
 		return;
 	}
 	give_up(b, i, m->reason);
-	pms_say(b, i, "%s gave no start in %d attempt%s (%s); hands over",
-	        name, e->attempts, e->attempts == 1 ? "" : "s", m->reason);
+	/* the reason is the engine's own failure event, just before */
+	pms_say(b, i, "%s gave no start in %d attempt%s; %s", name,
+	        e->attempts, e->attempts == 1 ? "" : "s",
+	        idle_left(b) ? "hands over to the next standby engine" :
+	        "no standby engine is left to hand over to");
 }
 
 /* A blow-through under way: back to waiting once it has ended. */
