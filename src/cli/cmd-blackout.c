@@ -40,7 +40,7 @@ static const cmd_opt *const bk_opts[] = {
 };
 
 const cmd_entry cmd_blackout_entry = {
-	.flags = 0,
+	.flags = CMD_SANDBOX_REFUSED,
 	"blackout", NULL, "plant", 0, -1, "[--table] [--max N] [--csv FILE]",
 	"the power management system's recovery from a blackout on the "
 	"plant ([pms]): events, the engines that run, the receivers after",
