@@ -41,7 +41,7 @@ static const cmd_opt *const bk_opts[] = {
 
 const cmd_entry cmd_blackout_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
-	"blackout", NULL, "plant", 0, -1, "[--table] [--max N] [--csv FILE]",
+	"blackout", NULL, "plant", 0, -1, "[OPTION...]",
 	"the power management system's recovery from a blackout on the "
 	"plant ([pms]): events, the engines that run, the receivers after",
 	bk_exec, NULL, bk_opts
@@ -171,8 +171,9 @@ print_table(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_table *t)
 	int rows = t[0].nrows > t[1].nrows ? t[0].nrows : t[1].nrows;
 
 	ctx_printf(ctx, "blackout recoveries in a row, plant %s as filled: %d "
-	           "of %d standby engines needed, %g s between blackouts\n",
-	           as_plant_desc_name(d), m->needed, m->nstandby, m->interval);
+	           "of %d standby engine%s needed, %g s between blackouts\n",
+	           as_plant_desc_name(d), m->needed, m->nstandby,
+	           m->nstandby == 1 ? "" : "s", m->interval);
 	ctx_printf(ctx, "     %-36s  %s\n", "compressors off",
 	           "compressors running");
 	ctx_printf(ctx, "  n");
