@@ -12,182 +12,17 @@
  * its re-purge interlock asks for comes first) or given up, when the next
  * standby engine not yet asked is asked in its place.  The engines are
  * looked at in the PMS's order of asking, never the file's, so listing
- * the engines in another order gives the same sequence.
- *
- * Every engine's events live in its own simulation, which the plant
- * makes afresh at every press; they are copied out before each press,
- * with their times moved to the blackout's clock, and merged at the end.
+ * the engines in another order gives the same sequence.  The record
+ * (every engine's events on the blackout's clock) is plant_pms_log.c's.
  */
-#include "sim/plant_impl.h"
+#include "sim/plant_pms_impl.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define T_EPS 1e-9   /* s */
-
-enum phase { PH_IDLE = 0, PH_WAIT, PH_STARTING, PH_BLOWING, PH_RAN,
-             PH_GAVE_UP };
-
-/* One blackout under way. */
-typedef struct bk_run {
-	as_plant *p;
-	const as_pms *pms;
-	as_pms_outcome *out;
-	double tb;                 /* plant time at the blackout */
-	double last_press;         /* plant time of the PMS's last press */
-	int pressed_any;
-	int phase[AS_PLANT_MAX_ENGINES];
-	int seen[AS_PLANT_MAX_ENGINES];  /* events of its sim copied out */
-	int own[AS_PLANT_MAX_ENGINES];   /* its sim is the blackout's */
-	int rank[AS_PLANT_MAX_ENGINES];  /* its place by name */
-	long seq;                  /* events appended, for a stable merge */
-	long *ev_seq;
-	int ev_cap;
-	int oom;
-} bk_run;
-
-static const char *const mode_names[] = { "simultaneous", "staggered" };
-static const char *const failure_names[] = { "retry", "next" };
-
-const char *
-as_pms_mode_name(as_pms_mode m)
-{
-	return (unsigned)m < 2 ? mode_names[m] : NULL;
-}
-
-const char *
-as_pms_on_failure_name(as_pms_on_failure f)
-{
-	return (unsigned)f < 2 ? failure_names[f] : NULL;
-}
-
-void
-as_pms_default(const as_plant_desc *d, as_pms *out)
-{
-	memset(out, 0, sizeof *out);
-	out->mode = AS_PMS_SIMULTANEOUS;
-	out->delay = 5.0;
-	out->on_failure = AS_PMS_RETRY;
-	out->attempts = 3;
-	out->interval = 60.0;
-	/* every generator set, by name: the file's order decides nothing */
-	for (int i = 0; i < d->ne; i++) {
-		int k;
-		if (d->eng[i].role != AS_ROLE_GENSET)
-			continue;
-		for (k = out->nstandby; k > 0 &&
-		     strcmp(d->eng[out->standby[k - 1]].name, d->eng[i].name) > 0;
-		     k--)
-			out->standby[k] = out->standby[k - 1];
-		out->standby[k] = i;
-		out->nstandby++;
-	}
-	out->needed = out->nstandby;
-}
-
-const as_pms *
-as_plant_desc_pms(const as_plant_desc *d)
-{
-	return &d->pms;
-}
-
-void
-as_pms_outcome_free(as_pms_outcome *out)
-{
-	if (out == NULL)
-		return;
-	free(out->ev);
-	out->ev = NULL;
-	out->nev = 0;
-}
-
-/* Room for one more event. */
-static as_pms_event *
-ev_new(bk_run *b)
-{
-	as_pms_outcome *o = b->out;
-
-	if (o->nev == b->ev_cap) {
-		int cap = b->ev_cap ? 2 * b->ev_cap : 64;
-		as_pms_event *e = realloc(o->ev, sizeof *e * (size_t)cap);
-		long *s = realloc(b->ev_seq, sizeof *s * (size_t)cap);
-		if (e != NULL)
-			o->ev = e;
-		if (s != NULL)
-			b->ev_seq = s;
-		if (e == NULL || s == NULL) {
-			b->oom = 1;
-			return NULL;
-		}
-		b->ev_cap = cap;
-	}
-	b->ev_seq[o->nev] = b->seq++;
-	return &o->ev[o->nev++];
-}
-
-static void pms_say(bk_run *b, int engine, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-
-/* The PMS's own event, now, about engine (-1: the plant). */
-static void
-pms_say(bk_run *b, int engine, const char *fmt, ...)
-{
-	as_pms_event *e = ev_new(b);
-	va_list ap;
-
-	if (e == NULL)
-		return;
-	e->t = b->p->t - b->tb;
-	e->engine = -1;
-	e->attempt = engine >= 0 ? b->out->eng[engine].attempts : 0;
-	e->kind = -1;
-	va_start(ap, fmt);
-	vsnprintf(e->text, sizeof e->text, fmt, ap);
-	va_end(ap);
-}
-
-/* Engine i's events not yet copied, on the blackout's clock. */
-static void
-harvest(bk_run *b, int i)
-{
-	const as_sim *s = b->p->sim[i];
-	int n = as_sim_event_count(s);
-
-	for (; b->seen[i] < n; b->seen[i]++) {
-		const as_event *ev = as_sim_event_at(s, b->seen[i]);
-		as_pms_event *e = ev_new(b);
-		if (e == NULL)
-			return;
-		e->t = b->p->t0[i] + ev->t - b->tb;
-		e->engine = i;
-		e->attempt = b->out->eng[i].attempts;
-		e->kind = (int)ev->kind;
-		snprintf(e->text, sizeof e->text, "%s", ev->text);
-	}
-}
-
-/* Before the plant makes engine i afresh (a press, a blow-through): its
- * events and air copied out; after: a new simulation starts its count. */
-static void
-before_press(bk_run *b, int i, const as_sim **was, double *air)
-{
-	harvest(b, i);
-	*was = b->p->sim[i];
-	*air = b->own[i] ? as_sim_metrics(b->p->sim[i])->air_used_kg : 0.0;
-}
-
-static void
-after_press(bk_run *b, int i, const as_sim *was, double air)
-{
-	if (b->p->sim[i] != was) {
-		b->out->eng[i].air_used_kg += air;
-		b->seen[i] = 0;
-	}
-	b->own[i] = 1;
-}
 
 /* Every engine that turns is stopped: a blackout trips what ran. */
 static void
@@ -205,7 +40,7 @@ trip_all(as_plant *p)
 }
 
 static void
-give_up(bk_run *b, int i, const char *why)
+give_up(pms_run *b, int i, const char *why)
 {
 	char *to = b->out->eng[i].why;
 	size_t n = strlen(why);
@@ -221,7 +56,7 @@ give_up(bk_run *b, int i, const char *why)
 /* Ask standby engines not yet asked until as many run or are on their
  * way as are needed. */
 static void
-ask_more(bk_run *b)
+ask_more(pms_run *b)
 {
 	const as_pms *m = b->pms;
 	int busy = 0;
@@ -241,24 +76,24 @@ ask_more(bk_run *b)
 
 /* The press of a waiting engine whose interlocks allow it. */
 static void
-press(bk_run *b, int i)
+press(pms_run *b, int i)
 {
 	as_pms_engine *e = &b->out->eng[i];
 	const as_sim *was;
 	char err[400];
 	double air;
 
-	before_press(b, i, &was, &air);
+	pms_before_press(b, i, &was, &air);
 	pms_say(b, i, "presses %s's start button (attempt %d of %d)",
 	        b->p->d->eng[i].name, e->attempts + 1,
 	        b->pms->on_failure == AS_PMS_RETRY ? b->pms->attempts : 1);
 	if (as_plant_start(b->p, i, err, sizeof err) != 0) {
-		after_press(b, i, was, air);
+		pms_after_press(b, i, was, air);
 		give_up(b, i, err);
 		pms_say(b, i, "%s refused: %s", b->p->d->eng[i].name, err);
 		return;
 	}
-	after_press(b, i, was, air);
+	pms_after_press(b, i, was, air);
 	e->attempts++;
 	b->phase[i] = PH_STARTING;
 	b->last_press = b->p->t;
@@ -266,23 +101,23 @@ press(bk_run *b, int i)
 }
 
 static void
-blow(bk_run *b, int i)
+blow(pms_run *b, int i)
 {
 	const as_sim *was;
 	char err[400];
 	double air;
 
-	before_press(b, i, &was, &air);
+	pms_before_press(b, i, &was, &air);
 	pms_say(b, i, "blows %s through before its next attempt (re-purge "
 	        "pending)", b->p->d->eng[i].name);
 	if (as_plant_blow_through(b->p, i, err, sizeof err) != 0) {
-		after_press(b, i, was, air);
+		pms_after_press(b, i, was, air);
 		give_up(b, i, err);
 		pms_say(b, i, "%s: blow-through refused: %s",
 		        b->p->d->eng[i].name, err);
 		return;
 	}
-	after_press(b, i, was, air);
+	pms_after_press(b, i, was, air);
 	b->out->eng[i].blow_throughs++;
 	b->phase[i] = PH_BLOWING;
 }
@@ -291,7 +126,7 @@ blow(bk_run *b, int i)
  * given up on when an interlock refuses it for good.  Returns the plant
  * time its staggered press is due (INFINITY: not waiting for one). */
 static double
-wait_step(bk_run *b, int i)
+wait_step(pms_run *b, int i)
 {
 	const as_sim *s = b->p->sim[i];
 	int il = as_sim_refusing_interlock(s);
@@ -321,7 +156,7 @@ wait_step(bk_run *b, int i)
 
 /* Is a standby engine left that the PMS has not asked? */
 static int
-idle_left(const bk_run *b)
+idle_left(const pms_run *b)
 {
 	for (int k = 0; k < b->pms->nstandby; k++)
 		if (b->phase[b->pms->standby[k]] == PH_IDLE)
@@ -331,7 +166,7 @@ idle_left(const bk_run *b)
 
 /* A start under way: its outcome, once its valve has shut. */
 static void
-starting_step(bk_run *b, int i)
+starting_step(pms_run *b, int i)
 {
 	const as_sim *s = b->p->sim[i];
 	const as_metrics *m = as_sim_metrics(s);
@@ -363,7 +198,7 @@ starting_step(bk_run *b, int i)
 
 /* A blow-through under way: back to waiting once it has ended. */
 static void
-blowing_step(bk_run *b, int i)
+blowing_step(pms_run *b, int i)
 {
 	const as_sim *s = b->p->sim[i];
 
@@ -382,7 +217,7 @@ blowing_step(bk_run *b, int i)
  * the next staggered press due (INFINITY: none) and in *active whether
  * any engine asked is still on its way. */
 static double
-decide(bk_run *b, int *active)
+decide(pms_run *b, int *active)
 {
 	const as_pms *m = b->pms;
 	double next = INFINITY;
@@ -413,46 +248,10 @@ decide(bk_run *b, int *active)
 	return next;
 }
 
-static int
-ev_cmp(const as_pms_event *x, long sx, const as_pms_event *y, long sy,
-       const int *rank)
-{
-	int rx = x->engine < 0 ? -1 : rank[x->engine];
-	int ry = y->engine < 0 ? -1 : rank[y->engine];
-
-	if (x->t != y->t)
-		return x->t < y->t ? -1 : 1;
-	if (rx != ry)
-		return rx < ry ? -1 : 1;
-	return sx < sy ? -1 : sx > sy;
-}
-
-/* The events in time order, ties by name (the PMS's first), each
- * engine's own in their order: an insertion sort, the list being nearly
- * in order already (an engine's events come in runs). */
-static void
-merge_events(bk_run *b)
-{
-	as_pms_event *ev = b->out->ev;
-	long *sq = b->ev_seq;
-
-	for (int j = 1; j < b->out->nev; j++) {
-		as_pms_event e = ev[j];
-		long s = sq[j];
-		int k = j;
-		for (; k > 0 && ev_cmp(&e, s, &ev[k - 1], sq[k - 1], b->rank) < 0;
-		     k--) {
-			ev[k] = ev[k - 1];
-			sq[k] = sq[k - 1];
-		}
-		ev[k] = e;
-		sq[k] = s;
-	}
-}
 
 /* The outcome's figures once the sequence has ended. */
 static void
-sum_up(bk_run *b)
+sum_up(pms_run *b)
 {
 	as_pms_outcome *o = b->out;
 	as_plant *p = b->p;
@@ -469,7 +268,7 @@ sum_up(bk_run *b)
 		o->receiver_min_bar = NAN;
 	for (int i = 0; i < p->d->ne; i++) {
 		as_pms_engine *e = &o->eng[i];
-		harvest(b, i);
+		pms_harvest(b, i);
 		if (b->own[i])
 			e->air_used_kg += as_sim_metrics(p->sim[i])->air_used_kg;
 		o->air_used_kg += e->air_used_kg;
@@ -486,7 +285,7 @@ sum_up(bk_run *b)
 			o->t_last = e->t_run;
 	}
 	o->recovered = o->running >= o->needed;
-	merge_events(b);
+	pms_merge_events(b);
 }
 
 static void
@@ -505,7 +304,7 @@ outcome_init(as_pms_outcome *o, const as_plant *p, const as_pms *pms)
 /* The plant on until the next decision: one synchronisation interval,
  * or less to land on a staggered press. */
 static as_status
-advance(bk_run *b, double next, char *err, size_t errlen)
+advance(pms_run *b, double next, char *err, size_t errlen)
 {
 	double dt = b->p->d->sync;
 
@@ -518,7 +317,7 @@ int
 as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
                   char *err, size_t errlen)
 {
-	bk_run b;
+	pms_run b;
 	int active = 1, rc = 0;
 
 	outcome_init(out, p, pms);

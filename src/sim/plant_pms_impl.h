@@ -1,0 +1,47 @@
+/*
+ * plant_pms_impl.h - the blackout sequence under way (plant_pms.c decides,
+ * plant_pms_log.c keeps its record: every engine's events on the
+ * blackout's clock and the PMS's own, merged at the end).
+ */
+#ifndef AS_SIM_PLANT_PMS_IMPL_H
+#define AS_SIM_PLANT_PMS_IMPL_H
+
+#include "sim/plant_impl.h"
+
+enum pms_phase { PH_IDLE = 0, PH_WAIT, PH_STARTING, PH_BLOWING, PH_RAN,
+             PH_GAVE_UP };
+
+/* One blackout under way. */
+typedef struct pms_run {
+	as_plant *p;
+	const as_pms *pms;
+	as_pms_outcome *out;
+	double tb;                 /* plant time at the blackout */
+	double last_press;         /* plant time of the PMS's last press */
+	int pressed_any;
+	int phase[AS_PLANT_MAX_ENGINES];
+	int seen[AS_PLANT_MAX_ENGINES];  /* events of its sim copied out */
+	int own[AS_PLANT_MAX_ENGINES];   /* its sim is the blackout's */
+	int rank[AS_PLANT_MAX_ENGINES];  /* its place by name */
+	long seq;                  /* events appended, for a stable merge */
+	long *ev_seq;
+	int ev_cap;
+	int oom;
+} pms_run;
+
+/* Room for one more event (NULL: out of memory, b->oom set). */
+as_pms_event *pms_ev_new(pms_run *b);
+/* The PMS's own event, now, about engine (-1: the plant). */
+void pms_say(pms_run *b, int engine, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+/* Engine i's events not yet copied, on the blackout's clock. */
+void pms_harvest(pms_run *b, int i);
+/* Around a press or blow-through of engine i, which may make its
+ * simulation afresh: its events and air copied out before, its count
+ * begun again after. */
+void pms_before_press(pms_run *b, int i, const as_sim **was, double *air);
+void pms_after_press(pms_run *b, int i, const as_sim *was, double air);
+/* The events in time order, ties by name (the PMS's first). */
+void pms_merge_events(pms_run *b);
+
+#endif

@@ -1,0 +1,189 @@
+/*
+ * plant_pms_log.c - the blackout sequence's record (pms.h): the names of
+ * its choices, its defaults, and its events.  Every engine's events live
+ * in its own simulation, which the plant makes afresh at every press;
+ * they are copied out before each press, with their times moved to the
+ * blackout's clock, and merged in time order at the end (ties by the
+ * engines' names, so that the file's order of the engines changes
+ * nothing).
+ */
+#include "sim/plant_pms_impl.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const mode_names[] = { "simultaneous", "staggered" };
+static const char *const failure_names[] = { "retry", "next" };
+
+const char *
+as_pms_mode_name(as_pms_mode m)
+{
+	return (unsigned)m < 2 ? mode_names[m] : NULL;
+}
+
+const char *
+as_pms_on_failure_name(as_pms_on_failure f)
+{
+	return (unsigned)f < 2 ? failure_names[f] : NULL;
+}
+
+void
+as_pms_default(const as_plant_desc *d, as_pms *out)
+{
+	memset(out, 0, sizeof *out);
+	out->mode = AS_PMS_SIMULTANEOUS;
+	out->delay = 5.0;
+	out->on_failure = AS_PMS_RETRY;
+	out->attempts = 3;
+	out->interval = 60.0;
+	/* every generator set, by name: the file's order decides nothing */
+	for (int i = 0; i < d->ne; i++) {
+		int k;
+		if (d->eng[i].role != AS_ROLE_GENSET)
+			continue;
+		for (k = out->nstandby; k > 0 &&
+		     strcmp(d->eng[out->standby[k - 1]].name, d->eng[i].name) > 0;
+		     k--)
+			out->standby[k] = out->standby[k - 1];
+		out->standby[k] = i;
+		out->nstandby++;
+	}
+	out->needed = out->nstandby;
+}
+
+const as_pms *
+as_plant_desc_pms(const as_plant_desc *d)
+{
+	return &d->pms;
+}
+
+void
+as_pms_outcome_free(as_pms_outcome *out)
+{
+	if (out == NULL)
+		return;
+	free(out->ev);
+	out->ev = NULL;
+	out->nev = 0;
+}
+
+/* Room for one more event. */
+as_pms_event *
+pms_ev_new(pms_run *b)
+{
+	as_pms_outcome *o = b->out;
+
+	if (o->nev == b->ev_cap) {
+		int cap = b->ev_cap ? 2 * b->ev_cap : 64;
+		as_pms_event *e = realloc(o->ev, sizeof *e * (size_t)cap);
+		long *s = realloc(b->ev_seq, sizeof *s * (size_t)cap);
+		if (e != NULL)
+			o->ev = e;
+		if (s != NULL)
+			b->ev_seq = s;
+		if (e == NULL || s == NULL) {
+			b->oom = 1;
+			return NULL;
+		}
+		b->ev_cap = cap;
+	}
+	b->ev_seq[o->nev] = b->seq++;
+	return &o->ev[o->nev++];
+}
+
+/* The PMS's own event, now, about engine (-1: the plant). */
+void
+pms_say(pms_run *b, int engine, const char *fmt, ...)
+{
+	as_pms_event *e = pms_ev_new(b);
+	va_list ap;
+
+	if (e == NULL)
+		return;
+	e->t = b->p->t - b->tb;
+	e->engine = -1;
+	e->attempt = engine >= 0 ? b->out->eng[engine].attempts : 0;
+	e->kind = -1;
+	va_start(ap, fmt);
+	vsnprintf(e->text, sizeof e->text, fmt, ap);
+	va_end(ap);
+}
+
+/* Engine i's events not yet copied, on the blackout's clock. */
+void
+pms_harvest(pms_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+	int n = as_sim_event_count(s);
+
+	for (; b->seen[i] < n; b->seen[i]++) {
+		const as_event *ev = as_sim_event_at(s, b->seen[i]);
+		as_pms_event *e = pms_ev_new(b);
+		if (e == NULL)
+			return;
+		e->t = b->p->t0[i] + ev->t - b->tb;
+		e->engine = i;
+		e->attempt = b->out->eng[i].attempts;
+		e->kind = (int)ev->kind;
+		snprintf(e->text, sizeof e->text, "%s", ev->text);
+	}
+}
+
+/* Before the plant makes engine i afresh (a press, a blow-through): its
+ * events and air copied out; after: a new simulation starts its count. */
+void
+pms_before_press(pms_run *b, int i, const as_sim **was, double *air)
+{
+	pms_harvest(b, i);
+	*was = b->p->sim[i];
+	*air = b->own[i] ? as_sim_metrics(b->p->sim[i])->air_used_kg : 0.0;
+}
+
+void
+pms_after_press(pms_run *b, int i, const as_sim *was, double air)
+{
+	if (b->p->sim[i] != was) {
+		b->out->eng[i].air_used_kg += air;
+		b->seen[i] = 0;
+	}
+	b->own[i] = 1;
+}
+
+static int
+pms_ev_cmp(const as_pms_event *x, long sx, const as_pms_event *y, long sy,
+       const int *rank)
+{
+	int rx = x->engine < 0 ? -1 : rank[x->engine];
+	int ry = y->engine < 0 ? -1 : rank[y->engine];
+
+	if (x->t != y->t)
+		return x->t < y->t ? -1 : 1;
+	if (rx != ry)
+		return rx < ry ? -1 : 1;
+	return sx < sy ? -1 : sx > sy;
+}
+
+/* The events in time order, ties by name (the PMS's first), each
+ * engine's own in their order: an insertion sort, the list being nearly
+ * in order already (an engine's events come in runs). */
+void
+pms_merge_events(pms_run *b)
+{
+	as_pms_event *ev = b->out->ev;
+	long *sq = b->ev_seq;
+
+	for (int j = 1; j < b->out->nev; j++) {
+		as_pms_event e = ev[j];
+		long s = sq[j];
+		int k = j;
+		for (; k > 0 && pms_ev_cmp(&e, s, &ev[k - 1], sq[k - 1], b->rank) < 0;
+		     k--) {
+			ev[k] = ev[k - 1];
+			sq[k] = sq[k - 1];
+		}
+		ev[k] = e;
+		sq[k] = s;
+	}
+}
