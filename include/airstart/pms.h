@@ -106,8 +106,8 @@ typedef struct as_pms_outcome {
 	as_pms_event *ev;
 } as_pms_outcome;
 
-/* The blackout on p as it stands: every engine that turns is tripped
- * (stopped) at once, the PMS waits for each engine it asks to be at rest
+/* The blackout on p as it stands: every standby engine that turns is
+ * tripped (stopped) at once (the others run on as they are), the PMS waits for each engine it asks to be at rest
  * and presses, retries or hands over as pms says, and the plant runs on
  * until every engine asked has its outcome with its valve shut (a retry
  * waits for the shaft at rest and the blow-through its re-purge

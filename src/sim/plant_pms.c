@@ -24,13 +24,15 @@
 
 #define T_EPS 1e-9   /* s */
 
-/* Every engine that turns is stopped: a blackout trips what ran. */
+/* Every standby engine that turns is stopped: what fed the switchboard
+ * has tripped (the other engines, propulsion, run on as they are). */
 static void
-trip_all(as_plant *p)
+trip_standby(as_plant *p, const as_pms *m)
 {
 	char err[256];
 
-	for (int i = 0; i < p->d->ne; i++) {
+	for (int k = 0; k < m->nstandby; k++) {
+		int i = m->standby[k];
 		as_seq_state st = as_sim_state(p->sim[i]);
 		if (st == AS_SEQ_CRANKING || st == AS_SEQ_PURGING ||
 		    st == AS_SEQ_FUEL_ON || st == AS_SEQ_FIRING ||
@@ -341,7 +343,7 @@ as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
 	        pms->nstandby == 1 ? "" : "s", as_pms_mode_name(pms->mode),
 	        pms->mode == AS_PMS_STAGGERED ? " by the delay" : "",
 	        as_pms_on_failure_name(pms->on_failure));
-	trip_all(p);
+	trip_standby(p, pms);
 	while (rc == 0) {
 		double next = decide(&b, &active);
 		as_status st;

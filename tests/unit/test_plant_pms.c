@@ -326,6 +326,45 @@ two_runs_the_same(void **state)
 	as_plant_desc_free(d);
 }
 
+/* A blackout while the generator sets run: each is tripped at once and
+ * pressed again only once its shaft is at rest. */
+static void
+running_engines_tripped_first(void **state)
+{
+	as_plant_desc *d = plant_text(NULL, 0, "standby = G1 G2 G3\n");
+	char err[600];
+	as_plant *p = as_plant_new(d, err, sizeof err);
+	as_pms_outcome o;
+	(void)state;
+
+	assert_non_null(p);
+	assert_int_equal(as_plant_blackout(p, as_plant_desc_pms(d), &o, err,
+	                                   sizeof err), 0);
+	assert_int_equal(o.running, 3);
+	as_pms_outcome_free(&o);
+	assert_int_equal(as_plant_blackout(p, as_plant_desc_pms(d), &o, err,
+	                                   sizeof err), 0);
+	assert_int_equal(o.running, 3);
+	for (int i = 0; i < 3; i++) {
+		const as_pms_event *stop = nth_event(&o, i, AS_EV_STOP, 0);
+		const as_pms_event *rest = nth_event(&o, i, AS_EV_AT_REST, 0);
+		const as_pms_event *start = nth_event(&o, i, AS_EV_START, 0);
+		assert_non_null(stop);
+		assert_non_null(rest);
+		assert_non_null(start);
+		assert_near(stop->t, 0.0, 0);
+		assert_true(rest->t > 1.0 && start->t >= rest->t);
+		assert_int_equal(o.eng[i].attempts, 1);
+	}
+	/* G4 is no standby engine: not asked, never pressed */
+	assert_false(o.eng[3].asked);
+	assert_null(nth_event(&o, 3, AS_EV_START, 0));
+	assert_in_order(&o);
+	as_pms_outcome_free(&o);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
 /*
  * The recoveries in a row, compressors off, against a hand estimate: a
  * start's air goes as the receivers' pressure (the starter's flow is
@@ -508,6 +547,7 @@ main(void)
 		cmocka_unit_test(failing_engine_handed_over),
 		cmocka_unit_test(order_does_not_matter),
 		cmocka_unit_test(two_runs_the_same),
+		cmocka_unit_test(running_engines_tripped_first),
 		cmocka_unit_test(recoveries_against_hand_estimate),
 		cmocka_unit_test(recoveries_charging),
 		cmocka_unit_test(pms_errors_name_the_line),
