@@ -153,6 +153,8 @@ dash_hook(dash *d)
 {
 	int c;
 
+	if (dash_plant_on(d))   /* the plant's engines: plant_view_snapshot */
+		return;
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
@@ -280,6 +282,10 @@ dash_refresh_marks(dash *d, int estimate)
 	char err[256];
 	int c;
 
+	if (dash_plant_on(d)) {
+		plant_view_marks(d);
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		view_marks old = col->mk;
@@ -307,6 +313,10 @@ dash_snapshot(dash *d)
 {
 	int c;
 
+	if (dash_plant_on(d)) {
+		plant_view_snapshot(d);
+		return;
+	}
 	for (c = 0; c < d->ncols; c++) {
 		dash_col *col = &d->col[c];
 		as_sim *s = dash_sim(d, c);
@@ -371,6 +381,8 @@ dash_any_active(dash *d)
 {
 	int c;
 
+	if (dash_plant_on(d))   /* the plant's clock runs as `run TIME' does */
+		return 1;
 	for (c = 0; c < d->ncols; c++)
 		if (dash_active(d, c))
 			return 1;
@@ -386,15 +398,23 @@ dash_any_active(dash *d)
 static int
 dash_clock_run(dash *d, double t_goal)
 {
+	char t[40], w0[] = "run", w1[] = "until";
+	char *av[] = { w0, w1, t, NULL };
+
+	snprintf(t, sizeof t, "%.17g", t_goal);
+	return dash_clock_cmd(d, 3, av);
+}
+
+int
+dash_clock_cmd(dash *d, int argc, char **av)
+{
 	cmd_ctx *ctx = d->ctx;
 	FILE *oo = ctx->io.out, *oe = ctx->io.err, *mf;
 	const char *osrc = ctx->io.source;
-	char *buf = NULL, t[40], w0[] = "run", w1[] = "until";
-	char *av[] = { w0, w1, t, NULL };
+	char *buf = NULL;
 	size_t len = 0;
 	int st, oi = ctx->io.interactive;
 
-	snprintf(t, sizeof t, "%.17g", t_goal);
 	if ((mf = open_memstream(&buf, &len)) == NULL) {
 		dash_message(d, 1, "cannot capture the output");
 		return CMD_ERROR;
@@ -402,7 +422,7 @@ dash_clock_run(dash *d, double t_goal)
 	ctx->io.out = ctx->io.err = mf;
 	ctx->io.interactive = 0;
 	ctx->io.source = NULL;
-	st = cmd_execute(ctx, 3, av);
+	st = cmd_execute(ctx, argc, av);
 	fclose(mf);
 	ctx->io.out = oo;
 	ctx->io.err = oe;
@@ -434,7 +454,11 @@ dash_advance(dash *d, double dt)
 
 	if (!(dt > 0))
 		dt = d->max_chunk > 0 ? d->max_chunk : DASH_CHUNK_S;
-	for (c = 0; c < d->ncols; c++) {
+	if (dash_plant_on(d) && plant_view_run(d, dt) != CMD_OK) {
+		d->ctx->frozen = 1;
+		return;
+	}
+	for (c = 0; c < d->ncols && !dash_plant_on(d); c++) {
 		as_sim *s = dash_sim(d, c);
 		as_sample smp;
 
@@ -475,6 +499,11 @@ dash_step_rev(dash *d)
 	char err[256];
 	int c;
 
+	if (dash_plant_on(d)) {
+		dash_message(d, 0, "one revolution: not for a plant's engine "
+		                   "(p pauses the plant)");
+		return;
+	}
 	d->ctx->frozen = 1;
 	if (d->ncols == 1) {
 		/* the REPL's `step': journaled, and a replay repeats it */
@@ -525,6 +554,8 @@ dash_start(dash *d)
 	double least;
 	int c;
 
+	if (dash_plant_on(d))
+		return plant_view_start(d);
 	if (d->ncols == 1) {
 		dash_command(d, "start");
 		return 0;
@@ -555,6 +586,11 @@ dash_stop(dash *d)
 	char err[256];
 	int c;
 
+	if (dash_plant_on(d)) {
+		dash_message(d, 1, "abort: the plant's engines have no stop in "
+		             "the engine library yet");
+		return;
+	}
 	if (d->ncols == 1) {
 		dash_command(d, "stop");
 		return;
@@ -573,6 +609,7 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 
 	d->ctx = ctx;
 	d->ncols = nmodes > 0 ? nmodes : 1;
+	d->pl_shown = -1;
 	d->speed = 3;                /* 1x */
 	for (c = 0; c < TUI_MAX_COLS; c++)
 		d->col[c].est_bar = NAN;

@@ -8,6 +8,7 @@
 
 #include "tui/dash.h"
 #include "tui/term.h"
+#include "view/plant_snap.h"
 #include "view/trend.h"
 #include "tui/tui.h"
 
@@ -100,6 +101,16 @@ typedef struct dash {
 	int trainee;
 	struct share_client *remote; /* joined: commands go there */
 	const char *title;           /* scenario name; NULL: ctx->ses.sc's */
+	/* a plant loaded (plant_view.c): the plant view, a row per engine,
+	 * or the chosen engine's full panel in column 0 */
+	int pl_panel;                /* the engine's full panel is shown */
+	int pl_first;                /* the first engine row on screen */
+	int pl_shown;                /* the engine whose trend col[0] holds;
+	                                -1: none */
+	int pl_started;
+	int pl_drawn;                /* the last frame was the plant view */              /* ... and whether it was started */
+	char pl_title[80];           /* the panel's title: engine, role */
+	view_plant_snap pl;          /* this frame's plant */
 } dash;
 
 extern const double dash_speeds[];   /* 0.1 .. 10, then 0: as fast */
@@ -144,5 +155,22 @@ void dash_trainee_footer(const dash *d, double t, char *buf, size_t len);
 
 /* dash_view.c */
 void dash_draw(dash *d);
+/* The last command's answer in r (the event pane's OUTPUT). */
+void dash_view_output(dash *d, tui_rect r);
+/* The message line in m and the footer in f. */
+void dash_view_bottom(dash *d, tui_rect m, tui_rect f);
+
+/* plant_view.c: a plant is loaded and the live single view shows it */
+int dash_plant_on(const dash *d);
+void plant_view_marks(dash *d);        /* col[0]'s marks: the engine's */
+void plant_view_snapshot(dash *d);
+int plant_view_run(dash *d, double dt); /* the clock: CMD_OK or not */
+int plant_view_start(dash *d);         /* the chosen engine's button */
+int plant_view_key(dash *d, int ch);   /* nonzero: handled */
+void plant_view_draw(dash *d);         /* the plant view's frame */
+void plant_view_footer(const dash *d, double t, char *buf, size_t len);
+/* dash.c: one command line for the clock, its output shown only when
+ * it fails (as `run until T' in the single view) */
+int dash_clock_cmd(dash *d, int argc, char **argv);
 
 #endif

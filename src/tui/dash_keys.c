@@ -457,6 +457,11 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 
+/* The first page with a plant loaded: its keys (plant_view.c). */
+static const char plant_help[] =
+	"1-9 engine's panel  Up Down choose  Enter panel  v plant/panel  "
+	"s start  b blackout";
+
 int
 dash_key(dash *d, int ch)
 {
@@ -484,6 +489,8 @@ dash_key(dash *d, int ch)
 	d->msg[0] = '\0';           /* the next key clears the message line */
 	if (d->rp != NULL && dash_replay_key(d, ch))
 		return 1;
+	if (dash_plant_on(d) && plant_view_key(d, ch))
+		return 1;          /* the plant's keys (plant_view.c) */
 	switch (ch) {
 	case 'q': d->leave = 1; break;
 	case 's': dash_start(d); break;
@@ -521,7 +528,8 @@ dash_key(dash *d, int ch)
 		break;
 	case '?': case 'h':
 		/* 80 columns at most: the width of the smallest screen */
-		dash_message(d, 0, "%s", help_pages[help]);
+		dash_message(d, 0, "%s", help == 0 && dash_plant_on(d) ?
+		             plant_help : help_pages[help]);
 		d->help_page = help + 1;
 		break;
 	default:

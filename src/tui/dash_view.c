@@ -191,8 +191,8 @@ view_instructor(dash *d, tui_rect r)
 /* The last command's answer, its long lines wrapped, scrolled back
  * d->out_back rows from its end (dash_keys.c's scroll keys); the frame
  * keeps the rows it made for those keys. */
-static void
-view_output(dash *d, tui_rect r)
+void
+dash_view_output(dash *d, tui_rect r)
 {
 	int total = 0, page = r.h - 1, top, skip, y = r.y + 1, i, k, n;
 	char head[200];
@@ -247,7 +247,7 @@ view_events(dash *d, tui_rect r)
 		n = 0;
 	}
 	if (d->nout > 0) {
-		view_output(d, r);
+		dash_view_output(d, r);
 		return;
 	}
 	view_events_header(d, r);
@@ -336,8 +336,8 @@ view_title(dash *d, tui_rect r)
 	attrset(A_NORMAL);
 }
 
-static void
-view_bottom(dash *d, tui_rect m, tui_rect f)
+void
+dash_view_bottom(dash *d, tui_rect m, tui_rect f)
 {
 	char buf[320], spd[16];
 	double t = 0;
@@ -382,6 +382,8 @@ view_bottom(dash *d, tui_rect m, tui_rect f)
 	             d->col[0].mk.mode : "compare");
 	if (d->trainee)          /* no pause, speed, faults, reset */
 		dash_trainee_footer(d, t, buf, sizeof buf);
+	else if (dash_plant_on(d))  /* the plant's keys */
+		plant_view_footer(d, t, buf, sizeof buf);
 	else if (n > f.w)        /* 80 columns: the keys that matter, ? the rest */
 		snprintf(buf, sizeof buf, " t %.2f s | %s%s | s start a abort "
 		         "p pause f faults ? keys q REPL", t, spd,
@@ -398,12 +400,20 @@ dash_draw(dash *d)
 	tui_panels p;
 	int c, w = COLS, h = LINES;
 
-	if (w != d->last_w || h != d->last_h) {
-		erase();             /* once per resize: the gaps between panels */
+	if (w != d->last_w || h != d->last_h ||
+	    d->pl_drawn != (dash_plant_on(d) && !d->pl_panel)) {
+		/* once per resize, or from the plant view to a panel: the
+		 * gaps between panels */
+		d->pl_drawn = dash_plant_on(d) && !d->pl_panel;
+		erase();
 		d->last_w = w;
 		d->last_h = h;
 	}
 	tui_panels_layout(w, h, d->ncols, NGAUGES, &p);
+	if (p.ok && dash_plant_on(d) && !d->pl_panel) {
+		plant_view_draw(d);
+		return;
+	}
 	if (!p.ok) {
 		char buf[160];
 
@@ -421,6 +431,6 @@ dash_draw(dash *d)
 		view_gauges(d, c, p.gauges[c], d->ncols > 1, p.gauge_h);
 	view_trends(d, p.trend);
 	view_events(d, p.events);
-	view_bottom(d, p.msg, p.footer);
+	dash_view_bottom(d, p.msg, p.footer);
 	refresh();
 }

@@ -1,0 +1,368 @@
+/*
+ * plant_view.c - the dashboard with a plant loaded (`plant FILE', then
+ * `watch'): the plant view, a row per engine (name, role, state, speed,
+ * starter pressure, purge or fuel, gas), the receivers' gauges, the
+ * compressors and the plant's alarms; a key chooses an engine (the
+ * session's `engine NAME', so the REPL and the panel name the same one)
+ * and opens today's full panel on it, fed from the plant's engine.  The
+ * clock is the REPL's `run TIME' on the plant, a command a frame, as the
+ * single view's is `run until T'.  Every figure is read from the engine
+ * library each frame through the view layer (view/plant_snap.h); the
+ * view keeps no copy of a fact.
+ */
+#include "tui/dash_impl.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "airstart/plant.h"
+#include "cli/cmd.h"
+#include "cli/share.h"
+#include "tui/draw.h"
+#include "view/estimate.h"
+
+#define PV_GAUGE_W 40            /* cells of a receiver's gauge at least */
+#define PV_ALARM_ROWS 2          /* alarm rows kept at least */
+
+int
+dash_plant_on(const dash *d)
+{
+	return d->ctx->ses.plant != NULL && d->ncols == 1 && d->rp == NULL &&
+	       d->remote == NULL;
+}
+
+static int
+pv_sel(const dash *d)
+{
+	return (int)d->ctx->ses.plant_sel;
+}
+
+static const as_plant_desc *
+pv_desc(const dash *d)
+{
+	return as_plant_desc_of(d->ctx->ses.plant);
+}
+
+/* The chosen engine's marks from its own scenario (its overrides set);
+ * the starts-left estimate is a single bottle's and stays unknown. */
+void
+plant_view_marks(dash *d)
+{
+	dash_col *col = &d->col[0];
+
+	const as_sim *s = as_plant_sim(d->ctx->ses.plant, pv_sel(d));
+
+	view_marks_from(as_plant_desc_scenario(pv_desc(d), pv_sel(d)), &col->mk);
+	/* the engine's low-air level, when it is its least starting
+	 * pressure: the bottle gauge's mark */
+	if (as_sim_low_air_is_least_start(s))
+		col->mk.min_start_bar = as_sim_low_air_pressure(s) * VIEW_BAR;
+	as_sim_free(col->preview);
+	col->preview = NULL;
+}
+
+/* The trend of the engine on the panel: its samples as the frames see
+ * them (the plant's engines are the plant's, not the panel's to hook); a
+ * new engine, or a new start (its clock begins at its button), clears
+ * it. */
+static void
+pv_trend(dash *d, int i, int started)
+{
+	dash_col *col = &d->col[0];
+
+	if (i != d->pl_shown || col->snap.s.t < col->hooked_t ||
+	    started != d->pl_started) {
+		view_trend_clear(&col->trend);
+		d->pl_shown = i;
+		col->hooked_t = -INFINITY;
+		d->pl_started = started;
+		col->nnote = 0;
+	}
+	if (col->snap.s.t > col->hooked_t) {
+		view_trend_push(&col->trend, &col->snap.s);
+		col->hooked_t = col->snap.s.t;
+	}
+}
+
+void
+plant_view_snapshot(dash *d)
+{
+	const as_plant *p = d->ctx->ses.plant;
+	int i = pv_sel(d);
+	const as_sim *s = as_plant_sim(p, i);
+	const as_plant_engine *e = as_plant_desc_engine(pv_desc(d), i);
+	dash_col *col = &d->col[0];
+	int started = as_sim_metrics(s)->started;
+
+	view_plant_snap_of(p, i, &d->pl);
+	view_snap_of(s, started, &col->snap);
+	if (d->trainee)       /* the trainee's view: no cause shown */
+		share_filter_snap(d->ctx, s, &col->snap);
+	col->snap.next_alarms = col->snap.alarms;
+	col->snap.low_air_bar = as_sim_low_air_pressure(s) * VIEW_BAR;
+	tui_state_of(&col->snap, &col->state);
+	pv_trend(d, i, started);
+	snprintf(d->pl_title, sizeof d->pl_title, "%s %s (%s)", e->name,
+	         as_plant_role_name(e->role),
+	         as_scenario_name(as_plant_desc_scenario(pv_desc(d), i)));
+	d->title = d->pl_title;
+}
+
+int
+plant_view_run(dash *d, double dt)
+{
+	char t[40], w0[] = "run", w2[] = "s";
+	char *av[] = { w0, t, w2, NULL };
+
+	snprintf(t, sizeof t, "%.9g", dt);
+	return dash_clock_cmd(d, 3, av);
+}
+
+/* The chosen engine's start button on the plant, in real time: the
+ * REPL's `start NAME' runs to the outcome at once, the panel lets the
+ * clock bring it.  The plant changes only when the engine takes it. */
+int
+plant_view_start(dash *d)
+{
+	cmd_ctx *ctx = d->ctx;
+	as_plant *p = as_plant_dup(ctx->ses.plant);
+	char err[400];
+
+	if (p == NULL) {
+		dash_message(d, 1, "out of memory");
+		return -1;
+	}
+	if (as_plant_start(p, pv_sel(d), err, sizeof err) != 0) {
+		as_plant_free(p);
+		dash_message(d, 1, "start refused: %s", err);
+		return -1;
+	}
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = p;
+	dash_message(d, 0, "%s: start button pressed",
+	             as_plant_desc_engine(pv_desc(d), pv_sel(d))->name);
+	return 0;
+}
+
+/* The session's `engine NAME' (journaled): the one choice the REPL and
+ * the panel share. */
+static void
+pv_choose(dash *d, int i)
+{
+	char line[64];
+
+	if (i < 0 || i >= d->pl.ne)
+		return;
+	snprintf(line, sizeof line, "engine %s",
+	         as_plant_desc_engine(pv_desc(d), i)->name);
+	dash_command(d, line);
+}
+
+int
+plant_view_key(dash *d, int ch)
+{
+	int i = pv_sel(d);
+
+	if (ch >= '1' && ch <= '9') {
+		if (ch - '1' >= d->pl.ne) {
+			dash_message(d, 1, "no engine %c: the plant has %d", ch,
+			             d->pl.ne);
+			return 1;
+		}
+		pv_choose(d, ch - '1');
+		d->pl_panel = 1;
+		return 1;
+	}
+	switch (ch) {
+	case KEY_UP: pv_choose(d, i > 0 ? i - 1 : i); return 1;
+	case KEY_DOWN: pv_choose(d, i + 1 < d->pl.ne ? i + 1 : i); return 1;
+	case '\n': case '\r': case KEY_ENTER:
+		d->pl_panel = 1;
+		return 1;
+	case 'v': case 27: case KEY_BACKSPACE: case 127:
+		d->pl_panel = ch == 'v' ? !d->pl_panel : 0;
+		dash_message(d, 0, d->pl_panel ? "%s's panel (v: the plant)" :
+		             "the plant (1-9 or Enter: an engine's panel)",
+		             d->pl.eng[i].name);
+		return 1;
+	case 'b':
+		/* the power management's sequence: the REPL's command */
+		dash_command(d, "blackout");
+		return 1;
+	case 'f': case 'k': case 'n': case '.': case 'o':
+		dash_message(d, 1, "%c: the single engine's key, not yet the "
+		             "plant's (: runs any command)", ch);
+		return 1;
+	default:
+		return 0;
+	}
+}
+
+static void
+pv_speed(const dash *d, char *buf, size_t len)
+{
+	if (dash_speeds[d->speed] > 0)
+		snprintf(buf, len, "%gx", dash_speeds[d->speed]);
+	else
+		snprintf(buf, len, "max");
+}
+
+void
+plant_view_footer(const dash *d, double t, char *buf, size_t len)
+{
+	char spd[16];
+
+	(void)t;                     /* the plant's clock, not one engine's */
+	pv_speed(d, spd, sizeof spd);
+	if (d->pl_panel)
+		snprintf(buf, len, " t %.2f s | %s%s | %s | v plant  s start  b "
+		         "blackout  ? keys  q REPL", d->pl.t, spd,
+		         d->ctx->frozen ? " PAUSED" : "", d->pl.eng[d->pl.sel].name);
+	else
+		snprintf(buf, len, " t %.2f s | %s%s | 1-9 panel  s start  b "
+		         "blackout  p pause  ? keys  q REPL", d->pl.t, spd,
+		         d->ctx->frozen ? " PAUSED" : "");
+}
+
+static void
+pv_title(dash *d, int y, int w)
+{
+	char buf[200];
+	int hot = 0, a;
+
+	for (int k = 0; k < d->pl.nalarm; k++)
+		hot += d->pl.alarm_hot[k];
+	snprintf(buf, sizeof buf, " AIRSTART PLANT %s  %d engines  %d "
+	         "receivers  %d compressors%s", d->pl.name, d->pl.ne, d->pl.nr,
+	         d->pl.nc, hot ? "  [ALARM]" : "");
+	a = term_attr(&d->caps, hot ? TR_ALARM : TR_TITLE);
+	attrset(a);
+	mvhline(y, 0, ' ', w);
+	mvaddnstr(y, 0, buf, w);
+	attrset(A_NORMAL);
+}
+
+/* The engine rows from y, room of them; the rows used. */
+static int
+pv_engines(dash *d, int y, int w, int room)
+{
+	const view_plant_snap *ps = &d->pl;
+	int wide = w >= 90, shown, k;
+	char buf[VIEW_PLANT_ROW_W + 4], row[VIEW_PLANT_ROW_W];
+
+	view_plant_head(wide, row, sizeof row);
+	snprintf(buf, sizeof buf, "  %s", row);
+	draw_text(y, 0, w, A_BOLD, buf);
+	d->pl_first = view_plant_first(ps->ne, room, ps->sel, d->pl_first);
+	shown = ps->ne - d->pl_first < room ? ps->ne - d->pl_first : room;
+	for (k = 0; k < shown; k++) {
+		const view_plant_engine *e = &ps->eng[d->pl_first + k];
+		int a = A_NORMAL, me = d->pl_first + k == ps->sel;
+
+		view_plant_row(e, wide, row, sizeof row);
+		snprintf(buf, sizeof buf, "%s%d %s", me ? ">" : " ",
+		         (d->pl_first + k + 1) % 10, row);
+		if (e->state == AS_SEQ_FAILED || e->alarms != 0)
+			a = term_attr(&d->caps, TR_ALARM);
+		else if (e->state == AS_SEQ_RUNNING)
+			a = term_attr(&d->caps, TR_FILL);
+		if (e->unacked > 0 && d->blink_on)
+			a ^= (int)A_REVERSE;
+		draw_text(y + 1 + k, 0, w, me ? a | (int)A_BOLD : a, buf);
+	}
+	if (shown < ps->ne) {
+		snprintf(buf, sizeof buf, "  engines %d-%d of %d shown, %d hidden: "
+		         "Up Down scroll", d->pl_first + 1, d->pl_first + shown,
+		         ps->ne, ps->ne - shown);
+		draw_text(y + 1 + shown, 0, w, term_attr(&d->caps, TR_WARN), buf);
+		return shown + 2;
+	}
+	return shown + 1;
+}
+
+/* The receivers' gauges, per across, two rows each; the rows used. */
+static int
+pv_receivers(dash *d, int y, int w, int per)
+{
+	const view_plant_snap *ps = &d->pl;
+	int gw = (w - (per - 1) * 2) / per, rows = 0;
+
+	for (int r = 0; r < ps->nr; r++) {
+		const view_plant_receiver *vr = &ps->rcv[r];
+		tui_rect gr = { y + (r / per) * 2, (r % per) * (gw + 2), 2, gw };
+		gauge_layout g;
+
+		gauge_begin(&g, vr->name, 0, view_nice(vr->scale_bar), vr->bar, gw);
+		snprintf(g.value, sizeof g.value, "%.2f bar", vr->bar);
+		snprintf(g.note, sizeof g.note, "%.2f m3 %.1f K %.2f kg",
+		         vr->volume_m3, vr->kelvin, vr->kg);
+		gauge_draw(&g, &d->caps, gr);
+		rows = (r / per + 1) * 2;
+	}
+	return rows;
+}
+
+static void
+pv_alarms(dash *d, tui_rect r)
+{
+	const view_plant_snap *ps = &d->pl;
+	int k, first;
+
+	draw_blank(r);
+	if (d->nout > 0) {           /* a command's answer (blackout's) */
+		dash_view_output(d, r);
+		return;
+	}
+	draw_text(r.y, r.x, r.w, A_BOLD, ps->nalarm == 0 ?
+	          "ALARMS  none standing" : "ALARMS");
+	/* the newest last, as many as fit */
+	first = ps->nalarm > r.h - 1 ? ps->nalarm - (r.h - 1) : 0;
+	for (k = first; k < ps->nalarm; k++)
+		draw_text(r.y + 1 + k - first, r.x, r.w, ps->alarm_hot[k] ?
+		          term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL,
+		          ps->alarm[k]);
+}
+
+void
+plant_view_draw(dash *d)
+{
+	const view_plant_snap *ps = &d->pl;
+	int w = COLS, h = LINES, y = 0, per, rrows, room, used;
+	tui_rect all = { 0, 0, h - 2, w }, m = { h - 2, 0, 1, w },
+	         f = { h - 1, 0, 1, w }, al;
+	char buf[VIEW_PLANT_ROW_W];
+
+	per = w / PV_GAUGE_W > 0 ? w / PV_GAUGE_W : 1;
+	if (per > ps->nr && ps->nr > 0)
+		per = ps->nr;
+	rrows = ps->nr > 0 ? (ps->nr + per - 1) / per * 2 : 0;
+	/* title, the engines' heads, the air's head, the receivers, the
+	 * compressors, the alarms' head and rows, message, footer */
+	room = h - (1 + 1 + 1 + rrows + ps->nc + 1 + PV_ALARM_ROWS + 2);
+	if (room < ps->ne)
+		room--;                  /* the line that says what is hidden */
+	if (room < 1)
+		room = 1;
+	draw_blank(all);
+	pv_title(d, y++, w);
+	y += pv_engines(d, y, w, room);
+	draw_text(y++, 0, w, A_BOLD, "AIR  receivers (gauge pressure) and "
+	          "compressors");
+	y += pv_receivers(d, y, w, per);
+	for (int c = 0; c < ps->nc; c++) {
+		view_plant_compressor_text(&ps->cmp[c], buf, sizeof buf);
+		draw_text(y++, 0, w, ps->cmp[c].running ?
+		          term_attr(&d->caps, TR_FILL) : (int)A_NORMAL, buf);
+	}
+	used = y;
+	al.y = used;
+	al.x = 0;
+	al.w = w;
+	al.h = h - 2 - used;
+	if (al.h > 0)
+		pv_alarms(d, al);
+	dash_view_bottom(d, m, f);
+	refresh();
+}
