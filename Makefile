@@ -184,6 +184,12 @@ $(B)/tests/test_gauge: tests/unit/test_gauge.c $(TUI_WIDGET_OBJ) $(VIEW_OBJ) $(B
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(TUI_WIDGET_OBJ) $(VIEW_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(TUI_LIBS) $(LIB_LIBS) $(TEST_LIBS)
 
+# The plant view's snapshot (the view layer, no curses) on the library.
+$(B)/tests/test_plant_snap: tests/unit/test_plant_snap.c $(VIEW_OBJ) $(B)/libairstart.a
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(VIEW_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS)
+
 # The man page's parameter list is generated from the parameter table.
 $(B)/gen-man-params: tools/gen-man-params.c $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)

@@ -250,10 +250,10 @@ pv_engines(dash *d, int y, int w, int room)
 {
 	const view_plant_snap *ps = &d->pl;
 	int wide = w >= 90, shown, k;
-	char buf[VIEW_PLANT_ROW_W + 4], row[VIEW_PLANT_ROW_W];
+	char buf[VIEW_PLANT_ROW_W + 16], row[VIEW_PLANT_ROW_W];
 
 	view_plant_head(wide, row, sizeof row);
-	snprintf(buf, sizeof buf, "  %s", row);
+	snprintf(buf, sizeof buf, "    %s", row);
 	draw_text(y, 0, w, A_BOLD, buf);
 	d->pl_first = view_plant_first(ps->ne, room, ps->sel, d->pl_first);
 	shown = ps->ne - d->pl_first < room ? ps->ne - d->pl_first : room;
@@ -262,8 +262,8 @@ pv_engines(dash *d, int y, int w, int room)
 		int a = A_NORMAL, me = d->pl_first + k == ps->sel;
 
 		view_plant_row(e, wide, row, sizeof row);
-		snprintf(buf, sizeof buf, "%s%d %s", me ? ">" : " ",
-		         (d->pl_first + k + 1) % 10, row);
+		snprintf(buf, sizeof buf, "%s%2d %s", me ? ">" : " ",
+		         d->pl_first + k + 1, row);
 		if (e->state == AS_SEQ_FAILED || e->alarms != 0)
 			a = term_attr(&d->caps, TR_ALARM);
 		else if (e->state == AS_SEQ_RUNNING)

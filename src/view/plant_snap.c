@@ -173,14 +173,6 @@ view_plant_row(const view_plant_engine *e, int wide, char *buf, size_t len)
 }
 
 void
-view_plant_receiver_text(const view_plant_receiver *r, char *buf,
-                         size_t len)
-{
-	snprintf(buf, len, "%s %.2f m3  %.2f bar  %.1f K  %.2f kg", r->name,
-	         r->volume_m3, r->bar, r->kelvin, r->kg);
-}
-
-void
 view_plant_compressor_text(const view_plant_compressor *c, char *buf,
                            size_t len)
 {

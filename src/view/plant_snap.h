@@ -76,9 +76,7 @@ void view_plant_snap_of(const as_plant *p, int sel, view_plant_snap *out);
 void view_plant_head(int wide, char *buf, size_t len);
 void view_plant_row(const view_plant_engine *e, int wide, char *buf,
                     size_t len);
-/* A receiver's and a compressor's line, with units. */
-void view_plant_receiver_text(const view_plant_receiver *r, char *buf,
-                              size_t len);
+/* A compressor's line, with units. */
 void view_plant_compressor_text(const view_plant_compressor *c, char *buf,
                                 size_t len);
 

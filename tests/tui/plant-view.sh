@@ -1,0 +1,151 @@
+#!/bin/sh
+# plant-view.sh - `watch' with a plant loaded (issue 19, Views): at 80x24
+# the plant view holds gensets-4's four engines, a row each with its
+# role, state, speed in rpm, starter pressure in bar, purge and gas, the
+# two receivers' gauges in bar and the two compressors, the alarms and
+# the plant's clock; the clock runs the plant (a start pressed with s
+# goes on in real time, 10x too); a digit opens that engine's full panel,
+# which follows the plant's engine, v goes back with the engine chosen
+# the session's (`engine'); b runs `blackout' through the command table;
+# ferry's five engines fit 80x24; a plant of sixteen says how many rows
+# are hidden at 80x24 and scrolls to the last, and shows all at 120x40.
+# Usage: sh tests/tui/plant-view.sh BUILD/airstart
+airstart=$1
+. "$(dirname "$0")/lib.sh"
+
+top=$(cd "$(dirname "$0")/../.." && pwd)
+G=$top/scenarios/plants/gensets-4.ini
+F=$top/scenarios/plants/ferry.ini
+
+# plant NAME W H FILE: the REPL at W x H, FILE loaded, watch open
+plant() {
+	tui_open "$1" "$2" "$3" "$airstart -q" || return 1
+	tui_wait "$1" 's> *$' || return 1
+	tmx send-keys -t "$1" "plant $4" Enter watch Enter
+	tui_wait "$1" 'AIRSTART PLANT'
+}
+# row NAME ENGINE: the engine's row in the plant view
+row() {
+	tui_cap "$1" | grep -E "^[ >] *[0-9]+ $2 "
+}
+clock() {
+	tui_cap "$1" | grep -oE '^ *t [0-9]+\.[0-9]+ s' | tail -n 1 |
+		grep -oE '[0-9]+\.[0-9]+'
+}
+later() {
+	[ -n "$1" ] && [ -n "$2" ] &&
+		awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { exit !(b > a + d) }'
+}
+say() {
+	echo "    $*" >&2
+}
+
+# 1. the layout at 80x24: four rows, the air, the alarms, the clock
+r=ok
+plant pv 80 24 "$G" || r=fail
+for e in G1 G2 G3 G4; do
+	row pv $e | grep -qE "^[ >] +[0-9] $e +genset +READY +0\.0 rpm +0\.00 bar +purge +0 % gas off" ||
+		{ r=fail; say "no row for $e: $(row pv $e)"; }
+done
+row pv G1 | grep -q '^> 1 ' || { r=fail; say "G1 (engine's choice) not marked"; }
+tui_cap pv | grep -qE '^R1 +2\.00 m3 318\.0 K [0-9.]+ kg +30\.00 bar +R2 ' ||
+	{ r=fail; say "no receiver gauges R1 R2 in bar"; }
+for c in C1 C2; do
+	tui_cap pv | grep -qE "^$c +stopped +60\.0 m3/h free air +cut-in" ||
+		{ r=fail; say "no compressor $c"; }
+done
+tui_cap pv | grep -q '^ALARMS  none standing' || { r=fail; say "no alarm pane"; }
+tui_cap pv | tail -n 1 | grep -qE '^ t [0-9.]+ s \| 1x \| 1-9 panel +s start +b blackout' ||
+	{ r=fail; say "footer: $(tui_cap pv | tail -n 1)"; }
+[ "$(tui_cap pv | wc -l)" -le 24 ] || r=fail
+tui_cap pv | grep -q 'hidden' && { r=fail; say "an engine hidden at 80x24"; }
+tui_check $r "plant view at 80x24: gensets-4's four engines, R1 R2 gauges in bar, C1 C2, alarms, clock"
+
+# 2. s presses G1's button; the clock brings the start on, real time
+r=ok
+t0=$(clock pv)
+tmx send-keys -t pv s
+tui_wait pv 'G1: start button pressed' || r=fail
+tui_wait pv '^> 1 G1 +genset +(CRANKING|PURGING|FUEL-ON|FIRING|RUNNING) ' 10 || r=fail
+tui_wait pv '^> 1 G1 +genset +[A-Z-]+ +[1-9][0-9]*\.[0-9] rpm' || r=fail
+row pv G2 | grep -q ' READY ' || { r=fail; say "G2 moved with G1"; }
+tui_wait pv '^> 1 G1 +genset +RUNNING .* fuel on +gas on' 20 || r=fail
+t1=$(clock pv)
+later "$t0" "$t1" 2 || { r=fail; say "the plant's clock stood: $t0 -> $t1"; }
+tui_check $r "s starts the chosen engine in real time; its row follows the start to RUNNING, fuel and gas on"
+
+# 3. a digit: that engine's full panel, from the plant; v back
+r=ok
+tmx send-keys -t pv 3
+tui_wait pv '^ AIRSTART G3 genset \(c26-33l9\) +onoff +READY' || r=fail
+for g in SPEED BOTTLE PURGE GAS STARTER VALVE RACK; do
+	tui_cap pv | grep -q "^$g " || { r=fail; say "no $g gauge in G3's panel"; }
+done
+tui_cap pv | tail -n 1 | grep -q '| G3 | v plant' || r=fail
+tmx send-keys -t pv s
+tui_wait pv '^ AIRSTART G3 genset \(c26-33l9\) +onoff +(CRANKING|PURGING)' || r=fail
+tui_wait pv '^ +0\.000 s +start ' || { r=fail; say "G3's events not in its panel"; }
+tmx send-keys -t pv v
+tui_wait pv 'AIRSTART PLANT gensets-4' || r=fail
+row pv G3 | grep -qE '^> 3 G3 +genset +(CRANKING|PURGING|FUEL-ON|FIRING|RUNNING) ' ||
+	{ r=fail; say "G3 not chosen and started: $(row pv G3)"; }
+row pv G1 | grep -q ' RUNNING ' || { r=fail; say "G1 stopped running: $(row pv G1)"; }
+tui_check $r "3 opens G3's full panel (seven gauges, its events); s starts it there; v back to the plant view"
+
+# 4. the choice is the session's: the REPL's `engine' names G3; b runs
+# blackout by the command table (its answer or its error in the pane)
+r=ok
+tmx send-keys -t pv Down
+tui_wait pv '^> 4 G4 ' || r=fail
+tmx send-keys -t pv b
+tui_wait pv 'blackout' || r=fail
+tmx send-keys -t pv + + +
+tui_wait pv '^ t [0-9.]+ s \| 10x' || r=fail
+tmx send-keys -t pv q
+tui_wait pv 's> *$' || r=fail
+tmx send-keys -t pv engine Enter
+tui_wait pv '^engine G4$' || r=fail
+tui_check $r "Down chooses G4 (the REPL's engine says G4); b runs blackout; + to 10x"
+tmx kill-session -t pv 2>/dev/null
+
+# 5. ferry: five engines at 80x24, the propulsion engines' role named
+r=ok
+plant fv 80 24 "$F" || r=fail
+for e in P1 P2 G1 G2 G3; do
+	row fv $e | grep -qE "^[ >] +[0-9] $e +(prop-clutched|genset) +READY " ||
+		{ r=fail; say "ferry: no row for $e"; }
+done
+tui_cap fv | grep -q 'hidden' && r=fail
+tui_check $r "ferry at 80x24: five engine rows, none hidden"
+tmx kill-session -t fv 2>/dev/null
+
+# 6. sixteen engines: at 80x24 eleven rows and how many are hidden,
+# Down scrolls to the last; at 120x40 every one
+r=ok
+big=$tui_home/big.ini
+sed -n '/^\[plant\]/,/^\[engine G1\]/p' "$G" | sed '$d' |
+	sed 's/^name = .*/name = big-16/' >"$big"
+for i in $(seq 1 16); do
+	printf '[engine G%d]\nscenario = %s\nrole = genset\ndraws = R1 R2\n\n' \
+		"$i" "$top/scenarios/c26-33l9.ini" >>"$big"
+done
+plant bv 80 24 "$big" || r=fail
+tui_wait bv 'engines 1-11 of 16 shown, 5 hidden: Up Down scroll' || r=fail
+row bv G12 >/dev/null && { r=fail; say "G12 drawn though hidden"; }
+for _ in $(seq 1 15); do tmx send-keys -t bv Down; done
+tui_wait bv '^>16 G16 ' || r=fail
+tui_wait bv 'engines 6-16 of 16 shown' || r=fail
+tui_check $r "sixteen engines at 80x24: eleven rows, five hidden said; Down scrolls to G16"
+tmx kill-session -t bv 2>/dev/null
+
+r=ok
+plant bw 120 40 "$big" || r=fail
+for i in $(seq 1 16); do
+	row bw "G$i" | grep -q ' READY ' || { r=fail; say "120x40: no row for G$i"; }
+done
+tui_cap bw | grep -q 'hidden' && r=fail
+tui_cap bw | grep -qE '^ +ENG +ROLE .* EXHAUST' || { r=fail; say "no %LEL column at 120"; }
+tui_check $r "sixteen engines at 120x40: every row, with the exhaust's %LEL"
+tmx kill-session -t bw 2>/dev/null
+
+exit $tui_fail
