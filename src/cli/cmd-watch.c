@@ -55,7 +55,8 @@ const cmd_entry cmd_watch_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
 	"watch", "dashboard", "sequence", 0, 6, "[--trainee|compare MODES]",
 	"the live dashboard (a status line per second when not a terminal); "
-	"--replay FILE [--speed X] plays a journal back on it",
+	"--replay FILE [--speed X] plays a journal back on it; with a plant "
+	"loaded, the plant view: 1-9 an engine's panel, v back, b blackout",
 	watch_exec,
 	NULL, watch_opts
 };
