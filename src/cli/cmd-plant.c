@@ -30,7 +30,7 @@ const cmd_entry cmd_plant_entry = {
 };
 
 const cmd_entry cmd_engine_entry = {
-	.flags = 0,
+	.flags = CMD_TRAINEE,   /* a control room chooses its engine */
 	"engine", NULL, "plant", 0, 1, "[NAME]",
 	"choose the plant's engine a bare start starts (marked * in status)", pl_engine,
 	cpl_args_engine, NULL

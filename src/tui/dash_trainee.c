@@ -16,9 +16,24 @@
 #include "cli/share.h"
 #include "cli/share_client.h"
 
+/* The plant view's keys a control room has: choose an engine, its
+ * panel and back, its start button (plant_view.c; not blackout, which is
+ * the instructor's event to give). */
+static int
+trainee_plant_key(const dash *d, int ch)
+{
+	if (!dash_plant_on(d))
+		return 0;
+	return (ch >= '1' && ch <= '9') || ch == KEY_UP || ch == KEY_DOWN ||
+	       ch == '\n' || ch == '\r' || ch == KEY_ENTER || ch == 'v' ||
+	       ch == 27 || ch == 's';
+}
+
 int
 dash_trainee_key(dash *d, int ch)
 {
+	if (trainee_plant_key(d, ch))
+		return 0;                /* the plant view's (plant_view.c) */
 	switch (ch) {
 	case 'q': case ':': case 'o': case KEY_RESIZE:
 		return 0;                /* as the instructor's */
@@ -30,6 +45,12 @@ dash_trainee_key(dash *d, int ch)
 		return 1;
 	case '?': case 'h':
 		d->nout = 0;
+		if (dash_plant_on(d)) {
+			dash_message(d, 0, "1-9 engine's panel  Up Down choose  v "
+			             "plant  s start  : command  q %s",
+			             d->remote != NULL ? "leave" : "REPL");
+			return 1;
+		}
 		dash_message(d, 0, "s start  a stop  k ack all  o overlay  "
 		             ": command (start, purge, ack...)  q %s",
 		             d->remote != NULL ? "leave" : "REPL");
@@ -67,6 +88,13 @@ dash_trainee_command(dash *d, const char *line)
 void
 dash_trainee_footer(const dash *d, double t, char *buf, size_t len)
 {
+	if (dash_plant_on(d)) {
+		snprintf(buf, len, " t %.2f s | TRAINEE%s | 1-9 panel v plant s "
+		         "start : command ? keys q %s", d->pl.t,
+		         d->ctx->frozen ? " PAUSED" : "",
+		         d->remote != NULL ? "leave" : "REPL");
+		return;
+	}
 	snprintf(buf, len, " t %.2f s | TRAINEE%s | s start a stop k ack "
 	         ": command ? keys q %s", t, d->ctx->frozen ? " PAUSED" : "",
 	         d->remote != NULL ? "leave" : "REPL");

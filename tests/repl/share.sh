@@ -52,7 +52,7 @@ wait_for 'a trainee joins with'
 out=$(printf 'status\ninject misfire 3\nset tank.pressure 10 bar\nview instructor\nst\nstart\nstop\n' |
 	"$airstart" --join "$ssock" 2>&1) || fail "join exited $?: $out"
 for want in "^t 0\.000 s  speed" \
-	"^inject: not allowed from the trainee's view \(it has: start, stop, .*shutdown, interlocks, status, alarms, ack, score\)" \
+	"^inject: not allowed from the trainee's view \(it has: start, stop, .*shutdown, interlocks, status, alarms, ack, score, engine\)" \
 	"^set: not allowed from the trainee's view" \
 	"^view: not allowed from the trainee's view" \
 	"^st: not a command from the trainee's view" \
@@ -97,7 +97,7 @@ echo "$out" | grep -Eq '^ +0\.000 s  start ' || fail "events, allowed: $out"
 echo "$out" | grep -Eq '^BRIEFING: \(untitled\)' || fail "no briefing on joining: $out"
 echo "$out" | grep -Eq '^  you may also run: events$' || fail "the briefing lacks what it allows: $out"
 echo "$out" | grep -Eiq 'fault|leak' && fail "the trainee's events name the fault: $out"
-echo "$out" | grep -Eq "^quit: not allowed from the trainee's view \(it has: .*status, events, alarms, ack, score\)" ||
+echo "$out" | grep -Eq "^quit: not allowed from the trainee's view \(it has: .*status, events, alarms, ack, score, engine\)" ||
 	fail "quit from an exercise's trainee: $out"
 keys 'show tank.pressure' Enter
 wait_for '^tank\.pressure +24\.9 bar'

@@ -148,4 +148,43 @@ tui_cap bw | grep -qE '^ +ENG +ROLE .* EXHAUST' || { r=fail; say "no %LEL column
 tui_check $r "sixteen engines at 120x40: every row, with the exhaust's %LEL"
 tmx kill-session -t bw 2>/dev/null
 
+# 7. the trainee's view follows the plant: the plant view and an
+# engine's panel, G2's prepared misfire (its scenario's [faults]) acting
+# in the instructor's panel by name, never in the trainee's, whose
+# symptoms (the gas warning) show; blackout stays the instructor's
+r=ok
+printf 'base = %s\nname = g-2\n[faults]\n1 = misfire 1,3,5 on fuel-on for 6 s\n' \
+	"$top/scenarios/c26-33l9.ini" >"$tui_home/g2.ini"
+sed "s#^scenario = .*#scenario = $top/scenarios/c26-33l9.ini#" "$G" |
+	awk -v f="$tui_home/g2.ini" '/^\[engine G2\]/ { g = 1 }
+	g && /^scenario/ { print "scenario = " f; g = 0; next } { print }' \
+	>"$tui_home/fp.ini"
+# view: WHO, G2 started and its events seen; the panel's pane into $1.out
+view() {
+	tui_open "$1" 140 50 "$airstart -q" || return 1
+	tui_wait "$1" 's> *$' || return 1
+	tmx send-keys -t "$1" "plant $tui_home/fp.ini" Enter "view $2" Enter \
+		watch Enter
+	tui_wait "$1" 'AIRSTART PLANT gensets-4' || return 1
+	tmx send-keys -t "$1" 2
+	tui_wait "$1" '^ AIRSTART G2 genset \(g-2\)' || return 1
+	tmx send-keys -t "$1" s
+	tui_wait "$1" ' s +alarm +gas warning' 20 || return 1
+	tui_cap "$1" >"$tui_home/$1.out"
+}
+view ins instructor || r=fail
+grep -qE '^ +[0-9.]+ s +fault +#1 misfire' "$tui_home/ins.out" ||
+	{ r=fail; say "the instructor's G2 panel does not name the misfire"; }
+view trn trainee || r=fail
+grep -q 'misfire' "$tui_home/trn.out" &&
+	{ r=fail; say "the trainee's panel names the cause"; }
+grep -qE 'TRAINEE' "$tui_home/trn.out" || r=fail
+grep -qE 'GAS WARNING' "$tui_home/trn.out" ||
+	{ r=fail; say "the trainee's panel lacks the symptom"; }
+tmx send-keys -t trn v
+tui_wait trn '^> 2 G2 +genset +RUNNING ' || r=fail
+tmx send-keys -t trn b
+tui_wait trn "b: not a key of the trainee's view" || r=fail
+tui_check $r "the trainee's view follows the plant: G2's panel without its misfire by name, its gas warning shown; b refused"
+
 exit $tui_fail
