@@ -286,6 +286,119 @@ ck_trend(chk *c, view_trend *tb)
 	return 1;
 }
 
+static int
+ck_plant_engine(chk *c, int i, const view_plant_engine *e)
+{
+	char what[48];
+	const struct { const char *name; double v; unsigned fl; } num[] = {
+		{ "speed", e->rpm, 0 }, { "starter pressure", e->starter_bar, 0 },
+		{ "purge", e->purge_pct, NUM_NAN }, { "gas", e->gas_pct, NUM_NAN },
+		{ "time", e->t, 0 },
+	};
+
+	snprintf(what, sizeof what, "plant engine %d name", i);
+	if (!ck_str(c, what, e->name, sizeof e->name))
+		return 0;
+	snprintf(what, sizeof what, "plant engine %d role", i);
+	if (!ck_str(c, what, e->role, sizeof e->role))
+		return 0;
+	snprintf(what, sizeof what, "plant engine %d state", i);
+	if (!ck_int(c, what, (long)e->state, AS_SEQ_READY, AS_SEQ_STOPPED))
+		return 0;
+	snprintf(what, sizeof what, "plant engine %d flags", i);
+	if (!ck_flag(c, what, e->started) || !ck_flag(c, what, e->gas_on) ||
+	    !ck_flag(c, what, e->fuel_on))
+		return 0;
+	snprintf(what, sizeof what, "plant engine %d alarms", i);
+	if (!ck_mask(c, what, e->alarms, AS_ALARM_GAS_WARNING | AS_ALARM_GAS |
+	             AS_ALARM_LOW_AIR) ||
+	    !ck_int(c, what, e->unacked, 0, AS_MAX_ALARMS))
+		return 0;
+	for (size_t k = 0; k < NFIELDS(num); k++) {
+		snprintf(what, sizeof what, "plant engine %d %s", i, num[k].name);
+		if (!ck_num(c, what, num[k].v, num[k].fl))
+			return 0;
+	}
+	return 1;
+}
+
+static int
+ck_plant_air(chk *c, view_plant_snap *p)
+{
+	char what[48];
+
+	for (int r = 0; r < p->nr; r++) {
+		const view_plant_receiver *v = &p->rcv[r];
+
+		snprintf(what, sizeof what, "plant receiver %d", r);
+		if (!ck_str(c, what, v->name, sizeof v->name) ||
+		    !ck_num(c, what, v->volume_m3, 0) || !ck_num(c, what, v->bar, 0) ||
+		    !ck_num(c, what, v->kelvin, 0) || !ck_num(c, what, v->kg, 0) ||
+		    !ck_num(c, what, v->scale_bar, 0))
+			return 0;
+	}
+	for (int k = 0; k < p->nc; k++) {
+		const view_plant_compressor *v = &p->cmp[k];
+
+		snprintf(what, sizeof what, "plant compressor %d", k);
+		if (!ck_str(c, what, v->name, sizeof v->name) ||
+		    !ck_flag(c, what, v->running) ||
+		    !ck_num(c, what, v->rate_m3h, 0) ||
+		    !ck_num(c, what, v->cut_in_bar, 0) ||
+		    !ck_num(c, what, v->cut_out_bar, 0))
+			return 0;
+	}
+	for (int k = 0; k < p->nalarm; k++) {
+		snprintf(what, sizeof what, "plant alarm %d", k);
+		if (!ck_flag(c, what, p->alarm_hot[k]) ||
+		    !ck_str(c, what, p->alarm[k], sizeof p->alarm[k]))
+			return 0;
+	}
+	return 1;
+}
+
+/* The plant view's part: nothing (cleared) without a plant; else every
+ * count, index, enum, string and number, and what is past the counts
+ * cleared. */
+static int
+ck_plant(chk *c, share_frame *f)
+{
+	view_plant_snap *p = &f->pl;
+
+	if (!ck_flag(c, "plant", f->plant))
+		return 0;
+	if (!f->plant) {
+		memset(p, 0, sizeof *p);
+		return 1;
+	}
+	if (!ck_str(c, "plant name", p->name, sizeof p->name) ||
+	    !ck_num(c, "plant time", p->t, 0) ||
+	    !ck_int(c, "plant engine count", p->ne, 1, AS_PLANT_MAX_ENGINES) ||
+	    !ck_int(c, "plant engine chosen", p->sel, 0, p->ne - 1) ||
+	    !ck_int(c, "plant receiver count", p->nr, 0,
+	            AS_PLANT_MAX_RECEIVERS) ||
+	    !ck_int(c, "plant compressor count", p->nc, 0,
+	            AS_PLANT_MAX_COMPRESSORS) ||
+	    !ck_int(c, "plant alarm count", p->nalarm, 0, VIEW_PLANT_ALARMS))
+		return 0;
+	for (int i = 0; i < p->ne; i++)
+		if (!ck_plant_engine(c, i, &p->eng[i]))
+			return 0;
+	if (!ck_plant_air(c, p))
+		return 0;
+	memset(&p->eng[p->ne], 0, sizeof p->eng[0] *
+	       (size_t)(AS_PLANT_MAX_ENGINES - p->ne));
+	memset(&p->rcv[p->nr], 0, sizeof p->rcv[0] *
+	       (size_t)(AS_PLANT_MAX_RECEIVERS - p->nr));
+	memset(&p->cmp[p->nc], 0, sizeof p->cmp[0] *
+	       (size_t)(AS_PLANT_MAX_COMPRESSORS - p->nc));
+	memset(&p->alarm_hot[p->nalarm], 0, sizeof p->alarm_hot[0] *
+	       (size_t)(VIEW_PLANT_ALARMS - p->nalarm));
+	memset(&p->alarm[p->nalarm], 0, sizeof p->alarm[0] *
+	       (size_t)(VIEW_PLANT_ALARMS - p->nalarm));
+	return 1;
+}
+
 int
 share_check_frame(share_frame *f, char *why, size_t whylen)
 {
@@ -297,7 +410,8 @@ share_check_frame(share_frame *f, char *why, size_t whylen)
 	              SHARE_MAX_TRAINEES) &&
 	       ck_snap(&c, &f->snap) &&
 	       ck_marks(&c, &f->mk) &&
-	       ck_trend(&c, &f->trend));
+	       ck_trend(&c, &f->trend) &&
+	       ck_plant(&c, f));
 	return c.bad ? -1 : 0;
 }
 

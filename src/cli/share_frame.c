@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/plant.h"
 #include "cli/cmd.h"
 #include "cli/script.h"
 #include "view/estimate.h"
@@ -164,6 +165,32 @@ share_filter_snap(const cmd_ctx *ctx, const as_sim *sim, view_snap *sn)
 		                                      VIEW_EVENTS]);
 }
 
+/* With a plant loaded: the plant view's rows and the chosen engine's
+ * panel, its causes filtered as the single engine's are; the trend is
+ * the trainee's to gather from the frames (the plant's engines are not
+ * the server's to hook). */
+static void
+sh_build_plant(cmd_ctx *ctx, share_frame *f)
+{
+	const as_plant *p = ctx->ses.plant;
+	const as_plant_desc *d = as_plant_desc_of(p);
+	int i = (int)ctx->ses.plant_sel;
+	const as_sim *s = as_plant_sim(p, i);
+
+	f->plant = 1;
+	view_plant_snap_of(p, i, &f->pl);
+	view_marks_from(as_plant_desc_scenario(d, i), &f->mk);
+	snprintf(f->scenario, sizeof f->scenario, "%s %s (%s)",
+	         as_plant_desc_engine(d, i)->name,
+	         as_plant_role_name(as_plant_desc_engine(d, i)->role),
+	         as_scenario_name(as_plant_desc_scenario(d, i)));
+	view_snap_of(s, as_sim_metrics(s)->started, &f->snap);
+	share_filter_snap(ctx, s, &f->snap);
+	f->snap.next_alarms = f->snap.alarms;
+	f->snap.low_air_bar = as_sim_low_air_pressure(s) * VIEW_BAR;
+	view_trend_clear(&f->trend);
+}
+
 int
 share_build(cmd_ctx *ctx, share_server *sv)
 {
@@ -171,6 +198,14 @@ share_build(cmd_ctx *ctx, share_server *sv)
 	const as_sim *live = NULL, *src;
 	as_sim *next = NULL;
 	char err[256];
+
+	if (ctx->ses.plant != NULL) {
+		memset(f, 0, sizeof *f);
+		f->frozen = ctx->frozen;
+		f->trainees = share_trainees(ctx);
+		sh_build_plant(ctx, f);
+		return memcmp(f, sv->sent, sizeof *f) != 0;
+	}
 
 	/* the plant `reset' leaves, nothing done to it, is made again by the
 	 * next start from the settings: the panel reads that one, as

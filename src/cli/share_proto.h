@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "view/plant_snap.h"
 #include "view/trend.h"
 #include "view/view.h"
 
@@ -55,9 +56,12 @@ typedef struct share_frame {
 	char scenario[64]; /* the session's scenario name */
 	int frozen;        /* the instructor's freeze */
 	int trainees;      /* terminals joined */
+	int plant;         /* a plant is loaded: pl is the plant view's, snap
+	                      and mk the chosen engine's, scenario its title */
 	view_snap snap;
 	view_marks mk;
 	view_trend trend;
+	view_plant_snap pl;
 } share_frame;
 
 /* share_decode.c: the trainee's one check of what it receives, before

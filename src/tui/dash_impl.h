@@ -101,14 +101,15 @@ typedef struct dash {
 	int trainee;
 	struct share_client *remote; /* joined: commands go there */
 	const char *title;           /* scenario name; NULL: ctx->ses.sc's */
-	/* a plant loaded (plant_view.c): the plant view, a row per engine,
+	/* a plant loaded (dash_plant.c): the plant view, a row per engine,
 	 * or the chosen engine's full panel in column 0 */
 	int pl_panel;                /* the engine's full panel is shown */
 	int pl_first;                /* the first engine row on screen */
 	int pl_shown;                /* the engine whose trend col[0] holds;
 	                                -1: none */
 	int pl_started;
-	int pl_drawn;                /* the last frame was the plant view */              /* ... and whether it was started */
+	int pl_drawn;                /* the last frame was the plant view */
+	int pl_remote;               /* joined: the frames carry a plant */              /* ... and whether it was started */
 	char pl_title[80];           /* the panel's title: engine, role */
 	view_plant_snap pl;          /* this frame's plant */
 } dash;
@@ -160,10 +161,12 @@ void dash_view_output(dash *d, tui_rect r);
 /* The message line in m and the footer in f. */
 void dash_view_bottom(dash *d, tui_rect m, tui_rect f);
 
-/* plant_view.c: a plant is loaded and the live single view shows it */
+/* dash_plant.c: a plant is loaded and the live single view shows it */
 int dash_plant_on(const dash *d);
 void plant_view_marks(dash *d);        /* col[0]'s marks: the engine's */
 void plant_view_snapshot(dash *d);
+/* col[0]'s trend from its snapshot, engine i's (started or not) */
+void plant_view_trend(dash *d, int i, int started);
 int plant_view_run(dash *d, double dt); /* the clock: CMD_OK or not */
 int plant_view_start(dash *d);         /* the chosen engine's button */
 int plant_view_key(dash *d, int ch);   /* nonzero: handled */

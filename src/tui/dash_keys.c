@@ -457,7 +457,7 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 
-/* The first page with a plant loaded: its keys (plant_view.c). */
+/* The first page with a plant loaded: its keys (dash_plant.c). */
 static const char plant_help[] =
 	"1-9 engine's panel  Up Down choose  Enter panel  v plant/panel  "
 	"s start  b blackout";
@@ -490,7 +490,7 @@ dash_key(dash *d, int ch)
 	if (d->rp != NULL && dash_replay_key(d, ch))
 		return 1;
 	if (dash_plant_on(d) && plant_view_key(d, ch))
-		return 1;          /* the plant's keys (plant_view.c) */
+		return 1;          /* the plant's keys (dash_plant.c) */
 	switch (ch) {
 	case 'q': d->leave = 1; break;
 	case 's': dash_start(d); break;

@@ -44,8 +44,16 @@ rm_frame(dash *d, const share_frame *f, char *title, size_t tlen)
 	d->ctx->frozen = f->frozen;
 	col->snap = f->snap;
 	col->mk = f->mk;
-	col->trend = f->trend;
 	tui_state_of(&col->snap, &col->state);
+	/* a plant: the plant view's rows, the chosen engine's trend
+	 * gathered here from the frames (dash_plant.c) */
+	d->pl_remote = f->plant;
+	if (f->plant) {
+		d->pl = f->pl;
+		plant_view_trend(d, f->pl.sel, f->snap.started);
+	} else {
+		col->trend = f->trend;
+	}
 }
 
 /* An answer of the session, or its news (what: "the answer", "from the
@@ -167,6 +175,7 @@ tui_join(const char *path, char *msg, size_t msglen)
 	d->remote = c;
 	d->title = title;
 	d->col[0].est_bar = NAN;
+	d->pl_shown = -1;
 	view_marks_from(sc, &d->col[0].mk);
 	if (term_open(&d->caps, msg, msglen) != 0)
 		goto out;

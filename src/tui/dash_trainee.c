@@ -17,7 +17,7 @@
 #include "cli/share_client.h"
 
 /* The plant view's keys a control room has: choose an engine, its
- * panel and back, its start button (plant_view.c; not blackout, which is
+ * panel and back, its start button (dash_plant.c; not blackout, which is
  * the instructor's event to give). */
 static int
 trainee_plant_key(const dash *d, int ch)
@@ -33,7 +33,7 @@ int
 dash_trainee_key(dash *d, int ch)
 {
 	if (trainee_plant_key(d, ch))
-		return 0;                /* the plant view's (plant_view.c) */
+		return 0;                /* the plant view's (dash_plant.c) */
 	switch (ch) {
 	case 'q': case ':': case 'o': case KEY_RESIZE:
 		return 0;                /* as the instructor's */

@@ -33,7 +33,8 @@ ps_engine(const as_plant *p, int i, view_plant_engine *e)
 
 	as_sim_sample(s, &smp);
 	snprintf(e->name, sizeof e->name, "%s", as_plant_desc_engine(d, i)->name);
-	e->role = as_plant_role_name(as_plant_desc_engine(d, i)->role);
+	snprintf(e->role, sizeof e->role, "%s",
+	         as_plant_role_name(as_plant_desc_engine(d, i)->role));
 	e->started = as_sim_metrics(s)->started;
 	e->state = e->started ? smp.state : AS_SEQ_READY;
 	e->rpm = smp.speed * PS_RPM;
@@ -167,7 +168,7 @@ view_plant_row(const view_plant_engine *e, int wide, char *buf, size_t len)
 			snprintf(lel, sizeof lel, "  %5.1f %%LEL", e->gas_pct);
 	}
 	snprintf(buf, len, "%-4s %-15s %-9s %6.1f rpm %5.2f bar  %-11s %-7s%s",
-	         e->name, e->role != NULL ? e->role : "?",
+	         e->name, e->role[0] != '\0' ? e->role : "?",
 	         as_seq_state_name(e->state), e->rpm, e->starter_bar, pf, gas,
 	         lel);
 }

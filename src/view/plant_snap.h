@@ -5,7 +5,9 @@
  * text of its rows, so that the dashboard's plant view and a trainee's
  * panel draw the same words from the same values.  Only what the plant's
  * instruments and alarms show: no fault, no cause (a trainee may see all
- * of it).  Curses-free (tools/check-layering.sh).
+ * of it): plain values, no pointer, so that a shared session's frame
+ * carries it to a trainee's terminal as it is.  Curses-free
+ * (tools/check-layering.sh).
  */
 #ifndef AS_VIEW_PLANT_SNAP_H
 #define AS_VIEW_PLANT_SNAP_H
@@ -19,7 +21,7 @@
 
 typedef struct view_plant_engine {
 	char name[AS_PLANT_NAME_MAX];
-	const char *role;            /* as_plant_role_name: static */
+	char role[24];               /* as_plant_role_name */
 	as_seq_state state;          /* the engine's sequence state */
 	int started;                 /* its button was pressed */
 	double rpm;                  /* rpm */

@@ -187,4 +187,35 @@ tmx send-keys -t trn b
 tui_wait trn "b: not a key of the trainee's view" || r=fail
 tui_check $r "the trainee's view follows the plant: G2's panel without its misfire by name, its gas warning shown; b refused"
 
+# 8. a terminal joined to a shared session follows the instructor's
+# plant: the plant view from the frames, 2 chooses G2 in the session (the
+# instructor's `engine' says so) and opens its panel, s starts it there
+r=ok
+sock=$tui_home/share/s.sock       # share makes its folder, private
+tui_open sh 100 30 "$airstart -q" || r=fail
+tui_wait sh 's> *$' || r=fail
+tmx send-keys -t sh:0 "plant $G" Enter "share $sock" Enter
+tui_wait sh:0 "a trainee joins with: airstart --join" || r=fail
+tmx new-window -d -t sh:1 "env HOME=$tui_home LANG=C.UTF-8 LC_ALL= \
+TERM=screen-256color $airstart --join $sock; echo JOIN-EXIT \$?; sleep 30"
+tui_wait sh:1 'AIRSTART PLANT gensets-4' || r=fail
+for e in G1 G2 G3 G4; do
+	row sh:1 $e | grep -qE "^[ >] +[0-9] $e +genset +READY +0\.0 rpm" ||
+		{ r=fail; say "joined: no row for $e"; }
+done
+tui_cap sh:1 | grep -qE '^R1 +2\.00 m3 .* 30\.00 bar' || r=fail
+tui_cap sh:1 | tail -n 1 | grep -q 'TRAINEE' || r=fail
+tmx send-keys -t sh:1 2
+tui_wait sh:1 '^ AIRSTART G2 genset \(c26-33l9\) +onoff +READY' || r=fail
+tmx send-keys -t sh:1 s
+tui_wait sh:1 '^ AIRSTART G2 genset \(c26-33l9\) +onoff +RUNNING' 20 || r=fail
+tmx send-keys -t sh:1 v
+tui_wait sh:1 '^> 2 G2 +genset +RUNNING ' || r=fail
+tmx send-keys -t sh:0 engine Enter
+tui_wait sh:0 '^engine G2$' || r=fail
+tmx send-keys -t sh:1 q
+tui_wait sh:1 'JOIN-EXIT 0' || r=fail
+tui_check $r "a joined terminal follows the instructor's plant: its rows, 2 chooses G2 in the session, s starts it, v back"
+tmx kill-session -t sh 2>/dev/null
+
 exit $tui_fail

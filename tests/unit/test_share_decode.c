@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/plant.h"
 #include "cli/share.h"
 #include "cli/share_client.h"
 #include "cli/share_proto.h"
@@ -266,6 +267,86 @@ test_unused_cleared(void **state)
 	free(out);
 }
 
+/* A plant's frame (gensets-4, G2 started and a second on): its plant
+ * view's part passes unchanged; each count, index, enum, string and
+ * number of it made wrong alone is refused by name; without a plant the
+ * part is cleared, and past its counts too.  From the project root. */
+static void
+test_plant_part(void **state)
+{
+	share_frame *f = malloc(sizeof *f), *out = malloc(sizeof *out);
+	share_frame *pg = malloc(sizeof *pg);
+	char err[900];
+	as_plant_desc *d = as_plant_desc_load("scenarios/plants/gensets-4.ini",
+	                                      err, sizeof err);
+	as_plant *p = d != NULL ? as_plant_new(d, err, sizeof err) : NULL;
+
+	(void)state;
+	assert_non_null(p);
+	assert_int_equal(as_plant_start(p, 1, err, sizeof err), 0);
+	assert_int_equal(as_plant_run(p, 1.0, err, sizeof err), AS_OK);
+	memcpy(pg, good, sizeof *pg);
+	pg->plant = 1;
+	view_plant_snap_of(p, 1, &pg->pl);
+	assert_int_equal(pg->pl.eng[1].state, AS_SEQ_CRANKING);
+	assert_int_equal(decode(pg, out, err, sizeof err), SHARE_FRAME);
+	assert_memory_equal(out, pg, sizeof *out);
+#define BAD(change, want) do { \
+		memcpy(f, pg, sizeof *f); \
+		change; \
+		refused(f, want); \
+	} while (0)
+	BAD(f->plant = 2, "plant 2 (at most 1)");
+	BAD(f->pl.ne = AS_PLANT_MAX_ENGINES + 1,
+	    "plant engine count 17 (at most 16)");
+	BAD(f->pl.ne = 0, "plant engine count 0 (at least 1)");
+	BAD(f->pl.sel = 4, "plant engine chosen 4 (at most 3)");
+	BAD(f->pl.nr = 9, "plant receiver count 9 (at most 8)");
+	BAD(f->pl.nc = -1, "plant compressor count -1 (at least 0)");
+	BAD(f->pl.nalarm = 33, "plant alarm count 33 (at most 32)");
+	BAD(f->pl.eng[1].state = (as_seq_state)8,
+	    "plant engine 1 state 8 (at most 7)");
+	BAD(f->pl.eng[3].gas_on = 2, "plant engine 3 flags 2 (at most 1)");
+	BAD(f->pl.eng[0].alarms = 8,
+	    "plant engine 0 alarms 0x8 has unknown bits (at most 0x7)");
+	BAD(f->pl.eng[1].rpm = NAN,
+	    "plant engine 1 speed is not a finite number (nan)");
+	BAD(f->pl.eng[2].starter_bar = 1e300, "plant engine 2 starter pressure "
+	    "1e+300 out of range (at most 1e+09 in size)");
+	BAD(memset(f->pl.eng[2].name, 'x', sizeof f->pl.eng[2].name),
+	    "plant engine 2 name is not terminated within 16 bytes");
+	BAD(memset(f->pl.eng[0].role, 'x', sizeof f->pl.eng[0].role),
+	    "plant engine 0 role is not terminated within 24 bytes");
+	BAD(memset(f->pl.name, 'x', sizeof f->pl.name),
+	    "plant name is not terminated within 64 bytes");
+	BAD(f->pl.rcv[1].bar = INFINITY,
+	    "plant receiver 1 is not a finite number (inf)");
+	BAD(f->pl.cmp[0].running = 3, "plant compressor 0 3 (at most 1)");
+	BAD((f->pl.nalarm = 1, memset(f->pl.alarm[0], 'x',
+	     sizeof f->pl.alarm[0])),
+	    "plant alarm 0 is not terminated within 128 bytes");
+#undef BAD
+	/* a diesel's purge and gas are unknown (NAN): they pass */
+	memcpy(f, pg, sizeof *f);
+	f->pl.eng[2].purge_pct = f->pl.eng[2].gas_pct = NAN;
+	memset(&f->pl.eng[f->pl.ne], 0x7f, sizeof f->pl.eng[0]);
+	memset(f->pl.alarm[5], 'x', 10);
+	assert_int_equal(decode(f, out, err, sizeof err), SHARE_FRAME);
+	assert_int_equal(out->pl.eng[out->pl.ne].name[0], '\0');
+	assert_int_equal(out->pl.alarm[5][0], '\0');
+	/* no plant: the part cleared whatever it held */
+	memcpy(f, pg, sizeof *f);
+	f->plant = 0;
+	assert_int_equal(decode(f, out, err, sizeof err), SHARE_FRAME);
+	assert_int_equal(out->pl.ne, 0);
+	assert_int_equal(out->pl.eng[0].name[0], '\0');
+	as_plant_free(p);
+	as_plant_desc_free(d);
+	free(f);
+	free(out);
+	free(pg);
+}
+
 /* The messages around the frames. */
 static void
 test_messages(void **state)
@@ -382,6 +463,7 @@ main(void)
 		cmocka_unit_test(test_counts_and_enums),
 		cmocka_unit_test(test_strings_and_numbers),
 		cmocka_unit_test(test_unused_cleared),
+		cmocka_unit_test(test_plant_part),
 		cmocka_unit_test(test_messages),
 		cmocka_unit_test(test_views_keep_bounds),
 	};

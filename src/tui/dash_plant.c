@@ -1,5 +1,5 @@
 /*
- * plant_view.c - the dashboard with a plant loaded (`plant FILE', then
+ * dash_plant.c - the dashboard with a plant loaded (`plant FILE', then
  * `watch'): the plant view, a row per engine (name, role, state, speed,
  * starter pressure, purge or fuel, gas), the receivers' gauges, the
  * compressors and the plant's alarms; a key chooses an engine (the
@@ -26,17 +26,19 @@
 #define PV_GAUGE_W 40            /* cells of a receiver's gauge at least */
 #define PV_ALARM_ROWS 2          /* alarm rows kept at least */
 
+/* A joined terminal has no plant of its own: its frames carry the
+ * instructor's (dash_remote.c). */
 int
 dash_plant_on(const dash *d)
 {
-	return d->ctx->ses.plant != NULL && d->ncols == 1 && d->rp == NULL &&
-	       d->remote == NULL;
+	return d->ncols == 1 && d->rp == NULL &&
+	       (d->remote != NULL ? d->pl_remote : d->ctx->ses.plant != NULL);
 }
 
 static int
 pv_sel(const dash *d)
 {
-	return (int)d->ctx->ses.plant_sel;
+	return d->remote != NULL ? d->pl.sel : (int)d->ctx->ses.plant_sel;
 }
 
 static const as_plant_desc *
@@ -67,8 +69,8 @@ plant_view_marks(dash *d)
  * them (the plant's engines are the plant's, not the panel's to hook); a
  * new engine, or a new start (its clock begins at its button), clears
  * it. */
-static void
-pv_trend(dash *d, int i, int started)
+void
+plant_view_trend(dash *d, int i, int started)
 {
 	dash_col *col = &d->col[0];
 
@@ -103,7 +105,7 @@ plant_view_snapshot(dash *d)
 	col->snap.next_alarms = col->snap.alarms;
 	col->snap.low_air_bar = as_sim_low_air_pressure(s) * VIEW_BAR;
 	tui_state_of(&col->snap, &col->state);
-	pv_trend(d, i, started);
+	plant_view_trend(d, i, started);
 	snprintf(d->pl_title, sizeof d->pl_title, "%s %s (%s)", e->name,
 	         as_plant_role_name(e->role),
 	         as_scenario_name(as_plant_desc_scenario(pv_desc(d), i)));
@@ -127,10 +129,12 @@ int
 plant_view_start(dash *d)
 {
 	cmd_ctx *ctx = d->ctx;
-	as_plant *p = as_plant_dup(ctx->ses.plant);
+	as_plant *p;
 	char err[400];
 
-	if (p == NULL) {
+	if (d->remote != NULL)       /* the instructor's session decides */
+		return dash_command(d, "start") == CMD_OK ? 0 : -1;
+	if ((p = as_plant_dup(ctx->ses.plant)) == NULL) {
 		dash_message(d, 1, "out of memory");
 		return -1;
 	}
@@ -155,8 +159,7 @@ pv_choose(dash *d, int i)
 
 	if (i < 0 || i >= d->pl.ne)
 		return;
-	snprintf(line, sizeof line, "engine %s",
-	         as_plant_desc_engine(pv_desc(d), i)->name);
+	snprintf(line, sizeof line, "engine %s", d->pl.eng[i].name);
 	dash_command(d, line);
 }
 
