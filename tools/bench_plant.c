@@ -5,15 +5,39 @@
  * cost per plant start against the single start, for the README's "how
  * the cost grows with the number of engines" and the issue's 2000x real
  * time for four.
+ *
+ * Two prices of a plant start: after a `reset' (as_plant_at_rest: the
+ * engines copied from the plant as first made, what the REPL's `reset;
+ * start all' pays) and with the plant made afresh (as_plant_new from the
+ * description: every engine's scenario prepared and its model built,
+ * what a first `plant FILE' pays).  The real-time factor is taken on the
+ * last engine's outcome (its t_end_s, as the issue's check reads it from
+ * `report'), not on the plant's clock, which runs on to the end of the
+ * synchronisation interval in which the last release valve shut.  The
+ * plant of one engine is set beside the single start of the same start
+ * (its scenario with the plant's receivers and compressors as its own):
+ * made afresh (as_sim_new) and as the REPL's `reset' makes it (its model
+ * shared, as_sim_new_like).
  */
 #include "tools/bench.h"
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "airstart/plant.h"
 
 #define PLANT_DIR "scenarios/plants"
+#define BATCHES 7
+#define PER_BATCH 8
+
+static void
+die(const char *what, const char *err)
+{
+	fprintf(stderr, "bench: plant: %s%s%s\n", what, err ? ": " : "",
+	        err ? err : "");
+	exit(1);
+}
 
 /* The plant file's text for n generator sets. */
 static char *
@@ -41,67 +65,185 @@ plant_text(int n)
 	return t;
 }
 
-/* One plant start: made, every button pressed, run to the outcomes;
- * the simulated time it took into *t_sim. */
+/* What one timed start works on and what it leaves. */
+typedef struct plant_job {
+	const as_plant_desc *d;
+	const as_plant *made;    /* reset from it; NULL: made afresh */
+	const as_scenario *sc;   /* a single start of it instead */
+	const as_sim *like;      /* the single start's model shared */
+	double t_end;            /* s: the last outcome */
+	double t_clock;          /* s: the plant's clock at the end */
+	as_metrics m0;           /* engine 1's (or the single start's) */
+} plant_job;
+
 static void
-plant_start_once(const as_plant_desc *d, double *t_sim)
+plant_start_once(plant_job *j)
 {
 	char err[400];
-	as_plant *p = as_plant_new(d, err, sizeof err);
+	as_plant *p = j->made ? as_plant_at_rest(j->made, err, sizeof err) :
+	              as_plant_new(j->d, err, sizeof err);
 
-	if (p == NULL) {
-		fprintf(stderr, "bench: plant: %s\n", err);
-		exit(1);
+	if (p == NULL)
+		die("made", err);
+	for (int i = 0; i < as_plant_desc_engines(j->d); i++)
+		if (as_plant_start(p, i, err, sizeof err) != 0)
+			die("start", err);
+	if (as_plant_run_outcome(p, err, sizeof err) >= AS_ERR_STATE)
+		die("run", err);
+	j->t_end = 0.0;
+	for (int i = 0; i < as_plant_desc_engines(j->d); i++) {
+		const as_metrics *m = as_sim_metrics(as_plant_sim(p, i));
+		if (m->t_end_s > j->t_end)
+			j->t_end = m->t_end_s;
 	}
-	for (int i = 0; i < as_plant_desc_engines(d); i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0) {
-			fprintf(stderr, "bench: plant: %s\n", err);
-			exit(1);
-		}
-	if (as_plant_run_outcome(p, err, sizeof err) >= AS_ERR_STATE) {
-		fprintf(stderr, "bench: plant: %s\n", err);
-		exit(1);
-	}
-	*t_sim = as_plant_time(p);
+	j->m0 = *as_sim_metrics(as_plant_sim(p, 0));
+	j->t_clock = as_plant_time(p);
 	as_plant_free(p);
+}
+
+static void
+single_start_once(plant_job *j)
+{
+	char err[400];
+	as_sim *s = as_sim_new_like(j->sc, NULL, j->like, err, sizeof err);
+
+	if (s == NULL || as_sim_start(s, err, sizeof err) != 0 ||
+	    as_sim_run(s, AS_RUN_OUTCOME, 0, AS_EV_START, err, sizeof err) >=
+	    AS_ERR_STATE)
+		die("single start", err);
+	j->m0 = *as_sim_metrics(s);
+	j->t_end = j->t_clock = j->m0.t_end_s;
+	as_sim_free(s);
+}
+
+/* The median wall time of one of j's starts, s. */
+static double
+per_start(plant_job *j)
+{
+	double per[BATCHES];
+
+	for (int b = 0; b < BATCHES; b++) {
+		double t0 = bench_now();
+
+		for (int i = 0; i < PER_BATCH; i++) {
+			if (j->sc != NULL)
+				single_start_once(j);
+			else
+				plant_start_once(j);
+		}
+		per[b] = (bench_now() - t0) / PER_BATCH;
+	}
+	qsort(per, BATCHES, sizeof per[0], bench_cmp_double);
+	return per[BATCHES / 2];
+}
+
+static int
+set_or_die(as_scenario *sc, const char *name, const char *value)
+{
+	char err[400];
+
+	if (as_scenario_set(sc, name, value, err, sizeof err) != 0)
+		die(name, err);
+	return 0;
+}
+
+/* The one-engine plant's start as a single start: the scenario with the
+ * plant's two receivers, both in use, and its compressors' air (the
+ * cut-out set first: the scenario keeps cut-in below it at every set). */
+static as_scenario *
+single_of_plant(void)
+{
+	char err[400];
+	as_scenario *sc = as_scenario_load("scenarios/c26-33l9.ini", err,
+	                                   sizeof err);
+	static const char *const sets[][2] = {
+		{ "tank.count", "2" }, { "tank.volume", "2 m3" },
+		{ "tank.pressure", "30 bar" }, { "tank.temperature", "318 K" },
+		{ "tank2.volume", "2 m3" }, { "tank2.pressure", "30 bar" },
+		{ "compressor.rate", "120 m3/h" }, { "compressor.cut_out", "30 bar" },
+		{ "compressor.cut_in", "25 bar" }, { "compressor.mode", "auto" },
+		{ "tank.selector", "both" },
+	};
+
+	if (sc == NULL)
+		die("scenarios/c26-33l9.ini", err);
+	for (size_t k = 0; k < sizeof sets / sizeof sets[0]; k++)
+		set_or_die(sc, sets[k][0], sets[k][1]);
+	return sc;
+}
+
+/* The single start of the one-engine plant's start, made afresh and with
+ * its model shared, beside the plant's two prices (rest_s, afresh_s). */
+static void
+one_engine_beside_single(const plant_job *plant, double rest_s,
+                         double afresh_s)
+{
+	char err[400];
+	as_scenario *sc = single_of_plant();
+	as_sim *like = as_sim_new(sc, err, sizeof err);
+	plant_job j = { .sc = sc };
+	double fresh_s, shared_s;
+
+	if (like == NULL)
+		die("single start", err);
+	fresh_s = per_start(&j);
+	if (memcmp(&j.m0, &plant->m0, sizeof j.m0) != 0)
+		die("the single start is not the one-engine plant's", NULL);
+	j.like = like;
+	shared_s = per_start(&j);
+	printf("  one engine beside the single start of the same start "
+	       "(%.3f ms made afresh, %.3f ms its model shared as a reset "
+	       "makes it):\n    after a reset %.2f and %.2f single starts, "
+	       "made afresh %.2f and %.2f\n", fresh_s * 1e3, shared_s * 1e3,
+	       rest_s / fresh_s, rest_s / shared_s, afresh_s / fresh_s,
+	       afresh_s / shared_s);
+	as_sim_free(like);
+	as_scenario_free(sc);
 }
 
 void
 plant_bench(double single_s)
 {
-	enum { BATCHES = 5, PER_BATCH = 8 };
 	static const int sizes[] = { 1, 2, 4, 8 };
+	plant_job one = { 0 };
+	double one_rest = 0, one_afresh = 0;
 
 	printf("plant start, every generator set at once, to the outcomes "
-	       "(making the plant included):\n");
+	       "(median of %d batches of %d):\n", BATCHES, PER_BATCH);
 	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
 		char err[400], *text = plant_text(sizes[k]);
 		as_plant_desc *d;
-		double per[BATCHES], t_sim = 0;
+		as_plant *made;
+		plant_job j = { 0 };
+		double rest_s, afresh_s;
 
 		if (text == NULL ||
 		    (d = as_plant_desc_parse(text, PLANT_DIR "/bench.ini", err,
-		                             sizeof err)) == NULL) {
-			fprintf(stderr, "bench: plant: %s\n",
-			        text ? err : "out of memory");
-			exit(1);
-		}
+		                             sizeof err)) == NULL)
+			die("bench.ini", text ? err : "out of memory");
 		free(text);
-		for (int b = 0; b < BATCHES; b++) {
-			double t0 = bench_now();
-
-			for (int i = 0; i < PER_BATCH; i++)
-				plant_start_once(d, &t_sim);
-			per[b] = (bench_now() - t0) / PER_BATCH;
+		if ((made = as_plant_new(d, err, sizeof err)) == NULL)
+			die("made", err);
+		j.d = d;
+		j.made = made;
+		rest_s = per_start(&j);
+		j.made = NULL;
+		afresh_s = per_start(&j);
+		printf("  %d engine%s: %.3f ms after a reset, %.0fx real time "
+		       "(last outcome at %.2f s; plant clock %.2f s), %.2f "
+		       "nominal starts; made afresh %.3f ms, %.0fx\n", sizes[k],
+		       sizes[k] > 1 ? "s" : " ", rest_s * 1e3, j.t_end / rest_s,
+		       j.t_end, j.t_clock, rest_s / single_s, afresh_s * 1e3,
+		       j.t_end / afresh_s);
+		if (sizes[k] == 1) {
+			one = j;
+			one_rest = rest_s;
+			one_afresh = afresh_s;
 		}
-		qsort(per, BATCHES, sizeof per[0], bench_cmp_double);
-		printf("  %d engine%s: %.3f ms (median of %d batches of %d), "
-		       "%.2f s simulated, %.0fx real time, %.2f single starts\n",
-		       sizes[k], sizes[k] > 1 ? "s" : " ", per[BATCHES / 2] * 1e3,
-		       BATCHES, PER_BATCH, t_sim, t_sim / per[BATCHES / 2],
-		       per[BATCHES / 2] / single_s);
+		as_plant_free(made);
 		as_plant_desc_free(d);
 	}
+	one_engine_beside_single(&one, one_rest, one_afresh);
 	printf("  (budget: four engines at 2000x real time; one within 10 %% "
 	       "of the single start)\n");
 }

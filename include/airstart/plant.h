@@ -113,7 +113,15 @@ typedef struct as_plant as_plant;
 
 /* A plant at rest, receivers as filled, compressors in auto. */
 as_plant *as_plant_new(const as_plant_desc *d, char *err, size_t errlen);
+/* A copy, sharing with p what does not change as a plant runs (its
+ * description, its engines' models): each engine's state is copied. */
 as_plant *as_plant_dup(const as_plant *p);
+/* The plant p was made as, at rest again (receivers as filled, clock at
+ * 0, every engine at rest): what as_plant_new(as_plant_desc_of(p)) makes,
+ * to the bit, without making the engines again: the engines at rest as
+ * p's plant was first made are kept and copied (a `reset' costs a copy
+ * of each engine's state).  NULL with why. */
+as_plant *as_plant_at_rest(const as_plant *p, char *err, size_t errlen);
 void as_plant_free(as_plant *p);
 const as_plant_desc *as_plant_desc_of(const as_plant *p);
 

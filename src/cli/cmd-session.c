@@ -210,6 +210,8 @@ ses_reset(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (argc > 2)
 		return cmd_usage(ctx, &cmd_reset_entry);
+	if (argc == 1 && ctx->ses.plant != NULL)
+		return plant_cmd_reset(ctx);
 	if (argc == 1) {
 		if ((st = ses_rest(ctx)) != CMD_OK)
 			return st;

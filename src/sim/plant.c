@@ -47,173 +47,13 @@
 
 #define T_EPS 1e-9           /* s: an engine's clock at the plant's */
 
-static int
-popcount(unsigned x)
-{
-	int n = 0;
-	for (; x; x &= x - 1)
-		n++;
-	return n;
-}
-
-static int set_num(as_scenario *sc, const char *name, double v,
-                   const char *unit, char *err, size_t errlen)
-{
-	char buf[64];
-	snprintf(buf, sizeof buf, "%.17g %s", v, unit);
-	return as_scenario_set(sc, name, buf, err, errlen);
-}
-
-/* The one engine's scenario with the plant's receivers and compressor as
- * its own (at most two receivers; the compressors' rates added). */
-static int
-own_air(const as_plant_desc *d, as_scenario *sc, char *err, size_t errlen)
-{
-	const as_plant_engine *e = &d->eng[0];
-	int k = 0, rc = 0;
-	double rate = 0.0;
-	const as_plant_compressor *first = NULL;
-
-	if (popcount(e->draws) > 2) {
-		snprintf(err, errlen, "engine %s: an engine alone draws on at most "
-		         "two receivers", e->name);
-		return -1;
-	}
-	rc |= as_scenario_set(sc, "tank.count", popcount(e->draws) == 2 ? "2" :
-	                      "1", err, errlen);
-	for (int r = 0; r < d->nr && rc == 0; r++) {
-		const as_plant_receiver *rv = &d->rcv[r];
-		const char *pre = k == 0 ? "tank" : "tank2";
-		char n[32];
-		if (!(e->draws & (1u << r)))
-			continue;
-		snprintf(n, sizeof n, "%s.volume", pre);
-		rc |= set_num(sc, n, rv->volume, "m3", err, errlen);
-		snprintf(n, sizeof n, "%s.pressure", pre);
-		rc |= set_num(sc, n, rv->pressure / 1e5, "bar", err, errlen);
-		if (k == 0)
-			rc |= set_num(sc, "tank.temperature", rv->temperature, "K",
-			              err, errlen);
-		k++;
-	}
-	for (int c = 0; c < d->nc; c++)
-		if (d->cmp[c].charges & e->draws) {
-			rate += d->cmp[c].rate;
-			if (first == NULL)
-				first = &d->cmp[c];
-		}
-	if (first != NULL && rc == 0) {
-		rc |= set_num(sc, "compressor.rate", rate * 3600.0, "m3/h", err,
-		              errlen);
-		/* the scenario holds its cut-in below its cut-out at every
-		 * set: the cut-out first when the new cut-in is at or above
-		 * the old cut-out, else the cut-in first (one order always
-		 * passes, the new pair being in order) */
-		if (set_num(sc, "compressor.cut_out", first->cut_out / 1e5, "bar",
-		            err, errlen) != 0)
-			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
-			              "bar", err, errlen) |
-			      set_num(sc, "compressor.cut_out", first->cut_out / 1e5,
-			              "bar", err, errlen);
-		else
-			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
-			              "bar", err, errlen);
-		rc |= as_scenario_set(sc, "compressor.mode", "auto", err, errlen);
-	}
-	if (popcount(e->draws) == 2 && rc == 0)
-		rc |= as_scenario_set(sc, "tank.selector", "both", err, errlen);
-	return rc ? -1 : 0;
-}
-
-static void
-sort_by_name(as_plant *p)
-{
-	const as_plant_desc *d = p->d;
-
-	for (int i = 0; i < d->ne; i++)
-		p->order[i] = i;
-	for (int i = 1; i < d->ne; i++)
-		for (int j = i; j > 0 && strcmp(d->eng[p->order[j - 1]].name,
-		                                d->eng[p->order[j]].name) > 0; j--) {
-			int x = p->order[j];
-			p->order[j] = p->order[j - 1];
-			p->order[j - 1] = x;
-		}
-}
-
-/* Engine i's scenario as the plant runs it: in a plant of more than one,
- * one receiver of its own (the plant's boundary) and no compressor; alone,
- * the plant's receivers and compressors as its own.  NULL with why. */
-static as_scenario *
-prepared_scenario(const as_plant *p, int i, char *err, size_t errlen)
-{
-	const as_plant_desc *d = p->d;
-	as_scenario *sc = as_scenario_dup(d->sc[i]);
-	int rc;
-
-	if (sc == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return NULL;
-	}
-	if (p->coupled)
-		rc = (as_scenario_set(sc, "tank.count", "1", err, errlen) |
-		      as_scenario_set(sc, "compressor.mode", "off", err, errlen));
-	else
-		rc = own_air(d, sc, err, errlen);
-	if (rc != 0) {
-		as_scenario_free(sc);
-		return NULL;
-	}
-	return sc;
-}
-
 /* Engine i's simulation on bottle b (NULL: full), sharing like's model or
  * that of an engine made before it from the same scenario. */
 static as_sim *
 make_sim(as_plant *p, int i, const as_bottle *b, const as_sim *like,
          char *err, size_t errlen)
 {
-	const as_plant_desc *d = p->d;
-	char e2[400];
-	as_scenario *sc = prepared_scenario(p, i, e2, sizeof e2);
-	as_sim *s = NULL;
-
-	for (int j = 0; j < i && like == NULL; j++)
-		if (strcmp(d->eng[j].scenario, d->eng[i].scenario) == 0)
-			like = p->sim[j];
-	if (sc != NULL)
-		s = as_sim_new_like(sc, b, like, e2, sizeof e2);
-	as_scenario_free(sc);
-	if (s == NULL)
-		snprintf(err, errlen, "engine %s: %s", d->eng[i].name, e2);
-	return s;
-}
-
-as_plant *
-as_plant_new(const as_plant_desc *d, char *err, size_t errlen)
-{
-	as_plant *p = calloc(1, sizeof *p);
-
-	if (p == NULL || (p->d = as_plant_desc_dup(d)) == NULL) {
-		free(p);
-		snprintf(err, errlen, "out of memory");
-		return NULL;
-	}
-	p->coupled = d->ne > 1;
-	sort_by_name(p);
-	for (int i = 0; i < d->ne; i++)
-		if ((p->sim[i] = make_sim(p, i, NULL, NULL, err, errlen)) == NULL) {
-			as_plant_free(p);
-			return NULL;
-		}
-	plant_seam_air_consts(p->sim[0], &p->r_gas, &p->kappa, &p->p_atm,
-	                      &p->rho_atm);
-	for (int r = 0; r < d->nr; r++) {
-		p->r[r].temp = d->rcv[r].temperature;
-		p->r[r].m = (d->rcv[r].pressure + p->p_atm) * d->rcv[r].volume /
-		            (p->r_gas * p->r[r].temp);
-	}
-	return p;
+	return plant_base_sim(p->base, i, b, like, err, errlen);
 }
 
 as_plant *
@@ -223,13 +63,11 @@ as_plant_dup(const as_plant *p)
 
 	if (c == NULL)
 		return NULL;
+	/* the base (the description, the engines at rest) is shared: a copy
+	 * holds each engine's state only (plant_make.c) */
 	*c = *p;
 	memset(c->sim, 0, sizeof c->sim);
-	c->d = as_plant_desc_dup(p->d);
-	if (c->d == NULL) {
-		free(c);
-		return NULL;
-	}
+	plant_base_ref(c->base);
 	for (int i = 0; i < p->d->ne; i++)
 		if ((c->sim[i] = as_sim_dup(p->sim[i])) == NULL) {
 			as_plant_free(c);
@@ -245,7 +83,7 @@ as_plant_free(as_plant *p)
 		return;
 	for (int i = 0; i < AS_PLANT_MAX_ENGINES; i++)
 		as_sim_free(p->sim[i]);
-	as_plant_desc_free(p->d);
+	plant_base_unref(p->base);
 	free(p);
 }
 

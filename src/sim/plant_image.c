@@ -47,6 +47,7 @@ as_plant_image(const as_plant *p, size_t *len)
 	if ((out = malloc(total)) == NULL)
 		goto done;
 	plain = *p;
+	plain.base = NULL;
 	plain.d = NULL;
 	memset(plain.sim, 0, sizeof plain.sim);
 	at = out;
@@ -147,12 +148,17 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 		snprintf(err, errlen, "plant image: %s", why);
 		return NULL;
 	}
-	if ((p = calloc(1, sizeof *p)) == NULL ||
-	    (plain.d = as_plant_desc_dup(d)) == NULL) {
-		free(p);
+	if ((p = calloc(1, sizeof *p)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return NULL;
 	}
+	/* a base with no engines at rest: the first reset makes them */
+	if ((plain.base = plant_base_new(d, 0, err, errlen)) == NULL) {
+		free(p);
+		return NULL;
+	}
+	plain.d = plain.base->d;
+	memset(plain.sim, 0, sizeof plain.sim);
 	*p = plain;
 	for (int i = 0; i < d->ne; i++) {
 		uint64_t n;

@@ -5,6 +5,8 @@
 #ifndef AS_SIM_PLANT_IMPL_H
 #define AS_SIM_PLANT_IMPL_H
 
+#include <stdatomic.h>
+
 #include "airstart/plant.h"
 #include "airstart/rules.h"
 #include "model/params.h"
@@ -29,13 +31,28 @@ struct as_plant_desc {
 void plant_join(const char *dir, const char *name, char *out, size_t len);
 
 /* The plant simulation (plant.c; plant_image.c lays it out as bytes).
- * Its plain part is everything after the owned pointers. */
+ * Its plain part is everything after the pointers. */
 typedef struct plant_recv {
 	double m, temp;          /* kg, K */
 } plant_recv;
 
+/* What a plant is made from and never changes while it runs, shared by
+ * every copy of it and every plant made at rest again from it
+ * (plant_make.c says why): its own copy of the description, engine i's
+ * scenario as the plant runs it (engines of equal scenarios sharing
+ * one), and engine i at rest as the plant was made (none for a plant read
+ * from an image). */
+typedef struct plant_base {
+	atomic_int refs;
+	as_plant_desc *d;
+	const as_scenario *prep[AS_PLANT_MAX_ENGINES];
+	as_scenario *own[AS_PLANT_MAX_ENGINES];  /* the prep this base frees */
+	as_sim *rest[AS_PLANT_MAX_ENGINES];
+} plant_base;
+
 struct as_plant {
-	as_plant_desc *d;        /* owned copy */
+	plant_base *base;        /* shared, a reference held */
+	const as_plant_desc *d;  /* base->d */
 	as_sim *sim[AS_PLANT_MAX_ENGINES];
 	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
 	int coupled;             /* more than one engine */
@@ -55,6 +72,21 @@ struct as_plant {
 	double r_gas, kappa, p_atm, rho_atm;
 	as_plant_books books;
 };
+
+/* plant_make.c: a base for d, its engines at rest made when at_rest
+ * (NULL with why); a reference more, one less (the last frees it).
+ * plant_base_sim: engine i on bottle bt (NULL: full) from its prepared
+ * scenario, sharing like's model (NULL: an earlier engine's of the same
+ * scenario file) when it is the one the scenario builds.
+ * plant_from_base: a plant at rest, its receivers as filled, its engines
+ * copies of b's at rest (NULL out of memory). */
+plant_base *plant_base_new(const as_plant_desc *d, int at_rest, char *err,
+                           size_t errlen);
+plant_base *plant_base_ref(plant_base *b);
+void plant_base_unref(plant_base *b);
+as_sim *plant_base_sim(const plant_base *b, int i, const as_bottle *bt,
+                       const as_sim *like, char *err, size_t errlen);
+as_plant *plant_from_base(plant_base *b);
 
 /* plant_air.c: the compressors' switches and their air into each
  * receiver over dt (kg, in[r]); the receivers after the interval, out[r]

@@ -72,7 +72,8 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	as_sim *s = ctx;
 	const as_params *p = &s->p;
 	double omega = y[Y_OMEGA], tq_p, inertia, p1, leak, leak_b;
-	double tau_use, tau_b;
+	double tau_use = 0.0, tau_b = 0.0;
+	int warms = !(s->seq.pressed && !s->air_final);
 	air_in in;
 	air_out air;
 
@@ -111,8 +112,11 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	 * the discharge is the thesis's adiabatic one (Eq. 4.3; README, "The
 	 * receiver and the room", says why the few seconds of exchange are
 	 * left out) */
-	airplant_heat_taus(s, &tau_use, &tau_b);
-	if (!(s->seq.pressed && !s->air_final))
+	/* the time constants (a cube root each: a twentieth of the step's
+	 * cost) only where they act */
+	if (warms || s->yb != 0)
+		airplant_heat_taus(s, &tau_use, &tau_b);
+	if (warms)
 		f[Y_TEMP] += tank_dtemp_heat_tau(tau_use, y[Y_TEMP], s->t_room);
 	f[Y_AIR] = air.mdot;
 	if (s->yb != 0) {

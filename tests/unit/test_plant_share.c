@@ -1,0 +1,221 @@
+/*
+ * test_plant_share.c - what a plant shares and what a reset costs: the
+ * four generator sets of gensets-4.ini share one prepared scenario and one
+ * model; a copy of a plant and a plant at rest again (as_plant_at_rest,
+ * the REPL's `reset') share the plant's base and its engines' models; and
+ * none of it moves a number: a plant at rest again, after a start and
+ * time run on it, starts to the same bits as one made afresh, and so does
+ * one read back from an image.  Run from the project root.
+ */
+#include "testutil.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/plant.h"
+#include "sim/engine_impl.h"
+#include "sim/plant_impl.h"
+
+#define GENSETS "scenarios/plants/gensets-4.ini"
+#define FERRY "scenarios/plants/ferry.ini"
+
+static as_plant_desc *
+load_ok(const char *path)
+{
+	char err[800];
+	as_plant_desc *d = as_plant_desc_load(path, err, sizeof err);
+	if (d == NULL)
+		fail_msg("%s", err);
+	return d;
+}
+
+static as_plant *
+new_ok(const as_plant_desc *d)
+{
+	char err[800];
+	as_plant *p = as_plant_new(d, err, sizeof err);
+	if (p == NULL)
+		fail_msg("%s", err);
+	return p;
+}
+
+static void
+start_all(as_plant *p)
+{
+	char err[800];
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
+		if (as_plant_start(p, i, err, sizeof err) != 0)
+			fail_msg("%s", err);
+	if (as_plant_run_outcome(p, err, sizeof err) != AS_OK)
+		fail_msg("%s", err);
+}
+
+/* a and b to the bit: the clock, the receivers, the books, and every
+ * engine's figures and events */
+static void
+assert_same_plant(const as_plant *a, const as_plant *b)
+{
+	const as_plant_desc *d = as_plant_desc_of(a);
+	as_plant_books ba, bb;
+
+	assert_memory_equal(&a->t, &b->t, sizeof a->t);
+	assert_memory_equal(a->r, b->r, sizeof a->r);
+	as_plant_books_get(a, &ba);
+	as_plant_books_get(b, &bb);
+	assert_memory_equal(&ba, &bb, sizeof ba);
+	for (int i = 0; i < as_plant_desc_engines(d); i++) {
+		const as_sim *x = as_plant_sim(a, i), *y = as_plant_sim(b, i);
+		assert_memory_equal(as_sim_metrics(x), as_sim_metrics(y),
+		                    sizeof(as_metrics));
+		assert_int_equal(as_sim_event_count(x), as_sim_event_count(y));
+		for (int k = 0; k < as_sim_event_count(x); k++)
+			assert_memory_equal(as_sim_event_at(x, k),
+			                    as_sim_event_at(y, k), sizeof(as_event));
+		assert_memory_equal(x->y, y->y, sizeof x->y);
+	}
+}
+
+static void
+equal_engines_share_one_model(void **state)
+{
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p = new_ok(d);
+	(void)state;
+
+	for (int i = 1; i < 4; i++) {
+		assert_ptr_equal(p->sim[i]->model, p->sim[0]->model);
+		assert_ptr_equal(p->base->prep[i], p->base->prep[0]);
+		assert_ptr_equal(p->base->rest[i]->model, p->sim[0]->model);
+		assert_null(p->base->own[i]);
+	}
+	/* the engines at rest kept, the plant's four copies of them, and
+	 * nothing else hold the model */
+	assert_int_equal(atomic_load(&p->sim[0]->model->refs), 8);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
+static void
+other_scenarios_do_not_share(void **state)
+{
+	as_plant_desc *d = load_ok(FERRY);
+	as_plant *p = new_ok(d);
+	(void)state;
+
+	/* P1 and P2 (six and eight cylinders) and the generator sets: three
+	 * models; the three generator sets one */
+	assert_true(p->sim[0]->model != p->sim[1]->model);
+	assert_true(p->sim[0]->model != p->sim[2]->model);
+	assert_true(p->sim[1]->model != p->sim[2]->model);
+	assert_ptr_equal(p->sim[3]->model, p->sim[2]->model);
+	assert_ptr_equal(p->sim[4]->model, p->sim[2]->model);
+	assert_true(p->base->prep[0] != p->base->prep[1]);
+	assert_ptr_equal(p->base->prep[4], p->base->prep[2]);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
+static void
+copy_and_reset_share_the_base(void **state)
+{
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p = new_ok(d), *c, *q;
+	char err[800];
+	(void)state;
+
+	c = as_plant_dup(p);
+	assert_non_null(c);
+	q = as_plant_at_rest(c, err, sizeof err);
+	assert_non_null(q);
+	assert_ptr_equal(c->base, p->base);
+	assert_ptr_equal(q->base, p->base);
+	assert_ptr_equal(as_plant_desc_of(q), as_plant_desc_of(p));
+	assert_int_equal(atomic_load(&p->base->refs), 3);
+	for (int i = 0; i < 4; i++)
+		assert_ptr_equal(q->sim[i]->model, p->sim[0]->model);
+	as_plant_free(p);
+	as_plant_free(c);
+	/* the last plant holds the base alone, and it still starts */
+	assert_int_equal(atomic_load(&q->base->refs), 1);
+	start_all(q);
+	as_plant_free(q);
+	as_plant_desc_free(d);
+}
+
+/* After starts and time run, the plant at rest again is the plant made
+ * afresh: the same start to the bit. */
+static void
+reset_starts_as_made_afresh(void **state)
+{
+	const char *files[] = { GENSETS, FERRY };
+	char err[800];
+	(void)state;
+
+	for (int k = 0; k < 2; k++) {
+		as_plant_desc *d = load_ok(files[k]);
+		as_plant *fresh = new_ok(d), *used = new_ok(d), *q;
+
+		start_all(fresh);
+		start_all(used);
+		assert_int_equal(as_plant_run(used, 30.0, err, sizeof err), AS_OK);
+		q = as_plant_at_rest(used, err, sizeof err);
+		assert_non_null(q);
+		assert_true(as_plant_time(q) == 0.0);
+		start_all(q);
+		assert_same_plant(q, fresh);
+		as_plant_free(q);
+		as_plant_free(used);
+		as_plant_free(fresh);
+		as_plant_desc_free(d);
+	}
+}
+
+/* A plant read from an image keeps no engines at rest: its reset makes
+ * them, as as_plant_new does, and starts to the same bits. */
+static void
+reset_after_an_image(void **state)
+{
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p = new_ok(d), *fresh = new_ok(d), *back, *q, *q2;
+	char err[800];
+	size_t len;
+	void *img;
+	(void)state;
+
+	start_all(p);
+	img = as_plant_image(p, &len);
+	assert_non_null(img);
+	back = as_plant_from_image(d, img, len, err, sizeof err);
+	if (back == NULL)
+		fail_msg("%s", err);
+	free(img);
+	assert_null(back->base->rest[0]);
+	q = as_plant_at_rest(back, err, sizeof err);
+	assert_non_null(q);
+	assert_non_null(q->base->rest[0]);
+	q2 = as_plant_at_rest(q, err, sizeof err);
+	assert_non_null(q2);
+	assert_ptr_equal(q2->base, q->base);
+	start_all(q2);
+	start_all(fresh);
+	assert_same_plant(q2, fresh);
+	as_plant_free(q2);
+	as_plant_free(q);
+	as_plant_free(back);
+	as_plant_free(fresh);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(equal_engines_share_one_model),
+		cmocka_unit_test(other_scenarios_do_not_share),
+		cmocka_unit_test(copy_and_reset_share_the_base),
+		cmocka_unit_test(reset_starts_as_made_afresh),
+		cmocka_unit_test(reset_after_an_image),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
