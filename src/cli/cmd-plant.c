@@ -261,25 +261,6 @@ plant_cmd_start(cmd_ctx *ctx, const char *which)
 	return CMD_OK;
 }
 
-/* `reset' with a plant: every engine at rest and the receivers as
- * filled, the plant as `plant FILE' made it (its engines copied from the
- * ones made then: the files are not read again, nothing is rebuilt); the
- * engine chosen stays chosen. */
-int
-plant_cmd_reset(cmd_ctx *ctx)
-{
-	char err[600];
-	as_plant *p = as_plant_at_rest(ctx->ses.plant, err, sizeof err);
-
-	if (p == NULL)
-		return ctx_error(ctx, "reset: %s", err);
-	as_plant_free(ctx->ses.plant);
-	ctx->ses.plant = p;
-	ctx_info(ctx, "reset: plant %s at rest, receivers as filled\n",
-	         as_plant_desc_name(as_plant_desc_of(p)));
-	return CMD_OK;
-}
-
 /* `run TIME' with a plant: the whole plant on its one clock for that
  * long (engines running on or at rest, compressors charging); `run'
  * alone: to every outcome of the engines started. */

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/plant.h"
 #include "cli/cmd-opt.h"
 #include "cli/runs.h"
 
@@ -144,6 +145,26 @@ ses_rest(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
+/* The session's plant, when one is loaded, made again from its
+ * description: engines at rest, receivers as filled (a blackout or a
+ * start leaves it as they left it until then).  Its engines are copies
+ * of those `plant' made (as_plant_at_rest): no file read, nothing built
+ * again. */
+static int
+ses_plant_rest(cmd_ctx *ctx)
+{
+	char err[600];
+	as_plant *p;
+
+	if (ctx->ses.plant == NULL)
+		return CMD_OK;
+	if ((p = as_plant_at_rest(ctx->ses.plant, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "reset: %s", err);
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = p;
+	return CMD_OK;
+}
+
 /* What `reset --scenario' throws away: every parameter that differs from
  * the file, with both values, and the faults.  Returns how many. */
 static int
@@ -210,10 +231,9 @@ ses_reset(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (argc > 2)
 		return cmd_usage(ctx, &cmd_reset_entry);
-	if (argc == 1 && ctx->ses.plant != NULL)
-		return plant_cmd_reset(ctx);
 	if (argc == 1) {
-		if ((st = ses_rest(ctx)) != CMD_OK)
+		if ((st = ses_rest(ctx)) != CMD_OK || (st = ses_plant_rest(ctx)) !=
+		    CMD_OK)
 			return st;
 		as_scenario_format(ctx->ses.sc, "tank.pressure", bar, sizeof bar);
 		ctx_info(ctx, "reset: engine at rest, bottle full at %s; "

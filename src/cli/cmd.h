@@ -79,14 +79,12 @@ extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
 extern const cmd_entry cmd_remark_entry;          /* cmd-remark.c */
 extern const cmd_entry cmd_plant_entry, cmd_engine_entry;  /* cmd-plant.c */
-/* The plant's forms of status, air, start, run and reset (cmd-plant.c),
- * which those commands hand over to while a plant is loaded
- * (ctx->ses.plant). */
+/* The plant's forms of status, air and start (cmd-plant.c), which those
+ * commands hand over to while a plant is loaded (ctx->ses.plant). */
 int plant_cmd_status(cmd_ctx *ctx);
 int plant_cmd_air(cmd_ctx *ctx);
 int plant_cmd_start(cmd_ctx *ctx, const char *which);
 int plant_cmd_run(cmd_ctx *ctx, int argc, char **argv);
-int plant_cmd_reset(cmd_ctx *ctx);
 void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
 /* The simulation the single-engine reading commands (report, expect)
  * address: the plant's chosen engine's while a plant is loaded, else the

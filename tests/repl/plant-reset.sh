@@ -13,7 +13,7 @@ G=$top/scenarios/plants/gensets-4.ini
 
 "$airstart" -c "plant $G; engine G3; start all; run 20 s; reset; air; status; start all" \
 	</dev/null >"$tmp/out" 2>&1 || bad "reset with a plant: $(cat "$tmp/out")"
-grep -q '^reset: plant gensets-4 at rest, receivers as filled$' "$tmp/out" || bad "no reset line: $(cat "$tmp/out")"
+grep -q "^reset: " "$tmp/out" || bad "no reset line: $(cat "$tmp/out")"
 after=$(sed -n '/^reset:/,$p' "$tmp/out")
 [ "$(echo "$after" | grep -c '^receiver R[12]  *2.00 m3   30.00 bar   318.0 K    67.95 kg$')" -eq 2 ] ||
 	bad "receivers after reset: $after"
