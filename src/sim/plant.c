@@ -44,6 +44,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "sim/sim_twin.h"
 
 #define T_EPS 1e-9           /* s: an engine's clock at the plant's */
 
@@ -193,6 +194,44 @@ midpoint_others(const as_plant *p, int i, double m, double dt)
 	return 0.5 * others * (dt / p->prev_dt);
 }
 
+/* Engine i's boundary for the coming interval of dt: the air of its
+ * receivers now (kg), and the bottle it runs from (kg, K, m^3). */
+static void
+boundary_of(const as_plant *p, int i, double dt, double *gm, double *bm,
+            double *bt, double *v)
+{
+	double temp;
+
+	group_of(p, i, gm, &temp, v);
+	*bm = *gm + midpoint_others(p, i, *gm, dt);
+	*bt = temp * pow(*bm / *gm, p->kappa - 1.0);
+}
+
+/* Engine i's boundary (as boundary_of), and the engines after it that
+ * stand in step with it follow it over the interval: the same value
+ * (sim_twin.c) on the same boundary from the same clock.  Each such k gets
+ * lead[k] = i and its receivers' air in gm[k].  Stepping an engine costs
+ * a thousand times its comparison, and generator sets of one scenario
+ * pressed together stay in step to their outcomes. */
+static void
+claim_twins(const as_plant *p, int i, double dt, double *gm, int *lead,
+            double *bm, double *bt, double *v)
+{
+	boundary_of(p, i, dt, &gm[i], bm, bt, v);
+	for (int k = i + 1; k < p->d->ne; k++) {
+		double gk, bmk, btk, vk;
+
+		if (lead[k] >= 0 || p->t0[k] != p->t0[i])
+			continue;
+		boundary_of(p, k, dt, &gk, &bmk, &btk, &vk);
+		if (bmk == *bm && btk == *bt && vk == *v &&
+		    sim_twin_same(p->sim[k], p->sim[i])) {
+			lead[k] = i;
+			gm[k] = gk;
+		}
+	}
+}
+
 /* One synchronisation interval of dt, coupled. */
 static as_status
 interval(as_plant *p, double dt, char *err, size_t errlen)
@@ -202,14 +241,28 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	double drawn[AS_PLANT_MAX_ENGINES], air[AS_PLANT_MAX_ENGINES];
 	double gm[AS_PLANT_MAX_ENGINES];
 	char e2[400];
+	int lead[AS_PLANT_MAX_ENGINES];
 
+	for (int i = 0; i < d->ne; i++)
+		lead[i] = -1;
 	for (int i = 0; i < d->ne; i++) {
-		double m, temp, v, a0, bm;
-		group_of(p, i, &m, &temp, &v);
-		gm[i] = m;
-		bm = m + midpoint_others(p, i, m, dt);
-		plant_seam_boundary(p->sim[i], bm,
-		                    temp * pow(bm / m, p->kappa - 1.0), v);
+		double temp, v, a0, bm;
+		if (lead[i] >= 0) {
+			/* in step with an earlier engine: its interval is this
+			 * one's, to the bit */
+			if (sim_twin_copy(p->sim[i], p->sim[lead[i]]) != 0) {
+				snprintf(err, errlen, "%s: out of memory",
+				         d->eng[i].name);
+				return AS_ERR_STATE;
+			}
+			drawn[i] = drawn[lead[i]];
+			air[i] = air[lead[i]];
+			p->copied++;
+			continue;
+		}
+		p->stepped++;
+		claim_twins(p, i, dt, gm, lead, &bm, &temp, &v);
+		plant_seam_boundary(p->sim[i], bm, temp, v);
 		a0 = plant_seam_air(p->sim[i]);
 		as_status st = engine_to(p->sim[i], p->t + dt - p->t0[i], e2,
 		                         sizeof e2);

@@ -56,6 +56,10 @@ struct as_plant {
 	as_sim *sim[AS_PLANT_MAX_ENGINES];
 	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
 	int coupled;             /* more than one engine */
+	/* engine intervals copied from an engine in step (plant.c,
+	 * sim_twin.c), and stepped: what the sharing saves, for the bench
+	 * and the tests */
+	long copied, stepped;
 	double t;
 	/* s: the plant's time at engine i's clock zero (its last start
 	 * button: each press makes the engine afresh, as the REPL's start

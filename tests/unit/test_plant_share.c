@@ -5,12 +5,18 @@
  * the REPL's `reset') share the plant's base and its engines' models; and
  * none of it moves a number: a plant at rest again, after a start and
  * time run on it, starts to the same bits as one made afresh, and so does
- * one read back from an image.  Run from the project root.
+ * one read back from an image.  Engines in step (one scenario, pressed
+ * together) are stepped once an interval and copied to the others, to
+ * the same bits as each stepped on its own; engines out of step (another
+ * crank angle, a later button) are each stepped.  Run from the project
+ * root.
  */
 #include "testutil.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "airstart/plant.h"
 #include "sim/engine_impl.h"
@@ -207,6 +213,122 @@ reset_after_an_image(void **state)
 	as_plant_desc_free(d);
 }
 
+static void
+no_sample(void *ud, const as_sample *smp)
+{
+	(void)ud;
+	(void)smp;
+}
+
+/* Every engine stepped on its own: a trace attached to each (which never
+ * changes the numbers) keeps it out of step with the others. */
+static void
+each_on_its_own(as_plant *p)
+{
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
+		as_sim_set_trace(p->sim[i], no_sample, NULL, 1.0);
+}
+
+static void
+engines_in_step_are_stepped_once(void **state)
+{
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *shared = new_ok(d), *own = new_ok(d);
+	char err[800];
+	(void)state;
+
+	start_all(shared);
+	/* one engine stepped an interval, three copied */
+	assert_true(shared->stepped > 100);
+	assert_int_equal(shared->copied, 3 * shared->stepped);
+	for (int i = 0; i < 4; i++)
+		assert_int_equal(as_plant_start(own, i, err, sizeof err), 0);
+	each_on_its_own(own);
+	assert_int_equal(as_plant_run_outcome(own, err, sizeof err), AS_OK);
+	assert_int_equal(own->copied, 0);
+	assert_int_equal(own->stepped, shared->copied + shared->stepped);
+	assert_same_plant(shared, own);
+	as_plant_free(shared);
+	as_plant_free(own);
+	as_plant_desc_free(d);
+}
+
+/* G1 and G2 pressed at once, G3 and G4 two seconds later: two pairs in
+ * step, each stepped once, to the same bits as all four on their own. */
+static void
+later_buttons_make_other_pairs(void **state)
+{
+	as_plant_desc *d = load_ok(GENSETS);
+	as_plant *p[2] = { new_ok(d), new_ok(d) };
+	char err[800];
+	(void)state;
+
+	for (int k = 0; k < 2; k++) {
+		long stepped;
+		for (int i = 0; i < 2; i++)
+			assert_int_equal(as_plant_start(p[k], i, err, sizeof err), 0);
+		if (k == 1)
+			each_on_its_own(p[k]);
+		assert_int_equal(as_plant_run(p[k], 2.0, err, sizeof err), AS_OK);
+		stepped = p[k]->stepped;
+		for (int i = 2; i < 4; i++)
+			assert_int_equal(as_plant_start(p[k], i, err, sizeof err), 0);
+		if (k == 1)
+			each_on_its_own(p[k]);
+		assert_int_equal(as_plant_run_outcome(p[k], err, sizeof err),
+		                 AS_OK);
+		if (k == 0) {
+			/* before the second press: G1 stepped, G2 copied; G3 and
+			 * G4 at rest in step with each other, and not with G1 */
+			assert_int_equal(stepped, 2 * 40);
+			assert_int_equal(p[k]->copied, p[k]->stepped);
+		}
+	}
+	assert_int_equal(p[1]->copied, 0);
+	assert_same_plant(p[0], p[1]);
+	as_plant_free(p[0]);
+	as_plant_free(p[1]);
+	as_plant_desc_free(d);
+}
+
+/* Four generator sets each at its own crank angle: nothing in step. */
+static void
+other_crank_angles_are_each_stepped(void **state)
+{
+	char path[] = "/tmp/as-plant-share-XXXXXX", file[64], text[2048];
+	size_t at = 0;
+	FILE *fp;
+	(void)state;
+
+	assert_non_null(mkdtemp(path));
+	snprintf(file, sizeof file, "%s/angles.ini", path);
+	at += (size_t)snprintf(text + at, sizeof text - at,
+	        "[receiver R1]\nvolume = 2 m3\npressure = 30 bar\n"
+	        "temperature = 318 K\n");
+	for (int i = 0; i < 4; i++)
+		at += (size_t)snprintf(text + at, sizeof text - at,
+		        "[engine G%d]\nscenario = %s/scenarios/c26-33l9.ini\n"
+		        "role = genset\ndraws = R1\n"
+		        "set = engine.crank_angle %d deg\n", i + 1,
+		        getenv("PWD") ? getenv("PWD") : ".", 40 * i);
+	fp = fopen(file, "w");
+	assert_non_null(fp);
+	fputs(text, fp);
+	fclose(fp);
+	as_plant_desc *d = load_ok(file);
+	as_plant *p = new_ok(d);
+	/* one scenario file, four sets of parameters: four prepared
+	 * scenarios (a model is built from the parameters, so four) */
+	assert_true(p->base->prep[3] != p->base->prep[0]);
+	assert_true(p->sim[3]->model != p->sim[0]->model);
+	start_all(p);
+	assert_int_equal(p->copied, 0);
+	as_plant_free(p);
+	as_plant_desc_free(d);
+	remove(file);
+	remove(path);
+}
+
 int
 main(void)
 {
@@ -216,6 +338,9 @@ main(void)
 		cmocka_unit_test(copy_and_reset_share_the_base),
 		cmocka_unit_test(reset_starts_as_made_afresh),
 		cmocka_unit_test(reset_after_an_image),
+		cmocka_unit_test(engines_in_step_are_stepped_once),
+		cmocka_unit_test(later_buttons_make_other_pairs),
+		cmocka_unit_test(other_crank_angles_are_each_stepped),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
