@@ -39,11 +39,12 @@ die(const char *what, const char *err)
 	exit(1);
 }
 
-/* The plant file's text for n generator sets. */
+/* The plant file's text for n generator sets; apart: each at its own
+ * crank angle (90 degrees apart), so no two stand in step. */
 static char *
-plant_text(int n)
+plant_text(int n, int apart)
 {
-	size_t cap = 2048 + 160 * (size_t)n, at = 0;
+	size_t cap = 2048 + 200 * (size_t)n, at = 0;
 	char *t = malloc(cap);
 
 	if (t == NULL)
@@ -58,10 +59,14 @@ plant_text(int n)
 	        "cut_out = 30 bar\ncharges = R1 R2\n"
 	        "[compressor C2]\nrate = 60 m3/h\ncut_in = 24 bar\n"
 	        "cut_out = 30 bar\ncharges = R1 R2\n", n);
-	for (int i = 1; i <= n; i++)
+	for (int i = 1; i <= n; i++) {
 		at += (size_t)snprintf(t + at, cap - at,
 		        "[engine G%d]\nscenario = ../c26-33l9.ini\n"
 		        "role = genset\ndraws = R1 R2\n", i);
+		if (apart)
+			at += (size_t)snprintf(t + at, cap - at, "set = "
+			        "engine.crank_angle %d deg\n", 90 * (i - 1) % 720);
+	}
 	return t;
 }
 
@@ -201,48 +206,71 @@ one_engine_beside_single(const plant_job *plant, double rest_s,
 	as_scenario_free(sc);
 }
 
+static as_plant_desc *
+bench_desc(int n, int apart)
+{
+	char err[400], *text = plant_text(n, apart);
+	as_plant_desc *d;
+
+	if (text == NULL)
+		die("bench.ini", "out of memory");
+	d = as_plant_desc_parse(text, PLANT_DIR "/bench.ini", err, sizeof err);
+	if (d == NULL)
+		die("bench.ini", err);
+	free(text);
+	return d;
+}
+
+/* A plant of n generator sets after a reset and made afresh; apart:
+ * each at its own crank angle.  Engine 1's job into *one. */
+static void
+plant_line(int n, int apart, double single_s, plant_job *one,
+           double *rest_out, double *afresh_out)
+{
+	char err[400];
+	as_plant_desc *d = bench_desc(n, apart);
+	as_plant *made = as_plant_new(d, err, sizeof err);
+	plant_job j = { .d = d, .made = made };
+	double rest_s, afresh_s;
+
+	if (made == NULL)
+		die("made", err);
+	rest_s = per_start(&j);
+	j.made = NULL;
+	afresh_s = per_start(&j);
+	printf("  %d engine%s%s: %.3f ms after a reset, %.0fx real time "
+	       "(last outcome %.2f s), %.2f nominal starts; made afresh "
+	       "%.3f ms, %.0fx\n", n, n > 1 ? "s" : " ",
+	       apart ? " apart" : "", rest_s * 1e3, j.t_end / rest_s,
+	       j.t_end, rest_s / single_s, afresh_s * 1e3, j.t_end / afresh_s);
+	*one = j;
+	*rest_out = rest_s;
+	*afresh_out = afresh_s;
+	as_plant_free(made);
+	as_plant_desc_free(d);
+}
+
 void
 plant_bench(double single_s)
 {
 	static const int sizes[] = { 1, 2, 4, 8 };
-	plant_job one = { 0 };
-	double one_rest = 0, one_afresh = 0;
+	plant_job one = { 0 }, j;
+	double one_rest = 0, one_afresh = 0, r, a;
 
 	printf("plant start, every generator set at once, to the outcomes "
-	       "(median of %d batches of %d):\n", BATCHES, PER_BATCH);
+	       "(median of %d batches of %d);\nengines of one scenario stand "
+	       "in step and are stepped once, 'apart' each at its own crank "
+	       "angle:\n", BATCHES, PER_BATCH);
 	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
-		char err[400], *text = plant_text(sizes[k]);
-		as_plant_desc *d;
-		as_plant *made;
-		plant_job j = { 0 };
-		double rest_s, afresh_s;
-
-		if (text == NULL ||
-		    (d = as_plant_desc_parse(text, PLANT_DIR "/bench.ini", err,
-		                             sizeof err)) == NULL)
-			die("bench.ini", text ? err : "out of memory");
-		free(text);
-		if ((made = as_plant_new(d, err, sizeof err)) == NULL)
-			die("made", err);
-		j.d = d;
-		j.made = made;
-		rest_s = per_start(&j);
-		j.made = NULL;
-		afresh_s = per_start(&j);
-		printf("  %d engine%s: %.3f ms after a reset, %.0fx real time "
-		       "(last outcome at %.2f s; plant clock %.2f s), %.2f "
-		       "nominal starts; made afresh %.3f ms, %.0fx\n", sizes[k],
-		       sizes[k] > 1 ? "s" : " ", rest_s * 1e3, j.t_end / rest_s,
-		       j.t_end, j.t_clock, rest_s / single_s, afresh_s * 1e3,
-		       j.t_end / afresh_s);
+		plant_line(sizes[k], 0, single_s, &j, &r, &a);
 		if (sizes[k] == 1) {
 			one = j;
-			one_rest = rest_s;
-			one_afresh = afresh_s;
+			one_rest = r;
+			one_afresh = a;
 		}
-		as_plant_free(made);
-		as_plant_desc_free(d);
 	}
+	for (size_t k = 1; k < sizeof sizes / sizeof sizes[0]; k++)
+		plant_line(sizes[k], 1, single_s, &j, &r, &a);
 	one_engine_beside_single(&one, one_rest, one_afresh);
 	printf("  (budget: four engines at 2000x real time; one within 10 %% "
 	       "of the single start)\n");

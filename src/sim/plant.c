@@ -29,6 +29,12 @@
  * file, so listing the engines in another order gives the same numbers
  * to the bit.
  *
+ * Engines in step.  Engines that are one value (generator sets of one
+ * scenario pressed together on the same receivers: a blackout) stay one
+ * to their outcomes; each interval the first of them is stepped and the
+ * others are made copies of it (claim_twins, sim_twin.c), which is what
+ * stepping each would give, to the bit, at the price of one.
+ *
  * One engine.  A plant of one engine is not coupled at all: its
  * scenario's receivers (tank.count, tank.volume, ...) and compressor are
  * set from the plant's, and it runs its own air plant, as a single start
