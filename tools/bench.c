@@ -279,10 +279,10 @@ main(int argc, char **argv)
 		}
 		printf("bench: %s = %s\n", name, eq + 1);
 	}
-	double single_s = speed_bench(sc);
+	speed_bench(sc);
 
 	copy_bench(sc);
-	plant_bench(single_s);
+	plant_bench();
 	accuracy_check(sc);
 	if (!quick)
 		campaign_bench(sc);

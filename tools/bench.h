@@ -8,8 +8,9 @@ double bench_now(void);          /* s, monotonic */
 int bench_cmp_double(const void *a, const void *b);
 
 /* Plants of 1, 2, 4 and 8 generator sets pressing start together, each
- * to its outcome: the wall time, the real-time factor and the cost
- * against single_s, the single start's wall time (bench_plant.c). */
-void plant_bench(double single_s);
+ * to its outcome, after a reset and made afresh: the CPU time, the
+ * real-time factor, and the one-engine plant against the single start
+ * of the same start (bench_plant.c). */
+void plant_bench(void);
 
 #endif

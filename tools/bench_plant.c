@@ -18,12 +18,18 @@
  * (its scenario with the plant's receivers and compressors as its own):
  * made afresh (as_sim_new) and as the REPL's `reset' makes it (its model
  * shared, as_sim_new_like).
+ *
+ * The times here are the process's CPU time, not the wall clock: the
+ * machines this runs on are shared, and a start on one core takes its
+ * CPU time there when nothing else runs (the wall clock under a load of
+ * three on two cores reads two to three times that).
  */
 #include "tools/bench.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "airstart/plant.h"
 
@@ -121,14 +127,24 @@ single_start_once(plant_job *j)
 	as_sim_free(s);
 }
 
-/* The median wall time of one of j's starts, s. */
+/* s of CPU time of this process */
+static double
+cpu_now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The median CPU time of one of j's starts, s. */
 static double
 per_start(plant_job *j)
 {
 	double per[BATCHES];
 
 	for (int b = 0; b < BATCHES; b++) {
-		double t0 = bench_now();
+		double t0 = cpu_now();
 
 		for (int i = 0; i < PER_BATCH; i++) {
 			if (j->sc != NULL)
@@ -136,7 +152,7 @@ per_start(plant_job *j)
 			else
 				plant_start_once(j);
 		}
-		per[b] = (bench_now() - t0) / PER_BATCH;
+		per[b] = (cpu_now() - t0) / PER_BATCH;
 	}
 	qsort(per, BATCHES, sizeof per[0], bench_cmp_double);
 	return per[BATCHES / 2];
@@ -224,8 +240,8 @@ bench_desc(int n, int apart)
 /* A plant of n generator sets after a reset and made afresh; apart:
  * each at its own crank angle.  Engine 1's job into *one. */
 static void
-plant_line(int n, int apart, double single_s, plant_job *one,
-           double *rest_out, double *afresh_out)
+plant_line(int n, int apart, plant_job *one, double *rest_out,
+           double *afresh_out)
 {
 	char err[400];
 	as_plant_desc *d = bench_desc(n, apart);
@@ -239,10 +255,9 @@ plant_line(int n, int apart, double single_s, plant_job *one,
 	j.made = NULL;
 	afresh_s = per_start(&j);
 	printf("  %d engine%s%s: %.3f ms after a reset, %.0fx real time "
-	       "(last outcome %.2f s), %.2f nominal starts; made afresh "
-	       "%.3f ms, %.0fx\n", n, n > 1 ? "s" : " ",
-	       apart ? " apart" : "", rest_s * 1e3, j.t_end / rest_s,
-	       j.t_end, rest_s / single_s, afresh_s * 1e3, j.t_end / afresh_s);
+	       "(last outcome %.2f s); made afresh %.3f ms, %.0fx\n", n,
+	       n > 1 ? "s" : " ", apart ? " apart" : "", rest_s * 1e3,
+	       j.t_end / rest_s, j.t_end, afresh_s * 1e3, j.t_end / afresh_s);
 	*one = j;
 	*rest_out = rest_s;
 	*afresh_out = afresh_s;
@@ -251,18 +266,18 @@ plant_line(int n, int apart, double single_s, plant_job *one,
 }
 
 void
-plant_bench(double single_s)
+plant_bench(void)
 {
 	static const int sizes[] = { 1, 2, 4, 8 };
 	plant_job one = { 0 }, j;
 	double one_rest = 0, one_afresh = 0, r, a;
 
 	printf("plant start, every generator set at once, to the outcomes "
-	       "(median of %d batches of %d);\nengines of one scenario stand "
-	       "in step and are stepped once, 'apart' each at its own crank "
-	       "angle:\n", BATCHES, PER_BATCH);
+	       "(CPU time, median of %d batches of %d);\nengines of one "
+	       "scenario stand in step and are stepped once, 'apart' each at "
+	       "its own crank angle:\n", BATCHES, PER_BATCH);
 	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
-		plant_line(sizes[k], 0, single_s, &j, &r, &a);
+		plant_line(sizes[k], 0, &j, &r, &a);
 		if (sizes[k] == 1) {
 			one = j;
 			one_rest = r;
@@ -270,7 +285,7 @@ plant_bench(double single_s)
 		}
 	}
 	for (size_t k = 1; k < sizeof sizes / sizeof sizes[0]; k++)
-		plant_line(sizes[k], 1, single_s, &j, &r, &a);
+		plant_line(sizes[k], 1, &j, &r, &a);
 	one_engine_beside_single(&one, one_rest, one_afresh);
 	printf("  (budget: four engines at 2000x real time; one within 10 %% "
 	       "of the single start)\n");
