@@ -216,7 +216,7 @@ boundary_of(const as_plant *p, int i, double dt, double *gm, double *bm,
 /* Engine i's boundary (as boundary_of), and the engines after it that
  * stand in step with it follow it over the interval: the same value
  * (sim_twin.c) on the same boundary from the same clock.  Each such k gets
- * lead[k] = i and its receivers' air in gm[k].  Stepping an engine costs
+ * lead[k] = i + 1 (0: none) and its receivers' air in gm[k].  Stepping an engine costs
  * a thousand times its comparison, and generator sets of one scenario
  * pressed together stay in step to their outcomes. */
 static void
@@ -227,12 +227,12 @@ claim_twins(const as_plant *p, int i, double dt, double *gm, int *lead,
 	for (int k = i + 1; k < p->d->ne; k++) {
 		double gk, bmk, btk, vk;
 
-		if (lead[k] >= 0 || p->t0[k] != p->t0[i])
+		if (lead[k] > 0 || p->t0[k] != p->t0[i])
 			continue;
 		boundary_of(p, k, dt, &gk, &bmk, &btk, &vk);
 		if (bmk == *bm && btk == *bt && vk == *v &&
 		    sim_twin_same(p->sim[k], p->sim[i])) {
-			lead[k] = i;
+			lead[k] = i + 1;
 			gm[k] = gk;
 		}
 	}
@@ -246,23 +246,22 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	double out[AS_PLANT_MAX_RECEIVERS] = { 0 }, in[AS_PLANT_MAX_RECEIVERS];
 	double drawn[AS_PLANT_MAX_ENGINES], air[AS_PLANT_MAX_ENGINES];
 	double gm[AS_PLANT_MAX_ENGINES];
+	int lead[AS_PLANT_MAX_ENGINES] = { 0 };  /* k follows lead[k] - 1 */
 	char e2[400];
-	int lead[AS_PLANT_MAX_ENGINES];
 
-	for (int i = 0; i < d->ne; i++)
-		lead[i] = -1;
 	for (int i = 0; i < d->ne; i++) {
 		double temp, v, a0, bm;
-		if (lead[i] >= 0) {
+		if (lead[i] > 0) {
 			/* in step with an earlier engine: its interval is this
 			 * one's, to the bit */
-			if (sim_twin_copy(p->sim[i], p->sim[lead[i]]) != 0) {
+			int j = lead[i] - 1;
+			if (sim_twin_copy(p->sim[i], p->sim[j]) != 0) {
 				snprintf(err, errlen, "%s: out of memory",
 				         d->eng[i].name);
 				return AS_ERR_STATE;
 			}
-			drawn[i] = drawn[lead[i]];
-			air[i] = air[lead[i]];
+			drawn[i] = drawn[j];
+			air[i] = air[j];
 			p->copied++;
 			continue;
 		}
