@@ -147,7 +147,9 @@ ses_rest(cmd_ctx *ctx)
 
 /* The session's plant, when one is loaded, made again from its
  * description: engines at rest, receivers as filled (a blackout or a
- * start leaves it as they left it until then). */
+ * start leaves it as they left it until then).  Its engines are copies
+ * of those `plant' made (as_plant_at_rest): no file read, nothing built
+ * again. */
 static int
 ses_plant_rest(cmd_ctx *ctx)
 {
@@ -156,8 +158,7 @@ ses_plant_rest(cmd_ctx *ctx)
 
 	if (ctx->ses.plant == NULL)
 		return CMD_OK;
-	if ((p = as_plant_new(as_plant_desc_of(ctx->ses.plant), err,
-	                      sizeof err)) == NULL)
+	if ((p = as_plant_at_rest(ctx->ses.plant, err, sizeof err)) == NULL)
 		return ctx_error(ctx, "reset: %s", err);
 	as_plant_free(ctx->ses.plant);
 	ctx->ses.plant = p;

@@ -173,6 +173,22 @@ as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
 	return sl->id;
 }
 
+int
+plant_faults_carry(as_plant *to, const as_plant *from, char *err,
+                   size_t errlen)
+{
+	const plant_faults *t = ctab(from);
+
+	for (int k = 0; k < t->n; k++) {
+		/* the same id, so that `faults' and `clear ID' read as before */
+		tab(to)->next_id = t->slot[k].id;
+		if (as_plant_fault_add(to, &t->slot[k].pf, err, errlen) < 0)
+			return -1;
+	}
+	tab(to)->next_id = t->next_id;
+	return 0;
+}
+
 void
 plant_fslot_remove(plant_faults *t, int k)
 {

@@ -56,6 +56,12 @@ void plant_faults_dead_group(const struct as_plant *p, int i, double *m,
 void plant_fslot_activate(struct as_plant *p, plant_fslot *sl);
 void plant_fslot_schedule(struct as_plant *p, plant_fslot *sl);
 void plant_fslot_remove(plant_faults *t, int k);
+/* The faults of from put afresh into to, a plant of the same description
+ * at rest (a reset): each with its id, scheduled from its trigger again,
+ * as a single engine's prepared faults are at each start.  0, or -1 with
+ * why. */
+int plant_faults_carry(struct as_plant *to, const struct as_plant *from,
+                       char *err, size_t errlen);
 /* Engine i's cylinders (its scenario's engine.cylinders). */
 struct as_plant_desc;
 int plant_desc_cylinders(const struct as_plant_desc *d, int i);
