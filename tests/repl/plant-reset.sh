@@ -25,6 +25,15 @@ first=$(grep 'success at' "$tmp/out" | head -4)
 again=$(echo "$after" | grep 'success at')
 [ -n "$first" ] && [ "$first" = "$again" ] || bad "the start after reset differs: $first / $again"
 
+# the faults injected stay prepared across a reset, as a single engine's
+# do, with their ids, and act again in the next start: G2's misfire makes
+# its start end later than the others' in both
+"$airstart" -q -c "plant $G; inject misfire 3 engine G2; inject receiver R1 isolated; start all; run; reset; faults; start all; run; air" \
+	</dev/null >"$tmp/f" 2>&1 || bad "reset with faults: $(cat "$tmp/f")"
+grep -q '^G2   #1   prepared   misfire 3 ' "$tmp/f" || bad "G2's misfire lost at reset: $(cat "$tmp/f")"
+grep -q '^R1   #2   active     isolated ' "$tmp/f" || bad "R1's isolation lost at reset: $(cat "$tmp/f")"
+grep -q '^receiver R1 .* 30.00 bar .*isolated$' "$tmp/f" || bad "R1 not isolated in the start after reset: $(cat "$tmp/f")"
+
 # without a plant, reset is the engine's as before
 "$airstart" -c "reset" </dev/null >"$tmp/one" 2>&1 || bad "reset without a plant: $(cat "$tmp/one")"
 grep -q '^reset: engine at rest, bottle full' "$tmp/one" || bad "reset without a plant: $(cat "$tmp/one")"
