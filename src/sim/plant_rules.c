@@ -20,9 +20,10 @@
  * own count of starts (rules.h's per-engine need) in turn, repeated until
  * a start fails; its order is a permutation of the kinds (engines of one
  * kind are interchangeable).  With at most PR_PERM_KINDS kinds every
- * permutation is tried and the least count taken; with more, the kinds by
- * their first start's air, hungriest first and last, and the file's
- * order: the least of those three is then an estimate, not a bound.
+ * permutation is tried (hungriest kind first, by its first start's air)
+ * and the least count taken; with more, the kinds by their first start's
+ * air, hungriest first and last, and the file's order: the least of
+ * those three is then an estimate, not a bound.
  */
 #include "airstart/plant_rules.h"
 
@@ -302,24 +303,33 @@ pr_worst_order(pr_job *j, char *err, size_t errlen)
 			kinds[nk++] = i;
 	if (nk == 0)
 		return 0;
+	/* hungriest first: the likeliest worst, tried first, so that a
+	 * decision (cap) is made after one sequence when it fails */
+	pr_by_air(j, kinds, nk);
 	if (nk <= PR_PERM_KINDS) {
+		int idx[PR_PERM_KINDS], ord[PR_PERM_KINDS];
+		for (int a = 0; a < nk; a++)
+			idx[a] = a;
 		do {
-			if (pr_try(j, kinds, nk, err, errlen) != 0)
+			for (int a = 0; a < nk; a++)
+				ord[a] = kinds[idx[a]];
+			if (pr_try(j, ord, nk, err, errlen) != 0)
 				return -1;
-			/* deciding pass or fail only: one short order decides */
 			if (j->cap > 0 && j->f->plant_starts < j->nd.main_total)
 				return 0;
-		} while (pr_next_perm(kinds, nk));
+		} while (pr_next_perm(idx, nk));
 		return 0;
 	}
-	if (pr_try(j, kinds, nk, err, errlen) != 0)
-		return -1;
-	pr_by_air(j, kinds, nk);
 	if (pr_try(j, kinds, nk, err, errlen) != 0)
 		return -1;
 	for (int lo = 0, hi = nk - 1; lo < hi; lo++, hi--) {
 		int x = kinds[lo]; kinds[lo] = kinds[hi]; kinds[hi] = x;
 	}
+	if (pr_try(j, kinds, nk, err, errlen) != 0)
+		return -1;
+	for (int a = 0, k = 0; a < j->d->ne; a++)  /* the file's order */
+		if (j->kind[a] == a && j->d->eng[a].role != AS_ROLE_EMERGENCY)
+			kinds[k++] = a;
 	return pr_try(j, kinds, nk, err, errlen);
 }
 
