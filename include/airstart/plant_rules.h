@@ -84,6 +84,10 @@ typedef struct as_plant_size {
 #define AS_PLANT_SIZE_TOL 0.002   /* relative width of the bisection */
 #define AS_PLANT_SIZE_V_MAX 100.0 /* m3 per receiver: searched up to */
 
+/* 1 when receiver r is a main one (an engine other than an emergency
+ * generator draws on it): size --plant sizes those. */
+int as_plant_main_receiver(const as_plant_desc *d, int r);
+
 /* d with every main receiver's volume set to v (m3): a copy (NULL out of
  * memory). */
 as_plant_desc *as_plant_desc_with_volume(const as_plant_desc *d, double v);

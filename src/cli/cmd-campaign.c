@@ -12,6 +12,7 @@
 #include "airstart/campaign.h"
 #include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
+#include "cli/cmd-rules.h"
 #include "cli/plot-store.h"
 
 static int camp_campaign(cmd_ctx *, int, char **);
@@ -75,7 +76,8 @@ static const cmd_opt *const camp_campaign_opts[] = {
 static const cmd_opt *const camp_size_opts[] = {
 	&camp_opt_from, &camp_opt_tol, &camp_opt_angle, &camp_opt_seed,
 	&camp_opt_keep_temperature, &camp_opt_rest, &cmd_opt_no_faults,
-	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
+	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, &cmd_opt_size_plant,
+	&cmd_opt_size_csv, NULL
 };
 
 const cmd_entry cmd_campaign_entry = {
@@ -89,8 +91,9 @@ const cmd_entry cmd_campaign_entry = {
 const cmd_entry cmd_size_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
 	"size", NULL, "campaigns", 1, -1, "N [MODE...] [OPTION...]",
-	"least bottle volume for N consecutive starts; --ensemble N: its "
-	"spread", camp_size,
+	"least bottle volume for N consecutive starts (--plant: the loaded "
+	"plant's receivers for its class rules); --ensemble N: its spread",
+	camp_size,
 	cpl_args_size, camp_size_opts
 };
 
@@ -402,6 +405,8 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	long n = strtol(argv[1], &end, 10);
 	cmd_ens ens;
 
+	if (cmd_size_plant_handover(ctx, argc, argv, &st))  /* --plant */
+		return st;
 	if (end == argv[1] || *end != '\0' || n < 1 || n > 1000)
 		return ctx_error(ctx, "size: '%s': give the number of starts, "
 		                 "1 to 1000", argv[1]);

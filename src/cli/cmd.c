@@ -60,6 +60,7 @@ static const cmd_entry *const cmd_table[] = {
 	&cmd_join_entry,
 	&cmd_plant_entry,
 	&cmd_engine_entry,
+	&cmd_rules_entry,
 	&cmd_mode_entry,
 	&cmd_fuel_logic_entry,
 	&cmd_report_entry,

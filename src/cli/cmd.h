@@ -80,6 +80,7 @@ extern const cmd_entry cmd_exercise_entry, cmd_score_entry,
 	cmd_trainee_entry, cmd_view_entry;        /* cmd-exercise.c */
 extern const cmd_entry cmd_remark_entry;          /* cmd-remark.c */
 extern const cmd_entry cmd_plant_entry, cmd_engine_entry;  /* cmd-plant.c */
+extern const cmd_entry cmd_rules_entry;                    /* cmd-rules.c */
 /* The plant's forms of status, air and start (cmd-plant.c), which those
  * commands hand over to while a plant is loaded (ctx->ses.plant). */
 int plant_cmd_status(cmd_ctx *ctx);

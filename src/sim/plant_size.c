@@ -30,6 +30,16 @@
 
 #define PS_V_MIN 0.001   /* m3: the least tank.volume a scenario takes */
 
+int
+as_plant_main_receiver(const as_plant_desc *d, int r)
+{
+	for (int i = 0; i < d->ne; i++)
+		if ((d->eng[i].draws & (1u << r)) &&
+		    d->eng[i].role != AS_ROLE_EMERGENCY)
+			return 1;
+	return 0;
+}
+
 as_plant_desc *
 as_plant_desc_with_volume(const as_plant_desc *d, double v)
 {
@@ -37,15 +47,9 @@ as_plant_desc_with_volume(const as_plant_desc *d, double v)
 
 	if (c == NULL)
 		return NULL;
-	for (int r = 0; r < c->nr; r++) {
-		int main_r = 0;
-		for (int i = 0; i < c->ne; i++)
-			if ((c->eng[i].draws & (1u << r)) &&
-			    c->eng[i].role != AS_ROLE_EMERGENCY)
-				main_r = 1;
-		if (main_r)
+	for (int r = 0; r < c->nr; r++)
+		if (as_plant_main_receiver(d, r))
 			c->rcv[r].volume = v;
-	}
 	return c;
 }
 

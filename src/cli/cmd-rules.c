@@ -1,0 +1,236 @@
+/*
+ * cmd-rules.c - `rules [--csv FILE]': the class rules' table of the
+ * loaded plant beside its simulated figures (plant_rules.h), pass or fail
+ * and the margin per line, the answers kept for `expect' (rules.*), and
+ * the table as one CSV ("-": standard output, the table then not
+ * printed).  The figures come from the plant's description as loaded
+ * (the receivers as filled), not from where the session's plant stands.
+ */
+#include "cli/cmd-rules.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "airstart/files.h"
+#include "airstart/plant_rules.h"
+#include "cli/answers.h"
+#include "cli/cmd-opt.h"
+#include "cli/rules_fmt.h"
+
+static int rl_rules(cmd_ctx *, int, char **);
+
+const cmd_opt cmd_opt_rules_csv = {
+	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "write the table as CSV to FILE (-: standard output, the "
+	        "table then not printed)"
+};
+static const cmd_opt *const rl_opts[] = { &cmd_opt_rules_csv, NULL };
+
+const cmd_entry cmd_rules_entry = {
+	.flags = CMD_SANDBOX_REFUSED,  /* many starts, as size */
+	"rules", NULL, "plant", 0, 2, "[--csv FILE]",
+	"the class rules checked on the loaded plant by simulation: a line "
+	"per requirement, pass or fail and the margin", rl_rules,
+	NULL, rl_opts
+};
+
+/* A CSV field: quoted when it holds a comma or a quote. */
+static void
+rl_field(FILE *fp, const char *s)
+{
+	if (strpbrk(s, ",\"\n") == NULL) {
+		fputs(s, fp);
+		return;
+	}
+	fputc('"', fp);
+	for (; *s; s++) {
+		if (*s == '"')
+			fputc('"', fp);
+		fputc(*s, fp);
+	}
+	fputc('"', fp);
+}
+
+static void
+rl_number(FILE *fp, double v)
+{
+	if (isnan(v))
+		return;          /* an empty field: not simulated */
+	if (isinf(v))
+		fputs(v > 0 ? "inf" : "-inf", fp);
+	else
+		fprintf(fp, "%.6g", v);
+}
+
+/* The whole table, a row per line; every number of a row in its unit. */
+int
+rules_csv_write(FILE *fp, const as_plant_desc *d, const as_rules_table *t)
+{
+	fputs("line,requirement,engine,rule,comparison,unit,required,"
+	      "simulated,margin,verdict,source\n", fp);
+	for (int i = 0; i < t->n; i++) {
+		const as_rule_line *l = &t->line[i];
+		fprintf(fp, "%d,", i + 1);
+		rl_field(fp, l->what);
+		fputc(',', fp);
+		if (l->engine >= 0)
+			rl_field(fp, as_plant_desc_engine(d, l->engine)->name);
+		fprintf(fp, ",%s,%s,%s,", as_rules_key(l->rule),
+		        l->cmp == AS_RULE_AT_LEAST ? "at least" : "at most",
+		        l->unit);
+		rl_number(fp, l->required);
+		fputc(',', fp);
+		rl_number(fp, l->figure);
+		fputc(',', fp);
+		rl_number(fp, l->margin);
+		fprintf(fp, ",%s,", as_rule_verdict_name(l->verdict));
+		rl_field(fp, l->source);
+		fputc('\n', fp);
+	}
+	return ferror(fp) ? -1 : 0;
+}
+
+int
+rules_csv_file(cmd_ctx *ctx, const char *cmd, const char *path,
+               rules_csv_fn fn, const void *a, const void *b)
+{
+	char err[700];
+	as_file_out *f;
+
+	if (strcmp(path, "-") == 0) {
+		char *text = NULL;
+		size_t len = 0;
+		FILE *m = open_memstream(&text, &len);
+		if (m == NULL)
+			return ctx_error(ctx, "%s: out of memory", cmd);
+		fn(m, a, b);
+		fclose(m);
+		ctx_printf(ctx, "%s", text);
+		free(text);
+		return CMD_OK;
+	}
+	if ((f = as_file_begin(path, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "%s: %s", cmd, err);
+	errno = 0;
+	if (fn(as_file_stream(f), a, b) != 0) {
+		int e = errno;
+		as_file_discard(f);
+		return ctx_error(ctx, "%s: %s: cannot write: %s", cmd, path,
+		                 strerror(e));
+	}
+	if (as_file_commit(f, err, sizeof err) != 0)
+		return ctx_error(ctx, "%s: %s", cmd, err);
+	return CMD_OK;
+}
+
+static int
+rl_csv(FILE *fp, const void *a, const void *b)
+{
+	return rules_csv_write(fp, a, b);
+}
+
+/* rules.passed, rules.failed, rules.plant_starts, rules.charge_time_min,
+ * rules.NAME.starts and rules.NAME.least_bar. */
+static void
+rl_answers(cmd_ctx *ctx, const as_plant_desc *d, const as_plant_figures *f,
+           const as_rules_table *t)
+{
+	ses_answers *a = &ctx->ses.answers;
+	char name[ANSWER_NAME_MAX];
+
+	answers_forget(a, "rules");
+	answers_set(a, "rules.passed", t->passed, "");
+	answers_set(a, "rules.failed", t->failed, "");
+	answers_set(a, "rules.unknown", t->unknown, "");
+	answers_set(a, "rules.plant_starts", f->plant_starts < 0 ? NAN :
+	            f->plant_starts, "");
+	answers_set(a, "rules.plant_needed", t->need.main_total, "");
+	for (int i = 0; i < t->n; i++)
+		if (t->line[i].rule == AS_RULE_CHARGE_TIME)
+			answers_set(a, "rules.charge_time_min", t->line[i].figure,
+			            "min");
+	for (int i = 0; i < f->n_engines; i++) {
+		const char *e = as_plant_desc_engine(d, i)->name;
+		snprintf(name, sizeof name, "rules.%s.starts", e);
+		answers_set(a, name, f->starts[i], "");
+		snprintf(name, sizeof name, "rules.%s.least_bar", e);
+		answers_set(a, name, f->p_least[i] / 1e5, "bar");
+	}
+}
+
+/* The lines above the table: how the figures were simulated. */
+void
+rules_print_how(cmd_ctx *ctx, const as_plant_desc *d,
+                const as_plant_figures *f)
+{
+	ctx_printf(ctx, "figures simulated from the receivers as filled, "
+	           "compressors off; a start from below the engine's least "
+	           "starting pressure is not made\n");
+	ctx_printf(ctx, "least starting pressure:");
+	for (int i = 0; i < f->n_engines; i++)
+		ctx_printf(ctx, "%s %s %.2f bar", i ? "," : "",
+		           as_plant_desc_engine(d, i)->name, f->p_least[i] / 1e5);
+	ctx_printf(ctx, "\n");
+	if (f->n_order > 0) {
+		ctx_printf(ctx, "worst order of %d tried:", f->orders_tried);
+		for (int i = 0; i < f->n_order; i++)
+			ctx_printf(ctx, " %s", as_plant_desc_engine(d,
+			           f->worst_order[i])->name);
+		ctx_printf(ctx, ", each its own count in turn, repeated\n");
+	}
+}
+
+/* The table and its closing count. */
+int
+rules_print_table(cmd_ctx *ctx, const as_rules_table *t)
+{
+	char *text = rules_fmt_table(t);
+
+	if (text == NULL)
+		return ctx_error(ctx, "rules: out of memory");
+	ctx_printf(ctx, "%s", text);
+	free(text);
+	ctx_printf(ctx, "%d passed, %d failed\n", t->passed, t->failed);
+	return CMD_OK;
+}
+
+static int
+rl_rules(cmd_ctx *ctx, int argc, char **argv)
+{
+	const char *csv = NULL;
+	const as_plant_desc *d;
+	as_plant_figures f;
+	as_rules_table t;
+	char err[900];
+	cmd_optval v;
+
+	for (int i = 1; i < argc; i++) {
+		if (argv[i][0] != '-')
+			return ctx_error(ctx, "rules: '%s': the command takes only "
+			                 "--csv FILE", argv[i]);
+		if (cmd_opt_read(ctx, "rules", rl_opts, argc, argv, &i, &v) !=
+		    CMD_OK)
+			return CMD_ERROR;
+		csv = v.text;
+	}
+	if (ctx->ses.plant == NULL)
+		return ctx_error(ctx, "rules: no plant loaded; use plant FILE "
+		                 "first");
+	d = as_plant_desc_of(ctx->ses.plant);
+	if (as_plant_figures_sim(d, 0, &f, err, sizeof err) != 0 ||
+	    as_plant_rules_table(d, &f, &t, err, sizeof err) != 0)
+		return ctx_error(ctx, "rules: %s", err);
+	rl_answers(ctx, d, &f, &t);
+	if (csv == NULL || strcmp(csv, "-") != 0) {
+		ctx_printf(ctx, "rules: plant %s\n", as_plant_desc_name(d));
+		rules_print_how(ctx, d, &f);
+		if (rules_print_table(ctx, &t) != CMD_OK)
+			return CMD_ERROR;
+	}
+	if (csv != NULL)
+		return rules_csv_file(ctx, "rules", csv, rl_csv, d, &t);
+	return CMD_OK;
+}
