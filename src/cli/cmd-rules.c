@@ -123,6 +123,7 @@ rules_csv_file(cmd_ctx *ctx, const char *cmd, const char *path,
 	}
 	if (as_file_commit(f, err, sizeof err) != 0)
 		return ctx_error(ctx, "%s: %s", cmd, err);
+	ctx_printf(ctx, "%s: wrote %s\n", cmd, path);
 	return CMD_OK;
 }
 

@@ -196,7 +196,8 @@ cpl_args_compare(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 void
 cpl_args_size(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 {
-	(void)ctx;
+	if (nw == 1 && ctx->ses.plant != NULL)  /* instead of N */
+		cpl_add(c, "--plant");
 	if (nw >= 2) {
 		cpl_choices(c, "control.mode");
 		cpl_options(c, w[0]);

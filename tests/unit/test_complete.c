@@ -424,6 +424,19 @@ test_plant_engines(void **state)
 	expect_exactly("start a", "all");
 }
 
+/* With a plant loaded, size offers --plant where its count goes, and
+ * rules its --csv. */
+static void
+test_plant_rules_words(void **state)
+{
+	(void)state;
+	assert_int_equal(script_run_string(&ctx, "plant "
+	                 "scenarios/plants/gensets-4.ini\n", "test"), 0);
+	expect_exactly("size ", "--plant");
+	expect_exactly("size --plant --c", "--csv");
+	expect_exactly("rules -", "--csv");
+}
+
 int
 main(void)
 {
@@ -437,6 +450,7 @@ main(void)
 		cmocka_unit_test(test_files),
 		cmocka_unit_test(test_common_prefix),
 		cmocka_unit_test(test_plant_engines),
+		cmocka_unit_test(test_plant_rules_words),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
