@@ -50,9 +50,11 @@ typedef struct as_plant_figures {
 /* Measure f for plant d under its rules (as_plant_desc_rules).  cap > 0
  * stops each sequence once it has cap starts more than its line needs
  * (enough to decide pass or fail; size --plant's bisection); 0: to the
- * first failure, at most AS_PLANT_RULES_MAX_STARTS.  Returns 0, or -1
- * with a message. */
+ * first failure, at most AS_PLANT_RULES_MAX_STARTS.  interrupt (NULL:
+ * never) is read before each start.  Returns 0, -1 with a message, or
+ * AS_CAMPAIGN_INTERRUPTED (f then incomplete). */
 int as_plant_figures_sim(const as_plant_desc *d, int cap,
+                         const as_interrupt_flag *interrupt,
                          as_plant_figures *f, char *err, size_t errlen);
 
 /* The table of d's rules against figures f (rules.h), the receivers,
@@ -78,6 +80,7 @@ typedef struct as_plant_size {
 	/* why nothing was found (found 0), one sentence */
 	char why[200];
 	int evaluations;     /* volumes simulated */
+	int interrupted;
 	long sims;
 } as_plant_size;
 
@@ -94,13 +97,16 @@ as_plant_desc *as_plant_desc_with_volume(const as_plant_desc *d, double v);
 
 /* The least volume, every main receiver equal, that makes every line of
  * the table pass.  Returns 0 (s says whether one was found and why
- * not), or -1 with a message. */
-int as_plant_size_run(const as_plant_desc *d, as_plant_size *s, char *err,
-                      size_t errlen);
+ * not), -1 with a message, or AS_CAMPAIGN_INTERRUPTED (interrupt, NULL:
+ * never, read before each start). */
+int as_plant_size_run(const as_plant_desc *d,
+                      const as_interrupt_flag *interrupt, as_plant_size *s,
+                      char *err, size_t errlen);
 
 /* The same for each member of an ensemble (ensemble.h): member i's draw
  * applied to every engine's scenario (one catalogue for the whole
- * plant).  volume[i] the member's volume, INFINITY when none was found.
+ * plant).  volume[i] the member's volume, INFINITY when none was found;
+ * o->interrupt stops it as as_ens_size_run.
  * out->volume is malloc'd (as_ens_size_free frees it). */
 int as_plant_size_ensemble(const as_plant_desc *d, const as_ens_opts *o,
                            as_ens_size *out, char *err, size_t errlen);

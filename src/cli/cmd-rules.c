@@ -184,6 +184,15 @@ rules_print_how(cmd_ctx *ctx, const as_plant_desc *d,
 	}
 }
 
+/* Ctrl-C is the operator's wish: said, nothing stored, CMD_OK. */
+int
+rules_interrupted(cmd_ctx *ctx, const char *cmd)
+{
+	ctx_printf(ctx, "%s%s: interrupted; no figures kept\n",
+	           ctx->io.interactive ? "\n" : "", cmd);
+	return CMD_OK;
+}
+
 /* The table and its closing count. */
 int
 rules_print_table(cmd_ctx *ctx, const as_rules_table *t)
@@ -207,6 +216,7 @@ rl_rules(cmd_ctx *ctx, int argc, char **argv)
 	as_rules_table t;
 	char err[900];
 	cmd_optval v;
+	int st;
 
 	for (int i = 1; i < argc; i++) {
 		if (argv[i][0] != '-')
@@ -221,8 +231,10 @@ rl_rules(cmd_ctx *ctx, int argc, char **argv)
 		return ctx_error(ctx, "rules: no plant loaded; use plant FILE "
 		                 "first");
 	d = as_plant_desc_of(ctx->ses.plant);
-	if (as_plant_figures_sim(d, 0, &f, err, sizeof err) != 0 ||
-	    as_plant_rules_table(d, &f, &t, err, sizeof err) != 0)
+	st = as_plant_figures_sim(d, 0, ctx->interrupt, &f, err, sizeof err);
+	if (st == AS_CAMPAIGN_INTERRUPTED)
+		return rules_interrupted(ctx, "rules");
+	if (st != 0 || as_plant_rules_table(d, &f, &t, err, sizeof err) != 0)
 		return ctx_error(ctx, "rules: %s", err);
 	rl_answers(ctx, d, &f, &t);
 	if (csv == NULL || strcmp(csv, "-") != 0) {

@@ -25,6 +25,9 @@ typedef int (*rules_csv_fn)(FILE *fp, const void *a, const void *b);
 int rules_csv_file(cmd_ctx *ctx, const char *cmd, const char *path,
                    rules_csv_fn fn, const void *a, const void *b);
 
+/* Ctrl-C during a study: said; CMD_OK. */
+int rules_interrupted(cmd_ctx *ctx, const char *cmd);
+
 void rules_print_how(cmd_ctx *ctx, const as_plant_desc *d,
                      const as_plant_figures *f);
 /* The table (rules_fmt.c) and "N passed, M failed".  CMD_OK or

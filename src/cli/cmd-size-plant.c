@@ -82,8 +82,11 @@ sp_table(cmd_ctx *ctx, const as_plant_desc *d, double v)
 
 	if (c == NULL)
 		return ctx_error(ctx, "size: out of memory");
-	if (as_plant_figures_sim(c, 0, &f, err, sizeof err) != 0 ||
-	    as_plant_rules_table(c, &f, &t, err, sizeof err) != 0)
+	st = as_plant_figures_sim(c, 0, ctx->interrupt, &f, err, sizeof err);
+	if (st == AS_CAMPAIGN_INTERRUPTED)
+		st = rules_interrupted(ctx, "size --plant (its table)");
+	else if (st != 0 ||
+	         as_plant_rules_table(c, &f, &t, err, sizeof err) != 0)
 		st = ctx_error(ctx, "size: %s", err);
 	else
 		st = rules_print_table(ctx, &t);
@@ -110,7 +113,11 @@ sp_one(cmd_ctx *ctx, const as_plant_desc *d, const char *csv)
 	char err[900];
 	int to_out = csv != NULL && strcmp(csv, "-") == 0;
 
-	if (as_plant_size_run(d, &s, err, sizeof err) != 0)
+	int st = as_plant_size_run(d, ctx->interrupt, &s, err, sizeof err);
+
+	if (st == AS_CAMPAIGN_INTERRUPTED)
+		return rules_interrupted(ctx, "size --plant");
+	if (st != 0)
 		return ctx_error(ctx, "size: %s", err);
 	sp_answers(ctx, &s);
 	if (!to_out) {

@@ -41,6 +41,8 @@ typedef struct pr_job {
 	as_plant_desc *d;        /* private copy, compressors off */
 	as_plant *base;          /* at rest, as filled */
 	int cap;
+	const as_interrupt_flag *interrupt;
+	int cut;                 /* the interrupt was seen */
 	int need[AS_PLANT_MAX_ENGINES];
 	as_rules_need nd;
 	int kind[AS_PLANT_MAX_ENGINES];  /* engine -> kind (its first engine) */
@@ -175,6 +177,12 @@ pr_sequence(pr_job *j, const int *pat, int n, int limit, double *air_first,
 	}
 	pr_group(p, pat[0], &p0, NULL, &m0);
 	for (k = 0; k < limit && rc == 0; k++) {
+		if (j->interrupt != NULL && *j->interrupt) {
+			snprintf(err, errlen, "interrupted");
+			j->cut = 1;
+			rc = -1;
+			break;
+		}
 		rc = pr_start(j, p, pat[k % n], &seq[k], err, errlen);
 		if (k == 0 && air_first) {
 			pr_group(p, pat[0], NULL, NULL, &m1);
@@ -388,7 +396,8 @@ pr_setup(pr_job *j, const as_plant_desc *d, char *err, size_t errlen)
 }
 
 int
-as_plant_figures_sim(const as_plant_desc *d, int cap, as_plant_figures *f,
+as_plant_figures_sim(const as_plant_desc *d, int cap,
+                     const as_interrupt_flag *interrupt, as_plant_figures *f,
                      char *err, size_t errlen)
 {
 	pr_job j;
@@ -400,6 +409,7 @@ as_plant_figures_sim(const as_plant_desc *d, int cap, as_plant_figures *f,
 	f->plant_starts = AS_RULES_NOT_SIMULATED;
 	j.f = f;
 	j.cap = cap;
+	j.interrupt = interrupt;
 	rc = pr_setup(&j, d, err, errlen);
 	if (rc == 0)
 		rc = pr_alone(&j, err, errlen);
@@ -409,7 +419,7 @@ as_plant_figures_sim(const as_plant_desc *d, int cap, as_plant_figures *f,
 		f->plant_starts = AS_RULES_NOT_SIMULATED;
 	as_plant_free(j.base);
 	as_plant_desc_free(j.d);
-	return rc;
+	return j.cut ? AS_CAMPAIGN_INTERRUPTED : rc;
 }
 
 /* Receiver r belongs to the emergency generator: only emergency

@@ -69,7 +69,8 @@ ps_moves(const as_plant_desc *d, const as_rule_line *l)
 /* The table at volume v (cap as as_plant_figures_sim). */
 static int
 ps_table(const as_plant_desc *d, double v, int cap, as_rules_table *t,
-         as_plant_size *s, char *err, size_t errlen)
+         as_plant_size *s, const as_interrupt_flag *intr, char *err,
+         size_t errlen)
 {
 	as_plant_desc *c = as_plant_desc_with_volume(d, v);
 	as_plant_figures f;
@@ -79,13 +80,15 @@ ps_table(const as_plant_desc *d, double v, int cap, as_rules_table *t,
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	rc = as_plant_figures_sim(c, cap, &f, err, errlen);
+	rc = as_plant_figures_sim(c, cap, intr, &f, err, errlen);
+	if (rc == AS_CAMPAIGN_INTERRUPTED)
+		s->interrupted = 1;
 	if (rc == 0)
 		rc = as_plant_rules_table(c, &f, t, err, errlen);
 	as_plant_desc_free(c);
 	s->evaluations++;
 	s->sims += f.sims;
-	return rc;
+	return rc != 0 ? -1 : 0;
 }
 
 /* The first starts line that fails in t, or NULL. */
@@ -103,12 +106,12 @@ ps_short(const as_plant_desc *d, const as_rules_table *t)
 /* 1: the starts pass at v, 0: one fails (*why its text), -1: error. */
 static int
 ps_passes(const as_plant_desc *d, double v, as_plant_size *s, char *why,
-          char *err, size_t errlen)
+          const as_interrupt_flag *intr, char *err, size_t errlen)
 {
 	as_rules_table t;
 	const as_rule_line *l;
 
-	if (ps_table(d, v, 1, &t, s, err, errlen) != 0)
+	if (ps_table(d, v, 1, &t, s, intr, err, errlen) != 0)
 		return -1;
 	l = ps_short(d, &t);
 	if (l != NULL && why != NULL)
@@ -119,8 +122,8 @@ ps_passes(const as_plant_desc *d, double v, as_plant_size *s, char *why,
 /* The plant's own main volume (the largest of them), and the charge
  * line's limit from the table at that volume. */
 static int
-ps_fixed(const as_plant_desc *d, as_plant_size *s, double *v0, char *err,
-         size_t errlen)
+ps_fixed(const as_plant_desc *d, as_plant_size *s, double *v0,
+         const as_interrupt_flag *intr, char *err, size_t errlen)
 {
 	as_rules_table t;
 
@@ -128,7 +131,7 @@ ps_fixed(const as_plant_desc *d, as_plant_size *s, double *v0, char *err,
 	for (int r = 0; r < d->nr; r++)
 		if (d->rcv[r].volume > *v0)
 			*v0 = d->rcv[r].volume;
-	if (ps_table(d, *v0, 1, &t, s, err, errlen) != 0)
+	if (ps_table(d, *v0, 1, &t, s, intr, err, errlen) != 0)
 		return -1;
 	s->v_charge_max = INFINITY;
 	for (int i = 0; i < t.n; i++) {
@@ -152,9 +155,10 @@ ps_fixed(const as_plant_desc *d, as_plant_size *s, double *v0, char *err,
  * (s says why), -1 on an error. */
 static int
 ps_bracket(const as_plant_desc *d, double v0, double *lo, double *hi,
-           as_plant_size *s, char *err, size_t errlen)
+           as_plant_size *s, const as_interrupt_flag *intr, char *err,
+           size_t errlen)
 {
-	int ok = ps_passes(d, v0, s, s->deciding, err, errlen);
+	int ok = ps_passes(d, v0, s, s->deciding, intr, err, errlen);
 
 	if (ok < 0)
 		return -1;
@@ -167,7 +171,8 @@ ps_bracket(const as_plant_desc *d, double v0, double *lo, double *hi,
 			return 1;
 		}
 		*lo = fmax(*lo / 2.0, PS_V_MIN);
-		if ((ok = ps_passes(d, *lo, s, s->deciding, err, errlen)) < 0)
+		if ((ok = ps_passes(d, *lo, s, s->deciding, intr, err,
+		                    errlen)) < 0)
 			return -1;
 		if (ok == 0)
 			return 1;
@@ -182,7 +187,7 @@ ps_bracket(const as_plant_desc *d, double v0, double *lo, double *hi,
 		}
 		*hi = fmin(*hi * 2.0, AS_PLANT_SIZE_V_MAX);
 		char why[AS_RULES_WHAT_MAX];
-		if ((ok = ps_passes(d, *hi, s, why, err, errlen)) < 0)
+		if ((ok = ps_passes(d, *hi, s, why, intr, err, errlen)) < 0)
 			return -1;
 		if (ok == 0)
 			snprintf(s->deciding, sizeof s->deciding, "%s", why);
@@ -191,23 +196,23 @@ ps_bracket(const as_plant_desc *d, double v0, double *lo, double *hi,
 }
 
 int
-as_plant_size_run(const as_plant_desc *d, as_plant_size *s, char *err,
-                  size_t errlen)
+as_plant_size_run(const as_plant_desc *d, const as_interrupt_flag *intr,
+                  as_plant_size *s, char *err, size_t errlen)
 {
 	char why[AS_RULES_WHAT_MAX];
 	double v0, lo, hi;
 	int rc;
 
 	memset(s, 0, sizeof *s);
-	if ((rc = ps_fixed(d, s, &v0, err, errlen)) != 0)
-		return rc < 0 ? -1 : 0;
-	if ((rc = ps_bracket(d, v0, &lo, &hi, s, err, errlen)) <= 0)
-		return rc;
+	if ((rc = ps_fixed(d, s, &v0, intr, err, errlen)) != 0)
+		return rc > 0 ? 0 : s->interrupted ? AS_CAMPAIGN_INTERRUPTED : -1;
+	if ((rc = ps_bracket(d, v0, &lo, &hi, s, intr, err, errlen)) <= 0)
+		return rc == 0 ? 0 : s->interrupted ? AS_CAMPAIGN_INTERRUPTED : -1;
 	while (hi - lo > AS_PLANT_SIZE_TOL * hi) {
 		double mid = 0.5 * (lo + hi);
-		int ok = ps_passes(d, mid, s, why, err, errlen);
+		int ok = ps_passes(d, mid, s, why, intr, err, errlen);
 		if (ok < 0)
-			return -1;
+			return s->interrupted ? AS_CAMPAIGN_INTERRUPTED : -1;
 		if (ok) {
 			hi = mid;
 		} else {
@@ -273,8 +278,11 @@ ps_ens_job(void *ud, int i)
 		e->failed[i] = 1;
 		return -1;
 	}
-	rc = as_plant_size_run(c, &s, e->err[i], sizeof e->err[i]);
+	rc = as_plant_size_run(c, e->o->interrupt, &s, e->err[i],
+	                       sizeof e->err[i]);
 	as_plant_desc_free(c);
+	if (rc == AS_CAMPAIGN_INTERRUPTED)
+		return rc;   /* not done: the pool counts the members before it */
 	if (rc != 0) {
 		e->failed[i] = 1;
 		return -1;

@@ -43,7 +43,7 @@ figures(const as_plant_desc *d, int cap, as_plant_figures *f,
 {
 	char err[900];
 
-	if (as_plant_figures_sim(d, cap, f, err, sizeof err) != 0 ||
+	if (as_plant_figures_sim(d, cap, NULL, f, err, sizeof err) != 0 ||
 	    as_plant_rules_table(d, f, t, err, sizeof err) != 0)
 		fail_msg("%s", err);
 }
@@ -173,7 +173,7 @@ static void test_independent_estimate(void **state)
 	char err[900];
 
 	(void)state;
-	assert_int_equal(as_plant_figures_sim(fy, 0, &f, err, sizeof err), 0);
+	assert_int_equal(as_plant_figures_sim(fy, 0, NULL, &f, err, sizeof err), 0);
 	double m0 = mass(6.0, P_FULL, T_RECV);
 	int est = made_linear(m0, mass(6.0, f.p_least[0], 297.0),
 	                      f.air_first[0]);
@@ -199,8 +199,8 @@ static void test_deterministic(void **state)
 	char err[900];
 
 	(void)state;
-	assert_int_equal(as_plant_figures_sim(d, 0, &a, err, sizeof err), 0);
-	assert_int_equal(as_plant_figures_sim(d, 0, &b, err, sizeof err), 0);
+	assert_int_equal(as_plant_figures_sim(d, 0, NULL, &a, err, sizeof err), 0);
+	assert_int_equal(as_plant_figures_sim(d, 0, NULL, &b, err, sizeof err), 0);
 	assert_memory_equal(&a, &b, sizeof a);
 	as_plant_desc_free(d);
 }
@@ -284,7 +284,7 @@ static void test_size_gensets4(void **state)
 	char err[900];
 
 	(void)state;
-	assert_int_equal(as_plant_size_run(d, &s, err, sizeof err), 0);
+	assert_int_equal(as_plant_size_run(d, NULL, &s, err, sizeof err), 0);
 	assert_int_equal(s.found, 1);
 	assert_true(s.volume > s.v_lo);
 	assert_true(s.volume - s.v_lo <= AS_PLANT_SIZE_TOL * s.volume);
@@ -308,11 +308,11 @@ static void test_size_no_volume(void **state)
 	char err[900];
 
 	(void)state;
-	assert_int_equal(as_plant_size_run(d, &s, err, sizeof err), 0);
+	assert_int_equal(as_plant_size_run(d, NULL, &s, err, sizeof err), 0);
 	assert_int_equal(s.found, 0);
 	assert_string_equal(s.deciding, "main compressors");
 	/* 4 m3/h charge ~0.1 m3 in an hour: the starts need more */
-	assert_int_equal(as_plant_size_run(slow, &s, err, sizeof err), 0);
+	assert_int_equal(as_plant_size_run(slow, NULL, &s, err, sizeof err), 0);
 	assert_int_equal(s.found, 0);
 	assert_true(s.volume > s.v_charge_max);
 	assert_non_null(strstr(s.why, "no volume meets both"));
@@ -346,6 +346,26 @@ static void test_size_ensemble(void **state)
 	as_plant_desc_free(d);
 }
 
+/* Ctrl-C: a flag set before the first start stops the figures and the
+ * sizing at once, said so, with nothing run. */
+static void test_interrupt(void **state)
+{
+	as_plant_desc *d = load(GENSETS);
+	as_interrupt_flag flag = 1;
+	as_plant_figures f;
+	as_plant_size s;
+	char err[900];
+
+	(void)state;
+	assert_int_equal(as_plant_figures_sim(d, 0, &flag, &f, err,
+	                 sizeof err), AS_CAMPAIGN_INTERRUPTED);
+	assert_int_equal(f.sims, 0);
+	assert_int_equal(as_plant_size_run(d, &flag, &s, err, sizeof err),
+	                 AS_CAMPAIGN_INTERRUPTED);
+	assert_int_equal(s.interrupted, 1);
+	as_plant_desc_free(d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -357,6 +377,7 @@ int main(void)
 		cmocka_unit_test(test_size_gensets4),
 		cmocka_unit_test(test_size_no_volume),
 		cmocka_unit_test(test_size_ensemble),
+		cmocka_unit_test(test_interrupt),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
