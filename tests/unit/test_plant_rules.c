@@ -264,6 +264,38 @@ static void test_emergency_apart(void **state)
 	as_plant_desc_free(m);
 }
 
+/* Another society's numbers from the plant file's [rules]: the lines
+ * ask them and name their source; the figures are the plant's own. */
+static void test_other_society(void **state)
+{
+	as_plant_desc *d = parse(TWO_GENSETS COMPRESSOR("C1", "60 m3/h")
+	    COMPRESSOR("C2", "60 m3/h")
+	    "[rules]\nname = Society X\nstarts.genset = 7 starts\n"
+	    "starts.genset.source = Society X Pt.5 Ch.2\n"
+	    "charge.time = 30 min\n");
+	as_plant_figures f;
+	as_rules_table t;
+	const as_rule_line *l;
+
+	(void)state;
+	figures(d, 0, &f, &t);
+	assert_string_equal(t.rules_name, "Society X");
+	l = line_of(&t, AS_RULE_GENSET, 0);
+	assert_near(l->required, 7, 0);
+	assert_string_equal(l->source, "Society X Pt.5 Ch.2");
+	assert_near(plant_line(&t)->required, 14, 0);
+	/* two 1.5 m3 receivers start the pair 11 times, not 14 */
+	assert_int_equal(plant_line(&t)->verdict,
+	                 f.plant_starts >= 14 ? AS_RULE_PASS : AS_RULE_FAIL);
+	assert_true(f.plant_starts < 14);
+	l = line_of(&t, AS_RULE_CHARGE_TIME, -1);
+	assert_near(l->required, 30, 0);
+	assert_near(l->figure, charge_min(3.0, 120.0), 1e-9);  /* 41.1 min */
+	assert_int_equal(l->verdict, AS_RULE_FAIL);
+	assert_int_equal(t.failed, 2);
+	as_plant_desc_free(d);
+}
+
 static int
 all_pass(const as_plant_desc *d, double v)
 {
@@ -374,6 +406,7 @@ int main(void)
 		cmocka_unit_test(test_independent_estimate),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_emergency_apart),
+		cmocka_unit_test(test_other_society),
 		cmocka_unit_test(test_size_gensets4),
 		cmocka_unit_test(test_size_no_volume),
 		cmocka_unit_test(test_size_ensemble),
