@@ -399,7 +399,7 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	const char *modes[32];
 	char logic[64], mode0[64], p[64], *end;
 	int i, nmodes = 0, nres, st, no_faults = 0;
-	cmd_optval v;
+	cmd_optval v, plant_only = { 0 };
 	as_scenario *own;
 	const as_scenario *sc;
 	long n = strtol(argv[1], &end, 10);
@@ -428,9 +428,13 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 			o.tol = v.si;
 		else if (v.opt == &cmd_opt_no_faults)
 			no_faults = 1;
+		else if (v.opt == &cmd_opt_size_csv)
+			plant_only = v;
 		else if (!camp_option(&v, &o.campaign))
 			cmd_ens_take(&ens, &v);
 	}
+	if (cmd_size_plant_only(ctx, &plant_only) != CMD_OK)
+		return CMD_ERROR;
 	if (camp_check_rest(ctx, "size", &o.campaign) != CMD_OK)
 		return CMD_ERROR;
 	if (!(o.tol >= AS_SIZE_TOL_MIN))

@@ -31,7 +31,7 @@ static const cmd_opt *const rl_opts[] = { &cmd_opt_rules_csv, NULL };
 
 const cmd_entry cmd_rules_entry = {
 	.flags = CMD_SANDBOX_REFUSED,  /* many starts, as size */
-	"rules", NULL, "plant", 0, 2, "[--csv FILE]",
+	"rules", NULL, "plant", 0, -1, "[--csv FILE]",
 	"the class rules checked on the loaded plant by simulation: a line "
 	"per requirement, pass or fail and the margin", rl_rules,
 	NULL, rl_opts

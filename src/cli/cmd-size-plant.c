@@ -208,16 +208,17 @@ sp_ensemble(cmd_ctx *ctx, const as_plant_desc *d, const cmd_ens *e,
 static int
 sp_size(cmd_ctx *ctx, int argc, char **argv)
 {
-	const char *csv = NULL;
+	const char *csv = NULL, *stray = NULL;
 	cmd_optval v;
 	cmd_ens e;
 
 	cmd_ens_init(&e);
+	/* the options first, so a wrong one is named before a stray word */
 	for (int i = 1; i < argc; i++) {
-		if (argv[i][0] != '-')
-			return ctx_error(ctx, "size: '%s': size --plant takes no "
-			                 "count or mode (the rules give the starts)",
-			                 argv[i]);
+		if (argv[i][0] != '-') {
+			stray = stray != NULL ? stray : argv[i];
+			continue;
+		}
 		if (cmd_opt_read(ctx, "size --plant", sp_opts, argc, argv, &i,
 		                 &v) != CMD_OK)
 			return CMD_ERROR;
@@ -226,6 +227,9 @@ sp_size(cmd_ctx *ctx, int argc, char **argv)
 		else
 			cmd_ens_take(&e, &v);
 	}
+	if (stray != NULL)
+		return ctx_error(ctx, "size: '%s': size --plant takes no count or "
+		                 "mode (the rules give the starts)", stray);
 	if (cmd_ens_check(ctx, "size", &e) != CMD_OK)
 		return CMD_ERROR;
 	if (ctx->ses.plant == NULL)
@@ -239,20 +243,19 @@ sp_size(cmd_ctx *ctx, int argc, char **argv)
 int
 cmd_size_plant_handover(cmd_ctx *ctx, int argc, char **argv, int *st)
 {
-	int plant = 0, csv = 0;
-
-	for (int i = 1; i < argc; i++) {
-		plant |= strcmp(argv[i], "--plant") == 0;
-		csv |= strcmp(argv[i], "--csv") == 0;
-	}
-	if (plant) {
-		*st = sp_size(ctx, argc, argv);
-		return 1;
-	}
-	if (csv) {
-		*st = ctx_error(ctx, "size: --csv goes with --plant (size N "
-		                "prints its table; campaign --csv writes rows)");
-		return 1;
-	}
+	for (int i = 1; i < argc; i++)
+		if (strcmp(argv[i], "--plant") == 0) {
+			*st = sp_size(ctx, argc, argv);
+			return 1;
+		}
 	return 0;
+}
+
+int
+cmd_size_plant_only(cmd_ctx *ctx, const cmd_optval *v)
+{
+	if (v->opt != &cmd_opt_size_csv)
+		return CMD_OK;
+	return ctx_error(ctx, "size: --csv goes with --plant (size N prints "
+	                 "its table; campaign --csv writes rows)");
 }

@@ -90,19 +90,24 @@ static int
 pr_least(pr_job *j, int i, char *err, size_t errlen)
 {
 	as_scenario *sc = as_scenario_dup(j->d->sc[i]);
-	double vol, pg, pa = 0.0;
-	char num[64];
+	double vol, pg, m, pa = 0.0;
+	char num[64], tk[64];
 	int rc;
 
 	if (sc == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	pr_group(j->base, i, &pg, &vol, NULL);
+	/* the receivers as one, at their temperature as filled */
+	pr_group(j->base, i, &pg, &vol, &m);
 	snprintf(num, sizeof num, "%.17g m3", vol);
+	snprintf(tk, sizeof tk, "%.17g K", (pg + j->base->p_atm) * vol /
+	         (m * j->base->r_gas));
 	rc = as_scenario_set(sc, "tank.count", "1", err, errlen);
 	if (rc == 0)
 		rc = as_scenario_set(sc, "tank.volume", num, err, errlen);
+	if (rc == 0)
+		rc = as_scenario_set(sc, "tank.temperature", tk, err, errlen);
 	if (rc == 0)
 		rc = as_least_start_pressure(sc, &pa, err, errlen);
 	as_scenario_free(sc);
