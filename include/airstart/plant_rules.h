@@ -47,13 +47,14 @@ typedef struct as_plant_figures {
 	long sims;                              /* starts simulated, in all */
 } as_plant_figures;
 
-/* Measure f for plant d under its rules (as_plant_desc_rules).  cap > 0
- * stops each sequence once it has cap starts more than its line needs
- * (enough to decide pass or fail; size --plant's bisection); 0: to the
- * first failure, at most AS_PLANT_RULES_MAX_STARTS.  interrupt (NULL:
+/* Measure f for plant d under its rules (as_plant_desc_rules).  decide
+ * != 0 stops each sequence once it has the starts its line needs (enough
+ * to decide pass or fail: size --plant's bisection; a figure then reads
+ * at most the need); 0: to the first failure, at most
+ * AS_PLANT_RULES_MAX_STARTS.  interrupt (NULL:
  * never) is read before each start.  Returns 0, -1 with a message, or
  * AS_CAMPAIGN_INTERRUPTED (f then incomplete). */
-int as_plant_figures_sim(const as_plant_desc *d, int cap,
+int as_plant_figures_sim(const as_plant_desc *d, int decide,
                          const as_interrupt_flag *interrupt,
                          as_plant_figures *f, char *err, size_t errlen);
 

@@ -40,7 +40,7 @@
 typedef struct pr_job {
 	as_plant_desc *d;        /* private copy, compressors off */
 	as_plant *base;          /* at rest, as filled */
-	int cap;
+	int decide;              /* stop at the need: pass or fail only */
 	const as_interrupt_flag *interrupt;
 	int cut;                 /* the interrupt was seen */
 	int need[AS_PLANT_MAX_ENGINES];
@@ -208,7 +208,7 @@ pr_sequence(pr_job *j, const int *pat, int n, int limit, double *air_first,
 static int
 pr_limit(const pr_job *j, int need)
 {
-	int lim = j->cap > 0 ? need + j->cap : AS_PLANT_RULES_MAX_STARTS;
+	int lim = j->decide ? need : AS_PLANT_RULES_MAX_STARTS;
 	return lim < AS_PLANT_RULES_MAX_STARTS ? lim : AS_PLANT_RULES_MAX_STARTS;
 }
 
@@ -317,7 +317,7 @@ pr_worst_order(pr_job *j, char *err, size_t errlen)
 	if (nk == 0)
 		return 0;
 	/* hungriest first: the likeliest worst, tried first, so that a
-	 * decision (cap) is made after one sequence when it fails */
+	 * decision (decide) is made after one sequence when it fails */
 	pr_by_air(j, kinds, nk);
 	if (nk <= PR_PERM_KINDS) {
 		int idx[PR_PERM_KINDS], ord[PR_PERM_KINDS];
@@ -328,7 +328,7 @@ pr_worst_order(pr_job *j, char *err, size_t errlen)
 				ord[a] = kinds[idx[a]];
 			if (pr_try(j, ord, nk, err, errlen) != 0)
 				return -1;
-			if (j->cap > 0 && j->f->plant_starts < j->nd.main_total)
+			if (j->decide && j->f->plant_starts < j->nd.main_total)
 				return 0;
 		} while (pr_next_perm(idx, nk));
 		return 0;
@@ -401,7 +401,7 @@ pr_setup(pr_job *j, const as_plant_desc *d, char *err, size_t errlen)
 }
 
 int
-as_plant_figures_sim(const as_plant_desc *d, int cap,
+as_plant_figures_sim(const as_plant_desc *d, int decide,
                      const as_interrupt_flag *interrupt, as_plant_figures *f,
                      char *err, size_t errlen)
 {
@@ -413,7 +413,7 @@ as_plant_figures_sim(const as_plant_desc *d, int cap,
 	f->n_engines = d->ne;
 	f->plant_starts = AS_RULES_NOT_SIMULATED;
 	j.f = f;
-	j.cap = cap;
+	j.decide = decide;
 	j.interrupt = interrupt;
 	rc = pr_setup(&j, d, err, errlen);
 	if (rc == 0)

@@ -12,8 +12,8 @@
  * So: the table at the plant's own volume says whether a line no volume
  * changes fails (then no volume is found); the starts lines are then
  * bracketed (halving or doubling from the plant's volume) and bisected,
- * each evaluation stopping its sequences one start past what the line
- * needs (enough to decide); the answer is the bisection's upper end, and
+ * each evaluation stopping its sequences at what the line needs (enough
+ * to decide); the answer is the bisection's upper end, and
  * the line deciding it is the one that fails at its lower end.  Found
  * only when it is within v_charge_max.  The starts are taken to grow
  * with the volume (more air never makes a start fail).
@@ -66,9 +66,9 @@ ps_moves(const as_plant_desc *d, const as_rule_line *l)
 	return l->engine < 0 || d->eng[l->engine].role != AS_ROLE_EMERGENCY;
 }
 
-/* The table at volume v (cap as as_plant_figures_sim). */
+/* The table at volume v (decide as as_plant_figures_sim). */
 static int
-ps_table(const as_plant_desc *d, double v, int cap, as_rules_table *t,
+ps_table(const as_plant_desc *d, double v, int decide, as_rules_table *t,
          as_plant_size *s, const as_interrupt_flag *intr, char *err,
          size_t errlen)
 {
@@ -80,7 +80,7 @@ ps_table(const as_plant_desc *d, double v, int cap, as_rules_table *t,
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	rc = as_plant_figures_sim(c, cap, intr, &f, err, errlen);
+	rc = as_plant_figures_sim(c, decide, intr, &f, err, errlen);
 	if (rc == AS_CAMPAIGN_INTERRUPTED)
 		s->interrupted = 1;
 	if (rc == 0)

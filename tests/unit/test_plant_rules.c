@@ -38,12 +38,12 @@ load(const char *path)
 }
 
 static void
-figures(const as_plant_desc *d, int cap, as_plant_figures *f,
+figures(const as_plant_desc *d, int decide, as_plant_figures *f,
         as_rules_table *t)
 {
 	char err[900];
 
-	if (as_plant_figures_sim(d, cap, NULL, f, err, sizeof err) != 0 ||
+	if (as_plant_figures_sim(d, decide, NULL, f, err, sizeof err) != 0 ||
 	    as_plant_rules_table(d, f, t, err, sizeof err) != 0)
 		fail_msg("%s", err);
 }
@@ -296,16 +296,23 @@ static void test_other_society(void **state)
 	as_plant_desc_free(d);
 }
 
+/* Every line passes at volume v: the figures to the first failure, and
+ * the same verdicts from the sequences stopped at the need. */
 static int
 all_pass(const as_plant_desc *d, double v)
 {
 	as_plant_desc *c = as_plant_desc_with_volume(d, v);
-	as_plant_figures f;
-	as_rules_table t;
+	as_plant_figures f, fd;
+	as_rules_table t, td;
 
 	assert_non_null(c);
 	figures(c, 0, &f, &t);
+	figures(c, 1, &fd, &td);
 	as_plant_desc_free(c);
+	assert_int_equal(t.n, td.n);
+	for (int i = 0; i < t.n; i++)
+		assert_int_equal(t.line[i].verdict, td.line[i].verdict);
+	assert_true(fd.sims < f.sims);
 	return t.failed == 0;
 }
 
