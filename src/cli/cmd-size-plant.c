@@ -182,7 +182,8 @@ sp_ensemble(cmd_ctx *ctx, const as_plant_desc *d, const cmd_ens *e,
 	if (!to_out) {
 		ctx_printf(ctx, "size --plant: least volume of each main receiver "
 		           "of plant %s meeting every class-rules line, per "
-		           "member\n", as_plant_desc_name(d));
+		           "member (every engine's scenario times the member's "
+		           "factors)\n", as_plant_desc_name(d));
 		ens_header(ctx, e, s.n, 0);
 		ctx_printf(ctx, "members  found   min_m3   p10_m3   p50_m3   "
 		           "p90_m3   max_m3\n%7d  %5d", s.n, s.found);

@@ -65,6 +65,8 @@ assert len(rows) == 1 and rows[0]["found"] == "1"
 assert 1.0 < float(rows[0]["volume_m3"]) < 2.19, rows
 assert float(rows[0]["below_m3"]) < float(rows[0]["volume_m3"])
 PY
+"$airstart" -q -c "plant $G; size --plant --ensemble 2; expect size.plant.members == 2; expect size.plant.found == 2" </dev/null >"$tmp/en" 2>&1 || bad "size --plant --ensemble 2: $(cat "$tmp/en")"
+grep -q '^      2      2   [0-9.]*   [0-9.]*   [0-9.]*   [0-9.]*   [0-9.]*$' "$tmp/en" || bad "size --plant --ensemble 2: no spread: $(cat "$tmp/en")"
 "$airstart" -q -c "size --plant" </dev/null >"$tmp/e" 2>&1 && bad "size --plant without a plant passed"
 grep -q 'no plant loaded' "$tmp/e" || bad "size --plant without a plant: $(cat "$tmp/e")"
 "$airstart" -q -c "plant $G; size 3 --csv x" </dev/null >"$tmp/e" 2>&1 && bad "size 3 --csv passed"
