@@ -205,6 +205,52 @@ static void test_deterministic(void **state)
 	as_plant_desc_free(d);
 }
 
+static as_plant_desc *parse(const char *text);
+
+#define FERRY_AIR \
+	"[receiver R1]\nvolume = 3 m3\npressure = 30 bar\n" \
+	"temperature = 318 K\n" \
+	"[receiver R2]\nvolume = 3 m3\npressure = 30 bar\n" \
+	"temperature = 318 K\n" \
+	"[compressor C1]\nrate = 90 m3/h\ncut_in = 25 bar\n" \
+	"cut_out = 30 bar\ncharges = R1 R2\n" \
+	"[compressor C2]\nrate = 90 m3/h\ncut_in = 24 bar\n" \
+	"cut_out = 30 bar\ncharges = R1 R2\n"
+#define ENGINE(name, file, role) \
+	"[engine " name "]\nscenario = ../" file "\nrole = " role "\n" \
+	"draws = R1 R2\n"
+
+/* The ferry with its engines listed in another order: every figure the
+ * same, engine by engine (the plant sums by name, every order of the
+ * kinds is tried). */
+static void test_file_order(void **state)
+{
+	as_plant_desc *d = load(FERRY);
+	as_plant_desc *r = parse(FERRY_AIR
+	    ENGINE("G3", "c26-33l9.ini", "genset")
+	    ENGINE("P2", "c26-33l8-prop.ini", "prop-clutched")
+	    ENGINE("G1", "c26-33l9.ini", "genset")
+	    ENGINE("P1", "c26-33l6-prop.ini", "prop-clutched")
+	    ENGINE("G2", "c26-33l9.ini", "genset"));
+	as_plant_figures a, b;
+	char err[900];
+
+	(void)state;
+	assert_int_equal(as_plant_figures_sim(d, 0, NULL, &a, err, sizeof err),
+	                 0);
+	assert_int_equal(as_plant_figures_sim(r, 0, NULL, &b, err, sizeof err),
+	                 0);
+	assert_int_equal(a.plant_starts, b.plant_starts);
+	for (int i = 0; i < 5; i++) {
+		int k = as_plant_desc_find(r, as_plant_desc_engine(d, i)->name);
+		assert_true(k >= 0);
+		assert_int_equal(a.starts[i], b.starts[k]);
+		assert_true(a.p_least[i] == b.p_least[k]);
+	}
+	as_plant_desc_free(d);
+	as_plant_desc_free(r);
+}
+
 /* A plant text beside the shipped ones (its scenarios resolve there). */
 static as_plant_desc *
 parse(const char *text)
@@ -412,6 +458,7 @@ int main(void)
 		cmocka_unit_test(test_ferry_table),
 		cmocka_unit_test(test_independent_estimate),
 		cmocka_unit_test(test_deterministic),
+		cmocka_unit_test(test_file_order),
 		cmocka_unit_test(test_emergency_apart),
 		cmocka_unit_test(test_other_society),
 		cmocka_unit_test(test_size_gensets4),
