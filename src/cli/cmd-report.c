@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "airstart/plant.h"
 #include "cli/cmd-opt.h"
 #include "cli/report-html.h"
 #include "airstart/words.h"
@@ -95,6 +96,22 @@ rep_need_start(cmd_ctx *ctx)
 	return ctx_error(ctx, "no start yet; use 'start' and 'run' first");
 }
 
+/* The engine `report' speaks of when a plant of more than one engine is
+ * loaded (the one `engine NAME' chose), else NULL: a plant of one engine
+ * reports as the single start does, byte for byte. */
+static const char *
+rep_engine(const cmd_ctx *ctx)
+{
+	const as_plant_desc *d;
+
+	if (ctx->ses.plant == NULL)
+		return NULL;
+	d = as_plant_desc_of(ctx->ses.plant);
+	if (as_plant_desc_engines(d) < 2)
+		return NULL;
+	return as_plant_desc_engine(d, (int)ctx->ses.plant_sel)->name;
+}
+
 /*
  * The one option of `report', if any, into *v (v->opt NULL for none).  An
  * unknown option is named with the nearest one; a second option, a word
@@ -130,6 +147,7 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 	char num[sizeof m->reason + 64];   /* the whole reason fits */
 	double v;
 	cmd_optval opt;
+	const char *who;
 
 	if (rep_option(ctx, argc, argv, &opt) != CMD_OK)
 		return CMD_ERROR;
@@ -140,15 +158,21 @@ rep_report(cmd_ctx *ctx, int argc, char **argv)
 		return st;
 	m = as_sim_metrics(cmd_addressed_sim(ctx));
 	two = as_metrics_per_receiver(m);
+	who = rep_engine(ctx);
 	if (csv) {
 		char row[2048];
 
 		as_metrics_csv_header_ex(two, row, sizeof row);
-		ctx_printf(ctx, "%s\n", row);
+		ctx_printf(ctx, "%s%s\n", who != NULL ? "engine," : "", row);
 		as_metrics_csv_row_ex(m, two, row, sizeof row);
-		ctx_printf(ctx, "%s\n", row);
+		ctx_printf(ctx, "%s%s%s\n", who != NULL ? who : "",
+		           who != NULL ? "," : "", row);
 		return CMD_OK;
 	}
+	if (who != NULL)
+		ctx_printf(ctx, "engine %s of plant %s ('engine NAME' chooses "
+		           "another)\n", who,
+		           as_plant_desc_name(as_plant_desc_of(ctx->ses.plant)));
 	/* the per-receiver names are longer: with one receiver the column
 	 * stays as wide as before */
 	for (i = 0; i < n; i++) {

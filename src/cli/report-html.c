@@ -240,6 +240,10 @@ rh_write(FILE *fp, const void *ud)
 		rh_assessment(fp, ctx);
 	rh_scenario(fp, ctx);
 	rh_faults(fp, ctx);
+	if (ctx->ses.plant != NULL)
+		rh_plant(fp, ctx);
+	if (rh_have_answers(ctx))
+		rh_answers(fp, ctx);
 	if (rh_started(ctx))
 		*j->nplots += rh_current(fp, ctx);
 	if (earlier > 0)
@@ -258,10 +262,12 @@ report_html(cmd_ctx *ctx, const char *path)
 
 	runs_check(ctx);
 	if (!rh_started(ctx) && rh_earlier_count(ctx) == 0 &&
-	    !rh_have_results(ctx) && !rh_have_assessment(ctx))
+	    !rh_have_results(ctx) && !rh_have_assessment(ctx) &&
+	    !rh_have_plant(ctx) && !rh_have_answers(ctx))
 		return ctx_error(ctx, "report --html: nothing has run in this "
 		                 "session yet; 'start' and 'run', 'compare "
-		                 "MODES', 'campaign' or 'sweep' first");
+		                 "MODES', 'campaign' or 'sweep' first (with a "
+		                 "plant: 'start all' or a study)");
 	if (as_file_write(path, rh_write, &j, err, sizeof err) != 0)
 		return ctx_error(ctx, "report: %s", err);
 	ctx_info(ctx, "report: wrote %s (%d plot%s)\n", path, nplots,

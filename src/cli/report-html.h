@@ -1,8 +1,8 @@
 /*
  * report-html.h - `report --html FILE': the session as one self-contained
  * HTML page (inline CSS and SVG, nothing fetched): with an exercise, its
- * assessment record first; the scenario and what was changed in it, the prepared faults, the current start's metrics,
- * events and plots, the earlier starts, and the last compare, campaign
+ * assessment record first; the scenario and what was changed in it, the prepared faults, a plant's section and the
+ * studies' answers, the current start's metrics, events and plots, the earlier starts, and the last compare, campaign
  * and sweep that the session keeps.  The page holds no clock time, so the
  * same session writes the same bytes.
  */
@@ -47,5 +47,13 @@ int rh_have_results(const cmd_ctx *ctx);
 /* Their sections: metrics by mode, the campaign's starts, the sweep's
  * rows, each with its plots.  Returns the number of plots written. */
 int rh_results(FILE *fp, cmd_ctx *ctx);
+/* Whether a plant is loaded with an engine started, and its section: the
+ * plant, its engines, receivers, compressors, air books and each
+ * engine's outcome (report-html-plant.c). */
+int rh_have_plant(const cmd_ctx *ctx);
+void rh_plant(FILE *fp, const cmd_ctx *ctx);
+/* Whether the studies stored answers (answers.h), and their table. */
+int rh_have_answers(const cmd_ctx *ctx);
+void rh_answers(FILE *fp, const cmd_ctx *ctx);
 
 #endif
