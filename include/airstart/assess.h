@@ -26,8 +26,15 @@ typedef enum as_assess_var {
 	AS_AV_PIPE,       /* p_pipe, Pa gauge (bar) */
 	AS_AV_STARTER,    /* p_starter, Pa gauge (bar) */
 	AS_AV_GAS,        /* gas_lel, fraction of the LEL (%LEL) */
+	/* a plant's (as_assess_plant feeds them) */
+	AS_AV_RUNNING,    /* engines running, a count */
+	AS_AV_RECEIVERS,  /* the least receiver's pressure, Pa gauge (bar) */
 	AS_AV_COUNT
 } as_assess_var;
+
+/* Whether v is a plant's figure (fed by as_assess_plant), not an
+ * engine's sample's. */
+int as_assess_var_plant(as_assess_var v);
 
 #define AS_ASSESS_LIMITS 8
 
@@ -35,8 +42,10 @@ typedef struct as_assess_limit {
 	as_assess_var var;
 	int upper;         /* 1: must stay <= value; 0: must stay >= value */
 	double value;      /* SI */
-	double weight;     /* points per second outside */
+	double weight;     /* points per second outside; at_end: points */
 	double t_out;      /* s outside so far */
+	int at_end;        /* a requirement: judged once, on the value the
+	                      exercise ends with (as_assess_add_require) */
 } as_assess_limit;
 
 typedef struct as_assess {
@@ -75,6 +84,9 @@ typedef struct as_assess {
 	double alarm_from;       /* s: an alarm raised earlier in this
 	                            simulation (before the scoring began)
 	                            counts from here; 0 in a new one */
+	int have_plant;          /* a plant observation was fed */
+	double plant_t;          /* s, the plant's clock at the last one */
+	double plant_v[2];       /* its engines running, least receiver (Pa) */
 } as_assess;
 
 /* 0 when every count, variable and text of a (read back) assessment lies
@@ -88,6 +100,12 @@ void as_assess_init(as_assess *a);
 int as_assess_add_limit(as_assess *a, as_assess_var var, int upper,
                         double value, double weight, char *err,
                         size_t errlen);
+/* A requirement: weight points lost unless var, as the exercise ends
+ * (the last value fed), is at or above (upper 0) or at or below value.
+ * 0, or -1 with a message as as_assess_add_limit. */
+int as_assess_add_require(as_assess *a, as_assess_var var, int upper,
+                          double value, double weight, char *err,
+                          size_t errlen);
 /* Start scoring: what has happened is zeroed, the rules kept. */
 void as_assess_begin(as_assess *a);
 /* A new simulation follows (a start, a blow-through): its clock begins at
@@ -101,6 +119,16 @@ void as_assess_new_sim(as_assess *a);
  * the time limit are not counted.  With the gas admitted, a manifold at
  * or above abort_lel aborts. */
 void as_assess_sample(as_assess *a, const as_sample *smp);
+/* A plant's observation at t (s, the plant's one clock): engines running
+ * and the least receiver's gauge pressure (Pa; NAN: as before).  The
+ * time since the last observation counts towards elapsed (the time
+ * limit cuts it), and each timed limit on a plant figure grows by it
+ * while the last observation's value was outside: the figures are held
+ * between observations, so a front end feeds one at each change of the
+ * running count (an engine's success, stop or trip) and one after every
+ * command.  A clock that went back (a new plant) restarts the feed. */
+void as_assess_plant(as_assess *a, double t, int running,
+                     double least_receiver);
 /* An event of the simulation, in order and before the samples after it:
  * gas-admitted (or a dual-fuel engine's changeover) starts the abort
  * watch, success, failure and stop end it;

@@ -9,14 +9,20 @@
 #include <string.h>
 
 static const char *const av_names[AS_AV_COUNT] = {
-	"speed", "bottle", "pipe", "starter", "gas"
+	"speed", "bottle", "pipe", "starter", "gas", "running", "receivers"
 };
 static const char *const av_units[AS_AV_COUNT] = {
-	"rpm", "bar", "bar", "bar", "%LEL"
+	"rpm", "bar", "bar", "bar", "%LEL", "engines", "bar"
 };
 static const double av_per_si[AS_AV_COUNT] = {
-	AS_RPM, 1e-5, 1e-5, 1e-5, 100.0
+	AS_RPM, 1e-5, 1e-5, 1e-5, 100.0, 1.0, 1e-5
 };
+
+int
+as_assess_var_plant(as_assess_var v)
+{
+	return v == AS_AV_RUNNING || v == AS_AV_RECEIVERS;
+}
 
 const char *
 as_assess_var_name(as_assess_var v)
@@ -53,7 +59,8 @@ as_assess_valid(const as_assess *a, char *err, size_t errlen)
 		return -1;
 	}
 	for (int i = 0; i < a->nlimits; i++)
-		if (a->limit[i].var < 0 || a->limit[i].var >= AS_AV_COUNT) {
+		if (a->limit[i].var < 0 || a->limit[i].var >= AS_AV_COUNT ||
+		    (a->limit[i].at_end != 0 && a->limit[i].at_end != 1)) {
 			snprintf(err, errlen, "limit %d watches variable %d", i + 1,
 			         (int)a->limit[i].var);
 			return -1;
@@ -113,6 +120,16 @@ as_assess_add_limit(as_assess *a, as_assess_var var, int upper,
 	return 0;
 }
 
+int
+as_assess_add_require(as_assess *a, as_assess_var var, int upper,
+                      double value, double weight, char *err, size_t errlen)
+{
+	if (as_assess_add_limit(a, var, upper, value, weight, err, errlen) != 0)
+		return -1;
+	a->limit[a->nlimits - 1].at_end = 1;
+	return 0;
+}
+
 void
 as_assess_begin(as_assess *a)
 {
@@ -150,6 +167,9 @@ av_values(const as_sample *smp, double *v)
 	v[AS_AV_PIPE] = smp->p_pipe;
 	v[AS_AV_STARTER] = smp->p_starter;
 	v[AS_AV_GAS] = smp->gas_lel;
+	/* a plant's figures are not an engine's sample's (as_assess_plant) */
+	v[AS_AV_RUNNING] = 0.0;
+	v[AS_AV_RECEIVERS] = 0.0;
 }
 
 /* The time of [0, dt] that a line from g0 to g1 spends above 0 (g > 0 is
@@ -193,6 +213,9 @@ as_assess_sample(as_assess *a, const as_sample *smp)
 		for (int i = 0; i < a->nlimits; i++) {
 			as_assess_limit *l = &a->limit[i];
 			double x0 = a->prev_v[l->var], x1 = v[l->var];
+
+			if (l->at_end || as_assess_var_plant(l->var))
+				continue;
 			double xe = x0 + frac * (x1 - x0);
 			double g0 = l->upper ? x0 - l->value : l->value - x0;
 			double g1 = l->upper ? xe - l->value : l->value - xe;
@@ -206,6 +229,45 @@ as_assess_sample(as_assess *a, const as_sample *smp)
 		a->prev_t = smp->t;
 		memcpy(a->prev_v, v, sizeof v);
 	}
+}
+
+/* The value of var the assessment saw last; NAN: none seen. */
+static double
+av_last(const as_assess *a, as_assess_var var)
+{
+	if (as_assess_var_plant(var))
+		return a->have_plant ? a->plant_v[var - AS_AV_RUNNING] : NAN;
+	return a->have_prev ? a->prev_v[var] : NAN;
+}
+
+void
+as_assess_plant(as_assess *a, double t, int running, double least_receiver)
+{
+	double dt = t - a->plant_t;
+
+	if (a->timed_out)
+		return;
+	if (a->have_plant && dt > 0.0) {
+		if (a->elapsed + dt >= a->time_limit) {
+			dt = a->time_limit - a->elapsed;
+			a->timed_out = 1;
+		}
+		/* the figures held since the last observation */
+		for (int i = 0; i < a->nlimits; i++) {
+			as_assess_limit *l = &a->limit[i];
+			double x = av_last(a, l->var);
+
+			if (!l->at_end && as_assess_var_plant(l->var) &&
+			    (l->upper ? x > l->value : x < l->value))
+				l->t_out += dt;
+		}
+		a->elapsed = a->timed_out ? a->time_limit : a->elapsed + dt;
+	}
+	if (!isnan(least_receiver) || !a->have_plant)
+		a->plant_v[1] = least_receiver;
+	a->plant_v[0] = running;
+	a->plant_t = t;
+	a->have_plant = 1;
 }
 
 void
@@ -344,7 +406,22 @@ as_assess_item_at(const as_assess *a, int i, as_assess_item *it)
 	memset(it, 0, sizeof *it);
 	if (i < 0 || i >= nl + 3)
 		return -1;
-	if (i < nl) {
+	if (i < nl && a->limit[i].at_end) {
+		const as_assess_limit *l = &a->limit[i];
+		double k, x = av_last(a, l->var);
+		const char *u = as_assess_var_unit(l->var, &k);
+
+		snprintf(it->what, sizeof it->what, "%s %s %g %s at the end",
+		         as_assess_var_name(l->var), l->upper ? "<=" : ">=",
+		         l->value * k, u);
+		it->amount = !isnan(x) && (l->upper ? x > l->value : x < l->value);
+		it->weight = l->weight;
+		if (isnan(x))
+			snprintf(it->note, sizeof it->note, "not seen yet");
+		else
+			snprintf(it->note, sizeof it->note, "last seen %g %s", x * k,
+			         u);
+	} else if (i < nl) {
 		const as_assess_limit *l = &a->limit[i];
 		double k;
 		const char *u = as_assess_var_unit(l->var, &k);

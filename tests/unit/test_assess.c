@@ -396,6 +396,82 @@ test_valid(void **state)
 	assert_int_equal(as_assess_valid(&b, err, sizeof err), -1);
 }
 
+/*
+ * A plant's figures, held between observations: fewer than 3 engines
+ * running from 0 to 7 s (2 running from 5 to 7 s, 3 from 7 s) at 0.5
+ * points/s = 3.5 points; the least receiver below 20 bar from 7 to 10 s
+ * (a NAN observation at 5 s keeps 25 bar) at 1 point/s = 3 points; the
+ * engines' sample in between counts neither; a requirement of 4
+ * running at the end is missed (10 points), one of the receivers >= 15
+ * bar met; then a clock gone back (a new plant) adds no time.  Total
+ * 16.5 points: 83.5.
+ */
+static void
+test_plant_figures(void **state)
+{
+	as_assess a;
+	char err[128], line[200];
+	as_sample s = smp_at(100.0, 1.0);
+
+	(void)state;
+	as_assess_init(&a);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_RUNNING, 0, 3.0, 0.5,
+	                                     err, sizeof err), 0);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_RECEIVERS, 0, 20 * BAR,
+	                                     1.0, err, sizeof err), 0);
+	assert_int_equal(as_assess_add_require(&a, AS_AV_RUNNING, 0, 4.0, 10.0,
+	                                       err, sizeof err), 0);
+	assert_int_equal(as_assess_add_require(&a, AS_AV_RECEIVERS, 0, 15 * BAR,
+	                                       20.0, err, sizeof err), 0);
+	assert_true(as_assess_var_plant(AS_AV_RECEIVERS));
+	assert_false(as_assess_var_plant(AS_AV_BOTTLE));
+	as_assess_begin(&a);
+	assert_true(a.limit[2].at_end);   /* begin keeps the kind */
+	as_assess_plant(&a, 0.0, 0, 30 * BAR);
+	as_assess_plant(&a, 5.0, 2, NAN);
+	as_assess_sample(&a, &s);
+	as_assess_plant(&a, 7.0, 3, 18 * BAR);
+	as_assess_plant(&a, 10.0, 3, 18 * BAR);
+	assert_near(a.limit[0].t_out, 7.0, 1e-12);
+	assert_near(a.limit[1].t_out, 3.0, 1e-12);
+	assert_near(a.elapsed, 10.0, 1e-12);
+	assert_near(as_assess_penalty(&a), 3.5 + 3.0 + 10.0, 1e-12);
+	assert_int_equal(as_assess_line(&a, 2, line, sizeof line), 0);
+	assert_string_equal(line, "running >= 4 engines at the end: 1 x 10 "
+	                    "points = 10.0 points (last seen 3 engines)");
+	assert_int_equal(as_assess_line(&a, 3, line, sizeof line), 0);
+	assert_string_equal(line, "receivers >= 15 bar at the end: 0 x 20 "
+	                    "points = 0.0 points (last seen 18 bar)");
+	as_assess_plant(&a, 2.0, 4, 18 * BAR);
+	assert_near(a.elapsed, 10.0, 1e-12);
+	assert_near(as_assess_score(&a), 100.0 - 16.5 + 10.0, 1e-12);
+}
+
+/* A plant's time limit cuts the held interval: 4 s allowed, observed at
+ * 3 and 6 s with 1 running of 2 required: 4 s out. */
+static void
+test_plant_time_limit(void **state)
+{
+	as_assess a;
+	char err[128];
+
+	(void)state;
+	as_assess_init(&a);
+	assert_int_equal(as_assess_add_limit(&a, AS_AV_RUNNING, 0, 2.0, 1.0,
+	                                     err, sizeof err), 0);
+	a.time_limit = 4.0;
+	as_assess_begin(&a);
+	as_assess_plant(&a, 0.0, 1, 30 * BAR);
+	as_assess_plant(&a, 3.0, 1, 30 * BAR);
+	assert_false(a.timed_out);
+	as_assess_plant(&a, 6.0, 2, 30 * BAR);
+	assert_true(a.timed_out);
+	assert_near(a.elapsed, 4.0, 1e-12);
+	assert_near(a.limit[0].t_out, 4.0, 1e-12);
+	as_assess_plant(&a, 9.0, 0, 30 * BAR);
+	assert_near(a.limit[0].t_out, 4.0, 1e-12);
+}
+
 int
 main(void)
 {
@@ -411,6 +487,8 @@ main(void)
 		cmocka_unit_test(test_begin_and_lines),
 		cmocka_unit_test(test_items),
 		cmocka_unit_test(test_valid),
+		cmocka_unit_test(test_plant_figures),
+		cmocka_unit_test(test_plant_time_limit),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
