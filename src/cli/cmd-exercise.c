@@ -10,8 +10,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "airstart/params.h"
+#include "airstart/plant.h"
 #include "cli/cmd-opt.h"
 #include "cli/runs.h"
 #include "cli/script.h"
@@ -69,10 +71,18 @@ const char *const cmd_exercise_help[] = {
 	"'inject' words",
 	"  exercise allow COMMAND...         a joined trainee may run these "
 	"too",
+	"  exercise plant FILE               load the plant FILE names "
+	"(relative to",
+	"                                    the exercise file's folder) for "
+	"the exercise",
 	"  exercise limit VAR >=|<= V weight W   W points per second outside; "
 	"VAR:",
 	"                                    speed (rpm), bottle, pipe, starter "
-	"(bar), gas (%LEL)",
+	"(bar), gas (%LEL);",
+	"                                    with a plant: running (engines), "
+	"receivers (bar)",
+	"  exercise require VAR >=|<= V weight W  W points unless so at the "
+	"end (plant VARs)",
 	"  exercise ack-within T weight W    W points per alarm not acked "
 	"within T (30 s, 5)",
 	"  exercise penalty interlock|purge W  per start refused (10) / "
@@ -180,11 +190,23 @@ static int
 ex_value(cmd_ctx *ctx, as_assess_var var, const char *text, double *si)
 {
 	static const as_quantity q[AS_AV_COUNT] = {
-		AS_QTY_SPEED, AS_QTY_PRESSURE, AS_QTY_PRESSURE, AS_QTY_PRESSURE, 0
+		AS_QTY_SPEED, AS_QTY_PRESSURE, AS_QTY_PRESSURE, AS_QTY_PRESSURE, 0,
+		0, AS_QTY_PRESSURE
 	};
 	char err[256], *end;
 	double k;
 	const char *unit = as_assess_var_unit(var, &k);
+
+	if (var == AS_AV_RUNNING) {
+		*si = strtod(text, &end);
+		while (*end == ' ')
+			end++;
+		if (end == text || (*end != '\0' && strcmp(end, "engines") != 0) ||
+		    !(*si >= 0) || *si != floor(*si) || *si > AS_PLANT_MAX_ENGINES)
+			return ctx_error(ctx, "exercise: running '%s': expected a "
+			                 "number of engines (3, 3 engines)", text);
+		return CMD_OK;
+	}
 
 	if (var == AS_AV_GAS) {
 		*si = strtod(text, &end) / 100.0;
@@ -202,33 +224,120 @@ ex_value(cmd_ctx *ctx, as_assess_var var, const char *text, double *si)
 	return CMD_OK;
 }
 
+/* A limit's or requirement's variable must be of what the exercise runs:
+ * an engine's sample alone, a plant's figures with a plant. */
+static int
+ex_var_fits(cmd_ctx *ctx, const char *d, int var)
+{
+	int plant = as_assess_var_plant((as_assess_var)var);
+
+	if (plant && ctx->ses.plant == NULL)
+		return ctx_error(ctx, "exercise %s: %s is a plant's figure; "
+		                 "'exercise plant FILE' first", d,
+		                 as_assess_var_name((as_assess_var)var));
+	if (!plant && ctx->ses.plant != NULL)
+		return ctx_error(ctx, "exercise %s: %s is the single engine's; "
+		                 "with a plant use running or receivers", d,
+		                 as_assess_var_name((as_assess_var)var));
+	if (!plant && strcmp(d, "require") == 0)
+		return ctx_error(ctx, "exercise require: %s: a requirement reads "
+		                 "a plant's figure, running or receivers; 'exercise "
+		                 "limit' watches the engine's", as_assess_var_name(
+		                 (as_assess_var)var));
+	return CMD_OK;
+}
+
+/* `exercise limit ...' and `exercise require ...' (at_end). */
 static int
 ex_limit(cmd_ctx *ctx, int argc, char **argv)
 {
 	char text[256], err[256];
 	double w = 1.0, v;
-	int var, st;
+	int var, st, at_end = strcmp(argv[1], "require") == 0;
 
 	if (argc < 5)
-		return ctx_error(ctx, "usage: exercise limit VAR >=|<= VALUE "
-		                 "[UNIT] weight POINTS");
+		return ctx_error(ctx, "usage: exercise %s VAR >=|<= VALUE "
+		                 "[UNIT] weight POINTS", argv[1]);
 	var = as_assess_var_parse(argv[2]);
 	if (var < 0)
-		return ctx_error(ctx, "exercise limit: unknown variable '%s'; use "
-		                 "speed, bottle, pipe, starter or gas", argv[2]);
+		return ctx_error(ctx, "exercise %s: unknown variable '%s'; use "
+		                 "speed, bottle, pipe, starter or gas (with a "
+		                 "plant: running or receivers)", argv[1], argv[2]);
+	if ((st = ex_var_fits(ctx, argv[1], var)) != CMD_OK)
+		return st;
 	if (var == AS_AV_GAS && as_scenario_gas_rule(ctx->ses.sc,
 	    "exercise limit gas", err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
 	if (strcmp(argv[3], ">=") != 0 && strcmp(argv[3], "<=") != 0)
-		return ctx_error(ctx, "exercise limit: '%s': use >= (must stay at "
-		                 "or above) or <= (at or below)", argv[3]);
+		return ctx_error(ctx, "exercise %s: '%s': use >= (must stay at "
+		                 "or above) or <= (at or below)", argv[1], argv[3]);
 	if ((st = ex_split_weight(ctx, argc, argv, 4, text, sizeof text,
 	                          &w)) != CMD_OK ||
 	    (st = ex_value(ctx, (as_assess_var)var, text, &v)) != CMD_OK)
 		return st;
-	if (as_assess_add_limit(&ctx->ses.ex.as, (as_assess_var)var,
-	                        argv[3][0] == '<', v, w, err, sizeof err) != 0)
-		return ctx_error(ctx, "exercise limit: %s", err);
+	if ((at_end ? as_assess_add_require : as_assess_add_limit)(
+	        &ctx->ses.ex.as, (as_assess_var)var, argv[3][0] == '<', v, w,
+	        err, sizeof err) != 0)
+		return ctx_error(ctx, "exercise %s: %s", argv[1], err);
+	return CMD_OK;
+}
+
+/* name as the exercise file names it: relative to that file's folder
+ * when the line comes from a file, as given when typed.  CMD_OK, or
+ * reported (too long). */
+static int
+ex_resolve(cmd_ctx *ctx, const char *name, char *out, size_t len)
+{
+	const char *src = ctx->io.source, *slash;
+	struct stat st;
+	int n;
+
+	if (name[0] == '/' || src == NULL || (slash = strrchr(src, '/')) ==
+	    NULL || stat(src, &st) != 0 || !S_ISREG(st.st_mode))
+		n = snprintf(out, len, "%s", name);
+	else
+		n = snprintf(out, len, "%.*s/%s", (int)(slash - src), src, name);
+	if (n < 0 || (size_t)n >= len)
+		return ctx_error(ctx, "exercise plant: a file name longer than "
+		                 "%zu characters", len - 1);
+	return CMD_OK;
+}
+
+/*
+ * `exercise plant FILE': the plant loaded now, at rest with its
+ * receivers as filled, in place of the session's, so that the header's
+ * further lines (faults, limits on its figures) and the trainee's
+ * commands act on it.  Refused once limits on the single engine are set
+ * (they would watch nothing).
+ */
+static int
+ex_plant(cmd_ctx *ctx, int argc, char **argv)
+{
+	char path[sizeof ctx->ses.ex.plant], err[900];
+	as_plant_desc *d;
+	as_plant *p;
+	int st;
+
+	if (argc != 3)
+		return ctx_error(ctx, "usage: exercise plant FILE");
+	for (int i = 0; i < ctx->ses.ex.as.nlimits; i++)
+		if (!as_assess_var_plant(ctx->ses.ex.as.limit[i].var))
+			return ctx_error(ctx, "exercise plant: the header has a "
+			                 "limit on the single engine's %s; name the "
+			                 "plant before the limits",
+			                 as_assess_var_name(ctx->ses.ex.as.limit[i].var));
+	if ((st = ex_resolve(ctx, argv[2], path, sizeof path)) != CMD_OK)
+		return st;
+	if ((d = as_plant_desc_load(path, err, sizeof err)) == NULL)
+		return ctx_error(ctx, "exercise plant: %s", err);
+	p = as_plant_new(d, err, sizeof err);
+	as_plant_desc_free(d);
+	if (p == NULL)
+		return ctx_error(ctx, "exercise plant: %s: %s", path, err);
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = p;
+	ctx->ses.plant_sel = 0;
+	memcpy(ctx->ses.ex.plant, path, sizeof path);
 	return CMD_OK;
 }
 
@@ -282,13 +391,17 @@ ex_show_rules(cmd_ctx *ctx)
 {
 	const as_assess *a = &ctx->ses.ex.as;
 
+	if (ctx->ses.ex.plant[0])
+		ctx_printf(ctx, "  plant: %s\n", ctx->ses.ex.plant);
 	for (int i = 0; i < ctx->ses.ex.nobjectives; i++)
 		ctx_printf(ctx, "  objective: %s\n", ctx->ses.ex.objective[i]);
 	for (int i = 0; i < a->nlimits; i++) {
 		double k;
 		const char *u = as_assess_var_unit(a->limit[i].var, &k);
 
-		ctx_printf(ctx, "  limit: %s %s %g %s (%g points/s outside)\n",
+		ctx_printf(ctx, a->limit[i].at_end ? "  require: %s %s %g %s at "
+		           "the end (%g points if not)\n" : "  limit: %s %s %g %s "
+		           "(%g points/s outside)\n",
 		           as_assess_var_name(a->limit[i].var),
 		           a->limit[i].upper ? "<=" : ">=", a->limit[i].value * k,
 		           u, a->limit[i].weight);
@@ -369,6 +482,7 @@ ex_begin(cmd_ctx *ctx)
 	                     as_sim_event_count(ctx->ses.sim) : 0;
 	for (int i = 0; i < ctx->ses.ex.nfaults; i++)
 		ctx->ses.ex.fault[i].revealed = 0;
+	exercise_plant_begin(ctx);
 	ctx->ses.ex.state = EX_RUNNING;
 	ctx_printf(ctx, "exercise begins: %s\n", ctx->ses.ex.title[0] ?
 	           ctx->ses.ex.title : "(untitled)");
@@ -438,12 +552,20 @@ ex_clean(cmd_ctx *ctx, int keep)
 
 	if (ctx->ses.loaded == NULL)
 		return ctx_error(ctx, "exercise: out of memory");
+	if (ctx->ses.plant != NULL)
+		ctx_printf(ctx, "exercise: %s plant %s\n", keep ? "kept" :
+		           "dropped", as_plant_desc_name(as_plant_desc_of(
+		           ctx->ses.plant)));
 	if (keep) {
 		if (ex_carried(ctx, "kept") > 0)
 			ctx_printf(ctx, "exercise: the session's settings above are "
 			           "kept (--keep)\n");
 		return CMD_OK;
 	}
+	/* the exercise names its own plant, or runs the single engine */
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = NULL;
+	ctx->ses.plant_sel = 0;
 	if (ex_carried(ctx, "dropped") > 0)
 		ctx_printf(ctx, "exercise: starts from scenario %s as loaded "
 		           "('exercise FILE --keep' keeps the settings)\n",
@@ -531,8 +653,10 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 	double v;
 	int st;
 
-	if (strcmp(d, "limit") == 0)
+	if (strcmp(d, "limit") == 0 || strcmp(d, "require") == 0)
 		return ex_limit(ctx, argc, argv);
+	if (strcmp(d, "plant") == 0)
+		return ex_plant(ctx, argc, argv);
 	if (strcmp(d, "fault") == 0)
 		return ex_prepare(ctx, argc, argv);
 	if (strcmp(d, "allow") == 0)
@@ -626,7 +750,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 		return CMD_OK;
 	}
 	return ctx_error(ctx, "exercise: unknown directive '%s'; use title, "
-	                 "objective, fault, allow, limit, ack-within, penalty, "
+	                 "objective, plant, fault, allow, limit, require, "
+	                 "ack-within, penalty, "
 	                 "abort, time-limit, pass, results, begin, end, or a FILE "
 	                 "(with a . or /)", d);
 }

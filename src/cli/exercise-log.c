@@ -235,7 +235,8 @@ exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
 	ok = exl_text(ex->file, sizeof ex->file) &&
 	     exl_text(ex->title, sizeof ex->title) &&
 	     exl_text(ex->trainee, sizeof ex->trainee) &&
-	     exl_text(ex->results, sizeof ex->results);
+	     exl_text(ex->results, sizeof ex->results) &&
+	     exl_text(ex->plant, sizeof ex->plant);
 	for (int i = 0; ok && i < EX_OBJECTIVES; i++)
 		ok = exl_text(ex->objective[i], sizeof ex->objective[i]);
 	for (int i = 0; ok && i < ex->nfaults; i++)
@@ -246,6 +247,14 @@ exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
 		snprintf(err, errlen, "an unterminated text");
 		return -1;
 	}
+	for (int i = 0; i < AS_PLANT_MAX_ENGINES; i++)
+		if (ex->pf.fed[i] < 0 || (ex->pf.running[i] & ~1) != 0 ||
+		    !isfinite(ex->pf.t0[i])) {
+			snprintf(err, errlen, "the plant's feed of engine %d: %d "
+			         "events, running %d", i + 1, ex->pf.fed[i],
+			         ex->pf.running[i]);
+			return -1;
+		}
 	if (as_assess_valid(&ex->as, err, errlen) != 0)
 		return -1;
 	return exl_log_valid(&ex->log, err, errlen);

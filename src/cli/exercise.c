@@ -87,7 +87,9 @@ ex_sink(void *ud, const as_sample *smp)
 {
 	cmd_ctx *ctx = ud;
 
-	if (ctx->ses.ex.state != EX_RUNNING || ctx->ses.sim == NULL)
+	/* with a plant the engines are the plant's (ex_feed_plant) */
+	if (ctx->ses.ex.state != EX_RUNNING || ctx->ses.sim == NULL ||
+	    ctx->ses.plant != NULL)
 		return;
 	ex_feed_events(ctx, smp->t);
 	ex_feed_alarms(ctx, smp->t);
@@ -120,6 +122,152 @@ ex_sync_faults(cmd_ctx *ctx)
 	}
 }
 
+/* Engine i's clock's offset on the plant's: an engine runs on with the
+ * plant, its clock read at the plant's time less the time of its
+ * button. */
+static double
+ex_engine_t0(const as_plant *p, int i)
+{
+	as_sample smp;
+
+	as_sim_sample(as_plant_sim(p, i), &smp);
+	return as_plant_time(p) - smp.t;
+}
+
+static int
+ex_running_now(const as_plant *p)
+{
+	int n = 0;
+
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
+		n += as_sim_state(as_plant_sim(p, i)) == AS_SEQ_RUNNING;
+	return n;
+}
+
+/* Pa: the least gauge pressure of the plant's receivers. */
+static double
+ex_least_receiver(const as_plant *p)
+{
+	double least = INFINITY;
+
+	for (int r = 0; r < as_plant_desc_receivers(as_plant_desc_of(p)); r++) {
+		double pg, t, m;
+
+		as_plant_receiver_state(p, r, &pg, &t, &m);
+		least = fmin(least, pg);
+	}
+	return least;
+}
+
+/* Whether an engine runs after event kind k (was: before it). */
+static int
+ex_runs_after(as_event_kind k, int was)
+{
+	switch (k) {
+	case AS_EV_SUCCESS:
+		return 1;
+	case AS_EV_FAILURE:
+	case AS_EV_STOP:
+	case AS_EV_SHUTDOWN:
+	case AS_EV_AT_REST:
+		return 0;
+	default:
+		return was;
+	}
+}
+
+/* Engines whose simulation is new since the last look (made afresh at a
+ * button, or a new plant) are read from their first event. */
+static void
+ex_plant_resync(cmd_ctx *ctx)
+{
+	const as_plant *p = ctx->ses.plant;
+	ex_plant_feed *pf = &ctx->ses.ex.pf;
+
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++) {
+		double t0 = ex_engine_t0(p, i);
+
+		if (fabs(t0 - pf->t0[i]) > 1e-6 ||
+		    pf->fed[i] > as_sim_event_count(as_plant_sim(p, i))) {
+			pf->fed[i] = 0;
+			pf->running[i] = 0;
+			pf->t0[i] = t0;
+		}
+	}
+}
+
+/*
+ * The engines' new events in the order of the plant's clock (ties in
+ * the order of the engines), each to the assessment, with an
+ * observation of the plant at each change of the running count; then one
+ * of the plant as it stands.  The receivers are read only then: the
+ * plant's commands run it whole.
+ */
+static void
+ex_feed_plant(cmd_ctx *ctx)
+{
+	const as_plant *p = ctx->ses.plant;
+	ex_plant_feed *pf = &ctx->ses.ex.pf;
+	as_assess *a = &ctx->ses.ex.as;
+	int ne = as_plant_desc_engines(as_plant_desc_of(p)), running = 0;
+	/* events before the last observation (a later button's engine)
+	 * count from it: the held figures are not counted twice */
+	double from = a->have_plant && as_plant_time(p) >= a->plant_t ?
+	              a->plant_t : -INFINITY;
+
+	ex_plant_resync(ctx);
+	for (int i = 0; i < ne; i++)
+		running += pf->running[i];
+	for (;;) {
+		int best = -1;
+		double bt = INFINITY;
+		const as_event *ev;
+
+		for (int i = 0; i < ne; i++) {
+			const as_sim *s = as_plant_sim(p, i);
+
+			if (pf->fed[i] < as_sim_event_count(s) &&
+			    pf->t0[i] + as_sim_event_at(s, pf->fed[i])->t < bt) {
+				best = i;
+				bt = pf->t0[i] + as_sim_event_at(s, pf->fed[i])->t;
+			}
+		}
+		if (best < 0)
+			break;
+		ev = as_sim_event_at(as_plant_sim(p, best), pf->fed[best]++);
+		as_assess_event(a, ev);
+		if (ex_runs_after(ev->kind, pf->running[best]) != pf->running[best]) {
+			pf->running[best] = !pf->running[best];
+			running += pf->running[best] ? 1 : -1;
+			as_assess_plant(a, fmax(bt, from), running, NAN);
+		}
+	}
+	for (int i = 0; i < ne; i++)
+		pf->running[i] = as_sim_state(as_plant_sim(p, i)) == AS_SEQ_RUNNING;
+	as_assess_plant(a, as_plant_time(p), ex_running_now(p),
+	                ex_least_receiver(p));
+}
+
+void
+exercise_plant_begin(cmd_ctx *ctx)
+{
+	const as_plant *p = ctx->ses.plant;
+	ex_plant_feed *pf = &ctx->ses.ex.pf;
+
+	memset(pf, 0, sizeof *pf);
+	if (p == NULL)
+		return;
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++) {
+		const as_sim *s = as_plant_sim(p, i);
+
+		pf->fed[i] = as_sim_event_count(s);
+		pf->running[i] = as_sim_state(s) == AS_SEQ_RUNNING;
+		pf->t0[i] = ex_engine_t0(p, i);
+	}
+	as_assess_plant(&ctx->ses.ex.as, as_plant_time(p), ex_running_now(p),
+	                ex_least_receiver(p));
+}
+
 void
 exercise_after_command(cmd_ctx *ctx)
 {
@@ -129,7 +277,9 @@ exercise_after_command(cmd_ctx *ctx)
 	exercise_log_after_command(ctx);
 	if (ctx->ses.ex.state != EX_RUNNING)
 		return;
-	if (ctx->ses.sim != NULL) {
+	if (ctx->ses.plant != NULL) {
+		ex_feed_plant(ctx);
+	} else if (ctx->ses.sim != NULL) {
 		as_sim_sample(ctx->ses.sim, &smp);
 		ex_feed_events(ctx, INFINITY);
 		ex_feed_alarms(ctx, smp.t);

@@ -12,6 +12,7 @@
 #define AS_CLI_EXERCISE_H
 
 #include "airstart/assess.h"
+#include "airstart/plant.h"
 #include "airstart/sim.h"
 
 #define EX_FAULTS 8
@@ -86,6 +87,16 @@ typedef struct ex_log {
 	int nremarks;
 } ex_log;
 
+/* What the assessment has seen of a plant's engines (`exercise plant'):
+ * each engine's events fed, whether it ran after them, and its clock's
+ * offset on the plant's (an engine made afresh at a later button has a
+ * clock of its own, its events counted again from its first). */
+typedef struct ex_plant_feed {
+	int fed[AS_PLANT_MAX_ENGINES];
+	int running[AS_PLANT_MAX_ENGINES];
+	double t0[AS_PLANT_MAX_ENGINES];   /* s */
+} ex_plant_feed;
+
 typedef struct cmd_exercise {
 	int state;              /* enum ex_state */
 	int loading;            /* `exercise FILE' reads the header: its
@@ -102,6 +113,9 @@ typedef struct cmd_exercise {
 	char allow[EX_ALLOW][24]; /* `exercise allow': command names */
 	int nallow;
 	int events_fed;         /* events of ctx->ses.sim the assessment saw */
+	char plant[256];        /* `exercise plant FILE': the plant file as
+	                           loaded; "" the single engine */
+	ex_plant_feed pf;       /* the plant as the assessment saw it */
 	as_assess as;
 	ex_log log;             /* the session's blow-throughs, the remarks */
 } cmd_exercise;
@@ -120,6 +134,9 @@ void exercise_attach(struct cmd_ctx *ctx, as_sim *sim);
 /* After every command: the events and alarm acknowledgements it made are
  * assessed, and the time limit ends the exercise. */
 void exercise_after_command(struct cmd_ctx *ctx);
+/* `exercise begin' with a plant loaded: what its engines did so far is
+ * not scored, the plant's figures are observed from now. */
+void exercise_plant_begin(struct cmd_ctx *ctx);
 /* The start button is pressed on fresh (interlocks as they are): the
  * assessment counts a refusal or a start without the required purge. */
 void exercise_start_attempt(struct cmd_ctx *ctx, const as_sim *fresh);

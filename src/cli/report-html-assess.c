@@ -43,7 +43,10 @@ rh_who(FILE *fp, const cmd_ctx *ctx)
 	        "(not named)");
 	rh_pair(fp, "Exercise", ex->title[0] ? ex->title : "(untitled)");
 	rh_pair(fp, "Exercise file", ex->file[0] ? ex->file : "(typed)");
-	rh_pair(fp, "Scenario", as_scenario_name(ctx->ses.sc));
+	if (ex->plant[0])
+		rh_pair(fp, "Plant", ex->plant);
+	else
+		rh_pair(fp, "Scenario", as_scenario_name(ctx->ses.sc));
 	rh_pair(fp, "State", ex->state == EX_ENDED ? "ended: the score is "
 	        "final" : "under way: the score may still change");
 	if (isfinite(a->time_limit))
