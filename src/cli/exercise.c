@@ -218,6 +218,10 @@ ex_feed_plant(cmd_ctx *ctx)
 	ex_plant_resync(ctx);
 	for (int i = 0; i < ne; i++)
 		running += pf->running[i];
+	/* an engine made afresh since (a press after a trip) has not run
+	 * since the command began */
+	if (a->have_plant && running != (int)a->plant_v[0])
+		as_assess_plant(a, fmax(a->plant_t, from), running, NAN);
 	for (;;) {
 		int best = -1;
 		double bt = INFINITY;
