@@ -56,6 +56,9 @@ typedef struct as_assess {
 	double ack_weight;       /* points per alarm acknowledged late: 5 */
 	double interlock_weight; /* points per start refused: 10 */
 	double purge_weight;     /* points per start without the purge: 20 */
+	double failed_weight;    /* points per start that failed (its air
+	                            spent for nothing): 0, the criterion
+	                            then not listed */
 	double abort_lel;        /* gas admitted with the manifold at or
 	                            above this fraction fails: 0.40;
 	                            INFINITY: no abort */
@@ -68,6 +71,7 @@ typedef struct as_assess {
 	int starts;              /* start buttons that started */
 	int late_alarms;
 	int refused[AS_IL_COUNT]; /* starts refused, by the first interlock */
+	int failed;              /* starts that ended in failure */
 	int no_purge;            /* starts made with a re-purge pending (its
 	                            interlock switched off) */
 	int aborted;
@@ -132,7 +136,7 @@ void as_assess_plant(as_assess *a, double t, int running,
 /* An event of the simulation, in order and before the samples after it:
  * gas-admitted (or a dual-fuel engine's changeover) starts the abort
  * watch, success, failure and stop end it;
- * start counts a start. */
+ * start counts a start, failure a failed one. */
 void as_assess_event(as_assess *a, const as_event *ev);
 /* An alarm record of this simulation at time now (s): one acknowledged
  * more than ack_within after it was raised (or after alarm_from, if
@@ -165,7 +169,8 @@ typedef struct as_assess_item {
 } as_assess_item;
 
 /* Criterion i: the limits in order, then the late alarms, the starts
- * refused by an interlock and the starts without the required purge.
+ * refused by an interlock, the starts without the required purge and,
+ * when failed_weight is above 0, the starts that failed.
  * 0, or -1 past the last.  The points of all of them sum to
  * as_assess_penalty. */
 int as_assess_item_at(const as_assess *a, int i, as_assess_item *it);

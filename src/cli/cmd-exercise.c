@@ -87,6 +87,8 @@ const char *const cmd_exercise_help[] = {
 	"within T (30 s, 5)",
 	"  exercise penalty interlock|purge W  per start refused (10) / "
 	"without the purge (20)",
+	"  exercise penalty failed W         per start that failed (0: not "
+	"scored)",
 	"  exercise abort gas V %LEL|off     gas admitted at V or more fails "
 	"(40 %LEL)",
 	"  exercise time-limit T|off         simulated time, then the "
@@ -411,6 +413,9 @@ ex_show_rules(cmd_ctx *ctx)
 	ctx_printf(ctx, "  starts: %g points per start refused, %g per start "
 	           "without the required purge\n", a->interlock_weight,
 	           a->purge_weight);
+	if (a->failed_weight > 0.0)
+		ctx_printf(ctx, "  failed starts: %g points each\n",
+		           a->failed_weight);
 	if (isfinite(a->abort_lel) && as_scenario_has_gas(ctx->ses.sc))
 		ctx_printf(ctx, "  abort: gas admitted at %g %%LEL or more in the "
 		           "manifold fails the exercise\n", a->abort_lel * 100.0);
@@ -730,9 +735,10 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 
 		if (argc != (pen ? 4 : 3) || (pen &&
 		    strcmp(argv[2], "interlock") != 0 &&
-		    strcmp(argv[2], "purge") != 0))
+		    strcmp(argv[2], "purge") != 0 &&
+		    strcmp(argv[2], "failed") != 0))
 			return ctx_error(ctx, pen ? "usage: exercise penalty "
-			                 "interlock|purge POINTS" :
+			                 "interlock|purge|failed POINTS" :
 			                 "usage: exercise pass POINTS");
 		v = strtod(num, &end);
 		if (end == num || *end != '\0' || !(v >= 0) || v > 100)
@@ -742,6 +748,8 @@ ex_directive(cmd_ctx *ctx, int argc, char **argv)
 			a->pass = v;
 		else if (argv[2][0] == 'i')
 			a->interlock_weight = v;
+		else if (argv[2][0] == 'f')
+			a->failed_weight = v;
 		else if (v > 0 && as_scenario_gas_rule(ctx->ses.sc,
 		         "exercise penalty purge", text, sizeof text) != 0)
 			return ctx_error(ctx, "%s", text);

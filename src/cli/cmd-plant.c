@@ -241,6 +241,9 @@ plant_cmd_start(cmd_ctx *ctx, const char *which)
 	}
 	for (int i = lo; i < hi; i++)
 		if (as_plant_start(p, i, err, sizeof err) != 0) {
+			/* an exercise counts the refusal by the interlock that
+			 * made it (the engine as the button read it) */
+			exercise_start_attempt(ctx, as_plant_sim(p, i));
 			as_plant_free(p);
 			return ctx_error(ctx, "start refused: %s", err);
 		}

@@ -71,6 +71,7 @@ as_assess_valid(const as_assess *a, char *err, size_t errlen)
 			return -1;
 		}
 	if (a->starts < 0 || a->late_alarms < 0 || a->no_purge < 0 ||
+	    a->failed < 0 || !(a->failed_weight >= 0.0) ||
 	    memchr(a->abort_reason, '\0', sizeof a->abort_reason) == NULL) {
 		snprintf(err, errlen, "a negative count or an unterminated "
 		         "abort reason");
@@ -145,6 +146,7 @@ as_assess_begin(as_assess *a)
 	a->ack_weight = keep.ack_weight;
 	a->interlock_weight = keep.interlock_weight;
 	a->purge_weight = keep.purge_weight;
+	a->failed_weight = keep.failed_weight;
 	a->abort_lel = keep.abort_lel;
 	a->time_limit = keep.time_limit;
 	a->pass = keep.pass;
@@ -281,8 +283,11 @@ as_assess_event(as_assess *a, const as_event *ev)
 	case AS_EV_CHANGEOVER:   /* a dual-fuel engine's gas, after success */
 		a->gas_on = 1;
 		break;
-	case AS_EV_SUCCESS:
 	case AS_EV_FAILURE:
+		a->failed++;
+		a->gas_on = 0;
+		break;
+	case AS_EV_SUCCESS:
 	case AS_EV_STOP:
 		a->gas_on = 0;
 		break;
@@ -395,16 +400,18 @@ as_assess_item_count(const as_assess *a)
 {
 	int n = a->nlimits;
 
-	return (n >= 0 && n <= AS_ASSESS_LIMITS ? n : 0) + 3;
+	return (n >= 0 && n <= AS_ASSESS_LIMITS ? n : 0) + 3 +
+	       (a->failed_weight > 0.0);
 }
 
 int
 as_assess_item_at(const as_assess *a, int i, as_assess_item *it)
 {
-	int nl = as_assess_item_count(a) - 3;
+	int nl = a->nlimits >= 0 && a->nlimits <= AS_ASSESS_LIMITS ?
+	         a->nlimits : 0;
 
 	memset(it, 0, sizeof *it);
-	if (i < 0 || i >= nl + 3)
+	if (i < 0 || i >= as_assess_item_count(a))
 		return -1;
 	if (i < nl && a->limit[i].at_end) {
 		const as_assess_limit *l = &a->limit[i];
@@ -443,6 +450,10 @@ as_assess_item_at(const as_assess *a, int i, as_assess_item *it)
 		it->amount = as_refusals(a);
 		it->weight = a->interlock_weight;
 		as_refusal_list(a, it->note, sizeof it->note);
+	} else if (i == nl + 3) {
+		snprintf(it->what, sizeof it->what, "starts that failed");
+		it->amount = a->failed;
+		it->weight = a->failed_weight;
 	} else {
 		snprintf(it->what, sizeof it->what, "starts without the "
 		         "required purge");

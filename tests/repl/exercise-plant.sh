@@ -6,7 +6,7 @@
 # the button time of G2 plus its time to run), a requirement on them and
 # on the least receiver as the exercise ends (checked against `air');
 # the good path scores 100 less the seconds with fewer running, a bad one
-# is marked down; a header's errors
+# is marked down; a start the plant refuses and a failed start are scored; a header's errors
 # at FILE:LINE; `exercise FILE' drops the session's plant (--keep keeps
 # it) and the plant's exercise is what `exercise' shows.
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -63,6 +63,27 @@ python3 -c "import sys; g, o = map(float, sys.argv[1:]); sys.exit(0 if abs(g - (
 	"${sg:-0}" "${out:-0}" || bad "good path: $(grep '^score' good), $out s with fewer than 2"
 python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) <= float(sys.argv[2]) - 10 else 1)" "${sa:-100}" "${sg:-0}" ||
 	bad "all four score $sa, the good path $sg"
+
+# ---- a start the plant refuses counts under its interlock; a failed
+# start costs its points (a stall from a receiver drawn down: the first
+# engine drains 0.5 m3 receivers isolated from the rest)
+"$airstart" -q -k -c "exercise ex/two.air; start G1; start G1; score" >ref 2>&1
+grep -q "start refused: G1: start refused by the turning interlock" ref || bad "no refusal: $(cat ref)"
+grep -q '^  starts refused by an interlock: 1 x 10 points = 10.0 points (turning 1)$' ref ||
+	bad "refusal not scored: $(grep refused ref)"
+sed -e 's/^volume = 2 m3/volume = 0.25 m3/' -e 's/^pressure = 30 bar/pressure = 16 bar/' plants/g4.ini >plants/small.ini
+printf 'exercise title x
+exercise plant ../plants/small.ini
+exercise penalty failed 15
+exercise results off
+exercise begin
+' >ex/f.air
+"$airstart" -q -c "exercise ex/f.air; start G1; start G2; report; engine G2; report; score" >fl 2>&1 || bad "failed start: $(cat fl)"
+n=$(grep -c '^outcome  *failure$' fl)
+[ "$n" -ge 1 ] || bad "no start failed from 0.25 m3 at 16 bar: $(grep '^outcome' fl)"
+grep -q "^  failed starts: 15 points each$" fl || bad "briefing: $(head -8 fl)"
+grep -q "^  starts that failed: $n x 15 points = $((n * 15)).0 points$" fl ||
+	bad "$n failed, scored: $(grep 'starts that failed' fl)"
 
 # ---- the header's errors at FILE:LINE
 printf '[receiver R1]\nvolum = 2 m3\n' >plants/bad.ini

@@ -472,6 +472,40 @@ test_plant_time_limit(void **state)
 	assert_near(a.limit[0].t_out, 4.0, 1e-12);
 }
 
+/* Failed starts: not listed at weight 0 (the breakdown as before); at
+ * 15 points, two failures of three starts cost 30. */
+static void
+test_failed_starts(void **state)
+{
+	as_assess a;
+	as_event ev;
+	as_assess_item it;
+	int n0;
+
+	(void)state;
+	as_assess_init(&a);
+	as_assess_begin(&a);
+	n0 = as_assess_item_count(&a);
+	memset(&ev, 0, sizeof ev);
+	for (int k = 0; k < 3; k++) {
+		ev.kind = AS_EV_START;
+		as_assess_event(&a, &ev);
+		ev.kind = k < 2 ? AS_EV_FAILURE : AS_EV_SUCCESS;
+		as_assess_event(&a, &ev);
+	}
+	assert_int_equal(a.failed, 2);
+	assert_near(as_assess_penalty(&a), 0.0, 0.0);
+	a.failed_weight = 15.0;
+	assert_int_equal(as_assess_item_count(&a), n0 + 1);
+	assert_int_equal(as_assess_item_at(&a, n0, &it), 0);
+	assert_string_equal(it.what, "starts that failed");
+	assert_near(it.points, 30.0, 1e-12);
+	assert_near(as_assess_score(&a), 70.0, 1e-12);
+	as_assess_begin(&a);
+	assert_near(a.failed_weight, 15.0, 0.0);
+	assert_int_equal(a.failed, 0);
+}
+
 int
 main(void)
 {
@@ -489,6 +523,7 @@ main(void)
 		cmocka_unit_test(test_valid),
 		cmocka_unit_test(test_plant_figures),
 		cmocka_unit_test(test_plant_time_limit),
+		cmocka_unit_test(test_failed_starts),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
