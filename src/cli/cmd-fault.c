@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "airstart/params.h"
+#include "cli/cmd-plant-fault.h"
 
 static int flt_inject(cmd_ctx *, int, char **);
 static int flt_faults(cmd_ctx *, int, char **);
@@ -49,6 +50,22 @@ static const char *const flt_trigger_help[] = {
 	"Every start of every command (start, campaign, compare, size, sweep,",
 	"watch) arms the prepared faults at their triggers, timed from its own",
 	"start button; --no-faults leaves them out; save and load keep them.",
+	NULL
+};
+
+/* With a plant: the engine a fault is for, and the plant's own faults
+ * (cmd-plant-fault.c, src/sim/plant_faults.c). */
+static const char *const flt_plant_help[] = {
+	"With a plant loaded (plant FILE), 'engine NAME' after the fault names",
+	"the engine it is for (else the one 'engine' chose): it lands in that",
+	"engine's faults only, in each of its starts.  The receiver and",
+	"compressor faults are the plant's own: their WHEN reads the plant's",
+	"clock (status's t = ...), bottle is the receiver's pressure (for a",
+	"compressor the lowest it charges) and events are any engine's; speed",
+	"and revs are refused.  The plant looks at them every synchronisation",
+	"interval (plant.sync) and lands on an 'at' time exactly, e.g.",
+	"  inject misfire 3 engine G2",
+	"  inject receiver R1 isolated on fuel-on",
 	NULL
 };
 
@@ -155,7 +172,7 @@ flt_mode_need(const as_fault *f)
 
 /* Say so when the fault is moot in the scenario's mode. */
 static void
-flt_mode_note(cmd_ctx *ctx, const as_fault *f)
+flt_mode_note(cmd_ctx *ctx, const as_scenario *sc, const as_fault *f)
 {
 	char mode[32] = "";
 	unsigned need = flt_mode_need(f);
@@ -163,7 +180,7 @@ flt_mode_note(cmd_ctx *ctx, const as_fault *f)
 
 	if (need == 0)
 		return;
-	as_scenario_format(ctx->ses.sc, "control.mode", mode, sizeof mode);
+	as_scenario_format(sc, "control.mode", mode, sizeof mode);
 	has = as_mode_flags(mode);
 	if (has >= 0 && ((unsigned)has & need) == 0)
 		ctx_info(ctx, "note: control.mode %s does not %s; the fault has "
@@ -209,6 +226,10 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	if (ctx->trainee_view)
 		return ctx_error(ctx, "inject: the trainee's view cannot inject "
 		                 "faults; 'view instructor' first");
+	/* a plant: the fault is one engine's, or the plant's own air's */
+	if (ctx->ses.plant != NULL)
+		return plant_fault_inject(ctx, argc, argv, flt_parse_error,
+		                          flt_mode_note);
 	if (strcmp(argv[1], "crank-angle") == 0)
 		return flt_crank_angle(ctx, argc, argv);
 	if (cmd_join(argc, argv, 1, text, sizeof text) != 0)
@@ -259,7 +280,7 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 		ctx->ses.events_shown = as_sim_event_count(ctx->ses.sim);
 	else if (ctx->ses.sim != NULL)
 		cmd_print_new_events(ctx);
-	flt_mode_note(ctx, &f);
+	flt_mode_note(ctx, ctx->ses.sc, &f);
 	return CMD_OK;
 }
 
@@ -319,6 +340,8 @@ flt_faults(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_fault_list(ctx);
 	for (i = 0; i < n; i++) {
 		id = as_scenario_fault_at(ctx->ses.sc, i, &f);
 		if (exercise_fault_hidden(ctx, id)) {
@@ -370,6 +393,8 @@ flt_clear(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "clear: '%s' is not a fault id; "
 			                 "'faults' lists them", a);
 	}
+	if (ctx->ses.plant != NULL)
+		return plant_fault_clear(ctx, id);
 	in_sim = ctx->ses.sim != NULL && (id == -1 ?
 	         as_sim_fault_count(ctx->ses.sim) > 0 :
 	         as_sim_fault_find(ctx->ses.sim, (int)id, &fi) == 0);
@@ -406,6 +431,14 @@ cmd_fault_help(cmd_ctx *ctx)
 	           "torque\n(%s).\n", fb, tq);
 	for (int i = 0; flt_trigger_help[i] != NULL; i++)
 		ctx_printf(ctx, "%s\n", flt_trigger_help[i]);
+	cmd_help_item(ctx, 33, "receiver R isolated|leak RATE",
+	              "a plant's receiver: its valve stuck shut (no engine "
+	              "draws on it, no compressor charges it), or RATE kg/s to "
+	              "the room (0.0001 .. 0.5; g/s, kg/h)");
+	cmd_help_item(ctx, 33, "compressor C failed",
+	              "a plant's compressor delivers nothing");
+	for (int i = 0; flt_plant_help[i] != NULL; i++)
+		ctx_printf(ctx, "%s\n", flt_plant_help[i]);
 }
 
 const as_scenario *
