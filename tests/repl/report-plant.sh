@@ -6,6 +6,7 @@
 # decimals against report's 6 digits), each receiver
 # against `air', the books closing to 1e-12 kg, every table of the
 # section within a 1280 px window (by an estimate of its widest cells);
+# after a blackout the studies' answers, each as `answers' lists it;
 # a plant loaded and nothing started is refused as before; `report' and
 # `report --csv' name the engine they report; the assessment record of
 # an exercise on a plant names the plant.  Needs python3.
@@ -94,6 +95,26 @@ for t in re.findall(r'<table class="([^"]*)">', sec):
         bad.append("table %s is about %.0f px wide" % (t, px))
 if bad:
     print("\n".join(bad)); sys.exit(1)
+PY
+
+# ---- a blackout: its answers on the page, each as `answers' lists it
+"$airstart" -q -c "plant $G; blackout; report --html b.html; answers" >ans 2>&1 || bad "blackout: $(cat ans)"
+python3 "$check" b.html >/dev/null || bad "b.html: $(python3 "$check" b.html)"
+python3 - b.html ans <<'PY' || fail=1
+import html, re, sys
+page, ans = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+sec = re.search(r'<section id="answers">(.*?)</section>', page, re.S)
+if not sec:
+    print("no answers section after a blackout"); sys.exit(1)
+rows = [[html.unescape(c) for c in re.findall(r'<td[^>]*>(.*?)</td>', r)]
+        for r in re.findall(r'<tr>(.*?)</tr>', sec.group(1))][1:]
+want = []
+for l in ans.splitlines():
+    m = re.match(r'^(blackout\.\S+) +(not reached|(\S+)(?: (\S+))?)$', l)
+    if m:
+        want.append([m.group(1), m.group(3) or "not reached", m.group(4) or ""])
+if len(want) < 5 or rows != want:
+    print("answers on the page %s, answers says %s" % (rows, want)); sys.exit(1)
 PY
 
 # ---- a plant loaded, nothing started: nothing to report
