@@ -36,12 +36,13 @@ cmd_sandbox_check(cmd_ctx *ctx, const cmd_entry *ce, int argc, char **argv)
 	     as_param_find(argv[1]) == as_param_find("starter.catalogue")))
 		return ctx_error(ctx, "set %s: not run in the fuzz sandbox",
 		                 argv[1]);
-	/* `exercise FILE' reads a file and `exercise results FILE' names
-	 * the one an end appends to; the header's other directives run (the
-	 * exercise target loads its header through them) */
+	/* `exercise FILE' and `exercise plant FILE' read a file and
+	 * `exercise results FILE' names the one an end appends to; the
+	 * header's other directives run (the exercise target loads its
+	 * header through them) */
 	if (ce == &cmd_exercise_entry && argc > 1 &&
 	    (argv[1][0] == '-' || strchr(argv[1], '.') != NULL ||
-	     strchr(argv[1], '/') != NULL ||
+	     strchr(argv[1], '/') != NULL || strcmp(argv[1], "plant") == 0 ||
 	     (strcmp(argv[1], "results") == 0 &&
 	      !(argc == 3 && strcmp(argv[2], "off") == 0))))
 		return ctx_error(ctx, "exercise %s: not run in the fuzz sandbox",
