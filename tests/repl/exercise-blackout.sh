@@ -58,6 +58,16 @@ grep -q '; not passed (pass mark 70 points)$' a-bad || bad "bad path passed: $(g
 sc=$(score a-bb)
 python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 50 else 1)" "${sc:-100}" || bad "stuck valve, second blackout: $sc"
 
+# a snapshot file in the middle carries the exercise's view of the plant:
+# restored, the same command scores the same
+"$airstart" -q -c "exercise $A; exercise results off; run 30 s; snapshot a; snapshot save a $tmp/x.snap" \
+	>/dev/null 2>&1 || bad "snapshot save in the exercise"
+"$airstart" -q -c "snapshot load $tmp/x.snap z; restore z; start G3; exercise end" >a-snap 2>&1 ||
+	bad "restored: $(cat a-snap)"
+"$airstart" -q -c "exercise $A; exercise results off; run 30 s; start G3; exercise end" >a-nosnap 2>&1
+[ -n "$(score a-snap)" ] && [ "$(score a-snap)" = "$(score a-nosnap)" ] ||
+	bad "restored from a file: score $(score a-snap), in one session $(score a-nosnap)"
+
 # ---- the failed set: the good path takes G3 at once
 printf '%s\n' "exercise $B" "exercise results off" status air status "start G3" \
 	"engine G3" report "exercise end" >b-good.air
