@@ -153,10 +153,10 @@ test_nothing_run(void **state)
 	free(msg);
 }
 
-/* The page a session writes, malloc'd (NULL: refused, the message in
- * *msg). */
+/* The page a session writes, malloc'd (NULL: refused, the message
+ * flushed to the context's error stream). */
 static char *
-page_of(cmd_ctx *ctx, char **msg)
+page_of(cmd_ctx *ctx)
 {
 	char path[] = "/tmp/airstart-html-test-XXXXXX";
 	int fd = mkstemp(path);
@@ -169,7 +169,6 @@ page_of(cmd_ctx *ctx, char **msg)
 	unlink(path);
 	if (report_html(ctx, path) != CMD_OK) {
 		fflush(ctx->io.err);
-		(void)msg;
 		return NULL;
 	}
 	fp = fopen(path, "r");
@@ -227,7 +226,7 @@ test_plant_section(void **state)
 	ctx.ses.plant = as_plant_new(d, err, sizeof err);
 	assert_non_null(ctx.ses.plant);
 	as_plant_desc_free(d);
-	assert_null(page_of(&ctx, &msg));
+	assert_null(page_of(&ctx));
 	assert_non_null(strstr(msg, "report --html: nothing has run"));
 	assert_int_equal(as_plant_start(ctx.ses.plant, 1, err, sizeof err), 0);
 	assert_int_equal(as_plant_run_outcome(ctx.ses.plant, err, sizeof err),
@@ -238,7 +237,7 @@ test_plant_section(void **state)
 	                             -1.25, "kg"), 0);
 	assert_int_equal(answers_set(&ctx.ses.answers, "blackout.first_s", NAN,
 	                             "s"), 0);
-	pg = page_of(&ctx, &msg);
+	pg = page_of(&ctx);
 	assert_non_null(pg);
 	sec = between(pg, "<section id=\"plant\">", "</section>");
 	assert_non_null(strstr(sec, "<h2>Plant gensets-4</h2>"));
@@ -276,7 +275,7 @@ test_plant_section(void **state)
 	/* the answers alone are something to report */
 	as_plant_free(ctx.ses.plant);
 	ctx.ses.plant = NULL;
-	pg = page_of(&ctx, &msg);
+	pg = page_of(&ctx);
 	assert_non_null(pg);
 	assert_null(strstr(pg, "id=\"plant\""));
 	assert_non_null(strstr(pg, "<td>blackout.running</td>"));
