@@ -26,8 +26,15 @@ typedef enum as_assess_var {
 	AS_AV_PIPE,       /* p_pipe, Pa gauge (bar) */
 	AS_AV_STARTER,    /* p_starter, Pa gauge (bar) */
 	AS_AV_GAS,        /* gas_lel, fraction of the LEL (%LEL) */
+	/* a plant's (as_assess_plant feeds them) */
+	AS_AV_RUNNING,    /* engines running, a count */
+	AS_AV_RECEIVERS,  /* the least receiver's pressure, Pa gauge (bar) */
 	AS_AV_COUNT
 } as_assess_var;
+
+/* Whether v is a plant's figure (fed by as_assess_plant), not an
+ * engine's sample's. */
+int as_assess_var_plant(as_assess_var v);
 
 #define AS_ASSESS_LIMITS 8
 
@@ -35,8 +42,10 @@ typedef struct as_assess_limit {
 	as_assess_var var;
 	int upper;         /* 1: must stay <= value; 0: must stay >= value */
 	double value;      /* SI */
-	double weight;     /* points per second outside */
+	double weight;     /* points per second outside; at_end: points */
 	double t_out;      /* s outside so far */
+	int at_end;        /* a requirement: judged once, on the value the
+	                      exercise ends with (as_assess_add_require) */
 } as_assess_limit;
 
 typedef struct as_assess {
@@ -47,6 +56,9 @@ typedef struct as_assess {
 	double ack_weight;       /* points per alarm acknowledged late: 5 */
 	double interlock_weight; /* points per start refused: 10 */
 	double purge_weight;     /* points per start without the purge: 20 */
+	double failed_weight;    /* points per start that failed (its air
+	                            spent for nothing): 0, the criterion
+	                            then not listed */
 	double abort_lel;        /* gas admitted with the manifold at or
 	                            above this fraction fails: 0.40;
 	                            INFINITY: no abort */
@@ -59,6 +71,7 @@ typedef struct as_assess {
 	int starts;              /* start buttons that started */
 	int late_alarms;
 	int refused[AS_IL_COUNT]; /* starts refused, by the first interlock */
+	int failed;              /* starts that ended in failure */
 	int no_purge;            /* starts made with a re-purge pending (its
 	                            interlock switched off) */
 	int aborted;
@@ -75,6 +88,9 @@ typedef struct as_assess {
 	double alarm_from;       /* s: an alarm raised earlier in this
 	                            simulation (before the scoring began)
 	                            counts from here; 0 in a new one */
+	int have_plant;          /* a plant observation was fed */
+	double plant_t;          /* s, the plant's clock at the last one */
+	double plant_v[2];       /* its engines running, least receiver (Pa) */
 } as_assess;
 
 /* 0 when every count, variable and text of a (read back) assessment lies
@@ -88,6 +104,12 @@ void as_assess_init(as_assess *a);
 int as_assess_add_limit(as_assess *a, as_assess_var var, int upper,
                         double value, double weight, char *err,
                         size_t errlen);
+/* A requirement: weight points lost unless var, as the exercise ends
+ * (the last value fed), is at or above (upper 0) or at or below value.
+ * 0, or -1 with a message as as_assess_add_limit. */
+int as_assess_add_require(as_assess *a, as_assess_var var, int upper,
+                          double value, double weight, char *err,
+                          size_t errlen);
 /* Start scoring: what has happened is zeroed, the rules kept. */
 void as_assess_begin(as_assess *a);
 /* A new simulation follows (a start, a blow-through): its clock begins at
@@ -101,10 +123,20 @@ void as_assess_new_sim(as_assess *a);
  * the time limit are not counted.  With the gas admitted, a manifold at
  * or above abort_lel aborts. */
 void as_assess_sample(as_assess *a, const as_sample *smp);
+/* A plant's observation at t (s, the plant's one clock): engines running
+ * and the least receiver's gauge pressure (Pa; NAN: as before).  The
+ * time since the last observation counts towards elapsed (the time
+ * limit cuts it), and each timed limit on a plant figure grows by it
+ * while the last observation's value was outside: the figures are held
+ * between observations, so a front end feeds one at each change of the
+ * running count (an engine's success, stop or trip) and one after every
+ * command.  A clock that went back (a new plant) restarts the feed. */
+void as_assess_plant(as_assess *a, double t, int running,
+                     double least_receiver);
 /* An event of the simulation, in order and before the samples after it:
  * gas-admitted (or a dual-fuel engine's changeover) starts the abort
  * watch, success, failure and stop end it;
- * start counts a start. */
+ * start counts a start, failure a failed one. */
 void as_assess_event(as_assess *a, const as_event *ev);
 /* An alarm record of this simulation at time now (s): one acknowledged
  * more than ack_within after it was raised (or after alarm_from, if
@@ -137,7 +169,8 @@ typedef struct as_assess_item {
 } as_assess_item;
 
 /* Criterion i: the limits in order, then the late alarms, the starts
- * refused by an interlock and the starts without the required purge.
+ * refused by an interlock, the starts without the required purge and,
+ * when failed_weight is above 0, the starts that failed.
  * 0, or -1 past the last.  The points of all of them sum to
  * as_assess_penalty. */
 int as_assess_item_at(const as_assess *a, int i, as_assess_item *it);
