@@ -15,27 +15,7 @@
 #include <string.h>
 
 #include "airstart/files.h"
-
-/* A number, or nothing for NaN. */
-static void
-put_num(FILE *fp, double v)
-{
-	if (!isnan(v))
-		fprintf(fp, "%.6g", v);
-}
-
-/* Text in quotes, its quotes doubled (a reason has commas). */
-static void
-put_text(FILE *fp, const char *s)
-{
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
-}
+#include "cli/csv_put.h"
 
 static void
 outcome_csv(FILE *fp, const as_plant_desc *d, const as_pms_outcome *o)
@@ -53,9 +33,9 @@ outcome_csv(FILE *fp, const as_plant_desc *d, const as_pms_outcome *o)
 		fprintf(fp, "%s,%s,%d,%d,%d,%d,%d,", as_plant_desc_engine(d, i)->name,
 		        as_plant_role_name(as_plant_desc_engine(d, i)->role), sb,
 		        e->asked, e->attempts, e->blow_throughs, e->ran);
-		put_num(fp, e->t_run);
+		csv_put_number(fp, e->t_run);
 		fprintf(fp, ",%.6g,", e->air_used_kg);
-		put_text(fp, e->why);
+		csv_put_quoted(fp, e->why);
 		fputc('\n', fp);
 	}
 }
@@ -73,7 +53,7 @@ table_csv(FILE *fp, const as_plant_desc *d, const as_pms_table t[2])
 			const as_pms_row *w = &t[c].row[n];
 			fprintf(fp, "%s,%d,%d,%d,", c ? "running" : "off", n + 1,
 			        w->running, n < t[c].recoveries);
-			put_num(fp, w->t_first);
+			csv_put_number(fp, w->t_first);
 			fprintf(fp, ",%.6g,%.6g", w->air_used_kg, w->receiver_min_bar);
 			for (int r = 0; r < as_plant_desc_receivers(d); r++)
 				fprintf(fp, ",%.6g", w->receiver_bar[r]);

@@ -19,6 +19,7 @@
 #include "airstart/files.h"
 #include "airstart/metrics.h"
 #include "cli/cmd-opt.h"
+#include "cli/csv_put.h"
 #include "cli/runs.h"
 
 static int dbf_debrief(cmd_ctx *, int, char **);
@@ -179,19 +180,6 @@ dbf_write_text(FILE *fp, const void *ud)
 	return ferror(fp) ? -1 : 0;
 }
 
-/* A text field for CSV: quoted, with quotes doubled. */
-static void
-dbf_csv_text(FILE *fp, const char *s)
-{
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
-}
-
 static int
 dbf_write_csv(FILE *fp, const void *ud)
 {
@@ -213,9 +201,9 @@ dbf_write_csv(FILE *fp, const void *ud)
 			unacked += isnan(runs_alarm(j->rl, r, k)->t_acked);
 		as_metrics_csv_row_ex(&r->m, two, row, sizeof row);
 		fprintf(fp, "%d,%s,", r->number, r->mode);
-		dbf_csv_text(fp, r->settings);
+		csv_put_quoted(fp, r->settings);
 		fputc(',', fp);
-		dbf_csv_text(fp, r->faults[0] ? r->faults : "none");
+		csv_put_quoted(fp, r->faults[0] ? r->faults : "none");
 		if (isnan(r->score))
 			fputs(",", fp);
 		else

@@ -18,6 +18,7 @@
 #include "airstart/plant_rules.h"
 #include "cli/answers.h"
 #include "cli/cmd-opt.h"
+#include "cli/csv_put.h"
 #include "cli/rules_fmt.h"
 
 static int rl_rules(cmd_ctx *, int, char **);
@@ -37,34 +38,6 @@ const cmd_entry cmd_rules_entry = {
 	NULL, rl_opts
 };
 
-/* A CSV field: quoted when it holds a comma or a quote. */
-static void
-rl_field(FILE *fp, const char *s)
-{
-	if (strpbrk(s, ",\"\n") == NULL) {
-		fputs(s, fp);
-		return;
-	}
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
-}
-
-static void
-rl_number(FILE *fp, double v)
-{
-	if (isnan(v))
-		return;          /* an empty field: not simulated */
-	if (isinf(v))
-		fputs(v > 0 ? "inf" : "-inf", fp);
-	else
-		fprintf(fp, "%.6g", v);
-}
-
 /* The whole table, a row per line; every number of a row in its unit. */
 int
 rules_csv_write(FILE *fp, const as_plant_desc *d, const as_rules_table *t)
@@ -74,20 +47,20 @@ rules_csv_write(FILE *fp, const as_plant_desc *d, const as_rules_table *t)
 	for (int i = 0; i < t->n; i++) {
 		const as_rule_line *l = &t->line[i];
 		fprintf(fp, "%d,", i + 1);
-		rl_field(fp, l->what);
+		csv_put_field(fp, l->what);
 		fputc(',', fp);
 		if (l->engine >= 0)
-			rl_field(fp, as_plant_desc_engine(d, l->engine)->name);
+			csv_put_field(fp, as_plant_desc_engine(d, l->engine)->name);
 		fprintf(fp, ",%s,%s,%s,", as_rules_key(l->rule),
 		        l->cmp == AS_RULE_AT_LEAST ? "at least" : "at most",
 		        l->unit);
-		rl_number(fp, l->required);
+		csv_put_number(fp, l->required);
 		fputc(',', fp);
-		rl_number(fp, l->figure);
+		csv_put_number(fp, l->figure);
 		fputc(',', fp);
-		rl_number(fp, l->margin);
+		csv_put_number(fp, l->margin);
 		fprintf(fp, ",%s,", as_rule_verdict_name(l->verdict));
-		rl_field(fp, l->source);
+		csv_put_field(fp, l->source);
 		fputc('\n', fp);
 	}
 	return ferror(fp) ? -1 : 0;
