@@ -7,6 +7,7 @@
  * Run from the project root (the shipped files are read from scenarios/).
  */
 #include "testutil.h"
+#include "plant_testutil.h"
 
 #include <limits.h>
 #include <stdlib.h>
@@ -23,48 +24,20 @@ offsetof_r(void)
 	return offsetof(struct as_plant, r);
 }
 
-#define GENSETS "scenarios/plants/gensets-4.ini"
 #define FERRY "scenarios/plants/ferry.ini"
-
-static char tmpdir[64];
-static char c26[PATH_MAX];
 
 static int
 setup(void **state)
 {
 	(void)state;
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/as-plant-XXXXXX");
-	if (mkdtemp(tmpdir) == NULL || realpath("scenarios/c26-33l9.ini", c26) == NULL)
-		return -1;
-	return 0;
+	return plant_tmp_setup("plant");
 }
 
 static int
 teardown(void **state)
 {
-	char cmd[128];
 	(void)state;
-	snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static void
-write_file(const char *path, const char *text)
-{
-	FILE *fp = fopen(path, "w");
-	assert_non_null(fp);
-	fputs(text, fp);
-	fclose(fp);
-}
-
-static as_plant_desc *
-load_ok(const char *path)
-{
-	char err[800];
-	as_plant_desc *d = as_plant_desc_load(path, err, sizeof err);
-	if (d == NULL)
-		fail_msg("%s", err);
-	return d;
+	return plant_tmp_teardown();
 }
 
 static void
@@ -305,18 +278,13 @@ one_engine_takes_any_switch_pair(void **state)
 	}
 }
 
+/* a plant of d made and every engine started to its outcome */
 static as_plant *
-start_all(const as_plant_desc *d)
+started(const as_plant_desc *d)
 {
-	char err[400];
-	as_plant *p = as_plant_new(d, err, sizeof err);
-	if (p == NULL)
-		fail_msg("%s", err);
-	for (int i = 0; i < as_plant_desc_engines(d); i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0)
-			fail_msg("%s", err);
-	if (as_plant_run_outcome(p, err, sizeof err) != AS_OK)
-		fail_msg("%s", err);
+	as_plant *p = new_ok(d);
+
+	start_all(p);
 	return p;
 }
 
@@ -336,7 +304,7 @@ air_books_close(void **state)
 		m0 += m;
 	}
 	as_plant_free(p);
-	p = start_all(d);
+	p = started(d);
 	for (int r = 0; r < 2; r++) {
 		as_plant_receiver_state(p, r, NULL, NULL, &m);
 		m1 += m;
@@ -389,7 +357,7 @@ order_does_not_matter(void **state)
 	if (b == NULL)
 		fail_msg("%s\n%s", err, rev);
 	assert_string_equal(as_plant_desc_engine(b, 0)->name, "G3");
-	as_plant *pa = start_all(d), *pb = start_all(b);
+	as_plant *pa = started(d), *pb = started(b);
 	for (int i = 0; i < 5; i++) {
 		int j = as_plant_desc_find(b, as_plant_desc_engine(d, i)->name);
 		assert_memory_equal(as_sim_metrics(as_plant_sim(pa, i)),
@@ -403,7 +371,7 @@ order_does_not_matter(void **state)
 		assert_memory_equal(&x, &y, sizeof x);
 	}
 	/* and a copy run on is the same again: deterministic */
-	as_plant *pc = start_all(d);
+	as_plant *pc = started(d);
 	assert_memory_equal(as_sim_metrics(as_plant_sim(pa, 1)),
 	                    as_sim_metrics(as_plant_sim(pc, 1)), sizeof(as_metrics));
 	as_plant_free(pa);

@@ -9,6 +9,7 @@
  * allowed.  Run from the project root (scenarios/ is read).
  */
 #include "testutil.h"
+#include "plant_testutil.h"
 
 #include <limits.h>
 #include <stdlib.h>
@@ -19,49 +20,19 @@
 #include "airstart/plant_faults.h"
 #include "sim/plant_impl.h"
 
-#define GENSETS "scenarios/plants/gensets-4.ini"
-
-static char tmpdir[64];
-static char c26[PATH_MAX];
 
 static int
 setup(void **state)
 {
 	(void)state;
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/as-pfault-XXXXXX");
-	if (mkdtemp(tmpdir) == NULL ||
-	    realpath("scenarios/c26-33l9.ini", c26) == NULL)
-		return -1;
-	return 0;
+	return plant_tmp_setup("pfault");
 }
 
 static int
 teardown(void **state)
 {
-	char cmd[128];
 	(void)state;
-	snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static as_plant_desc *
-load_ok(const char *path)
-{
-	char err[800];
-	as_plant_desc *d = as_plant_desc_load(path, err, sizeof err);
-	if (d == NULL)
-		fail_msg("%s", err);
-	return d;
-}
-
-static as_plant *
-new_ok(const as_plant_desc *d)
-{
-	char err[400];
-	as_plant *p = as_plant_new(d, err, sizeof err);
-	if (p == NULL)
-		fail_msg("%s", err);
-	return p;
+	return plant_tmp_teardown();
 }
 
 /* The fault in those words (an engine's for engine 'engine', or the
@@ -81,17 +52,6 @@ inject(as_plant *p, int engine, const char *text)
 	if (id < 0)
 		fail_msg("%s: %s", text, err);
 	return id;
-}
-
-static void
-start_all(as_plant *p)
-{
-	char err[400];
-	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0)
-			fail_msg("%s", err);
-	if (as_plant_run_outcome(p, err, sizeof err) != AS_OK)
-		fail_msg("%s", err);
 }
 
 static int

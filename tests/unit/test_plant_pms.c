@@ -7,6 +7,7 @@
  * Run from the project root (the shipped files are read from scenarios/).
  */
 #include "testutil.h"
+#include "plant_testutil.h"
 
 #include <limits.h>
 #include <stdlib.h>
@@ -17,38 +18,19 @@
 #include "airstart/pms.h"
 #include "airstart/plant.h"
 
-#define GENSETS "scenarios/plants/gensets-4.ini"
-
-static char tmpdir[64];
-static char c26[PATH_MAX];
 
 static int
 setup(void **state)
 {
 	(void)state;
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/as-pms-XXXXXX");
-	if (mkdtemp(tmpdir) == NULL ||
-	    realpath("scenarios/c26-33l9.ini", c26) == NULL)
-		return -1;
-	return 0;
+	return plant_tmp_setup("pms");
 }
 
 static int
 teardown(void **state)
 {
-	char cmd[128];
 	(void)state;
-	snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static void
-write_file(const char *path, const char *text)
-{
-	FILE *fp = fopen(path, "w");
-	assert_non_null(fp);
-	fputs(text, fp);
-	fclose(fp);
+	return plant_tmp_teardown();
 }
 
 /* Four C26 generator sets on two 2 m3 receivers at 30 bar, no

@@ -12,6 +12,7 @@
  * root.
  */
 #include "testutil.h"
+#include "plant_testutil.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,39 +23,7 @@
 #include "sim/engine_impl.h"
 #include "sim/plant_impl.h"
 
-#define GENSETS "scenarios/plants/gensets-4.ini"
 #define FERRY "scenarios/plants/ferry.ini"
-
-static as_plant_desc *
-load_ok(const char *path)
-{
-	char err[800];
-	as_plant_desc *d = as_plant_desc_load(path, err, sizeof err);
-	if (d == NULL)
-		fail_msg("%s", err);
-	return d;
-}
-
-static as_plant *
-new_ok(const as_plant_desc *d)
-{
-	char err[800];
-	as_plant *p = as_plant_new(d, err, sizeof err);
-	if (p == NULL)
-		fail_msg("%s", err);
-	return p;
-}
-
-static void
-start_all(as_plant *p)
-{
-	char err[800];
-	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0)
-			fail_msg("%s", err);
-	if (as_plant_run_outcome(p, err, sizeof err) != AS_OK)
-		fail_msg("%s", err);
-}
 
 /* a and b to the bit: the clock, the receivers, the books, and every
  * engine's figures and events */
