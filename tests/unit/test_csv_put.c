@@ -10,16 +10,12 @@
 
 #include "cli/csv_put.h"
 
-/* what fn wrote to a stream, in buf */
+/* what was written to fp, in buf; fp closed */
 static void
-written(char *buf, size_t len, void (*fn)(FILE *, const char *),
-        const char *s)
+captured(FILE *fp, char *buf, size_t len)
 {
-	FILE *fp = tmpfile();
 	size_t n;
 
-	assert_non_null(fp);
-	fn(fp, s);
 	rewind(fp);
 	n = fread(buf, 1, len - 1, fp);
 	buf[n] = '\0';
@@ -27,17 +23,24 @@ written(char *buf, size_t len, void (*fn)(FILE *, const char *),
 }
 
 static void
+written(char *buf, size_t len, void (*fn)(FILE *, const char *),
+        const char *s)
+{
+	FILE *fp = tmpfile();
+
+	assert_non_null(fp);
+	fn(fp, s);
+	captured(fp, buf, len);
+}
+
+static void
 number(char *buf, size_t len, double v)
 {
 	FILE *fp = tmpfile();
-	size_t n;
 
 	assert_non_null(fp);
 	csv_put_number(fp, v);
-	rewind(fp);
-	n = fread(buf, 1, len - 1, fp);
-	buf[n] = '\0';
-	fclose(fp);
+	captured(fp, buf, len);
 }
 
 static void
