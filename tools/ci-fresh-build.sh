@@ -80,7 +80,8 @@ no_objects() {
 		[ ! -e "$tmp/$1/build/config.mk" ]
 }
 
-all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils"
+# the Makefile's DEB_PACKAGES, in its order
+all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils python3"
 line="sudo apt-get install -y $all_pkgs"
 
 # 1. Not root, nothing installed: deps prints the exact apt-get line and
