@@ -467,27 +467,40 @@ fp_trigger(fp_words *p, as_fault *f, double now)
 	return 0;
 }
 
+/* p made ready for text: its words split at blanks into p->w, the
+ * message to err.  0, or -1 with err said (too long, too many words). */
+static int
+fp_split(fp_words *p, const char *text, int cylinders, char *err,
+         size_t errlen)
+{
+	char *s, *save = NULL;
+
+	memset(p, 0, sizeof *p);
+	p->cylinders = cylinders;
+	p->err = err;
+	p->errlen = errlen;
+	if (strlen(text) >= sizeof p->buf)
+		return fp_fail(p, "a fault of at most %d characters",
+		               FP_TEXT_MAX - 1);
+	strcpy(p->buf, text);
+	for (s = strtok_r(p->buf, " \t\r\n", &save); s != NULL;
+	     s = strtok_r(NULL, " \t\r\n", &save)) {
+		if (p->n == FP_MAX_WORDS)
+			return fp_fail(p, "too many words in a fault");
+		p->w[p->n++] = s;
+	}
+	return 0;
+}
+
 int
 as_fault_parse(const char *text, int cylinders, double now, as_fault *out,
                char *err, size_t errlen)
 {
 	fp_words p;
 	as_fault f;
-	char *s, *save = NULL;
 
-	memset(&p, 0, sizeof p);
-	p.cylinders = cylinders;
-	p.err = err;
-	p.errlen = errlen;
-	if (strlen(text) >= sizeof p.buf)
-		return fp_fail(&p, "a fault of at most %d characters", FP_TEXT_MAX - 1);
-	strcpy(p.buf, text);
-	for (s = strtok_r(p.buf, " \t\r\n", &save); s != NULL;
-	     s = strtok_r(NULL, " \t\r\n", &save)) {
-		if (p.n == FP_MAX_WORDS)
-			return fp_fail(&p, "too many words in a fault");
-		p.w[p.n++] = s;
-	}
+	if (fp_split(&p, text, cylinders, err, errlen) != 0)
+		return -1;
 	if (p.n == 0)
 		return fp_fail(&p, "no fault given; write KIND ARGS [at T | "
 		               "after T | on EVENT [+ DELAY] | when COND] [for D]");
@@ -531,21 +544,9 @@ fault_parse_trigger(const char *text, double now, as_fault *out, char *err,
 {
 	fp_words p;
 	as_fault f;
-	char *s, *save = NULL;
 
-	memset(&p, 0, sizeof p);
-	p.err = err;
-	p.errlen = errlen;
-	if (strlen(text) >= sizeof p.buf)
-		return fp_fail(&p, "a fault of at most %d characters",
-		               FP_TEXT_MAX - 1);
-	strcpy(p.buf, text);
-	for (s = strtok_r(p.buf, " \t\r\n", &save); s != NULL;
-	     s = strtok_r(NULL, " \t\r\n", &save)) {
-		if (p.n == FP_MAX_WORDS)
-			return fp_fail(&p, "too many words in a fault");
-		p.w[p.n++] = s;
-	}
+	if (fp_split(&p, text, 0, err, errlen) != 0)
+		return -1;
 	memset(&f, 0, sizeof f);
 	f.trigger = AS_TRIG_NOW;
 	if (fp_trigger(&p, &f, now) != 0 || fp_trigger_check(&p, &f) != 0)
