@@ -12,6 +12,11 @@ const answer_study answer_studies[] = {
 	{ "blackout", "blackout" },
 	{ "rules", "rules" },
 	{ "size.plant", "size --plant" },
+	{ "size", "size" },
+	{ "compare", "compare" },
+	{ "campaign", "campaign" },
+	{ "sweep", "sweep" },
+	{ "sensitivity", "sensitivity" },
 	{ NULL, NULL }
 };
 
@@ -36,13 +41,25 @@ answers_study_of(const char *name)
 	return best;
 }
 
+/* name is study's own: under its prefix and not under a longer study's
+ * (forgetting "size" keeps what "size --plant" stored as size.plant.*) */
+static int
+owned_by(const char *name, const char *study)
+{
+	const answer_study *s = answers_study_of(name);
+
+	if (!under(name, study))
+		return 0;
+	return s == NULL || strlen(s->prefix) <= strlen(study);
+}
+
 void
 answers_forget(ses_answers *t, const char *study)
 {
 	int64_t j = 0;
 
 	for (int64_t i = 0; i < t->n; i++)
-		if (!under(t->a[i].name, study))
+		if (!owned_by(t->a[i].name, study))
 			t->a[j++] = t->a[i];
 	/* the rest zeroed: a snapshot of the table holds no stale names */
 	memset(&t->a[j], 0, (size_t)(t->n - j) * sizeof t->a[0]);
@@ -126,4 +143,22 @@ answers_valid(const ses_answers *t, char *err, size_t errlen)
 		}
 	}
 	return 0;
+}
+
+void
+answers_studies_list(char *buf, size_t len)
+{
+	size_t used = 0;
+
+	if (len == 0)
+		return;
+	buf[0] = '\0';
+	for (const answer_study *s = answer_studies; s->prefix; s++) {
+		int n = snprintf(buf + used, len - used, "%s%s",
+		                 used ? ", " : "", s->prefix);
+
+		if (n < 0 || (size_t)n >= len - used)
+			return;
+		used += (size_t)n;
+	}
 }

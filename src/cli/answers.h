@@ -15,7 +15,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define ANSWERS_MAX 128
+#define ANSWERS_MAX 512
 #define ANSWER_NAME_MAX 48
 #define ANSWER_UNIT_MAX 16
 
@@ -42,14 +42,18 @@ extern const answer_study answer_studies[];   /* ends with NULL prefix */
  * the longest prefix that fits, or NULL. */
 const answer_study *answers_study_of(const char *name);
 
-/* Drop every answer whose name begins with "study." (study "size.plant"
- * drops "size.plant.*", not "size.other"). */
+/* Drop every answer of study: the names under "study." that no longer
+ * study owns (forgetting "size" drops "size.onoff.*" but keeps
+ * "size.plant.*", which `size --plant' stored). */
 void answers_forget(ses_answers *t, const char *study);
 
 /* Store name = value unit, replacing an answer of that name.  0, or -1
  * when the name or unit is too long or the table is full. */
 int answers_set(ses_answers *t, const char *name, double value,
                 const char *unit);
+
+/* The studies' prefixes as "blackout, rules, ...", for messages. */
+void answers_studies_list(char *buf, size_t len);
 
 /* The answer called name, or NULL. */
 const ses_answer *answers_find(const ses_answers *t, const char *name);

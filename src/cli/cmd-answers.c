@@ -21,10 +21,13 @@ ans_list(cmd_ctx *ctx, int argc, char **argv)
 		for (s = answer_studies; s->prefix; s++)
 			if (strcmp(s->prefix, study) == 0)
 				break;
-		if (s->prefix == NULL)
+		if (s->prefix == NULL) {
+			char known[256];
+
+			answers_studies_list(known, sizeof known);
 			return ctx_error(ctx, "answers: no study '%s' stores "
-			                 "answers (blackout, rules, size.plant)",
-			                 study);
+			                 "answers (%s)", study, known);
+		}
 	}
 	for (int64_t i = 0; i < t->n; i++) {
 		const ses_answer *a = &t->a[i];
@@ -39,10 +42,14 @@ ans_list(cmd_ctx *ctx, int argc, char **argv)
 			           a->unit[0] ? " " : "", a->unit);
 		shown++;
 	}
-	if (shown == 0)
+	if (shown == 0) {
+		char known[256];
+
+		answers_studies_list(known, sizeof known);
 		ctx_printf(ctx, "no answers yet%s%s: the studies that store "
-		           "them are blackout, rules and size --plant\n",
-		           study ? " of " : "", study ? study : "");
+		           "them are %s\n", study ? " of " : "",
+		           study ? study : "", known);
+	}
 	return CMD_OK;
 }
 

@@ -15,6 +15,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "airstart/files.h"
@@ -40,6 +41,23 @@ _Static_assert(sizeof(cmd_session) ==
                SES_SIZE(answers),
                "cmd_session has a field the snapshot file does not write "
                "(or padding): give it a record here");
+
+/* An ANSW record is the table with room for up to ANSWERS_MAX entries: a
+ * snapshot written when the table was smaller (128) still loads. */
+static size_t
+answers_rec_holds(size_t n)
+{
+	return (n - offsetof(ses_answers, a)) / sizeof(ses_answer);
+}
+
+static int
+answers_rec_fits(size_t n)
+{
+	size_t head = offsetof(ses_answers, a);
+
+	return n >= head && (n - head) % sizeof(ses_answer) == 0 &&
+	       answers_rec_holds(n) <= ANSWERS_MAX;
+}
 
 /* The snapshot's small fields, as one record. */
 typedef struct snap_meta {
@@ -465,11 +483,17 @@ parse_records(const unsigned char *buf, size_t len, session_snap *out,
 			memcpy(&out->ses.ex, p, n);
 			if (exercise_valid(&out->ses.ex, why, sizeof why) != 0)
 				goto bad;
-		} else if (strcmp(tag, "ANSW") == 0 &&
-		           n == sizeof out->ses.answers) {
+		} else if (strcmp(tag, "ANSW") == 0 && answers_rec_fits(n)) {
+			memset(&out->ses.answers, 0, sizeof out->ses.answers);
 			memcpy(&out->ses.answers, p, n);
 			if (answers_valid(&out->ses.answers, why, sizeof why) != 0)
 				goto bad;
+			if ((size_t)out->ses.answers.n > answers_rec_holds(n)) {
+				snprintf(why, sizeof why, "%lld answers in a record "
+				         "of %llu", (long long)out->ses.answers.n,
+				         (unsigned long long)answers_rec_holds(n));
+				goto bad;
+			}
 		} else if (strcmp(tag, "END.") == 0) {
 			ended = 1;
 		} else {

@@ -57,6 +57,26 @@ test_forget_is_per_study(void **state)
 	assert_int_equal(T.a[3].name[0], '\0');
 }
 
+/* `size' and `size --plant' are two studies under one word: each forgets
+ * its own figures only */
+static void
+test_forget_nested_study(void **state)
+{
+	(void)state;
+	memset(&T, 0, sizeof T);
+	assert_int_equal(answers_set(&T, "size.plant.volume_m3", 1.6, "m3"), 0);
+	assert_int_equal(answers_set(&T, "size.onoff.volume_m3", 1.2, "m3"), 0);
+	assert_string_equal(answers_study_of("size.onoff.volume_m3")->command,
+	                    "size");
+	answers_forget(&T, "size");
+	assert_int_equal(T.n, 1);
+	assert_non_null(answers_find(&T, "size.plant.volume_m3"));
+	assert_int_equal(answers_set(&T, "size.onoff.volume_m3", 1.2, "m3"), 0);
+	answers_forget(&T, "size.plant");
+	assert_int_equal(T.n, 1);
+	assert_non_null(answers_find(&T, "size.onoff.volume_m3"));
+}
+
 static void
 test_limits(void **state)
 {
@@ -118,6 +138,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_set_find_replace),
 		cmocka_unit_test(test_forget_is_per_study),
+		cmocka_unit_test(test_forget_nested_study),
 		cmocka_unit_test(test_limits),
 		cmocka_unit_test(test_valid),
 	};
