@@ -26,6 +26,11 @@ DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
 # only the targets that use them ask for these (CI installs every one), so
 # that building and testing airstart needs no compiler besides gcc
 MEMCHECK_PACKAGES = valgrind
+# the suite's real Slurm (tests/repl/slurm.sh, skipped without them here,
+# required under CI) and its pandas reading of every study's CSV
+# (tests/repl/csv_check.py, the csv module alone without it): .ci/run
+# installs them
+SUITE_EXTRA_PACKAGES = slurm-wlm munge python3-pandas
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 ifeq ($(SAN),1)
@@ -103,7 +108,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man \
+.PHONY: all run test unit scripts bench calibrate deps deps-suite install clean check-layering man lint-man \
 	memcheck fuzz fuzz-run fuzz-build check-long
 
 all: $(B)/airstart $(B)/airstart.1
@@ -271,6 +276,10 @@ test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict $(B)/fuzz/ge
 # memcheck; one line per job with its error count and lost bytes.
 memcheck: all
 	@sh tools/deps.sh $(MEMCHECK_PACKAGES)
+
+# What the suite uses where it is installed (a real Slurm, pandas)
+deps-suite:
+	@sh tools/deps.sh $(SUITE_EXTRA_PACKAGES)
 	sh tools/memcheck.sh $(B)/airstart
 
 # The randomized property test at length (README, "Invariants"): the
