@@ -276,11 +276,11 @@ test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict $(B)/fuzz/ge
 # memcheck; one line per job with its error count and lost bytes.
 memcheck: all
 	@sh tools/deps.sh $(MEMCHECK_PACKAGES)
+	sh tools/memcheck.sh $(B)/airstart
 
 # What the suite uses where it is installed (a real Slurm, pandas)
 deps-suite:
 	@sh tools/deps.sh $(SUITE_EXTRA_PACKAGES)
-	sh tools/memcheck.sh $(B)/airstart
 
 # The randomized property test at length (README, "Invariants"): the
 # normal test run draws 1000 scenarios, this 100000 (about a quarter of an
