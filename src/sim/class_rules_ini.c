@@ -25,44 +25,15 @@
 typedef struct rules_pass {
 	as_rules r;
 	unsigned flags;
-	const char *pos;     /* the reader's place in the text */
-	int line;            /* the line last handed to inih */
+	ini_place at;        /* the place in the text, the first error */
 	int seen[2 * AS_RULE_COUNT_ + 1];  /* line a key was given on */
-	int err_line;
-	char msg[400];
 } rules_pass;
-
-static int pass_fail(rules_pass *ps, const char *fmt, ...)
-	__attribute__((format(printf, 2, 3)));
-
-static int pass_fail(rules_pass *ps, const char *fmt, ...)
-{
-	va_list ap;
-
-	if (ps->err_line)
-		return 0;
-	va_start(ap, fmt);
-	vsnprintf(ps->msg, sizeof ps->msg, fmt, ap);
-	va_end(ap);
-	ps->err_line = ps->line;
-	return 0;
-}
 
 /* fgets for inih: a line per call, leading blanks and ` # comment' off
  * (inih would read an indented line as the last value's continuation). */
 static char *pass_reader(char *str, int num, void *stream)
 {
-	rules_pass *ps = stream;
-	int n;
-
-	if (ps->err_line || (n = ini_text_line(&ps->pos, str, num)) == -1)
-		return NULL;
-	ps->line++;
-	if (n == -2) {
-		pass_fail(ps, "line too long; at most %d characters", num - 2);
-		return NULL;
-	}
-	return str;
+	return ini_place_next(&((rules_pass *)stream)->at, str, num);
 }
 
 /* The slot of key in seen[]: 2 id (+1 for its source), the last: name. */
@@ -82,26 +53,26 @@ static int pass_handler(void *user, const char *section, const char *name,
 	rules_pass *ps = user;
 	char msg[300];
 
-	if (ps->err_line)
+	if (ps->at.err_line)
 		return 0;
 	if (strcmp(section, RULES_SECTION) != 0) {
 		if (!(ps->flags & AS_RULES_ONLY))
 			return 1;
 		if (section[0] == '\0')
-			return pass_fail(ps, "key '%s' outside any section; a rules "
+			return ini_place_fail(&ps->at, "key '%s' outside any section; a rules "
 			                 "file has its keys under [rules]", name);
-		return pass_fail(ps, "unknown section [%s]; a rules file has "
+		return ini_place_fail(&ps->at, "unknown section [%s]; a rules file has "
 		                 "[rules] only%s", section,
 		                 as_edit_distance(section, RULES_SECTION) <= 2 ?
 		                 " (did you mean [rules]?)" : "");
 	}
 	int slot = seen_slot(name);
 	if (slot >= 0 && ps->seen[slot])
-		return pass_fail(ps, "%s given twice in this file (first on line "
+		return ini_place_fail(&ps->at, "%s given twice in this file (first on line "
 		                 "%d); give each key once", name, ps->seen[slot]);
 	if (as_rules_set(&ps->r, name, value, msg, sizeof msg) < 0)
-		return pass_fail(ps, "%s", msg);
-	ps->seen[slot] = ps->line;
+		return ini_place_fail(&ps->at, "%s", msg);
+	ps->seen[slot] = ps->at.line;
 	return 1;
 }
 
@@ -135,13 +106,13 @@ int as_rules_load_text(as_rules *r, const char *path, const char *text,
 		return load_fail(err, errlen, path, 0, "out of memory");
 	ps->r = *r;
 	ps->flags = flags;
-	ps->pos = text ? text : "";
+	ps->at.pos = text ? text : "";
 	int e = ini_parse_stream(pass_reader, ps, pass_handler, ps);
-	if (e > 0 && (!ps->err_line || e < ps->err_line))
+	if (e > 0 && (!ps->at.err_line || e < ps->at.err_line))
 		rc = load_fail(err, errlen, path, e, "not an INI line; use "
 		               "[section], key = value or a # comment");
-	else if (ps->err_line)
-		rc = load_fail(err, errlen, path, ps->err_line, ps->msg);
+	else if (ps->at.err_line)
+		rc = load_fail(err, errlen, path, ps->at.err_line, ps->at.msg);
 	else if (e != 0)
 		rc = load_fail(err, errlen, path, 0, "cannot parse");
 	else if (rules_validate(&ps->r, msg, sizeof msg) < 0)

@@ -3,6 +3,8 @@
  */
 #include "sim/ini_text.h"
 
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 int
@@ -31,4 +33,34 @@ ini_text_line(const char **pos, char *str, int num)
 	str[n] = '\n';
 	str[n + 1] = '\0';
 	return (int)n;
+}
+
+int
+ini_place_fail(ini_place *p, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (p->err_line)
+		return 0;
+	va_start(ap, fmt);
+	vsnprintf(p->msg, sizeof p->msg, fmt, ap);
+	va_end(ap);
+	p->err_line = p->line > 0 ? p->line : 1;
+	return 0;
+}
+
+char *
+ini_place_next(ini_place *p, char *str, int num)
+{
+	int n;
+
+	if (p->err_line || (n = ini_text_line(&p->pos, str, num)) == -1)
+		return NULL;
+	p->line++;
+	if (n == -2) {
+		ini_place_fail(p, "line too long; at most %d characters",
+		               num - 2);
+		return NULL;
+	}
+	return str;
 }

@@ -77,48 +77,19 @@ typedef struct load_ctx {
 typedef struct ini_pass {
 	load_ctx *ctx;
 	const sc_source *src;
-	const char *pos;      /* reader position in src->text */
-	int line;             /* line last handed to inih */
+	ini_place at;         /* the place in src->text, the first error */
 	int collect;          /* 1: only base and name; 2: apply values */
 	char base[AS_PATH_MAX];
 	int base_line;
 	int name_line;
 	unsigned char *seen;  /* per table entry: given in this file */
-	int err_line;         /* 0 while no error */
-	char msg[600];
 } ini_pass;
-
-static int pass_fail(ini_pass *ps, const char *fmt, ...)
-	__attribute__((format(printf, 2, 3)));
-
-static int pass_fail(ini_pass *ps, const char *fmt, ...)
-{
-	va_list ap;
-
-	if (ps->err_line)
-		return 0;
-	va_start(ap, fmt);
-	vsnprintf(ps->msg, sizeof ps->msg, fmt, ap);
-	va_end(ap);
-	ps->err_line = ps->line;
-	return 0;
-}
 
 /* fgets for inih over the file's text: one line per call, leading blanks
  * and a ` # comment' removed; stops at the first error. */
 static char *pass_reader(char *str, int num, void *stream)
 {
-	ini_pass *ps = stream;
-	int n;
-
-	if (ps->err_line || (n = ini_text_line(&ps->pos, str, num)) == -1)
-		return NULL;
-	ps->line++;
-	if (n == -2) {
-		pass_fail(ps, "line too long; at most %d characters", num - 2);
-		return NULL;
-	}
-	return str;
+	return ini_place_next(&((ini_pass *)stream)->at, str, num);
 }
 
 static int is_meta_section(const char *section)
@@ -131,18 +102,18 @@ static int collect_meta(ini_pass *ps, const char *name, const char *value)
 {
 	if (strcmp(name, "base") == 0) {
 		if (ps->base_line)
-			return pass_fail(ps, "base given twice (first on line %d); "
+			return ini_place_fail(&ps->at, "base given twice (first on line %d); "
 			                 "a scenario has one base", ps->base_line);
 		if (!value[0] || strlen(value) >= sizeof ps->base)
-			return pass_fail(ps, "base needs a file name (at most %d "
+			return ini_place_fail(&ps->at, "base needs a file name (at most %d "
 			                 "characters)", AS_PATH_MAX - 1);
 		memcpy(ps->base, value, strlen(value) + 1);
-		ps->base_line = ps->line;
+		ps->base_line = ps->at.line;
 	} else if (strcmp(name, "name") == 0) {
 		if (ps->name_line)
-			return pass_fail(ps, "name given twice (first on line %d)",
+			return ini_place_fail(&ps->at, "name given twice (first on line %d)",
 			                 ps->name_line);
-		ps->name_line = ps->line;
+		ps->name_line = ps->at.line;
 		if (ps->ctx->depth == 0)
 			snprintf(ps->ctx->sc->name, sizeof ps->ctx->sc->name, "%s",
 			         value);
@@ -175,9 +146,9 @@ static int unknown_name(ini_pass *ps, const char *section, const char *dotted)
 	const char *near = as_param_suggest(dotted);
 
 	if (section[0] && !section_known(section))
-		return pass_fail(ps, "unknown section [%s] (key '%s'); did you "
+		return ini_place_fail(&ps->at, "unknown section [%s] (key '%s'); did you "
 		                 "mean '%s'?", section, dotted, near);
-	return pass_fail(ps, "unknown key '%s'; did you mean '%s'?", dotted,
+	return ini_place_fail(&ps->at, "unknown key '%s'; did you mean '%s'?", dotted,
 	                 near);
 }
 
@@ -192,28 +163,28 @@ static int fault_value(ini_pass *ps, const char *name, const char *value)
 	int i;
 
 	if (end == name || *end != '\0' || id < 1 || id > 1000000)
-		return pass_fail(ps, "[faults] key '%s': each fault is ID = FAULT "
+		return ini_place_fail(&ps->at, "[faults] key '%s': each fault is ID = FAULT "
 		                 "with ID a whole number >= 1, e.g. 1 = misfire "
 		                 "3 at 2 s", name);
 	for (i = 0; i < ctx->nfault_lines; i++)
 		if (ctx->fault_lines[i].id == id) {
 			if (strcmp(ctx->fault_lines[i].file, ps->src->path) == 0)
-				return pass_fail(ps, "fault %ld given twice in this "
+				return ini_place_fail(&ps->at, "fault %ld given twice in this "
 				                 "file (first on line %d); give each id "
 				                 "once", id, ctx->fault_lines[i].line);
 			fl = &ctx->fault_lines[i];
 		}
 	if (fl == NULL) {
 		if (ctx->nfault_lines == AS_MAX_FAULTS)
-			return pass_fail(ps, "at most %d faults in [faults]",
+			return ini_place_fail(&ps->at, "at most %d faults in [faults]",
 			                 AS_MAX_FAULTS);
 		fl = &ctx->fault_lines[ctx->nfault_lines++];
 	}
 	if (strlen(value) >= sizeof fl->text)
-		return pass_fail(ps, "fault %ld: at most %d characters", id,
+		return ini_place_fail(&ps->at, "fault %ld: at most %d characters", id,
 		                 (int)sizeof fl->text - 1);
 	fl->id = (int)id;
-	fl->line = ps->line;
+	fl->line = ps->at.line;
 	snprintf(fl->file, sizeof fl->file, "%s", ps->src->path);
 	snprintf(fl->text, sizeof fl->text, "%s", value);
 	return 1;
@@ -232,31 +203,31 @@ static int apply_value(ini_pass *ps, const char *section, const char *name,
 	if (strcmp(section, FAULTS_SECTION) == 0)
 		return fault_value(ps, name, value);
 	if (strcmp(section, "scenario") == 0)
-		return pass_fail(ps, "unknown key '%s' in [scenario]; it takes "
+		return ini_place_fail(&ps->at, "unknown key '%s' in [scenario]; it takes "
 		                 "base and name", name);
 	if (section[0] == '\0' && !strchr(name, '.'))
-		return pass_fail(ps, "key '%s' outside any section; put it under "
+		return ini_place_fail(&ps->at, "key '%s' outside any section; put it under "
 		                 "[section] or write section.key", name);
 	n = section[0] ? snprintf(dotted, sizeof dotted, "%s.%s", section, name)
 	               : snprintf(dotted, sizeof dotted, "%s", name);
 	if (n < 0 || (size_t)n >= sizeof dotted)
-		return pass_fail(ps, "key '%.40s...' too long", name);
+		return ini_place_fail(&ps->at, "key '%.40s...' too long", name);
 	const as_param_info *pi = as_param_find(dotted);
 	if (!pi)
 		return unknown_name(ps, section, dotted);
 	int idx = (int)(pi - as_param_at(0));
 	if (ps->seen[idx])
-		return pass_fail(ps, "%s given twice in this file; give each key "
+		return ini_place_fail(&ps->at, "%s given twice in this file; give each key "
 		                 "once", pi->name);
 	ps->seen[idx] = 1;
 	if (param_set_text(&ps->ctx->sc->p, pi, value, msg, sizeof msg) < 0)
-		return pass_fail(ps, "%s", msg);
+		return ini_place_fail(&ps->at, "%s", msg);
 	param_where *w = &ps->ctx->where[idx];
 	memcpy(w->file, ps->src->path, sizeof w->file);
-	w->line = ps->line;
+	w->line = ps->at.line;
 	w->seq = ++ps->ctx->seq;
 	if (pi->qty == AS_QTY_FILE)
-		note_catalogue(ps->ctx, ps->src, ps->line);
+		note_catalogue(ps->ctx, ps->src, ps->at.line);
 	return 1;
 }
 
@@ -265,7 +236,7 @@ static int pass_handler(void *user, const char *section, const char *name,
 {
 	ini_pass *ps = user;
 
-	if (ps->err_line)
+	if (ps->at.err_line)
 		return 0;
 	if (ps->collect == 1)
 		return is_meta_section(section) ? collect_meta(ps, name, value) : 1;
@@ -298,7 +269,7 @@ static int run_pass(load_ctx *ctx, const sc_source *src, int collect,
 	memset(ps, 0, sizeof *ps);
 	ps->ctx = ctx;
 	ps->src = src;
-	ps->pos = src->text;
+	ps->at.pos = src->text;
 	ps->collect = collect;
 	ps->seen = calloc((size_t)as_param_count(), 1);
 	if (!ps->seen)
@@ -306,11 +277,11 @@ static int run_pass(load_ctx *ctx, const sc_source *src, int collect,
 	int r = ini_parse_stream(pass_reader, ps, pass_handler, ps);
 	free(ps->seen);
 	ps->seen = NULL;
-	if (r > 0 && (!ps->err_line || r < ps->err_line))
+	if (r > 0 && (!ps->at.err_line || r < ps->at.err_line))
 		return ctx_fail(ctx, src->path, r, "not an INI line; use [section], "
 		                "key = value or a # comment");
-	if (ps->err_line)
-		return ctx_fail(ctx, src->path, ps->err_line, "%s", ps->msg);
+	if (ps->at.err_line)
+		return ctx_fail(ctx, src->path, ps->at.err_line, "%s", ps->at.msg);
 	if (r != 0)
 		return ctx_fail(ctx, src->path, 0, "cannot parse (inih error %d)", r);
 	return 0;
