@@ -259,29 +259,37 @@ boundary_of(const as_plant *p, int i, double dt, double *gm, double *bm,
 	*bt = temp * pow(*bm / *gm, p->kappa - 1.0);
 }
 
-/* Engine i's boundary (as boundary_of), and the engines after it that
- * stand in step with it follow it over the interval: the same value
- * (sim_twin.c) on the same boundary from the same clock.  Each such k gets
- * lead[k] = i + 1 (0: none) and its receivers' air in gm[k].  Stepping an engine costs
- * a thousand times its comparison, and generator sets of one scenario
- * pressed together stay in step to their outcomes. */
-static void
-claim_twins(const as_plant *p, int i, double dt, double *gm, int *lead,
-            double *bm, double *bt, double *v)
-{
-	boundary_of(p, i, dt, &gm[i], bm, bt, v);
-	for (int k = i + 1; k < p->d->ne; k++) {
-		double gk, bmk, btk, vk;
+/* Every engine's boundary for the coming interval of dt (boundary_of),
+ * once: gm[i] its receivers' air, bm, bt, bv[i] its bottle.  Nothing they
+ * read (the receivers, the faults, the last interval's draws) moves while
+ * the engines run the interval, so they are taken before the first runs;
+ * taking engine k's again for every engine before it that might lead it
+ * cost a power of n^2 / 2 an interval. */
+typedef struct bounds {
+	double gm[AS_PLANT_MAX_ENGINES], bm[AS_PLANT_MAX_ENGINES];
+	double bt[AS_PLANT_MAX_ENGINES], bv[AS_PLANT_MAX_ENGINES];
+} bounds;
 
-		if (lead[k] > 0 || p->t0[k] != p->t0[i])
-			continue;
-		boundary_of(p, k, dt, &gk, &bmk, &btk, &vk);
-		if (bmk == *bm && btk == *bt && vk == *v &&
-		    sim_twin_same(p->sim[k], p->sim[i])) {
+static void
+bounds_of(const as_plant *p, double dt, bounds *b)
+{
+	for (int i = 0; i < p->d->ne; i++)
+		boundary_of(p, i, dt, &b->gm[i], &b->bm[i], &b->bt[i], &b->bv[i]);
+}
+
+/* The engines after i that stand in step with it follow it over the
+ * interval: the same value (sim_twin.c) on the same boundary from the
+ * same clock.  Each such k gets lead[k] = i + 1 (0: none).  Stepping an
+ * engine costs a thousand times its comparison, and generator sets of
+ * one scenario pressed together stay in step to their outcomes. */
+static void
+claim_twins(const as_plant *p, int i, const bounds *b, int *lead)
+{
+	for (int k = i + 1; k < p->d->ne; k++)
+		if (lead[k] == 0 && p->t0[k] == p->t0[i] &&
+		    b->bm[k] == b->bm[i] && b->bt[k] == b->bt[i] &&
+		    b->bv[k] == b->bv[i] && sim_twin_same(p->sim[k], p->sim[i]))
 			lead[k] = i + 1;
-			gm[k] = gk;
-		}
-	}
 }
 
 /* One synchronisation interval of dt, coupled. */
@@ -291,7 +299,8 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	const as_plant_desc *d = p->d;
 	double out[AS_PLANT_MAX_RECEIVERS] = { 0 }, in[AS_PLANT_MAX_RECEIVERS];
 	double drawn[AS_PLANT_MAX_ENGINES], air[AS_PLANT_MAX_ENGINES];
-	double gm[AS_PLANT_MAX_ENGINES];
+	double *gm;
+	bounds b;
 	int lead[AS_PLANT_MAX_ENGINES] = { 0 };  /* k follows lead[k] - 1 */
 	char e2[400];
 
@@ -299,8 +308,10 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	 * interval's draws no guide to this one's */
 	if (plant_faults_step(p))
 		p->prev_dt = 0.0;
+	bounds_of(p, dt, &b);
+	gm = b.gm;
 	for (int i = 0; i < d->ne; i++) {
-		double temp, v, a0, bm;
+		double a0;
 		if (lead[i] > 0) {
 			/* in step with an earlier engine: its interval is this
 			 * one's, to the bit */
@@ -316,8 +327,8 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 			continue;
 		}
 		p->stepped++;
-		claim_twins(p, i, dt, gm, lead, &bm, &temp, &v);
-		plant_seam_boundary(p->sim[i], bm, temp, v);
+		claim_twins(p, i, &b, lead);
+		plant_seam_boundary(p->sim[i], b.bm[i], b.bt[i], b.bv[i]);
 		a0 = plant_seam_air(p->sim[i]);
 		as_status st = engine_to(p->sim[i], p->t + dt - p->t0[i], e2,
 		                         sizeof e2);
@@ -325,7 +336,7 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 			snprintf(err, errlen, "%s: %s", d->eng[i].name, e2);
 			return st;
 		}
-		drawn[i] = bm - plant_seam_mass(p->sim[i]);
+		drawn[i] = b.bm[i] - plant_seam_mass(p->sim[i]);
 		air[i] = plant_seam_air(p->sim[i]) - a0;
 	}
 	for (int i = 0; i < d->ne; i++) {
