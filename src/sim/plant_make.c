@@ -29,6 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/param_check.h"
 #include "sim/scenario_impl.h"
 
 static int
@@ -40,12 +41,22 @@ popcount(unsigned x)
 	return n;
 }
 
+/* A parameter of the prepared scenario set, the checks between
+ * parameters left to prepared_scenario, which runs them once on the whole
+ * (each set checking them cost more than making the engine's tables). */
+static int
+set_text(as_scenario *sc, const char *name, const char *value, char *err,
+         size_t errlen)
+{
+	return scenario_set_text(sc, name, value, 0, err, errlen);
+}
+
 static int set_num(as_scenario *sc, const char *name, double v,
                    const char *unit, char *err, size_t errlen)
 {
 	char buf[64];
 	snprintf(buf, sizeof buf, "%.17g %s", v, unit);
-	return as_scenario_set(sc, name, buf, err, errlen);
+	return set_text(sc, name, buf, err, errlen);
 }
 
 /* The one engine's scenario with the plant's receivers and compressor as
@@ -63,8 +74,8 @@ own_air(const as_plant_desc *d, as_scenario *sc, char *err, size_t errlen)
 		         "two receivers", e->name);
 		return -1;
 	}
-	rc |= as_scenario_set(sc, "tank.count", popcount(e->draws) == 2 ? "2" :
-	                      "1", err, errlen);
+	rc |= set_text(sc, "tank.count", popcount(e->draws) == 2 ? "2" : "1",
+	               err, errlen);
 	for (int r = 0; r < d->nr && rc == 0; r++) {
 		const as_plant_receiver *rv = &d->rcv[r];
 		const char *pre = k == 0 ? "tank" : "tank2";
@@ -89,23 +100,16 @@ own_air(const as_plant_desc *d, as_scenario *sc, char *err, size_t errlen)
 	if (first != NULL && rc == 0) {
 		rc |= set_num(sc, "compressor.rate", rate * 3600.0, "m3/h", err,
 		              errlen);
-		/* the scenario holds its cut-in below its cut-out at every
-		 * set: the cut-out first when the new cut-in is at or above
-		 * the old cut-out, else the cut-in first (one order always
-		 * passes, the new pair being in order) */
-		if (set_num(sc, "compressor.cut_out", first->cut_out / 1e5, "bar",
-		            err, errlen) != 0)
-			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
-			              "bar", err, errlen) |
-			      set_num(sc, "compressor.cut_out", first->cut_out / 1e5,
-			              "bar", err, errlen);
-		else
-			rc |= set_num(sc, "compressor.cut_in", first->cut_in / 1e5,
-			              "bar", err, errlen);
-		rc |= as_scenario_set(sc, "compressor.mode", "auto", err, errlen);
+		/* unchecked, the pair in either order: the check between
+		 * them (cut-in below cut-out) comes once both are set */
+		rc |= set_num(sc, "compressor.cut_out", first->cut_out / 1e5, "bar",
+		              err, errlen) |
+		      set_num(sc, "compressor.cut_in", first->cut_in / 1e5, "bar",
+		              err, errlen);
+		rc |= set_text(sc, "compressor.mode", "auto", err, errlen);
 	}
 	if (popcount(e->draws) == 2 && rc == 0)
-		rc |= as_scenario_set(sc, "tank.selector", "both", err, errlen);
+		rc |= set_text(sc, "tank.selector", "both", err, errlen);
 	return rc ? -1 : 0;
 }
 
@@ -116,6 +120,7 @@ static as_scenario *
 prepared_scenario(const as_plant_desc *d, int i, char *err, size_t errlen)
 {
 	as_scenario *sc = as_scenario_dup(d->sc[i]);
+	const as_param_info *names[PARAM_CHECK_NAMES + 1];
 	int rc;
 
 	if (sc == NULL) {
@@ -123,10 +128,13 @@ prepared_scenario(const as_plant_desc *d, int i, char *err, size_t errlen)
 		return NULL;
 	}
 	if (d->ne > 1)
-		rc = (as_scenario_set(sc, "tank.count", "1", err, errlen) |
-		      as_scenario_set(sc, "compressor.mode", "off", err, errlen));
+		rc = (set_text(sc, "tank.count", "1", err, errlen) |
+		      set_text(sc, "compressor.mode", "off", err, errlen));
 	else
 		rc = own_air(d, sc, err, errlen);
+	/* the whole prepared scenario checked once, as a start checks it */
+	if (rc == 0)
+		rc = params_check(&sc->p, names, err, errlen);
 	if (rc != 0) {
 		as_scenario_free(sc);
 		return NULL;
