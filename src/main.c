@@ -12,6 +12,7 @@
 
 #include "airstart/scenario.h"
 #include "cli/ctx.h"
+#include "cli/heap.h"
 #include "cli/histfile.h"
 #include "cli/lineinput.h"
 #include "cli/script.h"
@@ -272,6 +273,7 @@ main(int argc, char **argv)
 	char err[512];
 	int st, i;
 
+	(void)heap_keep_freed();   /* before the first allocation (heap.h) */
 	memset(&o, 0, sizeof o);
 	o.cmds = calloc((size_t)argc, sizeof *o.cmds);
 	if (o.cmds == NULL)

@@ -20,6 +20,7 @@
 #include "airstart/sim.h"
 #include "airstart/scenario.h"
 #include "airstart/physics.h"
+#include "cli/heap.h"
 #include "tools/bench.h"
 
 #define TRACE_DT 0.001
@@ -245,16 +246,26 @@ campaign_bench(const as_scenario *nominal)
 	as_sweep_free(sw);
 }
 
-/* `bench [NAME=VALUE ...] [--quick]': the scenario's parameters changed
- * first (to weigh a solver setting: `bench solver.max_step=20deg'), and
- * --quick leaves out the campaigns and the sweep. */
+/* `bench [NAME=VALUE ...] [--quick] [--glibc-heap]': the scenario's
+ * parameters changed first (to weigh a solver setting: `bench
+ * solver.max_step=20deg'), --quick leaves out the campaigns and the
+ * sweep, and --glibc-heap measures under the C library's own heap policy
+ * instead of the program's (src/cli/heap.h: freed memory kept). */
 int
 main(int argc, char **argv)
 {
 	char err[256];
-	as_scenario *sc = as_scenario_new_default(err, sizeof err);
-	int quick = 0;
+	as_scenario *sc;
+	int quick = 0, glibc_heap = 0;
 
+	for (int i = 1; i < argc; i++)
+		if (strcmp(argv[i], "--glibc-heap") == 0)
+			glibc_heap = 1;
+	/* the library measured as the program runs it (main.c sets this
+	 * first thing too) */
+	if (!glibc_heap && heap_keep_freed() != 0)
+		printf("bench: this C library takes no heap policy\n");
+	sc = as_scenario_new_default(err, sizeof err);
 	if (!sc) {
 		fprintf(stderr, "bench: %s\n", err);
 		return 1;
@@ -266,9 +277,11 @@ main(int argc, char **argv)
 			quick = 1;
 			continue;
 		}
+		if (strcmp(argv[i], "--glibc-heap") == 0)
+			continue;
 		if (eq == NULL || (size_t)(eq - argv[i]) >= sizeof name) {
 			fprintf(stderr, "bench: '%s': expected NAME=VALUE or "
-			        "--quick\n", argv[i]);
+			        "--quick or --glibc-heap\n", argv[i]);
 			return 2;
 		}
 		memcpy(name, argv[i], (size_t)(eq - argv[i]));

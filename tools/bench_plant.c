@@ -1,23 +1,34 @@
 /*
  * bench_plant.c - `make bench''s plant part: N C26:33L9 generator sets on
  * two receivers and two compressors (gensets-4.ini's plant, with N
- * engines) all pressing start at once, simulated to every outcome; the
- * cost per plant start against the single start, for the README's "how
+ * engines), every one started at once, simulated to every outcome; the
+ * cost of a plant start against the single start, for the README's "how
  * the cost grows with the number of engines" and the issue's 2000x real
- * time for four.
+ * time for a blackout of four.
+ *
+ * The headline is the blackout (as_plant_blackout, the REPL's `blackout':
+ * the PMS's sequence and its record) of four generator sets each at its
+ * own crank angle, as four sets at rest after a blackout stand, beside the
+ * single start; the same four at one crank angle (gensets-4.ini as
+ * shipped) stand in step and are stepped once (plant.c, sim_twin.c).  The
+ * table gives 1, 2, 4 and 8 engines pressed together (as_plant_start on
+ * each, then as_plant_run_outcome), in step and apart.
  *
  * Two prices of a plant start: after a `reset' (as_plant_at_rest: the
  * engines copied from the plant as first made, what the REPL's `reset;
- * start all' pays) and with the plant made afresh (as_plant_new from the
- * description: every engine's scenario prepared and its model built,
- * what a first `plant FILE' pays).  The real-time factor is taken on the
- * last engine's outcome (its t_end_s, as the issue's check reads it from
- * `report'), not on the plant's clock, which runs on to the end of the
- * synchronisation interval in which the last release valve shut.  The
- * plant of one engine is set beside the single start of the same start
- * (its scenario with the plant's receivers and compressors as its own):
- * made afresh (as_sim_new) and as the REPL's `reset' makes it (its model
- * shared, as_sim_new_like).
+ * blackout' pays) and with the plant made afresh (as_plant_new from the
+ * loaded description: every engine's scenario prepared and its model
+ * built, what a first `plant FILE' pays).  The real-time factor is taken
+ * on the last engine's outcome (its t_end_s, as the issue's check reads
+ * it from `report'), not on the plant's clock, which runs on to the end
+ * of the synchronisation interval in which the last release valve shut.
+ * The plant of one engine is set beside the single start of the same
+ * start (its scenario with the plant's receivers and compressors as its
+ * own), like for like: made afresh against as_sim_new from the loaded
+ * scenario (tools/bench.c's single start: its model built, the scenario's
+ * loading not timed, as the plant's description's is not), and after a
+ * reset against as_sim_new_like sharing the model (the single engine's
+ * own `reset').
  *
  * The times here are the process's CPU time, not the wall clock: the
  * machines this runs on are shared, and a start on one core takes its
@@ -32,6 +43,7 @@
 #include <time.h>
 
 #include "airstart/plant.h"
+#include "airstart/pms.h"
 
 #define PLANT_DIR "scenarios/plants"
 #define BATCHES 7
@@ -82,10 +94,37 @@ typedef struct plant_job {
 	const as_plant *made;    /* reset from it; NULL: made afresh */
 	const as_scenario *sc;   /* a single start of it instead */
 	const as_sim *like;      /* the single start's model shared */
+	int blackout;            /* as_plant_blackout, not start on each */
 	double t_end;            /* s: the last outcome */
 	double t_clock;          /* s: the plant's clock at the end */
 	as_metrics m0;           /* engine 1's (or the single start's) */
 } plant_job;
+
+/* Every engine of p pressed at once: the PMS's blackout, or start on
+ * each and the plant run to every outcome. */
+static void
+press_all(const plant_job *j, as_plant *p)
+{
+	char err[400];
+
+	if (j->blackout) {
+		as_pms_outcome out;
+		int rc = as_plant_blackout(p, as_plant_desc_pms(j->d), &out, err,
+		                           sizeof err);
+		int running = out.running;
+		as_pms_outcome_free(&out);
+		if (rc != 0)
+			die("blackout", err);
+		if (running != as_plant_desc_engines(j->d))
+			die("blackout", "not every generator set runs");
+		return;
+	}
+	for (int i = 0; i < as_plant_desc_engines(j->d); i++)
+		if (as_plant_start(p, i, err, sizeof err) != 0)
+			die("start", err);
+	if (as_plant_run_outcome(p, err, sizeof err) >= AS_ERR_STATE)
+		die("run", err);
+}
 
 static void
 plant_start_once(plant_job *j)
@@ -96,11 +135,7 @@ plant_start_once(plant_job *j)
 
 	if (p == NULL)
 		die("made", err);
-	for (int i = 0; i < as_plant_desc_engines(j->d); i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0)
-			die("start", err);
-	if (as_plant_run_outcome(p, err, sizeof err) >= AS_ERR_STATE)
-		die("run", err);
+	press_all(j, p);
 	j->t_end = 0.0;
 	for (int i = 0; i < as_plant_desc_engines(j->d); i++) {
 		const as_metrics *m = as_sim_metrics(as_plant_sim(p, i));
@@ -193,35 +228,7 @@ single_of_plant(void)
 	return sc;
 }
 
-/* The single start of the one-engine plant's start, made afresh and with
- * its model shared, beside the plant's two prices (rest_s, afresh_s). */
-static void
-one_engine_beside_single(const plant_job *plant, double rest_s,
-                         double afresh_s)
-{
-	char err[400];
-	as_scenario *sc = single_of_plant();
-	as_sim *like = as_sim_new(sc, err, sizeof err);
-	plant_job j = { .sc = sc };
-	double fresh_s, shared_s;
-
-	if (like == NULL)
-		die("single start", err);
-	fresh_s = per_start(&j);
-	if (memcmp(&j.m0, &plant->m0, sizeof j.m0) != 0)
-		die("the single start is not the one-engine plant's", NULL);
-	j.like = like;
-	shared_s = per_start(&j);
-	printf("  one engine beside the single start of the same start "
-	       "(%.3f ms made afresh, %.3f ms its model shared as a reset "
-	       "makes it):\n    after a reset %.2f and %.2f single starts, "
-	       "made afresh %.2f and %.2f\n", fresh_s * 1e3, shared_s * 1e3,
-	       rest_s / fresh_s, rest_s / shared_s, afresh_s / fresh_s,
-	       afresh_s / shared_s);
-	as_sim_free(like);
-	as_scenario_free(sc);
-}
-
+/* The plant of n generator sets (apart: each at its own crank angle). */
 static as_plant_desc *
 bench_desc(int n, int apart)
 {
@@ -237,56 +244,111 @@ bench_desc(int n, int apart)
 	return d;
 }
 
-/* A plant of n generator sets after a reset and made afresh; apart:
- * each at its own crank angle.  Engine 1's job into *one. */
+/* What one plant costs: a start after a reset and made afresh, s, and
+ * the last outcome, s simulated. */
+typedef struct plant_cost {
+	double rest, afresh, t_end;
+	plant_job one;           /* the last job made afresh, for engine 1 */
+} plant_cost;
+
 static void
-plant_line(int n, int apart, plant_job *one, double *rest_out,
-           double *afresh_out)
+plant_cost_of(int n, int apart, int blackout, plant_cost *c)
 {
 	char err[400];
 	as_plant_desc *d = bench_desc(n, apart);
 	as_plant *made = as_plant_new(d, err, sizeof err);
-	plant_job j = { .d = d, .made = made };
-	double rest_s, afresh_s;
+	plant_job j = { .d = d, .made = made, .blackout = blackout };
 
 	if (made == NULL)
 		die("made", err);
-	rest_s = per_start(&j);
+	c->rest = per_start(&j);
 	j.made = NULL;
-	afresh_s = per_start(&j);
-	printf("  %d engine%s%s: %.3f ms after a reset, %.0fx real time "
-	       "(last outcome %.2f s); made afresh %.3f ms, %.0fx\n", n,
-	       n > 1 ? "s" : " ", apart ? " apart" : "", rest_s * 1e3,
-	       j.t_end / rest_s, j.t_end, afresh_s * 1e3, j.t_end / afresh_s);
-	*one = j;
-	*rest_out = rest_s;
-	*afresh_out = afresh_s;
+	c->afresh = per_start(&j);
+	c->t_end = j.t_end;
+	j.d = NULL;
+	c->one = j;
 	as_plant_free(made);
 	as_plant_desc_free(d);
+}
+
+/* The single start of the one-engine plant's start, made afresh and with
+ * its model shared (*fresh_s, *shared_s), checked to be that plant's. */
+static void
+single_cost(const plant_job *plant, double *fresh_s, double *shared_s,
+            double *t_end)
+{
+	char err[400];
+	as_scenario *sc = single_of_plant();
+	as_sim *like = as_sim_new(sc, err, sizeof err);
+	plant_job j = { .sc = sc };
+
+	if (like == NULL)
+		die("single start", err);
+	*fresh_s = per_start(&j);
+	if (memcmp(&j.m0, &plant->m0, sizeof j.m0) != 0)
+		die("the single start is not the one-engine plant's", NULL);
+	j.like = like;
+	*shared_s = per_start(&j);
+	*t_end = j.t_end;
+	as_sim_free(like);
+	as_scenario_free(sc);
+}
+
+static void
+blackout_line(const char *what, int apart, double single_s)
+{
+	plant_cost c;
+
+	plant_cost_of(4, apart, 1, &c);
+	printf("  blackout of four generator sets %s: %.3f ms after a reset, "
+	       "%.0fx real time (last outcome %.2f s), %.2f single starts; "
+	       "made afresh %.3f ms, %.0fx\n", what, c.rest * 1e3,
+	       c.t_end / c.rest, c.t_end, c.rest / single_s, c.afresh * 1e3,
+	       c.t_end / c.afresh);
 }
 
 void
 plant_bench(void)
 {
 	static const int sizes[] = { 1, 2, 4, 8 };
-	plant_job one = { 0 }, j;
-	double one_rest = 0, one_afresh = 0, r, a;
+	plant_cost step[4], apart[4];
+	double fresh_s, shared_s, t_single;
 
-	printf("plant start, every generator set at once, to the outcomes "
-	       "(CPU time, median of %d batches of %d);\nengines of one "
-	       "scenario stand in step and are stepped once, 'apart' each at "
-	       "its own crank angle:\n", BATCHES, PER_BATCH);
+	printf("plant: N C26:33L9 generator sets on two shared receivers, every "
+	       "one started at once, to every outcome\n(CPU time of one core, "
+	       "median of %d batches of %d):\n", BATCHES, PER_BATCH);
 	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
-		plant_line(sizes[k], 0, &j, &r, &a);
-		if (sizes[k] == 1) {
-			one = j;
-			one_rest = r;
-			one_afresh = a;
-		}
+		plant_cost_of(sizes[k], 0, 0, &step[k]);
+		if (sizes[k] > 1)
+			plant_cost_of(sizes[k], 1, 0, &apart[k]);
 	}
-	for (size_t k = 1; k < sizeof sizes / sizeof sizes[0]; k++)
-		plant_line(sizes[k], 1, &j, &r, &a);
-	one_engine_beside_single(&one, one_rest, one_afresh);
-	printf("  (budget: four engines at 2000x real time; one within 10 %% "
-	       "of the single start)\n");
+	single_cost(&step[0].one, &fresh_s, &shared_s, &t_single);
+	printf("  single start of the same start: %.3f ms made afresh, %.0fx "
+	       "real time (outcome %.2f s); %.3f ms its model shared, %.0fx\n",
+	       fresh_s * 1e3, t_single / fresh_s, t_single, shared_s * 1e3,
+	       t_single / shared_s);
+	blackout_line("each at its own crank angle", 1, shared_s);
+	blackout_line("in step (gensets-4.ini)", 0, shared_s);
+	printf("  engines pressed together, ms after a reset (x real time) "
+	       "and made afresh:\n  engines  in step                        "
+	       "each at its own crank angle\n");
+	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+		const plant_cost *a = &step[k], *b = &apart[k];
+		printf("  %5d    %6.3f (%5.0fx)  %6.3f (%5.0fx)", sizes[k],
+		       a->rest * 1e3, a->t_end / a->rest, a->afresh * 1e3,
+		       a->t_end / a->afresh);
+		if (sizes[k] > 1)
+			printf("  %6.3f (%5.0fx)  %6.3f (%5.0fx)", b->rest * 1e3,
+			       b->t_end / b->rest, b->afresh * 1e3,
+			       b->t_end / b->afresh);
+		else
+			printf("  (the same)");
+		printf("\n");
+	}
+	printf("  one engine against the single start of the same start: after "
+	       "a reset %.2f of one whose model is shared, made afresh %.2f of "
+	       "one made afresh\n", step[0].rest / shared_s,
+	       step[0].afresh / fresh_s);
+	printf("  (budget: a blackout of four at 2000x real time; one engine "
+	       "within 10 %% of the single start)\n");
 }
