@@ -119,6 +119,61 @@ int as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
                       char *err, size_t errlen);
 void as_pms_outcome_free(as_pms_outcome *out);
 
+/*
+ * The sequence step by step, on the plant's own clock: what
+ * as_plant_blackout is, run to its end.  The sequence under way lives in
+ * its plant (as_plant_dup copies it, a plant made at rest has none), so a
+ * view advances the plant and the sequence goes with it: the PMS's
+ * presses, blow-throughs, retries and hand-overs come when the plant's
+ * clock passes their time.  The operator's own presses are followed the
+ * same way (as_plant_seq_press): their events on the plant's clock, their
+ * outcome once every engine pressed has ended.
+ */
+typedef enum as_plant_seq_kind {
+	AS_PLANT_SEQ_NONE = 0,     /* nothing under way or to collect */
+	AS_PLANT_SEQ_OPERATOR,     /* the operator's presses */
+	AS_PLANT_SEQ_BLACKOUT      /* the PMS's blackout sequence */
+} as_plant_seq_kind;
+
+/* Begin the blackout on p as it stands (as_plant_blackout's first
+ * decisions: the standby engines tripped, the presses due at once made).
+ * The operator's presses followed till now are dropped (the blackout
+ * supersedes them).  0, or -1 with why (a blackout already under way, no
+ * standby engine). */
+int as_plant_blackout_begin(as_plant *p, const as_pms *pms, char *err,
+                            size_t errlen);
+/* Press engine i's start button as the operator (as_plant_start), its
+ * start followed by the sequence under way, or by an operator's sequence
+ * begun for it.  A standby engine the PMS is starting is refused.  0, or
+ * -1 with why. */
+int as_plant_seq_press(as_plant *p, int i, char *err, size_t errlen);
+/* What is under way (or ended, its outcome not yet collected). */
+as_plant_seq_kind as_plant_seq_kind_of(const as_plant *p);
+/* The sequence has ended: every engine asked has its outcome. */
+int as_plant_seq_ended(const as_plant *p);
+/* One decision interval: the plant on by a synchronisation interval, or
+ * less to land on a staggered press or on t_goal (plant time, s;
+ * INFINITY: no bound), and the decisions taken there.  Without a
+ * sequence, the plant runs to t_goal (finite).  1 the sequence has ended
+ * (or there is none), 0 not yet, -1 with why. */
+int as_plant_seq_step(as_plant *p, double t_goal, char *err,
+                      size_t errlen);
+/* Steps to the plant time t_goal, or to the sequence's end when t_goal
+ * is INFINITY (at most AS_RUN_MAX_S of plant time).  With a sequence
+ * under way, it stops at its end when stop_at_end.  AS_OK, or an error
+ * with why. */
+as_status as_plant_seq_run(as_plant *p, double t_goal, int stop_at_end,
+                           char *err, size_t errlen);
+/* The events of the sequence so far that are final, in the order the
+ * outcome will list them (a growing prefix of it): their count, *ev set
+ * (valid until the plant next changes). */
+int as_plant_seq_events(const as_plant *p, const as_pms_event **ev);
+/* The outcome of the sequence (summed up now if it has not ended: the
+ * engines not yet at their outcome count as not running), and the
+ * sequence dropped from p.  *out to be freed with as_pms_outcome_free.
+ * 0, or -1 when there is no sequence (out zeroed). */
+int as_plant_seq_end(as_plant *p, as_pms_outcome *out);
+
 /* Blackout recoveries in a row from the plant d as filled: a blackout,
  * then the engines stopped and the plant run on for pms->interval, then
  * the next, each from the receivers the one before left, until one

@@ -74,7 +74,12 @@ as_plant_dup(const as_plant *p)
 	 * holds each engine's state only (plant_make.c) */
 	*c = *p;
 	memset(c->sim, 0, sizeof c->sim);
+	c->run = NULL;
 	plant_base_ref(c->base);
+	if (p->run != NULL && (c->run = plant_pms_run_dup(p->run)) == NULL) {
+		as_plant_free(c);
+		return NULL;
+	}
 	for (int i = 0; i < p->d->ne; i++)
 		if ((c->sim[i] = as_sim_dup(p->sim[i])) == NULL) {
 			as_plant_free(c);
@@ -90,6 +95,7 @@ as_plant_free(as_plant *p)
 		return;
 	for (int i = 0; i < AS_PLANT_MAX_ENGINES; i++)
 		as_sim_free(p->sim[i]);
+	plant_pms_run_free(p->run);
 	plant_base_unref(p->base);
 	free(p);
 }

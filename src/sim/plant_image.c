@@ -49,6 +49,7 @@ as_plant_image(const as_plant *p, size_t *len)
 	plain = *p;
 	plain.base = NULL;
 	plain.d = NULL;
+	plain.run = NULL;
 	memset(plain.sim, 0, sizeof plain.sim);
 	at = out;
 	memcpy(at, &h, sizeof h);
@@ -158,6 +159,7 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 		return NULL;
 	}
 	plain.d = plain.base->d;
+	plain.run = NULL;
 	memset(plain.sim, 0, sizeof plain.sim);
 	*p = plain;
 	for (int i = 0; i < d->ne; i++) {

@@ -57,6 +57,8 @@ struct as_plant {
 	plant_base *base;        /* shared, a reference held */
 	const as_plant_desc *d;  /* base->d */
 	as_sim *sim[AS_PLANT_MAX_ENGINES];
+	struct pms_run *run;     /* the sequence under way (plant_pms_seq.c),
+	                            owned; NULL: none */
 	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
 	int coupled;             /* more than one engine */
 	/* engine intervals copied from an engine in step (plant.c,
@@ -95,6 +97,11 @@ void plant_base_unref(plant_base *b);
 as_sim *plant_base_sim(const plant_base *b, int i, const as_bottle *bt,
                        const as_sim *like, char *err, size_t errlen);
 as_plant *plant_from_base(plant_base *b);
+
+/* plant_pms_seq.c: the sequence under way, copied with its plant and
+ * freed with it. */
+struct pms_run *plant_pms_run_dup(const struct pms_run *b);
+void plant_pms_run_free(struct pms_run *b);
 
 /* plant_air.c: the compressors' switches and their air into each
  * receiver over dt (kg, in[r]); the receivers after the interval, out[r]

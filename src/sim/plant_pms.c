@@ -215,45 +215,73 @@ blowing_step(pms_run *b, int i)
 	b->phase[i] = PH_WAIT;
 }
 
-/* One round of decisions, in the PMS's order.  Returns the plant time of
- * the next staggered press due (INFINITY: none) and in *active whether
- * any engine asked is still on its way. */
-static double
-decide(pms_run *b, int *active)
+/* An engine the operator pressed: its outcome once its valve has shut
+ * (the PMS neither retries nor hands over for the operator). */
+static void
+operator_step(pms_run *b, int i)
+{
+	const as_sim *s = b->p->sim[i];
+	const as_metrics *m = as_sim_metrics(s);
+	as_pms_engine *e = &b->out->eng[i];
+
+	if (!m->ended || !as_sim_air_final(s))
+		return;
+	if (m->success) {
+		b->phase[i] = PH_RAN;
+		e->ran = 1;
+		e->t_run = b->p->t0[i] + m->t_end_s - b->tb;
+	} else {
+		give_up(b, i, m->reason);
+	}
+}
+
+/* One round of decisions, in the PMS's order (the operator's engines
+ * are only followed).  Sets b->next, the plant time of the next
+ * staggered press due (INFINITY: none), and returns whether any engine
+ * asked is still on its way. */
+int
+pms_decide(pms_run *b)
 {
 	const as_pms *m = b->pms;
 	double next = INFINITY;
+	int active = 0;
 
 	for (int pass = 0; pass < 2; pass++) {
 		for (int k = 0; k < m->nstandby; k++) {
 			int i = m->standby[k];
+			if (b->opr[i])
+				continue;
 			if (b->phase[i] == PH_STARTING)
 				starting_step(b, i);
 			else if (b->phase[i] == PH_BLOWING)
 				blowing_step(b, i);
 		}
 		/* a hand-over asks the next engine in the same round */
-		ask_more(b);
+		if (b->blackout)
+			ask_more(b);
 		next = INFINITY;
 		for (int k = 0; k < m->nstandby; k++) {
 			int i = m->standby[k];
-			if (b->phase[i] == PH_WAIT)
+			if (b->phase[i] == PH_WAIT && !b->opr[i])
 				next = fmin(next, wait_step(b, i));
 		}
 	}
-	*active = 0;
-	for (int k = 0; k < m->nstandby; k++) {
-		int ph = b->phase[m->standby[k]];
+	for (int i = 0; i < b->p->d->ne; i++) {
+		int ph;
+		if (b->opr[i] && b->phase[i] == PH_STARTING)
+			operator_step(b, i);
+		ph = b->phase[i];
 		if (ph == PH_WAIT || ph == PH_STARTING || ph == PH_BLOWING)
-			*active = 1;
+			active = 1;
 	}
-	return next;
+	b->next = next;
+	return active;
 }
 
 
 /* The outcome's figures once the sequence has ended. */
-static void
-sum_up(pms_run *b)
+void
+pms_sum_up(pms_run *b)
 {
 	as_pms_outcome *o = b->out;
 	as_plant *p = b->p;
@@ -288,82 +316,20 @@ sum_up(pms_run *b)
 	}
 	o->recovered = o->running >= o->needed;
 	pms_merge_events(b);
+	b->nfinal = o->nev;
+	b->ended = 1;
 }
 
-static void
-outcome_init(as_pms_outcome *o, const as_plant *p, const as_pms *pms)
+/* The blackout's first words, and the switchboard tripped. */
+void
+pms_open(pms_run *b)
 {
-	memset(o, 0, sizeof *o);
-	o->nengines = p->d->ne;
-	o->nreceivers = p->d->nr;
-	o->needed = pms->needed;
-	o->nstandby = pms->nstandby;
-	o->t_first = o->t_last = NAN;
-	for (int i = 0; i < p->d->ne; i++)
-		o->eng[i].t_run = NAN;
-}
+	const as_pms *pms = b->pms;
 
-/* The plant on until the next decision: one synchronisation interval,
- * or less to land on a staggered press. */
-static as_status
-advance(pms_run *b, double next, char *err, size_t errlen)
-{
-	double dt = b->p->d->sync;
-
-	if (next - b->p->t > T_EPS && next - b->p->t < dt)
-		dt = next - b->p->t;
-	return as_plant_run(b->p, dt, err, errlen);
-}
-
-int
-as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
-                  char *err, size_t errlen)
-{
-	pms_run b;
-	int active = 1, rc = 0;
-
-	outcome_init(out, p, pms);
-	if (pms->nstandby == 0 || pms->needed < 1) {
-		snprintf(err, errlen, "blackout: plant %s has no standby engine "
-		         "(no generator set); name them in [pms] standby = ...",
-		         p->d->name);
-		return -1;
-	}
-	memset(&b, 0, sizeof b);
-	b.p = p;
-	b.pms = pms;
-	b.out = out;
-	b.tb = p->t;
-	for (int k = 0; k < p->d->ne; k++)
-		b.rank[p->order[k]] = k;
-	for (int i = 0; i < p->d->ne; i++)
-		b.seen[i] = as_sim_event_count(p->sim[i]);
-	pms_say(&b, -1, "blackout: %d of %d standby engine%s needed, %s%s, "
+	pms_say(b, -1, "blackout: %d of %d standby engine%s needed, %s%s, "
 	        "on failure %s", pms->needed, pms->nstandby,
 	        pms->nstandby == 1 ? "" : "s", as_pms_mode_name(pms->mode),
 	        pms->mode == AS_PMS_STAGGERED ? " by the delay" : "",
 	        as_pms_on_failure_name(pms->on_failure));
-	trip_standby(p, pms);
-	while (rc == 0) {
-		double next = decide(&b, &active);
-		as_status st;
-
-		if (!active)
-			break;
-		if (p->t - b.tb >= AS_RUN_MAX_S) {
-			snprintf(err, errlen, "blackout: no end of the sequence "
-			         "within %g s", AS_RUN_MAX_S);
-			rc = -1;
-			break;
-		}
-		if ((st = advance(&b, next, err, errlen)) != AS_OK)
-			rc = -1;
-	}
-	sum_up(&b);
-	free(b.ev_seq);
-	if (rc == 0 && b.oom) {
-		snprintf(err, errlen, "blackout: out of memory");
-		rc = -1;
-	}
-	return rc;
+	trip_standby(b->p, pms);
 }

@@ -165,25 +165,34 @@ pms_ev_cmp(const as_pms_event *x, long sx, const as_pms_event *y, long sy,
 	return sx < sy ? -1 : sx > sy;
 }
 
-/* The events in time order, ties by name (the PMS's first), each
- * engine's own in their order: an insertion sort, the list being nearly
- * in order already (an engine's events come in runs). */
+/* The events not yet final in time order, ties by name (the PMS's
+ * first), each engine's own in their order: an insertion sort, the list
+ * being nearly in order already (an engine's events come in runs).
+ * Those before the plant's time (less a microsecond, so that what comes
+ * at the very time of the last synchronisation waits for the next) are
+ * then final: every engine has run to the plant's time and its events
+ * are copied out, and what the PMS says comes at the plant's time or
+ * later.  Sorting the tail only is the whole sort: every event of it
+ * sorts after every final one. */
 void
 pms_merge_events(pms_run *b)
 {
 	as_pms_event *ev = b->out->ev;
 	long *sq = b->ev_seq;
+	double cut = b->p->t - b->tb - 1e-6;
 
-	for (int j = 1; j < b->out->nev; j++) {
+	for (int j = b->nfinal + 1; j < b->out->nev; j++) {
 		as_pms_event e = ev[j];
 		long s = sq[j];
 		int k = j;
-		for (; k > 0 && pms_ev_cmp(&e, s, &ev[k - 1], sq[k - 1], b->rank) < 0;
-		     k--) {
+		for (; k > b->nfinal &&
+		     pms_ev_cmp(&e, s, &ev[k - 1], sq[k - 1], b->rank) < 0; k--) {
 			ev[k] = ev[k - 1];
 			sq[k] = sq[k - 1];
 		}
 		ev[k] = e;
 		sq[k] = s;
 	}
+	while (b->nfinal < b->out->nev && ev[b->nfinal].t < cut)
+		b->nfinal++;
 }
