@@ -15,6 +15,7 @@
 #include "airstart/pms.h"
 #include "cli/cmd-blackout.h"
 #include "cli/cmd-opt.h"
+#include "cli/journal.h"
 
 static int bk_exec(cmd_ctx *, int, char **);
 
@@ -54,21 +55,28 @@ who(const as_plant_desc *d, int i)
 	return i < 0 ? "PMS" : as_plant_desc_engine(d, i)->name;
 }
 
+/* One event of a plant's sequence, with its engine's name (or the
+ * PMS's): printed unless the output is quiet or a pane lists events, and
+ * handed to the journal either way. */
+void
+bk_event(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_event *e)
+{
+	if (!ctx->io.quiet && !ctx->io.event_pane)
+		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, who(d, e->engine),
+		           e->kind < 0 ? "" : as_event_name(e->kind), e->text);
+	journal_plant_event(ctx, who(d, e->engine), e->t, e->kind, e->text);
+}
+
 static void
 print_events(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_outcome *o)
 {
-	if (ctx->io.quiet || ctx->io.event_pane)
-		return;
-	for (int k = 0; k < o->nev; k++) {
-		const as_pms_event *e = &o->ev[k];
-		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, who(d, e->engine),
-		           e->kind < 0 ? "" : as_event_name(e->kind), e->text);
-	}
+	for (int k = 0; k < o->nev; k++)
+		bk_event(ctx, d, &o->ev[k]);
 }
 
 /* A line per engine asked, then the outcome in one sentence. */
-static void
-print_outcome(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_outcome *o)
+void
+bk_print_outcome(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_outcome *o)
 {
 	for (int i = 0; i < o->nengines; i++) {
 		const as_pms_engine *e = &o->eng[i];
@@ -99,8 +107,8 @@ print_outcome(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_outcome *o)
 	ctx_printf(ctx, "; air used %.2f kg\n", o->air_used_kg);
 }
 
-static void
-store_outcome(cmd_ctx *ctx, const as_pms_outcome *o)
+void
+bk_store_outcome(cmd_ctx *ctx, const as_pms_outcome *o)
 {
 	ses_answers *a = &ctx->ses.answers;
 
@@ -137,10 +145,16 @@ bk_once(cmd_ctx *ctx, const char *csv)
 	as_plant_free(ctx->ses.plant);
 	ctx->ses.plant = p;
 	d = as_plant_desc_of(p);
-	store_outcome(ctx, &o);
+	bk_store_outcome(ctx, &o);
 	if (csv == NULL || strcmp(csv, "-") != 0) {
 		print_events(ctx, d, &o);
-		print_outcome(ctx, d, &o);
+		bk_print_outcome(ctx, d, &o);
+	} else {
+		/* the events into the journal all the same */
+		int q = ctx->io.quiet;
+		ctx->io.quiet = 1;
+		print_events(ctx, d, &o);
+		ctx->io.quiet = q;
 	}
 	int st = csv != NULL ? bk_csv_outcome(ctx, d, &o, csv) : CMD_OK;
 	as_pms_outcome_free(&o);

@@ -206,6 +206,7 @@ journal_close(cmd_ctx *ctx)
 		return;   /* a replay's cursor is the replay's to drop */
 	jr_finish(j);
 	free(j->pend);
+	free(j->pq);
 	free(j);
 	ctx->journal = NULL;
 }

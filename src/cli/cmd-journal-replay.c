@@ -298,6 +298,8 @@ journal_replay_close(cmd_ctx *ctx, journal_replay *r)
 		return;
 	if (ctx->journal == &r->cursor)
 		ctx->journal = NULL;
+	free(r->cursor.pq);
+	r->cursor.pq = NULL;
 	ctx->io.source = r->old_source;
 	ctx->io.line = r->old_line;
 	rp_free(r);

@@ -93,12 +93,15 @@ jr_word(journal *j, const char *w)
 /* The events the current simulation logged since the last call, each
  * to fn: a fresh simulation from its first event (a restored one is
  * marked by journal_restored). */
+static void jr_plant_events(cmd_ctx *ctx, journal *j, jr_event_fn fn,
+                            void *ud);
 
 void
 jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
 {
 	int n;
 
+	jr_plant_events(ctx, j, fn, ud);
 	if (ctx->ses.sim == NULL)
 		return;
 	if (ctx->ses.sim != j->sim) {
@@ -108,6 +111,38 @@ jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
 	n = as_sim_event_count(ctx->ses.sim);
 	for (; j->events_written < n; j->events_written++)
 		fn(ctx, ud, as_sim_event_at(ctx->ses.sim, j->events_written));
+}
+
+/* The plant's events delivered since the last look, then forgotten. */
+static void
+jr_plant_events(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
+{
+	for (int k = 0; k < j->npq; k++)
+		fn(ctx, ud, &j->pq[k]);
+	j->npq = 0;
+}
+
+void
+journal_plant_event(cmd_ctx *ctx, const char *who, double t, int kind,
+                    const char *text)
+{
+	journal *j = ctx->journal;
+	as_event *e;
+
+	if (j == NULL)
+		return;
+	if (j->npq == j->capq) {
+		int cap = j->capq ? 2 * j->capq : 64;
+		as_event *q = realloc(j->pq, (size_t)cap * sizeof *q);
+		if (q == NULL)
+			return;   /* the replay will say the event is missing */
+		j->pq = q;
+		j->capq = cap;
+	}
+	e = &j->pq[j->npq++];
+	e->t = t;
+	e->kind = (as_event_kind)kind;
+	snprintf(e->text, sizeof e->text, "%s: %s", who, text);
 }
 
 /* An event's text as one field: tab, newline, CR and backslash

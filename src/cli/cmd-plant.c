@@ -2,9 +2,10 @@
  * cmd-plant.c - the ship's starting-air plant from the operator's side:
  * `plant FILE' loads one into the session, `engine NAME' chooses the
  * engine the single-engine words address, and the plant's forms of
- * `status' (a line per engine), `start all' / `start NAME' and `air'
- * (the receivers and compressors), which cmd-sequence.c and
- * cmd-airplant.c hand over to while a plant is loaded.
+ * `status' (a line per engine), `start all' / `start NAME' (the buttons
+ * pressed; `run' carries them: cmd-plant-seq.c) and `air' (the receivers
+ * and compressors), which cmd-sequence.c and cmd-airplant.c hand over to
+ * while a plant is loaded.
  */
 #include "cli/cmd.h"
 
@@ -16,6 +17,7 @@
 #include "airstart/params.h"
 #include "airstart/plant.h"
 #include "airstart/plant_faults.h"
+#include "airstart/pms.h"
 #include "cli/cmd-plant-fault.h"
 #include "cli/complete_impl.h"
 
@@ -237,90 +239,46 @@ plant_cmd_air(cmd_ctx *ctx)
 	return CMD_OK;
 }
 
-/* `start all', `start NAME' or `start' (the engine chosen): press and
- * run the plant on one clock to every outcome; a line per engine
- * started. */
+/* `start all', `start NAME' or `start' (the engine chosen): the start
+ * buttons pressed, each engine's interlocks deciding (one refusing
+ * refuses the command: no engine is pressed), a line per press; `run',
+ * `step' or the dashboard's clock then carries the starts on the plant's
+ * one clock (cmd-plant-seq.c), as the single engine's `start' does. */
 int
 plant_cmd_start(cmd_ctx *ctx, const char *which)
 {
 	const as_plant_desc *d = desc(ctx);
 	char err[600];
 	int lo = (int)ctx->ses.plant_sel, hi = lo + 1;
-	as_plant *p = as_plant_dup(ctx->ses.plant);
+	as_plant *p;
+	int n0 = plant_seq_count(ctx);
 	double t0 = as_plant_time(ctx->ses.plant);
 
-	if (p == NULL)
-		return ctx_error(ctx, "out of memory");
 	if (which != NULL && strcasecmp(which, "all") == 0) {
 		lo = 0;
 		hi = as_plant_desc_engines(d);
 	} else if (which != NULL) {
-		if ((lo = find_engine(ctx, which)) < 0) {
-			as_plant_free(p);
+		if ((lo = find_engine(ctx, which)) < 0)
 			return CMD_ERROR;
-		}
 		hi = lo + 1;
 	}
+	if ((p = as_plant_dup(ctx->ses.plant)) == NULL)
+		return ctx_error(ctx, "out of memory");
 	for (int i = lo; i < hi; i++)
-		if (as_plant_start(p, i, err, sizeof err) != 0) {
+		if (as_plant_seq_press(p, i, err, sizeof err) != 0) {
 			/* an exercise counts the refusal by the interlock that
 			 * made it (the engine as the button read it) */
 			exercise_start_attempt(ctx, as_plant_sim(p, i));
 			as_plant_free(p);
 			return ctx_error(ctx, "start refused: %s", err);
 		}
-	if (as_plant_run_outcome(p, err, sizeof err) != AS_OK) {
-		as_plant_free(p);
-		return ctx_error(ctx, "%s", err);
-	}
 	as_plant_free(ctx->ses.plant);
 	ctx->ses.plant = p;
 	d = as_plant_desc_of(p);
-	for (int i = lo; i < hi && !ctx->io.quiet; i++) {
-		const as_metrics *m = as_sim_metrics(as_plant_sim(p, i));
-		ctx_printf(ctx, "%-4s %s at %.3f s: %s; air used %.3f kg\n",
-		           as_plant_desc_engine(d, i)->name,
-		           m->success ? "success" : "failure", m->t_end_s, m->reason,
-		           m->air_used_kg);
-	}
-	plant_fault_news(ctx, t0);
-	return CMD_OK;
-}
-
-/* `run TIME' with a plant: the whole plant on its one clock for that
- * long (engines running on or at rest, compressors charging); `run'
- * alone: to every outcome of the engines started. */
-int
-plant_cmd_run(cmd_ctx *ctx, int argc, char **argv)
-{
-	char text[128] = "", err[600];
-	double secs, t0;
-	as_plant *p;
-	as_status st;
-
-	for (int i = 1; i < argc; i++) {
-		strncat(text, i > 1 ? " " : "", sizeof text - strlen(text) - 1);
-		strncat(text, argv[i], sizeof text - strlen(text) - 1);
-	}
-	if (argc > 1 && as_unit_parse(AS_QTY_TIME, "s", text, &secs, err,
-	                              sizeof err) != 0)
-		return ctx_error(ctx, "run %s: with a plant, run takes a time "
-		                 "(run 10 s) or nothing (to every outcome): %s",
-		                 text, err);
-	if (argc > 1 && !(secs > 0.0 && secs <= AS_RUN_MAX_S))
-		return ctx_error(ctx, "run %s: the time must be above 0 and at "
-		                 "most %g s", text, AS_RUN_MAX_S);
-	if ((p = as_plant_dup(ctx->ses.plant)) == NULL)
-		return ctx_error(ctx, "out of memory");
-	t0 = as_plant_time(p);
-	st = argc > 1 ? as_plant_run(p, secs, err, sizeof err) :
-	     as_plant_run_outcome(p, err, sizeof err);
-	if (st != AS_OK) {
-		as_plant_free(p);
-		return ctx_error(ctx, "%s", err);
-	}
-	as_plant_free(ctx->ses.plant);
-	ctx->ses.plant = p;
+	for (int i = lo; i < hi && !ctx->io.quiet; i++)
+		ctx_printf(ctx, "%-4s start button pressed at t = %.3f s\n",
+		           as_plant_desc_engine(d, i)->name, as_plant_time(p));
+	plant_seq_news(ctx, n0);
 	plant_fault_news(ctx, t0);
 	return CMD_OK;
 }

@@ -35,7 +35,7 @@ const cmd_entry cmd_start_entry = {
 	.flags = CMD_TRAINEE,
 	"start", NULL, "sequence", 0, 1, "[all | ENGINE]",
 	"press the start button (a fresh start); with a plant: all engines or "
-	"one, to the outcome", seq_start,
+	"one (run carries them)", seq_start,
 	cpl_args_start, NULL
 };
 const cmd_entry cmd_run_entry = {
@@ -386,6 +386,8 @@ seq_step(cmd_ctx *ctx, int argc, char **argv)
 	char err[256] = "";
 	int st;
 
+	if (ctx->ses.plant != NULL)
+		return plant_cmd_step(ctx, argc, argv);
 	if (argc > 1 && (st = seq_parse_amount(ctx, argc, argv, &kind,
 	                                       &amount)) != CMD_OK)
 		return st;

@@ -88,6 +88,11 @@ int plant_cmd_status(cmd_ctx *ctx);
 int plant_cmd_air(cmd_ctx *ctx);
 int plant_cmd_start(cmd_ctx *ctx, const char *which);
 int plant_cmd_run(cmd_ctx *ctx, int argc, char **argv);
+int plant_cmd_step(cmd_ctx *ctx, int argc, char **argv); /* cmd-plant-seq.c */
+/* What the plant's sequence made final since its n0-th event (each with
+ * its engine's name), and its outcome once it has ended; the count now. */
+void plant_seq_news(cmd_ctx *ctx, int n0);
+int plant_seq_count(const cmd_ctx *ctx);
 void plant_cpl_engines(cpl *c, const cmd_ctx *ctx, int all);
 /* The simulation the single-engine reading commands (report, expect)
  * address: the plant's chosen engine's while a plant is loaded, else the

@@ -41,12 +41,25 @@ typedef struct journal {
 	char dir[1024];           /* the script folder written last ("":
 	                             none, relative paths from the working
 	                             directory) */
+	/* a plant's events delivered since the last look (its engines'
+	 * and its PMS's, each named: journal_plant_event), owned */
+	as_event *pq;
+	int npq, capq;
 } journal;
 
 /* Before and after each command (cmd_execute): the command line, then the
  * events it caused and its status.  No-ops when not recording. */
 void journal_command(cmd_ctx *ctx, int argc, char **argv);
 void journal_after(cmd_ctx *ctx, int status);
+/* A plant's event, delivered once by the command that made it final
+ * (cmd-plant-seq.c, cmd-blackout.c): written at the journal's next look
+ * (in a replay, compared) as an event line, its text led by who (the
+ * engine's name or PMS), its time on the plant's (or the blackout's)
+ * clock.  A plant's engines are made afresh at each press and copied with
+ * every command, so the journal cannot follow their logs as it follows
+ * the single engine's.  No-op when not recording. */
+void journal_plant_event(cmd_ctx *ctx, const char *who, double t, int kind,
+                         const char *text);
 /* After a restore: the restored simulation's log so far is not new. */
 void journal_restored(cmd_ctx *ctx);
 /* Close the journal (ctx_free). */
