@@ -31,6 +31,8 @@ typedef struct pms_run {
 	double next;               /* plant time of the next staggered press
 	                              due (INFINITY: none) */
 	int opr[AS_PLANT_MAX_ENGINES];   /* pressed by the operator */
+	int whole;                 /* a plant of one run to its outcome at
+	                              once (plant_pms_seq.c) */
 	double tb;                 /* plant time at the blackout (0 for the
 	                              operator's: the plant's clock) */
 	double t_begin;            /* plant time the sequence began */

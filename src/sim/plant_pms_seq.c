@@ -241,6 +241,18 @@ as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 		         AS_RUN_MAX_S);
 		return -1;
 	}
+	if (!p->coupled && !b->blackout && !isfinite(t_goal) && !b->whole) {
+		/* a plant of one engine runs its start as the single engine
+		 * does, in one run to its outcome: cut at each interval, its
+		 * integrator's steps would move its figures in the last
+		 * digits, and a plant of one is today's start byte for byte */
+		b->whole = 1;
+		if (as_plant_run_outcome(p, err, errlen) != AS_OK)
+			return -1;
+		pms_harvest(b, 0);
+		settle(b, pms_decide(b));
+		return b->ended;
+	}
 	dt = p->d->sync;
 	if (b->next - p->t > T_EPS && b->next - p->t < dt)
 		dt = b->next - p->t;

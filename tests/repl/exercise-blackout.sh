@@ -37,7 +37,7 @@ PY
 
 # ---- the stuck valve: the good path waits for R2, then starts G3
 printf '%s\n' "exercise $A" "exercise results off" status air "run 30 s" air status \
-	"start G3" "engine G3" report "exercise end" >a-good.air
+	"start G3" run "engine G3" report "exercise end" >a-good.air
 "$airstart" -q -f a-good.air >a-good 2>&1 || bad "stuck valve, good path: $(cat a-good)"
 grep -q '^receiver R1 .* isolated$' a-good || bad "air does not show R1 isolated"
 grep -q '^outcome  *success$' a-good || bad "G3 did not run: $(grep '^outcome\|^reason' a-good)"
@@ -46,7 +46,7 @@ near "$(score a-good)" "$(python3 -c "print(100 - 0.2 * $s)")" "stuck valve, goo
 grep -q '; passed (pass mark 70 points)$' a-good || bad "good path not passed: $(grep '^score' a-good)"
 # bad: G3 pressed at once on R2 drawn down: it stalls
 # (too few run all the while: from the begin to the `t =' after it)
-printf '%s\n' "exercise $A" "exercise results off" status "start G3" status "engine G3" report \
+printf '%s\n' "exercise $A" "exercise results off" status "start G3" run status "engine G3" report \
 	"exercise end" >a-bad.air
 "$airstart" -q -f a-bad.air >a-bad 2>&1 || bad "stuck valve, bad path: $(cat a-bad)"
 grep -q '^outcome  *failure$' a-bad || bad "G3 at once did not fail: $(grep '^outcome\|^reason' a-bad)"
@@ -62,14 +62,14 @@ python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 50 else 1)" "${sc:-10
 # restored, the same command scores the same
 "$airstart" -q -c "exercise $A; exercise results off; run 30 s; snapshot a; snapshot save a $tmp/x.snap" \
 	>/dev/null 2>&1 || bad "snapshot save in the exercise"
-"$airstart" -q -c "snapshot load $tmp/x.snap z; restore z; start G3; exercise end" >a-snap 2>&1 ||
+"$airstart" -q -c "snapshot load $tmp/x.snap z; restore z; start G3; run; exercise end" >a-snap 2>&1 ||
 	bad "restored: $(cat a-snap)"
-"$airstart" -q -c "exercise $A; exercise results off; run 30 s; start G3; exercise end" >a-nosnap 2>&1
+"$airstart" -q -c "exercise $A; exercise results off; run 30 s; start G3; run; exercise end" >a-nosnap 2>&1
 [ -n "$(score a-snap)" ] && [ "$(score a-snap)" = "$(score a-nosnap)" ] ||
 	bad "restored from a file: score $(score a-snap), in one session $(score a-nosnap)"
 
 # ---- the failed set: the good path takes G3 at once
-printf '%s\n' "exercise $B" "exercise results off" status air status "start G3" \
+printf '%s\n' "exercise $B" "exercise results off" status air status "start G3" run \
 	"engine G3" report "exercise end" >b-good.air
 "$airstart" -q -f b-good.air >b-good 2>&1 || bad "failed set, good path: $(cat b-good)"
 grep -q '^G2  *genset  *FAILED ' b-good || bad "G2 did not fail in the blackout: $(grep '^G2 ' b-good)"
@@ -77,7 +77,7 @@ grep -q '^outcome  *success$' b-good || bad "G3 did not run: $(grep '^outcome\|^
 s=$(secs b-good)
 near "$(score b-good)" "$(python3 -c "print(100 - 0.2 * $s)")" "failed set, good path ($s s short of 2)"
 # bad: G2 pressed again first (refused: 10 points), then G3
-printf '%s\n' "exercise $B" "exercise results off" status "start G2" status "start G3" \
+printf '%s\n' "exercise $B" "exercise results off" status "start G2" status "start G3" run \
 	"engine G3" report "exercise end" >b-retry.air
 "$airstart" -q -k -f b-retry.air >b-retry 2>&1
 grep -q 'start refused: G2: ' b-retry || bad "G2's retry not refused: $(cat b-retry)"
@@ -86,7 +86,7 @@ grep -q '^  starts refused by an interlock: 1 x 10 points = 10.0 points' b-retry
 s=$(secs b-retry)
 near "$(score b-retry)" "$(python3 -c "print(100 - 10 - 0.2 * $s)")" "failed set, G2 again"
 # bad: the blackout again: G1 tripped, G2 fails twice more, G3 on what is left
-"$airstart" -q -k -c "exercise $B; exercise results off; blackout; start G3; exercise end" >b-bb 2>&1
+"$airstart" -q -k -c "exercise $B; exercise results off; blackout; start G3; run; exercise end" >b-bb 2>&1
 grep -q '^  running >= 2 engines at the end: 1 x 40 points' b-bb || bad "second blackout: $(grep '^  running' b-bb)"
 grep -q '^  starts that failed: [2-9] x 15 points' b-bb || bad "second blackout: $(grep 'failed' b-bb)"
 grep -q '; not passed (pass mark 70 points)$' b-bb || bad "second blackout passed: $(grep '^score' b-bb)"

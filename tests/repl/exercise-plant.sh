@@ -32,7 +32,7 @@ exercise begin
 EOT
 
 # ---- the good path: G1, then G2
-"$airstart" -q -c "exercise ex/two.air; start G1; status; start G2; engine G2; report; air; score" >good 2>&1 ||
+"$airstart" -q -c "exercise ex/two.air; start G1; run; status; start G2; run; engine G2; report; air; score" >good 2>&1 ||
 	bad "good path: $(cat good)"
 grep -q '^  plant: ex/../plants/g4.ini$' good || bad "briefing: no plant line: $(head -3 good)"
 t1=$(grep '^t = ' good | head -1 | awk '{print $3}')
@@ -54,7 +54,7 @@ grep -q '^  running >= 2 engines at the end: 1 x 30 points = 30.0 points (last s
 	bad "one set: $(grep '^  running' one)"
 sc=$(sed -n 's/^score: \([0-9.]*\) points.*/\1/p' one)
 python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 70 else 1)" "${sc:-100}" || bad "one set scores $sc"
-"$airstart" -q -c "exercise ex/two.air; start all; exercise end" >all 2>&1 || bad "all four: $(cat all)"
+"$airstart" -q -c "exercise ex/two.air; start all; run; exercise end" >all 2>&1 || bad "all four: $(cat all)"
 grep -q '^  receivers >= 26 bar at the end: 1 x 20 points = 20.0 points' all ||
 	bad "all four: $(grep '^  receivers' all)"
 sa=$(sed -n 's/^score: \([0-9.]*\) points.*/\1/p' all)
@@ -67,7 +67,7 @@ python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) <= float(sys.argv[2]) -
 # ---- a start the plant refuses counts under its interlock; a failed
 # start costs its points (a stall from a receiver drawn down: the first
 # engine drains 0.5 m3 receivers isolated from the rest)
-"$airstart" -q -k -c "exercise ex/two.air; start G1; start G1; score" >ref 2>&1
+"$airstart" -q -k -c "exercise ex/two.air; start G1; run; start G1; score" >ref 2>&1
 grep -q "start refused: G1: start refused by the turning interlock" ref || bad "no refusal: $(cat ref)"
 grep -q '^  starts refused by an interlock: 1 x 10 points = 10.0 points (turning 1)$' ref ||
 	bad "refusal not scored: $(grep refused ref)"
@@ -78,7 +78,7 @@ exercise penalty failed 15
 exercise results off
 exercise begin
 ' >ex/f.air
-"$airstart" -q -c "exercise ex/f.air; start G1; start G2; report; engine G2; report; score" >fl 2>&1 || bad "failed start: $(cat fl)"
+"$airstart" -q -c "exercise ex/f.air; start G1; run; start G2; run; report; engine G2; report; score" >fl 2>&1 || bad "failed start: $(cat fl)"
 n=$(grep -c '^outcome  *failure$' fl)
 [ "$n" -ge 1 ] || bad "no start failed from 0.25 m3 at 16 bar: $(grep '^outcome' fl)"
 grep -q "^  failed starts: 15 points each$" fl || bad "briefing: $(head -8 fl)"

@@ -14,8 +14,8 @@ bad() { echo "$*"; fail=1; }
 G=$top/scenarios/plants/gensets-4.ini
 
 # the outcomes without a fault, then with G2 misfiring
-"$airstart" -c "plant $G; start all" </dev/null >"$tmp/ok" 2>&1 || bad "start all: $(cat "$tmp/ok")"
-"$airstart" -c "plant $G; inject misfire 3 engine G2; faults; start all; faults" </dev/null >"$tmp/g2" 2>&1 || bad "inject engine G2: $(cat "$tmp/g2")"
+"$airstart" -c "plant $G; start all; run" </dev/null >"$tmp/ok" 2>&1 || bad "start all: $(cat "$tmp/ok")"
+"$airstart" -c "plant $G; inject misfire 3 engine G2; faults; start all; run; faults" </dev/null >"$tmp/g2" 2>&1 || bad "inject engine G2: $(cat "$tmp/g2")"
 grep -q '^G2: fault #1 prepared: misfire 3, from the start button, in every start of G2$' "$tmp/g2" || bad "confirmation: $(cat "$tmp/g2")"
 grep -q '^G2   #1   prepared   misfire 3 ' "$tmp/g2" || bad "faults before the start: $(cat "$tmp/g2")"
 grep -q '^G2   #1   active     misfire 3  *since 0.000 s' "$tmp/g2" || bad "faults after the start: $(cat "$tmp/g2")"
@@ -32,7 +32,7 @@ grep -q '^G4: fault #2 prepared: misfire 2, at 1 s' "$tmp/sel" || bad "engine be
 
 # the plant's own: an isolated receiver keeps its air, a failed compressor
 # does not run while the other does
-"$airstart" -c "plant $G; air; inject receiver R1 isolated; inject compressor C1 failed; start all; air; status; faults; clear all; faults" </dev/null >"$tmp/air" 2>&1 || bad "plant faults: $(cat "$tmp/air")"
+"$airstart" -c "plant $G; air; inject receiver R1 isolated; inject compressor C1 failed; start all; run; air; status; faults; clear all; faults" </dev/null >"$tmp/air" 2>&1 || bad "plant faults: $(cat "$tmp/air")"
 grep -q '^R1: fault #1: isolated, now (plant t = 0.000 s), until cleared$' "$tmp/air" || bad "isolated confirmation: $(cat "$tmp/air")"
 r1a=$(grep '^receiver R1 ' "$tmp/air" | head -1 | awk '{print $9}')
 r1b=$(grep '^receiver R1 ' "$tmp/air" | tail -1 | awk '{print $9}')
@@ -46,7 +46,7 @@ grep -q '^2 faults cleared$' "$tmp/air" || bad "clear all: $(cat "$tmp/air")"
 [ "$(tail -n 1 "$tmp/air")" = "no faults" ] || bad "faults after clear all: $(tail -n 1 "$tmp/air")"
 
 # the trainee's view: the gauges, not the causes
-"$airstart" -q -c "plant $G; inject receiver R1 isolated; inject compressor C1 failed; view trainee; start all; air; status; faults" </dev/null >"$tmp/tr" 2>&1 || bad "trainee: $(cat "$tmp/tr")"
+"$airstart" -q -c "plant $G; inject receiver R1 isolated; inject compressor C1 failed; view trainee; start all; run; air; status; faults" </dev/null >"$tmp/tr" 2>&1 || bad "trainee: $(cat "$tmp/tr")"
 grep -q 'isolated\|failed\|faults acting' "$tmp/tr" && bad "the trainee's view shows the causes: $(cat "$tmp/tr")"
 grep -q '^compressor C1 .* stopped  charges' "$tmp/tr" || bad "trainee's C1: $(cat "$tmp/tr")"
 grep -q '^2 faults of the plant hidden' "$tmp/tr" || bad "trainee's faults: $(cat "$tmp/tr")"

@@ -11,7 +11,7 @@ fail=0
 bad() { echo "$*"; fail=1; }
 G=$top/scenarios/plants/gensets-4.ini
 
-"$airstart" -c "plant $G; engine G3; start all; run 20 s; reset; air; status; start all" \
+"$airstart" -c "plant $G; engine G3; start all; run 20 s; reset; air; status; start all; run" \
 	</dev/null >"$tmp/out" 2>&1 || bad "reset with a plant: $(cat "$tmp/out")"
 grep -q "^reset: " "$tmp/out" || bad "no reset line: $(cat "$tmp/out")"
 after=$(sed -n '/^reset:/,$p' "$tmp/out")

@@ -1,8 +1,8 @@
 #!/bin/sh
 # plant.sh - the plant from the REPL: `plant FILE' loads a shipped plant,
 # `status' prints a line per engine beginning with its name (and today's
-# line without a plant), `start all' / `start NAME' run the engines on one
-# clock, `engine NAME' chooses one, `air' shows receivers and compressors,
+# line without a plant), `start all' / `start NAME' press and `run' carries
+# the engines on one clock, `engine NAME' chooses one, `air' shows receivers and compressors,
 # errors name what is allowed, and a snapshot file carries the plant.
 top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-plant.XXXXXX") || exit 1
@@ -19,13 +19,13 @@ done
 "$airstart" -q -c "status" </dev/null >"$tmp/one" 2>&1
 grep -q "^G1 " "$tmp/one" && bad "status without a plant speaks of engines: $(cat "$tmp/one")"
 
-"$airstart" -c "plant $G; start all; status; air" </dev/null >"$tmp/all" 2>&1 || bad "start all: $(cat "$tmp/all")"
+"$airstart" -c "plant $G; start all; run; status; air" </dev/null >"$tmp/all" 2>&1 || bad "start all: $(cat "$tmp/all")"
 [ "$(grep -c '^G[1-4]  *success at' "$tmp/all")" -eq 4 ] || bad "start all: not four successes: $(cat "$tmp/all")"
 [ "$(grep -c '^G[1-4]  *genset  *RUNNING' "$tmp/all")" -eq 4 ] || bad "status after start all: $(cat "$tmp/all")"
 grep -q '^receiver R1 .* bar' "$tmp/all" || bad "air shows no receiver: $(cat "$tmp/all")"
 grep -q '^compressor C1 .*m3/h.*running' "$tmp/all" || bad "air shows no running compressor: $(cat "$tmp/all")"
 
-"$airstart" -c "plant $F; engine P2; start; status" </dev/null >"$tmp/p2" 2>&1 || bad "engine P2; start: $(cat "$tmp/p2")"
+"$airstart" -c "plant $F; engine P2; start; run; status" </dev/null >"$tmp/p2" 2>&1 || bad "engine P2; start: $(cat "$tmp/p2")"
 grep -q '^P2  *success' "$tmp/p2" || bad "start of the chosen engine: $(cat "$tmp/p2")"
 grep -q '^P2  *prop-clutched  *RUNNING.*\*$' "$tmp/p2" || bad "the chosen engine not marked: $(cat "$tmp/p2")"
 grep -q '^G1  *genset  *READY' "$tmp/p2" || bad "another engine started: $(cat "$tmp/p2")"
@@ -40,13 +40,13 @@ grep -q "bad.ini:2: unknown key 'volum' in \[receiver R1\]; did you mean 'volume
 
 # run TIME: the plant's clock goes on, the compressors charge (2 x 60 m3/h
 # of free air at 1.2 kg/m3 for 60 s: 2.4 kg into the two receivers)
-"$airstart" -q -c "plant $G; start all; status; air; run 60 s; air; status; run 2 rev" </dev/null >"$tmp/run" 2>&1 && bad "run 2 rev with a plant passed"
+"$airstart" -q -c "plant $G; start all; run; status; air; run 60 s; air; status; run 2 furlongs" </dev/null >"$tmp/run" 2>&1 && bad "run 2 furlongs with a plant passed"
 before=$(grep '^receiver' "$tmp/run" | head -2 | awk '{s += $9} END {print s}')
 after=$(grep '^receiver' "$tmp/run" | tail -2 | awk '{s += $9} END {print s}')
 python3 -c "import sys; d=float(sys.argv[2])-float(sys.argv[1]); sys.exit(0 if abs(d-2.4)<0.02 else 1)" "$before" "$after" || bad "60 s of two compressors added $before -> $after kg, not 2.4 kg"
 t1=$(grep '^t = ' "$tmp/run" | head -1 | awk '{print $3}'); t2=$(grep '^t = ' "$tmp/run" | tail -1 | awk '{print $3}')
 python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[2]) - float(sys.argv[1]) - 60) < 1e-6 else 1)" "$t1" "$t2" || bad "the plant's clock: $t1 s, then $t2 s after run 60 s"
-grep -q 'with a plant, run takes a time' "$tmp/run" || bad "run 2 rev: $(tail -n 1 "$tmp/run")"
+grep -q 'with a plant, run takes a time' "$tmp/run" || bad "run 2 furlongs: $(tail -n 1 "$tmp/run")"
 
 # a plant of one engine is the single start: the same report, byte for byte
 cat >"$tmp/one.ini" <<EOT
@@ -60,12 +60,12 @@ role = genset
 draws = R1
 EOT
 "$airstart" -q -c "start; run; report" </dev/null >"$tmp/r1" 2>&1 || bad "the single start: $(cat "$tmp/r1")"
-"$airstart" -q -c "plant $tmp/one.ini; start; report" </dev/null >"$tmp/r2" 2>&1 || bad "the plant of one: $(cat "$tmp/r2")"
+"$airstart" -q -c "plant $tmp/one.ini; start; run; report" </dev/null >"$tmp/r2" 2>&1 || bad "the plant of one: $(cat "$tmp/r2")"
 cmp -s "$tmp/r1" "$tmp/r2" || bad "a plant of one engine reports otherwise: $(diff "$tmp/r1" "$tmp/r2" | head -5)"
 grep -q '^outcome  *success' "$tmp/r2" || bad "no report of the plant's start: $(cat "$tmp/r2")"
 # report and expect address the chosen engine
-"$airstart" -q -c "plant $F; engine G2; start; expect outcome == success; report" </dev/null >"$tmp/x" 2>&1 || bad "expect on the chosen engine: $(cat "$tmp/x")"
-"$airstart" -q -c "plant $F; engine G2; start; engine P1; expect outcome == success" </dev/null >"$tmp/y" 2>&1 && bad "expect on an engine not started passed"
+"$airstart" -q -c "plant $F; engine G2; start; run; expect outcome == success; report" </dev/null >"$tmp/x" 2>&1 || bad "expect on the chosen engine: $(cat "$tmp/x")"
+"$airstart" -q -c "plant $F; engine G2; start; run; engine P1; expect outcome == success" </dev/null >"$tmp/y" 2>&1 && bad "expect on an engine not started passed"
 
 # a snapshot file carries the plant and the engine chosen
 "$airstart" -q -c "plant $G; engine G3; snapshot a; snapshot save a $tmp/p.snap" </dev/null >"$tmp/s0" 2>&1 || bad "snapshot save: $(cat "$tmp/s0")"
@@ -73,8 +73,8 @@ grep -q '^outcome  *success' "$tmp/r2" || bad "no report of the plant's start: $
 grep -q '^G3  *genset .*\*$' "$tmp/s1" || bad "restored plant lost the engine chosen: $(cat "$tmp/s1")"
 grep -q '^engine G3$' "$tmp/s1" || bad "engine after restore: $(cat "$tmp/s1")"
 # and the running plant: restored from the file it goes on as it was
-"$airstart" -q -c "plant $G; start G1; snapshot a; snapshot save a $tmp/q.snap; start G2; status; air" </dev/null >"$tmp/q0" 2>&1 || bad "the session: $(cat "$tmp/q0")"
-"$airstart" -q -c "snapshot load $tmp/q.snap z; restore z; start G2; status; air" </dev/null >"$tmp/q1" 2>&1 || bad "from the file: $(cat "$tmp/q1")"
+"$airstart" -q -c "plant $G; start G1; run; snapshot a; snapshot save a $tmp/q.snap; start G2; run; status; air" </dev/null >"$tmp/q0" 2>&1 || bad "the session: $(cat "$tmp/q0")"
+"$airstart" -q -c "snapshot load $tmp/q.snap z; restore z; start G2; run; status; air" </dev/null >"$tmp/q1" 2>&1 || bad "from the file: $(cat "$tmp/q1")"
 cmp -s "$tmp/q0" "$tmp/q1" || bad "the plant restored from a file goes on otherwise: $(diff "$tmp/q0" "$tmp/q1" | head -6)"
 grep -q '^G1  *genset  *RUNNING' "$tmp/q1" || bad "the restored plant lost G1's start: $(cat "$tmp/q1")"
 exit $fail

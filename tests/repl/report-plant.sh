@@ -23,15 +23,15 @@ fail=0
 bad() { echo "$*"; fail=1; }
 
 # ---- the ferry: two engines started of five, on their receivers
-s="plant $F; engine G2; start; start P1; report --html p.html"
+s="plant $F; engine G2; start; run; start P1; run; report --html p.html"
 "$airstart" -q -c "$s" >out 2>err || { echo "$s:"; cat err; exit 1; }
 python3 "$check" p.html >plots || { echo "p.html:"; cat plots; exit 1; }
 engines=$(grep '^\[engine ' "$F" | sed 's/^\[engine \(.*\)\]$/\1/')
 for e in $engines; do
-	"$airstart" -q -c "plant $F; engine G2; start; start P1; engine $e; report" \
+	"$airstart" -q -c "plant $F; engine G2; start; run; start P1; run; engine $e; report" \
 		>"r.$e" 2>&1 || bad "report of $e: $(cat "r.$e")"
 done
-"$airstart" -q -c "plant $F; engine G2; start; start P1; air" >air 2>&1 ||
+"$airstart" -q -c "plant $F; engine G2; start; run; start P1; run; air" >air 2>&1 ||
 	bad "air: $(cat air)"
 python3 - p.html air "$F" $engines <<'PY' || fail=1
 import html, re, sys
@@ -123,10 +123,10 @@ grep -q "report --html: nothing has run in this session yet" err || bad "nothing
 [ -e n.html ] && bad "n.html written with nothing started"
 
 # ---- report and report --csv say which engine
-"$airstart" -q -c "plant $F; engine G2; start; report" >out 2>&1 || bad "report: $(cat out)"
+"$airstart" -q -c "plant $F; engine G2; start; run; report" >out 2>&1 || bad "report: $(cat out)"
 [ "$(head -n 1 out)" = "engine G2 of plant ferry ('engine NAME' chooses another)" ] ||
 	bad "report's first line: $(head -n 1 out)"
-"$airstart" -q -c "plant $F; engine G2; start; report --csv" >out 2>&1 || bad "report --csv: $(cat out)"
+"$airstart" -q -c "plant $F; engine G2; start; run; report --csv" >out 2>&1 || bad "report --csv: $(cat out)"
 head -n 1 out | grep -q '^engine,outcome,' || bad "report --csv header: $(head -n 1 out)"
 sed -n 2p out | grep -q '^G2,success,' || bad "report --csv row: $(sed -n 2p out)"
 [ "$(wc -l <out)" -eq 2 ] || bad "report --csv: $(wc -l <out) lines"
@@ -142,6 +142,7 @@ exercise results off
 exercise begin
 start G1
 start G2
+run
 exercise end
 report --html x.html
 EOT
