@@ -4,7 +4,9 @@
  * with the engines' names, the outcome, and with --table the recoveries
  * in a row the receivers as filled allow, compressors off and running.
  * The figures go to `expect' as blackout.* answers; --csv writes them as
- * one table (cmd-blackout-csv.c).
+ * one table (cmd-blackout-csv.c).  --live begins it and returns: the
+ * plant's clock (`run', `step', the dashboard's) carries it, the same
+ * sequence (pms.h) the run to its end is.
  */
 #include "cli/cmd.h"
 
@@ -36,15 +38,22 @@ static const cmd_opt bk_opt_csv = {
 	        "output): a row per engine, or with --table a row per "
 	        "recovery",
 };
+static const cmd_opt bk_opt_live = {
+	.name = "--live", .kind = CMD_OPT_FLAG,
+	.help = "begin the blackout and return: run, step or the dashboard's "
+	        "clock carries the sequence, its events as they come, the "
+	        "outcome at its end",
+};
 static const cmd_opt *const bk_opts[] = {
-	&bk_opt_table, &bk_opt_max, &bk_opt_csv, NULL
+	&bk_opt_table, &bk_opt_max, &bk_opt_csv, &bk_opt_live, NULL
 };
 
 const cmd_entry cmd_blackout_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
 	"blackout", NULL, "plant", 0, -1, "[OPTION...]",
 	"the power management system's recovery from a blackout on the "
-	"plant ([pms]): events, the engines that run, the receivers after",
+	"plant ([pms]): events, the engines that run, the receivers after; "
+	"--live: run carries it",
 	bk_exec, NULL, bk_opts
 };
 
@@ -161,6 +170,36 @@ bk_once(cmd_ctx *ctx, const char *csv)
 	return st;
 }
 
+/* `blackout --live': the sequence begun on a copy of the session's
+ * plant, which becomes the session's; `run' carries it (cmd-plant-seq.c
+ * prints its events and, at its end, this command's outcome). */
+static int
+bk_live(cmd_ctx *ctx)
+{
+	const as_plant_desc *d = as_plant_desc_of(ctx->ses.plant);
+	as_plant *p = as_plant_dup(ctx->ses.plant);
+	char err[600];
+	int n0 = plant_seq_count(ctx);
+
+	if (p == NULL)
+		return ctx_error(ctx, "out of memory");
+	if (as_plant_seq_kind_of(p) == AS_PLANT_SEQ_OPERATOR)
+		n0 = 0;     /* the operator's starts are superseded */
+	if (as_plant_blackout_begin(p, as_plant_desc_pms(d), err,
+	                            sizeof err) != 0) {
+		as_plant_free(p);
+		return ctx_error(ctx, "%s", err);
+	}
+	as_plant_free(ctx->ses.plant);
+	ctx->ses.plant = p;
+	if (!ctx->io.quiet)
+		ctx_printf(ctx, "blackout at t = %.3f s: the power management "
+		           "system's sequence begins (run carries it)\n",
+		           as_plant_time(p));
+	plant_seq_news(ctx, n0);
+	return CMD_OK;
+}
+
 static void
 print_cell(cmd_ctx *ctx, const as_pms_table *t, int n)
 {
@@ -231,7 +270,7 @@ bk_exec(cmd_ctx *ctx, int argc, char **argv)
 {
 	const char *csv = NULL;
 	long max = 20;
-	int table = 0, max_given = 0;
+	int table = 0, max_given = 0, live = 0;
 
 	for (int i = 1; i < argc; i++) {
 		cmd_optval v;
@@ -246,6 +285,8 @@ bk_exec(cmd_ctx *ctx, int argc, char **argv)
 			table = 1;
 		else if (v.opt == &bk_opt_max)
 			max = v.n, max_given = 1;
+		else if (v.opt == &bk_opt_live)
+			live = 1;
 		else
 			csv = v.text;
 	}
@@ -254,5 +295,11 @@ bk_exec(cmd_ctx *ctx, int argc, char **argv)
 		                 "first (scenarios/plants/gensets-4.ini)");
 	if (max_given && !table)
 		return ctx_error(ctx, "blackout: --max belongs to --table");
+	if (live && (table || csv != NULL))
+		return ctx_error(ctx, "blackout: --live begins one blackout and "
+		                 "returns; --table and --csv answer at once "
+		                 "(without --live)");
+	if (live)
+		return bk_live(ctx);
 	return table ? bk_table(ctx, max, csv) : bk_once(ctx, csv);
 }
