@@ -78,9 +78,9 @@ plant_seq_news(cmd_ctx *ctx, int n0)
 		return;
 	as_plant_seq_end(p, &o);
 	if (kind == AS_PLANT_SEQ_BLACKOUT) {
+		/* the blackout's answer, as `blackout' prints it quiet or not */
 		bk_store_outcome(ctx, &o);
-		if (!ctx->io.quiet)
-			bk_print_outcome(ctx, as_plant_desc_of(p), &o);
+		bk_print_outcome(ctx, as_plant_desc_of(p), &o);
 	} else if (!ctx->io.quiet) {
 		operator_outcome(ctx, p, &o);
 	}

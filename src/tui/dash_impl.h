@@ -140,6 +140,8 @@ int dash_key(dash *d, int ch);
 /* Run one command line through the REPL's parser and dispatcher, its
  * output captured into the message area; its status (CMD_OK...). */
 int dash_command(dash *d, const char *line);
+/* A command's output text (cut up in place) into the pane's lines. */
+void dash_capture(dash *d, char *text);
 
 /* dash_replay.c: one frame of the playback (dt wall seconds); the j key
  * (to the next event, paused); the keys it takes (nonzero) before the

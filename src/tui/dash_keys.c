@@ -16,7 +16,7 @@
 #include "cli/script.h"
 #include "tui/instructor.h"
 
-static void
+void
 dash_capture(dash *d, char *text)
 {
 	char *line, *save = NULL;

@@ -6,7 +6,9 @@
  * session's `engine NAME', so the REPL and the panel name the same one)
  * and opens today's full panel on it, fed from the plant's engine.  The
  * clock is the REPL's `run TIME' on the plant, a command a frame, as the
- * single view's is `run until T'.  Every figure is read from the engine
+ * single view's is `run until T'; s and b are the REPL's `start' and
+ * `blackout --live', so the clock brings a start or a blackout on as it
+ * goes, and the journal records every key.  Every figure is read from the engine
  * library each frame through the view layer (view/plant_snap.h); the
  * view keeps no copy of a fact.
  */
@@ -15,10 +17,12 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "airstart/plant.h"
 #include "cli/cmd.h"
+#include "cli/script.h"
 #include "cli/share.h"
 #include "tui/draw.h"
 #include "view/estimate.h"
@@ -112,41 +116,50 @@ plant_view_snapshot(dash *d)
 	d->title = d->pl_title;
 }
 
+/* The plant's clock, a frame: the REPL's `run TIME' on the plant
+ * (journaled, so a replay repeats it), which carries the starts and a
+ * blackout under way (pms.h).  Their events are the rows' to show; what
+ * else the run says (the outcome once every start has ended, a plant
+ * fault taking effect) comes up in the pane, as a command's answer. */
 int
 plant_view_run(dash *d, double dt)
 {
-	char t[40], w0[] = "run", w2[] = "s";
-	char *av[] = { w0, t, w2, NULL };
+	cmd_ctx *ctx = d->ctx;
+	char line[64], *buf = NULL;
+	int st, pane = ctx->io.event_pane;
 
-	snprintf(t, sizeof t, "%.9g", dt);
-	return dash_clock_cmd(d, 3, av);
+	snprintf(line, sizeof line, "run %.9g s", dt);
+	ctx->io.event_pane = 1;
+	st = script_run_captured(ctx, line, &buf);
+	ctx->io.event_pane = pane;
+	if (buf != NULL && buf[0] != '\0') {
+		dash_capture(d, buf);
+		if (st != CMD_OK || d->nout == 1) {
+			dash_message(d, st != CMD_OK, "%s", d->out[d->nout - 1]);
+			d->nout = 0;
+		} else {
+			dash_message(d, 0, "the plant's starts have ended: %d lines "
+			             "above", d->nout);
+		}
+	} else if (st != CMD_OK) {
+		dash_message(d, 1, "%s: failed", line);
+	}
+	free(buf);
+	return st;
 }
 
-/* The chosen engine's start button on the plant, in real time: the
- * REPL's `start NAME' runs to the outcome at once, the panel lets the
- * clock bring it.  The plant changes only when the engine takes it. */
+/* The chosen engine's start button: the REPL's `start' (journaled), which
+ * presses it; the clock then carries the start, as the REPL's `run'. */
 int
 plant_view_start(dash *d)
 {
-	cmd_ctx *ctx = d->ctx;
-	as_plant *p;
-	char err[400];
-
-	if (d->remote != NULL)       /* the instructor's session decides */
-		return dash_command(d, "start") == CMD_OK ? 0 : -1;
-	if ((p = as_plant_dup(ctx->ses.plant)) == NULL) {
-		dash_message(d, 1, "out of memory");
+	if (dash_command(d, "start") != CMD_OK)
 		return -1;
-	}
-	if (as_plant_start(p, pv_sel(d), err, sizeof err) != 0) {
-		as_plant_free(p);
-		dash_message(d, 1, "start refused: %s", err);
-		return -1;
-	}
-	as_plant_free(ctx->ses.plant);
-	ctx->ses.plant = p;
-	dash_message(d, 0, "%s: start button pressed",
-	             as_plant_desc_engine(pv_desc(d), pv_sel(d))->name);
+	/* the REPL's line (said unless -q) names the engine: so does the
+	 * message line, either way */
+	if (d->remote == NULL && d->nout == 0)
+		dash_message(d, 0, "%s: start button pressed",
+		             as_plant_desc_engine(pv_desc(d), pv_sel(d))->name);
 	return 0;
 }
 
@@ -191,8 +204,9 @@ plant_view_key(dash *d, int ch)
 		             d->pl.eng[i].name);
 		return 1;
 	case 'b':
-		/* the power management's sequence: the REPL's command */
-		dash_command(d, "blackout");
+		/* the power management's sequence begun (the REPL's command,
+		 * journaled); the clock unfolds it at the view's speed */
+		dash_command(d, "blackout --live");
 		return 1;
 	case 'f': case 'k': case 'n': case '.': case 'o':
 		dash_message(d, 1, "%c: the single engine's key, not yet the "

@@ -6,7 +6,9 @@
 # the plant's clock; the clock runs the plant (a start pressed with s
 # goes on in real time, 10x too); a digit opens that engine's full panel,
 # which follows the plant's engine, v goes back with the engine chosen
-# the session's (`engine'); b runs `blackout' through the command table;
+# the session's (`engine'); b begins `blackout --live' through the command
+# table and the clock unfolds it (the sets cranking on the rows before the
+# outcome, at 1x and 10x);
 # ferry's five engines fit 80x24; a plant of sixteen says how many rows
 # are hidden at 80x24 and scrolls to the last, and shows all at 120x40.
 # Usage: sh tests/tui/plant-view.sh BUILD/airstart
@@ -65,7 +67,7 @@ tui_check $r "plant view at 80x24: gensets-4's four engines, R1 R2 gauges in bar
 r=ok
 t0=$(clock pv)
 tmx send-keys -t pv s
-tui_wait pv 'G1: start button pressed' || r=fail
+tui_wait pv 'G1:? +start button pressed' || r=fail
 tui_wait pv '^> 1 G1 +genset +(CRANKING|PURGING|FUEL-ON|FIRING|RUNNING) ' 10 || r=fail
 tui_wait pv '^> 1 G1 +genset +[A-Z-]+ +[1-9][0-9]*\.[0-9] rpm' || r=fail
 row pv G2 | grep -q ' READY ' || { r=fail; say "G2 moved with G1"; }
@@ -107,6 +109,32 @@ tmx send-keys -t pv engine Enter
 tui_wait pv '^engine G4$' || r=fail
 tui_check $r "Down chooses G4 (the REPL's engine says G4); b runs blackout; + to 10x"
 tmx kill-session -t pv 2>/dev/null
+
+# 4b. b begins the blackout and the clock unfolds it at the view's speed:
+# the standby sets crank on the rows before the outcome comes up in the
+# pane (1x), and at 10x the same outcome comes ten times sooner
+r=ok
+plant bk 80 24 "$G" || r=fail
+tmx send-keys -t bk b
+tui_wait bk '^> 1 G1 +genset +(CRANKING|PURGING) ' 10 || { r=fail; say "no G1 cranking after b"; }
+tui_cap bk >"$tui_home/bk.early"
+grep -q 'standby engines running' "$tui_home/bk.early" &&
+	{ r=fail; say "the outcome came with the key, not with the clock"; }
+grep -qE '^  4 G4 +genset +(CRANKING|PURGING) ' "$tui_home/bk.early" || { r=fail; say "G4 not cranking with G1"; }
+tui_wait bk '4 of 4 standby engines running \(4 needed: recovered\)' 20 || { r=fail; say "no outcome at 1x"; }
+tb=$(clock bk)
+later 6 "$tb" 0 || { r=fail; say "the outcome before the sets could run: t $tb s"; }
+tui_check $r "b begins the blackout: the four sets crank on the rows, the outcome follows on the clock (1x)"
+tmx kill-session -t bk 2>/dev/null
+r=ok
+plant bt 80 24 "$G" || r=fail
+tmx send-keys -t bt + + +
+tui_wait bt '^ t [0-9.]+ s \| 10x' || r=fail
+tmx send-keys -t bt b
+tui_wait bt '^> 1 G1 +genset +(CRANKING|PURGING|FUEL ON|FIRING) ' 5 || { r=fail; say "no G1 under way at 10x"; }
+tui_wait bt '4 of 4 standby engines running' 5 || { r=fail; say "no outcome within 5 s at 10x"; }
+tui_check $r "at 10x the blackout unfolds and ends within seconds of the wall clock"
+tmx kill-session -t bt 2>/dev/null
 
 # 5. ferry: five engines at 80x24, the propulsion engines' role named
 r=ok
@@ -189,7 +217,8 @@ tui_check $r "the trainee's view follows the plant: G2's panel without its misfi
 
 # 8. a terminal joined to a shared session follows the instructor's
 # plant: the plant view from the frames, 2 chooses G2 in the session (the
-# instructor's `engine' says so) and opens its panel, s starts it there
+# instructor's `engine' says so) and opens its panel, s presses its
+# button there and the instructor's `run' carries the start
 r=ok
 sock=$tui_home/share/s.sock       # share makes its folder, private
 tui_open sh 100 30 "$airstart -q" || r=fail
@@ -208,6 +237,10 @@ tui_cap sh:1 | tail -n 1 | grep -q 'TRAINEE' || r=fail
 tmx send-keys -t sh:1 2
 tui_wait sh:1 '^ AIRSTART G2 genset \(c26-33l9\) +onoff +READY' || r=fail
 tmx send-keys -t sh:1 s
+# the press is the session's; the instructor's clock (here its `run')
+# carries it, as a single engine's start
+tui_wait sh:1 '^ AIRSTART G2 genset \(c26-33l9\) +onoff +(CRANKING|PURGING)' 20 || r=fail
+tmx send-keys -t sh:0 run Enter
 tui_wait sh:1 '^ AIRSTART G2 genset \(c26-33l9\) +onoff +RUNNING' 20 || r=fail
 tmx send-keys -t sh:1 v
 tui_wait sh:1 '^> 2 G2 +genset +RUNNING ' || r=fail
