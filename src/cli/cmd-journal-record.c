@@ -66,6 +66,8 @@ jr_sim_t(const cmd_ctx *ctx)
 {
 	as_sample smp;
 
+	if (ctx->ses.plant != NULL)     /* the plant's one clock */
+		return as_plant_time(ctx->ses.plant);
 	if (ctx->ses.sim == NULL)
 		return 0.0;
 	as_sim_sample(ctx->ses.sim, &smp);
@@ -81,7 +83,7 @@ jr_write_event(cmd_ctx *ctx, void *ud, const as_event *e)
 	jr_escape(e->text, text, sizeof text);
 	jr_line(j, "event\t%.3f\t%d\t%.17g\t%s\t%s\n",
 	        wall_now() - j->wall0, jr_start_number(ctx), e->t,
-	        as_event_name(e->kind), text);
+	        jr_kind_name(e), text);
 }
 
 static void

@@ -40,8 +40,7 @@ rp_compare(cmd_ctx *ctx, void *ud, const as_event *e)
 	if (r->mismatch)
 		return;
 	jr_escape(e->text, esc, sizeof esc);
-	snprintf(got, sizeof got, "%.17g %s %s", e->t, as_event_name(e->kind),
-	         esc);
+	snprintf(got, sizeof got, "%.17g %s %s", e->t, jr_kind_name(e), esc);
 	if (!rp_next(r) || strncmp(r->buf, "event\t", 6) != 0 ||
 	    !rp_field(r->buf, 3, t, sizeof t, 0) ||
 	    !rp_field(r->buf, 4, kind, sizeof kind, 0) ||

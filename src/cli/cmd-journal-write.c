@@ -113,6 +113,14 @@ jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)
 		fn(ctx, ud, as_sim_event_at(ctx->ses.sim, j->events_written));
 }
 
+/* An event's kind as the journal writes it: the PMS's own decisions
+ * (journal_plant_event with kind -1) are "pms". */
+const char *
+jr_kind_name(const as_event *e)
+{
+	return (int)e->kind < 0 ? "pms" : as_event_name(e->kind);
+}
+
 /* The plant's events delivered since the last look, then forgotten. */
 static void
 jr_plant_events(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud)

@@ -43,6 +43,7 @@ void jr_escape(const char *in, char *out, size_t len);
 typedef void (*jr_event_fn)(cmd_ctx *ctx, void *ud, const as_event *e);
 void jr_each_event(cmd_ctx *ctx, journal *j, jr_event_fn fn, void *ud);
 int jr_skipped_entry(const cmd_entry *ce);
+const char *jr_kind_name(const as_event *e);
 
 /* Replay: the journal's lines (all read at the start, so the pacing of
  * a replay in the dashboard can look ahead to the next command's time),

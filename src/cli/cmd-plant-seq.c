@@ -220,11 +220,13 @@ ps_exec(cmd_ctx *ctx, int argc, char **argv, int step)
 		return ctx_error(ctx, "run until %.17g s: the plant is at %.17g s; "
 		                 "give a later time (at most %g s on)", v, t0,
 		                 AS_RUN_MAX_S);
-	if (kind == PS_REVS && as_plant_seq_kind_of(ctx->ses.plant) ==
-	    AS_PLANT_SEQ_NONE) {
+	if (kind == PS_REVS) {
+		/* revolutions of an engine at rest that nothing will turn
+		 * would never come */
 		as_sample smp;
 		as_sim_sample(cmd_addressed_sim(ctx), &smp);
-		if (!(smp.speed > 0.0))
+		if (!(smp.speed > 0.0) && (smp.state == AS_SEQ_READY ||
+		    smp.state == AS_SEQ_FAILED || smp.state == AS_SEQ_STOPPED))
 			return ctx_error(ctx, "step: %s stands still; step N s "
 			                 "advances the plant's clock",
 			                 as_plant_desc_engine(as_plant_desc_of(

@@ -25,6 +25,39 @@ grep -q "^G1 " "$tmp/one" && bad "status without a plant speaks of engines: $(ca
 grep -q '^receiver R1 .* bar' "$tmp/all" || bad "air shows no receiver: $(cat "$tmp/all")"
 grep -q '^compressor C1 .*m3/h.*running' "$tmp/all" || bad "air shows no running compressor: $(cat "$tmp/all")"
 
+# start presses and returns at once, a line per press, the plant's clock
+# still; run carries the starts: the events with the engines' names in
+# time order, then, once every start has ended, the outcome lines and the
+# receivers after; run 2 s stops before the outcome, a bare run goes to
+# it, and a run with nothing under way is refused
+"$airstart" -c "plant $G; start all; status; run 2 s; status; run; run" </dev/null >"$tmp/live" 2>&1 && bad "run with nothing under way passed"
+sed -n '1,/^t = /p' "$tmp/live" >"$tmp/live1"
+[ "$(grep -c '^G[1-4]  *start button pressed at t = 0.000 s$' "$tmp/live1")" -eq 4 ] || bad "start all: not four presses: $(cat "$tmp/live1")"
+grep -q 'success\|failure\|running on its own' "$tmp/live1" && bad "start all ran to the outcome: $(cat "$tmp/live1")"
+[ "$(grep -c '^G[1-4]  *genset  *CRANKING' "$tmp/live1")" -eq 4 ] || bad "status after start all: $(cat "$tmp/live1")"
+grep -q '^t = 0.000 s$' "$tmp/live1" || bad "start moved the plant's clock: $(cat "$tmp/live1")"
+sed -n '/^t = 0.000 s$/,/^t = 2.000 s$/p' "$tmp/live" >"$tmp/live2"
+grep -qE '^ +0\.262 s  G1    breakaway ' "$tmp/live2" || bad "run 2 s: no G1 event by name: $(cat "$tmp/live2")"
+grep -q 'success at\|engines pressed running' "$tmp/live2" && bad "the outcome before the starts ended: $(cat "$tmp/live2")"
+sed -n '/^t = 2.000 s$/,$p' "$tmp/live" >"$tmp/live3"
+for e in G1 G2 G3 G4; do
+	grep -qE "^ +6\.[0-9]+ s  $e    success  " "$tmp/live3" || bad "run: no success event of $e: $(cat "$tmp/live3")"
+done
+awk '/^ +[0-9.]+ s  G/ { if ($1 < last) bad = 1; last = $1 } END { exit bad }' "$tmp/live" || bad "events not in time order: $(cat "$tmp/live")"
+last_ev=$(grep -nE '^ +[0-9.]+ s  G' "$tmp/live3" | tail -n 1 | cut -d: -f1)
+first_out=$(grep -n '^G[1-4]  *success at 6.425 s' "$tmp/live3" | head -n 1 | cut -d: -f1)
+[ -n "$first_out" ] && [ "$first_out" -gt "${last_ev:-999}" ] || bad "the outcome not after the events: $(cat "$tmp/live3")"
+[ "$(grep -c '^G[1-4]  *success at 6.425 s' "$tmp/live3")" -eq 4 ] || bad "run: not four outcome lines: $(cat "$tmp/live3")"
+grep -q '^4 of 4 engines pressed running at t = 6.900 s; receivers R1 2[0-9].[0-9][0-9] bar, R2 2[0-9].[0-9][0-9] bar$' "$tmp/live3" || bad "no receivers after: $(cat "$tmp/live3")"
+tail -n 1 "$tmp/live" | grep -q 'run: no start under way; use start first' || bad "a run with nothing under way: $(tail -n 1 "$tmp/live")"
+# run until EVENT stops at the first engine's; step turns the chosen one
+"$airstart" -q -c "plant $G; engine G2; start; run until fuel-on; status; step 2 rev; status" </dev/null >"$tmp/until" 2>&1 || bad "run until: $(cat "$tmp/until")"
+grep -q '^G2  *genset  *FUEL ON ' "$tmp/until" || bad "run until fuel-on: $(cat "$tmp/until")"
+t1=$(grep '^t = ' "$tmp/until" | head -1 | awk '{print $3}'); t2=$(grep '^t = ' "$tmp/until" | tail -1 | awk '{print $3}')
+python3 -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(0 if 4.2 < a < 4.4 and 0.5 < b - a < 1.5 else 1)" "$t1" "$t2" || bad "run until fuel-on at $t1 s, step 2 rev to $t2 s"
+"$airstart" -q -c "plant $G; start G2; run 1 s; step" </dev/null >"$tmp/st0" 2>&1 && bad "step with the chosen engine at rest passed"
+grep -q "step: G1 stands still; step N s advances the plant's clock" "$tmp/st0" || bad "step at rest: $(cat "$tmp/st0")"
+
 "$airstart" -c "plant $F; engine P2; start; run; status" </dev/null >"$tmp/p2" 2>&1 || bad "engine P2; start: $(cat "$tmp/p2")"
 grep -q '^P2  *success' "$tmp/p2" || bad "start of the chosen engine: $(cat "$tmp/p2")"
 grep -q '^P2  *prop-clutched  *RUNNING.*\*$' "$tmp/p2" || bad "the chosen engine not marked: $(cat "$tmp/p2")"
