@@ -251,4 +251,34 @@ tui_wait sh:1 'JOIN-EXIT 0' || r=fail
 tui_check $r "a joined terminal follows the instructor's plant: its rows, 2 chooses G2 in the session, s starts it, v back"
 tmx kill-session -t sh 2>/dev/null
 
+# 9. the plant view's keys are the REPL's commands: recorded, s and b and
+# the clock's frames are in the journal, and a replay in a new process
+# meets every event of the plant's engines and of the PMS again
+r=ok
+rm -f "$tui_home/pj.txt" "$tui_home/pj.txt.snap"
+tui_open jr 80 24 "$airstart -q" || r=fail
+tui_wait jr 's> *$' || r=fail
+tmx send-keys -t jr "plant $G" Enter "record $tui_home/pj.txt" Enter watch Enter
+tui_wait jr 'AIRSTART PLANT gensets-4' || r=fail
+tmx send-keys -t jr + + +
+tmx send-keys -t jr s
+tui_wait jr '^> 1 G1 +genset +RUNNING ' 20 || r=fail
+tmx send-keys -t jr b
+tui_wait jr 'standby engines running' 20 || r=fail
+tmx send-keys -t jr q
+tui_wait jr 's> *$' || r=fail
+tmx send-keys -t jr "record off" Enter
+tui_wait jr 's> *$' || r=fail
+tmx kill-session -t jr 2>/dev/null
+grep -q '^cmd	.*	instructor	start$' "$tui_home/pj.txt" || { r=fail; say "s not journaled as start"; }
+grep -q '^cmd	.*	instructor	blackout --live$' "$tui_home/pj.txt" || { r=fail; say "b not journaled"; }
+grep -q '^event	.*	success	G1: running on its own' "$tui_home/pj.txt" || { r=fail; say "G1's success not journaled"; }
+grep -q '^event	.*	pms	PMS: presses G1' "$tui_home/pj.txt" || { r=fail; say "the PMS's press not journaled"; }
+n=$(grep -c '^event' "$tui_home/pj.txt")
+(cd "$tui_home" && env HOME="$tui_home" "$airstart" -c "replay pj.txt") >"$tui_home/pj.out" 2>&1 ||
+	{ r=fail; say "replay: $(tail -n 3 "$tui_home/pj.out")"; }
+grep -q "^replay pj.txt: [0-9]* commands, $n events, every one as recorded$" "$tui_home/pj.out" ||
+	{ r=fail; say "replay: $(tail -n 2 "$tui_home/pj.out")"; cp "$tui_home/pj.txt" "$tui_home/pj.out" /tmp/; }
+tui_check $r "the plant view's s, b and clock are journaled; a replay meets all $n events again"
+
 exit $tui_fail
