@@ -3,7 +3,8 @@
  *
  * The image is the plant's plain part (struct as_plant with its pointers
  * cleared: the same build only, as as_sim_image) and each engine's own
- * as_sim_image after it, each preceded by its length.  The description
+ * as_sim_image after it, each preceded by its length, then the sequence
+ * under way (plant_pms_image.c), preceded by its length (0: none).  The description
  * is not in it: the snapshot keeps that as the plant file's text, and a
  * reader hands it in.  Every field read back is checked before use (a
  * file is input like any other): the counts against the description, the
@@ -30,8 +31,8 @@ typedef struct img_head {
 void *
 as_plant_image(const as_plant *p, size_t *len)
 {
-	void *simg[AS_PLANT_MAX_ENGINES] = { 0 };
-	size_t sl[AS_PLANT_MAX_ENGINES], total;
+	void *simg[AS_PLANT_MAX_ENGINES] = { 0 }, *rimg = NULL;
+	size_t sl[AS_PLANT_MAX_ENGINES], total, rl = 0;
 	struct as_plant plain;
 	img_head h = { PLANT_IMG_MAGIC, 0, sizeof plain };
 	unsigned char *out = NULL, *at;
@@ -44,6 +45,9 @@ as_plant_image(const as_plant *p, size_t *len)
 			goto done;
 		total += sizeof(uint64_t) + sl[i];
 	}
+	if (p->run != NULL && (rimg = plant_pms_run_image(p->run, &rl)) == NULL)
+		goto done;
+	total += sizeof(uint64_t) + rl;
 	if ((out = malloc(total)) == NULL)
 		goto done;
 	plain = *p;
@@ -63,10 +67,18 @@ as_plant_image(const as_plant *p, size_t *len)
 		memcpy(at, simg[i], sl[i]);
 		at += sl[i];
 	}
+	{
+		uint64_t n = rl;
+		memcpy(at, &n, sizeof n);
+		at += sizeof n;
+		if (rl > 0)
+			memcpy(at, rimg, rl);
+	}
 	*len = total;
 done:
 	for (int i = 0; i < ne; i++)
 		free(simg[i]);
+	free(rimg);
 	return out;
 }
 
@@ -119,6 +131,36 @@ plain_valid(const struct as_plant *q, const as_plant_desc *d, char *why,
 		return -1;
 	}
 	return plant_faults_valid(&q->faults, d, q->t, why, len);
+}
+
+/* The sequence under way after the engines (its length, 0: none) onto
+ * p, *at moved past it: 0, or -1 with why. */
+static int
+read_run(as_plant *p, const unsigned char **at, const unsigned char *end,
+         char *err, size_t errlen)
+{
+	char why[300];
+	uint64_t n;
+
+	if ((size_t)(end - *at) < sizeof n) {
+		snprintf(err, errlen, "plant image: the sequence under way "
+		         "missing");
+		return -1;
+	}
+	memcpy(&n, *at, sizeof n);
+	*at += sizeof n;
+	if (n > (uint64_t)(end - *at)) {
+		snprintf(err, errlen, "plant image: the sequence under way runs "
+		         "past the end");
+		return -1;
+	}
+	if (n > 0 && (p->run = plant_pms_run_from_image(p, *at, (size_t)n, why,
+	                                                sizeof why)) == NULL) {
+		snprintf(err, errlen, "plant image: %s", why);
+		return -1;
+	}
+	*at += n;
+	return 0;
 }
 
 as_plant *
@@ -192,9 +234,11 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 			goto fail;
 		}
 	}
+	if (read_run(p, &at, end, err, errlen) != 0)
+		goto fail;
 	if (at != end) {
-		snprintf(err, errlen, "plant image: %zu bytes after the last "
-		         "engine", (size_t)(end - at));
+		snprintf(err, errlen, "plant image: %zu bytes after the sequence "
+		         "under way", (size_t)(end - at));
 		goto fail;
 	}
 	return p;

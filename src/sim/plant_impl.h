@@ -102,6 +102,13 @@ as_plant *plant_from_base(plant_base *b);
  * freed with it. */
 struct pms_run *plant_pms_run_dup(const struct pms_run *b);
 void plant_pms_run_free(struct pms_run *b);
+/* plant_pms_image.c: the sequence as bytes in its plant's image (NULL
+ * out of memory), and back onto plant p, whose engines are read (NULL
+ * with why). */
+void *plant_pms_run_image(const struct pms_run *b, size_t *len);
+struct pms_run *plant_pms_run_from_image(const as_plant *p, const void *img,
+                                         size_t len, char *err,
+                                         size_t errlen);
 
 /* plant_air.c: the compressors' switches and their air into each
  * receiver over dt (kg, in[r]); the receivers after the interval, out[r]

@@ -110,4 +110,12 @@ grep -q '^engine G3$' "$tmp/s1" || bad "engine after restore: $(cat "$tmp/s1")"
 "$airstart" -q -c "snapshot load $tmp/q.snap z; restore z; start G2; run; status; air" </dev/null >"$tmp/q1" 2>&1 || bad "from the file: $(cat "$tmp/q1")"
 cmp -s "$tmp/q0" "$tmp/q1" || bad "the plant restored from a file goes on otherwise: $(diff "$tmp/q0" "$tmp/q1" | head -6)"
 grep -q '^G1  *genset  *RUNNING' "$tmp/q1" || bad "the restored plant lost G1's start: $(cat "$tmp/q1")"
+# a snapshot file taken while a blackout is under way carries it: restored,
+# run brings the same events and outcome
+"$airstart" -c "plant $G; inject misfire all engine G2; blackout --live; run 2 s; snapshot a; snapshot save a $tmp/b.snap; run; status" </dev/null >"$tmp/b0" 2>&1 || bad "the blackout's session: $(cat "$tmp/b0")"
+"$airstart" -c "snapshot load $tmp/b.snap z; restore z; run; status" </dev/null >"$tmp/b1" 2>&1 || bad "the blackout from the file: $(cat "$tmp/b1")"
+sed -n '/saved to/,$p' "$tmp/b0" | sed 1d >"$tmp/b0.tail"
+sed -n '/^restored snapshot z/,$p' "$tmp/b1" | sed 1d >"$tmp/b1.tail"
+grep -q '^3 of 4 standby engines running' "$tmp/b1.tail" && cmp -s "$tmp/b0.tail" "$tmp/b1.tail" ||
+	bad "the blackout restored from a file goes on otherwise: $(diff "$tmp/b0.tail" "$tmp/b1.tail" | head -6)"
 exit $fail
