@@ -422,7 +422,7 @@ test_plant_engines(void **state)
 	expect_exactly("engine G", "G1 G2 G3 G4");
 	expect_exactly("start ", "all G1 G2 G3 G4");
 	expect_exactly("start a", "all");
-	expect_exactly("blackout --", "--table --max --csv");
+	expect_exactly("blackout --", "--table --max --csv --live");
 	expect_exactly("blackout --t", "--table");
 }
 
