@@ -40,8 +40,7 @@ rp_compare(cmd_ctx *ctx, void *ud, const as_event *e)
 	if (r->mismatch)
 		return;
 	jr_escape(e->text, esc, sizeof esc);
-	snprintf(got, sizeof got, "%.17g %s %s", e->t, as_event_name(e->kind),
-	         esc);
+	snprintf(got, sizeof got, "%.17g %s %s", e->t, jr_kind_name(e), esc);
 	if (!rp_next(r) || strncmp(r->buf, "event\t", 6) != 0 ||
 	    !rp_field(r->buf, 3, t, sizeof t, 0) ||
 	    !rp_field(r->buf, 4, kind, sizeof kind, 0) ||
@@ -298,6 +297,8 @@ journal_replay_close(cmd_ctx *ctx, journal_replay *r)
 		return;
 	if (ctx->journal == &r->cursor)
 		ctx->journal = NULL;
+	free(r->cursor.pq);
+	r->cursor.pq = NULL;
 	ctx->io.source = r->old_source;
 	ctx->io.line = r->old_line;
 	rp_free(r);
