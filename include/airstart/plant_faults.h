@@ -101,6 +101,17 @@ void as_plant_fault_describe(const as_plant_fault *pf, char *buf,
 const char *as_plant_fault_part_name(const as_plant *p,
                                      const as_plant_fault *pf);
 
+/* The plant as a plant file whose [faults] section is p's fault table
+ * now (each fault at its trigger, under its id; an "after T" kept as the
+ * "at" time it became): `plant FILE' of it gives back the same faults.
+ * as_plant_text: malloc'd, scenario names resolving from dir (NULL: as
+ * the file named them); as_plant_save: written to path atomically, the
+ * names resolving from its folder.  NULL or -1 with why. */
+char *as_plant_text(const as_plant *p, const char *dir, char *err,
+                    size_t errlen);
+int as_plant_save(const as_plant *p, const char *path, char *err,
+                  size_t errlen);
+
 /* What acts now on the plant's air. */
 int as_plant_receiver_isolated(const as_plant *p, int r);
 double as_plant_receiver_leak(const as_plant *p, int r);  /* kg/s set */

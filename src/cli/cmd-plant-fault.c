@@ -288,6 +288,22 @@ plant_fault_clear(cmd_ctx *ctx, long id)
 	return CMD_OK;
 }
 
+int
+plant_fault_save(cmd_ctx *ctx, const char *path)
+{
+	const as_plant *p = ctx->ses.plant;
+	char err[700];
+	int n = as_plant_fault_count(p);
+
+	if (as_plant_save(p, path, err, sizeof err) != 0)
+		return ctx_error(ctx, "save: %s", err);
+	ctx_info(ctx, "saved plant %s to %s (%d fault%s in [faults]); its "
+	         "engines' scenarios are named, not written\n",
+	         as_plant_desc_name(as_plant_desc_of(p)), path, n,
+	         n == 1 ? "" : "s");
+	return CMD_OK;
+}
+
 /* The plant's own faults that took effect since t0 (s on its clock), a
  * line each: what a start or a run of the plant did to its air. */
 void

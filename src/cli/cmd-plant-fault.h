@@ -22,6 +22,9 @@ int plant_fault_inject(cmd_ctx *ctx, int argc, char **argv, flt_error_fn perr,
 int plant_fault_list(cmd_ctx *ctx);
 /* id -1: all. */
 int plant_fault_clear(cmd_ctx *ctx, long id);
+/* `save FILE' with a plant loaded: the plant file, its [faults] the
+ * plant's fault table now. */
+int plant_fault_save(cmd_ctx *ctx, const char *path);
 /* A line per fault of the plant's own that took effect after t0 (s). */
 void plant_fault_news(cmd_ctx *ctx, double t0);
 /* What acts on the plant's air now, "" for nothing. */

@@ -12,6 +12,7 @@
 #include "airstart/params.h"
 #include "airstart/plant.h"
 #include "cli/cmd-opt.h"
+#include "cli/cmd-plant-fault.h"
 #include "cli/runs.h"
 
 static int ses_save(cmd_ctx *, int, char **);
@@ -32,7 +33,8 @@ static const cmd_opt *const ses_reset_opts[] = { &ses_opt_scenario, NULL };
 const cmd_entry cmd_save_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
 	"save", NULL, "scenario", 1, 1, "FILE",
-	"write the scenario as a complete INI file (atomically)", ses_save,
+	"write the scenario as a complete INI file (atomically); with a plant "
+	"loaded, the plant file, its faults included", ses_save,
 	NULL, NULL
 };
 /* Two words, so that an unknown option after --scenario is named by the
@@ -116,6 +118,8 @@ ses_save(cmd_ctx *ctx, int argc, char **argv)
 	char err[512];
 
 	(void)argc;
+	if (ctx->ses.plant != NULL)
+		return plant_fault_save(ctx, argv[1]);
 	if (as_scenario_save(ctx->ses.sc, argv[1], err, sizeof err) != 0)
 		return ctx_error(ctx, "%s", err);
 	ctx_info(ctx, "saved scenario %s to %s\n", as_scenario_name(ctx->ses.sc),

@@ -158,7 +158,8 @@ as_plant_desc_same(const as_plant_desc *a, const as_plant_desc *b)
 	    a->sync != b->sync || strcmp(a->name, b->name) != 0 ||
 	    memcmp(a->rcv, b->rcv, sizeof a->rcv[0] * (size_t)a->nr) != 0 ||
 	    memcmp(a->cmp, b->cmp, sizeof a->cmp[0] * (size_t)a->nc) != 0 ||
-	    !rules_same(&a->rules, &b->rules) || !pms_same(&a->pms, &b->pms))
+	    !rules_same(&a->rules, &b->rules) || !pms_same(&a->pms, &b->pms) ||
+	    !plant_faults_same(a, b))
 		return 0;
 	for (int i = 0; i < a->ne; i++) {
 		const as_plant_engine *x = &a->eng[i], *y = &b->eng[i];
@@ -272,6 +273,7 @@ write_text(FILE *fp, const as_plant_desc *d, const char *dir)
 			fprintf(fp, "set = %s\n", e->sets[k]);
 	}
 	put_pms(fp, d);
+	plant_faults_write(fp, d);
 	if (!rules_default(&d->rules)) {
 		char *t = rules_text(&d->rules);
 

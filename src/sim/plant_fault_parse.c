@@ -57,10 +57,9 @@ as_plant_engine_fault_parse(const as_plant *p, int i, const char *text,
 /* The receiver or compressor named (case-insensitive), or -1 with the
  * nearest name and every one there is in err. */
 static int
-part_named(const as_plant *p, as_plant_part part, const char *name,
+part_named(const as_plant_desc *d, as_plant_part part, const char *name,
            char *err, size_t errlen)
 {
-	const as_plant_desc *d = p->d;
 	int n = part == AS_PP_RECEIVER ? d->nr : d->nc, best = -1, bd = 1 << 30;
 	char list[AS_PLANT_MAX_RECEIVERS * (AS_PLANT_NAME_MAX + 2) + 8] = "";
 	const char *what = part == AS_PP_RECEIVER ? "receiver" : "compressor";
@@ -200,6 +199,13 @@ int
 as_plant_fault_parse(const as_plant *p, const char *text,
                      as_plant_fault *out, char *err, size_t errlen)
 {
+	return plant_fault_parse_desc(p->d, p->t, text, out, err, errlen);
+}
+
+int
+plant_fault_parse_desc(const as_plant_desc *d, double now, const char *text,
+                       as_plant_fault *out, char *err, size_t errlen)
+{
 	char buf[512], *w[WORDS_MAX], *save = NULL, trig[512];
 	int n = 0, k = 2;
 	as_plant_fault pf;
@@ -229,7 +235,7 @@ as_plant_fault_parse(const as_plant *p, const char *text,
 		         "compressor NAME failed [WHEN] [for D]");
 		return -1;
 	}
-	if ((pf.index = part_named(p, pf.part, w[1], err, errlen)) < 0 ||
+	if ((pf.index = part_named(d, pf.part, w[1], err, errlen)) < 0 ||
 	    kind_args(pf.part, w, n, &k, &pf, err, errlen) != 0)
 		return -1;
 	if (k < n && !is_trigger_word(w[k])) {
@@ -238,7 +244,7 @@ as_plant_fault_parse(const as_plant *p, const char *text,
 		return -1;
 	}
 	join_from(w, n, k, trig, sizeof trig);
-	if (fault_parse_trigger(trig, p->t, &tf, err, errlen) != 0 ||
+	if (fault_parse_trigger(trig, now, &tf, err, errlen) != 0 ||
 	    when_for_plant(&tf, err, errlen) != 0)
 		return -1;
 	value = pf.f.value;

@@ -173,12 +173,46 @@ as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
 	return sl->id;
 }
 
+/* to's table emptied (the faults its description prepared), its
+ * engines' starts rid of them: carry puts what from holds in their
+ * place. */
+static void
+faults_empty(as_plant *to)
+{
+	plant_faults *t = tab(to);
+
+	for (int k = 0; k < t->n; k++)
+		if (t->slot[k].pf.part == AS_PP_ENGINE)
+			as_sim_fault_clear(to->sim[t->slot[k].pf.index], t->slot[k].id,
+			                   NULL, 0);
+	t->n = 0;
+	t->next_id = 0;
+}
+
+int
+plant_faults_prepare(as_plant *p, char *err, size_t errlen)
+{
+	const as_plant_desc *d = p->d;
+	plant_faults *t = tab(p);
+	int top = first_id(p);
+
+	for (int k = 0; k < d->nfaults; k++) {
+		t->next_id = d->faults[k].id;
+		if (as_plant_fault_add(p, &d->faults[k].pf, err, errlen) < 0)
+			return -1;
+	}
+	if (t->next_id < top)
+		t->next_id = top;
+	return 0;
+}
+
 int
 plant_faults_carry(as_plant *to, const as_plant *from, char *err,
                    size_t errlen)
 {
 	const plant_faults *t = ctab(from);
 
+	faults_empty(to);
 	for (int k = 0; k < t->n; k++) {
 		/* the same id, so that `faults' and `clear ID' read as before */
 		tab(to)->next_id = t->slot[k].id;

@@ -6,6 +6,8 @@
 #ifndef AS_SIM_PLANT_FAULTS_H
 #define AS_SIM_PLANT_FAULTS_H
 
+#include <stdio.h>
+
 #include "airstart/plant_faults.h"
 
 typedef struct plant_fslot {
@@ -28,7 +30,41 @@ typedef struct plant_faults {
 	int ev_seen[AS_PLANT_MAX_ENGINES];
 } plant_faults;
 
+/* A fault a plant file prepares (its [faults] section: ID = WORDS),
+ * added with its id to every plant made from the description
+ * (as_plant_new), as a scenario's prepared faults are to every start. */
+typedef struct plant_prepared {
+	int id;
+	as_plant_fault pf;
+} plant_prepared;
+
 struct as_plant;
+struct as_plant_desc;
+
+/* plant_fault_file.c: a fault in the words a plant file keeps it by
+ * ("engine G2 misfire 3 at 2 s", "receiver R1 leak 0.01 kg/s when bottle
+ * < 25 bar"), which plant_fault_read reads back as the same fault; the
+ * length written (as snprintf). */
+int plant_fault_words(const struct as_plant_desc *d, const as_plant_fault *pf,
+                      char *buf, size_t len);
+/* Those words against description d, its clock at now (s, for "after"):
+ * 0, or -1 with what is wrong and what is allowed. */
+int plant_fault_read(const struct as_plant_desc *d, double now,
+                     const char *text, as_plant_fault *out, char *err,
+                     size_t errlen);
+/* The receiver's or compressor's fault ("receiver R1 isolated ...")
+ * against d: as_plant_fault_parse on a description. */
+int plant_fault_parse_desc(const struct as_plant_desc *d, double now,
+                           const char *text, as_plant_fault *out, char *err,
+                           size_t errlen);
+/* The description's [faults] section (nothing when it prepares none). */
+void plant_faults_write(FILE *fp, const struct as_plant_desc *d);
+/* 1 when a and b prepare the same faults under the same ids. */
+int plant_faults_same(const struct as_plant_desc *a,
+                      const struct as_plant_desc *b);
+/* The description's prepared faults added to p, a plant just made from
+ * it, each under its id.  0, or -1 with why. */
+int plant_faults_prepare(struct as_plant *p, char *err, size_t errlen);
 
 /* Apply what is due at the plant's time, remove what expired, after the
  * engines' new events; 1 when what acts on the air changed. */

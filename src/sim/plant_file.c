@@ -26,7 +26,7 @@
 #include "sim/ini_text.h"
 
 enum sec_kind { SEC_NONE = 0, SEC_PLANT, SEC_RECEIVER, SEC_COMPRESSOR,
-                SEC_ENGINE, SEC_RULES, SEC_PMS };
+                SEC_ENGINE, SEC_RULES, SEC_PMS, SEC_FAULTS };
 
 /* Where a name list or a scenario was given, for the late checks. */
 typedef struct ref_line {
@@ -55,10 +55,15 @@ typedef struct plant_read {
 	/* [pms]: its standby list (names resolved late) and its needed */
 	ref_line standby;
 	int needed_line;
+	/* [faults]: its lines, read once the engines are loaded */
+	int nfl;
+	int fid[AS_PLANT_MAX_FAULTS];
+	ref_line fline[AS_PLANT_MAX_FAULTS];
 } plant_read;
 
 static const char *const sec_words[] = { "plant", "receiver", "compressor",
-                                         "engine", "rules", "pms" };
+                                         "engine", "rules", "pms",
+                                         "faults" };
 #define NSEC_WORDS ((int)(sizeof sec_words / sizeof sec_words[0]))
 static const char *const plant_keys[] = { "name", "sync", NULL };
 static const char *const recv_keys[] = { "volume", "pressure",
@@ -235,10 +240,15 @@ open_section(plant_read *r, const char *section)
 	if (k < 0)
 		return rd_fail(r, "unknown section [%s]; did you mean [%s]? A plant "
 		               "file has [plant], [receiver NAME], [compressor "
-		               "NAME], [engine NAME], [rules] and [pms]", section,
+		               "NAME], [engine NAME], [rules], [pms] and [faults]",
+		               section,
 		               nearest(sec_words, NSEC_WORDS, word));
 	r->kind = k;
-	if (k == SEC_PLANT || k == SEC_RULES || k == SEC_PMS) {
+	if (k == SEC_FAULTS && name[0])
+		return rd_fail(r, "[faults] takes no name; each line is ID = "
+		               "the part and its fault");
+	if (k == SEC_PLANT || k == SEC_RULES || k == SEC_PMS ||
+	    k == SEC_FAULTS) {
 		if (name[0] && k == SEC_PLANT)
 			return rd_fail(r, "[plant] takes no name; give it as "
 			               "name = %s", name);
@@ -485,6 +495,64 @@ engine_key(plant_read *r, const char *name, const char *value)
 	return unknown_key(r, eng_keys, name);
 }
 
+/* "ID = WORDS" kept for finish (the engines' names and cylinders are
+ * known only then). */
+static int
+faults_key(plant_read *r, const char *name, const char *value)
+{
+	char *end;
+	long id = strtol(name, &end, 10);
+
+	if (end == name || *end != '\0' || id < 1 || id > 1000000)
+		return rd_fail(r, "'%s' is not a fault id; a [faults] line is ID = "
+		               "the part and its fault, e.g. 1 = receiver R1 "
+		               "isolated", name);
+	if (r->nfl > 0 && id <= r->fid[r->nfl - 1])
+		return rd_fail(r, "fault %ld after fault %d; the ids rise down the "
+		               "section", id, r->fid[r->nfl - 1]);
+	if (r->nfl == AS_PLANT_MAX_FAULTS)
+		return rd_fail(r, "too many faults; at most %d",
+		               AS_PLANT_MAX_FAULTS);
+	if (keep_ref(r, &r->fline[r->nfl], value) == 0)
+		return 0;
+	r->fid[r->nfl++] = (int)id;
+	return 1;
+}
+
+/* The [faults] lines read against the loaded engines. */
+static int
+finish_faults(plant_read *r)
+{
+	as_plant_desc *d = r->d;
+	char why[600];
+
+	for (int k = 0; k < r->nfl; k++) {
+		plant_prepared *f = &d->faults[k];
+		f->id = r->fid[k];
+		if (plant_fault_read(d, 0.0, r->fline[k].text, &f->pf, why,
+		                     sizeof why) != 0)
+			return rd_fail_at(r, r->fline[k].line, "fault %d: %s", f->id,
+			                  why);
+		if (f->pf.part != AS_PP_ENGINE && d->ne < 2)
+			return rd_fail_at(r, r->fline[k].line, "fault %d: a plant of "
+			                  "one engine runs its engine's own air plant; "
+			                  "give the receiver's faults in its scenario",
+			                  f->id);
+		for (int i = 0; i < d->ne; i++)
+			for (int j = 0; j < as_scenario_fault_count(d->sc[i]); j++)
+				if (as_scenario_fault_at(d->sc[i], j, NULL) >= f->id)
+					return rd_fail_at(r, r->fline[k].line, "fault %d: "
+					                  "engine %s's scenario has fault "
+					                  "#%d; the plant's ids come above its "
+					                  "engines' own", f->id,
+					                  d->eng[i].name,
+					                  as_scenario_fault_at(d->sc[i], j,
+					                                       NULL));
+		d->nfaults = k + 1;
+	}
+	return 0;
+}
+
 static int
 rd_handler(void *ud, const char *section, const char *name,
            const char *value)
@@ -516,6 +584,8 @@ rd_handler(void *ud, const char *section, const char *name,
 		return 1;    /* the rules' own reader takes the section (finish) */
 	case SEC_PMS:
 		return pms_key(r, name, value);
+	case SEC_FAULTS:
+		return faults_key(r, name, value);
 	default:
 		return engine_key(r, name, value);
 	}
@@ -701,6 +771,8 @@ finish(plant_read *r)
 		    load_engine(r, i) != 0)
 			return -1;
 	}
+	if (finish_faults(r) != 0)
+		return -1;
 	return finish_pms(r);
 }
 

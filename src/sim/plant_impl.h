@@ -25,6 +25,8 @@ struct as_plant_desc {
 	as_scenario *sc[AS_PLANT_MAX_ENGINES]; /* owned, overrides set */
 	as_rules rules;          /* [rules]: the class rules it is held to */
 	as_pms pms;              /* [pms]: the blackout sequence (pms.h) */
+	int nfaults;             /* [faults]: prepared (plant_faults.h) */
+	plant_prepared faults[AS_PLANT_MAX_FAULTS];
 };
 
 /* The synchronisation interval when the file gives none. */

@@ -287,6 +287,11 @@ as_plant_new(const as_plant_desc *d, char *err, size_t errlen)
 	plant_base_unref(b);
 	if (p == NULL)
 		snprintf(err, errlen, "out of memory");
+	/* the faults its file prepares ([faults]) */
+	if (p != NULL && plant_faults_prepare(p, err, errlen) != 0) {
+		as_plant_free(p);
+		return NULL;
+	}
 	return p;
 }
 
