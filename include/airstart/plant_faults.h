@@ -13,8 +13,14 @@
  * acts at once and stays until cleared (or for D), "on EVENT" waits for
  * the event in any engine's log, and a condition reads the plant's time,
  * the receiver's own pressure (bottle; for a compressor the lowest of the
- * receivers it charges) and events; the plant looks at them once per
- * synchronisation interval and lands on an "at" time exactly.
+ * receivers it charges) and events.  The plant ends an interval where
+ * one comes true: on an "at" time and a condition's time exactly, on a
+ * receiver's pressure where its rate over the last interval says it
+ * crosses (to within 1 ms); an event (its condition atom, "on EVENT")
+ * is seen at the end of the interval it falls in (at most plant.sync
+ * late), since the engines draw on the receivers as they stood at the
+ * interval's start.  Each applied or removed is logged
+ * (as_plant_fault_event_at) as an engine's faults are in its log.
  *
  * Ids are the plant's (1, 2, ... in order of adding), one sequence for
  * every kind.  Every function that can fail returns -1 with one message
@@ -70,6 +76,18 @@ typedef struct as_plant_fault_info {
 	double leaked;       /* kg a leak has let out */
 } as_plant_fault_info;
 
+/* The plant's own fault applied or removed, as an engine's log has its
+ * faults' (AS_EV_FAULT "#2 isolated", AS_EV_FAULT_CLEARED "#2 isolated
+ * expired"), with the part it acted on. */
+typedef struct as_plant_fault_event {
+	double t;            /* s on the plant's clock */
+	int id;
+	as_plant_part part;  /* a receiver or a compressor */
+	int index;           /* file order */
+	int kind;            /* AS_EV_FAULT or AS_EV_FAULT_CLEARED */
+	char text[112];
+} as_plant_fault_event;
+
 /* "receiver R1 isolated [WHEN] [for D]", "receiver R2 leak RATE [WHEN]",
  * "compressor C1 failed [WHEN]": the plant's own fault, names
  * case-insensitive, WHEN as `inject' takes it (speed and revs belong to
@@ -97,6 +115,16 @@ int as_plant_fault_at(const as_plant *p, int i, as_plant_fault_info *out);
 /* "isolated", "leak 0.05 kg/s", "failed", or the engine's fault's words. */
 void as_plant_fault_describe(const as_plant_fault *pf, char *buf,
                              size_t len);
+/* The plant's own faults' events logged since the plant was made (a
+ * reset plant begins again); the k-th (0-based, in time order) into out,
+ * 0, or -1 when out of range or no longer kept (the last 64 are). */
+int as_plant_fault_event_count(const as_plant *p);
+int as_plant_fault_event_at(const as_plant *p, int k,
+                            as_plant_fault_event *out);
+/* s on the plant's clock at engine i's clock zero (its last start
+ * button): an engine's event at t was at this + t on the plant's, where
+ * its faults' events merge with the plant's own. */
+double as_plant_engine_clock(const as_plant *p, int i);
 /* The name of the part it acts on ("G2", "R1", "C1"). */
 const char *as_plant_fault_part_name(const as_plant *p,
                                      const as_plant_fault *pf);

@@ -67,6 +67,10 @@ typedef struct as_pms_event {
 	                              ...); 0 before its first */
 	int kind;                  /* as_event_kind; -1 for the PMS's own */
 	char text[200];
+	/* a fault of the plant's own (engine -1, kind AS_EV_FAULT or
+	 * AS_EV_FAULT_CLEARED): the receiver or compressor it acted on;
+	 * "" for every other event */
+	char part[AS_PLANT_NAME_MAX];
 } as_pms_event;
 
 /* What became of one engine in the blackout. */

@@ -61,7 +61,8 @@ print_events(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_outcome *o)
 		return;
 	for (int k = 0; k < o->nev; k++) {
 		const as_pms_event *e = &o->ev[k];
-		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, who(d, e->engine),
+		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t,
+		           e->part[0] ? e->part : who(d, e->engine),
 		           e->kind < 0 ? "" : as_event_name(e->kind), e->text);
 	}
 }

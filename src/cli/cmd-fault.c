@@ -62,8 +62,9 @@ static const char *const flt_plant_help[] = {
 	"compressor faults are the plant's own: their WHEN reads the plant's",
 	"clock (status's t = ...), bottle is the receiver's pressure (for a",
 	"compressor the lowest it charges) and events are any engine's; speed",
-	"and revs are refused.  The plant looks at them every synchronisation",
-	"interval (plant.sync) and lands on an 'at' time exactly, e.g.",
+	"and revs are refused.  A time or a pressure acts where it comes true;",
+	"an event at the end of the plant's interval (plant.sync) it falls in.",
+	"'events' logs them by the part's name; 'save FILE' keeps them, e.g.",
 	"  inject misfire 3 engine G2",
 	"  inject receiver R1 isolated on fuel-on",
 	NULL

@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -20,6 +21,10 @@
 #include "airstart/words.h"
 #include "cli/cmd-plant-fault.h"
 #include "cli/complete_impl.h"
+
+/* The plant's own faults' events its log keeps (plant_faults.h's
+ * ring). */
+#define PF_LOG_KEPT 64
 
 static const char *const pf_state_names[] = { "scheduled", "armed", "active" };
 
@@ -304,26 +309,120 @@ plant_fault_save(cmd_ctx *ctx, const char *path)
 	return CMD_OK;
 }
 
-/* The plant's own faults that took effect since t0 (s on its clock), a
- * line each: what a start or a run of the plant did to its air. */
+/* The plant's own faults that took effect or ended after t0 (s on its
+ * clock), a line each from the plant's log: what a start or a run of the
+ * plant did to its air. */
 void
 plant_fault_news(cmd_ctx *ctx, double t0)
 {
-	as_plant_fault_info fi;
-	char what[96];
+	const as_plant *p = ctx->ses.plant;
+	as_plant_fault_event e;
+	as_plant_fault f;
 
 	if (ctx->io.quiet || ctx->trainee_view)
 		return;
-	for (int i = 0; i < as_plant_fault_count(ctx->ses.plant); i++) {
-		as_plant_fault_at(ctx->ses.plant, i, &fi);
-		if (fi.pf.part == AS_PP_ENGINE || fi.state != AS_FAULT_ACTIVE ||
-		    !(fi.t_applied > t0))
+	for (int k = 0; k < as_plant_fault_event_count(p); k++) {
+		if (as_plant_fault_event_at(p, k, &e) != 0 || !(e.t > t0))
 			continue;
-		as_plant_fault_describe(&fi.pf, what, sizeof what);
-		ctx_printf(ctx, "%s: fault #%d %s from %.3f s\n",
-		           as_plant_fault_part_name(ctx->ses.plant, &fi.pf), fi.id,
-		           what, fi.t_applied);
+		memset(&f, 0, sizeof f);
+		f.part = e.part;
+		f.index = e.index;
+		if (e.kind == AS_EV_FAULT)
+			ctx_printf(ctx, "%s: fault %s from %.3f s\n",
+			           as_plant_fault_part_name(p, &f), e.text, e.t);
+		else
+			ctx_printf(ctx, "%s: fault %s at %.3f s\n",
+			           as_plant_fault_part_name(p, &f), e.text, e.t);
 	}
+}
+
+/* One line of the plant's log, as the single engine's `events' prints
+ * its own with the name of the part before it. */
+typedef struct pf_line {
+	double t;
+	int rank;            /* engines by name, the plant's parts after */
+	int seq;             /* the order logged, for ties */
+	const char *who;
+	int kind;
+	char text[200];
+} pf_line;
+
+static int
+pf_line_cmp(const void *a, const void *b)
+{
+	const pf_line *x = a, *y = b;
+
+	if (x->t != y->t)
+		return x->t < y->t ? -1 : 1;
+	if (x->rank != y->rank)
+		return x->rank < y->rank ? -1 : 1;
+	return (x->seq > y->seq) - (x->seq < y->seq);
+}
+
+/* The rank of engine i among the engines by name (the file's order
+ * decides nothing). */
+static int
+pf_rank(const as_plant_desc *d, int i)
+{
+	int r = 0;
+
+	for (int k = 0; k < as_plant_desc_engines(d); k++)
+		r += strcmp(as_plant_desc_engine(d, k)->name,
+		            as_plant_desc_engine(d, i)->name) < 0;
+	return r;
+}
+
+int
+plant_fault_events(cmd_ctx *ctx)
+{
+	const as_plant *p = ctx->ses.plant;
+	const as_plant_desc *d = as_plant_desc_of(p);
+	int ne = as_plant_desc_engines(d), n = 0, cap = PF_LOG_KEPT;
+	pf_line *l;
+
+	for (int i = 0; i < ne; i++)
+		cap += as_sim_event_count(as_plant_sim(p, i));
+	if ((l = calloc((size_t)cap, sizeof *l)) == NULL)
+		return ctx_error(ctx, "out of memory");
+	for (int i = 0; i < ne; i++) {
+		const as_sim *s = as_plant_sim(p, i);
+		for (int k = 0; k < as_sim_event_count(s) && n < cap; k++, n++) {
+			const as_event *ev = as_sim_event_at(s, k);
+			l[n].t = as_plant_engine_clock(p, i) + ev->t;
+			l[n].rank = pf_rank(d, i);
+			l[n].who = as_plant_desc_engine(d, i)->name;
+			l[n].kind = (int)ev->kind;
+			snprintf(l[n].text, sizeof l[n].text, "%s", ev->text);
+			l[n].seq = n;
+		}
+	}
+	for (int k = 0; k < as_plant_fault_event_count(p) && n < cap; k++) {
+		as_plant_fault_event e;
+		as_plant_fault f;
+		if (as_plant_fault_event_at(p, k, &e) != 0)
+			continue;
+		memset(&f, 0, sizeof f);
+		f.part = e.part;
+		f.index = e.index;
+		l[n].t = e.t;
+		l[n].rank = ne;
+		l[n].who = as_plant_fault_part_name(p, &f);
+		l[n].kind = e.kind;
+		snprintf(l[n].text, sizeof l[n].text, "%s", e.text);
+		l[n].seq = n;
+		n++;
+	}
+	qsort(l, (size_t)n, sizeof *l, pf_line_cmp);
+	for (int k = 0; k < n; k++)
+		/* the trainee's: symptoms, no causes */
+		if (!ctx->trainee_view ||
+		    !as_event_is_cause((as_event_kind)l[k].kind))
+			ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", l[k].t, l[k].who,
+		           as_event_name((as_event_kind)l[k].kind), l[k].text);
+	if (n == 0)
+		ctx_printf(ctx, "no events yet: 'start all' or 'run TIME'\n");
+	free(l);
+	return CMD_OK;
 }
 
 /* "R1 isolated, R2 leak 0.05 kg/s, C1 failed": what acts on the plant's

@@ -27,6 +27,9 @@ int plant_fault_clear(cmd_ctx *ctx, long id);
 int plant_fault_save(cmd_ctx *ctx, const char *path);
 /* A line per fault of the plant's own that took effect after t0 (s). */
 void plant_fault_news(cmd_ctx *ctx, double t0);
+/* `events' with a plant: every engine's events and the plant's own
+ * faults', on the plant's clock, each with its part's name. */
+int plant_fault_events(cmd_ctx *ctx);
 /* What acts on the plant's air now, "" for nothing. */
 void plant_fault_acting(const struct as_plant *p, char *buf, size_t len);
 /* Completion of inject's words with a plant; 1: nothing else to offer. */

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/cmd-plant-fault.h"
 #include "airstart/campaign.h"
 #include "airstart/params.h"
 #include "cli/runs.h"
@@ -464,6 +465,8 @@ seq_events(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_fault_events(ctx);
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
 	n = as_sim_event_count(ctx->ses.sim);

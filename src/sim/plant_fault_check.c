@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "sim/faults.h"
 
@@ -76,6 +77,26 @@ state_valid(const plant_fslot *sl, double now)
 	}
 }
 
+/* The log's kept events: parts of this plant, times not past now. */
+static int
+log_valid(const plant_faults *t, const as_plant_desc *d, double now)
+{
+	if (t->nev < 0)
+		return 0;
+	for (int k = t->nev > PLANT_FEV_MAX ? t->nev - PLANT_FEV_MAX : 0;
+	     k < t->nev; k++) {
+		const as_plant_fault_event *e = &t->ev[k % PLANT_FEV_MAX];
+		int n = e->part == AS_PP_RECEIVER ? d->nr :
+		        e->part == AS_PP_COMPRESSOR ? d->nc : -1;
+		if (e->index < 0 || e->index >= n || e->id < 1 ||
+		    (e->kind != AS_EV_FAULT && e->kind != AS_EV_FAULT_CLEARED) ||
+		    !(isfinite(e->t) && e->t >= 0.0 && e->t <= now) ||
+		    memchr(e->text, '\0', sizeof e->text) == NULL)
+			return 0;
+	}
+	return 1;
+}
+
 int
 plant_faults_valid(const plant_faults *t, const as_plant_desc *d,
                    double now, char *why, size_t len)
@@ -95,6 +116,15 @@ plant_faults_valid(const plant_faults *t, const as_plant_desc *d,
 			snprintf(why, len, "the faults' count of engine events");
 			return -1;
 		}
+	if (!(isfinite(t->t_seen) && t->t_seen >= 0.0 && t->t_seen <= now))
+		return bad(why, len, -1, "the time its pressures were read");
+	for (int r = 0; r < AS_PLANT_MAX_RECEIVERS; r++)
+		if (!isfinite(t->pg_seen[r]) || !isfinite(t->dpg[r]))
+			return bad(why, len, -1, "a receiver's pressure as read");
+	if (!log_valid(t, d, now)) {
+		snprintf(why, len, "the faults' log");
+		return -1;
+	}
 	for (int k = 0; k < t->n; k++) {
 		const plant_fslot *sl = &t->slot[k];
 		const as_plant_fault *pf = &sl->pf;

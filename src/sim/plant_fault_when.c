@@ -42,6 +42,11 @@ atom_holds(const as_plant *p, const plant_fslot *sl, const as_cond *c)
 	if (c->var == AS_CV_EVENT)
 		return (sl->ev_logged >> c->ev) & 1u;
 	x = c->var == AS_CV_TIME ? p->t : bottle_of(p, &sl->pf);
+	/* an interval cut to land on a time (plant_faults_dt) lands there
+	 * to within rounding: the time has come, as the engine's located
+	 * crossing says */
+	if (c->var == AS_CV_TIME && (c->op == AS_OP_GT || c->op == AS_OP_GE))
+		return x >= c->value - T_EPS;
 	switch (c->op) {
 	case AS_OP_LT: return x < c->value;
 	case AS_OP_GT: return x > c->value;
@@ -106,6 +111,7 @@ step_one(as_plant *p, plant_fslot *sl, int *gone)
 
 	*gone = 0;
 	if (sl->state == AS_FAULT_ACTIVE && sl->t_clear <= p->t + T_EPS) {
+		plant_fslot_log(p, sl, 1, "expired");
 		if (f->trigger == AS_TRIG_WHEN && f->when.every) {
 			plant_fslot_schedule(p, sl);
 			sl->cond_prev = cond_holds(p, sl);
@@ -129,6 +135,35 @@ step_one(as_plant *p, plant_fslot *sl, int *gone)
 	return was != (sl->state == AS_FAULT_ACTIVE);
 }
 
+/* Each receiver's pressure now and its rate since last looked at. */
+static void
+read_pressures(as_plant *p)
+{
+	plant_faults *t = tab(p);
+	double pg, span = p->t - t->t_seen;
+
+	if (!(span > T_EPS) && t->t_seen != 0.0)
+		return;
+	for (int r = 0; r < p->d->nr; r++) {
+		as_plant_receiver_state(p, r, &pg, NULL, NULL);
+		t->dpg[r] = span > T_EPS ? (pg - t->pg_seen[r]) / span : 0.0;
+		t->pg_seen[r] = pg;
+	}
+	t->t_seen = p->t;
+}
+
+void
+plant_faults_watch(as_plant *p)
+{
+	plant_faults *t = tab(p);
+
+	for (int r = 0; r < p->d->nr; r++) {
+		as_plant_receiver_state(p, r, &t->pg_seen[r], NULL, NULL);
+		t->dpg[r] = 0.0;
+	}
+	t->t_seen = p->t;
+}
+
 int
 plant_faults_step(as_plant *p)
 {
@@ -138,6 +173,7 @@ plant_faults_step(as_plant *p)
 	if (t->n == 0)
 		return 0;
 	read_events(p);
+	read_pressures(p);
 	for (int k = 0; k < t->n; k++) {
 		if (t->slot[k].pf.part == AS_PP_ENGINE)
 			continue;
@@ -148,6 +184,54 @@ plant_faults_step(as_plant *p)
 	return changed;
 }
 
+/* The shortest interval a predicted crossing cuts: a prediction a little
+ * short lands again this far on, not in ever smaller steps. */
+#define DT_CROSS_MIN 1e-3    /* s */
+
+/* s from now until receiver r's pressure, going at its last rate,
+ * reaches value from the side c does not hold on; INFINITY when it is
+ * not heading there. */
+static double
+crossing_in(const plant_faults *t, int r, const as_cond *c)
+{
+	double x = t->pg_seen[r], v = t->dpg[r];
+	int falls = c->op == AS_OP_LT || c->op == AS_OP_LE;
+
+	if (falls && v < 0.0 && x > c->value)
+		return (x - c->value) / -v;
+	if (!falls && v > 0.0 && x < c->value)
+		return (c->value - x) / v;
+	return INFINITY;
+}
+
+/* s from now until an atom of sl's condition comes true, as far as the
+ * clock and the receivers' last rates say (an event cannot be
+ * foreseen); INFINITY when none will. */
+static double
+cond_due_in(const as_plant *p, const plant_fslot *sl)
+{
+	const as_fault_when *w = &sl->pf.f.when;
+	const plant_faults *t = ctab(p);
+	double in = INFINITY;
+
+	for (int k = 0; k < w->n; k++) {
+		const as_cond *c = &w->atom[k];
+		if (c->var == AS_CV_TIME && (c->op == AS_OP_GT ||
+		                             c->op == AS_OP_GE) &&
+		    c->value > p->t + T_EPS)
+			in = fmin(in, c->value - p->t);
+		else if (c->var == AS_CV_BOTTLE && sl->pf.part == AS_PP_RECEIVER)
+			in = fmin(in, fmax(crossing_in(t, sl->pf.index, c),
+			                   DT_CROSS_MIN));
+		else if (c->var == AS_CV_BOTTLE)
+			for (int r = 0; r < p->d->nr; r++)
+				if (p->d->cmp[sl->pf.index].charges & (1u << r))
+					in = fmin(in, fmax(crossing_in(t, r, c),
+					                   DT_CROSS_MIN));
+	}
+	return in;
+}
+
 double
 plant_faults_dt(const as_plant *p, double dt)
 {
@@ -156,9 +240,19 @@ plant_faults_dt(const as_plant *p, double dt)
 	for (int k = 0; k < t->n; k++) {
 		const plant_fslot *sl = &t->slot[k];
 		double at = sl->state == AS_FAULT_ACTIVE ? sl->t_clear : sl->t_due;
-		if (sl->pf.part != AS_PP_ENGINE && isfinite(at) &&
-		    at > p->t + T_EPS && at < p->t + dt)
+		if (sl->pf.part == AS_PP_ENGINE)
+			continue;
+		if (isfinite(at) && at > p->t + T_EPS && at < p->t + dt)
 			dt = at - p->t;
+		/* a condition yet to come true: the interval ends where it
+		 * will, as the engine locates its own conditions' crossings */
+		if (sl->pf.f.trigger == AS_TRIG_WHEN &&
+		    (sl->state != AS_FAULT_ACTIVE || sl->pf.f.when.every) &&
+		    (sl->fired == 0 || sl->pf.f.when.every)) {
+			double in = cond_due_in(p, sl);
+			if (in < dt)
+				dt = in;
+		}
 	}
 	return dt;
 }

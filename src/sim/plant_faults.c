@@ -80,6 +80,50 @@ check_air(const as_plant *p, const as_plant_fault *pf, char *err,
 }
 
 void
+plant_fslot_log(as_plant *p, const plant_fslot *sl, int cleared,
+                const char *why)
+{
+	plant_faults *t = tab(p);
+	as_plant_fault_event *e = &t->ev[t->nev % PLANT_FEV_MAX];
+	char d[96];
+
+	as_plant_fault_describe(&sl->pf, d, sizeof d);
+	memset(e, 0, sizeof *e);
+	e->t = p->t;
+	e->id = sl->id;
+	e->part = sl->pf.part;
+	e->index = sl->pf.index;
+	e->kind = cleared ? AS_EV_FAULT_CLEARED : AS_EV_FAULT;
+	snprintf(e->text, sizeof e->text, "#%d %s%s%s", sl->id, d,
+	         cleared ? " " : "", cleared ? why : "");
+	if (t->nev < 1 << 30)
+		t->nev++;
+}
+
+int
+as_plant_fault_event_count(const as_plant *p)
+{
+	return ctab(p)->nev;
+}
+
+int
+as_plant_fault_event_at(const as_plant *p, int k, as_plant_fault_event *out)
+{
+	const plant_faults *t = ctab(p);
+
+	if (k < 0 || k >= t->nev || k < t->nev - PLANT_FEV_MAX)
+		return -1;
+	*out = t->ev[k % PLANT_FEV_MAX];
+	return 0;
+}
+
+double
+as_plant_engine_clock(const as_plant *p, int i)
+{
+	return i >= 0 && i < p->d->ne ? p->t0[i] : 0.0;
+}
+
+void
 plant_fslot_activate(as_plant *p, plant_fslot *sl)
 {
 	sl->state = AS_FAULT_ACTIVE;
@@ -89,6 +133,7 @@ plant_fslot_activate(as_plant *p, plant_fslot *sl)
 	sl->t_clear = sl->pf.f.duration > 0.0 ? p->t + sl->pf.f.duration :
 	              INFINITY;
 	sl->ev_logged = 0;
+	plant_fslot_log(p, sl, 0, "");
 }
 
 void
@@ -148,6 +193,8 @@ as_plant_fault_add(as_plant *p, const as_plant_fault *pf, char *err,
 	}
 	if (t->next_id == 0)
 		t->next_id = first_id(p);
+	if (t->n == 0)
+		plant_faults_watch(p);
 	sl = &t->slot[t->n];
 	memset(sl, 0, sizeof *sl);
 	sl->id = t->next_id;
@@ -187,6 +234,7 @@ faults_empty(as_plant *to)
 			                   NULL, 0);
 	t->n = 0;
 	t->next_id = 0;
+	t->nev = 0;
 }
 
 int
@@ -240,6 +288,10 @@ as_plant_fault_clear(as_plant *p, int id, char *err, size_t errlen)
 	if (id == -1) {
 		/* the table's, and any an engine's scenario gave its start */
 		removed = t->n;
+		for (int k = 0; k < t->n; k++)
+			if (t->slot[k].pf.part != AS_PP_ENGINE &&
+			    t->slot[k].state == AS_FAULT_ACTIVE)
+				plant_fslot_log(p, &t->slot[k], 1, "cleared");
 		for (int i = 0; i < p->d->ne; i++) {
 			int own = as_sim_fault_count(p->sim[i]);
 			as_fault_info fi;
@@ -264,6 +316,8 @@ as_plant_fault_clear(as_plant *p, int id, char *err, size_t errlen)
 		if (sl->pf.part == AS_PP_ENGINE &&
 		    as_sim_fault_find(p->sim[sl->pf.index], id, &fi) == 0)
 			as_sim_fault_clear(p->sim[sl->pf.index], id, NULL, 0);
+		if (sl->pf.part != AS_PP_ENGINE && sl->state == AS_FAULT_ACTIVE)
+			plant_fslot_log(p, sl, 1, "cleared");
 		plant_fslot_remove(t, k);
 		return 1;
 	}

@@ -23,9 +23,20 @@ typedef struct plant_fslot {
 	int fired;               /* times applied */
 } plant_fslot;
 
+/* The plant's own faults' log: the last PLANT_FEV_MAX of them kept, a
+ * ring (an engine's fault events live in that engine's own log). */
+#define PLANT_FEV_MAX 64
+
 typedef struct plant_faults {
 	int n, next_id;          /* next_id 0: not yet chosen */
 	plant_fslot slot[AS_PLANT_MAX_FAULTS];
+	/* each receiver's gauge pressure at the last time the faults were
+	 * stepped, and its rate over the interval before (Pa, Pa/s): where
+	 * a condition on it will come true (plant_faults_dt) */
+	double t_seen;
+	double pg_seen[AS_PLANT_MAX_RECEIVERS], dpg[AS_PLANT_MAX_RECEIVERS];
+	int nev;                 /* events logged since the plant was made */
+	as_plant_fault_event ev[PLANT_FEV_MAX];  /* event k at k % MAX */
 	/* events of each engine's log already looked at */
 	int ev_seen[AS_PLANT_MAX_ENGINES];
 } plant_faults;
@@ -69,6 +80,9 @@ int plant_faults_prepare(struct as_plant *p, char *err, size_t errlen);
 /* Apply what is due at the plant's time, remove what expired, after the
  * engines' new events; 1 when what acts on the air changed. */
 int plant_faults_step(struct as_plant *p);
+/* The receivers' pressures taken as they stand now, no rate yet: the
+ * first fault of an empty table begins watching from here. */
+void plant_faults_watch(struct as_plant *p);
 /* The interval dt cut short at the next time a fault applies or
  * expires. */
 double plant_faults_dt(const struct as_plant *p, double dt);
@@ -92,6 +106,10 @@ void plant_faults_dead_group(const struct as_plant *p, int i, double *m,
 void plant_fslot_activate(struct as_plant *p, plant_fslot *sl);
 void plant_fslot_schedule(struct as_plant *p, plant_fslot *sl);
 void plant_fslot_remove(plant_faults *t, int k);
+/* A fault of the plant's own applied (cleared 0) or removed (cleared 1,
+ * why "expired" or "cleared") now: logged. */
+void plant_fslot_log(struct as_plant *p, const plant_fslot *sl, int cleared,
+                     const char *why);
 /* The faults of from put afresh into to, a plant of the same description
  * at rest (a reset): each with its id, scheduled from its trigger again,
  * as a single engine's prepared faults are at each start.  0, or -1 with

@@ -16,6 +16,7 @@
  * (every engine's events on the blackout's clock) is plant_pms_log.c's.
  */
 #include "sim/plant_pms_impl.h"
+#include "airstart/plant_faults.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -287,6 +288,7 @@ sum_up(pms_run *b)
 			o->t_last = e->t_run;
 	}
 	o->recovered = o->running >= o->needed;
+	pms_harvest_faults(b);
 	pms_merge_events(b);
 }
 
@@ -338,6 +340,7 @@ as_plant_blackout(as_plant *p, const as_pms *pms, as_pms_outcome *out,
 		b.rank[p->order[k]] = k;
 	for (int i = 0; i < p->d->ne; i++)
 		b.seen[i] = as_sim_event_count(p->sim[i]);
+	b.fseen = as_plant_fault_event_count(p);
 	pms_say(&b, -1, "blackout: %d of %d standby engine%s needed, %s%s, "
 	        "on failure %s", pms->needed, pms->nstandby,
 	        pms->nstandby == 1 ? "" : "s", as_pms_mode_name(pms->mode),

@@ -22,6 +22,7 @@ typedef struct pms_run {
 	int phase[AS_PLANT_MAX_ENGINES];
 	int seen[AS_PLANT_MAX_ENGINES];  /* events of its sim copied out */
 	int own[AS_PLANT_MAX_ENGINES];   /* its sim is the blackout's */
+	int fseen;                 /* the plant's fault events copied out */
 	int rank[AS_PLANT_MAX_ENGINES];  /* its place by name */
 	long seq;                  /* events appended, for a stable merge */
 	long *ev_seq;
@@ -36,6 +37,8 @@ void pms_say(pms_run *b, int engine, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 /* Engine i's events not yet copied, on the blackout's clock. */
 void pms_harvest(pms_run *b, int i);
+/* The plant's own faults' events not yet copied (plant_faults.h). */
+void pms_harvest_faults(pms_run *b);
 /* Around a press or blow-through of engine i, which may make its
  * simulation afresh: its events and air copied out before, its count
  * begun again after. */

@@ -9,6 +9,8 @@
  */
 #include "sim/plant_pms_impl.h"
 
+#include "airstart/plant_faults.h"
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -128,6 +130,31 @@ pms_harvest(pms_run *b, int i)
 		e->attempt = b->out->eng[i].attempts;
 		e->kind = (int)ev->kind;
 		snprintf(e->text, sizeof e->text, "%s", ev->text);
+		e->part[0] = '\0';
+	}
+}
+
+void
+pms_harvest_faults(pms_run *b)
+{
+	as_plant_fault_event fe;
+
+	for (; b->fseen < as_plant_fault_event_count(b->p); b->fseen++) {
+		as_pms_event *e;
+		as_plant_fault pf = { 0 };
+		if (as_plant_fault_event_at(b->p, b->fseen, &fe) != 0)
+			continue;
+		if ((e = pms_ev_new(b)) == NULL)
+			return;
+		memset(e, 0, sizeof *e);
+		e->t = fe.t - b->tb;
+		e->engine = -1;
+		e->kind = fe.kind;
+		snprintf(e->text, sizeof e->text, "%s", fe.text);
+		pf.part = fe.part;
+		pf.index = fe.index;
+		snprintf(e->part, sizeof e->part, "%s",
+		         as_plant_fault_part_name(b->p, &pf));
 	}
 }
 
