@@ -108,9 +108,11 @@ flt_not_started(const as_sim *sim)
 	return sim != NULL && !as_sim_metrics(sim)->started;
 }
 
-/* When a prepared fault applies, relative to each start's button. */
-static void
-flt_trigger_text(const as_fault *f, char *buf, size_t len)
+/* When a prepared fault applies, relative to each start's button (now:
+ * the words for a fault with no trigger).  The one wording of a fault's
+ * trigger, for one engine's faults and a plant's. */
+void
+cmd_fault_trigger(const as_fault *f, const char *now, char *buf, size_t len)
 {
 	char dur[48] = "";
 
@@ -129,7 +131,13 @@ flt_trigger_text(const as_fault *f, char *buf, size_t len)
 	else if (f->trigger == AS_TRIG_ON)
 		snprintf(buf, len, "on %s%s", as_event_name(f->on), dur);
 	else
-		snprintf(buf, len, "from the start button%s", dur);
+		snprintf(buf, len, "%s%s", now, dur);
+}
+
+static void
+flt_trigger_text(const as_fault *f, char *buf, size_t len)
+{
+	cmd_fault_trigger(f, "from the start button", buf, len);
 }
 
 /* crank-angle is the initial position of the next start: a scenario
@@ -285,8 +293,12 @@ flt_inject(cmd_ctx *ctx, int argc, char **argv)
 	return CMD_OK;
 }
 
-static void
-flt_when(const as_fault_info *fi, char *buf, size_t len)
+/* When a fault acts, from its state: since (until) when it applies,
+ * when it is due, or its trigger; the one wording for one engine's
+ * faults and a plant's (cmd-plant-fault.c). */
+void
+cmd_fault_when(const as_fault_info *fi, const char *now, char *buf,
+               size_t len)
 {
 	char dur[48] = "";
 
@@ -299,15 +311,17 @@ flt_when(const as_fault_info *fi, char *buf, size_t len)
 		snprintf(buf, len, "since %.3f s", fi->t_applied);
 	else if (fi->state == AS_FAULT_ARMED)
 		snprintf(buf, len, "due at %.3f s%s", fi->t_due, dur);
-	else if (fi->f.trigger == AS_TRIG_WHEN)
-		flt_trigger_text(&fi->f, buf, len);
-	else if (fi->f.trigger == AS_TRIG_ON && fi->f.at > 0)
-		snprintf(buf, len, "on %s + %g s%s", as_event_name(fi->f.on),
-		         fi->f.at, dur);
-	else if (fi->f.trigger == AS_TRIG_ON)
-		snprintf(buf, len, "on %s%s", as_event_name(fi->f.on), dur);
+	else if (fi->f.trigger == AS_TRIG_WHEN || fi->f.trigger == AS_TRIG_ON ||
+	         !isfinite(fi->t_due))
+		cmd_fault_trigger(&fi->f, now, buf, len);
 	else
 		snprintf(buf, len, "at %.3f s%s", fi->t_due, dur);
+}
+
+static void
+flt_when(const as_fault_info *fi, char *buf, size_t len)
+{
+	cmd_fault_when(fi, "from the start button", buf, len);
 }
 
 /* One prepared fault: its state in the start (pressed) or "prepared". */

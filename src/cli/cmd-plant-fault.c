@@ -65,22 +65,6 @@ pf_engine(cmd_ctx *ctx, const char *name)
 	return -1;
 }
 
-/* When a fault applies: its trigger in words, "" for now. */
-static void
-pf_trigger(const as_fault *f, const char *now, char *buf, size_t len)
-{
-	char trig[560] = "", dur[48] = "";
-
-	if (f->duration > 0)
-		snprintf(dur, sizeof dur, " for %g s", f->duration);
-	if (f->trigger == AS_TRIG_NOW)
-		snprintf(buf, len, "%s%s", now, dur);
-	else {
-		as_fault_trigger_format(f, trig, sizeof trig);
-		snprintf(buf, len, "%s%s", trig, dur);
-	}
-}
-
 /* The plant's own: "R1: fault #2: isolated, now (t = 0.000 s), until
  * cleared". */
 static int
@@ -99,7 +83,7 @@ pf_inject_air(cmd_ctx *ctx, const char *text)
 	as_plant_fault_describe(&pf, what, sizeof what);
 	snprintf(now, sizeof now, "now (plant t = %.3f s)",
 	         as_plant_time(ctx->ses.plant));
-	pf_trigger(&pf.f, now, when, sizeof when);
+	cmd_fault_trigger(&pf.f, now, when, sizeof when);
 	if (pf.f.trigger == AS_TRIG_AT)
 		snprintf(when, sizeof when, "at %.3f s on the plant's clock",
 		         pf.f.at);
@@ -170,30 +154,27 @@ plant_fault_inject(cmd_ctx *ctx, int argc, char **argv, flt_error_fn perr,
 	if ((id = as_plant_fault_add(ctx->ses.plant, &pf, err, sizeof err)) < 0)
 		return ctx_error(ctx, "inject %s: %s", argv[1], err);
 	as_fault_describe(&pf.f, what, sizeof what);
-	pf_trigger(&pf.f, "from the start button", when, sizeof when);
+	cmd_fault_trigger(&pf.f, "from the start button", when, sizeof when);
 	ctx_info(ctx, "%s: fault #%d prepared: %s, %s, in every start of %s\n",
 	         name, id, what, when, name);
 	note(ctx, as_plant_desc_scenario(pf_desc(ctx), i), &pf.f);
 	return CMD_OK;
 }
 
-/* When a fault acts, from its state: as the single engine's list says. */
+/* When a fault acts, from its state: in the single engine's words. */
 static void
-pf_when(const as_plant_fault_info *fi, char *buf, size_t len)
+pf_when(const as_plant_fault_info *pi, char *buf, size_t len)
 {
-	char dur[48] = "";
+	as_fault_info fi;
 
-	if (fi->pf.f.duration > 0)
-		snprintf(dur, sizeof dur, " for %g s", fi->pf.f.duration);
-	if (fi->state == AS_FAULT_ACTIVE && isfinite(fi->t_clear))
-		snprintf(buf, len, "since %.3f s, until %.3f s", fi->t_applied,
-		         fi->t_clear);
-	else if (fi->state == AS_FAULT_ACTIVE)
-		snprintf(buf, len, "since %.3f s", fi->t_applied);
-	else if (fi->state == AS_FAULT_ARMED)
-		snprintf(buf, len, "due at %.3f s%s", fi->t_due, dur);
-	else
-		pf_trigger(&fi->pf.f, "from the start button", buf, len);
+	memset(&fi, 0, sizeof fi);
+	fi.id = pi->id;
+	fi.f = pi->pf.f;
+	fi.state = pi->state;
+	fi.t_due = pi->t_due;
+	fi.t_applied = pi->t_applied;
+	fi.t_clear = pi->t_clear;
+	cmd_fault_when(&fi, "from the start button", buf, len);
 }
 
 static void
@@ -216,7 +197,8 @@ pf_list_one(cmd_ctx *ctx, const as_plant_fault_info *fi)
 	} else {
 		const as_sim *s = as_plant_sim(p, fi->pf.index);
 		int started = as_sim_metrics(s)->started;
-		pf_trigger(&fi->pf.f, "from the start button", when, sizeof when);
+		cmd_fault_trigger(&fi->pf.f, "from the start button", when,
+		                  sizeof when);
 		state = "prepared";
 		if (started && fi->in_start) {
 			state = pf_state_names[fi->state];

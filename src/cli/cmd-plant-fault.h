@@ -17,6 +17,13 @@ typedef int (*flt_error_fn)(cmd_ctx *ctx, const char *kind, const char *err);
 typedef void (*flt_note_fn)(cmd_ctx *ctx, const as_scenario *sc,
                             const as_fault *f);
 
+/* cmd-fault.c: the one wording of when a fault applies, prepared (its
+ * trigger; now: the words for none) and in a start (its state). */
+void cmd_fault_trigger(const as_fault *f, const char *now, char *buf,
+                       size_t len);
+void cmd_fault_when(const as_fault_info *fi, const char *now, char *buf,
+                    size_t len);
+
 int plant_fault_inject(cmd_ctx *ctx, int argc, char **argv, flt_error_fn perr,
                        flt_note_fn note);
 int plant_fault_list(cmd_ctx *ctx);

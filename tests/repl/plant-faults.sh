@@ -28,7 +28,7 @@ done
 "$airstart" -c "plant $G; engine G3; inject friction 1.5; inject misfire 2 engine G4 at 1 s; inject engine g1 starter-wear 0.8; faults" </dev/null >"$tmp/sel" 2>&1 || bad "inject on the chosen engine: $(cat "$tmp/sel")"
 grep -q '^G1: fault #3 prepared: starter-wear x0.8' "$tmp/sel" || bad "engine before the fault: $(cat "$tmp/sel")"
 grep -q '^G3: fault #1 prepared: friction all x1.5' "$tmp/sel" || bad "chosen engine: $(cat "$tmp/sel")"
-grep -q '^G4: fault #2 prepared: misfire 2, at 1 s' "$tmp/sel" || bad "engine before... : $(cat "$tmp/sel")"
+grep -q '^G4: fault #2 prepared: misfire 2, at 1.000 s' "$tmp/sel" || bad "engine before... : $(cat "$tmp/sel")"
 
 # the plant's own: an isolated receiver keeps its air, a failed compressor
 # does not run while the other does
