@@ -38,27 +38,59 @@ const cmd_entry cmd_rules_entry = {
 	NULL, rl_opts
 };
 
-/* The whole table, a row per line; every number of a row in its unit. */
+/* The units a line's numbers come in (rules.h), as the columns name
+ * them: a count of receivers or compressors is a count. */
+static const struct { const char *unit, *col; } rl_units[] = {
+	{ "starts", "starts" }, { "receivers", "count" },
+	{ "compressors", "count" }, { "%", "pct" }, { "min", "min" },
+};
+#define RL_NUNITS ((int)(sizeof rl_units / sizeof rl_units[0]))
+/* The distinct column units, in the header's order. */
+static const char *const rl_cols[] = { "starts", "count", "pct", "min" };
+#define RL_NCOLS ((int)(sizeof rl_cols / sizeof rl_cols[0]))
+
+static int
+rl_col_of(const char *unit)
+{
+	for (int k = 0; k < RL_NUNITS; k++)
+		if (strcmp(unit, rl_units[k].unit) == 0)
+			for (int c = 0; c < RL_NCOLS; c++)
+				if (strcmp(rl_units[k].col, rl_cols[c]) == 0)
+					return c;
+	return -1;
+}
+
+/* The whole table, a row per line: one header line, the unit in every
+ * number's column name (required_starts, simulated_min, ...), a line's
+ * numbers in the columns of its unit and the others empty, so a column
+ * holds one quantity in one unit. */
 int
 rules_csv_write(FILE *fp, const as_plant_desc *d, const as_rules_table *t)
 {
-	fputs("line,requirement,engine,rule,comparison,unit,required,"
-	      "simulated,margin,verdict,source\n", fp);
+	static const char *const qty[] = { "required", "simulated", "margin" };
+
+	fputs("line,requirement,engine,rule,comparison", fp);
+	for (int c = 0; c < RL_NCOLS; c++)
+		for (int q = 0; q < 3; q++)
+			fprintf(fp, ",%s_%s", qty[q], rl_cols[c]);
+	fputs(",verdict,source\n", fp);
 	for (int i = 0; i < t->n; i++) {
 		const as_rule_line *l = &t->line[i];
+		const double v[3] = { l->required, l->figure, l->margin };
+		int col = rl_col_of(l->unit);
 		fprintf(fp, "%d,", i + 1);
 		csv_put_field(fp, l->what);
 		fputc(',', fp);
 		if (l->engine >= 0)
 			csv_put_field(fp, as_plant_desc_engine(d, l->engine)->name);
-		fprintf(fp, ",%s,%s,%s,", as_rules_key(l->rule),
-		        l->cmp == AS_RULE_AT_LEAST ? "at least" : "at most",
-		        l->unit);
-		csv_put_number(fp, l->required);
-		fputc(',', fp);
-		csv_put_number(fp, l->figure);
-		fputc(',', fp);
-		csv_put_number(fp, l->margin);
+		fprintf(fp, ",%s,%s", as_rules_key(l->rule),
+		        l->cmp == AS_RULE_AT_LEAST ? "at least" : "at most");
+		for (int c = 0; c < RL_NCOLS; c++)
+			for (int q = 0; q < 3; q++) {
+				fputc(',', fp);
+				if (c == col)
+					csv_put_number(fp, v[q]);
+			}
 		fprintf(fp, ",%s,", as_rule_verdict_name(l->verdict));
 		csv_put_field(fp, l->source);
 		fputc('\n', fp);

@@ -2,7 +2,8 @@
 # rules.sh - the class rules checked on a shipped plant at the REPL:
 # `rules' prints a line per requirement with pass/fail and the margin and
 # "N passed, M failed", exits 0, and keeps its figures for expect;
-# `rules --csv -' is one rectangular CSV (python3's csv module reads it);
+# `rules --csv -' is one rectangular CSV, units in its column names
+# (python3's csv module reads it);
 # `size --plant' prints the least receiver volume and the line that
 # decides it, kept as size.plant.volume_m3; errors say what to do.
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -31,18 +32,30 @@ grep -q "did you mean '--csv'\|use --csv" "$tmp/e" || bad "rules --cvs: $(cat "$
 
 "$airstart" -q -c "plant $G; rules --csv -" </dev/null >"$tmp/csv" 2>&1 || bad "rules --csv -: $(cat "$tmp/csv")"
 python3 - "$tmp/csv" <<'PY' || bad "rules --csv - is not the table: $(cat "$tmp/csv")"
+# one rectangular table, one header line, a row per requirement; the unit
+# in every number's column name (issue 20), none in a column of its own
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1])))
 head, body = rows[0], rows[1:]
 assert head[:3] == ["line", "requirement", "engine"], head
+assert "unit" not in head, head
 assert len(body) == 9, len(body)
 assert all(len(r) == len(head) for r in body)
+units = ("starts", "count", "pct", "min")
+nums = [n for n in head if n.split("_")[0] in ("required", "simulated", "margin")]
+assert nums and all(n.rsplit("_", 1)[1] in units for n in nums), nums
 col = {n: i for i, n in enumerate(head)}
+for r in body:   # each line's three numbers in its unit's columns, floats
+    filled = [n for n in nums if r[col[n]] != ""]
+    assert len(filled) == 3 and len({n.rsplit("_", 1)[1] for n in filled}) == 1, (r, filled)
+    [float(r[col[n]]) for n in filled]
 g1 = body[0]
-assert g1[col["engine"]] == "G1" and g1[col["unit"]] == "starts"
-assert float(g1[col["required"]]) == 3 and g1[col["verdict"]] == "pass"
+assert g1[col["engine"]] == "G1"
+assert float(g1[col["required_starts"]]) == 3 and g1[col["verdict"]] == "pass"
 ch = [r for r in body if r[col["rule"]] == "charge.time"][0]
-assert ch[col["unit"]] == "min" and abs(float(ch[col["simulated"]]) - 54.77) < 0.01
+assert abs(float(ch[col["simulated_min"]]) - 54.77) < 0.01 and ch[col["simulated_starts"]] == ""
+rc = [r for r in body if r[col["rule"]] == "receivers.min"][0]
+assert float(rc[col["required_count"]]) == 2
 assert "," in g1[col["source"]]   # quoted: the source holds a comma
 PY
 "$airstart" -q -c "plant $G; rules --csv $tmp/t.csv" </dev/null >"$tmp/f" 2>&1 || bad "rules --csv FILE: $(cat "$tmp/f")"
