@@ -5,6 +5,7 @@
  * this file only reads the words and prints.
  */
 #include "cli/cmd.h"
+#include "cli/cmd-plant-engine.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -41,7 +42,9 @@ static int
 alm_alarms(cmd_ctx *ctx, int argc, char **argv)
 {
 	as_alarm_info a;
-	int n = ctx->ses.sim != NULL ? as_sim_alarm_count(ctx->ses.sim) : 0;
+	/* with a plant, the engine chosen (engine NAME) */
+	const as_sim *s = cmd_addressed_sim(ctx);
+	int n = s != NULL ? as_sim_alarm_count(s) : 0;
 
 	(void)argc;
 	(void)argv;
@@ -54,7 +57,7 @@ alm_alarms(cmd_ctx *ctx, int argc, char **argv)
 	for (int i = 0; i < n; i++) {
 		char tr[24], ta[24], tc[24];
 
-		as_sim_alarm_at(ctx->ses.sim, i, &a);
+		as_sim_alarm_at(s, i, &a);
 		alm_time(tr, sizeof tr, a.t_raised);
 		alm_time(ta, sizeof ta, a.t_acked);
 		alm_time(tc, sizeof tc, a.t_cleared);
@@ -80,6 +83,8 @@ alm_ack(cmd_ctx *ctx, int argc, char **argv)
 			return ctx_error(ctx, "ack: '%s' is not an alarm id; use a "
 			                 "number from 'alarms' or 'all'", a);
 	}
+	if (ctx->ses.plant != NULL)      /* the engine chosen */
+		return plant_engine_ack(ctx, id);
 	if (ctx->ses.sim == NULL) {
 		if (id == -1) {
 			ctx_printf(ctx, "no alarm to acknowledge\n");

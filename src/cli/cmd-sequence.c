@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/cmd-plant-engine.h"
 #include "cli/cmd-plant-fault.h"
 #include "airstart/campaign.h"
 #include "airstart/params.h"
@@ -390,6 +391,12 @@ seq_step(cmd_ctx *ctx, int argc, char **argv)
 	if (argc > 1 && (st = seq_parse_amount(ctx, argc, argv, &kind,
 	                                       &amount)) != CMD_OK)
 		return st;
+	if (ctx->ses.plant != NULL && kind != AS_RUN_REVS)
+		return ctx_error(ctx, "step: with a plant, step takes "
+		                 "revolutions of the engine chosen (run TIME "
+		                 "runs the plant by time)");
+	if (ctx->ses.plant != NULL)
+		return plant_engine_step(ctx, amount);
 	if ((st = cmd_sim_at_rest(ctx)) != CMD_OK)
 		return st;
 	return seq_after_run(ctx, as_sim_run(ctx->ses.sim, kind, amount,
@@ -404,6 +411,8 @@ seq_stop(cmd_ctx *ctx, int argc, char **argv)
 
 	(void)argc;
 	(void)argv;
+	if (ctx->ses.plant != NULL)
+		return plant_engine_stop(ctx);
 	if ((st = seq_need_start(ctx)) != CMD_OK)
 		return st;
 	if (as_sim_stop(ctx->ses.sim, err, sizeof err) != 0)

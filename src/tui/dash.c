@@ -102,12 +102,14 @@ dash_sink(void *ud, const as_sample *smp)
 /* A trend about to be cleared for a new start: kept for the overlay
  * (single column; the oldest goes when DASH_PAST are kept; out of memory
  * keeps nothing). */
-static void
+void
 dash_keep_past(dash *d, const dash_col *col)
 {
 	view_trend *t;
 
-	if (d->ncols != 1 || col->hooked == NULL || col->trend.samples < 2)
+	/* a plant's engine is not hooked: its trend is the frames' */
+	if (d->ncols != 1 || (col->hooked == NULL && !dash_plant_on(d)) ||
+	    col->trend.samples < 2)
 		return;
 	d->starts_seen++;
 	if ((t = malloc(sizeof *t)) == NULL)

@@ -123,6 +123,9 @@ as_sim *dash_sim(dash *d, int c);    /* the start shown in column c */
  * form that fits width columns. */
 int dash_menu_line(const dash *d, char *buf, size_t len, int width);
 void dash_overlay_next(dash *d);     /* 'o': the next finished start */
+/* The trend about to be cleared for a new start, kept for the overlay
+ * (o). */
+void dash_keep_past(dash *d, const dash_col *col);
 void dash_refresh_marks(dash *d, int estimate);
 void dash_note_add(dash_col *col, double t, const char *fmt, ...)
 	CTX_PRINTFLIKE(3, 4);

@@ -76,6 +76,12 @@ plant_view_trend(dash *d, int i, int started)
 
 	if (i != d->pl_shown || col->snap.s.t < col->hooked_t ||
 	    started != d->pl_started) {
+		/* the same engine's start before this one: for the overlay
+		 * (o); another engine's starts are not this one's */
+		if (i == d->pl_shown)
+			dash_keep_past(d, col);
+		else
+			d->overlay = 0;
 		view_trend_clear(&col->trend);
 		d->pl_shown = i;
 		col->hooked_t = -INFINITY;
@@ -194,9 +200,27 @@ plant_view_key(dash *d, int ch)
 		/* the power management's sequence: the REPL's command */
 		dash_command(d, "blackout");
 		return 1;
-	case 'f': case 'k': case 'n': case '.': case 'o':
-		dash_message(d, 1, "%c: the single engine's key, not yet the "
-		             "plant's (: runs any command)", ch);
+	/* the single engine's keys on the engine chosen, through the
+	 * commands (journaled) that act on it with a plant loaded */
+	case 'k':
+		dash_command(d, "ack all");
+		return 1;
+	case 'a':
+		dash_command(d, "stop");
+		return 1;
+	case 'n': case '.':
+		d->ctx->frozen = 1;
+		if (dash_command(d, "step") == CMD_OK)
+			dash_message(d, 0, "%s: one revolution; paused",
+			             d->pl.eng[i].name);
+		return 1;
+	case 'f':
+		/* the fault menu: its `inject' lands in the engine chosen */
+		d->menu = 1;
+		d->menu_cyl = 0;
+		return 1;
+	case 'o':
+		dash_overlay_next(d);
 		return 1;
 	default:
 		return 0;
