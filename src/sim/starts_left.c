@@ -19,6 +19,8 @@
 #include <stdio.h>
 
 #include "airstart/params.h"
+#include "airstart/plant_engine.h"
+#include "airstart/plant_faults.h"
 #include "sim/scenario_impl.h"
 
 /* The pressure the next start draws on: the receiver in use, or the
@@ -165,4 +167,143 @@ as_sim_starts_remaining(as_scenario *sc, const as_sim *s,
 	else
 		as_bottle_full(sc, &b);
 	return as_starts_remaining_plant(sc, &b, out, err, errlen);
+}
+
+/*
+ * A plant's engine: the same count on a copy of the plant, where the
+ * other engines and the manifold share the receivers as they do.
+ */
+
+/* The longest an engine is given to come to rest after a start, and the
+ * plant time between two looks. */
+#define PL_REST_MAX_S 120.0
+#define PL_REST_STEP_S 0.5
+
+/* Engine i stopped when it runs or is under way, and at rest as its
+ * turning interlock reads it. */
+static int
+pl_rest(as_plant *q, int i, char *err, size_t errlen)
+{
+	const as_sim *s = as_plant_sim(q, i);
+	const as_metrics *m = as_sim_metrics(s);
+
+	if (m->started && as_sim_state(s) != AS_SEQ_STOPPED &&
+	    (!m->ended || as_sim_state(s) == AS_SEQ_RUNNING) &&
+	    as_plant_stop(q, i, err, errlen) != 0)
+		return -1;
+	for (double t = 0.0; t < PL_REST_MAX_S; t += PL_REST_STEP_S) {
+		if (as_sim_refusing_interlock(as_plant_sim(q, i)) != AS_IL_TURNING)
+			return 0;
+		if (as_plant_run(q, PL_REST_STEP_S, err, errlen) != AS_OK)
+			return -1;
+	}
+	snprintf(err, errlen, "not at rest %g s after its start", PL_REST_MAX_S);
+	return -1;
+}
+
+/* The receivers' own air on q: every compressor failed, now. */
+static int
+pl_compressors_off(as_plant *q, char *err, size_t errlen)
+{
+	for (int c = 0; c < as_plant_desc_compressors(as_plant_desc_of(q)); c++) {
+		as_plant_fault pf = { .part = AS_PP_COMPRESSOR, .index = c,
+		                      .kind = AS_PF_FAILED };
+		pf.f.trigger = AS_TRIG_NOW;
+		if (as_plant_fault_add(q, &pf, err, errlen) < 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* The lowest receiver engine i draws on, Pa gauge. */
+static double
+pl_low_pa(const as_plant *q, int i)
+{
+	const as_plant_desc *d = as_plant_desc_of(q);
+	double low = INFINITY, pg;
+
+	for (int r = 0; r < as_plant_desc_receivers(d); r++)
+		if (as_plant_desc_engine(d, i)->draws & (1u << r)) {
+			as_plant_receiver_state(q, r, &pg, NULL, NULL);
+			low = fmin(low, pg);
+		}
+	return low;
+}
+
+static int
+pl_count(as_plant *q, int i, as_starts_left *out, char *err, size_t errlen)
+{
+	char why[300];
+	int n = 0;
+
+	if (pl_compressors_off(q, err, errlen) != 0 ||
+	    pl_rest(q, i, err, errlen) != 0)
+		return -1;
+	out->next = AS_START_SUCCEEDS;
+	while (n < AS_MAX_STARTS_LEFT) {
+		if (as_plant_start(q, i, why, sizeof why) != 0) {
+			out->next = AS_START_REFUSED;
+			break;
+		}
+		if (as_plant_run_outcome(q, err, errlen) != AS_OK)
+			return -1;
+		if (!as_sim_metrics(as_plant_sim(q, i))->success) {
+			out->next = AS_START_FAILS;
+			break;
+		}
+		n++;
+		if (pl_rest(q, i, err, errlen) != 0)
+			return -1;
+	}
+	out->starts = n;
+	out->left_pa = pl_low_pa(q, i);
+	return 0;
+}
+
+int
+as_plant_starts_remaining(const as_plant *p, int i, as_starts_left *out,
+                          char *err, size_t errlen)
+{
+	const as_plant_desc *d = as_plant_desc_of(p);
+	const as_sim *s;
+	as_plant *q;
+	char buf[64];
+	int rc;
+
+	out->starts = -1;
+	out->left_pa = out->least_pa = out->refuse_pa = NAN;
+	out->next = AS_START_FAILS;
+	out->required = 0;
+	if (i < 0 || i >= as_plant_desc_engines(d)) {
+		snprintf(err, errlen, "no engine %d in the plant", i + 1);
+		return -1;
+	}
+	s = as_plant_sim(p, i);
+	if (as_plant_desc_engines(d) == 1) {
+		/* its engine's own air plant: the single engine's count */
+		as_scenario *sc = as_scenario_dup(as_plant_desc_scenario(d, 0));
+		if (sc == NULL) {
+			snprintf(err, errlen, "out of memory");
+			return -1;
+		}
+		rc = as_sim_starts_remaining(sc, s, out, err, errlen);
+		as_scenario_free(sc);
+		return rc;
+	}
+	if (as_scenario_format(as_plant_desc_scenario(d, i),
+	                       "air.starts_required", buf, sizeof buf) == 0)
+		sscanf(buf, "%d", &out->required);
+	/* the engine's low-air level, when that is its least starting
+	 * pressure (else unknown: not searched here) */
+	if (as_sim_low_air_is_least_start(s))
+		out->least_pa = as_sim_low_air_pressure(s);
+	if ((q = as_plant_dup(p)) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	rc = pl_count(q, i, out, err, errlen);
+	as_plant_free(q);
+	if (rc != 0)
+		out->starts = -1;
+	return rc;
 }

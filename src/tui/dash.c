@@ -612,6 +612,7 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 	d->ctx = ctx;
 	d->ncols = nmodes > 0 ? nmodes : 1;
 	d->pl_shown = -1;
+	d->pl_est_sel = -1;
 	d->speed = 3;                /* 1x */
 	for (c = 0; c < TUI_MAX_COLS; c++)
 		d->col[c].est_bar = NAN;

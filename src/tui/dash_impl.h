@@ -6,6 +6,7 @@
 #ifndef AS_TUI_DASH_IMPL_H
 #define AS_TUI_DASH_IMPL_H
 
+#include "airstart/campaign.h"
 #include "tui/dash.h"
 #include "tui/term.h"
 #include "view/plant_snap.h"
@@ -108,6 +109,12 @@ typedef struct dash {
 	int pl_shown;                /* the engine whose trend col[0] holds;
 	                                -1: none */
 	int pl_started;
+	/* the chosen engine's starts left from the receivers (the engine
+	 * library's count, dash_plant.c): for which engine, from what
+	 * receivers' sum (bar), and the count (-1: unknown) */
+	int pl_est_sel;
+	double pl_est_key;
+	as_starts_left pl_est;
 	int pl_drawn;                /* the last frame was the plant view */
 	int pl_remote;               /* joined: the frames carry a plant */              /* ... and whether it was started */
 	char pl_title[80];           /* the panel's title: engine, role */

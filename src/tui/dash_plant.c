@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "airstart/plant.h"
+#include "airstart/plant_engine.h"
 #include "cli/cmd.h"
 #include "cli/share.h"
 #include "tui/draw.h"
@@ -48,7 +49,7 @@ pv_desc(const dash *d)
 }
 
 /* The chosen engine's marks from its own scenario (its overrides set);
- * the starts-left estimate is a single bottle's and stays unknown. */
+ * the starts left are the plant's count (pv_estimate). */
 void
 plant_view_marks(dash *d)
 {
@@ -57,6 +58,7 @@ plant_view_marks(dash *d)
 	const as_sim *s = as_plant_sim(d->ctx->ses.plant, pv_sel(d));
 
 	view_marks_from(as_plant_desc_scenario(pv_desc(d), pv_sel(d)), &col->mk);
+	d->pl_est_sel = -1;          /* counted again for this engine */
 	/* the engine's low-air level, when it is its least starting
 	 * pressure: the bottle gauge's mark */
 	if (as_sim_low_air_is_least_start(s))
@@ -94,6 +96,36 @@ plant_view_trend(dash *d, int i, int started)
 	}
 }
 
+/* The chosen engine's starts left from the receivers as they stand
+ * (as_plant_starts_remaining: whole starts on a copy, some tenths of a
+ * second), counted again when another engine is chosen or, with no start
+ * under way, the receivers have changed; kept while a start runs (the
+ * count asks for the engine at rest). */
+static void
+pv_estimate(dash *d, const as_plant *p, int i)
+{
+	char err[300];
+	double key = 0.0, pg;
+	int busy = 0;
+
+	if (d->remote != NULL)       /* a joined terminal has no plant */
+		return;
+	for (int r = 0; r < as_plant_desc_receivers(pv_desc(d)); r++) {
+		as_plant_receiver_state(p, r, &pg, NULL, NULL);
+		key += pg * VIEW_BAR;
+	}
+	for (int k = 0; k < as_plant_desc_engines(pv_desc(d)); k++) {
+		const as_metrics *m = as_sim_metrics(as_plant_sim(p, k));
+		busy |= m->started && !m->ended;
+	}
+	if (i == d->pl_est_sel && (busy || fabs(key - d->pl_est_key) < 0.01))
+		return;
+	if (as_plant_starts_remaining(p, i, &d->pl_est, err, sizeof err) != 0)
+		d->pl_est.starts = -1;
+	d->pl_est_sel = i;
+	d->pl_est_key = key;
+}
+
 void
 plant_view_snapshot(dash *d)
 {
@@ -110,6 +142,11 @@ plant_view_snapshot(dash *d)
 		share_filter_snap(d->ctx, s, &col->snap);
 	col->snap.next_alarms = col->snap.alarms;
 	col->snap.low_air_bar = as_sim_low_air_pressure(s) * VIEW_BAR;
+	pv_estimate(d, p, i);
+	if (d->remote == NULL && d->pl_est.starts >= 0) {
+		col->mk.starts_left = d->pl_est.starts;
+		col->mk.left_bar = d->pl_est.left_pa * VIEW_BAR;
+	}
 	tui_state_of(&col->snap, &col->state);
 	plant_view_trend(d, i, started);
 	snprintf(d->pl_title, sizeof d->pl_title, "%s %s (%s)", e->name,
@@ -352,6 +389,22 @@ pv_alarms(dash *d, tui_rect r)
 		          ps->alarm[k]);
 }
 
+/* The air's head, with the chosen engine's starts left (the library's
+ * count; a joined terminal's frames do not carry it). */
+static void
+pv_air_head(dash *d, int y, int w)
+{
+	char buf[160];
+	int n = snprintf(buf, sizeof buf, "AIR  receivers (gauge pressure) and "
+	                 "compressors");
+
+	if (d->remote == NULL && d->pl_est_sel >= 0 && d->pl_est_sel < d->pl.ne)
+		snprintf(buf + n, sizeof buf - (size_t)n, d->pl_est.starts < 0 ?
+		         "  %s: starts left ?" : "  %s: %d starts left",
+		         d->pl.eng[d->pl_est_sel].name, d->pl_est.starts);
+	draw_text(y, 0, w, A_BOLD, buf);
+}
+
 void
 plant_view_draw(dash *d)
 {
@@ -375,8 +428,7 @@ plant_view_draw(dash *d)
 	draw_blank(all);
 	pv_title(d, y++, w);
 	y += pv_engines(d, y, w, room);
-	draw_text(y++, 0, w, A_BOLD, "AIR  receivers (gauge pressure) and "
-	          "compressors");
+	pv_air_head(d, y++, w);
 	y += pv_receivers(d, y, w, per);
 	for (int c = 0; c < ps->nc; c++) {
 		view_plant_compressor_text(&ps->cmp[c], buf, sizeof buf);

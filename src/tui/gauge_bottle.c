@@ -31,7 +31,12 @@ bottle_layout(const view_snap *sn, const view_marks *mk, int width,
 			g->band = GAUGE_WARN;
 	}
 	snprintf(g->value, sizeof g->value, "%.2f bar", bar);
-	if (!isfinite(mk->min_start_bar))
+	if (!isfinite(mk->min_start_bar) && mk->starts_left >= 0)
+		/* a plant's engine: its count from the receivers, its least
+		 * pressure not searched */
+		snprintf(g->note, sizeof g->note, "%d start%s left",
+		         mk->starts_left, mk->starts_left == 1 ? "" : "s");
+	else if (!isfinite(mk->min_start_bar))
 		snprintf(g->note, sizeof g->note, "min ? bar");
 	else if (mk->starts_left < 0)
 		snprintf(g->note, sizeof g->note, "min %.1f bar",

@@ -21,8 +21,14 @@ tui_open pk 80 24 "$airstart" || r=fail
 tui_wait pk 's> *$' || r=fail
 tmx send-keys -t pk "record $J" Enter "plant $G" Enter watch Enter
 tui_wait pk 'AIRSTART PLANT' || r=fail
+# the chosen engine's starts left from the receivers, on the air's head
+tui_wait pk '^AIR  receivers .*  G1: [0-9]+ starts left' || r=fail
+n1=$(tui_cap pk | sed -n 's/^AIR .*  G1: \([0-9]*\) starts left.*/\1/p')
+tmx send-keys -t pk Down
+tui_wait pk '^AIR  receivers .*  G2: [0-9]+ starts left' || r=fail
 tmx send-keys -t pk 2
 tui_wait pk '^ AIRSTART G2 genset \(c26-33l9\) +onoff +READY' || r=fail
+tui_wait pk '^BOTTLE .*[0-9]+ (starts? left|st)' || r=fail
 # f: the menu; 3 m: a misfire on cylinder 3 for the engine chosen
 tmx send-keys -t pk f
 tui_wait pk 'FAULTS cyl|cyl\[' || r=fail
@@ -43,6 +49,13 @@ tui_wait pk '^ AIRSTART G2 genset \(c26-33l9\) +onoff +STOPPED' 10 || r=fail
 # k: G2's alarms acknowledged (none standing says so)
 tmx send-keys -t pk k
 tui_wait pk 'G2: (no alarm to acknowledge|[0-9]+ alarms? acknowledged)' || r=fail
+# back on the plant: G2's count one start less (at rest: counted again)
+tmx send-keys -t pk v
+tui_wait pk '^AIR  receivers .*  G2: [0-9]+ starts left' || r=fail
+n2=$(tui_cap pk | sed -n 's/^AIR .*  G2: \([0-9]*\) starts left.*/\1/p')
+[ -n "$n1" ] && [ -n "$n2" ] && [ "$n2" -eq $((n1 - 1)) ] ||
+	{ r=fail; say "starts left: G1 $n1 before, G2 $n2 after one start of G2"; }
+tmx send-keys -t pk 2
 # o: no finished start of G2 yet before its second; after it, one
 tmx send-keys -t pk o
 tui_wait pk 'no finished start to lay over|overlay: start' || r=fail
@@ -54,6 +67,6 @@ tui_wait pk 'closed' || r=fail
 for c in 'inject misfire 3' 'step' 'stop' 'ack all'; do
 	grep -q "	$c\$" "$J" || { r=fail; say "journal has no '$c':"; grep -v 'run ' "$J" | sed 's/^/      /' >&2; }
 done
-tui_check $r "on a plant's engine panel f, n, a, k and o do what they do on one engine, journaled"
+tui_check $r "on a plant's engine panel f, n, a, k and o do what they do on one engine, journaled; the chosen engine's starts left from the receivers, one less after its start"
 tmx kill-session -t pk 2>/dev/null
 exit $tui_fail
