@@ -48,6 +48,9 @@ typedef struct as_assess_limit {
 	                      exercise ends with (as_assess_add_require) */
 } as_assess_limit;
 
+/* The engines of a plant the assessment tells apart (a plant's most). */
+#define AS_ASSESS_ENGINES 16
+
 typedef struct as_assess {
 	/* the rules (as_assess_init sets the defaults) */
 	int nlimits;
@@ -88,6 +91,12 @@ typedef struct as_assess {
 	double alarm_from;       /* s: an alarm raised earlier in this
 	                            simulation (before the scoring began)
 	                            counts from here; 0 in a new one */
+	/* a plant: each engine's own alarm ids judged and gas watch
+	 * (as_assess_engine_*), and the late alarms by engine and kind for
+	 * the breakdown ("G2 low-air") */
+	unsigned long long eng_alarm_done[AS_ASSESS_ENGINES];
+	int eng_gas_on[AS_ASSESS_ENGINES];
+	char late_who[120];
 	int have_plant;          /* a plant observation was fed */
 	double plant_t;          /* s, the plant's clock at the last one */
 	double plant_v[2];       /* its engines running, least receiver (Pa) */
@@ -143,6 +152,21 @@ void as_assess_event(as_assess *a, const as_event *ev);
  * later), or still not acknowledged that long after, costs ack_weight,
  * once. */
 void as_assess_alarm(as_assess *a, const as_alarm_info *al, double now);
+/* A plant's engine i (name), each judged as one engine is, by its own
+ * records: its event (as as_assess_event, with a gas watch of its own);
+ * its alarm record at now (s on its own clock: as as_assess_alarm, by
+ * its own ids; one acknowledged late is named in the breakdown, "G2
+ * low-air"); its gas alarm raised with the manifold at lel (fraction of
+ * the LEL, at the least) while its gas is admitted, which aborts when
+ * lel >= abort_lel, the reason naming it; and its simulation made afresh
+ * (a press: its alarm ids begin again).  i out of 0..AS_ASSESS_ENGINES-1:
+ * nothing. */
+void as_assess_engine_event(as_assess *a, int i, const as_event *ev);
+void as_assess_engine_alarm(as_assess *a, int i, const char *name,
+                            const as_alarm_info *al, double now);
+void as_assess_engine_gas(as_assess *a, int i, const char *name, double lel,
+                          double t);
+void as_assess_engine_new(as_assess *a, int i);
 /* The start button was pressed with these interlocks (as_sim_interlocks)
  * and repurge_pending (as_sim_repurge_pending).  Returns 1 when the start
  * is refused (an interlock active: counted under the first), else 0 (a

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -192,7 +193,68 @@ ex_plant_resync(cmd_ctx *ctx)
 			pf->fed[i] = 0;
 			pf->running[i] = 0;
 			pf->t0[i] = t0;
+			/* its alarms and gas are a new simulation's */
+			as_assess_engine_new(&ctx->ses.ex.as, i);
 		}
+	}
+}
+
+/* Engine i's gas alarm level (fraction of the LEL): its scenario's
+ * exhaust.gas_alarm ("40 %"). */
+static double
+ex_gas_alarm_level(const as_plant *p, int i)
+{
+	char buf[64];
+
+	if (as_scenario_format(as_plant_desc_scenario(as_plant_desc_of(p), i),
+	                       "exhaust.gas_alarm", buf, sizeof buf) != 0)
+		return NAN;
+	return strtod(buf, NULL) / 100.0;
+}
+
+/* Engine i's event ev: judged as its own (its gas watch), and a gas
+ * alarm it raised with its gas admitted is the abort condition when
+ * the alarm's level is at or above the exercise's: the manifold then
+ * held at least that much (the plant is not sampled between its
+ * commands; its engines' alarms are checked at every exhaust stroke). */
+static void
+ex_engine_event(cmd_ctx *ctx, int i, const as_event *ev, double t)
+{
+	const as_plant *p = ctx->ses.plant;
+	const as_sim *s = as_plant_sim(p, i);
+	as_alarm_info al;
+
+	as_assess_engine_event(&ctx->ses.ex.as, i, ev);
+	if (ev->kind != AS_EV_ALARM)
+		return;
+	for (int k = 0; k < as_sim_alarm_count(s); k++)
+		if (as_sim_alarm_at(s, k, &al) == 0 && al.kind == AS_AK_GAS &&
+		    al.t_raised == ev->t)
+			as_assess_engine_gas(&ctx->ses.ex.as, i,
+			                     as_plant_desc_engine(as_plant_desc_of(p),
+			                                          i)->name,
+			                     ex_gas_alarm_level(p, i), t);
+}
+
+/* Every engine's alarm records, each judged by its own ids, a late one
+ * named by its engine. */
+static void
+ex_engine_alarms(cmd_ctx *ctx)
+{
+	const as_plant *p = ctx->ses.plant;
+	const as_plant_desc *d = as_plant_desc_of(p);
+	as_alarm_info al;
+
+	for (int i = 0; i < as_plant_desc_engines(d); i++) {
+		const as_sim *s = as_plant_sim(p, i);
+		as_sample smp;
+
+		as_sim_sample(s, &smp);
+		for (int k = 0; k < as_sim_alarm_count(s); k++)
+			if (as_sim_alarm_at(s, k, &al) == 0)
+				as_assess_engine_alarm(&ctx->ses.ex.as, i,
+				                       as_plant_desc_engine(d, i)->name,
+				                       &al, smp.t);
 	}
 }
 
@@ -239,13 +301,14 @@ ex_feed_plant(cmd_ctx *ctx)
 		if (best < 0)
 			break;
 		ev = as_sim_event_at(as_plant_sim(p, best), pf->fed[best]++);
-		as_assess_event(a, ev);
+		ex_engine_event(ctx, best, ev, bt);
 		if (ex_runs_after(ev->kind, pf->running[best]) != pf->running[best]) {
 			pf->running[best] = !pf->running[best];
 			running += pf->running[best] ? 1 : -1;
 			as_assess_plant(a, fmax(bt, from), running, NAN);
 		}
 	}
+	ex_engine_alarms(ctx);
 	for (int i = 0; i < ne; i++)
 		pf->running[i] = as_sim_state(as_plant_sim(p, i)) == AS_SEQ_RUNNING;
 	as_assess_plant(a, as_plant_time(p), ex_running_now(p),

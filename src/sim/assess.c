@@ -72,7 +72,8 @@ as_assess_valid(const as_assess *a, char *err, size_t errlen)
 		}
 	if (a->starts < 0 || a->late_alarms < 0 || a->no_purge < 0 ||
 	    a->failed < 0 || !(a->failed_weight >= 0.0) ||
-	    memchr(a->abort_reason, '\0', sizeof a->abort_reason) == NULL) {
+	    memchr(a->abort_reason, '\0', sizeof a->abort_reason) == NULL ||
+	    memchr(a->late_who, '\0', sizeof a->late_who) == NULL) {
 		snprintf(err, errlen, "a negative count or an unterminated "
 		         "abort reason");
 		return -1;
@@ -317,6 +318,63 @@ as_assess_alarm(as_assess *a, const as_alarm_info *al, double now)
 	}
 }
 
+void
+as_assess_engine_event(as_assess *a, int i, const as_event *ev)
+{
+	int keep = a->gas_on;
+
+	if (i < 0 || i >= AS_ASSESS_ENGINES)
+		return;
+	a->gas_on = a->eng_gas_on[i];
+	as_assess_event(a, ev);
+	a->eng_gas_on[i] = a->gas_on;
+	a->gas_on = keep;
+}
+
+void
+as_assess_engine_alarm(as_assess *a, int i, const char *name,
+                       const as_alarm_info *al, double now)
+{
+	unsigned long long keep = a->alarm_done;
+	int late = a->late_alarms;
+	size_t n = strlen(a->late_who);
+
+	if (i < 0 || i >= AS_ASSESS_ENGINES)
+		return;
+	a->alarm_done = a->eng_alarm_done[i];
+	as_assess_alarm(a, al, now);
+	a->eng_alarm_done[i] = a->alarm_done;
+	a->alarm_done = keep;
+	if (a->late_alarms > late && n < sizeof a->late_who)
+		snprintf(a->late_who + n, sizeof a->late_who - n, "%s%s %s",
+		         n ? ", " : "", name, as_alarm_kind_name(al->kind));
+}
+
+void
+as_assess_engine_gas(as_assess *a, int i, const char *name, double lel,
+                     double t)
+{
+	if (i < 0 || i >= AS_ASSESS_ENGINES || !a->eng_gas_on[i] ||
+	    a->aborted || !(lel >= a->abort_lel))
+		return;
+	a->aborted = 1;
+	a->t_aborted = t;
+	a->abort_start = a->starts;
+	snprintf(a->abort_reason, sizeof a->abort_reason, "%s: gas admitted "
+	         "with %.1f %%LEL or more in the exhaust manifold (its gas "
+	         "alarm; abort at %.0f %%LEL), start %d at %.3f s", name,
+	         lel * 100.0, a->abort_lel * 100.0, a->starts, t);
+}
+
+void
+as_assess_engine_new(as_assess *a, int i)
+{
+	if (i < 0 || i >= AS_ASSESS_ENGINES)
+		return;
+	a->eng_alarm_done[i] = 0;
+	a->eng_gas_on[i] = 0;
+}
+
 int
 as_assess_start(as_assess *a, const as_interlock *il, int n,
                 int repurge_pending)
@@ -444,6 +502,7 @@ as_assess_item_at(const as_assess *a, int i, as_assess_item *it)
 		         "within %g s", a->ack_within);
 		it->amount = a->late_alarms;
 		it->weight = a->ack_weight;
+		snprintf(it->note, sizeof it->note, "%s", a->late_who);
 	} else if (i == nl + 1) {
 		snprintf(it->what, sizeof it->what, "starts refused by an "
 		         "interlock");
