@@ -1,6 +1,7 @@
 /*
  * cmd-debrief.c - `debrief FILE': the session's record for the talk after
- * the exercise.  For each start: its number and mode, the outcome and its
+ * the exercise.  For each start (a plant's: each engine's, by its name):
+ * its number and mode, the outcome and its
  * reason, the settings that differed from the scenario as loaded, the
  * faults prepared, every metric with its unit, the alarms with the times
  * they were raised, acknowledged and cleared, the events, the exercise's
@@ -58,8 +59,9 @@ dbf_time(FILE *fp, double t)
 static void
 dbf_start_text(FILE *fp, const runs_list *rl, const run_record *r)
 {
-	fprintf(fp, "start %d  %s  %s: %s\n", r->number, r->mode, r->outcome,
-	        r->reason);
+	/* a plant's engine by its name before its mode */
+	fprintf(fp, "start %d  %s%s%s  %s: %s\n", r->number, r->engine,
+	        r->engine[0] ? "  " : "", r->mode, r->outcome, r->reason);
 	fprintf(fp, "  settings  %s\n", r->settings[0] ? r->settings :
 	        "as the scenario");
 	fprintf(fp, "  faults    %s\n", r->faults[0] ? r->faults : "none");
@@ -191,8 +193,8 @@ dbf_write_csv(FILE *fp, const void *ud)
 	for (int i = j->rl->first; i < j->rl->n; i++)
 		two |= as_metrics_per_receiver(&runs_at(j->rl, i)->m);
 	as_metrics_csv_header_ex(two, row, sizeof row);
-	fprintf(fp, "start,mode,settings,faults,score,alarms,alarms_unacked,"
-	        "events,%s\n", row);
+	fprintf(fp, "start,engine,mode,settings,faults,score,alarms,"
+	        "alarms_unacked,events,%s\n", row);
 	for (int i = j->rl->first; i < j->rl->n; i++) {
 		const run_record *r = runs_at(j->rl, i);
 		int unacked = 0;
@@ -200,7 +202,9 @@ dbf_write_csv(FILE *fp, const void *ud)
 		for (int k = 0; k < r->n_alarms; k++)
 			unacked += isnan(runs_alarm(j->rl, r, k)->t_acked);
 		as_metrics_csv_row_ex(&r->m, two, row, sizeof row);
-		fprintf(fp, "%d,%s,", r->number, r->mode);
+		fprintf(fp, "%d,", r->number);
+		csv_put_field(fp, r->engine);   /* "": the single engine */
+		fprintf(fp, ",%s,", r->mode);
 		csv_put_quoted(fp, r->settings);
 		fputc(',', fp);
 		csv_put_quoted(fp, r->faults[0] ? r->faults : "none");

@@ -4,6 +4,9 @@
  */
 #include "cli/runs.h"
 
+#include "airstart/plant.h"
+#include "airstart/plant_faults.h"
+
 #include "airstart/params.h"
 
 #include <math.h>
@@ -492,10 +495,117 @@ runs_begin(cmd_ctx *ctx)
 		snprintf(rl->mode, sizeof rl->mode, "?");
 }
 
+/* Engine i's `set' lines of the plant file, "; " between: what its
+ * start ran with besides its scenario. */
+static void
+runs_plant_settings(const as_plant_desc *d, int i, char *buf, size_t len)
+{
+	const as_plant_engine *e = as_plant_desc_engine(d, i);
+	size_t o = 0;
+
+	buf[0] = '\0';
+	for (int k = 0; k < e->nsets && o < len; k++)
+		o += (size_t)snprintf(buf + o, len - o, "%s%s", k ? "; " : "",
+		                      e->sets[k]);
+}
+
+/* Engine i's faults of the plant's table, "#1 misfire 3, ...". */
+static void
+runs_plant_faults(const as_plant *p, int i, char *buf, size_t len)
+{
+	as_plant_fault_info fi;
+	char what[96];
+	size_t o = 0;
+
+	buf[0] = '\0';
+	for (int k = 0; k < as_plant_fault_count(p) && o < len; k++) {
+		if (as_plant_fault_at(p, k, &fi) < 0 ||
+		    fi.pf.part != AS_PP_ENGINE || fi.pf.index != i)
+			continue;
+		as_plant_fault_describe(&fi.pf, what, sizeof what);
+		o += (size_t)snprintf(buf + o, len - o, "%s#%d %s", o ? ", " : "",
+		                      fi.id, what);
+	}
+}
+
+/* Engine i's start, ended and its air final: a record, named by the
+ * engine, its figures, settings, faults, alarms and events its own. */
+static void
+runs_add_plant(cmd_ctx *ctx, int i)
+{
+	runs_list *rl = ctx->ses.runs;
+	const as_plant *p = ctx->ses.plant;
+	const as_plant_desc *d = as_plant_desc_of(p);
+	const as_sim *s = as_plant_sim(p, i);
+	const as_metrics *m = as_sim_metrics(s);
+	struct run_block *b;
+	run_record *r;
+
+	if ((b = runs_push(rl)) == NULL)
+		return;
+	r = &b->rec;
+	r->number = rl->n;
+	snprintf(r->engine, sizeof r->engine, "%s",
+	         as_plant_desc_engine(d, i)->name);
+	snprintf(r->scenario, sizeof r->scenario, "%s",
+	         as_scenario_name(as_plant_desc_scenario(d, i)));
+	if (as_scenario_format(as_plant_desc_scenario(d, i), "control.mode",
+	                       r->mode, sizeof r->mode) != 0)
+		snprintf(r->mode, sizeof r->mode, "?");
+	r->bottle_start_bar = m->bottle_start_bar;
+	r->bottle_end_bar = m->bottle_end_bar;
+	r->air_used_kg = m->air_used_kg;
+	r->t_fuel_on_s = m->t_fuel_on_s;
+	snprintf(r->outcome, sizeof r->outcome, "%s", m->success ? "success" :
+	         "failure");
+	snprintf(r->reason, sizeof r->reason, "%s", m->reason);
+	r->m = *m;
+	r->score = ctx->ses.ex.state == EX_RUNNING || ctx->ses.ex.state == EX_ENDED ?
+	           as_assess_score(&ctx->ses.ex.as) : NAN;
+	runs_plant_settings(d, i, r->settings, sizeof r->settings);
+	runs_plant_faults(p, i, r->faults, sizeof r->faults);
+	runs_refresh(rl, s);
+	rl->last_sim = NULL;
+}
+
+/* A plant: each engine's start once it has ended and its release valve
+ * has shut, once (by the plant's time at its button). */
+static void
+runs_check_plant(cmd_ctx *ctx)
+{
+	runs_list *rl = runs_get(ctx);
+	const as_plant *p = ctx->ses.plant;
+	int ne = as_plant_desc_engines(as_plant_desc_of(p));
+
+	if (rl == NULL)
+		return;
+	if (!rl->plant_seen) {
+		for (int i = 0; i < 16; i++)
+			rl->plant_t0[i] = NAN;
+		rl->plant_seen = 1;
+	}
+	for (int i = 0; i < ne && i < 16; i++) {
+		const as_sim *s = as_plant_sim(p, i);
+		const as_metrics *m = as_sim_metrics(s);
+		double t0 = as_plant_engine_clock(p, i);
+
+		if (!m->started || !m->ended || !as_sim_air_final(s) ||
+		    rl->plant_t0[i] == t0)
+			continue;
+		rl->plant_t0[i] = t0;
+		runs_add_plant(ctx, i);
+	}
+}
+
 void
 runs_check(cmd_ctx *ctx)
 {
 	const as_metrics *m;
+
+	if (ctx->ses.plant != NULL) {
+		runs_check_plant(ctx);
+		return;
+	}
 
 	/* the last start recorded, still the current one: its alarms are
 	 * acknowledged and cleared after the outcome */

@@ -20,6 +20,8 @@
  * its events and alarms follow it in its block (runs_event, runs_alarm). */
 typedef struct run_record {
 	int number;              /* 1, 2, ... in this session */
+	char engine[16];         /* a plant's engine's name; "": the
+	                            session's single engine */
 	char scenario[64];
 	char mode[24];           /* control.mode at the start button */
 	double bottle_start_bar, bottle_end_bar;
@@ -64,6 +66,10 @@ typedef struct runs_list {
 	const void *last_sim;    /* the simulation of record n - 1, compared
 	                            only, while it is the current one; NULL:
 	                            gone */
+	/* a plant: per engine, the plant's time at the button of its start
+	 * last recorded (NAN: none), so each start is recorded once */
+	int plant_seen;
+	double plant_t0[16];
 } runs_list;
 
 /* Record i (0 .. n - 1), or NULL for one no longer kept. */

@@ -12,7 +12,7 @@ fail=0
 bad() { echo "$*"; fail=1; }
 G=$top/scenarios/plants/gensets-4.ini
 
-"$airstart" -c "plant $G; inject misfire 3 engine G2; inject receiver R1 isolated at 2 s for 1 s; inject compressor C1 failed when time > 2.5 s; start all; clear 3; events" </dev/null >"$tmp/ev" 2>&1 || bad "events: $(cat "$tmp/ev")"
+"$airstart" -c "plant $G; inject misfire 3 engine G2; inject receiver R1 isolated at 2 s for 1 s; inject compressor C1 failed when time > 2.5 s; start all; run; clear 3; events" </dev/null >"$tmp/ev" 2>&1 || bad "events: $(cat "$tmp/ev")"
 grep -q '^   0\.000 s  G2    fault           #1 misfire 3$' "$tmp/ev" || bad "G2's fault: $(cat "$tmp/ev")"
 grep -q '^   2\.000 s  R1    fault           #2 isolated$' "$tmp/ev" || bad "R1's fault: $(cat "$tmp/ev")"
 grep -q '^   3\.000 s  R1    fault-cleared   #2 isolated expired$' "$tmp/ev" || bad "R1's end: $(cat "$tmp/ev")"
@@ -29,7 +29,7 @@ sort -n "$tmp/t" | cmp -s - "$tmp/t" || bad "events out of order: $(cat "$tmp/ev
 grep -q '^   1\.000 s  R1    fault           #1 isolated$' "$tmp/bo" || bad "blackout's log: $(cat "$tmp/bo")"
 
 # the trainee's view: symptoms, not causes
-"$airstart" -q -c "plant $G; inject receiver R1 isolated at 1 s; view trainee; start all; events" </dev/null >"$tmp/tr" 2>&1 || bad "trainee: $(cat "$tmp/tr")"
+"$airstart" -q -c "plant $G; inject receiver R1 isolated at 1 s; view trainee; start all; run; events" </dev/null >"$tmp/tr" 2>&1 || bad "trainee: $(cat "$tmp/tr")"
 grep -q 'R1 .*fault' "$tmp/tr" && bad "the trainee's view shows the cause: $(cat "$tmp/tr")"
 grep -q 'G1    success' "$tmp/tr" || bad "trainee's events: $(cat "$tmp/tr")"
 exit $fail

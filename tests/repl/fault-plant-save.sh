@@ -29,8 +29,8 @@ grep -q '^G1: fault #6 prepared: misfire 2' "$tmp/next" || bad "next id: $(cat "
 grep -q '^6 = engine G1 misfire 2$' "$tmp/q.ini" || bad "second save: $(sed -n '/faults/,$p' "$tmp/q.ini")"
 
 # the faults act after the round trip as before it
-"$airstart" -q -c "plant $G; $faults; start all; faults" </dev/null >"$tmp/run1" 2>&1
-"$airstart" -q -c "plant $tmp/p.ini; start all; faults" </dev/null >"$tmp/run2" 2>&1
+"$airstart" -q -c "plant $G; $faults; start all; run; faults" </dev/null >"$tmp/run1" 2>&1
+"$airstart" -q -c "plant $tmp/p.ini; start all; run; faults" </dev/null >"$tmp/run2" 2>&1
 cmp -s "$tmp/run1" "$tmp/run2" || bad "the start differs after the round trip: $(diff "$tmp/run1" "$tmp/run2")"
 
 # bad lines

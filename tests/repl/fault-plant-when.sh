@@ -14,10 +14,10 @@ sed 's/^sync = 50 ms.*/sync = 1 ms/; s|= \.\./|= '"$top"'/scenarios/|' "$G" >"$t
 grep -q '^sync = 1 ms' "$tmp/fine.ini" || bad "no fine plant: $(head -12 "$tmp/fine.ini")"
 
 since() {  # PLANT FAULT: the plant time (s) the fault applied from
-	"$airstart" -q -c "plant $1; inject $2; start all; faults" </dev/null 2>&1 |
+	"$airstart" -q -c "plant $1; inject $2; start all; run; faults" </dev/null 2>&1 |
 		sed -n 's/.* since \([0-9.]*\) s.*/\1/p'
 }
-"$airstart" -q -c "plant $G; inject compressor C1 failed when time > 2.53 s; start all; faults" </dev/null >"$tmp/t" 2>&1
+"$airstart" -q -c "plant $G; inject compressor C1 failed when time > 2.53 s; start all; run; faults" </dev/null >"$tmp/t" 2>&1
 grep -q '^C1   #1   active     failed  *since 2\.530 s$' "$tmp/t" || bad "time > 2.53 s: $(cat "$tmp/t")"
 for lvl in 29.1 25.2 23.3; do
 	f="receiver R1 leak 1 g/s when bottle < $lvl bar"

@@ -23,10 +23,10 @@ for f in "misfire 2 at 1 s" "misfire 2 at 1.5 s for 2 s" "friction 1.5 on fuel-o
 done
 # in a start: the same state words (the plant's start runs to its outcome)
 "$airstart" -q -c "inject misfire 2 at 1 s for 2 s; start; run; faults" </dev/null 2>&1 >"$tmp/s1"
-"$airstart" -q -c "plant $G; inject misfire 2 at 1 s for 2 s engine G1; start G1; faults" </dev/null 2>&1 | sed -n 's/^G1   //p' >"$tmp/s2"
+"$airstart" -q -c "plant $G; inject misfire 2 at 1 s for 2 s engine G1; start G1; run; faults" </dev/null 2>&1 | sed -n 's/^G1   //p' >"$tmp/s2"
 grep -q '^#1   expired ' "$tmp/s1" && grep -q '^#1   expired ' "$tmp/s2" || bad "expired: $(cat "$tmp/s1") | $(cat "$tmp/s2")"
 "$airstart" -q -c "inject misfire 2 on ignition; start; run; faults" </dev/null 2>&1 >"$tmp/s3"
-"$airstart" -q -c "plant $G; inject misfire 2 on ignition engine G1; start G1; faults" </dev/null 2>&1 | sed -n 's/^G1   //p' >"$tmp/s4"
+"$airstart" -q -c "plant $G; inject misfire 2 on ignition engine G1; start G1; run; faults" </dev/null 2>&1 | sed -n 's/^G1   //p' >"$tmp/s4"
 # (the plant's bottle is not the single engine's: the times differ)
 sed -i 's/[0-9][0-9]*\.[0-9]*/N/g' "$tmp/s3" "$tmp/s4"
 cmp -s "$tmp/s3" "$tmp/s4" || bad "on ignition in a start: $(cat "$tmp/s3") | $(cat "$tmp/s4")"
