@@ -70,10 +70,13 @@ who(const as_plant_desc *d, int i)
 void
 bk_event(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_event *e)
 {
+	/* a receiver's or compressor's fault names its part */
+	const char *name = e->part[0] ? e->part : who(d, e->engine);
+
 	if (!ctx->io.quiet && !ctx->io.event_pane)
-		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, who(d, e->engine),
+		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, name,
 		           e->kind < 0 ? "" : as_event_name(e->kind), e->text);
-	journal_plant_event(ctx, who(d, e->engine), e->t, e->kind, e->text);
+	journal_plant_event(ctx, name, e->t, e->kind, e->text);
 }
 
 static void

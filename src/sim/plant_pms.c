@@ -16,6 +16,7 @@
  * (every engine's events on the blackout's clock) is plant_pms_log.c's.
  */
 #include "sim/plant_pms_impl.h"
+#include "airstart/plant_faults.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -315,6 +316,7 @@ pms_sum_up(pms_run *b)
 			o->t_last = e->t_run;
 	}
 	o->recovered = o->running >= o->needed;
+	pms_harvest_faults(b);
 	pms_merge_events(b);
 	b->nfinal = o->nev;
 	b->ended = 1;

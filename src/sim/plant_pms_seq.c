@@ -9,6 +9,7 @@
  * lets its clock bring it.
  */
 #include "sim/plant_pms_impl.h"
+#include "airstart/plant_faults.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -68,6 +69,7 @@ run_new(as_plant *p, const as_pms *pms)
 		b->rank[p->order[k]] = k;
 	for (int i = 0; i < p->d->ne; i++)
 		b->seen[i] = as_sim_event_count(p->sim[i]);
+	b->fseen = as_plant_fault_event_count(p);
 	return b;
 }
 
@@ -250,6 +252,7 @@ as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 		if (as_plant_run_outcome(p, err, errlen) != AS_OK)
 			return -1;
 		pms_harvest(b, 0);
+		pms_harvest_faults(b);
 		settle(b, pms_decide(b));
 		return b->ended;
 	}
@@ -266,6 +269,7 @@ as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 	 * decisions there */
 	for (int i = 0; i < p->d->ne; i++)
 		pms_harvest(b, i);
+	pms_harvest_faults(b);
 	settle(b, pms_decide(b));
 	return b->ended;
 }

@@ -102,12 +102,14 @@ dash_sink(void *ud, const as_sample *smp)
 /* A trend about to be cleared for a new start: kept for the overlay
  * (single column; the oldest goes when DASH_PAST are kept; out of memory
  * keeps nothing). */
-static void
+void
 dash_keep_past(dash *d, const dash_col *col)
 {
 	view_trend *t;
 
-	if (d->ncols != 1 || col->hooked == NULL || col->trend.samples < 2)
+	/* a plant's engine is not hooked: its trend is the frames' */
+	if (d->ncols != 1 || (col->hooked == NULL && !dash_plant_on(d)) ||
+	    col->trend.samples < 2)
 		return;
 	d->starts_seen++;
 	if ((t = malloc(sizeof *t)) == NULL)
@@ -610,6 +612,7 @@ dash_setup(dash *d, cmd_ctx *ctx, char *const *modes, int nmodes, char *err,
 	d->ctx = ctx;
 	d->ncols = nmodes > 0 ? nmodes : 1;
 	d->pl_shown = -1;
+	d->pl_est_sel = -1;
 	d->speed = 3;                /* 1x */
 	for (c = 0; c < TUI_MAX_COLS; c++)
 		d->col[c].est_bar = NAN;
