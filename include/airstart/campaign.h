@@ -219,6 +219,7 @@ void as_campaign_free(as_campaign *c);
 /* ---- compare modes turn by turn ------------------------------------- */
 
 #define AS_COMPARE_MAX 8       /* modes side by side */
+#define AS_COMPARE_DIFF_MAX 32 /* differing parameters kept */
 
 typedef struct as_compare {
 	int nmodes;            /* columns: modes, or configurations */
@@ -230,6 +231,15 @@ typedef struct as_compare {
 	as_metrics metrics[AS_COMPARE_MAX]; /* final for each ended mode */
 	int max_revs;          /* revolutions asked for */
 	int interrupted;       /* 1: stopped by the flag after nrevs rows */
+	/* the parameters whose values are not the same in every column, in
+	 * table order, so that a table or a report says how the designs
+	 * differ (modes: control.mode alone) */
+	int ndiff;             /* kept: at most AS_COMPARE_DIFF_MAX */
+	int ndiff_all;         /* that differ in all */
+	int diff[AS_COMPARE_DIFF_MAX];   /* their index in as_param_at */
+	/* design m's value of diff[k] as as_scenario_format writes it, in
+	 * the display unit with the unit ("1.5 m3") */
+	char diff_value[AS_COMPARE_DIFF_MAX][AS_COMPARE_MAX][48];
 } as_compare;
 
 /* Run sc once per control.mode value in modes[] (any names the parameter

@@ -10,10 +10,12 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd-campaign-csv.h"
 #include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
 #include "cli/cmd-rules.h"
 #include "cli/plot-store.h"
+#include "cli/study-csv.h"
 
 static int camp_campaign(cmd_ctx *, int, char **);
 static int camp_size(cmd_ctx *, int, char **);
@@ -47,10 +49,6 @@ static const cmd_opt camp_opt_rest = {
 	        "the receiver warming as the model has it; a bare number is "
 	        "in seconds",
 };
-static const cmd_opt camp_opt_csv = {
-	.name = "--csv", .kind = CMD_OPT_FLAG,
-	.help = "a CSV row per start with every metric, then the summary row",
-};
 static const cmd_opt camp_opt_max = {
 	.name = "--max", .arg = "N", .kind = CMD_OPT_LONG, .lo = 1, .hi = 10000,
 	.help = "stop after N starts (default 100)",
@@ -69,7 +67,8 @@ static const cmd_opt camp_opt_tol = {
 };
 
 static const cmd_opt *const camp_campaign_opts[] = {
-	&camp_opt_csv, &camp_opt_max, &camp_opt_angle, &camp_opt_seed,
+	&study_opt_csv, &study_opt_summary, &camp_opt_max, &camp_opt_angle,
+	&camp_opt_seed,
 	&camp_opt_keep_temperature, &camp_opt_rest, &cmd_opt_no_faults,
 	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
 };
@@ -77,7 +76,7 @@ static const cmd_opt *const camp_size_opts[] = {
 	&camp_opt_from, &camp_opt_tol, &camp_opt_angle, &camp_opt_seed,
 	&camp_opt_keep_temperature, &camp_opt_rest, &cmd_opt_no_faults,
 	&cmd_opt_ensemble, &cmd_opt_ensemble_seed, &cmd_opt_size_plant,
-	&cmd_opt_size_csv, NULL
+	&study_opt_csv, &study_opt_summary, NULL
 };
 
 const cmd_entry cmd_campaign_entry = {
@@ -122,23 +121,6 @@ camp_two(const as_campaign *c)
 	return c->n > 0 && as_metrics_per_receiver(&c->starts[0].m);
 }
 
-static void
-camp_print_csv(cmd_ctx *ctx, const as_campaign *c)
-{
-	int k, two = camp_two(c);
-	char row[2048];
-
-	as_metrics_csv_header_ex(two, row, sizeof row);
-	ctx_printf(ctx, "start,%s\n", row);
-	for (k = 0; k < c->n; k++) {
-		as_metrics_csv_row_ex(&c->starts[k].m, two, row, sizeof row);
-		ctx_printf(ctx, "%d,%s\n", k + 1, row);
-	}
-	ctx_printf(ctx, "\nstarts_ok,starts,air_used_kg,air_used_m3,"
-	           "refused\n%d,%d,%.6g,%.6g,%d\n", c->starts_ok, c->n,
-	           c->air_used_kg, c->air_used_m3, c->refused);
-}
-
 /* What ended the count, for the summary line. */
 static void
 camp_ended_by(const as_campaign *c, char *buf, size_t len)
@@ -155,10 +137,23 @@ camp_ended_by(const as_campaign *c, char *buf, size_t len)
 		         " (--max reached)");
 }
 
+/* The count and the air in all, after the rows (or for them, when the
+ * rows went to the standard output as CSV). */
+static void
+camp_print_total(cmd_ctx *ctx, const as_campaign *c)
+{
+	char why[96];
+
+	if (c->refused)
+		ctx_printf(ctx, "%5d  %s\n", c->refused, c->refused_why);
+	camp_ended_by(c, why, sizeof why);
+	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
+	           c->starts_ok, c->n, why, c->air_used_kg);
+}
+
 static void
 camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 {
-	char why[96];
 	int i, k, ncols = camp_two(c) ? CAMP_NCOLS : CAMP_NCOLS_ONE;
 
 	ctx_printf(ctx, "start");
@@ -184,11 +179,6 @@ camp_print_table(cmd_ctx *ctx, const as_campaign *c)
 		ctx_printf(ctx, "  %-7s  %s\n", m->success ? "success" :
 		           "failure", m->reason);
 	}
-	if (c->refused)
-		ctx_printf(ctx, "%5d  %s\n", c->refused, c->refused_why);
-	camp_ended_by(c, why, sizeof why);
-	ctx_printf(ctx, "starts_ok %d of %d%s; air used %.3f kg in all\n",
-	           c->starts_ok, c->n, why, c->air_used_kg);
 }
 
 /* How the starts met between them: the thermal rule (the thesis's
@@ -297,9 +287,10 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 	as_scenario *own;
 	const as_scenario *sc;
 	char err[256];
-	int i, csv = 0, st, no_faults = 0;
+	int i, st, no_faults = 0;
 	cmd_optval v;
 	cmd_ens ens;
+	study_out so = { 0 };
 
 	as_campaign_opts_default(&o);
 	cmd_ens_init(&ens);
@@ -307,9 +298,9 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 		if (cmd_opt_read(ctx, "campaign", camp_campaign_opts, argc, argv,
 		                 &i, &v) != CMD_OK)
 			return CMD_ERROR;
-		if (v.opt == &camp_opt_csv)
-			csv = 1;
-		else if (v.opt == &cmd_opt_no_faults)
+		if (study_out_take(&so, &v))
+			continue;
+		if (v.opt == &cmd_opt_no_faults)
 			no_faults = 1;
 		else if (v.opt == &camp_opt_max)
 			o.max_starts = (int)v.n;
@@ -317,32 +308,41 @@ camp_campaign(cmd_ctx *ctx, int argc, char **argv)
 			cmd_ens_take(&ens, &v);
 	}
 	if (camp_check_rest(ctx, "campaign", &o) != CMD_OK ||
-	    cmd_ens_check(ctx, "campaign", &ens) != CMD_OK)
+	    cmd_ens_check(ctx, "campaign", &ens) != CMD_OK ||
+	    study_out_check(ctx, "campaign", &so) != CMD_OK)
 		return CMD_ERROR;
 	if (ens.members > 0)
-		return cmd_ens_campaign(ctx, &ens, &o, no_faults, csv);
+		return cmd_ens_campaign(ctx, &ens, &o, no_faults, &so);
 	o.interrupt = ctx->interrupt;
 	if ((sc = cmd_fault_scenario(ctx, "campaign", no_faults, &own)) == NULL)
 		return CMD_ERROR;
 	st = as_campaign_run(sc, &o, &c, err, sizeof err);
-	cmd_faults_line(ctx, sc, no_faults, csv);
+	study_out_begin(ctx, &so);
+	cmd_faults_line(ctx, sc, no_faults, 0);
 	as_scenario_free(own);
-	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
+	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED) {
+		study_out_end(ctx, &so);
 		return ctx_error(ctx, "campaign: %s", err);
-	/* Ctrl-C: the starts that completed, and the session goes on */
-	if (st != 0)
-		camp_interrupted(ctx, "campaign", err);
-	else
-		camp_record(ctx, &c);
-	if (csv) {
-		camp_print_csv(ctx, &c);
-	} else {
-		camp_print_table(ctx, &c);
-		camp_rules(ctx, ctx->ses.sc, &o, &c);
 	}
+	/* Ctrl-C: the starts that completed, and the session goes on; what
+	 * it answered is forgotten, not kept as a whole campaign's */
+	answers_forget(&ctx->ses.answers, "campaign");
+	if (st != 0) {
+		camp_interrupted(ctx, "campaign", err);
+	} else {
+		camp_record(ctx, &c);
+		camp_answers(ctx, &c);
+	}
+	/* the rows as a table unless they are on the output as CSV */
+	if (!study_out_rows_here(&so))
+		camp_print_table(ctx, &c);
+	camp_print_total(ctx, &c);
+	camp_rules(ctx, ctx->ses.sc, &o, &c);
+	st = study_out_write(ctx, &so, "campaign", camp_csv_rows,
+	                     camp_csv_summary, &c, NULL);
 	plot_store_campaign(ctx, &c);
 	as_campaign_free(&c);
-	return CMD_OK;
+	return st;
 }
 
 static void
@@ -391,6 +391,31 @@ camp_size_mode(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
 	return st;
 }
 
+/* What size found, as text: the conditions, then a mode a line (left
+ * out when the rows are on the output as CSV). */
+static int
+camp_size_text(cmd_ctx *ctx, const camp_size_table *t, const char *from,
+               const char *logic, int no_faults, const study_out *so)
+{
+	as_scenario *own;
+	const as_scenario *sc;
+
+	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "
+	           "from %s, fuel.logic %s; bisection to %g l\n", t->o->starts,
+	           from, logic, t->o->tol * 1e3);
+	if ((sc = cmd_fault_scenario(ctx, "size", no_faults, &own)) == NULL)
+		return CMD_ERROR;
+	cmd_faults_line(ctx, sc, no_faults, 0);
+	as_scenario_free(own);
+	camp_rules(ctx, ctx->ses.sc, &t->o->campaign, NULL);
+	if (study_out_rows_here(so))
+		return CMD_OK;
+	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
+	for (int i = 0; i < t->n; i++)
+		camp_size_line(ctx, t->mode[i], t->o, &t->res[i]);
+	return CMD_OK;
+}
+
 static int
 camp_size(cmd_ctx *ctx, int argc, char **argv)
 {
@@ -399,11 +424,10 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	const char *modes[32];
 	char logic[64], mode0[64], p[64], *end;
 	int i, nmodes = 0, nres, st, no_faults = 0;
-	cmd_optval v, plant_only = { 0 };
-	as_scenario *own;
-	const as_scenario *sc;
+	cmd_optval v;
 	long n = strtol(argv[1], &end, 10);
 	cmd_ens ens;
+	study_out so = { 0 };
 
 	if (cmd_size_plant_handover(ctx, argc, argv, &st))  /* --plant */
 		return st;
@@ -428,14 +452,11 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 			o.tol = v.si;
 		else if (v.opt == &cmd_opt_no_faults)
 			no_faults = 1;
-		else if (v.opt == &cmd_opt_size_csv)
-			plant_only = v;
-		else if (!camp_option(&v, &o.campaign))
+		else if (!study_out_take(&so, &v) && !camp_option(&v, &o.campaign))
 			cmd_ens_take(&ens, &v);
 	}
-	if (cmd_size_plant_only(ctx, &plant_only) != CMD_OK)
-		return CMD_ERROR;
-	if (camp_check_rest(ctx, "size", &o.campaign) != CMD_OK)
+	if (camp_check_rest(ctx, "size", &o.campaign) != CMD_OK ||
+	    study_out_check(ctx, "size", &so) != CMD_OK)
 		return CMD_ERROR;
 	if (!(o.tol >= AS_SIZE_TOL_MIN))
 		return ctx_error(ctx, "size: --tol %g l: the bisection narrows to "
@@ -445,7 +466,11 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	if (cmd_ens_check(ctx, "size", &ens) != CMD_OK)
 		return CMD_ERROR;
 	if (ens.members > 0)
-		return cmd_ens_size(ctx, &ens, &o, modes, nmodes, no_faults);
+		return cmd_ens_size(ctx, &ens, &o, modes, nmodes, no_faults, &so);
+	if (so.summary != NULL)
+		return ctx_error(ctx, "size: --summary goes with --ensemble N (its "
+		                 "quantiles); size N's rows, a mode each, are its "
+		                 "answer: --csv FILE");
 	if (isnan(o.p_from))
 		as_scenario_format(ctx->ses.sc, "tank.pressure", p, sizeof p);
 	else
@@ -467,16 +492,19 @@ camp_size(cmd_ctx *ctx, int argc, char **argv)
 	plot_store_size(ctx, &o, nmodes > 0 ? modes : NULL, nres, res);
 	as_scenario_format(ctx->ses.sc, "fuel.logic", logic, sizeof logic);
 	as_scenario_format(ctx->ses.sc, "control.mode", mode0, sizeof mode0);
-	ctx_printf(ctx, "size: least tank.volume for %d consecutive starts "
-	           "from %s, fuel.logic %s; bisection to %g l\n", o.starts, p,
-	           logic, o.tol * 1e3);
-	if ((sc = cmd_fault_scenario(ctx, "size", no_faults, &own)) == NULL)
-		return CMD_ERROR;
-	cmd_faults_line(ctx, sc, no_faults, 0);
-	as_scenario_free(own);
-	camp_rules(ctx, ctx->ses.sc, &o.campaign, NULL);
-	ctx_printf(ctx, "mode      volume_m3  fails_at_m3  campaigns  starts\n");
-	for (i = 0; i < nres; i++)
-		camp_size_line(ctx, nmodes > 0 ? modes[i] : mode0, &o, &res[i]);
-	return CMD_OK;
+	{
+		const char *names[32];
+		camp_size_table t = { &o, strtod(p, NULL), nres, names, res };
+
+		for (i = 0; i < nres; i++)
+			names[i] = nmodes > 0 ? modes[i] : mode0;
+		camp_size_answers(ctx, &t);
+		study_out_begin(ctx, &so);
+		st = camp_size_text(ctx, &t, p, logic, no_faults, &so);
+		if (st == CMD_OK)
+			st = study_out_write(ctx, &so, "size", camp_size_csv, NULL,
+			                     &t, NULL);
+		study_out_end(ctx, &so);
+	}
+	return st;
 }

@@ -5,7 +5,8 @@
  * pressure-control valve's set point for each mode), then the metrics of
  * every mode.  The same across designs rather than modes: `compare
  * NAME=V1,V2...' (the scenario with one parameter at each value) or
- * `compare A.ini B.ini...' (scenario files, each as it is).
+ * `compare A.ini B.ini...' (scenario files, each as it is).  The tables
+ * of --csv and --summary and the answers are cmd-compare-csv.c's.
  */
 #include "cli/cmd.h"
 
@@ -14,26 +15,23 @@
 #include <string.h>
 
 #include "airstart/campaign.h"
+#include "cli/cmd-compare-csv.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
-#include "airstart/physics.h"
+#include "cli/study-csv.h"
 
 static int cmp_compare(cmd_ctx *, int, char **);
 
 #define CMP_DEFAULT_REVS 100
 
-static const cmd_opt cmp_opt_csv = {
-	.name = "--csv", .kind = CMD_OPT_FLAG,
-	.help = "the rows as CSV (rev, then each mode's columns), then a row "
-	        "per mode with every metric",
-};
 static const cmd_opt cmp_opt_revs = {
 	.name = "--revs", .arg = "N", .kind = CMD_OPT_LONG,
 	.lo = 1, .hi = 100000,
 	.help = "at most N crankshaft revolutions (default 100)",
 };
 static const cmd_opt *const cmp_opts[] = {
-	&cmp_opt_csv, &cmp_opt_revs, &cmd_opt_no_faults, NULL
+	&study_opt_csv, &study_opt_summary, &cmp_opt_revs, &cmd_opt_no_faults,
+	NULL
 };
 
 const cmd_entry cmd_compare_entry = {
@@ -45,76 +43,46 @@ const cmd_entry cmd_compare_entry = {
 	cpl_args_compare, cmp_opts
 };
 
-/* The columns of one mode, in the units their names carry. */
+/* The text's width and decimals of each column (cmp_col_names). */
 static const struct {
-	const char *name;
 	int width, decimals;
-} cmp_cols[] = {
-	{ "t_s", 7, 3 }, { "speed_rpm", 9, 1 }, { "bottle_bar", 10, 3 },
-	{ "air_used_kg", 11, 4 }, { "purge_pct", 9, 1 }, { "valve_pct", 9, 1 },
-	{ "setpoint_bar", 12, 3 },
+} cmp_cols[CMP_NCOLS] = {
+	{ 7, 3 }, { 9, 1 }, { 10, 3 }, { 11, 4 }, { 9, 1 }, { 9, 1 },
+	{ 12, 3 },
 };
-#define CMP_NCOLS ((int)(sizeof cmp_cols / sizeof cmp_cols[0]))
 
 static void
-cmp_values(const as_sample *s, double v[CMP_NCOLS])
-{
-	v[0] = s->t;
-	v[1] = s->speed * AS_RPM;
-	v[2] = s->p_tank / 1e5;
-	v[3] = s->air_used;
-	v[4] = 100.0 * s->purge;
-	v[5] = 100.0 * s->valve;
-	/* for the pressure-control modes the set point is the number that
-	 * moves; onoff has none (INFINITY), a blank */
-	v[6] = isfinite(s->setpoint) ? s->setpoint / 1e5 : NAN;
-}
-
-static void
-cmp_header(cmd_ctx *ctx, const as_compare *c, int csv)
+cmp_header(cmd_ctx *ctx, const as_compare *c)
 {
 	int m, k, group = 0;
 
 	for (k = 0; k < CMP_NCOLS; k++)
 		group += 2 + cmp_cols[k].width;
-	if (!csv) {
-		ctx_printf(ctx, "%5s", "");
-		for (m = 0; m < c->nmodes; m++)
-			ctx_printf(ctx, "  %-*s", m + 1 < c->nmodes ? group - 2 : 0,
-			           c->mode[m]);
-		ctx_printf(ctx, "\n");
-	}
-	ctx_printf(ctx, "%*s", csv ? 0 : 5, "rev");
-	for (m = 0; m < c->nmodes; m++) {
-		for (k = 0; k < CMP_NCOLS; k++) {
-			if (csv)
-				ctx_printf(ctx, ",%s.%s", c->mode[m], cmp_cols[k].name);
-			else
-				ctx_printf(ctx, "  %*s", cmp_cols[k].width,
-				           cmp_cols[k].name);
-		}
-	}
+	ctx_printf(ctx, "%5s", "");
+	for (m = 0; m < c->nmodes; m++)
+		ctx_printf(ctx, "  %-*s", m + 1 < c->nmodes ? group - 2 : 0,
+		           c->mode[m]);
+	ctx_printf(ctx, "\n%5s", "rev");
+	for (m = 0; m < c->nmodes; m++)
+		for (k = 0; k < CMP_NCOLS; k++)
+			ctx_printf(ctx, "  %*s", cmp_cols[k].width, cmp_col_names[k]);
 	ctx_printf(ctx, "\n");
 }
 
 static void
-cmp_rows(cmd_ctx *ctx, const as_compare *c, int csv)
+cmp_rows(cmd_ctx *ctx, const as_compare *c)
 {
 	double v[CMP_NCOLS];
 
 	for (int r = 0; r <= c->nrevs; r++) {
-		ctx_printf(ctx, "%*d", csv ? 0 : 5, r);
+		ctx_printf(ctx, "%5d", r);
 		for (int m = 0; m < c->nmodes; m++) {
 			const as_sample *s = as_compare_at(c, r, m);
 
 			if (s != NULL)
 				cmp_values(s, v);
 			for (int k = 0; k < CMP_NCOLS; k++) {
-				if (csv && s != NULL && !isnan(v[k]))
-					ctx_printf(ctx, ",%.6g", v[k]);
-				else if (csv)
-					ctx_printf(ctx, ",");
-				else if (s != NULL && !isnan(v[k]))
+				if (s != NULL && !isnan(v[k]))
 					ctx_printf(ctx, "  %*.*f", cmp_cols[k].width,
 					           cmp_cols[k].decimals, v[k]);
 				else
@@ -125,53 +93,30 @@ cmp_rows(cmd_ctx *ctx, const as_compare *c, int csv)
 	}
 }
 
-/* A metric of one mode as text: "-" (table) or "" (CSV) when not
- * reached, words quoted for CSV when they need it. */
+/* A metric of one mode as text, "-" when not reached. */
 static void
-cmp_metric(const as_metrics *m, const char *name, int csv, char *buf,
-           size_t len)
+cmp_metric(const as_metrics *m, const char *name, char *buf, size_t len)
 {
 	const char *text = NULL;
 	double v = NAN;
 
-	if (as_metric_get(m, name, &v, &text) == 2) {
-		if (csv && text != NULL && strpbrk(text, ",\"") != NULL)
-			snprintf(buf, len, "\"%s\"", text);   /* no '"' in reasons */
-		else
-			snprintf(buf, len, "%s", text != NULL && *text ? text :
-			         csv ? "" : "-");
-	} else if (isnan(v)) {
-		snprintf(buf, len, "%s", csv ? "" : "-");
-	} else {
+	if (as_metric_get(m, name, &v, &text) == 2)
+		snprintf(buf, len, "%s", text != NULL && *text ? text : "-");
+	else if (isnan(v))
+		snprintf(buf, len, "-");
+	else
 		snprintf(buf, len, "%.6g", v);
-	}
 }
 
-/* Table: a metric per line, a column per mode (the reason last, as it
- * is long).  CSV: a row per mode, `mode' first, as report --csv. */
+/* A metric per line, a column per mode (the reason last, as it is
+ * long). */
 static void
-cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
+cmp_summary(cmd_ctx *ctx, const as_compare *c)
 {
 	char buf[200];
 	int i, m, w = 0, n = as_metric_count(), cw = 12;
 
 	ctx_printf(ctx, "\n");
-	if (csv) {
-		ctx_printf(ctx, "mode");
-		for (i = 0; i < n; i++)
-			ctx_printf(ctx, ",%s", as_metric_name(i));
-		ctx_printf(ctx, "\n");
-		for (m = 0; m < c->nmodes; m++) {
-			ctx_printf(ctx, "%s", c->mode[m]);
-			for (i = 0; i < n; i++) {
-				cmp_metric(&c->metrics[m], as_metric_name(i), 1, buf,
-				           sizeof buf);
-				ctx_printf(ctx, ",%s", buf);
-			}
-			ctx_printf(ctx, "\n");
-		}
-		return;
-	}
 	for (i = 0; i < n; i++)
 		if ((int)strlen(as_metric_name(i)) > w)
 			w = (int)strlen(as_metric_name(i));
@@ -189,7 +134,7 @@ cmp_summary(cmd_ctx *ctx, const as_compare *c, int csv)
 			continue;
 		ctx_printf(ctx, "%-*s", w, name);
 		for (m = 0; m < c->nmodes; m++) {
-			cmp_metric(&c->metrics[m], name, 0, buf, sizeof buf);
+			cmp_metric(&c->metrics[m], name, buf, sizeof buf);
 			ctx_printf(ctx, "  %*s", cw, buf);
 		}
 		ctx_printf(ctx, "\n");
@@ -296,18 +241,19 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	as_scenario *own;
 	const as_scenario *sc;
 	char err[256];
-	int i, nmodes = 0, csv = 0, st, no_faults = 0, kind;
+	int i, nmodes = 0, st, no_faults = 0, kind;
 	long revs = CMP_DEFAULT_REVS;
 	cmd_optval v;
+	study_out so = { 0 };
 
 	for (i = 1; i < argc; i++) {
 		if (strncmp(argv[i], "--", 2) == 0) {
 			if (cmd_opt_read(ctx, "compare", cmp_opts, argc, argv, &i,
 			                 &v) != CMD_OK)
 				return CMD_ERROR;
-			if (v.opt == &cmp_opt_csv)
-				csv = 1;
-			else if (v.opt == &cmd_opt_no_faults)
+			if (study_out_take(&so, &v))
+				continue;
+			if (v.opt == &cmd_opt_no_faults)
 				no_faults = 1;
 			else if (v.opt == &cmp_opt_revs)
 				revs = v.n;
@@ -319,14 +265,16 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (nmodes == 0)
 		return cmd_usage(ctx, &cmd_compare_entry);
-	if ((kind = cmp_kind(ctx, modes, nmodes)) < 0)
+	if ((kind = cmp_kind(ctx, modes, nmodes)) < 0 ||
+	    study_out_check(ctx, "compare", &so) != CMD_OK)
 		return CMD_ERROR;
 	if ((sc = cmd_fault_scenario(ctx, "compare", no_faults, &own)) == NULL)
 		return CMD_ERROR;
 	if (kind == 0) {
 		st = as_compare_run(sc, nmodes, modes, (int)revs, ctx->interrupt,
 		                    &c, err, sizeof err);
-		cmd_faults_line(ctx, sc, no_faults, csv);
+		study_out_begin(ctx, &so);
+		cmd_faults_line(ctx, sc, no_faults, 0);
 	} else {
 		as_scenario *scs[AS_COMPARE_MAX];
 		const char *labels[AS_COMPARE_MAX];
@@ -338,6 +286,7 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 			as_scenario_free(own);
 			return CMD_ERROR;
 		}
+		study_out_begin(ctx, &so);
 		for (i = 0; i < n; i++)
 			labels[i] = lab[i];
 		st = as_compare_run_scenarios(n, (const as_scenario *const *)scs,
@@ -345,22 +294,30 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 		                              ctx->interrupt, &c, err, sizeof err);
 		/* files carry their own faults: the line is the session's only
 		 * for its own scenario's designs */
-		cmd_faults_line(ctx, kind == 1 ? sc : scs[0], no_faults, csv);
+		cmd_faults_line(ctx, kind == 1 ? sc : scs[0], no_faults, 0);
 		for (i = 0; i < n; i++)
 			as_scenario_free(scs[i]);
 	}
 	as_scenario_free(own);
-	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED)
+	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED) {
+		study_out_end(ctx, &so);
 		return ctx_error(ctx, "%s", err);
+	}
 	/* Ctrl-C: the revolutions that completed, and the session goes on */
 	if (st != 0)
 		ctx_printf(ctx, "%scompare: %s; the metrics are those of where "
 		           "each mode stood\n", ctx->io.interactive ? "\n" : "",
 		           err);
-	cmp_header(ctx, &c, csv);
-	cmp_rows(ctx, &c, csv);
-	cmp_summary(ctx, &c, csv);
+	cmp_answers(ctx, &c);
+	/* the revolutions as text unless they are on the output as CSV */
+	if (!study_out_rows_here(&so)) {
+		cmp_header(ctx, &c);
+		cmp_rows(ctx, &c);
+	}
+	cmp_summary(ctx, &c);
+	st = study_out_write(ctx, &so, "compare", cmp_csv_rows, cmp_csv_summary,
+	                     &c, NULL);
 	plot_store_compare(ctx, &c);
 	as_compare_free(&c);
-	return CMD_OK;
+	return st;
 }

@@ -8,8 +8,10 @@
 #define AS_CLI_CMD_ENSEMBLE_IMPL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "airstart/ensemble.h"
+#include "cli/answers.h"
 #include "cli/cmd-ensemble.h"
 
 typedef struct ens_progress {
@@ -29,6 +31,20 @@ void ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err);
 /* ",f1,f2,..." of a member's factors; the bounds' names the same way. */
 void ens_csv_factors(char *buf, size_t len, const double *f, int n);
 void ens_csv_names(cmd_ctx *ctx);
+/* The factors as CSV columns, ",NAME_factor..." (a member's draw is a
+ * factor on the scenario's value, not a value in the parameter's unit),
+ * and member f's cells the same way (cmd-ensemble-campaign.c). */
+void ens_csv_factor_header(FILE *fp);
+void ens_csv_factor_cells(FILE *fp, const double *f, int n);
+/* The p-quantile of v[0..n) (nearest rank, as_ens_quantile) and its 95 %
+ * interval from order statistics; NAN ends when n is too few. */
+void ens_quantile_ci(const double *v, int n, double p, double *q,
+                     double *lo, double *hi);
+/* STEM.min, STEM.p10, STEM.p10_lo, STEM.p10_hi, ... p50, p90, STEM.max:
+ * the quantiles of v[0..n) and their 95 % intervals as named answers in
+ * unit (cmd-ensemble-campaign.c); beyond the search (infinite): NaN. */
+void ens_answer_quantiles(ses_answers *t, const char *stem, const double *v,
+                          int n, const char *unit);
 /* A run that did not finish: interrupted (said; 0, go on with what
  * completed) or failed (reported; 1). */
 int ens_failed(cmd_ctx *ctx, const char *cmd, int st, const char *err);

@@ -1,9 +1,9 @@
 /*
- * cmd-ensemble.c - `--ensemble N [--ensemble-seed S]' of campaign and
- * size: the options, the header that says what was varied and by how
- * much, and the campaign's spread (starts per receiver as counts of
- * members, the air per start).  The size's ensemble is printed by
- * cmd-ensemble-size.c, the sweep's by cmd-ensemble-sweep.c.
+ * cmd-ensemble.c - `--ensemble N [--ensemble-seed S]' of campaign, size
+ * and sweep: the options and the header that says what was varied and by
+ * how much.  The campaign's ensemble is printed by
+ * cmd-ensemble-campaign.c, the size's by cmd-ensemble-size.c, the
+ * sweep's by cmd-ensemble-sweep.c.
  */
 #include "cli/cmd-ensemble.h"
 
@@ -151,101 +151,4 @@ ens_failed(cmd_ctx *ctx, const char *cmd, int st, const char *err)
 	}
 	ctx_error(ctx, "%s --ensemble: %s", cmd, err);
 	return 1;
-}
-
-static void
-ens_campaign_csv(cmd_ctx *ctx, const as_ens_campaign *c,
-                 const as_ens_bin *bins, int nbins)
-{
-	char f[1024];
-
-	ctx_printf(ctx, "member");
-	ens_csv_names(ctx);
-	ctx_printf(ctx, ",starts_ok,starts,air_used_kg,air_per_start_kg\n");
-	for (int i = 0; i < c->n; i++) {
-		ens_csv_factors(f, sizeof f, c->factor + (size_t)i *
-		                (size_t)c->nbounds, c->nbounds);
-		ctx_printf(ctx, "%d%s,%d,%d,%.6g,%.6g\n", i + 1, f,
-		           c->starts_ok[i], c->starts[i], c->air_kg[i],
-		           c->air_per_start_kg[i]);
-	}
-	ctx_printf(ctx, "\nstarts_ok,members,fraction\n");
-	for (int b = 0; b < nbins; b++)
-		ctx_printf(ctx, "%d,%d,%.6g\n", bins[b].value, bins[b].count,
-		           (double)bins[b].count / c->n);
-}
-
-static void
-ens_campaign_table(cmd_ctx *ctx, const as_ens_campaign *c,
-                   const as_ens_bin *bins, int nbins, int max)
-{
-	const double *a = c->air_per_start_kg;
-	int at_max = 0;
-
-	ctx_printf(ctx, "starts per receiver:");
-	for (int b = 0; b < nbins; b++)
-		ctx_printf(ctx, "%s %d in %.0f %% (%d/%d)", b ? "," : "",
-		           bins[b].value, 100.0 * bins[b].count / c->n,
-		           bins[b].count, c->n);
-	if (isnan(as_ens_quantile(a, c->n, 0.5)))
-		ctx_printf(ctx, "\nair per start: - (no member started)\n");
-	else
-		ctx_printf(ctx, "\nair per start: min %.3f kg, median %.3f kg, "
-		           "max %.3f kg (each member's successful starts' mean)\n",
-		           as_ens_quantile(a, c->n, 1e-9),
-		           as_ens_quantile(a, c->n, 0.5),
-		           as_ens_quantile(a, c->n, 1.0));
-	/* a member that ran --max starts was cut there: its count is a floor
-	 * (one that ended without a failure was refused by the low-air
-	 * interlock, as the start button would) */
-	for (int i = 0; i < c->n; i++)
-		at_max += c->starts[i] >= max;
-	if (at_max > 0)
-		ctx_printf(ctx, "%d of %d members reached --max %d starts without "
-		           "a failure: the receiver holds at least that\n", at_max,
-		           c->n, max);
-}
-
-int
-cmd_ens_campaign(cmd_ctx *ctx, const cmd_ens *e, const as_campaign_opts *o,
-                 int no_faults, int csv)
-{
-	as_scenario *own;
-	const as_scenario *sc = cmd_fault_scenario(ctx, "campaign", no_faults,
-	                                           &own);
-	as_ens_bin *bins = NULL;
-	as_ens_campaign c;
-	ens_progress prog;
-	as_ens_opts eo;
-	char err[512];
-	int st, nbins;
-
-	if (sc == NULL)
-		return CMD_ERROR;
-	ens_opts(ctx, e, "campaign", &prog, &eo);
-	st = as_ens_campaign_run(sc, o, &eo, &c, err, sizeof err);
-	if (st != 0 && ens_failed(ctx, "campaign", st, err)) {
-		as_scenario_free(own);
-		as_ens_campaign_free(&c);
-		return CMD_ERROR;
-	}
-	cmd_faults_line(ctx, sc, no_faults, csv);
-	as_scenario_free(own);
-	ens_header(ctx, e, c.n, csv);
-	/* a bin per member at most: every count is kept */
-	bins = calloc((size_t)c.n + 1, sizeof *bins);
-	if (bins == NULL) {
-		as_ens_campaign_free(&c);
-		return ctx_error(ctx, "campaign --ensemble: out of memory");
-	}
-	nbins = as_ens_histogram(c.starts_ok, c.n, bins, c.n);
-	if (c.n == 0)
-		ctx_printf(ctx, "campaign --ensemble: no member completed\n");
-	else if (csv)
-		ens_campaign_csv(ctx, &c, bins, nbins);
-	else
-		ens_campaign_table(ctx, &c, bins, nbins, o->max_starts);
-	free(bins);
-	as_ens_campaign_free(&c);
-	return CMD_OK;
 }

@@ -10,6 +10,7 @@
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
 #include "cli/ctx.h"
+#include "cli/study-csv.h"
 
 typedef struct cmd_ens {
 	long members;          /* 0: no ensemble */
@@ -26,12 +27,17 @@ int cmd_ens_take(cmd_ens *e, const cmd_optval *v);
 int cmd_ens_check(cmd_ctx *ctx, const char *cmd, const cmd_ens *e);
 
 /* The ensemble's campaign from the session's scenario (its faults unless
- * no_faults), as a table or CSV.  CMD_OK or CMD_ERROR. */
+ * no_faults), as text and the tables so asks for (a row per member; the
+ * summary a row per count of starts).  CMD_OK or CMD_ERROR. */
 int cmd_ens_campaign(cmd_ctx *ctx, const cmd_ens *e,
-                     const as_campaign_opts *o, int no_faults, int csv);
-/* The ensemble's sizing for each mode (nmodes 0: the scenario's). */
+                     const as_campaign_opts *o, int no_faults,
+                     study_out *so);
+/* The ensemble's sizing for each mode (nmodes 0: the scenario's), as
+ * text and the tables so asks for (a row per mode and member; the
+ * summary a row per mode). */
 int cmd_ens_size(cmd_ctx *ctx, const cmd_ens *e, const as_size_opts *o,
-                 const char *const *modes, int nmodes, int no_faults);
+                 const char *const *modes, int nmodes, int no_faults,
+                 study_out *so);
 /* The ensemble's sweep: sw as the sweep command built it; csv NULL, "-"
  * or a file for every member's runs. */
 int cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw,

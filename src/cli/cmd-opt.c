@@ -186,7 +186,8 @@ cmd_opt_read(cmd_ctx *ctx, const char *cmd, const cmd_opt *const *opts,
 			                 words);
 		break;
 	case CMD_OPT_FILE:
-		if (w == NULL)
+		/* "--csv --max 3": the next option is no file name */
+		if (w == NULL || strncmp(w, "--", 2) == 0)
 			return ctx_error(ctx, "%s: %s needs a file name", cmd, o->name);
 		v->text = w;
 		break;

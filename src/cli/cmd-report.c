@@ -339,6 +339,16 @@ rep_campaign_value(cmd_ctx *ctx, const char *name, double *v)
 	return CMD_OK;
 }
 
+/* name ends in one of the campaigns' own figures */
+static int
+rep_campaign_figure(const char *name)
+{
+	const char *field = strrchr(name, '.') + 1;
+
+	return strcmp(field, "starts_ok") == 0 || strcmp(field, "starts") == 0 ||
+	       strcmp(field, "air_used_kg") == 0;
+}
+
 /* expect campaign.X OP VALUE, VALUE a number (kg for air_used_kg) or
  * another campaign figure: a relation between two modes holds whatever
  * a recalibration does to both counts. */
@@ -427,7 +437,12 @@ rep_expect(cmd_ctx *ctx, int argc, char **argv)
 	if (op < 0)
 		return ctx_error(ctx, "expect: unknown operator '%s'; use one "
 		                 "of == != < <= > >=", argv[2]);
-	if (strncmp(name, "campaign.", 9) == 0)
+	/* campaign.[MODE.LOGIC.]starts_ok, starts, air_used_kg and a figure
+	 * against a figure are the campaigns' own; every other campaign.*
+	 * name is a stored answer */
+	if (strncmp(name, "campaign.", 9) == 0 && rep_campaign_figure(name) &&
+	    (answers_find(&ctx->ses.answers, name) == NULL ||
+	     strncmp(argv[3], "campaign.", 9) == 0))
 		return rep_expect_campaign(ctx, argc, argv, op);
 	if (strcmp(name, "score") == 0 || strcmp(name, "penalty") == 0) {
 		/* the exercise's, in points */

@@ -37,8 +37,5 @@ int rules_print_table(cmd_ctx *ctx, const as_rules_table *t);
 /* `size' hands over to its plant form when its words hold --plant:
  * returns 1 with *st the command's status, else 0. */
 int cmd_size_plant_handover(cmd_ctx *ctx, int argc, char **argv, int *st);
-/* After size's options were read: CMD_OK, or CMD_ERROR reported when v
- * was one that goes with --plant only (v: the last such one seen). */
-int cmd_size_plant_only(cmd_ctx *ctx, const cmd_optval *v);
 
 #endif

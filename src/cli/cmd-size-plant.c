@@ -251,12 +251,3 @@ cmd_size_plant_handover(cmd_ctx *ctx, int argc, char **argv, int *st)
 		}
 	return 0;
 }
-
-int
-cmd_size_plant_only(cmd_ctx *ctx, const cmd_optval *v)
-{
-	if (v->opt != &cmd_opt_size_csv)
-		return CMD_OK;
-	return ctx_error(ctx, "size: --csv goes with --plant (size N prints "
-	                 "its table; campaign --csv writes rows)");
-}

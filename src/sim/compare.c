@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "airstart/params.h"
+
 static void
 compare_free_sims(as_sim **sims, int n)
 {
@@ -143,6 +145,32 @@ done:
 	return st;
 }
 
+/* The parameters the designs do not all share, each design's value as
+ * text: what a table of designs puts beside each one's figures. */
+static void
+compare_differences(as_compare *out, const as_scenario *const scs[], int n)
+{
+	for (int i = 0; i < as_param_count(); i++) {
+		int same = 1;
+
+		for (int m = 1; m < n && same; m++)
+			same = as_scenario_same_at(scs[0], scs[m], i);
+		if (same)
+			continue;
+		if (out->ndiff < AS_COMPARE_DIFF_MAX) {
+			int k = out->ndiff++;
+
+			out->diff[k] = i;
+			for (int m = 0; m < n; m++)
+				if (as_scenario_format(scs[m], as_param_at(i)->name,
+				                       out->diff_value[k][m],
+				                       sizeof out->diff_value[k][m]) != 0)
+					out->diff_value[k][m][0] = '\0';
+		}
+		out->ndiff_all++;
+	}
+}
+
 int
 as_compare_run_scenarios(int n, const as_scenario *const scs[],
                          const char *const labels[], const char *kind,
@@ -199,6 +227,7 @@ as_compare_run_scenarios(int n, const as_scenario *const scs[],
 	for (m = 0; m < nmodes; m++)
 		out->metrics[m] = *as_sim_metrics(sims[m]);
 	compare_free_sims(sims, nmodes);
+	compare_differences(out, scs, nmodes);
 	if (st == AS_CAMPAIGN_INTERRUPTED) {
 		out->interrupted = 1;
 		snprintf(err, errlen, "interrupted after %d of %d revolutions",
