@@ -108,6 +108,33 @@ cmp_metric(const as_metrics *m, const char *name, char *buf, size_t len)
 		snprintf(buf, len, "%.6g", v);
 }
 
+/* Designs: the parameters they differ in, a line each, a column per
+ * design as the metrics have them (modes differ in the mode alone). */
+static void
+cmp_differences(cmd_ctx *ctx, const as_compare *c, int w, int cw)
+{
+	if (strcmp(c->kind, "mode") == 0)
+		return;
+	if (c->ndiff_all == 0) {
+		ctx_printf(ctx, "the designs differ in no parameter\n");
+		return;
+	}
+	ctx_printf(ctx, "%-*s", w, "parameter");
+	for (int m = 0; m < c->nmodes; m++)
+		ctx_printf(ctx, "  %*s", cw, c->mode[m]);
+	ctx_printf(ctx, "\n");
+	for (int k = 0; k < c->ndiff; k++) {
+		ctx_printf(ctx, "%-*s", w, as_param_at(c->diff[k])->name);
+		for (int m = 0; m < c->nmodes; m++)
+			ctx_printf(ctx, "  %*s", cw, c->diff_value[k][m]);
+		ctx_printf(ctx, "\n");
+	}
+	if (c->ndiff_all > c->ndiff)
+		ctx_printf(ctx, "(and %d parameters more)\n",
+		           c->ndiff_all - c->ndiff);
+	ctx_printf(ctx, "\n");
+}
+
 /* A metric per line, a column per mode (the reason last, as it is
  * long). */
 static void
@@ -123,6 +150,10 @@ cmp_summary(cmd_ctx *ctx, const as_compare *c)
 	for (m = 0; m < c->nmodes; m++)   /* a design's label may be longer */
 		if ((int)strlen(c->mode[m]) > cw)
 			cw = (int)strlen(c->mode[m]);
+	for (i = 0; i < c->ndiff && strcmp(c->kind, "mode") != 0; i++)
+		if ((int)strlen(as_param_at(c->diff[i])->name) > w)
+			w = (int)strlen(as_param_at(c->diff[i])->name);
+	cmp_differences(ctx, c, w, cw);
 	ctx_printf(ctx, "%-*s", w, "metric");
 	for (m = 0; m < c->nmodes; m++)
 		ctx_printf(ctx, "  %*s", cw, c->mode[m]);

@@ -113,7 +113,10 @@ ens_size_ci_line(cmd_ctx *ctx, const char *mode, const as_size_opts *o,
 		ens_quantile_ci(s->volume, s->n, ens_qs[k].p, &q, &lo, &hi);
 		ens_volume(a, sizeof a, lo, o->v_max);
 		ens_volume(b, sizeof b, hi, o->v_max);
-		ctx_printf(ctx, ", %s %s .. %s", ens_qs[k].name, a, b);
+		if (isnan(lo))
+			ctx_printf(ctx, ", %s -", ens_qs[k].name);
+		else
+			ctx_printf(ctx, ", %s %s .. %s", ens_qs[k].name, a, b);
 	}
 	ctx_printf(ctx, " m3\n");
 }

@@ -39,11 +39,11 @@ if [ -c /dev/full ]; then
 fi
 
 # 1b. standard output on /dev/full: the command that wrote there is in
-# error at its own line (campaign --csv and compare --csv print their CSV
+# error at its own line (campaign --csv - and compare --csv - print their CSV
 # there), each once, and nothing is left to be reported at exit
 if [ -c /dev/full ]; then
-	printf '%s\n' 'set tank.volume 0.3' 'campaign --csv --max 3' \
-		'compare pid onoff --csv --revs 5' 'show tank.volume' >fullout.air
+	printf '%s\n' 'set tank.volume 0.3' 'campaign --csv - --max 3' \
+		'compare pid onoff --csv - --revs 5' 'show tank.volume' >fullout.air
 	timeout 60 "$airstart" -q -k -f fullout.air >/dev/full 2>err
 	rc=$?
 	[ $rc -eq 2 ] || no "stdout on /dev/full: exit $rc, expected 2"

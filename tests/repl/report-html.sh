@@ -4,9 +4,9 @@
 # holds one <svg> per plot with the right series and points, counted
 # against what airstart itself says the run held: after `compare onoff
 # pid' a line per mode in each plot, with as many points as the mode's
-# rows in `compare --csv'; after `start; run' as many points per series
+# rows in `compare --csv -'; after `start; run' as many points per series
 # as the trace file's rows; after a campaign a mark per start, ok or
-# failed as `campaign --csv' says.  Then: the same session writes the
+# failed as `campaign --csv -' says.  Then: the same session writes the
 # same bytes, text from the session is escaped (a design file named
 # a&b<c>.ini), and the refusals (nothing has run; a folder that does not
 # exist).  An exercise's assessment record: the trainee, the objectives,
@@ -32,14 +32,11 @@ same() {
 run "compare onoff pid; report --html r.html"
 grep -q '<html' r.html && grep -q '<svg' r.html || { echo "no <html or <svg in r.html"; exit 1; }
 page r.html
-run "compare onoff pid --csv"
-# the rows of each mode that hold a sample: rev 0 .. its outcome
-awk -F, '/^rev,/ { on = 1; for (i = 2; i <= NF; i++)
-                          if ($i ~ /\.t_s$/) { col[++n] = i; sub(/\.t_s$/, "", $i); name[n] = $i }
-                   next }
-         on && NF == 0 { exit }
-         on { for (k = 1; k <= n; k++) if ($col[k] != "") rows[k]++ }
-         END { for (k = 1; k <= n; k++) print name[k] "\t" rows[k] }' out >modes
+run "compare onoff pid --csv -"
+# the rows of each mode (a row per mode and revolution): rev 0 .. its
+# outcome
+awk -F, 'NR > 1 { if (!($1 in rows)) name[++n] = $1; rows[$1]++ }
+         END { for (k = 1; k <= n; k++) print name[k] "\t" rows[name[k]] }' out >modes
 [ "$(wc -l <modes)" -eq 2 ] || { echo "compare --csv has no two modes:"; cat modes; exit 1; }
 : >want
 for title in "compare: speed by mode" "compare: bottle by mode" "compare: air used by mode"; do
@@ -71,8 +68,8 @@ ev=$(grep -c '^<tr><td class="num">[0-9.]*</td><td>' s.html)
 # ---- a campaign: the bottle line, then a mark per start
 run "set tank.volume 1 m3; campaign; report --html c.html"
 page c.html
-run "set tank.volume 1 m3; campaign --csv"
-awk -F, '/^start,/ { on = 1; next } on && NF == 0 { exit } on { n++; ok += $2 == "success" }
+run "set tank.volume 1 m3; campaign --csv -"
+awk -F, 'NR > 1 { n++; ok += $2 == "success" }
          END { printf "svg\tcampaign, onoff: bottle before each start\n"
                printf "series\tbottle before the start (bar)\t%d\n", n
                printf "series\tstart succeeded\t%d\nseries\tstart failed\t%d\n", ok, n - ok }' \

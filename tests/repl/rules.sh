@@ -69,8 +69,9 @@ PY
 grep -q '^      2      2   [0-9.]*   [0-9.]*   [0-9.]*   [0-9.]*   [0-9.]*$' "$tmp/en" || bad "size --plant --ensemble 2: no spread: $(cat "$tmp/en")"
 "$airstart" -q -c "size --plant" </dev/null >"$tmp/e" 2>&1 && bad "size --plant without a plant passed"
 grep -q 'no plant loaded' "$tmp/e" || bad "size --plant without a plant: $(cat "$tmp/e")"
-"$airstart" -q -c "plant $G; size 3 --csv x" </dev/null >"$tmp/e" 2>&1 && bad "size 3 --csv passed"
-grep -q -- '--csv goes with --plant' "$tmp/e" || bad "size 3 --csv: $(cat "$tmp/e")"
+# size N's own table beside a plant: the engine's sizing, a mode a row
+"$airstart" -q -c "plant $G; size 3 --csv $tmp/s3" </dev/null >"$tmp/e" 2>&1 || bad "size 3 --csv: $(cat "$tmp/e")"
+grep -q '^mode,starts,from_bar,found,volume_m3,' "$tmp/s3" || bad "size 3 --csv: $(cat "$tmp/s3")"
 "$airstart" -q -c "plant $G; size --plant 3" </dev/null >"$tmp/e" 2>&1 && bad "size --plant 3 passed"
 grep -q 'takes no count' "$tmp/e" || bad "size --plant 3: $(cat "$tmp/e")"
 exit $fail

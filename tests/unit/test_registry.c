@@ -309,8 +309,9 @@ test_option_errors(void **state)
 		{ "sweep tank.pressure=20 --thread 2",
 		  "sweep: unknown option '--thread'; did you mean '--threads'?" },
 		{ "compare pid --bogus",
-		  "compare: unknown option '--bogus'; use --csv, --revs N, "
-		  "--no-faults" },
+		  "compare: unknown option '--bogus'; use --csv FILE, --summary "
+		  "FILE, --revs N, --no-faults" },
+		{ "campaign --csv --max 3", "campaign: --csv needs a file name" },
 		{ "campaign --angle", "campaign: --angle needs fixed or random" },
 		{ "size 2 --from", "size: --from needs a value (units: " },
 		{ "sweep tank.pressure=20 --csv",
