@@ -457,6 +457,26 @@ test_plant_rules_words(void **state)
 	expect_exactly("rules -", "--csv");
 }
 
+/* The studies' tables are options of each, and expect offers the
+ * answers a study stored, by their names. */
+static void
+test_study_tables_and_answers(void **state)
+{
+	(void)state;
+	expect_exactly("compare pid --s", "--summary");
+	expect_exactly("campaign --su", "--summary");
+	expect_exactly("size 6 --cs", "--csv");
+	expect_exactly("expect size.", "");
+	answers_set(&ctx.ses.answers, "size.onoff.found", 1, "");
+	answers_set(&ctx.ses.answers, "size.onoff.volume_m3", 2.5606, "m3");
+	answers_set(&ctx.ses.answers, "compare.pid.air_used_kg", 1.9, "kg");
+	expect_exactly("expect size.onoff.v", "size.onoff.volume_m3");
+	expect_exactly("expect size.", "size.onoff.found size.onoff.volume_m3");
+	expect_exactly("expect compare.p", "compare.pid.air_used_kg");
+	answers_forget(&ctx.ses.answers, "size");
+	answers_forget(&ctx.ses.answers, "compare");
+}
+
 int
 main(void)
 {
@@ -472,6 +492,7 @@ main(void)
 		cmocka_unit_test(test_plant_engines),
 		cmocka_unit_test(test_plant_faults),
 		cmocka_unit_test(test_plant_rules_words),
+		cmocka_unit_test(test_study_tables_and_answers),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
