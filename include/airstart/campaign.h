@@ -352,6 +352,16 @@ void as_sweep_set_threads(as_sweep *sw, int threads);
  * new row and the rows running stop. */
 void as_sweep_set_interrupt(as_sweep *sw, const as_interrupt_flag *flag);
 
+/* Row j of the run (0 .. as_sweep_rows - 1, this shard's numbering) is
+ * finished, and so is every row before it: the front end may write it
+ * now (as_sweep_csv_row), so a long sweep's rows stream out in run order
+ * while the later ones run.  Called in the thread that called
+ * as_sweep_run, never from a worker, once per row, in order; a row that
+ * failed to run and the rows after it are never given.  A nonzero return
+ * (the rows could not be written) stops the sweep as an interrupt does. */
+typedef int (*as_sweep_row_fn)(void *ud, long j);
+void as_sweep_set_row_fn(as_sweep *sw, as_sweep_row_fn fn, void *ud);
+
 /* Rows the sweep will have: grid points times repeat; -1 when too many. */
 long as_sweep_count(const as_sweep *sw);
 /* Run every row.  progress may be NULL.  Returns 0, or -1 with the error
@@ -382,6 +392,27 @@ void as_sweep_summarize_point(const as_sweep *sw, int g, as_sweep_summary *out);
 int as_sweep_point_label(const as_sweep *sw, int g, char *buf, size_t len);
 /* Worker threads the last run used. */
 int as_sweep_threads_used(const as_sweep *sw);
+/* The figures a summary states with their uncertainty: every numeric
+ * metric per start (a campaign sweep's starts_ok per run first, then the
+ * metrics over every start of every campaign); their count, figure c's
+ * name (the CSV column, unit in it: air_used_kg, gas_peak_lel_pct) like
+ * snprintf, and its unit as units.c spells it ("" a count). */
+int as_sweep_stat_count(const as_sweep *sw);
+int as_sweep_stat_name(const as_sweep *sw, int c, char *buf, size_t len);
+const char *as_sweep_stat_unit(const as_sweep *sw, int c);
+/* Figure c over point g's runs (g < 0: every run), sorted ascending, the
+ * unreached (NAN) and the starts the interlocks refused left out: *n of
+ * them, in an array the caller frees (NULL: out of memory). */
+double *as_sweep_stat_sorted(const as_sweep *sw, int g, int c, long *n);
+/* The p-quantile of sorted[0..n) by linear interpolation between order
+ * statistics (Hyndman and Fan type 7, R's and NumPy's default); NAN for
+ * n 0.  The point the summary states; as_quantile_interval its bounds. */
+double as_sweep_quantile(const double *sorted, long n, double p);
+/* Figure c's p-quantile over point g and its 95 % interval (stats.h;
+ * both NAN when too few values).  Returns the values it rests on, or -1
+ * out of memory. */
+int as_sweep_stat_quantile(const as_sweep *sw, int g, int c, double p,
+                           double *q, double *lo, double *hi);
 
 /*
  * Shards: one sweep split over processes or machines.  Shard K of N runs

@@ -68,6 +68,11 @@ int as_metrics_per_receiver(const as_metrics *m);
 int as_metric_shown(const as_metrics *m, int i);
 const char *as_metric_name(int i);
 const char *as_metric_unit(int i);      /* "s", "kg", "bar", "%", "" */
+/* Metric i as a table's column, its unit in the name (as_metric_name
+ * when it already ends in its unit or has none: air_used_kg,
+ * purge_volumes, outcome; else NAME_UNIT with % as pct: gas_peak_lel_pct,
+ * revs_to_fuel_on_rev), written like snprintf. */
+int as_metric_column(int i, char *buf, size_t len);
 /* What the metric measures: lower case, no full stop (the manual's
  * METRICS list and `help report'). */
 const char *as_metric_help(int i);

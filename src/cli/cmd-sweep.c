@@ -19,6 +19,7 @@
 #include "airstart/files.h"
 #include "cli/cmd-ensemble.h"
 #include "cli/cmd-opt.h"
+#include "cli/cmd-sweep-sum.h"
 #include "cli/plot-store.h"
 
 static int swp_sweep(cmd_ctx *, int, char **);
@@ -50,6 +51,11 @@ static const cmd_opt swp_opt_csv = {
 	.help = "a row per run to FILE (- for standard output); Ctrl-C keeps "
 	        "FILE and writes the rows so far to FILE.partial",
 };
+static const cmd_opt swp_opt_summary = {
+	.name = "--summary", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "the summary as CSV too, a row per grid point with every "
+	        "figure's quantiles and 95 % intervals (- for standard output)",
+};
 static const cmd_opt swp_opt_shard = {
 	.name = "--shard", .arg = "K/N", .kind = CMD_OPT_TEXT,
 	.help = "run only shard K of N (1 <= K <= N) and write its shard file "
@@ -62,7 +68,8 @@ static const cmd_opt swp_opt_merge = {
 };
 static const cmd_opt *const swp_opts[] = {
 	&swp_opt_starts, &swp_opt_campaign, &swp_opt_max, &swp_opt_seed,
-	&swp_opt_threads, &swp_opt_csv, &cmd_opt_no_faults, &swp_opt_shard,
+	&swp_opt_threads, &swp_opt_csv, &swp_opt_summary, &cmd_opt_no_faults,
+	&swp_opt_shard,
 	&swp_opt_merge, &cmd_opt_ensemble, &cmd_opt_ensemble_seed, NULL
 };
 
@@ -83,6 +90,7 @@ typedef struct swp_args {
 	int campaign;
 	int no_faults;          /* --no-faults: run without the prepared */
 	const char *csv;        /* NULL, "-" (here) or a file */
+	const char *summary;    /* --summary FILE: NULL, "-" or a file */
 	long shard_k, shard_n;  /* --shard K/N; 0/0: the whole sweep */
 	int merge;              /* --merge: files[] are shard files */
 	const char **files;     /* nfiles words of argv; owned array */
@@ -166,7 +174,8 @@ swp_check_merge(cmd_ctx *ctx, const swp_args *a)
 	if (a->other != NULL)
 		return ctx_error(ctx, "sweep --merge: %s is not taken here: the "
 		                 "sweep comes from the files' header; give "
-		                 "--merge FILE... [--csv FILE]", a->other);
+		                 "--merge FILE... [--csv FILE] [--summary FILE]",
+		                 a->other);
 	if (a->nfiles == 0)
 		return ctx_error(ctx, "sweep --merge: give the shard files "
 		                 "(sweep --shard K/N --csv FILE wrote them)");
@@ -203,6 +212,7 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		/* --merge takes only the files and --csv: the first other
 		 * option is refused once the words are all read */
 		if (v.opt != &swp_opt_csv && v.opt != &swp_opt_merge &&
+		    v.opt != &swp_opt_summary &&
 		    a->other == NULL)
 			a->other = w;
 		st = CMD_OK;
@@ -224,6 +234,8 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 			a->no_faults = 1;
 		else if (v.opt == &swp_opt_csv)
 			a->csv = v.text;
+		else if (v.opt == &swp_opt_summary)
+			a->summary = v.text;
 		else
 			cmd_ens_take(&a->ens, &v);
 		if (st != CMD_OK)
@@ -233,7 +245,8 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 		return a->nspec > 0 ?
 		       ctx_error(ctx, "sweep --merge: '%s' is not taken here: the "
 		                 "sweep comes from the files' header; give "
-		                 "--merge FILE... [--csv FILE]", a->spec[0]) :
+		                 "--merge FILE... [--csv FILE] [--summary FILE]",
+		                 a->spec[0]) :
 		       swp_check_merge(ctx, a);
 	if (a->nspec == 0)
 		return cmd_usage(ctx, &cmd_sweep_entry);
@@ -242,6 +255,14 @@ swp_parse(cmd_ctx *ctx, int argc, char **argv, swp_args *a)
 	if (a->ens.members > 0 && a->shard_n > 0)
 		return ctx_error(ctx, "sweep: --ensemble runs the whole sweep for "
 		                 "each member; it does not take --shard");
+	if (a->summary != NULL && strcmp(a->summary, "-") == 0 &&
+	    a->csv != NULL && strcmp(a->csv, "-") == 0)
+		return ctx_error(ctx, "sweep: --csv - and --summary - would both "
+		                 "be standard output: give one of them a FILE");
+	if (a->shard_n > 0 && a->summary != NULL)
+		return ctx_error(ctx, "sweep: --shard writes a part; its summary "
+		                 "is the merge's: give --summary FILE to sweep "
+		                 "--merge");
 	if (a->shard_n > 0 && a->csv == NULL)
 		return ctx_error(ctx, "sweep: --shard %ld/%ld needs --csv FILE (or "
 		                 "--csv - for standard output): the shard's rows "
@@ -405,84 +426,19 @@ swp_shard_note(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
 	}
 }
 
-static void
-swp_quantiles(cmd_ctx *ctx, const char *name, const double q[3],
-              const char *unit)
+/* After the rows: the summary (on standard error when the rows went to
+ * standard output, so that what `--csv - >FILE' leaves is one table), the
+ * answers, the plot's copy and --summary FILE. */
+static int
+swp_report(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
 {
-	if (isnan(q[1]))
-		ctx_printf(ctx, "%-12s  -\n", name);
-	else
-		ctx_printf(ctx, "%-12s  q5 %.6g  q50 %.6g  q95 %.6g%s%s\n", name,
-		           q[0], q[1], q[2], *unit ? " " : "", unit);
-}
+	int to_err = a->csv != NULL && strcmp(a->csv, "-") == 0;
 
-static void
-swp_summary(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
-{
-	as_sweep_summary s;
-
-	as_sweep_summarize(sw, &s);
-	ctx_printf(ctx, "sweep: %d runs, %d starts%s, seed %ld\n", s.runs,
-	           s.starts, a->campaign ? " (campaigns)" : "", a->seed);
-	ctx_printf(ctx, "success rate  %.1f %% (%d of %d starts)\n",
-	           100.0 * s.success_rate, s.ok, s.starts);
-	if (a->campaign)
-		swp_quantiles(ctx, "starts_ok", s.starts_ok, "");
-	swp_quantiles(ctx, "air_used_kg", s.air_kg, "kg");
-	swp_quantiles(ctx, "t_fuel_on_s", s.t_fuel_on_s, "s");
-	ctx_printf(ctx, "%-12s  %d of %d starts\n", "fuel-on", s.n_fuel_on,
-	           s.starts);
-}
-
-/* A median or "-" when nothing was measured. */
-static void
-swp_median(char *buf, size_t len, double q50, const char *unit)
-{
-	if (isnan(q50))
-		snprintf(buf, len, "-");
-	else
-		snprintf(buf, len, "%.4g%s%s", q50, *unit ? " " : "", unit);
-}
-
-/*
- * What a sweep is for is comparing its points: a line per mode and grid
- * point with its success rate and medians, after the pooled figures.  A
- * long grid shows its first SWP_MAX_POINTS lines; the CSV has every run.
- */
-#define SWP_MAX_POINTS 100
-
-static void
-swp_points(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a)
-{
-	int n = as_sweep_points(sw), g, w = 10;
-	char label[1024], air[32], tfo[32], sok[32];
-	as_sweep_summary s;
-
-	if (n < 2)
-		return;
-	for (g = 0; g < n && g < SWP_MAX_POINTS; g++) {
-		int l = as_sweep_point_label(sw, g, label, sizeof label);
-
-		w = l > w ? (l < 60 ? l : 60) : w;
-	}
-	ctx_printf(ctx, "\n%-*s  %6s  %7s  %15s  %15s%s\n", w, "grid point",
-	           "starts", "success", "air_used_kg q50", "t_fuel_on_s q50",
-	           a->campaign ? "  starts_ok q50" : "");
-	for (g = 0; g < n && g < SWP_MAX_POINTS; g++) {
-		as_sweep_point_label(sw, g, label, sizeof label);
-		as_sweep_summarize_point(sw, g, &s);
-		swp_median(air, sizeof air, s.air_kg[1], "kg");
-		swp_median(tfo, sizeof tfo, s.t_fuel_on_s[1], "s");
-		swp_median(sok, sizeof sok, s.starts_ok[1], "");
-		ctx_printf(ctx, "%-*s  %6d  %5.1f %%  %15s  %15s", w, label,
-		           s.starts, 100.0 * s.success_rate, air, tfo);
-		if (a->campaign)
-			ctx_printf(ctx, "  %14s", sok);
-		ctx_printf(ctx, "\n");
-	}
-	if (n > SWP_MAX_POINTS)
-		ctx_printf(ctx, "... and %d more grid points: every run is in "
-		           "--csv\n", n - SWP_MAX_POINTS);
+	swp_sum_text(ctx, to_err ? ctx->io.err : NULL, sw, a->campaign,
+	             a->seed);
+	swp_sum_answers(ctx, sw);
+	plot_store_sweep(ctx, sw);
+	return a->summary != NULL ? swp_sum_csv(ctx, sw, a->summary) : CMD_OK;
 }
 
 /* `sweep --merge FILE...': the whole sweep's CSV and summary from its
@@ -509,11 +465,8 @@ swp_merge(cmd_ctx *ctx, swp_args *a)
 	} else if (st == CMD_OK) {
 		ctx_printf(ctx, "faults: %s\n", faults);
 	}
-	if (st == CMD_OK) {
-		swp_summary(ctx, sw, a);
-		swp_points(ctx, sw, a);
-		plot_store_sweep(ctx, sw);   /* a merged sweep plots as one */
-	}
+	if (st == CMD_OK)
+		st = swp_report(ctx, sw, a);   /* a merged sweep is one */
 	as_sweep_free(sw);
 	return st;
 }
@@ -541,6 +494,56 @@ cmd_sweep_csv_cut(cmd_ctx *ctx, const char *csv, const char *path, int cut,
 	return st == CMD_OK && cut && csv != NULL ? CMD_SWEEP_INTERRUPTED : st;
 }
 
+/* Rows streamed to standard output as they finish, in run order. */
+typedef struct swp_stream {
+	cmd_ctx *ctx;
+	const as_sweep *sw;
+} swp_stream;
+
+/* Row j, flushed: `sweep ... --csv - | head' shows it now.  A write that
+ * fails (the reader has gone: EPIPE) stops the sweep; the command's
+ * output check says so once. */
+static int
+swp_stream_row(void *ud, long j)
+{
+	swp_stream *s = ud;
+	char line[16384];
+
+	as_sweep_csv_row(s->sw, j, line, sizeof line);
+	ctx_printf(s->ctx, "%s", line);
+	errno = 0;
+	if (fflush(s->ctx->io.out) == 0 && !ferror(s->ctx->io.out))
+		return 0;
+	if (s->ctx->io.out_errno == 0)
+		s->ctx->io.out_errno = errno;
+	return 1;
+}
+
+/* The CSV (or the shard's files) once the runs are in; a plain CSV to
+ * standard output has already streamed. */
+static int
+swp_files(cmd_ctx *ctx, const as_sweep *sw, const swp_args *a,
+          const char *csv, const char *faults, int streamed)
+{
+	int st;
+
+	if (a->shard_n > 0 && strcmp(csv, "-") != 0) {
+		/* FILE: this shard's rows as the whole sweep's CSV has them, for
+		 * a spreadsheet or a cat of the parts; FILE.shard beside it: the
+		 * rows to 17 digits with the header the merge checks */
+		char side[4200];
+
+		snprintf(side, sizeof side, "%s.shard", csv);
+		st = swp_csv_file(ctx, sw, csv, NULL);
+		if (st == CMD_OK)
+			st = swp_csv_file(ctx, sw, side, faults);
+		return st;
+	}
+	if (csv == NULL || streamed)
+		return CMD_OK;
+	return swp_csv_file(ctx, sw, csv, a->shard_n > 0 ? faults : NULL);
+}
+
 /* The sweep, or the shard, run here. */
 static int
 swp_run(cmd_ctx *ctx, const swp_args *a)
@@ -549,8 +552,10 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	as_scenario *own;
 	const as_scenario *sc;
 	as_sweep *sw;
-	char err[256], faults[2048];
-	int st, show;
+	char err[256], faults[2048], line[16384];
+	int st, show, to_out = a->csv != NULL && strcmp(a->csv, "-") == 0;
+	int streamed = to_out && a->shard_n == 0;
+	swp_stream stream;
 
 	if ((sw = swp_build(ctx, a)) == NULL)
 		return CMD_ERROR;
@@ -564,14 +569,32 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	show = ctx->io.interactive && ctx->io.source == NULL && !ctx->io.quiet &&
 	       isatty(fileno(ctx->io.err));
 	as_sweep_set_interrupt(sw, ctx->interrupt);
+	if (streamed) {
+		/* the header now, each row as soon as it and those before it are
+		 * done: a 5000-run sweep's first row after one start, not all */
+		stream.ctx = ctx;
+		stream.sw = sw;
+		as_sweep_csv_header(sw, line, sizeof line);
+		ctx_printf(ctx, "%s", line);
+		fflush(ctx->io.out);
+		as_sweep_set_row_fn(sw, swp_stream_row, &stream);
+		show = 0;   /* the progress line would cut into the rows */
+	}
 	st = as_sweep_run(sw, show ? swp_show_progress : NULL, &prog, err,
 	                  sizeof err);
 	if (st != 0 && st != AS_CAMPAIGN_INTERRUPTED) {
 		as_sweep_free(sw);
+		/* the reader of the rows has gone: the command's output check
+		 * says so, once */
+		if (streamed && ferror(ctx->io.out))
+			return CMD_ERROR;
 		return ctx_error(ctx, "%s", err);
 	}
 	/* Ctrl-C: the runs that completed, and the session goes on */
-	if (st != 0)
+	if (st != 0 && to_out)
+		fprintf(ctx->io.err, "%ssweep: %s\n", show || ctx->io.interactive ?
+		        "\n" : "", err);
+	else if (st != 0)
 		ctx_printf(ctx, "%ssweep: %s\n", show || ctx->io.interactive ?
 		           "\n" : "", err);
 	sc = cmd_fault_scenario(ctx, "sweep", a->no_faults, &own);
@@ -585,30 +608,16 @@ swp_run(cmd_ctx *ctx, const swp_args *a)
 	const char *csv = cmd_sweep_csv_path(a->csv, cut, partial,
 	                                     sizeof partial);
 
-	if (a->shard_n > 0 && strcmp(csv, "-") != 0) {
-		/* FILE: this shard's rows as the whole sweep's CSV has them, for
-		 * a spreadsheet or a cat of the parts; FILE.shard beside it: the
-		 * rows to 17 digits with the header the merge checks */
-		char side[4200];
-
-		snprintf(side, sizeof side, "%s.shard", csv);
-		st = swp_csv_file(ctx, sw, csv, NULL);
-		if (st == CMD_OK)
-			st = swp_csv_file(ctx, sw, side, faults);
-	} else {
-		st = csv != NULL ? swp_csv_file(ctx, sw, csv, a->shard_n > 0 ?
-		                                faults : NULL) : CMD_OK;
-	}
+	st = swp_files(ctx, sw, a, csv, faults, streamed);
 	int csv_st = cmd_sweep_csv_cut(ctx, a->csv, csv, cut, st);
 
 	if (st == CMD_OK && a->shard_n > 0) {
 		swp_shard_note(ctx, sw, a, faults);
 	} else if (st == CMD_OK) {
-		cmd_faults_line(ctx, sc, a->no_faults, a->csv != NULL &&
-		                strcmp(a->csv, "-") == 0);
-		swp_summary(ctx, sw, a);
-		swp_points(ctx, sw, a);
-		plot_store_sweep(ctx, sw);
+		cmd_faults_line(ctx, sc, a->no_faults, to_out);
+		st = swp_report(ctx, sw, a);
+		if (st != CMD_OK)
+			csv_st = st;
 	}
 	as_scenario_free(own);
 	if (st == CMD_OK && show)

@@ -7,6 +7,11 @@
  * interrupt flag is set no worker takes a new row, and the rows running
  * stop (their simulations carry the flag).  A shard (as_sweep_set_shard)
  * runs only its rows, each with the inputs it has in the whole sweep.
+ * The rows are handed to the front end's row function (as_sweep_set_row_fn)
+ * from the calling thread too, each once every row before it is done: the
+ * workers take rows in order, so the rows waiting for an earlier one are
+ * at most about one per thread, and the first row comes out after one
+ * start's time rather than the whole sweep's.
  */
 #include "sim/sweep_impl.h"
 
@@ -26,12 +31,36 @@ typedef struct sweep_pool {
 	long next;          /* next row to take */
 	long done;          /* rows finished */
 	int workers;        /* still taking rows */
+	long given;         /* rows handed to the row function */
+	int stop;           /* the row function asked to stop */
 } sweep_pool;
 
 static int
 sweep_interrupted(const as_sweep *sw)
 {
 	return sw->interrupt != NULL && *sw->interrupt;
+}
+
+/* Hand the rows done from pool->given on, in order, to the row function,
+ * outside the lock (it writes to a terminal or a pipe, which may block);
+ * a row is written by its worker before the lock that counts it done, so
+ * once seen done under the lock it is whole.  Called with the lock held. */
+static void
+sweep_give(sweep_pool *pool)
+{
+	as_sweep *sw = pool->sw;
+
+	while (sw->row_fn != NULL && !pool->stop && pool->given < sw->nrows &&
+	       sw->rows[pool->given].done && !sw->rows[pool->given].failed) {
+		long j = pool->given++;
+		int st;
+
+		pthread_mutex_unlock(&pool->lock);
+		st = sw->row_fn(sw->row_ud, j);
+		pthread_mutex_lock(&pool->lock);
+		if (st != 0)
+			pool->stop = 1;
+	}
 }
 
 /* Build row i's scenario and run its start or campaign; an interrupted
@@ -92,8 +121,8 @@ sweep_worker(void *arg)
 		long i;
 
 		pthread_mutex_lock(&pool->lock);
-		i = pool->next < sw->nrows && !sweep_interrupted(sw) ?
-		    pool->next++ : -1;
+		i = pool->next < sw->nrows && !sweep_interrupted(sw) &&
+		    !pool->stop ? pool->next++ : -1;
 		if (i < 0) {
 			pool->workers--;
 			pthread_cond_signal(&pool->changed);
@@ -140,6 +169,7 @@ sweep_wait(sweep_pool *pool, as_progress_fn progress, void *ud)
 			pthread_mutex_lock(&pool->lock);
 		}
 		shown = done;
+		sweep_give(pool);
 		if (pool->done != shown)
 			continue;
 		if (shown >= total || pool->workers == 0)
@@ -221,6 +251,8 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 	sweep_wait(&pool, progress, ud);
 	for (t = 0; t < started; t++)
 		pthread_join(tid[t], NULL);
+	int stopped = pool.stop;
+
 	sw->threads_used = started > 0 ? started : 1;
 	pthread_cond_destroy(&pool.changed);
 	pthread_mutex_destroy(&pool.lock);
@@ -232,12 +264,24 @@ as_sweep_run(as_sweep *sw, as_progress_fn progress, void *ud, char *err,
 			return -1;
 		}
 	}
+	if (stopped) {
+		snprintf(err, errlen, "sweep: stopped after %ld of %ld runs: "
+		         "their rows could not be written", sw->nrows, n);
+		return -1;
+	}
 	if (sw->nrows < n) {
 		snprintf(err, errlen, "interrupted after %ld of %ld runs",
 		         sw->nrows, n);
 		return AS_CAMPAIGN_INTERRUPTED;
 	}
 	return 0;
+}
+
+void
+as_sweep_set_row_fn(as_sweep *sw, as_sweep_row_fn fn, void *ud)
+{
+	sw->row_fn = fn;
+	sw->row_ud = ud;
 }
 
 int

@@ -53,6 +53,8 @@ struct as_sweep {
 	uint64_t seed;
 	int threads, threads_used;
 	const as_interrupt_flag *interrupt; /* front end's; or NULL */
+	as_sweep_row_fn row_fn;     /* each row in run order, as done; NULL */
+	void *row_ud;
 	int shard_k, shard_n;       /* run rows i with i % n == k - 1; 1/1 */
 	long nrows;                 /* rows of the last run (this shard's) */
 	sweep_row *rows;

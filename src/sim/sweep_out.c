@@ -34,8 +34,12 @@ as_sweep_csv_header(const as_sweep *sw, char *buf, size_t len)
 		for (i = 0; i < N_CAMPAIGN_COLS; i++, first = 0)
 			csvbuf_add(&o, "%s%s", first ? "" : ",", campaign_cols[i]);
 	} else {
-		for (i = 0; i < as_metric_count(); i++, first = 0)
-			csvbuf_add(&o, "%s%s", first ? "" : ",", as_metric_name(i));
+		for (i = 0; i < as_metric_count(); i++, first = 0) {
+			char col[64];
+
+			as_metric_column(i, col, sizeof col);
+			csvbuf_add(&o, "%s%s", first ? "" : ",", col);
+		}
 	}
 	csvbuf_add(&o, "\n");
 	return csvbuf_finish(&o);
@@ -118,26 +122,16 @@ out_cmp(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
-/* Quantiles 5, 50, 95 % of v[0..n-1] (sorted here), by linear
- * interpolation between order statistics (Hyndman and Fan type 7, the
- * default of R and NumPy).  NAN when n is 0. */
+/* Quantiles 5, 50, 95 % of v[0..n-1] (sorted here), as every figure of
+ * the summary (as_sweep_quantile).  NAN when n is 0. */
 static void
 out_quantiles(double *v, int n, double q[3])
 {
 	static const double at[3] = { 0.05, 0.50, 0.95 };
 
 	qsort(v, (size_t)n, sizeof v[0], out_cmp);
-	for (int k = 0; k < 3; k++) {
-		double h = (n - 1) * at[k];
-		int lo = (int)floor(h);
-
-		if (n == 0)
-			q[k] = NAN;
-		else if (lo + 1 >= n)
-			q[k] = v[n - 1];
-		else
-			q[k] = v[lo] + (h - lo) * (v[lo + 1] - v[lo]);
-	}
+	for (int k = 0; k < 3; k++)
+		q[k] = as_sweep_quantile(v, n, at[k]);
 }
 
 /* Visit every start of the sweep: the row's start or its campaign's. */
