@@ -26,9 +26,12 @@ void ens_show_progress(void *ud, int done, int total);
 /* What was varied and by how much, for done of the members asked for, on
  * the output (or, beside CSV, on the error stream). */
 void ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err);
-/* ",f1,f2,..." of a member's factors; the bounds' names the same way. */
+/* ",f1,f2,..." of a member's factors; the bounds' columns the same way,
+ * each NAME_factor (starter.flow_scale_factor: a multiplier, not a value
+ * in the parameter's unit), to the output or into buf. */
 void ens_csv_factors(char *buf, size_t len, const double *f, int n);
 void ens_csv_names(cmd_ctx *ctx);
+void ens_csv_names_buf(char *buf, size_t len);
 /* A run that did not finish: interrupted (said; 0, go on with what
  * completed) or failed (reported; 1). */
 int ens_failed(cmd_ctx *ctx, const char *cmd, int st, const char *err);

@@ -9,12 +9,15 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "airstart/ensemble.h"
 #include "airstart/files.h"
+#include "airstart/stats.h"
+#include "cli/answers.h"
 #include "cli/cmd.h"
 #include "cli/cmd-ensemble-impl.h"
 
@@ -26,7 +29,11 @@ typedef struct ens_sw_csv {
 	                           the command output */
 	int bad;
 	const char *path;       /* the file asked for, for the message */
+	int nbounds;            /* factors per member */
 	int why;                /* errno of the failed write */
+	double *pooled;         /* member i's figure k over all its runs at
+	                           i * AS_ENS_SW_NFIG + k, for the answers */
+	int members;
 } ens_sw_csv;
 
 static const struct {
@@ -40,6 +47,23 @@ static const struct {
 	{ "starts_ok q50", "", 1.0 },
 };
 
+/* The text to fp, or (NULL) to the command output: beside the rows on
+ * standard output it goes to standard error, so those stay one table. */
+static void
+ens_sw_say(cmd_ctx *ctx, FILE *fp, const char *fmt, ...)
+{
+	char line[2048];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(line, sizeof line, fmt, ap);
+	va_end(ap);
+	if (fp == NULL)
+		ctx_printf(ctx, "%s", line);
+	else
+		fputs(line, fp);
+}
+
 static void
 ens_sw_put(ens_sw_csv *c, const char *line)
 {
@@ -51,24 +75,47 @@ ens_sw_put(ens_sw_csv *c, const char *line)
 	}
 }
 
-/* Member i's runs, as the sweep's CSV has them, after its number. */
+/* Member i's figures over all its runs, as the sweep's summary gives. */
+static void
+ens_sw_pool(ens_sw_csv *c, int i, const as_sweep *sw, int campaign)
+{
+	double *p = c->pooled + (size_t)i * AS_ENS_SW_NFIG;
+	as_sweep_summary s;
+
+	as_sweep_summarize(sw, &s);
+	p[AS_ENS_SW_SUCCESS] = s.starts > 0 ? s.success_rate : NAN;
+	p[AS_ENS_SW_AIR] = s.air_kg[1];
+	p[AS_ENS_SW_FUEL_ON] = s.t_fuel_on_s[1];
+	p[AS_ENS_SW_STARTS_OK] = campaign ? s.starts_ok[1] : NAN;
+}
+
+/* Member i's runs, as the sweep's CSV has them, after its number and its
+ * factors (no CSV asked: only its figures are kept). */
 static int
 ens_sw_member(void *ud, int i, const double *f, const as_sweep *sw)
 {
 	ens_sw_csv *c = ud;
-	char line[16384];
+	char line[16384], fac[2048], num[2100];
 	long n = as_sweep_rows(sw);
+	as_sweep_about in;
 
-	(void)f;
+	as_sweep_info(sw, &in);
+	if (c->pooled != NULL && i < c->members)
+		ens_sw_pool(c, i, sw, in.campaign);
+	if (c->path == NULL)
+		return 0;
 	if (i == 0) {
+		ens_csv_names_buf(fac, sizeof fac);
 		as_sweep_csv_header(sw, line, sizeof line);
-		ens_sw_put(c, "member,");
+		snprintf(num, sizeof num, "member%s,", fac);
+		ens_sw_put(c, num);
 		ens_sw_put(c, line);
 	}
+	/* every run of member i carries the member's drawn factors, so a
+	 * row read alone says which copy of the scenario it ran on */
+	ens_csv_factors(fac, sizeof fac, f, c->nbounds);
+	snprintf(num, sizeof num, "%d%s,", i + 1, fac);
 	for (long r = 0; r < n && !c->bad; r++) {
-		char num[24];
-
-		snprintf(num, sizeof num, "%d,", i + 1);
 		as_sweep_csv_row(sw, r, line, sizeof line);
 		ens_sw_put(c, num);
 		ens_sw_put(c, line);
@@ -121,15 +168,15 @@ ens_sw_value(char *buf, size_t len, double v, int k)
 }
 
 static void
-ens_sw_table(cmd_ctx *ctx, const as_ens_sweep *s, const as_sweep *sw,
-             int campaign)
+ens_sw_table(cmd_ctx *ctx, FILE *fp, const as_ens_sweep *s,
+             const as_sweep *sw, int campaign)
 {
 	double *v = malloc((size_t)s->n * sizeof *v);
 	char label[1024];
 
 	if (v == NULL)
 		return;
-	ctx_printf(ctx, "%-24s  %-15s  %10s  %10s  %10s\n", "grid point",
+	ens_sw_say(ctx, fp, "%-24s  %-15s  %10s  %10s  %10s\n", "grid point",
 	           "figure", "min", "median", "max");
 	for (int g = 0; g < s->points && g < ENS_SW_MAX_POINTS; g++) {
 		if (s->points < 2 || as_sweep_point_label(sw, g, label,
@@ -145,14 +192,72 @@ ens_sw_table(cmd_ctx *ctx, const as_ens_sweep *s, const as_sweep *sw,
 			ens_sw_value(lo, sizeof lo, as_ens_quantile(v, s->n, 1e-9), k);
 			ens_sw_value(mid, sizeof mid, as_ens_quantile(v, s->n, 0.5), k);
 			ens_sw_value(hi, sizeof hi, as_ens_quantile(v, s->n, 1.0), k);
-			ctx_printf(ctx, "%-24s  %-15s  %10s  %10s  %10s\n",
+			ens_sw_say(ctx, fp, "%-24s  %-15s  %10s  %10s  %10s\n",
 			           k == 0 ? label : "", ens_sw_figs[k].name, lo, mid,
 			           hi);
 		}
 	}
 	if (s->points > ENS_SW_MAX_POINTS)
-		ctx_printf(ctx, "... and %d more grid points: every run is in "
+		ens_sw_say(ctx, fp, "... and %d more grid points: every run is in "
 		           "--csv\n", s->points - ENS_SW_MAX_POINTS);
+	free(v);
+}
+
+/* sweep.members and sweep.ensemble.FIGURE.pNN (_lo, _hi): each member's
+ * figure over all its runs, its quantiles across the members (nearest
+ * rank, as the table) and their order-statistic 95 % intervals. */
+static void
+ens_sw_answers(cmd_ctx *ctx, const ens_sw_csv *c, int n, int campaign)
+{
+	static const char *const fig[AS_ENS_SW_NFIG] = {
+		"success_rate", "air_used_kg_q50", "t_fuel_on_s_q50",
+		"starts_ok_q50"
+	};
+	static const char *const unit[AS_ENS_SW_NFIG] = { "%", "kg", "s", "" };
+	static const double at[3] = { 0.05, 0.50, 0.95 };
+	static const char *const tag[3] = { "p05", "p50", "p95" };
+	double *v = malloc(((size_t)n + 1) * sizeof *v);
+	char name[ANSWER_NAME_MAX + 64];
+
+	answers_forget(&ctx->ses.answers, "sweep");
+	answers_set(&ctx->ses.answers, "sweep.members", n, "");
+	for (int k = 0; v != NULL && c->pooled != NULL && k < AS_ENS_SW_NFIG;
+	     k++) {
+		double scale = k == AS_ENS_SW_SUCCESS ? 100.0 : 1.0;
+		long m = 0;
+
+		if (k == AS_ENS_SW_STARTS_OK && !campaign)
+			continue;
+		for (int i = 0; i < n; i++) {
+			double x = c->pooled[(size_t)i * AS_ENS_SW_NFIG + (size_t)k];
+
+			if (!isnan(x))
+				v[m++] = x * scale;
+		}
+		for (long a = 1; a < m; a++)   /* few members: insertion sort */
+			for (long b = a; b > 0 && v[b - 1] > v[b]; b--) {
+				double t = v[b];
+
+				v[b] = v[b - 1];
+				v[b - 1] = t;
+			}
+		for (int q = 0; q < 3; q++) {
+			double lo = NAN, hi = NAN;
+
+			if (m > 0)
+				as_quantile_interval(v, m, at[q], 0.95, &lo, &hi);
+			snprintf(name, sizeof name, "sweep.ensemble.%s.%s", fig[k],
+			         tag[q]);
+			answers_set(&ctx->ses.answers, name,
+			            as_ens_quantile(v, (int)m, at[q]), unit[k]);
+			snprintf(name, sizeof name, "sweep.ensemble.%s.%s_lo",
+			         fig[k], tag[q]);
+			answers_set(&ctx->ses.answers, name, lo, unit[k]);
+			snprintf(name, sizeof name, "sweep.ensemble.%s.%s_hi",
+			         fig[k], tag[q]);
+			answers_set(&ctx->ses.answers, name, hi, unit[k]);
+		}
+	}
 	free(v);
 }
 
@@ -160,7 +265,7 @@ int
 cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
               int campaign, long seed, int no_faults)
 {
-	ens_sw_csv c = { ctx, NULL, 0, csv, 0 };
+	ens_sw_csv c = { ctx, NULL, 0, csv, 0, 0, NULL, 0 };
 	int to_out = csv != NULL && strcmp(csv, "-") == 0, st, cut;
 	as_scenario *own;
 	const as_scenario *sc;
@@ -177,12 +282,16 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 		return ctx_error(ctx, "sweep: cannot make a temporary file for the "
 		                 "rows of %s: %s", csv, strerror(errno));
 	ens_opts(ctx, e, "sweep", &prog, &eo);
-	st = as_ens_sweep_run(sw, &eo, csv != NULL ? ens_sw_member : NULL, &c,
-	                      &s, err, sizeof err);
+	as_ens_table(&eo, &c.nbounds);
+	c.members = (int)e->members;
+	c.pooled = calloc((size_t)c.members * AS_ENS_SW_NFIG + 1,
+	                  sizeof *c.pooled);
+	st = as_ens_sweep_run(sw, &eo, ens_sw_member, &c, &s, err, sizeof err);
 	cut = st == AS_CAMPAIGN_INTERRUPTED;
 	if (c.bad || (st != 0 && ens_failed(ctx, "sweep", st, err))) {
 		if (c.fp != NULL)
 			fclose(c.fp);
+		free(c.pooled);
 		as_ens_sweep_free(&s);
 		return CMD_ERROR;
 	}
@@ -193,19 +302,26 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 	st = cmd_sweep_csv_cut(ctx, csv, path, cut, st);
 	if (st == CMD_ERROR ||
 	    (sc = cmd_fault_scenario(ctx, "sweep", no_faults, &own)) == NULL) {
+		free(c.pooled);
 		as_ens_sweep_free(&s);
 		return CMD_ERROR;
 	}
 	cmd_faults_line(ctx, sc, no_faults, to_out);
 	as_scenario_free(own);
 	ens_header(ctx, e, s.n, to_out);
-	ctx_printf(ctx, "sweep: %d member%s of %ld run%s each%s, seed %ld (the "
-	           "same runs in every member); each grid point's figure across "
-	           "the members:\n", s.n, s.n == 1 ? "" : "s", as_sweep_count(sw),
-	           as_sweep_count(sw) == 1 ? "" : "s",
+	FILE *fp = to_out ? ctx->io.err : NULL;
+
+	ens_sw_say(ctx, fp, "sweep: %d member%s of %ld run%s each%s, seed %ld "
+	           "(the same runs in every member); each grid point's figure "
+	           "across the members:\n", s.n, s.n == 1 ? "" : "s",
+	           as_sweep_count(sw), as_sweep_count(sw) == 1 ? "" : "s",
 	           campaign ? " (campaigns)" : "", seed);
 	if (s.n > 0)
-		ens_sw_table(ctx, &s, sw, campaign);
+		ens_sw_table(ctx, fp, &s, sw, campaign);
+	if (fp != NULL)
+		fflush(fp);
+	ens_sw_answers(ctx, &c, s.n, campaign);
+	free(c.pooled);
 	as_ens_sweep_free(&s);
 	return st;
 }

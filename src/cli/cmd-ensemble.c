@@ -127,17 +127,29 @@ ens_csv_factors(char *buf, size_t len, const double *f, int n)
 		at += snprintf(buf + at, len - (size_t)at, ",%.6f", f[k]);
 }
 
+/* A factor's column: NAME_factor, a multiplier of the scenario's own
+ * value, never NAME alone, which would read as a value in its unit. */
 void
-ens_csv_names(cmd_ctx *ctx)
+ens_csv_names_buf(char *buf, size_t len)
 {
-	int n;
+	int n, at = 0;
 	as_ens_opts o;
 	const as_ens_bound *b;
 
 	as_ens_opts_default(&o, 2);
 	b = as_ens_table(&o, &n);
-	for (int k = 0; k < n; k++)
-		ctx_printf(ctx, ",%s", b[k].name);
+	buf[0] = '\0';
+	for (int k = 0; k < n && at < (int)len; k++)
+		at += snprintf(buf + at, len - (size_t)at, ",%s_factor", b[k].name);
+}
+
+void
+ens_csv_names(cmd_ctx *ctx)
+{
+	char names[2048];
+
+	ens_csv_names_buf(names, sizeof names);
+	ctx_printf(ctx, "%s", names);
 }
 
 /* Ctrl-C: what completed is printed as a smaller ensemble. */
