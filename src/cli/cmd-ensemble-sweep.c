@@ -49,6 +49,9 @@ static const struct {
 
 /* The text to fp, or (NULL) to the command output: beside the rows on
  * standard output it goes to standard error, so those stay one table. */
+static void ens_sw_say(cmd_ctx *ctx, FILE *fp, const char *fmt, ...)
+	CTX_PRINTFLIKE(3, 4);
+
 static void
 ens_sw_say(cmd_ctx *ctx, FILE *fp, const char *fmt, ...)
 {
@@ -203,11 +206,23 @@ ens_sw_table(cmd_ctx *ctx, FILE *fp, const as_ens_sweep *s,
 	free(v);
 }
 
+/* "v unit" or "-" */
+static void
+ens_sw_num(char *buf, size_t len, double v, const char *unit)
+{
+	if (isnan(v))
+		snprintf(buf, len, "-");
+	else
+		snprintf(buf, len, "%.4g%s%s", v, *unit ? " " : "", unit);
+}
+
 /* sweep.members and sweep.ensemble.FIGURE.pNN (_lo, _hi): each member's
  * figure over all its runs, its quantiles across the members (nearest
- * rank, as the table) and their order-statistic 95 % intervals. */
+ * rank, as the table) and their order-statistic 95 % intervals; the same
+ * said on fp (NULL: the command output) under the table. */
 static void
-ens_sw_answers(cmd_ctx *ctx, const ens_sw_csv *c, int n, int campaign)
+ens_sw_answers(cmd_ctx *ctx, FILE *fp, const ens_sw_csv *c, int n,
+               int campaign)
 {
 	static const char *const fig[AS_ENS_SW_NFIG] = {
 		"success_rate", "air_used_kg_q50", "t_fuel_on_s_q50",
@@ -217,13 +232,19 @@ ens_sw_answers(cmd_ctx *ctx, const ens_sw_csv *c, int n, int campaign)
 	static const double at[3] = { 0.05, 0.50, 0.95 };
 	static const char *const tag[3] = { "p05", "p50", "p95" };
 	double *v = malloc(((size_t)n + 1) * sizeof *v);
-	char name[ANSWER_NAME_MAX + 64];
+	char name[ANSWER_NAME_MAX + 64], num[3][32], ci[80];
+	int few = 0;
 
 	answers_forget(&ctx->ses.answers, "sweep");
 	answers_set(&ctx->ses.answers, "sweep.members", n, "");
-	for (int k = 0; v != NULL && c->pooled != NULL && k < AS_ENS_SW_NFIG;
-	     k++) {
-		double scale = k == AS_ENS_SW_SUCCESS ? 100.0 : 1.0;
+	if (v != NULL && c->pooled != NULL && n > 0)
+		ens_sw_say(ctx, fp, "\nover all runs, each member's figure across "
+		           "the members (nearest rank; 95 %% interval of the "
+		           "median from order statistics):\n");
+	for (int k = 0; v != NULL && c->pooled != NULL && n > 0 &&
+	     k < AS_ENS_SW_NFIG; k++) {
+		double scale = k == AS_ENS_SW_SUCCESS ? 100.0 : 1.0, mlo = NAN,
+		       mhi = NAN;
 		long m = 0;
 
 		if (k == AS_ENS_SW_STARTS_OK && !campaign)
@@ -242,14 +263,18 @@ ens_sw_answers(cmd_ctx *ctx, const ens_sw_csv *c, int n, int campaign)
 				v[b - 1] = t;
 			}
 		for (int q = 0; q < 3; q++) {
-			double lo = NAN, hi = NAN;
+			double lo = NAN, hi = NAN, x = as_ens_quantile(v, (int)m, at[q]);
 
 			if (m > 0)
 				as_quantile_interval(v, m, at[q], 0.95, &lo, &hi);
+			if (q == 1) {
+				mlo = lo;
+				mhi = hi;
+			}
+			ens_sw_num(num[q], sizeof num[q], x, unit[k]);
 			snprintf(name, sizeof name, "sweep.ensemble.%s.%s", fig[k],
 			         tag[q]);
-			answers_set(&ctx->ses.answers, name,
-			            as_ens_quantile(v, (int)m, at[q]), unit[k]);
+			answers_set(&ctx->ses.answers, name, x, unit[k]);
 			snprintf(name, sizeof name, "sweep.ensemble.%s.%s_lo",
 			         fig[k], tag[q]);
 			answers_set(&ctx->ses.answers, name, lo, unit[k]);
@@ -257,7 +282,18 @@ ens_sw_answers(cmd_ctx *ctx, const ens_sw_csv *c, int n, int campaign)
 			         fig[k], tag[q]);
 			answers_set(&ctx->ses.answers, name, hi, unit[k]);
 		}
+		if (isnan(mlo)) {
+			snprintf(ci, sizeof ci, "-");
+			few = 1;
+		} else {
+			snprintf(ci, sizeof ci, "%.4g .. %.4g%s%s", mlo, mhi,
+			         *unit[k] ? " " : "", unit[k]);
+		}
+		ens_sw_say(ctx, fp, "%-16s  p05 %-10s  p50 %-10s  p95 %-10s  "
+		           "p50 in %s\n", fig[k], num[0], num[1], num[2], ci);
 	}
+	if (few)
+		ens_sw_say(ctx, fp, "(-: too few members for a 95 %% interval)\n");
 	free(v);
 }
 
@@ -318,9 +354,9 @@ cmd_ens_sweep(cmd_ctx *ctx, const cmd_ens *e, as_sweep *sw, const char *csv,
 	           campaign ? " (campaigns)" : "", seed);
 	if (s.n > 0)
 		ens_sw_table(ctx, fp, &s, sw, campaign);
+	ens_sw_answers(ctx, fp, &c, s.n, campaign);
 	if (fp != NULL)
 		fflush(fp);
-	ens_sw_answers(ctx, &c, s.n, campaign);
 	free(c.pooled);
 	as_ens_sweep_free(&s);
 	return st;

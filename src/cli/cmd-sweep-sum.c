@@ -24,6 +24,9 @@
 static const double sum_at[3] = { 0.05, 0.50, 0.95 };
 static const char *const sum_tag[3] = { "p05", "p50", "p95" };
 
+static void sum_say(cmd_ctx *ctx, FILE *fp, const char *fmt, ...)
+	CTX_PRINTFLIKE(3, 4);
+
 static void
 sum_say(cmd_ctx *ctx, FILE *fp, const char *fmt, ...)
 {
@@ -263,6 +266,12 @@ swp_sum_answers(cmd_ctx *ctx, const as_sweep *sw)
 		if (air >= 0)
 			sum_quant_answers(ctx, prefix, sw, g, air, median);
 	}
+	/* the table holds ANSWERS_MAX: a full one kept the other studies'
+	 * figures and not all of these */
+	if (ctx->ses.answers.n >= ANSWERS_MAX)
+		fprintf(ctx->io.err, "sweep: the session's answers are full (%d "
+		        "figures): some of this sweep's are not stored for "
+		        "expect\n", ANSWERS_MAX);
 }
 
 /* ---- summary CSV ------------------------------------------------------ */
