@@ -12,6 +12,12 @@
 #include "airstart/scenario.h"
 
 #define AS_SENS_MAX 32
+/* Points across each parameter's range, 1 - by .. 1 + by evenly, the two
+ * ends and the value as set among them: enough to see whether the metric
+ * is smooth there, a start costing milliseconds. */
+#define AS_SENS_PTS 9
+#define AS_SENS_MID (AS_SENS_PTS / 2)   /* the point that is the base */
+#define AS_SENS_JUMPS 3
 
 /* A parameter of the table, or one of the two catalogue scales: the
  * starter's torque and its air flow, the largest uncertainty of the model
@@ -27,6 +33,26 @@ typedef struct as_sens_row {
 	double swing;        /* max |m - base measure| of the two; NAN */
 	char note[96];       /* why a side was not tried (out of range,
 	                        zero), or "" */
+	/* -- the points across the range (issue 20) -- */
+	char unit[16];       /* the parameter's display unit; "" a scale */
+	double v_base;       /* its value as set in that unit (a scale: 1) */
+	double f[AS_SENS_PTS];   /* the factors tried, 1 - by .. 1 + by */
+	double v[AS_SENS_PTS];   /* the parameter there, in unit */
+	double m[AS_SENS_PTS];   /* the measure there; NAN not reached or not
+	                            tried; m[AS_SENS_MID] the base's */
+	int dir_low, dir_high;   /* -1 lower, +1 higher than the base, 0 the
+	                            same to the 6 digits the table prints
+	                            (no change); the ends' */
+	int smooth;          /* 1: close to a line or a parabola over the
+	                        range, no jump; 0 not (shape says how) */
+	int monotone;        /* 1: never turns back over the range */
+	int jump;            /* 1: a step far larger than the others */
+	int njump;           /* such steps, the largest AS_SENS_JUMPS kept */
+	double jump_v_lo[AS_SENS_JUMPS], jump_v_hi[AS_SENS_JUMPS];
+	                     /* each lies between these values of the
+	                        parameter (in unit, narrowed by bisection) */
+	double jump_size[AS_SENS_JUMPS]; /* the measure's change across it */
+	char shape[320];     /* the shape in words when not smooth, else "" */
 } as_sens_row;
 
 typedef struct as_sensitivity {
@@ -38,6 +64,21 @@ typedef struct as_sensitivity {
 	as_sens_row row[AS_SENS_MAX];   /* largest swing first */
 	int sims;            /* simulated starts */
 } as_sensitivity;
+
+/* 1 when a and b print the same in the %.6g the table uses (both NAN
+ * too): a change too small to be shown is no change. */
+int as_sens_same_printed(double a, double b);
+
+/* The shape of measures m[0..n) at evenly spaced points (NAN: not
+ * reached), into r's smooth, monotone, jump, njump and shape (a few
+ * words, which the caller completes): a jump is a step more than 4 times
+ * the median step (and beyond the printed digits); not smooth is a jump,
+ * a measure not reached at some points, or a parabola's least-squares fit
+ * missing a point by more than a quarter of the range.  The jumps' steps
+ * (step j: between points j and j + 1; the largest, in order along the
+ * range) go to
+ * at[0..AS_SENS_JUMPS); returns their count. */
+int as_sens_shape(const double *m, int n, as_sens_row *r, int *at);
 
 /* The parameters varied when none are named. */
 extern const char *const as_sens_default_params[];

@@ -61,7 +61,9 @@ sens_bar(char *buf, const as_sensitivity *s, const as_sens_row *r,
 	for (int k = 0; k < 2; k++) {
 		int cells;
 
-		if (!isfinite(d[k]) || scale <= 0.0)
+		/* an end that prints as the base is no change: no sign */
+		if (!isfinite(d[k]) || scale <= 0.0 ||
+		    (k ? r->dir_high : r->dir_low) == 0)
 			continue;
 		cells = (int)lround(fabs(d[k]) / scale * SENS_HALF);
 		if (cells == 0 && d[k] != 0.0)
@@ -125,6 +127,8 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 		           lo, hi, bar);
 		if (r->note[0])
 			ctx_printf(ctx, "  %s: %s\n", r->param, r->note);
+		if (r->shape[0])
+			ctx_printf(ctx, "  %s: %s\n", r->param, r->shape);
 	}
 	ctx_printf(ctx, "change: left lower, right higher than as set; - with "
 	           "the parameter lowered, + raised, * both\n");
