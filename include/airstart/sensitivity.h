@@ -9,7 +9,9 @@
 
 #include <stddef.h>
 
+#include "airstart/campaign.h"
 #include "airstart/scenario.h"
+#include "airstart/sobol.h"
 
 #define AS_SENS_MAX 32
 /* Points across each parameter's range, 1 - by .. 1 + by evenly, the two
@@ -93,5 +95,43 @@ extern const char *const as_sens_default_params[];
 int as_sensitivity_run(const as_scenario *sc, const char *metric,
                        const char *const *params, int n, double by,
                        as_sensitivity *out, char *err, size_t errlen);
+
+/* ---- variance-based indices over the ensemble's bounds ---------------- */
+
+typedef struct as_sens_sobol_opts {
+	int n;                /* Saltelli's rows: n (k + 2) starts */
+	uint64_t seed;        /* of the sample and the bootstrap */
+	int threads;          /* <= 0: one per core; the answers are the same */
+	const as_interrupt_flag *interrupt;  /* NULL: never */
+	as_progress_fn progress;  /* starts done of all, from this thread */
+	void *ud;
+} as_sens_sobol_opts;
+
+typedef struct as_sens_sobol {
+	char metric[48];
+	char unit[16];
+	int k;                /* inputs: the parameters with a stated bound */
+	char param[AS_SOBOL_MAX_K][48];
+	double half[AS_SOBOL_MAX_K];     /* the bound, +-half of the value */
+	int rank[AS_SOBOL_MAX_K];        /* rank[0]: the input of largest ST */
+	char unbounded[256];  /* parameters asked with no stated bound, ", "
+	                         between, not in the indices; "" none */
+	as_sobol s;           /* the indices, in param order */
+	int sims;             /* starts simulated */
+	int no_value;         /* runs that did not reach the measure */
+} as_sens_sobol;
+
+/* The first-order and total indices of metric (as for
+ * as_sensitivity_run) over the bounds the ensemble states
+ * (as_ens_bounds): each of params[0..n) that has one, uniform on its
+ * +-half (n 0: every bound of the table); a parameter without a bound is
+ * named in unbounded.  The starts run on the ensemble's pool; each is
+ * the same whatever the threads, so the indices are.  0, -1 with a
+ * message (none of params has a bound, a bad metric or N, a model that
+ * does not vary), or AS_CAMPAIGN_INTERRUPTED (nothing is estimated). */
+int as_sens_sobol_run(const as_scenario *sc, const char *metric,
+                      const char *const *params, int n,
+                      const as_sens_sobol_opts *o, as_sens_sobol *out,
+                      char *err, size_t errlen);
 
 #endif
