@@ -28,7 +28,7 @@ static const cmd_opt sens_opt_by = {
 	.name = "--by", .arg = "FRACTION", .kind = CMD_OPT_QTY,
 	.qty = AS_QTY_FRACTION, .unit = "%",
 	.help = "each parameter lowered and raised by this (default 10 %; "
-	        "a number with % or a bare fraction below 1)",
+	        "a bare number is in %)",
 };
 static const cmd_opt sens_opt_csv = {
 	.name = "--csv", .arg = "FILE", .kind = CMD_OPT_FILE,
