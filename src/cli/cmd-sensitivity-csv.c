@@ -19,7 +19,10 @@ sens_unit_token(const char *unit, char *buf, size_t len)
 {
 	size_t o = 0;
 
-	/* "kg" stays, "%" reads "pct", anything else not a name's '_' */
+	/* "kg" stays, "%" reads "pct", anything else not a name's '_';
+	 * starts are a count, which has no unit to name */
+	if (strcmp(unit, "starts") == 0)
+		unit = "";
 	for (const char *c = unit; *c && o + 4 < len; c++) {
 		if (*c == '%') {
 			memcpy(buf + o, "pct", 3);
@@ -111,7 +114,7 @@ write_summary(FILE *fp, const void *ud)
 	fprintf(fp, "rank,param,param_unit,param_base,param_low,param_high,"
 	        "%s_base,%s_low,%s_high,%s,dir_low,dir_high,smooth,monotone,"
 	        "jumps,jump_from,jump_to,%s,bound_pct,S1,S1_lo,S1_hi,ST,ST_lo,"
-	        "ST_hi,sobol_rank,note\n", s->metric, s->metric, s->metric, sw,
+	        "ST_hi,ST_rank,note\n", s->metric, s->metric, s->metric, sw,
 	        jp);
 	for (int i = 0; i < s->n; i++) {
 		const as_sens_row *r = &s->row[i];
@@ -233,7 +236,7 @@ sens_store_answers(cmd_ctx *ctx, const sens_result *res)
 		const as_sobol_index *x = &so->s.ix[q];
 		const char *p = so->param[q];
 
-		bad |= answer(ctx, p, "sobol_rank", t + 1, "");
+		bad |= answer(ctx, p, "ST_rank", t + 1, "");
 		bad |= answer(ctx, p, "S1", x->s1, "");
 		bad |= answer(ctx, p, "S1_lo", x->s1_lo, "");
 		bad |= answer(ctx, p, "S1_hi", x->s1_hi, "");

@@ -178,10 +178,11 @@ sens_table(cmd_ctx *ctx, const sens_args *a, const as_sensitivity *s)
 	    "parameter lowered, + raised, * both; none: no change to the digits "
 	    "shown\n");
 	if (rough > 0)
-		say(ctx, a, "%d of %d parameters are not smooth over the range "
-		    "(%d points each): their bars are two samples, not slopes; "
+		say(ctx, a, "%d of %d parameters %s not smooth over the range "
+		    "(%d points each): %s two samples, not slopes; "
 		    "--sobol N ranks by variance instead\n", rough, s->n,
-		    AS_SENS_PTS);
+		    rough == 1 ? "is" : "are", AS_SENS_PTS,
+		    rough == 1 ? "its bar is" : "their bars are");
 }
 
 static void

@@ -199,6 +199,8 @@ shape_words(as_sens_row *r, const as_sensitivity *out)
 		len += (size_t)snprintf(words + len, sizeof words - len, "%s by "
 		                        "%+.4g %s between %.5g and %.5g%s%s",
 		                        q == 0 ? "" : " and", r->jump_size[q],
+		                        fabs(r->jump_size[q]) == 1.0 &&
+		                        strcmp(out->unit, "starts") == 0 ? "start" :
 		                        out->unit, r->jump_v_lo[q],
 		                        r->jump_v_hi[q], r->unit[0] ? " " : "",
 		                        r->unit);

@@ -41,6 +41,17 @@ grep -q 'sensitivity of air_used_kg' "$tmp/e" || bad "--csv - lost the text"
 	-c 'expect sensitivity.not_smooth >= 1' >"$tmp/x" 2>&1 ||
 	bad "expect on sensitivity's answers: $(tail -n 2 "$tmp/x")"
 
+# the longest answer's name fits: the longest parameter, a unit of three
+"$A" -q -c 'sensitivity gas_peak_lel sequence.success_fraction' \
+	-c 'expect sensitivity.sequence.success_fraction.swing_pct == 0 %' \
+	>"$tmp/x" 2>&1 || bad "the longest name: $(tail -n 2 "$tmp/x")"
+# starts are a count: names without a unit
+"$A" -q -c 'sensitivity starts engine.inertia' \
+	-c 'expect sensitivity.engine.inertia.swing == 1' \
+	-c 'expect sensitivity.engine.inertia.smooth == 0' >"$tmp/x" 2>&1 ||
+	bad "starts' answers: $(tail -n 2 "$tmp/x")"
+grep -q 'starts jumps by +1 start between' "$tmp/x" || bad "starts' jump: $(grep jumps "$tmp/x")"
+
 # the Stribeck speed -0.5 %: 4.11548 kg as the base prints: no '-' drawn
 "$A" -q -c 'sensitivity air_used_kg friction.stribeck --by 0.5%' >"$tmp/b" 2>&1
 row=$(grep '^friction.stribeck' "$tmp/b")
@@ -58,7 +69,7 @@ for t in 1 2; do
 done
 cmp -s "$tmp/sob1.csv" "$tmp/sob2.csv" || bad "--sobol differs on 1 and 2 threads"
 "$A" -q -c "sensitivity air_used_kg --sobol 128 --summary $tmp/sob.csv" \
-	-c 'expect sensitivity.starter.flow_scale.sobol_rank == 1' \
+	-c 'expect sensitivity.starter.flow_scale.ST_rank == 1' \
 	-c 'expect sensitivity.starter.flow_scale.ST_lo > 0.5' \
 	-c 'expect sensitivity.sobol_rows == 128' >"$tmp/so" 2>&1 ||
 	bad "--sobol 128: $(tail -n 2 "$tmp/so")"
@@ -76,7 +87,7 @@ for path in sys.argv[1:]:
             v, lo, hi = float(r[k]), float(r[k + "_lo"]), float(r[k + "_hi"])
             if not (lo <= v <= hi and lo <= 1 and hi >= 0):
                 print(f"sensitivity.sh: {r['param']} {k} {v} [{lo}, {hi}] not in [0, 1] within its interval"); sys.exit(1)
-    first.append(min(rows, key=lambda r: int(r["sobol_rank"]))["param"])
+    first.append(min(rows, key=lambda r: int(r["ST_rank"]))["param"])
 if first != ["starter.flow_scale"] * 2:
     print(f"sensitivity.sh: the Sobol ranking moved with N: {first}"); sys.exit(1)
 PY

@@ -426,6 +426,23 @@ test_plant_engines(void **state)
 	expect_exactly("blackout --t", "--table");
 }
 
+/* After a sensitivity, expect offers its answers' names by Tab; the new
+ * options are offered too. */
+static void
+test_sensitivity_answers(void **state)
+{
+	(void)state;
+	expect_exactly("expect sensitivity.starter.flow_scale.sw", "");
+	assert_int_equal(script_run_string(&ctx, "sensitivity air_used_kg "
+	                 "starter.flow_scale pipe.diameter\n", "test"), 0);
+	expect_exactly("expect sensitivity.starter.flow_scale.sw",
+	               "sensitivity.starter.flow_scale.swing_kg");
+	expect_has("expect sensitivity.pipe.diameter.",
+	           "sensitivity.pipe.diameter.smooth");
+	expect_exactly("sensitivity starts --so", "--sobol");
+	expect_exactly("sensitivity starts --su", "--summary");
+}
+
 /* With a plant loaded, inject offers its receivers and compressors, their
  * faults, and after a fault the engine it is for and the engines' names. */
 static void
@@ -470,6 +487,7 @@ main(void)
 		cmocka_unit_test(test_files),
 		cmocka_unit_test(test_common_prefix),
 		cmocka_unit_test(test_plant_engines),
+		cmocka_unit_test(test_sensitivity_answers),
 		cmocka_unit_test(test_plant_faults),
 		cmocka_unit_test(test_plant_rules_words),
 	};
