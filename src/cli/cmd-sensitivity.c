@@ -179,10 +179,10 @@ sens_table(cmd_ctx *ctx, const sens_args *a, const as_sensitivity *s)
 	    "shown\n");
 	if (rough > 0)
 		say(ctx, a, "%d of %d parameters %s not smooth over the range "
-		    "(%d points each): %s two samples, not slopes; "
-		    "--sobol N ranks by variance instead\n", rough, s->n,
-		    rough == 1 ? "is" : "are", AS_SENS_PTS,
-		    rough == 1 ? "its bar is" : "their bars are");
+		    "(%d points each): %s; --sobol N ranks by variance "
+		    "instead\n", rough, s->n, rough == 1 ? "is" : "are",
+		    AS_SENS_PTS, rough == 1 ? "its bar is two samples, not a "
+		    "slope" : "their bars are two samples, not slopes");
 }
 
 static void
