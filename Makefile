@@ -22,7 +22,8 @@ PKG_CONFIG ?= pkg-config
 
 # (python3: the REPL tests craft files and fake servers with it)
 DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
-               libedit-dev libncurses-dev mandoc tmux libxml2-utils python3
+               libedit-dev libncurses-dev mandoc tmux libxml2-utils python3 \
+               librsvg2-dev
 # only the targets that use them ask for these (CI installs every one), so
 # that building and testing airstart needs no compiler besides gcc
 MEMCHECK_PACKAGES = valgrind
@@ -81,6 +82,8 @@ $(error pkg-config finds no $(strip $(CONFIG_MISSING_PC)); install with: sudo ap
 endif
 endif
 LIB_LIBS += -lm
+# plot --png/--pdf link librsvg (and cairo) into the front end
+APP_LIBS += $(RSVG_LIBS)
 
 VERSION := 0.1.0
 
@@ -125,6 +128,8 @@ $(B)/%.o: %.c
 
 # front-end objects see the libedit headers; the library's never do
 $(B)/src/cli/%.o $(B)/src/main.o: CFLAGS += $(APP_CFLAGS)
+# glib's and cairo's headers as system headers: their warnings are not ours
+$(B)/src/cli/plot-raster.o: CFLAGS += $(patsubst -I%,-isystem %,$(RSVG_CFLAGS))
 
 # The nominal scenario and its catalogue are compiled in so that `airstart'
 # with no arguments is ready to start; tools/embed.sh turns them into C.

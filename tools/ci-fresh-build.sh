@@ -81,7 +81,7 @@ no_objects() {
 }
 
 # the Makefile's DEB_PACKAGES, in its order
-all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils python3"
+all_pkgs="build-essential pkg-config libinih-dev libcmocka-dev libedit-dev libncurses-dev mandoc tmux libxml2-utils python3 librsvg2-dev"
 line="sudo apt-get install -y $all_pkgs"
 
 # 1. Not root, nothing installed: deps prints the exact apt-get line and

@@ -46,5 +46,9 @@ flag APP_LIBS --libs libedit libedit-dev
 flag TUI_CFLAGS --cflags-only-I ncursesw libncurses-dev
 flag TUI_LIBS --libs ncursesw libncurses-dev
 
+# `plot --png/--pdf': the SVG rendered by librsvg onto cairo
+flag RSVG_CFLAGS --cflags librsvg-2.0 librsvg2-dev
+flag RSVG_LIBS --libs librsvg-2.0 librsvg2-dev
+
 echo "CONFIG_MISSING_PC :=$missing_pc"
 echo "CONFIG_MISSING_DEB :=$missing_deb"

@@ -18,10 +18,12 @@
 #include "airstart/params.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-cmd.h"
+#include "cli/plot-raster.h"
 #include "cli/plot-store.h"
 #include "cli/runs.h"
 #include "plot/plot.h"
 #include "airstart/physics.h"
+#include "view/trend.h"
 
 static int plot_cmd(cmd_ctx *, int, char **);
 
@@ -48,9 +50,19 @@ static const cmd_opt plot_opt_svg = {
 	.help = "write the plot to FILE as an SVG picture (800 x 500 px) "
 	        "instead of drawing it",
 };
+static const cmd_opt plot_opt_png = {
+	.name = "--png", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "write the plot to FILE as a PNG picture (1600 x 1000 px, "
+	        "the SVG rendered by librsvg)",
+};
+static const cmd_opt plot_opt_pdf = {
+	.name = "--pdf", .arg = "FILE", .kind = CMD_OPT_FILE,
+	.help = "write the plot to FILE as a one-page PDF (800 x 500 pt, "
+	        "the SVG rendered by librsvg and cairo)",
+};
 static const cmd_opt *const plot_opts[] = {
 	&plot_opt_against, &plot_opt_width, &plot_opt_height, &plot_opt_svg,
-	NULL
+	&plot_opt_png, &plot_opt_pdf, NULL
 };
 
 const cmd_entry cmd_plot_entry = {
@@ -123,6 +135,10 @@ plot_options(cmd_ctx *ctx, const char *cmd, int argc, char **argv, int from,
 				o->height = (int)v.n;
 			else if (v.opt == &plot_opt_svg)
 				o->svg = v.text;
+			else if (v.opt == &plot_opt_png)
+				o->png = v.text;
+			else if (v.opt == &plot_opt_pdf)
+				o->pdf = v.text;
 			else if (v.opt == &plot_opt_against) {
 				o->revs = v.word == 1;
 				o->against_set = 1;
@@ -185,11 +201,16 @@ plot_parse_qtys(cmd_ctx *ctx, const char *cmd, const char *list,
 			}
 			units[nunits++] = qq->unit;
 			plot_set_axis(&f->y[a], qq->label, qq->unit);
-		} else if (strcmp(f->y[a].label, qq->label) != 0) {
-			/* two quantities in one unit: the axis is the unit's */
-			plot_set_axis(&f->y[a], a == 0 ? "left" : "right", qq->unit);
-			if (strcmp(qq->unit, "bar") == 0)
-				plot_set_axis(&f->y[a], "pressure", "bar");
+		} else if (strcmp(qq->unit, "bar") == 0) {
+			/* pressures share one axis: it reads as what they are */
+			plot_set_axis(&f->y[a], "pressure", "bar");
+		} else {
+			/* two quantities in one unit: the axis names both */
+			char label[48];
+
+			snprintf(label, sizeof label, "%.30s, %.15s", f->y[a].label,
+			         qq->label);
+			plot_set_axis(&f->y[a], label, qq->unit);
 		}
 		q[n] = qq;
 		axis[n++] = a;
@@ -226,7 +247,34 @@ plot_svg_fn(FILE *fp, const void *ud)
 {
 	return plot_write_svg(fp, ud, PLOT_SVG_W, PLOT_SVG_H);
 }
-/* Draw f, or write it as SVG. */
+/* f as PNG (pdf 0) or PDF to path: its SVG, rendered. */
+static int
+plot_raster(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
+            const char *path, int pdf)
+{
+	char *svg = NULL, err[600];
+	size_t len = 0;
+	FILE *mem = open_memstream(&svg, &len);
+	int rc;
+
+	if (mem == NULL)
+		return ctx_error(ctx, "%s: out of memory", cmd);
+	rc = plot_write_svg(mem, f, PLOT_SVG_W, PLOT_SVG_H);
+	if (fclose(mem) != 0 || rc != 0) {
+		free(svg);
+		return ctx_error(ctx, "%s: out of memory", cmd);
+	}
+	rc = plot_raster_write(path, pdf, svg, len, PLOT_SVG_W, PLOT_SVG_H, err,
+	                       sizeof err);
+	free(svg);
+	if (rc != 0)
+		return ctx_error(ctx, "%s: %s", cmd, err);
+	ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd, path,
+	         f->nseries, plot_points(f));
+	return CMD_OK;
+}
+
+/* Draw f, or write it as SVG, PNG and PDF (each one asked). */
 static int
 plot_emit(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
           const plot_req *o)
@@ -235,11 +283,17 @@ plot_emit(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
 	plot_text_opts t;
 	char *text;
 
-	if (o->svg != NULL) {
-		if (as_file_write(o->svg, plot_svg_fn, f, err, sizeof err) != 0)
-			return ctx_error(ctx, "%s: %s", cmd, err);
-		ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd, o->svg,
-		         f->nseries, plot_points(f));
+	if (o->svg != NULL || o->png != NULL || o->pdf != NULL) {
+		if (o->svg != NULL) {
+			if (as_file_write(o->svg, plot_svg_fn, f, err, sizeof err) != 0)
+				return ctx_error(ctx, "%s: %s", cmd, err);
+			ctx_info(ctx, "%s: wrote %s (%d series, %d points)\n", cmd,
+			         o->svg, f->nseries, plot_points(f));
+		}
+		if (o->png != NULL && plot_raster(ctx, cmd, f, o->png, 0) != CMD_OK)
+			return CMD_ERROR;
+		if (o->pdf != NULL && plot_raster(ctx, cmd, f, o->pdf, 1) != CMD_OK)
+			return CMD_ERROR;
 		return CMD_OK;
 	}
 	t.width = o->width;
@@ -253,12 +307,55 @@ plot_emit(cmd_ctx *ctx, const char *cmd, const plot_fig *f,
 	return CMD_OK;
 }
 
+/* "speed and bottle": the quantities drawn, by their names. */
+static void
+plot_qty_list(char *buf, size_t len, const plot_qty *const *q, int n)
+{
+	buf[0] = '\0';
+	for (int k = 0; k < n; k++) {
+		size_t used = strlen(buf);
+
+		snprintf(buf + used, len - used, "%s%s",
+		         k == 0 ? "" : k + 1 == n ? " and " : ", ", q[k]->label);
+	}
+}
+
+/* The revolutions at time t: those of the first sample at or after it. */
+static double
+plot_revs_at(const plot_store *ps, double t)
+{
+	for (int i = 0; i < ps->n; i++)
+		if (ps->rec[i].t >= t)
+			return ps->rec[i].purge_revs;
+	return ps->rec[ps->n - 1].purge_revs;
+}
+
+/* The start's events that the dashboard's trend axis marks, by its
+ * letters (src/view/trend_axis.c), at their time or revolutions. */
+static void
+plot_trace_events(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
+{
+	const plot_store *ps = ctx->plots;
+	int n = as_sim_event_count(ctx->ses.sim);
+
+	for (int i = 0; i < n; i++) {
+		const as_event *e = as_sim_event_at(ctx->ses.sim, i);
+		char tag = view_trend_event_tag((int)e->kind);
+
+		if (tag == 0 || e->t < ps->rec[0].t || e->t > ps->rec[ps->n - 1].t)
+			continue;
+		plot_add_event(f, o->revs ? plot_revs_at(ps, e->t) : e->t, tag,
+		               as_event_name(e->kind));
+	}
+}
+
 static int
 plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 {
 	const plot_store *ps = ctx->plots;
 	const plot_qty *q[PLOT_MAX_SERIES];
 	int axis[PLOT_MAX_SERIES], n, number;
+	char what[160];
 
 	if (ctx->ses.sim == NULL || ps == NULL || ps->n == 0)
 		return ctx_error(ctx, "plot: no start has run in this session; "
@@ -267,8 +364,10 @@ plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	                           : 1;
 	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, f)) < 0)
 		return CMD_ERROR;
-	snprintf(f->title, sizeof f->title, "start %d: %s",
-	         number > 0 ? number : 1, o->what);
+	plot_qty_list(what, sizeof what, q, n);
+	snprintf(f->title, sizeof f->title, "start %d: %s against %s",
+	         number > 0 ? number : 1, what,
+	         o->revs ? "revolutions" : "time");
 	if (o->revs)
 		plot_set_axis(&f->x, "revolutions", "rev");
 	else
@@ -286,6 +385,8 @@ plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 				return ctx_error(ctx, "plot: out of memory");
 		}
 	}
+	plot_drop_empty(f);
+	plot_trace_events(ctx, o, f);
 	return CMD_OK;
 }
 
@@ -354,8 +455,8 @@ plot_campaign(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	ok = plot_add_series(f, "start succeeded", 0, PLOT_MARKS);
 	bad = plot_add_series(f, "start failed", 0, PLOT_MARKS);
 	f->s[all].mark = '.';
-	f->s[ok].mark = 'o';
-	f->s[bad].mark = 'X';
+	plot_series_outcome(f, ok, PLOT_OUT_SUCCESS);
+	plot_series_outcome(f, bad, PLOT_OUT_FAILURE);
 	for (int i = 0; i < ps->camp_n; i++)
 		if (plot_add_point(f, all, i + 1, ps->camp_bar[i]) != 0 ||
 		    plot_add_point(f, ps->camp_ok[i] ? ok : bad, i + 1,
@@ -364,174 +465,41 @@ plot_campaign(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	return CMD_OK;
 }
 
-/* "tank.pressure_bar": the parameter and its display unit, split where
- * the name before the last '_' is a parameter ("control.mode" has none). */
-static void
-plot_param_axis(plot_axis *a, const char *col)
-{
-	const char *us = strrchr(col, '_');
-	char name[48];
-
-	if (us != NULL && as_param_find(col) == NULL) {
-		snprintf(name, sizeof name, "%.*s", (int)(us - col), col);
-		if (as_param_find(name) != NULL) {
-			plot_set_axis(a, name, us + 1);
-			return;
-		}
-	}
-	plot_set_axis(a, col, "");
-}
-
-static int
-plot_sweep_group(char keys[PLOT_MAX_SERIES][128], int *nkeys,
-                 const char *key)
-{
-	for (int g = 0; g < *nkeys; g++)
-		if (strcmp(keys[g], key) == 0)
-			return g;
-	if (*nkeys == PLOT_MAX_SERIES)
-		return -1;
-	snprintf(keys[*nkeys], sizeof keys[0], "%s", key);
-	return (*nkeys)++;
-}
-
-/* Sort series k by x; whether its x values are all different. */
-static int
-plot_sort_unique(plot_series *s)
-{
-	for (int i = 1; i < s->n; i++)   /* insertion sort: few points */
-		for (int j = i; j > 0 && s->x[j - 1] > s->x[j]; j--) {
-			double tx = s->x[j], ty = s->y[j];
-
-			s->x[j] = s->x[j - 1];
-			s->y[j] = s->y[j - 1];
-			s->x[j - 1] = tx;
-			s->y[j - 1] = ty;
-		}
-	for (int i = 1; i < s->n; i++)
-		if (s->x[i] == s->x[i - 1])
-			return 0;
-	return 1;
-}
-
-static int
-plot_sweep(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
-{
-	const plot_store *ps = ctx->plots;
-	char keys[PLOT_MAX_SERIES][128], list[400] = "";
-	int col = -1, xc = -1, nkeys = 0;
-
-	if (ps == NULL || !ps->have_sweep)
-		return ctx_error(ctx, "plot sweep: no sweep has run in this "
-		                 "session; 'sweep PARAM=SPEC...' first");
-	for (int c = ps->sw_params; c < ps->sw_cols; c++) {
-		size_t used = strlen(list);
-
-		if (o->what != NULL && strcmp(ps->sw_name[c], o->what) == 0)
-			col = c;
-		if (used + strlen(ps->sw_name[c]) + 6 < sizeof list)
-			snprintf(list + used, sizeof list - used, "%s%s",
-			         used ? ", " : "", ps->sw_name[c]);
-	}
-	if (col < 0)
-		return ctx_error(ctx, "plot sweep: %s%s%s a metric of the last "
-		                 "sweep: %s", o->what ? "'" : "name",
-		                 o->what ? o->what : "", o->what ? "' is not" : "",
-		                 list);
-	if (o->against_set)
-		return ctx_error(ctx, "plot sweep: the swept parameter is its x "
-		                 "axis; --against is for a start's trace");
-	/* x: the first parameter with a number in every row */
-	for (int c = 0; c < ps->sw_params && xc < 0; c++) {
-		xc = c;
-		for (long r = 0; r < ps->sw_rows; r++)
-			if (isnan(ps->sw_val[r * ps->sw_cols + c]))
-				xc = -1;
-	}
-	if (xc < 0)
-		return ctx_error(ctx, "plot sweep: no swept parameter is a number "
-		                 "for the x axis");
-	plot_param_axis(&f->x, ps->sw_name[xc]);
-	plot_set_axis(&f->y[0], ps->sw_name[col], "");
-	snprintf(f->title, sizeof f->title, "sweep: %s against %s",
-	         ps->sw_name[col], f->x.label);
-	for (long r = 0; r < ps->sw_rows; r++) {
-		char key[128] = "";
-		int g;
-
-		/* the other parameters' values name the row's group */
-		for (int c = 0; c < ps->sw_params; c++) {
-			size_t used = strlen(key);
-			char name[48];
-			plot_axis a;
-
-			if (c == xc)
-				continue;
-			plot_param_axis(&a, ps->sw_name[c]);
-			snprintf(name, sizeof name, "%s", a.label);
-			snprintf(key + used, sizeof key - used, "%s%s=%s%s%s",
-			         used ? " " : "", name,
-			         ps->sw_text[r * ps->sw_params + c],
-			         a.unit[0] ? " " : "", a.unit);
-		}
-		if ((g = plot_sweep_group(keys, &nkeys, key)) < 0)
-			return ctx_error(ctx, "plot sweep: more than %d groups of the "
-			                 "other parameters; at most %d series in one "
-			                 "plot", PLOT_MAX_SERIES, PLOT_MAX_SERIES);
-		if (g == f->nseries)
-			plot_add_series(f, key[0] ? key : ps->sw_name[col], 0,
-			                PLOT_LINE);
-		if (plot_add_point(f, g, ps->sw_val[r * ps->sw_cols + xc],
-		                   ps->sw_val[r * ps->sw_cols + col]) != 0)
-			return ctx_error(ctx, "plot: out of memory");
-	}
-	/* a line through a grid run once a point; marks for draws and
-	 * repeats, which scatter */
-	for (int k = 0; k < f->nseries; k++)
-		if (!plot_sort_unique(&f->s[k]) || !ps->sw_once)
-			f->s[k].style = PLOT_MARKS;
-	return CMD_OK;
-}
-
 static const char *const plot_kind_cmd[] = {
 	"plot", "plot compare", "plot campaign", "plot sweep",
-	"plot sensitivity", "plot size"
+	"plot sensitivity", "plot size", "plot hist", "plot cdf"
+};
+#define PLOT_NKINDS ((int)(sizeof plot_kind_cmd / sizeof plot_kind_cmd[0]))
+
+static int (*const plot_kind_fn[])(cmd_ctx *, const plot_req *,
+                                   plot_fig *) = {
+	plot_trace, plot_compare, plot_campaign, plot_sweep,
+	plot_sensitivity, plot_size, plot_hist, plot_cdf
 };
 
 int
 plot_build(cmd_ctx *ctx, int argc, char **argv, plot_req *o, plot_fig *f)
 {
 	/* 80 x 24 with the prompt's line below it */
-	plot_req def = { 80, 23, 0, 0, NULL, NULL, "plot" };
+	plot_req def = { 80, 23, 0, 0, NULL, NULL, NULL, NULL, "plot" };
 	int kind = 0, st;
 
 	*o = def;
 	plot_init(f, "");
-	if (argc > 1 && strcmp(argv[1], "compare") == 0)
-		kind = 1;
-	else if (argc > 1 && strcmp(argv[1], "campaign") == 0)
-		kind = 2;
-	else if (argc > 1 && strcmp(argv[1], "sweep") == 0)
-		kind = 3;
-	else if (argc > 1 && strcmp(argv[1], "sensitivity") == 0)
-		kind = 4;
-	else if (argc > 1 && strcmp(argv[1], "size") == 0)
-		kind = 5;
+	for (int k = 1; argc > 1 && k < PLOT_NKINDS; k++)
+		if (strcmp(argv[1], plot_kind_cmd[k] + 5) == 0)
+			kind = k;
 	o->cmd = plot_kind_cmd[kind];
 	st = plot_options(ctx, o->cmd, argc, argv, kind ? 2 : 1, o);
 	if (st == CMD_OK) {
 		if (kind == 0 && o->what == NULL)
 			st = cmd_usage(ctx, &cmd_plot_entry);
 		else
-			st = kind == 1 ? plot_compare(ctx, o, f) :
-			     kind == 2 ? plot_campaign(ctx, o, f) :
-			     kind == 3 ? plot_sweep(ctx, o, f) :
-			     kind == 4 ? plot_sensitivity(ctx, o, f) :
-			     kind == 5 ? plot_size(ctx, o, f) : plot_trace(ctx, o, f);
+			st = plot_kind_fn[kind](ctx, o, f);
 	}
 	if (st == CMD_OK && plot_points(f) == 0)
 		st = ctx_error(ctx, "%s: nothing to plot: no point has a value "
-		               "(%s)", plot_kind_cmd[kind], kind == 3 ?
+		               "(%s)", plot_kind_cmd[kind], kind == 3 || kind >= 6 ?
 		               "a word metric has no number" : kind == 4 ?
 		               "no parameter's runs reached the measure" :
 		               "onoff has no set point");

@@ -179,6 +179,7 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	int cols, params;
 	char (*names)[48] = NULL, (*text)[32] = NULL;
 	double *val = NULL;
+	unsigned char *ok = NULL;
 
 	if (ps == NULL || rows <= 0)
 		return;
@@ -192,12 +193,17 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	names = malloc((size_t)cols * sizeof *names);
 	val = malloc((size_t)rows * (size_t)cols * sizeof *val);
 	text = malloc((size_t)rows * (size_t)params * sizeof *text);
-	if (names == NULL || val == NULL || text == NULL)
+	ok = malloc((size_t)rows);
+	if (names == NULL || val == NULL || text == NULL || ok == NULL)
 		goto fail;
 	for (int c = 0; c < cols; c++)
 		snprintf(names[c], sizeof names[c], "%s", field[c]);
 	for (long r = 0; r < rows; r++) {
+		const as_metrics *m = as_sweep_metrics(sw, r);
 		int n;
+
+		/* the engine's verdict on the start, not a column's word */
+		ok[r] = m == NULL || m->success;
 
 		if (as_sweep_csv_row(sw, r, line, sizeof line) >= (int)sizeof line)
 			goto fail;
@@ -220,6 +226,8 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	free(ps->sw_name);
 	free(ps->sw_val);
 	free(ps->sw_text);
+	free(ps->sw_ok);
+	ps->sw_ok = ok;
 	ps->sw_name = names;
 	ps->sw_val = val;
 	ps->sw_text = text;
@@ -230,6 +238,7 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	ps->have_sweep = 1;
 	return;
 fail:
+	free(ok);
 	free(names);
 	free(val);
 	free(text);
@@ -294,6 +303,7 @@ plot_store_free(plot_store *ps)
 	free(ps->sw_name);
 	free(ps->sw_val);
 	free(ps->sw_text);
+	free(ps->sw_ok);
 	free(ps->rec);
 	free(ps->cmp_rows);
 	free(ps->cmp_valid);

@@ -44,6 +44,9 @@ typedef struct plot_store {
 	char (*sw_name)[48];     /* sw_cols names */
 	double *sw_val;          /* sw_rows x sw_cols */
 	char (*sw_text)[32];     /* sw_rows x sw_params */
+	unsigned char *sw_ok;    /* sw_rows: 1 a start that succeeded (or a
+	                            campaign), 0 one that failed or was
+	                            refused */
 	/* the last sensitivity study, rows largest swing first */
 	int have_sens;
 	as_sensitivity sens;

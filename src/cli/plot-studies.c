@@ -110,8 +110,6 @@ plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	plot_set_axis(&f->x, "tank.volume", "m3");
 	plot_set_axis(&f->y[0], "successful starts in a row", "");
 	f->y[0].whole = 1;
-	/* more volume, more starts: nothing in the lower right */
-	f->legend_low = 1;
 	for (int m = 0; m < ps->size_n; m++) {
 		const as_size_result *r = &ps->size_res[m];
 		as_size_probe p[AS_SIZE_PROBES];

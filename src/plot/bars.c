@@ -90,7 +90,8 @@ bars_legend(plot_sbuf *b, const plot_fig *f, const int *idx, int nb,
 		if (L->colour && e < nb) {
 			char esc[16];
 
-			snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(idx[e]));
+			snprintf(esc, sizeof esc, "\033[%dm",
+			         plot_style_ansi(f->s[idx[e]].pal));
 			plot_sb_str(b, esc);
 		}
 		for (int i = 0; i < (e < nb ? 4 : 1); i++) {
@@ -130,10 +131,11 @@ bars_cell(plot_sbuf *b, unsigned bits, const plot_fig *f, const int *idx,
 		 * as background (an ANSI background is the foreground + 10) */
 		if (bits == 3)
 			snprintf(esc, sizeof esc, "\033[%dm\033[%dm",
-			         plot_style_ansi(idx[0]), plot_style_ansi(idx[1]) + 10);
+			         plot_style_ansi(f->s[idx[0]].pal),
+			         plot_style_ansi(f->s[idx[1]].pal) + 10);
 		else
 			snprintf(esc, sizeof esc, "\033[%dm",
-			         plot_style_ansi(idx[bits == 1 ? 0 : 1]));
+			         plot_style_ansi(f->s[idx[bits == 1 ? 0 : 1]].pal));
 		plot_sb_str(b, esc);
 	}
 	if (L->utf8 && L->colour && bits == 3)

@@ -35,7 +35,28 @@ plot_add_series(plot_fig *f, const char *name, int axis, int style)
 	snprintf(s->name, sizeof s->name, "%s", name);
 	s->axis = axis != 0;
 	s->style = style;
+	s->pal = f->nseries;
 	return f->nseries++;
+}
+
+void
+plot_series_outcome(plot_fig *f, int k, int outcome)
+{
+	plot_series *s;
+
+	if (k < 0 || k >= f->nseries)
+		return;
+	s = &f->s[k];
+	s->outcome = outcome;
+	if (outcome == PLOT_OUT_SUCCESS) {
+		s->pal = PLOT_PAL_SUCCESS;
+		if (s->style == PLOT_MARKS)
+			s->mark = 'o';
+	} else if (outcome == PLOT_OUT_FAILURE) {
+		s->pal = PLOT_PAL_FAILURE;
+		s->style = PLOT_MARKS;
+		s->mark = 'X';
+	}
 }
 
 int
@@ -75,6 +96,32 @@ plot_free(plot_fig *f)
 		free(f->s[k].y);
 	}
 	memset(f, 0, sizeof *f);
+}
+
+void
+plot_drop_empty(plot_fig *f)
+{
+	int n = 0, on[2] = { 0, 0 };
+
+	if (plot_points(f) == 0)
+		return;
+	for (int k = 0; k < f->nseries; k++) {
+		if (f->s[k].n == 0) {
+			free(f->s[k].x);
+			free(f->s[k].y);
+			continue;
+		}
+		f->s[n++] = f->s[k];
+		on[f->s[n - 1].axis] = 1;
+	}
+	f->nseries = n;
+	if (!on[0] && on[1]) {
+		f->y[0] = f->y[1];
+		for (int k = 0; k < n; k++)
+			f->s[k].axis = 0;
+	}
+	if (!on[1])
+		memset(&f->y[1], 0, sizeof f->y[1]);
 }
 
 int

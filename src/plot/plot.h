@@ -19,6 +19,20 @@
 #define PLOT_MAX_CATS 32
 #define PLOT_MAX_BARS 2     /* bar series a category row holds */
 
+/* Palette entries: 0 .. PLOT_MAX_SERIES - 1 the ordinary series', then
+ * the two of a start's outcome, the same in every plot (plot/style.c). */
+#define PLOT_PAL_SUCCESS PLOT_MAX_SERIES
+#define PLOT_PAL_FAILURE (PLOT_MAX_SERIES + 1)
+#define PLOT_NPAL (PLOT_MAX_SERIES + 2)
+
+/* What a series' points are, when they are starts: successes, or
+ * failures (never a value on a line: marks in the failure style). */
+enum plot_outcome {
+	PLOT_OUT_NONE = 0,
+	PLOT_OUT_SUCCESS,
+	PLOT_OUT_FAILURE
+};
+
 /* How a series is drawn: a line through its points, a mark at each, or
  * (in a bar chart) a bar from the centre to each point's x. */
 enum plot_style {
@@ -32,9 +46,22 @@ typedef struct plot_series {
 	int axis;               /* 0: the left y axis, 1: the right one */
 	int style;              /* enum plot_style */
 	char mark;              /* ASCII character for it (0: by index) */
+	int pal;                /* palette entry: its index, or an outcome's */
+	int outcome;            /* enum plot_outcome */
+	int fill;               /* SVG: the area under a line filled (a
+	                           histogram's bars) */
 	int n, cap;
 	double *x, *y;          /* n points; owned */
 } plot_series;
+
+#define PLOT_MAX_EVENTS 16
+
+/* An instant marked on the x axis: its letter and what it is. */
+typedef struct plot_event {
+	double x;
+	char tag;               /* 'F' */
+	char name[24];          /* "fuel-on" */
+} plot_event;
 
 /* One axis: what it shows and in which unit. */
 typedef struct plot_axis {
@@ -49,8 +76,10 @@ typedef struct plot_fig {
 	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
 	int nseries;
 	plot_series s[PLOT_MAX_SERIES];
-	int legend_low;         /* the SVG legend in the lower right, where a
-	                           rising curve leaves room (else upper left) */
+	/* events of a start marked on the x axis (fuel-on, ...): a letter
+	 * each, as the dashboard's trend axis marks them */
+	int nevent;
+	plot_event event[PLOT_MAX_EVENTS];
 	/* A horizontal bar chart (a tornado) when ncat > 0: category i is
 	 * the row i from the top, named cat[i]; point (x, i) of the k-th
 	 * PLOT_BARS series is a bar on that row from x = centre to x, in the
@@ -78,6 +107,19 @@ int plot_add_series(plot_fig *f, const char *name, int axis, int style);
 int plot_add_point(plot_fig *f, int k, double x, double y);
 void plot_free(plot_fig *f);
 
+/* Series k shows starts of one outcome: the outcome's colour and mark
+ * (a failure series is drawn as marks), its SVG group classed so. */
+void plot_series_outcome(plot_fig *f, int k, int outcome);
+/* An event at x (PLOT_MAX_EVENTS at most: later ones are left out). */
+void plot_add_event(plot_fig *f, double x, char tag, const char *name);
+/* The different letters among the events, in the order first met: how
+ * many, and the index of the first event of each in first[]. */
+int plot_event_kinds(const plot_fig *f, int first[PLOT_MAX_EVENTS]);
+/* Leave out the series without a point (an on/off start's set point),
+ * and with them an axis no series is left on (the right one moves to
+ * the left when the left is empty).  Nothing when every series is empty:
+ * the caller says there is nothing to plot. */
+void plot_drop_empty(plot_fig *f);
 /* Points in all series; whether any series uses the right axis. */
 int plot_points(const plot_fig *f);
 int plot_uses_right(const plot_fig *f);

@@ -2,7 +2,10 @@
  * style.c - one table of series styles.  The first is solid and blue;
  * after it the dash patterns differ as well as the colours, so that a
  * picture printed in black and white, or braille piped to a file, still
- * tells the series apart.
+ * tells the series apart.  Two entries past the ordinary ones belong to a
+ * start's outcome, so that every plot draws a success and a failure
+ * alike (green circles, red crosses): no ordinary series is red or green,
+ * so neither reads as an outcome by accident.
  */
 #include "plot/style.h"
 
@@ -12,47 +15,57 @@ static const struct {
 	const char *svg_dash;
 	int ansi;
 	const char *svg;
-} plot_styles[PLOT_MAX_SERIES] = {
+} plot_styles[PLOT_NPAL] = {
 	{ '*', 0xffu, "", 34, "#1f77b4" },
-	{ '+', 0x3fu, "8 3", 31, "#d62728" },
-	{ 'o', 0x33u, "3 3", 32, "#2ca02c" },
-	{ 'x', 0x55u, "1 3", 35, "#9467bd" },
-	{ '#', 0x0fu, "10 6", 36, "#17becf" },
-	{ '@', 0x5fu, "8 3 2 3", 33, "#bcbd22" },
+	{ '+', 0x3fu, "8 3", 33, "#ff7f0e" },
+	{ 'o', 0x33u, "3 3", 35, "#9467bd" },
+	{ 'x', 0x55u, "1 3", 36, "#17becf" },
+	{ '#', 0x0fu, "10 6", 94, "#8c564b" },
+	{ '@', 0x5fu, "8 3 2 3", 93, "#bcbd22" },
 	{ '%', 0x37u, "4 2 1 2", 90, "#7f7f7f" },
-	{ '=', 0x1bu, "2 2 6 2", 91, "#ff7f0e" },
+	{ '=', 0x1bu, "2 2 6 2", 95, "#e377c2" },
+	/* PLOT_PAL_SUCCESS, PLOT_PAL_FAILURE */
+	{ 'o', 0xffu, "", 32, "#2ca02c" },
+	{ 'X', 0xffu, "", 31, "#d62728" },
 };
+
+static int
+pal_of(int pal)
+{
+	return pal >= 0 && pal < PLOT_NPAL ? pal : pal < 0 ? 0 :
+	       pal % PLOT_MAX_SERIES;
+}
 
 char
 plot_style_char(const plot_series *s, int k)
 {
 	if (s != NULL && s->mark != '\0')
 		return s->mark;
-	return plot_styles[k % PLOT_MAX_SERIES].ch;
+	return plot_styles[pal_of(s != NULL ? s->pal : k)].ch;
 }
 
 unsigned
-plot_style_dash(int k)
+plot_style_dash(int pal)
 {
-	return plot_styles[k % PLOT_MAX_SERIES].dash;
+	return plot_styles[pal_of(pal)].dash;
 }
 
 const char *
-plot_style_svg_dash(int k)
+plot_style_svg_dash(int pal)
 {
-	return plot_styles[k % PLOT_MAX_SERIES].svg_dash;
+	return plot_styles[pal_of(pal)].svg_dash;
 }
 
 int
-plot_style_ansi(int k)
+plot_style_ansi(int pal)
 {
-	return plot_styles[k % PLOT_MAX_SERIES].ansi;
+	return plot_styles[pal_of(pal)].ansi;
 }
 
 const char *
-plot_style_svg_colour(int k)
+plot_style_svg_colour(int pal)
 {
-	return plot_styles[k % PLOT_MAX_SERIES].svg;
+	return plot_styles[pal_of(pal)].svg;
 }
 
 int
@@ -60,5 +73,12 @@ plot_style_cross(const plot_series *s, int k)
 {
 	if (s != NULL && s->mark != '\0')
 		return s->mark == 'X' || s->mark == 'x';
-	return k % 2 == 1;
+	return (s != NULL ? s->pal : k) % 2 == 1;
+}
+
+const char *
+plot_outcome_word(int outcome)
+{
+	return outcome == PLOT_OUT_SUCCESS ? "success" :
+	       outcome == PLOT_OUT_FAILURE ? "failure" : "";
 }

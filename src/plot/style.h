@@ -9,17 +9,22 @@
 
 #include "plot/plot.h"
 
-/* ASCII character of series k: its own mark, else one by index. */
+/* The styles are looked up by a series' palette entry (its pal: its
+ * index, or PLOT_PAL_SUCCESS / PLOT_PAL_FAILURE for an outcome).
+ * ASCII character of series s (k when s is NULL): its own mark, else its
+ * palette entry's. */
 char plot_style_char(const plot_series *s, int k);
 /* 8-bit dash pattern along a braille line (0xff: solid). */
-unsigned plot_style_dash(int k);
+unsigned plot_style_dash(int pal);
 /* SVG stroke-dasharray ("" solid, "6 3", ...). */
-const char *plot_style_svg_dash(int k);
+const char *plot_style_svg_dash(int pal);
 /* ANSI colour number (31..37, 90..97) and SVG colour ("#1f77b4"). */
-int plot_style_ansi(int k);
-const char *plot_style_svg_colour(int k);
-/* Whether series k's SVG marks are crosses (its character is X or x, or
- * an odd series without one), else circles. */
+int plot_style_ansi(int pal);
+const char *plot_style_svg_colour(int pal);
+/* Whether series s's SVG marks are crosses (its character is X or x, or
+ * an odd palette entry without one), else circles. */
 int plot_style_cross(const plot_series *s, int k);
+/* "success", "failure" or "" (PLOT_OUT_NONE): the SVG class of a series. */
+const char *plot_outcome_word(int outcome);
 
 #endif

@@ -125,32 +125,53 @@ svg_ticks(FILE *fp, const svg_box *b, int right)
 	fputs("</g>\n", fp);
 }
 
+/* A mark of series s at (x, y): its circle or its cross. */
+static void
+svg_mark(FILE *fp, const plot_series *s, int k, double x, double y,
+         const char *col)
+{
+	if (!plot_style_cross(s, k))
+		fprintf(fp, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" "
+		        "fill=\"%s\"/>\n", x, y, col);
+	else
+		fprintf(fp, "<path d=\"M%.2f %.2fl8 8m0 -8l-8 8\" "
+		        "stroke=\"%s\" stroke-width=\"2\"/>\n", x - 4, y - 4,
+		        col);
+}
+
+void
+plot_svg_group(FILE *fp, const plot_series *s, const char *extra)
+{
+	const char *out = plot_outcome_word(s->outcome);
+
+	fprintf(fp, "<g class=\"series%s%s\"", out[0] ? " " : "", out);
+	if (out[0] != '\0')
+		fprintf(fp, " data-outcome=\"%s\"", out);
+	fputs(" data-name=\"", fp);
+	plot_svg_text(fp, s->name);
+	fprintf(fp, "\" data-points=\"%d\"%s>\n", s->n, extra);
+}
+
 static void
 svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
 {
 	const plot_series *s = &f->s[k];
-	const char *col = plot_style_svg_colour(k);
+	const char *col = plot_style_svg_colour(s->pal);
 
-	fputs("<g class=\"series\" data-name=\"", fp);
-	plot_svg_text(fp, s->name);
-	fprintf(fp, "\" data-points=\"%d\">\n", s->n);
+	plot_svg_group(fp, s, "");
 	if (s->style == PLOT_MARKS) {
-		for (int i = 0; i < s->n; i++) {
-			double x = svg_x(b, s->x[i]), y = svg_y(b, s->axis, s->y[i]);
-
-			if (!plot_style_cross(s, k))
-				fprintf(fp, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" "
-				        "fill=\"%s\"/>\n", x, y, col);
-			else
-				fprintf(fp, "<path d=\"M%.2f %.2fl8 8m0 -8l-8 8\" "
-				        "stroke=\"%s\" stroke-width=\"2\"/>\n",
-				        x - 4, y - 4, col);
-		}
+		for (int i = 0; i < s->n; i++)
+			svg_mark(fp, s, k, svg_x(b, s->x[i]),
+			         svg_y(b, s->axis, s->y[i]), col);
 	} else {
-		const char *dash = plot_style_svg_dash(k);
+		const char *dash = plot_style_svg_dash(s->pal);
 
-		fprintf(fp, "<polyline fill=\"none\" stroke=\"%s\" "
-		        "stroke-width=\"1.5\"", col);
+		if (s->fill)
+			fprintf(fp, "<polyline fill=\"%s\" fill-opacity=\"0.35\" "
+			        "stroke=\"%s\" stroke-width=\"1.5\"", col, col);
+		else
+			fprintf(fp, "<polyline fill=\"none\" stroke=\"%s\" "
+			        "stroke-width=\"1.5\"", col);
 		if (dash[0] != '\0')
 			fprintf(fp, " stroke-dasharray=\"%s\"", dash);
 		fputs(" points=\"", fp);
@@ -162,30 +183,31 @@ svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
 	fputs("</g>\n", fp);
 }
 
-static void
-svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
+int
+plot_svg_legend_rows(const plot_fig *f)
 {
-	double x = b->x0 + 10, y = b->y0 + 16;
+	int first[PLOT_MAX_EVENTS];
 
-	if (f->legend_low) {   /* the box's 220 x 18n+6 in the lower right */
-		x = b->x1 - 224;
-		y = b->y1 - 18 * f->nseries - 1;
-	}
+	return (f->nseries + plot_event_kinds(f, first) + 1) / 2;
+}
+
+/* The legend under the x axis's name, outside the data: two columns of
+ * entries, each a sample of the series' line or mark and its name. */
+void
+plot_svg_legend(FILE *fp, const plot_fig *f, double x0, double y0,
+                double width)
+{
 	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
-	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"220\" height=\"%d\" "
-	        "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n",
-	        x - 6, y - 13, 18 * f->nseries + 6);
-	for (int k = 0; k < f->nseries; k++, y += 18) {
-		const char *col = plot_style_svg_colour(k);
-		const char *dash = plot_style_svg_dash(k);
+	for (int k = 0; k < f->nseries; k++) {
+		const plot_series *s = &f->s[k];
+		const char *col = plot_style_svg_colour(s->pal);
+		const char *dash = plot_style_svg_dash(s->pal);
+		double x = x0 + (k % 2) * width / 2, y = y0 + (k / 2) * 18;
 
-		if (f->s[k].style == PLOT_MARKS && !plot_style_cross(&f->s[k], k))
-			fprintf(fp, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" "
-			        "fill=\"%s\"/>\n", x + 14, y - 4, col);
-		else if (f->s[k].style == PLOT_MARKS)
-			fprintf(fp, "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" "
-			        "stroke=\"%s\" stroke-width=\"2\"/>\n", x + 10,
-			        y - 8, col);
+		fprintf(fp, "<g class=\"entry%s%s\">\n",
+		        s->outcome ? " " : "", plot_outcome_word(s->outcome));
+		if (s->style == PLOT_MARKS)
+			svg_mark(fp, s, k, x + 14, y - 4, col);
 		else
 			fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
 			        "y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s%s%s/>\n",
@@ -193,9 +215,10 @@ svg_legend(FILE *fp, const plot_fig *f, const svg_box *b)
 			        dash[0] ? " stroke-dasharray=\"" : "", dash,
 			        dash[0] ? "\"" : "");
 		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\">", x + 36, y);
-		plot_svg_text(fp, f->s[k].name);
-		fputs("</text>\n", fp);
+		plot_svg_text(fp, s->name);
+		fputs("</text>\n</g>\n", fp);
 	}
+	plot_svg_event_legend(fp, f, x0, y0, width);
 	fputs("</g>\n", fp);
 }
 
@@ -212,7 +235,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	b.x0 = 80;
 	b.y0 = 50;
 	b.x1 = width - (right ? 80 : 30);
-	b.y1 = height - 60;
+	/* the legend's rows below the x axis's name */
+	b.y1 = height - 60 - 18 * plot_svg_legend_rows(f);
 	if (plot_range(f, -1, &lo, &hi) != 0)
 		lo = 0.0, hi = 1.0;
 	plot_nice_scale(lo, hi, 11, &b.xs);
@@ -230,8 +254,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
 	        "fill=\"none\" stroke=\"#000\"/>\n", b.x0, b.y0, b.x1 - b.x0,
 	        b.y1 - b.y0);
-	fprintf(fp, "<text x=\"%.1f\" y=\"%d\" font-size=\"13\" "
-	        "text-anchor=\"middle\">", (b.x0 + b.x1) / 2, height - 18);
+	fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\" "
+	        "text-anchor=\"middle\">", (b.x0 + b.x1) / 2, b.y1 + 40);
 	plot_svg_axis_name(fp, &f->x);
 	fputs("</text>\n", fp);
 	fprintf(fp, "<text transform=\"translate(20 %.1f) rotate(-90)\" "
@@ -247,7 +271,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	}
 	for (int k = 0; k < f->nseries; k++)
 		svg_series(fp, f, k, &b);
-	svg_legend(fp, f, &b);
+	plot_svg_events(fp, f, b.x0, b.x1, b.y0, b.y1, b.xs.lo, b.xs.hi);
+	plot_svg_legend(fp, f, b.x0, b.y1 + 64, b.x1 - b.x0);
 	fputs("</svg>\n", fp);
 	if (ferror(fp)) {
 		if (errno == 0)

@@ -70,7 +70,7 @@ bars_series(FILE *fp, const plot_fig *f, int k, int slice, int nb,
 	fputs("<g class=\"series\" data-name=\"", fp);
 	plot_svg_text(fp, s->name);
 	fprintf(fp, "\" data-points=\"%d\" fill=\"%s\">\n", s->n,
-	        plot_style_svg_colour(k));
+	        plot_style_svg_colour(s->pal));
 	for (int i = 0; i < s->n; i++) {
 		double x = bars_x(b, s->x[i]);
 		double y = b->y0 + s->y[i] * rh + 0.15 * rh + slice * bh;
@@ -92,7 +92,7 @@ bars_legend(FILE *fp, const plot_fig *f, const int *idx, int nb,
 	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
 	for (int e = 0; e < nb; e++) {
 		fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"24\" height=\"10\" "
-		        "fill=\"%s\"/>\n", x, y - 9, plot_style_svg_colour(idx[e]));
+		        "fill=\"%s\"/>\n", x, y - 9, plot_style_svg_colour(f->s[idx[e]].pal));
 		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\">", x + 30, y);
 		plot_svg_text(fp, f->s[idx[e]].name);
 		fputs("</text>\n", fp);

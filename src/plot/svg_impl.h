@@ -19,6 +19,21 @@ void plot_svg_head(FILE *fp, int width, int height, const char *title);
  * at y_axis, the tick mark below it and its label lab under that. */
 void plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
                      const char *lab);
+/* A series' group: <g class="series[ success|failure]" data-outcome
+ * data-name data-points EXTRA>, left open. */
+void plot_svg_group(FILE *fp, const plot_series *s, const char *extra);
+/* The legend's rows (two entries a row: the series, then the events'
+ * letters), and the legend itself from (x0, y0) across width. */
+int plot_svg_legend_rows(const plot_fig *f);
+void plot_svg_legend(FILE *fp, const plot_fig *f, double x0, double y0,
+                     double width);
+/* The events as dashed lines across the plot area x0..x1, y0..y1 (x
+ * from xlo to xhi), each letter above the frame; and their legend
+ * entries, after the series' in the legend's two columns. */
+void plot_svg_events(FILE *fp, const plot_fig *f, double x0, double x1,
+                     double y0, double y1, double xlo, double xhi);
+void plot_svg_event_legend(FILE *fp, const plot_fig *f, double x0,
+                           double y0, double width);
 /* The bar chart's document, for a figure with categories. */
 int plot_write_svg_bars(FILE *fp, const plot_fig *f, int width, int height);
 

@@ -60,7 +60,7 @@ plot_legend_sample(plot_sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 	if (L->colour) {
 		char esc[16];
 
-		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(k));
+		snprintf(esc, sizeof esc, "\033[%dm", plot_style_ansi(s->pal));
 		plot_sb_str(b, esc);
 	}
 	if (!L->utf8 || s->style == PLOT_MARKS) {
@@ -76,8 +76,8 @@ plot_legend_sample(plot_sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 		if (plot_canvas_init(&c, 4, 1, 1) != 0) {
 			plot_sb_str(b, "    ");
 		} else {
-			plot_canvas_line(&c, 0, 1, 7, 1, k, 0, plot_style_dash(k),
-			                 &phase);
+			plot_canvas_line(&c, 0, 1, 7, 1, s->pal, 0,
+			                 plot_style_dash(s->pal), &phase);
 			for (int i = 0; i < 4; i++) {
 				plot_braille_char(c.bits[i], ch);
 				plot_sb_str(b, ch);
@@ -87,6 +87,57 @@ plot_legend_sample(plot_sbuf *b, const plot_fig *f, int k, const plot_layout *L)
 	}
 	if (L->colour)
 		plot_sb_str(b, "\033[0m");
+}
+
+/* The events' letters and names, wrapped like the legend: its lines. */
+static int
+plot_event_legend(plot_sbuf *b, const plot_fig *f, const plot_layout *L)
+{
+	int first[PLOT_MAX_EVENTS], n = plot_event_kinds(f, first);
+	int lines = n > 0, col = 0;
+
+	for (int j = 0; j < n; j++) {
+		const plot_event *e = &f->event[first[j]];
+		int w = 2 + (int)strlen(e->name) + (col > 0 ? 2 : 0);
+
+		if (col > 0 && col + w > L->width) {
+			if (b != NULL)
+				plot_sb_str(b, "\n");
+			lines++;
+			col = 0;
+			w -= 2;
+		}
+		if (b != NULL) {
+			char tag[4] = { e->tag, ' ', '\0' };
+
+			plot_sb_str(b, col > 0 ? "  " : "");
+			plot_sb_str(b, tag);
+			plot_sb_str(b, e->name);
+		}
+		col += w;
+	}
+	if (b != NULL && n > 0)
+		plot_sb_str(b, "\n");
+	return lines;
+}
+
+/* The events' letters along the canvas's columns (evrow[cols]); a later
+ * event in a cell taken keeps the earlier one's letter. */
+static void
+plot_event_row(char *evrow, const plot_fig *f, const plot_layout *L,
+               const plot_canvas *c)
+{
+	memset(evrow, 0, (size_t)c->w);
+	for (int i = 0; i < f->nevent; i++) {
+		double x = f->event[i].x;
+		int cx;
+
+		if (x < L->xs.lo || x > L->xs.hi)
+			continue;
+		cx = plot_to_dot(x, &L->xs, c->dw, 0) / (c->braille ? 2 : 1);
+		if (evrow[cx] == '\0')
+			evrow[cx] = f->event[i].tag;
+	}
 }
 
 /* The legend's lines: entries two spaces apart, wrapped at the width.
@@ -119,7 +170,7 @@ plot_legend(plot_sbuf *b, const plot_fig *f, const plot_layout *L)
 	}
 	if (b != NULL && col > 0)
 		plot_sb_str(b, "\n");
-	return lines;
+	return lines + plot_event_legend(b, f, L);
 }
 
 /* The points of every series drawn on the canvas: a line from point to
@@ -138,12 +189,13 @@ plot_draw(plot_canvas *c, const plot_fig *f, const plot_layout *L)
 			int y = plot_to_dot(s->y[i], ys, c->dh, 1);
 
 			if (s->style == PLOT_MARKS) {
-				plot_canvas_mark(c, x, y, k, ch);
+				plot_canvas_mark(c, x, y, s->pal, ch);
 			} else if (i == 0 || s->n == 1) {
-				plot_canvas_dot(c, x, y, k, ch);
+				plot_canvas_dot(c, x, y, s->pal, ch);
 			} else {
-				plot_canvas_line(c, px, py, x, y, k, ch,
-				                 c->braille ? plot_style_dash(k) : 0xffu,
+				plot_canvas_line(c, px, py, x, y, s->pal, ch,
+				                 c->braille ? plot_style_dash(s->pal) :
+				                 0xffu,
 				                 &phase);
 			}
 			px = x;
@@ -295,7 +347,9 @@ plot_x_axis(plot_sbuf *b, const plot_canvas *c, const plot_layout *L)
 	plot_sb_spaces(b, L->lw);
 	plot_sb_str(b, L->utf8 ? "\u2514" : "+");
 	for (int x = 0; x < c->w; x++) {
-		if (L->centre && x == L->centre_col)   /* the centre line's foot */
+		if (L->evrow != NULL && L->evrow[x] != '\0')
+			plot_sb_add(b, &L->evrow[x], 1);   /* an event's letter */
+		else if (L->centre && x == L->centre_col)   /* the centre line's foot */
 			plot_sb_str(b, !L->utf8 ? "+" : mark[x] ? "\u253c" :
 			            "\u2534");
 		else
@@ -345,7 +399,7 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	plot_canvas c;
 	plot_sbuf b = { 0 };
 	double lo, hi;
-	char left[80], right[80], *text;
+	char left[80], right[80], *text, *evrow = NULL;
 	int legend;
 
 	if (o->width < PLOT_MIN_WIDTH || o->height < PLOT_MIN_HEIGHT) {
@@ -390,6 +444,10 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 		return NULL;
 	}
 	plot_draw(&c, f, &L);
+	if (f->nevent > 0 && (evrow = malloc((size_t)c.w)) != NULL) {
+		plot_event_row(evrow, f, &L, &c);
+		L.evrow = evrow;
+	}
 	plot_centred(&b, f->title, o->width);
 	plot_axis_text(&f->y[0], left, sizeof left);
 	right[0] = '\0';
@@ -408,6 +466,7 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 	plot_centred(&b, left, o->width);
 	plot_legend(&b, f, &L);
 	plot_canvas_free(&c);
+	free(evrow);
 	if ((text = plot_sb_finish(&b)) == NULL)
 		snprintf(err, errlen, "out of memory");
 	return text;
