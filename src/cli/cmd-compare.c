@@ -326,6 +326,8 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 	if (kind == 0) {
 		st = as_compare_run(sc, nmodes, modes, (int)revs, ctx->interrupt,
 		                    &c, err, sizeof err);
+		plot_store_compare_runs(ctx, nmodes,
+		                        (const as_scenario *const *)&sc, modes);
 		cmd_faults_line(ctx, sc, no_faults, csv);
 	} else {
 		as_scenario *scs[AS_COMPARE_MAX];
@@ -343,6 +345,8 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 		st = as_compare_run_scenarios(n, (const as_scenario *const *)scs,
 		                              labels, "design", (int)revs,
 		                              ctx->interrupt, &c, err, sizeof err);
+		plot_store_compare_runs(ctx, n, (const as_scenario *const *)scs,
+		                        NULL);
 		/* files carry their own faults: the line is the session's only
 		 * for its own scenario's designs */
 		cmd_faults_line(ctx, kind == 1 ? sc : scs[0], no_faults, csv);

@@ -164,7 +164,7 @@ plot_find_qty(const char *name, size_t len)
 	return NULL;
 }
 
-/* Parse "speed,bottle" into up to PLOT_MAX_SERIES quantities on at most
+/* Parse "speed,bottle" into up to PLOT_NCOLOURS quantities on at most
  * two axes (a unit each).  The count, or -1 (reported). */
 static int
 plot_parse_qtys(cmd_ctx *ctx, const char *cmd, const char *list,
@@ -184,9 +184,9 @@ plot_parse_qtys(cmd_ctx *ctx, const char *cmd, const char *list,
 			          (int)len, p, PLOT_QTY_NAMES);
 			return -1;
 		}
-		if (n == PLOT_MAX_SERIES) {
+		if (n == PLOT_NCOLOURS) {
 			ctx_error(ctx, "%s: at most %d quantities", cmd,
-			          PLOT_MAX_SERIES);
+			          PLOT_NCOLOURS);
 			return -1;
 		}
 		for (a = 0; a < nunits; a++)
@@ -407,7 +407,7 @@ plot_compare(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	/* the columns are modes, or designs (`compare tank.volume=1,1.5') */
 	snprintf(f->title, sizeof f->title, "compare: %s by %s", q->label,
 	         ps->cmp_kind[0] ? ps->cmp_kind : "mode");
-	/* a row per revolution: revolutions are the natural x */
+	/* compare runs by revolutions: they are the natural x */
 	if (time)
 		plot_set_axis(&f->x, "time", "s");
 	else
@@ -415,7 +415,28 @@ plot_compare(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	f->x.whole = !time;
 	plot_set_axis(&f->y[0], q->label, q->unit);
 	for (int m = 0; m < ps->nmodes; m++) {
+		as_sample *tr;
+		double t_end = 0.0;
+		int n;
+
 		plot_add_series(f, ps->mode[m], 0, PLOT_LINE);
+		for (int r = 0; r <= ps->nrevs; r++) {
+			size_t at = (size_t)r * (size_t)ps->nmodes + (size_t)m;
+
+			if (ps->cmp_valid[at])
+				t_end = ps->cmp_rows[at].t;
+		}
+		/* the column run again, a sample every PLOT_REC_DT */
+		if ((n = plot_store_compare_trace(ps, m, t_end, &tr)) > 0) {
+			for (int i = 0; i < n; i++)
+				if (plot_add_point(f, m, time ? tr[i].t : tr[i].purge_revs,
+				                   q->get(&tr[i])) != 0) {
+					free(tr);
+					return ctx_error(ctx, "plot: out of memory");
+				}
+			free(tr);
+			continue;
+		}
 		for (int r = 0; r <= ps->nrevs; r++) {
 			size_t at = (size_t)r * (size_t)ps->nmodes + (size_t)m;
 			const as_sample *s = &ps->cmp_rows[at];

@@ -94,10 +94,11 @@ plot_hist(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	if (n > 0 && plot_add_point(f, k, sc.lo, 0) != 0)
 		return ctx_error(ctx, "plot: out of memory");
 	for (int b = 0; n > 0 && b < nb; b++) {
-		double x0 = sc.lo + b * sc.step;
+		/* each edge computed once, so neighbours meet exactly */
+		double x0 = sc.lo + b * sc.step, x1 = sc.lo + (b + 1) * sc.step;
 
 		if (plot_add_point(f, k, x0, (double)count[b]) != 0 ||
-		    plot_add_point(f, k, x0 + sc.step, (double)count[b]) != 0)
+		    plot_add_point(f, k, x1, (double)count[b]) != 0)
 			return ctx_error(ctx, "plot: out of memory");
 	}
 	if (n > 0 && plot_add_point(f, k, sc.lo + nb * sc.step, 0) != 0)

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static plot_store *
+plot_store *
 plot_store_get(cmd_ctx *ctx)
 {
 	if (ctx->plots == NULL)
@@ -94,6 +94,10 @@ plot_store_compare(cmd_ctx *ctx, const as_compare *c)
 	memcpy(ps->cmp_metrics, c->metrics, sizeof ps->cmp_metrics);
 	snprintf(ps->cmp_kind, sizeof ps->cmp_kind, "%s", c->kind);
 	ps->have_compare = 1;
+	/* the scenarios are this compare's only when given just before */
+	if (!ps->cmp_sc_pending || ps->cmp_sc_n != c->nmodes)
+		plot_store_compare_drop(ps);
+	ps->cmp_sc_pending = 0;
 }
 
 void
@@ -307,6 +311,7 @@ plot_store_free(plot_store *ps)
 	free(ps->rec);
 	free(ps->cmp_rows);
 	free(ps->cmp_valid);
+	plot_store_compare_drop(ps);
 	free(ps->camp_bar);
 	free(ps->camp_ok);
 	free(ps->camp_m);

@@ -28,6 +28,11 @@ typedef struct plot_store {
 	as_sample *cmp_rows;
 	unsigned char *cmp_valid;
 	as_metrics cmp_metrics[AS_COMPARE_MAX];
+	/* each column's scenario, to run again for a sample every
+	 * PLOT_REC_DT (plot-compare.c); pending until the compare's rows
+	 * come */
+	as_scenario *cmp_sc[AS_COMPARE_MAX];
+	int cmp_sc_n, cmp_sc_pending;
 	/* the last campaign: bottle before each start and whether it
 	 * succeeded, in the mode it ran, and each start's metrics */
 	int have_campaign, camp_n;
@@ -65,6 +70,21 @@ typedef struct plot_store {
  * ones: a new start, or a snapshot restored, begins its own trace. */
 void plot_store_sample(cmd_ctx *ctx, const as_sample *s);
 void plot_store_compare(cmd_ctx *ctx, const as_compare *c);
+/* The compare's columns as scenarios, before its rows are stored: n
+ * scenarios scs[], or (modes not NULL) scs[0] under each of n modes.
+ * Copied; the next plot_store_compare keeps them when it has n columns. */
+void plot_store_compare_runs(cmd_ctx *ctx, int n,
+                             const as_scenario *const scs[],
+                             const char *const modes[]);
+void plot_store_compare_drop(plot_store *ps);
+/* Column m run again from the button to t_end s with a sample every
+ * PLOT_REC_DT, the last at t_end (or the start's end): the samples'
+ * count with them malloc'd in *out, or -1 when the column was not kept
+ * or cannot run. */
+int plot_store_compare_trace(const plot_store *ps, int m, double t_end,
+                             as_sample **out);
+/* The session's store, made on first use; NULL when out of memory. */
+plot_store *plot_store_get(cmd_ctx *ctx);
 void plot_store_campaign(cmd_ctx *ctx, const as_campaign *c);
 /* Kept only from a sweep of single starts or of campaigns whose CSV has
  * its known columns. */

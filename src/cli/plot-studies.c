@@ -100,11 +100,11 @@ plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	if (plot_study_args(ctx, o, "the starts of each volume tried") != 0)
 		return CMD_ERROR;
 	/* a line per mode, the level line and the chosen marks */
-	if (ps->size_n > PLOT_MAX_SERIES - 2)
+	if (ps->size_n > PLOT_NCOLOURS - 2)
 		return ctx_error(ctx, "plot size: the last size sized %d modes; a "
 		                 "plot holds %d (size them %d at a time)",
-		                 ps->size_n, PLOT_MAX_SERIES - 2,
-		                 PLOT_MAX_SERIES - 2);
+		                 ps->size_n, PLOT_NCOLOURS - 2,
+		                 PLOT_NCOLOURS - 2);
 	snprintf(f->title, sizeof f->title, "size: least tank.volume for %d "
 	         "consecutive starts from %s", ps->size_starts, ps->size_from);
 	plot_set_axis(&f->x, "tank.volume", "m3");
@@ -137,17 +137,22 @@ plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	if (isfinite(vlo) && (plot_add_point(f, need, vlo, ps->size_starts) ||
 	                      plot_add_point(f, need, vhi, ps->size_starts)))
 		return ctx_error(ctx, "plot: out of memory");
-	/* on the level line: V for the volume, a letter no series uses */
+	/* on the level line, each mode's volume in the mode's colour: V, a
+	 * letter no series uses, named by the mode's own entry */
 	for (int m = 0; m < ps->size_n; m++) {
 		if (!ps->size_res[m].found)
 			continue;
-		if (chosen < 0) {
-			chosen = plot_add_series(f, "volume chosen", 0, PLOT_MARKS);
-			f->s[chosen].mark = 'V';
-		}
+		if (f->nseries == PLOT_MAX_SERIES)
+			break;
+		chosen = plot_add_series(f, "", 0, PLOT_MARKS);
+		f->s[chosen].mark = 'V';
+		f->s[chosen].pal = f->s[m].pal;
 		if (plot_add_point(f, chosen, ps->size_res[m].volume,
 		                   ps->size_starts) != 0)
 			return ctx_error(ctx, "plot: out of memory");
 	}
+	/* the level line is the figure's reference: in a colour no mode
+	 * has, drawn over the modes' lines where they reach it */
+	f->s[need].pal = PLOT_NCOLOURS - 1;
 	return CMD_OK;
 }

@@ -243,7 +243,7 @@ plot_sweep(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 		return CMD_ERROR;
 	if ((xc = plot_sweep_number_param(ps, -1)) < 0)
 		return sweep_bars(ctx, o, f, col);
-	room = PLOT_MAX_SERIES - (plot_sweep_failed(ps) > 0);
+	room = PLOT_NCOLOURS - (plot_sweep_failed(ps) > 0);
 	if (sweep_group(ps, xc, &g) != 0 || g.n > room) {
 		free(g.of);
 		return plot_sweep_coloured(ctx, o, f, col, xc);
@@ -300,7 +300,7 @@ plot_sweep_coloured(cmd_ctx *ctx, const plot_req *o, plot_fig *f, int col,
 		return ctx_error(ctx, "%s: more than %d groups of the other "
 		                 "parameters and none of them a number to colour "
 		                 "the points by; sweep fewer words",
-		                 o->cmd, PLOT_MAX_SERIES - 1);
+		                 o->cmd, PLOT_NCOLOURS - 1);
 	for (long r = 0; r < ps->sw_rows; r++) {
 		lo = fmin(lo, ps->sw_val[r * ps->sw_cols + cc]);
 		hi = fmax(hi, ps->sw_val[r * ps->sw_cols + cc]);

@@ -71,7 +71,7 @@ plot_svg_event_legend(FILE *fp, const plot_fig *f, double x0, double y0,
 
 	for (int j = 0; j < n; j++) {
 		const plot_event *e = &f->event[first[j]];
-		int at = f->nseries + j;
+		int at = plot_legend_entries(f) + j;
 		double x = x0 + (at % 2) * width / 2, y = y0 + (at / 2) * 18;
 
 		fprintf(fp, "<g class=\"entry event\"><text x=\"%.1f\" y=\"%.1f\" "

@@ -35,7 +35,7 @@ plot_add_series(plot_fig *f, const char *name, int axis, int style)
 	snprintf(s->name, sizeof s->name, "%s", name);
 	s->axis = axis != 0;
 	s->style = style;
-	s->pal = f->nseries;
+	s->pal = f->nseries % PLOT_NCOLOURS;
 	return f->nseries++;
 }
 
@@ -122,6 +122,16 @@ plot_drop_empty(plot_fig *f)
 	}
 	if (!on[1])
 		memset(&f->y[1], 0, sizeof f->y[1]);
+}
+
+int
+plot_legend_entries(const plot_fig *f)
+{
+	int n = 0;
+
+	for (int k = 0; k < f->nseries; k++)
+		n += f->s[k].name[0] != '\0';
+	return n;
 }
 
 int

@@ -13,17 +13,20 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define PLOT_MAX_SERIES 8
+/* Series a figure holds; PLOT_NCOLOURS of them are told apart by colour
+ * and dash (a mark of the same colour may name no entry of its own). */
+#define PLOT_MAX_SERIES 16
+#define PLOT_NCOLOURS 8
 #define PLOT_MAX_TICKS 16
 
 #define PLOT_MAX_CATS 32
 #define PLOT_MAX_BARS 2     /* bar series a category row holds */
 
-/* Palette entries: 0 .. PLOT_MAX_SERIES - 1 the ordinary series', then
+/* Palette entries: 0 .. PLOT_NCOLOURS - 1 the ordinary series', then
  * the two of a start's outcome, the same in every plot (plot/style.c). */
-#define PLOT_PAL_SUCCESS PLOT_MAX_SERIES
-#define PLOT_PAL_FAILURE (PLOT_MAX_SERIES + 1)
-#define PLOT_NPAL (PLOT_MAX_SERIES + 2)
+#define PLOT_PAL_SUCCESS PLOT_NCOLOURS
+#define PLOT_PAL_FAILURE (PLOT_NCOLOURS + 1)
+#define PLOT_NPAL (PLOT_NCOLOURS + 2)
 
 /* What a series' points are, when they are starts: successes, or
  * failures (never a value on a line: marks in the failure style). */
@@ -42,7 +45,9 @@ enum plot_style {
 };
 
 typedef struct plot_series {
-	char name[48];          /* legend text, its unit included */
+	char name[48];          /* legend text, its unit included; empty:
+	                           no legend entry (a mark that another
+	                           series' entry names) */
 	int axis;               /* 0: the left y axis, 1: the right one */
 	int style;              /* enum plot_style */
 	char mark;              /* ASCII character for it (0: by index) */
@@ -120,6 +125,8 @@ int plot_event_kinds(const plot_fig *f, int first[PLOT_MAX_EVENTS]);
  * the left when the left is empty).  Nothing when every series is empty:
  * the caller says there is nothing to plot. */
 void plot_drop_empty(plot_fig *f);
+/* The series with a legend entry (a name). */
+int plot_legend_entries(const plot_fig *f);
 /* Points in all series; whether any series uses the right axis. */
 int plot_points(const plot_fig *f);
 int plot_uses_right(const plot_fig *f);

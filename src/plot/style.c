@@ -33,7 +33,7 @@ static int
 pal_of(int pal)
 {
 	return pal >= 0 && pal < PLOT_NPAL ? pal : pal < 0 ? 0 :
-	       pal % PLOT_MAX_SERIES;
+	       pal % PLOT_NCOLOURS;
 }
 
 char

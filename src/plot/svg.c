@@ -144,7 +144,8 @@ plot_svg_group(FILE *fp, const plot_series *s, const char *extra)
 {
 	const char *out = plot_outcome_word(s->outcome);
 
-	fprintf(fp, "<g class=\"series%s%s\"", out[0] ? " " : "", out);
+	/* class "series" alone: readers find a plot's series by it */
+	fputs("<g class=\"series\"", fp);
 	if (out[0] != '\0')
 		fprintf(fp, " data-outcome=\"%s\"", out);
 	fputs(" data-name=\"", fp);
@@ -188,7 +189,7 @@ plot_svg_legend_rows(const plot_fig *f)
 {
 	int first[PLOT_MAX_EVENTS];
 
-	return (f->nseries + plot_event_kinds(f, first) + 1) / 2;
+	return (plot_legend_entries(f) + plot_event_kinds(f, first) + 1) / 2;
 }
 
 /* The legend under the x axis's name, outside the data: two columns of
@@ -198,12 +199,15 @@ plot_svg_legend(FILE *fp, const plot_fig *f, double x0, double y0,
                 double width)
 {
 	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
-	for (int k = 0; k < f->nseries; k++) {
+	for (int k = 0, e = 0; k < f->nseries; k++) {
 		const plot_series *s = &f->s[k];
 		const char *col = plot_style_svg_colour(s->pal);
 		const char *dash = plot_style_svg_dash(s->pal);
-		double x = x0 + (k % 2) * width / 2, y = y0 + (k / 2) * 18;
+		double x = x0 + (e % 2) * width / 2, y = y0 + (e / 2) * 18;
 
+		if (s->name[0] == '\0')
+			continue;
+		e++;
 		fprintf(fp, "<g class=\"entry%s%s\">\n",
 		        s->outcome ? " " : "", plot_outcome_word(s->outcome));
 		if (s->style == PLOT_MARKS)

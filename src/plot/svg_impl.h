@@ -19,7 +19,7 @@ void plot_svg_head(FILE *fp, int width, int height, const char *title);
  * at y_axis, the tick mark below it and its label lab under that. */
 void plot_svg_x_tick(FILE *fp, double x, double y_top, double y_axis,
                      const char *lab);
-/* A series' group: <g class="series[ success|failure]" data-outcome
+/* A series' group: <g class="series" [data-outcome="success|failure"]
  * data-name data-points EXTRA>, left open. */
 void plot_svg_group(FILE *fp, const plot_series *s, const char *extra);
 /* The legend's rows (two entries a row: the series, then the events'

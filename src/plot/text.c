@@ -150,6 +150,8 @@ plot_legend(plot_sbuf *b, const plot_fig *f, const plot_layout *L)
 	for (int k = 0; k < f->nseries; k++) {
 		int w = 5 + (int)strlen(f->s[k].name) + (col > 0 ? 2 : 0);
 
+		if (f->s[k].name[0] == '\0')
+			continue;   /* named by another series' entry */
 		if (col > 0 && col + w > L->width) {
 			if (b != NULL)
 				plot_sb_str(b, "\n");

@@ -226,9 +226,12 @@ test_braille_picture(void **state)
 	assert_non_null(strstr(t, "\u2502"));            /* box axis */
 	assert_true(count(t, "\xe2\xa0") + count(t, "\xe2\xa1") +
 	            count(t, "\xe2\xa2") + count(t, "\xe2\xa3") > 40);
-	/* coloured: blue for the first series, red for the second */
+	/* coloured: blue for the first series, orange (yellow) for the
+	 * second; red and green are the outcomes' alone */
 	assert_non_null(strstr(t, "\033[34m"));
-	assert_non_null(strstr(t, "\033[31m"));
+	assert_non_null(strstr(t, "\033[33m"));
+	assert_null(strstr(t, "\033[31m"));
+	assert_null(strstr(t, "\033[32m"));
 	free(t);
 	o.colour = 0;
 	t = plot_render_text(&f, &o, err, sizeof err);

@@ -156,6 +156,33 @@ test_trace(void **state)
 	assert_string_equal(f.x.unit, "rev");
 	plot_free(&f);
 
+	/* the title says what is drawn; the dashboard's events are marked
+	 * at their times, by its letters */
+	assert_int_equal(build("plot speed,bottle", &f), CMD_OK);
+	assert_string_equal(f.title, "start 1: speed and bottle against time");
+	{
+		const char *want = "FGIDS";
+
+		assert_int_equal(f.nevent, 5);
+		for (int i = 0; i < 5; i++)
+			assert_int_equal(f.event[i].tag, want[i]);
+		assert_string_equal(f.event[0].name, "fuel-on");
+		assert_true(fabs(f.event[0].x - as_sim_metrics(ctx.ses.sim)->t_fuel_on_s)
+		            < 1e-9);
+	}
+	plot_free(&f);
+	/* two quantities of one unit: the axis names both */
+	assert_int_equal(build("plot valve,purge", &f), CMD_OK);
+	assert_string_equal(f.y[0].label, "valve, purge");
+	assert_string_equal(f.y[0].unit, "%");
+	plot_free(&f);
+	/* on/off has no set point: no empty series, no right axis for it */
+	assert_int_equal(build("plot speed,setpoint", &f), CMD_OK);
+	assert_int_equal(f.nseries, 1);
+	assert_int_equal(plot_uses_right(&f), 0);
+	assert_string_equal(f.y[1].unit, "");
+	plot_free(&f);
+
 	/* a new start begins its own trace */
 	run("stop\nrun\nstart\nrun 1 s\n");
 	assert_int_equal(build("plot speed", &f), CMD_OK);
@@ -183,12 +210,20 @@ test_compare(void **state)
 
 		for (int r = 0; r <= ps->nrevs; r++)
 			valid += ps->cmp_valid[r * ps->nmodes + m];
-		assert_int_equal(f.s[m].n, valid);
-		assert_true(f.s[m].n >= 5);
-		/* a point per revolution from the button */
-		for (int i = 0; i < f.s[m].n; i++)
-			assert_true(f.s[m].x[i] == i);
-		assert_true(f.s[m].y[0] == 0.0);
+		/* a sample every 10 ms, not one a revolution: many more
+		 * points than the compare's rows, from the button (x 0) on */
+		assert_true(f.s[m].n > 20 * valid);
+		assert_true(f.s[m].x[0] == 0.0 && f.s[m].y[0] == 0.0);
+		for (int i = 1; i < f.s[m].n; i++)
+			assert_true(f.s[m].x[i] >= f.s[m].x[i - 1]);
+		/* it ends on the compare's last row (the same start again) */
+		{
+			const as_sample *r0 = &ps->cmp_rows[m];
+			const as_sample *rl = &ps->cmp_rows[(valid - 1) * ps->nmodes + m];
+
+			assert_true(fabs(f.s[m].x[f.s[m].n - 1] - rl->purge_revs) < 1e-4);
+			assert_true(r0->purge_revs == 0.0);
+		}
 	}
 	{
 		int lines, circles, points;
@@ -198,6 +233,28 @@ test_compare(void **state)
 		assert_int_equal(circles, 0);
 		assert_int_equal(points, f.s[0].n + f.s[1].n);
 	}
+	plot_free(&f);
+	/* against time the curve passes through every row of the compare
+	 * (interpolated between its 10 ms samples) */
+	assert_int_equal(build("plot compare speed --against time", &f),
+	                 CMD_OK);
+	for (int m = 0; m < 2; m++)
+		for (int r = 1; r <= ps->nrevs; r++) {
+			const as_sample *row = &ps->cmp_rows[r * ps->nmodes + m];
+			const plot_series *s = &f.s[m];
+			int i = 1;
+
+			if (!ps->cmp_valid[r * ps->nmodes + m])
+				continue;
+			while (i < s->n - 1 && s->x[i] < row->t)
+				i++;
+			{
+				double a = (row->t - s->x[i - 1]) / (s->x[i] - s->x[i - 1]);
+				double y = s->y[i - 1] + a * (s->y[i] - s->y[i - 1]);
+
+				assert_true(fabs(y - row->speed * 60.0 / (2 * M_PI)) < 1.5);
+			}
+		}
 	plot_free(&f);
 	assert_int_equal(build("plot compare bottle --against time", &f),
 	                 CMD_OK);
@@ -234,6 +291,11 @@ test_campaign(void **state)
 	assert_int_equal(f.s[2].n, 1);
 	assert_true(f.s[2].x[0] == ps->camp_n);
 	assert_int_equal(f.s[1].style, PLOT_MARKS);
+	/* success and failure in their own colours, the same as a sweep's */
+	assert_int_equal(f.s[1].outcome, PLOT_OUT_SUCCESS);
+	assert_int_equal(f.s[1].pal, PLOT_PAL_SUCCESS);
+	assert_int_equal(f.s[2].outcome, PLOT_OUT_FAILURE);
+	assert_int_equal(f.s[2].pal, PLOT_PAL_FAILURE);
 	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
 	assert_true(fabs(hi - 24.9) < 1e-9 && lo > 0.0 && lo < hi);
 	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
@@ -260,16 +322,23 @@ test_sweep(void **state)
 	(void)state;
 	run("sweep tank.pressure=12..30/7 control.mode=onoff,pid --threads 1\n");
 	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_OK);
-	assert_int_equal(f.nseries, 2);
+	/* a line per mode through its successful starts, and the two
+	 * refused 12 bar starts as the failure's marks */
+	assert_int_equal(f.nseries, 3);
 	assert_string_equal(f.s[0].name, "control.mode=onoff");
 	assert_string_equal(f.s[1].name, "control.mode=pid");
+	assert_string_equal(f.s[2].name, "start failed (2 of 14)");
+	assert_int_equal(f.s[2].outcome, PLOT_OUT_FAILURE);
+	assert_int_equal(f.s[2].style, PLOT_MARKS);
+	assert_int_equal(f.s[2].n, 2);
+	assert_true(f.s[2].x[0] == 12.0 && f.s[2].x[1] == 12.0);
 	assert_string_equal(f.x.label, "tank.pressure");
 	assert_string_equal(f.x.unit, "bar");
 	for (int k = 0; k < 2; k++) {
-		assert_int_equal(f.s[k].n, 7);
+		assert_int_equal(f.s[k].n, 6);
 		assert_int_equal(f.s[k].style, PLOT_LINE);
-		for (int i = 0; i < 7; i++)
-			assert_true(fabs(f.s[k].x[i] - (12.0 + 3.0 * i)) < 1e-9);
+		for (int i = 0; i < 6; i++)
+			assert_true(fabs(f.s[k].x[i] - (15.0 + 3.0 * i)) < 1e-9);
 	}
 	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
 	assert_true(fabs(lo - 12.0) < 1e-9 && fabs(hi - 30.0) < 1e-9);
@@ -377,7 +446,8 @@ test_size(void **state)
 	assert_int_equal(ps->size_n, 2);
 	assert_string_equal(ps->size_mode[0], "onoff");
 	assert_int_equal(build("plot size", &f), CMD_OK);
-	assert_int_equal(f.nseries, 4);
+	/* two modes, the level, each mode's chosen volume */
+	assert_int_equal(f.nseries, 5);
 	assert_string_equal(f.x.label, "tank.volume");
 	assert_string_equal(f.x.unit, "m3");
 	assert_true(f.y[0].whole);
@@ -401,26 +471,31 @@ test_size(void **state)
 			vlo = fmin(vlo, f.s[m].x[i]);
 			vhi = fmax(vhi, f.s[m].x[i]);
 		}
-		/* the chosen volume, marked on the level */
-		assert_true(f.s[3].x[m] == r->volume && f.s[3].y[m] == 2);
+		/* the chosen volume, marked on the level in the mode's colour,
+		 * named by the mode's own legend entry */
+		assert_true(f.s[3 + m].x[0] == r->volume && f.s[3 + m].y[0] == 2);
+		assert_int_equal(f.s[3 + m].pal, f.s[m].pal);
+		assert_string_equal(f.s[3 + m].name, "");
 	}
 	assert_string_equal(f.s[2].name, "2 starts asked");
 	assert_int_equal(f.s[2].n, 2);
 	assert_true(f.s[2].y[0] == 2 && f.s[2].y[1] == 2);
 	assert_int_equal(f.s[3].style, PLOT_MARKS);
-	assert_int_equal(f.s[3].n, 2);
+	assert_int_equal(f.s[3].n, 1);
+	/* the level in a colour of its own */
+	assert_true(f.s[2].pal != f.s[0].pal && f.s[2].pal != f.s[1].pal);
 	/* x over every volume tried; the level spans it */
 	assert_int_equal(plot_range(&f, -1, &lo, &hi), 0);
 	assert_true(lo == vlo && hi == vhi);
 	assert_true(f.s[2].x[0] == vlo && f.s[2].x[1] == vhi);
 	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
 	assert_true(hi == 2 && lo >= 0);
-	/* the SVG: three polylines, a circle per chosen volume and its
-	 * legend's */
+	/* the SVG: three polylines, a circle per chosen volume, none in
+	 * the legend (the modes' entries name them) */
 	svg_counts(&f, &lines, &circles, &points);
 	assert_int_equal(lines, 3);
 	assert_int_equal(points, f.s[0].n + f.s[1].n + 2);
-	assert_int_equal(circles, 2 + 1);
+	assert_int_equal(circles, 2);
 	plot_free(&f);
 	assert_int_equal(build("plot size starts", &f), CMD_ERROR);
 	/* seven modes and the level and the marks are more than a plot's
@@ -429,6 +504,125 @@ test_size(void **state)
 	assert_int_equal(ctx.plots->size_n, 7);
 	assert_int_equal(build("plot size", &f), CMD_ERROR);
 	assert_int_equal(f.nseries, 0);
+}
+
+/* The histogram and the CDF of a Monte Carlo's metric, over its
+ * successful starts, checked against the sweep's own rows. */
+static void
+test_hist(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+	int col = -1;
+	long ok = 0;
+	double sum = 0.0, lo = INFINITY, hi = -INFINITY;
+
+	(void)state;
+	run("sweep engine.crank_angle=uniform(0,720) tank.pressure=normal(15.5,1) "
+	    "--starts 60 --seed 3 --threads 1\n");
+	ps = ctx.plots;
+	for (int c = 0; c < ps->sw_cols; c++)
+		if (strcmp(ps->sw_name[c], "air_used_kg") == 0)
+			col = c;
+	assert_true(col >= 0);
+	for (long r = 0; r < ps->sw_rows; r++)
+		if (ps->sw_ok[r]) {
+			double v = ps->sw_val[r * ps->sw_cols + col];
+
+			ok++;
+			lo = fmin(lo, v);
+			hi = fmax(hi, v);
+		}
+	/* some of these low-pressure starts fail: the test needs both */
+	assert_true(ok > 0 && ok < ps->sw_rows);
+	assert_int_equal(build("plot hist air_used_kg", &f), CMD_OK);
+	assert_int_equal(f.s[0].fill, 1);
+	assert_true(f.y[0].whole);
+	/* the outline: up, across and down each bin; the counts add up to
+	 * the successful starts, every value inside the bins */
+	for (int i = 1; i + 1 < f.s[0].n; i += 2) {
+		assert_true(f.s[0].x[i] == f.s[0].x[i - 1]);
+		assert_true(f.s[0].y[i] == f.s[0].y[i + 1]);
+		sum += f.s[0].y[i];
+	}
+	assert_true(sum == (double)ok);
+	assert_true(f.s[0].x[0] <= lo && f.s[0].x[f.s[0].n - 1] >= hi);
+	assert_true(f.s[0].y[0] == 0.0 && f.s[0].y[f.s[0].n - 1] == 0.0);
+	/* the failures counted in the legend, with no value */
+	assert_int_equal(f.nseries, 2);
+	assert_int_equal(f.s[1].outcome, PLOT_OUT_FAILURE);
+	assert_true(strstr(f.s[1].name, "start failed") != NULL);
+	plot_free(&f);
+
+	assert_int_equal(build("plot cdf air_used_kg", &f), CMD_OK);
+	assert_int_equal(f.s[0].n, 2 * (int)ok);
+	assert_true(f.s[0].x[0] == lo && f.s[0].y[0] == 0.0);
+	assert_true(f.s[0].x[f.s[0].n - 1] == hi && f.s[0].y[f.s[0].n - 1] == 1.0);
+	for (int i = 1; i < f.s[0].n; i++)
+		assert_true(f.s[0].x[i] >= f.s[0].x[i - 1] &&
+		            f.s[0].y[i] >= f.s[0].y[i - 1]);
+	plot_free(&f);
+	assert_int_equal(build("plot hist outcome", &f), CMD_ERROR);
+	assert_int_equal(build("plot cdf", &f), CMD_ERROR);
+}
+
+/* A sweep over modes alone: a bar per mode at its start's value. */
+static void
+test_sweep_bars(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+
+	(void)state;
+	run("sweep control.mode=onoff,pid,fixed --threads 1\n");
+	ps = ctx.plots;
+	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_OK);
+	assert_int_equal(f.ncat, 3);
+	assert_string_equal(f.cat[1], "control.mode=pid");
+	assert_int_equal(f.s[0].style, PLOT_BARS);
+	assert_true(f.centre == 0.0);
+	for (int i = 0; i < 3; i++) {
+		int col = -1;
+
+		for (int c = 0; c < ps->sw_cols; c++)
+			if (strcmp(ps->sw_name[c], "air_used_kg") == 0)
+				col = c;
+		assert_true(f.s[0].y[i] == i);
+		assert_true(fabs(f.s[0].x[i] - ps->sw_val[i * ps->sw_cols + col]) <
+		            1e-12);
+	}
+	plot_free(&f);
+}
+
+/* The README's three-parameter Monte Carlo: too many groups for a line
+ * each, so its points are coloured by the next numeric parameter, in
+ * bins of its range, the failures apart. */
+static void
+test_sweep_coloured(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+	long n = 0;
+
+	(void)state;
+	run("sweep engine.crank_angle=uniform(0,720) tank.pressure=normal(25,1) "
+	    "friction.static_scale=normal(1,0.1) --starts 40 --seed 42 "
+	    "--threads 1\n");
+	ps = ctx.plots;
+	assert_int_equal(build("plot sweep air_used_kg", &f), CMD_OK);
+	assert_string_equal(f.x.label, "engine.crank_angle");
+	assert_true(strstr(f.title, "coloured by tank.pressure") != NULL);
+	for (int k = 0; k < f.nseries; k++) {
+		assert_int_equal(f.s[k].style, PLOT_MARKS);
+		if (f.s[k].outcome != PLOT_OUT_FAILURE) {
+			assert_int_equal(f.s[k].mark, '0' + k);
+			assert_true(strncmp(f.s[k].name, "tank.pressure ", 14) == 0);
+		}
+		n += f.s[k].n;
+	}
+	assert_true(f.nseries >= 2 && f.nseries <= 7);
+	assert_int_equal(n, ps->sw_rows);
+	plot_free(&f);
 }
 
 int
@@ -443,6 +637,9 @@ main(void)
 		cmocka_unit_test(test_sweep),
 		cmocka_unit_test(test_sensitivity),
 		cmocka_unit_test(test_size),
+		cmocka_unit_test(test_hist),
+		cmocka_unit_test(test_sweep_bars),
+		cmocka_unit_test(test_sweep_coloured),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
