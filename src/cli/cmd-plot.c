@@ -488,14 +488,14 @@ plot_campaign(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 
 static const char *const plot_kind_cmd[] = {
 	"plot", "plot compare", "plot campaign", "plot sweep",
-	"plot sensitivity", "plot size", "plot hist", "plot cdf"
+	"plot sensitivity", "plot size", "plot hist", "plot cdf", "plot map"
 };
 #define PLOT_NKINDS ((int)(sizeof plot_kind_cmd / sizeof plot_kind_cmd[0]))
 
 static int (*const plot_kind_fn[])(cmd_ctx *, const plot_req *,
                                    plot_fig *) = {
 	plot_trace, plot_compare, plot_campaign, plot_sweep,
-	plot_sensitivity, plot_size, plot_hist, plot_cdf
+	plot_sensitivity, plot_size, plot_hist, plot_cdf, plot_sweep_map
 };
 
 int

@@ -55,6 +55,6 @@ int plot_sweep_coloured(cmd_ctx *ctx, const plot_req *o, plot_fig *f,
 /* plot hist METRIC, plot cdf METRIC, plot map METRIC. */
 int plot_hist(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
 int plot_cdf(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
-int plot_map(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
+int plot_sweep_map(cmd_ctx *ctx, const plot_req *o, plot_fig *f);
 
 #endif

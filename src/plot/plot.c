@@ -95,6 +95,13 @@ plot_free(plot_fig *f)
 		free(f->s[k].x);
 		free(f->s[k].y);
 	}
+	if (f->map != NULL) {
+		free(f->map->x);
+		free(f->map->y);
+		free(f->map->v);
+		free(f->map->fail);
+		free(f->map);
+	}
 	memset(f, 0, sizeof *f);
 }
 
@@ -138,6 +145,10 @@ int
 plot_points(const plot_fig *f)
 {
 	int n = 0;
+
+	if (f->map != NULL)   /* a map's points: its cells with a value */
+		for (int i = 0; i < f->map->nx * f->map->ny; i++)
+			n += !isnan(f->map->v[i]) || f->map->fail[i];
 
 	for (int k = 0; k < f->nseries; k++)
 		n += f->s[k].n;

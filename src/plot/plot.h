@@ -76,6 +76,18 @@ typedef struct plot_axis {
 	                           tick between whole numbers */
 } plot_axis;
 
+/* A map (heat map) of a value over two axes of grid values: cell (i, j)
+ * at x[i], y[j] holds v[j * nx + i] (NAN: no value); fail[] marks the
+ * cells whose starts all failed, which are drawn as the failure's mark,
+ * never as a colour of the value. */
+typedef struct plot_map {
+	int nx, ny;
+	double *x, *y;          /* ascending; owned */
+	double *v;              /* nx * ny; owned */
+	unsigned char *fail;    /* nx * ny; owned */
+	plot_axis value;        /* what the colour is */
+} plot_map;
+
 typedef struct plot_fig {
 	char title[128];
 	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
@@ -85,6 +97,8 @@ typedef struct plot_fig {
 	 * each, as the dashboard's trend axis marks them */
 	int nevent;
 	plot_event event[PLOT_MAX_EVENTS];
+	/* a map instead of series when not NULL (plot_map_new; owned) */
+	plot_map *map;
 	/* A horizontal bar chart (a tornado) when ncat > 0: category i is
 	 * the row i from the top, named cat[i]; point (x, i) of the k-th
 	 * PLOT_BARS series is a bar on that row from x = centre to x, in the
@@ -127,6 +141,14 @@ int plot_event_kinds(const plot_fig *f, int first[PLOT_MAX_EVENTS]);
 void plot_drop_empty(plot_fig *f);
 /* The series with a legend entry (a name). */
 int plot_legend_entries(const plot_fig *f);
+/* f's map of nx x ny empty cells (every value NAN, none failed), the
+ * axes' values left for the caller to fill; NULL when out of memory. */
+plot_map *plot_map_new(plot_fig *f, int nx, int ny);
+/* The colour of a value's place t in [0, 1] along the map's ramp (dark
+ * blue to yellow), as "#rrggbb"; and the ramp's character of t in a
+ * character picture (9 steps, '.' lightest to '@' darkest). */
+void plot_map_colour(double t, char out[8]);
+char plot_map_char(double t);
 /* Points in all series; whether any series uses the right axis. */
 int plot_points(const plot_fig *f);
 int plot_uses_right(const plot_fig *f);
@@ -206,7 +228,8 @@ char *plot_render_text(const plot_fig *f, const plot_text_opts *o,
 #define PLOT_MIN_HEIGHT 10
 
 /* A standalone SVG document of the same plot, width x height pixels (a
- * bar chart: a <rect> per bar, in a group per series).
+ * bar chart: a <rect> per bar, in a group per series; a map: a <rect>
+ * per cell in a group of class "map", its colour bar beside).
  * 0, or -1 with errno set (a write failed). */
 int plot_write_svg(FILE *fp, const plot_fig *f, int width, int height);
 

@@ -233,6 +233,8 @@ plot_write_svg(FILE *fp, const plot_fig *f, int width, int height)
 	double lo, hi;
 	int right = plot_uses_right(f);
 
+	if (f->map != NULL)
+		return plot_write_svg_map(fp, f, width, height);
 	if (f->ncat > 0)
 		return plot_write_svg_bars(fp, f, width, height);
 	memset(&b, 0, sizeof b);

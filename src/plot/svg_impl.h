@@ -34,6 +34,8 @@ void plot_svg_events(FILE *fp, const plot_fig *f, double x0, double x1,
                      double y0, double y1, double xlo, double xhi);
 void plot_svg_event_legend(FILE *fp, const plot_fig *f, double x0,
                            double y0, double width);
+/* The map's document, for a figure with a map (map.c). */
+int plot_write_svg_map(FILE *fp, const plot_fig *f, int width, int height);
 /* The bar chart's document, for a figure with categories. */
 int plot_write_svg_bars(FILE *fp, const plot_fig *f, int width, int height);
 

@@ -409,6 +409,8 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 		         PLOT_MIN_WIDTH, PLOT_MIN_HEIGHT);
 		return NULL;
 	}
+	if (f->map != NULL)
+		return plot_render_map(f, o, err, errlen);
 	if (f->ncat > 0)
 		return plot_render_bars(f, o, err, errlen);
 	memset(&L, 0, sizeof L);

@@ -49,6 +49,9 @@ void plot_x_scale(double lo, double hi, int cols, int whole, plot_scale *xs);
 void plot_x_axis(plot_sbuf *b, const plot_canvas *c, const plot_layout *L);
 void plot_centred(plot_sbuf *b, const char *text, int width);
 
+/* The map's picture (map.c), for a figure with a map. */
+char *plot_render_map(const plot_fig *f, const plot_text_opts *o,
+                      char *err, size_t errlen);
 /* The bar chart's picture (bars.c), for a figure with categories. */
 char *plot_render_bars(const plot_fig *f, const plot_text_opts *o,
                        char *err, size_t errlen);

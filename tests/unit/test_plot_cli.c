@@ -625,6 +625,54 @@ test_sweep_coloured(void **state)
 	plot_free(&f);
 }
 
+/* A map over two grid parameters: a cell per pair, the start's value
+ * in it, the refused 12 bar starts as failed cells with no value. */
+static void
+test_map(void **state)
+{
+	plot_fig f;
+	const plot_store *ps;
+	const plot_map *m;
+	int col = -1;
+
+	(void)state;
+	run("sweep tank.pressure=12..30/4 tank.volume=0.5..2/3 --threads 1\n");
+	ps = ctx.plots;
+	for (int c = 0; c < ps->sw_cols; c++)
+		if (strcmp(ps->sw_name[c], "air_used_kg") == 0)
+			col = c;
+	assert_int_equal(build("plot map air_used_kg", &f), CMD_OK);
+	assert_non_null(m = f.map);
+	assert_int_equal(m->nx, 4);
+	assert_int_equal(m->ny, 3);
+	assert_true(m->x[0] == 12.0 && m->x[3] == 30.0);
+	assert_true(m->y[0] == 0.5 && m->y[2] == 2.0);
+	assert_string_equal(f.x.label, "tank.pressure");
+	assert_string_equal(f.y[0].unit, "m3");
+	for (long r = 0; r < ps->sw_rows; r++) {
+		const double *row = &ps->sw_val[r * ps->sw_cols];
+		int i = 0, j = 0;
+
+		while (m->x[i] != row[0])
+			i++;
+		while (m->y[j] != row[1])
+			j++;
+		if (!ps->sw_ok[r]) {
+			assert_true(m->fail[j * m->nx + i]);
+			assert_true(isnan(m->v[j * m->nx + i]));
+		} else {
+			assert_false(m->fail[j * m->nx + i]);
+			assert_true(m->v[j * m->nx + i] == row[col]);
+		}
+	}
+	assert_true(m->fail[0] && m->fail[m->nx] && !m->fail[1]);
+	plot_free(&f);
+	/* a sweep of one parameter has no map */
+	run("sweep tank.pressure=15..30/4 --threads 1\n");
+	assert_int_equal(build("plot map air_used_kg", &f), CMD_ERROR);
+	assert_null(f.map);
+}
+
 int
 main(void)
 {
@@ -640,6 +688,7 @@ main(void)
 		cmocka_unit_test(test_hist),
 		cmocka_unit_test(test_sweep_bars),
 		cmocka_unit_test(test_sweep_coloured),
+		cmocka_unit_test(test_map),
 	};
 
 	return cmocka_run_group_tests(tests, setup, teardown);
