@@ -70,7 +70,7 @@ const cmd_entry cmd_plot_entry = {
 	"plot", NULL, "report", 1, -1,
 	"WHAT [OPTION...]",
 	"draw speed,bottle of the last start, compare, campaign, sweep METRIC, "
-	"sensitivity or size",
+	"hist METRIC, cdf METRIC, map METRIC, sensitivity or size",
 	plot_cmd,
 	cpl_args_plot, plot_opts
 };

@@ -323,14 +323,17 @@ cpl_args_plot(cpl *c, const cmd_ctx *ctx, int nw, char **w)
 	/* the studies' figures, then the trace's quantities; the options'
 	 * values are their table's (complete.c) */
 	static const char *const studies[] = { "compare", "campaign", "sweep",
-		"sensitivity", "size", NULL };
+		"sensitivity", "size", "hist", "cdf", "map", NULL };
 
 	(void)ctx;
 	if (nw == 1) {
 		cpl_words(c, studies);
 		for (int i = 0; plot_quantity_name(i) != NULL; i++)
 			cpl_add(c, plot_quantity_name(i));
-	} else if (nw == 2 && strcmp(w[1], "sweep") == 0) {
+	} else if (nw == 2 && (strcmp(w[1], "sweep") == 0 ||
+	                       strcmp(w[1], "hist") == 0 ||
+	                       strcmp(w[1], "cdf") == 0 ||
+	                       strcmp(w[1], "map") == 0)) {
 		cpl_metrics(c);
 	} else {
 		cpl_options(c, w[0]);

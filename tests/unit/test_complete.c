@@ -215,6 +215,13 @@ test_modes_metrics_events(void **state)
 	expect_exactly("plot sen", "sensitivity");
 	expect_exactly("plot si", "size");
 	expect_exactly("plot size --s", "--svg");
+	expect_exactly("plot hi", "hist");
+	expect_exactly("plot cd", "cdf");
+	expect_exactly("plot ma", "map");
+	expect_has("plot hist air_", "air_used_kg");
+	expect_has("plot map t_fuel", "t_fuel_on_s");
+	expect_exactly("plot speed --pn", "--png");
+	expect_exactly("plot speed --pd", "--pdf");
 	expect_has("sensitivity air_", "air_used_kg");
 	expect_exactly("sensitivity starts starter.t", "starter.torque_scale");
 	expect_has("sensitivity starts ", "--by");
