@@ -94,10 +94,11 @@ plot_store_compare_trace(const plot_store *ps, int m, double t_end,
 		free(t.s);
 		return -1;
 	}
-	/* the last instant exactly, as the compare's last row has it */
-	cmp_trace_fn(&t, &(as_sample){ 0 });
-	if (t.n > 0)
-		as_sim_sample(s, &t.s[t.n - 1]);
+	/* the last instant exactly, as the compare's last row has it (unless
+	 * a sample fell on it) */
+	as_sim_sample(s, &now);
+	if (t.n == 0 || now.t > t.s[t.n - 1].t + 1e-12)
+		cmp_trace_fn(&t, &now);
 	as_sim_set_sink(s, AS_SINK_TRACE, NULL, NULL, 0);
 	as_sim_free(s);
 	*out = t.s;

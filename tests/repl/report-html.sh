@@ -33,13 +33,17 @@ run "compare onoff pid; report --html r.html"
 grep -q '<html' r.html && grep -q '<svg' r.html || { echo "no <html or <svg in r.html"; exit 1; }
 page r.html
 run "compare onoff pid --csv"
-# the rows of each mode that hold a sample: rev 0 .. its outcome
+# each mode's plot: a sample every 10 ms from the button to its last row
+# (the mode run again; compare keeps one a revolution), that row's
+# instant last
 awk -F, '/^rev,/ { on = 1; for (i = 2; i <= NF; i++)
                           if ($i ~ /\.t_s$/) { col[++n] = i; sub(/\.t_s$/, "", $i); name[n] = $i }
                    next }
          on && NF == 0 { exit }
-         on { for (k = 1; k <= n; k++) if ($col[k] != "") rows[k]++ }
-         END { for (k = 1; k <= n; k++) print name[k] "\t" rows[k] }' out >modes
+         on { for (k = 1; k <= n; k++) if ($col[k] != "") t[k] = $col[k] }
+         END { for (k = 1; k <= n; k++) {
+                   s = int(t[k] / 0.01 + 1e-9); s += 1 + (t[k] > s * 0.01 + 1e-9)
+                   print name[k] "\t" s } }' out >modes
 [ "$(wc -l <modes)" -eq 2 ] || { echo "compare --csv has no two modes:"; cat modes; exit 1; }
 : >want
 for title in "compare: speed by mode" "compare: bottle by mode" "compare: air used by mode"; do
@@ -53,10 +57,10 @@ run "trace t.csv; start; run; report --html s.html"
 page s.html
 rows=$(awk -F, 'NR > 1 && $1 == 1' t.csv | wc -l)
 [ "$rows" -gt 100 ] || { echo "only $rows trace rows"; exit 1; }
-printf 'svg\tstart 1: speed\nseries\tspeed (rpm)\t%d\n' "$rows" >want
-printf 'svg\tstart 1: bottle,pipe,starter\n' >>want
+printf 'svg\tstart 1: speed against time\nseries\tspeed (rpm)\t%d\n' "$rows" >want
+printf 'svg\tstart 1: bottle, pipe and starter against time\n' >>want
 for s in bottle pipe starter; do printf 'series\t%s (bar)\t%d\n' $s "$rows" >>want; done
-printf 'svg\tstart 1: valve,purge\nseries\tvalve (%%)\t%d\nseries\tpurge (%%)\t%d\n' \
+printf 'svg\tstart 1: valve and purge against time\nseries\tvalve (%%)\t%d\nseries\tpurge (%%)\t%d\n' \
 	"$rows" "$rows" >>want
 same want s.html.plots "start: the page's plots differ from the trace's rows"
 for h in '<h2>Current start: start 1, onoff</h2>' '<td>air_used_kg</td>' \
