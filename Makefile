@@ -285,8 +285,9 @@ SEED ?= 11
 check-long: $(B)/tests/test_property
 	./$(B)/tests/test_property 100000 $(SEED)
 
-bench: all $(B)/bench
+bench: all $(B)/bench $(B)/bench_plot
 	./$(B)/bench
+	./$(B)/bench_plot
 	sh tools/bench-lesson.sh $(B)/airstart
 	sh tools/bench-dash.sh $(B)/airstart
 
@@ -298,6 +299,11 @@ calibrate: $(B)/calibrate
 
 $(B)/calibrate $(B)/gen-catalogue: $(B)/%: tools/%.c tools/starter_model.h $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(B)/libairstart.a $(LDFLAGS) $(LIB_LIBS)
+
+# plot hist and cdf of 10^5 starts, through the front end's objects
+$(B)/bench_plot: tools/bench_plot.c $(FRONT_OBJ) $(B)/libairstart.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(APP_CFLAGS) -o $@ $< $(FRONT_OBJ) \
+		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS)
 
 $(B)/bench: tools/bench.c tools/bench_plant.c tools/bench.h $(B)/libairstart.a
 	$(CC) $(CPPFLAGS) -I. $(CFLAGS) -o $@ tools/bench.c tools/bench_plant.c \

@@ -15,6 +15,7 @@
 #include "cli/plot-store.h"
 
 #define HIST_MAX_BINS 40
+#define CDF_STEPS 2000
 
 /* The metric's values over the successful starts, malloc'd; their count
  * in *n (0: none).  NULL when out of memory (reported). */
@@ -119,7 +120,7 @@ int
 plot_cdf(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 {
 	long n;
-	double *v;
+	double *v, eps, below = 0.0, last = -INFINITY;
 	int col, k;
 
 	if (hist_begin(ctx, o, f, "distribution", &col) != CMD_OK)
@@ -129,14 +130,23 @@ plot_cdf(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	qsort(v, (size_t)n, sizeof *v, by_value);
 	plot_set_axis(&f->y[0], "fraction of the successful starts", "");
 	k = plot_add_series(f, "at or below the value", 0, PLOT_LINE);
-	/* a step up of 1/n at each value */
-	for (long i = 0; i < n; i++)
-		if ((i == 0 && plot_add_point(f, k, v[i], 0.0) != 0) ||
-		    (i > 0 && plot_add_point(f, k, v[i], (double)i / n) != 0) ||
-		    plot_add_point(f, k, v[i], (double)(i + 1) / n) != 0) {
+	/* a step up at each value (ties one step); past CDF_STEPS starts a
+	 * step only where x has moved a 1/CDF_STEPS of the range, which no
+	 * picture tells from every step and keeps a 10^5-start SVG small */
+	eps = n > CDF_STEPS ? (v[n - 1] - v[0]) / CDF_STEPS : 0.0;
+	for (long i = 0; i < n; i++) {
+		double y = (double)(i + 1) / n;
+
+		if (i + 1 < n && v[i + 1] - last <= eps)
+			continue;
+		if (plot_add_point(f, k, v[i], below) != 0 ||
+		    plot_add_point(f, k, v[i], y) != 0) {
 			free(v);
 			return ctx_error(ctx, "plot: out of memory");
 		}
+		below = y;
+		last = v[i];
+	}
 	free(v);
 	plot_sweep_failures(f, ctx->plots);
 	return CMD_OK;

@@ -555,7 +555,17 @@ test_hist(void **state)
 	plot_free(&f);
 
 	assert_int_equal(build("plot cdf air_used_kg", &f), CMD_OK);
-	assert_int_equal(f.s[0].n, 2 * (int)ok);
+	/* a step per value (two points), the ties one step */
+	assert_true(f.s[0].n <= 2 * (int)ok && f.s[0].n > (int)ok);
+	assert_true(f.s[0].n % 2 == 0);
+	for (int i = 1; i < f.s[0].n; i += 2) {
+		long at_or_below = 0;
+
+		for (long r = 0; r < ps->sw_rows; r++)
+			at_or_below += ps->sw_ok[r] &&
+			               ps->sw_val[r * ps->sw_cols + col] <= f.s[0].x[i];
+		assert_true(fabs(f.s[0].y[i] - (double)at_or_below / ok) < 1e-12);
+	}
 	assert_true(f.s[0].x[0] == lo && f.s[0].y[0] == 0.0);
 	assert_true(f.s[0].x[f.s[0].n - 1] == hi && f.s[0].y[f.s[0].n - 1] == 1.0);
 	for (int i = 1; i < f.s[0].n; i++)
