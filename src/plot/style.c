@@ -69,11 +69,14 @@ plot_style_svg_colour(int pal)
 }
 
 int
-plot_style_cross(const plot_series *s, int k)
+plot_style_shape(const plot_series *s, int k)
 {
-	if (s != NULL && s->mark != '\0')
-		return s->mark == 'X' || s->mark == 'x';
-	return (s != NULL ? s->pal : k) % 2 == 1;
+	/* the cross is the failure's; only a mark that asks for it (its
+	 * character X or x) has one, so no other series reads as failed */
+	if (s != NULL && (s->mark == 'X' || s->mark == 'x'))
+		return PLOT_SHAPE_CROSS;
+	return (s != NULL ? s->pal : k) % 2 == 1 ? PLOT_SHAPE_SQUARE :
+	       PLOT_SHAPE_CIRCLE;
 }
 
 const char *

@@ -21,9 +21,11 @@ const char *plot_style_svg_dash(int pal);
 /* ANSI colour number (31..37, 90..97) and SVG colour ("#1f77b4"). */
 int plot_style_ansi(int pal);
 const char *plot_style_svg_colour(int pal);
-/* Whether series s's SVG marks are crosses (its character is X or x, or
- * an odd palette entry without one), else circles. */
-int plot_style_cross(const plot_series *s, int k);
+/* The shape of series s's SVG marks: a cross when its character is X or
+ * x (a failure's), else a circle, or a square for an odd palette entry
+ * (so that neighbours differ in black and white too). */
+enum { PLOT_SHAPE_CIRCLE, PLOT_SHAPE_SQUARE, PLOT_SHAPE_CROSS };
+int plot_style_shape(const plot_series *s, int k);
 /* "success", "failure" or "" (PLOT_OUT_NONE): the SVG class of a series. */
 const char *plot_outcome_word(int outcome);
 

@@ -1,8 +1,9 @@
 /*
  * svg.c - the plot as a standalone SVG 1.1 document: a frame with its
  * ticks and grid, tick labels, the axes' names with their units, the
- * title, a polyline per line series (a circle or cross per point of a
- * mark series) and the legend.  Text is escaped for XML.
+ * title, a polyline per line series (a circle, square or cross per
+ * point of a mark series), the events and the legend under the plot.
+ * Text is escaped for XML.
  */
 #include "plot/plot.h"
 
@@ -125,14 +126,19 @@ svg_ticks(FILE *fp, const svg_box *b, int right)
 	fputs("</g>\n", fp);
 }
 
-/* A mark of series s at (x, y): its circle or its cross. */
+/* A mark of series s at (x, y): its circle, square or cross. */
 static void
 svg_mark(FILE *fp, const plot_series *s, int k, double x, double y,
          const char *col)
 {
-	if (!plot_style_cross(s, k))
+	int shape = plot_style_shape(s, k);
+
+	if (shape == PLOT_SHAPE_CIRCLE)
 		fprintf(fp, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" "
 		        "fill=\"%s\"/>\n", x, y, col);
+	else if (shape == PLOT_SHAPE_SQUARE)
+		fprintf(fp, "<path d=\"M%.2f %.2fh7v7h-7z\" fill=\"%s\"/>\n",
+		        x - 3.5, y - 3.5, col);
 	else
 		fprintf(fp, "<path d=\"M%.2f %.2fl8 8m0 -8l-8 8\" "
 		        "stroke=\"%s\" stroke-width=\"2\"/>\n", x - 4, y - 4,

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "plot/plot.h"
+#include "plot/style.h"
 
 static void
 test_nice_scale(void **state)
@@ -488,6 +489,54 @@ test_bars_svg(void **state)
 	plot_free(&f);
 }
 
+/* The outcomes look alike in every figure: a failure series is red
+ * crosses (and its legend entry), a success green; no ordinary series
+ * is red, green or crossed, so none reads as an outcome. */
+static void
+test_outcome_style(void **state)
+{
+	plot_fig f;
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *fp;
+	int a, b, ok, bad;
+
+	(void)state;
+	plot_init(&f, "outcomes");
+	a = plot_add_series(&f, "group a", 0, PLOT_MARKS);
+	b = plot_add_series(&f, "group b", 0, PLOT_MARKS);
+	ok = plot_add_series(&f, "start succeeded", 0, PLOT_MARKS);
+	bad = plot_add_series(&f, "start failed", 0, PLOT_LINE);
+	plot_series_outcome(&f, ok, PLOT_OUT_SUCCESS);
+	plot_series_outcome(&f, bad, PLOT_OUT_FAILURE);
+	/* a failure is marks whatever it was made as, its mark X */
+	assert_int_equal(f.s[bad].style, PLOT_MARKS);
+	assert_int_equal(f.s[bad].mark, 'X');
+	assert_int_equal(f.s[ok].pal, PLOT_PAL_SUCCESS);
+	for (int k = 0; k < 4; k++)
+		assert_int_equal(plot_add_point(&f, k, k, k), 0);
+	fp = open_memstream(&buf, &len);
+	assert_int_equal(plot_write_svg(fp, &f, 800, 500), 0);
+	fclose(fp);
+	/* one series group marked failure, one success */
+	assert_int_equal(count(buf, "data-outcome=\"failure\""), 1);
+	assert_int_equal(count(buf, "data-outcome=\"success\""), 1);
+	assert_non_null(strstr(buf, "class=\"entry failure\""));
+	/* crosses: the failure's mark and its legend's, in red */
+	assert_int_equal(count(buf, "l8 8m0 -8l-8 8\" stroke=\"#d62728\""), 2);
+	assert_int_equal(count(buf, "l8 8m0 -8l-8 8"), 2);
+	assert_int_equal(count(buf, "fill=\"#2ca02c\""), 2);
+	for (int k = 0; k < PLOT_NCOLOURS; k++) {
+		assert_string_not_equal(plot_style_svg_colour(k), "#d62728");
+		assert_string_not_equal(plot_style_svg_colour(k), "#2ca02c");
+		assert_true(plot_style_ansi(k) != 31 && plot_style_ansi(k) != 32);
+	}
+	free(buf);
+	plot_free(&f);
+	(void)a;
+	(void)b;
+}
+
 int
 main(void)
 {
@@ -500,6 +549,7 @@ main(void)
 		cmocka_unit_test(test_svg),
 		cmocka_unit_test(test_bars),
 		cmocka_unit_test(test_bars_svg),
+		cmocka_unit_test(test_outcome_style),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -490,12 +490,13 @@ test_size(void **state)
 	assert_true(f.s[2].x[0] == vlo && f.s[2].x[1] == vhi);
 	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
 	assert_true(hi == 2 && lo >= 0);
-	/* the SVG: three polylines, a circle per chosen volume, none in
-	 * the legend (the modes' entries name them) */
+	/* the SVG: three polylines, a mark per chosen volume (onoff's a
+	 * circle, pid's a square), none in the legend (the modes' entries
+	 * name them) */
 	svg_counts(&f, &lines, &circles, &points);
 	assert_int_equal(lines, 3);
 	assert_int_equal(points, f.s[0].n + f.s[1].n + 2);
-	assert_int_equal(circles, 2);
+	assert_int_equal(circles, 1);
 	plot_free(&f);
 	assert_int_equal(build("plot size starts", &f), CMD_ERROR);
 	/* seven modes and the level and the marks are more than a plot's
