@@ -320,6 +320,9 @@ plot_sweep_coloured(cmd_ctx *ctx, const plot_req *o, plot_fig *f, int col,
 		         ca.unit[0] ? " " : "", ca.unit);
 		k0 = plot_add_series(f, name, 0, PLOT_MARKS);
 		f->s[k0].mark = (char)('0' + b);
+		/* the SVG's colours in order along the map's ramp: low dark */
+		plot_map_colour(nb > 1 ? (double)b / (nb - 1) : 0.5,
+		                f->s[k0].colour);
 	}
 	fail = plot_sweep_failures(f, ps);
 	for (long r = 0; r < ps->sw_rows; r++) {

@@ -52,6 +52,8 @@ typedef struct plot_series {
 	int style;              /* enum plot_style */
 	char mark;              /* ASCII character for it (0: by index) */
 	int pal;                /* palette entry: its index, or an outcome's */
+	char colour[8];         /* "#rrggbb" in the SVG instead of pal's (a
+	                           bin of a value's ramp); empty: pal's */
 	int outcome;            /* enum plot_outcome */
 	int fill;               /* SVG: the area under a line filled (a
 	                           histogram's bars) */

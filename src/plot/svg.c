@@ -163,7 +163,8 @@ static void
 svg_series(FILE *fp, const plot_fig *f, int k, const svg_box *b)
 {
 	const plot_series *s = &f->s[k];
-	const char *col = plot_style_svg_colour(s->pal);
+	const char *col = s->colour[0] ? s->colour :
+	                  plot_style_svg_colour(s->pal);
 
 	plot_svg_group(fp, s, "");
 	if (s->style == PLOT_MARKS) {
@@ -207,7 +208,8 @@ plot_svg_legend(FILE *fp, const plot_fig *f, double x0, double y0,
 	fputs("<g class=\"legend\" font-size=\"12\">\n", fp);
 	for (int k = 0, e = 0; k < f->nseries; k++) {
 		const plot_series *s = &f->s[k];
-		const char *col = plot_style_svg_colour(s->pal);
+		const char *col = s->colour[0] ? s->colour :
+	                  plot_style_svg_colour(s->pal);
 		const char *dash = plot_style_svg_dash(s->pal);
 		double x = x0 + (e % 2) * width / 2, y = y0 + (e / 2) * 18;
 

@@ -626,8 +626,13 @@ test_sweep_coloured(void **state)
 	for (int k = 0; k < f.nseries; k++) {
 		assert_int_equal(f.s[k].style, PLOT_MARKS);
 		if (f.s[k].outcome != PLOT_OUT_FAILURE) {
+			char want[8];
+
 			assert_int_equal(f.s[k].mark, '0' + k);
 			assert_true(strncmp(f.s[k].name, "tank.pressure ", 14) == 0);
+			/* the bins in order along one ramp, low to high */
+			plot_map_colour((double)k / 5, want);
+			assert_string_equal(f.s[k].colour, want);
 		}
 		n += f.s[k].n;
 	}
