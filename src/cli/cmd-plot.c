@@ -364,10 +364,6 @@ plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	                           : 1;
 	if ((n = plot_parse_qtys(ctx, "plot", o->what, q, axis, f)) < 0)
 		return CMD_ERROR;
-	plot_qty_list(what, sizeof what, q, n);
-	snprintf(f->title, sizeof f->title, "start %d: %s against %s",
-	         number > 0 ? number : 1, what,
-	         o->revs ? "revolutions" : "time");
 	if (o->revs)
 		plot_set_axis(&f->x, "revolutions", "rev");
 	else
@@ -386,6 +382,17 @@ plot_trace(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 		}
 	}
 	plot_drop_empty(f);
+	/* the title names what is drawn: what had no value is not */
+	for (int k = 0, m = 0; k < n; k++)
+		for (int j = 0; j < f->nseries; j++)
+			if (strncmp(f->s[j].name, q[k]->label,
+			            strlen(q[k]->label)) == 0 &&
+			    f->s[j].name[strlen(q[k]->label)] == ' ')
+				q[m++] = q[k], j = f->nseries;
+	plot_qty_list(what, sizeof what, q, f->nseries);
+	snprintf(f->title, sizeof f->title, "start %d: %s against %s",
+	         number > 0 ? number : 1, what,
+	         o->revs ? "revolutions" : "time");
 	plot_trace_events(ctx, o, f);
 	return CMD_OK;
 }

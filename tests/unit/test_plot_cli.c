@@ -179,6 +179,7 @@ test_trace(void **state)
 	/* on/off has no set point: no empty series, no right axis for it */
 	assert_int_equal(build("plot speed,setpoint", &f), CMD_OK);
 	assert_int_equal(f.nseries, 1);
+	assert_string_equal(f.title, "start 1: speed against time");
 	assert_int_equal(plot_uses_right(&f), 0);
 	assert_string_equal(f.y[1].unit, "");
 	plot_free(&f);
