@@ -172,7 +172,7 @@ plot_legend(plot_sbuf *b, const plot_fig *f, const plot_layout *L)
 	}
 	if (b != NULL && col > 0)
 		plot_sb_str(b, "\n");
-	return lines + plot_event_legend(b, f, L);
+	return lines + (L->ev_legend ? plot_event_legend(b, f, L) : 0);
 }
 
 /* The points of every series drawn on the canvas: a line from point to
@@ -421,8 +421,14 @@ plot_render_text(const plot_fig *f, const plot_text_opts *o, char *err,
 		snprintf(err, errlen, "nothing to plot: no point in any series");
 		return NULL;
 	}
+	L.ev_legend = 1;
 	legend = plot_legend(NULL, f, &L);
-	/* title, units, x axis, tick labels, x name, the legend */
+	/* title, units, x axis, tick labels, x name, the legend; a small
+	 * picture keeps the events' letters on the axis, unnamed */
+	if (o->height - 5 - legend < 4 && f->nevent > 0) {
+		L.ev_legend = 0;
+		legend = plot_legend(NULL, f, &L);
+	}
 	L.rows = o->height - 5 - legend;
 	if (L.rows < 4) {
 		snprintf(err, errlen, "a plot of %d series needs more than %d "

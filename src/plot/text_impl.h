@@ -32,6 +32,8 @@ typedef struct plot_layout {
 	int centre, centre_col; /* 1: the x axis marks column centre_col
 	                           (a bar chart's centre line) */
 	plot_scale xs, ys[2];
+	int ev_legend;          /* the events' letters named under the
+	                           legend (left out where rows are short) */
 	const char *evrow;      /* cols letters of events on the x axis
 	                           ('\0': none), or NULL */
 } plot_layout;
