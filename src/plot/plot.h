@@ -13,11 +13,28 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define PLOT_MAX_SERIES 8
+/* Series a figure holds; PLOT_NCOLOURS of them are told apart by colour
+ * and dash (a mark of the same colour may name no entry of its own). */
+#define PLOT_MAX_SERIES 16
+#define PLOT_NCOLOURS 8
 #define PLOT_MAX_TICKS 16
 
 #define PLOT_MAX_CATS 32
 #define PLOT_MAX_BARS 2     /* bar series a category row holds */
+
+/* Palette entries: 0 .. PLOT_NCOLOURS - 1 the ordinary series', then
+ * the two of a start's outcome, the same in every plot (plot/style.c). */
+#define PLOT_PAL_SUCCESS PLOT_NCOLOURS
+#define PLOT_PAL_FAILURE (PLOT_NCOLOURS + 1)
+#define PLOT_NPAL (PLOT_NCOLOURS + 2)
+
+/* What a series' points are, when they are starts: successes, or
+ * failures (never a value on a line: marks in the failure style). */
+enum plot_outcome {
+	PLOT_OUT_NONE = 0,
+	PLOT_OUT_SUCCESS,
+	PLOT_OUT_FAILURE
+};
 
 /* How a series is drawn: a line through its points, a mark at each, or
  * (in a bar chart) a bar from the centre to each point's x. */
@@ -28,13 +45,30 @@ enum plot_style {
 };
 
 typedef struct plot_series {
-	char name[48];          /* legend text, its unit included */
+	char name[48];          /* legend text, its unit included; empty:
+	                           no legend entry (a mark that another
+	                           series' entry names) */
 	int axis;               /* 0: the left y axis, 1: the right one */
 	int style;              /* enum plot_style */
 	char mark;              /* ASCII character for it (0: by index) */
+	int pal;                /* palette entry: its index, or an outcome's */
+	char colour[8];         /* "#rrggbb" in the SVG instead of pal's (a
+	                           bin of a value's ramp); empty: pal's */
+	int outcome;            /* enum plot_outcome */
+	int fill;               /* SVG: the area under a line filled (a
+	                           histogram's bars) */
 	int n, cap;
 	double *x, *y;          /* n points; owned */
 } plot_series;
+
+#define PLOT_MAX_EVENTS 16
+
+/* An instant marked on the x axis: its letter and what it is. */
+typedef struct plot_event {
+	double x;
+	char tag;               /* 'F' */
+	char name[24];          /* "fuel-on" */
+} plot_event;
 
 /* One axis: what it shows and in which unit. */
 typedef struct plot_axis {
@@ -44,13 +78,29 @@ typedef struct plot_axis {
 	                           tick between whole numbers */
 } plot_axis;
 
+/* A map (heat map) of a value over two axes of grid values: cell (i, j)
+ * at x[i], y[j] holds v[j * nx + i] (NAN: no value); fail[] marks the
+ * cells whose starts all failed, which are drawn as the failure's mark,
+ * never as a colour of the value. */
+typedef struct plot_map {
+	int nx, ny;
+	double *x, *y;          /* ascending; owned */
+	double *v;              /* nx * ny; owned */
+	unsigned char *fail;    /* nx * ny; owned */
+	plot_axis value;        /* what the colour is */
+} plot_map;
+
 typedef struct plot_fig {
 	char title[128];
 	plot_axis x, y[2];      /* y[1] used when a series has axis 1 */
 	int nseries;
 	plot_series s[PLOT_MAX_SERIES];
-	int legend_low;         /* the SVG legend in the lower right, where a
-	                           rising curve leaves room (else upper left) */
+	/* events of a start marked on the x axis (fuel-on, ...): a letter
+	 * each, as the dashboard's trend axis marks them */
+	int nevent;
+	plot_event event[PLOT_MAX_EVENTS];
+	/* a map instead of series when not NULL (plot_map_new; owned) */
+	plot_map *map;
 	/* A horizontal bar chart (a tornado) when ncat > 0: category i is
 	 * the row i from the top, named cat[i]; point (x, i) of the k-th
 	 * PLOT_BARS series is a bar on that row from x = centre to x, in the
@@ -78,6 +128,29 @@ int plot_add_series(plot_fig *f, const char *name, int axis, int style);
 int plot_add_point(plot_fig *f, int k, double x, double y);
 void plot_free(plot_fig *f);
 
+/* Series k shows starts of one outcome: the outcome's colour and mark
+ * (a failure series is drawn as marks), its SVG group classed so. */
+void plot_series_outcome(plot_fig *f, int k, int outcome);
+/* An event at x (PLOT_MAX_EVENTS at most: later ones are left out). */
+void plot_add_event(plot_fig *f, double x, char tag, const char *name);
+/* The different letters among the events, in the order first met: how
+ * many, and the index of the first event of each in first[]. */
+int plot_event_kinds(const plot_fig *f, int first[PLOT_MAX_EVENTS]);
+/* Leave out the series without a point (an on/off start's set point),
+ * and with them an axis no series is left on (the right one moves to
+ * the left when the left is empty).  Nothing when every series is empty:
+ * the caller says there is nothing to plot. */
+void plot_drop_empty(plot_fig *f);
+/* The series with a legend entry (a name). */
+int plot_legend_entries(const plot_fig *f);
+/* f's map of nx x ny empty cells (every value NAN, none failed), the
+ * axes' values left for the caller to fill; NULL when out of memory. */
+plot_map *plot_map_new(plot_fig *f, int nx, int ny);
+/* The colour of a value's place t in [0, 1] along the map's ramp (dark
+ * blue to yellow), as "#rrggbb"; and the ramp's character of t in a
+ * character picture (9 steps, '.' lightest to '@' darkest). */
+void plot_map_colour(double t, char out[8]);
+char plot_map_char(double t);
 /* Points in all series; whether any series uses the right axis. */
 int plot_points(const plot_fig *f);
 int plot_uses_right(const plot_fig *f);
@@ -157,7 +230,8 @@ char *plot_render_text(const plot_fig *f, const plot_text_opts *o,
 #define PLOT_MIN_HEIGHT 10
 
 /* A standalone SVG document of the same plot, width x height pixels (a
- * bar chart: a <rect> per bar, in a group per series).
+ * bar chart: a <rect> per bar, in a group per series; a map: a <rect>
+ * per cell in a group of class "map", its colour bar beside).
  * 0, or -1 with errno set (a write failed). */
 int plot_write_svg(FILE *fp, const plot_fig *f, int width, int height);
 

@@ -32,6 +32,10 @@ typedef struct plot_layout {
 	int centre, centre_col; /* 1: the x axis marks column centre_col
 	                           (a bar chart's centre line) */
 	plot_scale xs, ys[2];
+	int ev_legend;          /* the events' letters named under the
+	                           legend (left out where rows are short) */
+	const char *evrow;      /* cols letters of events on the x axis
+	                           ('\0': none), or NULL */
 } plot_layout;
 
 /* "speed (rpm)", or the label alone without a unit. */
@@ -47,6 +51,9 @@ void plot_x_scale(double lo, double hi, int cols, int whole, plot_scale *xs);
 void plot_x_axis(plot_sbuf *b, const plot_canvas *c, const plot_layout *L);
 void plot_centred(plot_sbuf *b, const char *text, int width);
 
+/* The map's picture (map.c), for a figure with a map. */
+char *plot_render_map(const plot_fig *f, const plot_text_opts *o,
+                      char *err, size_t errlen);
 /* The bar chart's picture (bars.c), for a figure with categories. */
 char *plot_render_bars(const plot_fig *f, const plot_text_opts *o,
                        char *err, size_t errlen);

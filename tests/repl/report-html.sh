@@ -33,10 +33,14 @@ run "compare onoff pid; report --html r.html"
 grep -q '<html' r.html && grep -q '<svg' r.html || { echo "no <html or <svg in r.html"; exit 1; }
 page r.html
 run "compare onoff pid --csv -"
-# the rows of each mode (a row per mode and revolution): rev 0 .. its
-# outcome
-awk -F, 'NR > 1 { if (!($1 in rows)) name[++n] = $1; rows[$1]++ }
-         END { for (k = 1; k <= n; k++) print name[k] "\t" rows[name[k]] }' out >modes
+# each mode's plot: a sample every 10 ms from the button to its last row
+# (the mode run again; compare keeps one a revolution), that row's
+# instant last; the CSV is a row per mode and revolution (mode,rev,t_s,...)
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_s") c = i; next }
+         { if (!($1 in t)) name[++n] = $1; t[$1] = $c }
+         END { for (k = 1; k <= n; k++) { x = t[name[k]]
+                   s = int(x / 0.01 + 1e-9); s += 1 + (x > s * 0.01 + 1e-9)
+                   print name[k] "\t" s } }' out >modes
 [ "$(wc -l <modes)" -eq 2 ] || { echo "compare --csv has no two modes:"; cat modes; exit 1; }
 : >want
 for title in "compare: speed by mode" "compare: bottle by mode" "compare: air used by mode"; do
@@ -50,10 +54,10 @@ run "trace t.csv; start; run; report --html s.html"
 page s.html
 rows=$(awk -F, 'NR > 1 && $1 == 1' t.csv | wc -l)
 [ "$rows" -gt 100 ] || { echo "only $rows trace rows"; exit 1; }
-printf 'svg\tstart 1: speed\nseries\tspeed (rpm)\t%d\n' "$rows" >want
-printf 'svg\tstart 1: bottle,pipe,starter\n' >>want
+printf 'svg\tstart 1: speed against time\nseries\tspeed (rpm)\t%d\n' "$rows" >want
+printf 'svg\tstart 1: bottle, pipe and starter against time\n' >>want
 for s in bottle pipe starter; do printf 'series\t%s (bar)\t%d\n' $s "$rows" >>want; done
-printf 'svg\tstart 1: valve,purge\nseries\tvalve (%%)\t%d\nseries\tpurge (%%)\t%d\n' \
+printf 'svg\tstart 1: valve and purge against time\nseries\tvalve (%%)\t%d\nseries\tpurge (%%)\t%d\n' \
 	"$rows" "$rows" >>want
 same want s.html.plots "start: the page's plots differ from the trace's rows"
 for h in '<h2>Current start: start 1, onoff</h2>' '<td>air_used_kg</td>' \
