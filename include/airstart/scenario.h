@@ -10,6 +10,7 @@
 #define AIRSTART_SCENARIO_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct as_scenario as_scenario;
 typedef struct as_fault as_fault;   /* airstart/sim.h */
@@ -83,5 +84,11 @@ int as_scenario_fault_at(const as_scenario *sc, int i, as_fault *f);
 /* "#1 misfire 2, #2 friction all x1.8", or "none": the faults a command
  * runs with, for its output.  Returns the length, like snprintf. */
 int as_scenario_faults_line(const as_scenario *sc, char *buf, size_t len);
+
+/* The scenario's fingerprint: FNV-1a (64 bits) over every parameter's
+ * saved text and the prepared faults, the one a sweep's shard file
+ * carries ("# scenario %016llx") to tell two scenarios apart; the HTML
+ * report prints it.  Not a secret, only a label of the values. */
+uint64_t as_scenario_fingerprint(const as_scenario *sc);
 
 #endif

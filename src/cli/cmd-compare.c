@@ -16,6 +16,7 @@
 #include "airstart/campaign.h"
 #include "cli/cmd-opt.h"
 #include "cli/plot-store.h"
+#include "cli/report-html.h"
 #include "airstart/physics.h"
 
 static int cmp_compare(cmd_ctx *, int, char **);
@@ -346,6 +347,8 @@ cmp_compare(cmd_ctx *ctx, int argc, char **argv)
 		/* files carry their own faults: the line is the session's only
 		 * for its own scenario's designs */
 		cmd_faults_line(ctx, kind == 1 ? sc : scs[0], no_faults, csv);
+		report_keep_designs(ctx, n, (const as_scenario *const *)scs,
+		                    labels);   /* how they differ, for the page */
 		for (i = 0; i < n; i++)
 			as_scenario_free(scs[i]);
 	}

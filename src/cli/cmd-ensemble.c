@@ -17,6 +17,7 @@
 #include "airstart/ensemble.h"
 #include "cli/cmd.h"
 #include "cli/cmd-ensemble-impl.h"
+#include "cli/report-html.h"
 
 void
 cmd_ens_init(cmd_ens *e)
@@ -59,6 +60,7 @@ ens_opts(cmd_ctx *ctx, const cmd_ens *e, const char *cmd, ens_progress *p,
 	p->ctx = ctx;
 	p->cmd = cmd;
 	p->last_pct = -1;
+	report_keep_ensemble(ctx, cmd, e->members, e->seed); /* for the page */
 	/* on a terminal only, over itself, as the sweep shows its runs */
 	if (ctx->io.interactive && ctx->io.source == NULL && !ctx->io.quiet &&
 	    isatty(fileno(ctx->io.err))) {

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli/plot-store.h"
+#include "cli/report-html.h"
 #include "cli/runs.h"
 #include "cli/journal.h"
 #include "cli/share.h"
@@ -36,6 +37,8 @@ ctx_free(cmd_ctx *ctx)
 	session_free(&ctx->ses);
 	plot_store_free(ctx->plots);
 	ctx->plots = NULL;
+	report_keep_free(ctx->report);
+	ctx->report = NULL;
 	journal_close(ctx);
 	share_close(ctx, NULL);
 	snap_store_free(ctx->snaps);

@@ -106,6 +106,9 @@ typedef struct cmd_ctx {
 	                            (share.c); NULL: not shared */
 	struct plot_store *plots; /* what `plot' draws (plot-store.c);
 	                            NULL until a sample or result is kept */
+	struct report_keep *report; /* what report --html alone needs of the
+	                            studies: the last compare's designs, the
+	                            last ensemble (report-html-keep.c) */
 	ctx_sandbox sandbox;    /* the fuzz targets' fence; off (zero) in
 	                           every front end */
 	const struct cmd_front *front; /* the dashboard's operations

@@ -177,8 +177,9 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	long rows = as_sweep_rows(sw);
 	char line[8192], *field[256];
 	int cols, params;
-	char (*names)[48] = NULL, (*text)[32] = NULL;
+	char (*names)[48] = NULL, (*text)[32] = NULL, (*outc)[16] = NULL;
 	double *val = NULL;
+	int oc = -1;
 
 	if (ps == NULL || rows <= 0)
 		return;
@@ -194,8 +195,13 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 	text = malloc((size_t)rows * (size_t)params * sizeof *text);
 	if (names == NULL || val == NULL || text == NULL)
 		goto fail;
-	for (int c = 0; c < cols; c++)
+	for (int c = 0; c < cols; c++) {
 		snprintf(names[c], sizeof names[c], "%s", field[c]);
+		if (strcmp(field[c], "outcome") == 0)
+			oc = c;
+	}
+	if (oc >= 0 && (outc = calloc((size_t)rows, sizeof *outc)) == NULL)
+		goto fail;
 	for (long r = 0; r < rows; r++) {
 		int n;
 
@@ -215,11 +221,15 @@ plot_store_sweep(cmd_ctx *ctx, const as_sweep *sw)
 			if (c < params)
 				snprintf(text[(size_t)r * (size_t)params + (size_t)c],
 				         sizeof text[0], "%s", c < n ? field[c] : "");
+			if (c == oc && c < n)
+				snprintf(outc[r], sizeof outc[0], "%s", field[c]);
 		}
 	}
 	free(ps->sw_name);
 	free(ps->sw_val);
 	free(ps->sw_text);
+	free(ps->sw_outcome);
+	ps->sw_outcome = outc;
 	ps->sw_name = names;
 	ps->sw_val = val;
 	ps->sw_text = text;
@@ -233,6 +243,7 @@ fail:
 	free(names);
 	free(val);
 	free(text);
+	free(outc);
 }
 
 void
@@ -294,6 +305,7 @@ plot_store_free(plot_store *ps)
 	free(ps->sw_name);
 	free(ps->sw_val);
 	free(ps->sw_text);
+	free(ps->sw_outcome);
 	free(ps->rec);
 	free(ps->cmp_rows);
 	free(ps->cmp_valid);

@@ -44,6 +44,8 @@ typedef struct plot_store {
 	char (*sw_name)[48];     /* sw_cols names */
 	double *sw_val;          /* sw_rows x sw_cols */
 	char (*sw_text)[32];     /* sw_rows x sw_params */
+	char (*sw_outcome)[16];  /* sw_rows: a single start's outcome word
+	                            (report --html); NULL: no such column */
 	/* the last sensitivity study, rows largest swing first */
 	int have_sens;
 	as_sensitivity sens;

@@ -170,6 +170,54 @@ rh_compare_metrics(FILE *fp, const plot_store *ps)
 	fputs("</table>\n", fp);
 }
 
+/* Whether the kept designs are the last compare's: the same labels. */
+static int
+rh_designs_kept(const cmd_ctx *ctx)
+{
+	const report_keep *rk = ctx->report;
+	const plot_store *ps = ctx->plots;
+
+	if (rk == NULL || rk->ndesigns != ps->nmodes)
+		return 0;
+	for (int m = 0; m < ps->nmodes; m++)
+		if (strcmp(rk->label[m], ps->mode[m]) != 0)
+			return 0;
+	return 1;
+}
+
+void
+rh_designs(FILE *fp, const cmd_ctx *ctx)
+{
+	const report_keep *rk = ctx->report;
+
+	fputs("<h3>How the designs differ</h3>\n", fp);
+	if (!rh_designs_kept(ctx)) {
+		fputs("<p class=\"note\">The designs' parameters were not kept."
+		      "</p>\n", fp);
+		return;
+	}
+	if (rk->ndiffs_all == 0) {
+		fputs("<p>The designs are the same in every parameter and "
+		      "fault.</p>\n", fp);
+		return;
+	}
+	fputs("<table class=\"designs\">\n<tr><th>parameter</th>", fp);
+	for (int m = 0; m < rk->ndesigns; m++)
+		html_elem(fp, "th", rk->label[m]);
+	fputs("</tr>\n", fp);
+	for (int r = 0; r < rk->ndiffs; r++) {
+		fputs("<tr>", fp);
+		html_elem(fp, "td", rk->param[r]);
+		for (int m = 0; m < rk->ndesigns; m++)
+			html_elem(fp, "td", rk->value[r][m]);
+		fputs("</tr>\n", fp);
+	}
+	fputs("</table>\n", fp);
+	if (rk->ndiffs_all > rk->ndiffs)
+		fprintf(fp, "<p class=\"note\">The first %d of %d parameters "
+		        "that differ.</p>\n", rk->ndiffs, rk->ndiffs_all);
+}
+
 static int
 rh_compare(FILE *fp, cmd_ctx *ctx)
 {
@@ -180,8 +228,12 @@ rh_compare(FILE *fp, cmd_ctx *ctx)
 	html_textf(fp, "The last compare: %d %ss side by side, %d "
 	           "revolution%s.", ps->nmodes, ps->cmp_kind[0] ?
 	           ps->cmp_kind : "mode", ps->nrevs, ps->nrevs == 1 ? "" : "s");
-	fputs("</p>\n<h3>Metrics</h3>\n", fp);
+	fputs("</p>\n", fp);
+	if (strcmp(ps->cmp_kind, "design") == 0)
+		rh_designs(fp, ctx);
+	fputs("<h3>Metrics</h3>\n", fp);
 	rh_compare_metrics(fp, ps);
+	rh_study_answers(fp, ctx, "compare.");
 	fputs("<h3>Plots</h3>\n", fp);
 	plots += rh_plot(fp, ctx, "plot compare speed");
 	plots += rh_plot(fp, ctx, "plot compare bottle");
@@ -234,7 +286,9 @@ rh_campaign(FILE *fp, cmd_ctx *ctx)
 	fputs("<th>outcome</th><th>reason</th></tr>\n", fp);
 	for (int k = 0; k < ps->camp_n; k++)
 		rh_campaign_row(fp, k, &ps->camp_m[k]);
-	fputs("</table>\n<h3>Plots</h3>\n", fp);
+	fputs("</table>\n", fp);
+	rh_study_answers(fp, ctx, "campaign.");
+	fputs("<h3>Plots</h3>\n", fp);
 	plots = rh_plot(fp, ctx, "plot campaign");
 	fputs("</section>\n", fp);
 	return plots;
@@ -250,7 +304,32 @@ rh_sweep_col(const plot_store *ps, const char *name)
 	return -1;
 }
 
-/* The swept parameters as they were written, then the plotted metrics. */
+/* Row r's outcome: a start's word as its CSV has it, or a campaign's
+ * starts that succeeded of those it made. */
+static void
+rh_sweep_outcome(FILE *fp, const plot_store *ps, long r)
+{
+	int ok = rh_sweep_col(ps, "starts_ok"), n = rh_sweep_col(ps, "starts");
+
+	if (ps->sw_outcome != NULL) {
+		html_elem(fp, "td", ps->sw_outcome[r][0] ? ps->sw_outcome[r] : "-");
+	} else if (ok >= 0 && n >= 0) {
+		double a = ps->sw_val[r * ps->sw_cols + ok];
+		double b = ps->sw_val[r * ps->sw_cols + n];
+
+		fputs("<td>", fp);
+		if (isfinite(a) && isfinite(b))
+			html_textf(fp, "%.0f of %.0f starts", a, b);
+		else
+			html_text(fp, "-");
+		fputs("</td>", fp);
+	} else {
+		fputs("<td>-</td>", fp);
+	}
+}
+
+/* The swept parameters as they were written, its outcome, then the
+ * plotted metrics. */
 static void
 rh_sweep_table(FILE *fp, const plot_store *ps, const int *mc, int nm)
 {
@@ -259,6 +338,7 @@ rh_sweep_table(FILE *fp, const plot_store *ps, const int *mc, int nm)
 	fputs("<table class=\"sweep\">\n<tr>", fp);
 	for (int c = 0; c < ps->sw_params; c++)
 		html_elem(fp, "th", ps->sw_name[c]);
+	html_elem(fp, "th", "outcome");
 	for (int k = 0; k < nm; k++)
 		html_elem(fp, "th", ps->sw_name[mc[k]]);
 	fputs("</tr>\n", fp);
@@ -266,6 +346,7 @@ rh_sweep_table(FILE *fp, const plot_store *ps, const int *mc, int nm)
 		fputs("<tr>", fp);
 		for (int c = 0; c < ps->sw_params; c++)
 			html_elem(fp, "td", ps->sw_text[r * ps->sw_params + c]);
+		rh_sweep_outcome(fp, ps, r);
 		for (int k = 0; k < nm; k++) {
 			double v = ps->sw_val[r * ps->sw_cols + mc[k]];
 
@@ -299,6 +380,7 @@ rh_sweep(FILE *fp, cmd_ctx *ctx)
 	           ps->sw_params == 1 ? "" : "s");
 	fputs("</p>\n", fp);
 	rh_sweep_table(fp, ps, mc, nm);
+	rh_study_answers(fp, ctx, "sweep.");
 	fputs("<h3>Plots</h3>\n", fp);
 	for (int k = 0; k < nm; k++) {
 		snprintf(words, sizeof words, "plot sweep %s", ps->sw_name[mc[k]]);

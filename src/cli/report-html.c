@@ -8,12 +8,17 @@
  */
 #include "cli/report-html.h"
 
+#include <errno.h>
+#include <inttypes.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "airstart/files.h"
 #include "airstart/params.h"
 #include "cli/html.h"
+#include "cli/plot-store.h"
 #include "cli/runs.h"
 
 /* What the writer gets: the session, whose kept data the plots are built
@@ -21,7 +26,12 @@
 typedef struct rh_job {
 	cmd_ctx *ctx;
 	int *nplots;
+	char date[40];          /* when the page says it was written */
 } rh_job;
+
+#ifndef AS_VERSION
+#define AS_VERSION "unknown"
+#endif
 
 /* A plain, printable page: a table per section, plots as wide as the
  * window allows. */
@@ -29,9 +39,14 @@ static const char rh_css[] =
 	"body{font-family:sans-serif;margin:2em auto;max-width:60em;"
 	"padding:0 1em;color:#222}\n"
 	"h1{font-size:1.6em}h2{border-bottom:1px solid #999;margin-top:2em}\n"
-	"table{border-collapse:collapse;margin:0.5em 0}\n"
+	/* a table never wider than the page: long words (a reason, a file
+	 * name, a parameter) break inside their cell instead */
+	"table{border-collapse:collapse;margin:0.5em 0;max-width:100%}\n"
 	"th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:left;"
-	"vertical-align:top}\n"
+	"vertical-align:top;overflow-wrap:anywhere}\n"
+	"td.num{white-space:nowrap}\n"
+	"table.meta th{background:none;border:none;padding-left:0}"
+	"table.meta td{border:none}\n"
 	"td.num{text-align:right;font-variant-numeric:tabular-nums}\n"
 	"th{background:#f0f0f0}\n"
 	"figure{margin:1em 0}figure svg{max-width:100%;height:auto}\n"
@@ -61,6 +76,56 @@ rh_head(FILE *fp, const cmd_ctx *ctx)
 	fputs("<h1>airstart report: scenario ", fp);
 	html_text(fp, name);
 	fputs("</h1>\n", fp);
+}
+
+/* What wrote the page, when, and from which scenario: the version
+ * `--version' prints, the date, and the scenario's fingerprint (the one a
+ * sweep's shard file carries), so a reader can tell two reports apart. */
+static void
+rh_meta(FILE *fp, const cmd_ctx *ctx, const char *date)
+{
+	char fp_hex[24];
+
+	snprintf(fp_hex, sizeof fp_hex, "%016" PRIx64,
+	         as_scenario_fingerprint(ctx->ses.sc));
+	fputs("<table class=\"meta\">\n<tr><th>Written by</th><td>airstart "
+	      AS_VERSION "</td></tr>\n<tr><th>Date</th><td>", fp);
+	html_text(fp, date);
+	fputs("</td></tr>\n<tr><th>Scenario fingerprint</th><td><code>", fp);
+	html_text(fp, fp_hex);
+	fputs("</code> (of every parameter and the prepared faults)</td></tr>\n"
+	      "</table>\n", fp);
+}
+
+/* The date the page is written: SOURCE_DATE_EPOCH's when it is set (a
+ * reproducible build or test), else the clock's; UTC to the minute.
+ * 0, or -1 with why. */
+static int
+rh_date(char *buf, size_t len, char *why, size_t wlen)
+{
+	const char *env = getenv("SOURCE_DATE_EPOCH");
+	time_t t = time(NULL);
+	struct tm tm;
+
+	if (env != NULL && *env != '\0') {
+		char *end;
+		long long v;
+
+		errno = 0;
+		v = strtoll(env, &end, 10);
+		if (*end != '\0' || errno != 0 || v < 0 || env[0] == '-') {
+			snprintf(why, wlen, "SOURCE_DATE_EPOCH=%.40s is not a count "
+			         "of seconds since 1970", env);
+			return -1;
+		}
+		t = (time_t)v;
+	}
+	if (gmtime_r(&t, &tm) == NULL ||
+	    strftime(buf, len, "%Y-%m-%d %H:%M UTC", &tm) == 0) {
+		snprintf(why, wlen, "the date is out of range");
+		return -1;
+	}
+	return 0;
 }
 
 /* The nominal value of pi as `show' gives its default: display unit. */
@@ -143,6 +208,11 @@ rh_scenario(FILE *fp, const cmd_ctx *ctx)
 		fputs("</table>\n", fp);
 	else
 		fputs("<p>Every parameter is the nominal C26:33L9's.</p>\n", fp);
+	if (ctx->plots != NULL && ctx->plots->have_compare &&
+	    strcmp(ctx->plots->cmp_kind, "design") == 0)
+		fputs("<p class=\"note\">That is the session's own scenario; "
+		      "the designs of the last compare and how they differ are "
+		      "under Compare.</p>\n", fp);
 	fputs("</section>\n", fp);
 }
 
@@ -236,6 +306,7 @@ rh_write(FILE *fp, const void *ud)
 
 	*j->nplots = 0;
 	rh_head(fp, ctx);
+	rh_meta(fp, ctx, j->date);
 	if (rh_have_assessment(ctx))
 		rh_assessment(fp, ctx);
 	rh_scenario(fp, ctx);
@@ -249,6 +320,7 @@ rh_write(FILE *fp, const void *ud)
 	if (earlier > 0)
 		rh_earlier(fp, ctx, earlier);
 	*j->nplots += rh_results(fp, ctx);
+	*j->nplots += rh_studies(fp, ctx);
 	fputs("</body>\n</html>\n", fp);
 	return ferror(fp) ? -1 : 0;
 }
@@ -258,16 +330,20 @@ report_html(cmd_ctx *ctx, const char *path)
 {
 	char err[600];
 	int nplots = 0;
-	rh_job j = { ctx, &nplots };
+	rh_job j = { ctx, &nplots, "" };
 
 	runs_check(ctx);
 	if (!rh_started(ctx) && rh_earlier_count(ctx) == 0 &&
 	    !rh_have_results(ctx) && !rh_have_assessment(ctx) &&
-	    !rh_have_plant(ctx) && !rh_have_answers(ctx))
+	    !rh_have_plant(ctx) && !rh_have_answers(ctx) &&
+	    !rh_have_studies(ctx))
 		return ctx_error(ctx, "report --html: nothing has run in this "
 		                 "session yet; 'start' and 'run', 'compare "
-		                 "MODES', 'campaign' or 'sweep' first (with a "
-		                 "plant: 'start all' or a study)");
+		                 "MODES', 'campaign', 'sweep', 'size' or "
+		                 "'sensitivity' first (with a plant: 'start all' "
+		                 "or a study)");
+	if (rh_date(j.date, sizeof j.date, err, sizeof err) != 0)
+		return ctx_error(ctx, "report --html: %s", err);
 	if (as_file_write(path, rh_write, &j, err, sizeof err) != 0)
 		return ctx_error(ctx, "report: %s", err);
 	ctx_info(ctx, "report: wrote %s (%d plot%s)\n", path, nplots,

@@ -11,6 +11,7 @@
 
 #include <stdio.h>
 
+#include "airstart/campaign.h"
 #include "airstart/metrics.h"
 #include "cli/ctx.h"
 
@@ -55,5 +56,40 @@ void rh_plant(FILE *fp, const cmd_ctx *ctx);
 /* Whether the studies stored answers (answers.h), and their table. */
 int rh_have_answers(const cmd_ctx *ctx);
 void rh_answers(FILE *fp, const cmd_ctx *ctx);
+/* Whether the session keeps a size or a sensitivity study or an
+ * ensemble, and their sections (report-html-studies.c); the number of
+ * plots written. */
+int rh_have_studies(const cmd_ctx *ctx);
+int rh_studies(FILE *fp, cmd_ctx *ctx);
+/* The answers under prefix ("size."), as a table in the study's own
+ * section; nothing when there are none. */
+void rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix);
+/* How the last compare's designs differ (report-html-results.c). */
+void rh_designs(FILE *fp, const cmd_ctx *ctx);
+
+/* ---- kept for the page by the studies (report-html-keep.c) ---------- */
+
+#define RK_DIFFS 48          /* parameters that differ, shown */
+typedef struct report_keep {
+	/* the last compare of designs: their labels, then each parameter
+	 * that is not the same in all of them, its value in each (as `show'
+	 * prints it, with its unit) */
+	int ndesigns, ndiffs, ndiffs_all;
+	char label[AS_COMPARE_MAX][32];
+	char param[RK_DIFFS][48];
+	char value[RK_DIFFS][AS_COMPARE_MAX][64];
+	/* the last ensemble: the command it ran under, members, seed */
+	int have_ens;
+	char ens_cmd[16];
+	long ens_members, ens_seed;
+} report_keep;
+
+/* A compare of n designs (scs, labelled labels) has run. */
+void report_keep_designs(cmd_ctx *ctx, int n, const as_scenario *const scs[],
+                         const char *const labels[]);
+/* An ensemble of members drawn from seed runs under cmd ("campaign"). */
+void report_keep_ensemble(cmd_ctx *ctx, const char *cmd, long members,
+                          long seed);
+void report_keep_free(report_keep *rk);
 
 #endif

@@ -92,6 +92,12 @@ shard_fingerprint(const as_scenario *sc)
 	return shard_fnv(shard_fnv(h, "faults="), text);
 }
 
+uint64_t
+as_scenario_fingerprint(const as_scenario *sc)
+{
+	return shard_fingerprint(sc);
+}
+
 void
 sweep_shard_value(const as_sweep *sw, int k, const sweep_row *row,
                   char *buf, size_t len)

@@ -6,7 +6,7 @@ elements aside), fetch nothing (no script, link, img, iframe, object, no
 src or href attribute and no url() in its style), and each inline <svg>
 must be well-formed XML on its own.  Each plot's series must hold as many
 points as its data-points says: a polyline's coordinate pairs, or a mark
-series' circles and crosses.  Printed on success, for the test to compare
+series' circles and crosses, or a bar series' rectangles.  Printed on success, for the test to compare
 with what airstart itself says the run held:
 
     svg TITLE
@@ -67,7 +67,7 @@ class Page(HTMLParser):
             self.svgs[-1][1].append(self.series)
         elif self.series is not None and tag == "polyline":
             self.series[1] += len(a.get("points", "").split())
-        elif self.series is not None and tag in ("circle", "path"):
+        elif self.series is not None and tag in ("circle", "path", "rect"):
             self.series[1] += 1
         if tag == "style":
             self.in_style = True
