@@ -4,6 +4,7 @@
  */
 #include "cli/html.h"
 
+#include <ctype.h>
 #include <stdarg.h>
 
 void
@@ -18,6 +19,20 @@ html_text(FILE *fp, const char *s)
 		case '\'': fputs("&#39;", fp); break;
 		default: fputc(*s, fp); break;
 		}
+	}
+}
+
+void
+html_name(FILE *fp, const char *s)
+{
+	char one[2] = { 0, 0 };
+
+	for (; *s != '\0'; s++) {
+		one[0] = *s;
+		html_text(fp, one);
+		/* before a word only: never inside a number ("0.5") */
+		if ((*s == '_' || *s == '.') && isalpha((unsigned char)s[1]))
+			fputs("<wbr>", fp);
 	}
 }
 
@@ -42,6 +57,14 @@ html_elem(FILE *fp, const char *tag, const char *text)
 }
 
 void
+html_th(FILE *fp, const char *name)
+{
+	fputs("<th>", fp);
+	html_name(fp, name);
+	fputs("</th>", fp);
+}
+
+void
 html_row(FILE *fp, int head, int n, const char *const cells[])
 {
 	const char *tag = head ? "th" : "td";
@@ -49,7 +72,9 @@ html_row(FILE *fp, int head, int n, const char *const cells[])
 	fputs("<tr>", fp);
 	for (int i = 0; i < n; i++) {
 		fprintf(fp, "<%s>", tag);
-		if (cells[i] != NULL)
+		if (cells[i] != NULL && head)
+			html_name(fp, cells[i]);
+		else if (cells[i] != NULL)
 			html_text(fp, cells[i]);
 		fprintf(fp, "</%s>", tag);
 	}

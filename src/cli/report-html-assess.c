@@ -166,8 +166,8 @@ rh_remarks(FILE *fp, const ex_log *lg)
 	fputs("</table>\n", fp);
 }
 
-/* Lines to sign on paper: the page holds no clock time, the date is
- * written by hand. */
+/* Lines to sign on paper, each with its date written by hand: the date
+ * the page was printed is not the date it was signed. */
 static void
 rh_signatures(FILE *fp, const cmd_exercise *ex)
 {

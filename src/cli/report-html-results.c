@@ -145,11 +145,8 @@ rh_compare_metrics(FILE *fp, const plot_store *ps)
 
 	fputs("<table class=\"metrics\">\n<tr><th>metric</th><th>unit</th>",
 	      fp);
-	for (int m = 0; m < ps->nmodes; m++) {
-		fputs("<th>", fp);
-		html_text(fp, ps->mode[m]);
-		fputs("</th>", fp);
-	}
+	for (int m = 0; m < ps->nmodes; m++)
+		html_th(fp, ps->mode[m]);
 	fputs("</tr>\n", fp);
 	for (int i = 0; i < as_metric_count(); i++) {
 		fputs("<tr><td>", fp);
@@ -203,7 +200,7 @@ rh_designs(FILE *fp, const cmd_ctx *ctx)
 	}
 	fputs("<table class=\"designs\">\n<tr><th>parameter</th>", fp);
 	for (int m = 0; m < rk->ndesigns; m++)
-		html_elem(fp, "th", rk->label[m]);
+		html_th(fp, rk->label[m]);
 	fputs("</tr>\n", fp);
 	for (int r = 0; r < rk->ndiffs; r++) {
 		fputs("<tr>", fp);
@@ -278,11 +275,8 @@ rh_campaign(FILE *fp, cmd_ctx *ctx)
 	           "%.3f kg in all.", ps->camp_mode[0] ? ", in " : "",
 	           ps->camp_mode, ok, ps->camp_n, air);
 	fputs("</p>\n<table class=\"campaign\">\n<tr><th>start</th>", fp);
-	for (int c = 0; c < RH_CAMP_NCOLS; c++) {
-		fputs("<th>", fp);
-		html_text(fp, rh_camp_cols[c]);
-		fputs("</th>", fp);
-	}
+	for (int c = 0; c < RH_CAMP_NCOLS; c++)
+		html_th(fp, rh_camp_cols[c]);
 	fputs("<th>outcome</th><th>reason</th></tr>\n", fp);
 	for (int k = 0; k < ps->camp_n; k++)
 		rh_campaign_row(fp, k, &ps->camp_m[k]);
@@ -337,10 +331,10 @@ rh_sweep_table(FILE *fp, const plot_store *ps, const int *mc, int nm)
 
 	fputs("<table class=\"sweep\">\n<tr>", fp);
 	for (int c = 0; c < ps->sw_params; c++)
-		html_elem(fp, "th", ps->sw_name[c]);
-	html_elem(fp, "th", "outcome");
+		html_th(fp, ps->sw_name[c]);
+	html_th(fp, "outcome");
 	for (int k = 0; k < nm; k++)
-		html_elem(fp, "th", ps->sw_name[mc[k]]);
+		html_th(fp, ps->sw_name[mc[k]]);
 	fputs("</tr>\n", fp);
 	for (long r = 0; r < rows; r++) {
 		fputs("<tr>", fp);

@@ -33,7 +33,7 @@ rh_cell(FILE *fp, double v)
 		fputs("<td class=\"num\">-</td>", fp);
 }
 
-void
+int
 rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix)
 {
 	const ses_answers *t = &ctx->ses.answers;
@@ -60,6 +60,7 @@ rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix)
 	}
 	if (shown > 0)
 		fputs("</table>\n", fp);
+	return shown;
 }
 
 static void
@@ -110,7 +111,7 @@ rh_size(FILE *fp, cmd_ctx *ctx)
 }
 
 static void
-rh_sens_row(FILE *fp, const as_sens_row *r)
+rh_sens_row(FILE *fp, const as_sens_row *r, int notes)
 {
 	const char *cells[4] = { r->param, r->base, r->low, r->high };
 
@@ -120,7 +121,8 @@ rh_sens_row(FILE *fp, const as_sens_row *r)
 	rh_cell(fp, r->m_low);
 	rh_cell(fp, r->m_high);
 	rh_cell(fp, r->swing);
-	html_elem(fp, "td", r->note);
+	if (notes)
+		html_elem(fp, "td", r->note);
 	fputs("</tr>\n", fp);
 }
 
@@ -131,7 +133,7 @@ rh_sensitivity(FILE *fp, cmd_ctx *ctx)
 	char h[6][80];
 	const char *hdr[8] = { "parameter", "value", "low", "high", h[0], h[1],
 	                       h[2], "note" };
-	int plots;
+	int plots, notes = 0;
 
 	snprintf(h[0], sizeof h[0], "%s at low (%s)", s->metric, s->unit);
 	snprintf(h[1], sizeof h[1], "%s at high (%s)", s->metric, s->unit);
@@ -142,9 +144,12 @@ rh_sensitivity(FILE *fp, cmd_ctx *ctx)
 	           "at the scenario as it is; %d starts simulated.", s->metric,
 	           100.0 * s->by, s->m_base, s->unit, s->sims);
 	fputs("</p>\n<table class=\"sensitivity\">\n", fp);
-	html_row(fp, 1, 8, hdr);
 	for (int i = 0; i < s->n && i < AS_SENS_MAX; i++)
-		rh_sens_row(fp, &s->row[i]);
+		notes |= s->row[i].note[0] != '\0';
+	/* the note column only when a side was not tried */
+	html_row(fp, 1, notes ? 8 : 7, hdr);
+	for (int i = 0; i < s->n && i < AS_SENS_MAX; i++)
+		rh_sens_row(fp, &s->row[i], notes);
 	fputs("</table>\n", fp);
 	rh_study_answers(fp, ctx, "sensitivity.");
 	fputs("<h3>Plots</h3>\n", fp);
@@ -181,7 +186,9 @@ rh_ensemble(FILE *fp, const cmd_ctx *ctx)
 	}
 	fputs("</table>\n", fp);
 	snprintf(prefix, sizeof prefix, "%s.", rk->ens_cmd);
-	rh_study_answers(fp, ctx, prefix);
+	if (rh_study_answers(fp, ctx, prefix) == 0)
+		fputs("<p class=\"note\">Its spread is in the output of the "
+		      "command; it stored no answers for the page.</p>\n", fp);
 	fputs("</section>\n", fp);
 }
 

@@ -1,10 +1,13 @@
 /*
  * report-html.c - `report --html FILE': the page's frame (its style, for
- * the screen and for A4 paper) and its first sections, the scenario with
- * what differs from the nominal engine and the prepared faults; an
- * exercise's assessment record (report-html-assess.c) comes first.  The starts' sections are in report-html-start.c,
- * the compare, campaign and sweep in report-html-results.c.  Every text
- * that comes from the session goes through html_text.
+ * the screen and for A4 paper, fitting a 1280 px window) and its first
+ * sections: what wrote it (version, date, scenario fingerprint), the
+ * scenario with what differs from the nominal engine and the prepared
+ * faults; an exercise's assessment record (report-html-assess.c) comes
+ * first.  The starts' sections are in report-html-start.c, the compare,
+ * campaign and sweep in report-html-results.c, size, sensitivity and the
+ * ensemble in report-html-studies.c.  Every text that comes from the
+ * session goes through html_text.
  */
 #include "cli/report-html.h"
 
@@ -39,11 +42,11 @@ static const char rh_css[] =
 	"body{font-family:sans-serif;margin:2em auto;max-width:60em;"
 	"padding:0 1em;color:#222}\n"
 	"h1{font-size:1.6em}h2{border-bottom:1px solid #999;margin-top:2em}\n"
-	/* a table never wider than the page: long words (a reason, a file
-	 * name, a parameter) break inside their cell instead */
+	/* a table no wider than the page: names break after their '_' and
+	 * '.' (html_name), a word longer than its cell inside it */
 	"table{border-collapse:collapse;margin:0.5em 0;max-width:100%}\n"
 	"th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:left;"
-	"vertical-align:top;overflow-wrap:anywhere}\n"
+	"vertical-align:top;overflow-wrap:break-word}\n"
 	"td.num{white-space:nowrap}\n"
 	"table.meta th{background:none;border:none;padding-left:0}"
 	"table.meta td{border:none}\n"
@@ -262,6 +265,11 @@ rh_faults(FILE *fp, const cmd_ctx *ctx)
 	as_fault_info fi;
 
 	fputs("<section id=\"faults\">\n<h2>Faults</h2>\n", fp);
+	if (n == 0 && nsim == 0) {
+		/* no table of a header alone */
+		fputs("<p>No fault is prepared.</p>\n</section>\n", fp);
+		return;
+	}
 	fputs("<table class=\"faults\">\n", fp);
 	html_row(fp, 1, 3, hdr);
 	for (int i = 0; i < n; i++) {

@@ -1,10 +1,14 @@
 /*
  * report-html.h - `report --html FILE': the session as one self-contained
- * HTML page (inline CSS and SVG, nothing fetched): with an exercise, its
- * assessment record first; the scenario and what was changed in it, the prepared faults, a plant's section and the
- * studies' answers, the current start's metrics, events and plots, the earlier starts, and the last compare, campaign
- * and sweep that the session keeps.  The page holds no clock time, so the
- * same session writes the same bytes.
+ * HTML page (inline CSS and SVG, nothing fetched): the airstart version,
+ * the date and the scenario's fingerprint; with an exercise, its
+ * assessment record first; the scenario and what was changed in it, the
+ * prepared faults, a plant's section and the studies' answers, the
+ * current start's metrics, events and plots, the earlier starts, then a
+ * section per study the session keeps: the last compare (with how its
+ * designs differ), campaign, sweep, size, sensitivity and ensemble.  The
+ * date is SOURCE_DATE_EPOCH's when that is set, so a test's session
+ * writes the same bytes every time.
  */
 #ifndef AS_CLI_REPORT_HTML_H
 #define AS_CLI_REPORT_HTML_H
@@ -62,8 +66,8 @@ void rh_answers(FILE *fp, const cmd_ctx *ctx);
 int rh_have_studies(const cmd_ctx *ctx);
 int rh_studies(FILE *fp, cmd_ctx *ctx);
 /* The answers under prefix ("size."), as a table in the study's own
- * section; nothing when there are none. */
-void rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix);
+ * section; nothing when there are none.  Returns how many. */
+int rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix);
 /* How the last compare's designs differ (report-html-results.c). */
 void rh_designs(FILE *fp, const cmd_ctx *ctx);
 

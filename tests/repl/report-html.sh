@@ -19,7 +19,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-html.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
 cd "$tmp" || exit 1
-export LC_ALL=C
+export LC_ALL=C SOURCE_DATE_EPOCH=1798156800   # the page's date: the same bytes
 
 run() { "$airstart" -q -c "$1" >out 2>err || { echo "$1:"; cat err; exit 1; }; }
 page() { python3 "$check" "$1" >"$1.plots" || { echo "$1:"; cat "$1.plots"; exit 1; }; }
@@ -79,7 +79,7 @@ awk -F, '/^start,/ { on = 1; next } on && NF == 0 { exit } on { n++; ok += $2 ==
 	out >want
 same want c.html.plots "campaign: the page's plots differ from campaign --csv"
 
-# ---- the same session, the same bytes (no clock time in the page)
+# ---- the same session, the same bytes (the page's date is SOURCE_DATE_EPOCH's)
 run "trace t.csv; start; run; report --html s2.html"
 cmp s.html s2.html || { echo "two runs of one session wrote different pages"; exit 1; }
 
