@@ -26,6 +26,7 @@ DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
 # only the targets that use them ask for these (CI installs every one), so
 # that building and testing airstart needs no compiler besides gcc
 MEMCHECK_PACKAGES = valgrind
+BROWSER_PACKAGES = chromium
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 ifeq ($(SAN),1)
@@ -103,7 +104,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test unit scripts bench calibrate deps install clean check-layering man lint-man \
+.PHONY: all run test test-browser unit scripts bench calibrate deps install clean check-layering man lint-man \
 	memcheck fuzz fuzz-run fuzz-build check-long
 
 all: $(B)/airstart $(B)/airstart.1
@@ -265,6 +266,14 @@ unit: $(UNIT_BIN)
 test: all unit check-layering $(FUZZ_REPLAY_BIN) $(B)/fuzz/gen-dict $(B)/fuzz/gen-frames
 	sh tests/selftest-run.sh
 	sh tests/run.sh $(B)
+
+# The HTML report in a real browser (tests/browser/report.sh): headless
+# Chromium must load it without a console message, lay out every figure
+# and fit 1280 px; its screenshots go to $(B)/report-1280*.png.  `make test'
+# runs it too where chromium is installed (CI=true: it must be).
+test-browser: all
+	@sh tools/deps.sh $(BROWSER_PACKAGES)
+	sh tests/browser/report.sh $(B)/airstart
 
 # A REPL session through a pipe, a script, a campaign, a compare, a sweep
 # on two threads and a dashboard session under tmux, each under valgrind's

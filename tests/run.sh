@@ -218,25 +218,27 @@ else
 fi
 
 # REPL tests (tests/repl/*.sh): the real binary at a terminal under tmux,
-# or fed through a FIFO.  Exit 0 passes, 77 skips (tmux missing), else fails.
-for t in "$top"/tests/repl/*.sh; do
+# or fed through a FIFO; then the browser tests (tests/browser/*.sh, the
+# HTML report in headless Chromium), each given the binary in $airstart.
+# Exit 0 passes, 77 skips (tmux or chromium missing), else fails.
+for t in "$top"/tests/repl/*.sh "$top"/tests/browser/*.sh; do
 	[ -f "$t" ] || continue
-	name=$(basename "$t" .sh)
-	case $name in lib | lib-*) continue ;; esac   # sourced, not tests
+	name=$(basename "$(dirname "$t")")/$(basename "$t" .sh)
+	case $name in */lib | */lib-*) continue ;; esac   # sourced, not tests
 	airstart=$airstart limited "$tmux_limit" sh "$t" >"$tmp/repl.out" 2>&1
 	rc=$?
 	if [ "$rc" -eq 0 ]; then
-		echo "ok repl/$name"
+		echo "ok $name"
 		passed=$((passed + 1))
 	elif timed_out "$rc"; then
-		echo "FAIL repl/$name (timed out after $tmux_limit s)"
+		echo "FAIL $name (timed out after $tmux_limit s)"
 		sed 's/^/    /' "$tmp/repl.out"
 		failed=$((failed + 1))
 	elif [ "$rc" -eq 77 ]; then
-		echo "skip repl/$name: $(head -1 "$tmp/repl.out")"
+		echo "skip $name: $(head -1 "$tmp/repl.out")"
 		skipped=$((skipped + 1))
 	else
-		echo "FAIL repl/$name"
+		echo "FAIL $name"
 		sed 's/^/    /' "$tmp/repl.out"
 		failed=$((failed + 1))
 	fi

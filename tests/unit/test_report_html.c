@@ -1,9 +1,9 @@
 /*
  * test_report_html.c - the pieces of report --html that a page test sees
  * only in part: every character HTML gives a meaning to is escaped, a
- * table row's cells are escaped and typed, a metric reads as `report'
- * prints it, a session in which nothing has run writes no page, and a
- * plant session writes its plant section and the studies' answers table.
+ * table row's cells are escaped and typed, a name breaks only where a
+ * reader would break it, a metric reads as `report' prints it, a session
+ * in which nothing has run writes no page, and a plant session writes its plant section and the studies' answers table.
  * (tests/repl/report-html.sh and report-plant.sh check whole pages.)
  * Run from the project root (the shipped plant is read from scenarios/).
  */
@@ -86,6 +86,35 @@ test_row(void **state)
 	assert_string_equal(got, "<tr><td>a&lt;b</td><td></td><td>&quot;q&quot; "
 	                    "&amp; &#39;r&#39;</td></tr>\n");
 	free(got);
+}
+
+static void
+name_fn(FILE *fp, const void *arg)
+{
+	html_name(fp, arg);
+}
+
+/* A name breaks after '_' and '.' before a letter, never inside a number
+ * or after its last character, and is escaped as any text. */
+static void
+test_name_breaks(void **state)
+{
+	static const char *const cases[][2] = {
+		{ "bottle_start_bar", "bottle_<wbr>start_<wbr>bar" },
+		{ "size.onoff.volume_m3", "size.<wbr>onoff.<wbr>volume_<wbr>m3" },
+		{ "tank.volume=0.5", "tank.<wbr>volume=0.5" },
+		{ "x_", "x_" },
+		{ "a<b_c", "a&lt;b_<wbr>c" },
+		{ "", "" },
+	};
+	char *got;
+
+	(void)state;
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		got = written(name_fn, cases[i][0]);
+		assert_string_equal(got, cases[i][1]);
+		free(got);
+	}
 }
 
 /* Metrics as `report' prints them: %.6g, the word, "-" not reached. */
@@ -292,6 +321,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_text_escaped),
 		cmocka_unit_test(test_row),
+		cmocka_unit_test(test_name_breaks),
 		cmocka_unit_test(test_metric_value),
 		cmocka_unit_test(test_nothing_run),
 		cmocka_unit_test(test_plant_section),
