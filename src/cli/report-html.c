@@ -53,6 +53,9 @@ static const char rh_css[] =
 	"td.num{text-align:right;font-variant-numeric:tabular-nums}\n"
 	"th{background:#f0f0f0}\n"
 	"figure{margin:1em 0}figure svg{max-width:100%;height:auto}\n"
+	/* numbered as a report's figures are, for the text to refer to */
+	"body{counter-reset:figure}figure.plot{counter-increment:figure}"
+	"figcaption::before{content:\"Figure \" counter(figure) \". \"}\n"
 	"p.note{color:#666;font-style:italic}\n"
 	"table.record th{width:10em}p.result{font-size:1.2em}\n"
 	"table.sign{width:100%}table.sign td{height:3em;width:30%}\n"
