@@ -27,6 +27,11 @@ DEB_PACKAGES = build-essential pkg-config libinih-dev libcmocka-dev \
 # that building and testing airstart needs no compiler besides gcc
 MEMCHECK_PACKAGES = valgrind
 BROWSER_PACKAGES = chromium
+# the suite's real Slurm (tests/repl/slurm.sh, skipped without them here,
+# required under CI) and its pandas reading of every study's CSV
+# (tests/repl/csv_check.py, the csv module alone without it): .ci/run
+# installs them
+SUITE_EXTRA_PACKAGES = slurm-wlm munge python3-pandas
 FUZZ_PACKAGES = clang libclang-rt-14-dev
 
 ifeq ($(SAN),1)
@@ -104,7 +109,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 EMBED := scenarios/c26-33l9.ini scenarios/starter-catalogue.csv
 
-.PHONY: all run test test-browser unit scripts bench calibrate deps install clean check-layering man lint-man \
+.PHONY: all run test test-browser unit scripts bench calibrate deps deps-suite install clean check-layering man lint-man \
 	memcheck fuzz fuzz-run fuzz-build check-long
 
 all: $(B)/airstart $(B)/airstart.1
@@ -281,6 +286,10 @@ test-browser: all
 memcheck: all
 	@sh tools/deps.sh $(MEMCHECK_PACKAGES)
 	sh tools/memcheck.sh $(B)/airstart
+
+# What the suite uses where it is installed (a real Slurm, pandas)
+deps-suite:
+	@sh tools/deps.sh $(SUITE_EXTRA_PACKAGES)
 
 # The randomized property test at length (README, "Invariants"): the
 # normal test run draws 1000 scenarios, this 100000 (about a quarter of an
