@@ -52,6 +52,8 @@ typedef struct plot_store {
 	unsigned char *sw_ok;    /* sw_rows: 1 a start that succeeded (or a
 	                            campaign), 0 one that failed or was
 	                            refused */
+	char (*sw_outcome)[16];  /* sw_rows: a single start's outcome word
+	                            (report --html); NULL: no such column */
 	/* the last sensitivity study, rows largest swing first */
 	int have_sens;
 	as_sensitivity sens;
