@@ -92,6 +92,8 @@ pms_ev_new(pms_run *b)
 		b->ev_cap = cap;
 	}
 	b->ev_seq[o->nev] = b->seq++;
+	/* every field zeroed: a PMS's own event names no part */
+	memset(&o->ev[o->nev], 0, sizeof o->ev[0]);
 	return &o->ev[o->nev++];
 }
 

@@ -260,10 +260,12 @@ plant_view_key(dash *d, int ch)
 		dash_command(d, "stop");
 		return 1;
 	case 'n': case '.':
-		d->ctx->frozen = 1;
+		/* paused after the step: `step' carries the plant's clock
+		 * and leaves it running, as `run' does */
 		if (dash_command(d, "step") == CMD_OK)
 			dash_message(d, 0, "%s: one revolution; paused",
 			             d->pl.eng[i].name);
+		d->ctx->frozen = 1;
 		return 1;
 	case 'f':
 		/* the fault menu: its `inject' lands in the engine chosen */
