@@ -65,6 +65,26 @@ EOT
 [ "$(grep -c '^G[1-4]  *genset  *READY' "$tmp/r")" -eq 4 ] || bad "reset left engines running: $(cat "$tmp/r")"
 grep -q '^receiver R1 .* 30.00 bar' "$tmp/r" || bad "reset left the receivers drawn: $(cat "$tmp/r")"
 
+# blackout --live begins the same sequence and returns; run carries it to
+# the same events and outcome, a staggered one too (ferry.ini); run 1 s at
+# a time brings the presses as the clock passes them; the answers come
+# with the run that ends it
+for P in "$G" "$top/scenarios/plants/ferry.ini"; do
+	"$airstart" -c "plant $P; inject misfire all engine G2; blackout" </dev/null >"$tmp/l0" 2>&1 || bad "blackout: $(cat "$tmp/l0")"
+	"$airstart" -c "plant $P; inject misfire all engine G2; blackout --live; run" </dev/null >"$tmp/l1" 2>&1 || bad "blackout --live; run: $(cat "$tmp/l1")"
+	grep -q '^blackout at t = 0.000 s: the power management system.s sequence begins (run carries it)$' "$tmp/l1" || bad "--live: $(head -3 "$tmp/l1")"
+	grep -v '^blackout at t = ' "$tmp/l1" | cmp -s "$tmp/l0" - || bad "$P: --live; run differs from blackout: $(grep -v '^blackout at' "$tmp/l1" | diff "$tmp/l0" - | head -4)"
+done
+"$airstart" -c "plant $top/scenarios/plants/ferry.ini; blackout --live; run 1 s; status; answers; run 6 s; status" </dev/null >"$tmp/l2" 2>&1 || bad "--live, stepped: $(cat "$tmp/l2")"
+sed -n '1,/^t = 1.000 s$/p' "$tmp/l2" >"$tmp/l2a"
+grep -qE '^ +0\.000 s  PMS ' "$tmp/l2a" || bad "no PMS press by 1 s: $(cat "$tmp/l2a")"
+grep -q 'standby engines running' "$tmp/l2a" && bad "the outcome at 1 s: $(cat "$tmp/l2a")"
+grep -q 'no answers yet' "$tmp/l2" || bad "answers before the end: $(cat "$tmp/l2")"
+[ "$(grep -c '^G[1-3]  *genset  *READY' "$tmp/l2a")" -ge 1 ] || bad "every set pressed at once though staggered: $(cat "$tmp/l2a")"
+"$airstart" -q -k -c "plant $G; blackout --live; blackout; blackout --live --table" </dev/null >"$tmp/l3" 2>&1 && bad "a second blackout passed"
+grep -q 'blackout: a blackout is under way (since t = 0.000 s); run carries it' "$tmp/l3" || bad "a second blackout: $(cat "$tmp/l3")"
+grep -q 'blackout: --live begins one blackout and returns' "$tmp/l3" || bad "--live --table: $(cat "$tmp/l3")"
+
 # errors
 "$airstart" -q -c "blackout" </dev/null >"$tmp/x1" 2>&1 && bad "blackout without a plant passed"
 grep -q "no plant loaded" "$tmp/x1" || bad "blackout without a plant: $(cat "$tmp/x1")"
