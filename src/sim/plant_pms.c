@@ -13,7 +13,9 @@
  * standby engine not yet asked is asked in its place.  The engines are
  * looked at in the PMS's order of asking, never the file's, so listing
  * the engines in another order gives the same sequence.  The record
- * (every engine's events on the blackout's clock) is plant_pms_log.c's.
+ * (every engine's events on the blackout's clock) is plant_pms_log.c's;
+ * the sequence's life in its plant, step by step with the plant's clock,
+ * plant_pms_seq.c's.
  */
 #include "sim/plant_pms_impl.h"
 
