@@ -118,7 +118,8 @@ typedef struct as_sens_sobol {
 	                         between, not in the indices; "" none */
 	as_sobol s;           /* the indices, in param order */
 	int sims;             /* starts simulated */
-	int no_value;         /* runs that did not reach the measure */
+	int no_value;         /* rows left out: a start of theirs did not
+	                         reach the measure */
 } as_sens_sobol;
 
 /* The first-order and total indices of metric (as for

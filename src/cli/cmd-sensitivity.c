@@ -14,8 +14,8 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "airstart/ensemble.h"
 #include "cli/plot-store.h"
@@ -63,14 +63,6 @@ static const cmd_opt *const sens_opts[] = {
 	&sens_opt_seed, &sens_opt_threads, NULL
 };
 
-typedef struct sens_args {
-	const char *params[AS_SENS_MAX];
-	int n;
-	double by;
-	const char *csv, *summary;
-	long sobol, seed, threads;
-	int to_err;            /* a table on the output: the text to stderr */
-} sens_args;
 
 const cmd_entry cmd_sensitivity_entry = {
 	.flags = CMD_SANDBOX_REFUSED,
@@ -124,8 +116,8 @@ sens_bar(char *buf, const as_sensitivity *s, const as_sens_row *r,
 }
 
 /* The text, on the output, or on stderr when a table is there. */
-static void CTX_PRINTFLIKE(3, 4)
-say(cmd_ctx *ctx, const sens_args *a, const char *fmt, ...)
+void
+sens_say(cmd_ctx *ctx, const sens_args *a, const char *fmt, ...)
 {
 	char buf[1024];
 	va_list ap;
@@ -153,12 +145,12 @@ sens_table(cmd_ctx *ctx, const sens_args *a, const as_sensitivity *s)
 		if (isfinite(s->row[i].swing) && s->row[i].swing > scale)
 			scale = s->row[i].swing;
 	sens_number(base, sizeof base, s->m_base, s->unit);
-	say(ctx, a, "sensitivity of %s to each parameter alone, -%g %% and "
+	sens_say(ctx, a, "sensitivity of %s to each parameter alone, -%g %% and "
 	    "+%g %%: %s at the scenario as set (%d starts simulated)\n",
 	    s->metric, s->by * 100.0, s->by * 100.0, base, s->sims);
 	snprintf(h_lo, sizeof h_lo, "at -%g %%", s->by * 100.0);
 	snprintf(h_hi, sizeof h_hi, "at +%g %%", s->by * 100.0);
-	say(ctx, a, "%-21s %-13s %-13s %-13s %s\n", "parameter", "as set",
+	sens_say(ctx, a, "%-21s %-13s %-13s %-13s %s\n", "parameter", "as set",
 	    h_lo, h_hi, "change (-/+)");
 	for (int i = 0; i < s->n; i++) {
 		const as_sens_row *r = &s->row[i];
@@ -166,78 +158,23 @@ sens_table(cmd_ctx *ctx, const sens_args *a, const as_sensitivity *s)
 		sens_number(lo, sizeof lo, r->m_low, s->unit);
 		sens_number(hi, sizeof hi, r->m_high, s->unit);
 		sens_bar(bar, s, r, scale);
-		say(ctx, a, "%-21s %-13s %-13s %-13s %s\n", r->param, r->base, lo,
+		sens_say(ctx, a, "%-21s %-13s %-13s %-13s %s\n", r->param, r->base, lo,
 		    hi, bar);
 		if (r->note[0])
-			say(ctx, a, "  %s: %s\n", r->param, r->note);
+			sens_say(ctx, a, "  %s: %s\n", r->param, r->note);
 		if (r->shape[0])
-			say(ctx, a, "  %s: %s\n", r->param, r->shape);
+			sens_say(ctx, a, "  %s: %s\n", r->param, r->shape);
 		rough += r->smooth == 0 && r->shape[0];
 	}
-	say(ctx, a, "change: left lower, right higher than as set; - with the "
+	sens_say(ctx, a, "change: left lower, right higher than as set; - with the "
 	    "parameter lowered, + raised, * both; none: no change to the digits "
 	    "shown\n");
 	if (rough > 0)
-		say(ctx, a, "%d of %d parameters %s not smooth over the range "
+		sens_say(ctx, a, "%d of %d parameters %s not smooth over the range "
 		    "(%d points each): %s; --sobol N ranks by variance "
 		    "instead\n", rough, s->n, rough == 1 ? "is" : "are",
 		    AS_SENS_PTS, rough == 1 ? "its bar is two samples, not a "
 		    "slope" : "their bars are two samples, not slopes");
-}
-
-static void
-sobol_table(cmd_ctx *ctx, const sens_args *a, const as_sens_sobol *so)
-{
-	int neg = 0;
-
-	say(ctx, a, "Sobol indices of %s over the ensemble's bounds: Saltelli, "
-	    "N %d (%d starts, %d inputs; %d rows used), %g %% bootstrap "
-	    "intervals\n", so->metric, so->s.n, so->sims, so->k, so->s.used,
-	    so->s.level * 100.0);
-	say(ctx, a, "%-21s %-8s %-25s %s\n", "parameter", "bound",
-	    "S1 (first order)", "ST (total)");
-	for (int t = 0; t < so->k; t++) {
-		int q = so->rank[t];
-		const as_sobol_index *x = &so->s.ix[q];
-		char b[32], s1[48], st[48];
-
-		snprintf(b, sizeof b, "+-%g %%", so->half[q] * 100.0);
-		snprintf(s1, sizeof s1, "%.3f [%.3f, %.3f]", x->s1, x->s1_lo,
-		         x->s1_hi);
-		snprintf(st, sizeof st, "%.3f [%.3f, %.3f]", x->st, x->st_lo,
-		         x->st_hi);
-		say(ctx, a, "%-21s %-8s %-25s %s\n", so->param[q], b, s1, st);
-		neg += x->s1 < 0.0;
-	}
-	say(ctx, a, "ranked by ST, the share of the variance of %s (sd %.4g "
-	    "%s) each parameter takes part in, alone (S1) or with others\n",
-	    so->metric, sqrt(so->s.var), so->unit);
-	if (neg > 0)
-		say(ctx, a, "an S1 below 0 is the estimator's noise about a small "
-		    "index: a larger N narrows it\n");
-	if (so->unbounded[0])
-		say(ctx, a, "not in the indices (no bound the ensemble states): "
-		    "%s\n", so->unbounded);
-}
-
-typedef struct sens_progress {
-	cmd_ctx *ctx;
-	int last_pct;
-} sens_progress;
-
-/* On a terminal only, and over itself, as the sweep shows its runs. */
-static void
-sens_show_progress(void *ud, int done, int total)
-{
-	sens_progress *p = ud;
-	int pct = total > 0 ? (int)(100L * done / total) : 100;
-
-	if (pct == p->last_pct && done != total)
-		return;
-	p->last_pct = pct;
-	fprintf(p->ctx->io.err, "\rsensitivity --sobol: %d of %d starts "
-	        "(%d %%)%s", done, total, pct, done == total ? "\n" : "");
-	fflush(p->ctx->io.err);
 }
 
 static int
@@ -283,11 +220,11 @@ sens_parse(cmd_ctx *ctx, int argc, char **argv, sens_args *a)
 
 /* With --sobol and no parameter named, the table varies the ensemble's
  * bounded inputs too, so every index has its row. */
-static int
+static void
 sens_with_bounds(sens_args *a)
 {
 	if (a->n > 0 || a->sobol == 0)
-		return 0;
+		return;
 	for (int i = 0; as_sens_default_params[i] != NULL; i++)
 		a->params[a->n++] = as_sens_default_params[i];
 	for (int b = 0; b < as_ens_bound_count() && a->n < AS_SENS_MAX; b++) {
@@ -298,52 +235,47 @@ sens_with_bounds(sens_args *a)
 		if (!seen)
 			a->params[a->n++] = as_ens_bounds[b].name;
 	}
-	return 0;
 }
 
 static int
 sens_exec(cmd_ctx *ctx, int argc, char **argv)
 {
-	static as_sensitivity s;     /* large: off the stack */
-	static as_sens_sobol so;
-	sens_progress prog = { ctx, -1 };
-	sens_result res = { &s, NULL };
+	as_sensitivity *s = malloc(sizeof *s);   /* tens of kB each */
+	as_sens_sobol *so = malloc(sizeof *so);
+	sens_result res = { s, NULL };
 	sens_args a;
 	char err[512];
+	int st = CMD_ERROR, cut = 0;
 
-	if (sens_parse(ctx, argc, argv, &a) != CMD_OK)
-		return CMD_ERROR;
-	sens_with_bounds(&a);
-	if (as_sensitivity_run(ctx->ses.sc, argv[1], a.params, a.n, a.by, &s,
-	                       err, sizeof err) != 0)
-		return ctx_error(ctx, "sensitivity: %s", err);
-	if (a.sobol > 0) {
-		as_sens_sobol_opts o = { .n = (int)a.sobol,
-		                         .seed = (uint64_t)a.seed,
-		                         .threads = (int)a.threads,
-		                         .interrupt = ctx->interrupt };
-		int rc;
-
-		if (ctx->io.interactive && ctx->io.source == NULL &&
-		    !ctx->io.quiet && isatty(fileno(ctx->io.err))) {
-			o.progress = sens_show_progress;
-			o.ud = &prog;
-		}
-		rc = as_sens_sobol_run(ctx->ses.sc, argv[1], a.params, a.n, &o,
-		                       &so, err, sizeof err);
-		if (rc != 0)
-			return ctx_error(ctx, "sensitivity: %s", err);
-		res.sobol = &so;
+	if (s == NULL || so == NULL) {
+		free(s), free(so);
+		return ctx_error(ctx, "sensitivity: out of memory");
 	}
-	plot_store_sensitivity(ctx, &s);   /* for `plot sensitivity' */
+	if (sens_parse(ctx, argc, argv, &a) != CMD_OK)
+		goto out;
+	sens_with_bounds(&a);
+	if (as_sensitivity_run(ctx->ses.sc, argv[1], a.params, a.n, a.by, s,
+	                       err, sizeof err) != 0) {
+		ctx_error(ctx, "sensitivity: %s", err);
+		goto out;
+	}
+	if (a.sobol > 0) {
+		if (sens_sobol(ctx, &a, argv[1], so, &cut) != CMD_OK)
+			goto out;
+		res.sobol = cut ? NULL : so;
+	}
+	plot_store_sensitivity(ctx, s);   /* for `plot sensitivity' */
 	if (sens_write_tables(ctx, &res, a.csv, a.summary) != CMD_OK)
-		return CMD_ERROR;
+		goto out;
 	if (sens_store_answers(ctx, &res) != 0)
-		say(ctx, &a, "sensitivity: a parameter's name is too long for "
+		sens_say(ctx, &a, "sensitivity: a parameter's name is too long for "
 		    "its answers' names (%d characters at most): those are not "
 		    "stored\n", ANSWER_NAME_MAX - 1);
-	sens_table(ctx, &a, &s);
+	sens_table(ctx, &a, s);
 	if (res.sobol != NULL)
-		sobol_table(ctx, &a, res.sobol);
-	return CMD_OK;
+		sens_sobol_table(ctx, &a, res.sobol);
+	st = CMD_OK;
+out:
+	free(s), free(so);
+	return st;
 }
