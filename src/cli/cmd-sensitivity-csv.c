@@ -190,7 +190,8 @@ sens_write_tables(cmd_ctx *ctx, const sens_result *res, const char *csv,
 	return CMD_OK;
 }
 
-/* "sensitivity.PARAM.FIELD"; 0, or -1 when it does not fit a name. */
+/* "sensitivity.PARAM.FIELD"; 0, 1 when it does not fit a name, 2 when
+ * the table is full. */
 static int
 answer(cmd_ctx *ctx, const char *param, const char *field, double v,
        const char *unit)
@@ -200,8 +201,8 @@ answer(cmd_ctx *ctx, const char *param, const char *field, double v,
 	snprintf(name, sizeof name, "sensitivity.%s%s%s", param,
 	         param[0] ? "." : "", field);
 	if (strlen(name) >= ANSWER_NAME_MAX)
-		return -1;
-	return answers_set(&ctx->ses.answers, name, v, unit);
+		return 1;
+	return answers_set(&ctx->ses.answers, name, v, unit) != 0 ? 2 : 0;
 }
 
 int
@@ -246,5 +247,5 @@ sens_store_answers(cmd_ctx *ctx, const sens_result *res)
 	}
 	if (so != NULL)
 		bad |= answer(ctx, "", "sobol_rows", so->s.used, "");
-	return bad ? -1 : 0;
+	return bad;
 }

@@ -245,7 +245,7 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 	sens_result res = { s, NULL };
 	sens_args a;
 	char err[512];
-	int st = CMD_ERROR, cut = 0;
+	int st = CMD_ERROR, cut = 0, bad;
 
 	if (s == NULL || so == NULL) {
 		free(s), free(so);
@@ -267,10 +267,14 @@ sens_exec(cmd_ctx *ctx, int argc, char **argv)
 	plot_store_sensitivity(ctx, s);   /* for `plot sensitivity' */
 	if (sens_write_tables(ctx, &res, a.csv, a.summary) != CMD_OK)
 		goto out;
-	if (sens_store_answers(ctx, &res) != 0)
-		sens_say(ctx, &a, "sensitivity: a parameter's name is too long for "
-		    "its answers' names (%d characters at most): those are not "
-		    "stored\n", ANSWER_NAME_MAX - 1);
+	bad = sens_store_answers(ctx, &res);
+	if (bad & 1)
+		sens_say(ctx, &a, "sensitivity: a parameter's name is too long "
+		         "for its answers' names (%d characters at most): those "
+		         "are not stored\n", ANSWER_NAME_MAX - 1);
+	if (bad & 2)
+		sens_say(ctx, &a, "sensitivity: the session's answers are full "
+		         "(%d): some of these are not stored\n", ANSWERS_MAX);
 	sens_table(ctx, &a, s);
 	if (res.sobol != NULL)
 		sens_sobol_table(ctx, &a, res.sobol);

@@ -48,8 +48,9 @@ void sens_unit_token(const char *unit, char *buf, size_t len);
 int sens_write_tables(cmd_ctx *ctx, const sens_result *res, const char *csv,
                       const char *summary);
 
-/* Forget the last sensitivity's answers and store these.  -1 when a name
- * did not fit (a parameter's name too long), the others stored. */
+/* Forget the last sensitivity's answers and store these: 0, or with the
+ * others stored, 1 when a name did not fit (a parameter's name too long)
+ * and 2 when the session's table was full (either bit may be set). */
 int sens_store_answers(cmd_ctx *ctx, const sens_result *res);
 
 #endif
