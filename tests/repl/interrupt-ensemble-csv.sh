@@ -25,7 +25,8 @@ m=$(sed -n 's/^sweep --ensemble: interrupted after \([0-9]*\) of 2000 members$/\
 [ -n "$m" ] && [ "$m" -lt 2000 ] || no "the ensemble was not cut short"
 [ -f "$tmp/old.csv.partial" ] || no "no partial rows beside the old file"
 if [ -n "$m" ] && [ "$m" -gt 0 ]; then
-	head -n 1 "$tmp/old.csv.partial" | grep -q '^member,tank\.pressure_bar,' ||
+	# the member's drawn factors (NAME_factor) before the parameters
+	head -n 1 "$tmp/old.csv.partial" | grep -q '^member,starter\.torque_scale_factor,.*_factor,tank\.pressure_bar,' ||
 		no "the partial file has no header: $(head -n 1 "$tmp/old.csv.partial")"
 	# 100 runs a member, every completed member's and no other
 	rows=$(($(wc -l <"$tmp/old.csv.partial") - 1))
