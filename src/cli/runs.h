@@ -20,8 +20,6 @@
  * its events and alarms follow it in its block (runs_event, runs_alarm). */
 typedef struct run_record {
 	int number;              /* 1, 2, ... in this session */
-	char engine[16];         /* a plant's engine's name; "": the
-	                            session's single engine */
 	char scenario[64];
 	char mode[24];           /* control.mode at the start button */
 	double bottle_start_bar, bottle_end_bar;
@@ -42,6 +40,8 @@ typedef struct run_record {
 	                            place in a snapshot file's pool */
 	int events_total;        /* the start's events, kept or not */
 	int al0, n_alarms;       /* the same for its alarms */
+	char engine[16];         /* a plant's engine's name; "": the
+	                            session's single engine */
 } run_record;
 
 /* The records, each in a block of its own, RUN_CHUNK blocks to a chunk;

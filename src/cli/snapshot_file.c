@@ -511,7 +511,8 @@ runs_fields_check(const runs_flat *f, char *err, size_t errlen)
 		if (!TERMINATED(r->scenario) || !TERMINATED(r->mode) ||
 		    !TERMINATED(r->outcome) || !TERMINATED(r->reason) ||
 		    !TERMINATED(r->settings) || !TERMINATED(r->faults) ||
-		    !TERMINATED(r->m.reason) || r->events_total < 0) {
+		    !TERMINATED(r->m.reason) || !TERMINATED(r->engine) ||
+		    r->events_total < 0) {
 			snprintf(err, errlen, "record RUNR: start %d: a text runs "
 			         "past its buffer, or %d events (allowed 0 or more)",
 			         f->first + i + 1, r->events_total);

@@ -108,7 +108,9 @@ pv_estimate(dash *d, const as_plant *p, int i)
 	double key = 0.0, pg;
 	int busy = 0;
 
-	if (d->remote != NULL)       /* a joined terminal has no plant */
+	/* a joined terminal has no plant; the first frame is drawn before
+	 * the count's tenths of a second */
+	if (d->remote != NULL || d->frames == 0)
 		return;
 	for (int r = 0; r < as_plant_desc_receivers(pv_desc(d)); r++) {
 		as_plant_receiver_state(p, r, &pg, NULL, NULL);
