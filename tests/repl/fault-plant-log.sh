@@ -20,8 +20,10 @@ grep -q '^   2\.500 s  C1    fault           #3 failed$' "$tmp/ev" || bad "C1's 
 grep -q '^ *[0-9.]* s  C1    fault-cleared   #3 failed cleared$' "$tmp/ev" || bad "C1 cleared: $(cat "$tmp/ev")"
 grep -q '^   0\.000 s  G4    start ' "$tmp/ev" || bad "G4's start: $(cat "$tmp/ev")"
 grep -q '^R1: fault #2 isolated expired at 3.000 s$' "$tmp/ev" || bad "start all's news: $(cat "$tmp/ev")"
-# in time order
-sed -n 's/^ *\([0-9][0-9.]*\) s  [GRC][0-9] .*/\1/p' "$tmp/ev" >"$tmp/t"
+# `events' lists them in time order (`run' printed them as they came
+# before: the listing is what follows `clear 3')
+sed -n '/^1 fault cleared$/,$ s/^ *\([0-9][0-9.]*\) s  [GRC][0-9] .*/\1/p' "$tmp/ev" >"$tmp/t"
+[ "$(wc -l <"$tmp/t")" -gt 20 ] || bad "events listed: $(cat "$tmp/ev")"
 sort -n "$tmp/t" | cmp -s - "$tmp/t" || bad "events out of order: $(cat "$tmp/ev")"
 
 # the blackout's events
