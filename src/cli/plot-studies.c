@@ -138,13 +138,15 @@ plot_size(cmd_ctx *ctx, const plot_req *o, plot_fig *f)
 	                      plot_add_point(f, need, vhi, ps->size_starts)))
 		return ctx_error(ctx, "plot: out of memory");
 	/* on the level line, each mode's volume in the mode's colour: V, a
-	 * letter no series uses, named by the mode's own entry */
+	 * letter no series uses */
 	for (int m = 0; m < ps->size_n; m++) {
 		if (!ps->size_res[m].found)
 			continue;
 		if (f->nseries == PLOT_MAX_SERIES)
 			break;
-		chosen = plot_add_series(f, "", 0, PLOT_MARKS);
+		/* one legend entry says what V is; the colour says whose */
+		chosen = plot_add_series(f, chosen < 0 ? "volume chosen" : "", 0,
+		                         PLOT_MARKS);
 		f->s[chosen].mark = 'V';
 		f->s[chosen].pal = f->s[m].pal;
 		if (plot_add_point(f, chosen, ps->size_res[m].volume,

@@ -80,9 +80,11 @@ svg=$tui_home/size.svg
 tmx send-keys -t $S "plot size --svg $svg" Enter
 wait_file "$svg" || { r=fail; echo "    no $svg" >&2; }
 xmllint --noout "$svg" || r=fail
-# two modes and the level; a circle per chosen volume and its legend's
+# two modes and the level; a mark per chosen volume (onoff's a circle,
+# pid's a square) and the legend's circle for them
 [ "$(grep -c '<polyline' "$svg")" = 3 ] || { r=fail; echo "    polylines:" >&2; grep -c '<polyline' "$svg" >&2; }
-[ "$(grep -c '<circle' "$svg")" = 3 ] || r=fail
+[ "$(grep -c '<circle' "$svg")" = 2 ] || r=fail
+[ "$(grep -c 'h7v7h-7z' "$svg")" = 1 ] || r=fail
 tui_check $r "plot size --svg: well formed, a polyline per mode and the level"
 tmx send-keys -t $S 'quit' Enter
 

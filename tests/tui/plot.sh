@@ -73,7 +73,8 @@ r=ok
 tmx send-keys -t $S 'sweep tank.pressure=12..30/7 control.mode=onoff,pid' Enter
 tui_wait $S 'grid point' 60 || r=fail
 tmx send-keys -t $S 'plot sweep air_used_kg' Enter
-tui_wait $S "^($br){4} control.mode=onoff  ($br){4} control.mode=pid\$" 20 || r=fail
+# the two refused 12 bar starts apart, as the failure's X
+tui_wait $S "^($br){4} control.mode=onoff  ($br){4} control.mode=pid   X   start failed \\(2 of 14\\)\$" 20 || r=fail
 tui_cap $S | grep -q 'tank.pressure (bar)' || { r=fail; echo "    no x name" >&2; }
 tui_check $r "plot sweep: a braille line per mode against the swept pressure"
 

@@ -472,11 +472,11 @@ test_size(void **state)
 			vlo = fmin(vlo, f.s[m].x[i]);
 			vhi = fmax(vhi, f.s[m].x[i]);
 		}
-		/* the chosen volume, marked on the level in the mode's colour,
-		 * named by the mode's own legend entry */
+		/* the chosen volume, marked on the level in the mode's colour;
+		 * one legend entry says what the mark is */
 		assert_true(f.s[3 + m].x[0] == r->volume && f.s[3 + m].y[0] == 2);
 		assert_int_equal(f.s[3 + m].pal, f.s[m].pal);
-		assert_string_equal(f.s[3 + m].name, "");
+		assert_string_equal(f.s[3 + m].name, m == 0 ? "volume chosen" : "");
 	}
 	assert_string_equal(f.s[2].name, "2 starts asked");
 	assert_int_equal(f.s[2].n, 2);
@@ -492,12 +492,11 @@ test_size(void **state)
 	assert_int_equal(plot_range(&f, 0, &lo, &hi), 0);
 	assert_true(hi == 2 && lo >= 0);
 	/* the SVG: three polylines, a mark per chosen volume (onoff's a
-	 * circle, pid's a square), none in the legend (the modes' entries
-	 * name them) */
+	 * circle, pid's a square) and the one legend entry's circle */
 	svg_counts(&f, &lines, &circles, &points);
 	assert_int_equal(lines, 3);
 	assert_int_equal(points, f.s[0].n + f.s[1].n + 2);
-	assert_int_equal(circles, 1);
+	assert_int_equal(circles, 2);
 	plot_free(&f);
 	assert_int_equal(build("plot size starts", &f), CMD_ERROR);
 	/* seven modes and the level and the marks are more than a plot's
