@@ -25,6 +25,9 @@
 
 build=${1:-build}
 top=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+# under SAN=1: system libraries' process-lifetime caches are no leak of
+# ours (tests/lsan.supp says which); ignored by a build without LSan
+export LSAN_OPTIONS="suppressions=$top/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 case $build in
 /*) ;;
 *) build=$top/$build ;;
