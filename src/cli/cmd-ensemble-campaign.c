@@ -26,26 +26,6 @@ typedef struct ens_camp_out {
 	int nbins;
 } ens_camp_out;
 
-void
-ens_csv_factor_header(FILE *fp)
-{
-	int n;
-	as_ens_opts o;
-	const as_ens_bound *b;
-
-	as_ens_opts_default(&o, 2);
-	b = as_ens_table(&o, &n);
-	for (int k = 0; k < n; k++)
-		fprintf(fp, ",%s_factor", b[k].name);
-}
-
-void
-ens_csv_factor_cells(FILE *fp, const double *f, int n)
-{
-	for (int k = 0; k < n; k++)
-		fprintf(fp, ",%.6f", f[k]);
-}
-
 static int
 cmp_double(const void *a, const void *b)
 {

@@ -28,14 +28,12 @@ void ens_show_progress(void *ud, int done, int total);
 /* What was varied and by how much, for done of the members asked for, on
  * the output (or, beside CSV, on the error stream). */
 void ens_header(cmd_ctx *ctx, const cmd_ens *e, int done, int to_err);
-/* ",f1,f2,..." of a member's factors; the bounds' columns the same way,
- * each NAME_factor (starter.flow_scale_factor: a multiplier, not a value
- * in the parameter's unit), to the output or into buf. */
+/* A member's factors as CSV cells ",f1,f2,...", and the header's
+ * columns the same way, each NAME_factor (starter.flow_scale_factor: a
+ * multiplier of the scenario's value, not a value in the parameter's
+ * unit): into buf, or to fp. */
 void ens_csv_factors(char *buf, size_t len, const double *f, int n);
-void ens_csv_names(cmd_ctx *ctx);
-/* The factors as CSV columns, ",NAME_factor..." (a member's draw is a
- * factor on the scenario's value, not a value in the parameter's unit),
- * and member f's cells the same way (cmd-ensemble-campaign.c). */
+void ens_csv_names_buf(char *buf, size_t len);
 void ens_csv_factor_header(FILE *fp);
 void ens_csv_factor_cells(FILE *fp, const double *f, int n);
 /* The p-quantile of v[0..n) (nearest rank, as_ens_quantile) and its 95 %
@@ -47,7 +45,6 @@ void ens_quantile_ci(const double *v, int n, double p, double *q,
  * unit (cmd-ensemble-campaign.c); beyond the search (infinite): NaN. */
 void ens_answer_quantiles(ses_answers *t, const char *stem, const double *v,
                           int n, const char *unit);
-void ens_csv_names_buf(char *buf, size_t len);
 /* A run that did not finish: interrupted (said; 0, go on with what
  * completed) or failed (reported; 1). */
 int ens_failed(cmd_ctx *ctx, const char *cmd, int st, const char *err);

@@ -146,12 +146,21 @@ ens_csv_names_buf(char *buf, size_t len)
 }
 
 void
-ens_csv_names(cmd_ctx *ctx)
+ens_csv_factor_header(FILE *fp)
 {
 	char names[2048];
 
 	ens_csv_names_buf(names, sizeof names);
-	ctx_printf(ctx, "%s", names);
+	fputs(names, fp);
+}
+
+void
+ens_csv_factor_cells(FILE *fp, const double *f, int n)
+{
+	char cells[2048];
+
+	ens_csv_factors(cells, sizeof cells, f, n);
+	fputs(cells, fp);
 }
 
 /* Ctrl-C: what completed is printed as a smaller ensemble. */

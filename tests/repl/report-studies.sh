@@ -52,8 +52,11 @@ grep -q '6 starts in a row' z.rows || bad "size: no outcome: $(cat z.rows)"
 run "sensitivity air_used_kg; report --html s.html" sens.out
 page s.html
 cells s.html sensitivity >s.rows || bad "sensitivity: $(cat s.rows)"
-awk 'NR > 2 && NF >= 5 && $1 ~ /\./ || $1 ~ /^starter/ { if (NR > 2) print $1 }' sens.out | sed -n '/^[a-z]/p' >want
-awk -F'\t' 'NR > 1 { print $1 }' s.rows >got
+# the parameters' rows, not the lines that say one is not smooth
+# ("  engine.inertia: ... jumps ..."); on the page, the study's table,
+# not the table of its answers after it
+awk 'NR > 2 && NF >= 5 && $1 !~ /:$/ && ($1 ~ /\./ || $1 ~ /^starter/) { print $1 }' sens.out | sed -n '/^[a-z]/p' >want
+awk -F'\t' '$1 == "answer" { done = 1 } NR > 1 && !done { print $1 }' s.rows >got
 [ "$(wc -l <got)" -ge 5 ] && cmp -s want got || bad "sensitivity rows: page $(tr '\n' ' ' <got), printed $(tr '\n' ' ' <want)"
 # the largest swing's two measures, as printed (6 digits)
 set -- $(sed -n 3p sens.out)
@@ -99,12 +102,12 @@ grep -Fq 'How the designs differ' d3.html && bad "a compare of modes says how de
 # ---- an outcome per sweep row, as sweep --csv has it
 run "sweep tank.pressure=12..30/4 --csv sw.csv; report --html w.html"
 page w.html
-cells w.html sweep | awk -F'\t' 'NR > 1 { print $1 "," $2 }' >got
+cells w.html sweep | awk -F'\t' '$1 == "answer" { done = 1 } NR > 1 && !done { print $1 "," $2 }' >got
 awk -F, 'NR > 1 { print $1 "," $2 }' sw.csv >want
 [ "$(wc -l <want)" -eq 4 ] && cmp -s want got || { bad "sweep outcomes:"; diff want got; }
 grep -q ',none$' want && grep -q ',success$' want || bad "the sweep has no refused and no good start: $(cat want)"
 run "sweep tank.pressure=12,30 --campaign --csv swc.csv; report --html wc.html"
-cells wc.html sweep | awk -F'\t' 'NR > 1 { print $1 "," $2 }' >got
+cells wc.html sweep | awk -F'\t' '$1 == "answer" { done = 1 } NR > 1 && !done { print $1 "," $2 }' >got
 awk -F, 'NR > 1 { print $1 "," $2 " of " $3 " starts" }' swc.csv >want
 cmp -s want got || { bad "campaign sweep outcomes:"; diff want got; }
 
