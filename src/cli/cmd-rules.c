@@ -7,6 +7,7 @@
  * (the receivers as filled), not from where the session's plant stands.
  */
 #include "cli/cmd-rules.h"
+#include "cli/study-csv.h"
 
 #include <errno.h>
 #include <math.h>
@@ -102,34 +103,7 @@ int
 rules_csv_file(cmd_ctx *ctx, const char *cmd, const char *path,
                rules_csv_fn fn, const void *a, const void *b)
 {
-	char err[700];
-	as_file_out *f;
-
-	if (strcmp(path, "-") == 0) {
-		char *text = NULL;
-		size_t len = 0;
-		FILE *m = open_memstream(&text, &len);
-		if (m == NULL)
-			return ctx_error(ctx, "%s: out of memory", cmd);
-		fn(m, a, b);
-		fclose(m);
-		ctx_printf(ctx, "%s", text);
-		free(text);
-		return CMD_OK;
-	}
-	if ((f = as_file_begin(path, err, sizeof err)) == NULL)
-		return ctx_error(ctx, "%s: %s", cmd, err);
-	errno = 0;
-	if (fn(as_file_stream(f), a, b) != 0) {
-		int e = errno;
-		as_file_discard(f);
-		return ctx_error(ctx, "%s: %s: cannot write: %s", cmd, path,
-		                 strerror(e));
-	}
-	if (as_file_commit(f, err, sizeof err) != 0)
-		return ctx_error(ctx, "%s: %s", cmd, err);
-	ctx_printf(ctx, "%s: wrote %s\n", cmd, path);
-	return CMD_OK;
+	return study_table_to(ctx, cmd, path, fn, a, b);
 }
 
 static int

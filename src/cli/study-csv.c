@@ -121,6 +121,14 @@ study_here(cmd_ctx *ctx, const char *cmd, study_table_fn fn, const void *a,
 }
 
 int
+study_table_to(cmd_ctx *ctx, const char *cmd, const char *path,
+               study_table_fn fn, const void *a, const void *b)
+{
+	return is_dash(path) ? study_here(ctx, cmd, fn, a, b)
+	                     : study_file(ctx, cmd, path, fn, a, b);
+}
+
+int
 study_out_write(cmd_ctx *ctx, study_out *o, const char *cmd,
                 study_table_fn rows, study_table_fn summary,
                 const void *a, const void *b)

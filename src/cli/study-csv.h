@@ -47,6 +47,10 @@ typedef int (*study_table_fn)(FILE *fp, const void *a, const void *b);
  * the table for "-" written to the output.  Call between study_out_begin
  * and where study_out_end would be (it ends the move itself).  CMD_OK or
  * reported as "CMD: ...". */
+/* One table fn(a, b) to path, through a temporary beside it ("wrote
+ * PATH" said), or "-": to the command's output. */
+int study_table_to(cmd_ctx *ctx, const char *cmd, const char *path,
+                   study_table_fn fn, const void *a, const void *b);
 int study_out_write(cmd_ctx *ctx, study_out *o, const char *cmd,
                     study_table_fn rows, study_table_fn summary,
                     const void *a, const void *b);

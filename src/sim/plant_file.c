@@ -36,10 +36,7 @@ typedef struct ref_line {
 
 typedef struct plant_read {
 	as_plant_desc *d;
-	const char *pos;
-	int line;
-	int err_line;
-	char msg[700];
+	ini_place at;        /* the place in the text, the first error */
 	int head_line;       /* the line of the last [section] head */
 	int open_head;       /* the head of the section opened */
 	int kind;            /* enum sec_kind of the current section */
@@ -109,23 +106,6 @@ plant_join(const char *dir, const char *name, char *out, size_t len)
 		snprintf(out, len, "%s/%s", dir, name);
 }
 
-static int rd_fail(plant_read *r, const char *fmt, ...)
-	__attribute__((format(printf, 2, 3)));
-
-static int
-rd_fail(plant_read *r, const char *fmt, ...)
-{
-	va_list ap;
-
-	if (r->err_line)
-		return 0;
-	va_start(ap, fmt);
-	vsnprintf(r->msg, sizeof r->msg, fmt, ap);
-	va_end(ap);
-	r->err_line = r->line > 0 ? r->line : 1;
-	return 0;
-}
-
 /* A late error at a line of the file. */
 static int rd_fail_at(plant_read *r, int line, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
@@ -136,9 +116,9 @@ rd_fail_at(plant_read *r, int line, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(r->msg, sizeof r->msg, fmt, ap);
+	vsnprintf(r->at.msg, sizeof r->at.msg, fmt, ap);
 	va_end(ap);
-	r->err_line = line > 0 ? line : 1;
+	r->at.err_line = line > 0 ? line : 1;
 	return -1;
 }
 
@@ -173,18 +153,12 @@ static char *
 rd_reader(char *str, int num, void *stream)
 {
 	plant_read *r = stream;
-	int n;
 
-	if (r->err_line || (n = ini_text_line(&r->pos, str, num)) == -1)
+	if (ini_place_next(&r->at, str, num) == NULL)
 		return NULL;
-	r->line++;
-	if (n == -2) {
-		rd_fail(r, "line too long; at most %d characters", num - 2);
-		return NULL;
-	}
 	/* a section's head: where a record opened (its errors' line) */
 	if (str[0] == '[')
-		r->head_line = r->line;
+		r->head_line = r->at.line;
 	return str;
 }
 
@@ -238,46 +212,46 @@ open_section(plant_read *r, const char *section)
 		if (strcmp(word, sec_words[i]) == 0)
 			k = i + 1;
 	if (k < 0)
-		return rd_fail(r, "unknown section [%s]; did you mean [%s]? A plant "
+		return ini_place_fail(&r->at, "unknown section [%s]; did you mean [%s]? A plant "
 		               "file has [plant], [receiver NAME], [compressor "
 		               "NAME], [engine NAME], [rules], [pms] and [faults]",
 		               section,
 		               nearest(sec_words, NSEC_WORDS, word));
 	r->kind = k;
 	if (k == SEC_FAULTS && name[0])
-		return rd_fail(r, "[faults] takes no name; each line is ID = "
+		return ini_place_fail(&r->at, "[faults] takes no name; each line is ID = "
 		               "the part and its fault");
 	if (k == SEC_PLANT || k == SEC_RULES || k == SEC_PMS ||
 	    k == SEC_FAULTS) {
 		if (name[0] && k == SEC_PLANT)
-			return rd_fail(r, "[plant] takes no name; give it as "
+			return ini_place_fail(&r->at, "[plant] takes no name; give it as "
 			               "name = %s", name);
 		if (name[0] && k == SEC_PMS)
-			return rd_fail(r, "[pms] takes no name; the plant has one "
+			return ini_place_fail(&r->at, "[pms] takes no name; the plant has one "
 			               "power management sequence");
 		if (name[0])
-			return rd_fail(r, "[rules] takes no name; give the set's as "
+			return ini_place_fail(&r->at, "[rules] takes no name; give the set's as "
 			               "name = %s", name);
 		return 1;
 	}
 	if (!name_ok(name))
-		return rd_fail(r, "[%s] needs a name: a letter, then letters, digits, "
+		return ini_place_fail(&r->at, "[%s] needs a name: a letter, then letters, digits, "
 		               "'-' or '_', at most %d characters ([%s G1])", word,
 		               AS_PLANT_NAME_MAX - 1, word);
 	if (name_taken(d, name))
-		return rd_fail(r, "duplicate name '%s'; each engine, receiver and "
+		return ini_place_fail(&r->at, "duplicate name '%s'; each engine, receiver and "
 		               "compressor needs a name of its own", name);
 	if ((k == SEC_ENGINE && d->ne >= AS_PLANT_MAX_ENGINES) ||
 	    (k == SEC_RECEIVER && d->nr >= AS_PLANT_MAX_RECEIVERS) ||
 	    (k == SEC_COMPRESSOR && d->nc >= AS_PLANT_MAX_COMPRESSORS))
-		return rd_fail(r, "too many %ss; at most %d", word,
+		return ini_place_fail(&r->at, "too many %ss; at most %d", word,
 		               k == SEC_ENGINE ? AS_PLANT_MAX_ENGINES :
 		               k == SEC_RECEIVER ? AS_PLANT_MAX_RECEIVERS :
 		               AS_PLANT_MAX_COMPRESSORS);
 	if (k == SEC_ENGINE) {
 		r->idx = d->ne++;
 		snprintf(d->eng[r->idx].name, AS_PLANT_NAME_MAX, "%s", name);
-		r->sec_line[r->idx] = r->line;
+		r->sec_line[r->idx] = r->at.line;
 	} else if (k == SEC_RECEIVER) {
 		r->idx = d->nr++;
 		snprintf(d->rcv[r->idx].name, AS_PLANT_NAME_MAX, "%s", name);
@@ -297,9 +271,9 @@ read_qty(plant_read *r, as_quantity q, const char *unit, const char *what,
 	double v;
 
 	if (unit_parse_named(q, unit, what, value, &v, err, sizeof err) != 0)
-		return rd_fail(r, "%s", err);
+		return ini_place_fail(&r->at, "%s", err);
 	if (min_open ? !(v > min) : !(v >= min))
-		return rd_fail(r, "%s = %s is out of range; it must be %s %g %s",
+		return ini_place_fail(&r->at, "%s = %s is out of range; it must be %s %g %s",
 		               what, value, min_open ? "above" : "at least",
 		               min == 0 ? 0.0 : min, unit);
 	*si = v;
@@ -309,7 +283,7 @@ read_qty(plant_read *r, as_quantity q, const char *unit, const char *what,
 static int
 unknown_key(plant_read *r, const char *const *keys, const char *name)
 {
-	return rd_fail(r, "unknown key '%s' in [%s]; did you mean '%s'?", name,
+	return ini_place_fail(&r->at, "unknown key '%s' in [%s]; did you mean '%s'?", name,
 	               r->section, nearest(keys, count_of(keys), name));
 }
 
@@ -356,9 +330,9 @@ static int
 keep_ref(plant_read *r, ref_line *ref, const char *value)
 {
 	if (strlen(value) >= sizeof ref->text)
-		return rd_fail(r, "list too long; at most %zu characters",
+		return ini_place_fail(&r->at, "list too long; at most %zu characters",
 		               sizeof ref->text - 1);
-	ref->line = r->line;
+	ref->line = r->at.line;
 	snprintf(ref->text, sizeof ref->text, "%s", value);
 	return 1;
 }
@@ -398,7 +372,7 @@ read_choice(plant_read *r, const char *what, const char *const *words,
 			*out = i;
 			return 1;
 		}
-	return rd_fail(r, "%s = %s is not one of %s, %s; did you mean '%s'?",
+	return ini_place_fail(&r->at, "%s = %s is not one of %s, %s; did you mean '%s'?",
 	               what, value, words[0], words[1],
 	               nearest(words, count_of(words), value));
 }
@@ -412,7 +386,7 @@ read_count(plant_read *r, const char *what, const char *value, int lo,
 	long v = strtol(value, &end, 10);
 
 	if (end == value || *end != '\0' || v < lo || v > hi)
-		return rd_fail(r, "%s = %s: give a whole number from %d to %d",
+		return ini_place_fail(&r->at, "%s = %s: give a whole number from %d to %d",
 		               what, value, lo, hi);
 	*out = (int)v;
 	return 1;
@@ -448,7 +422,7 @@ pms_key(plant_read *r, const char *name, const char *value)
 		return read_count(r, "pms.attempts", value, 1, PMS_ATTEMPTS_MAX,
 		                  &m->attempts);
 	if (strcmp(name, "needed") == 0) {
-		r->needed_line = r->line;
+		r->needed_line = r->at.line;
 		return read_count(r, "pms.needed", value, 1, AS_PLANT_MAX_ENGINES,
 		                  &m->needed);
 	}
@@ -463,32 +437,32 @@ engine_key(plant_read *r, const char *name, const char *value)
 
 	if (strcmp(name, "scenario") == 0) {
 		if (!value[0] || strlen(value) >= sizeof e->scenario)
-			return rd_fail(r, "scenario needs a file name (at most %zu "
+			return ini_place_fail(&r->at, "scenario needs a file name (at most %zu "
 			               "characters)", sizeof e->scenario - 1);
 		snprintf(e->scenario, sizeof e->scenario, "%s", value);
-		r->scen_line[r->idx] = r->line;
+		r->scen_line[r->idx] = r->at.line;
 		return 1;
 	}
 	if (strcmp(name, "role") == 0) {
 		role = as_plant_role_parse(value);
 		if (role < 0)
-			return rd_fail(r, "unknown role '%s'; did you mean '%s'? (genset, "
+			return ini_place_fail(&r->at, "unknown role '%s'; did you mean '%s'? (genset, "
 			               "prop-reversible, prop-clutched, emergency)",
 			               value, nearest(role_names, AS_ROLE_COUNT, value));
 		e->role = (as_plant_role)role;
-		r->role_line[r->idx] = r->line;
+		r->role_line[r->idx] = r->at.line;
 		return 1;
 	}
 	if (strcmp(name, "draws") == 0)
 		return keep_ref(r, &r->draws[r->idx], value);
 	if (strcmp(name, "set") == 0) {
 		if (e->nsets >= AS_PLANT_MAX_SETS)
-			return rd_fail(r, "too many set lines; at most %d an engine",
+			return ini_place_fail(&r->at, "too many set lines; at most %d an engine",
 			               AS_PLANT_MAX_SETS);
 		if (strlen(value) >= sizeof e->sets[0])
-			return rd_fail(r, "set line too long; at most %zu characters",
+			return ini_place_fail(&r->at, "set line too long; at most %zu characters",
 			               sizeof e->sets[0] - 1);
-		r->set_line[r->idx][e->nsets] = r->line;
+		r->set_line[r->idx][e->nsets] = r->at.line;
 		snprintf(e->sets[e->nsets++], sizeof e->sets[0], "%s", value);
 		return 1;
 	}
@@ -504,14 +478,14 @@ faults_key(plant_read *r, const char *name, const char *value)
 	long id = strtol(name, &end, 10);
 
 	if (end == name || *end != '\0' || id < 1 || id > 1000000)
-		return rd_fail(r, "'%s' is not a fault id; a [faults] line is ID = "
+		return ini_place_fail(&r->at, "'%s' is not a fault id; a [faults] line is ID = "
 		               "the part and its fault, e.g. 1 = receiver R1 "
 		               "isolated", name);
 	if (r->nfl > 0 && id <= r->fid[r->nfl - 1])
-		return rd_fail(r, "fault %ld after fault %d; the ids rise down the "
+		return ini_place_fail(&r->at, "fault %ld after fault %d; the ids rise down the "
 		               "section", id, r->fid[r->nfl - 1]);
 	if (r->nfl == AS_PLANT_MAX_FAULTS)
-		return rd_fail(r, "too many faults; at most %d",
+		return ini_place_fail(&r->at, "too many faults; at most %d",
 		               AS_PLANT_MAX_FAULTS);
 	if (keep_ref(r, &r->fline[r->nfl], value) == 0)
 		return 0;
@@ -559,17 +533,17 @@ rd_handler(void *ud, const char *section, const char *name,
 {
 	plant_read *r = ud;
 
-	if (r->err_line)
+	if (r->at.err_line)
 		return 0;
 	if (r->head_line != r->open_head || r->kind == SEC_NONE) {
 		if (!section[0])
-			return rd_fail(r, "'%s' before any section; begin with [plant] "
+			return ini_place_fail(&r->at, "'%s' before any section; begin with [plant] "
 			               "or [engine NAME]", name);
-		int here = r->line;
-		r->line = r->head_line;
+		int here = r->at.line;
+		r->at.line = r->head_line;
 		int ok = open_section(r, section);
 		r->open_head = r->head_line;
-		r->line = here;
+		r->at.line = here;
 		if (!ok)
 			return 0;
 	}
@@ -728,26 +702,26 @@ finish(plant_read *r)
 	char who[64];
 
 	if (d->ne == 0)
-		return rd_fail_at(r, r->line, "the plant has no engine; add an "
+		return rd_fail_at(r, r->at.line, "the plant has no engine; add an "
 		                  "[engine NAME] with scenario, role and draws");
 	for (int i = 0; i < d->nr; i++)
 		for (int k = 0; k < 3; k++)
 			if (!r->given[i][k])
-				return rd_fail_at(r, r->line, "receiver %s has no %s; a "
+				return rd_fail_at(r, r->at.line, "receiver %s has no %s; a "
 				                  "receiver needs volume, pressure and "
 				                  "temperature", d->rcv[i].name, rk[k]);
 	for (int i = 0; i < d->nc; i++) {
 		for (int k = 0; k < 3; k++)
 			if (!r->cgiven[i][k])
-				return rd_fail_at(r, r->line, "compressor %s has no %s; a "
+				return rd_fail_at(r, r->at.line, "compressor %s has no %s; a "
 				                  "compressor needs rate, cut_in, cut_out "
 				                  "and charges", d->cmp[i].name, ck[k]);
 		if (!(d->cmp[i].cut_in < d->cmp[i].cut_out))
-			return rd_fail_at(r, r->line, "compressor %s: cut_in must be "
+			return rd_fail_at(r, r->at.line, "compressor %s: cut_in must be "
 			                  "below cut_out", d->cmp[i].name);
 		snprintf(who, sizeof who, "compressor %s: charges", d->cmp[i].name);
 		if (r->charges[i].line == 0)
-			return rd_fail_at(r, r->line, "compressor %s has no charges; "
+			return rd_fail_at(r, r->at.line, "compressor %s has no charges; "
 			                  "name the receivers it charges",
 			                  d->cmp[i].name);
 		if (resolve_list(r, &r->charges[i], who, &d->cmp[i].charges) != 0)
@@ -813,19 +787,19 @@ as_plant_desc_parse(const char *text, const char *path, char *err,
 		return NULL;
 	}
 	r->d = d;
-	r->pos = text;
+	r->at.pos = text;
 	unit_locale_push(&loc);
 	rc = ini_parse_stream(rd_reader, r, rd_handler, r);
-	if (rc > 0 && !r->err_line) {
-		r->err_line = rc;
-		snprintf(r->msg, sizeof r->msg, "not an INI line; use [section], "
+	if (rc > 0 && !r->at.err_line) {
+		r->at.err_line = rc;
+		snprintf(r->at.msg, sizeof r->at.msg, "not an INI line; use [section], "
 		         "key = value or a # comment");
 	}
-	if (!r->err_line)
+	if (!r->at.err_line)
 		finish(r);
 	unit_locale_pop(&loc);
-	if (r->err_line) {
-		snprintf(err, errlen, "%s:%d: %s", path, r->err_line, r->msg);
+	if (r->at.err_line) {
+		snprintf(err, errlen, "%s:%d: %s", path, r->at.err_line, r->at.msg);
 		free(r);
 		as_plant_desc_free(d);
 		return NULL;
