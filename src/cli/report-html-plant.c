@@ -321,8 +321,8 @@ rh_answers(FILE *fp, const cmd_ctx *ctx)
 	const char *hdr[] = { "answer", "value", "unit" };
 	const ses_answers *t = &ctx->ses.answers;
 
-	fputs("<section id=\"answers\">\n<h2>Answers of the studies</h2>\n"
-	      "<table class=\"answers\">\n", fp);
+	fputs("<section id=\"answers\">\n<h2>Every answer, by the name "
+	      "expect reads</h2>\n<table class=\"answers\">\n", fp);
 	html_row(fp, 1, 3, hdr);
 	for (int64_t i = 0; i < t->n && i < ANSWERS_MAX; i++) {
 		fputs("<tr><td>", fp);

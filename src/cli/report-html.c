@@ -324,14 +324,16 @@ rh_write(FILE *fp, const void *ud)
 	rh_faults(fp, ctx);
 	if (ctx->ses.plant != NULL)
 		rh_plant(fp, ctx);
-	if (rh_have_answers(ctx))
-		rh_answers(fp, ctx);
 	if (rh_started(ctx))
 		*j->nplots += rh_current(fp, ctx);
 	if (earlier > 0)
 		rh_earlier(fp, ctx, earlier);
 	*j->nplots += rh_results(fp, ctx);
 	*j->nplots += rh_studies(fp, ctx);
+	/* last: every study's section above shows its own answers; this is
+	 * the whole table by the names expect reads, for a script's author */
+	if (rh_have_answers(ctx))
+		rh_answers(fp, ctx);
 	fputs("</body>\n</html>\n", fp);
 	return ferror(fp) ? -1 : 0;
 }
