@@ -91,8 +91,9 @@ sum_quantiles(cmd_ctx *ctx, FILE *fp, const as_sweep *sw, const char *name)
 	}
 	sum_say(ctx, fp, "%-12s  q5 %.6g  q50 %.6g  q95 %.6g%s%s\n", name, q[0],
 	        q[1], q[2], *unit ? " " : "", unit);
-	sum_say(ctx, fp, "%-12s  95 %% interval: q5 %s, q50 %s, q95 %s%s\n", "",
-	        r[0], r[1], r[2], few ? " (-: too few runs for a 95 % "
+	sum_say(ctx, fp, "%-12s  95 %% interval: q5 %s, q50 %s, q95 %s%s%s%s\n",
+	        "", r[0], r[1], r[2], *unit && !few ? " " : "",
+	        !few ? unit : "", few ? " (-: too few runs for a 95 % "
 	        "interval)" : "");
 }
 
