@@ -19,7 +19,10 @@ n=3
 if command -v parallel >/dev/null 2>&1; then
 	seq $n | parallel -j 2 "\"$airstart\" -q -c '$sweep --shard {}/$n --csv shard-{}.csv' >note-{}.out"
 else
-	seq $n | xargs -P 2 -I K sh -c "\"$airstart\" -q -c '$sweep --shard K/$n --csv shard-K.csv' >note-K.out"
+	# the paths reach the shell through its environment: xargs replaces
+	# its mark wherever it stands, in a temporary folder's name too
+	export airstart sweep n
+	seq $n | xargs -P 2 -I {} sh -c '"$airstart" -q -c "$sweep --shard {}/$n --csv shard-{}.csv" >note-{}.out'
 fi || { echo "a shard failed"; cat note-*.out; exit 1; }
 for k in $(seq $n); do
 	[ -s shard-$k.csv ] && [ -s shard-$k.csv.shard ] ||
@@ -54,7 +57,8 @@ grep -q "^sweep: shard 2/3: 4 of 12 runs" stdout-2.err ||
 # a campaign sweep, two shards at once: the same summary and CSV
 camp='sweep tank.pressure=15,30 --starts 2 --campaign --max 3'
 "$airstart" -q -c "$camp --csv cwhole.csv" >cwhole.out || exit 1
-printf '1\n2\n' | xargs -P 2 -I K "$airstart" -q -c "$camp --shard K/2 --csv cshard-K.csv" \
+export airstart camp
+printf '1\n2\n' | xargs -P 2 -I {} sh -c '"$airstart" -q -c "$camp --shard {}/2 --csv cshard-{}.csv"' \
 	>/dev/null || exit 1
 "$airstart" -q -c "sweep --merge cshard-1.csv cshard-2.csv --csv cmerged.csv" \
 	>cmerged.out || exit 1
