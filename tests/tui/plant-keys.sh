@@ -46,6 +46,16 @@ tui_wait pk '^ AIRSTART G2 genset \(c26-33l9\) +onoff +RUNNING' 30 || r=fail
 tmx send-keys -t pk a
 tui_wait pk 'G2: stopped' || r=fail
 tui_wait pk '^ AIRSTART G2 genset \(c26-33l9\) +onoff +STOPPED' 10 || r=fail
+# the start's end (the engine at rest) opens the output pane with the
+# outcome; it takes the next key to close, so close it before k
+tui_wait pk 'engine pressed running at t = ' 30 || r=fail
+tmx send-keys -t pk Space
+k=0
+while tui_cap pk | grep -q 'OUTPUT (any key closes)'; do
+	k=$((k + 1))
+	[ $k -gt 100 ] && { r=fail; say "the output pane stayed open"; break; }
+	sleep 0.1
+done
 # k: G2's alarms acknowledged (none standing says so)
 tmx send-keys -t pk k
 tui_wait pk 'G2: (no alarm to acknowledge|[0-9]+ alarms? acknowledged)' || r=fail
