@@ -72,7 +72,7 @@ vg script.log "$airstart" -q -f "$top/scenarios/validation-14.9bar.air" >out 2>&
 verdict script script.log $? 0
 
 # a campaign from a small bottle: a few starts
-vg campaign.log "$airstart" -q -c 'set tank.volume 0.5 m3; campaign --max 4 --csv' >out 2>&1
+vg campaign.log "$airstart" -q -c 'set tank.volume 0.5 m3; campaign --max 4 --csv -' >out 2>&1
 verdict campaign campaign.log $? 0
 
 # a compare of two modes over a few revolutions
