@@ -313,6 +313,21 @@ rh_plant(FILE *fp, const cmd_ctx *ctx)
 	fputs("</section>\n", fp);
 }
 
+void
+rh_answer_row(FILE *fp, const ses_answer *a)
+{
+	fputs("<tr><td>", fp);
+	html_text(fp, a->name);
+	fputs("</td>", fp);
+	if (isnan(a->value))
+		fputs("<td class=\"num\">not reached</td>", fp);
+	else
+		rh_num(fp, -1, a->value);
+	fputs("<td>", fp);
+	html_text(fp, a->unit);
+	fputs("</td></tr>\n", fp);
+}
+
 /* The studies' answers as the session's table holds them, in its order
  * (the order the studies stored them). */
 void
@@ -324,17 +339,7 @@ rh_answers(FILE *fp, const cmd_ctx *ctx)
 	fputs("<section id=\"answers\">\n<h2>Every answer, by the name "
 	      "expect reads</h2>\n<table class=\"answers\">\n", fp);
 	html_row(fp, 1, 3, hdr);
-	for (int64_t i = 0; i < t->n && i < ANSWERS_MAX; i++) {
-		fputs("<tr><td>", fp);
-		html_text(fp, t->a[i].name);
-		fputs("</td>", fp);
-		if (isnan(t->a[i].value))
-			fputs("<td class=\"num\">not reached</td>", fp);
-		else
-			rh_num(fp, -1, t->a[i].value);
-		fputs("<td>", fp);
-		html_text(fp, t->a[i].unit);
-		fputs("</td></tr>\n", fp);
-	}
+	for (int64_t i = 0; i < t->n && i < ANSWERS_MAX; i++)
+		rh_answer_row(fp, &t->a[i]);
 	fputs("</table>\n</section>\n", fp);
 }

@@ -264,7 +264,7 @@ rh_campaign(FILE *fp, cmd_ctx *ctx)
 {
 	const plot_store *ps = ctx->plots;
 	double air = 0.0;
-	int ok = 0, plots;
+	int ok = 0;
 
 	for (int k = 0; k < ps->camp_n; k++) {
 		air += ps->camp_m[k].air_used_kg;
@@ -281,11 +281,7 @@ rh_campaign(FILE *fp, cmd_ctx *ctx)
 	for (int k = 0; k < ps->camp_n; k++)
 		rh_campaign_row(fp, k, &ps->camp_m[k]);
 	fputs("</table>\n", fp);
-	rh_study_answers(fp, ctx, "campaign.");
-	fputs("<h3>Plots</h3>\n", fp);
-	plots = rh_plot(fp, ctx, "plot campaign");
-	fputs("</section>\n", fp);
-	return plots;
+	return rh_study_end(fp, ctx, "campaign.", "plot campaign");
 }
 
 /* The column of name in the kept sweep, or -1. */

@@ -34,6 +34,18 @@ rh_cell(FILE *fp, double v)
 }
 
 int
+rh_study_end(FILE *fp, cmd_ctx *ctx, const char *prefix, const char *plot)
+{
+	int plots;
+
+	rh_study_answers(fp, ctx, prefix);
+	fputs("<h3>Plots</h3>\n", fp);
+	plots = rh_plot(fp, ctx, plot);
+	fputs("</section>\n", fp);
+	return plots;
+}
+
+int
 rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix)
 {
 	const ses_answers *t = &ctx->ses.answers;
@@ -50,13 +62,7 @@ rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix)
 			fputs("<h3>Answers</h3>\n<table class=\"answers\">\n", fp);
 			html_row(fp, 1, 3, hdr);
 		}
-		fputs("<tr><td>", fp);
-		html_text(fp, a->name);
-		fputs("</td>", fp);
-		rh_cell(fp, a->value);
-		fputs("<td>", fp);
-		html_text(fp, a->unit);
-		fputs("</td></tr>\n", fp);
+		rh_answer_row(fp, a);
 	}
 	if (shown > 0)
 		fputs("</table>\n", fp);
@@ -89,7 +95,6 @@ rh_size(FILE *fp, cmd_ctx *ctx)
 	const plot_store *ps = ctx->plots;
 	const char *hdr[] = { "mode", "volume (m3)", "fails at (m3)",
 	                      "campaigns", "starts simulated", "outcome" };
-	int plots;
 
 	fputs("<section id=\"size\">\n<h2>Size</h2>\n<p>", fp);
 	html_textf(fp, "The last size: the least tank.volume that gives %d "
@@ -103,11 +108,7 @@ rh_size(FILE *fp, cmd_ctx *ctx)
 		rh_size_row(fp, ps->size_mode[i], &ps->size_res[i],
 		            ps->size_starts);
 	fputs("</table>\n", fp);
-	rh_study_answers(fp, ctx, "size.");
-	fputs("<h3>Plots</h3>\n", fp);
-	plots = rh_plot(fp, ctx, "plot size");
-	fputs("</section>\n", fp);
-	return plots;
+	return rh_study_end(fp, ctx, "size.", "plot size");
 }
 
 static void
@@ -133,7 +134,7 @@ rh_sensitivity(FILE *fp, cmd_ctx *ctx)
 	char h[6][80];
 	const char *hdr[8] = { "parameter", "value", "low", "high", h[0], h[1],
 	                       h[2], "note" };
-	int plots, notes = 0;
+	int notes = 0;
 
 	snprintf(h[0], sizeof h[0], "%s at low (%s)", s->metric, s->unit);
 	snprintf(h[1], sizeof h[1], "%s at high (%s)", s->metric, s->unit);
@@ -151,11 +152,7 @@ rh_sensitivity(FILE *fp, cmd_ctx *ctx)
 	for (int i = 0; i < s->n && i < AS_SENS_MAX; i++)
 		rh_sens_row(fp, &s->row[i], notes);
 	fputs("</table>\n", fp);
-	rh_study_answers(fp, ctx, "sensitivity.");
-	fputs("<h3>Plots</h3>\n", fp);
-	plots = rh_plot(fp, ctx, "plot sensitivity");
-	fputs("</section>\n", fp);
-	return plots;
+	return rh_study_end(fp, ctx, "sensitivity.", "plot sensitivity");
 }
 
 /* The factors the members were drawn with: the library's own table. */

@@ -68,6 +68,12 @@ int rh_studies(FILE *fp, cmd_ctx *ctx);
 /* The answers under prefix ("size."), as a table in the study's own
  * section; nothing when there are none.  Returns how many. */
 int rh_study_answers(FILE *fp, const cmd_ctx *ctx, const char *prefix);
+/* One answer as a table row: name, value ("not reached" for NaN), unit. */
+void rh_answer_row(FILE *fp, const ses_answer *a);
+/* A study section's end: its answers, its plot (words as `plot' takes
+ * them), the section closed; the number of plots written. */
+int rh_study_end(FILE *fp, cmd_ctx *ctx, const char *prefix,
+                 const char *plot);
 /* How the last compare's designs differ (report-html-results.c). */
 void rh_designs(FILE *fp, const cmd_ctx *ctx);
 
