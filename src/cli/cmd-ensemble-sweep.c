@@ -20,6 +20,7 @@
 #include "cli/answers.h"
 #include "cli/cmd.h"
 #include "cli/cmd-ensemble-impl.h"
+#include "cli/cmd-sweep-sum.h"
 
 #define ENS_SW_MAX_POINTS 100   /* as the sweep's own point table */
 
@@ -206,16 +207,6 @@ ens_sw_table(cmd_ctx *ctx, FILE *fp, const as_ens_sweep *s,
 	free(v);
 }
 
-/* "v unit" or "-" */
-static void
-ens_sw_num(char *buf, size_t len, double v, const char *unit)
-{
-	if (isnan(v))
-		snprintf(buf, len, "-");
-	else
-		snprintf(buf, len, "%.4g%s%s", v, *unit ? " " : "", unit);
-}
-
 /* sweep.members and sweep.ensemble.FIGURE.pNN (_lo, _hi): each member's
  * figure over all its runs, its quantiles across the members (nearest
  * rank, as the table) and their order-statistic 95 % intervals; the same
@@ -271,7 +262,7 @@ ens_sw_answers(cmd_ctx *ctx, FILE *fp, const ens_sw_csv *c, int n,
 				mlo = lo;
 				mhi = hi;
 			}
-			ens_sw_num(num[q], sizeof num[q], x, unit[k]);
+			swp_num_text(num[q], sizeof num[q], x, unit[k]);
 			snprintf(name, sizeof name, "sweep.ensemble.%s.%s", fig[k],
 			         tag[q]);
 			answers_set(&ctx->ses.answers, name, x, unit[k]);

@@ -123,14 +123,13 @@ sum_pooled(cmd_ctx *ctx, FILE *fp, const as_sweep *sw, int campaign,
 	        s.starts);
 }
 
-/* A median or "-" when nothing was measured. */
-static void
-sum_median(char *buf, size_t len, double q50, const char *unit)
+void
+swp_num_text(char *buf, size_t len, double v, const char *unit)
 {
-	if (isnan(q50))
+	if (isnan(v))
 		snprintf(buf, len, "-");
 	else
-		snprintf(buf, len, "%.4g%s%s", q50, *unit ? " " : "", unit);
+		snprintf(buf, len, "%.4g%s%s", v, *unit ? " " : "", unit);
 }
 
 /* What a sweep is for is comparing its points: a line per mode and grid
@@ -160,9 +159,9 @@ sum_points(cmd_ctx *ctx, FILE *fp, const as_sweep *sw, int campaign)
 		as_sweep_summarize_point(sw, g, &s);
 		as_wilson(s.ok, s.starts, AS_Z95, &lo, &hi);
 		snprintf(ci, sizeof ci, "%.1f .. %.1f %%", 100.0 * lo, 100.0 * hi);
-		sum_median(air, sizeof air, s.air_kg[1], "kg");
-		sum_median(tfo, sizeof tfo, s.t_fuel_on_s[1], "s");
-		sum_median(sok, sizeof sok, s.starts_ok[1], "");
+		swp_num_text(air, sizeof air, s.air_kg[1], "kg");
+		swp_num_text(tfo, sizeof tfo, s.t_fuel_on_s[1], "s");
+		swp_num_text(sok, sizeof sok, s.starts_ok[1], "");
 		sum_say(ctx, fp, "%-*s  %6d  %5.1f %%  %15s  %15s  %15s", w, label,
 		        s.starts, 100.0 * s.success_rate, ci, air, tfo);
 		if (campaign)

@@ -21,5 +21,7 @@ void swp_sum_answers(cmd_ctx *ctx, const as_sweep *sw);
 /* The summary table to path ("-": the command output).  CMD_OK or
  * CMD_ERROR (said). */
 int swp_sum_csv(cmd_ctx *ctx, const as_sweep *sw, const char *path);
+/* "v unit" to 4 digits, or "-" when v was not measured (NaN). */
+void swp_num_text(char *buf, size_t len, double v, const char *unit);
 
 #endif
