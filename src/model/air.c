@@ -226,10 +226,10 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	/* F(P2) = P2^2 - P1^2 + L(mdot(P2)) rises with P2; at P1 it is the
 	 * loss, >= 0, and at atmosphere (no flow) P_atm^2 - P1^2 < 0: the
 	 * root is bracketed in [a, b] before anything is evaluated.  The
-	 * first iterate is P1. */
+	 * first iterate is the guess, when inside, else P1. */
 	a = patm;
 	b = p1;
-	x = p1;
+	x = in->p2_guess > patm && in->p2_guess < p1 ? in->p2_guess : p1;
 	p3 = supply(p, in, x, &dp3);
 	piece_for(cat, &cell, in->engaged, p3, &pc);
 	for (it = 1; it <= 100; it++) {

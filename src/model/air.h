@@ -48,6 +48,12 @@ typedef struct air_in {
 	int engaged;        /* starter pinion engaged: torque reaches the
 	                       shaft; out, the starter runs at its own free
 	                       speed (cat_free_speed) and draws air there */
+	double p2_guess;    /* Pa abs: the first iterate of P2 when it lies
+	                       inside (p_atm, p_tank); else (0: none) P1.
+	                       The root is the same to the solve's tolerance
+	                       from any guess: a guess near it saves the
+	                       first evaluations (the last solve's P2 is one:
+	                       the integrator's stages lie close together) */
 } air_in;
 
 typedef struct air_out {
@@ -68,7 +74,8 @@ typedef struct air_out {
  * a step's end accepted unevaluated where its estimated error is ten
  * times under that.  One logarithm a solve (Haaland's; the rest from it
  * by series).  The state returned is the piece's at P2.  A pure function
- * of its arguments.  k from air_consts_init(p).  Returns the residual
+ * of its arguments; in->p2_guess moves the result within the tolerance
+ * only.  k from air_consts_init(p).  Returns the residual
  * evaluations used, 0 for a shut valve or an empty bottle. */
 int air_solve(const as_params *p, const as_catalogue *cat,
               const air_consts *k, const air_in *in, air_out *out);

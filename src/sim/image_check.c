@@ -27,6 +27,8 @@
  * turns a shaft a hundred times faster than an engine runs */
 #define CK_PHI_MAX 1e12
 #define CK_OMEGA_MAX 1e5
+/* Pa: a thousand bar, past any receiver's rating */
+#define CK_P_MAX 1e8
 
 typedef struct ck {
 	char *err;
@@ -285,6 +287,7 @@ ck_state(ck *c, const as_sim *s)
 	    ck_range(c, "next step (s)", s->h, 1e-300, CK_H_MAX) ||
 	    ck_int(c, "steps", s->steps, 0, LONG_MAX) ||
 	    ck_int(c, "rejected steps", s->rejects, 0, LONG_MAX) ||
+	    ck_range(c, "last pipe pressure (Pa)", s->p2_last, 0.0, CK_P_MAX) ||
 	    ck_flag(c, "stuck", s->stuck) ||
 	    (s->dir != 1 && s->dir != -1 &&
 	     ck_bad(c, "direction is %d (allowed -1 or 1)", s->dir)) ||
@@ -676,7 +679,7 @@ img_check_scenario(const as_scenario *sc, char *err, size_t errlen)
 #define MB(f) { #f, offsetof(as_sim, f), sizeof(((as_sim *)0)->f) }
 static const img_member sim_members[] = {
 	MB(model), MB(p), MB(scenario), MB(ny), MB(t), MB(y), MB(f),
-	MB(atol), MB(h), MB(steps), MB(rejects), MB(stuck), MB(dir),
+	MB(atol), MB(h), MB(steps), MB(rejects), MB(p2_last), MB(stuck), MB(dir),
 	MB(cyl), MB(misfire), MB(valve), MB(seq), MB(gov), MB(ctl),
 	MB(gas), MB(phi0), MB(phi_purge), MB(phi_gas), MB(omega_success),
 	MB(p_break), MB(strobe_w), MB(al), MB(n_crank), MB(crank),

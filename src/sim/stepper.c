@@ -175,6 +175,23 @@ step_peak_rpm(const as_sim *s, const rk_poly *poly, double crest)
 	return fmax(end, fabs(rk_poly_at(poly, Y_OMEGA, crest)) * RPM);
 }
 
+/* The start's air and bottle figures run until the release valve has
+ * shut after the outcome: a leak or a refill later is not the start's.
+ * Latched at the end of the step in which it shuts, whether the valve's
+ * own time event or the outcome's shut it (the events fire after the
+ * figures are taken, so it is asked again then: the figures are the
+ * ones just taken, of this state).  1 when it latched now. */
+static int
+air_final_latch(as_sim *s)
+{
+	if (s->air_final || !s->seq.ended || actuator_busy(&s->valve, s->t) ||
+	    !(actuator_value(&s->valve, s->t) <= 0.0))
+		return 0;
+	s->air_final = 1;
+	sim_refresh(s);   /* the receiver exchanges heat again (rhs.c) */
+	return 1;
+}
+
 static void
 update_metrics(as_sim *s, double rpm)
 {
@@ -194,14 +211,9 @@ update_metrics(as_sim *s, double rpm)
 		m->max_purge_rpm = rpm;
 		m->overshoot_rpm = rpm > ref ? rpm - ref : 0.0;
 	}
-	/* the start's air and bottle figures run until the release valve has
-	 * shut after the outcome: a leak or a refill later is not the start's */
-	if (s->seq.ended && !actuator_busy(&s->valve, s->t) &&
-	    actuator_value(&s->valve, s->t) <= 0.0 && !s->air_final) {
-		s->air_final = 1;
-		sim_refresh(s);   /* the receiver exchanges heat again (rhs.c) */
-	} else if (s->air_final)
+	if (s->air_final)
 		return;
+	air_final_latch(s);   /* the figures are still this state's */
 	m->air_used_kg = s->y[Y_AIR];
 	m->air_used_m3 = s->y[Y_AIR] / s->p.density_atm;
 	/* bottle_end_bar and the drop, per receiver with two */
@@ -519,6 +531,7 @@ advance_once(as_sim *s, goal *g)
 		fire_time_events(s, g);
 	settle_faults(s, g);
 	blow_check(s);
+	air_final_latch(s);
 	sim_dispatch(s);
 	if (s->att.cp.fn != NULL && s->t >= s->att.cp.next) {
 		s->att.cp.next = cp_next_mark(s->t, s->att.cp.dt);

@@ -202,7 +202,7 @@ static void
 test_air_loop(void **state)
 {
 	as_catalogue c;
-	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1 };
+	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1, 0.0 };
 	air_out out;
 	air_consts k;
 
@@ -248,7 +248,7 @@ test_air_loop_state_consistent(void **state)
 		for (double w = 0.5; w < 30.0; w += 3.7)
 			for (double v = 0.1; v <= 1.0; v += 0.3) {
 				air_in in = { bar * 1e5 + P.p_atm_abs, 300.0, v,
-				              INFINITY, w, 1 };
+				              INFINITY, w, 1, 0.0 };
 				air_out o;
 
 				air_solve(&P, &c, &k, &in, &o);
@@ -358,6 +358,7 @@ test_air_loop_against_bisection(void **state)
 	as_catalogue cats[2];
 	unsigned long seed = 12345;
 	int laminar = 0, held = 0, faded = 0, free_runs = 0;
+	long evals = 0, evals_near = 0;
 
 	(void)state;
 	fill_linear_catalogue(&cats[0]);
@@ -380,9 +381,28 @@ test_air_loop_against_bisection(void **state)
 		in.setpoint_g = n % 4 == 0 ? uniform(&seed, 1e5, 25e5) : INFINITY;
 		in.omega = uniform(&seed, -1.0, 30.0);
 		in.engaged = n % 5 != 0;
-		air_solve(&P, c, &k, &in, &o);
+		in.p2_guess = 0.0;
+		evals += air_solve(&P, c, &k, &in, &o);
 		root = bisected_root(c, &in);
 		assert_near(o.p_pipe, root, 1e-10 * in.p_tank);
+		/* from any first iterate the same root: inside the bracket,
+		 * at either end, outside it, not a number */
+		for (int g = 0; g < 4; g++) {
+			const double guess[4] = {
+				uniform(&seed, P.p_atm_abs, in.p_tank),
+				root * (1.0 + uniform(&seed, -1e-5, 1e-5)),
+				g % 2 ? in.p_tank : -1.0, NAN };
+			air_out og;
+
+			in.p2_guess = guess[(n + g) % 4];
+			if ((n + g) % 4 == 1)
+				evals_near += air_solve(&P, c, &k, &in, &og);
+			else
+				air_solve(&P, c, &k, &in, &og);
+			assert_near(og.p_pipe, root, 1e-10 * in.p_tank);
+			assert_near(og.mdot, o.mdot, 1e-8 * (1.0 + o.mdot));
+		}
+		in.p2_guess = 0.0;
 		assert_true(o.p_starter_g >= 0.0);
 		if (in.engaged) {
 			cat_eval(c, in.omega, o.p_starter_g, &t, &m);
@@ -400,6 +420,11 @@ test_air_loop_against_bisection(void **state)
 	}
 	/* the draw reached every regime */
 	assert_true(laminar > 50 && held > 50 && faded > 50 && free_runs > 500);
+	/* a guess within 1e-5 of the root (the last stage's lies about as
+	 * close) takes one evaluation, to within a per cent of the solves;
+	 * from P1 these take 1.44 a solve */
+	assert_true(evals_near <= 6000 + 6000 / 100 &&
+	            evals >= evals_near + 6000 / 5);
 }
 
 /* Edge cases one by one, each against its own number. */
@@ -408,7 +433,7 @@ test_air_loop_edges(void **state)
 {
 	as_catalogue c;
 	air_consts k;
-	air_in in = { 20e5 + 101325, 300.0, 1.0, INFINITY, 5.0, 1 };
+	air_in in = { 20e5 + 101325, 300.0, 1.0, INFINITY, 5.0, 1, 0.0 };
 	air_out o, o2;
 	double t, m, dm;
 
