@@ -96,8 +96,9 @@ typedef struct loss_at {
 	int laminar;
 } loss_at;
 
-/* ln q by the library once a solve, and near that q (within 4 %) from
- * it: ln q = ln q0 + 2 atanh z, z = (q - q0) / (q + q0), |z| < 0.0205,
+/* ln q by the library at an anchor q0, and near it (within 4 %) from
+ * it (the anchor carried from solve to solve in air_hint, moved when q
+ * leaves it): ln q = ln q0 + 2 atanh z, z = (q - q0) / (q + q0), |z| < 0.0205,
  * by its series to z^7; the first term left out, 2 z^9 / 9, is under
  * 1.5e-16, below the library's own rounding of ln q (|ln q| > 1). */
 typedef struct log_near {
@@ -204,21 +205,23 @@ state_at(const cat_piece *pc, double p2, double p3, air_out *o)
 }
 
 int
-air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
-          const air_in *in, air_out *out)
+air_solve_from(const as_params *p, const as_catalogue *cat,
+               const air_consts *k, const air_in *in, air_hint *h,
+               air_out *out)
 {
 	double p1 = in->p_tank, patm = p->p_atm_abs, tol = 1e-10 * p1;
 	double kt = k->loss_per_rt * in->t_tank, a, b, x, dp3, p3;
 	int it;
 	cat_cell cell = { 0, 0.0 };
 	cat_piece pc;
-	log_near lb = { 0.0, 0.0, 0 };
+	log_near lb = { h->q0, h->ln_q0, h->q0 > 0.0 };
 
 	if (in->valve <= 0.0 || p1 <= patm) {
 		out->p_pipe = p1;
 		out->p_starter_g = supply(p, in, p1, &dp3);
 		out->mdot = 0.0;
 		out->torque = 0.0;
+		h->p2 = p1;
 		return 0;
 	}
 	if (in->engaged)
@@ -226,10 +229,11 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	/* F(P2) = P2^2 - P1^2 + L(mdot(P2)) rises with P2; at P1 it is the
 	 * loss, >= 0, and at atmosphere (no flow) P_atm^2 - P1^2 < 0: the
 	 * root is bracketed in [a, b] before anything is evaluated.  The
-	 * first iterate is the guess, when inside, else P1. */
+	 * first iterate is where the last solve ended, when inside, else
+	 * P1. */
 	a = patm;
 	b = p1;
-	x = in->p2_guess > patm && in->p2_guess < p1 ? in->p2_guess : p1;
+	x = h->p2 > patm && h->p2 < p1 ? h->p2 : p1;
 	p3 = supply(p, in, x, &dp3);
 	piece_for(cat, &cell, in->engaged, p3, &pc);
 	for (it = 1; it <= 100; it++) {
@@ -336,7 +340,21 @@ air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
 	if (!(p3 >= pc.lo && p3 <= pc.hi))
 		piece_for(cat, &cell, in->engaged, p3, &pc);
 	state_at(&pc, x, p3, out);
+	h->p2 = x;
+	if (lb.have) {
+		h->q0 = lb.q0;
+		h->ln_q0 = lb.ln_q0;
+	}
 	return it;
+}
+
+int
+air_solve(const as_params *p, const as_catalogue *cat, const air_consts *k,
+          const air_in *in, air_out *out)
+{
+	air_hint none = { 0.0, 0.0, 0.0 };
+
+	return air_solve_from(p, cat, k, in, &none, out);
 }
 
 double

@@ -48,12 +48,6 @@ typedef struct air_in {
 	int engaged;        /* starter pinion engaged: torque reaches the
 	                       shaft; out, the starter runs at its own free
 	                       speed (cat_free_speed) and draws air there */
-	double p2_guess;    /* Pa abs: the first iterate of P2 when it lies
-	                       inside (p_atm, p_tank); else (0: none) P1.
-	                       The root is the same to the solve's tolerance
-	                       from any guess: a guess near it saves the
-	                       first evaluations (the last solve's P2 is one:
-	                       the integrator's stages lie close together) */
 } air_in;
 
 typedef struct air_out {
@@ -74,11 +68,29 @@ typedef struct air_out {
  * a step's end accepted unevaluated where its estimated error is ten
  * times under that.  One logarithm a solve (Haaland's; the rest from it
  * by series).  The state returned is the piece's at P2.  A pure function
- * of its arguments; in->p2_guess moves the result within the tolerance
- * only.  k from air_consts_init(p).  Returns the residual
+ * of its arguments.  k from air_consts_init(p).  Returns the residual
  * evaluations used, 0 for a shut valve or an empty bottle. */
 int air_solve(const as_params *p, const as_catalogue *cat,
               const air_consts *k, const air_in *in, air_out *out);
+
+/* Where the last solve ended, for the next to start from: its P2 (Pa
+ * abs) and the logarithm its loss was anchored on (q0 and ln q0; see
+ * air.c).  All 0: nothing known.  The stages of an integrator's step,
+ * and the next step's, lie within about 1e-5 of each other in P2, and
+ * from there one evaluation finds the root where P1 takes two. */
+typedef struct air_hint {
+	double p2, q0, ln_q0;
+} air_hint;
+
+/* air_solve from h's starting point (used when P2 lies inside (p_atm,
+ * p_tank), and q0 as the logarithm's anchor when q0 > 0), and h set to
+ * where this one ended.  The root is air_solve's to its tolerance from
+ * any hint, a damaged one included; the bits may differ from
+ * air_solve's within it, so a caller that must repeat itself to the bit
+ * carries h with its state. */
+int air_solve_from(const as_params *p, const as_catalogue *cat,
+                   const air_consts *k, const air_in *in, air_hint *h,
+                   air_out *out);
 
 /* Bottle: pressure from mass and temperature, Eq. 4.1, Pa abs. */
 double tank_pressure(const as_params *p, double mass, double temp);

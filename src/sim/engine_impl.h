@@ -175,12 +175,12 @@ struct as_sim {
 	double atol[RK_MAX_DIM];
 	double h;            /* next step size to try, s */
 	long steps, rejects;
-	double p2_last;      /* Pa abs: P2 as the right-hand side's last air
-	                        solve found it, the next one's first iterate
-	                        (0: none).  State of the solver, like h: it
-	                        moves results within air_solve's tolerance
-	                        only, and is carried (copies, images) so that
-	                        a copy steps as its original to the bit */
+	air_hint air_last;   /* where the right-hand side's last air solve
+	                        ended, the next one's start (air.h).  State
+	                        of the solver, like h: it moves results
+	                        within air_solve's tolerance only, and is
+	                        carried (copies, images) so that a copy steps
+	                        as its original to the bit */
 
 	/* discrete state */
 	int stuck;           /* at rest, held by stiction */

@@ -275,6 +275,21 @@ ck_actuator(ck *c, const char *what, const actuator *a)
 	return 0;
 }
 
+/* Where the last air solve ended (air.h): any P2 only moves where the
+ * next begins, but a logarithm that is not its anchor's would move the
+ * root itself, so it must be the library's, to the bit. */
+static int
+ck_air_hint(ck *c, const air_hint *h)
+{
+	if (ck_range(c, "last pipe pressure (Pa)", h->p2, 0.0, CK_P_MAX) ||
+	    ck_range(c, "friction term's anchor", h->q0, 0.0, 1e300))
+		return -1;
+	if (h->q0 > 0.0 ? h->ln_q0 == log(h->q0) : h->ln_q0 == 0.0)
+		return 0;
+	return ck_bad(c, "friction term's logarithm is %.17g, its anchor's "
+	              "is %.17g", h->ln_q0, h->q0 > 0.0 ? log(h->q0) : 0.0);
+}
+
 /* The continuous state and the integrator. */
 static int
 ck_state(ck *c, const as_sim *s)
@@ -287,7 +302,7 @@ ck_state(ck *c, const as_sim *s)
 	    ck_range(c, "next step (s)", s->h, 1e-300, CK_H_MAX) ||
 	    ck_int(c, "steps", s->steps, 0, LONG_MAX) ||
 	    ck_int(c, "rejected steps", s->rejects, 0, LONG_MAX) ||
-	    ck_range(c, "last pipe pressure (Pa)", s->p2_last, 0.0, CK_P_MAX) ||
+	    ck_air_hint(c, &s->air_last) ||
 	    ck_flag(c, "stuck", s->stuck) ||
 	    (s->dir != 1 && s->dir != -1 &&
 	     ck_bad(c, "direction is %d (allowed -1 or 1)", s->dir)) ||
@@ -679,7 +694,7 @@ img_check_scenario(const as_scenario *sc, char *err, size_t errlen)
 #define MB(f) { #f, offsetof(as_sim, f), sizeof(((as_sim *)0)->f) }
 static const img_member sim_members[] = {
 	MB(model), MB(p), MB(scenario), MB(ny), MB(t), MB(y), MB(f),
-	MB(atol), MB(h), MB(steps), MB(rejects), MB(p2_last), MB(stuck), MB(dir),
+	MB(atol), MB(h), MB(steps), MB(rejects), MB(air_last), MB(stuck), MB(dir),
 	MB(cyl), MB(misfire), MB(valve), MB(seq), MB(gov), MB(ctl),
 	MB(gas), MB(phi0), MB(phi_purge), MB(phi_gas), MB(omega_success),
 	MB(p_break), MB(strobe_w), MB(al), MB(n_crank), MB(crank),

@@ -248,7 +248,6 @@ check_chain(const as_sim *s, double p1, char *err, size_t errlen)
 	in.setpoint_g = ctl_setpoint(s, s->t);
 	in.omega = s->y[Y_OMEGA];
 	in.engaged = s->seq.engaged;
-	in.p2_guess = 0.0;   /* from nothing: a check of the rhs's solves */
 	air_solve(&s->p, &s->model->cat, &s->model->air_k, &in, &o);
 	p3 = o.p_starter_g + s->p.p_atm_abs;
 	if (!(o.p_pipe > 0.0) || !(o.p_starter_g >= 0.0)) {

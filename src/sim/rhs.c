@@ -29,7 +29,6 @@ sim_observe(const as_sim *s, double t, const double *y, sim_obs *o)
 	in.setpoint_g = setpoint_of(s, t);
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
-	in.p2_guess = 0.0;   /* from nothing: an observation changes no state */
 	air_solve(p, &s->model->cat, &s->model->air_k, &in, &o->air);
 	o->air.torque *= s->faults.starter_scale;  /* starter-wear fault */
 	piston_eval(&s->model->em, y[Y_PHI], omega, s->cyl, y + Y_E0, NULL,
@@ -88,11 +87,9 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	in.omega = omega;
 	in.engaged = s->seq.engaged;
 	/* from where the last solve ended: a step's stages, and its next
-	 * step's, lie close together, and a guess near the root saves about
-	 * half the solve (air.h) */
-	in.p2_guess = s->p2_last;
-	air_solve(p, &s->model->cat, &s->model->air_k, &in, &air);
-	s->p2_last = air.p_pipe;
+	 * step's, lie close together (air.h) */
+	air_solve_from(p, &s->model->cat, &s->model->air_k, &in, &s->air_last,
+	               &air);
 	air.torque *= s->faults.starter_scale;  /* starter-wear fault */
 	piston_eval(&s->model->em, y[Y_PHI], omega, s->cyl, y + Y_E0, f + Y_E0,
 	            &tq_p, &inertia);

@@ -202,7 +202,7 @@ static void
 test_air_loop(void **state)
 {
 	as_catalogue c;
-	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1, 0.0 };
+	air_in in = { 20e5 + 101325, 318, 1.0, INFINITY, 5.0, 1 };
 	air_out out;
 	air_consts k;
 
@@ -248,7 +248,7 @@ test_air_loop_state_consistent(void **state)
 		for (double w = 0.5; w < 30.0; w += 3.7)
 			for (double v = 0.1; v <= 1.0; v += 0.3) {
 				air_in in = { bar * 1e5 + P.p_atm_abs, 300.0, v,
-				              INFINITY, w, 1, 0.0 };
+				              INFINITY, w, 1 };
 				air_out o;
 
 				air_solve(&P, &c, &k, &in, &o);
@@ -359,6 +359,7 @@ test_air_loop_against_bisection(void **state)
 	unsigned long seed = 12345;
 	int laminar = 0, held = 0, faded = 0, free_runs = 0;
 	long evals = 0, evals_near = 0;
+	air_hint last = { 0.0, 0.0, 0.0 };
 
 	(void)state;
 	fill_linear_catalogue(&cats[0]);
@@ -381,28 +382,34 @@ test_air_loop_against_bisection(void **state)
 		in.setpoint_g = n % 4 == 0 ? uniform(&seed, 1e5, 25e5) : INFINITY;
 		in.omega = uniform(&seed, -1.0, 30.0);
 		in.engaged = n % 5 != 0;
-		in.p2_guess = 0.0;
 		evals += air_solve(&P, c, &k, &in, &o);
 		root = bisected_root(c, &in);
 		assert_near(o.p_pipe, root, 1e-10 * in.p_tank);
-		/* from any first iterate the same root: inside the bracket,
-		 * at either end, outside it, not a number */
+		/* from any hint the same root: P2 inside the bracket, at
+		 * either end, outside it, not a number; the logarithm's
+		 * anchor where the last solve left it or none */
 		for (int g = 0; g < 4; g++) {
 			const double guess[4] = {
 				uniform(&seed, P.p_atm_abs, in.p_tank),
 				root * (1.0 + uniform(&seed, -1e-5, 1e-5)),
 				g % 2 ? in.p_tank : -1.0, NAN };
+			air_hint h = last;
 			air_out og;
+			int e;
 
-			in.p2_guess = guess[(n + g) % 4];
-			if ((n + g) % 4 == 1)
-				evals_near += air_solve(&P, c, &k, &in, &og);
-			else
-				air_solve(&P, c, &k, &in, &og);
+			h.p2 = guess[(n + g) % 4];
+			if (g == 3)
+				h.q0 = h.ln_q0 = 0.0;
+			e = air_solve_from(&P, c, &k, &in, &h, &og);
 			assert_near(og.p_pipe, root, 1e-10 * in.p_tank);
 			assert_near(og.mdot, o.mdot, 1e-8 * (1.0 + o.mdot));
+			assert_true(h.p2 == og.p_pipe || h.p2 == in.p_tank);
+			assert_true(h.q0 == 0.0 || h.ln_q0 == log(h.q0));
+			if ((n + g) % 4 == 1)
+				evals_near += e;
+			if (g == 0)
+				last = h;
 		}
-		in.p2_guess = 0.0;
 		assert_true(o.p_starter_g >= 0.0);
 		if (in.engaged) {
 			cat_eval(c, in.omega, o.p_starter_g, &t, &m);
@@ -433,7 +440,7 @@ test_air_loop_edges(void **state)
 {
 	as_catalogue c;
 	air_consts k;
-	air_in in = { 20e5 + 101325, 300.0, 1.0, INFINITY, 5.0, 1, 0.0 };
+	air_in in = { 20e5 + 101325, 300.0, 1.0, INFINITY, 5.0, 1 };
 	air_out o, o2;
 	double t, m, dm;
 

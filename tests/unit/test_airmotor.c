@@ -292,7 +292,6 @@ test_air_solve_disengaged(void **state)
 	params_defaults(&p);
 	hand_table(&c);
 	air_consts_init(&k, &p);
-	in.p2_guess = 0.0;
 	in.p_tank = 1.5e5 + p.p_atm_abs + 0.3e5;
 	in.t_tank = 300.0;
 	in.valve = 0.5;
