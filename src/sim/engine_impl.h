@@ -147,6 +147,19 @@ typedef struct sim_obs {
 /* The air books of invariants.c: the account since its opening (the
  * first step of a run), kept to check that the receivers lose what the
  * starter draws plus the leaks, less the compressor's air. */
+/* The last accepted step's dense output of three components: the time
+ * since its start (a step in crank angle; slot 0), the bottle's air
+ * (slot 1) and the starter's (slot 2).  A plant reads the engine at its
+ * synchronisation times from it (sim_probe), inside the step that
+ * crossed them, instead of cutting the step there (plant.c).  Not valid
+ * before a first step or after the state was set from outside (the
+ * plant's boundary). */
+typedef struct step_keep {
+	int valid, in_angle;
+	double t0, h;              /* s: the step's start and the time it took */
+	rk_poly poly;              /* slots 0..2 used */
+} step_keep;
+
 typedef struct sim_books {
 	double t0;           /* s: the account opened */
 	double recv0, air0;  /* kg: receivers' air and Y_AIR then */
@@ -175,6 +188,11 @@ struct as_sim {
 	double atol[RK_MAX_DIM];
 	double h;            /* next step size to try, s */
 	long steps, rejects;
+	step_keep kept;      /* the last step's dense output, in part */
+	double ext_rate;     /* kg/s into the bottle from outside the
+	                        engine: in a plant the others' (the other
+	                        engines' draws, the compressors'), as the
+	                        plant last measured them (plant.c); 0 alone */
 	air_hint air_last;   /* where the right-hand side's last air solve
 	                        ended, the next one's start (air.h).  State
 	                        of the solver, like h: it moves results
@@ -280,6 +298,18 @@ double bottle_mass_at(const as_params *p, double pg, double temp,
  * calls it first). */
 int sim_invariants(as_sim *s, long step_in_run, char *err, size_t errlen);
 void sim_books_refresh(as_sim *s);
+
+/* step_span.c: the bottle's air and the starter's (kg: Y_MASS, Y_AIR)
+ * at time t (s, the engine's clock) inside its last step or at its
+ * clock: 0, or -1 when t lies outside them. */
+int sim_probe(const as_sim *s, double t, double *mass, double *air);
+
+/* stepper.c: run on until the clock reads t_stop or later, landing on
+ * nothing before t_land (>= t_stop) that the run itself asks: a run by
+ * time that ends at the first step's end past t_stop instead of cutting
+ * a step there (as_sim_run's AS_RUN_TIME with t_land = t_stop). */
+as_status sim_run_past(as_sim *s, double t_stop, double t_land, char *err,
+                       size_t errlen);
 
 /* rhs.c */
 int sim_rhs(void *ctx, double t, const double *y, double *f);

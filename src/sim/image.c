@@ -42,7 +42,8 @@ typedef struct img_seg {
 static const size_t img_members[] = {
 	sizeof(as_sim), M(as_sim, model), M(as_sim, p), M(as_sim, scenario),
 	M(as_sim, ny), M(as_sim, t), M(as_sim, y), M(as_sim, f),
-	M(as_sim, atol), M(as_sim, h), M(as_sim, steps), M(as_sim, air_last),
+	M(as_sim, atol), M(as_sim, h), M(as_sim, steps), M(as_sim, kept),
+	M(as_sim, ext_rate), M(as_sim, air_last),
 	M(as_sim, stuck),
 	M(as_sim, cyl), M(as_sim, misfire), M(as_sim, valve), M(as_sim, seq),
 	M(as_sim, gov), M(as_sim, ctl), M(as_sim, gas), M(as_sim, phi0),

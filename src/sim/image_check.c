@@ -275,6 +275,30 @@ ck_actuator(ck *c, const char *what, const actuator *a)
 	return 0;
 }
 
+/* The last step's dense output a plant reads (step_keep): finite, and
+ * three components. */
+static int
+ck_kept(ck *c, const step_keep *k)
+{
+	const rk_poly *p = &k->poly;
+
+	if (ck_flag(c, "last step kept", k->valid) ||
+	    ck_flag(c, "last step in crank angle", k->in_angle) ||
+	    ck_range(c, "last step's start (s)", k->t0, -1.0, CK_T_MAX) ||
+	    ck_range(c, "last step's length (s)", k->h, 0.0, CK_T_MAX) ||
+	    (k->valid && k->poly.n != 3 &&
+	     ck_bad(c, "last step keeps %d components (allowed 3)", p->n)))
+		return -1;
+	for (int j = 0; j < 3; j++)
+		if (ck_fin(c, "last step's dense output", p->y0[j]) ||
+		    ck_fin(c, "last step's dense output", p->r2[j]) ||
+		    ck_fin(c, "last step's dense output", p->r3[j]) ||
+		    ck_fin(c, "last step's dense output", p->r4[j]) ||
+		    ck_fin(c, "last step's dense output", p->r5[j]))
+			return -1;
+	return 0;
+}
+
 /* Where the last air solve ended (air.h): any P2 only moves where the
  * next begins, but a logarithm that is not its anchor's would move the
  * root itself, so it must be the library's, to the bit. */
@@ -302,7 +326,9 @@ ck_state(ck *c, const as_sim *s)
 	    ck_range(c, "next step (s)", s->h, 1e-300, CK_H_MAX) ||
 	    ck_int(c, "steps", s->steps, 0, LONG_MAX) ||
 	    ck_int(c, "rejected steps", s->rejects, 0, LONG_MAX) ||
-	    ck_air_hint(c, &s->air_last) ||
+	    ck_kept(c, &s->kept) || ck_air_hint(c, &s->air_last) ||
+	    ck_range(c, "the plant's flow into the bottle (kg/s)", s->ext_rate,
+	             -1e6, 1e6) ||
 	    ck_flag(c, "stuck", s->stuck) ||
 	    (s->dir != 1 && s->dir != -1 &&
 	     ck_bad(c, "direction is %d (allowed -1 or 1)", s->dir)) ||
@@ -694,7 +720,7 @@ img_check_scenario(const as_scenario *sc, char *err, size_t errlen)
 #define MB(f) { #f, offsetof(as_sim, f), sizeof(((as_sim *)0)->f) }
 static const img_member sim_members[] = {
 	MB(model), MB(p), MB(scenario), MB(ny), MB(t), MB(y), MB(f),
-	MB(atol), MB(h), MB(steps), MB(rejects), MB(air_last), MB(stuck), MB(dir),
+	MB(atol), MB(h), MB(steps), MB(rejects), MB(kept), MB(ext_rate), MB(air_last), MB(stuck), MB(dir),
 	MB(cyl), MB(misfire), MB(valve), MB(seq), MB(gov), MB(ctl),
 	MB(gas), MB(phi0), MB(phi_purge), MB(phi_gas), MB(omega_success),
 	MB(p_break), MB(strobe_w), MB(al), MB(n_crank), MB(crank),

@@ -185,13 +185,15 @@ check_rates(const as_sim *s, double p1, double *gross, char *err,
 	} else {
 		q = airplant_inflow(s);
 	}
-	scale = fabs(s->f[Y_AIR]) + leak + q;
-	*gross = leak + q;
+	q += s->ext_rate;   /* a plant's others, through the manifold */
+	scale = fabs(s->f[Y_AIR]) + leak + fabs(q);
+	*gross = leak + fabs(q);
 	if (fabs(g - (q - leak)) <= RATE_REL * scale + 1e-300)
 		return 0;
 	snprintf(what, sizeof what, "the air rates do not balance: the "
 	         "receivers change by %.9g kg/s, the starter draws %.9g kg/s, "
-	         "the leaks take %.9g kg/s and the compressor gives %.9g kg/s",
+	         "the leaks take %.9g kg/s and the compressor (and a plant's "
+	         "others) give %.9g kg/s",
 	         s->f[Y_MASS] + (s->yb != 0 ? s->f[s->yb] : 0.0), s->f[Y_AIR],
 	         leak, q);
 	return broken(s, err, errlen, what);

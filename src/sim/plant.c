@@ -146,7 +146,7 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 	if (p->coupled) {
 		/* the button reads the receivers as they stand */
 		group_of(p, i, &m, &temp, &v);
-		plant_seam_boundary(p->sim[i], m, temp, v);
+		plant_seam_boundary(p->sim[i], m, temp, v, 0.0);
 	}
 	if (as_sim_can_start(p->sim[i], why, sizeof why) != 0) {
 		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
@@ -167,7 +167,7 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 			return -1;
 		}
 		if (p->coupled)
-			plant_seam_boundary(s, m, temp, v);
+			plant_seam_boundary(s, m, temp, v, 0.0);
 		as_sim_free(p->sim[i]);
 		p->sim[i] = s;
 		p->t0[i] = p->t;
@@ -176,7 +176,15 @@ as_plant_start(as_plant *p, int i, char *err, size_t errlen)
 		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
 		return -1;
 	}
+	plant_engine_at_clock(p, i);
 	return 0;
+}
+
+void
+plant_engine_at_clock(as_plant *p, int i)
+{
+	p->m_at[i] = plant_seam_mass(p->sim[i]);
+	p->a_at[i] = plant_seam_air(p->sim[i]);
 }
 
 /* The blow-through as the start button makes it: the engine made afresh
@@ -205,11 +213,12 @@ as_plant_blow_through(as_plant *p, int i, char *err, size_t errlen)
 		p->t0[i] = p->t;
 	}
 	if (p->coupled)
-		plant_seam_boundary(p->sim[i], m, temp, v);
+		plant_seam_boundary(p->sim[i], m, temp, v, 0.0);
 	if (as_sim_blow_through(p->sim[i], why, sizeof why) != 0) {
 		snprintf(err, errlen, "%s: %s", p->d->eng[i].name, why);
 		return -1;
 	}
+	plant_engine_at_clock(p, i);
 	return 0;
 }
 
@@ -232,36 +241,68 @@ engine_to(as_sim *s, double t, char *err, size_t errlen)
 	return AS_ERR_STATE;
 }
 
-/* What the others (the other engines on engine i's receivers and the
- * compressors) do to them over half of the coming interval, kg, from
- * what they did in the last one: the engine then runs the interval from
- * the receivers as they will stand at its middle, less its own draw,
- * which its integrator follows itself.  That makes the coupling's error
- * second order in the interval instead of first (the engine no longer
- * sees the others' air only at the next synchronisation), at no cost to
- * the books: what the engine drew is still measured from the boundary it
- * was given. */
-static double
-midpoint_others(const as_plant *p, int i, double m, double dt)
+/* Run engine s on to its first step's end at or past t (its clock),
+ * landing on nothing before land that the plant asks (the engine's own
+ * events it lands on as ever). */
+static as_status
+engine_past(as_sim *s, double t, double land, char *err, size_t errlen)
 {
-	double others;
+	for (int k = 0; k < 16; k++) {
+		as_status st;
 
-	if (!(p->prev_dt > 0.0) || !(p->prev_gm[i] > 0.0))
-		return 0.0;
-	others = (m - p->prev_gm[i]) + p->prev_drawn[i];
-	return 0.5 * others * (dt / p->prev_dt);
+		if (t - plant_seam_time(s) <= T_EPS)
+			return AS_OK;
+		st = plant_seam_run_past(s, t, land, err, errlen);
+		if (st != AS_OK && st != AS_STOPPED)
+			return st;
+	}
+	snprintf(err, errlen, "an engine's clock does not reach t = %.6f s", t);
+	return AS_ERR_STATE;
 }
 
-/* Engine i's boundary for the coming interval of dt: the air of its
- * receivers now (kg), and the bottle it runs from (kg, K, m^3). */
-static void
-boundary_of(const as_plant *p, int i, double dt, double *gm, double *bm,
-            double *bt, double *v)
+/* s: how far engine i's clock runs ahead of the plant's */
+static double
+lead_of(const as_plant *p, int i)
 {
-	double temp;
+	return p->t0[i] + plant_seam_time(p->sim[i]) - p->t;
+}
+
+/* What the others (the other engines on engine i's receivers and the
+ * compressors) put into those receivers, kg/s (a draw negative), as they
+ * did over the last interval: the engine's bottle follows it through the
+ * interval (ext_rate, rhs.c) besides its own draw, which its integrator
+ * follows itself.  The bottle so stands as the receivers will to second
+ * order in the interval (the others' flow taken constant over it), at no
+ * cost to the books: what the engine drew is measured on its own bottle
+ * and is all the plant takes from the receivers. */
+static double
+others_rate(const as_plant *p, int i, double m)
+{
+	if (!(p->prev_dt > 0.0) || !(p->prev_gm[i] > 0.0))
+		return 0.0;
+	return ((m - p->prev_gm[i]) + p->prev_drawn[i]) / p->prev_dt;
+}
+
+/* Engine i's boundary for the coming interval: the air of its receivers
+ * now (kg), the bottle it runs from (kg, K, m^3) and the others' flow
+ * into it (kg/s).  An engine whose clock leads the plant's (it ran past
+ * the last synchronisation) is given it at its own clock: less what it
+ * drew since the plant's time (*pre, kg: its bottle's loss there on the
+ * last boundary, the others' flow of that one added back), with what the
+ * others put in meanwhile. */
+static void
+boundary_of(const as_plant *p, int i, double *gm, double *bm, double *bt,
+            double *v, double *rate, double *pre)
+{
+	const as_sim *s = p->sim[i];
+	double temp, lead = lead_of(p, i);
 
 	group_of(p, i, gm, &temp, v);
-	*bm = *gm + midpoint_others(p, i, *gm, dt);
+	*rate = others_rate(p, i, *gm);
+	*pre = 0.0;
+	if (lead > T_EPS)
+		*pre = p->m_at[i] - plant_seam_mass(s) + plant_seam_rate(s) * lead;
+	*bm = *gm - *pre + *rate * (lead > T_EPS ? lead : 0.0);
 	*bt = temp * pow(*bm / *gm, p->kappa - 1.0);
 }
 
@@ -274,13 +315,19 @@ boundary_of(const as_plant *p, int i, double dt, double *gm, double *bm,
 typedef struct bounds {
 	double gm[AS_PLANT_MAX_ENGINES], bm[AS_PLANT_MAX_ENGINES];
 	double bt[AS_PLANT_MAX_ENGINES], bv[AS_PLANT_MAX_ENGINES];
+	double rate[AS_PLANT_MAX_ENGINES], pre[AS_PLANT_MAX_ENGINES];
+	int soft[AS_PLANT_MAX_ENGINES];   /* runs past the interval's end */
 } bounds;
 
+/* soft: the interval's end is no stop (the next bound lies beyond) */
 static void
-bounds_of(const as_plant *p, double dt, bounds *b)
+bounds_of(const as_plant *p, int soft, bounds *b)
 {
-	for (int i = 0; i < p->d->ne; i++)
-		boundary_of(p, i, dt, &b->gm[i], &b->bm[i], &b->bt[i], &b->bv[i]);
+	for (int i = 0; i < p->d->ne; i++) {
+		b->soft[i] = soft && plant_seam_free_running(p->sim[i]);
+		boundary_of(p, i, &b->gm[i], &b->bm[i], &b->bt[i], &b->bv[i],
+		            &b->rate[i], &b->pre[i]);
+	}
 }
 
 /* The engines after i that stand in step with it follow it over the
@@ -294,13 +341,59 @@ claim_twins(const as_plant *p, int i, const bounds *b, int *lead)
 	for (int k = i + 1; k < p->d->ne; k++)
 		if (lead[k] == 0 && p->t0[k] == p->t0[i] &&
 		    b->bm[k] == b->bm[i] && b->bt[k] == b->bt[i] &&
-		    b->bv[k] == b->bv[i] && sim_twin_same(p->sim[k], p->sim[i]))
+		    b->bv[k] == b->bv[i] && b->rate[k] == b->rate[i] &&
+		    b->soft[k] == b->soft[i] &&
+		    p->m_at[k] == p->m_at[i] && p->a_at[k] == p->a_at[i] &&
+		    sim_twin_same(p->sim[k], p->sim[i]))
 			lead[k] = i + 1;
 }
 
-/* One synchronisation interval of dt, coupled. */
+/* Engine i over the interval to the plant's time t1: given the bottle b
+ * holds for it and run past t1 up to cap (b->soft) or landed on t1, when
+ * its clock has not passed t1 already; what it drew and its starter took
+ * from the plant's time to t1, read at t1 inside its last step; and its
+ * mark moved there. */
 static as_status
-interval(as_plant *p, double dt, char *err, size_t errlen)
+engine_interval(as_plant *p, int i, const bounds *b, double t1, double cap,
+                double *drawn, double *air, char *err, size_t errlen)
+{
+	as_sim *s = p->sim[i];
+	double t0 = p->t0[i], from = p->t + lead_of(p, i), m1, a1, taken;
+	as_status st;
+
+	/* on each boundary the bottle lost the engine's own draw less what
+	 * the others' flow put in (rhs.c): that flow is added back, so the
+	 * draw is the engine's alone */
+	if (from < t1 - T_EPS) {
+		taken = b->pre[i] + b->bm[i] + b->rate[i] * (t1 - from);
+		plant_seam_boundary(s, b->bm[i], b->bt[i], b->bv[i], b->rate[i]);
+		st = b->soft[i] ? engine_past(s, t1 - t0, cap - t0, err, errlen) :
+		     engine_to(s, t1 - t0, err, errlen);
+		if (st != AS_OK)
+			return st;
+	} else {
+		/* a step of its own took it past t1 already (an interval cut
+		 * short by a fault's time): on the bottle it had */
+		taken = p->m_at[i] + plant_seam_rate(s) * (t1 - p->t);
+	}
+	if (plant_seam_probe(s, t1 - t0, &m1, &a1) != 0) {
+		snprintf(err, errlen, "its state at t = %.6f s is not known",
+		         t1);
+		return AS_ERR_STATE;
+	}
+	*drawn = taken - m1;
+	*air = a1 - p->a_at[i];
+	p->m_at[i] = m1;
+	p->a_at[i] = a1;
+	return AS_OK;
+}
+
+/* One synchronisation interval of dt, coupled: every engine's clock at
+ * its end, or up to a step past it and no later than cap (> the end:
+ * the end is no stop, and an engine free to run past it takes no step
+ * cut there; the plant reads it at the end inside its step). */
+static as_status
+interval(as_plant *p, double dt, double cap, char *err, size_t errlen)
 {
 	const as_plant_desc *d = p->d;
 	double out[AS_PLANT_MAX_RECEIVERS] = { 0 }, in[AS_PLANT_MAX_RECEIVERS];
@@ -314,10 +407,9 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	 * interval's draws no guide to this one's */
 	if (plant_faults_step(p))
 		p->prev_dt = 0.0;
-	bounds_of(p, dt, &b);
+	bounds_of(p, cap > p->t + dt + T_EPS, &b);
 	gm = b.gm;
 	for (int i = 0; i < d->ne; i++) {
-		double a0;
 		if (lead[i] > 0) {
 			/* in step with an earlier engine: its interval is this
 			 * one's, to the bit */
@@ -329,21 +421,19 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 			}
 			drawn[i] = drawn[j];
 			air[i] = air[j];
+			p->m_at[i] = p->m_at[j];
+			p->a_at[i] = p->a_at[j];
 			p->copied++;
 			continue;
 		}
 		p->stepped++;
 		claim_twins(p, i, &b, lead);
-		plant_seam_boundary(p->sim[i], b.bm[i], b.bt[i], b.bv[i]);
-		a0 = plant_seam_air(p->sim[i]);
-		as_status st = engine_to(p->sim[i], p->t + dt - p->t0[i], e2,
-		                         sizeof e2);
+		as_status st = engine_interval(p, i, &b, p->t + dt, cap, &drawn[i],
+		                               &air[i], e2, sizeof e2);
 		if (st != AS_OK) {
 			snprintf(err, errlen, "%s: %s", d->eng[i].name, e2);
 			return st;
 		}
-		drawn[i] = b.bm[i] - plant_seam_mass(p->sim[i]);
-		air[i] = plant_seam_air(p->sim[i]) - a0;
 	}
 	for (int i = 0; i < d->ne; i++) {
 		p->prev_gm[i] = gm[i];
@@ -377,8 +467,24 @@ interval(as_plant *p, double dt, char *err, size_t errlen)
 	return AS_OK;
 }
 
+/* Every engine's clock at the plant's: at a stop (0), or -1 with the
+ * one that is not. */
+static int
+all_at_clock(const as_plant *p, char *err, size_t errlen)
+{
+	for (int i = 0; i < p->d->ne; i++)
+		if (!plant_engine_on_clock(p, i)) {
+			snprintf(err, errlen, "%s: its clock is %.6f s from the "
+			         "plant's at a stop", p->d->eng[i].name,
+			         lead_of(p, i));
+			return -1;
+		}
+	return 0;
+}
+
 as_status
-as_plant_run(as_plant *p, double seconds, char *err, size_t errlen)
+plant_advance(as_plant *p, double seconds, double bound, char *err,
+              size_t errlen)
 {
 	double end = p->t + seconds;
 
@@ -393,11 +499,40 @@ as_plant_run(as_plant *p, double seconds, char *err, size_t errlen)
 	}
 	while (p->t < end - T_EPS) {
 		double dt = plant_faults_dt(p, fmin(p->d->sync, end - p->t));
-		as_status st = interval(p, dt, err, errlen);
+		as_status st = interval(p, dt, fmin(p->t + dt + p->d->sync,
+		                                    bound), err, errlen);
 		if (st != AS_OK)
 			return st;
 	}
+	if (bound <= end + T_EPS && all_at_clock(p, err, errlen) != 0)
+		return AS_ERR_STATE;
 	return AS_OK;
+}
+
+int
+plant_engine_on_clock(const as_plant *p, int i)
+{
+	return fabs(lead_of(p, i)) <= T_EPS;
+}
+
+as_status
+plant_catch_up(as_plant *p, char *err, size_t errlen)
+{
+	double ahead = 0.0;
+
+	if (!p->coupled)
+		return AS_OK;
+	for (int i = 0; i < p->d->ne; i++)
+		ahead = fmax(ahead, lead_of(p, i));
+	if (!(ahead > T_EPS))
+		return AS_OK;
+	return plant_advance(p, ahead, p->t + ahead, err, errlen);
+}
+
+as_status
+as_plant_run(as_plant *p, double seconds, char *err, size_t errlen)
+{
+	return plant_advance(p, seconds, p->t + seconds, err, errlen);
 }
 
 /* Every engine whose button was pressed has its outcome and its valve
@@ -411,7 +546,10 @@ all_ended(const as_plant *p, int *pressed)
 		if (st == AS_SEQ_READY && as_sim_metrics(p->sim[i])->ended == 0)
 			continue;
 		(*pressed)++;
-		if (!as_sim_metrics(p->sim[i])->ended || !as_sim_air_final(p->sim[i]))
+		/* judged at the plant's clock: an engine that ran past it ends
+		 * there only when the plant's clock has caught up */
+		if (!as_sim_metrics(p->sim[i])->ended ||
+		    !as_sim_air_final(p->sim[i]) || !plant_engine_on_clock(p, i))
 			return 0;
 	}
 	return 1;
@@ -434,7 +572,8 @@ as_plant_run_outcome(as_plant *p, char *err, size_t errlen)
 			snprintf(err, errlen, "no outcome within %g s", AS_RUN_MAX_S);
 			return AS_ERR_STATE;
 		}
-		as_status st = interval(p, plant_faults_dt(p, p->d->sync), err,
+		double dt = plant_faults_dt(p, p->d->sync);
+		as_status st = interval(p, dt, p->t + dt + p->d->sync, err,
 		                        errlen);
 		if (st != AS_OK)
 			return st;

@@ -78,6 +78,12 @@ struct as_plant {
 	 * engine drew in it */
 	double prev_dt;
 	double prev_gm[AS_PLANT_MAX_ENGINES], prev_drawn[AS_PLANT_MAX_ENGINES];
+	/* kg: engine i's bottle air and its starter's at the plant's time
+	 * t, on the bottle it was last given; an engine's clock may run up
+	 * to a step ahead of the plant's between two synchronisations
+	 * (plant.c), and these are what it stood at when the plant's clock
+	 * passed */
+	double m_at[AS_PLANT_MAX_ENGINES], a_at[AS_PLANT_MAX_ENGINES];
 	int comp_on[AS_PLANT_MAX_COMPRESSORS];
 	unsigned comp_full[AS_PLANT_MAX_COMPRESSORS];
 	double r_gas, kappa, p_atm, rho_atm;
@@ -123,10 +129,42 @@ void plant_receivers_step(as_plant *p, const double *out, const double *in,
  * The engine's bottle (Y_MASS, Y_TEMP, p.tank_volume) is set to the
  * receivers it draws on, as one, before each synchronisation interval;
  * what it holds after says what the engine drew. */
-void plant_seam_boundary(as_sim *s, double mass, double temp, double vol);
+void plant_seam_boundary(as_sim *s, double mass, double temp, double vol,
+                         double rate);
 double plant_seam_mass(const as_sim *s);     /* kg in its bottle */
 double plant_seam_air(const as_sim *s);      /* kg its starter drew */
 double plant_seam_time(const as_sim *s);     /* s on its clock */
+/* The bottle's and the starter's air (kg) at time t of its clock, inside
+ * its last step: 0, or -1 outside it (sim_probe). */
+/* plant.c: the plant run on by seconds as as_plant_run, its engines free
+ * to run a step past each synchronisation but none past bound (>= the
+ * end; the end itself when the end is a stop: then every engine's clock
+ * is the plant's there). */
+as_status plant_advance(as_plant *p, double seconds, double bound,
+                        char *err, size_t errlen);
+/* plant.c: whether engine i's clock is the plant's (it may run up to a
+ * step ahead between synchronisations). */
+int plant_engine_on_clock(const as_plant *p, int i);
+/* plant.c: every engine brought to the clock of the one furthest ahead,
+ * the plant's with them (the end of a sequence that left one ahead). */
+as_status plant_catch_up(as_plant *p, char *err, size_t errlen);
+/* plant.c: engine i, its clock at the plant's, marked there (m_at,
+ * a_at), as made, pressed or given a blow-through. */
+void plant_engine_at_clock(as_plant *p, int i);
+int plant_seam_probe(const as_sim *s, double t, double *mass, double *air);
+/* Run on to the first step's end past t (its clock), landing on nothing
+ * the run asks before land. */
+as_status plant_seam_run_past(as_sim *s, double t, double land, char *err,
+                              size_t errlen);
+/* Whether the engine may run past a synchronisation: in a start, up to
+ * its outcome (the PMS judges an outcome at the plant's time), not in a
+ * blow-through (nor, so, as one ends), nor at rest (a press or a command
+ * finds it at the plant's time). */
+int plant_seam_free_running(const as_sim *s);
+/* kg/s: the others' flow its bottle follows (plant_seam_boundary) */
+double plant_seam_rate(const as_sim *s);
+/* s: its last step's length (0: none known) */
+double plant_seam_last_step(const as_sim *s);
 /* The air's constants of the engine's parameters. */
 void plant_seam_air_consts(const as_sim *s, double *r_gas, double *kappa,
                            double *p_atm, double *rho_atm);

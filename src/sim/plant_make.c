@@ -268,11 +268,13 @@ plant_from_base(plant_base *b)
 	p->d = d;
 	p->coupled = d->ne > 1;
 	sort_by_name(p);
-	for (int i = 0; i < d->ne; i++)
+	for (int i = 0; i < d->ne; i++) {
 		if ((p->sim[i] = as_sim_dup(b->rest[i])) == NULL) {
 			as_plant_free(p);
 			return NULL;
 		}
+		plant_engine_at_clock(p, i);
+	}
 	plant_seam_air_consts(p->sim[0], &p->r_gas, &p->kappa, &p->p_atm,
 	                      &p->rho_atm);
 	for (int r = 0; r < d->nr; r++) {

@@ -179,7 +179,11 @@ starting_step(pms_run *b, int i)
 	const char *name = b->p->d->eng[i].name;
 	int tries = b->pms->on_failure == AS_PMS_RETRY ? b->pms->attempts : 1;
 
-	if (!m->ended || !as_sim_air_final(s))
+	/* an engine whose clock ran past the plant's is judged when the
+	 * plant's has caught up: what it did after the PMS's time is not
+	 * known to the PMS then */
+	if (!m->ended || !as_sim_air_final(s) ||
+	    !plant_engine_on_clock(b->p, i))
 		return;
 	if (m->success) {
 		b->phase[i] = PH_RAN;
@@ -207,7 +211,7 @@ blowing_step(pms_run *b, int i)
 {
 	const as_sim *s = b->p->sim[i];
 
-	if (as_sim_state(s) != AS_SEQ_STOPPED)
+	if (as_sim_state(s) != AS_SEQ_STOPPED || !plant_engine_on_clock(b->p, i))
 		return;
 	if (as_sim_repurge_pending(s)) {
 		give_up(b, i, "the blow-through did not clear the re-purge");
@@ -227,7 +231,8 @@ operator_step(pms_run *b, int i)
 	const as_metrics *m = as_sim_metrics(s);
 	as_pms_engine *e = &b->out->eng[i];
 
-	if (!m->ended || !as_sim_air_final(s))
+	if (!m->ended || !as_sim_air_final(s) ||
+	    !plant_engine_on_clock(b->p, i))
 		return;
 	if (m->success) {
 		b->phase[i] = PH_RAN;

@@ -229,7 +229,7 @@ int
 as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 {
 	pms_run *b = pms_run_of(p);
-	double dt;
+	double dt, grid;
 
 	if (b == NULL || b->ended) {
 		if (isfinite(t_goal) && t_goal - p->t > T_EPS &&
@@ -256,21 +256,35 @@ as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 		settle(b, pms_decide(b));
 		return b->ended;
 	}
-	dt = p->d->sync;
+	/* the PMS decides on its own grid, every synchronisation from the
+	 * sequence's beginning, and at its staggered presses: a view that
+	 * stops the clock between (a frame) moves no decision */
+	grid = b->t_begin + p->d->sync *
+	       (floor((p->t - b->t_begin) / p->d->sync + 1e-6) + 1.0);
+	dt = grid - p->t;
 	if (b->next - p->t > T_EPS && b->next - p->t < dt)
 		dt = b->next - p->t;
 	if (t_goal - p->t < dt)
 		dt = t_goal - p->t;
 	if (!(dt > T_EPS))
 		return 0;
-	if (as_plant_run(p, dt, err, errlen) != AS_OK)
+	/* the engines run up to a step past the PMS's time, never past the
+	 * goal (a stop: there every clock is the plant's); the PMS judges an
+	 * engine only at the plant's clock (plant_pms.c) */
+	if (plant_advance(p, dt, t_goal, err, errlen) != AS_OK)
 		return -1;
 	/* the engines' events to the plant's time copied out, then the
 	 * decisions there */
 	for (int i = 0; i < p->d->ne; i++)
 		pms_harvest(b, i);
 	pms_harvest_faults(b);
+	if (fabs(p->t - grid) > T_EPS && fabs(p->t - b->next) > T_EPS)
+		return 0;   /* a view's stop between two decisions */
 	settle(b, pms_decide(b));
+	/* the sequence's end is a stop: an engine it does not judge (the
+	 * operator's, still starting) may have run past it */
+	if (b->ended && plant_catch_up(p, err, errlen) != AS_OK)
+		return -1;
 	return b->ended;
 }
 

@@ -15,11 +15,14 @@
 #include "sim/engine_impl.h"
 
 void
-plant_seam_boundary(as_sim *s, double mass, double temp, double vol)
+plant_seam_boundary(as_sim *s, double mass, double temp, double vol,
+                    double rate)
 {
 	s->y[Y_MASS] = mass;
 	s->y[Y_TEMP] = temp;
 	s->p.tank_volume = vol;
+	s->ext_rate = rate;
+	s->kept.valid = 0;   /* the last step's air is not this bottle's */
 	sim_refresh(s);
 }
 
@@ -49,4 +52,35 @@ plant_seam_air_consts(const as_sim *s, double *r_gas, double *kappa,
 	*kappa = s->p.kappa;
 	*p_atm = s->p.p_atm_abs;
 	*rho_atm = s->p.density_atm;
+}
+
+int
+plant_seam_probe(const as_sim *s, double t, double *mass, double *air)
+{
+	return sim_probe(s, t, mass, air);
+}
+
+as_status
+plant_seam_run_past(as_sim *s, double t, double land, char *err,
+                    size_t errlen)
+{
+	return sim_run_past(s, t, land, err, errlen);
+}
+
+int
+plant_seam_free_running(const as_sim *s)
+{
+	return s->seq.pressed && !s->seq.ended && !s->seq.blow;
+}
+
+double
+plant_seam_last_step(const as_sim *s)
+{
+	return s->kept.valid ? s->kept.h : 0.0;
+}
+
+double
+plant_seam_rate(const as_sim *s)
+{
+	return s->ext_rate;
 }

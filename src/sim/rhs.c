@@ -108,8 +108,12 @@ sim_rhs(void *ctx, double t, const double *y, double *f)
 	}
 	/* a leak fault empties its receiver besides the starter's flow */
 	sim_leaks(s, y, &leak, &leak_b);
-	f[Y_MASS] = -air.mdot - leak;
-	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP], air.mdot + leak);
+	/* in a plant, the others on the same receivers (ext_rate: their
+	 * draws less the compressors') expand the bottle's air as its own
+	 * draw does */
+	f[Y_MASS] = -air.mdot - leak + s->ext_rate;
+	f[Y_TEMP] = tank_dtemp(p, y[Y_MASS], y[Y_TEMP],
+	                       air.mdot + leak - s->ext_rate);
 	/* the room warms the receiver back, except while a start draws on it:
 	 * from the button until the release valve has shut after the outcome
 	 * the discharge is the thesis's adiabatic one (Eq. 4.3; README, "The

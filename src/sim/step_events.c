@@ -683,12 +683,13 @@ time_limit_fire(as_sim *s, goal *g)
 		                      s->y[Y_OMEGA], NULL));
 }
 
-/* the end of `run T': goal_met sees it */
+/* the end of `run T' (or the bound of a run past a time, sim_run_past):
+ * goal_met sees it */
 static double
 goal_due(const as_sim *s, const goal *g)
 {
 	(void)s;
-	return g->kind == AS_RUN_TIME ? g->t_stop : INFINITY;
+	return g->kind == AS_RUN_TIME ? g->t_land : INFINITY;
 }
 
 /* the faults' own times: applied and removed between steps */

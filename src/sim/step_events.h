@@ -18,7 +18,8 @@
 /* What one as_sim_run call runs for. */
 typedef struct goal {
 	as_run_kind kind;
-	double t_stop;       /* AS_RUN_TIME */
+	double t_stop;       /* AS_RUN_TIME: the first step's end from here */
+	double t_land;       /* AS_RUN_TIME: the time landed on, >= t_stop */
 	double phi_stop;     /* AS_RUN_REVS */
 	as_event_kind until; /* AS_RUN_EVENT */
 	unsigned long long until_seen; /* its count at the call's start */

@@ -19,6 +19,8 @@
 #include <math.h>
 #include <string.h>
 
+#define TIME_EPS 1e-12   /* s: the stepper's own (stepper.c) */
+
 void
 span_of_time_step(step_span *sp, const as_sim *s, double h,
                   const double *y1, const double *f1, const rk_stages *k)
@@ -108,28 +110,31 @@ span_elapsed(const step_span *sp, double th)
 	return sp->in_angle ? rk_poly_at(&sp->poly, Y_PHI, th) : th * sp->h;
 }
 
-double
-span_fraction_at(const step_span *sp, double t)
+/* The fraction at time t of a step from t0 over h, in time or (in_angle)
+ * in crank angle with the time since t0 in slot tslot of p. */
+static double
+fraction_at(int in_angle, double t0, double h, const rk_poly *p, int tslot,
+            double t)
 {
 	double th;
 	illinois il;
 
-	if (!(sp->h > 0.0))
+	if (!(h > 0.0))
 		return 1.0;
-	th = (t - sp->t0) / sp->h;
+	th = (t - t0) / h;
 	if (!(th > 0.0))
 		return 0.0;
 	if (th >= 1.0)
 		return 1.0;
-	if (!sp->in_angle)
+	if (!in_angle)
 		return th;
 	/* time rises with the angle (the shaft turns forward all through):
 	 * Illinois steps on the time polynomial (which holds the time since
 	 * the start), from the linear guess */
-	t -= sp->t0;
-	illinois_init(&il, 0.0, -t, 1.0, sp->h - t);
+	t -= t0;
+	illinois_init(&il, 0.0, -t, 1.0, h - t);
 	for (int it = 0; it < 60 && il.b - il.a > 1e-15; it++) {
-		double gc = rk_poly_at(&sp->poly, Y_PHI, th) - t;
+		double gc = rk_poly_at(p, tslot, th) - t;
 
 		if (gc == 0.0 || fabs(gc) <= 1e-14 * (fabs(t) + 1.0))
 			return th;
@@ -137,4 +142,53 @@ span_fraction_at(const step_span *sp, double t)
 		th = illinois_guess(&il);
 	}
 	return th;
+}
+
+double
+span_fraction_at(const step_span *sp, double t)
+{
+	return fraction_at(sp->in_angle, sp->t0, sp->h, &sp->poly, Y_PHI, t);
+}
+
+/* The kept slots: the time since the start (a step in angle), the
+ * bottle's air, the starter's. */
+enum { KEEP_T, KEEP_MASS, KEEP_AIR };
+
+void
+span_keep(const step_span *sp, step_keep *k)
+{
+	static const int from[3] = { Y_PHI, Y_MASS, Y_AIR };
+
+	k->valid = 1;
+	k->in_angle = sp->in_angle;
+	k->t0 = sp->t0;
+	k->h = sp->h;
+	k->poly.n = 3;
+	for (int j = 0; j < 3; j++) {
+		int i = from[j];
+		k->poly.y0[j] = sp->poly.y0[i];
+		k->poly.r2[j] = sp->poly.r2[i];
+		k->poly.r3[j] = sp->poly.r3[i];
+		k->poly.r4[j] = sp->poly.r4[i];
+		k->poly.r5[j] = sp->poly.r5[i];
+	}
+}
+
+int
+sim_probe(const as_sim *s, double t, double *mass, double *air)
+{
+	const step_keep *k = &s->kept;
+	double th;
+
+	if (fabs(t - s->t) <= TIME_EPS) {
+		*mass = s->y[Y_MASS];
+		*air = s->y[Y_AIR];
+		return 0;
+	}
+	if (!k->valid || !(t >= k->t0 - TIME_EPS && t <= s->t + TIME_EPS))
+		return -1;
+	th = fraction_at(k->in_angle, k->t0, k->h, &k->poly, KEEP_T, t);
+	*mass = rk_poly_at(&k->poly, KEEP_MASS, th);
+	*air = rk_poly_at(&k->poly, KEEP_AIR, th);
+	return 0;
 }

@@ -46,4 +46,8 @@ double span_elapsed(const step_span *sp, double th);
 /* The fraction of the span at time t, t0 <= t <= t0 + h. */
 double span_fraction_at(const step_span *sp, double t);
 
+/* What of the span the simulation keeps after the step (engine_impl.h's
+ * step_keep): its time and the bottle's and the starter's air. */
+void span_keep(const step_span *sp, step_keep *k);
+
 #endif

@@ -513,6 +513,7 @@ advance_once(as_sim *s, goal *g)
 	}
 	h = sp.h;
 	emit_trace_until(s, &sp, h);
+	span_keep(&sp, &s->kept);
 	memcpy(f0, s->f, s->ny * sizeof f0[0]);
 	s->t = landed ? t_ev : s->t + h;
 	memcpy(s->y, y1, s->ny * sizeof s->y[0]);
@@ -558,9 +559,11 @@ static const char *goal_word(const goal *g)
 	return "end";
 }
 
-as_status
-as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
-           char *err, size_t errlen)
+/* as_sim_run, a run by time landing at land seconds from now (>= the
+ * amount; the same for `run T') */
+static as_status
+run_to(as_sim *s, as_run_kind kind, double amount, double land,
+       as_event_kind until, char *err, size_t errlen)
 {
 	goal g;
 	long n0 = s->steps;
@@ -601,6 +604,7 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 	g.until_seen = kind == AS_RUN_EVENT ? s->ev_seen[until] : 0;
 	g.was_ended = s->seq.ended;
 	g.t_stop = s->t + amount;
+	g.t_land = s->t + (land > amount ? land : amount);
 	if (kind == AS_RUN_EVENT)   /* amount > 0: at most that long */
 		g.t_stop = amount > 0.0 && isfinite(amount) ? s->t + amount : 0.0;
 	g.phi_stop = s->y[Y_PHI] + 2.0 * M_PI * amount;
@@ -652,4 +656,23 @@ as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
 		return AS_OK;
 	}
 	return (s->seq.ended && !g.was_ended) ? AS_STOPPED : AS_OK;
+}
+
+as_status
+as_sim_run(as_sim *s, as_run_kind kind, double amount, as_event_kind until,
+           char *err, size_t errlen)
+{
+	return run_to(s, kind, amount, amount, until, err, errlen);
+}
+
+as_status
+sim_run_past(as_sim *s, double t_stop, double t_land, char *err,
+             size_t errlen)
+{
+	if (!(t_land >= t_stop)) {
+		snprintf(err, errlen, "run: its bound comes before its end");
+		return AS_ERR_ARG;
+	}
+	return run_to(s, AS_RUN_TIME, t_stop - s->t, t_land - s->t,
+	              AS_EV_START, err, errlen);
 }

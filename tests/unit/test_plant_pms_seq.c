@@ -64,6 +64,13 @@ staggered_plant(void)
 	return d;
 }
 
+/* s: a frame's stop lands every engine on the plant's clock where the run
+ * to the end lets each run on to its own step's end (plant.c): the
+ * coupling moves within its own error there (4e-5 s at most here).  The
+ * PMS's decisions keep their grid (plant_pms_seq.c), so no event moves by
+ * more: with frames of 70 ms they moved by up to 30 ms before. */
+#define FRAME_TOL_S 1e-4
+
 static void
 same_event(const as_pms_event *a, const as_pms_event *b, double tol)
 {
@@ -75,7 +82,8 @@ same_event(const as_pms_event *a, const as_pms_event *b, double tol)
 }
 
 static void
-same_outcome(const as_pms_outcome *a, const as_pms_outcome *b, double tol)
+same_outcome(const as_pms_outcome *a, const as_pms_outcome *b, double tol,
+             double tol_kg)
 {
 	assert_int_equal(a->running, b->running);
 	assert_int_equal(a->failed, b->failed);
@@ -88,7 +96,7 @@ same_outcome(const as_pms_outcome *a, const as_pms_outcome *b, double tol)
 		assert_int_equal(a->eng[i].blow_throughs, b->eng[i].blow_throughs);
 		assert_int_equal(a->eng[i].ran, b->eng[i].ran);
 		assert_true(fabs(a->eng[i].air_used_kg - b->eng[i].air_used_kg) <=
-		            1e3 * tol);
+		            tol_kg);
 	}
 }
 
@@ -144,8 +152,9 @@ stepped_as_frames_is_the_run_to_end(void **state)
 	                                         sizeof err), -1);
 	assert_non_null(strstr(err, "under way"));
 	while (!as_plant_seq_ended(p)) {
-		/* a frame of a tenth of a second, as the dashboard's clock */
-		double goal = as_plant_time(p) + 0.1, was = as_plant_time(p);
+		/* a frame of 70 ms, as the dashboard's clock, which keeps no
+		 * step with the plant's synchronisation */
+		double goal = as_plant_time(p) + 0.07, was = as_plant_time(p);
 		int n;
 		assert_int_equal(as_plant_seq_run(p, goal, 1, err, sizeof err),
 		                 AS_OK);
@@ -155,7 +164,7 @@ stepped_as_frames_is_the_run_to_end(void **state)
 		 * and none of it lies ahead of the clock */
 		assert_true(n >= shown && n <= ref.nev);
 		for (int j = 0; j < n; j++)
-			same_event(&ev[j], &ref.ev[j], 1e-6);
+			same_event(&ev[j], &ref.ev[j], FRAME_TOL_S);
 		if (n > 0)
 			assert_true(ev[n - 1].t <= as_plant_time(p) + 1e-9);
 		/* G3's press has not come before the clock reached it */
@@ -169,7 +178,7 @@ stepped_as_frames_is_the_run_to_end(void **state)
 	assert_int_equal(as_plant_seq_events(p, &ev), ref.nev);
 	assert_int_equal(as_plant_seq_end(p, &o), 0);
 	assert_int_equal(as_plant_seq_kind_of(p), AS_PLANT_SEQ_NONE);
-	same_outcome(&o, &ref, 1e-6);
+	same_outcome(&o, &ref, FRAME_TOL_S, 1e-3);
 	as_pms_outcome_free(&o);
 	as_pms_outcome_free(&ref);
 	as_plant_free(p);
@@ -198,8 +207,8 @@ stepped_unbounded_is_bit_for_bit(void **state)
 		;
 	as_plant_seq_end(p, &o);
 	as_plant_seq_end(q, &oq);
-	same_outcome(&o, &ref, 0);
-	same_outcome(&oq, &ref, 0);
+	same_outcome(&o, &ref, 0, 0);
+	same_outcome(&oq, &ref, 0, 0);
 	assert_true(o.t_first == ref.t_first && o.t_last == ref.t_last);
 	as_pms_outcome_free(&o);
 	as_pms_outcome_free(&oq);
