@@ -720,7 +720,8 @@ img_check_scenario(const as_scenario *sc, char *err, size_t errlen)
 #define MB(f) { #f, offsetof(as_sim, f), sizeof(((as_sim *)0)->f) }
 static const img_member sim_members[] = {
 	MB(model), MB(p), MB(scenario), MB(ny), MB(t), MB(y), MB(f),
-	MB(atol), MB(h), MB(steps), MB(rejects), MB(kept), MB(ext_rate), MB(air_last), MB(stuck), MB(dir),
+	MB(atol), MB(h), MB(steps), MB(rejects), MB(kept), MB(ext_rate),
+	MB(air_last), MB(stuck), MB(dir),
 	MB(cyl), MB(misfire), MB(valve), MB(seq), MB(gov), MB(ctl),
 	MB(gas), MB(phi0), MB(phi_purge), MB(phi_gas), MB(omega_success),
 	MB(p_break), MB(strobe_w), MB(al), MB(n_crank), MB(crank),

@@ -6,28 +6,41 @@
  * (plant.sync, 50 ms by default).  At the start of each, every engine's
  * bottle is set to the receivers it draws on as one (their masses and
  * volumes added, the temperature the masses' mean: the manifold joins
- * them) as they will stand at the interval's middle by what the others
- * (the other engines, the compressors) did in the last interval, the
- * engine runs the interval on its own integrator from that boundary
- * (following its own draw itself), and the mass its bottle lost is what
- * it drew (its starter's air and its leaks).  The plant then takes each
- * engine's draw from its receivers in proportion to their masses, lets
- * the air left in each expand as the engine's own bottle does
- * (T m^(1 - kappa) constant), adds the compressors' air at the room's
- * temperature and relaxes each receiver toward the room.  Why this and
- * not one combined state: each engine keeps its own integrator, events
- * and step sizes (a single state vector would make every engine step at
- * the smallest step any engine needs, and would rebuild the engine's
- * stepper); with the midpoint boundary the coupling's error is second
- * order in the interval (four engines starting at once: the air each uses
- * is the same to 1e-6 with intervals of 1 ms and of 100 ms; without it
- * 50 ms moved it by 3e-4); and the books close exactly, since the plant
- * moves only the masses the engines report.
+ * them), and given the others' flow into them (the other engines' draws
+ * less the compressors', as the last interval measured it), which the
+ * bottle follows through the interval besides the engine's own draw
+ * (ext_rate, rhs.c).  The engine runs the interval on its own integrator,
+ * and what it drew is what its bottle lost with that flow added back (its
+ * starter's air and its leaks).  The plant then takes each engine's draw
+ * from its receivers in proportion to their masses, lets the air left in
+ * each expand as the engine's own bottle does (T m^(1 - kappa) constant),
+ * adds the compressors' air at the room's temperature and relaxes each
+ * receiver toward the room.  Why this and not one combined state: each
+ * engine keeps its own integrator, events and step sizes (a single state
+ * vector would make every engine step at the smallest step any engine
+ * needs, and would rebuild the engine's stepper); the others' flow held
+ * over an interval makes the coupling's error second order in it; and the
+ * books close exactly, since the plant moves only the masses the engines
+ * report.
  *
- * Order.  Every engine runs from the same boundary, and the plant sums
- * the draws in the order of the engines' names (unique), not of the
- * file, so listing the engines in another order gives the same numbers
- * to the bit.
+ * Steps not cut.  An engine in a start does not land on the interval's
+ * end: it runs on to the end of the step that crosses it (sim_run_past),
+ * and the plant reads its bottle's and starter's air at the end inside
+ * that step, from the step's dense output (sim_probe).  Its next boundary
+ * is given at its own clock, up to a step ahead of the plant's: the
+ * receivers less what it drew since the plant's time, with the others'
+ * flow meanwhile.  A cut at every synchronisation cost each engine of a
+ * blackout 545 steps where alone it takes 449.  What needs one clock
+ * lands: every stop (the end of a run, a view's frame) brings each
+ * engine's clock to the plant's; an engine at rest, after its outcome
+ * (the PMS judges an outcome at the plant's time) or in a blow-through
+ * lands at every synchronisation; and the PMS judges an engine only when
+ * its clock is the plant's (plant_pms.c).
+ *
+ * Order.  Every engine's boundary is taken before any runs, and the
+ * plant sums the draws in the order of the engines' names (unique), not
+ * of the file, so listing the engines in another order gives the same
+ * numbers to the bit.
  *
  * Engines in step.  Engines that are one value (generator sets of one
  * scenario pressed together on the same receivers: a blackout) stay one
@@ -38,9 +51,7 @@
  * One engine.  A plant of one engine is not coupled at all: its
  * scenario's receivers (tank.count, tank.volume, ...) and compressor are
  * set from the plant's, and it runs its own air plant, as a single start
- * does.  Synchronising would cut its integrator's steps at every
- * interval and move its figures in the last digits, and a plant of one
- * must be today's start byte for byte.
+ * does, so that a plant of one is today's start byte for byte.
  */
 #include "sim/plant_impl.h"
 
