@@ -168,6 +168,25 @@ int as_plant_seq_step(as_plant *p, double t_goal, char *err,
  * with why. */
 as_status as_plant_seq_run(as_plant *p, double t_goal, int stop_at_end,
                            char *err, size_t errlen);
+/* Runs that stop on one engine's condition (plant_until.c), stepping as
+ * as_plant_seq_step does and stopping at the plant time the condition
+ * is met (not at the decision interval's end after it), every engine and
+ * the receivers brought to that time.
+ * as_plant_seq_run_revs: until engine i (file index) has turned revs
+ * more revolutions forward (its crank angle to 1e-9 rev past them), or
+ * it has stood at rest for a minute; *turned (may be NULL) the
+ * revolutions it turned.  0 turned, 1 stood still first, 2 nothing run:
+ * it stands still with nothing to turn it (err: "G1 stands still"), -1
+ * with why (no revs within AS_RUN_MAX_S, the plant could not run).
+ * as_plant_seq_run_event: until the sequence's record holds a new event
+ * of kind (as_event_kind, any engine's or the plant's), stopping as soon
+ * as it does (within microseconds of the event: the record holds an
+ * event once the clock is past it); 1 it came, 0 the sequence ended (or
+ * AS_RUN_MAX_S passed) without it, -1 with why (no sequence under way).
+ * p is left where the run got to. */
+int as_plant_seq_run_revs(as_plant *p, int i, double revs, double *turned,
+                          char *err, size_t errlen);
+int as_plant_seq_run_event(as_plant *p, int kind, char *err, size_t errlen);
 /* The events of the sequence so far that are final, in the order the
  * outcome will list them (a growing prefix of it): their count, *ev set
  * (valid until the plant next changes). */

@@ -96,60 +96,6 @@ plant_seq_count(const cmd_ctx *ctx)
 	return as_plant_seq_events(ctx->ses.plant, &ev);
 }
 
-/* p stepped until a final event of kind comes (after the first n0), the
- * sequence ends, or an hour: 1 when it came. */
-static int
-until_event(as_plant *p, int kind, int n0, char *err, size_t errlen)
-{
-	double t0 = as_plant_time(p);
-
-	for (;;) {
-		const as_pms_event *ev;
-		int r = as_plant_seq_step(p, INFINITY, err, errlen), n;
-		if (r < 0)
-			return -1;
-		n = as_plant_seq_events(p, &ev);
-		for (int k = n0; k < n; k++)
-			if (ev[k].kind == kind)
-				return 1;
-		n0 = n;
-		if (r == 1 || as_plant_time(p) - t0 >= AS_RUN_MAX_S)
-			return 0;
-	}
-}
-
-/* The chosen engine's revolutions, from its crank angle. */
-static double
-revs_of(const as_plant *p, int i)
-{
-	as_sample smp;
-
-	as_sim_sample(as_plant_sim(p, i), &smp);
-	return smp.crank_angle / (2.0 * M_PI);
-}
-
-/* p stepped until engine i has turned n more revolutions (at the plant's
- * decision intervals), or it has stood still for a minute.  0, or -1
- * with why. */
-static int
-until_revs(as_plant *p, int i, double n, char *err, size_t errlen)
-{
-	double goal = revs_of(p, i) + n, still = as_plant_time(p);
-	double sync = as_plant_desc_sync(as_plant_desc_of(p));
-
-	while (revs_of(p, i) < goal) {
-		as_sample smp;
-		if (as_plant_seq_step(p, as_plant_time(p) + sync, err, errlen) < 0)
-			return -1;
-		as_sim_sample(as_plant_sim(p, i), &smp);
-		if (smp.speed > 0.0)
-			still = as_plant_time(p);
-		else if (as_plant_time(p) - still >= 60.0)
-			break;
-	}
-	return 0;
-}
-
 typedef enum ps_kind { PS_END, PS_TIME, PS_UNTIL_T, PS_EVENT, PS_REVS } ps_kind;
 
 /* The words after run/step into what to run to. */
@@ -211,7 +157,8 @@ ps_exec(cmd_ctx *ctx, int argc, char **argv, int step)
 	double v, t0;
 	ps_kind kind;
 	as_plant *p;
-	int n0, st, got = 1;
+	int n0, st, got = 1, sel = (int)ctx->ses.plant_sel;
+	double turned = 0.0;
 
 	if ((st = ps_parse(ctx, argc, argv, step, &kind, &v)) != CMD_OK)
 		return st;
@@ -220,18 +167,6 @@ ps_exec(cmd_ctx *ctx, int argc, char **argv, int step)
 		return ctx_error(ctx, "run until %.17g s: the plant is at %.17g s; "
 		                 "give a later time (at most %g s on)", v, t0,
 		                 AS_RUN_MAX_S);
-	if (kind == PS_REVS) {
-		/* revolutions of an engine at rest that nothing will turn
-		 * would never come */
-		as_sample smp;
-		as_sim_sample(cmd_addressed_sim(ctx), &smp);
-		if (!(smp.speed > 0.0) && (smp.state == AS_SEQ_READY ||
-		    smp.state == AS_SEQ_FAILED || smp.state == AS_SEQ_STOPPED))
-			return ctx_error(ctx, "step: %s stands still; step N s "
-			                 "advances the plant's clock",
-			                 as_plant_desc_engine(as_plant_desc_of(
-			                 ctx->ses.plant), (int)ctx->ses.plant_sel)->name);
-	}
 	if ((kind == PS_END || kind == PS_EVENT) &&
 	    as_plant_seq_kind_of(ctx->ses.plant) == AS_PLANT_SEQ_NONE)
 		return ctx_error(ctx, "%s: no start under way; use start first",
@@ -251,20 +186,30 @@ ps_exec(cmd_ctx *ctx, int argc, char **argv, int step)
 		                      sizeof err) == AS_OK ? 0 : -1;
 		break;
 	case PS_EVENT:
-		st = got = until_event(p, (int)v, n0, err, sizeof err);
+		st = got = as_plant_seq_run_event(p, (int)v, err, sizeof err);
 		break;
 	default:
-		st = until_revs(p, (int)ctx->ses.plant_sel, v, err, sizeof err);
+		st = as_plant_seq_run_revs(p, sel, v, &turned, err, sizeof err);
 		break;
 	}
 	if (st < 0) {
 		as_plant_free(p);
 		return ctx_error(ctx, "%s", err);
 	}
+	if (kind == PS_REVS && st == 2) {
+		as_plant_free(p);
+		return ctx_error(ctx, "step: %s; step N s advances the plant's "
+		                 "clock", err);
+	}
 	as_plant_free(ctx->ses.plant);
 	ctx->ses.plant = p;
 	plant_seq_news(ctx, n0);
 	plant_fault_news(ctx, t0);
+	if (kind == PS_REVS)
+		ctx_info(ctx, "%s: %.3f rev in %.3f s%s (plant t = %.3f s)\n",
+		         as_plant_desc_engine(as_plant_desc_of(p), sel)->name,
+		         turned, as_plant_time(p) - t0, st == 1 ? ", then at rest "
+		         "for a minute" : "", as_plant_time(p));
 	if (!got)
 		return ctx_error(ctx, "run until %s: every start under way ended "
 		                 "without it", argv[2]);
