@@ -251,7 +251,7 @@ as_plant_seq_run_revs(as_plant *p, int i, double revs, double *turned,
                       char *err, size_t errlen)
 {
 	pu_cond c = { .eval = revs_eval, .engine = i };
-	double phi0, still, t0 = p->t;
+	double still, t0 = p->t;
 	int r;
 
 	if (i < 0 || i >= p->d->ne) {
@@ -266,16 +266,22 @@ as_plant_seq_run_revs(as_plant *p, int i, double revs, double *turned,
 		snprintf(err, errlen, "%s stands still", p->d->eng[i].name);
 		return 2;
 	}
-	phi0 = crank_of(p, i);
-	c.goal = phi0 + 2.0 * M_PI * revs;
+	c.goal = crank_of(p, i) + 2.0 * M_PI * revs;
 	still = p->t;
 	for (;;) {
+		double phi_b = crank_of(p, i), t0_b = p->t0[i];
 		as_sample smp;
 		int met = step_until(p, p->t + p->d->sync, &c, &r, err, errlen);
 		if (met < 0)
 			return -1;
+		/* a press (the PMS's, at a step's end) made the engine afresh,
+		 * its crank angle as its scenario begins: the revolutions still
+		 * to turn go on from there (it was pressed at rest: none were
+		 * turned in that step) */
+		if (!met && p->t0[i] != t0_b)
+			c.goal = crank_of(p, i) + (c.goal - phi_b);
 		if (turned)
-			*turned = (crank_of(p, i) - phi0) / (2.0 * M_PI);
+			*turned = revs - (c.goal - crank_of(p, i)) / (2.0 * M_PI);
 		if (met)
 			return 0;
 		as_sim_sample(p->sim[i], &smp);
