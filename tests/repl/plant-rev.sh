@@ -6,7 +6,8 @@
 # there); three runs of one revolution end where one of three does; `run
 # until fuel-on' stops at the fuel-on event's own time; and `run N rev'
 # with N the revolutions the fuel-on event reports (the engine's own
-# count) stops at that event's time.  Needs no terminal.
+# count) stops at that event's time; an engine left at rest for a minute
+# ends such a run.  Needs no terminal.
 top=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/airstart-plant-rev.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -52,4 +53,10 @@ near "$(status_t "$tmp/rv")" "${tev:-0}" 0.003 || bad "run $revs rev stopped at 
 # an engine that nothing turns is refused, and the clock stays
 "$airstart" -q -c "plant $G; start G2; run 1 s; step 2 rev" </dev/null >"$tmp/st" 2>&1 && bad "step of an engine at rest passed"
 grep -q "step: G1 stands still; step N s advances the plant's clock" "$tmp/st" || bad "step at rest: $(cat "$tmp/st")"
+# an engine that nothing turns after its press (no air: both receivers
+# isolated) ends the run once it has stood a minute, and says so
+"$airstart" -c "plant $G; inject receiver R1 isolated; inject receiver R2 isolated; start G1; run 3 rev" \
+	</dev/null >"$tmp/still" 2>&1 || bad "run 3 rev without air: $(cat "$tmp/still")"
+grep -q '^G1: 0.000 rev in [0-9.]* s, then at rest for a minute (plant t = ' "$tmp/still" ||
+	bad "run 3 rev without air: $(tail -n 3 "$tmp/still")"
 exit $fail
