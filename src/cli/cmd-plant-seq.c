@@ -8,7 +8,9 @@
  * the receivers after, the blackout's its lines and answers
  * (cmd-blackout.c).  `start' on a plant only presses (cmd-plant.c), as on
  * the single engine, so the dashboard's clock carries a plant's starts
- * and a blackout the same way a `run' does.
+ * and a blackout the same way a `run' does.  A run by the chosen
+ * engine's revolutions (`step', `run N rev') or to an event stops where
+ * the engine meets it, the library finding that time (plant_until.c).
  */
 #include "cli/cmd.h"
 
