@@ -64,18 +64,31 @@ who(const as_plant_desc *d, int i)
 	return i < 0 ? "PMS" : as_plant_desc_engine(d, i)->name;
 }
 
-/* One event of a plant's sequence, with its engine's name (or the
- * PMS's): printed unless the output is quiet or a pane lists events, and
- * handed to the journal either way. */
+/* One event of a plant's sequence as a line, with its engine's name (or
+ * the PMS's, or the plant part's a fault acted on). */
 void
-bk_event(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_event *e)
+bk_event_text(const as_plant_desc *d, const as_pms_event *e, char *buf,
+              size_t len)
 {
 	/* a receiver's or compressor's fault names its part */
 	const char *name = e->part[0] ? e->part : who(d, e->engine);
 
-	if (!ctx->io.quiet && !ctx->io.event_pane)
-		ctx_printf(ctx, "%8.3f s  %-4s  %-14s  %s\n", e->t, name,
-		           e->kind < 0 ? "" : as_event_name(e->kind), e->text);
+	snprintf(buf, len, "%8.3f s  %-4s  %-14s  %s", e->t, name,
+	         e->kind < 0 ? "" : as_event_name(e->kind), e->text);
+}
+
+/* The event printed unless the output is quiet or a pane lists events,
+ * and handed to the journal either way. */
+void
+bk_event(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_event *e)
+{
+	const char *name = e->part[0] ? e->part : who(d, e->engine);
+	char line[400];
+
+	if (!ctx->io.quiet && !ctx->io.event_pane) {
+		bk_event_text(d, e, line, sizeof line);
+		ctx_printf(ctx, "%s\n", line);
+	}
 	journal_plant_event(ctx, name, e->t, e->kind, e->text);
 }
 

@@ -22,6 +22,10 @@ int bk_csv_table(cmd_ctx *ctx, const as_plant_desc *d,
 /* One event of a plant's sequence (its engine's name, or PMS), printed
  * as the blackout prints its events and handed to the journal. */
 void bk_event(cmd_ctx *ctx, const as_plant_desc *d, const as_pms_event *e);
+/* Its line as bk_event prints it (no newline): the dashboard's plant
+ * view lists the same lines live. */
+void bk_event_text(const as_plant_desc *d, const as_pms_event *e, char *buf,
+                   size_t len);
 /* A blackout's outcome: a line per engine asked, then one sentence; and
  * its figures as blackout.* answers for `expect'. */
 void bk_print_outcome(cmd_ctx *ctx, const as_plant_desc *d,

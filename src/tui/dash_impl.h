@@ -116,6 +116,7 @@ typedef struct dash {
 	double pl_est_key;
 	as_starts_left pl_est;
 	int pl_drawn;                /* the last frame was the plant view */
+	int pl_help;                 /* the plant's key page (?) is shown */
 	int pl_remote;               /* joined: the frames carry a plant */              /* ... and whether it was started */
 	char pl_title[80];           /* the panel's title: engine, role */
 	view_plant_snap pl;          /* this frame's plant */
@@ -184,6 +185,11 @@ int plant_view_start(dash *d);         /* the chosen engine's button */
 int plant_view_key(dash *d, int ch);   /* nonzero: handled */
 void plant_view_draw(dash *d);         /* the plant view's frame */
 void plant_view_footer(const dash *d, double t, char *buf, size_t len);
+/* The frame is plant_view_draw's: the plant's rows or its key page. */
+int plant_view_drawn(const dash *d);
+/* The fault menu's c: the chosen engine's faults cleared, through the
+ * REPL's `clear ID' (journaled); all: every fault of the plant (C). */
+void plant_view_clear_faults(dash *d, int all);
 /* dash.c: one command line for the clock, its output shown only when
  * it fails (as `run until T' in the single view) */
 int dash_clock_cmd(dash *d, int argc, char **argv);

@@ -195,9 +195,13 @@ dash_menu_line(const dash *d, char *buf, size_t len, int width)
 			                         menu_faults[i].key, fw->name,
 			                         *ex != '\0' ? " " : "", ex);
 		}
+		/* on a plant, c is the chosen engine's, C the plant's */
 		used += (size_t)snprintf(buf + (used < len ? used : len),
-		                         used < len ? len - used : 0, form == 0 ?
-		                         "  c clear" : " c clear");
+		                         used < len ? len - used : 0, "%s",
+		                         !dash_plant_on(d) ? (form == 0 ?
+		                         "  c clear" : " c clear") : form == 0 ?
+		                         "  c clear its  C the plant's" :
+		                         " c its C all");
 		if ((int)used <= width)
 			break;
 	}
@@ -290,6 +294,10 @@ dash_clear_faults(dash *d)
 {
 	int c;
 
+	if (dash_plant_on(d)) {      /* the chosen engine's (dash_plant.c) */
+		plant_view_clear_faults(d, 0);
+		return;
+	}
 	if (d->ncols == 1) {
 		/* the REPL's own, journaled */
 		if (dash_command(d, "clear all") == CMD_OK)
@@ -363,6 +371,13 @@ dash_menu_key(dash *d, int ch)
 	}
 	switch (ch) {
 	case 'c': dash_clear_faults(d); break;
+	case 'C':
+		if (dash_plant_on(d)) {  /* the whole plant's */
+			plant_view_clear_faults(d, 1);
+			break;
+		}
+		dash_message(d, 0, "fault menu closed");
+		break;
 	default: dash_message(d, 0, "fault menu closed"); break;
 	}
 }
@@ -457,10 +472,6 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 
-/* The first page with a plant loaded: its keys (dash_plant.c). */
-static const char plant_help[] =
-	"1-9 engine's panel  Up Down choose  Enter panel  v plant/panel  "
-	"s start  b blackout";
 
 int
 dash_key(dash *d, int ch)
@@ -476,6 +487,12 @@ dash_key(dash *d, int ch)
 	if (d->menu) {
 		dash_menu_key(d, ch);
 		return 1;
+	}
+	/* the plant's key page: any key closes it, ? again does only that */
+	if (d->pl_help) {
+		d->pl_help = 0;
+		if (ch == '?' || ch == 'h')
+			return 1;
 	}
 	/* `?' again: the next page of help */
 	help = ch == '?' || ch == 'h' ? d->help_page % DASH_HELP_PAGES : 0;
@@ -527,9 +544,14 @@ dash_key(dash *d, int ch)
 		d->hpos = -1;
 		break;
 	case '?': case 'h':
+		if (dash_plant_on(d)) {  /* a page of every key, its table's */
+			d->pl_help = 1;
+			dash_message(d, 0, "the plant view's keys: ? or any key "
+			             "closes the page");
+			break;
+		}
 		/* 80 columns at most: the width of the smallest screen */
-		dash_message(d, 0, "%s", help == 0 && dash_plant_on(d) ?
-		             plant_help : help_pages[help]);
+		dash_message(d, 0, "%s", help_pages[help]);
 		d->help_page = help + 1;
 		break;
 	default:

@@ -22,6 +22,9 @@
 
 #include "airstart/plant.h"
 #include "airstart/plant_engine.h"
+#include "airstart/plant_faults.h"
+#include "airstart/pms.h"
+#include "cli/cmd-blackout.h"
 #include "cli/cmd.h"
 #include "cli/script.h"
 #include "cli/share.h"
@@ -221,65 +224,252 @@ pv_choose(dash *d, int i)
 	dash_command(d, line);
 }
 
-int
-plant_view_key(dash *d, int ch)
+/* The plant view's keys, each an action of the chosen engine or of the
+ * plant; 1 when handled. */
+static int
+pv_digit(dash *d, int ch)
+{
+	if (ch - '1' >= d->pl.ne) {
+		dash_message(d, 1, "no engine %c: the plant has %d", ch, d->pl.ne);
+		return 1;
+	}
+	pv_choose(d, ch - '1');
+	d->pl_panel = 1;
+	return 1;
+}
+
+static int
+pv_move(dash *d, int ch)
 {
 	int i = pv_sel(d);
 
-	if (ch >= '1' && ch <= '9') {
-		if (ch - '1' >= d->pl.ne) {
-			dash_message(d, 1, "no engine %c: the plant has %d", ch,
-			             d->pl.ne);
+	if (ch == KEY_UP)
+		pv_choose(d, i > 0 ? i - 1 : i);
+	else
+		pv_choose(d, i + 1 < d->pl.ne ? i + 1 : i);
+	return 1;
+}
+
+static int
+pv_enter(dash *d, int ch)
+{
+	(void)ch;
+	d->pl_panel = 1;
+	return 1;
+}
+
+static int
+pv_back(dash *d, int ch)
+{
+	d->pl_panel = ch == 'v' ? !d->pl_panel : 0;
+	dash_message(d, 0, d->pl_panel ? "%s's panel (v: the plant)" :
+	             "the plant (1-9 or Enter: an engine's panel)",
+	             d->pl.eng[pv_sel(d)].name);
+	return 1;
+}
+
+/* The power management's sequence begun (the REPL's command,
+ * journaled); the clock unfolds it at the view's speed. */
+static int
+pv_blackout(dash *d, int ch)
+{
+	(void)ch;
+	dash_command(d, "blackout --live");
+	return 1;
+}
+
+/* The single engine's keys on the engine chosen, through the commands
+ * (journaled) that act on it with a plant loaded. */
+static int
+pv_ack(dash *d, int ch)
+{
+	(void)ch;
+	dash_command(d, "ack all");
+	return 1;
+}
+
+static int
+pv_stop(dash *d, int ch)
+{
+	(void)ch;
+	dash_command(d, "stop");
+	return 1;
+}
+
+/* Paused after the step: `step' carries the plant's clock and leaves it
+ * running, as `run' does. */
+static int
+pv_step(dash *d, int ch)
+{
+	(void)ch;
+	if (dash_command(d, "step") == CMD_OK)
+		dash_message(d, 0, "%s: one revolution; paused",
+		             d->pl.eng[pv_sel(d)].name);
+	d->ctx->frozen = 1;
+	return 1;
+}
+
+/* The fault menu: its `inject' lands in the engine chosen, its c clears
+ * that engine's faults (plant_view_clear_faults), its C the plant's. */
+static int
+pv_faults(dash *d, int ch)
+{
+	(void)ch;
+	d->menu = 1;
+	d->menu_cyl = 0;
+	return 1;
+}
+
+static int
+pv_overlay(dash *d, int ch)
+{
+	(void)ch;
+	dash_overlay_next(d);
+	return 1;
+}
+
+/* Engine i's first fault in the plant's table with an id above after:
+ * its id, or 0 (as_plant_fault_at gives the id, -1 out of range). */
+static int
+pv_engine_fault(const dash *d, int i, int after)
+{
+	const as_plant *p = d->ctx->ses.plant;
+	as_plant_fault_info fi;
+
+	for (int k = 0; k < as_plant_fault_count(p); k++)
+		if (as_plant_fault_at(p, k, &fi) >= 0 && fi.id > after &&
+		    fi.pf.part == AS_PP_ENGINE && fi.pf.index == i)
+			return fi.id;
+	return 0;
+}
+
+void
+plant_view_clear_faults(dash *d, int all)
+{
+	const char *name = d->pl.eng[pv_sel(d)].name;
+	char line[64];
+	int n = 0, id = 0;
+
+	if (all) {
+		/* the REPL's own, journaled: the engines' and the plant's */
+		if (dash_command(d, "clear all") == CMD_OK)
+			dash_message(d, 0, "every fault of the plant cleared "
+			             "(its engines', receivers' and compressors')");
+		return;
+	}
+	/* one `clear ID' a fault of the chosen engine, as the REPL would
+	 * type them (the plant's table has no clear by engine); ids rise,
+	 * so a refusal does not loop */
+	while ((id = pv_engine_fault(d, pv_sel(d), id)) > 0) {
+		snprintf(line, sizeof line, "clear %d", id);
+		if (dash_command(d, line) != CMD_OK)
+			return;              /* its error on the message line */
+		n++;
+	}
+	if (n == 0)
+		dash_message(d, 0, "%s: no fault to clear (f C clears the "
+		             "plant's)", name);
+	else
+		dash_message(d, 0, "%s: %d fault%s cleared; the other engines' "
+		             "and the plant's kept (f C clears them)", name, n,
+		             n == 1 ? "" : "s");
+}
+
+#define PV_DIGITS (-2)           /* key[0]: '1' to '9' */
+
+/* Every key the plant view takes, and the page `?' shows from it: a key
+ * not here is refused, so the page cannot miss one.  act NULL: the
+ * dashboard's own key (dash_keys.c), which acts on the plant as it
+ * stands; no keys: a key of the fault menu, listed for the page. */
+static const struct pv_key {
+	int key[4];                  /* 0 ends */
+	const char *name;            /* as the page names them */
+	const char *what;
+	int (*act)(dash *d, int ch);
+} pv_keys[] = {
+	{ { PV_DIGITS }, "1-9", "that engine's full panel", pv_digit },
+	{ { KEY_UP, KEY_DOWN }, "Up Down", "choose the engine", pv_move },
+	{ { '\n', '\r', KEY_ENTER }, "Enter", "the chosen engine's panel",
+	  pv_enter },
+	{ { 'v' }, "v", "the plant / the engine's panel", pv_back },
+	{ { 27, KEY_BACKSPACE, 127 }, "Esc Bksp", "back to the plant",
+	  pv_back },
+	{ { 's' }, "s", "start the chosen engine", NULL },
+	{ { 'a' }, "a", "stop the chosen engine", pv_stop },
+	{ { 'n', '.' }, "n .", "its one revolution, paused", pv_step },
+	{ { 'k' }, "k", "acknowledge its alarms", pv_ack },
+	{ { 'f' }, "f", "its faults: 1-9 cyl, m d f w l", pv_faults },
+	{ { 0 }, "f c", "clear its faults, no other's", NULL },
+	{ { 0 }, "f C", "clear every fault of the plant", NULL },
+	{ { 'o' }, "o", "lay its finished start over", pv_overlay },
+	{ { 'b' }, "b", "blackout: PMS starts standby", pv_blackout },
+	{ { 'p', ' ' }, "p Space", "pause / run the plant's clock", NULL },
+	{ { '+', '=', '>' }, "+ = >", "time faster (up to 10x, max)", NULL },
+	{ { '-', '<' }, "- <", "time slower (down to 0.1x)", NULL },
+	{ { 'r' }, "r", "reset the plant", NULL },
+	{ { 'i' }, "i", "the instructor panel on / off", NULL },
+	{ { ':' }, ":", "a REPL command", NULL },
+	{ { '?', 'h' }, "? h", "this page (any key closes)", NULL },
+	{ { 'q' }, "q", "back to the REPL", NULL },
+};
+
+#define PV_NKEYS ((int)(sizeof pv_keys / sizeof pv_keys[0]))
+
+static int
+pv_key_is(const struct pv_key *k, int ch)
+{
+	if (k->key[0] == PV_DIGITS)
+		return ch >= '1' && ch <= '9';
+	for (int j = 0; j < 4 && k->key[j] != 0; j++)
+		if (k->key[j] == ch)
 			return 1;
-		}
-		pv_choose(d, ch - '1');
-		d->pl_panel = 1;
-		return 1;
+	return 0;
+}
+
+int
+plant_view_key(dash *d, int ch)
+{
+	for (int k = 0; k < PV_NKEYS; k++)
+		if (pv_key_is(&pv_keys[k], ch))
+			return pv_keys[k].act != NULL ? pv_keys[k].act(d, ch) : 0;
+	if (ch > 0x20 && ch < 0x7f)
+		dash_message(d, 1, "%c: not a key of the plant view (? lists "
+		             "them)", ch);
+	return 1;
+}
+
+int
+plant_view_drawn(const dash *d)
+{
+	return dash_plant_on(d) && (!d->pl_panel || d->pl_help);
+}
+
+/* The key page (`?'), from pv_keys: two columns from 80 columns, one
+ * below; the title, the keys, then the message line and the footer. */
+static void
+pv_help_draw(dash *d, int w, int h)
+{
+	int cols = w >= 80 ? 2 : 1, cw = w / cols, rows;
+	char buf[160];
+
+	rows = (PV_NKEYS + cols - 1) / cols;
+	snprintf(buf, sizeof buf, " AIRSTART PLANT %s  the keys of the plant "
+	         "view and its engines' panels", d->pl.name);
+	attrset(term_attr(&d->caps, TR_TITLE));
+	mvhline(0, 0, ' ', w);
+	mvaddnstr(0, 0, buf, w);
+	attrset(A_NORMAL);
+	for (int k = 0; k < PV_NKEYS; k++) {
+		int y = 2 + k % rows, x = k / rows * cw;
+		if (y >= h - 2)
+			continue;
+		snprintf(buf, sizeof buf, "%-8s %s", pv_keys[k].name,
+		         pv_keys[k].what);
+		draw_text(y, x, cw, A_NORMAL, buf);
 	}
-	switch (ch) {
-	case KEY_UP: pv_choose(d, i > 0 ? i - 1 : i); return 1;
-	case KEY_DOWN: pv_choose(d, i + 1 < d->pl.ne ? i + 1 : i); return 1;
-	case '\n': case '\r': case KEY_ENTER:
-		d->pl_panel = 1;
-		return 1;
-	case 'v': case 27: case KEY_BACKSPACE: case 127:
-		d->pl_panel = ch == 'v' ? !d->pl_panel : 0;
-		dash_message(d, 0, d->pl_panel ? "%s's panel (v: the plant)" :
-		             "the plant (1-9 or Enter: an engine's panel)",
-		             d->pl.eng[i].name);
-		return 1;
-	case 'b':
-		/* the power management's sequence begun (the REPL's command,
-		 * journaled); the clock unfolds it at the view's speed */
-		dash_command(d, "blackout --live");
-		return 1;
-	/* the single engine's keys on the engine chosen, through the
-	 * commands (journaled) that act on it with a plant loaded */
-	case 'k':
-		dash_command(d, "ack all");
-		return 1;
-	case 'a':
-		dash_command(d, "stop");
-		return 1;
-	case 'n': case '.':
-		/* paused after the step: `step' carries the plant's clock
-		 * and leaves it running, as `run' does */
-		if (dash_command(d, "step") == CMD_OK)
-			dash_message(d, 0, "%s: one revolution; paused",
-			             d->pl.eng[i].name);
-		d->ctx->frozen = 1;
-		return 1;
-	case 'f':
-		/* the fault menu: its `inject' lands in the engine chosen */
-		d->menu = 1;
-		d->menu_cyl = 0;
-		return 1;
-	case 'o':
-		dash_overlay_next(d);
-		return 1;
-	default:
-		return 0;
-	}
+	if (2 + rows < h - 3)
+		draw_text(2 + rows + 1, 0, w, A_BOLD, "f c and f C: the fault "
+		          "menu's clears; Up Down also scroll an answer's pane");
 }
 
 static void
@@ -386,25 +576,98 @@ pv_receivers(dash *d, int y, int w, int per)
 	return rows;
 }
 
+/* The sequence under way's final events (a blackout's, the operator's
+ * presses'), as the plant keeps them (pms.h): their count, *ev set.  A
+ * joined terminal's frames carry none. */
+static int
+pv_seq_events(const dash *d, const as_pms_event **ev)
+{
+	*ev = NULL;
+	if (d->remote != NULL)
+		return 0;
+	return as_plant_seq_events(d->ctx->ses.plant, ev);
+}
+
+/* Event k shown: the trainee's view shows no cause (share.h). */
+static int
+pv_event_shown(const dash *d, const as_pms_event *e)
+{
+	return !d->trainee || e->kind < 0 ||
+	       !as_event_is_cause((as_event_kind)e->kind);
+}
+
+/* The sequence's events in r, the REPL's `blackout' lines with their
+ * engines' names, read from the plant each frame: the newest at the
+ * bottom, each wrapped to the pane, as many as fit under the head. */
+static void
+pv_events(dash *d, tui_rect r, const as_pms_event *ev, int n)
+{
+	char line[400], head[120];
+	int first, rows = r.h - 1, y = r.y + 1, shown = 0;
+	int blackout = as_plant_seq_kind_of(d->ctx->ses.plant) ==
+	               AS_PLANT_SEQ_BLACKOUT;
+
+	for (first = n; first > 0; first--) {
+		if (!pv_event_shown(d, &ev[first - 1]))
+			continue;
+		bk_event_text(pv_desc(d), &ev[first - 1], line, sizeof line);
+		if (tui_wrap_rows(line, r.w) > rows)
+			break;
+		rows -= tui_wrap_rows(line, r.w);
+		shown++;
+	}
+	snprintf(head, sizeof head, "EVENTS of %s under way  (the newest "
+	         "last; %d of %d)", blackout ? "the blackout" : "the starts",
+	         shown, n);
+	draw_text(r.y, r.x, r.w, A_BOLD, head);
+	for (int k = first; k < n; k++) {
+		int a = ev[k].kind == AS_EV_FAILURE || ev[k].kind == AS_EV_ALARM ?
+		        term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL;
+		if (!pv_event_shown(d, &ev[k]))
+			continue;
+		bk_event_text(pv_desc(d), &ev[k], line, sizeof line);
+		for (int j = 0; j < tui_wrap_rows(line, r.w); j++) {
+			int nb;
+			const char *at = tui_wrap_at(line, r.w, j, &nb);
+			char row[400];
+			snprintf(row, sizeof row, "%.*s", nb, at);
+			draw_text(y++, r.x, r.w, a, row);
+		}
+	}
+}
+
+/* The alarms in r, then, with a sequence under way, its events below
+ * them (the alarms keep their head and PV_ALARM_ROWS at most). */
 static void
 pv_alarms(dash *d, tui_rect r)
 {
 	const view_plant_snap *ps = &d->pl;
-	int k, first;
+	const as_pms_event *ev;
+	int k, first, nev = pv_seq_events(d, &ev), h = r.h;
 
 	draw_blank(r);
 	if (d->nout > 0) {           /* a command's answer (blackout's) */
 		dash_view_output(d, r);
 		return;
 	}
-	draw_text(r.y, r.x, r.w, A_BOLD, ps->nalarm == 0 ?
-	          "ALARMS  none standing" : "ALARMS");
+	if (nev > 0) {
+		h = 1 + (ps->nalarm < PV_ALARM_ROWS ? ps->nalarm : PV_ALARM_ROWS);
+		if (h > r.h - 2)
+			h = r.h > 2 ? r.h - 2 : 0;
+	}
+	if (h > 0)
+		draw_text(r.y, r.x, r.w, A_BOLD, ps->nalarm == 0 ?
+		          "ALARMS  none standing" : "ALARMS");
 	/* the newest last, as many as fit */
-	first = ps->nalarm > r.h - 1 ? ps->nalarm - (r.h - 1) : 0;
-	for (k = first; k < ps->nalarm; k++)
+	first = ps->nalarm > h - 1 ? ps->nalarm - (h - 1) : 0;
+	for (k = first; k < ps->nalarm && h > 1; k++)
 		draw_text(r.y + 1 + k - first, r.x, r.w, ps->alarm_hot[k] ?
 		          term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL,
 		          ps->alarm[k]);
+	if (nev > 0 && r.h - h >= 2) {
+		tui_rect er = { r.y + h, r.x, r.h - h, r.w };
+		pv_events(d, er, ev, nev);
+	}
 }
 
 /* The air's head, with the chosen engine's starts left (the library's
@@ -432,6 +695,13 @@ plant_view_draw(dash *d)
 	         f = { h - 1, 0, 1, w }, al;
 	char buf[VIEW_PLANT_ROW_W];
 
+	if (d->pl_help) {
+		draw_blank(all);
+		pv_help_draw(d, w, h);
+		dash_view_bottom(d, m, f);
+		refresh();
+		return;
+	}
 	per = w / PV_GAUGE_W > 0 ? w / PV_GAUGE_W : 1;
 	if (per > ps->nr && ps->nr > 0)
 		per = ps->nr;

@@ -401,16 +401,16 @@ dash_draw(dash *d)
 	int c, w = COLS, h = LINES;
 
 	if (w != d->last_w || h != d->last_h ||
-	    d->pl_drawn != (dash_plant_on(d) && !d->pl_panel)) {
+	    d->pl_drawn != plant_view_drawn(d)) {
 		/* once per resize, or from the plant view to a panel: the
 		 * gaps between panels */
-		d->pl_drawn = dash_plant_on(d) && !d->pl_panel;
+		d->pl_drawn = plant_view_drawn(d);
 		erase();
 		d->last_w = w;
 		d->last_h = h;
 	}
 	tui_panels_layout(w, h, d->ncols, NGAUGES, &p);
-	if (p.ok && dash_plant_on(d) && !d->pl_panel) {
+	if (p.ok && plant_view_drawn(d)) {
 		plant_view_draw(d);
 		return;
 	}
