@@ -105,9 +105,12 @@ plant_view_trend(dash *d, int i, int started)
 
 /* The chosen engine's starts left from the receivers as they stand
  * (as_plant_starts_remaining: whole starts on a copy, some tenths of a
- * second), counted again when another engine is chosen or, with no start
- * under way, the receivers have changed; kept while a start runs (the
- * count asks for the engine at rest). */
+ * second, seconds with other engines running), counted again when
+ * another engine is chosen or, with no start under way, the receivers
+ * have changed; kept while a start runs (the count asks for the engine
+ * at rest) and while a sequence is under way, its engines resting
+ * between attempts included (counted each frame there, it stood the
+ * clock still for seconds at 10x). */
 static void
 pv_estimate(dash *d, const as_plant *p, int i)
 {
@@ -127,6 +130,7 @@ pv_estimate(dash *d, const as_plant *p, int i)
 		const as_metrics *m = as_sim_metrics(as_plant_sim(p, k));
 		busy |= m->started && !m->ended;
 	}
+	busy |= as_plant_seq_kind_of(p) != AS_PLANT_SEQ_NONE;
 	if (i == d->pl_est_sel && (busy || fabs(key - d->pl_est_key) < 0.01))
 		return;
 	if (as_plant_starts_remaining(p, i, &d->pl_est, err, sizeof err) != 0)

@@ -93,4 +93,30 @@ tui_wait et '4 of 4 standby engines running' 5 || r=fail
 tui_check $r "at 10x the blackout's events listed as they come, then the outcome"
 tmx kill-session -t et 2>/dev/null
 
+# 3. at 10x with G2 failing to fire: while the PMS waits for G2 at rest
+# and blows it through, the clock keeps its speed (it stood for seconds
+# when the starts left were counted again each frame of the sequence)
+clock() {
+	tui_cap "$1" | grep -oE '^ *t [0-9]+\.[0-9]+ s' | tail -n 1 |
+		grep -oE '[0-9]+\.[0-9]+'
+}
+r=ok
+plant eg || r=fail
+tmx send-keys -t eg : 'inject misfire 1,2,3,4,5,6,7,8,9 engine G2' Enter
+tui_wait eg 'inject misfire' || r=fail
+tmx send-keys -t eg + + +
+tui_wait eg '^ t [0-9.]+ s \| 10x' || r=fail
+tmx send-keys -t eg b
+tui_wait eg '^  2 G2 +genset +FAILED ' 10 || r=fail
+for _ in 1 2 3; do
+	t0=$(clock eg)
+	sleep 2
+	t1=$(clock eg)
+	awk -v a="$t0" -v b="$t1" 'BEGIN { exit !(b >= a + 6) }' ||
+		{ r=fail; say "at 10x the clock went from $t0 s to $t1 s in 2 s"; }
+done
+tui_wait eg '3 of 4 standby engines running \(4 needed: not recovered\)' 20 || r=fail
+tui_check $r "at 10x the clock keeps its pace while the PMS retries a failed set"
+tmx kill-session -t eg 2>/dev/null
+
 exit $tui_fail
