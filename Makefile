@@ -174,7 +174,8 @@ FRONT_OBJ = $(filter-out $(B)/src/main.o $(B)/src/tui/%,$(APP_OBJ))
 $(B)/tests/test_plot_cli $(B)/tests/test_report_html $(B)/tests/test_registry \
 $(B)/tests/test_runs $(B)/tests/test_front $(B)/tests/test_session_value \
 $(B)/tests/test_rules_fmt $(B)/tests/test_share_uid \
-$(B)/tests/test_share_decode $(B)/tests/test_answers $(B)/tests/test_csv_put: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
+$(B)/tests/test_share_decode $(B)/tests/test_answers $(B)/tests/test_csv_put \
+$(B)/tests/test_bk_event: $(B)/tests/%: tests/unit/%.c $(FRONT_OBJ) $(B)/libairstart.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -o $@ $< $(FRONT_OBJ) \
 		$(B)/libairstart.a $(LDFLAGS) $(APP_LIBS) $(LIB_LIBS) $(TEST_LIBS)
