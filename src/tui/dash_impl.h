@@ -182,11 +182,15 @@ void plant_view_snapshot(dash *d);
 void plant_view_trend(dash *d, int i, int started);
 int plant_view_run(dash *d, double dt); /* the clock: CMD_OK or not */
 int plant_view_start(dash *d);         /* the chosen engine's button */
-int plant_view_key(dash *d, int ch);   /* nonzero: handled */
+int plant_view_key(dash *d, int ch);   /* nonzero: handled (keys.c) */
 void plant_view_draw(dash *d);         /* the plant view's frame */
 void plant_view_footer(const dash *d, double t, char *buf, size_t len);
-/* The frame is plant_view_draw's: the plant's rows or its key page. */
+/* The engine chosen (the session's, or a joined terminal's frames'). */
+int plant_view_sel(const dash *d);
+/* dash_plant_keys.c: the frame is plant_view_draw's, the plant's rows
+ * or its key page (?), which plant_view_help_draw draws on w x h. */
 int plant_view_drawn(const dash *d);
+void plant_view_help_draw(dash *d, int w, int h);
 /* The fault menu's c: the chosen engine's faults cleared, through the
  * REPL's `clear ID' (journaled); all: every fault of the plant (C). */
 void plant_view_clear_faults(dash *d, int all);

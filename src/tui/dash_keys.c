@@ -472,7 +472,6 @@ static const char *const help_pages[DASH_HELP_PAGES] = {
 	"output: Up Down PgUp PgDn Home End scroll it, any other key closes",
 };
 
-
 int
 dash_key(dash *d, int ch)
 {
