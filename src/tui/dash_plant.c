@@ -8,9 +8,12 @@
  * clock is the REPL's `run TIME' on the plant, a command a frame, as the
  * single view's is `run until T'; s and b are the REPL's `start' and
  * `blackout --live', so the clock brings a start or a blackout on as it
- * goes, and the journal records every key.  Every figure is read from the engine
- * library each frame through the view layer (view/plant_snap.h); the
- * view keeps no copy of a fact.
+ * goes, and the journal records every key.  While a blackout (or the
+ * operator's presses) is under way, its events are listed under the
+ * alarms as `blackout' prints them, read from the plant's sequence each
+ * frame.  Its keys, and the `?' page of them, are dash_plant_keys.c's.
+ * Every figure is read from the engine library each frame through the
+ * view layer (view/plant_snap.h); the view keeps no copy of a fact.
  */
 #include "tui/dash_impl.h"
 
@@ -22,6 +25,8 @@
 
 #include "airstart/plant.h"
 #include "airstart/plant_engine.h"
+#include "airstart/pms.h"
+#include "cli/cmd-blackout.h"
 #include "cli/cmd.h"
 #include "cli/script.h"
 #include "cli/share.h"
@@ -40,8 +45,8 @@ dash_plant_on(const dash *d)
 	       (d->remote != NULL ? d->pl_remote : d->ctx->ses.plant != NULL);
 }
 
-static int
-pv_sel(const dash *d)
+int
+plant_view_sel(const dash *d)
 {
 	return d->remote != NULL ? d->pl.sel : (int)d->ctx->ses.plant_sel;
 }
@@ -59,9 +64,9 @@ plant_view_marks(dash *d)
 {
 	dash_col *col = &d->col[0];
 
-	const as_sim *s = as_plant_sim(d->ctx->ses.plant, pv_sel(d));
+	const as_sim *s = as_plant_sim(d->ctx->ses.plant, plant_view_sel(d));
 
-	view_marks_from(as_plant_desc_scenario(pv_desc(d), pv_sel(d)), &col->mk);
+	view_marks_from(as_plant_desc_scenario(pv_desc(d), plant_view_sel(d)), &col->mk);
 	d->pl_est_sel = -1;          /* counted again for this engine */
 	/* the engine's low-air level, when it is its least starting
 	 * pressure: the bottle gauge's mark */
@@ -102,9 +107,12 @@ plant_view_trend(dash *d, int i, int started)
 
 /* The chosen engine's starts left from the receivers as they stand
  * (as_plant_starts_remaining: whole starts on a copy, some tenths of a
- * second), counted again when another engine is chosen or, with no start
- * under way, the receivers have changed; kept while a start runs (the
- * count asks for the engine at rest). */
+ * second, seconds with other engines running), counted again when
+ * another engine is chosen or, with no start under way, the receivers
+ * have changed; kept while a start runs (the count asks for the engine
+ * at rest) and while a sequence is under way, its engines resting
+ * between attempts included (counted each frame there, it stood the
+ * clock still for seconds at 10x). */
 static void
 pv_estimate(dash *d, const as_plant *p, int i)
 {
@@ -124,6 +132,7 @@ pv_estimate(dash *d, const as_plant *p, int i)
 		const as_metrics *m = as_sim_metrics(as_plant_sim(p, k));
 		busy |= m->started && !m->ended;
 	}
+	busy |= as_plant_seq_kind_of(p) != AS_PLANT_SEQ_NONE;
 	if (i == d->pl_est_sel && (busy || fabs(key - d->pl_est_key) < 0.01))
 		return;
 	if (as_plant_starts_remaining(p, i, &d->pl_est, err, sizeof err) != 0)
@@ -136,7 +145,7 @@ void
 plant_view_snapshot(dash *d)
 {
 	const as_plant *p = d->ctx->ses.plant;
-	int i = pv_sel(d);
+	int i = plant_view_sel(d);
 	const as_sim *s = as_plant_sim(p, i);
 	const as_plant_engine *e = as_plant_desc_engine(pv_desc(d), i);
 	dash_col *col = &d->col[0];
@@ -204,82 +213,8 @@ plant_view_start(dash *d)
 	 * message line, either way */
 	if (d->remote == NULL && d->nout == 0)
 		dash_message(d, 0, "%s: start button pressed",
-		             as_plant_desc_engine(pv_desc(d), pv_sel(d))->name);
+		             as_plant_desc_engine(pv_desc(d), plant_view_sel(d))->name);
 	return 0;
-}
-
-/* The session's `engine NAME' (journaled): the one choice the REPL and
- * the panel share. */
-static void
-pv_choose(dash *d, int i)
-{
-	char line[64];
-
-	if (i < 0 || i >= d->pl.ne)
-		return;
-	snprintf(line, sizeof line, "engine %s", d->pl.eng[i].name);
-	dash_command(d, line);
-}
-
-int
-plant_view_key(dash *d, int ch)
-{
-	int i = pv_sel(d);
-
-	if (ch >= '1' && ch <= '9') {
-		if (ch - '1' >= d->pl.ne) {
-			dash_message(d, 1, "no engine %c: the plant has %d", ch,
-			             d->pl.ne);
-			return 1;
-		}
-		pv_choose(d, ch - '1');
-		d->pl_panel = 1;
-		return 1;
-	}
-	switch (ch) {
-	case KEY_UP: pv_choose(d, i > 0 ? i - 1 : i); return 1;
-	case KEY_DOWN: pv_choose(d, i + 1 < d->pl.ne ? i + 1 : i); return 1;
-	case '\n': case '\r': case KEY_ENTER:
-		d->pl_panel = 1;
-		return 1;
-	case 'v': case 27: case KEY_BACKSPACE: case 127:
-		d->pl_panel = ch == 'v' ? !d->pl_panel : 0;
-		dash_message(d, 0, d->pl_panel ? "%s's panel (v: the plant)" :
-		             "the plant (1-9 or Enter: an engine's panel)",
-		             d->pl.eng[i].name);
-		return 1;
-	case 'b':
-		/* the power management's sequence begun (the REPL's command,
-		 * journaled); the clock unfolds it at the view's speed */
-		dash_command(d, "blackout --live");
-		return 1;
-	/* the single engine's keys on the engine chosen, through the
-	 * commands (journaled) that act on it with a plant loaded */
-	case 'k':
-		dash_command(d, "ack all");
-		return 1;
-	case 'a':
-		dash_command(d, "stop");
-		return 1;
-	case 'n': case '.':
-		/* paused after the step: `step' carries the plant's clock
-		 * and leaves it running, as `run' does */
-		if (dash_command(d, "step") == CMD_OK)
-			dash_message(d, 0, "%s: one revolution; paused",
-			             d->pl.eng[i].name);
-		d->ctx->frozen = 1;
-		return 1;
-	case 'f':
-		/* the fault menu: its `inject' lands in the engine chosen */
-		d->menu = 1;
-		d->menu_cyl = 0;
-		return 1;
-	case 'o':
-		dash_overlay_next(d);
-		return 1;
-	default:
-		return 0;
-	}
 }
 
 static void
@@ -386,25 +321,98 @@ pv_receivers(dash *d, int y, int w, int per)
 	return rows;
 }
 
+/* The sequence under way's final events (a blackout's, the operator's
+ * presses'), as the plant keeps them (pms.h): their count, *ev set.  A
+ * joined terminal's frames carry none. */
+static int
+pv_seq_events(const dash *d, const as_pms_event **ev)
+{
+	*ev = NULL;
+	if (d->remote != NULL)
+		return 0;
+	return as_plant_seq_events(d->ctx->ses.plant, ev);
+}
+
+/* Event k shown: the trainee's view shows no cause (share.h). */
+static int
+pv_event_shown(const dash *d, const as_pms_event *e)
+{
+	return !d->trainee || e->kind < 0 ||
+	       !as_event_is_cause((as_event_kind)e->kind);
+}
+
+/* The sequence's events in r, the REPL's `blackout' lines with their
+ * engines' names, read from the plant each frame: the newest at the
+ * bottom, each wrapped to the pane, as many as fit under the head. */
+static void
+pv_events(dash *d, tui_rect r, const as_pms_event *ev, int n)
+{
+	char line[400], head[120];
+	int first, rows = r.h - 1, y = r.y + 1, shown = 0;
+	int blackout = as_plant_seq_kind_of(d->ctx->ses.plant) ==
+	               AS_PLANT_SEQ_BLACKOUT;
+
+	for (first = n; first > 0; first--) {
+		if (!pv_event_shown(d, &ev[first - 1]))
+			continue;
+		bk_event_text(pv_desc(d), &ev[first - 1], line, sizeof line);
+		if (tui_wrap_rows(line, r.w) > rows)
+			break;
+		rows -= tui_wrap_rows(line, r.w);
+		shown++;
+	}
+	snprintf(head, sizeof head, "EVENTS of %s under way  (the newest "
+	         "last; %d of %d)", blackout ? "the blackout" : "the starts",
+	         shown, n);
+	draw_text(r.y, r.x, r.w, A_BOLD, head);
+	for (int k = first; k < n; k++) {
+		int a = ev[k].kind == AS_EV_FAILURE || ev[k].kind == AS_EV_ALARM ?
+		        term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL;
+		if (!pv_event_shown(d, &ev[k]))
+			continue;
+		bk_event_text(pv_desc(d), &ev[k], line, sizeof line);
+		for (int j = 0; j < tui_wrap_rows(line, r.w); j++) {
+			int nb;
+			const char *at = tui_wrap_at(line, r.w, j, &nb);
+			char row[400];
+			snprintf(row, sizeof row, "%.*s", nb, at);
+			draw_text(y++, r.x, r.w, a, row);
+		}
+	}
+}
+
+/* The alarms in r, then, with a sequence under way, its events below
+ * them (the alarms keep their head and PV_ALARM_ROWS at most). */
 static void
 pv_alarms(dash *d, tui_rect r)
 {
 	const view_plant_snap *ps = &d->pl;
-	int k, first;
+	const as_pms_event *ev;
+	int k, first, nev = pv_seq_events(d, &ev), h = r.h;
 
 	draw_blank(r);
 	if (d->nout > 0) {           /* a command's answer (blackout's) */
 		dash_view_output(d, r);
 		return;
 	}
-	draw_text(r.y, r.x, r.w, A_BOLD, ps->nalarm == 0 ?
-	          "ALARMS  none standing" : "ALARMS");
+	if (nev > 0) {
+		h = 1 + (ps->nalarm < PV_ALARM_ROWS ? ps->nalarm : PV_ALARM_ROWS);
+		if (h > r.h - 2)
+			h = r.h > 2 ? r.h - 2 : 0;
+	}
+	if (h > 0)
+		draw_text(r.y, r.x, r.w, A_BOLD, ps->nalarm == 0 ?
+		          "ALARMS  none standing" : "ALARMS");
 	/* the newest last, as many as fit */
-	first = ps->nalarm > r.h - 1 ? ps->nalarm - (r.h - 1) : 0;
-	for (k = first; k < ps->nalarm; k++)
+	first = ps->nalarm > h - 1 ? ps->nalarm - (h - 1) : 0;
+	for (k = first; k < ps->nalarm && h > 1; k++)
 		draw_text(r.y + 1 + k - first, r.x, r.w, ps->alarm_hot[k] ?
 		          term_attr(&d->caps, TR_ALARM) : (int)A_NORMAL,
 		          ps->alarm[k]);
+	if (nev > 0 && r.h - h >= 2) {
+		tui_rect er = { r.y + h, r.x, r.h - h, r.w };
+		pv_events(d, er, ev, nev);
+	}
 }
 
 /* The air's head, with the chosen engine's starts left (the library's
@@ -432,6 +440,13 @@ plant_view_draw(dash *d)
 	         f = { h - 1, 0, 1, w }, al;
 	char buf[VIEW_PLANT_ROW_W];
 
+	if (d->pl_help) {
+		draw_blank(all);
+		plant_view_help_draw(d, w, h);
+		dash_view_bottom(d, m, f);
+		refresh();
+		return;
+	}
 	per = w / PV_GAUGE_W > 0 ? w / PV_GAUGE_W : 1;
 	if (per > ps->nr && ps->nr > 0)
 		per = ps->nr;
