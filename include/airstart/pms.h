@@ -178,6 +178,23 @@ int as_plant_seq_events(const as_plant *p, const as_pms_event **ev);
  * 0, or -1 when there is no sequence (out zeroed). */
 int as_plant_seq_end(as_plant *p, as_pms_outcome *out);
 
+/* Every attempt of a sequence, for the session's record: a sequence's
+ * press or blow-through makes an engine afresh, and the start it
+ * replaces (a failed one a retry follows) would be gone.  Once asked
+ * (as_plant_keep_attempts; 0, or -1 out of memory), p keeps each such
+ * start as it ended, at most 32, the oldest dropped, until p is freed (a
+ * copy of p keeps asking, not the starts: a front end reads them after
+ * the command that made them).  as_plant_attempt_at: the k-th kept
+ * (0 the oldest), its engine (file index), its attempt (its press in its
+ * sequence, 1, 2, ...) and its button (s, the plant's clock); NULL past
+ * the last.  as_plant_engine_attempt: engine i's current simulation's
+ * attempt in the sequence that pressed it, 0 none did (or p does not
+ * keep them). */
+int as_plant_keep_attempts(as_plant *p);
+const as_sim *as_plant_attempt_at(const as_plant *p, int k, int *engine,
+                                  int *attempt, double *t0);
+int as_plant_engine_attempt(const as_plant *p, int i);
+
 /* Blackout recoveries in a row from the plant d as filled: a blackout,
  * then the engines stopped and the plant run on for pms->interval, then
  * the next, each from the receivers the one before left, until one

@@ -1,7 +1,8 @@
 /*
  * cmd-debrief.c - `debrief FILE': the session's record for the talk after
- * the exercise.  For each start (a plant's: each engine's, by its name):
- * its number and mode, the outcome and its
+ * the exercise.  For each start (a plant's: each engine's, by its name,
+ * every attempt of a sequence's retries with its number): its number and
+ * mode, the outcome and its
  * reason, the settings that differed from the scenario as loaded, the
  * faults prepared, every metric with its unit, the alarms with the times
  * they were raised, acknowledged and cleared, the events, the exercise's
@@ -27,7 +28,8 @@ static int dbf_debrief(cmd_ctx *, int, char **);
 
 static const cmd_opt dbf_opt_csv = {
 	.name = "--csv", .kind = CMD_OPT_FLAG,
-	.help = "one row a start (number, mode, settings, faults, score, "
+	.help = "one row a start (number, engine and attempt, mode, settings, "
+	        "faults, score, "
 	        "alarms, events, the metrics as report --csv) for a "
 	        "spreadsheet",
 };
@@ -59,9 +61,12 @@ dbf_time(FILE *fp, double t)
 static void
 dbf_start_text(FILE *fp, const runs_list *rl, const run_record *r)
 {
-	/* a plant's engine by its name before its mode */
-	fprintf(fp, "start %d  %s%s%s  %s: %s\n", r->number, r->engine,
-	        r->engine[0] ? "  " : "", r->mode, r->outcome, r->reason);
+	/* a plant's engine by its name and its attempt before its mode */
+	fprintf(fp, "start %d  %s%s", r->number, r->engine,
+	        r->engine[0] ? "  " : "");
+	if (r->engine[0] && r->attempt > 0)
+		fprintf(fp, "attempt %d  ", r->attempt);
+	fprintf(fp, "%s  %s: %s\n", r->mode, r->outcome, r->reason);
 	fprintf(fp, "  settings  %s\n", r->settings[0] ? r->settings :
 	        "as the scenario");
 	fprintf(fp, "  faults    %s\n", r->faults[0] ? r->faults : "none");
@@ -193,7 +198,7 @@ dbf_write_csv(FILE *fp, const void *ud)
 	for (int i = j->rl->first; i < j->rl->n; i++)
 		two |= as_metrics_per_receiver(&runs_at(j->rl, i)->m);
 	as_metrics_csv_header_ex(two, row, sizeof row);
-	fprintf(fp, "start,engine,mode,settings,faults,score,alarms,"
+	fprintf(fp, "start,engine,attempt,mode,settings,faults,score,alarms,"
 	        "alarms_unacked,events,%s\n", row);
 	for (int i = j->rl->first; i < j->rl->n; i++) {
 		const run_record *r = runs_at(j->rl, i);
@@ -204,6 +209,10 @@ dbf_write_csv(FILE *fp, const void *ud)
 		as_metrics_csv_row_ex(&r->m, two, row, sizeof row);
 		fprintf(fp, "%d,", r->number);
 		csv_put_field(fp, r->engine);   /* "": the single engine */
+		if (r->engine[0] && r->attempt > 0)
+			fprintf(fp, ",%d", r->attempt);
+		else
+			fputc(',', fp);        /* none said */
 		fprintf(fp, ",%s,", r->mode);
 		csv_put_quoted(fp, r->settings);
 		fputc(',', fp);

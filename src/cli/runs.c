@@ -6,6 +6,7 @@
 
 #include "airstart/plant.h"
 #include "airstart/plant_faults.h"
+#include "airstart/pms.h"
 
 #include "airstart/params.h"
 
@@ -531,12 +532,11 @@ runs_plant_faults(const as_plant *p, int i, char *buf, size_t len)
 /* Engine i's start, ended and its air final: a record, named by the
  * engine, its figures, settings, faults, alarms and events its own. */
 static void
-runs_add_plant(cmd_ctx *ctx, int i)
+runs_add_plant(cmd_ctx *ctx, int i, const as_sim *s, int attempt)
 {
 	runs_list *rl = ctx->ses.runs;
 	const as_plant *p = ctx->ses.plant;
 	const as_plant_desc *d = as_plant_desc_of(p);
-	const as_sim *s = as_plant_sim(p, i);
 	const as_metrics *m = as_sim_metrics(s);
 	struct run_block *b;
 	run_record *r;
@@ -547,6 +547,7 @@ runs_add_plant(cmd_ctx *ctx, int i)
 	r->number = rl->n;
 	snprintf(r->engine, sizeof r->engine, "%s",
 	         as_plant_desc_engine(d, i)->name);
+	r->attempt = attempt;
 	snprintf(r->scenario, sizeof r->scenario, "%s",
 	         as_scenario_name(as_plant_desc_scenario(d, i)));
 	if (as_scenario_format(as_plant_desc_scenario(d, i), "control.mode",
@@ -568,32 +569,86 @@ runs_add_plant(cmd_ctx *ctx, int i)
 	rl->last_sim = NULL;
 }
 
+/* A start of a plant's engine not yet recorded: the plant's time at
+ * its button, and its attempt. */
+typedef struct runs_cand {
+	const as_sim *s;
+	int engine, attempt;
+	double t0;
+} runs_cand;
+
+/* Engine i's start at t0 is not recorded yet: later than its last
+ * recorded one (a new plant's clock begins again: NAN then). */
+static int
+runs_plant_new(const runs_list *rl, int i, double t0)
+{
+	return isnan(rl->plant_t0[i]) || t0 > rl->plant_t0[i];
+}
+
+/* The starts of the plant's engines not yet recorded, ended: those a
+ * sequence's retry made afresh in the command (the plant keeps them),
+ * then each engine's current one once its release valve has shut; in
+ * the order of their buttons, ties by the engine's name. */
+static int
+runs_plant_cands(const runs_list *rl, const as_plant *p, runs_cand *c,
+                 int max)
+{
+	const as_plant_desc *d = as_plant_desc_of(p);
+	int ne = as_plant_desc_engines(d), n = 0;
+	runs_cand x;
+
+	for (int k = 0; n < max &&
+	     (x.s = as_plant_attempt_at(p, k, &x.engine, &x.attempt,
+	                                &x.t0)) != NULL; k++)
+		if (x.engine < 16 && runs_plant_new(rl, x.engine, x.t0))
+			c[n++] = x;
+	for (int i = 0; i < ne && i < 16 && n < max; i++) {
+		const as_metrics *m;
+
+		x.s = as_plant_sim(p, i);
+		m = as_sim_metrics(x.s);
+		x.engine = i;
+		x.attempt = as_plant_engine_attempt(p, i);
+		x.t0 = as_plant_engine_clock(p, i);
+		if (m->started && m->ended && as_sim_air_final(x.s) &&
+		    x.t0 != rl->plant_t0[i])
+			c[n++] = x;
+	}
+	for (int j = 1; j < n; j++) {
+		runs_cand e = c[j];
+		int k = j;
+
+		for (; k > 0 && (c[k - 1].t0 > e.t0 || (c[k - 1].t0 == e.t0 &&
+		     strcmp(as_plant_desc_engine(d, c[k - 1].engine)->name,
+		            as_plant_desc_engine(d, e.engine)->name) > 0)); k--)
+			c[k] = c[k - 1];
+		c[k] = e;
+	}
+	return n;
+}
+
 /* A plant: each engine's start once it has ended and its release valve
- * has shut, once (by the plant's time at its button). */
+ * has shut, once (by the plant's time at its button), every attempt of
+ * a sequence's retries too. */
 static void
 runs_check_plant(cmd_ctx *ctx)
 {
 	runs_list *rl = runs_get(ctx);
-	const as_plant *p = ctx->ses.plant;
-	int ne = as_plant_desc_engines(as_plant_desc_of(p));
+	runs_cand c[48];
+	int n;
 
-	if (rl == NULL)
+	/* the starts a retry replaces are kept for this record */
+	if (as_plant_keep_attempts(ctx->ses.plant) != 0 || rl == NULL)
 		return;
 	if (!rl->plant_seen) {
 		for (int i = 0; i < 16; i++)
 			rl->plant_t0[i] = NAN;
 		rl->plant_seen = 1;
 	}
-	for (int i = 0; i < ne && i < 16; i++) {
-		const as_sim *s = as_plant_sim(p, i);
-		const as_metrics *m = as_sim_metrics(s);
-		double t0 = as_plant_engine_clock(p, i);
-
-		if (!m->started || !m->ended || !as_sim_air_final(s) ||
-		    rl->plant_t0[i] == t0)
-			continue;
-		rl->plant_t0[i] = t0;
-		runs_add_plant(ctx, i);
+	n = runs_plant_cands(rl, ctx->ses.plant, c, 48);
+	for (int k = 0; k < n; k++) {
+		rl->plant_t0[c[k].engine] = c[k].t0;
+		runs_add_plant(ctx, c[k].engine, c[k].s, c[k].attempt);
 	}
 }
 

@@ -42,6 +42,8 @@ typedef struct run_record {
 	int al0, n_alarms;       /* the same for its alarms */
 	char engine[16];         /* a plant's engine's name; "": the
 	                            session's single engine */
+	int attempt;             /* a plant's: its press in the sequence
+	                            that made it (1, 2, ...); 0 none said */
 } run_record;
 
 /* The records, each in a block of its own, RUN_CHUNK blocks to a chunk;

@@ -75,7 +75,12 @@ as_plant_dup(const as_plant *p)
 	*c = *p;
 	memset(c->sim, 0, sizeof c->sim);
 	c->run = NULL;
+	c->was = NULL;
 	plant_base_ref(c->base);
+	if (p->was != NULL && (c->was = plant_attempts_dup(p->was)) == NULL) {
+		as_plant_free(c);
+		return NULL;
+	}
 	if (p->run != NULL && (c->run = plant_pms_run_dup(p->run)) == NULL) {
 		as_plant_free(c);
 		return NULL;
@@ -96,6 +101,7 @@ as_plant_free(as_plant *p)
 	for (int i = 0; i < AS_PLANT_MAX_ENGINES; i++)
 		as_sim_free(p->sim[i]);
 	plant_pms_run_free(p->run);
+	plant_attempts_free(p->was);
 	plant_base_unref(p->base);
 	free(p);
 }

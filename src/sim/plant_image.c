@@ -54,6 +54,7 @@ as_plant_image(const as_plant *p, size_t *len)
 	plain.base = NULL;
 	plain.d = NULL;
 	plain.run = NULL;
+	plain.was = NULL;
 	memset(plain.sim, 0, sizeof plain.sim);
 	at = out;
 	memcpy(at, &h, sizeof h);
@@ -202,6 +203,7 @@ as_plant_from_image(const as_plant_desc *d, const void *img, size_t len,
 	}
 	plain.d = plain.base->d;
 	plain.run = NULL;
+	plain.was = NULL;
 	memset(plain.sim, 0, sizeof plain.sim);
 	*p = plain;
 	for (int i = 0; i < d->ne; i++) {

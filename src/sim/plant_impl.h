@@ -29,6 +29,27 @@ struct as_plant_desc {
 	plant_prepared faults[AS_PLANT_MAX_FAULTS];
 };
 
+/* plant_pms_log.c: the starts a sequence's press or blow-through made
+ * afresh, kept for the session's record (a debrief lists every attempt,
+ * an exercise judges every one) once a front end asks for them
+ * (as_plant_keep_attempts): the oldest dropped past PLANT_KEPT.  A copy
+ * of the plant keeps asking and the attempt numbers, not the starts kept
+ * (a front end reads them after the command that made them); an image
+ * keeps neither. */
+#define PLANT_KEPT 32
+typedef struct plant_attempts {
+	int n;
+	as_sim *sim[PLANT_KEPT];
+	int engine[PLANT_KEPT], attempt[PLANT_KEPT];
+	double t0[PLANT_KEPT];          /* s, the plant's time at its button */
+	as_sim *pending;                /* a start copied before a press */
+	double pending_t0;
+	int cur[AS_PLANT_MAX_ENGINES];  /* engine i's simulation's attempt
+	                                   (0: no sequence pressed it) */
+} plant_attempts;
+plant_attempts *plant_attempts_dup(const plant_attempts *a);
+void plant_attempts_free(plant_attempts *a);
+
 /* The synchronisation interval when the file gives none. */
 #define PLANT_SYNC_DEFAULT 0.05
 
@@ -61,6 +82,7 @@ struct as_plant {
 	as_sim *sim[AS_PLANT_MAX_ENGINES];
 	struct pms_run *run;     /* the sequence under way (plant_pms_seq.c),
 	                            owned; NULL: none */
+	plant_attempts *was;     /* owned; NULL: none kept (plant_pms_log.c) */
 	int order[AS_PLANT_MAX_ENGINES]; /* engines by name */
 	int coupled;             /* more than one engine */
 	/* engine intervals copied from an engine in step (plant.c,

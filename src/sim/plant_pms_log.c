@@ -5,7 +5,9 @@
  * they are copied out before each press, with their times moved to the
  * blackout's clock, and merged in time order at the end (ties by the
  * engines' names, so that the file's order of the engines changes
- * nothing).
+ * nothing).  A start a press makes afresh is kept whole for the
+ * session's record when the plant is asked to (as_plant_keep_attempts),
+ * with its attempt number.
  */
 #include "sim/plant_pms_impl.h"
 
@@ -165,19 +167,117 @@ pms_harvest_faults(pms_run *b)
 void
 pms_before_press(pms_run *b, int i, const as_sim **was, double *air)
 {
+	plant_attempts *a = b->p->was;
+
 	pms_harvest(b, i);
 	*was = b->p->sim[i];
 	*air = b->own[i] ? as_sim_metrics(b->p->sim[i])->air_used_kg : 0.0;
+	/* a start the press may make afresh: copied now, kept after it if
+	 * it was (pms_after_press); a copy fails only out of memory, and
+	 * then the record misses it, not the sequence */
+	if (a != NULL && as_sim_metrics(*was)->started) {
+		as_sim_free(a->pending);
+		a->pending = as_sim_dup(*was);
+		a->pending_t0 = b->p->t0[i];
+	}
+}
+
+/* Start s of engine i, attempt n, its button at t0, kept; the oldest
+ * dropped when full. */
+static void
+attempts_keep(plant_attempts *a, as_sim *s, int i, int n, double t0)
+{
+	if (a->n == PLANT_KEPT) {
+		as_sim_free(a->sim[0]);
+		memmove(a->sim, a->sim + 1, sizeof a->sim[0] * (PLANT_KEPT - 1));
+		memmove(a->engine, a->engine + 1, sizeof a->engine[0] * (PLANT_KEPT - 1));
+		memmove(a->attempt, a->attempt + 1, sizeof a->attempt[0] * (PLANT_KEPT - 1));
+		memmove(a->t0, a->t0 + 1, sizeof a->t0[0] * (PLANT_KEPT - 1));
+		a->n--;
+	}
+	a->sim[a->n] = s;
+	a->engine[a->n] = i;
+	a->attempt[a->n] = n;
+	a->t0[a->n] = t0;
+	a->n++;
 }
 
 void
 pms_after_press(pms_run *b, int i, const as_sim *was, double air)
 {
-	if (b->p->sim[i] != was) {
+	plant_attempts *a = b->p->was;
+	int made = b->p->sim[i] != was;
+
+	if (made) {
 		b->out->eng[i].air_used_kg += air;
 		b->seen[i] = 0;
 	}
 	b->own[i] = 1;
+	if (a == NULL)
+		return;
+	if (made && a->pending != NULL) {
+		attempts_keep(a, a->pending, i, a->cur[i], a->pending_t0);
+		a->pending = NULL;
+	}
+	/* a press that started: its attempt is the one the sequence counts
+	 * next (its callers count it after this); a blow-through starts
+	 * nothing and keeps the number of the start it follows */
+	if (as_sim_metrics(b->p->sim[i])->started &&
+	    (made || a->pending == NULL))
+		a->cur[i] = b->out->eng[i].attempts + 1;
+	as_sim_free(a->pending);
+	a->pending = NULL;
+}
+
+plant_attempts *
+plant_attempts_dup(const plant_attempts *a)
+{
+	plant_attempts *c = calloc(1, sizeof *c);
+
+	if (c != NULL)
+		memcpy(c->cur, a->cur, sizeof c->cur);
+	return c;
+}
+
+void
+plant_attempts_free(plant_attempts *a)
+{
+	if (a == NULL)
+		return;
+	for (int k = 0; k < a->n; k++)
+		as_sim_free(a->sim[k]);
+	as_sim_free(a->pending);
+	free(a);
+}
+
+int
+as_plant_keep_attempts(as_plant *p)
+{
+	if (p->was == NULL)
+		p->was = calloc(1, sizeof *p->was);
+	return p->was != NULL ? 0 : -1;
+}
+
+const as_sim *
+as_plant_attempt_at(const as_plant *p, int k, int *engine, int *attempt,
+                    double *t0)
+{
+	const plant_attempts *a = p->was;
+
+	if (a == NULL || k < 0 || k >= a->n)
+		return NULL;
+	*engine = a->engine[k];
+	*attempt = a->attempt[k];
+	*t0 = a->t0[k];
+	return a->sim[k];
+}
+
+int
+as_plant_engine_attempt(const as_plant *p, int i)
+{
+	if (p->was == NULL || i < 0 || i >= p->d->ne)
+		return 0;
+	return p->was->cur[i];
 }
 
 static int

@@ -16,10 +16,10 @@ sed 's|= \.\./|= '"$top"'/scenarios/|' "$top/scenarios/plants/gensets-4.ini" |
 	bad "session: $(cat "$tmp/o")"
 grep -q '^airstart debrief: scenario .*, 4 starts, ' "$tmp/d.txt" || bad "heading: $(head -1 "$tmp/d.txt")"
 for e in G1 G3 G4; do
-	grep -q "^start [1-4]  $e  [a-z]*  success: running on its own" "$tmp/d.txt" || bad "no start of $e: $(grep '^start' "$tmp/d.txt")"
+	grep -q "^start [1-4]  $e  attempt 1  [a-z]*  success: running on its own" "$tmp/d.txt" || bad "no start of $e: $(grep '^start' "$tmp/d.txt")"
 done
-grep -q '^start [1-4]  G2  onoff  failure: ' "$tmp/d.txt" || bad "no failed start of G2: $(grep '^start' "$tmp/d.txt")"
-grep -q '^start [1-4]  G3  pid  success' "$tmp/d.txt" || bad "G3's mode: $(grep '^start' "$tmp/d.txt")"
+grep -q '^start [1-4]  G2  attempt 1  onoff  failure: ' "$tmp/d.txt" || bad "no failed start of G2: $(grep '^start' "$tmp/d.txt")"
+grep -q '^start [1-4]  G3  attempt 1  pid  success' "$tmp/d.txt" || bad "G3's mode: $(grep '^start' "$tmp/d.txt")"
 sed -n '/^start [1-4]  G3 /,/^$/p' "$tmp/d.txt" >"$tmp/g3"
 grep -q '^  settings  control.mode pid$' "$tmp/g3" || bad "G3's settings: $(cat "$tmp/g3")"
 sed -n '/^start [1-4]  G2 /,/^$/p' "$tmp/d.txt" >"$tmp/g2"
@@ -34,6 +34,7 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 4, rows
 by = {r["engine"]: r for r in rows}
 assert sorted(by) == ["G1", "G2", "G3", "G4"], sorted(by)
+assert all(r["attempt"] == "1" for r in rows), rows
 assert by["G3"]["mode"] == "pid" and by["G3"]["settings"] == "control.mode pid"
 assert by["G2"]["outcome"] == "failure" and "misfire" in by["G2"]["faults"]
 assert int(by["G2"]["alarms"]) >= 2 and int(by["G2"]["events"]) > 5
