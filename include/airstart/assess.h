@@ -156,8 +156,8 @@ void as_assess_alarm(as_assess *a, const as_alarm_info *al, double now);
  * records: its event (as as_assess_event, with a gas watch of its own);
  * its alarm record at now (s on its own clock: as as_assess_alarm, by
  * its own ids; one acknowledged late is named in the breakdown, "G2
- * low-air"); its gas alarm raised with the manifold at lel (fraction of
- * the LEL, at the least) while its gas is admitted, which aborts when
+ * low-air"); its manifold found at lel (fraction of the LEL: its gas
+ * watch's note, as_sim_gas_watch) while its gas is admitted, which aborts when
  * lel >= abort_lel, the reason naming it; and its simulation made afresh
  * (a press: its alarm ids begin again).  i out of 0..AS_ASSESS_ENGINES-1:
  * nothing. */

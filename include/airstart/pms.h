@@ -194,6 +194,10 @@ int as_plant_keep_attempts(as_plant *p);
 const as_sim *as_plant_attempt_at(const as_plant *p, int k, int *engine,
                                   int *attempt, double *t0);
 int as_plant_engine_attempt(const as_plant *p, int i);
+/* Every engine's gas watch (as_sim_gas_watch) at level, those the
+ * plant's sequences make afresh later too: an exercise's abort judged by
+ * each engine's own gas.  0, or -1 out of memory. */
+int as_plant_gas_watch(as_plant *p, double level);
 
 /* Blackout recoveries in a row from the plant d as filled: a blackout,
  * then the engines stopped and the plant run on for pms->interval, then

@@ -355,6 +355,17 @@ int as_sim_try_start(as_sim *s, as_start_check *out, char *err,
  * as_sim_run runs it (AS_RUN_END: to the end and the shaft at rest).
  */
 int as_sim_blow_through(as_sim *s, char *err, size_t errlen);
+/* The gas watch an exercise's abort reads where no sample is fed (a
+ * plant's engines): level, a fraction of the LEL (not above 0: none).
+ * The engine notes the first exhaust stroke of the start that finds its
+ * manifold at or above the level while its gas is admitted (from its
+ * gas-admitted or changeover event to its success, failure or stop, as
+ * as_assess_event reads them), before a gas alarm it raises there acts.
+ * A new level forgets what was noted; the same one keeps it.
+ * as_sim_gas_watch_hit: 1 with t (s, on its clock) and lel (the
+ * fraction then) once noted, else 0. */
+void as_sim_gas_watch(as_sim *s, double level);
+int as_sim_gas_watch_hit(const as_sim *s, double *t, double *lel);
 /* Nonzero while s is a blow-through, not a start. */
 int as_sim_is_blow_through(const as_sim *s);
 /* Press the start button.  Fails when a start is already under way or an

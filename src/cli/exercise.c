@@ -17,6 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "airstart/pms.h"
 #include "cli/ctx.h"
 #include "cli/journal.h"
 
@@ -193,47 +194,32 @@ ex_plant_resync(cmd_ctx *ctx)
 			pf->fed[i] = 0;
 			pf->running[i] = 0;
 			pf->t0[i] = t0;
+			pf->gas_seen[i] = 0;
 			/* its alarms and gas are a new simulation's */
 			as_assess_engine_new(&ctx->ses.ex.as, i);
 		}
 	}
 }
 
-/* Engine i's gas alarm level (fraction of the LEL): its scenario's
- * exhaust.gas_alarm ("40 %"). */
-static double
-ex_gas_alarm_level(const as_plant *p, int i)
-{
-	char buf[64];
-
-	if (as_scenario_format(as_plant_desc_scenario(as_plant_desc_of(p), i),
-	                       "exhaust.gas_alarm", buf, sizeof buf) != 0)
-		return NAN;
-	return strtod(buf, NULL) / 100.0;
-}
-
-/* Engine i's event ev: judged as its own (its gas watch), and a gas
- * alarm it raised with its gas admitted is the abort condition when
- * the alarm's level is at or above the exercise's: the manifold then
- * held at least that much (the plant is not sampled between its
- * commands; its engines' alarms are checked at every exhaust stroke). */
+/* Engine i's gas watch (the exercise's abort level, as_plant_gas_watch)
+ * noted its manifold at or above the level with its gas admitted at or
+ * before plant time t: the abort condition, judged once, by the
+ * engine's own gas at that exhaust stroke. */
 static void
-ex_engine_event(cmd_ctx *ctx, int i, const as_event *ev, double t)
+ex_engine_gas(cmd_ctx *ctx, int i, double t)
 {
 	const as_plant *p = ctx->ses.plant;
-	const as_sim *s = as_plant_sim(p, i);
-	as_alarm_info al;
+	ex_plant_feed *pf = &ctx->ses.ex.pf;
+	double th, lel;
 
-	as_assess_engine_event(&ctx->ses.ex.as, i, ev);
-	if (ev->kind != AS_EV_ALARM)
+	if (pf->gas_seen[i] ||
+	    !as_sim_gas_watch_hit(as_plant_sim(p, i), &th, &lel) ||
+	    pf->t0[i] + th > t)
 		return;
-	for (int k = 0; k < as_sim_alarm_count(s); k++)
-		if (as_sim_alarm_at(s, k, &al) == 0 && al.kind == AS_AK_GAS &&
-		    al.t_raised == ev->t)
-			as_assess_engine_gas(&ctx->ses.ex.as, i,
-			                     as_plant_desc_engine(as_plant_desc_of(p),
-			                                          i)->name,
-			                     ex_gas_alarm_level(p, i), t);
+	pf->gas_seen[i] = 1;
+	as_assess_engine_gas(&ctx->ses.ex.as, i,
+	                     as_plant_desc_engine(as_plant_desc_of(p), i)->name,
+	                     lel, pf->t0[i] + th);
 }
 
 /* Every engine's alarm records, each judged by its own ids, a late one
@@ -256,6 +242,21 @@ ex_engine_alarms(cmd_ctx *ctx)
 				                       as_plant_desc_engine(d, i)->name,
 				                       &al, smp.t);
 	}
+}
+
+/* Every engine watches its gas at the exercise's abort level (the
+ * engines the next command's presses make too); what a watch noted
+ * before now is not scored. */
+static void
+ex_plant_watch(cmd_ctx *ctx)
+{
+	as_plant *p = ctx->ses.plant;
+	double t, lel;
+
+	as_plant_gas_watch(p, ctx->ses.ex.as.abort_lel);
+	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++)
+		if (as_sim_gas_watch_hit(as_plant_sim(p, i), &t, &lel))
+			ctx->ses.ex.pf.gas_seen[i] = 1;
 }
 
 /*
@@ -300,15 +301,22 @@ ex_feed_plant(cmd_ctx *ctx)
 		}
 		if (best < 0)
 			break;
+		/* a note at an event's time comes before it: the stroke's
+		 * gas before the alarm it raises and the trip */
+		for (int i = 0; i < ne; i++)
+			ex_engine_gas(ctx, i, bt);
 		ev = as_sim_event_at(as_plant_sim(p, best), pf->fed[best]++);
-		ex_engine_event(ctx, best, ev, bt);
+		as_assess_engine_event(a, best, ev);
 		if (ex_runs_after(ev->kind, pf->running[best]) != pf->running[best]) {
 			pf->running[best] = !pf->running[best];
 			running += pf->running[best] ? 1 : -1;
 			as_assess_plant(a, fmax(bt, from), running, NAN);
 		}
 	}
+	for (int i = 0; i < ne; i++)
+		ex_engine_gas(ctx, i, INFINITY);
 	ex_engine_alarms(ctx);
+	as_plant_gas_watch(ctx->ses.plant, a->abort_lel);
 	for (int i = 0; i < ne; i++)
 		pf->running[i] = as_sim_state(as_plant_sim(p, i)) == AS_SEQ_RUNNING;
 	as_assess_plant(a, as_plant_time(p), ex_running_now(p),
@@ -331,6 +339,7 @@ exercise_plant_begin(cmd_ctx *ctx)
 		pf->running[i] = as_sim_state(s) == AS_SEQ_RUNNING;
 		pf->t0[i] = ex_engine_t0(p, i);
 	}
+	ex_plant_watch(ctx);
 	as_assess_plant(&ctx->ses.ex.as, as_plant_time(p), ex_running_now(p),
 	                ex_least_receiver(p));
 }

@@ -95,6 +95,7 @@ typedef struct ex_plant_feed {
 	int fed[AS_PLANT_MAX_ENGINES];
 	int running[AS_PLANT_MAX_ENGINES];
 	double t0[AS_PLANT_MAX_ENGINES];   /* s */
+	int gas_seen[AS_PLANT_MAX_ENGINES]; /* its gas watch's note judged */
 } ex_plant_feed;
 
 typedef struct cmd_exercise {

@@ -361,8 +361,8 @@ as_assess_engine_gas(as_assess *a, int i, const char *name, double lel,
 	a->t_aborted = t;
 	a->abort_start = a->starts;
 	snprintf(a->abort_reason, sizeof a->abort_reason, "%s: gas admitted "
-	         "with %.1f %%LEL or more in the exhaust manifold (its gas "
-	         "alarm; abort at %.0f %%LEL), start %d at %.3f s", name,
+	         "with %.1f %%LEL in the exhaust manifold (abort at %.0f "
+	         "%%LEL), start %d at %.3f s", name,
 	         lel * 100.0, a->abort_lel * 100.0, a->starts, t);
 }
 

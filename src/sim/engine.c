@@ -110,6 +110,8 @@ rest_state(as_sim *s, const as_bottle *b)
 	s->n_events = 0;
 	s->log_full = 0;
 	s->air_final = 0;
+	s->gw_on = 0;             /* the watch's level is kept */
+	s->gw_t = s->gw_lel = NAN;
 	memset(s->ev_seen, 0, sizeof s->ev_seen);
 	memset(&s->pend, 0, sizeof s->pend);
 	memset(&s->m, 0, sizeof s->m);

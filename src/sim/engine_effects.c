@@ -70,6 +70,12 @@ sim_gas_check(as_sim *s)
 		return;
 	if (lel * 100.0 > s->m.gas_peak_lel)
 		s->m.gas_peak_lel = lel * 100.0;
+	/* before the alarm's trip, which ends the gas admitted */
+	if (s->gw_on && s->gw_level > 0.0 && isnan(s->gw_t) &&
+	    lel >= s->gw_level) {
+		s->gw_t = s->t;
+		s->gw_lel = lel;
+	}
 	fx_init(&fx);
 	at_alarm = alarms_check_gas(&s->al, &s->p, s->t, lel, &fx);
 	sim_commit(s, &fx);   /* the alarm before the failure it causes */
@@ -174,4 +180,23 @@ as_sim_select_receiver(as_sim *s, int use, char *err, size_t errlen)
 		return -1;
 	sim_commit(s, &fx);
 	return sim_drain(s, err, errlen);
+}
+
+void
+as_sim_gas_watch(as_sim *s, double level)
+{
+	if (s->gw_level == level)
+		return;
+	s->gw_level = level;
+	s->gw_t = s->gw_lel = NAN;
+}
+
+int
+as_sim_gas_watch_hit(const as_sim *s, double *t, double *lel)
+{
+	if (isnan(s->gw_t))
+		return 0;
+	*t = s->gw_t;
+	*lel = s->gw_lel;
+	return 1;
 }

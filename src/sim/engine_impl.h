@@ -226,6 +226,15 @@ struct as_sim {
 	double t_room;       /* K */
 	int air_final;       /* the start's air figures are final: the
 	                        release valve has shut after the outcome */
+	/* the gas watch (as_sim_gas_watch): its level, fraction of the LEL
+	 * (not above 0: none); the gas admitted in this start as an
+	 * assessment reads the events (gas-admitted or changeover on;
+	 * success, failure or stop off); the first exhaust stroke that
+	 * found the manifold at or above the level while it was (s, and
+	 * the fraction; NAN: none yet) */
+	double gw_level;
+	int gw_on;
+	double gw_t, gw_lel;
 
 	/* the air plant (airplant.c) */
 	int comp_mode;       /* enum as_compressor_mode, as switched now */

@@ -42,6 +42,11 @@ sim_log(as_sim *s, as_event_kind k, const char *fmt, ...)
 	 * modules that react hear of it from the engine (sim_dispatch), not
 	 * from here, so no module is re-entered while it loops */
 	s->ev_seen[k]++;
+	/* the gas watch's gas admitted, as an assessment's (assess.c) */
+	if (k == AS_EV_GAS_ADMITTED || k == AS_EV_CHANGEOVER)
+		s->gw_on = 1;
+	else if (k == AS_EV_SUCCESS || k == AS_EV_FAILURE || k == AS_EV_STOP)
+		s->gw_on = 0;
 	if (s->pend.n < SIM_PENDING_MAX)
 		s->pend.kind[s->pend.n++] = k;
 	else

@@ -46,6 +46,8 @@ typedef struct plant_attempts {
 	double pending_t0;
 	int cur[AS_PLANT_MAX_ENGINES];  /* engine i's simulation's attempt
 	                                   (0: no sequence pressed it) */
+	double gas_watch;               /* as_plant_gas_watch's level, set
+	                                   on every engine a press makes */
 } plant_attempts;
 plant_attempts *plant_attempts_dup(const plant_attempts *a);
 void plant_attempts_free(plant_attempts *a);

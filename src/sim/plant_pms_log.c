@@ -225,6 +225,7 @@ pms_after_press(pms_run *b, int i, const as_sim *was, double air)
 	if (as_sim_metrics(b->p->sim[i])->started &&
 	    (made || a->pending == NULL))
 		a->cur[i] = b->out->eng[i].attempts + 1;
+	as_sim_gas_watch(b->p->sim[i], a->gas_watch);
 	as_sim_free(a->pending);
 	a->pending = NULL;
 }
@@ -234,8 +235,10 @@ plant_attempts_dup(const plant_attempts *a)
 {
 	plant_attempts *c = calloc(1, sizeof *c);
 
-	if (c != NULL)
+	if (c != NULL) {
 		memcpy(c->cur, a->cur, sizeof c->cur);
+		c->gas_watch = a->gas_watch;
+	}
 	return c;
 }
 
@@ -270,6 +273,17 @@ as_plant_attempt_at(const as_plant *p, int k, int *engine, int *attempt,
 	*attempt = a->attempt[k];
 	*t0 = a->t0[k];
 	return a->sim[k];
+}
+
+int
+as_plant_gas_watch(as_plant *p, double level)
+{
+	if (as_plant_keep_attempts(p) != 0)
+		return -1;
+	p->was->gas_watch = level;
+	for (int i = 0; i < p->d->ne; i++)
+		as_sim_gas_watch(p->sim[i], level);
+	return 0;
 }
 
 int

@@ -25,7 +25,7 @@ EOF2
 "$airstart" -c "exercise $tmp/ab.air; start all; run 60 s; exercise end" </dev/null >"$tmp/o" 2>&1 || bad "session: $(cat "$tmp/o")"
 grep -q '^  alarms not acknowledged within 30 s: 2 x 5 points = 10.0 points (G2 gas-warning, G2 gas-alarm)$' "$tmp/o" ||
 	bad "late alarms not named by engine: $(cat "$tmp/o")"
-grep -q '^  abort: G2: gas admitted with 40.0 %LEL or more in the exhaust manifold (its gas alarm; abort at 40 %LEL), start [0-9] at [0-9.]* s: the exercise is failed$' "$tmp/o" ||
+grep -q '^  abort: G2: gas admitted with 4[0-9].[0-9] %LEL in the exhaust manifold (abort at 40 %LEL), start [0-9] at [0-9.]* s: the exercise is failed$' "$tmp/o" ||
 	bad "no gas abort of G2: $(cat "$tmp/o")"
 grep -q '^score: 0.0 points of 100 .*not passed' "$tmp/o" || bad "score: $(cat "$tmp/o")"
 
