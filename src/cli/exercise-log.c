@@ -249,6 +249,7 @@ exercise_valid(const cmd_exercise *ex, char *err, size_t errlen)
 	}
 	for (int i = 0; i < AS_PLANT_MAX_ENGINES; i++)
 		if (ex->pf.fed[i] < 0 || (ex->pf.running[i] & ~1) != 0 ||
+		    (ex->pf.gas_seen[i] & ~1) != 0 ||
 		    !isfinite(ex->pf.t0[i])) {
 			snprintf(err, errlen, "the plant's feed of engine %d: %d "
 			         "events, running %d", i + 1, ex->pf.fed[i],

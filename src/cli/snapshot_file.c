@@ -536,10 +536,11 @@ runs_fields_check(const runs_flat *f, char *err, size_t errlen)
 		    !TERMINATED(r->outcome) || !TERMINATED(r->reason) ||
 		    !TERMINATED(r->settings) || !TERMINATED(r->faults) ||
 		    !TERMINATED(r->m.reason) || !TERMINATED(r->engine) ||
-		    r->events_total < 0) {
+		    r->events_total < 0 || r->attempt < 0) {
 			snprintf(err, errlen, "record RUNR: start %d: a text runs "
-			         "past its buffer, or %d events (allowed 0 or more)",
-			         f->first + i + 1, r->events_total);
+			         "past its buffer, or %d events or attempt %d "
+			         "(allowed 0 or more)", f->first + i + 1,
+			         r->events_total, r->attempt);
 			return -1;
 		}
 	}

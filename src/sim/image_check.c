@@ -513,6 +513,10 @@ ck_bottle(ck *c, const as_sim *s)
 	       ck_opt(c, "blow-through angle", s->phi_blow) ||
 	       ck_range(c, "room temperature (K)", s->t_room, 1.0, 1e4) ||
 	       ck_flag(c, "air figures final", s->air_final) ||
+	       ck_num(c, "gas watch level", s->gw_level) ||
+	       ck_flag(c, "gas watch's gas admitted", s->gw_on) ||
+	       ck_opt(c, "gas watch time", s->gw_t) ||
+	       ck_opt(c, "gas watch gas", s->gw_lel) ||
 	       ck_fin(c, "gas", s->gas) ||
 	       ck_fin(c, "start angle", s->phi0) ||
 	       ck_num(c, "purge angle", s->phi_purge) ||
@@ -683,7 +687,8 @@ static const img_member sim_members[] = {
 	MB(crank_next), MB(crank_base), MB(m), MB(n_events), MB(cap_events),
 	MB(log_full), MB(events), MB(ev_seen), MB(pend), MB(bottle_starts),
 	MB(bottle_failed), MB(bottle_purges), MB(repurge), MB(turning_gear),
-	MB(shutdown), MB(phi_blow), MB(t_room), MB(air_final), MB(comp_mode),
+	MB(shutdown), MB(phi_blow), MB(t_room), MB(air_final), MB(gw_level),
+	MB(gw_on), MB(gw_t), MB(gw_lel), MB(comp_mode),
 	MB(comp_running), MB(comp_full), MB(bottle_own), MB(recv_use),
 	MB(recv_drawn), MB(yb), MB(vol_b), MB(vol), MB(faults), MB(books),
 	MB(att),
