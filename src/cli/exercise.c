@@ -178,48 +178,87 @@ ex_runs_after(as_event_kind k, int was)
 	}
 }
 
-/* Engines whose simulation is new since the last look (made afresh at a
- * button, or a new plant) are read from their first event. */
-static void
-ex_plant_resync(cmd_ctx *ctx)
+/* A simulation of a plant's engine whose events the assessment reads:
+ * the engine's current one, or a start a sequence's retry replaced
+ * within the command (the plant keeps it, as_plant_attempt_at). */
+typedef struct ex_src {
+	const as_sim *s;
+	int engine;
+	double t0;      /* s: the plant's time at its clock's zero */
+	int fed;        /* its events read */
+	int fresh;      /* not read before: its engine's records begin again
+	                   at its first event */
+	int gas_seen;   /* its gas watch's note judged */
+} ex_src;
+
+#define EX_SRCS (AS_PLANT_MAX_ENGINES + 32)
+
+/* Simulation s of engine e, its clock's zero at t0: the one the feed
+ * read last (go on from where it stopped), another (from its first
+ * event: the engine's current one always, a kept one when later), or a
+ * kept one read whole before (none: 0). */
+static int
+ex_src_of(const ex_plant_feed *pf, const as_sim *s, int e, double t0,
+          int current, ex_src *out)
+{
+	int same = fabs(t0 - pf->t0[e]) <= 1e-6 &&
+	           pf->fed[e] <= as_sim_event_count(s);
+
+	if (!same && !current && !(t0 > pf->t0[e]))
+		return 0;
+	*out = (ex_src){ s, e, t0, same ? pf->fed[e] : 0, !same,
+	                 same ? pf->gas_seen[e] : 0 };
+	return 1;
+}
+
+/* The simulations to read, each engine's in the order of their buttons
+ * (the kept ones first, then its current one); an engine whose first is
+ * fresh has not run since the last look. */
+static int
+ex_plant_sources(cmd_ctx *ctx, ex_src *src)
 {
 	const as_plant *p = ctx->ses.plant;
 	ex_plant_feed *pf = &ctx->ses.ex.pf;
+	int ne = as_plant_desc_engines(as_plant_desc_of(p)), n = 0, e, att;
+	int first[AS_PLANT_MAX_ENGINES] = { 0 };
+	const as_sim *s;
+	double t0;
 
-	for (int i = 0; i < as_plant_desc_engines(as_plant_desc_of(p)); i++) {
-		double t0 = ex_engine_t0(p, i);
-
-		if (fabs(t0 - pf->t0[i]) > 1e-6 ||
-		    pf->fed[i] > as_sim_event_count(as_plant_sim(p, i))) {
-			pf->fed[i] = 0;
-			pf->running[i] = 0;
-			pf->t0[i] = t0;
-			pf->gas_seen[i] = 0;
-			/* its alarms and gas are a new simulation's */
-			as_assess_engine_new(&ctx->ses.ex.as, i);
+	for (int k = 0; n < EX_SRCS - ne &&
+	     (s = as_plant_attempt_at(p, k, &e, &att, &t0)) != NULL; k++)
+		if (e < ne && ex_src_of(pf, s, e, t0, 0, &src[n])) {
+			first[e] = first[e] ? first[e] : 1 + src[n].fresh;
+			n++;
 		}
-	}
+	for (int i = 0; i < ne; i++)
+		if (ex_src_of(pf, as_plant_sim(p, i), i, ex_engine_t0(p, i), 1,
+		              &src[n])) {
+			first[i] = first[i] ? first[i] : 1 + src[n].fresh;
+			n++;
+		}
+	for (int i = 0; i < ne; i++)
+		if (first[i] == 2)
+			pf->running[i] = 0;
+	return n;
 }
 
-/* Engine i's gas watch (the exercise's abort level, as_plant_gas_watch)
+/* Source x's gas watch (the exercise's abort level, as_plant_gas_watch)
  * noted its manifold at or above the level with its gas admitted at or
  * before plant time t: the abort condition, judged once, by the
  * engine's own gas at that exhaust stroke. */
 static void
-ex_engine_gas(cmd_ctx *ctx, int i, double t)
+ex_engine_gas(cmd_ctx *ctx, ex_src *x, double t)
 {
-	const as_plant *p = ctx->ses.plant;
-	ex_plant_feed *pf = &ctx->ses.ex.pf;
 	double th, lel;
 
-	if (pf->gas_seen[i] ||
-	    !as_sim_gas_watch_hit(as_plant_sim(p, i), &th, &lel) ||
-	    pf->t0[i] + th > t)
+	if (x->gas_seen || x->fresh ||
+	    !as_sim_gas_watch_hit(x->s, &th, &lel) || x->t0 + th > t)
 		return;
-	pf->gas_seen[i] = 1;
-	as_assess_engine_gas(&ctx->ses.ex.as, i,
-	                     as_plant_desc_engine(as_plant_desc_of(p), i)->name,
-	                     lel, pf->t0[i] + th);
+	x->gas_seen = 1;
+	as_assess_engine_gas(&ctx->ses.ex.as, x->engine,
+	                     as_plant_desc_engine(as_plant_desc_of(ctx->ses.plant),
+	                                          x->engine)->name,
+	                     lel, x->t0 + th);
 }
 
 /* Every engine's alarm records, each judged by its own ids, a late one
@@ -259,12 +298,30 @@ ex_plant_watch(cmd_ctx *ctx)
 			ctx->ses.ex.pf.gas_seen[i] = 1;
 }
 
+/* The source whose next event comes first on the plant's clock (ties:
+ * the earlier source), or -1 when every one is read. */
+static int
+ex_src_next(const ex_src *src, int n, double *bt)
+{
+	int best = -1;
+
+	*bt = INFINITY;
+	for (int k = 0; k < n; k++)
+		if (src[k].fed < as_sim_event_count(src[k].s) &&
+		    src[k].t0 + as_sim_event_at(src[k].s, src[k].fed)->t < *bt) {
+			best = k;
+			*bt = src[k].t0 + as_sim_event_at(src[k].s, src[k].fed)->t;
+		}
+	return best;
+}
+
 /*
  * The engines' new events in the order of the plant's clock (ties in
  * the order of the engines), each to the assessment, with an
  * observation of the plant at each change of the running count; then one
- * of the plant as it stands.  The receivers are read only then: the
- * plant's commands run it whole.
+ * of the plant as it stands.  The starts a retry replaced within the
+ * command are read too, each in its turn.  The receivers are read only
+ * then: the plant's commands run it whole.
  */
 static void
 ex_feed_plant(cmd_ctx *ctx)
@@ -273,48 +330,54 @@ ex_feed_plant(cmd_ctx *ctx)
 	ex_plant_feed *pf = &ctx->ses.ex.pf;
 	as_assess *a = &ctx->ses.ex.as;
 	int ne = as_plant_desc_engines(as_plant_desc_of(p)), running = 0;
+	ex_src src[EX_SRCS];
+	int n = ex_plant_sources(ctx, src), k;
+	double bt;
 	/* events before the last observation (a later button's engine)
 	 * count from it: the held figures are not counted twice */
 	double from = a->have_plant && as_plant_time(p) >= a->plant_t ?
 	              a->plant_t : -INFINITY;
 
-	ex_plant_resync(ctx);
 	for (int i = 0; i < ne; i++)
 		running += pf->running[i];
 	/* an engine made afresh since (a press after a trip) has not run
 	 * since the command began */
 	if (a->have_plant && running != (int)a->plant_v[0])
 		as_assess_plant(a, fmax(a->plant_t, from), running, NAN);
-	for (;;) {
-		int best = -1;
-		double bt = INFINITY;
+	while ((k = ex_src_next(src, n, &bt)) >= 0) {
+		ex_src *x = &src[k];
+		int e = x->engine;
 		const as_event *ev;
 
-		for (int i = 0; i < ne; i++) {
-			const as_sim *s = as_plant_sim(p, i);
-
-			if (pf->fed[i] < as_sim_event_count(s) &&
-			    pf->t0[i] + as_sim_event_at(s, pf->fed[i])->t < bt) {
-				best = i;
-				bt = pf->t0[i] + as_sim_event_at(s, pf->fed[i])->t;
-			}
-		}
-		if (best < 0)
-			break;
 		/* a note at an event's time comes before it: the stroke's
 		 * gas before the alarm it raises and the trip */
-		for (int i = 0; i < ne; i++)
-			ex_engine_gas(ctx, i, bt);
-		ev = as_sim_event_at(as_plant_sim(p, best), pf->fed[best]++);
-		as_assess_engine_event(a, best, ev);
-		if (ex_runs_after(ev->kind, pf->running[best]) != pf->running[best]) {
-			pf->running[best] = !pf->running[best];
-			running += pf->running[best] ? 1 : -1;
+		for (int j = 0; j < n; j++)
+			ex_engine_gas(ctx, &src[j], bt);
+		if (x->fresh) {
+			/* its alarms and gas are a new simulation's */
+			as_assess_engine_new(a, e);
+			x->fresh = 0;
+			ex_engine_gas(ctx, x, bt);
+		}
+		ev = as_sim_event_at(x->s, x->fed++);
+		as_assess_engine_event(a, e, ev);
+		if (ex_runs_after(ev->kind, pf->running[e]) != pf->running[e]) {
+			pf->running[e] = !pf->running[e];
+			running += pf->running[e] ? 1 : -1;
 			as_assess_plant(a, fmax(bt, from), running, NAN);
 		}
 	}
-	for (int i = 0; i < ne; i++)
-		ex_engine_gas(ctx, i, INFINITY);
+	for (int j = 0; j < n; j++) {
+		if (src[j].fresh) {   /* a new simulation without an event */
+			as_assess_engine_new(a, src[j].engine);
+			src[j].fresh = 0;
+		}
+		ex_engine_gas(ctx, &src[j], INFINITY);
+		/* the last of each engine is its current one */
+		pf->t0[src[j].engine] = src[j].t0;
+		pf->fed[src[j].engine] = src[j].fed;
+		pf->gas_seen[src[j].engine] = src[j].gas_seen;
+	}
 	ex_engine_alarms(ctx);
 	as_plant_gas_watch(ctx->ses.plant, a->abort_lel);
 	for (int i = 0; i < ne; i++)
