@@ -278,8 +278,12 @@ as_plant_seq_step(as_plant *p, double t_goal, char *err, size_t errlen)
 	for (int i = 0; i < p->d->ne; i++)
 		pms_harvest(b, i);
 	pms_harvest_faults(b);
-	if (fabs(p->t - grid) > T_EPS && fabs(p->t - b->next) > T_EPS)
-		return 0;   /* a view's stop between two decisions */
+	if (fabs(p->t - grid) > T_EPS && fabs(p->t - b->next) > T_EPS) {
+		/* a view's stop between two decisions: the events to here
+		 * are final, nothing is decided */
+		pms_merge_events(b);
+		return 0;
+	}
 	settle(b, pms_decide(b));
 	/* the sequence's end is a stop: an engine it does not judge (the
 	 * operator's, still starting) may have run past it */

@@ -311,7 +311,9 @@ as_plant_seq_run_event(as_plant *p, int kind, char *err, size_t errlen)
 	}
 	c.before = kind_count(p, kind, 0, &t_n);
 	for (;;) {
-		int met = step_until(p, INFINITY, &c, &r, err, errlen);
+		/* each step a stop (its goal its end): the search then starts
+		 * from every engine on the plant's clock (plant.c) */
+		int met = step_until(p, p->t + p->d->sync, &c, &r, err, errlen);
 		if (met != 0)
 			return met;
 		if (r == 1 || p->t - t0 >= AS_RUN_MAX_S)

@@ -121,20 +121,23 @@ revs_stop_exact(void **state)
 	assert_near(revs(p, 0) - r0, 3.0, 1e-8);
 	assert_true(fabs(remainder(t_stop, 0.05)) > 1e-6);
 	one_clock(p);
-	/* a plain run to a microsecond before: short of them; to the stop:
-	 * there, and the receivers as the stop left them */
+	/* a plain run to a millisecond before: short of them; to the stop:
+	 * there, and the receivers as the stop left them.  Not to the bit:
+	 * a plain run lets the engines run past the synchronisations where
+	 * the search lands them at each (plant.c), and the two ways agree to
+	 * the coupling's error (2e-5 rev here, 1e-5 s), not to 1e-8 */
 	plain = as_plant_dup(before);
-	run_to(plain, t_stop - 1e-6);
-	assert_true(revs(plain, 0) - r0 < 3.0 - 1e-7);
+	run_to(plain, t_stop - 1e-3);
+	assert_true(revs(plain, 0) - r0 < 3.0 - 5e-4);
 	as_plant_free(plain);
 	plain = as_plant_dup(before);
 	run_to(plain, t_stop);
-	assert_near(revs(plain, 0) - r0, 3.0, 1e-8);
+	assert_near(revs(plain, 0) - r0, 3.0, 1e-4);
 	for (int r = 0; r < 2; r++) {
 		double m1, m2;
 		as_plant_receiver_state(p, r, NULL, NULL, &m1);
 		as_plant_receiver_state(plain, r, NULL, NULL, &m2);
-		assert_near(m1, m2, 1e-9 * m2);
+		assert_near(m1, m2, 1e-6 * m2);
 	}
 	as_plant_free(plain);
 	as_plant_free(before);
