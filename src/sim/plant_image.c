@@ -112,6 +112,18 @@ plain_valid(const struct as_plant *q, const as_plant_desc *d, char *why,
 			snprintf(why, len, "engine %s's clock", d->eng[i].name);
 			return -1;
 		}
+	for (int i = 0; i < d->ne; i++)
+		if (!(isfinite(q->m_at[i]) && q->m_at[i] > 0.0 &&
+		      isfinite(q->a_at[i]) && q->a_at[i] >= 0.0 &&
+		      isfinite(q->prev_gm[i]) && isfinite(q->prev_drawn[i]))) {
+			snprintf(why, len, "engine %s's air at the plant's clock",
+			         d->eng[i].name);
+			return -1;
+		}
+	if (!(isfinite(q->prev_dt) && q->prev_dt >= 0.0)) {
+		snprintf(why, len, "the last interval, %g s", q->prev_dt);
+		return -1;
+	}
 	for (int r = 0; r < d->nr; r++)
 		if (!(isfinite(q->r[r].m) && q->r[r].m > 0.0 &&
 		      isfinite(q->r[r].temp) && q->r[r].temp > 0.0)) {
