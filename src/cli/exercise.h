@@ -135,6 +135,9 @@ void exercise_attach(struct cmd_ctx *ctx, as_sim *sim);
 /* After every command: the events and alarm acknowledgements it made are
  * assessed, and the time limit ends the exercise. */
 void exercise_after_command(struct cmd_ctx *ctx);
+/* With a plant loaded, after every command: its engines' new events, gas
+ * and alarms and its figures assessed (exercise-plant.c). */
+void exercise_feed_plant(struct cmd_ctx *ctx);
 /* `exercise begin' with a plant loaded: what its engines did so far is
  * not scored, the plant's figures are observed from now. */
 void exercise_plant_begin(struct cmd_ctx *ctx);
