@@ -1,8 +1,8 @@
 /*
  * exercise.c - what feeds an exercise's assessment from the session (a
  * sample sink on the current simulation, its events and alarm records,
- * the start attempts; a plant's engines: exercise-plant.c), and its end: the score printed and a CSV line per
- * trainee appended.  The rules themselves are the library's
+ * the start attempts; a plant's engines: exercise-plant.c), and its end:
+ * the score printed and a CSV line per trainee appended.  The rules themselves are the library's
  * (src/sim/assess.c).
  */
 #include "cli/exercise.h"
