@@ -187,8 +187,6 @@ as_status plant_seam_run_past(as_sim *s, double t, double land, char *err,
 int plant_seam_free_running(const as_sim *s);
 /* kg/s: the others' flow its bottle follows (plant_seam_boundary) */
 double plant_seam_rate(const as_sim *s);
-/* s: its last step's length (0: none known) */
-double plant_seam_last_step(const as_sim *s);
 /* The air's constants of the engine's parameters. */
 void plant_seam_air_consts(const as_sim *s, double *r_gas, double *kappa,
                            double *p_atm, double *rho_atm);

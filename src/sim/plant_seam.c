@@ -74,12 +74,6 @@ plant_seam_free_running(const as_sim *s)
 }
 
 double
-plant_seam_last_step(const as_sim *s)
-{
-	return s->kept.valid ? s->kept.h : 0.0;
-}
-
-double
 plant_seam_rate(const as_sim *s)
 {
 	return s->ext_rate;
