@@ -180,16 +180,15 @@ step_peak_rpm(const as_sim *s, const rk_poly *poly, double crest)
  * Latched at the end of the step in which it shuts, whether the valve's
  * own time event or the outcome's shut it (the events fire after the
  * figures are taken, so it is asked again then: the figures are the
- * ones just taken, of this state).  1 when it latched now. */
-static int
+ * ones just taken, of this state). */
+static void
 air_final_latch(as_sim *s)
 {
 	if (s->air_final || !s->seq.ended || actuator_busy(&s->valve, s->t) ||
 	    !(actuator_value(&s->valve, s->t) <= 0.0))
-		return 0;
+		return;
 	s->air_final = 1;
 	sim_refresh(s);   /* the receiver exchanges heat again (rhs.c) */
-	return 1;
 }
 
 static void

@@ -9,6 +9,11 @@ tmx() {
 	tmux -L "$tui_sock" -f /dev/null "$@"
 }
 
+# say WORDS: a test's detail under its result line, on stderr
+say() {
+	echo "    $*" >&2
+}
+
 # tui_open NAME W H CMD: a detached session running CMD in a UTF-8 locale
 tui_open() {
 	# a server still leaving after its last session refuses new ones for a

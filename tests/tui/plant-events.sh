@@ -11,9 +11,6 @@ airstart=$1
 
 top=$(cd "$(dirname "$0")/../.." && pwd)
 G=$top/scenarios/plants/gensets-4.ini
-say() {
-	echo "    $*" >&2
-}
 plant() {
 	tui_open "$1" 80 24 "$airstart -q" || return 1
 	tui_wait "$1" 's> *$' || return 1

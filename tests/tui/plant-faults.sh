@@ -11,9 +11,6 @@ airstart=$1
 top=$(cd "$(dirname "$0")/../.." && pwd)
 G=$top/scenarios/plants/gensets-4.ini
 J=$tui_home/pf.journal
-say() {
-	echo "    $*" >&2
-}
 # the REPL's `faults' in the pane, by the `:' line
 faults() {
 	tmx send-keys -t pf : faults Enter

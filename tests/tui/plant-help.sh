@@ -9,9 +9,6 @@ airstart=$1
 
 top=$(cd "$(dirname "$0")/../.." && pwd)
 G=$top/scenarios/plants/gensets-4.ini
-say() {
-	echo "    $*" >&2
-}
 # page FILE: every key of the plant view on the page captured in FILE
 page() {
 	ok=0

@@ -12,9 +12,6 @@ airstart=$1
 top=$(cd "$(dirname "$0")/../.." && pwd)
 G=$top/scenarios/plants/gensets-4.ini
 J=$tui_home/plant.journal
-say() {
-	echo "    $*" >&2
-}
 
 r=ok
 tui_open pk 80 24 "$airstart" || r=fail

@@ -38,9 +38,6 @@ later() {
 	[ -n "$1" ] && [ -n "$2" ] &&
 		awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { exit !(b > a + d) }'
 }
-say() {
-	echo "    $*" >&2
-}
 
 # 1. the layout at 80x24: four rows, the air, the alarms, the clock
 r=ok
